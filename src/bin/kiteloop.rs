@@ -1,0 +1,310 @@
+//! `kiteloop`: the headless command-line tool on the simulation core.
+//!
+//! Exit status: 0 success, 2 invalid input, 3 the kite crashed (JSON still printed).
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    cli::main()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use clap::{Parser, Subcommand, ValueEnum};
+    use kiteloop::sim::keys::{self, specs};
+    use kiteloop::sim::report::{self, RunReport};
+    use kiteloop::sim::study;
+    use kiteloop::sim::{Params, Simulation};
+    use std::io::{IsTerminal, Write};
+    use std::path::PathBuf;
+    use std::process::ExitCode;
+    use std::time::{Duration, Instant};
+
+    #[derive(Parser)]
+    #[command(name = "kiteloop", version, about = "Traction-kite figure-eight simulator (headless)", long_about = None)]
+    struct Cli {
+        #[command(subcommand)]
+        cmd: Cmd,
+    }
+
+    #[derive(Clone, Copy, ValueEnum, PartialEq)]
+    enum Format {
+        Text,
+        Json,
+    }
+
+    #[derive(Subcommand)]
+    enum Cmd {
+        /// Run one simulation and print the phase-averaged traction statistics.
+        Run {
+            /// JSON config file (nested groups or dotted keys; see `kiteloop params`).
+            #[arg(long, value_name = "FILE.json")]
+            config: Option<PathBuf>,
+            /// Override one parameter, e.g. --set path.direction=up (repeatable).
+            #[arg(long = "set", value_name = "KEY=VALUE")]
+            set: Vec<String>,
+            /// Output format.
+            #[arg(long, value_enum, default_value = "text")]
+            format: Format,
+            /// Write every step's outputs to this CSV file.
+            #[arg(long, value_name = "FILE")]
+            csv: Option<PathBuf>,
+            /// Write the phase-averaged curve to this CSV file.
+            #[arg(long = "phase-csv", value_name = "FILE")]
+            phase_csv: Option<PathBuf>,
+        },
+        /// List every parameter key with its default, unit and allowed range.
+        Params {
+            /// Output format.
+            #[arg(long, value_enum, default_value = "text")]
+            format: Format,
+        },
+        /// Reproduce a study of the paper.
+        Study {
+            /// Which study: `paper` (Table 4: 4 cases × 2 models).
+            #[arg(value_parser = ["paper"])]
+            name: String,
+            /// Output format.
+            #[arg(long, value_enum, default_value = "text")]
+            format: Format,
+            /// Write the phase-averaged curves as CSV into this directory.
+            #[arg(long, value_name = "DIR")]
+            out: Option<PathBuf>,
+            /// Override a parameter in every case (e.g. --set sim.duration_s=300).
+            #[arg(long = "set", value_name = "KEY=VALUE")]
+            set: Vec<String>,
+        },
+    }
+
+    fn invalid(msg: impl std::fmt::Display) -> ExitCode {
+        eprintln!("kiteloop: invalid input: {msg}");
+        ExitCode::from(2)
+    }
+
+    fn build_params(config: Option<&PathBuf>, set: &[String]) -> Result<Params, String> {
+        let mut p = match config {
+            Some(f) => {
+                let text = std::fs::read_to_string(f)
+                    .map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+                keys::params_from_json_str(&text).map_err(|e| format!("{}: {e}", f.display()))?
+            }
+            None => Params::default(),
+        };
+        apply_sets(&mut p, set)?;
+        keys::validate(&p).map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+
+    fn apply_sets(p: &mut Params, set: &[String]) -> Result<(), String> {
+        let mut errs = Vec::new();
+        for kv in set {
+            match kv.split_once('=') {
+                Some((k, v)) => {
+                    if let Err(e) = keys::set_text(p, k.trim(), v) {
+                        errs.push(e.to_string());
+                    }
+                }
+                None => errs.push(format!("--set {kv}: expected KEY=VALUE")),
+            }
+        }
+        if errs.is_empty() {
+            Ok(())
+        } else {
+            Err(errs.join("\n"))
+        }
+    }
+
+    /// A progress bar on stderr, shown only on a terminal and only after one second.
+    struct Progress {
+        start: Instant,
+        bar: Option<indicatif::ProgressBar>,
+        tty: bool,
+        label: String,
+    }
+
+    impl Progress {
+        fn new(label: &str) -> Self {
+            Self {
+                start: Instant::now(),
+                bar: None,
+                tty: std::io::stderr().is_terminal(),
+                label: label.into(),
+            }
+        }
+        fn set(&mut self, fraction: f64) {
+            if !self.tty || self.start.elapsed() < Duration::from_secs(1) {
+                return;
+            }
+            let bar = self.bar.get_or_insert_with(|| {
+                let b = indicatif::ProgressBar::new(1000);
+                b.set_style(
+                    indicatif::ProgressStyle::with_template(
+                        "{msg} [{bar:40}] {percent:>3}% eta {eta}",
+                    )
+                    .expect("template")
+                    .progress_chars("=> "),
+                );
+                b.set_message(self.label.clone());
+                b
+            });
+            bar.set_position((fraction * 1000.0) as u64);
+        }
+        fn finish(self) {
+            if let Some(b) = self.bar {
+                b.finish_and_clear();
+            }
+        }
+    }
+
+    pub fn main() -> ExitCode {
+        let cli = Cli::parse();
+        match cli.cmd {
+            Cmd::Params { format } => {
+                print_params(format);
+                ExitCode::SUCCESS
+            }
+            Cmd::Run {
+                config,
+                set,
+                format,
+                csv,
+                phase_csv,
+            } => {
+                let p = match build_params(config.as_ref(), &set) {
+                    Ok(p) => p,
+                    Err(e) => return invalid(e),
+                };
+                run(p, format, csv, phase_csv)
+            }
+            Cmd::Study {
+                name: _,
+                format,
+                out,
+                set,
+            } => {
+                let mut base = Params::default();
+                if let Err(e) = apply_sets(&mut base, &set) {
+                    return invalid(e);
+                }
+                if let Err(e) = keys::validate(&base) {
+                    return invalid(e);
+                }
+                study_paper(&base, format, out)
+            }
+        }
+    }
+
+    fn print_params(format: Format) {
+        let d = Params::default();
+        if format == Format::Json {
+            let rows: Vec<_> = specs()
+                .iter()
+                .map(|s| {
+                    serde_json::json!({
+                        "key": s.key, "default": keys::get(&d, s.key), "unit": s.unit,
+                        "allowed": s.kind.describe(), "doc": s.doc,
+                    })
+                })
+                .collect();
+            println!("{}", serde_json::to_string_pretty(&rows).expect("json"));
+            return;
+        }
+        println!("{:<36} {:>10} {:<7} {:<28} description", "key", "default", "unit", "allowed");
+        for s in specs() {
+            let v = keys::get_text(&d, s.key).unwrap_or_default();
+            println!("{:<36} {:>10} {:<7} {:<28} {}", s.key, v, s.unit, s.kind.describe(), s.doc);
+        }
+    }
+
+    fn run(p: Params, format: Format, csv: Option<PathBuf>, phase_csv: Option<PathBuf>) -> ExitCode {
+        let start = Instant::now();
+        let mut sim = match Simulation::new(p.clone()) {
+            Ok(s) => s,
+            Err(e) => return invalid(e),
+        };
+        let mut writer = match csv.as_ref().map(std::fs::File::create).transpose() {
+            Ok(w) => w.map(std::io::BufWriter::new),
+            Err(e) => return invalid(format!("--csv: {e}")),
+        };
+        if let Some(w) = writer.as_mut() {
+            let _ = writeln!(w, "{}", report::STEP_CSV_HEADER);
+        }
+        let mut progress = Progress::new("simulating");
+        let mut io_err = None;
+        let summary = sim.run_to_end(
+            |o| {
+                if let Some(w) = writer.as_mut() {
+                    if let Err(e) = report::write_step_csv(w, o) {
+                        io_err.get_or_insert(e);
+                    }
+                }
+            },
+            |f| progress.set(f),
+        );
+        progress.finish();
+        if let Some(e) = io_err {
+            eprintln!("kiteloop: writing --csv failed: {e}");
+            return ExitCode::from(1);
+        }
+        if let Some(w) = writer.as_mut() {
+            if let Err(e) = w.flush() {
+                eprintln!("kiteloop: writing --csv failed: {e}");
+                return ExitCode::from(1);
+            }
+        }
+        let rep = RunReport::new(&p, &summary, start.elapsed().as_secs_f64());
+        if let Some(f) = phase_csv {
+            if let Err(e) = std::fs::write(&f, report::phase_csv(&[("traction_n", &summary.curve)])) {
+                eprintln!("kiteloop: writing --phase-csv failed: {e}");
+                return ExitCode::from(1);
+            }
+        }
+        match format {
+            Format::Json => println!("{}", serde_json::to_string_pretty(&rep).expect("json")),
+            Format::Text => print!("{}", rep.to_text()),
+        }
+        if rep.crashed.is_some() {
+            ExitCode::from(3)
+        } else {
+            ExitCode::SUCCESS
+        }
+    }
+
+    fn study_paper(base: &Params, format: Format, out: Option<PathBuf>) -> ExitCode {
+        let start = Instant::now();
+        let progress = std::sync::Mutex::new(Progress::new("paper study (8 runs)"));
+        let result = study::run_paper(base, 2, |f| {
+            if let Ok(mut p) = progress.lock() {
+                p.set(f)
+            }
+        });
+        if let Ok(p) = progress.into_inner() {
+            p.finish();
+        }
+        let result = match result {
+            Ok(r) => r,
+            Err(e) => return invalid(e),
+        };
+        if let Some(dir) = out {
+            if let Err(e) = study::write_curves(&result, &dir) {
+                eprintln!("kiteloop: writing --out {}: {e}", dir.display());
+                return ExitCode::from(1);
+            }
+        }
+        match format {
+            Format::Json => {
+                let mut v = serde_json::to_value(&result).expect("json");
+                v["wall_time_s"] = serde_json::json!(start.elapsed().as_secs_f64());
+                println!("{}", serde_json::to_string_pretty(&v).expect("json"));
+            }
+            Format::Text => print!("{}", result.to_text()),
+        }
+        if result.cases.iter().any(|c| c.run.crashed.is_some()) {
+            ExitCode::from(3)
+        } else {
+            ExitCode::SUCCESS
+        }
+    }
+}

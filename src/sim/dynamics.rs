@@ -1,0 +1,238 @@
+//! Right-hand side of the equations of motion (paper eq. 1 at constant r, with eqs. 2–11).
+//!
+//! The state is integrated in radians: Θ, Φ, Θ̇, Φ̇, ψ_b, ψ̇_b, φ_b. The roll rate φ̇_b is the
+//! controller's output, held constant over a step.
+
+use super::params::{Model, Params};
+use super::physics::{
+    aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local,
+    line_drag, transverse_axis, true_wind_local, wind_speed, wrap_angle, yaw_acceleration,
+};
+use glam::DVec3;
+
+/// Number of integrated states.
+pub const N_STATE: usize = 7;
+/// Integrated state vector `[Θ, Φ, Θ̇, Φ̇, ψ_b, ψ̇_b, φ_b]`.
+pub type State = [f64; N_STATE];
+
+/// Index names into [`State`].
+pub mod ix {
+    pub const THETA: usize = 0;
+    pub const PHI: usize = 1;
+    pub const THETA_DOT: usize = 2;
+    pub const PHI_DOT: usize = 3;
+    pub const YAW: usize = 4;
+    pub const YAW_RATE: usize = 5;
+    pub const ROLL: usize = 6;
+}
+
+/// Constants derived once from [`Params`] so the per-step path repeats no work.
+#[derive(Clone, Debug)]
+pub struct Consts {
+    pub r: f64,
+    pub h_a: f64,
+    pub m_i: f64,
+    pub inv_mi_r: f64,
+    pub volume: f64,
+    pub rho: f64,
+    pub m_g: f64,
+    pub g: f64,
+    pub half_rho_area: f64,
+    pub cable_k: f64,
+    pub radial_drag: bool,
+    pub w0: f64,
+    pub h0: f64,
+    pub hr: f64,
+    pub sin_delta: f64,
+    pub cos_delta: f64,
+    pub v_s: f64,
+    pub yaw_penalty: bool,
+    pub cl0: f64,
+    pub gla0: f64,
+    pub k_l: f64,
+    pub k_gla: f64,
+    pub area: f64,
+    pub yaw_k: f64,
+    pub c_beta: f64,
+    pub c_beta_dot: f64,
+    pub span: f64,
+    pub aerodynamics: bool,
+    pub line_drag: bool,
+}
+
+impl Consts {
+    pub fn new(p: &Params) -> Self {
+        let rho = p.wind.air_density_kg_m3;
+        let m_i = p.inertial_mass_kg();
+        let r = p.cable.length_m;
+        let (sd, cd) = p.wind.angle_deg.to_radians().sin_cos();
+        Self {
+            r,
+            h_a: p.ship.attach_height_m,
+            m_i,
+            inv_mi_r: 1.0 / (m_i * r),
+            volume: p.kite.volume_m3,
+            rho,
+            m_g: p.gravitational_mass_kg(),
+            g: p.sim.gravity_m_s2,
+            half_rho_area: 0.5 * rho * p.kite.area_m2,
+            cable_k: p.cable.drag_coefficient * rho * (p.cable.diameter_m * r) / 8.0,
+            radial_drag: p.cable.radial_drag,
+            w0: p.wind.speed_ref_m_s,
+            h0: p.wind.ref_height_m,
+            hr: p.wind.roughness_m,
+            sin_delta: sd,
+            cos_delta: cd,
+            v_s: p.ship.speed_m_s,
+            yaw_penalty: p.model == Model::Seed,
+            cl0: p.kite.cl0,
+            gla0: p.kite.gla0_rad,
+            k_l: p.kite.k_l_s_per_rad,
+            k_gla: p.kite.k_gla_s,
+            area: p.kite.area_m2,
+            yaw_k: 0.5 * rho * p.kite.area_m2 * p.kite.span_m / p.kite.yaw_inertia_kg_m2,
+            c_beta: p.kite.c_beta,
+            c_beta_dot: p.kite.c_beta_dot,
+            span: p.kite.span_m,
+            aerodynamics: p.sim.aerodynamics,
+            line_drag: p.sim.line_drag,
+        }
+    }
+}
+
+/// Everything one evaluation of the right-hand side yields (local triad vectors, N or m/s).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Eval {
+    pub deriv: State,
+    pub tension: f64,
+    pub apparent_wind: DVec3,
+    pub cl: f64,
+    pub cd: f64,
+    pub drift: f64,
+    pub lift: DVec3,
+    pub drag: DVec3,
+    pub line_drag: DVec3,
+    pub gravity: DVec3,
+}
+
+/// Evaluate the equations of motion at state `s` with roll rate `roll_rate`:
+/// Θ̈ = −F_Θ/(m_i r) + sinΘ cosΘ Φ̇², Φ̈ = F_Φ/(m_i r sinΘ) − 2 cotΘ Φ̇ Θ̇ (eq. 1, with the
+/// second row read as r sinΘ Φ̈), tension |F_c| = F_r + m_i r (Θ̇² + sin²Θ Φ̇²).
+#[inline]
+pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
+    let (th, ph, thd, phd) = (s[ix::THETA], s[ix::PHI], s[ix::THETA_DOT], s[ix::PHI_DOT]);
+    let (psi, psid, roll) = (s[ix::YAW], s[ix::YAW_RATE], s[ix::ROLL]);
+    let (st, ct) = th.sin_cos();
+    let scp = ph.sin_cos();
+    let h = c.h_a + c.r * ct;
+    let w = wind_speed(h, c.w0, c.h0, c.hr);
+    let wr = true_wind_local(w, c.sin_delta, c.cos_delta, c.v_s, (st, ct), scp);
+    let wa = wr - kite_velocity_local(c.r, st, thd, phd);
+    let nwa = wa.length();
+    let (cl, cd) = coefficients(
+        c.yaw_penalty,
+        c.cl0,
+        c.gla0,
+        c.k_l,
+        c.k_gla,
+        c.area,
+        nwa,
+        psid,
+    );
+    let (lift, drag) = if c.aerodynamics {
+        let et = transverse_axis(wa, roll.sin_cos());
+        aero_force(c.half_rho_area, wa, et, cl, cd)
+    } else {
+        (DVec3::ZERO, DVec3::ZERO)
+    };
+    let fl = if c.line_drag {
+        line_drag(c.cable_k, wa, c.radial_drag)
+    } else {
+        DVec3::ZERO
+    };
+    let fg = gravity_local(c.volume, c.rho, c.m_g, c.g, (st, ct));
+    let f = lift + drag + fl + fg;
+    let thdd = -f.z * c.inv_mi_r + st * ct * phd * phd;
+    let phdd = f.y * c.inv_mi_r / st - 2.0 * ct / st * phd * thd;
+    let tension = f.x + c.m_i * c.r * (thd * thd + st * st * phd * phd);
+    let drift = wrap_angle(apparent_wind_heading(wa) - psi);
+    let psidd = yaw_acceleration(
+        c.yaw_k,
+        nwa,
+        c.c_beta,
+        c.c_beta_dot,
+        c.span,
+        drift,
+        psid,
+    );
+    Eval {
+        deriv: [thd, phd, thdd, phdd, psid, psidd, roll_rate],
+        tension,
+        apparent_wind: wa,
+        cl,
+        cd,
+        drift,
+        lift,
+        drag,
+        line_drag: fl,
+        gravity: fg,
+    }
+}
+
+/// Mechanical energy ½ m_i |v|² + (m_g − Vρ) g h, J (conserved with aerodynamics and line
+/// drag off).
+pub fn mechanical_energy(c: &Consts, s: &State) -> f64 {
+    let st = s[ix::THETA].sin();
+    let v2 = c.r * c.r * (s[ix::THETA_DOT].powi(2) + st * st * s[ix::PHI_DOT].powi(2));
+    let h = c.h_a + c.r * s[ix::THETA].cos();
+    0.5 * c.m_i * v2 + (c.m_g - c.volume * c.rho) * c.g * h
+}
+
+/// One classic RK4 step of length `dt` with the roll rate held (zero-order hold).
+/// Returns the evaluation at the step's start (k1), used for outputs.
+#[inline]
+pub fn rk4_step(c: &Consts, s: &mut State, roll_rate: f64, dt: f64) -> Eval {
+    let e1 = eval(c, s, roll_rate);
+    let k1 = e1.deriv;
+    let k2 = eval(c, &axpy(s, 0.5 * dt, &k1), roll_rate).deriv;
+    let k3 = eval(c, &axpy(s, 0.5 * dt, &k2), roll_rate).deriv;
+    let k4 = eval(c, &axpy(s, dt, &k3), roll_rate).deriv;
+    for i in 0..N_STATE {
+        s[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+    e1
+}
+
+#[inline]
+fn axpy(s: &State, a: f64, k: &State) -> State {
+    let mut out = *s;
+    for i in 0..N_STATE {
+        out[i] += a * k[i];
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kite_at_rest_feels_lift_and_tension() {
+        let p = Params::default();
+        let c = Consts::new(&p);
+        let s: State = [70f64.to_radians(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let e = eval(&c, &s, 0.0);
+        // Lift pulls upwards (Θ̈ < 0); no sideways acceleration; tension ≈ radial force.
+        assert!(e.deriv[ix::THETA_DOT] < 0.0);
+        assert!(e.deriv[ix::PHI_DOT].abs() < 1e-12);
+        let w = wind_speed(1.0 + 100.0 * s[0].cos(), 7.0, 40.0, 0.1);
+        let q = 0.5 * 1.23 * 5.0 * w * w;
+        let th = s[0];
+        let expect = q * 0.9856 * th.cos()
+            + q * 0.9856 * 0.2041f64.tan() * th.sin()
+            + 0.4 * 1.23 * 0.4 / 8.0 * w * w * th.sin()
+            + (0.097 * 1.23 - 2.7) * 9.81 * th.cos();
+        assert!((e.tension - expect).abs() < 1e-9, "{} vs {expect}", e.tension);
+        assert!((e.tension - 68.739_975).abs() < 1e-5, "{}", e.tension);
+    }
+}

@@ -1,0 +1,455 @@
+//! One namespace of dotted keys (`path.direction`, `wind.speed_ref_m_s`, …) for JSON files,
+//! the CLI's `--set` and the app's permalink, with validation that names the key, the value
+//! and the allowed range.
+
+use super::params::Params;
+use serde_json::Value;
+use std::fmt;
+
+/// What values a key accepts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    /// A finite real in the range; `lo_open`/`hi_open` exclude the bound.
+    Real {
+        lo: f64,
+        hi: f64,
+        lo_open: bool,
+        hi_open: bool,
+    },
+    /// An integer in [lo, hi].
+    Int { lo: u32, hi: u32 },
+    /// `true` or `false`.
+    Bool,
+    /// One of the listed words.
+    Choice(&'static [&'static str]),
+}
+
+/// One parameter's key, unit, accepted values and description.
+#[derive(Clone, Copy, Debug)]
+pub struct ParamSpec {
+    pub key: &'static str,
+    pub unit: &'static str,
+    pub kind: Kind,
+    pub doc: &'static str,
+}
+
+const fn real(lo: f64, hi: f64, lo_open: bool, hi_open: bool) -> Kind {
+    Kind::Real {
+        lo,
+        hi,
+        lo_open,
+        hi_open,
+    }
+}
+const POS: fn(f64) -> Kind = |hi| real(0.0, hi, true, false);
+
+macro_rules! spec {
+    ($key:literal, $unit:literal, $kind:expr, $doc:literal) => {
+        ParamSpec {
+            key: $key,
+            unit: $unit,
+            kind: $kind,
+            doc: $doc,
+        }
+    };
+}
+
+/// Every key, in display order.
+pub fn specs() -> &'static [ParamSpec] {
+    use Kind::*;
+    static SPECS: std::sync::OnceLock<Vec<ParamSpec>> = std::sync::OnceLock::new();
+    SPECS.get_or_init(|| {
+        vec![
+            spec!("model", "", Choice(&["seed", "houska-diehl"]), "aerodynamic model: the paper's yaw-rate-dependent coefficients (eq. 5) or the Houska–Diehl constants"),
+            spec!("path.direction", "", Choice(&["down", "up"]), "figure-eight flown as down-loops or up-loops (§III)"),
+            spec!("path.offset_azimuth_deg", "deg", real(-60.0, 60.0, false, false), "azimuth Φ of the figure's centre, + to port (off-centre case: 20)"),
+            spec!("path.centre_colatitude_deg", "deg", real(0.0, 90.0, true, true), "colatitude Θ_c of the figure's centre (Table 2)"),
+            spec!("path.width_deg", "deg", POS(120.0), "full azimuth width R1 of the lemniscate (eq. 15, Table 2)"),
+            spec!("path.height_deg", "deg", POS(60.0), "full colatitude height R2 of the lemniscate (eq. 15, Table 2)"),
+            spec!("path.points", "", Int { lo: 3, hi: 100_000 }, "number of target points NB (eq. 15, Table 2)"),
+            spec!("wind.speed_ref_m_s", "m/s", real(0.0, 40.0, false, false), "reference wind speed w_0 at h_0 (eq. 8, Table 1)"),
+            spec!("wind.ref_height_m", "m", POS(1000.0), "reference height h_0 (eq. 8)"),
+            spec!("wind.roughness_m", "m", POS(10.0), "roughness length h_r (eq. 8)"),
+            spec!("wind.angle_deg", "deg", real(-180.0, 180.0, false, false), "angle δ between true wind and ship course, 0 = full downwind (eq. 7)"),
+            spec!("wind.air_density_kg_m3", "kg/m³", POS(2.0), "air density ρ (Table 1)"),
+            spec!("ship.speed_m_s", "m/s", real(-20.0, 20.0, false, false), "ship speed v_s (eq. 7)"),
+            spec!("ship.attach_height_m", "m", real(0.0, 100.0, false, false), "height of the attachment point A"),
+            spec!("kite.mass_kg", "kg", POS(1000.0), "kite mass (Table 1)"),
+            spec!("kite.yaw_inertia_kg_m2", "kg·m²", POS(1e4), "yaw inertia I_zz (eq. 9)"),
+            spec!("kite.area_m2", "m²", POS(1000.0), "kite area A_b (eqs. 4, 5, 10)"),
+            spec!("kite.span_m", "m", POS(100.0), "kite span b (eq. 10)"),
+            spec!("kite.volume_m3", "m³", real(0.0, 100.0, false, false), "kite volume V for buoyancy (eq. 2)"),
+            spec!("kite.cl0", "", real(0.0, 3.0, true, false), "lift coefficient C_L0 without rotation (eq. 5)"),
+            spec!("kite.gla0_rad", "rad", real(0.0, 1.5, true, true), "glide angle GLA_0 without rotation (eq. 5)"),
+            spec!("kite.k_gla_s", "s", real(-1.0, 1.0, false, false), "glide-angle growth with yaw rate k_GLA (eq. 5)"),
+            spec!("kite.k_l_s_per_rad", "s/rad", real(-5.0, 5.0, false, false), "lift change with yaw rate k_l (eq. 5)"),
+            spec!("kite.c_beta", "1/rad", real(0.0, 10.0, false, false), "yaw moment slope c_β (eq. 11)"),
+            spec!("kite.c_beta_dot", "", real(0.0, 10.0, false, false), "yaw damping c_β̇ (eq. 11)"),
+            spec!("cable.length_m", "m", POS(2000.0), "line length r, the flight-sphere radius (Table 1)"),
+            spec!("cable.mass_kg", "kg", real(0.0, 1000.0, false, false), "mass of the lines (Table 1)"),
+            spec!("cable.drag_coefficient", "", real(0.0, 5.0, false, false), "cable drag coefficient C_Dc (eq. 3)"),
+            spec!("cable.diameter_m", "m", real(0.0, 0.5, false, false), "cable diameter d_c, A_c = d_c·r (eq. 3)"),
+            spec!("cable.radial_drag", "", Bool, "keep the radial part of the line drag (eq. 3 as printed)"),
+            spec!("controller.kp", "1/s", real(0.0, 100.0, false, false), "proportional gain K_p (eq. 13, Table 2)"),
+            spec!("controller.ki", "1/s²", real(0.0, 100.0, false, false), "integral gain K_i (eq. 13, Table 2)"),
+            spec!("controller.kd", "", real(0.0, 100.0, false, false), "derivative gain K_d (eq. 13, Table 2)"),
+            spec!("controller.tr_s", "s", real(0.0, 10.0, false, false), "validation time TR, R_v = |v_k|·TR (eq. 14, Table 2)"),
+            spec!("controller.roll_rate_limit_rad_s", "rad/s", POS(10.0), "roll-rate limit (Table 2)"),
+            spec!("controller.enabled", "", Bool, "closed-loop tracking on, or roll held at zero"),
+            spec!("sim.dt_s", "s", real(0.0, 0.01, true, false), "RK4 time step (Table 3); above 0.01 s the yaw mode is not resolved"),
+            spec!("sim.duration_s", "s", POS(1e6), "simulated time of a batch run (Table 3)"),
+            spec!("sim.discard_s", "s", real(0.0, 1e6, false, false), "initial time excluded from the phase averages (Table 3)"),
+            spec!("sim.phase_bins", "", Int { lo: 2, hi: 10_000 }, "number of phase bins"),
+            spec!("sim.gravity_m_s2", "m/s²", real(0.0, 100.0, false, false), "gravitational acceleration g (Table 1)"),
+            spec!("sim.aerodynamics", "", Bool, "aerodynamic force on the kite on (off: spherical pendulum)"),
+            spec!("sim.line_drag", "", Bool, "line drag (eq. 3) on"),
+        ]
+    })
+}
+
+/// Look a key up.
+pub fn spec(key: &str) -> Option<&'static ParamSpec> {
+    specs().iter().find(|s| s.key == key)
+}
+
+impl Kind {
+    /// Human-readable allowed range.
+    pub fn describe(&self) -> String {
+        match *self {
+            Kind::Real {
+                lo,
+                hi,
+                lo_open,
+                hi_open,
+            } => format!(
+                "{}{}, {}{}",
+                if lo_open { "(" } else { "[" },
+                lo,
+                hi,
+                if hi_open { ")" } else { "]" }
+            ),
+            Kind::Int { lo, hi } => format!("integer in [{lo}, {hi}]"),
+            Kind::Bool => "true or false".into(),
+            Kind::Choice(c) => format!("one of {}", c.join(", ")),
+        }
+    }
+}
+
+/// A rejected parameter: key, offending value, and what is allowed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub key: String,
+    pub value: String,
+    pub message: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}: {}", self.key, self.value, self.message)
+    }
+}
+
+/// One or more rejected parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamErrors(pub Vec<ParamError>);
+
+impl fmt::Display for ParamErrors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, e) in self.0.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{e}")?;
+        }
+        Ok(())
+    }
+}
+impl std::error::Error for ParamErrors {}
+impl From<ParamError> for ParamErrors {
+    fn from(e: ParamError) -> Self {
+        ParamErrors(vec![e])
+    }
+}
+
+fn pointer(key: &str) -> String {
+    format!("/{}", key.replace('.', "/"))
+}
+
+/// The nearest valid key to an unknown one.
+pub fn suggest(key: &str) -> &'static str {
+    specs()
+        .iter()
+        .min_by_key(|s| {
+            let whole = strsim::levenshtein(key, s.key);
+            let leaf = key.rsplit('.').next().unwrap_or(key);
+            let sleaf = s.key.rsplit('.').next().unwrap_or(s.key);
+            whole.min(strsim::levenshtein(leaf, sleaf) + 2)
+        })
+        .map(|s| s.key)
+        .unwrap_or("model")
+}
+
+fn unknown(key: &str, value: &str) -> ParamError {
+    ParamError {
+        key: key.into(),
+        value: value.into(),
+        message: format!("unknown key; did you mean `{}`?", suggest(key)),
+    }
+}
+
+/// Read a key's current value as JSON.
+pub fn get(p: &Params, key: &str) -> Option<Value> {
+    spec(key)?;
+    serde_json::to_value(p).ok()?.pointer(&pointer(key)).cloned()
+}
+
+/// Read a key's value as the text used by `--set` and the permalink.
+pub fn get_text(p: &Params, key: &str) -> Option<String> {
+    get(p, key).map(|v| match v {
+        Value::String(s) => s,
+        other => other.to_string(),
+    })
+}
+
+/// Parse the text of a value for `key` (as given to `--set` or in a permalink).
+pub fn parse_text(key: &str, text: &str) -> Result<Value, ParamError> {
+    let s = spec(key).ok_or_else(|| unknown(key, text))?;
+    let bad = |msg: String| ParamError {
+        key: key.into(),
+        value: text.into(),
+        message: msg,
+    };
+    let t = text.trim();
+    match s.kind {
+        Kind::Real { .. } => {
+            let x: f64 = t
+                .parse()
+                .map_err(|_| bad(format!("not a number; allowed {} {}", s.kind.describe(), s.unit)))?;
+            if !x.is_finite() {
+                return Err(bad(format!("must be finite; allowed {} {}", s.kind.describe(), s.unit)));
+            }
+            Ok(Value::from(x))
+        }
+        Kind::Int { .. } => t
+            .parse::<u32>()
+            .map(Value::from)
+            .map_err(|_| bad(format!("not an integer; allowed {}", s.kind.describe()))),
+        Kind::Bool => match t {
+            "true" | "1" => Ok(Value::Bool(true)),
+            "false" | "0" => Ok(Value::Bool(false)),
+            _ => Err(bad(format!("allowed {}", s.kind.describe()))),
+        },
+        Kind::Choice(c) => c
+            .iter()
+            .find(|&&w| w == t)
+            .map(|w| Value::from(*w))
+            .ok_or_else(|| bad(format!("allowed {}", s.kind.describe()))),
+    }
+}
+
+/// Check a JSON value against the key's kind and range (not cross-field rules).
+pub fn check_value(key: &str, v: &Value) -> Result<(), ParamError> {
+    let s = spec(key).ok_or_else(|| unknown(key, &v.to_string()))?;
+    let bad = |msg: String| ParamError {
+        key: key.into(),
+        value: v.to_string(),
+        message: msg,
+    };
+    let range = || format!("allowed {} {}", s.kind.describe(), s.unit).trim_end().to_string();
+    match s.kind {
+        Kind::Real {
+            lo,
+            hi,
+            lo_open,
+            hi_open,
+        } => {
+            let x = v.as_f64().ok_or_else(|| bad(format!("not a number; {}", range())))?;
+            let ok = x.is_finite()
+                && (if lo_open { x > lo } else { x >= lo })
+                && (if hi_open { x < hi } else { x <= hi });
+            if !ok {
+                return Err(bad(format!("out of range; {}", range())));
+            }
+        }
+        Kind::Int { lo, hi } => {
+            let x = v.as_u64().ok_or_else(|| bad(format!("not an integer; {}", range())))?;
+            if x < lo as u64 || x > hi as u64 {
+                return Err(bad(format!("out of range; {}", range())));
+            }
+        }
+        Kind::Bool => {
+            if !v.is_boolean() {
+                return Err(bad(range()));
+            }
+        }
+        Kind::Choice(c) => {
+            if !v.as_str().is_some_and(|x| c.contains(&x)) {
+                return Err(bad(range()));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Set one key from a JSON value (kind and range checked; cross-field rules are checked by
+/// [`validate`]). On error `p` is unchanged.
+pub fn set(p: &mut Params, key: &str, v: Value) -> Result<(), ParamError> {
+    check_value(key, &v)?;
+    let mut tree = serde_json::to_value(&*p).expect("params serialise");
+    *tree.pointer_mut(&pointer(key)).expect("every spec key exists") = v.clone();
+    *p = serde_json::from_value(tree).map_err(|e| ParamError {
+        key: key.into(),
+        value: v.to_string(),
+        message: e.to_string(),
+    })?;
+    Ok(())
+}
+
+/// Set one key from its text form (`--set KEY=VALUE`, permalink).
+pub fn set_text(p: &mut Params, key: &str, text: &str) -> Result<(), ParamError> {
+    let v = parse_text(key, text)?;
+    set(p, key, v)
+}
+
+/// Apply a JSON config (nested objects and/or dotted keys) onto `p`. Every bad entry is
+/// reported; good entries are applied.
+pub fn apply_json(p: &mut Params, json: &Value) -> Result<(), ParamErrors> {
+    let mut flat = Vec::new();
+    flatten("", json, &mut flat);
+    let mut errs = Vec::new();
+    for (k, v) in flat {
+        if let Err(e) = set(p, &k, v) {
+            errs.push(e);
+        }
+    }
+    if errs.is_empty() {
+        Ok(())
+    } else {
+        Err(ParamErrors(errs))
+    }
+}
+
+fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, Value)>) {
+    match v {
+        Value::Object(m) if spec(prefix).is_none() => {
+            for (k, x) in m {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                flatten(&key, x, out);
+            }
+        }
+        _ => out.push((prefix.to_string(), v.clone())),
+    }
+}
+
+/// Parse a config file's text.
+pub fn params_from_json_str(text: &str) -> Result<Params, ParamErrors> {
+    let v: Value = serde_json::from_str(text).map_err(|e| ParamError {
+        key: "(file)".into(),
+        value: String::new(),
+        message: format!("invalid JSON: {e}"),
+    })?;
+    let mut p = Params::default();
+    apply_json(&mut p, &v)?;
+    validate(&p)?;
+    Ok(p)
+}
+
+/// Every key whose value differs from the default, as (key, text) pairs in spec order.
+pub fn non_default(p: &Params) -> Vec<(&'static str, String)> {
+    let d = Params::default();
+    let (tp, td) = (
+        serde_json::to_value(p).expect("serialise"),
+        serde_json::to_value(&d).expect("serialise"),
+    );
+    specs()
+        .iter()
+        .filter_map(|s| {
+            let (a, b) = (tp.pointer(&pointer(s.key))?, td.pointer(&pointer(s.key))?);
+            (a != b).then(|| {
+                (
+                    s.key,
+                    match a {
+                        Value::String(x) => x.clone(),
+                        o => o.to_string(),
+                    },
+                )
+            })
+        })
+        .collect()
+}
+
+/// Validate every key's range and the cross-field rules.
+pub fn validate(p: &Params) -> Result<(), ParamErrors> {
+    let tree = serde_json::to_value(p).expect("params serialise");
+    let mut errs: Vec<ParamError> = specs()
+        .iter()
+        .filter_map(|s| {
+            let v = tree.pointer(&pointer(s.key)).cloned().unwrap_or(Value::Null);
+            check_value(s.key, &v).err()
+        })
+        .collect();
+    let e = |key: &str, value: f64, message: String| ParamError {
+        key: key.into(),
+        value: value.to_string(),
+        message,
+    };
+    if p.sim.discard_s >= p.sim.duration_s {
+        errs.push(e(
+            "sim.discard_s",
+            p.sim.discard_s,
+            format!("must be less than sim.duration_s = {}", p.sim.duration_s),
+        ));
+    }
+    let top = p.path.centre_colatitude_deg - p.path.height_deg / 2.0 * 0.353_553 / 0.3534;
+    let bottom = p.path.centre_colatitude_deg + p.path.height_deg / 2.0 * 0.353_553 / 0.3534;
+    if bottom >= 90.0 || top <= 0.0 {
+        errs.push(e(
+            "path.height_deg",
+            p.path.height_deg,
+            format!(
+                "the figure spans colatitude {top:.1}°–{bottom:.1}°; it must stay inside (0°, 90°) around path.centre_colatitude_deg = {}",
+                p.path.centre_colatitude_deg
+            ),
+        ));
+    }
+    if errs.is_empty() {
+        Ok(())
+    } else {
+        Err(ParamErrors(errs))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_spec_key_exists_and_defaults_validate() {
+        let p = Params::default();
+        for s in specs() {
+            assert!(get(&p, s.key).is_some(), "{}", s.key);
+        }
+        validate(&p).unwrap();
+        assert!(non_default(&p).is_empty());
+    }
+
+    #[test]
+    fn set_text_round_trip() {
+        let mut p = Params::default();
+        set_text(&mut p, "path.direction", "up").unwrap();
+        set_text(&mut p, "wind.speed_ref_m_s", "9").unwrap();
+        set_text(&mut p, "path.points", "250").unwrap();
+        set_text(&mut p, "cable.radial_drag", "false").unwrap();
+        assert_eq!(p.path.direction, super::super::params::Direction::Up);
+        assert_eq!(p.wind.speed_ref_m_s, 9.0);
+        assert_eq!(p.path.points, 250);
+        assert!(!p.cable.radial_drag);
+        let nd = non_default(&p);
+        assert_eq!(nd.len(), 4);
+        assert!(nd.contains(&("path.direction", "up".into())));
+    }
+}

@@ -1,0 +1,19 @@
+//! The simulation core: the paper's 3-DOF point-mass kite on the flight sphere, the
+//! Houska–Diehl baseline, the PID figure-eight controller and phase averaging.
+//! Depends on glam and serde only; no UI types.
+
+pub mod controller;
+pub mod dynamics;
+pub mod keys;
+pub mod params;
+pub mod path;
+pub mod phase;
+pub mod physics;
+pub mod report;
+pub mod simulation;
+pub mod study;
+
+pub use keys::{ParamError, ParamErrors};
+pub use params::{Direction, Model, Params};
+pub use phase::PhaseStats;
+pub use simulation::{Crash, RunSummary, Simulation, StepOutput};

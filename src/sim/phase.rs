@@ -1,0 +1,193 @@
+//! Phase averaging of the traction (Behrel et al. 2018, as used for the paper's Table 4).
+//!
+//! The record is cut into periods at each pass of the target path's phase origin; each
+//! period is mapped to [0, 1), binned, and the bins are averaged over periods.
+
+use serde::Serialize;
+
+/// Table-4 quantities of a phase-averaged curve.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PhaseStats {
+    /// Mean of the phase-averaged curve, N.
+    pub mean_n: f64,
+    /// Maximum of the phase-averaged curve, N.
+    pub max_n: f64,
+    /// Minimum of the phase-averaged curve, N.
+    pub min_n: f64,
+    /// max − min, N.
+    pub amplitude_n: f64,
+    /// (max − min) / mean · 100, %.
+    pub amplitude_pct: f64,
+    /// Mean period, s.
+    pub period_s: f64,
+    /// Number of complete periods averaged.
+    pub cycles: usize,
+}
+
+/// Streaming phase averager: memory is one period of samples plus the bins, independent of
+/// the run's duration.
+#[derive(Clone, Debug)]
+pub struct PhaseAverager {
+    bins: usize,
+    sums: Vec<f64>,
+    current: Vec<f64>,
+    current_start: Option<f64>,
+    cycles: usize,
+    period_total: f64,
+    last_curve: Vec<f64>,
+}
+
+impl PhaseAverager {
+    /// An averager with `bins` phase bins (≥ 1).
+    pub fn new(bins: usize) -> Self {
+        let bins = bins.max(1);
+        Self {
+            bins,
+            sums: vec![0.0; bins],
+            current: Vec::with_capacity(1 << 16),
+            current_start: None,
+            cycles: 0,
+            period_total: 0.0,
+            last_curve: vec![0.0; bins],
+        }
+    }
+
+    /// Forget all periods; averaging restarts at the next boundary.
+    pub fn reset(&mut self) {
+        self.sums.iter_mut().for_each(|s| *s = 0.0);
+        self.current.clear();
+        self.current_start = None;
+        self.cycles = 0;
+        self.period_total = 0.0;
+    }
+
+    /// A period boundary (phase 0) at time `t`. Samples pushed since the previous boundary
+    /// form one period; `record` false drops them (e.g. during the discarded start).
+    /// Returns true when a period was added.
+    pub fn boundary(&mut self, t: f64, record: bool) -> bool {
+        let mut added = false;
+        if let (Some(t0), true) = (self.current_start, record) {
+            let n = self.current.len();
+            if n >= self.bins {
+                for b in 0..self.bins {
+                    let (lo, hi) = (b * n / self.bins, (b + 1) * n / self.bins);
+                    let m = self.current[lo..hi].iter().sum::<f64>() / (hi - lo) as f64;
+                    self.sums[b] += m;
+                    self.last_curve[b] = m;
+                }
+                self.cycles += 1;
+                self.period_total += t - t0;
+                added = true;
+            }
+        }
+        self.current.clear();
+        self.current_start = record.then_some(t);
+        added
+    }
+
+    /// Add one sample of the current period (ignored before the first recorded boundary).
+    #[inline]
+    pub fn push(&mut self, value: f64) {
+        if self.current_start.is_some() {
+            self.current.push(value);
+        }
+    }
+
+    /// Number of complete periods averaged.
+    pub fn cycles(&self) -> usize {
+        self.cycles
+    }
+
+    /// The phase-averaged curve (empty before the first complete period).
+    pub fn curve(&self) -> Vec<f64> {
+        if self.cycles == 0 {
+            return Vec::new();
+        }
+        self.sums.iter().map(|s| s / self.cycles as f64).collect()
+    }
+
+    /// The last complete period's binned curve (empty before the first).
+    pub fn last_period(&self) -> &[f64] {
+        if self.cycles == 0 {
+            &[]
+        } else {
+            &self.last_curve
+        }
+    }
+
+    /// Table-4 statistics, or None before the first complete period.
+    pub fn stats(&self) -> Option<PhaseStats> {
+        let curve = self.curve();
+        stats_of(&curve, self.period_total / self.cycles.max(1) as f64, self.cycles)
+    }
+}
+
+/// Table-4 statistics of a phase-averaged `curve` (None if empty).
+pub fn stats_of(curve: &[f64], period_s: f64, cycles: usize) -> Option<PhaseStats> {
+    if curve.is_empty() {
+        return None;
+    }
+    let mean = curve.iter().sum::<f64>() / curve.len() as f64;
+    let max = curve.iter().cloned().fold(f64::MIN, f64::max);
+    let min = curve.iter().cloned().fold(f64::MAX, f64::min);
+    Some(PhaseStats {
+        mean_n: mean,
+        max_n: max,
+        min_n: min,
+        amplitude_n: max - min,
+        amplitude_pct: (max - min) / mean * 100.0,
+        period_s,
+        cycles,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn recovers_a_synthetic_periodic_signal_with_jittered_periods() {
+        // f(φ) = 1800 + 500 cos(2π·2φ) + 100 sin(2πφ), periods alternating 9.5 s and 10.5 s.
+        let f = |ph: f64| 1800.0 + 500.0 * (4.0 * PI * ph).cos() + 100.0 * (2.0 * PI * ph).sin();
+        let dt = 0.001;
+        let mut avg = PhaseAverager::new(100);
+        let mut t = 0.0;
+        avg.boundary(t, false);
+        for k in 0..20 {
+            let period = if k % 2 == 0 { 9.5 } else { 10.5 };
+            let n = (period / dt) as usize;
+            avg.boundary(t, k >= 2);
+            for j in 0..n {
+                avg.push(f(j as f64 / n as f64));
+                t += dt;
+            }
+        }
+        avg.boundary(t, true);
+        let s = avg.stats().unwrap();
+        assert_eq!(s.cycles, 18);
+        assert!((s.period_s - 10.0).abs() < 1e-6, "{}", s.period_s);
+        assert!((s.mean_n - 1800.0).abs() < 0.01, "{}", s.mean_n);
+        let c = avg.curve();
+        for (b, v) in c.iter().enumerate() {
+            // Bin average of f over [b, b+1)/100 vs f at the bin centre: within 1 N.
+            assert!((v - f((b as f64 + 0.5) / 100.0)).abs() < 1.0, "bin {b}: {v}");
+        }
+        // Extremes of f: 2302.5 and 1200 (bin averaging shaves a little off the peaks).
+        assert!((s.max_n - 2302.5).abs() < 15.0 && (s.min_n - 1200.0).abs() < 15.0);
+    }
+
+    #[test]
+    fn nothing_before_first_period() {
+        let mut avg = PhaseAverager::new(10);
+        avg.push(1.0);
+        assert!(avg.stats().is_none());
+        avg.boundary(0.0, true);
+        for _ in 0..5 {
+            avg.push(1.0);
+        }
+        // Fewer samples than bins: the period is not added.
+        assert!(!avg.boundary(1.0, true));
+        assert_eq!(avg.cycles(), 0);
+    }
+}

@@ -1,0 +1,319 @@
+//! Pure physics functions of the 3-DOF kite on the flight sphere (paper §II-2, eqs. 2–11).
+//!
+//! Local vectors are `DVec3` with components in the order (r, Φ, Θ-up) of the triad
+//! `e_r`, `e_Φ`, `e_Θ` (`e_Θ` points to decreasing colatitude, `e_r × e_Φ = e_Θ`).
+//! Cartesian vectors use x along the ship's course, y to port, z up.
+
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// Wrap an angle into (−π, π].
+#[inline]
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = (a + PI).rem_euclid(2.0 * PI) - PI;
+    if w <= -PI {
+        w + 2.0 * PI
+    } else {
+        w
+    }
+}
+
+/// Logarithmic wind profile w(h) = w0 ln(h/h_r) / ln(h0/h_r) (eq. 8), m/s.
+/// Below the roughness length the profile would turn negative; it is held at 0 there.
+#[inline]
+pub fn wind_speed(h: f64, w0: f64, h0: f64, hr: f64) -> f64 {
+    if h <= hr {
+        0.0
+    } else {
+        w0 * (h / hr).ln() / (h0 / hr).ln()
+    }
+}
+
+/// The local triad at (Θ, Φ) as Cartesian unit vectors `[e_r, e_Φ, e_Θ]`.
+pub fn local_triad(theta: f64, phi: f64) -> [DVec3; 3] {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = phi.sin_cos();
+    [
+        DVec3::new(st * cp, st * sp, ct),
+        DVec3::new(-sp, cp, 0.0),
+        DVec3::new(-ct * cp, -ct * sp, st),
+    ]
+}
+
+/// Convert a local (r, Φ, Θ) vector at (Θ, Φ) to Cartesian.
+pub fn local_to_cartesian(v: DVec3, theta: f64, phi: f64) -> DVec3 {
+    let [er, ep, et] = local_triad(theta, phi);
+    er * v.x + ep * v.y + et * v.z
+}
+
+/// Kite position p = r e_r + h_A e_z (Cartesian, m).
+pub fn kite_position(r: f64, h_a: f64, theta: f64, phi: f64) -> DVec3 {
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = phi.sin_cos();
+    DVec3::new(r * st * cp, r * st * sp, r * ct + h_a)
+}
+
+/// True wind seen from the ship, in the local triad (eq. 7): wind speed `w` at angle δ
+/// (`sin_delta`, `cos_delta`) to the course, ship speed `v_s`.
+#[inline]
+pub fn true_wind_local(
+    w: f64,
+    sin_delta: f64,
+    cos_delta: f64,
+    v_s: f64,
+    (st, ct): (f64, f64),
+    (sp, cp): (f64, f64),
+) -> DVec3 {
+    let wx = w * cos_delta - v_s;
+    let wy = w * sin_delta;
+    let wc = wx * cp + wy * sp;
+    DVec3::new(st * wc, -wx * sp + wy * cp, -ct * wc)
+}
+
+/// Kite velocity on the sphere in the local triad: (0, r sinΘ Φ̇, −r Θ̇).
+#[inline]
+pub fn kite_velocity_local(r: f64, sin_theta: f64, theta_dot: f64, phi_dot: f64) -> DVec3 {
+    DVec3::new(0.0, r * sin_theta * phi_dot, -r * theta_dot)
+}
+
+/// Transverse (right-wing) axis e_t of the aerodynamic frame for roll φ_b (Houska & Diehl's
+/// construction): `e_t ⟂ w_a`, `e_t · e_r = sin φ_b`. Takes `(sin φ_b, cos φ_b)`.
+/// The argument of η's arcsine is clamped to [−1, 1] (the paper does not bound roll).
+#[inline]
+pub fn transverse_axis(wa: DVec3, (sr, cr): (f64, f64)) -> DVec3 {
+    let nt = (wa.y * wa.y + wa.z * wa.z).sqrt().max(1e-12);
+    let (ex, ez) = (wa.y / nt, wa.z / nt);
+    let sin_eta = (wa.x * sr / (cr * nt)).clamp(-1.0, 1.0);
+    let cos_eta = (1.0 - sin_eta * sin_eta).sqrt();
+    DVec3::new(
+        sr,
+        -cr * (sin_eta * ex + cos_eta * ez),
+        cr * (cos_eta * ex - sin_eta * ez),
+    )
+}
+
+/// Lift and drag coefficients (eq. 5). `seed`: C_L = C_L0 + k_l s |ψ̇|, GLA = GLA_0 + k_GLA s |ψ̇|
+/// with s = sqrt(A_b / |w_a|) as printed; C_D = C_L tan(GLA). `yaw_penalty = false` gives the
+/// Houska–Diehl constants. Returns (C_L, C_D).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub fn coefficients(
+    yaw_penalty: bool,
+    cl0: f64,
+    gla0: f64,
+    k_l: f64,
+    k_gla: f64,
+    area: f64,
+    wa_norm: f64,
+    yaw_rate: f64,
+) -> (f64, f64) {
+    if yaw_penalty {
+        let s = (area / wa_norm.max(1e-9)).sqrt() * yaw_rate.abs();
+        let cl = cl0 + k_l * s;
+        (cl, cl * (gla0 + k_gla * s).tan())
+    } else {
+        (cl0, cl0 * gla0.tan())
+    }
+}
+
+/// Aerodynamic force on the kite (eq. 4): ½ρA|w_a| [C_L (w_a × e_t) + C_D w_a], N, local.
+/// `half_rho_area` = ½ρA_b. Returns (lift, drag).
+#[inline]
+pub fn aero_force(half_rho_area: f64, wa: DVec3, et: DVec3, cl: f64, cd: f64) -> (DVec3, DVec3) {
+    let q = half_rho_area * wa.length();
+    (wa.cross(et) * (q * cl), wa * (q * cd))
+}
+
+/// Line drag (eq. 3): (C_Dc ρ A_c / 8) |w_a| w_a, N, local. `k` = C_Dc ρ A_c / 8.
+/// With `radial = false` the radial component is dropped (ACADO's reading).
+#[inline]
+pub fn line_drag(k: f64, wa: DVec3, radial: bool) -> DVec3 {
+    let f = wa * (k * wa.length());
+    if radial {
+        f
+    } else {
+        DVec3::new(0.0, f.y, f.z)
+    }
+}
+
+/// Gravity with buoyancy (eq. 2): (Vρ − m_g) g e_z in the local triad,
+/// e_z = (cosΘ, 0, sinΘ). N.
+#[inline]
+pub fn gravity_local(volume: f64, rho: f64, m_g: f64, g: f64, (st, ct): (f64, f64)) -> DVec3 {
+    let f = (volume * rho - m_g) * g;
+    DVec3::new(f * ct, 0.0, f * st)
+}
+
+/// Heading χ_a of the kite facing its apparent wind, measured from e_Θ towards e_Φ, rad.
+#[inline]
+pub fn apparent_wind_heading(wa: DVec3) -> f64 {
+    (-wa.y).atan2(-wa.z)
+}
+
+/// Yaw acceleration ψ̈ (eqs. 9–11) = ½ρ|w_a|²A b [c_β β − c_β̇ ψ̇ b/(2|w_a|)] / I_zz, rad/s².
+/// `k` = ½ρ A_b b / I_zz, `beta` the drift angle.
+#[inline]
+pub fn yaw_acceleration(
+    k: f64,
+    wa_norm: f64,
+    c_beta: f64,
+    c_beta_dot: f64,
+    span: f64,
+    beta: f64,
+    yaw_rate: f64,
+) -> f64 {
+    k * wa_norm * (wa_norm * c_beta * beta - c_beta_dot * yaw_rate * span * 0.5)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    const EPS: f64 = 1e-12;
+
+    #[test]
+    fn wrap_angle_range() {
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < EPS);
+        assert!((wrap_angle(-PI) - PI).abs() < EPS);
+        assert!((wrap_angle(0.5) - 0.5).abs() < EPS);
+        assert!((wrap_angle(-7.0) - (-7.0 + 2.0 * PI)).abs() < EPS);
+    }
+
+    #[test]
+    fn wind_profile_pinned() {
+        // At h0 the profile returns w0; at 35.2 m (Θ=70°, r=100, h_A=1): pinned value.
+        assert!((wind_speed(40.0, 7.0, 40.0, 0.1) - 7.0).abs() < EPS);
+        let w = wind_speed(35.202_014_332_566_87, 7.0, 40.0, 0.1);
+        assert!((w - 6.850_715_459).abs() < 1e-8, "{w}");
+        assert_eq!(wind_speed(0.05, 7.0, 40.0, 0.1), 0.0);
+    }
+
+    #[test]
+    fn triad_is_orthonormal_and_right_handed() {
+        for &(t, p) in &[(0.3, -1.0), (1.2, 0.4), (1.5, 2.0)] {
+            let [er, ep, et] = local_triad(t, p);
+            for v in [er, ep, et] {
+                assert!((v.length() - 1.0).abs() < EPS);
+            }
+            assert!(er.dot(ep).abs() < EPS && er.dot(et).abs() < EPS && ep.dot(et).abs() < EPS);
+            assert!((er.cross(ep) - et).length() < EPS);
+        }
+    }
+
+    #[test]
+    fn apparent_wind_pinned() {
+        // Downwind kite at rest at Θ = 70°, Φ = 0: w_r = w (sinΘ, 0, −cosΘ).
+        let t = 70f64.to_radians();
+        let wr = true_wind_local(7.0, 0.0, 1.0, 0.0, t.sin_cos(), (0.0, 1.0));
+        assert!((wr - DVec3::new(7.0 * t.sin(), 0.0, -7.0 * t.cos())).length() < EPS);
+        // Ship at 2 m/s, kite moving: w_a = w_r − v_k.
+        let wr = true_wind_local(7.0, 0.0, 1.0, 2.0, t.sin_cos(), (0.0, 1.0));
+        let vk = kite_velocity_local(100.0, t.sin(), -0.1, 0.2);
+        let wa = wr - vk;
+        assert!((wa.x - 5.0 * t.sin()).abs() < EPS);
+        assert!((wa.y + 100.0 * t.sin() * 0.2).abs() < EPS);
+        assert!((wa.z - (-5.0 * t.cos() - 10.0)).abs() < EPS);
+        // The true wind's norm equals |w cosδ − v_s, w sinδ| at any position.
+        let wr = true_wind_local(7.0, 0.5f64.sin(), 0.5f64.cos(), 1.0, (0.9, 0.3), (0.2, 0.7));
+        let expect = ((7.0 * 0.5f64.cos() - 1.0).powi(2) + (7.0 * 0.5f64.sin()).powi(2)).sqrt();
+        let (st, ct) = (0.9f64, 0.3f64);
+        let wc = (7.0 * 0.5f64.cos() - 1.0) * 0.7 + 7.0 * 0.5f64.sin() * 0.2;
+        assert!((wr.x - st * wc).abs() < EPS && (wr.z + ct * wc).abs() < EPS);
+        assert!(wr.length() <= expect + 1e-9);
+    }
+
+    #[test]
+    fn transverse_axis_is_perpendicular_to_apparent_wind() {
+        let wa = DVec3::new(6.0, -18.0, 4.0);
+        for roll in [-0.3f64, 0.0, 0.2, 0.5] {
+            let et = transverse_axis(wa, roll.sin_cos());
+            assert!(et.dot(wa).abs() < 1e-10, "roll {roll}");
+            assert!((et.length() - 1.0).abs() < 1e-12);
+            assert!((et.x - roll.sin()).abs() < EPS);
+        }
+    }
+
+    #[test]
+    fn lift_direction_at_zero_roll() {
+        // Kite at rest in a downwind: lift points outwards and upwards, (cosΘ, 0, sinΘ)·|w|².
+        let t = 70f64.to_radians();
+        let wa = DVec3::new(7.0 * t.sin(), 0.0, -7.0 * t.cos());
+        let et = transverse_axis(wa, (0.0, 1.0));
+        assert!((et - DVec3::Y).length() < EPS);
+        let (lift, drag) = aero_force(0.5 * 1.23 * 5.0, wa, et, 1.0, 0.2);
+        let q = 0.5 * 1.23 * 5.0 * 49.0;
+        assert!((lift - DVec3::new(t.cos(), 0.0, t.sin()) * q).length() < 1e-9);
+        assert!((drag - wa.normalize() * q * 0.2).length() < 1e-9);
+        assert!(lift.dot(wa).abs() < 1e-9);
+    }
+
+    #[test]
+    fn positive_roll_turns_lift_towards_negative_azimuth() {
+        // Flying upwards (w_a along −e_Θ plus a radial wind): φ_b > 0 pushes towards −Φ,
+        // which is why the controller's sign σ is −1.
+        let wa = DVec3::new(6.0, 0.0, -20.0);
+        let et = transverse_axis(wa, 0.2f64.sin_cos());
+        let (lift, _) = aero_force(1.0, wa, et, 1.0, 0.0);
+        let expect = -(0.2f64.sin()) * (400.0 + 36.0) / 20.0 * wa.length();
+        assert!((lift.y - expect).abs() < 1e-9, "{} vs {expect}", lift.y);
+    }
+
+    #[test]
+    fn gravity_buoyancy_pinned() {
+        // (Vρ − m_g) g with m_g = 2.45 + 0.25 = 2.7 kg: −25.3164... N along e_z.
+        let f = gravity_local(0.097, 1.23, 2.7, 9.81, (1.0, 0.0));
+        assert!((f.z - (0.097 * 1.23 - 2.7) * 9.81).abs() < EPS);
+        assert!((f.z + 25.316_568_9).abs() < 1e-6);
+        assert_eq!(f.x, 0.0);
+        let t = 70f64.to_radians();
+        let f = gravity_local(0.097, 1.23, 2.7, 9.81, t.sin_cos());
+        assert!((f.length() - 25.316_568_9).abs() < 1e-6);
+        assert!(f.x < 0.0 && f.z < 0.0);
+    }
+
+    #[test]
+    fn line_drag_pinned() {
+        // k = 0.4 · 1.23 · 0.4 / 8 = 0.0246; |w_a| = 5 → |F| = 0.0246 · 25 = 0.615 N.
+        let k = 0.4 * 1.23 * (0.004 * 100.0) / 8.0;
+        let wa = DVec3::new(3.0, 0.0, 4.0);
+        let f = line_drag(k, wa, true);
+        assert!((f.length() - 0.615).abs() < 1e-12);
+        let f = line_drag(k, wa, false);
+        assert_eq!(f.x, 0.0);
+        assert!((f.z - 0.0246 * 5.0 * 4.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn coefficients_vs_yaw_rate() {
+        let (cl, cd) = coefficients(true, 0.9856, 0.2041, -0.3718, 0.0422, 5.0, 20.0, 0.0);
+        assert!((cl - 0.9856).abs() < EPS && (cd - 0.9856 * 0.2041f64.tan()).abs() < EPS);
+        // |ψ̇| = 1 rad/s at |w_a| = 20 m/s: s = sqrt(0.25) = 0.5.
+        let (cl, cd) = coefficients(true, 0.9856, 0.2041, -0.3718, 0.0422, 5.0, 20.0, -1.0);
+        assert!((cl - (0.9856 - 0.3718 * 0.5)).abs() < EPS);
+        assert!((cd - cl * (0.2041f64 + 0.0211).tan()).abs() < EPS);
+        assert!((cl - 0.7997).abs() < 1e-12);
+        // Houska–Diehl: no penalty.
+        let (cl, _) = coefficients(false, 0.9856, 0.2041, -0.3718, 0.0422, 5.0, 20.0, 3.0);
+        assert_eq!(cl, 0.9856);
+    }
+
+    #[test]
+    fn yaw_moment_sign_and_value() {
+        let k = 0.5 * 1.23 * 5.0 * 3.0 / 2.175;
+        // Positive drift angle turns the heading towards the apparent wind (positive ψ̈).
+        let a = yaw_acceleration(k, 20.0, 0.26, 0.014, 3.0, 0.1, 0.0);
+        assert!((a - k * 400.0 * 0.026).abs() < 1e-12);
+        assert!(a > 0.0);
+        // Yaw rate is damped.
+        let d = yaw_acceleration(k, 20.0, 0.26, 0.014, 3.0, 0.0, 1.0);
+        assert!((d + k * 20.0 * 0.014 * 1.5).abs() < 1e-12);
+        assert!(d < 0.0);
+    }
+
+    #[test]
+    fn heading_of_upward_flight_is_zero() {
+        // Flying up along e_Θ: apparent wind along −e_Θ → heading 0; flying to +Φ → +90°.
+        assert!(apparent_wind_heading(DVec3::new(5.0, 0.0, -20.0)).abs() < EPS);
+        let h = apparent_wind_heading(DVec3::new(5.0, -20.0, 0.0));
+        assert!((h - PI / 2.0).abs() < EPS);
+    }
+}

@@ -1,0 +1,352 @@
+//! The stepping API: [`Simulation::step`] and [`Simulation::run_for`], with no UI attached.
+
+use super::controller::ControllerState;
+use super::dynamics::{ix, mechanical_energy, rk4_step, Consts, Eval, State};
+use super::keys::{validate, ParamErrors};
+use super::params::Params;
+use super::path::TargetPath;
+use super::phase::{PhaseAverager, PhaseStats};
+use super::physics::{apparent_wind_heading, local_to_cartesian, local_triad, wrap_angle};
+use glam::DVec3;
+use serde::Serialize;
+use std::f64::consts::FRAC_PI_2;
+
+/// Why a run stopped early.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Crash {
+    /// Simulated time of the crash, s.
+    pub time_s: f64,
+    /// Plain-language reason.
+    pub reason: String,
+}
+
+impl std::fmt::Display for Crash {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "kite crashed at t = {:.3} s: {}", self.time_s, self.reason)
+    }
+}
+
+/// One step's outputs (the state at `time_s`, before the step is taken).
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct StepOutput {
+    /// Simulated time, s.
+    pub time_s: f64,
+    /// Colatitude Θ, rad.
+    pub theta_rad: f64,
+    /// Azimuth Φ, rad.
+    pub phi_rad: f64,
+    /// Height above the sea, m.
+    pub height_m: f64,
+    /// Cable tension |F_c| ("traction"), N.
+    pub traction_n: f64,
+    /// Apparent wind speed |w_a|, m/s.
+    pub apparent_wind_m_s: f64,
+    /// Kite speed |v_k|, m/s.
+    pub kite_speed_m_s: f64,
+    /// Lift coefficient C_L.
+    pub cl: f64,
+    /// Drag coefficient C_D.
+    pub cd: f64,
+    /// Roll φ_b, rad.
+    pub roll_rad: f64,
+    /// Yaw rate ψ̇_b, rad/s.
+    pub yaw_rate_rad_s: f64,
+    /// Drift angle β, rad.
+    pub drift_angle_rad: f64,
+    /// Current target index i.
+    pub target_index: usize,
+    /// Distance from the kite to the nearest target point behind the current target, m.
+    pub tracking_error_m: f64,
+    /// Flight-direction error ξ, rad.
+    pub heading_error_rad: f64,
+    /// Commanded roll rate φ̇_b, rad/s.
+    pub roll_rate_rad_s: f64,
+    /// Kite position (Cartesian), m.
+    #[serde(skip)]
+    pub position: DVec3,
+    /// Kite velocity (Cartesian), m/s.
+    #[serde(skip)]
+    pub velocity: DVec3,
+    /// Forces on the kite (Cartesian), N: lift, kite drag, line drag, gravity+buoyancy,
+    /// tether pull (−|F_c| e_r).
+    #[serde(skip)]
+    pub forces: [DVec3; 5],
+    /// Apparent wind (Cartesian), m/s.
+    #[serde(skip)]
+    pub apparent_wind: DVec3,
+}
+
+/// Summary of a run: the phase-averaged statistics and how it ended.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunSummary {
+    pub stats: Option<PhaseStats>,
+    pub curve: Vec<f64>,
+    pub crashed: Option<Crash>,
+    pub steps: u64,
+    pub sim_time_s: f64,
+}
+
+/// Points searched behind the current target for the tracking error.
+const TRACK_WINDOW: usize = 64;
+
+/// A kite simulation: parameters, state, controller and phase averager.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    params: Params,
+    consts: Consts,
+    path: TargetPath,
+    state: State,
+    ctrl: ControllerState,
+    time: f64,
+    steps: u64,
+    crashed: Option<Crash>,
+    averager: PhaseAverager,
+    discard_until: f64,
+    last: StepOutput,
+}
+
+impl Simulation {
+    /// Validate `params` and set up the initial state: the kite at rest at the phase-origin
+    /// target point (the figure's centre crossing), heading into its apparent wind, no roll.
+    pub fn new(params: Params) -> Result<Self, ParamErrors> {
+        validate(&params)?;
+        let consts = Consts::new(&params);
+        let path = TargetPath::new(&params.path, consts.r, consts.h_a);
+        let (theta, phi) = path.angles[path.phase_origin];
+        let mut state: State = [theta, phi, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let wa = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
+        state[ix::YAW] = apparent_wind_heading(wa);
+        let ctrl = ControllerState {
+            target: path.phase_origin,
+            ..Default::default()
+        };
+        let mut sim = Self {
+            averager: PhaseAverager::new(params.sim.phase_bins as usize),
+            discard_until: params.sim.discard_s,
+            params,
+            consts,
+            path,
+            state,
+            ctrl,
+            time: 0.0,
+            steps: 0,
+            crashed: None,
+            last: StepOutput::default(),
+        };
+        sim.last = sim.output_of(&super::dynamics::eval(&sim.consts, &sim.state, 0.0));
+        Ok(sim)
+    }
+
+    /// Advance one fixed RK4 step of `sim.dt_s`. Returns the outputs of the state at the
+    /// step's start, or the crash that stopped the run (then the state no longer changes).
+    #[inline]
+    pub fn step(&mut self) -> Result<&StepOutput, Crash> {
+        if let Some(c) = &self.crashed {
+            return Err(c.clone());
+        }
+        let dt = self.params.sim.dt_s;
+        let (th, ph) = (self.state[ix::THETA], self.state[ix::PHI]);
+        let [_, e_phi, e_theta] = local_triad(th, ph);
+        let p = super::physics::kite_position(self.consts.r, self.consts.h_a, th, ph);
+        let v = e_phi * (self.consts.r * th.sin() * self.state[ix::PHI_DOT])
+            - e_theta * (self.consts.r * self.state[ix::THETA_DOT]);
+        let out = self
+            .ctrl
+            .update(&self.params.controller, &self.path, p, v, e_phi, e_theta, dt);
+        if out.passed_origin {
+            let record = self.time >= self.discard_until;
+            self.averager.boundary(self.time, record);
+        }
+        let e = rk4_step(&self.consts, &mut self.state, out.roll_rate, dt);
+        self.last = self.output_of(&e);
+        self.last.position = p;
+        self.last.velocity = v;
+        self.averager.push(e.tension);
+        self.time = (self.steps + 1) as f64 * dt;
+        self.steps += 1;
+        if let Some(reason) = self.check() {
+            let c = Crash {
+                time_s: self.time,
+                reason,
+            };
+            self.crashed = Some(c.clone());
+            return Err(c);
+        }
+        Ok(&self.last)
+    }
+
+    /// Step until `seconds` more of simulated time have passed (or the kite crashes), calling
+    /// `on_step` with each step's outputs.
+    pub fn run_for(
+        &mut self,
+        seconds: f64,
+        mut on_step: impl FnMut(&StepOutput),
+    ) -> Result<(), Crash> {
+        let n = (seconds / self.params.sim.dt_s).round() as u64;
+        for _ in 0..n {
+            on_step(self.step()?);
+        }
+        Ok(())
+    }
+
+    /// Run to `sim.duration_s`, calling `progress(fraction)` about 100 times.
+    pub fn run_to_end(
+        &mut self,
+        mut on_step: impl FnMut(&StepOutput),
+        mut progress: impl FnMut(f64),
+    ) -> RunSummary {
+        let total = (self.params.sim.duration_s / self.params.sim.dt_s).round() as u64;
+        let chunk = (total / 100).max(1);
+        while self.steps < total {
+            let n = chunk.min(total - self.steps);
+            let mut failed = false;
+            for _ in 0..n {
+                match self.step() {
+                    Ok(o) => on_step(o),
+                    Err(_) => {
+                        failed = true;
+                        break;
+                    }
+                }
+            }
+            progress(self.steps as f64 / total as f64);
+            if failed {
+                break;
+            }
+        }
+        self.summary()
+    }
+
+    fn check(&self) -> Option<String> {
+        let s = &self.state;
+        if s.iter().any(|x| !x.is_finite()) {
+            return Some("the state became non-finite (numerical blow-up)".into());
+        }
+        let h = self.consts.h_a + self.consts.r * s[ix::THETA].cos();
+        if h <= 0.0 {
+            return Some(format!("the kite hit the water (height {h:.2} m)"));
+        }
+        let th = s[ix::THETA];
+        if th >= FRAC_PI_2 {
+            return Some(format!(
+                "the kite left the upper hemisphere (colatitude {:.1}° ≥ 90°)",
+                th.to_degrees()
+            ));
+        }
+        if th <= 0.0 {
+            return Some("the kite passed over the zenith (colatitude ≤ 0°)".into());
+        }
+        if !self.last.traction_n.is_finite() {
+            return Some("the traction became non-finite".into());
+        }
+        None
+    }
+
+    fn output_of(&self, e: &Eval) -> StepOutput {
+        let s = &self.state;
+        let (th, ph) = (s[ix::THETA], s[ix::PHI]);
+        let to_c = |v: DVec3| local_to_cartesian(v, th, ph);
+        let p = super::physics::kite_position(self.consts.r, self.consts.h_a, th, ph);
+        let v = to_c(DVec3::new(
+            0.0,
+            self.consts.r * th.sin() * s[ix::PHI_DOT],
+            -self.consts.r * s[ix::THETA_DOT],
+        ));
+        // Nearest target point behind the current target (the kite chases its target).
+        let mut best = f64::MAX;
+        for k in 0..TRACK_WINDOW.min(self.path.len()) {
+            let q = self.path.points[self.path.behind(self.ctrl.target, k)];
+            best = best.min(q.distance_squared(p));
+        }
+        StepOutput {
+            time_s: self.time,
+            theta_rad: th,
+            phi_rad: ph,
+            height_m: p.z,
+            traction_n: e.tension,
+            apparent_wind_m_s: e.apparent_wind.length(),
+            kite_speed_m_s: v.length(),
+            cl: e.cl,
+            cd: e.cd,
+            roll_rad: s[ix::ROLL],
+            yaw_rate_rad_s: s[ix::YAW_RATE],
+            drift_angle_rad: e.drift,
+            target_index: self.ctrl.target,
+            tracking_error_m: best.sqrt(),
+            heading_error_rad: self.ctrl.error,
+            roll_rate_rad_s: self.ctrl.roll_rate,
+            position: p,
+            velocity: v,
+            forces: [
+                to_c(e.lift),
+                to_c(e.drag),
+                to_c(e.line_drag),
+                to_c(e.gravity),
+                to_c(DVec3::new(-e.tension, 0.0, 0.0)),
+            ],
+            apparent_wind: to_c(e.apparent_wind),
+        }
+    }
+
+    /// Restart the phase averaging: periods count again from the next boundary.
+    pub fn reset_averaging(&mut self) {
+        self.averager.reset();
+        self.discard_until = self.time;
+    }
+
+    /// Summary so far.
+    pub fn summary(&self) -> RunSummary {
+        RunSummary {
+            stats: self.averager.stats(),
+            curve: self.averager.curve(),
+            crashed: self.crashed.clone(),
+            steps: self.steps,
+            sim_time_s: self.time,
+        }
+    }
+
+    /// The parameters of this run.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    /// The target path.
+    pub fn path(&self) -> &TargetPath {
+        &self.path
+    }
+    /// The latest outputs.
+    pub fn output(&self) -> &StepOutput {
+        &self.last
+    }
+    /// The integrated state `[Θ, Φ, Θ̇, Φ̇, ψ, ψ̇, φ]`.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// The crash that stopped the run, if any.
+    pub fn crashed(&self) -> Option<&Crash> {
+        self.crashed.as_ref()
+    }
+    /// The phase averager.
+    pub fn averager(&self) -> &PhaseAverager {
+        &self.averager
+    }
+    /// Mechanical energy ½ m_i |v|² + (m_g − Vρ) g h, J.
+    pub fn energy(&self) -> f64 {
+        mechanical_energy(&self.consts, &self.state)
+    }
+    /// Override the state (tests and initial conditions), keeping all else.
+    pub fn set_state(&mut self, s: State) {
+        self.state = s;
+    }
+    /// Yaw of the kite relative to its apparent wind, wrapped, rad.
+    pub fn relative_yaw(&self) -> f64 {
+        wrap_angle(self.state[ix::YAW])
+    }
+}

@@ -1,0 +1,373 @@
+//! The paper's study (Table 4): centred and off-centre figures, down- and up-loops, each with
+//! the seed model and the Houska–Diehl baseline; comparison with the published numbers and a
+//! check of each of the paper's findings.
+
+use super::keys::ParamErrors;
+use super::params::{Direction, Model, Params, PAPER_OFF_CENTRE_DEG};
+use super::report::{phase_csv, RunReport};
+use super::simulation::Simulation;
+use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// The published Table 4 and findings (copied from the paper's reference data).
+pub const TABLE4_JSON: &str = include_str!("reference/table4.json");
+
+/// One published row of Table 4.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+pub struct PublishedRow {
+    pub case: String,
+    pub direction: String,
+    pub mean_kn: f64,
+    pub loss_pct: Option<f64>,
+    pub max_kn: f64,
+    pub min_kn: f64,
+    pub amplitude_kn: f64,
+    pub amplitude_pct: f64,
+}
+
+#[derive(Deserialize)]
+struct Reference {
+    cases: Vec<PublishedRow>,
+    findings: Vec<String>,
+}
+
+fn reference() -> Reference {
+    serde_json::from_str(TABLE4_JSON).expect("embedded table4.json parses")
+}
+
+/// The published rows.
+pub fn published() -> Vec<PublishedRow> {
+    reference().cases
+}
+
+/// One simulated case.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseResult {
+    /// `centred` or `off-centre`.
+    pub case: String,
+    #[serde(flatten)]
+    pub run: RunReport,
+}
+
+/// A finding of the paper and whether the simulation reproduces it.
+#[derive(Clone, Debug, Serialize)]
+pub struct Finding {
+    pub finding: String,
+    pub reproduced: bool,
+    pub evidence: String,
+}
+
+/// Published vs simulated for one Table 4 row (seed model).
+#[derive(Clone, Debug, Serialize)]
+pub struct Comparison {
+    pub case: String,
+    pub direction: String,
+    pub published: PublishedRow,
+    pub mean_dev_pct: f64,
+    pub max_dev_pct: f64,
+    pub min_dev_pct: f64,
+    pub amplitude_dev_pct: f64,
+}
+
+/// The whole study.
+#[derive(Clone, Debug, Serialize)]
+pub struct StudyResult {
+    pub cases: Vec<CaseResult>,
+    pub comparison: Vec<Comparison>,
+    pub findings: Vec<Finding>,
+}
+
+/// The eight runs: (case name, parameters), in the order centred/off-centre × down/up ×
+/// seed/houska-diehl. `base` supplies every other parameter.
+pub fn paper_cases(base: &Params) -> Vec<(String, Params)> {
+    let mut v = Vec::new();
+    for off in [false, true] {
+        for dir in [Direction::Down, Direction::Up] {
+            for model in [Model::Seed, Model::HouskaDiehl] {
+                let mut p = base.clone();
+                p.model = model;
+                p.path.direction = dir;
+                p.path.offset_azimuth_deg = if off { PAPER_OFF_CENTRE_DEG } else { 0.0 };
+                let name = if off { "off-centre" } else { "centred" };
+                v.push((name.to_string(), p));
+            }
+        }
+    }
+    v
+}
+
+/// Run the eight cases on `threads` threads (1 runs them in this thread), reporting overall
+/// progress in [0, 1].
+pub fn run_paper(
+    base: &Params,
+    threads: usize,
+    progress: impl Fn(f64) + Sync,
+) -> Result<StudyResult, ParamErrors> {
+    let cases = paper_cases(base);
+    let sims: Vec<Simulation> = cases
+        .iter()
+        .map(|(_, p)| Simulation::new(p.clone()))
+        .collect::<Result<_, _>>()?;
+    let n = sims.len();
+    let done: Vec<AtomicU64> = (0..n).map(|_| AtomicU64::new(0)).collect();
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<Option<Simulation>>> = sims.into_iter().map(|s| Mutex::new(Some(s))).collect();
+    let results: Vec<Mutex<Option<RunReport>>> = (0..n).map(|_| Mutex::new(None)).collect();
+    let work = || loop {
+        let i = next.fetch_add(1, Ordering::SeqCst);
+        if i >= n {
+            break;
+        }
+        let mut sim = slots[i].lock().expect("slot").take().expect("each run once");
+        let summary = sim.run_to_end(
+            |_| {},
+            |f| {
+                done[i].store((f * 1e6) as u64, Ordering::Relaxed);
+                let total: u64 = done.iter().map(|d| d.load(Ordering::Relaxed)).sum();
+                progress(total as f64 / (n as f64 * 1e6));
+            },
+        );
+        *results[i].lock().expect("result") = Some(RunReport::new(sim.params(), &summary, 0.0));
+    };
+    if threads <= 1 {
+        work();
+    } else {
+        std::thread::scope(|s| {
+            for _ in 0..threads {
+                s.spawn(work);
+            }
+        });
+    }
+    let cases = cases
+        .into_iter()
+        .zip(results)
+        .map(|((case, _), r)| CaseResult {
+            case,
+            run: r.into_inner().expect("result").expect("every run finished"),
+        })
+        .collect();
+    Ok(assemble(cases))
+}
+
+fn pct(sim: f64, reference: f64) -> f64 {
+    (sim - reference) / reference * 100.0
+}
+
+fn find<'a>(cases: &'a [CaseResult], case: &str, dir: &str, model: &str) -> Option<&'a RunReport> {
+    cases
+        .iter()
+        .find(|c| c.case == case && c.run.direction == dir && c.run.model == model)
+        .map(|c| &c.run)
+}
+
+/// Mean of the curve over the phase window [a, b) in % (wrapping through 100 → 0).
+fn window_mean(curve: &[f64], a: f64, b: f64) -> f64 {
+    let n = curve.len();
+    let vals: Vec<f64> = (0..n)
+        .filter(|&i| {
+            let ph = (i as f64 + 0.5) * 100.0 / n as f64;
+            if a <= b {
+                ph >= a && ph < b
+            } else {
+                ph >= a || ph < b
+            }
+        })
+        .map(|i| curve[i])
+        .collect();
+    vals.iter().sum::<f64>() / vals.len().max(1) as f64
+}
+
+fn phase_of(curve: &[f64], i: usize) -> f64 {
+    (i as f64 + 0.5) * 100.0 / curve.len() as f64
+}
+
+fn argmax(curve: &[f64]) -> usize {
+    (0..curve.len()).max_by(|&a, &b| curve[a].total_cmp(&curve[b])).unwrap_or(0)
+}
+fn argmin(curve: &[f64]) -> usize {
+    (0..curve.len()).min_by(|&a, &b| curve[a].total_cmp(&curve[b])).unwrap_or(0)
+}
+
+/// A local maximum between 15 % and 35 % of the period that stands above the lowest values on
+/// both sides within the turn (10–40 %) by at least 0.5 % of the mean. Returns its phase.
+fn mid_turn_peak(curve: &[f64]) -> Option<(f64, f64)> {
+    let n = curve.len();
+    let mean = curve.iter().sum::<f64>() / n as f64;
+    let idx = |ph: f64| ((ph / 100.0 * n as f64) as usize).min(n - 1);
+    let (lo, hi) = (idx(10.0), idx(40.0));
+    (idx(15.0)..=idx(35.0))
+        .filter(|&i| i > lo && i < hi && curve[i] >= curve[i - 1] && curve[i] >= curve[i + 1])
+        .map(|i| {
+            let left = curve[lo..i].iter().cloned().fold(f64::MAX, f64::min);
+            let right = curve[i + 1..=hi].iter().cloned().fold(f64::MAX, f64::min);
+            (i, curve[i] - left.max(right))
+        })
+        .filter(|&(_, prom)| prom > 0.005 * mean)
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, prom)| (phase_of(curve, i), prom))
+}
+
+/// Compare with Table 4 and check each finding (on the seed model).
+pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
+    let reference = reference();
+    let get = |c: &str, d: &str| find(&cases, c, d, "seed");
+    let comparison = reference
+        .cases
+        .iter()
+        .filter_map(|row| {
+            let r = get(&row.case, &row.direction)?;
+            Some(Comparison {
+                case: row.case.clone(),
+                direction: row.direction.clone(),
+                published: row.clone(),
+                mean_dev_pct: pct(r.mean_traction_n, row.mean_kn * 1e3),
+                max_dev_pct: pct(r.max_traction_n, row.max_kn * 1e3),
+                min_dev_pct: pct(r.min_traction_n, row.min_kn * 1e3),
+                amplitude_dev_pct: pct(r.amplitude_n, row.amplitude_kn * 1e3),
+            })
+        })
+        .collect();
+    let mut findings = Vec::new();
+    let texts = &reference.findings;
+    if let (Some(cd), Some(cu), Some(od), Some(ou)) = (
+        get("centred", "down"),
+        get("centred", "up"),
+        get("off-centre", "down"),
+        get("off-centre", "up"),
+    ) {
+        let kn = |x: f64| x / 1e3;
+        findings.push(Finding {
+            finding: texts[0].clone(),
+            reproduced: cd.mean_traction_n > cu.mean_traction_n && od.mean_traction_n > ou.mean_traction_n,
+            evidence: format!(
+                "centred: down {:.3} kN vs up {:.3} kN (up-loop loss {:+.2} %, paper −2.11 %); off-centre: down {:.3} vs up {:.3} kN (loss {:+.2} %, paper −2.80 %)",
+                kn(cd.mean_traction_n), kn(cu.mean_traction_n), pct(cu.mean_traction_n, cd.mean_traction_n),
+                kn(od.mean_traction_n), kn(ou.mean_traction_n), pct(ou.mean_traction_n, od.mean_traction_n)
+            ),
+        });
+        findings.push(Finding {
+            finding: texts[1].clone(),
+            reproduced: cd.amplitude_n > cu.amplitude_n && od.amplitude_n > ou.amplitude_n,
+            evidence: format!(
+                "centred: down {:.3} kN ({:.1} %) vs up {:.3} kN ({:.1} %); off-centre: down {:.3} kN ({:.1} %) vs up {:.3} kN ({:.1} %)",
+                kn(cd.amplitude_n), cd.amplitude_pct, kn(cu.amplitude_n), cu.amplitude_pct,
+                kn(od.amplitude_n), od.amplitude_pct, kn(ou.amplitude_n), ou.amplitude_pct
+            ),
+        });
+        let gd = pct(cd.mean_traction_n, od.mean_traction_n);
+        let gu = pct(cu.mean_traction_n, ou.mean_traction_n);
+        findings.push(Finding {
+            finding: texts[2].clone(),
+            reproduced: (gd - 10.07).abs() <= 3.0 && (gu - 10.85).abs() <= 3.0,
+            evidence: format!(
+                "centred over off-centre: down {gd:+.2} % (paper +10.07 %), up {gu:+.2} % (paper +10.85 %); reproduced if each is within 3 points"
+            ),
+        });
+        let straight = |ph: f64| (40.0..60.0).contains(&ph) || !(10.0..90.0).contains(&ph);
+        let turn = |ph: f64| (10.0..40.0).contains(&ph) || (60.0..90.0).contains(&ph);
+        let (xd, nd) = (phase_of(&cd.phase_curve_n, argmax(&cd.phase_curve_n)), phase_of(&cd.phase_curve_n, argmin(&cd.phase_curve_n)));
+        let (xu, nu) = (phase_of(&cu.phase_curve_n, argmax(&cu.phase_curve_n)), phase_of(&cu.phase_curve_n, argmin(&cu.phase_curve_n)));
+        let seg_d = (window_mean(&cd.phase_curve_n, 90.0, 10.0) + window_mean(&cd.phase_curve_n, 40.0, 60.0)) / 2.0;
+        let turn_d = (window_mean(&cd.phase_curve_n, 10.0, 40.0) + window_mean(&cd.phase_curve_n, 60.0, 90.0)) / 2.0;
+        findings.push(Finding {
+            finding: texts[3].clone(),
+            reproduced: straight(xd) && straight(xu) && turn(nd) && turn(nu),
+            evidence: format!(
+                "centred down: max at {xd:.1} %, min at {nd:.1} % (straight-segment mean {:.3} kN vs turns {:.3} kN); centred up: max at {xu:.1} %, min at {nu:.1} %",
+                kn(seg_d), kn(turn_d)
+            ),
+        });
+        let pd = mid_turn_peak(&cd.phase_curve_n);
+        let pu = mid_turn_peak(&cu.phase_curve_n);
+        findings.push(Finding {
+            finding: texts[4].clone(),
+            reproduced: pd.is_some() && pu.is_none(),
+            evidence: format!(
+                "centred down: {}; centred up: {} (criterion: a local maximum in 15–35 % rising ≥ 0.5 % of the mean above the turn's lows on both sides, present for down and absent for up)",
+                pd.map_or("no mid-turn peak".into(), |(ph, h)| format!("peak at {ph:.1} %, {h:.0} N prominent")),
+                pu.map_or("no mid-turn peak".into(), |(ph, h)| format!("peak at {ph:.1} %, {h:.0} N prominent")),
+            ),
+        });
+        let legs = |r: &RunReport| (window_mean(&r.phase_curve_n, 90.0, 10.0), window_mean(&r.phase_curve_n, 45.0, 65.0));
+        let (od_out, od_in) = legs(od);
+        let (ou_out, ou_in) = legs(ou);
+        findings.push(Finding {
+            finding: texts[5].clone(),
+            reproduced: od_out > od_in && ou_out > ou_in,
+            evidence: format!(
+                "centre-to-edge leg (90–10 %) vs edge-to-centre leg (45–65 %): down {:.3} vs {:.3} kN, up {:.3} vs {:.3} kN",
+                kn(od_out), kn(od_in), kn(ou_out), kn(ou_in)
+            ),
+        });
+    }
+    StudyResult {
+        cases,
+        comparison,
+        findings,
+    }
+}
+
+impl StudyResult {
+    /// The simulated run of a case, if present.
+    pub fn run(&self, case: &str, direction: &str, model: &str) -> Option<&RunReport> {
+        find(&self.cases, case, direction, model)
+    }
+
+    /// Table 4 beside the simulation, the derived gains, and the findings, as text.
+    pub fn to_text(&self) -> String {
+        let mut t = String::from("Table 4 (phase-averaged cable traction), paper vs kiteloop seed model; deviation in %\n");
+        t += &format!(
+            "{:<22} {:>22} {:>22} {:>22} {:>22} {:>16} {:>10}\n",
+            "case", "mean kN", "max kN", "min kN", "amplitude kN", "amplitude %", "H-D mean"
+        );
+        for c in &self.comparison {
+            let Some(r) = self.run(&c.case, &c.direction, "seed") else { continue };
+            let hd = self.run(&c.case, &c.direction, "houska-diehl");
+            let p = &c.published;
+            let cell = |pub_: f64, sim: f64, dev: f64| format!("{pub_:.3} {sim:.3} ({dev:+.1})");
+            t += &format!(
+                "{:<22} {:>22} {:>22} {:>22} {:>22} {:>16} {:>10}\n",
+                format!("{} {}-loop", c.case, c.direction),
+                cell(p.mean_kn, r.mean_traction_n / 1e3, c.mean_dev_pct),
+                cell(p.max_kn, r.max_traction_n / 1e3, c.max_dev_pct),
+                cell(p.min_kn, r.min_traction_n / 1e3, c.min_dev_pct),
+                cell(p.amplitude_kn, r.amplitude_n / 1e3, c.amplitude_dev_pct),
+                format!("{:.1} {:.1}", p.amplitude_pct, r.amplitude_pct),
+                hd.map_or("-".into(), |h| format!("{:.3}", h.mean_traction_n / 1e3)),
+            );
+            if let Some(cr) = &r.crashed {
+                t += &format!("  CRASHED: {cr}\n");
+            }
+        }
+        let within = self.comparison.iter().filter(|c| c.mean_dev_pct.abs() <= 3.0).count();
+        t += &format!(
+            "\nFidelity target (mean within 3 %): {within} of {} rows met.\n",
+            self.comparison.len()
+        );
+        t += "\nFindings of the paper:\n";
+        for f in &self.findings {
+            t += &format!(
+                "  [{}] {}\n        {}\n",
+                if f.reproduced { "reproduced" } else { "NOT reproduced" },
+                f.finding,
+                f.evidence
+            );
+        }
+        t
+    }
+}
+
+/// Write the phase-averaged curves: one CSV per case with seed and Houska–Diehl columns.
+pub fn write_curves(r: &StudyResult, dir: &std::path::Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    for case in ["centred", "off-centre"] {
+        for dir_ in ["down", "up"] {
+            let s = r.run(case, dir_, "seed").map_or(&[][..], |x| &x.phase_curve_n[..]);
+            let h = r.run(case, dir_, "houska-diehl").map_or(&[][..], |x| &x.phase_curve_n[..]);
+            let csv = phase_csv(&[("seed_n", s), ("houska_diehl_n", h)]);
+            std::fs::write(dir.join(format!("{case}-{dir_}.csv")), csv)?;
+        }
+    }
+    Ok(())
+}
