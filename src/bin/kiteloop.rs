@@ -211,14 +211,29 @@ mod cli {
             println!("{}", serde_json::to_string_pretty(&rows).expect("json"));
             return;
         }
-        println!("{:<36} {:>10} {:<7} {:<28} description", "key", "default", "unit", "allowed");
+        println!(
+            "{:<36} {:>10} {:<7} {:<28} description",
+            "key", "default", "unit", "allowed"
+        );
         for s in specs() {
             let v = keys::get_text(&d, s.key).unwrap_or_default();
-            println!("{:<36} {:>10} {:<7} {:<28} {}", s.key, v, s.unit, s.kind.describe(), s.doc);
+            println!(
+                "{:<36} {:>10} {:<7} {:<28} {}",
+                s.key,
+                v,
+                s.unit,
+                s.kind.describe(),
+                s.doc
+            );
         }
     }
 
-    fn run(p: Params, format: Format, csv: Option<PathBuf>, phase_csv: Option<PathBuf>) -> ExitCode {
+    fn run(
+        p: Params,
+        format: Format,
+        csv: Option<PathBuf>,
+        phase_csv: Option<PathBuf>,
+    ) -> ExitCode {
         let start = Instant::now();
         let mut sim = match Simulation::new(p.clone()) {
             Ok(s) => s,
@@ -256,7 +271,8 @@ mod cli {
         }
         let rep = RunReport::new(&p, &summary, start.elapsed().as_secs_f64());
         if let Some(f) = phase_csv {
-            if let Err(e) = std::fs::write(&f, report::phase_csv(&[("traction_n", &summary.curve)])) {
+            if let Err(e) = std::fs::write(&f, report::phase_csv(&[("traction_n", &summary.curve)]))
+            {
                 eprintln!("kiteloop: writing --phase-csv failed: {e}");
                 return ExitCode::from(1);
             }

@@ -5,8 +5,8 @@
 
 use super::params::{Model, Params};
 use super::physics::{
-    aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local,
-    line_drag, transverse_axis, true_wind_local, wind_speed, wrap_angle, yaw_acceleration,
+    aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local, line_drag,
+    transverse_axis, true_wind_local, wrap_angle, yaw_acceleration, WindProfile,
 };
 use glam::DVec3;
 
@@ -40,14 +40,14 @@ pub struct Consts {
     pub half_rho_area: f64,
     pub cable_k: f64,
     pub radial_drag: bool,
-    pub w0: f64,
-    pub h0: f64,
-    pub hr: f64,
+    pub wind: WindProfile,
     pub sin_delta: f64,
     pub cos_delta: f64,
     pub v_s: f64,
     pub yaw_penalty: bool,
     pub cl0: f64,
+    /// C_L0 tan GLA_0 (the Houska–Diehl drag coefficient).
+    pub cd0: f64,
     pub gla0: f64,
     pub k_l: f64,
     pub k_gla: f64,
@@ -78,14 +78,17 @@ impl Consts {
             half_rho_area: 0.5 * rho * p.kite.area_m2,
             cable_k: p.cable.drag_coefficient * rho * (p.cable.diameter_m * r) / 8.0,
             radial_drag: p.cable.radial_drag,
-            w0: p.wind.speed_ref_m_s,
-            h0: p.wind.ref_height_m,
-            hr: p.wind.roughness_m,
+            wind: WindProfile::new(
+                p.wind.speed_ref_m_s,
+                p.wind.ref_height_m,
+                p.wind.roughness_m,
+            ),
             sin_delta: sd,
             cos_delta: cd,
             v_s: p.ship.speed_m_s,
             yaw_penalty: p.model == Model::Seed,
             cl0: p.kite.cl0,
+            cd0: p.kite.cl0 * p.kite.gla0_rad.tan(),
             gla0: p.kite.gla0_rad,
             k_l: p.kite.k_l_s_per_rad,
             k_gla: p.kite.k_gla_s,
@@ -103,6 +106,8 @@ impl Consts {
 /// Everything one evaluation of the right-hand side yields (local triad vectors, N or m/s).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Eval {
+    /// The state evaluated.
+    pub state: State,
     pub deriv: State,
     pub tension: f64,
     pub apparent_wind: DVec3,
@@ -125,20 +130,15 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
     let (st, ct) = th.sin_cos();
     let scp = ph.sin_cos();
     let h = c.h_a + c.r * ct;
-    let w = wind_speed(h, c.w0, c.h0, c.hr);
+    let w = c.wind.speed(h);
     let wr = true_wind_local(w, c.sin_delta, c.cos_delta, c.v_s, (st, ct), scp);
     let wa = wr - kite_velocity_local(c.r, st, thd, phd);
     let nwa = wa.length();
-    let (cl, cd) = coefficients(
-        c.yaw_penalty,
-        c.cl0,
-        c.gla0,
-        c.k_l,
-        c.k_gla,
-        c.area,
-        nwa,
-        psid,
-    );
+    let (cl, cd) = if c.yaw_penalty {
+        coefficients(true, c.cl0, c.gla0, c.k_l, c.k_gla, c.area, nwa, psid)
+    } else {
+        (c.cl0, c.cd0)
+    };
     let (lift, drag) = if c.aerodynamics {
         let et = transverse_axis(wa, roll.sin_cos());
         aero_force(c.half_rho_area, wa, et, cl, cd)
@@ -156,16 +156,9 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
     let phdd = f.y * c.inv_mi_r / st - 2.0 * ct / st * phd * thd;
     let tension = f.x + c.m_i * c.r * (thd * thd + st * st * phd * phd);
     let drift = wrap_angle(apparent_wind_heading(wa) - psi);
-    let psidd = yaw_acceleration(
-        c.yaw_k,
-        nwa,
-        c.c_beta,
-        c.c_beta_dot,
-        c.span,
-        drift,
-        psid,
-    );
+    let psidd = yaw_acceleration(c.yaw_k, nwa, c.c_beta, c.c_beta_dot, c.span, drift, psid);
     Eval {
+        state: *s,
         deriv: [thd, phd, thdd, phdd, psid, psidd, roll_rate],
         tension,
         apparent_wind: wa,
@@ -215,6 +208,7 @@ fn axpy(s: &State, a: f64, k: &State) -> State {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::physics::wind_speed;
 
     #[test]
     fn kite_at_rest_feels_lift_and_tension() {
@@ -232,7 +226,11 @@ mod tests {
             + q * 0.9856 * 0.2041f64.tan() * th.sin()
             + 0.4 * 1.23 * 0.4 / 8.0 * w * w * th.sin()
             + (0.097 * 1.23 - 2.7) * 9.81 * th.cos();
-        assert!((e.tension - expect).abs() < 1e-9, "{} vs {expect}", e.tension);
+        assert!(
+            (e.tension - expect).abs() < 1e-9,
+            "{} vs {expect}",
+            e.tension
+        );
         assert!((e.tension - 68.739_975).abs() < 1e-5, "{}", e.tension);
     }
 }

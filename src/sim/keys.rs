@@ -200,7 +200,10 @@ fn unknown(key: &str, value: &str) -> ParamError {
 /// Read a key's current value as JSON.
 pub fn get(p: &Params, key: &str) -> Option<Value> {
     spec(key)?;
-    serde_json::to_value(p).ok()?.pointer(&pointer(key)).cloned()
+    serde_json::to_value(p)
+        .ok()?
+        .pointer(&pointer(key))
+        .cloned()
 }
 
 /// Read a key's value as the text used by `--set` and the permalink.
@@ -222,11 +225,19 @@ pub fn parse_text(key: &str, text: &str) -> Result<Value, ParamError> {
     let t = text.trim();
     match s.kind {
         Kind::Real { .. } => {
-            let x: f64 = t
-                .parse()
-                .map_err(|_| bad(format!("not a number; allowed {} {}", s.kind.describe(), s.unit)))?;
+            let x: f64 = t.parse().map_err(|_| {
+                bad(format!(
+                    "not a number; allowed {} {}",
+                    s.kind.describe(),
+                    s.unit
+                ))
+            })?;
             if !x.is_finite() {
-                return Err(bad(format!("must be finite; allowed {} {}", s.kind.describe(), s.unit)));
+                return Err(bad(format!(
+                    "must be finite; allowed {} {}",
+                    s.kind.describe(),
+                    s.unit
+                )));
             }
             Ok(Value::from(x))
         }
@@ -255,7 +266,11 @@ pub fn check_value(key: &str, v: &Value) -> Result<(), ParamError> {
         value: v.to_string(),
         message: msg,
     };
-    let range = || format!("allowed {} {}", s.kind.describe(), s.unit).trim_end().to_string();
+    let range = || {
+        format!("allowed {} {}", s.kind.describe(), s.unit)
+            .trim_end()
+            .to_string()
+    };
     match s.kind {
         Kind::Real {
             lo,
@@ -263,7 +278,9 @@ pub fn check_value(key: &str, v: &Value) -> Result<(), ParamError> {
             lo_open,
             hi_open,
         } => {
-            let x = v.as_f64().ok_or_else(|| bad(format!("not a number; {}", range())))?;
+            let x = v
+                .as_f64()
+                .ok_or_else(|| bad(format!("not a number; {}", range())))?;
             let ok = x.is_finite()
                 && (if lo_open { x > lo } else { x >= lo })
                 && (if hi_open { x < hi } else { x <= hi });
@@ -272,7 +289,9 @@ pub fn check_value(key: &str, v: &Value) -> Result<(), ParamError> {
             }
         }
         Kind::Int { lo, hi } => {
-            let x = v.as_u64().ok_or_else(|| bad(format!("not an integer; {}", range())))?;
+            let x = v
+                .as_u64()
+                .ok_or_else(|| bad(format!("not an integer; {}", range())))?;
             if x < lo as u64 || x > hi as u64 {
                 return Err(bad(format!("out of range; {}", range())));
             }
@@ -296,7 +315,9 @@ pub fn check_value(key: &str, v: &Value) -> Result<(), ParamError> {
 pub fn set(p: &mut Params, key: &str, v: Value) -> Result<(), ParamError> {
     check_value(key, &v)?;
     let mut tree = serde_json::to_value(&*p).expect("params serialise");
-    *tree.pointer_mut(&pointer(key)).expect("every spec key exists") = v.clone();
+    *tree
+        .pointer_mut(&pointer(key))
+        .expect("every spec key exists") = v.clone();
     *p = serde_json::from_value(tree).map_err(|e| ParamError {
         key: key.into(),
         value: v.to_string(),
@@ -388,7 +409,10 @@ pub fn validate(p: &Params) -> Result<(), ParamErrors> {
     let mut errs: Vec<ParamError> = specs()
         .iter()
         .filter_map(|s| {
-            let v = tree.pointer(&pointer(s.key)).cloned().unwrap_or(Value::Null);
+            let v = tree
+                .pointer(&pointer(s.key))
+                .cloned()
+                .unwrap_or(Value::Null);
             check_value(s.key, &v).err()
         })
         .collect();

@@ -111,7 +111,10 @@ mod tests {
         let i = path.phase_origin;
         let (t0, p0) = path.angles[i];
         let (t1, p1) = path.angles[path.next(i)];
-        assert!(t1 < t0, "down-loop: colatitude decreases (climbs) at the centre crossing");
+        assert!(
+            t1 < t0,
+            "down-loop: colatitude decreases (climbs) at the centre crossing"
+        );
         assert!(p1 > p0, "heads towards +Φ");
         assert!((p0).abs() < 1e-9 && (t0 - 70f64.to_radians()).abs() < 1e-9);
         let up = TargetPath::new(
@@ -125,6 +128,9 @@ mod tests {
         let i = up.phase_origin;
         let (t0, p0) = up.angles[i];
         let (t1, p1) = up.angles[up.next(i)];
-        assert!(t1 > t0 && p1 > p0, "up-loop descends at the centre crossing, towards +Φ");
+        assert!(
+            t1 > t0 && p1 > p0,
+            "up-loop descends at the centre crossing, towards +Φ"
+        );
     }
 }

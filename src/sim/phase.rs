@@ -118,7 +118,11 @@ impl PhaseAverager {
     /// Table-4 statistics, or None before the first complete period.
     pub fn stats(&self) -> Option<PhaseStats> {
         let curve = self.curve();
-        stats_of(&curve, self.period_total / self.cycles.max(1) as f64, self.cycles)
+        stats_of(
+            &curve,
+            self.period_total / self.cycles.max(1) as f64,
+            self.cycles,
+        )
     }
 }
 
@@ -171,7 +175,10 @@ mod tests {
         let c = avg.curve();
         for (b, v) in c.iter().enumerate() {
             // Bin average of f over [b, b+1)/100 vs f at the bin centre: within 1 N.
-            assert!((v - f((b as f64 + 0.5) / 100.0)).abs() < 1.0, "bin {b}: {v}");
+            assert!(
+                (v - f((b as f64 + 0.5) / 100.0)).abs() < 1.0,
+                "bin {b}: {v}"
+            );
         }
         // Extremes of f: 2302.5 and 1200 (bin averaging shaves a little off the peaks).
         assert!((s.max_n - 2302.5).abs() < 15.0 && (s.min_n - 1200.0).abs() < 15.0);

@@ -10,6 +10,9 @@ use std::f64::consts::PI;
 /// Wrap an angle into (−π, π].
 #[inline]
 pub fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
     let w = (a + PI).rem_euclid(2.0 * PI) - PI;
     if w <= -PI {
         w + 2.0 * PI
@@ -18,21 +21,48 @@ pub fn wrap_angle(a: f64) -> f64 {
     }
 }
 
-/// Logarithmic wind profile w(h) = w0 ln(h/h_r) / ln(h0/h_r) (eq. 8), m/s.
-/// Below the roughness length the profile would turn negative; it is held at 0 there.
-#[inline]
-pub fn wind_speed(h: f64, w0: f64, h0: f64, hr: f64) -> f64 {
-    if h <= hr {
-        0.0
-    } else {
-        w0 * (h / hr).ln() / (h0 / hr).ln()
+/// Logarithmic wind profile (eq. 8) with its constants folded once.
+#[derive(Clone, Copy, Debug)]
+pub struct WindProfile {
+    w0_per_ln: f64,
+    ln_hr: f64,
+    hr: f64,
+}
+
+impl WindProfile {
+    /// Profile through w0 at h0 with roughness length hr.
+    pub fn new(w0: f64, h0: f64, hr: f64) -> Self {
+        Self {
+            w0_per_ln: w0 / (h0 / hr).ln(),
+            ln_hr: hr.ln(),
+            hr,
+        }
     }
+    /// w(h) = w0 ln(h/h_r) / ln(h0/h_r), m/s; held at 0 below the roughness length, where
+    /// the formula would turn negative.
+    #[inline]
+    pub fn speed(&self, h: f64) -> f64 {
+        if h <= self.hr {
+            0.0
+        } else {
+            self.w0_per_ln * (h.ln() - self.ln_hr)
+        }
+    }
+}
+
+/// Logarithmic wind profile w(h) = w0 ln(h/h_r) / ln(h0/h_r) (eq. 8), m/s.
+pub fn wind_speed(h: f64, w0: f64, h0: f64, hr: f64) -> f64 {
+    WindProfile::new(w0, h0, hr).speed(h)
 }
 
 /// The local triad at (Θ, Φ) as Cartesian unit vectors `[e_r, e_Φ, e_Θ]`.
 pub fn local_triad(theta: f64, phi: f64) -> [DVec3; 3] {
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = phi.sin_cos();
+    triad_from(theta.sin_cos(), phi.sin_cos())
+}
+
+/// The local triad from (sin Θ, cos Θ) and (sin Φ, cos Φ).
+#[inline]
+pub fn triad_from((st, ct): (f64, f64), (sp, cp): (f64, f64)) -> [DVec3; 3] {
     [
         DVec3::new(st * cp, st * sp, ct),
         DVec3::new(-sp, cp, 0.0),
@@ -40,10 +70,10 @@ pub fn local_triad(theta: f64, phi: f64) -> [DVec3; 3] {
     ]
 }
 
-/// Convert a local (r, Φ, Θ) vector at (Θ, Φ) to Cartesian.
-pub fn local_to_cartesian(v: DVec3, theta: f64, phi: f64) -> DVec3 {
-    let [er, ep, et] = local_triad(theta, phi);
-    er * v.x + ep * v.y + et * v.z
+/// Convert a local (r, Φ, Θ) vector to Cartesian with the triad `[e_r, e_Φ, e_Θ]`.
+#[inline]
+pub fn to_cartesian(v: DVec3, [er, ep, et]: &[DVec3; 3]) -> DVec3 {
+    *er * v.x + *ep * v.y + *et * v.z
 }
 
 /// Kite position p = r e_r + h_A e_z (Cartesian, m).

@@ -6,7 +6,7 @@ use super::keys::{validate, ParamErrors};
 use super::params::Params;
 use super::path::TargetPath;
 use super::phase::{PhaseAverager, PhaseStats};
-use super::physics::{apparent_wind_heading, local_to_cartesian, local_triad, wrap_angle};
+use super::physics::{apparent_wind_heading, to_cartesian, triad_from};
 use glam::DVec3;
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
@@ -22,7 +22,11 @@ pub struct Crash {
 
 impl std::fmt::Display for Crash {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "kite crashed at t = {:.3} s: {}", self.time_s, self.reason)
+        write!(
+            f,
+            "kite crashed at t = {:.3} s: {}",
+            self.time_s, self.reason
+        )
     }
 }
 
@@ -86,9 +90,6 @@ pub struct RunSummary {
     pub sim_time_s: f64,
 }
 
-/// Points searched behind the current target for the tracking error.
-const TRACK_WINDOW: usize = 64;
-
 /// A kite simulation: parameters, state, controller and phase averager.
 #[derive(Clone, Debug)]
 pub struct Simulation {
@@ -102,24 +103,38 @@ pub struct Simulation {
     crashed: Option<Crash>,
     averager: PhaseAverager,
     discard_until: f64,
+    /// Index of the target point nearest the kite, followed along the path.
+    nearest: usize,
+    nearest_distance: f64,
     last: StepOutput,
 }
 
 impl Simulation {
-    /// Validate `params` and set up the initial state: the kite at rest at the phase-origin
-    /// target point (the figure's centre crossing), heading into its apparent wind, no roll.
+    /// Validate `params` and set up the initial state: the kite at the phase-origin target
+    /// point (the figure's centre crossing), flying along the path at Loyd's crosswind speed,
+    /// heading into its apparent wind, no roll, no yaw rate.
     pub fn new(params: Params) -> Result<Self, ParamErrors> {
         validate(&params)?;
         let consts = Consts::new(&params);
         let path = TargetPath::new(&params.path, consts.r, consts.h_a);
         let (theta, phi) = path.angles[path.phase_origin];
         let mut state: State = [theta, phi, 0.0, 0.0, 0.0, 0.0, 0.0];
+        // Initial velocity: along the target path, at Loyd's crosswind speed
+        // v = w_r,radial / tan(GLA_0) for the true wind's radial component at the start.
+        let wr = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
+        let v0 = wr.x.max(0.0) / params.kite.gla0_rad.tan();
+        let next = path.angles[path.next(path.phase_origin)];
+        let (dth, dph) = (next.0 - theta, (next.1 - phi) * theta.sin());
+        let norm = (dth * dth + dph * dph).sqrt().max(1e-12);
+        state[ix::THETA_DOT] = v0 * dth / norm / consts.r;
+        state[ix::PHI_DOT] = v0 * dph / norm / (consts.r * theta.sin());
         let wa = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
         state[ix::YAW] = apparent_wind_heading(wa);
         let ctrl = ControllerState {
             target: path.phase_origin,
             ..Default::default()
         };
+        let nearest = path.phase_origin;
         let mut sim = Self {
             averager: PhaseAverager::new(params.sim.phase_bins as usize),
             discard_until: params.sim.discard_s,
@@ -131,9 +146,15 @@ impl Simulation {
             time: 0.0,
             steps: 0,
             crashed: None,
+            nearest,
+            nearest_distance: 0.0,
             last: StepOutput::default(),
         };
-        sim.last = sim.output_of(&super::dynamics::eval(&sim.consts, &sim.state, 0.0));
+        let (th, ph) = (sim.state[ix::THETA], sim.state[ix::PHI]);
+        let triad = triad_from(th.sin_cos(), ph.sin_cos());
+        let p = triad[0] * sim.consts.r + DVec3::new(0.0, 0.0, sim.consts.h_a);
+        let e = super::dynamics::eval(&sim.consts, &sim.state, 0.0);
+        sim.last = sim.output_of(&e, &triad, p, sim.velocity(&triad));
         Ok(sim)
     }
 
@@ -146,21 +167,25 @@ impl Simulation {
         }
         let dt = self.params.sim.dt_s;
         let (th, ph) = (self.state[ix::THETA], self.state[ix::PHI]);
-        let [_, e_phi, e_theta] = local_triad(th, ph);
-        let p = super::physics::kite_position(self.consts.r, self.consts.h_a, th, ph);
-        let v = e_phi * (self.consts.r * th.sin() * self.state[ix::PHI_DOT])
-            - e_theta * (self.consts.r * self.state[ix::THETA_DOT]);
-        let out = self
-            .ctrl
-            .update(&self.params.controller, &self.path, p, v, e_phi, e_theta, dt);
+        let triad = triad_from(th.sin_cos(), ph.sin_cos());
+        let p = triad[0] * self.consts.r + DVec3::new(0.0, 0.0, self.consts.h_a);
+        let v = self.velocity(&triad);
+        let out = self.ctrl.update(
+            &self.params.controller,
+            &self.path,
+            p,
+            v,
+            triad[1],
+            triad[2],
+            dt,
+        );
         if out.passed_origin {
             let record = self.time >= self.discard_until;
             self.averager.boundary(self.time, record);
         }
+        self.follow_nearest(p);
         let e = rk4_step(&self.consts, &mut self.state, out.roll_rate, dt);
-        self.last = self.output_of(&e);
-        self.last.position = p;
-        self.last.velocity = v;
+        self.last = self.output_of(&e, &triad, p, v);
         self.averager.push(e.tension);
         self.time = (self.steps + 1) as f64 * dt;
         self.steps += 1;
@@ -242,22 +267,41 @@ impl Simulation {
         None
     }
 
-    fn output_of(&self, e: &Eval) -> StepOutput {
-        let s = &self.state;
-        let (th, ph) = (s[ix::THETA], s[ix::PHI]);
-        let to_c = |v: DVec3| local_to_cartesian(v, th, ph);
-        let p = super::physics::kite_position(self.consts.r, self.consts.h_a, th, ph);
-        let v = to_c(DVec3::new(
-            0.0,
-            self.consts.r * th.sin() * s[ix::PHI_DOT],
-            -self.consts.r * s[ix::THETA_DOT],
-        ));
-        // Nearest target point behind the current target (the kite chases its target).
-        let mut best = f64::MAX;
-        for k in 0..TRACK_WINDOW.min(self.path.len()) {
-            let q = self.path.points[self.path.behind(self.ctrl.target, k)];
-            best = best.min(q.distance_squared(p));
+    /// Move `nearest` along the path (either way) while a neighbour is closer to `p`:
+    /// the tracking error is the distance to the nearest target point, O(1) per step.
+    #[inline]
+    fn follow_nearest(&mut self, p: DVec3) {
+        let pts = &self.path.points;
+        let n = pts.len();
+        let mut d = pts[self.nearest].distance_squared(p);
+        for _ in 0..n {
+            let (a, b) = ((self.nearest + 1) % n, (self.nearest + n - 1) % n);
+            let (da, db) = (pts[a].distance_squared(p), pts[b].distance_squared(p));
+            if da < d && da <= db {
+                (self.nearest, d) = (a, da);
+            } else if db < d {
+                (self.nearest, d) = (b, db);
+            } else {
+                break;
+            }
         }
+        self.nearest_distance = d.sqrt();
+    }
+
+    /// Kite velocity (Cartesian) from the state and the triad at its position.
+    #[inline]
+    fn velocity(&self, t: &[DVec3; 3]) -> DVec3 {
+        let s = &self.state;
+        t[1] * (self.consts.r * s[ix::THETA].sin() * s[ix::PHI_DOT])
+            - t[2] * (self.consts.r * s[ix::THETA_DOT])
+    }
+
+    /// Outputs of evaluation `e` (of the step's start state) at position `p`, velocity `v`,
+    /// with the local `triad` there.
+    fn output_of(&self, e: &Eval, triad: &[DVec3; 3], p: DVec3, v: DVec3) -> StepOutput {
+        let s = &e.state;
+        let (th, ph) = (s[ix::THETA], s[ix::PHI]);
+        let to_c = |x: DVec3| to_cartesian(x, triad);
         StepOutput {
             time_s: self.time,
             theta_rad: th,
@@ -272,7 +316,7 @@ impl Simulation {
             yaw_rate_rad_s: s[ix::YAW_RATE],
             drift_angle_rad: e.drift,
             target_index: self.ctrl.target,
-            tracking_error_m: best.sqrt(),
+            tracking_error_m: self.nearest_distance,
             heading_error_rad: self.ctrl.error,
             roll_rate_rad_s: self.ctrl.roll_rate,
             position: p,
@@ -344,9 +388,5 @@ impl Simulation {
     /// Override the state (tests and initial conditions), keeping all else.
     pub fn set_state(&mut self, s: State) {
         self.state = s;
-    }
-    /// Yaw of the kite relative to its apparent wind, wrapped, rad.
-    pub fn relative_yaw(&self) -> f64 {
-        wrap_angle(self.state[ix::YAW])
     }
 }

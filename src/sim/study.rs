@@ -112,14 +112,19 @@ pub fn run_paper(
     let n = sims.len();
     let done: Vec<AtomicU64> = (0..n).map(|_| AtomicU64::new(0)).collect();
     let next = AtomicUsize::new(0);
-    let slots: Vec<Mutex<Option<Simulation>>> = sims.into_iter().map(|s| Mutex::new(Some(s))).collect();
+    let slots: Vec<Mutex<Option<Simulation>>> =
+        sims.into_iter().map(|s| Mutex::new(Some(s))).collect();
     let results: Vec<Mutex<Option<RunReport>>> = (0..n).map(|_| Mutex::new(None)).collect();
     let work = || loop {
         let i = next.fetch_add(1, Ordering::SeqCst);
         if i >= n {
             break;
         }
-        let mut sim = slots[i].lock().expect("slot").take().expect("each run once");
+        let mut sim = slots[i]
+            .lock()
+            .expect("slot")
+            .take()
+            .expect("each run once");
         let summary = sim.run_to_end(
             |_| {},
             |f| {
@@ -183,10 +188,14 @@ fn phase_of(curve: &[f64], i: usize) -> f64 {
 }
 
 fn argmax(curve: &[f64]) -> usize {
-    (0..curve.len()).max_by(|&a, &b| curve[a].total_cmp(&curve[b])).unwrap_or(0)
+    (0..curve.len())
+        .max_by(|&a, &b| curve[a].total_cmp(&curve[b]))
+        .unwrap_or(0)
 }
 fn argmin(curve: &[f64]) -> usize {
-    (0..curve.len()).min_by(|&a, &b| curve[a].total_cmp(&curve[b])).unwrap_or(0)
+    (0..curve.len())
+        .min_by(|&a, &b| curve[a].total_cmp(&curve[b]))
+        .unwrap_or(0)
 }
 
 /// A local maximum between 15 % and 35 % of the period that stands above the lowest values on
@@ -266,10 +275,20 @@ pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
         });
         let straight = |ph: f64| (40.0..60.0).contains(&ph) || !(10.0..90.0).contains(&ph);
         let turn = |ph: f64| (10.0..40.0).contains(&ph) || (60.0..90.0).contains(&ph);
-        let (xd, nd) = (phase_of(&cd.phase_curve_n, argmax(&cd.phase_curve_n)), phase_of(&cd.phase_curve_n, argmin(&cd.phase_curve_n)));
-        let (xu, nu) = (phase_of(&cu.phase_curve_n, argmax(&cu.phase_curve_n)), phase_of(&cu.phase_curve_n, argmin(&cu.phase_curve_n)));
-        let seg_d = (window_mean(&cd.phase_curve_n, 90.0, 10.0) + window_mean(&cd.phase_curve_n, 40.0, 60.0)) / 2.0;
-        let turn_d = (window_mean(&cd.phase_curve_n, 10.0, 40.0) + window_mean(&cd.phase_curve_n, 60.0, 90.0)) / 2.0;
+        let (xd, nd) = (
+            phase_of(&cd.phase_curve_n, argmax(&cd.phase_curve_n)),
+            phase_of(&cd.phase_curve_n, argmin(&cd.phase_curve_n)),
+        );
+        let (xu, nu) = (
+            phase_of(&cu.phase_curve_n, argmax(&cu.phase_curve_n)),
+            phase_of(&cu.phase_curve_n, argmin(&cu.phase_curve_n)),
+        );
+        let seg_d = (window_mean(&cd.phase_curve_n, 90.0, 10.0)
+            + window_mean(&cd.phase_curve_n, 40.0, 60.0))
+            / 2.0;
+        let turn_d = (window_mean(&cd.phase_curve_n, 10.0, 40.0)
+            + window_mean(&cd.phase_curve_n, 60.0, 90.0))
+            / 2.0;
         findings.push(Finding {
             finding: texts[3].clone(),
             reproduced: straight(xd) && straight(xu) && turn(nd) && turn(nu),
@@ -289,7 +308,12 @@ pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
                 pu.map_or("no mid-turn peak".into(), |(ph, h)| format!("peak at {ph:.1} %, {h:.0} N prominent")),
             ),
         });
-        let legs = |r: &RunReport| (window_mean(&r.phase_curve_n, 90.0, 10.0), window_mean(&r.phase_curve_n, 45.0, 65.0));
+        let legs = |r: &RunReport| {
+            (
+                window_mean(&r.phase_curve_n, 90.0, 10.0),
+                window_mean(&r.phase_curve_n, 45.0, 65.0),
+            )
+        };
         let (od_out, od_in) = legs(od);
         let (ou_out, ou_in) = legs(ou);
         findings.push(Finding {
@@ -322,7 +346,9 @@ impl StudyResult {
             "case", "mean kN", "max kN", "min kN", "amplitude kN", "amplitude %", "H-D mean"
         );
         for c in &self.comparison {
-            let Some(r) = self.run(&c.case, &c.direction, "seed") else { continue };
+            let Some(r) = self.run(&c.case, &c.direction, "seed") else {
+                continue;
+            };
             let hd = self.run(&c.case, &c.direction, "houska-diehl");
             let p = &c.published;
             let cell = |pub_: f64, sim: f64, dev: f64| format!("{pub_:.3} {sim:.3} ({dev:+.1})");
@@ -340,7 +366,11 @@ impl StudyResult {
                 t += &format!("  CRASHED: {cr}\n");
             }
         }
-        let within = self.comparison.iter().filter(|c| c.mean_dev_pct.abs() <= 3.0).count();
+        let within = self
+            .comparison
+            .iter()
+            .filter(|c| c.mean_dev_pct.abs() <= 3.0)
+            .count();
         t += &format!(
             "\nFidelity target (mean within 3 %): {within} of {} rows met.\n",
             self.comparison.len()
@@ -349,7 +379,11 @@ impl StudyResult {
         for f in &self.findings {
             t += &format!(
                 "  [{}] {}\n        {}\n",
-                if f.reproduced { "reproduced" } else { "NOT reproduced" },
+                if f.reproduced {
+                    "reproduced"
+                } else {
+                    "NOT reproduced"
+                },
                 f.finding,
                 f.evidence
             );
@@ -363,8 +397,12 @@ pub fn write_curves(r: &StudyResult, dir: &std::path::Path) -> std::io::Result<(
     std::fs::create_dir_all(dir)?;
     for case in ["centred", "off-centre"] {
         for dir_ in ["down", "up"] {
-            let s = r.run(case, dir_, "seed").map_or(&[][..], |x| &x.phase_curve_n[..]);
-            let h = r.run(case, dir_, "houska-diehl").map_or(&[][..], |x| &x.phase_curve_n[..]);
+            let s = r
+                .run(case, dir_, "seed")
+                .map_or(&[][..], |x| &x.phase_curve_n[..]);
+            let h = r
+                .run(case, dir_, "houska-diehl")
+                .map_or(&[][..], |x| &x.phase_curve_n[..]);
             let csv = phase_csv(&[("seed_n", s), ("houska_diehl_n", h)]);
             std::fs::write(dir.join(format!("{case}-{dir_}.csv")), csv)?;
         }
