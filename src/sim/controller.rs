@@ -92,6 +92,8 @@ mod tests {
     use super::*;
     use crate::sim::params::PathParams;
     use crate::sim::physics::{kite_position, local_triad};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn target_to_the_right_commands_negative_roll_rate() {

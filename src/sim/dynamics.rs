@@ -209,6 +209,8 @@ fn axpy(s: &State, a: f64, k: &State) -> State {
 mod tests {
     use super::*;
     use crate::sim::physics::wind_speed;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn kite_at_rest_feels_lift_and_tension() {

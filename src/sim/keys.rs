@@ -179,11 +179,8 @@ fn pointer(key: &str) -> String {
 pub fn suggest(key: &str) -> &'static str {
     specs()
         .iter()
-        .min_by_key(|s| {
-            let whole = strsim::levenshtein(key, s.key);
-            let leaf = key.rsplit('.').next().unwrap_or(key);
-            let sleaf = s.key.rsplit('.').next().unwrap_or(s.key);
-            whole.min(strsim::levenshtein(leaf, sleaf) + 2)
+        .max_by(|a, b| {
+            strsim::jaro_winkler(key, a.key).total_cmp(&strsim::jaro_winkler(key, b.key))
         })
         .map(|s| s.key)
         .unwrap_or("model")
@@ -450,6 +447,8 @@ pub fn validate(p: &Params) -> Result<(), ParamErrors> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn every_spec_key_exists_and_defaults_validate() {

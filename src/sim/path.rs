@@ -85,6 +85,8 @@ impl TargetPath {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn lemniscate_extent_matches_r1_r2() {

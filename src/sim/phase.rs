@@ -149,6 +149,8 @@ pub fn stats_of(curve: &[f64], period_s: f64, cycles: usize) -> Option<PhaseStat
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn recovers_a_synthetic_periodic_signal_with_jittered_periods() {

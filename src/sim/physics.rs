@@ -198,6 +198,8 @@ pub fn yaw_acceleration(
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
     const EPS: f64 = 1e-12;
 
     #[test]

@@ -357,6 +357,10 @@ impl Simulation {
     pub fn path(&self) -> &TargetPath {
         &self.path
     }
+    /// Index of the target point nearest the kite (followed along the path).
+    pub fn nearest_index(&self) -> usize {
+        self.nearest
+    }
     /// The latest outputs.
     pub fn output(&self) -> &StepOutput {
         &self.last

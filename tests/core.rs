@@ -1,0 +1,298 @@
+//! Whole-run properties of the simulation core. Runs natively (`cargo test`) and compiled to
+//! wasm32 under Node.js (`wasm-bindgen-test-runner`), so the browser computes what is checked.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use kiteloop::sim::dynamics::{ix, rk4_step, Consts, State};
+use kiteloop::sim::keys::{self, set_text, validate};
+use kiteloop::sim::{Direction, Model, Params, Simulation};
+
+fn params(kv: &[(&str, &str)]) -> Params {
+    let mut p = Params::default();
+    for (k, v) in kv {
+        set_text(&mut p, k, v).unwrap_or_else(|e| panic!("{e}"));
+    }
+    p
+}
+
+fn run_stats(p: Params) -> kiteloop::sim::PhaseStats {
+    let mut sim = Simulation::new(p).expect("valid");
+    let s = sim.run_to_end(|_| {}, |_| {});
+    assert!(s.crashed.is_none(), "{:?}", s.crashed);
+    s.stats.expect("loops completed")
+}
+
+#[test]
+fn energy_is_conserved_without_aerodynamics() {
+    // Spherical pendulum: aerodynamics, line drag and controller off, 100 s at dt = 1 ms.
+    // A buoyant kite (ρV > m_g) hangs upwards, so the pendulum swings about the zenith.
+    let p = params(&[
+        ("sim.aerodynamics", "false"),
+        ("sim.line_drag", "false"),
+        ("controller.enabled", "false"),
+        ("kite.volume_m3", "5"),
+    ]);
+    let mut sim = Simulation::new(p).expect("valid");
+    sim.set_state([0.6, 0.3, 0.2, 0.5, 0.0, 0.0, 0.0]);
+    let e0 = sim.energy();
+    let mut worst: f64 = 0.0;
+    for _ in 0..100 {
+        sim.run_for(1.0, |_| {}).expect("pendulum does not crash");
+        worst = worst.max(((sim.energy() - e0) / e0).abs());
+    }
+    assert!(worst < 1e-6, "relative energy drift {worst:e}");
+}
+
+fn integrate(dt: f64, t_end: f64) -> State {
+    // Houska–Diehl coefficients: the seed model's |ψ̇_b| (eq. 5) has a kink at ψ̇_b = 0 that
+    // spoils the asymptotic order whenever the yaw rate changes sign within the window.
+    let p = params(&[("controller.enabled", "false"), ("model", "houska-diehl")]);
+    let c = Consts::new(&p);
+    // The simulation's consistent start (on the path, heading into the apparent wind).
+    let mut s: State = *Simulation::new(p).expect("valid").state();
+    let n = (t_end / dt).round() as usize;
+    for _ in 0..n {
+        rk4_step(&c, &mut s, 0.02, dt);
+    }
+    s
+}
+
+#[test]
+fn rk4_is_fourth_order() {
+    // Full aerodynamic model, fixed roll rate, 2 s: error against dt = 0.25 ms falls ≈16× per
+    // halving of dt (8, 4, 2 ms; the yaw mode has ω·dt ≤ 0.17 there).
+    let reference = integrate(0.00025, 2.0);
+    let err = |dt: f64| {
+        let s = integrate(dt, 2.0);
+        (0..4)
+            .map(|i| (s[i] - reference[i]).abs())
+            .fold(0.0, f64::max)
+    };
+    let (e1, e2, e3) = (err(0.008), err(0.004), err(0.002));
+    let (r1, r2) = (e1 / e2, e2 / e3);
+    assert!(
+        (12.0..20.0).contains(&r1),
+        "ratio {r1} (errors {e1:e} {e2:e})"
+    );
+    assert!(
+        (12.0..20.0).contains(&r2),
+        "ratio {r2} (errors {e2:e} {e3:e})"
+    );
+}
+
+#[test]
+fn runs_are_bit_identical() {
+    let p = params(&[("sim.duration_s", "30"), ("sim.discard_s", "5")]);
+    let run = || {
+        let mut sim = Simulation::new(p.clone()).expect("valid");
+        let mut trace = Vec::new();
+        sim.run_for(30.0, |o| trace.push(o.traction_n.to_bits()))
+            .expect("flies");
+        (trace, *sim.state())
+    };
+    let (a, sa) = run();
+    let (b, sb) = run();
+    assert_eq!(a.len(), 30_000);
+    assert!(a == b, "traces differ");
+    assert_eq!(sa.map(f64::to_bits), sb.map(f64::to_bits));
+}
+
+/// Mean colatitude rate when the kite is nearest the phase origin (the centre crossing).
+fn crossing_theta_rate(dir: &str) -> (f64, usize) {
+    let p = params(&[("path.direction", dir)]);
+    let mut sim = Simulation::new(p).expect("valid");
+    sim.run_for(60.0, |_| {}).expect("flies");
+    let origin = sim.path().phase_origin;
+    let (mut sum, mut n) = (0.0, 0);
+    for _ in 0..60_000 {
+        let out = *sim.step().expect("flies");
+        if out.tracking_error_m < 5.0 && sim.nearest_index() == origin {
+            sum += sim.state()[ix::THETA_DOT];
+            n += 1;
+        }
+    }
+    (sum / n.max(1) as f64, n)
+}
+
+#[test]
+fn down_loop_climbs_and_up_loop_descends_through_the_centre() {
+    let (down, n_down) = crossing_theta_rate("down");
+    let (up, n_up) = crossing_theta_rate("up");
+    assert!(n_down > 5 && n_up > 5, "{n_down} {n_up}");
+    // Θ decreases (climb) by at least 0.05 rad/s ≈ 5 m/s vertical at r = 100 m.
+    assert!(down < -0.05, "down-loop Θ̇ at the crossing = {down}");
+    assert!(up > 0.05, "up-loop Θ̇ at the crossing = {up}");
+}
+
+#[test]
+fn controller_tracks_the_figure() {
+    for dir in ["down", "up"] {
+        let mut sim = Simulation::new(params(&[("path.direction", dir)])).expect("valid");
+        sim.run_for(50.0, |_| {}).expect("flies");
+        let (mut sq, mut n, mut worst) = (0.0, 0, 0.0f64);
+        sim.run_for(100.0, |o| {
+            sq += o.tracking_error_m * o.tracking_error_m;
+            n += 1;
+            worst = worst.max(o.tracking_error_m);
+        })
+        .expect("flies");
+        let rms = (sq / n as f64).sqrt();
+        // The figure is 70 m wide and 26 m tall on the sphere.
+        assert!(rms < 3.0, "{dir}: RMS tracking error {rms:.2} m");
+        assert!(worst < 10.0, "{dir}: worst tracking error {worst:.2} m");
+    }
+}
+
+#[test]
+fn mean_traction_is_converged_in_dt() {
+    // Shortened (300 s, 100 s discarded) for the test suite; the full case is in the bench
+    // and `kiteloop study`.
+    let base = [("sim.duration_s", "300"), ("sim.discard_s", "100")];
+    let a = run_stats(params(&base));
+    let b = run_stats(params(&[base[0], base[1], ("sim.dt_s", "0.0005")]));
+    let rel = (a.mean_n - b.mean_n).abs() / a.mean_n;
+    assert!(
+        rel < 0.002,
+        "dt 1 ms {} vs 0.5 ms {}: {rel:e}",
+        a.mean_n,
+        b.mean_n
+    );
+}
+
+#[test]
+fn centred_down_loop_gives_plausible_table4_numbers() {
+    let s = run_stats(params(&[
+        ("sim.duration_s", "300"),
+        ("sim.discard_s", "100"),
+    ]));
+    assert!((1000.0..3000.0).contains(&s.mean_n), "{}", s.mean_n);
+    assert!(s.max_n > s.mean_n && s.min_n < s.mean_n);
+    assert!((4.0..12.0).contains(&s.period_s), "{}", s.period_s);
+    assert!(s.cycles > 20);
+}
+
+#[test]
+fn houska_diehl_pulls_harder_than_seed() {
+    let base = [("sim.duration_s", "200"), ("sim.discard_s", "50")];
+    let seed = run_stats(params(&base));
+    let hd = run_stats(params(&[base[0], base[1], ("model", "houska-diehl")]));
+    assert!(
+        hd.mean_n > seed.mean_n * 1.2,
+        "{} vs {}",
+        hd.mean_n,
+        seed.mean_n
+    );
+}
+
+#[test]
+fn a_kite_without_wind_crashes_with_a_reason() {
+    let mut sim = Simulation::new(params(&[("wind.speed_ref_m_s", "0")])).expect("valid");
+    let s = sim.run_to_end(
+        |o| assert!(o.traction_n.is_finite() && o.height_m.is_finite()),
+        |_| {},
+    );
+    let c = s.crashed.expect("falls");
+    assert!(c.time_s > 0.5 && c.time_s < 60.0, "{}", c.time_s);
+    assert!(
+        c.reason.contains("hemisphere") || c.reason.contains("water"),
+        "{}",
+        c.reason
+    );
+    // The run stays stopped.
+    assert!(sim.step().is_err());
+    assert!(s.curve.iter().all(|v| v.is_finite()));
+}
+
+fn rejects(key: &str, value: &str) -> String {
+    let mut p = Params::default();
+    let err = match set_text(&mut p, key, value) {
+        Err(e) => e.to_string(),
+        Ok(()) => validate(&p)
+            .expect_err(&format!("{key}={value} accepted"))
+            .to_string(),
+    };
+    assert!(err.contains(key), "message names the key: {err}");
+    assert!(err.contains(value.trim()), "message names the value: {err}");
+    err
+}
+
+#[test]
+fn validation_rejects_bad_values_with_key_value_and_range() {
+    for (k, v) in [
+        ("kite.mass_kg", "0"),
+        ("kite.mass_kg", "-2"),
+        ("kite.area_m2", "-5"),
+        ("cable.length_m", "0"),
+        ("kite.span_m", "NaN"),
+        ("wind.speed_ref_m_s", "inf"),
+        ("sim.dt_s", "0"),
+        ("sim.dt_s", "-0.001"),
+        ("sim.dt_s", "0.5"),
+        ("path.centre_colatitude_deg", "0"),
+        ("path.centre_colatitude_deg", "90"),
+        ("path.points", "2"),
+        ("path.direction", "sideways"),
+        ("model", "magic"),
+        ("controller.kp", "banana"),
+        ("cable.radial_drag", "maybe"),
+    ] {
+        let e = rejects(k, v);
+        assert!(
+            e.contains("allowed") || e.contains("must"),
+            "message gives the allowed range: {e}"
+        );
+    }
+}
+
+#[test]
+fn cross_field_rules_are_checked() {
+    let mut p = Params::default();
+    set_text(&mut p, "sim.discard_s", "1000").unwrap();
+    let e = validate(&p).unwrap_err().to_string();
+    assert!(
+        e.contains("sim.discard_s") && e.contains("sim.duration_s"),
+        "{e}"
+    );
+    let mut p = Params::default();
+    set_text(&mut p, "path.centre_colatitude_deg", "85").unwrap();
+    let e = validate(&p).unwrap_err().to_string();
+    assert!(e.contains("path.height_deg") && e.contains("90"), "{e}");
+    assert!(Simulation::new(p).is_err());
+}
+
+#[test]
+fn unknown_keys_get_the_nearest_suggestion() {
+    let mut p = Params::default();
+    let e = set_text(&mut p, "path.widht_deg", "30")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("path.width_deg"), "{e}");
+    let e = set_text(&mut p, "wind.speed", "8").unwrap_err().to_string();
+    assert!(e.contains("wind.speed_ref_m_s"), "{e}");
+    assert_eq!(p, Params::default(), "nothing applied");
+}
+
+#[test]
+fn json_config_accepts_nested_and_dotted_keys() {
+    let p = keys::params_from_json_str(
+        r#"{"model": "houska-diehl", "path": {"direction": "up"}, "wind.speed_ref_m_s": 8.5}"#,
+    )
+    .unwrap();
+    assert_eq!(p.model, Model::HouskaDiehl);
+    assert_eq!(p.path.direction, Direction::Up);
+    assert_eq!(p.wind.speed_ref_m_s, 8.5);
+    let e = keys::params_from_json_str(r#"{"kite": {"mass_kg": -1, "colour": "red"}}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("kite.mass_kg") && e.contains("kite.colour"),
+        "{e}"
+    );
+    // Every default survives a round trip through JSON.
+    let text = serde_json::to_string(&Params::default()).unwrap();
+    assert_eq!(
+        keys::params_from_json_str(&text).unwrap(),
+        Params::default()
+    );
+}
