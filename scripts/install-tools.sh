@@ -1,0 +1,160 @@
+#!/usr/bin/env bash
+# Installs, idempotently, the tools the web build and the tests need. Each step first checks
+# what is there (command -v / --version) and skips when it is already right.
+#
+#   scripts/install-tools.sh              # wasm32 target, trunk, wasm-bindgen-cli
+#   scripts/install-tools.sh --browser    # ... plus Chromium (apt) and the e2e npm packages
+#   scripts/install-tools.sh --wasm-opt   # ... plus binaryen's wasm-opt (npm) in .tools/
+#
+# Versions: trunk 0.21.14 (0.22 needs a newer rustc); wasm-bindgen-cli must equal the
+# wasm-bindgen version in Cargo.lock. See shared/TOOLCHAIN.md.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+TRUNK_VERSION="0.21.14"
+BINARYEN_VERSION="132.0.0"
+# The CLI must match the library exactly; read it from Cargo.lock when possible.
+WASM_BINDGEN_VERSION="$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock 2>/dev/null || true)"
+WASM_BINDGEN_VERSION="${WASM_BINDGEN_VERSION:-0.2.130}"
+
+WANT_BROWSER=0
+WANT_WASM_OPT=0
+for arg in "$@"; do
+  case "$arg" in
+    --browser) WANT_BROWSER=1 ;;
+    --wasm-opt) WANT_WASM_OPT=1 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) echo "install-tools: unknown argument $arg" >&2; exit 2 ;;
+  esac
+done
+
+case ":$PATH:" in
+  *":$HOME/.cargo/bin:"*) ;;
+  *) export PATH="$HOME/.cargo/bin:$PATH" ;;
+esac
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1; then SUDO="sudo"; fi
+
+now_ns() { date +%s%N; }
+elapsed() { # elapsed START_NS -> "12.3s"
+  local ms=$(( ($(now_ns) - $1) / 1000000 ))
+  printf '%d.%ds' $(( ms / 1000 )) $(( (ms % 1000) / 100 ))
+}
+step() { # step NAME: prints a header and remembers the start time
+  STEP_NAME="$1"; STEP_T0="$(now_ns)"
+  echo "--- install-tools: $STEP_NAME"
+}
+step_done() { # step_done MESSAGE
+  echo "--- install-tools: $STEP_NAME: $1 ($(elapsed "$STEP_T0"))"
+}
+
+APT_UPDATED=0
+apt_install() {
+  if ! command -v apt-get >/dev/null 2>&1; then
+    echo "install-tools: apt-get not available; install $* by hand" >&2
+    return 1
+  fi
+  if [ "$APT_UPDATED" -eq 0 ]; then
+    $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+    APT_UPDATED=1
+  fi
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$@"
+}
+
+# --- Rust itself is part of the machine image; only check it.
+if ! command -v cargo >/dev/null 2>&1; then
+  echo "install-tools: cargo not found (install Rust via rustup first)" >&2
+  exit 1
+fi
+
+# --- wasm32 target
+step "rustup target wasm32-unknown-unknown"
+if rustup target list --installed 2>/dev/null | grep -qx 'wasm32-unknown-unknown'; then
+  step_done "present"
+else
+  rustup target add wasm32-unknown-unknown
+  step_done "installed"
+fi
+
+# --- trunk
+step "trunk $TRUNK_VERSION"
+if command -v trunk >/dev/null 2>&1 && [ "$(trunk --version 2>/dev/null | awk '{print $2}')" = "$TRUNK_VERSION" ]; then
+  step_done "present"
+else
+  cargo install --locked "trunk@$TRUNK_VERSION"
+  got="$(trunk --version 2>/dev/null || true)"
+  if [ "$got" != "trunk $TRUNK_VERSION" ]; then
+    echo "install-tools: after installing, \`trunk --version\` says '$got' ($(command -v trunk)); is another trunk earlier on PATH?" >&2
+    exit 1
+  fi
+  step_done "installed ($got)"
+fi
+
+# --- wasm-bindgen-cli (also provides wasm-bindgen-test-runner)
+step "wasm-bindgen-cli $WASM_BINDGEN_VERSION"
+if command -v wasm-bindgen >/dev/null 2>&1 \
+  && [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" = "$WASM_BINDGEN_VERSION" ] \
+  && command -v wasm-bindgen-test-runner >/dev/null 2>&1; then
+  step_done "present"
+else
+  # No --locked: the crate's lock file names a version the registry lacks (TOOLCHAIN.md).
+  cargo install "wasm-bindgen-cli@$WASM_BINDGEN_VERSION"
+  got="$(wasm-bindgen --version 2>/dev/null || true)"
+  if [ "$got" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
+    echo "install-tools: after installing, \`wasm-bindgen --version\` says '$got' ($(command -v wasm-bindgen)); is another one earlier on PATH?" >&2
+    exit 1
+  fi
+  step_done "installed ($got)"
+fi
+
+if [ "$WANT_BROWSER" -eq 1 ]; then
+  # --- Chromium (Debian package; never a Playwright-downloaded browser)
+  step "chromium"
+  if [ -x /usr/bin/chromium ]; then
+    step_done "present ($(/usr/bin/chromium --version 2>/dev/null | head -1))"
+  else
+    apt_install chromium
+    step_done "installed ($(/usr/bin/chromium --version 2>/dev/null | head -1))"
+  fi
+
+  # --- Node.js for the e2e runner
+  step "node"
+  if command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1; then
+    step_done "present ($(node --version))"
+  else
+    apt_install nodejs npm
+    step_done "installed ($(node --version))"
+  fi
+  NODE_MAJOR="$(node -p 'process.versions.node.split(".")[0]')"
+  if [ "$NODE_MAJOR" -lt 20 ]; then
+    echo "install-tools: node $(node --version) is too old for playwright-core (needs >= 20)" >&2
+    exit 1
+  fi
+
+  # --- e2e npm packages, exactly as in e2e/package-lock.json
+  step "npm ci (e2e/)"
+  want_pw="$(node -p 'require("./e2e/package-lock.json").packages["node_modules/playwright-core"].version')"
+  have_pw="$(node -p 'try { require("./e2e/node_modules/playwright-core/package.json").version } catch { "" }')"
+  if [ "$want_pw" = "$have_pw" ]; then
+    step_done "present (playwright-core $have_pw)"
+  else
+    (cd e2e && npm ci --no-audit --no-fund)
+    step_done "installed (playwright-core $want_pw)"
+  fi
+fi
+
+if [ "$WANT_WASM_OPT" -eq 1 ]; then
+  # --- wasm-opt from the binaryen npm package (Debian's binaryen 108 is too old)
+  step "wasm-opt (binaryen $BINARYEN_VERSION, npm, in .tools/)"
+  WASM_OPT="$ROOT/.tools/binaryen/node_modules/.bin/wasm-opt"
+  if [ -x "$WASM_OPT" ] && "$WASM_OPT" --version 2>/dev/null | grep -q "version ${BINARYEN_VERSION%%.*}"; then
+    step_done "present"
+  else
+    mkdir -p "$ROOT/.tools/binaryen"
+    npm install --prefix "$ROOT/.tools/binaryen" --no-save --no-audit --no-fund "binaryen@$BINARYEN_VERSION"
+    step_done "installed ($("$WASM_OPT" --version))"
+  fi
+fi

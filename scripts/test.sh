@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it (.ci/run). Prints each stage with its time and a
+# summary table at the end. Installs whatever is missing first (scripts/install-tools.sh).
+#
+#   scripts/test.sh                       # everything
+#   TEST_STAGES="trunk e2e" scripts/test.sh   # only the named stages (names in the table)
+#
+# Stages: tools fmt clippy clippy-wasm test-core test wasm-test trunk e2e
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+case ":$PATH:" in
+  *":$HOME/.cargo/bin:"*) ;;
+  *) export PATH="$HOME/.cargo/bin:$PATH" ;;
+esac
+# Plain, uncoloured cargo logs in CI; keep whatever the caller set otherwise.
+if [ "${CI:-}" = "true" ]; then
+  export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+fi
+# trunk 0.21 reads NO_COLOR as its boolean --no-color flag and rejects the usual NO_COLOR=1
+# ("invalid value '1' for '--no-color'"): normalise it.
+if [ -n "${NO_COLOR+x}" ]; then export NO_COLOR=true; fi
+
+STAGES="${TEST_STAGES:-tools fmt clippy clippy-wasm test-core test wasm-test trunk e2e}"
+SUITE_T0="$(date +%s%N)"
+SUMMARY=()
+
+elapsed() { # elapsed START_NS -> "12.3s"
+  local ms=$(( ($(date +%s%N) - $1) / 1000000 ))
+  printf '%d.%ds' $(( ms / 1000 )) $(( (ms % 1000) / 100 ))
+}
+
+wanted() { [[ " $STAGES " == *" $1 "* ]]; }
+
+print_summary() {
+  echo
+  echo "=== stage summary"
+  local line
+  for line in "${SUMMARY[@]}"; do echo "    $line"; done
+  echo "    total: $(elapsed "$SUITE_T0")"
+}
+
+stage() { # stage NAME COMMAND...
+  local name="$1"; shift
+  wanted "$name" || return 0
+  echo
+  echo "=== [$name] $*"
+  local t0; t0="$(date +%s%N)"
+  if "$@"; then
+    echo "=== [$name] ok in $(elapsed "$t0")"
+    SUMMARY+=("$(printf '%-12s ok      %s' "$name" "$(elapsed "$t0")")")
+  else
+    local rc=$?
+    echo "=== [$name] FAILED (exit $rc) after $(elapsed "$t0")"
+    SUMMARY+=("$(printf '%-12s FAILED  %s' "$name" "$(elapsed "$t0")")")
+    print_summary
+    exit "$rc"
+  fi
+}
+
+# Core tests compiled to wasm32 and run under Node.js by wasm-bindgen-test-runner.
+# Only test targets that contain wasm tests are built for wasm: the others (UI tests with
+# egui_kittest, CLI tests, ...) are native-only.
+wasm_tests() {
+  local args=(--lib) f name
+  shopt -s nullglob
+  for f in tests/*.rs; do
+    if grep -q 'wasm_bindgen_test' "$f"; then
+      name="$(basename "$f" .rs)"
+      args+=(--test "$name")
+    fi
+  done
+  shopt -u nullglob
+  echo "wasm test targets: ${args[*]}"
+  CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+    cargo test --target wasm32-unknown-unknown --no-default-features "${args[@]}"
+}
+
+# Functions run as `if fn`, where `set -e` does not apply: return on failure explicitly.
+trunk_build() {
+  TRUNK_OFFLINE=true trunk build --release || return
+  echo "dist/:"
+  ls -l dist/
+  local wasm
+  for wasm in dist/*.wasm; do
+    if [ -f "$wasm" ]; then
+      echo "$(basename "$wasm"): $(stat -c %s "$wasm") bytes, $(gzip -c "$wasm" | wc -c) gzipped"
+    fi
+  done
+}
+
+stage tools       bash scripts/install-tools.sh --browser
+stage fmt         cargo fmt --all --check
+stage clippy      cargo clippy --all-targets -- -D warnings
+stage clippy-wasm cargo clippy --target wasm32-unknown-unknown --lib --bin kiteloop-web -- -D warnings
+stage test-core   cargo test --no-default-features
+stage test        cargo test
+stage wasm-test   wasm_tests
+stage trunk       trunk_build
+stage e2e         node e2e/run.mjs
+
+print_summary
