@@ -1,6 +1,6 @@
 //! PID tracking controller on the flight-direction error (paper §II-3, eqs. 12–14).
 
-use super::params::ControllerParams;
+use super::params::{ControllerParams, ErrorUnit};
 use super::path::TargetPath;
 use super::physics::wrap_angle;
 use glam::DVec3;
@@ -77,7 +77,11 @@ impl ControllerState {
         self.prev_error = Some(xi);
         self.error = xi;
         let lim = cp.roll_rate_limit_rad_s;
-        let u = SIGMA * (cp.kp * xi + cp.ki * self.integral + cp.kd * xi_dot);
+        let scale = match cp.error_unit {
+            ErrorUnit::Rad => 1.0,
+            ErrorUnit::Deg => 180.0 / std::f64::consts::PI,
+        };
+        let u = SIGMA * scale * (cp.kp * xi + cp.ki * self.integral + cp.kd * xi_dot);
         self.roll_rate = u.clamp(-lim, lim);
         ControlOutput {
             roll_rate: self.roll_rate,

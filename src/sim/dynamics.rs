@@ -3,10 +3,10 @@
 //! The state is integrated in radians: Θ, Φ, Θ̇, Φ̇, ψ_b, ψ̇_b, φ_b. The roll rate φ̇_b is the
 //! controller's output, held constant over a step.
 
-use super::params::{Model, Params};
+use super::params::{CoefficientScale, Model, Params, YawFrame};
 use super::physics::{
     aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local, line_drag,
-    transverse_axis, true_wind_local, wrap_angle, yaw_acceleration, WindProfile,
+    reduced_yaw_rate, transverse_axis, true_wind_local, wrap_angle, yaw_acceleration, WindProfile,
 };
 use glam::DVec3;
 
@@ -45,6 +45,10 @@ pub struct Consts {
     pub cos_delta: f64,
     pub v_s: f64,
     pub yaw_penalty: bool,
+    /// s = sqrt(A)/|w_a| instead of the printed sqrt(A/|w_a|) (eq. 5).
+    pub dimensionless_scale: bool,
+    /// The yaw state is the body rate about e_r; heading kinematics ψ̇ = ω + Φ̇ cosΘ.
+    pub inertial_yaw: bool,
     pub cl0: f64,
     /// C_L0 tan GLA_0 (the Houska–Diehl drag coefficient).
     pub cd0: f64,
@@ -87,6 +91,8 @@ impl Consts {
             cos_delta: cd,
             v_s: p.ship.speed_m_s,
             yaw_penalty: p.model == Model::Seed,
+            dimensionless_scale: p.kite.coefficient_scale == CoefficientScale::Dimensionless,
+            inertial_yaw: p.kite.yaw_frame == YawFrame::Inertial,
             cl0: p.kite.cl0,
             cd0: p.kite.cl0 * p.kite.gla0_rad.tan(),
             gla0: p.kite.gla0_rad,
@@ -135,7 +141,8 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
     let wa = wr - kite_velocity_local(c.r, st, thd, phd);
     let nwa = wa.length();
     let (cl, cd) = if c.yaw_penalty {
-        coefficients(true, c.cl0, c.gla0, c.k_l, c.k_gla, c.area, nwa, psid)
+        let x = reduced_yaw_rate(c.dimensionless_scale, c.area, nwa, psid);
+        coefficients(c.cl0, c.gla0, c.k_l, c.k_gla, x)
     } else {
         (c.cl0, c.cd0)
     };
@@ -157,9 +164,15 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
     let tension = f.x + c.m_i * c.r * (thd * thd + st * st * phd * phd);
     let drift = wrap_angle(apparent_wind_heading(wa) - psi);
     let psidd = yaw_acceleration(c.yaw_k, nwa, c.c_beta, c.c_beta_dot, c.span, drift, psid);
+    // Heading kinematics: relative to the local triad, which turns at Φ̇ cosΘ about e_r.
+    let yaw_kin = if c.inertial_yaw {
+        psid + phd * ct
+    } else {
+        psid
+    };
     Eval {
         state: *s,
-        deriv: [thd, phd, thdd, phdd, psid, psidd, roll_rate],
+        deriv: [thd, phd, thdd, phdd, yaw_kin, psidd, roll_rate],
         tension,
         apparent_wind: wa,
         cl,

@@ -59,6 +59,31 @@ impl Direction {
     }
 }
 
+/// Reading of the yaw-rate scale s in eq. 5 (see docs/MODEL.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum CoefficientScale {
+    /// s = sqrt(A_b / |w_a|), as printed.
+    #[default]
+    #[serde(rename = "literal")]
+    Literal,
+    /// s = sqrt(A_b) / |w_a|, dimensionless.
+    #[serde(rename = "dimensionless")]
+    Dimensionless,
+}
+
+/// Reading of the yaw angle and rate of eqs. 9–11 (see docs/MODEL.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum YawFrame {
+    /// ψ_b is measured from e_Θ and ψ̈_b = M/I_zz in that frame, as printed.
+    #[default]
+    #[serde(rename = "local")]
+    Local,
+    /// The yaw rate is the body's rate about e_r (governed by eq. 9, used in eq. 5); the
+    /// heading from e_Θ then changes at ψ̇ = ω + Φ̇ cosΘ as the local triad turns.
+    #[serde(rename = "inertial")]
+    Inertial,
+}
+
 /// Kite properties (paper Table 1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -85,6 +110,11 @@ pub struct KiteParams {
     pub c_beta: f64,
     /// Yaw damping coefficient c_β̇ (eq. 11), –. Default 0.014.
     pub c_beta_dot: f64,
+    /// Reading of s in eq. 5: `literal` sqrt(A_b/|w_a|) or `dimensionless` sqrt(A_b)/|w_a|.
+    /// Default `literal`.
+    pub coefficient_scale: CoefficientScale,
+    /// Frame of the yaw rate: `local` (as printed) or `inertial`. Default `local`.
+    pub yaw_frame: YawFrame,
 }
 
 impl Default for KiteParams {
@@ -101,6 +131,8 @@ impl Default for KiteParams {
             k_l_s_per_rad: -0.3718,
             c_beta: 0.26,
             c_beta_dot: 0.014,
+            coefficient_scale: CoefficientScale::Literal,
+            yaw_frame: YawFrame::Local,
         }
     }
 }
@@ -229,6 +261,20 @@ pub struct ControllerParams {
     pub roll_rate_limit_rad_s: f64,
     /// Closed loop on (`true`) or roll held at zero (`false`). Default true.
     pub enabled: bool,
+    /// Unit of ξ fed to the PID (eq. 13): `rad` or `deg` (the paper does not say). Default `rad`.
+    pub error_unit: ErrorUnit,
+}
+
+/// Unit of the PID input ξ.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum ErrorUnit {
+    /// Radians.
+    #[default]
+    #[serde(rename = "rad")]
+    Rad,
+    /// Degrees (gains then act 57.3× harder).
+    #[serde(rename = "deg")]
+    Deg,
 }
 
 impl Default for ControllerParams {
@@ -240,6 +286,7 @@ impl Default for ControllerParams {
             tr_s: 0.4,
             roll_rate_limit_rad_s: 0.4,
             enabled: true,
+            error_unit: ErrorUnit::Rad,
         }
     }
 }

@@ -122,28 +122,26 @@ pub fn transverse_axis(wa: DVec3, (sr, cr): (f64, f64)) -> DVec3 {
     )
 }
 
-/// Lift and drag coefficients (eq. 5). `seed`: C_L = C_L0 + k_l s |ψ̇|, GLA = GLA_0 + k_GLA s |ψ̇|
-/// with s = sqrt(A_b / |w_a|) as printed; C_D = C_L tan(GLA). `yaw_penalty = false` gives the
-/// Houska–Diehl constants. Returns (C_L, C_D).
+/// The yaw-rate term s·|ψ̇_b| of eq. 5. As printed, s = sqrt(A_b / |w_a|) (`dimensionless`
+/// false); the dimensionally clean alternative is s = sqrt(A_b) / |w_a| (`dimensionless` true).
 #[inline]
-#[allow(clippy::too_many_arguments)]
-pub fn coefficients(
-    yaw_penalty: bool,
-    cl0: f64,
-    gla0: f64,
-    k_l: f64,
-    k_gla: f64,
-    area: f64,
-    wa_norm: f64,
-    yaw_rate: f64,
-) -> (f64, f64) {
-    if yaw_penalty {
-        let s = (area / wa_norm.max(1e-9)).sqrt() * yaw_rate.abs();
-        let cl = cl0 + k_l * s;
-        (cl, cl * (gla0 + k_gla * s).tan())
+pub fn reduced_yaw_rate(dimensionless: bool, area: f64, wa_norm: f64, yaw_rate: f64) -> f64 {
+    let w = wa_norm.max(1e-9);
+    let s = if dimensionless {
+        area.sqrt() / w
     } else {
-        (cl0, cl0 * gla0.tan())
-    }
+        (area / w).sqrt()
+    };
+    s * yaw_rate.abs()
+}
+
+/// Lift and drag coefficients (eq. 5) for the yaw-rate term `x` = s·|ψ̇_b|:
+/// C_L = C_L0 + k_l x, GLA = GLA_0 + k_GLA x, C_D = C_L tan(GLA). Returns (C_L, C_D).
+/// With x = 0 these are the Houska–Diehl constants.
+#[inline]
+pub fn coefficients(cl0: f64, gla0: f64, k_l: f64, k_gla: f64, x: f64) -> (f64, f64) {
+    let cl = cl0 + k_l * x;
+    (cl, cl * (gla0 + k_gla * x).tan())
 }
 
 /// Aerodynamic force on the kite (eq. 4): ½ρA|w_a| [C_L (w_a × e_t) + C_D w_a], N, local.
@@ -316,16 +314,17 @@ mod tests {
 
     #[test]
     fn coefficients_vs_yaw_rate() {
-        let (cl, cd) = coefficients(true, 0.9856, 0.2041, -0.3718, 0.0422, 5.0, 20.0, 0.0);
+        let (cl, cd) = coefficients(0.9856, 0.2041, -0.3718, 0.0422, 0.0);
         assert!((cl - 0.9856).abs() < EPS && (cd - 0.9856 * 0.2041f64.tan()).abs() < EPS);
-        // |ψ̇| = 1 rad/s at |w_a| = 20 m/s: s = sqrt(0.25) = 0.5.
-        let (cl, cd) = coefficients(true, 0.9856, 0.2041, -0.3718, 0.0422, 5.0, 20.0, -1.0);
-        assert!((cl - (0.9856 - 0.3718 * 0.5)).abs() < EPS);
-        assert!((cd - cl * (0.2041f64 + 0.0211).tan()).abs() < EPS);
+        // |ψ̇| = 1 rad/s at |w_a| = 20 m/s, A = 5 m²: s = sqrt(5/20) = 0.5 as printed.
+        let x = reduced_yaw_rate(false, 5.0, 20.0, -1.0);
+        assert!((x - 0.5).abs() < EPS);
+        let (cl, cd) = coefficients(0.9856, 0.2041, -0.3718, 0.0422, x);
         assert!((cl - 0.7997).abs() < 1e-12);
-        // Houska–Diehl: no penalty.
-        let (cl, _) = coefficients(false, 0.9856, 0.2041, -0.3718, 0.0422, 5.0, 20.0, 3.0);
-        assert_eq!(cl, 0.9856);
+        assert!((cd - 0.7997 * 0.2252f64.tan()).abs() < 1e-12);
+        // The dimensionless reading: s = sqrt(5)/20 = 0.1118.
+        let x = reduced_yaw_rate(true, 5.0, 20.0, 1.0);
+        assert!((x - 5f64.sqrt() / 20.0).abs() < EPS);
     }
 
     #[test]
