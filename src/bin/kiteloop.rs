@@ -63,8 +63,9 @@ mod cli {
         },
         /// Reproduce a study of the paper.
         Study {
-            /// Which study: `paper` (Table 4: 4 cases × 2 models).
-            #[arg(value_parser = ["paper"])]
+            /// Which study: `paper` (Table 4: 4 cases × 2 models) or `readings` (the four
+            /// seed-model means under each alternative reading of the paper, docs/MODEL.md).
+            #[arg(value_parser = ["paper", "readings"])]
             name: String,
             /// Output format.
             #[arg(long, value_enum, default_value = "text")]
@@ -179,7 +180,7 @@ mod cli {
                 run(p, format, csv, phase_csv)
             }
             Cmd::Study {
-                name: _,
+                name,
                 format,
                 out,
                 set,
@@ -191,7 +192,11 @@ mod cli {
                 if let Err(e) = keys::validate(&base) {
                     return invalid(e);
                 }
-                study_paper(&base, format, out)
+                if name == "readings" {
+                    study_readings(&base, format)
+                } else {
+                    study_paper(&base, format, out)
+                }
             }
         }
     }
@@ -285,6 +290,30 @@ mod cli {
             ExitCode::from(3)
         } else {
             ExitCode::SUCCESS
+        }
+    }
+
+    fn study_readings(base: &Params, format: Format) -> ExitCode {
+        let progress = std::sync::Mutex::new(Progress::new("readings (24 runs)"));
+        let rows = study::run_readings(base, 2, |f| {
+            if let Ok(mut p) = progress.lock() {
+                p.set(f)
+            }
+        });
+        if let Ok(p) = progress.into_inner() {
+            p.finish();
+        }
+        match rows {
+            Err(e) => invalid(e),
+            Ok(rows) => {
+                match format {
+                    Format::Json => {
+                        println!("{}", serde_json::to_string_pretty(&rows).expect("json"))
+                    }
+                    Format::Text => print!("{}", study::readings_markdown(&rows)),
+                }
+                ExitCode::SUCCESS
+            }
         }
     }
 

@@ -31,8 +31,6 @@ pub struct ControlOutput {
     pub roll_rate: f64,
     /// Number of target points validated this step (each one passed in flight direction).
     pub advanced: usize,
-    /// True when the phase origin was passed this step.
-    pub passed_origin: bool,
 }
 
 impl ControllerState {
@@ -54,18 +52,15 @@ impl ControllerState {
     ) -> ControlOutput {
         let rv = v.length() * cp.tr_s;
         let mut advanced = 0;
-        let mut passed_origin = false;
         while advanced < path.len() && path.points[self.target].distance_squared(p) < rv * rv {
             self.target = path.next(self.target);
             advanced += 1;
-            passed_origin |= self.target == path.phase_origin;
         }
         if !cp.enabled {
             self.roll_rate = 0.0;
             return ControlOutput {
                 roll_rate: 0.0,
                 advanced,
-                passed_origin,
             };
         }
         let d = path.points[self.target] - p;
@@ -86,7 +81,6 @@ impl ControllerState {
         ControlOutput {
             roll_rate: self.roll_rate,
             advanced,
-            passed_origin,
         }
     }
 }
@@ -139,7 +133,6 @@ mod tests {
             0.001,
         );
         assert!(out.advanced > 20 && out.advanced < 40, "{}", out.advanced);
-        assert!(out.passed_origin);
         assert!(path.points[c.target].distance(p) >= 10.0);
     }
 }

@@ -31,8 +31,9 @@ pub struct TargetPath {
     pub angles: Vec<(f64, f64)>,
     /// +1 (down-loop) or −1 (up-loop).
     pub step: i64,
-    /// Index at which a new period starts (phase 0): the centre crossing where the kite heads
-    /// towards the offset side (towards +Φ for a centred figure).
+    /// Index of phase 0: the centre crossing where the kite heads towards the offset side
+    /// (towards +Φ for a centred figure). A period starts when the path point nearest the
+    /// kite passes it.
     pub phase_origin: usize,
 }
 

@@ -106,6 +106,10 @@ pub struct Simulation {
     /// Index of the target point nearest the kite, followed along the path.
     nearest: usize,
     nearest_distance: f64,
+    /// Points the nearest index has moved in the flight direction since the start.
+    progress: i64,
+    /// Progress at which the next period starts (multiples of NB: the phase origin).
+    next_boundary: i64,
     last: StepOutput,
 }
 
@@ -148,6 +152,8 @@ impl Simulation {
             crashed: None,
             nearest,
             nearest_distance: 0.0,
+            progress: 0,
+            next_boundary: 0,
             last: StepOutput::default(),
         };
         let (th, ph) = (sim.state[ix::THETA], sim.state[ix::PHI]);
@@ -179,11 +185,13 @@ impl Simulation {
             triad[2],
             dt,
         );
-        if out.passed_origin {
+        self.follow_nearest(p);
+        if self.progress >= self.next_boundary {
+            // The kite passed the phase origin (its nearest path point did): a new period.
+            self.next_boundary += self.path.len() as i64;
             let record = self.time >= self.discard_until;
             self.averager.boundary(self.time, record);
         }
-        self.follow_nearest(p);
         let e = rk4_step(&self.consts, &mut self.state, out.roll_rate, dt);
         self.last = self.output_of(&e, &triad, p, v);
         self.averager.push(e.tension);
@@ -268,7 +276,8 @@ impl Simulation {
     }
 
     /// Move `nearest` along the path (either way) while a neighbour is closer to `p`:
-    /// the tracking error is the distance to the nearest target point, O(1) per step.
+    /// the tracking error is the distance to the nearest target point, O(1) per step, and
+    /// `progress` counts the moves in the flight direction (periods start at each NB).
     #[inline]
     fn follow_nearest(&mut self, p: DVec3) {
         let pts = &self.path.points;
@@ -279,8 +288,10 @@ impl Simulation {
             let (da, db) = (pts[a].distance_squared(p), pts[b].distance_squared(p));
             if da < d && da <= db {
                 (self.nearest, d) = (a, da);
+                self.progress += self.path.step;
             } else if db < d {
                 (self.nearest, d) = (b, db);
+                self.progress -= self.path.step;
             } else {
                 break;
             }

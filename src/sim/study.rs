@@ -105,9 +105,26 @@ pub fn run_paper(
     progress: impl Fn(f64) + Sync,
 ) -> Result<StudyResult, ParamErrors> {
     let cases = paper_cases(base);
-    let sims: Vec<Simulation> = cases
+    let params: Vec<Params> = cases.iter().map(|(_, p)| p.clone()).collect();
+    let reports = run_many(&params, threads, progress)?;
+    let cases = cases
+        .into_iter()
+        .zip(reports)
+        .map(|((case, _), run)| CaseResult { case, run })
+        .collect();
+    Ok(assemble(cases))
+}
+
+/// Run independent simulations to their end on `threads` threads (1: in this thread),
+/// reporting overall progress in [0, 1]. Reports come back in input order.
+pub fn run_many(
+    params: &[Params],
+    threads: usize,
+    progress: impl Fn(f64) + Sync,
+) -> Result<Vec<RunReport>, ParamErrors> {
+    let sims: Vec<Simulation> = params
         .iter()
-        .map(|(_, p)| Simulation::new(p.clone()))
+        .map(|p| Simulation::new(p.clone()))
         .collect::<Result<_, _>>()?;
     let n = sims.len();
     let done: Vec<AtomicU64> = (0..n).map(|_| AtomicU64::new(0)).collect();
@@ -139,20 +156,126 @@ pub fn run_paper(
         work();
     } else {
         std::thread::scope(|s| {
-            for _ in 0..threads {
+            for _ in 0..threads.min(n) {
                 s.spawn(work);
             }
         });
     }
-    let cases = cases
+    Ok(results
         .into_iter()
-        .zip(results)
-        .map(|((case, _), r)| CaseResult {
-            case,
-            run: r.into_inner().expect("result").expect("every run finished"),
-        })
-        .collect();
-    Ok(assemble(cases))
+        .map(|r| r.into_inner().expect("result").expect("every run finished"))
+        .collect())
+}
+
+/// Readings of the paper's ambiguous points compared in docs/MODEL.md: (key, value, what it
+/// means). The first row is the reading kiteloop uses.
+pub const READINGS: &[(&str, &str, &str)] = &[
+    ("", "", "kiteloop's reading (as printed, see docs/MODEL.md)"),
+    (
+        "kite.coefficient_scale",
+        "dimensionless",
+        "eq. 5 with s = sqrt(A_b)/|w_a|",
+    ),
+    (
+        "kite.yaw_frame",
+        "inertial",
+        "yaw rate of eqs. 5, 9–11 taken inertially (ψ̇ = ω + Φ̇ cosΘ)",
+    ),
+    ("controller.error_unit", "deg", "PID input ξ in degrees"),
+    (
+        "cable.radial_drag",
+        "false",
+        "line drag without its radial part (ACADO)",
+    ),
+    (
+        "sim.dt_s",
+        "0.0005",
+        "half the time step (convergence check)",
+    ),
+];
+
+/// Mean traction of the four seed-model cases under one reading.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReadingRow {
+    pub key: String,
+    pub value: String,
+    pub meaning: String,
+    /// Means in N: centred down, centred up, off-centre down, off-centre up.
+    pub means_n: [f64; 4],
+    /// Deviation of each mean from the first row's, %.
+    pub change_pct: [f64; 4],
+    /// Deviation of each mean from the paper's Table 4, %.
+    pub vs_paper_pct: [f64; 4],
+    pub crashed: bool,
+}
+
+/// Run the four seed-model cases under each of [`READINGS`].
+pub fn run_readings(
+    base: &Params,
+    threads: usize,
+    progress: impl Fn(f64) + Sync,
+) -> Result<Vec<ReadingRow>, ParamErrors> {
+    let mut params = Vec::new();
+    for (key, value, _) in READINGS {
+        let mut b = base.clone();
+        if !key.is_empty() {
+            super::keys::set_text(&mut b, key, value)?;
+        }
+        for (_, p) in paper_cases(&b)
+            .into_iter()
+            .filter(|(_, p)| p.model == Model::Seed)
+        {
+            params.push(p);
+        }
+    }
+    let reports = run_many(&params, threads, progress)?;
+    let published: Vec<f64> = published().iter().map(|r| r.mean_kn * 1e3).collect();
+    let mut rows: Vec<ReadingRow> = Vec::new();
+    for (i, (key, value, meaning)) in READINGS.iter().enumerate() {
+        let r = &reports[4 * i..4 * i + 4];
+        let means = [0, 1, 2, 3].map(|k| r[k].mean_traction_n);
+        let first = rows.first().map_or(means, |f| f.means_n);
+        rows.push(ReadingRow {
+            key: key.to_string(),
+            value: value.to_string(),
+            meaning: meaning.to_string(),
+            means_n: means,
+            change_pct: [0, 1, 2, 3].map(|k| pct(means[k], first[k])),
+            vs_paper_pct: [0, 1, 2, 3].map(|k| pct(means[k], published[k])),
+            crashed: r.iter().any(|x| x.crashed.is_some()),
+        });
+    }
+    Ok(rows)
+}
+
+/// The readings table as Markdown.
+pub fn readings_markdown(rows: &[ReadingRow]) -> String {
+    let mut t = String::from(
+        "| reading | centred down | centred up | off-centre down | off-centre up |\n|---|---|---|---|---|\n",
+    );
+    let p = published();
+    t += &format!(
+        "| paper (Table 4) | {:.3} kN | {:.3} kN | {:.3} kN | {:.3} kN |\n",
+        p[0].mean_kn, p[1].mean_kn, p[2].mean_kn, p[3].mean_kn
+    );
+    for r in rows {
+        let name = if r.key.is_empty() {
+            r.meaning.clone()
+        } else {
+            format!("`{}={}`: {}", r.key, r.value, r.meaning)
+        };
+        t += &format!("| {name}{} |", if r.crashed { " (CRASHED)" } else { "" });
+        for k in 0..4 {
+            t += &format!(
+                " {:.3} kN ({:+.2} %; paper {:+.1} %) |",
+                r.means_n[k] / 1e3,
+                r.change_pct[k],
+                r.vs_paper_pct[k]
+            );
+        }
+        t += "\n";
+    }
+    t
 }
 
 fn pct(sim: f64, reference: f64) -> f64 {
