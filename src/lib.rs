@@ -1,1 +1,4 @@
 pub mod sim;
+
+#[cfg(feature = "gui")]
+pub mod app;

@@ -1,0 +1,388 @@
+//! The control panel: the main sliders (each with unit, range and a tooltip citing the paper
+//! from the core's key specs), presets of the paper's four cases, view options, and an
+//! "Advanced" section generated from [`crate::sim::keys::specs`]; plus the time controls.
+//! Every change is queued as an [`Action`] and applied by the app (which restarts the run).
+
+use super::plots::SecondPlot;
+use super::state::Speed;
+use super::{Action, KiteApp};
+use crate::sim::keys::{self, Kind, ParamSpec};
+use crate::sim::{Direction, Model, Params};
+use egui::{RichText, Ui};
+use serde_json::Value;
+
+/// A main slider: key, label, and the slider's range (inside the key's allowed range).
+struct MainSlider {
+    key: &'static str,
+    label: &'static str,
+    lo: f64,
+    hi: f64,
+}
+
+const fn s(key: &'static str, label: &'static str, lo: f64, hi: f64) -> MainSlider {
+    MainSlider { key, label, lo, hi }
+}
+
+const PATH_SLIDERS: &[MainSlider] = &[
+    s("path.offset_azimuth_deg", "offset: azimuth Φ", -60.0, 60.0),
+    s(
+        "path.centre_colatitude_deg",
+        "offset: colatitude Θc",
+        40.0,
+        85.0,
+    ),
+    s("path.width_deg", "figure width R1", 10.0, 100.0),
+    s("path.height_deg", "figure height R2", 4.0, 40.0),
+];
+const CONTROLLER_SLIDERS: &[MainSlider] = &[
+    s("controller.kp", "Kp (proportional gain)", 0.0, 15.0),
+    s("controller.ki", "Ki (integral gain)", 0.0, 2.0),
+    s("controller.kd", "Kd (derivative gain)", 0.0, 5.0),
+    s("controller.tr_s", "TR (validation time)", 0.05, 2.0),
+    s(
+        "controller.roll_rate_limit_rad_s",
+        "roll-rate limit",
+        0.05,
+        2.0,
+    ),
+];
+const WIND_SLIDERS: &[MainSlider] = &[
+    s("wind.speed_ref_m_s", "reference wind speed w0", 0.0, 25.0),
+    s("wind.angle_deg", "wind angle δ", -180.0, 180.0),
+    s("ship.speed_m_s", "ship speed vs", -10.0, 15.0),
+];
+
+fn is_main(key: &str) -> bool {
+    key == "model"
+        || key == "path.direction"
+        || PATH_SLIDERS
+            .iter()
+            .chain(CONTROLLER_SLIDERS)
+            .chain(WIND_SLIDERS)
+            .any(|m| m.key == key)
+}
+
+/// Text from the core made drawable with egui's bundled fonts: a combining dot (time
+/// derivative, as in `ψ̇`) becomes a `-dot` suffix.
+pub fn displayable(s: &str) -> String {
+    s.replace('\u{307}', "-dot")
+}
+
+/// The tooltip of a key: the core's description (citing the paper), unit, range, default.
+pub fn tooltip(spec: &ParamSpec) -> String {
+    let d = keys::get_text(&Params::default(), spec.key).unwrap_or_default();
+    let unit = if spec.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", spec.unit)
+    };
+    format!(
+        "{}\n\nkey: {}\nallowed: {}{unit}\ndefault: {d}{unit}",
+        displayable(spec.doc),
+        spec.key,
+        spec.kind.describe()
+    )
+}
+
+fn pointer(key: &str) -> String {
+    format!("/{}", key.replace('.', "/"))
+}
+
+fn value_f64(tree: &Value, key: &str) -> f64 {
+    tree.pointer(&pointer(key))
+        .and_then(Value::as_f64)
+        .unwrap_or(0.0)
+}
+
+impl KiteApp {
+    /// The time controls: play/pause, step, speed, restart, Reset All.
+    pub(crate) fn time_controls(&mut self, ui: &mut Ui) {
+        let crashed = self.run.crashed().is_some();
+        let (label, tip) = if self.running {
+            ("Pause", "Pause the simulation (Space)")
+        } else {
+            ("Play", "Run the simulation (Space)")
+        };
+        if ui
+            .add_enabled(!crashed, egui::Button::new(label))
+            .on_hover_text(tip)
+            .on_disabled_hover_text("The kite crashed: restart the run first")
+            .clicked()
+        {
+            self.actions.push(Action::TogglePause);
+        }
+        if ui
+            .add_enabled(!self.running && !crashed, egui::Button::new("Step"))
+            .on_hover_text("Advance 0.1 s of simulated time (100 steps) while paused")
+            .clicked()
+        {
+            self.actions.push(Action::Step);
+        }
+        ui.label("speed");
+        for sp in Speed::ALL {
+            let tip = match sp.factor() {
+                Some(f) => format!("{f:.0}× real time"),
+                None => "as fast as possible: about 10 ms of computing per frame".to_string(),
+            };
+            if ui
+                .selectable_label(self.speed == sp, sp.label())
+                .on_hover_text(tip)
+                .clicked()
+            {
+                self.actions.push(Action::Speed(sp));
+            }
+        }
+        if ui
+            .button("Restart run")
+            .on_hover_text("Start the flight again with the same parameters")
+            .clicked()
+        {
+            self.actions.push(Action::Restart);
+        }
+        if ui
+            .button("Reset All")
+            .on_hover_text("Every parameter, the view and the speed back to their defaults")
+            .clicked()
+        {
+            self.actions.push(Action::ResetAll);
+        }
+    }
+
+    /// The control panel contents.
+    pub(crate) fn controls(&mut self, ui: &mut Ui) {
+        let tree = serde_json::to_value(&self.params).expect("params serialise");
+        let p = self.params.clone();
+
+        ui.heading("Flight");
+        ui.label("loop direction")
+            .on_hover_text(tooltip(keys::spec("path.direction").expect("key")));
+        ui.horizontal(|ui| {
+            for (d, label) in [(Direction::Down, "Down-loops"), (Direction::Up, "Up-loops")] {
+                if ui
+                    .selectable_label(p.path.direction == d, label)
+                    .on_hover_text(tooltip(keys::spec("path.direction").expect("key")))
+                    .clicked()
+                    && p.path.direction != d
+                {
+                    self.set("path.direction", Value::from(d.as_str()));
+                }
+            }
+        });
+        ui.label("aerodynamic model")
+            .on_hover_text(tooltip(keys::spec("model").expect("key")));
+        ui.horizontal(|ui| {
+            for (m, label) in [
+                (Model::Seed, "seed model (paper)"),
+                (Model::HouskaDiehl, "Houska–Diehl model"),
+            ] {
+                if ui
+                    .selectable_label(p.model == m, label)
+                    .on_hover_text(tooltip(keys::spec("model").expect("key")))
+                    .clicked()
+                    && p.model != m
+                {
+                    self.set("model", Value::from(m.as_str()));
+                }
+            }
+        });
+
+        ui.add_space(4.0);
+        ui.label(RichText::new("Presets: the paper's four cases").strong());
+        egui::Grid::new("presets").num_columns(2).show(ui, |ui| {
+            for off in [false, true] {
+                for d in [Direction::Down, Direction::Up] {
+                    let name = format!(
+                        "{} · {}",
+                        if off { "off-centre" } else { "centred" },
+                        d.as_str()
+                    );
+                    if ui
+                        .button(&name)
+                        .on_hover_text("Table 4 case: all parameters at the paper's values, this figure position and loop direction (keeps the model)")
+                        .clicked()
+                    {
+                        let q = Params::paper_case(off, d, p.model);
+                        self.actions.push(Action::Replace(Box::new(q), format!("preset {name}")));
+                    }
+                }
+                ui.end_row();
+            }
+        });
+
+        ui.add_space(4.0);
+        egui::CollapsingHeader::new("Figure-eight path (eq. 15)")
+            .default_open(true)
+            .show(ui, |ui| self.sliders(ui, &tree, PATH_SLIDERS));
+        egui::CollapsingHeader::new("Controller (eqs. 12–14, Table 2)")
+            .default_open(true)
+            .show(ui, |ui| self.sliders(ui, &tree, CONTROLLER_SLIDERS));
+        egui::CollapsingHeader::new("Wind and ship (eqs. 7–8)")
+            .default_open(true)
+            .show(ui, |ui| self.sliders(ui, &tree, WIND_SLIDERS));
+
+        ui.add_space(4.0);
+        egui::CollapsingHeader::new("View")
+            .default_open(false)
+            .show(ui, |ui| self.view_options(ui));
+
+        egui::CollapsingHeader::new("Advanced: every parameter")
+            .id_salt("advanced")
+            .default_open(false)
+            .show(ui, |ui| self.advanced(ui, &tree));
+    }
+
+    fn view_options(&mut self, ui: &mut Ui) {
+        ui.checkbox(&mut self.show_forces, "force arrows on the kite");
+        ui.checkbox(&mut self.show_trail, "trail coloured by traction");
+        ui.horizontal_wrapped(|ui| {
+            ui.label("second plot:");
+            for sp in [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll] {
+                ui.selectable_value(&mut self.second_plot, sp, sp.label());
+            }
+        });
+        if ui.button("Reset view").clicked() {
+            self.actions.push(Action::ResetView);
+        }
+    }
+
+    fn sliders(&mut self, ui: &mut Ui, tree: &Value, list: &[MainSlider]) {
+        for m in list {
+            let Some(spec) = keys::spec(m.key) else {
+                continue;
+            };
+            let mut v = value_f64(tree, m.key);
+            let before = v;
+            let mut slider = egui::Slider::new(&mut v, m.lo..=m.hi).text(m.label);
+            if !spec.unit.is_empty() {
+                slider = slider.suffix(format!(" {}", spec.unit));
+            }
+            let r = ui.add(slider).on_hover_text(tooltip(spec));
+            if r.changed() && v != before {
+                self.set(m.key, Value::from(v));
+            }
+        }
+    }
+
+    fn advanced(&mut self, ui: &mut Ui, tree: &Value) {
+        ui.label(
+            RichText::new(
+                "The core's dotted keys, as in the permalink, JSON configs and the CLI's --set.",
+            )
+            .small(),
+        );
+        let defaults = serde_json::to_value(Params::default()).expect("serialise");
+        egui::Grid::new("advanced_grid")
+            .num_columns(3)
+            .striped(true)
+            .show(ui, |ui| {
+                for spec in keys::specs().iter().filter(|s| !is_main(s.key)) {
+                    let ptr = pointer(spec.key);
+                    let cur = tree.pointer(&ptr).cloned().unwrap_or(Value::Null);
+                    let def = defaults.pointer(&ptr).cloned().unwrap_or(Value::Null);
+                    let label = if spec.unit.is_empty() {
+                        spec.key.to_string()
+                    } else {
+                        format!("{} ({})", spec.key, spec.unit)
+                    };
+                    ui.label(RichText::new(label).monospace().small())
+                        .on_hover_text(tooltip(spec));
+                    let new = match spec.kind {
+                        Kind::Real { lo, hi, .. } => {
+                            let mut v = cur.as_f64().unwrap_or(0.0);
+                            let speed = (v.abs() * 0.005).max((hi - lo).min(1e3) * 1e-4);
+                            let r = ui
+                                .add(
+                                    egui::DragValue::new(&mut v)
+                                        .range(lo..=hi)
+                                        .speed(speed)
+                                        .max_decimals(6),
+                                )
+                                .on_hover_text(tooltip(spec));
+                            (r.changed() && Some(v) != cur.as_f64()).then(|| Value::from(v))
+                        }
+                        Kind::Int { lo, hi } => {
+                            let mut v = cur.as_u64().unwrap_or(0) as u32;
+                            let r = ui
+                                .add(egui::DragValue::new(&mut v).range(lo..=hi))
+                                .on_hover_text(tooltip(spec));
+                            (r.changed() && Some(v as u64) != cur.as_u64()).then(|| Value::from(v))
+                        }
+                        Kind::Bool => {
+                            let mut b = cur.as_bool().unwrap_or(false);
+                            let r = ui.checkbox(&mut b, "").on_hover_text(tooltip(spec));
+                            r.changed().then(|| Value::from(b))
+                        }
+                        Kind::Choice(options) => {
+                            let mut out = None;
+                            ui.horizontal(|ui| {
+                                for o in options {
+                                    if ui.selectable_label(cur.as_str() == Some(o), *o).clicked()
+                                        && cur.as_str() != Some(o)
+                                    {
+                                        out = Some(Value::from(*o));
+                                    }
+                                }
+                            });
+                            out
+                        }
+                    };
+                    if cur != def {
+                        if ui
+                            .small_button("default")
+                            .on_hover_text(format!("Back to {def}"))
+                            .clicked()
+                        {
+                            self.set(spec.key, def.clone());
+                        }
+                    } else {
+                        ui.label("");
+                    }
+                    ui.end_row();
+                    if let Some(v) = new {
+                        self.set(spec.key, v);
+                    }
+                }
+            });
+    }
+
+    fn set(&mut self, key: &'static str, value: Value) {
+        self.actions.push(Action::Set(key, value));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slider_ranges_lie_inside_the_key_ranges() {
+        for m in PATH_SLIDERS
+            .iter()
+            .chain(CONTROLLER_SLIDERS)
+            .chain(WIND_SLIDERS)
+        {
+            let spec = keys::spec(m.key).unwrap_or_else(|| panic!("{} is a key", m.key));
+            for v in [m.lo, m.hi, Params::default_value(m.key)] {
+                keys::check_value(m.key, &Value::from(v)).unwrap_or_else(|e| panic!("{e}"));
+            }
+            assert!(matches!(spec.kind, Kind::Real { .. }));
+            let d = Params::default_value(m.key);
+            assert!(
+                d >= m.lo && d <= m.hi,
+                "{}: default {d} outside the slider",
+                m.key
+            );
+        }
+    }
+
+    trait DefaultValue {
+        fn default_value(key: &str) -> f64;
+    }
+    impl DefaultValue for Params {
+        fn default_value(key: &str) -> f64 {
+            keys::get(&Params::default(), key)
+                .and_then(|v| v.as_f64())
+                .unwrap()
+        }
+    }
+}

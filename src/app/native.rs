@@ -1,0 +1,36 @@
+//! Native stand-ins for the browser integration (`web.rs`): no status element or URL; the
+//! hash can be passed as the first command-line argument; exports are written to the
+//! current directory.
+
+/// Nothing to publish natively (the app keeps its latest status for tests).
+pub fn publish_status(_text: &str, _json: &str) {}
+
+/// The permalink hash: the first command-line argument, e.g.
+/// `kiteloop-web '#path.direction=up'`.
+pub fn read_hash() -> String {
+    std::env::args().nth(1).unwrap_or_default()
+}
+
+/// No URL to update natively.
+pub fn write_hash(_hash: &str) {}
+
+/// The shareable link for a hash.
+pub fn link_for(hash: &str) -> String {
+    format!("#{hash}")
+}
+
+/// Copy text to the clipboard (through egui). Returns a message for the user.
+pub fn copy_text(ctx: &egui::Context, text: &str) -> String {
+    ctx.copy_text(text.to_string());
+    "Link copied to the clipboard.".into()
+}
+
+/// Write a file into the current directory.
+pub fn save_file(name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String> {
+    std::fs::write(name, bytes)
+        .map(|_| format!("Saved {name} in the current directory."))
+        .map_err(|e| format!("Could not save {name}: {e}"))
+}
+
+/// Native panics print to stderr as usual.
+pub fn install_panic_hook() {}

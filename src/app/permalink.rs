@@ -1,0 +1,273 @@
+//! The permalink: every non-default parameter under the core's dotted keys in the URL hash,
+//! `#path.direction=up&wind.speed_ref_m_s=9`.
+//!
+//! Parsing never fails: unknown keys, unparsable or out-of-range values and cross-field
+//! violations keep the default for that key and produce a warning naming the key. Pure
+//! functions, usable natively and unit-tested.
+
+use crate::sim::keys;
+use crate::sim::Params;
+
+/// Longest hash we read or write, characters. Longer input is cut at the last complete
+/// `key=value` pair within the limit (with a warning).
+pub const MAX_HASH_LEN: usize = 2000;
+
+/// Parse a URL hash (with or without the leading `#`) into parameters and warnings.
+pub fn parse_permalink(hash: &str) -> (Params, Vec<String>) {
+    let mut warnings = Vec::new();
+    let mut text = hash.trim();
+    text = text.strip_prefix('#').unwrap_or(text);
+    if text.chars().count() > MAX_HASH_LEN {
+        let cut: String = text.chars().take(MAX_HASH_LEN).collect();
+        // Keep only complete pairs: drop the part after the last '&' inside the limit.
+        let kept = match cut.rfind('&') {
+            Some(i) => cut[..i].to_string(),
+            None => String::new(),
+        };
+        warnings.push(format!(
+            "permalink: longer than {MAX_HASH_LEN} characters ({} given); the rest was ignored",
+            text.chars().count()
+        ));
+        return finish(&kept, warnings);
+    }
+    finish(text, warnings)
+}
+
+fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
+    let mut p = Params::default();
+    let mut seen: Vec<String> = Vec::new();
+    for pair in text.split('&').map(str::trim).filter(|s| !s.is_empty()) {
+        let (k, v) = match pair.split_once('=') {
+            Some((k, v)) => (percent_decode(k), percent_decode(v)),
+            None => {
+                let k = percent_decode(pair);
+                warnings.push(format!("{k}: no value given (expected {k}=VALUE); ignored"));
+                continue;
+            }
+        };
+        let k = k.trim().to_string();
+        if seen.contains(&k) {
+            warnings.push(format!("{k}: given more than once; the last value is used"));
+        } else {
+            seen.push(k.clone());
+        }
+        if let Err(e) = keys::set_text(&mut p, &k, &v) {
+            warnings.push(format!("{e}; the default is used"));
+        }
+    }
+    // Cross-field rules: reset each offending key to its default until the set is valid.
+    let defaults = Params::default();
+    for _ in 0..keys::specs().len() {
+        let Err(errs) = keys::validate(&p) else { break };
+        let mut fixed_any = false;
+        for e in errs.0 {
+            warnings.push(format!("{e}; the default is used"));
+            if let Some(d) = keys::get_text(&defaults, &e.key) {
+                fixed_any |= keys::set_text(&mut p, &e.key, &d).is_ok();
+            }
+        }
+        if !fixed_any {
+            // Should not happen (defaults are valid); give up on the link entirely.
+            p = Params::default();
+            break;
+        }
+    }
+    (p, warnings)
+}
+
+/// The hash (without `#`) holding every non-default parameter, in spec order.
+pub fn to_permalink(p: &Params) -> String {
+    let mut s = String::new();
+    for (k, v) in keys::non_default(p) {
+        if !s.is_empty() {
+            s.push('&');
+        }
+        s.push_str(k);
+        s.push('=');
+        s.push_str(&percent_encode(&v));
+    }
+    s
+}
+
+/// Percent-encode everything but unreserved characters (RFC 3986) — values are numbers,
+/// words and booleans, so this rarely does anything.
+pub fn percent_encode(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for b in s.bytes() {
+        if b.is_ascii_alphanumeric() || matches!(b, b'-' | b'.' | b'_' | b'~') {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+/// Decode `%XX` escapes and `+` (as a space); invalid escapes are kept as written.
+pub fn percent_decode(s: &str) -> String {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'%' if i + 2 < b.len() => {
+                let hex = std::str::from_utf8(&b[i + 1..i + 3]).ok();
+                match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                    Some(v) => {
+                        out.push(v);
+                        i += 3;
+                    }
+                    None => {
+                        out.push(b'%');
+                        i += 1;
+                    }
+                }
+            }
+            b'+' => {
+                out.push(b' ');
+                i += 1;
+            }
+            c => {
+                out.push(c);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Direction;
+
+    #[test]
+    fn round_trip() {
+        let mut p = Params::default();
+        keys::set_text(&mut p, "path.direction", "up").unwrap();
+        keys::set_text(&mut p, "wind.speed_ref_m_s", "9").unwrap();
+        let h = to_permalink(&p);
+        assert_eq!(h, "path.direction=up&wind.speed_ref_m_s=9.0");
+        let (q, w) = parse_permalink(&format!("#{h}"));
+        assert!(w.is_empty(), "{w:?}");
+        assert_eq!(q, p);
+        assert_eq!(to_permalink(&Params::default()), "");
+    }
+
+    #[test]
+    fn example_from_the_issue() {
+        let (p, w) = parse_permalink("#path.direction=up&wind.speed_ref_m_s=9");
+        assert!(w.is_empty(), "{w:?}");
+        assert_eq!(p.path.direction, Direction::Up);
+        assert_eq!(p.wind.speed_ref_m_s, 9.0);
+    }
+
+    #[test]
+    fn empty_and_hash_only() {
+        for h in ["", "#", "#&&", "  "] {
+            let (p, w) = parse_permalink(h);
+            assert_eq!(p, Params::default());
+            assert!(w.is_empty(), "{h:?}: {w:?}");
+        }
+    }
+
+    #[test]
+    fn unknown_key_warns_with_suggestion() {
+        let (p, w) = parse_permalink("bogus.key=1&path.directon=up");
+        assert_eq!(p, Params::default());
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert!(w[0].contains("bogus.key"), "{w:?}");
+        assert!(
+            w[1].contains("path.directon") && w[1].contains("path.direction"),
+            "{w:?}"
+        );
+    }
+
+    #[test]
+    fn garbage_value_keeps_default() {
+        let (p, w) = parse_permalink("path.width_deg=banana&path.direction=up");
+        assert_eq!(p.path.width_deg, Params::default().path.width_deg);
+        assert_eq!(p.path.direction, Direction::Up, "good keys still apply");
+        assert_eq!(w.len(), 1);
+        assert!(
+            w[0].contains("path.width_deg") && w[0].contains("banana"),
+            "{w:?}"
+        );
+    }
+
+    #[test]
+    fn out_of_range_value_keeps_default() {
+        let (p, w) = parse_permalink("wind.speed_ref_m_s=9999");
+        assert_eq!(p.wind.speed_ref_m_s, 7.0);
+        assert_eq!(w.len(), 1);
+        assert!(
+            w[0].contains("wind.speed_ref_m_s") && w[0].contains("out of range"),
+            "{w:?}"
+        );
+        let (_, w) = parse_permalink("wind.speed_ref_m_s=NaN&kite.mass_kg=inf&path.points=-3");
+        assert_eq!(w.len(), 3, "{w:?}");
+    }
+
+    #[test]
+    fn cross_field_violation_resets_the_key() {
+        // In range on its own, but the figure would reach below the horizon.
+        let (p, w) = parse_permalink("path.height_deg=59");
+        assert_eq!(p.path.height_deg, Params::default().path.height_deg);
+        assert!(w.iter().any(|x| x.contains("path.height_deg")), "{w:?}");
+        keys::validate(&p).unwrap();
+    }
+
+    #[test]
+    fn missing_value_and_duplicates() {
+        let (p, w) = parse_permalink("path.direction&wind.speed_ref_m_s=8&wind.speed_ref_m_s=9");
+        assert_eq!(p.wind.speed_ref_m_s, 9.0);
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert!(w[0].contains("path.direction"));
+        assert!(w[1].contains("more than once"));
+    }
+
+    #[test]
+    fn too_long_is_cut_at_a_pair_boundary() {
+        let mut h = String::from("path.direction=up");
+        while h.len() < 3 * MAX_HASH_LEN {
+            h.push_str("&wind.speed_ref_m_s=9");
+        }
+        let (p, w) = parse_permalink(&h);
+        assert_eq!(p.path.direction, Direction::Up);
+        assert_eq!(p.wind.speed_ref_m_s, 9.0);
+        assert!(w[0].contains("longer than 2000"), "{w:?}");
+        // A single giant value: nothing kept, one warning, defaults.
+        let (p, w) = parse_permalink(&format!("model={}", "x".repeat(5000)));
+        assert_eq!(p, Params::default());
+        assert_eq!(w.len(), 1, "{w:?}");
+    }
+
+    #[test]
+    fn percent_coding() {
+        assert_eq!(percent_decode("a%20b+c%2"), "a b c%2");
+        assert_eq!(percent_decode("%zz%41"), "%zzA");
+        assert_eq!(percent_encode("houska-diehl"), "houska-diehl");
+        assert_eq!(percent_encode("a b&"), "a%20b%26");
+        let (p, w) = parse_permalink("model=houska%2Ddiehl");
+        assert!(w.is_empty(), "{w:?}");
+        assert_eq!(p.model, crate::sim::Model::HouskaDiehl);
+    }
+
+    #[test]
+    fn never_panics_on_odd_input() {
+        for h in [
+            "=",
+            "==",
+            "&=&",
+            "%",
+            "%%%",
+            "é=ü",
+            "model=%FF%FE",
+            "\u{0}=\u{0}",
+            "a=b=c",
+        ] {
+            let (p, _) = parse_permalink(h);
+            keys::validate(&p).unwrap();
+        }
+    }
+}

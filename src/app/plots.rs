@@ -1,0 +1,136 @@
+//! Plots (egui_plot): the rolling traction window with its running mean, an optional second
+//! signal, and phase-averaged traction curves over the period.
+
+use super::state::{Series, WINDOW_S};
+use egui::{Color32, Ui};
+use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoints};
+
+/// Colour of the current model's curves.
+pub const MAIN_COLOUR: Color32 = Color32::from_rgb(240, 140, 40);
+/// Colour of the baseline's curves.
+pub const BASE_COLOUR: Color32 = Color32::from_rgb(70, 150, 240);
+/// Colour of running means.
+pub const MEAN_COLOUR: Color32 = Color32::from_rgb(200, 80, 200);
+
+/// The optional second live plot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SecondPlot {
+    Off,
+    ApparentWind,
+    Roll,
+}
+
+impl SecondPlot {
+    pub fn label(self) -> &'static str {
+        match self {
+            SecondPlot::Off => "none",
+            SecondPlot::ApparentWind => "apparent wind speed",
+            SecondPlot::Roll => "roll angle",
+        }
+    }
+}
+
+fn live_plot<'a>(id: &'a str, height: f32, y_label: &'a str, now: f64) -> Plot<'a> {
+    let lo = now - WINDOW_S;
+    Plot::new(id)
+        .height(height)
+        .x_axis_label("time (s)")
+        .y_axis_label(y_label)
+        .legend(Legend::default().position(Corner::LeftTop))
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .default_x_bounds(lo.max(0.0), lo.max(0.0) + WINDOW_S)
+        .y_axis_min_width(36.0)
+}
+
+/// Rolling window of the traction (kN) and its running mean since the run's start.
+pub fn traction_plot(ui: &mut Ui, series: &mut Series, now: f64, height: f32) {
+    let lo = (now - WINDOW_S).max(0.0);
+    let traction = series.traction_kn.as_slice();
+    let mean = series.mean_kn.as_slice();
+    live_plot("traction_plot", height, "traction (kN)", now).show(ui, |pu| {
+        pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
+        pu.set_auto_bounds([false, true]);
+        pu.line(
+            Line::new("traction", PlotPoints::Borrowed(traction))
+                .color(MAIN_COLOUR)
+                .width(1.5),
+        );
+        pu.line(
+            Line::new("running mean since start", PlotPoints::Borrowed(mean))
+                .color(MEAN_COLOUR)
+                .style(LineStyle::dashed_loose())
+                .width(1.5),
+        );
+    });
+}
+
+/// The second live signal.
+pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &mut Series, now: f64, height: f32) {
+    let lo = (now - WINDOW_S).max(0.0);
+    let (id, label, name, data) = match which {
+        SecondPlot::Off => return,
+        SecondPlot::ApparentWind => (
+            "wind_plot",
+            "apparent wind (m/s)",
+            "apparent wind speed",
+            series.apparent_wind.as_slice(),
+        ),
+        SecondPlot::Roll => (
+            "roll_plot",
+            "roll (deg)",
+            "roll φ_b",
+            series.roll_deg.as_slice(),
+        ),
+    };
+    live_plot(id, height, label, now).show(ui, |pu| {
+        pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
+        pu.set_auto_bounds([false, true]);
+        pu.line(Line::new(name, PlotPoints::Borrowed(data)).color(Color32::from_rgb(60, 190, 160)));
+    });
+}
+
+/// Points of a phase-averaged curve (N) as (phase %, kN) at the bin centres.
+pub fn phase_points(curve: &[f64]) -> Vec<[f64; 2]> {
+    let n = curve.len().max(1) as f64;
+    curve
+        .iter()
+        .enumerate()
+        .map(|(i, v)| [(i as f64 + 0.5) * 100.0 / n, v / 1e3])
+        .collect()
+}
+
+/// Phase-averaged traction curves over the period, one line per (name, colour, curve).
+pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, &[f64])]) {
+    Plot::new(id)
+        .height(height)
+        .x_axis_label("phase (% of period)")
+        .y_axis_label("traction (kN)")
+        .legend(Legend::default().position(Corner::LeftTop))
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .include_x(0.0)
+        .include_x(100.0)
+        .y_axis_min_width(36.0)
+        .show(ui, |pu| {
+            for (name, col, c) in curves {
+                if !c.is_empty() {
+                    pu.line(Line::new(*name, phase_points(c)).color(*col).width(1.8));
+                }
+            }
+        });
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn phase_points_at_bin_centres() {
+        let p = super::phase_points(&[1000.0, 2000.0]);
+        assert_eq!(p, vec![[25.0, 1.0], [75.0, 2.0]]);
+    }
+}

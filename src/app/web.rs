@@ -1,0 +1,128 @@
+//! Browser integration through web-sys: the status element, the URL hash, the clipboard,
+//! downloads and the panic message.
+
+use wasm_bindgen::{JsCast, JsValue};
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+/// Write the status text and its `data-state` JSON into `#kite-status`.
+pub fn publish_status(text: &str, json: &str) {
+    if let Some(el) = document().and_then(|d| d.get_element_by_id("kite-status")) {
+        if el.text_content().as_deref() != Some(text) {
+            el.set_text_content(Some(text));
+        }
+        let _ = el.set_attribute("data-state", json);
+    }
+}
+
+/// The current `location.hash` (with its `#`).
+pub fn read_hash() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
+}
+
+/// Replace the URL's hash without adding a history entry (or drop it when empty).
+pub fn write_hash(hash: &str) {
+    let Some(w) = web_sys::window() else { return };
+    let url = if hash.is_empty() {
+        let l = w.location();
+        format!(
+            "{}{}",
+            l.pathname().unwrap_or_default(),
+            l.search().unwrap_or_default()
+        )
+    } else {
+        format!("#{hash}")
+    };
+    if let Ok(h) = w.history() {
+        let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&url));
+    }
+}
+
+/// The page's address with `hash`.
+pub fn link_for(hash: &str) -> String {
+    let href = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default();
+    let base = href.split('#').next().unwrap_or_default();
+    if hash.is_empty() {
+        base.to_string()
+    } else {
+        format!("{base}#{hash}")
+    }
+}
+
+/// Copy text with `navigator.clipboard.writeText`; a refusal (no permission, insecure
+/// context) falls back to egui's clipboard and is logged as a warning, never an error.
+pub fn copy_text(ctx: &egui::Context, text: &str) -> String {
+    let Some(w) = web_sys::window() else {
+        return "No window to copy from.".into();
+    };
+    let clip = w.navigator().clipboard();
+    let promise = clip.write_text(text);
+    let ctx = ctx.clone();
+    let text = text.to_string();
+    wasm_bindgen_futures::spawn_local(async move {
+        if wasm_bindgen_futures::JsFuture::from(promise).await.is_err() {
+            web_sys::console::warn_1(
+                &"kiteloop: clipboard write refused; using egui's clipboard".into(),
+            );
+            ctx.copy_text(text);
+        }
+    });
+    "Link copied to the clipboard.".into()
+}
+
+/// Offer `bytes` as a download named `name`.
+pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
+    let err = |e: JsValue| format!("Could not download {name}: {e:?}");
+    let doc = document().ok_or("no document")?;
+    let arr = js_sys::Uint8Array::from(bytes);
+    let parts = js_sys::Array::new();
+    parts.push(&arr.buffer());
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    let a: web_sys::HtmlAnchorElement = doc
+        .create_element("a")
+        .map_err(err)?
+        .dyn_into()
+        .map_err(|_| "not an anchor".to_string())?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    // Free the blob once the download has started.
+    let revoke = wasm_bindgen::closure::Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    if let Some(w) = web_sys::window() {
+        let _ =
+            w.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
+    }
+    Ok(format!("Downloading {name}."))
+}
+
+/// Show a panic in `#panic-message` (made visible) and then pass it on to the previous hook
+/// (eframe's, which logs it with `console.error`).
+pub fn install_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        show_panic(&info.to_string());
+        previous(info);
+    }));
+}
+
+/// Put `message` into the page's panic box and make it visible.
+pub fn show_panic(message: &str) {
+    if let Some(el) = document().and_then(|d| d.get_element_by_id("panic-message")) {
+        el.set_text_content(Some(&format!(
+            "kiteloop stopped because of an internal error (a bug):\n\n{message}\n\nReload the page to start again; the browser console has the details."
+        )));
+        let _ = el.remove_attribute("hidden");
+        let _ = el.set_attribute("style", "display: block");
+    }
+}

@@ -1,0 +1,268 @@
+//! UI tests of the egui app, headless with egui_kittest: the controls change the app's state
+//! as expected.
+#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use kiteloop::app::state::Speed;
+use kiteloop::app::{Action, KiteApp};
+use kiteloop::sim::{Direction, Model, Params};
+
+fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
+    Harness::builder()
+        .with_size([1280.0, 720.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app)
+}
+
+/// A paused app, so that `harness.run()` settles (a running app repaints continuously).
+fn paused(hash: &str) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    let mut h = harness(app);
+    h.run();
+    h
+}
+
+#[test]
+fn default_app_runs_at_x10_with_defaults() {
+    let app = KiteApp::default();
+    assert!(app.running());
+    assert_eq!(app.speed(), Speed::X10);
+    assert_eq!(app.params(), &Params::default());
+    assert!(app.warnings().is_empty());
+    let mut h = harness(app);
+    // Frames of a running app advance the simulation.
+    for _ in 0..5 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(h.state().sim_time() > 0.0, "time did not advance");
+    assert!(h.state().frames() >= 5);
+}
+
+#[test]
+fn toggling_the_direction_restarts_with_up_loops() {
+    let mut h = paused("");
+    let restarts = h.state().restarts();
+    h.get_by_label("Up-loops").click();
+    h.run();
+    let app = h.state();
+    assert_eq!(app.params().path.direction, Direction::Up);
+    assert_eq!(app.live().params().path.direction, Direction::Up);
+    assert_eq!(app.restarts(), restarts + 1);
+    assert_eq!(app.permalink(), "path.direction=up");
+    assert_eq!(app.status_json()["direction"], "up");
+    h.get_by_label("Down-loops").click();
+    h.run();
+    assert_eq!(h.state().params().path.direction, Direction::Down);
+    assert_eq!(h.state().permalink(), "");
+}
+
+#[test]
+fn model_switch_swaps_the_baseline() {
+    let mut h = paused("");
+    h.get_by_label("Houska–Diehl model").click();
+    h.run();
+    let app = h.state();
+    assert_eq!(app.params().model, Model::HouskaDiehl);
+    assert_eq!(app.live().baseline().params().model, Model::Seed);
+}
+
+#[test]
+fn moving_a_slider_changes_the_parameter_and_restarts() {
+    let mut h = paused("");
+    let before = h.state().params().controller.kp;
+    let restarts = h.state().restarts();
+    let slider = h.get_by_role_and_label(egui::Role::Slider, "Kp (proportional gain)");
+    slider.focus();
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    let app = h.state();
+    assert!(
+        app.params().controller.kp > before,
+        "kp {} -> {}",
+        before,
+        app.params().controller.kp
+    );
+    assert_eq!(
+        app.live().params().controller.kp,
+        app.params().controller.kp
+    );
+    assert!(app.restarts() > restarts);
+    assert!(
+        app.permalink().starts_with("controller.kp="),
+        "{}",
+        app.permalink()
+    );
+}
+
+#[test]
+fn reset_all_restores_defaults() {
+    let mut h = paused("#path.direction=up&wind.speed_ref_m_s=9&bogus=1");
+    assert_eq!(h.state().warnings().len(), 1);
+    h.state_mut().push_action(Action::Speed(Speed::Max));
+    h.run();
+    assert_eq!(h.state().speed(), Speed::Max);
+    h.state_mut().set_running(false);
+    h.get_by_label("Reset All").click();
+    h.run_steps(2);
+    let app = h.state();
+    assert_eq!(app.params(), &Params::default());
+    assert_eq!(app.speed(), Speed::X10);
+    assert!(app.warnings().is_empty());
+    assert!(app.running(), "Reset All plays");
+    assert!(app.sim_time() < 1.0, "restarted: t = {}", app.sim_time());
+}
+
+#[test]
+fn loading_a_permalink_sets_the_parameters() {
+    let app = KiteApp::new_with_hash("#path.direction=up&wind.speed_ref_m_s=9");
+    assert!(app.warnings().is_empty(), "{:?}", app.warnings());
+    assert_eq!(app.params().path.direction, Direction::Up);
+    assert_eq!(app.params().wind.speed_ref_m_s, 9.0);
+    assert_eq!(app.live().params().wind.speed_ref_m_s, 9.0);
+    assert_eq!(app.permalink(), "path.direction=up&wind.speed_ref_m_s=9.0");
+    let s = app.status_json();
+    assert_eq!(s["direction"], "up");
+    assert_eq!(s["warnings"].as_array().unwrap().len(), 0);
+    assert!(s["crashed"].is_null());
+}
+
+#[test]
+fn bad_permalink_shows_warnings_and_keeps_defaults() {
+    let mut h = paused("#bogus.key=1&path.width_deg=banana&wind.speed_ref_m_s=9999");
+    let app = h.state();
+    assert_eq!(app.params(), &Params::default());
+    assert_eq!(app.warnings().len(), 3, "{:?}", app.warnings());
+    let s = app.status_json();
+    let all = s["warnings"].to_string();
+    for k in ["bogus.key", "path.width_deg", "wind.speed_ref_m_s"] {
+        assert!(all.contains(k), "{all}");
+    }
+    // Visible on screen, and dismissable.
+    h.get_by_label_contains("bogus.key");
+    h.get_by_label("Dismiss").click();
+    h.run();
+    assert!(h.state().warnings().is_empty());
+}
+
+#[test]
+fn space_pauses_and_step_advances() {
+    let mut h = harness(KiteApp::default());
+    h.step();
+    assert!(h.state().running());
+    h.key_press(egui::Key::Space);
+    h.step();
+    assert!(!h.state().running());
+    let t = h.state().sim_time();
+    h.run();
+    assert_eq!(h.state().sim_time(), t, "paused time moved");
+    h.get_by_label("Step").click();
+    h.run();
+    let dt = h.state().sim_time() - t;
+    assert!((dt - 0.1).abs() < 1e-6, "step advanced {dt} s");
+    h.key_press(egui::Key::Space);
+    h.step();
+    assert!(h.state().running());
+}
+
+#[test]
+fn crash_stops_the_run_and_restart_recovers() {
+    // With the controller off the kite soon leaves the wind window.
+    let mut app = KiteApp::new_with_hash("#controller.enabled=false");
+    app.push_action(Action::Speed(Speed::Max));
+    let mut h = harness(app);
+    let mut frames = 0;
+    while h.state().live().crashed().is_none() && frames < 400 {
+        h.step();
+        frames += 1;
+    }
+    let app = h.state();
+    let c = app
+        .live()
+        .crashed()
+        .expect("the uncontrolled kite crashes")
+        .clone();
+    assert!(!app.running());
+    assert!(
+        app.status_text().starts_with("Crashed at"),
+        "{}",
+        app.status_text()
+    );
+    assert_eq!(app.status_json()["crashed"]["reason"], c.reason.as_str());
+    h.run();
+    h.get_all_by_label("Restart run")
+        .last()
+        .expect("button")
+        .click();
+    h.run_steps(1);
+    assert!(h.state().live().crashed().is_none());
+    assert!(h.state().running());
+}
+
+#[test]
+fn narrow_layout_has_a_controls_toggle() {
+    let mut app = KiteApp::default();
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size([390.0, 844.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    assert!(
+        h.query_by_label("Up-loops").is_none(),
+        "controls hidden on a phone"
+    );
+    h.get_by_label("Controls").click();
+    h.run();
+    h.get_by_label("Up-loops").click();
+    h.run();
+    assert_eq!(h.state().params().path.direction, Direction::Up);
+}
+
+/// Every non-ASCII character the app can show (its own strings, the core's parameter docs
+/// and units, crash reasons) exists in egui's bundled fonts — otherwise it would draw a box.
+#[test]
+fn every_shown_character_has_a_glyph() {
+    let sources = [
+        include_str!("../src/app/mod.rs"),
+        include_str!("../src/app/controls.rs"),
+        include_str!("../src/app/plots.rs"),
+        include_str!("../src/app/sphere.rs"),
+        include_str!("../src/app/state.rs"),
+        include_str!("../src/app/status.rs"),
+        include_str!("../src/app/study_view.rs"),
+        include_str!("../src/app/summary.rs"),
+        include_str!("../src/sim/simulation.rs"),
+    ];
+    let mut text = String::new();
+    for s in sources {
+        for line in s.lines() {
+            let t = line.trim_start();
+            if !t.starts_with("//") {
+                text.push_str(t);
+            }
+        }
+    }
+    for s in kiteloop::sim::keys::specs() {
+        text.push_str(&kiteloop::app::controls::displayable(s.doc));
+        text.push_str(s.unit);
+    }
+    let ctx = egui::Context::default();
+    let mut out = ctx.run_ui(Default::default(), |_| {});
+    out.textures_delta.clear();
+    let mut missing: Vec<char> = Vec::new();
+    ctx.fonts_mut(|f| {
+        for c in text.chars().filter(|c| !c.is_ascii()) {
+            for font in [
+                egui::FontId::proportional(12.0),
+                egui::FontId::monospace(12.0),
+            ] {
+                if !f.has_glyph(&font, c) && !missing.contains(&c) {
+                    missing.push(c);
+                }
+            }
+        }
+    });
+    assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
