@@ -5,7 +5,7 @@
 #   scripts/test.sh                       # everything
 #   TEST_STAGES="trunk e2e" scripts/test.sh   # only the named stages (names in the table)
 #
-# Stages: tools fmt clippy clippy-wasm test-core test wasm-test trunk e2e
+# Stages: tools fmt clippy clippy-wasm test-core test wasm-test study trunk e2e
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,7 +23,7 @@ fi
 # ("invalid value '1' for '--no-color'"): normalise it.
 if [ -n "${NO_COLOR+x}" ]; then export NO_COLOR=true; fi
 
-STAGES="${TEST_STAGES:-tools fmt clippy clippy-wasm test-core test wasm-test trunk e2e}"
+STAGES="${TEST_STAGES:-tools fmt clippy clippy-wasm test-core test wasm-test study trunk e2e}"
 SUITE_T0="$(date +%s%N)"
 SUMMARY=()
 
@@ -98,6 +98,7 @@ stage clippy-wasm cargo clippy --target wasm32-unknown-unknown --lib --bin kitel
 stage test-core   cargo test --no-default-features
 stage test        cargo test
 stage wasm-test   wasm_tests
+stage study       cargo test --release --no-default-features --test study -- --include-ignored
 stage trunk       trunk_build
 stage e2e         node e2e/run.mjs
 

@@ -1,0 +1,144 @@
+//! The `kiteloop` command-line contract: JSON fields, exit codes, error messages.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+fn kiteloop(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_kiteloop"))
+        .args(args)
+        .output()
+        .expect("binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+const SHORT: [&str; 4] = ["--set", "sim.duration_s=80", "--set", "sim.discard_s=20"];
+
+#[test]
+fn run_json_has_the_contract_fields() {
+    let mut args = vec!["run", "--format", "json", "--set", "path.direction=up"];
+    args.extend(SHORT);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    for k in [
+        "model",
+        "direction",
+        "mean_traction_n",
+        "max_traction_n",
+        "min_traction_n",
+        "amplitude_n",
+        "amplitude_pct",
+        "period_s",
+        "cycles",
+        "crashed",
+        "phase_curve_n",
+        "steps",
+        "wall_time_s",
+    ] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(v["direction"], "up");
+    assert_eq!(v["model"], "seed");
+    assert_eq!(v["steps"], 80_000);
+    assert!(v["crashed"].is_null());
+    assert_eq!(v["phase_curve_n"].as_array().unwrap().len(), 100);
+    let mean = v["mean_traction_n"].as_f64().unwrap();
+    assert!((1000.0..3000.0).contains(&mean), "{mean}");
+    assert!(v["max_traction_n"].as_f64().unwrap() > mean);
+}
+
+#[test]
+fn invalid_input_exits_2_naming_key_value_and_range() {
+    let (code, out, err) = kiteloop(&["run", "--set", "kite.mass_kg=-1"]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(
+        err.contains("kite.mass_kg") && err.contains("-1") && err.contains("allowed"),
+        "{err}"
+    );
+    let (code, _, err) = kiteloop(&["run", "--set", "path.widht_deg=30"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("did you mean `path.width_deg`"), "{err}");
+    let (code, _, err) = kiteloop(&["run", "--config", "/nonexistent/kite.json"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("/nonexistent/kite.json"), "{err}");
+}
+
+#[test]
+fn config_file_and_csv_outputs() {
+    let dir = std::env::temp_dir().join(format!("kiteloop-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = dir.join("c.json");
+    std::fs::write(
+        &cfg,
+        r#"{"model": "houska-diehl", "sim": {"duration_s": 40, "discard_s": 10}}"#,
+    )
+    .unwrap();
+    let csv = dir.join("steps.csv");
+    let phase = dir.join("phase.csv");
+    let (code, out, err) = kiteloop(&[
+        "run",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--format",
+        "json",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--phase-csv",
+        phase.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["model"], "houska-diehl");
+    let steps = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(steps.lines().count(), 40_001, "header + one row per step");
+    assert!(steps.starts_with("time_s,theta_deg"));
+    let ph = std::fs::read_to_string(&phase).unwrap();
+    assert_eq!(ph.lines().count(), 101);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn crash_exits_3_and_still_prints_json() {
+    let (code, out, _) = kiteloop(&["run", "--format", "json", "--set", "wind.speed_ref_m_s=0"]);
+    assert_eq!(code, 3);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["crashed"]["time_s"].as_f64().unwrap() > 0.0);
+    assert!(v["crashed"]["reason"].as_str().unwrap().len() > 10);
+}
+
+#[test]
+fn params_lists_every_key_with_default_unit_and_range() {
+    let (code, out, _) = kiteloop(&["params"]);
+    assert_eq!(code, 0);
+    for k in kiteloop::sim::keys::specs() {
+        assert!(out.contains(k.key), "{}", k.key);
+    }
+    assert!(out.contains("wind.speed_ref_m_s") && out.contains("m/s"));
+}
+
+#[test]
+fn study_json_has_cases_and_findings() {
+    let mut args = vec!["study", "paper", "--format", "json"];
+    args.extend(SHORT);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 8);
+    for c in cases {
+        assert!(["centred", "off-centre"].contains(&c["case"].as_str().unwrap()));
+        assert!(["down", "up"].contains(&c["direction"].as_str().unwrap()));
+        assert!(["seed", "houska-diehl"].contains(&c["model"].as_str().unwrap()));
+        assert!(c["mean_traction_n"].as_f64().unwrap() > 500.0);
+    }
+    let f = v["findings"].as_array().unwrap();
+    assert_eq!(f.len(), 6);
+    assert!(f
+        .iter()
+        .all(|x| x["reproduced"].is_boolean() && x["evidence"].is_string()));
+}
