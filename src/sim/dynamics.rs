@@ -131,8 +131,14 @@ pub struct Eval {
 /// second row read as r sinΘ Φ̈), tension |F_c| = F_r + m_i r (Θ̇² + sin²Θ Φ̇²).
 #[inline]
 pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
+    eval_with_roll(c, s, roll_rate, s[ix::ROLL].sin_cos())
+}
+
+/// [`eval`] with (sin φ_b, cos φ_b) supplied by the caller (RK4 derives them once per step).
+#[inline]
+fn eval_with_roll(c: &Consts, s: &State, roll_rate: f64, roll_sc: (f64, f64)) -> Eval {
     let (th, ph, thd, phd) = (s[ix::THETA], s[ix::PHI], s[ix::THETA_DOT], s[ix::PHI_DOT]);
-    let (psi, psid, roll) = (s[ix::YAW], s[ix::YAW_RATE], s[ix::ROLL]);
+    let (psi, psid) = (s[ix::YAW], s[ix::YAW_RATE]);
     let (st, ct) = th.sin_cos();
     let scp = ph.sin_cos();
     let h = c.h_a + c.r * ct;
@@ -147,7 +153,7 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
         (c.cl0, c.cd0)
     };
     let (lift, drag) = if c.aerodynamics {
-        let et = transverse_axis(wa, roll.sin_cos());
+        let et = transverse_axis(wa, roll_sc);
         aero_force(c.half_rho_area, wa, et, cl, cd)
     } else {
         (DVec3::ZERO, DVec3::ZERO)
@@ -198,11 +204,18 @@ pub fn mechanical_energy(c: &Consts, s: &State) -> f64 {
 /// Returns the evaluation at the step's start (k1), used for outputs.
 #[inline]
 pub fn rk4_step(c: &Consts, s: &mut State, roll_rate: f64, dt: f64) -> Eval {
-    let e1 = eval(c, s, roll_rate);
+    // Roll has the constant derivative φ̇_b over the step, so the stages see φ0, φ0 + h
+    // (twice) and φ0 + 2h with h = φ̇_b dt/2: their sines and cosines follow from two sin_cos
+    // calls by the angle-addition formulas.
+    let (s0, c0) = s[ix::ROLL].sin_cos();
+    let (sh, ch) = (0.5 * dt * roll_rate).sin_cos();
+    let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
+    let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
+    let e1 = eval_with_roll(c, s, roll_rate, (s0, c0));
     let k1 = e1.deriv;
-    let k2 = eval(c, &axpy(s, 0.5 * dt, &k1), roll_rate).deriv;
-    let k3 = eval(c, &axpy(s, 0.5 * dt, &k2), roll_rate).deriv;
-    let k4 = eval(c, &axpy(s, dt, &k3), roll_rate).deriv;
+    let k2 = eval_with_roll(c, &axpy(s, 0.5 * dt, &k1), roll_rate, (s1, c1)).deriv;
+    let k3 = eval_with_roll(c, &axpy(s, 0.5 * dt, &k2), roll_rate, (s1, c1)).deriv;
+    let k4 = eval_with_roll(c, &axpy(s, dt, &k3), roll_rate, (s2, c2)).deriv;
     for i in 0..N_STATE {
         s[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
     }
