@@ -154,19 +154,20 @@ fn eval_with_roll(c: &Consts, s: &State, roll_rate: f64, roll_sc: (f64, f64)) ->
     };
     let (lift, drag) = if c.aerodynamics {
         let et = transverse_axis(wa, roll_sc);
-        aero_force(c.half_rho_area, wa, et, cl, cd)
+        aero_force(c.half_rho_area, wa, nwa, et, cl, cd)
     } else {
         (DVec3::ZERO, DVec3::ZERO)
     };
     let fl = if c.line_drag {
-        line_drag(c.cable_k, wa, c.radial_drag)
+        line_drag(c.cable_k, wa, nwa, c.radial_drag)
     } else {
         DVec3::ZERO
     };
     let fg = gravity_local(c.volume, c.rho, c.m_g, c.g, (st, ct));
     let f = lift + drag + fl + fg;
     let thdd = -f.z * c.inv_mi_r + st * ct * phd * phd;
-    let phdd = f.y * c.inv_mi_r / st - 2.0 * ct / st * phd * thd;
+    let inv_st = 1.0 / st;
+    let phdd = (f.y * c.inv_mi_r - 2.0 * ct * phd * thd) * inv_st;
     let tension = f.x + c.m_i * c.r * (thd * thd + st * st * phd * phd);
     let drift = wrap_angle(apparent_wind_heading(wa) - psi);
     let psidd = yaw_acceleration(c.yaw_k, nwa, c.c_beta, c.c_beta_dot, c.span, drift, psid);

@@ -111,9 +111,9 @@ pub fn kite_velocity_local(r: f64, sin_theta: f64, theta_dot: f64, phi_dot: f64)
 /// The argument of η's arcsine is clamped to [−1, 1] (the paper does not bound roll).
 #[inline]
 pub fn transverse_axis(wa: DVec3, (sr, cr): (f64, f64)) -> DVec3 {
-    let nt = (wa.y * wa.y + wa.z * wa.z).sqrt().max(1e-12);
-    let (ex, ez) = (wa.y / nt, wa.z / nt);
-    let sin_eta = (wa.x * sr / (cr * nt)).clamp(-1.0, 1.0);
+    let inv_nt = 1.0 / (wa.y * wa.y + wa.z * wa.z).sqrt().max(1e-12);
+    let (ex, ez) = (wa.y * inv_nt, wa.z * inv_nt);
+    let sin_eta = (wa.x * sr * inv_nt / cr).clamp(-1.0, 1.0);
     let cos_eta = (1.0 - sin_eta * sin_eta).sqrt();
     DVec3::new(
         sr,
@@ -145,18 +145,26 @@ pub fn coefficients(cl0: f64, gla0: f64, k_l: f64, k_gla: f64, x: f64) -> (f64, 
 }
 
 /// Aerodynamic force on the kite (eq. 4): ½ρA|w_a| [C_L (w_a × e_t) + C_D w_a], N, local.
-/// `half_rho_area` = ½ρA_b. Returns (lift, drag).
+/// `half_rho_area` = ½ρA_b, `wa_norm` = |w_a|. Returns (lift, drag).
 #[inline]
-pub fn aero_force(half_rho_area: f64, wa: DVec3, et: DVec3, cl: f64, cd: f64) -> (DVec3, DVec3) {
-    let q = half_rho_area * wa.length();
+pub fn aero_force(
+    half_rho_area: f64,
+    wa: DVec3,
+    wa_norm: f64,
+    et: DVec3,
+    cl: f64,
+    cd: f64,
+) -> (DVec3, DVec3) {
+    let q = half_rho_area * wa_norm;
     (wa.cross(et) * (q * cl), wa * (q * cd))
 }
 
-/// Line drag (eq. 3): (C_Dc ρ A_c / 8) |w_a| w_a, N, local. `k` = C_Dc ρ A_c / 8.
+/// Line drag (eq. 3): (C_Dc ρ A_c / 8) |w_a| w_a, N, local. `k` = C_Dc ρ A_c / 8,
+/// `wa_norm` = |w_a|.
 /// With `radial = false` the radial component is dropped (ACADO's reading).
 #[inline]
-pub fn line_drag(k: f64, wa: DVec3, radial: bool) -> DVec3 {
-    let f = wa * (k * wa.length());
+pub fn line_drag(k: f64, wa: DVec3, wa_norm: f64, radial: bool) -> DVec3 {
+    let f = wa * (k * wa_norm);
     if radial {
         f
     } else {
@@ -269,7 +277,7 @@ mod tests {
         let wa = DVec3::new(7.0 * t.sin(), 0.0, -7.0 * t.cos());
         let et = transverse_axis(wa, (0.0, 1.0));
         assert!((et - DVec3::Y).length() < EPS);
-        let (lift, drag) = aero_force(0.5 * 1.23 * 5.0, wa, et, 1.0, 0.2);
+        let (lift, drag) = aero_force(0.5 * 1.23 * 5.0, wa, wa.length(), et, 1.0, 0.2);
         let q = 0.5 * 1.23 * 5.0 * 49.0;
         assert!((lift - DVec3::new(t.cos(), 0.0, t.sin()) * q).length() < 1e-9);
         assert!((drag - wa.normalize() * q * 0.2).length() < 1e-9);
@@ -282,7 +290,7 @@ mod tests {
         // which is why the controller's sign σ is −1.
         let wa = DVec3::new(6.0, 0.0, -20.0);
         let et = transverse_axis(wa, 0.2f64.sin_cos());
-        let (lift, _) = aero_force(1.0, wa, et, 1.0, 0.0);
+        let (lift, _) = aero_force(1.0, wa, wa.length(), et, 1.0, 0.0);
         let expect = -(0.2f64.sin()) * (400.0 + 36.0) / 20.0 * wa.length();
         assert!((lift.y - expect).abs() < 1e-9, "{} vs {expect}", lift.y);
     }
@@ -305,9 +313,9 @@ mod tests {
         // k = 0.4 · 1.23 · 0.4 / 8 = 0.0246; |w_a| = 5 → |F| = 0.0246 · 25 = 0.615 N.
         let k = 0.4 * 1.23 * (0.004 * 100.0) / 8.0;
         let wa = DVec3::new(3.0, 0.0, 4.0);
-        let f = line_drag(k, wa, true);
+        let f = line_drag(k, wa, 5.0, true);
         assert!((f.length() - 0.615).abs() < 1e-12);
-        let f = line_drag(k, wa, false);
+        let f = line_drag(k, wa, 5.0, false);
         assert_eq!(f.x, 0.0);
         assert!((f.z - 0.0246 * 5.0 * 4.0).abs() < 1e-12);
     }
