@@ -64,9 +64,10 @@ impl ControllerState {
             };
         }
         let d = path.points[self.target] - p;
-        let gamma_ref = d.dot(e_phi).atan2(d.dot(e_theta));
-        let gamma = v.dot(e_phi).atan2(v.dot(e_theta));
-        let xi = wrap_angle(gamma_ref - gamma);
+        // ξ = wrap(γ_ref − γ) with γ = atan2(v·e_Φ, v·e_Θ), γ_ref = atan2(d·e_Φ, d·e_Θ),
+        // computed as the signed angle from v to d in the tangent plane (one atan2).
+        let (vp, vt, dp, dtt) = (v.dot(e_phi), v.dot(e_theta), d.dot(e_phi), d.dot(e_theta));
+        let xi = (vt * dp - vp * dtt).atan2(vt * dtt + vp * dp);
         self.integral += xi * dt;
         let xi_dot = self.prev_error.map_or(0.0, |e| wrap_angle(xi - e) / dt);
         self.prev_error = Some(xi);

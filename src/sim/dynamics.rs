@@ -131,16 +131,25 @@ pub struct Eval {
 /// second row read as r sinΘ Φ̈), tension |F_c| = F_r + m_i r (Θ̇² + sin²Θ Φ̇²).
 #[inline]
 pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
-    eval_with_roll(c, s, roll_rate, s[ix::ROLL].sin_cos())
+    eval_with(c, s, roll_rate, s[ix::ROLL].sin_cos(), angles_of(s))
 }
 
-/// [`eval`] with (sin φ_b, cos φ_b) supplied by the caller (RK4 derives them once per step).
+/// (sin Θ, cos Θ) and (sin Φ, cos Φ) of a state.
 #[inline]
-fn eval_with_roll(c: &Consts, s: &State, roll_rate: f64, roll_sc: (f64, f64)) -> Eval {
-    let (th, ph, thd, phd) = (s[ix::THETA], s[ix::PHI], s[ix::THETA_DOT], s[ix::PHI_DOT]);
+pub fn angles_of(s: &State) -> Angles {
+    (s[ix::THETA].sin_cos(), s[ix::PHI].sin_cos())
+}
+
+/// ((sin Θ, cos Θ), (sin Φ, cos Φ)).
+pub type Angles = ((f64, f64), (f64, f64));
+
+/// [`eval`] with the sines and cosines of roll, Θ and Φ supplied by the caller (RK4 derives
+/// the roll's once per step; the step start's angles are shared with the controller).
+#[inline]
+fn eval_with(c: &Consts, s: &State, roll_rate: f64, roll_sc: (f64, f64), a: Angles) -> Eval {
+    let (thd, phd) = (s[ix::THETA_DOT], s[ix::PHI_DOT]);
     let (psi, psid) = (s[ix::YAW], s[ix::YAW_RATE]);
-    let (st, ct) = th.sin_cos();
-    let scp = ph.sin_cos();
+    let ((st, ct), scp) = a;
     let h = c.h_a + c.r * ct;
     let w = c.wind.speed(h);
     let wr = true_wind_local(w, c.sin_delta, c.cos_delta, c.v_s, (st, ct), scp);
@@ -205,6 +214,13 @@ pub fn mechanical_energy(c: &Consts, s: &State) -> f64 {
 /// Returns the evaluation at the step's start (k1), used for outputs.
 #[inline]
 pub fn rk4_step(c: &Consts, s: &mut State, roll_rate: f64, dt: f64) -> Eval {
+    let a = angles_of(s);
+    rk4_step_with(c, s, roll_rate, dt, a)
+}
+
+/// [`rk4_step`] with the start state's [`Angles`] already computed.
+#[inline]
+pub fn rk4_step_with(c: &Consts, s: &mut State, roll_rate: f64, dt: f64, a: Angles) -> Eval {
     // Roll has the constant derivative φ̇_b over the step, so the stages see φ0, φ0 + h
     // (twice) and φ0 + 2h with h = φ̇_b dt/2: their sines and cosines follow from two sin_cos
     // calls by the angle-addition formulas.
@@ -212,11 +228,12 @@ pub fn rk4_step(c: &Consts, s: &mut State, roll_rate: f64, dt: f64) -> Eval {
     let (sh, ch) = (0.5 * dt * roll_rate).sin_cos();
     let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
     let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
-    let e1 = eval_with_roll(c, s, roll_rate, (s0, c0));
+    let e1 = eval_with(c, s, roll_rate, (s0, c0), a);
     let k1 = e1.deriv;
-    let k2 = eval_with_roll(c, &axpy(s, 0.5 * dt, &k1), roll_rate, (s1, c1)).deriv;
-    let k3 = eval_with_roll(c, &axpy(s, 0.5 * dt, &k2), roll_rate, (s1, c1)).deriv;
-    let k4 = eval_with_roll(c, &axpy(s, dt, &k3), roll_rate, (s2, c2)).deriv;
+    let stage = |x: State, sc| eval_with(c, &x, roll_rate, sc, angles_of(&x)).deriv;
+    let k2 = stage(axpy(s, 0.5 * dt, &k1), (s1, c1));
+    let k3 = stage(axpy(s, 0.5 * dt, &k2), (s1, c1));
+    let k4 = stage(axpy(s, dt, &k3), (s2, c2));
     for i in 0..N_STATE {
         s[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
     }

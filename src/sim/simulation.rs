@@ -1,7 +1,7 @@
 //! The stepping API: [`Simulation::step`] and [`Simulation::run_for`], with no UI attached.
 
 use super::controller::ControllerState;
-use super::dynamics::{ix, mechanical_energy, rk4_step, Consts, Eval, State};
+use super::dynamics::{angles_of, ix, mechanical_energy, rk4_step_with, Consts, Eval, State};
 use super::keys::{validate, ParamErrors};
 use super::params::Params;
 use super::path::TargetPath;
@@ -172,8 +172,8 @@ impl Simulation {
             return Err(c.clone());
         }
         let dt = self.params.sim.dt_s;
-        let (th, ph) = (self.state[ix::THETA], self.state[ix::PHI]);
-        let triad = triad_from(th.sin_cos(), ph.sin_cos());
+        let angles = angles_of(&self.state);
+        let triad = triad_from(angles.0, angles.1);
         let p = triad[0] * self.consts.r + DVec3::new(0.0, 0.0, self.consts.h_a);
         let v = self.velocity(&triad);
         let out = self.ctrl.update(
@@ -192,7 +192,7 @@ impl Simulation {
             let record = self.time >= self.discard_until;
             self.averager.boundary(self.time, record);
         }
-        let e = rk4_step(&self.consts, &mut self.state, out.roll_rate, dt);
+        let e = rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles);
         self.last = self.output_of(&e, &triad, p, v);
         self.averager.push(e.tension);
         self.time = (self.steps + 1) as f64 * dt;
@@ -303,8 +303,8 @@ impl Simulation {
     #[inline]
     fn velocity(&self, t: &[DVec3; 3]) -> DVec3 {
         let s = &self.state;
-        t[1] * (self.consts.r * s[ix::THETA].sin() * s[ix::PHI_DOT])
-            - t[2] * (self.consts.r * s[ix::THETA_DOT])
+        // sin Θ is the vertical component of e_Θ.
+        t[1] * (self.consts.r * t[2].z * s[ix::PHI_DOT]) - t[2] * (self.consts.r * s[ix::THETA_DOT])
     }
 
     /// Outputs of evaluation `e` (of the step's start state) at position `p`, velocity `v`,
