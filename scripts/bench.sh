@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Reproduces the figures in BENCHMARKS.md: native criterion benches, the same benches
+# compiled to wasm32 under Node.js, and peak memory of `kiteloop run` vs duration.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "=== native (cargo bench --bench sim)"
+cargo bench --no-default-features --bench sim 2>&1 | grep -E "^[a-z_/0-9]+|time:" | grep -v "^Benchmarking"
+echo "=== wasm32 under Node.js $(node --version) (cargo bench --target wasm32-unknown-unknown --bench wasm)"
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner NO_COLOR=1 \
+  cargo bench --target wasm32-unknown-unknown --no-default-features --bench wasm 2>&1 |
+  sed 's/\x1b\[[0-9;]*m//g' | grep -E "time:|^wasm"
+echo "=== peak memory of kiteloop run (no --csv) vs duration"
+cargo build --release --no-default-features --bin kiteloop 2>/dev/null
+for d in 100 1000 10000; do
+  /usr/bin/time -f "duration $d s: peak RSS %M KB, %e s wall" \
+    target/release/kiteloop run --set sim.duration_s=$d --set sim.discard_s=50 >/dev/null
+done
+echo "=== paper study (8 runs × 1000 s, 2 threads)"
+/usr/bin/time -f "kiteloop study paper: %e s wall" target/release/kiteloop study paper >/dev/null
