@@ -206,6 +206,8 @@ pub struct ReadingRow {
     pub change_pct: [f64; 4],
     /// Deviation of each mean from the paper's Table 4, %.
     pub vs_paper_pct: [f64; 4],
+    /// Which of the paper's six findings this reading reproduces.
+    pub findings: Vec<bool>,
     pub crashed: bool,
 }
 
@@ -216,16 +218,18 @@ pub fn run_readings(
     progress: impl Fn(f64) + Sync,
 ) -> Result<Vec<ReadingRow>, ParamErrors> {
     let mut params = Vec::new();
+    let mut names = Vec::new();
     for (key, value, _) in READINGS {
         let mut b = base.clone();
         if !key.is_empty() {
             super::keys::set_text(&mut b, key, value)?;
         }
-        for (_, p) in paper_cases(&b)
+        for (name, p) in paper_cases(&b)
             .into_iter()
             .filter(|(_, p)| p.model == Model::Seed)
         {
             params.push(p);
+            names.push(name);
         }
     }
     let reports = run_many(&params, threads, progress)?;
@@ -234,6 +238,17 @@ pub fn run_readings(
     for (i, (key, value, meaning)) in READINGS.iter().enumerate() {
         let r = &reports[4 * i..4 * i + 4];
         let means = [0, 1, 2, 3].map(|k| r[k].mean_traction_n);
+        let cases = (0..4)
+            .map(|k| CaseResult {
+                case: names[4 * i + k].clone(),
+                run: r[k].clone(),
+            })
+            .collect();
+        let findings = assemble(cases)
+            .findings
+            .iter()
+            .map(|f| f.reproduced)
+            .collect();
         let first = rows.first().map_or(means, |f| f.means_n);
         rows.push(ReadingRow {
             key: key.to_string(),
@@ -242,6 +257,7 @@ pub fn run_readings(
             means_n: means,
             change_pct: [0, 1, 2, 3].map(|k| pct(means[k], first[k])),
             vs_paper_pct: [0, 1, 2, 3].map(|k| pct(means[k], published[k])),
+            findings,
             crashed: r.iter().any(|x| x.crashed.is_some()),
         });
     }
@@ -251,11 +267,11 @@ pub fn run_readings(
 /// The readings table as Markdown.
 pub fn readings_markdown(rows: &[ReadingRow]) -> String {
     let mut t = String::from(
-        "| reading | centred down | centred up | off-centre down | off-centre up |\n|---|---|---|---|---|\n",
+        "| reading | centred down | centred up | off-centre down | off-centre up | findings reproduced (1–6) |\n|---|---|---|---|---|---|\n",
     );
     let p = published();
     t += &format!(
-        "| paper (Table 4) | {:.3} kN | {:.3} kN | {:.3} kN | {:.3} kN |\n",
+        "| paper (Table 4) | {:.3} kN | {:.3} kN | {:.3} kN | {:.3} kN | |\n",
         p[0].mean_kn, p[1].mean_kn, p[2].mean_kn, p[3].mean_kn
     );
     for r in rows {
@@ -263,7 +279,8 @@ pub fn readings_markdown(rows: &[ReadingRow]) -> String {
             r.meaning.clone()
         } else {
             format!("`{}={}`: {}", r.key, r.value, r.meaning)
-        };
+        }
+        .replace('|', "\\|");
         t += &format!("| {name}{} |", if r.crashed { " (CRASHED)" } else { "" });
         for k in 0..4 {
             t += &format!(
@@ -273,7 +290,14 @@ pub fn readings_markdown(rows: &[ReadingRow]) -> String {
                 r.vs_paper_pct[k]
             );
         }
-        t += "\n";
+        let f: Vec<String> = r
+            .findings
+            .iter()
+            .enumerate()
+            .filter(|(_, &ok)| ok)
+            .map(|(i, _)| (i + 1).to_string())
+            .collect();
+        t += &format!(" {} of 6: {} |\n", f.len(), f.join(", "));
     }
     t
 }
