@@ -36,10 +36,24 @@ fn main() {
             kiteloop::app::show_fatal("The page has no <canvas id=\"kiteloop_canvas\">.");
             return;
         };
+        // egui anti-aliases its shapes itself (feathering), so multisampling only costs time —
+        // a lot of it under software WebGL (headless Chromium's SwiftShader). The first
+        // getContext call fixes a canvas's attributes: ask for WebGL2 without MSAA, depth or
+        // stencil before eframe asks (it then gets this same context).
+        let attrs = js_sys::Object::new();
+        for (k, v) in [("antialias", false), ("depth", false), ("stencil", false)] {
+            let _ = js_sys::Reflect::set(&attrs, &k.into(), &v.into());
+        }
+        let _ = canvas.get_context_with_context_options("webgl2", &attrs);
+        let options = eframe::WebOptions {
+            // No banding to hide in this flat UI; saves per-pixel work.
+            dithering: false,
+            ..Default::default()
+        };
         let started = runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                options,
                 Box::new(|cc| Ok(Box::new(kiteloop::app::KiteApp::new(cc)))),
             )
             .await;

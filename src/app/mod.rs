@@ -44,8 +44,10 @@ use web_time::Instant;
 
 /// Below this width (points) the side panels collapse into a "Controls" window.
 pub const NARROW_WIDTH: f32 = 700.0;
-/// Wall-time budget for simulating at "max", per frame.
+/// Least wall-time budget for simulating at "max", per frame, ms.
 pub const MAX_BUDGET_MS: f64 = 10.0;
+/// Most wall-time budget for simulating at "max", per frame, ms (see `max_budget_ms`).
+pub const MAX_BUDGET_CAP_MS: f64 = 26.0;
 /// Simulated time of one press of "Step", s.
 pub const STEP_S: f64 = 0.1;
 /// Zoom factor of the large-text projector mode.
@@ -145,6 +147,12 @@ pub struct KiteApp {
     last_hash_poll: Instant,
     screenshot: ScreenshotSlot,
     screenshot_pending: bool,
+    /// eframe's CPU time of the previous frame, ms.
+    eframe_cpu_ms: f64,
+    /// Smoothed wall time between frames, ms.
+    frame_interval_ms: f64,
+    /// Current simulation budget per frame at "max", ms.
+    max_budget_ms: f64,
 }
 
 impl Default for KiteApp {
@@ -212,6 +220,9 @@ impl KiteApp {
             last_hash_poll: now,
             screenshot: Arc::new(Mutex::new(None)),
             screenshot_pending: false,
+            eframe_cpu_ms: 0.0,
+            frame_interval_ms: 16.7,
+            max_budget_ms: MAX_BUDGET_MS,
         }
     }
 
@@ -295,15 +306,26 @@ impl KiteApp {
         }
 
         self.simulate(now);
+        let sim_ms = now.elapsed().as_secs_f64() * 1e3;
         self.poll_screenshot();
         self.poll_url(now);
 
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
-        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui, narrow));
-        egui::Panel::bottom("status_bar").show(ui, |ui| self.status_bar(ui));
+        // Panels paint no background: the canvas is cleared to the panel colour instead
+        // (see `clear_color`), which saves a full-window layer of fill per frame.
+        let side = egui::Frame::side_top_panel(ui.style()).fill(Color32::TRANSPARENT);
+        let central = egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT);
+        egui::Panel::top("top_bar")
+            .frame(side)
+            .show(ui, |ui| self.top_bar(ui, narrow));
+        egui::Panel::bottom("status_bar")
+            .frame(side)
+            .show(ui, |ui| self.status_bar(ui));
 
         if self.tab == Tab::Study {
-            egui::CentralPanel::default().show(ui, |ui| self.study_tab(ui));
+            egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.study_tab(ui));
         } else if narrow {
             if self.controls_open {
                 let mut open = true;
@@ -320,18 +342,23 @@ impl KiteApp {
                     self.controls_open = false;
                 }
             }
-            egui::CentralPanel::default().show(ui, |ui| {
+            egui::CentralPanel::default().frame(central).show(ui, |ui| {
                 self.warnings_banner(ui);
                 let h = (ui.available_height() * 0.5).clamp(220.0, 520.0);
-                let w = ui.available_width();
-                let (rect, _) = ui.allocate_exact_size(egui::vec2(w, h), egui::Sense::hover());
-                self.flight(ui, rect);
+                let rect =
+                    egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+                // Draw the view in a child so its overlay buttons do not move the cursor;
+                // then reserve its rectangle and put the plots below.
+                let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+                self.flight(&mut child, rect);
+                ui.advance_cursor_after_rect(rect);
                 egui::ScrollArea::vertical()
                     .id_salt("plots_scroll")
                     .show(ui, |ui| self.plots_and_summary(ui));
             });
         } else {
             egui::Panel::left("controls_panel")
+                .frame(side)
                 .resizable(true)
                 .default_size(310.0)
                 .show(ui, |ui| {
@@ -340,6 +367,7 @@ impl KiteApp {
                         .show(ui, |ui| self.controls(ui));
                 });
             egui::Panel::right("plots_panel")
+                .frame(side)
                 .resizable(true)
                 .default_size(400.0)
                 .show(ui, |ui| {
@@ -347,7 +375,7 @@ impl KiteApp {
                         .id_salt("plots_scroll")
                         .show(ui, |ui| self.plots_and_summary(ui));
                 });
-            egui::CentralPanel::default().show(ui, |ui| {
+            egui::CentralPanel::default().frame(central).show(ui, |ui| {
                 self.warnings_banner(ui);
                 let rect = ui.available_rect_before_wrap();
                 self.flight(ui, rect);
@@ -358,6 +386,9 @@ impl KiteApp {
         }
 
         self.apply_actions(&ctx);
+        let total_ms = now.elapsed().as_secs_f64() * 1e3;
+        self.meter
+            .work(sim_ms, total_ms - sim_ms, self.eframe_cpu_ms);
         self.publish_status(now);
 
         if self.running || self.study.is_running() || self.screenshot_pending {
@@ -393,8 +424,11 @@ impl KiteApp {
         if self.running && self.run.crashed().is_none() {
             let budget_ms = if self.study.is_running() {
                 4.0
+            } else if self.speed == Speed::Max {
+                self.max_budget_ms(dt_wall)
             } else {
-                MAX_BUDGET_MS
+                // Multiples of real time: a cap so a slow machine stays responsive.
+                MAX_BUDGET_MS + 2.0
             };
             let deadline = now + Duration::from_secs_f64(budget_ms / 1e3);
             let max_steps = match self.speed.factor() {
@@ -438,6 +472,22 @@ impl KiteApp {
                 self.message = None;
             }
         }
+    }
+
+    /// The simulation budget of a frame at "max": at least [`MAX_BUDGET_MS`]; grown (up to
+    /// [`MAX_BUDGET_CAP_MS`]) while frames come faster than 30 per second and shrunk when they
+    /// come slower, so "max" uses the time a 30 fps frame leaves.
+    fn max_budget_ms(&mut self, dt_wall: f64) -> f64 {
+        if dt_wall > 0.0 {
+            self.frame_interval_ms += 0.2 * (dt_wall * 1e3 - self.frame_interval_ms);
+        }
+        if self.frame_interval_ms < 31.0 {
+            self.max_budget_ms += 0.5;
+        } else if self.frame_interval_ms > 35.0 {
+            self.max_budget_ms -= 1.0;
+        }
+        self.max_budget_ms = self.max_budget_ms.clamp(MAX_BUDGET_MS, MAX_BUDGET_CAP_MS);
+        self.max_budget_ms
     }
 
     /// Follow edits of the address bar's hash (checked twice a second).
@@ -679,7 +729,12 @@ impl KiteApp {
         ui.add_space(2.0);
         ui.horizontal_wrapped(|ui| {
             ui.heading(RichText::new("kiteloop").strong());
-            for (t, label) in [(Tab::Flight, "Flight"), (Tab::Study, "Reproduce the paper")] {
+            let study_label = if narrow {
+                "Paper study"
+            } else {
+                "Reproduce the paper"
+            };
+            for (t, label) in [(Tab::Flight, "Flight"), (Tab::Study, study_label)] {
                 let mut text = label.to_string();
                 if t == Tab::Study {
                     if let Study::Running(r) = &self.study {
@@ -690,58 +745,80 @@ impl KiteApp {
                     self.actions.push(Action::SetTab(t));
                 }
             }
-            if narrow
-                && self.tab == Tab::Flight
-                && ui
-                    .selectable_label(self.controls_open, "Controls")
-                    .on_hover_text("Show or hide the parameter controls")
-                    .clicked()
-            {
-                self.controls_open = !self.controls_open;
-            }
-            ui.separator();
-            self.time_controls(ui);
-            ui.separator();
-            if ui
-                .button("Copy link")
-                .on_hover_text("Copy a link that reproduces this run (every non-default parameter is in the URL)")
-                .clicked()
-            {
-                self.actions.push(Action::CopyLink);
-            }
-            ui.menu_button("Export", |ui| {
-                for (k, label) in [
-                    (ExportKind::ConfigJson, "Config (JSON, for kiteloop run --config)"),
-                    (ExportKind::WindowCsv, "Time series, last 30 s (CSV)"),
-                    (ExportKind::PhaseCsv, "Phase-averaged curves (CSV)"),
-                    (ExportKind::Png, "View (PNG)"),
-                ] {
-                    if ui.button(label).clicked() {
-                        self.actions.push(Action::Export(k));
-                        ui.close();
-                    }
+            if narrow {
+                if self.tab == Tab::Flight
+                    && ui
+                        .selectable_label(self.controls_open, "Controls")
+                        .on_hover_text("Show or hide the parameter controls")
+                        .clicked()
+                {
+                    self.controls_open = !self.controls_open;
                 }
-            });
-            if ui.button("Import…").on_hover_text("Paste a JSON config (the CLI's format)").clicked() {
-                self.actions.push(Action::OpenImport);
+                ui.menu_button("More", |ui| self.file_and_view_buttons(ui));
+            } else {
+                ui.separator();
             }
-            ui.separator();
-            if ui
-                .button(if self.dark { "Light theme" } else { "Dark theme" })
-                .on_hover_text("Switch between the dark and light theme")
-                .clicked()
-            {
-                self.dark = !self.dark;
-            }
-            if ui
-                .selectable_label(self.projector, "Large text")
-                .on_hover_text("Projector mode: everything 1.5× larger")
-                .clicked()
-            {
-                self.projector = !self.projector;
+            self.time_controls(ui);
+            if !narrow {
+                ui.separator();
+                self.file_and_view_buttons(ui);
             }
         });
         ui.add_space(2.0);
+    }
+
+    /// Copy link, export, import, theme and text size.
+    fn file_and_view_buttons(&mut self, ui: &mut Ui) {
+        if ui
+            .button("Copy link")
+            .on_hover_text(
+                "Copy a link that reproduces this run (every non-default parameter is in the URL)",
+            )
+            .clicked()
+        {
+            self.actions.push(Action::CopyLink);
+        }
+        ui.menu_button("Export", |ui| {
+            for (k, label) in [
+                (
+                    ExportKind::ConfigJson,
+                    "Config (JSON, for kiteloop run --config)",
+                ),
+                (ExportKind::WindowCsv, "Time series, last 30 s (CSV)"),
+                (ExportKind::PhaseCsv, "Phase-averaged curves (CSV)"),
+                (ExportKind::Png, "View (PNG)"),
+            ] {
+                if ui.button(label).clicked() {
+                    self.actions.push(Action::Export(k));
+                    ui.close();
+                }
+            }
+        });
+        if ui
+            .button("Import...")
+            .on_hover_text("Paste a JSON config (the CLI's format)")
+            .clicked()
+        {
+            self.actions.push(Action::OpenImport);
+        }
+        if ui
+            .button(if self.dark {
+                "Light theme"
+            } else {
+                "Dark theme"
+            })
+            .on_hover_text("Switch between the dark and light theme")
+            .clicked()
+        {
+            self.dark = !self.dark;
+        }
+        if ui
+            .selectable_label(self.projector, "Large text")
+            .on_hover_text("Projector mode: everything 1.5x larger")
+            .clicked()
+        {
+            self.projector = !self.projector;
+        }
     }
 
     fn status_bar(&mut self, ui: &mut Ui) {
@@ -909,7 +986,12 @@ impl KiteApp {
 }
 
 impl eframe::App for KiteApp {
-    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        self.eframe_cpu_ms = frame.info().cpu_usage.unwrap_or(0.0) as f64 * 1e3;
         self.show(ui);
     }
 }

@@ -3,7 +3,7 @@
 
 use super::state::{Series, WINDOW_S};
 use egui::{Color32, Ui};
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoints};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints};
 
 /// Colour of the current model's curves.
 pub const MAIN_COLOUR: Color32 = Color32::from_rgb(240, 140, 40);
@@ -36,14 +36,23 @@ fn live_plot<'a>(id: &'a str, height: f32, y_label: &'a str, now: f64) -> Plot<'
         .height(height)
         .x_axis_label("time (s)")
         .y_axis_label(y_label)
-        .legend(Legend::default().position(Corner::LeftTop))
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .allow_double_click_reset(false)
+        .y_grid_spacer(egui_plot::log_grid_spacer(5))
         .default_x_bounds(lo.max(0.0), lo.max(0.0) + WINDOW_S)
         .y_axis_min_width(36.0)
+}
+
+/// A colour key above a plot (instead of a legend that would hide the data).
+pub fn key(ui: &mut Ui, items: &[(&str, Color32)]) {
+    ui.horizontal_wrapped(|ui| {
+        for (name, col) in items {
+            ui.label(egui::RichText::new(*name).color(*col).small().strong());
+        }
+    });
 }
 
 /// Rolling window of the traction (kN) and its running mean since the run's start.
@@ -51,6 +60,13 @@ pub fn traction_plot(ui: &mut Ui, series: &mut Series, now: f64, height: f32) {
     let lo = (now - WINDOW_S).max(0.0);
     let traction = series.traction_kn.as_slice();
     let mean = series.mean_kn.as_slice();
+    key(
+        ui,
+        &[
+            ("traction", MAIN_COLOUR),
+            ("- - running mean since start", MEAN_COLOUR),
+        ],
+    );
     live_plot("traction_plot", height, "traction (kN)", now).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
         pu.set_auto_bounds([false, true]);
@@ -105,17 +121,19 @@ pub fn phase_points(curve: &[f64]) -> Vec<[f64; 2]> {
 
 /// Phase-averaged traction curves over the period, one line per (name, colour, curve).
 pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, &[f64])]) {
+    let names: Vec<(&str, Color32)> = curves.iter().map(|(n, c, _)| (*n, *c)).collect();
+    key(ui, &names);
     Plot::new(id)
         .height(height)
         .x_axis_label("phase (% of period)")
         .y_axis_label("traction (kN)")
-        .legend(Legend::default().position(Corner::LeftTop))
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .include_x(0.0)
         .include_x(100.0)
+        .y_grid_spacer(egui_plot::log_grid_spacer(5))
         .y_axis_min_width(36.0)
         .show(ui, |pu| {
             for (name, col, c) in curves {

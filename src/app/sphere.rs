@@ -63,11 +63,12 @@ impl Projector {
         let fwd = DVec3::new(cp * cy, cp * sy, -sp);
         let right = fwd.cross(DVec3::Z).normalize_or(DVec3::NEG_Y);
         let up = right.cross(fwd);
-        let target = DVec3::new(0.5 * r, 0.0, h_a + 0.32 * r);
-        let fit = (rect.width() as f64).min(rect.height() as f64 * 1.35);
+        let target = DVec3::new(0.45 * r, 0.0, h_a + 0.42 * r);
+        let r = r.max(1e-6);
+        let fit = (rect.width() as f64 / (1.8 * r)).min(rect.height() as f64 / (1.2 * r));
         Self {
             origin: rect.center(),
-            scale: cam.zoom as f64 * fit / (1.3 * r.max(1e-6)),
+            scale: cam.zoom as f64 * fit,
             right,
             up,
             fwd,
@@ -119,8 +120,8 @@ impl SphereGeometry {
         let meridians = (-6..=6)
             .map(|k| {
                 let ph = deg(15.0 * k as f64);
-                let pts = (0..=30)
-                    .map(|j| kite_position(r, h_a, deg(3.0 * j as f64), ph))
+                let pts = (0..=18)
+                    .map(|j| kite_position(r, h_a, deg(5.0 * j as f64), ph))
                     .collect();
                 (15.0 * k as f64, pts)
             })
@@ -128,8 +129,8 @@ impl SphereGeometry {
         let parallels = (1..=5)
             .map(|k| {
                 let th = deg(15.0 * k as f64);
-                let pts = (0..=60)
-                    .map(|j| kite_position(r, h_a, th, deg(-90.0 + 3.0 * j as f64)))
+                let pts = (0..=36)
+                    .map(|j| kite_position(r, h_a, th, deg(-90.0 + 5.0 * j as f64)))
                     .collect();
                 (15.0 * k as f64, pts)
             })
@@ -272,7 +273,8 @@ pub fn paint_frame(
 
     let font = FontId::proportional(11.0);
     for (th, pts) in &g.parallels {
-        if let Some(&p) = pts.first() {
+        // Label each parallel near the starboard edge, inside the view.
+        if let Some(&p) = pts.get(3) {
             painter.text(
                 pr.project(p),
                 Align2::RIGHT_BOTTOM,
@@ -414,10 +416,12 @@ pub fn flight_view(
     paint_frame(&painter, &pr, geom, &pal, Some(s.params));
 
     // Target lemniscate and its phase origin.
+    // A couple of hundred of the NB target points are enough for the drawing.
+    let every = (s.path_points.len() / 200).max(1);
     paint_polyline(
         &painter,
         &pr,
-        s.path_points.iter().copied(),
+        s.path_points.iter().step_by(every).copied(),
         true,
         Stroke::new(1.5, pal.path.gamma_multiply(0.7)),
     );

@@ -14,13 +14,13 @@ pub const LIVE_DISCARD_S: f64 = 20.0;
 /// Width of the rolling time-series window, s of simulated time.
 pub const WINDOW_S: f64 = 30.0;
 /// Sampling interval of the time series, s of simulated time.
-pub const SAMPLE_EVERY_S: f64 = 0.02;
+pub const SAMPLE_EVERY_S: f64 = 0.05;
 /// Samples kept: one window.
 pub const SAMPLE_CAP: usize = (WINDOW_S / SAMPLE_EVERY_S) as usize;
 /// Sampling interval of the kite trail, s of simulated time.
-pub const TRAIL_EVERY_S: f64 = 0.04;
-/// Trail points kept (30 s, about four loops).
-pub const TRAIL_CAP: usize = 750;
+pub const TRAIL_EVERY_S: f64 = 0.05;
+/// Trail points kept (15 s, about two loops).
+pub const TRAIL_CAP: usize = 300;
 
 /// Simulation speed (PhET conventions): multiples of real time, or as fast as fits in the
 /// frame budget.
@@ -361,9 +361,9 @@ mod tests {
         let n = run.advance(5000, || false);
         assert_eq!(n, 5000);
         assert_eq!(run.sim().steps(), run.baseline().steps());
-        // 5 s at 50 Hz, plus the initial sample.
-        assert!((250..=252).contains(&run.series.traction_kn.len()));
-        assert!(run.trail.len() > 100);
+        // 5 s at 20 Hz, plus the initial sample.
+        assert!((100..=102).contains(&run.series.traction_kn.len()));
+        assert_eq!(run.trail.len(), 101);
         assert!(run.running_mean_n() > 100.0);
     }
 
