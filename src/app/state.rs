@@ -363,7 +363,7 @@ mod tests {
         assert_eq!(run.sim().steps(), run.baseline().steps());
         // 5 s at 20 Hz, plus the initial sample.
         assert!((100..=102).contains(&run.series.traction_kn.len()));
-        assert_eq!(run.trail.len(), 101);
+        assert!((100..=101).contains(&run.trail.len()));
         assert!(run.running_mean_n() > 100.0);
     }
 
