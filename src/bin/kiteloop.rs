@@ -159,6 +159,20 @@ mod cli {
         }
     }
 
+    /// Run `work` with a progress callback usable from several threads.
+    fn with_progress<T>(label: &str, work: impl FnOnce(&(dyn Fn(f64) + Sync)) -> T) -> T {
+        let progress = std::sync::Mutex::new(Progress::new(label));
+        let out = work(&|f| {
+            if let Ok(mut p) = progress.lock() {
+                p.set(f)
+            }
+        });
+        if let Ok(p) = progress.into_inner() {
+            p.finish();
+        }
+        out
+    }
+
     pub fn main() -> ExitCode {
         let cli = Cli::parse();
         match cli.cmd {
@@ -294,15 +308,7 @@ mod cli {
     }
 
     fn study_readings(base: &Params, format: Format) -> ExitCode {
-        let progress = std::sync::Mutex::new(Progress::new("readings (24 runs)"));
-        let rows = study::run_readings(base, 2, |f| {
-            if let Ok(mut p) = progress.lock() {
-                p.set(f)
-            }
-        });
-        if let Ok(p) = progress.into_inner() {
-            p.finish();
-        }
+        let rows = with_progress("readings (24 runs)", |f| study::run_readings(base, 2, f));
         match rows {
             Err(e) => invalid(e),
             Ok(rows) => {
@@ -319,15 +325,7 @@ mod cli {
 
     fn study_paper(base: &Params, format: Format, out: Option<PathBuf>) -> ExitCode {
         let start = Instant::now();
-        let progress = std::sync::Mutex::new(Progress::new("paper study (8 runs)"));
-        let result = study::run_paper(base, 2, |f| {
-            if let Ok(mut p) = progress.lock() {
-                p.set(f)
-            }
-        });
-        if let Ok(p) = progress.into_inner() {
-            p.finish();
-        }
+        let result = with_progress("paper study (8 runs)", |f| study::run_paper(base, 2, f));
         let result = match result {
             Ok(r) => r,
             Err(e) => return invalid(e),
