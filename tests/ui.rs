@@ -266,3 +266,21 @@ fn every_shown_character_has_a_glyph() {
     });
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }
+
+#[test]
+fn the_view_orbits_with_the_keyboard_and_resets() {
+    let mut h = paused("");
+    let cam0 = h.state().camera();
+    h.get_by_label_contains("Flight sphere").click();
+    h.run();
+    h.key_press(egui::Key::ArrowLeft);
+    h.run();
+    h.key_press(egui::Key::Plus);
+    h.run();
+    let cam = h.state().camera();
+    assert_ne!(cam.yaw_deg, cam0.yaw_deg, "arrow orbits");
+    assert!(cam.zoom > cam0.zoom, "plus zooms in");
+    h.get_by_label("Reset view").click();
+    h.run();
+    assert_eq!(h.state().camera(), cam0);
+}

@@ -44,6 +44,8 @@ use web_time::Instant;
 
 /// Below this width (points) the side panels collapse into a "Controls" window.
 pub const NARROW_WIDTH: f32 = 700.0;
+/// From this width (points) the plots get their own column right of the view.
+pub const WIDE_WIDTH: f32 = 1100.0;
 /// Least wall-time budget for simulating at "max", per frame, ms.
 pub const MAX_BUDGET_MS: f64 = 10.0;
 /// Most wall-time budget for simulating at "max", per frame, ms (see `max_budget_ms`).
@@ -322,14 +324,16 @@ impl KiteApp {
             .frame(side)
             .show(ui, |ui| self.status_bar(ui));
 
+        let width = ctx.content_rect().width();
         if self.tab == Tab::Study {
             egui::CentralPanel::default()
                 .frame(central)
                 .show(ui, |ui| self.study_tab(ui));
         } else if narrow {
+            // Phone: controls in a window, the view above the plots.
             if self.controls_open {
                 let mut open = true;
-                let w = (ctx.content_rect().width() - 16.0).max(200.0);
+                let w = (width - 16.0).max(200.0);
                 egui::Window::new("Controls")
                     .open(&mut open)
                     .collapsible(false)
@@ -342,20 +346,9 @@ impl KiteApp {
                     self.controls_open = false;
                 }
             }
-            egui::CentralPanel::default().frame(central).show(ui, |ui| {
-                self.warnings_banner(ui);
-                let h = (ui.available_height() * 0.5).clamp(220.0, 520.0);
-                let rect =
-                    egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
-                // Draw the view in a child so its overlay buttons do not move the cursor;
-                // then reserve its rectangle and put the plots below.
-                let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
-                self.flight(&mut child, rect);
-                ui.advance_cursor_after_rect(rect);
-                egui::ScrollArea::vertical()
-                    .id_salt("plots_scroll")
-                    .show(ui, |ui| self.plots_and_summary(ui));
-            });
+            egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.view_above_plots(ui, 0.5));
         } else {
             egui::Panel::left("controls_panel")
                 .frame(side)
@@ -366,20 +359,28 @@ impl KiteApp {
                         .id_salt("controls_scroll")
                         .show(ui, |ui| self.controls(ui));
                 });
-            egui::Panel::right("plots_panel")
-                .frame(side)
-                .resizable(true)
-                .default_size(400.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("plots_scroll")
-                        .show(ui, |ui| self.plots_and_summary(ui));
+            if width >= WIDE_WIDTH {
+                // Desktop: controls | view | plots.
+                egui::Panel::right("plots_panel")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(400.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical()
+                            .id_salt("plots_scroll")
+                            .show(ui, |ui| self.plots_and_summary(ui));
+                    });
+                egui::CentralPanel::default().frame(central).show(ui, |ui| {
+                    self.warnings_banner(ui);
+                    let rect = ui.available_rect_before_wrap();
+                    self.flight(ui, rect);
                 });
-            egui::CentralPanel::default().frame(central).show(ui, |ui| {
-                self.warnings_banner(ui);
-                let rect = ui.available_rect_before_wrap();
-                self.flight(ui, rect);
-            });
+            } else {
+                // Tablet or projector: controls | view above plots.
+                egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, |ui| self.view_above_plots(ui, 0.55));
+            }
         }
         if self.import_open {
             self.import_window(&ctx);
@@ -845,6 +846,21 @@ impl KiteApp {
                 ui.label(RichText::new(m).color(Color32::from_rgb(90, 170, 255)));
             }
         });
+    }
+
+    /// The flight view on top (`share` of the height) and the plots scrolling below it.
+    fn view_above_plots(&mut self, ui: &mut Ui, share: f32) {
+        self.warnings_banner(ui);
+        let h = (ui.available_height() * share).clamp(220.0, 560.0);
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        // Draw the view in a child so its overlay buttons do not move the cursor; then
+        // reserve its rectangle and put the plots below.
+        let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+        self.flight(&mut child, rect);
+        ui.advance_cursor_after_rect(rect);
+        egui::ScrollArea::vertical()
+            .id_salt("plots_scroll")
+            .show(ui, |ui| self.plots_and_summary(ui));
     }
 
     fn warnings_banner(&mut self, ui: &mut Ui) {

@@ -123,8 +123,12 @@ pub fn phase_points(curve: &[f64]) -> Vec<[f64; 2]> {
 pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, &[f64])]) {
     let names: Vec<(&str, Color32)> = curves.iter().map(|(n, c, _)| (*n, *c)).collect();
     key(ui, &names);
-    Plot::new(id)
-        .height(height)
+    // Before the first loop: a sensible empty frame instead of egui_plot's ±50.
+    let mut plot = Plot::new(id);
+    if curves.iter().all(|c| c.2.is_empty()) {
+        plot = plot.include_y(0.0).include_y(3.0);
+    }
+    plot.height(height)
         .x_axis_label("phase (% of period)")
         .y_axis_label("traction (kN)")
         .allow_drag(false)

@@ -393,7 +393,7 @@ pub fn flight_view(
         egui::WidgetInfo::labeled(
             egui::Role::Image,
             true,
-            "Flight sphere: drag to orbit, scroll or pinch to zoom",
+            "Flight sphere: drag or arrow keys to orbit, scroll, pinch or +/- to zoom",
         )
     });
     let mut factor = 1.0;
@@ -401,11 +401,55 @@ pub fn flight_view(
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         factor = (scroll * 0.0015).exp() * zoom;
     }
-    let drag = if resp.dragged() {
+    let mut drag = if resp.dragged() {
         resp.drag_delta()
     } else {
         egui::Vec2::ZERO
     };
+    // Keyboard: focus the view (Tab or click), then arrows orbit and +/- zoom.
+    if resp.clicked() {
+        resp.request_focus();
+    }
+    if resp.has_focus() {
+        ui.memory_mut(|m| {
+            m.set_focus_lock_filter(
+                resp.id,
+                egui::EventFilter {
+                    horizontal_arrows: true,
+                    vertical_arrows: true,
+                    ..Default::default()
+                },
+            )
+        });
+        use egui::Key;
+        ui.input(|i| {
+            let step = 12.0;
+            if i.key_pressed(Key::ArrowLeft) {
+                drag.x += step;
+            }
+            if i.key_pressed(Key::ArrowRight) {
+                drag.x -= step;
+            }
+            if i.key_pressed(Key::ArrowUp) {
+                drag.y += step;
+            }
+            if i.key_pressed(Key::ArrowDown) {
+                drag.y -= step;
+            }
+            if i.key_pressed(Key::Plus) || i.key_pressed(Key::Equals) {
+                factor *= 1.15;
+            }
+            if i.key_pressed(Key::Minus) {
+                factor /= 1.15;
+            }
+        });
+        ui.painter().rect_stroke(
+            rect.shrink(1.0),
+            2.0,
+            ui.visuals().selection.stroke,
+            egui::StrokeKind::Inside,
+        );
+    }
     if drag != egui::Vec2::ZERO || factor != 1.0 {
         cam.orbit(drag, factor);
     }
@@ -520,7 +564,7 @@ pub fn flight_view(
     painter.text(
         rect.right_bottom() + vec2(-8.0, -6.0),
         Align2::RIGHT_BOTTOM,
-        "drag: orbit · scroll/pinch: zoom",
+        "drag or arrows: orbit · scroll, pinch or +/-: zoom",
         FontId::proportional(11.0),
         pal.text,
     );

@@ -57,7 +57,9 @@ impl KiteApp {
             );
         }
         let t = run.output().time_s;
-        if run.main_avg.stats.is_none() {
+        if run.main_avg.stats.is_none() && run.crashed().is_some() {
+            ui.label("No loop was completed before the crash.");
+        } else if run.main_avg.stats.is_none() {
             let left = (run.discard_s() - t).max(0.0);
             ui.label(if left > 0.0 {
                 format!(
