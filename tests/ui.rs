@@ -277,6 +277,12 @@ fn the_view_orbits_with_the_keyboard_and_resets() {
     h.run();
     h.key_press(egui::Key::Plus);
     h.run();
+    // Space still pauses/plays while the view has the focus.
+    assert!(!h.state().running());
+    h.key_press(egui::Key::Space);
+    h.run_steps(1);
+    assert!(h.state().running());
+    h.state_mut().set_running(false);
     let cam = h.state().camera();
     assert_ne!(cam.yaw_deg, cam0.yaw_deg, "arrow orbits");
     assert!(cam.zoom > cam0.zoom, "plus zooms in");

@@ -301,8 +301,7 @@ impl KiteApp {
 
         // Space toggles pause anywhere except while typing (consumed first, so a focused
         // button is not also clicked).
-        if !ctx.egui_wants_keyboard_input()
-            && ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space))
+        if !ctx.text_edit_focused() && ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space))
         {
             self.actions.push(Action::TogglePause);
         }
