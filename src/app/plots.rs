@@ -41,9 +41,42 @@ fn live_plot<'a>(id: &'a str, height: f32, y_label: &'a str, now: f64) -> Plot<'
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .allow_double_click_reset(false)
-        .y_grid_spacer(egui_plot::log_grid_spacer(5))
+        .y_grid_spacer(y_spacer())
+        .y_axis_formatter(y_tick)
         .default_x_bounds(lo.max(0.0), lo.max(0.0) + WINDOW_S)
         .y_axis_min_width(36.0)
+}
+
+/// Y grid with about four labelled lines in view (1-2-5 steps), whatever the range: the
+/// default powers-of-ten grid labels a single line for a 1.2–2.7 kN traction.
+fn y_spacer() -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    egui_plot::uniform_grid_spacer(|input| {
+        let span = (input.bounds.1 - input.bounds.0).abs().max(1e-9);
+        let large = nice_step(span / 4.0);
+        [large / 5.0, large, 2.0 * large]
+    })
+}
+
+/// A y tick label with just enough decimals for its grid step (exact for 1-2-5 steps).
+fn y_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let d = (-mark.step_size.log10()).ceil().clamp(0.0, 6.0) as usize;
+    format!("{:.*}", d, mark.value)
+}
+
+/// The 1-2-5 step at or above `x` (> 0).
+pub fn nice_step(x: f64) -> f64 {
+    let p = 10f64.powf(x.log10().floor());
+    let m = x / p;
+    let k = if m <= 1.0 {
+        1.0
+    } else if m <= 2.0 {
+        2.0
+    } else if m <= 5.0 {
+        5.0
+    } else {
+        10.0
+    };
+    k * p
 }
 
 /// A colour key above a plot (instead of a legend that would hide the data).
@@ -137,7 +170,8 @@ pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, 
         .allow_boxed_zoom(false)
         .include_x(0.0)
         .include_x(100.0)
-        .y_grid_spacer(egui_plot::log_grid_spacer(5))
+        .y_grid_spacer(y_spacer())
+        .y_axis_formatter(y_tick)
         .y_axis_min_width(36.0)
         .show(ui, |pu| {
             for (name, col, c) in curves {
@@ -150,6 +184,14 @@ pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, 
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn nice_steps() {
+        assert_eq!(super::nice_step(0.4), 0.5);
+        assert_eq!(super::nice_step(0.15), 0.2);
+        assert_eq!(super::nice_step(3.0), 5.0);
+        assert_eq!(super::nice_step(7.0), 10.0);
+    }
+
     #[test]
     fn phase_points_at_bin_centres() {
         let p = super::phase_points(&[1000.0, 2000.0]);
