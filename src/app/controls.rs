@@ -3,7 +3,6 @@
 //! "Advanced" section generated from [`crate::sim::keys::specs`]; plus the time controls.
 //! Every change is queued as an [`Action`] and applied by the app (which restarts the run).
 
-use super::plots::SecondPlot;
 use super::state::Speed;
 use super::{Action, KiteApp};
 use crate::sim::keys::{self, Kind, ParamSpec};
@@ -234,15 +233,12 @@ impl KiteApp {
     fn view_options(&mut self, ui: &mut Ui) {
         ui.checkbox(&mut self.show_forces, "force arrows on the kite");
         ui.checkbox(&mut self.show_trail, "trail coloured by traction");
-        ui.horizontal_wrapped(|ui| {
-            ui.label("second plot:");
-            for sp in [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll] {
-                ui.selectable_value(&mut self.second_plot, sp, sp.label());
-            }
-        });
-        if ui.button("Reset view").clicked() {
-            self.actions.push(Action::ResetView);
-        }
+        ui.label(
+            egui::RichText::new(
+                "The camera: drag the view or use the arrow keys; \"Reset view\" is on the view.",
+            )
+            .small(),
+        );
     }
 
     fn sliders(&mut self, ui: &mut Ui, tree: &Value, list: &[MainSlider]) {

@@ -622,6 +622,13 @@ impl KiteApp {
         self.params = p;
         self.restart(why);
         self.hash = to_permalink(&self.params);
+        if self.hash.len() > permalink::MAX_HASH_LEN {
+            self.flash(format!(
+                "The link is {} characters long; links over {} characters are cut when opened.",
+                self.hash.len(),
+                permalink::MAX_HASH_LEN
+            ));
+        }
         if write_url {
             platform::write_hash(&self.hash);
             self.url_hash = if self.hash.is_empty() {

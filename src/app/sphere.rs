@@ -561,13 +561,16 @@ pub fn flight_view(
     if s.show_forces {
         force_legend(&painter, rect, &pal, o);
     }
-    painter.text(
-        rect.right_bottom() + vec2(-8.0, -6.0),
-        Align2::RIGHT_BOTTOM,
-        "drag or arrows: orbit · scroll, pinch or +/-: zoom",
-        FontId::proportional(11.0),
-        pal.text,
-    );
+    // The hint, where there is room beside the colour legend.
+    if rect.width() >= 520.0 {
+        painter.text(
+            rect.right_bottom() + vec2(-8.0, -6.0),
+            Align2::RIGHT_BOTTOM,
+            "drag or arrows: orbit · scroll, pinch or +/-: zoom",
+            FontId::proportional(11.0),
+            pal.text,
+        );
+    }
     resp
 }
 

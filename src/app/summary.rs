@@ -24,10 +24,20 @@ impl KiteApp {
         let h = if narrow { 150.0 } else { 170.0 };
         ui.strong("Cable traction, last 30 s");
         traction_plot(ui, &mut self.run.series, now, h);
+        ui.horizontal_wrapped(|ui| {
+            ui.label(egui::RichText::new("second plot:").small());
+            for sp in [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll] {
+                ui.selectable_value(
+                    &mut self.second_plot,
+                    sp,
+                    egui::RichText::new(sp.label()).small(),
+                );
+            }
+        });
         if self.second_plot != SecondPlot::Off {
             ui.strong(match self.second_plot {
-                SecondPlot::ApparentWind => "Apparent wind speed",
-                _ => "Roll angle",
+                SecondPlot::ApparentWind => "Apparent wind speed, last 30 s",
+                _ => "Roll angle, last 30 s",
             });
             let which = self.second_plot;
             second_plot(ui, which, &mut self.run.series, now, h * 0.75);
