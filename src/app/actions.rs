@@ -1,0 +1,203 @@
+//! Applying the queued [`Action`]s: parameter changes (validated, then the run restarts and
+//! the URL follows), time controls, exports and imports, the study.
+
+use super::plots::SecondPlot;
+use super::sphere::{Camera, SphereGeometry};
+use super::state::{LiveRun, Speed};
+use super::study_view::{Study, StudyRunner};
+use super::{export, permalink, platform, to_permalink, Action, ExportKind, KiteApp, Tab, STEP_S};
+use crate::sim::{keys, Params};
+use std::time::Duration;
+use web_time::Instant;
+
+impl KiteApp {
+    pub(crate) fn apply(&mut self, ctx: &egui::Context, a: Action) {
+        match a {
+            Action::Set(key, v) => {
+                let mut p = self.params.clone();
+                if let Err(e) = keys::set(&mut p, key, v) {
+                    self.flash(format!("Not applied: {e}"));
+                    return;
+                }
+                if let Err(e) = keys::validate(&p) {
+                    self.flash(format!("Not applied: {e}"));
+                    return;
+                }
+                self.replace_params(p, format!("{key} changed"), true);
+            }
+            Action::Replace(p, why) => self.replace_params(*p, why, true),
+            Action::Restart => self.restart("restart".into()),
+            Action::ResetAll => {
+                self.warnings.clear();
+                self.speed = Speed::X10;
+                self.camera = Camera::default();
+                self.show_forces = false;
+                self.show_trail = true;
+                self.second_plot = SecondPlot::Off;
+                self.running = true;
+                self.replace_params(Params::default(), "Reset All".into(), true);
+            }
+            Action::TogglePause => {
+                if self.run.crashed().is_none() {
+                    self.running = !self.running;
+                    self.step_debt = 0.0;
+                }
+            }
+            Action::Step => {
+                if !self.running && self.run.crashed().is_none() {
+                    let n = (STEP_S / self.run.params().sim.dt_s).round() as u64;
+                    let done = self.run.advance(n, || false);
+                    self.meter
+                        .tick(Instant::now(), done as f64 * self.run.params().sim.dt_s);
+                }
+            }
+            Action::Speed(s) => {
+                self.speed = s;
+                self.step_debt = 0.0;
+            }
+            Action::ResetView => self.camera = Camera::default(),
+            Action::CopyLink => {
+                let msg = platform::copy_text(ctx, &platform::link_for(&self.hash));
+                self.flash(msg);
+            }
+            Action::Export(kind) => self.export(ctx, kind),
+            Action::OpenImport => {
+                self.import_text = export::config_json(&self.params);
+                self.import_errors.clear();
+                self.import_open = true;
+            }
+            Action::ApplyImport => match export::import_config(&self.import_text) {
+                Ok(p) => {
+                    self.import_open = false;
+                    self.replace_params(p, "imported config".into(), true);
+                }
+                Err(e) => self.import_errors = e,
+            },
+            Action::StartStudy => match StudyRunner::new(&Params::default()) {
+                Ok(r) => {
+                    self.study = Study::Running(Box::new(r));
+                    self.tab = Tab::Study;
+                }
+                Err(e) => self.study = Study::Failed(e.to_string()),
+            },
+            Action::CancelStudy => {
+                self.study = Study::Idle;
+                self.flash("Study cancelled.".into());
+            }
+            Action::DismissWarnings => self.warnings.clear(),
+            Action::SetTab(t) => self.tab = t,
+        }
+    }
+
+    pub(crate) fn replace_params(&mut self, p: Params, why: String, write_url: bool) {
+        self.params = p;
+        self.restart(why);
+        self.hash = to_permalink(&self.params);
+        if self.hash.len() > permalink::MAX_HASH_LEN {
+            self.flash(format!(
+                "The link is {} characters long; links over {} characters are cut when opened.",
+                self.hash.len(),
+                permalink::MAX_HASH_LEN
+            ));
+        }
+        if write_url {
+            platform::write_hash(&self.hash);
+            self.url_hash = if self.hash.is_empty() {
+                String::new()
+            } else {
+                format!("#{}", self.hash)
+            };
+        }
+    }
+
+    pub(crate) fn restart(&mut self, why: String) {
+        match LiveRun::new(&self.params) {
+            Ok(r) => {
+                if self.run.crashed().is_some() {
+                    self.running = true;
+                }
+                self.run = r;
+            }
+            Err(e) => {
+                self.flash(format!("Could not restart: {e}"));
+                return;
+            }
+        }
+        let (r, h) = (self.params.cable.length_m, self.params.ship.attach_height_m);
+        if self.geom.r != r || self.geom.h_a != h {
+            self.geom = SphereGeometry::new(r, h);
+        }
+        self.restarts += 1;
+        self.step_debt = 0.0;
+        self.notice = Some((
+            format!(
+                "Restarted ({why}): simulation and averaging start again; averaging starts after {:.0} s of flight.",
+                self.run.discard_s()
+            ),
+            Instant::now() + Duration::from_secs(8),
+        ));
+    }
+
+    pub(crate) fn flash(&mut self, msg: String) {
+        self.message = Some((msg, Instant::now() + Duration::from_secs(6)));
+    }
+
+    pub(crate) fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {
+        let msg = match platform::save_file(name, mime, bytes) {
+            Ok(m) | Err(m) => m,
+        };
+        self.flash(msg);
+    }
+
+    pub(crate) fn export(&mut self, ctx: &egui::Context, kind: ExportKind) {
+        match kind {
+            ExportKind::ConfigJson => {
+                let s = export::config_json(&self.params);
+                self.save("kiteloop-config.json", "application/json", s.as_bytes());
+            }
+            ExportKind::WindowCsv => {
+                let s = export::window_csv(&self.run.series);
+                self.save("kiteloop-window.csv", "text/csv", s.as_bytes());
+            }
+            ExportKind::PhaseCsv => {
+                let run = &self.run;
+                let s = export::live_phase_csv(
+                    (run.params().model.as_str(), &run.main_avg.curve),
+                    (run.baseline().params().model.as_str(), &run.base_avg.curve),
+                );
+                self.save("kiteloop-phase.csv", "text/csv", s.as_bytes());
+            }
+            ExportKind::Png => {
+                let slot = self.screenshot.clone();
+                let repaint = ctx.clone();
+                ctx.request_screenshot(move |img| {
+                    if let Ok(mut s) = slot.lock() {
+                        *s = Some(img);
+                    }
+                    repaint.request_repaint();
+                });
+                self.screenshot_pending = true;
+            }
+            ExportKind::StudyCsv | ExportKind::StudyJson => {
+                let Study::Done(d) = &self.study else {
+                    self.flash("Run the study first.".into());
+                    return;
+                };
+                let (name, mime, s) = if kind == ExportKind::StudyCsv {
+                    (
+                        "kiteloop-study-curves.csv",
+                        "text/csv",
+                        export::study_csv(&d.result),
+                    )
+                } else {
+                    (
+                        "kiteloop-study.json",
+                        "application/json",
+                        export::study_json(&d.result),
+                    )
+                };
+                self.save(name, mime, s.as_bytes());
+            }
+        }
+    }
+}
