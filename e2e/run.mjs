@@ -294,7 +294,7 @@ test('default load: state keys, time advances, traction plausible, canvas render
     assert(Array.isArray(first.warnings), `warnings is not an array: ${JSON.stringify(first.warnings)}`);
     assert(first.warnings.length === 0, `default load has warnings: ${JSON.stringify(first.warnings)}`);
     assert(first.running === true, `running is ${first.running} on a default load`);
-    assert(first.crashed === false, `crashed is ${first.crashed} on a default load`);
+    assert(first.crashed === null, `crashed is ${JSON.stringify(first.crashed)} on a default load`);
     for (const k of ['sim_time_s', 'traction_n', 'cycles', 'mean_traction_n', 'frames']) {
       assert(isNum(first[k]), `${k} is not a finite number: ${JSON.stringify(first[k])}`);
     }
@@ -368,7 +368,7 @@ test('bad URL parameters give warnings, defaults stay, no console error', async 
     } else {
       assert(typeof s.direction === 'string' && typeof s.model === 'string', 'direction/model missing');
     }
-    assert(s.crashed === false, 'crashed after bad parameters');
+    assert(s.crashed === null, `crashed after bad parameters: ${JSON.stringify(s.crashed)}`);
     await p.finish();
   } catch (e) {
     await p.close();
