@@ -118,10 +118,13 @@ impl KiteApp {
             self.actions.push(Action::Step);
         }
         ui.label("speed");
-        for sp in Speed::ALL {
+        for (n, sp) in Speed::ALL.into_iter().enumerate() {
             let tip = match sp.factor() {
-                Some(f) => format!("{f:.0}× real time"),
-                None => "as fast as possible: about 10 ms of computing per frame".to_string(),
+                Some(f) => format!("{f:.0}× real time (key {})", n + 1),
+                None => format!(
+                    "as fast as possible: about 10 ms of computing per frame (key {})",
+                    n + 1
+                ),
             };
             if ui
                 .selectable_label(self.speed == sp, sp.label())

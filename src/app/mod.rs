@@ -308,6 +308,17 @@ impl KiteApp {
         {
             self.actions.push(Action::TogglePause);
         }
+        // Keys 1–4 pick the speed (×1, ×10, ×100, max).
+        if !ctx.text_edit_focused() {
+            for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
+                .into_iter()
+                .zip(Speed::ALL)
+            {
+                if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+                    self.actions.push(Action::Speed(speed));
+                }
+            }
+        }
 
         self.simulate(now);
         let sim_ms = now.elapsed().as_secs_f64() * 1e3;

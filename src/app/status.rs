@@ -128,6 +128,7 @@ impl KiteApp {
             "speed": self.speed.key(),
             "sim_rate_x": self.meter.sim_rate_x,
             "fps": self.meter.fps,
+            "wasm_memory_bytes": wasm_memory_bytes(),
             "frame_ms": {"sim": self.meter.sim_ms, "ui": self.meter.ui_ms, "eframe": self.meter.cpu_ms, "max_budget": self.max_budget_ms},
             "discard_s": run.discard_s(),
             "baseline": {
@@ -143,5 +144,17 @@ impl KiteApp {
             "theme": if self.dark { "dark" } else { "light" },
             "projector": self.projector,
         })
+    }
+}
+
+/// Size of the wasm linear memory in bytes (None natively).
+fn wasm_memory_bytes() -> Option<u64> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        Some(core::arch::wasm32::memory_size(0) as u64 * 65_536)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        None
     }
 }

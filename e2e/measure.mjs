@@ -1,0 +1,69 @@
+#!/usr/bin/env node
+// Measures the live app's speed and memory in headless Chromium (a benchmark, not a test):
+// loads dist/, presses "4" (speed max), and samples the status element once a second.
+//
+//   node e2e/measure.mjs              # 60 s at max: sim_rate_x, fps, wasm memory
+//   MEASURE_S=600 node e2e/measure.mjs  # the 10-minute memory check
+//
+// Prints one JSON object per sample window and a summary; figures go to BENCHMARKS.md.
+
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { setTimeout as sleep } from 'node:timers/promises';
+import { chromium } from 'playwright-core';
+import { startServer } from './serve.mjs';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const DIST = path.resolve(process.env.KITELOOP_DIST || path.join(HERE, '..', 'dist'));
+const SECONDS = Number(process.env.MEASURE_S || 60);
+const SPEED_KEY = process.env.MEASURE_SPEED_KEY || '4';
+
+const server = await startServer({ root: DIST });
+const browser = await chromium.launch({
+  executablePath: process.env.KITELOOP_CHROMIUM || '/usr/bin/chromium',
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+try {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await page.goto(server.url);
+  const state = async () => JSON.parse(await page.getAttribute('#kite-status', 'data-state'));
+  for (let i = 0; i < 120; i++) {
+    if ((await state()).frames > 10) break;
+    await sleep(500);
+  }
+  await page.click('#kiteloop_canvas', { position: { x: 640, y: 400 } });
+  await page.keyboard.press(SPEED_KEY);
+  await sleep(5000); // let the adaptive budget settle
+  const t0 = Date.now();
+  const first = await state();
+  const rows = [];
+  let memAt60 = null;
+  while ((Date.now() - t0) / 1000 < SECONDS) {
+    await sleep(1000);
+    const s = await state();
+    rows.push(s);
+    if (memAt60 === null && (Date.now() - t0) / 1000 >= 60) memAt60 = s.wasm_memory_bytes;
+  }
+  const last = rows[rows.length - 1];
+  const wall = (Date.now() - t0) / 1000;
+  const avg = (k) => rows.reduce((a, r) => a + (r[k] || 0), 0) / rows.length;
+  const summary = {
+    speed: last.speed,
+    seconds: wall,
+    sim_rate_x_mean: avg('sim_rate_x'),
+    sim_rate_x_from_clock: (last.sim_time_s - first.sim_time_s) / wall,
+    fps_mean: avg('fps'),
+    fps_from_frames: (last.frames - first.frames) / wall,
+    wasm_memory_bytes_start: first.wasm_memory_bytes,
+    wasm_memory_bytes_60s: memAt60,
+    wasm_memory_bytes_end: last.wasm_memory_bytes,
+    crashed: last.crashed,
+    warnings: last.warnings,
+  };
+  console.log(JSON.stringify(summary, null, 2));
+} finally {
+  await browser.close();
+  await server.close();
+}
