@@ -4,6 +4,7 @@
 //
 //   node e2e/measure.mjs              # 60 s at max: sim_rate_x, fps, wasm memory
 //   MEASURE_S=600 node e2e/measure.mjs  # the 10-minute memory check
+//   MEASURE=study node e2e/measure.mjs  # wall time of "Reproduce the paper" (key P)
 //
 // Prints one JSON object per sample window and a summary; figures go to BENCHMARKS.md.
 
@@ -34,6 +35,25 @@ try {
     await sleep(500);
   }
   await page.click('#kiteloop_canvas', { position: { x: 640, y: 400 } });
+  if (process.env.MEASURE === 'study') await measureStudy(page, state);
+  else await measureSpeed(page, state);
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+async function measureStudy(page, state) {
+  const t = Date.now();
+  await page.keyboard.press('p');
+  let s = await state();
+  while (s.study.state !== 'done' && Date.now() - t < 300_000) {
+    await sleep(500);
+    s = await state();
+  }
+  console.log(JSON.stringify({ study: s.study, page_wall_s: (Date.now() - t) / 1000, fps: s.fps }, null, 2));
+}
+
+async function measureSpeed(page, state) {
   await page.keyboard.press(SPEED_KEY);
   await sleep(5000); // let the adaptive budget settle
   const t0 = Date.now();
@@ -49,7 +69,7 @@ try {
   const last = rows[rows.length - 1];
   const wall = (Date.now() - t0) / 1000;
   const avg = (k) => rows.reduce((a, r) => a + (r[k] || 0), 0) / rows.length;
-  const summary = {
+  console.log(JSON.stringify({
     speed: last.speed,
     seconds: wall,
     sim_rate_x_mean: avg('sim_rate_x'),
@@ -61,9 +81,5 @@ try {
     wasm_memory_bytes_end: last.wasm_memory_bytes,
     crashed: last.crashed,
     warnings: last.warnings,
-  };
-  console.log(JSON.stringify(summary, null, 2));
-} finally {
-  await browser.close();
-  await server.close();
+  }, null, 2));
 }

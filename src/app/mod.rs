@@ -308,8 +308,13 @@ impl KiteApp {
         {
             self.actions.push(Action::TogglePause);
         }
-        // Keys 1–4 pick the speed (×1, ×10, ×100, max).
+        // Keys 1–4 pick the speed (×1, ×10, ×100, max); P reproduces the paper.
         if !ctx.text_edit_focused() {
+            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::P))
+                && !matches!(self.study, Study::Running(_))
+            {
+                self.actions.push(Action::StartStudy);
+            }
             for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
                 .into_iter()
                 .zip(Speed::ALL)

@@ -242,7 +242,7 @@ impl KiteApp {
                     if let Study::Failed(e) = &self.study {
                         ui.colored_label(Color32::from_rgb(230, 70, 60), e);
                     }
-                    if ui.button("Run the 8 cases").on_hover_text("8 × 1000 s of simulated flight").clicked() {
+                    if ui.button("Run the 8 cases").on_hover_text("8 × 1000 s of simulated flight (key P)").clicked() {
                         self.actions.push(Action::StartStudy);
                     }
                 }
