@@ -290,3 +290,22 @@ fn the_view_orbits_with_the_keyboard_and_resets() {
     h.run();
     assert_eq!(h.state().camera(), cam0);
 }
+
+#[test]
+fn number_keys_pick_the_speed_and_p_starts_the_study() {
+    let mut h = paused("");
+    for (key, speed) in [
+        (egui::Key::Num4, Speed::Max),
+        (egui::Key::Num1, Speed::X1),
+        (egui::Key::Num3, Speed::X100),
+        (egui::Key::Num2, Speed::X10),
+    ] {
+        h.key_press(key);
+        h.step();
+        assert_eq!(h.state().speed(), speed, "{key:?}");
+    }
+    h.key_press(egui::Key::P);
+    h.step();
+    assert_eq!(h.state().status_json()["study"]["state"], "running");
+    assert_eq!(h.state().status_json()["tab"], "study");
+}

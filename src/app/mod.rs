@@ -51,6 +51,8 @@ pub const NARROW_WIDTH: f32 = 700.0;
 pub const WIDE_WIDTH: f32 = 1100.0;
 /// Least wall-time budget for simulating at "max", per frame, ms.
 pub const MAX_BUDGET_MS: f64 = 10.0;
+/// Study budget per frame while the study runs on its own tab (about 25 frames/s stay), ms.
+pub const STUDY_FRONT_BUDGET_MS: f64 = 30.0;
 /// Most wall-time budget for simulating at "max", per frame, ms (see `max_budget_ms`).
 pub const MAX_BUDGET_CAP_MS: f64 = 26.0;
 /// Simulated time of one press of "Step", s.
@@ -440,7 +442,10 @@ impl KiteApp {
         self.last_frame = Some(now);
         let dt = self.run.params().sim.dt_s;
         let mut steps = 0;
-        if self.running && self.run.crashed().is_none() {
+        // While the study runs on its own tab it gets most of the frame; the live flight
+        // waits (it stays paused where it was and resumes on the Flight tab).
+        let study_in_front = self.study.is_running() && self.tab == Tab::Study;
+        if self.running && self.run.crashed().is_none() && !study_in_front {
             let budget_ms = if self.study.is_running() {
                 4.0
             } else if self.speed == Speed::Max {
@@ -473,7 +478,9 @@ impl KiteApp {
             }
         }
         if self.study.is_running() {
-            let budget = if self.running && self.speed == Speed::Max {
+            let budget = if study_in_front {
+                STUDY_FRONT_BUDGET_MS
+            } else if self.running && self.speed == Speed::Max {
                 6.0
             } else {
                 MAX_BUDGET_MS

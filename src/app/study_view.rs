@@ -254,6 +254,7 @@ impl KiteApp {
                             .desired_width(ui.available_width().min(500.0)),
                     );
                     ui.label(format!("Run {} of 8: {what}", i + 1));
+                    ui.weak("The live flight waits while the study runs on this tab.");
                     if ui.button("Cancel").clicked() {
                         self.actions.push(Action::CancelStudy);
                     }
