@@ -255,12 +255,13 @@ impl Simulation {
         if s.iter().any(|x| !x.is_finite()) {
             return Some("the state became non-finite (numerical blow-up)".into());
         }
-        let h = self.consts.h_a + self.consts.r * s[ix::THETA].cos();
-        if h <= 0.0 {
-            return Some(format!("the kite hit the water (height {h:.2} m)"));
-        }
         let th = s[ix::THETA];
         if th >= FRAC_PI_2 {
+            // Below the horizon of A; the height (h_A ≥ 0) can only be ≤ 0 here.
+            let h = self.consts.h_a + self.consts.r * th.cos();
+            if h <= 0.0 {
+                return Some(format!("the kite hit the water (height {h:.2} m)"));
+            }
             return Some(format!(
                 "the kite left the upper hemisphere (colatitude {:.1}° ≥ 90°)",
                 th.to_degrees()
