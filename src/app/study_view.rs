@@ -395,12 +395,7 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                     ui.vertical(|ui| {
                         ui.set_width(pw);
                         ui.label(format!("{case}, {dir}-loops"));
-                        let s = r
-                            .run(case, dir, "seed")
-                            .map_or(&[][..], |x| &x.phase_curve_n[..]);
-                        let h = r
-                            .run(case, dir, "houska-diehl")
-                            .map_or(&[][..], |x| &x.phase_curve_n[..]);
+                        let (s, h) = r.curves(case, dir);
                         phase_plot(
                             ui,
                             &format!("study_{case}_{dir}"),

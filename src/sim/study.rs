@@ -485,6 +485,15 @@ impl StudyResult {
         find(&self.cases, case, direction, model)
     }
 
+    /// The phase-averaged curves of a case, (seed, Houska–Diehl); empty where a run is missing.
+    pub fn curves(&self, case: &str, direction: &str) -> (&[f64], &[f64]) {
+        let curve = |model| {
+            self.run(case, direction, model)
+                .map_or(&[][..], |x| &x.phase_curve_n[..])
+        };
+        (curve("seed"), curve("houska-diehl"))
+    }
+
     /// Table 4 beside the simulation, the derived gains, and the findings, as text.
     pub fn to_text(&self) -> String {
         let mut t = String::from("Table 4 (phase-averaged cable traction), paper vs kiteloop seed model; deviation in %\n");
@@ -544,12 +553,7 @@ pub fn write_curves(r: &StudyResult, dir: &std::path::Path) -> std::io::Result<(
     std::fs::create_dir_all(dir)?;
     for case in ["centred", "off-centre"] {
         for dir_ in ["down", "up"] {
-            let s = r
-                .run(case, dir_, "seed")
-                .map_or(&[][..], |x| &x.phase_curve_n[..]);
-            let h = r
-                .run(case, dir_, "houska-diehl")
-                .map_or(&[][..], |x| &x.phase_curve_n[..]);
+            let (s, h) = r.curves(case, dir_);
             let csv = phase_csv(&[("seed_n", s), ("houska_diehl_n", h)]);
             std::fs::write(dir.join(format!("{case}-{dir_}.csv")), csv)?;
         }
