@@ -64,6 +64,13 @@ apt_install() {
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$@"
 }
 
+# cargo install for tools that run for seconds, not for the simulation: no LTO, many codegen
+# units (both crates' release profiles would otherwise spend minutes on one final link).
+fast_install() {
+  CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=256 \
+    CARGO_PROFILE_RELEASE_INCREMENTAL=false cargo install "$@"
+}
+
 # --- Rust itself is part of the machine image; only check it.
 if ! command -v cargo >/dev/null 2>&1; then
   echo "install-tools: cargo not found (install Rust via rustup first)" >&2
@@ -84,7 +91,9 @@ step "trunk $TRUNK_VERSION"
 if command -v trunk >/dev/null 2>&1 && [ "$(trunk --version 2>/dev/null | awk '{print $2}')" = "$TRUNK_VERSION" ]; then
   step_done "present"
 else
-  cargo install --locked "trunk@$TRUNK_VERSION"
+  # No default features: they are the TLS stack (rustls) and the update check, which an
+  # offline `trunk build`/`trunk serve` on 127.0.0.1 never uses.
+  fast_install --locked --no-default-features "trunk@$TRUNK_VERSION"
   got="$(trunk --version 2>/dev/null || true)"
   if [ "$got" != "trunk $TRUNK_VERSION" ]; then
     echo "install-tools: after installing, \`trunk --version\` says '$got' ($(command -v trunk)); is another trunk earlier on PATH?" >&2
@@ -101,7 +110,9 @@ if command -v wasm-bindgen >/dev/null 2>&1 \
   step_done "present"
 else
   # No --locked: the crate's lock file names a version the registry lacks (TOOLCHAIN.md).
-  cargo install "wasm-bindgen-cli@$WASM_BINDGEN_VERSION"
+  # No default features: they are ureq's TLS stack (aws-lc-rs, a C build), used only to
+  # download a browser driver, which the tests never ask it to.
+  fast_install --no-default-features "wasm-bindgen-cli@$WASM_BINDGEN_VERSION"
   got="$(wasm-bindgen --version 2>/dev/null || true)"
   if [ "$got" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
     echo "install-tools: after installing, \`wasm-bindgen --version\` says '$got' ($(command -v wasm-bindgen)); is another one earlier on PATH?" >&2
