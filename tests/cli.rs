@@ -142,3 +142,101 @@ fn study_json_has_cases_and_findings() {
         .iter()
         .all(|x| x["reproduced"].is_boolean() && x["evidence"].is_string()));
 }
+
+/// The run JSON without its wall time (which differs between any two runs).
+fn without_wall_time(mut v: serde_json::Value) -> serde_json::Value {
+    v.as_object_mut().expect("object").remove("wall_time_s");
+    v
+}
+
+#[test]
+fn compare_halves_equal_run_and_the_verdict_follows_the_numbers() {
+    let mut args = vec![
+        "compare",
+        "--format",
+        "json",
+        "--set",
+        "wind.speed_ref_m_s=9",
+    ];
+    args.extend(SHORT);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    for k in [
+        "down",
+        "up",
+        "difference_pct",
+        "standard_error_pct",
+        "loops",
+        "verdict",
+    ] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    for dir in ["down", "up"] {
+        let mut run = vec!["run", "--format", "json", "--set", "wind.speed_ref_m_s=9"];
+        run.extend(SHORT);
+        let set = format!("path.direction={dir}");
+        run.extend(["--set", set.as_str()]);
+        let (code, out, err) = kiteloop(&run);
+        assert_eq!(code, 0, "{err}");
+        let alone: serde_json::Value = serde_json::from_str(&out).unwrap();
+        // serde_json keeps every f64 bit (float_roundtrip): equal JSON is equal bits.
+        assert_eq!(
+            without_wall_time(v[dir].clone()),
+            without_wall_time(alone),
+            "{dir}"
+        );
+    }
+    let (md, mu) = (
+        v["down"]["mean_traction_n"].as_f64().unwrap(),
+        v["up"]["mean_traction_n"].as_f64().unwrap(),
+    );
+    let d = v["difference_pct"].as_f64().unwrap();
+    assert!((d - (md / mu - 1.0) * 100.0).abs() < 1e-12);
+    let loops = v["loops"].as_u64().unwrap();
+    let cycles = |k: &str| v[k]["cycles"].as_u64().unwrap();
+    assert_eq!(loops, cycles("down").min(cycles("up")));
+    let verdict = v["verdict"].as_str().unwrap();
+    assert!(verdict.starts_with("After "), "{verdict}");
+    let se = v["standard_error_pct"].as_f64().unwrap();
+    if d.abs() > 2.0 * se {
+        let winner = if d > 0.0 {
+            "down-loops pull"
+        } else {
+            "up-loops pull"
+        };
+        assert!(verdict.contains(winner), "{verdict}");
+    } else {
+        assert!(verdict.contains("cannot be told apart yet"), "{verdict}");
+    }
+}
+
+#[test]
+fn compare_refuses_a_direction_and_prints_a_table_as_text() {
+    let (code, out, err) = kiteloop(&["compare", "--set", "path.direction=up"]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(
+        err.contains("path.direction") && err.contains("both directions"),
+        "{err}"
+    );
+    let dir = std::env::temp_dir().join(format!("kiteloop-cmp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = dir.join("c.json");
+    std::fs::write(&cfg, r#"{"path": {"direction": "down"}}"#).unwrap();
+    let (code, _, err) = kiteloop(&["compare", "--config", cfg.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("path.direction"), "{err}");
+    let mut args = vec!["compare"];
+    args.extend(SHORT);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("down-loops") && out.contains("mean traction, kN"),
+        "{out}"
+    );
+    assert!(
+        out.trim_end().ends_with('.'),
+        "ends with the verdict: {out}"
+    );
+}

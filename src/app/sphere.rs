@@ -566,9 +566,9 @@ pub fn flight_view(
 
     // Force arrows: one scale for all forces (tether pull = a quarter of the line length).
     if s.show_forces {
-        let fmax = o.forces[4].length().max(1.0);
+        let fmax = o.forces.tether.length().max(1.0);
         let k = 0.25 * geom.r / fmax;
-        for (f, (_, col)) in o.forces.iter().zip(FORCE_LEGEND.iter()) {
+        for (f, (_, col)) in o.forces.to_array().iter().zip(FORCE_LEGEND.iter()) {
             let v = pr.project_vec(*f * k);
             if v.length() > 1.0 {
                 painter.arrow(kite, v, Stroke::new(2.5, *col));
@@ -660,13 +660,14 @@ fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput) {
         pal.text,
     );
     y += 15.0;
+    let forces = o.forces.to_array();
     for (i, (name, col)) in FORCE_LEGEND.iter().enumerate() {
         painter.line_segment(
             [pos2(x0, y + 6.0), pos2(x0 + 18.0, y + 6.0)],
             Stroke::new(3.0, *col),
         );
         let value = if i < 5 {
-            format!("{name}: {:.0} N", o.forces[i].length())
+            format!("{name}: {:.0} N", forces[i].length())
         } else {
             format!("{name}: {:.1} m/s", o.apparent_wind.length())
         };

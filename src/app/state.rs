@@ -7,7 +7,7 @@
 pub use crate::sim::live::{
     live_params, other_model, Averages, LIVE_DISCARD_S, SAMPLE_CAP, SAMPLE_EVERY_S, WINDOW_S,
 };
-use crate::sim::live::{Delta, LiveCore};
+use crate::sim::live::{Delta, LiveCore, RunDelta};
 use crate::sim::{Crash, Params, Simulation, StepOutput};
 use egui_plot::PlotPoint;
 use std::collections::VecDeque;
@@ -140,50 +140,111 @@ impl Series {
     }
 }
 
-/// The live simulation and its lockstep baseline, as buffers for the views.
-pub struct LiveRun {
-    /// Stepped here in local mode; in worker mode only its parameters and path are read.
-    core: LiveCore,
-    #[cfg(target_arch = "wasm32")]
-    remote: Option<super::worker::Remote>,
+/// One run of a live run, as buffers for the views.
+#[derive(Clone, Debug)]
+pub struct RunBuffers {
     pub series: Series,
     pub trail: Ring<TrailPoint>,
-    pub main_avg: Averages,
-    pub base_avg: Averages,
+    /// The phase averages as of the latest completed loop.
+    pub avg: Averages,
     output: StepOutput,
     steps: u64,
     running_mean_n: f64,
     crashed: Option<Crash>,
-    base_steps: u64,
-    base_crashed: Option<Crash>,
+}
+
+impl RunBuffers {
+    fn new(output: StepOutput) -> Self {
+        Self {
+            series: Series::new(),
+            trail: Ring::new(TRAIL_CAP),
+            avg: Averages::default(),
+            output,
+            steps: 0,
+            running_mean_n: 0.0,
+            crashed: None,
+        }
+    }
+    /// Latest outputs.
+    pub fn output(&self) -> &StepOutput {
+        &self.output
+    }
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Mean traction since the start of the run, N (0 before the first step).
+    pub fn running_mean_n(&self) -> f64 {
+        self.running_mean_n
+    }
+    /// The crash that stopped the run.
+    pub fn crashed(&self) -> Option<&Crash> {
+        self.crashed.as_ref()
+    }
+
+    fn apply(&mut self, d: RunDelta) {
+        for s in &d.samples {
+            let o = &s.out;
+            let t = o.time_s;
+            let sr = &mut self.series;
+            sr.traction_kn.push(PlotPoint::new(t, o.traction_n / 1e3));
+            sr.mean_kn.push(PlotPoint::new(t, s.mean_n.max(0.0) / 1e3));
+            sr.apparent_wind
+                .push(PlotPoint::new(t, o.apparent_wind_m_s));
+            sr.roll_deg.push(PlotPoint::new(t, o.roll_rad.to_degrees()));
+            sr.outputs.push(*o);
+            self.trail.push(TrailPoint {
+                pos: o.position.as_vec3().to_array(),
+                traction_n: o.traction_n as f32,
+            });
+        }
+        self.output = d.output;
+        self.steps = d.steps;
+        self.running_mean_n = d.running_mean_n;
+        self.crashed = d.crashed;
+        if let Some(a) = d.avg {
+            self.avg = a;
+        }
+    }
+}
+
+/// A live run (a main run and its companions in lockstep, see [`LiveCore`]) as buffers for
+/// the views.
+pub struct LiveRun {
+    /// Stepped here in local mode; in worker mode only its parameters and paths are read.
+    core: LiveCore,
+    #[cfg(target_arch = "wasm32")]
+    remote: Option<super::worker::Remote>,
+    /// One per run, in the order given (0: the main run).
+    runs: Vec<RunBuffers>,
     /// Simulated time gained since [`LiveRun::take_progress_s`] was last called, s.
     progress_s: f64,
 }
 
 impl LiveRun {
-    /// Start both runs (in the Web Worker when one is available). Fails only if the
-    /// parameters are invalid.
+    /// The Flight view's run: `params` and, in lockstep, the baseline with the other model.
     pub fn new(params: &Params) -> Result<Self, crate::sim::ParamErrors> {
-        let core = LiveCore::new(params)?;
+        let mut b = params.clone();
+        b.model = other_model(params.model);
+        Self::of_runs(&[params.clone(), b])
+    }
+
+    /// Start the runs (in the Web Worker when one is available): `runs[0]` is the main run.
+    /// Fails only if some parameters are invalid.
+    pub fn of_runs(runs: &[Params]) -> Result<Self, crate::sim::ParamErrors> {
+        let core = LiveCore::new(runs)?;
         let mut run = Self {
-            output: *core.sim().output(),
+            runs: (0..core.len())
+                .map(|i| RunBuffers::new(*core.run(i).output()))
+                .collect(),
             core,
             #[cfg(target_arch = "wasm32")]
             remote: None,
-            series: Series::new(),
-            trail: Ring::new(TRAIL_CAP),
-            main_avg: Averages::default(),
-            base_avg: Averages::default(),
-            steps: 0,
-            running_mean_n: 0.0,
-            crashed: None,
-            base_steps: 0,
-            base_crashed: None,
             progress_s: 0.0,
         };
         #[cfg(target_arch = "wasm32")]
         {
-            run.remote = super::worker::Remote::start(run.core.sim().params());
+            run.remote = run.start_remote();
         }
         let d = run.core.drain();
         run.apply(d);
@@ -191,42 +252,62 @@ impl LiveRun {
         Ok(run)
     }
 
-    /// The current model's simulation at its start (parameters and target path; in local
-    /// mode also its live state).
+    #[cfg(target_arch = "wasm32")]
+    fn start_remote(&self) -> Option<super::worker::Remote> {
+        let params: Vec<Params> = (0..self.core.len())
+            .map(|i| self.core.run(i).params().clone())
+            .collect();
+        super::worker::Remote::start(&params)
+    }
+
+    /// Number of runs.
+    pub fn len(&self) -> usize {
+        self.runs.len()
+    }
+    /// Never true: a live run has its main run.
+    pub fn is_empty(&self) -> bool {
+        self.runs.is_empty()
+    }
+    /// Run `i`'s buffers (0: the main run).
+    pub fn run(&self, i: usize) -> &RunBuffers {
+        &self.runs[i]
+    }
+    /// Run `i`'s buffers, for views that rearrange them while drawing.
+    pub fn run_mut(&mut self, i: usize) -> &mut RunBuffers {
+        &mut self.runs[i]
+    }
+    /// Run `i`'s simulation at its start (parameters and target path; in local mode also
+    /// its live state).
+    pub fn sim_of(&self, i: usize) -> &Simulation {
+        self.core.run(i)
+    }
+    /// The main run's simulation (see [`LiveRun::sim_of`]).
     pub fn sim(&self) -> &Simulation {
         self.core.sim()
     }
-    /// The baseline simulation (the other model, same settings).
+    /// The Flight view's baseline simulation (run 1: the other model, same settings).
     pub fn baseline(&self) -> &Simulation {
-        self.core.baseline()
+        self.core.run(1)
     }
-    /// The parameters the run uses (with the live discard time).
+    /// The parameters the main run uses (with the live discard time).
     pub fn params(&self) -> &Params {
         self.core.sim().params()
     }
-    /// Latest outputs.
+    /// The main run's latest outputs.
     pub fn output(&self) -> &StepOutput {
-        &self.output
+        self.runs[0].output()
     }
-    /// Steps taken by the current model's run.
+    /// Steps taken by the main run.
     pub fn steps(&self) -> u64 {
-        self.steps
+        self.runs[0].steps
     }
-    /// Steps taken by the baseline.
-    pub fn base_steps(&self) -> u64 {
-        self.base_steps
-    }
-    /// The crash that stopped the run.
+    /// The crash that stopped the main run (and so the live run).
     pub fn crashed(&self) -> Option<&Crash> {
-        self.crashed.as_ref()
+        self.runs[0].crashed()
     }
-    /// The crash that stopped the baseline.
-    pub fn base_crashed(&self) -> Option<&Crash> {
-        self.base_crashed.as_ref()
-    }
-    /// Mean traction since the start of the run, N (0 before the first step).
+    /// Mean traction of the main run since its start, N (0 before the first step).
     pub fn running_mean_n(&self) -> f64 {
-        self.running_mean_n
+        self.runs[0].running_mean_n
     }
     /// The averaging start time, s.
     pub fn discard_s(&self) -> f64 {
@@ -248,7 +329,7 @@ impl LiveRun {
         std::mem::take(&mut self.progress_s)
     }
 
-    /// Take up to `max_steps` steps of both runs, stopping early once `deadline` returns
+    /// Take up to `max_steps` steps of every run, stopping early once `deadline` returns
     /// true (checked every few hundred steps) or the main run crashes. Returns the steps taken.
     /// In worker mode the steps are queued for the worker and 0 is returned (progress arrives
     /// with the deltas: [`LiveRun::poll`]).
@@ -309,59 +390,37 @@ impl LiveRun {
         None
     }
 
-    /// Worker mode: apply the deltas that arrived and ask for the next. If the worker failed,
-    /// fall back to stepping in-process from the start (the message says why).
+    /// Worker mode: apply the deltas that arrived and ask for the next. If the worker failed
+    /// the run falls back to stepping in-process; if it stopped answering a fresh worker
+    /// takes over. Either way the message says why, and the caller restarts the run.
     pub fn poll(&mut self) -> Option<String> {
         #[cfg(target_arch = "wasm32")]
         if let Some(r) = &mut self.remote {
-            let (deltas, failed) = r.poll();
-            for d in deltas {
-                self.apply(d);
-            }
-            if let Some(why) = failed {
-                self.remote = None;
-                return Some(why);
+            match r.poll() {
+                Ok(deltas) => deltas.into_iter().for_each(|d| self.apply(d)),
+                Err(super::worker::Lost::Failed(why)) => {
+                    self.remote = None;
+                    return Some(format!("{why}; simulating on the page instead (slower)"));
+                }
+                Err(super::worker::Lost::Unresponsive(why)) => {
+                    self.remote = None;
+                    return Some(format!("{why}; restarted the run on a new worker"));
+                }
             }
         }
         None
     }
 
     fn apply(&mut self, d: Delta) {
-        self.progress_s += (d.output.time_s - self.output.time_s).max(0.0);
-        for s in &d.samples {
-            let o = &s.out;
-            let t = o.time_s;
-            let sr = &mut self.series;
-            sr.traction_kn.push(PlotPoint::new(t, o.traction_n / 1e3));
-            sr.mean_kn.push(PlotPoint::new(t, s.mean_n.max(0.0) / 1e3));
-            sr.apparent_wind
-                .push(PlotPoint::new(t, o.apparent_wind_m_s));
-            sr.roll_deg.push(PlotPoint::new(t, o.roll_rad.to_degrees()));
-            sr.outputs.push(*o);
-            self.trail.push(TrailPoint {
-                pos: [
-                    o.position.x as f32,
-                    o.position.y as f32,
-                    o.position.z as f32,
-                ],
-                traction_n: o.traction_n as f32,
-            });
+        if let Some(first) = d.runs.first() {
+            self.progress_s += (first.output.time_s - self.runs[0].output.time_s).max(0.0);
         }
-        self.output = d.output;
-        self.steps = d.steps;
-        self.running_mean_n = d.running_mean_n;
-        self.crashed = d.crashed;
-        self.base_steps = d.base_steps;
-        self.base_crashed = d.base_crashed;
-        if let Some(a) = d.main_avg {
-            self.main_avg = a;
-        }
-        if let Some(a) = d.base_avg {
-            self.base_avg = a;
+        for (buf, rd) in self.runs.iter_mut().zip(d.runs) {
+            buf.apply(rd);
         }
     }
 
-    /// Restart the phase averaging of both runs now.
+    /// Restart the phase averaging of every run now.
     pub fn reset_averaging(&mut self) {
         #[cfg(target_arch = "wasm32")]
         if let Some(r) = &mut self.remote {
@@ -397,12 +456,14 @@ mod tests {
         assert_eq!(run.params().sim.discard_s, LIVE_DISCARD_S);
         let n = run.advance(5000, || false);
         assert_eq!(n, 5000);
-        assert_eq!((run.steps(), run.base_steps()), (5000, 5000));
+        assert_eq!((run.steps(), run.run(1).steps()), (5000, 5000));
         // Outputs describe the state before the latest step: 4.999 s after 5000 steps.
         assert!((run.take_progress_s() - 4.999).abs() < 1e-9);
         // 5 s at 20 Hz, plus the initial sample.
-        assert!((100..=102).contains(&run.series.traction_kn.len()));
-        assert!((100..=101).contains(&run.trail.len()));
+        for i in 0..run.len() {
+            assert!((100..=102).contains(&run.run(i).series.traction_kn.len()));
+            assert!((100..=101).contains(&run.run(i).trail.len()));
+        }
         assert!(run.running_mean_n() > 100.0);
     }
 

@@ -1,12 +1,17 @@
-//! The page's side of the simulation worker (`src/bin/kiteloop-worker.rs`): one Web Worker per
-//! page, shared by successive live runs (each new run sends `init` with a new generation, and
-//! deltas of older generations are dropped).
+//! The page's side of the simulation workers (`src/bin/kiteloop-worker.rs`), speaking the
+//! typed protocol of [`crate::sim::protocol`]:
+//! - [`Remote`]: the live run, on one worker shared by successive live runs (each new run
+//!   sends `Init` with a new generation, and deltas of older generations are dropped);
+//! - [`BatchPool`]: a batch job (any list of runs) on a pool of workers, with progress and
+//!   cancel (dropping the pool terminates its workers).
 //!
-//! The main thread then only draws; the worker steps both simulations on another core.
-//! If the worker cannot start, [`Remote::start`] returns `None` (or [`Remote::poll`] reports
-//! the failure) and the app steps the run in-process as before.
+//! If the live worker cannot start or fails, [`Remote::poll`] says so and the app steps the
+//! run on the page. If it stops answering (it was terminated, or hangs), the page notices
+//! within [`HEARTBEAT_MS`], starts a fresh worker and restarts the run.
 
+use super::wire;
 use crate::sim::live::Delta;
+use crate::sim::protocol::{BatchItem, BatchResult, Command, Reply};
 use crate::sim::Params;
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -18,39 +23,59 @@ use web_sys::{ErrorEvent, MessageEvent, Worker};
 /// The worker's loader (assets/worker-loader.js; it loads the `kiteloop-worker` files Trunk
 /// writes next to index.html, which are not file-hashed).
 const WORKER_URL: &str = "./assets/worker-loader.js";
+/// A live worker that has not answered a request for this long is taken for dead, ms.
+pub const HEARTBEAT_MS: f64 = 400.0;
 
-/// One delta message as it arrived.
-struct Incoming {
-    gen: u64,
-    header: String,
-    nums: Vec<f64>,
-    /// Steps still queued in the worker.
-    pending: f64,
-    /// The delta answers a pause: the worker has stopped.
-    paused: bool,
-    /// Bytes of the worker's wasm memory.
-    mem: f64,
+/// Milliseconds since the page loaded.
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
 }
 
-/// Messages from the worker, as they arrived.
-#[derive(Default)]
-struct Inbox {
-    ready: bool,
-    failed: Option<String>,
-    deltas: VecDeque<Incoming>,
-    /// Commands waiting for `ready`.
-    outbox: Vec<String>,
+/// A query parameter of the page's address (`?workers=2` → `Some("2")`).
+fn query(name: &str) -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .filter_map(|kv| kv.split_once('='))
+        .find(|(k, _)| *k == name)
+        .map(|(_, v)| v.to_string())
 }
 
-struct Link {
-    worker: Worker,
-    inbox: Rc<RefCell<Inbox>>,
-    next_gen: u64,
+/// Workers for a batch of `jobs` runs: `?workers=N` if given, else
+/// `navigator.hardwareConcurrency − 1` (the page keeps a core to draw with); at least one,
+/// and no more than there are jobs.
+pub fn pool_size(jobs: usize) -> usize {
+    let cores = web_sys::window().map_or(2.0, |w| w.navigator().hardware_concurrency());
+    let want = query("workers")
+        .and_then(|v| v.parse::<usize>().ok())
+        .unwrap_or((cores as usize).saturating_sub(1));
+    want.max(1).min(jobs.max(1))
 }
 
-thread_local! {
-    static LINK: RefCell<Option<Rc<RefCell<Link>>>> = const { RefCell::new(None) };
-    static DISABLED: RefCell<bool> = const { RefCell::new(false) };
+/// True unless `?worker=0` asks the page to simulate itself (for comparisons), or a worker
+/// failed to start.
+pub fn workers_enabled() -> bool {
+    !DISABLED.with(|d| *d.borrow()) && query("worker").as_deref() != Some("0")
+}
+
+fn send(worker: &Worker, c: &Command) {
+    wire::post(&c.to_wire(), |m, t| worker.post_message_with_transfer(m, t));
+}
+
+/// Decode a message from a worker (None, with a console warning, if malformed).
+fn reply_of(e: &MessageEvent) -> Option<Reply> {
+    match wire::read(&e.data()).ok_or_else(|| "no header".to_string()) {
+        Ok(w) => Reply::from_wire(&w)
+            .map_err(|err| web_sys::console::warn_1(&format!("kiteloop: {err}").into()))
+            .ok(),
+        Err(err) => {
+            web_sys::console::warn_1(&format!("kiteloop: worker message: {err}").into());
+            None
+        }
+    }
 }
 
 /// Route a worker's uncaught errors to `report` (with the error's message), so that they do
@@ -64,16 +89,51 @@ fn on_worker_error(worker: &Worker, mut report: impl FnMut(String) + 'static) {
     on_err.forget();
 }
 
+/// Give `worker` a message handler.
+fn on_reply(worker: &Worker, mut handle: impl FnMut(Reply) + 'static) {
+    let on_msg = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
+        if let Some(r) = reply_of(&e) {
+            handle(r);
+        }
+    });
+    worker.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
+    on_msg.forget();
+}
+
+/// One delta as it arrived, with the worker's bookkeeping.
+struct Incoming {
+    gen: u64,
+    pending: u64,
+    paused: bool,
+    memory_bytes: f64,
+    delta: Delta,
+}
+
+/// Messages from the live worker, as they arrived.
+#[derive(Default)]
+struct Inbox {
+    ready: bool,
+    failed: Option<String>,
+    deltas: VecDeque<Incoming>,
+    /// Commands waiting for `Ready`.
+    outbox: Vec<Command>,
+    /// When the latest message arrived, ms.
+    last_arrival_ms: f64,
+}
+
+struct Link {
+    worker: Worker,
+    inbox: Rc<RefCell<Inbox>>,
+    next_gen: u64,
+}
+
+thread_local! {
+    static LINK: RefCell<Option<Rc<RefCell<Link>>>> = const { RefCell::new(None) };
+    static DISABLED: RefCell<bool> = const { RefCell::new(false) };
+}
+
 fn link() -> Option<Rc<RefCell<Link>>> {
-    if DISABLED.with(|d| *d.borrow()) {
-        return None;
-    }
-    // `?worker=0` in the address simulates on the page (for comparisons).
-    let search = web_sys::window()
-        .and_then(|w| w.location().search().ok())
-        .unwrap_or_default();
-    if search.contains("worker=0") {
-        DISABLED.with(|d| *d.borrow_mut() = true);
+    if !workers_enabled() {
         return None;
     }
     LINK.with(|l| {
@@ -97,41 +157,36 @@ impl Link {
     fn spawn() -> Result<Self, String> {
         let worker = Worker::new(WORKER_URL).map_err(|e| format!("{e:?}"))?;
         let inbox = Rc::new(RefCell::new(Inbox::default()));
-        let ib = inbox.clone();
-        let w2 = worker.clone();
-        let on_msg = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
-            let data = e.data();
+        let (ib, w2) = (inbox.clone(), worker.clone());
+        on_reply(&worker, move |r| {
             let mut ib = ib.borrow_mut();
-            if let Some(text) = data.as_string() {
-                let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
-                if v.get("ready").is_some() {
+            ib.last_arrival_ms = now_ms();
+            match r {
+                Reply::Ready => {
                     ib.ready = true;
-                    for cmd in std::mem::take(&mut ib.outbox) {
-                        let _ = w2.post_message(&JsValue::from_str(&cmd));
+                    for c in std::mem::take(&mut ib.outbox) {
+                        send(&w2, &c);
                     }
-                } else if let Some(err) = v.get("error") {
-                    web_sys::console::warn_1(&format!("kiteloop worker: {err}").into());
                 }
-                return;
+                Reply::Delta {
+                    gen,
+                    pending,
+                    paused,
+                    memory_bytes,
+                    delta,
+                } => ib.deltas.push_back(Incoming {
+                    gen,
+                    pending,
+                    paused,
+                    memory_bytes,
+                    delta,
+                }),
+                Reply::Failed { message, .. } => {
+                    web_sys::console::warn_1(&format!("kiteloop worker: {message}").into())
+                }
+                Reply::Progress { .. } | Reply::Finished(_) => {}
             }
-            let get = |k: &str| js_sys::Reflect::get(&data, &k.into()).unwrap_or(JsValue::NULL);
-            let gen = get("gen").as_f64().unwrap_or(-1.0) as u64;
-            let header = get("h").as_string().unwrap_or_default();
-            let nums = get("d")
-                .dyn_into::<js_sys::Float64Array>()
-                .map(|a| a.to_vec())
-                .unwrap_or_default();
-            ib.deltas.push_back(Incoming {
-                gen,
-                header,
-                nums,
-                pending: get("pending").as_f64().unwrap_or(0.0),
-                paused: get("paused").as_bool().unwrap_or(false),
-                mem: get("mem").as_f64().unwrap_or(0.0),
-            });
         });
-        worker.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
-        on_msg.forget();
         let ib = inbox.clone();
         on_worker_error(&worker, move |m| {
             ib.borrow_mut().failed = Some(format!("the simulation worker failed: {m}"));
@@ -143,14 +198,22 @@ impl Link {
         })
     }
 
-    fn send(&self, cmd: String) {
+    fn send(&self, c: Command) {
         let mut ib = self.inbox.borrow_mut();
         if ib.ready {
-            let _ = self.worker.post_message(&JsValue::from_str(&cmd));
+            send(&self.worker, &c);
         } else {
-            ib.outbox.push(cmd);
+            ib.outbox.push(c);
         }
     }
+}
+
+/// Why a live run lost its worker.
+pub enum Lost {
+    /// The worker failed: simulate on the page from now on.
+    Failed(String),
+    /// The worker stopped answering: it was replaced by a fresh one; restart the run.
+    Unresponsive(String),
 }
 
 /// One live run's handle on the worker.
@@ -158,7 +221,8 @@ pub struct Remote {
     link: Rc<RefCell<Link>>,
     gen: u64,
     free: bool,
-    want_outstanding: bool,
+    /// When the outstanding `Want` was sent, ms (None: none outstanding).
+    want_sent_ms: Option<f64>,
     backlog: u64,
     memory: f64,
     /// Paused and the worker confirmed it stopped (nothing sent since).
@@ -166,31 +230,34 @@ pub struct Remote {
 }
 
 impl Remote {
-    /// Hand a new run with `params` (already [`crate::sim::live::live_params`]) to the worker.
-    pub fn start(params: &Params) -> Option<Self> {
+    /// Hand a new live run of `runs` (the main run first; already
+    /// [`crate::sim::live::live_params`]) to the worker.
+    pub fn start(runs: &[Params]) -> Option<Self> {
         let link = link()?;
         let gen = {
             let mut l = link.borrow_mut();
             let gen = l.next_gen;
             l.next_gen += 1;
-            let cmd = serde_json::json!({"init": {"gen": gen, "params": params}});
-            l.send(cmd.to_string());
-            l.send("\"want\"".into());
+            l.send(Command::Init {
+                gen,
+                runs: runs.to_vec(),
+            });
+            l.send(Command::Want);
             gen
         };
         Some(Self {
             link,
             gen,
             free: false,
-            want_outstanding: true,
+            want_sent_ms: Some(now_ms()),
             backlog: 0,
             memory: 0.0,
             settled: false,
         })
     }
 
-    fn send(&self, cmd: &str) {
-        self.link.borrow().send(cmd.to_string());
+    fn send(&self, c: Command) {
+        self.link.borrow().send(c);
     }
 
     /// Queue `n` more steps.
@@ -198,7 +265,7 @@ impl Remote {
         if n > 0 {
             self.settled = false;
             self.backlog += n;
-            self.send(&format!("{{\"steps\":{n}}}"));
+            self.send(Command::Steps(n));
         }
     }
 
@@ -207,7 +274,7 @@ impl Remote {
         if self.free != on {
             self.free = on;
             self.settled &= !on;
-            self.send(&format!("{{\"free\":{on}}}"));
+            self.send(Command::Free(on));
         }
     }
 
@@ -217,13 +284,13 @@ impl Remote {
         self.backlog = 0;
         // The worker answers with the state it stopped at (it may be a frame or two ahead of
         // the view).
-        self.send("\"pause\"");
-        self.want_outstanding = true;
+        self.send(Command::Pause);
+        self.want_sent_ms.get_or_insert(now_ms());
     }
 
-    /// Restart the averaging of both runs.
+    /// Restart the averaging of every run.
     pub fn reset_averaging(&mut self) {
-        self.send("\"reset_averaging\"");
+        self.send(Command::ResetAveraging);
     }
 
     /// True once the worker confirmed a pause and nothing was sent since.
@@ -241,127 +308,142 @@ impl Remote {
         self.memory
     }
 
-    /// The deltas of this run that arrived since the previous call (and ask for the next),
-    /// plus the failure if the worker died.
-    pub fn poll(&mut self) -> (Vec<Delta>, Option<String>) {
-        let link = self.link.borrow();
-        let mut ib = link.inbox.borrow_mut();
-        if let Some(why) = ib.failed.clone() {
-            drop(ib);
-            drop(link);
+    /// Forget the current worker (terminating it) so that the next run gets a fresh one.
+    fn drop_link(&self, disable: bool) {
+        self.link.borrow().worker.terminate();
+        LINK.with(|l| *l.borrow_mut() = None);
+        if disable {
             DISABLED.with(|d| *d.borrow_mut() = true);
-            LINK.with(|l| *l.borrow_mut() = None);
-            return (Vec::new(), Some(why));
+        }
+    }
+
+    /// The deltas of this run that arrived since the previous call (and ask for the next),
+    /// or why the worker was lost.
+    pub fn poll(&mut self) -> Result<Vec<Delta>, Lost> {
+        let (failed, ready, last_arrival) = {
+            let link = self.link.borrow();
+            let ib = link.inbox.borrow();
+            (ib.failed.clone(), ib.ready, ib.last_arrival_ms)
+        };
+        if let Some(why) = failed {
+            self.drop_link(true);
+            return Err(Lost::Failed(why));
         }
         let mut out = Vec::new();
-        while let Some(m) = ib.deltas.pop_front() {
-            if m.gen != self.gen {
-                continue;
-            }
-            self.want_outstanding = false;
-            self.memory = m.mem;
-            if !self.free {
-                self.backlog = m.pending as u64;
-            }
-            if m.paused {
-                self.settled = true;
-            }
-            match Delta::decode(&m.header, &m.nums) {
-                Some(d) => out.push(d),
-                None => {
-                    web_sys::console::warn_1(&"kiteloop: malformed delta from the worker".into())
+        {
+            let link = self.link.borrow();
+            let mut ib = link.inbox.borrow_mut();
+            while let Some(m) = ib.deltas.pop_front() {
+                if m.gen != self.gen {
+                    continue;
                 }
+                self.want_sent_ms = None;
+                self.memory = m.memory_bytes;
+                if !self.free {
+                    self.backlog = m.pending;
+                }
+                self.settled |= m.paused;
+                out.push(m.delta);
             }
         }
-        drop(ib);
-        if !self.want_outstanding {
-            self.want_outstanding = true;
-            link.send("\"want\"".into());
+        let now = now_ms();
+        match self.want_sent_ms {
+            // Silent since well after the request: the worker is gone. (Before `Ready` the
+            // worker is still loading; a failed load arrives as an error event instead.)
+            Some(sent) if ready && now - sent.max(last_arrival) > HEARTBEAT_MS => {
+                self.drop_link(false);
+                return Err(Lost::Unresponsive(format!(
+                    "the simulation worker stopped answering for {:.0} ms",
+                    now - sent.max(last_arrival)
+                )));
+            }
+            Some(_) => {}
+            None => {
+                self.want_sent_ms = Some(now);
+                self.send(Command::Want);
+            }
         }
-        (out, None)
+        Ok(out)
     }
 }
 
-/// The paper's study on a pool of workers (one per core): each runs its share of the eight
-/// cases and posts progress and results. Dropping the pool terminates the workers (Cancel).
-pub struct StudyPool {
-    workers: Vec<Worker>,
-    inbox: Rc<RefCell<StudyInbox>>,
-}
-
-/// A finished study case: its index, result and flown path (m).
-pub type FinishedCase = (usize, crate::sim::study::CaseResult, Vec<glam::DVec3>);
-
-/// What the study workers sent.
+/// What the batch workers sent, and the items still to hand out.
 #[derive(Default)]
-struct StudyInbox {
-    /// Progress of each case in [0, 1].
+struct PoolInbox {
+    queue: VecDeque<BatchItem>,
+    /// Progress of each item in [0, 1].
     progress: Vec<f64>,
-    /// Finished cases.
-    results: Vec<FinishedCase>,
+    results: Vec<BatchResult>,
     error: Option<String>,
 }
 
-impl StudyPool {
-    /// Start `n` workers on the cases of `paper_cases(base)`, dealt round-robin.
-    pub fn start(base: &Params, n_cases: usize, n: usize) -> Option<Self> {
-        if DISABLED.with(|d| *d.borrow()) || link().is_none() {
+/// A batch job on a pool of workers ([`pool_size`] of them): each worker takes the next
+/// item when it is ready or has finished one. Dropping the pool terminates the workers
+/// (Cancel).
+pub struct BatchPool {
+    workers: Vec<Worker>,
+    inbox: Rc<RefCell<PoolInbox>>,
+}
+
+impl BatchPool {
+    /// Start the job `items` (None if workers are unavailable: run it on the page).
+    pub fn start(items: Vec<BatchItem>) -> Option<Self> {
+        if !workers_enabled() || link().is_none() {
             return None;
         }
-        let inbox = Rc::new(RefCell::new(StudyInbox {
-            progress: vec![0.0; n_cases],
+        let n = pool_size(items.len());
+        let inbox = Rc::new(RefCell::new(PoolInbox {
+            progress: vec![0.0; items.len()],
+            queue: items.into(),
             ..Default::default()
         }));
-        let mut workers = Vec::new();
-        for k in 0..n.max(1) {
-            let cases: Vec<usize> = (k..n_cases).step_by(n.max(1)).collect();
-            let cmd = serde_json::json!({"study": {"base": base, "cases": cases}}).to_string();
+        let mut workers = Vec::with_capacity(n);
+        for _ in 0..n {
             let worker = Worker::new(WORKER_URL).ok()?;
-            let ib = inbox.clone();
-            let w2 = worker.clone();
-            let on_msg = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
-                let Some(text) = e.data().as_string() else {
-                    return;
-                };
-                let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+            let (ib, w2) = (inbox.clone(), worker.clone());
+            on_reply(&worker, move |r| {
                 let mut ib = ib.borrow_mut();
-                if v.get("ready").is_some() {
-                    let _ = w2.post_message(&JsValue::from_str(&cmd));
-                } else if let Some(p) = v.get("study_progress") {
-                    let i = p["case"].as_u64().unwrap_or(0) as usize;
-                    if let Some(slot) = ib.progress.get_mut(i) {
-                        *slot = p["fraction"].as_f64().unwrap_or(0.0);
-                    }
-                } else if let Some(c) = v.get("study_case") {
-                    let i = c["index"].as_u64().unwrap_or(0) as usize;
-                    let flat: Vec<f64> =
-                        serde_json::from_value(c["path"].clone()).unwrap_or_default();
-                    let path = flat
-                        .chunks_exact(3)
-                        .map(|p| glam::DVec3::new(p[0], p[1], p[2]))
-                        .collect();
-                    match serde_json::from_value(c["result"].clone()) {
-                        Ok(r) => {
-                            if let Some(slot) = ib.progress.get_mut(i) {
-                                *slot = 1.0;
-                            }
-                            ib.results.push((i, r, path));
+                let next = match r {
+                    Reply::Ready => true,
+                    Reply::Progress {
+                        index, fraction, ..
+                    } => {
+                        if let Some(slot) = ib.progress.get_mut(index) {
+                            *slot = fraction;
                         }
-                        Err(e) => ib.error = Some(format!("malformed study result: {e}")),
+                        false
                     }
-                } else if let Some(e) = v.get("study_error").or(v.get("error")) {
-                    ib.error = Some(e.as_str().unwrap_or("study worker error").to_string());
+                    Reply::Finished(res) => {
+                        if let Some(slot) = ib.progress.get_mut(res.index) {
+                            *slot = 1.0;
+                        }
+                        ib.results.push(res);
+                        true
+                    }
+                    Reply::Failed { message, .. } => {
+                        ib.error = Some(message);
+                        false
+                    }
+                    Reply::Delta { .. } => false,
+                };
+                if next {
+                    if let Some(item) = ib.queue.pop_front() {
+                        send(&w2, &Command::Batch(item));
+                    }
                 }
             });
-            worker.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
-            on_msg.forget();
             let ib = inbox.clone();
             on_worker_error(&worker, move |m| {
-                ib.borrow_mut().error = Some(format!("a study worker failed: {m}"));
+                ib.borrow_mut().error = Some(format!("a batch worker failed: {m}"));
             });
             workers.push(worker);
         }
         Some(Self { workers, inbox })
+    }
+
+    /// Workers in the pool.
+    pub fn size(&self) -> usize {
+        self.workers.len()
     }
 
     /// Overall progress in [0, 1].
@@ -370,7 +452,7 @@ impl StudyPool {
         ib.progress.iter().sum::<f64>() / ib.progress.len().max(1) as f64
     }
 
-    /// Indices of the cases in progress (started, not finished).
+    /// Indices of the items in progress (started, not finished).
     pub fn in_progress(&self) -> Vec<usize> {
         let ib = self.inbox.borrow();
         (0..ib.progress.len())
@@ -379,13 +461,13 @@ impl StudyPool {
     }
 
     /// Results that arrived since the previous call, and the error if one occurred.
-    pub fn take(&self) -> (Vec<FinishedCase>, Option<String>) {
+    pub fn take(&self) -> (Vec<BatchResult>, Option<String>) {
         let mut ib = self.inbox.borrow_mut();
         (std::mem::take(&mut ib.results), ib.error.take())
     }
 }
 
-impl Drop for StudyPool {
+impl Drop for BatchPool {
     fn drop(&mut self) {
         for w in &self.workers {
             w.terminate();

@@ -1,16 +1,11 @@
-//! `kiteloop-worker`: the live run in a Web Worker, so the page's main thread only draws.
+//! `kiteloop-worker`: the simulation in a Web Worker, so the page's main thread only draws.
 //!
 //! Built by Trunk as a worker (`data-type="worker"`, index.html) and started by the app
-//! (`src/app/worker.rs`). It owns a [`LiveCore`] and steps it in slices of a few
-//! milliseconds, yielding between slices so commands are never kept waiting.
-//!
-//! Commands (JSON strings from the page): `{"init": {"gen": n, "params": {…}}}`,
-//! `{"steps": n}` (take n more steps), `{"free": bool}` (step as fast as possible),
-//! `"pause"` (stop, drop the queued steps, and send a delta flagged `paused`),
-//! `"reset_averaging"`, `"want"` (send a delta when the current slice ends).
-//! Replies: `{"ready": true}` once, then `{"gen": n, "h": header, "d": Float64Array,
-//! "pending": steps still queued, "paused": bool, "mem": bytes}` deltas
-//! ([`kiteloop::sim::live::Delta::encode`]) and `{"error": "…"}` for a refused command.
+//! (`src/app/worker.rs`). It speaks the typed protocol of [`kiteloop::sim::protocol`]: a
+//! live run ([`Command::Init`] and the stepping commands), stepped in slices of a few
+//! milliseconds with a yield between slices so commands are never kept waiting, or one batch
+//! run at a time ([`Command::Batch`], run synchronously: the page terminates the worker to
+//! cancel it).
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
@@ -27,9 +22,9 @@ fn main() {
 
 #[cfg(target_arch = "wasm32")]
 mod worker {
+    use kiteloop::app::wire;
     use kiteloop::sim::live::LiveCore;
-    use kiteloop::sim::Params;
-    use serde::Deserialize;
+    use kiteloop::sim::protocol::{run_batch_item, BatchItem, Command, Reply};
     use std::cell::RefCell;
     use std::rc::Rc;
     use wasm_bindgen::prelude::*;
@@ -38,25 +33,8 @@ mod worker {
 
     /// Wall time of one slice of steps, ms.
     const SLICE_MS: f64 = 4.0;
-
-    #[derive(Deserialize)]
-    #[serde(rename_all = "snake_case")]
-    enum Command {
-        Init {
-            gen: u64,
-            params: Params,
-        },
-        Steps(u64),
-        Free(bool),
-        Pause,
-        ResetAveraging,
-        Want,
-        /// Run these cases of the paper's study to their ends, one after the other.
-        Study {
-            base: Params,
-            cases: Vec<usize>,
-        },
-    }
+    /// A batch run reports its progress about every this fraction of the run.
+    const PROGRESS_EVERY: f64 = 0.02;
 
     #[derive(Default)]
     struct State {
@@ -98,30 +76,36 @@ mod worker {
         });
         scope.set_onmessage(Some(on_msg.as_ref().unchecked_ref()));
         on_msg.forget();
-        w.post_json(&serde_json::json!({ "ready": true }));
+        w.reply(&Reply::Ready);
     }
 
     impl Worker {
-        fn post_json(&self, v: &serde_json::Value) {
-            let _ = self.scope.post_message(&JsValue::from_str(&v.to_string()));
+        fn reply(&self, r: &Reply) {
+            wire::post(&r.to_wire(), |m, t| {
+                self.scope.post_message_with_transfer(m, t)
+            });
+        }
+
+        fn failed(&self, job: Option<u64>, message: String) {
+            self.reply(&Reply::Failed { job, message });
+        }
+
+        fn now(&self) -> f64 {
+            self.scope.performance().map_or(0.0, |p| p.now())
         }
 
         fn command(&self, data: JsValue) {
-            let Some(text) = data.as_string() else {
-                return self.post_json(&serde_json::json!({"error": "command is not a string"}));
-            };
-            let cmd: Command = match serde_json::from_str(&text) {
+            let cmd = match wire::read(&data)
+                .ok_or_else(|| "a command without its header".to_string())
+                .and_then(|w| Command::from_wire(&w))
+            {
                 Ok(c) => c,
-                Err(e) => {
-                    return self.post_json(
-                        &serde_json::json!({"error": format!("bad command {text}: {e}")}),
-                    );
-                }
+                Err(e) => return self.failed(None, e),
             };
             {
                 let mut s = self.state.borrow_mut();
                 match cmd {
-                    Command::Init { gen, params } => match LiveCore::new(&params) {
+                    Command::Init { gen, runs } => match LiveCore::new(&runs) {
                         Ok(core) => {
                             *s = State {
                                 core: Some(core),
@@ -133,7 +117,7 @@ mod worker {
                         }
                         Err(e) => {
                             drop(s);
-                            return self.post_json(&serde_json::json!({"error": e.to_string()}));
+                            return self.failed(None, e.to_string());
                         }
                     },
                     Command::Steps(n) => {
@@ -157,10 +141,9 @@ mod worker {
                         }
                     }
                     Command::Want => s.want = true,
-                    Command::Study { base, cases } => {
+                    Command::Batch(item) => {
                         drop(s);
-                        self.study(&base, &cases);
-                        return;
+                        return self.batch(&item);
                     }
                 }
             }
@@ -179,16 +162,15 @@ mod worker {
         }
 
         fn slice(&self) {
-            let now = || self.scope.performance().map_or(0.0, |p| p.now());
-            {
+            let reply = {
                 let mut guard = self.state.borrow_mut();
                 let s = &mut *guard;
                 s.scheduled = false;
                 let (free, pending) = (s.free, s.pending);
                 if let Some(core) = s.core.as_mut() {
-                    let deadline = now() + SLICE_MS;
+                    let deadline = self.now() + SLICE_MS;
                     let max = if free { u64::MAX } else { pending };
-                    let done = core.advance(max, || now() >= deadline);
+                    let done = core.advance(max, || self.now() >= deadline);
                     if !free {
                         s.pending -= done.min(s.pending);
                     }
@@ -197,67 +179,46 @@ mod worker {
                         s.pending = 0;
                     }
                 }
-                if s.want {
-                    if let Some(core) = s.core.as_mut() {
+                match s.core.as_mut() {
+                    Some(core) if s.want => {
                         s.want = false;
-                        let d = core.drain();
-                        let (h, data) = d.encode();
-                        let msg = js_sys::Object::new();
-                        let set = |k: &str, v: &JsValue| {
-                            let _ = js_sys::Reflect::set(&msg, &k.into(), v);
-                        };
-                        set("gen", &JsValue::from_f64(s.gen as f64));
-                        set("h", &JsValue::from_str(&h));
-                        set("pending", &JsValue::from_f64(s.pending as f64));
-                        set(
-                            "paused",
-                            &JsValue::from_bool(std::mem::take(&mut s.paused_ack)),
-                        );
-                        set("mem", &JsValue::from_f64(memory_bytes()));
-                        let arr = js_sys::Float64Array::from(&data[..]);
-                        set("d", &arr);
-                        let transfer = js_sys::Array::of1(&arr.buffer());
-                        let _ = self.scope.post_message_with_transfer(&msg, &transfer);
+                        Some(Reply::Delta {
+                            gen: s.gen,
+                            pending: s.pending,
+                            paused: std::mem::take(&mut s.paused_ack),
+                            memory_bytes: memory_bytes(),
+                            delta: core.drain(),
+                        })
                     }
+                    _ => None,
                 }
+            };
+            if let Some(r) = reply {
+                self.reply(&r);
             }
             self.schedule();
         }
-    }
 
-    impl Worker {
-        /// The study's cases, synchronously (the page terminates the worker to cancel):
-        /// `{"study_progress": {"case", "fraction"}}` about every 2 %, then
-        /// `{"study_case": {"index", "result", "path": [x, y, z, …]}}` per case.
-        fn study(&self, base: &Params, cases: &[usize]) {
-            let now = || self.scope.performance().map_or(0.0, |p| p.now());
-            for &i in cases {
-                let t0 = now();
-                let mut last = -1.0;
-                let r = kiteloop::sim::study::run_case_with_path(
-                    base,
-                    i,
-                    kiteloop::sim::study::FLOWN_PATH_KEEP_S,
-                    kiteloop::sim::study::FLOWN_PATH_EVERY_S,
-                    |f| {
-                        if f - last >= 0.02 {
-                            last = f;
-                            self.post_json(
-                                &serde_json::json!({"study_progress": {"case": i, "fraction": f}}),
-                            );
-                        }
-                    },
-                );
-                match r {
-                    Ok((mut c, path)) => {
-                        c.run.wall_time_s = (now() - t0) / 1e3;
-                        let flat: Vec<f64> = path.iter().flat_map(|p| p.to_array()).collect();
-                        self.post_json(&serde_json::json!({"study_case": {"index": i, "result": c, "path": flat}}));
-                    }
-                    Err(e) => {
-                        return self.post_json(&serde_json::json!({"study_error": e.to_string()}));
-                    }
+        /// One batch run to its end, with progress about every [`PROGRESS_EVERY`].
+        fn batch(&self, item: &BatchItem) {
+            let t0 = self.now();
+            let mut last = -1.0;
+            let r = run_batch_item(item, |fraction| {
+                if fraction - last >= PROGRESS_EVERY {
+                    last = fraction;
+                    self.reply(&Reply::Progress {
+                        job: item.job,
+                        index: item.index,
+                        fraction,
+                    });
                 }
+            });
+            match r {
+                Ok(mut res) => {
+                    res.report.wall_time_s = (self.now() - t0) / 1e3;
+                    self.reply(&Reply::Finished(res));
+                }
+                Err(e) => self.failed(Some(item.job), e.to_string()),
             }
         }
     }

@@ -15,7 +15,7 @@ mod cli {
     use clap::{Parser, Subcommand, ValueEnum};
     use kiteloop::sim::keys::{self, specs};
     use kiteloop::sim::report::{self, RunReport};
-    use kiteloop::sim::study;
+    use kiteloop::sim::{compare, study};
     use kiteloop::sim::{Params, Simulation};
     use std::io::{IsTerminal, Write};
     use std::path::PathBuf;
@@ -54,6 +54,19 @@ mod cli {
             /// Write the phase-averaged curve to this CSV file.
             #[arg(long = "phase-csv", value_name = "FILE")]
             phase_csv: Option<PathBuf>,
+        },
+        /// Fly the same parameters as down-loops and as up-loops and say which pulls more.
+        Compare {
+            /// JSON config file (nested groups or dotted keys; see `kiteloop params`); it
+            /// must not set path.direction.
+            #[arg(long, value_name = "FILE.json")]
+            config: Option<PathBuf>,
+            /// Override one parameter (repeatable); not path.direction.
+            #[arg(long = "set", value_name = "KEY=VALUE")]
+            set: Vec<String>,
+            /// Output format.
+            #[arg(long, value_enum, default_value = "text")]
+            format: Format,
         },
         /// List every parameter key with its default, unit and allowed range.
         Params {
@@ -193,6 +206,19 @@ mod cli {
                 };
                 run(p, format, csv, phase_csv)
             }
+            Cmd::Compare {
+                config,
+                set,
+                format,
+            } => {
+                if let Err(e) = refuse_direction(config.as_ref(), &set) {
+                    return invalid(e);
+                }
+                match build_params(config.as_ref(), &set) {
+                    Ok(p) => compare(&p, format),
+                    Err(e) => invalid(e),
+                }
+            }
             Cmd::Study {
                 name,
                 format,
@@ -301,6 +327,53 @@ mod cli {
             Format::Text => print!("{}", rep.to_text()),
         }
         if rep.crashed.is_some() {
+            ExitCode::from(3)
+        } else {
+            ExitCode::SUCCESS
+        }
+    }
+
+    /// `compare` flies both directions itself: a direction in its input is a mistake.
+    fn refuse_direction(config: Option<&PathBuf>, set: &[String]) -> Result<(), String> {
+        const KEY: &str = "path.direction";
+        let why = "compare flies both directions itself; leave path.direction out (use `kiteloop run` for one direction)";
+        if set
+            .iter()
+            .any(|kv| kv.split_once('=').map_or(kv.as_str(), |(k, _)| k).trim() == KEY)
+        {
+            return Err(format!("--set {KEY}: {why}"));
+        }
+        if let Some(f) = config {
+            let text = std::fs::read_to_string(f)
+                .map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+            let v: serde_json::Value = serde_json::from_str(&text)
+                .map_err(|e| format!("{}: not JSON: {e}", f.display()))?;
+            if v.get(KEY).is_some() || v.pointer("/path/direction").is_some() {
+                return Err(format!("{}: {KEY}: {why}", f.display()));
+            }
+        }
+        Ok(())
+    }
+
+    fn compare(base: &Params, format: Format) -> ExitCode {
+        let start = Instant::now();
+        let runs = compare::directions(base);
+        let reports = with_progress("compare (2 runs)", |f| study::run_many(&runs, 2, f));
+        let [down, up]: [RunReport; 2] = match reports {
+            Ok(r) => r.try_into().expect("two runs"),
+            Err(e) => return invalid(e),
+        };
+        let crashed = down.crashed.is_some() || up.crashed.is_some();
+        let mut rep = compare::CompareReport::new(down, up);
+        // Both ran in parallel: each gets the pair's wall time.
+        let wall = start.elapsed().as_secs_f64();
+        rep.down.wall_time_s = wall;
+        rep.up.wall_time_s = wall;
+        match format {
+            Format::Json => println!("{}", serde_json::to_string_pretty(&rep).expect("json")),
+            Format::Text => print!("{}", rep.to_text()),
+        }
+        if crashed {
             ExitCode::from(3)
         } else {
             ExitCode::SUCCESS

@@ -8,7 +8,7 @@
 
 use super::params::{Model, Params};
 use super::phase::PhaseStats;
-use super::simulation::{Crash, Simulation, StepOutput};
+use super::simulation::{Crash, Forces, Simulation, StepOutput};
 use super::ParamErrors;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -45,7 +45,7 @@ pub fn live_params(p: &Params) -> Params {
     q
 }
 
-/// One sample of the live run: the step's outputs and the running mean traction since the
+/// One sample of a live run: the step's outputs and the running mean traction since the
 /// start of the run (N).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Sample {
@@ -59,6 +59,8 @@ pub struct Averages {
     pub stats: Option<PhaseStats>,
     /// Phase-averaged traction, one value per bin from phase 0, N.
     pub curve: Vec<f64>,
+    /// Per bin, the standard deviation over the loops averaged, N (the ±1σ band).
+    pub spread: Vec<f64>,
 }
 
 impl Averages {
@@ -66,77 +68,71 @@ impl Averages {
     pub fn cycles(&self) -> usize {
         self.stats.as_ref().map_or(0, |s| s.cycles)
     }
+    fn of(s: &Simulation) -> Self {
+        let r = s.summary();
+        Self {
+            stats: r.stats,
+            curve: r.curve,
+            spread: r.spread,
+        }
+    }
 }
 
-/// What changed in a live run since the previous [`LiveCore::drain`].
+/// What changed in one run of a live run since the previous [`LiveCore::drain`].
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Delta {
+pub struct RunDelta {
     /// Samples taken since the previous delta, oldest first (at most [`SAMPLE_CAP`]: older
-    /// ones fell out of the window anyway).
+    /// ones fell out of the window anyway). Carried as numbers ([`Delta::encode_numbers`]).
     #[serde(skip)]
     pub samples: Vec<Sample>,
-    /// Outputs of the latest state.
+    /// Outputs of the latest state. Carried as numbers.
     #[serde(skip)]
     pub output: StepOutput,
     pub steps: u64,
+    /// Mean traction since the start of the run, N.
     pub running_mean_n: f64,
     pub crashed: Option<Crash>,
-    pub base_steps: u64,
-    pub base_crashed: Option<Crash>,
-    /// The main run's averages, if a loop completed since the previous delta.
-    pub main_avg: Option<Averages>,
-    /// The baseline's averages, if one of its loops completed since the previous delta.
-    pub base_avg: Option<Averages>,
+    /// The run's averages, if a loop completed (or the averaging restarted) since the
+    /// previous delta.
+    pub avg: Option<Averages>,
 }
 
-/// The live simulation and its lockstep baseline, with the sampling the views need.
+/// What changed in a live run since the previous [`LiveCore::drain`]: one [`RunDelta`] per
+/// run, in the order the runs were given.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Delta {
+    pub runs: Vec<RunDelta>,
+}
+
+/// One run of a live run and its sampling.
 #[derive(Clone, Debug)]
-pub struct LiveCore {
+struct Track {
     sim: Simulation,
-    baseline: Simulation,
     pending: VecDeque<Sample>,
     next_sample_t: f64,
     sum_traction: f64,
     n_traction: u64,
-    main_cycles: usize,
-    base_cycles: usize,
-    avg_dirty: (bool, bool),
+    cycles: usize,
+    avg_dirty: bool,
 }
 
-impl LiveCore {
-    /// Start both runs (with [`live_params`]). Fails only if the parameters are invalid.
-    pub fn new(params: &Params) -> Result<Self, ParamErrors> {
-        let p = live_params(params);
-        let mut b = p.clone();
-        b.model = other_model(p.model);
-        let sim = Simulation::new(p)?;
-        let baseline = Simulation::new(b)?;
-        let mut core = Self {
-            sim,
-            baseline,
+impl Track {
+    fn new(p: Params) -> Result<Self, ParamErrors> {
+        let mut t = Self {
+            sim: Simulation::new(p)?,
             pending: VecDeque::with_capacity(SAMPLE_CAP),
             next_sample_t: 0.0,
             sum_traction: 0.0,
             n_traction: 0,
-            main_cycles: 0,
-            base_cycles: 0,
-            avg_dirty: (false, false),
+            cycles: 0,
+            avg_dirty: false,
         };
-        let t0 = core.sim.output().time_s;
-        core.record(t0);
-        Ok(core)
+        let t0 = t.sim.output().time_s;
+        t.record(t0);
+        Ok(t)
     }
 
-    /// The current model's simulation.
-    pub fn sim(&self) -> &Simulation {
-        &self.sim
-    }
-    /// The baseline simulation (the other model, same settings).
-    pub fn baseline(&self) -> &Simulation {
-        &self.baseline
-    }
-    /// Mean traction since the start of the run, N (0 before the first step).
-    pub fn running_mean_n(&self) -> f64 {
+    fn running_mean_n(&self) -> f64 {
         if self.n_traction == 0 {
             0.0
         } else {
@@ -144,47 +140,25 @@ impl LiveCore {
         }
     }
 
-    /// Take up to `max_steps` steps of both runs, stopping early once `deadline` returns
-    /// true (checked every few hundred steps) or the main run crashes. Returns the steps taken.
-    pub fn advance(&mut self, max_steps: u64, mut deadline: impl FnMut() -> bool) -> u64 {
-        let mut done = 0;
-        'outer: while done < max_steps {
-            let n = CHUNK.min(max_steps - done);
-            for _ in 0..n {
-                // Two numbers of the step's outputs, not a copy of them (the sample takes one).
-                let (time_s, traction_n) = match self.sim.step() {
-                    Ok(o) => (o.time_s, o.traction_n),
-                    Err(_) => break 'outer,
-                };
-                // The baseline may crash on its own; it then simply stops.
-                let _ = self.baseline.step();
-                self.sum_traction += traction_n;
-                self.n_traction += 1;
-                if time_s >= self.next_sample_t {
-                    self.record(time_s);
-                }
-                done += 1;
-            }
-            if deadline() {
-                break;
+    /// Up to `n` steps (fewer if the run crashes). Returns the steps taken.
+    #[inline]
+    fn step_n(&mut self, n: u64) -> u64 {
+        for k in 0..n {
+            // Two numbers of the step's outputs, not a copy of them (the sample takes one).
+            let (time_s, traction_n) = match self.sim.step() {
+                Ok(o) => (o.time_s, o.traction_n),
+                Err(_) => return k,
+            };
+            self.sum_traction += traction_n;
+            self.n_traction += 1;
+            if time_s >= self.next_sample_t {
+                self.record(time_s);
             }
         }
-        let (m, b) = (
-            self.sim.averager().cycles(),
-            self.baseline.averager().cycles(),
-        );
-        if m != self.main_cycles {
-            self.main_cycles = m;
-            self.avg_dirty.0 = true;
-        }
-        if b != self.base_cycles {
-            self.base_cycles = b;
-            self.avg_dirty.1 = true;
-        }
-        done
+        n
     }
 
-    /// Sample the main run's current outputs (due at `time_s`).
+    /// Sample the run's current outputs (due at `time_s`).
     fn record(&mut self, time_s: f64) {
         self.next_sample_t = time_s + SAMPLE_EVERY_S - 1e-9;
         if self.pending.len() == SAMPLE_CAP {
@@ -197,37 +171,123 @@ impl LiveCore {
         });
     }
 
-    /// Restart the phase averaging of both runs now (the next delta carries empty averages).
-    pub fn reset_averaging(&mut self) {
-        self.sim.reset_averaging();
-        self.baseline.reset_averaging();
-        self.main_cycles = 0;
-        self.base_cycles = 0;
-        self.avg_dirty = (true, true);
+    fn note_cycles(&mut self) {
+        let c = self.sim.averager().cycles();
+        if c != self.cycles {
+            self.cycles = c;
+            self.avg_dirty = true;
+        }
     }
 
-    /// Everything new since the previous call.
-    pub fn drain(&mut self) -> Delta {
-        let avg = |s: &Simulation| {
-            let r = s.summary();
-            Averages {
-                stats: r.stats,
-                curve: r.curve,
-            }
-        };
-        let d = Delta {
+    fn drain(&mut self) -> RunDelta {
+        let d = RunDelta {
             samples: self.pending.drain(..).collect(),
             output: *self.sim.output(),
             steps: self.sim.steps(),
             running_mean_n: self.running_mean_n(),
             crashed: self.sim.crashed().cloned(),
-            base_steps: self.baseline.steps(),
-            base_crashed: self.baseline.crashed().cloned(),
-            main_avg: self.avg_dirty.0.then(|| avg(&self.sim)),
-            base_avg: self.avg_dirty.1.then(|| avg(&self.baseline)),
+            avg: self.avg_dirty.then(|| Averages::of(&self.sim)),
         };
-        self.avg_dirty = (false, false);
+        self.avg_dirty = false;
         d
+    }
+}
+
+/// A live run: a main run and its companions (another direction, another model), stepped in
+/// lockstep and sampled for the views.
+///
+/// The main run (the first) sets the pace: when it crashes the live run stops. A companion
+/// that crashes simply stops where it crashed.
+#[derive(Clone, Debug)]
+pub struct LiveCore {
+    tracks: Vec<Track>,
+}
+
+impl LiveCore {
+    /// Start the runs `runs[0]` (the main run) and its companions, each with
+    /// [`live_params`]. Fails if any parameters are invalid or the list is empty.
+    pub fn new(runs: &[Params]) -> Result<Self, ParamErrors> {
+        if runs.is_empty() {
+            return Err(ParamErrors(vec![super::keys::ParamError {
+                key: "runs".into(),
+                value: "[]".into(),
+                message: "a live run needs at least one run".into(),
+            }]));
+        }
+        let tracks = runs
+            .iter()
+            .map(|p| Track::new(live_params(p)))
+            .collect::<Result<_, _>>()?;
+        Ok(Self { tracks })
+    }
+
+    /// The Flight view's runs: the user's parameters and the baseline with the other model.
+    pub fn with_baseline(p: &Params) -> Result<Self, ParamErrors> {
+        let mut b = p.clone();
+        b.model = other_model(p.model);
+        Self::new(&[p.clone(), b])
+    }
+
+    /// Number of runs.
+    pub fn len(&self) -> usize {
+        self.tracks.len()
+    }
+    /// Always false (a live run has a main run).
+    pub fn is_empty(&self) -> bool {
+        self.tracks.is_empty()
+    }
+    /// Run `i` (0: the main run).
+    pub fn run(&self, i: usize) -> &Simulation {
+        &self.tracks[i].sim
+    }
+    /// The main run.
+    pub fn sim(&self) -> &Simulation {
+        self.run(0)
+    }
+    /// Mean traction of run `i` since its start, N (0 before the first step).
+    pub fn running_mean_n(&self, i: usize) -> f64 {
+        self.tracks[i].running_mean_n()
+    }
+
+    /// Take up to `max_steps` steps of every run, stopping early once `deadline` returns
+    /// true (checked every [`CHUNK`] steps) or the main run crashes. Returns the steps taken.
+    ///
+    /// The runs advance a chunk at a time, each in turn (lockstep to within one chunk, so a
+    /// run's state stays in cache while it steps).
+    pub fn advance(&mut self, max_steps: u64, mut deadline: impl FnMut() -> bool) -> u64 {
+        let mut done = 0;
+        let Some((main, companions)) = self.tracks.split_first_mut() else {
+            return 0;
+        };
+        while done < max_steps {
+            let n = CHUNK.min(max_steps - done);
+            let taken = main.step_n(n);
+            for c in companions.iter_mut() {
+                c.step_n(taken);
+            }
+            done += taken;
+            if taken < n || deadline() {
+                break;
+            }
+        }
+        self.tracks.iter_mut().for_each(Track::note_cycles);
+        done
+    }
+
+    /// Restart the phase averaging of every run now (the next delta carries empty averages).
+    pub fn reset_averaging(&mut self) {
+        for t in &mut self.tracks {
+            t.sim.reset_averaging();
+            t.cycles = 0;
+            t.avg_dirty = true;
+        }
+    }
+
+    /// Everything new since the previous call.
+    pub fn drain(&mut self) -> Delta {
+        Delta {
+            runs: self.tracks.iter_mut().map(Track::drain).collect(),
+        }
     }
 }
 
@@ -259,7 +319,7 @@ pub fn encode_output(o: &StepOutput, buf: &mut Vec<f64>) {
     ]);
     for v in [o.position, o.velocity]
         .iter()
-        .chain(o.forces.iter())
+        .chain(o.forces.to_array().iter())
         .chain(std::iter::once(&o.apparent_wind))
     {
         buf.extend_from_slice(&v.to_array());
@@ -288,92 +348,133 @@ pub fn decode_output(x: &[f64]) -> StepOutput {
         roll_rate_rad_s: x[15],
         position: v(0),
         velocity: v(1),
-        forces: [v(2), v(3), v(4), v(5), v(6)],
+        forces: Forces::from_array([v(2), v(3), v(4), v(5), v(6)]),
         apparent_wind: v(7),
     }
 }
 
 impl Delta {
-    /// The JSON header and the numbers (latest output, then the samples).
-    pub fn encode(&self) -> (String, Vec<f64>) {
-        let header = serde_json::to_string(self).unwrap_or_default();
-        let mut data = Vec::with_capacity(OUTPUT_LEN + SAMPLE_LEN * self.samples.len());
-        encode_output(&self.output, &mut data);
-        for s in &self.samples {
-            encode_output(&s.out, &mut data);
-            data.push(s.mean_n);
+    /// The numbers the JSON header leaves out: per run, its latest output, the number of
+    /// samples, then the samples (each [`SAMPLE_LEN`] numbers).
+    pub fn encode_numbers(&self) -> Vec<f64> {
+        let n: usize = self
+            .runs
+            .iter()
+            .map(|r| OUTPUT_LEN + 1 + SAMPLE_LEN * r.samples.len())
+            .sum();
+        let mut data = Vec::with_capacity(n);
+        for r in &self.runs {
+            encode_output(&r.output, &mut data);
+            data.push(r.samples.len() as f64);
+            for s in &r.samples {
+                encode_output(&s.out, &mut data);
+                data.push(s.mean_n);
+            }
         }
-        (header, data)
+        data
     }
 
-    /// Read a delta written by [`Delta::encode`]; `None` if either part is malformed.
-    pub fn decode(header: &str, data: &[f64]) -> Option<Self> {
-        let mut d: Delta = serde_json::from_str(header).ok()?;
-        if data.len() < OUTPUT_LEN || !(data.len() - OUTPUT_LEN).is_multiple_of(SAMPLE_LEN) {
-            return None;
+    /// Fill in the numbers written by [`Delta::encode_numbers`] (into a delta decoded from
+    /// its header); false if they do not match the header's runs.
+    pub fn decode_numbers(&mut self, mut data: &[f64]) -> bool {
+        for r in &mut self.runs {
+            if data.len() < OUTPUT_LEN + 1 {
+                return false;
+            }
+            r.output = decode_output(data);
+            let count = data[OUTPUT_LEN];
+            data = &data[OUTPUT_LEN + 1..];
+            if !(count >= 0.0 && count.fract() == 0.0 && count as usize * SAMPLE_LEN <= data.len())
+            {
+                return false;
+            }
+            let (samples, rest) = data.split_at(count as usize * SAMPLE_LEN);
+            r.samples = samples
+                .chunks_exact(SAMPLE_LEN)
+                .map(|c| Sample {
+                    out: decode_output(c),
+                    mean_n: c[OUTPUT_LEN],
+                })
+                .collect();
+            data = rest;
         }
-        d.output = decode_output(data);
-        d.samples = data[OUTPUT_LEN..]
-            .chunks_exact(SAMPLE_LEN)
-            .map(|c| Sample {
-                out: decode_output(c),
-                mean_n: c[OUTPUT_LEN],
-            })
-            .collect();
-        Some(d)
+        data.is_empty()
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::Direction;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn samples_every_50_ms_and_baseline_in_lockstep() {
-        let mut core = LiveCore::new(&Params::default()).unwrap();
-        assert_eq!(core.baseline().params().model, Model::HouskaDiehl);
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
+        assert_eq!(core.run(1).params().model, Model::HouskaDiehl);
         assert_eq!(core.sim().params().sim.discard_s, LIVE_DISCARD_S);
         assert_eq!(core.advance(5000, || false), 5000);
-        assert_eq!(core.sim().steps(), core.baseline().steps());
+        assert_eq!(core.sim().steps(), core.run(1).steps());
         let d = core.drain();
-        // 5 s at 20 Hz, plus the initial sample.
-        assert!(
-            (100..=102).contains(&d.samples.len()),
-            "{}",
-            d.samples.len()
-        );
-        assert_eq!(d.steps, 5000);
-        assert!(d.running_mean_n > 100.0);
-        assert!(
-            d.main_avg.is_none(),
-            "no loop averaged before the discard time"
-        );
-        assert!(core.drain().samples.is_empty());
+        assert_eq!(d.runs.len(), 2);
+        for r in &d.runs {
+            // 5 s at 20 Hz, plus the initial sample.
+            assert!(
+                (100..=102).contains(&r.samples.len()),
+                "{}",
+                r.samples.len()
+            );
+            assert_eq!(r.steps, 5000);
+            assert!(r.running_mean_n > 100.0);
+            assert!(r.avg.is_none(), "no loop averaged before the discard time");
+        }
+        assert!(core.drain().runs.iter().all(|r| r.samples.is_empty()));
+    }
+
+    #[test]
+    fn each_run_equals_its_own_simulation() {
+        // Lockstep in chunks changes nothing: every run is the simulation it would be alone.
+        let mut up = Params::default();
+        up.path.direction = Direction::Up;
+        let mut core = LiveCore::new(&[Params::default(), up.clone()]).unwrap();
+        core.advance(3000, || false);
+        let mut alone = Simulation::new(live_params(&up)).unwrap();
+        alone.run_for(3.0, |_| {}).unwrap();
+        assert_eq!(core.run(1).output(), alone.output());
+        assert!(LiveCore::new(&[]).is_err());
     }
 
     #[test]
     fn pending_samples_are_capped_at_one_window() {
-        let mut core = LiveCore::new(&Params::default()).unwrap();
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
         core.advance(40_000, || false);
         let d = core.drain();
-        assert_eq!(d.samples.len(), SAMPLE_CAP);
-        assert!((d.samples[SAMPLE_CAP - 1].out.time_s - 39.95).abs() < 0.01);
-        // After the discard time (20 s) loops complete, so the averages come along.
-        assert!(d.main_avg.and_then(|a| a.stats).is_some());
+        let r = &d.runs[0];
+        assert_eq!(r.samples.len(), SAMPLE_CAP);
+        assert!((r.samples[SAMPLE_CAP - 1].out.time_s - 39.95).abs() < 0.01);
+        // After the discard time (20 s) loops complete, so the averages come along, with
+        // their spread.
+        let avg = r.avg.as_ref().expect("averages");
+        assert!(avg.stats.is_some());
+        assert_eq!(avg.spread.len(), avg.curve.len());
     }
 
     #[test]
-    fn delta_round_trips_bit_exactly() {
-        let mut core = LiveCore::new(&Params::default()).unwrap();
+    fn delta_numbers_round_trip_bit_exactly() {
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
         core.advance(30_000, || false);
         let d = core.drain();
-        let (h, data) = d.encode();
-        assert_eq!(data.len(), OUTPUT_LEN + SAMPLE_LEN * d.samples.len());
-        let back = Delta::decode(&h, &data).expect("decodes");
+        let data = d.encode_numbers();
+        let header = serde_json::to_string(&d).unwrap();
+        let mut back: Delta = serde_json::from_str(&header).unwrap();
+        assert!(back.decode_numbers(&data));
         assert_eq!(back, d);
-        assert!(Delta::decode(&h, &data[..data.len() - 1]).is_none());
-        assert!(Delta::decode("{", &data).is_none());
+        let mut short: Delta = serde_json::from_str(&header).unwrap();
+        assert!(!short.decode_numbers(&data[..data.len() - 1]));
+        let mut long: Delta = serde_json::from_str(&header).unwrap();
+        let mut more = data.clone();
+        more.push(0.0);
+        assert!(!long.decode_numbers(&more));
     }
 }

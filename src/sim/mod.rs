@@ -2,6 +2,7 @@
 //! Houska–Diehl baseline, the PID figure-eight controller and phase averaging.
 //! Depends on glam and serde only; no UI types.
 
+pub mod compare;
 pub mod controller;
 pub mod dynamics;
 pub mod fastmath;
@@ -11,6 +12,7 @@ pub mod params;
 pub mod path;
 pub mod phase;
 pub mod physics;
+pub mod protocol;
 pub mod report;
 pub mod simulation;
 pub mod study;
@@ -18,4 +20,4 @@ pub mod study;
 pub use keys::{ParamError, ParamErrors};
 pub use params::{Direction, Model, Params};
 pub use phase::PhaseStats;
-pub use simulation::{Crash, RunSummary, Simulation, StepOutput};
+pub use simulation::{Crash, Forces, RunSummary, Simulation, StepOutput};

@@ -22,6 +22,14 @@ pub struct PhaseStats {
     pub period_s: f64,
     /// Number of complete periods averaged.
     pub cycles: usize,
+    /// Sample standard deviation of the per-loop means (each loop's binned curve averaged
+    /// over its bins), N; 0 before the second loop.
+    #[serde(default)]
+    pub loop_mean_sd_n: f64,
+    /// Standard error of `mean_n` from the per-loop means, `loop_mean_sd_n / sqrt(cycles)`,
+    /// N (docs/MODEL.md, "Comparing two runs"); 0 before the second loop.
+    #[serde(default)]
+    pub standard_error_n: f64,
 }
 
 /// Streaming phase averager: memory is one period of samples plus the bins, independent of
@@ -35,6 +43,30 @@ pub struct PhaseAverager {
     cycles: usize,
     period_total: f64,
     last_curve: Vec<f64>,
+    /// Per bin: running mean and sum of squared deviations over loops (Welford), for the
+    /// ±1σ band. Kept beside `sums`, which alone gives the curve (Table 4's numbers).
+    bin_mean: Vec<f64>,
+    bin_m2: Vec<f64>,
+    /// The same over the per-loop means, for the standard error of the mean.
+    loop_mean: f64,
+    loop_m2: f64,
+}
+
+/// One Welford update of (`mean`, `m2`) with the `n`-th value `x` (n ≥ 1).
+#[inline]
+fn welford(mean: &mut f64, m2: &mut f64, n: usize, x: f64) {
+    let d = x - *mean;
+    *mean += d / n as f64;
+    *m2 += d * (x - *mean);
+}
+
+/// Sample standard deviation from a Welford `m2` over `n` values (0 for n < 2).
+fn sample_sd(m2: f64, n: usize) -> f64 {
+    if n < 2 {
+        0.0
+    } else {
+        (m2 / (n - 1) as f64).max(0.0).sqrt()
+    }
 }
 
 impl PhaseAverager {
@@ -49,6 +81,10 @@ impl PhaseAverager {
             cycles: 0,
             period_total: 0.0,
             last_curve: vec![0.0; bins],
+            bin_mean: vec![0.0; bins],
+            bin_m2: vec![0.0; bins],
+            loop_mean: 0.0,
+            loop_m2: 0.0,
         }
     }
 
@@ -59,6 +95,10 @@ impl PhaseAverager {
         self.current_start = None;
         self.cycles = 0;
         self.period_total = 0.0;
+        self.bin_mean.iter_mut().for_each(|s| *s = 0.0);
+        self.bin_m2.iter_mut().for_each(|s| *s = 0.0);
+        self.loop_mean = 0.0;
+        self.loop_m2 = 0.0;
     }
 
     /// A period boundary (phase 0) at time `t`. Samples pushed since the previous boundary
@@ -69,13 +109,19 @@ impl PhaseAverager {
         if let (Some(t0), true) = (self.current_start, record) {
             let n = self.current.len();
             if n >= self.bins {
+                let k = self.cycles + 1;
+                let mut loop_sum = 0.0;
                 for b in 0..self.bins {
                     let (lo, hi) = (b * n / self.bins, (b + 1) * n / self.bins);
                     let m = self.current[lo..hi].iter().sum::<f64>() / (hi - lo) as f64;
                     self.sums[b] += m;
                     self.last_curve[b] = m;
+                    welford(&mut self.bin_mean[b], &mut self.bin_m2[b], k, m);
+                    loop_sum += m;
                 }
-                self.cycles += 1;
+                let loop_mean = loop_sum / self.bins as f64;
+                welford(&mut self.loop_mean, &mut self.loop_m2, k, loop_mean);
+                self.cycles = k;
                 self.period_total += t - t0;
                 added = true;
             }
@@ -106,6 +152,19 @@ impl PhaseAverager {
         self.sums.iter().map(|s| s / self.cycles as f64).collect()
     }
 
+    /// Spread of the loops about the phase-averaged curve: per bin, the sample standard
+    /// deviation over the loops averaged so far, N (the ±1σ band; zeros with one loop, empty
+    /// before the first).
+    pub fn spread(&self) -> Vec<f64> {
+        if self.cycles == 0 {
+            return Vec::new();
+        }
+        self.bin_m2
+            .iter()
+            .map(|&m2| sample_sd(m2, self.cycles))
+            .collect()
+    }
+
     /// The last complete period's binned curve (empty before the first).
     pub fn last_period(&self) -> &[f64] {
         if self.cycles == 0 {
@@ -118,11 +177,14 @@ impl PhaseAverager {
     /// Table-4 statistics, or None before the first complete period.
     pub fn stats(&self) -> Option<PhaseStats> {
         let curve = self.curve();
-        stats_of(
+        let mut s = stats_of(
             &curve,
             self.period_total / self.cycles.max(1) as f64,
             self.cycles,
-        )
+        )?;
+        s.loop_mean_sd_n = sample_sd(self.loop_m2, self.cycles);
+        s.standard_error_n = s.loop_mean_sd_n / (self.cycles as f64).sqrt();
+        Some(s)
     }
 }
 
@@ -142,6 +204,8 @@ pub fn stats_of(curve: &[f64], period_s: f64, cycles: usize) -> Option<PhaseStat
         amplitude_pct: (max - min) / mean * 100.0,
         period_s,
         cycles,
+        loop_mean_sd_n: 0.0,
+        standard_error_n: 0.0,
     })
 }
 
@@ -184,6 +248,69 @@ mod tests {
         }
         // Extremes of f: 2302.5 and 1200 (bin averaging shaves a little off the peaks).
         assert!((s.max_n - 2302.5).abs() < 15.0 && (s.min_n - 1200.0).abs() < 15.0);
+    }
+
+    #[test]
+    fn spread_and_standard_error_of_a_signal_with_known_per_bin_variance() {
+        // Loop k carries f(φ) + a_k·g(φ) with a_k = +1, −1, +1, −1, …: per bin the loops'
+        // values are c ± d, so over n (even) loops the sample SD is |d|·sqrt(n/(n−1)).
+        // The per-loop means are F ± G (G the mean of g over a loop), whose SD is likewise
+        // |G|·sqrt(n/(n−1)) and whose standard error is that over sqrt(n).
+        let f = |ph: f64| 1800.0 + 400.0 * (2.0 * PI * ph).cos();
+        let g = |ph: f64| 30.0 + 50.0 * (4.0 * PI * ph).sin();
+        let (bins, per_loop, loops) = (20, 2000, 10);
+        let mut avg = PhaseAverager::new(bins);
+        let mut t = 0.0;
+        for k in 0..=loops {
+            avg.boundary(t, true);
+            if k == loops {
+                break;
+            }
+            let a = if k % 2 == 0 { 1.0 } else { -1.0 };
+            for j in 0..per_loop {
+                let ph = j as f64 / per_loop as f64;
+                avg.push(f(ph) + a * g(ph));
+                t += 0.001;
+            }
+        }
+        assert_eq!(avg.cycles(), loops);
+        let n = loops as f64;
+        let c = (n / (n - 1.0)).sqrt();
+        let spread = avg.spread();
+        assert_eq!(spread.len(), bins);
+        for (b, sd) in spread.iter().enumerate() {
+            // The bin average of g over its samples (what the averager bins).
+            let lo = b * per_loop / bins;
+            let hi = (b + 1) * per_loop / bins;
+            let gb: f64 =
+                (lo..hi).map(|j| g(j as f64 / per_loop as f64)).sum::<f64>() / (hi - lo) as f64;
+            assert!(
+                (sd - gb.abs() * c).abs() < 1e-9,
+                "bin {b}: {sd} vs {}",
+                gb.abs() * c
+            );
+        }
+        let s = avg.stats().unwrap();
+        // G = 30 exactly (the sine averages out over whole bins of a whole loop).
+        assert!(
+            (s.loop_mean_sd_n - 30.0 * c).abs() < 1e-6,
+            "{}",
+            s.loop_mean_sd_n
+        );
+        assert!((s.standard_error_n - 30.0 * c / n.sqrt()).abs() < 1e-6);
+        assert!((s.mean_n - 1800.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn one_loop_has_zero_spread() {
+        let mut avg = PhaseAverager::new(4);
+        avg.boundary(0.0, true);
+        (0..8).for_each(|i| avg.push(i as f64));
+        avg.boundary(1.0, true);
+        assert_eq!(avg.spread(), vec![0.0; 4]);
+        assert_eq!(avg.stats().unwrap().standard_error_n, 0.0);
+        avg.reset();
+        assert!(avg.spread().is_empty());
     }
 
     #[test]

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use std::io::Write;
 
 /// The result of one run, as printed by `kiteloop run --format json`.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunReport {
     pub model: String,
     pub direction: String,
@@ -24,9 +24,15 @@ pub struct RunReport {
     pub period_s: f64,
     /// Complete loops averaged.
     pub cycles: usize,
+    /// Standard error of the mean from the per-loop means, N (docs/MODEL.md).
+    #[serde(default)]
+    pub standard_error_n: f64,
     pub crashed: Option<Crash>,
     /// Phase-averaged traction, one value per bin from phase 0 (centre crossing), N.
     pub phase_curve_n: Vec<f64>,
+    /// Per bin, the standard deviation of the loops about that curve, N (the ±1σ band).
+    #[serde(default)]
+    pub phase_spread_n: Vec<f64>,
     pub steps: u64,
     pub sim_time_s: f64,
     pub wall_time_s: f64,
@@ -49,8 +55,10 @@ impl RunReport {
             amplitude_pct: g(|s| s.amplitude_pct),
             period_s: g(|s| s.period_s),
             cycles: st.as_ref().map_or(0, |s| s.cycles),
+            standard_error_n: g(|s| s.standard_error_n),
             crashed: s.crashed.clone(),
             phase_curve_n: s.curve.clone(),
+            phase_spread_n: s.spread.clone(),
             steps: s.steps,
             sim_time_s: s.sim_time_s,
             wall_time_s,
@@ -59,6 +67,21 @@ impl RunReport {
                 .map(|(k, v)| (k.to_string(), v))
                 .collect(),
         }
+    }
+
+    /// The phase-averaged statistics the report carries (None when no loop completed).
+    pub fn stats(&self) -> Option<super::phase::PhaseStats> {
+        (self.cycles > 0).then(|| super::phase::PhaseStats {
+            mean_n: self.mean_traction_n,
+            max_n: self.max_traction_n,
+            min_n: self.min_traction_n,
+            amplitude_n: self.amplitude_n,
+            amplitude_pct: self.amplitude_pct,
+            period_s: self.period_s,
+            cycles: self.cycles,
+            loop_mean_sd_n: self.standard_error_n * (self.cycles as f64).sqrt(),
+            standard_error_n: self.standard_error_n,
+        })
     }
 
     /// Plain-text summary.

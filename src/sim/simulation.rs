@@ -30,6 +30,46 @@ impl std::fmt::Display for Crash {
     }
 }
 
+/// The forces on the kite at one instant (Cartesian frame), N.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Forces {
+    /// Aerodynamic lift of the kite (eq. 3).
+    pub lift: DVec3,
+    /// Aerodynamic drag of the kite (eq. 3).
+    pub drag: DVec3,
+    /// The line's share of the drag (eq. 4).
+    pub line_drag: DVec3,
+    /// Gravity plus buoyancy.
+    pub gravity: DVec3,
+    /// Tether pull on the kite, −|F_c| e_r (eq. 7).
+    pub tether: DVec3,
+}
+
+impl Forces {
+    /// The forces in a fixed order: lift, drag, line drag, gravity, tether (the order the
+    /// sphere's legend lists them and the worker's numbers carry them).
+    pub fn to_array(&self) -> [DVec3; 5] {
+        [
+            self.lift,
+            self.drag,
+            self.line_drag,
+            self.gravity,
+            self.tether,
+        ]
+    }
+    /// The inverse of [`Forces::to_array`].
+    pub fn from_array(a: [DVec3; 5]) -> Self {
+        let [lift, drag, line_drag, gravity, tether] = a;
+        Self {
+            lift,
+            drag,
+            line_drag,
+            gravity,
+            tether,
+        }
+    }
+}
+
 /// One step's outputs (the state at `time_s`, before the step is taken).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct StepOutput {
@@ -71,10 +111,9 @@ pub struct StepOutput {
     /// Kite velocity (Cartesian), m/s.
     #[serde(skip)]
     pub velocity: DVec3,
-    /// Forces on the kite (Cartesian), N: lift, kite drag, line drag, gravity+buoyancy,
-    /// tether pull (−|F_c| e_r).
+    /// Forces on the kite (Cartesian), N.
     #[serde(skip)]
-    pub forces: [DVec3; 5],
+    pub forces: Forces,
     /// Apparent wind (Cartesian), m/s.
     #[serde(skip)]
     pub apparent_wind: DVec3,
@@ -85,6 +124,8 @@ pub struct StepOutput {
 pub struct RunSummary {
     pub stats: Option<PhaseStats>,
     pub curve: Vec<f64>,
+    /// Per phase bin, the standard deviation over the loops averaged, N.
+    pub spread: Vec<f64>,
     pub crashed: Option<Crash>,
     pub steps: u64,
     pub sim_time_s: f64,
@@ -341,13 +382,13 @@ impl Simulation {
             roll_rate_rad_s: self.ctrl.roll_rate,
             position: p,
             velocity: v,
-            forces: [
-                to_c(e.lift),
-                to_c(e.drag),
-                to_c(e.line_drag),
-                to_c(e.gravity),
-                to_c(DVec3::new(-e.tension, 0.0, 0.0)),
-            ],
+            forces: Forces {
+                lift: to_c(e.lift),
+                drag: to_c(e.drag),
+                line_drag: to_c(e.line_drag),
+                gravity: to_c(e.gravity),
+                tether: to_c(DVec3::new(-e.tension, 0.0, 0.0)),
+            },
             apparent_wind: to_c(e.apparent_wind),
         };
     }
@@ -363,6 +404,7 @@ impl Simulation {
         RunSummary {
             stats: self.averager.stats(),
             curve: self.averager.curve(),
+            spread: self.averager.spread(),
             crashed: self.crashed.clone(),
             steps: self.steps,
             sim_time_s: self.time,

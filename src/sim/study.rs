@@ -4,6 +4,7 @@
 
 use super::keys::ParamErrors;
 use super::params::{Direction, Model, Params, PAPER_OFF_CENTRE_DEG};
+use super::protocol::{BatchItem, PathKeep};
 use super::report::{phase_csv, RunReport};
 use super::simulation::Simulation;
 use serde::{Deserialize, Serialize};
@@ -102,39 +103,25 @@ pub const FLOWN_PATH_KEEP_S: f64 = 14.0;
 /// Spacing of the flown path's positions, s.
 pub const FLOWN_PATH_EVERY_S: f64 = 0.05;
 
-/// Run case `index` of [`paper_cases`]`(base)` to its end (as one thread of the page's study
-/// does), keeping the flown path's last `keep_s` seconds as a position every `every_s`, and
-/// reporting the run's progress in [0, 1] about 100 times. The report's `wall_time_s` is
-/// left 0 for the caller (who owns a clock) to fill in.
-pub fn run_case_with_path(
-    base: &Params,
-    index: usize,
-    keep_s: f64,
-    every_s: f64,
-    progress: impl FnMut(f64),
-) -> Result<(CaseResult, Vec<glam::DVec3>), ParamErrors> {
-    let (case, p) = paper_cases(base).into_iter().nth(index).ok_or_else(|| {
-        ParamErrors(vec![super::keys::ParamError {
-            key: "study.case".into(),
-            value: index.to_string(),
-            message: "the paper has cases 0 to 7".into(),
-        }])
-    })?;
-    let mut sim = Simulation::new(p.clone())?;
-    let keep_from = p.sim.duration_s - keep_s;
-    let mut next_t = keep_from;
-    let mut path = Vec::with_capacity((keep_s / every_s) as usize + 2);
-    let summary = sim.run_to_end(
-        |o| {
-            if o.time_s >= next_t {
-                next_t = o.time_s + every_s - 1e-9;
-                path.push(o.position);
-            }
-        },
-        progress,
-    );
-    let run = RunReport::new(&p, &summary, 0.0);
-    Ok((CaseResult { case, run }, path))
+/// What a study run keeps of its flown path (the page draws the paths).
+pub const FLOWN_PATH: PathKeep = PathKeep {
+    keep_s: FLOWN_PATH_KEEP_S,
+    every_s: FLOWN_PATH_EVERY_S,
+};
+
+/// The study as a batch job: the eight runs of [`paper_cases`]`(base)`, each keeping its
+/// flown path ([`FLOWN_PATH`]), tagged `job`.
+pub fn paper_batch(base: &Params, job: u64) -> Vec<BatchItem> {
+    paper_cases(base)
+        .into_iter()
+        .enumerate()
+        .map(|(index, (_, params))| BatchItem {
+            job,
+            index,
+            params,
+            path: Some(FLOWN_PATH),
+        })
+        .collect()
 }
 
 /// Run the eight cases on `threads` threads (1 runs them in this thread), reporting overall
@@ -608,25 +595,27 @@ mod tests {
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
-    fn one_case_with_its_path_matches_run_many() {
+    fn a_paper_batch_item_with_its_path_matches_run_many() {
         let mut base = Params::default();
         base.sim.duration_s = 60.0;
         base.sim.discard_s = 20.0;
+        let items = paper_batch(&base, 9);
+        assert_eq!(items.len(), 8);
         let mut seen = 0.0;
-        let (c, path) = run_case_with_path(&base, 3, 14.0, 0.05, |f| seen = f).unwrap();
+        let r = super::super::protocol::run_batch_item(&items[3], |f| seen = f).unwrap();
+        assert_eq!((r.job, r.index), (9, 3));
         assert_eq!(
-            (c.case.as_str(), c.run.direction.as_str()),
-            ("centred", "up")
+            (r.report.direction.as_str(), r.report.model.as_str()),
+            ("up", "houska-diehl")
         );
-        assert_eq!(c.run.model, "houska-diehl");
-        assert!((279..=281).contains(&path.len()), "{}", path.len());
+        assert_eq!(paper_cases(&base)[3].0, "centred");
+        assert!((279..=281).contains(&r.path.len()), "{}", r.path.len());
         assert!(seen > 0.9);
         let p = &paper_cases(&base)[3].1;
-        let r = &run_many(std::slice::from_ref(p), 1, |_| {}).unwrap()[0];
+        let m = &run_many(std::slice::from_ref(p), 1, |_| {}).unwrap()[0];
         assert_eq!(
-            r.mean_traction_n, c.run.mean_traction_n,
+            m.mean_traction_n, r.report.mean_traction_n,
             "same run, same numbers"
         );
-        assert!(run_case_with_path(&base, 8, 14.0, 0.05, |_| {}).is_err());
     }
 }

@@ -1,0 +1,301 @@
+//! Down-loops against up-loops: the paper's question as one verdict with its uncertainty.
+//!
+//! Both directions fly with otherwise identical parameters; the verdict compares their
+//! phase-averaged mean traction (Table 4's "mean") and says whether the difference is larger
+//! than twice its standard error. The standard error comes from the per-loop means of each
+//! run ([`PhaseStats::standard_error_n`]); docs/MODEL.md, "Comparing two runs", gives the
+//! formula and its caveat (consecutive loops are treated as independent).
+
+use super::params::{Direction, Params};
+use super::phase::PhaseStats;
+use super::report::RunReport;
+use serde::{Deserialize, Serialize};
+
+/// The difference must exceed this many standard errors before the verdict names a winner.
+pub const SIGNIFICANCE_SE: f64 = 2.0;
+
+/// One direction's numbers as the verdict and the page's status quote them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Side {
+    /// Mean of the phase-averaged traction, N.
+    pub mean_traction_n: f64,
+    /// (max − min)/mean of the phase-averaged curve, %.
+    pub amplitude_pct: f64,
+    /// Loops averaged.
+    pub cycles: usize,
+}
+
+impl Side {
+    fn of(s: &PhaseStats) -> Self {
+        Self {
+            mean_traction_n: s.mean_n,
+            amplitude_pct: s.amplitude_pct,
+            cycles: s.cycles,
+        }
+    }
+}
+
+/// The comparison of a down-loop run with an up-loop run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Verdict {
+    pub down: Side,
+    pub up: Side,
+    /// (mean_down − mean_up) / mean_up · 100, %: positive when down-loops pull more.
+    pub difference_pct: f64,
+    /// Standard error of `difference_pct`, % (None before both runs averaged two loops).
+    pub standard_error_pct: Option<f64>,
+    /// Loops averaged by the run with fewer.
+    pub loops: usize,
+    /// True when |difference| > [`SIGNIFICANCE_SE`] standard errors.
+    pub distinguishable: bool,
+    /// The verdict in one or two sentences a student can read aloud.
+    pub verdict: String,
+}
+
+/// Decimals that show `se` with two significant digits (at least 2, at most 6).
+fn decimals_for(se: f64) -> usize {
+    if !(se > 0.0 && se.is_finite()) {
+        return 2;
+    }
+    (1.0 - se.log10().floor()).clamp(2.0, 6.0) as usize
+}
+
+/// Compare the down-loop run's statistics with the up-loop run's (None: before either
+/// has averaged a loop).
+///
+/// With r = m_d/m_u − 1 (the difference as a fraction of the up-loops' mean) and the two
+/// runs independent, the delta method gives
+/// SE(r)² = SE_d²/m_u² + m_d²·SE_u²/m_u⁴.
+pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
+    let (Some(d), Some(u)) = (down, up) else {
+        return Verdict {
+            down: down.map(Side::of).unwrap_or_default(),
+            up: up.map(Side::of).unwrap_or_default(),
+            verdict: "Not a single loop averaged in both directions yet: keep flying.".into(),
+            ..Default::default()
+        };
+    };
+    let (md, mu) = (d.mean_n, u.mean_n);
+    let difference_pct = (md / mu - 1.0) * 100.0;
+    let both_two = d.cycles >= 2 && u.cycles >= 2;
+    let se_pct = both_two.then(|| {
+        100.0
+            * (d.standard_error_n.powi(2) / (mu * mu)
+                + md * md * u.standard_error_n.powi(2) / mu.powi(4))
+            .sqrt()
+    });
+    let loops = d.cycles.min(u.cycles);
+    let after = if d.cycles == u.cycles {
+        format!(
+            "After {loops} loop{} each",
+            if loops == 1 { "" } else { "s" }
+        )
+    } else {
+        format!("After {} down-loops and {} up-loops", d.cycles, u.cycles)
+    };
+    let kn = |n: f64| format!("{:.3}", n / 1e3);
+    let swing = format!(
+        "their traction swings by {:.0} % vs {:.0} % of the mean",
+        d.amplitude_pct, u.amplitude_pct
+    );
+    let distinguishable =
+        se_pct.is_some_and(|se| difference_pct.abs() > SIGNIFICANCE_SE * se && se.is_finite());
+    let text = match se_pct {
+        None => format!(
+            "{after}: too few loops to judge (two in each direction are needed); down-loops {} kN, up-loops {} kN.",
+            kn(md),
+            kn(mu)
+        ),
+        Some(se) if !distinguishable => {
+            let k = decimals_for(se);
+            format!(
+                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN, a difference of {:.k$} % ± {:.k$} %, within twice its uncertainty); {swing}.",
+                kn(md),
+                kn(mu),
+                difference_pct,
+                se
+            )
+        }
+        Some(se) => {
+            let k = decimals_for(se);
+            // Quote the stronger direction's margin over the weaker one's mean.
+            let (win, lose, pct, mw, ml) = if difference_pct > 0.0 {
+                ("down", "up", difference_pct, md, mu)
+            } else {
+                ("up", "down", (mu / md - 1.0) * 100.0, mu, md)
+            };
+            let se_w = se * pct.abs() / difference_pct.abs();
+            format!(
+                "{after}: {win}-loops pull {pct:.k$} % ± {se_w:.k$} % more than {lose}-loops ({} vs {} kN); {swing}.",
+                kn(mw),
+                kn(ml)
+            )
+        }
+    };
+    Verdict {
+        down: Side::of(d),
+        up: Side::of(u),
+        difference_pct,
+        standard_error_pct: se_pct,
+        loops,
+        distinguishable,
+        verdict: text,
+    }
+}
+
+/// The two runs' parameters: `base` flown as down-loops and as up-loops.
+pub fn directions(base: &Params) -> [Params; 2] {
+    [Direction::Down, Direction::Up].map(|d| {
+        let mut p = base.clone();
+        p.path.direction = d;
+        p
+    })
+}
+
+/// What `kiteloop compare --format json` prints.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CompareReport {
+    pub down: RunReport,
+    pub up: RunReport,
+    pub difference_pct: f64,
+    pub standard_error_pct: Option<f64>,
+    pub loops: usize,
+    pub verdict: String,
+}
+
+impl CompareReport {
+    /// The comparison of two finished runs.
+    pub fn new(down: RunReport, up: RunReport) -> Self {
+        let v = verdict(down.stats().as_ref(), up.stats().as_ref());
+        Self {
+            down,
+            up,
+            difference_pct: v.difference_pct,
+            standard_error_pct: v.standard_error_pct,
+            loops: v.loops,
+            verdict: v.verdict,
+        }
+    }
+}
+
+impl CompareReport {
+    /// Plain text: each run's numbers side by side, then the verdict.
+    pub fn to_text(&self) -> String {
+        let (d, u) = (&self.down, &self.up);
+        let mut t = format!("{:<22} {:>12} {:>12}\n", "", "down-loops", "up-loops");
+        let rows: [(&str, f64, f64, usize); 6] = [
+            (
+                "mean traction, kN",
+                d.mean_traction_n / 1e3,
+                u.mean_traction_n / 1e3,
+                3,
+            ),
+            (
+                "max traction, kN",
+                d.max_traction_n / 1e3,
+                u.max_traction_n / 1e3,
+                3,
+            ),
+            (
+                "min traction, kN",
+                d.min_traction_n / 1e3,
+                u.min_traction_n / 1e3,
+                3,
+            ),
+            ("amplitude, %", d.amplitude_pct, u.amplitude_pct, 1),
+            ("period, s", d.period_s, u.period_s, 2),
+            ("loops", d.cycles as f64, u.cycles as f64, 0),
+        ];
+        for (name, a, b, k) in rows {
+            t += &format!("{name:<22} {a:>12.k$} {b:>12.k$}\n");
+        }
+        for (dir, r) in [("down", d), ("up", u)] {
+            if let Some(c) = &r.crashed {
+                t += &format!(
+                    "the {dir}-loop run crashed at {:.1} s: {}\n",
+                    c.time_s, c.reason
+                );
+            }
+        }
+        t + &self.verdict + "\n"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn stats(mean: f64, se: f64, amp: f64, cycles: usize) -> PhaseStats {
+        PhaseStats {
+            mean_n: mean,
+            max_n: mean,
+            min_n: mean,
+            amplitude_n: 0.0,
+            amplitude_pct: amp,
+            period_s: 10.0,
+            cycles,
+            loop_mean_sd_n: se * (cycles as f64).sqrt(),
+            standard_error_n: se,
+        }
+    }
+
+    #[test]
+    fn names_the_stronger_direction_with_its_uncertainty() {
+        let v = verdict(
+            Some(&stats(1711.0, 0.3, 85.2, 42)),
+            Some(&stats(1706.0, 0.4, 104.9, 42)),
+        );
+        assert!(v.distinguishable);
+        assert!((v.difference_pct - (1711.0 / 1706.0 - 1.0) * 100.0).abs() < 1e-12);
+        let se = v.standard_error_pct.unwrap();
+        let want = 100.0
+            * ((0.3f64 / 1706.0).powi(2) + (1711.0f64 * 0.4 / 1706.0f64.powi(2)).powi(2)).sqrt();
+        assert!((se - want).abs() < 1e-12);
+        assert_eq!(
+            v.verdict,
+            "After 42 loops each: down-loops pull 0.293 % ± 0.029 % more than up-loops (1.711 vs 1.706 kN); their traction swings by 85 % vs 105 % of the mean."
+        );
+    }
+
+    #[test]
+    fn undecided_within_two_standard_errors_and_up_wins_when_larger() {
+        let v = verdict(
+            Some(&stats(1700.0, 3.0, 80.0, 10)),
+            Some(&stats(1702.0, 3.0, 90.0, 10)),
+        );
+        assert!(!v.distinguishable);
+        assert!(
+            v.verdict.contains("cannot be told apart yet"),
+            "{}",
+            v.verdict
+        );
+        let v = verdict(
+            Some(&stats(1700.0, 0.1, 80.0, 10)),
+            Some(&stats(1717.0, 0.1, 90.0, 11)),
+        );
+        assert!(v.distinguishable && v.difference_pct < 0.0);
+        assert!(
+            v.verdict
+                .starts_with("After 10 down-loops and 11 up-loops: up-loops pull 1.00"),
+            "{}",
+            v.verdict
+        );
+        assert_eq!(v.loops, 10);
+    }
+
+    #[test]
+    fn too_few_loops() {
+        let v = verdict(
+            Some(&stats(1700.0, 0.0, 80.0, 1)),
+            Some(&stats(1702.0, 0.0, 90.0, 3)),
+        );
+        assert_eq!(v.standard_error_pct, None);
+        assert!(!v.distinguishable);
+        assert!(v.verdict.contains("too few loops"), "{}", v.verdict);
+        let v = verdict(None, Some(&stats(1702.0, 0.0, 90.0, 3)));
+        assert_eq!(v.up.cycles, 3);
+        assert!(v.verdict.starts_with("Not a single loop"));
+    }
+}

@@ -1,0 +1,357 @@
+//! The messages between the page and its simulation workers, defined once for both sides.
+//!
+//! The page sends [`Command`]s and the workers answer with [`Reply`]s. Both are serde enums;
+//! a message crosses the worker boundary as [`Wire`]: a JSON header (the enum without its
+//! bulk numbers) plus one `f64` array (a live delta's samples, a batch run's flown path),
+//! which the browser transfers without copying. Neither side builds or parses JSON by hand:
+//! they call [`Command::to_wire`] / [`Command::from_wire`] and [`Reply::to_wire`] /
+//! [`Reply::from_wire`].
+//!
+//! Two kinds of work use this:
+//! - a **live run** ([`Command::Init`] and the stepping commands): a list of runs stepped
+//!   in lockstep ([`super::live::LiveCore`]) that streams [`Reply::Delta`]s;
+//! - a **batch job**: any list of [`Params`] run to their ends on the worker pool, one
+//!   [`Command::Batch`] item at a time, each answered with [`Reply::Progress`] and then
+//!   [`Reply::Finished`]. The paper's study is one such list.
+
+use super::live::Delta;
+use super::params::Params;
+use super::report::RunReport;
+use super::simulation::Simulation;
+use super::ParamErrors;
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// A message as it crosses the worker boundary: JSON header and bulk numbers.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Wire {
+    pub header: String,
+    pub data: Vec<f64>,
+}
+
+/// What a batch run keeps of its flown path: the last `keep_s` seconds, a position every
+/// `every_s` (the study view draws them).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PathKeep {
+    pub keep_s: f64,
+    pub every_s: f64,
+}
+
+/// One run of a batch job.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BatchItem {
+    /// The job this run belongs to (replies of a cancelled job are dropped).
+    pub job: u64,
+    /// The run's place in its job's list.
+    pub index: usize,
+    pub params: Params,
+    /// Keep the flown path, or not.
+    pub path: Option<PathKeep>,
+}
+
+/// A finished batch run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BatchResult {
+    pub job: u64,
+    pub index: usize,
+    /// The run's report; its `wall_time_s` is the worker's.
+    pub report: RunReport,
+    /// The flown path's kept positions, m (carried as numbers).
+    #[serde(skip)]
+    pub path: Vec<DVec3>,
+}
+
+/// From the page to a worker.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Command {
+    /// Start a live run of these runs in lockstep (the first is the main run); `gen` tags
+    /// its deltas, so that those of an older run can be dropped.
+    Init { gen: u64, runs: Vec<Params> },
+    /// Take this many more steps.
+    Steps(u64),
+    /// Step as fast as possible (true) or only the queued steps (false).
+    Free(bool),
+    /// Stop, drop the queued steps, and answer with a delta flagged `paused`.
+    Pause,
+    /// Restart the phase averaging of every run.
+    ResetAveraging,
+    /// Send a delta when the current slice of steps ends.
+    Want,
+    /// Run one batch item to its end.
+    Batch(BatchItem),
+}
+
+/// From a worker to the page.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Reply {
+    /// The worker has started and takes commands.
+    Ready,
+    /// What the live run did since the previous delta.
+    Delta {
+        gen: u64,
+        /// Steps still queued.
+        pending: u64,
+        /// This delta answers a pause: the worker has stopped.
+        paused: bool,
+        /// Bytes of the worker's wasm memory.
+        memory_bytes: f64,
+        delta: Delta,
+    },
+    /// A batch run's progress in [0, 1].
+    Progress {
+        job: u64,
+        index: usize,
+        fraction: f64,
+    },
+    /// A batch run finished.
+    Finished(BatchResult),
+    /// A command was refused or a run could not start (the message says why).
+    Failed { job: Option<u64>, message: String },
+}
+
+impl Command {
+    /// The command as it crosses the boundary (commands carry no bulk numbers).
+    pub fn to_wire(&self) -> Wire {
+        Wire {
+            header: serde_json::to_string(self).expect("commands serialise"),
+            data: Vec::new(),
+        }
+    }
+    /// Read a command; the error says what was wrong with it.
+    pub fn from_wire(w: &Wire) -> Result<Self, String> {
+        serde_json::from_str(&w.header).map_err(|e| format!("malformed command: {e}"))
+    }
+}
+
+impl Reply {
+    /// The reply as it crosses the boundary.
+    pub fn to_wire(&self) -> Wire {
+        let data = match self {
+            Reply::Delta { delta, .. } => delta.encode_numbers(),
+            Reply::Finished(r) => r.path.iter().flat_map(|p| p.to_array()).collect(),
+            _ => Vec::new(),
+        };
+        Wire {
+            header: serde_json::to_string(self).expect("replies serialise"),
+            data,
+        }
+    }
+    /// Read a reply; the error says what was wrong with it.
+    pub fn from_wire(w: &Wire) -> Result<Self, String> {
+        let mut r: Reply =
+            serde_json::from_str(&w.header).map_err(|e| format!("malformed reply: {e}"))?;
+        match &mut r {
+            Reply::Delta { delta, .. } => {
+                if !delta.decode_numbers(&w.data) {
+                    return Err(format!(
+                        "a delta's {} numbers do not match its {} runs",
+                        w.data.len(),
+                        delta.runs.len()
+                    ));
+                }
+            }
+            Reply::Finished(res) => {
+                if !w.data.len().is_multiple_of(3) {
+                    return Err(format!("a path of {} numbers is not in 3-D", w.data.len()));
+                }
+                res.path = w
+                    .data
+                    .chunks_exact(3)
+                    .map(|c| DVec3::new(c[0], c[1], c[2]))
+                    .collect();
+            }
+            _ if !w.data.is_empty() => {
+                return Err(format!("unexpected {} numbers with a reply", w.data.len()));
+            }
+            _ => {}
+        }
+        Ok(r)
+    }
+}
+
+/// Run a batch item to its end, reporting progress in [0, 1] about 100 times. The report's
+/// `wall_time_s` is left 0 for the caller (who owns a clock) to fill in.
+pub fn run_batch_item(
+    item: &BatchItem,
+    progress: impl FnMut(f64),
+) -> Result<BatchResult, ParamErrors> {
+    let p = &item.params;
+    let mut sim = Simulation::new(p.clone())?;
+    let mut path = Vec::new();
+    let summary = match item.path {
+        Some(keep) => {
+            let mut next_t = p.sim.duration_s - keep.keep_s;
+            path.reserve((keep.keep_s / keep.every_s).max(0.0) as usize + 2);
+            sim.run_to_end(
+                |o| {
+                    if o.time_s >= next_t {
+                        next_t = o.time_s + keep.every_s - 1e-9;
+                        path.push(o.position);
+                    }
+                },
+                progress,
+            )
+        }
+        None => sim.run_to_end(|_| {}, progress),
+    };
+    Ok(BatchResult {
+        job: item.job,
+        index: item.index,
+        report: RunReport::new(p, &summary, 0.0),
+        path,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::live::LiveCore;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn short() -> Params {
+        let mut p = Params::default();
+        p.sim.duration_s = 30.0;
+        p.sim.discard_s = 10.0;
+        p
+    }
+
+    #[test]
+    fn every_command_round_trips() {
+        let item = BatchItem {
+            job: 3,
+            index: 5,
+            params: short(),
+            path: Some(PathKeep {
+                keep_s: 14.0,
+                every_s: 0.05,
+            }),
+        };
+        let all = [
+            Command::Init {
+                gen: 7,
+                runs: vec![Params::default(), short()],
+            },
+            Command::Steps(1234),
+            Command::Free(true),
+            Command::Free(false),
+            Command::Pause,
+            Command::ResetAveraging,
+            Command::Want,
+            Command::Batch(item),
+        ];
+        for c in all {
+            let w = c.to_wire();
+            assert!(w.data.is_empty());
+            assert_eq!(Command::from_wire(&w).unwrap(), c, "{}", w.header);
+        }
+        let bad = Wire {
+            header: "{\"steps\": -1}".into(),
+            data: vec![],
+        };
+        assert!(Command::from_wire(&bad)
+            .unwrap_err()
+            .contains("malformed command"));
+    }
+
+    #[test]
+    fn every_reply_round_trips_bit_exactly() {
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
+        core.advance(40_000, || false);
+        let delta = core.drain();
+        assert!(delta.runs[0].avg.is_some(), "a delta with averages");
+        let item = BatchItem {
+            job: 1,
+            index: 2,
+            params: short(),
+            path: Some(PathKeep {
+                keep_s: 2.0,
+                every_s: 0.5,
+            }),
+        };
+        let finished = run_batch_item(&item, |_| {}).unwrap();
+        assert_eq!(finished.path.len(), 4);
+        let all = [
+            Reply::Ready,
+            Reply::Delta {
+                gen: 4,
+                pending: 99,
+                paused: true,
+                memory_bytes: 3.0e6,
+                delta,
+            },
+            Reply::Progress {
+                job: 1,
+                index: 2,
+                fraction: 0.25,
+            },
+            Reply::Finished(finished),
+            Reply::Failed {
+                job: Some(1),
+                message: "sim.dt_s = 0: must be > 0".into(),
+            },
+            Reply::Failed {
+                job: None,
+                message: "x".into(),
+            },
+        ];
+        for r in all {
+            let w = r.to_wire();
+            assert_eq!(Reply::from_wire(&w).unwrap(), r, "{}", w.header);
+        }
+    }
+
+    #[test]
+    fn malformed_replies_are_refused_with_a_reason() {
+        let w = Reply::Ready.to_wire();
+        let extra = Wire {
+            header: w.header.clone(),
+            data: vec![1.0],
+        };
+        assert!(Reply::from_wire(&extra)
+            .unwrap_err()
+            .contains("unexpected 1 numbers"));
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
+        core.advance(100, || false);
+        let d = Reply::Delta {
+            gen: 1,
+            pending: 0,
+            paused: false,
+            memory_bytes: 0.0,
+            delta: core.drain(),
+        }
+        .to_wire();
+        let cut = Wire {
+            header: d.header,
+            data: d.data[..d.data.len() - 2].to_vec(),
+        };
+        assert!(Reply::from_wire(&cut).unwrap_err().contains("do not match"));
+        let junk = Wire {
+            header: "[1,2".into(),
+            data: vec![],
+        };
+        assert!(Reply::from_wire(&junk)
+            .unwrap_err()
+            .contains("malformed reply"));
+    }
+
+    #[test]
+    fn a_batch_item_is_the_same_run_as_the_cli_s() {
+        let item = BatchItem {
+            job: 0,
+            index: 0,
+            params: short(),
+            path: None,
+        };
+        let r = run_batch_item(&item, |_| {}).unwrap();
+        let mut sim = Simulation::new(short()).unwrap();
+        let s = sim.run_to_end(|_| {}, |_| {});
+        assert_eq!(
+            r.report.mean_traction_n.to_bits(),
+            RunReport::new(&short(), &s, 0.0).mean_traction_n.to_bits()
+        );
+        assert!(r.path.is_empty());
+    }
+}
