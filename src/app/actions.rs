@@ -1,10 +1,8 @@
 //! Applying the queued [`Action`]s: parameter changes (validated, then the run restarts and
 //! the URL follows), time controls, exports and imports, the study.
 
-use super::plots::SecondPlot;
-use super::sphere::{Camera, SphereGeometry};
 use super::state::{LiveRun, Speed};
-use super::study_view::{Study, StudyRunner};
+use super::study_view::Study;
 use super::{export, permalink, platform, to_permalink, Action, ExportKind, KiteApp, Tab, STEP_S};
 use crate::sim::{keys, Params};
 use std::time::Duration;
@@ -30,10 +28,7 @@ impl KiteApp {
             Action::ResetAll => {
                 self.warnings.clear();
                 self.speed = Speed::X10;
-                self.camera = Camera::default();
-                self.show_forces = false;
-                self.show_trail = true;
-                self.second_plot = SecondPlot::Off;
+                self.flight.reset();
                 self.running = true;
                 self.replace_params(Params::default(), "Reset All".into(), true);
             }
@@ -56,37 +51,30 @@ impl KiteApp {
                 self.speed = s;
                 self.step_debt = 0.0;
             }
-            Action::ResetView => self.camera = Camera::default(),
             Action::CopyLink => {
                 let msg = platform::copy_text(ctx, &platform::link_for(&self.hash));
                 self.flash(msg);
             }
             Action::Export(kind) => self.export(ctx, kind),
-            Action::OpenImport => {
-                self.import_text = export::config_json(&self.params);
-                self.import_errors.clear();
-                self.import_open = true;
-            }
-            Action::ApplyImport => match export::import_config(&self.import_text) {
-                Ok(p) => {
-                    self.import_open = false;
-                    self.replace_params(p, "imported config".into(), true);
-                }
-                Err(e) => self.import_errors = e,
-            },
-            Action::StartStudy => match StudyRunner::new(&Params::default()) {
-                Ok(r) => {
-                    self.study = Study::Running(Box::new(r));
+            Action::StartStudy => {
+                if self.study.start() {
                     self.tab = Tab::Study;
                 }
-                Err(e) => self.study = Study::Failed(e.to_string()),
-            },
+            }
             Action::CancelStudy => {
-                self.study = Study::Idle;
+                self.study.state = Study::Idle;
                 self.flash("Study cancelled.".into());
             }
             Action::DismissWarnings => self.warnings.clear(),
             Action::SetTab(t) => self.tab = t,
+            Action::SetDark(dark) => {
+                self.dark = dark;
+                platform::save_pref("theme", if dark { "dark" } else { "light" });
+            }
+            Action::SetProjector(on) => {
+                self.projector = on;
+                platform::save_pref("projector", if on { "on" } else { "off" });
+            }
         }
     }
 
@@ -123,10 +111,6 @@ impl KiteApp {
                 self.flash(format!("Could not restart: {e}"));
                 return;
             }
-        }
-        let (r, h) = (self.params.cable.length_m, self.params.ship.attach_height_m);
-        if self.geom.r != r || self.geom.h_a != h {
-            self.geom = SphereGeometry::new(r, h);
         }
         self.restarts += 1;
         self.step_debt = 0.0;
@@ -180,7 +164,7 @@ impl KiteApp {
                 self.screenshot_pending = true;
             }
             ExportKind::StudyCsv | ExportKind::StudyJson => {
-                let Study::Done(d) = &self.study else {
+                let Study::Done(d) = &self.study.state else {
                     self.flash("Run the study first.".into());
                     return;
                 };

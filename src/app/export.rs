@@ -6,6 +6,9 @@ use crate::sim::report::{phase_csv, write_step_csv, STEP_CSV_HEADER};
 use crate::sim::study::StudyResult;
 use crate::sim::{keys, Params};
 
+/// Largest config file accepted by the import, bytes.
+pub const MAX_IMPORT_BYTES: f64 = 1_000_000.0;
+
 /// The configuration as the CLI reads it (`kiteloop run --config FILE.json`): every parameter,
 /// grouped.
 pub fn config_json(p: &Params) -> String {

@@ -2,25 +2,35 @@
 //! phase-averaged summary beside the Houska–Diehl baseline, controls for every parameter,
 //! permalinks, exports and the paper's study. Built on [`crate::sim`] only — no physics here.
 //!
-//! Layout: [`KiteApp::show`] draws one frame; the submodules hold the pieces —
-//! `layout` (top bar, status bar, the view and its overlays), `actions` (applying what the
-//! controls queued), `state` (the live run and its capped buffers), `sphere` (3D projection and painting),
-//! `plots`/`summary` (egui_plot plots and the Table-4 panel), `controls` (sliders, presets,
-//! time controls), `permalink` (URL hash), `status` (the accessible status element),
-//! `study_view` (reproduce the paper), `export` (files), and `web`/`native` (platform).
+//! Layout: [`KiteApp`] holds what the views share (parameters, the live run, time controls,
+//! messages, style, the URL) and one struct per view, each drawing itself from a read-only
+//! [`Shared`] and changing the app only by queuing [`Action`]s. [`KiteApp::show`] draws one
+//! frame: the top and status bars (`layout`), then the current [`Tab`]'s [`View`] —
+//! [`FlightView`] (`flight_view`: the sphere, plots and summary, with the [`controls`] panel)
+//! or [`StudyView`] (`study_view`, reproduce the paper; the runs in `study_runner`) — and the
+//! [`ImportExport`] dialog. Then `actions` applies the queue and `run_loop` advances the
+//! simulation. Elsewhere: `state` (the live run and its capped buffers), `sphere` (3D
+//! projection and painting), `plots`/`summary` (egui_plot plots and the Table-4 panel),
+//! `theme` (every colour), `permalink` (URL hash), `status` (the accessible status element),
+//! `export` (files), and `web`/`native` (platform).
 
 mod actions;
 pub mod controls;
 pub mod export;
+pub mod flight_view;
+pub mod import_export;
 mod layout;
 pub mod permalink;
 pub mod plots;
 mod png;
+mod run_loop;
 pub mod sphere;
 pub mod state;
 pub mod status;
+pub mod study_runner;
 pub mod study_view;
 pub mod summary;
+pub mod theme;
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
@@ -36,15 +46,15 @@ use web as platform;
 pub use permalink::{parse_permalink, to_permalink};
 
 use crate::sim::Params;
-use egui::{Color32, Key, Modifiers, Ui};
-use plots::SecondPlot;
+use egui::{Key, Modifiers, Ui};
+use flight_view::FlightView;
+use import_export::ImportExport;
 use serde_json::Value;
-use sphere::{Camera, SphereGeometry};
+use sphere::Camera;
 use state::{LiveRun, Speed};
 use status::Meter;
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
-use study_view::Study;
+use study_view::{Study, StudyView};
 use web_time::Instant;
 
 /// Below this width (points) the side panels collapse into a "Controls" window.
@@ -74,11 +84,40 @@ pub fn show_fatal(message: &str) {
     web::show_panic(message);
 }
 
-/// The central view.
+/// The central view (the tabs of the top bar). Adding a tab: a variant here, its
+/// [`Tab::key`]/[`Tab::label`], its view struct (a field of [`KiteApp`]) and one arm of
+/// [`KiteApp::split`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Tab {
     Flight,
     Study,
+}
+
+impl Tab {
+    /// Every tab, in the top bar's order.
+    pub const ALL: [Tab; 2] = [Tab::Flight, Tab::Study];
+
+    /// The tab's name in the permalink (`view=`) and the status element (`tab`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Tab::Flight => "flight",
+            Tab::Study => "study",
+        }
+    }
+
+    /// The tab named `key` (see [`Tab::key`]).
+    pub fn from_key(key: &str) -> Option<Tab> {
+        Tab::ALL.into_iter().find(|t| t.key() == key)
+    }
+
+    /// The top bar's label (shorter on a phone).
+    pub fn label(self, narrow: bool) -> &'static str {
+        match self {
+            Tab::Flight => "Flight",
+            Tab::Study if narrow => "Paper study",
+            Tab::Study => "Reproduce the paper",
+        }
+    }
 }
 
 /// Files the app can export.
@@ -92,7 +131,8 @@ pub enum ExportKind {
     StudyJson,
 }
 
-/// A user action, queued while drawing and applied at the end of the frame.
+/// A user action, queued while drawing and applied at the end of the frame (see
+/// `actions.rs`): how a view changes what is shared, since views only read [`Shared`].
 #[derive(Clone, Debug)]
 pub enum Action {
     /// Set one parameter (restarts the run if valid).
@@ -104,21 +144,60 @@ pub enum Action {
     TogglePause,
     Step,
     Speed(Speed),
-    ResetView,
     CopyLink,
     Export(ExportKind),
-    OpenImport,
-    ApplyImport,
     StartStudy,
     CancelStudy,
     DismissWarnings,
     SetTab(Tab),
+    /// Dark (true) or light theme; remembered by the browser.
+    SetDark(bool),
+    /// Large-text projector mode on or off; remembered by the browser.
+    SetProjector(bool),
+}
+
+/// What every view may read of the app, for one frame. Views change it only by pushing an
+/// [`Action`], so a view's state is its own struct and the shared state lives in one place.
+pub struct Shared<'a> {
+    /// The user's parameters (what the permalink holds).
+    pub params: &'a Params,
+    /// The live run (its parameters may differ from `params` in the run length only).
+    pub run: &'a LiveRun,
+    /// True while the simulation plays.
+    pub running: bool,
+    pub speed: Speed,
+    /// Dark theme (else light).
+    pub dark: bool,
+    /// Large-text projector mode.
+    pub projector: bool,
+    /// The window is narrower than [`NARROW_WIDTH`] (phone layout).
+    pub narrow: bool,
+    /// The current tab.
+    pub tab: Tab,
+    /// Progress of a running study in [0, 1] (None unless one runs).
+    pub study_progress: Option<f64>,
+    /// Warnings about the permalink or an import (each names the bad key).
+    pub warnings: &'a [String],
+    /// The restart or crash notice shown over the view.
+    pub notice: Option<&'a str>,
+    /// The short-lived message of the status bar (link copied, file saved, …).
+    pub message: Option<&'a str>,
+    pub meter: &'a Meter,
+}
+
+/// A tab's view: its own state, drawn from [`Shared`], changing the app through [`Action`]s.
+pub trait View {
+    /// Draw the tab into the window below the top bar: its panels and a central panel.
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>);
+    /// Buttons the tab adds to the top bar, right after the tabs.
+    fn top_bar(&mut self, _ui: &mut Ui, _shared: &Shared, _actions: &mut Vec<Action>) {}
 }
 
 type StatusKey = (bool, bool, crate::sim::Direction, usize, u64, Tab);
 type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
 
-/// The app.
+/// The app: the shared state (parameters, the live run, time controls, messages, style,
+/// the URL) and one struct per view.
 pub struct KiteApp {
     params: Params,
     run: LiveRun,
@@ -127,21 +206,13 @@ pub struct KiteApp {
     warnings: Vec<String>,
     notice: Option<(String, Instant)>,
     message: Option<(String, Instant)>,
-    camera: Camera,
-    geom: SphereGeometry,
-    show_forces: bool,
-    show_trail: bool,
-    second_plot: SecondPlot,
     dark: bool,
     projector: bool,
     applied_style: Option<(bool, bool)>,
     tab: Tab,
-    study: Study,
-    study_camera: Camera,
-    import_open: bool,
-    import_text: String,
-    import_errors: Vec<String>,
-    controls_open: bool,
+    flight: FlightView,
+    study: StudyView,
+    import_export: ImportExport,
     actions: Vec<Action>,
     meter: Meter,
     frames: u64,
@@ -188,11 +259,11 @@ impl KiteApp {
                 LiveRun::new(&params).expect("defaults are valid")
             }
         };
-        let geom = SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m);
         let now = Instant::now();
         Self {
             hash: to_permalink(&params),
             url_hash: hash.to_string(),
+            flight: FlightView::new(&params),
             params,
             run,
             running: true,
@@ -200,25 +271,12 @@ impl KiteApp {
             warnings,
             notice: None,
             message: None,
-            camera: Camera::default(),
-            geom,
-            show_forces: false,
-            show_trail: true,
-            second_plot: SecondPlot::Off,
             dark: platform::load_pref("theme").as_deref() != Some("light"),
             projector: platform::load_pref("projector").as_deref() == Some("on"),
             applied_style: None,
             tab: Tab::Flight,
-            study: Study::Idle,
-            study_camera: Camera {
-                yaw_deg: -20.0,
-                pitch_deg: 12.0,
-                zoom: 1.3,
-            },
-            import_open: false,
-            import_text: String::new(),
-            import_errors: Vec::new(),
-            controls_open: false,
+            study: StudyView::default(),
+            import_export: ImportExport::default(),
             actions: Vec::new(),
             meter: Meter::new(now),
             frames: 0,
@@ -275,7 +333,7 @@ impl KiteApp {
     }
     /// The camera of the flight view.
     pub fn camera(&self) -> Camera {
-        self.camera
+        self.flight.camera
     }
     /// Frames drawn.
     pub fn frames(&self) -> u64 {
@@ -283,7 +341,11 @@ impl KiteApp {
     }
     /// The study's state.
     pub fn study(&self) -> &Study {
-        &self.study
+        &self.study.state
+    }
+    /// The current tab.
+    pub fn tab(&self) -> Tab {
+        self.tab
     }
     /// Queue an action as if a control had been used (tests).
     pub fn push_action(&mut self, a: Action) {
@@ -299,35 +361,46 @@ impl KiteApp {
 
     // --- one frame ---
 
+    /// The shared state for the views, the current tab's view, the import/export dialog
+    /// and the action queue, borrowed apart. The one place that maps a [`Tab`] to its view.
+    fn split(
+        &mut self,
+        narrow: bool,
+    ) -> (
+        Shared<'_>,
+        &mut dyn View,
+        &mut ImportExport,
+        &mut Vec<Action>,
+    ) {
+        let shared = Shared {
+            params: &self.params,
+            run: &self.run,
+            running: self.running,
+            speed: self.speed,
+            dark: self.dark,
+            projector: self.projector,
+            narrow,
+            tab: self.tab,
+            study_progress: self.study.progress(),
+            warnings: &self.warnings,
+            notice: self.notice.as_ref().map(|(m, _)| m.as_str()),
+            message: self.message.as_ref().map(|(m, _)| m.as_str()),
+            meter: &self.meter,
+        };
+        let view: &mut dyn View = match self.tab {
+            Tab::Flight => &mut self.flight,
+            Tab::Study => &mut self.study,
+        };
+        (shared, view, &mut self.import_export, &mut self.actions)
+    }
+
     /// Draw one frame into `ui` (the whole window) and advance the simulation.
     pub fn show(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
         self.frames += 1;
         self.apply_style(&ctx);
-
-        // Space toggles pause anywhere except while typing (consumed first, so a focused
-        // button is not also clicked).
-        if !ctx.text_edit_focused() && ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space))
-        {
-            self.actions.push(Action::TogglePause);
-        }
-        // Keys 1–4 pick the speed (×1, ×10, ×100, max); P reproduces the paper.
-        if !ctx.text_edit_focused() {
-            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::P))
-                && !matches!(self.study, Study::Running(_))
-            {
-                self.actions.push(Action::StartStudy);
-            }
-            for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
-                .into_iter()
-                .zip(Speed::ALL)
-            {
-                if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
-                    self.actions.push(Action::Speed(speed));
-                }
-            }
-        }
+        self.keys(ui);
 
         self.simulate(now);
         let sim_ms = now.elapsed().as_secs_f64() * 1e3;
@@ -335,94 +408,47 @@ impl KiteApp {
         self.poll_url(now);
 
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
-        // Panels paint no background: the canvas is cleared to the panel colour instead
-        // (see `clear_color`), which saves a full-window layer of fill per frame.
-        let side = egui::Frame::side_top_panel(ui.style()).fill(Color32::TRANSPARENT);
-        let central = egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT);
-        egui::Panel::top("top_bar")
-            .frame(side)
-            .show(ui, |ui| self.top_bar(ui, narrow));
+        let (side, _) = layout::panel_frames(ui);
+        let (shared, view, import_export, actions) = self.split(narrow);
+        egui::Panel::top("top_bar").frame(side).show(ui, |ui| {
+            layout::top_bar(ui, &shared, view, import_export, actions)
+        });
         egui::Panel::bottom("status_bar")
             .frame(side)
-            .show(ui, |ui| self.status_bar(ui));
-
-        let width = ctx.content_rect().width();
-        if self.tab == Tab::Study {
-            egui::CentralPanel::default()
-                .frame(central)
-                .show(ui, |ui| self.study_tab(ui));
-        } else if narrow {
-            // Phone: controls in a window, the view above the plots.
-            if self.controls_open {
-                let mut open = true;
-                let w = (width - 16.0).max(200.0);
-                egui::Window::new("Controls")
-                    .open(&mut open)
-                    .collapsible(false)
-                    .default_width(w)
-                    .max_height(ctx.content_rect().height() * 0.75)
-                    .anchor(egui::Align2::CENTER_TOP, [0.0, 70.0])
-                    .vscroll(true)
-                    .show(&ctx, |ui| self.controls(ui));
-                if !open {
-                    self.controls_open = false;
-                }
-            }
-            egui::CentralPanel::default()
-                .frame(central)
-                .show(ui, |ui| self.view_above_plots(ui, 0.5));
-        } else {
-            egui::Panel::left("controls_panel")
-                .frame(side)
-                .resizable(true)
-                .default_size(310.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("controls_scroll")
-                        .show(ui, |ui| self.controls(ui));
-                });
-            if width >= WIDE_WIDTH {
-                // Desktop: controls | view | plots.
-                egui::Panel::right("plots_panel")
-                    .frame(side)
-                    .resizable(true)
-                    .default_size(400.0)
-                    .show(ui, |ui| {
-                        egui::ScrollArea::vertical()
-                            .id_salt("plots_scroll")
-                            .show(ui, |ui| self.plots_and_summary(ui));
-                    });
-                egui::CentralPanel::default().frame(central).show(ui, |ui| {
-                    self.warnings_banner(ui);
-                    let rect = ui.available_rect_before_wrap();
-                    self.flight(ui, rect);
-                });
-            } else {
-                // Tablet or projector: controls | view above plots.
-                egui::CentralPanel::default()
-                    .frame(central)
-                    .show(ui, |ui| self.view_above_plots(ui, 0.55));
-            }
-        }
-        if self.import_open {
-            self.import_window(&ctx);
-        }
+            .show(ui, |ui| layout::status_bar(ui, &shared));
+        view.ui(ui, &shared, actions);
+        import_export.window(&ctx, &shared, actions);
 
         self.apply_actions(&ctx);
         let total_ms = now.elapsed().as_secs_f64() * 1e3;
         self.meter
             .work(sim_ms, total_ms - sim_ms, self.eframe_cpu_ms);
         self.publish_status(now);
+        self.request_repaint(&ctx);
+    }
 
-        let study_in_workers_in_front = self.study.in_workers() && self.tab == Tab::Study;
-        if study_in_workers_in_front && !self.screenshot_pending {
-            // The workers compute; the page only shows progress. Ten frames a second leave
-            // the drawing's CPU (software WebGL) to them; input still repaints at once.
-            ctx.request_repaint_after(Duration::from_millis(100));
-        } else if self.running || self.study.is_running() || self.screenshot_pending {
-            ctx.request_repaint();
-        } else {
-            ctx.request_repaint_after(Duration::from_millis(500));
+    /// Keyboard shortcuts: Space toggles pause anywhere except while typing (consumed
+    /// first, so a focused button is not also clicked); keys 1–4 pick the speed (×1, ×10,
+    /// ×100, max); P reproduces the paper.
+    fn keys(&mut self, ui: &mut Ui) {
+        if ui.ctx().text_edit_focused() {
+            return;
+        }
+        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
+            self.actions.push(Action::TogglePause);
+        }
+        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::P))
+            && !self.study.state.is_running()
+        {
+            self.actions.push(Action::StartStudy);
+        }
+        for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
+            .into_iter()
+            .zip(Speed::ALL)
+        {
+            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+                self.actions.push(Action::Speed(speed));
+            }
         }
     }
 
@@ -437,162 +463,6 @@ impl KiteApp {
         });
         ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
         self.applied_style = Some((self.dark, self.projector));
-    }
-
-    /// Advance the live run by the speed's share of the elapsed wall time (or for the frame
-    /// budget at "max"), and the study if one runs.
-    fn simulate(&mut self, now: Instant) {
-        let dt_wall = self
-            .last_frame
-            .map_or(0.0, |t| now.duration_since(t).as_secs_f64())
-            .min(0.1);
-        self.last_frame = Some(now);
-        let dt = self.run.params().sim.dt_s;
-        // While the study runs on its own tab it gets most of the frame; the live flight
-        // waits (it stays paused where it was and resumes on the Flight tab).
-        let study_in_front = self.study.is_running() && self.tab == Tab::Study;
-        let play = self.running && self.run.crashed().is_none() && !study_in_front;
-        if let Some(why) = self.run.poll() {
-            self.flash(format!("{why}; simulating on the page instead (slower)."));
-            self.restart("the simulation worker stopped".into());
-        }
-        if self.run.in_worker() {
-            // The worker steps; this thread only tells it how much.
-            if !play {
-                self.run.set_free(false);
-            } else if self.speed == Speed::Max {
-                self.run.set_free(true);
-            } else {
-                self.run.set_free(false);
-                let f = self.speed.factor().unwrap_or(1.0);
-                self.step_debt += f * dt_wall / dt;
-                let n = self.step_debt.floor();
-                self.step_debt -= n;
-                // Could not keep up: drop the backlog instead of spiralling.
-                if (self.run.backlog() as f64) < 0.25 * f / dt {
-                    self.run.advance(n as u64, || true);
-                }
-            }
-        } else if play {
-            let budget_ms = if self.study.is_running() {
-                4.0
-            } else if self.speed == Speed::Max {
-                self.max_budget_ms(dt_wall)
-            } else {
-                // Multiples of real time: a cap so a slow machine stays responsive.
-                MAX_BUDGET_MS + 2.0
-            };
-            let deadline = now + Duration::from_secs_f64(budget_ms / 1e3);
-            let max_steps = match self.speed.factor() {
-                Some(f) => {
-                    self.step_debt += f * dt_wall / dt;
-                    let n = self.step_debt.floor();
-                    self.step_debt -= n;
-                    n as u64
-                }
-                None => u64::MAX,
-            };
-            let steps = self.run.advance(max_steps, || Instant::now() >= deadline);
-            if steps < max_steps && self.speed.factor().is_some() {
-                // Could not keep up: drop the backlog instead of spiralling.
-                self.step_debt = 0.0;
-            }
-        }
-        if let Some(c) = self.run.crashed() {
-            if self.running {
-                self.running = false;
-                self.notice = Some((
-                    format!("The kite crashed at {:.1} s: {}", c.time_s, c.reason),
-                    now + Duration::from_secs(3600),
-                ));
-            }
-        }
-        if self.study.is_running() {
-            let budget = if study_in_front {
-                STUDY_FRONT_BUDGET_MS
-            } else if self.running && self.speed == Speed::Max {
-                6.0
-            } else {
-                MAX_BUDGET_MS
-            };
-            self.advance_study(budget);
-        }
-        let progress = self.run.take_progress_s();
-        self.meter.tick(now, progress);
-        if let Some((_, until)) = &self.notice {
-            if now >= *until {
-                self.notice = None;
-            }
-        }
-        if let Some((_, until)) = &self.message {
-            if now >= *until {
-                self.message = None;
-            }
-        }
-    }
-
-    /// The simulation budget of a frame at "max": at least [`MAX_BUDGET_MS`]; grown (up to
-    /// [`MAX_BUDGET_CAP_MS`]) while frames come faster than 30 per second and shrunk when they
-    /// come slower, so "max" uses the time a 30 fps frame leaves.
-    fn max_budget_ms(&mut self, dt_wall: f64) -> f64 {
-        if dt_wall > 0.0 {
-            self.frame_interval_ms += 0.2 * (dt_wall * 1e3 - self.frame_interval_ms);
-        }
-        if self.frame_interval_ms < 31.0 {
-            self.max_budget_ms += 0.5;
-        } else if self.frame_interval_ms > 35.0 {
-            self.max_budget_ms -= 1.0;
-        }
-        self.max_budget_ms = self.max_budget_ms.clamp(MAX_BUDGET_MS, MAX_BUDGET_CAP_MS);
-        self.max_budget_ms
-    }
-
-    /// Follow edits of the address bar's hash (checked twice a second).
-    fn poll_url(&mut self, now: Instant) {
-        if now.duration_since(self.last_hash_poll) < Duration::from_millis(500) {
-            return;
-        }
-        self.last_hash_poll = now;
-        let h = platform::read_hash();
-        if cfg!(target_arch = "wasm32") && h != self.url_hash {
-            self.url_hash = h.clone();
-            let (p, w) = parse_permalink(&h);
-            self.warnings = w;
-            self.replace_params(p, "the link in the address bar changed".into(), false);
-        }
-    }
-
-    fn poll_screenshot(&mut self) {
-        if !self.screenshot_pending {
-            return;
-        }
-        let img = self.screenshot.lock().ok().and_then(|mut s| s.take());
-        if let Some(img) = img {
-            self.screenshot_pending = false;
-            let png = export::screenshot_png(&img);
-            self.save("kiteloop-view.png", "image/png", &png);
-        }
-    }
-
-    /// Write the status element about four times a second, and at once when the run's
-    /// state (playing, crashed, direction, warnings, restarts, tab) changes.
-    fn publish_status(&mut self, now: Instant) {
-        let key: StatusKey = (
-            self.running,
-            self.run.crashed().is_some(),
-            self.params.path.direction,
-            self.warnings.len(),
-            self.restarts,
-            self.tab,
-        );
-        let due = match &self.last_status {
-            None => true,
-            Some((t, k)) => now.duration_since(*t) >= Duration::from_millis(250) || *k != key,
-        };
-        if due {
-            platform::publish_status(&self.status_text(), &self.status_json().to_string());
-            self.last_status = Some((now, key));
-        }
     }
 }
 

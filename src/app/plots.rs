@@ -2,6 +2,7 @@
 //! signal, and phase-averaged traction curves over the period.
 
 use super::state::{Series, WINDOW_S};
+use super::theme::{RUNNING_MEAN, SECOND_SIGNAL};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotPoints};
 
@@ -10,29 +11,52 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotPoints};
 const POINTS_PER_PX: f32 = 0.7;
 
 /// At most about `max` points of `pts` for drawing: each run of k consecutive points is
-/// replaced by its minimum and maximum (in time order), so peaks and troughs survive.
-pub fn thin(pts: &[PlotPoint], max: usize) -> Vec<PlotPoint> {
+/// replaced by its minimum and maximum (in time order), so peaks and troughs survive. Takes
+/// any in-order iterator, so the views can thin a shared ring buffer without mutating it.
+pub fn thin<'a, I>(pts: I, max: usize) -> Vec<PlotPoint>
+where
+    I: IntoIterator<Item = &'a PlotPoint>,
+    I::IntoIter: ExactSizeIterator,
+{
+    let pts = pts.into_iter();
+    let len = pts.len();
     let max = max.max(4);
-    if pts.len() <= max {
-        return pts.to_vec();
+    if len <= max {
+        return pts.copied().collect();
     }
-    let k = (2 * pts.len()).div_ceil(max);
-    let mut out = Vec::with_capacity(2 * pts.len() / k + 2);
-    for c in pts.chunks(k) {
-        let (mut lo, mut hi) = (0, 0);
-        for (i, p) in c.iter().enumerate() {
-            if p.y < c[lo].y {
-                lo = i;
+    let k = (2 * len).div_ceil(max);
+    let mut out = Vec::with_capacity(2 * len / k + 2);
+    // The current chunk's first point, lowest and highest (index in the chunk, point).
+    let mut chunk: Option<((usize, PlotPoint), (usize, PlotPoint))> = None;
+    let flush = |out: &mut Vec<PlotPoint>, c: ((usize, PlotPoint), (usize, PlotPoint))| {
+        let (lo, hi) = c;
+        let (a, b) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
+        out.push(a.1);
+        if b.0 != a.0 {
+            out.push(b.1);
+        }
+    };
+    for (n, p) in pts.enumerate() {
+        let i = n % k;
+        match &mut chunk {
+            Some((lo, hi)) if i > 0 => {
+                if p.y < lo.1.y {
+                    *lo = (i, *p);
+                }
+                if p.y > hi.1.y {
+                    *hi = (i, *p);
+                }
             }
-            if p.y > c[hi].y {
-                hi = i;
+            _ => {
+                if let Some(c) = chunk.take() {
+                    flush(&mut out, c);
+                }
+                chunk = Some(((0, *p), (0, *p)));
             }
         }
-        let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
-        out.push(c[a]);
-        if b != a {
-            out.push(c[b]);
-        }
+    }
+    if let Some(c) = chunk {
+        flush(&mut out, c);
     }
     out
 }
@@ -41,13 +65,6 @@ pub fn thin(pts: &[PlotPoint], max: usize) -> Vec<PlotPoint> {
 fn max_points(ui: &Ui) -> usize {
     (ui.available_width() * POINTS_PER_PX) as usize
 }
-
-/// Colour of the current model's curves.
-pub const MAIN_COLOUR: Color32 = Color32::from_rgb(240, 140, 40);
-/// Colour of the baseline's curves.
-pub const BASE_COLOUR: Color32 = Color32::from_rgb(70, 150, 240);
-/// Colour of running means.
-pub const MEAN_COLOUR: Color32 = Color32::from_rgb(200, 80, 200);
 
 /// The optional second live plot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -127,18 +144,18 @@ pub fn key(ui: &mut Ui, items: &[(&str, Color32)]) {
     });
 }
 
-/// Rolling window of the traction (kN) and its running mean since the run's start.
-pub fn traction_plot(ui: &mut Ui, series: &mut Series, now: f64, height: f32) {
+/// Rolling window of the traction (kN, in `colour`) and its running mean since the run's start.
+pub fn traction_plot(ui: &mut Ui, series: &Series, colour: Color32, now: f64, height: f32) {
     let lo = (now - WINDOW_S).max(0.0);
     let n = max_points(ui);
-    let traction = thin(series.traction_kn.as_slice(), n);
+    let traction = thin(series.traction_kn.iter(), n);
     // The running mean is smooth: a few dozen points draw it.
-    let mean = thin(series.mean_kn.as_slice(), 60);
+    let mean = thin(series.mean_kn.iter(), 60);
     key(
         ui,
         &[
-            ("traction", MAIN_COLOUR),
-            ("- - running mean since start", MEAN_COLOUR),
+            ("traction", colour),
+            ("- - running mean since start", RUNNING_MEAN),
         ],
     );
     live_plot("traction_plot", height, "traction (kN)", now).show(ui, |pu| {
@@ -146,12 +163,12 @@ pub fn traction_plot(ui: &mut Ui, series: &mut Series, now: f64, height: f32) {
         pu.set_auto_bounds([false, true]);
         pu.line(
             Line::new("traction", PlotPoints::Borrowed(&traction))
-                .color(MAIN_COLOUR)
+                .color(colour)
                 .width(1.5),
         );
         pu.line(
             Line::new("running mean since start", PlotPoints::Borrowed(&mean))
-                .color(MEAN_COLOUR)
+                .color(RUNNING_MEAN)
                 .style(LineStyle::dashed_loose())
                 .width(1.5),
         );
@@ -159,7 +176,7 @@ pub fn traction_plot(ui: &mut Ui, series: &mut Series, now: f64, height: f32) {
 }
 
 /// The second live signal.
-pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &mut Series, now: f64, height: f32) {
+pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &Series, now: f64, height: f32) {
     let lo = (now - WINDOW_S).max(0.0);
     let (id, label, name, data) = match which {
         SecondPlot::Off => return,
@@ -167,17 +184,15 @@ pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &mut Series, now: f64
             "wind_plot",
             "apparent wind (m/s)",
             "apparent wind speed",
-            &mut series.apparent_wind,
+            &series.apparent_wind,
         ),
-        SecondPlot::Roll => ("roll_plot", "roll (deg)", "roll φ_b", &mut series.roll_deg),
+        SecondPlot::Roll => ("roll_plot", "roll (deg)", "roll φ_b", &series.roll_deg),
     };
-    let data = thin(data.as_slice(), max_points(ui));
+    let data = thin(data.iter(), max_points(ui));
     live_plot(id, height, label, now).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
         pu.set_auto_bounds([false, true]);
-        pu.line(
-            Line::new(name, PlotPoints::Borrowed(&data)).color(Color32::from_rgb(60, 190, 160)),
-        );
+        pu.line(Line::new(name, PlotPoints::Borrowed(&data)).color(SECOND_SIGNAL));
     });
 }
 

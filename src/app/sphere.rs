@@ -7,6 +7,7 @@
 //! projects and paints it.
 
 use super::state::{Ring, TrailPoint};
+use super::theme;
 use crate::sim::physics::{kite_position, local_triad, true_wind_local};
 use crate::sim::{Params, StepOutput};
 use egui::{
@@ -146,14 +147,7 @@ impl SphereGeometry {
 
 /// Map a traction to a colour (a viridis-like ramp), `t` in [0, 1].
 pub fn ramp(t: f32) -> Color32 {
-    const STOPS: [[u8; 3]; 6] = [
-        [68, 1, 84],
-        [65, 68, 135],
-        [42, 120, 142],
-        [34, 168, 132],
-        [122, 209, 81],
-        [253, 231, 37],
-    ];
+    const STOPS: [[u8; 3]; 6] = theme::TRAIL_RAMP;
     let t = if t.is_finite() {
         t.clamp(0.0, 1.0)
     } else {
@@ -185,52 +179,15 @@ pub fn legend_range(trail: &Ring<TrailPoint>, current: f64) -> (f32, f32) {
 
 /// Colours of the force arrows and their legend names.
 pub const FORCE_LEGEND: [(&str, Color32); 6] = [
-    ("lift", Color32::from_rgb(80, 200, 120)),
-    ("kite drag", Color32::from_rgb(235, 80, 70)),
-    ("line drag", Color32::from_rgb(240, 150, 40)),
-    ("gravity + buoyancy", Color32::from_rgb(170, 110, 240)),
-    ("tether pull", Color32::from_rgb(240, 220, 60)),
-    ("apparent wind", Color32::from_rgb(60, 200, 230)),
+    ("lift", theme::FORCE_LIFT),
+    ("kite drag", theme::FORCE_KITE_DRAG),
+    ("line drag", theme::FORCE_LINE_DRAG),
+    ("gravity + buoyancy", theme::FORCE_WEIGHT),
+    ("tether pull", theme::FORCE_TETHER),
+    ("apparent wind", theme::FORCE_APPARENT_WIND),
 ];
 
-/// Palette for the wire frame in the current theme.
-#[derive(Clone, Copy)]
-pub struct Palette {
-    pub grid: Color32,
-    pub grid_strong: Color32,
-    pub text: Color32,
-    pub path: Color32,
-    pub ground: Color32,
-    pub tether: Color32,
-    /// Backing of keys drawn over the view.
-    pub plate: Color32,
-}
-
-impl Palette {
-    pub fn of(ui: &Ui) -> Self {
-        if ui.visuals().dark_mode {
-            Self {
-                grid: Color32::from_gray(62),
-                grid_strong: Color32::from_gray(120),
-                text: Color32::from_gray(170),
-                path: Color32::from_rgb(230, 230, 230),
-                ground: Color32::from_rgba_unmultiplied(40, 80, 120, 60),
-                tether: Color32::from_gray(200),
-                plate: Color32::from_rgba_unmultiplied(27, 27, 27, 215),
-            }
-        } else {
-            Self {
-                grid: Color32::from_gray(200),
-                grid_strong: Color32::from_gray(120),
-                text: Color32::from_gray(70),
-                path: Color32::from_rgb(30, 30, 30),
-                ground: Color32::from_rgba_unmultiplied(90, 150, 210, 50),
-                tether: Color32::from_gray(60),
-                plate: Color32::from_rgba_unmultiplied(248, 248, 248, 215),
-            }
-        }
-    }
-}
+pub use super::theme::Palette;
 
 /// Paint the quarter sphere: ground half-disc, grid, angle labels, ship and wind arrow.
 pub fn paint_frame(
@@ -357,7 +314,7 @@ pub fn paint_frame(
             let start = n * (-0.35 * g.r);
             let v = pr.project_vec(n * 0.3 * g.r);
             let o = pr.project(start);
-            let col = Color32::from_rgb(90, 170, 255);
+            let col = theme::WIND_ARROW;
             painter.arrow(o, v, Stroke::new(3.0, col));
             painter.text(
                 o + v * 0.5 + vec2(0.0, 6.0),
@@ -544,7 +501,7 @@ pub fn flight_view(
                 pt + (e_phi * a.cos() + e_theta * a.sin()) * rv
             })
             .collect();
-        let col = Color32::from_rgb(255, 120, 200);
+        let col = theme::VALIDATION_CIRCLE;
         paint_polyline(
             &painter,
             &pr,

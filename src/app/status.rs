@@ -2,8 +2,12 @@
 //! both written to the page's `#kite-status` element (see `web.rs`) about four times a
 //! second; plus the frame-rate and simulation-rate meter.
 
+use super::state::LiveRun;
+use super::study_view::StudyStatus;
 use super::KiteApp;
-use serde_json::{json, Value};
+use crate::sim::Crash;
+use serde::Serialize;
+use serde_json::Value;
 use web_time::Instant;
 
 /// Frames per second and simulated seconds per wall second, over windows of about 1 s.
@@ -66,89 +70,211 @@ fn kn(n: f64) -> String {
     format!("{:.2} kN", n / 1e3)
 }
 
+/// The status sentence, e.g. "Flying down-loops; traction 1.9 kN; mean 1.85 kN over 12 loops".
+pub fn sentence(run: &LiveRun, running: bool) -> String {
+    let p = run.params();
+    let o = run.output();
+    if let Some(c) = run.crashed() {
+        return format!(
+            "Crashed at {:.1} s: {}. Press Restart run or Reset All.",
+            c.time_s, c.reason
+        );
+    }
+    let dir = p.path.direction.as_str();
+    let avg = match &run.main_avg.stats {
+        Some(s) => format!("mean {} over {} loops", kn(s.mean_n), s.cycles),
+        None => format!(
+            "no loop averaged yet (averaging starts after {:.0} s of flight)",
+            run.discard_s()
+        ),
+    };
+    let model = p.model.as_str();
+    if running {
+        format!(
+            "Flying {dir}-loops ({model} model) at t = {:.1} s; traction {}; {avg}",
+            o.time_s,
+            kn(o.traction_n)
+        )
+    } else {
+        format!(
+            "Paused at t = {:.1} s; {dir}-loops ({model} model); traction {}; {avg}",
+            o.time_s,
+            kn(o.traction_n)
+        )
+    }
+}
+
+/// The machine-readable state of the app: the `data-state` attribute of `#kite-status`,
+/// read by the end-to-end tests (e2e/run.mjs). Every key is part of that contract.
+#[derive(Serialize)]
+pub struct Status<'a> {
+    /// Simulated time of the live run, s.
+    pub sim_time_s: f64,
+    /// Cable traction now, N.
+    pub traction_n: f64,
+    /// Loop direction of the live run ("down", "up").
+    pub direction: &'a str,
+    /// Aerodynamic model of the live run ("seed", "houska-diehl").
+    pub model: &'a str,
+    /// True while the simulation plays.
+    pub running: bool,
+    /// Loops in the phase average (0 before the first).
+    pub cycles: usize,
+    /// Phase-averaged mean traction, N; the running mean until a loop is averaged.
+    pub mean_traction_n: f64,
+    /// Mean traction since the run's start, N.
+    pub running_mean_traction_n: f64,
+    /// The live run's crash, or null.
+    pub crashed: Option<CrashStatus<'a>>,
+    /// Warnings about the permalink or an import (each names the bad key).
+    pub warnings: &'a [String],
+    /// Frames drawn since the app started.
+    pub frames: u64,
+    /// Simulation steps of the live run.
+    pub steps: u64,
+    /// The speed setting ("x1", "x10", "x100", "max").
+    pub speed: &'static str,
+    /// Simulated seconds per wall second, over the last second.
+    pub sim_rate_x: f64,
+    /// Frames per second, over the last second.
+    pub fps: f64,
+    /// Size of the page's wasm memory, bytes (null natively).
+    pub wasm_memory_bytes: Option<u64>,
+    /// True when the live run steps in a Web Worker.
+    pub worker: bool,
+    /// Size of the worker's wasm memory, bytes (null without a worker).
+    pub worker_memory_bytes: Option<f64>,
+    /// Steps the worker has been asked for and not yet sent back.
+    pub worker_backlog_steps: u64,
+    /// Whether the worker has caught up after a pause (null without a worker).
+    pub worker_settled: Option<bool>,
+    /// Simulation steps of the baseline run.
+    pub baseline_steps: u64,
+    /// Where a frame's time goes.
+    pub frame_ms: FrameMs,
+    /// Flight time before averaging starts, s.
+    pub discard_s: f64,
+    /// The baseline run (the other model, flying alongside).
+    pub baseline: BaselineStatus<'a>,
+    /// Times the run was restarted.
+    pub restarts: u64,
+    /// The permalink of the current parameters (without `#`).
+    pub permalink: &'a str,
+    /// The current tab ([`super::Tab::key`]).
+    pub tab: &'static str,
+    /// The paper's study.
+    pub study: StudyStatus<'a>,
+    /// "dark" or "light".
+    pub theme: &'static str,
+    /// Large-text projector mode.
+    pub projector: bool,
+}
+
+/// A crash: when and why.
+#[derive(Serialize)]
+pub struct CrashStatus<'a> {
+    /// Simulated time of the crash, s.
+    pub time_s: f64,
+    /// Why, in words.
+    pub reason: &'a str,
+}
+
+impl<'a> CrashStatus<'a> {
+    fn of(c: &'a Crash) -> Self {
+        Self {
+            time_s: c.time_s,
+            reason: &c.reason,
+        }
+    }
+}
+
+/// Mean time per frame over the last second, ms.
+#[derive(Serialize)]
+pub struct FrameMs {
+    /// Simulating.
+    pub sim: f64,
+    /// Building the UI (without simulating).
+    pub ui: f64,
+    /// eframe's whole frame (logic, tessellation, paint; the previous frame).
+    pub eframe: f64,
+    /// The simulation budget of a frame at "max".
+    pub max_budget: f64,
+}
+
+/// The baseline run in the status.
+#[derive(Serialize)]
+pub struct BaselineStatus<'a> {
+    /// Its model ("seed", "houska-diehl").
+    pub model: &'a str,
+    /// Loops in its phase average.
+    pub cycles: usize,
+    /// Its phase-averaged mean traction, N (null before its first loop).
+    pub mean_traction_n: Option<f64>,
+    /// Its crash, or null.
+    pub crashed: Option<CrashStatus<'a>>,
+}
+
 impl KiteApp {
-    /// The status sentence, e.g. "Flying down-loops; traction 1.9 kN; mean 1.85 kN over 12 loops".
+    /// The status sentence (see [`sentence`]).
     pub fn status_text(&self) -> String {
-        let run = &self.run;
-        let p = run.params();
-        let o = run.output();
-        if let Some(c) = run.crashed() {
-            return format!(
-                "Crashed at {:.1} s: {}. Press Restart run or Reset All.",
-                c.time_s, c.reason
-            );
-        }
-        let dir = p.path.direction.as_str();
-        let avg = match &run.main_avg.stats {
-            Some(s) => format!("mean {} over {} loops", kn(s.mean_n), s.cycles),
-            None => format!(
-                "no loop averaged yet (averaging starts after {:.0} s of flight)",
-                run.discard_s()
-            ),
-        };
-        let model = p.model.as_str();
-        if self.running {
-            format!(
-                "Flying {dir}-loops ({model} model) at t = {:.1} s; traction {}; {avg}",
-                o.time_s,
-                kn(o.traction_n)
-            )
-        } else {
-            format!(
-                "Paused at t = {:.1} s; {dir}-loops ({model} model); traction {}; {avg}",
-                o.time_s,
-                kn(o.traction_n)
-            )
-        }
+        sentence(&self.run, self.running)
     }
 
     /// The machine-readable state (the `data-state` attribute).
-    pub fn status_json(&self) -> Value {
+    pub fn status(&self) -> Status<'_> {
         let run = &self.run;
-        let p = run.params();
         let o = run.output();
         let (cycles, mean) = match &run.main_avg.stats {
             Some(s) => (s.cycles, s.mean_n),
             None => (0, run.running_mean_n()),
         };
-        let base = &run.base_avg;
-        json!({
-            "sim_time_s": o.time_s,
-            "traction_n": o.traction_n,
-            "direction": p.path.direction.as_str(),
-            "model": p.model.as_str(),
-            "running": self.running,
-            "cycles": cycles,
-            "mean_traction_n": mean,
-            "running_mean_traction_n": run.running_mean_n(),
-            "crashed": run.crashed().map(|c| json!({"time_s": c.time_s, "reason": c.reason})),
-            "warnings": self.warnings,
-            "frames": self.frames,
-            "steps": run.steps(),
-            "speed": self.speed.key(),
-            "sim_rate_x": self.meter.sim_rate_x,
-            "fps": self.meter.fps,
-            "wasm_memory_bytes": wasm_memory_bytes(),
-            "worker": run.in_worker(),
-            "worker_memory_bytes": run.worker_memory_bytes(),
-            "worker_backlog_steps": run.backlog(),
-            "worker_settled": run.worker_settled(),
-            "baseline_steps": run.base_steps(),
-            "frame_ms": {"sim": self.meter.sim_ms, "ui": self.meter.ui_ms, "eframe": self.meter.cpu_ms, "max_budget": self.max_budget_ms},
-            "discard_s": run.discard_s(),
-            "baseline": {
-                "model": run.baseline().params().model.as_str(),
-                "cycles": base.cycles(),
-                "mean_traction_n": base.stats.as_ref().map(|s| s.mean_n),
-                "crashed": run.base_crashed().map(|c| json!({"time_s": c.time_s, "reason": c.reason})),
+        Status {
+            sim_time_s: o.time_s,
+            traction_n: o.traction_n,
+            direction: run.params().path.direction.as_str(),
+            model: run.params().model.as_str(),
+            running: self.running,
+            cycles,
+            mean_traction_n: mean,
+            running_mean_traction_n: run.running_mean_n(),
+            crashed: run.crashed().map(CrashStatus::of),
+            warnings: &self.warnings,
+            frames: self.frames,
+            steps: run.steps(),
+            speed: self.speed.key(),
+            sim_rate_x: self.meter.sim_rate_x,
+            fps: self.meter.fps,
+            wasm_memory_bytes: wasm_memory_bytes(),
+            worker: run.in_worker(),
+            worker_memory_bytes: run.worker_memory_bytes(),
+            worker_backlog_steps: run.backlog(),
+            worker_settled: run.worker_settled(),
+            baseline_steps: run.base_steps(),
+            frame_ms: FrameMs {
+                sim: self.meter.sim_ms,
+                ui: self.meter.ui_ms,
+                eframe: self.meter.cpu_ms,
+                max_budget: self.max_budget_ms,
             },
-            "restarts": self.restarts,
-            "permalink": self.hash,
-            "tab": if self.tab == super::Tab::Study { "study" } else { "flight" },
-            "study": self.study.status_json(),
-            "theme": if self.dark { "dark" } else { "light" },
-            "projector": self.projector,
-        })
+            discard_s: run.discard_s(),
+            baseline: BaselineStatus {
+                model: run.baseline().params().model.as_str(),
+                cycles: run.base_avg.cycles(),
+                mean_traction_n: run.base_avg.stats.as_ref().map(|s| s.mean_n),
+                crashed: run.base_crashed().map(CrashStatus::of),
+            },
+            restarts: self.restarts,
+            permalink: &self.hash,
+            tab: self.tab.key(),
+            study: self.study.state.status(),
+            theme: if self.dark { "dark" } else { "light" },
+            projector: self.projector,
+        }
+    }
+
+    /// The status as a JSON value (tests).
+    pub fn status_json(&self) -> Value {
+        serde_json::to_value(self.status()).expect("the status serialises")
     }
 }
 
@@ -161,5 +287,45 @@ fn wasm_memory_bytes() -> Option<u64> {
     #[cfg(not(target_arch = "wasm32"))]
     {
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The keys e2e/run.mjs requires (its REQUIRED_KEYS) and the ones it reads elsewhere.
+    const E2E_KEYS: [&str; 10] = [
+        "sim_time_s",
+        "traction_n",
+        "direction",
+        "model",
+        "running",
+        "cycles",
+        "mean_traction_n",
+        "crashed",
+        "warnings",
+        "frames",
+    ];
+
+    #[test]
+    fn the_status_json_has_every_key_the_e2e_tests_read() {
+        let app = KiteApp::default();
+        let json = serde_json::to_string(&app.status()).unwrap();
+        let v: Value = serde_json::from_str(&json).unwrap();
+        for k in E2E_KEYS {
+            assert!(v.get(k).is_some(), "no {k} in {json}");
+        }
+        assert!(v["crashed"].is_null());
+        assert!(v["warnings"].is_array());
+        assert_eq!(v["tab"], "flight");
+        assert_eq!(v["study"]["state"], "idle");
+        assert_eq!(v["theme"], "dark");
+        for k in ["sim", "ui", "eframe", "max_budget"] {
+            assert!(v["frame_ms"][k].is_number(), "frame_ms.{k}");
+        }
+        for k in ["model", "cycles", "mean_traction_n", "crashed"] {
+            assert!(v["baseline"].get(k).is_some(), "baseline.{k}");
+        }
     }
 }

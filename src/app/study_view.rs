@@ -1,408 +1,268 @@
-//! "Reproduce the paper": the eight runs of [`crate::sim::study::paper_cases`] stepped in the
-//! background a few milliseconds per frame, then Table 4 (published vs simulated), the
-//! findings, the phase-averaged curves (Figs. 3–4) and the flown paths on the sphere.
+//! "Reproduce the paper": the study tab — start the eight runs of
+//! [`crate::sim::study::paper_cases`] (stepped in `study_runner`), follow their progress,
+//! then Table 4 (published vs simulated), the findings, the phase-averaged curves
+//! (Figs. 3–4) and the flown paths on the sphere.
 
-use super::plots::{phase_plot, BASE_COLOUR, MAIN_COLOUR};
+pub use super::study_runner::{FlownPath, Study, StudyDone, StudyRunner, STUDY_WORKERS};
+
+use super::layout::panel_frames;
+use super::plots::phase_plot;
 use super::sphere::{paint_frame, paint_polyline, Camera, Palette, Projector, SphereGeometry};
-use super::state::Ring;
-use super::{Action, KiteApp};
-use crate::sim::report::RunReport;
-use crate::sim::study::{self, CaseResult, StudyResult};
-use crate::sim::{ParamErrors, Params, Simulation};
+use super::{theme, Action, ExportKind, Shared, View};
+use crate::sim::study::{self, StudyResult, FLOWN_PATH_KEEP_S, WITHIN_PCT};
+use crate::sim::{Direction, Params};
 use egui::{Color32, RichText, Sense, Stroke, Ui};
-use glam::DVec3;
-use serde_json::{json, Value};
+use serde::Serialize;
 use web_time::Instant;
 
-use crate::sim::study::{FLOWN_PATH_EVERY_S as PATH_EVERY_S, FLOWN_PATH_KEEP_S as PATH_KEEP_S};
+/// A deviation up to this from the published value is amber (beyond it red), %.
+pub const NEAR_PCT: f64 = 10.0;
 
-/// One flown path: case, direction, model and positions (m).
-#[derive(Clone, Debug)]
-pub struct FlownPath {
-    pub case: String,
-    pub direction: String,
-    pub model: String,
-    pub points: Vec<DVec3>,
-}
-
-/// The eight runs in progress.
-pub struct StudyRunner {
-    cases: Vec<(String, Params)>,
-    idx: usize,
-    sim: Simulation,
-    case_steps: u64,
-    case_started: Instant,
-    started: Instant,
-    results: Vec<CaseResult>,
-    paths: Vec<FlownPath>,
-    trail: Ring<DVec3>,
-    next_trail_t: f64,
-    base: Params,
-    /// On the web: the cases run on a pool of workers, one per core.
-    #[cfg(target_arch = "wasm32")]
-    pool: Option<super::worker::StudyPool>,
-    #[cfg(target_arch = "wasm32")]
-    pooled: Vec<Option<(CaseResult, FlownPath)>>,
-}
-
-/// Study workers: the cores a page may use (two leave the page responsive on small machines).
-#[cfg(target_arch = "wasm32")]
-const STUDY_WORKERS: usize = 2;
-
-/// The finished study.
-pub struct StudyDone {
-    pub result: StudyResult,
-    pub paths: Vec<FlownPath>,
-    pub wall_s: f64,
-    pub base: Params,
-}
-
-/// State of the study.
-#[derive(Default)]
-pub enum Study {
-    #[default]
-    Idle,
-    Running(Box<StudyRunner>),
-    Done(Box<StudyDone>),
-    Failed(String),
-}
-
-impl StudyRunner {
-    /// Set up the eight runs on top of `base` (the paper's parameters by default).
-    pub fn new(base: &Params) -> Result<Self, ParamErrors> {
-        let cases = study::paper_cases(base);
-        let first = Simulation::new(cases[0].1.clone())?;
-        // Validate all up front so a bad base fails now, not after minutes.
-        for (_, p) in &cases[1..] {
-            crate::sim::keys::validate(p)?;
-        }
-        let steps = (cases[0].1.sim.duration_s / cases[0].1.sim.dt_s).round() as u64;
-        let now = Instant::now();
-        Ok(Self {
-            cases,
-            idx: 0,
-            sim: first,
-            case_steps: steps,
-            case_started: now,
-            started: now,
-            results: Vec::with_capacity(8),
-            paths: Vec::with_capacity(8),
-            trail: Ring::new((PATH_KEEP_S / PATH_EVERY_S) as usize),
-            next_trail_t: 0.0,
-            base: base.clone(),
-            #[cfg(target_arch = "wasm32")]
-            pool: super::worker::StudyPool::start(base, 8, STUDY_WORKERS),
-            #[cfg(target_arch = "wasm32")]
-            pooled: vec![None; 8],
-        })
-    }
-
-    /// True when the cases run on worker threads.
-    pub fn in_workers(&self) -> bool {
-        #[cfg(target_arch = "wasm32")]
-        {
-            self.pool.is_some()
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            false
-        }
-    }
-
-    /// Collect what the workers finished; the study once all eight are in. A failed pool is
-    /// dropped and the study restarts on this thread.
-    #[cfg(target_arch = "wasm32")]
-    fn poll_pool(&mut self) -> Option<StudyDone> {
-        let pool = self.pool.as_ref()?;
-        let (results, error) = pool.take();
-        for (i, result, points) in results {
-            let path = FlownPath {
-                case: result.case.clone(),
-                direction: result.run.direction.clone(),
-                model: result.run.model.clone(),
-                points,
-            };
-            if let Some(slot) = self.pooled.get_mut(i) {
-                *slot = Some((result, path));
-            }
-        }
-        if let Some(e) = error {
-            web_sys::console::warn_1(
-                &format!("kiteloop: {e}; running the study on the page").into(),
-            );
-            self.pool = None;
-            return None;
-        }
-        if self.pooled.iter().all(Option::is_some) {
-            let (results, paths): (Vec<_>, Vec<_>) = self
-                .pooled
-                .iter_mut()
-                .map(|x| x.take().expect("all in"))
-                .unzip();
-            self.pool = None;
-            return Some(StudyDone {
-                result: study::assemble(results),
-                paths,
-                wall_s: self.started.elapsed().as_secs_f64(),
-                base: self.base.clone(),
-            });
-        }
-        None
-    }
-
-    /// Overall progress in [0, 1].
-    pub fn progress(&self) -> f64 {
-        #[cfg(target_arch = "wasm32")]
-        if let Some(p) = &self.pool {
-            return p.progress();
-        }
-        let n = self.cases.len() as f64;
-        (self.idx as f64 + self.sim.steps() as f64 / self.case_steps.max(1) as f64) / n
-    }
-
-    /// Index and description of the run in progress.
-    pub fn current(&self) -> (usize, String) {
-        #[cfg(target_arch = "wasm32")]
-        if let Some(pool) = &self.pool {
-            let now = pool.in_progress();
-            let done = self.pooled.iter().filter(|x| x.is_some()).count();
-            let names: Vec<String> = now
-                .iter()
-                .map(|&i| {
-                    let p = &self.cases[i].1;
-                    format!(
-                        "{} {}-loops, {}",
-                        self.cases[i].0,
-                        p.path.direction.as_str(),
-                        p.model.as_str()
-                    )
-                })
-                .collect();
-            return (
-                done.min(self.cases.len() - 1),
-                format!(
-                    "{done} done; running {} on {STUDY_WORKERS} worker threads",
-                    names.join(" and ")
-                ),
-            );
-        }
-        let p = self.sim.params();
-        (
-            self.idx,
-            format!(
-                "{} {}-loops, {}",
-                self.cases[self.idx].0,
-                p.path.direction.as_str(),
-                p.model.as_str()
-            ),
-        )
-    }
-
-    /// Step until `deadline`; returns the finished study after the last run.
-    pub fn advance(&mut self, deadline: Instant) -> Option<StudyDone> {
-        #[cfg(target_arch = "wasm32")]
-        if self.pool.is_some() {
-            return self.poll_pool();
-        }
-        loop {
-            let keep_from = self.sim.params().sim.duration_s - PATH_KEEP_S;
-            let mut finished = false;
-            for _ in 0..500 {
-                if self.sim.steps() >= self.case_steps {
-                    finished = true;
-                    break;
-                }
-                match self.sim.step() {
-                    Ok(o) => {
-                        if o.time_s >= keep_from && o.time_s >= self.next_trail_t {
-                            self.next_trail_t = o.time_s + PATH_EVERY_S - 1e-9;
-                            self.trail.push(o.position);
-                        }
-                    }
-                    Err(_) => {
-                        finished = true;
-                        break;
-                    }
-                }
-            }
-            if finished && self.finish_case() {
-                return Some(StudyDone {
-                    result: study::assemble(std::mem::take(&mut self.results)),
-                    paths: std::mem::take(&mut self.paths),
-                    wall_s: self.started.elapsed().as_secs_f64(),
-                    base: self.base.clone(),
-                });
-            }
-            if Instant::now() >= deadline {
-                return None;
-            }
-        }
-    }
-
-    /// Record the finished run and start the next. True when all are done.
-    fn finish_case(&mut self) -> bool {
-        let p = self.sim.params().clone();
-        let summary = self.sim.summary();
-        let wall = self.case_started.elapsed().as_secs_f64();
-        self.results.push(CaseResult {
-            case: self.cases[self.idx].0.clone(),
-            run: RunReport::new(&p, &summary, wall),
-        });
-        self.paths.push(FlownPath {
-            case: self.cases[self.idx].0.clone(),
-            direction: p.path.direction.as_str().into(),
-            model: p.model.as_str().into(),
-            points: self.trail.iter().copied().collect(),
-        });
-        self.trail.clear();
-        self.next_trail_t = 0.0;
-        self.idx += 1;
-        if self.idx >= self.cases.len() {
-            return true;
-        }
-        let next = self.cases[self.idx].1.clone();
-        self.case_steps = (next.sim.duration_s / next.sim.dt_s).round() as u64;
-        // Validated in `new`.
-        self.sim = Simulation::new(next).expect("validated study case");
-        self.case_started = Instant::now();
-        false
-    }
-}
-
-impl Study {
-    pub fn is_running(&self) -> bool {
-        matches!(self, Study::Running(_))
-    }
-    /// True while the study runs on worker threads.
-    pub fn in_workers(&self) -> bool {
-        matches!(self, Study::Running(r) if r.in_workers())
-    }
-    /// For the status element.
-    pub fn status_json(&self) -> Value {
-        match self {
-            Study::Idle => json!({"state": "idle"}),
-            Study::Running(r) => {
-                json!({"state": "running", "progress": r.progress(), "case": r.current().0, "in_workers": r.in_workers()})
-            }
-            Study::Done(d) => json!({
-                "state": "done",
-                "wall_s": d.wall_s,
-                "rows_within_3pct": d.result.comparison.iter().filter(|c| c.mean_dev_pct.abs() <= 3.0).count(),
-                "findings_reproduced": d.result.findings.iter().filter(|f| f.reproduced).count(),
-                // Each run's phase-averaged mean traction, N, in the study's order.
-                "runs": d.result.cases.iter().map(|c| json!({
-                    "case": c.case, "direction": c.run.direction, "model": c.run.model,
-                    "mean_traction_n": c.run.mean_traction_n,
-                })).collect::<Vec<_>>(),
-            }),
-            Study::Failed(e) => json!({"state": "failed", "error": e}),
-        }
-    }
-}
-
-/// Colour of a deviation from the published value: within 3 % green, 10 % amber, else red.
+/// Colour of a deviation from the published value: within [`WITHIN_PCT`] green,
+/// [`NEAR_PCT`] amber, else red.
 pub fn deviation_colour(dev_pct: f64) -> Color32 {
     let d = dev_pct.abs();
-    if d <= 3.0 {
-        Color32::from_rgb(60, 180, 90)
-    } else if d <= 10.0 {
-        Color32::from_rgb(230, 160, 30)
+    if d <= WITHIN_PCT {
+        theme::GOOD
+    } else if d <= NEAR_PCT {
+        theme::CAUTION
     } else {
-        Color32::from_rgb(230, 70, 60)
+        theme::BAD
     }
 }
 
-const CASE_COLOURS: [Color32; 4] = [
-    Color32::from_rgb(240, 140, 40),
-    Color32::from_rgb(70, 150, 240),
-    Color32::from_rgb(90, 200, 110),
-    Color32::from_rgb(220, 90, 200),
-];
+/// The study tab: the study's state and the camera of its paths view.
+pub struct StudyView {
+    pub state: Study,
+    camera: Camera,
+}
 
-impl KiteApp {
+impl Default for StudyView {
+    fn default() -> Self {
+        Self {
+            state: Study::Idle,
+            camera: Camera {
+                yaw_deg: -20.0,
+                pitch_deg: 12.0,
+                zoom: 1.3,
+            },
+        }
+    }
+}
+
+impl StudyView {
+    /// Start the eight runs on the paper's parameters. False (and the error shown) if
+    /// they cannot start.
+    pub fn start(&mut self) -> bool {
+        match StudyRunner::new(&Params::default()) {
+            Ok(r) => {
+                self.state = Study::Running(Box::new(r));
+                true
+            }
+            Err(e) => {
+                self.state = Study::Failed(e.to_string());
+                false
+            }
+        }
+    }
+
     /// Advance a running study by up to `budget_ms` of wall time.
-    pub(crate) fn advance_study(&mut self, budget_ms: f64) {
-        let Study::Running(r) = &mut self.study else {
+    pub fn advance(&mut self, budget_ms: f64) {
+        let Study::Running(r) = &mut self.state else {
             return;
         };
         let deadline = Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3);
         if let Some(done) = r.advance(deadline) {
-            self.study = Study::Done(Box::new(done));
+            self.state = Study::Done(Box::new(done));
         }
     }
 
-    /// The study tab.
-    pub(crate) fn study_tab(&mut self, ui: &mut Ui) {
-        egui::ScrollArea::vertical().id_salt("study_scroll").show(ui, |ui| {
-            ui.heading("Reproduce the paper: Table 4 and Figs. 3–4");
-            ui.label(
-                "Runs the paper's eight cases — centred and off-centre figure, down- and up-loops, \
-                 each with the seed model and the Houska–Diehl baseline — for 1000 s each at dt = 1 ms \
-                 (the first 200 s discarded), with the paper's parameters (Tables 1–3). In the browser \
-                 the runs share two worker threads (otherwise they take a few milliseconds of \
-                 each frame); the app stays usable.",
-            );
-            ui.add_space(6.0);
-            match &self.study {
-                Study::Idle | Study::Failed(_) => {
-                    if let Study::Failed(e) = &self.study {
-                        ui.colored_label(Color32::from_rgb(230, 70, 60), e);
-                    }
-                    if ui.button("Run the 8 cases").on_hover_text("8 × 1000 s of simulated flight (key P)").clicked() {
-                        self.actions.push(Action::StartStudy);
-                    }
+    /// Progress of a running study in [0, 1] (None unless one runs).
+    pub fn progress(&self) -> Option<f64> {
+        match &self.state {
+            Study::Running(r) => Some(r.progress()),
+            _ => None,
+        }
+    }
+
+    /// The intro, the start/cancel/export buttons and the progress.
+    fn header(&self, ui: &mut Ui, actions: &mut Vec<Action>) {
+        ui.heading("Reproduce the paper: Table 4 and Figs. 3–4");
+        let sim = Params::default().sim;
+        let n = study::paper_cases(&Params::default()).len();
+        ui.label(format!(
+            "Runs the paper's {n} cases — centred and off-centre figure, down- and up-loops, \
+             each with the seed model and the Houska–Diehl baseline — for {:.0} s each at dt = {} ms \
+             (the first {:.0} s discarded), with the paper's parameters (Tables 1–3). In the browser \
+             the runs share {STUDY_WORKERS} worker threads (otherwise they take a few milliseconds of \
+             each frame); the app stays usable.",
+            sim.duration_s,
+            sim.dt_s * 1e3,
+            sim.discard_s,
+        ));
+        ui.add_space(6.0);
+        match &self.state {
+            Study::Idle | Study::Failed(_) => {
+                if let Study::Failed(e) = &self.state {
+                    ui.colored_label(theme::BAD, e);
                 }
-                Study::Running(r) => {
-                    let (i, what) = r.current();
-                    ui.add(
-                        egui::ProgressBar::new(r.progress() as f32)
-                            .show_percentage()
-                            .desired_width(ui.available_width().min(500.0)),
-                    );
-                    if r.in_workers() {
-                        ui.label(format!("8 runs: {what}"));
-                    } else {
-                        ui.label(format!("Run {} of 8: {what}", i + 1));
-                    }
-                    ui.weak("The live flight waits while the study runs on this tab.");
-                    if ui.button("Cancel").clicked() {
-                        self.actions.push(Action::CancelStudy);
-                    }
-                }
-                Study::Done(d) => {
-                    ui.horizontal_wrapped(|ui| {
-                        ui.label(format!("Done in {:.1} s of wall time.", d.wall_s));
-                        if ui.button("Run again").clicked() {
-                            self.actions.push(Action::StartStudy);
-                        }
-                        if ui.button("Export curves (CSV)").clicked() {
-                            self.actions.push(Action::Export(super::ExportKind::StudyCsv));
-                        }
-                        if ui.button("Export results (JSON)").clicked() {
-                            self.actions.push(Action::Export(super::ExportKind::StudyJson));
-                        }
-                    });
+                if ui
+                    .button(format!("Run the {n} cases"))
+                    .on_hover_text(format!(
+                        "{n} × {:.0} s of simulated flight (key P)",
+                        sim.duration_s
+                    ))
+                    .clicked()
+                {
+                    actions.push(Action::StartStudy);
                 }
             }
-            if let Study::Done(d) = &self.study {
-                ui.separator();
-                results_table(ui, &d.result);
-                ui.separator();
-                findings(ui, &d.result);
-                ui.separator();
-                ui.strong("Phase-averaged traction over the period (Figs. 3–4): seed vs Houska–Diehl");
-                curves_grid(ui, &d.result);
-                ui.separator();
-                ui.strong("Flown paths on the sphere (last 14 s of each seed-model run)");
-                paths_view(ui, &mut self.study_camera, d);
+            Study::Running(r) => {
+                let (i, what) = r.current();
+                ui.add(
+                    egui::ProgressBar::new(r.progress() as f32)
+                        .show_percentage()
+                        .desired_width(ui.available_width().min(500.0)),
+                );
+                if r.in_workers() {
+                    ui.label(format!("{n} runs: {what}"));
+                } else {
+                    ui.label(format!("Run {} of {n}: {what}", i + 1));
+                }
+                ui.weak("The live flight waits while the study runs on this tab.");
+                if ui.button("Cancel").clicked() {
+                    actions.push(Action::CancelStudy);
+                }
             }
+            Study::Done(d) => {
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(format!("Done in {:.1} s of wall time.", d.wall_s));
+                    if ui.button("Run again").clicked() {
+                        actions.push(Action::StartStudy);
+                    }
+                    if ui.button("Export curves (CSV)").clicked() {
+                        actions.push(Action::Export(ExportKind::StudyCsv));
+                    }
+                    if ui.button("Export results (JSON)").clicked() {
+                        actions.push(Action::Export(ExportKind::StudyJson));
+                    }
+                });
+            }
+        }
+    }
+}
+
+impl View for StudyView {
+    fn ui(&mut self, ui: &mut Ui, _shared: &Shared, actions: &mut Vec<Action>) {
+        let (_, central) = panel_frames(ui);
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("study_scroll")
+                .show(ui, |ui| {
+                    self.header(ui, actions);
+                    if let Study::Done(d) = &self.state {
+                        ui.separator();
+                        results_table(ui, &d.result);
+                        ui.separator();
+                        findings(ui, &d.result);
+                        ui.separator();
+                        ui.strong(
+                            "Phase-averaged traction over the period (Figs. 3–4): seed vs Houska–Diehl",
+                        );
+                        curves_grid(ui, &d.result);
+                        ui.separator();
+                        ui.strong(format!(
+                            "Flown paths on the sphere (last {FLOWN_PATH_KEEP_S:.0} s of each seed-model run)"
+                        ));
+                        paths_view(ui, &mut self.camera, d);
+                    }
+                });
         });
+    }
+}
+
+/// The study's part of the status element (`study`).
+#[derive(Serialize)]
+#[serde(tag = "state", rename_all = "lowercase")]
+pub enum StudyStatus<'a> {
+    /// Not started (or cancelled).
+    Idle,
+    Running {
+        /// Overall progress in [0, 1].
+        progress: f64,
+        /// Index of the case in progress in [`study::paper_cases`]' order.
+        case: usize,
+        /// True when the cases run on worker threads.
+        in_workers: bool,
+    },
+    Done {
+        /// Wall time of the whole study, s.
+        wall_s: f64,
+        /// Table-4 rows whose mean traction is within [`WITHIN_PCT`] of the paper's.
+        rows_within_3pct: usize,
+        /// The paper's findings this study reproduced.
+        findings_reproduced: usize,
+        /// Each run's phase-averaged mean traction, in the study's order.
+        runs: Vec<StudyRunStatus<'a>>,
+    },
+    Failed {
+        /// Why the study could not start.
+        error: &'a str,
+    },
+}
+
+/// One finished study run in the status element.
+#[derive(Serialize)]
+pub struct StudyRunStatus<'a> {
+    /// Case name ("centred", "off-centre").
+    pub case: &'a str,
+    /// Loop direction ("down", "up").
+    pub direction: &'a str,
+    /// Aerodynamic model ("seed", "houska-diehl").
+    pub model: &'a str,
+    /// Phase-averaged mean traction, N.
+    pub mean_traction_n: f64,
+}
+
+impl Study {
+    /// For the status element.
+    pub fn status(&self) -> StudyStatus<'_> {
+        match self {
+            Study::Idle => StudyStatus::Idle,
+            Study::Running(r) => StudyStatus::Running {
+                progress: r.progress(),
+                case: r.current().0,
+                in_workers: r.in_workers(),
+            },
+            Study::Done(d) => StudyStatus::Done {
+                wall_s: d.wall_s,
+                rows_within_3pct: d
+                    .result
+                    .comparison
+                    .iter()
+                    .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
+                    .count(),
+                findings_reproduced: d.result.findings.iter().filter(|f| f.reproduced).count(),
+                runs: d
+                    .result
+                    .cases
+                    .iter()
+                    .map(|c| StudyRunStatus {
+                        case: &c.case,
+                        direction: &c.run.direction,
+                        model: &c.run.model,
+                        mean_traction_n: c.run.mean_traction_n,
+                    })
+                    .collect(),
+            },
+            Study::Failed(e) => StudyStatus::Failed { error: e },
+        }
     }
 }
 
 fn results_table(ui: &mut Ui, r: &StudyResult) {
     ui.strong("Table 4: phase-averaged cable traction, paper vs simulation (seed model)");
-    ui.label("Each cell: published / simulated (deviation). Green within 3 %, amber within 10 %, red beyond.");
+    ui.label(format!("Each cell: published / simulated (deviation). Green within {WITHIN_PCT} %, amber within {NEAR_PCT} %, red beyond."));
     egui::ScrollArea::horizontal()
         .id_salt("table4_scroll")
         .show(ui, |ui| {
@@ -454,10 +314,7 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                         ui.label(format!("{}", run.cycles));
                         ui.end_row();
                         if let Some(cr) = &run.crashed {
-                            ui.colored_label(
-                                Color32::from_rgb(230, 70, 60),
-                                format!("crashed: {cr}"),
-                            );
+                            ui.colored_label(theme::BAD, format!("crashed: {cr}"));
                             ui.end_row();
                         }
                     }
@@ -466,10 +323,10 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
     let within = r
         .comparison
         .iter()
-        .filter(|c| c.mean_dev_pct.abs() <= 3.0)
+        .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
         .count();
     ui.label(format!(
-        "Mean traction within 3 % of the paper: {within} of {} rows.",
+        "Mean traction within {WITHIN_PCT} % of the paper: {within} of {} rows.",
         r.comparison.len()
     ));
 }
@@ -479,9 +336,9 @@ fn findings(ui: &mut Ui, r: &StudyResult) {
     for f in &r.findings {
         ui.horizontal_wrapped(|ui| {
             let (mark, col) = if f.reproduced {
-                ("reproduced", Color32::from_rgb(60, 180, 90))
+                ("reproduced", theme::GOOD)
             } else {
-                ("NOT reproduced", Color32::from_rgb(230, 70, 60))
+                ("NOT reproduced", theme::BAD)
             };
             ui.label(RichText::new(mark).color(col).strong());
             ui.label(&f.finding);
@@ -500,8 +357,8 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
         .num_columns(cols)
         .show(ui, |ui| {
             let mut k = 0;
-            for case in ["centred", "off-centre"] {
-                for dir in ["down", "up"] {
+            for (case, _) in study::FIGURE_POSITIONS {
+                for dir in study::DIRECTIONS.map(Direction::as_str) {
                     ui.vertical(|ui| {
                         ui.set_width(pw);
                         ui.label(format!("{case}, {dir}-loops"));
@@ -510,7 +367,10 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                             ui,
                             &format!("study_{case}_{dir}"),
                             170.0,
-                            &[("seed", MAIN_COLOUR, s), ("Houska–Diehl", BASE_COLOUR, h)],
+                            &[
+                                ("seed", theme::MODEL_SEED, s),
+                                ("Houska–Diehl", theme::MODEL_HD, h),
+                            ],
                         );
                     });
                     k += 1;
@@ -537,7 +397,7 @@ fn paths_view(ui: &mut Ui, cam: &mut Camera, d: &StudyDone) {
     paint_frame(&painter, &pr, &geom, &pal, None);
     let mut legend = Vec::new();
     for (k, p) in d.paths.iter().filter(|p| p.model == "seed").enumerate() {
-        let col = CASE_COLOURS[k % 4];
+        let col = theme::CASE_COLOURS[k % theme::CASE_COLOURS.len()];
         paint_polyline(
             &painter,
             &pr,

@@ -132,8 +132,7 @@ thread_local! {
     static PICKED: std::cell::RefCell<Option<Result<String, String>>> = const { std::cell::RefCell::new(None) };
 }
 
-/// Largest config file accepted by the import, bytes.
-const MAX_IMPORT_BYTES: f64 = 1_000_000.0;
+use super::export::MAX_IMPORT_BYTES;
 
 /// Open the browser's file chooser for a JSON config; the text arrives through
 /// [`take_picked_file`] (a repaint is requested when it does).

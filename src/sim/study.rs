@@ -78,19 +78,37 @@ pub struct StudyResult {
     pub findings: Vec<Finding>,
 }
 
+/// The paper's two figure positions, in the study's order: (case name, off-centre?).
+pub const FIGURE_POSITIONS: [(&str, bool); 2] = [("centred", false), ("off-centre", true)];
+/// The loop directions, in the study's order.
+pub const DIRECTIONS: [Direction; 2] = [Direction::Down, Direction::Up];
+/// The models, in the study's order (the paper's seed model first).
+pub const MODELS: [Model; 2] = [Model::Seed, Model::HouskaDiehl];
+/// The fidelity target: a simulated mean traction within this of the published one, %.
+pub const WITHIN_PCT: f64 = 3.0;
+
+/// One of the paper's cases: `base` with this figure position (centred, or off-centre by
+/// [`PAPER_OFF_CENTRE_DEG`] in azimuth), loop direction and model.
+pub fn paper_case(base: &Params, off_centre: bool, direction: Direction, model: Model) -> Params {
+    let mut p = base.clone();
+    p.model = model;
+    p.path.direction = direction;
+    p.path.offset_azimuth_deg = if off_centre {
+        PAPER_OFF_CENTRE_DEG
+    } else {
+        0.0
+    };
+    p
+}
+
 /// The eight runs: (case name, parameters), in the order centred/off-centre × down/up ×
 /// seed/houska-diehl. `base` supplies every other parameter.
 pub fn paper_cases(base: &Params) -> Vec<(String, Params)> {
     let mut v = Vec::new();
-    for off in [false, true] {
-        for dir in [Direction::Down, Direction::Up] {
-            for model in [Model::Seed, Model::HouskaDiehl] {
-                let mut p = base.clone();
-                p.model = model;
-                p.path.direction = dir;
-                p.path.offset_azimuth_deg = if off { PAPER_OFF_CENTRE_DEG } else { 0.0 };
-                let name = if off { "off-centre" } else { "centred" };
-                v.push((name.to_string(), p));
+    for (name, off) in FIGURE_POSITIONS {
+        for dir in DIRECTIONS {
+            for model in MODELS {
+                v.push((name.to_string(), paper_case(base, off, dir, model)));
             }
         }
     }
@@ -565,10 +583,10 @@ impl StudyResult {
         let within = self
             .comparison
             .iter()
-            .filter(|c| c.mean_dev_pct.abs() <= 3.0)
+            .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
             .count();
         t += &format!(
-            "\nFidelity target (mean within 3 %): {within} of {} rows met.\n",
+            "\nFidelity target (mean within {WITHIN_PCT} %): {within} of {} rows met.\n",
             self.comparison.len()
         );
         t += "\nFindings of the paper:\n";

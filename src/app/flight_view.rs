@@ -1,0 +1,252 @@
+//! The Flight tab: the flight sphere with its overlays (view buttons, restart notice, crash
+//! banner), the live plots and the phase-averaged summary, and the controls panel — laid
+//! out for a phone (controls in a window, the view above the plots), a tablet (controls |
+//! view above plots) or a desktop (controls | view | plots).
+
+use super::controls::ControlsPanel;
+use super::layout::{panel_frames, warnings_banner};
+use super::plots::SecondPlot;
+use super::sphere::{self, Camera, FlightScene, SphereGeometry};
+use super::summary::plots_and_summary;
+use super::{theme, Action, Shared, View, WIDE_WIDTH};
+use crate::sim::Params;
+use egui::{RichText, Ui};
+
+/// The Flight tab's own state: the camera, what the sphere shows, the second plot and the
+/// controls panel.
+pub struct FlightView {
+    pub camera: Camera,
+    /// Cached sphere geometry, rebuilt when the cable length or attachment height change.
+    geom: SphereGeometry,
+    pub show_forces: bool,
+    pub show_trail: bool,
+    pub second_plot: SecondPlot,
+    controls: ControlsPanel,
+}
+
+impl FlightView {
+    pub fn new(params: &Params) -> Self {
+        Self {
+            camera: Camera::default(),
+            geom: SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m),
+            show_forces: false,
+            show_trail: true,
+            second_plot: SecondPlot::Off,
+            controls: ControlsPanel::default(),
+        }
+    }
+
+    /// Camera, overlays and second plot back to their defaults (Reset All).
+    pub fn reset(&mut self) {
+        self.camera = Camera::default();
+        self.show_forces = false;
+        self.show_trail = true;
+        self.second_plot = SecondPlot::Off;
+    }
+
+    /// The controls panel, with this view's options in its "View" section.
+    fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let (forces, trail) = (&mut self.show_forces, &mut self.show_trail);
+        self.controls.ui(ui, shared, actions, |ui| {
+            ui.checkbox(forces, "force arrows on the kite");
+            ui.checkbox(trail, "trail coloured by traction");
+            ui.label(
+                RichText::new(
+                    "The camera: drag the view or use the arrow keys; \"Reset view\" is on the view.",
+                )
+                .small(),
+            );
+        });
+    }
+
+    /// The flight view on top (`share` of the height) and the plots scrolling below it.
+    fn view_above_plots(
+        &mut self,
+        ui: &mut Ui,
+        shared: &Shared,
+        actions: &mut Vec<Action>,
+        share: f32,
+    ) {
+        warnings_banner(ui, shared, actions);
+        let h = (ui.available_height() * share).clamp(220.0, 560.0);
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        // Draw the view in a child so its overlay buttons do not move the cursor; then
+        // reserve its rectangle and put the plots below.
+        let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+        self.flight(&mut child, rect, shared, actions);
+        ui.advance_cursor_after_rect(rect);
+        egui::ScrollArea::vertical()
+            .id_salt("plots_scroll")
+            .show(ui, |ui| {
+                plots_and_summary(ui, shared, &mut self.second_plot)
+            });
+    }
+
+    /// The sphere and its overlays in `rect`.
+    fn flight(
+        &mut self,
+        ui: &mut Ui,
+        rect: egui::Rect,
+        shared: &Shared,
+        actions: &mut Vec<Action>,
+    ) {
+        let run = shared.run;
+        let sim = run.sim();
+        let (r, h) = (
+            sim.params().cable.length_m,
+            sim.params().ship.attach_height_m,
+        );
+        if self.geom.r != r || self.geom.h_a != h {
+            self.geom = SphereGeometry::new(r, h);
+        }
+        let scene = FlightScene {
+            params: sim.params(),
+            path_points: &sim.path().points,
+            path_angles: &sim.path().angles,
+            phase_origin: sim.path().phase_origin,
+            out: run.output(),
+            trail: &run.trail,
+            show_forces: self.show_forces,
+            show_trail: self.show_trail,
+        };
+        sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
+        self.view_buttons(ui, rect);
+        if let (Some(msg), None) = (shared.notice, run.crashed()) {
+            notice(ui, rect, msg);
+        }
+        if let Some(c) = run.crashed() {
+            let w = rect.width().min(420.0);
+            let r = egui::Rect::from_center_size(rect.center(), egui::vec2(w, 120.0));
+            ui.scope_builder(egui::UiBuilder::new().max_rect(r), |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_width(w - 20.0);
+                    ui.label(
+                        RichText::new(format!("Crashed at {:.1} s", c.time_s))
+                            .strong()
+                            .color(theme::CRASH),
+                    );
+                    ui.label(format!("Why: {}.", c.reason));
+                    ui.horizontal(|ui| {
+                        if ui.button("Restart run").clicked() {
+                            actions.push(Action::Restart);
+                        }
+                        if ui.button("Reset All").clicked() {
+                            actions.push(Action::ResetAll);
+                        }
+                    });
+                });
+            });
+        }
+    }
+
+    /// "Reset view" and the forces checkbox in the view's top right corner.
+    fn view_buttons(&mut self, ui: &mut Ui, rect: egui::Rect) {
+        let pad = 8.0;
+        let btn = egui::Rect::from_min_size(
+            rect.right_top() + egui::vec2(-104.0 - pad, pad),
+            egui::vec2(104.0, 22.0),
+        );
+        if ui
+            .put(btn, egui::Button::new("Reset view"))
+            .on_hover_text("Back to the default camera")
+            .clicked()
+        {
+            self.camera = Camera::default();
+        }
+        let fbtn = btn.translate(egui::vec2(0.0, 26.0));
+        ui.put(fbtn, egui::Checkbox::new(&mut self.show_forces, "forces"))
+            .on_hover_text("Show the force arrows on the kite");
+    }
+}
+
+/// The restart notice across the top of the view.
+fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
+    let r = egui::Rect::from_min_size(
+        rect.center_top() + egui::vec2(-rect.width().min(460.0) / 2.0, 40.0),
+        egui::vec2(rect.width().min(460.0), 40.0),
+    );
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(r, 6.0, theme::NOTICE_PLATE);
+    let galley = painter.layout(
+        msg.to_string(),
+        egui::FontId::proportional(13.0),
+        theme::NOTICE_TEXT,
+        r.width() - 16.0,
+    );
+    painter.galley(
+        r.left_top() + egui::vec2(8.0, 4.0),
+        galley,
+        egui::Color32::WHITE,
+    );
+}
+
+impl View for FlightView {
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let ctx = ui.ctx().clone();
+        let width = ctx.content_rect().width();
+        let (side, central) = panel_frames(ui);
+        if shared.narrow {
+            // Phone: controls in a window, the view above the plots.
+            if self.controls.open {
+                let mut open = true;
+                egui::Window::new("Controls")
+                    .open(&mut open)
+                    .collapsible(false)
+                    .default_width((width - 16.0).max(200.0))
+                    .max_height(ctx.content_rect().height() * 0.75)
+                    .anchor(egui::Align2::CENTER_TOP, [0.0, 70.0])
+                    .vscroll(true)
+                    .show(&ctx, |ui| self.controls(ui, shared, actions));
+                self.controls.open &= open;
+            }
+            egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.view_above_plots(ui, shared, actions, 0.5));
+            return;
+        }
+        egui::Panel::left("controls_panel")
+            .frame(side)
+            .resizable(true)
+            .default_size(310.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("controls_scroll")
+                    .show(ui, |ui| self.controls(ui, shared, actions));
+            });
+        if width < WIDE_WIDTH {
+            // Tablet or projector: controls | view above plots.
+            egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.view_above_plots(ui, shared, actions, 0.55));
+            return;
+        }
+        // Desktop: controls | view | plots.
+        egui::Panel::right("plots_panel")
+            .frame(side)
+            .resizable(true)
+            .default_size(400.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("plots_scroll")
+                    .show(ui, |ui| {
+                        plots_and_summary(ui, shared, &mut self.second_plot)
+                    });
+            });
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            warnings_banner(ui, shared, actions);
+            let rect = ui.available_rect_before_wrap();
+            self.flight(ui, rect, shared, actions);
+        });
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
+        if shared.narrow
+            && ui
+                .selectable_label(self.controls.open, "Controls")
+                .on_hover_text("Show or hide the parameter controls")
+                .clicked()
+        {
+            self.controls.open = !self.controls.open;
+        }
+    }
+}
