@@ -161,7 +161,7 @@ pub enum Action {
 pub struct Shared<'a> {
     /// The user's parameters (what the permalink holds).
     pub params: &'a Params,
-    /// The live run (its parameters may differ from `params` in the run length only).
+    /// The live run (it flies `params` with the live discard time, see `live_params`).
     pub run: &'a LiveRun,
     /// True while the simulation plays.
     pub running: bool,
@@ -474,5 +474,20 @@ impl eframe::App for KiteApp {
     fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
         self.eframe_cpu_ms = frame.info().cpu_usage.unwrap_or(0.0) as f64 * 1e3;
         self.show(ui);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Tab;
+
+    #[test]
+    fn tab_keys_round_trip() {
+        for t in Tab::ALL {
+            assert_eq!(Tab::from_key(t.key()), Some(t));
+        }
+        assert_eq!(Tab::Flight.key(), "flight");
+        assert_eq!(Tab::Study.key(), "study");
+        assert_eq!(Tab::from_key("bogus"), None);
     }
 }
