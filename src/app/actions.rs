@@ -66,7 +66,11 @@ impl KiteApp {
                 self.flash("Study cancelled.".into());
             }
             Action::DismissWarnings => self.warnings.clear(),
-            Action::SetTab(t) => self.tab = t,
+            Action::SetTab(t) => self.set_tab(t),
+            Action::SetCompareBaselines(on) => {
+                self.compare.show_baselines = on;
+                self.restart("baselines toggled".into());
+            }
             Action::SetDark(dark) => {
                 self.dark = dark;
                 platform::save_pref("theme", if dark { "dark" } else { "light" });
@@ -81,7 +85,7 @@ impl KiteApp {
     pub(crate) fn replace_params(&mut self, p: Params, why: String, write_url: bool) {
         self.params = p;
         self.restart(why);
-        self.hash = to_permalink(&self.params);
+        self.hash = permalink::with_view(&to_permalink(&self.params), self.tab);
         if self.hash.len() > permalink::MAX_HASH_LEN {
             self.flash(format!(
                 "The link is {} characters long; links over {} characters are cut when opened.",
@@ -99,8 +103,27 @@ impl KiteApp {
         }
     }
 
+    /// Show tab `t`; if it flies other runs than the current ones, they start now.
+    pub(crate) fn set_tab(&mut self, t: Tab) {
+        if self.tab == t {
+            return;
+        }
+        self.tab = t;
+        let runs = self.live_runs();
+        if !self.run.flies(&runs) {
+            self.restart(format!("{} tab", t.key()));
+        }
+        self.hash = permalink::with_view(&to_permalink(&self.params), t);
+        platform::write_hash(&self.hash);
+        self.url_hash = if self.hash.is_empty() {
+            String::new()
+        } else {
+            format!("#{}", self.hash)
+        };
+    }
+
     pub(crate) fn restart(&mut self, why: String) {
-        match LiveRun::new(&self.params) {
+        match LiveRun::of_runs(&self.live_runs()) {
             Ok(r) => {
                 if self.run.crashed().is_some() {
                     self.running = true;
@@ -141,14 +164,17 @@ impl KiteApp {
                 self.save("kiteloop-config.json", "application/json", s.as_bytes());
             }
             ExportKind::WindowCsv => {
-                let s = export::window_csv(&self.run.series);
+                let s = export::window_csv(&self.run.run(0).series);
                 self.save("kiteloop-window.csv", "text/csv", s.as_bytes());
             }
             ExportKind::PhaseCsv => {
                 let run = &self.run;
                 let s = export::live_phase_csv(
-                    (run.params().model.as_str(), &run.main_avg.curve),
-                    (run.baseline().params().model.as_str(), &run.base_avg.curve),
+                    (run.params().model.as_str(), &run.run(0).avg.curve),
+                    (
+                        run.baseline().params().model.as_str(),
+                        &run.run(1).avg.curve,
+                    ),
                 );
                 self.save("kiteloop-phase.csv", "text/csv", s.as_bytes());
             }

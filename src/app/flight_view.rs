@@ -36,6 +36,14 @@ impl FlightView {
         }
     }
 
+    /// The runs the Flight tab flies: `p` and, in lockstep, the baseline with the other
+    /// model.
+    pub fn runs(&self, p: &Params) -> Vec<Params> {
+        let mut b = p.clone();
+        b.model = crate::sim::live::other_model(p.model);
+        vec![p.clone(), b]
+    }
+
     /// Camera, overlays and second plot back to their defaults (Reset All).
     pub fn reset(&mut self) {
         self.camera = Camera::default();
@@ -105,7 +113,7 @@ impl FlightView {
             path_angles: &sim.path().angles,
             phase_origin: sim.path().phase_origin,
             out: run.output(),
-            trail: &run.trail,
+            trail: &run.run(0).trail,
             show_forces: self.show_forces,
             show_trail: self.show_trail,
         };

@@ -15,6 +15,7 @@
 //! `export` (files), and `web`/`native` (platform).
 
 mod actions;
+pub mod compare_view;
 pub mod controls;
 pub mod export;
 pub mod flight_view;
@@ -48,6 +49,7 @@ use web as platform;
 pub use permalink::{parse_permalink, to_permalink};
 
 use crate::sim::Params;
+use compare_view::CompareView;
 use egui::{Key, Modifiers, Ui};
 use flight_view::FlightView;
 use import_export::ImportExport;
@@ -92,17 +94,19 @@ pub fn show_fatal(message: &str) {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Tab {
     Flight,
+    Compare,
     Study,
 }
 
 impl Tab {
     /// Every tab, in the top bar's order.
-    pub const ALL: [Tab; 2] = [Tab::Flight, Tab::Study];
+    pub const ALL: [Tab; 3] = [Tab::Flight, Tab::Compare, Tab::Study];
 
     /// The tab's name in the permalink (`view=`) and the status element (`tab`).
     pub fn key(self) -> &'static str {
         match self {
             Tab::Flight => "flight",
+            Tab::Compare => "compare",
             Tab::Study => "study",
         }
     }
@@ -116,6 +120,8 @@ impl Tab {
     pub fn label(self, narrow: bool) -> &'static str {
         match self {
             Tab::Flight => "Flight",
+            Tab::Compare if narrow => "Compare",
+            Tab::Compare => "Compare down/up",
             Tab::Study if narrow => "Paper study",
             Tab::Study => "Reproduce the paper",
         }
@@ -156,6 +162,8 @@ pub enum Action {
     SetDark(bool),
     /// Large-text projector mode on or off; remembered by the browser.
     SetProjector(bool),
+    /// The Compare tab flies each direction's baseline too (restarts its runs).
+    SetCompareBaselines(bool),
 }
 
 /// What every view may read of the app, for one frame. Views change it only by pushing an
@@ -193,6 +201,11 @@ pub trait View {
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>);
     /// Buttons the tab adds to the top bar, right after the tabs.
     fn top_bar(&mut self, _ui: &mut Ui, _shared: &Shared, _actions: &mut Vec<Action>) {}
+    /// The runs the tab flies live for `params` (the main run first), or None to fly the
+    /// Flight tab's.
+    fn live_runs(&self, _params: &Params) -> Option<Vec<Params>> {
+        None
+    }
 }
 
 type StatusKey = (bool, bool, crate::sim::Direction, usize, u64, Tab);
@@ -213,6 +226,7 @@ pub struct KiteApp {
     applied_style: Option<(bool, bool)>,
     tab: Tab,
     flight: FlightView,
+    compare: CompareView,
     study: StudyView,
     import_export: ImportExport,
     actions: Vec<Action>,
@@ -235,6 +249,8 @@ pub struct KiteApp {
     frame_interval_ms: f64,
     /// Current simulation budget per frame at "max", ms.
     max_budget_ms: f64,
+    /// Times the live run lost its worker and restarted.
+    worker_restarts: u64,
 }
 
 impl Default for KiteApp {
@@ -252,20 +268,29 @@ impl KiteApp {
     /// The app for a permalink hash (`#path.direction=up&…`, `#` optional). Bad entries keep
     /// their defaults and are listed in [`Self::warnings`].
     pub fn new_with_hash(hash: &str) -> Self {
-        let (mut params, mut warnings) = parse_permalink(hash);
-        let run = match LiveRun::new(&params) {
+        let (tab, rest, view_warning) = permalink::split_view(hash);
+        let (mut params, mut warnings) = parse_permalink(&rest);
+        warnings.extend(view_warning);
+        let tab = tab.unwrap_or(Tab::Flight);
+        let (flight, compare) = (FlightView::new(&params), CompareView::new(&params));
+        let runs_for = |p: &Params| match tab {
+            Tab::Compare => compare.runs(p),
+            _ => flight.runs(p),
+        };
+        let run = match LiveRun::of_runs(&runs_for(&params)) {
             Ok(r) => r,
             Err(e) => {
                 warnings.push(format!("{e}; using the defaults"));
                 params = Params::default();
-                LiveRun::new(&params).expect("defaults are valid")
+                LiveRun::of_runs(&runs_for(&params)).expect("defaults are valid")
             }
         };
         let now = Instant::now();
         Self {
-            hash: to_permalink(&params),
+            hash: permalink::with_view(&to_permalink(&params), tab),
             url_hash: hash.to_string(),
-            flight: FlightView::new(&params),
+            flight,
+            compare,
             params,
             run,
             running: true,
@@ -276,7 +301,7 @@ impl KiteApp {
             dark: platform::load_pref("theme").as_deref() != Some("light"),
             projector: platform::load_pref("projector").as_deref() == Some("on"),
             applied_style: None,
-            tab: Tab::Flight,
+            tab,
             study: StudyView::default(),
             import_export: ImportExport::default(),
             actions: Vec::new(),
@@ -292,6 +317,7 @@ impl KiteApp {
             eframe_cpu_ms: 0.0,
             frame_interval_ms: 16.7,
             max_budget_ms: MAX_BUDGET_MS,
+            worker_restarts: 0,
         }
     }
 
@@ -349,6 +375,11 @@ impl KiteApp {
     pub fn tab(&self) -> Tab {
         self.tab
     }
+    /// Take `steps` steps of the live run now, as the time controls would over some frames
+    /// (tests; in worker mode the steps are queued).
+    pub fn advance_live(&mut self, steps: u64) {
+        self.run.advance(steps, || false);
+    }
     /// Queue an action as if a control had been used (tests).
     pub fn push_action(&mut self, a: Action) {
         self.actions.push(a);
@@ -391,9 +422,24 @@ impl KiteApp {
         };
         let view: &mut dyn View = match self.tab {
             Tab::Flight => &mut self.flight,
+            Tab::Compare => &mut self.compare,
             Tab::Study => &mut self.study,
         };
         (shared, view, &mut self.import_export, &mut self.actions)
+    }
+
+    /// The runs the current tab flies live (the Flight tab's unless the tab has its own).
+    fn live_runs(&self) -> Vec<Params> {
+        let own = match self.tab {
+            Tab::Compare => self.compare.live_runs(&self.params),
+            _ => None,
+        };
+        own.unwrap_or_else(|| self.flight.runs(&self.params))
+    }
+
+    /// The Compare view (tests).
+    pub fn compare_view(&self) -> &CompareView {
+        &self.compare
     }
 
     /// Draw one frame into `ui` (the whole window) and advance the simulation.
@@ -431,7 +477,7 @@ impl KiteApp {
 
     /// Keyboard shortcuts: Space toggles pause anywhere except while typing (consumed
     /// first, so a focused button is not also clicked); keys 1–4 pick the speed (×1, ×10,
-    /// ×100, max); P reproduces the paper.
+    /// ×100, max); P reproduces the paper; C opens the Compare tab.
     fn keys(&mut self, ui: &mut Ui) {
         if ui.ctx().text_edit_focused() {
             return;
@@ -443,6 +489,9 @@ impl KiteApp {
             && !self.study.state.is_running()
         {
             self.actions.push(Action::StartStudy);
+        }
+        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::C)) {
+            self.actions.push(Action::SetTab(Tab::Compare));
         }
         for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
             .into_iter()

@@ -12,6 +12,50 @@ use crate::sim::Params;
 /// `key=value` pair within the limit (with a warning).
 pub const MAX_HASH_LEN: usize = 2000;
 
+/// The permalink key that names the tab (`#view=compare&…`); not a parameter.
+pub const VIEW_KEY: &str = "view";
+
+/// Take the `view=` entry out of a hash: the tab it names (None if absent or unknown), the
+/// rest of the hash for [`parse_permalink`], and a warning for an unknown view.
+pub fn split_view(hash: &str) -> (Option<super::Tab>, String, Option<String>) {
+    let text = hash.trim();
+    let text = text.strip_prefix('#').unwrap_or(text);
+    let (mut tab, mut warning) = (None, None);
+    let rest: Vec<&str> = text
+        .split('&')
+        .filter(|pair| match pair.trim().split_once('=') {
+            Some((k, v)) if k.trim() == VIEW_KEY => {
+                let v = percent_decode(v.trim());
+                tab = super::Tab::from_key(&v);
+                if tab.is_none() {
+                    let names: Vec<&str> = super::Tab::ALL.iter().map(|t| t.key()).collect();
+                    warning = Some(format!(
+                        "permalink: {VIEW_KEY} = {v:?}: no such view; allowed: one of {}; showing the flight view",
+                        names.join(", ")
+                    ));
+                }
+                false
+            }
+            _ => true,
+        })
+        .collect();
+    (tab, rest.join("&"), warning)
+}
+
+/// `hash` (from [`to_permalink`]) with the tab added when it is not the Flight tab's.
+pub fn with_view(hash: &str, tab: super::Tab) -> String {
+    if tab == super::Tab::Compare {
+        let view = format!("{VIEW_KEY}={}", tab.key());
+        if hash.is_empty() {
+            view
+        } else {
+            format!("{view}&{hash}")
+        }
+    } else {
+        hash.to_string()
+    }
+}
+
 /// Parse a URL hash (with or without the leading `#`) into parameters and warnings.
 pub fn parse_permalink(hash: &str) -> (Params, Vec<String>) {
     let mut warnings = Vec::new();
@@ -140,6 +184,22 @@ pub fn percent_decode(s: &str) -> String {
 mod tests {
     use super::*;
     use crate::sim::Direction;
+
+    #[test]
+    fn the_view_entry_is_split_off() {
+        use crate::app::Tab;
+        let (tab, rest, w) = split_view("#view=compare&path.direction=up");
+        assert_eq!(
+            (tab, rest.as_str(), w),
+            (Some(Tab::Compare), "path.direction=up", None)
+        );
+        let (tab, rest, w) = split_view("wind.speed_ref_m_s=9&view=nope");
+        assert_eq!((tab, rest.as_str()), (None, "wind.speed_ref_m_s=9"));
+        assert!(w.unwrap().contains("view = \"nope\""));
+        assert_eq!(with_view("", Tab::Compare), "view=compare");
+        assert_eq!(with_view("a=1", Tab::Compare), "view=compare&a=1");
+        assert_eq!(with_view("a=1", Tab::Flight), "a=1");
+    }
 
     #[test]
     fn round_trip() {

@@ -206,13 +206,43 @@ pub fn phase_points(curve: &[f64]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Phase-averaged traction curves over the period, one line per (name, colour, curve).
-pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, &[f64])]) {
-    let names: Vec<(&str, Color32)> = curves.iter().map(|(n, c, _)| (*n, *c)).collect();
+/// One phase-averaged curve of a phase plot: its name and colour, the curve (N per bin)
+/// and the per-bin spread of the loops about it (N; empty: no band).
+pub struct PhaseCurve<'a> {
+    pub name: &'a str,
+    pub colour: Color32,
+    pub curve: &'a [f64],
+    pub spread: &'a [f64],
+}
+
+/// The ±1σ band of a curve as one convex quad per pair of neighbouring bins (egui fills
+/// only convex polygons), in plot units (phase %, kN).
+pub fn band_quads(curve: &[f64], spread: &[f64]) -> Vec<[[f64; 2]; 4]> {
+    if spread.len() != curve.len() {
+        return Vec::new();
+    }
+    let pts = phase_points(curve);
+    (1..pts.len())
+        .map(|i| {
+            let (a, b) = (pts[i - 1], pts[i]);
+            let (sa, sb) = (spread[i - 1] / 1e3, spread[i] / 1e3);
+            [
+                [a[0], a[1] - sa],
+                [b[0], b[1] - sb],
+                [b[0], b[1] + sb],
+                [a[0], a[1] + sa],
+            ]
+        })
+        .collect()
+}
+
+/// Phase-averaged traction curves over the period, each with its ±1σ band across loops.
+pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[PhaseCurve]) {
+    let names: Vec<(&str, Color32)> = curves.iter().map(|c| (c.name, c.colour)).collect();
     key(ui, &names);
     // Before the first loop: a sensible empty frame instead of egui_plot's ±50.
     let mut plot = Plot::new(id);
-    if curves.iter().all(|c| c.2.is_empty()) {
+    if curves.iter().all(|c| c.curve.is_empty()) {
         plot = plot.include_y(0.0).include_y(3.0);
     }
     plot.height(height)
@@ -229,9 +259,23 @@ pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, 
         .y_axis_min_width(36.0)
         .grid_spacing(egui::Rangef::new(24.0, 96.0))
         .show(ui, |pu| {
-            for (name, col, c) in curves {
-                if !c.is_empty() {
-                    pu.line(Line::new(*name, phase_points(c)).color(*col).width(1.8));
+            for c in curves {
+                let fill = c.colour.gamma_multiply(0.18);
+                for q in band_quads(c.curve, c.spread) {
+                    pu.polygon(
+                        egui_plot::Polygon::new("", PlotPoints::from(q.to_vec()))
+                            .fill_color(fill)
+                            .stroke(egui::Stroke::NONE),
+                    );
+                }
+            }
+            for c in curves {
+                if !c.curve.is_empty() {
+                    pu.line(
+                        Line::new(c.name, phase_points(c.curve))
+                            .color(c.colour)
+                            .width(1.8),
+                    );
                 }
             }
         });
@@ -239,6 +283,16 @@ pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[(&str, Color32, 
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn band_quads_span_plus_minus_one_sigma() {
+        let q = super::band_quads(&[1000.0, 2000.0, 3000.0], &[100.0, 0.0, 200.0]);
+        assert_eq!(q.len(), 2);
+        assert_eq!(q[0][0][1], 0.9);
+        assert_eq!(q[0][3][1], 1.1);
+        assert_eq!(q[1][2][1], 3.2);
+        assert!(super::band_quads(&[1.0, 2.0], &[]).is_empty());
+    }
+
     #[test]
     fn nice_steps() {
         assert_eq!(super::nice_step(0.4), 0.5);

@@ -4,8 +4,8 @@
 
 use super::state::Speed;
 use super::{
-    export, parse_permalink, platform, KiteApp, StatusKey, Tab, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS,
-    STUDY_FRONT_BUDGET_MS,
+    export, parse_permalink, permalink, platform, KiteApp, StatusKey, Tab, MAX_BUDGET_CAP_MS,
+    MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS,
 };
 use std::time::Duration;
 use web_time::Instant;
@@ -25,7 +25,8 @@ impl KiteApp {
         let study_in_front = self.study.state.is_running() && self.tab == Tab::Study;
         let play = self.running && self.run.crashed().is_none() && !study_in_front;
         if let Some(why) = self.run.poll() {
-            self.flash(format!("{why}; simulating on the page instead (slower)."));
+            self.flash(format!("{why}."));
+            self.worker_restarts += 1;
             self.restart("the simulation worker stopped".into());
         }
         if self.run.in_worker() {
@@ -128,8 +129,11 @@ impl KiteApp {
         let h = platform::read_hash();
         if cfg!(target_arch = "wasm32") && h != self.url_hash {
             self.url_hash = h.clone();
-            let (p, w) = parse_permalink(&h);
+            let (tab, rest, view_warning) = permalink::split_view(&h);
+            let (p, mut w) = parse_permalink(&rest);
+            w.extend(view_warning);
             self.warnings = w;
+            self.tab = tab.unwrap_or(Tab::Flight);
             self.replace_params(p, "the link in the address bar changed".into(), false);
         }
     }

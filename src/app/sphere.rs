@@ -358,21 +358,13 @@ pub struct FlightScene<'a> {
 
 /// Draw the flight sphere into `rect`, handling orbit (drag) and zoom (wheel, pinch).
 /// Returns the response of the view area.
-pub fn flight_view(
-    ui: &mut Ui,
-    rect: Rect,
-    cam: &mut Camera,
-    geom: &SphereGeometry,
-    s: &FlightScene<'_>,
-) -> Response {
+/// The sphere's input: drag or arrow keys orbit, scroll, pinch or +/− zoom (arrows and
+/// +/− once the view has the keyboard focus: Tab or a click). `what` names the view for
+/// screen readers.
+pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Response {
     let resp = ui.allocate_rect(rect, Sense::click_and_drag());
-    resp.widget_info(|| {
-        egui::WidgetInfo::labeled(
-            egui::Role::Image,
-            true,
-            "Flight sphere: drag or arrow keys to orbit, scroll, pinch or +/- to zoom",
-        )
-    });
+    let label = format!("{what}: drag or arrow keys to orbit, scroll, pinch or +/- to zoom");
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
     let mut factor = 1.0;
     if resp.hovered() {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
@@ -430,7 +422,17 @@ pub fn flight_view(
     if drag != egui::Vec2::ZERO || factor != 1.0 {
         cam.orbit(drag, factor);
     }
+    resp
+}
 
+pub fn flight_view(
+    ui: &mut Ui,
+    rect: Rect,
+    cam: &mut Camera,
+    geom: &SphereGeometry,
+    s: &FlightScene<'_>,
+) -> Response {
+    let resp = interact(ui, rect, cam, "Flight sphere");
     let painter = ui.painter_at(rect);
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
@@ -557,6 +559,72 @@ pub fn flight_view(
             FontId::proportional(11.0),
             pal.text,
         );
+    }
+    resp
+}
+
+/// One run on the Compare tab's sphere: its target figure, trail and kite in one colour.
+pub struct RunScene<'a> {
+    pub path_points: &'a [DVec3],
+    pub phase_origin: usize,
+    pub out: &'a StepOutput,
+    pub trail: &'a Ring<TrailPoint>,
+    pub colour: Color32,
+}
+
+/// Several runs on one sphere (the Compare tab): each run's target figure (thin), its
+/// phase origin (a ring), its trail (older parts fainter), tether and kite, all in the
+/// run's colour so the runs can be told apart at a glance.
+pub fn compare_view(
+    ui: &mut Ui,
+    rect: Rect,
+    cam: &mut Camera,
+    geom: &SphereGeometry,
+    params: &Params,
+    runs: &[RunScene<'_>],
+) -> Response {
+    let resp = interact(ui, rect, cam, "Compare sphere");
+    let painter = ui.painter_at(rect);
+    let pal = Palette::of(ui);
+    let pr = Projector::new(cam, rect, geom.r, geom.h_a);
+    paint_frame(&painter, &pr, geom, &pal, Some(params));
+    let attach = pr.project(DVec3::new(0.0, 0.0, geom.h_a));
+    painter.line_segment(
+        [pr.project(DVec3::ZERO), attach],
+        Stroke::new(2.0, pal.tether),
+    );
+    for r in runs {
+        let every = (r.path_points.len() / 200).max(1);
+        paint_polyline(
+            &painter,
+            &pr,
+            r.path_points.iter().step_by(every).copied(),
+            true,
+            Stroke::new(1.0, r.colour.gamma_multiply(0.45)),
+        );
+        if let Some(&p0) = r.path_points.get(r.phase_origin) {
+            painter.circle_stroke(pr.project(p0), 4.0, Stroke::new(1.5, r.colour));
+        }
+        let n = r.trail.len();
+        if n > 1 {
+            // Four runs of a quarter of the trail each, fainter with age.
+            let pts: Vec<Pos2> = r.trail.iter().map(|tp| pr.project(tp.pos_m())).collect();
+            let q = n.div_ceil(4).max(2);
+            for (k, chunk) in (0..n).step_by(q - 1).enumerate() {
+                let end = (chunk + q).min(n);
+                if end - chunk < 2 {
+                    break;
+                }
+                let age = (k + 1) as f32 / 4.0;
+                painter.add(Shape::line(
+                    pts[chunk..end].to_vec(),
+                    Stroke::new(1.0 + 1.5 * age, r.colour.gamma_multiply(0.3 + 0.7 * age)),
+                ));
+            }
+        }
+        let kite = pr.project(r.out.position);
+        painter.line_segment([attach, kite], Stroke::new(1.0, pal.tether));
+        painter.circle(kite, 7.0, r.colour, Stroke::new(2.0, pal.path));
     }
     resp
 }

@@ -113,6 +113,13 @@ pub struct TrailPoint {
     pub traction_n: f32,
 }
 
+impl TrailPoint {
+    /// The position, m.
+    pub fn pos_m(&self) -> glam::DVec3 {
+        glam::Vec3::from_array(self.pos).as_dvec3()
+    }
+}
+
 /// The rolling time series (x: simulated time in s).
 #[derive(Clone, Debug)]
 pub struct Series {
@@ -263,6 +270,14 @@ impl LiveRun {
     /// Number of runs.
     pub fn len(&self) -> usize {
         self.runs.len()
+    }
+    /// True if this live run flies exactly `runs` (after [`live_params`]).
+    pub fn flies(&self, runs: &[Params]) -> bool {
+        runs.len() == self.core.len()
+            && runs
+                .iter()
+                .enumerate()
+                .all(|(i, p)| &live_params(p) == self.core.run(i).params())
     }
     /// Never true: a live run has its main run.
     pub fn is_empty(&self) -> bool {

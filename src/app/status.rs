@@ -81,7 +81,7 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
         );
     }
     let dir = p.path.direction.as_str();
-    let avg = match &run.main_avg.stats {
+    let avg = match &run.run(0).avg.stats {
         Some(s) => format!("mean {} over {} loops", kn(s.mean_n), s.cycles),
         None => format!(
             "no loop averaged yet (averaging starts after {:.0} s of flight)",
@@ -168,6 +168,30 @@ pub struct Status<'a> {
     pub theme: &'static str,
     /// Large-text projector mode.
     pub projector: bool,
+    /// The Compare tab's runs and verdict (null on the other tabs).
+    pub compare: Option<CompareStatus>,
+    /// Workers of the pool for batch jobs such as the paper's study (0 when the page
+    /// simulates itself).
+    pub workers: usize,
+    /// Times the live run lost its worker and was restarted.
+    pub worker_restarts: u64,
+}
+
+/// The Compare tab in the status: each direction's numbers and the verdict.
+#[derive(Serialize)]
+pub struct CompareStatus {
+    pub down: crate::sim::compare::Side,
+    pub up: crate::sim::compare::Side,
+    /// (mean_down − mean_up)/mean_up · 100, %.
+    pub difference_pct: f64,
+    /// Its standard error, % (null before two loops each).
+    pub standard_error_pct: Option<f64>,
+    /// The verdict, as shown.
+    pub verdict: String,
+    /// Simulated time of the main (down-loop) run, s.
+    pub sim_time_s: f64,
+    /// Steps of each run (down, up): equal while both fly.
+    pub steps: [u64; 2],
 }
 
 /// A crash: when and why.
@@ -224,7 +248,7 @@ impl KiteApp {
     pub fn status(&self) -> Status<'_> {
         let run = &self.run;
         let o = run.output();
-        let (cycles, mean) = match &run.main_avg.stats {
+        let (cycles, mean) = match &run.run(0).avg.stats {
             Some(s) => (s.cycles, s.mean_n),
             None => (0, run.running_mean_n()),
         };
@@ -249,7 +273,7 @@ impl KiteApp {
             worker_memory_bytes: run.worker_memory_bytes(),
             worker_backlog_steps: run.backlog(),
             worker_settled: run.worker_settled(),
-            baseline_steps: run.base_steps(),
+            baseline_steps: run.run(1).steps(),
             frame_ms: FrameMs {
                 sim: self.meter.sim_ms,
                 ui: self.meter.ui_ms,
@@ -259,9 +283,9 @@ impl KiteApp {
             discard_s: run.discard_s(),
             baseline: BaselineStatus {
                 model: run.baseline().params().model.as_str(),
-                cycles: run.base_avg.cycles(),
-                mean_traction_n: run.base_avg.stats.as_ref().map(|s| s.mean_n),
-                crashed: run.base_crashed().map(CrashStatus::of),
+                cycles: run.run(1).avg.cycles(),
+                mean_traction_n: run.run(1).avg.stats.as_ref().map(|s| s.mean_n),
+                crashed: run.run(1).crashed().map(CrashStatus::of),
             },
             restarts: self.restarts,
             permalink: &self.hash,
@@ -269,6 +293,20 @@ impl KiteApp {
             study: self.study.state.status(),
             theme: if self.dark { "dark" } else { "light" },
             projector: self.projector,
+            compare: (self.tab == super::Tab::Compare).then(|| {
+                let v = super::compare_view::live_verdict(run);
+                CompareStatus {
+                    down: v.down,
+                    up: v.up,
+                    difference_pct: v.difference_pct,
+                    standard_error_pct: v.standard_error_pct,
+                    verdict: v.verdict,
+                    sim_time_s: o.time_s,
+                    steps: [run.run(0).steps(), run.run(1).steps()],
+                }
+            }),
+            workers: pool_workers(),
+            worker_restarts: self.worker_restarts,
         }
     }
 
@@ -276,6 +314,19 @@ impl KiteApp {
     pub fn status_json(&self) -> Value {
         serde_json::to_value(self.status()).expect("the status serialises")
     }
+}
+
+/// Workers a batch job (the paper's eight runs) gets (0 natively or without workers).
+fn pool_workers() -> usize {
+    #[cfg(target_arch = "wasm32")]
+    {
+        if super::worker::workers_enabled() {
+            return super::worker::pool_size(
+                crate::sim::study::paper_cases(&Default::default()).len(),
+            );
+        }
+    }
+    0
 }
 
 /// Size of the wasm linear memory in bytes (None natively).

@@ -32,16 +32,16 @@ pub struct StudyRunner {
     trail: Ring<DVec3>,
     next_trail_t: f64,
     base: Params,
-    /// On the web: the cases run on a pool of workers, one per core.
+    /// On the web: the cases run as a batch job on the worker pool.
     #[cfg(target_arch = "wasm32")]
-    pool: Option<super::worker::StudyPool>,
+    pool: Option<super::worker::BatchPool>,
     #[cfg(target_arch = "wasm32")]
     pooled: Vec<Option<(CaseResult, FlownPath)>>,
 }
 
-/// Study workers on the web: the cores a page may use (two leave the page responsive on
-/// small machines).
-pub const STUDY_WORKERS: usize = 2;
+/// The batch job number of the study (its only job on its pool).
+#[cfg(target_arch = "wasm32")]
+const STUDY_JOB: u64 = 1;
 
 /// The finished study.
 pub struct StudyDone {
@@ -86,10 +86,19 @@ impl StudyRunner {
             next_trail_t: 0.0,
             base: base.clone(),
             #[cfg(target_arch = "wasm32")]
-            pool: super::worker::StudyPool::start(base, n, STUDY_WORKERS),
+            pool: super::worker::BatchPool::start(study::paper_batch(base, STUDY_JOB)),
             #[cfg(target_arch = "wasm32")]
             pooled: vec![None; n],
         })
+    }
+
+    /// Workers the study runs on (0: on the page).
+    pub fn workers(&self) -> usize {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(p) = &self.pool {
+            return p.size();
+        }
+        0
     }
 
     /// True when the cases run on worker threads.
@@ -110,14 +119,21 @@ impl StudyRunner {
     fn poll_pool(&mut self) -> Option<StudyDone> {
         let pool = self.pool.as_ref()?;
         let (results, error) = pool.take();
-        for (i, result, points) in results {
+        for r in results {
+            let Some((case, _)) = self.cases.get(r.index) else {
+                continue;
+            };
+            let result = CaseResult {
+                case: case.clone(),
+                run: r.report,
+            };
             let path = FlownPath {
-                case: result.case.clone(),
+                case: case.clone(),
                 direction: result.run.direction.clone(),
                 model: result.run.model.clone(),
-                points,
+                points: r.path,
             };
-            if let Some(slot) = self.pooled.get_mut(i) {
+            if let Some(slot) = self.pooled.get_mut(r.index) {
                 *slot = Some((result, path));
             }
         }
@@ -176,8 +192,9 @@ impl StudyRunner {
             return (
                 done.min(self.cases.len() - 1),
                 format!(
-                    "{done} done; running {} on {STUDY_WORKERS} worker threads",
-                    names.join(" and ")
+                    "{done} done; running {} on {} worker threads",
+                    names.join(" and "),
+                    pool.size()
                 ),
             );
         }

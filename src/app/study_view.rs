@@ -3,14 +3,14 @@
 //! then Table 4 (published vs simulated), the findings, the phase-averaged curves
 //! (Figs. 3–4) and the flown paths on the sphere.
 
-pub use super::study_runner::{FlownPath, Study, StudyDone, StudyRunner, STUDY_WORKERS};
+pub use super::study_runner::{FlownPath, Study, StudyDone, StudyRunner};
 
 use super::layout::panel_frames;
-use super::plots::phase_plot;
+use super::plots::{phase_plot, PhaseCurve};
 use super::sphere::{paint_frame, paint_polyline, Camera, Palette, Projector, SphereGeometry};
 use super::{theme, Action, ExportKind, Shared, View};
 use crate::sim::study::{self, StudyResult, FLOWN_PATH_KEEP_S, WITHIN_PCT};
-use crate::sim::{Direction, Params};
+use crate::sim::{Direction, Model, Params};
 use egui::{Color32, RichText, Sense, Stroke, Ui};
 use serde::Serialize;
 use web_time::Instant;
@@ -94,8 +94,8 @@ impl StudyView {
             "Runs the paper's {n} cases — centred and off-centre figure, down- and up-loops, \
              each with the seed model and the Houska–Diehl baseline — for {:.0} s each at dt = {} ms \
              (the first {:.0} s discarded), with the paper's parameters (Tables 1–3). In the browser \
-             the runs share {STUDY_WORKERS} worker threads (otherwise they take a few milliseconds of \
-             each frame); the app stays usable.",
+             the runs share a pool of worker threads, one per core but one (otherwise they take a \
+             few milliseconds of each frame); the app stays usable.",
             sim.duration_s,
             sim.dt_s * 1e3,
             sim.discard_s,
@@ -368,8 +368,18 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                             &format!("study_{case}_{dir}"),
                             170.0,
                             &[
-                                ("seed", theme::MODEL_SEED, s),
-                                ("Houska–Diehl", theme::MODEL_HD, h),
+                                PhaseCurve {
+                                    name: theme::model_name(Model::Seed),
+                                    colour: theme::MODEL_SEED,
+                                    curve: s,
+                                    spread: &[],
+                                },
+                                PhaseCurve {
+                                    name: theme::model_name(Model::HouskaDiehl),
+                                    colour: theme::MODEL_HD,
+                                    curve: h,
+                                    spread: &[],
+                                },
                             ],
                         );
                     });

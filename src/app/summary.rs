@@ -2,20 +2,12 @@
 //! phase-averaged summary — curves of the current model and of the baseline run side by side
 //! with identical settings, and their Table-4 numbers.
 
-use super::plots::{phase_plot, second_plot, traction_plot, SecondPlot};
+use super::plots::{phase_plot, second_plot, traction_plot, PhaseCurve, SecondPlot};
 use super::state::{Averages, WINDOW_S};
-use super::theme::{self, model_colour};
+use super::theme::{self, model_colour, model_name};
 use super::Shared;
-use crate::sim::{Model, PhaseStats};
+use crate::sim::PhaseStats;
 use egui::{Color32, RichText, Ui};
-
-/// A model's display name.
-fn model_name(m: Model) -> &'static str {
-    match m {
-        Model::Seed => "seed",
-        Model::HouskaDiehl => "Houska–Diehl",
-    }
-}
 
 /// Live plots and the phase-averaged summary; `second` is the viewer's choice of second plot.
 pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, second: &mut SecondPlot) {
@@ -24,7 +16,13 @@ pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, second: &mut SecondPlot) 
     let narrow = ui.available_width() < 340.0;
     let h = if narrow { 150.0 } else { 170.0 };
     ui.strong(format!("Cable traction, last {WINDOW_S:.0} s"));
-    traction_plot(ui, &run.series, model_colour(run.params().model), now, h);
+    traction_plot(
+        ui,
+        &run.run(0).series,
+        model_colour(run.params().model),
+        now,
+        h,
+    );
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("second plot:").small());
         for sp in [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll] {
@@ -36,7 +34,7 @@ pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, second: &mut SecondPlot) 
             SecondPlot::ApparentWind => format!("Apparent wind speed, last {WINDOW_S:.0} s"),
             _ => format!("Roll angle, last {WINDOW_S:.0} s"),
         });
-        second_plot(ui, *second, &run.series, now, h * 0.75);
+        second_plot(ui, *second, &run.run(0).series, now, h * 0.75);
     }
     ui.separator();
     summary(ui, shared, h);
@@ -60,9 +58,9 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32) {
         ui.label(RichText::new(msg).small().color(theme::CAUTION));
     }
     let t = run.output().time_s;
-    if run.main_avg.stats.is_none() && run.crashed().is_some() {
+    if run.run(0).avg.stats.is_none() && run.crashed().is_some() {
         ui.label("No loop was completed before the crash.");
-    } else if run.main_avg.stats.is_none() {
+    } else if run.run(0).avg.stats.is_none() {
         let left = (run.discard_s() - t).max(0.0);
         ui.label(if left > 0.0 {
             format!("Waiting for the first loop: averaging starts in {left:.1} s (t = {t:.1} s).")
@@ -76,16 +74,26 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32) {
         "live_phase",
         h,
         &[
-            (main, main_col, &run.main_avg.curve),
-            (base, base_col, &run.base_avg.curve),
+            PhaseCurve {
+                name: main,
+                colour: main_col,
+                curve: &run.run(0).avg.curve,
+                spread: &run.run(0).avg.spread,
+            },
+            PhaseCurve {
+                name: base,
+                colour: base_col,
+                curve: &run.run(1).avg.curve,
+                spread: &run.run(1).avg.spread,
+            },
         ],
     );
     stats_table(
         ui,
-        (main, main_col, &run.main_avg),
-        (base, base_col, &run.base_avg),
+        (main, main_col, &run.run(0).avg),
+        (base, base_col, &run.run(1).avg),
     );
-    if let Some(c) = run.base_crashed() {
+    if let Some(c) = run.run(1).crashed() {
         ui.colored_label(
             theme::BAD,
             format!(

@@ -19,6 +19,14 @@ pub fn model_colour(model: Model) -> Color32 {
     }
 }
 
+/// A model's display name.
+pub fn model_name(m: Model) -> &'static str {
+    match m {
+        Model::Seed => "seed",
+        Model::HouskaDiehl => "Houska–Diehl",
+    }
+}
+
 /// Down-loops (when both directions are shown together).
 pub const DIRECTION_DOWN: Color32 = Color32::from_rgb(90, 200, 110);
 /// Up-loops (when both directions are shown together).
