@@ -142,3 +142,33 @@ fn study_json_has_cases_and_findings() {
         .iter()
         .all(|x| x["reproduced"].is_boolean() && x["evidence"].is_string()));
 }
+
+#[test]
+fn a_time_step_or_run_length_beyond_the_step_budget_exits_2() {
+    // A subnormal dt would take ~10^323 steps: rejected by the key's range.
+    let (code, out, err) = kiteloop(&["run", "--set", "sim.dt_s=1e-320"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty());
+    assert!(
+        err.contains("sim.dt_s")
+            && err.contains("1e-320")
+            && err.contains("allowed [0.00001, 0.01]"),
+        "{err}"
+    );
+    // Each in range, together over the 10^8-step budget: the cross-field rule.
+    let (code, _, err) = kiteloop(&[
+        "run",
+        "--set",
+        "sim.dt_s=0.00001",
+        "--set",
+        "sim.duration_s=86400",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("sim.duration_s")
+            && err.contains("86400")
+            && err.contains("sim.dt_s")
+            && err.contains("at most 1e8 steps"),
+        "{err}"
+    );
+}

@@ -54,6 +54,23 @@ macro_rules! spec {
     };
 }
 
+/// Smallest accepted `sim.dt_s`, s. RK4's error at the paper's 1 ms is already far below
+/// the phase averages' spread (halving dt moves the Table 4 means by ≤ 0.10 %,
+/// docs/MODEL.md); at 10 µs the truncation error (∝ dt⁴) is 10⁻⁸ of that at 1 ms and the
+/// rounding error of summing 10⁸ steps per 1000 s run starts to dominate. Anything smaller
+/// buys no accuracy, only steps (a subnormal dt such as 1e-320 would never finish).
+pub const MIN_DT_S: f64 = 1e-5;
+/// Largest accepted `sim.dt_s`, s. The fastest mode of eqs. 1 and 9–11 is the yaw
+/// oscillation of eqs. 9–11, ω = |w_a| sqrt(½ρA_b b c_β / I_zz) ≈ 1.06 s⁻¹ · |w_a|, i.e.
+/// 20–35 rad/s in flight at Table 1's values. RK4 is stable for |λ dt| ≲ 2.8 and still
+/// fourth-order accurate at ω dt ≈ 0.2 (`tests/core.rs`, `rk4_is_fourth_order`); 10 ms
+/// gives ω dt ≈ 0.2–0.35.
+pub const MAX_DT_S: f64 = 0.01;
+/// Most RK4 steps one run may take (`sim.duration_s / sim.dt_s`): 24 simulated hours at the
+/// paper's 1 ms are 8.64·10⁷ steps; 10⁸ allows that and the default 1000 s at the smallest
+/// dt, and bounds a batch run to minutes of wall time (a step costs well under a µs).
+pub const MAX_RUN_STEPS: f64 = 1e8;
+
 /// Every key, in display order.
 pub fn specs() -> &'static [ParamSpec] {
     use Kind::*;
@@ -99,7 +116,7 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("controller.roll_rate_limit_rad_s", "rad/s", POS(10.0), "roll-rate limit (Table 2)"),
             spec!("controller.enabled", "", Bool, "closed-loop tracking on, or roll held at zero"),
             spec!("controller.error_unit", "", Choice(&["rad", "deg"]), "unit of the direction error ξ fed to the PID (eq. 13; not stated in the paper)"),
-            spec!("sim.dt_s", "s", real(0.0, 0.01, true, false), "RK4 time step (Table 3); above 0.01 s the yaw mode is not resolved"),
+            spec!("sim.dt_s", "s", real(MIN_DT_S, MAX_DT_S, false, false), "RK4 time step (Table 3, 1 ms); 10 µs to 10 ms: below, rounding outgrows the truncation error and runs take millions of steps per simulated minute; above, RK4 no longer resolves the yaw mode"),
             spec!("sim.duration_s", "s", POS(1e6), "simulated time of a batch run (Table 3)"),
             spec!("sim.discard_s", "s", real(0.0, 1e6, false, false), "initial time excluded from the phase averages (Table 3)"),
             spec!("sim.phase_bins", "", Int { lo: 2, hi: 10_000 }, "number of phase bins"),
@@ -368,11 +385,29 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, Value)>) {
 
 /// Parse a config file's text.
 pub fn params_from_json_str(text: &str) -> Result<Params, ParamErrors> {
-    let v: Value = serde_json::from_str(text).map_err(|e| ParamError {
+    let file_error = |value: String, message: String| ParamError {
         key: "(file)".into(),
-        value: String::new(),
-        message: format!("invalid JSON: {e}"),
-    })?;
+        value,
+        message,
+    };
+    // serde_json stops at 128 levels of nesting with an error (no stack overflow).
+    let v: Value = serde_json::from_str(text)
+        .map_err(|e| file_error(String::new(), format!("invalid JSON: {e}")))?;
+    if !v.is_object() {
+        let kind = match v {
+            Value::Null => "null",
+            Value::Bool(_) => "a boolean",
+            Value::Number(_) => "a number",
+            Value::String(_) => "a string",
+            Value::Array(_) => "an array",
+            Value::Object(_) => unreachable!(),
+        };
+        return Err(file_error(
+            kind.into(),
+            "a config is a JSON object of keys (e.g. {\"path\": {\"direction\": \"up\"}})".into(),
+        )
+        .into());
+    }
     let mut p = Params::default();
     apply_json(&mut p, &v)?;
     validate(&p)?;
@@ -403,6 +438,12 @@ pub fn non_default(p: &Params) -> Vec<(&'static str, String)> {
         .collect()
 }
 
+/// `x` with at most 6 decimals and no trailing zeros (1000, not 1000.0000000000001).
+fn short(x: f64) -> String {
+    let s = format!("{x:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 /// Validate every key's range and the cross-field rules.
 pub fn validate(p: &Params) -> Result<(), ParamErrors> {
     let tree = serde_json::to_value(p).expect("params serialise");
@@ -426,6 +467,22 @@ pub fn validate(p: &Params) -> Result<(), ParamErrors> {
             "sim.discard_s",
             p.sim.discard_s,
             format!("must be less than sim.duration_s = {}", p.sim.duration_s),
+        ));
+    }
+    // The step budget, once both fields are in range on their own (else they are named above).
+    let steps = p.sim.duration_s / p.sim.dt_s;
+    let timing_ok = !errs
+        .iter()
+        .any(|x| x.key == "sim.dt_s" || x.key == "sim.duration_s");
+    if timing_ok && steps > MAX_RUN_STEPS {
+        errs.push(e(
+            "sim.duration_s",
+            p.sim.duration_s,
+            format!(
+                "with sim.dt_s = {} the run takes {steps:.3e} steps; allowed at most {MAX_RUN_STEPS:e} steps (sim.duration_s / sim.dt_s), i.e. sim.duration_s ≤ {} s at this sim.dt_s",
+                p.sim.dt_s,
+                short(MAX_RUN_STEPS * p.sim.dt_s)
+            ),
         ));
     }
     let top = p.path.centre_colatitude_deg - p.path.height_deg / 2.0 * 0.353_553 / 0.3534;
