@@ -262,6 +262,30 @@ fn cross_field_rules_are_checked() {
 }
 
 #[test]
+fn time_step_and_step_budget_are_bounded() {
+    for v in ["1e-320", "9e-6", "0.011"] {
+        let e = rejects("sim.dt_s", v);
+        assert!(e.contains("allowed [0.00001, 0.01] s"), "{e}");
+    }
+    for v in ["0.00001", "0.01"] {
+        let p = params(&[("sim.dt_s", v)]);
+        validate(&p).unwrap();
+    }
+    // 24 simulated hours at the paper's 1 ms fit the budget; 10 µs for 86400 s does not.
+    validate(&params(&[("sim.duration_s", "86400")])).unwrap();
+    let p = params(&[("sim.dt_s", "0.00001"), ("sim.duration_s", "86400")]);
+    let e = validate(&p).unwrap_err();
+    assert_eq!(e.0.len(), 1, "{e}");
+    assert_eq!(e.0[0].key, "sim.duration_s");
+    let e = e.to_string();
+    assert!(
+        e.contains("86400") && e.contains("sim.dt_s = 0.00001") && e.contains("at most 1e8"),
+        "{e}"
+    );
+    const { assert!(keys::MAX_RUN_STEPS >= 86.4e6) };
+}
+
+#[test]
 fn unknown_keys_get_the_nearest_suggestion() {
     let mut p = Params::default();
     let e = set_text(&mut p, "path.widht_deg", "30")
@@ -296,3 +320,36 @@ fn json_config_accepts_nested_and_dotted_keys() {
         Params::default()
     );
 }
+
+/// The centred down-loop of Table 4 (seed model, 1000 s, 200 s discarded), bit for bit. The
+/// same constants hold natively and compiled to wasm32 (this file also runs under Node):
+/// docs/MODEL.md, "Determinism", says what that takes. A change to the physics, the
+/// integrator, the controller or the averaging changes them on purpose: re-pin them from
+/// the failure message, and say why in the commit.
+#[test]
+fn centred_down_loop_fingerprint_is_pinned() {
+    use kiteloop::sim::study::{fingerprint, paper_cases};
+    let (case, p) = paper_cases(&Params::default()).swap_remove(0);
+    assert_eq!(
+        (case.as_str(), p.path.direction, p.model),
+        ("centred", Direction::Down, Model::Seed)
+    );
+    let mut sim = Simulation::new(p).expect("valid");
+    let s = sim.run_to_end(|_| {}, |_| {});
+    assert!(s.crashed.is_none(), "{:?}", s.crashed);
+    assert_eq!(s.steps, 1_000_000);
+    let f = fingerprint(&s);
+    let mean = s.stats.as_ref().map_or(0.0, |st| st.mean_n);
+    assert_eq!(
+        (f.mean_bits, f.curve_hash),
+        (PINNED_MEAN_BITS, PINNED_CURVE_HASH),
+        "mean {mean} N = {:#018x}, curve hash {:#018x}",
+        f.mean_bits,
+        f.curve_hash
+    );
+}
+
+/// `f64::to_bits` of the centred down-loop's mean traction (≈ 1711 N).
+const PINNED_MEAN_BITS: u64 = 0x409a_bc1d_002d_99b4;
+/// FNV-1a of its 100-bin phase curve.
+const PINNED_CURVE_HASH: u64 = 0xe6f8_e57b_45ae_613f;

@@ -70,7 +70,7 @@ impl Consts {
         let rho = p.wind.air_density_kg_m3;
         let m_i = p.inertial_mass_kg();
         let r = p.cable.length_m;
-        let (sd, cd) = p.wind.angle_deg.to_radians().sin_cos();
+        let (sd, cd) = sin_cos(p.wind.angle_deg.to_radians());
         Self {
             r,
             h_a: p.ship.attach_height_m,
@@ -95,7 +95,7 @@ impl Consts {
             dimensionless_scale: p.kite.coefficient_scale == CoefficientScale::Dimensionless,
             inertial_yaw: p.kite.yaw_frame == YawFrame::Inertial,
             cl0: p.kite.cl0,
-            cd0: p.kite.cl0 * p.kite.gla0_rad.tan(),
+            cd0: p.kite.cl0 * super::fastmath::tan(p.kite.gla0_rad),
             gla0: p.kite.gla0_rad,
             k_l: p.kite.k_l_s_per_rad,
             k_gla: p.kite.k_gla_s,

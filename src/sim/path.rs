@@ -14,7 +14,8 @@ pub const HEIGHT_NORM: f64 = 0.3534;
 /// needed to place the figure (see docs/MODEL.md).
 pub fn target_angles(p: &PathParams, i: usize, nb: usize) -> (f64, f64) {
     let t = 2.0 * PI * i as f64 / nb as f64;
-    let (s, c) = t.sin_cos();
+    // fastmath, not std: the same bits natively and on wasm32 (docs/MODEL.md, Determinism).
+    let (s, c) = super::fastmath::sin_cos(t);
     let den = 1.0 + s * s;
     let phi = p.offset_azimuth_deg.to_radians() + 0.5 * p.width_deg.to_radians() * c / den;
     let theta = p.centre_colatitude_deg.to_radians()

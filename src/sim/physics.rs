@@ -45,8 +45,8 @@ impl WindProfile {
     /// Profile through w0 at h0 with roughness length hr.
     pub fn new(w0: f64, h0: f64, hr: f64) -> Self {
         Self {
-            w0_per_ln: w0 / (h0 / hr).ln(),
-            ln_hr: hr.ln(),
+            w0_per_ln: w0 / fastmath::ln(h0 / hr),
+            ln_hr: fastmath::ln(hr),
             hr,
         }
     }
@@ -69,7 +69,7 @@ pub fn wind_speed(h: f64, w0: f64, h0: f64, hr: f64) -> f64 {
 
 /// The local triad at (Θ, Φ) as Cartesian unit vectors `[e_r, e_Φ, e_Θ]`.
 pub fn local_triad(theta: f64, phi: f64) -> [DVec3; 3] {
-    triad_from(theta.sin_cos(), phi.sin_cos())
+    triad_from(fastmath::sin_cos(theta), fastmath::sin_cos(phi))
 }
 
 /// The local triad from (sin Θ, cos Θ) and (sin Φ, cos Φ).
@@ -90,8 +90,8 @@ pub fn to_cartesian(v: DVec3, [er, ep, et]: &[DVec3; 3]) -> DVec3 {
 
 /// Kite position p = r e_r + h_A e_z (Cartesian, m).
 pub fn kite_position(r: f64, h_a: f64, theta: f64, phi: f64) -> DVec3 {
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = phi.sin_cos();
+    let (st, ct) = fastmath::sin_cos(theta);
+    let (sp, cp) = fastmath::sin_cos(phi);
     DVec3::new(r * st * cp, r * st * sp, r * ct + h_a)
 }
 

@@ -2,6 +2,7 @@
 
 use super::controller::ControllerState;
 use super::dynamics::{angles_of, ix, mechanical_energy, rk4_step_with, Consts, Eval, State};
+use super::fastmath;
 use super::keys::{validate, ParamErrors};
 use super::params::Params;
 use super::path::TargetPath;
@@ -126,12 +127,13 @@ impl Simulation {
         // Initial velocity: along the target path, at Loyd's crosswind speed
         // v = w_r,radial / tan(GLA_0) for the true wind's radial component at the start.
         let wr = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
-        let v0 = wr.x.max(0.0) / params.kite.gla0_rad.tan();
+        let v0 = wr.x.max(0.0) / fastmath::tan(params.kite.gla0_rad);
         let next = path.angles[path.next(path.phase_origin)];
-        let (dth, dph) = (next.0 - theta, (next.1 - phi) * theta.sin());
+        let sin_theta = fastmath::sin_cos(theta).0;
+        let (dth, dph) = (next.0 - theta, (next.1 - phi) * sin_theta);
         let norm = (dth * dth + dph * dph).sqrt().max(1e-12);
         state[ix::THETA_DOT] = v0 * dth / norm / consts.r;
-        state[ix::PHI_DOT] = v0 * dph / norm / (consts.r * theta.sin());
+        state[ix::PHI_DOT] = v0 * dph / norm / (consts.r * sin_theta);
         let wa = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
         state[ix::YAW] = apparent_wind_heading(wa);
         let ctrl = ControllerState {
@@ -157,11 +159,19 @@ impl Simulation {
             last: StepOutput::default(),
         };
         let (th, ph) = (sim.state[ix::THETA], sim.state[ix::PHI]);
-        let triad = triad_from(th.sin_cos(), ph.sin_cos());
+        let triad = triad_from(fastmath::sin_cos(th), fastmath::sin_cos(ph));
         let p = triad[0] * sim.consts.r + DVec3::new(0.0, 0.0, sim.consts.h_a);
         let e = super::dynamics::eval(&sim.consts, &sim.state, 0.0);
         let v = sim.velocity(&triad);
         sim.write_output(&e, &triad, p, v);
+        // Parameters each in range can still give an unusable start (e.g. a start speed
+        // w/tan GLA_0 that overflows): the run is then crashed from t = 0, with the reason.
+        if let Some(reason) = sim.check() {
+            sim.crashed = Some(Crash {
+                time_s: 0.0,
+                reason: format!("at the start: {reason}"),
+            });
+        }
         Ok(sim)
     }
 

@@ -137,6 +137,38 @@ pub fn run_case_with_path(
     Ok((CaseResult { case, run }, path))
 }
 
+/// The exact bits of a run's result, to check that two builds (native, wasm32 in Node or in
+/// the page) computed the same run: the mean traction's f64 bits and an FNV-1a hash of the
+/// phase curve. Serialised as 16-digit hex strings, since JSON numbers lose u64 precision in
+/// JavaScript.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Fingerprint {
+    /// `mean_n.to_bits()` of the run's statistics (0 when no loop completed).
+    #[serde(serialize_with = "hex")]
+    pub mean_bits: u64,
+    /// 64-bit FNV-1a over the little-endian bytes of each phase bin's `f64::to_bits`.
+    #[serde(serialize_with = "hex")]
+    pub curve_hash: u64,
+}
+
+fn hex<S: serde::Serializer>(x: &u64, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(&format!("{x:016x}"))
+}
+
+/// The [`Fingerprint`] of a run.
+pub fn fingerprint(s: &super::simulation::RunSummary) -> Fingerprint {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for x in &s.curve {
+        for b in x.to_bits().to_le_bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    Fingerprint {
+        mean_bits: s.stats.as_ref().map_or(0, |st| st.mean_n.to_bits()),
+        curve_hash: h,
+    }
+}
+
 /// Run the eight cases on `threads` threads (1 runs them in this thread), reporting overall
 /// progress in [0, 1].
 pub fn run_paper(
