@@ -543,9 +543,12 @@ fn check(input: &Input, tally: &mut Tally) {
             if let Err(errs) = &r {
                 assert!(!errs.0.is_empty());
                 for e in &errs.0 {
+                    // The key's last part, as the file spells it (escaped).
+                    let last = e.key.rsplit('.').next().unwrap_or(&e.key);
+                    let spelled = serde_json::to_string(last).expect("a string serialises");
                     let named = e.key == "(file)"
                         || keys::spec(&e.key).is_some()
-                        || text.contains(e.key.rsplit('.').next().unwrap_or(&e.key));
+                        || text.contains(spelled.trim_matches('"'));
                     assert!(named, "error names no key of the file: {e}");
                     assert!(e.to_string().contains(&e.key), "{e}");
                 }

@@ -53,6 +53,13 @@ impl ControllerState {
     ) -> ControlOutput {
         let rv = v.length() * cp.tr_s;
         let mut advanced = 0;
+        // When the whole figure lies inside R_v (a long TR or a fast kite), the loop below
+        // would validate every point and come back to the same target: O(NB) per step, 10⁵
+        // times the usual cost with 100 000 points. Skip it (with a margin for rounding).
+        let reach = rv - path.radius;
+        if reach > 0.0 && p.distance_squared(path.centre) < reach * reach * (1.0 - 1e-9) {
+            advanced = path.len();
+        }
         while advanced < path.len() && path.points[self.target].distance_squared(p) < rv * rv {
             self.target = path.next(self.target);
             advanced += 1;
@@ -112,6 +119,30 @@ mod tests {
         assert!(c.error > 0.0 && c.error < 1.0, "ξ = {}", c.error);
         assert_eq!(out.roll_rate, -0.4, "saturated at the 0.4 rad/s limit");
         assert_eq!(out.advanced, 0);
+    }
+
+    #[test]
+    fn a_figure_wholly_inside_the_validation_radius_keeps_its_target() {
+        // TR = 10 s at 25 m/s: R_v = 250 m covers the 70 m figure. The loop would go once
+        // round and stop where it started; the shortcut gives the same in O(1).
+        let path = TargetPath::new(&PathParams::default(), 100.0, 1.0);
+        let start = path.phase_origin;
+        let p = path.points[start];
+        let [_, ep, et] = local_triad(path.angles[start].0, path.angles[start].1);
+        let cp = ControllerParams {
+            tr_s: 10.0,
+            ..ControllerParams::default()
+        };
+        let mut c = ControllerState {
+            target: start,
+            ..Default::default()
+        };
+        let out = c.update(&cp, &path, p, et * 25.0, ep, et, 0.001);
+        assert_eq!((out.advanced, c.target), (path.len(), start));
+        assert!(path
+            .points
+            .iter()
+            .all(|q| q.distance(path.centre) <= path.radius));
     }
 
     #[test]

@@ -36,6 +36,10 @@ pub struct TargetPath {
     /// (towards +Φ for a centred figure). A period starts when the path point nearest the
     /// kite passes it.
     pub phase_origin: usize,
+    /// Centroid of the points, m: with [`Self::radius`] a sphere holding every point.
+    pub centre: DVec3,
+    /// Largest distance of a point from [`Self::centre`], m.
+    pub radius: f64,
 }
 
 impl TargetPath {
@@ -43,7 +47,7 @@ impl TargetPath {
     pub fn new(p: &PathParams, r: f64, h_a: f64) -> Self {
         let nb = p.points as usize;
         let angles: Vec<(f64, f64)> = (0..nb).map(|i| target_angles(p, i, nb)).collect();
-        let points = angles
+        let points: Vec<DVec3> = angles
             .iter()
             .map(|&(t, ph)| kite_position(r, h_a, t, ph))
             .collect();
@@ -53,11 +57,18 @@ impl TargetPath {
         let towards_plus = p.offset_azimuth_deg >= 0.0;
         let at_3q = (p.direction == Direction::Down) == towards_plus;
         let phase_origin = if at_3q { (3 * nb) / 4 } else { nb / 4 } % nb.max(1);
+        let centre = points.iter().copied().sum::<DVec3>() / nb.max(1) as f64;
+        let radius = points
+            .iter()
+            .map(|q| q.distance(centre))
+            .fold(0.0, f64::max);
         Self {
             points,
             angles,
             step,
             phase_origin,
+            centre,
+            radius,
         }
     }
 
