@@ -38,6 +38,7 @@ fn run_json_has_the_contract_fields() {
         "phase_curve_n",
         "steps",
         "wall_time_s",
+        "peak_rss_bytes",
     ] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
@@ -45,6 +46,11 @@ fn run_json_has_the_contract_fields() {
     assert_eq!(v["model"], "seed");
     assert_eq!(v["steps"], 80_000);
     assert!(v["crashed"].is_null());
+    // VmHWM on Linux (null elsewhere): a few MB.
+    if cfg!(target_os = "linux") {
+        let rss = v["peak_rss_bytes"].as_u64().expect("peak RSS on Linux");
+        assert!((1 << 20..1 << 30).contains(&rss), "{rss}");
+    }
     assert_eq!(v["phase_curve_n"].as_array().unwrap().len(), 100);
     let mean = v["mean_traction_n"].as_f64().unwrap();
     assert!((1000.0..3000.0).contains(&mean), "{mean}");

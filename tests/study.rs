@@ -85,3 +85,64 @@ fn shortened_paper_study_meets_its_targets() {
 fn full_paper_study_meets_its_targets() {
     check(&study("1000", "200"));
 }
+
+/// `kiteloop run --format json` with `--set` pairs, natively: (report, wall time in s).
+#[cfg(not(target_arch = "wasm32"))]
+fn cli_run(sets: &[&str]) -> (serde_json::Value, f64) {
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_kiteloop"));
+    cmd.args(["run", "--format", "json"]);
+    for s in sets {
+        cmd.args(["--set", s]);
+    }
+    let start = std::time::Instant::now();
+    let out = cmd.output().expect("the CLI runs");
+    let wall = start.elapsed().as_secs_f64();
+    assert!(
+        out.status.success(),
+        "{sets:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (serde_json::from_slice(&out.stdout).expect("JSON"), wall)
+}
+
+/// 24 simulated hours (8.64·10⁷ steps, the most [`kiteloop::sim::keys::MAX_RUN_STEPS`]
+/// allows at 1 ms is 10⁸) fly without NaN, count their loops, and use the same peak memory
+/// as a 1000 s run (within 5 %): nothing grows with the run's length.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+#[ignore = "24 simulated hours (about a minute in release): CI's study stage runs it"]
+fn a_day_long_run_keeps_its_memory_and_stays_finite() {
+    let (short, short_wall) = cli_run(&[]);
+    let (day, day_wall) = cli_run(&["sim.duration_s=86400"]);
+    eprintln!(
+        "1000 s: {short_wall:.1} s wall, peak RSS {}; 86400 s: {day_wall:.1} s wall, peak RSS {}, {} loops",
+        short["peak_rss_bytes"], day["peak_rss_bytes"], day["cycles"]
+    );
+    assert!(day["crashed"].is_null(), "{}", day["crashed"]);
+    assert_eq!(day["steps"], 86_400_000);
+    for k in [
+        "mean_traction_n",
+        "max_traction_n",
+        "min_traction_n",
+        "period_s",
+    ] {
+        let x = day[k].as_f64().unwrap_or(f64::NAN);
+        assert!(x.is_finite() && x > 0.0, "{k} = {}", day[k]);
+    }
+    let curve = day["phase_curve_n"].as_array().expect("curve");
+    assert!(curve.iter().all(|x| x.as_f64().is_some_and(f64::is_finite)));
+    // About 7 s per loop, 200 s discarded: (86400 − 200) / 7 ≈ 12 000 loops.
+    let loops = day["cycles"].as_u64().unwrap();
+    assert!((10_000..14_000).contains(&loops), "{loops} loops");
+    let (a, b) = (&short["peak_rss_bytes"], &day["peak_rss_bytes"]);
+    if let (Some(a), Some(b)) = (a.as_u64(), b.as_u64()) {
+        let growth = b as f64 / a as f64 - 1.0;
+        // One-sided: growth is what must not happen (a few 100 kB of page-fault noise on a
+        // ~3.5 MB process go either way).
+        assert!(
+            growth < 0.05,
+            "peak RSS {a} → {b} bytes ({:+.1} %)",
+            growth * 100.0
+        );
+    }
+}

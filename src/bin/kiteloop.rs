@@ -297,7 +297,11 @@ mod cli {
             }
         }
         match format {
-            Format::Json => println!("{}", serde_json::to_string_pretty(&rep).expect("json")),
+            Format::Json => {
+                let mut v = serde_json::to_value(&rep).expect("json");
+                v["peak_rss_bytes"] = serde_json::json!(peak_rss_bytes());
+                println!("{}", serde_json::to_string_pretty(&v).expect("json"));
+            }
             Format::Text => print!("{}", rep.to_text()),
         }
         if rep.crashed.is_some() {
@@ -305,6 +309,16 @@ mod cli {
         } else {
             ExitCode::SUCCESS
         }
+    }
+
+    /// This process's peak resident set size (VmHWM of /proc/self/status), bytes, on Linux;
+    /// `None` elsewhere. The long-run test compares it between run lengths: the core keeps no
+    /// per-step history (one period of samples in the phase averager), so it must not grow.
+    fn peak_rss_bytes() -> Option<u64> {
+        let status = std::fs::read_to_string("/proc/self/status").ok()?;
+        let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+        let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+        Some(kb * 1024)
     }
 
     fn study_readings(base: &Params, format: Format) -> ExitCode {
