@@ -12,9 +12,22 @@ pub fn config_json(p: &Params) -> String {
     serde_json::to_string_pretty(p).expect("params serialise")
 }
 
+/// Largest config accepted by the import, bytes (a full config is about 1.5 kB; the file
+/// chooser checks the file's size before reading it, this checks pasted text).
+pub const MAX_IMPORT_BYTES: usize = 1_000_000;
+
 /// Parse an imported configuration (nested groups and/or dotted keys, like the CLI).
-/// Errors name each bad key.
+/// Errors name each bad key; text over [`MAX_IMPORT_BYTES`], text that is not JSON (or
+/// nested deeper than serde_json's 128 levels) and JSON that is not an object each give one
+/// error. Pure: the caller applies the result only when it is `Ok`.
 pub fn import_config(text: &str) -> Result<Params, Vec<String>> {
+    if text.len() > MAX_IMPORT_BYTES {
+        return Err(vec![format!(
+            "the config is {:.1} MB; a config is at most {:.0} MB",
+            text.len() as f64 / 1e6,
+            MAX_IMPORT_BYTES as f64 / 1e6
+        )]);
+    }
     keys::params_from_json_str(text).map_err(|e| e.0.iter().map(|x| x.to_string()).collect())
 }
 

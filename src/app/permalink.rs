@@ -34,8 +34,9 @@ pub fn parse_permalink(hash: &str) -> (Params, Vec<String>) {
 }
 
 fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
-    let mut p = Params::default();
-    let mut seen: Vec<String> = Vec::new();
+    // The last value of each key is the one used: collect first, then apply (applying in
+    // order would keep an earlier good value when a later one is bad).
+    let mut pairs: Vec<(String, String)> = Vec::new();
     for pair in text.split('&').map(str::trim).filter(|s| !s.is_empty()) {
         let (k, v) = match pair.split_once('=') {
             Some((k, v)) => (percent_decode(k), percent_decode(v)),
@@ -46,28 +47,51 @@ fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
             }
         };
         let k = k.trim().to_string();
-        if seen.contains(&k) {
+        if let Some(i) = pairs.iter().position(|(x, _)| *x == k) {
             warnings.push(format!("{k}: given more than once; the last value is used"));
-        } else {
-            seen.push(k.clone());
+            pairs.remove(i);
         }
-        if let Err(e) = keys::set_text(&mut p, &k, &v) {
+        pairs.push((k, v));
+    }
+    let mut p = Params::default();
+    for (k, v) in &pairs {
+        if let Err(e) = keys::set_text(&mut p, k, v) {
             warnings.push(format!("{e}; the default is used"));
         }
     }
-    // Cross-field rules: reset each offending key to its default until the set is valid.
+    // Cross-field rules: reset the offending key to its default, or, when it already has
+    // it, a key the rule's message names (centre_colatitude_deg = 85 makes the default
+    // height_deg fail), until the set is valid. Each round resets at least one key.
     let defaults = Params::default();
-    for _ in 0..keys::specs().len() {
+    loop {
         let Err(errs) = keys::validate(&p) else { break };
         let mut fixed_any = false;
         for e in errs.0 {
-            warnings.push(format!("{e}; the default is used"));
-            if let Some(d) = keys::get_text(&defaults, &e.key) {
-                fixed_any |= keys::set_text(&mut p, &e.key, &d).is_ok();
+            let named = keys::specs()
+                .iter()
+                .map(|s| s.key)
+                .filter(|k| *k != e.key && e.message.contains(k));
+            let reset = std::iter::once(e.key.as_str())
+                .chain(named)
+                .find(|k| keys::get(&p, k) != keys::get(&defaults, k));
+            match reset {
+                Some(k) => {
+                    let d = keys::get(&defaults, k).expect("a spec key");
+                    fixed_any |= keys::set(&mut p, k, d).is_ok();
+                    if k == e.key {
+                        warnings.push(format!("{e}; the default is used"));
+                    } else {
+                        warnings.push(format!("{e}; {k} keeps its default"));
+                    }
+                }
+                None => warnings.push(format!("{e}; the default is used")),
             }
         }
         if !fixed_any {
-            // Should not happen (defaults are valid); give up on the link entirely.
+            // Not reachable while the defaults are valid; never hand out an invalid set.
+            warnings.push(
+                "permalink: the parameters could not be made valid; all defaults are used".into(),
+            );
             p = Params::default();
             break;
         }

@@ -133,7 +133,7 @@ thread_local! {
 }
 
 /// Largest config file accepted by the import, bytes.
-const MAX_IMPORT_BYTES: f64 = 1_000_000.0;
+const MAX_IMPORT_BYTES: f64 = super::export::MAX_IMPORT_BYTES as f64;
 
 /// Open the browser's file chooser for a JSON config; the text arrives through
 /// [`take_picked_file`] (a repaint is requested when it does).
