@@ -63,8 +63,7 @@ fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
     // it, a key the rule's message names (centre_colatitude_deg = 85 makes the default
     // height_deg fail), until the set is valid. Each round resets at least one key.
     let defaults = Params::default();
-    loop {
-        let Err(errs) = keys::validate(&p) else { break };
+    while let Err(errs) = keys::validate(&p) {
         let mut fixed_any = false;
         for e in errs.0 {
             let named = keys::specs()
