@@ -97,7 +97,7 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("kite.span_m", "m", POS(100.0), "kite span b (eq. 10)"),
             spec!("kite.volume_m3", "m³", real(0.0, 100.0, false, false), "kite volume V for buoyancy (eq. 2)"),
             spec!("kite.cl0", "", real(0.0, 3.0, true, false), "lift coefficient C_L0 without rotation (eq. 5)"),
-            spec!("kite.gla0_rad", "rad", real(0.01, 1.5, false, true), "glide angle GLA_0 without rotation (eq. 5); from 0.01 rad (lift-to-drag ratio 100, beyond any kite; the start speed w/tan GLA_0 grows without bound as GLA_0 → 0)"),
+            spec!("kite.gla0_rad", "rad", real(0.01, 1.5, false, true), "glide angle GLA_0 without rotation (eq. 5); from 0.01 rad (lift-to-drag ratio 100, beyond any kite; the start speed w/tan GLA_0 grows without bound as GLA_0 tends to 0)"),
             spec!("kite.k_gla_s", "s", real(-1.0, 1.0, false, false), "glide-angle growth with yaw rate k_GLA (eq. 5)"),
             spec!("kite.k_l_s_per_rad", "s/rad", real(-5.0, 5.0, false, false), "lift change with yaw rate k_l (eq. 5)"),
             spec!("kite.c_beta", "1/rad", real(0.0, 10.0, false, false), "yaw moment slope c_β (eq. 11)"),
