@@ -38,6 +38,7 @@ fn run_json_has_the_contract_fields() {
         "phase_curve_n",
         "steps",
         "wall_time_s",
+        "peak_rss_bytes",
     ] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
@@ -45,6 +46,11 @@ fn run_json_has_the_contract_fields() {
     assert_eq!(v["model"], "seed");
     assert_eq!(v["steps"], 80_000);
     assert!(v["crashed"].is_null());
+    // VmHWM on Linux (null elsewhere): a few MB.
+    if cfg!(target_os = "linux") {
+        let rss = v["peak_rss_bytes"].as_u64().expect("peak RSS on Linux");
+        assert!((1 << 20..1 << 30).contains(&rss), "{rss}");
+    }
     assert_eq!(v["phase_curve_n"].as_array().unwrap().len(), 100);
     let mean = v["mean_traction_n"].as_f64().unwrap();
     assert!((1000.0..3000.0).contains(&mean), "{mean}");
@@ -143,9 +149,12 @@ fn study_json_has_cases_and_findings() {
         .all(|x| x["reproduced"].is_boolean() && x["evidence"].is_string()));
 }
 
-/// The run JSON without its wall time (which differs between any two runs).
+/// The run JSON without what the machine measured (wall time, peak memory), which differs
+/// between any two runs.
 fn without_wall_time(mut v: serde_json::Value) -> serde_json::Value {
-    v.as_object_mut().expect("object").remove("wall_time_s");
+    let o = v.as_object_mut().expect("object");
+    o.remove("wall_time_s");
+    o.remove("peak_rss_bytes");
     v
 }
 
@@ -238,5 +247,35 @@ fn compare_refuses_a_direction_and_prints_a_table_as_text() {
     assert!(
         out.trim_end().ends_with('.'),
         "ends with the verdict: {out}"
+    );
+}
+
+#[test]
+fn a_time_step_or_run_length_beyond_the_step_budget_exits_2() {
+    // A subnormal dt would take ~10^323 steps: rejected by the key's range.
+    let (code, out, err) = kiteloop(&["run", "--set", "sim.dt_s=1e-320"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty());
+    assert!(
+        err.contains("sim.dt_s")
+            && err.contains("1e-320")
+            && err.contains("allowed [0.00001, 0.01]"),
+        "{err}"
+    );
+    // Each in range, together over the 10^8-step budget: the cross-field rule.
+    let (code, _, err) = kiteloop(&[
+        "run",
+        "--set",
+        "sim.dt_s=0.00001",
+        "--set",
+        "sim.duration_s=86400",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("sim.duration_s")
+            && err.contains("86400")
+            && err.contains("sim.dt_s")
+            && err.contains("at most 1e8 steps"),
+        "{err}"
     );
 }

@@ -88,7 +88,7 @@ impl ImportExport {
                 .button("Choose file…")
                 .on_hover_text(format!(
                     "Load a JSON config from this computer (at most {:.0} MB); check it here, then Apply",
-                    MAX_IMPORT_BYTES / 1e6
+                    MAX_IMPORT_BYTES as f64 / 1e6
                 ))
                 .clicked()
         {

@@ -132,7 +132,8 @@ thread_local! {
     static PICKED: std::cell::RefCell<Option<Result<String, String>>> = const { std::cell::RefCell::new(None) };
 }
 
-use super::export::MAX_IMPORT_BYTES;
+/// Largest config file accepted by the import, bytes.
+const MAX_IMPORT_BYTES: f64 = super::export::MAX_IMPORT_BYTES as f64;
 
 /// Open the browser's file chooser for a JSON config; the text arrives through
 /// [`take_picked_file`] (a repaint is requested when it does).

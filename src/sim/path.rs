@@ -14,7 +14,8 @@ pub const HEIGHT_NORM: f64 = 0.3534;
 /// needed to place the figure (see docs/MODEL.md).
 pub fn target_angles(p: &PathParams, i: usize, nb: usize) -> (f64, f64) {
     let t = 2.0 * PI * i as f64 / nb as f64;
-    let (s, c) = t.sin_cos();
+    // fastmath, not std: the same bits natively and on wasm32 (docs/MODEL.md, Determinism).
+    let (s, c) = super::fastmath::sin_cos(t);
     let den = 1.0 + s * s;
     let phi = p.offset_azimuth_deg.to_radians() + 0.5 * p.width_deg.to_radians() * c / den;
     let theta = p.centre_colatitude_deg.to_radians()
@@ -35,6 +36,10 @@ pub struct TargetPath {
     /// (towards +Φ for a centred figure). A period starts when the path point nearest the
     /// kite passes it.
     pub phase_origin: usize,
+    /// Centroid of the points, m: with [`Self::radius`] a sphere holding every point.
+    pub centre: DVec3,
+    /// Largest distance of a point from [`Self::centre`], m.
+    pub radius: f64,
 }
 
 impl TargetPath {
@@ -42,7 +47,7 @@ impl TargetPath {
     pub fn new(p: &PathParams, r: f64, h_a: f64) -> Self {
         let nb = p.points as usize;
         let angles: Vec<(f64, f64)> = (0..nb).map(|i| target_angles(p, i, nb)).collect();
-        let points = angles
+        let points: Vec<DVec3> = angles
             .iter()
             .map(|&(t, ph)| kite_position(r, h_a, t, ph))
             .collect();
@@ -52,11 +57,18 @@ impl TargetPath {
         let towards_plus = p.offset_azimuth_deg >= 0.0;
         let at_3q = (p.direction == Direction::Down) == towards_plus;
         let phase_origin = if at_3q { (3 * nb) / 4 } else { nb / 4 } % nb.max(1);
+        let centre = points.iter().copied().sum::<DVec3>() / nb.max(1) as f64;
+        let radius = points
+            .iter()
+            .map(|q| q.distance(centre))
+            .fold(0.0, f64::max);
         Self {
             points,
             angles,
             step,
             phase_origin,
+            centre,
+            radius,
         }
     }
 
