@@ -18,6 +18,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { setTimeout as sleep } from 'node:timers/promises';
+import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { startServer } from './serve.mjs';
 import { decodePng, assertNotBlank } from './png.mjs';
@@ -51,7 +52,7 @@ const PHONE = { width: 390, height: 844 };
 // A passing run takes well under a minute; these only bound a broken one.
 const APP_START_TIMEOUT_MS = 60_000;
 const TEST_TIMEOUT_MS = 100_000;
-const TOTAL_BUDGET_MS = 5 * 60_000; // hard stop for the whole run
+const TOTAL_BUDGET_MS = 12 * 60_000; // hard stop for the whole run
 
 const REQUIRED_KEYS = [
   'sim_time_s',
@@ -420,6 +421,130 @@ test('P reproduces the paper in the page: eight runs on workers, the CLI\'s mean
     throw e;
   }
 });
+
+// ---------------------------------------------------------------------------------------------
+// Compare, faults and malformed links
+
+/** Focus the canvas (eframe listens for keys on it), clicking right of a left side panel. */
+async function focusCanvas(p) {
+  const box = await p.page.locator('#kiteloop_canvas').boundingBox();
+  assert(box, 'canvas has no bounding box');
+  await p.page.mouse.click(box.x + box.width * 0.6, box.y + box.height * 0.3);
+  await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+}
+
+/** `kiteloop compare --format json` with these --set values (the CLI the study stage built). */
+function cliCompare(sets) {
+  const args = ['run', '--release', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'compare', '--format', 'json'];
+  for (const kv of sets) args.push('--set', kv);
+  const out = execFileSync('cargo', args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 16 << 20 });
+  return JSON.parse(out);
+}
+
+function relClose(a, b, tol, what) {
+  assert(isNum(a) && isNum(b), `${what}: not numbers (${a}, ${b})`);
+  const rel = Math.abs(a - b) / Math.max(Math.abs(b), 1e-300);
+  assert(rel <= tol, `${what}: page ${a} vs CLI ${b} (relative ${rel.toExponential(2)} > ${tol})`);
+}
+
+test('#view=compare flies both directions in lockstep; its numbers equal the CLI compare\'s', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { hash: 'view=compare', label: 'compare' });
+  try {
+    const s0 = await p.waitState((s) => s.tab === 'compare' && s.compare && s.frames > 3, 'the compare tab');
+    assert(s0.workers >= 1, `workers: ${s0.workers}`);
+    await focusCanvas(p);
+    await p.page.keyboard.press('4'); // max
+    const s1 = await p.waitState(
+      (s) => s.compare && s.compare.down.cycles >= 3 && s.compare.up.cycles >= 3,
+      'three loops in each direction',
+      90_000,
+    );
+    assert(/^After /.test(s1.compare.verdict), `verdict: ${s1.compare.verdict}`);
+    await p.page.keyboard.press('Space');
+    await p.waitState((s) => s.running === false && s.worker_settled !== false, 'paused and settled', 15_000);
+    await sleep(400);
+    const s = await p.state();
+    const c = s.compare;
+    assert(c.steps[0] === c.steps[1], `runs not in lockstep: steps ${JSON.stringify(c.steps)}`);
+    const seconds = c.steps[0] * 0.001;
+    const cli = cliCompare([`sim.discard_s=${s.discard_s}`, `sim.duration_s=${seconds}`]);
+    assert(cli.down.steps === c.steps[0], `CLI took ${cli.down.steps} steps, the page ${c.steps[0]}`);
+    relClose(c.down.mean_traction_n, cli.down.mean_traction_n, 1e-9, 'down-loops mean');
+    relClose(c.up.mean_traction_n, cli.up.mean_traction_n, 1e-9, 'up-loops mean');
+    relClose(c.difference_pct, cli.difference_pct, 1e-9, 'difference %');
+    relClose(c.standard_error_pct, cli.standard_error_pct, 1e-9, 'standard error %');
+    assert(c.down.cycles === cli.down.cycles && c.up.cycles === cli.up.cycles, `loops: page ${c.down.cycles}/${c.up.cycles}, CLI ${cli.down.cycles}/${cli.up.cycles}`);
+    assert(c.verdict === cli.verdict, `verdicts differ:\n  page ${c.verdict}\n  CLI  ${cli.verdict}`);
+    console.log(`[e2e]   compare after ${seconds.toFixed(1)} s: ${c.verdict}`);
+    await p.screenshot(path.join(OUT, 'compare-desktop.png'));
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
+
+test('a terminated simulation worker is noticed within a second and the run restarts', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { label: 'worker-dies' });
+  try {
+    const s0 = await p.waitState((s) => s.worker === true && s.sim_time_s > 0.5, 'flying on the worker');
+    const workers = p.page.workers();
+    assert(workers.length >= 1, 'no worker to terminate');
+    await workers[0].evaluate(() => self.close()).catch(() => {});
+    const t0 = Date.now();
+    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 5_000);
+    const noticed = Date.now() - t0;
+    assert(noticed <= 1000, `noticed after ${noticed} ms (at most 1000 ms)`);
+    assert(s1.restarts > s0.restarts, `the run did not restart: ${s0.restarts} -> ${s1.restarts}`);
+    const t = s1.sim_time_s;
+    await p.waitState((s) => s.worker === true && s.sim_time_s > t + 0.5, 'flying again on a new worker', 20_000);
+    console.log(`[e2e]   dead worker noticed after ${noticed} ms`);
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
+
+test('a link whose kite crashes shows the crash and its reason; R restarts', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { hash: 'path.width_deg=110', label: 'crash' });
+  try {
+    await p.waitState((s) => s.frames > 3, 'frames > 3');
+    await focusCanvas(p);
+    await p.page.keyboard.press('4');
+    const s = await p.waitState((s) => s.crashed !== null, 'the crash', 60_000);
+    assert(typeof s.crashed.reason === 'string' && s.crashed.reason.length > 5, `reason: ${JSON.stringify(s.crashed)}`);
+    assert(s.running === false, 'still running after the crash');
+    await p.screenshot(path.join(OUT, 'crash.png'));
+    await p.page.keyboard.press('r');
+    await p.waitState((x) => x.crashed === null && x.restarts > s.restarts, 'restarted after R', 10_000);
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
+
+test('25 malformed links: defaults for the bad keys, each named, the page keeps running', async ({ browser, url }) => {
+  const { cases } = JSON.parse(fs.readFileSync(path.join(HERE, 'fuzz-hashes.json'), 'utf8'));
+  assert(cases.length === 25, `fuzz-hashes.json has ${cases.length} cases`);
+  const p = await openPage(browser, url, { label: 'fuzz-links' });
+  try {
+    for (const [i, c] of cases.entries()) {
+      await p.page.goto('about:blank');
+      await p.page.goto(url + c.hash, { waitUntil: 'load', timeout: 60_000 });
+      const s = await p.waitState((s) => s.frames > 2 && (s.sim_time_s > 0 || s.crashed !== null), `case ${i}: flying`, 30_000);
+      const all = JSON.stringify(s.warnings);
+      for (const k of c.warned_keys) assert(all.includes(k), `case ${i}: no warning names ${k}: ${all.slice(0, 400)}`);
+      assert(s.permalink === c.permalink.replace(/^#/, ''), `case ${i}: permalink ${s.permalink} != ${c.permalink}`);
+      assert(s.crashed === null || typeof s.crashed.reason === 'string', `case ${i}: crashed without a reason`);
+    }
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+}, { timeout: 240_000 });
 
 test('Space pauses and resumes the simulation', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'pause' });

@@ -135,7 +135,7 @@ impl FlightView {
                     );
                     ui.label(format!("Why: {}.", c.reason));
                     ui.horizontal(|ui| {
-                        if ui.button("Restart run").clicked() {
+                        if ui.button("Restart run").on_hover_text("Key R").clicked() {
                             actions.push(Action::Restart);
                         }
                         if ui.button("Reset All").clicked() {

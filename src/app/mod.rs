@@ -477,7 +477,8 @@ impl KiteApp {
 
     /// Keyboard shortcuts: Space toggles pause anywhere except while typing (consumed
     /// first, so a focused button is not also clicked); keys 1–4 pick the speed (×1, ×10,
-    /// ×100, max); P reproduces the paper; C opens the Compare tab.
+    /// ×100, max); P reproduces the paper; C opens the Compare tab; R restarts the run (also
+    /// after a crash).
     fn keys(&mut self, ui: &mut Ui) {
         if ui.ctx().text_edit_focused() {
             return;
@@ -492,6 +493,9 @@ impl KiteApp {
         }
         if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::C)) {
             self.actions.push(Action::SetTab(Tab::Compare));
+        }
+        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::R)) {
+            self.actions.push(Action::Restart);
         }
         for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
             .into_iter()
