@@ -530,9 +530,15 @@ test('25 malformed links: defaults for the bad keys, each named, the page keeps 
   assert(cases.length === 25, `fuzz-hashes.json has ${cases.length} cases`);
   const p = await openPage(browser, url, { label: 'fuzz-links' });
   try {
+    await p.waitState((s) => s.frames > 2, 'the first load');
     for (const [i, c] of cases.entries()) {
+      // Leaving a page may abort its last requests (a worker still loading): not a fault.
       await p.page.goto('about:blank');
+      for (let k = p.problems.length - 1; k >= 0; k--) {
+        if (p.problems[k].includes('net::ERR_ABORTED')) p.problems.splice(k, 1);
+      }
       await p.page.goto(url + c.hash, { waitUntil: 'load', timeout: 60_000 });
+      await p.page.waitForFunction(() => document.querySelector('#kite-status')?.getAttribute('data-state'), null, { timeout: 30_000 });
       const s = await p.waitState((s) => s.frames > 2 && (s.sim_time_s > 0 || s.crashed !== null), `case ${i}: flying`, 30_000);
       const all = JSON.stringify(s.warnings);
       for (const k of c.warned_keys) assert(all.includes(k), `case ${i}: no warning names ${k}: ${all.slice(0, 400)}`);
