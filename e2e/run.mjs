@@ -16,6 +16,7 @@ import fs from 'node:fs';
 import fsp from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
+import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { chromium } from 'playwright-core';
@@ -339,6 +340,229 @@ test('default load: state keys, time advances, traction plausible, canvas render
   } catch (e) {
     await ph.close();
     throw e;
+  }
+});
+
+// ---------------------------------------------------------------------------------------------
+// Shipping (issue 11): the first visit's size and first frame over a throttled network, the
+// Content-Security-Policy, no other origin, the service worker's update prompt and offline use.
+
+const FIRST_LOAD_BUDGET_GZ = 1.2e6; // bytes, everything a first visit fetches, gzipped
+const FIRST_FRAME_BUDGET_MS = 3000; // at 10 Mbit/s down, 40 ms latency
+// Chromium's network emulation (CDP Network.emulateNetworkConditions), bytes per second.
+const THROTTLE = { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 };
+
+function kb(n) {
+  return `${(n / 1000).toFixed(1)} kB`;
+}
+
+/**
+ * A page with the same error rules as openPage plus the shipping checks: any CSP violation
+ * (a `securitypolicyviolation` listener installed before the page's scripts, and any console
+ * message about the Content Security Policy) and any request to another origin fail the test.
+ * Does not navigate: `beforeGoto(p)` may set up CDP first, then `p.goto()`.
+ */
+async function openShipPage(browser, baseUrl, { label = 'ship', viewport = DESKTOP } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const origin = new URL(baseUrl).origin;
+  const problems = [];
+  const responses = [];
+  await page.addInitScript(() => {
+    window.__kiteloopCsp = [];
+    document.addEventListener('securitypolicyviolation', (e) => {
+      window.__kiteloopCsp.push(`${e.effectiveDirective} blocked ${e.blockedURI || '(inline)'} (${e.sourceFile}:${e.lineNumber})`);
+    });
+    // The first frame: the first time the app writes #kite-status's data-state (it does after
+    // drawing a frame), in ms since navigation start; polled once per animation frame.
+    const poll = () => {
+      const el = document.getElementById('kite-status');
+      if (el && el.getAttribute('data-state') !== '{}') {
+        window.__kiteloopFirstStatus = { ms: performance.now(), state: el.getAttribute('data-state') };
+      } else {
+        requestAnimationFrame(poll);
+      }
+    };
+    requestAnimationFrame(poll);
+  });
+  page.on('console', (msg) => {
+    const text = msg.text();
+    if (VERBOSE) log(`[${label} console] ${msg.type()}: ${text}`);
+    if (msg.type() === 'error') problems.push(`console error: ${text}`);
+    else if (/Content.Security.Policy/i.test(text)) problems.push(`CSP console message: ${text}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err && err.stack ? err.stack : err}`));
+  page.on('crash', () => problems.push('page crashed'));
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.method()} ${req.url()} (${req.failure()?.errorText})`));
+  context.on('request', (req) => {
+    const u = new URL(req.url());
+    if (!['data:', 'blob:'].includes(u.protocol) && u.origin !== origin) problems.push(`request to another origin: ${req.url()}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
+    responses.push(res);
+  });
+  const p = {
+    page,
+    context,
+    problems,
+    responses,
+    async goto(url = baseUrl) {
+      await page.goto(url, { waitUntil: 'load', timeout: 60_000 });
+    },
+    async state() {
+      const raw = await page.evaluate(() => document.getElementById('kite-status')?.getAttribute('data-state') ?? null);
+      if (raw === null) throw new AssertionError('#kite-status with a data-state attribute is missing from the page');
+      return JSON.parse(raw);
+    },
+    async check(what) {
+      const csp = await page.evaluate(() => window.__kiteloopCsp || []).catch(() => []);
+      const bad = [...problems, ...csp.map((v) => `CSP violation: ${v}`)];
+      const panic = await page
+        .evaluate(() => {
+          const el = document.getElementById('panic-message');
+          return el && (!el.hidden || el.textContent.trim()) ? el.textContent.trim() || '(visible)' : null;
+        })
+        .catch(() => null);
+      if (panic) bad.push(`#panic-message shown: ${panic}`);
+      if (bad.length) throw new AssertionError(`${what}:\n  ${bad.join('\n  ')}`);
+    },
+    async waitState(pred, what, timeout = APP_START_TIMEOUT_MS) {
+      const t0 = Date.now();
+      let last;
+      while (Date.now() - t0 < timeout) {
+        last = await this.state();
+        if (pred(last)) return last;
+        await this.check(`while waiting for ${what}`);
+        await sleep(100);
+      }
+      throw new AssertionError(`timed out after ${fmtMs(timeout)} waiting for ${what}; last data-state: ${JSON.stringify(last)}`);
+    },
+    async close() {
+      await context.close().catch(() => {});
+    },
+  };
+  return p;
+}
+
+test('first visit: at most 1.2 MB gzipped, first frame within 3 s at 10 Mbit/s, strict CSP, one origin', async ({ browser }) => {
+  // A server of our own that gzips like a static host, to count what it sends (the service
+  // worker's precache included, which the page's events do not show).
+  const sent = [];
+  const srv = await startServer({ root: DIST, port: 0, gzip: true, onResponse: (r) => sent.push(r) });
+  const p = await openShipPage(browser, srv.url, { label: 'first-visit' });
+  try {
+    const cdp = await p.context.newCDPSession(p.page);
+    await cdp.send('Network.enable');
+    await cdp.send('Network.emulateNetworkConditions', THROTTLE);
+    await p.goto();
+    await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'frames > 10');
+    const first = await p.page.evaluate(() => window.__kiteloopFirstStatus);
+    // Let the worker's files arrive and the service worker install (it precaches everything).
+    await p.page.evaluate(() => navigator.serviceWorker.ready.then(() => true));
+    await p.waitState((s) => s.worker === true && s.sim_time_s > 1, 'the worker stepping');
+    await sleep(500);
+    await p.check('first visit');
+
+    // Every response the page and its workers got, gzipped here (zlib's default level).
+    const rows = [];
+    for (const res of p.responses) {
+      if (res.fromServiceWorker()) continue;
+      const body = await res.body().catch(() => null);
+      if (!body) continue;
+      const name = new URL(res.url()).pathname.replace(/^\//, '') || 'index.html';
+      rows.push({ name, raw: body.length, gz: zlib.gzipSync(body).length });
+    }
+    rows.sort((a, b) => b.gz - a.gz);
+    const total = rows.reduce((a, r) => a + r.gz, 0);
+    const totalRaw = rows.reduce((a, r) => a + r.raw, 0);
+    log(`  first visit: ${rows.length} responses, ${kb(totalRaw)} raw, ${kb(total)} gzipped (budget ${kb(FIRST_LOAD_BUDGET_GZ)}):`);
+    for (const r of rows) log(`    ${r.name.padEnd(44)} ${kb(r.raw).padStart(10)} raw ${kb(r.gz).padStart(10)} gz`);
+    const onWire = sent.reduce((a, r) => a + r.bytes, 0);
+    const revalidated = sent.filter((r) => r.status === 304).length;
+    log(`  server sent ${kb(onWire)} in ${sent.length} responses (${revalidated} of them 304: the service worker revalidating its precache)`);
+    log(`  first frame (first #kite-status update, ms since navigation start): ${first ? first.ms.toFixed(0) : 'none'} ms at 10 Mbit/s + 40 ms` +
+      (first ? ` (frames = ${JSON.parse(first.state).frames})` : ''));
+    assert(rows.some((r) => r.name.endsWith('_bg.wasm')), `the page's wasm is not among the responses: ${rows.map((r) => r.name).join(', ')}`);
+    assert(total <= FIRST_LOAD_BUDGET_GZ, `first visit is ${kb(total)} gzipped, over the budget of ${kb(FIRST_LOAD_BUDGET_GZ)}`);
+    assert(first && first.ms <= FIRST_FRAME_BUDGET_MS, `first frame after ${first ? first.ms.toFixed(0) : '∞'} ms, over ${FIRST_FRAME_BUDGET_MS} ms`);
+    const csp = await p.page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content || '');
+    assert(/default-src 'none'/.test(csp) && !/unsafe-inline/.test(csp) && !/__INLINE_SCRIPT_HASHES__/.test(csp), `CSP not strict or not filled in: ${csp}`);
+    const manifest = await p.page.evaluate(() => fetch('manifest.webmanifest').then((r) => r.json()));
+    assert(manifest.display === 'standalone' && manifest.start_url === './' && manifest.icons.some((i) => i.purpose === 'maskable' && i.type === 'image/png'),
+      `manifest: ${JSON.stringify(manifest)}`);
+    await p.check('after the checks');
+  } finally {
+    await p.close();
+    await srv.close();
+  }
+});
+
+test('service worker: offers a new version with a button, then runs offline (flies, reproduces the paper)', async ({ browser }) => {
+  // A copy of dist/ on a server of its own (a new origin: no service worker from other tests),
+  // so a "new version" can be made by editing sw.js and the server can go away.
+  const dir = await fsp.mkdtemp(path.join(os.tmpdir(), 'kiteloop-e2e-sw-'));
+  await fsp.cp(DIST, dir, { recursive: true });
+  const srv = await startServer({ root: dir, port: 0 });
+  const p = await openShipPage(browser, srv.url, { label: 'offline' });
+  try {
+    await p.goto();
+    await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'frames > 10');
+    const sw = await p.page.evaluate(async () => {
+      const reg = await navigator.serviceWorker.ready;
+      for (let i = 0; i < 100 && !navigator.serviceWorker.controller; i++) await new Promise((r) => setTimeout(r, 100));
+      return { active: reg.active && reg.active.state, controlled: !!navigator.serviceWorker.controller };
+    });
+    assert(sw.active === 'activated' && sw.controlled, `service worker not active and controlling: ${JSON.stringify(sw)}`);
+    assert(await p.page.locator('#update-banner').isHidden(), 'update banner shown on a first visit');
+
+    // A new version: the next build's sw.js differs (its version is the hash of every file).
+    const swFile = path.join(dir, 'sw.js');
+    const text = await fsp.readFile(swFile, 'utf8');
+    const m = /const VERSION = "([0-9a-f]+)"/.exec(text);
+    assert(m, 'sw.js has no filled-in VERSION (post_build hook not run?)');
+    await fsp.writeFile(swFile, text.replace(m[0], `const VERSION = "${m[1]}-next"`));
+    await p.page.evaluate(() => navigator.serviceWorker.getRegistration().then((r) => r.update()));
+    const button = p.page.getByRole('button', { name: 'Reload to update' });
+    await button.waitFor({ state: 'visible', timeout: 30_000 });
+    const bannerText = (await p.page.textContent('#update-banner')).trim().replace(/\s+/g, ' ');
+    log(`  update banner: "${bannerText}"`);
+    await Promise.all([p.page.waitForEvent('load', { timeout: 30_000 }), button.click()]);
+    await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'frames > 10 after the update');
+    const version = await p.page.evaluate(async () => {
+      const keys = await caches.keys();
+      return { keys, banner: document.getElementById('update-banner').hidden };
+    });
+    assert(version.keys.length === 1 && version.keys[0].endsWith('-next') && version.banner,
+      `after the update: caches ${JSON.stringify(version.keys)}, banner hidden ${version.banner}`);
+
+    // Offline: no server, no network.
+    await srv.close();
+    await p.context.setOffline(true);
+    p.responses.length = 0;
+    await p.page.reload({ waitUntil: 'load', timeout: 60_000 });
+    const s0 = await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'offline: frames > 10');
+    await p.waitState((s) => s.sim_time_s > s0.sim_time_s + 0.5, 'offline: sim_time_s advancing');
+    const fromSw = p.responses.filter((r) => r.fromServiceWorker()).length;
+    assert(fromSw >= 3 && fromSw === p.responses.length, `offline: ${fromSw} of ${p.responses.length} responses from the service worker`);
+
+    const box = await p.page.locator('#kiteloop_canvas').boundingBox();
+    await p.page.mouse.click(box.x + box.width * 0.6, box.y + box.height * 0.45);
+    await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+    await p.page.keyboard.press('p');
+    const done = await p.waitState((s) => s.study && ['done', 'failed'].includes(s.study.state), 'offline: study done', 120_000);
+    const st = done.study;
+    assert(st.state === 'done' && st.findings_reproduced === 4, `offline study: ${JSON.stringify(st)}`);
+    for (const r of st.runs) {
+      const want = STUDY_MEANS_N[`${r.case} ${r.direction} ${r.model}`];
+      assert(isNum(want) && Math.abs(r.mean_traction_n - want) <= 1.0, `offline study: ${r.case} ${r.direction} ${r.model} mean ${r.mean_traction_n} N, CLI ${want} N`);
+    }
+    log(`  offline: ${fromSw} responses from the service worker; study in ${st.wall_s.toFixed(2)} s, in workers ${st.in_workers}`);
+    await p.check('offline');
+  } finally {
+    await p.close();
+    await srv.close().catch(() => {});
+    await fsp.rm(dir, { recursive: true, force: true });
   }
 });
 

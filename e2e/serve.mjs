@@ -7,12 +7,17 @@
 // accepted: the tests never talk to anything but this machine.
 //
 // Also usable as a module: `const srv = await startServer({ root, port: 0 });`
-// then `srv.url` / `await srv.close()`.
+// then `srv.url` / `await srv.close()`. Options for measuring a deploy-like host:
+// `gzip: true` compresses text and wasm responses for clients that accept it (as GitHub Pages
+// does); `onResponse({ method, path, status, bytes })` is called with the bytes sent per request.
+// Every response carries an ETag and `Cache-Control: no-cache`: always revalidated, so a
+// rebuilt dist/ is seen at once, and a revalidation of an unchanged file is a bodiless 304.
 
 import http from 'node:http';
 import fs from 'node:fs';
 import fsp from 'node:fs/promises';
 import path from 'node:path';
+import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
@@ -43,6 +48,9 @@ export const MIME = {
   '.webmanifest': 'application/manifest+json',
 };
 
+// Types worth gzipping (images and fonts are compressed already).
+const COMPRESSIBLE = /^(text\/|application\/(wasm|json|manifest\+json)|image\/svg)/;
+
 const LOOPBACK = new Set(['127.0.0.1', 'localhost', '::1']);
 
 function isLoopback(host) {
@@ -63,7 +71,7 @@ function resolveSafe(root, urlPath) {
   return full;
 }
 
-export async function startServer({ root = DEFAULT_ROOT, port = 0, host = '127.0.0.1', log = false } = {}) {
+export async function startServer({ root = DEFAULT_ROOT, port = 0, host = '127.0.0.1', log = false, gzip = false, onResponse = null } = {}) {
   if (!isLoopback(host)) throw new Error(`refusing to listen on non-loopback host ${host}`);
   root = path.resolve(root);
   const st = await fsp.stat(root).catch(() => null);
@@ -71,10 +79,12 @@ export async function startServer({ root = DEFAULT_ROOT, port = 0, host = '127.0
     throw new Error(`static root ${root} does not exist (run \`TRUNK_OFFLINE=true trunk build --release\` first)`);
   }
 
+  const gzCache = new Map(); // file -> { etag, body }
   const server = http.createServer(async (req, res) => {
     const started = Date.now();
-    const done = (status) => {
+    const done = (status, bytes = 0) => {
       if (log) console.log(`${req.method} ${req.url} ${status} ${Date.now() - started}ms`);
+      if (onResponse) onResponse({ method: req.method, path: req.url, status, bytes });
     };
     if (req.method !== 'GET' && req.method !== 'HEAD') {
       res.writeHead(405, { Allow: 'GET, HEAD' }).end();
@@ -96,13 +106,31 @@ export async function startServer({ root = DEFAULT_ROOT, port = 0, host = '127.0
       return done(404);
     }
     const type = MIME[path.extname(file).toLowerCase()] || 'application/octet-stream';
-    res.writeHead(200, {
+    const zipped = gzip && COMPRESSIBLE.test(type) && /\bgzip\b/.test(req.headers['accept-encoding'] || '');
+    const etag = `"${fst.size.toString(16)}-${Math.floor(fst.mtimeMs).toString(16)}${zipped ? '-gz' : ''}"`;
+    const headers = {
       'Content-Type': type,
-      'Content-Length': fst.size,
-      // Always fresh: tests rebuild dist/ between runs.
-      'Cache-Control': 'no-store',
+      // Always revalidated: tests rebuild dist/ between runs.
+      'Cache-Control': 'no-cache',
+      ETag: etag,
       'X-Content-Type-Options': 'nosniff',
-    });
+    };
+    if (gzip) headers.Vary = 'Accept-Encoding';
+    if (req.headers['if-none-match'] === etag) {
+      res.writeHead(304, headers).end();
+      return done(304);
+    }
+    if (zipped) {
+      let hit = gzCache.get(file);
+      if (!hit || hit.etag !== etag) {
+        hit = { etag, body: zlib.gzipSync(await fsp.readFile(file)) };
+        gzCache.set(file, hit);
+      }
+      res.writeHead(200, { ...headers, 'Content-Encoding': 'gzip', 'Content-Length': hit.body.length });
+      res.end(req.method === 'HEAD' ? undefined : hit.body);
+      return done(200, req.method === 'HEAD' ? 0 : hit.body.length);
+    }
+    res.writeHead(200, { ...headers, 'Content-Length': fst.size });
     if (req.method === 'HEAD') {
       res.end();
       return done(200);
@@ -110,7 +138,7 @@ export async function startServer({ root = DEFAULT_ROOT, port = 0, host = '127.0
     const stream = fs.createReadStream(file);
     stream.on('error', () => res.destroy());
     stream.pipe(res);
-    res.on('finish', () => done(200));
+    res.on('finish', () => done(200, fst.size));
   });
 
   await new Promise((resolve, reject) => {
