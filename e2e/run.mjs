@@ -459,10 +459,11 @@ test('first visit: at most 1.2 MB gzipped, first frame within 3 s at 10 Mbit/s, 
     await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'frames > 10');
     const first = await p.page.evaluate(() => window.__kiteloopFirstStatus);
     // Let the worker's files arrive and the service worker install (it precaches everything).
-    await p.page.evaluate(() => navigator.serviceWorker.ready.then(() => true));
     await p.waitState((s) => s.worker === true && s.sim_time_s > 1, 'the worker stepping');
+    const swReady = await p.page.evaluate(() =>
+      Promise.race([navigator.serviceWorker.ready.then(() => true), new Promise((r) => setTimeout(() => r(false), 30_000))]),
+    );
     await sleep(500);
-    await p.check('first visit');
 
     // Every response the page and its workers got, gzipped here (zlib's default level).
     const rows = [];
@@ -483,6 +484,8 @@ test('first visit: at most 1.2 MB gzipped, first frame within 3 s at 10 Mbit/s, 
     log(`  server sent ${kb(onWire)} in ${sent.length} responses (${revalidated} of them 304: the service worker revalidating its precache)`);
     log(`  first frame (first #kite-status update, ms since navigation start): ${first ? first.ms.toFixed(0) : 'none'} ms at 10 Mbit/s + 40 ms` +
       (first ? ` (frames = ${JSON.parse(first.state).frames})` : ''));
+    await p.check('first visit');
+    assert(swReady, 'no active service worker 30 s after the first frame');
     assert(rows.some((r) => r.name.endsWith('_bg.wasm')), `the page's wasm is not among the responses: ${rows.map((r) => r.name).join(', ')}`);
     assert(total <= FIRST_LOAD_BUDGET_GZ, `first visit is ${kb(total)} gzipped, over the budget of ${kb(FIRST_LOAD_BUDGET_GZ)}`);
     assert(first && first.ms <= FIRST_FRAME_BUDGET_MS, `first frame after ${first ? first.ms.toFixed(0) : '∞'} ms, over ${FIRST_FRAME_BUDGET_MS} ms`);

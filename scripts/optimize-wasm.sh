@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Optional, for deploying: shrinks dist/*.wasm with binaryen's wasm-opt -Oz, in place.
-# Not part of CI (see index.html: data-wasm-opt="0"): it costs over a minute on 2 cores.
+# Optional: shrinks every dist/*.wasm with binaryen's wasm-opt -Oz, in place. A release
+# `trunk build` already does this for the page's wasm (scripts/trunk-post-build.mjs, the
+# post_build hook); this also takes the worker's, at some cost in simulation speed.
 #
 #   TRUNK_OFFLINE=true trunk build --release && scripts/optimize-wasm.sh [dist]
 #
