@@ -91,7 +91,11 @@ fn web_fonts() -> egui::FontDefinitions {
         include_bytes!("../fonts/Ubuntu-Light-subset.ttf"),
         1.0,
     );
-    add("Hack", include_bytes!("../fonts/Hack-Regular-subset.ttf"), 1.0);
+    add(
+        "Hack",
+        include_bytes!("../fonts/Hack-Regular-subset.ttf"),
+        1.0,
+    );
     // egui's default tweak for this font: its symbols are drawn large.
     add(
         "emoji-icon-font",
