@@ -4,8 +4,8 @@
 egui's own `default_fonts` (Ubuntu-Light 362 KB + Hack 309 KB, whole) were a third of the
 page's wasm. This keeps, of the same fonts, the Unicode blocks the app's text uses (Latin,
 Greek, punctuation, super/subscripts, maths, arrows, shapes) plus, from emoji-icon-font, the
-media/dingbat symbols egui and the app may draw (⏵ ⏷ ⏸ ✔ ⚠ …). Committed output; rerun only
-to change the ranges:
+media/dingbat symbols egui and the app may draw (⏵ ⏷ ⏸ ✔ ⚠ …), all without TrueType hinting
+instructions (egui auto-hints). Committed output; rerun only to change the ranges:
 
     pip install fonttools==4.68.0 && python3 scripts/subset-fonts.py
 
@@ -77,6 +77,9 @@ def main():
         opts.layout_features = ["*"]  # keep kerning and the rest of the shaping tables
         opts.name_IDs = ["*"]  # keep copyright/licence names
         opts.notdef_outline = True
+        # No TrueType hinting instructions (half of Ubuntu-Light's bytes): egui's rasterizer
+        # (skrifa, HintingInstance with the default AutoFallback engine) then auto-hints.
+        opts.hinting = False
         font = subset.load_font(os.path.join(src, name), opts)
         sub = subset.Subsetter(opts)
         sub.populate(unicodes=unicodes(ranges))
