@@ -480,6 +480,9 @@ test('first visit: at most 1.2 MB gzipped, first frame within 3 s at 10 Mbit/s, 
     log(`  first visit: ${rows.length} responses, ${kb(totalRaw)} raw, ${kb(total)} gzipped (budget ${kb(FIRST_LOAD_BUDGET_GZ)}):`);
     for (const r of rows) log(`    ${r.name.padEnd(44)} ${kb(r.raw).padStart(10)} raw ${kb(r.gz).padStart(10)} gz`);
     const onWire = sent.reduce((a, r) => a + r.bytes, 0);
+    for (const r of sent.filter((r) => r.bytes > 0 && !rows.some((x) => `/${x.name}` === r.path.split('?')[0]))) {
+      log(`    (server only) ${r.path.padEnd(30)} ${kb(r.bytes).padStart(10)} sent`);
+    }
     const revalidated = sent.filter((r) => r.status === 304).length;
     log(`  server sent ${kb(onWire)} in ${sent.length} responses (${revalidated} of them 304: the service worker revalidating its precache)`);
     log(`  first frame (first #kite-status update, ms since navigation start): ${first ? first.ms.toFixed(0) : 'none'} ms at 10 Mbit/s + 40 ms` +
@@ -487,7 +490,12 @@ test('first visit: at most 1.2 MB gzipped, first frame within 3 s at 10 Mbit/s, 
     await p.check('first visit');
     assert(swReady, 'no active service worker 30 s after the first frame');
     assert(rows.some((r) => r.name.endsWith('_bg.wasm')), `the page's wasm is not among the responses: ${rows.map((r) => r.name).join(', ')}`);
-    assert(total <= FIRST_LOAD_BUDGET_GZ, `first visit is ${kb(total)} gzipped, over the budget of ${kb(FIRST_LOAD_BUDGET_GZ)}`);
+    // The service worker fetches the worker's files for its precache before the worker asks
+    // for them, so they reach the page from the cache and only the server sees them: the
+    // budget is checked against the larger of the two sums.
+    const firstLoad = Math.max(total, onWire);
+    log(`  first load: ${kb(firstLoad)} gzipped (the larger of the page's sum and the server's)`);
+    assert(firstLoad <= FIRST_LOAD_BUDGET_GZ, `first visit is ${kb(firstLoad)} gzipped, over the budget of ${kb(FIRST_LOAD_BUDGET_GZ)}`);
     assert(first && first.ms <= FIRST_FRAME_BUDGET_MS, `first frame after ${first ? first.ms.toFixed(0) : '∞'} ms, over ${FIRST_FRAME_BUDGET_MS} ms`);
     const csp = await p.page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content || '');
     assert(/default-src 'none'/.test(csp) && !/unsafe-inline/.test(csp) && !/__INLINE_SCRIPT_HASHES__/.test(csp), `CSP not strict or not filled in: ${csp}`);
@@ -560,7 +568,7 @@ test('service worker: offers a new version with a button, then runs offline (fli
       const want = STUDY_MEANS_N[`${r.case} ${r.direction} ${r.model}`];
       assert(isNum(want) && Math.abs(r.mean_traction_n - want) <= 1.0, `offline study: ${r.case} ${r.direction} ${r.model} mean ${r.mean_traction_n} N, CLI ${want} N`);
     }
-    log(`  offline: ${fromSw} responses from the service worker; study in ${st.wall_s.toFixed(2)} s, in workers ${st.in_workers}`);
+    log(`  offline: ${fromSw} responses from the service worker; study in ${st.wall_s.toFixed(2)} s`);
     await p.check('offline');
   } finally {
     await p.close();
