@@ -15,9 +15,6 @@ PORT="${PORT:-8080}"
 if [ -n "${NO_COLOR+x}" ]; then export NO_COLOR=true; fi
 bash scripts/install-tools.sh
 
-# Live reload rebuilds often: skip the post_build hook's wasm-opt (about a minute per build);
-# KITELOOP_WASM_OPT=1 to serve what a deploy ships.
-export KITELOOP_WASM_OPT="${KITELOOP_WASM_OPT:-0}"
 echo "kiteloop at http://127.0.0.1:$PORT"
 echo "(the first release build of the wasm takes a few minutes; the page reloads when it is ready)"
 TRUNK_OFFLINE=true exec trunk serve --release --address 127.0.0.1 --port "$PORT"

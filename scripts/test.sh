@@ -95,7 +95,8 @@ workflow_lint() {
 
 # Functions run as `if fn`, where `set -e` does not apply: return on failure explicitly.
 trunk_build() {
-  # The post_build hook (scripts/trunk-post-build.mjs) runs wasm-opt from .tools/ (tools stage).
+  # KITELOOP_WASM_OPT=1 would make the post_build hook (scripts/trunk-post-build.mjs) run
+  # wasm-opt -Oz, over 12 minutes here: CI tests the page as rustc built it.
   TRUNK_OFFLINE=true trunk build --release || return
   echo "dist/:"
   ls -l dist/
@@ -107,7 +108,7 @@ trunk_build() {
   done
 }
 
-stage tools       bash scripts/install-tools.sh --browser --wasm-opt
+stage tools       bash scripts/install-tools.sh --browser
 stage workflow-lint workflow_lint
 stage fmt         cargo fmt --all --check
 stage clippy      cargo clippy --all-targets -- -D warnings

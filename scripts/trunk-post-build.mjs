@@ -2,8 +2,10 @@
 // Trunk post_build hook (Trunk.toml [[hooks]]): finishes the staged dist/ before Trunk moves it
 // into place. Runs in $TRUNK_STAGING_DIR; no dependencies but Node.js.
 //
-//  1. wasm-opt -Oz on the page's wasm (release builds; KITELOOP_WASM_OPT=0 skips it), then the
-//     Subresource-Integrity hash of its <link rel="preload"> in index.html is recomputed.
+//  1. With KITELOOP_WASM_OPT=1 (release builds; the Pages workflow sets it): wasm-opt -Oz on the
+//     page's wasm, then the Subresource-Integrity hash of its <link rel="preload"> in index.html
+//     is recomputed. Off by default: on the web-page profile's output binaryen 132 (npm, a
+//     wasm build running in Node.js) ran over 12 minutes on this 2-core machine.
 //     wasm-opt is binaryen's npm package in .tools/ (scripts/install-tools.sh --wasm-opt;
 //     installed here when missing) or $WASM_OPT. The worker's wasm is left as rustc made it:
 //     it runs the simulation, which is measured at opt-level 3 (BENCHMARKS.md).
@@ -41,7 +43,7 @@ if (!preload) {
   process.exit(1);
 }
 const pageWasm = preload[1];
-if (RELEASE && process.env.KITELOOP_WASM_OPT !== '0') {
+if (RELEASE && process.env.KITELOOP_WASM_OPT === '1') {
   let wasmOpt = process.env.WASM_OPT || path.join(ROOT, '.tools/binaryen/node_modules/.bin/wasm-opt');
   if (!process.env.WASM_OPT && !fs.existsSync(wasmOpt)) {
     log('installing wasm-opt (scripts/install-tools.sh --wasm-opt)');
@@ -61,7 +63,7 @@ if (RELEASE && process.env.KITELOOP_WASM_OPT !== '0') {
   const digest = b64('sha384', fs.readFileSync(file));
   html = html.replace(preload[0], preload[0].replace(/integrity="[^"]*"/, `integrity="sha384-${digest}"`));
 } else {
-  log(`wasm-opt skipped (${RELEASE ? 'KITELOOP_WASM_OPT=0' : 'debug build'})`);
+  log(`wasm-opt skipped (${RELEASE ? 'KITELOOP_WASM_OPT is not 1' : 'debug build'})`);
 }
 
 // --- 2. CSP hashes of the inline scripts

@@ -23,8 +23,9 @@ jobs:
   build:
     runs-on: ubuntu-latest
     # Fresh runner: trunk + wasm-bindgen-cli compile in ~16 min on 2 cores, the release
-    # build ~4 min, wasm-opt ~1 min; the cache below skips the tools on later runs.
-    timeout-minutes: 40
+    # builds ~7 min; wasm-opt -Oz of the page's wasm took over 12 min on a loaded 2-core
+    # machine (see scripts/trunk-post-build.mjs). The cache below skips the tools later.
+    timeout-minutes: 60
     steps:
       - uses: actions/checkout@v4
 
@@ -55,6 +56,7 @@ jobs:
       - name: Build dist/ (release, wasm-opt -Oz, service worker, CSP hashes)
         env:
           TRUNK_OFFLINE: "true"
+          KITELOOP_WASM_OPT: "1"
         run: |
           trunk build --release
           ls -l dist/
