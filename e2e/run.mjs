@@ -525,6 +525,7 @@ test('service worker: offers a new version with a button, then runs offline (fli
       return { active: reg.active && reg.active.state, controlled: !!navigator.serviceWorker.controller };
     });
     assert(sw.active === 'activated' && sw.controlled, `service worker not active and controlling: ${JSON.stringify(sw)}`);
+    log('  service worker active and controlling');
     assert(await p.page.locator('#update-banner').isHidden(), 'update banner shown on a first visit');
 
     // A new version: the next build's sw.js differs (its version is the hash of every file).
@@ -534,6 +535,7 @@ test('service worker: offers a new version with a button, then runs offline (fli
     assert(m, 'sw.js has no filled-in VERSION (post_build hook not run?)');
     await fsp.writeFile(swFile, text.replace(m[0], `const VERSION = "${m[1]}-next"`));
     await p.page.evaluate(() => navigator.serviceWorker.getRegistration().then((r) => r.update()));
+    log('  sw.js changed, registration updated');
     const button = p.page.getByRole('button', { name: 'Reload to update' });
     await button.waitFor({ state: 'visible', timeout: 30_000 });
     const bannerText = (await p.page.textContent('#update-banner')).trim().replace(/\s+/g, ' ');
