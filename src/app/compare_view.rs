@@ -5,7 +5,7 @@
 //! table gives each run's Table-4 numbers.
 
 use super::controls::ControlsPanel;
-use super::layout::{panel_frames, warnings_banner};
+use super::layout::{controls_side, panel_frames, warnings_banner};
 use super::plots::{phase_plot, PhaseCurve};
 use super::sphere::{self, Camera, RunScene, SphereGeometry};
 use super::state::{LiveRun, RunBuffers};
@@ -238,33 +238,12 @@ fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
 
 impl View for CompareView {
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-        let ctx = ui.ctx().clone();
-        let (side, central) = panel_frames(ui);
-        if shared.narrow {
-            if self.controls.open {
-                let mut open = true;
-                let width = ctx.content_rect().width();
-                egui::Window::new("Controls")
-                    .open(&mut open)
-                    .collapsible(false)
-                    .default_width((width - 16.0).max(200.0))
-                    .max_height(ctx.content_rect().height() * 0.75)
-                    .anchor(egui::Align2::CENTER_TOP, [0.0, 70.0])
-                    .vscroll(true)
-                    .show(&ctx, |ui| self.controls(ui, shared, actions));
-                self.controls.open &= open;
-            }
-        } else {
-            egui::Panel::left("compare_controls")
-                .frame(side)
-                .resizable(true)
-                .default_size(300.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("compare_controls_scroll")
-                        .show(ui, |ui| self.controls(ui, shared, actions));
-                });
-        }
+        let (_, central) = panel_frames(ui);
+        let mut open = self.controls.open;
+        controls_side(ui, shared, &mut open, |ui| {
+            self.controls(ui, shared, actions)
+        });
+        self.controls.open = open;
         egui::CentralPanel::default()
             .frame(central)
             .show(ui, |ui| self.body(ui, shared, actions, 0.5));

@@ -4,7 +4,7 @@
 //! view above plots) or a desktop (controls | view | plots).
 
 use super::controls::ControlsPanel;
-use super::layout::{panel_frames, warnings_banner};
+use super::layout::{controls_side, panel_frames, warnings_banner};
 use super::plots::SecondPlot;
 use super::sphere::{self, Camera, FlightScene, SphereGeometry};
 use super::summary::plots_and_summary;
@@ -193,34 +193,18 @@ impl View for FlightView {
         let ctx = ui.ctx().clone();
         let width = ctx.content_rect().width();
         let (side, central) = panel_frames(ui);
+        let mut open = self.controls.open;
+        controls_side(ui, shared, &mut open, |ui| {
+            self.controls(ui, shared, actions)
+        });
+        self.controls.open = open;
         if shared.narrow {
-            // Phone: controls in a window, the view above the plots.
-            if self.controls.open {
-                let mut open = true;
-                egui::Window::new("Controls")
-                    .open(&mut open)
-                    .collapsible(false)
-                    .default_width((width - 16.0).max(200.0))
-                    .max_height(ctx.content_rect().height() * 0.75)
-                    .anchor(egui::Align2::CENTER_TOP, [0.0, 70.0])
-                    .vscroll(true)
-                    .show(&ctx, |ui| self.controls(ui, shared, actions));
-                self.controls.open &= open;
-            }
+            // Phone: the view above the plots.
             egui::CentralPanel::default()
                 .frame(central)
                 .show(ui, |ui| self.view_above_plots(ui, shared, actions, 0.5));
             return;
         }
-        egui::Panel::left("controls_panel")
-            .frame(side)
-            .resizable(true)
-            .default_size(310.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical()
-                    .id_salt("controls_scroll")
-                    .show(ui, |ui| self.controls(ui, shared, actions));
-            });
         if width < WIDE_WIDTH {
             // Tablet or projector: controls | view above plots.
             egui::CentralPanel::default()

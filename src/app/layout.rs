@@ -134,3 +134,39 @@ pub fn warnings_banner(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) 
             }
         });
 }
+
+/// A view's controls: on a phone a window (shown while `*open`, closed by its close button), else a
+/// resizable panel on the left. Every tab with controls puts them in the same place.
+pub fn controls_side(
+    ui: &mut Ui,
+    shared: &Shared,
+    open: &mut bool,
+    contents: impl FnOnce(&mut Ui),
+) {
+    let ctx = ui.ctx().clone();
+    if shared.narrow {
+        if *open {
+            let mut still = true;
+            egui::Window::new("Controls")
+                .open(&mut still)
+                .collapsible(false)
+                .default_width((ctx.content_rect().width() - 16.0).max(200.0))
+                .max_height(ctx.content_rect().height() * 0.75)
+                .anchor(egui::Align2::CENTER_TOP, [0.0, 70.0])
+                .vscroll(true)
+                .show(&ctx, contents);
+            *open &= still;
+        }
+        return;
+    }
+    let (side, _) = panel_frames(ui);
+    egui::Panel::left("controls_panel")
+        .frame(side)
+        .resizable(true)
+        .default_size(310.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("controls_scroll")
+                .show(ui, contents);
+        });
+}

@@ -222,6 +222,8 @@ pub struct StudyRunStatus<'a> {
     pub model: &'a str,
     /// Phase-averaged mean traction, N.
     pub mean_traction_n: f64,
+    /// The run's exact bits (to compare with native and Node runs, tests/core.rs).
+    pub fingerprint: study::Fingerprint,
 }
 
 impl Study {
@@ -252,6 +254,10 @@ impl Study {
                         direction: &c.run.direction,
                         model: &c.run.model,
                         mean_traction_n: c.run.mean_traction_n,
+                        fingerprint: study::fingerprint_of(
+                            (c.run.cycles > 0).then_some(c.run.mean_traction_n),
+                            &c.run.phase_curve_n,
+                        ),
                     })
                     .collect(),
             },

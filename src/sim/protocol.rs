@@ -62,6 +62,8 @@ pub struct BatchResult {
 }
 
 /// From the page to a worker.
+// A message is built once and serialised at once: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Command {
@@ -83,6 +85,7 @@ pub enum Command {
 }
 
 /// From a worker to the page.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Reply {
@@ -144,7 +147,8 @@ impl Reply {
             serde_json::from_str(&w.header).map_err(|e| format!("malformed reply: {e}"))?;
         match &mut r {
             Reply::Delta { delta, .. } => {
-                if !delta.decode_numbers(&w.data) {
+                let fits = delta.decode_numbers(&w.data);
+                if !fits {
                     return Err(format!(
                         "a delta's {} numbers do not match its {} runs",
                         w.data.len(),

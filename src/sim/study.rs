@@ -162,14 +162,20 @@ fn hex<S: serde::Serializer>(x: &u64, s: S) -> Result<S::Ok, S::Error> {
 
 /// The [`Fingerprint`] of a run.
 pub fn fingerprint(s: &super::simulation::RunSummary) -> Fingerprint {
+    fingerprint_of(s.stats.as_ref().map(|st| st.mean_n), &s.curve)
+}
+
+/// The [`Fingerprint`] of a run's mean (None: no loop completed) and phase curve, e.g. from
+/// its [`RunReport`] (which carries both exactly).
+pub fn fingerprint_of(mean_n: Option<f64>, curve: &[f64]) -> Fingerprint {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for x in &s.curve {
+    for x in curve {
         for b in x.to_bits().to_le_bytes() {
             h = (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
         }
     }
     Fingerprint {
-        mean_bits: s.stats.as_ref().map_or(0, |st| st.mean_n.to_bits()),
+        mean_bits: mean_n.map_or(0, f64::to_bits),
         curve_hash: h,
     }
 }
