@@ -783,7 +783,9 @@ test('25 malformed links: defaults for the bad keys, each named, the page keeps 
       for (let k = p.problems.length - 1; k >= 0; k--) {
         if (p.problems[k].includes('net::ERR_ABORTED')) p.problems.splice(k, 1);
       }
-      await p.page.goto(url + c.hash, { waitUntil: 'load', timeout: 60_000 });
+      // A case's hash may come without its '#' (the parser takes both).
+      const hash = c.hash.startsWith('#') ? c.hash : `#${c.hash}`;
+      await p.page.goto(url + hash, { waitUntil: 'load', timeout: 60_000 });
       await p.page.waitForFunction(() => document.querySelector('#kite-status')?.getAttribute('data-state'), null, { timeout: 30_000 });
       const s = await p.waitState((s) => s.frames > 2 && (s.sim_time_s > 0 || s.crashed !== null), `case ${i}: flying`, 30_000);
       const all = JSON.stringify(s.warnings);

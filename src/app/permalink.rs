@@ -39,7 +39,8 @@ pub fn split_view(hash: &str) -> (Option<super::Tab>, String, Option<String>) {
             _ => true,
         })
         .collect();
-    (tab, rest.join("&"), warning)
+    // The rest keeps its '#': parse_permalink strips exactly one, as it would have here.
+    (tab, format!("#{}", rest.join("&")), warning)
 }
 
 /// `hash` (from [`to_permalink`]) with the tab added when it is not the Flight tab's.
@@ -214,10 +215,13 @@ mod tests {
         let (tab, rest, w) = split_view("#view=compare&path.direction=up");
         assert_eq!(
             (tab, rest.as_str(), w),
-            (Some(Tab::Compare), "path.direction=up", None)
+            (Some(Tab::Compare), "#path.direction=up", None)
         );
         let (tab, rest, w) = split_view("wind.speed_ref_m_s=9&view=nope");
-        assert_eq!((tab, rest.as_str()), (None, "wind.speed_ref_m_s=9"));
+        assert_eq!((tab, rest.as_str()), (None, "#wind.speed_ref_m_s=9"));
+        // One '#' is the hash's own; a second belongs to the first key.
+        let (_, rest, _) = split_view("##a=1");
+        assert_eq!(parse_permalink(&rest).1, parse_permalink("##a=1").1);
         assert!(w.unwrap().contains("view = \"nope\""));
         assert_eq!(with_view("", Tab::Compare), "view=compare");
         assert_eq!(with_view("a=1", Tab::Compare), "view=compare&a=1");
