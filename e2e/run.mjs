@@ -762,8 +762,15 @@ test('a link whose kite crashes shows the crash and its reason; R restarts', asy
     assert(typeof s.crashed.reason === 'string' && s.crashed.reason.length > 5, `reason: ${JSON.stringify(s.crashed)}`);
     assert(s.running === false, 'still running after the crash');
     await p.screenshot(path.join(OUT, 'crash.png'));
-    await p.page.keyboard.press('r');
-    await p.waitState((x) => x.crashed === null && x.restarts > s.restarts, 'restarted after R', 10_000);
+    // The page repaints twice a second while stopped: focus the view again and give each
+    // press a few frames to land.
+    let restarted = null;
+    for (let k = 0; k < 3 && !restarted; k++) {
+      await focusCanvas(p);
+      await p.page.keyboard.press('r');
+      restarted = await p.waitState((x) => x.crashed === null && x.restarts > s.restarts, 'restarted after R', 4_000).catch(() => null);
+    }
+    assert(restarted, `R did not restart the crashed run: ${JSON.stringify(await p.state())}`);
     await p.finish();
   } catch (e) {
     await p.close();
