@@ -250,14 +250,7 @@ impl View for CompareView {
     }
 
     fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
-        if shared.narrow
-            && ui
-                .selectable_label(self.controls.open, "Controls")
-                .on_hover_text("Show or hide the parameter controls")
-                .clicked()
-        {
-            self.controls.open = !self.controls.open;
-        }
+        self.controls.toggle(ui, shared);
     }
 
     fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {

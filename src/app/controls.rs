@@ -163,6 +163,19 @@ pub struct ControlsPanel {
 }
 
 impl ControlsPanel {
+    /// The top bar's "Controls" toggle of the phone layout (nothing on wider screens, where
+    /// the controls are a side panel).
+    pub fn toggle(&mut self, ui: &mut Ui, shared: &Shared) {
+        if shared.narrow
+            && ui
+                .selectable_label(self.open, "Controls")
+                .on_hover_text("Show or hide the parameter controls")
+                .clicked()
+        {
+            self.open = !self.open;
+        }
+    }
+
     /// The control panel contents.
     pub fn ui(
         &mut self,
