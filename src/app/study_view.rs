@@ -4,6 +4,7 @@
 //! (Figs. 3–4) and the flown paths on the sphere.
 
 pub use super::study_runner::{FlownPath, Study, StudyDone, StudyRunner};
+use crate::sim::fatigue::DEL_TIP;
 
 use super::layout::panel_frames;
 use super::plots::{phase_plot, PhaseCurve};
@@ -286,6 +287,7 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                         "H–D mean (kN)",
                         "period (s)",
                         "loops",
+                        "DEL (kN)",
                     ] {
                         ui.strong(h);
                     }
@@ -318,6 +320,8 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                         );
                         ui.label(format!("{:.2}", run.period_s));
                         ui.label(format!("{}", run.cycles));
+                        ui.label(format!("{:.3}", run.del_n / 1e3))
+                            .on_hover_text(DEL_TIP);
                         ui.end_row();
                         if let Some(cr) = &run.crashed {
                             ui.colored_label(theme::BAD, format!("crashed: {cr}"));

@@ -6,6 +6,7 @@ use super::plots::{phase_plot, second_plot, traction_plot, PhaseCurve, SecondPlo
 use super::state::{Averages, WINDOW_S};
 use super::theme::{self, model_colour, model_name};
 use super::Shared;
+use crate::sim::fatigue::DEL_TIP;
 use crate::sim::PhaseStats;
 use egui::{Color32, RichText, Ui};
 
@@ -131,6 +132,15 @@ fn stats_table(ui: &mut Ui, main: (&str, Color32, &Averages), base: (&str, Color
             row(ui, "amplitude (%)", &|s| format!("{:.1}", s.amplitude_pct));
             row(ui, "period (s)", &|s| format!("{:.2}", s.period_s));
             row(ui, "loops averaged", &|s| format!("{}", s.cycles));
+            ui.label("line fatigue, DEL (kN)").on_hover_text(DEL_TIP);
+            for a in [main.2, base.2] {
+                ui.label(
+                    a.stats
+                        .as_ref()
+                        .map_or("–".into(), |s| format!("{:.3}", s.del_n / 1e3)),
+                );
+            }
+            ui.end_row();
         });
     if let (Some(a), Some(b)) = (&main.2.stats, &base.2.stats) {
         ui.label(format!(

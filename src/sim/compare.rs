@@ -23,6 +23,9 @@ pub struct Side {
     pub amplitude_pct: f64,
     /// Loops averaged.
     pub cycles: usize,
+    /// Damage-equivalent load of the lines, N (0 if not counted).
+    #[serde(default)]
+    pub del_n: f64,
 }
 
 impl Side {
@@ -31,8 +34,36 @@ impl Side {
             mean_traction_n: s.mean_n,
             amplitude_pct: s.amplitude_pct,
             cycles: s.cycles,
+            del_n: s.del_n,
         }
     }
+}
+
+/// "a" or "an" before a number as read aloud ("an 8 %", "an 11 %", "a 12 %").
+fn article(number: &str) -> &'static str {
+    let int = number.split('.').next().unwrap_or("");
+    if int.starts_with('8') || int == "11" || int == "18" {
+        "an"
+    } else {
+        "a"
+    }
+}
+
+/// The winner's fatigue load against the loser's, as a clause of the verdict (empty when
+/// either DEL is missing).
+fn fatigue_clause(del_win: f64, del_lose: f64) -> String {
+    if !(del_win > 0.0 && del_lose > 0.0) {
+        return String::new();
+    }
+    let pct = (del_win / del_lose - 1.0) * 100.0;
+    let x = format!("{:.1}", pct.abs());
+    format!(
+        "; its lines see {} {x} % {} fatigue load (damage-equivalent load {:.3} vs {:.3} kN)",
+        article(&x),
+        if pct >= 0.0 { "higher" } else { "lower" },
+        del_win / 1e3,
+        del_lose / 1e3
+    )
 }
 
 /// The comparison of a down-loop run with an up-loop run.
@@ -48,6 +79,10 @@ pub struct Verdict {
     pub loops: usize,
     /// True when |difference| > [`SIGNIFICANCE_SE`] standard errors.
     pub distinguishable: bool,
+    /// (DEL_down − DEL_up) / DEL_up · 100, %: positive when the down-loops tire the lines
+    /// more (None until both runs counted cycles).
+    #[serde(default)]
+    pub del_difference_pct: Option<f64>,
     /// The verdict in one or two sentences a student can read aloud.
     pub verdict: String,
 }
@@ -119,14 +154,15 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
         Some(se) => {
             let k = decimals_for(se);
             // Quote the stronger direction's margin over the weaker one's mean.
-            let (win, lose, pct, mw, ml) = if difference_pct > 0.0 {
-                ("down", "up", difference_pct, md, mu)
+            let (win, lose, pct, mw, ml, fatigue) = if difference_pct > 0.0 {
+                ("down", "up", difference_pct, md, mu, fatigue_clause(d.del_n, u.del_n))
             } else {
-                ("up", "down", (mu / md - 1.0) * 100.0, mu, md)
+                let pct = (mu / md - 1.0) * 100.0;
+                ("up", "down", pct, mu, md, fatigue_clause(u.del_n, d.del_n))
             };
             let se_w = se * pct.abs() / difference_pct.abs();
             format!(
-                "{after}: {win}-loops pull {pct:.k$} % ± {se_w:.k$} % more than {lose}-loops ({} vs {} kN); {swing}.",
+                "{after}: {win}-loops pull {pct:.k$} % ± {se_w:.k$} % more than {lose}-loops ({} vs {} kN){fatigue}; {swing}.",
                 kn(mw),
                 kn(ml)
             )
@@ -139,6 +175,8 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
         standard_error_pct: se_pct,
         loops,
         distinguishable,
+        del_difference_pct: (d.del_n > 0.0 && u.del_n > 0.0)
+            .then(|| (d.del_n / u.del_n - 1.0) * 100.0),
         verdict: text,
     }
 }
@@ -160,6 +198,9 @@ pub struct CompareReport {
     pub difference_pct: f64,
     pub standard_error_pct: Option<f64>,
     pub loops: usize,
+    /// (DEL_down − DEL_up) / DEL_up · 100, % (None without counted cycles).
+    #[serde(default)]
+    pub del_difference_pct: Option<f64>,
     pub verdict: String,
 }
 
@@ -173,6 +214,7 @@ impl CompareReport {
             difference_pct: v.difference_pct,
             standard_error_pct: v.standard_error_pct,
             loops: v.loops,
+            del_difference_pct: v.del_difference_pct,
             verdict: v.verdict,
         }
     }
@@ -183,7 +225,7 @@ impl CompareReport {
     pub fn to_text(&self) -> String {
         let (d, u) = (&self.down, &self.up);
         let mut t = format!("{:<22} {:>12} {:>12}\n", "", "down-loops", "up-loops");
-        let rows: [(&str, f64, f64, usize); 6] = [
+        let rows: [(&str, f64, f64, usize); 7] = [
             (
                 "mean traction, kN",
                 d.mean_traction_n / 1e3,
@@ -204,6 +246,7 @@ impl CompareReport {
             ),
             ("amplitude, %", d.amplitude_pct, u.amplitude_pct, 1),
             ("period, s", d.period_s, u.period_s, 2),
+            ("DEL, kN", d.del_n / 1e3, u.del_n / 1e3, 3),
             ("loops", d.cycles as f64, u.cycles as f64, 0),
         ];
         for (name, a, b, k) in rows {
@@ -238,7 +281,39 @@ mod tests {
             cycles,
             loop_mean_sd_n: se * (cycles as f64).sqrt(),
             standard_error_n: se,
+            del_n: 0.0,
+            rainflow_cycles: 0.0,
         }
+    }
+
+    #[test]
+    fn the_winners_fatigue_load_is_quoted_with_its_article() {
+        let with_del = |mean, del| PhaseStats {
+            del_n: del,
+            ..stats(mean, 0.1, 80.0, 20)
+        };
+        let v = verdict(
+            Some(&with_del(1711.0, 540.0)),
+            Some(&with_del(1706.0, 500.0)),
+        );
+        assert!(
+            v.verdict.contains("more than up-loops (1.711 vs 1.706 kN); its lines see an 8.0 % higher fatigue load (damage-equivalent load 0.540 vs 0.500 kN); their"),
+            "{}",
+            v.verdict
+        );
+        assert!((v.del_difference_pct.unwrap() - 8.0).abs() < 1e-12);
+        let v = verdict(
+            Some(&with_del(1700.0, 600.0)),
+            Some(&with_del(1717.0, 500.0)),
+        );
+        assert!(
+            v.verdict
+                .contains("its lines see a 16.7 % lower fatigue load"),
+            "{}",
+            v.verdict
+        );
+        assert_eq!(article("11.0"), "an");
+        assert_eq!(article("110.0"), "a");
     }
 
     #[test]

@@ -123,6 +123,7 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("sim.gravity_m_s2", "m/s²", real(0.0, 100.0, false, false), "gravitational acceleration g (Table 1)"),
             spec!("sim.aerodynamics", "", Bool, "aerodynamic force on the kite on (off: spherical pendulum)"),
             spec!("sim.line_drag", "", Bool, "line drag (eq. 3) on"),
+            spec!("fatigue.wohler_exponent", "", real(1.0, 20.0, false, false), "Wöhler exponent m of the lines' S–N curve in the damage-equivalent load (default 4: DNV-OS-E301 steel wire rope; fibre lines have larger m)"),
         ]
     })
 }

@@ -6,6 +6,7 @@ pub mod compare;
 pub mod controller;
 pub mod dynamics;
 pub mod fastmath;
+pub mod fatigue;
 pub mod keys;
 pub mod live;
 pub mod params;

@@ -325,6 +325,27 @@ impl Default for SimParams {
     }
 }
 
+/// Line fatigue (src/sim/fatigue.rs): rainflow counting of the traction after
+/// `sim.discard_s` and its damage-equivalent load.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FatigueParams {
+    /// Wöhler (S–N) exponent m of the lines in DEL = (Σ nᵢ Sᵢᵐ / N_eq)^(1/m), –. Default 4:
+    /// the slope of the DNV-OS-E301 (Ch. 2 Sec. 2) design tension–cycles curve of stranded
+    /// steel wire rope. Synthetic fibre lines (HMPE, polyester) have flatter curves, i.e.
+    /// larger m (about 5 to 9 in the fibre-rope literature), which weight the largest swings
+    /// even more; a larger m widens the DEL gap between runs whose swings differ.
+    pub wohler_exponent: f64,
+}
+
+impl Default for FatigueParams {
+    fn default() -> Self {
+        Self {
+            wohler_exponent: 4.0,
+        }
+    }
+}
+
 /// All parameters of one run. Defaults are the paper's Tables 1–3.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
@@ -345,6 +366,8 @@ pub struct Params {
     pub controller: ControllerParams,
     /// Numerics (Table 3).
     pub sim: SimParams,
+    /// Line fatigue (not in the paper).
+    pub fatigue: FatigueParams,
 }
 
 /// Off-centre azimuth offset used for the paper's off-centre cases, deg (R1/2; the paper

@@ -30,6 +30,13 @@ pub struct PhaseStats {
     /// N (docs/MODEL.md, "Comparing two runs"); 0 before the second loop.
     #[serde(default)]
     pub standard_error_n: f64,
+    /// Damage-equivalent load of the traction after the discarded start, N
+    /// ([`crate::sim::fatigue`]); 0 where no run filled it in.
+    #[serde(default)]
+    pub del_n: f64,
+    /// Rainflow cycles counted in that traction (half cycles as ½).
+    #[serde(default)]
+    pub rainflow_cycles: f64,
 }
 
 /// Streaming phase averager: memory is one period of samples plus the bins, independent of
@@ -206,6 +213,8 @@ pub fn stats_of(curve: &[f64], period_s: f64, cycles: usize) -> Option<PhaseStat
         cycles,
         loop_mean_sd_n: 0.0,
         standard_error_n: 0.0,
+        del_n: 0.0,
+        rainflow_cycles: 0.0,
     })
 }
 

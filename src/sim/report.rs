@@ -27,6 +27,13 @@ pub struct RunReport {
     /// Standard error of the mean from the per-loop means, N (docs/MODEL.md).
     #[serde(default)]
     pub standard_error_n: f64,
+    /// Damage-equivalent load of the traction after `sim.discard_s`, N (1 Hz equivalent
+    /// cycles, exponent `fatigue.wohler_exponent`; docs/MODEL.md, "Line fatigue").
+    #[serde(default)]
+    pub del_n: f64,
+    /// Rainflow cycles counted for the DEL (half cycles as ½).
+    #[serde(default)]
+    pub rainflow_cycles: f64,
     pub crashed: Option<Crash>,
     /// Phase-averaged traction, one value per bin from phase 0 (centre crossing), N.
     pub phase_curve_n: Vec<f64>,
@@ -56,6 +63,8 @@ impl RunReport {
             period_s: g(|s| s.period_s),
             cycles: st.as_ref().map_or(0, |s| s.cycles),
             standard_error_n: g(|s| s.standard_error_n),
+            del_n: g(|s| s.del_n),
+            rainflow_cycles: g(|s| s.rainflow_cycles),
             crashed: s.crashed.clone(),
             phase_curve_n: s.curve.clone(),
             phase_spread_n: s.spread.clone(),
@@ -81,6 +90,8 @@ impl RunReport {
             cycles: self.cycles,
             loop_mean_sd_n: self.standard_error_n * (self.cycles as f64).sqrt(),
             standard_error_n: self.standard_error_n,
+            del_n: self.del_n,
+            rainflow_cycles: self.rainflow_cycles,
         })
     }
 
@@ -97,9 +108,10 @@ impl RunReport {
             t += "no complete loop after the discarded start: no phase average\n";
         } else {
             t += &format!(
-                "phase-averaged traction over {} loops (period {:.2} s):\n  mean {:.1} N  max {:.1} N  min {:.1} N  amplitude {:.1} N ({:.2} %)\n",
+                "phase-averaged traction over {} loops (period {:.2} s):\n  mean {:.1} N  max {:.1} N  min {:.1} N  amplitude {:.1} N ({:.2} %)\n  line fatigue: damage-equivalent load {:.1} N over {:.1} rainflow cycles\n",
                 self.cycles, self.period_s, self.mean_traction_n, self.max_traction_n,
-                self.min_traction_n, self.amplitude_n, self.amplitude_pct
+                self.min_traction_n, self.amplitude_n, self.amplitude_pct, self.del_n,
+                self.rainflow_cycles
             );
         }
         if let Some(c) = &self.crashed {

@@ -3,6 +3,7 @@
 use super::controller::ControllerState;
 use super::dynamics::{angles_of, ix, mechanical_energy, rk4_step_with, Consts, Eval, State};
 use super::fastmath;
+use super::fatigue::{Fatigue, Rainflow};
 use super::keys::{validate, ParamErrors};
 use super::params::Params;
 use super::path::TargetPath;
@@ -144,6 +145,8 @@ pub struct Simulation {
     steps: u64,
     crashed: Option<Crash>,
     averager: PhaseAverager,
+    /// Rainflow counter of the traction after `discard_until`.
+    rainflow: Rainflow,
     discard_until: f64,
     /// Index of the target point nearest the kite, followed along the path.
     nearest: usize,
@@ -184,6 +187,7 @@ impl Simulation {
         let nearest = path.phase_origin;
         let mut sim = Self {
             averager: PhaseAverager::new(params.sim.phase_bins as usize),
+            rainflow: Rainflow::new(params.fatigue.wohler_exponent),
             discard_until: params.sim.discard_s,
             params,
             consts,
@@ -247,6 +251,9 @@ impl Simulation {
         let e = rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles);
         self.write_output(&e, &triad, p, v);
         self.averager.push(e.tension);
+        if self.time >= self.discard_until {
+            self.rainflow.push(e.tension);
+        }
         self.time = (self.steps + 1) as f64 * dt;
         self.steps += 1;
         if let Some(reason) = self.check() {
@@ -406,13 +413,26 @@ impl Simulation {
     /// Restart the phase averaging: periods count again from the next boundary.
     pub fn reset_averaging(&mut self) {
         self.averager.reset();
+        self.rainflow.reset();
         self.discard_until = self.time;
+    }
+
+    /// Rainflow cycles and DEL of the traction since the discarded start (the samples so
+    /// far, each one time step long).
+    pub fn fatigue(&self) -> Fatigue {
+        self.rainflow
+            .fatigue(self.rainflow.samples() as f64 * self.params.sim.dt_s)
     }
 
     /// Summary so far.
     pub fn summary(&self) -> RunSummary {
+        let fatigue = self.fatigue();
         RunSummary {
-            stats: self.averager.stats(),
+            stats: self.averager.stats().map(|s| PhaseStats {
+                del_n: fatigue.del_n,
+                rainflow_cycles: fatigue.cycles,
+                ..s
+            }),
             curve: self.averager.curve(),
             spread: self.averager.spread(),
             crashed: self.crashed.clone(),

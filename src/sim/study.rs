@@ -581,8 +581,15 @@ impl StudyResult {
     pub fn to_text(&self) -> String {
         let mut t = String::from("Table 4 (phase-averaged cable traction), paper vs kiteloop seed model; deviation in %\n");
         t += &format!(
-            "{:<22} {:>22} {:>22} {:>22} {:>22} {:>16} {:>10}\n",
-            "case", "mean kN", "max kN", "min kN", "amplitude kN", "amplitude %", "H-D mean"
+            "{:<22} {:>22} {:>22} {:>22} {:>22} {:>16} {:>10} {:>8}\n",
+            "case",
+            "mean kN",
+            "max kN",
+            "min kN",
+            "amplitude kN",
+            "amplitude %",
+            "H-D mean",
+            "DEL kN"
         );
         for c in &self.comparison {
             let Some(r) = self.run(&c.case, &c.direction, "seed") else {
@@ -592,7 +599,7 @@ impl StudyResult {
             let p = &c.published;
             let cell = |pub_: f64, sim: f64, dev: f64| format!("{pub_:.3} {sim:.3} ({dev:+.1})");
             t += &format!(
-                "{:<22} {:>22} {:>22} {:>22} {:>22} {:>16} {:>10}\n",
+                "{:<22} {:>22} {:>22} {:>22} {:>22} {:>16} {:>10} {:>8.3}\n",
                 format!("{} {}-loop", c.case, c.direction),
                 cell(p.mean_kn, r.mean_traction_n / 1e3, c.mean_dev_pct),
                 cell(p.max_kn, r.max_traction_n / 1e3, c.max_dev_pct),
@@ -600,6 +607,7 @@ impl StudyResult {
                 cell(p.amplitude_kn, r.amplitude_n / 1e3, c.amplitude_dev_pct),
                 format!("{:.1} {:.1}", p.amplitude_pct, r.amplitude_pct),
                 hd.map_or("-".into(), |h| format!("{:.3}", h.mean_traction_n / 1e3)),
+                r.del_n / 1e3,
             );
             if let Some(cr) = &r.crashed {
                 t += &format!("  CRASHED: {cr}\n");
