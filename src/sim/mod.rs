@@ -17,6 +17,7 @@ pub mod protocol;
 pub mod report;
 pub mod simulation;
 pub mod study;
+pub mod sweep;
 
 pub use keys::{ParamError, ParamErrors};
 pub use params::{Direction, Model, Params};

@@ -1,0 +1,757 @@
+//! Parameter sweeps: one or two real-valued keys over a grid, each point flown in the chosen
+//! directions and models, one row of statistics per run.
+//!
+//! The same spec drives `kiteloop sweep` (natively, in parallel with rayon, optionally one
+//! shard of the grid) and the page's Explore tab (on the worker pool); a row is built from
+//! the run's [`RunReport`], so it equals `kiteloop run` with the same settings bit for bit.
+
+use super::keys::{self, Kind};
+use super::params::{Direction, Model, Params};
+use super::report::RunReport;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// Fewest points along one key.
+pub const MIN_AXIS_POINTS: usize = 2;
+/// Most points along one key.
+pub const MAX_AXIS_POINTS: usize = 200;
+/// Most grid points of a sweep (the product of its keys' point counts).
+pub const MAX_GRID_POINTS: usize = 10_000;
+/// Most keys varied at once.
+pub const MAX_AXES: usize = 2;
+
+/// Why a sweep cannot run: names the argument and what is allowed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SweepError(pub String);
+
+impl fmt::Display for SweepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+impl std::error::Error for SweepError {}
+
+fn err<T>(msg: impl Into<String>) -> Result<T, SweepError> {
+    Err(SweepError(msg.into()))
+}
+
+/// One varied key: `n` evenly spaced values from `lo` to `hi`, both included.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Axis {
+    pub key: String,
+    pub lo: f64,
+    pub hi: f64,
+    pub n: usize,
+}
+
+impl Axis {
+    /// Parse `KEY=LO:HI:N` (the CLI's `--vary`) or `KEY:LO:HI:N` (the permalink's `vary`),
+    /// checking everything [`Axis::check`] does.
+    pub fn parse(text: &str) -> Result<Self, SweepError> {
+        let (key, range) = match text.split_once('=') {
+            Some((k, r)) => (k, r.to_string()),
+            None => match text.split_once(':') {
+                Some((k, r)) => (k, r.to_string()),
+                None => return err(format!("--vary {text}: expected KEY=LO:HI:N")),
+            },
+        };
+        let parts: Vec<&str> = range.split(':').collect();
+        let [lo, hi, n] = parts[..] else {
+            return err(format!(
+                "--vary {text}: expected KEY=LO:HI:N (three numbers after the key)"
+            ));
+        };
+        let num = |what: &str, s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| SweepError(format!("--vary {text}: {what} {s:?} is not a number")))
+        };
+        let (lo, hi) = (num("LO", lo)?, num("HI", hi)?);
+        let n = n.trim().parse::<usize>().map_err(|_| {
+            SweepError(format!(
+                "--vary {text}: N {n:?} is not a whole number; allowed {MIN_AXIS_POINTS} to {MAX_AXIS_POINTS}"
+            ))
+        })?;
+        let axis = Axis {
+            key: key.trim().to_string(),
+            lo,
+            hi,
+            n,
+        };
+        axis.check()?;
+        Ok(axis)
+    }
+
+    /// The key must be real-valued, LO < HI, both in the key's range, N in
+    /// [`MIN_AXIS_POINTS`]..=[`MAX_AXIS_POINTS`].
+    pub fn check(&self) -> Result<(), SweepError> {
+        let key = &self.key;
+        let Some(spec) = keys::spec(key) else {
+            return err(format!(
+                "--vary {key}: unknown key{}",
+                match keys::suggest(key) {
+                    "" => String::new(),
+                    s => format!(" (did you mean {s}?)"),
+                }
+            ));
+        };
+        if !matches!(spec.kind, Kind::Real { .. }) {
+            return err(format!(
+                "--vary {key}: not a real-valued key (it takes {}); only real keys can be swept",
+                spec.kind.describe()
+            ));
+        }
+        if !(self.lo < self.hi) {
+            return err(format!(
+                "--vary {key}: LO {} must be less than HI {}",
+                self.lo, self.hi
+            ));
+        }
+        if !(MIN_AXIS_POINTS..=MAX_AXIS_POINTS).contains(&self.n) {
+            return err(format!(
+                "--vary {key}: N = {} points; allowed {MIN_AXIS_POINTS} to {MAX_AXIS_POINTS}",
+                self.n
+            ));
+        }
+        for (what, v) in [("LO", self.lo), ("HI", self.hi)] {
+            keys::check_value(key, &serde_json::Value::from(v))
+                .map_err(|e| SweepError(format!("--vary {key}: {what} {v}: {}", e.message)))?;
+        }
+        Ok(())
+    }
+
+    /// The values, `lo` first and exactly `hi` last.
+    pub fn values(&self) -> Vec<f64> {
+        let step = (self.hi - self.lo) / (self.n - 1) as f64;
+        (0..self.n)
+            .map(|i| {
+                if i + 1 == self.n {
+                    self.hi
+                } else {
+                    self.lo + step * i as f64
+                }
+            })
+            .collect()
+    }
+
+    /// `KEY:LO:HI:N`, the permalink form ([`Axis::parse`] reads it back).
+    pub fn to_link(&self) -> String {
+        format!("{}:{}:{}:{}", self.key, self.lo, self.hi, self.n)
+    }
+
+    /// The key's unit ("" for none).
+    pub fn unit(&self) -> &'static str {
+        keys::spec(&self.key).map_or("", |s| s.unit)
+    }
+}
+
+/// One shard of a sweep, `I/N`: the rows whose index is I − 1 modulo N.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    /// 1-based.
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// Parse `I/N` with 1 ≤ I ≤ N.
+    pub fn parse(text: &str) -> Result<Self, SweepError> {
+        let bad = || {
+            SweepError(format!(
+                "--shard {text}: expected I/N with whole numbers 1 ≤ I ≤ N (e.g. 2/4)"
+            ))
+        };
+        let (i, n) = text.split_once('/').ok_or_else(bad)?;
+        let (index, count) = (
+            i.trim().parse::<usize>().map_err(|_| bad())?,
+            n.trim().parse::<usize>().map_err(|_| bad())?,
+        );
+        if count == 0 || index == 0 || index > count {
+            return err(format!(
+                "--shard {text}: shard {index} of {count} is out of range; allowed 1 ≤ I ≤ N"
+            ));
+        }
+        Ok(Self { index, count })
+    }
+
+    /// Does row `i` belong to this shard? Rows are dealt out in turn, so every shard gets
+    /// neighbouring points of similar cost.
+    pub fn holds(&self, row: usize) -> bool {
+        row % self.count == self.index - 1
+    }
+}
+
+/// What to sweep: the keys, and the directions and models flown at each grid point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepSpec {
+    pub axes: Vec<Axis>,
+    pub directions: Vec<Direction>,
+    pub models: Vec<Model>,
+}
+
+impl Default for SweepSpec {
+    fn default() -> Self {
+        Self {
+            axes: Vec::new(),
+            directions: vec![Direction::Down, Direction::Up],
+            models: vec![Model::Seed],
+        }
+    }
+}
+
+/// One run of a sweep: its row index, grid values and parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// Row index: (grid point · models + model) · directions + direction.
+    pub index: usize,
+    /// The varied keys' values, in the spec's key order.
+    pub values: Vec<f64>,
+    pub direction: Direction,
+    pub model: Model,
+    /// The base parameters with the values set; `Err` when they do not validate (the row
+    /// then says why instead of running).
+    pub params: Result<Params, String>,
+}
+
+impl SweepSpec {
+    /// Check the keys (one or two, distinct, each per [`Axis::check`]), the grid size and
+    /// that at least one direction and model is chosen.
+    pub fn check(&self) -> Result<(), SweepError> {
+        if self.axes.is_empty() || self.axes.len() > MAX_AXES {
+            return err(format!(
+                "--vary: {} keys given; a sweep varies one or two",
+                self.axes.len()
+            ));
+        }
+        for a in &self.axes {
+            a.check()?;
+        }
+        if self.axes.len() == 2 && self.axes[0].key == self.axes[1].key {
+            return err(format!("--vary {}: the same key twice", self.axes[0].key));
+        }
+        let grid = self.grid_points();
+        if grid > MAX_GRID_POINTS {
+            return err(format!(
+                "--vary: a grid of {} points; allowed at most {MAX_GRID_POINTS}",
+                self.axes
+                    .iter()
+                    .map(|a| a.n.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" × ")
+                    + &format!(" = {grid}")
+            ));
+        }
+        if self.directions.is_empty() {
+            return err("--directions: choose at least one of down, up");
+        }
+        if self.models.is_empty() {
+            return err("--models: choose at least one of seed, houska-diehl");
+        }
+        Ok(())
+    }
+
+    /// Points of the key grid.
+    pub fn grid_points(&self) -> usize {
+        self.axes.iter().map(|a| a.n).product()
+    }
+
+    /// Rows of the whole sweep (grid points × models × directions).
+    pub fn rows(&self) -> usize {
+        self.grid_points() * self.models.len() * self.directions.len()
+    }
+
+    /// The varied keys, in order.
+    pub fn keys(&self) -> Vec<String> {
+        self.axes.iter().map(|a| a.key.clone()).collect()
+    }
+
+    /// Every run of the sweep on `base`, in row order (the first key varies slowest).
+    /// `base` must not be changed by the keys the sweep sets for direction and model.
+    pub fn points(&self, base: &Params) -> Result<Vec<SweepPoint>, SweepError> {
+        self.check()?;
+        let values: Vec<Vec<f64>> = self.axes.iter().map(Axis::values).collect();
+        let mut out = Vec::with_capacity(self.rows());
+        for g in 0..self.grid_points() {
+            // Row-major: the last key varies fastest.
+            let mut rest = g;
+            let mut at = vec![0.0; self.axes.len()];
+            for (k, v) in values.iter().enumerate().rev() {
+                at[k] = v[rest % v.len()];
+                rest /= v.len();
+            }
+            for &model in &self.models {
+                for &direction in &self.directions {
+                    let mut p = base.clone();
+                    p.model = model;
+                    p.path.direction = direction;
+                    let set = self.axes.iter().zip(&at).try_for_each(|(a, &x)| {
+                        keys::set(&mut p, &a.key, serde_json::Value::from(x))
+                            .map_err(|e| e.to_string())
+                    });
+                    let params = set
+                        .and_then(|()| keys::validate(&p).map_err(|e| e.to_string()))
+                        .map(|()| p);
+                    out.push(SweepPoint {
+                        index: out.len(),
+                        values: at.clone(),
+                        direction,
+                        model,
+                        params,
+                    });
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The spec as permalink pairs: one `vary=KEY:LO:HI:N` per key, then `directions` and
+    /// `models` when not the default.
+    pub fn to_link_pairs(&self) -> Vec<(String, String)> {
+        let mut v: Vec<(String, String)> = self
+            .axes
+            .iter()
+            .map(|a| ("vary".to_string(), a.to_link()))
+            .collect();
+        let d = Self::default();
+        if self.directions != d.directions {
+            v.push(("directions".into(), join(&self.directions, |x| x.as_str())));
+        }
+        if self.models != d.models {
+            v.push(("models".into(), join(&self.models, |x| x.as_str())));
+        }
+        v
+    }
+}
+
+fn join<T>(xs: &[T], f: impl Fn(&T) -> &'static str) -> String {
+    xs.iter().map(f).collect::<Vec<_>>().join(",")
+}
+
+/// Parse a comma-separated list of directions (`down,up`).
+pub fn parse_directions(text: &str) -> Result<Vec<Direction>, SweepError> {
+    list(
+        text,
+        "--directions",
+        |w| match w {
+            "down" => Some(Direction::Down),
+            "up" => Some(Direction::Up),
+            _ => None,
+        },
+        "down, up",
+    )
+}
+
+/// Parse a comma-separated list of models (`seed,houska-diehl`).
+pub fn parse_models(text: &str) -> Result<Vec<Model>, SweepError> {
+    list(
+        text,
+        "--models",
+        |w| match w {
+            "seed" => Some(Model::Seed),
+            "houska-diehl" => Some(Model::HouskaDiehl),
+            _ => None,
+        },
+        "seed, houska-diehl",
+    )
+}
+
+fn list<T: PartialEq>(
+    text: &str,
+    flag: &str,
+    word: impl Fn(&str) -> Option<T>,
+    allowed: &str,
+) -> Result<Vec<T>, SweepError> {
+    let mut out = Vec::new();
+    for w in text.split(',').map(str::trim).filter(|w| !w.is_empty()) {
+        let x = word(w)
+            .ok_or_else(|| SweepError(format!("{flag} {text}: {w:?} is not one of {allowed}")))?;
+        if !out.contains(&x) {
+            out.push(x);
+        }
+    }
+    if out.is_empty() {
+        return err(format!("{flag}: choose at least one of {allowed}"));
+    }
+    Ok(out)
+}
+
+/// One row of a sweep's result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepRow {
+    pub index: usize,
+    /// The varied keys' values.
+    pub values: BTreeMap<String, f64>,
+    pub direction: String,
+    pub model: String,
+    /// Mean of the phase-averaged traction, N (0 without a loop).
+    pub mean_traction_n: f64,
+    pub max_traction_n: f64,
+    pub min_traction_n: f64,
+    /// (max − min)/mean of the phase-averaged curve, %.
+    pub amplitude_pct: f64,
+    /// Damage-equivalent load, N.
+    pub del_n: f64,
+    /// Mean loop period, s.
+    pub period_s: f64,
+    /// Loops averaged.
+    pub loops: usize,
+    /// The run crashed, or its parameters were invalid (then it did not run).
+    pub crashed: bool,
+    /// Why, if it crashed.
+    pub crash_reason: Option<String>,
+}
+
+impl SweepRow {
+    /// The row of `point` from its run's report.
+    pub fn of_report(point: &SweepPoint, keys: &[String], r: &RunReport) -> Self {
+        Self {
+            index: point.index,
+            values: keys
+                .iter()
+                .cloned()
+                .zip(point.values.iter().copied())
+                .collect(),
+            direction: point.direction.as_str().into(),
+            model: point.model.as_str().into(),
+            mean_traction_n: r.mean_traction_n,
+            max_traction_n: r.max_traction_n,
+            min_traction_n: r.min_traction_n,
+            amplitude_pct: r.amplitude_pct,
+            del_n: r.del_n,
+            period_s: r.period_s,
+            loops: r.cycles,
+            crashed: r.crashed.is_some(),
+            crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
+        }
+    }
+
+    /// The row of a point that did not run (`reason`: invalid parameters, a failed worker).
+    pub fn failed(point: &SweepPoint, keys: &[String], reason: String) -> Self {
+        Self {
+            index: point.index,
+            values: keys
+                .iter()
+                .cloned()
+                .zip(point.values.iter().copied())
+                .collect(),
+            direction: point.direction.as_str().into(),
+            model: point.model.as_str().into(),
+            mean_traction_n: 0.0,
+            max_traction_n: 0.0,
+            min_traction_n: 0.0,
+            amplitude_pct: 0.0,
+            del_n: 0.0,
+            period_s: 0.0,
+            loops: 0,
+            crashed: true,
+            crash_reason: Some(reason),
+        }
+    }
+
+    /// Usable for plots and the best point: it flew at least one loop without crashing.
+    pub fn usable(&self) -> bool {
+        !self.crashed && self.loops > 0
+    }
+
+    /// A metric's value.
+    pub fn metric(&self, m: Metric) -> f64 {
+        match m {
+            Metric::Mean => self.mean_traction_n,
+            Metric::Amplitude => self.amplitude_pct,
+            Metric::Del => self.del_n,
+        }
+    }
+}
+
+/// What a sweep's plots and best point are about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Metric {
+    /// Mean traction (higher is better).
+    #[default]
+    Mean,
+    /// Amplitude % of the mean (lower is better).
+    Amplitude,
+    /// Damage-equivalent load (lower is better).
+    Del,
+}
+
+impl Metric {
+    pub const ALL: [Metric; 3] = [Metric::Mean, Metric::Amplitude, Metric::Del];
+    /// Axis label with its unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Metric::Mean => "mean traction (kN)",
+            Metric::Amplitude => "traction swing, max − min (% of mean)",
+            Metric::Del => "damage-equivalent load (kN)",
+        }
+    }
+    /// The value as plotted (kN for forces).
+    pub fn plotted(self, row: &SweepRow) -> f64 {
+        match self {
+            Metric::Amplitude => row.amplitude_pct,
+            m => row.metric(m) / 1e3,
+        }
+    }
+    /// Is a larger value better?
+    pub fn higher_is_better(self) -> bool {
+        self == Metric::Mean
+    }
+}
+
+/// The best usable row by `metric` (ties: the first).
+pub fn best(rows: &[SweepRow], metric: Metric) -> Option<&SweepRow> {
+    rows.iter()
+        .filter(|r| r.usable())
+        .fold(None, |b, r| match b {
+            Some(b)
+                if {
+                    let (x, y) = (r.metric(metric), b.metric(metric));
+                    if metric.higher_is_better() {
+                        x <= y
+                    } else {
+                        x >= y
+                    }
+                } =>
+            {
+                Some(b)
+            }
+            _ => Some(r),
+        })
+}
+
+/// The CSV header for rows with these keys.
+pub fn csv_header(keys: &[String]) -> String {
+    let mut h = String::from("index");
+    for k in keys {
+        h += ",";
+        h += k;
+    }
+    h + ",direction,model,mean_traction_n,max_traction_n,min_traction_n,amplitude_pct,del_n,period_s,loops,crashed,crash_reason"
+}
+
+/// Quote a CSV field if it needs it (RFC 4180).
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+impl SweepRow {
+    /// One CSV line (no newline); numbers in Rust's shortest round-trip form.
+    pub fn to_csv(&self, keys: &[String]) -> String {
+        let mut l = self.index.to_string();
+        for k in keys {
+            l += &format!(",{}", self.values.get(k).copied().unwrap_or(f64::NAN));
+        }
+        l += &format!(
+            ",{},{},{},{},{},{},{},{},{},{},{}",
+            self.direction,
+            self.model,
+            self.mean_traction_n,
+            self.max_traction_n,
+            self.min_traction_n,
+            self.amplitude_pct,
+            self.del_n,
+            self.period_s,
+            self.loops,
+            self.crashed,
+            csv_field(self.crash_reason.as_deref().unwrap_or(""))
+        );
+        l
+    }
+}
+
+/// The rows as CSV, header first.
+pub fn rows_csv(keys: &[String], rows: &[SweepRow]) -> String {
+    let mut s = csv_header(keys) + "\n";
+    for r in rows {
+        s += &r.to_csv(keys);
+        s += "\n";
+    }
+    s
+}
+
+/// A finished sweep as `kiteloop sweep --format json` prints it (and the page exports).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepReport {
+    pub spec: SweepSpec,
+    /// The shard these rows are, if not the whole sweep.
+    pub shard: Option<Shard>,
+    /// Parameters that differ from the defaults besides the varied keys (dotted keys).
+    pub changed: BTreeMap<String, String>,
+    pub rows: Vec<SweepRow>,
+}
+
+/// Run one point to its end, as `kiteloop run` does (the report's wall time is 0).
+pub fn run_point(point: &SweepPoint, keys: &[String]) -> SweepRow {
+    match &point.params {
+        Err(e) => SweepRow::failed(point, keys, format!("invalid parameters: {e}")),
+        Ok(p) => match super::Simulation::new(p.clone()) {
+            Err(e) => SweepRow::failed(point, keys, format!("invalid parameters: {e}")),
+            Ok(mut sim) => {
+                let s = sim.run_to_end(|_| {}, |_| {});
+                SweepRow::of_report(point, keys, &RunReport::new(p, &s, 0.0))
+            }
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    fn spec(axes: &[&str]) -> SweepSpec {
+        SweepSpec {
+            axes: axes.iter().map(|a| Axis::parse(a).unwrap()).collect(),
+            ..SweepSpec::default()
+        }
+    }
+
+    #[test]
+    fn axis_values_and_both_forms() {
+        let a = Axis::parse("path.width_deg=20:60:9").unwrap();
+        assert_eq!(a, Axis::parse("path.width_deg:20:60:9").unwrap());
+        assert_eq!(
+            a.values(),
+            vec![20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0]
+        );
+        assert_eq!(Axis::parse(&a.to_link()).unwrap(), a);
+        let b = Axis::parse("controller.kd=0.1:0.7:3").unwrap();
+        assert_eq!(*b.values().last().unwrap(), 0.7);
+        assert_eq!(a.unit(), "deg");
+    }
+
+    #[test]
+    fn every_bad_axis_names_its_problem() {
+        let cases = [
+            ("path.points=3:10:4", "not a real-valued key"),
+            ("path.direction=0:1:2", "not a real-valued key"),
+            (
+                "path.widht_deg=20:60:9",
+                "unknown key (did you mean path.width_deg?)",
+            ),
+            ("path.width_deg=60:20:9", "LO 60 must be less than HI 20"),
+            ("path.width_deg=20:20:9", "must be less than"),
+            ("path.width_deg=20:60:1", "N = 1 points; allowed 2 to 200"),
+            ("path.width_deg=20:60:201", "N = 201 points"),
+            ("path.width_deg=20:60:x", "is not a whole number"),
+            ("path.width_deg=a:60:9", "LO \"a\" is not a number"),
+            ("path.width_deg=20:60", "three numbers"),
+            ("path.width_deg=20:500:9", "HI 500: out of range"),
+            ("path.width_deg", "expected KEY=LO:HI:N"),
+        ];
+        for (text, want) in cases {
+            let e = Axis::parse(text).unwrap_err().0;
+            assert!(e.contains(want), "{text}: {e}");
+            assert!(e.contains("--vary"), "{text}: {e}");
+        }
+    }
+
+    #[test]
+    fn grid_expansion_row_order_and_limits() {
+        let s = spec(&["path.width_deg=20:40:3", "path.height_deg=10:20:2"]);
+        let pts = s.points(&Params::default()).unwrap();
+        assert_eq!(s.rows(), 12);
+        assert_eq!(pts.len(), 12);
+        // The first key slowest, then model, then direction fastest.
+        assert_eq!(pts[0].values, vec![20.0, 10.0]);
+        assert_eq!(pts[1].values, vec![20.0, 10.0]);
+        assert_eq!(
+            (pts[0].direction, pts[1].direction),
+            (Direction::Down, Direction::Up)
+        );
+        assert_eq!(pts[2].values, vec![20.0, 20.0]);
+        assert_eq!(pts[11].values, vec![40.0, 20.0]);
+        assert!(pts.iter().enumerate().all(|(i, p)| p.index == i));
+        let p = pts[3].params.as_ref().unwrap();
+        assert_eq!((p.path.width_deg, p.path.height_deg), (20.0, 20.0));
+        assert_eq!(p.path.direction, Direction::Up);
+
+        let big = spec(&["path.width_deg=20:60:101", "path.height_deg=5:25:100"]);
+        let e = big.check().unwrap_err().0;
+        assert!(
+            e.contains("101 × 100 = 10100") && e.contains("at most 10000"),
+            "{e}"
+        );
+        let same = spec(&["path.width_deg=20:60:3", "path.width_deg=20:60:3"]);
+        assert!(same.check().unwrap_err().0.contains("the same key twice"));
+        assert!(SweepSpec::default().check().is_err());
+        let mut none = spec(&["path.width_deg=20:60:3"]);
+        none.directions.clear();
+        assert!(none.check().unwrap_err().0.contains("--directions"));
+    }
+
+    #[test]
+    fn a_point_that_does_not_validate_is_a_row_with_its_reason() {
+        // Height 60° around colatitude 70° leaves (0°, 90°): invalid at that point only.
+        let s = spec(&["path.height_deg=10:59:2"]);
+        let pts = s.points(&Params::default()).unwrap();
+        assert!(pts[0].params.is_ok());
+        let e = pts[3].params.as_ref().unwrap_err();
+        assert!(e.contains("path.height_deg"), "{e}");
+        let row = run_point(&pts[3], &s.keys());
+        assert!(row.crashed && row.crash_reason.unwrap().contains("invalid parameters"));
+    }
+
+    #[test]
+    fn shards_partition_the_rows() {
+        assert_eq!(Shard::parse("2/4").unwrap(), Shard { index: 2, count: 4 });
+        for bad in ["0/4", "5/4", "1/0", "x/2", "3", "-1/2"] {
+            let e = Shard::parse(bad).unwrap_err().0;
+            assert!(e.starts_with("--shard"), "{bad}: {e}");
+        }
+        let shards: Vec<Shard> = (1..=3).map(|i| Shard { index: i, count: 3 }).collect();
+        for row in 0..20 {
+            assert_eq!(shards.iter().filter(|s| s.holds(row)).count(), 1);
+        }
+    }
+
+    #[test]
+    fn lists_links_csv_and_best() {
+        assert_eq!(
+            parse_directions("up, down,up").unwrap(),
+            vec![Direction::Up, Direction::Down]
+        );
+        assert!(parse_models("seed,hd")
+            .unwrap_err()
+            .0
+            .contains("\"hd\" is not one of"));
+        let mut s = spec(&["path.width_deg=30:50:3"]);
+        s.models = vec![Model::Seed, Model::HouskaDiehl];
+        assert_eq!(
+            s.to_link_pairs(),
+            vec![
+                ("vary".to_string(), "path.width_deg:30:50:3".to_string()),
+                ("models".to_string(), "seed,houska-diehl".to_string())
+            ]
+        );
+        let keys = s.keys();
+        let pts = s.points(&Params::default()).unwrap();
+        let mut rows: Vec<SweepRow> = pts
+            .iter()
+            .map(|p| SweepRow::failed(p, &keys, "a \"quoted\", reason".into()))
+            .collect();
+        assert_eq!(
+            rows[0].to_csv(&keys),
+            "0,30,down,seed,0,0,0,0,0,0,0,true,\"a \"\"quoted\"\", reason\""
+        );
+        assert_eq!(best(&rows, Metric::Mean), None);
+        for (i, r) in rows.iter_mut().enumerate() {
+            r.crashed = false;
+            r.loops = 3;
+            r.mean_traction_n = [1.0, 3.0, 2.0, 3.0][i % 4];
+            r.del_n = [5.0, 4.0, 6.0, 4.0][i % 4];
+        }
+        assert_eq!(best(&rows, Metric::Mean).unwrap().index, 1);
+        assert_eq!(best(&rows, Metric::Del).unwrap().index, 1);
+        let csv = rows_csv(&keys, &rows);
+        assert_eq!(csv.lines().count(), rows.len() + 1);
+        assert!(csv.starts_with("index,path.width_deg,direction,model,mean_traction_n"));
+    }
+}
