@@ -3,13 +3,17 @@
 //! forces, trail scale and wire frame. A model keeps its colour whichever run is the main
 //! one, so seed is always orange and Houska–Diehl always blue.
 
-use crate::sim::{Direction, Model};
+use crate::sim::{palette, Direction, Model};
 use egui::{Color32, Ui};
 
+const fn rgb(c: [u8; 3]) -> Color32 {
+    Color32::from_rgb(c[0], c[1], c[2])
+}
+
 /// The seed (paper) model's curves and labels.
-pub const MODEL_SEED: Color32 = Color32::from_rgb(240, 140, 40);
+pub const MODEL_SEED: Color32 = rgb(palette::MODEL_SEED);
 /// The Houska–Diehl model's curves and labels.
-pub const MODEL_HD: Color32 = Color32::from_rgb(70, 150, 240);
+pub const MODEL_HD: Color32 = rgb(palette::MODEL_HD);
 
 /// The colour of a model's curves and labels.
 pub fn model_colour(model: Model) -> Color32 {
@@ -28,9 +32,9 @@ pub fn model_name(m: Model) -> &'static str {
 }
 
 /// Down-loops (when both directions are shown together).
-pub const DIRECTION_DOWN: Color32 = Color32::from_rgb(90, 200, 110);
+pub const DIRECTION_DOWN: Color32 = rgb(palette::DIRECTION_DOWN);
 /// Up-loops (when both directions are shown together).
-pub const DIRECTION_UP: Color32 = Color32::from_rgb(220, 90, 200);
+pub const DIRECTION_UP: Color32 = rgb(palette::DIRECTION_UP);
 
 /// The colour of a loop direction.
 pub fn direction_colour(direction: Direction) -> Color32 {
@@ -45,12 +49,7 @@ pub const RUNNING_MEAN: Color32 = Color32::from_rgb(200, 80, 200);
 /// The optional second live signal (apparent wind or roll).
 pub const SECOND_SIGNAL: Color32 = Color32::from_rgb(60, 190, 160);
 /// The study's flown paths, one per seed-model case in the study's order.
-pub const CASE_COLOURS: [Color32; 4] = [
-    MODEL_SEED,
-    MODEL_HD,
-    Color32::from_rgb(90, 200, 110),
-    Color32::from_rgb(220, 90, 200),
-];
+pub const CASE_COLOURS: [Color32; 4] = [MODEL_SEED, MODEL_HD, DIRECTION_DOWN, DIRECTION_UP];
 
 /// Within tolerance (a reproduced finding, a deviation within 3 %).
 pub const GOOD: Color32 = Color32::from_rgb(60, 180, 90);

@@ -9,6 +9,7 @@ pub mod fastmath;
 pub mod fatigue;
 pub mod keys;
 pub mod live;
+pub mod palette;
 pub mod params;
 pub mod path;
 pub mod phase;

@@ -607,6 +607,34 @@ pub fn run_point(point: &SweepPoint, keys: &[String]) -> SweepRow {
     }
 }
 
+/// Run `points` on `threads` threads with rayon (1: in order, in this thread), calling
+/// `progress(done, total)` as each finishes. Rows come back in the points' order and are
+/// the same whatever the thread count: each run is independent and deterministic.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_parallel(
+    points: &[SweepPoint],
+    keys: &[String],
+    threads: usize,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Vec<SweepRow> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let done = AtomicUsize::new(0);
+    let one = |p: &SweepPoint| {
+        let row = run_point(p, keys);
+        progress(done.fetch_add(1, Ordering::Relaxed) + 1, points.len());
+        row
+    };
+    if threads <= 1 {
+        return points.iter().map(one).collect();
+    }
+    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(pool) => pool.install(|| points.par_iter().map(one).collect()),
+        // No threads to be had: the same rows, one after the other.
+        Err(_) => points.iter().map(one).collect(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,422 @@
+//! The subcommands and their shared plumbing (arguments, parameters, progress).
+
+use clap::{Parser, Subcommand, ValueEnum};
+use kiteloop::sim::keys::{self, specs};
+use kiteloop::sim::report::{self, RunReport};
+use kiteloop::sim::{compare, study};
+use kiteloop::sim::{Params, Simulation};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+#[derive(Parser)]
+#[command(name = "kiteloop", version, about = "Traction-kite figure-eight simulator (headless)", long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Clone, Copy, ValueEnum, PartialEq)]
+enum Format {
+    Text,
+    Json,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Run one simulation and print the phase-averaged traction statistics.
+    Run {
+        /// JSON config file (nested groups or dotted keys; see `kiteloop params`).
+        #[arg(long, value_name = "FILE.json")]
+        config: Option<PathBuf>,
+        /// Override one parameter, e.g. --set path.direction=up (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// Write every step's outputs to this CSV file.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Write the phase-averaged curve to this CSV file.
+        #[arg(long = "phase-csv", value_name = "FILE")]
+        phase_csv: Option<PathBuf>,
+    },
+    /// Fly the same parameters as down-loops and as up-loops and say which pulls more.
+    Compare {
+        /// JSON config file (nested groups or dotted keys; see `kiteloop params`); it
+        /// must not set path.direction.
+        #[arg(long, value_name = "FILE.json")]
+        config: Option<PathBuf>,
+        /// Override one parameter (repeatable); not path.direction.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+    },
+    /// Vary one or two keys over a grid and tabulate each point's traction and fatigue.
+    Sweep(crate::sweep::SweepArgs),
+    /// List every parameter key with its default, unit and allowed range.
+    Params {
+        /// Output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+    },
+    /// Reproduce a study of the paper.
+    Study {
+        /// Which study: `paper` (Table 4: 4 cases × 2 models) or `readings` (the four
+        /// seed-model means under each alternative reading of the paper, docs/MODEL.md).
+        #[arg(value_parser = ["paper", "readings"])]
+        name: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// Write the phase-averaged curves as CSV into this directory.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Override a parameter in every case (e.g. --set sim.duration_s=300).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+}
+
+pub(crate) fn invalid(msg: impl std::fmt::Display) -> ExitCode {
+    eprintln!("kiteloop: invalid input: {msg}");
+    ExitCode::from(2)
+}
+
+pub(crate) fn build_params(config: Option<&PathBuf>, set: &[String]) -> Result<Params, String> {
+    let mut p = match config {
+        Some(f) => {
+            let text = std::fs::read_to_string(f)
+                .map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+            keys::params_from_json_str(&text).map_err(|e| format!("{}: {e}", f.display()))?
+        }
+        None => Params::default(),
+    };
+    apply_sets(&mut p, set)?;
+    keys::validate(&p).map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+fn apply_sets(p: &mut Params, set: &[String]) -> Result<(), String> {
+    let mut errs = Vec::new();
+    for kv in set {
+        match kv.split_once('=') {
+            Some((k, v)) => {
+                if let Err(e) = keys::set_text(p, k.trim(), v) {
+                    errs.push(e.to_string());
+                }
+            }
+            None => errs.push(format!("--set {kv}: expected KEY=VALUE")),
+        }
+    }
+    if errs.is_empty() {
+        Ok(())
+    } else {
+        Err(errs.join("\n"))
+    }
+}
+
+/// A progress bar on stderr, shown only on a terminal and only after one second.
+struct Progress {
+    start: Instant,
+    bar: Option<indicatif::ProgressBar>,
+    tty: bool,
+    label: String,
+}
+
+impl Progress {
+    fn new(label: &str) -> Self {
+        Self {
+            start: Instant::now(),
+            bar: None,
+            tty: std::io::stderr().is_terminal(),
+            label: label.into(),
+        }
+    }
+    fn set(&mut self, fraction: f64) {
+        if !self.tty || self.start.elapsed() < Duration::from_secs(1) {
+            return;
+        }
+        let bar = self.bar.get_or_insert_with(|| {
+            let b = indicatif::ProgressBar::new(1000);
+            b.set_style(
+                indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% eta {eta}")
+                    .expect("template")
+                    .progress_chars("=> "),
+            );
+            b.set_message(self.label.clone());
+            b
+        });
+        bar.set_position((fraction * 1000.0) as u64);
+    }
+    fn finish(self) {
+        if let Some(b) = self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Run `work` with a progress callback usable from several threads.
+pub(crate) fn with_progress<T>(label: &str, work: impl FnOnce(&(dyn Fn(f64) + Sync)) -> T) -> T {
+    let progress = std::sync::Mutex::new(Progress::new(label));
+    let out = work(&|f| {
+        if let Ok(mut p) = progress.lock() {
+            p.set(f)
+        }
+    });
+    if let Ok(p) = progress.into_inner() {
+        p.finish();
+    }
+    out
+}
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.cmd {
+        Cmd::Sweep(a) => crate::sweep::sweep(a),
+        Cmd::Params { format } => {
+            print_params(format);
+            ExitCode::SUCCESS
+        }
+        Cmd::Run {
+            config,
+            set,
+            format,
+            csv,
+            phase_csv,
+        } => {
+            let p = match build_params(config.as_ref(), &set) {
+                Ok(p) => p,
+                Err(e) => return invalid(e),
+            };
+            run(p, format, csv, phase_csv)
+        }
+        Cmd::Compare {
+            config,
+            set,
+            format,
+        } => {
+            if let Err(e) = refuse_direction(config.as_ref(), &set) {
+                return invalid(e);
+            }
+            match build_params(config.as_ref(), &set) {
+                Ok(p) => compare(&p, format),
+                Err(e) => invalid(e),
+            }
+        }
+        Cmd::Study {
+            name,
+            format,
+            out,
+            set,
+        } => {
+            let mut base = Params::default();
+            if let Err(e) = apply_sets(&mut base, &set) {
+                return invalid(e);
+            }
+            if let Err(e) = keys::validate(&base) {
+                return invalid(e);
+            }
+            if name == "readings" {
+                study_readings(&base, format)
+            } else {
+                study_paper(&base, format, out)
+            }
+        }
+    }
+}
+
+fn print_params(format: Format) {
+    let d = Params::default();
+    if format == Format::Json {
+        let rows: Vec<_> = specs()
+            .iter()
+            .map(|s| {
+                serde_json::json!({
+                    "key": s.key, "default": keys::get(&d, s.key), "unit": s.unit,
+                    "allowed": s.kind.describe(), "doc": s.doc,
+                })
+            })
+            .collect();
+        println!("{}", serde_json::to_string_pretty(&rows).expect("json"));
+        return;
+    }
+    println!(
+        "{:<36} {:>10} {:<7} {:<28} description",
+        "key", "default", "unit", "allowed"
+    );
+    for s in specs() {
+        let v = keys::get_text(&d, s.key).unwrap_or_default();
+        println!(
+            "{:<36} {:>10} {:<7} {:<28} {}",
+            s.key,
+            v,
+            s.unit,
+            s.kind.describe(),
+            s.doc
+        );
+    }
+}
+
+fn run(p: Params, format: Format, csv: Option<PathBuf>, phase_csv: Option<PathBuf>) -> ExitCode {
+    let start = Instant::now();
+    let mut sim = match Simulation::new(p.clone()) {
+        Ok(s) => s,
+        Err(e) => return invalid(e),
+    };
+    let mut writer = match csv.as_ref().map(std::fs::File::create).transpose() {
+        Ok(w) => w.map(std::io::BufWriter::new),
+        Err(e) => return invalid(format!("--csv: {e}")),
+    };
+    if let Some(w) = writer.as_mut() {
+        let _ = writeln!(w, "{}", report::STEP_CSV_HEADER);
+    }
+    let mut progress = Progress::new("simulating");
+    let mut io_err = None;
+    let summary = sim.run_to_end(
+        |o| {
+            if let Some(w) = writer.as_mut() {
+                if let Err(e) = report::write_step_csv(w, o) {
+                    io_err.get_or_insert(e);
+                }
+            }
+        },
+        |f| progress.set(f),
+    );
+    progress.finish();
+    if let Some(e) = io_err {
+        eprintln!("kiteloop: writing --csv failed: {e}");
+        return ExitCode::from(1);
+    }
+    if let Some(w) = writer.as_mut() {
+        if let Err(e) = w.flush() {
+            eprintln!("kiteloop: writing --csv failed: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    let rep = RunReport::new(&p, &summary, start.elapsed().as_secs_f64());
+    if let Some(f) = phase_csv {
+        if let Err(e) = std::fs::write(&f, report::phase_csv(&[("traction_n", &summary.curve)])) {
+            eprintln!("kiteloop: writing --phase-csv failed: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    match format {
+        Format::Json => {
+            let mut v = serde_json::to_value(&rep).expect("json");
+            v["peak_rss_bytes"] = serde_json::json!(peak_rss_bytes());
+            println!("{}", serde_json::to_string_pretty(&v).expect("json"));
+        }
+        Format::Text => print!("{}", rep.to_text()),
+    }
+    if rep.crashed.is_some() {
+        ExitCode::from(3)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
+/// `compare` flies both directions itself: a direction in its input is a mistake.
+fn refuse_direction(config: Option<&PathBuf>, set: &[String]) -> Result<(), String> {
+    const KEY: &str = "path.direction";
+    let why = "compare flies both directions itself; leave path.direction out (use `kiteloop run` for one direction)";
+    if set
+        .iter()
+        .any(|kv| kv.split_once('=').map_or(kv.as_str(), |(k, _)| k).trim() == KEY)
+    {
+        return Err(format!("--set {KEY}: {why}"));
+    }
+    if let Some(f) = config {
+        let text =
+            std::fs::read_to_string(f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+        let v: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| format!("{}: not JSON: {e}", f.display()))?;
+        if v.get(KEY).is_some() || v.pointer("/path/direction").is_some() {
+            return Err(format!("{}: {KEY}: {why}", f.display()));
+        }
+    }
+    Ok(())
+}
+
+fn compare(base: &Params, format: Format) -> ExitCode {
+    let start = Instant::now();
+    let runs = compare::directions(base);
+    let reports = with_progress("compare (2 runs)", |f| study::run_many(&runs, 2, f));
+    let [down, up]: [RunReport; 2] = match reports {
+        Ok(r) => r.try_into().expect("two runs"),
+        Err(e) => return invalid(e),
+    };
+    let crashed = down.crashed.is_some() || up.crashed.is_some();
+    let mut rep = compare::CompareReport::new(down, up);
+    // Both ran in parallel: each gets the pair's wall time.
+    let wall = start.elapsed().as_secs_f64();
+    rep.down.wall_time_s = wall;
+    rep.up.wall_time_s = wall;
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&rep).expect("json")),
+        Format::Text => print!("{}", rep.to_text()),
+    }
+    if crashed {
+        ExitCode::from(3)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
+/// This process's peak resident set size (VmHWM of /proc/self/status), bytes, on Linux;
+/// `None` elsewhere. The long-run test compares it between run lengths: the core keeps no
+/// per-step history (one period of samples in the phase averager), so it must not grow.
+fn peak_rss_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+fn study_readings(base: &Params, format: Format) -> ExitCode {
+    let rows = with_progress("readings (24 runs)", |f| study::run_readings(base, 2, f));
+    match rows {
+        Err(e) => invalid(e),
+        Ok(rows) => {
+            match format {
+                Format::Json => {
+                    println!("{}", serde_json::to_string_pretty(&rows).expect("json"))
+                }
+                Format::Text => print!("{}", study::readings_markdown(&rows)),
+            }
+            ExitCode::SUCCESS
+        }
+    }
+}
+
+fn study_paper(base: &Params, format: Format, out: Option<PathBuf>) -> ExitCode {
+    let start = Instant::now();
+    let result = with_progress("paper study (8 runs)", |f| study::run_paper(base, 2, f));
+    let result = match result {
+        Ok(r) => r,
+        Err(e) => return invalid(e),
+    };
+    if let Some(dir) = out {
+        if let Err(e) = study::write_curves(&result, &dir) {
+            eprintln!("kiteloop: writing --out {}: {e}", dir.display());
+            return ExitCode::from(1);
+        }
+    }
+    match format {
+        Format::Json => {
+            let mut v = serde_json::to_value(&result).expect("json");
+            v["wall_time_s"] = serde_json::json!(start.elapsed().as_secs_f64());
+            println!("{}", serde_json::to_string_pretty(&v).expect("json"));
+        }
+        Format::Text => print!("{}", result.to_text()),
+    }
+    if result.cases.iter().any(|c| c.run.crashed.is_some()) {
+        ExitCode::from(3)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
