@@ -17,6 +17,7 @@ pub mod physics;
 pub mod protocol;
 pub mod report;
 pub mod simulation;
+pub mod studies;
 pub mod study;
 pub mod sweep;
 

@@ -24,9 +24,9 @@ pub const MAX_AXES: usize = 2;
 /// The Explore tab's default run length, s: the shortest `sim.duration_s` (with
 /// [`QUICK_DISCARD_S`]) whose mean traction is within 0.3 % of the 1000 s run's in every
 /// paper case (`kiteloop study duration` measures it; docs/STUDIES.md).
-pub const QUICK_DURATION_S: f64 = 300.0;
+pub const QUICK_DURATION_S: f64 = 30.0;
 /// The discarded start of that run, s.
-pub const QUICK_DISCARD_S: f64 = 100.0;
+pub const QUICK_DISCARD_S: f64 = 10.0;
 
 /// Why a sweep cannot run: names the argument and what is allowed.
 #[derive(Clone, Debug, PartialEq, Eq)]

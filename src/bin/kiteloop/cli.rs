@@ -66,9 +66,12 @@ enum Cmd {
     },
     /// Reproduce a study of the paper.
     Study {
-        /// Which study: `paper` (Table 4: 4 cases × 2 models) or `readings` (the four
-        /// seed-model means under each alternative reading of the paper, docs/MODEL.md).
-        #[arg(value_parser = ["paper", "readings"])]
+        /// Which study: `paper` (Table 4: 4 cases × 2 models), `readings` (the four
+        /// seed-model means under each alternative reading of the paper, docs/MODEL.md),
+        /// `duration` (the shortest run whose mean is within 0.3 % of the 1000 s run's) or
+        /// `figure-size` (figure width × height at the paper's conditions, both
+        /// directions; docs/STUDIES.md).
+        #[arg(value_parser = ["paper", "readings", "duration", "figure-size"])]
         name: String,
         /// Output format.
         #[arg(long, value_enum, default_value = "text")]
@@ -79,6 +82,9 @@ enum Cmd {
         /// Override a parameter in every case (e.g. --set sim.duration_s=300).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// figure-size: draw the grid as SVG heat maps of the mean traction.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
     },
 }
 
@@ -101,7 +107,7 @@ pub(crate) fn build_params(config: Option<&PathBuf>, set: &[String]) -> Result<P
     Ok(p)
 }
 
-fn apply_sets(p: &mut Params, set: &[String]) -> Result<(), String> {
+pub(crate) fn apply_sets(p: &mut Params, set: &[String]) -> Result<(), String> {
     let mut errs = Vec::new();
     for kv in set {
         match kv.split_once('=') {
@@ -213,7 +219,12 @@ pub fn main() -> ExitCode {
             format,
             out,
             set,
+            plot,
         } => {
+            if name == "duration" || name == "figure-size" {
+                let json = format == Format::Json;
+                return crate::studies::study(&name, json, &set, out.as_deref(), plot.as_deref());
+            }
             let mut base = Params::default();
             if let Err(e) = apply_sets(&mut base, &set) {
                 return invalid(e);
