@@ -146,3 +146,72 @@ fn a_day_long_run_keeps_its_memory_and_stays_finite() {
         );
     }
 }
+
+/// The Explore tab's quick run is what `kiteloop study duration` measures, not a guess: the
+/// shortest (duration, discard) whose mean stays within 0.3 % of the 1000 s run's in all
+/// eight paper cases. Release mode (CI's study stage): 48 runs of 1000 s.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+#[ignore]
+fn the_quick_run_is_the_shortest_within_tolerance() {
+    use kiteloop::sim::studies::{duration_jobs, judge_durations, trace, DURATION_TOLERANCE_PCT};
+    use kiteloop::sim::sweep::{QUICK_DISCARD_S, QUICK_DURATION_S};
+    let base = Params::default();
+    let jobs = duration_jobs(&base);
+    let traces: Vec<_> = std::thread::scope(|s| {
+        let half = jobs.len() / 2;
+        let (a, b) = jobs.split_at(half);
+        let run = |part: &[(String, Params, f64)]| {
+            part.iter()
+                .map(|(c, p, d)| trace(c, p, *d))
+                .collect::<Vec<_>>()
+        };
+        let h = s.spawn(move || run(b));
+        let mut out = run(a);
+        out.extend(h.join().unwrap());
+        out
+    });
+    let s = judge_durations(&traces, &base);
+    assert_eq!(s.reference_n.len(), 8);
+    let best = s.best.clone().expect("some discard settles");
+    assert_eq!(
+        (best.shortest_s, best.discard_s),
+        (Some(QUICK_DURATION_S), QUICK_DISCARD_S),
+        "update sim::sweep::QUICK_* to the measurement: {s:?}"
+    );
+    assert!(best.max_dev_pct.unwrap() <= DURATION_TOLERANCE_PCT);
+}
+
+/// The figure-size grid at the quick run: the paper's own figure is a usable row equal to a
+/// plain run, the best figure beats it, and the paper's claim ("down-loops pull more but
+/// swing more") is counted, not assumed.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+#[ignore]
+fn figure_size_study_finds_a_figure_that_beats_the_papers() {
+    use kiteloop::sim::studies::{figure_size_spec, judge_figures};
+    use kiteloop::sim::sweep::{run_parallel, QUICK_DISCARD_S, QUICK_DURATION_S};
+    let mut base = Params::default();
+    base.sim.duration_s = QUICK_DURATION_S;
+    base.sim.discard_s = QUICK_DISCARD_S;
+    let spec = figure_size_spec();
+    let points = spec.points(&base).unwrap();
+    let rows = run_parallel(&points, &spec.keys(), 2, |_, _| {});
+    let v = judge_figures(&rows, &base);
+    for d in &v.per_direction {
+        let paper = d.paper.as_ref().expect("the paper's figure is on the grid");
+        assert!(paper.usable(), "{paper:?}");
+        let mut p = base.clone();
+        p.path.direction = if d.direction == "down" {
+            kiteloop::sim::Direction::Down
+        } else {
+            kiteloop::sim::Direction::Up
+        };
+        let mut sim = kiteloop::sim::Simulation::new(p).unwrap();
+        let s = sim.run_to_end(|_| {}, |_| {});
+        assert_eq!(paper.mean_traction_n, s.stats.unwrap().mean_n);
+        assert!(d.gain_pct.unwrap() > 0.0, "{d:?}");
+    }
+    assert!(v.both_flew >= 10, "{v:?}");
+    assert!(v.paper_claim_holds <= v.down_pulls_more);
+}
