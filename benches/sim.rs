@@ -42,5 +42,26 @@ fn paper_case(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, rk4, sim_step, paper_case);
+/// The figure-size grid (9 × 5 points × 2 directions at the quick run, as `kiteloop study
+/// figure-size` flies it) on one and on two threads: the issue asks ≥ 1.8× from the second.
+fn sweep_threads(c: &mut Criterion) {
+    use kiteloop::sim::studies::figure_size_spec;
+    use kiteloop::sim::sweep::{run_parallel, QUICK_DISCARD_S, QUICK_DURATION_S};
+    let mut base = Params::default();
+    base.sim.duration_s = QUICK_DURATION_S;
+    base.sim.discard_s = QUICK_DISCARD_S;
+    let spec = figure_size_spec();
+    let points = spec.points(&base).expect("valid grid");
+    let keys = spec.keys();
+    let mut g = c.benchmark_group("figure_size_grid");
+    g.sample_size(10).measurement_time(Duration::from_secs(12));
+    for threads in [1, 2] {
+        g.bench_function(format!("threads_{threads}"), |b| {
+            b.iter(|| black_box(run_parallel(&points, &keys, threads, |_, _| {})))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, rk4, sim_step, paper_case, sweep_threads);
 criterion_main!(benches);

@@ -250,6 +250,7 @@ fn heat_maps(file: &Path, r: &SweepReport, metric: Metric) -> Res {
         .disable_x_axis()
         .y_desc(metric.label())
         .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
         .draw()?;
     let n = 100;
     cb.draw_series((0..n).map(|k| {
