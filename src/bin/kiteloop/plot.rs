@@ -40,7 +40,7 @@ fn axis_label(key: &str, unit: &str) -> String {
 }
 
 /// The rows of one direction and model, in row order.
-fn group<'a>(r: &'a SweepReport, d: Direction, m: Model) -> Vec<&'a SweepRow> {
+fn group(r: &SweepReport, d: Direction, m: Model) -> Vec<&SweepRow> {
     r.rows
         .iter()
         .filter(|x| x.direction == d.as_str() && x.model == m.as_str())
