@@ -204,7 +204,7 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
 fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
     let main_model = run.params().model;
     type Cell = fn(&crate::sim::PhaseStats) -> String;
-    let rows: [(&str, Cell); 7] = [
+    let rows: [(&str, Cell); 8] = [
         ("mean (kN)", |s| format!("{:.3}", s.mean_n / 1e3)),
         ("max (kN)", |s| format!("{:.3}", s.max_n / 1e3)),
         ("min (kN)", |s| format!("{:.3}", s.min_n / 1e3)),
@@ -214,6 +214,7 @@ fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
         }),
         ("period (s)", |s| format!("{:.2}", s.period_s)),
         ("loops averaged", |s| format!("{}", s.cycles)),
+        ("line fatigue, DEL (kN)", |s| format!("{:.3}", s.del_n / 1e3)),
     ];
     egui::Grid::new("compare_table")
         .striped(true)

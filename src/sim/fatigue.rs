@@ -59,7 +59,8 @@ pub struct Rainflow {
     d_last: f64,
     /// The latest sample (the final reversal when the signal ends now).
     last: f64,
-    /// Reversals not yet closed into a cycle, oldest first: (index, value).
+    /// Reversals not yet closed into a cycle, oldest first: (index, value). At most 17 in
+    /// a 1000 s run of the paper (up-loops); the capacity of 64 is not outgrown.
     points: VecDeque<(u64, f64)>,
     /// Σ nᵢ Sᵢᵐ and Σ nᵢ of the cycles closed so far (residue not included).
     damage: f64,
