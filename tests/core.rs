@@ -353,3 +353,29 @@ fn centred_down_loop_fingerprint_is_pinned() {
 const PINNED_MEAN_BITS: u64 = 0x409a_bc1d_002d_99b4;
 /// FNV-1a of its 100-bin phase curve.
 const PINNED_CURVE_HASH: u64 = 0xe6f8_e57b_45ae_613f;
+
+/// The DEL covers the same whole loops as the phase average: its counted time is the sum of
+/// the averaged periods, and steps into an unfinished loop leave it unchanged (so the page,
+/// paused anywhere, quotes the DEL the command line gives for a run that long).
+#[test]
+fn fatigue_covers_the_averaged_loops() {
+    let p = params(&[("sim.duration_s", "120"), ("sim.discard_s", "20")]);
+    let mut sim = Simulation::new(p).unwrap();
+    sim.run_for(100.0, |_| {}).unwrap();
+    let stats = sim.summary().stats.unwrap();
+    let f = sim.fatigue();
+    let averaged = stats.period_s * stats.cycles as f64;
+    assert!(
+        (f.counted_s - averaged).abs() < 1e-6,
+        "{} vs {averaged}",
+        f.counted_s
+    );
+    assert!(f.del_n > 500.0 && f.cycles > 10.0, "{f:?}");
+    assert_eq!((stats.del_n, stats.rainflow_cycles), (f.del_n, f.cycles));
+    let loops = stats.cycles;
+    while sim.summary().stats.unwrap().cycles == loops {
+        assert_eq!(sim.fatigue(), f);
+        sim.run_for(0.5, |_| {}).unwrap();
+    }
+    assert_ne!(sim.fatigue(), f);
+}

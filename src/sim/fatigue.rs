@@ -65,6 +65,8 @@ pub struct Rainflow {
     /// Σ nᵢ Sᵢᵐ and Σ nᵢ of the cycles closed so far (residue not included).
     damage: f64,
     counted: f64,
+    /// Room for [`Rainflow::snapshot`]'s copy of the residue (no allocation once grown).
+    scratch: VecDeque<(u64, f64)>,
 }
 
 impl Rainflow {
@@ -79,6 +81,7 @@ impl Rainflow {
             points: VecDeque::with_capacity(64),
             damage: 0.0,
             counted: 0.0,
+            scratch: VecDeque::with_capacity(64),
         }
     }
 
@@ -86,6 +89,7 @@ impl Rainflow {
     pub fn reset(&mut self) {
         *self = Self {
             points: std::mem::take(&mut self.points),
+            scratch: std::mem::take(&mut self.scratch),
             ..Self::new(self.exponent)
         };
         self.points.clear();
@@ -144,9 +148,30 @@ impl Rainflow {
         self.finish_with(counted_s, &mut |_| {})
     }
 
+    /// [`Rainflow::fatigue`] without allocating: the residue is copied into a buffer the
+    /// counter keeps (the simulation takes one at every loop boundary).
+    pub fn snapshot(&mut self, counted_s: f64) -> Fatigue {
+        let mut points = std::mem::take(&mut self.scratch);
+        points.clear();
+        points.extend(self.points.iter().copied());
+        let f = self.finish_in(&mut points, counted_s, &mut |_| {});
+        self.scratch = points;
+        f
+    }
+
     /// [`Rainflow::fatigue`], handing every cycle still to come to `sink`.
     pub fn finish_with(&self, counted_s: f64, sink: &mut impl FnMut(Cycle)) -> Fatigue {
         let mut points = self.points.clone();
+        self.finish_in(&mut points, counted_s, sink)
+    }
+
+    /// Finish on `points`, a copy of the residue.
+    fn finish_in(
+        &self,
+        points: &mut VecDeque<(u64, f64)>,
+        counted_s: f64,
+        sink: &mut impl FnMut(Cycle),
+    ) -> Fatigue {
         let (mut damage, mut counted) = (self.damage, self.counted);
         let m = self.exponent;
         let mut add = |c: Cycle| {
@@ -156,7 +181,7 @@ impl Rainflow {
         };
         // Python's `reversals` yields the last sample only after a third one.
         if self.n >= 3 {
-            close_cycles(&mut points, (self.n - 1, self.last), &mut add);
+            close_cycles(points, (self.n - 1, self.last), &mut add);
         }
         while points.len() > 1 {
             add(cycle(points[0], points[1], 0.5));
@@ -328,7 +353,9 @@ mod tests {
             "{}",
             f.del_n
         );
-        // The counter is unchanged by asking.
+        // The counter is unchanged by asking, either way.
+        assert_eq!(rf.fatigue(40.0), f);
+        assert_eq!(rf.snapshot(40.0), f);
         assert_eq!(rf.fatigue(40.0), f);
     }
 

@@ -145,8 +145,12 @@ pub struct Simulation {
     steps: u64,
     crashed: Option<Crash>,
     averager: PhaseAverager,
-    /// Rainflow counter of the traction after `discard_until`.
+    /// Rainflow counter of the traction over the loops the averager records: from the first
+    /// recorded boundary (`fatigue_from`, s) on; `fatigue` is its figure at the last boundary
+    /// that added a loop, so the DEL covers the same whole loops as Table 4's numbers.
     rainflow: Rainflow,
+    fatigue_from: Option<f64>,
+    fatigue: Fatigue,
     discard_until: f64,
     /// Index of the target point nearest the kite, followed along the path.
     nearest: usize,
@@ -188,6 +192,8 @@ impl Simulation {
         let mut sim = Self {
             averager: PhaseAverager::new(params.sim.phase_bins as usize),
             rainflow: Rainflow::new(params.fatigue.wohler_exponent),
+            fatigue_from: None,
+            fatigue: Fatigue::default(),
             discard_until: params.sim.discard_s,
             params,
             consts,
@@ -246,12 +252,19 @@ impl Simulation {
             // The kite passed the phase origin (its nearest path point did): a new period.
             self.next_boundary += self.path.len() as i64;
             let record = self.time >= self.discard_until;
-            self.averager.boundary(self.time, record);
+            let added = self.averager.boundary(self.time, record);
+            if record {
+                match self.fatigue_from {
+                    None => self.fatigue_from = Some(self.time),
+                    Some(t0) if added => self.fatigue = self.rainflow.snapshot(self.time - t0),
+                    Some(_) => {}
+                }
+            }
         }
         let e = rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles);
         self.write_output(&e, &triad, p, v);
         self.averager.push(e.tension);
-        if self.time >= self.discard_until {
+        if self.fatigue_from.is_some() {
             self.rainflow.push(e.tension);
         }
         self.time = (self.steps + 1) as f64 * dt;
@@ -414,14 +427,15 @@ impl Simulation {
     pub fn reset_averaging(&mut self) {
         self.averager.reset();
         self.rainflow.reset();
+        self.fatigue_from = None;
+        self.fatigue = Fatigue::default();
         self.discard_until = self.time;
     }
 
-    /// Rainflow cycles and DEL of the traction since the discarded start (the samples so
-    /// far, each one time step long).
+    /// Rainflow cycles and DEL of the traction over the loops averaged so far (from the
+    /// first recorded period boundary to the last one that completed a loop).
     pub fn fatigue(&self) -> Fatigue {
-        self.rainflow
-            .fatigue(self.rainflow.samples() as f64 * self.params.sim.dt_s)
+        self.fatigue
     }
 
     /// Summary so far.
