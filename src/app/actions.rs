@@ -3,7 +3,7 @@
 
 use super::state::{LiveRun, Speed};
 use super::study_view::Study;
-use super::{export, permalink, platform, to_permalink, Action, ExportKind, KiteApp, Tab, STEP_S};
+use super::{export, permalink, platform, Action, ExportKind, KiteApp, Tab, STEP_S};
 use crate::sim::{keys, Params};
 use std::time::Duration;
 use web_time::Instant;
@@ -52,6 +52,8 @@ impl KiteApp {
                 self.step_debt = 0.0;
             }
             Action::CopyLink => {
+                // The Explore form may have changed since the link was last written.
+                self.hash = self.link_hash();
                 let msg = platform::copy_text(ctx, &platform::link_for(&self.hash));
                 self.flash(msg);
             }
@@ -64,6 +66,22 @@ impl KiteApp {
             Action::CancelStudy => {
                 self.study.state = Study::Idle;
                 self.flash("Study cancelled.".into());
+            }
+            Action::StartSweep => {
+                self.set_tab(Tab::Explore);
+                if self.explore.start(&self.params) {
+                    // The address bar holds the sweep, so a reload or a copied link runs it.
+                    self.write_url();
+                    self.flash("Sweep started.".into());
+                }
+            }
+            Action::CancelSweep => {
+                self.explore.cancel();
+                self.flash("Sweep cancelled; its rows so far stay.".into());
+            }
+            Action::FlyThis(p) => {
+                self.replace_params(*p, "Fly this: the sweep's best point".into(), true);
+                self.set_tab(Tab::Flight);
             }
             Action::DismissWarnings => self.warnings.clear(),
             Action::SetTab(t) => self.set_tab(t),
@@ -85,7 +103,7 @@ impl KiteApp {
     pub(crate) fn replace_params(&mut self, p: Params, why: String, write_url: bool) {
         self.params = p;
         self.restart(why);
-        self.hash = permalink::with_view(&to_permalink(&self.params), self.tab);
+        self.hash = self.link_hash();
         if self.hash.len() > permalink::MAX_HASH_LEN {
             self.flash(format!(
                 "The link is {} characters long; links over {} characters are cut when opened.",
@@ -94,13 +112,19 @@ impl KiteApp {
             ));
         }
         if write_url {
-            platform::write_hash(&self.hash);
-            self.url_hash = if self.hash.is_empty() {
-                String::new()
-            } else {
-                format!("#{}", self.hash)
-            };
+            self.write_url();
         }
+    }
+
+    /// Write the current permalink to the address bar.
+    pub(crate) fn write_url(&mut self) {
+        self.hash = self.link_hash();
+        platform::write_hash(&self.hash);
+        self.url_hash = if self.hash.is_empty() {
+            String::new()
+        } else {
+            format!("#{}", self.hash)
+        };
     }
 
     /// Show tab `t`; if it flies other runs than the current ones, they start now.
@@ -113,13 +137,7 @@ impl KiteApp {
         if !self.run.flies(&runs) {
             self.restart(format!("{} tab", t.key()));
         }
-        self.hash = permalink::with_view(&to_permalink(&self.params), t);
-        platform::write_hash(&self.hash);
-        self.url_hash = if self.hash.is_empty() {
-            String::new()
-        } else {
-            format!("#{}", self.hash)
-        };
+        self.write_url();
     }
 
     pub(crate) fn restart(&mut self, why: String) {
@@ -188,6 +206,21 @@ impl KiteApp {
                     repaint.request_repaint();
                 });
                 self.screenshot_pending = true;
+            }
+            ExportKind::SweepCsv | ExportKind::SweepJson => {
+                let Some(run) = &self.explore.run else {
+                    self.flash("Run a sweep first.".into());
+                    return;
+                };
+                let (name, mime, s) = if kind == ExportKind::SweepCsv {
+                    let rows: Vec<_> = run.rows().cloned().collect();
+                    let csv = crate::sim::sweep::rows_csv(run.keys(), &rows);
+                    ("kiteloop-sweep.csv", "text/csv", csv)
+                } else {
+                    let json = serde_json::to_string_pretty(&run.report()).expect("serialises");
+                    ("kiteloop-sweep.json", "application/json", json)
+                };
+                self.save(name, mime, s.as_bytes());
             }
             ExportKind::StudyCsv | ExportKind::StudyJson => {
                 let Study::Done(d) = &self.study.state else {

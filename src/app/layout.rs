@@ -32,11 +32,23 @@ pub fn top_bar(
         ui.heading(RichText::new("kiteloop").strong());
         for t in Tab::ALL {
             let label = t.label(shared.narrow);
-            let text = match (t, shared.study_progress) {
-                (Tab::Study, Some(p)) => format!("{label} ({:.0} %)", p * 100.0),
+            let text = match (t, shared.study_progress, shared.sweep_progress) {
+                (Tab::Study, Some(p), _) | (Tab::Explore, _, Some(p)) => {
+                    format!("{label} ({:.0} %)", p * 100.0)
+                }
                 _ => label.to_string(),
             };
-            if ui.selectable_label(shared.tab == t, text).clicked() {
+            let tip = match t {
+                Tab::Flight => "The live flight with its plots and controls",
+                Tab::Compare => "Down-loops and up-loops side by side (key C)",
+                Tab::Explore => "Parameter sweeps: vary one or two keys (key E)",
+                Tab::Study => "Reproduce the paper's Table 4 (key P runs it)",
+            };
+            if ui
+                .selectable_label(shared.tab == t, text)
+                .on_hover_text(tip)
+                .clicked()
+            {
                 actions.push(Action::SetTab(t));
             }
         }

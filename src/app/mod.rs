@@ -17,6 +17,9 @@
 mod actions;
 pub mod compare_view;
 pub mod controls;
+pub mod explore_plots;
+pub mod explore_runner;
+pub mod explore_view;
 pub mod export;
 pub mod flight_view;
 pub mod import_export;
@@ -51,6 +54,7 @@ pub use permalink::{parse_permalink, to_permalink};
 use crate::sim::Params;
 use compare_view::CompareView;
 use egui::{Key, Modifiers, Ui};
+use explore_view::ExploreView;
 use flight_view::FlightView;
 use import_export::ImportExport;
 use serde_json::Value;
@@ -95,18 +99,20 @@ pub fn show_fatal(message: &str) {
 pub enum Tab {
     Flight,
     Compare,
+    Explore,
     Study,
 }
 
 impl Tab {
     /// Every tab, in the top bar's order.
-    pub const ALL: [Tab; 3] = [Tab::Flight, Tab::Compare, Tab::Study];
+    pub const ALL: [Tab; 4] = [Tab::Flight, Tab::Compare, Tab::Explore, Tab::Study];
 
     /// The tab's name in the permalink (`view=`) and the status element (`tab`).
     pub fn key(self) -> &'static str {
         match self {
             Tab::Flight => "flight",
             Tab::Compare => "compare",
+            Tab::Explore => "explore",
             Tab::Study => "study",
         }
     }
@@ -122,6 +128,7 @@ impl Tab {
             Tab::Flight => "Flight",
             Tab::Compare if narrow => "Compare",
             Tab::Compare => "Compare down/up",
+            Tab::Explore => "Explore",
             Tab::Study if narrow => "Paper study",
             Tab::Study => "Reproduce the paper",
         }
@@ -137,6 +144,8 @@ pub enum ExportKind {
     Png,
     StudyCsv,
     StudyJson,
+    SweepCsv,
+    SweepJson,
 }
 
 /// A user action, queued while drawing and applied at the end of the frame (see
@@ -156,6 +165,11 @@ pub enum Action {
     Export(ExportKind),
     StartStudy,
     CancelStudy,
+    /// Start the Explore tab's sweep as its form describes it (and show the tab).
+    StartSweep,
+    CancelSweep,
+    /// Fly these parameters (a sweep's best point) on the Flight tab.
+    FlyThis(Box<Params>),
     DismissWarnings,
     SetTab(Tab),
     /// Dark (true) or light theme; remembered by the browser.
@@ -186,6 +200,8 @@ pub struct Shared<'a> {
     pub tab: Tab,
     /// Progress of a running study in [0, 1] (None unless one runs).
     pub study_progress: Option<f64>,
+    /// Progress of a running sweep in [0, 1] (None unless one runs).
+    pub sweep_progress: Option<f64>,
     /// Warnings about the permalink or an import (each names the bad key).
     pub warnings: &'a [String],
     /// The restart or crash notice shown over the view.
@@ -227,6 +243,7 @@ pub struct KiteApp {
     tab: Tab,
     flight: FlightView,
     compare: CompareView,
+    explore: ExploreView,
     study: StudyView,
     import_export: ImportExport,
     actions: Vec<Action>,
@@ -269,9 +286,15 @@ impl KiteApp {
     /// their defaults and are listed in [`Self::warnings`].
     pub fn new_with_hash(hash: &str) -> Self {
         let (tab, rest, view_warning) = permalink::split_view(hash);
+        let (rest, sweep, sweep_warnings) = permalink::split_sweep(&rest);
         let (mut params, mut warnings) = parse_permalink(&rest);
         warnings.extend(view_warning);
-        let tab = tab.unwrap_or(Tab::Flight);
+        warnings.extend(sweep_warnings);
+        let tab = tab.unwrap_or(if sweep.is_some() {
+            Tab::Explore
+        } else {
+            Tab::Flight
+        });
         let (flight, compare) = (FlightView::new(&params), CompareView::new(&params));
         let runs_for = |p: &Params| match tab {
             Tab::Compare => compare.runs(p),
@@ -286,9 +309,16 @@ impl KiteApp {
             }
         };
         let now = Instant::now();
-        Self {
-            hash: permalink::with_view(&to_permalink(&params), tab),
+        let mut explore = ExploreView::new(&params);
+        if let Some(spec) = &sweep {
+            // A link that names a sweep runs it (a teacher can send one).
+            explore.load_link(&params, spec);
+            explore.start(&params);
+        }
+        let mut app = Self {
+            hash: String::new(),
             url_hash: hash.to_string(),
+            explore,
             flight,
             compare,
             params,
@@ -318,6 +348,17 @@ impl KiteApp {
             frame_interval_ms: 16.7,
             max_budget_ms: MAX_BUDGET_MS,
             worker_restarts: 0,
+        };
+        app.hash = app.link_hash();
+        app
+    }
+
+    /// The permalink of the current parameters and tab (without `#`); on the Explore tab it
+    /// holds the sweep too.
+    pub(crate) fn link_hash(&self) -> String {
+        match self.tab {
+            Tab::Explore => self.explore.link(&self.params),
+            t => permalink::with_view(&to_permalink(&self.params), t),
         }
     }
 
@@ -415,6 +456,10 @@ impl KiteApp {
             narrow,
             tab: self.tab,
             study_progress: self.study.progress(),
+            sweep_progress: self
+                .explore
+                .is_running()
+                .then(|| self.explore.run.as_ref().map_or(0.0, |r| r.progress())),
             warnings: &self.warnings,
             notice: self.notice.as_ref().map(|(m, _)| m.as_str()),
             message: self.message.as_ref().map(|(m, _)| m.as_str()),
@@ -423,6 +468,7 @@ impl KiteApp {
         let view: &mut dyn View = match self.tab {
             Tab::Flight => &mut self.flight,
             Tab::Compare => &mut self.compare,
+            Tab::Explore => &mut self.explore,
             Tab::Study => &mut self.study,
         };
         (shared, view, &mut self.import_export, &mut self.actions)
@@ -435,6 +481,15 @@ impl KiteApp {
             _ => None,
         };
         own.unwrap_or_else(|| self.flight.runs(&self.params))
+    }
+
+    /// The Explore view (tests).
+    pub fn explore_view(&self) -> &ExploreView {
+        &self.explore
+    }
+    /// The Explore view, to change its form (tests).
+    pub fn explore_view_mut(&mut self) -> &mut ExploreView {
+        &mut self.explore
     }
 
     /// The Compare view (tests).
@@ -477,8 +532,8 @@ impl KiteApp {
 
     /// Keyboard shortcuts: Space toggles pause anywhere except while typing (consumed
     /// first, so a focused button is not also clicked); keys 1–4 pick the speed (×1, ×10,
-    /// ×100, max); P reproduces the paper; C opens the Compare tab; R restarts the run (also
-    /// after a crash).
+    /// ×100, max); P reproduces the paper; C opens the Compare tab; E the Explore tab; R
+    /// restarts the run (also after a crash).
     fn keys(&mut self, ui: &mut Ui) {
         if ui.ctx().text_edit_focused() {
             return;
@@ -493,6 +548,9 @@ impl KiteApp {
         }
         if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::C)) {
             self.actions.push(Action::SetTab(Tab::Compare));
+        }
+        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::E)) {
+            self.actions.push(Action::SetTab(Tab::Explore));
         }
         if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::R)) {
             self.actions.push(Action::Restart);

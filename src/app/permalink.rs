@@ -6,6 +6,7 @@
 //! functions, usable natively and unit-tested.
 
 use crate::sim::keys;
+use crate::sim::sweep::{self, Axis, SweepSpec};
 use crate::sim::Params;
 
 /// Longest hash we read or write, characters. Longer input is cut at the last complete
@@ -45,7 +46,7 @@ pub fn split_view(hash: &str) -> (Option<super::Tab>, String, Option<String>) {
 
 /// `hash` (from [`to_permalink`]) with the tab added when it is not the Flight tab's.
 pub fn with_view(hash: &str, tab: super::Tab) -> String {
-    if tab == super::Tab::Compare {
+    if matches!(tab, super::Tab::Compare | super::Tab::Explore) {
         let view = format!("{VIEW_KEY}={}", tab.key());
         if hash.is_empty() {
             view
@@ -55,6 +56,56 @@ pub fn with_view(hash: &str, tab: super::Tab) -> String {
     } else {
         hash.to_string()
     }
+}
+
+/// The permalink keys of a sweep (the Explore tab), not parameters: `vary=KEY:LO:HI:N` (once
+/// or twice), `directions=down,up`, `models=seed,houska-diehl`.
+pub const SWEEP_KEYS: [&str; 3] = ["vary", "directions", "models"];
+
+/// Take the sweep entries out of a hash (as [`split_view`] leaves it): the rest for
+/// [`parse_permalink`], the sweep if the link names one, and a warning per bad entry (each
+/// names the entry and what is allowed). A link with a bad entry starts no sweep.
+pub fn split_sweep(hash: &str) -> (String, Option<SweepSpec>, Vec<String>) {
+    let text = hash.trim();
+    let text = text.strip_prefix('#').unwrap_or(text);
+    let mut spec = SweepSpec::default();
+    let (mut named, mut bad, mut warnings) = (false, false, Vec::new());
+    let mut rest = Vec::new();
+    for pair in text.split('&') {
+        let Some((k, v)) = pair.trim().split_once('=') else {
+            rest.push(pair);
+            continue;
+        };
+        let (k, v) = (percent_decode(k.trim()), percent_decode(v.trim()));
+        let parsed = match k.as_str() {
+            "vary" => Axis::parse(&v).map(|a| spec.axes.push(a)),
+            "directions" => sweep::parse_directions(&v).map(|d| spec.directions = d),
+            "models" => sweep::parse_models(&v).map(|m| spec.models = m),
+            _ => {
+                rest.push(pair);
+                continue;
+            }
+        };
+        named |= k == "vary";
+        if let Err(e) = parsed {
+            bad = true;
+            warnings.push(format!(
+                "permalink: {}; no sweep started",
+                e.0.trim_start_matches("--")
+            ));
+        }
+    }
+    if named && !bad {
+        if let Err(e) = spec.check() {
+            bad = true;
+            warnings.push(format!(
+                "permalink: {}; no sweep started",
+                e.0.trim_start_matches("--")
+            ));
+        }
+    }
+    let spec = (named && !bad).then_some(spec);
+    (format!("#{}", rest.join("&")), spec, warnings)
 }
 
 /// Parse a URL hash (with or without the leading `#`) into parameters and warnings.

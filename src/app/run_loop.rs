@@ -23,7 +23,10 @@ impl KiteApp {
         // While the study runs on its own tab it gets most of the frame; the live flight
         // waits (it stays paused where it was and resumes on the Flight tab).
         let study_in_front = self.study.state.is_running() && self.tab == Tab::Study;
-        let play = self.running && self.run.crashed().is_none() && !study_in_front;
+        // So does a sweep on the Explore tab.
+        let sweep_in_front = self.explore.is_running() && self.tab == Tab::Explore;
+        let play =
+            self.running && self.run.crashed().is_none() && !study_in_front && !sweep_in_front;
         if let Some(why) = self.run.poll() {
             self.flash(format!("{why}."));
             self.worker_restarts += 1;
@@ -47,7 +50,7 @@ impl KiteApp {
                 }
             }
         } else if play {
-            let budget_ms = if self.study.state.is_running() {
+            let budget_ms = if self.study.state.is_running() || self.explore.is_running() {
                 4.0
             } else if self.speed == Speed::Max {
                 self.max_budget_ms(dt_wall)
@@ -90,6 +93,14 @@ impl KiteApp {
             };
             self.study.advance(budget);
         }
+        if self.explore.is_running() {
+            let budget = if sweep_in_front {
+                STUDY_FRONT_BUDGET_MS
+            } else {
+                MAX_BUDGET_MS
+            };
+            self.explore.advance(budget);
+        }
         let progress = self.run.take_progress_s();
         self.meter.tick(now, progress);
         if let Some((_, until)) = &self.notice {
@@ -130,10 +141,20 @@ impl KiteApp {
         if cfg!(target_arch = "wasm32") && h != self.url_hash {
             self.url_hash = h.clone();
             let (tab, rest, view_warning) = permalink::split_view(&h);
+            let (rest, sweep, sweep_warnings) = permalink::split_sweep(&rest);
             let (p, mut w) = parse_permalink(&rest);
             w.extend(view_warning);
+            w.extend(sweep_warnings);
             self.warnings = w;
-            self.tab = tab.unwrap_or(Tab::Flight);
+            self.tab = tab.unwrap_or(if sweep.is_some() {
+                Tab::Explore
+            } else {
+                Tab::Flight
+            });
+            if let Some(spec) = &sweep {
+                self.explore.load_link(&p, spec);
+                self.explore.start(&p);
+            }
             self.replace_params(p, "the link in the address bar changed".into(), false);
         }
     }
@@ -176,12 +197,17 @@ impl KiteApp {
     /// study's workers compute in front, else twice a second (input repaints at once).
     pub(crate) fn request_repaint(&self, ctx: &egui::Context) {
         let study = &self.study.state;
-        let study_in_workers_in_front = study.in_workers() && self.tab == Tab::Study;
+        let study_in_workers_in_front = (study.in_workers() && self.tab == Tab::Study)
+            || (self.explore.in_workers() && self.tab == Tab::Explore);
         if study_in_workers_in_front && !self.screenshot_pending {
             // The workers compute; the page only shows progress. Ten frames a second leave
             // the drawing's CPU (software WebGL) to them.
             ctx.request_repaint_after(Duration::from_millis(100));
-        } else if self.running || study.is_running() || self.screenshot_pending {
+        } else if self.running
+            || study.is_running()
+            || self.explore.is_running()
+            || self.screenshot_pending
+        {
             ctx.request_repaint();
         } else {
             ctx.request_repaint_after(Duration::from_millis(500));

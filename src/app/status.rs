@@ -2,6 +2,7 @@
 //! both written to the page's `#kite-status` element (see `web.rs`) about four times a
 //! second; plus the frame-rate and simulation-rate meter.
 
+use super::explore_view::ExploreStatus;
 use super::state::LiveRun;
 use super::study_view::StudyStatus;
 use super::KiteApp;
@@ -164,6 +165,8 @@ pub struct Status<'a> {
     pub tab: &'static str,
     /// The paper's study.
     pub study: StudyStatus<'a>,
+    /// The Explore tab's sweep: state, progress and the rows known so far.
+    pub explore: ExploreStatus<'a>,
     /// "dark" or "light".
     pub theme: &'static str,
     /// Large-text projector mode.
@@ -291,6 +294,7 @@ impl KiteApp {
             permalink: &self.hash,
             tab: self.tab.key(),
             study: self.study.state.status(),
+            explore: self.explore.status(),
             theme: if self.dark { "dark" } else { "light" },
             projector: self.projector,
             compare: (self.tab == super::Tab::Compare).then(|| {
@@ -371,6 +375,8 @@ mod tests {
         assert!(v["warnings"].is_array());
         assert_eq!(v["tab"], "flight");
         assert_eq!(v["study"]["state"], "idle");
+        assert_eq!(v["explore"]["state"], "idle");
+        assert!(v["explore"]["rows"].as_array().unwrap().is_empty());
         assert_eq!(v["theme"], "dark");
         for k in ["sim", "ui", "eframe", "max_budget"] {
             assert!(v["frame_ms"][k].is_number(), "frame_ms.{k}");

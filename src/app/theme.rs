@@ -52,6 +52,11 @@ pub const CASE_COLOURS: [Color32; 4] = [
     Color32::from_rgb(220, 90, 200),
 ];
 
+/// The Explore tab's best point (a ring in its plots).
+pub const SWEEP_BEST: Color32 = Color32::from_rgb(255, 215, 0);
+/// A heat-map cell whose run crashed or did not run.
+pub const SWEEP_NO_DATA: Color32 = Color32::from_gray(110);
+
 /// Within tolerance (a reproduced finding, a deviation within 3 %).
 pub const GOOD: Color32 = Color32::from_rgb(60, 180, 90);
 /// Caution (a deviation within 10 %, the restart notice in the summary).

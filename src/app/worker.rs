@@ -375,6 +375,10 @@ struct PoolInbox {
     progress: Vec<f64>,
     results: Vec<BatchResult>,
     error: Option<String>,
+    /// Items whose worker refused or lost them, with why (a sweep makes them failed rows).
+    failed: Vec<(usize, String)>,
+    /// Workers that failed (terminated; they take no more items).
+    dead: usize,
 }
 
 /// A batch job on a pool of workers ([`pool_size`] of them): each worker takes the next
@@ -401,6 +405,9 @@ impl BatchPool {
         for _ in 0..n {
             let worker = Worker::new(WORKER_URL).ok()?;
             let (ib, w2) = (inbox.clone(), worker.clone());
+            // The item this worker runs, so that a failure can be pinned on it.
+            let holds = Rc::new(std::cell::Cell::new(None::<usize>));
+            let held = holds.clone();
             on_reply(&worker, move |r| {
                 let mut ib = ib.borrow_mut();
                 let next = match r {
@@ -418,23 +425,36 @@ impl BatchPool {
                             *slot = 1.0;
                         }
                         ib.results.push(res);
+                        held.set(None);
                         true
                     }
                     Reply::Failed { message, .. } => {
+                        if let Some(i) = held.take() {
+                            ib.failed.push((i, message.clone()));
+                        }
                         ib.error = Some(message);
-                        false
+                        // The worker lives on: it may take the next item.
+                        true
                     }
                     Reply::Delta { .. } => false,
                 };
                 if next {
                     if let Some(item) = ib.queue.pop_front() {
+                        held.set(Some(item.index));
                         send(&w2, &Command::Batch(item));
                     }
                 }
             });
-            let ib = inbox.clone();
+            let (ib, w3) = (inbox.clone(), worker.clone());
             on_worker_error(&worker, move |m| {
-                ib.borrow_mut().error = Some(format!("a batch worker failed: {m}"));
+                let why = format!("a batch worker failed: {m}");
+                let mut ib = ib.borrow_mut();
+                if let Some(i) = holds.take() {
+                    ib.failed.push((i, why.clone()));
+                }
+                ib.dead += 1;
+                ib.error = Some(why);
+                w3.terminate();
             });
             workers.push(worker);
         }
@@ -458,6 +478,21 @@ impl BatchPool {
         (0..ib.progress.len())
             .filter(|&i| ib.progress[i] > 0.0 && ib.progress[i] < 1.0)
             .collect()
+    }
+
+    /// Each item's progress in [0, 1], by item index.
+    pub fn fractions(&self) -> Vec<f64> {
+        self.inbox.borrow().progress.clone()
+    }
+
+    /// Items whose worker refused or lost them since the previous call, with why.
+    pub fn take_failed(&self) -> Vec<(usize, String)> {
+        std::mem::take(&mut self.inbox.borrow_mut().failed)
+    }
+
+    /// Workers still able to take items.
+    pub fn alive(&self) -> usize {
+        self.workers.len().saturating_sub(self.inbox.borrow().dead)
     }
 
     /// Results that arrived since the previous call, and the error if one occurred.

@@ -1,0 +1,594 @@
+//! The Explore tab: parameter sweeps. The form (one or two keys with their ranges, the
+//! directions and models, the run length, two presets) lives in the controls panel; the
+//! central panel shows the sweep's progress, its best point with "Fly this", the plots
+//! (`explore_plots`: lines for one key, a heat map for two), the rows and the exports.
+//! The sweep itself runs in `explore_runner`.
+
+pub use super::explore_runner::{Phase, SweepRun};
+
+use super::controls::{tooltip, ControlsPanel};
+use super::explore_plots::{heat_map, line_plots, rows_table, HeatChoice};
+use super::layout::{controls_side, panel_frames, warnings_banner};
+use super::{permalink, theme, to_permalink, Action, ExportKind, Shared, View};
+use crate::sim::keys::{self, Kind};
+use crate::sim::sweep::{
+    self, Axis, Metric, SweepRow, SweepSpec, QUICK_DISCARD_S, QUICK_DURATION_S,
+};
+use crate::sim::{Direction, Model, Params};
+use egui::{RichText, Ui};
+use serde::Serialize;
+use web_time::Instant;
+
+/// The keys offered first: (key, plain name, default range lo, hi, points).
+pub const COMMON_KEYS: [(&str, &str, f64, f64, usize); 8] = [
+    ("path.width_deg", "figure width", 20.0, 60.0, 9),
+    ("path.height_deg", "figure height", 5.0, 25.0, 5),
+    (
+        "path.centre_colatitude_deg",
+        "centre colatitude",
+        50.0,
+        75.0,
+        6,
+    ),
+    (
+        "path.offset_azimuth_deg",
+        "offset (azimuth of the centre)",
+        0.0,
+        30.0,
+        7,
+    ),
+    ("controller.kp", "K_p (proportional gain)", 1.0, 5.0, 5),
+    ("controller.kd", "K_d (derivative gain)", 0.5, 1.7, 4),
+    ("controller.tr_s", "TR (validation time)", 0.2, 1.0, 5),
+    ("wind.speed_ref_m_s", "wind speed", 5.0, 12.0, 8),
+];
+
+/// The presets: name, what it does, and its axes (`KEY:LO:HI:N`); both directions, seed.
+pub const PRESETS: [(&str, &str, [&str; 2]); 2] = [
+    (
+        "Figure size",
+        "Figure width 20 to 60 deg (9 points) by height 5 to 25 deg (5 points), both directions: fills the form and runs it",
+        ["path.width_deg:20:60:9", "path.height_deg:5:25:5"],
+    ),
+    (
+        "Controller gains",
+        "K_p 1 to 5 (5 points) by K_d 0.5 to 1.7 (4 points), both directions: fills the form and runs it",
+        ["controller.kp:1:5:5", "controller.kd:0.5:1.7:4"],
+    ),
+];
+
+/// A key's plain name ("figure width"; the dotted key itself for the others).
+pub fn plain_name(key: &str) -> &str {
+    COMMON_KEYS.iter().find(|c| c.0 == key).map_or(key, |c| c.1)
+}
+
+/// A key's plain name with its unit, for axis labels: "figure width (deg)".
+pub fn axis_label(key: &str) -> String {
+    match keys::spec(key).map_or("", |s| s.unit) {
+        "" => plain_name(key).to_string(),
+        u => format!("{} ({u})", plain_name(key)),
+    }
+}
+
+/// The default range of a key: the listed one, else its default value ±50 % within range.
+fn default_axis(key: &str) -> Axis {
+    if let Some(c) = COMMON_KEYS.iter().find(|c| c.0 == key) {
+        return Axis {
+            key: key.into(),
+            lo: c.2,
+            hi: c.3,
+            n: c.4,
+        };
+    }
+    let d = keys::get(&Params::default(), key)
+        .and_then(|v| v.as_f64())
+        .unwrap_or(1.0);
+    let (a, b) = (0.5 * d, 1.5 * d);
+    let (mut lo, mut hi) = if d == 0.0 {
+        (0.0, 1.0)
+    } else {
+        (a.min(b), a.max(b))
+    };
+    if let Some(Kind::Real { lo: a, hi: b, .. }) = keys::spec(key).map(|s| s.kind) {
+        (lo, hi) = (lo.clamp(a, b), hi.clamp(a, b));
+    }
+    Axis {
+        key: key.into(),
+        lo,
+        hi,
+        n: 5,
+    }
+}
+
+/// The sweep as edited in the form.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Form {
+    pub axes: [Axis; 2],
+    /// Vary the second key too (a grid).
+    pub two: bool,
+    /// Down, up.
+    pub directions: [bool; 2],
+    /// Seed, Houska–Diehl.
+    pub models: [bool; 2],
+    pub duration_s: f64,
+    pub discard_s: f64,
+}
+
+impl Form {
+    /// The form for `params`: the run length from them if the link set it, else the quick one.
+    fn new(params: &Params) -> Self {
+        let mut f = Self {
+            axes: [
+                default_axis("path.width_deg"),
+                default_axis("path.height_deg"),
+            ],
+            two: false,
+            directions: [true, true],
+            models: [true, false],
+            duration_s: QUICK_DURATION_S,
+            discard_s: QUICK_DISCARD_S,
+        };
+        f.durations_from(params);
+        f
+    }
+
+    fn durations_from(&mut self, p: &Params) {
+        let d = Params::default().sim;
+        if p.sim.duration_s != d.duration_s || p.sim.discard_s != d.discard_s {
+            (self.duration_s, self.discard_s) = (p.sim.duration_s, p.sim.discard_s);
+        }
+    }
+
+    /// Fill the form from a spec (a link, a preset).
+    pub fn load(&mut self, spec: &SweepSpec) {
+        self.two = spec.axes.len() > 1;
+        for (slot, a) in self.axes.iter_mut().zip(&spec.axes) {
+            *slot = a.clone();
+        }
+        self.directions = [Direction::Down, Direction::Up].map(|d| spec.directions.contains(&d));
+        self.models = [Model::Seed, Model::HouskaDiehl].map(|m| spec.models.contains(&m));
+    }
+
+    /// The spec the form describes (check it with [`SweepSpec::check`]).
+    pub fn spec(&self) -> SweepSpec {
+        SweepSpec {
+            axes: self.axes[..if self.two { 2 } else { 1 }].to_vec(),
+            directions: [Direction::Down, Direction::Up]
+                .into_iter()
+                .zip(self.directions)
+                .filter(|x| x.1)
+                .map(|x| x.0)
+                .collect(),
+            models: [Model::Seed, Model::HouskaDiehl]
+                .into_iter()
+                .zip(self.models)
+                .filter(|x| x.1)
+                .map(|x| x.0)
+                .collect(),
+        }
+    }
+
+    /// `params` with the form's run length; the error names the key, value and range.
+    pub fn base(&self, params: &Params) -> Result<Params, String> {
+        let mut p = params.clone();
+        keys::set(&mut p, "sim.duration_s", self.duration_s.into()).map_err(|e| e.to_string())?;
+        keys::set(&mut p, "sim.discard_s", self.discard_s.into()).map_err(|e| e.to_string())?;
+        keys::validate(&p).map_err(|e| e.to_string())?;
+        Ok(p)
+    }
+
+    /// Why the form cannot run, if it cannot.
+    pub fn problem(&self, params: &Params) -> Option<String> {
+        self.spec()
+            .check()
+            .err()
+            .map(|e| e.0)
+            .or_else(|| self.base(params).err())
+    }
+}
+
+/// The Explore tab's own state: the form, the sweep, and what the plots show.
+pub struct ExploreView {
+    pub form: Form,
+    pub run: Option<SweepRun>,
+    /// The metric of the heat map and the best point.
+    pub metric: Metric,
+    heat: HeatChoice,
+    /// Why the last start failed.
+    error: Option<String>,
+    controls: ControlsPanel,
+}
+
+impl ExploreView {
+    pub fn new(params: &Params) -> Self {
+        Self {
+            form: Form::new(params),
+            run: None,
+            metric: Metric::Mean,
+            heat: HeatChoice::default(),
+            error: None,
+            controls: ControlsPanel::default(),
+        }
+    }
+
+    /// Take a link's sweep (and its run length) into the form.
+    pub fn load_link(&mut self, params: &Params, spec: &SweepSpec) {
+        self.form.durations_from(params);
+        self.form.load(spec);
+    }
+
+    /// Start the form's sweep on `params`; false (the error shown) if it cannot start.
+    pub fn start(&mut self, params: &Params) -> bool {
+        let started = self
+            .form
+            .base(params)
+            .and_then(|base| SweepRun::new(self.form.spec(), base).map_err(|e| e.0));
+        match started {
+            Ok(r) => {
+                self.heat = HeatChoice::for_spec(&r.spec);
+                self.run = Some(r);
+                self.error = None;
+                true
+            }
+            Err(e) => {
+                self.error = Some(e);
+                false
+            }
+        }
+    }
+
+    pub fn cancel(&mut self) {
+        if let Some(r) = &mut self.run {
+            r.cancel();
+        }
+    }
+
+    pub fn is_running(&self) -> bool {
+        self.run
+            .as_ref()
+            .is_some_and(|r| r.phase() == Phase::Running)
+    }
+
+    /// True while the sweep runs on worker threads.
+    pub fn in_workers(&self) -> bool {
+        self.is_running() && self.run.as_ref().is_some_and(|r| r.workers() > 0)
+    }
+
+    /// Advance a running sweep by up to `budget_ms` of wall time.
+    pub fn advance(&mut self, budget_ms: f64) {
+        if let Some(r) = &mut self.run {
+            r.advance(Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3));
+        }
+    }
+
+    /// The permalink of this tab: the view, `params` with the form's run length, the sweep.
+    pub fn link(&self, params: &Params) -> String {
+        let mut parts = vec![format!("{}=explore", permalink::VIEW_KEY)];
+        let spec = self.form.spec();
+        if spec.check().is_ok() {
+            for (k, v) in spec.to_link_pairs() {
+                parts.push(format!(
+                    "{k}={}",
+                    permalink::percent_encode(&v)
+                        .replace("%3A", ":")
+                        .replace("%2C", ",")
+                ));
+            }
+        }
+        let p = to_permalink(&self.form.base(params).unwrap_or_else(|_| params.clone()));
+        if !p.is_empty() {
+            parts.push(p);
+        }
+        parts.join("&")
+    }
+
+    /// The best usable row by the chosen metric.
+    pub fn best(&self) -> Option<SweepRow> {
+        let rows: Vec<SweepRow> = self.run.as_ref()?.rows().cloned().collect();
+        sweep::best(&rows, self.metric).cloned()
+    }
+
+    /// For the status element.
+    pub fn status(&self) -> ExploreStatus<'_> {
+        match &self.run {
+            None => ExploreStatus {
+                state: "idle",
+                progress: 0.0,
+                workers: 0,
+                rows: Vec::new(),
+            },
+            Some(r) => ExploreStatus {
+                state: r.phase().key(),
+                progress: r.progress(),
+                workers: r.workers(),
+                rows: r.rows().collect(),
+            },
+        }
+    }
+}
+
+/// The Explore tab's part of the status element (`explore`).
+#[derive(Serialize)]
+pub struct ExploreStatus<'a> {
+    /// "idle", "running", "done" or "cancelled".
+    pub state: &'static str,
+    /// Share of the sweep done, in [0, 1].
+    pub progress: f64,
+    /// Workers the sweep runs on (0: on the page).
+    pub workers: usize,
+    /// The rows known so far, in row order (as `kiteloop sweep --format json` has them).
+    pub rows: Vec<&'a SweepRow>,
+}
+
+/// One key's choice (the common keys, then every other real key under "Advanced"), range
+/// and points. Returns true if anything changed.
+fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
+    let before = axis.key.clone();
+    egui::ComboBox::from_id_salt(id)
+        .selected_text(plain_name(&axis.key))
+        .width(220.0)
+        .show_ui(ui, |ui| {
+            for (k, name, ..) in COMMON_KEYS {
+                let unit = keys::spec(k).map_or("", |s| s.unit);
+                ui.selectable_value(&mut axis.key, k.to_string(), format!("{name} ({unit})"));
+            }
+            ui.separator();
+            ui.label(RichText::new("Advanced: any real parameter").strong());
+            for s in keys::specs()
+                .iter()
+                .filter(|s| matches!(s.kind, Kind::Real { .. }))
+            {
+                // The run length is the form's own.
+                let own = s.key == "sim.duration_s" || s.key == "sim.discard_s";
+                if COMMON_KEYS.iter().all(|c| c.0 != s.key) && !own {
+                    ui.selectable_value(&mut axis.key, s.key.to_string(), s.key)
+                        .on_hover_text(tooltip(s));
+                }
+            }
+        })
+        .response
+        .on_hover_text("Which parameter to vary (Advanced lists every real-valued one)");
+    if axis.key != before {
+        *axis = default_axis(&axis.key);
+    }
+    let unit = axis.unit();
+    let speed = ((axis.hi - axis.lo).abs() / 100.0).max(1e-3);
+    ui.horizontal(|ui| {
+        ui.label("from");
+        ui.add(
+            egui::DragValue::new(&mut axis.lo)
+                .speed(speed)
+                .suffix(format!(" {unit}")),
+        )
+        .on_hover_text("The first value of the key");
+        ui.label("to");
+        ui.add(
+            egui::DragValue::new(&mut axis.hi)
+                .speed(speed)
+                .suffix(format!(" {unit}")),
+        )
+        .on_hover_text("The last value of the key");
+    });
+    ui.horizontal(|ui| {
+        ui.label("points");
+        ui.add(
+            egui::DragValue::new(&mut axis.n)
+                .range(sweep::MIN_AXIS_POINTS..=sweep::MAX_AXIS_POINTS),
+        )
+        .on_hover_text(format!(
+            "How many evenly spaced values from the first to the last ({} to {})",
+            sweep::MIN_AXIS_POINTS,
+            sweep::MAX_AXIS_POINTS
+        ));
+    });
+}
+
+impl ExploreView {
+    /// The form: presets, keys, directions, models, run length, Run/Cancel.
+    fn form_ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        ui.heading("Sweep");
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets:");
+            for (name, tip, axes) in PRESETS {
+                if ui.button(name).on_hover_text(tip).clicked() {
+                    let spec = SweepSpec {
+                        axes: axes.iter().filter_map(|a| Axis::parse(a).ok()).collect(),
+                        ..SweepSpec::default()
+                    };
+                    self.form.load(&spec);
+                    actions.push(Action::StartSweep);
+                }
+            }
+        });
+        ui.separator();
+        let f = &mut self.form;
+        ui.strong("First key");
+        axis_editor(ui, "explore_key_1", &mut f.axes[0]);
+        ui.checkbox(&mut f.two, "Vary a second key (a grid)")
+            .on_hover_text("Sweep every combination of two keys; the result is a heat map");
+        if f.two {
+            axis_editor(ui, "explore_key_2", &mut f.axes[1]);
+        }
+        ui.separator();
+        ui.horizontal_wrapped(|ui| {
+            ui.label("directions:");
+            ui.checkbox(&mut f.directions[0], "down-loops")
+                .on_hover_text("Fly every point as down-loops");
+            ui.checkbox(&mut f.directions[1], "up-loops")
+                .on_hover_text("Fly every point as up-loops");
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label("models:");
+            ui.checkbox(&mut f.models[0], theme::model_name(Model::Seed))
+                .on_hover_text("The paper's seed model");
+            ui.checkbox(&mut f.models[1], theme::model_name(Model::HouskaDiehl))
+                .on_hover_text("The Houska–Diehl baseline model");
+        });
+        ui.horizontal(|ui| {
+            ui.label("each run");
+            ui.add(
+                egui::DragValue::new(&mut f.duration_s)
+                    .range(1.0..=1e6)
+                    .suffix(" s"),
+            )
+            .on_hover_text(tooltip(keys::spec("sim.duration_s").expect("key")));
+            ui.label("discarding the first");
+            ui.add(
+                egui::DragValue::new(&mut f.discard_s)
+                    .range(0.0..=1e6)
+                    .suffix(" s"),
+            )
+            .on_hover_text(tooltip(keys::spec("sim.discard_s").expect("key")));
+        });
+        let problem = f.problem(shared.params);
+        let rows = f.spec().rows();
+        ui.label(format!(
+            "{rows} runs of {:.0} s of flight each (the other parameters as set on the Flight tab)",
+            f.duration_s
+        ));
+        if let Some(p) = &problem {
+            ui.colored_label(theme::BAD, p);
+        }
+        ui.horizontal(|ui| {
+            let running = self.is_running();
+            if ui
+                .add_enabled(problem.is_none() && !running, egui::Button::new("Run sweep"))
+                .on_hover_text("Fly every point of the sweep on the worker threads; rows appear as they finish")
+                .on_disabled_hover_text("Fix the problem named above (or wait for the running sweep)")
+                .clicked()
+            {
+                actions.push(Action::StartSweep);
+            }
+            if ui
+                .add_enabled(running, egui::Button::new("Cancel"))
+                .on_hover_text("Stop the sweep; the rows so far stay")
+                .clicked()
+            {
+                actions.push(Action::CancelSweep);
+            }
+        });
+        if let Some(e) = &self.error {
+            ui.colored_label(theme::BAD, e);
+        }
+    }
+
+    /// Progress, best point, plots, rows and exports.
+    fn results(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let Some(run) = &self.run else {
+            ui.label("Choose one or two keys on the left (on a phone: Controls) and press Run sweep, or pick a preset.");
+            return;
+        };
+        let (known, all) = run.counts();
+        ui.horizontal_wrapped(|ui| {
+            let bar = egui::ProgressBar::new(run.progress() as f32)
+                .show_percentage()
+                .desired_width(ui.available_width().min(320.0));
+            ui.add(bar).on_hover_text("Share of the sweep's runs done");
+            let eta = run
+                .eta_s()
+                .map_or(String::new(), |s| format!(", about {s:.0} s left"));
+            let where_ = match run.workers() {
+                0 => "on the page".to_string(),
+                n => format!("on {n} worker thread{}", if n == 1 { "" } else { "s" }),
+            };
+            ui.label(match run.phase() {
+                Phase::Running => format!("{known} of {all} runs done {where_}{eta}"),
+                Phase::Done => format!("{all} runs done in {:.1} s", run.elapsed_s()),
+                Phase::Cancelled => format!("cancelled after {known} of {all} runs"),
+            });
+            if run.phase() == Phase::Running
+                && ui
+                    .button("Cancel")
+                    .on_hover_text("Stop the sweep; the rows so far stay")
+                    .clicked()
+            {
+                actions.push(Action::CancelSweep);
+            }
+        });
+        if run.phase() == Phase::Running {
+            ui.weak("The live flight waits while the sweep runs on this tab.");
+        }
+        ui.horizontal_wrapped(|ui| {
+            ui.label("best by");
+            for m in Metric::ALL {
+                ui.selectable_value(&mut self.metric, m, m.label())
+                    .on_hover_text(if m.higher_is_better() {
+                        "higher is better"
+                    } else {
+                        "lower is better"
+                    });
+            }
+        });
+        let best = self.best();
+        let run = self.run.as_ref().expect("checked");
+        ui.horizontal_wrapped(|ui| match &best {
+            Some(b) => {
+                let at: Vec<String> = run.keys().iter().map(|k| {
+                    let u = keys::spec(k).map_or("", |s| s.unit);
+                    format!("{} = {} {u}", plain_name(k), b.values[k])
+                }).collect();
+                ui.label(RichText::new(format!(
+                    "Best: {}, {}-loops, {} model: {:.3} {}",
+                    at.join(", "), b.direction, b.model, self.metric.plotted(b),
+                    if self.metric == Metric::Amplitude { "%" } else { "kN" }
+                )).strong());
+                if ui.button("Fly this").on_hover_text("Load the best point's parameters into the Flight and Compare tabs and fly it").clicked() {
+                    if let Some(p) = run.params_of(b.index) {
+                        let mut p = p.clone();
+                        p.sim.duration_s = shared.params.sim.duration_s;
+                        p.sim.discard_s = shared.params.sim.discard_s;
+                        actions.push(Action::FlyThis(Box::new(p)));
+                    }
+                }
+            }
+            None => {
+                ui.label("Best: none yet (no run has flown a loop without crashing).");
+            }
+        });
+        ui.separator();
+        let rows: Vec<&SweepRow> = run.rows().collect();
+        if run.spec.axes.len() == 1 {
+            line_plots(ui, &run.spec, &rows, best.as_ref());
+        } else {
+            heat_map(ui, &run.spec, &rows, self.metric, &mut self.heat);
+        }
+        ui.separator();
+        ui.horizontal_wrapped(|ui| {
+            ui.strong(format!("Rows ({known} of {all})"));
+            if ui.button("Export rows (CSV)").on_hover_text("Save the rows as CSV, as kiteloop sweep --format csv writes them").clicked() {
+                actions.push(Action::Export(ExportKind::SweepCsv));
+            }
+            if ui.button("Export sweep (JSON)").on_hover_text("Save the sweep (spec, changed parameters, rows) as kiteloop sweep --format json writes it").clicked() {
+                actions.push(Action::Export(ExportKind::SweepJson));
+            }
+            if ui.button("Copy link").on_hover_text("Copy a link that opens this tab and runs this sweep").clicked() {
+                actions.push(Action::CopyLink);
+            }
+        });
+        rows_table(ui, run.keys(), &rows);
+    }
+}
+
+impl View for ExploreView {
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let (_, central) = panel_frames(ui);
+        let mut open = self.controls.open;
+        controls_side(ui, shared, &mut open, |ui| {
+            self.form_ui(ui, shared, actions)
+        });
+        self.controls.open = open;
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("explore_scroll")
+                .show(ui, |ui| {
+                    warnings_banner(ui, shared, actions);
+                    ui.heading("Explore: parameter sweeps");
+                    self.results(ui, shared, actions);
+                });
+        });
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
+        self.controls.toggle(ui, shared);
+    }
+}
