@@ -109,7 +109,7 @@ impl Axis {
                 spec.kind.describe()
             ));
         }
-        if !(self.lo < self.hi) {
+        if self.lo.partial_cmp(&self.hi) != Some(std::cmp::Ordering::Less) {
             return err(format!(
                 "--vary {key}: LO {} must be less than HI {}",
                 self.lo, self.hi
