@@ -261,21 +261,21 @@ impl ExploreView {
         }
     }
 
-    /// The permalink of this tab: the view, `params` with the form's run length, the sweep.
+    /// The permalink of this tab: the view and, once a sweep ran, that sweep (its spec and its
+    /// base parameters, the run length included), so the link runs it again; before that
+    /// only `params` (a link must not start a sweep nobody asked for).
     pub fn link(&self, params: &Params) -> String {
         let mut parts = vec![format!("{}=explore", permalink::VIEW_KEY)];
-        let spec = self.form.spec();
-        if spec.check().is_ok() {
-            for (k, v) in spec.to_link_pairs() {
-                parts.push(format!(
-                    "{k}={}",
-                    permalink::percent_encode(&v)
-                        .replace("%3A", ":")
-                        .replace("%2C", ",")
-                ));
+        let base = match &self.run {
+            Some(r) => {
+                for (k, v) in r.spec.to_link_pairs() {
+                    parts.push(format!("{k}={}", link_value(&v)));
+                }
+                &r.base
             }
-        }
-        let p = to_permalink(&self.form.base(params).unwrap_or_else(|_| params.clone()));
+            None => params,
+        };
+        let p = to_permalink(base);
         if !p.is_empty() {
             parts.push(p);
         }
@@ -307,6 +307,14 @@ impl ExploreView {
     }
 }
 
+/// A sweep entry's value for the link: percent-encoded, but with its `:` and `,` kept
+/// (they are safe in a fragment and keep the link readable).
+fn link_value(v: &str) -> String {
+    permalink::percent_encode(v)
+        .replace("%3A", ":")
+        .replace("%2C", ",")
+}
+
 /// The Explore tab's part of the status element (`explore`).
 #[derive(Serialize)]
 pub struct ExploreStatus<'a> {
@@ -321,7 +329,7 @@ pub struct ExploreStatus<'a> {
 }
 
 /// One key's choice (the common keys, then every other real key under "Advanced"), range
-/// and points. Returns true if anything changed.
+/// and points.
 fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
     let before = axis.key.clone();
     egui::ComboBox::from_id_salt(id)
