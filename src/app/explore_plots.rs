@@ -8,9 +8,7 @@ use super::theme;
 use crate::sim::sweep::{best, Metric, SweepRow, SweepSpec};
 use crate::sim::{Direction, Model};
 use egui::{Color32, RichText, Ui};
-use egui_plot::{
-    HoverPosition, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Polygon,
-};
+use egui_plot::{HoverPosition, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Polygon};
 
 /// Height of each plot, points.
 const PLOT_H: f32 = 210.0;
@@ -38,8 +36,33 @@ fn series_style(d: Direction, m: Model) -> (Color32, LineStyle) {
     }
 }
 
-/// Mean traction, amplitude and DEL against the one key: side by side when there is room.
+/// A metric's axis label, short enough for a plot's height (`Metric::label` is longer).
+fn short_label(m: Metric) -> &'static str {
+    match m {
+        Metric::Mean => "mean traction (kN)",
+        Metric::Amplitude => "swing (% of mean)",
+        Metric::Del => "DEL (kN)",
+    }
+}
+
+/// Mean traction, amplitude and DEL against the one key: side by side when there is room,
+/// under one key of the lines (a legend inside each plot would hide points).
 pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: Option<&SweepRow>) {
+    let mut names = Vec::new();
+    for &model in &spec.models {
+        for &d in &spec.directions {
+            let name = series_name(d.as_str(), model.as_str(), spec.models.len());
+            let dash = if model == Model::HouskaDiehl {
+                " (dashed)"
+            } else {
+                ""
+            };
+            names.push((format!("— {name}{dash}"), series_style(d, model).0));
+        }
+    }
+    names.push(("best point (yellow ring)".to_string(), theme::SWEEP_BEST));
+    let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
+    super::plots::key(ui, &items);
     let w = ui.available_width();
     let cols = if w > 900.0 { 3 } else { 1 };
     let pw = (w / cols as f32 - 10.0).max(200.0);
@@ -61,14 +84,15 @@ fn metric_plot(
     best_row: Option<&SweepRow>,
 ) {
     let key = &spec.axes[0].key;
+    // A margin, so that the best point's ring at an end is not cut.
     let (lo, hi) = (spec.axes[0].lo, spec.axes[0].hi);
+    let pad = 0.04 * (hi - lo);
     Plot::new(format!("explore_{m:?}"))
         .height(PLOT_H)
-        .legend(Legend::default())
         .x_axis_label(axis_label(key))
-        .y_axis_label(m.label())
-        .include_x(lo)
-        .include_x(hi)
+        .y_axis_label(short_label(m))
+        .include_x(lo - pad)
+        .include_x(hi + pad)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)

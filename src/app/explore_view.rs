@@ -179,11 +179,9 @@ impl Form {
 
     /// Why the form cannot run, if it cannot.
     pub fn problem(&self, params: &Params) -> Option<String> {
-        self.spec()
-            .check()
-            .err()
-            .map(|e| e.0)
-            .or_else(|| self.base(params).err())
+        // The core's messages name the CLI's flags (`--vary KEY: …`); here they are fields.
+        let spec = self.spec().check().err().map(|e| e.0.replace("--", ""));
+        spec.or_else(|| self.base(params).err())
     }
 }
 
@@ -219,10 +217,9 @@ impl ExploreView {
 
     /// Start the form's sweep on `params`; false (the error shown) if it cannot start.
     pub fn start(&mut self, params: &Params) -> bool {
-        let started = self
-            .form
-            .base(params)
-            .and_then(|base| SweepRun::new(self.form.spec(), base).map_err(|e| e.0));
+        let started = self.form.base(params).and_then(|base| {
+            SweepRun::new(self.form.spec(), base).map_err(|e| e.0.replace("--", ""))
+        });
         match started {
             Ok(r) => {
                 self.heat = HeatChoice::for_spec(&r.spec);
