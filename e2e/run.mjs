@@ -798,6 +798,12 @@ test('#view=explore&vary=… runs the sweep on workers at once; its rows equal k
       const s = await g.waitState((s) => s.explore && s.explore.state === 'done', 'the grid sweep done', 90_000);
       assert(s.explore.rows.length === 9, `grid rows: ${s.explore.rows.length}, expected 3 × 3`);
       await g.screenshot(path.join(OUT, name));
+      if (viewport === DESKTOP) {
+        // Hover the top-right cell: its numbers show (a screenshot to look at).
+        await g.page.mouse.move(1000, 240);
+        await sleep(600);
+        await g.screenshot(path.join(OUT, 'explore-heat-hover.png'));
+      }
       await g.finish();
     } catch (e) {
       await g.close();

@@ -519,3 +519,26 @@ fn key_e_opens_explore_where_a_preset_runs_and_cancel_stops_it() {
         "form and heat map"
     );
 }
+
+#[test]
+fn on_a_phone_the_explore_form_is_behind_the_controls_toggle() {
+    let mut app = KiteApp::new_with_hash("#view=explore");
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size([390.0, 844.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    assert_eq!(h.state().tab(), kiteloop::app::Tab::Explore);
+    assert!(
+        h.query_by_label("Controller gains").is_none(),
+        "form hidden on a phone"
+    );
+    h.get_by_label("Controls").click();
+    h.run();
+    h.get_by_label("Controller gains").click();
+    h.run_steps(2);
+    let run = h.state().explore_view().run.as_ref().unwrap();
+    assert_eq!(run.counts().1, 5 * 4 * 2);
+    assert_eq!(run.spec.keys(), ["controller.kp", "controller.kd"]);
+    assert_eq!(h.state().status_json()["explore"]["state"], "running");
+}

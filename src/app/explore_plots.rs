@@ -222,6 +222,7 @@ pub fn heat_map(
             .include_y(spec.axes[1].lo - dy / 2.0)
             .include_y(spec.axes[1].hi + dy / 2.0)
             .show_grid(false)
+            .set_margin_fraction(egui::Vec2::ZERO)
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
@@ -257,22 +258,28 @@ pub fn heat_map(
                     );
                 }
                 if let Some(b) = &best_here {
-                    pu.points(
-                        Points::new(
-                            "best point",
-                            PlotPoints::from(vec![[b.values[kx], b.values[ky]]]),
-                        )
-                        .shape(MarkerShape::Circle)
-                        .filled(false)
-                        .radius(9.0)
-                        .color(theme::SWEEP_BEST),
-                    );
+                    // A light ring in a dark one: visible on every colour of the scale.
+                    let at = [b.values[kx], b.values[ky]];
+                    let rings = [
+                        (11.0, theme::SWEEP_BEST_HALO),
+                        (10.0, theme::SWEEP_BEST_ON_MAP),
+                        (9.0, theme::SWEEP_BEST_HALO),
+                    ];
+                    for (r, c) in rings {
+                        pu.points(
+                            Points::new("best point", PlotPoints::from(vec![at]))
+                                .shape(MarkerShape::Circle)
+                                .filled(false)
+                                .radius(r)
+                                .color(c),
+                        );
+                    }
                 }
             });
         colour_scale(ui, vmin, vmax, unit);
     });
     ui.label(RichText::new(format!(
-        "Colour: {}; grey cells crashed or did not run; the ring marks the best cell. Hover a cell for its numbers.",
+        "Colour: {}; grey cells crashed, did not run or flew no whole loop; the ring marks the best cell. Hover a cell for its numbers.",
         metric.label()
     )).small());
 }
@@ -385,7 +392,15 @@ pub fn rows_table(ui: &mut Ui, keys: &[String], rows: &[&SweepRow]) {
                         }
                         ui.label(format!("{}", r.loops));
                         match &r.crash_reason {
-                            Some(why) if r.crashed => ui.colored_label(theme::BAD, why),
+                            Some(why) if r.crashed => {
+                                let short: String = why.chars().take(40).collect();
+                                let cut = if short.len() < why.len() { "…" } else { "" };
+                                ui.colored_label(theme::BAD, format!("{short}{cut}"))
+                                    .on_hover_text(why)
+                            }
+                            _ if r.loops == 0 => ui.label("no; no whole loop").on_hover_text(
+                                "No loop was completed after the discarded start: fly longer",
+                            ),
                             _ => ui.label("no"),
                         };
                         ui.end_row();

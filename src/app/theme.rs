@@ -55,6 +55,9 @@ pub const CASE_COLOURS: [Color32; 4] = [MODEL_SEED, MODEL_HD, DIRECTION_DOWN, DI
 pub const SWEEP_BEST: Color32 = Color32::from_rgb(255, 215, 0);
 /// A heat-map cell whose run crashed or did not run.
 pub const SWEEP_NO_DATA: Color32 = Color32::from_gray(110);
+/// The best cell's ring on the heat map (light in a dark halo, visible on every colour).
+pub const SWEEP_BEST_ON_MAP: Color32 = Color32::WHITE;
+pub const SWEEP_BEST_HALO: Color32 = Color32::BLACK;
 
 /// Within tolerance (a reproduced finding, a deviation within 3 %).
 pub const GOOD: Color32 = Color32::from_rgb(60, 180, 90);
