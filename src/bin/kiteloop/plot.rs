@@ -40,7 +40,7 @@ fn axis_label(key: &str, unit: &str) -> String {
 }
 
 /// The rows of one direction and model, in row order.
-fn group<'a>(r: &'a SweepReport, d: Direction, m: Model) -> Vec<&'a SweepRow> {
+fn group(r: &SweepReport, d: Direction, m: Model) -> Vec<&SweepRow> {
     r.rows
         .iter()
         .filter(|x| x.direction == d.as_str() && x.model == m.as_str())
@@ -250,6 +250,7 @@ fn heat_maps(file: &Path, r: &SweepReport, metric: Metric) -> Res {
         .disable_x_axis()
         .y_desc(metric.label())
         .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
         .draw()?;
     let n = 100;
     cb.draw_series((0..n).map(|k| {
