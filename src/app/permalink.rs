@@ -280,6 +280,41 @@ mod tests {
     }
 
     #[test]
+    fn the_sweep_entries_are_split_off() {
+        let (rest, spec, w) = split_sweep(
+            "#vary=path.width_deg:20:60:9&sim.duration_s=60&vary=path.height_deg%3A5%3A25%3A5&models=seed,houska-diehl",
+        );
+        assert!(w.is_empty(), "{w:?}");
+        assert_eq!(rest, "#sim.duration_s=60");
+        let spec = spec.unwrap();
+        assert_eq!(spec.keys(), ["path.width_deg", "path.height_deg"]);
+        assert_eq!(spec.models.len(), 2);
+        assert_eq!(spec.directions.len(), 2, "both directions by default");
+        // No vary: no sweep, and directions alone are taken out quietly.
+        let (rest, spec, w) = split_sweep("#directions=up&a=1");
+        assert_eq!((rest.as_str(), spec, w.len()), ("#a=1", None, 0));
+        // A bad entry or grid: named, and no sweep.
+        for (h, want) in [
+            ("vary=path.width_deg:1:2", "three numbers"),
+            (
+                "vary=path.width_deg:1:2:3&vary=path.width_deg:1:2:3",
+                "the same key twice",
+            ),
+            (
+                "vary=path.width_deg:1:2:3&models=hd",
+                "\"hd\" is not one of",
+            ),
+        ] {
+            let (_, spec, w) = split_sweep(h);
+            assert!(spec.is_none(), "{h}");
+            assert!(
+                w.len() == 1 && w[0].contains(want) && !w[0].contains("--"),
+                "{h}: {w:?}"
+            );
+        }
+    }
+
+    #[test]
     fn round_trip() {
         let mut p = Params::default();
         keys::set_text(&mut p, "path.direction", "up").unwrap();
