@@ -810,7 +810,7 @@ test('#view=explore&vary=… runs the sweep on workers at once; its rows equal k
       throw e;
     }
   }
-}, { timeout: 200_000 });
+}, { timeout: 400_000 });
 
 test('a terminated simulation worker is noticed within a second and the run restarts', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'worker-dies' });

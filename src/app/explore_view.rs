@@ -487,7 +487,7 @@ impl ExploreView {
         ui.horizontal_wrapped(|ui| {
             let bar = egui::ProgressBar::new(run.progress() as f32)
                 .show_percentage()
-                .desired_width(ui.available_width().min(320.0));
+                .desired_width((ui.available_width() * 0.5).min(320.0));
             ui.add(bar).on_hover_text("Share of the sweep's runs done");
             let eta = run
                 .eta_s()
