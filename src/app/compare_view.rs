@@ -214,7 +214,9 @@ fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
         }),
         ("period (s)", |s| format!("{:.2}", s.period_s)),
         ("loops averaged", |s| format!("{}", s.cycles)),
-        ("line fatigue, DEL (kN)", |s| format!("{:.3}", s.del_n / 1e3)),
+        ("line fatigue, DEL (kN)", |s| {
+            format!("{:.3}", s.del_n / 1e3)
+        }),
     ];
     egui::Grid::new("compare_table")
         .striped(true)
