@@ -51,6 +51,14 @@ pub const SECOND_SIGNAL: Color32 = Color32::from_rgb(60, 190, 160);
 /// The study's flown paths, one per seed-model case in the study's order.
 pub const CASE_COLOURS: [Color32; 4] = [MODEL_SEED, MODEL_HD, DIRECTION_DOWN, DIRECTION_UP];
 
+/// The Explore tab's best point (a ring in its plots).
+pub const SWEEP_BEST: Color32 = Color32::from_rgb(255, 215, 0);
+/// A heat-map cell whose run crashed or did not run.
+pub const SWEEP_NO_DATA: Color32 = Color32::from_gray(110);
+/// The best cell's ring on the heat map (light in a dark halo, visible on every colour).
+pub const SWEEP_BEST_ON_MAP: Color32 = Color32::WHITE;
+pub const SWEEP_BEST_HALO: Color32 = Color32::BLACK;
+
 /// Within tolerance (a reproduced finding, a deviation within 3 %).
 pub const GOOD: Color32 = Color32::from_rgb(60, 180, 90);
 /// Caution (a deviation within 10 %, the restart notice in the summary).
