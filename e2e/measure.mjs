@@ -5,6 +5,7 @@
 //   node e2e/measure.mjs              # 60 s at max: sim_rate_x, fps, wasm memory
 //   MEASURE_S=600 node e2e/measure.mjs  # the 10-minute memory check
 //   MEASURE=study node e2e/measure.mjs  # wall time of "Reproduce the paper" (key P)
+//   MEASURE=explore node e2e/measure.mjs  # wall time of the figure-size sweep (9 × 5 × 2 quick runs)
 //
 // Prints one JSON object per sample window and a summary; figures go to BENCHMARKS.md.
 
@@ -28,18 +29,36 @@ const browser = await chromium.launch({
 });
 try {
   const page = await browser.newPage({ viewport: { width: Number(process.env.MEASURE_W || 1280), height: Number(process.env.MEASURE_H || 720) } });
-  await page.goto(server.url + (process.env.MEASURE_QUERY || ''));
+  // The explore sweep starts from its link as the page opens; its clock starts at goto.
+  const t0 = Date.now();
+  const hash = process.env.MEASURE === 'explore'
+    ? (process.env.MEASURE_HASH || '#view=explore&vary=path.width_deg:20:60:9&vary=path.height_deg:5:25:5')
+    : '';
+  await page.goto(server.url + (process.env.MEASURE_QUERY || '') + hash);
   const state = async () => JSON.parse(await page.getAttribute('#kite-status', 'data-state'));
   for (let i = 0; i < 120; i++) {
     if ((await state()).frames > 10) break;
     await sleep(500);
   }
   await page.click('#kiteloop_canvas', { position: { x: 300, y: 200 } });
-  if (process.env.MEASURE === 'study') await measureStudy(page, state);
+  if (process.env.MEASURE === 'explore') await measureExplore(page, state, t0);
+  else if (process.env.MEASURE === 'study') await measureStudy(page, state);
   else await measureSpeed(page, state);
 } finally {
   await browser.close();
   await server.close();
+}
+
+async function measureExplore(page, state, t0) {
+  let s = await state();
+  while ((!s.explore || s.explore.state !== 'done') && Date.now() - t0 < 600_000) {
+    await sleep(200);
+    s = await state();
+  }
+  const rows = s.explore ? s.explore.rows.length : 0;
+  console.log(JSON.stringify({ explore_state: s.explore && s.explore.state, rows,
+    page_wall_s_from_load: (Date.now() - t0) / 1000, sweep_wall_s: s.explore && s.explore.elapsed_s,
+    workers: s.explore && s.explore.workers, fps: s.fps }, null, 2));
 }
 
 async function measureStudy(page, state) {

@@ -292,12 +292,14 @@ impl ExploreView {
                 state: "idle",
                 progress: 0.0,
                 workers: 0,
+                elapsed_s: 0.0,
                 rows: Vec::new(),
             },
             Some(r) => ExploreStatus {
                 state: r.phase().key(),
                 progress: r.progress(),
                 workers: r.workers(),
+                elapsed_s: r.elapsed_s(),
                 rows: r.rows().collect(),
             },
         }
@@ -321,6 +323,8 @@ pub struct ExploreStatus<'a> {
     pub progress: f64,
     /// Workers the sweep runs on (0: on the page).
     pub workers: usize,
+    /// Wall time since the sweep started (until it ended), s.
+    pub elapsed_s: f64,
     /// The rows known so far, in row order (as `kiteloop sweep --format json` has them).
     pub rows: Vec<&'a SweepRow>,
 }

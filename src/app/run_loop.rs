@@ -193,16 +193,17 @@ impl KiteApp {
         }
     }
 
-    /// Ask for the next frame: at once while something moves, ten times a second while the
-    /// study's workers compute in front, else twice a second (input repaints at once).
+    /// Ask for the next frame: at once while something moves, four times a second while a
+    /// batch's workers compute in front, else twice a second (input repaints at once).
     pub(crate) fn request_repaint(&self, ctx: &egui::Context) {
         let study = &self.study.state;
         let study_in_workers_in_front = (study.in_workers() && self.tab == Tab::Study)
             || (self.explore.in_workers() && self.tab == Tab::Explore);
         if study_in_workers_in_front && !self.screenshot_pending {
-            // The workers compute; the page only shows progress. Ten frames a second leave
-            // the drawing's CPU (software WebGL) to them.
-            ctx.request_repaint_after(Duration::from_millis(100));
+            // The workers compute; the page only shows progress and the rows as they come.
+            // Four frames a second leave the drawing's CPU (software WebGL: ~50 ms a frame
+            // of the Explore tab) to them; input still repaints at once.
+            ctx.request_repaint_after(Duration::from_millis(250));
         } else if self.running
             || study.is_running()
             || self.explore.is_running()

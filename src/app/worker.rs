@@ -44,14 +44,16 @@ fn query(name: &str) -> Option<String> {
         .map(|(_, v)| v.to_string())
 }
 
-/// Workers for a batch of `jobs` runs: `?workers=N` if given, else
-/// `navigator.hardwareConcurrency − 1` (the page keeps a core to draw with); at least one,
-/// and no more than there are jobs.
+/// Workers for a batch of `jobs` runs: `?workers=N` if given, else one per core
+/// (`navigator.hardwareConcurrency`): while a batch runs with its tab in front the live
+/// flight waits (`run_loop.rs`), and drawing the batch's progress takes little of the
+/// page's thread, so every core can step (BENCHMARKS.md: the study in 3.1 s on two workers
+/// against 5.6 s on one); at least one, and no more than there are jobs.
 pub fn pool_size(jobs: usize) -> usize {
     let cores = web_sys::window().map_or(2.0, |w| w.navigator().hardware_concurrency());
     let want = query("workers")
         .and_then(|v| v.parse::<usize>().ok())
-        .unwrap_or((cores as usize).saturating_sub(1));
+        .unwrap_or(cores as usize);
     want.max(1).min(jobs.max(1))
 }
 
@@ -379,11 +381,32 @@ struct PoolInbox {
     failed: Vec<(usize, String)>,
     /// Workers that failed (terminated; they take no more items).
     dead: usize,
+    /// Mean wall time of the `finished` items so far, s (None before the first).
+    mean_item_s: Option<f64>,
+    finished: usize,
 }
 
-/// A batch job on a pool of workers ([`pool_size`] of them): each worker takes the next
-/// item when it is ready or has finished one. Dropping the pool terminates the workers
-/// (Cancel).
+/// Work each worker holds queued, s: its next items wait in the worker's own queue, so it
+/// never idles while the page's thread, busy drawing a frame (up to ~100 ms with a sweep's
+/// plots), has yet to answer a `Finished` with a new item.
+const QUEUED_WORK_S: f64 = 0.25;
+/// Items a worker holds at most (the rest stay with the page, for whichever worker is free:
+/// long items still balance across workers).
+const MAX_IN_FLIGHT: usize = 16;
+
+impl PoolInbox {
+    /// Items a worker should hold: two until an item's time is known, then enough for
+    /// [`QUEUED_WORK_S`] of work (one long study run: two; a sweep's 20 ms runs: 13).
+    fn in_flight(&self) -> usize {
+        self.mean_item_s.map_or(2, |t| {
+            ((QUEUED_WORK_S / t.max(1e-3)).ceil() as usize).clamp(2, MAX_IN_FLIGHT)
+        })
+    }
+}
+
+/// A batch job on a pool of workers ([`pool_size`] of them): each worker holds up to
+/// [`ITEMS_IN_FLIGHT`] items and takes the next when it has finished one. Dropping the pool
+/// terminates the workers (Cancel).
 pub struct BatchPool {
     workers: Vec<Worker>,
     inbox: Rc<RefCell<PoolInbox>>,
@@ -405,8 +428,9 @@ impl BatchPool {
         for _ in 0..n {
             let worker = Worker::new(WORKER_URL).ok()?;
             let (ib, w2) = (inbox.clone(), worker.clone());
-            // The item this worker runs, so that a failure can be pinned on it.
-            let holds = Rc::new(std::cell::Cell::new(None::<usize>));
+            // The items this worker holds, oldest (the one running) first, so that a failure
+            // can be pinned on them.
+            let holds = Rc::new(RefCell::new(VecDeque::<BatchItem>::new()));
             let held = holds.clone();
             on_reply(&worker, move |r| {
                 let mut ib = ib.borrow_mut();
@@ -424,13 +448,17 @@ impl BatchPool {
                         if let Some(slot) = ib.progress.get_mut(res.index) {
                             *slot = 1.0;
                         }
+                        held.borrow_mut().retain(|i| i.index != res.index);
+                        let (t, k) = (res.report.wall_time_s, ib.finished as f64);
+                        ib.mean_item_s =
+                            Some(ib.mean_item_s.map_or(t, |m| (m * k + t) / (k + 1.0)));
+                        ib.finished += 1;
                         ib.results.push(res);
-                        held.set(None);
                         true
                     }
                     Reply::Failed { message, .. } => {
-                        if let Some(i) = held.take() {
-                            ib.failed.push((i, message.clone()));
+                        if let Some(i) = held.borrow_mut().pop_front() {
+                            ib.failed.push((i.index, message.clone()));
                         }
                         ib.error = Some(message);
                         // The worker lives on: it may take the next item.
@@ -438,19 +466,22 @@ impl BatchPool {
                     }
                     Reply::Delta { .. } => false,
                 };
-                if next {
-                    if let Some(item) = ib.queue.pop_front() {
-                        held.set(Some(item.index));
-                        send(&w2, &Command::Batch(item));
-                    }
+                while next && held.borrow().len() < ib.in_flight() {
+                    let Some(item) = ib.queue.pop_front() else {
+                        break;
+                    };
+                    held.borrow_mut().push_back(item.clone());
+                    send(&w2, &Command::Batch(item));
                 }
             });
             let (ib, w3) = (inbox.clone(), worker.clone());
             on_worker_error(&worker, move |m| {
                 let why = format!("a batch worker failed: {m}");
                 let mut ib = ib.borrow_mut();
-                if let Some(i) = holds.take() {
-                    ib.failed.push((i, why.clone()));
+                // Its items fail (rows that say why): handing the waiting one to another
+                // worker could leave it queued with no worker left to ask for it.
+                for i in holds.borrow_mut().drain(..) {
+                    ib.failed.push((i.index, why.clone()));
                 }
                 ib.dead += 1;
                 ib.error = Some(why);

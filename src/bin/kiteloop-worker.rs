@@ -33,8 +33,11 @@ mod worker {
 
     /// Wall time of one slice of steps, ms.
     const SLICE_MS: f64 = 4.0;
-    /// A batch run reports its progress about every this fraction of the run.
+    /// A batch run reports its progress about every this fraction of the run, and at most
+    /// once per [`PROGRESS_MIN_MS`] (a sweep's 30 s runs take ~20 ms: no report at all, so
+    /// the page's thread is not flooded with them).
     const PROGRESS_EVERY: f64 = 0.02;
+    const PROGRESS_MIN_MS: f64 = 100.0;
 
     #[derive(Default)]
     struct State {
@@ -202,10 +205,11 @@ mod worker {
         /// One batch run to its end, with progress about every [`PROGRESS_EVERY`].
         fn batch(&self, item: &BatchItem) {
             let t0 = self.now();
-            let mut last = -1.0;
+            let (mut last, mut last_ms) = (-1.0, t0);
             let r = run_batch_item(item, |fraction| {
-                if fraction - last >= PROGRESS_EVERY {
+                if fraction - last >= PROGRESS_EVERY && self.now() - last_ms >= PROGRESS_MIN_MS {
                     last = fraction;
+                    last_ms = self.now();
                     self.reply(&Reply::Progress {
                         job: item.job,
                         index: item.index,
