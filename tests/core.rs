@@ -379,3 +379,19 @@ fn fatigue_covers_the_averaged_loops() {
     }
     assert_ne!(sim.fatigue(), f);
 }
+
+/// The DEL is the same number natively and in wasm (its powf comes from different libms):
+/// pinned for a short run of a 30° figure, the e2e Explore test's first row.
+#[test]
+fn del_is_pinned_across_platforms() {
+    let p = params(&[
+        ("path.width_deg", "30"),
+        ("sim.duration_s", "60"),
+        ("sim.discard_s", "20"),
+    ]);
+    let mut sim = Simulation::new(p).unwrap();
+    let s = sim.run_to_end(|_| {}, |_| {});
+    let st = s.stats.unwrap();
+    assert_eq!(st.rainflow_cycles, 84.5);
+    assert_eq!(st.del_n, 1258.8320802631895, "{:e}", st.del_n);
+}
