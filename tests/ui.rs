@@ -542,3 +542,22 @@ fn on_a_phone_the_explore_form_is_behind_the_controls_toggle() {
     assert_eq!(run.spec.keys(), ["controller.kp", "controller.kd"]);
     assert_eq!(h.state().status_json()["explore"]["state"], "running");
 }
+
+/// A value the model cannot use, typed into a control (here the time step of the bug in
+/// issue 12), is refused with a warning naming the key, the value and the allowed range;
+/// the run and its parameters are untouched.
+#[test]
+fn an_unusable_value_from_a_control_is_refused_with_its_key_and_range() {
+    let mut h = paused("");
+    let restarts = h.state().restarts();
+    h.state_mut()
+        .push_action(Action::Set("sim.dt_s", serde_json::json!(1e-320)));
+    // The action applies at the end of a frame; the next frame shows its message.
+    h.run_steps(2);
+    assert_eq!(h.state().params(), &Params::default());
+    assert_eq!(h.state().restarts(), restarts);
+    // One label holds the key, the value and the range (ParamError's Display).
+    h.get_by_label_contains(
+        "Not applied: sim.dt_s = 1e-320: out of range; allowed [0.00001, 0.01] s",
+    );
+}
