@@ -413,14 +413,6 @@ impl SweepRow {
     /// The row of `point` from its run's report.
     pub fn of_report(point: &SweepPoint, keys: &[String], r: &RunReport) -> Self {
         Self {
-            index: point.index,
-            values: keys
-                .iter()
-                .cloned()
-                .zip(point.values.iter().copied())
-                .collect(),
-            direction: point.direction.as_str().into(),
-            model: point.model.as_str().into(),
             mean_traction_n: r.mean_traction_n,
             max_traction_n: r.max_traction_n,
             min_traction_n: r.min_traction_n,
@@ -430,10 +422,12 @@ impl SweepRow {
             loops: r.cycles,
             crashed: r.crashed.is_some(),
             crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
+            ..Self::failed(point, keys, String::new())
         }
     }
 
-    /// The row of a point that did not run (`reason`: invalid parameters, a failed worker).
+    /// The row of a point that did not run (`reason`: invalid parameters, a failed worker):
+    /// its values, direction and model, no statistics.
     pub fn failed(point: &SweepPoint, keys: &[String], reason: String) -> Self {
         Self {
             index: point.index,
