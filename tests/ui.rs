@@ -373,8 +373,11 @@ fn compare_tab_shows_the_verdict_its_numbers_give() {
 #[test]
 fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
     use kiteloop::sim::sweep::{self, SweepRow};
+    // Runs of 300 s (3·10⁵ steps each): the harness's first frames, which step for ~0.1 s,
+    // cannot finish the sweep, so partly done states are seen on any machine up to several
+    // times faster than this one (at 60 s they sometimes were not).
     let hash = "#view=explore&vary=path.width_deg:30:50:3&directions=down,up\
-                &sim.duration_s=60&sim.discard_s=20";
+                &sim.duration_s=300&sim.discard_s=20";
     let app = KiteApp::new_with_hash(hash);
     assert!(app.warnings().is_empty(), "{:?}", app.warnings());
     assert_eq!(app.tab(), kiteloop::app::Tab::Explore);
@@ -453,7 +456,7 @@ fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
     assert_eq!(app.params().path.width_deg, best.values["path.width_deg"]);
     assert_eq!(app.params().path.direction.as_str(), best.direction);
     // The rest as the user had them (the link's run length), not the sweep's.
-    assert_eq!(app.params().sim.duration_s, 60.0);
+    assert_eq!(app.params().sim.duration_s, 300.0);
 }
 
 #[test]
