@@ -158,19 +158,8 @@ fn the_quick_run_is_the_shortest_within_tolerance() {
     use kiteloop::sim::sweep::{QUICK_DISCARD_S, QUICK_DURATION_S};
     let base = Params::default();
     let jobs = duration_jobs(&base);
-    let traces: Vec<_> = std::thread::scope(|s| {
-        let half = jobs.len() / 2;
-        let (a, b) = jobs.split_at(half);
-        let run = |part: &[(String, Params, f64)]| {
-            part.iter()
-                .map(|(c, p, d)| trace(c, p, *d))
-                .collect::<Vec<_>>()
-        };
-        let h = s.spawn(move || run(b));
-        let mut out = run(a);
-        out.extend(h.join().unwrap());
-        out
-    });
+    use rayon::prelude::*;
+    let traces: Vec<_> = jobs.par_iter().map(|(c, p, d)| trace(c, p, *d)).collect();
     let s = judge_durations(&traces, &base);
     assert_eq!(s.reference_n.len(), 8);
     let best = s.best.clone().expect("some discard settles");

@@ -201,8 +201,7 @@ pub fn heat_map(
     let span = if vmax > vmin { vmax - vmin } else { 1.0 };
     let step = |a: &crate::sim::sweep::Axis| (a.hi - a.lo) / (a.n - 1) as f64;
     let (dx, dy) = (step(&spec.axes[0]), step(&spec.axes[1]));
-    let owned: Vec<SweepRow> = cells.iter().map(|r| (*r).clone()).collect();
-    let best_here = best(&owned, metric).cloned();
+    let best_here = best(cells.iter().copied(), metric).cloned();
     let unit = if metric == Metric::Amplitude {
         "%"
     } else {

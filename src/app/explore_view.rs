@@ -281,8 +281,7 @@ impl ExploreView {
 
     /// The best usable row by the chosen metric.
     pub fn best(&self) -> Option<SweepRow> {
-        let rows: Vec<SweepRow> = self.run.as_ref()?.rows().cloned().collect();
-        sweep::best(&rows, self.metric).cloned()
+        sweep::best(self.run.as_ref()?.rows(), self.metric).cloned()
     }
 
     /// For the status element.

@@ -48,7 +48,7 @@ fn query(name: &str) -> Option<String> {
 /// (`navigator.hardwareConcurrency`): while a batch runs with its tab in front the live
 /// flight waits (`run_loop.rs`), and drawing the batch's progress takes little of the
 /// page's thread, so every core can step (BENCHMARKS.md: the study in 3.1 s on two workers
-/// against 5.6 s on one); at least one, and no more than there are jobs.
+/// against 5.9 s on one); at least one, and no more than there are jobs.
 pub fn pool_size(jobs: usize) -> usize {
     let cores = web_sys::window().map_or(2.0, |w| w.navigator().hardware_concurrency());
     let want = query("workers")

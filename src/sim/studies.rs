@@ -224,13 +224,9 @@ pub fn judge_figures(rows: &[SweepRow], paper: &Params) -> FigureStudy {
     let per_direction = [Direction::Down, Direction::Up]
         .iter()
         .map(|d| {
-            let of: Vec<SweepRow> = rows
-                .iter()
-                .filter(|r| r.direction == d.as_str())
-                .cloned()
-                .collect();
-            let best = best(&of, Metric::Mean).cloned();
-            let paper = of.iter().find(|r| is_paper(r)).cloned();
+            let of = || rows.iter().filter(|r| r.direction == d.as_str());
+            let best = best(of(), Metric::Mean).cloned();
+            let paper = of().find(|r| is_paper(r)).cloned();
             let gain_pct = match (&best, &paper) {
                 (Some(b), Some(p)) if p.usable() => {
                     Some((b.mean_traction_n / p.mean_traction_n - 1.0) * 100.0)

@@ -502,8 +502,11 @@ impl Metric {
 }
 
 /// The best usable row by `metric` (ties: the first).
-pub fn best(rows: &[SweepRow], metric: Metric) -> Option<&SweepRow> {
-    rows.iter()
+pub fn best<'a>(
+    rows: impl IntoIterator<Item = &'a SweepRow>,
+    metric: Metric,
+) -> Option<&'a SweepRow> {
+    rows.into_iter()
         .filter(|r| r.usable())
         .fold(None, |b, r| match b {
             Some(b)

@@ -120,8 +120,7 @@ fn lines(file: &Path, r: &SweepReport) -> Res {
                         BLACK.stroke_width(2),
                     )
                 }))?;
-                let own: Vec<SweepRow> = rows.iter().map(|&x| x.clone()).collect();
-                if let Some(b) = best(&own, metric) {
+                if let Some(b) = best(rows.iter().copied(), metric) {
                     let p = (b.values[&axis.key], metric.plotted(b));
                     chart.draw_series(std::iter::once(Circle::new(p, 8, c.stroke_width(2))))?;
                 }
@@ -231,8 +230,7 @@ fn heat_maps(file: &Path, r: &SweepReport, metric: Metric) -> Res {
                 )))?;
             }
         }
-        let own: Vec<SweepRow> = rows.iter().map(|&x| x.clone()).collect();
-        if let Some(b) = best(&own, metric) {
+        if let Some(b) = best(rows.iter().copied(), metric) {
             let p = (b.values[&ax.key], b.values[&ay.key]);
             chart.draw_series(std::iter::once(Circle::new(p, 10, WHITE.stroke_width(3))))?;
             chart.draw_series(std::iter::once(Circle::new(p, 10, BLACK.stroke_width(1))))?;

@@ -219,13 +219,11 @@ pub fn to_text(r: &SweepReport) -> String {
     );
     for model in &r.spec.models {
         for dir in &r.spec.directions {
-            let of: Vec<SweepRow> = r
+            let of = r
                 .rows
                 .iter()
-                .filter(|x| x.model == model.as_str() && x.direction == dir.as_str())
-                .cloned()
-                .collect();
-            if let Some(b) = best(&of, Metric::Mean) {
+                .filter(|x| x.model == model.as_str() && x.direction == dir.as_str());
+            if let Some(b) = best(of, Metric::Mean) {
                 t += &format!(
                     "highest mean traction, {}-loops, {}: {:.4} kN at {}\n",
                     dir.as_str(),
