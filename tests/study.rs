@@ -112,7 +112,12 @@ fn cli_run(sets: &[&str]) -> (serde_json::Value, f64) {
 #[test]
 #[ignore = "24 simulated hours (about a minute in release): CI's study stage runs it"]
 fn a_day_long_run_keeps_its_memory_and_stays_finite() {
-    let (short, short_wall) = cli_run(&[]);
+    // The reference: the largest peak of three 1000 s runs. A process's peak RSS varies by
+    // a few 100 kB from run to run (3.89 to 4.11 MB seen), which alone once exceeded 5 %.
+    let (short, short_wall) = (0..3)
+        .map(|_| cli_run(&[]))
+        .max_by_key(|(r, _)| r["peak_rss_bytes"].as_u64())
+        .expect("three runs");
     let (day, day_wall) = cli_run(&["sim.duration_s=86400"]);
     eprintln!(
         "1000 s: {short_wall:.1} s wall, peak RSS {}; 86400 s: {day_wall:.1} s wall, peak RSS {}, {} loops",
