@@ -144,6 +144,43 @@ fn controller_tracks_the_figure() {
     }
 }
 
+/// The loop clock on a real run: the phase runs 0 → 1 once per loop, the turns sit around
+/// the path's eighths (slower than the straights, so a little wider), and the tracker keeps
+/// the kite within a metre of the figure at the paper's conditions.
+#[test]
+fn phase_turns_and_tracking_error_of_a_real_run() {
+    let mut sim = Simulation::new(params(&[("sim.duration_s", "60"), ("sim.discard_s", "20")]))
+        .expect("valid");
+    let (mut wraps, mut last) = (0, 0.0);
+    let s = sim.run_to_end(
+        |o| {
+            assert!((0.0..1.0).contains(&o.phase), "phase {}", o.phase);
+            if o.phase + 0.5 < last {
+                wraps += 1;
+            }
+            last = o.phase;
+        },
+        |_| {},
+    );
+    let cycles = s.stats.as_ref().expect("loops").cycles;
+    assert!(
+        wraps >= cycles && wraps <= cycles + 4,
+        "{wraps} wraps, {cycles} loops"
+    );
+    let t = s.turns.expect("turns measured");
+    let spans = [t.first, t.second];
+    for (span, eighth) in spans.iter().zip([0.125, 0.625]) {
+        assert!((span.start - eighth).abs() < 0.06, "{t:?}");
+        let len = span.end - span.start;
+        assert!(
+            (0.2..0.35).contains(&len),
+            "a turn takes a quarter or more: {t:?}"
+        );
+    }
+    let rms = s.tracking_rms_m.expect("recorded steps");
+    assert!(rms > 0.0 && rms < 1.0, "tracking RMS {rms} m");
+}
+
 #[test]
 fn mean_traction_is_converged_in_dt() {
     // Shortened (300 s, 100 s discarded) for the test suite; the full case is in the bench

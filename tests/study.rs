@@ -83,7 +83,19 @@ fn shortened_paper_study_meets_its_targets() {
 #[test]
 #[ignore = "full 8 × 1000 s study: run in release (CI does, with --include-ignored)"]
 fn full_paper_study_meets_its_targets() {
-    check(&study("1000", "200"));
+    let r = study("1000", "200");
+    check(&r);
+    // The page's fixed colour scale tops out at the largest traction of these cases.
+    let top = r
+        .cases
+        .iter()
+        .map(|c| c.run.max_traction_n)
+        .fold(0.0, f64::max);
+    let scale = kiteloop::sim::study::PAPER_MAX_TRACTION_N;
+    assert!(
+        top <= scale && top > scale - 100.0,
+        "largest paper-case traction {top} N vs the scale's top {scale} N"
+    );
 }
 
 /// `kiteloop run --format json` with `--set` pairs, natively: (report, wall time in s).

@@ -6,6 +6,7 @@
 //! and the phase averages when a loop completed. A delta crosses the worker boundary as a
 //! small JSON header plus one `f64` array ([`Delta::encode`] / [`Delta::decode`]).
 
+use super::loop_clock::Turns;
 use super::params::{Model, Params};
 use super::phase::PhaseStats;
 use super::simulation::{Crash, Forces, Simulation, StepOutput};
@@ -61,6 +62,9 @@ pub struct Averages {
     pub curve: Vec<f64>,
     /// Per bin, the standard deviation over the loops averaged, N (the ±1σ band).
     pub spread: Vec<f64>,
+    /// Where the turns lie on the phase axis (None before a loop was averaged).
+    #[serde(default)]
+    pub turns: Option<Turns>,
 }
 
 impl Averages {
@@ -74,6 +78,7 @@ impl Averages {
             stats: r.stats,
             curve: r.curve,
             spread: r.spread,
+            turns: r.turns,
         }
     }
 }
@@ -292,7 +297,7 @@ impl LiveCore {
 }
 
 /// Numbers per encoded [`StepOutput`].
-pub const OUTPUT_LEN: usize = 17 + 8 * 3;
+pub const OUTPUT_LEN: usize = 18 + 8 * 3;
 /// Numbers per encoded [`Sample`].
 pub const SAMPLE_LEN: usize = OUTPUT_LEN + 1;
 
@@ -315,7 +320,8 @@ pub fn encode_output(o: &StepOutput, buf: &mut Vec<f64>) {
         o.tracking_error_m,
         o.heading_error_rad,
         o.roll_rate_rad_s,
-        0.0,
+        o.phase,
+        o.tracking_rms_m,
     ]);
     for v in [o.position, o.velocity]
         .iter()
@@ -328,7 +334,7 @@ pub fn encode_output(o: &StepOutput, buf: &mut Vec<f64>) {
 
 /// Read a [`StepOutput`] written by [`encode_output`] (`x` holds at least [`OUTPUT_LEN`]).
 pub fn decode_output(x: &[f64]) -> StepOutput {
-    let v = |i: usize| DVec3::new(x[17 + 3 * i], x[18 + 3 * i], x[19 + 3 * i]);
+    let v = |i: usize| DVec3::new(x[18 + 3 * i], x[19 + 3 * i], x[20 + 3 * i]);
     StepOutput {
         time_s: x[0],
         theta_rad: x[1],
@@ -346,6 +352,8 @@ pub fn decode_output(x: &[f64]) -> StepOutput {
         tracking_error_m: x[13],
         heading_error_rad: x[14],
         roll_rate_rad_s: x[15],
+        phase: x[16],
+        tracking_rms_m: x[17],
         position: v(0),
         velocity: v(1),
         forces: Forces::from_array([v(2), v(3), v(4), v(5), v(6)]),

@@ -4,11 +4,13 @@
 
 pub mod compare;
 pub mod controller;
+pub mod crash;
 pub mod dynamics;
 pub mod fastmath;
 pub mod fatigue;
 pub mod keys;
 pub mod live;
+pub mod loop_clock;
 pub mod palette;
 pub mod params;
 pub mod path;
@@ -21,7 +23,9 @@ pub mod studies;
 pub mod study;
 pub mod sweep;
 
+pub use crash::{crash_cause, CrashCause};
 pub use keys::{ParamError, ParamErrors};
+pub use loop_clock::{PhaseSpan, Turns};
 pub use params::{Direction, Model, Params};
 pub use phase::PhaseStats;
 pub use simulation::{Crash, Forces, RunSummary, Simulation, StepOutput};

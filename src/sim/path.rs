@@ -72,6 +72,16 @@ impl TargetPath {
         }
     }
 
+    /// True when point `i` lies in one of the figure's two turns: within 45° of the lobe
+    /// ends t = 0 and t = π of eq. 15 (|cos t| > 1/√2), so the straights are the quarter
+    /// of the parameter either side of each centre crossing. Seen from the phase origin
+    /// (a crossing), a turn starts ⅛ of the path on and ends ⅜ on, then again at ⅝ and ⅞
+    /// (what [`super::loop_clock`] times).
+    pub fn is_turn(&self, i: usize) -> bool {
+        let t = 2.0 * PI * i as f64 / self.len().max(1) as f64;
+        t.cos().abs() > std::f64::consts::FRAC_1_SQRT_2
+    }
+
     /// Number of points NB.
     pub fn len(&self) -> usize {
         self.points.len()
@@ -117,6 +127,34 @@ mod tests {
         let h = (tmax - tmin).to_degrees();
         assert!((h - 15.0 * 0.353_553 / 0.3534).abs() < 0.01, "{h}");
         assert!((0.5 * (tmax + tmin)).to_degrees() - 70.0 < 1e-9);
+    }
+
+    #[test]
+    fn turns_are_the_lobe_ends_and_start_an_eighth_past_the_origin() {
+        let p = PathParams::default();
+        let path = TargetPath::new(&p, 200.0, 0.0);
+        let nb = path.len();
+        assert!(path.is_turn(0) && path.is_turn(nb / 2), "the lobe ends");
+        assert!(
+            !path.is_turn(nb / 4) && !path.is_turn(3 * nb / 4),
+            "the crossings"
+        );
+        let turns = (0..nb).filter(|&i| path.is_turn(i)).count();
+        assert!(
+            (turns as f64 / nb as f64 - 0.5).abs() < 0.01,
+            "{turns} of {nb}"
+        );
+        // From the origin, in flight order: ⅛ of the path straight, then a turn.
+        let at = |k: usize| {
+            let i = path.phase_origin as i64 + path.step * (k * nb / 8) as i64;
+            i.rem_euclid(nb as i64) as usize
+        };
+        assert!(!path.is_turn(at(0)), "the origin is a crossing");
+        assert!(
+            path.is_turn(at(2)) && path.is_turn(at(6)),
+            "a quarter on: lobe ends"
+        );
+        assert!(!path.is_turn(at(4)), "half way is the other crossing");
     }
 
     #[test]

@@ -35,6 +35,10 @@ pub struct RunReport {
     #[serde(default)]
     pub rainflow_cycles: f64,
     pub crashed: Option<Crash>,
+    /// RMS distance of the kite from the target path after `sim.discard_s`, m (null when
+    /// the run ended before): how closely the controller follows the figure.
+    #[serde(default)]
+    pub tracking_rms_m: Option<f64>,
     /// Phase-averaged traction, one value per bin from phase 0 (centre crossing), N.
     pub phase_curve_n: Vec<f64>,
     /// Per bin, the standard deviation of the loops about that curve, N (the ±1σ band).
@@ -66,6 +70,7 @@ impl RunReport {
             del_n: g(|s| s.del_n),
             rainflow_cycles: g(|s| s.rainflow_cycles),
             crashed: s.crashed.clone(),
+            tracking_rms_m: s.tracking_rms_m,
             phase_curve_n: s.curve.clone(),
             phase_spread_n: s.spread.clone(),
             steps: s.steps,
@@ -113,6 +118,9 @@ impl RunReport {
                 self.min_traction_n, self.amplitude_n, self.amplitude_pct, self.del_n,
                 self.rainflow_cycles
             );
+        }
+        if let Some(rms) = self.tracking_rms_m {
+            t += &format!("  tracking: {rms:.2} m RMS from the target figure\n");
         }
         if let Some(c) = &self.crashed {
             t += &format!("CRASHED: {c}\n");

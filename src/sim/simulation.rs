@@ -5,6 +5,7 @@ use super::dynamics::{angles_of, ix, mechanical_energy, rk4_step_with, Consts, E
 use super::fastmath;
 use super::fatigue::{Fatigue, Rainflow};
 use super::keys::{validate, ParamErrors};
+use super::loop_clock::{LoopClock, Turns};
 use super::params::Params;
 use super::path::TargetPath;
 use super::phase::{PhaseAverager, PhaseStats};
@@ -107,6 +108,12 @@ pub struct StepOutput {
     pub heading_error_rad: f64,
     /// Commanded roll rate φ̇_b, rad/s.
     pub roll_rate_rad_s: f64,
+    /// Phase of the current loop in [0, 1): time since the kite passed the phase origin over
+    /// the last loop's duration (the phase plot's axis; see [`super::loop_clock`]).
+    pub phase: f64,
+    /// RMS of `tracking_error_m` since the discarded start, m (0 until then: a steady
+    /// number for plots and the worker's numeric encoding; [`RunSummary`] says None).
+    pub tracking_rms_m: f64,
     /// Kite position (Cartesian), m.
     #[serde(skip)]
     pub position: DVec3,
@@ -131,6 +138,11 @@ pub struct RunSummary {
     pub crashed: Option<Crash>,
     pub steps: u64,
     pub sim_time_s: f64,
+    /// Where the turns lie on the phase axis, averaged over the loops recorded.
+    pub turns: Option<Turns>,
+    /// RMS distance of the kite from the target path after the discarded start, m (None
+    /// before).
+    pub tracking_rms_m: Option<f64>,
 }
 
 /// A kite simulation: parameters, state, controller and phase averager.
@@ -159,6 +171,8 @@ pub struct Simulation {
     progress: i64,
     /// Progress at which the next period starts (multiples of NB: the phase origin).
     next_boundary: i64,
+    /// Phase, turns and tracking error (see [`super::loop_clock`]).
+    clock: LoopClock,
     last: StepOutput,
 }
 
@@ -207,6 +221,7 @@ impl Simulation {
             nearest_distance: 0.0,
             progress: 0,
             next_boundary: 0,
+            clock: LoopClock::new(),
             last: StepOutput::default(),
         };
         let (th, ph) = (sim.state[ix::THETA], sim.state[ix::PHI]);
@@ -253,6 +268,7 @@ impl Simulation {
             self.next_boundary += self.path.len() as i64;
             let record = self.time >= self.discard_until;
             let added = self.averager.boundary(self.time, record);
+            self.clock.boundary(self.time, added);
             if record {
                 match self.fatigue_from {
                     None => self.fatigue_from = Some(self.time),
@@ -261,6 +277,10 @@ impl Simulation {
                 }
             }
         }
+        let record = self.time >= self.discard_until;
+        let (in_loop, nb) = (self.in_loop(), self.path.len() as i64);
+        self.clock
+            .step(self.time, in_loop, nb, self.nearest_distance, record);
         let e = rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles);
         self.write_output(&e, &triad, p, v);
         self.averager.push(e.tension);
@@ -377,6 +397,14 @@ impl Simulation {
         self.nearest_distance = d.sqrt();
     }
 
+    /// Path points the nearest point has moved in the flight direction since the kite last
+    /// passed the phase origin, in [0, NB).
+    #[inline]
+    fn in_loop(&self) -> i64 {
+        let nb = self.path.len() as i64;
+        (self.progress - self.next_boundary + nb).rem_euclid(nb.max(1))
+    }
+
     /// Kite velocity (Cartesian) from the state and the triad at its position.
     #[inline]
     fn velocity(&self, t: &[DVec3; 3]) -> DVec3 {
@@ -410,6 +438,10 @@ impl Simulation {
             tracking_error_m: self.nearest_distance,
             heading_error_rad: self.ctrl.error,
             roll_rate_rad_s: self.ctrl.roll_rate,
+            phase: self
+                .clock
+                .phase(self.time, self.in_loop(), self.path.len() as i64),
+            tracking_rms_m: self.clock.tracking_rms_m().unwrap_or(0.0),
             position: p,
             velocity: v,
             forces: Forces {
@@ -429,6 +461,7 @@ impl Simulation {
         self.rainflow.reset();
         self.fatigue_from = None;
         self.fatigue = Fatigue::default();
+        self.clock.reset_averages();
         self.discard_until = self.time;
     }
 
@@ -452,6 +485,8 @@ impl Simulation {
             crashed: self.crashed.clone(),
             steps: self.steps,
             sim_time_s: self.time,
+            turns: self.clock.turns(),
+            tracking_rms_m: self.clock.tracking_rms_m(),
         }
     }
 

@@ -85,6 +85,11 @@ pub const FIGURE_POSITIONS: [(&str, bool); 2] = [("centred", false), ("off-centr
 pub const DIRECTIONS: [Direction; 2] = [Direction::Down, Direction::Up];
 /// The models, in the study's order (the paper's seed model first).
 pub const MODELS: [Model; 2] = [Model::Seed, Model::HouskaDiehl];
+/// Top of the page's fixed traction colour scale, N: the largest phase-averaged traction of
+/// the eight paper cases at the defaults (3155 N, off-centre down-loops, Houska–Diehl, in a
+/// 1000 s run), rounded up to 0.1 kN, so every run is coloured on the same scale and the
+/// paper's cases fill it. `tests/study.rs` fails if the cases and this constant part.
+pub const PAPER_MAX_TRACTION_N: f64 = 3200.0;
 /// The fidelity target: a simulated mean traction within this of the published one, %.
 pub const WITHIN_PCT: f64 = 3.0;
 
