@@ -3,7 +3,7 @@
 
 use super::state::{LiveRun, Speed};
 use super::study_view::Study;
-use super::{export, permalink, platform, Action, ExportKind, KiteApp, Tab, STEP_S};
+use super::{export, i18n, permalink, platform, Action, ExportKind, KiteApp, Tab, STEP_S};
 use crate::sim::{keys, Params};
 use std::time::Duration;
 use web_time::Instant;
@@ -85,6 +85,12 @@ impl KiteApp {
             }
             Action::DismissWarnings => self.warnings.clear(),
             Action::SetTab(t) => self.set_tab(t),
+            Action::Lesson(step) => self.open_lesson(step),
+            Action::SetLang(lang) => {
+                self.lang = lang;
+                i18n::set_lang(lang);
+                platform::save_pref("lang", lang.code());
+            }
             Action::SetCompareBaselines(on) => {
                 self.compare.show_baselines = on;
                 self.restart("baselines toggled".into());

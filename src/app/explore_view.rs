@@ -209,6 +209,18 @@ impl ExploreView {
         }
     }
 
+    /// Fill the form with preset `i` of [`PRESETS`] (ignored if there is no such preset).
+    pub fn load_preset(&mut self, i: usize) {
+        let Some((_, _, axes)) = PRESETS.get(i) else {
+            return;
+        };
+        let spec = SweepSpec {
+            axes: axes.iter().filter_map(|a| Axis::parse(a).ok()).collect(),
+            ..SweepSpec::default()
+        };
+        self.form.load(&spec);
+    }
+
     /// Take a link's sweep (and its run length) into the form.
     pub fn load_link(&mut self, params: &Params, spec: &SweepSpec) {
         self.form.durations_from(params);
@@ -277,6 +289,19 @@ impl ExploreView {
             parts.push(p);
         }
         parts.join("&")
+    }
+
+    /// The rows known so far (none before a sweep ran).
+    pub fn rows(&self) -> Vec<&SweepRow> {
+        self.run
+            .as_ref()
+            .map(|r| r.rows().collect())
+            .unwrap_or_default()
+    }
+
+    /// Progress of the sweep in [0, 1] (0 before one ran).
+    pub fn progress(&self) -> f64 {
+        self.run.as_ref().map_or(0.0, |r| r.progress())
     }
 
     /// The best usable row by the chosen metric.
@@ -397,13 +422,9 @@ impl ExploreView {
         ui.heading("Sweep");
         ui.horizontal_wrapped(|ui| {
             ui.label("presets:");
-            for (name, tip, axes) in PRESETS {
-                if ui.button(name).on_hover_text(tip).clicked() {
-                    let spec = SweepSpec {
-                        axes: axes.iter().filter_map(|a| Axis::parse(a).ok()).collect(),
-                        ..SweepSpec::default()
-                    };
-                    self.form.load(&spec);
+            for (i, (name, tip, _)) in PRESETS.iter().enumerate() {
+                if ui.button(*name).on_hover_text(*tip).clicked() {
+                    self.load_preset(i);
                     actions.push(Action::StartSweep);
                 }
             }

@@ -52,6 +52,7 @@ pub fn top_bar(
                 actions.push(Action::SetTab(t));
             }
         }
+        learn_button(ui, shared, actions);
         view.top_bar(ui, shared, actions);
         if shared.narrow {
             ui.menu_button("More", |ui| {
@@ -71,8 +72,9 @@ pub fn top_bar(
     ui.add_space(2.0);
 }
 
-/// Theme and text size (remembered by the browser).
+/// Theme, text size and language (remembered by the browser).
 fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    lang_switch(ui, shared, actions);
     if ui
         .button(if shared.dark {
             "Light theme"
@@ -181,4 +183,37 @@ pub fn controls_side(
                 .id_salt("controls_scroll")
                 .show(ui, contents);
         });
+}
+
+/// The Learn button: opens the guided lessons at the remembered step (key L), or closes them.
+fn learn_button(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    use super::i18n::common::Common;
+    let open = shared.highlight.is_some();
+    if ui
+        .selectable_label(open, Common::Learn.t())
+        .on_hover_text(Common::LearnTip.t())
+        .clicked()
+    {
+        actions.push(Action::Lesson(if open {
+            None
+        } else {
+            Some(super::learn::remembered_step())
+        }));
+    }
+}
+
+/// The language switch: one button per language, the current one selected.
+fn lang_switch(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    use super::i18n::{common::Common, Lang};
+    ui.label(Common::Language.t())
+        .on_hover_text(Common::LanguageTip.t());
+    for lang in Lang::ALL {
+        if ui
+            .selectable_label(shared.lang == lang, lang.code().to_uppercase())
+            .on_hover_text(lang.name())
+            .clicked()
+        {
+            actions.push(Action::SetLang(lang));
+        }
+    }
 }

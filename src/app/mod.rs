@@ -22,8 +22,10 @@ pub mod explore_runner;
 pub mod explore_view;
 pub mod export;
 pub mod flight_view;
+pub mod i18n;
 pub mod import_export;
 mod layout;
+pub mod learn;
 pub mod permalink;
 pub mod plots;
 mod png;
@@ -178,6 +180,10 @@ pub enum Action {
     SetProjector(bool),
     /// The Compare tab flies each direction's baseline too (restarts its runs).
     SetCompareBaselines(bool),
+    /// Open lesson step N (0-based), set up as it needs; None closes the Learn panel.
+    Lesson(Option<usize>),
+    /// Show the page in this language; remembered by the browser.
+    SetLang(i18n::Lang),
 }
 
 /// What every view may read of the app, for one frame. Views change it only by pushing an
@@ -209,6 +215,10 @@ pub struct Shared<'a> {
     /// The short-lived message of the status bar (link copied, file saved, …).
     pub message: Option<&'a str>,
     pub meter: &'a Meter,
+    /// What the open lesson points at (views outline it, see [`learn::outline`]).
+    pub highlight: Option<learn::Spot>,
+    /// The page's language.
+    pub lang: i18n::Lang,
 }
 
 /// A tab's view: its own state, drawn from [`Shared`], changing the app through [`Action`]s.
@@ -268,6 +278,10 @@ pub struct KiteApp {
     max_budget_ms: f64,
     /// Times the live run lost its worker and restarted.
     worker_restarts: u64,
+    /// The Learn panel (guided lessons).
+    learn: learn::LearnPanel,
+    /// The page's language.
+    lang: i18n::Lang,
 }
 
 impl Default for KiteApp {
@@ -285,10 +299,16 @@ impl KiteApp {
     /// The app for a permalink hash (`#path.direction=up&…`, `#` optional). Bad entries keep
     /// their defaults and are listed in [`Self::warnings`].
     pub fn new_with_hash(hash: &str) -> Self {
-        let (tab, rest, view_warning) = permalink::split_view(hash);
+        let (lesson, hash, lesson_warning) = permalink::split_lesson(hash, learn::STEP_COUNT);
+        let lang = Self::initial_lang();
+        i18n::set_lang(lang);
+        let (tab, rest, view_warning) = permalink::split_view(&hash);
         let (rest, sweep, sweep_warnings) = permalink::split_sweep(&rest);
         let (mut params, mut warnings) = parse_permalink(&rest);
         warnings.extend(view_warning);
+        warnings.extend(lesson_warning.map(|v| {
+            i18n::learn::L::BadLesson.fill(&[("value", &v), ("max", &learn::STEP_COUNT)])
+        }));
         warnings.extend(sweep_warnings);
         let tab = tab.unwrap_or(if sweep.is_some() {
             Tab::Explore
@@ -348,17 +368,39 @@ impl KiteApp {
             frame_interval_ms: 16.7,
             max_budget_ms: MAX_BUDGET_MS,
             worker_restarts: 0,
+            learn: learn::LearnPanel::default(),
+            lang,
         };
         app.hash = app.link_hash();
+        if lesson.is_some() {
+            app.open_lesson(lesson);
+        }
         app
+    }
+
+    /// The language to start in: `?lang=` in the address, else the one this browser chose
+    /// last, else the browser's own language, else English.
+    fn initial_lang() -> i18n::Lang {
+        platform::read_query("lang")
+            .or_else(|| platform::load_pref("lang"))
+            .or_else(platform::browser_language)
+            .and_then(|c| i18n::Lang::from_code(&c))
+            .unwrap_or_default()
     }
 
     /// The permalink of the current parameters and tab (without `#`); on the Explore tab it
     /// holds the sweep too.
     pub(crate) fn link_hash(&self) -> String {
-        match self.tab {
+        let hash = match self.tab {
             Tab::Explore => self.explore.link(&self.params),
             t => permalink::with_view(&to_permalink(&self.params), t),
+        };
+        match self.lesson() {
+            Some(step) => {
+                let lesson = format!("{}={}", permalink::LESSON_KEY, step + 1);
+                [lesson, hash].join("&").trim_end_matches('&').to_string()
+            }
+            None => hash,
         }
     }
 
@@ -445,6 +487,7 @@ impl KiteApp {
         &mut dyn View,
         &mut ImportExport,
         &mut Vec<Action>,
+        &mut learn::LearnPanel,
     ) {
         let shared = Shared {
             params: &self.params,
@@ -464,6 +507,8 @@ impl KiteApp {
             notice: self.notice.as_ref().map(|(m, _)| m.as_str()),
             message: self.message.as_ref().map(|(m, _)| m.as_str()),
             meter: &self.meter,
+            highlight: self.learn.highlight(),
+            lang: self.lang,
         };
         let view: &mut dyn View = match self.tab {
             Tab::Flight => &mut self.flight,
@@ -471,7 +516,13 @@ impl KiteApp {
             Tab::Explore => &mut self.explore,
             Tab::Study => &mut self.study,
         };
-        (shared, view, &mut self.import_export, &mut self.actions)
+        (
+            shared,
+            view,
+            &mut self.import_export,
+            &mut self.actions,
+            &mut self.learn,
+        )
     }
 
     /// The runs the current tab flies live (the Flight tab's unless the tab has its own).
@@ -502,8 +553,10 @@ impl KiteApp {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
         self.frames += 1;
+        i18n::set_lang(self.lang);
         self.apply_style(&ctx);
         self.keys(ui);
+        self.lesson_keys(ui);
 
         self.simulate(now);
         let sim_ms = now.elapsed().as_secs_f64() * 1e3;
@@ -512,13 +565,25 @@ impl KiteApp {
 
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
         let (side, _) = layout::panel_frames(ui);
-        let (shared, view, import_export, actions) = self.split(narrow);
+        // The answer is worded now, before the views are borrowed for the frame.
+        let lesson_answer = (self.learn.open && self.learn.answer_shown).then(|| {
+            let facts = learn::facts(&self.params, &self.run, self.tab, &self.explore);
+            learn::answer(self.learn.step, &facts)
+        });
+        let (shared, view, import_export, actions, learn) = self.split(narrow);
         egui::Panel::top("top_bar").frame(side).show(ui, |ui| {
             layout::top_bar(ui, &shared, view, import_export, actions)
         });
         egui::Panel::bottom("status_bar")
             .frame(side)
             .show(ui, |ui| layout::status_bar(ui, &shared));
+        if learn.open {
+            egui::Panel::bottom("learn")
+                .frame(side)
+                .resizable(true)
+                .default_size(ctx.content_rect().height() * 0.3)
+                .show(ui, |ui| learn.ui(ui, lesson_answer.as_deref(), actions));
+        }
         view.ui(ui, &shared, actions);
         import_export.window(&ctx, &shared, actions);
 

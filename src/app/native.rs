@@ -52,3 +52,13 @@ pub fn load_pref(_key: &str) -> Option<String> {
 
 /// Display preferences are not stored natively.
 pub fn save_pref(_key: &str, _value: &str) {}
+
+/// No page address natively: no query.
+pub fn read_query(_name: &str) -> Option<String> {
+    None
+}
+
+/// No browser natively: the app starts in English.
+pub fn browser_language() -> Option<String> {
+    None
+}

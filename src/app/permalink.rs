@@ -62,6 +62,33 @@ pub fn with_view(hash: &str, tab: super::Tab) -> String {
 /// or twice), `directions=down,up`, `models=seed,houska-diehl`.
 pub const SWEEP_KEYS: [&str; 3] = ["vary", "directions", "models"];
 
+/// The permalink key that opens a lesson step (`#lesson=4`, 1-based); not a parameter.
+pub const LESSON_KEY: &str = "lesson";
+
+/// Take the `lesson=` entry out of a hash: the 0-based step it names if it is a whole number
+/// from 1 to `steps`, the rest of the hash, and the value as written when it is not (for the
+/// warning, which the app words in the page's language).
+pub fn split_lesson(hash: &str, steps: usize) -> (Option<usize>, String, Option<String>) {
+    let text = hash.trim();
+    let text = text.strip_prefix('#').unwrap_or(text);
+    let (mut step, mut bad) = (None, None);
+    let rest: Vec<&str> = text
+        .split('&')
+        .filter(|pair| match pair.trim().split_once('=') {
+            Some((k, v)) if k.trim() == LESSON_KEY => {
+                let v = percent_decode(v.trim());
+                match v.parse::<usize>() {
+                    Ok(n) if (1..=steps).contains(&n) => step = Some(n - 1),
+                    _ => bad = Some(v),
+                }
+                false
+            }
+            _ => true,
+        })
+        .collect();
+    (step, format!("#{}", rest.join("&")), bad)
+}
+
 /// Take the sweep entries out of a hash (as [`split_view`] leaves it): the rest for
 /// [`parse_permalink`], the sweep if the link names one, and a warning per bad entry (each
 /// names the entry and what is allowed). A link with a bad entry starts no sweep.
@@ -253,6 +280,26 @@ pub fn percent_decode(s: &str) -> String {
         }
     }
     String::from_utf8_lossy(&out).into_owned()
+}
+
+#[cfg(test)]
+mod lesson_tests {
+    use super::split_lesson;
+
+    #[test]
+    fn lesson_steps_are_one_based_and_bounded() {
+        let (step, rest, bad) = split_lesson("#lesson=4&path.direction=up", 6);
+        assert_eq!(
+            (step, rest.as_str(), bad),
+            (Some(3), "#path.direction=up", None)
+        );
+        for v in ["0", "7", "two", "-1"] {
+            let (step, rest, bad) = split_lesson(&format!("lesson={v}"), 6);
+            assert_eq!((step, rest.as_str()), (None, "#"), "{v}");
+            assert_eq!(bad.as_deref(), Some(v));
+        }
+        assert_eq!(split_lesson("#view=compare", 6).0, None);
+    }
 }
 
 #[cfg(test)]

@@ -3,10 +3,12 @@
 //! second; plus the frame-rate and simulation-rate meter.
 
 use super::explore_view::ExploreStatus;
+use super::i18n::common::Common;
+use super::i18n::{kn, num};
 use super::state::LiveRun;
 use super::study_view::StudyStatus;
 use super::KiteApp;
-use crate::sim::Crash;
+use crate::sim::{Crash, Direction, Model};
 use serde::Serialize;
 use serde_json::Value;
 use web_time::Instant;
@@ -67,42 +69,38 @@ impl Meter {
     }
 }
 
-fn kn(n: f64) -> String {
-    format!("{:.2} kN", n / 1e3)
-}
-
-/// The status sentence, e.g. "Flying down-loops; traction 1.9 kN; mean 1.85 kN over 12 loops".
+/// The status sentence in the page's language, e.g. "Flying down-loops (the paper's model)
+/// at t = 35.5 s; traction 1.57 kN; mean 1.71 kN over 2 loops".
 pub fn sentence(run: &LiveRun, running: bool) -> String {
     let p = run.params();
     let o = run.output();
     if let Some(c) = run.crashed() {
-        return format!(
-            "Crashed at {:.1} s: {}. Press Restart run or Reset All.",
-            c.time_s, c.reason
-        );
+        return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]);
     }
-    let dir = p.path.direction.as_str();
-    let avg = match &run.run(0).avg.stats {
-        Some(s) => format!("mean {} over {} loops", kn(s.mean_n), s.cycles),
-        None => format!(
-            "no loop averaged yet (averaging starts after {:.0} s of flight)",
-            run.discard_s()
-        ),
+    let dir = match p.path.direction {
+        Direction::Down => Common::DirDown,
+        Direction::Up => Common::DirUp,
     };
-    let model = p.model.as_str();
-    if running {
-        format!(
-            "Flying {dir}-loops ({model} model) at t = {:.1} s; traction {}; {avg}",
-            o.time_s,
-            kn(o.traction_n)
-        )
+    let model = match p.model {
+        Model::Seed => Common::ModelSeed,
+        Model::HouskaDiehl => Common::ModelHd,
+    };
+    let avg = match &run.run(0).avg.stats {
+        Some(s) => Common::StatusAveraged.fill(&[("mean", &kn(s.mean_n)), ("n", &s.cycles)]),
+        None => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
+    };
+    let msg = if running {
+        Common::StatusFlying
     } else {
-        format!(
-            "Paused at t = {:.1} s; {dir}-loops ({model} model); traction {}; {avg}",
-            o.time_s,
-            kn(o.traction_n)
-        )
-    }
+        Common::StatusPaused
+    };
+    msg.fill(&[
+        ("dir", &dir.t()),
+        ("model", &model.t()),
+        ("t", &num(o.time_s, 1)),
+        ("traction", &kn(o.traction_n)),
+        ("avg", &avg),
+    ])
 }
 
 /// The machine-readable state of the app: the `data-state` attribute of `#kite-status`,
@@ -178,6 +176,22 @@ pub struct Status<'a> {
     pub workers: usize,
     /// Times the live run lost its worker and was restarted.
     pub worker_restarts: u64,
+    /// The open lesson step (1-based) and the number of steps, or null.
+    pub lesson: Option<LessonStatus>,
+    /// The page's language ("en", "fr").
+    pub lang: super::i18n::Lang,
+    /// Phase of the live run's current loop in [0, 1): where the "you are here" marker is.
+    pub phase_now: f64,
+    /// RMS distance of the kite from the target figure since the discarded start, m (null
+    /// before).
+    pub tracking_rms_m: Option<f64>,
+}
+
+/// The open lesson in the status.
+#[derive(Serialize)]
+pub struct LessonStatus {
+    pub step: usize,
+    pub of: usize,
 }
 
 /// The Compare tab in the status: each direction's numbers and the verdict.
@@ -311,6 +325,13 @@ impl KiteApp {
             }),
             workers: pool_workers(),
             worker_restarts: self.worker_restarts,
+            lesson: self.lesson().map(|step| LessonStatus {
+                step: step + 1,
+                of: super::learn::STEP_COUNT,
+            }),
+            lang: self.lang,
+            phase_now: o.phase,
+            tracking_rms_m: (o.time_s > run.discard_s()).then_some(o.tracking_rms_m),
         }
     }
 

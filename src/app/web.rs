@@ -189,6 +189,22 @@ fn storage() -> Option<web_sys::Storage> {
     web_sys::window()?.local_storage().ok()?
 }
 
+/// The value of `name` in the page address's query (`?lang=fr` → `fr`), if present.
+pub fn read_query(name: &str) -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .filter_map(|pair| pair.split_once('='))
+        .find(|(k, _)| *k == name)
+        .map(|(_, v)| v.to_string())
+}
+
+/// The browser's preferred language tag (`navigator.language`, e.g. `fr-FR`).
+pub fn browser_language() -> Option<String> {
+    web_sys::window()?.navigator().language()
+}
+
 /// A saved display preference (`localStorage`), if any.
 pub fn load_pref(key: &str) -> Option<String> {
     storage()?.get_item(&format!("kiteloop.{key}")).ok()?

@@ -1,0 +1,171 @@
+//! UI tests of the Learn panel and the two languages, headless with egui_kittest.
+#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+
+use egui_kittest::kittest::{by, Queryable};
+use egui_kittest::Harness;
+use kiteloop::app::i18n::{self, common::Common, learn::L, Lang};
+use kiteloop::app::learn::{self, STEP_COUNT};
+use kiteloop::app::state::Speed;
+use kiteloop::app::{Action, KiteApp, Tab};
+use kiteloop::sim::Params;
+
+fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
+    Harness::builder()
+        .with_size([1280.0, 720.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app)
+}
+
+/// Frames of a running app (it repaints continuously, so `run()` would not settle).
+fn frames(h: &mut Harness<'static, KiteApp>, n: usize) {
+    for _ in 0..n {
+        h.step();
+    }
+}
+
+/// True when some text on screen contains `text` (labels included).
+fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
+    h.query_all(by().include_labels().label_contains(text))
+        .next()
+        .is_some()
+}
+
+#[test]
+fn a_lesson_link_opens_its_step_set_up() {
+    for n in 1..=STEP_COUNT {
+        let app = KiteApp::new_with_hash(&format!("#lesson={n}&path.width_deg=60"));
+        let want = learn::setup(n - 1);
+        assert_eq!(app.lesson(), Some(n - 1), "step {n}");
+        assert_eq!(app.tab(), want.tab, "step {n}");
+        assert_eq!(
+            app.params(),
+            &Params::default(),
+            "step {n} starts from the defaults"
+        );
+        assert_eq!(app.speed(), Speed::X1);
+        assert_eq!(app.show_forces(), want.show_forces, "step {n}");
+        let status = app.status_json();
+        assert_eq!(status["lesson"]["step"], n);
+        assert_eq!(status["lesson"]["of"], STEP_COUNT);
+        assert!(
+            app.permalink().starts_with(&format!("lesson={n}")),
+            "{}",
+            app.permalink()
+        );
+        if n == STEP_COUNT {
+            assert!(
+                app.explore_view().is_running(),
+                "step 6 runs the figure-size preset"
+            );
+        }
+    }
+    let app = KiteApp::new_with_hash("#lesson=9");
+    assert_eq!(app.lesson(), None);
+    assert!(
+        app.warnings().iter().any(|w| w.contains("lesson = 9")),
+        "{:?}",
+        app.warnings()
+    );
+}
+
+#[test]
+fn keys_open_step_through_and_close_the_lessons() {
+    let mut h = harness(KiteApp::default());
+    frames(&mut h, 2);
+    assert_eq!(h.state().lesson(), None);
+    h.key_press(egui::Key::L);
+    frames(&mut h, 2);
+    assert_eq!(h.state().lesson(), Some(0));
+    h.get_by_label(L::T1.t());
+    h.key_press(egui::Key::PageDown);
+    frames(&mut h, 2);
+    assert_eq!(h.state().lesson(), Some(1));
+    h.key_press(egui::Key::PageUp);
+    frames(&mut h, 2);
+    assert_eq!(h.state().lesson(), Some(0));
+    h.get_by_label(L::Next.t()).click();
+    frames(&mut h, 2);
+    assert_eq!(h.state().lesson(), Some(1));
+    h.key_press(egui::Key::L);
+    frames(&mut h, 2);
+    assert_eq!(h.state().lesson(), None);
+    assert!(h.state().status_json()["lesson"].is_null());
+}
+
+#[test]
+fn the_answer_quotes_the_apps_own_numbers() {
+    let mut app = KiteApp::new_with_hash("#lesson=2");
+    app.advance_live(30_000); // 30 s: past the 20 s the live run discards
+    app.set_running(false);
+    let mut h = harness(app);
+    frames(&mut h, 2);
+    let rms = h.state().status_json()["tracking_rms_m"]
+        .as_f64()
+        .expect("tracking RMS after the discarded start");
+    h.get_by_label(L::ShowAnswer.t()).click();
+    frames(&mut h, 2);
+    assert!(
+        h.query_by_label(L::HideAnswer.t()).is_some(),
+        "the answer opened"
+    );
+    assert!(
+        h.query_by_label_contains(L::Answer.t()).is_some(),
+        "the answer's heading"
+    );
+    let want = format!("{rms:.2} m");
+    assert!(shown(&h, &want), "no answer quoting {want}");
+}
+
+#[test]
+fn french_status_sentence_has_decimal_commas() {
+    let mut app = KiteApp::default();
+    app.push_action(Action::SetLang(Lang::Fr));
+    let mut h = harness(app);
+    frames(&mut h, 3);
+    let text = h.state().status_text();
+    assert!(text.starts_with("En vol"), "{text}");
+    assert!(text.contains(" kN") && text.contains(','), "{text}");
+    assert_eq!(h.state().status_json()["lang"], "fr");
+    assert!(h.query_by_label(Common::Learn.text_in(Lang::Fr)).is_some());
+    i18n::set_lang(Lang::En);
+}
+
+#[test]
+fn every_catalogue_character_has_a_glyph() {
+    let mut text = String::new();
+    for lang in Lang::ALL {
+        for m in Common::ALL {
+            text += m.text_in(lang);
+        }
+        for m in L::ALL {
+            text += m.text_in(lang);
+        }
+    }
+    let ctx = egui::Context::default();
+    let mut out = ctx.run_ui(Default::default(), |_| {});
+    out.textures_delta.clear();
+    let mut missing: Vec<char> = Vec::new();
+    ctx.fonts_mut(|f| {
+        for c in text.chars().filter(|c| !c.is_ascii()) {
+            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
+                missing.push(c);
+            }
+        }
+    });
+    assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
+
+#[test]
+fn the_compare_step_answers_from_the_verdict() {
+    let mut app = KiteApp::new_with_hash("#lesson=5");
+    assert_eq!(app.tab(), Tab::Compare);
+    app.advance_live(60_000);
+    let mut h = harness(app);
+    h.state_mut().set_running(false);
+    frames(&mut h, 2);
+    h.get_by_label(L::ShowAnswer.t()).click();
+    frames(&mut h, 2);
+    assert!(
+        shown(&h, "% more than"),
+        "the answer names which direction pulls more"
+    );
+}
