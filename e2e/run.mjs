@@ -96,7 +96,7 @@ function log(...args) {
  * Opens a new browser context + page with error collection. Returns helpers; call
  * `await p.finish()` at the end of the test to assert that nothing went wrong.
  */
-async function openPage(browser, baseUrl, { hash = '', viewport = DESKTOP, label = 'page', status = '#kite-status' } = {}) {
+async function openPage(browser, baseUrl, { hash = '', query = '', viewport = DESKTOP, label = 'page', status = '#kite-status' } = {}) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const problems = [];
@@ -121,7 +121,7 @@ async function openPage(browser, baseUrl, { hash = '', viewport = DESKTOP, label
     if (res.status() >= 400) problems.push(`HTTP ${res.status()} for ${res.url()}`);
   });
 
-  const url = baseUrl + (hash ? `#${hash.replace(/^#/, '')}` : '');
+  const url = baseUrl + query + (hash ? `#${hash.replace(/^#/, '')}` : '');
   await page.goto(url, { waitUntil: 'load', timeout: 60_000 });
 
   async function panicText() {
@@ -931,6 +931,40 @@ test('Space pauses and resumes the simulation', async ({ browser, url }) => {
 
 // ---------------------------------------------------------------------------------------------
 // main
+
+test('#lesson=4 opens step 4 of the lessons, set up from the defaults at ×1', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { hash: 'lesson=4&path.width_deg=70', label: 'lesson' });
+  try {
+    const s = await p.waitState((s) => isNum(s.frames) && s.frames > 2, 'data-state.frames > 2');
+    assert(s.lesson && s.lesson.step === 4 && s.lesson.of === 6, `lesson: ${JSON.stringify(s.lesson)}`);
+    assert(s.tab === 'flight', `tab ${s.tab}`);
+    assert(s.speed === 'x1', `speed ${s.speed}`);
+    assert(s.permalink === 'lesson=4', `the step starts from the defaults: permalink ${JSON.stringify(s.permalink)}`);
+    const later = await p.waitState((s) => s.sim_time_s > 1, 'the lesson flies');
+    assert(isNum(later.phase_now) && later.phase_now >= 0 && later.phase_now < 1, `phase_now ${later.phase_now}`);
+    await p.screenshot(path.join(OUT, 'lesson-4.png'));
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
+
+test('?lang=fr: the status sentence and state are French, numbers with a decimal comma', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { query: '?lang=fr', label: 'fr' });
+  try {
+    const s = await p.waitState((s) => s.sim_time_s > 0.5 && s.lang === 'fr', 'French page flying');
+    const text = await p.page.evaluate(() => document.querySelector('#kite-status')?.textContent ?? '');
+    assert(/^En vol/.test(text), `status sentence not French: ${JSON.stringify(text)}`);
+    assert(/\d,\d+ kN/.test(text), `no decimal comma in ${JSON.stringify(text)}`);
+    assert(s.tracking_rms_m === null || isNum(s.tracking_rms_m), `tracking_rms_m ${s.tracking_rms_m}`);
+    await p.screenshot(path.join(OUT, 'french.png'));
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
 
 async function main() {
   const argv = process.argv.slice(2);

@@ -89,6 +89,7 @@ impl KiteApp {
             Action::SetLang(lang) => {
                 self.lang = lang;
                 i18n::set_lang(lang);
+                platform::set_document_lang(lang.code());
                 platform::save_pref("lang", lang.code());
             }
             Action::SetCompareBaselines(on) => {

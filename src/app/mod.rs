@@ -302,6 +302,7 @@ impl KiteApp {
         let (lesson, hash, lesson_warning) = permalink::split_lesson(hash, learn::STEP_COUNT);
         let lang = Self::initial_lang();
         i18n::set_lang(lang);
+        platform::set_document_lang(lang.code());
         let (tab, rest, view_warning) = permalink::split_view(&hash);
         let (rest, sweep, sweep_warnings) = permalink::split_sweep(&rest);
         let (mut params, mut warnings) = parse_permalink(&rest);

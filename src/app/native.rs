@@ -62,3 +62,6 @@ pub fn read_query(_name: &str) -> Option<String> {
 pub fn browser_language() -> Option<String> {
     None
 }
+
+/// No document natively.
+pub fn set_document_lang(_code: &str) {}

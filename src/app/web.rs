@@ -17,6 +17,13 @@ pub fn publish_status(text: &str, json: &str) {
     }
 }
 
+/// Set `<html lang>` so screen readers speak the page in its language.
+pub fn set_document_lang(code: &str) {
+    if let Some(el) = document().and_then(|d| d.document_element()) {
+        let _ = el.set_attribute("lang", code);
+    }
+}
+
 /// The current `location.hash` (with its `#`).
 pub fn read_hash() -> String {
     web_sys::window()
