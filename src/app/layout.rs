@@ -205,12 +205,10 @@ fn learn_button(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
 /// The language switch: one button per language, the current one selected.
 fn lang_switch(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     use super::i18n::{common::Common, Lang};
-    ui.label(Common::Language.t())
-        .on_hover_text(Common::LanguageTip.t());
     for lang in Lang::ALL {
         if ui
             .selectable_label(shared.lang == lang, lang.code().to_uppercase())
-            .on_hover_text(lang.name())
+            .on_hover_text(format!("{} — {}", lang.name(), Common::LanguageTip.t()))
             .clicked()
         {
             actions.push(Action::SetLang(lang));
