@@ -14,7 +14,11 @@
 //! English and never calls this module.
 
 pub mod common;
+pub mod crash;
 pub mod learn;
+pub mod params;
+pub mod study;
+pub mod verdict;
 
 use std::cell::Cell;
 use std::fmt::Display;

@@ -1,0 +1,311 @@
+//! The crash explanation in the page's language: what happened (with the time), the likely
+//! cause ([`CrashCause`], read off the figure's size by [`crate::sim::crash_cause`]) and
+//! what to change, plus the core's crash reason ([`Crash::reason`], written by
+//! `Simulation::check`) in French. The cause is a likely one (the thresholds explain a
+//! crash, they never change a run), so the heading states only the fact and the cause
+//! sentence says "probably".
+
+use super::{lang, num_in, Lang};
+use crate::sim::{Crash, CrashCause};
+
+crate::catalogue! {
+    /// Messages of the crash explanation.
+    pub enum Cr {
+        What => "The kite crashed at {t} s", "Le cerf-volant s'est écrasé à {t} s";
+        WhatStart => "The run stopped at the start (t = {t} s)", "Le vol s'est arrêté dès le départ (t = {t} s)";
+        WhyTooLow => "The figure probably dips too close to the horizon: there is no room below its lowest point for this controller and wind.",
+            "La figure descend sans doute trop près de l'horizon : il ne reste pas de place sous son point le plus bas pour ce pilote automatique et ce vent.";
+        WhyTooLarge => "The figure is probably too large: its lobes reach the edge of the wind window, where there is too little wind for this controller to keep the kite on the figure.",
+            "La figure est sans doute trop grande : ses lobes atteignent le bord de la fenêtre de vent, où il y a trop peu de vent pour que ce pilote automatique garde le cerf-volant sur la figure.";
+        WhyTooTight => "The figure is probably too tight: its turns are too sharp for this controller to follow in this wind.",
+            "La figure est sans doute trop serrée : ses virages sont trop brusques pour que ce pilote automatique les suive avec ce vent.";
+        WhyOther => "The controller lost the figure: its settings (gains, validation time, roll-rate limit) or the wind do not suit this figure.",
+            "Le pilote automatique a perdu la figure : ses réglages (gains, temps de validation, vitesse de roulis maximale) ou le vent ne conviennent pas à cette figure.";
+        WhyStart => "The kite could not fly from its starting point with these parameters.",
+            "Le cerf-volant ne pouvait pas voler depuis son point de départ avec ces paramètres.";
+        TryTooLow => "Raise the figure higher above the horizon, or make it less tall.",
+            "Montez la figure plus haut au-dessus de l'horizon, ou réduisez sa hauteur.";
+        TryTooLarge => "Make the figure narrower, or bring its centre back towards straight downwind.",
+            "Rendez la figure moins large, ou ramenez son centre vers le plein vent arrière.";
+        TryTooTight => "Make the figure larger (wider or taller), or let the controller turn the kite faster (a higher roll-rate limit).",
+            "Agrandissez la figure (plus large ou plus haute), ou laissez le pilote automatique tourner le cerf-volant plus vite (une vitesse de roulis maximale plus élevée).";
+        TryOther => "Go back to the paper's controller and wind (Reset All), then change one parameter at a time.",
+            "Revenez au pilote automatique et au vent de l'article (Tout réinitialiser), puis changez un seul paramètre à la fois.";
+        TryStart => "Undo the last change, or press Reset All to go back to the paper's parameters.",
+            "Annulez la dernière modification, ou appuyez sur Tout réinitialiser pour revenir aux paramètres de l'article.";
+        Line => "kite crashed at t = {t} s: {reason}", "cerf-volant écrasé à t = {t} s : {reason}";
+    }
+}
+
+/// A crash explained in one language.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CrashText {
+    /// What happened, with the time ("The kite crashed at 12.3 s").
+    pub what: String,
+    /// The likely cause, one sentence.
+    pub why: String,
+    /// What to change, one sentence.
+    pub try_this: String,
+    /// The core's reason in this language ([`reason_text`]).
+    pub reason: String,
+}
+
+/// The explanation of `crash` (whose likely cause is `cause`) in the current language.
+pub fn crash_explanation(cause: CrashCause, crash: &Crash) -> CrashText {
+    crash_explanation_in(lang(), cause, crash)
+}
+
+/// The explanation of `crash` in `lang`. A crash at t = 0 (the start itself was unusable,
+/// which `crash_cause` calls [`CrashCause::Other`]) gets its own heading, cause and advice.
+pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> CrashText {
+    let start = crash.time_s == 0.0 && cause == CrashCause::Other;
+    let t = num_in(lang, crash.time_s, 1);
+    let what = if start { Cr::WhatStart } else { Cr::What };
+    let (why, try_this) = match cause {
+        _ if start => (Cr::WhyStart, Cr::TryStart),
+        CrashCause::TooLow => (Cr::WhyTooLow, Cr::TryTooLow),
+        CrashCause::TooLarge => (Cr::WhyTooLarge, Cr::TryTooLarge),
+        CrashCause::TooTight => (Cr::WhyTooTight, Cr::TryTooTight),
+        CrashCause::Other => (Cr::WhyOther, Cr::TryOther),
+    };
+    CrashText {
+        what: super::fill(what.text_in(lang), &[("t", &t)]),
+        why: why.text_in(lang).into(),
+        try_this: try_this.text_in(lang).into(),
+        reason: reason_text_in(lang, &crash.reason),
+    }
+}
+
+/// `crash` as one line in the current language (English: the core's `Display`, as the
+/// study table and the CLI print it).
+pub fn crash_line(crash: &Crash) -> String {
+    crash_line_in(lang(), crash)
+}
+
+/// `crash` as one line in `lang`.
+pub fn crash_line_in(lang: Lang, crash: &Crash) -> String {
+    match lang {
+        Lang::En => crash.to_string(),
+        Lang::Fr => super::fill(
+            Cr::Line.text_in(Lang::Fr),
+            &[
+                ("t", &num_in(Lang::Fr, crash.time_s, 3)),
+                ("reason", &reason_text_in(Lang::Fr, &crash.reason)),
+            ],
+        ),
+    }
+}
+
+/// The core's crash reason in the current language.
+pub fn reason_text(reason: &str) -> String {
+    reason_text_in(lang(), reason)
+}
+
+/// The core's crash reason in `lang`: English unchanged; French for each reason
+/// `Simulation::check` writes (numbers kept, with a decimal comma), or the English reason
+/// when it matches none (a reason the core gained later).
+pub fn reason_text_in(lang: Lang, reason: &str) -> String {
+    match lang {
+        Lang::En => reason.to_string(),
+        Lang::Fr => french_reason(reason).unwrap_or_else(|| reason.to_string()),
+    }
+}
+
+/// A number as the core wrote it, with a decimal comma (None if it is not one).
+fn number(text: &str) -> Option<String> {
+    text.parse::<f64>().ok()?;
+    Some(text.replace('.', ","))
+}
+
+/// The text between `prefix` and `suffix` of `s`.
+fn between<'a>(s: &'a str, prefix: &str, suffix: &str) -> Option<&'a str> {
+    s.strip_prefix(prefix)?.strip_suffix(suffix)
+}
+
+fn french_reason(reason: &str) -> Option<String> {
+    if let Some(rest) = reason.strip_prefix("at the start: ") {
+        return Some(format!("au départ\u{a0}: {}", french_reason(rest)?));
+    }
+    let fixed = match reason {
+        "the state became non-finite (numerical blow-up)" => {
+            Some("l'état du calcul n'est plus un nombre fini (divergence numérique)")
+        }
+        "the kite passed over the zenith (colatitude ≤ 0°)" => {
+            Some("le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)")
+        }
+        "the traction became non-finite" => Some("la traction n'est plus un nombre fini"),
+        _ => None,
+    };
+    if let Some(f) = fixed {
+        return Some(f.into());
+    }
+    if let Some(h) = between(reason, "the kite hit the water (height ", " m)") {
+        return Some(format!(
+            "le cerf-volant a touché l'eau (hauteur {}\u{a0}m)",
+            number(h)?
+        ));
+    }
+    if let Some(x) = between(
+        reason,
+        "the kite left the upper hemisphere (colatitude ",
+        "° ≥ 90°)",
+    ) {
+        return Some(format!(
+            "le cerf-volant est sorti de l'hémisphère supérieur (colatitude {}° ≥ 90°)",
+            number(x)?
+        ));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::{Params, Simulation};
+
+    const CAUSES: [CrashCause; 4] = [
+        CrashCause::TooLow,
+        CrashCause::TooLarge,
+        CrashCause::TooTight,
+        CrashCause::Other,
+    ];
+
+    fn crash(t: f64, reason: &str) -> Crash {
+        Crash {
+            time_s: t,
+            reason: reason.into(),
+        }
+    }
+
+    #[test]
+    fn every_cause_has_its_own_cause_and_advice_in_both_languages() {
+        let c = crash(12.345, "the traction became non-finite");
+        for l in Lang::ALL {
+            let texts: Vec<CrashText> = CAUSES
+                .iter()
+                .map(|&k| crash_explanation_in(l, k, &c))
+                .collect();
+            for (i, a) in texts.iter().enumerate() {
+                for b in &texts[i + 1..] {
+                    assert_ne!(a.why, b.why);
+                    assert_ne!(a.try_this, b.try_this);
+                }
+            }
+            let want = if l == Lang::En { "12.3 s" } else { "12,3 s" };
+            assert!(texts.iter().all(|t| t.what.contains(want)), "{texts:?}");
+        }
+        let fr = crash_explanation_in(Lang::Fr, CrashCause::TooTight, &c);
+        assert_eq!(fr.what, "Le cerf-volant s'est écrasé à 12,3 s");
+        assert!(fr.why.contains("trop serrée"));
+        assert!(fr.try_this.starts_with("Agrandissez la figure"));
+        assert_eq!(fr.reason, "la traction n'est plus un nombre fini");
+        let en = crash_explanation_in(Lang::En, CrashCause::TooLow, &c);
+        assert_eq!(en.what, "The kite crashed at 12.3 s");
+        assert!(en.why.contains("too close to the horizon"));
+        assert_eq!(en.reason, c.reason);
+    }
+
+    #[test]
+    fn a_crash_at_the_start_is_explained_as_such() {
+        let c = crash(
+            0.0,
+            "at the start: the state became non-finite (numerical blow-up)",
+        );
+        let fr = crash_explanation_in(Lang::Fr, CrashCause::Other, &c);
+        assert_eq!(fr.what, "Le vol s'est arrêté dès le départ (t = 0,0 s)");
+        assert_eq!(fr.why, Cr::WhyStart.text_in(Lang::Fr));
+        assert_eq!(
+            fr.reason,
+            "au départ\u{a0}: l'état du calcul n'est plus un nombre fini (divergence numérique)"
+        );
+        let en = crash_explanation_in(Lang::En, CrashCause::Other, &c);
+        assert_eq!(en.try_this, Cr::TryStart.text_in(Lang::En));
+        // The same cause later in the flight is the controller losing the figure.
+        let later = crash_explanation_in(Lang::En, CrashCause::Other, &crash(3.0, "x"));
+        assert_eq!(later.why, Cr::WhyOther.text_in(Lang::En));
+    }
+
+    #[test]
+    fn every_reason_of_check_in_french() {
+        // The texts of `Simulation::check`, with its number formats.
+        let h = -0.004_f64;
+        let th = 90.04_f64;
+        let cases = [
+            (
+                "the state became non-finite (numerical blow-up)".to_string(),
+                "l'état du calcul n'est plus un nombre fini (divergence numérique)".to_string(),
+            ),
+            (
+                format!("the kite hit the water (height {h:.2} m)"),
+                "le cerf-volant a touché l'eau (hauteur -0,00\u{a0}m)".into(),
+            ),
+            (
+                format!("the kite hit the water (height {:.2} m)", -1.25),
+                "le cerf-volant a touché l'eau (hauteur -1,25\u{a0}m)".into(),
+            ),
+            (
+                format!("the kite left the upper hemisphere (colatitude {th:.1}° ≥ 90°)"),
+                "le cerf-volant est sorti de l'hémisphère supérieur (colatitude 90,0° ≥ 90°)"
+                    .into(),
+            ),
+            (
+                "the kite passed over the zenith (colatitude ≤ 0°)".into(),
+                "le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)".into(),
+            ),
+            (
+                "the traction became non-finite".into(),
+                "la traction n'est plus un nombre fini".into(),
+            ),
+        ];
+        for (en, fr) in cases {
+            assert_eq!(reason_text_in(Lang::Fr, &en), fr);
+            assert_eq!(reason_text_in(Lang::En, &en), en);
+            let start = format!("at the start: {en}");
+            assert_eq!(
+                reason_text_in(Lang::Fr, &start),
+                format!("au départ\u{a0}: {fr}")
+            );
+            let faults = super::super::params::french_typography_faults(&fr);
+            assert!(faults.is_empty(), "{faults:?}");
+        }
+    }
+
+    #[test]
+    fn an_unknown_reason_stays_english() {
+        for r in [
+            "the kite met a seagull",
+            "the kite hit the water (height lots m)",
+            "at the start: something new",
+        ] {
+            assert_eq!(reason_text_in(Lang::Fr, r), r);
+        }
+    }
+
+    #[test]
+    fn the_one_line_form_follows_the_core_s_display() {
+        let c = crash(12.3456, "the traction became non-finite");
+        assert_eq!(crash_line_in(Lang::En, &c), c.to_string());
+        assert_eq!(
+            crash_line_in(Lang::Fr, &c),
+            "cerf-volant écrasé à t = 12,346 s\u{a0}: la traction n'est plus un nombre fini"
+        );
+    }
+
+    /// A real crash: without aerodynamics the kite falls like a pendulum and leaves the
+    /// upper hemisphere (or hits the water with the attachment at sea level). Guards the
+    /// patterns above against a change of the core's wording.
+    #[test]
+    fn real_crashes_of_the_core_are_translated() {
+        for attach_m in [1.0, 0.0] {
+            let mut p = Params::default();
+            p.sim.aerodynamics = false;
+            p.sim.dt_s = 0.005;
+            p.ship.attach_height_m = attach_m;
+            let mut sim = Simulation::new(p).unwrap();
+            let c = sim.run_for(60.0, |_| {}).expect_err("the pendulum falls");
+            let fr = reason_text_in(Lang::Fr, &c.reason);
+            assert_ne!(fr, c.reason, "no French for «{}»", c.reason);
+            assert!(fr.starts_with("le cerf-volant"), "{fr}");
+        }
+    }
+}

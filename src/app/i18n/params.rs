@@ -1,0 +1,813 @@
+//! The parameters' words: for every dotted key of [`crate::sim::keys::specs`] a plain name
+//! for the main label, a one-sentence idea for the first line of the tooltip (a first-year
+//! student's words, no symbols), and the technical line: in English the core's own doc
+//! (the CLI's single source), in French its faithful translation with the same symbols and
+//! equation numbers.
+//!
+//! French punctuation carries a no-break space (U+00A0, which egui does not break at and
+//! the page's font subset draws) before « : ; ? » ; the tests check it.
+
+use super::{lang, Lang};
+use crate::sim::keys;
+
+/// The words of one parameter in one language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParamText {
+    /// The plain name for the main label (lower case, no unit).
+    pub name: &'static str,
+    /// The idea in one sentence, for the tooltip's first line.
+    pub idea: &'static str,
+    /// The technical line: the core's doc (English) or its translation (French), with the
+    /// paper's symbols and equation numbers.
+    pub technical: &'static str,
+}
+
+/// One key's texts: English (name, idea) and French (name, idea, technical line).
+struct Entry {
+    key: &'static str,
+    en: [&'static str; 2],
+    fr: [&'static str; 3],
+}
+
+const fn e(key: &'static str, en: [&'static str; 2], fr: [&'static str; 3]) -> Entry {
+    Entry { key, en, fr }
+}
+
+/// Every key's words, in the order of `specs()`.
+const ENTRIES: &[Entry] = &[
+    e(
+        "model",
+        [
+            "aerodynamic model",
+            "Which description of the kite's lift and drag to use: the paper's, where turning costs lift, or the simpler Houska–Diehl one, where it does not.",
+        ],
+        [
+            "modèle aérodynamique",
+            "Quelle description de la portance et de la traînée du cerf-volant utiliser : celle de l'article, où tourner coûte de la portance, ou celle, plus simple, de Houska–Diehl, où tourner ne coûte rien.",
+            "modèle aérodynamique : les coefficients de l'article, qui dépendent de la vitesse de lacet (éq. 5), ou les constantes de Houska–Diehl",
+        ],
+    ),
+    e(
+        "path.direction",
+        [
+            "direction of the loops",
+            "Whether the kite flies down through the middle of the figure-eight and up at its sides (down-loops), or the other way round (up-loops).",
+        ],
+        [
+            "sens des boucles",
+            "Le cerf-volant traverse le milieu du huit en descendant et remonte sur les côtés (boucles descendantes), ou fait l'inverse (boucles montantes).",
+            "huit parcouru en boucles descendantes ou en boucles montantes (§III)",
+        ],
+    ),
+    e(
+        "path.offset_azimuth_deg",
+        [
+            "sideways shift of the figure",
+            "How far the centre of the figure is moved to one side of straight downwind; a positive value moves it to the ship's left (port).",
+        ],
+        [
+            "décalage latéral de la figure",
+            "De combien le centre de la figure est déplacé sur le côté par rapport au plein vent arrière ; une valeur positive le déplace vers la gauche du navire (bâbord).",
+            "azimut Φ du centre de la figure, positif vers bâbord (cas décentré : 20)",
+        ],
+    ),
+    e(
+        "path.centre_colatitude_deg",
+        [
+            "height of the figure above the horizon",
+            "How high in the sky the centre of the figure sits, as an angle seen from the ship.",
+        ],
+        [
+            "hauteur de la figure au-dessus de l'horizon",
+            "La hauteur du centre de la figure dans le ciel, mesurée comme un angle vu depuis le navire.",
+            "colatitude Θ_c du centre de la figure (tableau 2)",
+        ],
+    ),
+    e(
+        "path.width_deg",
+        [
+            "width of the figure",
+            "How wide the figure-eight is from one side to the other, as an angle seen from the ship.",
+        ],
+        [
+            "largeur de la figure",
+            "La largeur du huit d'un bord à l'autre, mesurée comme un angle vu depuis le navire.",
+            "largeur totale en azimut R1 de la lemniscate (éq. 15, tableau 2)",
+        ],
+    ),
+    e(
+        "path.height_deg",
+        [
+            "height of the figure, top to bottom",
+            "How tall the figure-eight is from its lowest to its highest point, as an angle seen from the ship.",
+        ],
+        [
+            "hauteur de la figure, de haut en bas",
+            "L'écart entre le point le plus bas et le point le plus haut du huit, mesuré comme un angle vu depuis le navire.",
+            "hauteur totale en colatitude R2 de la lemniscate (éq. 15, tableau 2)",
+        ],
+    ),
+    e(
+        "path.points",
+        [
+            "number of target points",
+            "How many points the figure is drawn with; the controller aims at them one after the other.",
+        ],
+        [
+            "nombre de points cibles",
+            "Le nombre de points qui dessinent la figure ; le pilote automatique les vise l'un après l'autre.",
+            "nombre de points cibles NB (éq. 15, tableau 2)",
+        ],
+    ),
+    e(
+        "wind.speed_ref_m_s",
+        [
+            "wind speed",
+            "How fast the wind blows at the reference height; it is slower near the sea and faster higher up.",
+        ],
+        [
+            "vitesse du vent",
+            "La vitesse du vent à la hauteur de référence ; il souffle moins vite près de la mer et plus vite en altitude.",
+            "vitesse de référence du vent w_0 à la hauteur h_0 (éq. 8, tableau 1)",
+        ],
+    ),
+    e(
+        "wind.ref_height_m",
+        [
+            "height where the wind speed is given",
+            "The height above the sea at which the wind blows at the chosen wind speed.",
+        ],
+        [
+            "hauteur où la vitesse du vent est donnée",
+            "La hauteur au-dessus de la mer à laquelle le vent souffle à la vitesse choisie.",
+            "hauteur de référence h_0 (éq. 8)",
+        ],
+    ),
+    e(
+        "wind.roughness_m",
+        [
+            "roughness of the surface",
+            "How rough the surface below the kite is (waves, obstacles): the rougher it is, the more the wind slows down near it.",
+        ],
+        [
+            "rugosité de la surface",
+            "À quel point la surface sous le cerf-volant est rugueuse (vagues, obstacles) : plus elle l'est, plus le vent ralentit près d'elle.",
+            "longueur de rugosité h_r (éq. 8)",
+        ],
+    ),
+    e(
+        "wind.angle_deg",
+        [
+            "wind direction relative to the ship",
+            "The angle between the wind and the ship's course; 0 means the wind blows from straight behind the ship.",
+        ],
+        [
+            "direction du vent par rapport au navire",
+            "L'angle entre le vent et la route du navire ; 0 signifie que le vent vient exactement de l'arrière du navire.",
+            "angle δ entre le vent réel et la route du navire, 0 = plein vent arrière (éq. 7)",
+        ],
+    ),
+    e(
+        "wind.air_density_kg_m3",
+        [
+            "air density",
+            "How heavy a cubic metre of air is; denser air pushes harder on the kite.",
+        ],
+        [
+            "masse volumique de l'air",
+            "La masse d'un mètre cube d'air ; un air plus dense pousse plus fort sur le cerf-volant.",
+            "masse volumique de l'air ρ (tableau 1)",
+        ],
+    ),
+    e(
+        "ship.speed_m_s",
+        [
+            "ship speed",
+            "How fast the ship sails along its course; sailing with the wind, it takes away part of the wind the kite feels.",
+        ],
+        [
+            "vitesse du navire",
+            "La vitesse du navire sur sa route ; s'il avance dans le sens du vent, il retire une partie du vent que ressent le cerf-volant.",
+            "vitesse du navire v_s (éq. 7)",
+        ],
+    ),
+    e(
+        "ship.attach_height_m",
+        [
+            "height where the line is tied to the ship",
+            "How high above the sea the line is tied to the ship.",
+        ],
+        [
+            "hauteur d'attache de la ligne",
+            "La hauteur au-dessus de la mer à laquelle la ligne est attachée au navire.",
+            "hauteur du point d'attache A",
+        ],
+    ),
+    e(
+        "kite.mass_kg",
+        [
+            "mass of the kite",
+            "How heavy the kite is; its weight pulls it down.",
+        ],
+        [
+            "masse du cerf-volant",
+            "La masse du cerf-volant ; son poids le tire vers le bas.",
+            "masse du cerf-volant (tableau 1)",
+        ],
+    ),
+    e(
+        "kite.yaw_inertia_kg_m2",
+        [
+            "resistance to turning (yaw inertia)",
+            "How hard it is to set the kite turning towards a new heading, or to stop it turning.",
+        ],
+        [
+            "résistance à la rotation (inertie de lacet)",
+            "À quel point il est difficile de faire tourner le cerf-volant vers un nouveau cap, ou de l'arrêter de tourner.",
+            "inertie de lacet I_zz (éq. 9)",
+        ],
+    ),
+    e(
+        "kite.area_m2",
+        [
+            "kite area",
+            "The size of the kite's wing; a bigger wing catches more wind.",
+        ],
+        [
+            "surface du cerf-volant",
+            "La taille de l'aile du cerf-volant ; une aile plus grande prend plus de vent.",
+            "surface du cerf-volant A_b (éq. 4, 5, 10)",
+        ],
+    ),
+    e(
+        "kite.span_m",
+        [
+            "wingspan",
+            "The width of the kite from one wingtip to the other.",
+        ],
+        [
+            "envergure",
+            "La largeur du cerf-volant d'un bout de l'aile à l'autre.",
+            "envergure du cerf-volant b (éq. 10)",
+        ],
+    ),
+    e(
+        "kite.volume_m3",
+        [
+            "kite volume (for buoyancy)",
+            "The volume of air the kite takes up; the air pushes it up a little, as water holds up a boat.",
+        ],
+        [
+            "volume du cerf-volant (poussée d'Archimède)",
+            "Le volume d'air qu'occupe le cerf-volant ; l'air le pousse un peu vers le haut, comme l'eau porte un bateau.",
+            "volume du cerf-volant V pour la poussée d'Archimède (éq. 2)",
+        ],
+    ),
+    e(
+        "kite.cl0",
+        [
+            "lift coefficient",
+            "How much lift the wing makes for a given wind, when the kite is not turning.",
+        ],
+        [
+            "coefficient de portance",
+            "La portance que produit l'aile pour un vent donné, quand le cerf-volant ne tourne pas.",
+            "coefficient de portance C_L0 sans rotation (éq. 5)",
+        ],
+    ),
+    e(
+        "kite.gla0_rad",
+        [
+            "glide angle",
+            "How much drag the wing makes compared with its lift, when the kite is not turning: the smaller the angle, the more efficient the kite.",
+        ],
+        [
+            "angle de plané",
+            "La traînée de l'aile comparée à sa portance, quand le cerf-volant ne tourne pas : plus l'angle est petit, plus le cerf-volant est efficace.",
+            "angle de plané GLA_0 sans rotation (éq. 5) ; à partir de 0,01 rad (finesse de 100, au-delà de tout cerf-volant ; la vitesse de départ w/tan GLA_0 croît sans limite quand GLA_0 tend vers 0)",
+        ],
+    ),
+    e(
+        "kite.k_gla_s",
+        [
+            "extra drag when turning",
+            "How much the glide angle, and so the drag, grows when the kite turns quickly.",
+        ],
+        [
+            "traînée supplémentaire en virage",
+            "De combien l'angle de plané, et donc la traînée, augmente quand le cerf-volant tourne vite.",
+            "croissance de l'angle de plané avec la vitesse de lacet k_GLA (éq. 5)",
+        ],
+    ),
+    e(
+        "kite.k_l_s_per_rad",
+        [
+            "change of lift when turning",
+            "How much the lift changes when the kite turns quickly; in the paper it drops.",
+        ],
+        [
+            "variation de portance en virage",
+            "De combien la portance change quand le cerf-volant tourne vite ; dans l'article, elle diminue.",
+            "variation de la portance avec la vitesse de lacet k_l (éq. 5)",
+        ],
+    ),
+    e(
+        "kite.c_beta",
+        [
+            "weathervane effect",
+            "How strongly the kite turns to face the wind it feels, like a weathervane.",
+        ],
+        [
+            "effet girouette",
+            "La force avec laquelle le cerf-volant se tourne face au vent qu'il ressent, comme une girouette.",
+            "pente du moment de lacet c_β (éq. 11)",
+        ],
+    ),
+    e(
+        "kite.c_beta_dot",
+        [
+            "damping of the kite's turning",
+            "How quickly the kite's swinging from side to side dies out, like a brake on its turning.",
+        ],
+        [
+            "amortissement du lacet",
+            "La rapidité avec laquelle s'éteignent les oscillations du cerf-volant d'un côté à l'autre, comme un frein sur sa rotation.",
+            "amortissement en lacet c_β̇ (éq. 11)",
+        ],
+    ),
+    e(
+        "kite.coefficient_scale",
+        [
+            "reading of equation 5",
+            "Two ways to read an unclear formula of the paper on how turning changes lift and drag; the first follows the paper as printed.",
+        ],
+        [
+            "lecture de l'équation 5",
+            "Deux façons de lire une formule peu claire de l'article sur la manière dont tourner change la portance et la traînée ; la première suit l'article tel qu'il est imprimé.",
+            "lecture de s dans l'éq. 5 : sqrt(A_b/|w_a|) tel qu'imprimé, ou sqrt(A_b)/|w_a|",
+        ],
+    ),
+    e(
+        "kite.yaw_frame",
+        [
+            "how the turning speed is measured",
+            "Whether the kite's turning speed is measured against the directions of the sphere where the kite is (as printed in the paper) or against fixed directions.",
+        ],
+        [
+            "mesure de la vitesse de rotation",
+            "La vitesse de rotation du cerf-volant est mesurée par rapport aux directions de la sphère là où se trouve le cerf-volant (comme dans l'article) ou par rapport à des directions fixes.",
+            "vitesse de lacet des éq. 5, 9–11 mesurée par rapport au trièdre local (tel qu'imprimé) ou dans un repère inertiel",
+        ],
+    ),
+    e(
+        "cable.length_m",
+        [
+            "line length",
+            "How long the line between the ship and the kite is; the kite flies on a sphere of that radius.",
+        ],
+        [
+            "longueur de la ligne",
+            "La longueur de la ligne entre le navire et le cerf-volant ; le cerf-volant vole sur une sphère de ce rayon.",
+            "longueur de ligne r, le rayon de la sphère de vol (tableau 1)",
+        ],
+    ),
+    e(
+        "cable.mass_kg",
+        [
+            "mass of the lines",
+            "How heavy the lines are; part of their weight hangs on the kite.",
+        ],
+        [
+            "masse des lignes",
+            "La masse des lignes ; une partie de leur poids pèse sur le cerf-volant.",
+            "masse des lignes (tableau 1)",
+        ],
+    ),
+    e(
+        "cable.drag_coefficient",
+        [
+            "line drag coefficient",
+            "How strongly the air rushing past the line holds it back, for a line of a given size.",
+        ],
+        [
+            "coefficient de traînée de la ligne",
+            "La résistance que l'air oppose à la ligne qui le traverse, pour une ligne d'une taille donnée.",
+            "coefficient de traînée de la ligne C_Dc (éq. 3)",
+        ],
+    ),
+    e(
+        "cable.diameter_m",
+        [
+            "line thickness",
+            "How thick the line is; a thicker line catches more air and is held back more.",
+        ],
+        [
+            "diamètre de la ligne",
+            "L'épaisseur de la ligne ; une ligne plus épaisse prend plus d'air et freine davantage.",
+            "diamètre de la ligne d_c, A_c = d_c·r (éq. 3)",
+        ],
+    ),
+    e(
+        "cable.radial_drag",
+        [
+            "line drag along the line",
+            "Whether to keep the part of the air's drag on the line that pulls along the line itself, as the paper's equation is printed.",
+        ],
+        [
+            "traînée de la ligne dans son axe",
+            "Garder ou non la part de la traînée de l'air sur la ligne qui tire dans l'axe même de la ligne, comme dans l'équation imprimée de l'article.",
+            "conserver la composante radiale de la traînée de la ligne (éq. 3 telle qu'imprimée)",
+        ],
+    ),
+    e(
+        "controller.kp",
+        [
+            "steering correction (proportional gain)",
+            "How strongly the controller steers back towards the target, in proportion to how far off the kite is heading.",
+        ],
+        [
+            "correction de cap (gain proportionnel)",
+            "La force avec laquelle le pilote automatique corrige la trajectoire, proportionnellement à l'écart entre la direction du cerf-volant et celle de la cible.",
+            "gain proportionnel K_p (éq. 13, tableau 2)",
+        ],
+    ),
+    e(
+        "controller.ki",
+        [
+            "correction of lasting errors (integral gain)",
+            "How strongly the controller corrects an error in heading that lasts, by adding it up over time.",
+        ],
+        [
+            "correction des écarts persistants (gain intégral)",
+            "La force avec laquelle le pilote automatique corrige un écart de direction qui dure, en le cumulant au fil du temps.",
+            "gain intégral K_i (éq. 13, tableau 2)",
+        ],
+    ),
+    e(
+        "controller.kd",
+        [
+            "anticipation (derivative gain)",
+            "How strongly the controller reacts to how fast the error in heading changes, so as not to overshoot.",
+        ],
+        [
+            "anticipation (gain dérivé)",
+            "La force avec laquelle le pilote automatique réagit à la vitesse à laquelle l'écart de direction change, pour ne pas dépasser la cible.",
+            "gain dérivé K_d (éq. 13, tableau 2)",
+        ],
+    ),
+    e(
+        "controller.tr_s",
+        [
+            "validation time (sets the validation radius)",
+            "How close the kite must come to its target point before the controller aims at the next one: the distance the kite flies in this time.",
+        ],
+        [
+            "temps de validation (fixe le rayon de validation)",
+            "La distance à laquelle le cerf-volant doit approcher son point cible pour que le pilote automatique vise le suivant : celle qu'il parcourt pendant ce temps.",
+            "temps de validation TR, R_v = |v_k|·TR (éq. 14, tableau 2)",
+        ],
+    ),
+    e(
+        "controller.roll_rate_limit_rad_s",
+        [
+            "fastest tilt of the kite (roll-rate limit)",
+            "The fastest the controller may tilt the kite to steer it, as a pilot can only pull on the lines so fast.",
+        ],
+        [
+            "inclinaison la plus rapide (vitesse de roulis maximale)",
+            "La vitesse la plus grande à laquelle le pilote automatique peut incliner le cerf-volant pour le diriger, comme un pilote ne peut tirer sur les lignes qu'à une certaine vitesse.",
+            "limite de la vitesse de roulis (tableau 2)",
+        ],
+    ),
+    e(
+        "controller.enabled",
+        [
+            "controller on",
+            "Whether the controller steers the kite along the figure; switched off, the kite is held level and flies on its own.",
+        ],
+        [
+            "pilote automatique en marche",
+            "Le pilote automatique dirige-t-il le cerf-volant le long de la figure ? Arrêté, le cerf-volant reste sans inclinaison et vole seul.",
+            "suivi en boucle fermée activé, ou roulis maintenu à zéro",
+        ],
+    ),
+    e(
+        "controller.error_unit",
+        [
+            "unit of the steering error",
+            "Whether the controller measures its error in heading in radians or in degrees; the paper does not say, and the choice changes how hard it steers.",
+        ],
+        [
+            "unité de l'écart de direction",
+            "Le pilote automatique mesure son écart de direction en radians ou en degrés ; l'article ne le précise pas, et ce choix change la force de ses corrections.",
+            "unité de l'écart de direction ξ fourni au PID (éq. 13 ; non précisée dans l'article)",
+        ],
+    ),
+    e(
+        "sim.dt_s",
+        [
+            "time step",
+            "How much simulated time passes between two calculations; smaller is more accurate but slower.",
+        ],
+        [
+            "pas de temps",
+            "Le temps simulé qui s'écoule entre deux calculs ; plus il est petit, plus le calcul est précis, mais lent.",
+            "pas de temps de RK4 (tableau 3, 1 ms) ; de 10 µs à 10 ms : en dessous, l'erreur d'arrondi dépasse l'erreur de troncature et les calculs demandent des millions de pas par minute simulée ; au-dessus, RK4 ne résout plus le mode de lacet",
+        ],
+    ),
+    e(
+        "sim.duration_s",
+        [
+            "length of a run",
+            "How many seconds of flight a complete run simulates.",
+        ],
+        [
+            "durée d'un vol",
+            "Le nombre de secondes de vol que simule un calcul complet.",
+            "temps simulé d'un calcul en lot (tableau 3)",
+        ],
+    ),
+    e(
+        "sim.discard_s",
+        [
+            "settling time left out",
+            "The first seconds of flight, while the kite settles into its figure, which the averages leave out.",
+        ],
+        [
+            "temps de mise en route ignoré",
+            "Les premières secondes de vol, pendant lesquelles le cerf-volant s'installe sur sa figure, qui ne comptent pas dans les moyennes.",
+            "temps initial exclu des moyennes de phase (tableau 3)",
+        ],
+    ),
+    e(
+        "sim.phase_bins",
+        [
+            "number of slices per loop",
+            "Into how many equal slices each loop is cut, to average the traction at each point of the loop.",
+        ],
+        [
+            "nombre de tranches par boucle",
+            "Le nombre de tranches égales en lesquelles chaque boucle est découpée, pour moyenner la traction en chaque point de la boucle.",
+            "nombre d'intervalles de phase",
+        ],
+    ),
+    e(
+        "sim.gravity_m_s2",
+        [
+            "gravity",
+            "How strongly the Earth pulls everything down.",
+        ],
+        [
+            "pesanteur",
+            "La force avec laquelle la Terre attire tout vers le bas.",
+            "accélération de la pesanteur g (tableau 1)",
+        ],
+    ),
+    e(
+        "sim.aerodynamics",
+        [
+            "forces of the air on the kite",
+            "Whether the air pushes on the kite; switched off, the kite just swings on its line like a pendulum.",
+        ],
+        [
+            "forces de l'air sur le cerf-volant",
+            "L'air agit-il sur le cerf-volant ? Sans lui, le cerf-volant se balance simplement au bout de sa ligne, comme un pendule.",
+            "force aérodynamique sur le cerf-volant activée (désactivée : pendule sphérique)",
+        ],
+    ),
+    e(
+        "sim.line_drag",
+        [
+            "air drag on the line",
+            "Whether the air also holds back the line itself.",
+        ],
+        [
+            "traînée de l'air sur la ligne",
+            "L'air freine-t-il aussi la ligne elle-même ?",
+            "traînée de la ligne (éq. 3) activée",
+        ],
+    ),
+    e(
+        "fatigue.wohler_exponent",
+        [
+            "weight of big swings in line fatigue",
+            "How much more a large swing of the pull wears out the lines than a small one, in the fatigue load.",
+        ],
+        [
+            "poids des grandes variations dans la fatigue des lignes",
+            "À quel point une grande variation de la traction use davantage les lignes qu'une petite, dans la charge de fatigue.",
+            "exposant de Wöhler m de la courbe S–N des lignes dans la charge équivalente d'endommagement (4 par défaut : câble d'acier selon DNV-OS-E301 ; les lignes en fibres ont un m plus grand)",
+        ],
+    ),
+];
+
+/// The words of `key` in the current language (None for a key not in `specs()`).
+pub fn param_text(key: &str) -> Option<ParamText> {
+    param_text_in(lang(), key)
+}
+
+/// The words of `key` in `lang` (None for a key not in `specs()`).
+pub fn param_text_in(lang: Lang, key: &str) -> Option<ParamText> {
+    let doc = keys::spec(key)?.doc;
+    let e = ENTRIES.iter().find(|e| e.key == key)?;
+    Some(match lang {
+        Lang::En => ParamText {
+            name: e.en[0],
+            idea: e.en[1],
+            technical: doc,
+        },
+        Lang::Fr => ParamText {
+            name: e.fr[0],
+            idea: e.fr[1],
+            technical: e.fr[2],
+        },
+    })
+}
+
+/// The plain name of `key` in the current language, or the key itself if it has none.
+pub fn param_name(key: &str) -> &str {
+    param_text(key).map_or(key, |t| t.name)
+}
+
+/// French typography faults in `s`: an ordinary space (or none) before « : ; ? ! » or
+/// inside « », written as (fault, excerpt). For the catalogue tests of this directory.
+#[cfg(test)]
+pub(crate) fn french_typography_faults(s: &str) -> Vec<String> {
+    let chars: Vec<char> = s.chars().collect();
+    let mut faults = Vec::new();
+    for (i, &c) in chars.iter().enumerate() {
+        let before = i.checked_sub(1).map(|j| chars[j]);
+        let after = chars.get(i + 1).copied();
+        let excerpt = || {
+            chars[i.saturating_sub(12)..(i + 12).min(chars.len())]
+                .iter()
+                .collect::<String>()
+        };
+        let fault = match c {
+            // A colon inside a word or a number (`10:30`, a URL) is not punctuation.
+            ':' | ';' | '?' | '!' if before.is_some_and(|b| b != '\u{a0}') => {
+                let b = before.unwrap();
+                let glued = !b.is_whitespace() && after.is_some_and(|a| !a.is_whitespace());
+                (!glued).then_some("no no-break space before")
+            }
+            '«' if after != Some('\u{a0}') => Some("no no-break space after"),
+            '»' if before != Some('\u{a0}') => Some("no no-break space before"),
+            _ => None,
+        };
+        if let Some(f) = fault {
+            faults.push(format!("{f} {c:?}: …{}…", excerpt()));
+        }
+    }
+    faults
+}
+
+/// Checks shared by the tests of this directory.
+#[cfg(test)]
+pub(crate) mod check {
+    /// The numbers of `s` in order, as written ("1.711", "-0,12", "42"; a sign other
+    /// than an ASCII minus is left out).
+    pub fn numbers(s: &str) -> Vec<String> {
+        let chars: Vec<char> = s.chars().collect();
+        let mut out = Vec::new();
+        let mut cur = String::new();
+        for (i, &c) in chars.iter().enumerate() {
+            let next_digit = chars.get(i + 1).is_some_and(char::is_ascii_digit);
+            let sep = (c == '.' || c == ',') && !cur.is_empty() && next_digit;
+            let minus = c == '-' && cur.is_empty() && next_digit;
+            if c.is_ascii_digit() || sep || minus {
+                cur.push(c);
+            } else if !cur.is_empty() {
+                out.push(std::mem::take(&mut cur));
+            }
+        }
+        if !cur.is_empty() {
+            out.push(cur);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::BTreeSet;
+
+    #[test]
+    fn every_key_of_specs_has_its_words_in_both_languages() {
+        for s in keys::specs() {
+            for l in Lang::ALL {
+                let t = param_text_in(l, s.key)
+                    .unwrap_or_else(|| panic!("{}: no entry ({l:?})", s.key));
+                for (what, text) in [
+                    ("name", t.name),
+                    ("idea", t.idea),
+                    ("technical", t.technical),
+                ] {
+                    assert!(!text.trim().is_empty(), "{} ({l:?}): empty {what}", s.key);
+                }
+                assert!(
+                    t.idea.ends_with(['.', '?']),
+                    "{} ({l:?}): the idea is one sentence",
+                    s.key
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_entry_is_a_key_of_specs_once_and_in_spec_order() {
+        let mut seen = BTreeSet::new();
+        for e in ENTRIES {
+            assert!(
+                keys::spec(e.key).is_some(),
+                "{}: not a key of specs()",
+                e.key
+            );
+            assert!(seen.insert(e.key), "{}: two entries", e.key);
+        }
+        let order: Vec<&str> = ENTRIES.iter().map(|e| e.key).collect();
+        let specs: Vec<&str> = keys::specs().iter().map(|s| s.key).collect();
+        assert_eq!(order, specs, "entries follow specs() order");
+    }
+
+    #[test]
+    fn english_technical_line_is_the_core_doc() {
+        for s in keys::specs() {
+            assert_eq!(param_text_in(Lang::En, s.key).unwrap().technical, s.doc);
+        }
+    }
+
+    /// The runs of digits of `s` (a decimal comma or point splits a number alike).
+    fn digit_runs(s: &str) -> Vec<String> {
+        s.split(|c: char| !c.is_ascii_digit())
+            .filter(|r| !r.is_empty())
+            .map(str::to_string)
+            .collect()
+    }
+
+    /// The symbols of `s`: words with an underscore, a Greek letter or a bar (`|w_a|`).
+    fn symbols(s: &str) -> BTreeSet<String> {
+        s.split(|c: char| c.is_whitespace() || "(),;".contains(c))
+            .filter(|w| {
+                w.contains('_')
+                    || w.chars()
+                        .any(|c| ('\u{391}'..='\u{3c9}').contains(&c) || c == '|')
+            })
+            .map(str::to_string)
+            .collect()
+    }
+
+    #[test]
+    fn the_french_technical_line_keeps_the_core_s_numbers_and_symbols() {
+        for s in keys::specs() {
+            let fr = param_text_in(Lang::Fr, s.key).unwrap().technical;
+            let (want, got) = (digit_runs(s.doc), digit_runs(fr));
+            let sorted = |mut v: Vec<String>| {
+                v.sort();
+                v
+            };
+            assert_eq!(sorted(want), sorted(got), "{}: numbers of «{fr}»", s.key);
+            for sym in symbols(s.doc) {
+                assert!(fr.contains(&sym), "{}: {sym} missing from «{fr}»", s.key);
+            }
+            assert!(
+                !fr.contains("eq.") && !fr.contains("Table"),
+                "{}: «éq.», «tableau» in French",
+                s.key
+            );
+        }
+    }
+
+    #[test]
+    fn french_typography() {
+        for e in ENTRIES {
+            for text in e.fr {
+                let faults = french_typography_faults(text);
+                assert!(faults.is_empty(), "{}: {faults:?}", e.key);
+            }
+            for text in e.en {
+                assert!(
+                    !text.contains('\u{a0}'),
+                    "{}: no-break space in English",
+                    e.key
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_current_language_picks_the_words() {
+        super::super::set_lang(Lang::Fr);
+        assert_eq!(
+            param_name("path.centre_colatitude_deg"),
+            "hauteur de la figure au-dessus de l'horizon"
+        );
+        super::super::set_lang(Lang::En);
+        assert_eq!(
+            param_text("path.centre_colatitude_deg").unwrap().name,
+            "height of the figure above the horizon"
+        );
+        assert_eq!(param_name("no.such_key"), "no.such_key");
+        assert!(param_text("no.such_key").is_none());
+    }
+}
