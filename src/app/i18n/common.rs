@@ -9,19 +9,19 @@ crate::catalogue! {
             "Afficher la page dans une autre langue (mémorisé par ce navigateur)";
         Learn => "Learn", "Apprendre";
         LearnTip => "Guided lessons: each step sets the app up and asks one question (key L)",
-            "Leçons guidées : chaque étape prépare l'application et pose une question (touche L)";
+            "Leçons guidées : chaque étape prépare l'application et pose une question (touche L)";
         DirDown => "down-loops", "boucles descendantes";
         DirUp => "up-loops", "boucles montantes";
         ModelSeed => "the paper's model", "le modèle de l'article";
         ModelHd => "Houska–Diehl", "Houska–Diehl";
         StatusCrashed => "Crashed at {t} s: {reason}. Press Restart run or Reset All.",
-            "Écrasé à {t} s : {reason}. Appuyez sur Relancer ou Tout réinitialiser.";
+            "Écrasé à {t} s : {reason}. Appuyez sur Relancer ou Tout réinitialiser.";
         StatusAveraged => "mean {mean} over {n} loops", "moyenne {mean} sur {n} boucles";
         StatusNotYet => "no loop averaged yet (averaging starts after {t} s of flight)",
             "aucune boucle moyennée pour l'instant (la moyenne commence après {t} s de vol)";
         StatusFlying => "Flying {dir} ({model}) at t = {t} s; traction {traction}; {avg}",
-            "En vol : {dir} ({model}) à t = {t} s ; traction {traction} ; {avg}";
+            "En vol : {dir} ({model}) à t = {t} s ; traction {traction} ; {avg}";
         StatusPaused => "Paused at t = {t} s; {dir} ({model}); traction {traction}; {avg}",
-            "En pause à t = {t} s ; {dir} ({model}) ; traction {traction} ; {avg}";
+            "En pause à t = {t} s ; {dir} ({model}) ; traction {traction} ; {avg}";
     }
 }

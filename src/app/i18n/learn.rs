@@ -21,51 +21,51 @@ crate::catalogue! {
         Question => "Question", "Question";
         Answer => "Answer", "Réponse";
         NotYet => "Not enough flight yet to answer with this run's numbers: let the kite fly a loop or two, then look again.",
-            "Pas encore assez de vol pour répondre avec les chiffres de ce vol : laissez le cerf-volant faire une ou deux boucles, puis regardez à nouveau.";
+            "Pas encore assez de vol pour répondre avec les chiffres de ce vol : laissez le cerf-volant faire une ou deux boucles, puis regardez à nouveau.";
         Running => "The sweep is still running ({pct} % done): the answer appears when it has finished.",
-            "Le balayage est en cours ({pct} % fait) : la réponse apparaîtra à la fin.";
+            "Le balayage est en cours ({pct} % fait) : la réponse apparaîtra à la fin.";
         BadLesson => "permalink: lesson = {value}: no such step; allowed: a whole number from 1 to {max}",
-            "lien : lesson = {value} : cette étape n'existe pas ; permis : un nombre entier de 1 à {max}";
+            "lien : lesson = {value} : cette étape n'existe pas ; permis : un nombre entier de 1 à {max}";
         OnStraight => "on a straight", "sur une ligne droite";
         InTurn => "in a turn", "dans un virage";
 
         T1 => "The flight sphere and the wind window", "La sphère de vol et la fenêtre de vent";
         B1 => "The kite is tied to the ship by a line of fixed length, so it can only fly on a sphere around the ship. The wind blows along the blue arrow, and the kite flies in the part of the sphere downwind of the ship: the wind window. Drag the sphere to turn it.",
-            "Le cerf-volant est relié au navire par une ligne de longueur fixe : il ne peut voler que sur une sphère autour du navire. Le vent souffle dans le sens de la flèche bleue, et le cerf-volant vole dans la partie de la sphère sous le vent du navire : la fenêtre de vent. Faites glisser la sphère pour la tourner.";
+            "Le cerf-volant est relié au navire par une ligne de longueur fixe : il ne peut voler que sur une sphère autour du navire. Le vent souffle dans le sens de la flèche bleue, et le cerf-volant vole dans la partie de la sphère sous le vent du navire : la fenêtre de vent. Faites glisser la sphère pour la tourner.";
         Q1 => "Where in the wind window does the kite fly its figure-eight, and how high above the horizon is the figure's centre?",
-            "Où, dans la fenêtre de vent, le cerf-volant vole-t-il son huit, et à quelle hauteur au-dessus de l'horizon se trouve le centre de la figure ?";
+            "Où, dans la fenêtre de vent, le cerf-volant vole-t-il son huit, et à quelle hauteur au-dessus de l'horizon se trouve le centre de la figure ?";
         A1 => "The figure is centred {azimuth}° to the side of straight downwind and {elevation}° above the horizon. Right now the kite is {height} m above the sea, on a line {length} m long.",
             "La figure est centrée à {azimuth}° du plein vent arrière et à {elevation}° au-dessus de l'horizon. En ce moment le cerf-volant est à {height} m au-dessus de la mer, sur une ligne de {length} m.";
 
         T2 => "The target and how the controller follows it", "La cible et comment le pilote automatique la suit";
         B2 => "The figure-eight drawn on the sphere is the target. The controller steers the kite, rolling it like a pilot pulling on one line, towards a target point; once the kite is inside the pink circle (the validation radius), it aims at the next point. The arrows on the figure show which way it is flown.",
-            "Le huit dessiné sur la sphère est la cible. Le pilote automatique dirige le cerf-volant, en l'inclinant comme un pilote qui tire sur une ligne, vers un point cible ; dès que le cerf-volant est dans le cercle rose (le rayon de validation), il vise le point suivant. Les flèches sur la figure montrent le sens de parcours.";
+            "Le huit dessiné sur la sphère est la cible. Le pilote automatique dirige le cerf-volant, en l'inclinant comme un pilote qui tire sur une ligne, vers un point cible ; dès que le cerf-volant est dans le cercle rose (le rayon de validation), il vise le point suivant. Les flèches sur la figure montrent le sens de parcours.";
         Q2 => "How closely does the kite follow its target figure? Watch the tracking readout.",
-            "Avec quelle précision le cerf-volant suit-il sa figure cible ? Regardez l'indicateur de suivi.";
+            "Avec quelle précision le cerf-volant suit-il sa figure cible ? Regardez l'indicateur de suivi.";
         A2 => "On average the kite stays {rms} m from the target figure (root mean square), while the figure is {width} m wide: that is {pct} % of its width.",
-            "En moyenne le cerf-volant reste à {rms} m de la figure cible (moyenne quadratique), alors que la figure mesure {width} m de large : soit {pct} % de sa largeur.";
+            "En moyenne le cerf-volant reste à {rms} m de la figure cible (moyenne quadratique), alors que la figure mesure {width} m de large : soit {pct} % de sa largeur.";
 
         T3 => "The forces on the kite", "Les forces sur le cerf-volant";
         B3 => "The arrows on the kite are the forces: green lift (across the wind the kite feels), red drag of the kite and orange drag of the line (along that wind), purple weight, and yellow the tether: the pull the ship feels, its traction.",
-            "Les flèches sur le cerf-volant sont les forces : en vert la portance (perpendiculaire au vent que ressent le cerf-volant), en rouge la traînée du cerf-volant et en orange celle de la ligne (dans le sens de ce vent), en violet le poids, et en jaune la ligne : la traction que ressent le navire.";
+            "Les flèches sur le cerf-volant sont les forces : en vert la portance (perpendiculaire au vent que ressent le cerf-volant), en rouge la traînée du cerf-volant et en orange celle de la ligne (dans le sens de ce vent), en violet le poids, et en jaune la ligne : la traction que ressent le navire.";
         Q3 => "Which arrow is the traction, and how many times the kite's weight is it right now?",
-            "Quelle flèche est la traction, et combien de fois le poids du cerf-volant vaut-elle en ce moment ?";
+            "Quelle flèche est la traction, et combien de fois le poids du cerf-volant vaut-elle en ce moment ?";
         A3 => "The tether pulls with {traction}, {ratio} times the kite's weight ({weight}). The lift is {lift} and the kite's drag {drag}.",
             "La ligne tire avec {traction}, soit {ratio} fois le poids du cerf-volant ({weight}). La portance vaut {lift} et la traînée du cerf-volant {drag}.";
 
         T4 => "Why the pull peaks on the straights and dips in the turns", "Pourquoi la traction culmine dans les lignes droites et faiblit dans les virages";
         B4 => "The traction grows with the square of the apparent wind: the wind the kite feels as it flies fast across the real wind. On the straights the kite is fastest; in the turns it slows, and in the paper's model turning itself costs lift (the yaw-rate penalty of eq. 5). The phase plot shows one loop averaged over many, with the Houska–Diehl model (no penalty) beside it; the shaded bands are the turns.",
-            "La traction croît comme le carré du vent apparent : le vent que ressent le cerf-volant en traversant vite le vent réel. Dans les lignes droites le cerf-volant est le plus rapide ; dans les virages il ralentit, et dans le modèle de l'article tourner coûte de la portance (la pénalité de vitesse de lacet de l'éq. 5). Le graphique de phase montre une boucle moyennée sur beaucoup d'autres, avec le modèle de Houska–Diehl (sans pénalité) à côté ; les bandes grisées sont les virages.";
+            "La traction croît comme le carré du vent apparent : le vent que ressent le cerf-volant en traversant vite le vent réel. Dans les lignes droites le cerf-volant est le plus rapide ; dans les virages il ralentit, et dans le modèle de l'article tourner coûte de la portance (la pénalité de vitesse de lacet de l'éq. 5). Le graphique de phase montre une boucle moyennée sur beaucoup d'autres, avec le modèle de Houska–Diehl (sans pénalité) à côté ; les bandes grisées sont les virages.";
         Q4 => "Where in the loop is the traction highest and lowest, and how much more does the paper's model swing than Houska–Diehl?",
-            "Où, dans la boucle, la traction est-elle la plus forte et la plus faible, et de combien le modèle de l'article varie-t-il plus que celui de Houska–Diehl ?";
+            "Où, dans la boucle, la traction est-elle la plus forte et la plus faible, et de combien le modèle de l'article varie-t-il plus que celui de Houska–Diehl ?";
         A4 => "The paper's model peaks at {max} {max_where} and dips to {min} {min_where}: it swings by {amp} % of its mean, Houska–Diehl by only {hd_amp} %.",
-            "Le modèle de l'article culmine à {max} {max_where} et descend à {min} {min_where} : il varie de {amp} % de sa moyenne, celui de Houska–Diehl de seulement {hd_amp} %.";
+            "Le modèle de l'article culmine à {max} {max_where} et descend à {min} {min_where} : il varie de {amp} % de sa moyenne, celui de Houska–Diehl de seulement {hd_amp} %.";
 
-        T5 => "Down-loops or up-loops?", "Boucles descendantes ou montantes ?";
+        T5 => "Down-loops or up-loops?", "Boucles descendantes ou montantes ?";
         B5 => "Down-loops fly down through the middle of the figure and up at its sides; up-loops go the other way round (see the small sketch). The Compare tab flies both at once, with the same wind and the same controller: this is the paper's question.",
-            "Les boucles descendantes traversent le milieu de la figure en descendant et remontent sur les côtés ; les boucles montantes font l'inverse (voir le petit croquis). L'onglet Comparer vole les deux à la fois, avec le même vent et le même pilote automatique : c'est la question de l'article.";
+            "Les boucles descendantes traversent le milieu de la figure en descendant et remontent sur les côtés ; les boucles montantes font l'inverse (voir le petit croquis). L'onglet Comparer vole les deux à la fois, avec le même vent et le même pilote automatique : c'est la question de l'article.";
         Q5 => "Which direction pulls more on average, by how much, and which one swings more?",
-            "Quel sens tire le plus en moyenne, de combien, et lequel varie le plus ?";
+            "Quel sens tire le plus en moyenne, de combien, et lequel varie le plus ?";
         A5Down => "Down-loops pull {diff} % more than up-loops ({down} against {up}). Their traction swings by {amp_down} % of the mean, the up-loops' by {amp_up} %.",
             "Les boucles descendantes tirent {diff} % de plus que les montantes ({down} contre {up}). Leur traction varie de {amp_down} % de la moyenne, celle des montantes de {amp_up} %.";
         A5Up => "Up-loops pull {diff} % more than down-loops ({up} against {down}). Their traction swings by {amp_up} % of the mean, the down-loops' by {amp_down} %.",
@@ -75,8 +75,8 @@ crate::catalogue! {
         B6 => "The Explore tab flies a grid of figures, width by height, each for a short run and in both directions, and colours each by its mean traction.",
             "L'onglet Explorer vole une grille de figures, largeur par hauteur, chacune pendant un vol court et dans les deux sens, et colore chacune selon sa traction moyenne.";
         Q6 => "Which figure pulls the most, and how much more than the paper's {paper_w}° × {paper_h}° figure?",
-            "Quelle figure tire le plus, et de combien de plus que la figure de l'article, {paper_w}° × {paper_h}° ?";
+            "Quelle figure tire le plus, et de combien de plus que la figure de l'article, {paper_w}° × {paper_h}° ?";
         A6 => "The best is {width}° × {height}° ({dir}) with {mean}: {gain} % more than the paper's figure flown the same way ({paper}).",
-            "La meilleure est {width}° × {height}° ({dir}) avec {mean} : {gain} % de plus que la figure de l'article volée dans le même sens ({paper}).";
+            "La meilleure est {width}° × {height}° ({dir}) avec {mean} : {gain} % de plus que la figure de l'article volée dans le même sens ({paper}).";
     }
 }
