@@ -2,7 +2,7 @@
 //! as expected.
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use kiteloop::app::state::Speed;
 use kiteloop::app::{Action, KiteApp};
@@ -24,10 +24,13 @@ fn paused(hash: &str) -> Harness<'static, KiteApp> {
 }
 
 #[test]
-fn default_app_runs_at_x10_with_defaults() {
+fn default_app_runs_at_x1_with_defaults() {
     let app = KiteApp::default();
     assert!(app.running());
-    assert_eq!(app.speed(), Speed::X10);
+    // Real time: one loop takes its ~7 s, so a class can follow the kite.
+    assert_eq!(app.speed(), Speed::X1);
+    assert_eq!(app.speed(), kiteloop::app::DEFAULT_SPEED);
+    assert_eq!(app.status_json()["speed"], "x1");
     assert_eq!(app.params(), &Params::default());
     assert!(app.warnings().is_empty());
     let mut h = harness(app);
@@ -61,7 +64,7 @@ fn toggling_the_direction_restarts_with_up_loops() {
 #[test]
 fn model_switch_swaps_the_baseline() {
     let mut h = paused("");
-    h.get_by_label("Houska–Diehl model").click();
+    h.get_by_label("Houska–Diehl (without)").click();
     h.run();
     let app = h.state();
     assert_eq!(app.params().model, Model::HouskaDiehl);
@@ -73,7 +76,7 @@ fn moving_a_slider_changes_the_parameter_and_restarts() {
     let mut h = paused("");
     let before = h.state().params().controller.kp;
     let restarts = h.state().restarts();
-    let slider = h.get_by_role_and_label(egui::Role::Slider, "Kp (proportional gain)");
+    let slider = h.get_by_role_and_label(egui::Role::Slider, "steering strength");
     slider.focus();
     h.run();
     h.key_press(egui::Key::ArrowRight);
@@ -109,7 +112,7 @@ fn reset_all_restores_defaults() {
     h.run_steps(2);
     let app = h.state();
     assert_eq!(app.params(), &Params::default());
-    assert_eq!(app.speed(), Speed::X10);
+    assert_eq!(app.speed(), Speed::X1);
     assert!(app.warnings().is_empty());
     assert!(app.running(), "Reset All plays");
     assert!(app.sim_time() < 1.0, "restarted: t = {}", app.sim_time());
@@ -227,6 +230,9 @@ fn every_shown_character_has_a_glyph() {
     let sources = [
         include_str!("../src/app/mod.rs"),
         include_str!("../src/app/controls.rs"),
+        include_str!("../src/app/crash_help.rs"),
+        include_str!("../src/app/shortcuts.rs"),
+        include_str!("../src/app/sliders.rs"),
         include_str!("../src/app/explore_plots.rs"),
         include_str!("../src/app/explore_runner.rs"),
         include_str!("../src/app/explore_view.rs"),
@@ -299,7 +305,7 @@ fn the_view_orbits_with_the_keyboard_and_resets() {
 }
 
 #[test]
-fn number_keys_pick_the_speed_and_p_starts_the_study() {
+fn number_keys_pick_the_speed_and_p_shows_the_study_tab() {
     let mut h = paused("");
     for (key, speed) in [
         (egui::Key::Num4, Speed::Max),
@@ -313,7 +319,7 @@ fn number_keys_pick_the_speed_and_p_starts_the_study() {
     }
     h.key_press(egui::Key::P);
     h.step();
-    assert_eq!(h.state().status_json()["study"]["state"], "running");
+    assert_eq!(h.state().status_json()["study"]["state"], "idle");
     assert_eq!(h.state().status_json()["tab"], "study");
 }
 
@@ -563,4 +569,198 @@ fn an_unusable_value_from_a_control_is_refused_with_its_key_and_range() {
     h.get_by_label_contains(
         "Not applied: sim.dt_s = 1e-320: out of range; allowed [0.00001, 0.01] s",
     );
+}
+
+/// P on the Flight tab only shows the Reproduce tab: the eight runs start from its button
+/// (before, P started them from anywhere and the flight stopped to wait for them).
+#[test]
+fn p_from_the_flight_tab_shows_the_study_without_starting_it() {
+    let mut app = KiteApp::default();
+    app.set_running(true);
+    let mut h = harness(app);
+    h.step();
+    h.key_press(egui::Key::P);
+    h.step();
+    h.step();
+    let st = h.state().status_json();
+    assert_eq!(st["tab"], "study");
+    assert_eq!(st["study"]["state"], "idle");
+    assert!(h.state().running(), "P paused the flight");
+    // The tab offers the button, which starts them.
+    h.get_by_label_contains("Run the 8 cases").click();
+    h.step();
+    assert_eq!(h.state().status_json()["study"]["state"], "running");
+}
+
+/// Space on a focused button presses the button (as in any page) and does not pause.
+#[test]
+fn space_on_a_focused_button_presses_it_instead_of_pausing() {
+    let mut h = paused("");
+    h.get_by_label("Up-loops").focus();
+    h.run();
+    h.key_press(egui::Key::Space);
+    h.run();
+    assert_eq!(h.state().params().path.direction, Direction::Up);
+    assert!(!h.state().running(), "Space paused/played instead");
+}
+
+/// `?` lists every shortcut of the one table the keys use; Escape closes the list.
+#[test]
+fn question_mark_lists_every_shortcut_and_escape_closes_it() {
+    use kiteloop::app::shortcuts::SHORTCUTS;
+    let mut h = paused("");
+    assert!(h.query_by_label("Keyboard shortcuts").is_none());
+    h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::Questionmark);
+    h.run();
+    h.get_by_label("Keyboard shortcuts");
+    for s in SHORTCUTS {
+        assert!(
+            h.query_by_label(s.keys).is_some(),
+            "key {} not listed",
+            s.keys
+        );
+        assert!(h.query_by_label(s.what).is_some(), "{} not listed", s.what);
+    }
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(h.query_by_label("Keyboard shortcuts").is_none());
+    // The top bar's button opens it too.
+    h.get_by_label("Keys ?").click();
+    h.run();
+    h.get_by_label("Keyboard shortcuts");
+}
+
+/// A drag of a slider across many frames restarts the run once, on release, with the
+/// value where the pointer let go.
+#[test]
+fn a_slider_drag_restarts_the_run_once_on_release() {
+    let mut h = paused("");
+    let restarts = h.state().restarts();
+    let r = h
+        .get_by_role_and_label(egui::Role::Slider, "steering strength")
+        .rect();
+    let y = r.center().y;
+    let x0 = r.left() + r.width() * 0.2;
+    h.hover_at(egui::pos2(x0, y));
+    h.run();
+    h.drag_at(egui::pos2(x0, y));
+    h.run();
+    for k in 1..=8 {
+        h.hover_at(egui::pos2(x0 + 6.0 * k as f32, y));
+        h.run();
+        assert_eq!(h.state().restarts(), restarts, "restarted mid-drag");
+    }
+    h.drop_at(egui::pos2(x0 + 48.0, y));
+    h.run();
+    let app = h.state();
+    assert_eq!(app.restarts(), restarts + 1);
+    assert_ne!(app.params().controller.kp, Params::default().controller.kp);
+    assert_eq!(
+        app.live().params().controller.kp,
+        app.params().controller.kp
+    );
+}
+
+/// A link's width of 110 (beyond the slider's 100) is shown as 110 and stays 110.
+#[test]
+fn a_value_beyond_the_slider_is_shown_as_it_is_and_kept() {
+    let mut h = paused("#path.width_deg=110");
+    h.run();
+    let node = h.get_by_role_and_label(egui::Role::Slider, "size of the figure");
+    assert_eq!(node.accesskit_node().numeric_value(), Some(110.0));
+    // The number beside the slider says 110 too.
+    assert!(
+        h.query_all_by_role(egui::Role::SpinButton)
+            .any(|n| n.accesskit_node().numeric_value() == Some(110.0)),
+        "no number field shows 110"
+    );
+    assert_eq!(h.state().params().path.width_deg, 110.0);
+    assert_eq!(h.state().permalink(), "path.width_deg=110.0");
+}
+
+/// The figure-size slider scales width and height together (one restart), keeping the shape.
+#[test]
+fn the_size_slider_keeps_the_figure_s_shape() {
+    let mut h = paused("");
+    let p0 = h.state().params().path.clone();
+    let restarts = h.state().restarts();
+    h.get_by_role_and_label(egui::Role::Slider, "size of the figure")
+        .focus();
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    let p = h.state().params().path.clone();
+    assert!(p.width_deg > p0.width_deg);
+    let (r0, r) = (p0.height_deg / p0.width_deg, p.height_deg / p.width_deg);
+    assert!((r - r0).abs() < 1e-9, "ratio {r0} -> {r}");
+    assert_eq!(h.state().restarts(), restarts + 1);
+}
+
+/// The height above the horizon is 90° − the colatitude, both ways.
+#[test]
+fn the_height_above_the_horizon_is_the_colatitude_s_complement() {
+    let mut h = paused("#path.centre_colatitude_deg=70");
+    let node =
+        h.get_by_role_and_label(egui::Role::Slider, "height of the figure above the horizon");
+    assert_eq!(node.accesskit_node().numeric_value(), Some(20.0));
+    node.focus();
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    let c = h.state().params().path.centre_colatitude_deg;
+    assert!(
+        c < 70.0,
+        "higher above the horizon is a smaller colatitude: {c}"
+    );
+}
+
+/// A figure too large for the autopilot: the crash names the cause and the button flies
+/// the last settings that completed a loop.
+#[test]
+fn a_crash_is_explained_and_back_to_the_last_good_settings_flies_again() {
+    let mut h = paused("#path.width_deg=50");
+    // Fly a loop with width 50 (the live averaging starts after 20 s).
+    h.state_mut().advance_live(40_000);
+    h.run();
+    assert!(h.state().live().run(0).avg.cycles() >= 1);
+    h.state_mut()
+        .push_action(Action::Set("path.width_deg", serde_json::json!(110.0)));
+    h.run();
+    h.state_mut().set_running(true);
+    let mut n = 0;
+    while h.state().live().crashed().is_none() && n < 60 {
+        h.state_mut().advance_live(2_000);
+        h.step();
+        n += 1;
+    }
+    h.step();
+    let st = h.state().status_json();
+    assert_eq!(st["crashed"]["cause"], "too_large", "{}", st["crashed"]);
+    assert!(h
+        .query_by_label_contains("the figure is too large for this autopilot")
+        .is_some());
+    h.get_by_label("Back to the last settings that flew")
+        .click();
+    h.run_steps(2);
+    let app = h.state();
+    assert_eq!(app.params().path.width_deg, 50.0);
+    assert!(app.live().crashed().is_none());
+    assert!(app.running());
+}
+
+/// Projector mode draws the smallest text at least 18 px on a 1920×1080 screen.
+#[test]
+fn projector_mode_makes_the_smallest_text_18_px() {
+    let mut app = KiteApp::default();
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size([1920.0, 1080.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    let normal = h.state().status_json()["text_px_min"].as_f64().unwrap();
+    assert!(normal >= 12.0, "{normal}");
+    h.get_by_label("Large text").click();
+    h.run();
+    let big = h.state().status_json()["text_px_min"].as_f64().unwrap();
+    assert!(big >= 18.0, "{big}");
 }

@@ -1,7 +1,7 @@
 //! Applying the queued [`Action`]s: parameter changes (validated, then the run restarts and
 //! the URL follows), time controls, exports and imports, the study.
 
-use super::state::{LiveRun, Speed};
+use super::state::LiveRun;
 use super::study_view::Study;
 use super::{export, permalink, platform, Action, ExportKind, KiteApp, Tab, STEP_S};
 use crate::sim::{keys, Params};
@@ -23,11 +23,25 @@ impl KiteApp {
                 }
                 self.replace_params(p, format!("{key} changed"), true);
             }
+            Action::SetMany(changes, why) => {
+                let mut p = self.params.clone();
+                for (key, v) in changes {
+                    if let Err(e) = keys::set(&mut p, key, v) {
+                        self.flash(format!("Not applied: {e}"));
+                        return;
+                    }
+                }
+                if let Err(e) = keys::validate(&p) {
+                    self.flash(format!("Not applied: {e}"));
+                    return;
+                }
+                self.replace_params(p, why, true);
+            }
             Action::Replace(p, why) => self.replace_params(*p, why, true),
             Action::Restart => self.restart("restart".into()),
             Action::ResetAll => {
                 self.warnings.clear();
-                self.speed = Speed::X10;
+                self.speed = super::DEFAULT_SPEED;
                 self.flight.reset();
                 self.running = true;
                 self.replace_params(Params::default(), "Reset All".into(), true);
@@ -92,6 +106,11 @@ impl KiteApp {
             Action::SetDark(dark) => {
                 self.dark = dark;
                 platform::save_pref("theme", if dark { "dark" } else { "light" });
+            }
+            Action::ShowShortcuts(on) => self.shortcuts_open = on,
+            Action::BackToLastGood => {
+                let p = self.last_good.best(&self.params).clone();
+                self.replace_params(p, "back to the last settings that flew".into(), true);
             }
             Action::SetProjector(on) => {
                 self.projector = on;

@@ -1,9 +1,13 @@
-//! The control panel: the main sliders (each with unit, range and a tooltip citing the paper
-//! from the core's key specs), presets of the paper's four cases, view options, and an
-//! "Advanced" section generated from [`crate::sim::keys::specs`]; plus the time controls.
-//! Every change is queued as an [`Action`] and applied by the app (which restarts the run).
-//! The presets are the core's [`study::paper_case`]s.
+//! The control panel: loop direction and kite model, presets of the paper's four cases, the
+//! main sliders in plain words (`sliders`), the autopilot's tracking readout, view options,
+//! and an "every parameter" section generated from [`crate::sim::keys::specs`]; plus the
+//! time controls. Every change is queued as an [`Action`] and applied by the app (which
+//! restarts the run). The presets are the core's [`study::paper_case`]s.
 
+use super::sliders::{
+    hover, main_keys, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
+    WIND_SLIDERS,
+};
 use super::state::Speed;
 use super::{Action, Shared, MAX_BUDGET_MS, STEP_S};
 use crate::sim::keys::{self, Kind, ParamSpec};
@@ -12,55 +16,8 @@ use crate::sim::{Direction, Model, Params};
 use egui::{RichText, Ui};
 use serde_json::Value;
 
-/// A main slider: key, label, and the slider's range (inside the key's allowed range).
-struct MainSlider {
-    key: &'static str,
-    label: &'static str,
-    lo: f64,
-    hi: f64,
-}
-
-const fn s(key: &'static str, label: &'static str, lo: f64, hi: f64) -> MainSlider {
-    MainSlider { key, label, lo, hi }
-}
-
-const PATH_SLIDERS: &[MainSlider] = &[
-    s("path.offset_azimuth_deg", "offset: azimuth Φ", -60.0, 60.0),
-    s(
-        "path.centre_colatitude_deg",
-        "offset: colatitude Θc",
-        40.0,
-        85.0,
-    ),
-    s("path.width_deg", "figure width R1", 10.0, 100.0),
-    s("path.height_deg", "figure height R2", 4.0, 40.0),
-];
-const CONTROLLER_SLIDERS: &[MainSlider] = &[
-    s("controller.kp", "Kp (proportional gain)", 0.0, 15.0),
-    s("controller.ki", "Ki (integral gain)", 0.0, 2.0),
-    s("controller.kd", "Kd (derivative gain)", 0.0, 5.0),
-    s("controller.tr_s", "TR (validation time)", 0.05, 2.0),
-    s(
-        "controller.roll_rate_limit_rad_s",
-        "roll-rate limit",
-        0.05,
-        2.0,
-    ),
-];
-const WIND_SLIDERS: &[MainSlider] = &[
-    s("wind.speed_ref_m_s", "reference wind speed w0", 0.0, 25.0),
-    s("wind.angle_deg", "wind angle δ", -180.0, 180.0),
-    s("ship.speed_m_s", "ship speed vs", -10.0, 15.0),
-];
-
 fn is_main(key: &str) -> bool {
-    key == "model"
-        || key == "path.direction"
-        || PATH_SLIDERS
-            .iter()
-            .chain(CONTROLLER_SLIDERS)
-            .chain(WIND_SLIDERS)
-            .any(|m| m.key == key)
+    key == "model" || key == "path.direction" || main_keys().any(|k| k == key)
 }
 
 /// Text from the core made drawable with egui's bundled fonts: a combining dot (time
@@ -69,30 +26,14 @@ pub fn displayable(s: &str) -> String {
     s.replace('\u{307}', "-dot")
 }
 
-/// The tooltip of a key: the core's description (citing the paper), unit, range, default.
+/// The tooltip of a key (the Explore form and the "every parameter" list): the core's
+/// description (citing the paper), then key, allowed range and default.
 pub fn tooltip(spec: &ParamSpec) -> String {
-    let d = keys::get_text(&Params::default(), spec.key).unwrap_or_default();
-    let unit = if spec.unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {}", spec.unit)
-    };
-    format!(
-        "{}\n\nkey: {}\nallowed: {}{unit}\ndefault: {d}{unit}",
-        displayable(spec.doc),
-        spec.key,
-        spec.kind.describe()
-    )
+    technical(spec)
 }
 
 fn pointer(key: &str) -> String {
     format!("/{}", key.replace('.', "/"))
-}
-
-fn value_f64(tree: &Value, key: &str) -> f64 {
-    tree.pointer(&pointer(key))
-        .and_then(Value::as_f64)
-        .unwrap_or(0.0)
 }
 
 /// The time controls: play/pause, step, speed, restart, Reset All.
@@ -158,8 +99,11 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
 /// options and every parameter. No state but whether its window is open on a phone.
 #[derive(Default)]
 pub struct ControlsPanel {
-    /// The "Controls" window is shown (narrow layout only).
+    /// The "Controls" window is shown (narrow layout only; it starts closed so nothing
+    /// covers the kite on a phone).
     pub open: bool,
+    /// The slider being dragged and its value so far (applied on release).
+    held: Held,
 }
 
 impl ControlsPanel {
@@ -191,15 +135,28 @@ impl ControlsPanel {
         presets(ui, p, actions);
 
         ui.add_space(4.0);
-        egui::CollapsingHeader::new("Figure-eight path (eq. 15)")
+        egui::CollapsingHeader::new("The figure-eight")
+            .id_salt("path")
             .default_open(true)
-            .show(ui, |ui| sliders(ui, &tree, PATH_SLIDERS, actions));
-        egui::CollapsingHeader::new("Controller (eqs. 12–14, Table 2)")
+            .show(ui, |ui| {
+                self.held.size(ui, shared, actions);
+                self.held.list(ui, &tree, POSITION_SLIDERS, actions);
+                egui::CollapsingHeader::new("shape: width and height separately")
+                    .id_salt("shape")
+                    .default_open(false)
+                    .show(ui, |ui| self.held.list(ui, &tree, SHAPE_SLIDERS, actions));
+            });
+        egui::CollapsingHeader::new("The autopilot (steering controller)")
+            .id_salt("controller")
             .default_open(true)
-            .show(ui, |ui| sliders(ui, &tree, CONTROLLER_SLIDERS, actions));
-        egui::CollapsingHeader::new("Wind and ship (eqs. 7–8)")
+            .show(ui, |ui| {
+                super::crash_help::tracking(ui, shared);
+                self.held.list(ui, &tree, CONTROLLER_SLIDERS, actions);
+            });
+        egui::CollapsingHeader::new("Wind and ship")
+            .id_salt("wind")
             .default_open(true)
-            .show(ui, |ui| sliders(ui, &tree, WIND_SLIDERS, actions));
+            .show(ui, |ui| self.held.list(ui, &tree, WIND_SLIDERS, actions));
 
         ui.add_space(4.0);
         egui::CollapsingHeader::new("View")
@@ -213,36 +170,31 @@ impl ControlsPanel {
     }
 }
 
-/// Loop direction and aerodynamic model.
+/// Loop direction and kite model, in plain words (the keys and the paper's terms in the
+/// tooltips' second line).
 fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     ui.heading("Flight");
-    ui.label("loop direction")
-        .on_hover_text(tooltip(keys::spec("path.direction").expect("key")));
+    let dir_idea = "Which way the kite turns at the two ends of the figure: downwards (down-loops) or upwards (up-loops). The paper asks which of the two pulls the ship harder.";
+    let dir_tech = technical(keys::spec("path.direction").expect("key"));
+    hover(ui.label("loop direction"), dir_idea, &dir_tech);
     ui.horizontal(|ui| {
         for (d, label) in [(Direction::Down, "Down-loops"), (Direction::Up, "Up-loops")] {
-            if ui
-                .selectable_label(p.path.direction == d, label)
-                .on_hover_text(tooltip(keys::spec("path.direction").expect("key")))
-                .clicked()
-                && p.path.direction != d
-            {
+            let r = ui.selectable_label(p.path.direction == d, label);
+            if hover(r, dir_idea, &dir_tech).clicked() && p.path.direction != d {
                 actions.push(Action::Set("path.direction", Value::from(d.as_str())));
             }
         }
     });
-    ui.label("aerodynamic model")
-        .on_hover_text(tooltip(keys::spec("model").expect("key")));
-    ui.horizontal(|ui| {
+    let model_idea = "How the kite's lift and drag are computed. The paper's model makes a turning kite lose lift and gain drag (the yaw penalty); the older Houska–Diehl model does not. The app flies the other one alongside, for comparison.";
+    let model_tech = technical(keys::spec("model").expect("key"));
+    hover(ui.label("kite model"), model_idea, &model_tech);
+    ui.horizontal_wrapped(|ui| {
         for (m, label) in [
-            (Model::Seed, "seed model (paper)"),
-            (Model::HouskaDiehl, "Houska–Diehl model"),
+            (Model::Seed, "the paper's model (with yaw penalty)"),
+            (Model::HouskaDiehl, "Houska–Diehl (without)"),
         ] {
-            if ui
-                .selectable_label(p.model == m, label)
-                .on_hover_text(tooltip(keys::spec("model").expect("key")))
-                .clicked()
-                && p.model != m
-            {
+            let r = ui.selectable_label(p.model == m, label);
+            if hover(r, model_idea, &model_tech).clicked() && p.model != m {
                 actions.push(Action::Set("model", Value::from(m.as_str())));
             }
         }
@@ -252,14 +204,14 @@ fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
 /// The paper's Table-4 cases as presets (keeping the model).
 fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     ui.add_space(4.0);
-    ui.label(RichText::new("Presets: the paper's four cases").strong());
+    ui.label(RichText::new("The paper's four flights").strong());
     egui::Grid::new("presets").num_columns(2).show(ui, |ui| {
         for (case, off) in study::FIGURE_POSITIONS {
             for d in study::DIRECTIONS {
                 let name = format!("{case} · {}", d.as_str());
                 if ui
                     .button(&name)
-                    .on_hover_text("Table 4 case: all parameters at the paper's values, this figure position and loop direction (keeps the model)")
+                    .on_hover_text("Fly one of the paper's four cases: every setting at the paper's value, with this position of the figure and loop direction (Table 4; keeps the kite model)")
                     .clicked()
                 {
                     let q = study::paper_case(&Params::default(), off, d, p.model);
@@ -269,24 +221,6 @@ fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
             ui.end_row();
         }
     });
-}
-
-fn sliders(ui: &mut Ui, tree: &Value, list: &[MainSlider], actions: &mut Vec<Action>) {
-    for m in list {
-        let Some(spec) = keys::spec(m.key) else {
-            continue;
-        };
-        let mut v = value_f64(tree, m.key);
-        let before = v;
-        let mut slider = egui::Slider::new(&mut v, m.lo..=m.hi).text(m.label);
-        if !spec.unit.is_empty() {
-            slider = slider.suffix(format!(" {}", spec.unit));
-        }
-        let r = ui.add(slider).on_hover_text(tooltip(spec));
-        if r.changed() && v != before {
-            actions.push(Action::Set(m.key, Value::from(v)));
-        }
-    }
 }
 
 fn advanced(ui: &mut Ui, tree: &Value, actions: &mut Vec<Action>) {
@@ -369,41 +303,4 @@ fn advanced(ui: &mut Ui, tree: &Value, actions: &mut Vec<Action>) {
                 }
             }
         });
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn slider_ranges_lie_inside_the_key_ranges() {
-        for m in PATH_SLIDERS
-            .iter()
-            .chain(CONTROLLER_SLIDERS)
-            .chain(WIND_SLIDERS)
-        {
-            let spec = keys::spec(m.key).unwrap_or_else(|| panic!("{} is a key", m.key));
-            for v in [m.lo, m.hi, Params::default_value(m.key)] {
-                keys::check_value(m.key, &Value::from(v)).unwrap_or_else(|e| panic!("{e}"));
-            }
-            assert!(matches!(spec.kind, Kind::Real { .. }));
-            let d = Params::default_value(m.key);
-            assert!(
-                d >= m.lo && d <= m.hi,
-                "{}: default {d} outside the slider",
-                m.key
-            );
-        }
-    }
-
-    trait DefaultValue {
-        fn default_value(key: &str) -> f64;
-    }
-    impl DefaultValue for Params {
-        fn default_value(key: &str) -> f64 {
-            keys::get(&Params::default(), key)
-                .and_then(|v| v.as_f64())
-                .unwrap()
-        }
-    }
 }

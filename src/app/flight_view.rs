@@ -133,7 +133,7 @@ impl FlightView {
                             .strong()
                             .color(theme::CRASH),
                     );
-                    ui.label(format!("Why: {}.", c.reason));
+                    super::crash_help::crash_box(ui, shared, actions);
                     ui.horizontal(|ui| {
                         if ui.button("Restart run").on_hover_text("Key R").clicked() {
                             actions.push(Action::Restart);

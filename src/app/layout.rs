@@ -39,10 +39,10 @@ pub fn top_bar(
                 _ => label.to_string(),
             };
             let tip = match t {
-                Tab::Flight => "The live flight with its plots and controls",
+                Tab::Flight => "The live flight with its plots and controls (key F)",
                 Tab::Compare => "Down-loops and up-loops side by side (key C)",
-                Tab::Explore => "Parameter sweeps: vary one or two keys (key E)",
-                Tab::Study => "Reproduce the paper's Table 4 (key P runs it)",
+                Tab::Explore => "Try many settings at once: vary one or two of them (key E)",
+                Tab::Study => "What the paper found and what this simulation finds (key P)",
             };
             if ui
                 .selectable_label(shared.tab == t, text)
@@ -87,11 +87,18 @@ fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     if ui
         .selectable_label(shared.projector, "Large text")
         .on_hover_text(format!(
-            "Projector mode: everything {PROJECTOR_ZOOM}x larger (remembered by this browser)"
+            "Projector mode: everything {PROJECTOR_ZOOM}x larger, for a class at the back of the room (remembered by this browser)"
         ))
         .clicked()
     {
         actions.push(Action::SetProjector(!shared.projector));
+    }
+    if ui
+        .button("Keys ?")
+        .on_hover_text("The list of keyboard shortcuts (key ?)")
+        .clicked()
+    {
+        actions.push(Action::ShowShortcuts(true));
     }
 }
 
@@ -147,8 +154,10 @@ pub fn warnings_banner(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) 
         });
 }
 
-/// A view's controls: on a phone a window (shown while `*open`, closed by its close button), else a
-/// resizable panel on the left. Every tab with controls puts them in the same place.
+/// A view's controls: on a phone a window (shown while `*open`, closed by its close button,
+/// closed at the start), else a resizable panel on the left. Every tab with controls puts
+/// them in the same place. The phone's window hangs from the bottom over the lower half of
+/// the screen, where the plots are, so the kite above stays in sight while a slider moves.
 pub fn controls_side(
     ui: &mut Ui,
     shared: &Shared,
@@ -163,8 +172,8 @@ pub fn controls_side(
                 .open(&mut still)
                 .collapsible(false)
                 .default_width((ctx.content_rect().width() - 16.0).max(200.0))
-                .max_height(ctx.content_rect().height() * 0.75)
-                .anchor(egui::Align2::CENTER_TOP, [0.0, 70.0])
+                .max_height(ctx.content_rect().height() * 0.45)
+                .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -36.0])
                 .vscroll(true)
                 .show(&ctx, contents);
             *open &= still;

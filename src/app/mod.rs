@@ -17,6 +17,7 @@
 mod actions;
 pub mod compare_view;
 pub mod controls;
+pub mod crash_help;
 pub mod explore_plots;
 pub mod explore_runner;
 pub mod explore_view;
@@ -28,6 +29,8 @@ pub mod permalink;
 pub mod plots;
 mod png;
 mod run_loop;
+pub mod shortcuts;
+pub mod sliders;
 pub mod sphere;
 pub mod state;
 pub mod status;
@@ -53,7 +56,7 @@ pub use permalink::{parse_permalink, to_permalink};
 
 use crate::sim::Params;
 use compare_view::CompareView;
-use egui::{Key, Modifiers, Ui};
+use egui::{Modifiers, Ui};
 use explore_view::ExploreView;
 use flight_view::FlightView;
 use import_export::ImportExport;
@@ -77,8 +80,22 @@ pub const STUDY_FRONT_BUDGET_MS: f64 = 30.0;
 pub const MAX_BUDGET_CAP_MS: f64 = 26.0;
 /// Simulated time of one press of "Step", s.
 pub const STEP_S: f64 = 0.1;
+/// The speed the app starts at and Reset All returns to: real time, so one loop of the
+/// figure takes its real ~7 s and a class can follow the kite (at ×10 a loop flashed past
+/// in 0.7 s).
+pub const DEFAULT_SPEED: Speed = Speed::X1;
 /// Zoom factor of the large-text projector mode.
 pub const PROJECTOR_ZOOM: f32 = 1.5;
+/// The text styles' sizes, points. Larger than egui's defaults (Small 9, Body 13) so a
+/// class reads them: with [`PROJECTOR_ZOOM`] the smallest (Small, 12) is 18 px at one
+/// pixel per point, the least a projected 1920×1080 page needs from the back of a room.
+pub const TEXT_SIZES: [(egui::TextStyle, f32); 5] = [
+    (egui::TextStyle::Small, 12.0),
+    (egui::TextStyle::Body, 14.0),
+    (egui::TextStyle::Button, 14.0),
+    (egui::TextStyle::Monospace, 13.0),
+    (egui::TextStyle::Heading, 20.0),
+];
 
 /// Install the panic hook that shows panics on the page (web; a no-op natively). Call after
 /// `eframe::WebRunner::new()` so it chains eframe's console logging.
@@ -154,6 +171,9 @@ pub enum ExportKind {
 pub enum Action {
     /// Set one parameter (restarts the run if valid).
     Set(&'static str, Value),
+    /// Set several parameters at once (one restart), validated together; the reason is
+    /// shown on screen.
+    SetMany(Vec<(&'static str, Value)>, String),
     /// Replace all parameters (preset, import), with the reason shown on screen.
     Replace(Box<Params>, String),
     Restart,
@@ -178,6 +198,11 @@ pub enum Action {
     SetProjector(bool),
     /// The Compare tab flies each direction's baseline too (restarts its runs).
     SetCompareBaselines(bool),
+    /// Open (true) or close the list of keyboard shortcuts.
+    ShowShortcuts(bool),
+    /// Fly the last parameters that flew at least one loop without crashing (after a
+    /// crash; see `crash_help`).
+    BackToLastGood,
 }
 
 /// What every view may read of the app, for one frame. Views change it only by pushing an
@@ -209,6 +234,9 @@ pub struct Shared<'a> {
     /// The short-lived message of the status bar (link copied, file saved, …).
     pub message: Option<&'a str>,
     pub meter: &'a Meter,
+    /// The newest parameters other than `params` that flew a loop without crashing (what
+    /// [`Action::BackToLastGood`] restores; the defaults if none).
+    pub last_good: &'a Params,
 }
 
 /// A tab's view: its own state, drawn from [`Shared`], changing the app through [`Action`]s.
@@ -268,6 +296,12 @@ pub struct KiteApp {
     max_budget_ms: f64,
     /// Times the live run lost its worker and restarted.
     worker_restarts: u64,
+    /// The list of keyboard shortcuts is open.
+    shortcuts_open: bool,
+    /// The last parameters that flew at least one loop without crashing.
+    last_good: crash_help::LastGood,
+    /// Smallest text style as drawn, px (text style size × pixels per point).
+    text_px_min: f32,
 }
 
 impl Default for KiteApp {
@@ -324,7 +358,7 @@ impl KiteApp {
             params,
             run,
             running: true,
-            speed: Speed::X10,
+            speed: DEFAULT_SPEED,
             warnings,
             notice: None,
             message: None,
@@ -348,6 +382,9 @@ impl KiteApp {
             frame_interval_ms: 16.7,
             max_budget_ms: MAX_BUDGET_MS,
             worker_restarts: 0,
+            shortcuts_open: false,
+            last_good: crash_help::LastGood::default(),
+            text_px_min: 0.0,
         };
         app.hash = app.link_hash();
         app
@@ -464,6 +501,7 @@ impl KiteApp {
             notice: self.notice.as_ref().map(|(m, _)| m.as_str()),
             message: self.message.as_ref().map(|(m, _)| m.as_str()),
             meter: &self.meter,
+            last_good: self.last_good.best(&self.params),
         };
         let view: &mut dyn View = match self.tab {
             Tab::Flight => &mut self.flight,
@@ -503,15 +541,24 @@ impl KiteApp {
         let now = Instant::now();
         self.frames += 1;
         self.apply_style(&ctx);
+        self.text_px_min = ctx
+            .global_style()
+            .text_styles
+            .values()
+            .map(|f| f.size)
+            .fold(f32::MAX, f32::min)
+            * ctx.pixels_per_point();
         self.keys(ui);
 
         self.simulate(now);
+        self.track_last_good();
         let sim_ms = now.elapsed().as_secs_f64() * 1e3;
         self.poll_screenshot();
         self.poll_url(now);
 
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
         let (side, _) = layout::panel_frames(ui);
+        let shortcuts_open = self.shortcuts_open;
         let (shared, view, import_export, actions) = self.split(narrow);
         egui::Panel::top("top_bar").frame(side).show(ui, |ui| {
             layout::top_bar(ui, &shared, view, import_export, actions)
@@ -521,6 +568,7 @@ impl KiteApp {
             .show(ui, |ui| layout::status_bar(ui, &shared));
         view.ui(ui, &shared, actions);
         import_export.window(&ctx, &shared, actions);
+        shortcuts::overlay(&ctx, shortcuts_open, actions);
 
         self.apply_actions(&ctx);
         let total_ms = now.elapsed().as_secs_f64() * 1e3;
@@ -530,39 +578,40 @@ impl KiteApp {
         self.request_repaint(&ctx);
     }
 
-    /// Keyboard shortcuts: Space toggles pause anywhere except while typing (consumed
-    /// first, so a focused button is not also clicked); keys 1–4 pick the speed (×1, ×10,
-    /// ×100, max); P reproduces the paper; C opens the Compare tab; E the Explore tab; R
-    /// restarts the run (also after a crash).
+    /// Keyboard shortcuts, from the one table [`shortcuts::SHORTCUTS`] (also shown by `?`).
+    /// None while typing. Space goes to a focused button, checkbox or tab (egui clicks it)
+    /// rather than pausing: a keyboard user who tabbed to "Up-loops" expects Space to pick
+    /// it. A focused widget that drags (the flight view) leaves Space to pause. Escape is
+    /// only taken while the shortcuts list is open, so it still closes menus elsewhere.
     fn keys(&mut self, ui: &mut Ui) {
-        if ui.ctx().text_edit_focused() {
+        let ctx = ui.ctx().clone();
+        if ctx.text_edit_focused() {
             return;
         }
-        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
-            self.actions.push(Action::TogglePause);
-        }
-        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::P))
-            && !self.study.state.is_running()
-        {
-            self.actions.push(Action::StartStudy);
-        }
-        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::C)) {
-            self.actions.push(Action::SetTab(Tab::Compare));
-        }
-        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::E)) {
-            self.actions.push(Action::SetTab(Tab::Explore));
-        }
-        if ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::R)) {
-            self.actions.push(Action::Restart);
-        }
-        for (key, speed) in [Key::Num1, Key::Num2, Key::Num3, Key::Num4]
-            .into_iter()
-            .zip(Speed::ALL)
-        {
+        let focused_button = ctx
+            .memory(|m| m.focused())
+            .and_then(|id| ctx.read_response(id))
+            .is_some_and(|r| r.sense.senses_click() && !r.sense.senses_drag());
+        for s in shortcuts::SHORTCUTS {
+            let Some(key) = s.key else { continue };
+            let skip = match s.command {
+                shortcuts::Command::PlayPause => focused_button,
+                shortcuts::Command::CloseShortcuts => !self.shortcuts_open,
+                _ => false,
+            };
+            if skip {
+                continue;
+            }
             if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
-                self.actions.push(Action::Speed(speed));
+                self.actions.extend(shortcuts::action(s.command));
             }
         }
+    }
+
+    /// The smallest text style as drawn, px: what the status reports as `text_px_min`
+    /// (projector mode promises at least 18 px).
+    pub fn text_px_min(&self) -> f32 {
+        self.text_px_min
     }
 
     fn apply_style(&mut self, ctx: &egui::Context) {
@@ -575,6 +624,13 @@ impl KiteApp {
             egui::Theme::Light
         });
         ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
+        ctx.all_styles_mut(|style| {
+            for (ts, size) in TEXT_SIZES.iter().cloned() {
+                if let Some(f) = style.text_styles.get_mut(&ts) {
+                    f.size = size;
+                }
+            }
+        });
         self.applied_style = Some((self.dark, self.projector));
     }
 }

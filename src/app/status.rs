@@ -171,6 +171,10 @@ pub struct Status<'a> {
     pub theme: &'static str,
     /// Large-text projector mode.
     pub projector: bool,
+    /// The smallest text style as drawn, px: its size (points) × pixels per point (which
+    /// includes the projector zoom and the screen's device pixel ratio). The e2e test holds
+    /// projector mode to at least 18 px at 1920×1080.
+    pub text_px_min: f32,
     /// The Compare tab's runs and verdict (null on the other tabs).
     pub compare: Option<CompareStatus>,
     /// Workers of the pool for batch jobs such as the paper's study (0 when the page
@@ -204,13 +208,16 @@ pub struct CrashStatus<'a> {
     pub time_s: f64,
     /// Why, in words.
     pub reason: &'a str,
+    /// The likely cause (`too_tight`, `too_large`, `too_low`, `other`), as explained on screen.
+    pub cause: crate::sim::CrashCause,
 }
 
 impl<'a> CrashStatus<'a> {
-    fn of(c: &'a Crash) -> Self {
+    fn of(p: &crate::sim::Params, c: &'a Crash) -> Self {
         Self {
             time_s: c.time_s,
             reason: &c.reason,
+            cause: crate::sim::crash_cause(p, c),
         }
     }
 }
@@ -264,7 +271,7 @@ impl KiteApp {
             cycles,
             mean_traction_n: mean,
             running_mean_traction_n: run.running_mean_n(),
-            crashed: run.crashed().map(CrashStatus::of),
+            crashed: run.crashed().map(|c| CrashStatus::of(run.params(), c)),
             warnings: &self.warnings,
             frames: self.frames,
             steps: run.steps(),
@@ -288,7 +295,10 @@ impl KiteApp {
                 model: run.baseline().params().model.as_str(),
                 cycles: run.run(1).avg.cycles(),
                 mean_traction_n: run.run(1).avg.stats.as_ref().map(|s| s.mean_n),
-                crashed: run.run(1).crashed().map(CrashStatus::of),
+                crashed: run
+                    .run(1)
+                    .crashed()
+                    .map(|c| CrashStatus::of(run.baseline().params(), c)),
             },
             restarts: self.restarts,
             permalink: &self.hash,
@@ -297,6 +307,7 @@ impl KiteApp {
             explore: self.explore.status(),
             theme: if self.dark { "dark" } else { "light" },
             projector: self.projector,
+            text_px_min: self.text_px_min(),
             compare: (self.tab == super::Tab::Compare).then(|| {
                 let v = super::compare_view::live_verdict(run);
                 CompareStatus {

@@ -1,0 +1,197 @@
+//! After a crash: what happened and why in plain words, and one click back to the last
+//! settings that flew. "Try a bigger figure" is what a class does first, and a figure the
+//! controller cannot follow ends in a crash whose core reason ("colatitude 90.0° ≥ 90°")
+//! says what the kite did, not what the student changed; this module says the latter.
+
+use super::{Action, KiteApp, Shared, Tab};
+use crate::sim::{crash_cause, CrashCause, Params};
+use egui::{RichText, Ui};
+
+/// Distinct parameters that flew at least one whole averaged loop without crashing, oldest
+/// first, at most this many. The paper's defaults are always the first (they fly).
+const HISTORY: usize = 8;
+
+/// The settings that flew, newest last; the defaults first, never removed.
+#[derive(Clone, Debug)]
+pub struct LastGood {
+    history: Vec<Params>,
+}
+
+impl Default for LastGood {
+    fn default() -> Self {
+        Self {
+            history: vec![Params::default()],
+        }
+    }
+}
+
+impl LastGood {
+    /// `p` flew a loop: it becomes the newest good settings.
+    pub fn flew(&mut self, p: &Params) {
+        if self.history.last() == Some(p) {
+            return;
+        }
+        if let Some(i) = self.history.iter().skip(1).position(|q| q == p) {
+            self.history.remove(i + 1);
+        }
+        self.history.push(p.clone());
+        if self.history.len() > HISTORY {
+            self.history.remove(1);
+        }
+    }
+
+    /// `p` crashed later on (e.g. a 30° × 10° figure flies loops and crashes after 101 s):
+    /// it no longer counts as good.
+    pub fn crashed(&mut self, p: &Params) {
+        if let Some(i) = self.history.iter().skip(1).position(|q| q == p) {
+            self.history.remove(i + 1);
+        }
+    }
+
+    /// The newest good settings other than `current` (the defaults if none).
+    pub fn best(&self, current: &Params) -> &Params {
+        self.history
+            .iter()
+            .rev()
+            .find(|q| *q != current)
+            .unwrap_or(&self.history[0])
+    }
+}
+
+impl KiteApp {
+    /// Note the Flight tab's run: settings that completed an averaged loop are good until
+    /// they crash. Other tabs fly other runs (Compare flies both directions), so only the
+    /// Flight tab's run speaks for the user's parameters.
+    pub(crate) fn track_last_good(&mut self) {
+        if self.tab != Tab::Flight {
+            return;
+        }
+        if self.run.crashed().is_some() {
+            self.last_good.crashed(&self.params);
+        } else if self.run.run(0).avg.cycles() >= 1 {
+            self.last_good.flew(&self.params);
+        }
+    }
+}
+
+/// The likely cause of a crash in plain words: a headline naming it and what to try.
+pub fn explain(cause: CrashCause) -> (&'static str, &'static str) {
+    match cause {
+        CrashCause::TooTight => (
+            "Likely cause: the figure is too tight for this autopilot and wind.",
+            "Its turns are sharper than the autopilot can steer, so the kite overshot a turn and fell. Try a wider or taller figure.",
+        ),
+        CrashCause::TooLarge => (
+            "Likely cause: the figure is too large for this autopilot and wind.",
+            "Its ends reach the edge of the wind window, where the kite runs out of wind and cannot be steered back. Try a smaller figure, or move it towards downwind.",
+        ),
+        CrashCause::TooLow => (
+            "Likely cause: the figure is too low for this autopilot and wind.",
+            "Its lowest point is so close to the horizon that a small miss takes the kite into the water. Try raising the figure above the horizon.",
+        ),
+        CrashCause::Other => (
+            "Likely cause: the autopilot lost the figure.",
+            "The steering settings or the wind may not suit this figure. Go back to the last settings that flew, or to the paper's.",
+        ),
+    }
+}
+
+/// The crash explanation and its button, for the flight view's crash box: what happened,
+/// the likely cause, and "Back to the last settings that flew".
+pub fn crash_box(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    let Some(c) = shared.run.crashed() else {
+        return;
+    };
+    let (headline, advice) = explain(crash_cause(shared.run.params(), c));
+    ui.label(RichText::new(headline).strong());
+    ui.label(advice);
+    ui.label(
+        RichText::new(format!("What the kite did: {}.", c.reason))
+            .small()
+            .weak(),
+    );
+    if ui
+        .button("Back to the last settings that flew")
+        .on_hover_text(
+            "Fly again the newest settings that completed a loop without crashing (the paper's settings if none did)",
+        )
+        .clicked()
+    {
+        actions.push(Action::BackToLastGood);
+    }
+}
+
+/// The autopilot's tracking quality: the RMS distance of the kite from its target point
+/// since averaging started (the core's `tracking_rms_m`, 0 before).
+pub fn tracking(ui: &mut Ui, shared: &Shared) {
+    let o = shared.run.output();
+    let text = if o.tracking_rms_m > 0.0 {
+        format!("tracking: {:.1} m RMS from the target", o.tracking_rms_m)
+    } else {
+        format!(
+            "tracking: measured once the first {:.0} s have passed",
+            shared.run.discard_s()
+        )
+    };
+    hover_lines(
+        ui.label(text),
+        "How closely the kite follows the figure: the typical distance between the kite and the point of the path it aims for. Smaller is better; a number that keeps growing warns of a crash.",
+        "Root mean square of the tracking error (distance to the nearest target point behind the current target, eqs. 12–14) since the discarded start.",
+    );
+}
+
+fn hover_lines(r: egui::Response, idea: &str, tech: &str) {
+    super::sliders::hover(r, idea, tech);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wide(w: f64) -> Params {
+        let mut p = Params::default();
+        p.path.width_deg = w;
+        p
+    }
+
+    #[test]
+    fn the_newest_good_settings_other_than_the_current_are_restored() {
+        let mut g = LastGood::default();
+        assert_eq!(g.best(&wide(110.0)), &Params::default());
+        g.flew(&wide(50.0));
+        g.flew(&wide(60.0));
+        assert_eq!(g.best(&wide(110.0)), &wide(60.0));
+        // The current settings are never "back".
+        assert_eq!(g.best(&wide(60.0)), &wide(50.0));
+        // Settings that flew loops and then crashed drop out.
+        g.crashed(&wide(60.0));
+        assert_eq!(g.best(&wide(110.0)), &wide(50.0));
+        // The defaults stay, whatever crashes.
+        g.crashed(&Params::default());
+        g.crashed(&wide(50.0));
+        assert_eq!(g.best(&wide(110.0)), &Params::default());
+    }
+
+    #[test]
+    fn every_cause_is_named_in_its_headline() {
+        for (c, word) in [
+            (CrashCause::TooTight, "too tight"),
+            (CrashCause::TooLarge, "too large"),
+            (CrashCause::TooLow, "too low"),
+            (CrashCause::Other, "lost the figure"),
+        ] {
+            assert!(explain(c).0.contains(word), "{c:?}");
+        }
+    }
+
+    #[test]
+    fn the_history_is_bounded_and_keeps_the_defaults() {
+        let mut g = LastGood::default();
+        for k in 0..20 {
+            g.flew(&wide(30.0 + k as f64));
+        }
+        assert_eq!(g.history.len(), HISTORY);
+        assert_eq!(g.history[0], Params::default());
+        assert_eq!(g.best(&Params::default()), &wide(49.0));
+    }
+}

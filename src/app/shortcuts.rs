@@ -1,0 +1,215 @@
+//! The keyboard shortcuts: one table ([`SHORTCUTS`]) that both the key handling
+//! ([`super::KiteApp`]'s `keys`) and the on-screen list ([`overlay`], opened with `?`) read,
+//! so what the list says and what the keys do cannot drift apart.
+
+use super::state::Speed;
+use super::{Action, Tab};
+use egui::{Key, RichText, Ui};
+
+/// What a shortcut does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Command {
+    /// Pause or play the flight (not while a focused button would take the key).
+    PlayPause,
+    Speed(Speed),
+    Restart,
+    /// Show a tab (never starts anything there: the tab's own buttons do).
+    Tab(Tab),
+    /// Open the list of shortcuts.
+    ShowShortcuts,
+    /// Close the list of shortcuts (only taken while it is open).
+    CloseShortcuts,
+    /// Handled by the flight view itself once it has the keyboard focus; listed here so
+    /// the overlay names it, never dispatched by the app.
+    InView,
+}
+
+/// One shortcut: the key that triggers it, how the list writes the key, and what it does.
+pub struct Shortcut {
+    /// The logical key (None for in-view keys, which the view handles itself).
+    pub key: Option<Key>,
+    /// The key as the overlay shows it.
+    pub keys: &'static str,
+    /// What it does, in plain words.
+    pub what: &'static str,
+    pub command: Command,
+}
+
+const fn sc(key: Key, keys: &'static str, what: &'static str, command: Command) -> Shortcut {
+    Shortcut {
+        key: Some(key),
+        keys,
+        what,
+        command,
+    }
+}
+
+/// Every shortcut of the app, in the order the overlay lists them.
+pub const SHORTCUTS: &[Shortcut] = &[
+    sc(
+        Key::Space,
+        "Space",
+        "pause or play the flight (a focused button takes Space instead)",
+        Command::PlayPause,
+    ),
+    sc(
+        Key::Num1,
+        "1",
+        "speed ×1: real time",
+        Command::Speed(Speed::X1),
+    ),
+    sc(
+        Key::Num2,
+        "2",
+        "speed ×10: ten times real time",
+        Command::Speed(Speed::X10),
+    ),
+    sc(
+        Key::Num3,
+        "3",
+        "speed ×100: a hundred times real time",
+        Command::Speed(Speed::X100),
+    ),
+    sc(
+        Key::Num4,
+        "4",
+        "speed max: as fast as this computer can",
+        Command::Speed(Speed::Max),
+    ),
+    sc(
+        Key::R,
+        "R",
+        "restart the flight (also after a crash)",
+        Command::Restart,
+    ),
+    sc(
+        Key::F,
+        "F",
+        "show the Flight tab",
+        Command::Tab(Tab::Flight),
+    ),
+    sc(
+        Key::C,
+        "C",
+        "show the Compare tab: down-loops and up-loops side by side",
+        Command::Tab(Tab::Compare),
+    ),
+    sc(
+        Key::E,
+        "E",
+        "show the Explore tab: try many settings at once",
+        Command::Tab(Tab::Explore),
+    ),
+    sc(
+        Key::P,
+        "P",
+        "show the Reproduce-the-paper tab (its button starts the runs)",
+        Command::Tab(Tab::Study),
+    ),
+    sc(
+        Key::Questionmark,
+        "?",
+        "show this list of shortcuts",
+        Command::ShowShortcuts,
+    ),
+    sc(
+        Key::Escape,
+        "Esc",
+        "close this list",
+        Command::CloseShortcuts,
+    ),
+    Shortcut {
+        key: None,
+        keys: "arrow keys",
+        what: "turn the view around the kite (click the view first)",
+        command: Command::InView,
+    },
+    Shortcut {
+        key: None,
+        keys: "+ / -",
+        what: "zoom the view in or out (click the view first)",
+        command: Command::InView,
+    },
+];
+
+/// The action a command queues (None for the in-view keys and the overlay's own ones,
+/// which the caller handles).
+pub fn action(c: Command) -> Option<Action> {
+    match c {
+        Command::PlayPause => Some(Action::TogglePause),
+        Command::Speed(s) => Some(Action::Speed(s)),
+        Command::Restart => Some(Action::Restart),
+        Command::Tab(t) => Some(Action::SetTab(t)),
+        Command::ShowShortcuts => Some(Action::ShowShortcuts(true)),
+        Command::CloseShortcuts => Some(Action::ShowShortcuts(false)),
+        Command::InView => None,
+    }
+}
+
+/// The list of shortcuts over the window, while `open`; its Close button and Escape queue
+/// [`Action::ShowShortcuts`]`(false)`.
+pub fn overlay(ctx: &egui::Context, open: bool, actions: &mut Vec<Action>) {
+    if !open {
+        return;
+    }
+    let mut still = true;
+    egui::Window::new("Keyboard shortcuts")
+        .open(&mut still)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
+        .show(ctx, |ui| list(ui, actions));
+    if !still {
+        actions.push(Action::ShowShortcuts(false));
+    }
+}
+
+fn list(ui: &mut Ui, actions: &mut Vec<Action>) {
+    ui.label("Click the picture of the kite first, so the page gets the keys.");
+    ui.add_space(4.0);
+    egui::Grid::new("shortcuts_grid")
+        .num_columns(2)
+        .striped(true)
+        .spacing([16.0, 4.0])
+        .show(ui, |ui| {
+            for s in SHORTCUTS {
+                ui.label(RichText::new(s.keys).strong().monospace());
+                ui.label(s.what);
+                ui.end_row();
+            }
+        });
+    ui.add_space(4.0);
+    if ui.button("Close").clicked() {
+        actions.push(Action::ShowShortcuts(false));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_key_is_bound_twice_and_every_bound_key_does_something() {
+        for (i, a) in SHORTCUTS.iter().enumerate() {
+            if let Some(k) = a.key {
+                assert!(action(a.command).is_some(), "{} does nothing", a.keys);
+                for b in &SHORTCUTS[i + 1..] {
+                    assert_ne!(b.key, Some(k), "{} bound twice", a.keys);
+                }
+            } else {
+                assert_eq!(a.command, Command::InView, "{} has no key", a.keys);
+            }
+        }
+    }
+
+    #[test]
+    fn every_tab_but_none_twice_has_a_key() {
+        for t in Tab::ALL {
+            let n = SHORTCUTS
+                .iter()
+                .filter(|s| s.command == Command::Tab(t))
+                .count();
+            assert_eq!(n, 1, "{t:?}");
+        }
+    }
+}
