@@ -632,7 +632,7 @@ const STUDY_MEANS_N = {
   'off-centre up seed': 1510.5, 'off-centre up houska-diehl': 2369.77,
 };
 
-test('P reproduces the paper in the page: eight runs on workers, the CLI\'s means', async ({ browser, url }) => {
+test('P shows the Reproduce tab, Enter runs the paper in the page: eight runs on workers, the CLI\'s means', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'study' });
   try {
     await p.waitState((s) => isNum(s.frames) && s.frames > 5, 'frames > 5');
@@ -640,6 +640,12 @@ test('P reproduces the paper in the page: eight runs on workers, the CLI\'s mean
     await p.page.mouse.click(box.x + box.width * 0.6, box.y + box.height * 0.45);
     await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
     await p.page.keyboard.press('p');
+    // P only shows the tab (it used to start the runs from anywhere, stopping the flight).
+    const shown = await p.waitState((s) => s.tab === 'study', 'the Reproduce tab', 15_000);
+    assert(shown.study.state === 'idle', `P started the study: ${JSON.stringify(shown.study)}`);
+    // The tab's run button has the keyboard focus: Enter presses it.
+    await sleep(300);
+    await p.page.keyboard.press('Enter');
     const running = await p.waitState((s) => s.study && s.study.state !== 'idle', 'study started', 15_000);
     if (running.study.state === 'running') {
       assert(running.study.in_workers === true, `study not on workers: ${JSON.stringify(running.study)}`);
@@ -888,6 +894,44 @@ test('25 malformed links: defaults for the bad keys, each named, the page keeps 
     throw e;
   }
 }, { timeout: 240_000 });
+
+test('projector mode at 1920x1080: the smallest text is drawn at 18 px or more', async ({ browser, url }) => {
+  const viewport = { width: 1920, height: 1080 };
+  const p = await openPage(browser, url, { viewport, label: 'projector' });
+  try {
+    const plain = await p.waitState((s) => s.frames > 3 && isNum(s.text_px_min), 'the first frames');
+    assert(plain.projector === false, `projector on at the start: ${plain.projector}`);
+    // Projector mode as the "Large text" button leaves it: the stored preference, then a reload.
+    await p.page.evaluate(() => localStorage.setItem('kiteloop.projector', 'on'));
+    await p.page.reload({ waitUntil: 'load', timeout: 60_000 });
+    for (let k = p.problems.length - 1; k >= 0; k--) {
+      if (p.problems[k].includes('net::ERR_ABORTED')) p.problems.splice(k, 1);
+    }
+    const s = await p.waitState((s) => s.frames > 3 && s.projector === true, 'projector mode after the reload');
+    // text_px_min: the smallest text style (points) times pixels per point (zoom included).
+    assert(s.text_px_min >= 18, `smallest text ${s.text_px_min} px in projector mode (want >= 18); without it ${plain.text_px_min} px`);
+    assert(s.text_px_min > plain.text_px_min, `projector mode did not enlarge the text: ${plain.text_px_min} -> ${s.text_px_min}`);
+    await p.screenshot(path.join(OUT, 'projector-1920x1080.png'));
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
+
+test('phone: the viewport allows pinch-zoom (no user-scalable=no, no maximum-scale)', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { viewport: PHONE, label: 'phone-zoom' });
+  try {
+    await p.waitState((s) => s.frames > 3, 'the first frames');
+    const vp = await p.page.evaluate(() => document.querySelector('meta[name=viewport]')?.getAttribute('content') || '');
+    assert(!/user-scalable\s*=\s*no|maximum-scale/.test(vp), `the viewport blocks pinch-zoom: ${vp}`);
+    await p.screenshot(path.join(OUT, 'phone-start.png'));
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
 
 test('Space pauses and resumes the simulation', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'pause' });

@@ -35,6 +35,7 @@ pub mod sphere;
 pub mod state;
 pub mod status;
 pub mod study_runner;
+pub mod study_summary;
 pub mod study_view;
 pub mod summary;
 pub mod theme;

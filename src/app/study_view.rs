@@ -1,7 +1,8 @@
 //! "Reproduce the paper": the study tab — start the eight runs of
 //! [`crate::sim::study::paper_cases`] (stepped in `study_runner`), follow their progress,
-//! then Table 4 (published vs simulated), the findings, the phase-averaged curves
-//! (Figs. 3–4) and the flown paths on the sphere.
+//! then, for a student, the answer in plain words (`study_summary`, the only text in colour),
+//! and for a researcher Table 4 (published vs simulated) and the findings (collapsed), the
+//! phase-averaged curves (Figs. 3–4) and the flown paths on the sphere.
 
 pub use super::study_runner::{FlownPath, Study, StudyDone, StudyRunner};
 use crate::sim::fatigue::DEL_TIP;
@@ -9,33 +10,20 @@ use crate::sim::fatigue::DEL_TIP;
 use super::layout::panel_frames;
 use super::plots::{phase_plot, PhaseCurve};
 use super::sphere::{paint_frame, paint_polyline, Camera, Palette, Projector, SphereGeometry};
-use super::{theme, Action, ExportKind, Shared, View};
+use super::{study_summary, theme, Action, ExportKind, Shared, View};
 use crate::sim::study::{self, StudyResult, FLOWN_PATH_KEEP_S, WITHIN_PCT};
 use crate::sim::{Direction, Model, Params};
-use egui::{Color32, RichText, Sense, Stroke, Ui};
+use egui::{RichText, Sense, Stroke, Ui};
 use serde::Serialize;
 use web_time::Instant;
-
-/// A deviation up to this from the published value is amber (beyond it red), %.
-pub const NEAR_PCT: f64 = 10.0;
-
-/// Colour of a deviation from the published value: within [`WITHIN_PCT`] green,
-/// [`NEAR_PCT`] amber, else red.
-pub fn deviation_colour(dev_pct: f64) -> Color32 {
-    let d = dev_pct.abs();
-    if d <= WITHIN_PCT {
-        theme::GOOD
-    } else if d <= NEAR_PCT {
-        theme::CAUTION
-    } else {
-        theme::BAD
-    }
-}
 
 /// The study tab: the study's state and the camera of its paths view.
 pub struct StudyView {
     pub state: Study,
     camera: Camera,
+    /// The pass this tab was last drawn in: a gap means the tab was just opened, and the
+    /// run button takes the keyboard focus (P, then Enter or Space, runs the study).
+    last_pass: u64,
 }
 
 impl Default for StudyView {
@@ -47,6 +35,7 @@ impl Default for StudyView {
                 pitch_deg: 12.0,
                 zoom: 1.3,
             },
+            last_pass: 0,
         }
     }
 }
@@ -87,34 +76,36 @@ impl StudyView {
     }
 
     /// The intro, the start/cancel/export buttons and the progress.
-    fn header(&self, ui: &mut Ui, actions: &mut Vec<Action>) {
-        ui.heading("Reproduce the paper: Table 4 and Figs. 3–4");
+    fn header(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
+        ui.heading("Do down-loops or up-loops pull harder? Reproducing the paper");
         let sim = Params::default().sim;
         let n = study::paper_cases(&Params::default()).len();
-        ui.label(format!(
-            "Runs the paper's {n} cases — centred and off-centre figure, down- and up-loops, \
-             each with the seed model and the Houska–Diehl baseline — for {:.0} s each at dt = {} ms \
-             (the first {:.0} s discarded), with the paper's parameters (Tables 1–3). In the browser \
-             the runs share a pool of worker threads, one per core but one (otherwise they take a \
-             few milliseconds of each frame); the app stays usable.",
-            sim.duration_s,
-            sim.dt_s * 1e3,
-            sim.discard_s,
-        ));
-        ui.add_space(6.0);
+        let pass = ui.ctx().cumulative_pass_nr();
+        let just_opened = pass > self.last_pass + 1;
+        self.last_pass = pass;
         match &self.state {
             Study::Idle | Study::Failed(_) => {
+                ui.label(format!(
+                    "The paper flew its kite in four ways — the figure centred or moved to one side, as down-loops or up-loops — and measured how hard the kite pulls. This tab flies the same {} flights of {:.0} s each, with the paper's kite model and again without its yaw penalty, and tells you whether the simulation agrees with the paper, and by how much. It takes about a minute; the rest of the app stays usable.",
+                    n / 2,
+                    sim.duration_s,
+                ));
+                ui.add_space(4.0);
                 if let Study::Failed(e) = &self.state {
                     ui.colored_label(theme::BAD, e);
                 }
-                if ui
+                let r = ui
                     .button(format!("Run the {n} cases"))
                     .on_hover_text(format!(
-                        "{n} × {:.0} s of simulated flight (key P)",
-                        sim.duration_s
-                    ))
-                    .clicked()
-                {
+                        "{n} flights of {:.0} s of simulated time each (dt = {} ms, the first {:.0} s left out of the averages), with the paper's parameters (Tables 1–3)",
+                        sim.duration_s,
+                        sim.dt_s * 1e3,
+                        sim.discard_s,
+                    ));
+                if just_opened {
+                    r.request_focus();
+                }
+                if r.clicked() {
                     actions.push(Action::StartStudy);
                 }
             }
@@ -126,9 +117,9 @@ impl StudyView {
                         .desired_width(ui.available_width().min(500.0)),
                 );
                 if r.in_workers() {
-                    ui.label(format!("{n} runs: {what}"));
+                    ui.label(format!("{n} flights: {what}"));
                 } else {
-                    ui.label(format!("Run {} of {n}: {what}", i + 1));
+                    ui.label(format!("Flight {} of {n}: {what}", i + 1));
                 }
                 ui.weak("The live flight waits while the study runs on this tab.");
                 if ui.button("Cancel").clicked() {
@@ -136,8 +127,10 @@ impl StudyView {
                 }
             }
             Study::Done(d) => {
+                summary_ui(ui, &d.result);
+                ui.add_space(6.0);
                 ui.horizontal_wrapped(|ui| {
-                    ui.label(format!("Done in {:.1} s of wall time.", d.wall_s));
+                    ui.weak(format!("Done in {:.1} s.", d.wall_s));
                     if ui.button("Run again").clicked() {
                         actions.push(Action::StartStudy);
                     }
@@ -153,6 +146,28 @@ impl StudyView {
     }
 }
 
+/// The plain-language answer: the verdict (the tab's one coloured text), then the reasons.
+fn summary_ui(ui: &mut Ui, r: &StudyResult) {
+    let Some(s) = study_summary::summary(r) else {
+        ui.label("A flight crashed or flew no whole loop, so the loops cannot be compared; the table below says which.");
+        return;
+    };
+    let col = if s.agrees {
+        theme::GOOD
+    } else {
+        theme::CAUTION
+    };
+    ui.label(
+        RichText::new(&s.verdict)
+            .strong()
+            .size(ui.text_style_height(&egui::TextStyle::Heading) * 0.85)
+            .color(col),
+    );
+    for line in &s.sentences {
+        ui.label(line);
+    }
+}
+
 impl View for StudyView {
     fn ui(&mut self, ui: &mut Ui, _shared: &Shared, actions: &mut Vec<Action>) {
         let (_, central) = panel_frames(ui);
@@ -163,17 +178,22 @@ impl View for StudyView {
                     self.header(ui, actions);
                     if let Study::Done(d) = &self.state {
                         ui.separator();
-                        results_table(ui, &d.result);
-                        ui.separator();
-                        findings(ui, &d.result);
+                        egui::CollapsingHeader::new("The numbers: Table 4, paper against simulation")
+                            .id_salt("table4_section")
+                            .default_open(false)
+                            .show(ui, |ui| results_table(ui, &d.result));
+                        egui::CollapsingHeader::new("The paper's findings, one by one")
+                            .id_salt("findings_section")
+                            .default_open(false)
+                            .show(ui, |ui| findings(ui, &d.result));
                         ui.separator();
                         ui.strong(
-                            "Phase-averaged traction over the period (Figs. 3–4): seed vs Houska–Diehl",
+                            "The pull over one loop (Figs. 3–4): the paper's model and Houska–Diehl",
                         );
                         curves_grid(ui, &d.result);
                         ui.separator();
                         ui.strong(format!(
-                            "Flown paths on the sphere (last {FLOWN_PATH_KEEP_S:.0} s of each seed-model run)"
+                            "The flown paths (last {FLOWN_PATH_KEEP_S:.0} s of each flight with the paper's model)"
                         ));
                         paths_view(ui, &mut self.camera, d);
                     }
@@ -268,8 +288,8 @@ impl Study {
 }
 
 fn results_table(ui: &mut Ui, r: &StudyResult) {
-    ui.strong("Table 4: phase-averaged cable traction, paper vs simulation (seed model)");
-    ui.label(format!("Each cell: published / simulated (deviation). Green within {WITHIN_PCT} %, amber within {NEAR_PCT} %, red beyond."));
+    ui.label("Phase-averaged cable traction, paper vs simulation (the paper's model).");
+    ui.label(format!("Each cell: published / simulated (deviation); the paper's fidelity target is within {WITHIN_PCT} %."));
     egui::ScrollArea::horizontal()
         .id_salt("table4_scroll")
         .show(ui, |ui| {
@@ -300,10 +320,7 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                         let p = &c.published;
                         ui.label(format!("{} {}-loops", c.case, c.direction));
                         let cell = |ui: &mut Ui, published: f64, sim: f64, dev: f64| {
-                            ui.label(
-                                RichText::new(format!("{published:.3} / {sim:.3} ({dev:+.1} %)"))
-                                    .color(deviation_colour(dev)),
-                            );
+                            ui.label(format!("{published:.3} / {sim:.3} ({dev:+.1} %)"));
                         };
                         cell(ui, p.mean_kn, run.mean_traction_n / 1e3, c.mean_dev_pct);
                         cell(ui, p.max_kn, run.max_traction_n / 1e3, c.max_dev_pct);
@@ -324,7 +341,7 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                             .on_hover_text(DEL_TIP);
                         ui.end_row();
                         if let Some(cr) = &run.crashed {
-                            ui.colored_label(theme::BAD, format!("crashed: {cr}"));
+                            ui.weak(format!("crashed: {cr}"));
                             ui.end_row();
                         }
                     }
@@ -342,15 +359,14 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
 }
 
 fn findings(ui: &mut Ui, r: &StudyResult) {
-    ui.strong("The paper's findings");
     for f in &r.findings {
         ui.horizontal_wrapped(|ui| {
-            let (mark, col) = if f.reproduced {
-                ("reproduced", theme::GOOD)
+            let mark = if f.reproduced {
+                "reproduced:"
             } else {
-                ("NOT reproduced", theme::BAD)
+                "not reproduced:"
             };
-            ui.label(RichText::new(mark).color(col).strong());
+            ui.label(RichText::new(mark).strong());
             ui.label(&f.finding);
         })
         .response
@@ -440,7 +456,7 @@ fn paths_view(ui: &mut Ui, cam: &mut Camera, d: &StudyDone) {
             egui::pos2(rect.left() + 34.0, y),
             egui::Align2::LEFT_TOP,
             name,
-            egui::FontId::proportional(12.0),
+            egui::TextStyle::Small.resolve(ui.style()),
             pal.text,
         );
         y += 16.0;
