@@ -586,8 +586,9 @@ fn p_from_the_flight_tab_shows_the_study_without_starting_it() {
     assert_eq!(st["tab"], "study");
     assert_eq!(st["study"]["state"], "idle");
     assert!(h.state().running(), "P paused the flight");
-    // The tab offers the button, which starts them.
-    h.get_by_label_contains("Run the 8 cases").click();
+    // The tab's button starts them; it has the keyboard focus, so Enter presses it.
+    assert!(h.get_by_label_contains("Run the 8 cases").is_focused());
+    h.key_press(egui::Key::Enter);
     h.step();
     assert_eq!(h.state().status_json()["study"]["state"], "running");
 }
@@ -763,4 +764,21 @@ fn projector_mode_makes_the_smallest_text_18_px() {
     h.run();
     let big = h.state().status_json()["text_px_min"].as_f64().unwrap();
     assert!(big >= 18.0, "{big}");
+}
+
+/// On a phone the shortcuts list fits the screen's width.
+#[test]
+fn the_shortcuts_list_fits_a_phone() {
+    let mut app = KiteApp::default();
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size([390.0, 844.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    h.key_press(egui::Key::Questionmark);
+    h.run();
+    for s in kiteloop::app::shortcuts::SHORTCUTS {
+        let r = h.get_by_label(s.what).rect();
+        assert!(r.left() >= 0.0 && r.right() <= 390.0, "{} at {r:?}", s.what);
+    }
 }

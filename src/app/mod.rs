@@ -9,7 +9,11 @@
 //! [`FlightView`] (`flight_view`: the sphere, plots and summary, with the [`controls`] panel)
 //! or [`StudyView`] (`study_view`, reproduce the paper; the runs in `study_runner`) — and the
 //! [`ImportExport`] dialog. Then `actions` applies the queue and `run_loop` advances the
-//! simulation. Elsewhere: `state` (the live run and its capped buffers), `sphere` (3D
+//! simulation. The keyboard shortcuts are one table in `shortcuts` (read by [`KiteApp`]'s
+//! key handling and by the `?` list); the control panel's sliders live in `sliders`, the
+//! crash explanation and "back to the last settings that flew" in `crash_help`, and the
+//! Reproduce tab's plain-language answer in `study_summary`.
+//! Elsewhere: `state` (the live run and its capped buffers), `sphere` (3D
 //! projection and painting), `plots`/`summary` (egui_plot plots and the Table-4 panel),
 //! `theme` (every colour), `permalink` (URL hash), `status` (the accessible status element),
 //! `export` (files), and `web`/`native` (platform).

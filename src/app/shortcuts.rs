@@ -153,10 +153,17 @@ pub fn overlay(ctx: &egui::Context, open: bool, actions: &mut Vec<Action>) {
         return;
     }
     let mut still = true;
+    // Fits a phone: at most the screen's width less a margin, scrolling if too tall.
+    let screen = ctx.content_rect();
+    let width = (screen.width() - 24.0).clamp(200.0, 560.0);
     egui::Window::new("Keyboard shortcuts")
         .open(&mut still)
         .collapsible(false)
         .resizable(false)
+        .default_width(width)
+        .max_width(width)
+        .max_height(screen.height() - 80.0)
+        .vscroll(true)
         .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
         .show(ctx, |ui| list(ui, actions));
     if !still {
@@ -165,8 +172,11 @@ pub fn overlay(ctx: &egui::Context, open: bool, actions: &mut Vec<Action>) {
 }
 
 fn list(ui: &mut Ui, actions: &mut Vec<Action>) {
-    ui.label("Click the picture of the kite first, so the page gets the keys.");
+    ui.add(
+        egui::Label::new("Click the picture of the kite first, so the page gets the keys.").wrap(),
+    );
     ui.add_space(4.0);
+    let what_width = (ui.available_width() - 110.0).max(120.0);
     egui::Grid::new("shortcuts_grid")
         .num_columns(2)
         .striped(true)
@@ -174,7 +184,10 @@ fn list(ui: &mut Ui, actions: &mut Vec<Action>) {
         .show(ui, |ui| {
             for s in SHORTCUTS {
                 ui.label(RichText::new(s.keys).strong().monospace());
-                ui.label(s.what);
+                ui.scope(|ui| {
+                    ui.set_max_width(what_width);
+                    ui.add(egui::Label::new(s.what).wrap());
+                });
                 ui.end_row();
             }
         });
