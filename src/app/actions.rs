@@ -1,7 +1,7 @@
 //! Applying the queued [`Action`]s: parameter changes (validated, then the run restarts and
 //! the URL follows), time controls, exports and imports, the study.
 
-use super::state::{LiveRun, Speed};
+use super::state::LiveRun;
 use super::study_view::Study;
 use super::{export, i18n, permalink, platform, Action, ExportKind, KiteApp, Tab, STEP_S};
 use crate::sim::{keys, Params};
@@ -23,11 +23,25 @@ impl KiteApp {
                 }
                 self.replace_params(p, format!("{key} changed"), true);
             }
+            Action::SetMany(changes, why) => {
+                let mut p = self.params.clone();
+                for (key, v) in changes {
+                    if let Err(e) = keys::set(&mut p, key, v) {
+                        self.flash(format!("Not applied: {e}"));
+                        return;
+                    }
+                }
+                if let Err(e) = keys::validate(&p) {
+                    self.flash(format!("Not applied: {e}"));
+                    return;
+                }
+                self.replace_params(p, why, true);
+            }
             Action::Replace(p, why) => self.replace_params(*p, why, true),
             Action::Restart => self.restart("restart".into()),
             Action::ResetAll => {
                 self.warnings.clear();
-                self.speed = Speed::X10;
+                self.speed = super::DEFAULT_SPEED;
                 self.flight.reset();
                 self.running = true;
                 self.replace_params(Params::default(), "Reset All".into(), true);
@@ -86,6 +100,16 @@ impl KiteApp {
             Action::DismissWarnings => self.warnings.clear(),
             Action::SetTab(t) => self.set_tab(t),
             Action::Lesson(step) => self.open_lesson(step),
+            Action::ToggleLearn => {
+                let step = (!self.learn.open).then(super::learn::remembered_step);
+                self.open_lesson(step);
+            }
+            Action::LessonStep(d) => {
+                let next = self.learn.step as i64 + i64::from(d);
+                if self.learn.open && (0..super::learn::STEP_COUNT as i64).contains(&next) {
+                    self.open_lesson(Some(next as usize));
+                }
+            }
             Action::SetLang(lang) => {
                 self.lang = lang;
                 i18n::set_lang(lang);
@@ -99,6 +123,11 @@ impl KiteApp {
             Action::SetDark(dark) => {
                 self.dark = dark;
                 platform::save_pref("theme", if dark { "dark" } else { "light" });
+            }
+            Action::ShowShortcuts(on) => self.shortcuts_open = on,
+            Action::BackToLastGood => {
+                let p = self.last_good.best(&self.params).clone();
+                self.replace_params(p, "back to the last settings that flew".into(), true);
             }
             Action::SetProjector(on) => {
                 self.projector = on;

@@ -20,7 +20,7 @@ use crate::sim::compare::Verdict;
 use crate::sim::live::Averages;
 use crate::sim::sweep::SweepRow;
 use crate::sim::{Direction, Params, StepOutput};
-use egui::{Key, Modifiers, RichText, Ui};
+use egui::{RichText, Ui};
 
 /// What a step points at: the view that draws it outlines it (see [`outline`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -443,33 +443,6 @@ impl KiteApp {
             self.explore.start(&self.params);
         }
         self.write_url();
-    }
-
-    /// The lesson keys: L opens the panel at the remembered step (or closes it); Page Down
-    /// and Page Up go forward and back while it is open.
-    pub(crate) fn lesson_keys(&mut self, ui: &Ui) {
-        if ui.ctx().text_edit_focused() {
-            return;
-        }
-        let pressed = |k: Key| ui.input_mut(|i| i.consume_key(Modifiers::NONE, k));
-        if pressed(Key::L) {
-            let action = if self.learn.open {
-                Action::Lesson(None)
-            } else {
-                Action::Lesson(Some(remembered_step()))
-            };
-            self.actions.push(action);
-        }
-        if !self.learn.open {
-            return;
-        }
-        let step = self.learn.step;
-        if pressed(Key::PageDown) && step + 1 < STEP_COUNT {
-            self.actions.push(Action::Lesson(Some(step + 1)));
-        }
-        if pressed(Key::PageUp) && step > 0 {
-            self.actions.push(Action::Lesson(Some(step - 1)));
-        }
     }
 
     /// True when the Flight tab draws the force arrows (tests).
