@@ -3,6 +3,9 @@
 //! direction and model, with its colour scale; and the rows as a table.
 
 use super::explore_view::axis_label;
+use super::i18n::common::Common;
+use super::i18n::explore::{tick, value, Ex};
+use super::i18n::num;
 use super::sphere::ramp;
 use super::theme;
 use crate::sim::sweep::{best, Metric, SweepRow, SweepSpec};
@@ -14,16 +17,20 @@ use egui_plot::{HoverPosition, Line, LineStyle, MarkerShape, Plot, PlotPoints, P
 const PLOT_H: f32 = 210.0;
 
 /// One line of a plot: a direction flown with a model.
-fn series_name(d: &str, m: &str, models: usize) -> String {
-    let model = if m == "seed" {
-        "seed"
-    } else {
-        "Houska–Diehl"
-    };
+fn series_name(d: Direction, m: Model, models: usize) -> String {
+    let dir = direction(d).t();
     if models > 1 {
-        format!("{d}-loops, {model}")
+        Ex::Series.fill(&[("dir", &dir), ("model", &Ex::model(m))])
     } else {
-        format!("{d}-loops")
+        dir.to_string()
+    }
+}
+
+/// A direction's name ("down-loops").
+fn direction(d: Direction) -> Common {
+    match d {
+        Direction::Down => Common::DirDown,
+        Direction::Up => Common::DirUp,
     }
 }
 
@@ -36,31 +43,20 @@ fn series_style(d: Direction, m: Model) -> (Color32, LineStyle) {
     }
 }
 
-/// A metric's axis label, short enough for a plot's height (`Metric::label` is longer).
-fn short_label(m: Metric) -> &'static str {
-    match m {
-        Metric::Mean => "mean traction (kN)",
-        Metric::Amplitude => "swing (% of mean)",
-        Metric::Del => "DEL (kN)",
-    }
-}
-
 /// Mean traction, amplitude and DEL against the one key: side by side when there is room,
 /// under one key of the lines (a legend inside each plot would hide points).
 pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: Option<&SweepRow>) {
     let mut names = Vec::new();
     for &model in &spec.models {
         for &d in &spec.directions {
-            let name = series_name(d.as_str(), model.as_str(), spec.models.len());
-            let dash = if model == Model::HouskaDiehl {
-                " (dashed)"
-            } else {
-                ""
-            };
-            names.push((format!("— {name}{dash}"), series_style(d, model).0));
+            let mut name = series_name(d, model, spec.models.len());
+            if model == Model::HouskaDiehl {
+                name = Ex::Dashed.fill(&[("name", &name)]);
+            }
+            names.push((format!("— {name}"), series_style(d, model).0));
         }
     }
-    names.push(("best point (yellow ring)".to_string(), theme::SWEEP_BEST));
+    names.push((Ex::BestRing.t().to_string(), theme::SWEEP_BEST));
     let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
     super::plots::key(ui, &items);
     let w = ui.available_width();
@@ -90,7 +86,9 @@ fn metric_plot(
     Plot::new(format!("explore_{m:?}"))
         .height(PLOT_H)
         .x_axis_label(axis_label(key))
-        .y_axis_label(short_label(m))
+        .y_axis_label(Ex::metric_short(m).t())
+        .x_axis_formatter(tick)
+        .y_axis_formatter(tick)
         .include_x(lo - pad)
         .include_x(hi + pad)
         .allow_drag(false)
@@ -107,7 +105,7 @@ fn metric_plot(
                         })
                         .map(|r| [r.values[key], m.plotted(r)])
                         .collect();
-                    let name = series_name(d.as_str(), model.as_str(), spec.models.len());
+                    let name = series_name(d, model, spec.models.len());
                     let (c, style) = series_style(d, model);
                     pu.line(
                         Line::new(name.clone(), PlotPoints::from(pts.clone()))
@@ -125,7 +123,7 @@ fn metric_plot(
             if let Some(b) = best_row {
                 let at = [b.values[key], m.plotted(b)];
                 pu.points(
-                    Points::new("best point", PlotPoints::from(vec![at]))
+                    Points::new(Ex::BestPoint.t(), PlotPoints::from(vec![at]))
                         .shape(MarkerShape::Circle)
                         .filled(false)
                         .radius(7.0)
@@ -170,15 +168,15 @@ pub fn heat_map(
     choice: &mut HeatChoice,
 ) {
     ui.horizontal_wrapped(|ui| {
-        ui.label("heat map of");
+        ui.label(Ex::HeatOf.t());
         for &d in &spec.directions {
-            ui.selectable_value(&mut choice.direction, d, format!("{}-loops", d.as_str()))
-                .on_hover_text("Show the runs flown in this direction");
+            ui.selectable_value(&mut choice.direction, d, direction(d).t())
+                .on_hover_text(Ex::HeatDirTip.t());
         }
         if spec.models.len() > 1 {
             for &m in &spec.models {
-                ui.selectable_value(&mut choice.model, m, theme::model_name(m))
-                    .on_hover_text("Show the runs flown with this model");
+                ui.selectable_value(&mut choice.model, m, Ex::model(m).t())
+                    .on_hover_text(Ex::HeatModelTip.t());
             }
         }
     });
@@ -216,6 +214,8 @@ pub fn heat_map(
             .height(PLOT_H * 1.4)
             .x_axis_label(axis_label(kx))
             .y_axis_label(axis_label(ky))
+            .x_axis_formatter(tick)
+            .y_axis_formatter(tick)
             .include_x(spec.axes[0].lo - dx / 2.0)
             .include_x(spec.axes[0].hi + dx / 2.0)
             .include_y(spec.axes[1].lo - dy / 2.0)
@@ -266,7 +266,7 @@ pub fn heat_map(
                     ];
                     for (r, c) in rings {
                         pu.points(
-                            Points::new("best point", PlotPoints::from(vec![at]))
+                            Points::new(Ex::BestPoint.t(), PlotPoints::from(vec![at]))
                                 .shape(MarkerShape::Circle)
                                 .filled(false)
                                 .radius(r)
@@ -277,10 +277,8 @@ pub fn heat_map(
             });
         colour_scale(ui, vmin, vmax, unit);
     });
-    ui.label(RichText::new(format!(
-        "Colour: {}; grey cells crashed, did not run or flew no whole loop; the ring marks the best cell. Hover a cell for its numbers.",
-        metric.label()
-    )).small());
+    let caption = Ex::HeatCaption.fill(&[("metric", &Ex::metric(metric))]);
+    ui.label(RichText::new(caption).small());
 }
 
 /// A cell's numbers, for the heat map's hover text.
@@ -288,23 +286,21 @@ fn cell_text(r: &SweepRow, kx: &str, ky: &str) -> String {
     let head = format!(
         "{} = {}\n{} = {}",
         axis_label(kx),
-        r.values[kx],
+        value(r.values[kx]),
         axis_label(ky),
-        r.values[ky]
+        value(r.values[ky])
     );
-    if r.usable() {
-        format!(
-            "{head}\nmean traction {:.3} kN\nswing {:.1} % of mean\nDEL {:.3} kN",
-            r.mean_traction_n / 1e3,
-            r.amplitude_pct,
-            r.del_n / 1e3
-        )
+    let body = if r.usable() {
+        Ex::CellNumbers.fill(&[
+            ("mean", &num(r.mean_traction_n / 1e3, 3)),
+            ("swing", &num(r.amplitude_pct, 1)),
+            ("del", &num(r.del_n / 1e3, 3)),
+        ])
     } else {
-        format!(
-            "{head}\n{}",
-            r.crash_reason.as_deref().unwrap_or("no loop flown")
-        )
-    }
+        let why = r.crash_reason.as_deref();
+        why.unwrap_or(Ex::NoLoopFlown.t()).to_string()
+    };
+    format!("{head}\n{body}")
 }
 
 /// The colour scale beside the heat map: low at the bottom, high at the top, with its unit.
@@ -333,7 +329,7 @@ fn colour_scale(ui: &mut Ui, lo: f64, hi: f64, unit: &str) {
             p.text(
                 egui::pos2(bar.right() + 4.0, y),
                 egui::Align2::LEFT_CENTER,
-                format!("{v:.3}"),
+                num(v, 3),
                 font.clone(),
                 text,
             );
@@ -359,51 +355,61 @@ pub fn rows_table(ui: &mut Ui, keys: &[String], rows: &[&SweepRow]) {
                 .striped(true)
                 .spacing([14.0, 3.0])
                 .show(ui, |ui| {
-                    for k in keys {
-                        ui.strong(axis_label(k));
-                    }
-                    for h in [
-                        "direction",
-                        "model",
-                        "mean (kN)",
-                        "swing (% of mean)",
-                        "DEL (kN)",
-                        "loops",
-                        "crashed",
-                    ] {
-                        ui.strong(h);
-                    }
-                    ui.end_row();
+                    table_header(ui, keys);
                     for r in &rows[range] {
-                        for k in keys {
-                            ui.label(format!("{}", r.values[k]));
-                        }
-                        ui.label(&r.direction);
-                        ui.label(&r.model);
-                        if r.usable() {
-                            ui.label(format!("{:.3}", r.mean_traction_n / 1e3));
-                            ui.label(format!("{:.1}", r.amplitude_pct));
-                            ui.label(format!("{:.3}", r.del_n / 1e3));
-                        } else {
-                            for _ in 0..3 {
-                                ui.label("–");
-                            }
-                        }
-                        ui.label(format!("{}", r.loops));
-                        match &r.crash_reason {
-                            Some(why) if r.crashed => {
-                                let short: String = why.chars().take(40).collect();
-                                let cut = if short.len() < why.len() { "…" } else { "" };
-                                ui.colored_label(theme::BAD, format!("{short}{cut}"))
-                                    .on_hover_text(why)
-                            }
-                            _ if r.loops == 0 => ui.label("no; no whole loop").on_hover_text(
-                                "No loop was completed after the discarded start: fly longer",
-                            ),
-                            _ => ui.label("no"),
-                        };
-                        ui.end_row();
+                        table_row(ui, keys, r);
                     }
                 });
         });
+}
+
+/// The table's column titles.
+fn table_header(ui: &mut Ui, keys: &[String]) {
+    for k in keys {
+        ui.strong(axis_label(k));
+    }
+    for h in [
+        Ex::ColDirection,
+        Ex::ColModel,
+        Ex::ColMean,
+        Ex::ShortAmplitude,
+        Ex::ShortDel,
+        Ex::ColLoops,
+        Ex::ColCrashed,
+    ] {
+        ui.strong(h.t());
+    }
+    ui.end_row();
+}
+
+/// One row of the table (the core's crash reason as it wrote it).
+fn table_row(ui: &mut Ui, keys: &[String], r: &SweepRow) {
+    for k in keys {
+        ui.label(value(r.values[k]));
+    }
+    ui.label(Ex::cell_direction(&r.direction).t());
+    ui.label(Ex::cell_model(&r.model).t());
+    if r.usable() {
+        ui.label(num(r.mean_traction_n / 1e3, 3));
+        ui.label(num(r.amplitude_pct, 1));
+        ui.label(num(r.del_n / 1e3, 3));
+    } else {
+        for _ in 0..3 {
+            ui.label("–");
+        }
+    }
+    ui.label(format!("{}", r.loops));
+    match &r.crash_reason {
+        Some(why) if r.crashed => {
+            let short: String = why.chars().take(40).collect();
+            let cut = if short.len() < why.len() { "…" } else { "" };
+            ui.colored_label(theme::BAD, format!("{short}{cut}"))
+                .on_hover_text(why)
+        }
+        _ if r.loops == 0 => ui
+            .label(Ex::NoWholeLoop.t())
+            .on_hover_text(Ex::NoWholeLoopTip.t()),
+        _ => ui.label(Ex::No.t()),
+    };
+    ui.end_row();
 }

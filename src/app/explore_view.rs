@@ -8,6 +8,9 @@ pub use super::explore_runner::{Phase, SweepRun};
 
 use super::controls::{tooltip, ControlsPanel};
 use super::explore_plots::{heat_map, line_plots, rows_table, HeatChoice};
+use super::i18n::explore::{direction_name, field_text, parse_field, value, Ex};
+use super::i18n::files::Files;
+use super::i18n::{common::Common, num};
 use super::layout::{controls_side, panel_frames, warnings_banner};
 use super::{permalink, theme, to_permalink, Action, ExportKind, Shared, View};
 use crate::sim::keys::{self, Kind};
@@ -20,46 +23,51 @@ use serde::Serialize;
 use web_time::Instant;
 
 /// The keys offered first: (key, plain name, default range lo, hi, points).
-pub const COMMON_KEYS: [(&str, &str, f64, f64, usize); 8] = [
-    ("path.width_deg", "figure width", 20.0, 60.0, 9),
-    ("path.height_deg", "figure height", 5.0, 25.0, 5),
+pub const COMMON_KEYS: [(&str, Ex, f64, f64, usize); 8] = [
+    ("path.width_deg", Ex::KeyWidth, 20.0, 60.0, 9),
+    ("path.height_deg", Ex::KeyHeight, 5.0, 25.0, 5),
     (
         "path.centre_colatitude_deg",
-        "centre colatitude",
+        Ex::KeyColatitude,
         50.0,
         75.0,
         6,
     ),
-    (
-        "path.offset_azimuth_deg",
-        "offset (azimuth of the centre)",
-        0.0,
-        30.0,
-        7,
-    ),
-    ("controller.kp", "K_p (proportional gain)", 1.0, 5.0, 5),
-    ("controller.kd", "K_d (derivative gain)", 0.5, 1.7, 4),
-    ("controller.tr_s", "TR (validation time)", 0.2, 1.0, 5),
-    ("wind.speed_ref_m_s", "wind speed", 5.0, 12.0, 8),
+    ("path.offset_azimuth_deg", Ex::KeyOffset, 0.0, 30.0, 7),
+    ("controller.kp", Ex::KeyKp, 1.0, 5.0, 5),
+    ("controller.kd", Ex::KeyKd, 0.5, 1.7, 4),
+    ("controller.tr_s", Ex::KeyTr, 0.2, 1.0, 5),
+    ("wind.speed_ref_m_s", Ex::KeyWind, 5.0, 12.0, 8),
 ];
 
 /// The presets: name, what it does, and its axes (`KEY:LO:HI:N`); both directions, seed.
-pub const PRESETS: [(&str, &str, [&str; 2]); 2] = [
+pub const PRESETS: [(Ex, Ex, [&str; 2]); 2] = [
     (
-        "Figure size",
-        "Figure width 20 to 60 deg (9 points) by height 5 to 25 deg (5 points), both directions: fills the form and runs it",
+        Ex::PresetSize,
+        Ex::PresetSizeTip,
         ["path.width_deg:20:60:9", "path.height_deg:5:25:5"],
     ),
     (
-        "Controller gains",
-        "K_p 1 to 5 (5 points) by K_d 0.5 to 1.7 (4 points), both directions: fills the form and runs it",
+        Ex::PresetGains,
+        Ex::PresetGainsTip,
         ["controller.kp:1:5:5", "controller.kd:0.5:1.7:4"],
     ),
 ];
 
-/// A key's plain name ("figure width"; the dotted key itself for the others).
+/// A key's plain name in the page's language ("figure width"; the dotted key itself for
+/// the others).
 pub fn plain_name(key: &str) -> &str {
-    COMMON_KEYS.iter().find(|c| c.0 == key).map_or(key, |c| c.1)
+    COMMON_KEYS
+        .iter()
+        .find(|c| c.0 == key)
+        .map_or(key, |c| c.1.t())
+}
+
+/// A number field in the page's language (a decimal comma in French, typed or shown).
+fn field(x: &mut f64) -> egui::DragValue<'_> {
+    egui::DragValue::new(x)
+        .custom_formatter(field_text)
+        .custom_parser(parse_field)
 }
 
 /// A key's plain name with its unit, for axis labels: "figure width (deg)".
@@ -181,7 +189,8 @@ impl Form {
     pub fn problem(&self, params: &Params) -> Option<String> {
         // The core's messages name the CLI's flags (`--vary KEY: …`); here they are fields.
         let spec = self.spec().check().err().map(|e| e.0.replace("--", ""));
-        spec.or_else(|| self.base(params).err())
+        let problem = spec.or_else(|| self.base(params).err())?;
+        Some(Ex::CannotRun.fill(&[("error", &problem)]))
     }
 }
 
@@ -240,7 +249,7 @@ impl ExploreView {
                 true
             }
             Err(e) => {
-                self.error = Some(e);
+                self.error = Some(Ex::CannotRun.fill(&[("error", &e)]));
                 false
             }
         }
@@ -363,10 +372,11 @@ fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
         .show_ui(ui, |ui| {
             for (k, name, ..) in COMMON_KEYS {
                 let unit = keys::spec(k).map_or("", |s| s.unit);
-                ui.selectable_value(&mut axis.key, k.to_string(), format!("{name} ({unit})"));
+                let text = format!("{} ({unit})", name.t());
+                ui.selectable_value(&mut axis.key, k.to_string(), text);
             }
             ui.separator();
-            ui.label(RichText::new("Advanced: any real parameter").strong());
+            ui.label(RichText::new(Ex::Advanced.t()).strong());
             for s in keys::specs()
                 .iter()
                 .filter(|s| matches!(s.kind, Kind::Real { .. }))
@@ -380,50 +390,41 @@ fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
             }
         })
         .response
-        .on_hover_text("Which parameter to vary (Advanced lists every real-valued one)");
+        .on_hover_text(Ex::KeyTip.t());
     if axis.key != before {
         *axis = default_axis(&axis.key);
     }
     let unit = axis.unit();
     let speed = ((axis.hi - axis.lo).abs() / 100.0).max(1e-3);
     ui.horizontal(|ui| {
-        ui.label("from");
-        ui.add(
-            egui::DragValue::new(&mut axis.lo)
-                .speed(speed)
-                .suffix(format!(" {unit}")),
-        )
-        .on_hover_text("The first value of the key");
-        ui.label("to");
-        ui.add(
-            egui::DragValue::new(&mut axis.hi)
-                .speed(speed)
-                .suffix(format!(" {unit}")),
-        )
-        .on_hover_text("The last value of the key");
+        ui.label(Ex::From.t());
+        ui.add(field(&mut axis.lo).speed(speed).suffix(format!(" {unit}")))
+            .on_hover_text(Ex::FromTip.t());
+        ui.label(Ex::To.t());
+        ui.add(field(&mut axis.hi).speed(speed).suffix(format!(" {unit}")))
+            .on_hover_text(Ex::ToTip.t());
     });
     ui.horizontal(|ui| {
-        ui.label("points");
+        ui.label(Ex::Points.t());
         ui.add(
             egui::DragValue::new(&mut axis.n)
                 .range(sweep::MIN_AXIS_POINTS..=sweep::MAX_AXIS_POINTS),
         )
-        .on_hover_text(format!(
-            "How many evenly spaced values from the first to the last ({} to {})",
-            sweep::MIN_AXIS_POINTS,
-            sweep::MAX_AXIS_POINTS
-        ));
+        .on_hover_text(Ex::PointsTip.fill(&[
+            ("min", &sweep::MIN_AXIS_POINTS),
+            ("max", &sweep::MAX_AXIS_POINTS),
+        ]));
     });
 }
 
 impl ExploreView {
     /// The form: presets, keys, directions, models, run length, Run/Cancel.
     fn form_ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-        ui.heading("Sweep");
+        ui.heading(Ex::Sweep.t());
         ui.horizontal_wrapped(|ui| {
-            ui.label("presets:");
+            ui.label(Ex::Presets.t());
             for (i, (name, tip, _)) in PRESETS.iter().enumerate() {
-                if ui.button(*name).on_hover_text(*tip).clicked() {
+                if ui.button(name.t()).on_hover_text(tip.t()).clicked() {
                     self.load_preset(i);
                     actions.push(Action::StartSweep);
                 }
@@ -431,66 +432,37 @@ impl ExploreView {
         });
         ui.separator();
         let f = &mut self.form;
-        ui.strong("First key");
+        ui.strong(Ex::FirstKey.t());
         axis_editor(ui, "explore_key_1", &mut f.axes[0]);
-        ui.checkbox(&mut f.two, "Vary a second key (a grid)")
-            .on_hover_text("Sweep every combination of two keys; the result is a heat map");
+        ui.checkbox(&mut f.two, Ex::SecondKey.t())
+            .on_hover_text(Ex::SecondKeyTip.t());
         if f.two {
             axis_editor(ui, "explore_key_2", &mut f.axes[1]);
         }
         ui.separator();
-        ui.horizontal_wrapped(|ui| {
-            ui.label("directions:");
-            ui.checkbox(&mut f.directions[0], "down-loops")
-                .on_hover_text("Fly every point as down-loops");
-            ui.checkbox(&mut f.directions[1], "up-loops")
-                .on_hover_text("Fly every point as up-loops");
-        });
-        ui.horizontal_wrapped(|ui| {
-            ui.label("models:");
-            ui.checkbox(&mut f.models[0], theme::model_name(Model::Seed))
-                .on_hover_text("The paper's seed model");
-            ui.checkbox(&mut f.models[1], theme::model_name(Model::HouskaDiehl))
-                .on_hover_text("The Houska–Diehl baseline model");
-        });
-        ui.horizontal(|ui| {
-            ui.label("each run");
-            ui.add(
-                egui::DragValue::new(&mut f.duration_s)
-                    .range(1.0..=1e6)
-                    .suffix(" s"),
-            )
-            .on_hover_text(tooltip(keys::spec("sim.duration_s").expect("key")));
-            ui.label("discarding the first");
-            ui.add(
-                egui::DragValue::new(&mut f.discard_s)
-                    .range(0.0..=1e6)
-                    .suffix(" s"),
-            )
-            .on_hover_text(tooltip(keys::spec("sim.discard_s").expect("key")));
-        });
+        choices_ui(ui, f);
+        run_length_ui(ui, f);
         let problem = f.problem(shared.params);
-        let rows = f.spec().rows();
-        ui.label(format!(
-            "{rows} runs of {:.0} s of flight each (the other parameters as set on the Flight tab)",
-            f.duration_s
-        ));
+        ui.label(Ex::RunsOf.fill(&[("rows", &f.spec().rows()), ("s", &num(f.duration_s, 0))]));
         if let Some(p) = &problem {
             ui.colored_label(theme::BAD, p);
         }
         ui.horizontal(|ui| {
             let running = self.is_running();
             if ui
-                .add_enabled(problem.is_none() && !running, egui::Button::new("Run sweep"))
-                .on_hover_text("Fly every point of the sweep on the worker threads; rows appear as they finish")
-                .on_disabled_hover_text("Fix the problem named above (or wait for the running sweep)")
+                .add_enabled(
+                    problem.is_none() && !running,
+                    egui::Button::new(Ex::Run.t()),
+                )
+                .on_hover_text(Ex::RunTip.t())
+                .on_disabled_hover_text(Ex::RunDisabledTip.t())
                 .clicked()
             {
                 actions.push(Action::StartSweep);
             }
             if ui
-                .add_enabled(running, egui::Button::new("Cancel"))
-                .on_hover_text("Stop the sweep; the rows so far stay")
+                .add_enabled(running, egui::Button::new(Ex::Cancel.t()))
+                .on_hover_text(Ex::CancelTip.t())
                 .clicked()
             {
                 actions.push(Action::CancelSweep);
@@ -504,76 +476,29 @@ impl ExploreView {
     /// Progress, best point, plots, rows and exports.
     fn results(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let Some(run) = &self.run else {
-            ui.label("Choose one or two keys on the left (on a phone: Controls) and press Run sweep, or pick a preset.");
+            ui.label(Ex::Intro.t());
             return;
         };
         let (known, all) = run.counts();
-        ui.horizontal_wrapped(|ui| {
-            let bar = egui::ProgressBar::new(run.progress() as f32)
-                .show_percentage()
-                .desired_width((ui.available_width() * 0.5).min(320.0));
-            ui.add(bar).on_hover_text("Share of the sweep's runs done");
-            let eta = run
-                .eta_s()
-                .map_or(String::new(), |s| format!(", about {s:.0} s left"));
-            let where_ = match run.workers() {
-                0 => "on the page".to_string(),
-                n => format!("on {n} worker thread{}", if n == 1 { "" } else { "s" }),
-            };
-            ui.label(match run.phase() {
-                Phase::Running => format!("{known} of {all} runs done {where_}{eta}"),
-                Phase::Done => format!("{all} runs done in {:.1} s", run.elapsed_s()),
-                Phase::Cancelled => format!("cancelled after {known} of {all} runs"),
-            });
-            if run.phase() == Phase::Running
-                && ui
-                    .button("Cancel")
-                    .on_hover_text("Stop the sweep; the rows so far stay")
-                    .clicked()
-            {
-                actions.push(Action::CancelSweep);
-            }
-        });
+        progress_ui(ui, run, actions);
         if run.phase() == Phase::Running {
-            ui.weak("The live flight waits while the sweep runs on this tab.");
+            ui.weak(Ex::LiveWaits.t());
         }
         ui.horizontal_wrapped(|ui| {
-            ui.label("best by");
+            ui.label(Ex::BestBy.t());
             for m in Metric::ALL {
-                ui.selectable_value(&mut self.metric, m, m.label())
-                    .on_hover_text(if m.higher_is_better() {
-                        "higher is better"
-                    } else {
-                        "lower is better"
-                    });
+                let tip = if m.higher_is_better() {
+                    Ex::Higher
+                } else {
+                    Ex::Lower
+                };
+                ui.selectable_value(&mut self.metric, m, Ex::metric(m).t())
+                    .on_hover_text(tip.t());
             }
         });
         let best = self.best();
         let run = self.run.as_ref().expect("checked");
-        ui.horizontal_wrapped(|ui| match &best {
-            Some(b) => {
-                let at: Vec<String> = run.keys().iter().map(|k| {
-                    let u = keys::spec(k).map_or("", |s| s.unit);
-                    format!("{} = {} {u}", plain_name(k), b.values[k])
-                }).collect();
-                ui.label(RichText::new(format!(
-                    "Best: {}, {}-loops, {} model: {:.3} {}",
-                    at.join(", "), b.direction, b.model, self.metric.plotted(b),
-                    if self.metric == Metric::Amplitude { "%" } else { "kN" }
-                )).strong());
-                if ui.button("Fly this").on_hover_text("Load the best point's parameters into the Flight and Compare tabs and fly it").clicked() {
-                    if let Some(p) = run.params_of(b.index) {
-                        let mut p = p.clone();
-                        p.sim.duration_s = shared.params.sim.duration_s;
-                        p.sim.discard_s = shared.params.sim.discard_s;
-                        actions.push(Action::FlyThis(Box::new(p)));
-                    }
-                }
-            }
-            None => {
-                ui.label("Best: none yet (no run has flown a loop without crashing).");
-            }
-        });
+        best_ui(ui, run, best.as_ref(), self.metric, shared, actions);
         ui.separator();
         let rows: Vec<&SweepRow> = run.rows().collect();
         if run.spec.axes.len() == 1 {
@@ -583,18 +508,171 @@ impl ExploreView {
         }
         ui.separator();
         ui.horizontal_wrapped(|ui| {
-            ui.strong(format!("Rows ({known} of {all})"));
-            if ui.button("Export rows (CSV)").on_hover_text("Save the rows as CSV, as kiteloop sweep --format csv writes them").clicked() {
-                actions.push(Action::Export(ExportKind::SweepCsv));
-            }
-            if ui.button("Export sweep (JSON)").on_hover_text("Save the sweep (spec, changed parameters, rows) as kiteloop sweep --format json writes it").clicked() {
-                actions.push(Action::Export(ExportKind::SweepJson));
-            }
-            if ui.button("Copy link").on_hover_text("Copy a link that opens this tab and runs this sweep").clicked() {
-                actions.push(Action::CopyLink);
-            }
+            ui.strong(Ex::Rows.fill(&[("known", &known), ("all", &all)]));
+            exports_ui(ui, actions);
         });
         rows_table(ui, run.keys(), &rows);
+    }
+}
+
+/// The directions and models to fly.
+fn choices_ui(ui: &mut Ui, f: &mut Form) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(Ex::Directions.t());
+        ui.checkbox(&mut f.directions[0], Common::DirDown.t())
+            .on_hover_text(Ex::DownTip.t());
+        ui.checkbox(&mut f.directions[1], Common::DirUp.t())
+            .on_hover_text(Ex::UpTip.t());
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label(Ex::Models.t());
+        ui.checkbox(&mut f.models[0], Ex::model(Model::Seed).t())
+            .on_hover_text(Ex::SeedTip.t());
+        ui.checkbox(&mut f.models[1], Ex::model(Model::HouskaDiehl).t())
+            .on_hover_text(Ex::HdTip.t());
+    });
+}
+
+/// Each run's length and its discarded start.
+fn run_length_ui(ui: &mut Ui, f: &mut Form) {
+    ui.horizontal(|ui| {
+        ui.label(Ex::EachRun.t());
+        ui.add(field(&mut f.duration_s).range(1.0..=1e6).suffix(" s"))
+            .on_hover_text(tooltip(keys::spec("sim.duration_s").expect("key")));
+        ui.label(Ex::Discarding.t());
+        ui.add(field(&mut f.discard_s).range(0.0..=1e6).suffix(" s"))
+            .on_hover_text(tooltip(keys::spec("sim.discard_s").expect("key")));
+    });
+}
+
+/// The progress bar, where the runs fly and what is done, with Cancel while it runs.
+fn progress_ui(ui: &mut Ui, run: &SweepRun, actions: &mut Vec<Action>) {
+    let (known, all) = run.counts();
+    ui.horizontal_wrapped(|ui| {
+        let bar = egui::ProgressBar::new(run.progress() as f32)
+            .show_percentage()
+            .desired_width((ui.available_width() * 0.5).min(320.0));
+        ui.add(bar).on_hover_text(Ex::ProgressTip.t());
+        ui.label(progress_text(run, known, all));
+        if run.phase() == Phase::Running
+            && ui
+                .button(Ex::Cancel.t())
+                .on_hover_text(Ex::CancelTip.t())
+                .clicked()
+        {
+            actions.push(Action::CancelSweep);
+        }
+    });
+}
+
+/// "3 of 6 runs done on the page, about 12 s left", "6 runs done in 4.2 s", …
+fn progress_text(run: &SweepRun, known: usize, all: usize) -> String {
+    match run.phase() {
+        Phase::Running => {
+            let eta = run
+                .eta_s()
+                .map_or(String::new(), |s| Ex::Eta.fill(&[("s", &num(s, 0))]));
+            let where_ = match run.workers() {
+                0 => Ex::OnPage.t().to_string(),
+                1 => Ex::OnWorker.fill(&[("n", &1)]),
+                n => Ex::OnWorkers.fill(&[("n", &n)]),
+            };
+            Ex::Running.fill(&[
+                ("known", &known),
+                ("all", &all),
+                ("where", &where_),
+                ("eta", &eta),
+            ])
+        }
+        Phase::Done => Ex::Done.fill(&[("all", &all), ("s", &num(run.elapsed_s(), 1))]),
+        Phase::Cancelled => Ex::Cancelled.fill(&[("known", &known), ("all", &all)]),
+    }
+}
+
+/// The best point by `metric`, and "Fly this" for it.
+fn best_ui(
+    ui: &mut Ui,
+    run: &SweepRun,
+    best: Option<&SweepRow>,
+    metric: Metric,
+    shared: &Shared,
+    actions: &mut Vec<Action>,
+) {
+    ui.horizontal_wrapped(|ui| {
+        let Some(b) = best else {
+            ui.label(Ex::NoBest.t());
+            return;
+        };
+        ui.label(RichText::new(best_text(run, b, metric)).strong());
+        if ui
+            .button(Ex::FlyThis.t())
+            .on_hover_text(Ex::FlyThisTip.t())
+            .clicked()
+        {
+            if let Some(p) = run.params_of(b.index) {
+                let mut p = p.clone();
+                p.sim.duration_s = shared.params.sim.duration_s;
+                p.sim.discard_s = shared.params.sim.discard_s;
+                actions.push(Action::FlyThis(Box::new(p)));
+            }
+        }
+    });
+}
+
+/// "Best: figure width = 50 deg, down-loops, seed model: 1.234 kN".
+fn best_text(run: &SweepRun, b: &SweepRow, metric: Metric) -> String {
+    let at: Vec<String> = run
+        .keys()
+        .iter()
+        .map(|k| {
+            let u = keys::spec(k).map_or("", |s| s.unit);
+            format!("{} = {} {u}", plain_name(k), value(b.values[k]))
+        })
+        .collect();
+    let model = if b.model == Model::HouskaDiehl.as_str() {
+        Ex::BestHd
+    } else {
+        Ex::BestSeed
+    };
+    let unit = if metric == Metric::Amplitude {
+        "%"
+    } else {
+        "kN"
+    };
+    Ex::Best.fill(&[
+        ("at", &at.join(", ")),
+        ("dir", &direction_name(&b.direction)),
+        ("model", &model),
+        ("value", &num(metric.plotted(b), 3)),
+        ("unit", &unit),
+    ])
+}
+
+/// The exports of the rows and the sweep, and the sweep's link.
+fn exports_ui(ui: &mut Ui, actions: &mut Vec<Action>) {
+    let buttons = [
+        (
+            Ex::ExportCsv,
+            Ex::ExportCsvTip,
+            Action::Export(ExportKind::SweepCsv),
+        ),
+        (
+            Ex::ExportJson,
+            Ex::ExportJsonTip,
+            Action::Export(ExportKind::SweepJson),
+        ),
+    ];
+    for (label, tip, action) in buttons {
+        if ui.button(label.t()).on_hover_text(tip.t()).clicked() {
+            actions.push(action);
+        }
+    }
+    if ui
+        .button(Files::CopyLink.t())
+        .on_hover_text(Ex::CopyLinkTip.t())
+        .clicked()
+    {
+        actions.push(Action::CopyLink);
     }
 }
 
@@ -611,7 +689,7 @@ impl View for ExploreView {
                 .id_salt("explore_scroll")
                 .show(ui, |ui| {
                     warnings_banner(ui, shared, actions);
-                    ui.heading("Explore: parameter sweeps");
+                    ui.heading(Ex::Heading.t());
                     self.results(ui, shared, actions);
                 });
         });

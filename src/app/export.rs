@@ -1,6 +1,7 @@
 //! File contents for the exports (config JSON in the CLI's format, CSV of the time-series
 //! window and of phase-averaged curves, study results, PNG of the view) and the import.
 
+use super::i18n::{files::Files, num};
 use super::state::Series;
 use crate::sim::report::{phase_csv, write_step_csv, STEP_CSV_HEADER};
 use crate::sim::study::StudyResult;
@@ -22,11 +23,10 @@ pub const MAX_IMPORT_BYTES: usize = 1_000_000;
 /// error. Pure: the caller applies the result only when it is `Ok`.
 pub fn import_config(text: &str) -> Result<Params, Vec<String>> {
     if text.len() > MAX_IMPORT_BYTES {
-        return Err(vec![format!(
-            "the config is {:.1} MB; a config is at most {:.0} MB",
-            text.len() as f64 / 1e6,
-            MAX_IMPORT_BYTES as f64 / 1e6
-        )]);
+        return Err(vec![Files::TooBig.fill(&[
+            ("size", &num(text.len() as f64 / 1e6, 1)),
+            ("max", &num(MAX_IMPORT_BYTES as f64 / 1e6, 0)),
+        ])]);
     }
     keys::params_from_json_str(text).map_err(|e| e.0.iter().map(|x| x.to_string()).collect())
 }

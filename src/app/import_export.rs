@@ -2,6 +2,7 @@
 //! or choose a JSON config, check it, apply it).
 
 use super::export::{self, MAX_IMPORT_BYTES};
+use super::i18n::{files::Files, num};
 use super::state::WINDOW_S;
 use super::{platform, theme, Action, ExportKind, Shared};
 use egui::Ui;
@@ -21,26 +22,21 @@ impl ImportExport {
     /// Copy link, the export menu and "Import...".
     pub fn buttons(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         if ui
-            .button("Copy link")
-            .on_hover_text(
-                "Copy a link that reproduces this run (every non-default parameter is in the URL)",
-            )
+            .button(Files::CopyLink.t())
+            .on_hover_text(Files::CopyLinkTip.t())
             .clicked()
         {
             actions.push(Action::CopyLink);
         }
-        ui.menu_button("Export", |ui| {
+        ui.menu_button(Files::Export.t(), |ui| {
             for (k, label) in [
-                (
-                    ExportKind::ConfigJson,
-                    "Config (JSON, for kiteloop run --config)".to_string(),
-                ),
+                (ExportKind::ConfigJson, Files::ExportConfig.t().to_string()),
                 (
                     ExportKind::WindowCsv,
-                    format!("Time series, last {WINDOW_S:.0} s (CSV)"),
+                    Files::ExportWindow.fill(&[("s", &num(WINDOW_S, 0))]),
                 ),
-                (ExportKind::PhaseCsv, "Phase-averaged curves (CSV)".into()),
-                (ExportKind::Png, "View (PNG)".into()),
+                (ExportKind::PhaseCsv, Files::ExportPhase.t().into()),
+                (ExportKind::Png, Files::ExportPng.t().into()),
             ] {
                 if ui.button(label).clicked() {
                     actions.push(Action::Export(k));
@@ -49,8 +45,8 @@ impl ImportExport {
             }
         });
         if ui
-            .button("Import...")
-            .on_hover_text("Paste a JSON config (the CLI's format)")
+            .button(Files::Import.t())
+            .on_hover_text(Files::ImportTip.t())
             .clicked()
         {
             self.text = export::config_json(shared.params);
@@ -65,7 +61,7 @@ impl ImportExport {
             return;
         }
         let mut open = true;
-        egui::Window::new("Import a JSON config")
+        egui::Window::new(Files::ImportTitle.t())
             .open(&mut open)
             .default_width(480.0)
             .show(ctx, |ui| self.contents(ui, actions));
@@ -73,7 +69,7 @@ impl ImportExport {
     }
 
     fn contents(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
-        ui.label("Paste a config in the CLI's format (nested groups or dotted keys), or choose a .json file; missing keys keep their defaults.");
+        ui.label(Files::ImportHelp.t());
         if let Some(picked) = platform::take_picked_file() {
             match picked {
                 Ok(text) => {
@@ -85,11 +81,10 @@ impl ImportExport {
         }
         if cfg!(target_arch = "wasm32")
             && ui
-                .button("Choose file…")
-                .on_hover_text(format!(
-                    "Load a JSON config from this computer (at most {:.0} MB); check it here, then Apply",
-                    MAX_IMPORT_BYTES as f64 / 1e6
-                ))
+                .button(Files::ChooseFile.t())
+                .on_hover_text(
+                    Files::ChooseFileTip.fill(&[("mb", &num(MAX_IMPORT_BYTES as f64 / 1e6, 0))]),
+                )
                 .clicked()
         {
             if let Err(e) = platform::pick_text_file(ui.ctx()) {
@@ -110,16 +105,17 @@ impl ImportExport {
             ui.colored_label(theme::CRASH, e);
         }
         ui.horizontal(|ui| {
-            if ui.button("Apply").clicked() {
+            if ui.button(Files::Apply.t()).clicked() {
                 match export::import_config(&self.text) {
                     Ok(p) => {
                         self.open = false;
-                        actions.push(Action::Replace(Box::new(p), "imported config".into()));
+                        let why = Files::Imported.t().to_string();
+                        actions.push(Action::Replace(Box::new(p), why));
                     }
                     Err(e) => self.errors = e,
                 }
             }
-            if ui.button("Cancel").clicked() {
+            if ui.button(Files::Cancel.t()).clicked() {
                 self.open = false;
             }
         });

@@ -2,6 +2,7 @@
 //! time, following the address bar, saving a requested screenshot, publishing the status
 //! and asking for the next frame.
 
+use super::i18n::{files::Files, num};
 use super::state::Speed;
 use super::{
     export, parse_permalink, permalink, platform, KiteApp, StatusKey, Tab, MAX_BUDGET_CAP_MS,
@@ -30,7 +31,7 @@ impl KiteApp {
         if let Some(why) = self.run.poll() {
             self.flash(format!("{why}."));
             self.worker_restarts += 1;
-            self.restart("the simulation worker stopped".into());
+            self.restart(Files::WorkerStopped.t().into());
         }
         if self.run.in_worker() {
             // The worker steps; this thread only tells it how much.
@@ -78,7 +79,7 @@ impl KiteApp {
             if self.running {
                 self.running = false;
                 self.notice = Some((
-                    format!("The kite crashed at {:.1} s: {}", c.time_s, c.reason),
+                    Files::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]),
                     now + Duration::from_secs(3600),
                 ));
             }
@@ -155,7 +156,7 @@ impl KiteApp {
                 self.explore.load_link(&p, spec);
                 self.explore.start(&p);
             }
-            self.replace_params(p, "the link in the address bar changed".into(), false);
+            self.replace_params(p, Files::LinkChanged.t().into(), false);
         }
     }
 

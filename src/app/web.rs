@@ -1,6 +1,7 @@
 //! Browser integration through web-sys: the status element, the URL hash, the clipboard,
 //! downloads and the panic message.
 
+use super::i18n::{files::Files, num};
 use wasm_bindgen::{JsCast, JsValue};
 
 fn document() -> Option<web_sys::Document> {
@@ -59,7 +60,7 @@ pub fn link_for(hash: &str) -> String {
 /// context) falls back to egui's clipboard and is logged as a warning, never an error.
 pub fn copy_text(ctx: &egui::Context, text: &str) -> String {
     let Some(w) = web_sys::window() else {
-        return "No window to copy from.".into();
+        return Files::NoClipboard.t().into();
     };
     let clip = w.navigator().clipboard();
     let promise = clip.write_text(text);
@@ -73,13 +74,15 @@ pub fn copy_text(ctx: &egui::Context, text: &str) -> String {
             ctx.copy_text(text);
         }
     });
-    "Link copied to the clipboard.".into()
+    Files::Copied.t().into()
 }
 
 /// Offer `bytes` as a download named `name`.
 pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
-    let err = |e: JsValue| format!("Could not download {name}: {e:?}");
-    let doc = document().ok_or("no document")?;
+    let failed =
+        |e: &dyn std::fmt::Display| Files::DownloadFailed.fill(&[("name", &name), ("error", e)]);
+    let err = |e: JsValue| failed(&format!("{e:?}"));
+    let doc = document().ok_or_else(|| failed(&Files::PageNotReady))?;
     let arr = js_sys::Uint8Array::from(bytes);
     let parts = js_sys::Array::new();
     parts.push(&arr.buffer());
@@ -91,7 +94,7 @@ pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String>
         .create_element("a")
         .map_err(err)?
         .dyn_into()
-        .map_err(|_| "not an anchor".to_string())?;
+        .map_err(|_| failed(&Files::NoDownloadLink))?;
     a.set_href(&url);
     a.set_download(name);
     a.click();
@@ -103,7 +106,7 @@ pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String>
         let _ =
             w.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
     }
-    Ok(format!("Downloading {name}."))
+    Ok(Files::Downloading.fill(&[("name", &name)]))
 }
 
 /// Show a panic in `#panic-message` (made visible) and then pass it on to the previous hook
@@ -119,9 +122,7 @@ pub fn install_panic_hook() {
 /// Put `message` into the page's panic box and make it visible.
 pub fn show_panic(message: &str) {
     if let Some(el) = document().and_then(|d| d.get_element_by_id("panic-message")) {
-        el.set_text_content(Some(&format!(
-            "kiteloop stopped because of an internal error (a bug):\n\n{message}\n\nReload the page to start again; the browser console has the details."
-        )));
+        el.set_text_content(Some(&Files::Panic.fill(&[("message", &message)])));
         let _ = el.remove_attribute("hidden");
         let _ = el.set_attribute("style", "display: block");
     }
@@ -138,12 +139,12 @@ const MAX_IMPORT_BYTES: f64 = super::export::MAX_IMPORT_BYTES as f64;
 /// Open the browser's file chooser for a JSON config; the text arrives through
 /// [`take_picked_file`] (a repaint is requested when it does).
 pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
-    let doc = document().ok_or("no document")?;
+    let doc = document().ok_or_else(|| Files::PageNotReady.t().to_string())?;
     let input: web_sys::HtmlInputElement = doc
         .create_element("input")
-        .map_err(|e| format!("{e:?}"))?
+        .map_err(|e| Files::NoChooserWhy.fill(&[("error", &format!("{e:?}"))]))?
         .dyn_into()
-        .map_err(|_| "not an input".to_string())?;
+        .map_err(|_| Files::NoChooser.t().to_string())?;
     input.set_type("file");
     input.set_accept(".json,application/json");
     let ctx = ctx.clone();
@@ -155,11 +156,11 @@ pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
         let name = file.name();
         if file.size() > MAX_IMPORT_BYTES {
             PICKED.with(|p| {
-                *p.borrow_mut() = Some(Err(format!(
-                    "{name} is {:.1} MB; a config is at most {:.0} MB",
-                    file.size() / 1e6,
-                    MAX_IMPORT_BYTES / 1e6
-                )))
+                *p.borrow_mut() = Some(Err(Files::FileTooBig.fill(&[
+                    ("name", &name),
+                    ("size", &num(file.size() / 1e6, 1)),
+                    ("max", &num(MAX_IMPORT_BYTES / 1e6, 0)),
+                ])))
             });
             ctx.request_repaint();
             return;
@@ -170,7 +171,7 @@ pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
                 .await
                 .ok()
                 .and_then(|v| v.as_string())
-                .ok_or_else(|| format!("could not read {name}"));
+                .ok_or_else(|| Files::CouldNotRead.fill(&[("name", &name)]));
             PICKED.with(|p| *p.borrow_mut() = Some(r));
             ctx.request_repaint();
         });

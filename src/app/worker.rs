@@ -9,6 +9,7 @@
 //! run on the page. If it stops answering (it was terminated, or hangs), the page notices
 //! within [`HEARTBEAT_MS`], starts a fresh worker and restarts the run.
 
+use super::i18n::{files::Files, num};
 use super::wire;
 use crate::sim::live::Delta;
 use crate::sim::protocol::{BatchItem, BatchResult, Command, Reply};
@@ -191,7 +192,7 @@ impl Link {
         });
         let ib = inbox.clone();
         on_worker_error(&worker, move |m| {
-            ib.borrow_mut().failed = Some(format!("the simulation worker failed: {m}"));
+            ib.borrow_mut().failed = Some(Files::WorkerFailed.fill(&[("error", &m)]));
         });
         Ok(Self {
             worker,
@@ -354,10 +355,8 @@ impl Remote {
             // worker is still loading; a failed load arrives as an error event instead.)
             Some(sent) if ready && now - sent.max(last_arrival) > HEARTBEAT_MS => {
                 self.drop_link(false);
-                return Err(Lost::Unresponsive(format!(
-                    "the simulation worker stopped answering for {:.0} ms",
-                    now - sent.max(last_arrival)
-                )));
+                let ms = num(now - sent.max(last_arrival), 0);
+                return Err(Lost::Unresponsive(Files::WorkerSilent.fill(&[("ms", &ms)])));
             }
             Some(_) => {}
             None => {

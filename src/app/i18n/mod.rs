@@ -14,6 +14,8 @@
 //! English and never calls this module.
 
 pub mod common;
+pub mod explore;
+pub mod files;
 pub mod learn;
 
 use std::cell::Cell;

@@ -1,0 +1,269 @@
+//! Messages of the Explore tab (the sweep form, its progress, best point, plots and rows),
+//! and the number formats its plots, table and fields use in the page's language.
+
+use super::{lang, num, Lang};
+use crate::sim::sweep::Metric;
+use crate::sim::{Direction, Model};
+
+crate::catalogue! {
+    /// Messages of the Explore tab.
+    pub enum Ex {
+        Heading => "Explore: parameter sweeps", "Explorer : balayages de paramètres";
+        Sweep => "Sweep", "Balayage";
+
+        KeyWidth => "figure width", "largeur de la figure";
+        KeyHeight => "figure height", "hauteur de la figure";
+        KeyColatitude => "centre colatitude", "colatitude du centre";
+        KeyOffset => "offset (azimuth of the centre)", "décalage (azimut du centre)";
+        KeyKp => "K_p (proportional gain)", "K_p (gain proportionnel)";
+        KeyKd => "K_d (derivative gain)", "K_d (gain dérivé)";
+        KeyTr => "TR (validation time)", "TR (temps de validation)";
+        KeyWind => "wind speed", "vitesse du vent";
+
+        PresetSize => "Figure size", "Taille de la figure";
+        PresetSizeTip => "Figure width 20 to 60 deg (9 points) by height 5 to 25 deg (5 points), both directions: fills the form and runs it",
+            "Largeur de la figure de 20 à 60 deg (9 points) par hauteur de 5 à 25 deg (5 points), dans les deux sens : remplit le formulaire et le lance";
+        PresetGains => "Controller gains", "Gains du pilote automatique";
+        PresetGainsTip => "K_p 1 to 5 (5 points) by K_d 0.5 to 1.7 (4 points), both directions: fills the form and runs it",
+            "K_p de 1 à 5 (5 points) par K_d de 0,5 à 1,7 (4 points), dans les deux sens : remplit le formulaire et le lance";
+        Presets => "presets:", "préréglages :";
+
+        Advanced => "Advanced: any real parameter", "Avancé : tout paramètre réel";
+        KeyTip => "Which parameter to vary (Advanced lists every real-valued one)",
+            "Le paramètre à faire varier (« Avancé » liste tous ceux à valeur réelle)";
+        From => "from", "de";
+        FromTip => "The first value of the key", "La première valeur du paramètre";
+        To => "to", "à";
+        ToTip => "The last value of the key", "La dernière valeur du paramètre";
+        Points => "points", "points";
+        PointsTip => "How many evenly spaced values from the first to the last ({min} to {max})",
+            "Combien de valeurs régulièrement espacées de la première à la dernière (de {min} à {max})";
+
+        FirstKey => "First key", "Premier paramètre";
+        SecondKey => "Vary a second key (a grid)", "Faire varier un second paramètre (une grille)";
+        SecondKeyTip => "Sweep every combination of two keys; the result is a heat map",
+            "Balayer toutes les combinaisons de deux paramètres ; le résultat est une carte de chaleur";
+        Directions => "directions:", "sens :";
+        DownTip => "Fly every point as down-loops", "Voler chaque point en boucles descendantes";
+        UpTip => "Fly every point as up-loops", "Voler chaque point en boucles montantes";
+        Models => "models:", "modèles :";
+        Seed => "seed", "modèle de l'article";
+        SeedTip => "The paper's seed model", "Le modèle de l'article (« seed »)";
+        Hd => "Houska–Diehl", "Houska–Diehl";
+        HdTip => "The Houska–Diehl baseline model", "Le modèle de référence de Houska–Diehl";
+        EachRun => "each run", "chaque vol";
+        Discarding => "discarding the first", "sans compter les premières";
+        RunsOf => "{rows} runs of {s} s of flight each (the other parameters as set on the Flight tab)",
+            "{rows} vols de {s} s chacun (les autres paramètres comme réglés dans l'onglet Vol)";
+        /// A problem the core names (its text stays English), as the form shows it.
+        CannotRun => "{error}", "Impossible de lancer le balayage : {error}";
+        Run => "Run sweep", "Lancer le balayage";
+        RunTip => "Fly every point of the sweep on the worker threads; rows appear as they finish",
+            "Voler chaque point du balayage sur les fils de calcul ; les résultats apparaissent au fur et à mesure";
+        RunDisabledTip => "Fix the problem named above (or wait for the running sweep)",
+            "Corrigez le problème indiqué ci-dessus (ou attendez la fin du balayage en cours)";
+        Cancel => "Cancel", "Annuler";
+        CancelTip => "Stop the sweep; the rows so far stay", "Arrêter le balayage ; les résultats déjà obtenus restent";
+
+        Intro => "Choose one or two keys on the left (on a phone: Controls) and press Run sweep, or pick a preset.",
+            "Choisissez un ou deux paramètres à gauche (sur un téléphone : Réglages) et appuyez sur Lancer le balayage, ou choisissez un préréglage.";
+        ProgressTip => "Share of the sweep's runs done", "Part des vols du balayage terminés";
+        Eta => ", about {s} s left", ", encore environ {s} s";
+        OnPage => "on the page", "sur la page";
+        OnWorker => "on {n} worker thread", "sur {n} fil de calcul";
+        OnWorkers => "on {n} worker threads", "sur {n} fils de calcul";
+        Running => "{known} of {all} runs done {where}{eta}", "{known} vols sur {all} terminés {where}{eta}";
+        Done => "{all} runs done in {s} s", "{all} vols terminés en {s} s";
+        Cancelled => "cancelled after {known} of {all} runs", "annulé après {known} vols sur {all}";
+        LiveWaits => "The live flight waits while the sweep runs on this tab.",
+            "Le vol en direct attend pendant que le balayage tourne dans cet onglet.";
+        BestBy => "best by", "meilleur selon";
+        Higher => "higher is better", "le plus élevé est le meilleur";
+        Lower => "lower is better", "le plus bas est le meilleur";
+        Best => "Best: {at}, {dir}, {model}: {value} {unit}", "Meilleur : {at}, {dir}, {model} : {value} {unit}";
+        BestSeed => "seed model", "modèle de l'article";
+        BestHd => "Houska–Diehl model", "modèle de Houska–Diehl";
+        FlyThis => "Fly this", "Faire voler ce point";
+        FlyThisTip => "Load the best point's parameters into the Flight and Compare tabs and fly it",
+            "Charger les paramètres du meilleur point dans les onglets Vol et Comparer et le faire voler";
+        NoBest => "Best: none yet (no run has flown a loop without crashing).",
+            "Meilleur : aucun pour l'instant (aucun vol n'a fait une boucle sans s'écraser).";
+        Rows => "Rows ({known} of {all})", "Résultats ({known} sur {all})";
+        ExportCsv => "Export rows (CSV)", "Exporter les résultats (CSV)";
+        ExportCsvTip => "Save the rows as CSV, as kiteloop sweep --format csv writes them",
+            "Enregistrer les résultats en CSV, comme les écrit kiteloop sweep --format csv";
+        ExportJson => "Export sweep (JSON)", "Exporter le balayage (JSON)";
+        ExportJsonTip => "Save the sweep (spec, changed parameters, rows) as kiteloop sweep --format json writes it",
+            "Enregistrer le balayage (sa définition, les paramètres modifiés, les résultats) comme l'écrit kiteloop sweep --format json";
+        CopyLinkTip => "Copy a link that opens this tab and runs this sweep",
+            "Copier un lien qui ouvre cet onglet et relance ce balayage";
+
+        MetricMean => "mean traction (kN)", "traction moyenne (kN)";
+        MetricAmplitude => "traction swing, max − min (% of mean)", "variation de traction, max − min (% de la moyenne)";
+        MetricDel => "damage-equivalent load (kN)", "charge équivalente de dommage (kN)";
+        ShortAmplitude => "swing (% of mean)", "variation (% de la moyenne)";
+        ShortDel => "DEL (kN)", "CED (kN)";
+
+        Series => "{dir}, {model}", "{dir}, {model}";
+        Dashed => "{name} (dashed)", "{name} (en tirets)";
+        BestRing => "best point (yellow ring)", "meilleur point (anneau jaune)";
+        BestPoint => "best point", "meilleur point";
+        HeatOf => "heat map of", "carte de chaleur de";
+        HeatDirTip => "Show the runs flown in this direction", "Montrer les vols dans ce sens";
+        HeatModelTip => "Show the runs flown with this model", "Montrer les vols avec ce modèle";
+        HeatCaption => "Colour: {metric}; grey cells crashed, did not run or flew no whole loop; the ring marks the best cell. Hover a cell for its numbers.",
+            "Couleur : {metric} ; les cases grises se sont écrasées, n'ont pas volé ou n'ont fait aucune boucle complète ; l'anneau marque la meilleure case. Survolez une case pour voir ses valeurs.";
+        CellNumbers => "mean traction {mean} kN\nswing {swing} % of mean\nDEL {del} kN",
+            "traction moyenne {mean} kN\nvariation {swing} % de la moyenne\nCED {del} kN";
+        NoLoopFlown => "no loop flown", "aucune boucle volée";
+
+        ColDirection => "direction", "sens";
+        ColModel => "model", "modèle";
+        ColMean => "mean (kN)", "moyenne (kN)";
+        ColLoops => "loops", "boucles";
+        ColCrashed => "crashed", "écrasé";
+        CellDown => "down", "descendant";
+        CellUp => "up", "montant";
+        CellSeed => "seed", "de l'article";
+        CellHd => "houska-diehl", "Houska–Diehl";
+        No => "no", "non";
+        NoWholeLoop => "no; no whole loop", "non ; aucune boucle complète";
+        NoWholeLoopTip => "No loop was completed after the discarded start: fly longer",
+            "Aucune boucle n'a été terminée après le début non compté : volez plus longtemps";
+    }
+}
+
+impl Ex {
+    /// A metric's name (the core's `Metric::label`, which the CLI prints, in English).
+    pub fn metric(m: Metric) -> Ex {
+        match m {
+            Metric::Mean => Ex::MetricMean,
+            Metric::Amplitude => Ex::MetricAmplitude,
+            Metric::Del => Ex::MetricDel,
+        }
+    }
+
+    /// A metric's axis title, short enough for a plot's height.
+    pub fn metric_short(m: Metric) -> Ex {
+        match m {
+            Metric::Mean => Ex::MetricMean,
+            Metric::Amplitude => Ex::ShortAmplitude,
+            Metric::Del => Ex::ShortDel,
+        }
+    }
+
+    /// A model's name in the form, the legend and the heat map's choice.
+    pub fn model(m: Model) -> Ex {
+        match m {
+            Model::Seed => Ex::Seed,
+            Model::HouskaDiehl => Ex::Hd,
+        }
+    }
+
+    /// A row's direction (`"down"`, `"up"`) in the table's cell.
+    pub fn cell_direction(d: &str) -> Ex {
+        if d == Direction::Up.as_str() {
+            Ex::CellUp
+        } else {
+            Ex::CellDown
+        }
+    }
+
+    /// A row's model (`"seed"`, `"houska-diehl"`) in the table's cell.
+    pub fn cell_model(m: &str) -> Ex {
+        if m == Model::HouskaDiehl.as_str() {
+            Ex::CellHd
+        } else {
+            Ex::CellSeed
+        }
+    }
+}
+
+/// A row's direction (`"down"`, `"up"`) as a whole phrase ("down-loops").
+pub fn direction_name(d: &str) -> super::common::Common {
+    use super::common::Common;
+    if d == Direction::Up.as_str() {
+        Common::DirUp
+    } else {
+        Common::DirDown
+    }
+}
+
+/// `x` written in full as Rust does (`50`, `0.5`), with the language's decimal separator:
+/// the values of a sweep's keys, which have as many digits as the user gave.
+pub fn value(x: f64) -> String {
+    value_in(lang(), x)
+}
+
+/// [`value`] in `lang`.
+pub fn value_in(lang: Lang, x: f64) -> String {
+    let s = x.to_string();
+    match lang {
+        Lang::En => s,
+        Lang::Fr => s.replace('.', ","),
+    }
+}
+
+/// A plot's tick label as egui_plot writes it (the decimals its grid step needs), with the
+/// language's decimal separator.
+pub fn tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = (-mark.step_size.log10().round() as usize).min(16);
+    num(mark.value, decimals)
+}
+
+/// A number field's text as egui writes it, with the language's decimal separator (for
+/// `DragValue::custom_formatter`).
+pub fn field_text(x: f64, decimals: std::ops::RangeInclusive<usize>) -> String {
+    let s = egui::emath::format_with_decimals_in_range(x, decimals);
+    match lang() {
+        Lang::En => s,
+        Lang::Fr => s.replace('.', ","),
+    }
+}
+
+/// A number typed into a field, with a decimal point or comma (for
+/// `DragValue::custom_parser`); spaces are ignored and `−` is a minus, as egui's own parser does.
+pub fn parse_field(text: &str) -> Option<f64> {
+    let t: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| match c {
+            '−' => '-',
+            ',' => '.',
+            c => c,
+        })
+        .collect();
+    t.parse().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_and_fields_follow_the_language() {
+        assert_eq!(value_in(Lang::En, 0.5), "0.5");
+        assert_eq!(value_in(Lang::Fr, 0.5), "0,5");
+        assert_eq!(value_in(Lang::Fr, 50.0), "50");
+        assert_eq!(parse_field("1,25"), Some(1.25));
+        assert_eq!(parse_field(" −2.5 "), Some(-2.5));
+        assert_eq!(parse_field("1 000"), Some(1000.0));
+        assert_eq!(parse_field("x"), None);
+    }
+
+    #[test]
+    fn field_text_in_english_is_egui_s() {
+        super::super::set_lang(Lang::En);
+        assert_eq!(field_text(1.25, 1..=3), "1.25");
+        super::super::set_lang(Lang::Fr);
+        assert_eq!(field_text(1.25, 1..=3), "1,25");
+        super::super::set_lang(Lang::En);
+    }
+
+    #[test]
+    fn the_metric_names_match_the_core_s_in_english() {
+        for m in Metric::ALL {
+            assert_eq!(Ex::metric(m).text_in(Lang::En), m.label());
+        }
+    }
+}

@@ -1,0 +1,145 @@
+//! UI tests of the Explore tab in French, headless with egui_kittest: its labels come from
+//! the catalogue, none of its always-drawn English labels is left, and its numbers carry a
+//! decimal comma.
+#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+
+use egui_kittest::kittest::{by, Queryable};
+use egui_kittest::Harness;
+use kiteloop::app::i18n::{self, common::Common, explore::Ex, files::Files, num_in, Lang};
+use kiteloop::app::{Action, KiteApp};
+
+/// The Explore tab in French, paused, after a few frames.
+fn french(hash: &str) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    app.push_action(Action::SetLang(Lang::Fr));
+    let mut h = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    for _ in 0..3 {
+        h.step();
+    }
+    h
+}
+
+/// True when some text on screen contains `text` (labels included).
+fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
+    h.query_all(by().include_labels().label_contains(text))
+        .next()
+        .is_some()
+}
+
+/// True when some text on screen is exactly `text` (labels included).
+fn shown_exactly(h: &Harness<'static, KiteApp>, text: &str) -> bool {
+    h.query_all(by().include_labels().label(text))
+        .next()
+        .is_some()
+}
+
+/// The messages always drawn on the Explore tab before a sweep ran (on a wide screen).
+const ALWAYS: [Ex; 16] = [
+    Ex::Heading,
+    Ex::Sweep,
+    Ex::Presets,
+    Ex::PresetSize,
+    Ex::PresetGains,
+    Ex::FirstKey,
+    Ex::From,
+    Ex::SecondKey,
+    Ex::Directions,
+    Ex::Models,
+    Ex::Seed,
+    Ex::EachRun,
+    Ex::Discarding,
+    Ex::Run,
+    Ex::Cancel,
+    Ex::Intro,
+];
+
+#[test]
+fn the_explore_form_is_in_french() {
+    let h = french("#view=explore");
+    assert_eq!(h.state().status_json()["lang"], "fr");
+    h.get_by_label("Lancer le balayage");
+    for m in ALWAYS {
+        let (en, fr) = (m.text_in(Lang::En), m.text_in(Lang::Fr));
+        assert!(shown_exactly(&h, fr), "{m:?}: {fr:?} not shown");
+        if en != fr {
+            assert!(!shown_exactly(&h, en), "{m:?}: English {en:?} still shown");
+        }
+    }
+    for d in [Common::DirDown, Common::DirUp] {
+        assert!(shown_exactly(&h, d.text_in(Lang::Fr)), "{d:?}");
+        assert!(!shown_exactly(&h, d.text_in(Lang::En)), "{d:?}");
+    }
+    // The run length's sentence: "{rows} vols de 30 s chacun (…)".
+    assert!(shown(&h, "18 vols de 30 s chacun"));
+    i18n::set_lang(Lang::En);
+}
+
+/// A finished sweep in French: its progress, rows and best point use decimal commas, and
+/// its buttons are French.
+#[test]
+fn a_french_sweep_shows_decimal_commas() {
+    let hash = "#view=explore&vary=path.width_deg:30:50:2&directions=down\
+                &sim.duration_s=30&sim.discard_s=10";
+    let mut h = french(hash);
+    for _ in 0..2000 {
+        if h.state().status_json()["explore"]["state"] == "done" {
+            break;
+        }
+        h.step();
+    }
+    h.step();
+    let st = h.state().status_json();
+    assert_eq!(st["explore"]["state"], "done");
+    let rows = Ex::Rows.text_in(Lang::Fr);
+    let rows = i18n::fill(rows, &[("known", &2), ("all", &2)]);
+    h.get_by_label(&rows);
+    let mean_n = st["explore"]["rows"][0]["mean_traction_n"]
+        .as_f64()
+        .unwrap();
+    let mean = num_in(Lang::Fr, mean_n / 1e3, 3);
+    assert!(mean.contains(','), "{mean}");
+    h.get_by_label(&mean);
+    assert!(shown(&h, "Meilleur : largeur de la figure = "));
+    assert!(shown(&h, " vols terminés en ") && shown(&h, ","));
+    for m in [Ex::ExportCsv, Ex::ExportJson, Ex::FlyThis] {
+        h.get_by_label(m.text_in(Lang::Fr));
+        assert!(h.query_by_label(m.text_in(Lang::En)).is_none(), "{m:?}");
+    }
+    // The tab's "Copy link" and the top bar's.
+    assert_eq!(
+        h.query_all_by_label(Files::CopyLink.text_in(Lang::Fr))
+            .count(),
+        2
+    );
+    assert_eq!(h.query_all_by_label("Copy link").count(), 0);
+    i18n::set_lang(Lang::En);
+}
+
+#[test]
+fn every_explore_and_files_character_has_a_glyph() {
+    let mut text = String::new();
+    for lang in Lang::ALL {
+        for m in Ex::ALL {
+            text += m.text_in(lang);
+        }
+        for m in Files::ALL {
+            text += m.text_in(lang);
+        }
+    }
+    let ctx = egui::Context::default();
+    let mut out = ctx.run_ui(Default::default(), |_| {});
+    out.textures_delta.clear();
+    let mut missing: Vec<char> = Vec::new();
+    ctx.fonts_mut(|f| {
+        for c in text.chars().filter(|c| !c.is_ascii()) {
+            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
+                missing.push(c);
+            }
+        }
+    });
+    assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
