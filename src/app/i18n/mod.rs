@@ -15,6 +15,8 @@
 
 pub mod common;
 pub mod crash;
+pub mod explore;
+pub mod files;
 pub mod learn;
 pub mod params;
 pub mod study;
