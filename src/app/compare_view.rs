@@ -6,9 +6,10 @@
 
 use super::controls::ControlsPanel;
 use super::layout::{controls_side, panel_frames, warnings_banner};
-use super::plots::{phase_plot, PhaseCurve};
+use super::plots::{phase_plot_with, zoom_toggle, PhaseCurve, PhaseOpts};
 use super::sphere::{self, Camera, RunScene, SphereGeometry};
 use super::state::{LiveRun, RunBuffers};
+use super::summary::{live_phase, live_turns};
 use super::{theme, Action, Shared, View};
 use crate::sim::compare::{self, Verdict};
 use crate::sim::live::other_model;
@@ -21,6 +22,8 @@ pub struct CompareView {
     geom: SphereGeometry,
     /// Fly each direction's Houska–Diehl baseline too (four runs).
     pub show_baselines: bool,
+    /// Fit the phase plot's traction axis to the curves (else it starts at 0).
+    pub zoom: bool,
     controls: ControlsPanel,
 }
 
@@ -47,14 +50,10 @@ impl RunRole {
             format!("{d}, {}", theme::model_name(self.model))
         }
     }
-    /// The direction's colour; a baseline's is dimmed.
-    pub fn colour(&self, main_model: Model) -> Color32 {
-        let c = theme::direction_colour(self.direction);
-        if self.model == main_model {
-            c
-        } else {
-            c.gamma_multiply(0.55)
-        }
+    /// The run's colour: its direction's, dimmed for the Houska–Diehl model — whichever
+    /// model is the main one, so switching the model does not swap the runs' colours.
+    pub fn colour(&self) -> Color32 {
+        theme::run_colour(self.direction, self.model)
     }
 }
 
@@ -64,8 +63,20 @@ impl CompareView {
             camera: Camera::default(),
             geom: SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m),
             show_baselines: false,
+            zoom: false,
             controls: ControlsPanel::default(),
         }
+    }
+
+    /// Each run's role and colour, in the live run's order (tests: a run keeps its colour
+    /// when the main model changes).
+    pub fn run_colours(run: &LiveRun) -> Vec<(RunRole, Color32)> {
+        (0..run.len())
+            .map(|i| {
+                let role = RunRole::of(run.sim_of(i).params());
+                (role, role.colour())
+            })
+            .collect()
     }
 
     /// The runs this tab flies: `p` as down-loops and as up-loops, and with
@@ -106,33 +117,37 @@ impl CompareView {
         let h = (ui.available_height() * share).clamp(200.0, 520.0);
         let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
-        self.sphere(&mut child, rect, shared.run);
+        let anim_s = super::flight_view::chevron_clock(ui, shared);
+        self.sphere(&mut child, rect, shared.run, anim_s);
         ui.advance_cursor_after_rect(rect);
         egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
-            .show(ui, |ui| results(ui, shared, actions));
+            .show(ui, |ui| results(ui, shared, actions, &mut self.zoom));
     }
 
-    fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun) {
+    fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun, anim_s: f64) {
         let p = run.params();
         let (r, h) = (p.cable.length_m, p.ship.attach_height_m);
         if self.geom.r != r || self.geom.h_a != h {
             self.geom = SphereGeometry::new(r, h);
         }
         let main_model = p.model;
+        let labels: Vec<String> = (0..run.len())
+            .map(|i| RunRole::of(run.sim_of(i).params()).label(main_model))
+            .collect();
         let scenes: Vec<RunScene> = (0..run.len())
             .map(|i| {
                 let sim = run.sim_of(i);
                 RunScene {
-                    path_points: &sim.path().points,
-                    phase_origin: sim.path().phase_origin,
+                    path: sim.path(),
                     out: run.run(i).output(),
                     trail: &run.run(i).trail,
-                    colour: RunRole::of(sim.params()).colour(main_model),
+                    colour: RunRole::of(sim.params()).colour(),
+                    label: &labels[i],
                 }
             })
             .collect();
-        sphere::compare_view(ui, rect, &mut self.camera, &self.geom, p, &scenes);
+        sphere::compare_view(ui, rect, &mut self.camera, &self.geom, p, &scenes, anim_s);
     }
 }
 
@@ -141,8 +156,8 @@ pub fn live_verdict(run: &LiveRun) -> Verdict {
     compare::verdict(run.run(0).avg.stats.as_ref(), run.run(1).avg.stats.as_ref())
 }
 
-/// Verdict, overlaid curves and the side-by-side table.
-fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+/// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
+fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool) {
     let run = shared.run;
     let main_model = run.params().model;
     let v = live_verdict(run);
@@ -180,7 +195,10 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         actions.push(Action::Restart);
     }
     ui.separator();
-    ui.strong("Phase-averaged traction over the period (band: ±1σ of the loops)");
+    ui.horizontal_wrapped(|ui| {
+        ui.strong("Phase-averaged traction over the period (band: ±1σ of the loops)");
+        zoom_toggle(ui, zoom);
+    });
     let labels: Vec<String> = (0..run.len())
         .map(|i| RunRole::of(run.sim_of(i).params()).label(main_model))
         .collect();
@@ -189,20 +207,28 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
             let b: &RunBuffers = run.run(i);
             PhaseCurve {
                 name: &labels[i],
-                colour: RunRole::of(run.sim_of(i).params()).colour(main_model),
+                colour: RunRole::of(run.sim_of(i).params()).colour(),
                 curve: &b.avg.curve,
                 spread: &b.avg.spread,
             }
         })
         .collect();
-    phase_plot(ui, "compare_phase", 190.0, &curves);
+    let opts = PhaseOpts {
+        zoom: *zoom,
+        here: (0..run.len())
+            .map(|i| live_phase(run.run(i).output()))
+            .collect(),
+        // Both directions fly the same figure; the down-loops' turns are drawn.
+        turns: live_turns(&run.run(0).avg),
+        here_colour: theme::Palette::of(ui).here,
+    };
+    phase_plot_with(ui, "compare_phase", 190.0, &curves, &opts);
     ui.separator();
     table(ui, run, &labels);
 }
 
 /// Each run's Table-4 numbers side by side.
 fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
-    let main_model = run.params().model;
     type Cell = fn(&crate::sim::PhaseStats) -> String;
     let rows: [(&str, Cell); 8] = [
         ("mean (kN)", |s| format!("{:.3}", s.mean_n / 1e3)),
@@ -225,7 +251,7 @@ fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
         .show(ui, |ui| {
             ui.strong("Table 4");
             for (i, l) in labels.iter().enumerate() {
-                let c = RunRole::of(run.sim_of(i).params()).colour(main_model);
+                let c = RunRole::of(run.sim_of(i).params()).colour();
                 ui.strong(RichText::new(l).color(c));
             }
             ui.end_row();

@@ -5,9 +5,8 @@
 
 use super::controls::ControlsPanel;
 use super::layout::{controls_side, panel_frames, warnings_banner};
-use super::plots::SecondPlot;
 use super::sphere::{self, Camera, FlightScene, SphereGeometry};
-use super::summary::plots_and_summary;
+use super::summary::{plots_and_summary, PlotChoices};
 use super::{theme, Action, Shared, View, WIDE_WIDTH};
 use crate::sim::Params;
 use egui::{RichText, Ui};
@@ -20,7 +19,8 @@ pub struct FlightView {
     geom: SphereGeometry,
     pub show_forces: bool,
     pub show_trail: bool,
-    pub second_plot: SecondPlot,
+    /// The plots column's second plot and zoom.
+    pub plots: PlotChoices,
     controls: ControlsPanel,
 }
 
@@ -31,7 +31,7 @@ impl FlightView {
             geom: SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m),
             show_forces: false,
             show_trail: true,
-            second_plot: SecondPlot::Off,
+            plots: PlotChoices::default(),
             controls: ControlsPanel::default(),
         }
     }
@@ -49,7 +49,7 @@ impl FlightView {
         self.camera = Camera::default();
         self.show_forces = false;
         self.show_trail = true;
-        self.second_plot = SecondPlot::Off;
+        self.plots = PlotChoices::default();
     }
 
     /// The controls panel, with this view's options in its "View" section.
@@ -85,9 +85,7 @@ impl FlightView {
         ui.advance_cursor_after_rect(rect);
         egui::ScrollArea::vertical()
             .id_salt("plots_scroll")
-            .show(ui, |ui| {
-                plots_and_summary(ui, shared, &mut self.second_plot)
-            });
+            .show(ui, |ui| plots_and_summary(ui, shared, &mut self.plots));
     }
 
     /// The sphere and its overlays in `rect`.
@@ -109,13 +107,12 @@ impl FlightView {
         }
         let scene = FlightScene {
             params: sim.params(),
-            path_points: &sim.path().points,
-            path_angles: &sim.path().angles,
-            phase_origin: sim.path().phase_origin,
+            path: sim.path(),
             out: run.output(),
             trail: &run.run(0).trail,
             show_forces: self.show_forces,
             show_trail: self.show_trail,
+            anim_s: chevron_clock(ui, shared),
         };
         sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
         self.view_buttons(ui, rect);
@@ -165,6 +162,17 @@ impl FlightView {
         ui.put(fbtn, egui::Checkbox::new(&mut self.show_forces, "forces"))
             .on_hover_text("Show the force arrows on the kite");
     }
+}
+
+/// The wall clock that moves the direction chevrons, s: it runs while the simulation plays
+/// (and asks for frames while it does not, a few a second, so the chevrons still show the
+/// way round on a paused page).
+pub fn chevron_clock(ui: &Ui, shared: &Shared) -> f64 {
+    if !shared.running {
+        ui.ctx()
+            .request_repaint_after(std::time::Duration::from_millis(100));
+    }
+    ui.input(|i| i.time)
 }
 
 /// The restart notice across the top of the view.
@@ -220,9 +228,7 @@ impl View for FlightView {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .id_salt("plots_scroll")
-                    .show(ui, |ui| {
-                        plots_and_summary(ui, shared, &mut self.second_plot)
-                    });
+                    .show(ui, |ui| plots_and_summary(ui, shared, &mut self.plots));
             });
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             warnings_banner(ui, shared, actions);

@@ -24,10 +24,13 @@ pub mod export;
 pub mod flight_view;
 pub mod import_export;
 mod layout;
+pub mod legends;
+pub mod marks;
 pub mod permalink;
 pub mod plots;
 mod png;
 mod run_loop;
+pub mod sketch;
 pub mod sphere;
 pub mod state;
 pub mod status;
@@ -574,6 +577,7 @@ impl KiteApp {
         } else {
             egui::Theme::Light
         });
+        ctx.all_styles_mut(|s| theme::focus_visuals(&mut s.visuals));
         ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
         self.applied_style = Some((self.dark, self.projector));
     }

@@ -144,8 +144,41 @@ pub fn key(ui: &mut Ui, items: &[(&str, Color32)]) {
     });
 }
 
-/// Rolling window of the traction (kN, in `colour`) and its running mean since the run's start.
-pub fn traction_plot(ui: &mut Ui, series: &Series, colour: Color32, now: f64, height: f32) {
+/// The y range of a traction axis, kN: from 0 to a little above the largest value (whole
+/// half kN, at least 1 kN; 3 kN before there is data), so a ±4 % wiggle looks like one —
+/// or None with `zoom`, to fit the axis to the data.
+pub fn traction_axis(zoom: bool, values_kn: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
+    if zoom {
+        return None;
+    }
+    let hi = values_kn
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold(f64::NAN, f64::max);
+    let top = if hi.is_nan() {
+        3.0
+    } else {
+        ((hi * 1.05) / 0.5).ceil().max(2.0) * 0.5
+    };
+    Some((0.0, top))
+}
+
+/// The "zoom" toggle of a traction axis: off (the default), the axis starts at 0.
+pub fn zoom_toggle(ui: &mut Ui, zoom: &mut bool) {
+    ui.checkbox(zoom, egui::RichText::new("zoom").small())
+        .on_hover_text("Fit the traction axis to the curves. Off: the axis starts at 0, so small wiggles look small.");
+}
+
+/// Rolling window of the traction (kN, in `colour`) and its running mean since the run's
+/// start; the axis from 0 unless `zoom`.
+pub fn traction_plot(
+    ui: &mut Ui,
+    series: &Series,
+    colour: Color32,
+    now: f64,
+    height: f32,
+    zoom: bool,
+) {
     let lo = (now - WINDOW_S).max(0.0);
     let n = max_points(ui);
     let traction = thin(series.traction_kn.iter(), n);
@@ -158,9 +191,16 @@ pub fn traction_plot(ui: &mut Ui, series: &Series, colour: Color32, now: f64, he
             ("- - running mean since start", RUNNING_MEAN),
         ],
     );
+    let axis = traction_axis(zoom, traction.iter().map(|p| p.y));
     live_plot("traction_plot", height, "traction (kN)", now).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
-        pu.set_auto_bounds([false, true]);
+        match axis {
+            Some((y0, y1)) => {
+                pu.set_plot_bounds_y(y0..=y1);
+                pu.set_auto_bounds([false, false]);
+            }
+            None => pu.set_auto_bounds([false, true]),
+        }
         pu.line(
             Line::new("traction", PlotPoints::Borrowed(&traction))
                 .color(colour)
@@ -236,49 +276,175 @@ pub fn band_quads(curve: &[f64], spread: &[f64]) -> Vec<[[f64; 2]; 4]> {
         .collect()
 }
 
-/// Phase-averaged traction curves over the period, each with its ±1σ band across loops.
+/// What a phase plot marks besides its curves.
+#[derive(Clone, Debug, Default)]
+pub struct PhaseOpts {
+    /// Fit the traction axis to the curves (else it starts at 0).
+    pub zoom: bool,
+    /// Per curve, the phase of its run's kite now (fraction of the loop): "you are here".
+    pub here: Vec<Option<f64>>,
+    /// The turns as phase fractions (start, end), shaded; a turn may wrap past 1.
+    pub turns: Vec<(f64, f64)>,
+    /// The "you are here" marker's colour (the kite's ring on the sphere).
+    pub here_colour: Color32,
+}
+
+/// The x range(s) in % of a phase span (start, end) in fractions, split where it wraps.
+pub fn span_ranges(start: f64, end: f64) -> Vec<(f64, f64)> {
+    let (a, b) = (start.rem_euclid(1.0) * 100.0, end.rem_euclid(1.0) * 100.0);
+    if a <= b {
+        vec![(a, b)]
+    } else {
+        vec![(a, 100.0), (0.0, b)]
+    }
+}
+
+/// The phase axis: a labelled line every 25 % (0, 25, 50, 75, 100 %), a faint one every 5 %.
+fn phase_spacer(_input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    (0..=20)
+        .map(|k| egui_plot::GridMark {
+            value: 5.0 * k as f64,
+            step_size: if k % 5 == 0 { 25.0 } else { 5.0 },
+        })
+        .collect()
+}
+
+fn phase_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    if mark.step_size >= 25.0 {
+        format!("{:.0} %", mark.value)
+    } else {
+        String::new()
+    }
+}
+
+/// The hover text at phase `x` (%): each curve's value there, in kN.
+pub fn phase_hover(x: f64, curves: &[PhaseCurve]) -> String {
+    let mut s = format!("{:.0} % of the loop", x.clamp(0.0, 100.0));
+    for c in curves.iter().filter(|c| !c.curve.is_empty()) {
+        let n = c.curve.len();
+        let i = ((x / 100.0 * n as f64).floor().max(0.0) as usize).min(n - 1);
+        s.push_str(&format!("\n{}: {:.3} kN", c.name, c.curve[i] / 1e3));
+    }
+    s
+}
+
+/// Phase-averaged traction curves over the period, each with its ±1σ band across loops;
+/// the axis from 0.
 pub fn phase_plot(ui: &mut Ui, id: &str, height: f32, curves: &[PhaseCurve]) {
+    phase_plot_with(ui, id, height, curves, &PhaseOpts::default());
+}
+
+/// [`phase_plot`] with the turns shaded, "you are here" markers and the axis as `opts` say.
+pub fn phase_plot_with(
+    ui: &mut Ui,
+    id: &str,
+    height: f32,
+    curves: &[PhaseCurve],
+    opts: &PhaseOpts,
+) {
     let names: Vec<(&str, Color32)> = curves.iter().map(|c| (c.name, c.colour)).collect();
     key(ui, &names);
-    // Before the first loop: a sensible empty frame instead of egui_plot's ±50.
-    let mut plot = Plot::new(id);
-    if curves.iter().all(|c| c.curve.is_empty()) {
-        plot = plot.include_y(0.0).include_y(3.0);
-    }
-    plot.height(height)
-        .x_axis_label("phase (% of period)")
+    let axis = traction_axis(
+        opts.zoom,
+        curves
+            .iter()
+            .flat_map(|c| {
+                c.curve
+                    .iter()
+                    .zip(c.spread.iter().chain(std::iter::repeat(&0.0)))
+            })
+            .map(|(v, s)| (v + s) / 1e3),
+    );
+    let hover = |p: &egui_plot::HoverPosition| {
+        let x = match p {
+            egui_plot::HoverPosition::NearDataPoint { position, .. } => position.x,
+            egui_plot::HoverPosition::Elsewhere { position } => position.x,
+        };
+        Some(phase_hover(x, curves))
+    };
+    Plot::new(id)
+        .height(height)
+        .x_axis_label("phase of the loop (% of one figure-eight)")
         .y_axis_label("traction (kN)")
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
-        .include_x(0.0)
-        .include_x(100.0)
+        .allow_double_click_reset(false)
+        .x_grid_spacer(phase_spacer)
+        .x_axis_formatter(phase_tick)
         .y_grid_spacer(y_spacer())
         .y_axis_formatter(y_tick)
         .y_axis_min_width(36.0)
+        .label_formatter(hover)
         .grid_spacing(egui::Rangef::new(24.0, 96.0))
         .show(ui, |pu| {
-            for c in curves {
-                let fill = c.colour.gamma_multiply(0.18);
-                for q in band_quads(c.curve, c.spread) {
-                    pu.polygon(
-                        egui_plot::Polygon::new("", PlotPoints::from(q.to_vec()))
-                            .fill_color(fill)
-                            .stroke(egui::Stroke::NONE),
-                    );
+            pu.set_plot_bounds_x(0.0..=100.0);
+            match axis {
+                Some((y0, y1)) => {
+                    pu.set_plot_bounds_y(y0..=y1);
+                    pu.set_auto_bounds([false, false]);
                 }
+                None => pu.set_auto_bounds([false, true]),
             }
-            for c in curves {
-                if !c.curve.is_empty() {
-                    pu.line(
-                        Line::new(c.name, phase_points(c.curve))
-                            .color(c.colour)
-                            .width(1.8),
-                    );
-                }
-            }
+            phase_items(pu, curves, opts);
         });
+}
+
+/// The items of a phase plot: turn spans, bands, curves and "you are here" markers.
+fn phase_items(pu: &mut egui_plot::PlotUi, curves: &[PhaseCurve], opts: &PhaseOpts) {
+    let shade = opts.here_colour.gamma_multiply(0.08);
+    for &(a, b) in &opts.turns {
+        for (x0, x1) in span_ranges(a, b) {
+            pu.span(egui_plot::Span::new("turn", x0..=x1).fill(shade));
+        }
+    }
+    for c in curves {
+        let fill = c.colour.gamma_multiply(0.18);
+        for q in band_quads(c.curve, c.spread) {
+            pu.polygon(
+                egui_plot::Polygon::new("", PlotPoints::from(q.to_vec()))
+                    .fill_color(fill)
+                    .stroke(egui::Stroke::NONE)
+                    .allow_hover(false),
+            );
+        }
+    }
+    for c in curves {
+        if !c.curve.is_empty() {
+            pu.line(
+                Line::new(c.name, phase_points(c.curve))
+                    .color(c.colour)
+                    .width(1.8),
+            );
+        }
+    }
+    for (c, here) in curves.iter().zip(&opts.here) {
+        let Some(f) = here.filter(|f| f.is_finite()) else {
+            continue;
+        };
+        let x = f.clamp(0.0, 1.0) * 100.0;
+        pu.vline(
+            egui_plot::VLine::new("", x)
+                .color(opts.here_colour.gamma_multiply(0.7))
+                .width(1.2)
+                .allow_hover(false),
+        );
+        if !c.curve.is_empty() {
+            let n = c.curve.len();
+            let i = ((f * n as f64) as usize).min(n - 1);
+            let y = c.curve[i] / 1e3;
+            for (r, col) in [(6.0, opts.here_colour), (4.0, c.colour)] {
+                pu.points(
+                    egui_plot::Points::new("", vec![[x, y]])
+                        .radius(r)
+                        .color(col)
+                        .filled(true)
+                        .allow_hover(false),
+                );
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -315,6 +481,56 @@ mod tests {
         assert_eq!(min(&t), min(&pts));
         assert!(t.windows(2).all(|w| w[0].x < w[1].x), "time order kept");
         assert_eq!(super::thin(&pts[..10], 200).len(), 10);
+    }
+
+    #[test]
+    fn traction_axes_start_at_zero_unless_zoomed() {
+        use super::traction_axis;
+        let (lo, hi) = traction_axis(false, [1.62, 1.70, 1.75]).unwrap();
+        assert_eq!(lo, 0.0);
+        assert!(hi >= 1.75 && hi <= 2.5, "{hi}");
+        assert_eq!(traction_axis(false, []), Some((0.0, 3.0)));
+        assert_eq!(traction_axis(false, [f64::NAN, 0.2]), Some((0.0, 1.0)));
+        assert_eq!(
+            traction_axis(true, [1.62, 1.75]),
+            None,
+            "zoom fits the data"
+        );
+    }
+
+    #[test]
+    fn wrapping_turns_split_in_two_spans() {
+        assert_eq!(super::span_ranges(0.2, 0.3), vec![(20.0, 30.0)]);
+        let w = super::span_ranges(0.9, 0.1);
+        assert_eq!(w.len(), 2);
+        assert!((w[0].0 - 90.0).abs() < 1e-9 && w[0].1 == 100.0 && w[1].0 == 0.0);
+        assert!((w[1].1 - 10.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn phase_hover_gives_every_curve_in_kn() {
+        let c = [
+            super::PhaseCurve {
+                name: "seed",
+                colour: egui::Color32::RED,
+                curve: &[1000.0, 2000.0],
+                spread: &[],
+            },
+            super::PhaseCurve {
+                name: "HD",
+                colour: egui::Color32::BLUE,
+                curve: &[],
+                spread: &[],
+            },
+        ];
+        assert_eq!(
+            super::phase_hover(75.0, &c),
+            "75 % of the loop\nseed: 2.000 kN"
+        );
+        assert_eq!(
+            super::phase_hover(120.0, &c),
+            "100 % of the loop\nseed: 2.000 kN"
+        );
     }
 
     #[test]

@@ -6,8 +6,10 @@
 //! [`crate::sim::physics::local_triad`], the target path and step outputs); this module only
 //! projects and paints it.
 
+use super::marks::{self, Hit, Marks};
 use super::state::{Ring, TrailPoint};
-use super::theme;
+use super::{legends, sketch, theme};
+use crate::sim::path::TargetPath;
 use crate::sim::physics::{kite_position, local_triad, true_wind_local};
 use crate::sim::{Params, StepOutput};
 use egui::{
@@ -161,30 +163,25 @@ pub fn ramp(t: f32) -> Color32 {
     Color32::from_rgb(l(0), l(1), l(2))
 }
 
-/// The traction range of the colour legend: the trail's range, widened to whole 250 N.
-pub fn legend_range(trail: &Ring<TrailPoint>, current: f64) -> (f32, f32) {
-    let mut lo = current as f32;
-    let mut hi = current as f32;
-    for p in trail.iter() {
-        lo = lo.min(p.traction_n);
-        hi = hi.max(p.traction_n);
-    }
-    let lo = (lo / 250.0).floor() * 250.0;
-    let mut hi = (hi / 250.0).ceil() * 250.0;
-    if hi - lo < 250.0 {
-        hi = lo + 250.0;
-    }
-    (lo.max(0.0), hi)
+/// The trail's colour scale, N: from 0 to the largest traction of the paper's cases
+/// ([`theme::TRAIL_MAX_KN`]), the same in every run so that a colour means one pull.
+pub const TRAIL_SCALE_N: (f32, f32) = (0.0, theme::TRAIL_MAX_KN * 1e3);
+
+/// The colour of a traction (N) on the trail's fixed scale.
+pub fn trail_colour(traction_n: f32) -> Color32 {
+    let (lo, hi) = TRAIL_SCALE_N;
+    ramp((traction_n - lo) / (hi - lo))
 }
 
-/// Colours of the force arrows and their legend names.
-pub const FORCE_LEGEND: [(&str, Color32); 6] = [
-    ("lift", theme::FORCE_LIFT),
-    ("kite drag", theme::FORCE_KITE_DRAG),
-    ("line drag", theme::FORCE_LINE_DRAG),
-    ("gravity + buoyancy", theme::FORCE_WEIGHT),
-    ("tether pull", theme::FORCE_TETHER),
-    ("apparent wind", theme::FORCE_APPARENT_WIND),
+/// The force arrows' legend names, in [`crate::sim::Forces::to_array`]'s order and then the
+/// apparent wind; their colours are the palette's `forces`.
+pub const FORCE_NAMES: [&str; 6] = [
+    "lift",
+    "kite drag",
+    "line drag",
+    "gravity + buoyancy",
+    "tether pull",
+    "apparent wind",
 ];
 
 pub use super::theme::Palette;
@@ -297,34 +294,44 @@ pub fn paint_frame(
         pal.text,
     );
 
-    // Wind as seen from the ship at the reference height (eq. 7 via the core's function).
-    if let Some(p) = params {
-        let w = true_wind_local(
-            p.wind.speed_ref_m_s,
-            p.wind.angle_deg.to_radians().sin(),
-            p.wind.angle_deg.to_radians().cos(),
-            p.ship.speed_m_s,
-            (1.0, 0.0),
-            (0.0, 1.0),
+    if let Some((o, v, speed)) = params.and_then(|p| wind_arrow(pr, g, p)) {
+        let col = pal.wind;
+        painter.arrow(o, v, Stroke::new(3.0, col));
+        painter.text(
+            o + v * 0.5 + vec2(0.0, 6.0),
+            Align2::CENTER_TOP,
+            format!("wind {speed:.1} m/s"),
+            font,
+            col,
         );
-        // At Θ = 90°, Φ = 0 the local (r, Φ) axes are the Cartesian x, y.
-        let dir = DVec3::new(w.x, w.y, 0.0);
-        if dir.length() > 1e-9 {
-            let n = dir.normalize();
-            let start = n * (-0.35 * g.r);
-            let v = pr.project_vec(n * 0.3 * g.r);
-            let o = pr.project(start);
-            let col = theme::WIND_ARROW;
-            painter.arrow(o, v, Stroke::new(3.0, col));
-            painter.text(
-                o + v * 0.5 + vec2(0.0, 6.0),
-                Align2::CENTER_TOP,
-                format!("wind {:.1} m/s", dir.length()),
-                font,
-                col,
-            );
-        }
     }
+}
+
+/// The true-wind arrow on the ground (start, screen vector) and the wind speed, m/s: the
+/// wind as seen from the ship at the reference height (eq. 7 via the core's function).
+pub fn wind_arrow(
+    pr: &Projector,
+    g: &SphereGeometry,
+    p: &Params,
+) -> Option<(Pos2, egui::Vec2, f64)> {
+    let w = true_wind_local(
+        p.wind.speed_ref_m_s,
+        p.wind.angle_deg.to_radians().sin(),
+        p.wind.angle_deg.to_radians().cos(),
+        p.ship.speed_m_s,
+        (1.0, 0.0),
+        (0.0, 1.0),
+    );
+    // At Θ = 90°, Φ = 0 the local (r, Φ) axes are the Cartesian x, y.
+    let dir = DVec3::new(w.x, w.y, 0.0);
+    (dir.length() > 1e-9).then(|| {
+        let n = dir.normalize();
+        (
+            pr.project(n * (-0.35 * g.r)),
+            pr.project_vec(n * 0.3 * g.r),
+            dir.length(),
+        )
+    })
 }
 
 /// Paint a 3D polyline.
@@ -347,13 +354,21 @@ pub fn paint_polyline(
 /// What the flight view draws.
 pub struct FlightScene<'a> {
     pub params: &'a Params,
-    pub path_points: &'a [DVec3],
-    pub path_angles: &'a [(f64, f64)],
-    pub phase_origin: usize,
+    pub path: &'a TargetPath,
     pub out: &'a StepOutput,
     pub trail: &'a Ring<TrailPoint>,
     pub show_forces: bool,
     pub show_trail: bool,
+    /// Wall time, s: moves the direction chevrons.
+    pub anim_s: f64,
+}
+
+impl FlightScene<'_> {
+    /// The trail's colour scale, N: fixed ([`TRAIL_SCALE_N`]) whatever this run's trail
+    /// holds, so two runs' colours can be compared.
+    pub fn trail_range(&self) -> (f32, f32) {
+        TRAIL_SCALE_N
+    }
 }
 
 /// Draw the flight sphere into `rect`, handling orbit (drag) and zoom (wheel, pinch).
@@ -425,6 +440,46 @@ pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Respon
     resp
 }
 
+/// The marks every sphere shares, for the hover explanations: ship and wind arrow.
+fn frame_marks(m: &mut Marks, pr: &Projector, g: &SphereGeometry, params: &Params) {
+    m.add(0, marks::point(pr, DVec3::ZERO, 6.0), marks::SHIP);
+    if let Some((o, v, _)) = wind_arrow(pr, g, params) {
+        m.add(3, Hit::Line(vec![o, o + v]), marks::WIND);
+    }
+}
+
+/// A run's target figure (straights solid, turns dashed), its "phase 0" tick and its
+/// direction chevrons, with their hover explanations.
+fn paint_figure(
+    painter: &Painter,
+    pr: &Projector,
+    path: &TargetPath,
+    (line, ink): (Color32, Color32),
+    anim_s: f64,
+    m: &mut Marks,
+) {
+    marks::paint_target_path(painter, pr, path, line, 1.5);
+    marks::paint_phase_origin(painter, pr, path, ink);
+    let chevron = theme::direction_colour(marks::direction_of(path));
+    marks::paint_chevrons(painter, pr, path, anim_s, chevron);
+    if let Some(&p0) = path.points.get(path.phase_origin) {
+        m.add(0, marks::point(pr, p0, 8.0), marks::PHASE_ORIGIN);
+    }
+    for (p, _) in marks::chevrons(path, anim_s) {
+        m.add(1, marks::point(pr, p, 6.0), marks::CHEVRON);
+    }
+    for t in marks::turn_hits(pr, path) {
+        m.add(2, t, marks::TURN);
+    }
+    m.add(4, marks::path_hit(pr, path), marks::TARGET_PATH);
+}
+
+/// The kite: a dot (filled with `fill`) in a double "you are here" ring of `here`.
+fn paint_kite(painter: &Painter, at: Pos2, fill: Color32, here: Color32) {
+    painter.circle(at, 7.0, fill, Stroke::new(2.0, here));
+    painter.circle_stroke(at, 11.0, Stroke::new(1.5, here.gamma_multiply(0.8)));
+}
+
 pub fn flight_view(
     ui: &mut Ui,
     rect: Rect,
@@ -436,82 +491,49 @@ pub fn flight_view(
     let painter = ui.painter_at(rect);
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
+    let mut m = Marks::default();
     paint_frame(&painter, &pr, geom, &pal, Some(s.params));
-
-    // Target lemniscate and its phase origin.
-    // A couple of hundred of the NB target points are enough for the drawing.
-    let every = (s.path_points.len() / 200).max(1);
-    paint_polyline(
+    frame_marks(&mut m, &pr, geom, s.params);
+    paint_figure(
         &painter,
         &pr,
-        s.path_points.iter().step_by(every).copied(),
-        true,
-        Stroke::new(1.5, pal.path.gamma_multiply(0.7)),
+        s.path,
+        (pal.path.gamma_multiply(0.7), pal.path),
+        s.anim_s,
+        &mut m,
     );
-    if let Some(&p0) = s.path_points.get(s.phase_origin) {
-        painter.circle_stroke(pr.project(p0), 4.0, Stroke::new(1.5, pal.path));
-    }
 
-    // Trail coloured by traction.
-    let (lo, hi) = legend_range(s.trail, s.out.traction_n);
-    let norm = |f: f32| (f - lo) / (hi - lo);
+    // Trail coloured by traction on the fixed scale.
+    let (lo, hi) = s.trail_range();
+    let colour = |f: f32| ramp((f - lo) / (hi - lo));
     if s.show_trail && s.trail.len() > 1 {
-        // Runs of TRAIL_RUN segments share one polyline (colour and width of the run's
-        // middle): a tenth of the shapes of one segment each, which software WebGL notices.
-        const TRAIL_RUN: usize = 6;
-        let n = s.trail.len();
-        let pts: Vec<(Pos2, f32)> = s
-            .trail
-            .iter()
-            .map(|tp| {
-                let q = pr.project(DVec3::new(
-                    tp.pos[0] as f64,
-                    tp.pos[1] as f64,
-                    tp.pos[2] as f64,
-                ));
-                (q, tp.traction_n)
-            })
-            .collect();
-        let mut i = 0;
-        while i + 1 < n {
-            let j = (i + TRAIL_RUN).min(n - 1);
-            let mid = (i + j) / 2;
-            let age = mid as f32 / n as f32;
-            let stroke = Stroke::new(
-                1.0 + 2.0 * age,
-                ramp(norm(pts[mid].1)).gamma_multiply(0.35 + 0.65 * age),
-            );
-            painter.add(Shape::line(
-                pts[i..=j].iter().map(|p| p.0).collect(),
-                stroke,
-            ));
-            i = j;
-        }
+        paint_trail(&painter, &pr, s.trail, colour);
+        let every = (s.trail.len() / 60).max(1);
+        let pts = s.trail.iter().step_by(every).map(|t| pr.project(t.pos_m()));
+        m.add(5, Hit::Line(pts.collect()), marks::TRAIL);
     }
 
     // Target point and validation circle R_v = |v_k| TR (eq. 14) in the tangent plane.
     let o = s.out;
     if let (Some(&pt), Some(&(th, ph))) = (
-        s.path_points.get(o.target_index),
-        s.path_angles.get(o.target_index),
+        s.path.points.get(o.target_index),
+        s.path.angles.get(o.target_index),
     ) {
         let [_, e_phi, e_theta] = local_triad(th, ph);
         let rv = o.kite_speed_m_s * s.params.controller.tr_s;
-        let circle: Vec<DVec3> = (0..=40)
+        let circle: Vec<Pos2> = (0..=40)
             .map(|k| {
                 let a = k as f64 / 40.0 * std::f64::consts::TAU;
-                pt + (e_phi * a.cos() + e_theta * a.sin()) * rv
+                pr.project(pt + (e_phi * a.cos() + e_theta * a.sin()) * rv)
             })
             .collect();
-        let col = theme::VALIDATION_CIRCLE;
-        paint_polyline(
-            &painter,
-            &pr,
-            circle.into_iter(),
-            false,
-            Stroke::new(1.2, col),
-        );
-        painter.circle_filled(pr.project(pt), 3.5, col);
+        painter.add(Shape::line(
+            circle.clone(),
+            Stroke::new(1.2, pal.validation),
+        ));
+        painter.circle_filled(pr.project(pt), 3.5, pal.validation);
+        m.add(0, marks::point(&pr, pt, 4.0), marks::TARGET_POINT);
+        m.add(3, Hit::Line(circle), marks::VALIDATION);
     }
 
     // Tether from the ship through the attachment point to the kite.
@@ -527,54 +549,114 @@ pub fn flight_view(
     if s.show_forces {
         let fmax = o.forces.tether.length().max(1.0);
         let k = 0.25 * geom.r / fmax;
-        for (f, (_, col)) in o.forces.to_array().iter().zip(FORCE_LEGEND.iter()) {
+        for (f, col) in o.forces.to_array().iter().zip(pal.forces) {
             let v = pr.project_vec(*f * k);
             if v.length() > 1.0 {
-                painter.arrow(kite, v, Stroke::new(2.5, *col));
+                painter.arrow(kite, v, Stroke::new(2.5, col));
             }
         }
         let v = pr.project_vec(o.apparent_wind * (0.2 * geom.r / 30.0));
-        painter.arrow(kite, v, Stroke::new(2.0, FORCE_LEGEND[5].1));
+        painter.arrow(kite, v, Stroke::new(2.0, pal.forces[5]));
     }
 
-    // The kite.
-    painter.circle(
-        kite,
-        7.0,
-        ramp(norm(o.traction_n as f32)),
-        Stroke::new(2.0, pal.path),
-    );
+    paint_kite(&painter, kite, colour(o.traction_n as f32), pal.here);
+    m.add(0, Hit::Point(kite, 9.0), marks::KITE);
 
-    // Legends.
-    traction_legend(&painter, rect, lo, hi, &pal);
+    // Keys: the trail scale, the forces, the loop-direction sketch, the hint.
+    legends::traction_legend(&painter, rect, hi / 1e3, &pal);
     if s.show_forces {
-        force_legend(&painter, rect, &pal, o);
+        legends::force_legend(&painter, rect, &pal, o);
+    }
+    sketch_and_hint(
+        &painter,
+        rect,
+        s.path,
+        &[s.params.path.direction],
+        &pal,
+        &mut m,
+    );
+    m.explain(&resp);
+    resp
+}
+
+/// The trail, older parts thinner and fainter, each part in `colour` of its traction (N).
+fn paint_trail(
+    painter: &Painter,
+    pr: &Projector,
+    trail: &Ring<TrailPoint>,
+    colour: impl Fn(f32) -> Color32,
+) {
+    // Runs of TRAIL_RUN segments share one polyline (colour and width of the run's
+    // middle): a tenth of the shapes of one segment each, which software WebGL notices.
+    const TRAIL_RUN: usize = 6;
+    let n = trail.len();
+    let pts: Vec<(Pos2, f32)> = trail
+        .iter()
+        .map(|tp| (pr.project(tp.pos_m()), tp.traction_n))
+        .collect();
+    let mut i = 0;
+    while i + 1 < n {
+        let j = (i + TRAIL_RUN).min(n - 1);
+        let mid = (i + j) / 2;
+        let age = mid as f32 / n as f32;
+        let stroke = Stroke::new(
+            1.0 + 2.0 * age,
+            colour(pts[mid].1).gamma_multiply(0.35 + 0.65 * age),
+        );
+        painter.add(Shape::line(
+            pts[i..=j].iter().map(|p| p.0).collect(),
+            stroke,
+        ));
+        i = j;
+    }
+}
+
+/// The down-/up-loop sketch in the top-right corner (below the view's buttons) where it
+/// fits, and the hint in the bottom-right corner.
+fn sketch_and_hint(
+    painter: &Painter,
+    rect: Rect,
+    path: &TargetPath,
+    flown: &[crate::sim::Direction],
+    pal: &Palette,
+    m: &mut Marks,
+) {
+    let room = 2.0 * sketch::PANEL.x + 150.0;
+    if rect.width() >= room && rect.height() >= 300.0 {
+        let area = sketch::inset(
+            painter,
+            rect.right_top() + vec2(-8.0, 62.0),
+            &path.angles,
+            flown,
+            pal,
+        );
+        m.add(0, Hit::Area(area), sketch::HOVER);
     }
     // The hint, where there is room beside the colour legend.
     if rect.width() >= 520.0 {
         painter.text(
             rect.right_bottom() + vec2(-8.0, -6.0),
             Align2::RIGHT_BOTTOM,
-            "drag or arrows: orbit · scroll, pinch or +/-: zoom",
+            "point at a mark to see what it is · drag or arrows: orbit · scroll, pinch or +/-: zoom",
             FontId::proportional(11.0),
             pal.text,
         );
     }
-    resp
 }
 
 /// One run on the Compare tab's sphere: its target figure, trail and kite in one colour.
 pub struct RunScene<'a> {
-    pub path_points: &'a [DVec3],
-    pub phase_origin: usize,
+    pub path: &'a TargetPath,
     pub out: &'a StepOutput,
     pub trail: &'a Ring<TrailPoint>,
     pub colour: Color32,
+    /// What the run is ("down-loops", "up-loops, Houska–Diehl"), for the kite's hover text.
+    pub label: &'a str,
 }
 
-/// Several runs on one sphere (the Compare tab): each run's target figure (thin), its
-/// phase origin (a ring), its trail (older parts fainter), tether and kite, all in the
-/// run's colour so the runs can be told apart at a glance.
+/// Several runs on one sphere (the Compare tab): each run's target figure (thin, turns
+/// dashed), its "phase 0" tick and chevrons, its trail (older parts fainter), tether and
+/// kite, all in the run's colour so the runs can be told apart at a glance.
 pub fn compare_view(
     ui: &mut Ui,
     rect: Rect,
@@ -582,29 +664,29 @@ pub fn compare_view(
     geom: &SphereGeometry,
     params: &Params,
     runs: &[RunScene<'_>],
+    anim_s: f64,
 ) -> Response {
     let resp = interact(ui, rect, cam, "Compare sphere");
     let painter = ui.painter_at(rect);
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
+    let mut m = Marks::default();
     paint_frame(&painter, &pr, geom, &pal, Some(params));
+    frame_marks(&mut m, &pr, geom, params);
     let attach = pr.project(DVec3::new(0.0, 0.0, geom.h_a));
     painter.line_segment(
         [pr.project(DVec3::ZERO), attach],
         Stroke::new(2.0, pal.tether),
     );
     for r in runs {
-        let every = (r.path_points.len() / 200).max(1);
-        paint_polyline(
+        paint_figure(
             &painter,
             &pr,
-            r.path_points.iter().step_by(every).copied(),
-            true,
-            Stroke::new(1.0, r.colour.gamma_multiply(0.45)),
+            r.path,
+            (r.colour.gamma_multiply(0.45), r.colour),
+            anim_s,
+            &mut m,
         );
-        if let Some(&p0) = r.path_points.get(r.phase_origin) {
-            painter.circle_stroke(pr.project(p0), 4.0, Stroke::new(1.5, r.colour));
-        }
         let n = r.trail.len();
         if n > 1 {
             // Four runs of a quarter of the trail each, fainter with age.
@@ -624,94 +706,24 @@ pub fn compare_view(
         }
         let kite = pr.project(r.out.position);
         painter.line_segment([attach, kite], Stroke::new(1.0, pal.tether));
-        painter.circle(kite, 7.0, r.colour, Stroke::new(2.0, pal.path));
+        paint_kite(&painter, kite, r.colour, pal.here);
+        m.add(
+            0,
+            Hit::Point(kite, 9.0),
+            format!(
+                "The {} kite: its ring marks \"you are here\" on the phase plot too.",
+                r.label
+            ),
+        );
     }
+    let mut flown: Vec<crate::sim::Direction> =
+        runs.iter().map(|r| marks::direction_of(r.path)).collect();
+    flown.dedup();
+    if let Some(r) = runs.first() {
+        sketch_and_hint(&painter, rect, r.path, &flown, &pal, &mut m);
+    }
+    m.explain(&resp);
     resp
-}
-
-fn traction_legend(painter: &Painter, rect: Rect, lo: f32, hi: f32, pal: &Palette) {
-    let w = 150.0_f32.min(rect.width() * 0.4);
-    let h = 10.0;
-    let x0 = rect.left() + 12.0;
-    let y0 = rect.bottom() - 34.0;
-    // A backing plate, so grid labels behind the key (small screens) do not collide with it.
-    painter.rect_filled(
-        Rect::from_min_max(pos2(x0 - 6.0, y0 - 18.0), pos2(x0 + w + 8.0, y0 + h + 17.0)),
-        4.0,
-        pal.plate,
-    );
-    let n = 24;
-    for i in 0..n {
-        let a = i as f32 / n as f32;
-        let r = Rect::from_min_max(
-            pos2(x0 + a * w, y0),
-            pos2(x0 + (a + 1.0 / n as f32) * w + 0.5, y0 + h),
-        );
-        painter.rect_filled(r, 0.0, ramp(a + 0.5 / n as f32));
-    }
-    let font = FontId::proportional(11.0);
-    painter.text(
-        pos2(x0, y0 - 2.0),
-        Align2::LEFT_BOTTOM,
-        "trail: traction (N)",
-        font.clone(),
-        pal.text,
-    );
-    painter.text(
-        pos2(x0, y0 + h + 2.0),
-        Align2::LEFT_TOP,
-        format!("{lo:.0}"),
-        font.clone(),
-        pal.text,
-    );
-    painter.text(
-        pos2(x0 + w, y0 + h + 2.0),
-        Align2::RIGHT_TOP,
-        format!("{hi:.0}"),
-        font,
-        pal.text,
-    );
-}
-
-fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput) {
-    let font = FontId::proportional(11.0);
-    let x0 = rect.left() + 12.0;
-    let mut y = rect.top() + 10.0;
-    painter.text(
-        pos2(x0, y),
-        Align2::LEFT_TOP,
-        "forces on the kite (N)",
-        font.clone(),
-        pal.text,
-    );
-    y += 15.0;
-    let forces = o.forces.to_array();
-    for (i, (name, col)) in FORCE_LEGEND.iter().enumerate() {
-        painter.line_segment(
-            [pos2(x0, y + 6.0), pos2(x0 + 18.0, y + 6.0)],
-            Stroke::new(3.0, *col),
-        );
-        let value = if i < 5 {
-            format!("{name}: {:.0} N", forces[i].length())
-        } else {
-            format!("{name}: {:.1} m/s", o.apparent_wind.length())
-        };
-        painter.text(
-            pos2(x0 + 24.0, y),
-            Align2::LEFT_TOP,
-            value,
-            font.clone(),
-            pal.text,
-        );
-        y += 14.0;
-    }
-    painter.text(
-        pos2(x0, y + 2.0),
-        Align2::LEFT_TOP,
-        "arrow length proportional to force (tether = r/4); wind: 30 m/s = r/5",
-        font,
-        pal.text,
-    );
 }
 
 #[cfg(test)]

@@ -2,7 +2,9 @@
 //! phase-averaged summary — curves of the current model and of the baseline run side by side
 //! with identical settings, and their Table-4 numbers.
 
-use super::plots::{phase_plot, second_plot, traction_plot, PhaseCurve, SecondPlot};
+use super::plots::{
+    phase_plot_with, second_plot, traction_plot, zoom_toggle, PhaseCurve, PhaseOpts, SecondPlot,
+};
 use super::state::{Averages, WINDOW_S};
 use super::theme::{self, model_colour, model_name};
 use super::Shared;
@@ -10,20 +12,42 @@ use crate::sim::fatigue::DEL_TIP;
 use crate::sim::PhaseStats;
 use egui::{Color32, RichText, Ui};
 
-/// Live plots and the phase-averaged summary; `second` is the viewer's choice of second plot.
-pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, second: &mut SecondPlot) {
+/// The viewer's choices for the plots column: the second plot and whether the traction
+/// axes fit the data ("zoom") or start at 0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PlotChoices {
+    pub second: SecondPlot,
+    pub zoom: bool,
+}
+
+impl Default for PlotChoices {
+    fn default() -> Self {
+        Self {
+            second: SecondPlot::Off,
+            zoom: false,
+        }
+    }
+}
+
+/// Live plots and the phase-averaged summary, as the viewer chose (`choices`).
+pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, choices: &mut PlotChoices) {
     let run = shared.run;
     let now = run.output().time_s;
     let narrow = ui.available_width() < 340.0;
     let h = if narrow { 150.0 } else { 170.0 };
-    ui.strong(format!("Cable traction, last {WINDOW_S:.0} s"));
+    ui.horizontal(|ui| {
+        ui.strong(format!("Cable traction, last {WINDOW_S:.0} s"));
+        zoom_toggle(ui, &mut choices.zoom);
+    });
     traction_plot(
         ui,
         &run.run(0).series,
         model_colour(run.params().model),
         now,
         h,
+        choices.zoom,
     );
+    let second = &mut choices.second;
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("second plot:").small());
         for sp in [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll] {
@@ -38,11 +62,12 @@ pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, second: &mut SecondPlot) 
         second_plot(ui, *second, &run.run(0).series, now, h * 0.75);
     }
     ui.separator();
-    summary(ui, shared, h);
+    summary(ui, shared, h, choices.zoom);
 }
 
-/// The phase-averaged curves of the run and its baseline, and their Table-4 numbers.
-pub fn summary(ui: &mut Ui, shared: &Shared, h: f32) {
+/// The phase-averaged curves of the run and its baseline (the axis from 0 unless `zoom`),
+/// and their Table-4 numbers.
+pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     let run = shared.run;
     let (main_model, base_model) = (run.params().model, run.baseline().params().model);
     let (main, base) = (model_name(main_model), model_name(base_model));
@@ -70,7 +95,14 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32) {
         });
     }
     let (main_col, base_col) = (model_colour(main_model), model_colour(base_model));
-    phase_plot(
+    let opts = PhaseOpts {
+        zoom,
+        // The main run's kite only: it is the one on the sphere.
+        here: vec![live_phase(run.output()), None],
+        turns: live_turns(&run.run(0).avg),
+        here_colour: theme::Palette::of(ui).here,
+    };
+    phase_plot_with(
         ui,
         "live_phase",
         h,
@@ -88,6 +120,7 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32) {
                 spread: &run.run(1).avg.spread,
             },
         ],
+        &opts,
     );
     stats_table(
         ui,
@@ -103,6 +136,16 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32) {
             ),
         );
     }
+}
+
+/// The phase of the kite's current loop (fraction), for the "you are here" marker.
+pub fn live_phase(_out: &crate::sim::StepOutput) -> Option<f64> {
+    None
+}
+
+/// The turns of the averaged loops as phase fractions (start, end), for the plot's shading.
+pub fn live_turns(_avg: &Averages) -> Vec<(f64, f64)> {
+    Vec::new()
 }
 
 /// Table 4 of the run (name, colour, averages) and of its baseline side by side.
