@@ -216,7 +216,7 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     let opts = PhaseOpts {
         zoom: *zoom,
         here: (0..run.len())
-            .map(|i| live_phase(run.run(i).output()))
+            .map(|i| live_phase(run.run(i).output(), &run.run(i).avg))
             .collect(),
         // Both directions fly the same figure; the down-loops' turns are drawn.
         turns: live_turns(&run.run(0).avg),

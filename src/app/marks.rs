@@ -53,13 +53,6 @@ pub fn direction_of(path: &TargetPath) -> Direction {
     }
 }
 
-/// True if target point `i` lies in one of the two turns (the lobe ends, t = 0 and π of
-/// eq. 15, where |cos t| > 1/√2), false on the straights through the centre crossing.
-pub fn is_turn(path: &TargetPath, i: usize) -> bool {
-    let t = std::f64::consts::TAU * i as f64 / path.len().max(1) as f64;
-    t.cos().abs() > std::f64::consts::FRAC_1_SQRT_2
-}
-
 /// The target figure-eight: straights solid, turns dashed (so the phase plot's shaded turns
 /// can be found on the figure), about 200 points of the NB.
 pub fn paint_target_path(
@@ -75,7 +68,7 @@ pub fn paint_target_path(
     }
     let every = (nb / 200).max(1);
     let mut run: Vec<Pos2> = Vec::new();
-    let mut turn = is_turn(path, 0);
+    let mut turn = path.is_turn(0);
     let flush = |run: &mut Vec<Pos2>, turn: bool| {
         if run.len() > 1 {
             let stroke = Stroke::new(width, colour);
@@ -89,7 +82,7 @@ pub fn paint_target_path(
     };
     for i in (0..nb).step_by(every).chain(std::iter::once(0)) {
         let q = pr.project(path.points[i]);
-        let t = is_turn(path, i);
+        let t = path.is_turn(i);
         if t != turn {
             // The boundary point belongs to both runs, so they join up.
             run.push(q);
@@ -337,17 +330,6 @@ mod tests {
             let (b, _) = chevrons(&p, 0.05)[0];
             assert!((b - a).dot(h) > 0.0, "{dir:?}");
         }
-    }
-
-    #[test]
-    fn turns_are_the_lobe_ends_and_the_centre_crossings_are_straight() {
-        let p = path(Direction::Down);
-        let nb = p.len();
-        assert!(is_turn(&p, 0) && is_turn(&p, nb / 2));
-        assert!(!is_turn(&p, nb / 4) && !is_turn(&p, 3 * nb / 4));
-        assert!(!is_turn(&p, p.phase_origin));
-        let turns = (0..nb).filter(|&i| is_turn(&p, i)).count();
-        assert!((turns as f64 / nb as f64 - 0.5).abs() < 0.01, "{turns}");
     }
 
     #[test]

@@ -184,6 +184,7 @@ pub const FORCE_NAMES: [&str; 6] = [
     "apparent wind",
 ];
 
+pub use super::marks::chevrons;
 pub use super::theme::Palette;
 
 /// Paint the quarter sphere: ground half-disc, grid, angle labels, ship and wind arrow.

@@ -98,7 +98,7 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     let opts = PhaseOpts {
         zoom,
         // The main run's kite only: it is the one on the sphere.
-        here: vec![live_phase(run.output()), None],
+        here: vec![live_phase(run.output(), &run.run(0).avg), None],
         turns: live_turns(&run.run(0).avg),
         here_colour: theme::Palette::of(ui).here,
     };
@@ -138,14 +138,19 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     }
 }
 
-/// The phase of the kite's current loop (fraction), for the "you are here" marker.
-pub fn live_phase(_out: &crate::sim::StepOutput) -> Option<f64> {
-    None
+/// The phase of the kite's current loop (fraction), for the "you are here" marker: None
+/// before the first loop was timed (the core says 0 then, which would be a false place).
+pub fn live_phase(out: &crate::sim::StepOutput, avg: &Averages) -> Option<f64> {
+    (avg.turns.is_some() && out.phase.is_finite()).then_some(out.phase)
 }
 
 /// The turns of the averaged loops as phase fractions (start, end), for the plot's shading.
-pub fn live_turns(_avg: &Averages) -> Vec<(f64, f64)> {
-    Vec::new()
+pub fn live_turns(avg: &Averages) -> Vec<(f64, f64)> {
+    avg.turns
+        .iter()
+        .flat_map(|t| [t.first, t.second])
+        .map(|s| (s.start, s.end))
+        .collect()
 }
 
 /// Table 4 of the run (name, colour, averages) and of its baseline side by side.

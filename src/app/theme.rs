@@ -104,10 +104,10 @@ pub const FORCE_APPARENT_WIND: Color32 = Color32::from_rgb(60, 200, 230);
 pub const WIND_ARROW: Color32 = Color32::from_rgb(90, 170, 255);
 /// The controller's validation circle (kite speed × TR) around the target point.
 pub const VALIDATION_CIRCLE: Color32 = Color32::from_rgb(255, 120, 200);
-/// The top of the trail's colour scale, kN: the largest traction of the paper's four cases
-/// (Table 4, centred down-loops, 2.465 kN), the same in every run so that a colour always
-/// means the same pull. Tractions above it take the top colour.
-pub const TRAIL_MAX_KN: f32 = 2.465;
+/// The top of the trail's colour scale, kN: the largest phase-averaged traction of the
+/// paper's cases ([`crate::sim::study::PAPER_MAX_TRACTION_N`]), the same in every run so
+/// that a colour always means the same pull. Tractions above it take the top colour.
+pub const TRAIL_MAX_KN: f32 = (crate::sim::study::PAPER_MAX_TRACTION_N / 1e3) as f32;
 /// The trail's traction scale, low to high (viridis stops, readable in both themes).
 pub const TRAIL_RAMP: [[u8; 3]; 6] = [
     [68, 1, 84],
