@@ -488,7 +488,7 @@ mod tests {
         use super::traction_axis;
         let (lo, hi) = traction_axis(false, [1.62, 1.70, 1.75]).unwrap();
         assert_eq!(lo, 0.0);
-        assert!(hi >= 1.75 && hi <= 2.5, "{hi}");
+        assert!((1.75..=2.5).contains(&hi), "{hi}");
         assert_eq!(traction_axis(false, []), Some((0.0, 3.0)));
         assert_eq!(traction_axis(false, [f64::NAN, 0.2]), Some((0.0, 1.0)));
         assert_eq!(
