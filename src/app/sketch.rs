@@ -12,14 +12,14 @@ use crate::sim::Direction;
 use egui::{pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke};
 
 /// One sketch's size (the figure and its two lines of caption), points.
-pub const PANEL: egui::Vec2 = vec2(104.0, 84.0);
+pub const PANEL: egui::Vec2 = vec2(108.0, 92.0);
 const GAP: f32 = 6.0;
 
 /// The sketch's caption for a direction: its name and what the kite does.
 pub fn caption(d: Direction) -> (&'static str, &'static str) {
     match d {
-        Direction::Down => ("down-loops", "up the middle, down at the ends"),
-        Direction::Up => ("up-loops", "down the middle, up at the ends"),
+        Direction::Down => ("down-loops", "up the middle,\ndown at the ends"),
+        Direction::Up => ("up-loops", "down the middle,\nup at the ends"),
     }
 }
 
@@ -48,7 +48,8 @@ pub fn fit(angles: &[(f64, f64)], r: Rect) -> Vec<Pos2> {
 }
 
 /// Paint both sketches side by side with their top-right corner at `top_right`; the
-/// directions in `flown` are framed and drawn in their colour, the others dimmed. Returns
+/// directions in `flown` are framed and drawn in their colour (their name too), the others
+/// dimmed. Returns
 /// the area covered (for the hover test).
 pub fn inset(
     painter: &Painter,
@@ -93,11 +94,6 @@ fn panel(painter: &Painter, r: Rect, angles: &[(f64, f64)], d: Direction, on: bo
     }
     let (name, what) = caption(d);
     let font = |s| FontId::proportional(s);
-    let name = if on {
-        format!("{name} (flying)")
-    } else {
-        name.to_string()
-    };
     painter.text(
         pos2(r.center().x, r.min.y + 52.0),
         Align2::CENTER_TOP,
