@@ -31,11 +31,14 @@ pub mod i18n;
 pub mod import_export;
 mod layout;
 pub mod learn;
+pub mod legends;
+pub mod marks;
 pub mod permalink;
 pub mod plots;
 mod png;
 mod run_loop;
 pub mod shortcuts;
+pub mod sketch;
 pub mod sliders;
 pub mod sphere;
 pub mod state;
@@ -697,6 +700,7 @@ impl KiteApp {
         } else {
             egui::Theme::Light
         });
+        ctx.all_styles_mut(|s| theme::focus_visuals(&mut s.visuals));
         ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
         ctx.all_styles_mut(|style| {
             for (ts, size) in TEXT_SIZES.iter().cloned() {
