@@ -1002,6 +1002,7 @@ test('?lang=fr: the status sentence and state are French, numbers with a decimal
     assert(/^En vol/.test(text), `status sentence not French: ${JSON.stringify(text)}`);
     assert(/\d,\d+ kN/.test(text), `no decimal comma in ${JSON.stringify(text)}`);
     assert(s.tracking_rms_m === null || isNum(s.tracking_rms_m), `tracking_rms_m ${s.tracking_rms_m}`);
+    assert(s.restarts === 0, `a page opened without a hash restarted ${s.restarts} time(s) by itself`);
     await p.screenshot(path.join(OUT, 'french.png'));
     await p.finish();
   } catch (e) {

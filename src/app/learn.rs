@@ -208,8 +208,9 @@ impl LearnPanel {
                 actions.push(Action::Lesson(None));
             }
         });
+        // Sized to its text, at most about a third of the window (it scrolls beyond).
         egui::ScrollArea::vertical()
-            .max_height(ui.available_height())
+            .max_height(ui.ctx().content_rect().height() * 0.33)
             .show(ui, |ui| {
                 ui.label(step.body.t());
                 ui.add_space(4.0);

@@ -345,11 +345,12 @@ impl KiteApp {
     /// The app for a permalink hash (`#path.direction=up&…`, `#` optional). Bad entries keep
     /// their defaults and are listed in [`Self::warnings`].
     pub fn new_with_hash(hash: &str) -> Self {
-        let (lesson, hash, lesson_warning) = permalink::split_lesson(hash, learn::STEP_COUNT);
+        let (lesson, without_lesson, lesson_warning) =
+            permalink::split_lesson(hash, learn::STEP_COUNT);
         let lang = Self::initial_lang();
         i18n::set_lang(lang);
         platform::set_document_lang(lang.code());
-        let (tab, rest, view_warning) = permalink::split_view(&hash);
+        let (tab, rest, view_warning) = permalink::split_view(&without_lesson);
         let (rest, sweep, sweep_warnings) = permalink::split_sweep(&rest);
         let (mut params, mut warnings) = parse_permalink(&rest);
         warnings.extend(view_warning);
@@ -639,8 +640,7 @@ impl KiteApp {
         if learn.open {
             egui::Panel::bottom("learn")
                 .frame(side)
-                .resizable(true)
-                .default_size(ctx.content_rect().height() * 0.3)
+                .resizable(false)
                 .show(ui, |ui| learn.ui(ui, lesson_answer.as_deref(), actions));
         }
         view.ui(ui, &shared, actions);

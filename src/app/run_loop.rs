@@ -2,7 +2,8 @@
 //! time, following the address bar, saving a requested screenshot, publishing the status
 //! and asking for the next frame.
 
-use super::i18n::{files::Files, num};
+use super::i18n::{files::Files, learn::L, num};
+use super::learn;
 use super::state::Speed;
 use super::{
     export, parse_permalink, permalink, platform, KiteApp, StatusKey, Tab, MAX_BUDGET_CAP_MS,
@@ -141,11 +142,21 @@ impl KiteApp {
         let h = platform::read_hash();
         if cfg!(target_arch = "wasm32") && h != self.url_hash {
             self.url_hash = h.clone();
+            let (lesson, h, lesson_warning) = permalink::split_lesson(&h, learn::STEP_COUNT);
+            if lesson.is_some() {
+                // A lesson link sets the app up itself (from the defaults).
+                self.open_lesson(lesson);
+                return;
+            }
             let (tab, rest, view_warning) = permalink::split_view(&h);
             let (rest, sweep, sweep_warnings) = permalink::split_sweep(&rest);
             let (p, mut w) = parse_permalink(&rest);
             w.extend(view_warning);
             w.extend(sweep_warnings);
+            w.extend(
+                lesson_warning
+                    .map(|v| L::BadLesson.fill(&[("value", &v), ("max", &learn::STEP_COUNT)])),
+            );
             self.warnings = w;
             self.tab = tab.unwrap_or(if sweep.is_some() {
                 Tab::Explore
