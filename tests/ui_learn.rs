@@ -97,7 +97,7 @@ fn the_answer_quotes_the_apps_own_numbers() {
     app.advance_live(30_000); // 30 s: past the 20 s the live run discards
     app.set_running(false);
     let mut h = harness(app);
-    frames(&mut h, 2);
+    frames(&mut h, 6);
     let rms = h.state().status_json()["tracking_rms_m"]
         .as_f64()
         .expect("tracking RMS after the discarded start");

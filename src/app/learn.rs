@@ -169,6 +169,8 @@ pub struct LearnPanel {
     pub open: bool,
     pub step: usize,
     pub answer_shown: bool,
+    /// Scroll the answer into view on the next frame (it was just asked for).
+    reveal: bool,
 }
 
 impl LearnPanel {
@@ -193,6 +195,16 @@ impl LearnPanel {
             if next.on_hover_text(L::NextTip.t()).clicked() {
                 actions.push(Action::Lesson(Some(self.step + 1)));
             }
+            // In the header, so it never scrolls out of reach.
+            let toggle = if self.answer_shown {
+                L::HideAnswer
+            } else {
+                L::ShowAnswer
+            };
+            if ui.button(toggle.t()).clicked() {
+                self.answer_shown = !self.answer_shown;
+                self.reveal = self.answer_shown;
+            }
             if ui
                 .button(L::Again.t())
                 .on_hover_text(L::AgainTip.t())
@@ -208,25 +220,19 @@ impl LearnPanel {
                 actions.push(Action::Lesson(None));
             }
         });
-        // Sized to its text, at most about a third of the window (it scrolls beyond).
         egui::ScrollArea::vertical()
-            .max_height(ui.ctx().content_rect().height() * 0.33)
+            .max_height(ui.available_height())
             .show(ui, |ui| {
                 ui.label(step.body.t());
                 ui.add_space(4.0);
                 ui.label(RichText::new(L::Question.t()).strong());
                 ui.label(question_text(self.step));
-                let toggle = if self.answer_shown {
-                    L::HideAnswer
-                } else {
-                    L::ShowAnswer
-                };
-                if ui.button(toggle.t()).clicked() {
-                    self.answer_shown = !self.answer_shown;
-                }
                 if let (true, Some(text)) = (self.answer_shown, answer) {
                     ui.label(RichText::new(L::Answer.t()).strong());
-                    ui.label(text);
+                    let shown = ui.label(text);
+                    if std::mem::take(&mut self.reveal) {
+                        shown.scroll_to_me(Some(egui::Align::BOTTOM));
+                    }
                 }
             });
     }
@@ -431,7 +437,7 @@ impl KiteApp {
         self.learn = LearnPanel {
             open: true,
             step,
-            answer_shown: false,
+            ..LearnPanel::default()
         };
         platform::save_pref("lesson", &(step + 1).to_string());
         self.flight.show_forces = s.show_forces;

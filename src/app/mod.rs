@@ -640,7 +640,8 @@ impl KiteApp {
         if learn.open {
             egui::Panel::bottom("learn")
                 .frame(side)
-                .resizable(false)
+                .resizable(true)
+                .default_size(ctx.content_rect().height() * 0.3)
                 .show(ui, |ui| learn.ui(ui, lesson_answer.as_deref(), actions));
         }
         view.ui(ui, &shared, actions);
