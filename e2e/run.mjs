@@ -6,7 +6,8 @@
 //   node e2e/run.mjs --grep phone     # only tests whose name contains "phone"
 //
 // Environment: KITELOOP_CHROMIUM (default /usr/bin/chromium), KITELOOP_DIST (default dist/),
-// E2E_OUT (default e2e/out/, screenshots), E2E_VERBOSE=1 (print browser console as it comes).
+// E2E_OUT (default e2e/out/, screenshots), E2E_VERBOSE=1 (print browser console as it comes),
+// E2E_GREP=text (only the tests whose name contains text).
 //
 // Every test fails on any console error, page error (uncaught exception), failed request or
 // HTTP error status, and if #panic-message became visible. The last line printed is
@@ -1018,6 +1019,9 @@ async function main() {
   const grep = gi >= 0 ? argv[gi + 1] : null;
 
   let selected = tests.filter((t) => (selftestOnly ? t.selftest : true));
+  // E2E_GREP=text runs only the tests whose name contains it (plus nothing else), to look
+  // at one test while working on it; the test command always runs them all.
+  if (process.env.E2E_GREP) selected = selected.filter((t) => t.selftest || t.name.includes(process.env.E2E_GREP));
   if (grep) selected = selected.filter((t) => t.name.includes(grep));
 
   const results = [];
