@@ -569,7 +569,10 @@ test('service worker: offers a new version with a button, then runs offline (fli
     const box = await p.page.locator('#kiteloop_canvas').boundingBox();
     await p.page.mouse.click(box.x + box.width * 0.6, box.y + box.height * 0.45);
     await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+    // P shows the Reproduce tab with its run button focused; Enter runs the study.
     await p.page.keyboard.press('p');
+    await p.waitState((s) => s.tab === 'study', 'offline: P shows the Reproduce tab');
+    await p.page.keyboard.press('Enter');
     const done = await p.waitState((s) => s.study && ['done', 'failed'].includes(s.study.state), 'offline: study done', 120_000);
     const st = done.study;
     assert(st.state === 'done' && st.findings_reproduced === 4, `offline study: ${JSON.stringify(st)}`);
