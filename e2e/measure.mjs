@@ -6,6 +6,7 @@
 //   MEASURE_S=600 node e2e/measure.mjs  # the 10-minute memory check
 //   MEASURE=study node e2e/measure.mjs  # wall time of "Reproduce the paper" (key P)
 //   MEASURE=explore node e2e/measure.mjs  # wall time of the figure-size sweep (9 × 5 × 2 quick runs)
+//   MEASURE_S=20 MEASURE_HASH='#lesson=4' node e2e/measure.mjs  # the rate with the Learn panel open
 //
 // Prints one JSON object per sample window and a summary; figures go to BENCHMARKS.md.
 
@@ -31,9 +32,8 @@ try {
   const page = await browser.newPage({ viewport: { width: Number(process.env.MEASURE_W || 1280), height: Number(process.env.MEASURE_H || 720) } });
   // The explore sweep starts from its link as the page opens; its clock starts at goto.
   const t0 = Date.now();
-  const hash = process.env.MEASURE === 'explore'
-    ? (process.env.MEASURE_HASH || '#view=explore&vary=path.width_deg:20:60:9&vary=path.height_deg:5:25:5')
-    : '';
+  const hash = process.env.MEASURE_HASH
+    || (process.env.MEASURE === 'explore' ? '#view=explore&vary=path.width_deg:20:60:9&vary=path.height_deg:5:25:5' : '');
   await page.goto(server.url + (process.env.MEASURE_QUERY || '') + hash);
   const state = async () => JSON.parse(await page.getAttribute('#kite-status', 'data-state'));
   for (let i = 0; i < 120; i++) {
@@ -63,7 +63,9 @@ async function measureExplore(page, state, t0) {
 
 async function measureStudy(page, state) {
   const t = Date.now();
-  await page.keyboard.press('p');
+  await page.keyboard.press('p'); // shows the Reproduce tab, its run button focused
+  await sleep(300);
+  await page.keyboard.press('Enter');
   let s = await state();
   while (s.study.state !== 'done' && Date.now() - t < 300_000) {
     await sleep(500);
