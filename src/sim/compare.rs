@@ -87,8 +87,9 @@ pub struct Verdict {
     pub verdict: String,
 }
 
-/// Decimals that show `se` with two significant digits (at least 2, at most 6).
-fn decimals_for(se: f64) -> usize {
+/// Decimals that show `se` with two significant digits (at least 2, at most 6): the
+/// verdict's numbers use them (and the page's translations of it).
+pub fn decimals_for(se: f64) -> usize {
     if !(se > 0.0 && se.is_finite()) {
         return 2;
     }

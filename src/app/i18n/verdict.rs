@@ -3,17 +3,7 @@
 //! from the same [`Verdict`]'s numbers, branch for branch, with the same decimals.
 
 use super::{lang, num_in, Lang};
-use crate::sim::compare::{Side, Verdict};
-
-/// Decimals that show `se` with two significant digits (at least 2, at most 6): the
-/// core's rule (`compare::decimals_for`), repeated here since it is private there; the
-/// tests compare every number with the English sentence.
-fn decimals_for(se: f64) -> usize {
-    if !(se > 0.0 && se.is_finite()) {
-        return 2;
-    }
-    (1.0 - se.log10().floor()).clamp(2.0, 6.0) as usize
-}
+use crate::sim::compare::{decimals_for, Side, Verdict};
 
 /// `v`'s verdict in the current language.
 pub fn verdict_text(v: &Verdict) -> String {
