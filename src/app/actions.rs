@@ -5,6 +5,7 @@ use super::state::LiveRun;
 use super::study_view::Study;
 use super::{export, i18n, permalink, platform, Action, ExportKind, KiteApp, Tab, STEP_S};
 use crate::sim::{keys, Params};
+use i18n::controls::Ctl;
 use std::time::Duration;
 use web_time::Instant;
 
@@ -14,37 +15,37 @@ impl KiteApp {
             Action::Set(key, v) => {
                 let mut p = self.params.clone();
                 if let Err(e) = keys::set(&mut p, key, v) {
-                    self.flash(format!("Not applied: {e}"));
+                    self.flash(Ctl::NotApplied.fill(&[("error", &e)]));
                     return;
                 }
                 if let Err(e) = keys::validate(&p) {
-                    self.flash(format!("Not applied: {e}"));
+                    self.flash(Ctl::NotApplied.fill(&[("error", &e)]));
                     return;
                 }
-                self.replace_params(p, format!("{key} changed"), true);
+                self.replace_params(p, Ctl::KeyChanged.fill(&[("key", &key)]), true);
             }
             Action::SetMany(changes, why) => {
                 let mut p = self.params.clone();
                 for (key, v) in changes {
                     if let Err(e) = keys::set(&mut p, key, v) {
-                        self.flash(format!("Not applied: {e}"));
+                        self.flash(Ctl::NotApplied.fill(&[("error", &e)]));
                         return;
                     }
                 }
                 if let Err(e) = keys::validate(&p) {
-                    self.flash(format!("Not applied: {e}"));
+                    self.flash(Ctl::NotApplied.fill(&[("error", &e)]));
                     return;
                 }
                 self.replace_params(p, why, true);
             }
             Action::Replace(p, why) => self.replace_params(*p, why, true),
-            Action::Restart => self.restart("restart".into()),
+            Action::Restart => self.restart(Ctl::WhyRestart.t().into()),
             Action::ResetAll => {
                 self.warnings.clear();
                 self.speed = super::DEFAULT_SPEED;
                 self.flight.reset();
                 self.running = true;
-                self.replace_params(Params::default(), "Reset All".into(), true);
+                self.replace_params(Params::default(), Ctl::ResetAll.t().into(), true);
             }
             Action::TogglePause => {
                 if self.run.crashed().is_none() {
@@ -79,22 +80,22 @@ impl KiteApp {
             }
             Action::CancelStudy => {
                 self.study.state = Study::Idle;
-                self.flash("Study cancelled.".into());
+                self.flash(Ctl::StudyCancelled.t().into());
             }
             Action::StartSweep => {
                 self.set_tab(Tab::Explore);
                 if self.explore.start(&self.params) {
                     // The address bar holds the sweep, so a reload or a copied link runs it.
                     self.write_url();
-                    self.flash("Sweep started.".into());
+                    self.flash(Ctl::SweepStarted.t().into());
                 }
             }
             Action::CancelSweep => {
                 self.explore.cancel();
-                self.flash("Sweep cancelled; its rows so far stay.".into());
+                self.flash(Ctl::SweepCancelled.t().into());
             }
             Action::FlyThis(p) => {
-                self.replace_params(*p, "Fly this: the sweep's best point".into(), true);
+                self.replace_params(*p, Ctl::WhyFlyThis.t().into(), true);
                 self.set_tab(Tab::Flight);
             }
             Action::DismissWarnings => self.warnings.clear(),
@@ -118,7 +119,7 @@ impl KiteApp {
             }
             Action::SetCompareBaselines(on) => {
                 self.compare.show_baselines = on;
-                self.restart("baselines toggled".into());
+                self.restart(Ctl::WhyBaselines.t().into());
             }
             Action::SetDark(dark) => {
                 self.dark = dark;
@@ -127,7 +128,7 @@ impl KiteApp {
             Action::ShowShortcuts(on) => self.shortcuts_open = on,
             Action::BackToLastGood => {
                 let p = self.last_good.best(&self.params).clone();
-                self.replace_params(p, "back to the last settings that flew".into(), true);
+                self.replace_params(p, Ctl::WhyBack.t().into(), true);
             }
             Action::SetProjector(on) => {
                 self.projector = on;
@@ -141,11 +142,9 @@ impl KiteApp {
         self.restart(why);
         self.hash = self.link_hash();
         if self.hash.len() > permalink::MAX_HASH_LEN {
-            self.flash(format!(
-                "The link is {} characters long; links over {} characters are cut when opened.",
-                self.hash.len(),
-                permalink::MAX_HASH_LEN
-            ));
+            self.flash(
+                Ctl::LinkLong.fill(&[("n", &self.hash.len()), ("max", &permalink::MAX_HASH_LEN)]),
+            );
         }
         if write_url {
             self.write_url();
@@ -171,7 +170,7 @@ impl KiteApp {
         self.tab = t;
         let runs = self.live_runs();
         if !self.run.flies(&runs) {
-            self.restart(format!("{} tab", t.key()));
+            self.restart(Ctl::WhyTab.fill(&[("tab", &t.label(false))]));
         }
         self.write_url();
     }
@@ -185,17 +184,14 @@ impl KiteApp {
                 self.run = r;
             }
             Err(e) => {
-                self.flash(format!("Could not restart: {e}"));
+                self.flash(Ctl::CouldNotRestart.fill(&[("error", &e)]));
                 return;
             }
         }
         self.restarts += 1;
         self.step_debt = 0.0;
         self.notice = Some((
-            format!(
-                "Restarted ({why}): simulation and averaging start again; averaging starts after {:.0} s of flight.",
-                self.run.discard_s()
-            ),
+            Ctl::Restarted.fill(&[("why", &why), ("t", &i18n::num(self.run.discard_s(), 0))]),
             Instant::now() + Duration::from_secs(8),
         ));
     }
@@ -245,7 +241,7 @@ impl KiteApp {
             }
             ExportKind::SweepCsv | ExportKind::SweepJson => {
                 let Some(run) = &self.explore.run else {
-                    self.flash("Run a sweep first.".into());
+                    self.flash(Ctl::SweepFirst.t().into());
                     return;
                 };
                 let (name, mime, s) = if kind == ExportKind::SweepCsv {
@@ -260,7 +256,7 @@ impl KiteApp {
             }
             ExportKind::StudyCsv | ExportKind::StudyJson => {
                 let Study::Done(d) = &self.study.state else {
-                    self.flash("Run the study first.".into());
+                    self.flash(Ctl::StudyFirst.t().into());
                     return;
                 };
                 let (name, mime, s) = if kind == ExportKind::StudyCsv {

@@ -4,6 +4,11 @@
 //! time controls. Every change is queued as an [`Action`] and applied by the app (which
 //! restarts the run). The presets are the core's [`study::paper_case`]s.
 
+use super::i18n::common::Common;
+use super::i18n::controls::{capitalised, value_text, Ctl};
+use super::i18n::explore::{field_text, parse_field};
+use super::i18n::num;
+use super::i18n::params::param_text;
 use super::sliders::{
     hover, main_keys, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
     WIND_SLIDERS,
@@ -40,36 +45,37 @@ fn pointer(key: &str) -> String {
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     let crashed = shared.run.crashed().is_some();
     let (label, tip) = if shared.running {
-        ("Pause", "Pause the simulation (Space)")
+        (Ctl::Pause, Ctl::PauseTip)
     } else {
-        ("Play", "Run the simulation (Space)")
+        (Ctl::Play, Ctl::PlayTip)
     };
     if ui
-        .add_enabled(!crashed, egui::Button::new(label))
-        .on_hover_text(tip)
-        .on_disabled_hover_text("The kite crashed: restart the run first")
+        .add_enabled(!crashed, egui::Button::new(label.t()))
+        .on_hover_text(tip.t())
+        .on_disabled_hover_text(Ctl::CrashedFirst.t())
         .clicked()
     {
         actions.push(Action::TogglePause);
     }
     if ui
-        .add_enabled(!shared.running && !crashed, egui::Button::new("Step"))
-        .on_hover_text(format!(
-            "Advance {STEP_S} s of simulated time ({} steps) while paused",
-            (STEP_S / shared.run.params().sim.dt_s).round()
-        ))
+        .add_enabled(
+            !shared.running && !crashed,
+            egui::Button::new(Ctl::Step.t()),
+        )
+        .on_hover_text(Ctl::StepTip.fill(&[
+            ("s", &num(STEP_S, 1)),
+            ("n", &(STEP_S / shared.run.params().sim.dt_s).round()),
+        ]))
         .clicked()
     {
         actions.push(Action::Step);
     }
-    ui.label("speed");
+    ui.label(Ctl::Speed.t());
     for (n, sp) in Speed::ALL.into_iter().enumerate() {
+        let key = n + 1;
         let tip = match sp.factor() {
-            Some(f) => format!("{f:.0}× real time (key {})", n + 1),
-            None => format!(
-                "as fast as possible: about {MAX_BUDGET_MS:.0} ms of computing per frame (key {})",
-                n + 1
-            ),
+            Some(f) => Ctl::SpeedTip.fill(&[("f", &num(f, 0)), ("n", &key)]),
+            None => Ctl::SpeedMaxTip.fill(&[("ms", &num(MAX_BUDGET_MS, 0)), ("n", &key)]),
         };
         if ui
             .selectable_label(shared.speed == sp, sp.label())
@@ -80,15 +86,15 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         }
     }
     if ui
-        .button("Restart run")
-        .on_hover_text("Start the flight again with the same parameters")
+        .button(Ctl::Restart.t())
+        .on_hover_text(Ctl::RestartTip.t())
         .clicked()
     {
         actions.push(Action::Restart);
     }
     if ui
-        .button("Reset All")
-        .on_hover_text("Every parameter, the view and the speed back to their defaults")
+        .button(Ctl::ResetAll.t())
+        .on_hover_text(Ctl::ResetAllTip.t())
         .clicked()
     {
         actions.push(Action::ResetAll);
@@ -112,8 +118,8 @@ impl ControlsPanel {
     pub fn toggle(&mut self, ui: &mut Ui, shared: &Shared) {
         if shared.narrow
             && ui
-                .selectable_label(self.open, "Controls")
-                .on_hover_text("Show or hide the parameter controls")
+                .selectable_label(self.open, Ctl::Controls.t())
+                .on_hover_text(Ctl::ControlsTip.t())
                 .clicked()
         {
             self.open = !self.open;
@@ -135,35 +141,36 @@ impl ControlsPanel {
         presets(ui, p, actions);
 
         ui.add_space(4.0);
-        egui::CollapsingHeader::new("The figure-eight")
+        egui::CollapsingHeader::new(Ctl::FigureEight.t())
             .id_salt("path")
             .default_open(true)
             .show(ui, |ui| {
                 self.held.size(ui, shared, actions);
                 self.held.list(ui, &tree, POSITION_SLIDERS, actions);
-                egui::CollapsingHeader::new("shape: width and height separately")
+                egui::CollapsingHeader::new(Ctl::Shape.t())
                     .id_salt("shape")
                     .default_open(false)
                     .show(ui, |ui| self.held.list(ui, &tree, SHAPE_SLIDERS, actions));
             });
-        egui::CollapsingHeader::new("The autopilot (steering controller)")
+        egui::CollapsingHeader::new(Ctl::Autopilot.t())
             .id_salt("controller")
             .default_open(true)
             .show(ui, |ui| {
                 super::crash_help::tracking(ui, shared);
                 self.held.list(ui, &tree, CONTROLLER_SLIDERS, actions);
             });
-        egui::CollapsingHeader::new("Wind and ship")
+        egui::CollapsingHeader::new(Ctl::WindShip.t())
             .id_salt("wind")
             .default_open(true)
             .show(ui, |ui| self.held.list(ui, &tree, WIND_SLIDERS, actions));
 
         ui.add_space(4.0);
-        egui::CollapsingHeader::new("View")
+        egui::CollapsingHeader::new(Ctl::View.t())
+            .id_salt("view")
             .default_open(false)
             .show(ui, view_options);
 
-        egui::CollapsingHeader::new("Advanced: every parameter")
+        egui::CollapsingHeader::new(Ctl::Advanced.t())
             .id_salt("advanced")
             .default_open(false)
             .show(ui, |ui| advanced(ui, &tree, actions));
@@ -171,30 +178,41 @@ impl ControlsPanel {
 }
 
 /// Loop direction and kite model, in plain words (the keys and the paper's terms in the
-/// tooltips' second line).
+/// tooltips' second line): the keys' words of [`param_text`], the names of [`Common`].
 fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
-    ui.heading("Flight");
-    let dir_idea = "Which way the kite turns at the two ends of the figure: downwards (down-loops) or upwards (up-loops). The paper asks which of the two pulls the ship harder.";
+    ui.heading(Ctl::Flight.t());
+    let words = |key| param_text(key).expect("a key with words");
+    let dir = words("path.direction");
     let dir_tech = technical(keys::spec("path.direction").expect("key"));
-    hover(ui.label("loop direction"), dir_idea, &dir_tech);
+    hover(ui.label(dir.name), dir.idea, &dir_tech);
     ui.horizontal(|ui| {
-        for (d, label) in [(Direction::Down, "Down-loops"), (Direction::Up, "Up-loops")] {
-            let r = ui.selectable_label(p.path.direction == d, label);
-            if hover(r, dir_idea, &dir_tech).clicked() && p.path.direction != d {
+        for (d, name) in [
+            (Direction::Down, Common::DirDown),
+            (Direction::Up, Common::DirUp),
+        ] {
+            let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
+            if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
                 actions.push(Action::Set("path.direction", Value::from(d.as_str())));
             }
         }
     });
-    let model_idea = "How the kite's lift and drag are computed. The paper's model makes a turning kite lose lift and gain drag (the yaw penalty); the older Houska–Diehl model does not. The app flies the other one alongside, for comparison.";
+    let model = words("model");
+    let model_idea = format!("{} {}", model.idea, Ctl::Alongside.t());
     let model_tech = technical(keys::spec("model").expect("key"));
-    hover(ui.label("kite model"), model_idea, &model_tech);
+    hover(ui.label(model.name), &model_idea, &model_tech);
     ui.horizontal_wrapped(|ui| {
         for (m, label) in [
-            (Model::Seed, "the paper's model (with yaw penalty)"),
-            (Model::HouskaDiehl, "Houska–Diehl (without)"),
+            (
+                Model::Seed,
+                Ctl::WithPenalty.fill(&[("model", &Common::ModelSeed)]),
+            ),
+            (
+                Model::HouskaDiehl,
+                Ctl::WithoutPenalty.fill(&[("model", &Common::ModelHd)]),
+            ),
         ] {
             let r = ui.selectable_label(p.model == m, label);
-            if hover(r, model_idea, &model_tech).clicked() && p.model != m {
+            if hover(r, &model_idea, &model_tech).clicked() && p.model != m {
                 actions.push(Action::Set("model", Value::from(m.as_str())));
             }
         }
@@ -204,18 +222,21 @@ fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
 /// The paper's Table-4 cases as presets (keeping the model).
 fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     ui.add_space(4.0);
-    ui.label(RichText::new("The paper's four flights").strong());
+    ui.label(RichText::new(Ctl::Presets.t()).strong());
     egui::Grid::new("presets").num_columns(2).show(ui, |ui| {
-        for (case, off) in study::FIGURE_POSITIONS {
+        for (_, off) in study::FIGURE_POSITIONS {
             for d in study::DIRECTIONS {
-                let name = format!("{case} · {}", d.as_str());
-                if ui
-                    .button(&name)
-                    .on_hover_text("Fly one of the paper's four cases: every setting at the paper's value, with this position of the figure and loop direction (Table 4; keeps the kite model)")
-                    .clicked()
-                {
+                let place = if off { Ctl::OffCentre } else { Ctl::Centred };
+                let way = if d == Direction::Up {
+                    Ctl::Up
+                } else {
+                    Ctl::Down
+                };
+                let name = format!("{place} · {way}");
+                if ui.button(&name).on_hover_text(Ctl::PresetTip.t()).clicked() {
                     let q = study::paper_case(&Params::default(), off, d, p.model);
-                    actions.push(Action::Replace(Box::new(q), format!("preset {name}")));
+                    let why = Ctl::PresetWhy.fill(&[("name", &name)]);
+                    actions.push(Action::Replace(Box::new(q), why));
                 }
             }
             ui.end_row();
@@ -223,13 +244,22 @@ fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     });
 }
 
+/// The tooltip of an "every parameter" row: the key's plain name and idea, then the
+/// technical line small and weak.
+fn key_hover(r: egui::Response, spec: &ParamSpec) -> egui::Response {
+    match param_text(spec.key) {
+        Some(w) => r.on_hover_ui(|ui| {
+            ui.set_max_width(360.0);
+            ui.label(RichText::new(capitalised(w.name)).strong());
+            ui.label(w.idea);
+            ui.label(RichText::new(tooltip(spec)).small().weak());
+        }),
+        None => r.on_hover_text(tooltip(spec)),
+    }
+}
+
 fn advanced(ui: &mut Ui, tree: &Value, actions: &mut Vec<Action>) {
-    ui.label(
-        RichText::new(
-            "The core's dotted keys, as in the permalink, JSON configs and the CLI's --set.",
-        )
-        .small(),
-    );
+    ui.label(RichText::new(Ctl::AdvancedNote.t()).small());
     let defaults = serde_json::to_value(Params::default()).expect("serialise");
     egui::Grid::new("advanced_grid")
         .num_columns(3)
@@ -244,32 +274,31 @@ fn advanced(ui: &mut Ui, tree: &Value, actions: &mut Vec<Action>) {
                 } else {
                     format!("{} ({})", spec.key, spec.unit)
                 };
-                ui.label(RichText::new(label).monospace().small())
-                    .on_hover_text(tooltip(spec));
+                key_hover(ui.label(RichText::new(label).monospace().small()), spec);
                 let new = match spec.kind {
                     Kind::Real { lo, hi, .. } => {
                         let mut v = cur.as_f64().unwrap_or(0.0);
                         let speed = (v.abs() * 0.005).max((hi - lo).min(1e3) * 1e-4);
-                        let r = ui
-                            .add(
-                                egui::DragValue::new(&mut v)
-                                    .range(lo..=hi)
-                                    .speed(speed)
-                                    .max_decimals(6),
-                            )
-                            .on_hover_text(tooltip(spec));
+                        let r = ui.add(
+                            egui::DragValue::new(&mut v)
+                                .custom_formatter(field_text)
+                                .custom_parser(parse_field)
+                                .range(lo..=hi)
+                                .speed(speed)
+                                .max_decimals(6),
+                        );
+                        let r = key_hover(r, spec);
                         (r.changed() && Some(v) != cur.as_f64()).then(|| Value::from(v))
                     }
                     Kind::Int { lo, hi } => {
                         let mut v = cur.as_u64().unwrap_or(0) as u32;
-                        let r = ui
-                            .add(egui::DragValue::new(&mut v).range(lo..=hi))
-                            .on_hover_text(tooltip(spec));
+                        let r = ui.add(egui::DragValue::new(&mut v).range(lo..=hi));
+                        let r = key_hover(r, spec);
                         (r.changed() && Some(v as u64) != cur.as_u64()).then(|| Value::from(v))
                     }
                     Kind::Bool => {
                         let mut b = cur.as_bool().unwrap_or(false);
-                        let r = ui.checkbox(&mut b, "").on_hover_text(tooltip(spec));
+                        let r = key_hover(ui.checkbox(&mut b, ""), spec);
                         r.changed().then(|| Value::from(b))
                     }
                     Kind::Choice(options) => {
@@ -288,8 +317,10 @@ fn advanced(ui: &mut Ui, tree: &Value, actions: &mut Vec<Action>) {
                 };
                 if cur != def {
                     if ui
-                        .small_button("default")
-                        .on_hover_text(format!("Back to {def}"))
+                        .small_button(Ctl::Default.t())
+                        .on_hover_text(
+                            Ctl::BackTo.fill(&[("value", &value_text(&def.to_string()))]),
+                        )
                         .clicked()
                     {
                         actions.push(Action::Set(spec.key, def.clone()));

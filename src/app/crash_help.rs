@@ -3,8 +3,12 @@
 //! controller cannot follow ends in a crash whose core reason ("colatitude 90.0° ≥ 90°")
 //! says what the kite did, not what the student changed; this module says the latter.
 
+use super::i18n::controls::Ctl;
+use super::i18n::crash::crash_explanation;
+use super::i18n::num;
+use super::learn::{self, Spot};
 use super::{Action, KiteApp, Shared, Tab};
-use crate::sim::{crash_cause, CrashCause, Params};
+use crate::sim::{crash_cause, Params};
 use egui::{RichText, Ui};
 
 /// Distinct parameters that flew at least one whole averaged loop without crashing, oldest
@@ -74,47 +78,25 @@ impl KiteApp {
     }
 }
 
-/// The likely cause of a crash in plain words: a headline naming it and what to try.
-pub fn explain(cause: CrashCause) -> (&'static str, &'static str) {
-    match cause {
-        CrashCause::TooTight => (
-            "Likely cause: the figure is too tight for this autopilot and wind.",
-            "Its turns are sharper than the autopilot can steer, so the kite overshot a turn and fell. Try a wider or taller figure.",
-        ),
-        CrashCause::TooLarge => (
-            "Likely cause: the figure is too large for this autopilot and wind.",
-            "Its ends reach the edge of the wind window, where the kite runs out of wind and cannot be steered back. Try a smaller figure, or move it towards downwind.",
-        ),
-        CrashCause::TooLow => (
-            "Likely cause: the figure is too low for this autopilot and wind.",
-            "Its lowest point is so close to the horizon that a small miss takes the kite into the water. Try raising the figure above the horizon.",
-        ),
-        CrashCause::Other => (
-            "Likely cause: the autopilot lost the figure.",
-            "The steering settings or the wind may not suit this figure. Go back to the last settings that flew, or to the paper's.",
-        ),
-    }
-}
-
 /// The crash explanation and its button, for the flight view's crash box: what happened,
-/// the likely cause, and "Back to the last settings that flew".
+/// the likely cause and what to try ([`crash_explanation`]), the core's reason, and "Back to
+/// the last settings that flew".
 pub fn crash_box(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     let Some(c) = shared.run.crashed() else {
         return;
     };
-    let (headline, advice) = explain(crash_cause(shared.run.params(), c));
-    ui.label(RichText::new(headline).strong());
-    ui.label(advice);
+    let text = crash_explanation(crash_cause(shared.run.params(), c), c);
+    ui.label(RichText::new(&text.what).strong());
+    ui.label(RichText::new(&text.why).strong());
+    ui.label(&text.try_this);
     ui.label(
-        RichText::new(format!("What the kite did: {}.", c.reason))
+        RichText::new(Ctl::KiteDid.fill(&[("reason", &text.reason)]))
             .small()
             .weak(),
     );
     if ui
-        .button("Back to the last settings that flew")
-        .on_hover_text(
-            "Fly again the newest settings that completed a loop without crashing (the paper's settings if none did)",
-        )
+        .button(Ctl::BackToGood.t())
+        .on_hover_text(Ctl::BackToGoodTip.t())
         .clicked()
     {
         actions.push(Action::BackToLastGood);
@@ -122,26 +104,17 @@ pub fn crash_box(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
 }
 
 /// The autopilot's tracking quality: the RMS distance of the kite from its target point
-/// since averaging started (the core's `tracking_rms_m`, 0 before).
+/// since averaging started (the core's `tracking_rms_m`, 0 before). Outlined while the
+/// lesson points at it ([`Spot::Tracking`]).
 pub fn tracking(ui: &mut Ui, shared: &Shared) {
     let o = shared.run.output();
     let text = if o.tracking_rms_m > 0.0 {
-        format!("tracking: {:.1} m RMS from the target", o.tracking_rms_m)
+        Ctl::Tracking.fill(&[("d", &num(o.tracking_rms_m, 1))])
     } else {
-        format!(
-            "tracking: measured once the first {:.0} s have passed",
-            shared.run.discard_s()
-        )
+        Ctl::TrackingLater.fill(&[("t", &num(shared.run.discard_s(), 0))])
     };
-    hover_lines(
-        ui.label(text),
-        "How closely the kite follows the figure: the typical distance between the kite and the point of the path it aims for. Smaller is better; a number that keeps growing warns of a crash.",
-        "Root mean square of the tracking error (distance to the nearest target point behind the current target, eqs. 12–14) since the discarded start.",
-    );
-}
-
-fn hover_lines(r: egui::Response, idea: &str, tech: &str) {
-    super::sliders::hover(r, idea, tech);
+    let r = super::sliders::hover(ui.label(text), Ctl::TrackingIdea.t(), Ctl::TrackingTech.t());
+    learn::outline(ui, r.rect.expand(4.0), shared.highlight, Spot::Tracking);
 }
 
 #[cfg(test)]
@@ -173,14 +146,23 @@ mod tests {
     }
 
     #[test]
-    fn every_cause_is_named_in_its_headline() {
-        for (c, word) in [
+    fn every_cause_is_named_in_its_explanation() {
+        use crate::app::i18n::crash::crash_explanation_in;
+        use crate::app::i18n::Lang;
+        use crate::sim::{Crash, CrashCause};
+        let c = Crash {
+            time_s: 3.0,
+            reason: "x".into(),
+        };
+        for (cause, word) in [
             (CrashCause::TooTight, "too tight"),
             (CrashCause::TooLarge, "too large"),
             (CrashCause::TooLow, "too low"),
             (CrashCause::Other, "lost the figure"),
         ] {
-            assert!(explain(c).0.contains(word), "{c:?}");
+            let why = crash_explanation_in(Lang::En, cause, &c).why;
+            assert!(why.starts_with("Likely cause: "), "{why}");
+            assert!(why.contains(word), "{cause:?}");
         }
     }
 

@@ -3,6 +3,7 @@
 //! frames every view uses.
 
 use super::controls::time_controls;
+use super::i18n::{controls::Ctl, num};
 use super::import_export::ImportExport;
 use super::status::sentence;
 use super::{theme, Action, Shared, Tab, View, PROJECTOR_ZOOM};
@@ -34,19 +35,19 @@ pub fn top_bar(
             let label = t.label(shared.narrow);
             let text = match (t, shared.study_progress, shared.sweep_progress) {
                 (Tab::Study, Some(p), _) | (Tab::Explore, _, Some(p)) => {
-                    format!("{label} ({:.0} %)", p * 100.0)
+                    Ctl::Progress.fill(&[("label", &label), ("pct", &num(p * 100.0, 0))])
                 }
                 _ => label.to_string(),
             };
             let tip = match t {
-                Tab::Flight => "The live flight with its plots and controls (key F)",
-                Tab::Compare => "Down-loops and up-loops side by side (key C)",
-                Tab::Explore => "Try many settings at once: vary one or two of them (key E)",
-                Tab::Study => "What the paper found and what this simulation finds (key P)",
+                Tab::Flight => Ctl::TabFlightTip,
+                Tab::Compare => Ctl::TabCompareTip,
+                Tab::Explore => Ctl::TabExploreTip,
+                Tab::Study => Ctl::TabStudyTip,
             };
             if ui
                 .selectable_label(shared.tab == t, text)
-                .on_hover_text(tip)
+                .on_hover_text(tip.t())
                 .clicked()
             {
                 actions.push(Action::SetTab(t));
@@ -55,7 +56,7 @@ pub fn top_bar(
         learn_button(ui, shared, actions);
         view.top_bar(ui, shared, actions);
         if shared.narrow {
-            ui.menu_button("More", |ui| {
+            ui.menu_button(Ctl::More.t(), |ui| {
                 import_export.buttons(ui, shared, actions);
                 style_buttons(ui, shared, actions);
             });
@@ -77,27 +78,25 @@ fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     lang_switch(ui, shared, actions);
     if ui
         .button(if shared.dark {
-            "Light theme"
+            Ctl::LightTheme.t()
         } else {
-            "Dark theme"
+            Ctl::DarkTheme.t()
         })
-        .on_hover_text("Switch between the dark and light theme")
+        .on_hover_text(Ctl::ThemeTip.t())
         .clicked()
     {
         actions.push(Action::SetDark(!shared.dark));
     }
     if ui
-        .selectable_label(shared.projector, "Large text")
-        .on_hover_text(format!(
-            "Projector mode: everything {PROJECTOR_ZOOM}x larger, for a class at the back of the room (remembered by this browser)"
-        ))
+        .selectable_label(shared.projector, Ctl::LargeText.t())
+        .on_hover_text(Ctl::LargeTextTip.fill(&[("zoom", &num(f64::from(PROJECTOR_ZOOM), 1))]))
         .clicked()
     {
         actions.push(Action::SetProjector(!shared.projector));
     }
     if ui
-        .button("Keys ?")
-        .on_hover_text("The list of keyboard shortcuts (key ?)")
+        .button(Ctl::KeysButton.t())
+        .on_hover_text(Ctl::KeysTip.t())
         .clicked()
     {
         actions.push(Action::ShowShortcuts(true));
@@ -115,12 +114,11 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared) {
         ui.label(RichText::new(sentence(shared.run, shared.running)).color(col));
         ui.separator();
         ui.label(
-            RichText::new(format!(
-                "speed {} · {:.0}× real time · {:.0} fps",
-                shared.speed.label(),
-                shared.meter.sim_rate_x,
-                shared.meter.fps
-            ))
+            RichText::new(Ctl::StatusSpeed.fill(&[
+                ("speed", &shared.speed.label()),
+                ("rate", &num(shared.meter.sim_rate_x, 0)),
+                ("fps", &num(shared.meter.fps, 0)),
+            ]))
             .weak(),
         );
         if let Some(m) = shared.message {
@@ -142,11 +140,8 @@ pub fn warnings_banner(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) 
         .corner_radius(4.0)
         .show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
-                ui.label(
-                    RichText::new("Warning: some link parameters were not used (defaults kept):")
-                        .strong(),
-                );
-                if ui.small_button("Dismiss").clicked() {
+                ui.label(RichText::new(Ctl::Warning.t()).strong());
+                if ui.small_button(Ctl::Dismiss.t()).clicked() {
                     actions.push(Action::DismissWarnings);
                 }
             });
@@ -170,7 +165,8 @@ pub fn controls_side(
     if shared.narrow {
         if *open {
             let mut still = true;
-            egui::Window::new("Controls")
+            egui::Window::new(Ctl::Controls.t())
+                .id(egui::Id::unique("controls_window"))
                 .open(&mut still)
                 .collapsible(false)
                 .default_width((ctx.content_rect().width() - 16.0).max(200.0))

@@ -151,14 +151,16 @@ impl Tab {
 
     /// The top bar's label (shorter on a phone).
     pub fn label(self, narrow: bool) -> &'static str {
+        use i18n::controls::Ctl;
         match self {
-            Tab::Flight => "Flight",
-            Tab::Compare if narrow => "Compare",
-            Tab::Compare => "Compare down/up",
-            Tab::Explore => "Explore",
-            Tab::Study if narrow => "Paper study",
-            Tab::Study => "Reproduce the paper",
+            Tab::Flight => Ctl::TabFlight,
+            Tab::Compare if narrow => Ctl::TabCompare,
+            Tab::Compare => Ctl::TabCompareWide,
+            Tab::Explore => Ctl::TabExplore,
+            Tab::Study if narrow => Ctl::TabStudy,
+            Tab::Study => Ctl::TabStudyWide,
         }
+        .t()
     }
 }
 
@@ -370,7 +372,7 @@ impl KiteApp {
         let run = match LiveRun::of_runs(&runs_for(&params)) {
             Ok(r) => r,
             Err(e) => {
-                warnings.push(format!("{e}; using the defaults"));
+                warnings.push(i18n::controls::Ctl::UsingDefaults.fill(&[("error", &e)]));
                 params = Params::default();
                 LiveRun::of_runs(&runs_for(&params)).expect("defaults are valid")
             }

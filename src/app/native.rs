@@ -2,6 +2,8 @@
 //! hash can be passed as the first command-line argument; exports are written to the
 //! current directory.
 
+use super::i18n::{controls::Ctl, files::Files};
+
 /// Nothing to publish natively (the app keeps its latest status for tests).
 pub fn publish_status(_text: &str, _json: &str) {}
 
@@ -22,14 +24,14 @@ pub fn link_for(hash: &str) -> String {
 /// Copy text to the clipboard (through egui). Returns a message for the user.
 pub fn copy_text(ctx: &egui::Context, text: &str) -> String {
     ctx.copy_text(text.to_string());
-    "Link copied to the clipboard.".into()
+    Files::Copied.t().into()
 }
 
 /// Write a file into the current directory.
 pub fn save_file(name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String> {
     std::fs::write(name, bytes)
-        .map(|_| format!("Saved {name} in the current directory."))
-        .map_err(|e| format!("Could not save {name}: {e}"))
+        .map(|_| Ctl::Saved.fill(&[("name", &name)]))
+        .map_err(|e| Ctl::CouldNotSave.fill(&[("name", &name), ("error", &e)]))
 }
 
 /// Native panics print to stderr as usual.
@@ -37,7 +39,7 @@ pub fn install_panic_hook() {}
 
 /// No file chooser natively: paste the config instead.
 pub fn pick_text_file(_ctx: &egui::Context) -> Result<(), String> {
-    Err("choosing a file works in the browser; paste the config here instead".into())
+    Err(Ctl::NoChooserNative.t().into())
 }
 
 /// Never a file natively.

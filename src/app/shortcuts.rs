@@ -2,6 +2,7 @@
 //! ([`super::KiteApp`]'s `keys`) and the on-screen list ([`overlay`], opened with `?`) read,
 //! so what the list says and what the keys do cannot drift apart.
 
+use super::i18n::controls::Ctl;
 use super::state::Speed;
 use super::{Action, Tab};
 use egui::{Key, RichText, Ui};
@@ -29,21 +30,42 @@ pub enum Command {
 }
 
 /// One shortcut: the key that triggers it, how the list writes the key, and what it does.
+/// `keys` and `what` are the English texts (the UI tests look them up); the list draws
+/// `named` and `says`, their catalogue messages in the page's language.
 pub struct Shortcut {
     /// The logical key (None for in-view keys, which the view handles itself).
     pub key: Option<Key>,
-    /// The key as the overlay shows it.
+    /// The key as the overlay shows it in English.
     pub keys: &'static str,
-    /// What it does, in plain words.
+    /// What it does, in plain English words.
     pub what: &'static str,
+    /// The key's name in the page's language (None: a symbol, the same in every language).
+    pub named: Option<Ctl>,
+    /// What it does, in the page's language.
+    pub says: Ctl,
     pub command: Command,
 }
 
-const fn sc(key: Key, keys: &'static str, what: &'static str, command: Command) -> Shortcut {
+impl Shortcut {
+    /// The key as the overlay shows it, in the page's language.
+    pub fn keys_text(&self) -> &'static str {
+        self.named.map_or(self.keys, Ctl::t)
+    }
+}
+
+const fn sc(
+    key: Option<Key>,
+    keys: &'static str,
+    what: &'static str,
+    (named, says): (Option<Ctl>, Ctl),
+    command: Command,
+) -> Shortcut {
     Shortcut {
-        key: Some(key),
+        key,
         keys,
         what,
+        named,
+        says,
         command,
     }
 }
@@ -51,107 +73,124 @@ const fn sc(key: Key, keys: &'static str, what: &'static str, command: Command) 
 /// Every shortcut of the app, in the order the overlay lists them.
 pub const SHORTCUTS: &[Shortcut] = &[
     sc(
-        Key::Space,
+        Some(Key::Space),
         "Space",
         "pause or play the flight (a focused button takes Space instead)",
+        (Some(Ctl::KeySpace), Ctl::ScPlayPause),
         Command::PlayPause,
     ),
     sc(
-        Key::Num1,
+        Some(Key::Num1),
         "1",
         "speed ×1: real time",
+        (None, Ctl::ScX1),
         Command::Speed(Speed::X1),
     ),
     sc(
-        Key::Num2,
+        Some(Key::Num2),
         "2",
         "speed ×10: ten times real time",
+        (None, Ctl::ScX10),
         Command::Speed(Speed::X10),
     ),
     sc(
-        Key::Num3,
+        Some(Key::Num3),
         "3",
         "speed ×100: a hundred times real time",
+        (None, Ctl::ScX100),
         Command::Speed(Speed::X100),
     ),
     sc(
-        Key::Num4,
+        Some(Key::Num4),
         "4",
         "speed max: as fast as this computer can",
+        (None, Ctl::ScMax),
         Command::Speed(Speed::Max),
     ),
     sc(
-        Key::R,
+        Some(Key::R),
         "R",
         "restart the flight (also after a crash)",
+        (None, Ctl::ScRestart),
         Command::Restart,
     ),
     sc(
-        Key::F,
+        Some(Key::F),
         "F",
         "show the Flight tab",
+        (None, Ctl::ScFlight),
         Command::Tab(Tab::Flight),
     ),
     sc(
-        Key::C,
+        Some(Key::C),
         "C",
         "show the Compare tab: down-loops and up-loops side by side",
+        (None, Ctl::ScCompare),
         Command::Tab(Tab::Compare),
     ),
     sc(
-        Key::E,
+        Some(Key::E),
         "E",
         "show the Explore tab: try many settings at once",
+        (None, Ctl::ScExplore),
         Command::Tab(Tab::Explore),
     ),
     sc(
-        Key::P,
+        Some(Key::P),
         "P",
         "show the Reproduce-the-paper tab (its button starts the runs)",
+        (None, Ctl::ScStudy),
         Command::Tab(Tab::Study),
     ),
     sc(
-        Key::L,
+        Some(Key::L),
         "L",
         "open or close the guided lessons (Learn)",
+        (None, Ctl::ScLearn),
         Command::Learn,
     ),
     sc(
-        Key::PageDown,
+        Some(Key::PageDown),
         "Page Down",
         "the next lesson step (what a presenter's clicker sends)",
+        (Some(Ctl::KeyPageDown), Ctl::ScNext),
         Command::LessonStep(1),
     ),
     sc(
-        Key::PageUp,
+        Some(Key::PageUp),
         "Page Up",
         "the previous lesson step",
+        (Some(Ctl::KeyPageUp), Ctl::ScPrevious),
         Command::LessonStep(-1),
     ),
     sc(
-        Key::Questionmark,
+        Some(Key::Questionmark),
         "?",
         "show this list of shortcuts",
+        (None, Ctl::ScShow),
         Command::ShowShortcuts,
     ),
     sc(
-        Key::Escape,
+        Some(Key::Escape),
         "Esc",
         "close this list",
+        (Some(Ctl::KeyEsc), Ctl::ScClose),
         Command::CloseShortcuts,
     ),
-    Shortcut {
-        key: None,
-        keys: "arrow keys",
-        what: "turn the view around the kite (click the view first)",
-        command: Command::InView,
-    },
-    Shortcut {
-        key: None,
-        keys: "+ / -",
-        what: "zoom the view in or out (click the view first)",
-        command: Command::InView,
-    },
+    sc(
+        None,
+        "arrow keys",
+        "turn the view around the kite (click the view first)",
+        (Some(Ctl::KeyArrows), Ctl::ScTurn),
+        Command::InView,
+    ),
+    sc(
+        None,
+        "+ / -",
+        "zoom the view in or out (click the view first)",
+        (None, Ctl::ScZoom),
+        Command::InView,
+    ),
 ];
 
 /// The action a command queues (None for the in-view keys and the overlay's own ones,
@@ -180,7 +219,8 @@ pub fn overlay(ctx: &egui::Context, open: bool, actions: &mut Vec<Action>) {
     // Fits a phone: at most the screen's width less a margin, scrolling if too tall.
     let screen = ctx.content_rect();
     let width = (screen.width() - 24.0).clamp(200.0, 560.0);
-    egui::Window::new("Keyboard shortcuts")
+    egui::Window::new(Ctl::Shortcuts.t())
+        .id(egui::Id::unique("shortcuts_window"))
         .open(&mut still)
         .collapsible(false)
         .resizable(false)
@@ -196,9 +236,7 @@ pub fn overlay(ctx: &egui::Context, open: bool, actions: &mut Vec<Action>) {
 }
 
 fn list(ui: &mut Ui, actions: &mut Vec<Action>) {
-    ui.add(
-        egui::Label::new("Click the picture of the kite first, so the page gets the keys.").wrap(),
-    );
+    ui.add(egui::Label::new(Ctl::ClickFirst.t()).wrap());
     ui.add_space(4.0);
     let what_width = (ui.available_width() - 110.0).max(120.0);
     egui::Grid::new("shortcuts_grid")
@@ -207,16 +245,16 @@ fn list(ui: &mut Ui, actions: &mut Vec<Action>) {
         .spacing([16.0, 4.0])
         .show(ui, |ui| {
             for s in SHORTCUTS {
-                ui.label(RichText::new(s.keys).strong().monospace());
+                ui.label(RichText::new(s.keys_text()).strong().monospace());
                 ui.scope(|ui| {
                     ui.set_max_width(what_width);
-                    ui.add(egui::Label::new(s.what).wrap());
+                    ui.add(egui::Label::new(s.says.t()).wrap());
                 });
                 ui.end_row();
             }
         });
     ui.add_space(4.0);
-    if ui.button("Close").clicked() {
+    if ui.button(Ctl::Close.t()).clicked() {
         actions.push(Action::ShowShortcuts(false));
     }
 }
@@ -236,6 +274,16 @@ mod tests {
             } else {
                 assert_eq!(a.command, Command::InView, "{} has no key", a.keys);
             }
+        }
+    }
+
+    #[test]
+    fn the_english_texts_are_the_catalogue_s() {
+        use crate::app::i18n::Lang;
+        for s in SHORTCUTS {
+            assert_eq!(s.says.text_in(Lang::En), s.what);
+            let named = s.named.map(|n| n.text_in(Lang::En));
+            assert_eq!(named.unwrap_or(s.keys), s.keys);
         }
     }
 

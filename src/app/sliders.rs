@@ -5,6 +5,9 @@
 //! "size" for width and height together — converted both ways here; the parameter keys
 //! never change. A drag applies once, on release (each change restarts the run).
 
+use super::i18n::controls::{allowed, value_text, Ctl};
+use super::i18n::params::param_text;
+use super::i18n::{explore::field_text, explore::parse_field, num};
 use super::{Action, Shared};
 use crate::sim::keys::{self, ParamSpec};
 use crate::sim::Params;
@@ -37,135 +40,56 @@ impl Shown {
     }
 }
 
-/// A main slider: the key it sets, its plain label, the slider's range (of the shown
-/// value), the idea in a sentence, and how the shown value relates to the key's.
+/// A main slider: the key it sets, the slider's range (of the shown value), and how the
+/// shown value relates to the key's. Its label and tooltip are the key's words in
+/// [`param_text`].
 pub struct MainSlider {
     pub key: &'static str,
-    pub label: &'static str,
     pub lo: f64,
     pub hi: f64,
-    pub idea: &'static str,
     pub shown: Shown,
 }
 
-const fn s(
-    key: &'static str,
-    label: &'static str,
-    lo: f64,
-    hi: f64,
-    idea: &'static str,
-) -> MainSlider {
+const fn s(key: &'static str, lo: f64, hi: f64) -> MainSlider {
     MainSlider {
         key,
-        label,
         lo,
         hi,
-        idea,
         shown: Shown::Same,
     }
 }
 
 /// The id of the figure-size slider (it sets two keys, see [`size_change`]).
 pub const SIZE_ID: &str = "figure size";
-/// The figure-size slider's label.
-pub const SIZE_LABEL: &str = "size of the figure";
 /// The figure-size slider's range: the width, deg.
 pub const SIZE_RANGE: (f64, f64) = (10.0, 100.0);
 
 /// Where the figure sits: sideways and above the horizon.
 pub const POSITION_SLIDERS: &[MainSlider] = &[
-    s(
-        "path.offset_azimuth_deg",
-        "position left or right of downwind",
-        -60.0,
-        60.0,
-        "How far the figure is moved sideways from straight downwind of the ship. 0 is right behind it; positive moves the figure to the left (port).",
-    ),
+    s("path.offset_azimuth_deg", -60.0, 60.0),
     MainSlider {
         key: "path.centre_colatitude_deg",
-        label: "height of the figure above the horizon",
         lo: 5.0,
         hi: 50.0,
-        idea: "How high the middle of the figure sits, as the angle above the horizon seen from the ship. Higher up the wind is stronger, but the kite pulls more upwards and less forwards.",
         shown: Shown::AboveHorizon,
     },
 ];
 /// The figure's shape: width and height separately (the "shape" section).
 pub const SHAPE_SLIDERS: &[MainSlider] = &[
-    s(
-        "path.width_deg",
-        "figure width (side to side)",
-        10.0,
-        100.0,
-        "How wide the figure-eight is, as an angle seen from the ship.",
-    ),
-    s(
-        "path.height_deg",
-        "figure height (top to bottom)",
-        4.0,
-        40.0,
-        "How tall the figure-eight is, as an angle seen from the ship.",
-    ),
+    s("path.width_deg", 10.0, 100.0),
+    s("path.height_deg", 4.0, 40.0),
 ];
 pub const CONTROLLER_SLIDERS: &[MainSlider] = &[
-    s(
-        "controller.kp",
-        "steering strength",
-        0.0,
-        15.0,
-        "How hard the autopilot steers back towards the path for a given error in direction. Too little and the kite wanders off; too much and it overshoots.",
-    ),
-    s(
-        "controller.ki",
-        "correction of lasting errors",
-        0.0,
-        2.0,
-        "How strongly the autopilot corrects an error in direction that lasts a while.",
-    ),
-    s(
-        "controller.kd",
-        "steering damping",
-        0.0,
-        5.0,
-        "How much the autopilot reacts to how fast the error changes; it calms overshooting.",
-    ),
-    s(
-        "controller.tr_s",
-        "look-ahead time",
-        0.05,
-        2.0,
-        "How far ahead the autopilot aims: at the point of the path the kite would reach in this many seconds.",
-    ),
-    s(
-        "controller.roll_rate_limit_rad_s",
-        "fastest steering",
-        0.05,
-        2.0,
-        "How fast the kite can be rolled to turn: real steering has a top speed.",
-    ),
+    s("controller.kp", 0.0, 15.0),
+    s("controller.ki", 0.0, 2.0),
+    s("controller.kd", 0.0, 5.0),
+    s("controller.tr_s", 0.05, 2.0),
+    s("controller.roll_rate_limit_rad_s", 0.05, 2.0),
 ];
 pub const WIND_SLIDERS: &[MainSlider] = &[
-    s(
-        "wind.speed_ref_m_s",
-        "wind speed",
-        0.0,
-        25.0,
-        "The true wind speed at the reference height; higher up the wind is stronger.",
-    ),
-    s(
-        "wind.angle_deg",
-        "wind direction against the ship's course",
-        -180.0,
-        180.0,
-        "0 means the wind blows the way the ship sails (straight from behind); 90 from the side.",
-    ),
-    s(
-        "ship.speed_m_s",
-        "ship speed",
-        -10.0,
-        15.0,
-        "How fast the ship sails. Sailing adds a headwind, which changes the wind the kite feels.",
-    ),
+    s("wind.speed_ref_m_s", 0.0, 25.0),
+    s("wind.angle_deg", -180.0, 180.0),
+    s("ship.speed_m_s", -10.0, 15.0),
 ];
 
 /// Every main slider's key (the "every parameter" section lists the others).
@@ -178,8 +102,9 @@ pub fn main_keys() -> impl Iterator<Item = &'static str> {
         .map(|m| m.key)
 }
 
-/// The technical line of a key's tooltip: the core's description (symbol, equation,
-/// table), then key, allowed range and default.
+/// The technical line of a key's tooltip in the page's language: the core's description
+/// (symbol, equation, table; its translation in French), then key, allowed range and
+/// default.
 pub fn technical(spec: &ParamSpec) -> String {
     let d = keys::get_text(&Params::default(), spec.key).unwrap_or_default();
     let unit = if spec.unit.is_empty() {
@@ -187,12 +112,14 @@ pub fn technical(spec: &ParamSpec) -> String {
     } else {
         format!(" {}", spec.unit)
     };
-    format!(
-        "{}. Key {}, allowed {}{unit}, default {d}{unit}.",
-        super::controls::displayable(spec.doc),
-        spec.key,
-        spec.kind.describe()
-    )
+    let doc = param_text(spec.key).map_or(spec.doc, |t| t.technical);
+    Ctl::Technical.fill(&[
+        ("doc", &super::controls::displayable(doc)),
+        ("key", &spec.key),
+        ("range", &allowed(&spec.kind)),
+        ("unit", &unit),
+        ("default", &value_text(&d)),
+    ])
 }
 
 /// A two-line tooltip: the idea for everyone, then the technical line small and weak.
@@ -266,7 +193,9 @@ impl Held {
         let before = v;
         let mut slider = egui::Slider::new(&mut v, range.0..=range.1)
             .text(label)
-            .clamping(egui::SliderClamping::Edits);
+            .clamping(egui::SliderClamping::Edits)
+            .custom_formatter(field_text)
+            .custom_parser(parse_field);
         if !unit.is_empty() {
             slider = slider.suffix(format!(" {unit}"));
         }
@@ -291,19 +220,20 @@ impl Held {
                 .pointer(&format!("/{}", m.key.replace('.', "/")))
                 .and_then(Value::as_f64)
                 .unwrap_or(0.0);
+            let Some(words) = param_text(m.key) else {
+                continue;
+            };
             let tech = match m.shown {
                 Shown::Same => technical(spec),
-                Shown::AboveHorizon => {
-                    format!("Shown as 90° − the colatitude Θc. {}", technical(spec))
-                }
+                Shown::AboveHorizon => Ctl::AboveHorizon.fill(&[("tech", &technical(spec))]),
             };
             let shown = m.shown.from_param(cur);
             let look = Look {
                 id: m.key,
-                label: m.label,
+                label: words.name,
                 range: (m.lo, m.hi),
                 unit: spec.unit,
-                idea: m.idea,
+                idea: words.idea,
                 tech: &tech,
             };
             if let Some(v) = self.slider(ui, &look, shown) {
@@ -315,24 +245,18 @@ impl Held {
     /// The figure-size slider: width and height together, keeping the shape.
     pub fn size(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let p = shared.params;
-        let tech = format!(
-            "Sets the width R1 to this angle and the height R2 to R1 × {:.3}, the current height-to-width ratio (eq. 15). Width and height separately: \"shape\" below.",
-            p.path.height_deg / p.path.width_deg
-        );
-        let idea = "How big the figure-eight is, as the angle of its width seen from the ship; its height grows with it, so the shape stays. A bigger figure sweeps more sky, but the autopilot may not manage to follow it.";
+        let ratio = num(p.path.height_deg / p.path.width_deg, 3);
+        let tech = Ctl::SizeTech.fill(&[("ratio", &ratio)]);
         let look = Look {
             id: SIZE_ID,
-            label: SIZE_LABEL,
+            label: Ctl::SizeLabel.t(),
             range: SIZE_RANGE,
             unit: "deg",
-            idea,
+            idea: Ctl::SizeIdea.t(),
             tech: &tech,
         };
         if let Some(v) = self.slider(ui, &look, p.path.width_deg) {
-            actions.push(Action::SetMany(
-                size_change(p, v),
-                "size of the figure changed".into(),
-            ));
+            actions.push(Action::SetMany(size_change(p, v), Ctl::SizeWhy.t().into()));
         }
     }
 }

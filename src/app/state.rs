@@ -415,11 +415,11 @@ impl LiveRun {
                 Ok(deltas) => deltas.into_iter().for_each(|d| self.apply(d)),
                 Err(super::worker::Lost::Failed(why)) => {
                     self.remote = None;
-                    return Some(format!("{why}; simulating on the page instead (slower)"));
+                    return Some(super::i18n::controls::Ctl::FellBack.fill(&[("why", &why)]));
                 }
                 Err(super::worker::Lost::Unresponsive(why)) => {
                     self.remote = None;
-                    return Some(format!("{why}; restarted the run on a new worker"));
+                    return Some(super::i18n::controls::Ctl::NewWorker.fill(&[("why", &why)]));
                 }
             }
         }

@@ -23,11 +23,12 @@ pub fn model_colour(model: Model) -> Color32 {
     }
 }
 
-/// A model's display name.
+/// A model's display name, in the page's language ("the paper's model", "Houska–Diehl").
 pub fn model_name(m: Model) -> &'static str {
+    use super::i18n::common::Common;
     match m {
-        Model::Seed => "seed",
-        Model::HouskaDiehl => "Houska–Diehl",
+        Model::Seed => Common::ModelSeed.t(),
+        Model::HouskaDiehl => Common::ModelHd.t(),
     }
 }
 

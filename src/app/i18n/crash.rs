@@ -3,7 +3,7 @@
 //! what to change, plus the core's crash reason ([`Crash::reason`], written by
 //! `Simulation::check`) in French. The cause is a likely one (the thresholds explain a
 //! crash, they never change a run), so the heading states only the fact and the cause
-//! sentence says "probably".
+//! sentence starts "Likely cause".
 
 use super::{lang, num_in, Lang};
 use crate::sim::{Crash, CrashCause};
@@ -13,27 +13,40 @@ crate::catalogue! {
     pub enum Cr {
         What => "The kite crashed at {t} s", "Le cerf-volant s'est écrasé à {t} s";
         WhatStart => "The run stopped at the start (t = {t} s)", "Le vol s'est arrêté dès le départ (t = {t} s)";
-        WhyTooLow => "The figure probably dips too close to the horizon: there is no room below its lowest point for this controller and wind.",
-            "La figure descend sans doute trop près de l'horizon : il ne reste pas de place sous son point le plus bas pour ce pilote automatique et ce vent.";
-        WhyTooLarge => "The figure is probably too large: its lobes reach the edge of the wind window, where there is too little wind for this controller to keep the kite on the figure.",
-            "La figure est sans doute trop grande : ses lobes atteignent le bord de la fenêtre de vent, où il y a trop peu de vent pour que ce pilote automatique garde le cerf-volant sur la figure.";
-        WhyTooTight => "The figure is probably too tight: its turns are too sharp for this controller to follow in this wind.",
-            "La figure est sans doute trop serrée : ses virages sont trop brusques pour que ce pilote automatique les suive avec ce vent.";
-        WhyOther => "The controller lost the figure: its settings (gains, validation time, roll-rate limit) or the wind do not suit this figure.",
-            "Le pilote automatique a perdu la figure : ses réglages (gains, temps de validation, vitesse de roulis maximale) ou le vent ne conviennent pas à cette figure.";
+        WhyTooLow => "Likely cause: the figure is too low for this autopilot and wind. Its lowest point is so close to the horizon that a small miss takes the kite into the water.",
+            "Cause probable\u{a0}: la figure est trop basse pour ce pilote automatique et ce vent. Son point le plus bas est si près de l'horizon que le moindre écart envoie le cerf-volant dans l'eau.";
+        WhyTooLarge => "Likely cause: the figure is too large for this autopilot and wind. Its ends reach the edge of the wind window, where the kite runs out of wind and cannot be steered back.",
+            "Cause probable\u{a0}: la figure est trop grande pour ce pilote automatique et ce vent. Ses extrémités atteignent le bord de la fenêtre de vent, où le cerf-volant manque de vent et ne peut plus être ramené.";
+        WhyTooTight => "Likely cause: the figure is too tight for this autopilot and wind. Its turns are sharper than the autopilot can steer, so the kite overshot a turn and fell.",
+            "Cause probable\u{a0}: la figure est trop serrée pour ce pilote automatique et ce vent. Ses virages sont plus brusques que ce que le pilote automatique sait diriger\u{a0}; le cerf-volant a manqué un virage et il est tombé.";
+        WhyOther => "Likely cause: the autopilot lost the figure. The steering settings or the wind may not suit this figure.",
+            "Cause probable\u{a0}: le pilote automatique a perdu la figure. Ses réglages ou le vent ne conviennent sans doute pas à cette figure.";
         WhyStart => "The kite could not fly from its starting point with these parameters.",
             "Le cerf-volant ne pouvait pas voler depuis son point de départ avec ces paramètres.";
-        TryTooLow => "Raise the figure higher above the horizon, or make it less tall.",
-            "Montez la figure plus haut au-dessus de l'horizon, ou réduisez sa hauteur.";
-        TryTooLarge => "Make the figure narrower, or bring its centre back towards straight downwind.",
-            "Rendez la figure moins large, ou ramenez son centre vers le plein vent arrière.";
-        TryTooTight => "Make the figure larger (wider or taller), or let the controller turn the kite faster (a higher roll-rate limit).",
-            "Agrandissez la figure (plus large ou plus haute), ou laissez le pilote automatique tourner le cerf-volant plus vite (une vitesse de roulis maximale plus élevée).";
-        TryOther => "Go back to the paper's controller and wind (Reset All), then change one parameter at a time.",
-            "Revenez au pilote automatique et au vent de l'article (Tout réinitialiser), puis changez un seul paramètre à la fois.";
+        TryTooLow => "Try raising the figure above the horizon.",
+            "Essayez de monter la figure plus haut au-dessus de l'horizon.";
+        TryTooLarge => "Try a smaller figure, or move it towards downwind.",
+            "Essayez une figure plus petite, ou rapprochez-la du plein vent arrière.";
+        TryTooTight => "Try a wider or taller figure.",
+            "Essayez une figure plus large ou plus haute.";
+        TryOther => "Go back to the last settings that flew, or to the paper's.",
+            "Revenez aux derniers réglages qui ont volé, ou à ceux de l'article.";
         TryStart => "Undo the last change, or press Reset All to go back to the paper's parameters.",
             "Annulez la dernière modification, ou appuyez sur Tout réinitialiser pour revenir aux paramètres de l'article.";
         Line => "kite crashed at t = {t} s: {reason}", "cerf-volant écrasé à t = {t} s : {reason}";
+    }
+}
+
+#[cfg(test)]
+mod typography {
+    use super::{Cr, Lang};
+
+    #[test]
+    fn french_typography() {
+        for m in Cr::ALL {
+            let faults = super::super::params::french_typography_faults(m.text_in(Lang::Fr));
+            assert!(faults.is_empty(), "{m:?}: {faults:?}");
+        }
     }
 }
 
@@ -197,11 +210,11 @@ mod tests {
         let fr = crash_explanation_in(Lang::Fr, CrashCause::TooTight, &c);
         assert_eq!(fr.what, "Le cerf-volant s'est écrasé à 12,3 s");
         assert!(fr.why.contains("trop serrée"));
-        assert!(fr.try_this.starts_with("Agrandissez la figure"));
+        assert!(fr.try_this.starts_with("Essayez une figure plus large"));
         assert_eq!(fr.reason, "la traction n'est plus un nombre fini");
         let en = crash_explanation_in(Lang::En, CrashCause::TooLow, &c);
         assert_eq!(en.what, "The kite crashed at 12.3 s");
-        assert!(en.why.contains("too close to the horizon"));
+        assert!(en.why.contains("so close to the horizon"));
         assert_eq!(en.reason, c.reason);
     }
 

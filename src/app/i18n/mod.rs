@@ -14,6 +14,7 @@
 //! English and never calls this module.
 
 pub mod common;
+pub mod controls;
 pub mod crash;
 pub mod explore;
 pub mod files;

@@ -38,11 +38,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "model",
         [
-            "aerodynamic model",
+            "kite model",
             "Which description of the kite's lift and drag to use: the paper's, where turning costs lift, or the simpler Houska–Diehl one, where it does not.",
         ],
         [
-            "modèle aérodynamique",
+            "modèle du cerf-volant",
             "Quelle description de la portance et de la traînée du cerf-volant utiliser : celle de l'article, où tourner coûte de la portance, ou celle, plus simple, de Houska–Diehl, où tourner ne coûte rien.",
             "modèle aérodynamique : les coefficients de l'article, qui dépendent de la vitesse de lacet (éq. 5), ou les constantes de Houska–Diehl",
         ],
@@ -50,7 +50,7 @@ const ENTRIES: &[Entry] = &[
     e(
         "path.direction",
         [
-            "direction of the loops",
+            "loop direction",
             "Whether the kite flies down through the middle of the figure-eight and up at its sides (down-loops), or the other way round (up-loops).",
         ],
         [
@@ -62,11 +62,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "path.offset_azimuth_deg",
         [
-            "sideways shift of the figure",
+            "position left or right of downwind",
             "How far the centre of the figure is moved to one side of straight downwind; a positive value moves it to the ship's left (port).",
         ],
         [
-            "décalage latéral de la figure",
+            "position à gauche ou à droite du vent arrière",
             "De combien le centre de la figure est déplacé sur le côté par rapport au plein vent arrière ; une valeur positive le déplace vers la gauche du navire (bâbord).",
             "azimut Φ du centre de la figure, positif vers bâbord (cas décentré : 20)",
         ],
@@ -86,11 +86,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "path.width_deg",
         [
-            "width of the figure",
+            "figure width (side to side)",
             "How wide the figure-eight is from one side to the other, as an angle seen from the ship.",
         ],
         [
-            "largeur de la figure",
+            "largeur de la figure (d'un bord à l'autre)",
             "La largeur du huit d'un bord à l'autre, mesurée comme un angle vu depuis le navire.",
             "largeur totale en azimut R1 de la lemniscate (éq. 15, tableau 2)",
         ],
@@ -98,11 +98,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "path.height_deg",
         [
-            "height of the figure, top to bottom",
+            "figure height (top to bottom)",
             "How tall the figure-eight is from its lowest to its highest point, as an angle seen from the ship.",
         ],
         [
-            "hauteur de la figure, de haut en bas",
+            "hauteur de la figure (de haut en bas)",
             "L'écart entre le point le plus bas et le point le plus haut du huit, mesuré comme un angle vu depuis le navire.",
             "hauteur totale en colatitude R2 de la lemniscate (éq. 15, tableau 2)",
         ],
@@ -158,11 +158,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "wind.angle_deg",
         [
-            "wind direction relative to the ship",
+            "wind direction against the ship's course",
             "The angle between the wind and the ship's course; 0 means the wind blows from straight behind the ship.",
         ],
         [
-            "direction du vent par rapport au navire",
+            "direction du vent par rapport à la route du navire",
             "L'angle entre le vent et la route du navire ; 0 signifie que le vent vient exactement de l'arrière du navire.",
             "angle δ entre le vent réel et la route du navire, 0 = plein vent arrière (éq. 7)",
         ],
@@ -422,11 +422,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "controller.kp",
         [
-            "steering correction (proportional gain)",
+            "steering strength",
             "How strongly the controller steers back towards the target, in proportion to how far off the kite is heading.",
         ],
         [
-            "correction de cap (gain proportionnel)",
+            "force de la correction de cap",
             "La force avec laquelle le pilote automatique corrige la trajectoire, proportionnellement à l'écart entre la direction du cerf-volant et celle de la cible.",
             "gain proportionnel K_p (éq. 13, tableau 2)",
         ],
@@ -434,11 +434,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "controller.ki",
         [
-            "correction of lasting errors (integral gain)",
+            "correction of lasting errors",
             "How strongly the controller corrects an error in heading that lasts, by adding it up over time.",
         ],
         [
-            "correction des écarts persistants (gain intégral)",
+            "correction des écarts persistants",
             "La force avec laquelle le pilote automatique corrige un écart de direction qui dure, en le cumulant au fil du temps.",
             "gain intégral K_i (éq. 13, tableau 2)",
         ],
@@ -446,11 +446,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "controller.kd",
         [
-            "anticipation (derivative gain)",
+            "steering damping",
             "How strongly the controller reacts to how fast the error in heading changes, so as not to overshoot.",
         ],
         [
-            "anticipation (gain dérivé)",
+            "amortissement de la direction",
             "La force avec laquelle le pilote automatique réagit à la vitesse à laquelle l'écart de direction change, pour ne pas dépasser la cible.",
             "gain dérivé K_d (éq. 13, tableau 2)",
         ],
@@ -458,11 +458,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "controller.tr_s",
         [
-            "validation time (sets the validation radius)",
+            "look-ahead time",
             "How close the kite must come to its target point before the controller aims at the next one: the distance the kite flies in this time.",
         ],
         [
-            "temps de validation (fixe le rayon de validation)",
+            "temps d'anticipation",
             "La distance à laquelle le cerf-volant doit approcher son point cible pour que le pilote automatique vise le suivant : celle qu'il parcourt pendant ce temps.",
             "temps de validation TR, R_v = |v_k|·TR (éq. 14, tableau 2)",
         ],
@@ -470,11 +470,11 @@ const ENTRIES: &[Entry] = &[
     e(
         "controller.roll_rate_limit_rad_s",
         [
-            "fastest tilt of the kite (roll-rate limit)",
+            "fastest steering",
             "The fastest the controller may tilt the kite to steer it, as a pilot can only pull on the lines so fast.",
         ],
         [
-            "inclinaison la plus rapide (vitesse de roulis maximale)",
+            "braquage le plus rapide",
             "La vitesse la plus grande à laquelle le pilote automatique peut incliner le cerf-volant pour le diriger, comme un pilote ne peut tirer sur les lignes qu'à une certaine vitesse.",
             "limite de la vitesse de roulis (tableau 2)",
         ],
