@@ -142,7 +142,7 @@ fn french_number_fields_have_a_decimal_comma() {
     // The slider's own field.
     let fields: Vec<String> = h
         .query_all_by_role(egui::Role::SpinButton)
-        .filter_map(|n| n.accesskit_node().value().map(str::to_string))
+        .filter_map(|n| n.accesskit_node().value())
         .collect();
     assert!(fields.iter().any(|v| v == "0,25 s"), "{fields:?}");
     // The "every parameter" section's fields.
@@ -152,7 +152,7 @@ fn french_number_fields_have_a_decimal_comma() {
     }
     let fields: Vec<String> = h
         .query_all_by_role(egui::Role::SpinButton)
-        .filter_map(|n| n.accesskit_node().value().map(str::to_string))
+        .filter_map(|n| n.accesskit_node().value())
         .collect();
     let decimal = |v: &String, sep: char| {
         let c: Vec<char> = v.chars().collect();
