@@ -5,7 +5,13 @@
 //! table gives each run's Table-4 numbers.
 
 use super::controls::ControlsPanel;
+use super::i18n::crash::reason_text;
+use super::i18n::explore::{direction_name, Ex};
+use super::i18n::flight::Fl;
+use super::i18n::num;
+use super::i18n::verdict::verdict_text;
 use super::layout::{controls_side, panel_frames, warnings_banner};
+use super::learn::{outline, Spot};
 use super::plots::{phase_plot_with, zoom_toggle, PhaseCurve, PhaseOpts};
 use super::sphere::{self, Camera, RunScene, SphereGeometry};
 use super::state::{LiveRun, RunBuffers};
@@ -41,13 +47,14 @@ impl RunRole {
             model: p.model,
         }
     }
-    /// "down-loops" / "up-loops, Houska–Diehl" (the main model is not named).
+    /// "down-loops" / "up-loops, Houska–Diehl" (the main model is not named), in the
+    /// current language.
     pub fn label(&self, main_model: Model) -> String {
-        let d = format!("{}-loops", self.direction.as_str());
+        let d = direction_name(self.direction.as_str()).t();
         if self.model == main_model {
-            d
+            d.to_string()
         } else {
-            format!("{d}, {}", theme::model_name(self.model))
+            Fl::RunWithModel.fill(&[("dir", &d), ("model", &Ex::model(self.model).t())])
         }
     }
     /// The run's colour: its direction's, dimmed for the Houska–Diehl model — whichever
@@ -96,15 +103,9 @@ impl CompareView {
     fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let mut on = self.show_baselines;
         self.controls.ui(ui, shared, actions, |ui| {
-            ui.checkbox(&mut on, "each direction's Houska–Diehl baseline too")
-                .on_hover_text("Four runs instead of two: restarts the comparison");
-            ui.label(
-                RichText::new(
-                    "Both directions fly every setting here; changing one restarts both. \
-                     The direction choice above only matters on the Flight tab.",
-                )
-                .small(),
-            );
+            ui.checkbox(&mut on, Fl::Baselines.t())
+                .on_hover_text(Fl::BaselinesTip.t());
+            ui.label(RichText::new(Fl::BothDirections.t()).small());
         });
         if on != self.show_baselines {
             actions.push(Action::SetCompareBaselines(on));
@@ -120,9 +121,10 @@ impl CompareView {
         let anim_s = super::flight_view::chevron_clock(ui, shared);
         self.sphere(&mut child, rect, shared.run, anim_s);
         ui.advance_cursor_after_rect(rect);
-        egui::ScrollArea::vertical()
+        let out = egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
             .show(ui, |ui| results(ui, shared, actions, &mut self.zoom));
+        outline(ui, out.inner_rect, shared.highlight, Spot::CompareResults);
     }
 
     fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun, anim_s: f64) {
@@ -163,40 +165,32 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     let v = live_verdict(run);
     let big = if shared.narrow { 15.0 } else { 17.0 };
     ui.add_space(4.0);
-    ui.label(RichText::new(&v.verdict).size(big).strong())
-        .on_hover_text(
-            "The uncertainty is the standard error of the difference of the two means, from \
-             the spread of the per-loop means (docs/MODEL.md, \"Comparing two runs\"). A winner \
-             is named only once the difference exceeds twice it.",
-        );
+    ui.label(RichText::new(verdict_text(&v)).size(big).strong())
+        .on_hover_text(Fl::VerdictTip.t());
     let t = run.output().time_s;
     let left = (run.discard_s() - t).max(0.0);
     if v.loops == 0 && left > 0.0 {
-        ui.label(format!(
-            "Averaging starts after {:.0} s of flight: {left:.1} s to go.",
-            run.discard_s()
-        ));
+        ui.label(Fl::ToGo.fill(&[("s", &num(run.discard_s(), 0)), ("left", &num(left, 1))]));
     }
     for i in 0..run.len() {
         if let Some(c) = run.run(i).crashed() {
             let role = RunRole::of(run.sim_of(i).params());
             ui.colored_label(
                 theme::BAD,
-                format!(
-                    "The {} run crashed at {:.1} s: {}",
-                    role.label(main_model),
-                    c.time_s,
-                    c.reason
-                ),
+                Fl::RunCrashed.fill(&[
+                    ("run", &role.label(main_model)),
+                    ("t", &num(c.time_s, 1)),
+                    ("reason", &reason_text(&c.reason)),
+                ]),
             );
         }
     }
-    if ui.button("Restart both").clicked() {
+    if ui.button(Fl::RestartBoth.t()).clicked() {
         actions.push(Action::Restart);
     }
     ui.separator();
     ui.horizontal_wrapped(|ui| {
-        ui.strong("Phase-averaged traction over the period (band: ±1σ of the loops)");
+        ui.strong(Fl::CompareTitle.t());
         zoom_toggle(ui, zoom);
     });
     let labels: Vec<String> = (0..run.len())
@@ -230,35 +224,35 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
 /// Each run's Table-4 numbers side by side.
 fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
     type Cell = fn(&crate::sim::PhaseStats) -> String;
-    let rows: [(&str, Cell); 8] = [
-        ("mean (kN)", |s| format!("{:.3}", s.mean_n / 1e3)),
-        ("max (kN)", |s| format!("{:.3}", s.max_n / 1e3)),
-        ("min (kN)", |s| format!("{:.3}", s.min_n / 1e3)),
-        ("amplitude (kN)", |s| format!("{:.3}", s.amplitude_n / 1e3)),
-        ("amplitude (% of mean)", |s| {
-            format!("{:.1}", s.amplitude_pct)
-        }),
-        ("period (s)", |s| format!("{:.2}", s.period_s)),
-        ("loops averaged", |s| format!("{}", s.cycles)),
-        ("line fatigue, DEL (kN)", |s| {
-            format!("{:.3}", s.del_n / 1e3)
-        }),
+    let rows: [(Fl, Cell); 8] = [
+        (Fl::RowMean, |s| num(s.mean_n / 1e3, 3)),
+        (Fl::RowMax, |s| num(s.max_n / 1e3, 3)),
+        (Fl::RowMin, |s| num(s.min_n / 1e3, 3)),
+        (Fl::RowAmplitude, |s| num(s.amplitude_n / 1e3, 3)),
+        (Fl::RowAmplitudeOfMean, |s| num(s.amplitude_pct, 1)),
+        (Fl::RowPeriod, |s| num(s.period_s, 2)),
+        (Fl::RowLoops, |s| format!("{}", s.cycles)),
+        (Fl::RowDel, |s| num(s.del_n / 1e3, 3)),
     ];
     egui::Grid::new("compare_table")
         .striped(true)
         .num_columns(run.len() + 1)
         .spacing([14.0, 3.0])
         .show(ui, |ui| {
-            ui.strong("Table 4");
+            ui.strong(Fl::Table4.t());
             for (i, l) in labels.iter().enumerate() {
                 let c = RunRole::of(run.sim_of(i).params()).colour();
                 ui.strong(RichText::new(l).color(c));
             }
             ui.end_row();
             for (name, cell) in rows {
-                ui.label(name);
+                let r = ui.label(name.t());
+                if name == Fl::RowDel {
+                    r.on_hover_text(Fl::DelTip.t());
+                }
                 for i in 0..run.len() {
-                    ui.label(run.run(i).avg.stats.as_ref().map_or("–".into(), cell));
+                    let stats = run.run(i).avg.stats.as_ref();
+                    ui.label(stats.map_or(Fl::NoValue.t().into(), cell));
                 }
                 ui.end_row();
             }

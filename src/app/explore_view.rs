@@ -685,13 +685,15 @@ impl View for ExploreView {
         });
         self.controls.open = open;
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
-            egui::ScrollArea::vertical()
+            let out = egui::ScrollArea::vertical()
                 .id_salt("explore_scroll")
                 .show(ui, |ui| {
                     warnings_banner(ui, shared, actions);
                     ui.heading(Ex::Heading.t());
                     self.results(ui, shared, actions);
                 });
+            let spot = super::learn::Spot::ExploreResults;
+            super::learn::outline(ui, out.inner_rect, shared.highlight, spot);
         });
     }
 

@@ -4,7 +4,10 @@
 //! view above plots) or a desktop (controls | view | plots).
 
 use super::controls::ControlsPanel;
+use super::i18n::flight::Fl;
+use super::i18n::num;
 use super::layout::{controls_side, panel_frames, warnings_banner};
+use super::learn::{outline, Spot};
 use super::sphere::{self, Camera, FlightScene, SphereGeometry};
 use super::summary::{plots_and_summary, PlotChoices};
 use super::{theme, Action, Shared, View, WIDE_WIDTH};
@@ -56,14 +59,9 @@ impl FlightView {
     fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let (forces, trail) = (&mut self.show_forces, &mut self.show_trail);
         self.controls.ui(ui, shared, actions, |ui| {
-            ui.checkbox(forces, "force arrows on the kite");
-            ui.checkbox(trail, "trail coloured by traction");
-            ui.label(
-                RichText::new(
-                    "The camera: drag the view or use the arrow keys; \"Reset view\" is on the view.",
-                )
-                .small(),
-            );
+            ui.checkbox(forces, Fl::ForceArrows.t());
+            ui.checkbox(trail, Fl::TrailOption.t());
+            ui.label(RichText::new(Fl::CameraHelp.t()).small());
         });
     }
 
@@ -115,6 +113,10 @@ impl FlightView {
             anim_s: chevron_clock(ui, shared),
         };
         sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
+        outline(ui, rect, shared.highlight, Spot::Sphere);
+        if self.show_forces {
+            outline(ui, rect, shared.highlight, Spot::Forces);
+        }
         self.view_buttons(ui, rect);
         if let (Some(msg), None) = (shared.notice, run.crashed()) {
             notice(ui, rect, msg);
@@ -126,16 +128,17 @@ impl FlightView {
                 egui::Frame::popup(ui.style()).show(ui, |ui| {
                     ui.set_width(w - 20.0);
                     ui.label(
-                        RichText::new(format!("Crashed at {:.1} s", c.time_s))
+                        RichText::new(Fl::CrashedAt.fill(&[("t", &num(c.time_s, 1))]))
                             .strong()
                             .color(theme::CRASH),
                     );
                     super::crash_help::crash_box(ui, shared, actions);
                     ui.horizontal(|ui| {
-                        if ui.button("Restart run").on_hover_text("Key R").clicked() {
+                        let restart = ui.button(Fl::RestartRun.t());
+                        if restart.on_hover_text(Fl::KeyR.t()).clicked() {
                             actions.push(Action::Restart);
                         }
-                        if ui.button("Reset All").clicked() {
+                        if ui.button(Fl::ResetAll.t()).clicked() {
                             actions.push(Action::ResetAll);
                         }
                     });
@@ -152,15 +155,18 @@ impl FlightView {
             egui::vec2(104.0, 22.0),
         );
         if ui
-            .put(btn, egui::Button::new("Reset view"))
-            .on_hover_text("Back to the default camera")
+            .put(btn, egui::Button::new(Fl::ResetView.t()))
+            .on_hover_text(Fl::ResetViewTip.t())
             .clicked()
         {
             self.camera = Camera::default();
         }
         let fbtn = btn.translate(egui::vec2(0.0, 26.0));
-        ui.put(fbtn, egui::Checkbox::new(&mut self.show_forces, "forces"))
-            .on_hover_text("Show the force arrows on the kite");
+        ui.put(
+            fbtn,
+            egui::Checkbox::new(&mut self.show_forces, Fl::Forces.t()),
+        )
+        .on_hover_text(Fl::ForcesTip.t());
     }
 }
 

@@ -1,6 +1,8 @@
 //! The keys drawn over the flight sphere: the trail's traction colour scale (fixed, in kN,
 //! like every plot) and the force arrows' colours with their magnitudes.
 
+use super::i18n::flight::Fl;
+use super::i18n::{kn, num};
 use super::sphere::{ramp, FORCE_NAMES};
 use super::theme::Palette;
 use crate::sim::StepOutput;
@@ -31,7 +33,7 @@ pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette)
     painter.text(
         pos2(x0, y0 - 2.0),
         Align2::LEFT_BOTTOM,
-        "trail: traction (kN)",
+        Fl::TrailKey.t(),
         font.clone(),
         pal.text,
     );
@@ -46,7 +48,7 @@ pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette)
         painter.text(
             pos2(x, y0 + h + 2.0),
             Align2::CENTER_TOP,
-            format!("{k:.0}"),
+            num(k as f64, 0),
             font.clone(),
             pal.text,
         );
@@ -55,7 +57,7 @@ pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette)
     painter.text(
         pos2(x0 + w, y0 + h + 2.0),
         Align2::RIGHT_TOP,
-        format!("{hi_kn:.2}"),
+        num(hi_kn as f64, 2),
         font,
         pal.text,
     );
@@ -69,7 +71,7 @@ pub fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput
     painter.text(
         pos2(x0, y),
         Align2::LEFT_TOP,
-        "forces on the kite (kN)",
+        Fl::ForcesKey.t(),
         font.clone(),
         pal.text,
     );
@@ -81,10 +83,11 @@ pub fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput
             Stroke::new(3.0, col),
         );
         let value = if i < 5 {
-            format!("{name}: {:.2} kN", forces[i].length() / 1e3)
+            kn(forces[i].length())
         } else {
-            format!("{name}: {:.1} m/s", o.apparent_wind.length())
+            format!("{} m/s", num(o.apparent_wind.length(), 1))
         };
+        let value = Fl::ForceValue.fill(&[("name", name), ("value", &value)]);
         painter.text(
             pos2(x0 + 24.0, y),
             Align2::LEFT_TOP,
@@ -97,7 +100,7 @@ pub fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput
     painter.text(
         pos2(x0, y + 2.0),
         Align2::LEFT_TOP,
-        "arrow length proportional to force (tether = r/4); wind: 30 m/s = r/5",
+        Fl::ArrowScale.t(),
         font,
         pal.text,
     );

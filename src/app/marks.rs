@@ -5,6 +5,7 @@
 //!
 //! Geometry is the core's ([`TargetPath`], eq. 15); this module only chooses and paints.
 
+use super::i18n::flight::Fl;
 use super::sphere::Projector;
 use crate::sim::path::TargetPath;
 use crate::sim::Direction;
@@ -136,7 +137,7 @@ pub fn paint_phase_origin(painter: &Painter, pr: &Projector, path: &TargetPath, 
     painter.text(
         q + n * 10.0,
         Align2::CENTER_CENTER,
-        "phase 0",
+        Fl::PhaseZero.t(),
         FontId::proportional(11.0),
         colour,
     );
@@ -216,24 +217,7 @@ impl Marks {
     }
 }
 
-/// What the path's marks mean (hover texts), one literal each.
-pub const TARGET_PATH: &str = "Target figure-eight the controller follows (eq. 15). Solid: the \
-    straights through the centre crossing; dashed: the turns at the ends.";
-pub const TURN: &str = "A turn at the end of the figure-eight (dashed): the phase plot shades \
-    these parts of the loop.";
-pub const VALIDATION: &str = "Validation radius (eq. 14, kite speed × TR): the controller aims \
-    at the next target point once the kite is inside this circle.";
-pub const TARGET_POINT: &str = "Target point: the point of the figure-eight the controller \
-    steers the kite towards now.";
-pub const PHASE_ORIGIN: &str = "Phase 0: each loop starts when the kite passes this centre \
-    crossing; the phase plot's 0 % and 100 % are here.";
-pub const KITE: &str = "The kite, coloured by its traction (the trail's scale); its ring marks \
-    \"you are here\" on the phase plot too.";
-pub const SHIP: &str = "The ship: the kite's line is fixed to it at the attachment height.";
-pub const WIND: &str = "The true wind the ship feels at the reference height (wind and ship \
-    speed together).";
-pub const CHEVRON: &str = "Arrowheads: the way the kite flies round the figure-eight.";
-pub const TRAIL: &str = "The kite's trail over the last seconds, coloured by traction.";
+// What the marks mean (their hover texts) is in the catalogue: `i18n::flight::Fl::Hover*`.
 
 /// The screen polyline of the target path (about 100 points), for the hover test.
 pub fn path_hit(pr: &Projector, path: &TargetPath) -> Hit {

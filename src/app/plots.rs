@@ -1,6 +1,9 @@
 //! Plots (egui_plot): the rolling traction window with its running mean, an optional second
 //! signal, and phase-averaged traction curves over the period.
 
+use super::i18n::explore::tick;
+use super::i18n::flight::Fl;
+use super::i18n::{kn, num};
 use super::state::{Series, WINDOW_S};
 use super::theme::{RUNNING_MEAN, SECOND_SIGNAL};
 use egui::{Color32, Ui};
@@ -75,21 +78,43 @@ pub enum SecondPlot {
 }
 
 impl SecondPlot {
+    /// Its name on the choice, in the current language.
     pub fn label(self) -> &'static str {
         match self {
-            SecondPlot::Off => "none",
-            SecondPlot::ApparentWind => "apparent wind speed",
-            SecondPlot::Roll => "roll angle",
+            SecondPlot::Off => Fl::SecondNone.t(),
+            SecondPlot::ApparentWind => Fl::SecondWind.t(),
+            SecondPlot::Roll => Fl::SecondRoll.t(),
         }
     }
 }
 
-fn live_plot<'a>(id: &'a str, height: f32, y_label: &'a str, now: f64) -> Plot<'a> {
+/// A live plot; `value` writes a hovered point's value (plot units) with its unit.
+fn live_plot<'a>(
+    id: &'a str,
+    height: f32,
+    y_label: &'a str,
+    now: f64,
+    value: impl Fn(f64) -> String + 'a,
+) -> Plot<'a> {
     let lo = now - WINDOW_S;
+    let hover = move |p: &egui_plot::HoverPosition| match p {
+        egui_plot::HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } => Some(Fl::LiveHover.fill(&[
+            ("name", plot_name),
+            ("t", &num(position.x, 1)),
+            ("value", &value(position.y)),
+        ])),
+        egui_plot::HoverPosition::Elsewhere { .. } => None,
+    };
     Plot::new(id)
         .height(height)
-        .x_axis_label("time (s)")
+        .x_axis_label(Fl::Time.t())
         .y_axis_label(y_label)
+        .x_axis_formatter(tick)
+        .label_formatter(hover)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -113,10 +138,11 @@ fn y_spacer() -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     })
 }
 
-/// A y tick label with just enough decimals for its grid step (exact for 1-2-5 steps).
+/// A y tick label with just enough decimals for its grid step (exact for 1-2-5 steps), with
+/// the language's decimal separator.
 fn y_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let d = (-mark.step_size.log10()).ceil().clamp(0.0, 6.0) as usize;
-    format!("{:.*}", d, mark.value)
+    num(mark.value, d)
 }
 
 /// The 1-2-5 step at or above `x` (> 0).
@@ -165,8 +191,8 @@ pub fn traction_axis(zoom: bool, values_kn: impl IntoIterator<Item = f64>) -> Op
 
 /// The "zoom" toggle of a traction axis: off (the default), the axis starts at 0.
 pub fn zoom_toggle(ui: &mut Ui, zoom: &mut bool) {
-    ui.checkbox(zoom, egui::RichText::new("zoom").small())
-        .on_hover_text("Fit the traction axis to the curves. Off: the axis starts at 0, so small wiggles look small.");
+    ui.checkbox(zoom, egui::RichText::new(Fl::Zoom.t()).small())
+        .on_hover_text(Fl::ZoomTip.t());
 }
 
 /// Rolling window of the traction (kN, in `colour`) and its running mean since the run's
@@ -187,12 +213,13 @@ pub fn traction_plot(
     key(
         ui,
         &[
-            ("traction", colour),
-            ("- - running mean since start", RUNNING_MEAN),
+            (Fl::Traction.t(), colour),
+            (Fl::RunningMeanKey.t(), RUNNING_MEAN),
         ],
     );
     let axis = traction_axis(zoom, traction.iter().map(|p| p.y));
-    live_plot("traction_plot", height, "traction (kN)", now).show(ui, |pu| {
+    let value = |y: f64| kn(y * 1e3);
+    live_plot("traction_plot", height, Fl::TractionAxis.t(), now, value).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
         match axis {
             Some((y0, y1)) => {
@@ -202,12 +229,12 @@ pub fn traction_plot(
             None => pu.set_auto_bounds([false, true]),
         }
         pu.line(
-            Line::new("traction", PlotPoints::Borrowed(&traction))
+            Line::new(Fl::Traction.t(), PlotPoints::Borrowed(&traction))
                 .color(colour)
                 .width(1.5),
         );
         pu.line(
-            Line::new("running mean since start", PlotPoints::Borrowed(&mean))
+            Line::new(Fl::RunningMean.t(), PlotPoints::Borrowed(&mean))
                 .color(RUNNING_MEAN)
                 .style(LineStyle::dashed_loose())
                 .width(1.5),
@@ -218,18 +245,26 @@ pub fn traction_plot(
 /// The second live signal.
 pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &Series, now: f64, height: f32) {
     let lo = (now - WINDOW_S).max(0.0);
-    let (id, label, name, data) = match which {
+    let (id, label, name, data, unit) = match which {
         SecondPlot::Off => return,
         SecondPlot::ApparentWind => (
             "wind_plot",
-            "apparent wind (m/s)",
-            "apparent wind speed",
+            Fl::WindAxis.t(),
+            Fl::SecondWind.t(),
             &series.apparent_wind,
+            "m/s",
         ),
-        SecondPlot::Roll => ("roll_plot", "roll (deg)", "roll φ_b", &series.roll_deg),
+        SecondPlot::Roll => (
+            "roll_plot",
+            Fl::RollAxis.t(),
+            Fl::RollName.t(),
+            &series.roll_deg,
+            "deg",
+        ),
     };
     let data = thin(data.iter(), max_points(ui));
-    live_plot(id, height, label, now).show(ui, |pu| {
+    let value = move |y: f64| format!("{} {unit}", num(y, 1));
+    live_plot(id, height, label, now, value).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
         pu.set_auto_bounds([false, true]);
         pu.line(Line::new(name, PlotPoints::Borrowed(&data)).color(SECOND_SIGNAL));
@@ -311,19 +346,22 @@ fn phase_spacer(_input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
 
 fn phase_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     if mark.step_size >= 25.0 {
-        format!("{:.0} %", mark.value)
+        Fl::Percent.fill(&[("v", &num(mark.value, 0))])
     } else {
         String::new()
     }
 }
 
-/// The hover text at phase `x` (%): each curve's value there, in kN.
+/// The hover text at phase `x` (%): each curve's value there, in kN (three decimals: the
+/// down/up difference is a few newtons).
 pub fn phase_hover(x: f64, curves: &[PhaseCurve]) -> String {
-    let mut s = format!("{:.0} % of the loop", x.clamp(0.0, 100.0));
+    let mut s = Fl::OfTheLoop.fill(&[("v", &num(x.clamp(0.0, 100.0), 0))]);
     for c in curves.iter().filter(|c| !c.curve.is_empty()) {
         let n = c.curve.len();
         let i = ((x / 100.0 * n as f64).floor().max(0.0) as usize).min(n - 1);
-        s.push_str(&format!("\n{}: {:.3} kN", c.name, c.curve[i] / 1e3));
+        let value = format!("{} kN", num(c.curve[i] / 1e3, 3));
+        s.push('\n');
+        s.push_str(&Fl::ForceValue.fill(&[("name", &c.name), ("value", &value)]));
     }
     s
 }
@@ -364,8 +402,8 @@ pub fn phase_plot_with(
     };
     Plot::new(id)
         .height(height)
-        .x_axis_label("phase of the loop (% of one figure-eight)")
-        .y_axis_label("traction (kN)")
+        .x_axis_label(Fl::PhaseAxis.t())
+        .y_axis_label(Fl::TractionAxis.t())
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -396,7 +434,7 @@ fn phase_items(pu: &mut egui_plot::PlotUi, curves: &[PhaseCurve], opts: &PhaseOp
     let shade = opts.here_colour.gamma_multiply(0.08);
     for &(a, b) in &opts.turns {
         for (x0, x1) in span_ranges(a, b) {
-            pu.span(egui_plot::Span::new("turn", x0..=x1).fill(shade));
+            pu.span(egui_plot::Span::new(Fl::Turn.t(), x0..=x1).fill(shade));
         }
     }
     for c in curves {

@@ -7,6 +7,8 @@
 //! the centre crossing and so turns downwards at each end; an up-loop descends through the
 //! centre and turns upwards (see `path.rs`, `down_loop_climbs_at_phase_origin`).
 
+use super::i18n::common::Common;
+use super::i18n::flight::Fl;
 use super::theme::{self, Palette};
 use crate::sim::Direction;
 use egui::{pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke};
@@ -15,18 +17,14 @@ use egui::{pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stro
 pub const PANEL: egui::Vec2 = vec2(108.0, 92.0);
 const GAP: f32 = 6.0;
 
-/// The sketch's caption for a direction: its name and what the kite does.
+/// The sketch's caption for a direction: its name and what the kite does, in the current
+/// language (the sketch's hover text is `Fl::SketchHover`).
 pub fn caption(d: Direction) -> (&'static str, &'static str) {
     match d {
-        Direction::Down => ("down-loops", "up the middle,\ndown at the ends"),
-        Direction::Up => ("up-loops", "down the middle,\nup at the ends"),
+        Direction::Down => (Common::DirDown.t(), Fl::SketchDown.t()),
+        Direction::Up => (Common::DirUp.t(), Fl::SketchUp.t()),
     }
 }
-
-/// The hover text of the sketch.
-pub const HOVER: &str = "Down-loops or up-loops: the same figure-eight flown either way round. \
-    Down-loops climb through the centre crossing and turn downwards at each end; up-loops \
-    descend through the centre and turn upwards. The paper asks which pulls harder.";
 
 /// Screen points of the figure `angles` (colatitude Θ, azimuth Φ per target point, rad)
 /// fitted into `r`: x = −Φ (port on the left, as seen from behind the ship), y = −Θ (up).
@@ -94,12 +92,18 @@ fn panel(painter: &Painter, r: Rect, angles: &[(f64, f64)], d: Direction, on: bo
     }
     let (name, what) = caption(d);
     let font = |s| FontId::proportional(s);
-    painter.text(
-        pos2(r.center().x, r.min.y + 52.0),
-        Align2::CENTER_TOP,
-        name,
-        font(12.0),
-        if on { col } else { pal.text },
+    // A name longer than the panel (French: "boucles descendantes") is set smaller.
+    let name_col = if on { col } else { pal.text };
+    let mut galley = painter.layout_no_wrap(name.to_string(), font(12.0), name_col);
+    let room = r.width() - 6.0;
+    if galley.size().x > room {
+        let size = (12.0 * room / galley.size().x).max(8.0);
+        galley = painter.layout_no_wrap(name.to_string(), font(size), name_col);
+    }
+    painter.galley(
+        pos2(r.center().x - galley.size().x / 2.0, r.min.y + 52.0),
+        galley,
+        name_col,
     );
     painter.text(
         pos2(r.center().x, r.min.y + 67.0),

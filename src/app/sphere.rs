@@ -6,6 +6,8 @@
 //! [`crate::sim::physics::local_triad`], the target path and step outputs); this module only
 //! projects and paints it.
 
+use super::i18n::flight::Fl;
+use super::i18n::{fill, num};
 use super::marks::{self, Hit, Marks};
 use super::state::{Ring, TrailPoint};
 use super::{legends, sketch, theme};
@@ -175,13 +177,13 @@ pub fn trail_colour(traction_n: f32) -> Color32 {
 
 /// The force arrows' legend names, in [`crate::sim::Forces::to_array`]'s order and then the
 /// apparent wind; their colours are the palette's `forces`.
-pub const FORCE_NAMES: [&str; 6] = [
-    "lift",
-    "kite drag",
-    "line drag",
-    "gravity + buoyancy",
-    "tether pull",
-    "apparent wind",
+pub const FORCE_NAMES: [Fl; 6] = [
+    Fl::ForceLift,
+    Fl::ForceKiteDrag,
+    Fl::ForceLineDrag,
+    Fl::ForceGravity,
+    Fl::ForceTether,
+    Fl::ForceWind,
 ];
 
 pub use super::marks::chevrons;
@@ -277,7 +279,7 @@ pub fn paint_frame(
             painter.text(
                 pr.project(z),
                 Align2::CENTER_BOTTOM,
-                "zenith",
+                Fl::Zenith.t(),
                 font.clone(),
                 pal.text,
             );
@@ -290,7 +292,7 @@ pub fn paint_frame(
     painter.text(
         ship + vec2(-6.0, 4.0),
         Align2::RIGHT_TOP,
-        "ship",
+        Fl::Ship.t(),
         font.clone(),
         pal.text,
     );
@@ -301,7 +303,7 @@ pub fn paint_frame(
         painter.text(
             o + v * 0.5 + vec2(0.0, 6.0),
             Align2::CENTER_TOP,
-            format!("wind {speed:.1} m/s"),
+            Fl::Wind.fill(&[("speed", &num(speed, 1))]),
             font,
             col,
         );
@@ -379,7 +381,7 @@ impl FlightScene<'_> {
 /// screen readers.
 pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Response {
     let resp = ui.allocate_rect(rect, Sense::click_and_drag());
-    let label = format!("{what}: drag or arrow keys to orbit, scroll, pinch or +/- to zoom");
+    let label = Fl::SphereHelp.fill(&[("what", &what)]);
     resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
     let mut factor = 1.0;
     if resp.hovered() {
@@ -443,9 +445,9 @@ pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Respon
 
 /// The marks every sphere shares, for the hover explanations: ship and wind arrow.
 fn frame_marks(m: &mut Marks, pr: &Projector, g: &SphereGeometry, params: &Params) {
-    m.add(0, marks::point(pr, DVec3::ZERO, 6.0), marks::SHIP);
+    m.add(0, marks::point(pr, DVec3::ZERO, 6.0), Fl::HoverShip.t());
     if let Some((o, v, _)) = wind_arrow(pr, g, params) {
-        m.add(3, Hit::Line(vec![o, o + v]), marks::WIND);
+        m.add(3, Hit::Line(vec![o, o + v]), Fl::HoverWind.t());
     }
 }
 
@@ -464,15 +466,15 @@ fn paint_figure(
     let chevron = theme::direction_colour(marks::direction_of(path));
     marks::paint_chevrons(painter, pr, path, anim_s, chevron);
     if let Some(&p0) = path.points.get(path.phase_origin) {
-        m.add(0, marks::point(pr, p0, 8.0), marks::PHASE_ORIGIN);
+        m.add(0, marks::point(pr, p0, 8.0), Fl::HoverPhaseOrigin.t());
     }
     for (p, _) in marks::chevrons(path, anim_s) {
-        m.add(1, marks::point(pr, p, 6.0), marks::CHEVRON);
+        m.add(1, marks::point(pr, p, 6.0), Fl::HoverChevron.t());
     }
     for t in marks::turn_hits(pr, path) {
-        m.add(2, t, marks::TURN);
+        m.add(2, t, Fl::HoverTurn.t());
     }
-    m.add(4, marks::path_hit(pr, path), marks::TARGET_PATH);
+    m.add(4, marks::path_hit(pr, path), Fl::HoverPath.t());
 }
 
 /// The kite: a dot (filled with `fill`) in a double "you are here" ring of `here`.
@@ -488,7 +490,7 @@ pub fn flight_view(
     geom: &SphereGeometry,
     s: &FlightScene<'_>,
 ) -> Response {
-    let resp = interact(ui, rect, cam, "Flight sphere");
+    let resp = interact(ui, rect, cam, Fl::FlightSphere.t());
     let painter = ui.painter_at(rect);
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
@@ -511,7 +513,7 @@ pub fn flight_view(
         paint_trail(&painter, &pr, s.trail, colour);
         let every = (s.trail.len() / 60).max(1);
         let pts = s.trail.iter().step_by(every).map(|t| pr.project(t.pos_m()));
-        m.add(5, Hit::Line(pts.collect()), marks::TRAIL);
+        m.add(5, Hit::Line(pts.collect()), Fl::HoverTrail.t());
     }
 
     // Target point and validation circle R_v = |v_k| TR (eq. 14) in the tangent plane.
@@ -533,8 +535,8 @@ pub fn flight_view(
             Stroke::new(1.2, pal.validation),
         ));
         painter.circle_filled(pr.project(pt), 3.5, pal.validation);
-        m.add(0, marks::point(&pr, pt, 4.0), marks::TARGET_POINT);
-        m.add(3, Hit::Line(circle), marks::VALIDATION);
+        m.add(0, marks::point(&pr, pt, 4.0), Fl::HoverTargetPoint.t());
+        m.add(3, Hit::Line(circle), Fl::HoverValidation.t());
     }
 
     // Tether from the ship through the attachment point to the kite.
@@ -561,7 +563,7 @@ pub fn flight_view(
     }
 
     paint_kite(&painter, kite, colour(o.traction_n as f32), pal.here);
-    m.add(0, Hit::Point(kite, 9.0), marks::KITE);
+    m.add(0, Hit::Point(kite, 9.0), Fl::HoverKite.t());
 
     // Keys: the trail scale, the forces, the loop-direction sketch, the hint.
     legends::traction_legend(&painter, rect, hi / 1e3, &pal);
@@ -631,17 +633,13 @@ fn sketch_and_hint(
             flown,
             pal,
         );
-        m.add(0, Hit::Area(area), sketch::HOVER);
+        m.add(0, Hit::Area(area), Fl::SketchHover.t());
     }
-    // The hint, where there is room beside the colour legend.
-    if rect.width() >= 520.0 {
-        painter.text(
-            rect.right_bottom() + vec2(-8.0, -6.0),
-            Align2::RIGHT_BOTTOM,
-            "point at a mark to see what it is · drag or arrows: orbit · scroll, pinch or +/-: zoom",
-            FontId::proportional(11.0),
-            pal.text,
-        );
+    // The hint, where there is room beside the colour legend (at most 170 points wide).
+    let hint = painter.layout_no_wrap(Fl::Hint.t().into(), FontId::proportional(11.0), pal.text);
+    if rect.width() >= 520.0 && rect.width() >= hint.size().x + 190.0 {
+        let at = rect.right_bottom() + vec2(-8.0, -6.0) - hint.size();
+        painter.galley(at, hint, pal.text);
     }
 }
 
@@ -667,7 +665,7 @@ pub fn compare_view(
     runs: &[RunScene<'_>],
     anim_s: f64,
 ) -> Response {
-    let resp = interact(ui, rect, cam, "Compare sphere");
+    let resp = interact(ui, rect, cam, Fl::CompareSphere.t());
     let painter = ui.painter_at(rect);
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
@@ -711,10 +709,7 @@ pub fn compare_view(
         m.add(
             0,
             Hit::Point(kite, 9.0),
-            format!(
-                "The {} kite: its ring marks \"you are here\" on the phase plot too.",
-                r.label
-            ),
+            fill(Fl::RunKite.t(), &[("label", &r.label)]),
         );
     }
     let mut flown: Vec<crate::sim::Direction> =

@@ -2,6 +2,9 @@
 //! stepped a few milliseconds per frame on this thread, or on a pool of Web Workers, and the
 //! finished study with each run's flown path (drawn by `study_view`).
 
+use super::i18n::explore::Ex;
+use super::i18n::reproduce::Rp;
+use super::i18n::study::case_row;
 use super::state::Ring;
 use crate::sim::report::RunReport;
 use crate::sim::study::{self, CaseResult, StudyResult};
@@ -179,34 +182,20 @@ impl StudyRunner {
             let done = self.pooled.iter().filter(|x| x.is_some()).count();
             let names: Vec<String> = now
                 .iter()
-                .map(|&i| {
-                    let p = &self.cases[i].1;
-                    format!(
-                        "{} {}-loops, {}",
-                        self.cases[i].0,
-                        p.path.direction.as_str(),
-                        p.model.as_str()
-                    )
-                })
+                .map(|&i| run_name(&self.cases[i].0, &self.cases[i].1))
                 .collect();
             return (
                 done.min(self.cases.len() - 1),
-                format!(
-                    "{done} done; running {} on {} worker threads",
-                    names.join(" and "),
-                    pool.size()
-                ),
+                Rp::WorkersRunning.fill(&[
+                    ("done", &done),
+                    ("names", &names.join(Rp::And.t())),
+                    ("n", &pool.size()),
+                ]),
             );
         }
-        let p = self.sim.params();
         (
             self.idx,
-            format!(
-                "{} {}-loops, {}",
-                self.cases[self.idx].0,
-                p.path.direction.as_str(),
-                p.model.as_str()
-            ),
+            run_name(&self.cases[self.idx].0, self.sim.params()),
         )
     }
 
@@ -279,6 +268,14 @@ impl StudyRunner {
         self.case_started = Instant::now();
         false
     }
+}
+
+/// A run of the study in the current language: "centred down-loops, seed".
+fn run_name(case: &str, p: &Params) -> String {
+    Rp::RunName.fill(&[
+        ("row", &case_row(case, p.path.direction.as_str())),
+        ("model", &Ex::model(p.model).t()),
+    ])
 }
 
 impl Study {

@@ -5,6 +5,10 @@
 //! the yaw penalty (Houska–Diehl) says, which shows where the difference comes from. No claim
 //! is written in advance: every sentence follows from the numbers it quotes.
 
+use super::i18n::common::Common;
+use super::i18n::num;
+use super::i18n::reproduce::Rp;
+use super::i18n::study::case_name;
 use crate::sim::study::{self, StudyResult};
 
 /// The summary: the one verdict (shown in colour) and the sentences after it.
@@ -57,27 +61,32 @@ fn numbers(r: &StudyResult, case: &str) -> Option<CaseNumbers> {
     })
 }
 
-/// Which loops a difference (down − up, %) favours.
+/// Which loops a difference (down − up, %) favours, in the current language.
 fn more(d: f64) -> &'static str {
     if d > 0.0 {
-        "down-loops"
+        Common::DirDown.t()
     } else {
-        "up-loops"
+        Common::DirUp.t()
     }
 }
 
-/// How a simulated difference compares in size with the paper's.
+/// How a simulated difference compares in size with the paper's, in the current language.
 fn size_word(sim: f64, paper: f64) -> &'static str {
     let (s, p) = (sim.abs(), paper.abs());
     if s < p / 3.0 {
-        "a far smaller"
+        Rp::FarSmaller.t()
     } else if s < p * 0.8 {
-        "a smaller"
+        Rp::Smaller.t()
     } else if s <= p * 1.25 {
-        "about the same"
+        Rp::AboutSame.t()
     } else {
-        "a larger"
+        Rp::Larger.t()
     }
+}
+
+/// A percentage's size with one decimal, in the current language.
+fn pct1(x: f64) -> String {
+    num(x.abs(), 1)
 }
 
 /// The plain-language summary of a finished study (None if a run flew no loop to compare).
@@ -93,64 +102,57 @@ pub fn summary(r: &StudyResult) -> Option<Summary> {
         .iter()
         .all(|(_, n)| same(n.paper_mean, cases[0].1.paper_mean));
     let verdict = if agrees && paper_consistent {
-        format!("The simulation agrees with the paper: {paper_says} pull harder, with the figure centred and off-centre.")
+        Rp::AgreesBoth.fill(&[("more", &paper_says)])
     } else if agrees {
-        "The simulation agrees with the paper on which loops pull harder in each position of the figure.".to_string()
+        Rp::AgreesEach.t().to_string()
     } else {
         let which: Vec<String> = cases
             .iter()
             .filter(|(_, n)| !same(n.sim_mean, n.paper_mean))
             .map(|(c, n)| {
-                format!(
-                    "{c}: the paper finds {} pull harder, the simulation {}",
-                    more(n.paper_mean),
-                    more(n.sim_mean)
-                )
+                Rp::DisagreeCase.fill(&[
+                    ("case", &case_name(c)),
+                    ("paper", &more(n.paper_mean)),
+                    ("sim", &more(n.sim_mean)),
+                ])
             })
             .collect();
-        format!(
-            "The simulation disagrees with the paper on which loops pull harder ({}).",
-            which.join("; ")
-        )
+        Rp::Disagrees.fill(&[("which", &which.join("; "))])
     };
     let mut sentences = Vec::new();
     for (c, n) in &cases {
-        sentences.push(format!(
-            "With the figure {c}, the simulation finds {} difference: {} pull {:.1} % more, against {:.1} % in the paper.",
-            size_word(n.sim_mean, n.paper_mean),
-            more(n.sim_mean),
-            n.sim_mean.abs(),
-            n.paper_mean.abs(),
-        ));
+        sentences.push(Rp::Size.fill(&[
+            ("case", &case_name(c)),
+            ("size", &size_word(n.sim_mean, n.paper_mean)),
+            ("more", &more(n.sim_mean)),
+            ("sim", &pct1(n.sim_mean)),
+            ("paper", &pct1(n.paper_mean)),
+        ]));
     }
     let amp_agree: Vec<bool> = cases
         .iter()
         .map(|(_, n)| same(n.sim_amp, n.paper_amp))
         .collect();
     let amp_sentence = if amp_agree.iter().all(|a| *a) {
-        format!(
-            "On how much the pull goes up and down during a loop, they agree: it varies more in {}.",
-            more(cases[0].1.sim_amp)
-        )
+        Rp::AmpAgree.fill(&[("more", &more(cases[0].1.sim_amp))])
     } else if amp_agree.iter().all(|a| !*a) {
-        format!(
-            "On how much the pull goes up and down during a loop they find the opposite: the paper says it varies more in {}, the simulation in {}.",
-            more(cases[0].1.paper_amp),
-            more(cases[0].1.sim_amp)
-        )
+        Rp::AmpOpposite.fill(&[
+            ("paper", &more(cases[0].1.paper_amp)),
+            ("sim", &more(cases[0].1.sim_amp)),
+        ])
     } else {
-        "On how much the pull goes up and down during a loop they agree for one position of the figure and not for the other.".to_string()
+        Rp::AmpMixed.t().to_string()
     };
     sentences.push(amp_sentence);
     if let Some((c, n)) = cases.iter().find(|(_, n)| n.hd_mean.is_some()) {
         let hd = n.hd_mean.unwrap_or_default();
-        sentences.push(format!(
-            "Why? The difference comes from how the kite is modelled. Without the yaw penalty (the Houska–Diehl model: a turning kite keeps its lift), the figure {c} gives {} {:.1} % more pull; with it, {} {:.1} % more. The tables below compare every number.",
-            more(hd),
-            hd.abs(),
-            more(n.sim_mean),
-            n.sim_mean.abs(),
-        ));
+        sentences.push(Rp::Why.fill(&[
+            ("case", &case_name(c)),
+            ("hd_more", &more(hd)),
+            ("hd", &pct1(hd)),
+            ("more", &more(n.sim_mean)),
+            ("sim", &pct1(n.sim_mean)),
+        ]));
     }
     Some(Summary {
         agrees,

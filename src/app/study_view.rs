@@ -5,7 +5,12 @@
 //! phase-averaged curves (Figs. 3–4) and the flown paths on the sphere.
 
 pub use super::study_runner::{FlownPath, Study, StudyDone, StudyRunner};
-use crate::sim::fatigue::DEL_TIP;
+
+use super::i18n::explore::Ex;
+use super::i18n::flight::{signed, Fl};
+use super::i18n::num;
+use super::i18n::reproduce::Rp;
+use super::i18n::study::{case_row, evidence_text, finding_text, mark};
 
 use super::layout::panel_frames;
 use super::plots::{phase_plot, PhaseCurve};
@@ -77,7 +82,7 @@ impl StudyView {
 
     /// The intro, the start/cancel/export buttons and the progress.
     fn header(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
-        ui.heading("Do down-loops or up-loops pull harder? Reproducing the paper");
+        ui.heading(Rp::Heading.t());
         let sim = Params::default().sim;
         let n = study::paper_cases(&Params::default()).len();
         let pass = ui.ctx().cumulative_pass_nr();
@@ -85,23 +90,19 @@ impl StudyView {
         self.last_pass = pass;
         match &self.state {
             Study::Idle | Study::Failed(_) => {
-                ui.label(format!(
-                    "The paper flew its kite in four ways — the figure centred or moved to one side, as down-loops or up-loops — and measured how hard the kite pulls. This tab flies the same {} flights of {:.0} s each, with the paper's kite model and again without its yaw penalty, and tells you whether the simulation agrees with the paper, and by how much. It takes about a minute; the rest of the app stays usable.",
-                    n / 2,
-                    sim.duration_s,
-                ));
+                ui.label(Rp::Intro.fill(&[("n", &(n / 2)), ("s", &num(sim.duration_s, 0))]));
                 ui.add_space(4.0);
                 if let Study::Failed(e) = &self.state {
                     ui.colored_label(theme::BAD, e);
                 }
-                let r = ui
-                    .button(format!("Run the {n} cases"))
-                    .on_hover_text(format!(
-                        "{n} flights of {:.0} s of simulated time each (dt = {} ms, the first {:.0} s left out of the averages), with the paper's parameters (Tables 1–3)",
-                        sim.duration_s,
-                        sim.dt_s * 1e3,
-                        sim.discard_s,
-                    ));
+                let r =
+                    ui.button(Rp::RunCases.fill(&[("n", &n)]))
+                        .on_hover_text(Rp::RunCasesTip.fill(&[
+                            ("n", &n),
+                            ("s", &num(sim.duration_s, 0)),
+                            ("dt", &super::i18n::explore::value(sim.dt_s * 1e3)),
+                            ("discard", &num(sim.discard_s, 0)),
+                        ]));
                 if just_opened {
                     r.request_focus();
                 }
@@ -117,12 +118,12 @@ impl StudyView {
                         .desired_width(ui.available_width().min(500.0)),
                 );
                 if r.in_workers() {
-                    ui.label(format!("{n} flights: {what}"));
+                    ui.label(Rp::FlightsWhat.fill(&[("n", &n), ("what", &what)]));
                 } else {
-                    ui.label(format!("Flight {} of {n}: {what}", i + 1));
+                    ui.label(Rp::FlightOf.fill(&[("i", &(i + 1)), ("n", &n), ("what", &what)]));
                 }
-                ui.weak("The live flight waits while the study runs on this tab.");
-                if ui.button("Cancel").clicked() {
+                ui.weak(Rp::LiveWaits.t());
+                if ui.button(Rp::Cancel.t()).clicked() {
                     actions.push(Action::CancelStudy);
                 }
             }
@@ -130,14 +131,14 @@ impl StudyView {
                 summary_ui(ui, &d.result);
                 ui.add_space(6.0);
                 ui.horizontal_wrapped(|ui| {
-                    ui.weak(format!("Done in {:.1} s.", d.wall_s));
-                    if ui.button("Run again").clicked() {
+                    ui.weak(Rp::DoneIn.fill(&[("s", &num(d.wall_s, 1))]));
+                    if ui.button(Rp::RunAgain.t()).clicked() {
                         actions.push(Action::StartStudy);
                     }
-                    if ui.button("Export curves (CSV)").clicked() {
+                    if ui.button(Rp::ExportCurves.t()).clicked() {
                         actions.push(Action::Export(ExportKind::StudyCsv));
                     }
-                    if ui.button("Export results (JSON)").clicked() {
+                    if ui.button(Rp::ExportResults.t()).clicked() {
                         actions.push(Action::Export(ExportKind::StudyJson));
                     }
                 });
@@ -149,7 +150,7 @@ impl StudyView {
 /// The plain-language answer: the verdict (the tab's one coloured text), then the reasons.
 fn summary_ui(ui: &mut Ui, r: &StudyResult) {
     let Some(s) = study_summary::summary(r) else {
-        ui.label("A flight crashed or flew no whole loop, so the loops cannot be compared; the table below says which.");
+        ui.label(Rp::NoSummary.t());
         return;
     };
     let col = if s.agrees {
@@ -178,23 +179,19 @@ impl View for StudyView {
                     self.header(ui, actions);
                     if let Study::Done(d) = &self.state {
                         ui.separator();
-                        egui::CollapsingHeader::new("The numbers: Table 4, paper against simulation")
+                        egui::CollapsingHeader::new(Rp::NumbersSection.t())
                             .id_salt("table4_section")
                             .default_open(false)
                             .show(ui, |ui| results_table(ui, &d.result));
-                        egui::CollapsingHeader::new("The paper's findings, one by one")
+                        egui::CollapsingHeader::new(Rp::FindingsSection.t())
                             .id_salt("findings_section")
                             .default_open(false)
                             .show(ui, |ui| findings(ui, &d.result));
                         ui.separator();
-                        ui.strong(
-                            "The pull over one loop (Figs. 3–4): the paper's model and Houska–Diehl",
-                        );
+                        ui.strong(Rp::CurvesTitle.t());
                         curves_grid(ui, &d.result);
                         ui.separator();
-                        ui.strong(format!(
-                            "The flown paths (last {FLOWN_PATH_KEEP_S:.0} s of each flight with the paper's model)"
-                        ));
+                        ui.strong(Rp::PathsTitle.fill(&[("s", &num(FLOWN_PATH_KEEP_S, 0))]));
                         paths_view(ui, &mut self.camera, d);
                     }
                 });
@@ -288,8 +285,8 @@ impl Study {
 }
 
 fn results_table(ui: &mut Ui, r: &StudyResult) {
-    ui.label("Phase-averaged cable traction, paper vs simulation (the paper's model).");
-    ui.label(format!("Each cell: published / simulated (deviation); the paper's fidelity target is within {WITHIN_PCT} %."));
+    ui.label(Rp::TableIntro.t());
+    ui.label(Rp::TableCells.fill(&[("pct", &super::i18n::explore::value(WITHIN_PCT))]));
     egui::ScrollArea::horizontal()
         .id_salt("table4_scroll")
         .show(ui, |ui| {
@@ -298,16 +295,16 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                 .spacing([14.0, 4.0])
                 .show(ui, |ui| {
                     for h in [
-                        "case",
-                        "mean (kN)",
-                        "max (kN)",
-                        "min (kN)",
-                        "amplitude (kN)",
-                        "amplitude (%)",
-                        "H–D mean (kN)",
-                        "period (s)",
-                        "loops",
-                        "DEL (kN)",
+                        Rp::ColCase.t(),
+                        Fl::RowMean.t(),
+                        Fl::RowMax.t(),
+                        Fl::RowMin.t(),
+                        Fl::RowAmplitude.t(),
+                        Fl::RowAmplitudePct.t(),
+                        Rp::ColHdMean.t(),
+                        Fl::RowPeriod.t(),
+                        Rp::ColLoops.t(),
+                        Rp::ColDel.t(),
                     ] {
                         ui.strong(h);
                     }
@@ -318,9 +315,13 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                         };
                         let hd = r.run(&c.case, &c.direction, "houska-diehl");
                         let p = &c.published;
-                        ui.label(format!("{} {}-loops", c.case, c.direction));
+                        ui.label(case_row(&c.case, &c.direction));
                         let cell = |ui: &mut Ui, published: f64, sim: f64, dev: f64| {
-                            ui.label(format!("{published:.3} / {sim:.3} ({dev:+.1} %)"));
+                            ui.label(Rp::Cell.fill(&[
+                                ("published", &num(published, 3)),
+                                ("sim", &num(sim, 3)),
+                                ("dev", &signed(dev, 1)),
+                            ]));
                         };
                         cell(ui, p.mean_kn, run.mean_traction_n / 1e3, c.mean_dev_pct);
                         cell(ui, p.max_kn, run.max_traction_n / 1e3, c.max_dev_pct);
@@ -331,17 +332,22 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
                             run.amplitude_n / 1e3,
                             c.amplitude_dev_pct,
                         );
-                        ui.label(format!("{:.1} / {:.1}", p.amplitude_pct, run.amplitude_pct));
+                        ui.label(format!(
+                            "{} / {}",
+                            num(p.amplitude_pct, 1),
+                            num(run.amplitude_pct, 1)
+                        ));
                         ui.label(
-                            hd.map_or("–".into(), |h| format!("{:.3}", h.mean_traction_n / 1e3)),
+                            hd.map_or(Fl::NoValue.t().into(), |h| num(h.mean_traction_n / 1e3, 3)),
                         );
-                        ui.label(format!("{:.2}", run.period_s));
+                        ui.label(num(run.period_s, 2));
                         ui.label(format!("{}", run.cycles));
-                        ui.label(format!("{:.3}", run.del_n / 1e3))
-                            .on_hover_text(DEL_TIP);
+                        ui.label(num(run.del_n / 1e3, 3))
+                            .on_hover_text(Fl::DelTip.t());
                         ui.end_row();
                         if let Some(cr) = &run.crashed {
-                            ui.weak(format!("crashed: {cr}"));
+                            let what = super::i18n::crash::crash_line(cr);
+                            ui.weak(Rp::Crashed.fill(&[("what", &what)]));
                             ui.end_row();
                         }
                     }
@@ -352,26 +358,23 @@ fn results_table(ui: &mut Ui, r: &StudyResult) {
         .iter()
         .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
         .count();
-    ui.label(format!(
-        "Mean traction within {WITHIN_PCT} % of the paper: {within} of {} rows.",
-        r.comparison.len()
-    ));
+    ui.label(Rp::Within.fill(&[
+        ("pct", &super::i18n::explore::value(WITHIN_PCT)),
+        ("within", &within),
+        ("n", &r.comparison.len()),
+    ]));
 }
 
 fn findings(ui: &mut Ui, r: &StudyResult) {
     for f in &r.findings {
         ui.horizontal_wrapped(|ui| {
-            let mark = if f.reproduced {
-                "reproduced:"
-            } else {
-                "not reproduced:"
-            };
-            ui.label(RichText::new(mark).strong());
-            ui.label(&f.finding);
+            let m = Rp::Mark.fill(&[("mark", &mark(f.reproduced))]);
+            ui.label(RichText::new(m).strong());
+            ui.label(finding_text(f));
         })
         .response
-        .on_hover_text(&f.evidence);
-        ui.label(RichText::new(&f.evidence).small().weak());
+        .on_hover_text(evidence_text(f));
+        ui.label(RichText::new(evidence_text(f)).small().weak());
     }
 }
 
@@ -387,7 +390,7 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                 for dir in study::DIRECTIONS.map(Direction::as_str) {
                     ui.vertical(|ui| {
                         ui.set_width(pw);
-                        ui.label(format!("{case}, {dir}-loops"));
+                        ui.label(case_row(case, dir));
                         let (s, h) = r.curves(case, dir);
                         phase_plot(
                             ui,
@@ -395,13 +398,13 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                             170.0,
                             &[
                                 PhaseCurve {
-                                    name: theme::model_name(Model::Seed),
+                                    name: Ex::model(Model::Seed).t(),
                                     colour: theme::MODEL_SEED,
                                     curve: s,
                                     spread: &[],
                                 },
                                 PhaseCurve {
-                                    name: theme::model_name(Model::HouskaDiehl),
+                                    name: Ex::model(Model::HouskaDiehl).t(),
                                     colour: theme::MODEL_HD,
                                     curve: h,
                                     spread: &[],
@@ -441,7 +444,7 @@ fn paths_view(ui: &mut Ui, cam: &mut Camera, d: &StudyDone) {
             false,
             Stroke::new(2.0, col),
         );
-        legend.push((format!("{} {}-loops", p.case, p.direction), col));
+        legend.push((case_row(&p.case, &p.direction), col));
     }
     let mut y = rect.top() + 8.0;
     for (name, col) in legend {

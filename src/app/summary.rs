@@ -2,14 +2,17 @@
 //! phase-averaged summary — curves of the current model and of the baseline run side by side
 //! with identical settings, and their Table-4 numbers.
 
+use super::i18n::crash::reason_text;
+use super::i18n::explore::Ex;
+use super::i18n::flight::{signed, Fl};
+use super::i18n::num;
 use super::plots::{
     phase_plot_with, second_plot, traction_plot, zoom_toggle, PhaseCurve, PhaseOpts, SecondPlot,
 };
 use super::state::{Averages, WINDOW_S};
-use super::theme::{self, model_colour, model_name};
+use super::theme::{self, model_colour};
 use super::Shared;
-use crate::sim::fatigue::DEL_TIP;
-use crate::sim::PhaseStats;
+use crate::sim::{Model, PhaseStats};
 use egui::{Color32, RichText, Ui};
 
 /// The viewer's choices for the plots column: the second plot and whether the traction
@@ -36,7 +39,7 @@ pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, choices: &mut PlotChoices
     let narrow = ui.available_width() < 340.0;
     let h = if narrow { 150.0 } else { 170.0 };
     ui.horizontal(|ui| {
-        ui.strong(format!("Cable traction, last {WINDOW_S:.0} s"));
+        ui.strong(Fl::CableTraction.fill(&[("s", &num(WINDOW_S, 0))]));
         zoom_toggle(ui, &mut choices.zoom);
     });
     traction_plot(
@@ -49,16 +52,17 @@ pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, choices: &mut PlotChoices
     );
     let second = &mut choices.second;
     ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("second plot:").small());
+        ui.label(RichText::new(Fl::SecondPlot.t()).small());
         for sp in [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll] {
             ui.selectable_value(second, sp, RichText::new(sp.label()).small());
         }
     });
     if *second != SecondPlot::Off {
-        ui.strong(match *second {
-            SecondPlot::ApparentWind => format!("Apparent wind speed, last {WINDOW_S:.0} s"),
-            _ => format!("Roll angle, last {WINDOW_S:.0} s"),
-        });
+        let title = match *second {
+            SecondPlot::ApparentWind => Fl::WindTitle,
+            _ => Fl::RollTitle,
+        };
+        ui.strong(title.fill(&[("s", &num(WINDOW_S, 0))]));
         second_plot(ui, *second, &run.run(0).series, now, h * 0.75);
     }
     ui.separator();
@@ -71,27 +75,24 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     let run = shared.run;
     let (main_model, base_model) = (run.params().model, run.baseline().params().model);
     let (main, base) = (model_name(main_model), model_name(base_model));
-    ui.strong("Phase-averaged traction over the period");
+    let phase_plot_top = ui.cursor().min;
+    ui.strong(Fl::PhaseTitle.t());
     ui.label(
-        RichText::new(format!(
-            "Averaging starts after {:.0} s of flight and is updated after every completed loop; \
-             the {base} baseline flies alongside with identical settings.",
-            run.discard_s()
-        ))
-        .small(),
+        RichText::new(Fl::Averaging.fill(&[("s", &num(run.discard_s(), 0)), ("base", &base)]))
+            .small(),
     );
     if let Some(msg) = shared.notice {
         ui.label(RichText::new(msg).small().color(theme::CAUTION));
     }
     let t = run.output().time_s;
     if run.run(0).avg.stats.is_none() && run.crashed().is_some() {
-        ui.label("No loop was completed before the crash.");
+        ui.label(Fl::NoLoopBeforeCrash.t());
     } else if run.run(0).avg.stats.is_none() {
         let left = (run.discard_s() - t).max(0.0);
         ui.label(if left > 0.0 {
-            format!("Waiting for the first loop: averaging starts in {left:.1} s (t = {t:.1} s).")
+            Fl::WaitingFirst.fill(&[("left", &num(left, 1)), ("t", &num(t, 1))])
         } else {
-            format!("Averaging: the first complete loop is on its way (t = {t:.1} s).")
+            Fl::FirstOnItsWay.fill(&[("t", &num(t, 1))])
         });
     }
     let (main_col, base_col) = (model_colour(main_model), model_colour(base_model));
@@ -122,6 +123,13 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
         ],
         &opts,
     );
+    let plot_rect = egui::Rect::from_min_max(phase_plot_top, ui.min_rect().max);
+    super::learn::outline(
+        ui,
+        plot_rect,
+        shared.highlight,
+        super::learn::Spot::PhasePlot,
+    );
     stats_table(
         ui,
         (main, main_col, &run.run(0).avg),
@@ -130,10 +138,11 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     if let Some(c) = run.run(1).crashed() {
         ui.colored_label(
             theme::BAD,
-            format!(
-                "The {base} baseline crashed at {:.1} s: {}",
-                c.time_s, c.reason
-            ),
+            Fl::BaselineCrashed.fill(&[
+                ("base", &base),
+                ("t", &num(c.time_s, 1)),
+                ("reason", &reason_text(&c.reason)),
+            ]),
         );
     }
 }
@@ -153,12 +162,17 @@ pub fn live_turns(avg: &Averages) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// A model's name in the plots column (the Explore tab's: "seed", "Houska–Diehl").
+fn model_name(m: Model) -> &'static str {
+    Ex::model(m).t()
+}
+
 /// Table 4 of the run (name, colour, averages) and of its baseline side by side.
 fn stats_table(ui: &mut Ui, main: (&str, Color32, &Averages), base: (&str, Color32, &Averages)) {
     let row = |ui: &mut Ui, name: &str, f: &dyn Fn(&PhaseStats) -> String| {
         ui.label(name);
         for a in [main.2, base.2] {
-            ui.label(a.stats.as_ref().map_or("–".into(), f));
+            ui.label(a.stats.as_ref().map_or(Fl::NoValue.t().into(), f));
         }
         ui.end_row();
     };
@@ -167,35 +181,32 @@ fn stats_table(ui: &mut Ui, main: (&str, Color32, &Averages), base: (&str, Color
         .num_columns(3)
         .spacing([16.0, 3.0])
         .show(ui, |ui| {
-            ui.strong("Table 4");
+            ui.strong(Fl::Table4.t());
             ui.strong(RichText::new(main.0).color(main.1));
             ui.strong(RichText::new(base.0).color(base.1));
             ui.end_row();
-            row(ui, "mean (kN)", &|s| format!("{:.3}", s.mean_n / 1e3));
-            row(ui, "max (kN)", &|s| format!("{:.3}", s.max_n / 1e3));
-            row(ui, "min (kN)", &|s| format!("{:.3}", s.min_n / 1e3));
-            row(ui, "amplitude (kN)", &|s| {
-                format!("{:.3}", s.amplitude_n / 1e3)
-            });
-            row(ui, "amplitude (%)", &|s| format!("{:.1}", s.amplitude_pct));
-            row(ui, "period (s)", &|s| format!("{:.2}", s.period_s));
-            row(ui, "loops averaged", &|s| format!("{}", s.cycles));
-            ui.label("line fatigue, DEL (kN)").on_hover_text(DEL_TIP);
+            row(ui, Fl::RowMean.t(), &|s| num(s.mean_n / 1e3, 3));
+            row(ui, Fl::RowMax.t(), &|s| num(s.max_n / 1e3, 3));
+            row(ui, Fl::RowMin.t(), &|s| num(s.min_n / 1e3, 3));
+            row(ui, Fl::RowAmplitude.t(), &|s| num(s.amplitude_n / 1e3, 3));
+            row(ui, Fl::RowAmplitudePct.t(), &|s| num(s.amplitude_pct, 1));
+            row(ui, Fl::RowPeriod.t(), &|s| num(s.period_s, 2));
+            row(ui, Fl::RowLoops.t(), &|s| format!("{}", s.cycles));
+            ui.label(Fl::RowDel.t()).on_hover_text(Fl::DelTip.t());
             for a in [main.2, base.2] {
                 ui.label(
                     a.stats
                         .as_ref()
-                        .map_or("–".into(), |s| format!("{:.3}", s.del_n / 1e3)),
+                        .map_or(Fl::NoValue.t().into(), |s| num(s.del_n / 1e3, 3)),
                 );
             }
             ui.end_row();
         });
     if let (Some(a), Some(b)) = (&main.2.stats, &base.2.stats) {
-        ui.label(format!(
-            "{} mean is {:+.2} % relative to {}.",
-            main.0,
-            (a.mean_n - b.mean_n) / b.mean_n * 100.0,
-            base.0
-        ));
+        ui.label(Fl::Relative.fill(&[
+            ("main", &main.0),
+            ("d", &signed((a.mean_n - b.mean_n) / b.mean_n * 100.0, 2)),
+            ("base", &base.0),
+        ]));
     }
 }

@@ -17,8 +17,10 @@ pub mod common;
 pub mod crash;
 pub mod explore;
 pub mod files;
+pub mod flight;
 pub mod learn;
 pub mod params;
+pub mod reproduce;
 pub mod study;
 pub mod verdict;
 
