@@ -18,8 +18,10 @@ pub mod controls;
 pub mod crash;
 pub mod explore;
 pub mod files;
+pub mod flight;
 pub mod learn;
 pub mod params;
+pub mod reproduce;
 pub mod study;
 pub mod verdict;
 
