@@ -14,8 +14,9 @@ use crate::sim::Direction;
 use egui::{pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke};
 
 /// One sketch's size (the figure and its two lines of caption), points.
-pub const PANEL: egui::Vec2 = vec2(108.0, 92.0);
-const GAP: f32 = 6.0;
+pub const PANEL: egui::Vec2 = vec2(100.0, 92.0);
+/// Space between the two sketches, points.
+pub const GAP: f32 = 6.0;
 
 /// The sketch's caption for a direction: its name and what the kite does, in the current
 /// language (the sketch's hover text is `Fl::SketchHover`).

@@ -614,8 +614,8 @@ fn paint_trail(
     }
 }
 
-/// The down-/up-loop sketch in the top-right corner (below the view's buttons) where it
-/// fits, and the hint in the bottom-right corner.
+/// The down-/up-loop sketch in the top-left corner where it fits, and the hint in the
+/// bottom-right corner.
 fn sketch_and_hint(
     painter: &Painter,
     rect: Rect,
@@ -624,11 +624,14 @@ fn sketch_and_hint(
     pal: &Palette,
     m: &mut Marks,
 ) {
-    let room = 2.0 * sketch::PANEL.x + 150.0;
-    if rect.width() >= room && rect.height() >= 300.0 {
+    // Top left, clear of the view's buttons on the right (about 130 points) and above the
+    // figure, which sits near the middle: it shows on a desktop's narrow sphere column and
+    // on a phone alike.
+    let width = 2.0 * sketch::PANEL.x + sketch::GAP;
+    if rect.width() >= width + 146.0 && rect.height() >= 300.0 {
         let area = sketch::inset(
             painter,
-            rect.right_top() + vec2(-8.0, 62.0),
+            rect.left_top() + vec2(8.0 + width, 8.0),
             &path.angles,
             flown,
             pal,
