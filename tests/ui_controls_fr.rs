@@ -4,7 +4,10 @@
 //! labels is left, and their number fields carry a decimal comma.
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-use egui_kittest::kittest::{by, NodeT, Queryable};
+mod common;
+use common::{shown, shown_exactly};
+
+use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use kiteloop::app::i18n::controls::{capitalised, Ctl};
 use kiteloop::app::i18n::crash::crash_explanation_in;
@@ -27,20 +30,6 @@ fn french(hash: &str) -> Harness<'static, KiteApp> {
         h.step();
     }
     h
-}
-
-/// True when some text on screen contains `text` (labels included).
-fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
-    h.query_all(by().include_labels().label_contains(text))
-        .next()
-        .is_some()
-}
-
-/// True when some text on screen is exactly `text` (labels included).
-fn shown_exactly(h: &Harness<'static, KiteApp>, text: &str) -> bool {
-    h.query_all(by().include_labels().label(text))
-        .next()
-        .is_some()
 }
 
 /// The messages of the controls and bars always drawn on a paused Flight tab (wide screen,
@@ -247,16 +236,6 @@ fn every_controls_character_has_a_glyph() {
             text += m.text_in(lang);
         }
     }
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(Default::default(), |_| {});
-    out.textures_delta.clear();
-    let mut missing: Vec<char> = Vec::new();
-    ctx.fonts_mut(|f| {
-        for c in text.chars().filter(|c| !c.is_ascii()) {
-            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
-                missing.push(c);
-            }
-        }
-    });
+    let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }

@@ -1,7 +1,10 @@
 //! UI tests of the Learn panel and the two languages, headless with egui_kittest.
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-use egui_kittest::kittest::{by, Queryable};
+mod common;
+use common::shown;
+
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::i18n::{self, common::Common, learn::L, Lang};
 use kiteloop::app::learn::{self, STEP_COUNT};
@@ -20,13 +23,6 @@ fn frames(h: &mut Harness<'static, KiteApp>, n: usize) {
     for _ in 0..n {
         h.step();
     }
-}
-
-/// True when some text on screen contains `text` (labels included).
-fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
-    h.query_all(by().include_labels().label_contains(text))
-        .next()
-        .is_some()
 }
 
 #[test]
@@ -140,17 +136,7 @@ fn every_catalogue_character_has_a_glyph() {
             text += m.text_in(lang);
         }
     }
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(Default::default(), |_| {});
-    out.textures_delta.clear();
-    let mut missing: Vec<char> = Vec::new();
-    ctx.fonts_mut(|f| {
-        for c in text.chars().filter(|c| !c.is_ascii()) {
-            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
-                missing.push(c);
-            }
-        }
-    });
+    let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }
 

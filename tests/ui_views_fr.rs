@@ -5,7 +5,9 @@
 //! draws.
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-use egui_kittest::kittest::{by, Queryable};
+mod common;
+use common::{shown, shown_exactly};
+
 use egui_kittest::Harness;
 use kiteloop::app::compare_view::live_verdict;
 use kiteloop::app::i18n::flight::Fl;
@@ -30,20 +32,6 @@ fn french(hash: &str, live: u64) -> Harness<'static, KiteApp> {
         h.step();
     }
     h
-}
-
-/// True when some text on screen contains `text` (labels included).
-fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
-    h.query_all(by().include_labels().label_contains(text))
-        .next()
-        .is_some()
-}
-
-/// True when some text on screen is exactly `text` (labels included).
-fn shown_exactly(h: &Harness<'static, KiteApp>, text: &str) -> bool {
-    h.query_all(by().include_labels().label(text))
-        .next()
-        .is_some()
 }
 
 /// Each message is shown in French and, where the two differ, not in English.
@@ -259,16 +247,6 @@ fn every_character_of_the_catalogues_has_a_glyph() {
             text.push_str(m.text_in(l));
         }
     }
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(Default::default(), |_| {});
-    out.textures_delta.clear();
-    let mut missing: Vec<char> = Vec::new();
-    ctx.fonts_mut(|f| {
-        for c in text.chars().filter(|c| !c.is_ascii()) {
-            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
-                missing.push(c);
-            }
-        }
-    });
+    let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }

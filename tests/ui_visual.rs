@@ -4,6 +4,8 @@
 //! every character drawn by the new marks has a glyph.
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
+mod common;
+
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use kiteloop::app::compare_view::CompareView;
@@ -160,16 +162,6 @@ fn every_character_the_marks_draw_has_a_glyph() {
         .map(str::trim_start)
         .filter(|l| !l.starts_with("//"))
         .collect();
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(Default::default(), |_| {});
-    out.textures_delta.clear();
-    let mut missing: Vec<char> = Vec::new();
-    ctx.fonts_mut(|f| {
-        for c in text.chars().filter(|c| !c.is_ascii()) {
-            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
-                missing.push(c);
-            }
-        }
-    });
+    let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }

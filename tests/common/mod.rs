@@ -1,0 +1,37 @@
+//! Helpers the egui_kittest UI tests share: finding text on screen and checking that text
+//! can be drawn with the fonts the app ships.
+#![allow(dead_code)] // each test file uses some of them
+
+use egui_kittest::kittest::{by, Queryable};
+use egui_kittest::Harness;
+use kiteloop::app::KiteApp;
+
+/// True when some text on screen contains `text` (labels included).
+pub fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
+    h.query_all(by().include_labels().label_contains(text))
+        .next()
+        .is_some()
+}
+
+/// True when some text on screen is exactly `text` (labels included).
+pub fn shown_exactly(h: &Harness<'static, KiteApp>, text: &str) -> bool {
+    h.query_all(by().include_labels().label(text))
+        .next()
+        .is_some()
+}
+
+/// The non-ASCII characters of `text` that egui's proportional font cannot draw.
+pub fn missing_glyphs(text: &str) -> Vec<char> {
+    let ctx = egui::Context::default();
+    let mut out = ctx.run_ui(Default::default(), |_| {});
+    out.textures_delta.clear();
+    let mut missing: Vec<char> = Vec::new();
+    ctx.fonts_mut(|f| {
+        for c in text.chars().filter(|c| !c.is_ascii()) {
+            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
+                missing.push(c);
+            }
+        }
+    });
+    missing
+}
