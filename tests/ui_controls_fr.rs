@@ -5,32 +5,16 @@
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
 mod common;
+use common::french;
 use common::{shown, shown_exactly};
 
 use egui_kittest::kittest::{NodeT, Queryable};
-use egui_kittest::Harness;
 use kiteloop::app::i18n::controls::{capitalised, Ctl};
 use kiteloop::app::i18n::crash::crash_explanation_in;
 use kiteloop::app::i18n::params::param_text_in;
 use kiteloop::app::i18n::{self, common::Common, Lang};
 use kiteloop::app::shortcuts::SHORTCUTS;
-use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::crash_cause;
-
-/// The app in French, paused, after a few frames.
-fn french(hash: &str) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    app.push_action(Action::SetLang(Lang::Fr));
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .with_max_steps(1)
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    for _ in 0..3 {
-        h.step();
-    }
-    h
-}
 
 /// The messages of the controls and bars always drawn on a paused Flight tab (wide screen,
 /// dark theme, sections as they open).

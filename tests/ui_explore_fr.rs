@@ -4,27 +4,11 @@
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
 mod common;
+use common::french;
 use common::{shown, shown_exactly};
 
 use egui_kittest::kittest::Queryable;
-use egui_kittest::Harness;
 use kiteloop::app::i18n::{self, common::Common, explore::Ex, files::Files, num_in, Lang};
-use kiteloop::app::{Action, KiteApp};
-
-/// The Explore tab in French, paused, after a few frames.
-fn french(hash: &str) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    app.push_action(Action::SetLang(Lang::Fr));
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .with_max_steps(1)
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    for _ in 0..3 {
-        h.step();
-    }
-    h
-}
 
 /// The messages always drawn on the Explore tab before a sweep ran (on a wide screen).
 const ALWAYS: [Ex; 16] = [

@@ -6,6 +6,7 @@
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
 mod common;
+use common::french_after;
 use common::{shown, shown_exactly};
 
 use egui_kittest::Harness;
@@ -17,22 +18,6 @@ use kiteloop::app::i18n::{self, Lang};
 use kiteloop::app::{Action, KiteApp, Tab};
 use kiteloop::sim::report::RunReport;
 use kiteloop::sim::study::{self, CaseResult};
-
-/// `hash` opened in French, paused, after a few frames (`live` steps flown first).
-fn french(hash: &str, live: u64) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    app.advance_live(live);
-    app.push_action(Action::SetLang(Lang::Fr));
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .with_max_steps(1)
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    for _ in 0..3 {
-        h.step();
-    }
-    h
-}
 
 /// Each message is shown in French and, where the two differ, not in English.
 fn french_not_english(h: &Harness<'static, KiteApp>, texts: &[(String, String)]) {
@@ -56,7 +41,7 @@ fn both_s(m: Fl, s: &str) -> (String, String) {
 
 #[test]
 fn the_flight_tab_is_in_french() {
-    let h = french("", 0);
+    let h = french_after("", 0);
     assert_eq!(h.state().status_json()["lang"], "fr");
     assert_eq!(h.state().tab(), Tab::Flight);
     let mut always: Vec<(String, String)> = [
@@ -95,7 +80,7 @@ fn the_flight_tab_is_in_french() {
 
 #[test]
 fn the_compare_tab_shows_the_french_verdict() {
-    let h = french("#view=compare", 60_000);
+    let h = french_after("#view=compare", 60_000);
     assert_eq!(h.state().tab(), Tab::Compare);
     let v = live_verdict(h.state().live());
     assert!(v.loops > 0, "the runs flew loops: {}", v.verdict);
@@ -127,7 +112,7 @@ fn the_compare_tab_shows_the_french_verdict() {
 
 #[test]
 fn the_reproduce_tab_is_in_french() {
-    let h = french("#view=study", 0);
+    let h = french_after("#view=study", 0);
     let n = study::paper_cases(&Default::default()).len();
     let run = |l| i18n::fill(Rp::RunCases.text_in(l), &[("n", &n)]);
     let texts = vec![

@@ -35,3 +35,25 @@ pub fn missing_glyphs(text: &str) -> Vec<char> {
     });
     missing
 }
+
+/// `hash` opened in French, paused, after a few frames.
+pub fn french(hash: &str) -> Harness<'static, KiteApp> {
+    french_after(hash, 0)
+}
+
+/// `hash` opened in French, paused, after a few frames, with `live` steps flown first.
+pub fn french_after(hash: &str, live: u64) -> Harness<'static, KiteApp> {
+    use kiteloop::app::{i18n::Lang, Action};
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    app.advance_live(live);
+    app.push_action(Action::SetLang(Lang::Fr));
+    let mut h = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    for _ in 0..3 {
+        h.step();
+    }
+    h
+}
