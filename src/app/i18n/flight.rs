@@ -161,19 +161,6 @@ pub fn signed(x: f64, decimals: usize) -> String {
     }
 }
 
-/// A force's name on the force key (`i` in `Forces::to_array`'s order, 5: the apparent
-/// wind).
-pub fn force_name(i: usize) -> Fl {
-    [
-        Fl::ForceLift,
-        Fl::ForceKiteDrag,
-        Fl::ForceLineDrag,
-        Fl::ForceGravity,
-        Fl::ForceTether,
-        Fl::ForceWind,
-    ][i.min(5)]
-}
-
 /// The French texts' typography, for the tests.
 #[cfg(test)]
 mod tests {
