@@ -146,14 +146,26 @@ if [ "$WANT_BROWSER" -eq 1 ]; then
   fi
 
   # --- e2e npm packages, exactly as in e2e/package-lock.json
+  # Every package the lock file pins (playwright-core, actionlint) at its pinned version.
   step "npm ci (e2e/)"
-  want_pw="$(node -p 'require("./e2e/package-lock.json").packages["node_modules/playwright-core"].version')"
-  have_pw="$(node -p 'try { require("./e2e/node_modules/playwright-core/package.json").version } catch { "" }')"
-  if [ "$want_pw" = "$have_pw" ]; then
-    step_done "present (playwright-core $have_pw)"
+  npm_state() { # npm_state wanted|present -> "name@version ..." of the lock file's packages
+    node -e '
+      const lock = require("./e2e/package-lock.json").packages;
+      const names = Object.keys(lock).filter((k) => k.startsWith("node_modules/"));
+      console.log(names.map((k) => {
+        let v = lock[k].version;
+        if (process.argv[1] === "present") {
+          try { v = require("./e2e/" + k + "/package.json").version; } catch { v = "missing"; }
+        }
+        return k.slice("node_modules/".length) + "@" + v;
+      }).join(" "));' "$1"
+  }
+  want_npm="$(npm_state wanted)"
+  if [ "$want_npm" = "$(npm_state present)" ]; then
+    step_done "present ($want_npm)"
   else
     (cd e2e && npm ci --no-audit --no-fund)
-    step_done "installed (playwright-core $want_pw)"
+    step_done "installed ($want_npm)"
   fi
 fi
 

@@ -1,7 +1,7 @@
 # Builds the web app with the project's own install script and publishes dist/ to GitHub Pages:
 # https://<owner>.github.io/<repo>/ (dist/ uses relative URLs, so the sub-path just works).
 # Enable once in the repository: Settings → Pages → Source: "GitHub Actions".
-# Linted by scripts/test.sh (stage workflow-lint).
+# Linted by scripts/test.sh (stage workflow-lint: actionlint, then the JSON schema).
 name: pages
 
 on:
