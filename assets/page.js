@@ -2,10 +2,31 @@
 (function () {
   'use strict';
 
-  // Hide the loading text once the app has written its first state, or once it panicked.
   var status = document.getElementById('kite-status');
   var panic = document.getElementById('panic-message');
   var loading = document.getElementById('loading');
+
+  // The wasm is built with WebAssembly SIMD (.cargo/config.toml: +simd128; it makes the page's
+  // wasm a quarter smaller). A browser without it (before Chrome 91, Firefox 89, Safari 16.4)
+  // would fail to compile the app with no word to the user: say why instead. The bytes are a
+  // minimal module using one SIMD instruction (i8x16.splat), as in wasm-feature-detect.
+  var SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0,
+    10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
+  var hasWasm = typeof WebAssembly === 'object' && typeof WebAssembly.validate === 'function';
+  if (!hasWasm || !WebAssembly.validate(SIMD_PROBE)) {
+    var fr = /^fr\b/i.test(navigator.language || '');
+    panic.textContent = fr
+      ? 'kiteloop ne peut pas démarrer : ce navigateur ne gère pas ' +
+        (hasWasm ? 'le SIMD de WebAssembly' : 'WebAssembly') +
+        '. Ouvrez la page dans un navigateur récent (Chrome 91, Firefox 89, Safari 16.4 ou plus).'
+      : 'kiteloop cannot start: this browser does not support ' +
+        (hasWasm ? 'WebAssembly SIMD' : 'WebAssembly') +
+        '. Open the page in a current browser (Chrome 91, Firefox 89, Safari 16.4 or later).';
+    panic.hidden = false;
+    loading.hidden = true;
+  }
+
+  // Hide the loading text once the app has written its first state, or once it panicked.
   var observer = new MutationObserver(check);
   function check() {
     var started = status.getAttribute('data-state') !== '{}';

@@ -937,6 +937,35 @@ test('phone: the viewport allows pinch-zoom (no user-scalable=no, no maximum-sca
   }
 });
 
+test('a browser without WebAssembly SIMD is told why the app cannot start', async ({ browser, url }) => {
+  // Such a browser (before Chrome 91, Firefox 89, Safari 16.4) fails WebAssembly.validate on
+  // a SIMD module and cannot compile the app's wasm: play both parts.
+  const context = await browser.newContext({ viewport: DESKTOP, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    await page.addInitScript(() => {
+      const validate = WebAssembly.validate.bind(WebAssembly);
+      WebAssembly.validate = (bytes) => {
+        const b = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+        return b.includes(0xfd) ? false : validate(bytes); // 0xfd: the SIMD opcode prefix
+      };
+    });
+    await page.route('**/*.wasm', (route) => route.abort());
+    await page.goto(url, { waitUntil: 'load', timeout: 60_000 });
+    await page.waitForFunction(() => !document.getElementById('panic-message').hidden, null, { timeout: 10_000 });
+    const shown = await page.evaluate(() => ({
+      text: document.getElementById('panic-message').textContent,
+      loading: !document.getElementById('loading').hidden,
+    }));
+    assert(/WebAssembly SIMD/.test(shown.text) && /Chrome 91, Firefox 89, Safari 16\.4/.test(shown.text),
+      `the message does not say what is missing and which browsers work: ${shown.text}`);
+    assert(!shown.loading, '"Loading kiteloop…" still shows beside the message');
+    await page.screenshot({ path: path.join(OUT, 'no-simd.png') });
+  } finally {
+    await context.close().catch(() => {});
+  }
+});
+
 test('Space pauses and resumes the simulation', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'pause' });
   try {

@@ -5,6 +5,8 @@
 #   scripts/install-tools.sh              # wasm32 target, trunk, wasm-bindgen-cli
 #   scripts/install-tools.sh --browser    # ... plus Chromium (apt) and the e2e npm packages
 #   scripts/install-tools.sh --wasm-opt   # ... plus binaryen's wasm-opt (npm) in .tools/
+#   scripts/install-tools.sh --prebuild-web  # ... and, meanwhile, build the web app's wasm
+#                                         # (scripts/prebuild-web.sh, log in target/)
 #
 # Versions: trunk 0.21.14 (0.22 needs a newer rustc); wasm-bindgen-cli must equal the
 # wasm-bindgen version in Cargo.lock. See shared/TOOLCHAIN.md.
@@ -21,11 +23,13 @@ WASM_BINDGEN_VERSION="${WASM_BINDGEN_VERSION:-0.2.130}"
 
 WANT_BROWSER=0
 WANT_WASM_OPT=0
+WANT_PREBUILD=0
 for arg in "$@"; do
   case "$arg" in
     --browser) WANT_BROWSER=1 ;;
     --wasm-opt) WANT_WASM_OPT=1 ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    --prebuild-web) WANT_PREBUILD=1 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "install-tools: unknown argument $arg" >&2; exit 2 ;;
   esac
 done
@@ -84,6 +88,20 @@ if rustup target list --installed 2>/dev/null | grep -qx 'wasm32-unknown-unknown
 else
   rustup target add wasm32-unknown-unknown
   step_done "installed"
+fi
+
+# --- the web app's wasm, in the background while the tools below compile (the 2 cores are
+# otherwise half idle in each build's serial phases: the final link, trunk's own crate)
+PREBUILD_PID=""
+PREBUILD_LOG="$ROOT/target/prebuild-web.log"
+if [ "$WANT_PREBUILD" -eq 1 ]; then
+  mkdir -p "$ROOT/target"
+  PREBUILD_T0="$(now_ns)"
+  bash scripts/prebuild-web.sh >"$PREBUILD_LOG" 2>&1 &
+  PREBUILD_PID=$!
+  # If an install below fails, do not leave the build running behind this script.
+  trap '[ -n "$PREBUILD_PID" ] && pkill -P "$PREBUILD_PID" 2>/dev/null; [ -n "$PREBUILD_PID" ] && kill "$PREBUILD_PID" 2>/dev/null; true' EXIT
+  echo "--- install-tools: building the web app's wasm meanwhile (pid $PREBUILD_PID, log $PREBUILD_LOG)"
 fi
 
 # --- trunk
@@ -179,5 +197,18 @@ if [ "$WANT_WASM_OPT" -eq 1 ]; then
     mkdir -p "$ROOT/.tools/binaryen"
     npm install --prefix "$ROOT/.tools/binaryen" --no-save --no-audit --no-fund "binaryen@$BINARYEN_VERSION"
     step_done "installed ($("$WASM_OPT" --version))"
+  fi
+fi
+
+if [ -n "$PREBUILD_PID" ]; then
+  # A failed build is not the tools' failure: Trunk builds again and reports the error.
+  STEP_NAME="web app's wasm (scripts/prebuild-web.sh)"; STEP_T0="$PREBUILD_T0"
+  if wait "$PREBUILD_PID"; then
+    PREBUILD_PID=""
+    step_done "built"
+  else
+    PREBUILD_PID=""
+    step_done "FAILED, Trunk will build it again; last lines of $PREBUILD_LOG:"
+    tail -n 20 "$PREBUILD_LOG" >&2
   fi
 fi

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and serves the web app with live reload: http://127.0.0.1:8080 (PORT=... to change).
-# Installs what is missing first (wasm32 target, trunk, wasm-bindgen-cli).
+# Installs what is missing first (wasm32 target, trunk, wasm-bindgen-cli), building the wasm
+# meanwhile (install-tools.sh --prebuild-web), so Trunk then only packages it.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,8 +14,8 @@ esac
 PORT="${PORT:-8080}"
 # trunk 0.21 reads NO_COLOR as its boolean --no-color flag and rejects NO_COLOR=1.
 if [ -n "${NO_COLOR+x}" ]; then export NO_COLOR=true; fi
-bash scripts/install-tools.sh
+bash scripts/install-tools.sh --prebuild-web
 
 echo "kiteloop at http://127.0.0.1:$PORT"
-echo "(the first release build of the wasm takes a few minutes; the page reloads when it is ready)"
+echo "(Trunk packages the wasm built above; the page reloads after each rebuild)"
 TRUNK_OFFLINE=true exec trunk serve --release --address 127.0.0.1 --port "$PORT"

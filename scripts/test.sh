@@ -110,7 +110,9 @@ trunk_build() {
   done
 }
 
-stage tools       bash scripts/install-tools.sh --browser
+# The tools, and meanwhile the web app's wasm for the trunk stage (same cargo arguments as
+# Trunk's, so that stage only packages it): on a fresh machine the two overlap.
+stage tools       bash scripts/install-tools.sh --browser --prebuild-web
 stage workflow-lint workflow_lint
 stage fmt         cargo fmt --all --check
 stage clippy      cargo clippy --all-targets -- -D warnings

@@ -4,7 +4,7 @@
 //
 //  1. With KITELOOP_WASM_OPT=1 (release builds; the Pages workflow sets it): wasm-opt -Oz on the
 //     page's wasm, then the Subresource-Integrity hash of its <link rel="preload"> in index.html
-//     is recomputed. Off by default: on the web-page profile's output binaryen 132 (npm, a
+//     is recomputed. Off by default: on the web-simd profile's output binaryen 132 (npm, a
 //     wasm build running in Node.js) ran over 12 minutes on this 2-core machine.
 //     wasm-opt is binaryen's npm package in .tools/ (scripts/install-tools.sh --wasm-opt;
 //     installed here when missing) or $WASM_OPT. The worker's wasm is left as rustc made it:

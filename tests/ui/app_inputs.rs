@@ -5,10 +5,9 @@
 //!   keys, 100 kB hashes, every key with garbage): no panic, each bad key keeps its default
 //!   and is named in the warnings, the result always validates. 25 of them, with what the
 //!   page must show, are exported to `e2e/fuzz-hashes.json` for the Chromium test
-//!   (`KITELOOP_UPDATE_E2E=1 cargo test --test app_inputs` rewrites it; the test fails when
+//!   (`KITELOOP_UPDATE_E2E=1 cargo test --test ui app_inputs` rewrites it; the test fails when
 //!   it is stale).
 //! - Malformed, deeply nested, oversized and wrongly typed configs: one clear error each.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
 use kiteloop::app::export::{config_json, import_config, MAX_IMPORT_BYTES};
 use kiteloop::app::parse_permalink;
@@ -314,7 +313,7 @@ fn e2e_fuzz_hashes_are_up_to_date() {
     let have = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
         have == want,
-        "e2e/fuzz-hashes.json is stale: KITELOOP_UPDATE_E2E=1 cargo test --test app_inputs"
+        "e2e/fuzz-hashes.json is stale: KITELOOP_UPDATE_E2E=1 cargo test --test ui app_inputs"
     );
 }
 

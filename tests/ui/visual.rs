@@ -2,9 +2,8 @@
 //! sphere point the way the kite flies, the trail's colour scale and the runs' colours stay
 //! put across runs and model switches, the traction axes start at 0 with a zoom toggle, and
 //! every character drawn by the new marks has a glyph.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-mod common;
+use crate::common;
 
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;

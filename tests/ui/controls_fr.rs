@@ -2,11 +2,10 @@
 //! panel, the top and status bars, the shortcuts list and the crash box draw their texts from
 //! the catalogues (`params`, `controls`, `common`, `crash`), none of their always-drawn English
 //! labels is left, and their number fields carry a decimal comma.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-mod common;
-use common::french;
-use common::{shown, shown_exactly};
+use crate::common;
+use crate::common::french;
+use crate::common::{shown, shown_exactly};
 
 use egui_kittest::kittest::{NodeT, Queryable};
 use kiteloop::app::i18n::controls::{capitalised, Ctl};

@@ -1,8 +1,7 @@
 //! UI tests of the Learn panel and the two languages, headless with egui_kittest.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-mod common;
-use common::shown;
+use crate::common;
+use crate::common::shown;
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;

@@ -3,11 +3,10 @@
 //! always-drawn English labels is left, the Compare tab shows the French verdict, the
 //! Reproduce tab's summary is worded in French from the numbers, and a lesson's highlight
 //! draws.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-mod common;
-use common::french_after;
-use common::{shown, shown_exactly};
+use crate::common;
+use crate::common::french_after;
+use crate::common::{shown, shown_exactly};
 
 use egui_kittest::Harness;
 use kiteloop::app::compare_view::live_verdict;

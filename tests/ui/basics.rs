@@ -1,6 +1,5 @@
 //! UI tests of the egui app, headless with egui_kittest: the controls change the app's state
 //! as expected.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;

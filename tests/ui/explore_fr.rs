@@ -1,11 +1,10 @@
 //! UI tests of the Explore tab in French, headless with egui_kittest: its labels come from
 //! the catalogue, none of its always-drawn English labels is left, and its numbers carry a
 //! decimal comma.
-#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
-mod common;
-use common::french;
-use common::{shown, shown_exactly};
+use crate::common;
+use crate::common::french;
+use crate::common::{shown, shown_exactly};
 
 use egui_kittest::kittest::Queryable;
 use kiteloop::app::i18n::{self, common::Common, explore::Ex, files::Files, num_in, Lang};

@@ -1,0 +1,14 @@
+//! The app's tests without a browser: egui_kittest UI tests of every view (English and
+//! French) and the permalink/import inputs. One test binary on purpose: each integration-test
+//! file links the whole gui crate, and seven links cost CI about a minute.
+#![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
+
+mod common;
+
+mod app_inputs;
+mod basics;
+mod controls_fr;
+mod explore_fr;
+mod learn;
+mod views_fr;
+mod visual;
