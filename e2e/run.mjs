@@ -353,8 +353,8 @@ test('default load: state keys, time advances, traction plausible, canvas render
 // below guard the figures reached against regressions instead.
 const FIRST_LOAD_GOAL_GZ = 1.2e6; // bytes, everything a first visit fetches, gzipped
 const FIRST_FRAME_GOAL_MS = 3000; // at 10 Mbit/s down, 40 ms latency
-const FIRST_LOAD_BUDGET_GZ = 1.9e6; // bytes: today's ~1.74 MB plus a margin
-const FIRST_FRAME_BUDGET_MS = 6000; // today's ~3.0-3.4 s on a loaded 2-core machine, doubled
+const FIRST_LOAD_BUDGET_GZ = 1.75e6; // bytes: today's ~1.67 MB (page wasm with SIMD) plus 5 %
+const FIRST_FRAME_BUDGET_MS = 4500; // today's ~2.1 s idle (2026-12-15), with room for a loaded CI machine
 // Chromium's network emulation (CDP Network.emulateNetworkConditions), bytes per second.
 const THROTTLE = { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 };
 

@@ -150,10 +150,10 @@ fn traction_axes_offer_a_zoom_toggle_that_is_off() {
 #[test]
 fn every_character_the_marks_draw_has_a_glyph() {
     let sources = [
-        include_str!("../src/app/marks.rs"),
-        include_str!("../src/app/sketch.rs"),
-        include_str!("../src/app/legends.rs"),
-        include_str!("../src/app/compare_view.rs"),
+        include_str!("../../src/app/marks.rs"),
+        include_str!("../../src/app/sketch.rs"),
+        include_str!("../../src/app/legends.rs"),
+        include_str!("../../src/app/compare_view.rs"),
     ];
     let text: String = sources
         .iter()
