@@ -4,7 +4,7 @@
 //
 //  1. With KITELOOP_WASM_OPT=1 (release builds; the Pages workflow sets it): wasm-opt -Oz on the
 //     page's wasm, then the Subresource-Integrity hash of its <link rel="preload"> in index.html
-//     is recomputed. Off by default: on the web-simd profile's output binaryen 132 (npm, a
+//     is recomputed. Off by default: on the page's output (web-page profile, before SIMD) binaryen 132 (npm, a
 //     wasm build running in Node.js) ran over 12 minutes on this 2-core machine.
 //     wasm-opt is binaryen's npm package in .tools/ (scripts/install-tools.sh --wasm-opt;
 //     installed here when missing) or $WASM_OPT. The worker's wasm is left as rustc made it:
@@ -52,10 +52,11 @@ if (RELEASE && process.env.KITELOOP_WASM_OPT === '1') {
   const file = path.join(STAGE, pageWasm);
   const before = fs.statSync(file).size;
   const t0 = Date.now();
-  // Rust's wasm output uses these post-MVP features; name them so wasm-opt keeps them.
+  // Rust's wasm output uses these post-MVP features (SIMD: the page's profile web-simd); name
+  // them so wasm-opt keeps them.
   execFileSync(wasmOpt, [
     '-Oz', '--enable-bulk-memory', '--enable-nontrapping-float-to-int', '--enable-sign-ext',
-    '--enable-mutable-globals', '--enable-reference-types', '--enable-multivalue',
+    '--enable-mutable-globals', '--enable-reference-types', '--enable-multivalue', '--enable-simd',
     file, '-o', `${file}.opt`,
   ], { stdio: 'inherit' });
   fs.renameSync(`${file}.opt`, file);
