@@ -68,11 +68,12 @@ apt_install() {
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$@"
 }
 
-# cargo install for tools that run for seconds, not for the simulation: no LTO, many codegen
-# units (both crates' release profiles would otherwise spend minutes on one final link).
-fast_install() {
-  CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=256 \
-    CARGO_PROFILE_RELEASE_INCREMENTAL=false cargo install "$@"
+# cargo install for tools that run for seconds, not for the simulation: unoptimised, without
+# debug info. Trunk waits on cargo and wasm-bindgen; wasm-bindgen takes 1.6 s instead of 0.5 s
+# on the page's wasm, same output. Installs: trunk 167 s instead of 371 s, wasm-bindgen-cli
+# 46 s instead of 121 s (BENCHMARKS.md, "Installing the tools").
+debug_install() {
+  CARGO_PROFILE_DEV_DEBUG=0 CARGO_PROFILE_DEV_INCREMENTAL=false cargo install --debug "$@"
 }
 
 # --- Rust itself is part of the machine image; only check it.
@@ -111,7 +112,7 @@ if command -v trunk >/dev/null 2>&1 && [ "$(trunk --version 2>/dev/null | awk '{
 else
   # No default features: they are the TLS stack (rustls) and the update check, which an
   # offline `trunk build`/`trunk serve` on 127.0.0.1 never uses.
-  fast_install --locked --no-default-features "trunk@$TRUNK_VERSION"
+  debug_install --locked --no-default-features "trunk@$TRUNK_VERSION"
   got="$(trunk --version 2>/dev/null || true)"
   if [ "$got" != "trunk $TRUNK_VERSION" ]; then
     echo "install-tools: after installing, \`trunk --version\` says '$got' ($(command -v trunk)); is another trunk earlier on PATH?" >&2
@@ -130,7 +131,7 @@ else
   # No --locked: the crate's lock file names a version the registry lacks (TOOLCHAIN.md).
   # No default features: they are ureq's TLS stack (aws-lc-rs, a C build), used only to
   # download a browser driver, which the tests never ask it to.
-  fast_install --no-default-features "wasm-bindgen-cli@$WASM_BINDGEN_VERSION"
+  debug_install --no-default-features "wasm-bindgen-cli@$WASM_BINDGEN_VERSION"
   got="$(wasm-bindgen --version 2>/dev/null || true)"
   if [ "$got" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
     echo "install-tools: after installing, \`wasm-bindgen --version\` says '$got' ($(command -v wasm-bindgen)); is another one earlier on PATH?" >&2
