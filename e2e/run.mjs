@@ -691,7 +691,9 @@ async function focusCanvas(p) {
 
 /** `kiteloop compare --format json` with these --set values (the CLI the study stage built). */
 function cliCompare(sets) {
-  const args = ['run', '--release', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'compare', '--format', 'json'];
+  // Profile ci: the build the test-core stage of scripts/test.sh has just made (release code
+  // without LTO, the same numbers), so CI does not build the CLI a second time here.
+  const args = ['run', '--profile', 'ci', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'compare', '--format', 'json'];
   for (const kv of sets) args.push('--set', kv);
   const out = execFileSync('cargo', args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 16 << 20 });
   return JSON.parse(out);
@@ -742,7 +744,7 @@ test('#view=compare flies both directions in lockstep; its numbers equal the CLI
 
 /** `kiteloop sweep --format json` with these arguments (built as the compare test's CLI is). */
 function cliSweep(args) {
-  const a = ['run', '--release', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'sweep', '--format', 'json', ...args];
+  const a = ['run', '--profile', 'ci', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'sweep', '--format', 'json', ...args];
   return JSON.parse(execFileSync('cargo', a, { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 }));
 }
 

@@ -22,9 +22,9 @@ concurrency:
 jobs:
   build:
     runs-on: ubuntu-latest
-    # Fresh runner: trunk + wasm-bindgen-cli compile in ~16 min on 2 cores, the release
-    # builds ~7 min; wasm-opt -Oz of the page's wasm took over 12 min on a loaded 2-core
-    # machine (see scripts/trunk-post-build.mjs). The cache below skips the tools later.
+    # Fresh runner: trunk + wasm-bindgen-cli compile in ~4 min on 2 cores while the wasm
+    # builds (--prebuild-web); wasm-opt -Oz of the page's wasm took over 12 min on a loaded
+    # 2-core machine (see scripts/trunk-post-build.mjs). The cache below skips the tools later.
     timeout-minutes: 60
     steps:
       - uses: actions/checkout@v4
@@ -50,8 +50,8 @@ jobs:
             .tools
           key: pages-tools-${{ runner.os }}-${{ hashFiles('scripts/install-tools.sh', 'Cargo.lock') }}
 
-      - name: Install tools (wasm32 target, trunk, wasm-bindgen-cli, wasm-opt)
-        run: bash scripts/install-tools.sh --wasm-opt
+      - name: Install tools (wasm32 target, trunk, wasm-bindgen-cli, wasm-opt), build the wasm meanwhile
+        run: bash scripts/install-tools.sh --wasm-opt --prebuild-web
 
       - name: Build dist/ (release, wasm-opt -Oz, service worker, CSP hashes)
         env:
