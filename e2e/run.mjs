@@ -690,13 +690,20 @@ async function focusCanvas(p) {
 }
 
 /** `kiteloop compare --format json` with these --set values (the CLI the study stage built). */
+/**
+ * `kiteloop ARGS…`, parsed as JSON. KITELOOP_CLI names a built binary (scripts/test.sh passes
+ * the one its test-core stage has just built from the same tree); otherwise cargo runs it
+ * from profile ci, which builds it when needed (release code without LTO, the same numbers).
+ */
+function cliJson(args) {
+  const [cmd, argv] = process.env.KITELOOP_CLI
+    ? [process.env.KITELOOP_CLI, args]
+    : ['cargo', ['run', '--profile', 'ci', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', ...args]];
+  return JSON.parse(execFileSync(cmd, argv, { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 }));
+}
+
 function cliCompare(sets) {
-  // Profile ci: the build the test-core stage of scripts/test.sh has just made (release code
-  // without LTO, the same numbers), so CI does not build the CLI a second time here.
-  const args = ['run', '--profile', 'ci', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'compare', '--format', 'json'];
-  for (const kv of sets) args.push('--set', kv);
-  const out = execFileSync('cargo', args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 16 << 20 });
-  return JSON.parse(out);
+  return cliJson(['compare', '--format', 'json', ...sets.flatMap((kv) => ['--set', kv])]);
 }
 
 function relClose(a, b, tol, what) {
@@ -742,10 +749,9 @@ test('#view=compare flies both directions in lockstep; its numbers equal the CLI
   }
 });
 
-/** `kiteloop sweep --format json` with these arguments (built as the compare test's CLI is). */
+/** `kiteloop sweep --format json` with these arguments. */
 function cliSweep(args) {
-  const a = ['run', '--profile', 'ci', '--quiet', '--no-default-features', '--bin', 'kiteloop', '--', 'sweep', '--format', 'json', ...args];
-  return JSON.parse(execFileSync('cargo', a, { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 }));
+  return cliJson(['sweep', '--format', 'json', ...args]);
 }
 
 test('#view=explore&vary=… runs the sweep on workers at once; its rows equal kiteloop sweep\'s; a bad vary is named', async ({ browser, url }) => {
@@ -957,7 +963,7 @@ test('a browser without WebAssembly SIMD is told why the app cannot start', asyn
     await page.waitForFunction(() => !document.getElementById('panic-message').hidden, null, { timeout: 10_000 });
     const shown = await page.evaluate(() => ({
       text: document.getElementById('panic-message').textContent,
-      loading: !document.getElementById('loading').hidden,
+      loading: getComputedStyle(document.getElementById('loading')).display !== 'none',
     }));
     assert(/WebAssembly SIMD/.test(shown.text) && /Chrome 91, Firefox 89, Safari 16\.4/.test(shown.text),
       `the message does not say what is missing and which browsers work: ${shown.text}`);

@@ -125,6 +125,15 @@ stage test        cargo test
 stage wasm-test   wasm_tests
 stage study       cargo test --profile ci --no-default-features --test study -- --ignored
 stage trunk       trunk_build
-stage e2e         node e2e/run.mjs
+# The e2e tests compare the page with the CLI: the one test-core built from this same tree
+# in this same run (otherwise run.mjs builds it with cargo, never a stale binary).
+e2e() {
+  if wanted test-core && [ -x target/ci/kiteloop ]; then
+    KITELOOP_CLI="$ROOT/target/ci/kiteloop" node e2e/run.mjs
+  else
+    node e2e/run.mjs
+  fi
+}
+stage e2e         e2e
 
 print_summary
