@@ -260,22 +260,13 @@ fn every_shown_character_has_a_glyph() {
         text.push_str(&kiteloop::app::controls::displayable(s.doc));
         text.push_str(s.unit);
     }
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(Default::default(), |_| {});
-    out.textures_delta.clear();
-    let mut missing: Vec<char> = Vec::new();
-    ctx.fonts_mut(|f| {
-        for c in text.chars().filter(|c| !c.is_ascii()) {
-            for font in [
-                egui::FontId::proportional(12.0),
-                egui::FontId::monospace(12.0),
-            ] {
-                if !f.has_glyph(&font, c) && !missing.contains(&c) {
-                    missing.push(c);
-                }
-            }
-        }
-    });
+    let missing = crate::common::missing_glyphs_in(
+        &text,
+        &[
+            egui::FontId::proportional(12.0),
+            egui::FontId::monospace(12.0),
+        ],
+    );
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }
 

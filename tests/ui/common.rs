@@ -22,13 +22,18 @@ pub fn shown_exactly(h: &Harness<'static, KiteApp>, text: &str) -> bool {
 
 /// The non-ASCII characters of `text` that egui's proportional font cannot draw.
 pub fn missing_glyphs(text: &str) -> Vec<char> {
+    missing_glyphs_in(text, &[egui::FontId::proportional(12.0)])
+}
+
+/// The non-ASCII characters of `text` that one of `fonts` cannot draw.
+pub fn missing_glyphs_in(text: &str, fonts: &[egui::FontId]) -> Vec<char> {
     let ctx = egui::Context::default();
     let mut out = ctx.run_ui(Default::default(), |_| {});
     out.textures_delta.clear();
     let mut missing: Vec<char> = Vec::new();
     ctx.fonts_mut(|f| {
         for c in text.chars().filter(|c| !c.is_ascii()) {
-            if !f.has_glyph(&egui::FontId::proportional(12.0), c) && !missing.contains(&c) {
+            if fonts.iter().any(|font| !f.has_glyph(font, c)) && !missing.contains(&c) {
                 missing.push(c);
             }
         }
