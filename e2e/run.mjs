@@ -1014,6 +1014,35 @@ test('Space pauses and resumes the simulation', async ({ browser, url }) => {
   }
 });
 
+test('a tab change and the Learn panel keep the runs: #view=compare, then F, C, L, L', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { hash: 'view=compare', label: 'tabs-keep-runs' });
+  try {
+    await p.waitState((s) => s.tab === 'compare' && s.compare && s.compare.sim_time_s > 2, 'compare flies 2 s');
+    await focusCanvas(p);
+    const seen = [];
+    let last = (await p.state()).compare.sim_time_s;
+    for (const [key, tab] of [['f', 'flight'], ['c', 'compare'], ['l', 'compare'], ['l', 'compare']]) {
+      await p.page.keyboard.press(key);
+      const s = await p.waitState(
+        (s) => s.tab === tab && s.compare && s.compare.sim_time_s > last + 0.5,
+        `after ${key.toUpperCase()}: tab ${tab}, compare.sim_time_s past ${last.toFixed(2)} s`,
+        20_000,
+      );
+      assert(s.restarts === 0, `${key.toUpperCase()} restarted a run: restarts ${s.restarts}`);
+      seen.push(`${key.toUpperCase()} ${s.compare.sim_time_s.toFixed(1)} s`);
+      last = s.compare.sim_time_s;
+    }
+    const end = await p.state();
+    assert(end.restarts === 0, `restarts ${end.restarts}`);
+    assert(end.lesson === null, `the second L closes the lessons: ${JSON.stringify(end.lesson)}`);
+    console.log(`[e2e]   compare.sim_time_s grew across ${seen.join(' → ')}, no restart`);
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+});
+
 // ---------------------------------------------------------------------------------------------
 // main
 

@@ -22,7 +22,7 @@ fn main() {
 
 #[cfg(target_arch = "wasm32")]
 mod worker {
-    use kiteloop::app::wire;
+    use kiteloop::app::engine::wire;
     use kiteloop::sim::live::LiveCore;
     use kiteloop::sim::protocol::{run_batch_item, BatchItem, Command, Reply};
     use std::cell::RefCell;

@@ -9,9 +9,9 @@
 //!   it is stale).
 //! - Malformed, deeply nested, oversized and wrongly typed configs: one clear error each.
 
-use kiteloop::app::export::{config_json, import_config, MAX_IMPORT_BYTES};
+use kiteloop::app::formats::export::{config_json, import_config, MAX_IMPORT_BYTES};
+use kiteloop::app::formats::permalink::{percent_decode, to_permalink, MAX_HASH_LEN};
 use kiteloop::app::parse_permalink;
-use kiteloop::app::permalink::{percent_decode, to_permalink, MAX_HASH_LEN};
 use kiteloop::sim::keys::{self, specs, Kind};
 use kiteloop::sim::Params;
 

@@ -3,7 +3,7 @@
 
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
-use kiteloop::app::state::Speed;
+use kiteloop::app::engine::live::Speed;
 use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::{Direction, Model, Params};
 
@@ -228,23 +228,26 @@ fn narrow_layout_has_a_controls_toggle() {
 fn every_shown_character_has_a_glyph() {
     let sources = [
         include_str!("../../src/app/mod.rs"),
-        include_str!("../../src/app/controls.rs"),
-        include_str!("../../src/app/crash_help.rs"),
-        include_str!("../../src/app/shortcuts.rs"),
-        include_str!("../../src/app/sliders.rs"),
-        include_str!("../../src/app/explore_plots.rs"),
-        include_str!("../../src/app/explore_runner.rs"),
-        include_str!("../../src/app/explore_view.rs"),
-        include_str!("../../src/app/flight_view.rs"),
-        include_str!("../../src/app/import_export.rs"),
-        include_str!("../../src/app/layout.rs"),
-        include_str!("../../src/app/plots.rs"),
-        include_str!("../../src/app/sphere.rs"),
-        include_str!("../../src/app/state.rs"),
-        include_str!("../../src/app/status.rs"),
-        include_str!("../../src/app/study_runner.rs"),
-        include_str!("../../src/app/study_view.rs"),
-        include_str!("../../src/app/summary.rs"),
+        include_str!("../../src/app/shell/mod.rs"),
+        include_str!("../../src/app/shell/actions.rs"),
+        include_str!("../../src/app/widgets/panels.rs"),
+        include_str!("../../src/app/widgets/controls.rs"),
+        include_str!("../../src/app/widgets/crash_help.rs"),
+        include_str!("../../src/app/shell/shortcuts.rs"),
+        include_str!("../../src/app/widgets/sliders.rs"),
+        include_str!("../../src/app/tabs/explore/plots.rs"),
+        include_str!("../../src/app/tabs/explore/runner.rs"),
+        include_str!("../../src/app/tabs/explore/mod.rs"),
+        include_str!("../../src/app/tabs/flight/mod.rs"),
+        include_str!("../../src/app/shell/import_export.rs"),
+        include_str!("../../src/app/shell/layout.rs"),
+        include_str!("../../src/app/widgets/plots.rs"),
+        include_str!("../../src/app/widgets/sphere.rs"),
+        include_str!("../../src/app/engine/live.rs"),
+        include_str!("../../src/app/shell/status.rs"),
+        include_str!("../../src/app/tabs/reproduce/runner.rs"),
+        include_str!("../../src/app/tabs/reproduce/mod.rs"),
+        include_str!("../../src/app/widgets/summary.rs"),
         include_str!("../../src/sim/simulation.rs"),
     ];
     let mut text = String::new();
@@ -257,7 +260,7 @@ fn every_shown_character_has_a_glyph() {
         }
     }
     for s in kiteloop::sim::keys::specs() {
-        text.push_str(&kiteloop::app::controls::displayable(s.doc));
+        text.push_str(&kiteloop::app::widgets::controls::displayable(s.doc));
         text.push_str(s.unit);
     }
     let missing = crate::common::missing_glyphs_in(
@@ -319,7 +322,7 @@ fn key_c_opens_compare_which_flies_both_directions_in_lockstep() {
     h.key_press(egui::Key::C);
     h.step();
     let app = h.state();
-    assert_eq!(app.tab(), kiteloop::app::Tab::Compare);
+    assert_eq!(app.tab(), "compare");
     let run = app.live();
     assert_eq!(run.len(), 2);
     assert_eq!(run.sim_of(0).params().path.direction, Direction::Down);
@@ -338,7 +341,7 @@ fn key_c_opens_compare_which_flies_both_directions_in_lockstep() {
 #[test]
 fn compare_tab_shows_the_verdict_its_numbers_give() {
     let mut h = paused("#view=compare&sim.discard_s=10");
-    assert_eq!(h.state().tab(), kiteloop::app::Tab::Compare);
+    assert_eq!(h.state().tab(), "compare");
     // Before a loop: the verdict says so.
     assert!(h.query_by_label_contains("Not a single loop").is_some());
     h.state_mut().advance_live(45_000);
@@ -376,7 +379,7 @@ fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
                 &sim.duration_s=300&sim.discard_s=20";
     let app = KiteApp::new_with_hash(hash);
     assert!(app.warnings().is_empty(), "{:?}", app.warnings());
-    assert_eq!(app.tab(), kiteloop::app::Tab::Explore);
+    assert_eq!(app.tab(), "explore");
     let st = app.status_json();
     assert_eq!(st["explore"]["state"], "running");
     assert_eq!(st["explore"]["rows"].as_array().unwrap().len(), 0);
@@ -448,7 +451,7 @@ fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
     h.get_by_label("Fly this").click();
     h.run_steps(2);
     let app = h.state();
-    assert_eq!(app.tab(), kiteloop::app::Tab::Flight);
+    assert_eq!(app.tab(), "flight");
     assert_eq!(app.params().path.width_deg, best.values["path.width_deg"]);
     assert_eq!(app.params().path.direction.as_str(), best.direction);
     // The rest as the user had them (the link's run length), not the sweep's.
@@ -487,7 +490,7 @@ fn key_e_opens_explore_where_a_preset_runs_and_cancel_stops_it() {
     let mut h = paused("");
     h.key_press(egui::Key::E);
     h.run();
-    assert_eq!(h.state().tab(), kiteloop::app::Tab::Explore);
+    assert_eq!(h.state().tab(), "explore");
     // No sweep yet: the link names the tab only.
     assert_eq!(h.state().permalink(), "view=explore");
     h.get_by_label("Figure size").click();
@@ -527,7 +530,7 @@ fn on_a_phone_the_explore_form_is_behind_the_controls_toggle() {
         .with_size([390.0, 844.0])
         .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
     h.run();
-    assert_eq!(h.state().tab(), kiteloop::app::Tab::Explore);
+    assert_eq!(h.state().tab(), "explore");
     assert!(
         h.query_by_label("Controller gains").is_none(),
         "form hidden on a phone"
@@ -598,7 +601,7 @@ fn space_on_a_focused_button_presses_it_instead_of_pausing() {
 /// `?` lists every shortcut of the one table the keys use; Escape closes the list.
 #[test]
 fn question_mark_lists_every_shortcut_and_escape_closes_it() {
-    use kiteloop::app::shortcuts::SHORTCUTS;
+    use kiteloop::app::shell::shortcuts::SHORTCUTS;
     let mut h = paused("");
     assert!(h.query_by_label("Keyboard shortcuts").is_none());
     h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::Questionmark);
@@ -767,7 +770,7 @@ fn the_shortcuts_list_fits_a_phone() {
     h.run();
     h.key_press(egui::Key::Questionmark);
     h.run();
-    for s in kiteloop::app::shortcuts::SHORTCUTS {
+    for s in kiteloop::app::shell::shortcuts::SHORTCUTS {
         let r = h.get_by_label(s.what).rect();
         assert!(r.left() >= 0.0 && r.right() <= 390.0, "{} at {r:?}", s.what);
     }

@@ -12,7 +12,7 @@ use kiteloop::app::i18n::controls::{capitalised, Ctl};
 use kiteloop::app::i18n::crash::crash_explanation_in;
 use kiteloop::app::i18n::params::param_text_in;
 use kiteloop::app::i18n::{self, common::Common, Lang};
-use kiteloop::app::shortcuts::SHORTCUTS;
+use kiteloop::app::shell::shortcuts::SHORTCUTS;
 use kiteloop::sim::crash_cause;
 
 /// The messages of the controls and bars always drawn on a paused Flight tab (wide screen,

@@ -5,10 +5,10 @@ use crate::common::shown;
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use kiteloop::app::engine::live::Speed;
 use kiteloop::app::i18n::{self, common::Common, learn::L, Lang};
-use kiteloop::app::learn::{self, STEP_COUNT};
-use kiteloop::app::state::Speed;
-use kiteloop::app::{Action, KiteApp, Tab};
+use kiteloop::app::shell::learn::{self, STEP_COUNT};
+use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::Params;
 
 fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
@@ -37,7 +37,7 @@ fn a_lesson_link_opens_its_step_set_up() {
             "step {n} starts from the defaults"
         );
         assert_eq!(app.speed(), Speed::X1);
-        assert_eq!(app.show_forces(), want.show_forces, "step {n}");
+        assert_eq!(app.show_forces(), want.tabs.show_forces, "step {n}");
         let status = app.status_json();
         assert_eq!(status["lesson"]["step"], n);
         assert_eq!(status["lesson"]["of"], STEP_COUNT);
@@ -142,7 +142,7 @@ fn every_catalogue_character_has_a_glyph() {
 #[test]
 fn the_compare_step_answers_from_the_verdict() {
     let mut app = KiteApp::new_with_hash("#lesson=5");
-    assert_eq!(app.tab(), Tab::Compare);
+    assert_eq!(app.tab(), "compare");
     app.advance_live(60_000);
     let mut h = harness(app);
     h.state_mut().set_running(false);

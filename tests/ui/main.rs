@@ -10,5 +10,6 @@ mod basics;
 mod controls_fr;
 mod explore_fr;
 mod learn;
+mod tabs;
 mod views_fr;
 mod visual;

@@ -9,12 +9,12 @@ use crate::common::french_after;
 use crate::common::{shown, shown_exactly};
 
 use egui_kittest::Harness;
-use kiteloop::app::compare_view::live_verdict;
 use kiteloop::app::i18n::flight::Fl;
 use kiteloop::app::i18n::reproduce::Rp;
 use kiteloop::app::i18n::verdict::verdict_text_in;
 use kiteloop::app::i18n::{self, Lang};
-use kiteloop::app::{Action, KiteApp, Tab};
+use kiteloop::app::tabs::compare::live_verdict;
+use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::report::RunReport;
 use kiteloop::sim::study::{self, CaseResult};
 
@@ -42,7 +42,7 @@ fn both_s(m: Fl, s: &str) -> (String, String) {
 fn the_flight_tab_is_in_french() {
     let h = french_after("", 0);
     assert_eq!(h.state().status_json()["lang"], "fr");
-    assert_eq!(h.state().tab(), Tab::Flight);
+    assert_eq!(h.state().tab(), "flight");
     let mut always: Vec<(String, String)> = [
         Fl::SecondPlot,
         Fl::SecondNone,
@@ -80,7 +80,7 @@ fn the_flight_tab_is_in_french() {
 #[test]
 fn the_compare_tab_shows_the_french_verdict() {
     let h = french_after("#view=compare", 60_000);
-    assert_eq!(h.state().tab(), Tab::Compare);
+    assert_eq!(h.state().tab(), "compare");
     let v = live_verdict(h.state().live());
     assert!(v.loops > 0, "the runs flew loops: {}", v.verdict);
     let fr = verdict_text_in(Lang::Fr, &v);
@@ -161,9 +161,9 @@ fn the_reproduce_summary_is_worded_in_french() {
         ("off-centre", "up", "houska-diehl", 2720.0, 900.0),
     ]);
     i18n::set_lang(Lang::Fr);
-    let s = kiteloop::app::study_summary::summary(&r).expect("every run flew loops");
+    let s = kiteloop::app::tabs::reproduce::summary::summary(&r).expect("every run flew loops");
     i18n::set_lang(Lang::En);
-    let en = kiteloop::app::study_summary::summary(&r).unwrap();
+    let en = kiteloop::app::tabs::reproduce::summary::summary(&r).unwrap();
     assert_eq!(s.agrees, en.agrees);
     assert!(
         s.verdict
@@ -200,7 +200,7 @@ fn a_lesson_highlight_draws_in_both_languages() {
             h.step();
         }
         assert_eq!(h.state().status_json()["lesson"]["step"], 4);
-        assert_eq!(h.state().tab(), Tab::Flight);
+        assert_eq!(h.state().tab(), "flight");
         assert!(h.state().frames() >= 4);
     }
     // The other highlighted views draw too: the sphere with forces, Compare and Explore.

@@ -7,9 +7,9 @@ use crate::common;
 
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
-use kiteloop::app::compare_view::CompareView;
-use kiteloop::app::sphere::{self, FlightScene};
-use kiteloop::app::{Action, KiteApp, Tab};
+use kiteloop::app::tabs::compare::CompareView;
+use kiteloop::app::widgets::sphere::{self, FlightScene};
+use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::{study, Direction, Model};
 
 fn paused(hash: &str) -> Harness<'static, KiteApp> {
@@ -111,7 +111,7 @@ fn switching_the_model_does_not_swap_the_runs_colours() {
     let mut h = paused("view=compare");
     h.state_mut().push_action(Action::SetCompareBaselines(true));
     h.run();
-    assert_eq!(h.state().tab(), Tab::Compare);
+    assert_eq!(h.state().tab(), "compare");
     let before = CompareView::run_colours(h.state().live());
     assert_eq!(before.len(), 4);
     h.state_mut()
@@ -150,10 +150,10 @@ fn traction_axes_offer_a_zoom_toggle_that_is_off() {
 #[test]
 fn every_character_the_marks_draw_has_a_glyph() {
     let sources = [
-        include_str!("../../src/app/marks.rs"),
-        include_str!("../../src/app/sketch.rs"),
-        include_str!("../../src/app/legends.rs"),
-        include_str!("../../src/app/compare_view.rs"),
+        include_str!("../../src/app/widgets/marks.rs"),
+        include_str!("../../src/app/widgets/sketch.rs"),
+        include_str!("../../src/app/widgets/legends.rs"),
+        include_str!("../../src/app/tabs/compare/mod.rs"),
     ];
     let text: String = sources
         .iter()

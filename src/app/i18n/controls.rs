@@ -158,14 +158,13 @@ crate::catalogue! {
         // Notices of changes, restarts and files.
         NotApplied => "Not applied: {error}", "Non appliqué\u{a0}: {error}";
         KeyChanged => "{key} changed", "{key} modifié";
+        KeysChanged => "{key} and {n} more settings changed", "{key} et {n} autres réglages modifiés";
         WhyRestart => "restart", "relance";
         StudyCancelled => "Study cancelled.", "Étude annulée.";
         SweepStarted => "Sweep started.", "Balayage lancé.";
         SweepCancelled => "Sweep cancelled; its rows so far stay.", "Balayage annulé\u{a0}; les lignes déjà calculées restent.";
-        WhyFlyThis => "Fly this: the sweep's best point", "Faire voler le meilleur point du balayage";
         WhyBaselines => "baselines toggled", "références affichées ou masquées";
         WhyBack => "back to the last settings that flew", "retour aux derniers réglages qui ont volé";
-        WhyTab => "{tab} tab", "onglet {tab}";
         LinkLong => "The link is {n} characters long; links over {max} characters are cut when opened.",
             "Le lien fait {n} caractères\u{a0}; les liens de plus de {max} caractères sont coupés à l'ouverture.";
         CouldNotRestart => "Could not restart: {error}", "Relance impossible\u{a0}: {error}";

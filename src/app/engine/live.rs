@@ -1,0 +1,491 @@
+//! The live run as the views see it: the capped buffers they draw from, filled from the
+//! [`Delta`]s of a [`LiveCore`] — stepped in a Web Worker on the web (see `worker.rs`), or
+//! in-process natively, in tests, and on the web if the worker cannot start.
+//!
+//! No physics here: everything comes from [`crate::sim::live`]; this module only buffers it.
+
+pub use crate::sim::live::{
+    live_params, other_model, Averages, LIVE_DISCARD_S, SAMPLE_CAP, SAMPLE_EVERY_S, WINDOW_S,
+};
+use crate::sim::live::{Delta, LiveCore, RunDelta};
+use crate::sim::{Crash, Params, Simulation, StepOutput};
+use egui_plot::PlotPoint;
+use std::collections::VecDeque;
+
+/// Trail points kept (15 s at one per [`SAMPLE_EVERY_S`], about two loops).
+pub const TRAIL_CAP: usize = 300;
+
+/// Simulation speed (PhET conventions): multiples of real time, or as fast as fits in the
+/// frame budget.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Speed {
+    X1,
+    X10,
+    X100,
+    Max,
+}
+
+impl Speed {
+    pub const ALL: [Speed; 4] = [Speed::X1, Speed::X10, Speed::X100, Speed::Max];
+    /// Button label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Speed::X1 => "×1",
+            Speed::X10 => "×10",
+            Speed::X100 => "×100",
+            Speed::Max => "max",
+        }
+    }
+    /// Name in the status element.
+    pub fn key(self) -> &'static str {
+        match self {
+            Speed::X1 => "x1",
+            Speed::X10 => "x10",
+            Speed::X100 => "x100",
+            Speed::Max => "max",
+        }
+    }
+    /// Simulated seconds per wall second (None: as fast as the frame budget allows).
+    pub fn factor(self) -> Option<f64> {
+        match self {
+            Speed::X1 => Some(1.0),
+            Speed::X10 => Some(10.0),
+            Speed::X100 => Some(100.0),
+            Speed::Max => None,
+        }
+    }
+}
+
+/// A fixed-capacity FIFO: pushing onto a full buffer drops the oldest item. Memory never
+/// grows past the capacity given at construction.
+#[derive(Clone, Debug)]
+pub struct Ring<T> {
+    buf: VecDeque<T>,
+    cap: usize,
+}
+
+impl<T> Ring<T> {
+    /// An empty ring holding at most `cap` (≥ 1) items.
+    pub fn new(cap: usize) -> Self {
+        let cap = cap.max(1);
+        Self {
+            buf: VecDeque::with_capacity(cap),
+            cap,
+        }
+    }
+    /// Append, dropping the oldest item when full.
+    #[inline]
+    pub fn push(&mut self, x: T) {
+        if self.buf.len() == self.cap {
+            self.buf.pop_front();
+        }
+        self.buf.push_back(x);
+    }
+    /// Remove everything (keeps the allocation).
+    pub fn clear(&mut self) {
+        self.buf.clear();
+    }
+    pub fn len(&self) -> usize {
+        self.buf.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.buf.is_empty()
+    }
+    pub fn capacity(&self) -> usize {
+        self.cap
+    }
+    pub fn iter(&self) -> impl DoubleEndedIterator<Item = &T> + ExactSizeIterator + '_ {
+        self.buf.iter()
+    }
+    pub fn back(&self) -> Option<&T> {
+        self.buf.back()
+    }
+    /// The items oldest first as one slice (rotates the storage in place; no allocation).
+    pub fn as_slice(&mut self) -> &[T] {
+        self.buf.make_contiguous()
+    }
+}
+
+/// One point of the kite's trail: position (m) and traction (N).
+#[derive(Clone, Copy, Debug)]
+pub struct TrailPoint {
+    pub pos: [f32; 3],
+    pub traction_n: f32,
+}
+
+impl TrailPoint {
+    /// The position, m.
+    pub fn pos_m(&self) -> glam::DVec3 {
+        glam::Vec3::from_array(self.pos).as_dvec3()
+    }
+}
+
+/// The rolling time series (x: simulated time in s).
+#[derive(Clone, Debug)]
+pub struct Series {
+    /// Traction, kN.
+    pub traction_kn: Ring<PlotPoint>,
+    /// Running mean of the traction since the run's start, kN.
+    pub mean_kn: Ring<PlotPoint>,
+    /// Apparent wind speed, m/s.
+    pub apparent_wind: Ring<PlotPoint>,
+    /// Roll angle, deg.
+    pub roll_deg: Ring<PlotPoint>,
+    /// Full step outputs at the same instants (for the CSV export).
+    pub outputs: Ring<StepOutput>,
+}
+
+impl Series {
+    fn new() -> Self {
+        Self {
+            traction_kn: Ring::new(SAMPLE_CAP),
+            mean_kn: Ring::new(SAMPLE_CAP),
+            apparent_wind: Ring::new(SAMPLE_CAP),
+            roll_deg: Ring::new(SAMPLE_CAP),
+            outputs: Ring::new(SAMPLE_CAP),
+        }
+    }
+}
+
+/// One run of a live run, as buffers for the views.
+#[derive(Clone, Debug)]
+pub struct RunBuffers {
+    pub series: Series,
+    pub trail: Ring<TrailPoint>,
+    /// The phase averages as of the latest completed loop.
+    pub avg: Averages,
+    output: StepOutput,
+    steps: u64,
+    running_mean_n: f64,
+    crashed: Option<Crash>,
+}
+
+impl RunBuffers {
+    fn new(output: StepOutput) -> Self {
+        Self {
+            series: Series::new(),
+            trail: Ring::new(TRAIL_CAP),
+            avg: Averages::default(),
+            output,
+            steps: 0,
+            running_mean_n: 0.0,
+            crashed: None,
+        }
+    }
+    /// Latest outputs.
+    pub fn output(&self) -> &StepOutput {
+        &self.output
+    }
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Mean traction since the start of the run, N (0 before the first step).
+    pub fn running_mean_n(&self) -> f64 {
+        self.running_mean_n
+    }
+    /// The crash that stopped the run.
+    pub fn crashed(&self) -> Option<&Crash> {
+        self.crashed.as_ref()
+    }
+
+    fn apply(&mut self, d: RunDelta) {
+        for s in &d.samples {
+            let o = &s.out;
+            let t = o.time_s;
+            let sr = &mut self.series;
+            sr.traction_kn.push(PlotPoint::new(t, o.traction_n / 1e3));
+            sr.mean_kn.push(PlotPoint::new(t, s.mean_n.max(0.0) / 1e3));
+            sr.apparent_wind
+                .push(PlotPoint::new(t, o.apparent_wind_m_s));
+            sr.roll_deg.push(PlotPoint::new(t, o.roll_rad.to_degrees()));
+            sr.outputs.push(*o);
+            self.trail.push(TrailPoint {
+                pos: o.position.as_vec3().to_array(),
+                traction_n: o.traction_n as f32,
+            });
+        }
+        self.output = d.output;
+        self.steps = d.steps;
+        self.running_mean_n = d.running_mean_n;
+        self.crashed = d.crashed;
+        if let Some(a) = d.avg {
+            self.avg = a;
+        }
+    }
+}
+
+/// A live run (a main run and its companions in lockstep, see [`LiveCore`]) as buffers for
+/// the views.
+pub struct LiveRun {
+    /// Stepped here in local mode; in worker mode only its parameters and paths are read.
+    core: LiveCore,
+    #[cfg(target_arch = "wasm32")]
+    remote: Option<crate::app::engine::worker::Remote>,
+    /// One per run, in the order given (0: the main run).
+    runs: Vec<RunBuffers>,
+    /// Simulated time gained since [`LiveRun::take_progress_s`] was last called, s.
+    progress_s: f64,
+}
+
+impl LiveRun {
+    /// The Flight view's run: `params` and, in lockstep, the baseline with the other model.
+    pub fn new(params: &Params) -> Result<Self, crate::sim::ParamErrors> {
+        let mut b = params.clone();
+        b.model = other_model(params.model);
+        Self::of_runs(&[params.clone(), b])
+    }
+
+    /// Start the runs (in the Web Worker when one is available): `runs[0]` is the main run.
+    /// Fails only if some parameters are invalid.
+    pub fn of_runs(runs: &[Params]) -> Result<Self, crate::sim::ParamErrors> {
+        let core = LiveCore::new(runs)?;
+        let mut run = Self {
+            runs: (0..core.len())
+                .map(|i| RunBuffers::new(*core.run(i).output()))
+                .collect(),
+            core,
+            #[cfg(target_arch = "wasm32")]
+            remote: None,
+            progress_s: 0.0,
+        };
+        #[cfg(target_arch = "wasm32")]
+        {
+            run.remote = run.start_remote();
+        }
+        let d = run.core.drain();
+        run.apply(d);
+        run.progress_s = 0.0;
+        Ok(run)
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn start_remote(&self) -> Option<crate::app::engine::worker::Remote> {
+        let params: Vec<Params> = (0..self.core.len())
+            .map(|i| self.core.run(i).params().clone())
+            .collect();
+        crate::app::engine::worker::Remote::start(&params)
+    }
+
+    /// Number of runs.
+    pub fn len(&self) -> usize {
+        self.runs.len()
+    }
+    /// True if this live run flies exactly `runs` (after [`live_params`]).
+    pub fn flies(&self, runs: &[Params]) -> bool {
+        runs.len() == self.core.len()
+            && runs
+                .iter()
+                .enumerate()
+                .all(|(i, p)| &live_params(p) == self.core.run(i).params())
+    }
+    /// Never true: a live run has its main run.
+    pub fn is_empty(&self) -> bool {
+        self.runs.is_empty()
+    }
+    /// Run `i`'s buffers (0: the main run).
+    pub fn run(&self, i: usize) -> &RunBuffers {
+        &self.runs[i]
+    }
+    /// Run `i`'s buffers, for views that rearrange them while drawing.
+    pub fn run_mut(&mut self, i: usize) -> &mut RunBuffers {
+        &mut self.runs[i]
+    }
+    /// Run `i`'s simulation at its start (parameters and target path; in local mode also
+    /// its live state).
+    pub fn sim_of(&self, i: usize) -> &Simulation {
+        self.core.run(i)
+    }
+    /// The main run's simulation (see [`LiveRun::sim_of`]).
+    pub fn sim(&self) -> &Simulation {
+        self.core.sim()
+    }
+    /// The Flight view's baseline simulation (run 1: the other model, same settings).
+    pub fn baseline(&self) -> &Simulation {
+        self.core.run(1)
+    }
+    /// The parameters the main run uses (with the live discard time).
+    pub fn params(&self) -> &Params {
+        self.core.sim().params()
+    }
+    /// The main run's latest outputs.
+    pub fn output(&self) -> &StepOutput {
+        self.runs[0].output()
+    }
+    /// Steps taken by the main run.
+    pub fn steps(&self) -> u64 {
+        self.runs[0].steps
+    }
+    /// The crash that stopped the main run (and so the live run).
+    pub fn crashed(&self) -> Option<&Crash> {
+        self.runs[0].crashed()
+    }
+    /// Mean traction of the main run since its start, N (0 before the first step).
+    pub fn running_mean_n(&self) -> f64 {
+        self.runs[0].running_mean_n
+    }
+    /// The averaging start time, s.
+    pub fn discard_s(&self) -> f64 {
+        self.params().sim.discard_s
+    }
+    /// True when a Web Worker steps the run.
+    pub fn in_worker(&self) -> bool {
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.remote.is_some()
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            false
+        }
+    }
+    /// Simulated time gained since the previous call, s.
+    pub fn take_progress_s(&mut self) -> f64 {
+        std::mem::take(&mut self.progress_s)
+    }
+
+    /// Take up to `max_steps` steps of every run, stopping early once `deadline` returns
+    /// true (checked every few hundred steps) or the main run crashes. Returns the steps taken.
+    /// In worker mode the steps are queued for the worker and 0 is returned (progress arrives
+    /// with the deltas: [`LiveRun::poll`]).
+    pub fn advance(&mut self, max_steps: u64, deadline: impl FnMut() -> bool) -> u64 {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.steps(max_steps);
+            return 0;
+        }
+        let done = self.core.advance(max_steps, deadline);
+        let d = self.core.drain();
+        self.apply(d);
+        done
+    }
+
+    /// Worker mode: let the worker step freely (`on`) or only the queued steps. Local mode:
+    /// no effect (the app steps against its frame budget).
+    pub fn set_free(&mut self, _on: bool) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.set_free(_on);
+        }
+    }
+
+    /// Worker mode: stop stepping and drop the queued steps.
+    pub fn pause(&mut self) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.pause();
+        }
+    }
+
+    /// Worker mode: steps queued but not yet taken by the worker (0 in local mode).
+    pub fn backlog(&self) -> u64 {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &self.remote {
+            return r.backlog();
+        }
+        0
+    }
+
+    /// Worker mode: whether the worker confirmed the last pause (None in local mode, where a
+    /// pause takes effect at once).
+    pub fn worker_settled(&self) -> Option<bool> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &self.remote {
+            return Some(r.settled());
+        }
+        None
+    }
+
+    /// Worker mode: bytes of the worker's wasm memory (None in local mode).
+    pub fn worker_memory_bytes(&self) -> Option<f64> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &self.remote {
+            return Some(r.memory_bytes());
+        }
+        None
+    }
+
+    /// Worker mode: apply the deltas that arrived and ask for the next. If the worker failed
+    /// the run falls back to stepping in-process; if it stopped answering a fresh worker
+    /// takes over. Either way the message says why, and the caller restarts the run.
+    pub fn poll(&mut self) -> Option<String> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            match r.poll() {
+                Ok(deltas) => deltas.into_iter().for_each(|d| self.apply(d)),
+                Err(crate::app::engine::worker::Lost::Failed(why)) => {
+                    self.remote = None;
+                    return Some(crate::app::i18n::controls::Ctl::FellBack.fill(&[("why", &why)]));
+                }
+                Err(crate::app::engine::worker::Lost::Unresponsive(why)) => {
+                    self.remote = None;
+                    return Some(crate::app::i18n::controls::Ctl::NewWorker.fill(&[("why", &why)]));
+                }
+            }
+        }
+        None
+    }
+
+    fn apply(&mut self, d: Delta) {
+        if let Some(first) = d.runs.first() {
+            self.progress_s += (first.output.time_s - self.runs[0].output.time_s).max(0.0);
+        }
+        for (buf, rd) in self.runs.iter_mut().zip(d.runs) {
+            buf.apply(rd);
+        }
+    }
+
+    /// Restart the phase averaging of every run now.
+    pub fn reset_averaging(&mut self) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.reset_averaging();
+            return;
+        }
+        self.core.reset_averaging();
+        let d = self.core.drain();
+        self.apply(d);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Model;
+
+    #[test]
+    fn ring_is_capped() {
+        let mut r = Ring::new(3);
+        for i in 0..10 {
+            r.push(i);
+        }
+        assert_eq!(r.len(), 3);
+        assert_eq!(r.as_slice(), &[7, 8, 9]);
+        assert_eq!(r.capacity(), 3);
+    }
+
+    #[test]
+    fn live_run_samples_and_baseline_in_lockstep() {
+        let mut run = LiveRun::new(&Params::default()).unwrap();
+        assert_eq!(run.baseline().params().model, Model::HouskaDiehl);
+        assert_eq!(run.params().sim.discard_s, LIVE_DISCARD_S);
+        let n = run.advance(5000, || false);
+        assert_eq!(n, 5000);
+        assert_eq!((run.steps(), run.run(1).steps()), (5000, 5000));
+        // Outputs describe the state before the latest step: 4.999 s after 5000 steps.
+        assert!((run.take_progress_s() - 4.999).abs() < 1e-9);
+        // 5 s at 20 Hz, plus the initial sample.
+        for i in 0..run.len() {
+            assert!((100..=102).contains(&run.run(i).series.traction_kn.len()));
+            assert!((100..=101).contains(&run.run(i).trail.len()));
+        }
+        assert!(run.running_mean_n() > 100.0);
+    }
+
+    #[test]
+    fn user_discard_is_kept() {
+        let mut p = Params::default();
+        p.sim.discard_s = 50.0;
+        assert_eq!(live_params(&p).sim.discard_s, 50.0);
+    }
+}

@@ -1,0 +1,5 @@
+//! The app's formats: the permalink (the URL hash) and the files it writes and reads.
+
+pub mod export;
+pub mod permalink;
+mod png;

@@ -1,0 +1,276 @@
+//! Applying the queued [`Action`]s: parameter changes (validated, then the run restarts and
+//! the URL follows), time controls, exports and imports. An action the shell does not know
+//! is offered to the tabs ([`crate::app::Tab::on_action`]): starting a tab's job, its own
+//! toggles and files.
+
+use super::platform;
+use crate::app::formats::{export, permalink};
+use crate::app::i18n::controls::Ctl;
+use crate::app::{i18n, Action, ExportKind, KiteApp, Reply, STEP_S};
+use crate::sim::{keys, Params};
+use serde_json::Value;
+
+impl KiteApp {
+    pub(crate) fn apply(&mut self, ctx: &egui::Context, a: Action) {
+        match a {
+            Action::Set(key, v) => self.set_many(vec![(key, v)], None),
+            Action::SetMany(changes, why) => self.set_many(changes, Some(why)),
+            Action::Replace(p, why) => self.replace_params(*p, why, true),
+            Action::Restart => self.restart(Ctl::WhyRestart.t().into()),
+            Action::ResetAll => {
+                self.ctx.warnings.clear();
+                self.runs.set_speed(crate::app::DEFAULT_SPEED);
+                for t in self.tabs.iter_mut() {
+                    t.reset();
+                }
+                self.runs.running = true;
+                self.replace_params(Params::default(), Ctl::ResetAll.t().into(), true);
+            }
+            Action::TogglePause => {
+                let on = !self.runs.running;
+                self.runs.set_running(on);
+            }
+            Action::Step => {
+                let paused = !self.runs.running;
+                let run = self.runs.live_mut();
+                if paused && run.crashed().is_none() {
+                    let n = (STEP_S / run.params().sim.dt_s).round() as u64;
+                    run.advance(n, || false);
+                }
+            }
+            Action::Speed(s) => self.runs.set_speed(s),
+            Action::CopyLink => {
+                // A tab's form may have changed since the link was last written.
+                self.page.hash = self.link_hash();
+                let msg = platform::copy_text(ctx, &platform::link_for(&self.page.hash));
+                self.ctx.flash(msg);
+            }
+            Action::Export(kind) if !kind.is_a_tabs() => self.export(ctx, kind),
+            Action::FlyThis(p) => {
+                // Show the first tab first, so the new parameters start its run once.
+                let home = self.tabs.home();
+                self.tabs.show(home);
+                let why = what_changed(&self.ctx.params, &p);
+                self.replace_params(*p, why, true);
+            }
+            Action::DismissWarnings => self.ctx.warnings.clear(),
+            Action::SetTab(t) => self.set_tab(t),
+            Action::WriteUrl => self.write_url(),
+            Action::Flash(m) => self.ctx.flash(m),
+            Action::Lesson(step) => self.open_lesson(step),
+            Action::ToggleLearn => self.toggle_learn(),
+            Action::LessonStep(d) => {
+                let next = self.learn.step as i64 + i64::from(d);
+                if self.learn.open && (0..super::learn::STEP_COUNT as i64).contains(&next) {
+                    self.open_lesson(Some(next as usize));
+                }
+            }
+            Action::SetLang(lang) => {
+                self.ctx.lang = lang;
+                i18n::set_lang(lang);
+                platform::set_document_lang(lang.code());
+                platform::save_pref("lang", lang.code());
+            }
+            Action::SetDark(dark) => {
+                self.ctx.dark = dark;
+                platform::save_pref("theme", if dark { "dark" } else { "light" });
+            }
+            Action::ShowShortcuts(on) => self.dialogs.shortcuts_open = on,
+            Action::BackToLastGood => {
+                let p = self.ctx.last_good.best(&self.ctx.params).clone();
+                self.replace_params(p, Ctl::WhyBack.t().into(), true);
+            }
+            Action::SetProjector(on) => {
+                self.ctx.projector = on;
+                platform::save_pref("projector", if on { "on" } else { "off" });
+            }
+            other => self.offer(other),
+        }
+    }
+
+    /// Offer an action to the tabs, and carry out what the one that takes it replies.
+    fn offer(&mut self, a: Action) {
+        let params = &self.ctx.params;
+        let reply = self
+            .tabs
+            .iter_mut()
+            .find_map(|t| t.on_action(&a, params).map(|r| (t.key(), r)));
+        let Some((key, reply)) = reply else {
+            return;
+        };
+        let Reply {
+            show,
+            restart,
+            write_url,
+            flash,
+            save,
+        } = reply;
+        if show {
+            self.set_tab(key);
+        }
+        if let Some(why) = restart {
+            if self.tabs.current_key() == key {
+                self.restart(why);
+            }
+        }
+        if write_url {
+            self.write_url();
+        }
+        if let Some(m) = flash {
+            self.ctx.flash(m);
+        }
+        if let Some((name, mime, bytes)) = save {
+            self.save(name, mime, &bytes);
+        }
+    }
+
+    /// Set these parameters together (one restart), validated together; the reason shown is
+    /// `why`, or the changed parameter's name in plain words.
+    fn set_many(&mut self, changes: Vec<(&'static str, Value)>, why: Option<String>) {
+        let mut p = self.ctx.params.clone();
+        for (key, v) in &changes {
+            if let Err(e) = keys::set(&mut p, key, v.clone()) {
+                self.ctx.flash(Ctl::NotApplied.fill(&[("error", &e)]));
+                return;
+            }
+        }
+        if let Err(e) = keys::validate(&p) {
+            self.ctx.flash(Ctl::NotApplied.fill(&[("error", &e)]));
+            return;
+        }
+        let why = why.unwrap_or_else(|| {
+            let name = changes
+                .first()
+                .map_or("", |(k, _)| i18n::params::param_name(k));
+            Ctl::KeyChanged.fill(&[("key", &name)])
+        });
+        self.replace_params(p, why, true);
+    }
+
+    /// New parameters: the showing tab's runs restart (once) if they change, the URL follows.
+    pub(crate) fn replace_params(&mut self, p: Params, why: String, write_url: bool) {
+        let changed = p != self.ctx.params;
+        self.ctx.params = p;
+        if changed
+            || self
+                .runs
+                .find(&self.tabs.live_runs(&self.ctx.params))
+                .is_none()
+        {
+            self.restart(why);
+        }
+        self.page.hash = self.link_hash();
+        if self.page.hash.len() > permalink::MAX_HASH_LEN {
+            self.ctx.flash(Ctl::LinkLong.fill(&[
+                ("n", &self.page.hash.len()),
+                ("max", &permalink::MAX_HASH_LEN),
+            ]));
+        }
+        if write_url {
+            self.write_url();
+        }
+    }
+
+    pub(crate) fn write_url(&mut self) {
+        self.page.hash = self.link_hash();
+        platform::write_hash(&self.page.hash);
+        self.page.url_hash = if self.page.hash.is_empty() {
+            String::new()
+        } else {
+            format!("#{}", self.page.hash)
+        };
+    }
+
+    /// Show the tab `key`: its runs carry on where they were; only a tab whose runs never
+    /// flew these parameters starts them.
+    pub(crate) fn set_tab(&mut self, key: &'static str) {
+        if !self.tabs.show(key) {
+            return;
+        }
+        let runs = self.tabs.live_runs(&self.ctx.params);
+        match self.runs.show(&runs) {
+            Ok(_) => {}
+            Err(e) => self.ctx.flash(Ctl::CouldNotRestart.fill(&[("error", &e)])),
+        }
+        self.write_url();
+    }
+
+    /// Fly the showing tab's runs from t = 0, saying why.
+    pub(crate) fn restart(&mut self, why: String) {
+        if let Err(e) = self.runs.restart(&self.tabs.live_runs(&self.ctx.params)) {
+            self.ctx.flash(Ctl::CouldNotRestart.fill(&[("error", &e)]));
+            return;
+        }
+        let t = i18n::num(self.runs.live().discard_s(), 0);
+        self.ctx
+            .notify(Ctl::Restarted.fill(&[("why", &why), ("t", &t)]), 8);
+    }
+
+    pub(crate) fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {
+        let msg = match platform::save_file(name, mime, bytes) {
+            Ok(m) | Err(m) => m,
+        };
+        self.ctx.flash(msg);
+    }
+
+    /// Save the shell's own files: the configuration, the live run's window and phase curves,
+    /// the screenshot.
+    pub(crate) fn export(&mut self, ctx: &egui::Context, kind: ExportKind) {
+        let run = self.runs.live();
+        let (name, mime, s) = match kind {
+            ExportKind::ConfigJson => (
+                "kiteloop-config.json",
+                "application/json",
+                export::config_json(&self.ctx.params),
+            ),
+            ExportKind::WindowCsv => (
+                "kiteloop-window.csv",
+                "text/csv",
+                export::window_csv(&run.run(0).series),
+            ),
+            ExportKind::PhaseCsv => (
+                "kiteloop-phase.csv",
+                "text/csv",
+                export::live_phase_csv(
+                    (run.params().model.as_str(), &run.run(0).avg.curve),
+                    (
+                        run.baseline().params().model.as_str(),
+                        &run.run(1).avg.curve,
+                    ),
+                ),
+            ),
+            _ => {
+                let slot = self.dialogs.screenshot.clone();
+                let repaint = ctx.clone();
+                ctx.request_screenshot(move |img| {
+                    if let Ok(mut s) = slot.lock() {
+                        *s = Some(img);
+                    }
+                    repaint.request_repaint();
+                });
+                self.dialogs.screenshot_pending = true;
+                return;
+            }
+        };
+        self.save(name, mime, s.as_bytes());
+    }
+}
+
+/// Why a change of parameters from `old` to `new` restarts the run, in plain words: the
+/// plain name of the first parameter that differs (and how many more), never a dotted key.
+pub(crate) fn what_changed(old: &Params, new: &Params) -> String {
+    let changed: Vec<&str> = keys::specs()
+        .iter()
+        .map(|s| s.key)
+        .filter(|k| keys::get(old, k) != keys::get(new, k))
+        .collect();
+    let Some(first) = changed.first() else {
+        return Ctl::WhyRestart.t().into();
+    };
+    let name = i18n::params::param_name(first);
+    if changed.len() == 1 {
+        Ctl::KeyChanged.fill(&[("key", &name)])
+    } else {
+        Ctl::KeysChanged.fill(&[("key", &name), ("n", &(changed.len() - 1))])
+    }
+}

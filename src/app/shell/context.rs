@@ -1,0 +1,137 @@
+//! What every tab shares and the shell keeps: the user's parameters, the warnings and
+//! messages, the language, the theme and projector mode, and the settings that last flew.
+
+use super::pipeline::Pipeline;
+use super::platform;
+use crate::app::engine::meter::Meter;
+use crate::app::i18n;
+use crate::app::widgets::crash_help::LastGood;
+use crate::app::widgets::spot::Spot;
+use crate::app::widgets::theme;
+use crate::app::{Shared, PROJECTOR_ZOOM, TEXT_SIZES};
+use crate::sim::Params;
+use std::time::Duration;
+use web_time::Instant;
+
+/// The shared context of the tabs.
+pub struct Context {
+    /// The user's parameters (what the permalink holds).
+    pub params: Params,
+    /// Warnings about the permalink or an import (each names the bad key).
+    pub warnings: Vec<String>,
+    /// The restart or crash notice shown over the view, until its instant.
+    pub notice: Option<(String, Instant)>,
+    /// The status bar's short-lived message, until its instant.
+    pub message: Option<(String, Instant)>,
+    /// Dark theme (else light).
+    pub dark: bool,
+    /// Large-text projector mode.
+    pub projector: bool,
+    /// The (dark, projector) style last given to egui.
+    applied_style: Option<(bool, bool)>,
+    /// The page's language.
+    pub lang: i18n::Lang,
+    /// The last parameters that flew at least one loop without crashing.
+    pub last_good: LastGood,
+    /// Smallest text style as drawn, px (text style size × pixels per point).
+    pub text_px_min: f32,
+}
+
+impl Context {
+    /// The context of a new app: these parameters and warnings, the browser's theme.
+    pub fn new(params: Params, warnings: Vec<String>, lang: i18n::Lang) -> Self {
+        Self {
+            params,
+            warnings,
+            notice: None,
+            message: None,
+            dark: platform::load_pref("theme").as_deref() != Some("light"),
+            projector: platform::load_pref("projector").as_deref() == Some("on"),
+            applied_style: None,
+            lang,
+            last_good: LastGood::default(),
+            text_px_min: 0.0,
+        }
+    }
+
+    /// What every tab may read this frame.
+    pub fn shared<'a>(
+        &'a self,
+        runs: &'a Pipeline,
+        meter: &'a Meter,
+        tab: &'static str,
+        highlight: Option<Spot>,
+        narrow: bool,
+    ) -> Shared<'a> {
+        Shared {
+            params: &self.params,
+            run: runs.live(),
+            running: runs.running,
+            speed: runs.speed,
+            dark: self.dark,
+            projector: self.projector,
+            narrow,
+            tab,
+            warnings: &self.warnings,
+            notice: self.notice.as_ref().map(|(m, _)| m.as_str()),
+            message: self.message.as_ref().map(|(m, _)| m.as_str()),
+            meter,
+            highlight,
+            lang: self.lang,
+            last_good: self.last_good.best(&self.params),
+        }
+    }
+
+    /// Show `msg` in the status bar for a few seconds.
+    pub fn flash(&mut self, msg: String) {
+        self.message = Some((msg, Instant::now() + Duration::from_secs(6)));
+    }
+
+    /// Show `msg` over the view for `secs`.
+    pub fn notify(&mut self, msg: String, secs: u64) {
+        self.notice = Some((msg, Instant::now() + Duration::from_secs(secs)));
+    }
+
+    /// Forget the notice and the message once their time is up.
+    pub fn expire(&mut self, now: Instant) {
+        if self.notice.as_ref().is_some_and(|(_, until)| now >= *until) {
+            self.notice = None;
+        }
+        if self
+            .message
+            .as_ref()
+            .is_some_and(|(_, until)| now >= *until)
+        {
+            self.message = None;
+        }
+    }
+
+    /// Give egui the theme, projector zoom and text sizes when they changed, and note the
+    /// smallest text as drawn.
+    pub fn apply_style(&mut self, ctx: &egui::Context) {
+        if self.applied_style != Some((self.dark, self.projector)) {
+            ctx.set_theme(if self.dark {
+                egui::Theme::Dark
+            } else {
+                egui::Theme::Light
+            });
+            ctx.all_styles_mut(|s| theme::focus_visuals(&mut s.visuals));
+            ctx.set_zoom_factor(if self.projector { PROJECTOR_ZOOM } else { 1.0 });
+            ctx.all_styles_mut(|style| {
+                for (ts, size) in TEXT_SIZES.iter().cloned() {
+                    if let Some(f) = style.text_styles.get_mut(&ts) {
+                        f.size = size;
+                    }
+                }
+            });
+            self.applied_style = Some((self.dark, self.projector));
+        }
+        self.text_px_min = ctx
+            .global_style()
+            .text_styles
+            .values()
+            .map(|f| f.size)
+            .fold(f32::MAX, f32::min)
+            * ctx.pixels_per_point();
+    }
+}

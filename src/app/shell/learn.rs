@@ -1,0 +1,445 @@
+//! The Learn panel: six guided steps for a class. Each step sets the app up (parameters,
+//! tab, view options), points at one part of the page ([`Spot`], which the views outline),
+//! explains it in a paragraph and asks one question. The answer shows on request and quotes
+//! the app's own numbers at that moment ([`Facts`]), never numbers written into the text, so
+//! it stays true whatever the model or its defaults become.
+//!
+//! Opened with key L, the top bar's Learn button or `#lesson=N` in the permalink (a teacher
+//! sends a link to one step); Page Down / Page Up (what a presenter's clicker sends) and the
+//! panel's buttons go forward and back; the browser remembers the last step.
+
+use super::platform;
+use crate::app::engine::live::{LiveRun, Speed};
+use crate::app::i18n::common::Common;
+use crate::app::i18n::learn::L;
+use crate::app::i18n::{kn, num};
+use crate::app::widgets::spot::{Facts, Spot};
+use crate::app::{Action, KiteApp, LessonSetup};
+use crate::sim::live::Averages;
+use crate::sim::sweep::SweepRow;
+use crate::sim::{Direction, Params};
+use egui::{RichText, Ui};
+
+/// One step: its texts, what it points at and the key of the tab it opens.
+struct Step {
+    title: L,
+    body: L,
+    question: L,
+    spot: Spot,
+    tab: &'static str,
+}
+
+const STEPS: [Step; 6] = [
+    Step {
+        title: L::T1,
+        body: L::B1,
+        question: L::Q1,
+        spot: Spot::Sphere,
+        tab: "flight",
+    },
+    Step {
+        title: L::T2,
+        body: L::B2,
+        question: L::Q2,
+        spot: Spot::Tracking,
+        tab: "flight",
+    },
+    Step {
+        title: L::T3,
+        body: L::B3,
+        question: L::Q3,
+        spot: Spot::Forces,
+        tab: "flight",
+    },
+    Step {
+        title: L::T4,
+        body: L::B4,
+        question: L::Q4,
+        spot: Spot::PhasePlot,
+        tab: "flight",
+    },
+    Step {
+        title: L::T5,
+        body: L::B5,
+        question: L::Q5,
+        spot: Spot::CompareResults,
+        tab: "compare",
+    },
+    Step {
+        title: L::T6,
+        body: L::B6,
+        question: L::Q6,
+        spot: Spot::ExploreResults,
+        tab: "explore",
+    },
+];
+
+/// Number of steps (`#lesson=` takes 1 to this).
+pub const STEP_COUNT: usize = STEPS.len();
+
+/// The Explore preset step 6 runs (index into `explore_view::PRESETS`: "Figure size").
+pub const FIGURE_SIZE_PRESET: usize = 0;
+
+/// How a step sets the app up. Every step starts from the paper's defaults, so a link to
+/// step N shows the same thing in every classroom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Setup {
+    /// The key of the tab it shows.
+    pub tab: &'static str,
+    pub params: Params,
+    pub speed: Speed,
+    /// What it asks of the tabs (force arrows, a preset of the tab it shows).
+    pub tabs: LessonSetup,
+}
+
+/// The setup of step `step` (0-based; clamped to the last).
+pub fn setup(step: usize) -> Setup {
+    let s = &STEPS[step.min(STEP_COUNT - 1)];
+    Setup {
+        tab: s.tab,
+        params: Params::default(),
+        speed: Speed::X1,
+        tabs: LessonSetup {
+            show_forces: s.spot == Spot::Forces,
+            preset: (s.spot == Spot::ExploreResults).then_some(FIGURE_SIZE_PRESET),
+        },
+    }
+}
+
+/// The part of the page step `step` points at.
+pub fn spot(step: usize) -> Spot {
+    STEPS[step.min(STEP_COUNT - 1)].spot
+}
+
+/// The open lesson: which step, and whether its answer shows.
+#[derive(Clone, Debug, Default)]
+pub struct LearnPanel {
+    pub open: bool,
+    pub step: usize,
+    pub answer_shown: bool,
+    /// Scroll the answer into view on the next frame (it was just asked for).
+    reveal: bool,
+}
+
+impl LearnPanel {
+    /// The step the panel points at, while it is open.
+    pub fn highlight(&self) -> Option<Spot> {
+        self.open.then(|| spot(self.step))
+    }
+
+    /// Draw the panel (the caller gives it its place: a bottom panel above the status bar)
+    /// with the answer worded by [`answer`] when it shows.
+    pub fn ui(&mut self, ui: &mut Ui, answer: Option<&str>, actions: &mut Vec<Action>) {
+        let step = &STEPS[self.step.min(STEP_COUNT - 1)];
+        ui.horizontal_wrapped(|ui| {
+            ui.strong(L::Panel.t());
+            ui.label(L::StepOf.fill(&[("n", &(self.step + 1)), ("m", &STEP_COUNT)]));
+            ui.heading(step.title.t());
+            let back = ui.add_enabled(self.step > 0, egui::Button::new(L::Back.t()));
+            if back.on_hover_text(L::BackTip.t()).clicked() {
+                actions.push(Action::Lesson(Some(self.step - 1)));
+            }
+            let next = ui.add_enabled(self.step + 1 < STEP_COUNT, egui::Button::new(L::Next.t()));
+            if next.on_hover_text(L::NextTip.t()).clicked() {
+                actions.push(Action::Lesson(Some(self.step + 1)));
+            }
+            // In the header, so it never scrolls out of reach.
+            let toggle = if self.answer_shown {
+                L::HideAnswer
+            } else {
+                L::ShowAnswer
+            };
+            if ui.button(toggle.t()).clicked() {
+                self.answer_shown = !self.answer_shown;
+                self.reveal = self.answer_shown;
+            }
+            if ui
+                .button(L::Again.t())
+                .on_hover_text(L::AgainTip.t())
+                .clicked()
+            {
+                actions.push(Action::Lesson(Some(self.step)));
+            }
+            if ui
+                .button(L::Close.t())
+                .on_hover_text(L::CloseTip.t())
+                .clicked()
+            {
+                actions.push(Action::Lesson(None));
+            }
+        });
+        egui::ScrollArea::vertical()
+            .max_height(ui.available_height())
+            .show(ui, |ui| {
+                ui.label(step.body.t());
+                ui.add_space(4.0);
+                ui.label(RichText::new(L::Question.t()).strong());
+                ui.label(question_text(self.step));
+                if let (true, Some(text)) = (self.answer_shown, answer) {
+                    ui.label(RichText::new(L::Answer.t()).strong());
+                    let shown = ui.label(text);
+                    if std::mem::take(&mut self.reveal) {
+                        shown.scroll_to_me(Some(egui::Align::BOTTOM));
+                    }
+                }
+            });
+    }
+}
+
+/// The question of step `step` (step 6 names the paper's figure from the defaults).
+pub fn question_text(step: usize) -> String {
+    let p = Params::default();
+    STEPS[step.min(STEP_COUNT - 1)].question.fill(&[
+        ("paper_w", &num(p.path.width_deg, 0)),
+        ("paper_h", &num(p.path.height_deg, 0)),
+    ])
+}
+
+/// The answer of step `step` from the app's numbers now, or why there is none yet.
+pub fn answer(step: usize, f: &Facts) -> String {
+    let found = match step.min(STEP_COUNT - 1) {
+        0 => Some(answer_sphere(f)),
+        1 => answer_tracking(f),
+        2 => Some(answer_forces(f)),
+        3 => answer_phase(f),
+        4 => answer_compare(f),
+        _ => return answer_explore(f),
+    };
+    found.unwrap_or_else(|| L::NotYet.t().to_string())
+}
+
+fn answer_sphere(f: &Facts) -> String {
+    let p = &f.params.path;
+    L::A1.fill(&[
+        ("azimuth", &num(p.offset_azimuth_deg.abs(), 0)),
+        ("elevation", &num(90.0 - p.centre_colatitude_deg, 0)),
+        ("height", &num(f.out.height_m, 0)),
+        ("length", &num(f.params.cable.length_m, 0)),
+    ])
+}
+
+fn answer_tracking(f: &Facts) -> Option<String> {
+    if f.out.time_s < f.discard_s + 1.0 {
+        return None;
+    }
+    let rms = f.out.tracking_rms_m;
+    let width_m = f.params.path.width_deg.to_radians() * f.params.cable.length_m;
+    Some(L::A2.fill(&[
+        ("rms", &num(rms, 2)),
+        ("width", &num(width_m, 0)),
+        ("pct", &num(100.0 * rms / width_m, 1)),
+    ]))
+}
+
+fn answer_forces(f: &Facts) -> String {
+    let fo = &f.out.forces;
+    let weight = fo.gravity.length();
+    L::A3.fill(&[
+        ("traction", &kn(f.out.traction_n)),
+        ("ratio", &num(f.out.traction_n / weight.max(1e-9), 0)),
+        ("weight", &kn(weight)),
+        ("lift", &kn(fo.lift.length())),
+        ("drag", &kn(fo.drag.length())),
+    ])
+}
+
+/// Where on the loop the phase bin `i` of `n` lies: on a straight or in a turn.
+fn where_in_loop(avg: &Averages, i: usize, n: usize) -> &'static str {
+    let phase = (i as f64 + 0.5) / n as f64;
+    match &avg.turns {
+        Some(t) if t.contains(phase) => L::InTurn.t(),
+        _ => L::OnStraight.t(),
+    }
+}
+
+fn answer_phase(f: &Facts) -> Option<String> {
+    let (main, base) = (f.main?, f.baseline?);
+    let (s, b) = (main.stats.as_ref()?, base.stats.as_ref()?);
+    let n = main.curve.len();
+    let arg = |better: fn(f64, f64) -> bool| {
+        (0..n).fold(0, |k, i| {
+            if better(main.curve[i], main.curve[k]) {
+                i
+            } else {
+                k
+            }
+        })
+    };
+    let (imax, imin) = (arg(|a, b| a > b), arg(|a, b| a < b));
+    Some(L::A4.fill(&[
+        ("max", &kn(s.max_n)),
+        ("max_where", &where_in_loop(main, imax, n)),
+        ("min", &kn(s.min_n)),
+        ("min_where", &where_in_loop(main, imin, n)),
+        ("amp", &num(s.amplitude_pct, 0)),
+        ("hd_amp", &num(b.amplitude_pct, 0)),
+    ]))
+}
+
+fn answer_compare(f: &Facts) -> Option<String> {
+    let v = f.compare.as_ref()?;
+    if v.loops == 0 {
+        return None;
+    }
+    let msg = if v.difference_pct >= 0.0 {
+        L::A5Down
+    } else {
+        L::A5Up
+    };
+    let diff = if v.difference_pct >= 0.0 {
+        v.difference_pct
+    } else {
+        // The same difference measured against the down-loops.
+        100.0 * (v.up.mean_traction_n / v.down.mean_traction_n - 1.0)
+    };
+    Some(msg.fill(&[
+        ("diff", &num(diff, 2)),
+        ("down", &kn(v.down.mean_traction_n)),
+        ("up", &kn(v.up.mean_traction_n)),
+        ("amp_down", &num(v.down.amplitude_pct, 0)),
+        ("amp_up", &num(v.up.amplitude_pct, 0)),
+    ]))
+}
+
+fn answer_explore(f: &Facts) -> String {
+    if let Some(p) = f.explore_progress {
+        return L::Running.fill(&[("pct", &num(100.0 * p, 0))]);
+    }
+    let best = crate::sim::sweep::best(f.explore.iter().copied(), crate::sim::sweep::Metric::Mean);
+    let Some(best) = best else {
+        return L::NotYet.t().to_string();
+    };
+    let paper = Params::default().path;
+    let value = |r: &SweepRow, k: &str| r.values.get(k).copied().unwrap_or(f64::NAN);
+    let paper_row = f.explore.iter().find(|r| {
+        r.direction == best.direction
+            && value(r, "path.width_deg") == paper.width_deg
+            && value(r, "path.height_deg") == paper.height_deg
+            && r.usable()
+    });
+    let Some(paper_row) = paper_row else {
+        return L::NotYet.t().to_string();
+    };
+    let dir = if best.direction == Direction::Up.as_str() {
+        Common::DirUp
+    } else {
+        Common::DirDown
+    };
+    L::A6.fill(&[
+        ("width", &num(value(best, "path.width_deg"), 0)),
+        ("height", &num(value(best, "path.height_deg"), 0)),
+        ("dir", &dir.t()),
+        ("mean", &kn(best.mean_traction_n)),
+        (
+            "gain",
+            &num(
+                100.0 * (best.mean_traction_n / paper_row.mean_traction_n - 1.0),
+                1,
+            ),
+        ),
+        ("paper", &kn(paper_row.mean_traction_n)),
+    ])
+}
+
+// --- The app's side: applying a step, gathering the facts, the keys. ---
+
+/// The facts every tab's lesson answer may quote, from the showing run; the showing tab
+/// adds its own ([`crate::app::Tab::lesson_facts`]).
+pub fn facts<'a>(params: &'a Params, run: &'a LiveRun) -> Facts<'a> {
+    Facts {
+        params,
+        out: run.output(),
+        discard_s: run.discard_s(),
+        main: Some(&run.run(0).avg),
+        baseline: None,
+        compare: None,
+        explore: Vec::new(),
+        explore_progress: None,
+    }
+}
+
+/// The step this browser showed last (0-based; the first when none is remembered).
+pub fn remembered_step() -> usize {
+    platform::load_pref("lesson")
+        .and_then(|s| s.parse::<usize>().ok())
+        .map_or(0, |n| n.saturating_sub(1))
+        .min(STEP_COUNT - 1)
+}
+
+impl KiteApp {
+    /// Apply [`Action::Lesson`]: open step `step` set up as it needs, or close the panel.
+    /// The runs restart only if the step's parameters differ from the current ones.
+    pub(crate) fn open_lesson(&mut self, step: Option<usize>) {
+        let Some(step) = step else {
+            self.learn.open = false;
+            self.write_url();
+            return;
+        };
+        let step = step.min(STEP_COUNT - 1);
+        let s = setup(step);
+        self.open_panel(step);
+        self.runs.set_speed(s.speed);
+        self.runs.running = true;
+        let current = self.tabs.current_key();
+        for t in self.tabs.iter_mut() {
+            t.lesson_setup(&s.tabs, t.key() == s.tab, &s.params);
+        }
+        if s.tab != current {
+            self.set_tab(s.tab);
+        }
+        let why = super::actions::what_changed(&self.ctx.params, &s.params);
+        self.replace_params(s.params, why, true);
+        self.write_url();
+    }
+
+    /// Show the panel at `step` (its answer hidden) without setting anything up.
+    fn open_panel(&mut self, step: usize) {
+        self.learn = LearnPanel {
+            open: true,
+            step,
+            ..LearnPanel::default()
+        };
+        platform::save_pref("lesson", &(step + 1).to_string());
+    }
+
+    /// Apply [`Action::ToggleLearn`]: open the panel at the remembered step, or close it.
+    /// Neither touches the runs: a class keeps what it was watching.
+    pub(crate) fn toggle_learn(&mut self) {
+        if self.learn.open {
+            self.learn.open = false;
+        } else {
+            self.open_panel(remembered_step());
+        }
+        self.write_url();
+    }
+
+    /// The open lesson step (0-based), if the panel is open.
+    pub fn lesson(&self) -> Option<usize> {
+        self.learn.open.then_some(self.learn.step)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_step_starts_from_the_defaults_at_x1_and_forces_only_in_step_3() {
+        for i in 0..STEP_COUNT {
+            let s = setup(i);
+            assert_eq!(s.params, Params::default());
+            assert_eq!(s.speed, Speed::X1);
+            assert_eq!(s.tabs.show_forces, i == 2, "step {}", i + 1);
+        }
+        assert_eq!(setup(4).tab, "compare");
+        assert_eq!(setup(5).tab, "explore");
+        assert_eq!(setup(5).tabs.preset, Some(FIGURE_SIZE_PRESET));
+        assert_eq!(setup(99).tab, "explore", "clamped to the last step");
+    }
+
+    #[test]
+    fn the_question_names_the_papers_figure() {
+        let q = question_text(5);
+        assert!(q.contains("40° × 15°"), "{q}");
+    }
+}

@@ -1,0 +1,51 @@
+//! Opening a link: the one reading of a permalink, when the app starts and when the address
+//! bar changes. The lesson and the tab come out first, then each tab takes its own entries
+//! (a sweep), and the parameters are read from the rest.
+
+use super::learn;
+use super::registry::Registry;
+use crate::app::formats::permalink::{self, parse_permalink};
+use crate::app::i18n::learn::L;
+use crate::sim::Params;
+
+/// What a link asks for.
+pub struct Opened {
+    /// Its parameters (defaults for bad entries).
+    pub params: Params,
+    /// One warning per bad entry, naming it.
+    pub warnings: Vec<String>,
+    /// The lesson step it opens (0-based).
+    pub lesson: Option<usize>,
+    /// The tab to show.
+    pub tab: &'static str,
+    /// The tab whose entries the link holds (its job starts: [`crate::app::Tab::link_opened`]).
+    pub named: Option<&'static str>,
+}
+
+/// Read `hash` (`#` optional); the tabs take their entries out of it.
+pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
+    let (lesson, rest, lesson_warning) = permalink::split_lesson(hash, learn::STEP_COUNT);
+    let (view, mut rest, view_warning) = permalink::split_view(&rest, &tabs.keys());
+    let mut named = None;
+    let mut tab_warnings = Vec::new();
+    for t in tabs.iter_mut() {
+        let (w, mine) = t.take_link(&mut rest);
+        tab_warnings.extend(w);
+        if mine && named.is_none() {
+            named = Some(t.key());
+        }
+    }
+    let (params, mut warnings) = parse_permalink(&rest);
+    warnings.extend(view_warning);
+    warnings.extend(
+        lesson_warning.map(|v| L::BadLesson.fill(&[("value", &v), ("max", &learn::STEP_COUNT)])),
+    );
+    warnings.extend(tab_warnings);
+    Opened {
+        params,
+        warnings,
+        lesson,
+        tab: view.or(named).unwrap_or(tabs.home()),
+        named,
+    }
+}

@@ -1,0 +1,352 @@
+//! The app's shell: [`KiteApp`] holds what the tabs share (parameters, the live run, time
+//! controls, messages, style, the URL), draws the top and status bars, the Learn panel and
+//! the dialogs, and hands the rest of the window to the current tab.
+
+pub mod actions;
+pub mod context;
+pub mod dialogs;
+pub mod import_export;
+pub mod layout;
+pub mod learn;
+pub mod link;
+#[cfg(not(target_arch = "wasm32"))]
+pub(crate) mod native;
+pub mod page;
+pub mod pipeline;
+pub mod registry;
+pub mod run_loop;
+pub mod shortcuts;
+pub mod status;
+#[cfg(not(target_arch = "wasm32"))]
+pub(crate) use native as platform;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+#[cfg(target_arch = "wasm32")]
+pub(crate) use web as platform;
+
+use crate::app::formats::permalink;
+use crate::app::tabs::compare::CompareView;
+use crate::app::tabs::explore::ExploreView;
+use crate::app::tabs::flight::FlightView;
+use crate::app::tabs::reproduce::{Study, StudyView};
+use crate::app::widgets::{panels, sphere::Camera};
+use crate::app::NARROW_WIDTH;
+use crate::app::{i18n, Action, Tab};
+use crate::sim::Params;
+use context::Context;
+use dialogs::Dialogs;
+use egui::{Modifiers, Ui};
+use learn::LearnPanel;
+use page::Page;
+use pipeline::Pipeline;
+use registry::Registry;
+use web_time::Instant;
+
+/// Install the panic hook that shows panics on the page (web; a no-op natively). Call after
+/// `eframe::WebRunner::new()` so it chains eframe's console logging.
+pub fn install_panic_hook() {
+    platform::install_panic_hook();
+}
+
+/// Show a message in the page's panic box (web only), e.g. when the app fails to start.
+#[cfg(target_arch = "wasm32")]
+pub fn show_fatal(message: &str) {
+    web::show_panic(message);
+}
+
+/// The app: the registry of tabs, what they share, the live runs, the Learn panel, the
+/// dialogs and the page's side (URL, status element), and the queue of actions.
+pub struct KiteApp {
+    tabs: Registry,
+    ctx: Context,
+    runs: Pipeline,
+    learn: LearnPanel,
+    dialogs: Dialogs,
+    page: Page,
+    actions: Vec<Action>,
+}
+
+impl Default for KiteApp {
+    fn default() -> Self {
+        Self::new_with_hash("")
+    }
+}
+
+impl KiteApp {
+    /// The app as eframe creates it: parameters from the page's URL hash.
+    pub fn new(_cc: &eframe::CreationContext<'_>) -> Self {
+        Self::new_with_hash(&platform::read_hash())
+    }
+
+    /// The app for a permalink hash (`#path.direction=up&…`, `#` optional). Bad entries keep
+    /// their defaults and are listed in [`Self::warnings`].
+    pub fn new_with_hash(hash: &str) -> Self {
+        let lang = Self::initial_lang();
+        i18n::set_lang(lang);
+        platform::set_document_lang(lang.code());
+        let mut tabs = Registry::new(crate::app::tabs::all());
+        let opened = link::read(&mut tabs, hash);
+        let (mut params, mut warnings) = (opened.params, opened.warnings);
+        tabs.show(opened.tab);
+        let runs = match Pipeline::new(&tabs.live_runs(&params)) {
+            Ok(r) => r,
+            Err(e) => {
+                warnings.push(i18n::controls::Ctl::UsingDefaults.fill(&[("error", &e)]));
+                params = Params::default();
+                Pipeline::new(&tabs.live_runs(&params)).expect("defaults are valid")
+            }
+        };
+        if let Some(t) = opened.named.and_then(|k| tabs.get_mut(k)) {
+            // A link that names a tab's job runs it (a teacher can send one).
+            t.link_opened(&params);
+        }
+        let mut app = Self {
+            tabs,
+            ctx: Context::new(params, warnings, lang),
+            runs,
+            learn: LearnPanel::default(),
+            dialogs: Dialogs::default(),
+            page: Page::new(hash, Instant::now()),
+            actions: Vec::new(),
+        };
+        app.page.hash = app.link_hash();
+        if opened.lesson.is_some() {
+            app.open_lesson(opened.lesson);
+        }
+        app
+    }
+
+    /// The language to start in: `?lang=` in the address, else the one this browser chose
+    /// last, else the browser's own language, else English.
+    fn initial_lang() -> i18n::Lang {
+        platform::read_query("lang")
+            .or_else(|| platform::load_pref("lang"))
+            .or_else(platform::browser_language)
+            .and_then(|c| i18n::Lang::from_code(&c))
+            .unwrap_or_default()
+    }
+
+    /// The permalink of the current parameters and tab (without `#`), with the open lesson.
+    pub(crate) fn link_hash(&self) -> String {
+        let hash = self.tabs.current().link(&self.ctx.params);
+        match self.lesson() {
+            Some(step) => {
+                let lesson = format!("{}={}", permalink::LESSON_KEY, step + 1);
+                [lesson, hash].join("&").trim_end_matches('&').to_string()
+            }
+            None => hash,
+        }
+    }
+
+    // --- getters (tests, status) ---
+
+    /// The user's parameters (what the permalink holds).
+    pub fn params(&self) -> &Params {
+        &self.ctx.params
+    }
+    /// The live run of the tab showing.
+    pub fn live(&self) -> &crate::app::engine::live::LiveRun {
+        self.runs.live()
+    }
+    /// True while the simulation plays.
+    pub fn running(&self) -> bool {
+        self.runs.running
+    }
+    /// Pause or play.
+    pub fn set_running(&mut self, on: bool) {
+        self.runs.set_running(on);
+    }
+    /// Current speed.
+    pub fn speed(&self) -> crate::app::engine::live::Speed {
+        self.runs.speed
+    }
+    /// Warnings about the permalink or an import (each names the bad key).
+    pub fn warnings(&self) -> &[String] {
+        &self.ctx.warnings
+    }
+    /// The permalink hash of the current parameters (without `#`).
+    pub fn permalink(&self) -> &str {
+        &self.page.hash
+    }
+    /// Simulated time of the live run, s.
+    pub fn sim_time(&self) -> f64 {
+        self.runs.live().output().time_s
+    }
+    /// Times the run was restarted (parameter changes, presets, restarts).
+    pub fn restarts(&self) -> u64 {
+        self.runs.restarts
+    }
+    /// Frames drawn.
+    pub fn frames(&self) -> u64 {
+        self.page.frames
+    }
+    /// The key of the tab showing.
+    pub fn tab(&self) -> &'static str {
+        self.tabs.current_key()
+    }
+    /// The tab of type `T` (tests look inside tabs this way).
+    pub fn tab_of<T: Tab>(&self) -> &T {
+        self.tabs.get::<T>().expect("the tab is registered")
+    }
+    /// The tab of type `T`, to change (tests).
+    pub fn tab_of_mut<T: Tab>(&mut self) -> &mut T {
+        self.tabs.get_mut_of::<T>().expect("the tab is registered")
+    }
+    /// The camera of the flight view.
+    pub fn camera(&self) -> Camera {
+        self.tab_of::<FlightView>().camera
+    }
+    /// The study's state.
+    pub fn study(&self) -> &Study {
+        &self.tab_of::<StudyView>().state
+    }
+    /// The Explore view (tests).
+    pub fn explore_view(&self) -> &ExploreView {
+        self.tab_of::<ExploreView>()
+    }
+    /// The Explore view, to change its form (tests).
+    pub fn explore_view_mut(&mut self) -> &mut ExploreView {
+        self.tab_of_mut::<ExploreView>()
+    }
+    /// The Compare view (tests).
+    pub fn compare_view(&self) -> &CompareView {
+        self.tab_of::<CompareView>()
+    }
+    /// True when the Flight tab draws the force arrows (tests).
+    pub fn show_forces(&self) -> bool {
+        self.tab_of::<FlightView>().show_forces
+    }
+    /// Take `steps` steps of the live run now, as the time controls would over some frames
+    /// (tests; in worker mode the steps are queued).
+    pub fn advance_live(&mut self, steps: u64) {
+        self.runs.live_mut().advance(steps, || false);
+    }
+    /// Queue an action as if a control had been used (tests).
+    pub fn push_action(&mut self, a: Action) {
+        self.actions.push(a);
+    }
+    /// Apply the queued actions now.
+    pub fn apply_actions(&mut self, ctx: &egui::Context) {
+        let actions = std::mem::take(&mut self.actions);
+        for a in actions {
+            self.apply(ctx, a);
+        }
+    }
+    /// The smallest text style as drawn, px: what the status reports as `text_px_min`
+    /// (projector mode promises at least 18 px).
+    pub fn text_px_min(&self) -> f32 {
+        self.ctx.text_px_min
+    }
+
+    // --- one frame ---
+
+    /// Draw one frame into `ui` (the whole window) and advance the simulation.
+    pub fn show(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        let now = Instant::now();
+        self.page.frames += 1;
+        i18n::set_lang(self.ctx.lang);
+        self.ctx.apply_style(&ctx);
+        self.keys(ui);
+
+        self.simulate(now);
+        self.track_last_good();
+        let sim_ms = now.elapsed().as_secs_f64() * 1e3;
+        self.poll_screenshot();
+        self.poll_url(now);
+
+        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        let (side, _) = panels::panel_frames(ui);
+        // The answer is worded now, before the tabs are borrowed for the frame.
+        let lesson_answer = (self.learn.open && self.learn.answer_shown).then(|| {
+            let run = self.runs.live();
+            let mut facts = learn::facts(&self.ctx.params, run);
+            self.tabs.current().lesson_facts(run, &mut facts);
+            learn::answer(self.learn.step, &facts)
+        });
+        let shared = self.ctx.shared(
+            &self.runs,
+            &self.page.meter,
+            self.tabs.current_key(),
+            self.learn.highlight(),
+            narrow,
+        );
+        let (tabs, actions, dialogs, learn) = (
+            &mut self.tabs,
+            &mut self.actions,
+            &mut self.dialogs,
+            &mut self.learn,
+        );
+        egui::Panel::top("top_bar").frame(side).show(ui, |ui| {
+            layout::top_bar(ui, &shared, tabs, &mut dialogs.import_export, actions)
+        });
+        egui::Panel::bottom("status_bar")
+            .frame(side)
+            .show(ui, |ui| layout::status_bar(ui, &shared));
+        if learn.open {
+            egui::Panel::bottom("learn")
+                .frame(side)
+                .resizable(true)
+                .default_size(ctx.content_rect().height() * 0.3)
+                .show(ui, |ui| learn.ui(ui, lesson_answer.as_deref(), actions));
+        }
+        tabs.current_mut().ui(ui, &shared, actions);
+        dialogs.import_export.window(&ctx, &shared, actions);
+        shortcuts::overlay(&ctx, dialogs.shortcuts_open, tabs, actions);
+
+        self.apply_actions(&ctx);
+        let total_ms = now.elapsed().as_secs_f64() * 1e3;
+        let cpu = self.page.eframe_cpu_ms;
+        self.page.meter.work(sim_ms, total_ms - sim_ms, cpu);
+        self.publish_status(now);
+        self.request_repaint(&ctx);
+    }
+
+    /// Keyboard shortcuts, from the one table [`shortcuts::SHORTCUTS`] and the tabs' own keys
+    /// (both shown by `?`). None while typing. Space goes to a focused button, checkbox or tab
+    /// (egui clicks it) rather than pausing: a keyboard user who tabbed to "Up-loops" expects
+    /// Space to pick it. A focused widget that drags (the flight view) leaves Space to pause.
+    /// Escape is only taken while the shortcuts list is open, so it still closes menus
+    /// elsewhere.
+    fn keys(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        if ctx.text_edit_focused() {
+            return;
+        }
+        let focused_button = ctx
+            .memory(|m| m.focused())
+            .and_then(|id| ctx.read_response(id))
+            .is_some_and(|r| r.sense.senses_click() && !r.sense.senses_drag());
+        for s in shortcuts::SHORTCUTS {
+            let Some(key) = s.key else { continue };
+            let skip = match s.command {
+                shortcuts::Command::PlayPause => focused_button,
+                shortcuts::Command::CloseShortcuts => !self.dialogs.shortcuts_open,
+                _ => false,
+            };
+            if skip {
+                continue;
+            }
+            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+                self.actions.extend(shortcuts::action(s.command));
+            }
+        }
+        for t in self.tabs.iter() {
+            let (key, _) = t.shortcut();
+            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+                self.actions.push(Action::SetTab(t.key()));
+            }
+        }
+    }
+}
+
+impl eframe::App for KiteApp {
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        self.page.eframe_cpu_ms = frame.info().cpu_usage.unwrap_or(0.0) as f64 * 1e3;
+        self.show(ui);
+    }
+}

@@ -1,0 +1,229 @@
+//! The run pipeline: the live runs the tabs fly, and the clock that steps them.
+//!
+//! Each distinct set of runs a tab flies (the Flight tab's run and its baseline; the Compare
+//! tab's down- and up-loops) keeps its own [`LiveRun`], so showing another tab, or coming
+//! back, never restarts a run: a run restarts only when its parameters change. The run of
+//! the showing tab steps at the chosen speed. A hidden run keeps flying at that speed while
+//! it steps in a Web Worker (the worker's core, not the page's) and pauses otherwise (on the
+//! page's own thread, natively and with `?worker=0`, so it costs the frame nothing); either
+//! way it resumes exactly where it was. At "max" hidden runs pause too, so the showing
+//! run gets the machine.
+
+use crate::app::engine::live::{LiveRun, Speed};
+use crate::app::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
+use crate::sim::{ParamErrors, Params};
+use std::time::Duration;
+use web_time::Instant;
+
+/// Live run sets kept at once (the showing one and those of tabs shown before).
+const SLOTS: usize = 3;
+
+/// The live runs and their clock.
+pub struct Pipeline {
+    /// The live runs, each with the parameter sets it flies; `slots[0]` is the showing one.
+    slots: Vec<LiveRun>,
+    /// True while the simulation plays.
+    pub running: bool,
+    pub speed: Speed,
+    step_debt: f64,
+    last_frame: Option<Instant>,
+    /// Smoothed wall time between frames, ms.
+    frame_interval_ms: f64,
+    /// Current simulation budget per frame at "max", ms.
+    pub max_budget_ms: f64,
+    /// Times a run was restarted (parameter changes, presets, restarts).
+    pub restarts: u64,
+    /// Times the live run lost its worker and restarted.
+    pub worker_restarts: u64,
+}
+
+/// What one frame's stepping saw.
+pub struct Stepped {
+    /// The showing run's worker stopped, with this reason (it must restart).
+    pub worker_lost: Option<String>,
+    /// The showing run crashed just now.
+    pub crashed: bool,
+}
+
+impl Pipeline {
+    /// A pipeline flying `runs`.
+    pub fn new(runs: &[Params]) -> Result<Self, ParamErrors> {
+        Ok(Self {
+            slots: vec![LiveRun::of_runs(runs)?],
+            running: true,
+            speed: DEFAULT_SPEED,
+            step_debt: 0.0,
+            last_frame: None,
+            frame_interval_ms: 16.7,
+            max_budget_ms: MAX_BUDGET_MS,
+            restarts: 0,
+            worker_restarts: 0,
+        })
+    }
+
+    /// The showing run.
+    pub fn live(&self) -> &LiveRun {
+        &self.slots[0]
+    }
+
+    /// The showing run, to change.
+    pub fn live_mut(&mut self) -> &mut LiveRun {
+        &mut self.slots[0]
+    }
+
+    /// The kept run that flies `runs`, showing or not.
+    pub fn find(&self, runs: &[Params]) -> Option<&LiveRun> {
+        self.slots.iter().find(|r| r.flies(runs))
+    }
+
+    /// Show the run that flies `runs`: a kept one if there is one (Ok(false)), else a new
+    /// one (Ok(true): it starts from t = 0).
+    pub fn show(&mut self, runs: &[Params]) -> Result<bool, ParamErrors> {
+        if let Some(i) = self.slots.iter().position(|r| r.flies(runs)) {
+            let r = self.slots.remove(i);
+            self.pause_hidden_front();
+            self.slots.insert(0, r);
+            return Ok(false);
+        }
+        let r = LiveRun::of_runs(runs)?;
+        self.pause_hidden_front();
+        self.slots.insert(0, r);
+        self.slots.truncate(SLOTS);
+        self.step_debt = 0.0;
+        Ok(true)
+    }
+
+    /// Fly `runs` from t = 0 and forget every other run (their parameters changed).
+    pub fn restart(&mut self, runs: &[Params]) -> Result<(), ParamErrors> {
+        let r = LiveRun::of_runs(runs)?;
+        if self.slots[0].crashed().is_some() {
+            self.running = true;
+        }
+        self.slots = vec![r];
+        self.restarts += 1;
+        self.step_debt = 0.0;
+        Ok(())
+    }
+
+    /// The showing run stops free-running before another takes its place.
+    fn pause_hidden_front(&mut self) {
+        self.slots[0].set_free(false);
+    }
+
+    /// Pause or play (never plays a crashed run).
+    pub fn set_running(&mut self, on: bool) {
+        self.running = on && self.live().crashed().is_none();
+        self.step_debt = 0.0;
+        if !self.running {
+            self.slots[0].pause();
+        }
+    }
+
+    /// A new speed.
+    pub fn set_speed(&mut self, s: Speed) {
+        self.speed = s;
+        self.step_debt = 0.0;
+    }
+
+    /// Advance the runs by the speed's share of the wall time since the last frame (or for
+    /// the frame's budget at "max"). `held`: a batch job has the page in front, so the runs
+    /// wait; `busy`: a batch job runs behind, so the page-thread budget is small.
+    pub fn simulate(&mut self, now: Instant, held: bool, busy: bool) -> Stepped {
+        let dt_wall = self
+            .last_frame
+            .map_or(0.0, |t| now.duration_since(t).as_secs_f64())
+            .min(0.1);
+        self.last_frame = Some(now);
+        let dt = self.live().params().sim.dt_s;
+        let play = self.running && self.live().crashed().is_none() && !held;
+        let worker_lost = self.slots[0].poll();
+        for hidden in self.slots.iter_mut().skip(1) {
+            hidden.poll();
+        }
+        if self.live().in_worker() {
+            self.step_in_workers(play, dt_wall, dt);
+        } else if play {
+            self.step_here(now, dt_wall, dt, busy);
+        }
+        let crashed = self.live().crashed().is_some() && self.running;
+        if crashed {
+            self.running = false;
+        }
+        Stepped {
+            worker_lost,
+            crashed,
+        }
+    }
+
+    /// The workers step; this thread only tells them how much. Hidden runs in workers get
+    /// the same steps at a multiple of real time and none at "max".
+    fn step_in_workers(&mut self, play: bool, dt_wall: f64, dt: f64) {
+        if !play {
+            for r in &mut self.slots {
+                r.set_free(false);
+            }
+            return;
+        }
+        if self.speed == Speed::Max {
+            self.slots[0].set_free(true);
+            for r in self.slots.iter_mut().skip(1) {
+                r.set_free(false);
+            }
+            return;
+        }
+        let f = self.speed.factor().unwrap_or(1.0);
+        self.step_debt += f * dt_wall / dt;
+        let n = self.step_debt.floor();
+        self.step_debt -= n;
+        for r in &mut self.slots {
+            r.set_free(false);
+            // Could not keep up: drop the backlog instead of spiralling.
+            if r.in_worker() && r.crashed().is_none() && (r.backlog() as f64) < 0.25 * f / dt {
+                r.advance(n as u64, || true);
+            }
+        }
+    }
+
+    /// Step the showing run on this thread, within the frame's budget.
+    fn step_here(&mut self, now: Instant, dt_wall: f64, dt: f64, busy: bool) {
+        let budget_ms = if busy {
+            4.0
+        } else if self.speed == Speed::Max {
+            self.max_budget_ms(dt_wall)
+        } else {
+            // Multiples of real time: a cap so a slow machine stays responsive.
+            MAX_BUDGET_MS + 2.0
+        };
+        let deadline = now + Duration::from_secs_f64(budget_ms / 1e3);
+        let max_steps = match self.speed.factor() {
+            Some(f) => {
+                self.step_debt += f * dt_wall / dt;
+                let n = self.step_debt.floor();
+                self.step_debt -= n;
+                n as u64
+            }
+            None => u64::MAX,
+        };
+        let steps = self.slots[0].advance(max_steps, || Instant::now() >= deadline);
+        if steps < max_steps && self.speed.factor().is_some() {
+            // Could not keep up: drop the backlog instead of spiralling.
+            self.step_debt = 0.0;
+        }
+    }
+
+    /// The simulation budget of a frame at "max": at least [`MAX_BUDGET_MS`]; grown (up to
+    /// [`MAX_BUDGET_CAP_MS`]) while frames come faster than 30 per second and shrunk when they
+    /// come slower, so "max" uses the time a 30 fps frame leaves.
+    fn max_budget_ms(&mut self, dt_wall: f64) -> f64 {
+        if dt_wall > 0.0 {
+            self.frame_interval_ms += 0.2 * (dt_wall * 1e3 - self.frame_interval_ms);
+        }
+        if self.frame_interval_ms < 31.0 {
+            self.max_budget_ms += 0.5;
+        } else if self.frame_interval_ms > 35.0 {
+            self.max_budget_ms -= 1.0;
+        }
+        self.max_budget_ms = self.max_budget_ms.clamp(MAX_BUDGET_MS, MAX_BUDGET_CAP_MS);
+        self.max_budget_ms
+    }
+}

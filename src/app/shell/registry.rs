@@ -1,0 +1,107 @@
+//! The registry of tabs (after egui_demo_lib's list of demos): the tabs in the top bar's
+//! order and which one shows. The one place that knows which tab is showing; everything else
+//! asks it for "the showing tab" or "the tab with this key".
+
+use crate::app::Tab;
+use crate::sim::Params;
+
+/// The tabs, in the top bar's order, and the index of the one showing.
+pub struct Registry {
+    tabs: Vec<Box<dyn Tab>>,
+    current: usize,
+}
+
+impl Registry {
+    /// The registry of these tabs (at least one), showing the first.
+    pub fn new(tabs: Vec<Box<dyn Tab>>) -> Self {
+        assert!(!tabs.is_empty(), "a registry needs a tab");
+        Self { tabs, current: 0 }
+    }
+
+    /// Every tab, in the top bar's order.
+    pub fn iter(&self) -> impl Iterator<Item = &dyn Tab> {
+        self.tabs.iter().map(|t| t.as_ref())
+    }
+
+    /// Every tab, to change.
+    pub fn iter_mut(&mut self) -> impl Iterator<Item = &mut Box<dyn Tab>> {
+        self.tabs.iter_mut()
+    }
+
+    /// The tab showing.
+    pub fn current(&self) -> &dyn Tab {
+        self.tabs[self.current].as_ref()
+    }
+
+    /// The tab showing, to change.
+    pub fn current_mut(&mut self) -> &mut dyn Tab {
+        self.tabs[self.current].as_mut()
+    }
+
+    /// The key of the tab showing.
+    pub fn current_key(&self) -> &'static str {
+        self.current().key()
+    }
+
+    /// The first tab's key: the one a link without `view=` shows.
+    pub fn home(&self) -> &'static str {
+        self.tabs[0].key()
+    }
+
+    /// The key of the tab named `key`, if there is one (a `'static` key for a link's text).
+    pub fn find(&self, key: &str) -> Option<&'static str> {
+        self.iter().map(|t| t.key()).find(|k| *k == key)
+    }
+
+    /// Every tab's key, in order (for the warning about an unknown `view=`).
+    pub fn keys(&self) -> Vec<&'static str> {
+        self.iter().map(|t| t.key()).collect()
+    }
+
+    /// The tab with this key, to change.
+    pub fn get_mut(&mut self, key: &str) -> Option<&mut dyn Tab> {
+        self.tabs
+            .iter_mut()
+            .find(|t| t.key() == key)
+            .map(|t| t.as_mut())
+    }
+
+    /// Show the tab with this key; false if there is none or it already shows.
+    pub fn show(&mut self, key: &str) -> bool {
+        match self.tabs.iter().position(|t| t.key() == key) {
+            Some(i) if i != self.current => {
+                self.current = i;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// The runs the showing tab flies for `params`: its own, or the first tab's.
+    pub fn live_runs(&self, params: &Params) -> Vec<Params> {
+        self.current()
+            .live_runs(params)
+            .or_else(|| self.tabs[0].live_runs(params))
+            .expect("the first tab flies runs")
+    }
+
+    /// The first tab's runs for `params` (the user's parameters as they are).
+    pub fn home_runs(&self, params: &Params) -> Vec<Params> {
+        self.tabs[0]
+            .live_runs(params)
+            .expect("the first tab flies runs")
+    }
+
+    /// The tab of type `T`, if registered (tests look inside tabs this way).
+    pub fn get<T: Tab>(&self) -> Option<&T> {
+        self.iter()
+            .find_map(|t| (t as &dyn std::any::Any).downcast_ref::<T>())
+    }
+
+    /// The tab of type `T`, to change (tests).
+    pub fn get_mut_of<T: Tab>(&mut self) -> Option<&mut T> {
+        self.tabs
+            .iter_mut()
+            .find_map(|t| (t.as_mut() as &mut dyn std::any::Any).downcast_mut::<T>())
+    }
+}

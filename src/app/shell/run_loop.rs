@@ -1,0 +1,151 @@
+//! The frame's clock: advancing the live runs and the tabs' jobs by the frame's share of
+//! wall time, following the address bar, saving a requested screenshot, publishing the
+//! status and asking for the next frame.
+
+use super::page::StatusKey;
+use super::{link, platform};
+use crate::app::formats::export;
+use crate::app::i18n::{files::Files, num};
+use crate::app::{KiteApp, MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
+use std::time::Duration;
+use web_time::Instant;
+
+impl KiteApp {
+    /// Advance the live runs by the speed's share of the elapsed wall time (or for the frame
+    /// budget at "max"), and the tabs' jobs.
+    pub(crate) fn simulate(&mut self, now: Instant) {
+        // A job on the showing tab gets most of the frame; the live runs wait (they stay
+        // where they were and resume when it is done or another tab shows).
+        let front = self.tabs.current().progress().is_some();
+        let busy = self.tabs.iter().any(|t| t.progress().is_some());
+        let stepped = self.runs.simulate(now, front, busy);
+        if let Some(why) = stepped.worker_lost {
+            self.ctx.flash(format!("{why}."));
+            self.runs.worker_restarts += 1;
+            self.restart(Files::WorkerStopped.t().into());
+        }
+        if stepped.crashed {
+            if let Some(c) = self.runs.live().crashed() {
+                let msg = Files::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]);
+                self.ctx.notify(msg, 3600);
+            }
+        }
+        let background = if self.runs.running && self.runs.speed.factor().is_none() {
+            6.0
+        } else {
+            MAX_BUDGET_MS
+        };
+        let current = self.tabs.current_key();
+        for t in self.tabs.iter_mut() {
+            if t.progress().is_some() {
+                let shows = t.key() == current;
+                t.advance(
+                    if shows {
+                        STUDY_FRONT_BUDGET_MS
+                    } else {
+                        background
+                    },
+                    shows,
+                );
+            }
+        }
+        let progress = self.runs.live_mut().take_progress_s();
+        self.page.meter.tick(now, progress);
+        self.ctx.expire(now);
+    }
+
+    /// Follow edits of the address bar's hash (checked twice a second).
+    pub(crate) fn poll_url(&mut self, now: Instant) {
+        if now.duration_since(self.page.last_hash_poll) < Duration::from_millis(500) {
+            return;
+        }
+        self.page.last_hash_poll = now;
+        let h = platform::read_hash();
+        if cfg!(target_arch = "wasm32") && h != self.page.url_hash {
+            self.page.url_hash = h.clone();
+            let opened = link::read(&mut self.tabs, &h);
+            if opened.lesson.is_some() {
+                // A lesson link sets the app up itself (from the defaults).
+                self.open_lesson(opened.lesson);
+                return;
+            }
+            self.ctx.warnings = opened.warnings;
+            self.tabs.show(opened.tab);
+            if let Some(t) = opened.named.and_then(|k| self.tabs.get_mut(k)) {
+                t.link_opened(&opened.params);
+            }
+            self.replace_params(opened.params, Files::LinkChanged.t().into(), false);
+        }
+    }
+
+    pub(crate) fn poll_screenshot(&mut self) {
+        if !self.dialogs.screenshot_pending {
+            return;
+        }
+        let img = self
+            .dialogs
+            .screenshot
+            .lock()
+            .ok()
+            .and_then(|mut s| s.take());
+        if let Some(img) = img {
+            self.dialogs.screenshot_pending = false;
+            let png = export::screenshot_png(&img);
+            self.save("kiteloop-view.png", "image/png", &png);
+        }
+    }
+
+    /// Write the status element about four times a second, and at once when the run's
+    /// state (playing, crashed, direction, warnings, restarts, tab) changes.
+    pub(crate) fn publish_status(&mut self, now: Instant) {
+        let key: StatusKey = (
+            self.runs.running,
+            self.runs.live().crashed().is_some(),
+            self.ctx.params.path.direction,
+            self.ctx.warnings.len(),
+            self.runs.restarts,
+            self.tabs.current_key(),
+        );
+        let due = match &self.page.last_status {
+            None => true,
+            Some((t, k)) => now.duration_since(*t) >= Duration::from_millis(250) || *k != key,
+        };
+        if due {
+            let json = serde_json::to_string(&self.status()).expect("the status serialises");
+            platform::publish_status(&self.status_text(), &json);
+            self.page.last_status = Some((now, key));
+        }
+    }
+
+    /// Ask for the next frame: at once while something moves, four times a second while a
+    /// tab's job computes in workers in front, else twice a second (input repaints at once).
+    pub(crate) fn request_repaint(&self, ctx: &egui::Context) {
+        let t = self.tabs.current();
+        let pending = self.dialogs.screenshot_pending;
+        if t.progress().is_some() && t.job_in_workers() && !pending {
+            // The workers compute; the page only shows progress and the rows as they come.
+            // Four frames a second leave the drawing's CPU (software WebGL: ~50 ms a frame
+            // of the Explore tab) to them; input still repaints at once.
+            ctx.request_repaint_after(Duration::from_millis(250));
+        } else if self.runs.running || self.tabs.iter().any(|t| t.progress().is_some()) || pending {
+            ctx.request_repaint();
+        } else {
+            ctx.request_repaint_after(Duration::from_millis(500));
+        }
+    }
+
+    /// Note the first tab's run: settings that completed an averaged loop are good until
+    /// they crash. Other tabs fly other runs (Compare flies both directions), so only the
+    /// first tab's run speaks for the user's parameters.
+    pub(crate) fn track_last_good(&mut self) {
+        let home = self.tabs.home_runs(&self.ctx.params);
+        let Some(run) = self.runs.find(&home) else {
+            return;
+        };
+        if run.crashed().is_some() {
+            self.ctx.last_good.crashed(&self.ctx.params);
+        } else if run.run(0).avg.cycles() >= 1 {
+            self.ctx.last_good.flew(&self.ctx.params);
+        }
+    }
+}

@@ -1,0 +1,338 @@
+//! The status line: a sentence for people and screen readers, and a JSON state for tests,
+//! both written to the page's `#kite-status` element (see `web.rs`) about four times a
+//! second; plus the frame-rate and simulation-rate meter.
+
+use crate::app::engine::live::LiveRun;
+use crate::app::i18n::common::Common;
+use crate::app::i18n::{kn, num};
+use crate::app::KiteApp;
+use crate::sim::{Crash, Direction, Model};
+use serde::Serialize;
+use serde_json::Value;
+use std::collections::BTreeMap;
+
+/// The status sentence in the page's language, e.g. "Flying down-loops (the paper's model)
+/// at t = 35.5 s; traction 1.57 kN; mean 1.71 kN over 2 loops".
+pub fn sentence(run: &LiveRun, running: bool) -> String {
+    let p = run.params();
+    let o = run.output();
+    if let Some(c) = run.crashed() {
+        return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]);
+    }
+    let dir = match p.path.direction {
+        Direction::Down => Common::DirDown,
+        Direction::Up => Common::DirUp,
+    };
+    let model = match p.model {
+        Model::Seed => Common::ModelSeed,
+        Model::HouskaDiehl => Common::ModelHd,
+    };
+    let avg = match &run.run(0).avg.stats {
+        Some(s) => Common::StatusAveraged.fill(&[("mean", &kn(s.mean_n)), ("n", &s.cycles)]),
+        None => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
+    };
+    let msg = if running {
+        Common::StatusFlying
+    } else {
+        Common::StatusPaused
+    };
+    msg.fill(&[
+        ("dir", &dir.t()),
+        ("model", &model.t()),
+        ("t", &num(o.time_s, 1)),
+        ("traction", &kn(o.traction_n)),
+        ("avg", &avg),
+    ])
+}
+
+/// The machine-readable state of the app: the `data-state` attribute of `#kite-status`,
+/// read by the end-to-end tests (e2e/run.mjs). Every key is part of that contract.
+#[derive(Serialize)]
+pub struct Status<'a> {
+    /// Simulated time of the live run, s.
+    pub sim_time_s: f64,
+    /// Cable traction now, N.
+    pub traction_n: f64,
+    /// Loop direction of the live run ("down", "up").
+    pub direction: &'a str,
+    /// Aerodynamic model of the live run ("seed", "houska-diehl").
+    pub model: &'a str,
+    /// True while the simulation plays.
+    pub running: bool,
+    /// Loops in the phase average (0 before the first).
+    pub cycles: usize,
+    /// Phase-averaged mean traction, N; the running mean until a loop is averaged.
+    pub mean_traction_n: f64,
+    /// Mean traction since the run's start, N.
+    pub running_mean_traction_n: f64,
+    /// The live run's crash, or null.
+    pub crashed: Option<CrashStatus<'a>>,
+    /// Warnings about the permalink or an import (each names the bad key).
+    pub warnings: &'a [String],
+    /// Frames drawn since the app started.
+    pub frames: u64,
+    /// Simulation steps of the live run.
+    pub steps: u64,
+    /// The speed setting ("x1", "x10", "x100", "max").
+    pub speed: &'static str,
+    /// Simulated seconds per wall second, over the last second.
+    pub sim_rate_x: f64,
+    /// Frames per second, over the last second.
+    pub fps: f64,
+    /// Size of the page's wasm memory, bytes (null natively).
+    pub wasm_memory_bytes: Option<u64>,
+    /// True when the live run steps in a Web Worker.
+    pub worker: bool,
+    /// Size of the worker's wasm memory, bytes (null without a worker).
+    pub worker_memory_bytes: Option<f64>,
+    /// Steps the worker has been asked for and not yet sent back.
+    pub worker_backlog_steps: u64,
+    /// Whether the worker has caught up after a pause (null without a worker).
+    pub worker_settled: Option<bool>,
+    /// Simulation steps of the baseline run.
+    pub baseline_steps: u64,
+    /// Where a frame's time goes.
+    pub frame_ms: FrameMs,
+    /// Flight time before averaging starts, s.
+    pub discard_s: f64,
+    /// The baseline run (the other model, flying alongside).
+    pub baseline: BaselineStatus<'a>,
+    /// Times the run was restarted.
+    pub restarts: u64,
+    /// The permalink of the current parameters (without `#`).
+    pub permalink: &'a str,
+    /// The current tab ([`crate::app::Tab::key`]).
+    pub tab: &'static str,
+    /// "dark" or "light".
+    pub theme: &'static str,
+    /// Large-text projector mode.
+    pub projector: bool,
+    /// The smallest text style as drawn, px: its size (points) × pixels per point (which
+    /// includes the projector zoom and the screen's device pixel ratio). The e2e test holds
+    /// projector mode to at least 18 px at 1920×1080.
+    pub text_px_min: f32,
+    /// Workers of the pool for batch jobs such as the paper's study (0 when the page
+    /// simulates itself).
+    pub workers: usize,
+    /// Times the live run lost its worker and was restarted.
+    pub worker_restarts: u64,
+    /// The open lesson step (1-based) and the number of steps, or null.
+    pub lesson: Option<LessonStatus>,
+    /// The page's language ("en", "fr").
+    pub lang: crate::app::i18n::Lang,
+    /// Phase of the live run's current loop in [0, 1): where the "you are here" marker is.
+    pub phase_now: f64,
+    /// RMS distance of the kite from the target figure since the discarded start, m (null
+    /// before).
+    pub tracking_rms_m: Option<f64>,
+    /// Each tab's own part, under its key (`study`, `explore`, `compare`, …).
+    #[serde(flatten)]
+    pub tabs: BTreeMap<&'static str, Value>,
+}
+
+/// The open lesson in the status.
+#[derive(Serialize)]
+pub struct LessonStatus {
+    pub step: usize,
+    pub of: usize,
+}
+
+/// A crash: when and why.
+#[derive(Serialize)]
+pub struct CrashStatus<'a> {
+    /// Simulated time of the crash, s.
+    pub time_s: f64,
+    /// Why, in words.
+    pub reason: &'a str,
+    /// The likely cause (`too_tight`, `too_large`, `too_low`, `other`), as explained on screen.
+    pub cause: crate::sim::CrashCause,
+}
+
+impl<'a> CrashStatus<'a> {
+    fn of(p: &crate::sim::Params, c: &'a Crash) -> Self {
+        Self {
+            time_s: c.time_s,
+            reason: &c.reason,
+            cause: crate::sim::crash_cause(p, c),
+        }
+    }
+}
+
+/// Mean time per frame over the last second, ms.
+#[derive(Serialize)]
+pub struct FrameMs {
+    /// Simulating.
+    pub sim: f64,
+    /// Building the UI (without simulating).
+    pub ui: f64,
+    /// eframe's whole frame (logic, tessellation, paint; the previous frame).
+    pub eframe: f64,
+    /// The simulation budget of a frame at "max".
+    pub max_budget: f64,
+}
+
+/// The baseline run in the status.
+#[derive(Serialize)]
+pub struct BaselineStatus<'a> {
+    /// Its model ("seed", "houska-diehl").
+    pub model: &'a str,
+    /// Loops in its phase average.
+    pub cycles: usize,
+    /// Its phase-averaged mean traction, N (null before its first loop).
+    pub mean_traction_n: Option<f64>,
+    /// Its crash, or null.
+    pub crashed: Option<CrashStatus<'a>>,
+}
+
+impl KiteApp {
+    /// The status sentence (see [`sentence`]).
+    pub fn status_text(&self) -> String {
+        sentence(self.runs.live(), self.runs.running)
+    }
+
+    /// The machine-readable state (the `data-state` attribute).
+    pub fn status(&self) -> Status<'_> {
+        let run = self.runs.live();
+        let (c, m) = (&self.ctx, &self.page.meter);
+        let o = run.output();
+        let (cycles, mean) = match &run.run(0).avg.stats {
+            Some(s) => (s.cycles, s.mean_n),
+            None => (0, run.running_mean_n()),
+        };
+        Status {
+            sim_time_s: o.time_s,
+            traction_n: o.traction_n,
+            direction: run.params().path.direction.as_str(),
+            model: run.params().model.as_str(),
+            running: self.runs.running,
+            cycles,
+            mean_traction_n: mean,
+            running_mean_traction_n: run.running_mean_n(),
+            crashed: run.crashed().map(|c| CrashStatus::of(run.params(), c)),
+            warnings: &c.warnings,
+            frames: self.page.frames,
+            steps: run.steps(),
+            speed: self.runs.speed.key(),
+            sim_rate_x: m.sim_rate_x,
+            fps: m.fps,
+            wasm_memory_bytes: wasm_memory_bytes(),
+            worker: run.in_worker(),
+            worker_memory_bytes: run.worker_memory_bytes(),
+            worker_backlog_steps: run.backlog(),
+            worker_settled: run.worker_settled(),
+            baseline_steps: run.run(1).steps(),
+            frame_ms: FrameMs {
+                sim: m.sim_ms,
+                ui: m.ui_ms,
+                eframe: m.cpu_ms,
+                max_budget: self.runs.max_budget_ms,
+            },
+            discard_s: run.discard_s(),
+            baseline: BaselineStatus {
+                model: run.baseline().params().model.as_str(),
+                cycles: run.run(1).avg.cycles(),
+                mean_traction_n: run.run(1).avg.stats.as_ref().map(|s| s.mean_n),
+                crashed: run
+                    .run(1)
+                    .crashed()
+                    .map(|c| CrashStatus::of(run.baseline().params(), c)),
+            },
+            restarts: self.runs.restarts,
+            permalink: &self.page.hash,
+            tab: self.tabs.current_key(),
+            theme: if c.dark { "dark" } else { "light" },
+            projector: c.projector,
+            text_px_min: self.text_px_min(),
+            workers: pool_workers(),
+            worker_restarts: self.runs.worker_restarts,
+            lesson: self.lesson().map(|step| LessonStatus {
+                step: step + 1,
+                of: crate::app::shell::learn::STEP_COUNT,
+            }),
+            lang: c.lang,
+            phase_now: o.phase,
+            tracking_rms_m: (o.time_s > run.discard_s()).then_some(o.tracking_rms_m),
+            tabs: self
+                .tabs
+                .iter()
+                .filter_map(|t| {
+                    let own = t.live_runs(&c.params);
+                    let run = own.and_then(|r| self.runs.find(&r));
+                    Some((t.key(), t.status(run)?))
+                })
+                .collect(),
+        }
+    }
+
+    /// The status as a JSON value (tests).
+    pub fn status_json(&self) -> Value {
+        serde_json::to_value(self.status()).expect("the status serialises")
+    }
+}
+
+/// Workers a batch job (the paper's eight runs) gets (0 natively or without workers).
+fn pool_workers() -> usize {
+    #[cfg(target_arch = "wasm32")]
+    {
+        if crate::app::engine::worker::workers_enabled() {
+            return crate::app::engine::worker::pool_size(
+                crate::sim::study::paper_cases(&Default::default()).len(),
+            );
+        }
+    }
+    0
+}
+
+/// Size of the wasm linear memory in bytes (None natively).
+fn wasm_memory_bytes() -> Option<u64> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        Some(core::arch::wasm32::memory_size(0) as u64 * 65_536)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The keys e2e/run.mjs requires (its REQUIRED_KEYS) and the ones it reads elsewhere.
+    const E2E_KEYS: [&str; 10] = [
+        "sim_time_s",
+        "traction_n",
+        "direction",
+        "model",
+        "running",
+        "cycles",
+        "mean_traction_n",
+        "crashed",
+        "warnings",
+        "frames",
+    ];
+
+    #[test]
+    fn the_status_json_has_every_key_the_e2e_tests_read() {
+        let app = KiteApp::default();
+        let json = serde_json::to_string(&app.status()).unwrap();
+        let v: Value = serde_json::from_str(&json).unwrap();
+        for k in E2E_KEYS {
+            assert!(v.get(k).is_some(), "no {k} in {json}");
+        }
+        assert!(v["crashed"].is_null());
+        assert!(v["warnings"].is_array());
+        assert_eq!(v["tab"], "flight");
+        assert_eq!(v["study"]["state"], "idle");
+        assert_eq!(v["explore"]["state"], "idle");
+        assert!(v["explore"]["rows"].as_array().unwrap().is_empty());
+        assert_eq!(v["theme"], "dark");
+        for k in ["sim", "ui", "eframe", "max_budget"] {
+            assert!(v["frame_ms"][k].is_number(), "frame_ms.{k}");
+        }
+        for k in ["model", "cycles", "mean_traction_n", "crashed"] {
+            assert!(v["baseline"].get(k).is_some(), "baseline.{k}");
+        }
+    }
+}

@@ -1,0 +1,244 @@
+//! The vocabulary every tab and widget speaks: what a view may read of the app ([`Shared`]),
+//! how it changes the app ([`Action`]), and the tab trait. It imports no view, so views,
+//! widgets and the shell can all import it.
+
+use crate::app::engine::live::{LiveRun, Speed};
+use crate::app::engine::meter::Meter;
+use crate::app::formats::permalink;
+use crate::app::i18n;
+use crate::app::widgets::spot::{Facts, Spot};
+use crate::sim::Params;
+use egui::Ui;
+use serde_json::Value;
+use std::any::Any;
+
+/// Below this width (points) the side panels collapse into a "Controls" window.
+pub const NARROW_WIDTH: f32 = 700.0;
+/// From this width (points) the plots get their own column right of the view.
+pub const WIDE_WIDTH: f32 = 1100.0;
+/// Least wall-time budget for simulating at "max", per frame, ms.
+pub const MAX_BUDGET_MS: f64 = 10.0;
+/// Study budget per frame while the study runs on its own tab (about 25 frames/s stay), ms.
+pub const STUDY_FRONT_BUDGET_MS: f64 = 30.0;
+/// Most wall-time budget for simulating at "max", per frame, ms (see `max_budget_ms`).
+pub const MAX_BUDGET_CAP_MS: f64 = 26.0;
+/// Simulated time of one press of "Step", s.
+pub const STEP_S: f64 = 0.1;
+/// The speed the app starts at and Reset All returns to: real time, so one loop of the
+/// figure takes its real ~7 s and a class can follow the kite (at ×10 a loop flashed past
+/// in 0.7 s).
+pub const DEFAULT_SPEED: Speed = Speed::X1;
+/// Zoom factor of the large-text projector mode.
+pub const PROJECTOR_ZOOM: f32 = 1.5;
+/// The text styles' sizes, points. Larger than egui's defaults (Small 9, Body 13) so a
+/// class reads them: with [`PROJECTOR_ZOOM`] the smallest (Small, 12) is 18 px at one
+/// pixel per point, the least a projected 1920×1080 page needs from the back of a room.
+pub const TEXT_SIZES: [(egui::TextStyle, f32); 5] = [
+    (egui::TextStyle::Small, 12.0),
+    (egui::TextStyle::Body, 14.0),
+    (egui::TextStyle::Button, 14.0),
+    (egui::TextStyle::Monospace, 13.0),
+    (egui::TextStyle::Heading, 20.0),
+];
+
+/// Files the app can export.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportKind {
+    ConfigJson,
+    WindowCsv,
+    PhaseCsv,
+    Png,
+    StudyCsv,
+    StudyJson,
+    SweepCsv,
+    SweepJson,
+}
+
+impl ExportKind {
+    /// A tab's file (its job's results), not the shell's.
+    pub fn is_a_tabs(self) -> bool {
+        matches!(
+            self,
+            ExportKind::StudyCsv
+                | ExportKind::StudyJson
+                | ExportKind::SweepCsv
+                | ExportKind::SweepJson
+        )
+    }
+}
+
+/// A user action, queued while drawing and applied at the end of the frame (see
+/// `actions.rs`): how a view changes what is shared, since views only read [`Shared`].
+#[derive(Clone, Debug)]
+pub enum Action {
+    /// Set one parameter (restarts the run if valid).
+    Set(&'static str, Value),
+    /// Set several parameters at once (one restart), validated together; the reason is
+    /// shown on screen.
+    SetMany(Vec<(&'static str, Value)>, String),
+    /// Replace all parameters (preset, import), with the reason shown on screen.
+    Replace(Box<Params>, String),
+    Restart,
+    ResetAll,
+    TogglePause,
+    Step,
+    Speed(Speed),
+    CopyLink,
+    Export(ExportKind),
+    /// Run the paper's study (the Reproduce tab's job; shows that tab).
+    StartStudy,
+    CancelStudy,
+    /// Start the Explore tab's sweep as its form describes it (and show the tab).
+    StartSweep,
+    CancelSweep,
+    /// Fly these parameters (a sweep's best point) on the first tab (Flight).
+    FlyThis(Box<Params>),
+    DismissWarnings,
+    /// Show the tab with this key ([`Tab::key`]).
+    SetTab(&'static str),
+    /// Write the current link into the address bar (a tab's link part changed).
+    WriteUrl,
+    /// Show a short message in the status bar.
+    Flash(String),
+    /// Dark (true) or light theme; remembered by the browser.
+    SetDark(bool),
+    /// Large-text projector mode on or off; remembered by the browser.
+    SetProjector(bool),
+    /// The Compare tab flies each direction's baseline too (restarts its runs).
+    SetCompareBaselines(bool),
+    /// Open lesson step N (0-based), set up as it needs; None closes the Learn panel.
+    Lesson(Option<usize>),
+    /// Open the Learn panel at the remembered step, or close it.
+    ToggleLearn,
+    /// Go this many steps forward (or back) in the open lesson.
+    LessonStep(i8),
+    /// Show the page in this language; remembered by the browser.
+    SetLang(i18n::Lang),
+    /// Open (true) or close the list of keyboard shortcuts.
+    ShowShortcuts(bool),
+    /// Fly the last parameters that flew at least one loop without crashing (after a
+    /// crash; see `crash_help`).
+    BackToLastGood,
+}
+
+/// What every view may read of the app, for one frame. Views change it only by pushing an
+/// [`Action`], so a view's state is its own struct and the shared state lives in one place.
+pub struct Shared<'a> {
+    /// The user's parameters (what the permalink holds).
+    pub params: &'a Params,
+    /// The live run (it flies `params` with the live discard time, see `live_params`).
+    pub run: &'a LiveRun,
+    /// True while the simulation plays.
+    pub running: bool,
+    pub speed: Speed,
+    /// Dark theme (else light).
+    pub dark: bool,
+    /// Large-text projector mode.
+    pub projector: bool,
+    /// The window is narrower than [`NARROW_WIDTH`] (phone layout).
+    pub narrow: bool,
+    /// The key of the tab showing ([`Tab::key`]).
+    pub tab: &'static str,
+    /// Warnings about the permalink or an import (each names the bad key).
+    pub warnings: &'a [String],
+    /// The restart or crash notice shown over the view.
+    pub notice: Option<&'a str>,
+    /// The short-lived message of the status bar (link copied, file saved, …).
+    pub message: Option<&'a str>,
+    pub meter: &'a Meter,
+    /// What the open lesson points at (views outline it, see [`crate::app::widgets::spot::outline`]).
+    pub highlight: Option<Spot>,
+    /// The page's language.
+    pub lang: i18n::Lang,
+    /// The newest parameters other than `params` that flew a loop without crashing (what
+    /// [`Action::BackToLastGood`] restores; the defaults if none).
+    pub last_good: &'a Params,
+}
+
+/// What a lesson step asks of the tabs (see [`Tab::lesson_setup`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LessonSetup {
+    /// The flight view draws the force arrows.
+    pub show_forces: bool,
+    /// The tab it shows runs this preset of its own.
+    pub preset: Option<usize>,
+}
+
+/// What a tab answers when the shell offers it an [`Action`] it does not handle itself
+/// (starting the tab's job, its own toggles, its exports): see [`Tab::on_action`].
+#[derive(Default, Debug)]
+pub struct Reply {
+    /// Show this tab.
+    pub show: bool,
+    /// Its live runs changed: restart them, for this reason.
+    pub restart: Option<String>,
+    /// Its part of the link changed: write the address bar.
+    pub write_url: bool,
+    /// A message for the status bar.
+    pub flash: Option<String>,
+    /// A file to save: name, MIME type, bytes.
+    pub save: Option<(&'static str, &'static str, Vec<u8>)>,
+}
+
+/// One tab of the top bar (after egui_demo_lib's registry of demos): it owns its name, its
+/// shortcut, the runs it flies, its part of the link and of the status, its background job
+/// and its lesson hooks. The shell keeps the tabs in a registry and asks the showing one;
+/// nothing outside the registry asks which tab is showing.
+pub trait Tab: Any {
+    /// Its name in the link (`view=`) and in the status (`tab`, and the key of its part).
+    fn key(&self) -> &'static str;
+    /// The top bar's label (shorter on a phone).
+    fn label(&self, narrow: bool) -> &'static str;
+    /// The top bar's tooltip.
+    fn tooltip(&self) -> &'static str;
+    /// The key that shows it, and what the shortcuts list says of it.
+    fn shortcut(&self) -> (egui::Key, &'static str);
+    /// Draw the tab into the window below the top bar: its panels and a central panel.
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>);
+    /// Buttons the tab adds to the top bar, right after the tabs.
+    fn top_bar(&mut self, _ui: &mut Ui, _shared: &Shared, _actions: &mut Vec<Action>) {}
+    /// The runs the tab flies live for `params` (the main run first), or None to show the
+    /// first tab's.
+    fn live_runs(&self, _params: &Params) -> Option<Vec<Params>> {
+        None
+    }
+    /// The link of the app while this tab shows, for these parameters (without `#`): by
+    /// default `view=key` and the parameters.
+    fn link(&self, params: &Params) -> String {
+        permalink::with_view(&permalink::to_permalink(params), self.key())
+    }
+    /// Take its entries (e.g. `vary=`) out of a link's `rest` before the parameters are
+    /// parsed from it; returns warnings, each naming the bad entry, and whether the link
+    /// named something for this tab (it then shows, and [`Tab::link_opened`] starts it).
+    fn take_link(&mut self, _rest: &mut String) -> (Vec<String>, bool) {
+        (Vec::new(), false)
+    }
+    /// A link that named something for this tab was opened with these parameters: start it.
+    fn link_opened(&mut self, _params: &Params) {}
+    /// An action the shell does not handle itself: None when it is not this tab's.
+    fn on_action(&mut self, _action: &Action, _params: &Params) -> Option<Reply> {
+        None
+    }
+    /// Advance its background job by about `budget_ms` of this thread's time (`front`: the
+    /// tab is showing).
+    fn advance(&mut self, _budget_ms: f64, _front: bool) {}
+    /// Progress of its background job in [0, 1], None unless one runs.
+    fn progress(&self) -> Option<f64> {
+        None
+    }
+    /// Its job runs in Web Workers (the page then only draws progress).
+    fn job_in_workers(&self) -> bool {
+        false
+    }
+    /// Its part of the status element, under its key (None: nothing to say now); `run` is
+    /// the kept live run of its own runs, if it flies any.
+    fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {
+        None
+    }
+    /// What the open lesson's answer needs from this tab, while it shows.
+    fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, _facts: &mut Facts<'a>) {}
+    /// A lesson step opens (`shows`: it shows this tab) with these parameters.
+    fn lesson_setup(&mut self, _setup: &LessonSetup, _shows: bool, _params: &Params) {}
+    /// Reset All: back to its initial state.
+    fn reset(&mut self) {}
+}

@@ -1,0 +1,353 @@
+//! The Compare tab: the paper's question side by side. Down-loops and up-loops fly in
+//! lockstep with otherwise identical parameters (optionally each with its Houska–Diehl
+//! baseline), on one flight sphere; their phase-averaged curves are overlaid with ±1σ bands,
+//! a verdict with its uncertainty says which pulls more ([`crate::sim::compare`]), and a
+//! table gives each run's Table-4 numbers.
+
+use crate::app::engine::live::{LiveRun, RunBuffers};
+use crate::app::i18n::controls::Ctl;
+use crate::app::i18n::crash::reason_text;
+use crate::app::i18n::explore::{direction_name, Ex};
+use crate::app::i18n::flight::Fl;
+use crate::app::i18n::num;
+use crate::app::i18n::verdict::verdict_text;
+use crate::app::widgets::controls::ControlsPanel;
+use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
+use crate::app::widgets::plots::{phase_plot_with, zoom_toggle, PhaseCurve, PhaseOpts};
+use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
+use crate::app::widgets::spot::{outline, Facts, Spot};
+use crate::app::widgets::summary::{live_phase, live_turns};
+use crate::app::widgets::theme;
+use crate::app::{Action, Reply, Shared, Tab};
+use crate::sim::compare::{self, Verdict};
+use crate::sim::live::other_model;
+use crate::sim::{Direction, Model, Params};
+use egui::{Color32, RichText, Ui};
+use serde::Serialize;
+use serde_json::Value;
+
+/// The Compare tab's own state.
+pub struct CompareView {
+    pub camera: Camera,
+    geom: SphereGeometry,
+    /// Fly each direction's Houska–Diehl baseline too (four runs).
+    pub show_baselines: bool,
+    /// Fit the phase plot's traction axis to the curves (else it starts at 0).
+    pub zoom: bool,
+    controls: ControlsPanel,
+}
+
+/// What a run of the compare set is, for its labels and colours.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunRole {
+    pub direction: Direction,
+    pub model: Model,
+}
+
+impl RunRole {
+    fn of(p: &Params) -> Self {
+        Self {
+            direction: p.path.direction,
+            model: p.model,
+        }
+    }
+    /// "down-loops" / "up-loops, Houska–Diehl" (the main model is not named), in the
+    /// current language.
+    pub fn label(&self, main_model: Model) -> String {
+        let d = direction_name(self.direction.as_str()).t();
+        if self.model == main_model {
+            d.to_string()
+        } else {
+            Fl::RunWithModel.fill(&[("dir", &d), ("model", &Ex::model(self.model).t())])
+        }
+    }
+    /// The run's colour: its direction's, dimmed for the Houska–Diehl model — whichever
+    /// model is the main one, so switching the model does not swap the runs' colours.
+    pub fn colour(&self) -> Color32 {
+        theme::run_colour(self.direction, self.model)
+    }
+}
+
+impl CompareView {
+    pub fn new(params: &Params) -> Self {
+        Self {
+            camera: Camera::default(),
+            geom: SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m),
+            show_baselines: false,
+            zoom: false,
+            controls: ControlsPanel::default(),
+        }
+    }
+
+    /// Each run's role and colour, in the live run's order (tests: a run keeps its colour
+    /// when the main model changes).
+    pub fn run_colours(run: &LiveRun) -> Vec<(RunRole, Color32)> {
+        (0..run.len())
+            .map(|i| {
+                let role = RunRole::of(run.sim_of(i).params());
+                (role, role.colour())
+            })
+            .collect()
+    }
+
+    /// The runs this tab flies: `p` as down-loops and as up-loops, and with
+    /// [`CompareView::show_baselines`] each again with the other model.
+    pub fn runs(&self, p: &Params) -> Vec<Params> {
+        let mut runs = compare::directions(p).to_vec();
+        if self.show_baselines {
+            for i in 0..2 {
+                let mut b = runs[i].clone();
+                b.model = other_model(p.model);
+                runs.push(b);
+            }
+        }
+        runs
+    }
+
+    fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let mut on = self.show_baselines;
+        self.controls.ui(ui, shared, actions, |ui| {
+            ui.checkbox(&mut on, Fl::Baselines.t())
+                .on_hover_text(Fl::BaselinesTip.t());
+            ui.label(RichText::new(Fl::BothDirections.t()).small());
+        });
+        if on != self.show_baselines {
+            actions.push(Action::SetCompareBaselines(on));
+        }
+    }
+
+    /// The sphere on top (`share` of the height), the verdict, curves and table below.
+    fn body(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, share: f32) {
+        warnings_banner(ui, shared, actions);
+        let h = (ui.available_height() * share).clamp(200.0, 520.0);
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+        let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
+        self.sphere(&mut child, rect, shared.run, anim_s);
+        ui.advance_cursor_after_rect(rect);
+        let out = egui::ScrollArea::vertical()
+            .id_salt("compare_scroll")
+            .show(ui, |ui| results(ui, shared, actions, &mut self.zoom));
+        outline(ui, out.inner_rect, shared.highlight, Spot::CompareResults);
+    }
+
+    fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun, anim_s: f64) {
+        let p = run.params();
+        let (r, h) = (p.cable.length_m, p.ship.attach_height_m);
+        if self.geom.r != r || self.geom.h_a != h {
+            self.geom = SphereGeometry::new(r, h);
+        }
+        let main_model = p.model;
+        let labels: Vec<String> = (0..run.len())
+            .map(|i| RunRole::of(run.sim_of(i).params()).label(main_model))
+            .collect();
+        let scenes: Vec<RunScene> = (0..run.len())
+            .map(|i| {
+                let sim = run.sim_of(i);
+                RunScene {
+                    path: sim.path(),
+                    out: run.run(i).output(),
+                    trail: &run.run(i).trail,
+                    colour: RunRole::of(sim.params()).colour(),
+                    label: &labels[i],
+                }
+            })
+            .collect();
+        sphere::compare_view(ui, rect, &mut self.camera, &self.geom, p, &scenes, anim_s);
+    }
+}
+
+/// The verdict of the live compare run (runs 0 and 1 are down and up).
+pub fn live_verdict(run: &LiveRun) -> Verdict {
+    compare::verdict(run.run(0).avg.stats.as_ref(), run.run(1).avg.stats.as_ref())
+}
+
+/// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
+fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool) {
+    let run = shared.run;
+    let main_model = run.params().model;
+    let v = live_verdict(run);
+    let big = if shared.narrow { 15.0 } else { 17.0 };
+    ui.add_space(4.0);
+    ui.label(RichText::new(verdict_text(&v)).size(big).strong())
+        .on_hover_text(Fl::VerdictTip.t());
+    let t = run.output().time_s;
+    let left = (run.discard_s() - t).max(0.0);
+    if v.loops == 0 && left > 0.0 {
+        ui.label(Fl::ToGo.fill(&[("s", &num(run.discard_s(), 0)), ("left", &num(left, 1))]));
+    }
+    for i in 0..run.len() {
+        if let Some(c) = run.run(i).crashed() {
+            let role = RunRole::of(run.sim_of(i).params());
+            ui.colored_label(
+                theme::BAD,
+                Fl::RunCrashed.fill(&[
+                    ("run", &role.label(main_model)),
+                    ("t", &num(c.time_s, 1)),
+                    ("reason", &reason_text(&c.reason)),
+                ]),
+            );
+        }
+    }
+    if ui.button(Fl::RestartBoth.t()).clicked() {
+        actions.push(Action::Restart);
+    }
+    ui.separator();
+    ui.horizontal_wrapped(|ui| {
+        ui.strong(Fl::CompareTitle.t());
+        zoom_toggle(ui, zoom);
+    });
+    let labels: Vec<String> = (0..run.len())
+        .map(|i| RunRole::of(run.sim_of(i).params()).label(main_model))
+        .collect();
+    let curves: Vec<PhaseCurve> = (0..run.len())
+        .map(|i| {
+            let b: &RunBuffers = run.run(i);
+            PhaseCurve {
+                name: &labels[i],
+                colour: RunRole::of(run.sim_of(i).params()).colour(),
+                curve: &b.avg.curve,
+                spread: &b.avg.spread,
+            }
+        })
+        .collect();
+    let opts = PhaseOpts {
+        zoom: *zoom,
+        here: (0..run.len())
+            .map(|i| live_phase(run.run(i).output(), &run.run(i).avg))
+            .collect(),
+        // Both directions fly the same figure; the down-loops' turns are drawn.
+        turns: live_turns(&run.run(0).avg),
+        here_colour: theme::Palette::of(ui).here,
+    };
+    phase_plot_with(ui, "compare_phase", 190.0, &curves, &opts);
+    ui.separator();
+    table(ui, run, &labels);
+}
+
+/// Each run's Table-4 numbers side by side.
+fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
+    type Cell = fn(&crate::sim::PhaseStats) -> String;
+    let rows: [(Fl, Cell); 8] = [
+        (Fl::RowMean, |s| num(s.mean_n / 1e3, 3)),
+        (Fl::RowMax, |s| num(s.max_n / 1e3, 3)),
+        (Fl::RowMin, |s| num(s.min_n / 1e3, 3)),
+        (Fl::RowAmplitude, |s| num(s.amplitude_n / 1e3, 3)),
+        (Fl::RowAmplitudeOfMean, |s| num(s.amplitude_pct, 1)),
+        (Fl::RowPeriod, |s| num(s.period_s, 2)),
+        (Fl::RowLoops, |s| format!("{}", s.cycles)),
+        (Fl::RowDel, |s| num(s.del_n / 1e3, 3)),
+    ];
+    egui::Grid::new("compare_table")
+        .striped(true)
+        .num_columns(run.len() + 1)
+        .spacing([14.0, 3.0])
+        .show(ui, |ui| {
+            ui.strong(Fl::Table4.t());
+            for (i, l) in labels.iter().enumerate() {
+                let c = RunRole::of(run.sim_of(i).params()).colour();
+                ui.strong(RichText::new(l).color(c));
+            }
+            ui.end_row();
+            for (name, cell) in rows {
+                let r = ui.label(name.t());
+                if name == Fl::RowDel {
+                    r.on_hover_text(Fl::DelTip.t());
+                }
+                for i in 0..run.len() {
+                    let stats = run.run(i).avg.stats.as_ref();
+                    ui.label(stats.map_or(Fl::NoValue.t().into(), cell));
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// The Compare tab in the status: each direction's numbers and the verdict.
+#[derive(Serialize)]
+pub struct CompareStatus {
+    pub down: compare::Side,
+    pub up: compare::Side,
+    /// Down's mean over up's, minus one, %.
+    pub difference_pct: f64,
+    /// Its standard error, % (None until both have loops).
+    pub standard_error_pct: Option<f64>,
+    /// The verdict as the CLI words it.
+    pub verdict: String,
+    /// Simulated time of the compare runs, s.
+    pub sim_time_s: f64,
+    /// Steps of the down and the up run.
+    pub steps: [u64; 2],
+}
+
+impl Tab for CompareView {
+    fn key(&self) -> &'static str {
+        "compare"
+    }
+
+    fn label(&self, narrow: bool) -> &'static str {
+        if narrow {
+            Ctl::TabCompare.t()
+        } else {
+            Ctl::TabCompareWide.t()
+        }
+    }
+
+    fn tooltip(&self) -> &'static str {
+        Ctl::TabCompareTip.t()
+    }
+
+    fn shortcut(&self) -> (egui::Key, &'static str) {
+        (egui::Key::C, Ctl::ScCompare.t())
+    }
+
+    fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
+        let Action::SetCompareBaselines(on) = action else {
+            return None;
+        };
+        self.show_baselines = *on;
+        Some(Reply {
+            restart: Some(Ctl::WhyBaselines.t().into()),
+            ..Reply::default()
+        })
+    }
+
+    fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
+        let run = run?;
+        let v = live_verdict(run);
+        let s = CompareStatus {
+            down: v.down,
+            up: v.up,
+            difference_pct: v.difference_pct,
+            standard_error_pct: v.standard_error_pct,
+            verdict: v.verdict,
+            sim_time_s: run.output().time_s,
+            steps: [run.run(0).steps(), run.run(1).steps()],
+        };
+        serde_json::to_value(s).ok()
+    }
+
+    fn lesson_facts<'a>(&'a self, run: &'a LiveRun, facts: &mut Facts<'a>) {
+        facts.compare = Some(live_verdict(run));
+    }
+
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let (_, central) = panel_frames(ui);
+        let mut open = self.controls.open;
+        controls_side(ui, shared, &mut open, |ui| {
+            self.controls(ui, shared, actions)
+        });
+        self.controls.open = open;
+        egui::CentralPanel::default()
+            .frame(central)
+            .show(ui, |ui| self.body(ui, shared, actions, 0.5));
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
+        self.controls.toggle(ui, shared);
+    }
+
+    fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
+        Some(self.runs(params))
+    }
+}

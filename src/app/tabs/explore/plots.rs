@@ -1,0 +1,415 @@
+//! The Explore tab's plots and table: for one key, mean traction, amplitude and DEL against
+//! it (one line per direction and model); for two keys, a heat map of one metric for one
+//! direction and model, with its colour scale; and the rows as a table.
+
+use crate::app::i18n::common::Common;
+use crate::app::i18n::explore::{tick, value, Ex};
+use crate::app::i18n::num;
+use crate::app::tabs::explore::axis_label;
+use crate::app::widgets::sphere::ramp;
+use crate::app::widgets::theme;
+use crate::sim::sweep::{best, Metric, SweepRow, SweepSpec};
+use crate::sim::{Direction, Model};
+use egui::{Color32, RichText, Ui};
+use egui_plot::{HoverPosition, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Polygon};
+
+/// Height of each plot, points.
+const PLOT_H: f32 = 210.0;
+
+/// One line of a plot: a direction flown with a model.
+fn series_name(d: Direction, m: Model, models: usize) -> String {
+    let dir = direction(d).t();
+    if models > 1 {
+        Ex::Series.fill(&[("dir", &dir), ("model", &Ex::model(m))])
+    } else {
+        dir.to_string()
+    }
+}
+
+/// A direction's name ("down-loops").
+fn direction(d: Direction) -> Common {
+    match d {
+        Direction::Down => Common::DirDown,
+        Direction::Up => Common::DirUp,
+    }
+}
+
+/// The direction's colour; the Houska–Diehl line dimmed and dashed when both models show.
+fn series_style(d: Direction, m: Model) -> (Color32, LineStyle) {
+    let c = theme::direction_colour(d);
+    match m {
+        Model::Seed => (c, LineStyle::Solid),
+        Model::HouskaDiehl => (c.gamma_multiply(0.6), LineStyle::dashed_loose()),
+    }
+}
+
+/// Mean traction, amplitude and DEL against the one key: side by side when there is room,
+/// under one key of the lines (a legend inside each plot would hide points).
+pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: Option<&SweepRow>) {
+    let mut names = Vec::new();
+    for &model in &spec.models {
+        for &d in &spec.directions {
+            let mut name = series_name(d, model, spec.models.len());
+            if model == Model::HouskaDiehl {
+                name = Ex::Dashed.fill(&[("name", &name)]);
+            }
+            names.push((format!("— {name}"), series_style(d, model).0));
+        }
+    }
+    names.push((Ex::BestRing.t().to_string(), theme::SWEEP_BEST));
+    let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
+    crate::app::widgets::plots::key(ui, &items);
+    let w = ui.available_width();
+    let cols = if w > 900.0 { 3 } else { 1 };
+    let pw = (w / cols as f32 - 10.0).max(200.0);
+    ui.horizontal_wrapped(|ui| {
+        for m in Metric::ALL {
+            ui.vertical(|ui| {
+                ui.set_width(pw);
+                metric_plot(ui, spec, rows, m, best_row);
+            });
+        }
+    });
+}
+
+fn metric_plot(
+    ui: &mut Ui,
+    spec: &SweepSpec,
+    rows: &[&SweepRow],
+    m: Metric,
+    best_row: Option<&SweepRow>,
+) {
+    let key = &spec.axes[0].key;
+    // A margin, so that the best point's ring at an end is not cut.
+    let (lo, hi) = (spec.axes[0].lo, spec.axes[0].hi);
+    let pad = 0.04 * (hi - lo);
+    Plot::new(format!("explore_{m:?}"))
+        .height(PLOT_H)
+        .x_axis_label(axis_label(key))
+        .y_axis_label(Ex::metric_short(m).t())
+        .x_axis_formatter(tick)
+        .y_axis_formatter(tick)
+        .include_x(lo - pad)
+        .include_x(hi + pad)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .show(ui, |pu| {
+            for &model in &spec.models {
+                for &d in &spec.directions {
+                    let pts: Vec<[f64; 2]> = rows
+                        .iter()
+                        .filter(|r| {
+                            r.usable() && r.direction == d.as_str() && r.model == model.as_str()
+                        })
+                        .map(|r| [r.values[key], m.plotted(r)])
+                        .collect();
+                    let name = series_name(d, model, spec.models.len());
+                    let (c, style) = series_style(d, model);
+                    pu.line(
+                        Line::new(name.clone(), PlotPoints::from(pts.clone()))
+                            .color(c)
+                            .style(style)
+                            .width(1.8),
+                    );
+                    pu.points(
+                        Points::new(name, PlotPoints::from(pts))
+                            .color(c)
+                            .radius(3.0),
+                    );
+                }
+            }
+            if let Some(b) = best_row {
+                let at = [b.values[key], m.plotted(b)];
+                pu.points(
+                    Points::new(Ex::BestPoint.t(), PlotPoints::from(vec![at]))
+                        .shape(MarkerShape::Circle)
+                        .filled(false)
+                        .radius(7.0)
+                        .color(theme::SWEEP_BEST),
+                );
+            }
+        });
+}
+
+/// What the heat map shows: one direction flown with one model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct HeatChoice {
+    pub direction: Direction,
+    pub model: Model,
+}
+
+impl Default for HeatChoice {
+    fn default() -> Self {
+        Self {
+            direction: Direction::Down,
+            model: Model::Seed,
+        }
+    }
+}
+
+impl HeatChoice {
+    /// The first direction and model of `spec`.
+    pub fn for_spec(spec: &SweepSpec) -> Self {
+        Self {
+            direction: spec.directions.first().copied().unwrap_or(Direction::Down),
+            model: spec.models.first().copied().unwrap_or(Model::Seed),
+        }
+    }
+}
+
+/// The two-key heat map of `metric` for the chosen direction and model, with its scale.
+pub fn heat_map(
+    ui: &mut Ui,
+    spec: &SweepSpec,
+    rows: &[&SweepRow],
+    metric: Metric,
+    choice: &mut HeatChoice,
+) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(Ex::HeatOf.t());
+        for &d in &spec.directions {
+            ui.selectable_value(&mut choice.direction, d, direction(d).t())
+                .on_hover_text(Ex::HeatDirTip.t());
+        }
+        if spec.models.len() > 1 {
+            for &m in &spec.models {
+                ui.selectable_value(&mut choice.model, m, Ex::model(m).t())
+                    .on_hover_text(Ex::HeatModelTip.t());
+            }
+        }
+    });
+    let (kx, ky) = (&spec.axes[0].key, &spec.axes[1].key);
+    let cells: Vec<&SweepRow> = rows
+        .iter()
+        .copied()
+        .filter(|r| r.direction == choice.direction.as_str() && r.model == choice.model.as_str())
+        .collect();
+    let usable: Vec<f64> = cells
+        .iter()
+        .filter(|r| r.usable())
+        .map(|r| metric.plotted(r))
+        .collect();
+    let (vmin, vmax) = usable
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let span = if vmax > vmin { vmax - vmin } else { 1.0 };
+    let step = |a: &crate::sim::sweep::Axis| (a.hi - a.lo) / (a.n - 1) as f64;
+    let (dx, dy) = (step(&spec.axes[0]), step(&spec.axes[1]));
+    let best_here = best(cells.iter().copied(), metric).cloned();
+    let unit = if metric == Metric::Amplitude {
+        "%"
+    } else {
+        "kN"
+    };
+    let hover_cells = cells.clone();
+    let (hx, hy) = (kx.clone(), ky.clone());
+    let plot_w = (ui.available_width() - 110.0).max(180.0);
+    ui.horizontal(|ui| {
+        Plot::new("explore_heat")
+            .width(plot_w)
+            .height(PLOT_H * 1.4)
+            .x_axis_label(axis_label(kx))
+            .y_axis_label(axis_label(ky))
+            .x_axis_formatter(tick)
+            .y_axis_formatter(tick)
+            .include_x(spec.axes[0].lo - dx / 2.0)
+            .include_x(spec.axes[0].hi + dx / 2.0)
+            .include_y(spec.axes[1].lo - dy / 2.0)
+            .include_y(spec.axes[1].hi + dy / 2.0)
+            .show_grid(false)
+            .set_margin_fraction(egui::Vec2::ZERO)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .label_formatter(move |pos| {
+                let (HoverPosition::NearDataPoint { position: p, .. }
+                | HoverPosition::Elsewhere { position: p }) = *pos;
+                let r = hover_cells.iter().find(|r| {
+                    (r.values[&hx] - p.x).abs() <= dx / 2.0
+                        && (r.values[&hy] - p.y).abs() <= dy / 2.0
+                })?;
+                Some(cell_text(r, &hx, &hy))
+            })
+            .show(ui, |pu| {
+                for r in &cells {
+                    let (x, y) = (r.values[kx], r.values[ky]);
+                    let fill = if r.usable() {
+                        ramp(((metric.plotted(r) - vmin) / span) as f32)
+                    } else {
+                        theme::SWEEP_NO_DATA
+                    };
+                    let q = vec![
+                        [x - dx / 2.0, y - dy / 2.0],
+                        [x + dx / 2.0, y - dy / 2.0],
+                        [x + dx / 2.0, y + dy / 2.0],
+                        [x - dx / 2.0, y + dy / 2.0],
+                    ];
+                    pu.polygon(
+                        Polygon::new("", PlotPoints::from(q))
+                            .fill_color(fill)
+                            .stroke(egui::Stroke::NONE)
+                            .allow_hover(false),
+                    );
+                }
+                if let Some(b) = &best_here {
+                    // A light ring in a dark one: visible on every colour of the scale.
+                    let at = [b.values[kx], b.values[ky]];
+                    let rings = [
+                        (11.0, theme::SWEEP_BEST_HALO),
+                        (10.0, theme::SWEEP_BEST_ON_MAP),
+                        (9.0, theme::SWEEP_BEST_HALO),
+                    ];
+                    for (r, c) in rings {
+                        pu.points(
+                            Points::new(Ex::BestPoint.t(), PlotPoints::from(vec![at]))
+                                .shape(MarkerShape::Circle)
+                                .filled(false)
+                                .radius(r)
+                                .color(c),
+                        );
+                    }
+                }
+            });
+        colour_scale(ui, vmin, vmax, unit);
+    });
+    let caption = Ex::HeatCaption.fill(&[("metric", &Ex::metric(metric))]);
+    ui.label(RichText::new(caption).small());
+}
+
+/// A cell's numbers, for the heat map's hover text.
+fn cell_text(r: &SweepRow, kx: &str, ky: &str) -> String {
+    let head = format!(
+        "{} = {}\n{} = {}",
+        axis_label(kx),
+        value(r.values[kx]),
+        axis_label(ky),
+        value(r.values[ky])
+    );
+    let body = if r.usable() {
+        Ex::CellNumbers.fill(&[
+            ("mean", &num(r.mean_traction_n / 1e3, 3)),
+            ("swing", &num(r.amplitude_pct, 1)),
+            ("del", &num(r.del_n / 1e3, 3)),
+        ])
+    } else {
+        let why = r.crash_reason.as_deref();
+        why.unwrap_or(Ex::NoLoopFlown.t()).to_string()
+    };
+    format!("{head}\n{body}")
+}
+
+/// The colour scale beside the heat map: low at the bottom, high at the top, with its unit.
+fn colour_scale(ui: &mut Ui, lo: f64, hi: f64, unit: &str) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(100.0, PLOT_H * 1.4), egui::Sense::hover());
+    let p = ui.painter_at(rect);
+    let bar = egui::Rect::from_min_max(
+        rect.left_top() + egui::vec2(4.0, 14.0),
+        egui::pos2(rect.left() + 22.0, rect.bottom() - 14.0),
+    );
+    let n = 32;
+    for i in 0..n {
+        let t = i as f32 / (n - 1) as f32;
+        let y0 = bar.bottom() - bar.height() * (i + 1) as f32 / n as f32;
+        let r = egui::Rect::from_min_max(
+            egui::pos2(bar.left(), y0),
+            egui::pos2(bar.right(), y0 + bar.height() / n as f32 + 0.5),
+        );
+        p.rect_filled(r, 0.0, ramp(t));
+    }
+    let text = ui.visuals().text_color();
+    let font = egui::FontId::proportional(12.0);
+    if lo.is_finite() && hi.is_finite() {
+        for (t, v) in [(0.0, lo), (0.5, 0.5 * (lo + hi)), (1.0, hi)] {
+            let y = bar.bottom() - bar.height() * t;
+            p.text(
+                egui::pos2(bar.right() + 4.0, y),
+                egui::Align2::LEFT_CENTER,
+                num(v, 3),
+                font.clone(),
+                text,
+            );
+        }
+    }
+    p.text(
+        egui::pos2(bar.left(), rect.top()),
+        egui::Align2::LEFT_TOP,
+        unit,
+        font,
+        text,
+    );
+}
+
+/// The rows as a table (only the visible ones are laid out).
+pub fn rows_table(ui: &mut Ui, keys: &[String], rows: &[&SweepRow]) {
+    let row_h = ui.text_style_height(&egui::TextStyle::Body) + 4.0;
+    egui::ScrollArea::both()
+        .id_salt("explore_rows")
+        .max_height(300.0)
+        .show_rows(ui, row_h, rows.len(), |ui, range| {
+            egui::Grid::new("explore_rows_grid")
+                .striped(true)
+                .spacing([14.0, 3.0])
+                .show(ui, |ui| {
+                    table_header(ui, keys);
+                    for r in &rows[range] {
+                        table_row(ui, keys, r);
+                    }
+                });
+        });
+}
+
+/// The table's column titles.
+fn table_header(ui: &mut Ui, keys: &[String]) {
+    for k in keys {
+        ui.strong(axis_label(k));
+    }
+    for h in [
+        Ex::ColDirection,
+        Ex::ColModel,
+        Ex::ColMean,
+        Ex::ShortAmplitude,
+        Ex::ShortDel,
+        Ex::ColLoops,
+        Ex::ColCrashed,
+    ] {
+        ui.strong(h.t());
+    }
+    ui.end_row();
+}
+
+/// One row of the table (the core's crash reason as it wrote it).
+fn table_row(ui: &mut Ui, keys: &[String], r: &SweepRow) {
+    for k in keys {
+        ui.label(value(r.values[k]));
+    }
+    ui.label(Ex::cell_direction(&r.direction).t());
+    ui.label(Ex::cell_model(&r.model).t());
+    if r.usable() {
+        ui.label(num(r.mean_traction_n / 1e3, 3));
+        ui.label(num(r.amplitude_pct, 1));
+        ui.label(num(r.del_n / 1e3, 3));
+    } else {
+        for _ in 0..3 {
+            ui.label("–");
+        }
+    }
+    ui.label(format!("{}", r.loops));
+    match &r.crash_reason {
+        Some(why) if r.crashed => {
+            let short: String = why.chars().take(40).collect();
+            let cut = if short.len() < why.len() { "…" } else { "" };
+            ui.colored_label(theme::BAD, format!("{short}{cut}"))
+                .on_hover_text(why)
+        }
+        _ if r.loops == 0 => ui
+            .label(Ex::NoWholeLoop.t())
+            .on_hover_text(Ex::NoWholeLoopTip.t()),
+        _ => ui.label(Ex::No.t()),
+    };
+    ui.end_row();
+}

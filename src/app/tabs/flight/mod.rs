@@ -1,0 +1,280 @@
+//! The Flight tab: the flight sphere with its overlays (view buttons, restart notice, crash
+//! banner), the live plots and the phase-averaged summary, and the controls panel — laid
+//! out for a phone (controls in a window, the view above the plots), a tablet (controls |
+//! view above plots) or a desktop (controls | view | plots).
+
+use crate::app::engine::live::LiveRun;
+use crate::app::formats::permalink::to_permalink;
+use crate::app::i18n::controls::Ctl;
+use crate::app::i18n::flight::Fl;
+use crate::app::i18n::num;
+use crate::app::widgets::controls::ControlsPanel;
+use crate::app::widgets::marks;
+use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
+use crate::app::widgets::sphere::{self, Camera, FlightScene, SphereGeometry};
+use crate::app::widgets::spot::{outline, Facts, Spot};
+use crate::app::widgets::summary::{plots_and_summary, PlotChoices};
+use crate::app::widgets::theme;
+use crate::app::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
+use crate::sim::Params;
+use egui::{RichText, Ui};
+
+/// The Flight tab's own state: the camera, what the sphere shows, the second plot and the
+/// controls panel.
+pub struct FlightView {
+    pub camera: Camera,
+    /// Cached sphere geometry, rebuilt when the cable length or attachment height change.
+    geom: SphereGeometry,
+    pub show_forces: bool,
+    pub show_trail: bool,
+    /// The plots column's second plot and zoom.
+    pub plots: PlotChoices,
+    controls: ControlsPanel,
+}
+
+impl FlightView {
+    pub fn new(params: &Params) -> Self {
+        Self {
+            camera: Camera::default(),
+            geom: SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m),
+            show_forces: false,
+            show_trail: true,
+            plots: PlotChoices::default(),
+            controls: ControlsPanel::default(),
+        }
+    }
+
+    /// The runs the Flight tab flies: `p` and, in lockstep, the baseline with the other
+    /// model.
+    pub fn runs(&self, p: &Params) -> Vec<Params> {
+        let mut b = p.clone();
+        b.model = crate::sim::live::other_model(p.model);
+        vec![p.clone(), b]
+    }
+
+    /// Camera, overlays and second plot back to their defaults (Reset All).
+    pub fn reset(&mut self) {
+        self.camera = Camera::default();
+        self.show_forces = false;
+        self.show_trail = true;
+        self.plots = PlotChoices::default();
+    }
+
+    /// The controls panel, with this view's options in its "View" section.
+    fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let (forces, trail) = (&mut self.show_forces, &mut self.show_trail);
+        self.controls.ui(ui, shared, actions, |ui| {
+            ui.checkbox(forces, Fl::ForceArrows.t());
+            ui.checkbox(trail, Fl::TrailOption.t());
+            ui.label(RichText::new(Fl::CameraHelp.t()).small());
+        });
+    }
+
+    /// The flight view on top (`share` of the height) and the plots scrolling below it.
+    fn view_above_plots(
+        &mut self,
+        ui: &mut Ui,
+        shared: &Shared,
+        actions: &mut Vec<Action>,
+        share: f32,
+    ) {
+        warnings_banner(ui, shared, actions);
+        let h = (ui.available_height() * share).clamp(220.0, 560.0);
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        // Draw the view in a child so its overlay buttons do not move the cursor; then
+        // reserve its rectangle and put the plots below.
+        let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+        self.flight(&mut child, rect, shared, actions);
+        ui.advance_cursor_after_rect(rect);
+        egui::ScrollArea::vertical()
+            .id_salt("plots_scroll")
+            .show(ui, |ui| plots_and_summary(ui, shared, &mut self.plots));
+    }
+
+    /// The sphere and its overlays in `rect`.
+    fn flight(
+        &mut self,
+        ui: &mut Ui,
+        rect: egui::Rect,
+        shared: &Shared,
+        actions: &mut Vec<Action>,
+    ) {
+        let run = shared.run;
+        let sim = run.sim();
+        let (r, h) = (
+            sim.params().cable.length_m,
+            sim.params().ship.attach_height_m,
+        );
+        if self.geom.r != r || self.geom.h_a != h {
+            self.geom = SphereGeometry::new(r, h);
+        }
+        let scene = FlightScene {
+            params: sim.params(),
+            path: sim.path(),
+            out: run.output(),
+            trail: &run.run(0).trail,
+            show_forces: self.show_forces,
+            show_trail: self.show_trail,
+            anim_s: marks::chevron_clock(ui, shared),
+        };
+        sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
+        outline(ui, rect, shared.highlight, Spot::Sphere);
+        if self.show_forces {
+            outline(ui, rect, shared.highlight, Spot::Forces);
+        }
+        self.view_buttons(ui, rect);
+        if let (Some(msg), None) = (shared.notice, run.crashed()) {
+            notice(ui, rect, msg);
+        }
+        if let Some(c) = run.crashed() {
+            let w = rect.width().min(420.0);
+            let r = egui::Rect::from_center_size(rect.center(), egui::vec2(w, 120.0));
+            ui.scope_builder(egui::UiBuilder::new().max_rect(r), |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_width(w - 20.0);
+                    ui.label(
+                        RichText::new(Fl::CrashedAt.fill(&[("t", &num(c.time_s, 1))]))
+                            .strong()
+                            .color(theme::CRASH),
+                    );
+                    crate::app::widgets::crash_help::crash_box(ui, shared, actions);
+                    ui.horizontal(|ui| {
+                        let restart = ui.button(Fl::RestartRun.t());
+                        if restart.on_hover_text(Fl::KeyR.t()).clicked() {
+                            actions.push(Action::Restart);
+                        }
+                        if ui.button(Fl::ResetAll.t()).clicked() {
+                            actions.push(Action::ResetAll);
+                        }
+                    });
+                });
+            });
+        }
+    }
+
+    /// "Reset view" and the forces checkbox in the view's top right corner.
+    fn view_buttons(&mut self, ui: &mut Ui, rect: egui::Rect) {
+        let pad = 8.0;
+        let btn = egui::Rect::from_min_size(
+            rect.right_top() + egui::vec2(-104.0 - pad, pad),
+            egui::vec2(104.0, 22.0),
+        );
+        if ui
+            .put(btn, egui::Button::new(Fl::ResetView.t()))
+            .on_hover_text(Fl::ResetViewTip.t())
+            .clicked()
+        {
+            self.camera = Camera::default();
+        }
+        let fbtn = btn.translate(egui::vec2(0.0, 26.0));
+        ui.put(
+            fbtn,
+            egui::Checkbox::new(&mut self.show_forces, Fl::Forces.t()),
+        )
+        .on_hover_text(Fl::ForcesTip.t());
+    }
+}
+
+/// The restart notice across the top of the view.
+fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
+    let r = egui::Rect::from_min_size(
+        rect.center_top() + egui::vec2(-rect.width().min(460.0) / 2.0, 40.0),
+        egui::vec2(rect.width().min(460.0), 40.0),
+    );
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(r, 6.0, theme::NOTICE_PLATE);
+    let galley = painter.layout(
+        msg.to_string(),
+        egui::FontId::proportional(13.0),
+        theme::NOTICE_TEXT,
+        r.width() - 16.0,
+    );
+    painter.galley(
+        r.left_top() + egui::vec2(8.0, 4.0),
+        galley,
+        egui::Color32::WHITE,
+    );
+}
+
+impl Tab for FlightView {
+    fn key(&self) -> &'static str {
+        "flight"
+    }
+
+    fn label(&self, _narrow: bool) -> &'static str {
+        Ctl::TabFlight.t()
+    }
+
+    fn tooltip(&self) -> &'static str {
+        Ctl::TabFlightTip.t()
+    }
+
+    fn shortcut(&self) -> (egui::Key, &'static str) {
+        (egui::Key::F, Ctl::ScFlight.t())
+    }
+
+    fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
+        Some(self.runs(params))
+    }
+
+    /// The first tab: a link without `view=` shows it.
+    fn link(&self, params: &Params) -> String {
+        to_permalink(params)
+    }
+
+    fn lesson_facts<'a>(&'a self, run: &'a LiveRun, facts: &mut Facts<'a>) {
+        facts.baseline = (run.len() > 1).then(|| &run.run(1).avg);
+    }
+
+    fn lesson_setup(&mut self, setup: &LessonSetup, _shows: bool, _params: &Params) {
+        self.show_forces = setup.show_forces;
+    }
+
+    fn reset(&mut self) {
+        FlightView::reset(self);
+    }
+
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let ctx = ui.ctx().clone();
+        let width = ctx.content_rect().width();
+        let (side, central) = panel_frames(ui);
+        let mut open = self.controls.open;
+        controls_side(ui, shared, &mut open, |ui| {
+            self.controls(ui, shared, actions)
+        });
+        self.controls.open = open;
+        if shared.narrow {
+            // Phone: the view above the plots.
+            egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.view_above_plots(ui, shared, actions, 0.5));
+            return;
+        }
+        if width < WIDE_WIDTH {
+            // Tablet or projector: controls | view above plots.
+            egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.view_above_plots(ui, shared, actions, 0.55));
+            return;
+        }
+        // Desktop: controls | view | plots.
+        egui::Panel::right("plots_panel")
+            .frame(side)
+            .resizable(true)
+            .default_size(400.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("plots_scroll")
+                    .show(ui, |ui| plots_and_summary(ui, shared, &mut self.plots));
+            });
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            warnings_banner(ui, shared, actions);
+            let rect = ui.available_rect_before_wrap();
+            self.flight(ui, rect, shared, actions);
+        });
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
+        self.controls.toggle(ui, shared);
+    }
+}

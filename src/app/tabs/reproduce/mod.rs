@@ -1,0 +1,561 @@
+//! "Reproduce the paper": the study tab — start the eight runs of
+//! [`crate::sim::study::paper_cases`] (stepped in `study_runner`), follow their progress,
+//! then, for a student, the answer in plain words (`study_summary`, the only text in colour),
+//! and for a researcher Table 4 (published vs simulated) and the findings (collapsed), the
+//! phase-averaged curves (Figs. 3–4) and the flown paths on the sphere.
+
+pub mod runner;
+pub mod summary;
+
+pub use crate::app::tabs::reproduce::runner::{FlownPath, Study, StudyDone, StudyRunner};
+
+use crate::app::i18n::explore::Ex;
+use crate::app::i18n::flight::{signed, Fl};
+use crate::app::i18n::num;
+use crate::app::i18n::reproduce::Rp;
+use crate::app::i18n::study::{case_row, evidence_text, finding_text, mark};
+
+use crate::app::engine::live::LiveRun;
+use crate::app::formats::export;
+use crate::app::formats::permalink::to_permalink;
+use crate::app::i18n::controls::Ctl;
+use crate::app::widgets::panels::panel_frames;
+use crate::app::widgets::plots::{phase_plot, PhaseCurve};
+use crate::app::widgets::sphere::{
+    paint_frame, paint_polyline, Camera, Palette, Projector, SphereGeometry,
+};
+use crate::app::widgets::theme;
+use crate::app::{Action, ExportKind, Reply, Shared, Tab};
+use crate::sim::study::{self, StudyResult, FLOWN_PATH_KEEP_S, WITHIN_PCT};
+use crate::sim::{Direction, Model, Params};
+use egui::{RichText, Sense, Stroke, Ui};
+use serde::Serialize;
+use serde_json::Value;
+use summary as study_summary;
+use web_time::Instant;
+
+/// The study tab: the study's state and the camera of its paths view.
+pub struct StudyView {
+    pub state: Study,
+    camera: Camera,
+    /// The pass this tab was last drawn in: a gap means the tab was just opened, and the
+    /// run button takes the keyboard focus (P, then Enter or Space, runs the study).
+    last_pass: u64,
+}
+
+impl Default for StudyView {
+    fn default() -> Self {
+        Self {
+            state: Study::Idle,
+            camera: Camera {
+                yaw_deg: -20.0,
+                pitch_deg: 12.0,
+                zoom: 1.3,
+            },
+            last_pass: 0,
+        }
+    }
+}
+
+impl StudyView {
+    /// Start the eight runs on the paper's parameters. False (and the error shown) if
+    /// they cannot start.
+    pub fn start(&mut self) -> bool {
+        match StudyRunner::new(&Params::default()) {
+            Ok(r) => {
+                self.state = Study::Running(Box::new(r));
+                true
+            }
+            Err(e) => {
+                self.state = Study::Failed(e.to_string());
+                false
+            }
+        }
+    }
+
+    /// The study's results as a file: the curves (CSV) or everything (JSON).
+    fn export(&self, kind: ExportKind) -> Reply {
+        let Study::Done(d) = &self.state else {
+            return Reply {
+                flash: Some(Ctl::StudyFirst.t().into()),
+                ..Reply::default()
+            };
+        };
+        let save = if kind == ExportKind::StudyCsv {
+            let csv = export::study_csv(&d.result);
+            ("kiteloop-study-curves.csv", "text/csv", csv)
+        } else {
+            let json = export::study_json(&d.result);
+            ("kiteloop-study.json", "application/json", json)
+        };
+        Reply {
+            save: Some((save.0, save.1, save.2.into_bytes())),
+            ..Reply::default()
+        }
+    }
+
+    /// Advance a running study by up to `budget_ms` of wall time.
+    pub fn advance(&mut self, budget_ms: f64) {
+        let Study::Running(r) = &mut self.state else {
+            return;
+        };
+        let deadline = Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3);
+        if let Some(done) = r.advance(deadline) {
+            self.state = Study::Done(Box::new(done));
+        }
+    }
+
+    /// Progress of a running study in [0, 1] (None unless one runs).
+    pub fn progress(&self) -> Option<f64> {
+        match &self.state {
+            Study::Running(r) => Some(r.progress()),
+            _ => None,
+        }
+    }
+
+    /// The intro, the start/cancel/export buttons and the progress.
+    fn header(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
+        ui.heading(Rp::Heading.t());
+        let sim = Params::default().sim;
+        let n = study::paper_cases(&Params::default()).len();
+        let pass = ui.ctx().cumulative_pass_nr();
+        let just_opened = pass > self.last_pass + 1;
+        self.last_pass = pass;
+        match &self.state {
+            Study::Idle | Study::Failed(_) => {
+                ui.label(Rp::Intro.fill(&[("n", &(n / 2)), ("s", &num(sim.duration_s, 0))]));
+                ui.add_space(4.0);
+                if let Study::Failed(e) = &self.state {
+                    ui.colored_label(theme::BAD, e);
+                }
+                let r =
+                    ui.button(Rp::RunCases.fill(&[("n", &n)]))
+                        .on_hover_text(Rp::RunCasesTip.fill(&[
+                            ("n", &n),
+                            ("s", &num(sim.duration_s, 0)),
+                            ("dt", &crate::app::i18n::explore::value(sim.dt_s * 1e3)),
+                            ("discard", &num(sim.discard_s, 0)),
+                        ]));
+                if just_opened {
+                    r.request_focus();
+                }
+                if r.clicked() {
+                    actions.push(Action::StartStudy);
+                }
+            }
+            Study::Running(r) => {
+                let (i, what) = r.current();
+                ui.add(
+                    egui::ProgressBar::new(r.progress() as f32)
+                        .show_percentage()
+                        .desired_width(ui.available_width().min(500.0)),
+                );
+                if r.in_workers() {
+                    ui.label(Rp::FlightsWhat.fill(&[("n", &n), ("what", &what)]));
+                } else {
+                    ui.label(Rp::FlightOf.fill(&[("i", &(i + 1)), ("n", &n), ("what", &what)]));
+                }
+                ui.weak(Rp::LiveWaits.t());
+                if ui.button(Rp::Cancel.t()).clicked() {
+                    actions.push(Action::CancelStudy);
+                }
+            }
+            Study::Done(d) => {
+                summary_ui(ui, &d.result);
+                ui.add_space(6.0);
+                ui.horizontal_wrapped(|ui| {
+                    ui.weak(Rp::DoneIn.fill(&[("s", &num(d.wall_s, 1))]));
+                    if ui.button(Rp::RunAgain.t()).clicked() {
+                        actions.push(Action::StartStudy);
+                    }
+                    if ui.button(Rp::ExportCurves.t()).clicked() {
+                        actions.push(Action::Export(ExportKind::StudyCsv));
+                    }
+                    if ui.button(Rp::ExportResults.t()).clicked() {
+                        actions.push(Action::Export(ExportKind::StudyJson));
+                    }
+                });
+            }
+        }
+    }
+}
+
+/// The plain-language answer: the verdict (the tab's one coloured text), then the reasons.
+fn summary_ui(ui: &mut Ui, r: &StudyResult) {
+    let Some(s) = study_summary::summary(r) else {
+        ui.label(Rp::NoSummary.t());
+        return;
+    };
+    let col = if s.agrees {
+        theme::GOOD
+    } else {
+        theme::CAUTION
+    };
+    ui.label(
+        RichText::new(&s.verdict)
+            .strong()
+            .size(ui.text_style_height(&egui::TextStyle::Heading) * 0.85)
+            .color(col),
+    );
+    for line in &s.sentences {
+        ui.label(line);
+    }
+}
+
+impl Tab for StudyView {
+    fn key(&self) -> &'static str {
+        "study"
+    }
+
+    fn label(&self, narrow: bool) -> &'static str {
+        if narrow {
+            Ctl::TabStudy.t()
+        } else {
+            Ctl::TabStudyWide.t()
+        }
+    }
+
+    fn tooltip(&self) -> &'static str {
+        Ctl::TabStudyTip.t()
+    }
+
+    fn shortcut(&self) -> (egui::Key, &'static str) {
+        (egui::Key::P, Ctl::ScStudy.t())
+    }
+
+    /// Its link holds only the parameters (the study always flies the paper's).
+    fn link(&self, params: &Params) -> String {
+        to_permalink(params)
+    }
+
+    fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
+        match action {
+            Action::StartStudy => Some(Reply {
+                show: self.start(),
+                ..Reply::default()
+            }),
+            Action::CancelStudy => {
+                self.state = Study::Idle;
+                Some(Reply {
+                    flash: Some(Ctl::StudyCancelled.t().into()),
+                    ..Reply::default()
+                })
+            }
+            Action::Export(k @ (ExportKind::StudyCsv | ExportKind::StudyJson)) => {
+                Some(self.export(*k))
+            }
+            _ => None,
+        }
+    }
+
+    fn advance(&mut self, budget_ms: f64, _front: bool) {
+        StudyView::advance(self, budget_ms);
+    }
+
+    fn progress(&self) -> Option<f64> {
+        StudyView::progress(self)
+    }
+
+    fn job_in_workers(&self) -> bool {
+        self.state.in_workers()
+    }
+
+    fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {
+        serde_json::to_value(self.state.status()).ok()
+    }
+
+    fn ui(&mut self, ui: &mut Ui, _shared: &Shared, actions: &mut Vec<Action>) {
+        let (_, central) = panel_frames(ui);
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("study_scroll")
+                .show(ui, |ui| {
+                    self.header(ui, actions);
+                    if let Study::Done(d) = &self.state {
+                        ui.separator();
+                        egui::CollapsingHeader::new(Rp::NumbersSection.t())
+                            .id_salt("table4_section")
+                            .default_open(false)
+                            .show(ui, |ui| results_table(ui, &d.result));
+                        egui::CollapsingHeader::new(Rp::FindingsSection.t())
+                            .id_salt("findings_section")
+                            .default_open(false)
+                            .show(ui, |ui| findings(ui, &d.result));
+                        ui.separator();
+                        ui.strong(Rp::CurvesTitle.t());
+                        curves_grid(ui, &d.result);
+                        ui.separator();
+                        ui.strong(Rp::PathsTitle.fill(&[("s", &num(FLOWN_PATH_KEEP_S, 0))]));
+                        paths_view(ui, &mut self.camera, d);
+                    }
+                });
+        });
+    }
+}
+
+/// The study's part of the status element (`study`).
+#[derive(Serialize)]
+#[serde(tag = "state", rename_all = "lowercase")]
+pub enum StudyStatus<'a> {
+    /// Not started (or cancelled).
+    Idle,
+    Running {
+        /// Overall progress in [0, 1].
+        progress: f64,
+        /// Index of the case in progress in [`study::paper_cases`]' order.
+        case: usize,
+        /// True when the cases run on worker threads.
+        in_workers: bool,
+    },
+    Done {
+        /// Wall time of the whole study, s.
+        wall_s: f64,
+        /// Table-4 rows whose mean traction is within [`WITHIN_PCT`] of the paper's.
+        rows_within_3pct: usize,
+        /// The paper's findings this study reproduced.
+        findings_reproduced: usize,
+        /// Each run's phase-averaged mean traction, in the study's order.
+        runs: Vec<StudyRunStatus<'a>>,
+    },
+    Failed {
+        /// Why the study could not start.
+        error: &'a str,
+    },
+}
+
+/// One finished study run in the status element.
+#[derive(Serialize)]
+pub struct StudyRunStatus<'a> {
+    /// Case name ("centred", "off-centre").
+    pub case: &'a str,
+    /// Loop direction ("down", "up").
+    pub direction: &'a str,
+    /// Aerodynamic model ("seed", "houska-diehl").
+    pub model: &'a str,
+    /// Phase-averaged mean traction, N.
+    pub mean_traction_n: f64,
+    /// The run's exact bits (to compare with native and Node runs, tests/core.rs).
+    pub fingerprint: study::Fingerprint,
+}
+
+impl Study {
+    /// For the status element.
+    pub fn status(&self) -> StudyStatus<'_> {
+        match self {
+            Study::Idle => StudyStatus::Idle,
+            Study::Running(r) => StudyStatus::Running {
+                progress: r.progress(),
+                case: r.current().0,
+                in_workers: r.in_workers(),
+            },
+            Study::Done(d) => StudyStatus::Done {
+                wall_s: d.wall_s,
+                rows_within_3pct: d
+                    .result
+                    .comparison
+                    .iter()
+                    .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
+                    .count(),
+                findings_reproduced: d.result.findings.iter().filter(|f| f.reproduced).count(),
+                runs: d
+                    .result
+                    .cases
+                    .iter()
+                    .map(|c| StudyRunStatus {
+                        case: &c.case,
+                        direction: &c.run.direction,
+                        model: &c.run.model,
+                        mean_traction_n: c.run.mean_traction_n,
+                        fingerprint: study::fingerprint_of(
+                            (c.run.cycles > 0).then_some(c.run.mean_traction_n),
+                            &c.run.phase_curve_n,
+                        ),
+                    })
+                    .collect(),
+            },
+            Study::Failed(e) => StudyStatus::Failed { error: e },
+        }
+    }
+}
+
+fn results_table(ui: &mut Ui, r: &StudyResult) {
+    ui.label(Rp::TableIntro.t());
+    ui.label(Rp::TableCells.fill(&[("pct", &crate::app::i18n::explore::value(WITHIN_PCT))]));
+    egui::ScrollArea::horizontal()
+        .id_salt("table4_scroll")
+        .show(ui, |ui| {
+            egui::Grid::new("table4")
+                .striped(true)
+                .spacing([14.0, 4.0])
+                .show(ui, |ui| {
+                    for h in [
+                        Rp::ColCase.t(),
+                        Fl::RowMean.t(),
+                        Fl::RowMax.t(),
+                        Fl::RowMin.t(),
+                        Fl::RowAmplitude.t(),
+                        Fl::RowAmplitudePct.t(),
+                        Rp::ColHdMean.t(),
+                        Fl::RowPeriod.t(),
+                        Rp::ColLoops.t(),
+                        Rp::ColDel.t(),
+                    ] {
+                        ui.strong(h);
+                    }
+                    ui.end_row();
+                    for c in &r.comparison {
+                        let Some(run) = r.run(&c.case, &c.direction, "seed") else {
+                            continue;
+                        };
+                        let hd = r.run(&c.case, &c.direction, "houska-diehl");
+                        let p = &c.published;
+                        ui.label(case_row(&c.case, &c.direction));
+                        let cell = |ui: &mut Ui, published: f64, sim: f64, dev: f64| {
+                            ui.label(Rp::Cell.fill(&[
+                                ("published", &num(published, 3)),
+                                ("sim", &num(sim, 3)),
+                                ("dev", &signed(dev, 1)),
+                            ]));
+                        };
+                        cell(ui, p.mean_kn, run.mean_traction_n / 1e3, c.mean_dev_pct);
+                        cell(ui, p.max_kn, run.max_traction_n / 1e3, c.max_dev_pct);
+                        cell(ui, p.min_kn, run.min_traction_n / 1e3, c.min_dev_pct);
+                        cell(
+                            ui,
+                            p.amplitude_kn,
+                            run.amplitude_n / 1e3,
+                            c.amplitude_dev_pct,
+                        );
+                        ui.label(format!(
+                            "{} / {}",
+                            num(p.amplitude_pct, 1),
+                            num(run.amplitude_pct, 1)
+                        ));
+                        ui.label(
+                            hd.map_or(Fl::NoValue.t().into(), |h| num(h.mean_traction_n / 1e3, 3)),
+                        );
+                        ui.label(num(run.period_s, 2));
+                        ui.label(format!("{}", run.cycles));
+                        ui.label(num(run.del_n / 1e3, 3))
+                            .on_hover_text(Fl::DelTip.t());
+                        ui.end_row();
+                        if let Some(cr) = &run.crashed {
+                            let what = crate::app::i18n::crash::crash_line(cr);
+                            ui.weak(Rp::Crashed.fill(&[("what", &what)]));
+                            ui.end_row();
+                        }
+                    }
+                });
+        });
+    let within = r
+        .comparison
+        .iter()
+        .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
+        .count();
+    ui.label(Rp::Within.fill(&[
+        ("pct", &crate::app::i18n::explore::value(WITHIN_PCT)),
+        ("within", &within),
+        ("n", &r.comparison.len()),
+    ]));
+}
+
+fn findings(ui: &mut Ui, r: &StudyResult) {
+    for f in &r.findings {
+        ui.horizontal_wrapped(|ui| {
+            let m = Rp::Mark.fill(&[("mark", &mark(f.reproduced))]);
+            ui.label(RichText::new(m).strong());
+            ui.label(finding_text(f));
+        })
+        .response
+        .on_hover_text(evidence_text(f));
+        ui.label(RichText::new(evidence_text(f)).small().weak());
+    }
+}
+
+fn curves_grid(ui: &mut Ui, r: &StudyResult) {
+    let w = ui.available_width();
+    let cols = if w > 700.0 { 2 } else { 1 };
+    let pw = (w / cols as f32 - 12.0).max(200.0);
+    egui::Grid::new("study_curves")
+        .num_columns(cols)
+        .show(ui, |ui| {
+            let mut k = 0;
+            for (case, _) in study::FIGURE_POSITIONS {
+                for dir in study::DIRECTIONS.map(Direction::as_str) {
+                    ui.vertical(|ui| {
+                        ui.set_width(pw);
+                        ui.label(case_row(case, dir));
+                        let (s, h) = r.curves(case, dir);
+                        phase_plot(
+                            ui,
+                            &format!("study_{case}_{dir}"),
+                            170.0,
+                            &[
+                                PhaseCurve {
+                                    name: Ex::model(Model::Seed).t(),
+                                    colour: theme::MODEL_SEED,
+                                    curve: s,
+                                    spread: &[],
+                                },
+                                PhaseCurve {
+                                    name: Ex::model(Model::HouskaDiehl).t(),
+                                    colour: theme::MODEL_HD,
+                                    curve: h,
+                                    spread: &[],
+                                },
+                            ],
+                        );
+                    });
+                    k += 1;
+                    if k % cols == 0 {
+                        ui.end_row();
+                    }
+                }
+            }
+        });
+}
+
+fn paths_view(ui: &mut Ui, cam: &mut Camera, d: &StudyDone) {
+    let w = ui.available_width().min(700.0);
+    let (rect, resp) = ui.allocate_exact_size(egui::vec2(w, w * 0.6), Sense::drag());
+    if resp.dragged() {
+        cam.orbit(resp.drag_delta(), 1.0);
+    }
+    let painter = ui.painter_at(rect);
+    let pal = Palette::of(ui);
+    let r = d.base.cable.length_m;
+    let h_a = d.base.ship.attach_height_m;
+    let geom = SphereGeometry::new(r, h_a);
+    let pr = Projector::new(cam, rect, r, h_a);
+    paint_frame(&painter, &pr, &geom, &pal, None);
+    let mut legend = Vec::new();
+    for (k, p) in d.paths.iter().filter(|p| p.model == "seed").enumerate() {
+        let col = theme::CASE_COLOURS[k % theme::CASE_COLOURS.len()];
+        paint_polyline(
+            &painter,
+            &pr,
+            p.points.iter().copied(),
+            false,
+            Stroke::new(2.0, col),
+        );
+        legend.push((case_row(&p.case, &p.direction), col));
+    }
+    let mut y = rect.top() + 8.0;
+    for (name, col) in legend {
+        painter.line_segment(
+            [
+                egui::pos2(rect.left() + 10.0, y + 6.0),
+                egui::pos2(rect.left() + 28.0, y + 6.0),
+            ],
+            Stroke::new(3.0, col),
+        );
+        painter.text(
+            egui::pos2(rect.left() + 34.0, y),
+            egui::Align2::LEFT_TOP,
+            name,
+            egui::TextStyle::Small.resolve(ui.style()),
+            pal.text,
+        );
+        y += 16.0;
+    }
+}

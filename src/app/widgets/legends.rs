@@ -1,0 +1,107 @@
+//! The keys drawn over the flight sphere: the trail's traction colour scale (fixed, in kN,
+//! like every plot) and the force arrows' colours with their magnitudes.
+
+use crate::app::i18n::flight::Fl;
+use crate::app::i18n::{kn, num};
+use crate::app::widgets::sphere::{ramp, FORCE_NAMES};
+use crate::app::widgets::theme::Palette;
+use crate::sim::StepOutput;
+use egui::{pos2, Align2, FontId, Painter, Rect, Stroke};
+
+/// The trail's colour key in the bottom-left corner of `rect`: 0 to `hi_kn`, in kN.
+pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette) {
+    let w = 150.0_f32.min(rect.width() * 0.4);
+    let h = 10.0;
+    let x0 = rect.left() + 12.0;
+    let y0 = rect.bottom() - 34.0;
+    // A backing plate, so grid labels behind the key (small screens) do not collide with it.
+    painter.rect_filled(
+        Rect::from_min_max(pos2(x0 - 6.0, y0 - 18.0), pos2(x0 + w + 8.0, y0 + h + 17.0)),
+        4.0,
+        pal.plate,
+    );
+    let n = 24;
+    for i in 0..n {
+        let a = i as f32 / n as f32;
+        let r = Rect::from_min_max(
+            pos2(x0 + a * w, y0),
+            pos2(x0 + (a + 1.0 / n as f32) * w + 0.5, y0 + h),
+        );
+        painter.rect_filled(r, 0.0, ramp(a + 0.5 / n as f32));
+    }
+    let font = FontId::proportional(11.0);
+    painter.text(
+        pos2(x0, y0 - 2.0),
+        Align2::LEFT_BOTTOM,
+        Fl::TrailKey.t(),
+        font.clone(),
+        pal.text,
+    );
+    // Whole kN ticks where they do not run into the top label.
+    let mut k = 0.0_f32;
+    while k < hi_kn - 0.35 {
+        let x = x0 + k / hi_kn * w;
+        painter.line_segment(
+            [pos2(x, y0 + h), pos2(x, y0 + h + 2.0)],
+            Stroke::new(1.0, pal.text),
+        );
+        painter.text(
+            pos2(x, y0 + h + 2.0),
+            Align2::CENTER_TOP,
+            num(k as f64, 0),
+            font.clone(),
+            pal.text,
+        );
+        k += 1.0;
+    }
+    painter.text(
+        pos2(x0 + w, y0 + h + 2.0),
+        Align2::RIGHT_TOP,
+        num(hi_kn as f64, 2),
+        font,
+        pal.text,
+    );
+}
+
+/// The force arrows' key in the top-left corner of `rect`, each with its magnitude.
+pub fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput) {
+    let font = FontId::proportional(11.0);
+    let x0 = rect.left() + 12.0;
+    let mut y = rect.top() + 10.0;
+    painter.text(
+        pos2(x0, y),
+        Align2::LEFT_TOP,
+        Fl::ForcesKey.t(),
+        font.clone(),
+        pal.text,
+    );
+    y += 15.0;
+    let forces = o.forces.to_array();
+    for (i, (name, col)) in FORCE_NAMES.iter().zip(pal.forces).enumerate() {
+        painter.line_segment(
+            [pos2(x0, y + 6.0), pos2(x0 + 18.0, y + 6.0)],
+            Stroke::new(3.0, col),
+        );
+        let value = if i < 5 {
+            kn(forces[i].length())
+        } else {
+            format!("{} m/s", num(o.apparent_wind.length(), 1))
+        };
+        let value = Fl::ForceValue.fill(&[("name", name), ("value", &value)]);
+        painter.text(
+            pos2(x0 + 24.0, y),
+            Align2::LEFT_TOP,
+            value,
+            font.clone(),
+            pal.text,
+        );
+        y += 14.0;
+    }
+    painter.text(
+        pos2(x0, y + 2.0),
+        Align2::LEFT_TOP,
+        Fl::ArrowScale.t(),
+        font,
+        pal.text,
+    );
+}

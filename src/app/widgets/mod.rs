@@ -1,0 +1,16 @@
+//! What more than one tab draws: the flight sphere and its marks and legends, the plots and
+//! the Table-4 summary, the controls panel and its sliders, the crash help, the colours.
+//! Widgets never import a tab.
+
+pub mod controls;
+pub mod crash_help;
+pub mod legends;
+pub mod marks;
+pub mod panels;
+pub mod plots;
+pub mod sketch;
+pub mod sliders;
+pub mod sphere;
+pub mod spot;
+pub mod summary;
+pub mod theme;

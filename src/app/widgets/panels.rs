@@ -1,0 +1,79 @@
+//! The frames every tab lays its panels out with: the panel frames, the warnings banner and
+//! the controls side panel (a window on a phone).
+
+use crate::app::i18n::controls::Ctl;
+use crate::app::widgets::theme;
+use crate::app::{Action, Shared};
+use egui::{Color32, Frame, RichText, Ui};
+
+/// Frames of the side/top panels and of the central panel. They paint no background: the
+/// canvas is cleared to the panel colour instead (see `clear_color`), which saves a
+/// full-window layer of fill per frame.
+pub fn panel_frames(ui: &Ui) -> (Frame, Frame) {
+    (
+        Frame::side_top_panel(ui.style()).fill(Color32::TRANSPARENT),
+        Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT),
+    )
+}
+
+/// The warnings about the link's parameters, with a "Dismiss" button.
+pub fn warnings_banner(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    if shared.warnings.is_empty() {
+        return;
+    }
+    egui::Frame::new()
+        .fill(theme::WARNING_FILL)
+        .stroke(egui::Stroke::new(1.0, theme::WARNING_STROKE))
+        .inner_margin(6.0)
+        .corner_radius(4.0)
+        .show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(RichText::new(Ctl::Warning.t()).strong());
+                if ui.small_button(Ctl::Dismiss.t()).clicked() {
+                    actions.push(Action::DismissWarnings);
+                }
+            });
+            for w in shared.warnings {
+                ui.label(RichText::new(format!("• {w}")).small());
+            }
+        });
+}
+
+/// A view's controls: on a phone a window (shown while `*open`, closed by its close button,
+/// closed at the start), else a resizable panel on the left. Every tab with controls puts
+/// them in the same place. The phone's window hangs from the bottom over the lower half of
+/// the screen, where the plots are, so the kite above stays in sight while a slider moves.
+pub fn controls_side(
+    ui: &mut Ui,
+    shared: &Shared,
+    open: &mut bool,
+    contents: impl FnOnce(&mut Ui),
+) {
+    let ctx = ui.ctx().clone();
+    if shared.narrow {
+        if *open {
+            let mut still = true;
+            egui::Window::new(Ctl::Controls.t())
+                .id(egui::Id::unique("controls_window"))
+                .open(&mut still)
+                .collapsible(false)
+                .default_width((ctx.content_rect().width() - 16.0).max(200.0))
+                .max_height(ctx.content_rect().height() * 0.45)
+                .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -36.0])
+                .vscroll(true)
+                .show(&ctx, contents);
+            *open &= still;
+        }
+        return;
+    }
+    let (side, _) = panel_frames(ui);
+    egui::Panel::left("controls_panel")
+        .frame(side)
+        .resizable(true)
+        .default_size(310.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("controls_scroll")
+                .show(ui, contents);
+        });
+}

@@ -1,0 +1,769 @@
+//! The flight-sphere view: an orbiting orthographic projection of the wind window drawn with
+//! egui's painter — grid, wind arrow, target lemniscate, validation circle, kite, trail,
+//! tether, force arrows and legends.
+//!
+//! Geometry comes from the core ([`crate::sim::physics::kite_position`],
+//! [`crate::sim::physics::local_triad`], the target path and step outputs); this module only
+//! projects and paints it.
+
+use crate::app::engine::live::{Ring, TrailPoint};
+use crate::app::i18n::flight::Fl;
+use crate::app::i18n::{fill, num};
+use crate::app::widgets::marks::{self, Hit, Marks};
+use crate::app::widgets::{legends, sketch, theme};
+use crate::sim::path::TargetPath;
+use crate::sim::physics::{kite_position, local_triad, true_wind_local};
+use crate::sim::{Params, StepOutput};
+use egui::{
+    pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Response, Sense, Shape, Stroke, Ui,
+};
+use glam::DVec3;
+
+/// Orbit camera: yaw about the vertical, pitch above the horizon, zoom factor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    pub yaw_deg: f32,
+    pub pitch_deg: f32,
+    pub zoom: f32,
+}
+
+impl Default for Camera {
+    /// From behind the ship, a little to starboard and above: the figure-eight is seen
+    /// nearly face-on, the sphere's curvature still visible.
+    fn default() -> Self {
+        Self {
+            yaw_deg: -28.0,
+            pitch_deg: 16.0,
+            zoom: 1.0,
+        }
+    }
+}
+
+impl Camera {
+    /// Orbit by a drag of `delta` points and zoom by `factor`.
+    pub fn orbit(&mut self, delta: egui::Vec2, factor: f32) {
+        self.yaw_deg = (self.yaw_deg - delta.x * 0.35 + 540.0).rem_euclid(360.0) - 180.0;
+        self.pitch_deg = (self.pitch_deg + delta.y * 0.35).clamp(-15.0, 89.0);
+        self.zoom = (self.zoom * factor).clamp(0.3, 8.0);
+    }
+}
+
+/// World (m) to screen (points) for one frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Projector {
+    origin: Pos2,
+    scale: f64,
+    right: DVec3,
+    up: DVec3,
+    fwd: DVec3,
+    target: DVec3,
+}
+
+impl Projector {
+    /// A projector for `rect` showing the wind window of a sphere of radius `r` centred at
+    /// height `h_a`.
+    pub fn new(cam: &Camera, rect: Rect, r: f64, h_a: f64) -> Self {
+        let (sy, cy) = (cam.yaw_deg as f64).to_radians().sin_cos();
+        let (sp, cp) = (cam.pitch_deg as f64).to_radians().sin_cos();
+        let fwd = DVec3::new(cp * cy, cp * sy, -sp);
+        let right = fwd.cross(DVec3::Z).normalize_or(DVec3::NEG_Y);
+        let up = right.cross(fwd);
+        let target = DVec3::new(0.45 * r, 0.0, h_a + 0.42 * r);
+        let r = r.max(1e-6);
+        let fit = (rect.width() as f64 / (1.8 * r)).min(rect.height() as f64 / (1.2 * r));
+        Self {
+            origin: rect.center(),
+            scale: cam.zoom as f64 * fit,
+            right,
+            up,
+            fwd,
+            target,
+        }
+    }
+    /// Screen position of a world point.
+    #[inline]
+    pub fn project(&self, p: DVec3) -> Pos2 {
+        let d = p - self.target;
+        pos2(
+            self.origin.x + (self.scale * d.dot(self.right)) as f32,
+            self.origin.y - (self.scale * d.dot(self.up)) as f32,
+        )
+    }
+    /// Screen vector of a world displacement.
+    #[inline]
+    pub fn project_vec(&self, v: DVec3) -> egui::Vec2 {
+        vec2(
+            (self.scale * v.dot(self.right)) as f32,
+            -(self.scale * v.dot(self.up)) as f32,
+        )
+    }
+    /// Distance along the view direction (larger is farther), m.
+    #[inline]
+    pub fn depth(&self, p: DVec3) -> f64 {
+        (p - self.target).dot(self.fwd)
+    }
+    /// Points per metre.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+}
+
+/// The static wire frame of the quarter sphere for one line length, in world coordinates.
+#[derive(Clone, Debug)]
+pub struct SphereGeometry {
+    pub r: f64,
+    pub h_a: f64,
+    /// Meridians Φ = −90°…90° every 15°, from the zenith to the horizon.
+    meridians: Vec<(f64, Vec<DVec3>)>,
+    /// Parallels Θ = 15°…75° every 15°, Φ from −90° to 90°.
+    parallels: Vec<(f64, Vec<DVec3>)>,
+}
+
+impl SphereGeometry {
+    pub fn new(r: f64, h_a: f64) -> Self {
+        let deg = f64::to_radians;
+        let meridians = (-6..=6)
+            .map(|k| {
+                let ph = deg(15.0 * k as f64);
+                let pts = (0..=18)
+                    .map(|j| kite_position(r, h_a, deg(5.0 * j as f64), ph))
+                    .collect();
+                (15.0 * k as f64, pts)
+            })
+            .collect();
+        let parallels = (1..=5)
+            .map(|k| {
+                let th = deg(15.0 * k as f64);
+                let pts = (0..=36)
+                    .map(|j| kite_position(r, h_a, th, deg(-90.0 + 5.0 * j as f64)))
+                    .collect();
+                (15.0 * k as f64, pts)
+            })
+            .collect();
+        Self {
+            r,
+            h_a,
+            meridians,
+            parallels,
+        }
+    }
+}
+
+/// Map a traction to a colour (a viridis-like ramp), `t` in [0, 1].
+pub fn ramp(t: f32) -> Color32 {
+    const STOPS: [[u8; 3]; 6] = theme::TRAIL_RAMP;
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (STOPS.len() - 1) as f32;
+    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - i as f32;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let l = |k: usize| (a[k] as f32 + (b[k] as f32 - a[k] as f32) * f).round() as u8;
+    Color32::from_rgb(l(0), l(1), l(2))
+}
+
+/// The trail's colour scale, N: from 0 to the largest traction of the paper's cases
+/// ([`theme::TRAIL_MAX_KN`]), the same in every run so that a colour means one pull.
+pub const TRAIL_SCALE_N: (f32, f32) = (0.0, theme::TRAIL_MAX_KN * 1e3);
+
+/// The colour of a traction (N) on the trail's fixed scale.
+pub fn trail_colour(traction_n: f32) -> Color32 {
+    let (lo, hi) = TRAIL_SCALE_N;
+    ramp((traction_n - lo) / (hi - lo))
+}
+
+/// The force arrows' legend names, in [`crate::sim::Forces::to_array`]'s order and then the
+/// apparent wind; their colours are the palette's `forces`.
+pub const FORCE_NAMES: [Fl; 6] = [
+    Fl::ForceLift,
+    Fl::ForceKiteDrag,
+    Fl::ForceLineDrag,
+    Fl::ForceGravity,
+    Fl::ForceTether,
+    Fl::ForceWind,
+];
+
+pub use crate::app::widgets::marks::chevrons;
+pub use crate::app::widgets::theme::Palette;
+
+/// Paint the quarter sphere: ground half-disc, grid, angle labels, ship and wind arrow.
+pub fn paint_frame(
+    painter: &Painter,
+    pr: &Projector,
+    g: &SphereGeometry,
+    pal: &Palette,
+    params: Option<&Params>,
+) {
+    // Ground: the half disc under the wind window (convex, so one polygon).
+    let horizon: Vec<DVec3> = (0..=36)
+        .map(|j| {
+            kite_position(
+                g.r,
+                g.h_a,
+                std::f64::consts::FRAC_PI_2,
+                (-90.0 + 5.0 * j as f64).to_radians(),
+            )
+        })
+        .collect();
+    let mut ground: Vec<Pos2> = horizon.iter().map(|&p| pr.project(p)).collect();
+    ground.push(pr.project(DVec3::new(0.0, 0.0, g.h_a)));
+    painter.add(Shape::convex_polygon(ground, pal.ground, Stroke::NONE));
+
+    let thin = Stroke::new(1.0, pal.grid);
+    for (ph, pts) in &g.meridians {
+        let s = if *ph == 0.0 {
+            Stroke::new(1.2, pal.grid_strong)
+        } else {
+            thin
+        };
+        painter.add(Shape::line(pts.iter().map(|&p| pr.project(p)).collect(), s));
+    }
+    for (_, pts) in &g.parallels {
+        painter.add(Shape::line(
+            pts.iter().map(|&p| pr.project(p)).collect(),
+            thin,
+        ));
+    }
+    painter.add(Shape::line(
+        horizon.iter().map(|&p| pr.project(p)).collect(),
+        Stroke::new(1.5, pal.grid_strong),
+    ));
+
+    let font = FontId::proportional(11.0);
+    // Zoomed in, a label's anchor can be outside the view or the label cut off at its edge:
+    // `fits(q, left, right)` says whether a label spanning [q.x − left, q.x + right] is inside.
+    let inside = painter.clip_rect().shrink(2.0);
+    let fits = |q: Pos2, left: f32, right: f32| {
+        inside.contains(q) && q.x - left >= inside.left() && q.x + right <= inside.right()
+    };
+    for (th, pts) in &g.parallels {
+        // Label each parallel near the starboard edge, at its first point where it fits.
+        let spot = pts
+            .iter()
+            .skip(3)
+            .map(|&p| pr.project(p))
+            .find(|&q| fits(q, 44.0, 0.0));
+        if let Some(q) = spot {
+            painter.text(
+                q,
+                Align2::RIGHT_BOTTOM,
+                format!("Θ {th:.0}°"),
+                font.clone(),
+                pal.text,
+            );
+        }
+    }
+    for (ph, pts) in &g.meridians {
+        if (ph.abs() as i64) % 45 == 0 {
+            // At the horizon; left out where it would be cut off.
+            let spot = pts
+                .last()
+                .map(|&p| pr.project(p))
+                .filter(|&q| fits(q, 22.0, 22.0));
+            if let Some(q) = spot {
+                painter.text(
+                    q,
+                    Align2::CENTER_TOP,
+                    format!("Φ {ph:+.0}°"),
+                    font.clone(),
+                    pal.text,
+                );
+            }
+        }
+    }
+    if let Some((_, pts)) = g.meridians.get(6) {
+        if let Some(&z) = pts.first() {
+            painter.text(
+                pr.project(z),
+                Align2::CENTER_BOTTOM,
+                Fl::Zenith.t(),
+                font.clone(),
+                pal.text,
+            );
+        }
+    }
+
+    // Ship at the origin.
+    let ship = pr.project(DVec3::ZERO);
+    painter.circle_filled(ship, 4.0, pal.grid_strong);
+    painter.text(
+        ship + vec2(-6.0, 4.0),
+        Align2::RIGHT_TOP,
+        Fl::Ship.t(),
+        font.clone(),
+        pal.text,
+    );
+
+    if let Some((o, v, speed)) = params.and_then(|p| wind_arrow(pr, g, p)) {
+        let col = pal.wind;
+        painter.arrow(o, v, Stroke::new(3.0, col));
+        painter.text(
+            o + v * 0.5 + vec2(0.0, 6.0),
+            Align2::CENTER_TOP,
+            Fl::Wind.fill(&[("speed", &num(speed, 1))]),
+            font,
+            col,
+        );
+    }
+}
+
+/// The true-wind arrow on the ground (start, screen vector) and the wind speed, m/s: the
+/// wind as seen from the ship at the reference height (eq. 7 via the core's function).
+pub fn wind_arrow(
+    pr: &Projector,
+    g: &SphereGeometry,
+    p: &Params,
+) -> Option<(Pos2, egui::Vec2, f64)> {
+    let w = true_wind_local(
+        p.wind.speed_ref_m_s,
+        p.wind.angle_deg.to_radians().sin(),
+        p.wind.angle_deg.to_radians().cos(),
+        p.ship.speed_m_s,
+        (1.0, 0.0),
+        (0.0, 1.0),
+    );
+    // At Θ = 90°, Φ = 0 the local (r, Φ) axes are the Cartesian x, y.
+    let dir = DVec3::new(w.x, w.y, 0.0);
+    (dir.length() > 1e-9).then(|| {
+        let n = dir.normalize();
+        (
+            pr.project(n * (-0.35 * g.r)),
+            pr.project_vec(n * 0.3 * g.r),
+            dir.length(),
+        )
+    })
+}
+
+/// Paint a 3D polyline.
+pub fn paint_polyline(
+    painter: &Painter,
+    pr: &Projector,
+    pts: impl Iterator<Item = DVec3>,
+    closed: bool,
+    stroke: Stroke,
+) {
+    let mut v: Vec<Pos2> = pts.map(|p| pr.project(p)).collect();
+    if closed {
+        if let Some(&f) = v.first() {
+            v.push(f);
+        }
+    }
+    painter.add(Shape::line(v, stroke));
+}
+
+/// What the flight view draws.
+pub struct FlightScene<'a> {
+    pub params: &'a Params,
+    pub path: &'a TargetPath,
+    pub out: &'a StepOutput,
+    pub trail: &'a Ring<TrailPoint>,
+    pub show_forces: bool,
+    pub show_trail: bool,
+    /// Wall time, s: moves the direction chevrons.
+    pub anim_s: f64,
+}
+
+impl FlightScene<'_> {
+    /// The trail's colour scale, N: fixed ([`TRAIL_SCALE_N`]) whatever this run's trail
+    /// holds, so two runs' colours can be compared.
+    pub fn trail_range(&self) -> (f32, f32) {
+        TRAIL_SCALE_N
+    }
+}
+
+/// Draw the flight sphere into `rect`, handling orbit (drag) and zoom (wheel, pinch).
+/// Returns the response of the view area.
+/// The sphere's input: drag or arrow keys orbit, scroll, pinch or +/− zoom (arrows and
+/// +/− once the view has the keyboard focus: Tab or a click). `what` names the view for
+/// screen readers.
+pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Response {
+    let resp = ui.allocate_rect(rect, Sense::click_and_drag());
+    let label = Fl::SphereHelp.fill(&[("what", &what)]);
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
+    let mut factor = 1.0;
+    if resp.hovered() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        factor = (scroll * 0.0015).exp() * zoom;
+    }
+    let mut drag = if resp.dragged() {
+        resp.drag_delta()
+    } else {
+        egui::Vec2::ZERO
+    };
+    // Keyboard: focus the view (Tab or click), then arrows orbit and +/- zoom.
+    if resp.clicked() {
+        resp.request_focus();
+    }
+    if resp.has_focus() {
+        ui.memory_mut(|m| {
+            m.set_focus_lock_filter(
+                resp.id,
+                egui::EventFilter {
+                    horizontal_arrows: true,
+                    vertical_arrows: true,
+                    ..Default::default()
+                },
+            )
+        });
+        use egui::Key;
+        ui.input(|i| {
+            let step = 12.0;
+            if i.key_pressed(Key::ArrowLeft) {
+                drag.x += step;
+            }
+            if i.key_pressed(Key::ArrowRight) {
+                drag.x -= step;
+            }
+            if i.key_pressed(Key::ArrowUp) {
+                drag.y += step;
+            }
+            if i.key_pressed(Key::ArrowDown) {
+                drag.y -= step;
+            }
+            if i.key_pressed(Key::Plus) || i.key_pressed(Key::Equals) {
+                factor *= 1.15;
+            }
+            if i.key_pressed(Key::Minus) {
+                factor /= 1.15;
+            }
+        });
+        ui.painter().rect_stroke(
+            rect.shrink(1.0),
+            2.0,
+            ui.visuals().selection.stroke,
+            egui::StrokeKind::Inside,
+        );
+    }
+    if drag != egui::Vec2::ZERO || factor != 1.0 {
+        cam.orbit(drag, factor);
+    }
+    resp
+}
+
+/// The marks every sphere shares, for the hover explanations: ship and wind arrow.
+fn frame_marks(m: &mut Marks, pr: &Projector, g: &SphereGeometry, params: &Params) {
+    m.add(0, marks::point(pr, DVec3::ZERO, 6.0), Fl::HoverShip.t());
+    if let Some((o, v, _)) = wind_arrow(pr, g, params) {
+        m.add(3, Hit::Line(vec![o, o + v]), Fl::HoverWind.t());
+    }
+}
+
+/// A run's target figure (straights solid, turns dashed), its "phase 0" tick and its
+/// direction chevrons, with their hover explanations.
+fn paint_figure(
+    painter: &Painter,
+    pr: &Projector,
+    path: &TargetPath,
+    (line, ink): (Color32, Color32),
+    anim_s: f64,
+    m: &mut Marks,
+) {
+    marks::paint_target_path(painter, pr, path, line, 1.5);
+    marks::paint_phase_origin(painter, pr, path, ink);
+    let chevron = theme::direction_colour(marks::direction_of(path));
+    marks::paint_chevrons(painter, pr, path, anim_s, chevron);
+    if let Some(&p0) = path.points.get(path.phase_origin) {
+        m.add(0, marks::point(pr, p0, 8.0), Fl::HoverPhaseOrigin.t());
+    }
+    for (p, _) in marks::chevrons(path, anim_s) {
+        m.add(1, marks::point(pr, p, 6.0), Fl::HoverChevron.t());
+    }
+    for t in marks::turn_hits(pr, path) {
+        m.add(2, t, Fl::HoverTurn.t());
+    }
+    m.add(4, marks::path_hit(pr, path), Fl::HoverPath.t());
+}
+
+/// The kite: a dot (filled with `fill`) in a double "you are here" ring of `here`.
+fn paint_kite(painter: &Painter, at: Pos2, fill: Color32, here: Color32) {
+    painter.circle(at, 7.0, fill, Stroke::new(2.0, here));
+    painter.circle_stroke(at, 11.0, Stroke::new(1.5, here.gamma_multiply(0.8)));
+}
+
+pub fn flight_view(
+    ui: &mut Ui,
+    rect: Rect,
+    cam: &mut Camera,
+    geom: &SphereGeometry,
+    s: &FlightScene<'_>,
+) -> Response {
+    let resp = interact(ui, rect, cam, Fl::FlightSphere.t());
+    let painter = ui.painter_at(rect);
+    let pal = Palette::of(ui);
+    let pr = Projector::new(cam, rect, geom.r, geom.h_a);
+    let mut m = Marks::default();
+    paint_frame(&painter, &pr, geom, &pal, Some(s.params));
+    frame_marks(&mut m, &pr, geom, s.params);
+    paint_figure(
+        &painter,
+        &pr,
+        s.path,
+        (pal.path.gamma_multiply(0.7), pal.path),
+        s.anim_s,
+        &mut m,
+    );
+
+    // Trail coloured by traction on the fixed scale.
+    let (lo, hi) = s.trail_range();
+    let colour = |f: f32| ramp((f - lo) / (hi - lo));
+    if s.show_trail && s.trail.len() > 1 {
+        paint_trail(&painter, &pr, s.trail, colour);
+        let every = (s.trail.len() / 60).max(1);
+        let pts = s.trail.iter().step_by(every).map(|t| pr.project(t.pos_m()));
+        m.add(5, Hit::Line(pts.collect()), Fl::HoverTrail.t());
+    }
+
+    // Target point and validation circle R_v = |v_k| TR (eq. 14) in the tangent plane.
+    let o = s.out;
+    if let (Some(&pt), Some(&(th, ph))) = (
+        s.path.points.get(o.target_index),
+        s.path.angles.get(o.target_index),
+    ) {
+        let [_, e_phi, e_theta] = local_triad(th, ph);
+        let rv = o.kite_speed_m_s * s.params.controller.tr_s;
+        let circle: Vec<Pos2> = (0..=40)
+            .map(|k| {
+                let a = k as f64 / 40.0 * std::f64::consts::TAU;
+                pr.project(pt + (e_phi * a.cos() + e_theta * a.sin()) * rv)
+            })
+            .collect();
+        painter.add(Shape::line(
+            circle.clone(),
+            Stroke::new(1.2, pal.validation),
+        ));
+        painter.circle_filled(pr.project(pt), 3.5, pal.validation);
+        m.add(0, marks::point(&pr, pt, 4.0), Fl::HoverTargetPoint.t());
+        m.add(3, Hit::Line(circle), Fl::HoverValidation.t());
+    }
+
+    // Tether from the ship through the attachment point to the kite.
+    let kite = pr.project(o.position);
+    let attach = pr.project(DVec3::new(0.0, 0.0, geom.h_a));
+    painter.line_segment(
+        [pr.project(DVec3::ZERO), attach],
+        Stroke::new(2.0, pal.tether),
+    );
+    painter.line_segment([attach, kite], Stroke::new(1.2, pal.tether));
+
+    // Force arrows: one scale for all forces (tether pull = a quarter of the line length).
+    if s.show_forces {
+        let fmax = o.forces.tether.length().max(1.0);
+        let k = 0.25 * geom.r / fmax;
+        for (f, col) in o.forces.to_array().iter().zip(pal.forces) {
+            let v = pr.project_vec(*f * k);
+            if v.length() > 1.0 {
+                painter.arrow(kite, v, Stroke::new(2.5, col));
+            }
+        }
+        let v = pr.project_vec(o.apparent_wind * (0.2 * geom.r / 30.0));
+        painter.arrow(kite, v, Stroke::new(2.0, pal.forces[5]));
+    }
+
+    paint_kite(&painter, kite, colour(o.traction_n as f32), pal.here);
+    m.add(0, Hit::Point(kite, 9.0), Fl::HoverKite.t());
+
+    // Keys: the trail scale, the forces, the loop-direction sketch, the hint.
+    legends::traction_legend(&painter, rect, hi / 1e3, &pal);
+    if s.show_forces {
+        legends::force_legend(&painter, rect, &pal, o);
+    }
+    sketch_and_hint(
+        &painter,
+        rect,
+        s.path,
+        &[s.params.path.direction],
+        &pal,
+        &mut m,
+    );
+    m.explain(&resp);
+    resp
+}
+
+/// The trail, older parts thinner and fainter, each part in `colour` of its traction (N).
+fn paint_trail(
+    painter: &Painter,
+    pr: &Projector,
+    trail: &Ring<TrailPoint>,
+    colour: impl Fn(f32) -> Color32,
+) {
+    // Runs of TRAIL_RUN segments share one polyline (colour and width of the run's
+    // middle): a tenth of the shapes of one segment each, which software WebGL notices.
+    const TRAIL_RUN: usize = 6;
+    let n = trail.len();
+    let pts: Vec<(Pos2, f32)> = trail
+        .iter()
+        .map(|tp| (pr.project(tp.pos_m()), tp.traction_n))
+        .collect();
+    let mut i = 0;
+    while i + 1 < n {
+        let j = (i + TRAIL_RUN).min(n - 1);
+        let mid = (i + j) / 2;
+        let age = mid as f32 / n as f32;
+        let stroke = Stroke::new(
+            1.0 + 2.0 * age,
+            colour(pts[mid].1).gamma_multiply(0.35 + 0.65 * age),
+        );
+        painter.add(Shape::line(
+            pts[i..=j].iter().map(|p| p.0).collect(),
+            stroke,
+        ));
+        i = j;
+    }
+}
+
+/// The down-/up-loop sketch in the top-left corner where it fits, and the hint in the
+/// bottom-right corner.
+fn sketch_and_hint(
+    painter: &Painter,
+    rect: Rect,
+    path: &TargetPath,
+    flown: &[crate::sim::Direction],
+    pal: &Palette,
+    m: &mut Marks,
+) {
+    // Top left, clear of the view's buttons on the right (about 130 points) and above the
+    // figure, which sits near the middle: it shows on a desktop's narrow sphere column and
+    // on a phone alike.
+    let width = 2.0 * sketch::PANEL.x + sketch::GAP;
+    if rect.width() >= width + 146.0 && rect.height() >= 300.0 {
+        let area = sketch::inset(
+            painter,
+            rect.left_top() + vec2(8.0 + width, 8.0),
+            &path.angles,
+            flown,
+            pal,
+        );
+        m.add(0, Hit::Area(area), Fl::SketchHover.t());
+    }
+    // The hint, where there is room beside the colour legend (at most 170 points wide).
+    let hint = painter.layout_no_wrap(Fl::Hint.t().into(), FontId::proportional(11.0), pal.text);
+    if rect.width() >= 520.0 && rect.width() >= hint.size().x + 190.0 {
+        let at = rect.right_bottom() + vec2(-8.0, -6.0) - hint.size();
+        painter.galley(at, hint, pal.text);
+    }
+}
+
+/// One run on the Compare tab's sphere: its target figure, trail and kite in one colour.
+pub struct RunScene<'a> {
+    pub path: &'a TargetPath,
+    pub out: &'a StepOutput,
+    pub trail: &'a Ring<TrailPoint>,
+    pub colour: Color32,
+    /// What the run is ("down-loops", "up-loops, Houska–Diehl"), for the kite's hover text.
+    pub label: &'a str,
+}
+
+/// Several runs on one sphere (the Compare tab): each run's target figure (thin, turns
+/// dashed), its "phase 0" tick and chevrons, its trail (older parts fainter), tether and
+/// kite, all in the run's colour so the runs can be told apart at a glance.
+pub fn compare_view(
+    ui: &mut Ui,
+    rect: Rect,
+    cam: &mut Camera,
+    geom: &SphereGeometry,
+    params: &Params,
+    runs: &[RunScene<'_>],
+    anim_s: f64,
+) -> Response {
+    let resp = interact(ui, rect, cam, Fl::CompareSphere.t());
+    let painter = ui.painter_at(rect);
+    let pal = Palette::of(ui);
+    let pr = Projector::new(cam, rect, geom.r, geom.h_a);
+    let mut m = Marks::default();
+    paint_frame(&painter, &pr, geom, &pal, Some(params));
+    frame_marks(&mut m, &pr, geom, params);
+    let attach = pr.project(DVec3::new(0.0, 0.0, geom.h_a));
+    painter.line_segment(
+        [pr.project(DVec3::ZERO), attach],
+        Stroke::new(2.0, pal.tether),
+    );
+    for r in runs {
+        paint_figure(
+            &painter,
+            &pr,
+            r.path,
+            (r.colour.gamma_multiply(0.45), r.colour),
+            anim_s,
+            &mut m,
+        );
+        let n = r.trail.len();
+        if n > 1 {
+            // Four runs of a quarter of the trail each, fainter with age.
+            let pts: Vec<Pos2> = r.trail.iter().map(|tp| pr.project(tp.pos_m())).collect();
+            let q = n.div_ceil(4).max(2);
+            for (k, chunk) in (0..n).step_by(q - 1).enumerate() {
+                let end = (chunk + q).min(n);
+                if end - chunk < 2 {
+                    break;
+                }
+                let age = (k + 1) as f32 / 4.0;
+                painter.add(Shape::line(
+                    pts[chunk..end].to_vec(),
+                    Stroke::new(1.0 + 1.5 * age, r.colour.gamma_multiply(0.3 + 0.7 * age)),
+                ));
+            }
+        }
+        let kite = pr.project(r.out.position);
+        painter.line_segment([attach, kite], Stroke::new(1.0, pal.tether));
+        paint_kite(&painter, kite, r.colour, pal.here);
+        m.add(
+            0,
+            Hit::Point(kite, 9.0),
+            fill(Fl::RunKite.t(), &[("label", &r.label)]),
+        );
+    }
+    let mut flown: Vec<crate::sim::Direction> =
+        runs.iter().map(|r| marks::direction_of(r.path)).collect();
+    flown.dedup();
+    if let Some(r) = runs.first() {
+        sketch_and_hint(&painter, rect, r.path, &flown, &pal, &mut m);
+    }
+    m.explain(&resp);
+    resp
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_view_puts_downwind_right_of_nothing_and_zenith_up() {
+        let rect = Rect::from_min_size(Pos2::ZERO, vec2(800.0, 600.0));
+        let pr = Projector::new(
+            &Camera {
+                yaw_deg: 0.0,
+                pitch_deg: 0.0,
+                zoom: 1.0,
+            },
+            rect,
+            100.0,
+            1.0,
+        );
+        // Looking downwind: +y (port) is on the left, up is up.
+        let port = pr.project(DVec3::new(50.0, 50.0, 30.0));
+        let stbd = pr.project(DVec3::new(50.0, -50.0, 30.0));
+        assert!(port.x < stbd.x);
+        assert!(
+            pr.project(DVec3::new(50.0, 0.0, 90.0)).y < pr.project(DVec3::new(50.0, 0.0, 10.0)).y
+        );
+        assert!(pr.depth(DVec3::new(90.0, 0.0, 30.0)) > pr.depth(DVec3::new(10.0, 0.0, 30.0)));
+    }
+
+    #[test]
+    fn ramp_ends() {
+        assert_eq!(ramp(0.0), Color32::from_rgb(68, 1, 84));
+        assert_eq!(ramp(1.0), Color32::from_rgb(253, 231, 37));
+        assert_eq!(ramp(f32::NAN), ramp(0.0));
+    }
+
+    #[test]
+    fn camera_limits() {
+        let mut c = Camera::default();
+        c.orbit(vec2(0.0, 10_000.0), 1e6);
+        assert_eq!(c.pitch_deg, 89.0);
+        assert_eq!(c.zoom, 8.0);
+    }
+}

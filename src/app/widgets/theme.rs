@@ -1,0 +1,260 @@
+//! Every colour that means something, named once: the two models, the two loop directions,
+//! the study's cases, deviations from the paper, warnings and errors, the flight view's
+//! forces, trail scale and wire frame. A model keeps its colour whichever run is the main
+//! one, so seed is always orange and Houska–Diehl always blue.
+
+use crate::sim::{palette, Direction, Model};
+use egui::{Color32, Ui};
+
+const fn rgb(c: [u8; 3]) -> Color32 {
+    Color32::from_rgb(c[0], c[1], c[2])
+}
+
+/// The seed (paper) model's curves and labels.
+pub const MODEL_SEED: Color32 = rgb(palette::MODEL_SEED);
+/// The Houska–Diehl model's curves and labels.
+pub const MODEL_HD: Color32 = rgb(palette::MODEL_HD);
+
+/// The colour of a model's curves and labels.
+pub fn model_colour(model: Model) -> Color32 {
+    match model {
+        Model::Seed => MODEL_SEED,
+        Model::HouskaDiehl => MODEL_HD,
+    }
+}
+
+/// A model's display name, in the page's language ("the paper's model", "Houska–Diehl").
+pub fn model_name(m: Model) -> &'static str {
+    use crate::app::i18n::common::Common;
+    match m {
+        Model::Seed => Common::ModelSeed.t(),
+        Model::HouskaDiehl => Common::ModelHd.t(),
+    }
+}
+
+/// Down-loops (when both directions are shown together).
+pub const DIRECTION_DOWN: Color32 = rgb(palette::DIRECTION_DOWN);
+/// Up-loops (when both directions are shown together).
+pub const DIRECTION_UP: Color32 = rgb(palette::DIRECTION_UP);
+
+/// The colour of a loop direction.
+pub fn direction_colour(direction: Direction) -> Color32 {
+    match direction {
+        Direction::Down => DIRECTION_DOWN,
+        Direction::Up => DIRECTION_UP,
+    }
+}
+
+/// The colour of a run on the Compare tab: its direction's, dimmed for the Houska–Diehl
+/// model. It depends on the run alone, never on which model is the main one.
+pub fn run_colour(direction: Direction, model: Model) -> Color32 {
+    let c = direction_colour(direction);
+    match model {
+        Model::Seed => c,
+        Model::HouskaDiehl => c.gamma_multiply(0.55),
+    }
+}
+
+/// Running means (dashed).
+pub const RUNNING_MEAN: Color32 = Color32::from_rgb(200, 80, 200);
+/// The optional second live signal (apparent wind or roll).
+pub const SECOND_SIGNAL: Color32 = Color32::from_rgb(60, 190, 160);
+/// The study's flown paths, one per seed-model case in the study's order (centred down,
+/// centred up, off-centre down, off-centre up): each in its direction's colour, off-centre
+/// darker. Not the model colours: every case here is the seed model.
+pub const CASE_COLOURS: [Color32; 4] = [
+    DIRECTION_DOWN,
+    DIRECTION_UP,
+    Color32::from_rgb(45, 120, 60),
+    Color32::from_rgb(140, 45, 125),
+];
+
+/// The Explore tab's best point (a ring in its plots).
+pub const SWEEP_BEST: Color32 = Color32::from_rgb(255, 215, 0);
+/// A heat-map cell whose run crashed or did not run.
+pub const SWEEP_NO_DATA: Color32 = Color32::from_gray(110);
+/// The best cell's ring on the heat map (light in a dark halo, visible on every colour).
+pub const SWEEP_BEST_ON_MAP: Color32 = Color32::WHITE;
+pub const SWEEP_BEST_HALO: Color32 = Color32::BLACK;
+
+/// Within tolerance (a reproduced finding, a deviation within 3 %).
+pub const GOOD: Color32 = Color32::from_rgb(60, 180, 90);
+/// Caution (a deviation within 10 %, the restart notice in the summary).
+pub const CAUTION: Color32 = Color32::from_rgb(230, 160, 30);
+/// Failure (a deviation beyond 10 %, a finding not reproduced, a crashed run, an error).
+pub const BAD: Color32 = Color32::from_rgb(230, 70, 60);
+/// The live run's crash (status bar and banner) and import errors.
+pub const CRASH: Color32 = Color32::from_rgb(230, 80, 70);
+/// The status bar's short messages (link copied, file saved).
+pub const MESSAGE: Color32 = Color32::from_rgb(90, 170, 255);
+/// The banner of link warnings: fill and border.
+pub const WARNING_FILL: Color32 = Color32::from_rgba_unmultiplied_const(200, 140, 20, 40);
+pub const WARNING_STROKE: Color32 = Color32::from_rgb(220, 160, 30);
+/// The restart notice over the flight view: backing and text.
+pub const NOTICE_PLATE: Color32 = Color32::from_rgba_unmultiplied_const(20, 20, 20, 200);
+pub const NOTICE_TEXT: Color32 = Color32::from_rgb(240, 200, 90);
+
+/// The force arrows on the kite.
+pub const FORCE_LIFT: Color32 = Color32::from_rgb(80, 200, 120);
+pub const FORCE_KITE_DRAG: Color32 = Color32::from_rgb(235, 80, 70);
+pub const FORCE_LINE_DRAG: Color32 = Color32::from_rgb(240, 150, 40);
+pub const FORCE_WEIGHT: Color32 = Color32::from_rgb(170, 110, 240);
+pub const FORCE_TETHER: Color32 = Color32::from_rgb(240, 220, 60);
+pub const FORCE_APPARENT_WIND: Color32 = Color32::from_rgb(60, 200, 230);
+/// The true wind's arrow on the ground.
+pub const WIND_ARROW: Color32 = Color32::from_rgb(90, 170, 255);
+/// The controller's validation circle (kite speed × TR) around the target point.
+pub const VALIDATION_CIRCLE: Color32 = Color32::from_rgb(255, 120, 200);
+/// The top of the trail's colour scale, kN: the largest phase-averaged traction of the
+/// paper's cases ([`crate::sim::study::PAPER_MAX_TRACTION_N`]), the same in every run so
+/// that a colour always means the same pull. Tractions above it take the top colour.
+pub const TRAIL_MAX_KN: f32 = (crate::sim::study::PAPER_MAX_TRACTION_N / 1e3) as f32;
+/// The trail's traction scale, low to high (viridis stops, readable in both themes).
+pub const TRAIL_RAMP: [[u8; 3]; 6] = [
+    [68, 1, 84],
+    [65, 68, 135],
+    [42, 120, 142],
+    [34, 168, 132],
+    [122, 209, 81],
+    [253, 231, 37],
+];
+
+/// Palette for the wire frame in the current theme.
+#[derive(Clone, Copy)]
+pub struct Palette {
+    pub grid: Color32,
+    pub grid_strong: Color32,
+    pub text: Color32,
+    pub path: Color32,
+    pub ground: Color32,
+    pub tether: Color32,
+    /// Backing of keys drawn over the view.
+    pub plate: Color32,
+    /// The force arrows, in [`crate::app::widgets::sphere::FORCE_LEGEND`]'s order (darker on light).
+    pub forces: [Color32; 6],
+    /// The true wind's arrow.
+    pub wind: Color32,
+    /// The controller's validation circle and target point.
+    pub validation: Color32,
+    /// "You are here": the kite's ring on the sphere and the marker on the phase plot.
+    pub here: Color32,
+    /// The keyboard focus ring.
+    pub focus: Color32,
+}
+
+/// The wire frame on the dark theme.
+pub const PALETTE_DARK: Palette = Palette {
+    grid: Color32::from_gray(62),
+    grid_strong: Color32::from_gray(120),
+    text: Color32::from_gray(170),
+    path: Color32::from_rgb(230, 230, 230),
+    ground: Color32::from_rgba_unmultiplied_const(40, 80, 120, 60),
+    tether: Color32::from_gray(200),
+    plate: Color32::from_rgba_unmultiplied_const(27, 27, 27, 215),
+    forces: [
+        FORCE_LIFT,
+        FORCE_KITE_DRAG,
+        FORCE_LINE_DRAG,
+        FORCE_WEIGHT,
+        FORCE_TETHER,
+        FORCE_APPARENT_WIND,
+    ],
+    wind: WIND_ARROW,
+    validation: VALIDATION_CIRCLE,
+    here: Color32::WHITE,
+    focus: Color32::from_rgb(255, 210, 60),
+};
+
+/// The wire frame on the light theme.
+pub const PALETTE_LIGHT: Palette = Palette {
+    grid: Color32::from_gray(200),
+    grid_strong: Color32::from_gray(120),
+    text: Color32::from_gray(70),
+    path: Color32::from_rgb(30, 30, 30),
+    ground: Color32::from_rgba_unmultiplied_const(90, 150, 210, 50),
+    tether: Color32::from_gray(60),
+    plate: Color32::from_rgba_unmultiplied_const(248, 248, 248, 215),
+    // The same hues, dark enough for about 3:1 or more against a white page.
+    forces: [
+        Color32::from_rgb(20, 130, 60),
+        Color32::from_rgb(190, 40, 30),
+        Color32::from_rgb(180, 95, 0),
+        Color32::from_rgb(120, 60, 200),
+        Color32::from_rgb(140, 115, 0),
+        Color32::from_rgb(0, 120, 150),
+    ],
+    wind: Color32::from_rgb(20, 100, 200),
+    validation: Color32::from_rgb(200, 30, 130),
+    here: Color32::BLACK,
+    focus: Color32::from_rgb(0, 90, 210),
+};
+
+impl Palette {
+    pub fn of(ui: &Ui) -> Self {
+        Self::of_dark(ui.visuals().dark_mode)
+    }
+    /// The dark (true) or light palette.
+    pub fn of_dark(dark: bool) -> Self {
+        if dark {
+            PALETTE_DARK
+        } else {
+            PALETTE_LIGHT
+        }
+    }
+}
+
+/// A keyboard focus ring that can be seen from the back of a classroom: egui draws a
+/// focused widget with its "active" visuals, whose thin grey outline is hard to tell from
+/// a hovered one, so the outline becomes 2.5 points of the palette's focus colour.
+pub fn focus_visuals(visuals: &mut egui::Visuals) {
+    let focus = Palette::of_dark(visuals.dark_mode).focus;
+    visuals.widgets.active.bg_stroke = egui::Stroke::new(2.5, focus);
+    visuals.selection.stroke.width = visuals.selection.stroke.width.max(2.0);
+}
+
+/// The contrast ratio of two opaque colours (WCAG 2: 1 to 21).
+pub fn contrast(a: Color32, b: Color32) -> f32 {
+    let lum = |c: Color32| {
+        let ch = |v: u8| {
+            let v = v as f32 / 255.0;
+            if v <= 0.039_28 {
+                v / 12.92
+            } else {
+                ((v + 0.055) / 1.055).powf(2.4)
+            }
+        };
+        0.2126 * ch(c.r()) + 0.7152 * ch(c.g()) + 0.0722 * ch(c.b())
+    };
+    let (x, y) = (lum(a), lum(b));
+    (x.max(y) + 0.05) / (x.min(y) + 0.05)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn light_theme_marks_stand_out_on_a_light_page() {
+        let page = egui::Visuals::light().panel_fill;
+        let p = PALETTE_LIGHT;
+        for c in p
+            .forces
+            .iter()
+            .chain([&p.wind, &p.validation, &p.focus, &p.tether])
+        {
+            assert!(contrast(*c, page) >= 3.0, "{c:?}: {}", contrast(*c, page));
+        }
+        // The dark theme's yellow tether pull would not.
+        assert!(contrast(FORCE_TETHER, page) < 2.0);
+    }
+
+    #[test]
+    fn focus_ring_is_thick_and_in_the_focus_colour_in_both_themes() {
+        for mut v in [egui::Visuals::dark(), egui::Visuals::light()] {
+            focus_visuals(&mut v);
+            let s = v.widgets.active.bg_stroke;
+            assert!(s.width >= 2.5);
+            assert!(contrast(s.color, v.panel_fill) >= 3.0);
+        }
+    }
+}
