@@ -260,7 +260,7 @@ fn every_shown_character_has_a_glyph() {
         }
     }
     for s in kiteloop::sim::keys::specs() {
-        text.push_str(&kiteloop::app::widgets::controls::displayable(s.doc));
+        text.push_str(&kiteloop::app::widgets::sliders::displayable(s.doc));
         text.push_str(s.unit);
     }
     let missing = crate::common::missing_glyphs_in(

@@ -50,7 +50,7 @@ impl KiteApp {
                 // Show the first tab first, so the new parameters start its run once.
                 let home = self.tabs.home();
                 self.tabs.show(home);
-                let why = what_changed(&self.ctx.params, &p);
+                let why = super::context::what_changed(&self.ctx.params, &p);
                 self.replace_params(*p, why, true);
             }
             Action::DismissWarnings => self.ctx.warnings.clear(),
@@ -253,24 +253,5 @@ impl KiteApp {
             }
         };
         self.save(name, mime, s.as_bytes());
-    }
-}
-
-/// Why a change of parameters from `old` to `new` restarts the run, in plain words: the
-/// plain name of the first parameter that differs (and how many more), never a dotted key.
-pub(crate) fn what_changed(old: &Params, new: &Params) -> String {
-    let changed: Vec<&str> = keys::specs()
-        .iter()
-        .map(|s| s.key)
-        .filter(|k| keys::get(old, k) != keys::get(new, k))
-        .collect();
-    let Some(first) = changed.first() else {
-        return Ctl::WhyRestart.t().into();
-    };
-    let name = i18n::params::param_name(first);
-    if changed.len() == 1 {
-        Ctl::KeyChanged.fill(&[("key", &name)])
-    } else {
-        Ctl::KeysChanged.fill(&[("key", &name), ("n", &(changed.len() - 1))])
     }
 }

@@ -5,11 +5,12 @@ use super::pipeline::Pipeline;
 use super::platform;
 use crate::app::engine::meter::Meter;
 use crate::app::i18n;
+use crate::app::i18n::controls::Ctl;
 use crate::app::widgets::crash_help::LastGood;
 use crate::app::widgets::spot::Spot;
 use crate::app::widgets::theme;
 use crate::app::{Shared, PROJECTOR_ZOOM, TEXT_SIZES};
-use crate::sim::Params;
+use crate::sim::{keys, Params};
 use std::time::Duration;
 use web_time::Instant;
 
@@ -133,5 +134,24 @@ impl Context {
             .map(|f| f.size)
             .fold(f32::MAX, f32::min)
             * ctx.pixels_per_point();
+    }
+}
+
+/// Why a change of parameters from `old` to `new` restarts the run, in plain words: the
+/// plain name of the first parameter that differs (and how many more), never a dotted key.
+pub(crate) fn what_changed(old: &Params, new: &Params) -> String {
+    let changed: Vec<&str> = keys::specs()
+        .iter()
+        .map(|s| s.key)
+        .filter(|k| keys::get(old, k) != keys::get(new, k))
+        .collect();
+    let Some(first) = changed.first() else {
+        return Ctl::WhyRestart.t().into();
+    };
+    let name = i18n::params::param_name(first);
+    if changed.len() == 1 {
+        Ctl::KeyChanged.fill(&[("key", &name)])
+    } else {
+        Ctl::KeysChanged.fill(&[("key", &name), ("n", &(changed.len() - 1))])
     }
 }

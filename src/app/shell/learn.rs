@@ -387,7 +387,7 @@ impl KiteApp {
         if s.tab != current {
             self.set_tab(s.tab);
         }
-        let why = super::actions::what_changed(&self.ctx.params, &s.params);
+        let why = super::context::what_changed(&self.ctx.params, &s.params);
         self.replace_params(s.params, why, true);
         self.write_url();
     }

@@ -6,7 +6,7 @@ pub mod explore;
 pub mod flight;
 pub mod reproduce;
 
-use crate::app::Tab;
+use crate::app::tab::Tab;
 use crate::sim::Params;
 
 /// Every tab, in the top bar's order; the first is the one a link without `view=` shows,

@@ -14,7 +14,7 @@ use crate::app::widgets::sliders::{
     hover, main_keys, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
     WIND_SLIDERS,
 };
-use crate::app::{Action, Shared, MAX_BUDGET_MS, STEP_S};
+use crate::app::tab::{Action, Shared, MAX_BUDGET_MS, STEP_S};
 use crate::sim::keys::{self, Kind, ParamSpec};
 use crate::sim::study;
 use crate::sim::{Direction, Model, Params};
@@ -23,12 +23,6 @@ use serde_json::Value;
 
 fn is_main(key: &str) -> bool {
     key == "model" || key == "path.direction" || main_keys().any(|k| k == key)
-}
-
-/// Text from the core made drawable with egui's bundled fonts: a combining dot (time
-/// derivative, as in `ψ̇`) becomes a `-dot` suffix.
-pub fn displayable(s: &str) -> String {
-    s.replace('\u{307}', "-dot")
 }
 
 /// The tooltip of a key (the Explore form and the "every parameter" list): the core's

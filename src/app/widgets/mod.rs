@@ -8,6 +8,7 @@ pub mod legends;
 pub mod marks;
 pub mod panels;
 pub mod plots;
+pub mod projection;
 pub mod sketch;
 pub mod sliders;
 pub mod sphere;

@@ -3,7 +3,7 @@
 
 use crate::app::i18n::controls::Ctl;
 use crate::app::widgets::theme;
-use crate::app::{Action, Shared};
+use crate::app::tab::{Action, Shared};
 use egui::{Color32, Frame, RichText, Ui};
 
 /// Frames of the side/top panels and of the central panel. They paint no background: the

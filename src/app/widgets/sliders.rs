@@ -8,11 +8,17 @@
 use crate::app::i18n::controls::{allowed, value_text, Ctl};
 use crate::app::i18n::params::param_text;
 use crate::app::i18n::{explore::field_text, explore::parse_field, num};
-use crate::app::{Action, Shared};
+use crate::app::tab::{Action, Shared};
 use crate::sim::keys::{self, ParamSpec};
 use crate::sim::Params;
 use egui::{RichText, Ui};
 use serde_json::Value;
+
+/// Text from the core made drawable with egui's bundled fonts: a combining dot (time
+/// derivative, as in `ψ̇`) becomes a `-dot` suffix.
+pub fn displayable(s: &str) -> String {
+    s.replace('\u{307}', "-dot")
+}
 
 /// How a slider's shown value relates to its parameter.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -114,7 +120,7 @@ pub fn technical(spec: &ParamSpec) -> String {
     };
     let doc = param_text(spec.key).map_or(spec.doc, |t| t.technical);
     Ctl::Technical.fill(&[
-        ("doc", &crate::app::widgets::controls::displayable(doc)),
+        ("doc", &displayable(doc)),
         ("key", &spec.key),
         ("range", &allowed(&spec.kind)),
         ("unit", &unit),

@@ -11,7 +11,7 @@ use crate::app::widgets::plots::{
     phase_plot_with, second_plot, traction_plot, zoom_toggle, PhaseCurve, PhaseOpts, SecondPlot,
 };
 use crate::app::widgets::theme::{self, model_colour};
-use crate::app::Shared;
+use crate::app::tab::Shared;
 use crate::sim::{Model, PhaseStats};
 use egui::{Color32, RichText, Ui};
 

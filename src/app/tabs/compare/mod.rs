@@ -18,7 +18,7 @@ use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{live_phase, live_turns};
 use crate::app::widgets::theme;
-use crate::app::{Action, Reply, Shared, Tab};
+use crate::app::tab::{Action, Reply, Shared, Tab};
 use crate::sim::compare::{self, Verdict};
 use crate::sim::live::other_model;
 use crate::sim::{Direction, Model, Params};

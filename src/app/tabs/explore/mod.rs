@@ -20,7 +20,7 @@ use crate::app::widgets::controls::{tooltip, ControlsPanel};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::theme;
-use crate::app::{Action, ExportKind, LessonSetup, Reply, Shared, Tab};
+use crate::app::tab::{Action, ExportKind, LessonSetup, Reply, Shared, Tab};
 use crate::sim::keys::{self, Kind};
 use crate::sim::sweep::{
     self, Axis, Metric, SweepRow, SweepSpec, QUICK_DISCARD_S, QUICK_DURATION_S,

@@ -15,7 +15,7 @@ use crate::app::widgets::sphere::{self, Camera, FlightScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{plots_and_summary, PlotChoices};
 use crate::app::widgets::theme;
-use crate::app::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
+use crate::app::tab::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
 use crate::sim::Params;
 use egui::{RichText, Ui};
 

@@ -25,7 +25,7 @@ use crate::app::widgets::sphere::{
     paint_frame, paint_polyline, Camera, Palette, Projector, SphereGeometry,
 };
 use crate::app::widgets::theme;
-use crate::app::{Action, ExportKind, Reply, Shared, Tab};
+use crate::app::tab::{Action, ExportKind, Reply, Shared, Tab};
 use crate::sim::study::{self, StudyResult, FLOWN_PATH_KEEP_S, WITHIN_PCT};
 use crate::sim::{Direction, Model, Params};
 use egui::{RichText, Sense, Stroke, Ui};
