@@ -18,10 +18,13 @@ pub mod phase;
 pub mod physics;
 pub mod protocol;
 pub mod report;
+pub mod schedule;
 pub mod simulation;
 pub mod studies;
 pub mod study;
 pub mod sweep;
+pub mod validation;
+pub mod winch;
 
 pub use crash::{crash_cause, CrashCause};
 pub use keys::{ParamError, ParamErrors};

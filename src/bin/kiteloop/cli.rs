@@ -58,6 +58,10 @@ enum Cmd {
     },
     /// Vary one or two keys over a grid and tabulate each point's traction and fatigue.
     Sweep(crate::sweep::SweepArgs),
+    /// Check the model against outside evidence: `acado` replays ACADO's power-kite orbit.
+    Validate(crate::validate::ValidateArgs),
+    /// Fly a schedule of controls (r̈₀, Ψ̇, Ċ_L) open loop on the model with a winch.
+    Fly(crate::validate::FlyArgs),
     /// List every parameter key with its default, unit and allowed range.
     Params {
         /// Output format.
@@ -184,6 +188,8 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.cmd {
         Cmd::Sweep(a) => crate::sweep::sweep(a),
+        Cmd::Validate(a) => crate::validate::validate(a),
+        Cmd::Fly(a) => crate::validate::fly_schedule(a),
         Cmd::Params { format } => {
             print_params(format);
             ExitCode::SUCCESS

@@ -1,0 +1,335 @@
+//! The model with a winch against outside evidence: ACADO's power-kite orbit (Houska's own
+//! implementation of the model), an independent port of its right-hand side, RK4's order
+//! and the energy balance with the winch. Runs natively and compiled to wasm32 under Node.js
+//! (`wasm-bindgen-test-runner`), so the browser computes what is checked.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use kiteloop::sim::schedule::{fly, Schedule};
+use kiteloop::sim::validation::{
+    acado_node_state, acado_replay, acado_replay_with, acado_schedule, acado_states, ACADO_DT_S,
+};
+use kiteloop::sim::winch::{
+    self, eval, ix, mechanical_energy, rk4_step, Controls, WinchConsts, WinchParams, WinchState,
+};
+
+/// The right-hand side of ACADO's `examples/ocp/powerkite.cpp` (and of `ffcn_model` in
+/// `powerkite_c.cpp`), ported independently of `src/sim` from reading the C++: same
+/// parameters, same order of operations, `std` math. Returns
+/// (d/dt of [r, φ, θ, ṙ, φ̇, θ̇, Ψ, C_L], m·ddr·ṙ (ACADO's "power"), m·ddr (the tension)).
+fn acado_rhs(x: &[f64; 8], u: &[f64; 3]) -> ([f64; 8], f64, f64) {
+    let [r, phi, theta, dr, dphi, dtheta, psi, cl] = *x;
+    let [ddr0, dpsi, dcl] = *u;
+    let (mk, a, v, cd0, k) = (850.0, 500.0, 720.0, 0.04, 0.04);
+    let (g, rho) = (9.81, 1.23);
+    let (rhoc, cc, dc) = (1450.0, 1.0, 0.05614);
+    let (w0, h0, hr) = (10.0, 100.0, 0.1);
+    let pi = 3.1415926535897932;
+    let aq = pi * dc * dc / 4.0;
+    let mc = rhoc * aq * r;
+    let m = mk + mc / 3.0;
+    let m_ = mk + mc / 2.0;
+    let dm = (rhoc * aq / 3.0) * dr;
+    let h = r * f64::cos(theta);
+    let w = f64::ln(h / hr) / f64::ln(h0 / hr) * w0;
+    let we = [
+        w * theta.sin() * phi.cos() - dr,
+        -w * phi.sin() - r * theta.sin() * dphi,
+        -w * theta.cos() * phi.cos() + r * dtheta,
+    ];
+    let nwep = (we[1] * we[1] + we[2] * we[2]).powf(0.5);
+    let nwe = (we[0] * we[0] + we[1] * we[1] + we[2] * we[2]).powf(0.5);
+    let eta = (we[0] * psi.tan() / nwep).asin();
+    let ewep = [0.0, we[1] / nwep, we[2] / nwep];
+    let et = [
+        psi.sin(),
+        (-psi.cos() * eta.sin()) * ewep[1] - (psi.cos() * eta.cos()) * ewep[2],
+        (-psi.cos() * eta.sin()) * ewep[2] + (psi.cos() * eta.cos()) * ewep[1],
+    ];
+    let cg = (v * rho - m_) * g;
+    let caer = (rho * a / 2.0) * nwe;
+    let cf = (rho * dc / 8.0) * r * nwe;
+    let cd = cd0 + k * cl * cl;
+    let fg = [cg * theta.cos(), 0.0, cg * theta.sin()];
+    let faer = [
+        caer * (cl * (we[1] * et[2] - we[2] * et[1]) + cd * we[0]),
+        caer * (cl * (we[2] * et[0] - we[0] * et[2]) + cd * we[1]),
+        caer * (cl * (we[0] * et[1] - we[1] * et[0]) + cd * we[2]),
+    ];
+    // ACADO drops the line drag's radial component.
+    let ff = [0.0, cf * cc * we[1], cf * cc * we[2]];
+    let f = [fg[0] + faer[0], faer[1] + ff[1], fg[2] + faer[2] + ff[2]];
+    let st = theta.sin();
+    let a_pseudo = [
+        -ddr0 + r * (dtheta * dtheta + st * st * dphi * dphi) - dm / m * dr,
+        -2.0 * theta.cos() / st * dphi * dtheta - 2.0 * dr / r * dphi - dm / m * dphi,
+        theta.cos() * st * dphi * dphi - 2.0 * dr / r * dtheta - dm / m * dtheta,
+    ];
+    let ddr = f[0] / m + a_pseudo[0];
+    let ddphi = f[1] / (m * r * st) + a_pseudo[1];
+    let ddtheta = -f[2] / (m * r) + a_pseudo[2];
+    let power = m * ddr * dr;
+    (
+        [dr, dphi, dtheta, ddr0, ddphi, ddtheta, dpsi, dcl],
+        power,
+        m * ddr,
+    )
+}
+
+fn acado() -> WinchConsts {
+    WinchConsts::new(&WinchParams::default())
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    if a == b {
+        0.0
+    } else {
+        (a - b).abs() / a.abs().max(b.abs())
+    }
+}
+
+/// kiteloop's right-hand side against the port at each of the 19 stored nodes with the
+/// stored controls: every derivative, the tension and the power to 1e-9 relative.
+#[test]
+fn right_hand_side_matches_the_port_at_every_stored_node() {
+    let c = acado();
+    let states = acado_states();
+    let sched = acado_schedule();
+    assert_eq!((states.len(), sched.controls.len()), (19, 19));
+    let mut worst: f64 = 0.0;
+    for (row, u) in states.iter().zip(&sched.controls) {
+        let s = acado_node_state(row);
+        let e = eval(&c, &s, u);
+        let x: [f64; 8] = s[..8].try_into().unwrap();
+        let (d, power, tension) =
+            acado_rhs(&x, &[u.r_ddot0_m_s2, u.roll_rate_rad_s, u.cl_rate_per_s]);
+        for i in 0..8 {
+            let r = rel(e.deriv[i], d[i]);
+            assert!(
+                r < 1e-9,
+                "t = {}: d/dt of state {i}: {} vs {} ({r:e})",
+                row[0],
+                e.deriv[i],
+                d[i]
+            );
+            worst = worst.max(r);
+        }
+        for (name, a, b) in [
+            ("tension", e.tension_n, tension),
+            ("power", e.power_w, power),
+        ] {
+            let r = rel(a, b);
+            assert!(r < 1e-9, "t = {}: {name} {a} vs {b} ({r:e})", row[0]);
+            worst = worst.max(r);
+        }
+        assert_eq!(e.deriv[ix::WORK], e.power_w);
+    }
+    println!("worst relative difference of the right-hand side: {worst:e}");
+}
+
+/// The orbit replayed open loop from node 0 passes every stored node within the tolerances.
+#[test]
+fn acado_orbit_is_replayed_within_tolerances() {
+    let rep = acado_replay();
+    assert!(rep.stopped.is_none(), "{:?}", rep.stopped);
+    assert_eq!(rep.nodes.len(), 19);
+    assert_eq!(rep.steps, (18.0 / ACADO_DT_S).round() as u64);
+    let d = rep.max_abs_dev;
+    println!("{d:?}");
+    assert!(d.phi_rad <= 1e-5 && d.theta_rad <= 1e-5, "{d:?}");
+    assert!(d.r_m <= 1e-3, "{d:?}");
+    assert!(rep.passed);
+    // Periodic orbit: the end is the start again (within the same deviations).
+    let (first, last) = (rep.nodes[0].simulated, rep.nodes[18].simulated);
+    assert!(
+        (first.phi_rad - last.phi_rad).abs() < 2e-5,
+        "{first:?} {last:?}"
+    );
+    // A power-generating cycle of a few MW (about 6.6 MW mean at the nodes).
+    assert!(
+        (5e6..8e6).contains(&rep.mean_power_nodes_w),
+        "{}",
+        rep.mean_power_nodes_w
+    );
+    assert!(rep.peak_tension_n > 1e5, "{}", rep.peak_tension_n);
+}
+
+/// The replay's deviations are converged in the step: RK4's own error is not what is seen.
+#[test]
+fn acado_replay_is_converged_in_the_step() {
+    let a = acado_replay_with(ACADO_DT_S);
+    let b = acado_replay_with(ACADO_DT_S / 2.0);
+    for (x, y) in a.nodes.iter().zip(&b.nodes) {
+        assert!((x.simulated.phi_rad - y.simulated.phi_rad).abs() < 1e-8);
+        assert!((x.simulated.theta_rad - y.simulated.theta_rad).abs() < 1e-8);
+        assert!((x.simulated.r_m - y.simulated.r_m).abs() < 1e-6);
+    }
+}
+
+fn fly_to(c: &WinchConsts, dt: f64, t_end: f64) -> WinchState {
+    let states = acado_states();
+    let mut sched = acado_schedule();
+    let n = sched.times_s.iter().position(|&t| t >= t_end).unwrap();
+    sched.times_s.truncate(n + 1);
+    sched.controls.truncate(n + 1);
+    let f = fly(c, acado_node_state(&states[0]), &sched, dt, |_| {});
+    assert!(f.stopped.is_none());
+    f.rows.last().unwrap().state
+}
+
+/// RK4 with a moving line: halving the step divides the error by about 16 (ACADO's orbit,
+/// first 4 s, reeling out with r̈₀ changing every second; steps 0.2, 0.1, 0.05 s against
+/// 0.0125 s).
+#[test]
+fn rk4_is_fourth_order_with_a_moving_line() {
+    let c = acado();
+    let reference = fly_to(&c, 0.0125, 4.0);
+    let err = |dt: f64| {
+        let s = fly_to(&c, dt, 4.0);
+        [ix::PHI, ix::THETA]
+            .iter()
+            .map(|&i| (s[i] - reference[i]).abs())
+            .chain(std::iter::once((s[ix::R] - reference[ix::R]).abs() / 1e3))
+            .fold(0.0, f64::max)
+    };
+    let (e1, e2, e3) = (err(0.2), err(0.1), err(0.05));
+    let (r1, r2) = (e1 / e2, e2 / e3);
+    println!("errors {e1:e} {e2:e} {e3:e}, ratios {r1} {r2}");
+    assert!((12.0..20.0).contains(&r1), "ratio {r1} ({e1:e} {e2:e})");
+    assert!((12.0..20.0).contains(&r2), "ratio {r2} ({e2:e} {e3:e})");
+}
+
+/// Energy with the winch, aerodynamics off (no area, no line drag): the kite swings on a
+/// line the winch reels in and out. With a massless line the winch's work W = ∫ T ṙ dt is
+/// exactly the loss of mechanical energy; with line mass the mass paid out adds
+/// ∫ (ṁ_g g h − ½ ṁ |v|²) dt (winch::mechanical_energy).
+#[test]
+fn the_winch_accounts_for_the_change_in_energy() {
+    for line_density in [0.0, 1450.0] {
+        let p = WinchParams {
+            area_m2: 0.0,
+            line_drag_coefficient: 0.0,
+            line_density_kg_m3: line_density,
+            ..WinchParams::default()
+        };
+        let c = WinchConsts::new(&p);
+        let mut s: WinchState = [300.0, 0.2, 0.9, 2.0, 0.05, -0.1, 0.0, 1.0, 0.0];
+        let e0 = mechanical_energy(&c, &s);
+        let dt = 1e-3;
+        let (mut flux, mut scale) = (0.0, 0.0f64);
+        let flux_of = |s: &WinchState| {
+            let e = eval(&c, s, &Controls::default());
+            let (r, st) = (s[ix::R], s[ix::THETA].sin());
+            let v2 = s[ix::R_DOT].powi(2)
+                + r * r * (s[ix::THETA_DOT].powi(2) + st * st * s[ix::PHI_DOT].powi(2));
+            let h = r * s[ix::THETA].cos();
+            1.5 * e.mass_rate_kg_s * c.g * h - 0.5 * e.mass_rate_kg_s * v2
+        };
+        for i in 0..20_000 {
+            // Reel out, then in: r̈₀ = ±0.5 m/s² for 10 s each.
+            let u = Controls {
+                r_ddot0_m_s2: if i < 10_000 { 0.5 } else { -0.5 },
+                ..Controls::default()
+            };
+            let f0 = flux_of(&s);
+            let e = rk4_step(&c, &mut s, &u, dt);
+            // The mass flux by the trapezoidal rule (it has no state of its own).
+            flux += 0.5 * dt * (f0 + flux_of(&s));
+            scale = scale.max(e.power_w.abs() * 20.0);
+        }
+        let de = mechanical_energy(&c, &s) - e0;
+        let residual = de + s[ix::WORK] - flux;
+        println!(
+            "ρ_c {line_density}: ΔE {de:e} J, W {:e} J, mass flux {flux:e} J, residual {residual:e} J",
+            s[ix::WORK]
+        );
+        assert!(
+            s[ix::WORK].abs() > 1e5,
+            "the winch did work: {}",
+            s[ix::WORK]
+        );
+        assert!(residual.abs() < 1e-7 * scale, "{residual:e} of {scale:e}");
+        if line_density == 0.0 {
+            assert_eq!(flux, 0.0);
+        }
+    }
+}
+
+/// At constant length (ṙ = r̈₀ = 0, C_L and roll held) the model with a winch is eq. 1 of
+/// the constant-length model (`dynamics.rs`) with the same masses and forces.
+#[test]
+fn at_constant_length_the_winch_model_is_eq_1() {
+    use kiteloop::sim::dynamics::{self, ix as cix, Consts};
+    use kiteloop::sim::keys::set_text;
+    let mut p = kiteloop::sim::Params::default();
+    for (k, v) in [
+        ("model", "houska-diehl"),
+        ("cable.radial_drag", "false"),
+        ("ship.attach_height_m", "1"),
+    ] {
+        set_text(&mut p, k, v).unwrap();
+    }
+    let c0 = Consts::new(&p);
+    let area = p.cable.diameter_m * p.cable.length_m;
+    let wp = WinchParams {
+        kite_mass_kg: p.kite.mass_kg,
+        area_m2: p.kite.area_m2,
+        volume_m3: p.kite.volume_m3,
+        cd0: c0.cd0,
+        induced_drag_k: 0.0,
+        // ρ_c π d²/4 · r = m_cables.
+        line_density_kg_m3: p.cable.mass_kg
+            / (std::f64::consts::PI / 4.0 * p.cable.diameter_m * area),
+        line_diameter_m: p.cable.diameter_m,
+        line_drag_coefficient: p.cable.drag_coefficient,
+        line_radial_drag: false,
+        wind_speed_ref_m_s: p.wind.speed_ref_m_s,
+        wind_ref_height_m: p.wind.ref_height_m,
+        roughness_m: p.wind.roughness_m,
+        air_density_kg_m3: p.wind.air_density_kg_m3,
+        gravity_m_s2: p.sim.gravity_m_s2,
+        attach_height_m: p.ship.attach_height_m,
+    };
+    let c = WinchConsts::new(&wp);
+    for (th, ph, thd, phd, roll) in [(1.2, 0.1, -0.2, 0.15, 0.1), (1.0, -0.3, 0.3, -0.1, -0.2)] {
+        let s0 = [th, ph, thd, phd, 0.0, 0.0, roll];
+        let e0 = dynamics::eval(&c0, &s0, 0.0);
+        let s: WinchState = [
+            p.cable.length_m,
+            ph,
+            th,
+            0.0,
+            phd,
+            thd,
+            roll,
+            p.kite.cl0,
+            0.0,
+        ];
+        let e = eval(&c, &s, &Controls::default());
+        for (a, b) in [
+            (e.deriv[ix::THETA_DOT], e0.deriv[cix::THETA_DOT]),
+            (e.deriv[ix::PHI_DOT], e0.deriv[cix::PHI_DOT]),
+            (e.tension_n, e0.tension),
+        ] {
+            assert!(rel(a, b) < 1e-12, "{a} vs {b}");
+        }
+        assert_eq!(e.deriv[ix::R_DOT], 0.0);
+        assert_eq!(e.power_w, 0.0);
+    }
+}
+
+/// A schedule that reels the line in below 1 m stops the flight with that reason.
+#[test]
+fn a_line_reeled_in_too_far_stops_the_flight() {
+    let c = acado();
+    let start: WinchState = [20.0, 0.0, 1.2, -5.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+    let sched = Schedule::parse("0 0 0 0\n10 0 0 0\n").unwrap();
+    let f = fly(&c, start, &sched, 0.01, |_| {});
+    let st = f.stopped.expect("stops");
+    assert!(
+        matches!(st.reason, winch::Stop::LineLength { length_m } if length_m <= 1.0),
+        "{st:?}"
+    );
+    assert!((3.7..3.9).contains(&st.time_s), "{}", st.time_s);
+}
