@@ -25,7 +25,8 @@ fn acado_rhs(x: &[f64; 8], u: &[f64; 3]) -> ([f64; 8], f64, f64) {
     let (g, rho) = (9.81, 1.23);
     let (rhoc, cc, dc) = (1450.0, 1.0, 0.05614);
     let (w0, h0, hr) = (10.0, 100.0, 0.1);
-    let pi = 3.1415926535897932;
+    // ACADO's PI = 3.1415926535897932, which is f64's π.
+    let pi = std::f64::consts::PI;
     let aq = pi * dc * dc / 4.0;
     let mc = rhoc * aq * r;
     let m = mk + mc / 3.0;
@@ -104,14 +105,12 @@ fn right_hand_side_matches_the_port_at_every_stored_node() {
         let x: [f64; 8] = s[..8].try_into().unwrap();
         let (d, power, tension) =
             acado_rhs(&x, &[u.r_ddot0_m_s2, u.roll_rate_rad_s, u.cl_rate_per_s]);
-        for i in 0..8 {
-            let r = rel(e.deriv[i], d[i]);
+        for (i, (a, b)) in e.deriv.iter().zip(d).enumerate() {
+            let r = rel(*a, b);
             assert!(
                 r < 1e-9,
-                "t = {}: d/dt of state {i}: {} vs {} ({r:e})",
-                row[0],
-                e.deriv[i],
-                d[i]
+                "t = {}: d/dt of state {i}: {a} vs {b} ({r:e})",
+                row[0]
             );
             worst = worst.max(r);
         }
@@ -211,13 +210,16 @@ fn the_winch_accounts_for_the_change_in_energy() {
             area_m2: 0.0,
             line_drag_coefficient: 0.0,
             line_density_kg_m3: line_density,
+            // Buoyant (ρV = 9840 kg against m_g ≤ 1.6 t): the kite swings about the zenith.
+            volume_m3: 8000.0,
             ..WinchParams::default()
         };
         let c = WinchConsts::new(&p);
-        let mut s: WinchState = [300.0, 0.2, 0.9, 2.0, 0.05, -0.1, 0.0, 1.0, 0.0];
+        let mut s: WinchState = [300.0, 0.2, 0.9, 2.0, 0.2, -0.1, 0.0, 1.0, 0.0];
         let e0 = mechanical_energy(&c, &s);
         let dt = 1e-3;
-        let (mut flux, mut scale) = (0.0, 0.0f64);
+        let mut flux = 0.0;
+        let mut theta_range = (f64::INFINITY, f64::NEG_INFINITY);
         let flux_of = |s: &WinchState| {
             let e = eval(&c, s, &Controls::default());
             let (r, st) = (s[ix::R], s[ix::THETA].sin());
@@ -233,23 +235,34 @@ fn the_winch_accounts_for_the_change_in_energy() {
                 ..Controls::default()
             };
             let f0 = flux_of(&s);
-            let e = rk4_step(&c, &mut s, &u, dt);
+            rk4_step(&c, &mut s, &u, dt);
             // The mass flux by the trapezoidal rule (it has no state of its own).
             flux += 0.5 * dt * (f0 + flux_of(&s));
-            scale = scale.max(e.power_w.abs() * 20.0);
+            theta_range = (
+                theta_range.0.min(s[ix::THETA]),
+                theta_range.1.max(s[ix::THETA]),
+            );
         }
         let de = mechanical_energy(&c, &s) - e0;
         let residual = de + s[ix::WORK] - flux;
         println!(
-            "ρ_c {line_density}: ΔE {de:e} J, W {:e} J, mass flux {flux:e} J, residual {residual:e} J",
+            "ρ_c {line_density}: ΔE {de:e} J, W {:e} J, mass flux {flux:e} J, residual {residual:e} J, Θ in {theta_range:?}",
             s[ix::WORK]
+        );
+        assert!(
+            theta_range.0 > 0.1 && theta_range.1 < 1.5,
+            "{theta_range:?}"
         );
         assert!(
             s[ix::WORK].abs() > 1e5,
             "the winch did work: {}",
             s[ix::WORK]
         );
-        assert!(residual.abs() < 1e-7 * scale, "{residual:e} of {scale:e}");
+        assert!(
+            residual.abs() < 1e-9 * s[ix::WORK].abs(),
+            "{residual:e} of {:e}",
+            s[ix::WORK]
+        );
         if line_density == 0.0 {
             assert_eq!(flux, 0.0);
         }
@@ -319,17 +332,19 @@ fn at_constant_length_the_winch_model_is_eq_1() {
     }
 }
 
-/// A schedule that reels the line in below 1 m stops the flight with that reason.
+/// Reeling the line in below 1 m stops the flight with that reason (ACADO's kite on 3 m of
+/// line, reeled in at 20 m/s: r reaches 1 m after 0.1 s).
 #[test]
 fn a_line_reeled_in_too_far_stops_the_flight() {
     let c = acado();
-    let start: WinchState = [20.0, 0.0, 1.2, -5.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+    let start: WinchState = [3.0, 0.0, 1.2, -20.0, 0.0, 0.0, 0.0, 0.1, 0.0];
     let sched = Schedule::parse("0 0 0 0\n10 0 0 0\n").unwrap();
     let f = fly(&c, start, &sched, 0.01, |_| {});
     let st = f.stopped.expect("stops");
     assert!(
-        matches!(st.reason, winch::Stop::LineLength { length_m } if length_m <= 1.0),
+        matches!(st.reason, winch::Stop::LineLength { length_m } if length_m <= 1.0 + 1e-9),
         "{st:?}"
     );
-    assert!((3.7..3.9).contains(&st.time_s), "{}", st.time_s);
+    assert!((0.09..0.111).contains(&st.time_s), "{}", st.time_s);
+    assert_eq!(f.rows.len(), 1, "only the start row was reached");
 }

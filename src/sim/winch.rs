@@ -322,14 +322,14 @@ mod tests {
     #[test]
     fn masses_follow_the_line_length() {
         let c = WinchConsts::new(&WinchParams::default());
-        // ρ_c π d²/4 = 1450 · π · 0.05614² / 4 = 3.5893 kg/m.
+        // ρ_c π d²/4 = 1450 · π · 0.05614² / 4 = 3.589 241 662 kg/m.
         assert!(
-            (c.line_kg_per_m - 3.589_268).abs() < 1e-6,
+            (c.line_kg_per_m - 3.589_241_662).abs() < 1e-9,
             "{}",
             c.line_kg_per_m
         );
-        assert!((c.inertial_mass(1000.0) - (850.0 + 3589.268 / 3.0)).abs() < 1e-3);
-        assert!((c.gravitational_mass(1000.0) - (850.0 + 3589.268 / 2.0)).abs() < 1e-3);
+        assert!((c.inertial_mass(1000.0) - (850.0 + 3589.241_662 / 3.0)).abs() < 1e-3);
+        assert!((c.gravitational_mass(1000.0) - (850.0 + 3589.241_662 / 2.0)).abs() < 1e-3);
     }
 
     #[test]
