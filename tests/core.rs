@@ -41,6 +41,7 @@ fn energy_is_conserved_without_aerodynamics() {
         sim.run_for(1.0, |_| {}).expect("pendulum does not crash");
         worst = worst.max(((sim.energy() - e0) / e0).abs());
     }
+    println!("relative energy drift over 100 s: {worst:e}");
     assert!(worst < 1e-6, "relative energy drift {worst:e}");
 }
 
@@ -71,6 +72,7 @@ fn rk4_is_fourth_order() {
     };
     let (e1, e2, e3) = (err(0.008), err(0.004), err(0.002));
     let (r1, r2) = (e1 / e2, e2 / e3);
+    println!("errors {e1:e} {e2:e} {e3:e}, ratios {r1} {r2}");
     assert!(
         (12.0..20.0).contains(&r1),
         "ratio {r1} (errors {e1:e} {e2:e})"
@@ -189,6 +191,7 @@ fn mean_traction_is_converged_in_dt() {
     let a = run_stats(params(&base));
     let b = run_stats(params(&[base[0], base[1], ("sim.dt_s", "0.0005")]));
     let rel = (a.mean_n - b.mean_n).abs() / a.mean_n;
+    println!("dt 1 ms {} N, 0.5 ms {} N: {rel:e}", a.mean_n, b.mean_n);
     assert!(
         rel < 0.002,
         "dt 1 ms {} vs 0.5 ms {}: {rel:e}",

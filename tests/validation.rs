@@ -348,3 +348,20 @@ fn a_line_reeled_in_too_far_stops_the_flight() {
     assert!((0.09..0.111).contains(&st.time_s), "{}", st.time_s);
     assert_eq!(f.rows.len(), 1, "only the start row was reached");
 }
+
+/// The page's fingerprint check on this build: Table 4's centred down-loop gives the bits the
+/// native build pins (`tests/core.rs`), and the check says so.
+#[test]
+fn fingerprint_check_passes() {
+    use kiteloop::sim::validation::{fingerprint_check, PINNED_CENTRED_DOWN};
+    let mut calls = 0;
+    let f = fingerprint_check(|_| calls += 1);
+    assert_eq!(f.steps, 1_000_000);
+    assert_eq!(f.expected, PINNED_CENTRED_DOWN);
+    assert!(f.passed, "{f:?}");
+    assert_eq!(
+        f.mean_n.map(f64::to_bits),
+        Some(PINNED_CENTRED_DOWN.mean_bits)
+    );
+    assert!(calls >= 100, "{calls} progress calls");
+}
