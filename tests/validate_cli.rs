@@ -105,6 +105,26 @@ fn bad_schedules_exit_2_naming_line_and_column() {
     let (code, _, err) = kiteloop(&["fly", "--schedule", f.to_str().unwrap(), "--dt", "0"]);
     assert_eq!(code, 2);
     assert!(err.contains("--dt") && err.contains("allowed"), "{err}");
+    let bad = temp_file("kite.json", r#"{"kite_mass_kg": -1}"#);
+    let (code, _, err) = kiteloop(&[
+        "fly",
+        "--schedule",
+        f.to_str().unwrap(),
+        "--params",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("winch.kite_mass_kg = -1: allowed"), "{err}");
+    let typo = temp_file("typo.json", r#"{"kite_mas_kg": 500}"#);
+    let (code, _, err) = kiteloop(&[
+        "fly",
+        "--schedule",
+        f.to_str().unwrap(),
+        "--params",
+        typo.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("kite_mas_kg"), "{err}");
     let (code, _, err) = kiteloop(&["fly", "--schedule", f.to_str().unwrap(), "--start", "1,2"]);
     assert_eq!(code, 2);
     assert!(err.contains("--start"), "{err}");

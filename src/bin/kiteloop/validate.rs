@@ -54,6 +54,10 @@ pub struct FlyArgs {
     /// Largest RK4 step, s.
     #[arg(long, value_name = "S", default_value_t = ACADO_DT_S)]
     pub dt: f64,
+    /// JSON file of the model's parameters (fields of `sim::winch::WinchParams`, e.g.
+    /// {"kite_mass_kg": 500}); those left out keep ACADO's values.
+    #[arg(long, value_name = "FILE.json")]
+    pub params: Option<PathBuf>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: OutFormat,
@@ -221,6 +225,15 @@ fn parse_start(text: &str) -> Result<WinchState, String> {
     Ok([v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], 0.0])
 }
 
+fn read_params(f: &PathBuf) -> Result<WinchParams, String> {
+    let text =
+        std::fs::read_to_string(f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+    let p: WinchParams =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", f.display()))?;
+    p.validate().map_err(|e| format!("{}: {e}", f.display()))?;
+    Ok(p)
+}
+
 pub fn fly_schedule(a: FlyArgs) -> ExitCode {
     if let Err(e) = check_dt(a.dt) {
         return invalid(e);
@@ -241,6 +254,10 @@ pub fn fly_schedule(a: FlyArgs) -> ExitCode {
         },
         None => acado_node_state(&acado_states()[0]),
     };
+    let params = match a.params.as_ref().map(read_params).transpose() {
+        Ok(p) => p.unwrap_or_default(),
+        Err(e) => return invalid(e),
+    };
     let mut writer = match a.csv.as_ref().map(std::fs::File::create).transpose() {
         Ok(w) => w.map(std::io::BufWriter::new),
         Err(e) => return invalid(format!("--csv: {e}")),
@@ -249,7 +266,7 @@ pub fn fly_schedule(a: FlyArgs) -> ExitCode {
         let _ = writeln!(w, "time_s,r_m,phi_rad,theta_rad,r_dot_m_s,phi_dot_rad_s,theta_dot_rad_s,psi_rad,cl,tension_n,power_w");
     }
     let mut io_err = None;
-    let c = WinchConsts::new(&WinchParams::default());
+    let c = WinchConsts::new(&params);
     let t0 = Instant::now();
     let flight = fly(&c, start, &sched, a.dt, |o: &WinchStep| {
         if let Some(w) = writer.as_mut() {
