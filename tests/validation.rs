@@ -154,6 +154,24 @@ fn acado_orbit_is_replayed_within_tolerances() {
     assert!(rep.peak_tension_n > 1e5, "{}", rep.peak_tension_n);
 }
 
+/// The replay computes the same bits on every platform (natively and in wasm32 under Node:
+/// this file runs in both). A change to the winch model's arithmetic changes the hash on
+/// purpose: re-pin it from the failure message and say why in the commit.
+#[test]
+fn acado_replay_is_pinned_bit_for_bit() {
+    let rep = acado_replay();
+    assert_eq!(rep.state_hash, PINNED_REPLAY_HASH, "{:?}", rep.max_abs_dev);
+    assert_eq!(rep.path.len(), 181);
+    assert_eq!(rep.path[180].t, 18.0);
+    assert!(rep
+        .path
+        .windows(2)
+        .all(|w| (w[1].t - w[0].t - 0.1).abs() < 1e-9));
+}
+
+/// FNV-1a of the replay's simulated nodes (`AcadoReport::state_hash`) at dt = 0.01 s.
+const PINNED_REPLAY_HASH: &str = "b344c47f5c961287";
+
 /// The replay's deviations are converged in the step: RK4's own error is not what is seen.
 #[test]
 fn acado_replay_is_converged_in_the_step() {

@@ -9,7 +9,7 @@
 
 use super::schedule::{fly, parse_table, Schedule, Stopped};
 use super::simulation::Simulation;
-use super::study::{fingerprint, paper_cases, Fingerprint};
+use super::study::{fingerprint, fingerprint_of, paper_cases, Fingerprint};
 use super::winch::{self, WinchConsts, WinchParams, WinchState};
 use super::Params;
 use serde::{Deserialize, Serialize};
@@ -99,6 +99,18 @@ pub struct AcadoNode {
     pub tension_n: f64,
 }
 
+/// A point of the replayed orbit, for drawing it on the sphere.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PathPoint {
+    pub t: f64,
+    pub r_m: f64,
+    pub phi_rad: f64,
+    pub theta_rad: f64,
+}
+
+/// Spacing of [`AcadoReport::path`], s.
+pub const PATH_EVERY_S: f64 = 0.1;
+
 /// The outcome of [`acado_replay`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AcadoReport {
@@ -121,6 +133,12 @@ pub struct AcadoReport {
     pub peak_tension_n: f64,
     /// Set if the replay stopped before t = 18 s.
     pub stopped: Option<Stopped>,
+    /// The flown orbit every [`PATH_EVERY_S`] (each 1 s interval evenly), t = 0…18 s.
+    pub path: Vec<PathPoint>,
+    /// FNV-1a of the bits of every simulated node's eight numbers, as 16 hex digits: the
+    /// same on every platform (the replay's arithmetic is IEEE and `fastmath` only,
+    /// docs/MODEL.md "Determinism"), so a build can check it computed the reference bits.
+    pub state_hash: String,
 }
 
 /// ACADO's stored orbit as rows of [`ACADO_STATE_COLUMNS`] numbers.
@@ -152,13 +170,24 @@ pub fn acado_replay_with(max_dt_s: f64) -> AcadoReport {
     let c = WinchConsts::new(&WinchParams::default());
     let stored = acado_states();
     let schedule = acado_schedule();
-    let flight = fly(
-        &c,
-        acado_node_state(&stored[0]),
-        &schedule,
-        max_dt_s,
-        |_| {},
-    );
+    let every = (PATH_EVERY_S / max_dt_s).round().max(1.0) as u64;
+    let mut path = Vec::with_capacity((18.0 / max_dt_s) as usize / every as usize + 2);
+    let mut i = 0u64;
+    let point = |t: f64, s: &WinchState| PathPoint {
+        t,
+        r_m: s[winch::ix::R],
+        phi_rad: s[winch::ix::PHI],
+        theta_rad: s[winch::ix::THETA],
+    };
+    let flight = fly(&c, acado_node_state(&stored[0]), &schedule, max_dt_s, |o| {
+        if i % every == 0 {
+            path.push(point(o.time_s, &o.state));
+        }
+        i += 1;
+    });
+    if let Some(last) = flight.rows.last().filter(|_| flight.stopped.is_none()) {
+        path.push(point(last.time_s, &last.state));
+    }
     let mut worst = [0.0f64; 8];
     let mut nodes = Vec::with_capacity(stored.len());
     for (row, sim) in stored.iter().zip(&flight.rows) {
@@ -178,6 +207,8 @@ pub fn acado_replay_with(max_dt_s: f64) -> AcadoReport {
         });
     }
     let max_abs_dev = OrbitState::from_array(worst);
+    let values: Vec<f64> = nodes.iter().flat_map(|n| n.simulated.to_array()).collect();
+    let state_hash = format!("{:016x}", fingerprint_of(None, &values).curve_hash);
     let distinct = nodes.len().saturating_sub(1).max(1);
     let passed = flight.stopped.is_none()
         && nodes.len() == stored.len()
@@ -197,6 +228,8 @@ pub fn acado_replay_with(max_dt_s: f64) -> AcadoReport {
         mean_power_w: flight.mean_power_w,
         peak_tension_n: flight.peak_tension_n,
         stopped: flight.stopped,
+        path,
+        state_hash,
     }
 }
 
