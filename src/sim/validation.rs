@@ -180,7 +180,7 @@ pub fn acado_replay_with(max_dt_s: f64) -> AcadoReport {
         theta_rad: s[winch::ix::THETA],
     };
     let flight = fly(&c, acado_node_state(&stored[0]), &schedule, max_dt_s, |o| {
-        if i % every == 0 {
+        if i.is_multiple_of(every) {
             path.push(point(o.time_s, &o.state));
         }
         i += 1;
