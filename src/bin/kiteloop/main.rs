@@ -1,8 +1,7 @@
 //! `kiteloop`: the headless command-line tool on the simulation core.
 //!
 //! Exit status: 0 success, 1 a validation missed its tolerance (`validate`) or writing failed,
-//! 2 invalid input,
-//! 3 the kite crashed or a flight stopped early (JSON still printed).
+//! 2 invalid input, 3 the kite crashed or a flight stopped early (JSON still printed).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
