@@ -288,66 +288,73 @@ fn the_winch_accounts_for_the_change_in_energy() {
 }
 
 /// At constant length (ṙ = r̈₀ = 0, C_L and roll held) the model with a winch is eq. 1 of
-/// the constant-length model (`dynamics.rs`) with the same masses and forces.
+/// the constant-length model (`dynamics.rs`) with the same masses and forces, with and
+/// without the line drag's radial part.
 #[test]
 fn at_constant_length_the_winch_model_is_eq_1() {
     use kiteloop::sim::dynamics::{self, ix as cix, Consts};
     use kiteloop::sim::keys::set_text;
-    let mut p = kiteloop::sim::Params::default();
-    for (k, v) in [
-        ("model", "houska-diehl"),
-        ("cable.radial_drag", "false"),
-        ("ship.attach_height_m", "1"),
-    ] {
-        set_text(&mut p, k, v).unwrap();
-    }
-    let c0 = Consts::new(&p);
-    let area = p.cable.diameter_m * p.cable.length_m;
-    let wp = WinchParams {
-        kite_mass_kg: p.kite.mass_kg,
-        area_m2: p.kite.area_m2,
-        volume_m3: p.kite.volume_m3,
-        cd0: c0.cd0,
-        induced_drag_k: 0.0,
-        // ρ_c π d²/4 · r = m_cables.
-        line_density_kg_m3: p.cable.mass_kg
-            / (std::f64::consts::PI / 4.0 * p.cable.diameter_m * area),
-        line_diameter_m: p.cable.diameter_m,
-        line_drag_coefficient: p.cable.drag_coefficient,
-        line_radial_drag: false,
-        wind_speed_ref_m_s: p.wind.speed_ref_m_s,
-        wind_ref_height_m: p.wind.ref_height_m,
-        roughness_m: p.wind.roughness_m,
-        air_density_kg_m3: p.wind.air_density_kg_m3,
-        gravity_m_s2: p.sim.gravity_m_s2,
-        attach_height_m: p.ship.attach_height_m,
-    };
-    let c = WinchConsts::new(&wp);
-    for (th, ph, thd, phd, roll) in [(1.2, 0.1, -0.2, 0.15, 0.1), (1.0, -0.3, 0.3, -0.1, -0.2)] {
-        let s0 = [th, ph, thd, phd, 0.0, 0.0, roll];
-        let e0 = dynamics::eval(&c0, &s0, 0.0);
-        let s: WinchState = [
-            p.cable.length_m,
-            ph,
-            th,
-            0.0,
-            phd,
-            thd,
-            roll,
-            p.kite.cl0,
-            0.0,
-        ];
-        let e = eval(&c, &s, &Controls::default());
-        for (a, b) in [
-            (e.deriv[ix::THETA_DOT], e0.deriv[cix::THETA_DOT]),
-            (e.deriv[ix::PHI_DOT], e0.deriv[cix::PHI_DOT]),
-            (e.tension_n, e0.tension),
+    let mut worst: f64 = 0.0;
+    for radial in [false, true] {
+        let mut p = kiteloop::sim::Params::default();
+        for (k, v) in [
+            ("model", "houska-diehl"),
+            ("cable.radial_drag", if radial { "true" } else { "false" }),
+            ("ship.attach_height_m", "1"),
         ] {
-            assert!(rel(a, b) < 1e-12, "{a} vs {b}");
+            set_text(&mut p, k, v).unwrap();
         }
-        assert_eq!(e.deriv[ix::R_DOT], 0.0);
-        assert_eq!(e.power_w, 0.0);
+        let c0 = Consts::new(&p);
+        let area = p.cable.diameter_m * p.cable.length_m;
+        let wp = WinchParams {
+            kite_mass_kg: p.kite.mass_kg,
+            area_m2: p.kite.area_m2,
+            volume_m3: p.kite.volume_m3,
+            cd0: c0.cd0,
+            induced_drag_k: 0.0,
+            // ρ_c π d²/4 · r = m_cables.
+            line_density_kg_m3: p.cable.mass_kg
+                / (std::f64::consts::PI / 4.0 * p.cable.diameter_m * area),
+            line_diameter_m: p.cable.diameter_m,
+            line_drag_coefficient: p.cable.drag_coefficient,
+            line_radial_drag: radial,
+            wind_speed_ref_m_s: p.wind.speed_ref_m_s,
+            wind_ref_height_m: p.wind.ref_height_m,
+            roughness_m: p.wind.roughness_m,
+            air_density_kg_m3: p.wind.air_density_kg_m3,
+            gravity_m_s2: p.sim.gravity_m_s2,
+            attach_height_m: p.ship.attach_height_m,
+        };
+        let c = WinchConsts::new(&wp);
+        for (th, ph, thd, phd, roll) in [(1.2, 0.1, -0.2, 0.15, 0.1), (1.0, -0.3, 0.3, -0.1, -0.2)]
+        {
+            let s0 = [th, ph, thd, phd, 0.0, 0.0, roll];
+            let e0 = dynamics::eval(&c0, &s0, 0.0);
+            let s: WinchState = [
+                p.cable.length_m,
+                ph,
+                th,
+                0.0,
+                phd,
+                thd,
+                roll,
+                p.kite.cl0,
+                0.0,
+            ];
+            let e = eval(&c, &s, &Controls::default());
+            for (a, b) in [
+                (e.deriv[ix::THETA_DOT], e0.deriv[cix::THETA_DOT]),
+                (e.deriv[ix::PHI_DOT], e0.deriv[cix::PHI_DOT]),
+                (e.tension_n, e0.tension),
+            ] {
+                assert!(rel(a, b) < 1e-12, "radial drag {radial}: {a} vs {b}");
+                worst = worst.max(rel(a, b));
+            }
+            assert_eq!(e.deriv[ix::R_DOT], 0.0);
+            assert_eq!(e.power_w, 0.0);
+        }
     }
+    println!("worst relative difference: {worst:e}");
 }
 
 /// Reeling the line in below 1 m stops the flight with that reason (ACADO's kite on 3 m of
