@@ -1,6 +1,7 @@
 //! `kiteloop`: the headless command-line tool on the simulation core.
 //!
-//! Exit status: 0 success, 2 invalid input, 3 the kite crashed (JSON still printed).
+//! Exit status: 0 success, 1 a validation missed its tolerance (`validate`) or writing failed,
+//! 2 invalid input, 3 the kite crashed or a flight stopped early (JSON still printed).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
@@ -10,6 +11,8 @@ mod plot;
 mod studies;
 #[cfg(not(target_arch = "wasm32"))]
 mod sweep;
+#[cfg(not(target_arch = "wasm32"))]
+mod validate;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
