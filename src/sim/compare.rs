@@ -66,9 +66,36 @@ fn fatigue_clause(del_win: f64, del_lose: f64) -> String {
     )
 }
 
+/// What a verdict compares.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    /// The line tension (Table 4's traction): the paper's question, full downwind.
+    #[default]
+    Traction,
+    /// The line's forward pull on the ship, T sinΘ cosΦ ([`super::towing`]): what a ship
+    /// gains when the wind is not from straight astern.
+    Forward,
+}
+
+impl Quantity {
+    /// The quantity a comparison at true wind angle `wind_angle_deg` is about: the traction
+    /// full downwind (δ = 0, where it is the paper's question), else the forward pull.
+    pub fn for_wind_angle(wind_angle_deg: f64) -> Self {
+        if wind_angle_deg == 0.0 {
+            Quantity::Traction
+        } else {
+            Quantity::Forward
+        }
+    }
+}
+
 /// The comparison of a down-loop run with an up-loop run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Verdict {
+    /// What the means compared are of (the `Side` means then hold that quantity).
+    #[serde(default)]
+    pub quantity: Quantity,
     pub down: Side,
     pub up: Side,
     /// (mean_down − mean_up) / mean_up · 100, %: positive when down-loops pull more.
@@ -103,16 +130,33 @@ pub fn decimals_for(se: f64) -> usize {
 /// runs independent, the delta method gives
 /// SE(r)² = SE_d²/m_u² + m_d²·SE_u²/m_u⁴.
 pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
+    verdict_of(down, up, Quantity::Traction)
+}
+
+/// [`verdict`] of the statistics of `quantity`. For the forward pull, which may be
+/// negative, the difference is taken over |mean_up| (so it is positive when the
+/// down-loops push the ship forward more), with the same standard error.
+pub fn verdict_of(
+    down: Option<&PhaseStats>,
+    up: Option<&PhaseStats>,
+    quantity: Quantity,
+) -> Verdict {
+    let forward = quantity == Quantity::Forward;
     let (Some(d), Some(u)) = (down, up) else {
         return Verdict {
             down: down.map(Side::of).unwrap_or_default(),
             up: up.map(Side::of).unwrap_or_default(),
             verdict: "Not a single loop averaged in both directions yet: keep flying.".into(),
+            quantity,
             ..Default::default()
         };
     };
     let (md, mu) = (d.mean_n, u.mean_n);
-    let difference_pct = (md / mu - 1.0) * 100.0;
+    let difference_pct = if forward {
+        (md / mu - 1.0) * 100.0 * mu.signum()
+    } else {
+        (md / mu - 1.0) * 100.0
+    };
     let both_two = d.cycles >= 2 && u.cycles >= 2;
     let se_pct = both_two.then(|| {
         100.0
@@ -130,22 +174,28 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
         format!("After {} down-loops and {} up-loops", d.cycles, u.cycles)
     };
     let kn = |n: f64| format!("{:.3}", n / 1e3);
+    let (noun, verb) = if forward {
+        ("forward pull", "push the ship forward")
+    } else {
+        ("traction", "pull")
+    };
+    let unit = if forward { " forward" } else { "" };
     let swing = format!(
-        "their traction swings by {:.0} % vs {:.0} % of the mean",
+        "their {noun} swings by {:.0} % vs {:.0} % of the mean",
         d.amplitude_pct, u.amplitude_pct
     );
     let distinguishable =
         se_pct.is_some_and(|se| difference_pct.abs() > SIGNIFICANCE_SE * se && se.is_finite());
     let text = match se_pct {
         None => format!(
-            "{after}: too few loops to judge (two in each direction are needed); down-loops {} kN, up-loops {} kN.",
+            "{after}: too few loops to judge (two in each direction are needed); down-loops {} kN{unit}, up-loops {} kN{unit}.",
             kn(md),
             kn(mu)
         ),
         Some(se) if !distinguishable => {
             let k = decimals_for(se);
             format!(
-                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN, a difference of {:.k$} % ± {:.k$} %, within twice its uncertainty); {swing}.",
+                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN{unit}, a difference of {:.k$} % ± {:.k$} %, within twice its uncertainty); {swing}.",
                 kn(md),
                 kn(mu),
                 difference_pct,
@@ -158,18 +208,23 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
             let (win, lose, pct, mw, ml, fatigue) = if difference_pct > 0.0 {
                 ("down", "up", difference_pct, md, mu, fatigue_clause(d.del_n, u.del_n))
             } else {
-                let pct = (mu / md - 1.0) * 100.0;
+                let pct = if forward {
+                    (mu / md - 1.0) * 100.0 * md.signum()
+                } else {
+                    (mu / md - 1.0) * 100.0
+                };
                 ("up", "down", pct, mu, md, fatigue_clause(u.del_n, d.del_n))
             };
             let se_w = se * pct.abs() / difference_pct.abs();
             format!(
-                "{after}: {win}-loops pull {pct:.k$} % ± {se_w:.k$} % more than {lose}-loops ({} vs {} kN){fatigue}; {swing}.",
+                "{after}: {win}-loops {verb} {pct:.k$} % ± {se_w:.k$} % more than {lose}-loops ({} vs {} kN{unit}){fatigue}; {swing}.",
                 kn(mw),
                 kn(ml)
             )
         }
     };
     Verdict {
+        quantity,
         down: Side::of(d),
         up: Side::of(u),
         difference_pct,
@@ -194,6 +249,9 @@ pub fn directions(base: &Params) -> [Params; 2] {
 /// What `kiteloop compare --format json` prints.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct CompareReport {
+    /// What the verdict compares: the traction full downwind, else the forward pull.
+    #[serde(default)]
+    pub quantity: Quantity,
     pub down: RunReport,
     pub up: RunReport,
     pub difference_pct: f64,
@@ -208,8 +266,16 @@ pub struct CompareReport {
 impl CompareReport {
     /// The comparison of two finished runs.
     pub fn new(down: RunReport, up: RunReport) -> Self {
-        let v = verdict(down.stats().as_ref(), up.stats().as_ref());
+        let quantity = Quantity::for_wind_angle(down.towing.wind_angle_deg);
+        let stats = |r: &RunReport| {
+            r.stats().map(|s| match quantity {
+                Quantity::Traction => s,
+                Quantity::Forward => r.towing.forward_stats(&s),
+            })
+        };
+        let v = verdict_of(stats(&down).as_ref(), stats(&up).as_ref(), quantity);
         Self {
+            quantity,
             down,
             up,
             difference_pct: v.difference_pct,
@@ -226,7 +292,7 @@ impl CompareReport {
     pub fn to_text(&self) -> String {
         let (d, u) = (&self.down, &self.up);
         let mut t = format!("{:<22} {:>12} {:>12}\n", "", "down-loops", "up-loops");
-        let rows: [(&str, f64, f64, usize); 7] = [
+        let rows: [(&str, f64, f64, usize); 10] = [
             (
                 "mean traction, kN",
                 d.mean_traction_n / 1e3,
@@ -249,6 +315,24 @@ impl CompareReport {
             ("period, s", d.period_s, u.period_s, 2),
             ("DEL, kN", d.del_n / 1e3, u.del_n / 1e3, 3),
             ("loops", d.cycles as f64, u.cycles as f64, 0),
+            (
+                "mean forward, kN",
+                d.towing.forward_mean_n / 1e3,
+                u.towing.forward_mean_n / 1e3,
+                3,
+            ),
+            (
+                "mean sideways, kN",
+                d.towing.side_mean_n / 1e3,
+                u.towing.side_mean_n / 1e3,
+                3,
+            ),
+            (
+                "heeling moment, kN·m",
+                d.towing.heel_moment_mean_nm / 1e3,
+                u.towing.heel_moment_mean_nm / 1e3,
+                3,
+            ),
         ];
         for (name, a, b, k) in rows {
             t += &format!("{name:<22} {a:>12.k$} {b:>12.k$}\n");

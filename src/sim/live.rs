@@ -297,7 +297,7 @@ impl LiveCore {
 }
 
 /// Numbers per encoded [`StepOutput`].
-pub const OUTPUT_LEN: usize = 18 + 8 * 3;
+pub const OUTPUT_LEN: usize = 18 + 8 * 3 + 4;
 /// Numbers per encoded [`Sample`].
 pub const SAMPLE_LEN: usize = OUTPUT_LEN + 1;
 
@@ -330,6 +330,7 @@ pub fn encode_output(o: &StepOutput, buf: &mut Vec<f64>) {
     {
         buf.extend_from_slice(&v.to_array());
     }
+    buf.extend_from_slice(&[o.forward_n, o.side_n, o.up_n, o.theory_n]);
 }
 
 /// Read a [`StepOutput`] written by [`encode_output`] (`x` holds at least [`OUTPUT_LEN`]).
@@ -354,6 +355,10 @@ pub fn decode_output(x: &[f64]) -> StepOutput {
         roll_rate_rad_s: x[15],
         phase: x[16],
         tracking_rms_m: x[17],
+        forward_n: x[42],
+        side_n: x[43],
+        up_n: x[44],
+        theory_n: x[45],
         position: v(0),
         velocity: v(1),
         forces: Forces::from_array([v(2), v(3), v(4), v(5), v(6)]),

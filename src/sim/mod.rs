@@ -16,12 +16,15 @@ pub mod params;
 pub mod path;
 pub mod phase;
 pub mod physics;
+pub mod polar;
 pub mod protocol;
+pub mod quasi_steady;
 pub mod report;
 pub mod simulation;
 pub mod studies;
 pub mod study;
 pub mod sweep;
+pub mod towing;
 
 pub use crash::{crash_cause, CrashCause};
 pub use keys::{ParamError, ParamErrors};

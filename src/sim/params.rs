@@ -200,7 +200,8 @@ impl Default for WindParams {
 pub struct ShipParams {
     /// Ship speed v_s along its course (eq. 7), m/s. Default 0.
     pub speed_m_s: f64,
-    /// Height of the attachment point A above the sea, m. Default 1.
+    /// Height of the attachment point A above the sea (and the lever arm of the heeling
+    /// moment of the line's sideways pull), m. Default 1.
     pub attach_height_m: f64,
 }
 
@@ -211,6 +212,19 @@ impl Default for ShipParams {
             attach_height_m: 1.0,
         }
     }
+}
+
+/// What `path.offset_azimuth_deg` is measured from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum OffsetReference {
+    /// The apparent wind's downwind azimuth at the ship, at the height of the figure's
+    /// centre (eq. 7): turning the wind turns the figure with it.
+    #[default]
+    #[serde(rename = "wind")]
+    Wind,
+    /// The ship's course.
+    #[serde(rename = "course")]
+    Course,
 }
 
 /// Target figure-eight (paper eq. 15, Table 2).
@@ -230,6 +244,10 @@ pub struct PathParams {
     pub height_deg: f64,
     /// Number of target points NB (eq. 15), –. Default 500.
     pub points: u32,
+    /// What `offset_azimuth_deg` is measured from: `wind` (the apparent wind's downwind
+    /// azimuth at the ship at the figure centre's height, eq. 7) or `course`. The two agree
+    /// at the paper's full downwind on a ship at rest. Default `wind`.
+    pub offset_reference: OffsetReference,
 }
 
 impl Default for PathParams {
@@ -241,6 +259,7 @@ impl Default for PathParams {
             width_deg: 40.0,
             height_deg: 15.0,
             points: 500,
+            offset_reference: OffsetReference::Wind,
         }
     }
 }

@@ -49,6 +49,10 @@ pub struct RunReport {
     pub wall_time_s: f64,
     /// Parameters that differ from the paper's defaults (dotted keys).
     pub changed: std::collections::BTreeMap<String, String>,
+    /// The pull at the ship and the quasi-steady law (`forward_mean_n`, `side_mean_n`, …
+    /// at the top level of the JSON, beside `mean_traction_n`).
+    #[serde(flatten)]
+    pub towing: super::towing::TowingReport,
 }
 
 impl RunReport {
@@ -56,6 +60,7 @@ impl RunReport {
     pub fn new(p: &Params, s: &RunSummary, wall_time_s: f64) -> Self {
         let st = s.stats.clone();
         let g = |f: fn(&super::phase::PhaseStats) -> f64| st.as_ref().map_or(0.0, f);
+        let towing = super::towing::TowingReport::new(p, s.towing.as_ref(), g(|s| s.mean_n));
         Self {
             model: p.model.as_str().into(),
             direction: p.path.direction.as_str().into(),
@@ -80,6 +85,7 @@ impl RunReport {
                 .into_iter()
                 .map(|(k, v)| (k.to_string(), v))
                 .collect(),
+            towing,
         }
     }
 
@@ -119,6 +125,9 @@ impl RunReport {
                 self.rainflow_cycles
             );
         }
+        if self.cycles > 0 {
+            t += &self.towing.to_text();
+        }
         if let Some(rms) = self.tracking_rms_m {
             t += &format!("  tracking: {rms:.2} m RMS from the target figure\n");
         }
@@ -130,13 +139,13 @@ impl RunReport {
 }
 
 /// Header of the per-step CSV.
-pub const STEP_CSV_HEADER: &str = "time_s,theta_deg,phi_deg,height_m,traction_n,apparent_wind_m_s,cl,cd,roll_deg,yaw_rate_rad_s,drift_angle_deg,target_index,tracking_error_m";
+pub const STEP_CSV_HEADER: &str = "time_s,theta_deg,phi_deg,height_m,traction_n,apparent_wind_m_s,cl,cd,roll_deg,yaw_rate_rad_s,drift_angle_deg,target_index,tracking_error_m,phase,forward_n,side_n,up_n,theory_n";
 
 /// Write one step as a CSV row.
 pub fn write_step_csv(w: &mut impl Write, o: &StepOutput) -> std::io::Result<()> {
     writeln!(
         w,
-        "{:.4},{:.5},{:.5},{:.4},{:.3},{:.4},{:.5},{:.5},{:.4},{:.5},{:.4},{},{:.4}",
+        "{:.4},{:.5},{:.5},{:.4},{:.3},{:.4},{:.5},{:.5},{:.4},{:.5},{:.4},{},{:.4},{},{},{},{},{}",
         o.time_s,
         o.theta_rad.to_degrees(),
         o.phi_rad.to_degrees(),
@@ -149,7 +158,12 @@ pub fn write_step_csv(w: &mut impl Write, o: &StepOutput) -> std::io::Result<()>
         o.yaw_rate_rad_s,
         o.drift_angle_rad.to_degrees(),
         o.target_index,
-        o.tracking_error_m
+        o.tracking_error_m,
+        o.phase,
+        o.forward_n,
+        o.side_n,
+        o.up_n,
+        o.theory_n
     )
 }
 

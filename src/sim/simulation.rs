@@ -10,6 +10,8 @@ use super::params::Params;
 use super::path::TargetPath;
 use super::phase::{PhaseAverager, PhaseStats};
 use super::physics::{apparent_wind_heading, to_cartesian, triad_from};
+use super::quasi_steady::QuasiSteady;
+use super::towing::{reference_azimuth_deg, ship_force, TowingAverager, TowingStats};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_2;
@@ -114,6 +116,15 @@ pub struct StepOutput {
     /// RMS of `tracking_error_m` since the discarded start, m (0 until then: a steady
     /// number for plots and the worker's numeric encoding; [`RunSummary`] says None).
     pub tracking_rms_m: f64,
+    /// The line's pull on the ship along the course, T sinΘ cosΦ, N ([`super::towing`]).
+    pub forward_n: f64,
+    /// The line's pull on the ship to port, T sinΘ sinΦ, N.
+    pub side_n: f64,
+    /// The line's upward pull on the ship, T cosΘ, N.
+    pub up_n: f64,
+    /// Tension of the quasi-steady crosswind law at this instant's C_L, C_D and radial
+    /// wind, N ([`super::quasi_steady`]).
+    pub theory_n: f64,
     /// Kite position (Cartesian), m.
     #[serde(skip)]
     pub position: DVec3,
@@ -143,6 +154,9 @@ pub struct RunSummary {
     /// RMS distance of the kite from the target path after the discarded start, m (None
     /// before).
     pub tracking_rms_m: Option<f64>,
+    /// The pull at the ship and the quasi-steady law, phase-averaged over the same loops
+    /// (None before the first).
+    pub towing: Option<TowingStats>,
 }
 
 /// A kite simulation: parameters, state, controller and phase averager.
@@ -157,6 +171,9 @@ pub struct Simulation {
     steps: u64,
     crashed: Option<Crash>,
     averager: PhaseAverager,
+    /// The pull at the ship and the quasi-steady law, averaged at the same boundaries.
+    towing: TowingAverager,
+    law: QuasiSteady,
     /// Rainflow counter of the traction over the loops the averager records: from the first
     /// recorded boundary (`fatigue_from`, s) on; `fatigue` is its figure at the last boundary
     /// that added a loop, so the DEL covers the same whole loops as Table 4's numbers.
@@ -183,7 +200,16 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Self, ParamErrors> {
         validate(&params)?;
         let consts = Consts::new(&params);
-        let path = TargetPath::new(&params.path, consts.r, consts.h_a);
+        // The figure's offset is measured from the course or from the apparent wind
+        // (`path.offset_reference`); the reference is exactly 0 at the paper's downwind.
+        let reference = reference_azimuth_deg(&params);
+        let path = if reference == 0.0 {
+            TargetPath::new(&params.path, consts.r, consts.h_a)
+        } else {
+            let mut placed = params.path.clone();
+            placed.offset_azimuth_deg += reference;
+            TargetPath::new(&placed, consts.r, consts.h_a)
+        };
         let (theta, phi) = path.angles[path.phase_origin];
         let mut state: State = [theta, phi, 0.0, 0.0, 0.0, 0.0, 0.0];
         // Initial velocity: along the target path, at Loyd's crosswind speed
@@ -205,6 +231,8 @@ impl Simulation {
         let nearest = path.phase_origin;
         let mut sim = Self {
             averager: PhaseAverager::new(params.sim.phase_bins as usize),
+            towing: TowingAverager::new(params.sim.phase_bins as usize),
+            law: QuasiSteady::new(&params),
             rainflow: Rainflow::new(params.fatigue.wohler_exponent),
             fatigue_from: None,
             fatigue: Fatigue::default(),
@@ -268,6 +296,7 @@ impl Simulation {
             self.next_boundary += self.path.len() as i64;
             let record = self.time >= self.discard_until;
             let added = self.averager.boundary(self.time, record);
+            self.towing.boundary(self.time, record);
             self.clock.boundary(self.time, added);
             if record {
                 match self.fatigue_from {
@@ -284,6 +313,7 @@ impl Simulation {
         let e = rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles);
         self.write_output(&e, &triad, p, v);
         self.averager.push(e.tension);
+        self.towing.push(&self.last);
         if self.fatigue_from.is_some() {
             self.rainflow.push(e.tension);
         }
@@ -421,6 +451,9 @@ impl Simulation {
         let s = &e.state;
         let (th, ph) = (s[ix::THETA], s[ix::PHI]);
         let to_c = |x: DVec3| to_cartesian(x, triad);
+        let [forward_n, side_n, up_n] = ship_force(e.tension, triad[0]);
+        // The kite has no radial velocity: the apparent wind's radial part is the wind's.
+        let theory_n = self.law.tension(e.cl, e.cd, e.apparent_wind.x);
         self.last = StepOutput {
             time_s: self.time,
             theta_rad: th,
@@ -442,6 +475,10 @@ impl Simulation {
                 .clock
                 .phase(self.time, self.in_loop(), self.path.len() as i64),
             tracking_rms_m: self.clock.tracking_rms_m().unwrap_or(0.0),
+            forward_n,
+            side_n,
+            up_n,
+            theory_n,
             position: p,
             velocity: v,
             forces: Forces {
@@ -458,6 +495,7 @@ impl Simulation {
     /// Restart the phase averaging: periods count again from the next boundary.
     pub fn reset_averaging(&mut self) {
         self.averager.reset();
+        self.towing.reset();
         self.rainflow.reset();
         self.fatigue_from = None;
         self.fatigue = Fatigue::default();
@@ -487,6 +525,7 @@ impl Simulation {
             sim_time_s: self.time,
             turns: self.clock.turns(),
             tracking_rms_m: self.clock.tracking_rms_m(),
+            towing: self.towing.stats(),
         }
     }
 
@@ -525,6 +564,10 @@ impl Simulation {
     /// The phase averager.
     pub fn averager(&self) -> &PhaseAverager {
         &self.averager
+    }
+    /// The phase averagers of the pull at the ship and of the quasi-steady law.
+    pub fn towing(&self) -> &TowingAverager {
+        &self.towing
     }
     /// Mechanical energy ½ m_i |v|² + (m_g − Vρ) g h, J.
     pub fn energy(&self) -> f64 {

@@ -407,6 +407,21 @@ pub struct SweepRow {
     pub crashed: bool,
     /// Why, if it crashed.
     pub crash_reason: Option<String>,
+    /// Mean forward pull on the ship, N ([`super::towing`]; 0 without a loop).
+    #[serde(default)]
+    pub forward_mean_n: f64,
+    /// Mean sideways pull to port, N.
+    #[serde(default)]
+    pub side_mean_n: f64,
+    /// Mean upward pull, N.
+    #[serde(default)]
+    pub up_mean_n: f64,
+    /// Mean heeling moment, N·m.
+    #[serde(default)]
+    pub heel_moment_mean_nm: f64,
+    /// Mean of the quasi-steady crosswind law, N.
+    #[serde(default)]
+    pub theory_mean_n: f64,
 }
 
 impl SweepRow {
@@ -422,6 +437,11 @@ impl SweepRow {
             loops: r.cycles,
             crashed: r.crashed.is_some(),
             crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
+            forward_mean_n: r.towing.forward_mean_n,
+            side_mean_n: r.towing.side_mean_n,
+            up_mean_n: r.towing.up_mean_n,
+            heel_moment_mean_nm: r.towing.heel_moment_mean_nm,
+            theory_mean_n: r.towing.theory_mean_n,
             ..Self::failed(point, keys, String::new())
         }
     }
@@ -447,6 +467,11 @@ impl SweepRow {
             loops: 0,
             crashed: true,
             crash_reason: Some(reason),
+            forward_mean_n: 0.0,
+            side_mean_n: 0.0,
+            up_mean_n: 0.0,
+            heel_moment_mean_nm: 0.0,
+            theory_mean_n: 0.0,
         }
     }
 
@@ -532,7 +557,7 @@ pub fn csv_header(keys: &[String]) -> String {
         h += ",";
         h += k;
     }
-    h + ",direction,model,mean_traction_n,max_traction_n,min_traction_n,amplitude_pct,del_n,period_s,loops,crashed,crash_reason"
+    h + ",direction,model,mean_traction_n,max_traction_n,min_traction_n,amplitude_pct,del_n,period_s,loops,crashed,crash_reason,forward_mean_n,side_mean_n"
 }
 
 /// Quote a CSV field if it needs it (RFC 4180).
@@ -552,7 +577,7 @@ impl SweepRow {
             l += &format!(",{}", self.values.get(k).copied().unwrap_or(f64::NAN));
         }
         l += &format!(
-            ",{},{},{},{},{},{},{},{},{},{},{}",
+            ",{},{},{},{},{},{},{},{},{},{},{},{},{}",
             self.direction,
             self.model,
             self.mean_traction_n,
@@ -563,7 +588,9 @@ impl SweepRow {
             self.period_s,
             self.loops,
             self.crashed,
-            csv_field(self.crash_reason.as_deref().unwrap_or(""))
+            csv_field(self.crash_reason.as_deref().unwrap_or("")),
+            self.forward_mean_n,
+            self.side_mean_n
         );
         l
     }
@@ -771,7 +798,7 @@ mod tests {
             .collect();
         assert_eq!(
             rows[0].to_csv(&keys),
-            "0,30,down,seed,0,0,0,0,0,0,0,true,\"a \"\"quoted\"\", reason\""
+            "0,30,down,seed,0,0,0,0,0,0,0,true,\"a \"\"quoted\"\", reason\",0,0"
         );
         assert_eq!(best(&rows, Metric::Mean), None);
         for (i, r) in rows.iter_mut().enumerate() {

@@ -270,6 +270,7 @@ mod tests {
             sim_time_s: 0.0,
             wall_time_s: 0.0,
             changed: Default::default(),
+            towing: Default::default(),
         }
     }
 

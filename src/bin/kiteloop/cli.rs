@@ -58,6 +58,8 @@ enum Cmd {
     },
     /// Vary one or two keys over a grid and tabulate each point's traction and fatigue.
     Sweep(crate::sweep::SweepArgs),
+    /// The pull at the ship at every true wind angle (a force polar), both directions.
+    Polar(crate::polar::PolarArgs),
     /// List every parameter key with its default, unit and allowed range.
     Params {
         /// Output format.
@@ -184,6 +186,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.cmd {
         Cmd::Sweep(a) => crate::sweep::sweep(a),
+        Cmd::Polar(a) => crate::polar::polar(a),
         Cmd::Params { format } => {
             print_params(format);
             ExitCode::SUCCESS

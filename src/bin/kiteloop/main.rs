@@ -7,6 +7,10 @@ mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod plot;
 #[cfg(not(target_arch = "wasm32"))]
+mod polar;
+#[cfg(not(target_arch = "wasm32"))]
+mod polar_plot;
+#[cfg(not(target_arch = "wasm32"))]
 mod studies;
 #[cfg(not(target_arch = "wasm32"))]
 mod sweep;

@@ -10,6 +10,54 @@ use std::path::Path;
 
 type Res = Result<(), Box<dyn std::error::Error>>;
 
+/// What a panel or heat map shows: one of the core's metrics or the mean forward pull on
+/// the ship (`--metric forward`; higher is better).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shown {
+    Core(Metric),
+    Forward,
+}
+
+impl Shown {
+    /// Every panel of a one-key plot.
+    const ALL: [Shown; 4] = [
+        Shown::Core(Metric::Mean),
+        Shown::Core(Metric::Amplitude),
+        Shown::Core(Metric::Del),
+        Shown::Forward,
+    ];
+    fn label(self) -> &'static str {
+        match self {
+            Shown::Core(m) => m.label(),
+            Shown::Forward => "mean forward pull on the ship (kN)",
+        }
+    }
+    fn plotted(self, row: &SweepRow) -> f64 {
+        match self {
+            Shown::Core(m) => m.plotted(row),
+            Shown::Forward => row.forward_mean_n / 1e3,
+        }
+    }
+}
+
+/// The best usable row of `rows` by `shown` (ties: the first).
+pub fn best_shown<'a>(
+    rows: impl IntoIterator<Item = &'a SweepRow>,
+    shown: Shown,
+) -> Option<&'a SweepRow> {
+    match shown {
+        Shown::Core(m) => best(rows, m),
+        Shown::Forward => {
+            rows.into_iter()
+                .filter(|r| r.usable())
+                .fold(None, |b: Option<&SweepRow>, r| match b {
+                    Some(b) if r.forward_mean_n <= b.forward_mean_n => Some(b),
+                    _ => Some(r),
+                })
+        }
+    }
+}
+
 fn rgb(c: [u8; 3]) -> RGBColor {
     RGBColor(c[0], c[1], c[2])
 }
@@ -48,7 +96,7 @@ fn group(r: &SweepReport, d: Direction, m: Model) -> Vec<&SweepRow> {
 }
 
 /// Draw `r` into `file`: lines for one key, a heat map of `metric` for two.
-pub fn sweep_svg(file: &Path, r: &SweepReport, metric: Metric) -> Res {
+pub fn sweep_svg(file: &Path, r: &SweepReport, metric: Shown) -> Res {
     if r.spec.axes.len() == 1 {
         lines(file, r)
     } else {
@@ -58,11 +106,11 @@ pub fn sweep_svg(file: &Path, r: &SweepReport, metric: Metric) -> Res {
 
 fn lines(file: &Path, r: &SweepReport) -> Res {
     let axis = &r.spec.axes[0];
-    let root = SVGBackend::new(file, (900, 1000)).into_drawing_area();
+    let root = SVGBackend::new(file, (900, 1300)).into_drawing_area();
     root.fill(&WHITE)?;
-    let panels = root.split_evenly((3, 1));
+    let panels = root.split_evenly((Shown::ALL.len(), 1));
     let one_direction = r.spec.directions.len() == 1;
-    for (panel, metric) in panels.iter().zip(Metric::ALL) {
+    for (panel, metric) in panels.iter().zip(Shown::ALL) {
         let ys: Vec<f64> = r
             .rows
             .iter()
@@ -120,7 +168,7 @@ fn lines(file: &Path, r: &SweepReport) -> Res {
                         BLACK.stroke_width(2),
                     )
                 }))?;
-                if let Some(b) = best(rows.iter().copied(), metric) {
+                if let Some(b) = best_shown(rows.iter().copied(), metric) {
                     let p = (b.values[&axis.key], metric.plotted(b));
                     chart.draw_series(std::iter::once(Circle::new(p, 8, c.stroke_width(2))))?;
                 }
@@ -154,7 +202,7 @@ fn scale(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-fn heat_maps(file: &Path, r: &SweepReport, metric: Metric) -> Res {
+fn heat_maps(file: &Path, r: &SweepReport, metric: Shown) -> Res {
     let (ax, ay) = (&r.spec.axes[0], &r.spec.axes[1]);
     let groups: Vec<(Direction, Model)> = r
         .spec
@@ -230,7 +278,7 @@ fn heat_maps(file: &Path, r: &SweepReport, metric: Metric) -> Res {
                 )))?;
             }
         }
-        if let Some(b) = best(rows.iter().copied(), metric) {
+        if let Some(b) = best_shown(rows.iter().copied(), metric) {
             let p = (b.values[&ax.key], b.values[&ay.key]);
             chart.draw_series(std::iter::once(Circle::new(p, 10, WHITE.stroke_width(3))))?;
             chart.draw_series(std::iter::once(Circle::new(p, 10, BLACK.stroke_width(1))))?;

@@ -126,7 +126,9 @@ fn figure_size(base: &Params, json: bool, out: Option<&Path>, plot: Option<&Path
         }
     }
     if let Some(file) = plot {
-        if let Err(e) = crate::plot::sweep_svg(file, &report, sweep::Metric::Mean) {
+        if let Err(e) =
+            crate::plot::sweep_svg(file, &report, crate::plot::Shown::Core(sweep::Metric::Mean))
+        {
             eprintln!("kiteloop: writing --plot {}: {e}", file.display());
             return ExitCode::from(1);
         }

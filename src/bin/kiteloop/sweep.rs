@@ -2,6 +2,7 @@
 //! optional SVG plot; `--shard I/N` runs a deterministic part of the grid.
 
 use crate::cli::{build_params, invalid, with_progress};
+use crate::plot::{best_shown, Shown};
 use kiteloop::sim::keys;
 use kiteloop::sim::sweep::{
     self, best, parse_directions, parse_models, Axis, Metric, Shard, SweepReport, SweepRow,
@@ -22,17 +23,21 @@ pub enum TableFormat {
 /// What the heat map of a two-key sweep colours.
 #[derive(Clone, Copy, clap::ValueEnum, PartialEq)]
 pub enum MetricArg {
+    /// The mean traction.
     Mean,
     Amplitude,
     Del,
+    /// The mean forward pull on the ship (T sinΘ cosΦ).
+    Forward,
 }
 
-impl From<MetricArg> for Metric {
+impl From<MetricArg> for Shown {
     fn from(m: MetricArg) -> Self {
         match m {
-            MetricArg::Mean => Metric::Mean,
-            MetricArg::Amplitude => Metric::Amplitude,
-            MetricArg::Del => Metric::Del,
+            MetricArg::Mean => Shown::Core(Metric::Mean),
+            MetricArg::Amplitude => Shown::Core(Metric::Amplitude),
+            MetricArg::Del => Shown::Core(Metric::Del),
+            MetricArg::Forward => Shown::Forward,
         }
     }
 }
@@ -162,7 +167,12 @@ pub fn sweep(a: SweepArgs) -> ExitCode {
     match a.format {
         TableFormat::Json => println!("{}", serde_json::to_string_pretty(&report).expect("json")),
         TableFormat::Csv => print!("{}", sweep::rows_csv(&keys, &report.rows)),
-        TableFormat::Text => print!("{}", to_text(&report)),
+        TableFormat::Text => {
+            print!("{}", to_text(&report));
+            if a.metric == MetricArg::Forward {
+                print!("{}", forward_text(&report));
+            }
+        }
     }
     ExitCode::SUCCESS
 }
@@ -229,6 +239,30 @@ pub fn to_text(r: &SweepReport) -> String {
                     dir.as_str(),
                     model.as_str(),
                     b.mean_traction_n / 1e3,
+                    values_text(b)
+                );
+            }
+        }
+    }
+    t
+}
+
+/// Per direction and model, the point with the most forward pull on the ship.
+fn forward_text(r: &SweepReport) -> String {
+    let mut t = String::new();
+    for model in &r.spec.models {
+        for dir in &r.spec.directions {
+            let of = r
+                .rows
+                .iter()
+                .filter(|x| x.model == model.as_str() && x.direction == dir.as_str());
+            if let Some(b) = best_shown(of, Shown::Forward) {
+                t += &format!(
+                    "most forward pull, {}-loops, {}: {:.4} kN (sideways {:.4} kN) at {}\n",
+                    dir.as_str(),
+                    model.as_str(),
+                    b.forward_mean_n / 1e3,
+                    b.side_mean_n / 1e3,
                     values_text(b)
                 );
             }

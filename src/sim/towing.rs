@@ -1,0 +1,260 @@
+//! The kite seen from the ship: the line's pull at the attachment point A split along the
+//! ship's axes, its phase averages, and where the figure is placed relative to the wind.
+//!
+//! The line runs straight from A to the kite along e_r = (sinΘ cosΦ, sinΘ sinΦ, cosΘ) in the
+//! ship's frame (x along the course, y to port, z up; docs/MODEL.md, "Frames"), and pulls
+//! the ship towards the kite with the tension T, so the force on the ship is T e_r:
+//! forward T sinΘ cosΦ, sideways (to port) T sinΘ sinΦ, upward T cosΘ. The sideways pull
+//! acting at A, a height h_A above the waterline, heels the ship by T sinΘ sinΦ · h_A.
+//!
+//! The same phase averaging as the traction's (Behrel et al. 2018) applies to each: the
+//! record is cut at the same period boundaries, so every mean covers the same loops as
+//! Table 4's numbers.
+
+use super::fastmath;
+use super::params::{OffsetReference, Params};
+use super::phase::{PhaseAverager, PhaseStats};
+use super::physics::WindProfile;
+use super::simulation::StepOutput;
+use serde::{Deserialize, Serialize};
+
+/// Downwind azimuth of the apparent wind at the ship at height `h`, rad, measured from the
+/// course, positive to port: the air moves at (w(h) cosδ − v_s, w(h) sinδ, 0) in the ship's
+/// frame (eq. 7), so its azimuth is atan2(w(h) sinδ, w(h) cosδ − v_s). It depends on the
+/// height whenever v_s sinδ ≠ 0, because w grows with height (eq. 8) and v_s does not.
+pub fn apparent_downwind_azimuth(p: &Params, h: f64) -> f64 {
+    let w = WindProfile::new(
+        p.wind.speed_ref_m_s,
+        p.wind.ref_height_m,
+        p.wind.roughness_m,
+    )
+    .speed(h);
+    let (sd, cd) = fastmath::sin_cos(p.wind.angle_deg.to_radians());
+    fastmath::atan2(w * sd, w * cd - p.ship.speed_m_s)
+}
+
+/// The azimuth from which `path.offset_azimuth_deg` is measured, deg: 0 (the course) under
+/// `course`; under `wind`, the apparent wind's downwind azimuth at the ship taken at the
+/// height of the figure's centre, h_A + r cosΘ_c. At δ = 0 with v_s below the wind speed it
+/// is exactly 0, so both references fly the same run bit for bit there.
+pub fn reference_azimuth_deg(p: &Params) -> f64 {
+    match p.path.offset_reference {
+        OffsetReference::Course => 0.0,
+        OffsetReference::Wind => {
+            // fastmath, not std: the same bits natively and on wasm32 (docs/MODEL.md).
+            let (_, ct) = fastmath::sin_cos(p.path.centre_colatitude_deg.to_radians());
+            let h = p.ship.attach_height_m + p.cable.length_m * ct;
+            apparent_downwind_azimuth(p, h).to_degrees()
+        }
+    }
+}
+
+/// Phase averagers of the forward, sideways and upward pull at the ship and of the
+/// quasi-steady law's tension, fed at the traction's period boundaries.
+#[derive(Clone, Debug)]
+pub struct TowingAverager {
+    forward: PhaseAverager,
+    side: PhaseAverager,
+    up: PhaseAverager,
+    theory: PhaseAverager,
+}
+
+impl TowingAverager {
+    /// Averagers with `bins` phase bins each.
+    pub fn new(bins: usize) -> Self {
+        let a = PhaseAverager::new(bins);
+        Self {
+            forward: a.clone(),
+            side: a.clone(),
+            up: a.clone(),
+            theory: a,
+        }
+    }
+    /// A period boundary at `t` (see [`PhaseAverager::boundary`]).
+    #[inline]
+    pub fn boundary(&mut self, t: f64, record: bool) {
+        for a in self.all() {
+            a.boundary(t, record);
+        }
+    }
+    /// One step's sample.
+    #[inline]
+    pub fn push(&mut self, o: &StepOutput) {
+        self.forward.push(o.forward_n);
+        self.side.push(o.side_n);
+        self.up.push(o.up_n);
+        self.theory.push(o.theory_n);
+    }
+    /// Forget all periods.
+    pub fn reset(&mut self) {
+        for a in self.all() {
+            a.reset();
+        }
+    }
+    fn all(&mut self) -> [&mut PhaseAverager; 4] {
+        [
+            &mut self.forward,
+            &mut self.side,
+            &mut self.up,
+            &mut self.theory,
+        ]
+    }
+    /// The statistics so far (None before the first complete period).
+    pub fn stats(&self) -> Option<TowingStats> {
+        Some(TowingStats {
+            forward: self.forward.stats()?,
+            side: self.side.stats()?,
+            up: self.up.stats()?,
+            theory: self.theory.stats()?,
+        })
+    }
+    /// The phase-averaged forward pull, N per bin (empty before a period).
+    pub fn forward_curve(&self) -> Vec<f64> {
+        self.forward.curve()
+    }
+    /// The phase-averaged quasi-steady tension, N per bin (empty before a period).
+    pub fn theory_curve(&self) -> Vec<f64> {
+        self.theory.curve()
+    }
+}
+
+/// Phase-averaged statistics of the pull at the ship and of the quasi-steady law.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TowingStats {
+    /// Forward pull T sinΘ cosΦ, N.
+    pub forward: PhaseStats,
+    /// Sideways pull to port T sinΘ sinΦ, N.
+    pub side: PhaseStats,
+    /// Upward pull T cosΘ, N.
+    pub up: PhaseStats,
+    /// Tension of the quasi-steady crosswind law ([`super::quasi_steady`]), N.
+    pub theory: PhaseStats,
+}
+
+/// The towing numbers of a run as `kiteloop run --format json` prints them (flattened into
+/// [`super::report::RunReport`], beside `mean_traction_n`). All 0 when no loop completed.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TowingReport {
+    /// The true wind's angle δ to the course, `wind.angle_deg`, deg.
+    pub wind_angle_deg: f64,
+    /// The ship's speed v_s, `ship.speed_m_s`, m/s.
+    pub ship_speed_m_s: f64,
+    /// Mean of the phase-averaged forward pull T sinΘ cosΦ (along the course), N.
+    pub forward_mean_n: f64,
+    /// Maximum of the phase-averaged forward pull, N.
+    pub forward_max_n: f64,
+    /// Minimum of the phase-averaged forward pull, N.
+    pub forward_min_n: f64,
+    /// Standard error of `forward_mean_n` from the per-loop means, N.
+    pub forward_standard_error_n: f64,
+    /// Mean of the phase-averaged sideways pull T sinΘ sinΦ (to port), N.
+    pub side_mean_n: f64,
+    pub side_max_n: f64,
+    pub side_min_n: f64,
+    /// Standard error of `side_mean_n` from the per-loop means, N.
+    pub side_standard_error_n: f64,
+    /// Mean of the phase-averaged upward pull T cosΘ, N.
+    pub up_mean_n: f64,
+    pub up_max_n: f64,
+    pub up_min_n: f64,
+    /// Mean heeling moment about the waterline, side × `ship.attach_height_m`, N·m
+    /// (positive heels the ship to port).
+    pub heel_moment_mean_nm: f64,
+    pub heel_moment_max_nm: f64,
+    pub heel_moment_min_nm: f64,
+    /// Mean thrust power forward × `ship.speed_m_s`, W: 0 at the paper's ship speed 0.
+    pub thrust_power_mean_w: f64,
+    /// Mean of the phase-averaged quasi-steady crosswind law (docs/MODEL.md), N.
+    pub theory_mean_n: f64,
+    /// The simulated mean traction over the law's mean, – (0 without a loop).
+    pub traction_over_theory: f64,
+}
+
+impl TowingReport {
+    /// The report of `stats` (None: no loop) for a run with parameters `p` and the
+    /// simulated mean traction `mean_traction_n`.
+    pub fn new(p: &Params, stats: Option<&TowingStats>, mean_traction_n: f64) -> Self {
+        let facts = Self {
+            wind_angle_deg: p.wind.angle_deg,
+            ship_speed_m_s: p.ship.speed_m_s,
+            ..Self::default()
+        };
+        let Some(s) = stats else {
+            return facts;
+        };
+        let h = p.ship.attach_height_m;
+        Self {
+            forward_mean_n: s.forward.mean_n,
+            forward_max_n: s.forward.max_n,
+            forward_min_n: s.forward.min_n,
+            forward_standard_error_n: s.forward.standard_error_n,
+            side_mean_n: s.side.mean_n,
+            side_max_n: s.side.max_n,
+            side_min_n: s.side.min_n,
+            side_standard_error_n: s.side.standard_error_n,
+            up_mean_n: s.up.mean_n,
+            up_max_n: s.up.max_n,
+            up_min_n: s.up.min_n,
+            heel_moment_mean_nm: s.side.mean_n * h,
+            heel_moment_max_nm: s.side.max_n * h,
+            heel_moment_min_nm: s.side.min_n * h,
+            thrust_power_mean_w: s.forward.mean_n * p.ship.speed_m_s,
+            theory_mean_n: s.theory.mean_n,
+            traction_over_theory: mean_traction_n / s.theory.mean_n,
+            ..facts
+        }
+    }
+
+    /// The forward pull as [`PhaseStats`] (for the compare verdict), with the loop count and
+    /// period of the traction's `traction`.
+    pub fn forward_stats(&self, traction: &PhaseStats) -> PhaseStats {
+        PhaseStats {
+            mean_n: self.forward_mean_n,
+            max_n: self.forward_max_n,
+            min_n: self.forward_min_n,
+            amplitude_n: self.forward_max_n - self.forward_min_n,
+            amplitude_pct: (self.forward_max_n - self.forward_min_n) / self.forward_mean_n.abs()
+                * 100.0,
+            loop_mean_sd_n: self.forward_standard_error_n * (traction.cycles as f64).sqrt(),
+            standard_error_n: self.forward_standard_error_n,
+            ..traction.clone()
+        }
+    }
+
+    /// Plain-text lines for `kiteloop run` (after the traction's).
+    pub fn to_text(&self) -> String {
+        let ship_speed_m_s = self.ship_speed_m_s;
+        let kn = |x: f64| x / 1e3;
+        let mut t = format!(
+            "  pull at the ship: forward {:.3} kN (min {:.3}, max {:.3})  sideways to port {:.3} kN  upward {:.3} kN\n  heeling moment {:.3} kN·m\n",
+            kn(self.forward_mean_n),
+            kn(self.forward_min_n),
+            kn(self.forward_max_n),
+            kn(self.side_mean_n),
+            kn(self.up_mean_n),
+            kn(self.heel_moment_mean_nm),
+        );
+        if ship_speed_m_s == 0.0 {
+            t += "  thrust power 0 W (the ship does not move: ship.speed_m_s = 0)\n";
+        } else {
+            t += &format!(
+                "  thrust power {:.3} kW at {ship_speed_m_s} m/s\n",
+                self.thrust_power_mean_w / 1e3
+            );
+        }
+        t += &format!(
+            "  quasi-steady crosswind law: mean {:.3} kN; simulated / law = {:.4}\n",
+            kn(self.theory_mean_n),
+            self.traction_over_theory
+        );
+        t
+    }
+}
+
+/// Per-step towing outputs from the tension, the unit vector e_r (Cartesian) and the
+/// law's tension: `[forward, side, up]` = T e_r, N.
+#[inline]
+pub fn ship_force(tension: f64, e_r: glam::DVec3) -> [f64; 3] {
+    (e_r * tension).to_array()
+}
