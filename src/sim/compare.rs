@@ -446,6 +446,38 @@ mod tests {
     }
 
     #[test]
+    fn the_forward_verdict_says_forward_and_keeps_its_sign_for_a_backward_pull() {
+        assert_eq!(Quantity::for_wind_angle(0.0), Quantity::Traction);
+        assert_eq!(Quantity::for_wind_angle(-30.0), Quantity::Forward);
+        let v = verdict_of(
+            Some(&stats(1100.0, 0.3, 85.2, 42)),
+            Some(&stats(1000.0, 0.4, 104.9, 42)),
+            Quantity::Forward,
+        );
+        assert_eq!(v.quantity, Quantity::Forward);
+        assert!(
+            v.verdict
+                .starts_with("After 42 loops each: down-loops push the ship forward 10.0"),
+            "{}",
+            v.verdict
+        );
+        assert!(v.verdict.contains("kN forward)") && v.verdict.contains("forward pull swings"));
+        // Both backward: −100 N beats −200 N, by 50 % of the larger backward pull.
+        let v = verdict_of(
+            Some(&stats(-200.0, 0.3, 85.2, 42)),
+            Some(&stats(-100.0, 0.4, 104.9, 42)),
+            Quantity::Forward,
+        );
+        assert!(v.difference_pct < 0.0, "{}", v.difference_pct);
+        assert!((v.difference_pct + 100.0).abs() < 1e-9);
+        assert!(
+            v.verdict.contains("up-loops push the ship forward 50.0"),
+            "{}",
+            v.verdict
+        );
+    }
+
+    #[test]
     fn too_few_loops() {
         let v = verdict(
             Some(&stats(1700.0, 0.0, 80.0, 1)),

@@ -52,7 +52,7 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
         let a = off_bow_deg(delta).to_radians();
         (rad * a.sin(), rad * a.cos())
     };
-    let root = SVGBackend::new(file, (860, 900)).into_drawing_area();
+    let root = SVGBackend::new(file, (860, 930)).into_drawing_area();
     root.fill(&WHITE)?;
     let (top, body) = root.split_vertically(70);
     top.draw(&Text::new(
@@ -61,9 +61,13 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
         ("sans-serif", 20).into_font(),
     ))?;
     top.draw(&Text::new(
-        "(off the bow = 180° − wind.angle_deg; ring labels in kN; × no flight; dashed: houska-diehl)",
+        format!(
+            "(off the bow = 180° − wind.angle_deg; rings every {} kN, the bold one 0 kN, the centre {} kN; × no flight; dashed: houska-diehl)",
+            step,
+            (f0 * 1e3).round() / 1e3
+        ),
         (20, 42),
-        ("sans-serif", 14).into_font(),
+        ("sans-serif", 13).into_font(),
     ))?;
     let m = rmax * 1.18;
     let mut chart = ChartBuilder::on(&body)
