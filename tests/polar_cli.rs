@@ -275,3 +275,42 @@ fn the_forward_mean_is_the_phase_average_of_the_step_csv() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Off downwind the verdict judges the forward pull; full downwind it is about the traction
+/// as before. `sweep --metric forward` ranks by the forward pull.
+#[test]
+fn compare_judges_the_forward_pull_off_downwind_and_sweep_ranks_by_it() {
+    let short = ["--set", "sim.duration_s=40", "--set", "sim.discard_s=10"];
+    let mut a = vec!["compare", "--format", "json", "--set", "wind.angle_deg=60"];
+    a.extend_from_slice(&short);
+    let v = json(&a);
+    assert_eq!(v["quantity"], "forward");
+    let text = v["verdict"].as_str().unwrap();
+    assert!(text.contains("kN forward"), "{text}");
+    let (d, u) = (&v["down"]["forward_mean_n"], &v["up"]["forward_mean_n"]);
+    let want = (d.as_f64().unwrap() / u.as_f64().unwrap() - 1.0) * 100.0;
+    assert_eq!(v["difference_pct"].as_f64().unwrap(), want);
+    let mut a = vec!["compare", "--format", "json"];
+    a.extend_from_slice(&short);
+    let v = json(&a);
+    assert_eq!(v["quantity"], "traction");
+    assert!(!v["verdict"].as_str().unwrap().contains("forward"));
+
+    let mut a = vec![
+        "sweep",
+        "--vary",
+        "path.offset_azimuth_deg=-30:0:2",
+        "--set",
+        "wind.angle_deg=90",
+        "--metric",
+        "forward",
+    ];
+    a.extend_from_slice(&short);
+    let (code, out, err) = kiteloop(&a);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("most forward pull, down-loops, seed")
+            && out.contains("path.offset_azimuth_deg = -30"),
+        "{out}"
+    );
+}
