@@ -24,6 +24,7 @@ pub mod simulation;
 pub mod studies;
 pub mod study;
 pub mod sweep;
+pub mod sweep_row;
 pub mod towing;
 
 pub use crash::{crash_cause, CrashCause};

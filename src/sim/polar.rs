@@ -167,6 +167,19 @@ impl PolarSpec {
     }
 }
 
+/// How the chosen run of a polar row ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PolarStatus {
+    /// It flew: no crash, at least one loop averaged.
+    Flew,
+    /// Every run of the row crashed or did not run (invalid parameters); the runs' rows
+    /// say why.
+    Crashed,
+    /// A run did not crash but averaged no loop after the discarded start (none flew).
+    NoLoop,
+}
+
 /// One row of a polar: an angle, a direction and a model, with the chosen run's numbers.
 /// `None` numbers mean no flight (every run of the group crashed or averaged no loop).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -175,14 +188,16 @@ pub struct PolarRow {
     pub index: usize,
     /// True wind angle δ to the course, deg (0: full downwind).
     pub wind_angle_deg: f64,
-    pub direction: String,
-    pub model: String,
+    pub direction: Direction,
+    pub model: Model,
     /// The placement key's value of the chosen run (None without `best`).
     pub placement: Option<f64>,
     /// The chosen run's index in the sweep's rows.
     pub run: usize,
     /// A run of the group flew (no crash, at least one loop averaged).
     pub flew: bool,
+    /// How the chosen run ended.
+    pub status: PolarStatus,
     /// Mean forward pull on the ship T sinΘ cosΦ, N.
     pub forward_mean_n: Option<f64>,
     /// Mean sideways pull to port T sinΘ sinΦ, N.
@@ -202,22 +217,28 @@ pub struct PolarRow {
     /// Runs of the group that did not fly, of `placements` tried.
     pub failed_runs: usize,
     pub placements: usize,
-    /// Why the chosen run did not fly (when none did): its crash or "no loop".
-    pub reason: Option<String>,
 }
 
 impl PolarRow {
     fn of(index: usize, row: &SweepRow, spec: &PolarSpec, failed: usize) -> Self {
         let flew = row.usable();
+        let status = if flew {
+            PolarStatus::Flew
+        } else if row.crashed {
+            PolarStatus::Crashed
+        } else {
+            PolarStatus::NoLoop
+        };
         let n = |x: f64| flew.then_some(x);
         Self {
             index,
             wind_angle_deg: row.values[ANGLE_KEY],
-            direction: row.direction.clone(),
-            model: row.model.clone(),
+            direction: spec.directions[index % spec.directions.len()],
+            model: spec.models[(index / spec.directions.len()) % spec.models.len()],
             placement: spec.best.as_ref().map(|b| row.values[&b.key]),
             run: row.index,
             flew,
+            status,
             forward_mean_n: n(row.forward_mean_n),
             side_mean_n: n(row.side_mean_n),
             up_mean_n: n(row.up_mean_n),
@@ -228,11 +249,6 @@ impl PolarRow {
             loops: row.loops,
             failed_runs: failed,
             placements: spec.placements(),
-            reason: (!flew).then(|| {
-                row.crash_reason
-                    .clone()
-                    .unwrap_or_else(|| "no loop averaged".into())
-            }),
         }
     }
 }
@@ -277,7 +293,7 @@ pub struct PolarReport {
 }
 
 /// The CSV header of polar rows.
-pub const CSV_HEADER: &str = "index,wind_angle_deg,direction,model,placement,flew,forward_mean_n,side_mean_n,up_mean_n,mean_traction_n,heel_moment_mean_nm,del_n,theory_mean_n,loops,failed_runs,placements,reason";
+pub const CSV_HEADER: &str = "index,wind_angle_deg,direction,model,placement,flew,forward_mean_n,side_mean_n,up_mean_n,mean_traction_n,heel_moment_mean_nm,del_n,theory_mean_n,loops,failed_runs,placements,status,run";
 
 /// The rows as CSV, header first; numbers in Rust's shortest round-trip form, an empty
 /// field where there is none (no flight, no placement).
@@ -285,18 +301,17 @@ pub fn rows_csv(rows: &[PolarRow]) -> String {
     let o = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
     let mut s = String::from(CSV_HEADER) + "\n";
     for r in rows {
-        let reason = r.reason.as_deref().unwrap_or("");
-        let reason = if reason.contains([',', '"', '\n']) {
-            format!("\"{}\"", reason.replace('"', "\"\""))
-        } else {
-            reason.to_string()
+        let status = match r.status {
+            PolarStatus::Flew => "flew",
+            PolarStatus::Crashed => "crashed",
+            PolarStatus::NoLoop => "no_loop",
         };
         s += &format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.index,
             r.wind_angle_deg,
-            r.direction,
-            r.model,
+            r.direction.as_str(),
+            r.model.as_str(),
             o(r.placement),
             r.flew,
             o(r.forward_mean_n),
@@ -309,7 +324,8 @@ pub fn rows_csv(rows: &[PolarRow]) -> String {
             r.loops,
             r.failed_runs,
             r.placements,
-            reason
+            status,
+            r.run
         );
     }
     s
@@ -407,7 +423,8 @@ mod tests {
         assert_eq!(polar[0].forward_mean_n, Some(300.0));
         assert_eq!(polar[0].failed_runs, 0);
         assert!(!polar[1].flew && polar[1].forward_mean_n.is_none());
-        assert_eq!(polar[1].reason.as_deref(), Some("crashed"));
+        assert_eq!(polar[1].status, PolarStatus::Crashed);
+        assert_eq!(polar[1].direction, Direction::Up);
         let csv = rows_csv(&polar);
         assert!(csv.lines().nth(2).unwrap().contains(",false,,,,,,,,"));
         assert_eq!(forward_angles(&polar), vec![0.0]);

@@ -5,7 +5,9 @@
 use crate::cli::{build_params, invalid, with_progress};
 use crate::sweep::TableFormat;
 use kiteloop::sim::keys;
-use kiteloop::sim::polar::{self, forward_angles, PolarReport, PolarRow, PolarSpec, ANGLE_KEY};
+use kiteloop::sim::polar::{
+    self, forward_angles, PolarReport, PolarRow, PolarSpec, PolarStatus, ANGLE_KEY,
+};
 use kiteloop::sim::sweep::{self, parse_directions, parse_models, Shard};
 use kiteloop::sim::Params;
 use std::path::PathBuf;
@@ -163,16 +165,26 @@ fn to_text(r: &PolarReport) -> String {
         "loops"
     );
     for row in &r.rows {
-        let status = match (&row.reason, row.failed_runs) {
-            (Some(why), _) => format!("no flight: {why}"),
-            (None, 0) => "ok".into(),
-            (None, n) => format!("ok ({n} of {} placements did not fly)", row.placements),
+        let why = r.runs.iter().find(|x| x.index == row.run);
+        let status = match (row.status, row.failed_runs) {
+            (PolarStatus::Crashed, _) => format!(
+                "no flight: {}",
+                why.and_then(|x| x.crash_reason.as_deref())
+                    .unwrap_or("crashed")
+            ),
+            (PolarStatus::NoLoop, _) => {
+                "no flight: no loop averaged after the discarded start".into()
+            }
+            (PolarStatus::Flew, 0) => "ok".into(),
+            (PolarStatus::Flew, n) => {
+                format!("ok ({n} of {} placements did not fly)", row.placements)
+            }
         };
         t += &format!(
             "{:>8} {:<5} {:<13} {:>10} {:>10} {:>10} {:>10} {:>9} {:>6}  {status}\n",
             row.wind_angle_deg,
-            row.direction,
-            row.model,
+            row.direction.as_str(),
+            row.model.as_str(),
             row.placement.map_or("base".into(), |x| x.to_string()),
             kn(row.forward_mean_n),
             kn(row.side_mean_n),
@@ -186,7 +198,7 @@ fn to_text(r: &PolarReport) -> String {
             let of: Vec<&PolarRow> = r
                 .rows
                 .iter()
-                .filter(|x| x.model == m.as_str() && x.direction == d.as_str())
+                .filter(|x| x.model == *m && x.direction == *d)
                 .collect();
             let fwd = forward_angles(of.iter().copied());
             let no = of.iter().filter(|x| !x.flew).count();

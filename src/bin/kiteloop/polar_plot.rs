@@ -123,7 +123,7 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
             let rows: Vec<&PolarRow> = r
                 .rows
                 .iter()
-                .filter(|x| x.direction == d.as_str() && x.model == model.as_str())
+                .filter(|x| x.direction == d && x.model == model)
                 .collect();
             let c = palette_colour(d, model, one_direction);
             let pts: Vec<(f64, f64)> = rows

@@ -1,0 +1,230 @@
+//! The rows of a sweep ([`super::sweep`]): one run's statistics as data, their CSV, and
+//! the metrics that rank them.
+
+use super::report::RunReport;
+use super::sweep::SweepPoint;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// One row of a sweep's result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepRow {
+    pub index: usize,
+    /// The varied keys' values.
+    pub values: BTreeMap<String, f64>,
+    pub direction: String,
+    pub model: String,
+    /// Mean of the phase-averaged traction, N (0 without a loop).
+    pub mean_traction_n: f64,
+    pub max_traction_n: f64,
+    pub min_traction_n: f64,
+    /// (max − min)/mean of the phase-averaged curve, %.
+    pub amplitude_pct: f64,
+    /// Damage-equivalent load, N.
+    pub del_n: f64,
+    /// Mean loop period, s.
+    pub period_s: f64,
+    /// Loops averaged.
+    pub loops: usize,
+    /// The run crashed, or its parameters were invalid (then it did not run).
+    pub crashed: bool,
+    /// Why, if it crashed.
+    pub crash_reason: Option<String>,
+    /// Mean forward pull on the ship, N ([`super::towing`]; 0 without a loop).
+    #[serde(default)]
+    pub forward_mean_n: f64,
+    /// Mean sideways pull to port, N.
+    #[serde(default)]
+    pub side_mean_n: f64,
+    /// Mean upward pull, N.
+    #[serde(default)]
+    pub up_mean_n: f64,
+    /// Mean heeling moment, N·m.
+    #[serde(default)]
+    pub heel_moment_mean_nm: f64,
+    /// Mean of the quasi-steady crosswind law, N.
+    #[serde(default)]
+    pub theory_mean_n: f64,
+}
+
+impl SweepRow {
+    /// The row of `point` from its run's report.
+    pub fn of_report(point: &SweepPoint, keys: &[String], r: &RunReport) -> Self {
+        Self {
+            mean_traction_n: r.mean_traction_n,
+            max_traction_n: r.max_traction_n,
+            min_traction_n: r.min_traction_n,
+            amplitude_pct: r.amplitude_pct,
+            del_n: r.del_n,
+            period_s: r.period_s,
+            loops: r.cycles,
+            crashed: r.crashed.is_some(),
+            crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
+            forward_mean_n: r.towing.forward_mean_n,
+            side_mean_n: r.towing.side_mean_n,
+            up_mean_n: r.towing.up_mean_n,
+            heel_moment_mean_nm: r.towing.heel_moment_mean_nm,
+            theory_mean_n: r.towing.theory_mean_n,
+            ..Self::failed(point, keys, String::new())
+        }
+    }
+
+    /// The row of a point that did not run (`reason`: invalid parameters, a failed worker):
+    /// its values, direction and model, no statistics.
+    pub fn failed(point: &SweepPoint, keys: &[String], reason: String) -> Self {
+        Self {
+            index: point.index,
+            values: keys
+                .iter()
+                .cloned()
+                .zip(point.values.iter().copied())
+                .collect(),
+            direction: point.direction.as_str().into(),
+            model: point.model.as_str().into(),
+            mean_traction_n: 0.0,
+            max_traction_n: 0.0,
+            min_traction_n: 0.0,
+            amplitude_pct: 0.0,
+            del_n: 0.0,
+            period_s: 0.0,
+            loops: 0,
+            crashed: true,
+            crash_reason: Some(reason),
+            forward_mean_n: 0.0,
+            side_mean_n: 0.0,
+            up_mean_n: 0.0,
+            heel_moment_mean_nm: 0.0,
+            theory_mean_n: 0.0,
+        }
+    }
+
+    /// Usable for plots and the best point: it flew at least one loop without crashing.
+    pub fn usable(&self) -> bool {
+        !self.crashed && self.loops > 0
+    }
+
+    /// A metric's value.
+    pub fn metric(&self, m: Metric) -> f64 {
+        match m {
+            Metric::Mean => self.mean_traction_n,
+            Metric::Amplitude => self.amplitude_pct,
+            Metric::Del => self.del_n,
+        }
+    }
+}
+
+/// What a sweep's plots and best point are about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Metric {
+    /// Mean traction (higher is better).
+    #[default]
+    Mean,
+    /// Amplitude % of the mean (lower is better).
+    Amplitude,
+    /// Damage-equivalent load (lower is better).
+    Del,
+}
+
+impl Metric {
+    pub const ALL: [Metric; 3] = [Metric::Mean, Metric::Amplitude, Metric::Del];
+    /// Axis label with its unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Metric::Mean => "mean traction (kN)",
+            Metric::Amplitude => "traction swing, max − min (% of mean)",
+            Metric::Del => "damage-equivalent load (kN)",
+        }
+    }
+    /// The value as plotted (kN for forces).
+    pub fn plotted(self, row: &SweepRow) -> f64 {
+        match self {
+            Metric::Amplitude => row.amplitude_pct,
+            m => row.metric(m) / 1e3,
+        }
+    }
+    /// Is a larger value better?
+    pub fn higher_is_better(self) -> bool {
+        self == Metric::Mean
+    }
+}
+
+/// The best usable row by `metric` (ties: the first).
+pub fn best<'a>(
+    rows: impl IntoIterator<Item = &'a SweepRow>,
+    metric: Metric,
+) -> Option<&'a SweepRow> {
+    rows.into_iter()
+        .filter(|r| r.usable())
+        .fold(None, |b, r| match b {
+            Some(b)
+                if {
+                    let (x, y) = (r.metric(metric), b.metric(metric));
+                    if metric.higher_is_better() {
+                        x <= y
+                    } else {
+                        x >= y
+                    }
+                } =>
+            {
+                Some(b)
+            }
+            _ => Some(r),
+        })
+}
+
+/// The CSV header for rows with these keys.
+pub fn csv_header(keys: &[String]) -> String {
+    let mut h = String::from("index");
+    for k in keys {
+        h += ",";
+        h += k;
+    }
+    h + ",direction,model,mean_traction_n,max_traction_n,min_traction_n,amplitude_pct,del_n,period_s,loops,crashed,crash_reason,forward_mean_n,side_mean_n"
+}
+
+/// Quote a CSV field if it needs it (RFC 4180).
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+impl SweepRow {
+    /// One CSV line (no newline); numbers in Rust's shortest round-trip form.
+    pub fn to_csv(&self, keys: &[String]) -> String {
+        let mut l = self.index.to_string();
+        for k in keys {
+            l += &format!(",{}", self.values.get(k).copied().unwrap_or(f64::NAN));
+        }
+        l += &format!(
+            ",{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            self.direction,
+            self.model,
+            self.mean_traction_n,
+            self.max_traction_n,
+            self.min_traction_n,
+            self.amplitude_pct,
+            self.del_n,
+            self.period_s,
+            self.loops,
+            self.crashed,
+            csv_field(self.crash_reason.as_deref().unwrap_or("")),
+            self.forward_mean_n,
+            self.side_mean_n
+        );
+        l
+    }
+}
+
+/// The rows as CSV, header first.
+pub fn rows_csv(keys: &[String], rows: &[SweepRow]) -> String {
+    let mut s = csv_header(keys) + "\n";
+    for r in rows {
+        s += &r.to_csv(keys);
+        s += "\n";
+    }
+    s
+}
