@@ -258,3 +258,42 @@ impl TowingReport {
 pub fn ship_force(tension: f64, e_r: glam::DVec3) -> [f64; 3] {
     (e_r * tension).to_array()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn the_reference_azimuth_is_the_apparent_wind_at_the_figure_centre() {
+        let mut p = Params::default();
+        // Full downwind on a ship slower than the wind: exactly 0 (bit-identical runs).
+        assert_eq!(reference_azimuth_deg(&p).to_bits(), 0f64.to_bits());
+        p.ship.speed_m_s = 3.0;
+        assert_eq!(reference_azimuth_deg(&p).to_bits(), 0f64.to_bits());
+        // Faster than the wind at the centre (6.85 m/s at 35.2 m): the air comes from ahead.
+        p.ship.speed_m_s = 8.0;
+        assert!((reference_azimuth_deg(&p) - 180.0).abs() < 1e-12);
+        // A beam wind on a moving ship: atan2(w, −v_s), and higher up (more wind) it turns
+        // less far forward.
+        p.wind.angle_deg = 90.0;
+        p.ship.speed_m_s = 3.0;
+        let w = WindProfile::new(7.0, 40.0, 0.1).speed(1.0 + 100.0 * 70f64.to_radians().cos());
+        let want = w.atan2(-3.0).to_degrees();
+        assert!((reference_azimuth_deg(&p) - want).abs() < 1e-9, "{want}");
+        let low = apparent_downwind_azimuth(&p, 10.0);
+        let high = apparent_downwind_azimuth(&p, 80.0);
+        assert!(low > high && high > std::f64::consts::FRAC_PI_2);
+        p.path.offset_reference = OffsetReference::Course;
+        assert_eq!(reference_azimuth_deg(&p), 0.0);
+    }
+
+    #[test]
+    fn the_pull_is_the_tension_along_the_line() {
+        let e_r = glam::DVec3::new(0.3, -0.4, (1.0f64 - 0.25).sqrt());
+        let [f, s, u] = ship_force(1000.0, e_r);
+        assert_eq!((f, s), (300.0, -400.0));
+        assert!(((f * f + s * s + u * u).sqrt() - 1000.0).abs() < 1e-9);
+    }
+}

@@ -314,7 +314,14 @@ fn run(p: Params, format: Format, csv: Option<PathBuf>, phase_csv: Option<PathBu
     }
     let rep = RunReport::new(&p, &summary, start.elapsed().as_secs_f64());
     if let Some(f) = phase_csv {
-        if let Err(e) = std::fs::write(&f, report::phase_csv(&[("traction_n", &summary.curve)])) {
+        // The pull at the ship and the crosswind law over the same loops, beside the traction.
+        let (forward, theory) = (sim.towing().forward_curve(), sim.towing().theory_curve());
+        let columns = [
+            ("traction_n", &summary.curve[..]),
+            ("forward_n", &forward[..]),
+            ("theory_n", &theory[..]),
+        ];
+        if let Err(e) = std::fs::write(&f, report::phase_csv(&columns)) {
             eprintln!("kiteloop: writing --phase-csv failed: {e}");
             return ExitCode::from(1);
         }
