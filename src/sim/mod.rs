@@ -16,7 +16,9 @@ pub mod params;
 pub mod path;
 pub mod phase;
 pub mod physics;
+pub mod polar;
 pub mod protocol;
+pub mod quasi_steady;
 pub mod report;
 pub mod schedule;
 pub mod simulation;
@@ -25,6 +27,8 @@ pub mod study;
 pub mod sweep;
 pub mod validation;
 pub mod winch;
+pub mod sweep_row;
+pub mod towing;
 
 pub use crash::{crash_cause, CrashCause};
 pub use keys::{ParamError, ParamErrors};

@@ -62,6 +62,8 @@ enum Cmd {
     Validate(crate::validate::ValidateArgs),
     /// Fly a schedule of controls (r̈₀, Ψ̇, Ċ_L) open loop on the model with a winch.
     Fly(crate::validate::FlyArgs),
+    /// The pull at the ship at every true wind angle (a force polar), both directions.
+    Polar(crate::polar::PolarArgs),
     /// List every parameter key with its default, unit and allowed range.
     Params {
         /// Output format.
@@ -190,6 +192,7 @@ pub fn main() -> ExitCode {
         Cmd::Sweep(a) => crate::sweep::sweep(a),
         Cmd::Validate(a) => crate::validate::validate(a),
         Cmd::Fly(a) => crate::validate::fly_schedule(a),
+        Cmd::Polar(a) => crate::polar::polar(a),
         Cmd::Params { format } => {
             print_params(format);
             ExitCode::SUCCESS
@@ -317,7 +320,14 @@ fn run(p: Params, format: Format, csv: Option<PathBuf>, phase_csv: Option<PathBu
     }
     let rep = RunReport::new(&p, &summary, start.elapsed().as_secs_f64());
     if let Some(f) = phase_csv {
-        if let Err(e) = std::fs::write(&f, report::phase_csv(&[("traction_n", &summary.curve)])) {
+        // The pull at the ship and the crosswind law over the same loops, beside the traction.
+        let (forward, theory) = (sim.towing().forward_curve(), sim.towing().theory_curve());
+        let columns = [
+            ("traction_n", &summary.curve[..]),
+            ("forward_n", &forward[..]),
+            ("theory_n", &theory[..]),
+        ];
+        if let Err(e) = std::fs::write(&f, report::phase_csv(&columns)) {
             eprintln!("kiteloop: writing --phase-csv failed: {e}");
             return ExitCode::from(1);
         }
