@@ -10,6 +10,7 @@ use super::loop_clock::Turns;
 use super::params::{Model, Params};
 use super::phase::PhaseStats;
 use super::simulation::{Crash, Forces, Simulation, StepOutput};
+use super::towing::TowingStats;
 use super::ParamErrors;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -65,6 +66,16 @@ pub struct Averages {
     /// Where the turns lie on the phase axis (None before a loop was averaged).
     #[serde(default)]
     pub turns: Option<Turns>,
+    /// The pull at the ship and the quasi-steady law over the same loops
+    /// ([`super::towing`]; None before a loop was averaged).
+    #[serde(default)]
+    pub towing: Option<TowingStats>,
+    /// Phase-averaged forward pull on the ship, one value per bin, N.
+    #[serde(default)]
+    pub forward_curve: Vec<f64>,
+    /// Phase-averaged tension of the quasi-steady crosswind law, one value per bin, N.
+    #[serde(default)]
+    pub theory_curve: Vec<f64>,
 }
 
 impl Averages {
@@ -79,6 +90,9 @@ impl Averages {
             curve: r.curve,
             spread: r.spread,
             turns: r.turns,
+            towing: r.towing,
+            forward_curve: s.towing().forward_curve(),
+            theory_curve: s.towing().theory_curve(),
         }
     }
 }
