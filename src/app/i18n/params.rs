@@ -72,6 +72,18 @@ const ENTRIES: &[Entry] = &[
         ],
     ),
     e(
+        "path.offset_reference",
+        [
+            "side position measured from",
+            "What the figure's side position is measured from: the wind as the ship feels it (the figure turns with the wind), or the ship's course.",
+        ],
+        [
+            "position latérale mesurée depuis",
+            "Ce à partir de quoi la position latérale de la figure est mesurée\u{a0}: le vent tel que le navire le ressent (la figure tourne avec le vent), ou la route du navire.",
+            "ce dont path.offset_azimuth_deg est mesuré\u{a0}: l'azimut sous le vent apparent au navire, à la hauteur du centre de la figure (éq. 7), ou la route",
+        ],
+    ),
+    e(
         "path.centre_colatitude_deg",
         [
             "height of the figure above the horizon",

@@ -80,8 +80,8 @@ impl Pipeline {
     /// one (Ok(true): it starts from t = 0).
     pub fn show(&mut self, runs: &[Params]) -> Result<bool, ParamErrors> {
         if let Some(i) = self.slots.iter().position(|r| r.flies(runs)) {
-            let r = self.slots.remove(i);
             self.pause_hidden_front();
+            let r = self.slots.remove(i);
             self.slots.insert(0, r);
             return Ok(false);
         }

@@ -15,13 +15,13 @@ use crate::sim::path::TargetPath;
 use crate::sim::physics::{kite_position, local_triad, true_wind_local};
 use crate::sim::{Params, StepOutput};
 use egui::{
-    pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Response, Sense, Shape, Stroke, Ui,
+    vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Response, Sense, Shape, Stroke, Ui,
 };
 use glam::DVec3;
 
+pub use crate::app::widgets::legends::FORCE_NAMES;
 pub use crate::app::widgets::projection::{Camera, Projector, SphereGeometry};
 pub use crate::app::widgets::theme::{ramp, trail_colour, TRAIL_SCALE_N};
-pub use crate::app::widgets::legends::FORCE_NAMES;
 
 pub use crate::app::widgets::marks::chevrons;
 pub use crate::app::widgets::theme::Palette;
