@@ -193,8 +193,51 @@ impl From<ParamError> for ParamErrors {
     }
 }
 
-fn pointer(key: &str) -> String {
+/// The JSON pointer of a dotted key in a serialised [`Params`] (`path.width_deg` →
+/// `/path/width_deg`): the one mapping between the two namespaces.
+pub fn pointer(key: &str) -> String {
     format!("/{}", key.replace('.', "/"))
+}
+
+/// The value of `key` in `tree`, a serialised [`Params`] (see [`Snapshot`]).
+pub fn lookup<'a>(tree: &'a Value, key: &str) -> Option<&'a Value> {
+    tree.pointer(&pointer(key))
+}
+
+/// A [`Params`] as its dotted keys read it, serialised once: a view that reads many keys
+/// every frame (the controls panel) keeps one and renews it only when the parameters change,
+/// instead of serialising them again for every key.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    params: Params,
+    tree: Value,
+}
+
+impl Snapshot {
+    /// The snapshot of `p`.
+    pub fn of(p: &Params) -> Self {
+        Self {
+            params: p.clone(),
+            tree: serde_json::to_value(p).expect("parameters serialise"),
+        }
+    }
+
+    /// Follow `p`: serialise it again only if it differs from the snapshot's.
+    pub fn follow(&mut self, p: &Params) {
+        if &self.params != p {
+            *self = Self::of(p);
+        }
+    }
+
+    /// The value of `key` (None for an unknown key).
+    pub fn get(&self, key: &str) -> Option<&Value> {
+        lookup(&self.tree, key)
+    }
+
+    /// The value of a real-valued `key`.
+    pub fn real(&self, key: &str) -> Option<f64> {
+        self.get(key).and_then(Value::as_f64)
+    }
 }
 
 /// The nearest valid key to an unknown one.
@@ -511,6 +554,20 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn a_snapshot_reads_every_key_as_get_does_and_follows_a_change() {
+        let mut p = Params::default();
+        let mut s = Snapshot::of(&p);
+        for spec in specs() {
+            assert_eq!(s.get(spec.key), get(&p, spec.key).as_ref(), "{}", spec.key);
+        }
+        assert_eq!(s.real("path.width_deg"), Some(p.path.width_deg));
+        p.path.width_deg += 7.0;
+        s.follow(&p);
+        assert_eq!(s.real("path.width_deg"), Some(p.path.width_deg));
+        assert_eq!(s.get("no.such_key"), None);
+    }
 
     #[test]
     fn every_spec_key_exists_and_defaults_validate() {

@@ -31,9 +31,6 @@ pub fn tooltip(spec: &ParamSpec) -> String {
     technical(spec)
 }
 
-fn pointer(key: &str) -> String {
-    format!("/{}", key.replace('.', "/"))
-}
 
 /// The time controls: play/pause, step, speed, restart, Reset All.
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
@@ -104,6 +101,8 @@ pub struct ControlsPanel {
     pub open: bool,
     /// The slider being dragged and its value so far (applied on release).
     held: Held,
+    /// The parameters as the sliders read them, renewed when they change.
+    snapshot: Option<keys::Snapshot>,
 }
 
 impl ControlsPanel {
@@ -128,8 +127,12 @@ impl ControlsPanel {
         actions: &mut Vec<Action>,
         view_options: impl FnOnce(&mut Ui),
     ) {
-        let tree = serde_json::to_value(shared.params).expect("params serialise");
         let p = shared.params;
+        let tree = self
+            .snapshot
+            .get_or_insert_with(|| keys::Snapshot::of(p));
+        tree.follow(p);
+        let tree = &*tree;
 
         flight_choices(ui, p, actions);
         presets(ui, p, actions);
@@ -140,23 +143,23 @@ impl ControlsPanel {
             .default_open(true)
             .show(ui, |ui| {
                 self.held.size(ui, shared, actions);
-                self.held.list(ui, &tree, POSITION_SLIDERS, actions);
+                self.held.list(ui, tree, POSITION_SLIDERS, actions);
                 egui::CollapsingHeader::new(Ctl::Shape.t())
                     .id_salt("shape")
                     .default_open(false)
-                    .show(ui, |ui| self.held.list(ui, &tree, SHAPE_SLIDERS, actions));
+                    .show(ui, |ui| self.held.list(ui, tree, SHAPE_SLIDERS, actions));
             });
         egui::CollapsingHeader::new(Ctl::Autopilot.t())
             .id_salt("controller")
             .default_open(true)
             .show(ui, |ui| {
                 crate::app::widgets::crash_help::tracking(ui, shared);
-                self.held.list(ui, &tree, CONTROLLER_SLIDERS, actions);
+                self.held.list(ui, tree, CONTROLLER_SLIDERS, actions);
             });
         egui::CollapsingHeader::new(Ctl::WindShip.t())
             .id_salt("wind")
             .default_open(true)
-            .show(ui, |ui| self.held.list(ui, &tree, WIND_SLIDERS, actions));
+            .show(ui, |ui| self.held.list(ui, tree, WIND_SLIDERS, actions));
 
         ui.add_space(4.0);
         egui::CollapsingHeader::new(Ctl::View.t())
@@ -167,7 +170,7 @@ impl ControlsPanel {
         egui::CollapsingHeader::new(Ctl::Advanced.t())
             .id_salt("advanced")
             .default_open(false)
-            .show(ui, |ui| advanced(ui, &tree, actions));
+            .show(ui, |ui| advanced(ui, tree, actions));
     }
 }
 
@@ -252,17 +255,17 @@ fn key_hover(r: egui::Response, spec: &ParamSpec) -> egui::Response {
     }
 }
 
-fn advanced(ui: &mut Ui, tree: &Value, actions: &mut Vec<Action>) {
+fn advanced(ui: &mut Ui, tree: &keys::Snapshot, actions: &mut Vec<Action>) {
     ui.label(RichText::new(Ctl::AdvancedNote.t()).small());
-    let defaults = serde_json::to_value(Params::default()).expect("serialise");
+    static DEFAULTS: std::sync::OnceLock<keys::Snapshot> = std::sync::OnceLock::new();
+    let defaults = DEFAULTS.get_or_init(|| keys::Snapshot::of(&Params::default()));
     egui::Grid::new("advanced_grid")
         .num_columns(3)
         .striped(true)
         .show(ui, |ui| {
             for spec in keys::specs().iter().filter(|s| !is_main(s.key)) {
-                let ptr = pointer(spec.key);
-                let cur = tree.pointer(&ptr).cloned().unwrap_or(Value::Null);
-                let def = defaults.pointer(&ptr).cloned().unwrap_or(Value::Null);
+                let cur = tree.get(spec.key).cloned().unwrap_or(Value::Null);
+                let def = defaults.get(spec.key).cloned().unwrap_or(Value::Null);
                 let label = if spec.unit.is_empty() {
                     spec.key.to_string()
                 } else {

@@ -217,15 +217,18 @@ impl Held {
     }
 
     /// The main sliders of `list`, each queuing an [`Action::Set`] of its key.
-    pub fn list(&mut self, ui: &mut Ui, p: &Value, list: &[MainSlider], actions: &mut Vec<Action>) {
+    pub fn list(
+        &mut self,
+        ui: &mut Ui,
+        p: &keys::Snapshot,
+        list: &[MainSlider],
+        actions: &mut Vec<Action>,
+    ) {
         for m in list {
             let Some(spec) = keys::spec(m.key) else {
                 continue;
             };
-            let cur = p
-                .pointer(&format!("/{}", m.key.replace('.', "/")))
-                .and_then(Value::as_f64)
-                .unwrap_or(0.0);
+            let cur = p.real(m.key).unwrap_or(0.0);
             let Some(words) = param_text(m.key) else {
                 continue;
             };
