@@ -6,7 +6,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use kiteloop::sim::dynamics::{ix, rk4_step, Consts, State};
 use kiteloop::sim::keys::{self, set_text, validate};
-use kiteloop::sim::{Direction, Model, Params, Simulation};
+use kiteloop::sim::{CrashReason, Direction, Model, Params, Simulation};
 
 fn params(kv: &[(&str, &str)]) -> Params {
     let mut p = Params::default();
@@ -232,9 +232,11 @@ fn a_kite_without_wind_crashes_with_a_reason() {
     let c = s.crashed.expect("falls");
     assert!(c.time_s > 0.5 && c.time_s < 60.0, "{}", c.time_s);
     assert!(
-        c.reason.contains("hemisphere") || c.reason.contains("water"),
-        "{}",
-        c.reason
+        matches!(
+            c.reason,
+            CrashReason::LeftHemisphere { .. } | CrashReason::HitWater { .. }
+        ),
+        "{c}"
     );
     // The run stays stopped.
     assert!(sim.step().is_err());

@@ -6,8 +6,8 @@
 
 use kiteloop::sim::compare::{verdict, CompareReport, Verdict};
 use kiteloop::sim::report::RunReport;
-use kiteloop::sim::study::{assemble, run_many, StudyResult};
-use kiteloop::sim::{compare, keys, Params, PhaseStats, Simulation};
+use kiteloop::sim::study::{assemble, run_many, Evidence, StudyResult};
+use kiteloop::sim::{compare, keys, Crash, CrashReason, Params, PhaseStats, Simulation};
 
 const VERDICTS: [&str; 10] = [
     "Not a single loop averaged in both directions yet: keep flying.",
@@ -216,12 +216,12 @@ fn crashes() -> Vec<kiteloop::sim::Crash> {
 
 /// The verdict's English.
 fn verdict_en(v: &Verdict) -> String {
-    v.verdict.clone()
+    v.english()
 }
 
 /// A finding's statement and evidence in English.
 fn finding_en(f: &kiteloop::sim::study::Finding) -> (String, String) {
-    (f.finding.clone(), f.evidence.clone())
+    (f.finding().english().to_string(), f.evidence.english())
 }
 
 #[test]
@@ -271,4 +271,91 @@ fn real_crashes_keep_their_english() {
     let sim = Simulation::new(short(&[("cable.length_m", "1e-300")])).unwrap();
     let c = sim.crashed().expect("an unusable start");
     assert_eq!(c.to_string(), START_CRASH);
+}
+
+#[test]
+fn every_crash_reason_keeps_its_english() {
+    // The reasons no real run above reaches, as the core wrote them, and the numbers'
+    // decimals (a height of −4 mm is written as the core rounded it).
+    let cases = [
+        (
+            CrashReason::NonFiniteState,
+            "the state became non-finite (numerical blow-up)",
+        ),
+        (
+            CrashReason::HitWater { height_m: -0.004 },
+            "the kite hit the water (height -0.00 m)",
+        ),
+        (
+            CrashReason::LeftHemisphere {
+                colatitude_deg: 90.04,
+            },
+            "the kite left the upper hemisphere (colatitude 90.0° ≥ 90°)",
+        ),
+        (
+            CrashReason::OverZenith,
+            "the kite passed over the zenith (colatitude ≤ 0°)",
+        ),
+        (
+            CrashReason::NonFiniteTraction,
+            "the traction became non-finite",
+        ),
+    ];
+    for (reason, english) in cases {
+        assert_eq!(reason.english(), english);
+        let at_start = Crash {
+            time_s: 0.0,
+            at_start: true,
+            reason,
+        };
+        assert_eq!(
+            at_start.reason_english(),
+            format!("at the start: {english}")
+        );
+    }
+}
+
+#[test]
+fn a_crash_is_data_in_its_json_with_its_english_beside() {
+    for c in crashes() {
+        let v = serde_json::to_value(&c).unwrap();
+        assert_eq!(v["reason"], c.reason_english().as_str());
+        assert_eq!(v["at_start"], false);
+        let kind = v["kind"].as_str().unwrap();
+        assert!(["left_hemisphere", "hit_water"].contains(&kind), "{v}");
+        let back: Crash = serde_json::from_value(v).unwrap();
+        assert_eq!(back, c);
+    }
+}
+
+#[test]
+fn findings_and_the_verdict_are_data_in_their_json_with_their_english_beside() {
+    let s = study((400.0, 0.0));
+    let v = serde_json::to_value(&s).unwrap();
+    let f = v["findings"].as_array().unwrap();
+    assert_eq!(f.len(), 6);
+    for (j, (f, e)) in f.iter().zip(FINDINGS.iter().zip(EVIDENCE_PEAK_DOWN)) {
+        assert_eq!(
+            (j["finding"].as_str(), j["evidence"].as_str()),
+            (Some(*f), Some(e))
+        );
+        assert_eq!(j["reproduced"], true);
+    }
+    assert_eq!(f[0]["numbers"]["finding"], "down_pulls_more");
+    let Evidence::MidTurnPeak { centred } = &s.findings[4].evidence else {
+        panic!("the fifth finding is the mid-turn peak");
+    };
+    let peak = centred.down.expect("the down-loops' bump");
+    assert_eq!(
+        f[4]["numbers"]["centred"]["down"]["phase_pct"],
+        peak.phase_pct
+    );
+    assert!(f[4]["numbers"]["centred"]["up"].is_null());
+    let runs = compare::directions(&short(&[]));
+    let [d, u]: [RunReport; 2] = run_many(&runs, 1, |_| {}).unwrap().try_into().unwrap();
+    let r = CompareReport::new(d, u);
+    let j = serde_json::to_value(&r).unwrap();
+    assert_eq!(j["verdict"], r.judged().english().as_str());
+    assert_eq!(j["outcome"]["kind"], "pulls");
+    assert_eq!(j["outcome"]["winner"], "down");
 }

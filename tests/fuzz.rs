@@ -613,7 +613,7 @@ fn fly(p: Params, tally: &mut Tally) {
     tally.flown += 1;
     if let Some(c) = sim.crashed() {
         // An unusable start is reported as a crash at t = 0.
-        assert!(c.time_s == 0.0 && c.reason.len() > 10, "{c:?}");
+        assert!(c.time_s == 0.0 && c.at_start, "{c:?}");
         tally.crashed += 1;
         return;
     }
@@ -627,7 +627,7 @@ fn fly(p: Params, tally: &mut Tally) {
             Ok(o) => assert!(finite_output(o), "{o:?}"),
             Err(c) => {
                 assert!(c.time_s.is_finite() && c.time_s > 0.0, "{c:?}");
-                assert!(c.reason.len() > 10, "{c:?}");
+                assert!(!c.at_start, "{c:?}");
                 tally.crashed += 1;
                 break;
             }

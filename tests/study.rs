@@ -70,7 +70,8 @@ fn check(r: &StudyResult) {
         assert!(
             f.reproduced,
             "finding {i} regressed: {} — {}",
-            f.finding, f.evidence
+            f.finding().english(),
+            f.evidence.english()
         );
     }
 }

@@ -5,6 +5,9 @@
 //! than twice its standard error. The standard error comes from the per-loop means of each
 //! run ([`PhaseStats::standard_error_n`]); docs/MODEL.md, "Comparing two runs", gives the
 //! formula and its caveat (consecutive loops are treated as independent).
+//!
+//! The verdict is data ([`Verdict`] with its [`Outcome`]); [`Verdict::english`] words it
+//! for the CLI, and the page words the same numbers in its own language.
 
 use super::params::{Direction, Params};
 use super::phase::PhaseStats;
@@ -39,8 +42,9 @@ impl Side {
     }
 }
 
-/// "a" or "an" before a number as read aloud ("an 8 %", "an 11 %", "a 12 %").
-fn article(number: &str) -> &'static str {
+/// "a" or "an" before a number written with a decimal point, as read aloud ("an 8 %",
+/// "an 11 %", "a 12 %").
+pub fn article(number: &str) -> &'static str {
     let int = number.split('.').next().unwrap_or("");
     if int.starts_with('8') || int == "11" || int == "18" {
         "an"
@@ -49,21 +53,29 @@ fn article(number: &str) -> &'static str {
     }
 }
 
-/// The winner's fatigue load against the loser's, as a clause of the verdict (empty when
-/// either DEL is missing).
-fn fatigue_clause(del_win: f64, del_lose: f64) -> String {
-    if !(del_win > 0.0 && del_lose > 0.0) {
-        return String::new();
-    }
-    let pct = (del_win / del_lose - 1.0) * 100.0;
-    let x = format!("{:.1}", pct.abs());
-    format!(
-        "; its lines see {} {x} % {} fatigue load (damage-equivalent load {:.3} vs {:.3} kN)",
-        article(&x),
-        if pct >= 0.0 { "higher" } else { "lower" },
-        del_win / 1e3,
-        del_lose / 1e3
-    )
+/// What the comparison concludes. The numbers it quotes beyond the two sides' are here;
+/// the rest are the [`Verdict`]'s.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Outcome {
+    /// A direction has not averaged a single loop yet.
+    #[default]
+    NoLoops,
+    /// A direction has averaged fewer than two loops: no standard error yet.
+    TooFewLoops,
+    /// The difference is within [`SIGNIFICANCE_SE`] standard errors.
+    Undecided,
+    /// One direction pulls more, by more than [`SIGNIFICANCE_SE`] standard errors.
+    Pulls {
+        winner: Direction,
+        /// The winner's mean over the loser's, minus 1, % (the stronger direction's margin
+        /// over the weaker one's mean).
+        margin_pct: f64,
+        /// Standard error of `margin_pct`, %.
+        margin_se_pct: f64,
+        /// The winner's DEL over the loser's, minus 1, % (None while either is missing).
+        fatigue_pct: Option<f64>,
+    },
 }
 
 /// The comparison of a down-loop run with an up-loop run.
@@ -83,8 +95,76 @@ pub struct Verdict {
     /// more (None until both runs counted cycles).
     #[serde(default)]
     pub del_difference_pct: Option<f64>,
-    /// The verdict in one or two sentences a student can read aloud.
-    pub verdict: String,
+    /// What the numbers say.
+    #[serde(default)]
+    pub outcome: Outcome,
+}
+
+impl Verdict {
+    /// Decimals of the verdict's percentages ([`decimals_for`] its standard error).
+    pub fn decimals(&self) -> usize {
+        decimals_for(self.standard_error_pct.unwrap_or(0.0))
+    }
+
+    /// The verdict in one or two sentences a student can read aloud, in English (the CLI's).
+    pub fn english(&self) -> String {
+        let (d, u) = (&self.down, &self.up);
+        let after = if d.cycles == u.cycles {
+            let s = if self.loops == 1 { "" } else { "s" };
+            format!("After {} loop{s} each", self.loops)
+        } else {
+            format!("After {} down-loops and {} up-loops", d.cycles, u.cycles)
+        };
+        let kn = |n: f64| format!("{:.3}", n / 1e3);
+        let swing = format!(
+            "their traction swings by {:.0} % vs {:.0} % of the mean",
+            d.amplitude_pct, u.amplitude_pct
+        );
+        let k = self.decimals();
+        match self.outcome {
+            Outcome::NoLoops => {
+                "Not a single loop averaged in both directions yet: keep flying.".into()
+            }
+            Outcome::TooFewLoops => format!(
+                "{after}: too few loops to judge (two in each direction are needed); down-loops {} kN, up-loops {} kN.",
+                kn(d.mean_traction_n),
+                kn(u.mean_traction_n)
+            ),
+            Outcome::Undecided => format!(
+                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN, a difference of {:.k$} % ± {:.k$} %, within twice its uncertainty); {swing}.",
+                kn(d.mean_traction_n),
+                kn(u.mean_traction_n),
+                self.difference_pct,
+                self.standard_error_pct.unwrap_or(0.0)
+            ),
+            Outcome::Pulls {
+                winner,
+                margin_pct,
+                margin_se_pct,
+                fatigue_pct,
+            } => {
+                let (win, lose, w, l) = match winner {
+                    Direction::Down => ("down", "up", d, u),
+                    Direction::Up => ("up", "down", u, d),
+                };
+                let fatigue = fatigue_pct.map_or(String::new(), |p| {
+                    let x = format!("{:.1}", p.abs());
+                    format!(
+                        "; its lines see {} {x} % {} fatigue load (damage-equivalent load {:.3} vs {:.3} kN)",
+                        article(&x),
+                        if p >= 0.0 { "higher" } else { "lower" },
+                        w.del_n / 1e3,
+                        l.del_n / 1e3
+                    )
+                });
+                format!(
+                    "{after}: {win}-loops pull {margin_pct:.k$} % ± {margin_se_pct:.k$} % more than {lose}-loops ({} vs {} kN){fatigue}; {swing}.",
+                    kn(w.mean_traction_n),
+                    kn(l.mean_traction_n)
+                )
+            }
+        }
+    }
 }
 
 /// Decimals that show `se` with two significant digits (at least 2, at most 6): the
@@ -107,7 +187,7 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
         return Verdict {
             down: down.map(Side::of).unwrap_or_default(),
             up: up.map(Side::of).unwrap_or_default(),
-            verdict: "Not a single loop averaged in both directions yet: keep flying.".into(),
+            outcome: Outcome::NoLoops,
             ..Default::default()
         };
     };
@@ -121,52 +201,24 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
             .sqrt()
     });
     let loops = d.cycles.min(u.cycles);
-    let after = if d.cycles == u.cycles {
-        format!(
-            "After {loops} loop{} each",
-            if loops == 1 { "" } else { "s" }
-        )
-    } else {
-        format!("After {} down-loops and {} up-loops", d.cycles, u.cycles)
-    };
-    let kn = |n: f64| format!("{:.3}", n / 1e3);
-    let swing = format!(
-        "their traction swings by {:.0} % vs {:.0} % of the mean",
-        d.amplitude_pct, u.amplitude_pct
-    );
     let distinguishable =
         se_pct.is_some_and(|se| difference_pct.abs() > SIGNIFICANCE_SE * se && se.is_finite());
-    let text = match se_pct {
-        None => format!(
-            "{after}: too few loops to judge (two in each direction are needed); down-loops {} kN, up-loops {} kN.",
-            kn(md),
-            kn(mu)
-        ),
-        Some(se) if !distinguishable => {
-            let k = decimals_for(se);
-            format!(
-                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN, a difference of {:.k$} % ± {:.k$} %, within twice its uncertainty); {swing}.",
-                kn(md),
-                kn(mu),
-                difference_pct,
-                se
-            )
-        }
+    let outcome = match se_pct {
+        None => Outcome::TooFewLoops,
+        Some(_) if !distinguishable => Outcome::Undecided,
         Some(se) => {
-            let k = decimals_for(se);
-            // Quote the stronger direction's margin over the weaker one's mean.
-            let (win, lose, pct, mw, ml, fatigue) = if difference_pct > 0.0 {
-                ("down", "up", difference_pct, md, mu, fatigue_clause(d.del_n, u.del_n))
+            let (winner, margin_pct, w, l) = if difference_pct > 0.0 {
+                (Direction::Down, difference_pct, d, u)
             } else {
-                let pct = (mu / md - 1.0) * 100.0;
-                ("up", "down", pct, mu, md, fatigue_clause(u.del_n, d.del_n))
+                (Direction::Up, (mu / md - 1.0) * 100.0, u, d)
             };
-            let se_w = se * pct.abs() / difference_pct.abs();
-            format!(
-                "{after}: {win}-loops pull {pct:.k$} % ± {se_w:.k$} % more than {lose}-loops ({} vs {} kN){fatigue}; {swing}.",
-                kn(mw),
-                kn(ml)
-            )
+            Outcome::Pulls {
+                winner,
+                margin_pct,
+                margin_se_pct: se * margin_pct.abs() / difference_pct.abs(),
+                fatigue_pct: (w.del_n > 0.0 && l.del_n > 0.0)
+                    .then(|| (w.del_n / l.del_n - 1.0) * 100.0),
+            }
         }
     };
     Verdict {
@@ -178,7 +230,7 @@ pub fn verdict(down: Option<&PhaseStats>, up: Option<&PhaseStats>) -> Verdict {
         distinguishable,
         del_difference_pct: (d.del_n > 0.0 && u.del_n > 0.0)
             .then(|| (d.del_n / u.del_n - 1.0) * 100.0),
-        verdict: text,
+        outcome,
     }
 }
 
@@ -202,6 +254,10 @@ pub struct CompareReport {
     /// (DEL_down − DEL_up) / DEL_up · 100, % (None without counted cycles).
     #[serde(default)]
     pub del_difference_pct: Option<f64>,
+    /// What the numbers say ([`Verdict::outcome`]).
+    #[serde(default)]
+    pub outcome: Outcome,
+    /// [`Verdict::english`], for readers of the JSON.
     pub verdict: String,
 }
 
@@ -216,8 +272,14 @@ impl CompareReport {
             standard_error_pct: v.standard_error_pct,
             loops: v.loops,
             del_difference_pct: v.del_difference_pct,
-            verdict: v.verdict,
+            outcome: v.outcome,
+            verdict: v.english(),
         }
+    }
+
+    /// The verdict of the two runs, as data.
+    pub fn judged(&self) -> Verdict {
+        verdict(self.down.stats().as_ref(), self.up.stats().as_ref())
     }
 }
 
@@ -257,11 +319,12 @@ impl CompareReport {
             if let Some(c) = &r.crashed {
                 t += &format!(
                     "the {dir}-loop run crashed at {:.1} s: {}\n",
-                    c.time_s, c.reason
+                    c.time_s,
+                    c.reason_english()
                 );
             }
         }
-        t + &self.verdict + "\n"
+        t + &self.judged().english() + "\n"
     }
 }
 
@@ -298,9 +361,9 @@ mod tests {
             Some(&with_del(1706.0, 500.0)),
         );
         assert!(
-            v.verdict.contains("more than up-loops (1.711 vs 1.706 kN); its lines see an 8.0 % higher fatigue load (damage-equivalent load 0.540 vs 0.500 kN); their"),
+            v.english().contains("more than up-loops (1.711 vs 1.706 kN); its lines see an 8.0 % higher fatigue load (damage-equivalent load 0.540 vs 0.500 kN); their"),
             "{}",
-            v.verdict
+            v.english()
         );
         assert!((v.del_difference_pct.unwrap() - 8.0).abs() < 1e-12);
         let v = verdict(
@@ -308,10 +371,10 @@ mod tests {
             Some(&with_del(1717.0, 500.0)),
         );
         assert!(
-            v.verdict
+            v.english()
                 .contains("its lines see a 16.7 % lower fatigue load"),
             "{}",
-            v.verdict
+            v.english()
         );
         assert_eq!(article("11.0"), "an");
         assert_eq!(article("110.0"), "a");
@@ -330,7 +393,7 @@ mod tests {
             * ((0.3f64 / 1706.0).powi(2) + (1711.0f64 * 0.4 / 1706.0f64.powi(2)).powi(2)).sqrt();
         assert!((se - want).abs() < 1e-12);
         assert_eq!(
-            v.verdict,
+            v.english(),
             "After 42 loops each: down-loops pull 0.293 % ± 0.029 % more than up-loops (1.711 vs 1.706 kN); their traction swings by 85 % vs 105 % of the mean."
         );
     }
@@ -343,9 +406,9 @@ mod tests {
         );
         assert!(!v.distinguishable);
         assert!(
-            v.verdict.contains("cannot be told apart yet"),
+            v.english().contains("cannot be told apart yet"),
             "{}",
-            v.verdict
+            v.english()
         );
         let v = verdict(
             Some(&stats(1700.0, 0.1, 80.0, 10)),
@@ -353,10 +416,10 @@ mod tests {
         );
         assert!(v.distinguishable && v.difference_pct < 0.0);
         assert!(
-            v.verdict
+            v.english()
                 .starts_with("After 10 down-loops and 11 up-loops: up-loops pull 1.00"),
             "{}",
-            v.verdict
+            v.english()
         );
         assert_eq!(v.loops, 10);
     }
@@ -369,9 +432,9 @@ mod tests {
         );
         assert_eq!(v.standard_error_pct, None);
         assert!(!v.distinguishable);
-        assert!(v.verdict.contains("too few loops"), "{}", v.verdict);
+        assert!(v.english().contains("too few loops"), "{}", v.english());
         let v = verdict(None, Some(&stats(1702.0, 0.0, 90.0, 3)));
         assert_eq!(v.up.cycles, 3);
-        assert!(v.verdict.starts_with("Not a single loop"));
+        assert!(v.english().starts_with("Not a single loop"));
     }
 }

@@ -35,10 +35,11 @@ pub enum CrashCause {
 }
 
 /// The likely cause of `crash` for a run of `p` (the first that applies, in the order of
-/// [`CrashCause`]). A crash at t = 0 is [`CrashCause::Other`]: the start itself was unusable.
+/// [`CrashCause`]). A crash at the start is [`CrashCause::Other`]: the start itself was
+/// unusable.
 pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
     let f = &p.path;
-    if crash.time_s == 0.0 {
+    if crash.at_start {
         CrashCause::Other
     } else if f.centre_colatitude_deg + f.height_deg / 2.0 >= LOW_COLATITUDE_DEG {
         CrashCause::TooLow
@@ -53,6 +54,7 @@ pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
 
 #[cfg(test)]
 mod tests {
+    use super::super::simulation::CrashReason;
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -64,7 +66,8 @@ mod tests {
         p.path.centre_colatitude_deg = colat;
         let c = Crash {
             time_s: 10.0,
-            reason: "test".into(),
+            at_start: false,
+            reason: CrashReason::OverZenith,
         };
         crash_cause(&p, &c)
     }
@@ -81,7 +84,8 @@ mod tests {
     fn a_crash_at_the_start_is_not_blamed_on_the_figure() {
         let c = Crash {
             time_s: 0.0,
-            reason: "at the start".into(),
+            at_start: true,
+            reason: CrashReason::NonFiniteState,
         };
         let mut p = Params::default();
         p.path.width_deg = 110.0;

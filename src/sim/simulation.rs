@@ -14,13 +14,72 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_PI_2;
 
-/// Why a run stopped early.
+/// What the kite did that stopped the run: the check of [`Simulation`] that failed, with
+/// the number that crossed its limit. Data rather than a sentence, so that each reader (the
+/// CLI in English, the page in its language) words it from the same numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CrashReason {
+    /// A state variable became NaN or infinite: the integration blew up.
+    NonFiniteState,
+    /// Below the horizon of A and at or below the water (h_A + r cos Θ ≤ 0).
+    HitWater {
+        /// The kite's height above the water, m (≤ 0).
+        height_m: f64,
+    },
+    /// Below the horizon of A (Θ ≥ 90°) but above the water.
+    LeftHemisphere {
+        /// The kite's colatitude Θ, deg (≥ 90).
+        colatitude_deg: f64,
+    },
+    /// Θ ≤ 0: over the zenith, where the spherical coordinates of eq. 1 are singular.
+    OverZenith,
+    /// The line's traction became NaN or infinite.
+    NonFiniteTraction,
+}
+
+impl CrashReason {
+    /// The reason in English, as the CLI prints it.
+    pub fn english(&self) -> String {
+        match *self {
+            CrashReason::NonFiniteState => {
+                "the state became non-finite (numerical blow-up)".into()
+            }
+            CrashReason::HitWater { height_m } => {
+                format!("the kite hit the water (height {height_m:.2} m)")
+            }
+            CrashReason::LeftHemisphere { colatitude_deg } => format!(
+                "the kite left the upper hemisphere (colatitude {colatitude_deg:.1}° ≥ 90°)"
+            ),
+            CrashReason::OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)".into(),
+            CrashReason::NonFiniteTraction => "the traction became non-finite".into(),
+        }
+    }
+}
+
+/// Why a run stopped early. Serialised with its reason's fields (`kind` and its number)
+/// and, for readers of the JSON, the reason in English (`reason`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(into = "CrashJson", from = "CrashJson")]
 pub struct Crash {
     /// Simulated time of the crash, s.
     pub time_s: f64,
-    /// Plain-language reason.
-    pub reason: String,
+    /// The parameters gave an unusable start: the run never flew (then `time_s` is 0).
+    pub at_start: bool,
+    /// What the kite did.
+    pub reason: CrashReason,
+}
+
+impl Crash {
+    /// The reason in English, with "at the start: " before it for a start that could not
+    /// fly.
+    pub fn reason_english(&self) -> String {
+        if self.at_start {
+            format!("at the start: {}", self.reason.english())
+        } else {
+            self.reason.english()
+        }
+    }
 }
 
 impl std::fmt::Display for Crash {
@@ -28,8 +87,43 @@ impl std::fmt::Display for Crash {
         write!(
             f,
             "kite crashed at t = {:.3} s: {}",
-            self.time_s, self.reason
+            self.time_s,
+            self.reason_english()
         )
+    }
+}
+
+/// [`Crash`] as JSON: its fields, the reason's flattened, and the English reason (ignored
+/// when read back).
+#[derive(Serialize, Deserialize)]
+struct CrashJson {
+    time_s: f64,
+    #[serde(default)]
+    at_start: bool,
+    #[serde(flatten)]
+    what: CrashReason,
+    #[serde(default, rename = "reason")]
+    english: String,
+}
+
+impl From<Crash> for CrashJson {
+    fn from(c: Crash) -> Self {
+        Self {
+            english: c.reason_english(),
+            time_s: c.time_s,
+            at_start: c.at_start,
+            what: c.reason,
+        }
+    }
+}
+
+impl From<CrashJson> for Crash {
+    fn from(c: CrashJson) -> Self {
+        Self {
+            time_s: c.time_s,
+            at_start: c.at_start,
+            reason: c.what,
+        }
     }
 }
 
@@ -235,7 +329,8 @@ impl Simulation {
         if let Some(reason) = sim.check() {
             sim.crashed = Some(Crash {
                 time_s: 0.0,
-                reason: format!("at the start: {reason}"),
+                at_start: true,
+                reason,
             });
         }
         Ok(sim)
@@ -292,6 +387,7 @@ impl Simulation {
         if let Some(reason) = self.check() {
             let c = Crash {
                 time_s: self.time,
+                at_start: false,
                 reason,
             };
             self.crashed = Some(c.clone());
@@ -342,28 +438,27 @@ impl Simulation {
         self.summary()
     }
 
-    fn check(&self) -> Option<String> {
+    fn check(&self) -> Option<CrashReason> {
         let s = &self.state;
         if s.iter().any(|x| !x.is_finite()) {
-            return Some("the state became non-finite (numerical blow-up)".into());
+            return Some(CrashReason::NonFiniteState);
         }
         let th = s[ix::THETA];
         if th >= FRAC_PI_2 {
             // Below the horizon of A; the height (h_A ≥ 0) can only be ≤ 0 here.
             let h = self.consts.h_a + self.consts.r * th.cos();
             if h <= 0.0 {
-                return Some(format!("the kite hit the water (height {h:.2} m)"));
+                return Some(CrashReason::HitWater { height_m: h });
             }
-            return Some(format!(
-                "the kite left the upper hemisphere (colatitude {:.1}° ≥ 90°)",
-                th.to_degrees()
-            ));
+            return Some(CrashReason::LeftHemisphere {
+                colatitude_deg: th.to_degrees(),
+            });
         }
         if th <= 0.0 {
-            return Some("the kite passed over the zenith (colatitude ≤ 0°)".into());
+            return Some(CrashReason::OverZenith);
         }
         if !self.last.traction_n.is_finite() {
-            return Some("the traction became non-finite".into());
+            return Some(CrashReason::NonFiniteTraction);
         }
         None
     }

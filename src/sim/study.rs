@@ -6,7 +6,9 @@ use super::keys::ParamErrors;
 use super::params::{Direction, Model, Params, PAPER_OFF_CENTRE_DEG};
 use super::protocol::{BatchItem, PathKeep};
 use super::report::{phase_csv, RunReport};
+use super::findings::{self, DownUp};
 use super::simulation::Simulation;
+pub use super::findings::{Evidence, Finding, PaperFinding};
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -42,6 +44,11 @@ pub fn published() -> Vec<PublishedRow> {
     reference().cases
 }
 
+/// The paper's findings as `table4.json` states them, in its order.
+pub(crate) fn reference_findings() -> Vec<String> {
+    reference().findings
+}
+
 /// One simulated case.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct CaseResult {
@@ -49,14 +56,6 @@ pub struct CaseResult {
     pub case: String,
     #[serde(flatten)]
     pub run: RunReport,
-}
-
-/// A finding of the paper and whether the simulation reproduces it.
-#[derive(Clone, Debug, Serialize)]
-pub struct Finding {
-    pub finding: String,
-    pub reproduced: bool,
-    pub evidence: String,
 }
 
 /// Published vs simulated for one Table 4 row (seed model).
@@ -401,57 +400,6 @@ fn find<'a>(cases: &'a [CaseResult], case: &str, dir: &str, model: &str) -> Opti
         .map(|c| &c.run)
 }
 
-/// Mean of the curve over the phase window [a, b) in % (wrapping through 100 → 0).
-fn window_mean(curve: &[f64], a: f64, b: f64) -> f64 {
-    let n = curve.len();
-    let vals: Vec<f64> = (0..n)
-        .filter(|&i| {
-            let ph = (i as f64 + 0.5) * 100.0 / n as f64;
-            if a <= b {
-                ph >= a && ph < b
-            } else {
-                ph >= a || ph < b
-            }
-        })
-        .map(|i| curve[i])
-        .collect();
-    vals.iter().sum::<f64>() / vals.len().max(1) as f64
-}
-
-fn phase_of(curve: &[f64], i: usize) -> f64 {
-    (i as f64 + 0.5) * 100.0 / curve.len() as f64
-}
-
-fn argmax(curve: &[f64]) -> usize {
-    (0..curve.len())
-        .max_by(|&a, &b| curve[a].total_cmp(&curve[b]))
-        .unwrap_or(0)
-}
-fn argmin(curve: &[f64]) -> usize {
-    (0..curve.len())
-        .min_by(|&a, &b| curve[a].total_cmp(&curve[b]))
-        .unwrap_or(0)
-}
-
-/// A local maximum between 15 % and 35 % of the period that stands above the lowest values on
-/// both sides within the turn (10–40 %) by at least 0.5 % of the mean. Returns its phase.
-fn mid_turn_peak(curve: &[f64]) -> Option<(f64, f64)> {
-    let n = curve.len();
-    let mean = curve.iter().sum::<f64>() / n as f64;
-    let idx = |ph: f64| ((ph / 100.0 * n as f64) as usize).min(n - 1);
-    let (lo, hi) = (idx(10.0), idx(40.0));
-    (idx(15.0)..=idx(35.0))
-        .filter(|&i| i > lo && i < hi && curve[i] >= curve[i - 1] && curve[i] >= curve[i + 1])
-        .map(|i| {
-            let left = curve[lo..i].iter().cloned().fold(f64::MAX, f64::min);
-            let right = curve[i + 1..=hi].iter().cloned().fold(f64::MAX, f64::min);
-            (i, curve[i] - left.max(right))
-        })
-        .filter(|&(_, prom)| prom > 0.005 * mean)
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(i, prom)| (phase_of(curve, i), prom))
-}
-
 /// Compare with Table 4 and check each finding (on the seed model).
 pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
     let reference = reference();
@@ -472,94 +420,18 @@ pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
             })
         })
         .collect();
-    let mut findings = Vec::new();
-    let texts = &reference.findings;
-    if let (Some(cd), Some(cu), Some(od), Some(ou)) = (
+    let findings = match (
         get("centred", "down"),
         get("centred", "up"),
         get("off-centre", "down"),
         get("off-centre", "up"),
     ) {
-        let kn = |x: f64| x / 1e3;
-        findings.push(Finding {
-            finding: texts[0].clone(),
-            reproduced: cd.mean_traction_n > cu.mean_traction_n && od.mean_traction_n > ou.mean_traction_n,
-            evidence: format!(
-                "centred: down {:.3} kN vs up {:.3} kN (up-loop loss {:+.2} %, paper −2.11 %); off-centre: down {:.3} vs up {:.3} kN (loss {:+.2} %, paper −2.80 %)",
-                kn(cd.mean_traction_n), kn(cu.mean_traction_n), pct(cu.mean_traction_n, cd.mean_traction_n),
-                kn(od.mean_traction_n), kn(ou.mean_traction_n), pct(ou.mean_traction_n, od.mean_traction_n)
-            ),
-        });
-        findings.push(Finding {
-            finding: texts[1].clone(),
-            reproduced: cd.amplitude_n > cu.amplitude_n && od.amplitude_n > ou.amplitude_n,
-            evidence: format!(
-                "centred: down {:.3} kN ({:.1} %) vs up {:.3} kN ({:.1} %); off-centre: down {:.3} kN ({:.1} %) vs up {:.3} kN ({:.1} %)",
-                kn(cd.amplitude_n), cd.amplitude_pct, kn(cu.amplitude_n), cu.amplitude_pct,
-                kn(od.amplitude_n), od.amplitude_pct, kn(ou.amplitude_n), ou.amplitude_pct
-            ),
-        });
-        let gd = pct(cd.mean_traction_n, od.mean_traction_n);
-        let gu = pct(cu.mean_traction_n, ou.mean_traction_n);
-        findings.push(Finding {
-            finding: texts[2].clone(),
-            reproduced: (gd - 10.07).abs() <= 3.0 && (gu - 10.85).abs() <= 3.0,
-            evidence: format!(
-                "centred over off-centre: down {gd:+.2} % (paper +10.07 %), up {gu:+.2} % (paper +10.85 %); reproduced if each is within 3 points"
-            ),
-        });
-        let straight = |ph: f64| (40.0..60.0).contains(&ph) || !(10.0..90.0).contains(&ph);
-        let turn = |ph: f64| (10.0..40.0).contains(&ph) || (60.0..90.0).contains(&ph);
-        let (xd, nd) = (
-            phase_of(&cd.phase_curve_n, argmax(&cd.phase_curve_n)),
-            phase_of(&cd.phase_curve_n, argmin(&cd.phase_curve_n)),
-        );
-        let (xu, nu) = (
-            phase_of(&cu.phase_curve_n, argmax(&cu.phase_curve_n)),
-            phase_of(&cu.phase_curve_n, argmin(&cu.phase_curve_n)),
-        );
-        let seg_d = (window_mean(&cd.phase_curve_n, 90.0, 10.0)
-            + window_mean(&cd.phase_curve_n, 40.0, 60.0))
-            / 2.0;
-        let turn_d = (window_mean(&cd.phase_curve_n, 10.0, 40.0)
-            + window_mean(&cd.phase_curve_n, 60.0, 90.0))
-            / 2.0;
-        findings.push(Finding {
-            finding: texts[3].clone(),
-            reproduced: straight(xd) && straight(xu) && turn(nd) && turn(nu),
-            evidence: format!(
-                "centred down: max at {xd:.1} %, min at {nd:.1} % (straight-segment mean {:.3} kN vs turns {:.3} kN); centred up: max at {xu:.1} %, min at {nu:.1} %",
-                kn(seg_d), kn(turn_d)
-            ),
-        });
-        let pd = mid_turn_peak(&cd.phase_curve_n);
-        let pu = mid_turn_peak(&cu.phase_curve_n);
-        findings.push(Finding {
-            finding: texts[4].clone(),
-            reproduced: pd.is_some() && pu.is_none(),
-            evidence: format!(
-                "centred down: {}; centred up: {} (criterion: a local maximum in 15–35 % rising ≥ 0.5 % of the mean above the turn's lows on both sides, present for down and absent for up)",
-                pd.map_or("no mid-turn peak".into(), |(ph, h)| format!("peak at {ph:.1} %, {h:.0} N prominent")),
-                pu.map_or("no mid-turn peak".into(), |(ph, h)| format!("peak at {ph:.1} %, {h:.0} N prominent")),
-            ),
-        });
-        let legs = |r: &RunReport| {
-            (
-                window_mean(&r.phase_curve_n, 90.0, 10.0),
-                window_mean(&r.phase_curve_n, 45.0, 65.0),
-            )
-        };
-        let (od_out, od_in) = legs(od);
-        let (ou_out, ou_in) = legs(ou);
-        findings.push(Finding {
-            finding: texts[5].clone(),
-            reproduced: od_out > od_in && ou_out > ou_in,
-            evidence: format!(
-                "centre-to-edge leg (90–10 %) vs edge-to-centre leg (45–65 %): down {:.3} vs {:.3} kN, up {:.3} vs {:.3} kN",
-                kn(od_out), kn(od_in), kn(ou_out), kn(ou_in)
-            ),
-        });
-    }
+        (Some(cd), Some(cu), Some(od), Some(ou)) => findings::check(
+            DownUp { down: cd, up: cu },
+            DownUp { down: od, up: ou },
+        ),
+        _ => Vec::new(),
+    };
     StudyResult {
         cases,
         comparison,
@@ -636,8 +508,8 @@ impl StudyResult {
                 } else {
                     "NOT reproduced"
                 },
-                f.finding,
-                f.evidence
+                f.finding().english(),
+                f.evidence.english()
             );
         }
         t
