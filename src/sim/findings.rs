@@ -3,8 +3,8 @@
 //! sentence: the CLI's English ([`Evidence::english`]) and the page's English and French
 //! are each written from the same numbers, so no reader has to parse a sentence back.
 //!
-//! The phase windows are the paper's (§IV, Figs. 6–7): the straight segments are 40–60 %
-//! and 90–10 % of the period, the turns 10–40 % and 60–90 %.
+//! The phase windows are the ones the findings name: the straight segments are 40–60 % and
+//! 90–10 % of the period, the turns 10–40 % and 60–90 %.
 
 use super::report::RunReport;
 use serde::ser::SerializeStruct;
@@ -137,12 +137,12 @@ pub enum Evidence {
     OutwardLegPullsMore { off_centre: DownUp<Legs> },
 }
 
-/// `x` is on a straight segment (40–60 % or 90–10 % of the period).
+/// A phase is on a straight segment (40–60 % or 90–10 % of the period).
 fn on_straight(phase_pct: f64) -> bool {
     (40.0..60.0).contains(&phase_pct) || !(10.0..90.0).contains(&phase_pct)
 }
 
-/// `x` is in a turn (10–40 % or 60–90 % of the period).
+/// A phase is in a turn (10–40 % or 60–90 % of the period).
 fn in_turn(phase_pct: f64) -> bool {
     (10.0..40.0).contains(&phase_pct) || (60.0..90.0).contains(&phase_pct)
 }
@@ -342,8 +342,14 @@ pub fn check(centred: DownUp<&RunReport>, off_centre: DownUp<&RunReport>) -> Vec
     let (cd, cu, od, ou) = (centred.down, centred.up, off_centre.down, off_centre.up);
     let each = |f: &dyn Fn(&RunReport) -> f64| {
         (
-            DownUp { down: f(cd), up: f(cu) },
-            DownUp { down: f(od), up: f(ou) },
+            DownUp {
+                down: f(cd),
+                up: f(cu),
+            },
+            DownUp {
+                down: f(od),
+                up: f(ou),
+            },
         )
     };
     let (mc, mo) = each(&|r| r.mean_traction_n);

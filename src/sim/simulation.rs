@@ -42,9 +42,7 @@ impl CrashReason {
     /// The reason in English, as the CLI prints it.
     pub fn english(&self) -> String {
         match *self {
-            CrashReason::NonFiniteState => {
-                "the state became non-finite (numerical blow-up)".into()
-            }
+            CrashReason::NonFiniteState => "the state became non-finite (numerical blow-up)".into(),
             CrashReason::HitWater { height_m } => {
                 format!("the kite hit the water (height {height_m:.2} m)")
             }

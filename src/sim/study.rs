@@ -2,13 +2,13 @@
 //! the seed model and the Houska–Diehl baseline; comparison with the published numbers and a
 //! check of each of the paper's findings.
 
+use super::findings::{self, DownUp};
+pub use super::findings::{Evidence, Finding, PaperFinding};
 use super::keys::ParamErrors;
 use super::params::{Direction, Model, Params, PAPER_OFF_CENTRE_DEG};
 use super::protocol::{BatchItem, PathKeep};
 use super::report::{phase_csv, RunReport};
-use super::findings::{self, DownUp};
 use super::simulation::Simulation;
-pub use super::findings::{Evidence, Finding, PaperFinding};
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -426,10 +426,9 @@ pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
         get("off-centre", "down"),
         get("off-centre", "up"),
     ) {
-        (Some(cd), Some(cu), Some(od), Some(ou)) => findings::check(
-            DownUp { down: cd, up: cu },
-            DownUp { down: od, up: ou },
-        ),
+        (Some(cd), Some(cu), Some(od), Some(ou)) => {
+            findings::check(DownUp { down: cd, up: cu }, DownUp { down: od, up: ou })
+        }
         _ => Vec::new(),
     };
     StudyResult {

@@ -8,6 +8,7 @@
 use super::keys::{self, Kind};
 use super::params::{Direction, Model, Params};
 use super::report::RunReport;
+use super::simulation::Crash;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -405,8 +406,13 @@ pub struct SweepRow {
     pub loops: usize,
     /// The run crashed, or its parameters were invalid (then it did not run).
     pub crashed: bool,
-    /// Why, if it crashed.
+    /// Why, if it crashed: the crash in English (as the CSV and the CLI print it), or why
+    /// the point did not run.
     pub crash_reason: Option<String>,
+    /// The crash itself, for readers that word it in their own language (None when the
+    /// point did not run).
+    #[serde(default)]
+    pub crash: Option<Crash>,
 }
 
 impl SweepRow {
@@ -422,6 +428,7 @@ impl SweepRow {
             loops: r.cycles,
             crashed: r.crashed.is_some(),
             crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
+            crash: r.crashed.clone(),
             ..Self::failed(point, keys, String::new())
         }
     }
@@ -447,6 +454,7 @@ impl SweepRow {
             loops: 0,
             crashed: true,
             crash_reason: Some(reason),
+            crash: None,
         }
     }
 
