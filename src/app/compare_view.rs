@@ -180,7 +180,7 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
                 Fl::RunCrashed.fill(&[
                     ("run", &role.label(main_model)),
                     ("t", &num(c.time_s, 1)),
-                    ("reason", &reason_text(&c.reason)),
+                    ("reason", &reason_text(c)),
                 ]),
             );
         }

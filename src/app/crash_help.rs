@@ -149,10 +149,11 @@ mod tests {
     fn every_cause_is_named_in_its_explanation() {
         use crate::app::i18n::crash::crash_explanation_in;
         use crate::app::i18n::Lang;
-        use crate::sim::{Crash, CrashCause};
+        use crate::sim::{Crash, CrashCause, CrashReason};
         let c = Crash {
             time_s: 3.0,
-            reason: "x".into(),
+            at_start: false,
+            reason: CrashReason::OverZenith,
         };
         for (cause, word) in [
             (CrashCause::TooTight, "too tight"),

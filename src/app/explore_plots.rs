@@ -297,8 +297,7 @@ fn cell_text(r: &SweepRow, kx: &str, ky: &str) -> String {
             ("del", &num(r.del_n / 1e3, 3)),
         ])
     } else {
-        let why = r.crash_reason.as_deref();
-        why.unwrap_or(Ex::NoLoopFlown.t()).to_string()
+        crash_why(r).unwrap_or_else(|| Ex::NoLoopFlown.t().to_string())
     };
     format!("{head}\n{body}")
 }
@@ -399,7 +398,7 @@ fn table_row(ui: &mut Ui, keys: &[String], r: &SweepRow) {
         }
     }
     ui.label(format!("{}", r.loops));
-    match &r.crash_reason {
+    match &crash_why(r) {
         Some(why) if r.crashed => {
             let short: String = why.chars().take(40).collect();
             let cut = if short.len() < why.len() { "…" } else { "" };
@@ -412,4 +411,13 @@ fn table_row(ui: &mut Ui, keys: &[String], r: &SweepRow) {
         _ => ui.label(Ex::No.t()),
     };
     ui.end_row();
+}
+
+/// Why a row crashed, in the current language (a point that did not run keeps the core's
+/// message).
+fn crash_why(r: &SweepRow) -> Option<String> {
+    r.crash
+        .as_ref()
+        .map(super::i18n::crash::crash_line)
+        .or_else(|| r.crash_reason.clone())
 }

@@ -80,7 +80,10 @@ impl KiteApp {
             if self.running {
                 self.running = false;
                 self.notice = Some((
-                    Files::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]),
+                    Files::Crashed.fill(&[
+                        ("t", &num(c.time_s, 1)),
+                        ("reason", &super::i18n::crash::reason_text(c)),
+                    ]),
                     now + Duration::from_secs(3600),
                 ));
             }

@@ -75,7 +75,8 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
     let p = run.params();
     let o = run.output();
     if let Some(c) = run.crashed() {
-        return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]);
+        let reason = super::i18n::crash::reason_text(c);
+        return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason)]);
     }
     let dir = match p.path.direction {
         Direction::Down => Common::DirDown,
@@ -124,7 +125,7 @@ pub struct Status<'a> {
     /// Mean traction since the run's start, N.
     pub running_mean_traction_n: f64,
     /// The live run's crash, or null.
-    pub crashed: Option<CrashStatus<'a>>,
+    pub crashed: Option<CrashStatus>,
     /// Warnings about the permalink or an import (each names the bad key).
     pub warnings: &'a [String],
     /// Frames drawn since the app started.
@@ -217,20 +218,23 @@ pub struct CompareStatus {
 
 /// A crash: when and why.
 #[derive(Serialize)]
-pub struct CrashStatus<'a> {
+pub struct CrashStatus {
     /// Simulated time of the crash, s.
     pub time_s: f64,
-    /// Why, in words.
-    pub reason: &'a str,
+    /// What the kite did, in English (the CLI's words).
+    pub reason: String,
+    /// What the kite did, as data (`kind` and its number).
+    pub what: crate::sim::CrashReason,
     /// The likely cause (`too_tight`, `too_large`, `too_low`, `other`), as explained on screen.
     pub cause: crate::sim::CrashCause,
 }
 
-impl<'a> CrashStatus<'a> {
-    fn of(p: &crate::sim::Params, c: &'a Crash) -> Self {
+impl CrashStatus {
+    fn of(p: &crate::sim::Params, c: &Crash) -> Self {
         Self {
             time_s: c.time_s,
-            reason: &c.reason,
+            reason: c.reason_english(),
+            what: c.reason,
             cause: crate::sim::crash_cause(p, c),
         }
     }
@@ -259,7 +263,7 @@ pub struct BaselineStatus<'a> {
     /// Its phase-averaged mean traction, N (null before its first loop).
     pub mean_traction_n: Option<f64>,
     /// Its crash, or null.
-    pub crashed: Option<CrashStatus<'a>>,
+    pub crashed: Option<CrashStatus>,
 }
 
 impl KiteApp {
@@ -324,12 +328,13 @@ impl KiteApp {
             text_px_min: self.text_px_min(),
             compare: (self.tab == super::Tab::Compare).then(|| {
                 let v = super::compare_view::live_verdict(run);
+                let verdict = v.english();
                 CompareStatus {
                     down: v.down,
                     up: v.up,
                     difference_pct: v.difference_pct,
                     standard_error_pct: v.standard_error_pct,
-                    verdict: v.verdict,
+                    verdict,
                     sim_time_s: o.time_s,
                     steps: [run.run(0).steps(), run.run(1).steps()],
                 }

@@ -141,7 +141,7 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
             Fl::BaselineCrashed.fill(&[
                 ("base", &base),
                 ("t", &num(c.time_s, 1)),
-                ("reason", &reason_text(&c.reason)),
+                ("reason", &reason_text(c)),
             ]),
         );
     }

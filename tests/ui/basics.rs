@@ -192,7 +192,12 @@ fn crash_stops_the_run_and_restart_recovers() {
         "{}",
         app.status_text()
     );
-    assert_eq!(app.status_json()["crashed"]["reason"], c.reason.as_str());
+    let st = app.status_json();
+    assert_eq!(st["crashed"]["reason"], c.reason_english().as_str());
+    assert_eq!(
+        st["crashed"]["what"],
+        serde_json::to_value(c.reason).unwrap()
+    );
     h.run();
     h.get_all_by_label("Restart run")
         .last()
@@ -352,13 +357,14 @@ fn compare_tab_shows_the_verdict_its_numbers_give() {
     assert!(d.cycles >= 2 && u.cycles >= 2, "{} {}", d.cycles, u.cycles);
     let v = kiteloop::sim::compare::verdict(Some(&d), Some(&u));
     let st = app.status_json();
-    assert_eq!(st["compare"]["verdict"], v.verdict.as_str());
+    assert_eq!(st["compare"]["verdict"], v.english().as_str());
     assert_eq!(st["compare"]["down"]["cycles"], d.cycles);
     assert_eq!(st["compare"]["up"]["mean_traction_n"], u.mean_n);
     let want = (d.mean_n / u.mean_n - 1.0) * 100.0;
     assert_eq!(st["compare"]["difference_pct"].as_f64().unwrap(), want);
     // The shown verdict is the one the numbers give.
-    assert!(h.query_by_label(&v.verdict).is_some(), "{}", v.verdict);
+    let shown = v.english();
+    assert!(h.query_by_label(&shown).is_some(), "{shown}");
     // The table lists both runs' loops.
     assert!(h.query_by_label("loops averaged").is_some());
 }

@@ -199,11 +199,8 @@ fn a_crash_is_explained_in_french() {
     // The core's reason, in French, in its sentence.
     let did = i18n::fill(Ctl::KiteDid.text_in(Lang::Fr), &[("reason", &fr.reason)]);
     assert!(shown_exactly(&h, &did), "{did:?}");
-    assert_ne!(
-        fr.reason, c.reason,
-        "the reason «{}» has no French",
-        c.reason
-    );
+    let en = c.reason_english();
+    assert_ne!(fr.reason, en, "the reason «{en}» has no French");
     h.get_by_label(Ctl::BackToGood.text_in(Lang::Fr));
     assert!(h
         .query_by_label(Ctl::BackToGood.text_in(Lang::En))

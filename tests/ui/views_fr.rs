@@ -82,14 +82,12 @@ fn the_compare_tab_shows_the_french_verdict() {
     let h = french_after("#view=compare", 60_000);
     assert_eq!(h.state().tab(), Tab::Compare);
     let v = live_verdict(h.state().live());
-    assert!(v.loops > 0, "the runs flew loops: {}", v.verdict);
+    let en = v.english();
+    assert!(v.loops > 0, "the runs flew loops: {en}");
     let fr = verdict_text_in(Lang::Fr, &v);
-    assert_ne!(fr, v.verdict);
+    assert_ne!(fr, en);
     assert!(shown_exactly(&h, &fr), "{fr:?} not shown");
-    assert!(
-        !shown_exactly(&h, &v.verdict),
-        "the English verdict is shown"
-    );
+    assert!(!shown_exactly(&h, &en), "the English verdict is shown");
     let always: Vec<(String, String)> = [
         Fl::RestartBoth,
         Fl::CompareTitle,

@@ -1,12 +1,13 @@
 //! The crash explanation in the page's language: what happened (with the time), the likely
 //! cause ([`CrashCause`], read off the figure's size by [`crate::sim::crash_cause`]) and
-//! what to change, plus the core's crash reason ([`Crash::reason`], written by
-//! `Simulation::check`) in French. The cause is a likely one (the thresholds explain a
+//! what to change, plus what the kite did ([`CrashReason`], the check of the core that
+//! stopped the run, with its number). The cause is a likely one (the thresholds explain a
 //! crash, they never change a run), so the heading states only the fact and the cause
-//! sentence starts "Likely cause".
+//! sentence starts "Likely cause". The reason's English is the CLI's word for word
+//! ([`Crash::reason_english`]; the tests compare them).
 
 use super::{lang, num_in, Lang};
-use crate::sim::{Crash, CrashCause};
+use crate::sim::{Crash, CrashCause, CrashReason};
 
 crate::catalogue! {
     /// Messages of the crash explanation.
@@ -34,6 +35,16 @@ crate::catalogue! {
         TryStart => "Undo the last change, or press Reset All to go back to the paper's parameters.",
             "Annulez la dernière modification, ou appuyez sur Tout réinitialiser pour revenir aux paramètres de l'article.";
         Line => "kite crashed at t = {t} s: {reason}", "cerf-volant écrasé à t = {t} s : {reason}";
+        AtStart => "at the start: {reason}", "au départ\u{a0}: {reason}";
+        NonFiniteState => "the state became non-finite (numerical blow-up)",
+            "l'état du calcul n'est plus un nombre fini (divergence numérique)";
+        HitWater => "the kite hit the water (height {h} m)",
+            "le cerf-volant a touché l'eau (hauteur {h}\u{a0}m)";
+        LeftHemisphere => "the kite left the upper hemisphere (colatitude {theta}° ≥ 90°)",
+            "le cerf-volant est sorti de l'hémisphère supérieur (colatitude {theta}° ≥ 90°)";
+        OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)",
+            "le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)";
+        NonFiniteTraction => "the traction became non-finite", "la traction n'est plus un nombre fini";
     }
 }
 
@@ -59,7 +70,7 @@ pub struct CrashText {
     pub why: String,
     /// What to change, one sentence.
     pub try_this: String,
-    /// The core's reason in this language ([`reason_text`]).
+    /// What the kite did, in this language ([`reason_text`]).
     pub reason: String,
 }
 
@@ -71,7 +82,7 @@ pub fn crash_explanation(cause: CrashCause, crash: &Crash) -> CrashText {
 /// The explanation of `crash` in `lang`. A crash at t = 0 (the start itself was unusable,
 /// which `crash_cause` calls [`CrashCause::Other`]) gets its own heading, cause and advice.
 pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> CrashText {
-    let start = crash.time_s == 0.0 && cause == CrashCause::Other;
+    let start = crash.at_start && cause == CrashCause::Other;
     let t = num_in(lang, crash.time_s, 1);
     let what = if start { Cr::WhatStart } else { Cr::What };
     let (why, try_this) = match cause {
@@ -85,11 +96,11 @@ pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> Cra
         what: super::fill(what.text_in(lang), &[("t", &t)]),
         why: why.text_in(lang).into(),
         try_this: try_this.text_in(lang).into(),
-        reason: reason_text_in(lang, &crash.reason),
+        reason: reason_text_in(lang, crash),
     }
 }
 
-/// `crash` as one line in the current language (English: the core's `Display`, as the
+/// `crash` as one line in the current language (in English the core's `Display`, as the
 /// study table and the CLI print it).
 pub fn crash_line(crash: &Crash) -> String {
     crash_line_in(lang(), crash)
@@ -97,78 +108,41 @@ pub fn crash_line(crash: &Crash) -> String {
 
 /// `crash` as one line in `lang`.
 pub fn crash_line_in(lang: Lang, crash: &Crash) -> String {
-    match lang {
-        Lang::En => crash.to_string(),
-        Lang::Fr => super::fill(
-            Cr::Line.text_in(Lang::Fr),
-            &[
-                ("t", &num_in(Lang::Fr, crash.time_s, 3)),
-                ("reason", &reason_text_in(Lang::Fr, &crash.reason)),
-            ],
+    super::fill(
+        Cr::Line.text_in(lang),
+        &[
+            ("t", &num_in(lang, crash.time_s, 3)),
+            ("reason", &reason_text_in(lang, crash)),
+        ],
+    )
+}
+
+/// What the kite did in `crash`, in the current language.
+pub fn reason_text(crash: &Crash) -> String {
+    reason_text_in(lang(), crash)
+}
+
+/// What the kite did in `crash`, in `lang`, with the core's number in the decimals the
+/// CLI writes (and "at the start: " for a start that could not fly).
+pub fn reason_text_in(lang: Lang, crash: &Crash) -> String {
+    let what = match crash.reason {
+        CrashReason::NonFiniteState => Cr::NonFiniteState.text_in(lang).to_string(),
+        CrashReason::HitWater { height_m } => super::fill(
+            Cr::HitWater.text_in(lang),
+            &[("h", &num_in(lang, height_m, 2))],
         ),
-    }
-}
-
-/// The core's crash reason in the current language.
-pub fn reason_text(reason: &str) -> String {
-    reason_text_in(lang(), reason)
-}
-
-/// The core's crash reason in `lang`: English unchanged; French for each reason
-/// `Simulation::check` writes (numbers kept, with a decimal comma), or the English reason
-/// when it matches none (a reason the core gained later).
-pub fn reason_text_in(lang: Lang, reason: &str) -> String {
-    match lang {
-        Lang::En => reason.to_string(),
-        Lang::Fr => french_reason(reason).unwrap_or_else(|| reason.to_string()),
-    }
-}
-
-/// A number as the core wrote it, with a decimal comma (None if it is not one).
-fn number(text: &str) -> Option<String> {
-    text.parse::<f64>().ok()?;
-    Some(text.replace('.', ","))
-}
-
-/// The text between `prefix` and `suffix` of `s`.
-fn between<'a>(s: &'a str, prefix: &str, suffix: &str) -> Option<&'a str> {
-    s.strip_prefix(prefix)?.strip_suffix(suffix)
-}
-
-fn french_reason(reason: &str) -> Option<String> {
-    if let Some(rest) = reason.strip_prefix("at the start: ") {
-        return Some(format!("au départ\u{a0}: {}", french_reason(rest)?));
-    }
-    let fixed = match reason {
-        "the state became non-finite (numerical blow-up)" => {
-            Some("l'état du calcul n'est plus un nombre fini (divergence numérique)")
-        }
-        "the kite passed over the zenith (colatitude ≤ 0°)" => {
-            Some("le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)")
-        }
-        "the traction became non-finite" => Some("la traction n'est plus un nombre fini"),
-        _ => None,
+        CrashReason::LeftHemisphere { colatitude_deg } => super::fill(
+            Cr::LeftHemisphere.text_in(lang),
+            &[("theta", &num_in(lang, colatitude_deg, 1))],
+        ),
+        CrashReason::OverZenith => Cr::OverZenith.text_in(lang).to_string(),
+        CrashReason::NonFiniteTraction => Cr::NonFiniteTraction.text_in(lang).to_string(),
     };
-    if let Some(f) = fixed {
-        return Some(f.into());
+    if crash.at_start {
+        super::fill(Cr::AtStart.text_in(lang), &[("reason", &what)])
+    } else {
+        what
     }
-    if let Some(h) = between(reason, "the kite hit the water (height ", " m)") {
-        return Some(format!(
-            "le cerf-volant a touché l'eau (hauteur {}\u{a0}m)",
-            number(h)?
-        ));
-    }
-    if let Some(x) = between(
-        reason,
-        "the kite left the upper hemisphere (colatitude ",
-        "° ≥ 90°)",
-    ) {
-        return Some(format!(
-            "le cerf-volant est sorti de l'hémisphère supérieur (colatitude {}° ≥ 90°)",
-            number(x)?
-        ));
-    }
-    None
 }
 
 #[cfg(test)]
@@ -183,16 +157,17 @@ mod tests {
         CrashCause::Other,
     ];
 
-    fn crash(t: f64, reason: &str) -> Crash {
+    fn crash(t: f64, reason: CrashReason) -> Crash {
         Crash {
             time_s: t,
-            reason: reason.into(),
+            at_start: t == 0.0,
+            reason,
         }
     }
 
     #[test]
     fn every_cause_has_its_own_cause_and_advice_in_both_languages() {
-        let c = crash(12.345, "the traction became non-finite");
+        let c = crash(12.345, CrashReason::NonFiniteTraction);
         for l in Lang::ALL {
             let texts: Vec<CrashText> = CAUSES
                 .iter()
@@ -215,15 +190,12 @@ mod tests {
         let en = crash_explanation_in(Lang::En, CrashCause::TooLow, &c);
         assert_eq!(en.what, "The kite crashed at 12.3 s");
         assert!(en.why.contains("so close to the horizon"));
-        assert_eq!(en.reason, c.reason);
+        assert_eq!(en.reason, c.reason_english());
     }
 
     #[test]
     fn a_crash_at_the_start_is_explained_as_such() {
-        let c = crash(
-            0.0,
-            "at the start: the state became non-finite (numerical blow-up)",
-        );
+        let c = crash(0.0, CrashReason::NonFiniteState);
         let fr = crash_explanation_in(Lang::Fr, CrashCause::Other, &c);
         assert_eq!(fr.what, "Le vol s'est arrêté dès le départ (t = 0,0 s)");
         assert_eq!(fr.why, Cr::WhyStart.text_in(Lang::Fr));
@@ -234,69 +206,58 @@ mod tests {
         let en = crash_explanation_in(Lang::En, CrashCause::Other, &c);
         assert_eq!(en.try_this, Cr::TryStart.text_in(Lang::En));
         // The same cause later in the flight is the controller losing the figure.
-        let later = crash_explanation_in(Lang::En, CrashCause::Other, &crash(3.0, "x"));
+        let later = crash(3.0, CrashReason::OverZenith);
+        let later = crash_explanation_in(Lang::En, CrashCause::Other, &later);
         assert_eq!(later.why, Cr::WhyOther.text_in(Lang::En));
     }
 
+    /// Every reason of the core: the French as the page wrote it when it read the core's
+    /// English back, and English word for word the CLI's.
     #[test]
-    fn every_reason_of_check_in_french() {
-        // The texts of `Simulation::check`, with its number formats.
-        let h = -0.004_f64;
-        let th = 90.04_f64;
+    fn every_reason_in_both_languages() {
         let cases = [
             (
-                "the state became non-finite (numerical blow-up)".to_string(),
-                "l'état du calcul n'est plus un nombre fini (divergence numérique)".to_string(),
+                CrashReason::NonFiniteState,
+                "l'état du calcul n'est plus un nombre fini (divergence numérique)",
             ),
             (
-                format!("the kite hit the water (height {h:.2} m)"),
-                "le cerf-volant a touché l'eau (hauteur -0,00\u{a0}m)".into(),
+                CrashReason::HitWater { height_m: -0.004 },
+                "le cerf-volant a touché l'eau (hauteur -0,00\u{a0}m)",
             ),
             (
-                format!("the kite hit the water (height {:.2} m)", -1.25),
-                "le cerf-volant a touché l'eau (hauteur -1,25\u{a0}m)".into(),
+                CrashReason::HitWater { height_m: -1.25 },
+                "le cerf-volant a touché l'eau (hauteur -1,25\u{a0}m)",
             ),
             (
-                format!("the kite left the upper hemisphere (colatitude {th:.1}° ≥ 90°)"),
-                "le cerf-volant est sorti de l'hémisphère supérieur (colatitude 90,0° ≥ 90°)"
-                    .into(),
+                CrashReason::LeftHemisphere {
+                    colatitude_deg: 90.04,
+                },
+                "le cerf-volant est sorti de l'hémisphère supérieur (colatitude 90,0° ≥ 90°)",
             ),
             (
-                "the kite passed over the zenith (colatitude ≤ 0°)".into(),
-                "le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)".into(),
+                CrashReason::OverZenith,
+                "le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)",
             ),
             (
-                "the traction became non-finite".into(),
-                "la traction n'est plus un nombre fini".into(),
+                CrashReason::NonFiniteTraction,
+                "la traction n'est plus un nombre fini",
             ),
         ];
-        for (en, fr) in cases {
-            assert_eq!(reason_text_in(Lang::Fr, &en), fr);
-            assert_eq!(reason_text_in(Lang::En, &en), en);
-            let start = format!("at the start: {en}");
-            assert_eq!(
-                reason_text_in(Lang::Fr, &start),
-                format!("au départ\u{a0}: {fr}")
-            );
-            let faults = super::super::params::french_typography_faults(&fr);
+        for (reason, fr) in cases {
+            for (t, start) in [(4.5, ""), (0.0, "au départ\u{a0}: ")] {
+                let c = crash(t, reason);
+                assert_eq!(reason_text_in(Lang::Fr, &c), format!("{start}{fr}"));
+                assert_eq!(reason_text_in(Lang::En, &c), c.reason_english());
+                assert_eq!(crash_line_in(Lang::En, &c), c.to_string());
+            }
+            let faults = super::super::params::french_typography_faults(fr);
             assert!(faults.is_empty(), "{faults:?}");
         }
     }
 
     #[test]
-    fn an_unknown_reason_stays_english() {
-        for r in [
-            "the kite met a seagull",
-            "the kite hit the water (height lots m)",
-            "at the start: something new",
-        ] {
-            assert_eq!(reason_text_in(Lang::Fr, r), r);
-        }
-    }
-
-    #[test]
     fn the_one_line_form_follows_the_core_s_display() {
-        let c = crash(12.3456, "the traction became non-finite");
+        let c = crash(12.3456, CrashReason::NonFiniteTraction);
         assert_eq!(crash_line_in(Lang::En, &c), c.to_string());
         assert_eq!(
             crash_line_in(Lang::Fr, &c),
@@ -304,21 +265,24 @@ mod tests {
         );
     }
 
-    /// A real crash: without aerodynamics the kite falls like a pendulum and leaves the
-    /// upper hemisphere (or hits the water with the attachment at sea level). Guards the
-    /// patterns above against a change of the core's wording.
+    /// Real crashes: without aerodynamics the kite falls like a pendulum and leaves the
+    /// upper hemisphere (or hits the water with the attachment at sea level).
     #[test]
-    fn real_crashes_of_the_core_are_translated() {
-        for attach_m in [1.0, 0.0] {
+    fn real_crashes_of_the_core_in_french() {
+        let want = [
+            "cerf-volant écrasé à t = 5,375 s\u{a0}: le cerf-volant est sorti de l'hémisphère supérieur (colatitude 90,0° ≥ 90°)",
+            "cerf-volant écrasé à t = 5,370 s\u{a0}: le cerf-volant a touché l'eau (hauteur -0,10\u{a0}m)",
+        ];
+        for (attach_m, want) in [(1.0, want[0]), (0.0, want[1])] {
             let mut p = Params::default();
+            p.sim.duration_s = 80.0;
+            p.sim.discard_s = 20.0;
             p.sim.aerodynamics = false;
             p.sim.dt_s = 0.005;
             p.ship.attach_height_m = attach_m;
             let mut sim = Simulation::new(p).unwrap();
             let c = sim.run_for(60.0, |_| {}).expect_err("the pendulum falls");
-            let fr = reason_text_in(Lang::Fr, &c.reason);
-            assert_ne!(fr, c.reason, "no French for «{}»", c.reason);
-            assert!(fr.starts_with("le cerf-volant"), "{fr}");
+            assert_eq!(crash_line_in(Lang::Fr, &c), want);
         }
     }
 }

@@ -1,15 +1,15 @@
-//! The Reproduce tab's core-written texts in the page's language: the paper's findings
-//! (`reference/table4.json`), each finding's evidence (written by `sim::study::assemble`
-//! from the runs' numbers), the reproduced / not reproduced marks and the case names.
+//! The Reproduce tab's texts about the paper's findings in the page's language: each
+//! finding's statement (`reference/table4.json`), its evidence (the numbers of the core's
+//! [`Evidence`], checked by `sim::findings::check`), the reproduced / not reproduced marks
+//! and the case names.
 //!
-//! English is the core's text unchanged. French is built from the same numbers: each
-//! evidence sentence is matched against its English template (the core's `format!` with
-//! named slots), the numbers it carries are taken out as written and put into the French
-//! template with a decimal comma. A sentence that does not match (the core's wording
-//! changed) stays English rather than being guessed; the tests run `assemble` itself.
+//! English and French are both catalogue templates filled with the same numbers, in the
+//! decimals of the CLI's English ([`Evidence::english`]); the tests check that the English
+//! is the CLI's, word for word.
 
-use super::{fill, lang, Lang};
-use crate::sim::study::Finding;
+use super::{fill, lang, num_in, Lang};
+use crate::sim::findings::Peak;
+use crate::sim::study::{Evidence, Finding, PaperFinding};
 
 crate::catalogue! {
     /// Messages of the Reproduce tab that come from the core.
@@ -52,28 +52,26 @@ crate::catalogue! {
     }
 }
 
-/// The findings in the order of `table4.json`, each with its evidence template.
-const FINDINGS: [(St, St); 6] = [
-    (St::F1, St::E1),
-    (St::F2, St::E2),
-    (St::F3, St::E3),
-    (St::F4, St::E4),
-    (St::F5, St::E5),
-    (St::F6, St::E6),
-];
+/// The catalogue's statement of each of the paper's findings.
+fn statement(f: PaperFinding) -> St {
+    match f {
+        PaperFinding::DownPullsMore => St::F1,
+        PaperFinding::DownSwingsMore => St::F2,
+        PaperFinding::CentredPullsMore => St::F3,
+        PaperFinding::PeaksOnStraights => St::F4,
+        PaperFinding::MidTurnPeak => St::F5,
+        PaperFinding::OutwardLegPullsMore => St::F6,
+    }
+}
 
 /// The finding's statement in the current language.
 pub fn finding_text(f: &Finding) -> String {
     finding_text_in(lang(), f)
 }
 
-/// The finding's statement in `lang` (English, or a finding this module does not know:
-/// the core's text).
+/// The finding's statement in `lang`.
 pub fn finding_text_in(lang: Lang, f: &Finding) -> String {
-    FINDINGS
-        .iter()
-        .find(|(s, _)| s.text_in(Lang::En) == f.finding)
-        .map_or_else(|| f.finding.clone(), |(s, _)| s.text_in(lang).to_string())
+    statement(f.finding()).text_in(lang).to_string()
 }
 
 /// The finding's evidence in the current language.
@@ -81,17 +79,106 @@ pub fn evidence_text(f: &Finding) -> String {
     evidence_text_in(lang(), f)
 }
 
-/// The finding's evidence in `lang`: English unchanged; French from the same numbers, or
-/// the English evidence when its finding or its wording is not the one this module knows.
-pub fn evidence_text_in(lang: Lang, f: &Finding) -> String {
-    if lang == Lang::En {
-        return f.evidence.clone();
+/// `x` with `k` decimals and its sign, in `lang` ("+10,07").
+fn signed(lang: Lang, x: f64, k: usize) -> String {
+    let s = format!("{x:+.k$}");
+    match lang {
+        Lang::En => s,
+        Lang::Fr => s.replace('.', ","),
     }
-    FINDINGS
-        .iter()
-        .find(|(s, _)| s.text_in(Lang::En) == f.finding)
-        .and_then(|(_, e)| translate(*e, &f.evidence, lang))
-        .unwrap_or_else(|| f.evidence.clone())
+}
+
+/// The finding's evidence in `lang`, from the core's numbers ([`Evidence`]) with the
+/// decimals of the CLI's English ([`Evidence::english`]).
+pub fn evidence_text_in(lang: Lang, f: &Finding) -> String {
+    let n = |x: f64, k: usize| num_in(lang, x, k);
+    let kn = |newtons: f64| n(newtons / 1e3, 3);
+    let put = |m: St, args: &[(&str, String)]| {
+        let args: Vec<(&str, &dyn std::fmt::Display)> = args
+            .iter()
+            .map(|(k, v)| (*k, v as &dyn std::fmt::Display))
+            .collect();
+        fill(m.text_in(lang), &args)
+    };
+    match &f.evidence {
+        Evidence::DownPullsMore {
+            centred: c,
+            off_centre: o,
+        } => put(
+            St::E1,
+            &[
+                ("cd", kn(c.down)),
+                ("cu", kn(c.up)),
+                ("lc", signed(lang, c.up_loss_pct(), 2)),
+                ("od", kn(o.down)),
+                ("ou", kn(o.up)),
+                ("lo", signed(lang, o.up_loss_pct(), 2)),
+            ],
+        ),
+        Evidence::DownSwingsMore {
+            centred: c,
+            off_centre: o,
+        } => put(
+            St::E2,
+            &[
+                ("cd", kn(c.down.amplitude_n)),
+                ("cdp", n(c.down.amplitude_pct, 1)),
+                ("cu", kn(c.up.amplitude_n)),
+                ("cup", n(c.up.amplitude_pct, 1)),
+                ("od", kn(o.down.amplitude_n)),
+                ("odp", n(o.down.amplitude_pct, 1)),
+                ("ou", kn(o.up.amplitude_n)),
+                ("oup", n(o.up.amplitude_pct, 1)),
+            ],
+        ),
+        Evidence::CentredPullsMore { gain_pct: g } => put(
+            St::E3,
+            &[
+                ("gd", signed(lang, g.down, 2)),
+                ("gu", signed(lang, g.up, 2)),
+            ],
+        ),
+        Evidence::PeaksOnStraights {
+            centred: c,
+            down_straights_n,
+            down_turns_n,
+        } => put(
+            St::E4,
+            &[
+                ("xd", n(c.down.max_phase_pct, 1)),
+                ("nd", n(c.down.min_phase_pct, 1)),
+                ("sd", kn(*down_straights_n)),
+                ("td", kn(*down_turns_n)),
+                ("xu", n(c.up.max_phase_pct, 1)),
+                ("nu", n(c.up.min_phase_pct, 1)),
+            ],
+        ),
+        Evidence::MidTurnPeak { centred: c } => {
+            let peak = |p: &Option<Peak>| match p {
+                None => St::NoPeak.text_in(lang).to_string(),
+                Some(p) => put(
+                    St::Peak,
+                    &[
+                        ("phase", n(p.phase_pct, 1)),
+                        ("height", n(p.prominence_n, 0)),
+                    ],
+                ),
+            };
+            put(
+                St::E5,
+                &[("peak_down", peak(&c.down)), ("peak_up", peak(&c.up))],
+            )
+        }
+        Evidence::OutwardLegPullsMore { off_centre: o } => put(
+            St::E6,
+            &[
+                ("od_out", kn(o.down.outward_n)),
+                ("od_in", kn(o.down.inward_n)),
+                ("ou_out", kn(o.up.outward_n)),
+                ("ou_in", kn(o.up.inward_n)),
+            ],
+        ),
+    }
 }
 
 /// "reproduced" / "NOT reproduced" in the current language.
@@ -123,96 +210,6 @@ pub fn case_row(case: &str, direction: &str) -> String {
     St::CaseRow.fill(&[("case", &case_name(case)), ("direction", &dir)])
 }
 
-/// A piece of a template: literal text or a `{slot}`.
-enum Piece<'a> {
-    Text(&'a str),
-    Slot(&'a str),
-}
-
-fn pieces(template: &str) -> Vec<Piece<'_>> {
-    let mut out = Vec::new();
-    let mut rest = template;
-    while let Some(open) = rest.find('{') {
-        let Some(close) = rest[open..].find('}').map(|c| open + c) else {
-            break;
-        };
-        if open > 0 {
-            out.push(Piece::Text(&rest[..open]));
-        }
-        out.push(Piece::Slot(&rest[open + 1..close]));
-        rest = &rest[close + 1..];
-    }
-    if !rest.is_empty() {
-        out.push(Piece::Text(rest));
-    }
-    out
-}
-
-/// The values of `template`'s slots in `text`, or None if `text` is not an instance of it.
-/// Each slot takes the shortest text up to the next literal (none of the slots' values
-/// contains its template's next literal).
-fn capture<'a>(template: &'a str, text: &'a str) -> Option<Vec<(&'a str, &'a str)>> {
-    let ps = pieces(template);
-    let mut rest = text;
-    let mut out = Vec::new();
-    for (i, p) in ps.iter().enumerate() {
-        match *p {
-            Piece::Text(t) => rest = rest.strip_prefix(t)?,
-            Piece::Slot(name) => {
-                let end = match ps.get(i + 1) {
-                    Some(Piece::Text(next)) => rest.find(next)?,
-                    Some(Piece::Slot(_)) => return None,
-                    None => rest.len(),
-                };
-                if end == 0 {
-                    return None;
-                }
-                out.push((name, &rest[..end]));
-                rest = &rest[end..];
-            }
-        }
-    }
-    rest.is_empty().then_some(out)
-}
-
-/// A number as the core wrote it, with the language's decimal separator (None if not a
-/// number).
-fn number(lang: Lang, text: &str) -> Option<String> {
-    text.parse::<f64>().ok()?;
-    Some(match lang {
-        Lang::En => text.to_string(),
-        Lang::Fr => text.replace('.', ","),
-    })
-}
-
-/// `text`, an instance of `template`'s English, in `lang`.
-fn translate(template: St, text: &str, lang: Lang) -> Option<String> {
-    let values = capture(template.text_in(Lang::En), text)?;
-    let mut out: Vec<(&str, String)> = Vec::new();
-    for (name, value) in values {
-        let v = if name.starts_with("peak") {
-            peak(value, lang)?
-        } else {
-            number(lang, value)?
-        };
-        out.push((name, v));
-    }
-    let args: Vec<(&str, &dyn std::fmt::Display)> = out
-        .iter()
-        .map(|(n, v)| (*n, v as &dyn std::fmt::Display))
-        .collect();
-    Some(fill(template.text_in(lang), &args))
-}
-
-/// One direction's mid-turn peak ("no mid-turn peak" or "peak at 25.5 %, 12 N prominent").
-fn peak(text: &str, lang: Lang) -> Option<String> {
-    if text == St::NoPeak.text_in(Lang::En) {
-        Some(St::NoPeak.text_in(lang).to_string())
-    } else {
-        translate(St::Peak, text, lang)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -228,8 +225,13 @@ mod tests {
             .iter()
             .map(|x| x.as_str().unwrap())
             .collect();
-        let ours: Vec<&str> = FINDINGS.iter().map(|(f, _)| f.text_in(Lang::En)).collect();
+        let ours: Vec<&str> = PaperFinding::ALL
+            .iter()
+            .map(|&f| statement(f).text_in(Lang::En))
+            .collect();
         assert_eq!(ours, texts);
+        let core: Vec<&str> = PaperFinding::ALL.iter().map(|f| f.english()).collect();
+        assert_eq!(core, texts);
     }
 
     /// A phase curve of 100 bins: highest on the straights (0 %, 50 %), lowest in the turns,
@@ -301,8 +303,57 @@ mod tests {
         let r = study((400.0, 0.0));
         assert_eq!(r.findings.len(), 6);
         for f in &r.findings {
-            assert_eq!(finding_text_in(Lang::En, f), f.finding);
-            assert_eq!(evidence_text_in(Lang::En, f), f.evidence);
+            assert_eq!(finding_text_in(Lang::En, f), f.finding().english());
+            assert_eq!(evidence_text_in(Lang::En, f), f.evidence.english());
+        }
+    }
+
+    /// The French of the made-up studies' findings as the page wrote them when it read the
+    /// core's English back: (statements, evidence with the down-loops' bump, with the
+    /// up-loops').
+    const FRENCH: ([&str; 6], [&str; 6], [&str; 6]) = (
+        [
+            "traction moyenne\u{a0}: boucles descendantes > boucles montantes, pour la figure centrée comme décentrée",
+            "amplitude\u{a0}: boucles descendantes > boucles montantes, pour la figure centrée comme décentrée",
+            "la figure centrée donne environ 10 % (descendantes) et 11 % (montantes) de traction moyenne de plus que la figure décentrée",
+            "maxima sur les lignes droites (40–60 % et 90–10 % de la période), minima dans les virages",
+            "la figure centrée en boucles descendantes montre un maximum local à mi-virage (25 % de la période)",
+            "figure décentrée\u{a0}: traction plus forte sur la branche qui va du centre vers le bord que sur celle qui revient du bord vers le centre",
+        ],
+        [
+            "figure centrée\u{a0}: descendantes 1,869 kN contre montantes 1,809 kN (perte des montantes -3,22 %, article −2,11 %)\u{a0}; figure décentrée\u{a0}: descendantes 1,679 contre montantes 1,632 kN (perte -2,80 %, article −2,80 %)",
+            "centrée\u{a0}: descendantes 0,998 kN (53,4 %) contre montantes 0,679 kN (37,5 %)\u{a0}; figure décentrée\u{a0}: descendantes 1,198 kN (71,3 %) contre montantes 1,118 kN (68,5 %)",
+            "gain de la figure centrée sur la décentrée\u{a0}: descendantes +11,33 % (article +10,07 %), montantes +10,85 % (article +10,85 %)\u{a0}; reproduit si chacun est à 3 points près",
+            "figure centrée, descendantes\u{a0}: maximum à 99,5 %, minimum à 74,5 % (moyenne des lignes droites 2,227 kN contre virages 1,631 kN)\u{a0}; figure centrée, montantes\u{a0}: maximum à 99,5 %, minimum à 24,5 %",
+            "figure centrée, descendantes\u{a0}: pic à 25,5 %, 270 N au-dessus des creux\u{a0}; figure centrée, montantes\u{a0}: pas de pic à mi-virage (critère\u{a0}: un maximum local entre 15 et 35 % qui dépasse d'au moins 0,5 % de la moyenne les creux du virage des deux côtés, présent en descendantes et absent en montantes)",
+            "branche du centre vers le bord (90–10 %) contre branche du bord vers le centre (45–65 %)\u{a0}: descendantes 2,133 contre 2,047 kN, montantes 2,056 contre 1,975 kN",
+        ],
+        [
+            "figure centrée\u{a0}: descendantes 1,848 kN contre montantes 1,830 kN (perte des montantes -0,96 %, article −2,11 %)\u{a0}; figure décentrée\u{a0}: descendantes 1,679 contre montantes 1,632 kN (perte -2,80 %, article −2,80 %)",
+            "centrée\u{a0}: descendantes 0,998 kN (54,0 %) contre montantes 0,679 kN (37,1 %)\u{a0}; figure décentrée\u{a0}: descendantes 1,198 kN (71,3 %) contre montantes 1,118 kN (68,5 %)",
+            "gain de la figure centrée sur la décentrée\u{a0}: descendantes +10,07 % (article +10,07 %), montantes +12,15 % (article +10,85 %)\u{a0}; reproduit si chacun est à 3 points près",
+            "figure centrée, descendantes\u{a0}: maximum à 99,5 %, minimum à 24,5 % (moyenne des lignes droites 2,227 kN contre virages 1,596 kN)\u{a0}; figure centrée, montantes\u{a0}: maximum à 99,5 %, minimum à 74,5 %",
+            "figure centrée, descendantes\u{a0}: pas de pic à mi-virage\u{a0}; figure centrée, montantes\u{a0}: pic à 25,5 %, 298 N au-dessus des creux (critère\u{a0}: un maximum local entre 15 et 35 % qui dépasse d'au moins 0,5 % de la moyenne les creux du virage des deux côtés, présent en descendantes et absent en montantes)",
+            "branche du centre vers le bord (90–10 %) contre branche du bord vers le centre (45–65 %)\u{a0}: descendantes 2,133 contre 2,047 kN, montantes 2,056 contre 1,975 kN",
+        ],
+    );
+
+    #[test]
+    fn french_keeps_its_words() {
+        for (bumps, evidence) in [((400.0, 0.0), FRENCH.1), ((0.0, 400.0), FRENCH.2)] {
+            let r = study(bumps);
+            let f: Vec<String> = r
+                .findings
+                .iter()
+                .map(|f| finding_text_in(Lang::Fr, f))
+                .collect();
+            let e: Vec<String> = r
+                .findings
+                .iter()
+                .map(|f| evidence_text_in(Lang::Fr, f))
+                .collect();
+            assert_eq!(f, FRENCH.0);
+            assert_eq!(e, evidence);
         }
     }
 
@@ -313,13 +364,13 @@ mod tests {
             let r = study(bumps);
             for f in &r.findings {
                 let (fr, ev) = (finding_text_in(Lang::Fr, f), evidence_text_in(Lang::Fr, f));
-                assert_ne!(fr, f.finding);
-                assert_ne!(ev, f.evidence, "no French for «{}»", f.evidence);
+                let en = f.evidence.english();
+                assert_ne!(fr, f.finding().english());
+                assert_ne!(ev, en, "no French for «{en}»");
                 assert_eq!(
                     super::super::params::check::numbers(&ev),
-                    numbers_fr(&f.evidence),
-                    "\n{}\n{ev}",
-                    f.evidence
+                    numbers_fr(&en),
+                    "\n{en}\n{ev}"
                 );
                 for word in [" vs ", "down", " up", "paper", "peak", "loss", "leg"] {
                     assert!(!ev.contains(word), "{word:?} in «{ev}»");
@@ -337,39 +388,6 @@ mod tests {
             (2, 2),
             "both wordings of the mid-turn peak were tried"
         );
-    }
-
-    #[test]
-    fn a_finding_the_module_does_not_know_stays_english() {
-        let f = Finding {
-            finding: "a new finding".into(),
-            reproduced: true,
-            evidence: "centred: 1.0 kN".into(),
-        };
-        assert_eq!(finding_text_in(Lang::Fr, &f), f.finding);
-        assert_eq!(evidence_text_in(Lang::Fr, &f), f.evidence);
-        // A known finding whose evidence changed its wording.
-        let f = Finding {
-            finding: St::F6.text_in(Lang::En).into(),
-            reproduced: true,
-            evidence: "outbound vs inbound: 1.0 vs 2.0 kN".into(),
-        };
-        assert_eq!(evidence_text_in(Lang::Fr, &f), f.evidence);
-    }
-
-    #[test]
-    fn templates_round_trip() {
-        let e = "peak at 25.5 %, 120 N prominent";
-        assert_eq!(
-            capture(St::Peak.text_in(Lang::En), e).unwrap(),
-            vec![("phase", "25.5"), ("height", "120")]
-        );
-        assert_eq!(
-            peak(e, Lang::Fr).unwrap(),
-            "pic à 25,5 %, 120 N au-dessus des creux"
-        );
-        assert!(capture(St::Peak.text_in(Lang::En), "peak at 25.5 %").is_none());
-        assert!(translate(St::Peak, "peak at many %, 120 N prominent", Lang::Fr).is_none());
     }
 
     #[test]

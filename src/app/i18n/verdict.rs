@@ -1,101 +1,138 @@
-//! The Compare tab's down/up verdict in the page's language. English is the core's own
-//! sentence ([`crate::sim::compare::verdict`], the CLI's text) unchanged; French is worded
-//! from the same [`Verdict`]'s numbers, branch for branch, with the same decimals.
+//! The Compare tab's down/up verdict in the page's language, worded from the core's typed
+//! [`Verdict`] (its [`Outcome`] and the two sides' numbers) with the same decimals as the
+//! CLI's English ([`Verdict::english`]). English and French are both catalogue templates;
+//! the tests check that the English is the CLI's sentence, word for word.
 
-use super::{lang, num_in, Lang};
-use crate::sim::compare::{decimals_for, Side, Verdict};
+use super::{fill, lang, num_in, Lang};
+use crate::sim::compare::{article, Outcome, Verdict};
+use crate::sim::Direction;
+
+crate::catalogue! {
+    /// Messages of the down/up verdict.
+    pub enum Vd {
+        NoLoops => "Not a single loop averaged in both directions yet: keep flying.",
+            "Pas encore une seule boucle moyennée dans les deux sens\u{a0}: continuez à voler.";
+        AfterOneEach => "After {n} loop each", "Après {n} boucle dans chaque sens";
+        AfterEach => "After {n} loops each", "Après {n} boucles dans chaque sens";
+        AfterBoth => "After {down} and {up}", "Après {down} et {up}";
+        // The English counts keep the plural after 1, as the CLI writes them.
+        DownLoopsOne => "{n} down-loops", "{n} boucle descendante";
+        DownLoops => "{n} down-loops", "{n} boucles descendantes";
+        UpLoopsOne => "{n} up-loops", "{n} boucle montante";
+        UpLoops => "{n} up-loops", "{n} boucles montantes";
+        TooFew => "{after}: too few loops to judge (two in each direction are needed); down-loops {down} kN, up-loops {up} kN.",
+            "{after}\u{a0}: trop peu de boucles pour juger (il en faut deux dans chaque sens)\u{a0}; boucles descendantes {down}\u{a0}kN, boucles montantes {up}\u{a0}kN.";
+        Undecided => "{after}: down-loops and up-loops cannot be told apart yet ({down} vs {up} kN, a difference of {diff} % ± {se} %, within twice its uncertainty); {swing}.",
+            "{after}\u{a0}: impossible pour l'instant de départager les boucles descendantes et les montantes ({down} contre {up}\u{a0}kN, un écart de {diff}\u{a0}% ± {se}\u{a0}%, dans la limite de deux fois son incertitude)\u{a0}; {swing}.";
+        Pulls => "{after}: {win} pull {pct} % ± {se} % more than {lose} ({mw} vs {ml} kN){fatigue}; {swing}.",
+            "{after}\u{a0}: les {win} tirent {pct}\u{a0}% ± {se}\u{a0}% de plus que les {lose} ({mw} contre {ml}\u{a0}kN){fatigue}\u{a0}; {swing}.";
+        Down => "down-loops", "boucles descendantes";
+        Up => "up-loops", "boucles montantes";
+        // English says "a 12 %" but "an 8 %" ([`article`]); French has one form.
+        FatigueA => "; its lines see a {pct} % {more} fatigue load (damage-equivalent load {w} vs {l} kN)",
+            "\u{a0}; leurs lignes subissent une charge de fatigue plus {more} de {pct}\u{a0}% (charge équivalente d'endommagement {w} contre {l}\u{a0}kN)";
+        FatigueAn => "; its lines see an {pct} % {more} fatigue load (damage-equivalent load {w} vs {l} kN)",
+            "\u{a0}; leurs lignes subissent une charge de fatigue plus {more} de {pct}\u{a0}% (charge équivalente d'endommagement {w} contre {l}\u{a0}kN)";
+        Higher => "higher", "forte";
+        Lower => "lower", "faible";
+        Swing => "their traction swings by {down} % vs {up} % of the mean",
+            "la traction varie de {down}\u{a0}% de la moyenne pour les boucles descendantes, contre {up}\u{a0}% pour les montantes";
+    }
+}
 
 /// `v`'s verdict in the current language.
 pub fn verdict_text(v: &Verdict) -> String {
     verdict_text_in(lang(), v)
 }
 
-/// `v`'s verdict in `lang` (English: `v.verdict` itself).
+/// `v`'s verdict in `lang`.
 pub fn verdict_text_in(lang: Lang, v: &Verdict) -> String {
-    match lang {
-        Lang::En => v.verdict.clone(),
-        Lang::Fr => french(v),
-    }
-}
-
-/// "1 boucle", "3 boucles", with the adjective agreeing ("1 boucle descendante").
-fn loops(n: usize, adjective: &str) -> String {
-    let s = if n == 1 { "" } else { "s" };
-    if adjective.is_empty() {
-        format!("{n} boucle{s}")
-    } else {
-        format!("{n} boucle{s} {adjective}{s}")
-    }
-}
-
-fn french(v: &Verdict) -> String {
-    let fr = |x: f64, k: usize| num_in(Lang::Fr, x, k);
-    let kn = |n: f64| fr(n / 1e3, 3);
+    let t = |m: Vd| m.text_in(lang);
+    let n = |x: f64, k: usize| num_in(lang, x, k);
+    let kn = |newtons: f64| n(newtons / 1e3, 3);
     let (d, u) = (&v.down, &v.up);
-    // The core's first branch: one run has no statistics yet (its side is all zeros).
-    if *d == Side::default() || *u == Side::default() {
-        return "Pas encore une seule boucle moyennée dans les deux sens\u{a0}: continuez à voler."
-            .into();
-    }
-    let (md, mu) = (d.mean_traction_n, u.mean_traction_n);
+    let count =
+        |k: usize, one: Vd, many: Vd| fill(t(if k == 1 { one } else { many }), &[("n", &k)]);
     let after = if d.cycles == u.cycles {
-        format!("Après {} dans chaque sens", loops(v.loops, ""))
+        count(v.loops, Vd::AfterOneEach, Vd::AfterEach)
     } else {
-        format!(
-            "Après {} et {}",
-            loops(d.cycles, "descendante"),
-            loops(u.cycles, "montante")
+        fill(
+            t(Vd::AfterBoth),
+            &[
+                ("down", &count(d.cycles, Vd::DownLoopsOne, Vd::DownLoops)),
+                ("up", &count(u.cycles, Vd::UpLoopsOne, Vd::UpLoops)),
+            ],
         )
     };
-    let swing = format!(
-        "la traction varie de {}\u{a0}% de la moyenne pour les boucles descendantes, contre {}\u{a0}% pour les montantes",
-        fr(d.amplitude_pct, 0),
-        fr(u.amplitude_pct, 0)
+    let swing = fill(
+        t(Vd::Swing),
+        &[
+            ("down", &n(d.amplitude_pct, 0)),
+            ("up", &n(u.amplitude_pct, 0)),
+        ],
     );
-    match v.standard_error_pct {
-        None => format!(
-            "{after}\u{a0}: trop peu de boucles pour juger (il en faut deux dans chaque sens)\u{a0}; boucles descendantes {}\u{a0}kN, boucles montantes {}\u{a0}kN.",
-            kn(md),
-            kn(mu)
+    let k = v.decimals();
+    match v.outcome {
+        Outcome::NoLoops => t(Vd::NoLoops).into(),
+        Outcome::TooFewLoops => fill(
+            t(Vd::TooFew),
+            &[
+                ("after", &after),
+                ("down", &kn(d.mean_traction_n)),
+                ("up", &kn(u.mean_traction_n)),
+            ],
         ),
-        Some(se) if !v.distinguishable => {
-            let k = decimals_for(se);
-            format!(
-                "{after}\u{a0}: impossible pour l'instant de départager les boucles descendantes et les montantes ({} contre {}\u{a0}kN, un écart de {}\u{a0}% ± {}\u{a0}%, dans la limite de deux fois son incertitude)\u{a0}; {swing}.",
-                kn(md),
-                kn(mu),
-                fr(v.difference_pct, k),
-                fr(se, k)
-            )
-        }
-        Some(se) => {
-            let k = decimals_for(se);
-            let diff = v.difference_pct;
-            let (win, lose, pct, mw, ml, del_w, del_l) = if diff > 0.0 {
-                ("descendantes", "montantes", diff, md, mu, d.del_n, u.del_n)
-            } else {
-                let pct = (mu / md - 1.0) * 100.0;
-                ("montantes", "descendantes", pct, mu, md, u.del_n, d.del_n)
+        Outcome::Undecided => fill(
+            t(Vd::Undecided),
+            &[
+                ("after", &after),
+                ("down", &kn(d.mean_traction_n)),
+                ("up", &kn(u.mean_traction_n)),
+                ("diff", &n(v.difference_pct, k)),
+                ("se", &n(v.standard_error_pct.unwrap_or(0.0), k)),
+                ("swing", &swing),
+            ],
+        ),
+        Outcome::Pulls {
+            winner,
+            margin_pct,
+            margin_se_pct,
+            fatigue_pct,
+        } => {
+            let (win, lose, w, l) = match winner {
+                Direction::Down => (Vd::Down, Vd::Up, d, u),
+                Direction::Up => (Vd::Up, Vd::Down, u, d),
             };
-            let se_w = se * pct.abs() / diff.abs();
-            let fatigue = if del_w > 0.0 && del_l > 0.0 {
-                let p = (del_w / del_l - 1.0) * 100.0;
-                format!(
-                    "\u{a0}; leurs lignes subissent une charge de fatigue plus {} de {}\u{a0}% (charge équivalente d'endommagement {} contre {}\u{a0}kN)",
-                    if p >= 0.0 { "forte" } else { "faible" },
-                    fr(p.abs(), 1),
-                    fr(del_w / 1e3, 3),
-                    fr(del_l / 1e3, 3)
+            let fatigue = fatigue_pct.map_or(String::new(), |p| {
+                let pct = n(p.abs(), 1);
+                let form = if article(&num_in(Lang::En, p.abs(), 1)) == "an" {
+                    Vd::FatigueAn
+                } else {
+                    Vd::FatigueA
+                };
+                fill(
+                    t(form),
+                    &[
+                        ("pct", &pct),
+                        ("more", &t(if p >= 0.0 { Vd::Higher } else { Vd::Lower })),
+                        ("w", &kn(w.del_n)),
+                        ("l", &kn(l.del_n)),
+                    ],
                 )
-            } else {
-                String::new()
-            };
-            format!(
-                "{after}\u{a0}: les boucles {win} tirent {}\u{a0}% ± {}\u{a0}% de plus que les boucles {lose} ({} contre {}\u{a0}kN){fatigue}\u{a0}; {swing}.",
-                fr(pct, k),
-                fr(se_w, k),
-                kn(mw),
-                kn(ml)
+            });
+            fill(
+                t(Vd::Pulls),
+                &[
+                    ("after", &after),
+                    ("win", &t(win)),
+                    ("lose", &t(lose)),
+                    ("pct", &n(margin_pct, k)),
+                    ("se", &n(margin_se_pct, k)),
+                    ("mw", &kn(w.mean_traction_n)),
+                    ("ml", &kn(l.mean_traction_n)),
+                    ("fatigue", &fatigue),
+                    ("swing", &swing),
+                ],
             )
         }
     }
@@ -165,17 +202,59 @@ mod tests {
                 Some(&stats(1700.0, 1e-6, 80.0, 2, 400.0)),
                 Some(&stats(1717.0, 1e-6, 90.0, 2, 500.0)),
             ),
+            // Up pulls more with a much lower fatigue load.
+            verdict(
+                Some(&stats(1700.0, 0.1, 80.0, 2, 1800.0)),
+                Some(&stats(1717.0, 0.1, 90.0, 2, 1000.0)),
+            ),
         ]
+    }
+
+    /// The French of [`cases`] as the page wrote it before the verdict was data.
+    const FRENCH: [&str; 10] = [
+        "Pas encore une seule boucle moyennée dans les deux sens\u{a0}: continuez à voler.",
+        "Pas encore une seule boucle moyennée dans les deux sens\u{a0}: continuez à voler.",
+        "Après 1 boucle descendante et 3 boucles montantes\u{a0}: trop peu de boucles pour juger (il en faut deux dans chaque sens)\u{a0}; boucles descendantes 1,700\u{a0}kN, boucles montantes 1,702\u{a0}kN.",
+        "Après 1 boucle dans chaque sens\u{a0}: trop peu de boucles pour juger (il en faut deux dans chaque sens)\u{a0}; boucles descendantes 1,700\u{a0}kN, boucles montantes 1,702\u{a0}kN.",
+        "Après 10 boucles dans chaque sens\u{a0}: impossible pour l'instant de départager les boucles descendantes et les montantes (1,700 contre 1,702\u{a0}kN, un écart de -0,12\u{a0}% ± 0,25\u{a0}%, dans la limite de deux fois son incertitude)\u{a0}; la traction varie de 80\u{a0}% de la moyenne pour les boucles descendantes, contre 90\u{a0}% pour les montantes.",
+        "Après 42 boucles dans chaque sens\u{a0}: les boucles descendantes tirent 0,293\u{a0}% ± 0,029\u{a0}% de plus que les boucles montantes (1,711 contre 1,706\u{a0}kN)\u{a0}; la traction varie de 85\u{a0}% de la moyenne pour les boucles descendantes, contre 105\u{a0}% pour les montantes.",
+        "Après 20 boucles dans chaque sens\u{a0}: les boucles descendantes tirent 0,2931\u{a0}% ± 0,0083\u{a0}% de plus que les boucles montantes (1,711 contre 1,706\u{a0}kN)\u{a0}; leurs lignes subissent une charge de fatigue plus forte de 8,0\u{a0}% (charge équivalente d'endommagement 0,540 contre 0,500\u{a0}kN)\u{a0}; la traction varie de 80\u{a0}% de la moyenne pour les boucles descendantes, contre 80\u{a0}% pour les montantes.",
+        "Après 10 boucles descendantes et 11 boucles montantes\u{a0}: les boucles montantes tirent 1,0000\u{a0}% ± 0,0083\u{a0}% de plus que les boucles descendantes (1,717 contre 1,700\u{a0}kN)\u{a0}; leurs lignes subissent une charge de fatigue plus faible de 16,7\u{a0}% (charge équivalente d'endommagement 0,500 contre 0,600\u{a0}kN)\u{a0}; la traction varie de 80\u{a0}% de la moyenne pour les boucles descendantes, contre 90\u{a0}% pour les montantes.",
+        "Après 2 boucles dans chaque sens\u{a0}: les boucles montantes tirent 1,000000\u{a0}% ± 0,000000\u{a0}% de plus que les boucles descendantes (1,717 contre 1,700\u{a0}kN)\u{a0}; leurs lignes subissent une charge de fatigue plus forte de 25,0\u{a0}% (charge équivalente d'endommagement 0,500 contre 0,400\u{a0}kN)\u{a0}; la traction varie de 80\u{a0}% de la moyenne pour les boucles descendantes, contre 90\u{a0}% pour les montantes.",
+        "Après 2 boucles dans chaque sens\u{a0}: les boucles montantes tirent 1,0000\u{a0}% ± 0,0083\u{a0}% de plus que les boucles descendantes (1,717 contre 1,700\u{a0}kN)\u{a0}; leurs lignes subissent une charge de fatigue plus faible de 44,4\u{a0}% (charge équivalente d'endommagement 1,000 contre 1,800\u{a0}kN)\u{a0}; la traction varie de 80\u{a0}% de la moyenne pour les boucles descendantes, contre 90\u{a0}% pour les montantes.",
+    ];
+
+    /// The English of [`cases`] as the CLI writes it (`tests/facts.rs` pins the same).
+    const ENGLISH: [&str; 10] = [
+        "Not a single loop averaged in both directions yet: keep flying.",
+        "Not a single loop averaged in both directions yet: keep flying.",
+        "After 1 down-loops and 3 up-loops: too few loops to judge (two in each direction are needed); down-loops 1.700 kN, up-loops 1.702 kN.",
+        "After 1 loop each: too few loops to judge (two in each direction are needed); down-loops 1.700 kN, up-loops 1.702 kN.",
+        "After 10 loops each: down-loops and up-loops cannot be told apart yet (1.700 vs 1.702 kN, a difference of -0.12 % ± 0.25 %, within twice its uncertainty); their traction swings by 80 % vs 90 % of the mean.",
+        "After 42 loops each: down-loops pull 0.293 % ± 0.029 % more than up-loops (1.711 vs 1.706 kN); their traction swings by 85 % vs 105 % of the mean.",
+        "After 20 loops each: down-loops pull 0.2931 % ± 0.0083 % more than up-loops (1.711 vs 1.706 kN); its lines see an 8.0 % higher fatigue load (damage-equivalent load 0.540 vs 0.500 kN); their traction swings by 80 % vs 80 % of the mean.",
+        "After 10 down-loops and 11 up-loops: up-loops pull 1.0000 % ± 0.0083 % more than down-loops (1.717 vs 1.700 kN); its lines see a 16.7 % lower fatigue load (damage-equivalent load 0.500 vs 0.600 kN); their traction swings by 80 % vs 90 % of the mean.",
+        "After 2 loops each: up-loops pull 1.000000 % ± 0.000000 % more than down-loops (1.717 vs 1.700 kN); its lines see a 25.0 % higher fatigue load (damage-equivalent load 0.500 vs 0.400 kN); their traction swings by 80 % vs 90 % of the mean.",
+        "After 2 loops each: up-loops pull 1.0000 % ± 0.0083 % more than down-loops (1.717 vs 1.700 kN); its lines see a 44.4 % lower fatigue load (damage-equivalent load 1.000 vs 1.800 kN); their traction swings by 80 % vs 90 % of the mean.",
+    ];
+
+    #[test]
+    fn both_languages_keep_their_words() {
+        for (v, (en, fr)) in cases().iter().zip(ENGLISH.iter().zip(FRENCH)) {
+            assert_eq!(verdict_text_in(Lang::En, v), *en);
+            assert_eq!(v.english(), *en);
+            assert_eq!(verdict_text_in(Lang::Fr, v), fr);
+        }
     }
 
     #[test]
     fn english_is_the_core_s_sentence() {
         for v in cases() {
-            assert_eq!(verdict_text_in(Lang::En, &v), v.verdict);
+            assert_eq!(verdict_text_in(Lang::En, &v), v.english());
         }
         super::super::set_lang(Lang::En);
         let v = &cases()[5];
-        assert_eq!(verdict_text(v), v.verdict);
+        assert_eq!(verdict_text(v), v.english());
         assert_eq!(
             verdict_text(v),
             "After 42 loops each: down-loops pull 0.293 % ± 0.029 % more than up-loops (1.711 vs 1.706 kN); their traction swings by 85 % vs 105 % of the mean."
@@ -186,11 +265,11 @@ mod tests {
     fn french_carries_the_same_numbers_with_commas_and_no_english() {
         for v in cases() {
             let fr = verdict_text_in(Lang::Fr, &v);
-            let want: Vec<String> = numbers(&v.verdict)
+            let want: Vec<String> = numbers(&v.english())
                 .into_iter()
                 .map(|n| n.replace('.', ","))
                 .collect();
-            assert_eq!(numbers(&fr), want, "\n{}\n{fr}", v.verdict);
+            assert_eq!(numbers(&fr), want, "\n{}\n{fr}", v.english());
             for word in [
                 "loop",
                 "pull",
