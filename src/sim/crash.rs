@@ -1,4 +1,5 @@
-//! Why a figure crashed, in the terms a class can act on: the tracker of eqs. 12–14 cannot
+//! What a crash was ([`Crash`]: when, and what the kite did, as data), and why a figure
+//! crashed, in the terms a class can act on: the tracker of eqs. 12–14 cannot
 //! follow every lemniscate (eq. 15). The figure-size study (docs/STUDIES.md) maps where it
 //! fails at the paper's conditions: figures 10° high or flatter and 30° wide or narrower
 //! (too tight to turn), figures 95° wide and more (the lobes reach the edge of the wind
@@ -6,8 +7,119 @@
 //! thresholds below are read off that map; they explain a crash, they never change a run.
 
 use super::params::Params;
-use super::simulation::Crash;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+
+/// What the kite did that stopped the run: the check of [`Simulation`](super::Simulation)
+/// that failed, with the number that crossed its limit. Data rather than a sentence, so
+/// that each reader (the CLI in English, the page in its language) words it from the same
+/// numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CrashReason {
+    /// A state variable became NaN or infinite: the integration blew up.
+    NonFiniteState,
+    /// Below the horizon of A and at or below the water (h_A + r cos Θ ≤ 0).
+    HitWater {
+        /// The kite's height above the water, m (≤ 0).
+        height_m: f64,
+    },
+    /// Below the horizon of A (Θ ≥ 90°) but above the water.
+    LeftHemisphere {
+        /// The kite's colatitude Θ, deg (≥ 90).
+        colatitude_deg: f64,
+    },
+    /// Θ ≤ 0: over the zenith, where the spherical coordinates of eq. 1 are singular.
+    OverZenith,
+    /// The line's traction became NaN or infinite.
+    NonFiniteTraction,
+}
+
+impl CrashReason {
+    /// The reason in English, as the CLI prints it.
+    pub fn english(&self) -> String {
+        match *self {
+            CrashReason::NonFiniteState => "the state became non-finite (numerical blow-up)".into(),
+            CrashReason::HitWater { height_m } => {
+                format!("the kite hit the water (height {height_m:.2} m)")
+            }
+            CrashReason::LeftHemisphere { colatitude_deg } => format!(
+                "the kite left the upper hemisphere (colatitude {colatitude_deg:.1}° ≥ 90°)"
+            ),
+            CrashReason::OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)".into(),
+            CrashReason::NonFiniteTraction => "the traction became non-finite".into(),
+        }
+    }
+}
+
+/// Why a run stopped early. Serialised with its reason's fields (`kind` and its number)
+/// and, for readers of the JSON, the reason in English (`reason`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(into = "CrashJson", from = "CrashJson")]
+pub struct Crash {
+    /// Simulated time of the crash, s.
+    pub time_s: f64,
+    /// The parameters gave an unusable start: the run never flew (then `time_s` is 0).
+    pub at_start: bool,
+    /// What the kite did.
+    pub reason: CrashReason,
+}
+
+impl Crash {
+    /// The reason in English, with "at the start: " before it for a start that could not
+    /// fly.
+    pub fn reason_english(&self) -> String {
+        if self.at_start {
+            format!("at the start: {}", self.reason.english())
+        } else {
+            self.reason.english()
+        }
+    }
+}
+
+impl std::fmt::Display for Crash {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "kite crashed at t = {:.3} s: {}",
+            self.time_s,
+            self.reason_english()
+        )
+    }
+}
+
+/// [`Crash`] as JSON: its fields, the reason's flattened, and the English reason (ignored
+/// when read back).
+#[derive(Serialize, Deserialize)]
+struct CrashJson {
+    time_s: f64,
+    #[serde(default)]
+    at_start: bool,
+    #[serde(flatten)]
+    what: CrashReason,
+    #[serde(default, rename = "reason")]
+    english: String,
+}
+
+impl From<Crash> for CrashJson {
+    fn from(c: Crash) -> Self {
+        Self {
+            english: c.reason_english(),
+            time_s: c.time_s,
+            at_start: c.at_start,
+            what: c.reason,
+        }
+    }
+}
+
+impl From<CrashJson> for Crash {
+    fn from(c: CrashJson) -> Self {
+        Self {
+            time_s: c.time_s,
+            at_start: c.at_start,
+            reason: c.what,
+        }
+    }
+}
 
 /// Heights at or below this are "too tight" (deg): at the paper's conditions every
 /// 10°-high figure fails for down-loops and most 5°-high ones for both directions.
@@ -54,7 +166,6 @@ pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
 
 #[cfg(test)]
 mod tests {
-    use super::super::simulation::CrashReason;
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;

@@ -6,10 +6,11 @@
 //! and the phase averages when a loop completed. A delta crosses the worker boundary as a
 //! small JSON header plus one `f64` array ([`Delta::encode`] / [`Delta::decode`]).
 
+use super::crash::Crash;
 use super::loop_clock::Turns;
 use super::params::{Model, Params};
 use super::phase::PhaseStats;
-use super::simulation::{Crash, Forces, Simulation, StepOutput};
+use super::simulation::{Forces, Simulation, StepOutput};
 use super::ParamErrors;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};

@@ -24,9 +24,9 @@ pub mod studies;
 pub mod study;
 pub mod sweep;
 
-pub use crash::{crash_cause, CrashCause};
+pub use crash::{crash_cause, Crash, CrashCause, CrashReason};
 pub use keys::{ParamError, ParamErrors};
 pub use loop_clock::{PhaseSpan, Turns};
 pub use params::{Direction, Model, Params};
 pub use phase::PhaseStats;
-pub use simulation::{Crash, CrashReason, Forces, RunSummary, Simulation, StepOutput};
+pub use simulation::{Forces, RunSummary, Simulation, StepOutput};

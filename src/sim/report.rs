@@ -1,7 +1,8 @@
 //! Run reports (the CLI's JSON contract) and CSV writers.
 
+use super::crash::Crash;
 use super::params::Params;
-use super::simulation::{Crash, RunSummary, StepOutput};
+use super::simulation::{RunSummary, StepOutput};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
 

@@ -5,10 +5,10 @@
 //! shard of the grid) and the page's Explore tab (on the worker pool); a row is built from
 //! the run's [`RunReport`], so it equals `kiteloop run` with the same settings bit for bit.
 
+use super::crash::Crash;
 use super::keys::{self, Kind};
 use super::params::{Direction, Model, Params};
 use super::report::RunReport;
-use super::simulation::Crash;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;
