@@ -1,6 +1,7 @@
 //! The stepping API: [`Simulation::step`] and [`Simulation::run_for`], with no UI attached.
 
 use super::controller::ControllerState;
+use super::crash::{Crash, CrashReason};
 use super::dynamics::{angles_of, ix, mechanical_energy, rk4_step_with, Consts, Eval, State};
 use super::fastmath;
 use super::fatigue::{Fatigue, Rainflow};
@@ -13,27 +14,8 @@ use super::physics::{apparent_wind_heading, to_cartesian, triad_from};
 use super::quasi_steady::QuasiSteady;
 use super::towing::{reference_azimuth_deg, ship_force, TowingAverager, TowingStats};
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
-
-/// Why a run stopped early.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Crash {
-    /// Simulated time of the crash, s.
-    pub time_s: f64,
-    /// Plain-language reason.
-    pub reason: String,
-}
-
-impl std::fmt::Display for Crash {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "kite crashed at t = {:.3} s: {}",
-            self.time_s, self.reason
-        )
-    }
-}
 
 /// The forces on the kite at one instant (Cartesian frame), N.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -263,7 +245,8 @@ impl Simulation {
         if let Some(reason) = sim.check() {
             sim.crashed = Some(Crash {
                 time_s: 0.0,
-                reason: format!("at the start: {reason}"),
+                at_start: true,
+                reason,
             });
         }
         Ok(sim)
@@ -322,6 +305,7 @@ impl Simulation {
         if let Some(reason) = self.check() {
             let c = Crash {
                 time_s: self.time,
+                at_start: false,
                 reason,
             };
             self.crashed = Some(c.clone());
@@ -372,28 +356,27 @@ impl Simulation {
         self.summary()
     }
 
-    fn check(&self) -> Option<String> {
+    fn check(&self) -> Option<CrashReason> {
         let s = &self.state;
         if s.iter().any(|x| !x.is_finite()) {
-            return Some("the state became non-finite (numerical blow-up)".into());
+            return Some(CrashReason::NonFiniteState);
         }
         let th = s[ix::THETA];
         if th >= FRAC_PI_2 {
             // Below the horizon of A; the height (h_A ≥ 0) can only be ≤ 0 here.
             let h = self.consts.h_a + self.consts.r * th.cos();
             if h <= 0.0 {
-                return Some(format!("the kite hit the water (height {h:.2} m)"));
+                return Some(CrashReason::HitWater { height_m: h });
             }
-            return Some(format!(
-                "the kite left the upper hemisphere (colatitude {:.1}° ≥ 90°)",
-                th.to_degrees()
-            ));
+            return Some(CrashReason::LeftHemisphere {
+                colatitude_deg: th.to_degrees(),
+            });
         }
         if th <= 0.0 {
-            return Some("the kite passed over the zenith (colatitude ≤ 0°)".into());
+            return Some(CrashReason::OverZenith);
         }
         if !self.last.traction_n.is_finite() {
-            return Some("the traction became non-finite".into());
+            return Some(CrashReason::NonFiniteTraction);
         }
         None
     }

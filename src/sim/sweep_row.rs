@@ -1,6 +1,7 @@
 //! The rows of a sweep ([`super::sweep`]): one run's statistics as data, their CSV, and
 //! the metrics that rank them.
 
+use super::crash::Crash;
 use super::report::RunReport;
 use super::sweep::SweepPoint;
 use serde::{Deserialize, Serialize};
@@ -30,6 +31,10 @@ pub struct SweepRow {
     pub crashed: bool,
     /// Why, if it crashed.
     pub crash_reason: Option<String>,
+    /// The crash itself, for readers that word it in their own language (None when the
+    /// point did not run).
+    #[serde(default)]
+    pub crash: Option<Crash>,
     /// Mean forward pull on the ship, N ([`super::towing`]; 0 without a loop).
     #[serde(default)]
     pub forward_mean_n: f64,
@@ -60,6 +65,7 @@ impl SweepRow {
             loops: r.cycles,
             crashed: r.crashed.is_some(),
             crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
+            crash: r.crashed.clone(),
             forward_mean_n: r.towing.forward_mean_n,
             side_mean_n: r.towing.side_mean_n,
             up_mean_n: r.towing.up_mean_n,
@@ -90,6 +96,7 @@ impl SweepRow {
             loops: 0,
             crashed: true,
             crash_reason: Some(reason),
+            crash: None,
             forward_mean_n: 0.0,
             side_mean_n: 0.0,
             up_mean_n: 0.0,

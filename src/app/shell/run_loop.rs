@@ -26,7 +26,8 @@ impl KiteApp {
         }
         if stepped.crashed {
             if let Some(c) = self.runs.live().crashed() {
-                let msg = Files::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &c.reason)]);
+                let reason = crate::app::i18n::crash::reason_text(c);
+                let msg = Files::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason)]);
                 self.ctx.notify(msg, 3600);
             }
         }

@@ -31,7 +31,6 @@ pub fn tooltip(spec: &ParamSpec) -> String {
     technical(spec)
 }
 
-
 /// The time controls: play/pause, step, speed, restart, Reset All.
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     let crashed = shared.run.crashed().is_some();
@@ -128,9 +127,7 @@ impl ControlsPanel {
         view_options: impl FnOnce(&mut Ui),
     ) {
         let p = shared.params;
-        let tree = self
-            .snapshot
-            .get_or_insert_with(|| keys::Snapshot::of(p));
+        let tree = self.snapshot.get_or_insert_with(|| keys::Snapshot::of(p));
         tree.follow(p);
         let tree = &*tree;
 

@@ -184,7 +184,7 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
                 Fl::RunCrashed.fill(&[
                     ("run", &role.label(main_model)),
                     ("t", &num(c.time_s, 1)),
-                    ("reason", &reason_text(&c.reason)),
+                    ("reason", &reason_text(c)),
                 ]),
             );
         }
@@ -315,12 +315,13 @@ impl Tab for CompareView {
     fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
         let run = run?;
         let v = live_verdict(run);
+        let verdict = v.english();
         let s = CompareStatus {
             down: v.down,
             up: v.up,
             difference_pct: v.difference_pct,
             standard_error_pct: v.standard_error_pct,
-            verdict: v.verdict,
+            verdict,
             sim_time_s: run.output().time_s,
             steps: [run.run(0).steps(), run.run(1).steps()],
         };
