@@ -1,11 +1,14 @@
 //! `kiteloop-worker`: the simulation in a Web Worker, so the page's main thread only draws.
 //!
 //! Built by Trunk as a worker (`data-type="worker"`, index.html) and started by the app
-//! (`src/app/worker.rs`). It speaks the typed protocol of [`kiteloop::sim::protocol`]: a
-//! live run ([`Command::Init`] and the stepping commands), stepped in slices of a few
-//! milliseconds with a yield between slices so commands are never kept waiting, or one batch
-//! run at a time ([`Command::Batch`], run synchronously: the page terminates the worker to
-//! cancel it).
+//! (`src/app/engine/worker.rs`), whose first message hands assets/worker-loader.js the wasm
+//! module the page compiled once for all its workers. It speaks the typed protocol of
+//! [`kiteloop::sim::protocol`]: a live run ([`Command::Init`] and the stepping commands),
+//! stepped in slices of a few milliseconds with a yield between slices so commands are never
+//! kept waiting, or batch runs ([`Command::Batch`], each run synchronously, in the order
+//! sent). A batch worker lives on from one job to the next (`src/app/engine/job/`): the
+//! page drops the replies of a cancelled job, and terminates a worker only when what it
+//! still holds of that job would keep it busy too long.
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {

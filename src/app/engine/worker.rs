@@ -1,9 +1,12 @@
 //! The page's side of the simulation workers (`src/bin/kiteloop-worker.rs`), speaking the
 //! typed protocol of [`crate::sim::protocol`]:
+//! - [`spawn`]: a new worker, handed the worker's wasm module that the page compiled once
+//!   (every worker instantiates the same compiled code instead of fetching and compiling
+//!   it again);
 //! - [`Remote`]: the live run, on one worker shared by successive live runs (each new run
-//!   sends `Init` with a new generation, and deltas of older generations are dropped);
-//! - [`BatchPool`]: a batch job (any list of runs) on a pool of workers, with progress and
-//!   cancel (dropping the pool terminates its workers).
+//!   sends `Init` with a new generation, and deltas of older generations are dropped).
+//!
+//! Batch jobs run on the warm pool of [`crate::app::engine::job`].
 //!
 //! If the live worker cannot start or fails, [`Remote::poll`] says so and the app steps the
 //! run on the page. If it stops answering (it was terminated, or hangs), the page notices
@@ -12,7 +15,7 @@
 use crate::app::engine::wire;
 use crate::app::i18n::{files::Files, num};
 use crate::sim::live::Delta;
-use crate::sim::protocol::{BatchItem, BatchResult, Command, Reply};
+use crate::sim::protocol::{Command, Reply};
 use crate::sim::Params;
 use std::cell::RefCell;
 use std::collections::VecDeque;
@@ -24,6 +27,8 @@ use web_sys::{ErrorEvent, MessageEvent, Worker};
 /// The worker's loader (assets/worker-loader.js; it loads the `kiteloop-worker` files Trunk
 /// writes next to index.html, which are not file-hashed).
 const WORKER_URL: &str = "./assets/worker-loader.js";
+/// The worker's wasm, as the page fetches it to compile it once for every worker.
+const WORKER_WASM_URL: &str = "./kiteloop-worker_bg.wasm";
 /// A live worker that has not answered a request for this long is taken for dead, ms.
 pub const HEARTBEAT_MS: f64 = 400.0;
 
@@ -64,7 +69,95 @@ pub fn workers_enabled() -> bool {
     !DISABLED.with(|d| *d.borrow()) && query("worker").as_deref() != Some("0")
 }
 
-fn send(worker: &Worker, c: &Command) {
+/// The worker's wasm module, compiled once by the page for every worker it starts.
+enum Compiled {
+    /// Not asked for yet.
+    No,
+    /// Compiling; these workers wait for it.
+    Pending(Vec<Worker>),
+    Ready(JsValue),
+    /// It could not be compiled here: each worker loads its own (and fails as before if it
+    /// cannot).
+    Failed,
+}
+
+thread_local! {
+    static COMPILED: RefCell<Compiled> = const { RefCell::new(Compiled::No) };
+}
+
+/// Start a worker (assets/worker-loader.js) and hand it the compiled worker module, at once
+/// or as soon as it is compiled: the loader waits for that first message, then instantiates
+/// the module and the worker answers `Ready`.
+pub(crate) fn spawn() -> Result<Worker, String> {
+    let worker = Worker::new(WORKER_URL).map_err(|e| format!("{e:?}"))?;
+    let start = COMPILED.with(|c| {
+        let mut c = c.borrow_mut();
+        match &mut *c {
+            Compiled::No => {
+                *c = Compiled::Pending(vec![worker.clone()]);
+                true
+            }
+            Compiled::Pending(waiting) => {
+                waiting.push(worker.clone());
+                false
+            }
+            Compiled::Ready(m) => {
+                give_module(&worker, Some(m));
+                false
+            }
+            Compiled::Failed => {
+                give_module(&worker, None);
+                false
+            }
+        }
+    });
+    if start {
+        compile_module();
+    }
+    Ok(worker)
+}
+
+/// Post the loader its first message: `{module}`, or `{}` to load the wasm itself.
+fn give_module(worker: &Worker, module: Option<&JsValue>) {
+    let msg = js_sys::Object::new();
+    if let Some(m) = module {
+        let _ = js_sys::Reflect::set(&msg, &"module".into(), m);
+    }
+    let _ = worker.post_message(&msg);
+}
+
+/// Fetch and compile the worker's wasm (streaming: it compiles while it downloads).
+fn compile_module() {
+    let Some(window) = web_sys::window() else {
+        return compiled(None);
+    };
+    let module = js_sys::WebAssembly::compile_streaming(&window.fetch_with_str(WORKER_WASM_URL));
+    let ok = Closure::<dyn FnMut(JsValue)>::new(|m: JsValue| compiled(Some(m)));
+    let err = Closure::<dyn FnMut(JsValue)>::new(|e: JsValue| {
+        web_sys::console::warn_1(
+            &format!("kiteloop: the worker's wasm did not compile on the page ({e:?})").into(),
+        );
+        compiled(None)
+    });
+    let _ = module.then2(&ok, &err);
+    ok.forget();
+    err.forget();
+}
+
+fn compiled(module: Option<JsValue>) {
+    let waiting = COMPILED.with(|c| {
+        let next = module.clone().map_or(Compiled::Failed, Compiled::Ready);
+        match std::mem::replace(&mut *c.borrow_mut(), next) {
+            Compiled::Pending(w) => w,
+            _ => Vec::new(),
+        }
+    });
+    for w in waiting {
+        give_module(&w, module.as_ref());
+    }
+}
+
+pub(crate) fn send(worker: &Worker, c: &Command) {
     wire::post(&c.to_wire(), |m, t| worker.post_message_with_transfer(m, t));
 }
 
@@ -83,7 +176,7 @@ fn reply_of(e: &MessageEvent) -> Option<Reply> {
 
 /// Route a worker's uncaught errors to `report` (with the error's message), so that they do
 /// not reach the console as errors: the caller falls back to stepping on the page.
-fn on_worker_error(worker: &Worker, mut report: impl FnMut(String) + 'static) {
+pub(crate) fn on_worker_error(worker: &Worker, mut report: impl FnMut(String) + 'static) {
     let on_err = Closure::<dyn FnMut(ErrorEvent)>::new(move |e: ErrorEvent| {
         e.prevent_default();
         report(e.message());
@@ -93,7 +186,7 @@ fn on_worker_error(worker: &Worker, mut report: impl FnMut(String) + 'static) {
 }
 
 /// Give `worker` a message handler.
-fn on_reply(worker: &Worker, mut handle: impl FnMut(Reply) + 'static) {
+pub(crate) fn on_reply(worker: &Worker, mut handle: impl FnMut(Reply) + 'static) {
     let on_msg = Closure::<dyn FnMut(MessageEvent)>::new(move |e: MessageEvent| {
         if let Some(r) = reply_of(&e) {
             handle(r);
@@ -158,7 +251,7 @@ fn link() -> Option<Rc<RefCell<Link>>> {
 
 impl Link {
     fn spawn() -> Result<Self, String> {
-        let worker = Worker::new(WORKER_URL).map_err(|e| format!("{e:?}"))?;
+        let worker = spawn()?;
         let inbox = Rc::new(RefCell::new(Inbox::default()));
         let (ib, w2) = (inbox.clone(), worker.clone());
         on_reply(&worker, move |r| {
@@ -365,177 +458,5 @@ impl Remote {
             }
         }
         Ok(out)
-    }
-}
-
-/// What the batch workers sent, and the items still to hand out.
-#[derive(Default)]
-struct PoolInbox {
-    queue: VecDeque<BatchItem>,
-    /// Progress of each item in [0, 1].
-    progress: Vec<f64>,
-    results: Vec<BatchResult>,
-    error: Option<String>,
-    /// Items whose worker refused or lost them, with why (a sweep makes them failed rows).
-    failed: Vec<(usize, String)>,
-    /// Workers that failed (terminated; they take no more items).
-    dead: usize,
-    /// Mean wall time of the `finished` items so far, s (None before the first).
-    mean_item_s: Option<f64>,
-    finished: usize,
-}
-
-/// Work each worker holds queued, s: its next items wait in the worker's own queue, so it
-/// never idles while the page's thread, busy drawing a frame (up to ~100 ms with a sweep's
-/// plots), has yet to answer a `Finished` with a new item.
-const QUEUED_WORK_S: f64 = 0.25;
-/// Items a worker holds at most (the rest stay with the page, for whichever worker is free:
-/// long items still balance across workers).
-const MAX_IN_FLIGHT: usize = 16;
-
-impl PoolInbox {
-    /// Items a worker should hold: two until an item's time is known, then enough for
-    /// [`QUEUED_WORK_S`] of work (one long study run: two; a sweep's 20 ms runs: 13).
-    fn in_flight(&self) -> usize {
-        self.mean_item_s.map_or(2, |t| {
-            ((QUEUED_WORK_S / t.max(1e-3)).ceil() as usize).clamp(2, MAX_IN_FLIGHT)
-        })
-    }
-}
-
-/// A batch job on a pool of workers ([`pool_size`] of them): each worker holds up to
-/// [`ITEMS_IN_FLIGHT`] items and takes the next when it has finished one. Dropping the pool
-/// terminates the workers (Cancel).
-pub struct BatchPool {
-    workers: Vec<Worker>,
-    inbox: Rc<RefCell<PoolInbox>>,
-}
-
-impl BatchPool {
-    /// Start the job `items` (None if workers are unavailable: run it on the page).
-    pub fn start(items: Vec<BatchItem>) -> Option<Self> {
-        if !workers_enabled() || link().is_none() {
-            return None;
-        }
-        let n = pool_size(items.len());
-        let inbox = Rc::new(RefCell::new(PoolInbox {
-            progress: vec![0.0; items.len()],
-            queue: items.into(),
-            ..Default::default()
-        }));
-        let mut workers = Vec::with_capacity(n);
-        for _ in 0..n {
-            let worker = Worker::new(WORKER_URL).ok()?;
-            let (ib, w2) = (inbox.clone(), worker.clone());
-            // The items this worker holds, oldest (the one running) first, so that a failure
-            // can be pinned on them.
-            let holds = Rc::new(RefCell::new(VecDeque::<BatchItem>::new()));
-            let held = holds.clone();
-            on_reply(&worker, move |r| {
-                let mut ib = ib.borrow_mut();
-                let next = match r {
-                    Reply::Ready => true,
-                    Reply::Progress {
-                        index, fraction, ..
-                    } => {
-                        if let Some(slot) = ib.progress.get_mut(index) {
-                            *slot = fraction;
-                        }
-                        false
-                    }
-                    Reply::Finished(res) => {
-                        if let Some(slot) = ib.progress.get_mut(res.index) {
-                            *slot = 1.0;
-                        }
-                        held.borrow_mut().retain(|i| i.index != res.index);
-                        let (t, k) = (res.report.wall_time_s, ib.finished as f64);
-                        ib.mean_item_s =
-                            Some(ib.mean_item_s.map_or(t, |m| (m * k + t) / (k + 1.0)));
-                        ib.finished += 1;
-                        ib.results.push(res);
-                        true
-                    }
-                    Reply::Failed { message, .. } => {
-                        if let Some(i) = held.borrow_mut().pop_front() {
-                            ib.failed.push((i.index, message.clone()));
-                        }
-                        ib.error = Some(message);
-                        // The worker lives on: it may take the next item.
-                        true
-                    }
-                    Reply::Delta { .. } => false,
-                };
-                while next && held.borrow().len() < ib.in_flight() {
-                    let Some(item) = ib.queue.pop_front() else {
-                        break;
-                    };
-                    held.borrow_mut().push_back(item.clone());
-                    send(&w2, &Command::Batch(item));
-                }
-            });
-            let (ib, w3) = (inbox.clone(), worker.clone());
-            on_worker_error(&worker, move |m| {
-                let why = format!("a batch worker failed: {m}");
-                let mut ib = ib.borrow_mut();
-                // Its items fail (rows that say why): handing the waiting one to another
-                // worker could leave it queued with no worker left to ask for it.
-                for i in holds.borrow_mut().drain(..) {
-                    ib.failed.push((i.index, why.clone()));
-                }
-                ib.dead += 1;
-                ib.error = Some(why);
-                w3.terminate();
-            });
-            workers.push(worker);
-        }
-        Some(Self { workers, inbox })
-    }
-
-    /// Workers in the pool.
-    pub fn size(&self) -> usize {
-        self.workers.len()
-    }
-
-    /// Overall progress in [0, 1].
-    pub fn progress(&self) -> f64 {
-        let ib = self.inbox.borrow();
-        ib.progress.iter().sum::<f64>() / ib.progress.len().max(1) as f64
-    }
-
-    /// Indices of the items in progress (started, not finished).
-    pub fn in_progress(&self) -> Vec<usize> {
-        let ib = self.inbox.borrow();
-        (0..ib.progress.len())
-            .filter(|&i| ib.progress[i] > 0.0 && ib.progress[i] < 1.0)
-            .collect()
-    }
-
-    /// Each item's progress in [0, 1], by item index.
-    pub fn fractions(&self) -> Vec<f64> {
-        self.inbox.borrow().progress.clone()
-    }
-
-    /// Items whose worker refused or lost them since the previous call, with why.
-    pub fn take_failed(&self) -> Vec<(usize, String)> {
-        std::mem::take(&mut self.inbox.borrow_mut().failed)
-    }
-
-    /// Workers still able to take items.
-    pub fn alive(&self) -> usize {
-        self.workers.len().saturating_sub(self.inbox.borrow().dead)
-    }
-
-    /// Results that arrived since the previous call, and the error if one occurred.
-    pub fn take(&self) -> (Vec<BatchResult>, Option<String>) {
-        let mut ib = self.inbox.borrow_mut();
-        (std::mem::take(&mut ib.results), ib.error.take())
-    }
-}
-
-impl Drop for BatchPool {
-    fn drop(&mut self) {
-        for w in &self.workers {
-            w.terminate();
-        }
     }
 }

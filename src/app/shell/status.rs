@@ -272,15 +272,7 @@ impl KiteApp {
 
 /// Workers a batch job (the paper's eight runs) gets (0 natively or without workers).
 fn pool_workers() -> usize {
-    #[cfg(target_arch = "wasm32")]
-    {
-        if crate::app::engine::worker::workers_enabled() {
-            return crate::app::engine::worker::pool_size(
-                crate::sim::study::paper_cases(&Default::default()).len(),
-            );
-        }
-    }
-    0
+    crate::app::engine::job::workers_for(crate::sim::study::paper_cases(&Default::default()).len())
 }
 
 /// Size of the wasm linear memory in bytes (None natively).

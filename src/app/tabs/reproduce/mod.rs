@@ -100,8 +100,10 @@ impl StudyView {
             return;
         };
         let deadline = Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3);
-        if let Some(done) = r.advance(deadline) {
-            self.state = Study::Done(Box::new(done));
+        match r.advance(deadline) {
+            Some(Ok(done)) => self.state = Study::Done(Box::new(done)),
+            Some(Err(why)) => self.state = Study::Failed(why),
+            None => {}
         }
     }
 

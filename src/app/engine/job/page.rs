@@ -1,0 +1,134 @@
+//! A batch stepped on the page's own thread, one item after another, until a deadline: how a
+//! [`super::Job`] runs natively, in tests, with `?worker=0`, and when no worker is left. Each
+//! item is the same run as [`run_batch_item`]'s (the worker's), cut into slices, so a result
+//! does not depend on where it was computed.
+
+use super::Outcome;
+use crate::sim::protocol::{BatchItem, BatchResult, PathKeep};
+use crate::sim::report::RunReport;
+use crate::sim::Simulation;
+use glam::DVec3;
+use std::collections::VecDeque;
+use web_time::Instant;
+
+#[cfg(doc)]
+use crate::sim::protocol::run_batch_item;
+
+/// Steps between deadline checks (about 0.5 ms of stepping).
+const STEP_CHUNK: u64 = 500;
+
+/// The item being stepped.
+struct Current {
+    index: usize,
+    job: u64,
+    sim: Simulation,
+    total: u64,
+    keep: Option<PathKeep>,
+    next_path_t: f64,
+    path: Vec<DVec3>,
+    started: Instant,
+}
+
+impl Current {
+    fn new(item: BatchItem) -> Result<Self, String> {
+        let sim = Simulation::new(item.params).map_err(|e| e.to_string())?;
+        let p = sim.params();
+        let total = (p.sim.duration_s / p.sim.dt_s).round() as u64;
+        let next_path_t = item.path.map_or(f64::INFINITY, |k| p.sim.duration_s - k.keep_s);
+        Ok(Self {
+            index: item.index,
+            job: item.job,
+            sim,
+            total,
+            keep: item.path,
+            next_path_t,
+            path: Vec::new(),
+            started: Instant::now(),
+        })
+    }
+
+    /// Step at most [`STEP_CHUNK`] steps; true when the run has ended (its time is up or it
+    /// crashed), as [`Simulation::run_to_end`] ends it.
+    fn step_chunk(&mut self) -> bool {
+        for _ in 0..STEP_CHUNK {
+            if self.sim.steps() >= self.total {
+                return true;
+            }
+            match self.sim.step() {
+                Ok(o) => {
+                    if let Some(keep) = self.keep {
+                        if o.time_s >= self.next_path_t {
+                            self.next_path_t = o.time_s + keep.every_s - 1e-9;
+                            self.path.push(o.position);
+                        }
+                    }
+                }
+                Err(_) => return true,
+            }
+        }
+        self.sim.steps() >= self.total
+    }
+
+    fn result(self) -> BatchResult {
+        let summary = self.sim.summary();
+        let wall = self.started.elapsed().as_secs_f64();
+        BatchResult {
+            job: self.job,
+            index: self.index,
+            report: RunReport::new(self.sim.params(), &summary, wall),
+            path: self.path,
+        }
+    }
+
+    fn fraction(&self) -> f64 {
+        self.sim.steps() as f64 / self.total.max(1) as f64
+    }
+}
+
+/// Items waiting and the one being stepped.
+pub(super) struct PageRunner {
+    queue: VecDeque<BatchItem>,
+    current: Option<Current>,
+}
+
+impl PageRunner {
+    pub(super) fn new(items: impl IntoIterator<Item = BatchItem>) -> Self {
+        Self {
+            queue: items.into_iter().collect(),
+            current: None,
+        }
+    }
+
+    /// Step until `deadline` (at least one chunk); `done` gets each finished item's index
+    /// and outcome.
+    pub(super) fn advance(&mut self, deadline: Instant, mut done: impl FnMut(usize, Outcome)) {
+        loop {
+            if self.current.is_none() {
+                let Some(item) = self.queue.pop_front() else {
+                    return;
+                };
+                let index = item.index;
+                match Current::new(item) {
+                    Ok(c) => self.current = Some(c),
+                    Err(why) => {
+                        done(index, Err(why));
+                        continue;
+                    }
+                }
+            }
+            let c = self.current.as_mut().expect("an item in progress");
+            if c.step_chunk() {
+                let c = self.current.take().expect("an item in progress");
+                done(c.index, Ok(c.result()));
+            }
+            if Instant::now() >= deadline {
+                return;
+            }
+        }
+    }
+
+    /// The item in progress and its fraction done.
+    pub(super) fn current(&self) -> Option<(usize, f64)> {
+        self.current.as_ref().map(|c| (c.index, c.fraction()))
+    }
+}

@@ -1,0 +1,302 @@
+//! The warm pool of batch workers (web only): Web Workers of `kiteloop-worker` that stay
+//! alive from one [`super::Job`] to the next, so that a job does not wait for workers to
+//! start (they instantiate the worker's wasm module the page compiled once, see
+//! [`crate::app::engine::worker::spawn`]).
+//!
+//! Each job's items wait in the pool's queue; a worker holds a few of them at a time in its
+//! own message queue ([`in_flight`]), so it never idles while the page's thread, busy drawing
+//! a frame, has yet to answer a finished item with a new one. Replies carry their job's
+//! number: those of a cancelled job are dropped. A worker cannot be interrupted in a run, so
+//! cancelling leaves a worker whose remaining held work is short to finish it (and stay
+//! warm) and terminates the others, which the next job replaces.
+
+use super::Outcome;
+use crate::app::engine::worker::{self, on_reply, on_worker_error, send};
+use crate::sim::protocol::{BatchItem, Command, Reply};
+use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::rc::Rc;
+use web_sys::Worker;
+
+/// Work each worker holds queued, s (see the module's doc).
+const QUEUED_WORK_S: f64 = 0.25;
+/// Items a worker holds at most (the rest stay in the pool's queue for whichever worker is
+/// free: long items still balance across workers).
+const MAX_IN_FLIGHT: usize = 16;
+/// On cancel, a worker whose held work of the cancelled job is estimated longer than this
+/// is terminated rather than left to finish it, s.
+const CANCEL_WAIT_S: f64 = 0.3;
+
+/// One job's items and what came back of them.
+struct Queue {
+    id: u64,
+    items: VecDeque<BatchItem>,
+    /// Progress of the items in a worker, by index (0 before a worker reports).
+    fractions: Vec<f64>,
+    arrived: Vec<(usize, Outcome)>,
+    /// Mean wall time of the finished items so far, s (None before the first).
+    mean_item_s: Option<f64>,
+    finished: usize,
+}
+
+impl Queue {
+    /// Items a worker should hold: two until an item's time is known, then enough for
+    /// [`QUEUED_WORK_S`] of work (one long study run: two; a sweep's 20 ms runs: 13).
+    fn in_flight(&self) -> usize {
+        self.mean_item_s.map_or(2, |t| {
+            ((QUEUED_WORK_S / t.max(1e-3)).ceil() as usize).clamp(2, MAX_IN_FLIGHT)
+        })
+    }
+}
+
+/// One worker of the pool.
+struct Slot {
+    worker: Worker,
+    /// It has loaded and takes items.
+    ready: bool,
+    /// The (job, index) of the items it holds, oldest (the one running) first.
+    holds: VecDeque<(u64, usize)>,
+}
+
+#[derive(Default)]
+struct State {
+    /// The workers; None where one failed or was terminated (the next job replaces it).
+    slots: Vec<Option<Slot>>,
+    /// Bumped when a slot gets a new worker, so that a terminated worker's late messages
+    /// are not taken for its successor's.
+    births: Vec<u64>,
+    /// The jobs with items, oldest first (it is served first).
+    jobs: Vec<Queue>,
+    next_id: u64,
+}
+
+thread_local! {
+    static POOL: Rc<RefCell<State>> = Rc::new(RefCell::new(State::default()));
+}
+
+fn pool() -> Rc<RefCell<State>> {
+    POOL.with(Rc::clone)
+}
+
+impl State {
+    fn job(&mut self, id: u64) -> Option<&mut Queue> {
+        self.jobs.iter_mut().find(|q| q.id == id)
+    }
+
+    /// Give worker `i` items until it holds enough.
+    fn feed(&mut self, i: usize) {
+        loop {
+            let Some(slot) = self.slots[i].as_mut().filter(|s| s.ready) else {
+                return;
+            };
+            let Some(q) = self.jobs.iter_mut().find(|q| !q.items.is_empty()) else {
+                return;
+            };
+            if slot.holds.len() >= q.in_flight() {
+                return;
+            }
+            let item = q.items.pop_front().expect("a queued item");
+            slot.holds.push_back((q.id, item.index));
+            send(&slot.worker, &Command::Batch(item));
+        }
+    }
+
+    fn on_reply(&mut self, i: usize, r: Reply) {
+        let Some(slot) = self.slots[i].as_mut() else {
+            return;
+        };
+        match r {
+            Reply::Ready => slot.ready = true,
+            Reply::Progress {
+                job,
+                index,
+                fraction,
+            } => {
+                if let Some(f) = self.job(job).and_then(|q| q.fractions.get_mut(index)) {
+                    *f = fraction;
+                }
+                return;
+            }
+            Reply::Finished(res) => {
+                slot.holds.retain(|&h| h != (res.job, res.index));
+                if let Some(q) = self.job(res.job) {
+                    if let Some(f) = q.fractions.get_mut(res.index) {
+                        *f = 1.0;
+                    }
+                    let (t, k) = (res.report.wall_time_s, q.finished as f64);
+                    q.mean_item_s = Some(q.mean_item_s.map_or(t, |m| (m * k + t) / (k + 1.0)));
+                    q.finished += 1;
+                    q.arrived.push((res.index, Ok(res)));
+                }
+            }
+            Reply::Failed { message, .. } => {
+                // The worker refused its oldest item (it runs them in order) and lives on.
+                if let Some((job, index)) = slot.holds.pop_front() {
+                    if let Some(q) = self.job(job) {
+                        q.arrived.push((index, Err(message)));
+                    }
+                }
+            }
+            Reply::Delta { .. } => return,
+        }
+        self.feed(i);
+    }
+
+    /// Worker `i` failed: terminate it; the items it held fail with `why` (handing them to
+    /// another worker could repeat the failure there).
+    fn on_error(&mut self, i: usize, why: String) {
+        let Some(slot) = self.slots[i].take() else {
+            return;
+        };
+        slot.worker.terminate();
+        for (job, index) in slot.holds {
+            if let Some(q) = self.job(job) {
+                q.arrived.push((index, Err(why.clone())));
+            }
+        }
+    }
+
+    /// Start a worker in slot `i` (a new slot if `i` is past the end).
+    fn spawn(&mut self, this: &Rc<RefCell<State>>, i: usize) -> Result<(), String> {
+        let w = worker::spawn()?;
+        if i >= self.slots.len() {
+            self.slots.push(None);
+            self.births.push(0);
+        }
+        self.births[i] += 1;
+        let birth = self.births[i];
+        let st = this.clone();
+        on_reply(&w, move |r| {
+            let mut s = st.borrow_mut();
+            if s.births[i] == birth {
+                s.on_reply(i, r);
+            }
+        });
+        let st = this.clone();
+        on_worker_error(&w, move |m| {
+            let mut s = st.borrow_mut();
+            if s.births[i] == birth {
+                s.on_error(i, format!("a batch worker failed: {m}"));
+            }
+        });
+        self.slots[i] = Some(Slot {
+            worker: w,
+            ready: false,
+            holds: VecDeque::new(),
+        });
+        Ok(())
+    }
+
+    fn alive(&self) -> usize {
+        self.slots.iter().flatten().count()
+    }
+}
+
+/// A job's handle on the pool.
+pub(super) struct PoolJob {
+    id: u64,
+    len: usize,
+}
+
+impl PoolJob {
+    /// Queue `items` (numbered 0..len by their `index`) on the pool, starting workers up to
+    /// [`worker::pool_size`]; None if workers are off or none could start.
+    pub(super) fn start(mut items: Vec<BatchItem>) -> Option<Self> {
+        if !worker::workers_enabled() {
+            return None;
+        }
+        let this = pool();
+        let mut s = this.borrow_mut();
+        let want = worker::pool_size(items.len());
+        for i in 0..want {
+            if s.slots.get(i).is_none_or(Option::is_none) {
+                if let Err(e) = s.spawn(&this, i) {
+                    web_sys::console::warn_1(&format!("kiteloop: no batch worker ({e})").into());
+                    break;
+                }
+            }
+        }
+        if s.alive() == 0 {
+            return None;
+        }
+        s.next_id += 1;
+        let id = s.next_id;
+        let len = items.len();
+        for it in &mut items {
+            it.job = id;
+        }
+        s.jobs.push(Queue {
+            id,
+            items: items.into(),
+            fractions: vec![0.0; len],
+            arrived: Vec::new(),
+            mean_item_s: None,
+            finished: 0,
+        });
+        for i in 0..s.slots.len() {
+            s.feed(i);
+        }
+        Some(Self { id, len })
+    }
+
+    /// Hand each outcome that arrived since the previous call to `done`.
+    pub(super) fn poll(&self, mut done: impl FnMut(usize, Outcome)) {
+        let arrived = pool()
+            .borrow_mut()
+            .job(self.id)
+            .map(|q| std::mem::take(&mut q.arrived))
+            .unwrap_or_default();
+        for (i, o) in arrived {
+            done(i, o);
+        }
+    }
+
+    /// Each item's progress in [0, 1], by index.
+    pub(super) fn fractions(&self) -> Vec<f64> {
+        pool()
+            .borrow_mut()
+            .job(self.id)
+            .map_or_else(|| vec![0.0; self.len], |q| q.fractions.clone())
+    }
+
+    /// Workers still able to take items.
+    pub(super) fn alive(&self) -> usize {
+        pool().borrow().alive().min(self.len)
+    }
+
+    /// The items no worker has taken yet (they leave the pool: no worker is left to run
+    /// them).
+    pub(super) fn take_queued(&self) -> Vec<BatchItem> {
+        pool()
+            .borrow_mut()
+            .job(self.id)
+            .map(|q| q.items.drain(..).collect())
+            .unwrap_or_default()
+    }
+}
+
+impl Drop for PoolJob {
+    /// The job leaves the pool; workers still busy with long runs of it are terminated.
+    fn drop(&mut self) {
+        let this = pool();
+        let mut s = this.borrow_mut();
+        let Some(at) = s.jobs.iter().position(|q| q.id == self.id) else {
+            return;
+        };
+        let q = s.jobs.remove(at);
+        for i in 0..s.slots.len() {
+            let held = s.slots[i]
+                .as_ref()
+                .map_or(0, |slot| slot.holds.iter().filter(|h| h.0 == q.id).count());
+            // Unknown item times count as long (a study run: about a second).
+            let wait = q.mean_item_s.map_or(f64::INFINITY, |t| t * held as f64);
+            if held > 0 && wait > CANCEL_WAIT_S {
+                if let Some(slot) = s.slots[i].take() {
+                    slot.worker.terminate();
+                }
+            } else {
+                s.feed(i);
+            }
+        }
+    }
+}
