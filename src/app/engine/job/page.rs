@@ -34,7 +34,9 @@ impl Current {
         let sim = Simulation::new(item.params).map_err(|e| e.to_string())?;
         let p = sim.params();
         let total = (p.sim.duration_s / p.sim.dt_s).round() as u64;
-        let next_path_t = item.path.map_or(f64::INFINITY, |k| p.sim.duration_s - k.keep_s);
+        let next_path_t = item
+            .path
+            .map_or(f64::INFINITY, |k| p.sim.duration_s - k.keep_s);
         Ok(Self {
             index: item.index,
             job: item.job,

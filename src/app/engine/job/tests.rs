@@ -51,7 +51,10 @@ fn progress_goes_from_0_to_1_and_results_are_the_core_s_runs() {
         item(run_of(10.0, 55.0), None),
     ];
     let mut job = Job::start(items.clone());
-    assert_eq!((job.len(), job.workers(), job.state()), (3, 0, JobState::Running));
+    assert_eq!(
+        (job.len(), job.workers(), job.state()),
+        (3, 0, JobState::Running)
+    );
     let seen = run_out(&mut job);
     assert_eq!(seen[0], 0.0);
     assert_eq!(*seen.last().unwrap(), 1.0);
@@ -66,7 +69,14 @@ fn progress_goes_from_0_to_1_and_results_are_the_core_s_runs() {
     arrived.sort_unstable();
     assert_eq!(arrived, vec![0, 1, 2]);
     for (i, it) in items.iter().enumerate() {
-        let mut want = run_batch_item(&BatchItem { index: i, ..it.clone() }, |_| {}).unwrap();
+        let mut want = run_batch_item(
+            &BatchItem {
+                index: i,
+                ..it.clone()
+            },
+            |_| {},
+        )
+        .unwrap();
         let mut got = job.outcome(i).unwrap().clone().unwrap();
         assert!(got.report.wall_time_s > 0.0, "the page times each run");
         (got.report.wall_time_s, want.report.wall_time_s) = (0.0, 0.0);
@@ -80,7 +90,10 @@ fn progress_goes_from_0_to_1_and_results_are_the_core_s_runs() {
 
 #[test]
 fn cancel_stops_it_and_keeps_what_arrived() {
-    let items = vec![item(run_of(3.0, 40.0), None), item(run_of(400.0, 40.0), None)];
+    let items = vec![
+        item(run_of(3.0, 40.0), None),
+        item(run_of(400.0, 40.0), None),
+    ];
     let mut job = Job::start(items);
     while job.finished() == 0 {
         job.advance(soon());

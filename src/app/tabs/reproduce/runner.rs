@@ -102,29 +102,36 @@ impl StudyRunner {
     /// Run until `deadline`; the finished study after the last run, or why a run failed.
     pub fn advance(&mut self, deadline: Instant) -> Option<Result<StudyDone, String>> {
         self.job.advance(deadline);
-        if let Some(why) = self.job.outcomes().iter().flatten().find_map(|o| o.as_ref().err()) {
+        if let Some(why) = self
+            .job
+            .outcomes()
+            .iter()
+            .flatten()
+            .find_map(|o| o.as_ref().err())
+        {
             return Some(Err(why.clone()));
         }
         if self.job.state() != JobState::Done {
             return None;
         }
         let wall_s = self.job.elapsed_s();
-        let (results, paths): (Vec<_>, Vec<_>) = (self.job.take_outcomes().into_iter().zip(&self.cases))
-            .map(|(o, (case, _))| {
-                let r = o.and_then(Result::ok).expect("every run finished");
-                let path = FlownPath {
-                    case: case.clone(),
-                    direction: r.report.direction.clone(),
-                    model: r.report.model.clone(),
-                    points: r.path,
-                };
-                let result = CaseResult {
-                    case: case.clone(),
-                    run: r.report,
-                };
-                (result, path)
-            })
-            .unzip();
+        let (results, paths): (Vec<_>, Vec<_>) =
+            (self.job.take_outcomes().into_iter().zip(&self.cases))
+                .map(|(o, (case, _))| {
+                    let r = o.and_then(Result::ok).expect("every run finished");
+                    let path = FlownPath {
+                        case: case.clone(),
+                        direction: r.report.direction.clone(),
+                        model: r.report.model.clone(),
+                        points: r.path,
+                    };
+                    let result = CaseResult {
+                        case: case.clone(),
+                        run: r.report,
+                    };
+                    (result, path)
+                })
+                .unzip();
         Some(Ok(StudyDone {
             result: study::assemble(results),
             paths,
