@@ -112,7 +112,6 @@ impl Job {
         if let Some(p) = &self.pool {
             p.poll(&mut record);
             if p.alive() > 0 {
-                drop(record);
                 self.finish_if_complete();
                 return;
             }

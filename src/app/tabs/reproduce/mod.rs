@@ -1,5 +1,5 @@
 //! "Reproduce the paper": the study tab — start the eight runs of
-//! [`crate::sim::study::paper_cases`] (stepped in `study_runner`), follow their progress,
+//! [`crate::sim::study::paper_cases`] (one batch job, in `runner`), follow their progress,
 //! then, for a student, the answer in plain words (`study_summary`, the only text in colour),
 //! and for a researcher Table 4 (published vs simulated) and the findings (collapsed), the
 //! phase-averaged curves (Figs. 3–4) and the flown paths on the sphere.
