@@ -54,8 +54,8 @@ struct Slot {
     worker: Worker,
     /// It has loaded and takes items.
     ready: bool,
-    /// The (job, index) of the items it holds, oldest (the one running) first.
-    holds: VecDeque<(u64, usize)>,
+    /// The items it holds, oldest (the one running) first.
+    holds: VecDeque<BatchItem>,
 }
 
 #[derive(Default)]
@@ -96,8 +96,8 @@ impl State {
                 return;
             }
             let item = q.items.pop_front().expect("a queued item");
-            slot.holds.push_back((q.id, item.index));
-            send(&slot.worker, &Command::Batch(item));
+            send(&slot.worker, &Command::Batch(item.clone()));
+            slot.holds.push_back(item);
         }
     }
 
@@ -118,7 +118,8 @@ impl State {
                 return;
             }
             Reply::Finished(res) => {
-                slot.holds.retain(|&h| h != (res.job, res.index));
+                slot.holds
+                    .retain(|h| (h.job, h.index) != (res.job, res.index));
                 if let Some(q) = self.job(res.job) {
                     if let Some(f) = q.fractions.get_mut(res.index) {
                         *f = 1.0;
@@ -131,9 +132,9 @@ impl State {
             }
             Reply::Failed { message, .. } => {
                 // The worker refused its oldest item (it runs them in order) and lives on.
-                if let Some((job, index)) = slot.holds.pop_front() {
-                    if let Some(q) = self.job(job) {
-                        q.arrived.push((index, Err(message)));
+                if let Some(h) = slot.holds.pop_front() {
+                    if let Some(q) = self.job(h.job) {
+                        q.arrived.push((h.index, Err(message)));
                     }
                 }
             }
@@ -149,9 +150,9 @@ impl State {
             return;
         };
         slot.worker.terminate();
-        for (job, index) in slot.holds {
-            if let Some(q) = self.job(job) {
-                q.arrived.push((index, Err(why.clone())));
+        for h in slot.holds {
+            if let Some(q) = self.job(h.job) {
+                q.arrived.push((h.index, Err(why.clone())));
             }
         }
     }
@@ -285,14 +286,25 @@ impl Drop for PoolJob {
         };
         let q = s.jobs.remove(at);
         for i in 0..s.slots.len() {
-            let held = s.slots[i]
-                .as_ref()
-                .map_or(0, |slot| slot.holds.iter().filter(|h| h.0 == q.id).count());
+            let held = s.slots[i].as_ref().map_or(0, |slot| {
+                slot.holds.iter().filter(|h| h.job == q.id).count()
+            });
             // Unknown item times count as long (a study run: about a second).
             let wait = q.mean_item_s.map_or(f64::INFINITY, |t| t * held as f64);
             if held > 0 && wait > CANCEL_WAIT_S {
                 if let Some(slot) = s.slots[i].take() {
                     slot.worker.terminate();
+                    // Items of later jobs it held go back to their queues, for a fresh
+                    // worker in its place (they had not started: it runs them in order).
+                    for h in slot.holds.into_iter().rev().filter(|h| h.job != q.id) {
+                        if let Some(other) = s.job(h.job) {
+                            other.items.push_front(h);
+                        }
+                    }
+                    if !s.jobs.is_empty() {
+                        // If it cannot start, the slot stays empty; the next job retries.
+                        let _ = s.spawn(&this, i);
+                    }
                 }
             } else {
                 s.feed(i);
