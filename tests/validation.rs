@@ -390,3 +390,26 @@ fn fingerprint_check_passes() {
     );
     assert!(calls >= 100, "{calls} progress calls");
 }
+
+/// The page steps the fingerprint between frames ([`FingerprintRun`]): sliced unevenly, it
+/// gives exactly [`fingerprint_check`]'s outcome, and its progress grows to 1.
+#[test]
+fn the_sliced_fingerprint_run_equals_fingerprint_check() {
+    use kiteloop::sim::validation::{fingerprint_check, FingerprintRun};
+    let whole = fingerprint_check(|_| {});
+    let mut run = FingerprintRun::new();
+    assert_eq!(run.steps(), (0, 1_000_000));
+    let (mut slices, mut n, mut last) = (0u64, 1u64, 0.0);
+    while !run.step(n) {
+        let p = run.progress();
+        assert!(p > last && p < 1.0, "progress {last} -> {p}");
+        last = p;
+        slices += 1;
+        n = n * 7 % 40_009 + 1; // uneven slices, 1 to 40 009 steps
+    }
+    assert!(slices > 50, "{slices} slices");
+    assert_eq!(run.progress(), 1.0);
+    assert!(run.step(10), "a finished run stays finished");
+    assert_eq!(run.check(), whole);
+    assert!(whole.passed, "{whole:?}");
+}

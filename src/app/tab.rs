@@ -187,6 +187,12 @@ pub struct Reply {
 pub trait Tab: Any {
     /// Its name in the link (`view=`) and in the status (`tab`, and the key of its part).
     fn key(&self) -> &'static str;
+    /// Other names a link's `view=` may give it (the top bar's name of a tab whose key is
+    /// older than its label), none by default; the status and the links it writes keep
+    /// [`Tab::key`].
+    fn link_names(&self) -> &'static [&'static str] {
+        &[]
+    }
     /// The top bar's label (shorter on a phone).
     fn label(&self, narrow: bool) -> &'static str;
     /// The top bar's tooltip.
@@ -234,6 +240,13 @@ pub trait Tab: Any {
     /// the kept live run of its own runs, if it flies any.
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {
         None
+    }
+    /// Parts of the status element under names of their own, at its top level beside the
+    /// tab's part: a section whose contract names it apart from the tab's job (the
+    /// Reproduce tab's `validation`). None by default; a name must not be a tab's key or a
+    /// key of the status itself.
+    fn status_parts(&self) -> Vec<(&'static str, Value)> {
+        Vec::new()
     }
     /// What the open lesson's answer needs from this tab, while it shows.
     fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, _facts: &mut Facts<'a>) {}

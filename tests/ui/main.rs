@@ -11,5 +11,6 @@ mod controls_fr;
 mod explore_fr;
 mod learn;
 mod tabs;
+mod validation;
 mod views_fr;
 mod visual;

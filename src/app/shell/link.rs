@@ -25,7 +25,8 @@ pub struct Opened {
 /// Read `hash` (`#` optional); the tabs take their entries out of it.
 pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
     let (lesson, rest, lesson_warning) = permalink::split_lesson(hash, learn::STEP_COUNT);
-    let (view, mut rest, view_warning) = permalink::split_view(&rest, &tabs.keys());
+    let (view, mut rest, view_warning) = permalink::split_view(&rest, &tabs.view_names());
+    let view = view.and_then(|name| tabs.find(name));
     let mut named = None;
     let mut tab_warnings = Vec::new();
     for t in tabs.iter_mut() {
@@ -47,5 +48,23 @@ pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
         lesson,
         tab: view.or(named).unwrap_or(tabs.home()),
         named,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn view_reproduce_opens_the_study_tab() {
+        let mut tabs = Registry::new(crate::app::tabs::all());
+        for hash in ["#view=reproduce", "view=study"] {
+            let o = read(&mut tabs, hash);
+            assert_eq!(o.tab, "study", "{hash}");
+            assert!(o.warnings.is_empty(), "{hash}: {:?}", o.warnings);
+        }
+        let o = read(&mut tabs, "#view=reproduced");
+        assert_eq!(o.tab, "flight");
+        assert_eq!(o.warnings.len(), 1, "{:?}", o.warnings);
     }
 }

@@ -48,9 +48,19 @@ impl Registry {
         self.tabs[0].key()
     }
 
-    /// The key of the tab named `key`, if there is one (a `'static` key for a link's text).
-    pub fn find(&self, key: &str) -> Option<&'static str> {
-        self.iter().map(|t| t.key()).find(|k| *k == key)
+    /// The key of the tab named `name` by its key or one of its [`Tab::link_names`], if
+    /// there is one (a `'static` key for a link's text).
+    pub fn find(&self, name: &str) -> Option<&'static str> {
+        self.iter()
+            .find(|t| t.key() == name || t.link_names().contains(&name))
+            .map(|t| t.key())
+    }
+
+    /// Every name a link's `view=` may give: the keys in order, then the other names.
+    pub fn view_names(&self) -> Vec<&'static str> {
+        let mut names = self.keys();
+        names.extend(self.iter().flat_map(|t| t.link_names().iter().copied()));
+        names
     }
 
     /// Every tab's key, in order (for the warning about an unknown `view=`).
@@ -103,5 +113,22 @@ impl Registry {
         self.tabs
             .iter_mut()
             .find_map(|t| (t.as_mut() as &mut dyn std::any::Any).downcast_mut::<T>())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_tab_is_found_by_its_key_or_its_other_link_names() {
+        let tabs = Registry::new(crate::app::tabs::all());
+        assert_eq!(tabs.find("study"), Some("study"));
+        assert_eq!(tabs.find("reproduce"), Some("study"));
+        assert_eq!(tabs.find("compare"), Some("compare"));
+        assert_eq!(tabs.find("nope"), None);
+        let names = tabs.view_names();
+        assert_eq!(&names[..4], ["flight", "compare", "explore", "study"]);
+        assert!(names.contains(&"reproduce"), "{names:?}");
     }
 }

@@ -252,16 +252,26 @@ impl KiteApp {
             lang: c.lang,
             phase_now: o.phase,
             tracking_rms_m: (o.time_s > run.discard_s()).then_some(o.tracking_rms_m),
-            tabs: self
-                .tabs
-                .iter()
-                .filter_map(|t| {
-                    let own = t.live_runs(&c.params);
-                    let run = own.and_then(|r| self.runs.find(&r));
-                    Some((t.key(), t.status(run)?))
-                })
-                .collect(),
+            tabs: self.tab_parts(),
         }
+    }
+
+    /// Each tab's part under its key, and the parts tabs give under names of their own
+    /// ([`crate::app::Tab::status_parts`]), all at the status's top level.
+    fn tab_parts(&self) -> BTreeMap<&'static str, Value> {
+        let mut parts = BTreeMap::new();
+        for t in self.tabs.iter() {
+            let own = t.live_runs(&self.ctx.params);
+            let run = own.and_then(|r| self.runs.find(&r));
+            parts.extend(t.status(run).map(|v| (t.key(), v)));
+        }
+        for t in self.tabs.iter() {
+            for (name, v) in t.status_parts() {
+                let clash = parts.insert(name, v).is_some();
+                debug_assert!(!clash, "two status parts are named {name}");
+            }
+        }
+        parts
     }
 
     /// The status as a JSON value (tests).
@@ -326,6 +336,10 @@ mod tests {
         assert_eq!(v["tab"], "flight");
         assert_eq!(v["study"]["state"], "idle");
         assert_eq!(v["explore"]["state"], "idle");
+        // The Reproduce tab's Validation section, under its own name.
+        assert_eq!(v["validation"]["state"], "idle");
+        assert!(v["validation"]["acado"].is_null());
+        assert!(v["study"].get("validation").is_none());
         assert!(v["explore"]["rows"].as_array().unwrap().is_empty());
         assert_eq!(v["theme"], "dark");
         for k in ["sim", "ui", "eframe", "max_budget"] {

@@ -49,14 +49,26 @@ impl Projector {
     /// A projector for `rect` showing the wind window of a sphere of radius `r` centred at
     /// height `h_a`.
     pub fn new(cam: &Camera, rect: Rect, r: f64, h_a: f64) -> Self {
+        let target = DVec3::new(0.45 * r, 0.0, h_a + 0.42 * r);
+        let r = r.max(1e-6);
+        let fit = (rect.width() as f64 / (1.8 * r)).min(rect.height() as f64 / (1.2 * r));
+        Self::looking_at(cam, rect, target, fit)
+    }
+
+    /// A projector for `rect` centred on `centre` (m), a span of `span_m` across the rect's
+    /// smaller side at zoom 1: for a figure small beside its sphere (ACADO's orbit spans a
+    /// tenth of its 1.8 km line).
+    pub fn centred(cam: &Camera, rect: Rect, centre: DVec3, span_m: f64) -> Self {
+        let fit = rect.width().min(rect.height()) as f64 / span_m.max(1e-6);
+        Self::looking_at(cam, rect, centre, fit)
+    }
+
+    fn looking_at(cam: &Camera, rect: Rect, target: DVec3, fit: f64) -> Self {
         let (sy, cy) = (cam.yaw_deg as f64).to_radians().sin_cos();
         let (sp, cp) = (cam.pitch_deg as f64).to_radians().sin_cos();
         let fwd = DVec3::new(cp * cy, cp * sy, -sp);
         let right = fwd.cross(DVec3::Z).normalize_or(DVec3::NEG_Y);
         let up = right.cross(fwd);
-        let target = DVec3::new(0.45 * r, 0.0, h_a + 0.42 * r);
-        let r = r.max(1e-6);
-        let fit = (rect.width() as f64 / (1.8 * r)).min(rect.height() as f64 / (1.2 * r));
         Self {
             origin: rect.center(),
             scale: cam.zoom as f64 * fit,
@@ -135,3 +147,27 @@ impl SphereGeometry {
     }
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_centred_projector_puts_its_centre_mid_rect_and_fits_its_span() {
+        let rect = Rect::from_min_size(pos2(10.0, 20.0), egui::vec2(400.0, 300.0));
+        let cam = Camera {
+            yaw_deg: 0.0,
+            pitch_deg: 0.0,
+            zoom: 1.0,
+        };
+        let c = DVec3::new(1700.0, 0.0, 600.0);
+        let pr = Projector::centred(&cam, rect, c, 200.0);
+        let mid = pr.project(c);
+        assert!((mid - rect.center()).length() < 1e-3, "{mid:?}");
+        // Looking downwind (+x), +y is on the left: 100 m of the 200 m span is half the height.
+        let left = pr.project(c + DVec3::new(0.0, 100.0, 0.0));
+        assert!((left.x - (rect.center().x - 150.0)).abs() < 1e-3, "{left:?}");
+        let up = pr.project(c + DVec3::new(0.0, 0.0, 100.0));
+        assert!((up.y - rect.top()).abs() < 1e-3, "{up:?}");
+    }
+}

@@ -2,10 +2,14 @@
 //! [`crate::sim::study::paper_cases`] (stepped in `study_runner`), follow their progress,
 //! then, for a student, the answer in plain words (`study_summary`, the only text in colour),
 //! and for a researcher Table 4 (published vs simulated) and the findings (collapsed), the
-//! phase-averaged curves (Figs. 3–4) and the flown paths on the sphere.
+//! phase-averaged curves (Figs. 3–4) and the flown paths on the sphere; below, the
+//! Validation section (`validation`), the core's checks against outside evidence run in the
+//! user's browser.
 
+pub mod orbit;
 pub mod runner;
 pub mod summary;
+pub mod validation;
 
 pub use crate::app::tabs::reproduce::runner::{FlownPath, Study, StudyDone, StudyRunner};
 
@@ -34,9 +38,11 @@ use serde_json::Value;
 use summary as study_summary;
 use web_time::Instant;
 
-/// The study tab: the study's state and the camera of its paths view.
+/// The study tab: the study's state and the camera of its paths view, and the Validation
+/// section.
 pub struct StudyView {
     pub state: Study,
+    pub validation: validation::Validation,
     camera: Camera,
     /// The pass this tab was last drawn in: a gap means the tab was just opened, and the
     /// run button takes the keyboard focus (P, then Enter or Space, runs the study).
@@ -47,6 +53,7 @@ impl Default for StudyView {
     fn default() -> Self {
         Self {
             state: Study::Idle,
+            validation: validation::Validation::default(),
             camera: Camera {
                 yaw_deg: -20.0,
                 pitch_deg: 12.0,
@@ -207,6 +214,11 @@ impl Tab for StudyView {
         "study"
     }
 
+    /// The top bar calls it "Reproduce"; `study` stays its key (status, older links).
+    fn link_names(&self) -> &'static [&'static str] {
+        &["reproduce"]
+    }
+
     fn label(&self, narrow: bool) -> &'static str {
         if narrow {
             Ctl::TabStudy.t()
@@ -226,6 +238,14 @@ impl Tab for StudyView {
     /// Its link holds only the parameters (the study always flies the paper's).
     fn link(&self, params: &Params) -> String {
         to_permalink(params)
+    }
+
+    fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
+        self.validation.take_link(rest)
+    }
+
+    fn link_opened(&mut self, _params: &Params) {
+        self.validation.link_opened();
     }
 
     fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
@@ -248,20 +268,30 @@ impl Tab for StudyView {
         }
     }
 
+    /// The checks first (a few frames), then the study with what is left of the budget.
     fn advance(&mut self, budget_ms: f64, _front: bool) {
-        StudyView::advance(self, budget_ms);
+        let t0 = Instant::now();
+        self.validation.advance(budget_ms);
+        let left = budget_ms - t0.elapsed().as_secs_f64() * 1e3;
+        StudyView::advance(self, left.max(1.0));
     }
 
     fn progress(&self) -> Option<f64> {
-        StudyView::progress(self)
+        StudyView::progress(self).or_else(|| self.validation.progress())
     }
 
+    /// The checks step on this thread: while they run, the page needs its frames.
     fn job_in_workers(&self) -> bool {
-        self.state.in_workers()
+        self.state.in_workers() && !self.validation.running()
     }
 
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {
         serde_json::to_value(self.state.status()).ok()
+    }
+
+    /// The Validation section at the top level (`validation`), as its contract names it.
+    fn status_parts(&self) -> Vec<(&'static str, Value)> {
+        vec![("validation", self.validation.status())]
     }
 
     fn ui(&mut self, ui: &mut Ui, _shared: &Shared, actions: &mut Vec<Action>) {
@@ -288,6 +318,8 @@ impl Tab for StudyView {
                         ui.strong(Rp::PathsTitle.fill(&[("s", &num(FLOWN_PATH_KEEP_S, 0))]));
                         paths_view(ui, &mut self.camera, d);
                     }
+                    ui.separator();
+                    self.validation.ui(ui);
                 });
         });
     }
