@@ -678,6 +678,73 @@ test('P shows the Reproduce tab, Enter runs the paper in the page: eight runs on
   }
 });
 
+/** Scroll the central panel by `dy` pixels (mouse wheel over the canvas). */
+async function scrollCanvas(p, dy) {
+  const box = await p.page.locator('#kiteloop_canvas').boundingBox();
+  await p.page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.6);
+  await p.page.mouse.wheel(0, dy);
+  await sleep(600);
+}
+
+/** Open `hash` (and `query`), wait for the Validation section's two checks, return the status. */
+async function validated(p, what) {
+  await p.waitState((s) => s.tab === 'study' && s.validation && s.validation.state !== 'idle', `${what}: the checks started on open`, 60_000);
+  const done = await p.waitState((s) => s.validation.state === 'done', `${what}: both checks done`, 240_000);
+  return done.validation;
+}
+
+test('#view=reproduce&validate runs the Validation section in the page: ACADO\'s orbit as the CLI replays it, the pinned fingerprint; English and French', async ({ browser, url }) => {
+  const p = await openPage(browser, url, { hash: 'view=reproduce&validate', label: 'validate' });
+  try {
+    const v = await validated(p, 'English');
+    assert(v.passed === true && v.acado.passed === true && v.fingerprint.passed === true, `validation: ${JSON.stringify(v)}`);
+    const cli = cliJson(['validate', 'acado', '--format', 'json']);
+    assert(cli.passed === true, `CLI: ${JSON.stringify(cli.max_abs_dev)}`);
+    for (const k of Object.keys(cli.max_abs_dev)) {
+      relClose(v.acado.max_abs_dev[k], cli.max_abs_dev[k], 1e-12, `worst |Δ ${k}|`);
+    }
+    relClose(v.acado.mean_power_nodes_w, cli.mean_power_nodes_w, 1e-12, 'mean power at the nodes');
+    relClose(v.acado.peak_tension_n, cli.peak_tension_n, 1e-12, 'peak tension');
+    assert(v.acado.steps === cli.steps && v.acado.nodes === cli.nodes.length, `steps ${v.acado.steps}/${cli.steps}, nodes ${v.acado.nodes}/${cli.nodes.length}`);
+    // The same bits as the native build, not only the same numbers to 1e-12.
+    assert(v.acado.state_hash === cli.state_hash, `replay's bits: page ${v.acado.state_hash}, CLI ${cli.state_hash}`);
+    const f = v.fingerprint;
+    assert(f.steps === 1_000_000 && f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === 'e6f8e57b45ae613f',
+      `fingerprint in the page ${JSON.stringify(f)}, natively {409abc1d002d99b4, e6f8e57b45ae613f}`);
+    console.log(`[e2e]   validation in the page: ACADO replay ${v.acado.wall_ms.toFixed(1)} ms (CLI ${(cli.wall_time_s * 1e3).toFixed(1)} ms); ` +
+      `fingerprint ${f.wall_s.toFixed(1)} s wall, ${f.compute_s.toFixed(1)} s stepping`);
+    await scrollCanvas(p, 3000);
+    await p.screenshot(path.join(OUT, 'validation-desktop-en.png'));
+    await p.page.setViewportSize(PHONE);
+    await sleep(800);
+    await scrollCanvas(p, 1400);
+    await p.screenshot(path.join(OUT, 'validation-phone-en.png'));
+    await scrollCanvas(p, 1400);
+    await p.screenshot(path.join(OUT, 'validation-phone-en-2.png'));
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
+  }
+  const fr = await openPage(browser, url, { query: '?lang=fr', hash: 'view=reproduce&validate', label: 'validate-fr' });
+  try {
+    const v = await validated(fr, 'French');
+    assert(v.passed === true, `validation in French: ${JSON.stringify(v)}`);
+    await scrollCanvas(fr, 3000);
+    await fr.screenshot(path.join(OUT, 'validation-desktop-fr.png'));
+    await fr.page.setViewportSize(PHONE);
+    await sleep(800);
+    await scrollCanvas(fr, 1400);
+    await fr.screenshot(path.join(OUT, 'validation-phone-fr.png'));
+    await scrollCanvas(fr, 1400);
+    await fr.screenshot(path.join(OUT, 'validation-phone-fr-2.png'));
+    await fr.finish();
+  } catch (e) {
+    await fr.close();
+    throw e;
+  }
+}, { timeout: 600_000 });
+
 // ---------------------------------------------------------------------------------------------
 // Compare, faults and malformed links
 
