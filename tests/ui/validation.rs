@@ -40,7 +40,11 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     assert!(app.warnings().is_empty(), "{:?}", app.warnings());
     let mut h = harness(app);
     h.step();
-    assert_eq!(h.state().tab(), "study", "view=reproduce shows the Reproduce tab");
+    assert_eq!(
+        h.state().tab(),
+        "study",
+        "view=reproduce shows the Reproduce tab"
+    );
     let v = validation(&h);
     assert_eq!(v["state"], "running", "{v}");
     // The replay ran in the first frame's slice; the fingerprint goes on over frames.
@@ -50,14 +54,20 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     let mut frames = 1;
     let mut last = 0.0;
     while validation(&h)["state"] == "running" {
-        assert!(t0.elapsed() < Duration::from_secs(300), "not done after {frames} frames");
+        assert!(
+            t0.elapsed() < Duration::from_secs(300),
+            "not done after {frames} frames"
+        );
         h.step();
         frames += 1;
         let p = validation(&h)["progress"].as_f64().unwrap();
         assert!(p >= last, "progress went back: {last} -> {p}");
         last = p;
     }
-    assert!(frames > 3, "the fingerprint took {frames} frames: not sliced");
+    assert!(
+        frames > 3,
+        "the fingerprint took {frames} frames: not sliced"
+    );
     let v = validation(&h);
     assert_eq!(v["state"], "done");
     assert_eq!(v["passed"], true, "{v}");
@@ -92,7 +102,10 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     assert!(shown(&h, &bits(Lang::Fr)), "no {:?}", bits(Lang::Fr));
     assert!(shown(&h, Va::Same.text_in(Lang::Fr)));
     assert!(shown(&h, "1,06e-6"), "French decimal comma");
-    assert!(!shown(&h, &acado(Lang::En)), "English left on the French page");
+    assert!(
+        !shown(&h, &acado(Lang::En)),
+        "English left on the French page"
+    );
     assert!(!shown(&h, Va::Same.text_in(Lang::En)));
     i18n::set_lang(Lang::En);
 }
@@ -103,7 +116,11 @@ fn the_button_starts_the_checks_and_the_study_tab_answers_to_both_names() {
         let mut h = harness(KiteApp::new_with_hash(hash));
         h.step();
         assert_eq!(h.state().tab(), "study", "{hash}");
-        assert_eq!(validation(&h)["state"], "idle", "{hash}: a link without validate");
+        assert_eq!(
+            validation(&h)["state"],
+            "idle",
+            "{hash}: a link without validate"
+        );
         h.get_by_label(Va::Run.text_in(Lang::En)).click();
         h.step();
         h.step();
@@ -117,7 +134,10 @@ fn the_button_starts_the_checks_and_the_study_tab_answers_to_both_names() {
 fn a_malformed_validate_entry_is_named_and_runs_nothing() {
     let h = harness(KiteApp::new_with_hash("#view=reproduce&validate=soon"));
     let w = h.state().warnings();
-    assert!(w.len() == 1 && w[0].contains("validate") && w[0].contains("soon"), "{w:?}");
+    assert!(
+        w.len() == 1 && w[0].contains("validate") && w[0].contains("soon"),
+        "{w:?}"
+    );
     assert_eq!(validation(&h)["state"], "idle");
 }
 

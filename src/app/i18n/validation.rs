@@ -34,11 +34,11 @@ crate::catalogue! {
         NoTolerance => "—", "—";
         AtMost => "≤ {tol}", "≤ {tol}";
         Line => "line length r", "longueur de ligne r";
-        Azimuth => "azimuth φ", "azimut φ";
-        Colatitude => "colatitude θ", "colatitude θ";
+        Azimuth => "azimuth Φ", "azimut Φ";
+        Colatitude => "colatitude Θ", "colatitude Θ";
         LineRate => "reeling speed dr/dt", "vitesse de déroulement dr/dt";
-        AzimuthRate => "dφ/dt", "dφ/dt";
-        ColatitudeRate => "dθ/dt", "dθ/dt";
+        AzimuthRate => "dΦ/dt", "dΦ/dt";
+        ColatitudeRate => "dΘ/dt", "dΘ/dt";
         Roll => "roll Ψ", "roulis Ψ";
         Lift => "lift coefficient C_L", "coefficient de portance C_L";
         Power => "Mean power at the stored states {mw} MW (about 6.6 MW expected); peak line tension {kn} kN.",
@@ -103,7 +103,7 @@ pub fn stopped_text(s: &Stopped) -> String {
 
 /// Why the replay stopped, in `lang`: from the core's [`Stop`], with its numbers.
 pub fn stopped_text_in(lang: Lang, s: &Stopped) -> String {
-    let fill = |m: Va, args: &[(&str, &dyn std::fmt::Display)]| {
+    let fill = |m: Va, args: &[(&str, &dyn std::fmt::Display)]| -> String {
         super::fill(m.text_in(lang), args)
     };
     let why = match s.reason {
@@ -165,7 +165,10 @@ mod tests {
                 reason,
             };
             let (en, fr) = (stopped_text_in(Lang::En, &s), stopped_text_in(Lang::Fr, &s));
-            assert!(en.starts_with("The flight stopped at t = 2.500 s: "), "{en}");
+            assert!(
+                en.starts_with("The flight stopped at t = 2.500 s: "),
+                "{en}"
+            );
             assert!(fr.starts_with("Le vol s'est arrêté à t = 2,500 s"), "{fr}");
             assert!(en.contains(en_n) && fr.contains(fr_n), "{en} / {fr}");
             assert_ne!(en, fr);

@@ -147,7 +147,6 @@ impl SphereGeometry {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -166,7 +165,10 @@ mod tests {
         assert!((mid - rect.center()).length() < 1e-3, "{mid:?}");
         // Looking downwind (+x), +y is on the left: 100 m of the 200 m span is half the height.
         let left = pr.project(c + DVec3::new(0.0, 100.0, 0.0));
-        assert!((left.x - (rect.center().x - 150.0)).abs() < 1e-3, "{left:?}");
+        assert!(
+            (left.x - (rect.center().x - 150.0)).abs() < 1e-3,
+            "{left:?}"
+        );
         let up = pr.project(c + DVec3::new(0.0, 0.0, 100.0));
         assert!((up.y - rect.top()).abs() < 1e-3, "{up:?}");
     }

@@ -22,7 +22,7 @@ pub fn orbit_view(ui: &mut Ui, cam: &mut Camera, r: &AcadoReport) {
     ui.label(RichText::new(Va::OrbitTitle.t()).small());
     let w = ui.available_width().clamp(200.0, 620.0);
     let rect = egui::Rect::from_min_size(ui.cursor().min, vec2(w, (w * 0.7).max(220.0)));
-    sphere::interact(ui, rect, cam, Va::OrbitHelp.t());
+    let _ = sphere::interact(ui, rect, cam, Va::OrbitHelp.t());
     let pts: Vec<DVec3> = r
         .path
         .iter()
@@ -49,7 +49,10 @@ pub fn orbit_view(ui: &mut Ui, cam: &mut Camera, r: &AcadoReport) {
     let (out, inn) = (theme::GOOD, theme::DIRECTION_UP);
     for (w, p) in r.path.windows(2).zip(pts.windows(2)) {
         let colour = if w[1].r_m >= w[0].r_m { out } else { inn };
-        painter.line_segment([pr.project(p[0]), pr.project(p[1])], Stroke::new(2.5, colour));
+        painter.line_segment(
+            [pr.project(p[0]), pr.project(p[1])],
+            Stroke::new(2.5, colour),
+        );
     }
     let font = FontId::proportional(11.0);
     for (k, n) in r.nodes.iter().enumerate() {
@@ -67,7 +70,12 @@ pub fn orbit_view(ui: &mut Ui, cam: &mut Camera, r: &AcadoReport) {
             );
         }
     }
-    legend(&painter, rect, &pal, [(Va::ReelOut, out), (Va::ReelIn, inn)]);
+    legend(
+        &painter,
+        rect,
+        &pal,
+        [(Va::ReelOut, out), (Va::ReelIn, inn)],
+    );
 }
 
 /// Meridians Φ = −15°…15° and parallels Θ = 60°…85° every 5°, on the sphere of the first
@@ -92,7 +100,13 @@ fn grid(painter: &egui::Painter, pr: &Projector, pal: &Palette, r0: f64) {
             .find(|q| inside.contains(*q))
             .unwrap_or(q);
         if inside.contains(q) {
-            painter.text(q, Align2::CENTER_TOP, format!("Φ {ph:+.0}°"), font.clone(), pal.text);
+            painter.text(
+                q,
+                Align2::CENTER_TOP,
+                format!("Φ {ph:+.0}°"),
+                font.clone(),
+                pal.text,
+            );
         }
     }
     for k in 0..=5 {
@@ -104,7 +118,13 @@ fn grid(painter: &egui::Painter, pr: &Projector, pal: &Palette, r0: f64) {
             .map(|j| pr.project(at(r0, deg(-15.0 + j as f64), deg(th))))
             .find(|q| inside.contains(*q) && q.x > inside.left() + 44.0);
         if let Some(q) = q {
-            painter.text(q, Align2::RIGHT_BOTTOM, format!("Θ {th:.0}°"), font.clone(), pal.text);
+            painter.text(
+                q,
+                Align2::RIGHT_BOTTOM,
+                format!("Θ {th:.0}°"),
+                font.clone(),
+                pal.text,
+            );
         }
     }
 }
@@ -115,13 +135,27 @@ fn legend(painter: &egui::Painter, rect: egui::Rect, pal: &Palette, lines: [(Va,
     let mut y = rect.top() + 8.0;
     for (what, col) in lines {
         painter.line_segment(
-            [pos2(rect.left() + 10.0, y + 6.0), pos2(rect.left() + 28.0, y + 6.0)],
+            [
+                pos2(rect.left() + 10.0, y + 6.0),
+                pos2(rect.left() + 28.0, y + 6.0),
+            ],
             Stroke::new(3.0, col),
         );
-        painter.text(pos2(rect.left() + 34.0, y), Align2::LEFT_TOP, what.t(), font.clone(), pal.text);
+        painter.text(
+            pos2(rect.left() + 34.0, y),
+            Align2::LEFT_TOP,
+            what.t(),
+            font.clone(),
+            pal.text,
+        );
         y += 16.0;
     }
-    painter.circle(pos2(rect.left() + 19.0, y + 6.0), 3.5, pal.text, Stroke::new(1.0, pal.plate));
+    painter.circle(
+        pos2(rect.left() + 19.0, y + 6.0),
+        3.5,
+        pal.text,
+        Stroke::new(1.0, pal.plate),
+    );
     painter.text(
         pos2(rect.left() + 34.0, y),
         Align2::LEFT_TOP,
@@ -130,4 +164,3 @@ fn legend(painter: &egui::Painter, rect: egui::Rect, pal: &Palette, lines: [(Va,
         pal.text,
     );
 }
-

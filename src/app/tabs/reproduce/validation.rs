@@ -8,9 +8,9 @@
 //! [`FingerprintRun`], which gives the same bits however it is sliced), so they need none
 //! of the batch machinery. `#view=reproduce&validate` starts them when the link is opened.
 
-use crate::app::i18n::validation::{sci, stopped_text, Va};
 use super::orbit;
 use crate::app::i18n::num;
+use crate::app::i18n::validation::{sci, stopped_text, Va};
 use crate::app::widgets::sphere::Camera;
 use crate::app::widgets::theme;
 
@@ -152,7 +152,9 @@ impl Validation {
             let Checks::Running(r) = std::mem::replace(&mut self.state, Checks::Idle) else {
                 unreachable!("matched above");
             };
-            let wall = r.fingerprint_started.map_or(0.0, |t| t.elapsed().as_secs_f64());
+            let wall = r
+                .fingerprint_started
+                .map_or(0.0, |t| t.elapsed().as_secs_f64());
             self.state = Checks::Done(Box::new(Done {
                 replay: r.replay.expect("the replay runs in the first slice"),
                 fingerprint: r.fingerprint.check(),
@@ -197,31 +199,33 @@ impl Validation {
 
     /// Draw the section: title, intro, the run button or the progress, then each check.
     pub fn ui(&mut self, ui: &mut Ui) {
-        ui.strong(RichText::new(Va::Title.t()).size(ui.text_style_height(&egui::TextStyle::Heading) * 0.85));
+        ui.strong(
+            RichText::new(Va::Title.t())
+                .size(ui.text_style_height(&egui::TextStyle::Heading) * 0.85),
+        );
         ui.label(Va::Intro.t());
         ui.add_space(4.0);
         let total = total_steps();
-        match &self.state {
-            Checks::Running(r) => {
-                ui.add(
-                    egui::ProgressBar::new(r.fingerprint.progress() as f32)
-                        .show_percentage()
-                        .desired_width(ui.available_width().min(500.0)),
-                );
-                let (done, n) = r.fingerprint.steps();
-                ui.label(Va::Fingerprinting.fill(&[("done", &done), ("n", &n)]));
-            }
-            state => {
-                let label = if matches!(state, Checks::Done(_)) {
-                    Va::RunAgain
-                } else {
-                    Va::Run
-                };
-                let tip = Va::RunTip.fill(&[("steps", &total)]);
-                if ui.button(label.t()).on_hover_text(tip).clicked() {
-                    self.start();
-                }
-            }
+        let mut start = false;
+        if let Checks::Running(r) = &self.state {
+            ui.add(
+                egui::ProgressBar::new(r.fingerprint.progress() as f32)
+                    .show_percentage()
+                    .desired_width(ui.available_width().min(500.0)),
+            );
+            let (done, n) = r.fingerprint.steps();
+            ui.label(Va::Fingerprinting.fill(&[("done", &done), ("n", &n)]));
+        } else {
+            let label = if matches!(self.state, Checks::Done(_)) {
+                Va::RunAgain
+            } else {
+                Va::Run
+            };
+            let tip = Va::RunTip.fill(&[("steps", &total)]);
+            start = ui.button(label.t()).on_hover_text(tip).clicked();
+        }
+        if start {
+            self.start();
         }
         let replay = match &self.state {
             Checks::Running(r) => r.replay.as_ref(),
@@ -259,7 +263,11 @@ pub fn split_validate(hash: &str) -> (String, Option<Result<(), String>>) {
                 return true;
             }
             let ok = pair.trim() == LINK_KEY || matches!(v.trim(), "1" | "true");
-            asked = Some(if ok { Ok(()) } else { Err(v.trim().to_string()) });
+            asked = Some(if ok {
+                Ok(())
+            } else {
+                Err(v.trim().to_string())
+            });
             false
         })
         .collect();
@@ -296,7 +304,11 @@ fn acado_ui(ui: &mut Ui, cam: &mut Camera, rep: &Replay) {
             ("mw", &num(r.mean_power_nodes_w / 1e6, 3)),
             ("kn", &num(r.peak_tension_n / 1e3, 1)),
         ]));
-        ui.label(RichText::new(Va::Hash.fill(&[("hash", &r.state_hash)])).small().weak());
+        ui.label(
+            RichText::new(Va::Hash.fill(&[("hash", &r.state_hash)]))
+                .small()
+                .weak(),
+        );
     };
     if wide {
         ui.horizontal_top(|ui| {
@@ -319,9 +331,9 @@ fn deviations(ui: &mut Ui, r: &AcadoReport) {
     let angle = Va::AtMost.fill(&[("tol", &format!("{} rad", sci(r.angle_tol_rad, 0)))]);
     let length = Va::AtMost.fill(&[("tol", &format!("{} m", sci(r.r_tol_m, 0)))]);
     let rows: [(Va, f64, &str, Option<&str>); 8] = [
-        (Va::Line, d.r_m, "m", Some(&length)),
-        (Va::Azimuth, d.phi_rad, "rad", Some(&angle)),
-        (Va::Colatitude, d.theta_rad, "rad", Some(&angle)),
+        (Va::Line, d.r_m, "m", Some(length.as_str())),
+        (Va::Azimuth, d.phi_rad, "rad", Some(angle.as_str())),
+        (Va::Colatitude, d.theta_rad, "rad", Some(angle.as_str())),
         (Va::LineRate, d.r_dot_m_s, "m/s", None),
         (Va::AzimuthRate, d.phi_dot_rad_s, "rad/s", None),
         (Va::ColatitudeRate, d.theta_dot_rad_s, "rad/s", None),
