@@ -27,7 +27,6 @@ fn verdict(lang: Lang, what: Va, passed: Va) -> String {
     i18n::fill(
         Va::Verdict.text_in(lang),
         &[
-            ("mark", &"✔"),
             ("what", &what.text_in(lang)),
             ("verdict", &passed.text_in(lang)),
         ],
@@ -144,7 +143,7 @@ fn a_malformed_validate_entry_is_named_and_runs_nothing() {
 /// Every character of the section's messages, in both languages, exists in egui's fonts.
 #[test]
 fn every_character_of_the_validation_messages_has_a_glyph() {
-    let mut text = String::from("✔✖");
+    let mut text = String::new();
     for l in Lang::ALL {
         for m in Va::ALL {
             text.push_str(m.text_in(l));

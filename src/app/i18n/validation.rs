@@ -21,8 +21,8 @@ crate::catalogue! {
             "Vol de la boucle descendante centrée\u{a0}: {done} pas sur {n}";
         Passed => "passed", "réussie";
         Failed => "failed", "échouée";
-        /// A check's verdict line: its mark, its name, passed or failed.
-        Verdict => "{mark} {what}: {verdict}", "{mark} {what}\u{a0}: {verdict}";
+        /// A check's verdict line (in green or red): its name, passed or failed.
+        Verdict => "{what}: {verdict}", "{what}\u{a0}: {verdict}";
 
         // The ACADO replay.
         AcadoName => "ACADO's power-kite orbit, replayed", "L'orbite du cerf-volant de puissance d'ACADO, rejouée";

@@ -276,12 +276,12 @@ pub fn split_validate(hash: &str) -> (String, Option<Result<(), String>>) {
 
 /// A check's verdict line, in green or red.
 fn verdict(ui: &mut Ui, what: &str, passed: bool) {
-    let (mark, word, colour) = if passed {
-        ("✔", Va::Passed, theme::GOOD)
+    let (word, colour) = if passed {
+        (Va::Passed, theme::GOOD)
     } else {
-        ("✖", Va::Failed, theme::BAD)
+        (Va::Failed, theme::BAD)
     };
-    let text = Va::Verdict.fill(&[("mark", &mark), ("what", &what), ("verdict", &word.t())]);
+    let text = Va::Verdict.fill(&[("what", &what), ("verdict", &word.t())]);
     ui.label(RichText::new(text).strong().color(colour));
 }
 
