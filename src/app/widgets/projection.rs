@@ -2,7 +2,7 @@
 //! wire frame of the quarter sphere for one line length.
 
 use crate::sim::physics::kite_position;
-use egui::{pos2, Pos2, Rect};
+use egui::{pos2, vec2, Pos2, Rect};
 use glam::DVec3;
 
 /// Orbit camera: yaw about the vertical, pitch above the horizon, zoom factor.
@@ -100,9 +100,9 @@ pub struct SphereGeometry {
     pub r: f64,
     pub h_a: f64,
     /// Meridians Φ = −90°…90° every 15°, from the zenith to the horizon.
-    meridians: Vec<(f64, Vec<DVec3>)>,
+    pub(crate) meridians: Vec<(f64, Vec<DVec3>)>,
     /// Parallels Θ = 15°…75° every 15°, Φ from −90° to 90°.
-    parallels: Vec<(f64, Vec<DVec3>)>,
+    pub(crate) parallels: Vec<(f64, Vec<DVec3>)>,
 }
 
 impl SphereGeometry {

@@ -15,7 +15,7 @@ use crate::sim::path::TargetPath;
 use crate::sim::physics::{kite_position, local_triad, true_wind_local};
 use crate::sim::{Params, StepOutput};
 use egui::{
-    pos2, vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Response, Sense, Shape, Stroke, Ui,
+    vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Response, Sense, Shape, Stroke, Ui,
 };
 use glam::DVec3;
 
