@@ -11,5 +11,6 @@ mod controls_fr;
 mod explore_fr;
 mod learn;
 mod tabs;
+mod towing;
 mod views_fr;
 mod visual;

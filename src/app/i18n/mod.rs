@@ -23,6 +23,7 @@ pub mod learn;
 pub mod params;
 pub mod reproduce;
 pub mod study;
+pub mod towing;
 pub mod verdict;
 
 use std::cell::Cell;

@@ -5,6 +5,7 @@ pub mod compare;
 pub mod explore;
 pub mod flight;
 pub mod reproduce;
+pub mod towing;
 
 use crate::app::tab::Tab;
 use crate::sim::Params;
@@ -17,6 +18,7 @@ pub fn all() -> Vec<Box<dyn Tab>> {
         Box::new(flight::FlightView::new(&p)),
         Box::new(compare::CompareView::new(&p)),
         Box::new(explore::ExploreView::new(&p)),
+        Box::new(towing::TowingView::default()),
         Box::new(reproduce::StudyView::default()),
     ]
 }

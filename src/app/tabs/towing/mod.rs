@@ -1,0 +1,510 @@
+//! The Towing tab: the question the people who sail with a ship kite ask. The view from above
+//! shows the ship, the wind and the kite's track, with the line's pull at the ship split into
+//! forward and sideways; the wind angle is set by dragging the wind arrow round the ship or
+//! with a slider. Readouts give the pull's phase averages as `kiteloop run` reports them, and
+//! the polar (`kiteloop polar`'s runs, computed here as a background job) shows at which wind
+//! angles the kite helps the ship at all.
+//!
+//! The tab flies the Flight tab's runs (the user's parameters and the other model's
+//! baseline), so switching between the two never restarts the flight.
+
+pub mod plan;
+pub mod polar_job;
+pub mod polar_plot;
+
+use crate::app::engine::live::LiveRun;
+use crate::app::i18n::common::Common;
+use crate::app::i18n::crash::reason_text;
+use crate::app::i18n::explore::direction_name;
+use crate::app::i18n::controls::capitalised;
+use crate::app::i18n::towing::Tw;
+use crate::app::i18n::{kn, num};
+use crate::app::tab::{Action, Shared, Tab};
+use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
+use crate::app::widgets::sliders::{Held, Look};
+use crate::app::widgets::theme;
+use crate::sim::polar::{forward_angles, PolarRow};
+use crate::sim::{Direction, Params};
+use egui::{RichText, Ui};
+use plan::{PlanScene, WindDrag};
+use polar_job::{Phase, PolarJob};
+use serde::Serialize;
+use serde_json::Value;
+use web_time::Instant;
+
+/// The link entry that starts the polar when the link opens: `polar=on` or `polar=best`.
+pub const POLAR_KEY: &str = "polar";
+/// Central width from which the view and the polar stand side by side, points.
+const TWO_COLUMNS: f32 = 760.0;
+
+/// The Towing tab's own state.
+#[derive(Default)]
+pub struct TowingView {
+    /// The controls window is shown (phone layout).
+    controls_open: bool,
+    held: Held,
+    /// The wind arrow while it is dragged.
+    pub drag: WindDrag,
+    /// The polar, once asked for.
+    pub polar: Option<PolarJob>,
+    /// The polar tries every placement at each angle.
+    pub best: bool,
+    /// The polar a link asked for (best placement or not), until its parameters are known.
+    linked: Option<bool>,
+}
+
+impl TowingView {
+    /// The runs the tab flies: the Flight tab's, `p` and its other-model baseline.
+    pub fn runs(p: &Params) -> Vec<Params> {
+        let mut b = p.clone();
+        b.model = crate::sim::live::other_model(p.model);
+        vec![p.clone(), b]
+    }
+
+    /// Start the polar of `p` (replacing one in progress).
+    pub fn start_polar(&mut self, p: &Params) {
+        self.polar = PolarJob::new(p, self.best).ok();
+    }
+
+    fn running(&self) -> bool {
+        self.polar.as_ref().is_some_and(|j| j.phase() == Phase::Running)
+    }
+
+    /// The wind angle and ship speed sliders and the direction.
+    fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let p = shared.params;
+        ui.heading(Tw::WindShip.t());
+        let angle = Look {
+            id: "towing wind angle",
+            label: Tw::Angle.t(),
+            range: (-180.0, 180.0),
+            unit: "°",
+            idea: Tw::AngleIdea.t(),
+            tech: Tw::AngleTech.t(),
+        };
+        let shown = self.drag.held_deg.unwrap_or(p.wind.angle_deg);
+        if let Some(v) = self.held.slider(ui, &angle, shown) {
+            actions.push(Action::Set("wind.angle_deg", Value::from(v.round())));
+        }
+        let speed = Look {
+            id: "towing ship speed",
+            label: Tw::Speed.t(),
+            range: (-10.0, 15.0),
+            unit: "m/s",
+            idea: Tw::SpeedIdea.t(),
+            tech: Tw::SpeedTech.t(),
+        };
+        if let Some(v) = self.held.slider(ui, &speed, p.ship.speed_m_s) {
+            let v = (v * 10.0).round() / 10.0;
+            actions.push(Action::Set("ship.speed_m_s", Value::from(v)));
+        }
+        ui.horizontal(|ui| {
+            ui.label(Tw::DirectionLabel.t());
+            for (d, name) in [(Direction::Down, Common::DirDown), (Direction::Up, Common::DirUp)] {
+                let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
+                if r.clicked() && p.path.direction != d {
+                    actions.push(Action::Set("path.direction", Value::from(d.as_str())));
+                }
+            }
+        });
+    }
+
+    /// The view from above in a rectangle `h` high.
+    fn plan(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
+        ui.strong(Tw::PlanTitle.t());
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        let run = shared.run;
+        let scene = PlanScene {
+            params: run.params(),
+            out: run.output(),
+            trail: &run.run(0).trail,
+        };
+        plan::plan_view(ui, rect, &mut self.drag, &scene, actions);
+        ui.label(RichText::new(Tw::PlanHint.t()).small().weak());
+    }
+
+    /// The polar: its buttons, progress, diagram and table.
+    fn polar_ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
+        ui.strong(Tw::PolarTitle.t());
+        let running = self.running();
+        ui.horizontal_wrapped(|ui| {
+            let go = ui
+                .add_enabled(!running, egui::Button::new(Tw::Compute.t()))
+                .on_hover_text(Tw::ComputeTip.t());
+            if go.clicked() {
+                self.start_polar(shared.params);
+            }
+            let before = self.best;
+            ui.checkbox(&mut self.best, Tw::Best.t())
+                .on_hover_text(Tw::BestTip.t());
+            if self.best != before && self.polar.is_some() {
+                self.start_polar(shared.params);
+            }
+            if running
+                && ui.button(Tw::Cancel.t()).clicked()
+            {
+                if let Some(j) = &mut self.polar {
+                    j.cancel();
+                }
+            }
+        });
+        let Some(job) = &self.polar else {
+            ui.label(Tw::Intro.t());
+            return;
+        };
+        let (done, all) = job.counts();
+        ui.horizontal_wrapped(|ui| {
+            let bar = egui::ProgressBar::new(job.progress() as f32)
+                .show_percentage()
+                .desired_width((ui.available_width() * 0.45).min(260.0));
+            ui.add(bar);
+            let s = num(job.elapsed_s(), 1);
+            let text = match job.phase() {
+                Phase::Running => Tw::Running.fill(&[("done", &done), ("all", &all), ("s", &s)]),
+                Phase::Done => Tw::Done.fill(&[("all", &all), ("s", &s)]),
+                Phase::Cancelled => Tw::Cancelled.fill(&[("done", &done), ("all", &all)]),
+            };
+            ui.label(text);
+        });
+        if !job.fits(shared.params) {
+            ui.colored_label(theme::CAUTION, Tw::Stale.t());
+        }
+        let best_key = job.spec.best.as_ref().map(|_| polar_job::BEST.0);
+        let rows = job.rows();
+        let w = ui.available_width();
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(w, h));
+        polar_plot::polar_plot(ui, rect, rows, shared.params, best_key, actions);
+        ui.label(RichText::new(Tw::Axes.t()).small().weak());
+        for d in [Direction::Down, Direction::Up] {
+            let mine: Vec<&PolarRow> = rows.iter().filter(|r| r.direction == d).collect();
+            if mine.len() < polar_job::ANGLES.2 {
+                continue;
+            }
+            let dir = direction_name(d.as_str());
+            let fwd = forward_angles(mine.iter().copied());
+            let text = match (fwd.first(), fwd.last()) {
+                (Some(lo), Some(hi)) => Tw::Helps.fill(&[
+                    ("dir", &dir),
+                    ("lo", &num(*lo, 0)),
+                    ("hi", &num(*hi, 0)),
+                ]),
+                _ => Tw::NeverHelps.fill(&[("dir", &dir)]),
+            };
+            ui.label(text);
+        }
+        table(ui, rows, best_key, actions);
+    }
+}
+
+/// The polar's points as a table; each number is a button that flies it (the keyboard's
+/// way to a point of the diagram).
+fn table(ui: &mut Ui, rows: &[PolarRow], best_key: Option<&'static str>, actions: &mut Vec<Action>) {
+    if rows.is_empty() {
+        return;
+    }
+    egui::CollapsingHeader::new(Tw::Rows.t())
+        .id_salt("towing_rows")
+        .default_open(false)
+        .show(ui, |ui| {
+            egui::Grid::new("towing_rows_grid")
+                .striped(true)
+                .num_columns(if best_key.is_some() { 4 } else { 3 })
+                .show(ui, |ui| {
+                    ui.strong(format!("{} (°)", Tw::ColAngle.t()));
+                    for d in [Common::DirDown, Common::DirUp] {
+                        ui.strong(Tw::ColForward.fill(&[("dir", &d)]));
+                    }
+                    if best_key.is_some() {
+                        ui.strong(Tw::ColPlace.t());
+                    }
+                    ui.end_row();
+                    let mut angles: Vec<f64> = rows.iter().map(|r| r.wind_angle_deg).collect();
+                    angles.dedup();
+                    for a in angles {
+                        ui.label(num(a, 0));
+                        let of = |d: Direction| rows.iter().find(|r| r.wind_angle_deg == a && r.direction == d);
+                        for d in [Direction::Down, Direction::Up] {
+                            match of(d) {
+                                Some(r) if r.flew => {
+                                    let f = num(r.forward_mean_n.unwrap_or_default() / 1e3, 3);
+                                    if ui.button(f).on_hover_text(Tw::FlyTip.t()).clicked() {
+                                        actions.push(polar_plot::fly(r, best_key));
+                                    }
+                                }
+                                Some(_) => {
+                                    ui.label(Tw::NoFlight.t());
+                                }
+                                None => {
+                                    ui.label("–");
+                                }
+                            }
+                        }
+                        if best_key.is_some() {
+                            let o = |d| of(d).and_then(|r| r.placement).map_or("–".into(), |x| num(x, 0));
+                            ui.label(format!("{} / {}", o(Direction::Down), o(Direction::Up)));
+                        }
+                        ui.end_row();
+                    }
+                });
+        });
+}
+
+/// The pull at the ship, now and phase-averaged, in plain words with the symbols in the
+/// tooltips.
+fn readouts(ui: &mut Ui, run: &LiveRun) {
+    let p = run.params();
+    let o = run.output();
+    let avg = &run.run(0).avg;
+    let tow = avg.towing.as_ref();
+    let n = avg.cycles();
+    ui.strong(Tw::Pull.t());
+    let mean = |f: Option<f64>| f.map_or("–".to_string(), kn);
+    let h = p.ship.attach_height_m;
+    egui::Grid::new("towing_readouts")
+        .num_columns(2)
+        .spacing([12.0, 3.0])
+        .show(ui, |ui| {
+            let row = |ui: &mut Ui, name: &str, tip: &str, value: String| {
+                ui.label(name).on_hover_text(tip);
+                ui.label(RichText::new(value).strong()).on_hover_text(tip);
+                ui.end_row();
+            };
+            let discard = num(run.discard_s(), 0);
+            let mean_tip = Tw::ForwardMeanTip.fill(&[("n", &n), ("s", &discard)]);
+            row(ui, Tw::ForwardNow.t(), Tw::ForwardNowTip.t(), kn(o.forward_n));
+            row(ui, Tw::ForwardMean.t(), &mean_tip, mean(tow.map(|t| t.forward.mean_n)));
+            row(ui, Tw::SideMean.t(), Tw::SideMeanTip.t(), mean(tow.map(|t| t.side.mean_n)));
+            let heel = tow.map_or("–".into(), |t| format!("{} kN·m", num(t.side.mean_n * h / 1e3, 2)));
+            row(ui, Tw::Heel.t(), &Tw::HeelTip.fill(&[("h", &num(h, 1))]), heel);
+            let thrust = if p.ship.speed_m_s == 0.0 {
+                Tw::ThrustZero.t().to_string()
+            } else {
+                tow.map_or("–".into(), |t| {
+                    format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2))
+                })
+            };
+            row(ui, Tw::Thrust.t(), Tw::ThrustTip.t(), thrust);
+            let tension = avg.stats.as_ref().map(|s| s.mean_n);
+            row(ui, Tw::Tension.t(), Tw::TheoryTip.t(), mean(tension));
+            row(ui, Tw::Theory.t(), Tw::TheoryTip.t(), mean(tow.map(|t| t.theory.mean_n)));
+            row(ui, Tw::TheoryNow.t(), Tw::TheoryTip.t(), kn(o.theory_n));
+        });
+    if let Some(c) = run.crashed() {
+        ui.colored_label(
+            theme::BAD,
+            Tw::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason_text(&c.reason))]),
+        );
+    } else if tow.is_none() {
+        ui.label(
+            RichText::new(Tw::Waiting.fill(&[
+                ("s", &num(run.discard_s(), 0)),
+                ("t", &num(o.time_s, 1)),
+            ]))
+            .small(),
+        );
+    } else {
+        ui.label(RichText::new(Tw::Loops.fill(&[("n", &n)])).small().weak());
+    }
+}
+
+/// The polar in the status.
+#[derive(Serialize)]
+pub struct PolarStatus<'a> {
+    /// "idle", "running", "done" or "cancelled".
+    pub state: &'static str,
+    /// Share of its steps taken, in [0, 1].
+    pub progress: f64,
+    /// It tries every placement at each angle.
+    pub best: bool,
+    /// Runs ended and runs in all.
+    pub runs_done: usize,
+    pub runs: usize,
+    /// Wall time since it started (to its end), s.
+    pub elapsed_s: f64,
+    /// The rows of the angles whose runs all ended, as `kiteloop polar --format json`'s.
+    pub rows: &'a [PolarRow],
+}
+
+/// The Towing tab's part of the status (`towing`): the live pull at the ship and the polar.
+#[derive(Serialize)]
+pub struct TowingStatus<'a> {
+    pub wind_angle_deg: f64,
+    pub ship_speed_m_s: f64,
+    /// The forward and sideways pull now, N.
+    pub forward_now_n: f64,
+    pub side_now_n: f64,
+    /// Their phase averages, as `kiteloop run` reports them (null before a loop).
+    pub forward_mean_n: Option<f64>,
+    pub side_mean_n: Option<f64>,
+    /// The mean heeling moment, N·m.
+    pub heel_moment_nm: Option<f64>,
+    /// The mean thrust power, W (0 at ship speed 0).
+    pub thrust_power_w: Option<f64>,
+    /// The quasi-steady crosswind law now and its phase average, N.
+    pub theory_now_n: f64,
+    pub theory_mean_n: Option<f64>,
+    /// The line tension's phase average, N.
+    pub mean_traction_n: Option<f64>,
+    pub cycles: usize,
+    pub sim_time_s: f64,
+    pub steps: u64,
+    pub discard_s: f64,
+    pub polar: PolarStatus<'a>,
+}
+
+impl Tab for TowingView {
+    fn key(&self) -> &'static str {
+        "towing"
+    }
+
+    fn label(&self, _narrow: bool) -> &'static str {
+        Tw::Tab.t()
+    }
+
+    fn tooltip(&self) -> &'static str {
+        Tw::TabTip.t()
+    }
+
+    fn shortcut(&self) -> (egui::Key, &'static str) {
+        (egui::Key::T, Tw::Shortcut.t())
+    }
+
+    fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
+        Some(Self::runs(params))
+    }
+
+    fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
+        let mut warnings = Vec::new();
+        let mut kept = Vec::new();
+        for part in rest.split('&').filter(|s| !s.is_empty()) {
+            match part.split_once('=') {
+                Some((POLAR_KEY, v)) => match v {
+                    "on" => self.linked = Some(false),
+                    "best" => self.linked = Some(true),
+                    _ => warnings.push(format!("{POLAR_KEY}={v}: allowed on, best")),
+                },
+                _ => kept.push(part),
+            }
+        }
+        *rest = kept.join("&");
+        (warnings, self.linked.is_some())
+    }
+
+    fn link_opened(&mut self, params: &Params) {
+        if let Some(best) = self.linked.take() {
+            self.best = best;
+            self.start_polar(params);
+        }
+    }
+
+    fn advance(&mut self, budget_ms: f64, _front: bool) {
+        if let Some(j) = &mut self.polar {
+            j.advance(Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3));
+        }
+    }
+
+    fn progress(&self) -> Option<f64> {
+        self.running()
+            .then(|| self.polar.as_ref().map_or(0.0, PolarJob::progress))
+    }
+
+    fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
+        let run = run?;
+        let p = run.params();
+        let o = run.output();
+        let avg = &run.run(0).avg;
+        let tow = avg.towing.as_ref();
+        let polar = match &self.polar {
+            None => PolarStatus {
+                state: "idle",
+                progress: 0.0,
+                best: self.best,
+                runs_done: 0,
+                runs: 0,
+                elapsed_s: 0.0,
+                rows: &[],
+            },
+            Some(j) => PolarStatus {
+                state: j.phase().key(),
+                progress: j.progress(),
+                best: j.spec.best.is_some(),
+                runs_done: j.counts().0,
+                runs: j.counts().1,
+                elapsed_s: j.elapsed_s(),
+                rows: j.rows(),
+            },
+        };
+        let s = TowingStatus {
+            wind_angle_deg: p.wind.angle_deg,
+            ship_speed_m_s: p.ship.speed_m_s,
+            forward_now_n: o.forward_n,
+            side_now_n: o.side_n,
+            forward_mean_n: tow.map(|t| t.forward.mean_n),
+            side_mean_n: tow.map(|t| t.side.mean_n),
+            heel_moment_nm: tow.map(|t| t.side.mean_n * p.ship.attach_height_m),
+            thrust_power_w: tow.map(|t| t.forward.mean_n * p.ship.speed_m_s),
+            theory_now_n: o.theory_n,
+            theory_mean_n: tow.map(|t| t.theory.mean_n),
+            mean_traction_n: avg.stats.as_ref().map(|s| s.mean_n),
+            cycles: avg.cycles(),
+            sim_time_s: o.time_s,
+            steps: run.run(0).steps(),
+            discard_s: run.discard_s(),
+            polar,
+        };
+        serde_json::to_value(s).ok()
+    }
+
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+
+    fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let (_, central) = panel_frames(ui);
+        let mut open = self.controls_open;
+        controls_side(ui, shared, &mut open, |ui| self.controls(ui, shared, actions));
+        self.controls_open = open;
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            warnings_banner(ui, shared, actions);
+            let w = ui.available_width();
+            let h = ui.available_height();
+            if w >= TWO_COLUMNS && !shared.narrow {
+                ui.columns(2, |cols| {
+                    let plan_h = (h * 0.62).min(cols[0].available_width()).max(240.0);
+                    egui::ScrollArea::vertical()
+                        .id_salt("towing_left")
+                        .show(&mut cols[0], |ui| {
+                            self.plan(ui, shared, actions, plan_h);
+                            ui.separator();
+                            readouts(ui, shared.run);
+                        });
+                    let polar_h = (h * 0.6).clamp(240.0, 520.0);
+                    egui::ScrollArea::vertical()
+                        .id_salt("towing_right")
+                        .show(&mut cols[1], |ui| self.polar_ui(ui, shared, actions, polar_h));
+                });
+            } else {
+                egui::ScrollArea::vertical()
+                    .id_salt("towing_scroll")
+                    .show(ui, |ui| {
+                        let plan_h = ui.available_width().min(420.0);
+                        self.plan(ui, shared, actions, plan_h);
+                        ui.separator();
+                        readouts(ui, shared.run);
+                        ui.separator();
+                        self.polar_ui(ui, shared, actions, 380.0);
+                    });
+            }
+        });
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
+        if shared.narrow
+            && ui
+                .selectable_label(self.controls_open, crate::app::i18n::controls::Ctl::Controls.t())
+                .clicked()
+        {
+            self.controls_open = !self.controls_open;
+        }
+    }
+}

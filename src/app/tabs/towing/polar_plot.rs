@@ -1,0 +1,263 @@
+//! The polar as sailors read it, as `kiteloop polar --plot` draws it: around, where the wind
+//! comes from seen from the ship (from behind at the bottom, from starboard on the right);
+//! outward, the mean forward pull, with labelled rings in kN. Down-loops and up-loops are
+//! two curves; an angle at which nothing flew is a cross on the outer ring, never a point
+//! at 0. The polar is mirror-symmetric (tests/towing.rs), so one half shows all of it. A
+//! click on a point, or its button in the table below, flies that angle and direction.
+
+use crate::app::i18n::common::Common;
+use crate::app::i18n::explore::direction_name;
+use crate::app::i18n::towing::Tw;
+use crate::app::i18n::{kn, num};
+use crate::app::tab::Action;
+use crate::app::widgets::marks::{Hit, Marks};
+use crate::app::widgets::plots::nice_step;
+use crate::app::widgets::theme::{self, Palette};
+use crate::sim::polar::PolarRow;
+use crate::sim::{Direction, Params};
+use egui::{pos2, vec2, Align2, FontId, Pos2, Rect, Sense, Shape, Stroke, Ui};
+use serde_json::Value;
+
+/// Pointer distance within which a click picks a point, points.
+const PICK_REACH: f32 = 12.0;
+
+/// The rings' scale: the centre's force, the outer ring's and the step between rings, kN.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rings {
+    pub f0: f64,
+    pub f1: f64,
+    pub step: f64,
+}
+
+impl Rings {
+    /// Rings for these forward pulls, kN: the centre the lowest ring at or below 0 (a
+    /// backward pull plots inside the bold 0 kN ring), as the CLI's plot.
+    pub fn of(forward_kn: impl IntoIterator<Item = f64>) -> Self {
+        let (lo, hi) = forward_kn
+            .into_iter()
+            .fold((0.0f64, 0.0f64), |(a, b), f| (a.min(f), b.max(f)));
+        let span = (hi - lo).max(1e-3);
+        let step = if hi == 0.0 && lo == 0.0 {
+            0.5
+        } else {
+            nice_step(span / 5.0)
+        };
+        let f0 = (lo / step).floor() * step;
+        let f1 = ((hi / step).ceil() * step).max(f0 + step);
+        Self { f0, f1, step }
+    }
+    /// The share of the outer radius at which `f_kn` plots.
+    fn share(&self, f_kn: f64) -> f32 {
+        (((f_kn - self.f0) / (self.f1 - self.f0)).clamp(0.0, 1.0)) as f32
+    }
+}
+
+/// The actions that fly a polar row live: its angle and direction, and its placement if it
+/// has one.
+pub fn fly(row: &PolarRow, best_key: Option<&'static str>) -> Action {
+    let mut set: Vec<(&'static str, Value)> = vec![
+        ("wind.angle_deg", Value::from(row.wind_angle_deg)),
+        ("path.direction", Value::from(row.direction.as_str())),
+    ];
+    if let (Some(k), Some(x)) = (best_key, row.placement) {
+        set.push((k, Value::from(x)));
+    }
+    let why = Tw::WhyFly.fill(&[
+        ("deg", &num(row.wind_angle_deg, 0)),
+        ("dir", &direction_name(row.direction.as_str())),
+    ]);
+    Action::SetMany(set, why)
+}
+
+/// A row's hover text.
+fn point_text(r: &PolarRow) -> String {
+    let dir = direction_name(r.direction.as_str());
+    let deg = num(r.wind_angle_deg, 0);
+    if !r.flew {
+        return Tw::NoFlightTip.fill(&[("deg", &deg), ("dir", &dir)]);
+    }
+    let place = r.placement.map_or(String::new(), |x| {
+        Tw::Placement.fill(&[("off", &num(x, 0))])
+    });
+    let o = |x: Option<f64>| x.map_or("–".to_string(), kn);
+    Tw::Point.fill(&[
+        ("deg", &deg),
+        ("dir", &dir),
+        ("fwd", &o(r.forward_mean_n)),
+        ("side", &o(r.side_mean_n)),
+        ("t", &o(r.mean_traction_n)),
+        ("place", &place),
+    ])
+}
+
+/// Draw the polar of `rows` into `rect`, with the angle flying now marked; a click on a
+/// point queues its flight.
+pub fn polar_plot(
+    ui: &mut Ui,
+    rect: Rect,
+    rows: &[PolarRow],
+    p: &Params,
+    best_key: Option<&'static str>,
+    actions: &mut Vec<Action>,
+) {
+    let resp = ui.allocate_rect(rect, Sense::click());
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, Tw::PolarName.t()));
+    let pal = Palette::of(ui);
+    let painter = ui.painter_at(rect);
+    let font = FontId::proportional(11.0);
+    let rings = Rings::of(rows.iter().filter_map(|r| r.forward_mean_n).map(|f| f / 1e3));
+    let left = 62.0;
+    let radius = (rect.height() / 2.0 - 26.0).min(rect.width() - left - 56.0).max(40.0);
+    let c = pos2(rect.left() + left, rect.center().y);
+    // δ (0: wind from behind, at the bottom) to a screen point: from starboard on the right.
+    let at = |delta: f64, share: f32| {
+        let a = delta.abs().to_radians() as f32;
+        c + vec2(a.sin(), a.cos()) * radius * share
+    };
+    // Rings, each labelled with its force at the top of the spine.
+    let mut f = rings.f0 + rings.step;
+    while f <= rings.f1 + 1e-9 {
+        let share = rings.share(f);
+        let pts: Vec<Pos2> = (0..=60).map(|k| at(3.0 * k as f64, share)).collect();
+        let zero = f.abs() < rings.step * 1e-6;
+        let stroke = if zero {
+            Stroke::new(2.0, pal.text)
+        } else {
+            Stroke::new(0.8, pal.grid_strong)
+        };
+        painter.add(Shape::line(pts, stroke));
+        painter.text(
+            at(180.0, share) + vec2(-4.0, 0.0),
+            Align2::RIGHT_CENTER,
+            format!("{} kN", num(f, decimals(rings.step))),
+            font.clone(),
+            pal.text,
+        );
+        f += rings.step;
+    }
+    // Spokes every 30°, labelled with the wind angle beyond the outer ring.
+    for k in 0..=6 {
+        let d = 30.0 * k as f64;
+        painter.line_segment([c, at(d, 1.0)], Stroke::new(0.6, pal.grid));
+        let u = (at(d, 1.0) - c).normalized();
+        painter.text(
+            at(d, 1.0) + u * 12.0,
+            Align2::CENTER_CENTER,
+            format!("{}°", num(d, 0)),
+            font.clone(),
+            pal.text,
+        );
+    }
+    // The ship at the centre, bow up.
+    let s = 7.0;
+    painter.add(Shape::convex_polygon(
+        vec![c + vec2(0.0, -2.0 * s), c + vec2(0.7 * s, s), c + vec2(-0.7 * s, s)],
+        egui::Color32::from_gray(140),
+        Stroke::NONE,
+    ));
+    // The angle flying now.
+    let now = p.wind.angle_deg;
+    painter.extend(Shape::dashed_line(
+        &[c, at(now, 1.04)],
+        Stroke::new(1.5, pal.here),
+        5.0,
+        4.0,
+    ));
+    let u = (at(now, 1.0) - c).normalized();
+    painter.text(
+        at(now, 1.0) + u * 26.0,
+        Align2::CENTER_CENTER,
+        Tw::Now.fill(&[("deg", &num(now, 0))]),
+        font.clone(),
+        pal.here,
+    );
+    // The curves, their points and the crosses of no flight.
+    let mut marks = Marks::default();
+    let mut picks: Vec<(Pos2, &PolarRow)> = Vec::new();
+    for d in [Direction::Down, Direction::Up] {
+        let colour = theme::direction_colour(d);
+        let mine: Vec<&PolarRow> = rows.iter().filter(|r| r.direction == d).collect();
+        let mut run: Vec<Pos2> = Vec::new();
+        for r in &mine {
+            match r.forward_mean_n {
+                Some(fw) => {
+                    let q = at(r.wind_angle_deg, rings.share(fw / 1e3));
+                    run.push(q);
+                    picks.push((q, r));
+                    marks.add(0, Hit::Point(q, 4.0), point_text(r));
+                }
+                None => {
+                    if run.len() > 1 {
+                        painter.add(Shape::line(std::mem::take(&mut run), Stroke::new(2.0, colour)));
+                    }
+                    run.clear();
+                    let q = at(r.wind_angle_deg, 1.0);
+                    let e = 5.0;
+                    let st = Stroke::new(2.0, colour);
+                    painter.line_segment([q + vec2(-e, -e), q + vec2(e, e)], st);
+                    painter.line_segment([q + vec2(-e, e), q + vec2(e, -e)], st);
+                    marks.add(0, Hit::Point(q, e), point_text(r));
+                }
+            }
+        }
+        if run.len() > 1 {
+            painter.add(Shape::line(run, Stroke::new(2.0, colour)));
+        }
+        for (q, r) in &picks {
+            if r.direction == d {
+                painter.circle_filled(*q, 3.5, colour);
+            }
+        }
+    }
+    // The key, top left.
+    let mut y = rect.top() + 4.0;
+    for (name, colour) in [
+        (Common::DirDown.t(), theme::DIRECTION_DOWN),
+        (Common::DirUp.t(), theme::DIRECTION_UP),
+        (Tw::Legend.t(), pal.text),
+    ] {
+        painter.text(
+            pos2(rect.right() - 4.0, y),
+            Align2::RIGHT_TOP,
+            name,
+            FontId::proportional(12.0),
+            colour,
+        );
+        y += 15.0;
+    }
+    if resp.clicked() {
+        let hit = resp.interact_pointer_pos().and_then(|q| {
+            picks
+                .iter()
+                .map(|(x, r)| (x.distance(q), *r))
+                .filter(|(d, _)| *d <= PICK_REACH)
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+        });
+        if let Some((_, r)) = hit {
+            actions.push(fly(r, best_key));
+        }
+    }
+    marks.explain(&resp);
+}
+
+/// Decimals for ring labels of this step.
+fn decimals(step: f64) -> usize {
+    (-step.log10()).ceil().clamp(0.0, 3.0) as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rings_start_at_or_below_zero_and_hold_every_point() {
+        let r = Rings::of([1.57, 0.3, -0.33]);
+        assert!(r.f0 <= -0.33 && r.f1 >= 1.57, "{r:?}");
+        assert!(r.share(0.0) > 0.0 && r.share(r.f1) == 1.0);
+        let none = Rings::of([]);
+        assert_eq!((none.f0, none.f1), (0.0, 0.5));
+        assert_eq!(decimals(0.5), 1);
+        assert_eq!(decimals(0.2), 1);
+        assert_eq!(decimals(1.0), 0);
+    }
+}

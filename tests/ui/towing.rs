@@ -1,0 +1,164 @@
+//! The Towing tab: it renders in both languages, a drag of the wind arrow sets the wind angle
+//! and restarts the run once (on release), the arrow keys turn it too, and the polar runs to
+//! its end as a background job with "no flight" never a number.
+
+use crate::common::shown;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use kiteloop::app::i18n::Lang;
+use kiteloop::app::tabs::towing::plan;
+use kiteloop::app::{Action, KiteApp};
+
+fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
+    Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app)
+}
+
+fn frames(h: &mut Harness<'static, KiteApp>, n: usize) {
+    for _ in 0..n {
+        h.step();
+    }
+}
+
+fn paused(hash: &str) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    let mut h = harness(app);
+    frames(&mut h, 3);
+    h
+}
+
+#[test]
+fn the_towing_tab_renders_in_english_and_french() {
+    for (lang, words) in [
+        (Lang::En, ["Towing", "Wind and ship", "Pull at the ship", "Compute the polar", "course"]),
+        (
+            Lang::Fr,
+            ["Remorquage", "Vent et navire", "Traction sur le navire", "Calculer la polaire", "route"],
+        ),
+    ] {
+        let mut app = KiteApp::default();
+        app.set_running(false);
+        app.push_action(Action::SetLang(lang));
+        app.push_action(Action::SetTab("towing"));
+        let mut h = harness(app);
+        frames(&mut h, 4);
+        assert_eq!(h.state().tab(), "towing");
+        for w in words.iter().filter(|w| **w != "course" && **w != "route") {
+            assert!(shown(&h, w), "{lang:?}: no {w:?}");
+        }
+        let s = h.state().status_json();
+        let t = &s["towing"];
+        assert_eq!(t["wind_angle_deg"], 0.0, "{t}");
+        assert_eq!(t["polar"]["state"], "idle");
+        assert!(t["forward_mean_n"].is_null(), "no mean before a loop: {t}");
+        for k in ["forward_now_n", "side_now_n", "theory_now_n"] {
+            assert!(t[k].is_number(), "{k}: {t}");
+        }
+    }
+}
+
+#[test]
+fn a_link_sets_the_angle_and_the_mean_follows_the_run() {
+    let mut app = KiteApp::new_with_hash("#view=towing&wind.angle_deg=60");
+    app.advance_live(40_000);
+    let mut h = harness(app);
+    frames(&mut h, 2);
+    let t = h.state().status_json()["towing"].clone();
+    assert_eq!(t["wind_angle_deg"], 60.0);
+    let fwd = t["forward_mean_n"].as_f64().expect("a mean after 40 s");
+    let tension = t["mean_traction_n"].as_f64().unwrap();
+    // At 60° the pull is partly sideways: forward less than the tension, sideways to port.
+    assert!(fwd > 0.0 && fwd < tension, "{fwd} vs {tension}");
+    assert!(t["side_mean_n"].as_f64().unwrap() > 0.0, "{t}");
+    assert!(t["heel_moment_nm"].as_f64().unwrap() > 0.0, "{t}");
+    assert_eq!(t["thrust_power_w"], 0.0, "zero at ship speed 0");
+}
+
+#[test]
+fn dragging_the_wind_arrow_sets_the_angle_and_restarts_once_on_release() {
+    let mut h = paused("#view=towing");
+    let restarts = h.state().restarts();
+    let rect = h
+        .get_by_role_and_label(egui::Role::Slider, "View from above")
+        .rect();
+    let from = plan::wind_handle(rect, 0.0);
+    let to = plan::wind_handle(rect, 60.0);
+    h.hover_at(from);
+    h.run();
+    h.drag_at(from);
+    h.run();
+    for k in 1..=8 {
+        let q = from + (to - from) * (k as f32 / 8.0);
+        // Along the chord, then out to the handle's circle: the angle of each point.
+        h.hover_at(q);
+        h.run();
+        assert_eq!(h.state().restarts(), restarts, "restarted mid-drag");
+    }
+    h.drop_at(to);
+    h.run();
+    let app = h.state();
+    assert_eq!(app.restarts(), restarts + 1, "one restart, on release");
+    assert_eq!(app.params().wind.angle_deg, 60.0);
+    assert_eq!(app.live().params().wind.angle_deg, 60.0);
+    // The view keeps the focus: the right arrow turns the wind 5° further.
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    assert_eq!(h.state().params().wind.angle_deg, 65.0);
+    assert_eq!(h.state().restarts(), restarts + 2);
+    // A drag that does not start on the arrow does not turn the wind.
+    let c = rect.center() + egui::vec2(0.0, -rect.height() * 0.2);
+    h.drag_at(c);
+    h.run();
+    h.hover_at(c + egui::vec2(60.0, 0.0));
+    h.run();
+    h.drop_at(c + egui::vec2(60.0, 0.0));
+    h.run();
+    assert_eq!(h.state().params().wind.angle_deg, 65.0);
+}
+
+#[test]
+fn the_polar_runs_to_its_end_and_no_flight_is_never_a_number() {
+    let mut h = paused("#view=towing&polar=on");
+    let mut state = String::new();
+    for _ in 0..4000 {
+        h.step();
+        let s = h.state().status_json();
+        state = s["towing"]["polar"]["state"].as_str().unwrap().to_string();
+        if state != "running" {
+            break;
+        }
+    }
+    assert_eq!(state, "done");
+    let s = h.state().status_json();
+    let polar = &s["towing"]["polar"];
+    assert_eq!(polar["progress"], 1.0);
+    let rows = polar["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 32, "16 angles × 2 directions");
+    for r in rows {
+        if r["flew"] == false {
+            assert!(r["forward_mean_n"].is_null(), "a number for no flight: {r}");
+        } else {
+            assert!(r["forward_mean_n"].is_number(), "{r}");
+        }
+    }
+    // Full downwind the kite pulls forward; at 150° it holds the ship back.
+    assert!(rows[0]["forward_mean_n"].as_f64().unwrap() > 1000.0);
+    assert!(rows[31]["forward_mean_n"].as_f64().unwrap() < 0.0);
+    // A number of the table is a button that flies its point: 60°, up-loops, at once.
+    let restarts = h.state().restarts();
+    h.get_by_label("The polar's points").click();
+    frames(&mut h, 2);
+    let r = &rows[9];
+    assert_eq!((r["wind_angle_deg"].as_f64(), r["direction"].as_str()), (Some(60.0), Some("up")));
+    let label = format!("{:.3}", r["forward_mean_n"].as_f64().unwrap() / 1e3);
+    h.query_all_by_label(&label).next().expect("the point's button").click();
+    frames(&mut h, 2);
+    let app = h.state();
+    assert_eq!(app.params().wind.angle_deg, 60.0);
+    assert_eq!(app.params().path.direction.as_str(), "up");
+    assert_eq!(app.restarts(), restarts + 1);
+    assert_eq!(app.tab(), "towing", "the point flies on this tab");
+}
