@@ -376,12 +376,15 @@ impl Tab for TowingView {
     fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
         let mut warnings = Vec::new();
         let mut kept = Vec::new();
-        for part in rest.split('&').filter(|s| !s.is_empty()) {
-            match part.split_once('=') {
+        for part in rest.split('&').filter(|s| !s.trim().is_empty()) {
+            let entry = part.trim().trim_start_matches('#');
+            match entry.split_once('=') {
                 Some((POLAR_KEY, v)) => match v {
                     "on" => self.linked = Some(false),
                     "best" => self.linked = Some(true),
-                    _ => warnings.push(format!("{POLAR_KEY}={v}: allowed on, best")),
+                    _ => warnings.push(format!(
+                        "permalink: {POLAR_KEY}={v}: allowed on, best; no polar started"
+                    )),
                 },
                 _ => kept.push(part),
             }
