@@ -33,10 +33,25 @@ fn paused(hash: &str) -> Harness<'static, KiteApp> {
 #[test]
 fn the_towing_tab_renders_in_english_and_french() {
     for (lang, words) in [
-        (Lang::En, ["Towing", "Wind and ship", "Pull at the ship", "Compute the polar", "course"]),
+        (
+            Lang::En,
+            [
+                "Towing",
+                "Wind and ship",
+                "Pull at the ship",
+                "Compute the polar",
+                "course",
+            ],
+        ),
         (
             Lang::Fr,
-            ["Remorquage", "Vent et navire", "Traction sur le navire", "Calculer la polaire", "route"],
+            [
+                "Remorquage",
+                "Vent et navire",
+                "Traction sur le navire",
+                "Calculer la polaire",
+                "route",
+            ],
         ),
     ] {
         let mut app = KiteApp::default();
@@ -82,7 +97,10 @@ fn dragging_the_wind_arrow_sets_the_angle_and_restarts_once_on_release() {
     let mut h = paused("#view=towing");
     let restarts = h.state().restarts();
     let rect = h
-        .get_by(by().role(egui::Role::Slider).label_contains("View from above"))
+        .get_by(
+            by().role(egui::Role::Slider)
+                .label_contains("View from above"),
+        )
         .rect();
     let from = plan::wind_handle(rect, 0.0);
     let to = plan::wind_handle(rect, 60.0);
@@ -152,9 +170,15 @@ fn the_polar_runs_to_its_end_and_no_flight_is_never_a_number() {
     h.get_by_label("The polar's points").click();
     frames(&mut h, 2);
     let r = &rows[9];
-    assert_eq!((r["wind_angle_deg"].as_f64(), r["direction"].as_str()), (Some(60.0), Some("up")));
+    assert_eq!(
+        (r["wind_angle_deg"].as_f64(), r["direction"].as_str()),
+        (Some(60.0), Some("up"))
+    );
     let label = format!("{:.3}", r["forward_mean_n"].as_f64().unwrap() / 1e3);
-    h.query_all_by_label(&label).next().expect("the point's button").click();
+    h.query_all_by_label(&label)
+        .next()
+        .expect("the point's button")
+        .click();
     frames(&mut h, 2);
     let app = h.state();
     assert_eq!(app.params().wind.angle_deg, 60.0);

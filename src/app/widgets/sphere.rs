@@ -19,9 +19,9 @@ use egui::{
 };
 use glam::DVec3;
 
+pub use crate::app::widgets::legends::FORCE_NAMES;
 pub use crate::app::widgets::projection::{Camera, Projector, SphereGeometry};
 pub use crate::app::widgets::theme::{ramp, trail_colour, TRAIL_SCALE_N};
-pub use crate::app::widgets::legends::FORCE_NAMES;
 
 pub use crate::app::widgets::marks::chevrons;
 pub use crate::app::widgets::theme::Palette;

@@ -14,9 +14,9 @@ pub mod polar_plot;
 
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
+use crate::app::i18n::controls::capitalised;
 use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::direction_name;
-use crate::app::i18n::controls::capitalised;
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
 use crate::app::tab::{Action, Shared, Tab};
@@ -67,7 +67,9 @@ impl TowingView {
     }
 
     fn running(&self) -> bool {
-        self.polar.as_ref().is_some_and(|j| j.phase() == Phase::Running)
+        self.polar
+            .as_ref()
+            .is_some_and(|j| j.phase() == Phase::Running)
     }
 
     /// The wind angle and ship speed sliders and the direction.
@@ -100,7 +102,10 @@ impl TowingView {
         }
         ui.horizontal(|ui| {
             ui.label(Tw::DirectionLabel.t());
-            for (d, name) in [(Direction::Down, Common::DirDown), (Direction::Up, Common::DirUp)] {
+            for (d, name) in [
+                (Direction::Down, Common::DirDown),
+                (Direction::Up, Common::DirUp),
+            ] {
                 let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
                 if r.clicked() && p.path.direction != d {
                     actions.push(Action::Set("path.direction", Value::from(d.as_str())));
@@ -140,9 +145,7 @@ impl TowingView {
             if self.best != before && self.polar.is_some() {
                 self.start_polar(shared.params);
             }
-            if running
-                && ui.button(Tw::Cancel.t()).clicked()
-            {
+            if running && ui.button(Tw::Cancel.t()).clicked() {
                 if let Some(j) = &mut self.polar {
                     j.cancel();
                 }
@@ -183,11 +186,9 @@ impl TowingView {
             let dir = direction_name(d.as_str());
             let fwd = forward_angles(mine.iter().copied());
             let text = match (fwd.first(), fwd.last()) {
-                (Some(lo), Some(hi)) => Tw::Helps.fill(&[
-                    ("dir", &dir),
-                    ("lo", &num(*lo, 0)),
-                    ("hi", &num(*hi, 0)),
-                ]),
+                (Some(lo), Some(hi)) => {
+                    Tw::Helps.fill(&[("dir", &dir), ("lo", &num(*lo, 0)), ("hi", &num(*hi, 0))])
+                }
                 _ => Tw::NeverHelps.fill(&[("dir", &dir)]),
             };
             ui.label(text);
@@ -198,7 +199,12 @@ impl TowingView {
 
 /// The polar's points as a table; each number is a button that flies it (the keyboard's
 /// way to a point of the diagram).
-fn table(ui: &mut Ui, rows: &[PolarRow], best_key: Option<&'static str>, actions: &mut Vec<Action>) {
+fn table(
+    ui: &mut Ui,
+    rows: &[PolarRow],
+    best_key: Option<&'static str>,
+    actions: &mut Vec<Action>,
+) {
     if rows.is_empty() {
         return;
     }
@@ -222,7 +228,10 @@ fn table(ui: &mut Ui, rows: &[PolarRow], best_key: Option<&'static str>, actions
                     angles.dedup();
                     for a in angles {
                         ui.label(num(a, 0));
-                        let of = |d: Direction| rows.iter().find(|r| r.wind_angle_deg == a && r.direction == d);
+                        let of = |d: Direction| {
+                            rows.iter()
+                                .find(|r| r.wind_angle_deg == a && r.direction == d)
+                        };
                         for d in [Direction::Down, Direction::Up] {
                             match of(d) {
                                 Some(r) if r.flew => {
@@ -240,7 +249,11 @@ fn table(ui: &mut Ui, rows: &[PolarRow], best_key: Option<&'static str>, actions
                             }
                         }
                         if best_key.is_some() {
-                            let o = |d| of(d).and_then(|r| r.placement).map_or("–".into(), |x| num(x, 0));
+                            let o = |d| {
+                                of(d)
+                                    .and_then(|r| r.placement)
+                                    .map_or("–".into(), |x| num(x, 0))
+                            };
                             ui.label(format!("{} / {}", o(Direction::Down), o(Direction::Up)));
                         }
                         ui.end_row();
@@ -271,11 +284,33 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
             };
             let discard = num(run.discard_s(), 0);
             let mean_tip = Tw::ForwardMeanTip.fill(&[("n", &n), ("s", &discard)]);
-            row(ui, Tw::ForwardNow.t(), Tw::ForwardNowTip.t(), kn(o.forward_n));
-            row(ui, Tw::ForwardMean.t(), &mean_tip, mean(tow.map(|t| t.forward.mean_n)));
-            row(ui, Tw::SideMean.t(), Tw::SideMeanTip.t(), mean(tow.map(|t| t.side.mean_n)));
-            let heel = tow.map_or("–".into(), |t| format!("{} kN·m", num(t.side.mean_n * h / 1e3, 2)));
-            row(ui, Tw::Heel.t(), &Tw::HeelTip.fill(&[("h", &num(h, 1))]), heel);
+            row(
+                ui,
+                Tw::ForwardNow.t(),
+                Tw::ForwardNowTip.t(),
+                kn(o.forward_n),
+            );
+            row(
+                ui,
+                Tw::ForwardMean.t(),
+                &mean_tip,
+                mean(tow.map(|t| t.forward.mean_n)),
+            );
+            row(
+                ui,
+                Tw::SideMean.t(),
+                Tw::SideMeanTip.t(),
+                mean(tow.map(|t| t.side.mean_n)),
+            );
+            let heel = tow.map_or("–".into(), |t| {
+                format!("{} kN·m", num(t.side.mean_n * h / 1e3, 2))
+            });
+            row(
+                ui,
+                Tw::Heel.t(),
+                &Tw::HeelTip.fill(&[("h", &num(h, 1))]),
+                heel,
+            );
             let thrust = if p.ship.speed_m_s == 0.0 {
                 Tw::ThrustZero.t().to_string()
             } else {
@@ -286,20 +321,27 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
             row(ui, Tw::Thrust.t(), Tw::ThrustTip.t(), thrust);
             let tension = avg.stats.as_ref().map(|s| s.mean_n);
             row(ui, Tw::Tension.t(), Tw::TheoryTip.t(), mean(tension));
-            row(ui, Tw::Theory.t(), Tw::TheoryTip.t(), mean(tow.map(|t| t.theory.mean_n)));
+            row(
+                ui,
+                Tw::Theory.t(),
+                Tw::TheoryTip.t(),
+                mean(tow.map(|t| t.theory.mean_n)),
+            );
             row(ui, Tw::TheoryNow.t(), Tw::TheoryTip.t(), kn(o.theory_n));
         });
     if let Some(c) = run.crashed() {
         ui.colored_label(
             theme::BAD,
-            Tw::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason_text(&c.reason))]),
+            Tw::Crashed.fill(&[
+                ("t", &num(c.time_s, 1)),
+                ("reason", &reason_text(&c.reason)),
+            ]),
         );
     } else if tow.is_none() {
         ui.label(
-            RichText::new(Tw::Waiting.fill(&[
-                ("s", &num(run.discard_s(), 0)),
-                ("t", &num(o.time_s, 1)),
-            ]))
+            RichText::new(
+                Tw::Waiting.fill(&[("s", &num(run.discard_s(), 0)), ("t", &num(o.time_s, 1))]),
+            )
             .small(),
         );
     } else {
@@ -465,7 +507,9 @@ impl Tab for TowingView {
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let (_, central) = panel_frames(ui);
         let mut open = self.controls_open;
-        controls_side(ui, shared, &mut open, |ui| self.controls(ui, shared, actions));
+        controls_side(ui, shared, &mut open, |ui| {
+            self.controls(ui, shared, actions)
+        });
         self.controls_open = open;
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             warnings_banner(ui, shared, actions);
@@ -484,7 +528,9 @@ impl Tab for TowingView {
                     let polar_h = (h * 0.6).clamp(240.0, 520.0);
                     egui::ScrollArea::vertical()
                         .id_salt("towing_right")
-                        .show(&mut cols[1], |ui| self.polar_ui(ui, shared, actions, polar_h));
+                        .show(&mut cols[1], |ui| {
+                            self.polar_ui(ui, shared, actions, polar_h)
+                        });
                 });
             } else {
                 egui::ScrollArea::vertical()
@@ -504,7 +550,10 @@ impl Tab for TowingView {
     fn top_bar(&mut self, ui: &mut Ui, shared: &Shared, _actions: &mut Vec<Action>) {
         if shared.narrow
             && ui
-                .selectable_label(self.controls_open, crate::app::i18n::controls::Ctl::Controls.t())
+                .selectable_label(
+                    self.controls_open,
+                    crate::app::i18n::controls::Ctl::Controls.t(),
+                )
                 .clicked()
         {
             self.controls_open = !self.controls_open;

@@ -119,7 +119,14 @@ fn arrow(painter: &egui::Painter, from: Pos2, to: Pos2, width: f32, colour: Colo
 }
 
 /// A label with a backing plate, anchored at `at`.
-fn label(painter: &egui::Painter, at: Pos2, align: Align2, text: &str, colour: Color32, pal: &Palette) {
+fn label(
+    painter: &egui::Painter,
+    at: Pos2,
+    align: Align2,
+    text: &str,
+    colour: Color32,
+    pal: &Palette,
+) {
     let galley = painter.layout_no_wrap(text.to_string(), FontId::proportional(13.0), colour);
     let r = align.anchor_size(at, galley.size()).expand(2.0);
     painter.rect_filled(r, 3.0, pal.plate);
@@ -196,7 +203,10 @@ pub fn plan_view(
         })
         .collect();
     for (w, t) in pts.windows(2).zip(scene.trail.iter().skip(1)) {
-        painter.line_segment([w[0], w[1]], Stroke::new(2.0, theme::trail_colour(t.traction_n)));
+        painter.line_segment(
+            [w[0], w[1]],
+            Stroke::new(2.0, theme::trail_colour(t.traction_n)),
+        );
     }
     if pts.len() > 1 {
         marks.add(2, Hit::Line(pts.clone()), Tw::PlanKey.t());
@@ -214,8 +224,16 @@ pub fn plan_view(
         g.c + vec2(-0.7 * s, 1.6 * s),
         g.c + vec2(-0.7 * s, -0.8 * s),
     ];
-    painter.add(Shape::convex_polygon(hull, Color32::from_gray(140), Stroke::new(1.0, pal.text)));
-    marks.add(0, Hit::Point(g.c, s), crate::app::i18n::flight::Fl::HoverShip.t());
+    painter.add(Shape::convex_polygon(
+        hull,
+        Color32::from_gray(140),
+        Stroke::new(1.0, pal.text),
+    ));
+    marks.add(
+        0,
+        Hit::Point(g.c, s),
+        crate::app::i18n::flight::Fl::HoverShip.t(),
+    );
 
     paint_winds(&painter, &g, p, shown, &pal, &mut marks);
     paint_pull(&painter, &g, scene.out, &pal);
@@ -230,7 +248,12 @@ pub fn plan_view(
         );
     }
     if resp.has_focus() {
-        painter.rect_stroke(rect.shrink(1.0), 2.0, Stroke::new(2.5, pal.focus), egui::StrokeKind::Inside);
+        painter.rect_stroke(
+            rect.shrink(1.0),
+            2.0,
+            Stroke::new(2.5, pal.focus),
+            egui::StrokeKind::Inside,
+        );
     }
     marks.explain(&resp);
 }
@@ -278,7 +301,12 @@ fn handle_input(
                 },
             )
         });
-        let (l, r) = ui.input(|i| (i.key_pressed(Key::ArrowLeft), i.key_pressed(Key::ArrowRight)));
+        let (l, r) = ui.input(|i| {
+            (
+                i.key_pressed(Key::ArrowLeft),
+                i.key_pressed(Key::ArrowRight),
+            )
+        });
         // Left turns the arrow anticlockwise on screen, as the pointer would.
         if l {
             return Some(turned(angle, -KEY_STEP_DEG));
@@ -291,7 +319,14 @@ fn handle_input(
 }
 
 /// The true wind (with its handle) and the apparent wind at the ship, both blowing over it.
-fn paint_winds(painter: &egui::Painter, g: &Geometry, p: &Params, angle: f64, pal: &Palette, marks: &mut Marks) {
+fn paint_winds(
+    painter: &egui::Painter,
+    g: &Geometry,
+    p: &Params,
+    angle: f64,
+    pal: &Palette,
+    marks: &mut Marks,
+) {
     let d = angle.to_radians();
     let w = p.wind.speed_ref_m_s;
     let tail = g.handle(angle);
@@ -301,15 +336,33 @@ fn paint_winds(painter: &egui::Painter, g: &Geometry, p: &Params, angle: f64, pa
     painter.circle_stroke(tail, 9.0, Stroke::new(1.5, pal.text));
     let out = (tail - g.c).normalized();
     let text = Tw::TrueWind.fill(&[("speed", &num(w, 1))]);
-    label(painter, tail + out * 14.0, anchor_for(out), &text, pal.wind, pal);
-    marks.add(1, Hit::Line(vec![tail, head]), crate::app::i18n::flight::Fl::HoverWind.t());
+    label(
+        painter,
+        tail + out * 14.0,
+        anchor_for(out),
+        &text,
+        pal.wind,
+        pal,
+    );
+    marks.add(
+        1,
+        Hit::Line(vec![tail, head]),
+        crate::app::i18n::flight::Fl::HoverWind.t(),
+    );
     // The apparent wind at the ship: the true wind less the ship's own motion (eq. 7).
     let (ax, ay) = (w * d.cos() - p.ship.speed_m_s, w * d.sin());
     let a = ax.hypot(ay);
     let colour = pal.forces[5];
     if p.ship.speed_m_s == 0.0 {
         let below = tail + out * 14.0 + vec2(0.0, 18.0);
-        label(painter, below, anchor_for(out), Tw::ApparentSame.t(), colour, pal);
+        label(
+            painter,
+            below,
+            anchor_for(out),
+            Tw::ApparentSame.t(),
+            colour,
+            pal,
+        );
         return;
     }
     if a < 1e-9 || w <= 0.0 {
@@ -321,7 +374,14 @@ fn paint_winds(painter: &egui::Painter, g: &Geometry, p: &Params, angle: f64, pa
     let a_tail = a_head + u * len;
     arrow(painter, a_tail, a_head, 3.0, colour);
     let text = Tw::ApparentWind.fill(&[("speed", &num(a, 1))]);
-    label(painter, a_tail + u * 12.0, anchor_for(u), &text, colour, pal);
+    label(
+        painter,
+        a_tail + u * 12.0,
+        anchor_for(u),
+        &text,
+        colour,
+        pal,
+    );
 }
 
 /// The label anchor that puts text beyond a point in direction `u`.
@@ -352,14 +412,22 @@ fn paint_pull(painter: &egui::Painter, g: &Geometry, o: &StepOutput, pal: &Palet
     arrow(painter, g.c, g.c + fwd, 4.0, cf);
     arrow(painter, g.c, g.c + side, 4.0, cs);
     let f = Tw::Forward.fill(&[("kn", &kn(o.forward_n))]);
-    let fa = if o.forward_n >= 0.0 { Align2::LEFT_BOTTOM } else { Align2::LEFT_TOP };
+    let fa = if o.forward_n >= 0.0 {
+        Align2::LEFT_BOTTOM
+    } else {
+        Align2::LEFT_TOP
+    };
     label(painter, g.c + fwd + vec2(6.0, 0.0), fa, &f, cf, pal);
     let s = if o.side_n >= 0.0 {
         Tw::ToPort.fill(&[("kn", &kn(o.side_n))])
     } else {
         Tw::ToStarboard.fill(&[("kn", &kn(-o.side_n))])
     };
-    let sa = if o.side_n >= 0.0 { Align2::RIGHT_TOP } else { Align2::LEFT_TOP };
+    let sa = if o.side_n >= 0.0 {
+        Align2::RIGHT_TOP
+    } else {
+        Align2::LEFT_TOP
+    };
     label(painter, g.c + side + vec2(0.0, 8.0), sa, &s, cs, pal);
 }
 

@@ -105,9 +105,15 @@ pub fn polar_plot(
     let pal = Palette::of(ui);
     let painter = ui.painter_at(rect);
     let font = FontId::proportional(11.0);
-    let rings = Rings::of(rows.iter().filter_map(|r| r.forward_mean_n).map(|f| f / 1e3));
+    let rings = Rings::of(
+        rows.iter()
+            .filter_map(|r| r.forward_mean_n)
+            .map(|f| f / 1e3),
+    );
     let left = 62.0;
-    let radius = (rect.height() / 2.0 - 26.0).min(rect.width() - left - 56.0).max(40.0);
+    let radius = (rect.height() / 2.0 - 26.0)
+        .min(rect.width() - left - 56.0)
+        .max(40.0);
     let c = pos2(rect.left() + left, rect.center().y);
     // δ (0: wind from behind, at the bottom) to a screen point: from starboard on the right.
     let at = |delta: f64, share: f32| {
@@ -151,7 +157,11 @@ pub fn polar_plot(
     // The ship at the centre, bow up.
     let s = 7.0;
     painter.add(Shape::convex_polygon(
-        vec![c + vec2(0.0, -2.0 * s), c + vec2(0.7 * s, s), c + vec2(-0.7 * s, s)],
+        vec![
+            c + vec2(0.0, -2.0 * s),
+            c + vec2(0.7 * s, s),
+            c + vec2(-0.7 * s, s),
+        ],
         egui::Color32::from_gray(140),
         Stroke::NONE,
     ));
@@ -188,7 +198,10 @@ pub fn polar_plot(
                 }
                 None => {
                     if run.len() > 1 {
-                        painter.add(Shape::line(std::mem::take(&mut run), Stroke::new(2.0, colour)));
+                        painter.add(Shape::line(
+                            std::mem::take(&mut run),
+                            Stroke::new(2.0, colour),
+                        ));
                     }
                     run.clear();
                     let q = at(r.wind_angle_deg, 1.0);
