@@ -25,10 +25,10 @@ pub mod simulation;
 pub mod studies;
 pub mod study;
 pub mod sweep;
-pub mod sweep_row;
-pub mod towing;
 pub mod validation;
 pub mod winch;
+pub mod sweep_row;
+pub mod towing;
 
 pub use crash::{crash_cause, CrashCause};
 pub use keys::{ParamError, ParamErrors};

@@ -10,11 +10,11 @@ use crate::app::i18n::controls::{capitalised, value_text, Ctl};
 use crate::app::i18n::explore::{field_text, parse_field};
 use crate::app::i18n::num;
 use crate::app::i18n::params::param_text;
-use crate::app::tab::{Action, Shared, MAX_BUDGET_MS, STEP_S};
 use crate::app::widgets::sliders::{
     hover, main_keys, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
     WIND_SLIDERS,
 };
+use crate::app::tab::{Action, Shared, MAX_BUDGET_MS, STEP_S};
 use crate::sim::keys::{self, Kind, ParamSpec};
 use crate::sim::study;
 use crate::sim::{Direction, Model, Params};

@@ -6,8 +6,8 @@
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::crash::crash_explanation;
 use crate::app::i18n::num;
-use crate::app::tab::{Action, Shared};
 use crate::app::widgets::spot::{outline, Spot};
+use crate::app::tab::{Action, Shared};
 use crate::sim::{crash_cause, Params};
 use egui::{RichText, Ui};
 

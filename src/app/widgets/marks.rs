@@ -6,8 +6,8 @@
 //! Geometry is the core's ([`TargetPath`], eq. 15); this module only chooses and paints.
 
 use crate::app::i18n::flight::Fl;
-use crate::app::tab::Shared;
 use crate::app::widgets::projection::Projector;
+use crate::app::tab::Shared;
 use crate::sim::path::TargetPath;
 use crate::sim::Direction;
 use egui::{Align2, Color32, FontId, Painter, Pos2, Response, Shape, Stroke, Ui};

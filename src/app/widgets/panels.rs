@@ -2,8 +2,8 @@
 //! the controls side panel (a window on a phone).
 
 use crate::app::i18n::controls::Ctl;
-use crate::app::tab::{Action, Shared};
 use crate::app::widgets::theme;
+use crate::app::tab::{Action, Shared};
 use egui::{Color32, Frame, RichText, Ui};
 
 /// Frames of the side/top panels and of the central panel. They paint no background: the

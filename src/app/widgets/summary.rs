@@ -7,11 +7,11 @@ use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::Ex;
 use crate::app::i18n::flight::{signed, Fl};
 use crate::app::i18n::num;
-use crate::app::tab::Shared;
 use crate::app::widgets::plots::{
     phase_plot_with, second_plot, traction_plot, zoom_toggle, PhaseCurve, PhaseOpts, SecondPlot,
 };
 use crate::app::widgets::theme::{self, model_colour};
+use crate::app::tab::Shared;
 use crate::sim::{Model, PhaseStats};
 use egui::{Color32, RichText, Ui};
 

@@ -284,3 +284,4 @@ pub fn trail_colour(traction_n: f32) -> Color32 {
     let (lo, hi) = TRAIL_SCALE_N;
     ramp((traction_n - lo) / (hi - lo))
 }
+

@@ -15,12 +15,12 @@ use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::explore::{direction_name, field_text, parse_field, value, Ex};
 use crate::app::i18n::files::Files;
 use crate::app::i18n::{common::Common, num};
-use crate::app::tab::{Action, ExportKind, LessonSetup, Reply, Shared, Tab};
 use crate::app::tabs::explore::plots::{heat_map, line_plots, rows_table, HeatChoice};
 use crate::app::widgets::controls::{tooltip, ControlsPanel};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::theme;
+use crate::app::tab::{Action, ExportKind, LessonSetup, Reply, Shared, Tab};
 use crate::sim::keys::{self, Kind};
 use crate::sim::sweep::{
     self, Axis, Metric, SweepRow, SweepSpec, QUICK_DISCARD_S, QUICK_DURATION_S,

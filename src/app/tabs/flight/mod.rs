@@ -8,7 +8,6 @@ use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::num;
-use crate::app::tab::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::marks;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -16,6 +15,7 @@ use crate::app::widgets::sphere::{self, Camera, FlightScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{plots_and_summary, PlotChoices};
 use crate::app::widgets::theme;
+use crate::app::tab::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
 use crate::sim::Params;
 use egui::{RichText, Ui};
 

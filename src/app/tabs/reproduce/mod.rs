@@ -19,13 +19,13 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::export;
 use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
-use crate::app::tab::{Action, ExportKind, Reply, Shared, Tab};
 use crate::app::widgets::panels::panel_frames;
 use crate::app::widgets::plots::{phase_plot, PhaseCurve};
 use crate::app::widgets::sphere::{
     paint_frame, paint_polyline, Camera, Palette, Projector, SphereGeometry,
 };
 use crate::app::widgets::theme;
+use crate::app::tab::{Action, ExportKind, Reply, Shared, Tab};
 use crate::sim::study::{self, StudyResult, FLOWN_PATH_KEEP_S, WITHIN_PCT};
 use crate::sim::{Direction, Model, Params};
 use egui::{RichText, Sense, Stroke, Ui};
