@@ -60,8 +60,8 @@ crate::catalogue! {
         Thrust => "thrust power, mean", "puissance propulsive, moyenne";
         ThrustTip => "Forward pull × ship speed v_s: the work the kite does on the moving ship each second.",
             "Traction vers l'avant × vitesse du navire v_s\u{a0}: le travail que le cerf-volant fournit chaque seconde au navire en marche.";
-        ThrustZero => "0 W: zero at the paper's ship speed 0 (a ship that does not move gains no work)",
-            "0 W\u{a0}: nulle à la vitesse 0 du navire de l'article (un navire immobile ne reçoit aucun travail)";
+        ThrustZero => "The thrust power is zero at the paper's ship speed 0: a ship that does not move gains no work.",
+            "La puissance propulsive est nulle à la vitesse 0 du navire de l'article\u{a0}: un navire immobile ne reçoit aucun travail.";
         Tension => "line tension, mean", "tension de la ligne, moyenne";
         Theory => "simple theory (crosswind law), mean", "théorie simple (loi du vol transversal), moyenne";
         TheoryNow => "simple theory now", "théorie simple maintenant";

@@ -311,13 +311,10 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
                 &Tw::HeelTip.fill(&[("h", &num(h, 1))]),
                 heel,
             );
-            let thrust = if p.ship.speed_m_s == 0.0 {
-                Tw::ThrustZero.t().to_string()
-            } else {
-                tow.map_or("–".into(), |t| {
-                    format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2))
-                })
-            };
+            let thrust = tow.map_or("–".into(), |t| {
+                format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2))
+            });
+            let thrust = if p.ship.speed_m_s == 0.0 { "0 W".to_string() } else { thrust };
             row(ui, Tw::Thrust.t(), Tw::ThrustTip.t(), thrust);
             let tension = avg.stats.as_ref().map(|s| s.mean_n);
             row(ui, Tw::Tension.t(), Tw::TheoryTip.t(), mean(tension));
@@ -329,6 +326,9 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
             );
             row(ui, Tw::TheoryNow.t(), Tw::TheoryTip.t(), kn(o.theory_n));
         });
+    if p.ship.speed_m_s == 0.0 {
+        ui.label(RichText::new(Tw::ThrustZero.t()).small());
+    }
     if let Some(c) = run.crashed() {
         ui.colored_label(
             theme::BAD,
@@ -517,7 +517,7 @@ impl Tab for TowingView {
             let h = ui.available_height();
             if w >= TWO_COLUMNS && !shared.narrow {
                 ui.columns(2, |cols| {
-                    let plan_h = (h * 0.62).min(cols[0].available_width()).max(240.0);
+                    let plan_h = (h * 0.55).min(cols[0].available_width()).max(240.0);
                     egui::ScrollArea::vertical()
                         .id_salt("towing_left")
                         .show(&mut cols[0], |ui| {

@@ -128,7 +128,13 @@ fn label(
     pal: &Palette,
 ) {
     let galley = painter.layout_no_wrap(text.to_string(), FontId::proportional(13.0), colour);
-    let r = align.anchor_size(at, galley.size()).expand(2.0);
+    let mut r = align.anchor_size(at, galley.size()).expand(2.0);
+    // Kept inside the view: a label near its edge slides in rather than being cut.
+    let b = painter.clip_rect().shrink(2.0);
+    r = r.translate(vec2(
+        (b.left() - r.left()).max(0.0) + (b.right() - r.right()).min(0.0),
+        (b.top() - r.top()).max(0.0) + (b.bottom() - r.bottom()).min(0.0),
+    ));
     painter.rect_filled(r, 3.0, pal.plate);
     painter.galley(r.min + vec2(2.0, 2.0), galley, colour);
 }

@@ -141,18 +141,22 @@ pub fn polar_plot(
         );
         f += rings.step;
     }
-    // Spokes every 30°, labelled with the wind angle beyond the outer ring.
+    // Spokes every 30°, labelled with the wind angle beyond the outer ring (not where the
+    // angle flying now is labelled); 0° and 180° beside the spine's ring labels.
+    let now = p.wind.angle_deg;
     for k in 0..=6 {
         let d = 30.0 * k as f64;
         painter.line_segment([c, at(d, 1.0)], Stroke::new(0.6, pal.grid));
+        if (d - now.abs()).abs() < 12.0 {
+            continue;
+        }
         let u = (at(d, 1.0) - c).normalized();
-        painter.text(
-            at(d, 1.0) + u * 12.0,
-            Align2::CENTER_CENTER,
-            format!("{}°", num(d, 0)),
-            font.clone(),
-            pal.text,
-        );
+        let (q, align) = if k == 0 || k == 6 {
+            (at(d, 1.0) + u * 10.0 + vec2(6.0, 0.0), Align2::LEFT_CENTER)
+        } else {
+            (at(d, 1.0) + u * 14.0, Align2::CENTER_CENTER)
+        };
+        painter.text(q, align, format!("{}°", num(d, 0)), font.clone(), pal.text);
     }
     // The ship at the centre, bow up.
     let s = 7.0;
@@ -166,7 +170,6 @@ pub fn polar_plot(
         Stroke::NONE,
     ));
     // The angle flying now.
-    let now = p.wind.angle_deg;
     painter.extend(Shape::dashed_line(
         &[c, at(now, 1.04)],
         Stroke::new(1.5, pal.here),
@@ -186,6 +189,9 @@ pub fn polar_plot(
     let mut picks: Vec<(Pos2, &PolarRow)> = Vec::new();
     for d in [Direction::Down, Direction::Up] {
         let colour = theme::direction_colour(d);
+        // Down-loops under, thicker; up-loops over them, thinner with hollow points, so two
+        // curves that nearly coincide both stay visible.
+        let width = if d == Direction::Down { 4.0 } else { 1.5 };
         let mine: Vec<&PolarRow> = rows.iter().filter(|r| r.direction == d).collect();
         let mut run: Vec<Pos2> = Vec::new();
         for r in &mine {
@@ -214,11 +220,13 @@ pub fn polar_plot(
             }
         }
         if run.len() > 1 {
-            painter.add(Shape::line(run, Stroke::new(2.0, colour)));
+            painter.add(Shape::line(run, Stroke::new(width, colour)));
         }
         for (q, r) in &picks {
-            if r.direction == d {
-                painter.circle_filled(*q, 3.5, colour);
+            if r.direction == d && d == Direction::Down {
+                painter.circle_filled(*q, 4.5, colour);
+            } else if r.direction == d {
+                painter.circle_stroke(*q, 3.5, Stroke::new(1.5, colour));
             }
         }
     }
