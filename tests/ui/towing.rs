@@ -3,7 +3,7 @@
 //! its end as a background job with "no flight" never a number.
 
 use crate::common::shown;
-use egui_kittest::kittest::{by, Queryable};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::i18n::Lang;
 use kiteloop::app::tabs::towing::plan;
@@ -96,12 +96,7 @@ fn a_link_sets_the_angle_and_the_mean_follows_the_run() {
 fn dragging_the_wind_arrow_sets_the_angle_and_restarts_once_on_release() {
     let mut h = paused("#view=towing");
     let restarts = h.state().restarts();
-    let rect = h
-        .get_by(
-            by().role(egui::Role::Slider)
-                .label_contains("View from above"),
-        )
-        .rect();
+    let rect = h.get_by_label_contains("View from above").rect();
     let from = plan::wind_handle(rect, 0.0);
     let to = plan::wind_handle(rect, 60.0);
     h.hover_at(from);
