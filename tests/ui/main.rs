@@ -11,6 +11,7 @@ mod controls_fr;
 mod explore_fr;
 mod learn;
 mod tabs;
+mod towing;
 mod validation;
 mod views_fr;
 mod visual;
