@@ -314,7 +314,11 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
             let thrust = tow.map_or("–".into(), |t| {
                 format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2))
             });
-            let thrust = if p.ship.speed_m_s == 0.0 { "0 W".to_string() } else { thrust };
+            let thrust = if p.ship.speed_m_s == 0.0 {
+                "0 W".to_string()
+            } else {
+                thrust
+            };
             row(ui, Tw::Thrust.t(), Tw::ThrustTip.t(), thrust);
             let tension = avg.stats.as_ref().map(|s| s.mean_n);
             row(ui, Tw::Tension.t(), Tw::TheoryTip.t(), mean(tension));
@@ -332,10 +336,7 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
     if let Some(c) = run.crashed() {
         ui.colored_label(
             theme::BAD,
-            Tw::Crashed.fill(&[
-                ("t", &num(c.time_s, 1)),
-                ("reason", &reason_text(&c.reason)),
-            ]),
+            Tw::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason_text(c))]),
         );
     } else if tow.is_none() {
         ui.label(
