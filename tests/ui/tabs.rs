@@ -21,9 +21,9 @@ fn frames(h: &mut Harness<'static, KiteApp>, n: usize) {
     }
 }
 
-/// The tabs' keys, in the top bar's order, from the status of a new app.
+/// The tabs' keys, in the top bar's order.
 fn tab_keys() -> Vec<&'static str> {
-    vec!["flight", "compare", "explore", "study"]
+    vec!["flight", "compare", "explore", "towing", "study"]
 }
 
 #[test]
@@ -46,6 +46,8 @@ fn every_registered_tab_renders_in_english_and_french() {
                 ("compare", Lang::Fr) => "Comparer",
                 ("explore", Lang::En) => "Explore",
                 ("explore", Lang::Fr) => "Explorer",
+                ("towing", Lang::En) => "Towing",
+                ("towing", Lang::Fr) => "Remorquage",
                 (_, Lang::En) => "Reproduce the paper",
                 (_, Lang::Fr) => "Reproduire l'article",
             };

@@ -128,7 +128,8 @@ mod tests {
         assert_eq!(tabs.find("compare"), Some("compare"));
         assert_eq!(tabs.find("nope"), None);
         let names = tabs.view_names();
-        assert_eq!(&names[..4], ["flight", "compare", "explore", "study"]);
+        let keys = tabs.keys();
+        assert_eq!(&names[..keys.len()], &keys[..], "the keys first, in the bar's order");
         assert!(names.contains(&"reproduce"), "{names:?}");
     }
 }
