@@ -29,8 +29,8 @@ crate::catalogue! {
         PlanName => "View from above: the ship, the wind and the kite's track on the sea. Drag the wind arrow around the ship, or use the left and right arrow keys, to turn the wind; wind angle {deg}°",
             "Vue de dessus\u{a0}: le navire, le vent et la trace du cerf-volant sur la mer. Faites glisser la flèche du vent autour du navire, ou utilisez les flèches gauche et droite, pour tourner le vent\u{a0}; angle du vent {deg}°";
         PlanTitle => "Seen from above", "Vu de dessus";
-        PlanHint => "drag the wind arrow's round handle to turn the wind · ←/→: 5° (after a click on the view)",
-            "faites glisser la poignée ronde de la flèche du vent pour tourner le vent · ←/→\u{a0}: 5° (après un clic sur la vue)";
+        PlanHint => "drag the wind arrow's round handle to turn the wind · left and right arrow keys: 5° (after a click on the view)",
+            "faites glisser la poignée ronde de la flèche du vent pour tourner le vent · flèches gauche et droite\u{a0}: 5° (après un clic sur la vue)";
         Course => "course", "route";
         TrueWind => "true wind {speed} m/s", "vent réel {speed} m/s";
         ApparentWind => "apparent wind {speed} m/s", "vent apparent {speed} m/s";

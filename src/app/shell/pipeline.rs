@@ -80,6 +80,10 @@ impl Pipeline {
     /// one (Ok(true): it starts from t = 0).
     pub fn show(&mut self, runs: &[Params]) -> Result<bool, ParamErrors> {
         if let Some(i) = self.slots.iter().position(|r| r.flies(runs)) {
+            // Two tabs may fly the same runs (Flight and Towing): the showing one stays.
+            if i == 0 {
+                return Ok(false);
+            }
             let r = self.slots.remove(i);
             self.pause_hidden_front();
             self.slots.insert(0, r);
