@@ -314,7 +314,11 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
             let thrust = tow.map_or("–".into(), |t| {
                 format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2))
             });
-            let thrust = if p.ship.speed_m_s == 0.0 { "0 W".to_string() } else { thrust };
+            let thrust = if p.ship.speed_m_s == 0.0 {
+                "0 W".to_string()
+            } else {
+                thrust
+            };
             row(ui, Tw::Thrust.t(), Tw::ThrustTip.t(), thrust);
             let tension = avg.stats.as_ref().map(|s| s.mean_n);
             row(ui, Tw::Tension.t(), Tw::TheoryTip.t(), mean(tension));
