@@ -229,6 +229,32 @@ pub fn contrast(a: Color32, b: Color32) -> f32 {
     (x.max(y) + 0.05) / (x.min(y) + 0.05)
 }
 
+/// Map a traction to a colour (a viridis-like ramp), `t` in [0, 1].
+pub fn ramp(t: f32) -> Color32 {
+    const STOPS: [[u8; 3]; 6] = TRAIL_RAMP;
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (STOPS.len() - 1) as f32;
+    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - i as f32;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let l = |k: usize| (a[k] as f32 + (b[k] as f32 - a[k] as f32) * f).round() as u8;
+    Color32::from_rgb(l(0), l(1), l(2))
+}
+
+/// The trail's colour scale, N: from 0 to the largest traction of the paper's cases
+/// ([`TRAIL_MAX_KN`]), the same in every run so that a colour means one pull.
+pub const TRAIL_SCALE_N: (f32, f32) = (0.0, TRAIL_MAX_KN * 1e3);
+
+/// The colour of a traction (N) on the trail's fixed scale.
+pub fn trail_colour(traction_n: f32) -> Color32 {
+    let (lo, hi) = TRAIL_SCALE_N;
+    ramp((traction_n - lo) / (hi - lo))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -257,30 +283,4 @@ mod tests {
             assert!(contrast(s.color, v.panel_fill) >= 3.0);
         }
     }
-}
-
-/// Map a traction to a colour (a viridis-like ramp), `t` in [0, 1].
-pub fn ramp(t: f32) -> Color32 {
-    const STOPS: [[u8; 3]; 6] = TRAIL_RAMP;
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let x = t * (STOPS.len() - 1) as f32;
-    let i = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - i as f32;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    let l = |k: usize| (a[k] as f32 + (b[k] as f32 - a[k] as f32) * f).round() as u8;
-    Color32::from_rgb(l(0), l(1), l(2))
-}
-
-/// The trail's colour scale, N: from 0 to the largest traction of the paper's cases
-/// ([`TRAIL_MAX_KN`]), the same in every run so that a colour means one pull.
-pub const TRAIL_SCALE_N: (f32, f32) = (0.0, TRAIL_MAX_KN * 1e3);
-
-/// The colour of a traction (N) on the trail's fixed scale.
-pub fn trail_colour(traction_n: f32) -> Color32 {
-    let (lo, hi) = TRAIL_SCALE_N;
-    ramp((traction_n - lo) / (hi - lo))
 }
