@@ -129,7 +129,11 @@ mod tests {
         assert_eq!(tabs.find("nope"), None);
         let names = tabs.view_names();
         let keys = tabs.keys();
-        assert_eq!(&names[..keys.len()], &keys[..], "the keys first, in the bar's order");
+        assert_eq!(
+            &names[..keys.len()],
+            &keys[..],
+            "the keys first, in the bar's order"
+        );
         assert!(names.contains(&"reproduce"), "{names:?}");
     }
 }
