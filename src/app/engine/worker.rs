@@ -3,8 +3,9 @@
 //! - [`spawn`]: a new worker, handed the worker's wasm module that the page compiled once
 //!   (every worker instantiates the same compiled code instead of fetching and compiling
 //!   it again);
-//! - [`Remote`]: the live run, on one worker shared by successive live runs (each new run
-//!   sends `Init` with a new generation, and deltas of older generations are dropped).
+//! - [`Remote`]: a live run, on a worker of its own while it lives (the tabs keep up to three
+//!   live runs, each stepping while hidden); a dropped run hands its worker to the next live
+//!   run, which sends `Init` with a new generation (deltas of older generations are dropped).
 //!
 //! Batch jobs run on the warm pool of [`crate::app::engine::job`].
 //!
@@ -224,29 +225,35 @@ struct Link {
 }
 
 thread_local! {
-    static LINK: RefCell<Option<Rc<RefCell<Link>>>> = const { RefCell::new(None) };
+    /// Live workers no run holds, for the next live run (no boot, no compile); at most
+    /// [`MAX_IDLE`].
+    static IDLE: RefCell<Vec<Rc<RefCell<Link>>>> = const { RefCell::new(Vec::new()) };
     static DISABLED: RefCell<bool> = const { RefCell::new(false) };
 }
 
+/// Idle live workers kept (a restart makes its new run before the old one ends, so one more
+/// than that is enough to reuse a worker at every restart).
+const MAX_IDLE: usize = 2;
+
+/// A live worker for a new live run: an idle one, else a fresh one (None: workers are off or
+/// cannot start, and the run steps on the page).
 fn link() -> Option<Rc<RefCell<Link>>> {
     if !workers_enabled() {
         return None;
     }
-    LINK.with(|l| {
-        if l.borrow().is_none() {
-            match Link::spawn() {
-                Ok(k) => *l.borrow_mut() = Some(Rc::new(RefCell::new(k))),
-                Err(e) => {
-                    web_sys::console::warn_1(
-                        &format!("kiteloop: no simulation worker ({e}); simulating on the page")
-                            .into(),
-                    );
-                    DISABLED.with(|d| *d.borrow_mut() = true);
-                }
-            }
+    if let Some(l) = IDLE.with(|i| i.borrow_mut().pop()) {
+        return Some(l);
+    }
+    match Link::spawn() {
+        Ok(k) => Some(Rc::new(RefCell::new(k))),
+        Err(e) => {
+            web_sys::console::warn_1(
+                &format!("kiteloop: no simulation worker ({e}); simulating on the page").into(),
+            );
+            DISABLED.with(|d| *d.borrow_mut() = true);
+            None
         }
-        l.borrow().clone()
-    })
+    }
 }
 
 impl Link {
@@ -323,6 +330,8 @@ pub struct Remote {
     memory: f64,
     /// Paused and the worker confirmed it stopped (nothing sent since).
     settled: bool,
+    /// The worker was lost (terminated): it goes to no other run.
+    lost: bool,
 }
 
 impl Remote {
@@ -349,6 +358,7 @@ impl Remote {
             backlog: 0,
             memory: 0.0,
             settled: false,
+            lost: false,
         })
     }
 
@@ -404,10 +414,10 @@ impl Remote {
         self.memory
     }
 
-    /// Forget the current worker (terminating it) so that the next run gets a fresh one.
-    fn drop_link(&self, disable: bool) {
+    /// Forget this run's worker (terminating it) so that the next run gets a fresh one.
+    fn drop_link(&mut self, disable: bool) {
         self.link.borrow().worker.terminate();
-        LINK.with(|l| *l.borrow_mut() = None);
+        self.lost = true;
         if disable {
             DISABLED.with(|d| *d.borrow_mut() = true);
         }
@@ -458,5 +468,26 @@ impl Remote {
             }
         }
         Ok(out)
+    }
+}
+
+impl Drop for Remote {
+    /// A run that ends (its tab's parameters changed, or it was the oldest kept) stops its
+    /// worker and hands it to the next live run.
+    fn drop(&mut self) {
+        if self.lost {
+            return;
+        }
+        let kept = IDLE.with(|i| {
+            let mut i = i.borrow_mut();
+            (i.len() < MAX_IDLE)
+                .then(|| i.push(self.link.clone()))
+                .is_some()
+        });
+        if kept {
+            self.send(Command::Pause);
+        } else {
+            self.link.borrow().worker.terminate();
+        }
     }
 }
