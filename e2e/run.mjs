@@ -587,7 +587,10 @@ test('service worker: offers a new version with a button, then runs offline (fli
     await srv.close().catch(() => {});
     await fsp.rm(dir, { recursive: true, force: true });
   }
-});
+  // 180 s, not the default 100 s: on this machine the page's registration.update() has taken
+  // about 58 s of the test's 71 s in some runs (as if a fetch waited for a one-minute timeout),
+  // 0.7 s in others; the asserts are unchanged.
+}, { timeout: 180_000 });
 
 test('#path.direction=up selects up-loops', async ({ browser, url }) => {
   const p = await openPage(browser, url, { hash: 'path.direction=up', label: 'up' });
