@@ -73,8 +73,11 @@ const REQUIRED_KEYS = [
 // tiny runner
 
 const tests = [];
-function test(name, fn, { timeout = TEST_TIMEOUT_MS, selftest = false } = {}) {
-  tests.push({ name, fn, timeout, selftest });
+// `warmup`: an async first part that starts beside the other tests, right after the browser
+// launches; the test itself then runs after all the others, with `warm` = what warmup returned.
+// For a test that must wait for the browser's own clock (see the service-worker test).
+function test(name, fn, { timeout = TEST_TIMEOUT_MS, selftest = false, warmup = null } = {}) {
+  tests.push({ name, fn, timeout, selftest, warmup });
 }
 
 class AssertionError extends Error {}
@@ -516,24 +519,47 @@ test('first visit: its gzipped size and first frame at 10 Mbit/s (goals 1.2 MB, 
   }
 });
 
-test('service worker: offers a new version with a button, then runs offline (flies, reproduces the paper)', async ({ browser }) => {
+// The first visit, started beside the other tests: Chromium 156 here held an update() asked
+// within about a minute of the service worker's first activation for the rest of that minute
+// (57 s of a 71 s test when run in line; 0.2 s when asked 62 s later). The page then leaves
+// for about:blank, so it uses no CPU while the other tests run.
+async function serviceWorkerFirstVisit({ browser }) {
   // A copy of dist/ on a server of its own (a new origin: no service worker from other tests),
   // so a "new version" can be made by editing sw.js and the server can go away.
   const dir = await fsp.mkdtemp(path.join(os.tmpdir(), 'kiteloop-e2e-sw-'));
   await fsp.cp(DIST, dir, { recursive: true });
   const srv = await startServer({ root: dir, port: 0 });
   const p = await openShipPage(browser, srv.url, { label: 'offline' });
+  const controlled = async () => p.page.evaluate(async () => {
+    const reg = await navigator.serviceWorker.ready;
+    for (let i = 0; i < 100 && !navigator.serviceWorker.controller; i++) await new Promise((r) => setTimeout(r, 100));
+    return { active: reg.active && reg.active.state, controlled: !!navigator.serviceWorker.controller };
+  });
+  const first = { dir, srv, p, controlled, error: null, t0: Date.now() };
   try {
     await p.goto();
     await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'frames > 10');
-    const sw = await p.page.evaluate(async () => {
-      const reg = await navigator.serviceWorker.ready;
-      for (let i = 0; i < 100 && !navigator.serviceWorker.controller; i++) await new Promise((r) => setTimeout(r, 100));
-      return { active: reg.active && reg.active.state, controlled: !!navigator.serviceWorker.controller };
-    });
+    const sw = await controlled();
     assert(sw.active === 'activated' && sw.controlled, `service worker not active and controlling: ${JSON.stringify(sw)}`);
-    log('  service worker active and controlling');
     assert(await p.page.locator('#update-banner').isHidden(), 'update banner shown on a first visit');
+    await p.check('first visit');
+    await p.page.goto('about:blank');
+  } catch (e) {
+    first.error = e;
+  }
+  return first;
+}
+
+test('service worker: offers a new version with a button, then runs offline (flies, reproduces the paper)', async ({ warm }) => {
+  const { dir, srv, p, controlled } = warm;
+  try {
+    if (warm.error) throw warm.error;
+    log(`  first visit ${((Date.now() - warm.t0) / 1000).toFixed(0)} s ago: service worker active and controlling`);
+    await p.goto();
+    await p.waitState((s) => isNum(s.frames) && s.frames > 10, 'frames > 10 on the second visit');
+    const sw = await controlled();
+    assert(sw.active === 'activated' && sw.controlled, `second visit: service worker not active and controlling: ${JSON.stringify(sw)}`);
+    assert(await p.page.locator('#update-banner').isHidden(), 'update banner shown with no new version');
 
     // A new version: the next build's sw.js differs (its version is the hash of every file).
     const swFile = path.join(dir, 'sw.js');
@@ -587,10 +613,9 @@ test('service worker: offers a new version with a button, then runs offline (fli
     await srv.close().catch(() => {});
     await fsp.rm(dir, { recursive: true, force: true });
   }
-  // 180 s, not the default 100 s: on this machine the page's registration.update() has taken
-  // about 58 s of the test's 71 s in some runs (as if a fetch waited for a one-minute timeout),
-  // 0.7 s in others; the asserts are unchanged.
-}, { timeout: 180_000 });
+  // 180 s, not the default 100 s: when run alone (E2E_GREP), the update still waits out the
+  // browser's minute (see serviceWorkerFirstVisit).
+}, { timeout: 180_000, warmup: serviceWorkerFirstVisit });
 
 test('#path.direction=up selects up-loops', async ({ browser, url }) => {
   const p = await openPage(browser, url, { hash: 'path.direction=up', label: 'up' });
@@ -1274,6 +1299,17 @@ async function main() {
     }
   }
 
+  // Warm-ups start now and run beside the other tests; their tests go last.
+  const warm = new Map();
+  for (const t of selected) {
+    if (t.warmup && browser && !setupError) {
+      const started = t.warmup({ browser, url: srv?.url });
+      started.catch(() => {}); // reported when its test runs
+      warm.set(t, started);
+    }
+  }
+  selected = [...selected.filter((t) => !t.warmup), ...selected.filter((t) => t.warmup)];
+
   for (const t of selected) {
     const t0 = performance.now();
     let err = null;
@@ -1283,7 +1319,7 @@ async function main() {
       let timer;
       try {
         await Promise.race([
-          t.fn({ browser, url: srv?.url }),
+          (async () => t.fn({ browser, url: srv?.url, warm: await warm.get(t) }))(),
           new Promise((_, reject) => {
             timer = setTimeout(() => reject(new Error(`test timed out after ${fmtMs(t.timeout)}`)), t.timeout);
           }),

@@ -121,7 +121,10 @@ stage clippy-wasm cargo clippy --target wasm32-unknown-unknown --lib --bin kitel
 # 187 s instead of 214 s from scratch): the same build then runs the long (ignored) study
 # tests below, instead of a second, debug build of the same feature set.
 stage test-core   cargo test --profile ci --no-default-features
-stage test        cargo test
+# The app (default features): its unit tests and the UI tests. The integration tests of tests/*.rs
+# use only the core and the CLI, and ran above on the optimised build of the same sources; a
+# second, debug build of them with the app linked in found nothing more and cost minutes.
+stage test        cargo test --lib --test ui
 stage wasm-test   wasm_tests
 stage study       cargo test --profile ci --no-default-features --test study -- --ignored
 stage trunk       trunk_build
