@@ -391,25 +391,39 @@ fn fingerprint_check_passes() {
     assert!(calls >= 100, "{calls} progress calls");
 }
 
-/// The page steps the fingerprint between frames ([`FingerprintRun`]): sliced unevenly, it
-/// gives exactly [`fingerprint_check`]'s outcome, and its progress grows to 1.
+/// The page runs the fingerprint as a batch job's plain run of [`fingerprint_params`] and reads
+/// the check off the run's report after it crossed the worker boundary: the same outcome as
+/// [`fingerprint_check`], bit for bit.
 #[test]
-fn the_sliced_fingerprint_run_equals_fingerprint_check() {
-    use kiteloop::sim::validation::{fingerprint_check, FingerprintRun};
+fn the_fingerprint_read_off_a_batch_report_equals_fingerprint_check() {
+    use kiteloop::sim::protocol::{run_batch_item, BatchItem, Reply};
+    use kiteloop::sim::validation::{fingerprint_check, fingerprint_check_of, fingerprint_params};
     let whole = fingerprint_check(|_| {});
-    let mut run = FingerprintRun::new();
-    assert_eq!(run.steps(), (0, 1_000_000));
-    let (mut slices, mut n, mut last) = (0u64, 1u64, 0.0);
-    while !run.step(n) {
-        let p = run.progress();
-        assert!(p > last && p < 1.0, "progress {last} -> {p}");
-        last = p;
-        slices += 1;
-        n = n * 7 % 40_009 + 1; // uneven slices, 1 to 40 009 steps
-    }
-    assert!(slices > 50, "{slices} slices");
-    assert_eq!(run.progress(), 1.0);
-    assert!(run.step(10), "a finished run stays finished");
-    assert_eq!(run.check(), whole);
+    let item = BatchItem::fly(fingerprint_params(), None);
+    let res = run_batch_item(&item, |_| {}).expect("the paper's parameters are valid");
+    let back = match Reply::from_wire(&Reply::Finished(res).to_wire()).expect("a reply") {
+        Reply::Finished(r) => r,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(fingerprint_check_of(&back.report), whole);
     assert!(whole.passed, "{whole:?}");
+}
+
+/// The ACADO replay as a batch item: the worker's result carries the replay's report, the
+/// same as [`acado_replay`]'s, through the wire.
+#[test]
+fn the_replay_as_a_batch_item_equals_acado_replay() {
+    use kiteloop::sim::protocol::{run_batch_item, BatchItem, Reply, Task};
+    use kiteloop::sim::validation::acado_replay;
+    let item = BatchItem {
+        task: Task::AcadoReplay,
+        ..BatchItem::fly(kiteloop::sim::Params::default(), None)
+    };
+    let res = run_batch_item(&item, |_| {}).expect("valid parameters");
+    assert_eq!(res.report.steps, 0, "the item's parameters fly no step");
+    let back = match Reply::from_wire(&Reply::Finished(res).to_wire()).expect("a reply") {
+        Reply::Finished(r) => r,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(back.replay.as_deref(), Some(&acado_replay()));
 }

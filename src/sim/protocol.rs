@@ -12,12 +12,14 @@
 //!   in lockstep ([`super::live::LiveCore`]) that streams [`Reply::Delta`]s;
 //! - a **batch job**: any list of [`Params`] run to their ends on the worker pool, one
 //!   [`Command::Batch`] item at a time, each answered with [`Reply::Progress`] and then
-//!   [`Reply::Finished`]. The paper's study is one such list.
+//!   [`Reply::Finished`]. The paper's study is one such list. An item can also ask for one
+//!   of the core's checks that is not a run of [`Params`] ([`Task::AcadoReplay`]).
 
 use super::live::Delta;
 use super::params::Params;
 use super::report::RunReport;
 use super::simulation::Simulation;
+use super::validation::{acado_replay, AcadoReport};
 use super::ParamErrors;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -47,6 +49,34 @@ pub struct BatchItem {
     pub params: Params,
     /// Keep the flown path, or not.
     pub path: Option<PathKeep>,
+    /// What to do: fly `params` (every job's runs), or a check of the core's.
+    #[serde(default)]
+    pub task: Task,
+}
+
+impl BatchItem {
+    /// A run of `params` keeping `path` (numbered by the job that runs it).
+    pub fn fly(params: Params, path: Option<PathKeep>) -> Self {
+        Self {
+            job: 0,
+            index: 0,
+            params,
+            path,
+            task: Task::Fly,
+        }
+    }
+}
+
+/// What a batch item asks of its worker.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Task {
+    /// Fly the item's parameters to their end.
+    #[default]
+    Fly,
+    /// Replay ACADO's power-kite orbit ([`acado_replay`]); the item's parameters fly no
+    /// step (its report is of zero steps) and the result carries the replay's report.
+    AcadoReplay,
 }
 
 /// A finished batch run.
@@ -59,6 +89,9 @@ pub struct BatchResult {
     /// The flown path's kept positions, m (carried as numbers).
     #[serde(skip)]
     pub path: Vec<DVec3>,
+    /// A [`Task::AcadoReplay`]'s outcome.
+    #[serde(default)]
+    pub replay: Option<Box<AcadoReport>>,
 }
 
 /// From the page to a worker.
@@ -184,6 +217,18 @@ pub fn run_batch_item(
     let p = &item.params;
     let mut sim = Simulation::new(p.clone())?;
     let mut path = Vec::new();
+    if item.task == Task::AcadoReplay {
+        let mut progress = progress;
+        let replay = Box::new(acado_replay());
+        progress(1.0);
+        return Ok(BatchResult {
+            job: item.job,
+            index: item.index,
+            report: RunReport::new(p, &sim.summary(), 0.0),
+            path,
+            replay: Some(replay),
+        });
+    }
     let summary = match item.path {
         Some(keep) => {
             let mut next_t = p.sim.duration_s - keep.keep_s;
@@ -205,6 +250,7 @@ pub fn run_batch_item(
         index: item.index,
         report: RunReport::new(p, &summary, 0.0),
         path,
+        replay: None,
     })
 }
 
@@ -227,11 +273,13 @@ mod tests {
         let item = BatchItem {
             job: 3,
             index: 5,
-            params: short(),
-            path: Some(PathKeep {
-                keep_s: 14.0,
-                every_s: 0.05,
-            }),
+            ..BatchItem::fly(
+                short(),
+                Some(PathKeep {
+                    keep_s: 14.0,
+                    every_s: 0.05,
+                }),
+            )
         };
         let all = [
             Command::Init {
@@ -269,11 +317,13 @@ mod tests {
         let item = BatchItem {
             job: 1,
             index: 2,
-            params: short(),
-            path: Some(PathKeep {
-                keep_s: 2.0,
-                every_s: 0.5,
-            }),
+            ..BatchItem::fly(
+                short(),
+                Some(PathKeep {
+                    keep_s: 2.0,
+                    every_s: 0.5,
+                }),
+            )
         };
         let finished = run_batch_item(&item, |_| {}).unwrap();
         assert_eq!(finished.path.len(), 4);
@@ -346,8 +396,7 @@ mod tests {
         let item = BatchItem {
             job: 0,
             index: 0,
-            params: short(),
-            path: None,
+            ..BatchItem::fly(short(), None)
         };
         let r = run_batch_item(&item, |_| {}).unwrap();
         let mut sim = Simulation::new(short()).unwrap();

@@ -140,8 +140,7 @@ pub fn paper_batch(base: &Params, job: u64) -> Vec<BatchItem> {
         .map(|(index, (_, params))| BatchItem {
             job,
             index,
-            params,
-            path: Some(FLOWN_PATH),
+            ..BatchItem::fly(params, Some(FLOWN_PATH))
         })
         .collect()
 }

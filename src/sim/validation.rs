@@ -7,6 +7,7 @@
 //! - [`fingerprint_check`]: the centred down-loop of Table 4, bit for bit against the
 //!   constants the native build pins (docs/MODEL.md, "Determinism").
 
+use super::report::RunReport;
 use super::schedule::{fly, parse_table, Schedule, Stopped};
 use super::simulation::Simulation;
 use super::study::{fingerprint, fingerprint_of, paper_cases, Fingerprint};
@@ -263,85 +264,36 @@ pub fn fingerprint_check(progress: impl FnMut(f64)) -> FingerprintCheck {
 
 /// Table 4's first case: the centred down-loop with the seed model.
 fn centred_down() -> Simulation {
-    let (_, p) = paper_cases(&Params::default()).swap_remove(0);
-    Simulation::new(p).expect("the paper's parameters are valid")
+    Simulation::new(fingerprint_params()).expect("the paper's parameters are valid")
+}
+
+/// The parameters the fingerprint flies: Table 4's centred down-loop, the seed model, the
+/// paper's 1000 s at 1 ms. A batch job flies them like any run; [`fingerprint_check_of`]
+/// then reads the check off its report.
+pub fn fingerprint_params() -> Params {
+    paper_cases(&Params::default()).swap_remove(0).1
 }
 
 fn check_of(s: &super::simulation::RunSummary) -> FingerprintCheck {
-    let computed = fingerprint(s);
+    let mean_n = s.stats.as_ref().map(|st| st.mean_n);
+    check_from(fingerprint(s), mean_n, s.steps)
+}
+
+/// The check of a finished run of [`fingerprint_params`] from its report, which carries the
+/// mean and the phase curve bit for bit (also across the worker boundary: JSON numbers are
+/// written to round-trip).
+pub fn fingerprint_check_of(report: &RunReport) -> FingerprintCheck {
+    let mean_n = (report.cycles > 0).then_some(report.mean_traction_n);
+    let computed = fingerprint_of(mean_n, &report.phase_curve_n);
+    check_from(computed, mean_n, report.steps)
+}
+
+fn check_from(computed: Fingerprint, mean_n: Option<f64>, steps: u64) -> FingerprintCheck {
     FingerprintCheck {
         passed: computed == PINNED_CENTRED_DOWN,
         expected: PINNED_CENTRED_DOWN,
         computed,
-        mean_n: s.stats.as_ref().map(|st| st.mean_n),
-        steps: s.steps,
-    }
-}
-
-/// [`fingerprint_check`] a slice at a time, for a caller that cannot block for the whole
-/// million steps (the page steps it between frames): the same steps of the same
-/// [`Simulation`], so the same bits, however the run is sliced.
-pub struct FingerprintRun {
-    sim: Simulation,
-    total: u64,
-    stopped: bool,
-}
-
-impl Default for FingerprintRun {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl FingerprintRun {
-    /// The run at t = 0.
-    pub fn new() -> Self {
-        let sim = centred_down();
-        let p = sim.params();
-        let total = (p.sim.duration_s / p.sim.dt_s).round() as u64;
-        Self {
-            sim,
-            total,
-            stopped: false,
-        }
-    }
-
-    /// Take up to `n` steps; true once the run is over (every step taken, or a crash, which
-    /// ends it as [`Simulation::run_to_end`] does).
-    pub fn step(&mut self, n: u64) -> bool {
-        for _ in 0..n {
-            if self.done() {
-                break;
-            }
-            if self.sim.step().is_err() {
-                self.stopped = true;
-            }
-        }
-        self.done()
-    }
-
-    /// The run is over.
-    pub fn done(&self) -> bool {
-        self.stopped || self.sim.steps() >= self.total
-    }
-
-    /// Steps taken and steps of the whole run.
-    pub fn steps(&self) -> (u64, u64) {
-        (self.sim.steps(), self.total)
-    }
-
-    /// Fraction of the steps taken, in [0, 1].
-    pub fn progress(&self) -> f64 {
-        if self.done() {
-            1.0
-        } else {
-            self.sim.steps() as f64 / self.total.max(1) as f64
-        }
-    }
-
-    /// The comparison with [`PINNED_CENTRED_DOWN`] of the run so far (the check's outcome
-    /// once [`Self::done`]).
-    pub fn check(&self) -> FingerprintCheck {
-        check_of(&self.sim.summary())
+        mean_n,
+        steps,
     }
 }

@@ -95,6 +95,29 @@ pub fn num_in(lang: Lang, x: f64, decimals: usize) -> String {
     }
 }
 
+/// A count with its thousands grouped as the current language writes them ("1,000,000",
+/// "1 000 000" with no-break spaces).
+pub fn count(n: u64) -> String {
+    count_in(lang(), n)
+}
+
+/// [`count`] in `lang`.
+pub fn count_in(lang: Lang, n: u64) -> String {
+    let sep = match lang {
+        Lang::En => ",",
+        Lang::Fr => "\u{a0}",
+    };
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push_str(sep);
+        }
+        out.push(c);
+    }
+    out
+}
+
 /// A force in N written in kN with two decimals and the unit ("1.71 kN", "1,71 kN").
 pub fn kn(newtons: f64) -> String {
     format!("{} kN", num(newtons / 1e3, 2))
@@ -210,6 +233,15 @@ mod tests {
         assert_eq!(num_in(Lang::En, 1.7111, 2), "1.71");
         assert_eq!(num_in(Lang::Fr, -1.7111, 2), "-1,71");
         assert_eq!(num_in(Lang::Fr, 12.0, 0), "12");
+    }
+
+    #[test]
+    fn counts_group_their_thousands() {
+        assert_eq!(count_in(Lang::En, 1_000_000), "1,000,000");
+        assert_eq!(count_in(Lang::Fr, 1_000_000), "1\u{a0}000\u{a0}000");
+        assert_eq!(count_in(Lang::En, 999), "999");
+        assert_eq!(count_in(Lang::En, 1800), "1,800");
+        assert_eq!(count_in(Lang::En, 0), "0");
     }
 
     #[test]

@@ -15,8 +15,8 @@ crate::catalogue! {
             "Deux vérifications face à des références extérieures, calculées ici par votre navigateur avec le même code que la version de référence\u{a0}: l'orbite optimale d'un cerf-volant de puissance calculée par Houska lui-même, rejouée, et la boucle descendante centrée de l'article, bit pour bit.";
         Run => "Run the checks", "Lancer les vérifications";
         RunAgain => "Run the checks again", "Relancer les vérifications";
-        RunTip => "ACADO's orbit (1800 RK4 steps, a few milliseconds), then the centred down-loop ({steps} steps, some seconds); the live flight waits meanwhile",
-            "L'orbite d'ACADO (1800 pas RK4, quelques millisecondes), puis la boucle descendante centrée ({steps} pas, quelques secondes)\u{a0}; le vol en direct attend pendant ce temps";
+        RunTip => "ACADO's orbit (1,800 RK4 steps, a few milliseconds) and the centred down-loop ({steps} steps, some seconds), in Web Workers beside the live flight when the browser has them",
+            "L'orbite d'ACADO (1\u{a0}800 pas RK4, quelques millisecondes) et la boucle descendante centrée ({steps} pas, quelques secondes), dans des Web Workers à côté du vol en direct quand le navigateur en a";
         Fingerprinting => "Flying the centred down-loop: {done} of {n} steps",
             "Vol de la boucle descendante centrée\u{a0}: {done} pas sur {n}";
         Passed => "passed", "réussie";
@@ -74,8 +74,11 @@ crate::catalogue! {
             "Ce navigateur calcule les mêmes bits que la version de référence.";
         Different => "This browser computes other bits than the reference build: its arithmetic differs somewhere.",
             "Ce navigateur calcule d'autres bits que la version de référence\u{a0}: son arithmétique diffère quelque part.";
-        TookS => "Done in {s} s ({compute} s of computing between frames).",
-            "Terminé en {s} s ({compute} s de calcul entre les images).";
+        TookS => "Done in {s} s, of which {compute} s flying the run {place}.",
+            "Terminé en {s} s, dont {compute} s de vol {place}.";
+        OnWorkers => "in a Web Worker", "dans un Web Worker";
+        OnPage => "on the page, between frames", "sur la page, entre les images";
+        JobFailed => "The checks could not run: {why}", "Les vérifications n'ont pas pu tourner\u{a0}: {why}";
 
         // Bad links.
         BadLink => "permalink: validate = \"{value}\": write validate alone (or validate=1) to run the checks; not run",

@@ -4,15 +4,12 @@
 //! does not depend on where it was computed.
 
 use super::Outcome;
-use crate::sim::protocol::{BatchItem, BatchResult, PathKeep};
+use crate::sim::protocol::{run_batch_item, BatchItem, BatchResult, PathKeep, Task};
 use crate::sim::report::RunReport;
 use crate::sim::Simulation;
 use glam::DVec3;
 use std::collections::VecDeque;
 use web_time::Instant;
-
-#[cfg(doc)]
-use crate::sim::protocol::run_batch_item;
 
 /// Steps between deadline checks (about 0.5 ms of stepping).
 const STEP_CHUNK: u64 = 500;
@@ -79,6 +76,7 @@ impl Current {
             index: self.index,
             report: RunReport::new(self.sim.params(), &summary, wall),
             path: self.path,
+            replay: None,
         }
     }
 
@@ -110,6 +108,20 @@ impl PageRunner {
                     return;
                 };
                 let index = item.index;
+                if item.task != Task::Fly {
+                    // A check that is not a run of parameters: one call (the replay is a
+                    // few milliseconds).
+                    let t0 = Instant::now();
+                    let r = run_batch_item(&item, |_| {}).map_err(|e| e.to_string());
+                    done(
+                        index,
+                        r.map(|mut r| {
+                            r.report.wall_time_s = t0.elapsed().as_secs_f64();
+                            r
+                        }),
+                    );
+                    continue;
+                }
                 match Current::new(item) {
                     Ok(c) => self.current = Some(c),
                     Err(why) => {

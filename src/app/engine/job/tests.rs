@@ -14,12 +14,7 @@ fn run_of(duration_s: f64, width_deg: f64) -> Params {
 }
 
 fn item(params: Params, path: Option<PathKeep>) -> BatchItem {
-    BatchItem {
-        job: 0,
-        index: 0,
-        params,
-        path,
-    }
+    BatchItem::fly(params, path)
 }
 
 fn soon() -> Instant {

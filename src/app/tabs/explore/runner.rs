@@ -48,12 +48,7 @@ impl SweepRun {
             .iter()
             .filter_map(|p| {
                 let params = p.params.as_ref().ok()?.clone();
-                let item = BatchItem {
-                    job: 0,
-                    index: 0,
-                    params,
-                    path: None,
-                };
+                let item = BatchItem::fly(params, None);
                 Some((p.index, item))
             })
             .unzip();

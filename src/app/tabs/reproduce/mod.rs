@@ -282,9 +282,16 @@ impl Tab for StudyView {
         StudyView::progress(self).or_else(|| self.validation.progress())
     }
 
-    /// The checks step on this thread: while they run, the page needs its frames.
+    /// Every job under way runs on workers (a job stepped on this thread needs the frames).
     fn job_in_workers(&self) -> bool {
-        self.state.in_workers() && !self.validation.running()
+        let study = self.state.in_workers();
+        let checks = self.validation.in_workers();
+        match (self.state.is_running(), self.validation.running()) {
+            (true, true) => study && checks,
+            (true, false) => study,
+            (false, true) => checks,
+            (false, false) => false,
+        }
     }
 
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {

@@ -3,33 +3,37 @@
 //! replayed (drawn on the sphere, its worst deviations against their tolerances) and the
 //! centred down-loop's pinned fingerprint — each with its verdict and numbers.
 //!
-//! They run on the page's thread, a slice per frame from the tab's `advance` (the replay in
-//! one slice, a few milliseconds; the million steps of the fingerprint through
-//! [`FingerprintRun`], which gives the same bits however it is sliced), so they need none
-//! of the batch machinery. `#view=reproduce&validate` starts them when the link is opened.
+//! They are one background [`Job`] of two items, so they run on the worker pool like the
+//! study (the workers' build, opt-level 3), or on the page when there is no worker
+//! (`?worker=0`: the page's build, opt-level z): the replay is a [`Task::AcadoReplay`]; the
+//! fingerprint is a plain run of [`fingerprint_params`], its check read off the run's report
+//! ([`fingerprint_check_of`]). Both builds must give the same bits. `#view=reproduce&validate`
+//! starts them when the link is opened.
 
 use super::orbit;
-use crate::app::i18n::num;
+use crate::app::engine::job::Job;
 use crate::app::i18n::validation::{sci, stopped_text, Va};
+use crate::app::i18n::{count, num};
 use crate::app::widgets::sphere::Camera;
 use crate::app::widgets::theme;
 
+use crate::sim::protocol::{BatchItem, Task};
 use crate::sim::study::Fingerprint;
 use crate::sim::validation::{
-    acado_replay, AcadoReport, FingerprintCheck, FingerprintRun, OrbitState,
+    fingerprint_check_of, fingerprint_params, AcadoReport, FingerprintCheck, OrbitState,
 };
+use crate::sim::Params;
 use egui::{RichText, Ui};
 
 use serde::Serialize;
 use serde_json::Value;
-use web_time::Instant;
 
 /// The link entry that runs the checks on open (`#view=reproduce&validate`).
 pub const LINK_KEY: &str = "validate";
 
-/// Steps of the fingerprint between two looks at the clock (about a millisecond in the
-/// page's wasm).
-const SLICE_STEPS: u64 = 256;
+/// The job's items, by index.
+const REPLAY: usize = 0;
+const FINGERPRINT: usize = 1;
 
 /// The section's state and the camera of its orbit view.
 pub struct Validation {
@@ -58,6 +62,8 @@ pub enum Checks {
     Idle,
     Running(Box<Running>),
     Done(Box<Done>),
+    /// An item came back without a result (its worker failed): why.
+    Failed(String),
 }
 
 /// The replay, once run, and its wall time.
@@ -66,34 +72,49 @@ pub struct Replay {
     pub wall_ms: f64,
 }
 
-/// The checks under way: the replay first (one slice), then the fingerprint's steps.
+/// The checks under way: their job, and the replay once it came back (it is quick).
 pub struct Running {
+    job: Job,
     replay: Option<Replay>,
-    fingerprint: FingerprintRun,
-    /// When the fingerprint's first slice started.
-    fingerprint_started: Option<Instant>,
-    /// Wall time spent stepping the fingerprint, s (the rest of its wall time is frames).
-    compute_s: f64,
+    /// The most workers seen on the job (a finished job has left the pool).
+    workers: usize,
+}
+
+impl Running {
+    /// The fingerprint's progress in [0, 1].
+    fn fingerprint_progress(&self) -> f64 {
+        self.job
+            .fractions()
+            .get(FINGERPRINT)
+            .copied()
+            .unwrap_or(0.0)
+    }
 }
 
 /// Both checks' outcomes.
 pub struct Done {
     pub replay: Replay,
     pub fingerprint: FingerprintCheck,
-    /// The fingerprint's wall time from its first slice to its last, s.
+    /// The fingerprint's wall time from the job's start to its result, s.
     pub fingerprint_wall_s: f64,
-    /// Of which stepping, s.
+    /// Of which its run's own time (in its worker, or on the page), s.
     pub fingerprint_compute_s: f64,
+    /// Workers the job ran on (0: on the page).
+    pub workers: usize,
 }
 
 impl Validation {
     /// Start (or restart) both checks.
     pub fn start(&mut self) {
+        let replay = BatchItem {
+            task: Task::AcadoReplay,
+            ..BatchItem::fly(Params::default(), None)
+        };
+        let fingerprint = BatchItem::fly(fingerprint_params(), None);
         self.state = Checks::Running(Box::new(Running {
+            job: Job::start(vec![replay, fingerprint]),
             replay: None,
-            fingerprint: FingerprintRun::new(),
-            fingerprint_started: None,
-            compute_s: 0.0,
+            workers: 0,
         }));
     }
 
@@ -123,45 +144,70 @@ impl Validation {
         matches!(self.state, Checks::Running(_))
     }
 
+    /// True while they run on workers.
+    pub fn in_workers(&self) -> bool {
+        matches!(&self.state, Checks::Running(r) if r.job.workers() > 0)
+    }
+
     /// Progress of the running checks in [0, 1] (None unless they run): the fingerprint's
     /// steps (the replay is a few milliseconds of them).
     pub fn progress(&self) -> Option<f64> {
         match &self.state {
-            Checks::Running(r) => Some(r.fingerprint.progress()),
+            Checks::Running(r) => Some(r.fingerprint_progress()),
             _ => None,
         }
     }
 
-    /// Run the checks for up to about `budget_ms` of this thread's time.
+    /// Collect what the workers finished, or step the checks on this thread for up to about
+    /// `budget_ms`.
     pub fn advance(&mut self, budget_ms: f64) {
         let Checks::Running(r) = &mut self.state else {
             return;
         };
-        let start = Instant::now();
-        let deadline = start + std::time::Duration::from_secs_f64(budget_ms.max(0.0) / 1e3);
-        if r.replay.is_none() {
-            let report = acado_replay();
-            let wall_ms = start.elapsed().as_secs_f64() * 1e3;
-            r.replay = Some(Replay { report, wall_ms });
-        }
-        let t0 = Instant::now();
-        r.fingerprint_started.get_or_insert(t0);
-        while !r.fingerprint.step(SLICE_STEPS) && Instant::now() < deadline {}
-        r.compute_s += t0.elapsed().as_secs_f64();
-        if r.fingerprint.done() {
-            let Checks::Running(r) = std::mem::replace(&mut self.state, Checks::Idle) else {
-                unreachable!("matched above");
+        let deadline =
+            web_time::Instant::now() + std::time::Duration::from_secs_f64(budget_ms.max(0.0) / 1e3);
+        r.workers = r.workers.max(r.job.workers());
+        r.job.advance(deadline);
+        for i in r.job.take_arrived() {
+            let Some(Ok(res)) = r.job.outcome(i) else {
+                let why = match r.job.outcome(i) {
+                    Some(Err(e)) => e.clone(),
+                    _ => String::new(),
+                };
+                self.state = Checks::Failed(why);
+                return;
             };
-            let wall = r
-                .fingerprint_started
-                .map_or(0.0, |t| t.elapsed().as_secs_f64());
-            self.state = Checks::Done(Box::new(Done {
-                replay: r.replay.expect("the replay runs in the first slice"),
-                fingerprint: r.fingerprint.check(),
-                fingerprint_wall_s: wall,
-                fingerprint_compute_s: r.compute_s,
-            }));
+            if i == REPLAY {
+                let report = res.replay.as_deref().cloned();
+                let Some(report) = report else {
+                    self.state = Checks::Failed("no replay in the result".into());
+                    return;
+                };
+                r.replay = Some(Replay {
+                    report,
+                    wall_ms: res.report.wall_time_s * 1e3,
+                });
+            }
         }
+        if r.job.is_running() {
+            return;
+        }
+        let Checks::Running(mut r) = std::mem::replace(&mut self.state, Checks::Idle) else {
+            unreachable!("matched above");
+        };
+        let replay = r.replay.take();
+        let (Some(Ok(res)), Some(replay)) = (r.job.outcome(FINGERPRINT), replay) else {
+            self.state = Checks::Failed("the job ended without both results".into());
+            return;
+        };
+        let report = res.report.clone();
+        self.state = Checks::Done(Box::new(Done {
+            replay,
+            fingerprint: fingerprint_check_of(&report),
+            fingerprint_wall_s: r.job.elapsed_s(),
+            fingerprint_compute_s: report.wall_time_s,
+            workers: r.workers,
+        }));
     }
 
     /// The section's part of the status element (`validation`).
@@ -172,9 +218,10 @@ impl Validation {
     fn status_of(&self) -> ValidationStatus<'_> {
         let (state, progress, replay, done) = match &self.state {
             Checks::Idle => ("idle", None, None, None),
+            Checks::Failed(_) => ("failed", None, None, None),
             Checks::Running(r) => (
                 "running",
-                Some(r.fingerprint.progress()),
+                Some(r.fingerprint_progress()),
                 r.replay.as_ref(),
                 None,
             ),
@@ -182,6 +229,10 @@ impl Validation {
         };
         ValidationStatus {
             state,
+            error: match &self.state {
+                Checks::Failed(why) => Some(why),
+                _ => None,
+            },
             progress,
             passed: done.map(|d| d.replay.report.passed && d.fingerprint.passed),
             acado: replay.map(AcadoStatus::of),
@@ -193,6 +244,7 @@ impl Validation {
                 steps: d.fingerprint.steps,
                 wall_s: d.fingerprint_wall_s,
                 compute_s: d.fingerprint_compute_s,
+                workers: d.workers,
             }),
         }
     }
@@ -205,32 +257,35 @@ impl Validation {
         );
         ui.label(Va::Intro.t());
         ui.add_space(4.0);
-        let total = total_steps();
+        let total = fingerprint_steps();
         let mut start = false;
         if let Checks::Running(r) = &self.state {
             ui.add(
-                egui::ProgressBar::new(r.fingerprint.progress() as f32)
+                egui::ProgressBar::new(r.fingerprint_progress() as f32)
                     .show_percentage()
                     .desired_width(ui.available_width().min(500.0)),
             );
-            let (done, n) = r.fingerprint.steps();
-            ui.label(Va::Fingerprinting.fill(&[("done", &done), ("n", &n)]));
+            let done = (r.fingerprint_progress() * total as f64).round() as u64;
+            ui.label(Va::Fingerprinting.fill(&[("done", &count(done)), ("n", &count(total))]));
         } else {
             let label = if matches!(self.state, Checks::Done(_)) {
                 Va::RunAgain
             } else {
                 Va::Run
             };
-            let tip = Va::RunTip.fill(&[("steps", &total)]);
+            let tip = Va::RunTip.fill(&[("steps", &count(total))]);
             start = ui.button(label.t()).on_hover_text(tip).clicked();
         }
         if start {
             self.start();
         }
+        if let Checks::Failed(why) = &self.state {
+            ui.colored_label(theme::BAD, Va::JobFailed.fill(&[("why", why)]));
+        }
         let replay = match &self.state {
             Checks::Running(r) => r.replay.as_ref(),
             Checks::Done(d) => Some(&d.replay),
-            Checks::Idle => None,
+            Checks::Idle | Checks::Failed(_) => None,
         };
         if let Some(rep) = replay {
             ui.add_space(6.0);
@@ -244,8 +299,8 @@ impl Validation {
 }
 
 /// Steps of the whole fingerprint run (the paper's duration at its step).
-fn total_steps() -> u64 {
-    let p = crate::sim::Params::default().sim;
+fn fingerprint_steps() -> u64 {
+    let p = fingerprint_params().sim;
     (p.duration_s / p.dt_s).round() as u64
 }
 
@@ -289,7 +344,7 @@ fn acado_ui(ui: &mut Ui, cam: &mut Camera, rep: &Replay) {
     let r = &rep.report;
     verdict(ui, Va::AcadoName.t(), r.passed);
     ui.label(Va::AcadoWhat.fill(&[
-        ("steps", &r.steps),
+        ("steps", &count(r.steps)),
         ("dt", &num(r.dt_s, 2)),
         ("ms", &num(rep.wall_ms, 1)),
     ]));
@@ -364,7 +419,7 @@ fn fingerprint_ui(ui: &mut Ui, d: &Done) {
     ui.label(Va::FingerprintWhat.fill(&[
         ("s", &num(sim.duration_s, 0)),
         ("dt", &num(sim.dt_s * 1e3, 0)),
-        ("steps", &f.steps),
+        ("steps", &count(f.steps)),
     ]));
     let hex = |x: u64| format!("{x:016x}");
     let mean = f.mean_n.map_or(Va::NoLoop.t().to_string(), |m| num(m, 12));
@@ -383,17 +438,25 @@ fn fingerprint_ui(ui: &mut Ui, d: &Done) {
         (Va::Different, theme::BAD)
     };
     ui.colored_label(colour, says.t());
+    let place = if d.workers > 0 {
+        Va::OnWorkers
+    } else {
+        Va::OnPage
+    };
     ui.weak(Va::TookS.fill(&[
         ("s", &num(d.fingerprint_wall_s, 1)),
         ("compute", &num(d.fingerprint_compute_s, 1)),
+        ("place", &place.t()),
     ]));
 }
 
 /// The section in the status element (`validation`).
 #[derive(Serialize)]
 struct ValidationStatus<'a> {
-    /// "idle", "running" or "done".
+    /// "idle", "running", "done" or "failed".
     state: &'static str,
+    /// Why the checks could not run ("failed").
+    error: Option<&'a String>,
     /// The fingerprint's steps in [0, 1] (1 when done; null when idle).
     progress: Option<f64>,
     /// Both checks passed (null until both are done).
@@ -453,10 +516,12 @@ struct FingerprintStatus {
     computed: Fingerprint,
     mean_n: Option<f64>,
     steps: u64,
-    /// From its first slice to its last, s.
+    /// From the job's start to its result, s.
     wall_s: f64,
-    /// Of which stepping, s.
+    /// Of which the run itself, s.
     compute_s: f64,
+    /// Workers the checks ran on (0: on the page).
+    workers: usize,
 }
 
 #[cfg(test)]
@@ -491,10 +556,11 @@ mod tests {
     }
 
     #[test]
-    fn the_replay_runs_in_the_first_slice_and_the_status_says_so() {
+    fn the_replay_comes_back_first_and_the_status_says_so() {
         let mut v = Validation::default();
         assert_eq!(v.status()["state"], "idle");
         v.start();
+        v.advance(1.0);
         v.advance(1.0);
         let s = v.status();
         assert_eq!(s["state"], "running");
