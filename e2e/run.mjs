@@ -349,7 +349,7 @@ test('default load: state keys, time advances, traction plausible, canvas render
 });
 
 // ---------------------------------------------------------------------------------------------
-// Shipping (issue 11): the first visit's size and first frame over a throttled network, the
+// Shipping: the first visit's size and first frame over a throttled network, the
 // Content-Security-Policy, no other origin, the service worker's update prompt and offline use.
 
 // The issue's goals, reported on every run; not met yet (BENCHMARKS.md), so the assertions
@@ -717,11 +717,12 @@ async function scrollCanvas(p, dy) {
 /** Open `hash` (and `query`), wait for the Validation section's two checks, return the status. */
 async function validated(p, what) {
   await p.waitState((s) => s.tab === 'study' && s.validation && s.validation.state !== 'idle', `${what}: the checks started on open`, 60_000);
-  const done = await p.waitState((s) => s.validation.state === 'done', `${what}: both checks done`, 240_000);
+  const done = await p.waitState((s) => ['done', 'failed'].includes(s.validation.state), `${what}: both checks done`, 240_000);
+  assert(done.validation.state === 'done', `${what}: the checks failed: ${done.validation.error}`);
   return done.validation;
 }
 
-test('#view=reproduce&validate runs the Validation section in the page: ACADO\'s orbit as the CLI replays it, the pinned fingerprint; English and French', async ({ browser, url }) => {
+test('#view=reproduce&validate runs the Validation section in the page: ACADO\'s orbit as the CLI replays it, the pinned fingerprint, on workers (English) and on the page (French, ?worker=0): both builds', async ({ browser, url }) => {
   const p = await openPage(browser, url, { hash: 'view=reproduce&validate', label: 'validate' });
   try {
     const v = await validated(p, 'English');
@@ -739,8 +740,9 @@ test('#view=reproduce&validate runs the Validation section in the page: ACADO\'s
     const f = v.fingerprint;
     assert(f.steps === 1_000_000 && f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === 'e6f8e57b45ae613f',
       `fingerprint in the page ${JSON.stringify(f)}, natively {409abc1d002d99b4, e6f8e57b45ae613f}`);
-    console.log(`[e2e]   validation in the page: ACADO replay ${v.acado.wall_ms.toFixed(1)} ms (CLI ${(cli.wall_time_s * 1e3).toFixed(1)} ms); ` +
-      `fingerprint ${f.wall_s.toFixed(1)} s wall, ${f.compute_s.toFixed(1)} s stepping`);
+    assert(f.workers > 0, `the checks ran on ${f.workers} workers, not on the pool`);
+    console.log(`[e2e]   validation on ${f.workers} workers: ACADO replay ${v.acado.wall_ms.toFixed(1)} ms (CLI ${(cli.wall_time_s * 1e3).toFixed(1)} ms); ` +
+      `fingerprint ${f.wall_s.toFixed(1)} s wall, ${f.compute_s.toFixed(1)} s flying`);
     await scrollCanvas(p, 3000);
     await p.screenshot(path.join(OUT, 'validation-desktop-en.png'));
     await p.page.setViewportSize(PHONE);
@@ -754,10 +756,15 @@ test('#view=reproduce&validate runs the Validation section in the page: ACADO\'s
     await p.close();
     throw e;
   }
-  const fr = await openPage(browser, url, { query: '?lang=fr', hash: 'view=reproduce&validate', label: 'validate-fr' });
+  // The page's own build (opt-level z) computes the same bits as the workers' (opt-level 3).
+  const fr = await openPage(browser, url, { query: '?lang=fr&worker=0', hash: 'view=reproduce&validate', label: 'validate-fr' });
   try {
     const v = await validated(fr, 'French');
     assert(v.passed === true, `validation in French: ${JSON.stringify(v)}`);
+    const f = v.fingerprint;
+    assert(f.workers === 0, `?worker=0: the checks ran on ${f.workers} workers`);
+    assert(f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === 'e6f8e57b45ae613f', `page build's fingerprint ${JSON.stringify(f)}`);
+    console.log(`[e2e]   validation on the page: ACADO replay ${v.acado.wall_ms.toFixed(1)} ms; fingerprint ${f.wall_s.toFixed(1)} s wall, ${f.compute_s.toFixed(1)} s flying`);
     await scrollCanvas(fr, 3000);
     await fr.screenshot(path.join(OUT, 'validation-desktop-fr.png'));
     await fr.page.setViewportSize(PHONE);

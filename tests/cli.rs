@@ -1,19 +1,8 @@
 //! The `kiteloop` command-line contract: JSON fields, exit codes, error messages.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
-
-fn kiteloop(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_kiteloop"))
-        .args(args)
-        .output()
-        .expect("binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::kiteloop;
 
 const SHORT: [&str; 4] = ["--set", "sim.duration_s=80", "--set", "sim.discard_s=20"];
 

@@ -4,19 +4,9 @@
 //! recomputed from the step CSV.
 
 use serde_json::Value;
-use std::process::Command;
 
-fn kiteloop(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_kiteloop"))
-        .args(args)
-        .output()
-        .expect("kiteloop runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::{json, kiteloop};
 
 const SHORT: [&str; 6] = [
     "--set",
@@ -26,12 +16,6 @@ const SHORT: [&str; 6] = [
     "--set",
     "ship.speed_m_s=2",
 ];
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = kiteloop(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).expect("json")
-}
 
 fn polar(extra: &[&str]) -> Value {
     let mut a = vec!["polar", "--format", "json"];

@@ -2,19 +2,8 @@
 //! not change a number, every bad input exits 2 naming its problem, and the outputs (CSV,
 //! JSON, --out, --plot) are there.
 
-use std::process::Command;
-
-fn kiteloop(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_kiteloop"))
-        .args(args)
-        .output()
-        .expect("kiteloop runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::kiteloop;
 
 /// Short runs keep the test quick; the sweep and `run` get the same settings.
 const SHORT: [&str; 4] = ["--set", "sim.duration_s=60", "--set", "sim.discard_s=20"];

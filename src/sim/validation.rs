@@ -47,7 +47,8 @@ pub struct OrbitState {
 }
 
 impl OrbitState {
-    fn of(s: &WinchState) -> Self {
+    /// The compared quantities of a winch model state.
+    pub fn of(s: &WinchState) -> Self {
         use winch::ix;
         Self {
             r_m: s[ix::R],

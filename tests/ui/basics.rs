@@ -551,8 +551,8 @@ fn on_a_phone_the_explore_form_is_behind_the_controls_toggle() {
     assert_eq!(h.state().status_json()["explore"]["state"], "running");
 }
 
-/// A value the model cannot use, typed into a control (here the time step of the bug in
-/// issue 12), is refused with a warning naming the key, the value and the allowed range;
+/// A value the model cannot use, typed into a control (here a time step that once crashed
+/// the integrator), is refused with a warning naming the key, the value and the allowed range;
 /// the run and its parameters are untouched.
 #[test]
 fn an_unusable_value_from_a_control_is_refused_with_its_key_and_range() {

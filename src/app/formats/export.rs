@@ -66,7 +66,7 @@ pub fn study_csv(r: &StudyResult) -> String {
     phase_csv(&cols)
 }
 
-/// The study as JSON (same shape as `kiteloop paper --format json`).
+/// The study as JSON (same shape as `kiteloop study paper --format json`).
 pub fn study_json(r: &StudyResult) -> String {
     serde_json::to_string_pretty(r).expect("study serialises")
 }

@@ -77,7 +77,7 @@ const STEPS: [Step; 6] = [
 /// Number of steps (`#lesson=` takes 1 to this).
 pub const STEP_COUNT: usize = STEPS.len();
 
-/// The Explore preset step 6 runs (index into `explore_view::PRESETS`: "Figure size").
+/// The Explore preset step 6 runs (index into the Explore tab's `PRESETS`: "Figure size").
 pub const FIGURE_SIZE_PRESET: usize = 0;
 
 /// How a step sets the app up. Every step starts from the paper's defaults, so a link to

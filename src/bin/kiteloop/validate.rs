@@ -7,9 +7,7 @@ use kiteloop::sim::schedule::{fly, Schedule, Stopped, TableError, WinchStep};
 use kiteloop::sim::validation::{
     acado_node_state, acado_replay_with, acado_states, AcadoReport, OrbitState, ACADO_DT_S,
 };
-use kiteloop::sim::winch::{
-    ix, Stop, WinchConsts, WinchParams, WinchState, MAX_LINE_M, MIN_LINE_M,
-};
+use kiteloop::sim::winch::{Stop, WinchConsts, WinchParams, WinchState, MAX_LINE_M, MIN_LINE_M};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -151,9 +149,20 @@ pub fn validate(a: ValidateArgs) -> ExitCode {
 
 const HEADER: &str = "      r [m]      φ [rad]      θ [rad]    ṙ [m/s]    φ̇ [rad/s]    θ̇ [rad/s]      Ψ [rad]        C_L";
 
-fn row(o: &OrbitState) -> String {
-    format!(
-        "{:>11.4} {:>12.8} {:>12.8} {:>10.5} {:>12.8} {:>12.8} {:>12.8} {:>10.7}",
+/// Each column's width and, in [`row`], its decimals (the deviations are in [`dev_row`]).
+const COLUMNS: [(usize, usize); 8] = [
+    (11, 4),
+    (12, 8),
+    (12, 8),
+    (10, 5),
+    (12, 8),
+    (12, 8),
+    (12, 8),
+    (10, 7),
+];
+
+fn cells(o: &OrbitState) -> [f64; 8] {
+    [
         o.r_m,
         o.phi_rad,
         o.theta_rad,
@@ -161,22 +170,22 @@ fn row(o: &OrbitState) -> String {
         o.phi_dot_rad_s,
         o.theta_dot_rad_s,
         o.psi_rad,
-        o.cl
-    )
+        o.cl,
+    ]
+}
+
+fn row(o: &OrbitState) -> String {
+    let col = cells(o).into_iter().zip(COLUMNS);
+    col.map(|(x, (w, d))| format!("{x:>w$.d$}"))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn dev_row(o: &OrbitState) -> String {
-    format!(
-        "{:>11.2e} {:>12.2e} {:>12.2e} {:>10.2e} {:>12.2e} {:>12.2e} {:>12.2e} {:>10.2e}",
-        o.r_m,
-        o.phi_rad,
-        o.theta_rad,
-        o.r_dot_m_s,
-        o.phi_dot_rad_s,
-        o.theta_dot_rad_s,
-        o.psi_rad,
-        o.cl
-    )
+    let col = cells(o).into_iter().zip(COLUMNS);
+    col.map(|(x, (w, _))| format!("{x:>w$.2e}"))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn acado_text(rep: &AcadoReport, wall: f64) -> String {
@@ -300,17 +309,7 @@ pub fn fly_schedule(a: FlyArgs) -> ExitCode {
             );
             println!("  t [s]  {HEADER}    T [kN]    P [MW]");
             for r in &flight.rows {
-                let s = &r.state;
-                let o = OrbitState {
-                    r_m: s[ix::R],
-                    phi_rad: s[ix::PHI],
-                    theta_rad: s[ix::THETA],
-                    r_dot_m_s: s[ix::R_DOT],
-                    phi_dot_rad_s: s[ix::PHI_DOT],
-                    theta_dot_rad_s: s[ix::THETA_DOT],
-                    psi_rad: s[ix::ROLL],
-                    cl: s[ix::CL],
-                };
+                let o = OrbitState::of(&r.state);
                 println!(
                     "{:>7.2}  {} {:>9.2} {:>9.4}",
                     r.time_s,

@@ -1,7 +1,7 @@
 //! The Explore tab: parameter sweeps. The form (one or two keys with their ranges, the
 //! directions and models, the run length, two presets) lives in the controls panel; the
 //! central panel shows the sweep's progress, its best point with "Fly this", the plots
-//! (`explore_plots`: lines for one key, a heat map for two), the rows and the exports.
+//! (`plots`: lines for one key, a heat map for two), the rows and the exports.
 //! The sweep itself is a batch job, in `runner`.
 
 pub mod plots;
