@@ -354,9 +354,9 @@ test('default load: state keys, time advances, traction plausible, canvas render
 
 // The issue's goals, reported on every run; not met yet (BENCHMARKS.md), so the assertions
 // below guard the figures reached against regressions instead.
-const FIRST_LOAD_GOAL_GZ = 1.2e6; // bytes, everything a first visit fetches, gzipped
-const FIRST_FRAME_GOAL_MS = 3000; // at 10 Mbit/s down, 40 ms latency
-const FIRST_LOAD_BUDGET_GZ = 1.75e6; // bytes: today's ~1.67 MB (page wasm with SIMD) plus 5 %
+const FIRST_LOAD_GOAL_GZ = 1.45e6; // bytes, everything a first visit fetches, gzipped
+const FIRST_FRAME_GOAL_MS = 2500; // at 10 Mbit/s down, 40 ms latency
+const FIRST_LOAD_BUDGET_GZ = 1.65e6; // bytes: today's ~1.57 MB (no name sections; CI skips wasm-opt) plus 5 %
 const FIRST_FRAME_BUDGET_MS = 4500; // today's ~2.1 s idle (2026-12-15), with room for a loaded CI machine
 // Chromium's network emulation (CDP Network.emulateNetworkConditions), bytes per second.
 const THROTTLE = { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 };
@@ -454,7 +454,7 @@ async function openShipPage(browser, baseUrl, { label = 'ship', viewport = DESKT
   return p;
 }
 
-test('first visit: its gzipped size and first frame at 10 Mbit/s (goals 1.2 MB, 3 s), strict CSP, one origin', async ({ browser }) => {
+test('first visit: its gzipped size and first frame at 10 Mbit/s (goals 1.45 MB, 2.5 s), strict CSP, one origin', async ({ browser }) => {
   // A server of our own that gzips like a static host, to count what it sends (the service
   // worker's precache included, which the page's events do not show).
   const sent = [];

@@ -2,6 +2,9 @@
 // Trunk post_build hook (Trunk.toml [[hooks]]): finishes the staged dist/ before Trunk moves it
 // into place. Runs in $TRUNK_STAGING_DIR; no dependencies but Node.js.
 //
+//  0. Release builds: the wasm files lose their `name` custom section (function names for
+//     debuggers and stack traces, a large part of the page's wasm; wasm-bindgen keeps it).
+//     A panic still says where it happened: its file and line are data, not names.
 //  1. With KITELOOP_WASM_OPT=1 (release builds; the Pages workflow sets it): wasm-opt -Oz on the
 //     page's wasm, then the Subresource-Integrity hash of its <link rel="preload"> in index.html
 //     is recomputed. Off by default: on the page's output (web-page profile, before SIMD) binaryen 132 (npm, a
@@ -43,6 +46,40 @@ if (!preload) {
   process.exit(1);
 }
 const pageWasm = preload[1];
+
+// --- 0. no name sections
+const uleb = (buf, at) => { // -> [value, next offset]
+  let v = 0, shift = 0, b;
+  do { b = buf[at++]; v += (b & 0x7f) * 2 ** shift; shift += 7; } while (b & 0x80);
+  return [v, at];
+};
+/** The module without its custom sections named `name`. */
+function withoutNames(buf) {
+  if (buf.readUInt32BE(0) !== 0x0061736d) throw new Error('not a wasm module');
+  const keep = [buf.subarray(0, 8)];
+  let at = 8;
+  while (at < buf.length) {
+    const start = at;
+    const id = buf[at++];
+    const [size, body] = uleb(buf, at);
+    at = body + size;
+    if (id === 0) {
+      const [len, name] = uleb(buf, body);
+      if (buf.toString('utf8', name, name + len) === 'name') continue;
+    }
+    keep.push(buf.subarray(start, at));
+  }
+  return Buffer.concat(keep);
+}
+if (RELEASE) {
+  for (const f of fs.readdirSync(STAGE).filter((f) => f.endsWith('.wasm'))) {
+    const file = path.join(STAGE, f);
+    const before = fs.readFileSync(file);
+    const after = withoutNames(before);
+    fs.writeFileSync(file, after);
+    log(`${f}: name section removed, ${before.length} -> ${after.length} bytes`);
+  }
+}
 if (RELEASE && process.env.KITELOOP_WASM_OPT === '1') {
   let wasmOpt = process.env.WASM_OPT || path.join(ROOT, '.tools/binaryen/node_modules/.bin/wasm-opt');
   if (!process.env.WASM_OPT && !fs.existsSync(wasmOpt)) {
@@ -61,10 +98,13 @@ if (RELEASE && process.env.KITELOOP_WASM_OPT === '1') {
   ], { stdio: 'inherit' });
   fs.renameSync(`${file}.opt`, file);
   log(`wasm-opt -Oz ${pageWasm}: ${before} -> ${fs.statSync(file).size} bytes in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
-  const digest = b64('sha384', fs.readFileSync(file));
-  html = html.replace(preload[0], preload[0].replace(/integrity="[^"]*"/, `integrity="sha384-${digest}"`));
 } else {
   log(`wasm-opt skipped (${RELEASE ? 'KITELOOP_WASM_OPT is not 1' : 'debug build'})`);
+}
+// The page's wasm changed above: its Subresource-Integrity hash follows.
+{
+  const digest = b64('sha384', fs.readFileSync(path.join(STAGE, pageWasm)));
+  html = html.replace(preload[0], preload[0].replace(/integrity="[^"]*"/, `integrity="sha384-${digest}"`));
 }
 
 // --- 2. CSP hashes of the inline scripts

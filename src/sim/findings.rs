@@ -11,12 +11,47 @@ use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
 use std::sync::OnceLock;
 
-/// The paper's centred-over-off-centre gains of the mean traction, % (Table 4:
-/// 1.848/1.679 and 1.809/1.632 kN).
-pub const PAPER_CENTRED_GAIN_PCT: DownUp<f64> = DownUp {
-    down: 10.07,
-    up: 10.85,
-};
+/// The paper's figures the findings compare with, all read from Table 4
+/// (`reference/table4.json`), the one place that holds the paper's numbers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PaperFigures {
+    /// The up-loops' loss of mean traction against the down-loops, % (the table's
+    /// `loss_pct`), centred and off-centre.
+    pub up_loss_pct: [f64; 2],
+    /// The centred figure's gain of mean traction over the off-centre one, % (from the
+    /// table's means).
+    pub centred_gain_pct: DownUp<f64>,
+}
+
+/// [`PaperFigures`] from Table 4.
+pub fn paper_figures() -> PaperFigures {
+    static FIGURES: OnceLock<PaperFigures> = OnceLock::new();
+    *FIGURES.get_or_init(|| {
+        let rows = super::study::published();
+        let mean = |case: &str, dir: &str| {
+            let r = rows.iter().find(|r| r.case == case && r.direction == dir);
+            r.expect("Table 4 has every case and direction").mean_kn
+        };
+        let loss = |case: &str| {
+            let r = rows.iter().find(|r| r.case == case && r.direction == "up");
+            r.and_then(|r| r.loss_pct)
+                .expect("Table 4 gives the up-loops' loss")
+        };
+        let gain = |dir: &str| (mean("centred", dir) / mean("off-centre", dir) - 1.0) * 100.0;
+        PaperFigures {
+            up_loss_pct: [loss("centred"), loss("off-centre")],
+            centred_gain_pct: DownUp {
+                down: gain("down"),
+                up: gain("up"),
+            },
+        }
+    })
+}
+
+/// A percentage with its sign, as the CLI's English writes the paper's ("−2.11", "+10.07").
+fn paper_pct(x: f64) -> String {
+    format!("{x:+.2}").replace('-', "−")
+}
 /// A simulated gain reproduces the paper's when within this many percentage points of it.
 pub const GAIN_TOLERANCE_PCT: f64 = 3.0;
 
@@ -176,7 +211,7 @@ impl Evidence {
                 off_centre: o,
             } => c.down.amplitude_n > c.up.amplitude_n && o.down.amplitude_n > o.up.amplitude_n,
             Evidence::CentredPullsMore { gain_pct: g } => {
-                let p = PAPER_CENTRED_GAIN_PCT;
+                let p = paper_figures().centred_gain_pct;
                 (g.down - p.down).abs() <= GAIN_TOLERANCE_PCT
                     && (g.up - p.up).abs() <= GAIN_TOLERANCE_PCT
             }
@@ -201,9 +236,9 @@ impl Evidence {
                 centred: c,
                 off_centre: o,
             } => format!(
-                "centred: down {:.3} kN vs up {:.3} kN (up-loop loss {:+.2} %, paper −2.11 %); off-centre: down {:.3} vs up {:.3} kN (loss {:+.2} %, paper −2.80 %)",
-                kn(c.down), kn(c.up), c.up_loss_pct(),
-                kn(o.down), kn(o.up), o.up_loss_pct()
+                "centred: down {:.3} kN vs up {:.3} kN (up-loop loss {:+.2} %, paper {} %); off-centre: down {:.3} vs up {:.3} kN (loss {:+.2} %, paper {} %)",
+                kn(c.down), kn(c.up), c.up_loss_pct(), paper_pct(paper_figures().up_loss_pct[0]),
+                kn(o.down), kn(o.up), o.up_loss_pct(), paper_pct(paper_figures().up_loss_pct[1])
             ),
             Evidence::DownSwingsMore {
                 centred: c,
@@ -214,8 +249,10 @@ impl Evidence {
                 kn(o.down.amplitude_n), o.down.amplitude_pct, kn(o.up.amplitude_n), o.up.amplitude_pct
             ),
             Evidence::CentredPullsMore { gain_pct: g } => format!(
-                "centred over off-centre: down {:+.2} % (paper +10.07 %), up {:+.2} % (paper +10.85 %); reproduced if each is within 3 points",
-                g.down, g.up
+                "centred over off-centre: down {:+.2} % (paper {} %), up {:+.2} % (paper {} %); reproduced if each is within {} points",
+                g.down, paper_pct(paper_figures().centred_gain_pct.down),
+                g.up, paper_pct(paper_figures().centred_gain_pct.up),
+                GAIN_TOLERANCE_PCT
             ),
             Evidence::PeaksOnStraights {
                 centred: c,

@@ -39,6 +39,45 @@ pub struct PathKeep {
     pub every_s: f64,
 }
 
+/// A batch run's flown path as its [`PathKeep`] asks, fed every step: the worker's run and
+/// the page's sliced one keep the same positions.
+#[derive(Clone, Debug)]
+pub struct PathSampler {
+    keep: Option<PathKeep>,
+    next_t: f64,
+    path: Vec<DVec3>,
+}
+
+impl PathSampler {
+    /// For a run of `duration_s` seconds.
+    pub fn new(keep: Option<PathKeep>, duration_s: f64) -> Self {
+        let (next_t, cap) = keep.map_or((f64::INFINITY, 0), |k| {
+            let n = (k.keep_s / k.every_s).max(0.0) as usize + 2;
+            (duration_s - k.keep_s, n)
+        });
+        Self {
+            keep,
+            next_t,
+            path: Vec::with_capacity(cap),
+        }
+    }
+
+    /// One step's time and position.
+    pub fn observe(&mut self, time_s: f64, position: DVec3) {
+        if let Some(k) = self.keep {
+            if time_s >= self.next_t {
+                self.next_t = time_s + k.every_s - 1e-9;
+                self.path.push(position);
+            }
+        }
+    }
+
+    /// The positions kept.
+    pub fn into_path(self) -> Vec<DVec3> {
+        self.path
+    }
+}
+
 /// One run of a batch job.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BatchItem {
@@ -216,7 +255,6 @@ pub fn run_batch_item(
 ) -> Result<BatchResult, ParamErrors> {
     let p = &item.params;
     let mut sim = Simulation::new(p.clone())?;
-    let mut path = Vec::new();
     if item.task == Task::AcadoReplay {
         let mut progress = progress;
         let replay = Box::new(acado_replay());
@@ -225,31 +263,17 @@ pub fn run_batch_item(
             job: item.job,
             index: item.index,
             report: RunReport::new(p, &sim.summary(), 0.0),
-            path,
+            path: Vec::new(),
             replay: Some(replay),
         });
     }
-    let summary = match item.path {
-        Some(keep) => {
-            let mut next_t = p.sim.duration_s - keep.keep_s;
-            path.reserve((keep.keep_s / keep.every_s).max(0.0) as usize + 2);
-            sim.run_to_end(
-                |o| {
-                    if o.time_s >= next_t {
-                        next_t = o.time_s + keep.every_s - 1e-9;
-                        path.push(o.position);
-                    }
-                },
-                progress,
-            )
-        }
-        None => sim.run_to_end(|_| {}, progress),
-    };
+    let mut path = PathSampler::new(item.path, p.sim.duration_s);
+    let summary = sim.run_to_end(|o| path.observe(o.time_s, o.position), progress);
     Ok(BatchResult {
         job: item.job,
         index: item.index,
         report: RunReport::new(p, &summary, 0.0),
-        path,
+        path: path.into_path(),
         replay: None,
     })
 }

@@ -71,8 +71,8 @@ pub fn study_json(r: &StudyResult) -> String {
     serde_json::to_string_pretty(r).expect("study serialises")
 }
 
-/// Encode a screenshot as PNG.
-pub fn screenshot_png(img: &egui::ColorImage) -> Vec<u8> {
+/// Encode a screenshot as PNG (the error says why it could not be).
+pub fn screenshot_png(img: &egui::ColorImage) -> Result<Vec<u8>, String> {
     let [w, h] = img.size;
     let mut rgba = Vec::with_capacity(w * h * 4);
     for c in &img.pixels {

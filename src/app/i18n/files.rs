@@ -13,6 +13,7 @@ crate::catalogue! {
         ExportWindow => "Time series, last {s} s (CSV)", "Séries temporelles, dernières {s} s (CSV)";
         ExportPhase => "Phase-averaged curves (CSV)", "Courbes moyennées sur la phase (CSV)";
         ExportPng => "View (PNG)", "Vue (PNG)";
+        PngFailed => "The view could not be written as PNG: {why}", "La vue n'a pas pu être écrite en PNG\u{a0}: {why}";
         Import => "Import...", "Importer...";
         ImportTip => "Paste a JSON config (the CLI's format)",
             "Coller une configuration JSON (le format de la ligne de commande)";

@@ -8,7 +8,7 @@
 //! is the CLI's, word for word.
 
 use super::{fill, lang, num_in, Lang};
-use crate::sim::findings::Peak;
+use crate::sim::findings::{paper_figures, Peak, GAIN_TOLERANCE_PCT};
 use crate::sim::study::{Evidence, Finding, PaperFinding};
 
 crate::catalogue! {
@@ -35,12 +35,12 @@ crate::catalogue! {
         F6 => "off-centre: traction higher on the centre-to-edge leg than on the edge-to-centre leg",
             "figure décentrée : traction plus forte sur la branche qui va du centre vers le bord que sur celle qui revient du bord vers le centre";
 
-        E1 => "centred: down {cd} kN vs up {cu} kN (up-loop loss {lc} %, paper −2.11 %); off-centre: down {od} vs up {ou} kN (loss {lo} %, paper −2.80 %)",
-            "figure centrée : descendantes {cd} kN contre montantes {cu} kN (perte des montantes {lc} %, article −2,11 %) ; figure décentrée : descendantes {od} contre montantes {ou} kN (perte {lo} %, article −2,80 %)";
+        E1 => "centred: down {cd} kN vs up {cu} kN (up-loop loss {lc} %, paper {plc} %); off-centre: down {od} vs up {ou} kN (loss {lo} %, paper {plo} %)",
+            "figure centrée : descendantes {cd} kN contre montantes {cu} kN (perte des montantes {lc} %, article {plc} %) ; figure décentrée : descendantes {od} contre montantes {ou} kN (perte {lo} %, article {plo} %)";
         E2 => "centred: down {cd} kN ({cdp} %) vs up {cu} kN ({cup} %); off-centre: down {od} kN ({odp} %) vs up {ou} kN ({oup} %)",
             "centrée : descendantes {cd} kN ({cdp} %) contre montantes {cu} kN ({cup} %) ; figure décentrée : descendantes {od} kN ({odp} %) contre montantes {ou} kN ({oup} %)";
-        E3 => "centred over off-centre: down {gd} % (paper +10.07 %), up {gu} % (paper +10.85 %); reproduced if each is within 3 points",
-            "gain de la figure centrée sur la décentrée : descendantes {gd} % (article +10,07 %), montantes {gu} % (article +10,85 %) ; reproduit si chacun est à 3 points près";
+        E3 => "centred over off-centre: down {gd} % (paper {pgd} %), up {gu} % (paper {pgu} %); reproduced if each is within {tol} points",
+            "gain de la figure centrée sur la décentrée : descendantes {gd} % (article {pgd} %), montantes {gu} % (article {pgu} %) ; reproduit si chacun est à {tol} points près";
         E4 => "centred down: max at {xd} %, min at {nd} % (straight-segment mean {sd} kN vs turns {td} kN); centred up: max at {xu} %, min at {nu} %",
             "figure centrée, descendantes : maximum à {xd} %, minimum à {nd} % (moyenne des lignes droites {sd} kN contre virages {td} kN) ; figure centrée, montantes : maximum à {xu} %, minimum à {nu} %";
         E5 => "centred down: {peak_down}; centred up: {peak_up} (criterion: a local maximum in 15–35 % rising ≥ 0.5 % of the mean above the turn's lows on both sides, present for down and absent for up)",
@@ -88,11 +88,18 @@ fn signed(lang: Lang, x: f64, k: usize) -> String {
     }
 }
 
+/// A figure of the paper's Table 4 with its sign and two decimals, in `lang`, with the
+/// typographic minus the CLI's English gives it ("−2,11").
+fn paper_signed(lang: Lang, x: f64) -> String {
+    signed(lang, x, 2).replace('-', "−")
+}
+
 /// The finding's evidence in `lang`, from the core's numbers ([`Evidence`]) with the
 /// decimals of the CLI's English ([`Evidence::english`]).
 pub fn evidence_text_in(lang: Lang, f: &Finding) -> String {
     let n = |x: f64, k: usize| num_in(lang, x, k);
     let kn = |newtons: f64| n(newtons / 1e3, 3);
+    let paper = paper_figures();
     let put = |m: St, args: &[(&str, String)]| {
         let args: Vec<(&str, &dyn std::fmt::Display)> = args
             .iter()
@@ -110,6 +117,8 @@ pub fn evidence_text_in(lang: Lang, f: &Finding) -> String {
                 ("cd", kn(c.down)),
                 ("cu", kn(c.up)),
                 ("lc", signed(lang, c.up_loss_pct(), 2)),
+                ("plc", paper_signed(lang, paper.up_loss_pct[0])),
+                ("plo", paper_signed(lang, paper.up_loss_pct[1])),
                 ("od", kn(o.down)),
                 ("ou", kn(o.up)),
                 ("lo", signed(lang, o.up_loss_pct(), 2)),
@@ -136,6 +145,9 @@ pub fn evidence_text_in(lang: Lang, f: &Finding) -> String {
             &[
                 ("gd", signed(lang, g.down, 2)),
                 ("gu", signed(lang, g.up, 2)),
+                ("pgd", paper_signed(lang, paper.centred_gain_pct.down)),
+                ("pgu", paper_signed(lang, paper.centred_gain_pct.up)),
+                ("tol", n(GAIN_TOLERANCE_PCT, 0)),
             ],
         ),
         Evidence::PeaksOnStraights {

@@ -91,8 +91,13 @@ impl KiteApp {
             .and_then(|mut s| s.take());
         if let Some(img) = img {
             self.dialogs.screenshot_pending = false;
-            let png = export::screenshot_png(&img);
-            self.save("kiteloop-view.png", "image/png", &png);
+            match export::screenshot_png(&img) {
+                Ok(png) => self.save("kiteloop-view.png", "image/png", &png),
+                Err(why) => {
+                    let msg = crate::app::i18n::files::Files::PngFailed.fill(&[("why", &why)]);
+                    self.ctx.flash(msg);
+                }
+            }
         }
     }
 

@@ -4,10 +4,9 @@
 //! does not depend on where it was computed.
 
 use super::Outcome;
-use crate::sim::protocol::{run_batch_item, BatchItem, BatchResult, PathKeep, Task};
+use crate::sim::protocol::{run_batch_item, BatchItem, BatchResult, PathSampler, Task};
 use crate::sim::report::RunReport;
 use crate::sim::Simulation;
-use glam::DVec3;
 use std::collections::VecDeque;
 use web_time::Instant;
 
@@ -20,9 +19,7 @@ struct Current {
     job: u64,
     sim: Simulation,
     total: u64,
-    keep: Option<PathKeep>,
-    next_path_t: f64,
-    path: Vec<DVec3>,
+    path: PathSampler,
     started: Instant,
 }
 
@@ -31,17 +28,13 @@ impl Current {
         let sim = Simulation::new(item.params).map_err(|e| e.to_string())?;
         let p = sim.params();
         let total = (p.sim.duration_s / p.sim.dt_s).round() as u64;
-        let next_path_t = item
-            .path
-            .map_or(f64::INFINITY, |k| p.sim.duration_s - k.keep_s);
+        let path = PathSampler::new(item.path, p.sim.duration_s);
         Ok(Self {
             index: item.index,
             job: item.job,
             sim,
             total,
-            keep: item.path,
-            next_path_t,
-            path: Vec::new(),
+            path,
             started: Instant::now(),
         })
     }
@@ -54,14 +47,7 @@ impl Current {
                 return true;
             }
             match self.sim.step() {
-                Ok(o) => {
-                    if let Some(keep) = self.keep {
-                        if o.time_s >= self.next_path_t {
-                            self.next_path_t = o.time_s + keep.every_s - 1e-9;
-                            self.path.push(o.position);
-                        }
-                    }
-                }
+                Ok(o) => self.path.observe(o.time_s, o.position),
                 Err(_) => return true,
             }
         }
@@ -75,7 +61,7 @@ impl Current {
             job: self.job,
             index: self.index,
             report: RunReport::new(self.sim.params(), &summary, wall),
-            path: self.path,
+            path: self.path.into_path(),
             replay: None,
         }
     }
