@@ -55,19 +55,27 @@ pub fn orbit_view(ui: &mut Ui, cam: &mut Camera, r: &AcadoReport) {
         );
     }
     let font = FontId::proportional(11.0);
+    // Each node's time, beside it on the right or else on the left, where it overlaps no
+    // label already placed (the nodes crowd where the kite turns); not the last node, which
+    // repeats the first.
+    let mut placed: Vec<egui::Rect> = Vec::new();
     for (k, n) in r.nodes.iter().enumerate() {
         let s = &n.stored;
         let q = pr.project(at(s.r_m, s.phi_rad, s.theta_rad));
         painter.circle(q, 3.5, pal.text, Stroke::new(1.0, pal.plate));
-        // Label every third node but the last (it repeats the first).
-        if k % 3 == 0 && k + 1 < r.nodes.len() {
-            painter.text(
-                q + vec2(6.0, -4.0),
-                Align2::LEFT_BOTTOM,
-                format!("{} s", num(n.t, 0)),
-                font.clone(),
-                pal.text,
-            );
+        if k + 1 == r.nodes.len() {
+            continue;
+        }
+        let galley = painter.layout_no_wrap(format!("{} s", num(n.t, 0)), font.clone(), pal.text);
+        let size = galley.size();
+        let spots = [
+            egui::Rect::from_min_size(q + vec2(6.0, -4.0 - size.y), size),
+            egui::Rect::from_min_size(q + vec2(-6.0 - size.x, -4.0 - size.y), size),
+        ];
+        let free = |r: &egui::Rect| !placed.iter().any(|p| p.expand(1.5).intersects(*r));
+        if let Some(spot) = spots.into_iter().find(free) {
+            painter.galley(spot.min, galley, pal.text);
+            placed.push(spot);
         }
     }
     legend(
