@@ -43,12 +43,15 @@
   // version has been installed and waits, say so and offer to switch to it.
   if (!('serviceWorker' in navigator)) return;
   var banner = document.getElementById('update-banner');
+  // Embedded in a course page (?embed=1): offline use stays, the update prompt does not (the
+  // next visit gets the new version anyway).
+  var embedded = /^(1|true)$/.test(new URLSearchParams(window.location.search).get('embed') || '');
   var button = document.getElementById('update-reload');
   var waiting = null;
   var reloading = false;
   function offer(worker) {
     waiting = worker;
-    banner.hidden = false;
+    if (!embedded) banner.hidden = false;
   }
   button.addEventListener('click', function () {
     if (!waiting) return;

@@ -617,6 +617,48 @@ test('service worker: offers a new version with a button, then runs offline (fli
   // browser's minute (see serviceWorkerFirstVisit).
 }, { timeout: 180_000, warmup: serviceWorkerFirstVisit });
 
+// Embedding: a teacher's course page on another origin holds the app in a 360×480 iframe.
+test('?embed=1 in an iframe of a course page (another origin, 360×480): flies, French from the address, no console errors', async ({ browser, url }) => {
+  const dir = await fsp.mkdtemp(path.join(os.tmpdir(), 'kiteloop-e2e-embed-'));
+  const src = `${url}?embed=1&lang=fr&theme=light#path.direction=up`;
+  await fsp.writeFile(path.join(dir, 'index.html'), `<!doctype html><html lang="fr"><head><meta charset="utf-8"><title>Cours : le cerf-volant</title></head>
+<body style="margin:16px;font-family:sans-serif"><h1>Cours : le cerf-volant tracteur</h1>
+<iframe id="sim" src="${src}" width="360" height="480" title="kiteloop" style="border:1px solid #888" allow="clipboard-write"></iframe>
+</body></html>`);
+  const course = await startServer({ root: dir, port: 0 });
+  const context = await browser.newContext({ viewport: { width: 420, height: 600 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e}`));
+  try {
+    await page.goto(course.url, { waitUntil: 'load', timeout: 60_000 });
+    const frame = await (await page.waitForSelector('#sim')).contentFrame();
+    const state = async () => JSON.parse(await frame.evaluate(() => document.getElementById('kite-status')?.getAttribute('data-state') ?? '{}'));
+    const t0 = Date.now();
+    let s = {};
+    while (Date.now() - t0 < APP_START_TIMEOUT_MS && !(s.frames > 10 && s.sim_time_s > 1)) {
+      await sleep(250);
+      s = await state();
+    }
+    assert(s.frames > 10 && s.sim_time_s > 1, `the embedded app does not fly: ${JSON.stringify(s)}`);
+    assert(s.direction === 'up', `the embedded app's link was not read: direction ${s.direction}`);
+    const box = await frame.evaluate(() => { const c = document.getElementById('kiteloop_canvas').getBoundingClientRect(); return [c.width, c.height, document.documentElement.lang]; });
+    assert(box[0] === 360 && box[1] <= 480 && box[1] >= 400, `canvas ${box[0]}×${box[1]} in a 360×480 frame`);
+    assert(await frame.locator('#update-banner').isHidden(), 'an update prompt in the embedded app');
+    await sleep(1500);
+    const s2 = await state();
+    assert(s2.sim_time_s > s.sim_time_s, `not flying on: ${s.sim_time_s} -> ${s2.sim_time_s}`);
+    await page.screenshot({ path: path.join(OUT, 'embed-360x480-fr.png') });
+    assert(problems.length === 0, problems.join('\n'));
+    log(`  embedded at 360×480: t = ${s2.sim_time_s.toFixed(1)} s, ${s2.frames} frames, canvas ${box[0]}×${box[1]}`);
+  } finally {
+    await context.close();
+    await course.close();
+    await fsp.rm(dir, { recursive: true, force: true });
+  }
+});
+
 test('#path.direction=up selects up-loops', async ({ browser, url }) => {
   const p = await openPage(browser, url, { hash: 'path.direction=up', label: 'up' });
   try {

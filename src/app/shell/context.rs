@@ -36,6 +36,9 @@ pub struct Context {
     pub last_good: LastGood,
     /// Smallest text style as drawn, px (text style size × pixels per point).
     pub text_px_min: f32,
+    /// Embedded in another page (`?embed=1`): no language, theme or text-size switches
+    /// (the address sets them: `?lang=`, `?theme=`) and no update prompt.
+    pub embed: bool,
 }
 
 impl Context {
@@ -46,12 +49,19 @@ impl Context {
             warnings,
             notice: None,
             message: None,
-            dark: platform::load_pref("theme").as_deref() != Some("light"),
+            dark: platform::read_query("theme")
+                .or_else(|| platform::load_pref("theme"))
+                .as_deref()
+                != Some("light"),
             projector: platform::load_pref("projector").as_deref() == Some("on"),
             applied_style: None,
             lang,
             last_good: LastGood::default(),
             text_px_min: 0.0,
+            embed: matches!(
+                platform::read_query("embed").as_deref(),
+                Some("1" | "true")
+            ),
         }
     }
 

@@ -18,6 +18,7 @@ pub fn top_bar(
     shared: &Shared,
     tabs: &mut Registry,
     import_export: &mut ImportExport,
+    embed: bool,
     actions: &mut Vec<Action>,
 ) {
     ui.add_space(2.0);
@@ -42,7 +43,9 @@ pub fn top_bar(
         if shared.narrow {
             ui.menu_button(Ctl::More.t(), |ui| {
                 import_export.buttons(ui, shared, actions);
-                style_buttons(ui, shared, actions);
+                if !embed {
+                    style_buttons(ui, shared, actions);
+                }
             });
         } else {
             ui.separator();
@@ -51,7 +54,9 @@ pub fn top_bar(
         if !shared.narrow {
             ui.separator();
             import_export.buttons(ui, shared, actions);
-            style_buttons(ui, shared, actions);
+            if !embed {
+                style_buttons(ui, shared, actions);
+            }
         }
     });
     ui.add_space(2.0);

@@ -277,8 +277,9 @@ impl KiteApp {
             &mut self.dialogs,
             &mut self.learn,
         );
+        let embed = self.ctx.embed;
         egui::Panel::top("top_bar").frame(side).show(ui, |ui| {
-            layout::top_bar(ui, &shared, tabs, &mut dialogs.import_export, actions)
+            layout::top_bar(ui, &shared, tabs, &mut dialogs.import_export, embed, actions)
         });
         egui::Panel::bottom("status_bar")
             .frame(side)
