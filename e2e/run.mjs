@@ -621,7 +621,7 @@ test('service worker: offers a new version with a button, then runs offline (fli
 test('?embed=1 in an iframe of a course page (another origin, 360×480): flies, French from the address, no console errors', async ({ browser, url }) => {
   const dir = await fsp.mkdtemp(path.join(os.tmpdir(), 'kiteloop-e2e-embed-'));
   const src = `${url}?embed=1&lang=fr&theme=light#path.direction=up`;
-  await fsp.writeFile(path.join(dir, 'index.html'), `<!doctype html><html lang="fr"><head><meta charset="utf-8"><title>Cours : le cerf-volant</title></head>
+  await fsp.writeFile(path.join(dir, 'index.html'), `<!doctype html><html lang="fr"><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>Cours : le cerf-volant</title></head>
 <body style="margin:16px;font-family:sans-serif"><h1>Cours : le cerf-volant tracteur</h1>
 <iframe id="sim" src="${src}" width="360" height="480" title="kiteloop" style="border:1px solid #888" allow="clipboard-write"></iframe>
 </body></html>`);
