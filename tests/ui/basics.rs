@@ -310,6 +310,8 @@ fn number_keys_pick_the_speed_and_p_shows_the_study_tab() {
         (egui::Key::Num1, Speed::X1),
         (egui::Key::Num3, Speed::X100),
         (egui::Key::Num2, Speed::X10),
+        (egui::Key::Num5, Speed::X0_5),
+        (egui::Key::Num6, Speed::X0_25),
     ] {
         h.key_press(key);
         h.step();
@@ -319,6 +321,23 @@ fn number_keys_pick_the_speed_and_p_shows_the_study_tab() {
     h.step();
     assert_eq!(h.state().status_json()["study"]["state"], "idle");
     assert_eq!(h.state().status_json()["tab"], "study");
+}
+
+#[test]
+fn slow_motion_buttons_sit_beside_x1_and_step_says_how_much_it_advances() {
+    let mut h = paused("");
+    h.get_by_label("×0.25").click();
+    h.run();
+    assert_eq!(h.state().speed(), Speed::X0_25);
+    assert_eq!(h.state().status_json()["speed"], "x0.25");
+    h.get_by_label("×0.5").click();
+    h.run();
+    assert_eq!(h.state().speed(), Speed::X0_5);
+    let tip = kiteloop::app::widgets::controls::step_tip(0.001);
+    assert!(
+        tip.contains("0.1 s of simulated time (100 steps of 1 ms)"),
+        "{tip}"
+    );
 }
 
 #[test]

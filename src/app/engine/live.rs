@@ -19,6 +19,10 @@ pub const TRAIL_CAP: usize = 300;
 /// frame budget.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Speed {
+    /// Slow motion: a quarter of real time (to watch one turn in a lab).
+    X0_25,
+    /// Slow motion: half of real time.
+    X0_5,
     X1,
     X10,
     X100,
@@ -26,10 +30,20 @@ pub enum Speed {
 }
 
 impl Speed {
-    pub const ALL: [Speed; 4] = [Speed::X1, Speed::X10, Speed::X100, Speed::Max];
+    /// In the order of the buttons, slowest first.
+    pub const ALL: [Speed; 6] = [
+        Speed::X0_25,
+        Speed::X0_5,
+        Speed::X1,
+        Speed::X10,
+        Speed::X100,
+        Speed::Max,
+    ];
     /// Button label.
     pub fn label(self) -> &'static str {
         match self {
+            Speed::X0_25 => "×0.25",
+            Speed::X0_5 => "×0.5",
             Speed::X1 => "×1",
             Speed::X10 => "×10",
             Speed::X100 => "×100",
@@ -39,15 +53,31 @@ impl Speed {
     /// Name in the status element.
     pub fn key(self) -> &'static str {
         match self {
+            Speed::X0_25 => "x0.25",
+            Speed::X0_5 => "x0.5",
             Speed::X1 => "x1",
             Speed::X10 => "x10",
             Speed::X100 => "x100",
             Speed::Max => "max",
         }
     }
+    /// The digit key that selects it (1 to 4 as before slow motion existed; 5 and 6 the
+    /// slow ones, so that no key a class has learnt changes).
+    pub fn digit(self) -> u8 {
+        match self {
+            Speed::X1 => 1,
+            Speed::X10 => 2,
+            Speed::X100 => 3,
+            Speed::Max => 4,
+            Speed::X0_5 => 5,
+            Speed::X0_25 => 6,
+        }
+    }
     /// Simulated seconds per wall second (None: as fast as the frame budget allows).
     pub fn factor(self) -> Option<f64> {
         match self {
+            Speed::X0_25 => Some(0.25),
+            Speed::X0_5 => Some(0.5),
             Speed::X1 => Some(1.0),
             Speed::X10 => Some(10.0),
             Speed::X100 => Some(100.0),

@@ -21,8 +21,9 @@ crate::catalogue! {
         CrashedFirst => "The kite crashed: restart the run first",
             "Le cerf-volant s'est écrasé\u{a0}: relancez d'abord le vol";
         Step => "Step", "Avancer";
-        StepTip => "Advance {s} s of simulated time ({n} steps) while paused",
-            "Avancer de {s} s de temps simulé ({n} pas de calcul) pendant la pause";
+        StepTip => "One press advances {s} s of simulated time ({n} steps of {dt} ms) while paused",
+            "Chaque appui avance de {s} s de temps simulé ({n} pas de calcul de {dt} ms) pendant la pause";
+        SlowTip => "slow motion: {f}× real time (key {n})", "ralenti\u{a0}: {f}× le temps réel (touche {n})";
         Speed => "speed", "vitesse";
         SpeedTip => "{f}× real time (key {n})", "{f}× le temps réel (touche {n})";
         SpeedMaxTip => "as fast as possible: about {ms} ms of computing per frame (key {n})",
@@ -136,6 +137,8 @@ crate::catalogue! {
         ScX10 => "speed ×10: ten times real time", "vitesse ×10\u{a0}: dix fois le temps réel";
         ScX100 => "speed ×100: a hundred times real time", "vitesse ×100\u{a0}: cent fois le temps réel";
         ScMax => "speed max: as fast as this computer can", "vitesse max\u{a0}: aussi vite que cet ordinateur le peut";
+        ScHalf => "slow motion ×0.5: half of real time", "ralenti ×0,5\u{a0}: la moitié du temps réel";
+        ScQuarter => "slow motion ×0.25: a quarter of real time", "ralenti ×0,25\u{a0}: le quart du temps réel";
         ScRestart => "restart the flight (also after a crash)", "relancer le vol (aussi après un écrasement)";
         ScFlight => "show the Flight tab", "afficher l'onglet Vol";
         ScCompare => "show the Compare tab: down-loops and up-loops side by side",

@@ -99,7 +99,10 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared) {
         ui.separator();
         ui.label(
             RichText::new(Ctl::StatusSpeed.fill(&[
-                ("speed", &shared.speed.label()),
+                (
+                    "speed",
+                    &crate::app::widgets::controls::speed_label(shared.speed),
+                ),
                 ("rate", &num(shared.meter.sim_rate_x, 0)),
                 ("fps", &num(shared.meter.fps, 0)),
             ]))

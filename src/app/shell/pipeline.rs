@@ -231,3 +231,33 @@ impl Pipeline {
         self.max_budget_ms
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Simulated seconds after `frames` frames 50 ms apart at `speed` (natively the run
+    /// steps on this thread).
+    fn flown(speed: Speed, frames: u32) -> f64 {
+        let mut p = Pipeline::new(&[Params::default()]).expect("defaults");
+        p.set_speed(speed);
+        let t0 = Instant::now();
+        for i in 0..=frames {
+            p.simulate(t0 + Duration::from_millis(50 * u64::from(i)), false, false);
+        }
+        p.live().output().time_s
+    }
+
+    #[test]
+    fn slow_motion_flies_a_quarter_and_a_half_of_real_time() {
+        // 20 frames of 50 ms: one wall second.
+        let (quarter, half, one) = (
+            flown(Speed::X0_25, 20),
+            flown(Speed::X0_5, 20),
+            flown(Speed::X1, 20),
+        );
+        assert!((one - 1.0).abs() < 0.01, "×1 flew {one} s");
+        assert!((half - 0.5).abs() < 0.01, "×0.5 flew {half} s");
+        assert!((quarter - 0.25).abs() < 0.01, "×0.25 flew {quarter} s");
+    }
+}

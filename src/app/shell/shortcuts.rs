@@ -108,6 +108,20 @@ pub const SHORTCUTS: &[Shortcut] = &[
         Command::Speed(Speed::Max),
     ),
     sc(
+        Some(Key::Num5),
+        "5",
+        "slow motion ×0.5: half of real time",
+        (None, Ctl::ScHalf),
+        Command::Speed(Speed::X0_5),
+    ),
+    sc(
+        Some(Key::Num6),
+        "6",
+        "slow motion ×0.25: a quarter of real time",
+        (None, Ctl::ScQuarter),
+        Command::Speed(Speed::X0_25),
+    ),
+    sc(
         Some(Key::R),
         "R",
         "restart the flight (also after a crash)",
@@ -251,6 +265,19 @@ mod tests {
                 assert_eq!(a.command, Command::InView, "{} has no key", a.keys);
             }
         }
+    }
+
+    #[test]
+    fn every_speed_has_its_digit_key_listed() {
+        for sp in Speed::ALL {
+            let listed = SHORTCUTS
+                .iter()
+                .find(|s| s.command == Command::Speed(sp))
+                .unwrap_or_else(|| panic!("{sp:?} has no key"));
+            assert_eq!(listed.keys, sp.digit().to_string(), "{sp:?}");
+        }
+        let slow: Vec<_> = Speed::ALL.iter().filter_map(|s| s.factor()).collect();
+        assert_eq!(&slow[..3], &[0.25, 0.5, 1.0], "slow motion beside ×1");
     }
 
     #[test]

@@ -31,6 +31,39 @@ pub fn tooltip(spec: &ParamSpec) -> String {
     technical(spec)
 }
 
+/// A speed's factor as the page writes it ("0.25", "0,25" in French; "10").
+fn factor_text(f: f64) -> String {
+    let decimals = if f >= 1.0 {
+        0
+    } else if f >= 0.5 {
+        1
+    } else {
+        2
+    };
+    num(f, decimals)
+}
+
+/// A speed's button label in the page's language: "×0.25" ("×0,25"), "×10", "max".
+pub fn speed_label(sp: Speed) -> String {
+    match sp.factor() {
+        Some(f) => format!("×{}", factor_text(f)),
+        None => sp.label().to_string(),
+    }
+}
+
+/// The Step button's tooltip: how much simulated time one press advances, and in how many
+/// integration steps of `dt_s`.
+pub fn step_tip(dt_s: f64) -> String {
+    Ctl::StepTip.fill(&[
+        ("s", &num(STEP_S, 1)),
+        ("n", &(STEP_S / dt_s).round()),
+        ("dt", &{
+            let ms = dt_s * 1e3;
+            num(ms, if (ms - ms.round()).abs() < 1e-9 { 0 } else { 2 })
+        }),
+    ])
+}
+
 /// The time controls: play/pause, step, speed, restart, Reset All.
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     let crashed = shared.run.crashed().is_some();
@@ -52,23 +85,21 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
             !shared.running && !crashed,
             egui::Button::new(Ctl::Step.t()),
         )
-        .on_hover_text(Ctl::StepTip.fill(&[
-            ("s", &num(STEP_S, 1)),
-            ("n", &(STEP_S / shared.run.params().sim.dt_s).round()),
-        ]))
+        .on_hover_text(step_tip(shared.run.params().sim.dt_s))
         .clicked()
     {
         actions.push(Action::Step);
     }
     ui.label(Ctl::Speed.t());
-    for (n, sp) in Speed::ALL.into_iter().enumerate() {
-        let key = n + 1;
+    for sp in Speed::ALL {
+        let key = sp.digit();
         let tip = match sp.factor() {
-            Some(f) => Ctl::SpeedTip.fill(&[("f", &num(f, 0)), ("n", &key)]),
+            Some(f) if f < 1.0 => Ctl::SlowTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
+            Some(f) => Ctl::SpeedTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
             None => Ctl::SpeedMaxTip.fill(&[("ms", &num(MAX_BUDGET_MS, 0)), ("n", &key)]),
         };
         if ui
-            .selectable_label(shared.speed == sp, sp.label())
+            .selectable_label(shared.speed == sp, speed_label(sp))
             .on_hover_text(tip)
             .clicked()
         {
