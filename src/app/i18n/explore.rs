@@ -47,8 +47,9 @@ crate::catalogue! {
         DownTip => "Fly every point as down-loops", "Voler chaque point en boucles descendantes";
         UpTip => "Fly every point as up-loops", "Voler chaque point en boucles montantes";
         Models => "models:", "modèles :";
-        Seed => "seed", "modèle de l'article";
-        SeedTip => "The paper's seed model", "Le modèle de l'article (« seed »)";
+        Seed => "the paper's model", "modèle de l'article";
+        SeedTip => "The paper's model: lift, drag and yaw depend on the yaw rate (eq. 5)",
+            "Le modèle de l'article\u{a0}: portance, traînée et lacet dépendent de la vitesse de lacet (éq. 5)";
         Hd => "Houska–Diehl", "Houska–Diehl";
         HdTip => "The Houska–Diehl baseline model", "Le modèle de référence de Houska–Diehl";
         EachRun => "each run", "chaque vol";
@@ -81,7 +82,7 @@ crate::catalogue! {
         Higher => "higher is better", "le plus élevé est le meilleur";
         Lower => "lower is better", "le plus bas est le meilleur";
         Best => "Best: {at}, {dir}, {model}: {value} {unit}", "Meilleur : {at}, {dir}, {model} : {value} {unit}";
-        BestSeed => "seed model", "modèle de l'article";
+        BestSeed => "the paper's model", "modèle de l'article";
         BestHd => "Houska–Diehl model", "modèle de Houska–Diehl";
         FlyThis => "Fly this", "Faire voler ce point";
         FlyThisTip => "Load the best point's parameters into the Flight and Compare tabs and fly it",
@@ -124,8 +125,8 @@ crate::catalogue! {
         ColCrashed => "crashed", "écrasé";
         CellDown => "down", "descendant";
         CellUp => "up", "montant";
-        CellSeed => "seed", "de l'article";
-        CellHd => "houska-diehl", "Houska–Diehl";
+        CellSeed => "the paper's", "de l'article";
+        CellHd => "Houska–Diehl", "Houska–Diehl";
         No => "no", "non";
         NoWholeLoop => "no; no whole loop", "non ; aucune boucle complète";
         NoWholeLoopTip => "No loop was completed after the discarded start: fly longer",

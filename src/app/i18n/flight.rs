@@ -105,9 +105,9 @@ crate::catalogue! {
         RowMean => "mean (kN)", "moyenne (kN)";
         RowMax => "max (kN)", "max (kN)";
         RowMin => "min (kN)", "min (kN)";
-        RowAmplitude => "amplitude (kN)", "amplitude (kN)";
-        RowAmplitudePct => "amplitude (%)", "amplitude (%)";
-        RowAmplitudeOfMean => "amplitude (% of mean)", "amplitude (% de la moyenne)";
+        RowAmplitude => "swing, max − min (kN)", "variation, max − min (kN)";
+        RowAmplitudePct => "swing (%)", "variation (%)";
+        RowAmplitudeOfMean => "swing (% of mean)", "variation (% de la moyenne)";
         RowPeriod => "period (s)", "période (s)";
         RowLoops => "loops averaged", "boucles moyennées";
         RowDel => "line fatigue, DEL (kN)", "fatigue de la ligne, CED (kN)";

@@ -24,8 +24,8 @@ crate::catalogue! {
 
         F1 => "mean traction: down-loop > up-loop, centred and off-centre",
             "traction moyenne : boucles descendantes > boucles montantes, pour la figure centrée comme décentrée";
-        F2 => "amplitude: down-loop > up-loop, centred and off-centre",
-            "amplitude : boucles descendantes > boucles montantes, pour la figure centrée comme décentrée";
+        F2 => "swing: down-loop > up-loop, centred and off-centre",
+            "variation : boucles descendantes > boucles montantes, pour la figure centrée comme décentrée";
         F3 => "centred gives about 10% (down) and 11% (up) more mean traction than off-centre",
             "la figure centrée donne environ 10 % (descendantes) et 11 % (montantes) de traction moyenne de plus que la figure décentrée";
         F4 => "maxima on the straight segments (40-60% and 90-10% of the period), minima in the turns",
@@ -315,7 +315,7 @@ mod tests {
     const FRENCH: ([&str; 6], [&str; 6], [&str; 6]) = (
         [
             "traction moyenne\u{a0}: boucles descendantes > boucles montantes, pour la figure centrée comme décentrée",
-            "amplitude\u{a0}: boucles descendantes > boucles montantes, pour la figure centrée comme décentrée",
+            "variation\u{a0}: boucles descendantes > boucles montantes, pour la figure centrée comme décentrée",
             "la figure centrée donne environ 10 % (descendantes) et 11 % (montantes) de traction moyenne de plus que la figure décentrée",
             "maxima sur les lignes droites (40–60 % et 90–10 % de la période), minima dans les virages",
             "la figure centrée en boucles descendantes montre un maximum local à mi-virage (25 % de la période)",
