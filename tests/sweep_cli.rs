@@ -247,3 +247,30 @@ fn csv_text_out_dir_and_svg_plots() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_best_point_on_the_edge_of_the_range_says_so() {
+    let mut args = vec![
+        "sweep",
+        "--vary",
+        "path.width_deg=20:60:3",
+        "--directions",
+        "down",
+    ];
+    args.extend_from_slice(&SHORT);
+    let (code, text, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    let best = text
+        .lines()
+        .find(|l| l.starts_with("highest mean traction, down-loops, seed"))
+        .unwrap_or_else(|| panic!("no best line: {text}"));
+    let on_edge = best.ends_with("path.width_deg = 60") || best.ends_with("path.width_deg = 20");
+    let said = text.contains("on the edge of the range swept: the ");
+    assert_eq!(on_edge, said, "{text}");
+    if best.ends_with("path.width_deg = 60") {
+        assert!(
+            text.contains("the highest path.width_deg tried (60); widen the range"),
+            "{text}"
+        );
+    }
+}

@@ -42,6 +42,10 @@ impl CrashReason {
             CrashReason::HitWater { height_m } => {
                 format!("the kite hit the water (height {height_m:.2} m)")
             }
+            CrashReason::LeftHemisphere { colatitude_deg } if colatitude_deg > 180.0 => format!(
+                "the integration blew up: the colatitude jumped past 180° in one step (to {:.1}° once wrapped to 0°–180°)",
+                wrapped_colatitude_deg(colatitude_deg)
+            ),
             CrashReason::LeftHemisphere { colatitude_deg } => format!(
                 "the kite left the upper hemisphere (colatitude {colatitude_deg:.1}° ≥ 90°)"
             ),
@@ -49,6 +53,17 @@ impl CrashReason {
             CrashReason::NonFiniteTraction => "the traction became non-finite".into(),
         }
     }
+}
+
+/// A colatitude Θ (deg) as the point it names, in 0°–180°: the state's Θ is unbounded, and
+/// a step that blew up can leave it at thousands of degrees.
+pub fn wrapped_colatitude_deg(theta_deg: f64) -> f64 {
+    theta_deg
+        .to_radians()
+        .cos()
+        .clamp(-1.0, 1.0)
+        .acos()
+        .to_degrees()
 }
 
 /// Why a run stopped early. Serialised with its reason's fields (`kind` and its number)
@@ -131,11 +146,17 @@ pub const TIGHT_WIDTH_DEG: f64 = 30.0;
 pub const LARGE_REACH_DEG: f64 = 45.0;
 /// A lowest point this close to the horizon is "too low" (deg of colatitude, Θc + R2/2).
 pub const LOW_COLATITUDE_DEG: f64 = 85.0;
+/// A reference wind w_0 (eq. 8) below this is "too little wind", m/s: at the paper's figure
+/// every run at 2.8 m/s or less crashes in one direction or both within seconds, and both
+/// directions fly at 3.0 m/s (`kiteloop sweep --vary wind.speed_ref_m_s=2:4:11`, 120 s).
+pub const LOW_WIND_M_S: f64 = 3.0;
 
 /// The likely cause of a crash, for the explanation shown with it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CrashCause {
+    /// The wind is below what the kite needs to fly fast enough across it to stay up.
+    TooLittleWind,
     /// The figure dips so low there is no room below it.
     TooLow,
     /// The lobes reach the edge of the wind window.
@@ -153,6 +174,8 @@ pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
     let f = &p.path;
     if crash.at_start {
         CrashCause::Other
+    } else if p.wind.speed_ref_m_s < LOW_WIND_M_S {
+        CrashCause::TooLittleWind
     } else if f.centre_colatitude_deg + f.height_deg / 2.0 >= LOW_COLATITUDE_DEG {
         CrashCause::TooLow
     } else if f.offset_azimuth_deg.abs() + f.width_deg / 2.0 >= LARGE_REACH_DEG {
@@ -189,6 +212,25 @@ mod tests {
         assert_eq!(cause_of(110.0, 15.0, 70.0), CrashCause::TooLarge);
         assert_eq!(cause_of(40.0, 15.0, 80.0), CrashCause::TooLow);
         assert_eq!(cause_of(40.0, 15.0, 70.0), CrashCause::Other);
+    }
+
+    #[test]
+    fn too_little_wind_comes_first_and_angles_are_wrapped() {
+        let mut p = Params::default();
+        p.wind.speed_ref_m_s = 2.0;
+        p.path.width_deg = 110.0;
+        let c = Crash {
+            time_s: 2.4,
+            at_start: false,
+            reason: CrashReason::LeftHemisphere {
+                colatitude_deg: 13406.9,
+            },
+        };
+        assert_eq!(crash_cause(&p, &c), CrashCause::TooLittleWind);
+        let text = c.reason.english();
+        assert!(text.contains("86.9°") && !text.contains("13406"), "{text}");
+        assert!((wrapped_colatitude_deg(-30.0) - 30.0).abs() < 1e-9);
+        assert!((wrapped_colatitude_deg(95.0) - 95.0).abs() < 1e-9);
     }
 
     #[test]

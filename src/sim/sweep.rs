@@ -8,7 +8,7 @@
 use super::keys::{self, Kind};
 use super::params::{Direction, Model, Params};
 use super::report::RunReport;
-pub use super::sweep_row::{best, csv_header, rows_csv, Metric, SweepRow};
+pub use super::sweep_row::{best, csv_header, edges, rows_csv, Edge, End, Metric, SweepRow};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;

@@ -3,7 +3,7 @@
 
 use super::crash::Crash;
 use super::report::RunReport;
-use super::sweep::SweepPoint;
+use super::sweep::{Axis, SweepPoint};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -156,6 +156,47 @@ impl Metric {
     }
 }
 
+/// Which end of a swept range a value is: the smallest value tried or the largest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum End {
+    Lowest,
+    Highest,
+}
+
+/// A row lying on the edge of the swept range along one key.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Edge {
+    pub key: String,
+    pub end: End,
+    pub value: f64,
+}
+
+/// The keys along which `row` lies at the first or last value tried (of at least three).
+/// A best point there is only the best *tried*: the metric may keep improving past the
+/// range, so whoever reads it is told to widen the range before calling it the optimum.
+pub fn edges(axes: &[Axis], row: &SweepRow) -> Vec<Edge> {
+    axes.iter()
+        .filter(|a| a.n >= 3)
+        .filter_map(|a| {
+            let v = *row.values.get(&a.key)?;
+            let (lo, hi) = (a.lo.min(a.hi), a.lo.max(a.hi));
+            let end = if v == hi {
+                End::Highest
+            } else if v == lo {
+                End::Lowest
+            } else {
+                return None;
+            };
+            Some(Edge {
+                key: a.key.clone(),
+                end,
+                value: v,
+            })
+        })
+        .collect()
+}
+
 /// The best usable row by `metric` (ties: the first).
 pub fn best<'a>(
     rows: impl IntoIterator<Item = &'a SweepRow>,
@@ -234,4 +275,64 @@ pub fn rows_csv(keys: &[String], rows: &[SweepRow]) -> String {
         s += "\n";
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row_at(width: f64, height: f64) -> SweepRow {
+        let mut values = BTreeMap::new();
+        values.insert("path.width_deg".to_string(), width);
+        values.insert("path.height_deg".to_string(), height);
+        SweepRow {
+            index: 0,
+            values,
+            direction: "down".into(),
+            model: "seed".into(),
+            mean_traction_n: 1.0,
+            max_traction_n: 1.0,
+            min_traction_n: 1.0,
+            amplitude_pct: 0.0,
+            del_n: 0.0,
+            period_s: 1.0,
+            loops: 1,
+            crashed: false,
+            crash_reason: None,
+            crash: None,
+            forward_mean_n: 0.0,
+            side_mean_n: 0.0,
+            up_mean_n: 0.0,
+            heel_moment_mean_nm: 0.0,
+            theory_mean_n: 0.0,
+        }
+    }
+
+    #[test]
+    fn a_row_at_the_last_or_first_value_tried_is_on_the_edge() {
+        let axes = [
+            Axis::parse("path.width_deg=20:60:9").unwrap(),
+            Axis::parse("path.height_deg=25:5:5").unwrap(),
+        ];
+        let e = edges(&axes, &row_at(60.0, 15.0));
+        assert_eq!(e.len(), 1);
+        assert_eq!(
+            (e[0].key.as_str(), e[0].end),
+            ("path.width_deg", End::Highest)
+        );
+        let e = edges(&axes, &row_at(40.0, 5.0));
+        assert_eq!(
+            e.len(),
+            1,
+            "a reversed range's smallest value is its lowest"
+        );
+        assert_eq!(e[0].end, End::Lowest);
+        assert!(edges(&axes, &row_at(40.0, 15.0)).is_empty());
+        assert_eq!(edges(&axes, &row_at(20.0, 25.0)).len(), 2);
+        let two = [Axis::parse("path.width_deg=20:60:2").unwrap()];
+        assert!(
+            edges(&two, &row_at(60.0, 15.0)).is_empty(),
+            "two points: every point is an end"
+        );
+    }
 }

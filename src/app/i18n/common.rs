@@ -21,6 +21,12 @@ crate::catalogue! {
             "aucune boucle moyennée pour l'instant (la moyenne commence après {t} s de vol)";
         StatusFlying => "Flying {dir} ({model}) at t = {t} s; traction {traction}; {avg}",
             "En vol : {dir} ({model}) à t = {t} s ; traction {traction} ; {avg}";
+        StatusBoth => "Flying down-loops and up-loops side by side ({model}) at t = {t} s; {avg}",
+            "En vol : boucles descendantes et montantes côte à côte ({model}) à t = {t} s ; {avg}";
+        StatusBothPaused => "Paused at t = {t} s; down-loops and up-loops side by side ({model}); {avg}",
+            "En pause à t = {t} s ; boucles descendantes et montantes côte à côte ({model}) ; {avg}";
+        StatusBothAveraged => "mean {down} (down-loops) and {up} (up-loops) over {n} loops each",
+            "moyenne {down} (descendantes) et {up} (montantes) sur {n} boucles chacune";
         StatusPaused => "Paused at t = {t} s; {dir} ({model}); traction {traction}; {avg}",
             "En pause à t = {t} s ; {dir} ({model}) ; traction {traction} ; {avg}";
     }

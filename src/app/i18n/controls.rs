@@ -45,6 +45,9 @@ crate::catalogue! {
         View => "View", "Affichage";
         Advanced => "Advanced: every parameter", "Avancé\u{a0}: tous les paramètres";
         Flight => "Flight", "Vol";
+        CompareHeading => "Compare: down-loops and up-loops", "Comparer : boucles descendantes et montantes";
+        BothFly => "Down-loops and up-loops fly side by side here, with the same settings.",
+            "Ici les boucles descendantes et montantes volent côte à côte, avec les mêmes réglages.";
         WithPenalty => "{model} (with yaw penalty)", "{model} (avec pénalité de lacet)";
         WithoutPenalty => "{model} (without)", "{model} (sans)";
         Alongside => "The app flies the other one alongside, for comparison.",

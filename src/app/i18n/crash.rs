@@ -14,6 +14,12 @@ crate::catalogue! {
     pub enum Cr {
         What => "The kite crashed at {t} s", "Le cerf-volant s'est écrasé à {t} s";
         WhatStart => "The run stopped at the start (t = {t} s)", "Le vol s'est arrêté dès le départ (t = {t} s)";
+        WhyTooLittleWind => "Likely cause: too little wind. Below about {min} m/s the kite cannot fly fast enough across the wind to stay in the air; the autopilot is not to blame.",
+            "Cause probable\u{a0}: pas assez de vent. En dessous d'environ {min}\u{a0}m/s le cerf-volant ne peut pas traverser le vent assez vite pour rester en l'air\u{a0}; le pilote automatique n'y est pour rien.";
+        TryTooLittleWind => "Try a stronger wind: {min} m/s or more.",
+            "Essayez un vent plus fort\u{a0}: {min}\u{a0}m/s ou plus.";
+        Jumped => "the integration blew up: the colatitude jumped past 180° in one step (to {theta}° once wrapped to 0°–180°)",
+            "le calcul a divergé\u{a0}: la colatitude a dépassé 180° en un seul pas (soit {theta}° une fois ramenée entre 0° et 180°)";
         WhyTooLow => "Likely cause: the figure is too low for this autopilot and wind. Its lowest point is so close to the horizon that a small miss takes the kite into the water.",
             "Cause probable\u{a0}: la figure est trop basse pour ce pilote automatique et ce vent. Son point le plus bas est si près de l'horizon que le moindre écart envoie le cerf-volant dans l'eau.";
         WhyTooLarge => "Likely cause: the figure is too large for this autopilot and wind. Its ends reach the edge of the wind window, where the kite runs out of wind and cannot be steered back.",
@@ -85,8 +91,10 @@ pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> Cra
     let start = crash.at_start && cause == CrashCause::Other;
     let t = num_in(lang, crash.time_s, 1);
     let what = if start { Cr::WhatStart } else { Cr::What };
+    let min_wind = num_in(lang, crate::sim::crash::LOW_WIND_M_S, 0);
     let (why, try_this) = match cause {
         _ if start => (Cr::WhyStart, Cr::TryStart),
+        CrashCause::TooLittleWind => (Cr::WhyTooLittleWind, Cr::TryTooLittleWind),
         CrashCause::TooLow => (Cr::WhyTooLow, Cr::TryTooLow),
         CrashCause::TooLarge => (Cr::WhyTooLarge, Cr::TryTooLarge),
         CrashCause::TooTight => (Cr::WhyTooTight, Cr::TryTooTight),
@@ -94,8 +102,8 @@ pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> Cra
     };
     CrashText {
         what: super::fill(what.text_in(lang), &[("t", &t)]),
-        why: why.text_in(lang).into(),
-        try_this: try_this.text_in(lang).into(),
+        why: super::fill(why.text_in(lang), &[("min", &min_wind)]),
+        try_this: super::fill(try_this.text_in(lang), &[("min", &min_wind)]),
         reason: reason_text_in(lang, crash),
     }
 }
@@ -131,6 +139,17 @@ pub fn reason_text_in(lang: Lang, crash: &Crash) -> String {
             Cr::HitWater.text_in(lang),
             &[("h", &num_in(lang, height_m, 2))],
         ),
+        CrashReason::LeftHemisphere { colatitude_deg } if colatitude_deg > 180.0 => super::fill(
+            Cr::Jumped.text_in(lang),
+            &[(
+                "theta",
+                &num_in(
+                    lang,
+                    crate::sim::crash::wrapped_colatitude_deg(colatitude_deg),
+                    1,
+                ),
+            )],
+        ),
         CrashReason::LeftHemisphere { colatitude_deg } => super::fill(
             Cr::LeftHemisphere.text_in(lang),
             &[("theta", &num_in(lang, colatitude_deg, 1))],
@@ -150,7 +169,8 @@ mod tests {
     use super::*;
     use crate::sim::{Params, Simulation};
 
-    const CAUSES: [CrashCause; 4] = [
+    const CAUSES: [CrashCause; 5] = [
+        CrashCause::TooLittleWind,
         CrashCause::TooLow,
         CrashCause::TooLarge,
         CrashCause::TooTight,
@@ -190,6 +210,39 @@ mod tests {
         let en = crash_explanation_in(Lang::En, CrashCause::TooLow, &c);
         assert_eq!(en.what, "The kite crashed at 12.3 s");
         assert!(en.why.contains("so close to the horizon"));
+        assert_eq!(en.reason, c.reason_english());
+    }
+
+    #[test]
+    fn a_wind_too_weak_is_named_as_the_cause_with_a_wrapped_angle() {
+        let mut p = Params::default();
+        p.wind.speed_ref_m_s = 2.0;
+        let mut sim = Simulation::new(p.clone()).unwrap();
+        let c = sim
+            .run_for(20.0, |_| {})
+            .expect_err("2 m/s is too little wind");
+        assert_eq!(crate::sim::crash_cause(&p, &c), CrashCause::TooLittleWind);
+        for l in Lang::ALL {
+            let t = crash_explanation_in(l, CrashCause::TooLittleWind, &c);
+            assert!(t.why.contains('3'), "{t:?}");
+            for n in t
+                .reason
+                .split(|ch: char| !ch.is_ascii_digit())
+                .filter(|s| !s.is_empty())
+            {
+                assert!(
+                    n.parse::<u32>().unwrap() <= 180,
+                    "an angle past 180°: {}",
+                    t.reason
+                );
+            }
+        }
+        let en = crash_explanation_in(Lang::En, CrashCause::TooLittleWind, &c);
+        assert!(
+            en.why.starts_with("Likely cause: too little wind"),
+            "{}",
+            en.why
+        );
         assert_eq!(en.reason, c.reason_english());
     }
 

@@ -82,6 +82,12 @@ crate::catalogue! {
         Higher => "higher is better", "le plus élevé est le meilleur";
         Lower => "lower is better", "le plus bas est le meilleur";
         Best => "Best: {at}, {dir}, {model}: {value} {unit}", "Meilleur : {at}, {dir}, {model} : {value} {unit}";
+        OnEdge => "On the edge of the range swept ({at}): widen the range to see whether it keeps {trend}.",
+            "Au bord de la plage balayée ({at}) : élargissez la plage pour voir si la valeur continue de {trend}.";
+        EdgeHighest => "{key}: the highest value tried", "{key} : la plus grande valeur essayée";
+        EdgeLowest => "{key}: the lowest value tried", "{key} : la plus petite valeur essayée";
+        Growing => "growing", "croître";
+        Falling => "falling", "baisser";
         BestSeed => "the paper's model", "modèle de l'article";
         BestHd => "Houska–Diehl model", "modèle de Houska–Diehl";
         FlyThis => "Fly this", "Faire voler ce point";

@@ -55,6 +55,7 @@ crate::catalogue! {
         // The down/up sketch.
         SketchDown => "up the middle,\ndown at the ends", "monte au centre,\ndescend aux bouts";
         SketchUp => "down the middle,\nup at the ends", "descend au centre,\nmonte aux bouts";
+        SketchName => "sketch: down-loops and up-loops", "croquis\u{a0}: boucles descendantes et montantes";
         SketchHover => "Down-loops or up-loops: the same figure-eight flown either way round. Down-loops climb through the centre crossing and turn downwards at each end; up-loops descend through the centre and turn upwards. The paper asks which pulls harder.",
             "Boucles descendantes ou boucles montantes\u{a0}: le même huit parcouru dans un sens ou dans l'autre. Les boucles descendantes montent en passant le croisement central et tournent vers le bas à chaque bout\u{a0}; les boucles montantes descendent au centre et tournent vers le haut. L'article se demande lesquelles tirent le plus fort.";
 
@@ -135,8 +136,8 @@ crate::catalogue! {
         Baselines => "each direction's Houska–Diehl baseline too", "aussi la référence Houska–Diehl de chaque sens";
         BaselinesTip => "Four runs instead of two: restarts the comparison",
             "Quatre vols au lieu de deux\u{a0}: relance la comparaison";
-        BothDirections => "Both directions fly every setting here; changing one restarts both. The direction choice above only matters on the Flight tab.",
-            "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux. Le choix du sens ci-dessus ne compte que dans l'onglet Vol.";
+        BothDirections => "Both directions fly every setting here; changing one restarts both.",
+            "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux.";
         VerdictTip => "The uncertainty is the standard error of the difference of the two means, from the spread of the per-loop means (docs/MODEL.md, \"Comparing two runs\"). A winner is named only once the difference exceeds twice it.",
             "L'incertitude est l'erreur type de la différence des deux moyennes, tirée de la dispersion des moyennes par boucle (docs/MODEL.md, «\u{a0}Comparing two runs\u{a0}»). Un gagnant n'est désigné qu'une fois que l'écart dépasse le double de l'incertitude.";
         ToGo => "Averaging starts after {s} s of flight: {left} s to go.",

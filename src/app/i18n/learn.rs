@@ -48,10 +48,10 @@ crate::catalogue! {
         T3 => "The forces on the kite", "Les forces sur le cerf-volant";
         B3 => "The arrows on the kite are the forces: green lift (across the wind the kite feels), red drag of the kite and orange drag of the line (along that wind), purple weight, and yellow the tether: the pull the ship feels, its traction.",
             "Les flèches sur le cerf-volant sont les forces : en vert la portance (perpendiculaire au vent que ressent le cerf-volant), en rouge la traînée du cerf-volant et en orange celle de la ligne (dans le sens de ce vent), en violet le poids, et en jaune la ligne : la traction que ressent le navire.";
-        Q3 => "Which arrow is the traction, and how many times the kite's weight is it right now?",
-            "Quelle flèche est la traction, et combien de fois le poids du cerf-volant vaut-elle en ce moment ?";
-        A3 => "The tether pulls with {traction}, {ratio} times the kite's weight ({weight}). The lift is {lift} and the kite's drag {drag}.",
-            "La ligne tire avec {traction}, soit {ratio} fois le poids du cerf-volant ({weight}). La portance vaut {lift} et la traînée du cerf-volant {drag}.";
+        Q3 => "Which arrow is the traction, and how many times the kite's weight is it on average over a loop?",
+            "Quelle flèche est la traction, et combien de fois le poids du cerf-volant vaut-elle en moyenne sur une boucle ?";
+        A3 => "The yellow tether is the traction. Averaged over the loops flown so far it pulls with {traction}, {ratio} times the kite's weight in the air ({weight}, the purple arrow: the kite and half its line, less the air it displaces).",
+            "La ligne jaune est la traction. En moyenne sur les boucles volées jusqu'ici elle tire avec {traction}, soit {ratio} fois le poids du cerf-volant dans l'air ({weight}, la flèche violette : le cerf-volant et la moitié de sa ligne, moins l'air déplacé).";
 
         T4 => "Why the pull peaks on the straights and dips in the turns", "Pourquoi la traction culmine dans les lignes droites et faiblit dans les virages";
         B4 => "The traction grows with the square of the apparent wind: the wind the kite feels as it flies fast across the real wind. On the straights the kite is fastest; in the turns it slows, and in the paper's model turning itself costs lift (the yaw-rate penalty of eq. 5). The phase plot shows one loop averaged over many, with the Houska–Diehl model (no penalty) beside it; the shaded bands are the turns.",
@@ -62,8 +62,8 @@ crate::catalogue! {
             "Le modèle de l'article culmine à {max} {max_where} et descend à {min} {min_where} : il varie de {amp} % de sa moyenne, celui de Houska–Diehl de seulement {hd_amp} %.";
 
         T5 => "Down-loops or up-loops?", "Boucles descendantes ou montantes ?";
-        B5 => "Down-loops fly down through the middle of the figure and up at its sides; up-loops go the other way round (see the small sketch). The Compare tab flies both at once, with the same wind and the same controller: this is the paper's question.",
-            "Les boucles descendantes traversent le milieu de la figure en descendant et remontent sur les côtés ; les boucles montantes font l'inverse (voir le petit croquis). L'onglet Comparer vole les deux à la fois, avec le même vent et le même pilote automatique : c'est la question de l'article.";
+        B5 => "Down-loops fly down through the middle of the figure and up at its sides; up-loops go the other way round (see the small sketch of both). The Compare tab flies both at once, with the same wind and the same controller: this is the paper's question.",
+            "Les boucles descendantes traversent le milieu de la figure en descendant et remontent sur les côtés ; les boucles montantes font l'inverse (voir le petit croquis des deux). L'onglet Comparer vole les deux à la fois, avec le même vent et le même pilote automatique : c'est la question de l'article.";
         Q5 => "Which direction pulls more on average, by how much, and which one swings more?",
             "Quel sens tire le plus en moyenne, de combien, et lequel varie le plus ?";
         A5Down => "Down-loops pull {diff} % more than up-loops ({down} against {up}). Their traction swings by {amp_down} % of the mean, the up-loops' by {amp_up} %.",
@@ -76,7 +76,16 @@ crate::catalogue! {
             "L'onglet Explorer vole une grille de figures, largeur par hauteur, chacune pendant un vol court et dans les deux sens, et colore chacune selon sa traction moyenne.";
         Q6 => "Which figure pulls the most, and how much more than the paper's {paper_w}° × {paper_h}° figure?",
             "Quelle figure tire le plus, et de combien de plus que la figure de l'article, {paper_w}° × {paper_h}° ?";
-        A6 => "The best is {width}° × {height}° ({dir}) with {mean}: {gain} % more than the paper's figure flown the same way ({paper}).",
-            "La meilleure est {width}° × {height}° ({dir}) avec {mean} : {gain} % de plus que la figure de l'article volée dans le même sens ({paper}).";
+        A6 => "On the map shown ({dir}), the best is {width}° × {height}° with {mean}: {gain} % more than the paper's figure flown the same way ({paper}).",
+            "Sur la carte affichée ({dir}), la meilleure est {width}° × {height}° avec {mean} : {gain} % de plus que la figure de l'article volée dans le même sens ({paper}).";
+        A6Edge => "It is {what}: widen the range to see whether the pull keeps growing.",
+            "C'est {what} : élargissez la plage pour voir si la traction continue de croître.";
+        A6Other => "Switch the map to {dir}: there the best is {width}° × {height}° with {mean}, {gain} % more than the paper's figure flown that way.",
+            "Passez la carte en {dir} : la meilleure y est {width}° × {height}° avec {mean}, {gain} % de plus que la figure de l'article volée dans ce sens.";
+        Widest => "the widest figure tried", "la figure la plus large essayée";
+        Narrowest => "the narrowest figure tried", "la figure la plus étroite essayée";
+        Tallest => "the tallest figure tried", "la figure la plus haute essayée";
+        Flattest => "the flattest figure tried", "la figure la plus basse essayée";
+        And => " and ", " et ";
     }
 }

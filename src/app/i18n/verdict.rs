@@ -35,6 +35,17 @@ crate::catalogue! {
             "\u{a0}; leurs lignes subissent une charge de fatigue plus {more} de {pct}\u{a0}% (charge équivalente d'endommagement {w} contre {l}\u{a0}kN)";
         Higher => "higher", "forte";
         Lower => "lower", "faible";
+        KeyPulls => "{win} pull {pct} % more than {lose}", "les {win} tirent {pct}\u{a0}% de plus que les {lose}";
+        KeyPullsLittle => "{win} pull only {pct} % more than {lose}", "les {win} ne tirent que {pct}\u{a0}% de plus que les {lose}";
+        KeyTireLess => "their lines tire {pct} % less", "leurs lignes se fatiguent {pct}\u{a0}% moins";
+        KeyTireMore => "their lines tire {pct} % more", "leurs lignes se fatiguent {pct}\u{a0}% plus";
+        KeySwingsLess => "their traction swings less ({w} % against {l} % of the mean)",
+            "leur traction varie moins ({w}\u{a0}% contre {l}\u{a0}% de la moyenne)";
+        KeySwingsMore => "their traction swings more ({w} % against {l} % of the mean)",
+            "leur traction varie plus ({w}\u{a0}% contre {l}\u{a0}% de la moyenne)";
+        KeyUndecided => "down-loops and up-loops cannot be told apart yet: keep flying",
+            "impossible pour l'instant de départager les boucles descendantes et les montantes\u{a0}: continuez à voler";
+        KeyJoin => "; ", "\u{a0}; ";
         Swing => "their traction swings by {down} % vs {up} % of the mean",
             "la traction varie de {down}\u{a0}% de la moyenne pour les boucles descendantes, contre {up}\u{a0}% pour les montantes";
     }
@@ -136,6 +147,82 @@ pub fn verdict_text_in(lang: Lang, v: &Verdict) -> String {
             )
         }
     }
+}
+
+/// `x` with two significant digits (0.27, 1.0, 18), for the verdict's key message: a class
+/// reads the size of an effect, the precise figure with its uncertainty follows.
+fn two_digits(lang: Lang, x: f64) -> String {
+    let decimals = if x.abs() > 0.0 && x.is_finite() {
+        (1.0 - x.abs().log10().floor()).clamp(0.0, 6.0) as usize
+    } else {
+        0
+    };
+    num_in(lang, x, decimals)
+}
+
+/// The verdict's key message in the current language (None before there is one): which
+/// direction pulls more and by how little or how much, then what it costs in line fatigue
+/// and swing, with two significant digits.
+pub fn key_message(v: &Verdict) -> Option<String> {
+    key_message_in(lang(), v)
+}
+
+/// [`key_message`] in `lang`.
+pub fn key_message_in(lang: Lang, v: &Verdict) -> Option<String> {
+    let t = |m: Vd| m.text_in(lang);
+    let body = match v.outcome {
+        Outcome::NoLoops | Outcome::TooFewLoops => return None,
+        Outcome::Undecided => t(Vd::KeyUndecided).to_string(),
+        Outcome::Pulls {
+            winner,
+            margin_pct,
+            fatigue_pct,
+            ..
+        } => {
+            let (win, lose, w, l) = match winner {
+                Direction::Down => (Vd::Down, Vd::Up, &v.down, &v.up),
+                Direction::Up => (Vd::Up, Vd::Down, &v.up, &v.down),
+            };
+            // Under 1 %: a gain a class should see as small beside the swing.
+            let pulls = if margin_pct < 1.0 {
+                Vd::KeyPullsLittle
+            } else {
+                Vd::KeyPulls
+            };
+            let mut parts = vec![fill(
+                t(pulls),
+                &[
+                    ("win", &t(win)),
+                    ("lose", &t(lose)),
+                    ("pct", &two_digits(lang, margin_pct)),
+                ],
+            )];
+            if let Some(p) = fatigue_pct.filter(|p| p.abs() >= 0.05) {
+                let m = if p < 0.0 {
+                    Vd::KeyTireLess
+                } else {
+                    Vd::KeyTireMore
+                };
+                parts.push(fill(t(m), &[("pct", &two_digits(lang, p.abs()))]));
+            }
+            let (wa, la) = (w.amplitude_pct.round(), l.amplitude_pct.round());
+            if wa != la {
+                let m = if wa < la {
+                    Vd::KeySwingsLess
+                } else {
+                    Vd::KeySwingsMore
+                };
+                parts.push(fill(
+                    t(m),
+                    &[("w", &num_in(lang, wa, 0)), ("l", &num_in(lang, la, 0))],
+                ));
+            }
+            parts.join(t(Vd::KeyJoin))
+        }
+    };
+    let mut c = body.chars();
+    let first = c.next().map(|f| f.to_uppercase().collect::<String>());
+    Some(format!("{}{}.", first.unwrap_or_default(), c.as_str()))
 }
 
 #[cfg(test)]
@@ -245,6 +332,31 @@ mod tests {
             assert_eq!(v.english(), *en);
             assert_eq!(verdict_text_in(Lang::Fr, v), fr);
         }
+    }
+
+    #[test]
+    fn the_key_message_leads_with_two_digits() {
+        // The CLI's 1000 s compare: 0.26918 % ± 0.00061 %, DEL 1.077 vs 1.309 kN.
+        let v = verdict(
+            Some(&stats(1710.8, 0.004, 85.2, 115, 1077.0)),
+            Some(&stats(1706.2, 0.004, 104.9, 113, 1309.0)),
+        );
+        assert_eq!(
+            key_message_in(Lang::En, &v).as_deref(),
+            Some("Down-loops pull only 0.27 % more than up-loops; their lines tire 18 % less; their traction swings less (85 % against 105 % of the mean).")
+        );
+        let fr = key_message_in(Lang::Fr, &v).unwrap();
+        assert!(
+            fr.starts_with("Les boucles descendantes ne tirent que 0,27\u{a0}%"),
+            "{fr}"
+        );
+        assert_eq!(key_message_in(Lang::En, &cases()[0]), None);
+        assert_eq!(
+            key_message_in(Lang::En, &cases()[7]).as_deref(),
+            Some("Up-loops pull 1.0 % more than down-loops; their lines tire 17 % less; their traction swings more (90 % against 80 % of the mean).")
+        );
+        assert_eq!(two_digits(Lang::En, 0.0006123), "0.00061");
+        assert_eq!(two_digits(Lang::En, 17.7), "18");
     }
 
     #[test]

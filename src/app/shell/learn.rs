@@ -17,7 +17,7 @@ use crate::app::widgets::spot::{Facts, Spot};
 use crate::app::{Action, KiteApp, LessonSetup};
 use crate::sim::live::Averages;
 use crate::sim::sweep::SweepRow;
-use crate::sim::{Direction, Params};
+use crate::sim::{Direction, Model, Params};
 use egui::{RichText, Ui};
 
 /// One step: its texts, what it points at and the key of the tab it opens.
@@ -200,7 +200,7 @@ pub fn answer(step: usize, f: &Facts) -> String {
     let found = match step.min(STEP_COUNT - 1) {
         0 => Some(answer_sphere(f)),
         1 => answer_tracking(f),
-        2 => Some(answer_forces(f)),
+        2 => answer_forces(f),
         3 => answer_phase(f),
         4 => answer_compare(f),
         _ => return answer_explore(f),
@@ -231,16 +231,30 @@ fn answer_tracking(f: &Facts) -> Option<String> {
     ]))
 }
 
-fn answer_forces(f: &Facts) -> String {
-    let fo = &f.out.forces;
-    let weight = fo.gravity.length();
-    L::A3.fill(&[
-        ("traction", &kn(f.out.traction_n)),
-        ("ratio", &num(f.out.traction_n / weight.max(1e-9), 0)),
-        ("weight", &kn(weight)),
-        ("lift", &kn(fo.lift.length())),
-        ("drag", &kn(fo.drag.length())),
-    ])
+/// The phase-averaged traction (the same for every student, unlike the instant value that
+/// changes around the loop) against the weight; the ratio is that of the two numbers as
+/// printed, so that a student who divides them gets it.
+fn answer_forces(f: &Facts) -> Option<String> {
+    let mean_n = f.main?.stats.as_ref()?.mean_n;
+    let weight_n = f.out.forces.gravity.length();
+    let (mean_kn, weight) = (printed(mean_n / 1e3, 2), printed(weight_n, 1));
+    Some(L::A3.fill(&[
+        ("traction", &format!("{} kN", num(mean_kn, 2))),
+        ("ratio", &num(1e3 * mean_kn / weight.max(1e-9), 0)),
+        ("weight", &format!("{} N", num(weight, 1))),
+    ]))
+}
+
+/// `x` rounded to `decimals` digits, as [`num`] prints it.
+fn printed(x: f64, decimals: usize) -> f64 {
+    let k = 10f64.powi(decimals as i32);
+    (x * k).round() / k
+}
+
+/// The fewest decimals, from `min` up to 6, at which `a` and `b` print differently (two
+/// means 0.3 % apart must not both read "1.71 kN").
+fn distinct_decimals(a: f64, b: f64, min: usize) -> usize {
+    (min..=6).find(|&k| num(a, k) != num(b, k)).unwrap_or(6)
 }
 
 /// Where on the loop the phase bin `i` of `n` lies: on a straight or in a turn.
@@ -292,53 +306,107 @@ fn answer_compare(f: &Facts) -> Option<String> {
         // The same difference measured against the down-loops.
         100.0 * (v.up.mean_traction_n / v.down.mean_traction_n - 1.0)
     };
+    let (down, up) = (v.down.mean_traction_n / 1e3, v.up.mean_traction_n / 1e3);
+    let k = distinct_decimals(down, up, 3);
     Some(msg.fill(&[
         ("diff", &num(diff, 2)),
-        ("down", &kn(v.down.mean_traction_n)),
-        ("up", &kn(v.up.mean_traction_n)),
+        ("down", &format!("{} kN", num(down, k))),
+        ("up", &format!("{} kN", num(up, k))),
         ("amp_down", &num(v.down.amplitude_pct, 0)),
         ("amp_up", &num(v.up.amplitude_pct, 0)),
     ]))
 }
 
+/// The best figure of one direction (of the map's model) and the paper's figure flown the
+/// same way.
+struct BestFigure<'a> {
+    best: &'a SweepRow,
+    paper: &'a SweepRow,
+}
+
+impl<'a> BestFigure<'a> {
+    fn of(f: &Facts<'a>, d: Direction, m: Model) -> Option<Self> {
+        let flown = || {
+            f.explore
+                .iter()
+                .copied()
+                .filter(move |r| r.direction == d.as_str() && r.model == m.as_str())
+        };
+        let best = crate::sim::sweep::best(flown(), crate::sim::sweep::Metric::Mean)?;
+        let p = Params::default().path;
+        let paper = flown().find(|r| {
+            value(r, "path.width_deg") == p.width_deg
+                && value(r, "path.height_deg") == p.height_deg
+                && r.usable()
+        })?;
+        Some(Self { best, paper })
+    }
+
+    fn gain_pct(&self) -> f64 {
+        100.0 * (self.best.mean_traction_n / self.paper.mean_traction_n - 1.0)
+    }
+}
+
+fn value(r: &SweepRow, k: &str) -> f64 {
+    r.values.get(k).copied().unwrap_or(f64::NAN)
+}
+
+fn direction_words(d: Direction) -> &'static str {
+    match d {
+        Direction::Down => Common::DirDown.t(),
+        Direction::Up => Common::DirUp.t(),
+    }
+}
+
+/// Step 6 answers about the map on screen (the direction it shows), says so when its best
+/// figure is the largest or smallest tried, and then names the other direction's best, which
+/// the student sees by switching the map.
 fn answer_explore(f: &Facts) -> String {
+    use crate::sim::sweep::{edges, End};
     if let Some(p) = f.explore_progress {
         return L::Running.fill(&[("pct", &num(100.0 * p, 0))]);
     }
-    let best = crate::sim::sweep::best(f.explore.iter().copied(), crate::sim::sweep::Metric::Mean);
-    let Some(best) = best else {
+    let (shown, model) = f.explore_map.unwrap_or((Direction::Down, Model::Seed));
+    let Some(here) = BestFigure::of(f, shown, model) else {
         return L::NotYet.t().to_string();
     };
-    let paper = Params::default().path;
-    let value = |r: &SweepRow, k: &str| r.values.get(k).copied().unwrap_or(f64::NAN);
-    let paper_row = f.explore.iter().find(|r| {
-        r.direction == best.direction
-            && value(r, "path.width_deg") == paper.width_deg
-            && value(r, "path.height_deg") == paper.height_deg
-            && r.usable()
-    });
-    let Some(paper_row) = paper_row else {
-        return L::NotYet.t().to_string();
+    let mut text = L::A6.fill(&[
+        ("dir", &direction_words(shown)),
+        ("width", &num(value(here.best, "path.width_deg"), 0)),
+        ("height", &num(value(here.best, "path.height_deg"), 0)),
+        ("mean", &kn(here.best.mean_traction_n)),
+        ("gain", &num(here.gain_pct(), 1)),
+        ("paper", &kn(here.paper.mean_traction_n)),
+    ]);
+    let at: Vec<&str> = edges(&f.explore_axes, here.best)
+        .iter()
+        .filter_map(|e| match (e.key.as_str(), e.end) {
+            ("path.width_deg", End::Highest) => Some(L::Widest.t()),
+            ("path.width_deg", End::Lowest) => Some(L::Narrowest.t()),
+            ("path.height_deg", End::Highest) => Some(L::Tallest.t()),
+            ("path.height_deg", End::Lowest) => Some(L::Flattest.t()),
+            _ => None,
+        })
+        .collect();
+    if !at.is_empty() {
+        text += " ";
+        text += &L::A6Edge.fill(&[("what", &at.join(L::And.t()))]);
+    }
+    let other = match shown {
+        Direction::Down => Direction::Up,
+        Direction::Up => Direction::Down,
     };
-    let dir = if best.direction == Direction::Up.as_str() {
-        Common::DirUp
-    } else {
-        Common::DirDown
-    };
-    L::A6.fill(&[
-        ("width", &num(value(best, "path.width_deg"), 0)),
-        ("height", &num(value(best, "path.height_deg"), 0)),
-        ("dir", &dir.t()),
-        ("mean", &kn(best.mean_traction_n)),
-        (
-            "gain",
-            &num(
-                100.0 * (best.mean_traction_n / paper_row.mean_traction_n - 1.0),
-                1,
-            ),
-        ),
-        ("paper", &kn(paper_row.mean_traction_n)),
-    ])
+    if let Some(there) = BestFigure::of(f, other, model) {
+        text += " ";
+        text += &L::A6Other.fill(&[
+            ("dir", &direction_words(other)),
+            ("width", &num(value(there.best, "path.width_deg"), 0)),
+            ("height", &num(value(there.best, "path.height_deg"), 0)),
+            ("mean", &kn(there.best.mean_traction_n)),
+            ("gain", &num(there.gain_pct(), 1)),
+        ]);
+    }
+    text
 }
 
 // --- The app's side: applying a step, gathering the facts, the keys. ---
@@ -355,6 +423,8 @@ pub fn facts<'a>(params: &'a Params, run: &'a LiveRun) -> Facts<'a> {
         compare: None,
         explore: Vec::new(),
         explore_progress: None,
+        explore_axes: Vec::new(),
+        explore_map: None,
     }
 }
 
@@ -435,6 +505,14 @@ mod tests {
         assert_eq!(setup(5).tab, "explore");
         assert_eq!(setup(5).tabs.preset, Some(FIGURE_SIZE_PRESET));
         assert_eq!(setup(99).tab, "explore", "clamped to the last step");
+    }
+
+    #[test]
+    fn two_close_numbers_print_differently() {
+        assert_eq!(distinct_decimals(1.7108, 1.7062, 3), 3);
+        assert_eq!(distinct_decimals(1.7108, 1.7104, 3), 4);
+        assert_eq!(distinct_decimals(1.0, 1.0, 3), 6);
+        assert_eq!(printed(1.7149, 2), 1.71);
     }
 
     #[test]

@@ -28,6 +28,9 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
         Model::Seed => Common::ModelSeed,
         Model::HouskaDiehl => Common::ModelHd,
     };
+    if run.len() >= 2 && run.sim_of(1).params().path.direction != p.path.direction {
+        return both_sentence(run, running, model);
+    }
     let avg = match &run.run(0).avg.stats {
         Some(s) => Common::StatusAveraged.fill(&[("mean", &kn(s.mean_n)), ("n", &s.cycles)]),
         None => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
@@ -42,6 +45,33 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
         ("model", &model.t()),
         ("t", &num(o.time_s, 1)),
         ("traction", &kn(o.traction_n)),
+        ("avg", &avg),
+    ])
+}
+
+/// The status sentence of a run set that flies both directions (the Compare tab): it names
+/// both runs and both means.
+fn both_sentence(run: &LiveRun, running: bool, model: Common) -> String {
+    let (a, b) = (&run.run(0).avg.stats, &run.run(1).avg.stats);
+    let avg = match (a, b) {
+        (Some(a), Some(b)) => {
+            let (d, u) = (a.mean_n / 1e3, b.mean_n / 1e3);
+            Common::StatusBothAveraged.fill(&[
+                ("down", &format!("{} kN", num(d, 3))),
+                ("up", &format!("{} kN", num(u, 3))),
+                ("n", &a.cycles.min(b.cycles)),
+            ])
+        }
+        _ => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
+    };
+    let msg = if running {
+        Common::StatusBoth
+    } else {
+        Common::StatusBothPaused
+    };
+    msg.fill(&[
+        ("model", &model.t()),
+        ("t", &num(run.output().time_s, 1)),
         ("avg", &avg),
     ])
 }

@@ -149,7 +149,7 @@ impl ControlsPanel {
         }
     }
 
-    /// The control panel contents.
+    /// The control panel contents, headed "Flight", with the loop direction.
     pub fn ui(
         &mut self,
         ui: &mut Ui,
@@ -157,12 +157,25 @@ impl ControlsPanel {
         actions: &mut Vec<Action>,
         view_options: impl FnOnce(&mut Ui),
     ) {
+        self.ui_for(ui, shared, actions, Choices::FLIGHT, view_options);
+    }
+
+    /// The control panel contents under `choices`' heading; without the loop direction for
+    /// a view that flies both directions (a toggle there would do nothing).
+    pub fn ui_for(
+        &mut self,
+        ui: &mut Ui,
+        shared: &Shared,
+        actions: &mut Vec<Action>,
+        choices: Choices,
+        view_options: impl FnOnce(&mut Ui),
+    ) {
         let p = shared.params;
         let tree = self.snapshot.get_or_insert_with(|| keys::Snapshot::of(p));
         tree.follow(p);
         let tree = &*tree;
 
-        flight_choices(ui, p, actions);
+        flight_choices(ui, p, actions, choices);
         presets(ui, p, actions);
 
         ui.add_space(4.0);
@@ -202,25 +215,50 @@ impl ControlsPanel {
     }
 }
 
+/// What the control panel heads with: its heading, and whether the loop direction is a
+/// choice there.
+#[derive(Clone, Copy, Debug)]
+pub struct Choices {
+    pub heading: Ctl,
+    pub direction: bool,
+}
+
+impl Choices {
+    /// The Flight tab's (and those that fly one direction).
+    pub const FLIGHT: Choices = Choices {
+        heading: Ctl::Flight,
+        direction: true,
+    };
+    /// The Compare tab's: both directions fly, so there is none to choose.
+    pub const COMPARE: Choices = Choices {
+        heading: Ctl::CompareHeading,
+        direction: false,
+    };
+}
+
 /// Loop direction and kite model, in plain words (the keys and the paper's terms in the
 /// tooltips' second line): the keys' words of [`param_text`], the names of [`Common`].
-fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
-    ui.heading(Ctl::Flight.t());
+fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>, choices: Choices) {
+    ui.heading(choices.heading.t());
     let words = |key| param_text(key).expect("a key with words");
-    let dir = words("path.direction");
-    let dir_tech = technical(keys::spec("path.direction").expect("key"));
-    hover(ui.label(dir.name), dir.idea, &dir_tech);
-    ui.horizontal(|ui| {
-        for (d, name) in [
-            (Direction::Down, Common::DirDown),
-            (Direction::Up, Common::DirUp),
-        ] {
-            let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
-            if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
-                actions.push(Action::Set("path.direction", Value::from(d.as_str())));
+    if choices.direction {
+        let dir = words("path.direction");
+        let dir_tech = technical(keys::spec("path.direction").expect("key"));
+        hover(ui.label(dir.name), dir.idea, &dir_tech);
+        ui.horizontal(|ui| {
+            for (d, name) in [
+                (Direction::Down, Common::DirDown),
+                (Direction::Up, Common::DirUp),
+            ] {
+                let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
+                if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
+                    actions.push(Action::Set("path.direction", Value::from(d.as_str())));
+                }
             }
-        }
-    });
+        });
+    } else {
+        ui.label(RichText::new(Ctl::BothFly.t()).small());
+    }
     let model = words("model");
     let model_idea = format!("{} {}", model.idea, Ctl::Alongside.t());
     let model_tech = technical(keys::spec("model").expect("key"));

@@ -144,6 +144,7 @@ mod tests {
             reason: CrashReason::OverZenith,
         };
         for (cause, word) in [
+            (CrashCause::TooLittleWind, "too little wind"),
             (CrashCause::TooTight, "too tight"),
             (CrashCause::TooLarge, "too large"),
             (CrashCause::TooLow, "too low"),

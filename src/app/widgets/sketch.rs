@@ -68,6 +68,17 @@ pub fn inset(
     all
 }
 
+/// Both sketches as a row of the layout (for a sphere too short to hold them in its
+/// corner), named for assistive technology and with the same hover text as on the sphere.
+pub fn row(ui: &mut egui::Ui, angles: &[(f64, f64)], flown: &[Direction]) -> egui::Response {
+    let size = vec2(2.0 * PANEL.x + GAP, PANEL.y);
+    let (rect, resp) = ui.allocate_exact_size(size, egui::Sense::hover());
+    let pal = Palette::of(ui);
+    inset(ui.painter(), rect.right_top(), angles, flown, &pal);
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, Fl::SketchName.t()));
+    resp.on_hover_text(Fl::SketchHover.t())
+}
+
 fn panel(painter: &Painter, r: Rect, angles: &[(f64, f64)], d: Direction, on: bool, pal: &Palette) {
     let col = theme::direction_colour(d);
     let ink = if on { col } else { col.gamma_multiply(0.4) };

@@ -451,6 +451,13 @@ fn paint_trail(
     }
 }
 
+/// True if a sphere drawn in `rect` has room for the down-/up-loop sketch in its corner
+/// (a view that draws a shorter sphere shows [`sketch::row`] beside it instead).
+pub fn sketch_fits(rect: Rect) -> bool {
+    let width = 2.0 * sketch::PANEL.x + sketch::GAP;
+    rect.width() >= width + 146.0 && rect.height() >= 300.0
+}
+
 /// The down-/up-loop sketch in the top-left corner where it fits, and the hint in the
 /// bottom-right corner.
 fn sketch_and_hint(
@@ -465,7 +472,7 @@ fn sketch_and_hint(
     // figure, which sits near the middle: it shows on a desktop's narrow sphere column and
     // on a phone alike.
     let width = 2.0 * sketch::PANEL.x + sketch::GAP;
-    if rect.width() >= width + 146.0 && rect.height() >= 300.0 {
+    if sketch_fits(rect) {
         let area = sketch::inset(
             painter,
             rect.left_top() + vec2(8.0 + width, 8.0),

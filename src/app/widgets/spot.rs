@@ -3,8 +3,8 @@
 
 use crate::sim::compare::Verdict;
 use crate::sim::live::Averages;
-use crate::sim::sweep::SweepRow;
-use crate::sim::{Params, StepOutput};
+use crate::sim::sweep::{Axis, SweepRow};
+use crate::sim::{Direction, Model, Params, StepOutput};
 use egui::Ui;
 
 /// What a step points at: the view that draws it outlines it (see [`outline`]).
@@ -57,4 +57,8 @@ pub struct Facts<'a> {
     /// The Explore tab's rows so far and its progress in [0, 1] (None when idle).
     pub explore: Vec<&'a SweepRow>,
     pub explore_progress: Option<f64>,
+    /// The keys the Explore tab swept (their ranges tell a best point on the edge).
+    pub explore_axes: Vec<Axis>,
+    /// The direction and model whose runs the Explore tab's heat map shows.
+    pub explore_map: Option<(Direction, Model)>,
 }

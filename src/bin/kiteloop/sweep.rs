@@ -241,10 +241,33 @@ pub fn to_text(r: &SweepReport) -> String {
                     b.mean_traction_n / 1e3,
                     values_text(b)
                 );
+                t += &edge_text(&r.spec.axes, b);
             }
         }
     }
     t
+}
+
+/// A line saying that the best point lies on the edge of the range swept, if it does.
+fn edge_text(axes: &[Axis], best: &SweepRow) -> String {
+    let edges = sweep::edges(axes, best);
+    if edges.is_empty() {
+        return String::new();
+    }
+    let at: Vec<String> = edges
+        .iter()
+        .map(|e| {
+            let end = match e.end {
+                sweep::End::Highest => "highest",
+                sweep::End::Lowest => "lowest",
+            };
+            format!("the {end} {} tried ({})", e.key, e.value)
+        })
+        .collect();
+    format!(
+        "  on the edge of the range swept: {}; widen the range to see whether the mean traction keeps growing\n",
+        at.join(" and ")
+    )
 }
 
 /// Per direction and model, the point with the most forward pull on the ship.

@@ -10,11 +10,12 @@ use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::num;
-use crate::app::i18n::verdict::verdict_text;
+use crate::app::i18n::verdict::{key_message, verdict_text};
 use crate::app::tab::{Action, Reply, Shared, Tab};
-use crate::app::widgets::controls::ControlsPanel;
+use crate::app::widgets::controls::{Choices, ControlsPanel};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::plots::{phase_plot_with, zoom_toggle, PhaseCurve, PhaseOpts};
+use crate::app::widgets::sketch;
 use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{live_phase, live_turns};
@@ -106,11 +107,12 @@ impl CompareView {
 
     fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let mut on = self.show_baselines;
-        self.controls.ui(ui, shared, actions, |ui| {
-            ui.checkbox(&mut on, Fl::Baselines.t())
-                .on_hover_text(Fl::BaselinesTip.t());
-            ui.label(RichText::new(Fl::BothDirections.t()).small());
-        });
+        self.controls
+            .ui_for(ui, shared, actions, Choices::COMPARE, |ui| {
+                ui.checkbox(&mut on, Fl::Baselines.t())
+                    .on_hover_text(Fl::BaselinesTip.t());
+                ui.label(RichText::new(Fl::BothDirections.t()).small());
+            });
         if on != self.show_baselines {
             actions.push(Action::SetCompareBaselines(on));
         }
@@ -125,9 +127,19 @@ impl CompareView {
         let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
         self.sphere(&mut child, rect, shared.run, anim_s);
         ui.advance_cursor_after_rect(rect);
+        // A sphere too short for the down/up sketch in its corner (a phone, the lessons
+        // open): the sketch heads the results, since lesson 5 points at it.
+        let sketch = !sphere::sketch_fits(rect);
         let out = egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
-            .show(ui, |ui| results(ui, shared, actions, &mut self.zoom));
+            .show(ui, |ui| {
+                if sketch {
+                    let run = shared.run;
+                    let flown = [Direction::Down, Direction::Up];
+                    sketch::row(ui, &run.sim_of(0).path().angles, &flown);
+                }
+                results(ui, shared, actions, &mut self.zoom)
+            });
         outline(ui, out.inner_rect, shared.highlight, Spot::CompareResults);
     }
 
@@ -169,8 +181,19 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     let v = live_verdict(run);
     let big = if shared.narrow { 15.0 } else { 17.0 };
     ui.add_space(4.0);
-    ui.label(RichText::new(verdict_text(&v)).size(big).strong())
-        .on_hover_text(Fl::VerdictTip.t());
+    // The key message first, in words a class reads at a glance; the precise sentence,
+    // with the standard error's two significant digits, below it.
+    match key_message(&v) {
+        Some(key) => {
+            ui.label(RichText::new(key).size(big).strong())
+                .on_hover_text(Fl::VerdictTip.t());
+            ui.label(verdict_text(&v)).on_hover_text(Fl::VerdictTip.t());
+        }
+        None => {
+            ui.label(RichText::new(verdict_text(&v)).size(big).strong())
+                .on_hover_text(Fl::VerdictTip.t());
+        }
+    }
     let t = run.output().time_s;
     let left = (run.discard_s() - t).max(0.0);
     if v.loops == 0 && left > 0.0 {
