@@ -341,6 +341,37 @@ fn slow_motion_buttons_sit_beside_x1_and_step_says_how_much_it_advances() {
 }
 
 #[test]
+fn compare_has_its_own_heading_no_direction_toggle_and_a_status_naming_both_runs() {
+    let mut h = paused("#view=compare");
+    h.run_steps(2);
+    assert!(h
+        .query_by_label("Compare: down-loops and up-loops")
+        .is_some());
+    assert!(
+        h.query_by_label("Up-loops").is_none(),
+        "a direction toggle on Compare"
+    );
+    let text = h.state().status_text();
+    assert!(
+        text.contains("down-loops and up-loops side by side"),
+        "{text}"
+    );
+    h.state_mut().advance_live(40_000);
+    h.run_steps(2);
+    let text = h.state().status_text();
+    assert!(
+        text.contains("(down-loops) and ") && text.contains("(up-loops) over"),
+        "{text}"
+    );
+    let mut h = paused("");
+    h.run_steps(2);
+    assert!(
+        h.query_by_label("Up-loops").is_some(),
+        "the Flight tab keeps its toggle"
+    );
+}
+
+#[test]
 fn key_c_opens_compare_which_flies_both_directions_in_lockstep() {
     let mut h = paused("");
     h.key_press(egui::Key::C);
@@ -494,7 +525,10 @@ fn a_malformed_vary_link_is_named_in_the_warnings_and_starts_no_sweep() {
             "#vary=path.widht_deg:30:50:3",
             "did you mean path.width_deg?",
         ),
-        ("#view=explore&vary=path.width_deg:30:500:3", "HI 500"),
+        (
+            "#view=explore&vary=path.width_deg:30:500:3",
+            "path.width_deg = 500 (the sweep's last value): out of range; allowed (0, 120] deg",
+        ),
         (
             "#view=explore&vary=path.width_deg:30:50:3&directions=sideways",
             "\"sideways\"",

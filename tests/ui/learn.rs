@@ -154,3 +154,52 @@ fn the_compare_step_answers_from_the_verdict() {
         "the answer names which direction pulls more"
     );
 }
+
+#[test]
+fn the_forces_step_answers_from_the_phase_averaged_traction_and_its_printed_parts() {
+    let mut app = KiteApp::new_with_hash("#lesson=3");
+    app.advance_live(60_000);
+    app.set_running(false);
+    let mut h = harness(app);
+    frames(&mut h, 3);
+    let mean_kn = h
+        .state()
+        .live()
+        .run(0)
+        .avg
+        .stats
+        .as_ref()
+        .expect("loops")
+        .mean_n
+        / 1e3;
+    h.get_by_label(L::ShowAnswer.t()).click();
+    frames(&mut h, 2);
+    let want = format!("pulls with {mean_kn:.2} kN");
+    assert!(shown(&h, &want), "no answer quoting the mean {want}");
+    // The ratio is that of the printed numbers: 1.71 kN / 25.3 N = 68.
+    let weight = h.state().live().output().forces.gravity.length();
+    let ratio = (format!("{mean_kn:.2}").parse::<f64>().unwrap() * 1e3
+        / format!("{weight:.1}").parse::<f64>().unwrap())
+    .round();
+    assert!(
+        shown(
+            &h,
+            &format!("{ratio} times the kite's weight in the air ({weight:.1} N")
+        ),
+        "ratio {ratio}"
+    );
+}
+
+#[test]
+fn the_compare_step_shows_the_sketch_it_names_with_the_lessons_open() {
+    let app = KiteApp::new_with_hash("#lesson=5");
+    let mut h = harness(app);
+    h.state_mut().set_running(false);
+    frames(&mut h, 3);
+    assert!(L::B5.t().contains("sketch"));
+    assert!(
+        h.query_by_label(kiteloop::app::i18n::flight::Fl::SketchName.t())
+            .is_some(),
+        "lesson 5 names a sketch that is not drawn"
+    );
+}

@@ -115,23 +115,41 @@ pub fn split_sweep(hash: &str) -> (String, Option<SweepSpec>, Vec<String>) {
         named |= k == "vary";
         if let Err(e) = parsed {
             bad = true;
-            warnings.push(format!(
-                "permalink: {}; no sweep started",
-                e.0.trim_start_matches("--")
-            ));
+            let why = (k == "vary")
+                .then(|| range_warning(&v))
+                .flatten()
+                .unwrap_or_else(|| e.0.trim_start_matches("--").to_string());
+            warnings.push(format!("{why}; no sweep started"));
         }
     }
     if named && !bad {
         if let Err(e) = spec.check() {
             bad = true;
             warnings.push(format!(
-                "permalink: {}; no sweep started",
+                "{}; no sweep started",
                 e.0.trim_start_matches("--")
             ));
         }
     }
     let spec = (named && !bad).then_some(spec);
     (format!("#{}", rest.join("&")), spec, warnings)
+}
+
+/// A sweep's `vary=KEY:LO:HI:N` whose first or last value is outside the key's range, worded
+/// as the parameters' own warnings are ("path.width_deg = 150 (the sweep's last value): out
+/// of range; allowed (0, 120] deg"); None for any other problem.
+fn range_warning(v: &str) -> Option<String> {
+    let mut parts = v.split(':');
+    let key = parts.next()?.trim();
+    let mut value = || parts.next()?.trim().parse::<f64>().ok();
+    let (lo, hi) = (value()?, value()?);
+    [("first", lo), ("last", hi)]
+        .iter()
+        .find_map(|&(which, x)| {
+            keys::check_value(key, &serde_json::Value::from(x))
+                .err()
+                .map(|e| format!("{key} = {x} (the sweep's {which} value): {}", e.message))
+        })
 }
 
 /// Parse a URL hash (with or without the leading `#`) into parameters and warnings.

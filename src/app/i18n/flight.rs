@@ -114,7 +114,7 @@ crate::catalogue! {
         RowDel => "line fatigue, DEL (kN)", "fatigue de la ligne, CED (kN)";
         DelTip => "Damage-equivalent load: the steady swing (N, once a second) that would tire the lines as much as all the rainflow-counted swings of the traction after the discarded start. Exponent m = fatigue.wohler_exponent (default 4, steel wire rope); see docs/MODEL.md, \"Line fatigue\".",
             "Charge équivalente de dommage (CED)\u{a0}: la variation régulière (N, une fois par seconde) qui fatiguerait les lignes autant que toutes les variations de la traction comptées par la méthode rainflow après le début non compté. Exposant m = fatigue.wohler_exponent (4 par défaut, câble d'acier)\u{a0}; voir docs/MODEL.md, «\u{a0}Line fatigue\u{a0}».";
-        Relative => "{main} mean is {d} % relative to {base}.",
+        Relative => "Mean traction of {main}: {d} % relative to {base}.",
             "Moyenne de «\u{a0}{main}\u{a0}»\u{a0}: {d}\u{a0}% par rapport à «\u{a0}{base}\u{a0}».";
 
         // The Flight tab's view and controls.

@@ -56,14 +56,19 @@ crate::catalogue! {
         Smaller => "a smaller", "un écart plus petit";
         AboutSame => "about the same", "à peu près le même écart";
         Larger => "a larger", "un écart plus grand";
-        AgreesBoth => "The simulation agrees with the paper: {more} pull harder, with the figure centred and off-centre.",
-            "La simulation est d'accord avec l'article\u{a0}: les {more} tirent plus fort, avec la figure centrée comme décentrée.";
-        AgreesEach => "The simulation agrees with the paper on which loops pull harder in each position of the figure.",
-            "La simulation est d'accord avec l'article sur les boucles qui tirent le plus fort, pour chaque position de la figure.";
+        AgreesBoth => "The simulation agrees with the paper that {more} pull harder, with the figure centred and off-centre{but}.",
+            "La simulation est d'accord avec l'article\u{a0}: les {more} tirent plus fort, avec la figure centrée comme décentrée{but}.";
+        AgreesEach => "The simulation agrees with the paper on which loops pull harder in each position of the figure{but}.",
+            "La simulation est d'accord avec l'article sur les boucles qui tirent le plus fort, pour chaque position de la figure{but}.";
+        But => ", but finds {parts}", ", mais elle trouve {parts}";
+        ButSize => "{size} difference ({sim} % against {paper} %)", "{size} ({sim}\u{a0}% contre {paper}\u{a0}%)";
+        ButSwing => "the pull varying more in {sim}, not in {paper}", "une traction qui varie davantage en {sim}, et non en {paper}";
+        ButSwingMixed => "the pull's variation agreeing for one position of the figure only",
+            "une variation de la traction en accord pour une seule position de la figure";
         DisagreeCase => "{case}: the paper finds {paper} pull harder, the simulation {sim}",
             "figure {case}\u{a0}: selon l'article, les {paper} tirent plus fort, selon la simulation, les {sim}";
-        Disagrees => "The simulation disagrees with the paper on which loops pull harder ({which}).",
-            "La simulation n'est pas d'accord avec l'article sur les boucles qui tirent le plus fort ({which}).";
+        Disagrees => "The simulation disagrees with the paper on which loops pull harder ({which}){but}.",
+            "La simulation n'est pas d'accord avec l'article sur les boucles qui tirent le plus fort ({which}){but}.";
         Size => "With the figure {case}, the simulation finds {size} difference: {more} pull {sim} % more, against {paper} % in the paper.",
             "Avec la figure {case}, la simulation trouve {size}\u{a0}: les {more} tirent {sim}\u{a0}% de plus, contre {paper}\u{a0}% dans l'article.";
         AmpAgree => "On how much the pull goes up and down during a loop, they agree: it varies more in {more}.",

@@ -507,10 +507,83 @@ mod tests {
         assert_eq!(setup(99).tab, "explore", "clamped to the last step");
     }
 
+    /// A made-up figure-size sweep: (width, height, direction, mean N).
+    fn rows(cells: &[(f64, f64, &str, f64)]) -> Vec<SweepRow> {
+        cells
+            .iter()
+            .enumerate()
+            .map(|(i, &(w, h, d, mean))| {
+                let mut r: SweepRow = serde_json::from_value(serde_json::json!({
+                    "index": i, "values": {"path.width_deg": w, "path.height_deg": h},
+                    "direction": d, "model": "seed", "mean_traction_n": mean,
+                    "max_traction_n": mean, "min_traction_n": mean, "amplitude_pct": 50.0,
+                    "del_n": 1.0, "period_s": 8.0, "loops": 3, "crashed": false,
+                    "crash_reason": null
+                }))
+                .expect("a row");
+                r.index = i;
+                r
+            })
+            .collect()
+    }
+
+    #[test]
+    fn step_6_answers_about_the_map_shown_and_says_when_the_best_is_on_the_edge() {
+        crate::app::i18n::set_lang(crate::app::i18n::Lang::En);
+        let made = rows(&[
+            (40.0, 15.0, "down", 1700.0),
+            (60.0, 15.0, "down", 1886.0),
+            (60.0, 10.0, "down", 0.0),
+            (40.0, 15.0, "up", 1710.0),
+            (60.0, 15.0, "up", 1800.0),
+            (60.0, 10.0, "up", 1940.0),
+        ]);
+        let (params, out) = (Params::default(), crate::sim::StepOutput::default());
+        let mut f = Facts {
+            params: &params,
+            out: &out,
+            discard_s: 20.0,
+            main: None,
+            baseline: None,
+            compare: None,
+            explore: made.iter().collect(),
+            explore_progress: None,
+            explore_axes: vec![
+                crate::sim::sweep::Axis::parse("path.width_deg=20:60:9").unwrap(),
+                crate::sim::sweep::Axis::parse("path.height_deg=5:25:5").unwrap(),
+            ],
+            explore_map: Some((Direction::Down, Model::Seed)),
+        };
+        let a = answer(5, &f);
+        assert!(
+            a.starts_with(
+                "On the map shown (down-loops), the best is 60° × 15° with 1.89 kN: 10.9 % more"
+            ),
+            "{a}"
+        );
+        assert!(
+            a.contains("It is the widest figure tried: widen the range"),
+            "{a}"
+        );
+        assert!(
+            a.contains(
+                "Switch the map to up-loops: there the best is 60° × 10° with 1.94 kN, 13.5 % more"
+            ),
+            "{a}"
+        );
+        f.explore_map = Some((Direction::Up, Model::Seed));
+        let a = answer(5, &f);
+        assert!(
+            a.starts_with("On the map shown (up-loops), the best is 60° × 10°"),
+            "{a}"
+        );
+        assert!(a.contains("the widest figure tried"), "{a}");
+    }
+
     #[test]
     fn two_close_numbers_print_differently() {
         assert_eq!(distinct_decimals(1.7108, 1.7062, 3), 3);
-        assert_eq!(distinct_decimals(1.7108, 1.7104, 3), 4);
+        assert_eq!(distinct_decimals(1.71049, 1.71041, 3), 4);
         assert_eq!(distinct_decimals(1.0, 1.0, 3), 6);
         assert_eq!(printed(1.7149, 2), 1.71);
     }

@@ -84,6 +84,9 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     if let Some(msg) = shared.notice {
         ui.label(RichText::new(msg).small().color(theme::CAUTION));
     }
+    // The difference between the models first: it is the plot's message, and below the
+    // table it fell under the fold of a 1280×720 screen.
+    relative(ui, main, (&run.run(0).avg, &run.run(1).avg), base);
     let t = run.output().time_s;
     if run.run(0).avg.stats.is_none() && run.crashed().is_some() {
         ui.label(Fl::NoLoopBeforeCrash.t());
@@ -162,7 +165,7 @@ pub fn live_turns(avg: &Averages) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// A model's name in the plots column (the Explore tab's: "seed", "Houska–Diehl").
+/// A model's name in the plots column (the Explore tab's: "the paper's model", "Houska–Diehl").
 fn model_name(m: Model) -> &'static str {
     Ex::model(m).t()
 }
@@ -202,11 +205,17 @@ fn stats_table(ui: &mut Ui, main: (&str, Color32, &Averages), base: (&str, Color
             }
             ui.end_row();
         });
-    if let (Some(a), Some(b)) = (&main.2.stats, &base.2.stats) {
-        ui.label(Fl::Relative.fill(&[
-            ("main", &main.0),
+}
+
+/// "Mean traction of the paper's model: −37.12 % relative to Houska–Diehl." (once both have
+/// averaged a loop).
+fn relative(ui: &mut Ui, main: &str, avgs: (&Averages, &Averages), base: &str) {
+    if let (Some(a), Some(b)) = (&avgs.0.stats, &avgs.1.stats) {
+        let text = Fl::Relative.fill(&[
+            ("main", &main),
             ("d", &signed((a.mean_n - b.mean_n) / b.mean_n * 100.0, 2)),
-            ("base", &base.0),
-        ]));
+            ("base", &base),
+        ]);
+        ui.label(RichText::new(text).strong());
     }
 }

@@ -35,6 +35,8 @@ pub struct ExploreView {
     /// The metric of the heat map and the best point.
     pub metric: Metric,
     heat: HeatChoice,
+    /// Fit the line plots' y axes to the data (else they start at 0).
+    pub zoom: bool,
     /// Why the last start failed.
     error: Option<String>,
     controls: ControlsPanel,
@@ -49,6 +51,7 @@ impl ExploreView {
             run: None,
             metric: Metric::Mean,
             heat: HeatChoice::default(),
+            zoom: false,
             error: None,
             controls: ControlsPanel::default(),
             linked: None,

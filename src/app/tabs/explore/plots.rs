@@ -6,6 +6,7 @@ use crate::app::i18n::common::Common;
 use crate::app::i18n::explore::{tick, value, Ex};
 use crate::app::i18n::num;
 use crate::app::tabs::explore::axis_label;
+use crate::app::widgets::plots::{nice_step, traction_axis, zoom_toggle};
 use crate::app::widgets::sphere::ramp;
 use crate::app::widgets::theme;
 use crate::sim::sweep::{best, Metric, SweepRow, SweepSpec};
@@ -15,6 +16,10 @@ use egui_plot::{HoverPosition, Line, LineStyle, MarkerShape, Plot, PlotPoints, P
 
 /// Height of each plot, points.
 const PLOT_H: f32 = 210.0;
+/// Least spacing of labelled x ticks, points (egui_plot hides x labels under 60).
+const X_LABEL_PX: f64 = 72.0;
+/// Least spacing of labelled y ticks, points (egui_plot hides y labels under 20).
+const Y_LABEL_PX: f64 = 36.0;
 
 /// One line of a plot: a direction flown with a model.
 fn series_name(d: Direction, m: Model, models: usize) -> String {
@@ -43,9 +48,49 @@ fn series_style(d: Direction, m: Model) -> (Color32, LineStyle) {
     }
 }
 
-/// Mean traction, amplitude and DEL against the one key: side by side when there is room,
-/// under one key of the lines (a legend inside each plot would hide points).
-pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: Option<&SweepRow>) {
+/// A grid spacer whose labelled lines (1-2-5 steps) lie at least `label_px` apart on an
+/// axis `length_px` long: egui_plot hides tick labels closer than 60 points on x, so the
+/// default powers of ten left a phone-width plot without any.
+fn spacer(
+    length_px: f32,
+    label_px: f64,
+) -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    egui_plot::uniform_grid_spacer(move |input| {
+        let span = (input.bounds.1 - input.bounds.0).abs().max(1e-9);
+        let large = nice_step((span * label_px / f64::from(length_px.max(1.0))).max(span / 6.0));
+        [large / 5.0, large, 2.0 * large]
+    })
+}
+
+/// The y range of a metric's plot: from 0 (so that a 2 % difference looks like one) to a
+/// little above the largest value, or None with `zoom` (fit to the data), as the Flight tab's
+/// traction plots do.
+fn y_range(zoom: bool, m: Metric, values: &[f64]) -> Option<(f64, f64)> {
+    if m != Metric::Amplitude {
+        return traction_axis(zoom, values.iter().copied());
+    }
+    if zoom {
+        return None;
+    }
+    let hi = values
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let step = nice_step((hi / 4.0).max(1.0));
+    Some((0.0, ((hi * 1.05) / step).ceil().max(1.0) * step))
+}
+
+/// Mean traction, swing and DEL against the one key: side by side when there is room,
+/// under one key of the lines (a legend inside each plot would hide points); the y axes
+/// from 0 unless `zoom`.
+pub fn line_plots(
+    ui: &mut Ui,
+    spec: &SweepSpec,
+    rows: &[&SweepRow],
+    best_row: Option<&SweepRow>,
+    zoom: &mut bool,
+) {
     let mut names = Vec::new();
     for &model in &spec.models {
         for &d in &spec.directions {
@@ -58,7 +103,10 @@ pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: O
     }
     names.push((Ex::BestRing.t().to_string(), theme::SWEEP_BEST));
     let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
-    crate::app::widgets::plots::key(ui, &items);
+    ui.horizontal_wrapped(|ui| {
+        crate::app::widgets::plots::key(ui, &items);
+        zoom_toggle(ui, zoom);
+    });
     let w = ui.available_width();
     let cols = if w > 900.0 { 3 } else { 1 };
     let pw = (w / cols as f32 - 10.0).max(200.0);
@@ -66,7 +114,7 @@ pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: O
         for m in Metric::ALL {
             ui.vertical(|ui| {
                 ui.set_width(pw);
-                metric_plot(ui, spec, rows, m, best_row);
+                metric_plot(ui, spec, rows, m, best_row, (pw, *zoom));
             });
         }
     });
@@ -78,24 +126,44 @@ fn metric_plot(
     rows: &[&SweepRow],
     m: Metric,
     best_row: Option<&SweepRow>,
+    (width_px, zoom): (f32, bool),
 ) {
     let key = &spec.axes[0].key;
     // A margin, so that the best point's ring at an end is not cut.
     let (lo, hi) = (spec.axes[0].lo, spec.axes[0].hi);
     let pad = 0.04 * (hi - lo);
+    let values: Vec<f64> = rows
+        .iter()
+        .filter(|r| r.usable())
+        .map(|r| m.plotted(r))
+        .collect();
+    let y = y_range(zoom, m, &values);
     Plot::new(format!("explore_{m:?}"))
         .height(PLOT_H)
         .x_axis_label(axis_label(key))
         .y_axis_label(Ex::metric_short(m).t())
         .x_axis_formatter(tick)
         .y_axis_formatter(tick)
+        .x_grid_spacer(spacer(width_px - 50.0, X_LABEL_PX))
+        .y_grid_spacer(spacer(PLOT_H - 40.0, Y_LABEL_PX))
+        .grid_spacing(egui::Rangef::new(24.0, 96.0))
+        .y_axis_min_width(36.0)
         .include_x(lo - pad)
         .include_x(hi + pad)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
         .show(ui, |pu| {
+            pu.set_plot_bounds_x(lo - pad..=hi + pad);
+            match y {
+                Some((y0, y1)) => {
+                    pu.set_plot_bounds_y(y0..=y1);
+                    pu.set_auto_bounds([false, false]);
+                }
+                None => pu.set_auto_bounds([false, true]),
+            }
             for &model in &spec.models {
                 for &d in &spec.directions {
                     let pts: Vec<[f64; 2]> = rows
@@ -216,6 +284,11 @@ pub fn heat_map(
             .y_axis_label(axis_label(ky))
             .x_axis_formatter(tick)
             .y_axis_formatter(tick)
+            // Labelled ticks far enough apart to show on a phone, and a y axis wide enough
+            // that its title stays clear of the tick numbers.
+            .x_grid_spacer(spacer(plot_w - 60.0, X_LABEL_PX))
+            .y_grid_spacer(spacer(PLOT_H * 1.4 - 40.0, Y_LABEL_PX))
+            .y_axis_min_width(44.0)
             .include_x(spec.axes[0].lo - dx / 2.0)
             .include_x(spec.axes[0].hi + dx / 2.0)
             .include_y(spec.axes[1].lo - dy / 2.0)

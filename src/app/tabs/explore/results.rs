@@ -44,7 +44,7 @@ impl ExploreView {
         ui.separator();
         let rows: Vec<&SweepRow> = run.rows().collect();
         if run.spec.axes.len() == 1 {
-            line_plots(ui, &run.spec, &rows, best.as_ref());
+            line_plots(ui, &run.spec, &rows, best.as_ref(), &mut self.zoom);
         } else {
             heat_map(ui, &run.spec, &rows, self.metric, &mut self.heat);
         }

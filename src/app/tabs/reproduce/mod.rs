@@ -195,7 +195,7 @@ fn summary_ui(ui: &mut Ui, r: &StudyResult) {
         ui.label(Rp::NoSummary.t());
         return;
     };
-    let col = if s.agrees {
+    let col = if s.all_agree {
         theme::GOOD
     } else {
         theme::CAUTION

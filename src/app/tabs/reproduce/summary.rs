@@ -16,6 +16,9 @@ use crate::sim::study::{self, StudyResult};
 pub struct Summary {
     /// Whether the simulation and the paper agree on which loops pull more, in every case.
     pub agrees: bool,
+    /// Whether they also agree on the size of that difference and on which loops' pull
+    /// varies more (the verdict is shown as good news only then).
+    pub all_agree: bool,
     pub verdict: String,
     pub sentences: Vec<String>,
 }
@@ -89,6 +92,57 @@ fn pct1(x: f64) -> String {
     num(x.abs(), 1)
 }
 
+/// The absolute values of `v` as a range with one decimal ("0.3–0.8", or "2.2" when both
+/// ends print the same).
+fn range1(v: impl Iterator<Item = f64>) -> String {
+    let (lo, hi) = v
+        .map(f64::abs)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+    let (a, b) = (pct1(lo), pct1(hi));
+    if a == b {
+        a
+    } else {
+        format!("{a}–{b}")
+    }
+}
+
+/// What the headline adds after what agrees: the size of the mean difference when it is
+/// not about the paper's, and the swing when it varies more in other loops than the paper
+/// says; and whether there was nothing to add.
+fn but_clause(cases: &[(&str, CaseNumbers)]) -> (String, bool) {
+    let same = |a: f64, b: f64| (a > 0.0) == (b > 0.0);
+    let mut parts = Vec::new();
+    let mean = |f: fn(&CaseNumbers) -> f64| {
+        cases.iter().map(|(_, n)| f(n).abs()).sum::<f64>() / cases.len().max(1) as f64
+    };
+    let size = size_word(mean(|n| n.sim_mean), mean(|n| n.paper_mean));
+    if size != Rp::AboutSame.t() {
+        parts.push(Rp::ButSize.fill(&[
+            ("size", &size),
+            ("sim", &range1(cases.iter().map(|(_, n)| n.sim_mean))),
+            ("paper", &range1(cases.iter().map(|(_, n)| n.paper_mean))),
+        ]));
+    }
+    let amp: Vec<bool> = cases
+        .iter()
+        .map(|(_, n)| same(n.sim_amp, n.paper_amp))
+        .collect();
+    if amp.iter().all(|a| !*a) {
+        parts.push(Rp::ButSwing.fill(&[
+            ("sim", &more(cases[0].1.sim_amp)),
+            ("paper", &more(cases[0].1.paper_amp)),
+        ]));
+    } else if !amp.iter().all(|a| *a) {
+        parts.push(Rp::ButSwingMixed.t().to_string());
+    }
+    if parts.is_empty() {
+        return (String::new(), true);
+    }
+    (Rp::But.fill(&[("parts", &parts.join(Rp::And.t()))]), false)
+}
+
 /// The plain-language summary of a finished study (None if a run flew no loop to compare).
 pub fn summary(r: &StudyResult) -> Option<Summary> {
     let cases: Vec<(&str, CaseNumbers)> = study::FIGURE_POSITIONS
@@ -97,14 +151,15 @@ pub fn summary(r: &StudyResult) -> Option<Summary> {
         .collect::<Option<_>>()?;
     let same = |a: f64, b: f64| (a > 0.0) == (b > 0.0);
     let agrees = cases.iter().all(|(_, n)| same(n.sim_mean, n.paper_mean));
+    let (but, all_agree) = but_clause(&cases);
     let paper_says = more(cases[0].1.paper_mean);
     let paper_consistent = cases
         .iter()
         .all(|(_, n)| same(n.paper_mean, cases[0].1.paper_mean));
     let verdict = if agrees && paper_consistent {
-        Rp::AgreesBoth.fill(&[("more", &paper_says)])
+        Rp::AgreesBoth.fill(&[("more", &paper_says), ("but", &but)])
     } else if agrees {
-        Rp::AgreesEach.t().to_string()
+        Rp::AgreesEach.fill(&[("but", &but)])
     } else {
         let which: Vec<String> = cases
             .iter()
@@ -117,7 +172,7 @@ pub fn summary(r: &StudyResult) -> Option<Summary> {
                 ])
             })
             .collect();
-        Rp::Disagrees.fill(&[("which", &which.join("; "))])
+        Rp::Disagrees.fill(&[("which", &which.join("; ")), ("but", &but)])
     };
     let mut sentences = Vec::new();
     for (c, n) in &cases {
@@ -156,6 +211,7 @@ pub fn summary(r: &StudyResult) -> Option<Summary> {
     }
     Some(Summary {
         agrees,
+        all_agree: agrees && all_agree,
         verdict,
         sentences,
     })
@@ -206,6 +262,12 @@ mod tests {
         ]);
         let s = summary(&r).expect("every run flew loops");
         assert!(s.agrees);
+        assert!(!s.all_agree, "the size and the swing differ");
+        assert!(
+            s.verdict.ends_with(", but finds a far smaller difference (0.3 % against 2.2–2.9 %) and the pull varying more in up-loops, not in down-loops."),
+            "{}",
+            s.verdict
+        );
         assert!(
             s.verdict.contains("agrees") && s.verdict.contains("down-loops pull harder"),
             "{}",
