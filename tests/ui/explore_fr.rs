@@ -105,3 +105,37 @@ fn every_explore_and_files_character_has_a_glyph() {
     let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }
+
+/// A best point at the last value of its key says it is on the edge of the range swept;
+/// the line plots have the Flight plots' zoom toggle.
+#[test]
+fn a_best_point_on_the_edge_says_so() {
+    let hash = "#view=explore&vary=path.width_deg:30:50:3&directions=down\
+                &sim.duration_s=30&sim.discard_s=10";
+    let mut h = french(hash);
+    for _ in 0..3000 {
+        if h.state().status_json()["explore"]["state"] == "done" {
+            break;
+        }
+        h.step();
+    }
+    h.step();
+    let st = h.state().status_json();
+    assert_eq!(st["explore"]["state"], "done");
+    let rows = st["explore"]["rows"].as_array().unwrap();
+    let best = rows
+        .iter()
+        .max_by(|a, b| {
+            let m = |r: &serde_json::Value| r["mean_traction_n"].as_f64().unwrap();
+            m(a).total_cmp(&m(b))
+        })
+        .unwrap();
+    let width = best["values"]["path.width_deg"].as_f64().unwrap();
+    let edge = "Au bord de la plage balayée (largeur de la figure\u{a0}: la plus";
+    assert_eq!(shown(&h, edge), width != 40.0, "best at {width}");
+    if width == 50.0 {
+        assert!(shown(&h, "la plus grande valeur essayée)"));
+    }
+    h.get_by_label(kiteloop::app::i18n::flight::Fl::Zoom.text_in(Lang::Fr));
+    i18n::set_lang(Lang::En);
+}

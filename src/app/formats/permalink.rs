@@ -141,6 +141,8 @@ pub fn split_sweep(hash: &str) -> (String, Option<SweepSpec>, Vec<String>) {
 fn range_warning(v: &str) -> Option<String> {
     let mut parts = v.split(':');
     let key = parts.next()?.trim();
+    // An unknown key keeps the sweep's own message (with its "did you mean").
+    keys::spec(key)?;
     let mut value = || parts.next()?.trim().parse::<f64>().ok();
     let (lo, hi) = (value()?, value()?);
     [("first", lo), ("last", hi)]
