@@ -140,7 +140,7 @@ fn y_spacer() -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
 
 /// A y tick label with just enough decimals for its grid step (exact for 1-2-5 steps), with
 /// the language's decimal separator.
-fn y_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+pub fn y_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let d = (-mark.step_size.log10()).ceil().clamp(0.0, 6.0) as usize;
     num(mark.value, d)
 }

@@ -3,10 +3,10 @@
 //! direction and model, with its colour scale; and the rows as a table.
 
 use crate::app::i18n::common::Common;
-use crate::app::i18n::explore::{tick, value, Ex};
+use crate::app::i18n::explore::{value, Ex};
 use crate::app::i18n::num;
 use crate::app::tabs::explore::axis_label;
-use crate::app::widgets::plots::{nice_step, traction_axis, zoom_toggle};
+use crate::app::widgets::plots::{nice_step, traction_axis, y_tick, zoom_toggle};
 use crate::app::widgets::sphere::ramp;
 use crate::app::widgets::theme;
 use crate::sim::sweep::{best, Metric, SweepRow, SweepSpec};
@@ -142,8 +142,8 @@ fn metric_plot(
         .height(PLOT_H)
         .x_axis_label(axis_label(key))
         .y_axis_label(Ex::metric_short(m).t())
-        .x_axis_formatter(tick)
-        .y_axis_formatter(tick)
+        .x_axis_formatter(y_tick)
+        .y_axis_formatter(y_tick)
         .x_grid_spacer(spacer(width_px - 50.0, X_LABEL_PX))
         .y_grid_spacer(spacer(PLOT_H - 40.0, Y_LABEL_PX))
         .grid_spacing(egui::Rangef::new(24.0, 96.0))
@@ -282,8 +282,8 @@ pub fn heat_map(
             .height(PLOT_H * 1.4)
             .x_axis_label(axis_label(kx))
             .y_axis_label(axis_label(ky))
-            .x_axis_formatter(tick)
-            .y_axis_formatter(tick)
+            .x_axis_formatter(y_tick)
+            .y_axis_formatter(y_tick)
             // Labelled ticks far enough apart to show on a phone, and a y axis wide enough
             // that its title stays clear of the tick numbers.
             .x_grid_spacer(spacer(plot_w - 60.0, X_LABEL_PX))

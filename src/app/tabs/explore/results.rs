@@ -116,9 +116,6 @@ fn best_ui(
             return;
         };
         ui.label(RichText::new(best_text(run, b, metric)).strong());
-        if let Some(edge) = edge_text(run, b, metric) {
-            ui.label(edge);
-        }
         if ui
             .button(Ex::FlyThis.t())
             .on_hover_text(Ex::FlyThisTip.t())
@@ -132,6 +129,9 @@ fn best_ui(
             }
         }
     });
+    if let Some(edge) = best.and_then(|b| edge_text(run, b, metric)) {
+        ui.label(edge);
+    }
 }
 
 /// "Best: figure width = 50 deg, down-loops, seed model: 1.234 kN".
