@@ -310,6 +310,8 @@ fn number_keys_pick_the_speed_and_p_shows_the_study_tab() {
         (egui::Key::Num1, Speed::X1),
         (egui::Key::Num3, Speed::X100),
         (egui::Key::Num2, Speed::X10),
+        (egui::Key::Num5, Speed::X0_5),
+        (egui::Key::Num6, Speed::X0_25),
     ] {
         h.key_press(key);
         h.step();
@@ -319,6 +321,54 @@ fn number_keys_pick_the_speed_and_p_shows_the_study_tab() {
     h.step();
     assert_eq!(h.state().status_json()["study"]["state"], "idle");
     assert_eq!(h.state().status_json()["tab"], "study");
+}
+
+#[test]
+fn slow_motion_buttons_sit_beside_x1_and_step_says_how_much_it_advances() {
+    let mut h = paused("");
+    h.get_by_label("×0.25").click();
+    h.run();
+    assert_eq!(h.state().speed(), Speed::X0_25);
+    assert_eq!(h.state().status_json()["speed"], "x0.25");
+    h.get_by_label("×0.5").click();
+    h.run();
+    assert_eq!(h.state().speed(), Speed::X0_5);
+    let tip = kiteloop::app::widgets::controls::step_tip(0.001);
+    assert!(
+        tip.contains("0.1 s of simulated time (100 steps of 1 ms)"),
+        "{tip}"
+    );
+}
+
+#[test]
+fn compare_has_its_own_heading_no_direction_toggle_and_a_status_naming_both_runs() {
+    let mut h = paused("#view=compare");
+    h.run_steps(2);
+    assert!(h
+        .query_by_label("Compare: down-loops and up-loops")
+        .is_some());
+    assert!(
+        h.query_by_label("Up-loops").is_none(),
+        "a direction toggle on Compare"
+    );
+    let text = h.state().status_text();
+    assert!(
+        text.contains("down-loops and up-loops side by side"),
+        "{text}"
+    );
+    h.state_mut().advance_live(40_000);
+    h.run_steps(2);
+    let text = h.state().status_text();
+    assert!(
+        text.contains("(down-loops) and ") && text.contains("(up-loops) over"),
+        "{text}"
+    );
+    let mut h = paused("");
+    h.run_steps(2);
+    assert!(
+        h.query_by_label("Up-loops").is_some(),
+        "the Flight tab keeps its toggle"
+    );
 }
 
 #[test]
@@ -475,7 +525,10 @@ fn a_malformed_vary_link_is_named_in_the_warnings_and_starts_no_sweep() {
             "#vary=path.widht_deg:30:50:3",
             "did you mean path.width_deg?",
         ),
-        ("#view=explore&vary=path.width_deg:30:500:3", "HI 500"),
+        (
+            "#view=explore&vary=path.width_deg:30:500:3",
+            "path.width_deg = 500 (the sweep's last value): out of range; allowed (0, 120] deg",
+        ),
         (
             "#view=explore&vary=path.width_deg:30:50:3&directions=sideways",
             "\"sideways\"",

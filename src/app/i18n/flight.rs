@@ -55,6 +55,7 @@ crate::catalogue! {
         // The down/up sketch.
         SketchDown => "up the middle,\ndown at the ends", "monte au centre,\ndescend aux bouts";
         SketchUp => "down the middle,\nup at the ends", "descend au centre,\nmonte aux bouts";
+        SketchName => "sketch: down-loops and up-loops", "croquis\u{a0}: boucles descendantes et montantes";
         SketchHover => "Down-loops or up-loops: the same figure-eight flown either way round. Down-loops climb through the centre crossing and turn downwards at each end; up-loops descend through the centre and turn upwards. The paper asks which pulls harder.",
             "Boucles descendantes ou boucles montantes\u{a0}: le même huit parcouru dans un sens ou dans l'autre. Les boucles descendantes montent en passant le croisement central et tournent vers le bas à chaque bout\u{a0}; les boucles montantes descendent au centre et tournent vers le haut. L'article se demande lesquelles tirent le plus fort.";
 
@@ -105,15 +106,15 @@ crate::catalogue! {
         RowMean => "mean (kN)", "moyenne (kN)";
         RowMax => "max (kN)", "max (kN)";
         RowMin => "min (kN)", "min (kN)";
-        RowAmplitude => "amplitude (kN)", "amplitude (kN)";
-        RowAmplitudePct => "amplitude (%)", "amplitude (%)";
-        RowAmplitudeOfMean => "amplitude (% of mean)", "amplitude (% de la moyenne)";
+        RowAmplitude => "swing, max − min (kN)", "variation, max − min (kN)";
+        RowAmplitudePct => "swing (%)", "variation (%)";
+        RowAmplitudeOfMean => "swing (% of mean)", "variation (% de la moyenne)";
         RowPeriod => "period (s)", "période (s)";
         RowLoops => "loops averaged", "boucles moyennées";
         RowDel => "line fatigue, DEL (kN)", "fatigue de la ligne, CED (kN)";
         DelTip => "Damage-equivalent load: the steady swing (N, once a second) that would tire the lines as much as all the rainflow-counted swings of the traction after the discarded start. Exponent m = fatigue.wohler_exponent (default 4, steel wire rope); see docs/MODEL.md, \"Line fatigue\".",
             "Charge équivalente de dommage (CED)\u{a0}: la variation régulière (N, une fois par seconde) qui fatiguerait les lignes autant que toutes les variations de la traction comptées par la méthode rainflow après le début non compté. Exposant m = fatigue.wohler_exponent (4 par défaut, câble d'acier)\u{a0}; voir docs/MODEL.md, «\u{a0}Line fatigue\u{a0}».";
-        Relative => "{main} mean is {d} % relative to {base}.",
+        Relative => "Mean traction of {main}: {d} % relative to {base}.",
             "Moyenne de «\u{a0}{main}\u{a0}»\u{a0}: {d}\u{a0}% par rapport à «\u{a0}{base}\u{a0}».";
 
         // The Flight tab's view and controls.
@@ -135,8 +136,8 @@ crate::catalogue! {
         Baselines => "each direction's Houska–Diehl baseline too", "aussi la référence Houska–Diehl de chaque sens";
         BaselinesTip => "Four runs instead of two: restarts the comparison",
             "Quatre vols au lieu de deux\u{a0}: relance la comparaison";
-        BothDirections => "Both directions fly every setting here; changing one restarts both. The direction choice above only matters on the Flight tab.",
-            "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux. Le choix du sens ci-dessus ne compte que dans l'onglet Vol.";
+        BothDirections => "Both directions fly every setting here; changing one restarts both.",
+            "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux.";
         VerdictTip => "The uncertainty is the standard error of the difference of the two means, from the spread of the per-loop means (docs/MODEL.md, \"Comparing two runs\"). A winner is named only once the difference exceeds twice it.",
             "L'incertitude est l'erreur type de la différence des deux moyennes, tirée de la dispersion des moyennes par boucle (docs/MODEL.md, «\u{a0}Comparing two runs\u{a0}»). Un gagnant n'est désigné qu'une fois que l'écart dépasse le double de l'incertitude.";
         ToGo => "Averaging starts after {s} s of flight: {left} s to go.",

@@ -31,6 +31,39 @@ pub fn tooltip(spec: &ParamSpec) -> String {
     technical(spec)
 }
 
+/// A speed's factor as the page writes it ("0.25", "0,25" in French; "10").
+fn factor_text(f: f64) -> String {
+    let decimals = if f >= 1.0 {
+        0
+    } else if f >= 0.5 {
+        1
+    } else {
+        2
+    };
+    num(f, decimals)
+}
+
+/// A speed's button label in the page's language: "×0.25" ("×0,25"), "×10", "max".
+pub fn speed_label(sp: Speed) -> String {
+    match sp.factor() {
+        Some(f) => format!("×{}", factor_text(f)),
+        None => sp.label().to_string(),
+    }
+}
+
+/// The Step button's tooltip: how much simulated time one press advances, and in how many
+/// integration steps of `dt_s`.
+pub fn step_tip(dt_s: f64) -> String {
+    Ctl::StepTip.fill(&[
+        ("s", &num(STEP_S, 1)),
+        ("n", &(STEP_S / dt_s).round()),
+        ("dt", &{
+            let ms = dt_s * 1e3;
+            num(ms, if (ms - ms.round()).abs() < 1e-9 { 0 } else { 2 })
+        }),
+    ])
+}
+
 /// The time controls: play/pause, step, speed, restart, Reset All.
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     let crashed = shared.run.crashed().is_some();
@@ -52,23 +85,21 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
             !shared.running && !crashed,
             egui::Button::new(Ctl::Step.t()),
         )
-        .on_hover_text(Ctl::StepTip.fill(&[
-            ("s", &num(STEP_S, 1)),
-            ("n", &(STEP_S / shared.run.params().sim.dt_s).round()),
-        ]))
+        .on_hover_text(step_tip(shared.run.params().sim.dt_s))
         .clicked()
     {
         actions.push(Action::Step);
     }
     ui.label(Ctl::Speed.t());
-    for (n, sp) in Speed::ALL.into_iter().enumerate() {
-        let key = n + 1;
+    for sp in Speed::ALL {
+        let key = sp.digit();
         let tip = match sp.factor() {
-            Some(f) => Ctl::SpeedTip.fill(&[("f", &num(f, 0)), ("n", &key)]),
+            Some(f) if f < 1.0 => Ctl::SlowTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
+            Some(f) => Ctl::SpeedTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
             None => Ctl::SpeedMaxTip.fill(&[("ms", &num(MAX_BUDGET_MS, 0)), ("n", &key)]),
         };
         if ui
-            .selectable_label(shared.speed == sp, sp.label())
+            .selectable_label(shared.speed == sp, speed_label(sp))
             .on_hover_text(tip)
             .clicked()
         {
@@ -118,7 +149,7 @@ impl ControlsPanel {
         }
     }
 
-    /// The control panel contents.
+    /// The control panel contents, headed "Flight", with the loop direction.
     pub fn ui(
         &mut self,
         ui: &mut Ui,
@@ -126,12 +157,25 @@ impl ControlsPanel {
         actions: &mut Vec<Action>,
         view_options: impl FnOnce(&mut Ui),
     ) {
+        self.ui_for(ui, shared, actions, Choices::FLIGHT, view_options);
+    }
+
+    /// The control panel contents under `choices`' heading; without the loop direction for
+    /// a view that flies both directions (a toggle there would do nothing).
+    pub fn ui_for(
+        &mut self,
+        ui: &mut Ui,
+        shared: &Shared,
+        actions: &mut Vec<Action>,
+        choices: Choices,
+        view_options: impl FnOnce(&mut Ui),
+    ) {
         let p = shared.params;
         let tree = self.snapshot.get_or_insert_with(|| keys::Snapshot::of(p));
         tree.follow(p);
         let tree = &*tree;
 
-        flight_choices(ui, p, actions);
+        flight_choices(ui, p, actions, choices);
         presets(ui, p, actions);
 
         ui.add_space(4.0);
@@ -171,25 +215,50 @@ impl ControlsPanel {
     }
 }
 
+/// What the control panel heads with: its heading, and whether the loop direction is a
+/// choice there.
+#[derive(Clone, Copy, Debug)]
+pub struct Choices {
+    pub heading: Ctl,
+    pub direction: bool,
+}
+
+impl Choices {
+    /// The Flight tab's (and those that fly one direction).
+    pub const FLIGHT: Choices = Choices {
+        heading: Ctl::Flight,
+        direction: true,
+    };
+    /// The Compare tab's: both directions fly, so there is none to choose.
+    pub const COMPARE: Choices = Choices {
+        heading: Ctl::CompareHeading,
+        direction: false,
+    };
+}
+
 /// Loop direction and kite model, in plain words (the keys and the paper's terms in the
 /// tooltips' second line): the keys' words of [`param_text`], the names of [`Common`].
-fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
-    ui.heading(Ctl::Flight.t());
+fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>, choices: Choices) {
+    ui.heading(choices.heading.t());
     let words = |key| param_text(key).expect("a key with words");
-    let dir = words("path.direction");
-    let dir_tech = technical(keys::spec("path.direction").expect("key"));
-    hover(ui.label(dir.name), dir.idea, &dir_tech);
-    ui.horizontal(|ui| {
-        for (d, name) in [
-            (Direction::Down, Common::DirDown),
-            (Direction::Up, Common::DirUp),
-        ] {
-            let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
-            if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
-                actions.push(Action::Set("path.direction", Value::from(d.as_str())));
+    if choices.direction {
+        let dir = words("path.direction");
+        let dir_tech = technical(keys::spec("path.direction").expect("key"));
+        hover(ui.label(dir.name), dir.idea, &dir_tech);
+        ui.horizontal(|ui| {
+            for (d, name) in [
+                (Direction::Down, Common::DirDown),
+                (Direction::Up, Common::DirUp),
+            ] {
+                let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
+                if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
+                    actions.push(Action::Set("path.direction", Value::from(d.as_str())));
+                }
             }
-        }
-    });
+        });
+    } else {
+        ui.label(RichText::new(Ctl::BothFly.t()).small());
+    }
     let model = words("model");
     let model_idea = format!("{} {}", model.idea, Ctl::Alongside.t());
     let model_tech = technical(keys::spec("model").expect("key"));
