@@ -12,6 +12,7 @@ pub mod projection;
 pub mod sketch;
 pub mod sliders;
 pub mod sphere;
+pub mod sphere_frame;
 pub mod spot;
 pub mod summary;
 pub mod theme;
