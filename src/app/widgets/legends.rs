@@ -3,6 +3,7 @@
 
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
+use crate::app::widgets::arrows;
 use crate::app::widgets::theme::ramp;
 use crate::app::widgets::theme::Palette;
 use crate::sim::StepOutput;
@@ -88,11 +89,8 @@ pub fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput
     );
     y += 15.0;
     let forces = o.forces.to_array();
-    for (i, (name, col)) in FORCE_NAMES.iter().zip(pal.forces).enumerate() {
-        painter.line_segment(
-            [pos2(x0, y + 6.0), pos2(x0 + 18.0, y + 6.0)],
-            Stroke::new(3.0, col),
-        );
+    for (i, name) in FORCE_NAMES.iter().enumerate() {
+        arrows::sample(painter, pos2(x0, y + 6.0), i, pal);
         let value = if i < 5 {
             kn(forces[i].length())
         } else {

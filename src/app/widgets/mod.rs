@@ -2,8 +2,10 @@
 //! the Table-4 summary, the controls panel and its sliders, the crash help, the colours.
 //! Widgets never import a tab.
 
+pub mod arrows;
 pub mod controls;
 pub mod crash_help;
+pub mod cvd;
 pub mod legends;
 pub mod marks;
 pub mod panels;

@@ -11,7 +11,7 @@ use crate::app::i18n::fill;
 use crate::app::i18n::flight::Fl;
 use crate::app::widgets::marks::{self, Hit, Marks};
 use crate::app::widgets::sphere_frame::frame_marks;
-use crate::app::widgets::{legends, sketch, theme};
+use crate::app::widgets::{arrows, legends, sketch, theme};
 use crate::sim::path::TargetPath;
 use crate::sim::physics::local_triad;
 use crate::sim::{Params, StepOutput};
@@ -145,18 +145,15 @@ pub fn flight_view(
     );
     painter.line_segment([attach, kite], Stroke::new(1.2, pal.tether));
 
-    // Force arrows: one scale for all forces (tether pull = a quarter of the line length).
+    // Force arrows: one scale for all forces (tether pull = a quarter of the line length),
+    // each named at its tip.
     if s.show_forces {
         let fmax = o.forces.tether.length().max(1.0);
         let k = 0.25 * geom.r / fmax;
-        for (f, col) in o.forces.to_array().iter().zip(pal.forces) {
-            let v = pr.project_vec(*f * k);
-            if v.length() > 1.0 {
-                painter.arrow(kite, v, Stroke::new(2.5, col));
-            }
-        }
-        let v = pr.project_vec(o.apparent_wind * (0.2 * geom.r / 30.0));
-        painter.arrow(kite, v, Stroke::new(2.0, pal.forces[5]));
+        let f = o.forces.to_array();
+        let v = |i: usize| pr.project_vec(f[i] * k);
+        let wind = pr.project_vec(o.apparent_wind * (0.2 * geom.r / 30.0));
+        arrows::force_arrows(&painter, kite, &[v(0), v(1), v(2), v(3), v(4), wind], &pal);
     }
 
     paint_kite(&painter, kite, colour(o.traction_n as f32), pal.here);

@@ -94,13 +94,16 @@ pub const WARNING_STROKE: Color32 = Color32::from_rgb(220, 160, 30);
 pub const NOTICE_PLATE: Color32 = Color32::from_rgba_unmultiplied_const(20, 20, 20, 200);
 pub const NOTICE_TEXT: Color32 = Color32::from_rgb(240, 200, 90);
 
-/// The force arrows on the kite.
-pub const FORCE_LIFT: Color32 = Color32::from_rgb(80, 200, 120);
-pub const FORCE_KITE_DRAG: Color32 = Color32::from_rgb(235, 80, 70);
-pub const FORCE_LINE_DRAG: Color32 = Color32::from_rgb(240, 150, 40);
-pub const FORCE_WEIGHT: Color32 = Color32::from_rgb(170, 110, 240);
-pub const FORCE_TETHER: Color32 = Color32::from_rgb(240, 220, 60);
-pub const FORCE_APPARENT_WIND: Color32 = Color32::from_rgb(60, 200, 230);
+/// The force arrows on the kite: the hues the lessons name (green lift, red and orange drags,
+/// purple weight, yellow tether), spread in lightness and along the blue-yellow axis so that
+/// a deuteranope still tells them apart (`cvd`'s test measures it); the apparent wind, not
+/// a force, is a light (dark on the light theme) grey. Each arrow also has its own line style and its name at its tip.
+pub const FORCE_LIFT: Color32 = Color32::from_rgb(0, 180, 150);
+pub const FORCE_KITE_DRAG: Color32 = Color32::from_rgb(220, 60, 50);
+pub const FORCE_LINE_DRAG: Color32 = Color32::from_rgb(255, 160, 40);
+pub const FORCE_WEIGHT: Color32 = Color32::from_rgb(190, 130, 255);
+pub const FORCE_TETHER: Color32 = Color32::from_rgb(255, 240, 110);
+pub const FORCE_APPARENT_WIND: Color32 = Color32::from_gray(230);
 /// The true wind's arrow on the ground.
 pub const WIND_ARROW: Color32 = Color32::from_rgb(90, 170, 255);
 /// The controller's validation circle (kite speed × TR) around the target point.
@@ -174,14 +177,14 @@ pub const PALETTE_LIGHT: Palette = Palette {
     ground: Color32::from_rgba_unmultiplied_const(90, 150, 210, 50),
     tether: Color32::from_gray(60),
     plate: Color32::from_rgba_unmultiplied_const(248, 248, 248, 215),
-    // The same hues, dark enough for about 3:1 or more against a white page.
+    // The same hues, dark enough for 3:1 or more against a white page.
     forces: [
-        Color32::from_rgb(20, 130, 60),
-        Color32::from_rgb(190, 40, 30),
-        Color32::from_rgb(180, 95, 0),
-        Color32::from_rgb(120, 60, 200),
-        Color32::from_rgb(140, 115, 0),
-        Color32::from_rgb(0, 120, 150),
+        Color32::from_rgb(0, 120, 100),
+        Color32::from_rgb(170, 20, 20),
+        Color32::from_rgb(215, 110, 0),
+        Color32::from_rgb(130, 50, 200),
+        Color32::from_rgb(150, 110, 0),
+        Color32::from_gray(40),
     ],
     wind: Color32::from_rgb(20, 100, 200),
     validation: Color32::from_rgb(200, 30, 130),
@@ -272,6 +275,26 @@ mod tests {
         }
         // The dark theme's yellow tether pull would not.
         assert!(contrast(FORCE_TETHER, page) < 2.0);
+    }
+
+    /// The force arrows as a red-green colour-blind student sees them (Machado et al. 2009
+    /// deuteranopia): the closest two stay at least 9 ΔE₀₀ apart in either theme (the earlier
+    /// palette's line drag and tether pull were 2.2 apart on the light theme), and the two
+    /// closest also differ in line style.
+    #[test]
+    fn force_arrows_stay_apart_for_a_deuteranope() {
+        use crate::app::widgets::arrows::FORCE_STYLE;
+        use crate::app::widgets::cvd::{closest_pair_deuteranopia, delta_e_2000};
+        for (name, p) in [("dark", PALETTE_DARK), ("light", PALETTE_LIGHT)] {
+            let (de, i, j) = closest_pair_deuteranopia(&p.forces);
+            let normal = delta_e_2000(p.forces[i], p.forces[j]);
+            println!("{name}: closest for a deuteranope {i}-{j}: ΔE00 {de:.1} (normal vision {normal:.1})");
+            assert!(
+                de >= 9.0,
+                "{name}: arrows {i} and {j} are {de:.1} ΔE00 apart"
+            );
+            assert_ne!(FORCE_STYLE[i], FORCE_STYLE[j], "{name}: arrows {i} and {j}");
+        }
     }
 
     #[test]
