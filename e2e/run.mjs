@@ -24,6 +24,7 @@ import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { startServer } from './serve.mjs';
 import { decodePng, assertNotBlank } from './png.mjs';
+import { registerScreenTests } from './screens.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..');
@@ -1051,29 +1052,33 @@ test('25 malformed links: defaults for the bad keys, each named, the page keeps 
   }
 }, { timeout: 240_000 });
 
-test('projector mode at 1920x1080: the smallest text is drawn at 18 px or more', async ({ browser, url }) => {
+test('projector mode at 1920x1080: on from the start there, the smallest text at 18 px or more; "off" is remembered', async ({ browser, url }) => {
   const viewport = { width: 1920, height: 1080 };
   const p = await openPage(browser, url, { viewport, label: 'projector' });
   try {
-    const plain = await p.waitState((s) => s.frames > 3 && isNum(s.text_px_min), 'the first frames');
-    assert(plain.projector === false, `projector on at the start: ${plain.projector}`);
-    // Projector mode as the "Large text" button leaves it: the stored preference, then a reload.
-    await p.page.evaluate(() => localStorage.setItem('kiteloop.projector', 'on'));
+    // No choice stored: a screen 1600 px wide or more starts in large-text mode.
+    const s = await p.waitState((s) => s.frames > 3 && isNum(s.text_px_min), 'the first frames');
+    assert(s.projector === true, `projector off at the start on a 1920 px screen: ${s.projector}`);
+    // text_px_min: the smallest text style (points) times pixels per point (zoom included).
+    assert(s.text_px_min >= 18, `smallest text ${s.text_px_min} px in projector mode (want >= 18)`);
+    await p.screenshot(path.join(OUT, 'projector-1920x1080.png'));
+    // Turned off as the "Large text" button leaves it: the stored preference, then a reload.
+    await p.page.evaluate(() => localStorage.setItem('kiteloop.projector', 'off'));
     await p.page.reload({ waitUntil: 'load', timeout: 60_000 });
     for (let k = p.problems.length - 1; k >= 0; k--) {
       if (p.problems[k].includes('net::ERR_ABORTED')) p.problems.splice(k, 1);
     }
-    const s = await p.waitState((s) => s.frames > 3 && s.projector === true, 'projector mode after the reload');
-    // text_px_min: the smallest text style (points) times pixels per point (zoom included).
-    assert(s.text_px_min >= 18, `smallest text ${s.text_px_min} px in projector mode (want >= 18); without it ${plain.text_px_min} px`);
-    assert(s.text_px_min > plain.text_px_min, `projector mode did not enlarge the text: ${plain.text_px_min} -> ${s.text_px_min}`);
-    await p.screenshot(path.join(OUT, 'projector-1920x1080.png'));
+    const off = await p.waitState((s) => s.frames > 3 && isNum(s.text_px_min), 'the first frames after the reload');
+    assert(off.projector === false, `projector still on after choosing off: ${off.projector}`);
+    assert(off.text_px_min < s.text_px_min, `projector mode did not enlarge the text: ${off.text_px_min} -> ${s.text_px_min}`);
     await p.finish();
   } catch (e) {
     await p.close();
     throw e;
   }
 });
+
+registerScreenTests({ test, assert, openPage, log, OUT, CHROMIUM, CHROMIUM_ARGS, sleep });
 
 test('phone: the viewport allows pinch-zoom (no user-scalable=no, no maximum-scale)', async ({ browser, url }) => {
   const p = await openPage(browser, url, { viewport: PHONE, label: 'phone-zoom' });

@@ -748,21 +748,43 @@ fn a_crash_is_explained_and_back_to_the_last_good_settings_flies_again() {
     assert!(app.running());
 }
 
-/// Projector mode draws the smallest text at least 18 px on a 1920×1080 screen.
+/// Projector mode draws the smallest text at least 18 px on a 1920×1080 screen, where it is
+/// on from the start (a screen 1600 px wide or more); "Large text" turns it off. On a
+/// 1280×720 screen it starts off.
 #[test]
 fn projector_mode_makes_the_smallest_text_18_px() {
-    let mut app = KiteApp::default();
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size([1920.0, 1080.0])
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
-    let normal = h.state().status_json()["text_px_min"].as_f64().unwrap();
-    assert!(normal >= 12.0, "{normal}");
-    h.get_by_label("Large text").click();
-    h.run();
-    let big = h.state().status_json()["text_px_min"].as_f64().unwrap();
-    assert!(big >= 18.0, "{big}");
+    let text_px = |size: [f32; 2], click: bool| {
+        let mut app = KiteApp::default();
+        app.set_running(false);
+        let mut h = Harness::builder()
+            .with_size(size)
+            .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+        h.run();
+        if click {
+            h.get_by_label("Large text").click();
+            h.run();
+        }
+        let s = h.state().status_json();
+        (
+            s["text_px_min"].as_f64().unwrap(),
+            s["projector"].as_bool().unwrap(),
+        )
+    };
+    let (big, on) = text_px([1920.0, 1080.0], false);
+    assert!(
+        on && big >= 18.0,
+        "1920×1080 at the start: {big} px, projector {on}"
+    );
+    let (normal, on) = text_px([1920.0, 1080.0], true);
+    assert!(
+        !on && (12.0..big).contains(&normal),
+        "after the click: {normal} px, {on}"
+    );
+    let (small, on) = text_px([1280.0, 720.0], false);
+    assert!(
+        !on && (12.0..18.0).contains(&small),
+        "1280×720: {small} px, {on}"
+    );
 }
 
 /// On a phone the shortcuts list fits the screen's width.

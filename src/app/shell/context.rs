@@ -28,6 +28,9 @@ pub struct Context {
     pub dark: bool,
     /// Large-text projector mode.
     pub projector: bool,
+    /// No projector-mode choice is remembered yet: the first frame turns it on for a screen
+    /// of [`PROJECTOR_AUTO_WIDTH`] or more.
+    projector_auto: bool,
     /// The (dark, projector) style last given to egui.
     applied_style: Option<(bool, bool)>,
     /// The page's language.
@@ -48,6 +51,7 @@ impl Context {
             message: None,
             dark: platform::load_pref("theme").as_deref() != Some("light"),
             projector: platform::load_pref("projector").as_deref() == Some("on"),
+            projector_auto: platform::load_pref("projector").is_none(),
             applied_style: None,
             lang,
             last_good: LastGood::default(),
@@ -110,6 +114,15 @@ impl Context {
     /// Give egui the theme, projector zoom and text sizes when they changed, and note the
     /// smallest text as drawn.
     pub fn apply_style(&mut self, ctx: &egui::Context) {
+        theme::set_dark(self.dark);
+        let width = ctx.content_rect().width();
+        if self.projector_auto && width > 0.0 {
+            // The default 12-point text is too small from the back of a room: a screen this
+            // wide is a projector or a large monitor, where the large text still leaves the
+            // desktop layout (1920 px at ×1.5 is 1280 points).
+            self.projector_auto = false;
+            self.projector |= width >= PROJECTOR_AUTO_WIDTH;
+        }
         if self.applied_style != Some((self.dark, self.projector)) {
             ctx.set_theme(if self.dark {
                 egui::Theme::Dark
@@ -136,6 +149,9 @@ impl Context {
             * ctx.pixels_per_point();
     }
 }
+
+/// A screen at least this wide (CSS pixels) starts in large-text mode unless the user chose.
+pub const PROJECTOR_AUTO_WIDTH: f32 = 1600.0;
 
 /// Why a change of parameters from `old` to `new` restarts the run, in plain words: the
 /// plain name of the first parameter that differs (and how many more), never a dotted key.

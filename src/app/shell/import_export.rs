@@ -103,7 +103,7 @@ impl ImportExport {
                 );
             });
         for e in &self.errors {
-            ui.colored_label(theme::CRASH, e);
+            ui.colored_label(theme::ink(theme::CRASH), e);
         }
         ui.horizontal(|ui| {
             if ui.button(Files::Apply.t()).clicked() {

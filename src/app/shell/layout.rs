@@ -91,7 +91,7 @@ fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
 pub fn status_bar(ui: &mut Ui, shared: &Shared) {
     ui.horizontal_wrapped(|ui| {
         let col = if shared.run.crashed().is_some() {
-            theme::CRASH
+            theme::ink(theme::CRASH)
         } else {
             ui.visuals().text_color()
         };
@@ -107,7 +107,7 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared) {
         );
         if let Some(m) = shared.message {
             ui.separator();
-            ui.label(RichText::new(m).color(theme::MESSAGE));
+            ui.label(RichText::new(m).color(theme::ink(theme::MESSAGE)));
         }
     });
 }

@@ -168,13 +168,16 @@ impl LearnPanel {
                 actions.push(Action::Lesson(None));
             }
         });
+        // The question stays in sight above the explanation, which scrolls: on a phone the
+        // panel is a few lines high, and a question cut off by the status bar is lost.
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(L::Question.t()).strong());
+            ui.label(question_text(self.step));
+        });
         egui::ScrollArea::vertical()
             .max_height(ui.available_height())
             .show(ui, |ui| {
                 ui.label(step.body.t());
-                ui.add_space(4.0);
-                ui.label(RichText::new(L::Question.t()).strong());
-                ui.label(question_text(self.step));
                 if let (true, Some(text)) = (self.answer_shown, answer) {
                     ui.label(RichText::new(L::Answer.t()).strong());
                     let shown = ui.label(text);

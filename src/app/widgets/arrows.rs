@@ -62,15 +62,18 @@ pub fn arrow(painter: &Painter, from: Pos2, v: Vec2, stroke: Stroke, dash: Dash)
 /// The arrows from the kite at `kite` (screen vectors, in [`FORCE_NAMES`]'s order; shorter
 /// than a point are left out), each with its name beside its tip on a plate. A name that
 /// would cover one already written is left out: the legend still has it.
-pub fn force_arrows(painter: &Painter, kite: Pos2, arrows: &[Vec2; 6], pal: &Palette) {
+/// Returns the box of the arrows and their names.
+pub fn force_arrows(painter: &Painter, kite: Pos2, arrows: &[Vec2; 6], pal: &Palette) -> Rect {
     let font = FontId::proportional(11.0);
     let mut taken: Vec<Rect> = vec![Rect::from_center_size(kite, vec2(24.0, 24.0))];
     for (i, v) in arrows.iter().enumerate() {
         let (dash, width) = FORCE_STYLE[i];
         if v.length() > 1.0 {
             arrow(painter, kite, *v, Stroke::new(width, pal.forces[i]), dash);
+            taken[0] = taken[0].union(Rect::from_two_pos(kite, kite + *v).expand(6.0));
         }
     }
+    let mut all = taken[0];
     for (i, v) in arrows.iter().enumerate() {
         if v.length() < 14.0 {
             continue;
@@ -85,9 +88,11 @@ pub fn force_arrows(painter: &Painter, kite: Pos2, arrows: &[Vec2; 6], pal: &Pal
             continue;
         }
         taken.push(r);
+        all = all.union(r);
         painter.rect_filled(r, 3.0, pal.plate);
         painter.galley(r.min + vec2(3.0, 1.0), galley, pal.forces[i]);
     }
+    all
 }
 
 /// The legend's sample of force `i`: a short arrow in its colour and style.

@@ -7,7 +7,7 @@ use crate::app::widgets::arrows;
 use crate::app::widgets::theme::ramp;
 use crate::app::widgets::theme::Palette;
 use crate::sim::StepOutput;
-use egui::{pos2, Align2, FontId, Painter, Rect, Stroke};
+use egui::{pos2, vec2, Align2, FontId, Painter, Rect, Stroke};
 
 /// The force arrows' legend names, in [`crate::sim::Forces::to_array`]'s order and then the
 /// apparent wind; their colours are the palette's `forces`.
@@ -75,42 +75,66 @@ pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette)
     );
 }
 
-/// The force arrows' key in the top-left corner of `rect`, each with its magnitude.
-pub fn force_legend(painter: &Painter, rect: Rect, pal: &Palette, o: &StepOutput) {
+/// The force arrows' key, each with its magnitude, in the first corner of `rect` where it
+/// covers none of `avoid` (the arrows themselves, the loop sketch): top left, top right
+/// under the view's buttons, bottom right, bottom left over the trail's key. Where every
+/// corner is taken, the one covering least. Returns where it went.
+pub fn force_legend(
+    painter: &Painter,
+    rect: Rect,
+    pal: &Palette,
+    o: &StepOutput,
+    avoid: &[Rect],
+) -> Rect {
     let font = FontId::proportional(11.0);
-    let x0 = rect.left() + 12.0;
-    let mut y = rect.top() + 10.0;
-    painter.text(
-        pos2(x0, y),
-        Align2::LEFT_TOP,
-        Fl::ForcesKey.t(),
-        font.clone(),
-        pal.text,
-    );
-    y += 15.0;
     let forces = o.forces.to_array();
-    for (i, name) in FORCE_NAMES.iter().enumerate() {
+    let rows: Vec<_> = FORCE_NAMES
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let value = if i < 5 {
+                kn(forces[i].length())
+            } else {
+                format!("{} m/s", num(o.apparent_wind.length(), 1))
+            };
+            let text = Fl::ForceValue.fill(&[("name", name), ("value", &value)]);
+            painter.layout_no_wrap(text, font.clone(), pal.text)
+        })
+        .collect();
+    let title = painter.layout_no_wrap(Fl::ForcesKey.t().into(), font.clone(), pal.text);
+    let rows_w = rows
+        .iter()
+        .map(|g| g.size().x + 24.0)
+        .fold(title.size().x, f32::max);
+    let scale = painter.layout(Fl::ArrowScale.t().into(), font, pal.text, rows_w.max(150.0));
+    let size = vec2(
+        rows_w.max(scale.size().x) + 12.0,
+        15.0 + 14.0 * rows.len() as f32 + scale.size().y + 10.0,
+    );
+    let inner = rect.shrink(6.0);
+    let corners = [
+        inner.left_top(),
+        inner.right_top() + vec2(-size.x, 56.0),
+        inner.right_bottom() + vec2(-size.x, -size.y - 16.0),
+        inner.left_bottom() + vec2(0.0, -size.y - 56.0),
+    ];
+    let covered = |r: Rect| -> f32 { avoid.iter().map(|a| r.intersect(*a).area().max(0.0)).sum() };
+    let spot = corners
+        .iter()
+        .map(|&c| Rect::from_min_size(c, size))
+        .filter(|r| r.top() >= rect.top())
+        .min_by(|a, b| covered(*a).total_cmp(&covered(*b)))
+        .unwrap_or(Rect::from_min_size(inner.left_top(), size));
+    painter.rect_filled(spot, 4.0, pal.plate);
+    let x0 = spot.left() + 6.0;
+    let mut y = spot.top() + 4.0;
+    painter.galley(pos2(x0, y), title, pal.text);
+    y += 15.0;
+    for (i, g) in rows.into_iter().enumerate() {
         arrows::sample(painter, pos2(x0, y + 6.0), i, pal);
-        let value = if i < 5 {
-            kn(forces[i].length())
-        } else {
-            format!("{} m/s", num(o.apparent_wind.length(), 1))
-        };
-        let value = Fl::ForceValue.fill(&[("name", name), ("value", &value)]);
-        painter.text(
-            pos2(x0 + 24.0, y),
-            Align2::LEFT_TOP,
-            value,
-            font.clone(),
-            pal.text,
-        );
+        painter.galley(pos2(x0 + 24.0, y), g, pal.text);
         y += 14.0;
     }
-    painter.text(
-        pos2(x0, y + 2.0),
-        Align2::LEFT_TOP,
-        Fl::ArrowScale.t(),
-        font,
-        pal.text,
-    );
+    painter.galley(pos2(x0, y + 2.0), scale, pal.text);
+    spot
 }

@@ -121,8 +121,14 @@ pub fn paint_chevrons(
 }
 
 /// The "phase 0" tick across the figure at the phase origin, where each loop (and the
-/// phase plot's 0 %) starts.
-pub fn paint_phase_origin(painter: &Painter, pr: &Projector, path: &TargetPath, colour: Color32) {
+/// phase plot's 0 %) starts, and its label when `label` (runs drawn together share one).
+pub fn paint_phase_origin(
+    painter: &Painter,
+    pr: &Projector,
+    path: &TargetPath,
+    colour: Color32,
+    label: bool,
+) {
     let Some(&p0) = path.points.get(path.phase_origin) else {
         return;
     };
@@ -135,6 +141,9 @@ pub fn paint_phase_origin(painter: &Painter, pr: &Projector, path: &TargetPath, 
         egui::vec2(0.0, 1.0)
     };
     painter.line_segment([q - n * 8.0, q + n * 8.0], Stroke::new(2.5, colour));
+    if !label {
+        return;
+    }
     painter.text(
         q + n * 10.0,
         Align2::CENTER_CENTER,

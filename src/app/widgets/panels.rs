@@ -23,7 +23,7 @@ pub fn warnings_banner(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) 
     }
     egui::Frame::new()
         .fill(theme::WARNING_FILL)
-        .stroke(egui::Stroke::new(1.0, theme::WARNING_STROKE))
+        .stroke(egui::Stroke::new(1.0, theme::ink(theme::WARNING_STROKE)))
         .inner_margin(6.0)
         .corner_radius(4.0)
         .show(ui, |ui| {
@@ -52,14 +52,25 @@ pub fn controls_side(
     let ctx = ui.ctx().clone();
     if shared.narrow {
         if *open {
+            // Inside the screen's width, frame and margins included (its contents wrap to
+            // it), and above the status line and the lesson panel, which stay readable.
+            let screen = ctx.content_rect();
+            let free = ui.max_rect();
+            let margin = ctx.global_style().spacing.window_margin.sum().x + 2.0;
+            let w = (screen.width() - 12.0 - margin).max(160.0);
+            let below = (screen.bottom() - free.bottom()).max(0.0) + 4.0;
             let mut still = true;
             egui::Window::new(Ctl::Controls.t())
                 .id(egui::Id::unique("controls_window"))
                 .open(&mut still)
                 .collapsible(false)
-                .default_width((ctx.content_rect().width() - 16.0).max(200.0))
-                .max_height(ctx.content_rect().height() * 0.45)
-                .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -36.0])
+                .resizable(false)
+                .default_width(w)
+                .min_width(w)
+                .max_width(w)
+                .max_height(free.height() * 0.55)
+                .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -below])
+                .constrain(true)
                 .vscroll(true)
                 .show(&ctx, contents);
             *open &= still;

@@ -5,7 +5,7 @@ use crate::app::engine::live::{Series, WINDOW_S};
 use crate::app::i18n::explore::tick;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
-use crate::app::widgets::theme::{RUNNING_MEAN, SECOND_SIGNAL};
+use crate::app::widgets::theme::{self, RUNNING_MEAN, SECOND_SIGNAL};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotPoints};
 
@@ -214,7 +214,7 @@ pub fn traction_plot(
         ui,
         &[
             (Fl::Traction.t(), colour),
-            (Fl::RunningMeanKey.t(), RUNNING_MEAN),
+            (Fl::RunningMeanKey.t(), theme::ink(RUNNING_MEAN)),
         ],
     );
     let axis = traction_axis(zoom, traction.iter().map(|p| p.y));
@@ -235,7 +235,7 @@ pub fn traction_plot(
         );
         pu.line(
             Line::new(Fl::RunningMean.t(), PlotPoints::Borrowed(&mean))
-                .color(RUNNING_MEAN)
+                .color(theme::ink(RUNNING_MEAN))
                 .style(LineStyle::dashed_loose())
                 .width(1.5),
         );
@@ -267,7 +267,7 @@ pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &Series, now: f64, he
     live_plot(id, height, label, now, value).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
         pu.set_auto_bounds([false, true]);
-        pu.line(Line::new(name, PlotPoints::Borrowed(&data)).color(SECOND_SIGNAL));
+        pu.line(Line::new(name, PlotPoints::Borrowed(&data)).color(theme::ink(SECOND_SIGNAL)));
     });
 }
 

@@ -47,12 +47,52 @@ pub struct Projector {
 
 impl Projector {
     /// A projector for `rect` showing the wind window of a sphere of radius `r` centred at
-    /// height `h_a`.
+    /// height `h_a`: the whole window (horizon, zenith, the ship and the ground around it,
+    /// where the wind arrow and its label lie) fits the rect at zoom 1, centred, whatever the
+    /// rect's shape and the camera's angle, with room for the labels at the edges.
     pub fn new(cam: &Camera, rect: Rect, r: f64, h_a: f64) -> Self {
-        let target = DVec3::new(0.45 * r, 0.0, h_a + 0.42 * r);
         let r = r.max(1e-6);
-        let fit = (rect.width() as f64 / (1.8 * r)).min(rect.height() as f64 / (1.2 * r));
+        let unit = Self::looking_at(
+            &Camera { zoom: 1.0, ..*cam },
+            Rect::from_center_size(Pos2::ZERO, rect.size()),
+            DVec3::new(0.0, 0.0, h_a),
+            1.0,
+        );
+        let (mut lo, mut hi) = (vec2(f32::MAX, f32::MAX), vec2(f32::MIN, f32::MIN));
+        for p in Self::must_show(r, h_a) {
+            let q = unit.project(p).to_vec2();
+            lo = lo.min(q);
+            hi = hi.max(q);
+        }
+        let margin = vec2(28.0, 22.0);
+        let room = (rect.size() - 2.0 * margin).max(vec2(40.0, 40.0));
+        let span = (hi - lo).max(vec2(1e-6, 1e-6));
+        let fit = f64::from((room.x / span.x).min(room.y / span.y));
+        // The box's centre, from screen back to world (right and up at 1 point per metre).
+        let c = (lo + hi) / 2.0;
+        let target =
+            DVec3::new(0.0, 0.0, h_a) + unit.right * f64::from(c.x) - unit.up * f64::from(c.y);
         Self::looking_at(cam, rect, target, fit)
+    }
+
+    /// What the default framing keeps in sight: the horizon, the zenith, the ship and a
+    /// ring on the ground around it (the wind arrow, whatever the wind's direction).
+    fn must_show(r: f64, h_a: f64) -> impl Iterator<Item = DVec3> {
+        let horizon = (0..=12).map(move |j| {
+            kite_position(
+                r,
+                h_a,
+                std::f64::consts::FRAC_PI_2,
+                (-90.0 + 15.0 * f64::from(j)).to_radians(),
+            )
+        });
+        let ground = (0..12).map(move |j| {
+            let a = f64::from(j) / 12.0 * std::f64::consts::TAU;
+            DVec3::new(a.cos(), a.sin(), 0.0) * (0.4 * r)
+        });
+        horizon
+            .chain(ground)
+            .chain([DVec3::new(0.0, 0.0, h_a + r), DVec3::ZERO])
     }
 
     /// A projector for `rect` centred on `centre` (m), a span of `span_m` across the rect's
@@ -150,6 +190,45 @@ impl SphereGeometry {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_default_framing_keeps_ship_horizon_and_zenith_inside_any_rect() {
+        for size in [
+            vec2(390.0, 300.0),
+            vec2(800.0, 317.0),
+            vec2(500.0, 900.0),
+            vec2(1200.0, 700.0),
+        ] {
+            let rect = Rect::from_min_size(pos2(30.0, 50.0), size);
+            for yaw in [-28.0, 0.0, 60.0, 150.0] {
+                let cam = Camera {
+                    yaw_deg: yaw,
+                    ..Camera::default()
+                };
+                let pr = Projector::new(&cam, rect, 300.0, 20.0);
+                let inside = rect.shrink(10.0);
+                for p in Projector::must_show(300.0, 20.0) {
+                    let q = pr.project(p);
+                    assert!(inside.contains(q), "{size:?} yaw {yaw}: {p} at {q:?}");
+                }
+                // And it is not lost in the middle: the sphere spans most of one side.
+                let xs: Vec<f32> = Projector::must_show(300.0, 20.0)
+                    .map(|p| pr.project(p).x)
+                    .collect();
+                let ys: Vec<f32> = Projector::must_show(300.0, 20.0)
+                    .map(|p| pr.project(p).y)
+                    .collect();
+                let w = xs.iter().cloned().fold(f32::MIN, f32::max)
+                    - xs.iter().cloned().fold(f32::MAX, f32::min);
+                let h = ys.iter().cloned().fold(f32::MIN, f32::max)
+                    - ys.iter().cloned().fold(f32::MAX, f32::min);
+                assert!(
+                    w > 0.8 * (size.x - 56.0) || h > 0.8 * (size.y - 44.0),
+                    "{size:?} yaw {yaw}: {w}×{h}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn a_centred_projector_puts_its_centre_mid_rect_and_fits_its_span() {

@@ -55,9 +55,10 @@ fn paint_figure(
     (line, ink): (Color32, Color32),
     anim_s: f64,
     m: &mut Marks,
+    label_phase: bool,
 ) {
     marks::paint_target_path(painter, pr, path, line, 1.5);
-    marks::paint_phase_origin(painter, pr, path, ink);
+    marks::paint_phase_origin(painter, pr, path, ink, label_phase);
     let chevron = theme::direction_colour(marks::direction_of(path));
     marks::paint_chevrons(painter, pr, path, anim_s, chevron);
     if let Some(&p0) = path.points.get(path.phase_origin) {
@@ -101,6 +102,7 @@ pub fn flight_view(
         (pal.path.gamma_multiply(0.7), pal.path),
         s.anim_s,
         &mut m,
+        true,
     );
 
     // Trail coloured by traction on the fixed scale.
@@ -145,6 +147,7 @@ pub fn flight_view(
     );
     painter.line_segment([attach, kite], Stroke::new(1.2, pal.tether));
 
+    let mut arrows_box = None;
     // Force arrows: one scale for all forces (tether pull = a quarter of the line length),
     // each named at its tip.
     if s.show_forces {
@@ -153,25 +156,29 @@ pub fn flight_view(
         let f = o.forces.to_array();
         let v = |i: usize| pr.project_vec(f[i] * k);
         let wind = pr.project_vec(o.apparent_wind * (0.2 * geom.r / 30.0));
-        arrows::force_arrows(&painter, kite, &[v(0), v(1), v(2), v(3), v(4), wind], &pal);
+        let at = [v(0), v(1), v(2), v(3), v(4), wind];
+        arrows_box = Some(arrows::force_arrows(&painter, kite, &at, &pal));
     }
 
     paint_kite(&painter, kite, colour(o.traction_n as f32), pal.here);
     m.add(0, Hit::Point(kite, 9.0), Fl::HoverKite.t());
 
     // Keys: the trail scale, the forces, the loop-direction sketch, the hint.
+    // The sketch gives way to the forces' key when the arrows are on: it and the arrows
+    // must stay clear of each other, and the key says more while the forces are looked at.
     legends::traction_legend(&painter, rect, hi / 1e3, &pal);
-    if s.show_forces {
-        legends::force_legend(&painter, rect, &pal, o);
+    let flown = [s.params.path.direction];
+    let sketch = (!s.show_forces).then_some((s.path, &flown[..]));
+    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m);
+    if let Some(b) = arrows_box {
+        legends::force_legend(
+            &painter,
+            rect,
+            &pal,
+            o,
+            &[b, Rect::from_center_size(kite, vec2(40.0, 40.0))],
+        );
     }
-    sketch_and_hint(
-        &painter,
-        rect,
-        s.path,
-        &[s.params.path.direction],
-        &pal,
-        &mut m,
-    );
     m.explain(&resp);
     resp
 }
@@ -208,13 +215,14 @@ fn paint_trail(
     }
 }
 
-/// The down-/up-loop sketch in the top-left corner where it fits, and the hint in the
-/// bottom-right corner.
+/// The down-/up-loop sketch (of `sketch`: a path and the directions flown) in the top-left
+/// corner where it fits, and the hint in the bottom-right corner unless it would cover the
+/// ship or its label.
 fn sketch_and_hint(
     painter: &Painter,
+    pr: &Projector,
     rect: Rect,
-    path: &TargetPath,
-    flown: &[crate::sim::Direction],
+    sketch: Option<(&TargetPath, &[crate::sim::Direction])>,
     pal: &Palette,
     m: &mut Marks,
 ) {
@@ -222,20 +230,25 @@ fn sketch_and_hint(
     // figure, which sits near the middle: it shows on a desktop's narrow sphere column and
     // on a phone alike.
     let width = 2.0 * sketch::PANEL.x + sketch::GAP;
-    if rect.width() >= width + 146.0 && rect.height() >= 300.0 {
-        let area = sketch::inset(
-            painter,
-            rect.left_top() + vec2(8.0 + width, 8.0),
-            &path.angles,
-            flown,
-            pal,
-        );
-        m.add(0, Hit::Area(area), Fl::SketchHover.t());
+    if let Some((path, flown)) = sketch {
+        if rect.width() >= width + 146.0 && rect.height() >= 300.0 {
+            let area = sketch::inset(
+                painter,
+                rect.left_top() + vec2(8.0 + width, 8.0),
+                &path.angles,
+                flown,
+                pal,
+            );
+            m.add(0, Hit::Area(area), Fl::SketchHover.t());
+        }
     }
     // The hint, where there is room beside the colour legend (at most 170 points wide).
     let hint = painter.layout_no_wrap(Fl::Hint.t().into(), FontId::proportional(11.0), pal.text);
-    if rect.width() >= 520.0 && rect.width() >= hint.size().x + 190.0 {
-        let at = rect.right_bottom() + vec2(-8.0, -6.0) - hint.size();
+    let at = rect.right_bottom() + vec2(-8.0, -6.0) - hint.size();
+    let ship = pr.project(DVec3::ZERO);
+    let ship_label = Rect::from_min_max(ship + vec2(-60.0, -8.0), ship + vec2(8.0, 22.0));
+    let fits = rect.width() >= 520.0 && rect.width() >= hint.size().x + 190.0;
+    if fits && !Rect::from_min_size(at, hint.size()).intersects(ship_label) {
         painter.galley(at, hint, pal.text);
     }
 }
@@ -274,7 +287,8 @@ pub fn compare_view(
         [pr.project(DVec3::ZERO), attach],
         Stroke::new(2.0, pal.tether),
     );
-    for r in runs {
+    for (k, r) in runs.iter().enumerate() {
+        // Every run starts its phase at the same point: one "phase 0" label, not one each.
         paint_figure(
             &painter,
             &pr,
@@ -282,6 +296,7 @@ pub fn compare_view(
             (r.colour.gamma_multiply(0.45), r.colour),
             anim_s,
             &mut m,
+            k == 0,
         );
         let n = r.trail.len();
         if n > 1 {
@@ -312,9 +327,8 @@ pub fn compare_view(
     let mut flown: Vec<crate::sim::Direction> =
         runs.iter().map(|r| marks::direction_of(r.path)).collect();
     flown.dedup();
-    if let Some(r) = runs.first() {
-        sketch_and_hint(&painter, rect, r.path, &flown, &pal, &mut m);
-    }
+    let sketch = runs.first().map(|r| (r.path, &flown[..]));
+    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m);
     m.explain(&resp);
     resp
 }

@@ -82,7 +82,7 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
             .small(),
     );
     if let Some(msg) = shared.notice {
-        ui.label(RichText::new(msg).small().color(theme::CAUTION));
+        ui.label(RichText::new(msg).small().color(theme::ink(theme::CAUTION)));
     }
     let t = run.output().time_s;
     if run.run(0).avg.stats.is_none() && run.crashed().is_some() {
@@ -137,7 +137,7 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
     );
     if let Some(c) = run.run(1).crashed() {
         ui.colored_label(
-            theme::BAD,
+            theme::ink(theme::BAD),
             Fl::BaselineCrashed.fill(&[
                 ("base", &base),
                 ("t", &num(c.time_s, 1)),
@@ -176,6 +176,27 @@ fn stats_table(ui: &mut Ui, main: (&str, Color32, &Averages), base: (&str, Color
         }
         ui.end_row();
     };
+    // Scrolls sideways rather than being cut off where the column is narrower than the
+    // table (long model names, French labels).
+    egui::ScrollArea::horizontal()
+        .id_salt("live_table4_scroll")
+        .show(ui, |ui| stats_grid(ui, main, base, row));
+    if let (Some(a), Some(b)) = (&main.2.stats, &base.2.stats) {
+        ui.label(Fl::Relative.fill(&[
+            ("main", &main.0),
+            ("d", &signed((a.mean_n - b.mean_n) / b.mean_n * 100.0, 2)),
+            ("base", &base.0),
+        ]));
+    }
+}
+
+/// The grid of [`stats_table`].
+fn stats_grid(
+    ui: &mut Ui,
+    main: (&str, Color32, &Averages),
+    base: (&str, Color32, &Averages),
+    row: impl Fn(&mut Ui, &str, &dyn Fn(&PhaseStats) -> String),
+) {
     egui::Grid::new("live_table4")
         .striped(true)
         .num_columns(3)
@@ -202,11 +223,4 @@ fn stats_table(ui: &mut Ui, main: (&str, Color32, &Averages), base: (&str, Color
             }
             ui.end_row();
         });
-    if let (Some(a), Some(b)) = (&main.2.stats, &base.2.stats) {
-        ui.label(Fl::Relative.fill(&[
-            ("main", &main.0),
-            ("d", &signed((a.mean_n - b.mean_n) / b.mean_n * 100.0, 2)),
-            ("base", &base.0),
-        ]));
-    }
 }

@@ -5,6 +5,56 @@
 
 use crate::sim::{palette, Direction, Model};
 use egui::{Color32, Ui};
+use std::cell::Cell;
+
+thread_local! {
+    /// The theme of the frame being drawn on this thread (the shell sets it each frame), so
+    /// that a named colour can be given as ink for the page it lands on.
+    static DARK: Cell<bool> = const { Cell::new(true) };
+}
+
+/// Note the theme of the frame about to be drawn (dark or light).
+pub fn set_dark(dark: bool) {
+    DARK.with(|d| d.set(dark));
+}
+
+/// The light theme's page (egui's panel fill), the lightest ground text lands on besides
+/// the plots' white.
+const LIGHT_PAGE: Color32 = Color32::from_gray(248);
+
+/// `c` as ink reaching `min` contrast on the light page: unchanged if it already does (and on
+/// the dark theme, whose colours are chosen bright), else darkened with its hue and
+/// saturation kept (every channel scaled alike in linear light).
+pub fn ink_on(c: Color32, dark: bool, min: f32) -> Color32 {
+    if dark || contrast(c, LIGHT_PAGE) >= min {
+        return c;
+    }
+    let page = luminance(LIGHT_PAGE);
+    // (page + 0.05) / (k·L + 0.05) = min, a little over so rounding cannot fall short.
+    let target = (page + 0.05) / (min * 1.02) - 0.05;
+    let k = (target / luminance(c).max(1e-6)).clamp(0.0, 1.0);
+    let ch = |v: u8| {
+        let lin = to_linear(v) * k;
+        let s = if lin <= 0.003_130_8 {
+            12.92 * lin
+        } else {
+            1.055 * lin.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0).round().clamp(0.0, 255.0) as u8
+    };
+    Color32::from_rgba_unmultiplied(ch(c.r()), ch(c.g()), ch(c.b()), c.a())
+}
+
+/// A colour that carries text (legends, headlines, the restart notice): WCAG AA's 4.5:1 on
+/// the light theme.
+pub fn ink(c: Color32) -> Color32 {
+    ink_on(c, DARK.with(Cell::get), 4.5)
+}
+
+/// A colour that carries a mark (a ring, a line): 3:1 on the light theme.
+pub fn mark(c: Color32) -> Color32 {
+    ink_on(c, DARK.with(Cell::get), 3.0)
+}
 
 const fn rgb(c: [u8; 3]) -> Color32 {
     Color32::from_rgb(c[0], c[1], c[2])
@@ -17,10 +67,10 @@ pub const MODEL_HD: Color32 = rgb(palette::MODEL_HD);
 
 /// The colour of a model's curves and labels.
 pub fn model_colour(model: Model) -> Color32 {
-    match model {
+    ink(match model {
         Model::Seed => MODEL_SEED,
         Model::HouskaDiehl => MODEL_HD,
-    }
+    })
 }
 
 /// A model's display name, in the page's language ("the paper's model", "Houska–Diehl").
@@ -39,10 +89,10 @@ pub const DIRECTION_UP: Color32 = rgb(palette::DIRECTION_UP);
 
 /// The colour of a loop direction.
 pub fn direction_colour(direction: Direction) -> Color32 {
-    match direction {
+    ink(match direction {
         Direction::Down => DIRECTION_DOWN,
         Direction::Up => DIRECTION_UP,
-    }
+    })
 }
 
 /// The colour of a run on the Compare tab: its direction's, dimmed for the Houska–Diehl
@@ -215,20 +265,23 @@ pub fn focus_visuals(visuals: &mut egui::Visuals) {
     visuals.selection.stroke.width = visuals.selection.stroke.width.max(2.0);
 }
 
+fn to_linear(v: u8) -> f32 {
+    let v = v as f32 / 255.0;
+    if v <= 0.039_28 {
+        v / 12.92
+    } else {
+        ((v + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// WCAG 2 relative luminance of an opaque colour.
+fn luminance(c: Color32) -> f32 {
+    0.2126 * to_linear(c.r()) + 0.7152 * to_linear(c.g()) + 0.0722 * to_linear(c.b())
+}
+
 /// The contrast ratio of two opaque colours (WCAG 2: 1 to 21).
 pub fn contrast(a: Color32, b: Color32) -> f32 {
-    let lum = |c: Color32| {
-        let ch = |v: u8| {
-            let v = v as f32 / 255.0;
-            if v <= 0.039_28 {
-                v / 12.92
-            } else {
-                ((v + 0.055) / 1.055).powf(2.4)
-            }
-        };
-        0.2126 * ch(c.r()) + 0.7152 * ch(c.g()) + 0.0722 * ch(c.b())
-    };
-    let (x, y) = (lum(a), lum(b));
+    let (x, y) = (luminance(a), luminance(b));
     (x.max(y) + 0.05) / (x.min(y) + 0.05)
 }
 
@@ -295,6 +348,44 @@ mod tests {
             );
             assert_ne!(FORCE_STYLE[i], FORCE_STYLE[j], "{name}: arrows {i} and {j}");
         }
+    }
+
+    /// On the light theme every named colour that carries text reaches 4.5:1 and the best
+    /// point's ring 3:1 once given as ink; on the dark theme they are left as they are.
+    #[test]
+    fn ink_reaches_wcag_aa_on_the_light_page() {
+        let named = [
+            DIRECTION_DOWN,
+            DIRECTION_UP,
+            MODEL_SEED,
+            MODEL_HD,
+            GOOD,
+            CAUTION,
+            BAD,
+            CRASH,
+            MESSAGE,
+            RUNNING_MEAN,
+            SECOND_SIGNAL,
+        ];
+        let page = egui::Visuals::light().panel_fill;
+        for c in named {
+            let on = ink_on(c, false, 4.5);
+            assert!(
+                contrast(on, page) >= 4.5,
+                "{c:?} → {on:?}: {}",
+                contrast(on, page)
+            );
+            assert_eq!(ink_on(c, true, 4.5), c);
+        }
+        // The ones the light theme used to show too faint do change.
+        assert!(contrast(DIRECTION_DOWN, page) < 3.0 && contrast(CAUTION, page) < 3.0);
+        let ring = ink_on(SWEEP_BEST, false, 3.0);
+        assert!(contrast(ring, page) >= 3.0 && contrast(SWEEP_BEST, page) < 2.0);
+        // Still yellow: the red channel over the blue, as "the yellow ring" says.
+        assert!(
+            ring.r() > ring.b() + 80 && ring.g() > ring.b() + 60,
+            "{ring:?}"
+        );
     }
 
     #[test]

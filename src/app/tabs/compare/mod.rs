@@ -180,7 +180,7 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
         if let Some(c) = run.run(i).crashed() {
             let role = RunRole::of(run.sim_of(i).params());
             ui.colored_label(
-                theme::BAD,
+                theme::ink(theme::BAD),
                 Fl::RunCrashed.fill(&[
                     ("run", &role.label(main_model)),
                     ("t", &num(c.time_s, 1)),

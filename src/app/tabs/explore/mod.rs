@@ -479,7 +479,7 @@ impl ExploreView {
         let problem = f.problem(shared.params);
         ui.label(Ex::RunsOf.fill(&[("rows", &f.spec().rows()), ("s", &num(f.duration_s, 0))]));
         if let Some(p) = &problem {
-            ui.colored_label(theme::BAD, p);
+            ui.colored_label(theme::ink(theme::BAD), p);
         }
         ui.horizontal(|ui| {
             let running = self.is_running();
@@ -503,7 +503,7 @@ impl ExploreView {
             }
         });
         if let Some(e) = &self.error {
-            ui.colored_label(theme::BAD, e);
+            ui.colored_label(theme::ink(theme::BAD), e);
         }
     }
 

@@ -56,7 +56,7 @@ pub fn line_plots(ui: &mut Ui, spec: &SweepSpec, rows: &[&SweepRow], best_row: O
             names.push((format!("— {name}"), series_style(d, model).0));
         }
     }
-    names.push((Ex::BestRing.t().to_string(), theme::SWEEP_BEST));
+    names.push((Ex::BestRing.t().to_string(), theme::mark(theme::SWEEP_BEST)));
     let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
     crate::app::widgets::plots::key(ui, &items);
     let w = ui.available_width();
@@ -127,7 +127,7 @@ fn metric_plot(
                         .shape(MarkerShape::Circle)
                         .filled(false)
                         .radius(7.0)
-                        .color(theme::SWEEP_BEST),
+                        .color(theme::mark(theme::SWEEP_BEST)),
                 );
             }
         });
@@ -402,7 +402,7 @@ fn table_row(ui: &mut Ui, keys: &[String], r: &SweepRow) {
         Some(why) if r.crashed => {
             let short: String = why.chars().take(40).collect();
             let cut = if short.len() < why.len() { "…" } else { "" };
-            ui.colored_label(theme::BAD, format!("{short}{cut}"))
+            ui.colored_label(theme::ink(theme::BAD), format!("{short}{cut}"))
                 .on_hover_text(why)
         }
         _ if r.loops == 0 => ui

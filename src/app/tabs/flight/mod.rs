@@ -135,7 +135,7 @@ impl FlightView {
                     ui.label(
                         RichText::new(Fl::CrashedAt.fill(&[("t", &num(c.time_s, 1))]))
                             .strong()
-                            .color(theme::CRASH),
+                            .color(theme::ink(theme::CRASH)),
                     );
                     crate::app::widgets::crash_help::crash_box(ui, shared, actions);
                     ui.horizontal(|ui| {
@@ -175,20 +175,23 @@ impl FlightView {
     }
 }
 
-/// The restart notice across the top of the view.
+/// The restart notice near the bottom of the view, above the trail's key: the loop sketch
+/// and the view's buttons are at the top, and the kite and its arrows fly in the middle.
 fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
-    let r = egui::Rect::from_min_size(
-        rect.center_top() + egui::vec2(-rect.width().min(460.0) / 2.0, 40.0),
-        egui::vec2(rect.width().min(460.0), 40.0),
-    );
+    let w = (rect.width() - 16.0).min(460.0);
     let painter = ui.painter_at(rect);
-    painter.rect_filled(r, 6.0, theme::NOTICE_PLATE);
     let galley = painter.layout(
         msg.to_string(),
         egui::FontId::proportional(13.0),
         theme::NOTICE_TEXT,
-        r.width() - 16.0,
+        w - 16.0,
     );
+    let h = galley.size().y + 8.0;
+    let r = egui::Rect::from_min_size(
+        rect.center_bottom() + egui::vec2(-w / 2.0, -64.0 - h),
+        egui::vec2(w, h),
+    );
+    painter.rect_filled(r, 6.0, theme::NOTICE_PLATE);
     painter.galley(
         r.left_top() + egui::vec2(8.0, 4.0),
         galley,
@@ -250,7 +253,13 @@ impl Tab for FlightView {
                 .show(ui, |ui| self.view_above_plots(ui, shared, actions, 0.5));
             return;
         }
-        if width < WIDE_WIDTH {
+        // Three columns only where the view's column comes out wide enough for the sphere
+        // (half again as wide as high): a column narrower than that leaves the sphere small
+        // between empty bands, as on a projector with large text.
+        let plots_w = (width * 0.3).clamp(400.0, 560.0);
+        let left = ui.available_rect_before_wrap();
+        let column = left.width() - plots_w;
+        if width < WIDE_WIDTH || column < 0.7 * left.height() {
             // Tablet or projector: controls | view above plots.
             egui::CentralPanel::default()
                 .frame(central)
@@ -261,7 +270,7 @@ impl Tab for FlightView {
         egui::Panel::right("plots_panel")
             .frame(side)
             .resizable(true)
-            .default_size(400.0)
+            .default_size(plots_w)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .id_salt("plots_scroll")

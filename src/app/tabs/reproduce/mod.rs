@@ -135,7 +135,7 @@ impl StudyView {
                 ui.label(Rp::Intro.fill(&[("n", &(n / 2)), ("s", &num(sim.duration_s, 0))]));
                 ui.add_space(4.0);
                 if let Study::Failed(e) = &self.state {
-                    ui.colored_label(theme::BAD, e);
+                    ui.colored_label(theme::ink(theme::BAD), e);
                 }
                 let r =
                     ui.button(Rp::RunCases.fill(&[("n", &n)]))
@@ -196,9 +196,9 @@ fn summary_ui(ui: &mut Ui, r: &StudyResult) {
         return;
     };
     let col = if s.agrees {
-        theme::GOOD
+        theme::ink(theme::GOOD)
     } else {
-        theme::CAUTION
+        theme::ink(theme::CAUTION)
     };
     ui.label(
         RichText::new(&s.verdict)
@@ -527,13 +527,13 @@ fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                             &[
                                 PhaseCurve {
                                     name: Ex::model(Model::Seed).t(),
-                                    colour: theme::MODEL_SEED,
+                                    colour: theme::ink(theme::MODEL_SEED),
                                     curve: s,
                                     spread: &[],
                                 },
                                 PhaseCurve {
                                     name: Ex::model(Model::HouskaDiehl).t(),
-                                    colour: theme::MODEL_HD,
+                                    colour: theme::ink(theme::MODEL_HD),
                                     curve: h,
                                     spread: &[],
                                 },

@@ -46,7 +46,7 @@ pub fn orbit_view(ui: &mut Ui, cam: &mut Camera, r: &AcadoReport) {
     let pr = Projector::centred(cam, rect, centre, span);
     grid(&painter, &pr, &pal, r0);
 
-    let (out, inn) = (theme::GOOD, theme::DIRECTION_UP);
+    let (out, inn) = (theme::ink(theme::GOOD), theme::ink(theme::DIRECTION_UP));
     for (w, p) in r.path.windows(2).zip(pts.windows(2)) {
         let colour = if w[1].r_m >= w[0].r_m { out } else { inn };
         painter.line_segment(

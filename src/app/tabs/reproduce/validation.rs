@@ -277,9 +277,9 @@ pub fn split_validate(hash: &str) -> (String, Option<Result<(), String>>) {
 /// A check's verdict line, in green or red.
 fn verdict(ui: &mut Ui, what: &str, passed: bool) {
     let (word, colour) = if passed {
-        (Va::Passed, theme::GOOD)
+        (Va::Passed, theme::ink(theme::GOOD))
     } else {
-        (Va::Failed, theme::BAD)
+        (Va::Failed, theme::ink(theme::BAD))
     };
     let text = Va::Verdict.fill(&[("what", &what), ("verdict", &word.t())]);
     ui.label(RichText::new(text).strong().color(colour));
@@ -294,7 +294,7 @@ fn acado_ui(ui: &mut Ui, cam: &mut Camera, rep: &Replay) {
         ("ms", &num(rep.wall_ms, 1)),
     ]));
     if let Some(s) = &r.stopped {
-        ui.colored_label(theme::BAD, stopped_text(s));
+        ui.colored_label(theme::ink(theme::BAD), stopped_text(s));
     }
     let wide = ui.available_width() >= 900.0;
     let table = |ui: &mut Ui| {
@@ -378,9 +378,9 @@ fn fingerprint_ui(ui: &mut Ui, d: &Done) {
         ("curve", &hex(f.expected.curve_hash)),
     ]));
     let (says, colour) = if f.passed {
-        (Va::Same, theme::GOOD)
+        (Va::Same, theme::ink(theme::GOOD))
     } else {
-        (Va::Different, theme::BAD)
+        (Va::Different, theme::ink(theme::BAD))
     };
     ui.colored_label(colour, says.t());
     ui.weak(Va::TookS.fill(&[

@@ -170,7 +170,7 @@ impl TowingView {
             ui.label(text);
         });
         if !job.fits(shared.params) {
-            ui.colored_label(theme::CAUTION, Tw::Stale.t());
+            ui.colored_label(theme::ink(theme::CAUTION), Tw::Stale.t());
         }
         let best_key = job.spec.best.as_ref().map(|_| polar_job::BEST.0);
         let rows = job.rows();
@@ -335,7 +335,7 @@ fn readouts(ui: &mut Ui, run: &LiveRun) {
     }
     if let Some(c) = run.crashed() {
         ui.colored_label(
-            theme::BAD,
+            theme::ink(theme::BAD),
             Tw::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason_text(c))]),
         );
     } else if tow.is_none() {

@@ -414,7 +414,7 @@ fn paint_pull(painter: &egui::Painter, g: &Geometry, o: &StepOutput, pal: &Palet
     let k = g.radius / FORCE_FULL_N as f32;
     let fwd = Geometry::dir(o.forward_n, 0.0) * k;
     let side = Geometry::dir(0.0, o.side_n) * k;
-    let (cf, cs) = (theme::GOOD, theme::CAUTION);
+    let (cf, cs) = (theme::ink(theme::GOOD), theme::ink(theme::CAUTION));
     arrow(painter, g.c, g.c + fwd, 4.0, cf);
     arrow(painter, g.c, g.c + side, 4.0, cs);
     let f = Tw::Forward.fill(&[("kn", &kn(o.forward_n))]);

@@ -233,8 +233,8 @@ pub fn polar_plot(
     // The key, top left.
     let mut y = rect.top() + 4.0;
     for (name, colour) in [
-        (Common::DirDown.t(), theme::DIRECTION_DOWN),
-        (Common::DirUp.t(), theme::DIRECTION_UP),
+        (Common::DirDown.t(), theme::ink(theme::DIRECTION_DOWN)),
+        (Common::DirUp.t(), theme::ink(theme::DIRECTION_UP)),
         (Tw::Legend.t(), pal.text),
     ] {
         painter.text(
