@@ -10,6 +10,7 @@ mod basics;
 mod controls_fr;
 mod explore_fr;
 mod learn;
+mod screens;
 mod tabs;
 mod towing;
 mod validation;

@@ -23,5 +23,12 @@ crate::catalogue! {
             "En vol : {dir} ({model}) à t = {t} s ; traction {traction} ; {avg}";
         StatusPaused => "Paused at t = {t} s; {dir} ({model}); traction {traction}; {avg}",
             "En pause à t = {t} s ; {dir} ({model}) ; traction {traction} ; {avg}";
+        /// The status of the Compare tab's two runs (down-loops first).
+        StatusFlyingBoth => "Flying down-loops and up-loops side by side ({model}) at t = {t} s; traction {down} and {up}; {avg}",
+            "En vol : boucles descendantes et montantes côte à côte ({model}) à t = {t} s ; traction {down} et {up} ; {avg}";
+        StatusPausedBoth => "Paused at t = {t} s; down-loops and up-loops side by side ({model}); traction {down} and {up}; {avg}",
+            "En pause à t = {t} s ; boucles descendantes et montantes côte à côte ({model}) ; traction {down} et {up} ; {avg}";
+        StatusAveragedBoth => "means {down} and {up} over {n} and {m} loops",
+            "moyennes {down} et {up} sur {n} et {m} boucles";
     }
 }

@@ -20,6 +20,9 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
         let reason = super::i18n::crash::reason_text(c);
         return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason)]);
     }
+    if run.len() > 1 && run.sim_of(1).params().path.direction != p.path.direction {
+        return both_sentence(run, running);
+    }
     let dir = match p.path.direction {
         Direction::Down => Common::DirDown,
         Direction::Up => Common::DirUp,
@@ -42,6 +45,38 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
         ("model", &model.t()),
         ("t", &num(o.time_s, 1)),
         ("traction", &kn(o.traction_n)),
+        ("avg", &avg),
+    ])
+}
+
+/// The status of runs 0 and 1 flying opposite directions side by side (the Compare tab):
+/// both tractions, and both means once each has a loop.
+fn both_sentence(run: &LiveRun, running: bool) -> String {
+    let p = run.params();
+    let model = match p.model {
+        Model::Seed => Common::ModelSeed,
+        Model::HouskaDiehl => Common::ModelHd,
+    };
+    let (a, b) = (run.run(0), run.run(1));
+    let avg = match (&a.avg.stats, &b.avg.stats) {
+        (Some(x), Some(y)) => Common::StatusAveragedBoth.fill(&[
+            ("down", &kn(x.mean_n)),
+            ("up", &kn(y.mean_n)),
+            ("n", &x.cycles),
+            ("m", &y.cycles),
+        ]),
+        _ => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
+    };
+    let msg = if running {
+        Common::StatusFlyingBoth
+    } else {
+        Common::StatusPausedBoth
+    };
+    msg.fill(&[
+        ("model", &model.t()),
+        ("t", &num(run.output().time_s, 1)),
+        ("down", &kn(a.output().traction_n)),
+        ("up", &kn(b.output().traction_n)),
         ("avg", &avg),
     ])
 }

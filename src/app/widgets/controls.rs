@@ -102,9 +102,20 @@ pub struct ControlsPanel {
     held: Held,
     /// The parameters as the sliders read them, renewed when they change.
     snapshot: Option<keys::Snapshot>,
+    /// Both loop directions fly in this view (the Compare tab): its own heading and no
+    /// direction toggle, which would do nothing there.
+    pub both_directions: bool,
 }
 
 impl ControlsPanel {
+    /// The panel of a view where both loop directions fly.
+    pub fn both_directions() -> Self {
+        Self {
+            both_directions: true,
+            ..Self::default()
+        }
+    }
+
     /// The top bar's "Controls" toggle of the phone layout (nothing on wider screens, where
     /// the controls are a side panel).
     pub fn toggle(&mut self, ui: &mut Ui, shared: &Shared) {
@@ -131,7 +142,7 @@ impl ControlsPanel {
         tree.follow(p);
         let tree = &*tree;
 
-        flight_choices(ui, p, actions);
+        flight_choices(ui, p, actions, self.both_directions);
         presets(ui, p, actions);
 
         ui.add_space(4.0);
@@ -173,23 +184,13 @@ impl ControlsPanel {
 
 /// Loop direction and kite model, in plain words (the keys and the paper's terms in the
 /// tooltips' second line): the keys' words of [`param_text`], the names of [`Common`].
-fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
-    ui.heading(Ctl::Flight.t());
+fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>, both: bool) {
     let words = |key| param_text(key).expect("a key with words");
-    let dir = words("path.direction");
-    let dir_tech = technical(keys::spec("path.direction").expect("key"));
-    hover(ui.label(dir.name), dir.idea, &dir_tech);
-    ui.horizontal(|ui| {
-        for (d, name) in [
-            (Direction::Down, Common::DirDown),
-            (Direction::Up, Common::DirUp),
-        ] {
-            let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
-            if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
-                actions.push(Action::Set("path.direction", Value::from(d.as_str())));
-            }
-        }
-    });
+    if both {
+        ui.heading(Ctl::TabCompareWide.t());
+    } else {
+        direction_choice(ui, p, actions);
+    }
     let model = words("model");
     let model_idea = format!("{} {}", model.idea, Ctl::Alongside.t());
     let model_tech = technical(keys::spec("model").expect("key"));
@@ -208,6 +209,26 @@ fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
             let r = ui.selectable_label(p.model == m, label);
             if hover(r, &model_idea, &model_tech).clicked() && p.model != m {
                 actions.push(Action::Set("model", Value::from(m.as_str())));
+            }
+        }
+    });
+}
+
+/// The Flight heading and the loop direction toggle.
+fn direction_choice(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
+    ui.heading(Ctl::Flight.t());
+    let words = |key| param_text(key).expect("a key with words");
+    let dir = words("path.direction");
+    let dir_tech = technical(keys::spec("path.direction").expect("key"));
+    hover(ui.label(dir.name), dir.idea, &dir_tech);
+    ui.horizontal(|ui| {
+        for (d, name) in [
+            (Direction::Down, Common::DirDown),
+            (Direction::Up, Common::DirUp),
+        ] {
+            let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
+            if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
+                actions.push(Action::Set("path.direction", Value::from(d.as_str())));
             }
         }
     });

@@ -55,7 +55,7 @@ pub fn controls_side(
             // Inside the screen's width, frame and margins included (its contents wrap to
             // it), and above the status line and the lesson panel, which stay readable.
             let screen = ctx.content_rect();
-            let free = ui.max_rect();
+            let free = ui.available_rect_before_wrap();
             let margin = ctx.global_style().spacing.window_margin.sum().x + 2.0;
             let w = (screen.width() - 12.0 - margin).max(160.0);
             let below = (screen.bottom() - free.bottom()).max(0.0) + 4.0;

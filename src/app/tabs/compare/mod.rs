@@ -75,7 +75,7 @@ impl CompareView {
             geom: SphereGeometry::new(params.cable.length_m, params.ship.attach_height_m),
             show_baselines: false,
             zoom: false,
-            controls: ControlsPanel::default(),
+            controls: ControlsPanel::both_directions(),
         }
     }
 
@@ -119,7 +119,10 @@ impl CompareView {
     /// The sphere on top (`share` of the height), the verdict, curves and table below.
     fn body(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, share: f32) {
         warnings_banner(ui, shared, actions);
-        let h = (ui.available_height() * share).clamp(200.0, 520.0);
+        // Leave room below for the verdict and the phase plot down to its x axis (about 380
+        // points) where the window is low.
+        let avail = ui.available_height();
+        let h = (avail * share).min(avail - 380.0).clamp(200.0, 520.0);
         let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
         let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
