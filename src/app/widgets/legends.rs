@@ -106,7 +106,14 @@ pub fn force_legend(
         .iter()
         .map(|g| g.size().x + 24.0)
         .fold(title.size().x, f32::max);
-    let scale = painter.layout(Fl::ArrowScale.t().into(), font, pal.text, rows_w.max(150.0));
+    // The arrows' scale is left out of a phone-sized view, where the key would otherwise
+    // cover most of the sphere.
+    let scale_text = if rect.width() >= 500.0 {
+        Fl::ArrowScale.t().into()
+    } else {
+        String::new()
+    };
+    let scale = painter.layout(scale_text, font, pal.text, rows_w.max(150.0));
     let size = vec2(
         rows_w.max(scale.size().x) + 12.0,
         15.0 + 14.0 * rows.len() as f32 + scale.size().y + 10.0,

@@ -65,14 +65,17 @@ pub fn controls_side(
                 .open(&mut still)
                 .collapsible(false)
                 .resizable(false)
-                .default_width(w)
-                .min_width(w)
-                .max_width(w)
-                .max_height(free.height() * 0.55)
+                .fixed_size([w, free.height() * 0.55])
                 .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -below])
                 .constrain(true)
+                .hscroll(true)
                 .vscroll(true)
-                .show(&ctx, contents);
+                .show(&ctx, |ui| {
+                    // Shorter sliders, so that most rows fit the phone's width; a longer
+                    // one scrolls sideways inside the window instead of widening it.
+                    ui.spacing_mut().slider_width = 64.0;
+                    contents(ui)
+                });
             *open &= still;
         }
         return;

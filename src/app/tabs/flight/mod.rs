@@ -187,8 +187,11 @@ fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
         w - 16.0,
     );
     let h = galley.size().y + 8.0;
+    // A low view (a phone) has no room above the trail's key: the notice covers the key for
+    // its few seconds rather than the forces' key or the sphere.
+    let lift = if rect.height() < 400.0 { 6.0 } else { 64.0 };
     let r = egui::Rect::from_min_size(
-        rect.center_bottom() + egui::vec2(-w / 2.0, -64.0 - h),
+        rect.center_bottom() + egui::vec2(-w / 2.0, -lift - h),
         egui::vec2(w, h),
     );
     painter.rect_filled(r, 6.0, theme::NOTICE_PLATE);
