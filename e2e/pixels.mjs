@@ -1,10 +1,9 @@
 // Colours measured from screenshots: WCAG 2 contrast ratios of what was drawn, found by hue.
 //
-// A drawn element is found by its hue (text and lines are antialiased, so most of their
-// pixels are blends with the background; the fully covered ones carry the element's own
-// colour). For each pixel of the hue class the background is the most common colour
-// around it; the element's contrast is the high end of its pixels' contrasts (the 98th
-// percentile, so a handful of stray pixels cannot decide it).
+// An element is found by its hue: text and lines are antialiased, so most of their pixels
+// are blends with whatever lies around them, but the fully covered ones all carry the one
+// colour the element was drawn in, which is then the most frequent exact colour of that hue.
+// Its background is the most frequent other colour around those pixels.
 
 /** WCAG 2 relative luminance of an sRGB colour [r, g, b] (0–255). */
 export function luminance([r, g, b]) {
@@ -58,27 +57,29 @@ export function hueContrast(png, { hue: [h0, h1], region, minSat = 0.45, minValu
     }
   }
   if (!found.length) return { count: 0, ratio: 0, ink: null, background: null };
-  // At most 4000 pixels get their surround looked at (evenly spread over those found).
-  const step = Math.max(1, Math.floor(found.length / 4000));
-  const measured = [];
-  for (let k = 0; k < found.length; k += step) {
-    const [x, y, c] = found[k];
-    const counts = new Map();
+  const key = (c) => (c[0] << 16) | (c[1] << 8) | c[2];
+  const unkey = (k) => [k >> 16, (k >> 8) & 255, k & 255];
+  const tally = new Map();
+  for (const [, , c] of found) tally.set(key(c), (tally.get(key(c)) || 0) + 1);
+  const [inkKey, inkCount] = [...tally].sort((a, b) => b[1] - a[1])[0];
+  const ink = unkey(inkKey);
+  const around = new Map();
+  const at = found.filter(([, , c]) => key(c) === inkKey);
+  const step = Math.max(1, Math.floor(at.length / 500));
+  for (let k = 0; k < at.length; k += step) {
+    const [x, y] = at[k];
     for (let dy = -6; dy <= 6; dy++) {
       for (let dx = -6; dx <= 6; dx++) {
         const xx = x + dx, yy = y + dy;
         if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
         const n = px(xx, yy);
         if (inClass(n)) continue;
-        const key = (n[0] << 16) | (n[1] << 8) | n[2];
-        counts.set(key, (counts.get(key) || 0) + 1);
+        around.set(key(n), (around.get(key(n)) || 0) + 1);
       }
     }
-    let best = -1, bg = null;
-    for (const [key, n] of counts) if (n > best) [best, bg] = [n, [key >> 16, (key >> 8) & 255, key & 255]];
-    if (bg) measured.push({ ratio: contrastRatio(c, bg), ink: c, background: bg });
   }
-  measured.sort((a, b) => b.ratio - a.ratio);
-  const at = measured[Math.min(measured.length - 1, Math.floor(measured.length * 0.02))];
-  return { count: found.length, ...at };
+  const bgEntry = [...around].sort((a, b) => b[1] - a[1])[0];
+  if (!bgEntry) return { count: found.length, ratio: 0, ink, background: null };
+  const background = unkey(bgEntry[0]);
+  return { count: found.length, inkCount, ratio: contrastRatio(ink, background), ink, background };
 }

@@ -45,7 +45,7 @@ export function registerScreenTests({ test, assert, openPage, log, OUT, CHROMIUM
       await fl.page.mouse.click(640, 400);
       await fl.page.keyboard.press('r');
       await sleep(1500);
-      await measure(fl, 'light-flight-restart.png', 'orange restart notice (text)', { hue: [22, 42] }, 4.5);
+      await measure(fl, 'light-flight-restart.png', 'orange restart notice (text)', { hue: [22, 42], minSat: 0.75 }, 4.5);
       await fl.finish();
     } finally {
       await fl.close();
