@@ -136,6 +136,7 @@ pub struct ControlsPanel {
 }
 
 impl ControlsPanel {
+
     /// The top bar's "Controls" toggle of the phone layout (nothing on wider screens, where
     /// the controls are a side panel).
     pub fn toggle(&mut self, ui: &mut Ui, shared: &Shared) {

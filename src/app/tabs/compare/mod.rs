@@ -121,7 +121,10 @@ impl CompareView {
     /// The sphere on top (`share` of the height), the verdict, curves and table below.
     fn body(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, share: f32) {
         warnings_banner(ui, shared, actions);
-        let h = (ui.available_height() * share).clamp(200.0, 520.0);
+        // Leave room below for the verdict and the phase plot down to its x axis (about 380
+        // points) where the window is low.
+        let avail = ui.available_height();
+        let h = (avail * share).min(avail - 380.0).clamp(200.0, 520.0);
         let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
         let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
@@ -203,7 +206,7 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
         if let Some(c) = run.run(i).crashed() {
             let role = RunRole::of(run.sim_of(i).params());
             ui.colored_label(
-                theme::BAD,
+                theme::ink(theme::BAD),
                 Fl::RunCrashed.fill(&[
                     ("run", &role.label(main_model)),
                     ("t", &num(c.time_s, 1)),

@@ -101,7 +101,7 @@ pub fn line_plots(
             names.push((format!("— {name}"), series_style(d, model).0));
         }
     }
-    names.push((Ex::BestRing.t().to_string(), theme::SWEEP_BEST));
+    names.push((Ex::BestRing.t().to_string(), theme::mark(theme::SWEEP_BEST)));
     let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
     ui.horizontal_wrapped(|ui| {
         crate::app::widgets::plots::key(ui, &items);
@@ -195,7 +195,7 @@ fn metric_plot(
                         .shape(MarkerShape::Circle)
                         .filled(false)
                         .radius(7.0)
-                        .color(theme::SWEEP_BEST),
+                        .color(theme::mark(theme::SWEEP_BEST)),
                 );
             }
         });
@@ -475,7 +475,7 @@ fn table_row(ui: &mut Ui, keys: &[String], r: &SweepRow) {
         Some(why) if r.crashed => {
             let short: String = why.chars().take(40).collect();
             let cut = if short.len() < why.len() { "…" } else { "" };
-            ui.colored_label(theme::BAD, format!("{short}{cut}"))
+            ui.colored_label(theme::ink(theme::BAD), format!("{short}{cut}"))
                 .on_hover_text(why)
         }
         _ if r.loops == 0 => ui
