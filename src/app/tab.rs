@@ -112,6 +112,8 @@ pub enum Action {
     ToggleLearn,
     /// Go this many steps forward (or back) in the open lesson.
     LessonStep(i8),
+    /// Show (true) or hide the open lesson's answer.
+    ShowAnswer(bool),
     /// Show the page in this language; remembered by the browser.
     SetLang(i18n::Lang),
     /// Open (true) or close the list of keyboard shortcuts.
@@ -246,6 +248,12 @@ pub trait Tab: Any {
     /// Reproduce tab's `validation`). None by default; a name must not be a tab's key or a
     /// key of the status itself.
     fn status_parts(&self) -> Vec<(&'static str, Value)> {
+        Vec::new()
+    }
+    /// Readouts of its own for the page's text layer while it shows (id, name, value):
+    /// what a screen reader reads on demand, e.g. the Compare verdict; `run` is the kept
+    /// live run of its own runs, if it flies any.
+    fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
         Vec::new()
     }
     /// What the open lesson's answer needs from this tab, while it shows.

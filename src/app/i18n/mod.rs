@@ -13,6 +13,7 @@
 //! Numbers follow the language: [`num`] writes a decimal comma in French. The CLI stays in
 //! English and never calls this module.
 
+pub mod access;
 pub mod common;
 pub mod controls;
 pub mod crash;

@@ -65,6 +65,7 @@ impl KiteApp {
                     self.open_lesson(Some(next as usize));
                 }
             }
+            Action::ShowAnswer(on) => self.learn.show_answer(on),
             Action::SetLang(lang) => {
                 self.ctx.lang = lang;
                 i18n::set_lang(lang);

@@ -122,6 +122,12 @@ pub struct LearnPanel {
 }
 
 impl LearnPanel {
+    /// Show or hide the answer ([`Action::ShowAnswer`]); a shown one scrolls into view.
+    pub fn show_answer(&mut self, on: bool) {
+        self.answer_shown = on;
+        self.reveal = on;
+    }
+
     /// The step the panel points at, while it is open.
     pub fn highlight(&self) -> Option<Spot> {
         self.open.then(|| spot(self.step))
@@ -150,8 +156,7 @@ impl LearnPanel {
                 L::ShowAnswer
             };
             if ui.button(toggle.t()).clicked() {
-                self.answer_shown = !self.answer_shown;
-                self.reveal = self.answer_shown;
+                actions.push(Action::ShowAnswer(!self.answer_shown));
             }
             if ui
                 .button(L::Again.t())
@@ -184,6 +189,16 @@ impl LearnPanel {
                 }
             });
     }
+}
+
+/// The title of step `step`.
+pub fn title(step: usize) -> &'static str {
+    STEPS[step.min(STEP_COUNT - 1)].title.t()
+}
+
+/// The text of step `step`.
+pub fn body(step: usize) -> String {
+    STEPS[step.min(STEP_COUNT - 1)].body.t().to_string()
 }
 
 /// The question of step `step` (step 6 names the paper's figure from the defaults).

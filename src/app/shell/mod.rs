@@ -2,6 +2,7 @@
 //! controls, messages, style, the URL), draws the top and status bars, the Learn panel and
 //! the dialogs, and hands the rest of the window to the current tab.
 
+pub mod a11y;
 pub mod actions;
 pub mod context;
 pub mod dialogs;
@@ -248,6 +249,7 @@ impl KiteApp {
         i18n::set_lang(self.ctx.lang);
         self.ctx.apply_style(&ctx);
         self.keys(ui);
+        self.a11y_input();
 
         self.simulate(now);
         self.track_last_good();
@@ -258,12 +260,7 @@ impl KiteApp {
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
         let (side, _) = panels::panel_frames(ui);
         // The answer is worded now, before the tabs are borrowed for the frame.
-        let lesson_answer = (self.learn.open && self.learn.answer_shown).then(|| {
-            let run = self.runs.live();
-            let mut facts = learn::facts(&self.ctx.params, run);
-            self.tabs.current().lesson_facts(run, &mut facts);
-            learn::answer(self.learn.step, &facts)
-        });
+        let lesson_answer = self.lesson_answer();
         let shared = self.ctx.shared(
             &self.runs,
             &self.page.meter,
@@ -299,7 +296,23 @@ impl KiteApp {
         let cpu = self.page.eframe_cpu_ms;
         self.page.meter.work(sim_ms, total_ms - sim_ms, cpu);
         self.publish_status(now);
+        self.a11y_frame(&ctx, now);
         self.request_repaint(&ctx);
+    }
+
+    /// The open lesson's answer from the app's numbers now, while it shows.
+    pub(crate) fn lesson_answer(&self) -> Option<String> {
+        (self.learn.open && self.learn.answer_shown).then(|| {
+            let run = self.runs.live();
+            let mut facts = learn::facts(&self.ctx.params, run);
+            self.tabs.current().lesson_facts(run, &mut facts);
+            learn::answer(self.learn.step, &facts)
+        })
+    }
+
+    /// The parallel text layer's state (tests).
+    pub fn access(&self) -> &a11y::Access {
+        &self.page.access
     }
 
     /// Keyboard shortcuts, from the one table [`shortcuts::SHORTCUTS`] and the tabs' own keys

@@ -1,5 +1,5 @@
 //! The page's side of the app: the address bar's hash as written and read, the status
-//! element's schedule, and the frame meter.
+//! element's schedule, the frame meter and the text layer for screen readers.
 
 use crate::app::engine::meter::Meter;
 use web_time::Instant;
@@ -21,6 +21,8 @@ pub struct Page {
     pub meter: Meter,
     /// eframe's CPU time of the previous frame, ms.
     pub eframe_cpu_ms: f64,
+    /// The parallel text layer for screen readers and keyboards.
+    pub access: super::a11y::Access,
 }
 
 impl Page {
@@ -34,6 +36,7 @@ impl Page {
             frames: 0,
             meter: Meter::new(now),
             eframe_cpu_ms: 0.0,
+            access: super::a11y::Access::new(now),
         }
     }
 }

@@ -218,24 +218,36 @@ fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     ui.add_space(4.0);
     ui.label(RichText::new(Ctl::Presets.t()).strong());
     egui::Grid::new("presets").num_columns(2).show(ui, |ui| {
-        for (_, off) in study::FIGURE_POSITIONS {
-            for d in study::DIRECTIONS {
-                let place = if off { Ctl::OffCentre } else { Ctl::Centred };
-                let way = if d == Direction::Up {
-                    Ctl::Up
-                } else {
-                    Ctl::Down
-                };
-                let name = format!("{place} · {way}");
-                if ui.button(&name).on_hover_text(Ctl::PresetTip.t()).clicked() {
-                    let q = study::paper_case(&Params::default(), off, d, p.model);
-                    let why = Ctl::PresetWhy.fill(&[("name", &name)]);
-                    actions.push(Action::Replace(Box::new(q), why));
+        for row in preset_choices(p).chunks(2) {
+            for (name, action) in row {
+                if ui.button(name).on_hover_text(Ctl::PresetTip.t()).clicked() {
+                    actions.push(action.clone());
                 }
             }
             ui.end_row();
         }
     });
+}
+
+/// The presets' names and what each does, in the grid's order (two per row): the egui
+/// grid and the page's HTML controls offer the same ones.
+pub fn preset_choices(p: &Params) -> Vec<(String, Action)> {
+    let mut out = Vec::new();
+    for (_, off) in study::FIGURE_POSITIONS {
+        for d in study::DIRECTIONS {
+            let place = if off { Ctl::OffCentre } else { Ctl::Centred };
+            let way = if d == Direction::Up {
+                Ctl::Up
+            } else {
+                Ctl::Down
+            };
+            let name = format!("{place} · {way}");
+            let q = study::paper_case(&Params::default(), off, d, p.model);
+            let why = Ctl::PresetWhy.fill(&[("name", &name)]);
+            out.push((name, Action::Replace(Box::new(q), why)));
+        }
+    }
+    out
 }
 
 /// The tooltip of an "every parameter" row: the key's plain name and idea, then the

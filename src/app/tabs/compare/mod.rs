@@ -8,6 +8,7 @@ use crate::app::engine::live::{LiveRun, RunBuffers};
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::{direction_name, Ex};
+use crate::app::i18n::access::Ax;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::num;
 use crate::app::i18n::verdict::verdict_text;
@@ -326,6 +327,14 @@ impl Tab for CompareView {
             steps: [run.run(0).steps(), run.run(1).steps()],
         };
         serde_json::to_value(s).ok()
+    }
+
+    fn readouts(&self, run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
+        let Some(run) = run else {
+            return Vec::new();
+        };
+        let verdict = verdict_text(&live_verdict(run));
+        vec![("verdict", Ax::Verdict.t().into(), verdict)]
     }
 
     fn lesson_facts<'a>(&'a self, run: &'a LiveRun, facts: &mut Facts<'a>) {

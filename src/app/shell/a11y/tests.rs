@@ -1,0 +1,126 @@
+//! The text layer's content and announcements, natively (the page only writes them).
+
+use super::content::Kind;
+use crate::app::{i18n, Action, KiteApp};
+
+fn content(app: &KiteApp) -> super::Content {
+    app.a11y_content()
+}
+
+#[test]
+fn the_first_slider_comes_after_play_and_the_two_directions() {
+    let app = KiteApp::default();
+    let c = content(&app);
+    let ids = c.control_ids();
+    assert_eq!(&ids[..4], &["play", "dir-down", "dir-up", "slider-size"], "{ids:?}");
+    let play = c.control("play").unwrap();
+    assert_eq!(play.label, "Pause", "the run plays on load");
+    let down = c.control("dir-down").unwrap();
+    assert_eq!(
+        down.kind,
+        Kind::Button {
+            pressed: Some(true),
+            disabled: false
+        }
+    );
+    match &c.control("slider-size").unwrap().kind {
+        Kind::Range { value, text, .. } => {
+            assert_eq!(*value, app.params().path.width_deg);
+            assert!(text.ends_with(" deg"), "{text}");
+        }
+        k => panic!("{k:?}"),
+    }
+    for tab in ["flight", "compare", "explore", "towing", "study"] {
+        assert!(ids.contains(&format!("tab-{tab}").as_str()), "{ids:?}");
+    }
+    assert!(ids.contains(&"copy-link") && ids.contains(&"study"), "{ids:?}");
+}
+
+#[test]
+fn the_controls_dispatch_the_same_actions_as_the_widgets() {
+    let mut app = KiteApp::default();
+    let ctx = egui::Context::default();
+    let c = content(&app);
+    let up = c.control("dir-up").unwrap().action(None, app.params()).unwrap();
+    assert!(matches!(up, Action::Set("path.direction", _)), "{up:?}");
+    app.push_action(up);
+    let size = c.control("slider-size").unwrap();
+    app.push_action(size.action(Some(50.0), app.params()).unwrap());
+    let play = c.control("play").unwrap().action(None, app.params()).unwrap();
+    app.push_action(play);
+    app.apply_actions(&ctx);
+    assert_eq!(app.params().path.direction, crate::sim::Direction::Up);
+    assert_eq!(app.params().path.width_deg, 50.0);
+    assert!(!app.running());
+    let c = content(&app);
+    assert_eq!(c.control("play").unwrap().label, "Play");
+    assert_eq!(
+        c.control("dir-up").unwrap().kind,
+        Kind::Button {
+            pressed: Some(true),
+            disabled: false
+        }
+    );
+}
+
+#[test]
+fn the_readouts_carry_the_verdict_on_compare_and_the_lesson_with_its_answer() {
+    let mut app = KiteApp::new_with_hash("#view=compare");
+    let c = content(&app);
+    let verdict = c.readouts.iter().find(|r| r.id == "verdict").expect("verdict");
+    assert!(!verdict.value.is_empty());
+    let app2 = KiteApp::default();
+    assert!(content(&app2).readouts.iter().all(|r| r.id != "verdict"));
+
+    let ctx = egui::Context::default();
+    app.push_action(Action::Lesson(Some(4)));
+    app.apply_actions(&ctx);
+    let c = content(&app);
+    let lesson = c.readouts.iter().find(|r| r.id == "lesson").expect("lesson");
+    assert!(lesson.value.starts_with("Step 5 of 6"), "{}", lesson.value);
+    assert!(c.readouts.iter().any(|r| r.id == "question"));
+    assert!(c.readouts.iter().all(|r| r.id != "answer"), "not yet revealed");
+    let reveal = c.control("lesson-answer").unwrap();
+    app.push_action(reveal.action(None, app.params()).unwrap());
+    app.apply_actions(&ctx);
+    let c = content(&app);
+    assert!(c.readouts.iter().any(|r| r.id == "answer"));
+    assert_eq!(c.control("lesson-answer").unwrap().label, "Hide the answer");
+}
+
+#[test]
+fn the_layer_speaks_french_with_the_page() {
+    let mut app = KiteApp::default();
+    let ctx = egui::Context::default();
+    app.push_action(Action::SetLang(i18n::Lang::Fr));
+    app.apply_actions(&ctx);
+    let c = content(&app);
+    assert_eq!(c.lang, "fr");
+    assert_eq!(c.skip, "Aller aux réglages");
+    assert_eq!(c.control("dir-down").unwrap().label, "Boucles descendantes");
+    i18n::set_lang(i18n::Lang::En);
+}
+
+#[test]
+fn pausing_and_playing_are_announced_and_merged_at_most_every_two_seconds() {
+    let mut app = KiteApp::default();
+    let ctx = egui::Context::default();
+    let t0 = web_time::Instant::now();
+    app.a11y_frame(&ctx, t0);
+    assert_eq!(app.access().announcements, 0, "nothing to say on load");
+    app.push_action(Action::TogglePause);
+    app.apply_actions(&ctx);
+    app.a11y_frame(&ctx, t0 + std::time::Duration::from_millis(100));
+    assert_eq!(app.access().announcements, 1);
+    assert!(app.access().live_text().starts_with("Paused at"), "{}", app.access().live_text());
+    // Play, pause, play within the next second: one announcement, after the 2 s.
+    for ms in [300, 500, 700] {
+        app.push_action(Action::TogglePause);
+        app.apply_actions(&ctx);
+        app.a11y_frame(&ctx, t0 + std::time::Duration::from_millis(ms));
+    }
+    assert_eq!(app.access().announcements, 1);
+    app.a11y_frame(&ctx, t0 + std::time::Duration::from_millis(2200));
+    assert_eq!(app.access().announcements, 2);
+    assert_eq!(app.access().live_text(), "Playing.");
+}
