@@ -166,12 +166,18 @@ impl KiteApp {
             if let Some(c) = run.crashed() {
                 let reason = crate::app::i18n::crash::reason_text(c);
                 let t = num(c.time_s, 1);
-                says.push((Say::Crash, Ax::SayCrashed.fill(&[("t", &t), ("reason", &reason)])));
+                says.push((
+                    Say::Crash,
+                    Ax::SayCrashed.fill(&[("t", &t), ("reason", &reason)]),
+                ));
             }
         }
         if seen.averaged && !old.averaged && seen.restarts == old.restarts {
             if let Some(s) = &run.run(0).avg.stats {
-                says.push((Say::FirstLoop, Ax::SayFirstLoop.fill(&[("mean", &kn(s.mean_n))])));
+                says.push((
+                    Say::FirstLoop,
+                    Ax::SayFirstLoop.fill(&[("mean", &kn(s.mean_n))]),
+                ));
             }
         }
         for (t, (was, is)) in self.tabs.iter().zip(old.jobs.iter().zip(&seen.jobs)) {
@@ -364,14 +370,14 @@ impl KiteApp {
             Action::Restart,
         ));
         time.extend(crate::app::engine::live::Speed::ALL.into_iter().map(|s| {
-                Control::toggle(
-                    format!("speed-{}", s.key()),
-                    Ax::SpeedButton.fill(&[("s", &s.label())]),
-                    String::new(),
-                    self.runs.speed == s,
-                    Action::Speed(s),
-                )
-            }));
+            Control::toggle(
+                format!("speed-{}", s.key()),
+                Ax::SpeedButton.fill(&[("s", &s.label())]),
+                String::new(),
+                self.runs.speed == s,
+                Action::Speed(s),
+            )
+        }));
         let models = [
             (
                 Model::Seed,

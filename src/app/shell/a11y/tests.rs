@@ -12,7 +12,11 @@ fn the_first_slider_comes_after_play_and_the_two_directions() {
     let app = KiteApp::default();
     let c = content(&app);
     let ids = c.control_ids();
-    assert_eq!(&ids[..4], &["play", "dir-down", "dir-up", "slider-size"], "{ids:?}");
+    assert_eq!(
+        &ids[..4],
+        &["play", "dir-down", "dir-up", "slider-size"],
+        "{ids:?}"
+    );
     let play = c.control("play").unwrap();
     assert_eq!(play.label, "Pause", "the run plays on load");
     let down = c.control("dir-down").unwrap();
@@ -33,7 +37,10 @@ fn the_first_slider_comes_after_play_and_the_two_directions() {
     for tab in ["flight", "compare", "explore", "towing", "study"] {
         assert!(ids.contains(&format!("tab-{tab}").as_str()), "{ids:?}");
     }
-    assert!(ids.contains(&"copy-link") && ids.contains(&"study"), "{ids:?}");
+    assert!(
+        ids.contains(&"copy-link") && ids.contains(&"study"),
+        "{ids:?}"
+    );
 }
 
 #[test]
@@ -41,12 +48,20 @@ fn the_controls_dispatch_the_same_actions_as_the_widgets() {
     let mut app = KiteApp::default();
     let ctx = egui::Context::default();
     let c = content(&app);
-    let up = c.control("dir-up").unwrap().action(None, app.params()).unwrap();
+    let up = c
+        .control("dir-up")
+        .unwrap()
+        .action(None, app.params())
+        .unwrap();
     assert!(matches!(up, Action::Set("path.direction", _)), "{up:?}");
     app.push_action(up);
     let size = c.control("slider-size").unwrap();
     app.push_action(size.action(Some(50.0), app.params()).unwrap());
-    let play = c.control("play").unwrap().action(None, app.params()).unwrap();
+    let play = c
+        .control("play")
+        .unwrap()
+        .action(None, app.params())
+        .unwrap();
     app.push_action(play);
     app.apply_actions(&ctx);
     assert_eq!(app.params().path.direction, crate::sim::Direction::Up);
@@ -67,7 +82,11 @@ fn the_controls_dispatch_the_same_actions_as_the_widgets() {
 fn the_readouts_carry_the_verdict_on_compare_and_the_lesson_with_its_answer() {
     let mut app = KiteApp::new_with_hash("#view=compare");
     let c = content(&app);
-    let verdict = c.readouts.iter().find(|r| r.id == "verdict").expect("verdict");
+    let verdict = c
+        .readouts
+        .iter()
+        .find(|r| r.id == "verdict")
+        .expect("verdict");
     assert!(!verdict.value.is_empty());
     let app2 = KiteApp::default();
     assert!(content(&app2).readouts.iter().all(|r| r.id != "verdict"));
@@ -76,10 +95,17 @@ fn the_readouts_carry_the_verdict_on_compare_and_the_lesson_with_its_answer() {
     app.push_action(Action::Lesson(Some(4)));
     app.apply_actions(&ctx);
     let c = content(&app);
-    let lesson = c.readouts.iter().find(|r| r.id == "lesson").expect("lesson");
+    let lesson = c
+        .readouts
+        .iter()
+        .find(|r| r.id == "lesson")
+        .expect("lesson");
     assert!(lesson.value.starts_with("Step 5 of 6"), "{}", lesson.value);
     assert!(c.readouts.iter().any(|r| r.id == "question"));
-    assert!(c.readouts.iter().all(|r| r.id != "answer"), "not yet revealed");
+    assert!(
+        c.readouts.iter().all(|r| r.id != "answer"),
+        "not yet revealed"
+    );
     let reveal = c.control("lesson-answer").unwrap();
     app.push_action(reveal.action(None, app.params()).unwrap());
     app.apply_actions(&ctx);
@@ -112,7 +138,11 @@ fn pausing_and_playing_are_announced_and_merged_at_most_every_two_seconds() {
     app.apply_actions(&ctx);
     app.a11y_frame(&ctx, t0 + std::time::Duration::from_millis(100));
     assert_eq!(app.access().announcements, 1);
-    assert!(app.access().live_text().starts_with("Paused at"), "{}", app.access().live_text());
+    assert!(
+        app.access().live_text().starts_with("Paused at"),
+        "{}",
+        app.access().live_text()
+    );
     // Play, pause, play within the next second: one announcement, after the 2 s.
     for ms in [300, 500, 700] {
         app.push_action(Action::TogglePause);

@@ -5,10 +5,10 @@
 //! table gives each run's Table-4 numbers.
 
 use crate::app::engine::live::{LiveRun, RunBuffers};
+use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::{direction_name, Ex};
-use crate::app::i18n::access::Ax;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::num;
 use crate::app::i18n::verdict::verdict_text;
