@@ -5,6 +5,7 @@
 
 mod common;
 
+mod access;
 mod app_inputs;
 mod basics;
 mod controls_fr;

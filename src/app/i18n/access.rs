@@ -16,6 +16,7 @@ crate::catalogue! {
         Hint => "The readouts below give the numbers on demand; the controls after them change the flight. Keys on the drawing: Space plays or pauses, question mark lists every shortcut.",
             "Les valeurs ci-dessous donnent les chiffres à la demande ; les réglages qui suivent changent le vol. Touches sur le dessin : Espace lance ou met en pause, le point d'interrogation liste tous les raccourcis.";
         ReadoutsHeading => "Readouts", "Valeurs";
+        ReadoutLine => "{label}: {value}", "{label} : {value}";
         Direction => "Direction", "Sens";
         Model => "Model", "Modèle";
         SimTime => "Simulated time", "Temps simulé";

@@ -27,6 +27,8 @@ pub enum Kind {
     Tab,
     /// A lesson step opened.
     Lesson,
+    /// The status bar's message (link copied, a value not applied, a file saved).
+    Message,
 }
 
 /// The queue: events waiting, when the region last changed, and what it says.

@@ -36,6 +36,14 @@ pub struct Readout {
     pub value: String,
 }
 
+impl Readout {
+    /// Its line as the page writes it ("Verdict: …", "Verdict : …" in French).
+    pub fn line(&self) -> String {
+        crate::app::i18n::access::Ax::ReadoutLine
+            .fill(&[("label", &self.label), ("value", &self.value)])
+    }
+}
+
 /// A group of controls under a name (a `<fieldset>`).
 #[derive(Clone, Debug)]
 pub struct Group {

@@ -72,6 +72,8 @@ pub fn render(ctx: &egui::Context, now: &Content, before: Option<&Content>) {
             // egui's hidden text box, right after the canvas (eframe's text agent).
             if let Some(agent) = c.next_element_sibling().filter(|e| e.tag_name() == "INPUT") {
                 set_attr(&agent, "aria-label", &now.agent_label);
+                // eframe focuses it itself; a Tab from the canvas goes to the skip link.
+                set_attr(&agent, "tabindex", "-1");
             }
         }
     }
@@ -118,7 +120,7 @@ fn write_readouts(d: &Document, list: &Element, now: &[Readout], before: Option<
         for r in now {
             if let Ok(li) = d.create_element("li") {
                 li.set_id(&format!("a11y-r-{}", r.id));
-                li.set_text_content(Some(&format!("{}: {}", r.label, r.value)));
+                li.set_text_content(Some(&r.line()));
                 let _ = list.append_child(&li);
             }
         }
@@ -128,7 +130,7 @@ fn write_readouts(d: &Document, list: &Element, now: &[Readout], before: Option<
     for (r, b) in now.iter().zip(before) {
         if r != b {
             if let Some(li) = by_id(d, &format!("a11y-r-{}", r.id)) {
-                set_text(&li, &format!("{}: {}", r.label, r.value));
+                set_text(&li, &r.line());
             }
         }
     }
@@ -170,6 +172,7 @@ fn control_element(d: &Document, c: &Control) -> Option<Element> {
             let label = d.create_element("label").ok()?;
             label.set_id(&format!("{id}-label"));
             let _ = label.set_attribute("for", &id);
+            label.set_text_content(Some(&c.label));
             let input = d.create_element("input").ok()?;
             input.set_id(&id);
             let _ = input.set_attribute("type", "range");

@@ -47,6 +47,8 @@ struct Seen {
     jobs: Vec<bool>,
     lesson: Option<usize>,
     tab: &'static str,
+    /// The status bar's message (link copied, a value not applied, …) and until when.
+    message: Option<(String, Instant)>,
 }
 
 /// The layer's state: the last content written, the announcement queue, what was seen.
@@ -143,6 +145,7 @@ impl KiteApp {
             jobs: self.tabs.iter().map(|t| t.progress().is_some()).collect(),
             lesson: self.lesson(),
             tab: self.tabs.current_key(),
+            message: self.ctx.message.clone(),
         };
         let Some(old) = self.page.access.seen.replace(seen.clone()) else {
             return true;
@@ -196,6 +199,9 @@ impl KiteApp {
         } else if seen.tab != old.tab {
             let tab = self.tabs.current().label(false);
             says.push((Say::Tab, Ax::SayTab.fill(&[("tab", &tab)])));
+        }
+        if let (Some((text, _)), true) = (&seen.message, seen.message != old.message) {
+            says.push((Say::Message, text.clone()));
         }
         for (kind, text) in says {
             self.page.access.announcer.push(kind, text);
