@@ -1312,13 +1312,19 @@ test('accessibility snapshot: play and direction buttons, a slider with its valu
     await press(page.getByRole('button', { name: 'Play', exact: true }));
     await p.waitState((s) => s.running === true, 'running again after the DOM Play button', 10_000);
     await sleep(700);
+    const before = (await p.state()).restarts;
     await press(page.getByRole('button', { name: 'Up-loops' }));
-    await p.waitState((s) => s.direction === 'up' && s.restarts === 1, 'up-loops after the DOM Up-loops button', 10_000);
+    await p.waitState((s) => s.direction === 'up' && s.restarts > before, 'up-loops after the DOM Up-loops button', 10_000);
     await sleep(500);
     await press(page.getByRole('button', { name: 'Pause', exact: true }));
     await p.waitState((s) => s.running === false, 'paused again', 10_000);
     await press(page.getByRole('button', { name: 'Play', exact: true }));
     while (Date.now() - t0 < 20_000) await sleep(250);
+    // The size slider sets the figure's size (width 50°, the height keeping the shape).
+    await size.fill('50');
+    const sized = await p.waitState((s) => /path\.width_deg=50(\.0)?(&|$)/.test(s.permalink), 'width 50 after the DOM slider', 10_000);
+    assert(/path\.height_deg=/.test(sized.permalink), `the size slider kept the shape: ${sized.permalink}`);
+    assert((await size.getAttribute('aria-valuetext')) === '50 deg', `aria-valuetext ${await size.getAttribute('aria-valuetext')}`);
     const changes = await page.evaluate(() => window.__live);
     const gaps = changes.slice(1).map((c, i) => c[0] - changes[i][0]);
     console.log(`[e2e]   live region over 20 s: ${changes.length} changes, gaps ${gaps.map((g) => (g / 1000).toFixed(2)).join(', ')} s: ${changes.map((c) => JSON.stringify(c[1])).join(' | ')}`);
