@@ -154,3 +154,35 @@ fn pausing_and_playing_are_announced_and_merged_at_most_every_two_seconds() {
     assert_eq!(app.access().announcements, 2);
     assert_eq!(app.access().live_text(), "Playing.");
 }
+
+#[test]
+fn a_crash_is_announced_with_its_reason_and_read_out() {
+    let mut app = KiteApp::new_with_hash("#path.width_deg=110");
+    let ctx = egui::Context::default();
+    let t0 = web_time::Instant::now();
+    app.a11y_frame(&ctx, t0);
+    let mut t = t0;
+    for _ in 0..60 {
+        if app.live().crashed().is_some() {
+            break;
+        }
+        app.advance_live(1000);
+        t += std::time::Duration::from_millis(100);
+        app.a11y_frame(&ctx, t);
+    }
+    assert!(app.live().crashed().is_some(), "the link crashes");
+    app.a11y_frame(&ctx, t + std::time::Duration::from_secs(3));
+    let said = app.access().live_text();
+    assert!(said.starts_with("Crashed at"), "{said}");
+    let c = app.a11y_content();
+    let crash = c
+        .readouts
+        .iter()
+        .find(|r| r.id == "crash")
+        .expect("a crash readout");
+    assert!(crash.value.starts_with("Crashed at"), "{}", crash.value);
+    match c.control("play").unwrap().kind {
+        Kind::Button { disabled, .. } => assert!(disabled, "play waits for a restart"),
+        ref k => panic!("{k:?}"),
+    }
+}
