@@ -39,6 +39,43 @@
   observer.observe(status, { attributes: true, attributeFilter: ['data-state'] });
   observer.observe(panic, { attributes: true, childList: true, characterData: true, subtree: true });
 
+  // The traction as sound (key S; src/app/shell/a11y/sound.rs decides what to play): the app
+  // calls kiteloopSound(on, frequency in Hz, tick) every frame while the sound is on, and
+  // once with on = false when it is turned off. A sine tone follows the pitch smoothly; a
+  // tick is a short higher blip. The AudioContext is made on the first call, which follows
+  // the key press or button that turned the sound on (browsers allow audio after a gesture).
+  var audio = null;
+  var tone = null;
+  var level = null;
+  window.kiteloopSound = function (on, hz, tick) {
+    var Ctx = window.AudioContext || window.webkitAudioContext;
+    if (!Ctx) return;
+    if (!audio) {
+      if (!on) return;
+      audio = new Ctx();
+      tone = audio.createOscillator();
+      level = audio.createGain();
+      tone.type = 'sine';
+      level.gain.value = 0;
+      tone.connect(level).connect(audio.destination);
+      tone.start();
+    }
+    if (audio.state === 'suspended' && on) audio.resume();
+    var now = audio.currentTime;
+    tone.frequency.setTargetAtTime(hz, now, 0.05);
+    level.gain.setTargetAtTime(on ? 0.06 : 0, now, 0.05);
+    if (on && tick) {
+      var blip = audio.createOscillator();
+      var env = audio.createGain();
+      blip.frequency.value = 1760;
+      env.gain.setValueAtTime(0.12, now);
+      env.gain.exponentialRampToValueAtTime(0.001, now + 0.06);
+      blip.connect(env).connect(audio.destination);
+      blip.start(now);
+      blip.stop(now + 0.07);
+    }
+  };
+
   // Offline use: the service worker (sw.js) caches this version of the app. When a newer
   // version has been installed and waits, say so and offer to switch to it.
   if (!('serviceWorker' in navigator)) return;

@@ -114,6 +114,8 @@ pub enum Action {
     LessonStep(i8),
     /// Show (true) or hide the open lesson's answer.
     ShowAnswer(bool),
+    /// The traction as sound on or off.
+    ToggleSound,
     /// Show the page in this language; remembered by the browser.
     SetLang(i18n::Lang),
     /// Open (true) or close the list of keyboard shortcuts.

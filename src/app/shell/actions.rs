@@ -5,6 +5,7 @@
 
 use super::platform;
 use crate::app::formats::{export, permalink};
+use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
 use crate::app::{i18n, Action, ExportKind, KiteApp, Reply, STEP_S};
 use crate::sim::{keys, Params};
@@ -66,6 +67,12 @@ impl KiteApp {
                 }
             }
             Action::ShowAnswer(on) => self.learn.show_answer(on),
+            Action::ToggleSound => {
+                let s = &mut self.page.access.sound;
+                s.on = !s.on;
+                let msg = if s.on { Ax::SoundOn } else { Ax::SoundOff };
+                self.ctx.flash(msg.t().into());
+            }
             Action::SetLang(lang) => {
                 self.ctx.lang = lang;
                 i18n::set_lang(lang);

@@ -27,6 +27,7 @@ pub enum Command {
     /// Handled by the flight view itself once it has the keyboard focus; listed here so
     /// the overlay names it, never dispatched by the app.
     InView,
+    Sound,
 }
 
 /// One shortcut: the key that triggers it, how the list writes the key, and what it does.
@@ -122,6 +123,13 @@ pub const SHORTCUTS: &[Shortcut] = &[
         Command::Learn,
     ),
     sc(
+        Some(Key::S),
+        "S",
+        "sound on or off: the pitch follows the traction, a tick per loop",
+        (None, Ctl::ScSound),
+        Command::Sound,
+    ),
+    sc(
         Some(Key::PageDown),
         "Page Down",
         "the next lesson step (what a presenter's clicker sends)",
@@ -177,6 +185,7 @@ pub fn action(c: Command) -> Option<Action> {
         Command::ShowShortcuts => Some(Action::ShowShortcuts(true)),
         Command::CloseShortcuts => Some(Action::ShowShortcuts(false)),
         Command::InView => None,
+        Command::Sound => Some(Action::ToggleSound),
     }
 }
 

@@ -4,6 +4,7 @@
 //! its focus and a screen reader's reading position stays where it was.
 
 use super::content::{Content, Control, Kind, Readout};
+use super::sound::Tone;
 use std::cell::{Cell, RefCell};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
@@ -333,4 +334,16 @@ fn install(ctx: &egui::Context, d: &Document) {
         );
     }
     on_key.forget();
+}
+
+/// Hand this frame's tone to the page's player (`window.kiteloopSound` in `assets/page.js`,
+/// Web Audio), if the page has one.
+pub fn sound(t: &Tone) {
+    let Some(w) = web_sys::window() else { return };
+    let Ok(f) = js_sys::Reflect::get(&w, &"kiteloopSound".into()) else {
+        return;
+    };
+    if let Some(f) = f.dyn_ref::<js_sys::Function>() {
+        let _ = f.call3(&w, &t.on.into(), &t.freq_hz.into(), &t.tick.into());
+    }
 }

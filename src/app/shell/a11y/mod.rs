@@ -13,6 +13,7 @@ pub mod announce;
 pub mod content;
 #[cfg(target_arch = "wasm32")]
 mod dom;
+pub mod sound;
 
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::common::Common;
@@ -58,8 +59,10 @@ pub struct Access {
     content: Option<Content>,
     announcer: Announcer,
     seen: Option<Seen>,
-    /// Times the live region's text changed (the status reports it; the e2e test counts).
+    /// Times the live region's text changed (the e2e test counts them in the page).
     pub announcements: u64,
+    /// The traction as sound (key S).
+    pub sound: sound::Sonifier,
 }
 
 impl Access {
@@ -71,6 +74,7 @@ impl Access {
             announcer: Announcer::default(),
             seen: None,
             announcements: 0,
+            sound: sound::Sonifier::default(),
         }
     }
 
@@ -108,7 +112,16 @@ impl KiteApp {
     /// its refresh is due or something changed.
     pub(crate) fn a11y_frame(&mut self, ctx: &egui::Context, now: Instant) {
         let changed = self.a11y_events();
+        let out = self.runs.live().output();
+        let (traction, phase) = (out.traction_n, out.phase);
+        let playing = self.runs.running && self.runs.live().crashed().is_none();
         let a = &mut self.page.access;
+        if let Some(tone) = a.sound.frame(traction, phase, playing) {
+            #[cfg(target_arch = "wasm32")]
+            dom::sound(&tone);
+            #[cfg(not(target_arch = "wasm32"))]
+            let _ = tone;
+        }
         let t = now.duration_since(a.t0).as_secs_f64();
         if let Some(text) = a.announcer.poll(t) {
             a.announcements += 1;
@@ -437,6 +450,13 @@ impl KiteApp {
                 Files::CopyLink.t().into(),
                 Files::CopyLinkTip.t().into(),
                 Action::CopyLink,
+            ),
+            Control::toggle(
+                "sound",
+                Ax::Sound.t().into(),
+                Ax::SoundHelp.t().into(),
+                self.page.access.sound.on,
+                Action::ToggleSound,
             ),
             Control::toggle(
                 "learn",
