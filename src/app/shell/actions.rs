@@ -5,6 +5,7 @@
 
 use super::platform;
 use crate::app::formats::{export, permalink};
+use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
 use crate::app::{i18n, Action, ExportKind, KiteApp, Reply, STEP_S};
 use crate::sim::{keys, Params};
@@ -64,6 +65,13 @@ impl KiteApp {
                 if self.learn.open && (0..super::learn::STEP_COUNT as i64).contains(&next) {
                     self.open_lesson(Some(next as usize));
                 }
+            }
+            Action::ShowAnswer(on) => self.learn.show_answer(on),
+            Action::ToggleSound => {
+                let s = &mut self.page.access.sound;
+                s.on = !s.on;
+                let msg = if s.on { Ax::SoundOn } else { Ax::SoundOff };
+                self.ctx.flash(msg.t().into());
             }
             Action::SetLang(lang) => {
                 self.ctx.lang = lang;
