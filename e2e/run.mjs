@@ -942,14 +942,18 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
     try {
       await p.waitState((s) => s.towing && s.towing.polar.state !== 'idle', 'the polar to start');
       let last = 0;
+      let workers = 0;
       const done = await p.waitState((s) => {
         const q = s.towing.polar;
         assert(q.progress >= last - 1e-12, `progress fell from ${last} to ${q.progress}`);
         last = q.progress;
+        workers = Math.max(workers, q.workers);
         return q.state === 'done';
       }, 'towing.polar.state == "done"', how === 'best' ? 600_000 : 120_000);
       const q = done.towing.polar;
       assert(q.runs === n && q.runs_done === n, `runs ${q.runs_done}/${q.runs}, expected ${n}`);
+      // The polar is a job of the worker pool, not stepped on the page's thread.
+      assert(workers >= 1, `the polar ran on ${workers} batch workers`);
       assert(q.rows.length === 32, `rows: ${q.rows.length}, expected 16 angles × 2 directions`);
       const cli = cliJson(['polar', '--format', 'json', '--wind-angles', '0:150:16', ...best,
         '--set', 'sim.duration_s=30', '--set', 'sim.discard_s=10']);
@@ -964,7 +968,7 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
           relClose(a.forward_mean_n, b.forward_mean_n, 1e-9, `row ${i} forward`);
         }
       }
-      console.log(`[e2e]   polar (${how}) of ${n} runs in the page: ${q.elapsed_s.toFixed(1)} s`);
+      console.log(`[e2e]   polar (${how}) of ${n} runs in the page on ${workers} workers: ${q.elapsed_s.toFixed(1)} s`);
       await p.screenshot(path.join(OUT, `towing-polar-${how}.png`));
       await p.finish();
     } catch (e) {

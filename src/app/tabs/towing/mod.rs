@@ -364,6 +364,8 @@ pub struct PolarStatus<'a> {
     pub runs: usize,
     /// Wall time since it started (to its end), s.
     pub elapsed_s: f64,
+    /// Batch workers it runs on (0: stepped on the page).
+    pub workers: usize,
     /// The rows of the angles whose runs all ended, as `kiteloop polar --format json`'s.
     pub rows: &'a [PolarRow],
 }
@@ -468,6 +470,7 @@ impl Tab for TowingView {
                 runs_done: 0,
                 runs: 0,
                 elapsed_s: 0.0,
+                workers: 0,
                 rows: &[],
             },
             Some(j) => PolarStatus {
@@ -477,6 +480,7 @@ impl Tab for TowingView {
                 runs_done: j.counts().0,
                 runs: j.counts().1,
                 elapsed_s: j.elapsed_s(),
+                workers: j.workers(),
                 rows: j.rows(),
             },
         };

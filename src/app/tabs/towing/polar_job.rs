@@ -1,42 +1,26 @@
-//! The Towing tab's polar as a background job: its runs are plain parameter sets
-//! ([`polar_batch`], the same points `kiteloop polar` flies), stepped one after another on
-//! this thread a slice per frame, each to its end exactly as `kiteloop polar` runs it, so a
-//! row equals the CLI's bit for bit. The batch is built apart from the stepping so that a
-//! pool of workers can take the same list of points unchanged.
+//! The Towing tab's polar as a background [`Job`]: its runs are plain parameter sets
+//! ([`polar_batch`], the same points `kiteloop polar` flies), run on the warm pool of batch
+//! workers (or stepped on this thread a slice per frame where there is none), each to its end
+//! as `kiteloop polar` runs it, so a row equals the CLI's bit for bit. Runs are gathered by
+//! polar row (angle and direction): a row appears once every placement of it has ended, and a
+//! row none of whose runs flew is marked "no flight" by [`polar_rows`], never a zero.
 
+use crate::app::engine::job::Job;
 use crate::sim::polar::{polar_rows, PolarRow, PolarSpec, ANGLE_KEY};
-use crate::sim::report::RunReport;
+use crate::sim::protocol::BatchItem;
 use crate::sim::sweep::{
     Axis, SweepError, SweepPoint, SweepRow, QUICK_DISCARD_S, QUICK_DURATION_S,
 };
-use crate::sim::{Direction, Params, Simulation};
+use crate::sim::{Direction, Params};
 use web_time::Instant;
+
+/// What the polar's job is doing (its job's state).
+pub use crate::app::engine::job::JobState as Phase;
 
 /// The wind angles of the page's polar: 0° to 150° in 16 points (as STUDIES.md's).
 pub const ANGLES: (f64, f64, usize) = (0.0, 150.0, 16);
 /// The placements tried with "best placement": the figure's offset from the apparent wind.
 pub const BEST: (&str, f64, f64, usize) = ("path.offset_azimuth_deg", -60.0, 60.0, 13);
-/// Steps between deadline checks.
-const STEP_CHUNK: u64 = 500;
-
-/// What the polar's job is doing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Phase {
-    Running,
-    Done,
-    Cancelled,
-}
-
-impl Phase {
-    /// The status element's word.
-    pub fn key(self) -> &'static str {
-        match self {
-            Phase::Running => "running",
-            Phase::Done => "done",
-            Phase::Cancelled => "cancelled",
-        }
-    }
-}
 
 /// The polar the page flies for `p`: 16 angles, both directions, the model of `p`, and with
 /// `best` the 13 placements at each angle.
@@ -68,23 +52,15 @@ pub fn polar_base(p: &Params) -> Params {
     b
 }
 
-/// Every run of the page's polar for `p`, as plain parameter sets: what a batch job on a
-/// pool of workers would take.
+/// Every run of the page's polar for `p`, as plain parameter sets.
 pub fn polar_batch(p: &Params, best: bool) -> Result<(PolarSpec, Vec<SweepPoint>), SweepError> {
     let spec = polar_spec(p, best);
     let points = spec.points(&polar_base(p), None)?;
     Ok((spec, points))
 }
 
-/// The run being stepped: its point, its simulation and its step count.
-struct Current {
-    point: usize,
-    sim: Simulation,
-    total: u64,
-}
-
-/// The polar in progress: its runs, the rows of the angles whose runs all ended, and how far
-/// it got.
+/// The polar in progress: its runs, the rows of the angles whose runs all ended, and the
+/// job running the valid points.
 pub struct PolarJob {
     pub spec: PolarSpec,
     /// The parameters it was started for (the user's, before the quick run length).
@@ -95,18 +71,34 @@ pub struct PolarJob {
     /// Runs ended per polar row (group).
     ended: Vec<usize>,
     rows: Vec<PolarRow>,
-    current: Option<Current>,
-    next: usize,
-    phase: Phase,
-    started: Instant,
-    wall_s: Option<f64>,
+    /// Point index of each job item (the items are the valid points, in order).
+    item_point: Vec<usize>,
+    job: Job,
 }
 
 impl PolarJob {
     /// Start the polar of `p` (with `best`, every placement at each angle).
     pub fn new(p: &Params, best: bool) -> Result<Self, SweepError> {
         let (spec, points) = polar_batch(p, best)?;
+        Ok(Self::of_points(spec, p, points))
+    }
+
+    /// Start the runs `points` of `spec`: the valid ones as one job, the invalid ones ended
+    /// at once with their reason.
+    fn of_points(spec: PolarSpec, p: &Params, points: Vec<SweepPoint>) -> Self {
         let keys = spec.sweep().keys();
+        let (item_point, items): (Vec<usize>, Vec<BatchItem>) = (points.iter().enumerate())
+            .filter_map(|(i, pt)| {
+                let params = pt.params.as_ref().ok()?.clone();
+                let item = BatchItem {
+                    job: 0,
+                    index: 0,
+                    params,
+                    path: None,
+                };
+                Some((i, item))
+            })
+            .unzip();
         let mut job = Self {
             ended: vec![0; spec.groups()],
             runs: vec![None; points.len()],
@@ -115,18 +107,22 @@ impl PolarJob {
             keys,
             points,
             rows: Vec::new(),
-            current: None,
-            next: 0,
-            phase: Phase::Running,
-            started: Instant::now(),
-            wall_s: None,
+            item_point,
+            job: Job::start(items),
         };
-        job.finish_if_complete();
-        Ok(job)
+        for i in 0..job.points.len() {
+            if let Err(e) = &job.points[i].params {
+                let why = format!("invalid parameters: {e}");
+                let row = SweepRow::failed(&job.points[i], &job.keys, why);
+                job.record(i, row);
+            }
+        }
+        job.collect();
+        job
     }
 
     pub fn phase(&self) -> Phase {
-        self.phase
+        self.job.state()
     }
 
     /// The rows of the angles whose runs have all ended, in row order.
@@ -139,102 +135,54 @@ impl PolarJob {
         (self.runs.iter().flatten().count(), self.runs.len())
     }
 
-    /// Share of the steps taken, in [0, 1] (ended runs count whole).
+    /// Share of the steps taken, in [0, 1] (ended runs count whole, runs in progress by
+    /// their share).
     pub fn progress(&self) -> f64 {
-        let (done, all) = self.counts();
-        let part = self
-            .current
-            .as_ref()
-            .map_or(0.0, |c| c.sim.steps() as f64 / c.total.max(1) as f64);
-        ((done as f64 + part) / all.max(1) as f64).min(1.0)
+        let all = self.runs.len().max(1) as f64;
+        let invalid = (self.runs.len() - self.item_point.len()) as f64;
+        ((invalid + self.job.progress() * self.item_point.len() as f64) / all).min(1.0)
     }
 
     /// Wall time since the start (to the end once it ended), s.
     pub fn elapsed_s(&self) -> f64 {
-        self.wall_s
-            .unwrap_or_else(|| self.started.elapsed().as_secs_f64())
+        self.job.elapsed_s()
+    }
+
+    /// Workers the polar runs on (0: on the page).
+    pub fn workers(&self) -> usize {
+        self.job.workers()
     }
 
     /// Stop; the rows so far stay.
     pub fn cancel(&mut self) {
-        if self.phase == Phase::Running {
-            self.phase = Phase::Cancelled;
-            self.stop();
-        }
+        self.job.cancel();
     }
 
-    fn stop(&mut self) {
-        self.wall_s = Some(self.started.elapsed().as_secs_f64());
-        self.current = None;
-    }
-
-    fn finish_if_complete(&mut self) {
-        if self.phase == Phase::Running && self.runs.iter().all(Option::is_some) {
-            self.phase = Phase::Done;
-            self.stop();
-        }
-    }
-
-    /// Step the runs until `deadline` (checked every few hundred steps).
+    /// Collect what the workers finished, or step the runs on the page until `deadline`.
     pub fn advance(&mut self, deadline: Instant) {
-        while self.phase == Phase::Running {
-            if self.current.is_none() && !self.start_next() {
-                break;
-            }
-            let c = self.current.as_mut().expect("a run");
-            let mut ended = false;
-            for _ in 0..STEP_CHUNK {
-                // As `Simulation::run_to_end`: to the step count, or to the crash.
-                if c.sim.steps() >= c.total || c.sim.step().is_err() {
-                    ended = true;
-                    break;
-                }
-            }
-            if ended {
-                let c = self.current.take().expect("a run");
-                let report = RunReport::new(c.sim.params(), &c.sim.summary(), 0.0);
-                let row = SweepRow::of_report(&self.points[c.point], &self.keys, &report);
-                self.record(c.point, row);
-            }
-            if Instant::now() >= deadline {
-                break;
-            }
-        }
-        self.finish_if_complete();
+        self.job.advance(deadline);
+        self.collect();
     }
 
-    /// Start the next run; false when none is left.
-    fn start_next(&mut self) -> bool {
-        while self.next < self.points.len() {
-            let i = self.next;
-            self.next += 1;
-            let made = match &self.points[i].params {
-                Ok(p) => Simulation::new(p.clone()).map_err(|e| e.to_string()),
-                Err(e) => Err(e.to_string()),
+    /// Turn the job's new outcomes into the runs' rows.
+    fn collect(&mut self) {
+        for i in self.job.take_arrived() {
+            let (Some(&pt), Some(o)) = (self.item_point.get(i), self.job.outcome(i)) else {
+                continue;
             };
-            match made {
-                Ok(sim) => {
-                    let p = sim.params();
-                    let total = (p.sim.duration_s / p.sim.dt_s).round() as u64;
-                    self.current = Some(Current {
-                        point: i,
-                        sim,
-                        total,
-                    });
-                    return true;
-                }
-                Err(e) => {
-                    let why = format!("invalid parameters: {e}");
-                    let row = SweepRow::failed(&self.points[i], &self.keys, why);
-                    self.record(i, row);
-                }
-            }
+            let row = match o {
+                Ok(r) => SweepRow::of_report(&self.points[pt], &self.keys, &r.report),
+                Err(why) => SweepRow::failed(&self.points[pt], &self.keys, why.clone()),
+            };
+            self.record(pt, row);
         }
-        false
     }
 
     /// Keep run `i`'s row; once every run of its polar row ended, the polar's rows follow.
     fn record(&mut self, i: usize, row: SweepRow) {
+        if self.runs[i].is_some() {
+            return;
+        }
         self.runs[i] = Some(row);
         let g = self.spec.group_of(self.points[i].index);
         self.ended[g] += 1;
@@ -271,6 +219,16 @@ mod tests {
     use super::*;
     use crate::sim::sweep::run_point;
 
+    fn run_out(job: &mut PolarJob) {
+        for _ in 0..1_000_000 {
+            if job.phase() != Phase::Running {
+                return;
+            }
+            job.advance(Instant::now() + std::time::Duration::from_millis(5));
+        }
+        panic!("the polar did not end");
+    }
+
     #[test]
     fn the_batch_is_the_clis_polar_and_a_page_row_equals_its_run() {
         let p = Params::default();
@@ -279,20 +237,21 @@ mod tests {
         assert_eq!(spec.groups(), 32);
         let (_, best) = polar_batch(&p, true).unwrap();
         assert_eq!(best.len(), 416);
-        // A short polar, stepped in slices, against `kiteloop polar`'s own run of a point.
-        let mut job = PolarJob::new(&p, false).unwrap();
-        // Shorter runs than the page's, for the test.
-        for pt in &mut job.points {
+        // A short polar (shorter runs than the page's, for the test) run as the job runs
+        // it, against `kiteloop polar`'s own run of a point.
+        let mut points = points;
+        for pt in &mut points {
             if let Ok(pp) = &mut pt.params {
                 pp.sim.duration_s = 20.0;
                 pp.sim.discard_s = 4.0;
             }
         }
-        job.points.truncate(4);
-        job.runs.truncate(4);
-        while job.phase() == Phase::Running {
-            job.advance(Instant::now() + std::time::Duration::from_millis(5));
-        }
+        points.truncate(4);
+        let mut job = PolarJob::of_points(spec, &p, points);
+        assert_eq!(job.phase(), Phase::Running);
+        assert_eq!(job.progress(), 0.0);
+        run_out(&mut job);
+        assert_eq!(job.phase(), Phase::Done);
         assert_eq!(job.counts(), (4, 4));
         assert_eq!(job.rows().len(), 4);
         let want = run_point(&job.points[3], &job.keys);
@@ -303,9 +262,36 @@ mod tests {
     }
 
     #[test]
+    fn a_row_whose_every_placement_crashes_is_no_flight_and_never_a_zero() {
+        let p = Params::default();
+        let (spec, mut points) = polar_batch(&p, true).unwrap();
+        // The first row's 13 placements (angle 0°, down), without wind: each falls.
+        let first: Vec<usize> = (points.iter())
+            .filter(|pt| spec.group_of(pt.index) == 0)
+            .map(|pt| pt.index)
+            .collect();
+        assert_eq!(first.len(), 13);
+        points.retain(|pt| first.contains(&pt.index));
+        for pt in &mut points {
+            if let Ok(pp) = &mut pt.params {
+                pp.wind.speed_ref_m_s = 0.0;
+            }
+        }
+        let mut job = PolarJob::of_points(spec, &p, points);
+        run_out(&mut job);
+        let rows = job.rows();
+        assert_eq!(rows.len(), 1, "{rows:?}");
+        assert!(!rows[0].flew, "{:?}", rows[0]);
+        assert_eq!(rows[0].forward_mean_n, None);
+        assert_eq!(rows[0].failed_runs, 13);
+        assert_eq!(rows[0].status, crate::sim::polar::PolarStatus::Crashed);
+    }
+
+    #[test]
     fn another_angle_keeps_the_polar_and_another_ship_speed_does_not() {
         let p = Params::default();
-        let job = PolarJob::new(&p, false).unwrap();
+        let mut job = PolarJob::new(&p, false).unwrap();
+        job.cancel();
         let mut q = p.clone();
         q.wind.angle_deg = 60.0;
         q.path.direction = Direction::Up;
