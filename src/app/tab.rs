@@ -160,6 +160,10 @@ pub struct Shared<'a> {
 pub struct LessonSetup {
     /// The flight view draws the force arrows.
     pub show_forces: bool,
+    /// The live traction plot draws the simple theory beside the simulation.
+    pub show_theory: bool,
+    /// The Towing tab computes its polar.
+    pub polar: bool,
     /// The tab it shows runs this preset of its own.
     pub preset: Option<usize>,
 }

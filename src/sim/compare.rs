@@ -142,7 +142,7 @@ impl Verdict {
         } else {
             format!("After {} down-loops and {} up-loops", d.cycles, u.cycles)
         };
-        let kn = |n: f64| format!("{:.3}", n / 1e3);
+        let kn = |n: f64| fixed(n / 1e3, 3);
         let (noun, verb, unit) = match self.quantity {
             Quantity::Traction => ("traction", "pull", ""),
             Quantity::Forward => ("forward pull", "push the ship forward", " forward"),
@@ -162,10 +162,10 @@ impl Verdict {
                 kn(u.mean_traction_n)
             ),
             Outcome::Undecided => format!(
-                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN{unit}, a difference of {:.k$} % ± {:.k$} %, within twice its uncertainty); {swing}.",
+                "{after}: down-loops and up-loops cannot be told apart yet ({} vs {} kN{unit}, a difference of {} % ± {:.k$} %, within twice its uncertainty); {swing}.",
                 kn(d.mean_traction_n),
                 kn(u.mean_traction_n),
-                self.difference_pct,
+                fixed(self.difference_pct, k),
                 self.standard_error_pct.unwrap_or(0.0)
             ),
             Outcome::Pulls {
@@ -195,6 +195,16 @@ impl Verdict {
                 )
             }
         }
+    }
+}
+
+/// `x` with `decimals` digits, a value that rounds to zero written without a sign (never
+/// "-0.000").
+pub fn fixed(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_string(),
+        _ => s,
     }
 }
 
@@ -401,7 +411,7 @@ impl CompareReport {
             ),
         ];
         for (name, a, b, k) in rows {
-            t += &format!("{name:<22} {a:>12.k$} {b:>12.k$}\n");
+            t += &format!("{name:<22} {:>12} {:>12}\n", fixed(a, k), fixed(b, k));
         }
         for (dir, r) in [("down", d), ("up", u)] {
             if let Some(c) = &r.crashed {
@@ -421,6 +431,15 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn a_number_that_rounds_to_zero_has_no_sign() {
+        assert_eq!(fixed(-0.0004, 3), "0.000");
+        assert_eq!(fixed(-0.0, 2), "0.00");
+        assert_eq!(fixed(-0.0006, 3), "-0.001");
+        assert_eq!(fixed(12.345, 1), "12.3");
+        assert_eq!(fixed(-12.0, 0), "-12");
+    }
 
     fn stats(mean: f64, se: f64, amp: f64, cycles: usize) -> PhaseStats {
         PhaseStats {

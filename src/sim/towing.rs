@@ -225,9 +225,9 @@ impl TowingReport {
     /// Plain-text lines for `kiteloop run` (after the traction's).
     pub fn to_text(&self) -> String {
         let ship_speed_m_s = self.ship_speed_m_s;
-        let kn = |x: f64| x / 1e3;
+        let kn = |x: f64| super::compare::fixed(x / 1e3, 3);
         let mut t = format!(
-            "  pull at the ship: forward {:.3} kN (min {:.3}, max {:.3})  sideways to port {:.3} kN  upward {:.3} kN\n  heeling moment {:.3} kN·m\n",
+            "  pull at the ship: forward {} kN (min {}, max {})  sideways to port {} kN  upward {} kN\n  heeling moment {} kN·m\n",
             kn(self.forward_mean_n),
             kn(self.forward_min_n),
             kn(self.forward_max_n),
@@ -244,7 +244,7 @@ impl TowingReport {
             );
         }
         t += &format!(
-            "  quasi-steady crosswind law: mean {:.3} kN; simulated / law = {:.4}\n",
+            "  quasi-steady crosswind law: mean {} kN; simulated / law = {:.4}\n",
             kn(self.theory_mean_n),
             self.traction_over_theory
         );

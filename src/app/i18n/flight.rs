@@ -77,6 +77,11 @@ crate::catalogue! {
         Traction => "traction", "traction";
         RunningMean => "running mean since start", "moyenne depuis le départ";
         RunningMeanKey => "- - running mean since start", "- - moyenne depuis le départ";
+        TheoryName => "simple theory (crosswind law)", "théorie simple (loi du vol transversal)";
+        TheoryKey => "- - simple theory (crosswind law)", "- - théorie simple (loi du vol transversal)";
+        TheoryToggle => "simple theory", "théorie simple";
+        TheoryToggleTip => "Draw, dashed, the tension Loyd's zero-mass crosswind law gives at each instant, F ≈ ½ ρ A C_R w_r² (1 + (C_L/C_D)²), from that instant's C_L, C_D and the wind's component along the line w_r: how far the full dynamics (weight, mass, turns) part from the textbook.",
+            "Tracer en tirets la tension que donne à chaque instant la loi du vol transversal sans masse de Loyd, F ≈ ½ ρ A C_R w_r² (1 + (C_L/C_D)²), avec les C_L, C_D de l'instant et la composante du vent le long de la ligne w_r\u{a0}: l'écart entre la dynamique complète (poids, masse, virages) et le manuel.";
         Zoom => "zoom", "zoom";
         ZoomTip => "Fit the traction axis to the curves. Off: the axis starts at 0, so small wiggles look small.",
             "Ajuster l'axe de la traction aux courbes. Désactivé\u{a0}: l'axe part de 0, si bien que les petites variations restent petites.";
@@ -87,6 +92,13 @@ crate::catalogue! {
         Turn => "turn", "virage";
 
         // The plots column.
+        PullAtShip => "Pull at the ship", "Traction sur le navire";
+        PullForward => "forward {now} (mean {mean})", "vers l'avant {now} (moyenne {mean})";
+        PullForwardTip => "The line's pull along the ship's course, T sinΘ cosΦ: now, and averaged over whole loops as the traction is.",
+            "La traction de la ligne le long de la route du navire, T sinΘ cosΦ\u{a0}: maintenant, et moyennée sur des boucles entières comme la traction.";
+        PullSide => "sideways {now} (mean {mean}, +: to port)", "sur le côté {now} (moyenne {mean}, +\u{a0}: à bâbord)";
+        PullSideTip => "The line's pull across the course, T sinΘ sinΦ (to port positive): it pushes the ship sideways and heels it.",
+            "La traction de la ligne en travers de la route, T sinΘ sinΦ (positive vers bâbord)\u{a0}: elle pousse le navire sur le côté et le fait gîter.";
         CableTraction => "Cable traction, last {s} s", "Traction du câble, {s} dernières secondes";
         SecondPlot => "second plot:", "second graphique\u{a0}:";
         WindTitle => "Apparent wind speed, last {s} s", "Vitesse du vent apparent, {s} dernières secondes";
@@ -137,6 +149,12 @@ crate::catalogue! {
             "Quatre vols au lieu de deux\u{a0}: relance la comparaison";
         BothDirections => "Both directions fly every setting here; changing one restarts both. The direction choice above only matters on the Flight tab.",
             "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux. Le choix du sens ci-dessus ne compte que dans l'onglet Vol.";
+        ComparedTraction => "Compared: the line's traction (the wind is from straight astern, the paper's question).",
+            "Comparée\u{a0}: la traction de la ligne (le vent vient de plein arrière, la question de l'article).";
+        ComparedForward => "Compared: the forward pull on the ship, T sinΘ cosΦ (the wind is {deg}° off the stern).",
+            "Comparée\u{a0}: la traction vers l'avant sur le navire, T sinΘ cosΦ (le vent est à {deg}° de l'arrière).";
+        ComparedTip => "Full downwind the verdict compares the line's traction, as the paper does; with the wind at an angle to the course only the part of the pull along the course moves the ship, so the verdict compares that (as kiteloop compare does).",
+            "Au plein vent arrière, le verdict compare la traction de la ligne, comme l'article\u{a0}; quand le vent fait un angle avec la route, seule la part de la traction le long de la route fait avancer le navire, et le verdict compare donc celle-ci (comme kiteloop compare).";
         VerdictTip => "The uncertainty is the standard error of the difference of the two means, from the spread of the per-loop means (docs/MODEL.md, \"Comparing two runs\"). A winner is named only once the difference exceeds twice it.",
             "L'incertitude est l'erreur type de la différence des deux moyennes, tirée de la dispersion des moyennes par boucle (docs/MODEL.md, «\u{a0}Comparing two runs\u{a0}»). Un gagnant n'est désigné qu'une fois que l'écart dépasse le double de l'incertitude.";
         ToGo => "Averaging starts after {s} s of flight: {left} s to go.",

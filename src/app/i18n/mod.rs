@@ -88,7 +88,11 @@ pub fn num(x: f64, decimals: usize) -> String {
 /// `x` with `decimals` digits after the separator of `lang` (a comma in French; the minus
 /// sign stays ASCII so that copied numbers paste into spreadsheets).
 pub fn num_in(lang: Lang, x: f64, decimals: usize) -> String {
-    let s = format!("{x:.decimals$}");
+    let mut s = format!("{x:.decimals$}");
+    // A small negative number rounds to "-0.000": a zero has no sign.
+    if s.starts_with('-') && s.bytes().all(|b| matches!(b, b'-' | b'0' | b'.')) {
+        s.remove(0);
+    }
     match lang {
         Lang::En => s,
         Lang::Fr => s.replace('.', ","),
@@ -210,6 +214,11 @@ mod tests {
         assert_eq!(num_in(Lang::En, 1.7111, 2), "1.71");
         assert_eq!(num_in(Lang::Fr, -1.7111, 2), "-1,71");
         assert_eq!(num_in(Lang::Fr, 12.0, 0), "12");
+        // A negative number that rounds to zero reads as a zero, without a sign.
+        assert_eq!(num_in(Lang::En, -0.0001, 3), "0.000");
+        assert_eq!(num_in(Lang::Fr, -0.4, 0), "0");
+        assert_eq!(num_in(Lang::En, -0.0, 1), "0.0");
+        assert_eq!(num_in(Lang::En, -0.001, 3), "-0.001");
     }
 
     #[test]

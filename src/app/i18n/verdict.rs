@@ -4,7 +4,7 @@
 //! the tests check that the English is the CLI's sentence, word for word.
 
 use super::{fill, lang, num_in, Lang};
-use crate::sim::compare::{article, Outcome, Verdict};
+use crate::sim::compare::{article, Outcome, Quantity, Verdict};
 use crate::sim::Direction;
 
 crate::catalogue! {
@@ -37,6 +37,16 @@ crate::catalogue! {
         Lower => "lower", "faible";
         Swing => "their traction swings by {down} % vs {up} % of the mean",
             "la traction varie de {down}\u{a0}% de la moyenne pour les boucles descendantes, contre {up}\u{a0}% pour les montantes";
+
+        // The same verdicts on the forward pull at the ship (the wind not from astern).
+        TooFewFwd => "{after}: too few loops to judge (two in each direction are needed); down-loops {down} kN forward, up-loops {up} kN forward.",
+            "{after}\u{a0}: trop peu de boucles pour juger (il en faut deux dans chaque sens)\u{a0}; boucles descendantes {down}\u{a0}kN vers l'avant, boucles montantes {up}\u{a0}kN vers l'avant.";
+        UndecidedFwd => "{after}: down-loops and up-loops cannot be told apart yet ({down} vs {up} kN forward, a difference of {diff} % ± {se} %, within twice its uncertainty); {swing}.",
+            "{after}\u{a0}: impossible pour l'instant de départager les boucles descendantes et les montantes ({down} contre {up}\u{a0}kN vers l'avant, un écart de {diff}\u{a0}% ± {se}\u{a0}%, dans la limite de deux fois son incertitude)\u{a0}; {swing}.";
+        PullsFwd => "{after}: {win} push the ship forward {pct} % ± {se} % more than {lose} ({mw} vs {ml} kN forward){fatigue}; {swing}.",
+            "{after}\u{a0}: les {win} tirent le navire vers l'avant {pct}\u{a0}% ± {se}\u{a0}% de plus que les {lose} ({mw} contre {ml}\u{a0}kN vers l'avant){fatigue}\u{a0}; {swing}.";
+        SwingFwd => "their forward pull swings by {down} % vs {up} % of the mean",
+            "la traction vers l'avant varie de {down}\u{a0}% de la moyenne pour les boucles descendantes, contre {up}\u{a0}% pour les montantes";
     }
 }
 
@@ -64,8 +74,11 @@ pub fn verdict_text_in(lang: Lang, v: &Verdict) -> String {
             ],
         )
     };
+    let forward = v.quantity == Quantity::Forward;
+    // The forward pull's templates, or the traction's (the paper's, full downwind).
+    let pick = |traction: Vd, fwd: Vd| if forward { fwd } else { traction };
     let swing = fill(
-        t(Vd::Swing),
+        t(pick(Vd::Swing, Vd::SwingFwd)),
         &[
             ("down", &n(d.amplitude_pct, 0)),
             ("up", &n(u.amplitude_pct, 0)),
@@ -75,7 +88,7 @@ pub fn verdict_text_in(lang: Lang, v: &Verdict) -> String {
     match v.outcome {
         Outcome::NoLoops => t(Vd::NoLoops).into(),
         Outcome::TooFewLoops => fill(
-            t(Vd::TooFew),
+            t(pick(Vd::TooFew, Vd::TooFewFwd)),
             &[
                 ("after", &after),
                 ("down", &kn(d.mean_traction_n)),
@@ -83,7 +96,7 @@ pub fn verdict_text_in(lang: Lang, v: &Verdict) -> String {
             ],
         ),
         Outcome::Undecided => fill(
-            t(Vd::Undecided),
+            t(pick(Vd::Undecided, Vd::UndecidedFwd)),
             &[
                 ("after", &after),
                 ("down", &kn(d.mean_traction_n)),
@@ -121,7 +134,7 @@ pub fn verdict_text_in(lang: Lang, v: &Verdict) -> String {
                 )
             });
             fill(
-                t(Vd::Pulls),
+                t(pick(Vd::Pulls, Vd::PullsFwd)),
                 &[
                     ("after", &after),
                     ("win", &t(win)),
@@ -237,6 +250,43 @@ mod tests {
         "After 2 loops each: up-loops pull 1.000000 % ± 0.000000 % more than down-loops (1.717 vs 1.700 kN); its lines see a 25.0 % higher fatigue load (damage-equivalent load 0.500 vs 0.400 kN); their traction swings by 80 % vs 90 % of the mean.",
         "After 2 loops each: up-loops pull 1.0000 % ± 0.0083 % more than down-loops (1.717 vs 1.700 kN); its lines see a 44.4 % lower fatigue load (damage-equivalent load 1.000 vs 1.800 kN); their traction swings by 80 % vs 90 % of the mean.",
     ];
+
+    /// [`cases`] as verdicts on the forward pull (the wind off the stern).
+    fn forward_cases() -> Vec<Verdict> {
+        cases()
+            .into_iter()
+            .map(|v| Verdict {
+                quantity: Quantity::Forward,
+                ..v
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_forward_pull_is_worded_as_the_cli_words_it_in_both_languages() {
+        for v in forward_cases() {
+            assert_eq!(verdict_text_in(Lang::En, &v), v.english());
+            let fr = verdict_text_in(Lang::Fr, &v);
+            if v.outcome != Outcome::NoLoops {
+                assert!(v.english().contains("forward"), "{}", v.english());
+                assert!(fr.contains("vers l'avant"), "{fr}");
+            }
+            let want: Vec<String> = numbers(&v.english())
+                .into_iter()
+                .map(|n| n.replace('.', ","))
+                .collect();
+            assert_eq!(numbers(&fr), want, "\n{}\n{fr}", v.english());
+            let faults = super::super::params::french_typography_faults(&fr);
+            assert!(faults.is_empty(), "{faults:?}");
+        }
+        // Full downwind the words are the traction's, as before.
+        let fwd = verdict_text_in(Lang::En, &forward_cases()[5]);
+        assert_eq!(
+            fwd,
+            "After 42 loops each: down-loops push the ship forward 0.293 % ± 0.029 % more than up-loops (1.711 vs 1.706 kN forward); their forward pull swings by 85 % vs 105 % of the mean."
+        );
+        assert_ne!(fwd, verdict_text_in(Lang::En, &cases()[5]));
+    }
 
     #[test]
     fn both_languages_keep_their_words() {

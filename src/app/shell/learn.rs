@@ -1,4 +1,4 @@
-//! The Learn panel: six guided steps for a class. Each step sets the app up (parameters,
+//! The Learn panel: eight guided steps for a class. Each step sets the app up (parameters,
 //! tab, view options), points at one part of the page ([`Spot`], which the views outline),
 //! explains it in a paragraph and asks one question. The answer shows on request and quotes
 //! the app's own numbers at that moment ([`Facts`]), never numbers written into the text, so
@@ -16,6 +16,8 @@ use crate::app::i18n::{kn, num};
 use crate::app::widgets::spot::{Facts, Spot};
 use crate::app::{Action, KiteApp, LessonSetup};
 use crate::sim::live::Averages;
+use crate::sim::polar::forward_angles;
+use crate::sim::quasi_steady::QuasiSteady;
 use crate::sim::sweep::SweepRow;
 use crate::sim::{Direction, Params};
 use egui::{RichText, Ui};
@@ -29,7 +31,7 @@ struct Step {
     tab: &'static str,
 }
 
-const STEPS: [Step; 6] = [
+const STEPS: [Step; 8] = [
     Step {
         title: L::T1,
         body: L::B1,
@@ -72,6 +74,20 @@ const STEPS: [Step; 6] = [
         spot: Spot::ExploreResults,
         tab: "explore",
     },
+    Step {
+        title: L::T7,
+        body: L::B7,
+        question: L::Q7,
+        spot: Spot::TowingPolar,
+        tab: "towing",
+    },
+    Step {
+        title: L::T8,
+        body: L::B8,
+        question: L::Q8,
+        spot: Spot::TractionPlot,
+        tab: "flight",
+    },
 ];
 
 /// Number of steps (`#lesson=` takes 1 to this).
@@ -101,6 +117,8 @@ pub fn setup(step: usize) -> Setup {
         speed: Speed::X1,
         tabs: LessonSetup {
             show_forces: s.spot == Spot::Forces,
+            show_theory: s.spot == Spot::TractionPlot,
+            polar: s.spot == Spot::TowingPolar,
             preset: (s.spot == Spot::ExploreResults).then_some(FIGURE_SIZE_PRESET),
         },
     }
@@ -203,7 +221,9 @@ pub fn answer(step: usize, f: &Facts) -> String {
         2 => Some(answer_forces(f)),
         3 => answer_phase(f),
         4 => answer_compare(f),
-        _ => return answer_explore(f),
+        5 => return answer_explore(f),
+        6 => return answer_sailing(f),
+        _ => answer_crosswind(f),
     };
     found.unwrap_or_else(|| L::NotYet.t().to_string())
 }
@@ -341,6 +361,97 @@ fn answer_explore(f: &Facts) -> String {
     ])
 }
 
+/// "to port" or "to starboard" for a sideways pull `side_n` (positive to port).
+fn side_word(side_n: f64) -> &'static str {
+    if side_n >= 0.0 {
+        L::ToPort.t()
+    } else {
+        L::ToStarboard.t()
+    }
+}
+
+/// Step 7: the angles at which the polar pulls the ship forward, its best row, and the live
+/// pull split along and across the course.
+fn answer_sailing(f: &Facts) -> String {
+    if let Some(p) = f.polar_progress {
+        return L::PolarRunning.fill(&[("pct", &num(100.0 * p, 0))]);
+    }
+    if f.polar.is_empty() {
+        return L::NoPolar.t().to_string();
+    }
+    let Some(tow) = f.main.and_then(|m| m.towing.as_ref()) else {
+        return L::NotYet.t().to_string();
+    };
+    let range = |d: Direction| {
+        let dir = crate::app::i18n::explore::direction_name(d.as_str());
+        let fwd = forward_angles(f.polar.iter().copied().filter(|r| r.direction == d));
+        match (fwd.first(), fwd.last()) {
+            (Some(lo), Some(hi)) => L::HelpsRange.fill(&[
+                ("dir", &dir.t()),
+                ("lo", &num(*lo, 0)),
+                ("hi", &num(*hi, 0)),
+            ]),
+            _ => L::HelpsNever.fill(&[("dir", &dir.t())]),
+        }
+    };
+    // The rows that flew, with their forward and sideways pull.
+    let flown = || (f.polar.iter()).filter_map(|r| Some((r, r.forward_mean_n?, r.side_mean_n?)));
+    let best = flown().max_by(|a, b| a.1.total_cmp(&b.1));
+    let most_side = flown().max_by(|a, b| a.2.abs().total_cmp(&b.2.abs()));
+    let (Some((best, best_fwd, _)), Some((most, most_fwd, most_side))) = (best, most_side) else {
+        return L::NotYet.t().to_string();
+    };
+    let mut angles: Vec<f64> = f.polar.iter().map(|r| r.wind_angle_deg).collect();
+    angles.dedup();
+    let (first, last) = (angles[0], angles[angles.len() - 1]);
+    let side = tow.side.mean_n;
+    let heel = side * f.params.ship.attach_height_m;
+    L::A7.fill(&[
+        ("n", &angles.len()),
+        ("first", &num(first, 0)),
+        ("last", &num(last, 0)),
+        ("down", &range(Direction::Down)),
+        ("up", &range(Direction::Up)),
+        ("best", &kn(best_fwd)),
+        (
+            "best_dir",
+            &crate::app::i18n::explore::direction_name(best.direction.as_str()).t(),
+        ),
+        ("best_deg", &num(best.wind_angle_deg, 0)),
+        ("most_side", &kn(most_side.abs())),
+        ("most_side_dir", &side_word(most_side)),
+        ("most_side_deg", &num(most.wind_angle_deg, 0)),
+        ("most_side_fwd", &kn(most_fwd)),
+        ("deg", &num(f.params.wind.angle_deg, 0)),
+        ("fwd", &kn(tow.forward.mean_n)),
+        ("side", &kn(side.abs())),
+        ("side_dir", &side_word(side)),
+        ("heel", &format!("{} kN·m", num(heel.abs() / 1e3, 2))),
+    ])
+}
+
+/// Step 8: the crosswind law's factor 1 + (C_L/C_D)² at this instant (with the line's drag
+/// folded into C_D, as [`QuasiSteady`] does), and the law's mean against the simulation's.
+fn answer_crosswind(f: &Facts) -> Option<String> {
+    let main = f.main?;
+    let (sim, tow) = (main.stats.as_ref()?, main.towing.as_ref()?);
+    let law = QuasiSteady::new(f.params);
+    let ld = f.out.cl / (f.out.cd + law.line_cd);
+    let factor = 1.0 + ld * ld;
+    let gap = 100.0 * (sim.mean_n / tow.theory.mean_n - 1.0);
+    let template = if gap >= 0.0 { L::A8Above } else { L::A8Below };
+    Some(template.fill(&[
+        ("ld", &num(ld, 1)),
+        ("still", &kn(f.out.theory_n / factor)),
+        ("factor", &num(factor, 0)),
+        ("law_now", &kn(f.out.theory_n)),
+        ("n", &sim.cycles),
+        ("law", &kn(tow.theory.mean_n)),
+        ("sim", &kn(sim.mean_n)),
+        ("gap", &num(gap.abs(), 1)),
+    ]))
+}
+
 // --- The app's side: applying a step, gathering the facts, the keys. ---
 
 /// The facts every tab's lesson answer may quote, from the showing run; the showing tab
@@ -355,6 +466,8 @@ pub fn facts<'a>(params: &'a Params, run: &'a LiveRun) -> Facts<'a> {
         compare: None,
         explore: Vec::new(),
         explore_progress: None,
+        polar: Vec::new(),
+        polar_progress: None,
     }
 }
 
@@ -435,6 +548,22 @@ mod tests {
         assert_eq!(setup(5).tab, "explore");
         assert_eq!(setup(5).tabs.preset, Some(FIGURE_SIZE_PRESET));
         assert_eq!(setup(99).tab, "explore", "clamped to the last step");
+    }
+
+    #[test]
+    fn the_towing_steps_open_the_polar_and_the_simple_theory() {
+        let (seven, eight) = (setup(6), setup(7));
+        assert_eq!((seven.tab, eight.tab), ("towing", "flight"));
+        assert!(seven.tabs.polar && !seven.tabs.show_theory);
+        assert!(eight.tabs.show_theory && !eight.tabs.polar);
+        for i in 0..6 {
+            assert!(
+                !setup(i).tabs.polar && !setup(i).tabs.show_theory,
+                "step {}",
+                i + 1
+            );
+        }
+        assert_eq!((spot(6), spot(7)), (Spot::TowingPolar, Spot::TractionPlot));
     }
 
     #[test]

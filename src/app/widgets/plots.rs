@@ -5,7 +5,7 @@ use crate::app::engine::live::{Series, WINDOW_S};
 use crate::app::i18n::explore::tick;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
-use crate::app::widgets::theme::{RUNNING_MEAN, SECOND_SIGNAL};
+use crate::app::widgets::theme::{RUNNING_MEAN, SECOND_SIGNAL, THEORY};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotPoints};
 
@@ -196,7 +196,9 @@ pub fn zoom_toggle(ui: &mut Ui, zoom: &mut bool) {
 }
 
 /// Rolling window of the traction (kN, in `colour`) and its running mean since the run's
-/// start; the axis from 0 unless `zoom`.
+/// start, with `theory` the quasi-steady crosswind law at the same instants (dashed, in
+/// [`THEORY`]); the axis from 0 unless `zoom`. Returns the points of the law's line drawn
+/// (0 without `theory`), which the status reports.
 pub fn traction_plot(
     ui: &mut Ui,
     series: &Series,
@@ -204,20 +206,30 @@ pub fn traction_plot(
     now: f64,
     height: f32,
     zoom: bool,
-) {
+    theory: bool,
+) -> usize {
     let lo = (now - WINDOW_S).max(0.0);
     let n = max_points(ui);
     let traction = thin(series.traction_kn.iter(), n);
     // The running mean is smooth: a few dozen points draw it.
     let mean = thin(series.mean_kn.iter(), 60);
-    key(
-        ui,
-        &[
-            (Fl::Traction.t(), colour),
-            (Fl::RunningMeanKey.t(), RUNNING_MEAN),
-        ],
-    );
-    let axis = traction_axis(zoom, traction.iter().map(|p| p.y));
+    let law: Vec<PlotPoint> = if theory {
+        let all: Vec<PlotPoint> = (series.outputs.iter())
+            .map(|o| PlotPoint::new(o.time_s, o.theory_n / 1e3))
+            .collect();
+        thin(all.iter(), n)
+    } else {
+        Vec::new()
+    };
+    let mut keys = vec![
+        (Fl::Traction.t(), colour),
+        (Fl::RunningMeanKey.t(), RUNNING_MEAN),
+    ];
+    if theory {
+        keys.push((Fl::TheoryKey.t(), THEORY));
+    }
+    key(ui, &keys);
+    let axis = traction_axis(zoom, traction.iter().chain(&law).map(|p| p.y));
     let value = |y: f64| kn(y * 1e3);
     live_plot("traction_plot", height, Fl::TractionAxis.t(), now, value).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
@@ -239,7 +251,16 @@ pub fn traction_plot(
                 .style(LineStyle::dashed_loose())
                 .width(1.5),
         );
+        if theory {
+            pu.line(
+                Line::new(Fl::TheoryName.t(), PlotPoints::Borrowed(&law))
+                    .color(THEORY)
+                    .style(LineStyle::dashed_dense())
+                    .width(1.5),
+            );
+        }
     });
+    law.len()
 }
 
 /// The second live signal.

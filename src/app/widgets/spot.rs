@@ -3,6 +3,7 @@
 
 use crate::sim::compare::Verdict;
 use crate::sim::live::Averages;
+use crate::sim::polar::PolarRow;
 use crate::sim::sweep::SweepRow;
 use crate::sim::{Params, StepOutput};
 use egui::Ui;
@@ -22,6 +23,10 @@ pub enum Spot {
     CompareResults,
     /// The Explore tab's results.
     ExploreResults,
+    /// The live traction plot (with the simple theory beside the simulation).
+    TractionPlot,
+    /// The Towing tab's polar.
+    TowingPolar,
 }
 
 /// Outline `rect` when the open lesson points at `here` (a pulsing amber frame).
@@ -57,4 +62,8 @@ pub struct Facts<'a> {
     /// The Explore tab's rows so far and its progress in [0, 1] (None when idle).
     pub explore: Vec<&'a SweepRow>,
     pub explore_progress: Option<f64>,
+    /// The Towing tab's polar rows so far and its progress while it runs (None: not
+    /// running).
+    pub polar: Vec<&'a PolarRow>,
+    pub polar_progress: Option<f64>,
 }

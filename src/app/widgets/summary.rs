@@ -15,12 +15,14 @@ use crate::app::widgets::theme::{self, model_colour};
 use crate::sim::{Model, PhaseStats};
 use egui::{Color32, RichText, Ui};
 
-/// The viewer's choices for the plots column: the second plot and whether the traction
-/// axes fit the data ("zoom") or start at 0.
+/// The viewer's choices for the plots column: the second plot, whether the traction axes
+/// fit the data ("zoom") or start at 0, and whether the live traction plot draws the simple
+/// theory beside the simulation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PlotChoices {
     pub second: SecondPlot,
     pub zoom: bool,
+    pub theory: bool,
 }
 
 impl Default for PlotChoices {
@@ -28,27 +30,48 @@ impl Default for PlotChoices {
         Self {
             second: SecondPlot::Off,
             zoom: false,
+            theory: false,
         }
     }
 }
 
+/// What the plots column drew this frame (for the status).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Drawn {
+    /// Points of the simple theory's dashed line on the live traction plot (0: not drawn).
+    pub theory_points: usize,
+}
+
 /// Live plots and the phase-averaged summary, as the viewer chose (`choices`).
-pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, choices: &mut PlotChoices) {
+pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, choices: &mut PlotChoices) -> Drawn {
     let run = shared.run;
     let now = run.output().time_s;
     let narrow = ui.available_width() < 340.0;
     let h = if narrow { 150.0 } else { 170.0 };
-    ui.horizontal(|ui| {
+    let top = ui.cursor().min;
+    ui.horizontal_wrapped(|ui| {
         ui.strong(Fl::CableTraction.fill(&[("s", &num(WINDOW_S, 0))]));
         zoom_toggle(ui, &mut choices.zoom);
+        ui.checkbox(
+            &mut choices.theory,
+            RichText::new(Fl::TheoryToggle.t()).small(),
+        )
+        .on_hover_text(Fl::TheoryToggleTip.t());
     });
-    traction_plot(
+    let theory_points = traction_plot(
         ui,
         &run.run(0).series,
         model_colour(run.params().model),
         now,
         h,
         choices.zoom,
+        choices.theory,
+    );
+    crate::app::widgets::spot::outline(
+        ui,
+        egui::Rect::from_min_max(top, ui.min_rect().max),
+        shared.highlight,
+        crate::app::widgets::spot::Spot::TractionPlot,
     );
     let second = &mut choices.second;
     ui.horizontal_wrapped(|ui| {
@@ -67,6 +90,7 @@ pub fn plots_and_summary(ui: &mut Ui, shared: &Shared, choices: &mut PlotChoices
     }
     ui.separator();
     summary(ui, shared, h, choices.zoom);
+    Drawn { theory_points }
 }
 
 /// The phase-averaged curves of the run and its baseline (the axis from 0 unless `zoom`),

@@ -57,6 +57,9 @@ pub fn run_colour(direction: Direction, model: Model) -> Color32 {
 
 /// Running means (dashed).
 pub const RUNNING_MEAN: Color32 = Color32::from_rgb(200, 80, 200);
+/// The quasi-steady crosswind law, the "simple theory" (dashed), wherever it is drawn beside
+/// the simulation: a hue of its own, so it is never taken for a model or a direction.
+pub const THEORY: Color32 = Color32::from_rgb(150, 150, 40);
 /// The optional second live signal (apparent wind or roll).
 pub const SECOND_SIGNAL: Color32 = Color32::from_rgb(60, 190, 160);
 /// The study's flown paths, one per seed-model case in the study's order (centred down,
@@ -270,6 +273,8 @@ mod tests {
         {
             assert!(contrast(*c, page) >= 3.0, "{c:?}: {}", contrast(*c, page));
         }
+        assert!(contrast(THEORY, page) >= 3.0);
+        assert!(contrast(THEORY, egui::Visuals::dark().panel_fill) >= 3.0);
         // The dark theme's yellow tether pull would not.
         assert!(contrast(FORCE_TETHER, page) < 2.0);
     }

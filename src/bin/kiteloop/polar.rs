@@ -2,14 +2,13 @@
 //! parallel, as text, JSON or CSV, with an optional SVG polar diagram; `--best` tries each
 //! placement of the figure at every angle and keeps the one that pulls the ship forward most.
 
-use crate::cli::{build_params, invalid, with_progress};
-use crate::sweep::TableFormat;
-use kiteloop::sim::keys;
+use crate::cli::invalid;
+use crate::grid::{Grid, GridArgs, TableFormat};
+use kiteloop::sim::compare::fixed;
 use kiteloop::sim::polar::{
     self, forward_angles, PolarReport, PolarRow, PolarSpec, PolarStatus, ANGLE_KEY,
 };
-use kiteloop::sim::sweep::{self, parse_directions, parse_models, Shard};
-use kiteloop::sim::Params;
+use kiteloop::sim::sweep;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -29,105 +28,57 @@ pub struct PolarArgs {
     /// with the most forward pull (e.g. path.offset_azimuth_deg=-60:60:13).
     #[arg(long, value_name = "KEY=LO:HI:N", allow_hyphen_values = true)]
     pub best: Option<String>,
-    /// Directions flown at each angle.
-    #[arg(long, value_name = "LIST", default_value = "down,up")]
-    pub directions: String,
-    /// Models flown at each angle.
-    #[arg(long, value_name = "LIST", default_value = "seed")]
-    pub models: String,
-    /// JSON config file for the base parameters.
-    #[arg(long, value_name = "FILE.json")]
-    pub config: Option<PathBuf>,
-    /// Override a base parameter (repeatable); not wind.angle_deg, the --best key,
-    /// path.direction or model.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Output format of the rows on stdout.
-    #[arg(long, value_enum, default_value = "text")]
-    pub format: TableFormat,
-    /// Threads (default: every core).
-    #[arg(long, value_name = "N")]
-    pub threads: Option<usize>,
-    /// Run only shard I of N of the polar's rows (all placements of a row together).
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<String>,
+    #[command(flatten)]
+    pub grid: GridArgs,
     /// Draw the polar diagram as SVG.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
 }
 
-type Parsed = (PolarSpec, Params, Option<Shard>, usize);
-
 /// Parse and check everything; the error names the argument.
-fn spec_of(a: &PolarArgs) -> Result<Parsed, String> {
+fn spec_of(a: &PolarArgs) -> Result<(PolarSpec, Grid), String> {
     let e = |x: sweep::SweepError| x.to_string();
-    let spec = PolarSpec {
-        angles: PolarSpec::parse_angles(&a.wind_angles).map_err(e)?,
-        best: a
-            .best
-            .as_deref()
-            .map(PolarSpec::parse_best)
-            .transpose()
-            .map_err(e)?,
-        directions: parse_directions(&a.directions).map_err(e)?,
-        models: parse_models(&a.models).map_err(e)?,
-    };
-    spec.check().map_err(e)?;
-    for kv in &a.set {
-        let k = kv.split_once('=').map_or(kv.as_str(), |(k, _)| k).trim();
-        if k == ANGLE_KEY {
-            return Err(format!("--set {k}: the polar varies it (--wind-angles)"));
-        }
-        if spec.best.as_ref().is_some_and(|b| b.key == k) {
-            return Err(format!("--set {k}: --best varies this key"));
-        }
-        if k == "path.direction" || k == "model" {
-            return Err(format!(
-                "--set {k}: a polar flies --directions and --models itself"
-            ));
-        }
-    }
-    let base = build_params(a.config.as_ref(), &a.set)?;
-    let shard = a
-        .shard
+    let angles = PolarSpec::parse_angles(&a.wind_angles).map_err(e)?;
+    let best = a
+        .best
         .as_deref()
-        .map(Shard::parse)
+        .map(PolarSpec::parse_best)
         .transpose()
         .map_err(e)?;
-    let threads = match a.threads {
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        Some(n) if (1..=1024).contains(&n) => n,
-        Some(n) => return Err(format!("--threads {n}: allowed 1 to 1024")),
+    let varies = |k: &str| {
+        if k == ANGLE_KEY {
+            Some("the polar varies it (--wind-angles)".to_string())
+        } else {
+            (best.as_ref().is_some_and(|b| b.key == k)).then(|| "--best varies this key".into())
+        }
     };
-    Ok((spec, base, shard, threads))
+    let grid = a.grid.parse("polar", varies)?;
+    let spec = PolarSpec {
+        angles,
+        best,
+        directions: grid.directions.clone(),
+        models: grid.models.clone(),
+    };
+    spec.check().map_err(e)?;
+    Ok((spec, grid))
 }
 
 pub fn polar(a: PolarArgs) -> ExitCode {
-    let (spec, base, shard, threads) = match spec_of(&a) {
+    let (spec, grid) = match spec_of(&a) {
         Ok(x) => x,
         Err(e) => return invalid(e),
     };
-    let points = match spec.points(&base, shard) {
+    let points = match spec.points(&grid.base, grid.shard) {
         Ok(p) => p,
         Err(e) => return invalid(e),
     };
     let keys = spec.sweep().keys();
-    let label = format!("polar ({} runs, {threads} threads)", points.len());
-    let runs = with_progress(&label, |f| {
-        sweep::run_parallel(&points, &keys, threads, |done, total| {
-            f(done as f64 / total.max(1) as f64)
-        })
-    });
+    let runs = grid.run("polar", &points, &keys);
     let rows = polar::polar_rows(&spec, &runs);
-    let changed = keys::non_default(&base)
-        .into_iter()
-        .filter(|(k, _)| !keys.iter().any(|x| x == k))
-        .map(|(k, v)| (k.to_string(), v))
-        .collect();
     let report = PolarReport {
         spec,
-        shard,
-        changed,
+        shard: grid.shard,
+        changed: grid.changed(&keys),
         rows,
         runs,
     };
@@ -137,7 +88,7 @@ pub fn polar(a: PolarArgs) -> ExitCode {
             return ExitCode::from(1);
         }
     }
-    match a.format {
+    match a.grid.format {
         TableFormat::Json => println!("{}", serde_json::to_string_pretty(&report).expect("json")),
         TableFormat::Csv => print!("{}", polar::rows_csv(&report.rows)),
         TableFormat::Text => print!("{}", to_text(&report)),
@@ -146,7 +97,7 @@ pub fn polar(a: PolarArgs) -> ExitCode {
 }
 
 fn kn(x: Option<f64>) -> String {
-    x.map_or("—".into(), |v| format!("{:.3}", v / 1e3))
+    x.map_or("—".into(), |v| fixed(v / 1e3, 3))
 }
 
 /// The rows as an aligned table, then per direction and model the angles with forward pull.

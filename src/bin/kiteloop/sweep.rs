@@ -1,24 +1,12 @@
 //! `kiteloop sweep`: one or two keys over a grid, in parallel, as text, JSON or CSV, with an
 //! optional SVG plot; `--shard I/N` runs a deterministic part of the grid.
 
-use crate::cli::{build_params, invalid, with_progress};
+use crate::cli::invalid;
+use crate::grid::{Grid, GridArgs, TableFormat};
 use crate::plot::{best_shown, Shown};
-use kiteloop::sim::keys;
-use kiteloop::sim::sweep::{
-    self, best, parse_directions, parse_models, Axis, Metric, Shard, SweepReport, SweepRow,
-    SweepSpec,
-};
-use kiteloop::sim::Params;
+use kiteloop::sim::sweep::{self, best, Axis, Metric, SweepReport, SweepRow, SweepSpec};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-
-/// How `sweep` prints its rows.
-#[derive(Clone, Copy, clap::ValueEnum, PartialEq)]
-pub enum TableFormat {
-    Text,
-    Json,
-    Csv,
-}
 
 /// What the heat map of a two-key sweep colours.
 #[derive(Clone, Copy, clap::ValueEnum, PartialEq)]
@@ -49,27 +37,8 @@ pub struct SweepArgs {
     /// twice for a grid. Real-valued keys only (see `kiteloop params`).
     #[arg(long = "vary", value_name = "KEY=LO:HI:N", required = true)]
     pub vary: Vec<String>,
-    /// Directions flown at each point.
-    #[arg(long, value_name = "LIST", default_value = "down,up")]
-    pub directions: String,
-    /// Models flown at each point.
-    #[arg(long, value_name = "LIST", default_value = "seed")]
-    pub models: String,
-    /// JSON config file for the base parameters.
-    #[arg(long, value_name = "FILE.json")]
-    pub config: Option<PathBuf>,
-    /// Override a base parameter (repeatable); not a varied key, path.direction or model.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Output format of the rows on stdout.
-    #[arg(long, value_enum, default_value = "text")]
-    pub format: TableFormat,
-    /// Threads (default: every core).
-    #[arg(long, value_name = "N")]
-    pub threads: Option<usize>,
-    /// Run only shard I of N (rows I−1, I−1+N, …), for job-array runners.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<String>,
+    #[command(flatten)]
+    pub grid: GridArgs,
     /// Also write the rows as sweep.csv and sweep.json (sweep-I-of-N.* for a shard) here.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -82,51 +51,33 @@ pub struct SweepArgs {
 }
 
 /// Parse and check everything; the error names the argument.
-fn spec_of(a: &SweepArgs) -> Result<(SweepSpec, Params, Option<Shard>, usize), String> {
+fn spec_of(a: &SweepArgs) -> Result<(SweepSpec, Grid), String> {
     let axes = a
         .vary
         .iter()
         .map(|v| Axis::parse(v))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string())?;
+    let varies = |k: &str| {
+        (axes.iter().any(|x| x.key == k)).then(|| "the sweep varies this key (--vary)".into())
+    };
+    let grid = a.grid.parse("sweep", varies)?;
     let spec = SweepSpec {
         axes,
-        directions: parse_directions(&a.directions).map_err(|e| e.to_string())?,
-        models: parse_models(&a.models).map_err(|e| e.to_string())?,
+        directions: grid.directions.clone(),
+        models: grid.models.clone(),
     };
     spec.check().map_err(|e| e.to_string())?;
-    for kv in &a.set {
-        let k = kv.split_once('=').map_or(kv.as_str(), |(k, _)| k).trim();
-        if spec.axes.iter().any(|x| x.key == k) {
-            return Err(format!("--set {k}: the sweep varies this key (--vary)"));
-        }
-        if k == "path.direction" || k == "model" {
-            return Err(format!(
-                "--set {k}: a sweep flies --directions and --models itself"
-            ));
-        }
-    }
-    let base = build_params(a.config.as_ref(), &a.set)?;
-    let shard = a
-        .shard
-        .as_deref()
-        .map(Shard::parse)
-        .transpose()
-        .map_err(|e| e.to_string())?;
-    let threads = match a.threads {
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        Some(n) if (1..=1024).contains(&n) => n,
-        Some(n) => return Err(format!("--threads {n}: allowed 1 to 1024")),
-    };
-    Ok((spec, base, shard, threads))
+    Ok((spec, grid))
 }
 
 pub fn sweep(a: SweepArgs) -> ExitCode {
-    let (spec, base, shard, threads) = match spec_of(&a) {
+    let (spec, grid) = match spec_of(&a) {
         Ok(x) => x,
         Err(e) => return invalid(e),
     };
-    let points = match spec.points(&base) {
+    let shard = grid.shard;
+    let points = match spec.points(&grid.base) {
         Ok(p) => p,
         Err(e) => return invalid(e),
     };
@@ -135,21 +86,11 @@ pub fn sweep(a: SweepArgs) -> ExitCode {
         .filter(|p| shard.is_none_or(|s| s.holds(p.index)))
         .collect();
     let keys = spec.keys();
-    let label = format!("sweep ({} runs, {threads} threads)", points.len());
-    let rows = with_progress(&label, |f| {
-        sweep::run_parallel(&points, &keys, threads, |done, total| {
-            f(done as f64 / total.max(1) as f64)
-        })
-    });
-    let changed = keys::non_default(&base)
-        .into_iter()
-        .filter(|(k, _)| !keys.iter().any(|x| x == k))
-        .map(|(k, v)| (k.to_string(), v))
-        .collect();
+    let rows = grid.run("sweep", &points, &keys);
     let report = SweepReport {
         spec,
         shard,
-        changed,
+        changed: grid.changed(&keys),
         rows,
     };
     if let Some(dir) = &a.out {
@@ -164,7 +105,7 @@ pub fn sweep(a: SweepArgs) -> ExitCode {
             return ExitCode::from(1);
         }
     }
-    match a.format {
+    match a.grid.format {
         TableFormat::Json => println!("{}", serde_json::to_string_pretty(&report).expect("json")),
         TableFormat::Csv => print!("{}", sweep::rows_csv(&keys, &report.rows)),
         TableFormat::Text => {
@@ -227,21 +168,28 @@ pub fn to_text(r: &SweepReport) -> String {
         "{} rows: {crashed} crashed or invalid, {no_loop} without a loop\n",
         r.rows.len()
     );
+    t + &per_run_kind(r, |dir, model, of| {
+        best(of, Metric::Mean).map(|b| {
+            format!(
+                "highest mean traction, {dir}-loops, {model}: {:.4} kN at {}\n",
+                b.mean_traction_n / 1e3,
+                values_text(b)
+            )
+        })
+    })
+}
+
+/// `line` of the rows of each direction and model, in the spec's order, joined.
+fn per_run_kind<'a>(
+    r: &'a SweepReport,
+    line: impl Fn(&str, &str, &mut dyn Iterator<Item = &'a SweepRow>) -> Option<String>,
+) -> String {
+    let mut t = String::new();
     for model in &r.spec.models {
         for dir in &r.spec.directions {
-            let of = r
-                .rows
-                .iter()
-                .filter(|x| x.model == model.as_str() && x.direction == dir.as_str());
-            if let Some(b) = best(of, Metric::Mean) {
-                t += &format!(
-                    "highest mean traction, {}-loops, {}: {:.4} kN at {}\n",
-                    dir.as_str(),
-                    model.as_str(),
-                    b.mean_traction_n / 1e3,
-                    values_text(b)
-                );
-            }
+            let (d, m) = (dir.as_str(), model.as_str());
+            let mut of = r.rows.iter().filter(|x| x.model == m && x.direction == d);
+            t += &line(d, m, &mut of).unwrap_or_default();
         }
     }
     t
@@ -249,26 +197,16 @@ pub fn to_text(r: &SweepReport) -> String {
 
 /// Per direction and model, the point with the most forward pull on the ship.
 fn forward_text(r: &SweepReport) -> String {
-    let mut t = String::new();
-    for model in &r.spec.models {
-        for dir in &r.spec.directions {
-            let of = r
-                .rows
-                .iter()
-                .filter(|x| x.model == model.as_str() && x.direction == dir.as_str());
-            if let Some(b) = best_shown(of, Shown::Forward) {
-                t += &format!(
-                    "most forward pull, {}-loops, {}: {:.4} kN (sideways {:.4} kN) at {}\n",
-                    dir.as_str(),
-                    model.as_str(),
-                    b.forward_mean_n / 1e3,
-                    b.side_mean_n / 1e3,
-                    values_text(b)
-                );
-            }
-        }
-    }
-    t
+    per_run_kind(r, |dir, model, of| {
+        best_shown(of, Shown::Forward).map(|b| {
+            format!(
+                "most forward pull, {dir}-loops, {model}: {:.4} kN (sideways {:.4} kN) at {}\n",
+                b.forward_mean_n / 1e3,
+                b.side_mean_n / 1e3,
+                values_text(b)
+            )
+        })
+    })
 }
 
 /// "ok", "no loop averaged" or why it crashed.

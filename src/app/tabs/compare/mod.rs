@@ -19,8 +19,9 @@ use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{live_phase, live_turns};
 use crate::app::widgets::theme;
-use crate::sim::compare::{self, Verdict};
+use crate::sim::compare::{self, Quantity, Verdict};
 use crate::sim::live::other_model;
+use crate::sim::towing::TowingReport;
 use crate::sim::{Direction, Model, Params};
 use egui::{Color32, RichText, Ui};
 use serde::Serialize;
@@ -157,9 +158,32 @@ impl CompareView {
     }
 }
 
-/// The verdict of the live compare run (runs 0 and 1 are down and up).
+/// The verdict of the live compare run (runs 0 and 1 are down and up): on the traction full
+/// downwind, else on the forward pull at the ship, each run's statistics built as
+/// `kiteloop compare` builds them from its report (so the two verdicts agree).
 pub fn live_verdict(run: &LiveRun) -> Verdict {
-    compare::verdict(run.run(0).avg.stats.as_ref(), run.run(1).avg.stats.as_ref())
+    let quantity = Quantity::for_wind_angle(run.params().wind.angle_deg);
+    let stats = |i: usize| {
+        let avg = &run.run(i).avg;
+        let s = avg.stats.as_ref()?;
+        Some(match quantity {
+            Quantity::Traction => s.clone(),
+            Quantity::Forward => {
+                let p = run.sim_of(i).params();
+                TowingReport::new(p, Some(avg.towing.as_ref()?), s.mean_n).forward_stats(s)
+            }
+        })
+    };
+    compare::verdict_of(stats(0).as_ref(), stats(1).as_ref(), quantity)
+}
+
+/// What the verdict compares, in words: the line's traction full downwind, else the
+/// forward pull at the ship at the wind's angle.
+fn compared(v: &Verdict, wind_angle_deg: f64) -> String {
+    match v.quantity {
+        Quantity::Traction => Fl::ComparedTraction.t().to_string(),
+        Quantity::Forward => Fl::ComparedForward.fill(&[("deg", &num(wind_angle_deg, 0))]),
+    }
 }
 
 /// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
@@ -169,6 +193,8 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     let v = live_verdict(run);
     let big = if shared.narrow { 15.0 } else { 17.0 };
     ui.add_space(4.0);
+    ui.label(RichText::new(compared(&v, run.params().wind.angle_deg)).small())
+        .on_hover_text(Fl::ComparedTip.t());
     ui.label(RichText::new(verdict_text(&v)).size(big).strong())
         .on_hover_text(Fl::VerdictTip.t());
     let t = run.output().time_s;
@@ -266,6 +292,8 @@ fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
 /// The Compare tab in the status: each direction's numbers and the verdict.
 #[derive(Serialize)]
 pub struct CompareStatus {
+    /// What the verdict compares: "traction" full downwind, else "forward".
+    pub quantity: Quantity,
     pub down: compare::Side,
     pub up: compare::Side,
     /// Down's mean over up's, minus one, %.
@@ -317,6 +345,7 @@ impl Tab for CompareView {
         let v = live_verdict(run);
         let verdict = v.english();
         let s = CompareStatus {
+            quantity: v.quantity,
             down: v.down,
             up: v.up,
             difference_pct: v.difference_pct,

@@ -7,7 +7,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::flight::Fl;
-use crate::app::i18n::num;
+use crate::app::i18n::{kn, num};
 use crate::app::tab::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::marks;
@@ -18,6 +18,8 @@ use crate::app::widgets::summary::{plots_and_summary, PlotChoices};
 use crate::app::widgets::theme;
 use crate::sim::Params;
 use egui::{RichText, Ui};
+use serde::Serialize;
+use serde_json::Value;
 
 /// The Flight tab's own state: the camera, what the sphere shows, the second plot and the
 /// controls panel.
@@ -27,8 +29,10 @@ pub struct FlightView {
     geom: SphereGeometry,
     pub show_forces: bool,
     pub show_trail: bool,
-    /// The plots column's second plot and zoom.
+    /// The plots column's second plot, zoom and simple theory.
     pub plots: PlotChoices,
+    /// Points of the simple theory's line the traction plot drew last frame (the status's).
+    theory_points: usize,
     controls: ControlsPanel,
 }
 
@@ -40,6 +44,7 @@ impl FlightView {
             show_forces: false,
             show_trail: true,
             plots: PlotChoices::default(),
+            theory_points: 0,
             controls: ControlsPanel::default(),
         }
     }
@@ -88,7 +93,13 @@ impl FlightView {
         ui.advance_cursor_after_rect(rect);
         egui::ScrollArea::vertical()
             .id_salt("plots_scroll")
-            .show(ui, |ui| plots_and_summary(ui, shared, &mut self.plots));
+            .show(ui, |ui| self.plots_column(ui, shared));
+    }
+
+    /// The pull at the ship, then the live plots and the summary.
+    fn plots_column(&mut self, ui: &mut Ui, shared: &Shared) {
+        pull_readout(ui, shared.run);
+        self.theory_points = plots_and_summary(ui, shared, &mut self.plots).theory_points;
     }
 
     /// The sphere and its overlays in `rect`.
@@ -175,6 +186,48 @@ impl FlightView {
     }
 }
 
+/// The line's pull at the ship split along and across the course, now and phase-averaged
+/// (T sinΘ cosΦ and T sinΘ sinΦ, [`crate::sim::towing`]): full downwind nearly all of the
+/// traction pushes the ship forward, with the wind at an angle part of it pushes sideways.
+fn pull_readout(ui: &mut Ui, run: &LiveRun) {
+    let o = run.output();
+    let tow = run.run(0).avg.towing.as_ref();
+    let mean = |f: Option<f64>| f.map_or(Fl::NoValue.t().to_string(), kn);
+    ui.horizontal_wrapped(|ui| {
+        ui.strong(Fl::PullAtShip.t());
+        let fwd = Fl::PullForward.fill(&[
+            ("now", &kn(o.forward_n)),
+            ("mean", &mean(tow.map(|t| t.forward.mean_n))),
+        ]);
+        ui.label(fwd).on_hover_text(Fl::PullForwardTip.t());
+        let side = Fl::PullSide.fill(&[
+            ("now", &kn(o.side_n)),
+            ("mean", &mean(tow.map(|t| t.side.mean_n))),
+        ]);
+        ui.label(side).on_hover_text(Fl::PullSideTip.t());
+    });
+}
+
+/// The Flight tab in the status: the pull at the ship, and the simple theory where the
+/// traction plot shows it.
+#[derive(Serialize)]
+pub struct FlightStatus {
+    /// The forward and sideways pull now, N.
+    pub forward_now_n: f64,
+    pub side_now_n: f64,
+    /// Their phase averages (null before a loop).
+    pub forward_mean_n: Option<f64>,
+    pub side_mean_n: Option<f64>,
+    /// The traction plot draws the quasi-steady crosswind law.
+    pub theory_shown: bool,
+    /// Points of its dashed line drawn in the last frame (0 when it is hidden).
+    pub theory_points: usize,
+    /// The law now and its phase average, N (null while it is hidden, the mean also before
+    /// a loop).
+    pub theory_now_n: Option<f64>,
+    pub theory_mean_n: Option<f64>,
+}
+
 /// The restart notice across the top of the view.
 fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
     let r = egui::Rect::from_min_size(
@@ -222,12 +275,31 @@ impl Tab for FlightView {
         to_permalink(params)
     }
 
+    fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
+        let run = run?;
+        let o = run.output();
+        let tow = run.run(0).avg.towing.as_ref();
+        let shown = self.plots.theory;
+        let s = FlightStatus {
+            forward_now_n: o.forward_n,
+            side_now_n: o.side_n,
+            forward_mean_n: tow.map(|t| t.forward.mean_n),
+            side_mean_n: tow.map(|t| t.side.mean_n),
+            theory_shown: shown,
+            theory_points: self.theory_points,
+            theory_now_n: shown.then_some(o.theory_n),
+            theory_mean_n: tow.filter(|_| shown).map(|t| t.theory.mean_n),
+        };
+        serde_json::to_value(s).ok()
+    }
+
     fn lesson_facts<'a>(&'a self, run: &'a LiveRun, facts: &mut Facts<'a>) {
         facts.baseline = (run.len() > 1).then(|| &run.run(1).avg);
     }
 
     fn lesson_setup(&mut self, setup: &LessonSetup, _shows: bool, _params: &Params) {
         self.show_forces = setup.show_forces;
+        self.plots.theory = setup.show_theory;
     }
 
     fn reset(&mut self) {
@@ -265,7 +337,7 @@ impl Tab for FlightView {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .id_salt("plots_scroll")
-                    .show(ui, |ui| plots_and_summary(ui, shared, &mut self.plots));
+                    .show(ui, |ui| self.plots_column(ui, shared));
             });
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             warnings_banner(ui, shared, actions);

@@ -19,9 +19,10 @@ use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::direction_name;
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
-use crate::app::tab::{Action, Shared, Tab};
+use crate::app::tab::{Action, LessonSetup, Shared, Tab};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::sliders::{Held, Look};
+use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::theme;
 use crate::sim::polar::{forward_angles, PolarRow};
 use crate::sim::{Direction, Params};
@@ -130,6 +131,13 @@ impl TowingView {
 
     /// The polar: its buttons, progress, diagram and table.
     fn polar_ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
+        let top = ui.cursor().min;
+        self.polar_parts(ui, shared, actions, h);
+        let r = egui::Rect::from_min_max(top, ui.min_rect().max);
+        outline(ui, r, shared.highlight, Spot::TowingPolar);
+    }
+
+    fn polar_parts(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
         ui.strong(Tw::PolarTitle.t());
         let running = self.running();
         ui.horizontal_wrapped(|ui| {
@@ -441,6 +449,20 @@ impl Tab for TowingView {
     fn link_opened(&mut self, params: &Params) {
         if let Some(best) = self.linked.take() {
             self.best = best;
+            self.start_polar(params);
+        }
+    }
+
+    fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, facts: &mut Facts<'a>) {
+        if let Some(j) = &self.polar {
+            facts.polar = j.rows().iter().collect();
+            facts.polar_progress = (j.phase() == Phase::Running).then(|| j.progress());
+        }
+    }
+
+    fn lesson_setup(&mut self, setup: &LessonSetup, shows: bool, params: &Params) {
+        if shows && setup.polar {
+            self.best = false;
             self.start_polar(params);
         }
     }
