@@ -277,7 +277,7 @@ fn real_crashes_keep_their_english() {
 #[test]
 fn every_crash_reason_keeps_its_english() {
     // The reasons no real run above reaches, as the core wrote them, and the numbers'
-    // decimals (a height of −4 mm is written as the core rounded it).
+    // decimals (a height of −4 mm rounds to a zero, written without a sign).
     let cases = [
         (
             CrashReason::NonFiniteState,
@@ -285,7 +285,7 @@ fn every_crash_reason_keeps_its_english() {
         ),
         (
             CrashReason::HitWater { height_m: -0.004 },
-            "the kite hit the water (height -0.00 m)",
+            "the kite hit the water (height 0.00 m)",
         ),
         (
             CrashReason::LeftHemisphere {

@@ -40,7 +40,8 @@ impl CrashReason {
         match *self {
             CrashReason::NonFiniteState => "the state became non-finite (numerical blow-up)".into(),
             CrashReason::HitWater { height_m } => {
-                format!("the kite hit the water (height {height_m:.2} m)")
+                let h = super::compare::fixed(height_m, 2);
+                format!("the kite hit the water (height {h} m)")
             }
             CrashReason::LeftHemisphere { colatitude_deg } => format!(
                 "the kite left the upper hemisphere (colatitude {colatitude_deg:.1}° ≥ 90°)"

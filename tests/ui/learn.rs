@@ -46,7 +46,7 @@ fn a_lesson_link_opens_its_step_set_up() {
             "{}",
             app.permalink()
         );
-        if n == STEP_COUNT {
+        if n == 6 {
             assert!(
                 app.explore_view().is_running(),
                 "step 6 runs the figure-size preset"
@@ -153,4 +153,58 @@ fn the_compare_step_answers_from_the_verdict() {
         shown(&h, "% more than"),
         "the answer names which direction pulls more"
     );
+}
+
+#[test]
+fn the_sailing_step_answers_from_the_polar_and_the_crosswind_step_from_the_law() {
+    // Step 7: the Towing tab with its polar started; the answer waits for it.
+    let mut app = KiteApp::new_with_hash("#lesson=7");
+    assert_eq!(app.tab(), "towing");
+    app.advance_live(40_000);
+    let mut h = harness(app);
+    h.state_mut().set_running(false);
+    frames(&mut h, 2);
+    assert_eq!(
+        h.state().status_json()["towing"]["polar"]["state"],
+        "running"
+    );
+    h.get_by_label(L::ShowAnswer.t()).click();
+    frames(&mut h, 2);
+    assert!(shown(&h, "The polar is still running"), "the answer waits");
+    for _ in 0..4000 {
+        h.step();
+        if h.state().status_json()["towing"]["polar"]["state"] != "running" {
+            break;
+        }
+    }
+    frames(&mut h, 2);
+    let s = h.state().status_json();
+    let rows = s["towing"]["polar"]["rows"].as_array().unwrap().clone();
+    // The last angle with forward pull, down-loops, as the polar says.
+    let last = rows
+        .iter()
+        .filter(|r| r["direction"] == "down" && r["forward_mean_n"].as_f64().unwrap_or(-1.0) > 0.0)
+        .map(|r| r["wind_angle_deg"].as_f64().unwrap())
+        .fold(f64::NAN, f64::max);
+    let want = format!("with down-loops from 0° to {last:.0}°");
+    assert!(shown(&h, &want), "no {want:?}");
+    assert!(shown(&h, "T sinΘ sinΦ, pushes it sideways"));
+
+    // Step 8: the Flight tab with the simple theory drawn; the answer quotes its mean.
+    let mut app = KiteApp::new_with_hash("#lesson=8");
+    assert_eq!(app.tab(), "flight");
+    app.advance_live(40_000);
+    let mut h = harness(app);
+    h.state_mut().set_running(false);
+    frames(&mut h, 2);
+    let f = h.state().status_json()["flight"].clone();
+    assert_eq!(f["theory_shown"], true, "{f}");
+    let law = f["theory_mean_n"]
+        .as_f64()
+        .expect("the law's mean after 40 s");
+    h.get_by_label(L::ShowAnswer.t()).click();
+    frames(&mut h, 2);
+    let want = format!("the simple theory's mean is {}", i18n::kn(law));
+    assert!(shown(&h, &want), "no {want:?}");
+    assert!(shown(&h, "1 + (C_L/C_D)² ="));
 }

@@ -173,3 +173,62 @@ fn the_polar_runs_to_its_end_and_no_flight_is_never_a_number() {
     assert_eq!(rows[13]["wind_angle_deg"], 60.0);
     assert_eq!(rows[13]["direction"], "up");
 }
+
+#[test]
+fn the_simple_theory_toggle_draws_the_law_dashed_on_the_traction_plot() {
+    use kiteloop::app::i18n::flight::Fl;
+    let mut app = KiteApp::default();
+    app.advance_live(5_000);
+    app.set_running(false);
+    let mut h = harness(app);
+    frames(&mut h, 3);
+    let f = h.state().status_json()["flight"].clone();
+    assert_eq!(f["theory_shown"], false, "{f}");
+    assert_eq!(f["theory_points"], 0, "no line while it is off: {f}");
+    assert!(f["theory_now_n"].is_null(), "{f}");
+    assert!(
+        f["forward_now_n"].is_number() && f["side_now_n"].is_number(),
+        "{f}"
+    );
+    assert!(!shown(&h, Fl::TheoryKey.t()));
+    assert_eq!(theory_dashes(&h), 0);
+    h.get_by_label(Fl::TheoryToggle.t()).click();
+    frames(&mut h, 3);
+    // Drawn dashed (egui draws a dashed line as separate segments) in the theory's colour.
+    let dashes = theory_dashes(&h);
+    assert!(dashes > 20, "{dashes} dashes in the theory's colour");
+    let f = h.state().status_json()["flight"].clone();
+    assert_eq!(f["theory_shown"], true, "{f}");
+    // 5 s of flight in the window: the law's line has as many points as the traction's.
+    let points = f["theory_points"].as_u64().unwrap();
+    assert!(points > 20, "the dashed line has {points} points");
+    let law = f["theory_now_n"].as_f64().unwrap();
+    let traction = h.state().status_json()["traction_n"].as_f64().unwrap();
+    assert!(
+        law > 0.0 && law < 10.0 * traction,
+        "law {law} N, traction {traction} N"
+    );
+    assert!(
+        shown(&h, Fl::TheoryKey.t()),
+        "the key names the dashed line"
+    );
+    // Off again: the line goes.
+    h.get_by_label(Fl::TheoryToggle.t()).click();
+    frames(&mut h, 2);
+    assert_eq!(h.state().status_json()["flight"]["theory_points"], 0);
+    assert_eq!(theory_dashes(&h), 0);
+}
+
+/// Line segments in the simple theory's colour in the last frame's shapes.
+fn theory_dashes(h: &Harness<'static, KiteApp>) -> usize {
+    fn count(s: &egui::Shape) -> usize {
+        match s {
+            egui::Shape::Vec(v) => v.iter().map(count).sum(),
+            egui::Shape::LineSegment { stroke, .. } => {
+                usize::from(stroke.color == kiteloop::app::widgets::theme::THEORY)
+            }
+            _ => 0,
+        }
+    }
+    h.output().shapes.iter().map(|c| count(&c.shape)).sum()
+}

@@ -222,7 +222,7 @@ mod tests {
             ),
             (
                 CrashReason::HitWater { height_m: -0.004 },
-                "le cerf-volant a touché l'eau (hauteur -0,00\u{a0}m)",
+                "le cerf-volant a touché l'eau (hauteur 0,00\u{a0}m)",
             ),
             (
                 CrashReason::HitWater { height_m: -1.25 },

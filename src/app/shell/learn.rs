@@ -547,7 +547,7 @@ mod tests {
         assert_eq!(setup(4).tab, "compare");
         assert_eq!(setup(5).tab, "explore");
         assert_eq!(setup(5).tabs.preset, Some(FIGURE_SIZE_PRESET));
-        assert_eq!(setup(99).tab, "explore", "clamped to the last step");
+        assert_eq!(setup(99).tab, "flight", "clamped to the last step");
     }
 
     #[test]

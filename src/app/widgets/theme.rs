@@ -59,7 +59,7 @@ pub fn run_colour(direction: Direction, model: Model) -> Color32 {
 pub const RUNNING_MEAN: Color32 = Color32::from_rgb(200, 80, 200);
 /// The quasi-steady crosswind law, the "simple theory" (dashed), wherever it is drawn beside
 /// the simulation: a hue of its own, so it is never taken for a model or a direction.
-pub const THEORY: Color32 = Color32::from_rgb(150, 150, 40);
+pub const THEORY: Color32 = Color32::from_rgb(120, 120, 20);
 /// The optional second live signal (apparent wind or roll).
 pub const SECOND_SIGNAL: Color32 = Color32::from_rgb(60, 190, 160);
 /// The study's flown paths, one per seed-model case in the study's order (centred down,
