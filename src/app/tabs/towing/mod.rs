@@ -205,6 +205,13 @@ impl TowingView {
     }
 }
 
+/// The polar's height in a column `w` wide, at most `most`: as high as its half disc is
+/// wide ([`polar_plot::height_for_width`]), so a large screen shows a large polar, and never so low that
+/// its rings crowd.
+fn polar_height(w: f32, most: f32) -> f32 {
+    polar_plot::height_for_width(w).min(most).max(240.0)
+}
+
 /// The polar's points as a table; each number is a button that flies it (the keyboard's
 /// way to a point of the diagram).
 fn table(
@@ -552,7 +559,7 @@ impl Tab for TowingView {
                             ui.separator();
                             readouts(ui, shared.run);
                         });
-                    let polar_h = (h * 0.6).clamp(240.0, 520.0);
+                    let polar_h = polar_height(cols[1].available_width(), h * 0.7);
                     egui::ScrollArea::vertical()
                         .id_salt("towing_right")
                         .show(&mut cols[1], |ui| {
@@ -568,7 +575,8 @@ impl Tab for TowingView {
                         ui.separator();
                         readouts(ui, shared.run);
                         ui.separator();
-                        self.polar_ui(ui, shared, actions, 380.0);
+                        let polar_h = polar_height(ui.available_width(), 420.0);
+                        self.polar_ui(ui, shared, actions, polar_h);
                     });
             }
         });

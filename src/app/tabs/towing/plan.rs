@@ -167,14 +167,17 @@ pub fn plan_view(
     let mut marks = Marks::default();
     painter.rect_filled(rect, 4.0, pal.ground);
     let m_px = g.radius / p.cable.length_m as f32;
-    // Distance rings every quarter of the line, the outer one the line's length.
+    // Distance rings every quarter of the line, the outer one the line's length, labelled
+    // across the wind: the wind arrows and their labels stand upwind of the ship, the kite's
+    // track downwind, so a label there covers neither.
+    let across = ring_label_direction(shown);
     for k in 1..=4 {
         let rr = g.radius * k as f32 / 4.0;
         let stroke = Stroke::new(if k == 4 { 1.2 } else { 0.8 }, pal.grid_strong);
         painter.circle_stroke(g.c, rr, stroke);
         if k % 2 == 0 {
             let m = p.cable.length_m * k as f64 / 4.0;
-            let at = g.c + vec2(rr * 0.707, rr * 0.707);
+            let at = g.c + across * rr + vec2(3.0, 1.0);
             painter.text(
                 at,
                 Align2::LEFT_TOP,
@@ -380,14 +383,41 @@ fn paint_winds(
     let a_tail = a_head + u * len;
     arrow(painter, a_tail, a_head, 3.0, colour);
     let text = Tw::ApparentWind.fill(&[("speed", &num(a, 1))]);
+    // Beside the middle of its arrow, on the side away from the true wind's: inside the
+    // line's ring, clear of the true wind's label beyond the handle and of the rings' labels.
+    let mut side = vec2(-u.y, u.x);
+    if side.dot(out) > 0.0 {
+        side = -side;
+    }
     label(
         painter,
-        a_tail + u * 12.0,
-        anchor_for(u),
+        a_head + u * (len / 2.0) + side * 10.0,
+        anchor_for(side),
         &text,
         colour,
         pal,
     );
+}
+
+/// The screen direction across the wind at wind angle `angle_deg` in which the distance
+/// rings are labelled: of the two, the one more towards the bottom of the view (the course
+/// runs up from the ship), or, side by side, the right.
+fn ring_label_direction(angle_deg: f64) -> Vec2 {
+    let d = angle_deg.to_radians();
+    // The wind's screen direction is (sin δ, cos δ) from the ship to its handle.
+    let a = vec2(d.cos() as f32, -(d.sin() as f32));
+    let b = -a;
+    if (a.y - b.y).abs() > 1e-3 {
+        if a.y > b.y {
+            a
+        } else {
+            b
+        }
+    } else if a.x >= b.x {
+        a
+    } else {
+        b
+    }
 }
 
 /// The label anchor that puts text beyond a point in direction `u`.

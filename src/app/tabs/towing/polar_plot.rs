@@ -90,6 +90,23 @@ fn point_text(r: &PolarRow) -> String {
     ])
 }
 
+/// Room left of the half disc (the ring labels), right of it and above and below it, points.
+const LEFT: f32 = 62.0;
+const RIGHT: f32 = 56.0;
+const V_MARGIN: f32 = 26.0;
+
+/// The half disc's radius in `rect`.
+fn radius_in(rect: Rect) -> f32 {
+    (rect.height() / 2.0 - V_MARGIN)
+        .min(rect.width() - LEFT - RIGHT)
+        .max(40.0)
+}
+
+/// The height at which a polar `w` wide is as large as its width allows.
+pub fn height_for_width(w: f32) -> f32 {
+    2.0 * ((w - LEFT - RIGHT).max(40.0) + V_MARGIN)
+}
+
 /// Draw the polar of `rows` into `rect`, with the angle flying now marked; a click on a
 /// point queues its flight.
 pub fn polar_plot(
@@ -110,11 +127,8 @@ pub fn polar_plot(
             .filter_map(|r| r.forward_mean_n)
             .map(|f| f / 1e3),
     );
-    let left = 62.0;
-    let radius = (rect.height() / 2.0 - 26.0)
-        .min(rect.width() - left - 56.0)
-        .max(40.0);
-    let c = pos2(rect.left() + left, rect.center().y);
+    let radius = radius_in(rect);
+    let c = pos2(rect.left() + LEFT, rect.center().y);
     // δ (0: wind from behind, at the bottom) to a screen point: from starboard on the right.
     let at = |delta: f64, share: f32| {
         let a = delta.abs().to_radians() as f32;
