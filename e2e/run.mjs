@@ -935,12 +935,17 @@ test('#view=towing&wind.angle_deg=60 flies; towing.forward_mean_n equals kiteloo
 
 test('#view=towing&polar=on computes the polar in the page; its rows equal kiteloop polar\'s; no console error', async ({ browser, url }) => {
   const runs = [['on', 32, []]];
-  // E2E_POLAR_BEST=1 also times the 416-run polar with the best placement.
+  // E2E_POLAR_BEST=1 then times the 416-run polar with the best placement in the same page
+  // (its workers warm), asked for by the link's hash.
   if (process.env.E2E_POLAR_BEST) runs.push(['best', 416, ['--best', 'path.offset_azimuth_deg=-60:60:13']]);
-  for (const [how, n, best] of runs) {
-    const p = await openPage(browser, url, { hash: `view=towing&polar=${how}`, label: `towing-polar-${how}` });
-    try {
-      await p.waitState((s) => s.towing && s.towing.polar.state !== 'idle', 'the polar to start');
+  const p = await openPage(browser, url, { hash: 'view=towing&polar=on', label: 'towing-polar' });
+  try {
+    for (const [how, n, best] of runs) {
+      if (how !== 'on') {
+        await p.page.evaluate((h) => { window.location.hash = h; }, `view=towing&polar=${how}`);
+      }
+      const mine = (q) => q.runs === n && q.best === (how === 'best');
+      await p.waitState((s) => s.towing && s.towing.polar.state !== 'idle' && mine(s.towing.polar), `the ${how} polar to start`);
       let last = 0;
       let workers = 0;
       const done = await p.waitState((s) => {
@@ -955,8 +960,10 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
       // The polar is a job of the worker pool, not stepped on the page's thread.
       assert(workers >= 1, `the polar ran on ${workers} batch workers`);
       assert(q.rows.length === 32, `rows: ${q.rows.length}, expected 16 angles × 2 directions`);
+      const t0 = Date.now();
       const cli = cliJson(['polar', '--format', 'json', '--wind-angles', '0:150:16', ...best,
         '--set', 'sim.duration_s=30', '--set', 'sim.discard_s=10']);
+      const cliS = (Date.now() - t0) / 1000;
       assert(cli.rows.length === q.rows.length, `CLI ${cli.rows.length} rows, page ${q.rows.length}`);
       for (let i = 0; i < q.rows.length; i++) {
         const [a, b] = [q.rows[i], cli.rows[i]];
@@ -968,13 +975,14 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
           relClose(a.forward_mean_n, b.forward_mean_n, 1e-9, `row ${i} forward`);
         }
       }
-      console.log(`[e2e]   polar (${how}) of ${n} runs in the page on ${workers} workers: ${q.elapsed_s.toFixed(1)} s`);
+      const warm = how === 'on' ? 'workers starting with the page' : 'warm workers';
+      console.log(`[e2e]   polar (${how}) of ${n} runs in the page on ${workers} workers (${warm}): ${q.elapsed_s.toFixed(1)} s; kiteloop polar: ${cliS.toFixed(1)} s`);
       await p.screenshot(path.join(OUT, `towing-polar-${how}.png`));
-      await p.finish();
-    } catch (e) {
-      await p.close();
-      throw e;
     }
+    await p.finish();
+  } catch (e) {
+    await p.close();
+    throw e;
   }
 }, { timeout: 700_000 });
 
@@ -1198,7 +1206,7 @@ test('#lesson=4 opens step 4 of the lessons, set up from the defaults at ×1', a
   const p = await openPage(browser, url, { hash: 'lesson=4&path.width_deg=70', label: 'lesson' });
   try {
     const s = await p.waitState((s) => isNum(s.frames) && s.frames > 2, 'data-state.frames > 2');
-    assert(s.lesson && s.lesson.step === 4 && s.lesson.of === 6, `lesson: ${JSON.stringify(s.lesson)}`);
+    assert(s.lesson && s.lesson.step === 4 && s.lesson.of === 8, `lesson: ${JSON.stringify(s.lesson)}`);
     assert(s.tab === 'flight', `tab ${s.tab}`);
     assert(s.speed === 'x1', `speed ${s.speed}`);
     assert(s.permalink === 'lesson=4', `the step starts from the defaults: permalink ${JSON.stringify(s.permalink)}`);

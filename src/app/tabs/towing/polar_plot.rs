@@ -93,7 +93,7 @@ fn point_text(r: &PolarRow) -> String {
 /// Room left of the half disc (the ring labels), right of it and above and below it, points.
 const LEFT: f32 = 62.0;
 const RIGHT: f32 = 56.0;
-const V_MARGIN: f32 = 26.0;
+const V_MARGIN: f32 = 30.0;
 
 /// The half disc's radius in `rect`.
 fn radius_in(rect: Rect) -> f32 {
@@ -192,7 +192,7 @@ pub fn polar_plot(
     ));
     let u = (at(now, 1.0) - c).normalized();
     painter.text(
-        at(now, 1.0) + u * 26.0,
+        at(now, 1.0) + u * 18.0,
         Align2::CENTER_CENTER,
         Tw::Now.fill(&[("deg", &num(now, 0))]),
         font.clone(),
