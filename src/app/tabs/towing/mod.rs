@@ -11,12 +11,13 @@
 pub mod plan;
 pub mod polar_job;
 pub mod polar_plot;
+mod rows;
 
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::capitalised;
 use crate::app::i18n::crash::reason_text;
-use crate::app::i18n::explore::direction_name;
+use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
 use crate::app::tab::{Action, LessonSetup, Shared, Tab};
@@ -171,7 +172,14 @@ impl TowingView {
             ui.add(bar);
             let s = num(job.elapsed_s(), 1);
             let text = match job.phase() {
-                Phase::Running => Tw::Running.fill(&[("done", &done), ("all", &all), ("s", &s)]),
+                Phase::Running => {
+                    let text = Tw::Running.fill(&[("done", &done), ("all", &all), ("s", &s)]);
+                    match job.workers() {
+                        0 => text,
+                        1 => format!("{text} · {}", Ex::OnWorker.fill(&[("n", &1)])),
+                        n => format!("{text} · {}", Ex::OnWorkers.fill(&[("n", &n)])),
+                    }
+                }
                 Phase::Done => Tw::Done.fill(&[("all", &all), ("s", &s)]),
                 Phase::Cancelled => Tw::Cancelled.fill(&[("done", &done), ("all", &all)]),
             };
@@ -201,7 +209,7 @@ impl TowingView {
             };
             ui.label(text);
         }
-        table(ui, rows, best_key, actions);
+        rows::table(ui, rows, best_key, actions);
     }
 }
 
@@ -210,71 +218,6 @@ impl TowingView {
 /// its rings crowd.
 fn polar_height(w: f32, most: f32) -> f32 {
     polar_plot::height_for_width(w).min(most).max(240.0)
-}
-
-/// The polar's points as a table; each number is a button that flies it (the keyboard's
-/// way to a point of the diagram).
-fn table(
-    ui: &mut Ui,
-    rows: &[PolarRow],
-    best_key: Option<&'static str>,
-    actions: &mut Vec<Action>,
-) {
-    if rows.is_empty() {
-        return;
-    }
-    egui::CollapsingHeader::new(Tw::Rows.t())
-        .id_salt("towing_rows")
-        .default_open(false)
-        .show(ui, |ui| {
-            egui::Grid::new("towing_rows_grid")
-                .striped(true)
-                .num_columns(if best_key.is_some() { 4 } else { 3 })
-                .show(ui, |ui| {
-                    ui.strong(format!("{} (°)", Tw::ColAngle.t()));
-                    for d in [Common::DirDown, Common::DirUp] {
-                        ui.strong(Tw::ColForward.fill(&[("dir", &d)]));
-                    }
-                    if best_key.is_some() {
-                        ui.strong(Tw::ColPlace.t());
-                    }
-                    ui.end_row();
-                    let mut angles: Vec<f64> = rows.iter().map(|r| r.wind_angle_deg).collect();
-                    angles.dedup();
-                    for a in angles {
-                        ui.label(num(a, 0));
-                        let of = |d: Direction| {
-                            rows.iter()
-                                .find(|r| r.wind_angle_deg == a && r.direction == d)
-                        };
-                        for d in [Direction::Down, Direction::Up] {
-                            match of(d) {
-                                Some(r) if r.flew => {
-                                    let f = num(r.forward_mean_n.unwrap_or_default() / 1e3, 3);
-                                    if ui.button(f).on_hover_text(Tw::FlyTip.t()).clicked() {
-                                        actions.push(polar_plot::fly(r, best_key));
-                                    }
-                                }
-                                Some(_) => {
-                                    ui.label(Tw::NoFlight.t());
-                                }
-                                None => {
-                                    ui.label("–");
-                                }
-                            }
-                        }
-                        if best_key.is_some() {
-                            let o = |d| {
-                                of(d)
-                                    .and_then(|r| r.placement)
-                                    .map_or("–".into(), |x| num(x, 0))
-                            };
-                            ui.label(format!("{} / {}", o(Direction::Down), o(Direction::Up)));
-                        }
-                        ui.end_row();
-                    }
-                });
-        });
 }
 
 /// The pull at the ship, now and phase-averaged, in plain words with the symbols in the

@@ -1,0 +1,76 @@
+//! The polar's points as a table under the diagram: the keyboard's way to every point (each
+//! number is a button that flies it), and "no flight" in words where nothing flew.
+
+use super::polar_plot;
+use crate::app::i18n::common::Common;
+use crate::app::i18n::num;
+use crate::app::i18n::towing::Tw;
+use crate::app::tab::Action;
+use crate::sim::polar::PolarRow;
+use crate::sim::Direction;
+use egui::Ui;
+
+/// The polar's points as a table; each number is a button that flies it (the keyboard's
+/// way to a point of the diagram).
+pub(super) fn table(
+    ui: &mut Ui,
+    rows: &[PolarRow],
+    best_key: Option<&'static str>,
+    actions: &mut Vec<Action>,
+) {
+    if rows.is_empty() {
+        return;
+    }
+    egui::CollapsingHeader::new(Tw::Rows.t())
+        .id_salt("towing_rows")
+        .default_open(false)
+        .show(ui, |ui| {
+            egui::Grid::new("towing_rows_grid")
+                .striped(true)
+                .num_columns(if best_key.is_some() { 4 } else { 3 })
+                .show(ui, |ui| {
+                    ui.strong(format!("{} (°)", Tw::ColAngle.t()));
+                    for d in [Common::DirDown, Common::DirUp] {
+                        ui.strong(Tw::ColForward.fill(&[("dir", &d)]));
+                    }
+                    if best_key.is_some() {
+                        ui.strong(Tw::ColPlace.t());
+                    }
+                    ui.end_row();
+                    let mut angles: Vec<f64> = rows.iter().map(|r| r.wind_angle_deg).collect();
+                    angles.dedup();
+                    for a in angles {
+                        ui.label(num(a, 0));
+                        let of = |d: Direction| {
+                            rows.iter()
+                                .find(|r| r.wind_angle_deg == a && r.direction == d)
+                        };
+                        for d in [Direction::Down, Direction::Up] {
+                            match of(d) {
+                                Some(r) if r.flew => {
+                                    let f = num(r.forward_mean_n.unwrap_or_default() / 1e3, 3);
+                                    if ui.button(f).on_hover_text(Tw::FlyTip.t()).clicked() {
+                                        actions.push(polar_plot::fly(r, best_key));
+                                    }
+                                }
+                                Some(_) => {
+                                    ui.label(Tw::NoFlight.t());
+                                }
+                                None => {
+                                    ui.label("–");
+                                }
+                            }
+                        }
+                        if best_key.is_some() {
+                            let o = |d| {
+                                of(d)
+                                    .and_then(|r| r.placement)
+                                    .map_or("–".into(), |x| num(x, 0))
+                            };
+                            ui.label(format!("{} / {}", o(Direction::Down), o(Direction::Up)));
+                        }
+                        ui.end_row();
+                    }
+                });
+        });
+}
