@@ -232,3 +232,25 @@ fn theory_dashes(h: &Harness<'static, KiteApp>) -> usize {
     }
     h.output().shapes.iter().map(|c| count(&c.shape)).sum()
 }
+
+#[test]
+fn off_downwind_the_compare_verdict_is_on_the_forward_pull_and_says_so() {
+    for (hash, quantity) in [
+        ("#view=compare&wind.angle_deg=60", "forward"),
+        ("#view=compare", "traction"),
+    ] {
+        let mut app = KiteApp::new_with_hash(hash);
+        app.advance_live(60_000);
+        app.set_running(false);
+        let mut h = harness(app);
+        frames(&mut h, 3);
+        let c = h.state().status_json()["compare"].clone();
+        assert_eq!(c["quantity"], quantity, "{hash}: {c}");
+        let verdict = c["verdict"].as_str().unwrap();
+        let forward = quantity == "forward";
+        assert_eq!(verdict.contains("kN forward"), forward, "{verdict}");
+        assert_eq!(shown(&h, "Compared: the forward pull"), forward, "{hash}");
+        // The page's sentence is the status's (the CLI's English).
+        assert!(shown(&h, verdict), "{hash}: the page does not show «{verdict}»");
+    }
+}

@@ -149,8 +149,6 @@ crate::catalogue! {
             "Quatre vols au lieu de deux\u{a0}: relance la comparaison";
         BothDirections => "Both directions fly every setting here; changing one restarts both. The direction choice above only matters on the Flight tab.",
             "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux. Le choix du sens ci-dessus ne compte que dans l'onglet Vol.";
-        ComparedTraction => "Compared: the line's traction (the wind is from straight astern, the paper's question).",
-            "Comparée\u{a0}: la traction de la ligne (le vent vient de plein arrière, la question de l'article).";
         ComparedForward => "Compared: the forward pull on the ship, T sinΘ cosΦ (the wind is {deg}° off the stern).",
             "Comparée\u{a0}: la traction vers l'avant sur le navire, T sinΘ cosΦ (le vent est à {deg}° de l'arrière).";
         ComparedTip => "Full downwind the verdict compares the line's traction, as the paper does; with the wind at an angle to the course only the part of the pull along the course moves the ship, so the verdict compares that (as kiteloop compare does).",

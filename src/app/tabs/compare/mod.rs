@@ -177,13 +177,12 @@ pub fn live_verdict(run: &LiveRun) -> Verdict {
     compare::verdict_of(stats(0).as_ref(), stats(1).as_ref(), quantity)
 }
 
-/// What the verdict compares, in words: the line's traction full downwind, else the
-/// forward pull at the ship at the wind's angle.
-fn compared(v: &Verdict, wind_angle_deg: f64) -> String {
-    match v.quantity {
-        Quantity::Traction => Fl::ComparedTraction.t().to_string(),
-        Quantity::Forward => Fl::ComparedForward.fill(&[("deg", &num(wind_angle_deg, 0))]),
-    }
+/// What the verdict compares, in words, when it is not the paper's traction: the forward
+/// pull at the ship at the wind's angle (None full downwind, where the tab reads as it
+/// always did).
+fn compared(v: &Verdict, wind_angle_deg: f64) -> Option<String> {
+    (v.quantity == Quantity::Forward)
+        .then(|| Fl::ComparedForward.fill(&[("deg", &num(wind_angle_deg, 0))]))
 }
 
 /// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
@@ -193,8 +192,10 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     let v = live_verdict(run);
     let big = if shared.narrow { 15.0 } else { 17.0 };
     ui.add_space(4.0);
-    ui.label(RichText::new(compared(&v, run.params().wind.angle_deg)).small())
-        .on_hover_text(Fl::ComparedTip.t());
+    if let Some(what) = compared(&v, run.params().wind.angle_deg) {
+        ui.label(RichText::new(what).small())
+            .on_hover_text(Fl::ComparedTip.t());
+    }
     ui.label(RichText::new(verdict_text(&v)).size(big).strong())
         .on_hover_text(Fl::VerdictTip.t());
     let t = run.output().time_s;
