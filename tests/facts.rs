@@ -56,7 +56,7 @@ const STUDY_TEXT: [&str; 2] = [
 
 const COMPARE_TEXT: [&str; 2] = [
     "                         down-loops     up-loops\nmean traction, kN             1.711        1.706\nmax traction, kN              2.664        2.943\nmin traction, kN              1.199        1.147\namplitude, %                   85.6        105.2\nperiod, s                      6.92         7.03\nDEL, kN                       1.076        1.309\nloops                             8            8\nmean forward, kN              1.570        1.567\nmean sideways, kN            -0.001       -0.001\nheeling moment, kN·m         -0.001       -0.001\nAfter 8 loops each: down-loops pull 0.2687 % ± 0.0015 % more than up-loops (1.711 vs 1.706 kN); its lines see a 17.8 % lower fatigue load (damage-equivalent load 1.076 vs 1.309 kN); their traction swings by 86 % vs 105 % of the mean.\n",
-    "                         down-loops     up-loops\nmean traction, kN             0.000        1.642\nmax traction, kN              0.000        2.997\nmin traction, kN              0.000        0.268\namplitude, %                    0.0        166.2\nperiod, s                      0.00        17.81\nDEL, kN                       0.000        1.591\nloops                             0            2\nmean forward, kN              0.000        1.349\nmean sideways, kN             0.000       -0.000\nheeling moment, kN·m          0.000       -0.000\nthe down-loop run crashed at 18.1 s: the kite left the upper hemisphere (colatitude 90.0° ≥ 90°)\nNot a single loop averaged in both directions yet: keep flying.\n",
+    "                         down-loops     up-loops\nmean traction, kN             0.000        1.642\nmax traction, kN              0.000        2.997\nmin traction, kN              0.000        0.268\namplitude, %                    0.0        166.2\nperiod, s                      0.00        17.81\nDEL, kN                       0.000        1.591\nloops                             0            2\nmean forward, kN              0.000        1.349\nmean sideways, kN             0.000        0.000\nheeling moment, kN·m          0.000        0.000\nthe down-loop run crashed at 18.1 s: the kite left the upper hemisphere (colatitude 90.0° ≥ 90°)\nNot a single loop averaged in both directions yet: keep flying.\n",
 ];
 
 const PENDULUM_CRASHES: [&str; 2] = [
@@ -277,7 +277,7 @@ fn real_crashes_keep_their_english() {
 #[test]
 fn every_crash_reason_keeps_its_english() {
     // The reasons no real run above reaches, as the core wrote them, and the numbers'
-    // decimals (a height of −4 mm is written as the core rounded it).
+    // decimals (a height of −4 mm rounds to a zero, written without a sign).
     let cases = [
         (
             CrashReason::NonFiniteState,
@@ -285,7 +285,7 @@ fn every_crash_reason_keeps_its_english() {
         ),
         (
             CrashReason::HitWater { height_m: -0.004 },
-            "the kite hit the water (height -0.00 m)",
+            "the kite hit the water (height 0.00 m)",
         ),
         (
             CrashReason::LeftHemisphere {

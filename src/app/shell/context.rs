@@ -62,10 +62,7 @@ impl Context {
             lang,
             last_good: LastGood::default(),
             text_px_min: 0.0,
-            embed: matches!(
-                platform::read_query("embed").as_deref(),
-                Some("1" | "true")
-            ),
+            embed: matches!(platform::read_query("embed").as_deref(), Some("1" | "true")),
         }
     }
 

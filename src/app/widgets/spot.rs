@@ -3,6 +3,7 @@
 
 use crate::sim::compare::Verdict;
 use crate::sim::live::Averages;
+use crate::sim::polar::PolarRow;
 use crate::sim::sweep::{Axis, SweepRow};
 use crate::sim::{Direction, Model, Params, StepOutput};
 use egui::Ui;
@@ -22,6 +23,10 @@ pub enum Spot {
     CompareResults,
     /// The Explore tab's results.
     ExploreResults,
+    /// The live traction plot (with the simple theory beside the simulation).
+    TractionPlot,
+    /// The Towing tab's polar.
+    TowingPolar,
 }
 
 /// Outline `rect` when the open lesson points at `here` (a pulsing amber frame).
@@ -61,4 +66,8 @@ pub struct Facts<'a> {
     pub explore_axes: Vec<Axis>,
     /// The direction and model whose runs the Explore tab's heat map shows.
     pub explore_map: Option<(Direction, Model)>,
+    /// The Towing tab's polar rows so far and its progress while it runs (None: not
+    /// running).
+    pub polar: Vec<&'a PolarRow>,
+    pub polar_progress: Option<f64>,
 }

@@ -11,17 +11,19 @@
 pub mod plan;
 pub mod polar_job;
 pub mod polar_plot;
+mod rows;
 
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::capitalised;
 use crate::app::i18n::crash::reason_text;
-use crate::app::i18n::explore::direction_name;
+use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
-use crate::app::tab::{Action, Shared, Tab};
+use crate::app::tab::{Action, LessonSetup, Shared, Tab};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::sliders::{Held, Look};
+use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::theme;
 use crate::sim::polar::{forward_angles, PolarRow};
 use crate::sim::{Direction, Params};
@@ -130,6 +132,13 @@ impl TowingView {
 
     /// The polar: its buttons, progress, diagram and table.
     fn polar_ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
+        let top = ui.cursor().min;
+        self.polar_parts(ui, shared, actions, h);
+        let r = egui::Rect::from_min_max(top, ui.min_rect().max);
+        outline(ui, r, shared.highlight, Spot::TowingPolar);
+    }
+
+    fn polar_parts(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
         ui.strong(Tw::PolarTitle.t());
         let running = self.running();
         ui.horizontal_wrapped(|ui| {
@@ -163,7 +172,14 @@ impl TowingView {
             ui.add(bar);
             let s = num(job.elapsed_s(), 1);
             let text = match job.phase() {
-                Phase::Running => Tw::Running.fill(&[("done", &done), ("all", &all), ("s", &s)]),
+                Phase::Running => {
+                    let text = Tw::Running.fill(&[("done", &done), ("all", &all), ("s", &s)]);
+                    match job.workers() {
+                        0 => text,
+                        1 => format!("{text} · {}", Ex::OnWorker.fill(&[("n", &1)])),
+                        n => format!("{text} · {}", Ex::OnWorkers.fill(&[("n", &n)])),
+                    }
+                }
                 Phase::Done => Tw::Done.fill(&[("all", &all), ("s", &s)]),
                 Phase::Cancelled => Tw::Cancelled.fill(&[("done", &done), ("all", &all)]),
             };
@@ -193,73 +209,15 @@ impl TowingView {
             };
             ui.label(text);
         }
-        table(ui, rows, best_key, actions);
+        rows::table(ui, rows, best_key, actions);
     }
 }
 
-/// The polar's points as a table; each number is a button that flies it (the keyboard's
-/// way to a point of the diagram).
-fn table(
-    ui: &mut Ui,
-    rows: &[PolarRow],
-    best_key: Option<&'static str>,
-    actions: &mut Vec<Action>,
-) {
-    if rows.is_empty() {
-        return;
-    }
-    egui::CollapsingHeader::new(Tw::Rows.t())
-        .id_salt("towing_rows")
-        .default_open(false)
-        .show(ui, |ui| {
-            egui::Grid::new("towing_rows_grid")
-                .striped(true)
-                .num_columns(if best_key.is_some() { 4 } else { 3 })
-                .show(ui, |ui| {
-                    ui.strong(format!("{} (°)", Tw::ColAngle.t()));
-                    for d in [Common::DirDown, Common::DirUp] {
-                        ui.strong(Tw::ColForward.fill(&[("dir", &d)]));
-                    }
-                    if best_key.is_some() {
-                        ui.strong(Tw::ColPlace.t());
-                    }
-                    ui.end_row();
-                    let mut angles: Vec<f64> = rows.iter().map(|r| r.wind_angle_deg).collect();
-                    angles.dedup();
-                    for a in angles {
-                        ui.label(num(a, 0));
-                        let of = |d: Direction| {
-                            rows.iter()
-                                .find(|r| r.wind_angle_deg == a && r.direction == d)
-                        };
-                        for d in [Direction::Down, Direction::Up] {
-                            match of(d) {
-                                Some(r) if r.flew => {
-                                    let f = num(r.forward_mean_n.unwrap_or_default() / 1e3, 3);
-                                    if ui.button(f).on_hover_text(Tw::FlyTip.t()).clicked() {
-                                        actions.push(polar_plot::fly(r, best_key));
-                                    }
-                                }
-                                Some(_) => {
-                                    ui.label(Tw::NoFlight.t());
-                                }
-                                None => {
-                                    ui.label("–");
-                                }
-                            }
-                        }
-                        if best_key.is_some() {
-                            let o = |d| {
-                                of(d)
-                                    .and_then(|r| r.placement)
-                                    .map_or("–".into(), |x| num(x, 0))
-                            };
-                            ui.label(format!("{} / {}", o(Direction::Down), o(Direction::Up)));
-                        }
-                        ui.end_row();
-                    }
-                });
-        });
+/// The polar's height in a column `w` wide, at most `most`: as high as its half disc is
+/// wide ([`polar_plot::height_for_width`]), so a large screen shows a large polar, and never so low that
+/// its rings crowd.
+fn polar_height(w: f32, most: f32) -> f32 {
+    polar_plot::height_for_width(w).min(most).max(240.0)
 }
 
 /// The pull at the ship, now and phase-averaged, in plain words with the symbols in the
@@ -364,6 +322,8 @@ pub struct PolarStatus<'a> {
     pub runs: usize,
     /// Wall time since it started (to its end), s.
     pub elapsed_s: f64,
+    /// Batch workers it runs on (0: stepped on the page).
+    pub workers: usize,
     /// The rows of the angles whose runs all ended, as `kiteloop polar --format json`'s.
     pub rows: &'a [PolarRow],
 }
@@ -443,6 +403,20 @@ impl Tab for TowingView {
         }
     }
 
+    fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, facts: &mut Facts<'a>) {
+        if let Some(j) = &self.polar {
+            facts.polar = j.rows().iter().collect();
+            facts.polar_progress = (j.phase() == Phase::Running).then(|| j.progress());
+        }
+    }
+
+    fn lesson_setup(&mut self, setup: &LessonSetup, shows: bool, params: &Params) {
+        if shows && setup.polar {
+            self.best = false;
+            self.start_polar(params);
+        }
+    }
+
     fn advance(&mut self, budget_ms: f64, _front: bool) {
         if let Some(j) = &mut self.polar {
             j.advance(Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3));
@@ -468,6 +442,7 @@ impl Tab for TowingView {
                 runs_done: 0,
                 runs: 0,
                 elapsed_s: 0.0,
+                workers: 0,
                 rows: &[],
             },
             Some(j) => PolarStatus {
@@ -477,6 +452,7 @@ impl Tab for TowingView {
                 runs_done: j.counts().0,
                 runs: j.counts().1,
                 elapsed_s: j.elapsed_s(),
+                workers: j.workers(),
                 rows: j.rows(),
             },
         };
@@ -526,7 +502,7 @@ impl Tab for TowingView {
                             ui.separator();
                             readouts(ui, shared.run);
                         });
-                    let polar_h = (h * 0.6).clamp(240.0, 520.0);
+                    let polar_h = polar_height(cols[1].available_width(), h * 0.7);
                     egui::ScrollArea::vertical()
                         .id_salt("towing_right")
                         .show(&mut cols[1], |ui| {
@@ -542,7 +518,8 @@ impl Tab for TowingView {
                         ui.separator();
                         readouts(ui, shared.run);
                         ui.separator();
-                        self.polar_ui(ui, shared, actions, 380.0);
+                        let polar_h = polar_height(ui.available_width(), 420.0);
+                        self.polar_ui(ui, shared, actions, polar_h);
                     });
             }
         });
