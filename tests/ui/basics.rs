@@ -503,7 +503,9 @@ fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
     assert_eq!(rows[4].values["path.width_deg"], 50.0);
     // The best point is named, and "Fly this" flies it on the Flight tab.
     let best = sweep::best(&rows, sweep::Metric::Mean).unwrap().clone();
-    assert!(h.query_by_label_contains("Best: figure width = ").is_some());
+    assert!(h
+        .query_by_label_contains("Best: figure width (side to side) = ")
+        .is_some());
     h.get_by_label("Fly this").click();
     h.run_steps(2);
     let app = h.state();

@@ -75,7 +75,10 @@ fn a_french_sweep_shows_decimal_commas() {
     let mean = num_in(Lang::Fr, mean_n / 1e3, 3);
     assert!(mean.contains(','), "{mean}");
     h.get_by_label(&mean);
-    assert!(shown(&h, "Meilleur : largeur de la figure = "));
+    assert!(shown(
+        &h,
+        "Meilleur : largeur de la figure (d'un bord à l'autre) = "
+    ));
     assert!(shown(&h, " vols terminés en ") && shown(&h, ","));
     for m in [Ex::ExportCsv, Ex::ExportJson, Ex::FlyThis] {
         h.get_by_label(m.text_in(Lang::Fr));
@@ -131,7 +134,8 @@ fn a_best_point_on_the_edge_says_so() {
         })
         .unwrap();
     let width = best["values"]["path.width_deg"].as_f64().unwrap();
-    let edge = "Au bord de la plage balayée (largeur de la figure\u{a0}: la plus";
+    let edge =
+        "Au bord de la plage balayée (largeur de la figure (d'un bord à l'autre)\u{a0}: la plus";
     assert_eq!(shown(&h, edge), width != 40.0, "best at {width}");
     if width == 50.0 {
         assert!(shown(&h, "la plus grande valeur essayée)"));

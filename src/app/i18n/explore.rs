@@ -11,14 +11,6 @@ crate::catalogue! {
         Heading => "Explore: parameter sweeps", "Explorer : balayages de paramètres";
         Sweep => "Sweep", "Balayage";
 
-        KeyWidth => "figure width", "largeur de la figure";
-        KeyHeight => "figure height", "hauteur de la figure";
-        KeyColatitude => "centre colatitude", "colatitude du centre";
-        KeyOffset => "offset (azimuth of the centre)", "décalage (azimut du centre)";
-        KeyKp => "K_p (proportional gain)", "K_p (gain proportionnel)";
-        KeyKd => "K_d (derivative gain)", "K_d (gain dérivé)";
-        KeyTr => "TR (validation time)", "TR (temps de validation)";
-        KeyWind => "wind speed", "vitesse du vent";
 
         PresetSize => "Figure size", "Taille de la figure";
         PresetSizeTip => "Figure width 20 to 60 deg (9 points) by height 5 to 25 deg (5 points), both directions: fills the form and runs it",

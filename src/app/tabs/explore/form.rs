@@ -4,6 +4,7 @@
 
 use super::ExploreView;
 use crate::app::i18n::explore::{field_text, parse_field, Ex};
+use crate::app::i18n::params::param_name;
 use crate::app::i18n::{common::Common, num};
 use crate::app::tab::{Action, Shared};
 use crate::app::widgets::controls::tooltip;
@@ -13,22 +14,17 @@ use crate::sim::sweep::{self, Axis, SweepSpec, QUICK_DISCARD_S, QUICK_DURATION_S
 use crate::sim::{Direction, Model, Params};
 use egui::{RichText, Ui};
 
-/// The keys offered first: (key, plain name, default range lo, hi, points).
-pub const COMMON_KEYS: [(&str, Ex, f64, f64, usize); 8] = [
-    ("path.width_deg", Ex::KeyWidth, 20.0, 60.0, 9),
-    ("path.height_deg", Ex::KeyHeight, 5.0, 25.0, 5),
-    (
-        "path.centre_colatitude_deg",
-        Ex::KeyColatitude,
-        50.0,
-        75.0,
-        6,
-    ),
-    ("path.offset_azimuth_deg", Ex::KeyOffset, 0.0, 30.0, 7),
-    ("controller.kp", Ex::KeyKp, 1.0, 5.0, 5),
-    ("controller.kd", Ex::KeyKd, 0.5, 1.7, 4),
-    ("controller.tr_s", Ex::KeyTr, 0.2, 1.0, 5),
-    ("wind.speed_ref_m_s", Ex::KeyWind, 5.0, 12.0, 8),
+/// The keys offered first: (key, default range lo, hi, points). Their names are the
+/// sliders' ([`param_name`]): one name per parameter in each language.
+pub const COMMON_KEYS: [(&str, f64, f64, usize); 8] = [
+    ("path.width_deg", 20.0, 60.0, 9),
+    ("path.height_deg", 5.0, 25.0, 5),
+    ("path.centre_colatitude_deg", 50.0, 75.0, 6),
+    ("path.offset_azimuth_deg", 0.0, 30.0, 7),
+    ("controller.kp", 1.0, 5.0, 5),
+    ("controller.kd", 0.5, 1.7, 4),
+    ("controller.tr_s", 0.2, 1.0, 5),
+    ("wind.speed_ref_m_s", 5.0, 12.0, 8),
 ];
 
 /// The presets: name, what it does, and its axes (`KEY:LO:HI:N`); both directions, seed.
@@ -45,13 +41,10 @@ pub const PRESETS: [(Ex, Ex, [&str; 2]); 2] = [
     ),
 ];
 
-/// A key's plain name in the page's language ("figure width"; the dotted key itself for
-/// the others).
+/// A key's plain name in the page's language, the sliders' own ("figure width (side to
+/// side)"; the dotted key itself for a key without words).
 pub fn plain_name(key: &str) -> &str {
-    COMMON_KEYS
-        .iter()
-        .find(|c| c.0 == key)
-        .map_or(key, |c| c.1.t())
+    param_name(key)
 }
 
 /// A number field in the page's language (a decimal comma in French, typed or shown).
@@ -74,9 +67,9 @@ fn default_axis(key: &str) -> Axis {
     if let Some(c) = COMMON_KEYS.iter().find(|c| c.0 == key) {
         return Axis {
             key: key.into(),
-            lo: c.2,
-            hi: c.3,
-            n: c.4,
+            lo: c.1,
+            hi: c.2,
+            n: c.3,
         };
     }
     let d = keys::get(&Params::default(), key)
@@ -193,10 +186,8 @@ fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
         .selected_text(plain_name(&axis.key))
         .width(220.0)
         .show_ui(ui, |ui| {
-            for (k, name, ..) in COMMON_KEYS {
-                let unit = keys::spec(k).map_or("", |s| s.unit);
-                let text = format!("{} ({unit})", name.t());
-                ui.selectable_value(&mut axis.key, k.to_string(), text);
+            for (k, ..) in COMMON_KEYS {
+                ui.selectable_value(&mut axis.key, k.to_string(), axis_label(k));
             }
             ui.separator();
             ui.label(RichText::new(Ex::Advanced.t()).strong());
