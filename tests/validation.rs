@@ -396,7 +396,8 @@ fn fingerprint_check_passes() {
 /// [`fingerprint_check`], bit for bit.
 #[test]
 fn the_fingerprint_read_off_a_batch_report_equals_fingerprint_check() {
-    use kiteloop::sim::protocol::{run_batch_item, BatchItem, Reply};
+    use kiteloop::sim::batch::run_batch_item;
+    use kiteloop::sim::protocol::{BatchItem, Reply};
     use kiteloop::sim::validation::{fingerprint_check, fingerprint_check_of, fingerprint_params};
     let whole = fingerprint_check(|_| {});
     let item = BatchItem::fly(fingerprint_params(), None);
@@ -413,7 +414,8 @@ fn the_fingerprint_read_off_a_batch_report_equals_fingerprint_check() {
 /// same as [`acado_replay`]'s, through the wire.
 #[test]
 fn the_replay_as_a_batch_item_equals_acado_replay() {
-    use kiteloop::sim::protocol::{run_batch_item, BatchItem, Reply, Task};
+    use kiteloop::sim::batch::run_batch_item;
+    use kiteloop::sim::protocol::{BatchItem, Reply, Task};
     use kiteloop::sim::validation::acado_replay;
     let item = BatchItem {
         task: Task::AcadoReplay,

@@ -26,8 +26,9 @@ fn main() {
 #[cfg(target_arch = "wasm32")]
 mod worker {
     use kiteloop::app::engine::wire;
+    use kiteloop::sim::batch::run_batch_item;
     use kiteloop::sim::live::LiveCore;
-    use kiteloop::sim::protocol::{run_batch_item, BatchItem, Command, Reply};
+    use kiteloop::sim::protocol::{BatchItem, Command, Reply};
     use std::cell::RefCell;
     use std::rc::Rc;
     use wasm_bindgen::prelude::*;

@@ -27,7 +27,7 @@ pub struct PaperFigures {
 pub fn paper_figures() -> PaperFigures {
     static FIGURES: OnceLock<PaperFigures> = OnceLock::new();
     *FIGURES.get_or_init(|| {
-        let rows = super::study::published();
+        let rows = super::table4::published();
         let mean = |case: &str, dir: &str| {
             let r = rows.iter().find(|r| r.case == case && r.direction == dir);
             r.expect("Table 4 has every case and direction").mean_kn
@@ -87,7 +87,7 @@ impl PaperFinding {
     /// The finding as `table4.json` states it (the paper's reference data, in English).
     pub fn english(self) -> &'static str {
         static TEXTS: OnceLock<Vec<String>> = OnceLock::new();
-        let texts = TEXTS.get_or_init(super::study::reference_findings);
+        let texts = TEXTS.get_or_init(super::table4::reference_findings);
         &texts[self as usize]
     }
 }

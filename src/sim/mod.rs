@@ -2,6 +2,7 @@
 //! Houska–Diehl baseline, the PID figure-eight controller and phase averaging.
 //! Depends on glam and serde only; no UI types.
 
+pub mod batch;
 pub mod compare;
 pub mod controller;
 pub mod crash;
@@ -27,6 +28,7 @@ pub mod studies;
 pub mod study;
 pub mod sweep;
 pub mod sweep_row;
+pub mod table4;
 pub mod towing;
 pub mod validation;
 pub mod winch;

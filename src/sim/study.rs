@@ -13,41 +13,7 @@ use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-/// The published Table 4 and findings (copied from the paper's reference data).
-pub const TABLE4_JSON: &str = include_str!("reference/table4.json");
-
-/// One published row of Table 4.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-pub struct PublishedRow {
-    pub case: String,
-    pub direction: String,
-    pub mean_kn: f64,
-    pub loss_pct: Option<f64>,
-    pub max_kn: f64,
-    pub min_kn: f64,
-    pub amplitude_kn: f64,
-    pub amplitude_pct: f64,
-}
-
-#[derive(Deserialize)]
-struct Reference {
-    cases: Vec<PublishedRow>,
-    findings: Vec<String>,
-}
-
-fn reference() -> Reference {
-    serde_json::from_str(TABLE4_JSON).expect("embedded table4.json parses")
-}
-
-/// The published rows.
-pub fn published() -> Vec<PublishedRow> {
-    reference().cases
-}
-
-/// The paper's findings as `table4.json` states them, in its order.
-pub(crate) fn reference_findings() -> Vec<String> {
-    reference().findings
-}
+pub use super::table4::{published, PublishedRow, TABLE4_JSON};
 
 /// One simulated case.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -401,10 +367,9 @@ fn find<'a>(cases: &'a [CaseResult], case: &str, dir: &str, model: &str) -> Opti
 
 /// Compare with Table 4 and check each finding (on the seed model).
 pub fn assemble(cases: Vec<CaseResult>) -> StudyResult {
-    let reference = reference();
+    let published = published();
     let get = |c: &str, d: &str| find(&cases, c, d, "seed");
-    let comparison = reference
-        .cases
+    let comparison = published
         .iter()
         .filter_map(|row| {
             let r = get(&row.case, &row.direction)?;
@@ -541,7 +506,7 @@ mod tests {
         let items = paper_batch(&base, 9);
         assert_eq!(items.len(), 8);
         let mut seen = 0.0;
-        let r = super::super::protocol::run_batch_item(&items[3], |f| seen = f).unwrap();
+        let r = super::super::batch::run_batch_item(&items[3], |f| seen = f).unwrap();
         assert_eq!((r.job, r.index), (9, 3));
         assert_eq!(
             (r.report.direction.as_str(), r.report.model.as_str()),

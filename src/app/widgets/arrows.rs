@@ -3,9 +3,20 @@
 //! the two drags and the tether pull in nearly the same olive, so the colour alone cannot
 //! say which arrow is the traction.
 
-use crate::app::widgets::legends::FORCE_NAMES;
+use crate::app::i18n::flight::Fl;
 use crate::app::widgets::theme::Palette;
 use egui::{vec2, FontId, Painter, Pos2, Rect, Shape, Stroke, Vec2};
+
+/// The force arrows' legend names, in [`crate::sim::Forces::to_array`]'s order and then the
+/// apparent wind; their colours are the palette's `forces`.
+pub const FORCE_NAMES: [Fl; 6] = [
+    Fl::ForceLift,
+    Fl::ForceKiteDrag,
+    Fl::ForceLineDrag,
+    Fl::ForceGravity,
+    Fl::ForceTether,
+    Fl::ForceWind,
+];
 
 /// How an arrow's shaft is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,22 +3,11 @@
 
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
-use crate::app::widgets::arrows;
+use crate::app::widgets::arrows::{self, FORCE_NAMES};
 use crate::app::widgets::theme::ramp;
 use crate::app::widgets::theme::Palette;
 use crate::sim::StepOutput;
 use egui::{pos2, vec2, Align2, FontId, Painter, Rect, Stroke};
-
-/// The force arrows' legend names, in [`crate::sim::Forces::to_array`]'s order and then the
-/// apparent wind; their colours are the palette's `forces`.
-pub const FORCE_NAMES: [Fl; 6] = [
-    Fl::ForceLift,
-    Fl::ForceKiteDrag,
-    Fl::ForceLineDrag,
-    Fl::ForceGravity,
-    Fl::ForceTether,
-    Fl::ForceWind,
-];
 
 /// The trail's colour key in the bottom-left corner of `rect`: 0 to `hi_kn`, in kN.
 pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette) {

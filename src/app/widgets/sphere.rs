@@ -18,7 +18,7 @@ use crate::sim::{Params, StepOutput};
 use egui::{vec2, Color32, FontId, Painter, Pos2, Rect, Response, Shape, Stroke, Ui};
 use glam::DVec3;
 
-pub use crate::app::widgets::legends::FORCE_NAMES;
+pub use crate::app::widgets::arrows::FORCE_NAMES;
 pub use crate::app::widgets::projection::{Camera, Projector, SphereGeometry};
 pub use crate::app::widgets::theme::{ramp, trail_colour, TRAIL_SCALE_N};
 

@@ -5,10 +5,12 @@ use kiteloop::sim::keys::{self, specs};
 use kiteloop::sim::report::{self, RunReport};
 use kiteloop::sim::{compare, study};
 use kiteloop::sim::{Params, Simulation};
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Instant;
+
+use crate::args::{apply_sets, build_params, invalid, with_progress, Progress};
 
 #[derive(Parser)]
 #[command(name = "kiteloop", version, about = "Traction-kite figure-eight simulator (headless)", long_about = None)]
@@ -92,98 +94,6 @@ enum Cmd {
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<PathBuf>,
     },
-}
-
-pub(crate) fn invalid(msg: impl std::fmt::Display) -> ExitCode {
-    eprintln!("kiteloop: invalid input: {msg}");
-    ExitCode::from(2)
-}
-
-pub(crate) fn build_params(config: Option<&PathBuf>, set: &[String]) -> Result<Params, String> {
-    let mut p = match config {
-        Some(f) => {
-            let text = std::fs::read_to_string(f)
-                .map_err(|e| format!("cannot read {}: {e}", f.display()))?;
-            keys::params_from_json_str(&text).map_err(|e| format!("{}: {e}", f.display()))?
-        }
-        None => Params::default(),
-    };
-    apply_sets(&mut p, set)?;
-    keys::validate(&p).map_err(|e| e.to_string())?;
-    Ok(p)
-}
-
-pub(crate) fn apply_sets(p: &mut Params, set: &[String]) -> Result<(), String> {
-    let mut errs = Vec::new();
-    for kv in set {
-        match kv.split_once('=') {
-            Some((k, v)) => {
-                if let Err(e) = keys::set_text(p, k.trim(), v) {
-                    errs.push(e.to_string());
-                }
-            }
-            None => errs.push(format!("--set {kv}: expected KEY=VALUE")),
-        }
-    }
-    if errs.is_empty() {
-        Ok(())
-    } else {
-        Err(errs.join("\n"))
-    }
-}
-
-/// A progress bar on stderr, shown only on a terminal and only after one second.
-struct Progress {
-    start: Instant,
-    bar: Option<indicatif::ProgressBar>,
-    tty: bool,
-    label: String,
-}
-
-impl Progress {
-    fn new(label: &str) -> Self {
-        Self {
-            start: Instant::now(),
-            bar: None,
-            tty: std::io::stderr().is_terminal(),
-            label: label.into(),
-        }
-    }
-    fn set(&mut self, fraction: f64) {
-        if !self.tty || self.start.elapsed() < Duration::from_secs(1) {
-            return;
-        }
-        let bar = self.bar.get_or_insert_with(|| {
-            let b = indicatif::ProgressBar::new(1000);
-            b.set_style(
-                indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% eta {eta}")
-                    .expect("template")
-                    .progress_chars("=> "),
-            );
-            b.set_message(self.label.clone());
-            b
-        });
-        bar.set_position((fraction * 1000.0) as u64);
-    }
-    fn finish(self) {
-        if let Some(b) = self.bar {
-            b.finish_and_clear();
-        }
-    }
-}
-
-/// Run `work` with a progress callback usable from several threads.
-pub(crate) fn with_progress<T>(label: &str, work: impl FnOnce(&(dyn Fn(f64) + Sync)) -> T) -> T {
-    let progress = std::sync::Mutex::new(Progress::new(label));
-    let out = work(&|f| {
-        if let Ok(mut p) = progress.lock() {
-            p.set(f)
-        }
-    });
-    if let Ok(p) = progress.into_inner() {
-        p.finish();
-    }
-    out
 }
 
 pub fn main() -> ExitCode {

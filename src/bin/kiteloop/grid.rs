@@ -3,7 +3,7 @@
 //! parallel, optionally one shard of it. The flags for the base, the directions and models,
 //! the output, the threads and the shard, their checks, and the parallel run are here once.
 
-use crate::cli::{build_params, with_progress};
+use crate::args::{build_params, with_progress};
 use kiteloop::sim::keys;
 use kiteloop::sim::sweep::{self, parse_directions, parse_models, Shard, SweepPoint, SweepRow};
 use kiteloop::sim::{Direction, Model, Params};

@@ -4,6 +4,8 @@
 //! 2 invalid input, 3 the kite crashed or a flight stopped early (JSON still printed).
 
 #[cfg(not(target_arch = "wasm32"))]
+mod args;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod grid;

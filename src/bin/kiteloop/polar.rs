@@ -2,7 +2,7 @@
 //! parallel, as text, JSON or CSV, with an optional SVG polar diagram; `--best` tries each
 //! placement of the figure at every angle and keeps the one that pulls the ship forward most.
 
-use crate::cli::invalid;
+use crate::args::invalid;
 use crate::grid::{Grid, GridArgs, TableFormat};
 use kiteloop::sim::compare::fixed;
 use kiteloop::sim::polar::{

@@ -1,6 +1,6 @@
 //! `kiteloop study duration | figure-size`: the studies of docs/STUDIES.md.
 
-use crate::cli::{apply_sets, invalid, with_progress};
+use crate::args::{apply_sets, invalid, with_progress};
 use kiteloop::sim::keys;
 use kiteloop::sim::studies::{self, DurationStudy, FigureStudy};
 use kiteloop::sim::sweep::{self, SweepReport, QUICK_DISCARD_S, QUICK_DURATION_S};

@@ -1,7 +1,7 @@
 //! `kiteloop sweep`: one or two keys over a grid, in parallel, as text, JSON or CSV, with an
 //! optional SVG plot; `--shard I/N` runs a deterministic part of the grid.
 
-use crate::cli::invalid;
+use crate::args::invalid;
 use crate::grid::{Grid, GridArgs, TableFormat};
 use crate::plot::{best_shown, Shown};
 use kiteloop::sim::sweep::{self, best, Axis, Metric, SweepReport, SweepRow, SweepSpec};

@@ -2,7 +2,7 @@
 //! and `kiteloop fly` (a schedule of controls flown open loop). The core returns numbers and
 //! enums (`sim::validation`, `sim::schedule`); the words are here.
 
-use crate::cli::invalid;
+use crate::args::invalid;
 use kiteloop::sim::schedule::{fly, Schedule, Stopped, TableError, WinchStep};
 use kiteloop::sim::validation::{
     acado_node_state, acado_replay_with, acado_states, AcadoReport, OrbitState, ACADO_DT_S,

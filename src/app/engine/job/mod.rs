@@ -6,7 +6,7 @@
 //! On the web the items run on the warm pool of batch workers ([`pool`]); natively, in
 //! tests, with `?worker=0`, or once no worker is left, they are stepped on the page's thread
 //! within the time the caller gives each frame ([`page`]). The results are the same either
-//! way: both run [`crate::sim::protocol::run_batch_item`]'s run.
+//! way: both run [`crate::sim::batch::run_batch_item`]'s run.
 //!
 //! This module is the only place of the app that chooses between the two (the live run's
 //! worker is [`crate::app::engine::live`]'s).

@@ -4,7 +4,8 @@
 //! does not depend on where it was computed.
 
 use super::Outcome;
-use crate::sim::protocol::{run_batch_item, BatchItem, BatchResult, PathSampler, Task};
+use crate::sim::batch::{run_batch_item, PathSampler};
+use crate::sim::protocol::{BatchItem, BatchResult, Task};
 use crate::sim::report::RunReport;
 use crate::sim::Simulation;
 use std::collections::VecDeque;

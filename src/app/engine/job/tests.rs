@@ -1,7 +1,8 @@
 //! A job on the page's thread (how it runs natively): progress, results, cancel, failures.
 
 use super::*;
-use crate::sim::protocol::{run_batch_item, PathKeep};
+use crate::sim::batch::run_batch_item;
+use crate::sim::protocol::PathKeep;
 use crate::sim::Params;
 use std::time::Duration;
 

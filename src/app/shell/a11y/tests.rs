@@ -100,7 +100,8 @@ fn the_readouts_carry_the_verdict_on_compare_and_the_lesson_with_its_answer() {
         .iter()
         .find(|r| r.id == "lesson")
         .expect("lesson");
-    assert!(lesson.value.starts_with("Step 5 of 6"), "{}", lesson.value);
+    let step5 = format!("Step 5 of {}", crate::app::shell::learn::STEP_COUNT);
+    assert!(lesson.value.starts_with(&step5), "{}", lesson.value);
     assert!(c.readouts.iter().any(|r| r.id == "question"));
     assert!(
         c.readouts.iter().all(|r| r.id != "answer"),
