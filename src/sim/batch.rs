@@ -5,8 +5,10 @@
 use super::protocol::{BatchItem, BatchResult, PathKeep, Task};
 use super::report::RunReport;
 use super::simulation::Simulation;
+use super::study::{paper_cases, FLOWN_PATH_EVERY_S, FLOWN_PATH_KEEP_S};
 use super::validation::acado_replay;
 use super::ParamErrors;
+use super::Params;
 use glam::DVec3;
 
 #[cfg(doc)]
@@ -82,12 +84,32 @@ pub fn run_batch_item(
     })
 }
 
+/// What a study run keeps of its flown path (the page draws the paths).
+pub const FLOWN_PATH: PathKeep = PathKeep {
+    keep_s: FLOWN_PATH_KEEP_S,
+    every_s: FLOWN_PATH_EVERY_S,
+};
+
+/// The study as a batch job: the eight runs of [`paper_cases`]`(base)`, each keeping its
+/// flown path ([`FLOWN_PATH`]), tagged `job`.
+pub fn paper_batch(base: &Params, job: u64) -> Vec<BatchItem> {
+    paper_cases(base)
+        .into_iter()
+        .enumerate()
+        .map(|(index, (_, params))| BatchItem {
+            job,
+            index,
+            ..BatchItem::fly(params, Some(FLOWN_PATH))
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sim::live::LiveCore;
-    use crate::sim::params::Params;
     use crate::sim::protocol::Reply;
+    use crate::sim::study::run_many;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -162,5 +184,30 @@ mod tests {
             RunReport::new(&short(), &s, 0.0).mean_traction_n.to_bits()
         );
         assert!(r.path.is_empty());
+    }
+
+    #[test]
+    fn a_paper_batch_item_with_its_path_matches_run_many() {
+        let mut base = Params::default();
+        base.sim.duration_s = 60.0;
+        base.sim.discard_s = 20.0;
+        let items = paper_batch(&base, 9);
+        assert_eq!(items.len(), 8);
+        let mut seen = 0.0;
+        let r = run_batch_item(&items[3], |f| seen = f).unwrap();
+        assert_eq!((r.job, r.index), (9, 3));
+        assert_eq!(
+            (r.report.direction.as_str(), r.report.model.as_str()),
+            ("up", "houska-diehl")
+        );
+        assert_eq!(paper_cases(&base)[3].0, "centred");
+        assert!((279..=281).contains(&r.path.len()), "{}", r.path.len());
+        assert!(seen > 0.9);
+        let p = &paper_cases(&base)[3].1;
+        let m = &run_many(std::slice::from_ref(p), 1, |_| {}).unwrap()[0];
+        assert_eq!(
+            m.mean_traction_n, r.report.mean_traction_n,
+            "same run, same numbers"
+        );
     }
 }

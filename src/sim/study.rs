@@ -6,7 +6,6 @@ use super::findings::{self, DownUp};
 pub use super::findings::{Evidence, Finding, PaperFinding};
 use super::keys::ParamErrors;
 use super::params::{Direction, Model, Params, PAPER_OFF_CENTRE_DEG};
-use super::protocol::{BatchItem, PathKeep};
 use super::report::{phase_csv, RunReport};
 use super::simulation::Simulation;
 use serde::{Deserialize, Serialize};
@@ -90,26 +89,6 @@ pub fn paper_cases(base: &Params) -> Vec<(String, Params)> {
 pub const FLOWN_PATH_KEEP_S: f64 = 14.0;
 /// Spacing of the flown path's positions, s.
 pub const FLOWN_PATH_EVERY_S: f64 = 0.05;
-
-/// What a study run keeps of its flown path (the page draws the paths).
-pub const FLOWN_PATH: PathKeep = PathKeep {
-    keep_s: FLOWN_PATH_KEEP_S,
-    every_s: FLOWN_PATH_EVERY_S,
-};
-
-/// The study as a batch job: the eight runs of [`paper_cases`]`(base)`, each keeping its
-/// flown path ([`FLOWN_PATH`]), tagged `job`.
-pub fn paper_batch(base: &Params, job: u64) -> Vec<BatchItem> {
-    paper_cases(base)
-        .into_iter()
-        .enumerate()
-        .map(|(index, (_, params))| BatchItem {
-            job,
-            index,
-            ..BatchItem::fly(params, Some(FLOWN_PATH))
-        })
-        .collect()
-}
 
 /// The exact bits of a run's result, to check that two builds (native, wasm32 in Node or in
 /// the page) computed the same run: the mean traction's f64 bits and an FNV-1a hash of the
@@ -490,36 +469,4 @@ pub fn write_curves(r: &StudyResult, dir: &std::path::Path) -> std::io::Result<(
         }
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    #[cfg(target_arch = "wasm32")]
-    use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    #[test]
-    fn a_paper_batch_item_with_its_path_matches_run_many() {
-        let mut base = Params::default();
-        base.sim.duration_s = 60.0;
-        base.sim.discard_s = 20.0;
-        let items = paper_batch(&base, 9);
-        assert_eq!(items.len(), 8);
-        let mut seen = 0.0;
-        let r = super::super::batch::run_batch_item(&items[3], |f| seen = f).unwrap();
-        assert_eq!((r.job, r.index), (9, 3));
-        assert_eq!(
-            (r.report.direction.as_str(), r.report.model.as_str()),
-            ("up", "houska-diehl")
-        );
-        assert_eq!(paper_cases(&base)[3].0, "centred");
-        assert!((279..=281).contains(&r.path.len()), "{}", r.path.len());
-        assert!(seen > 0.9);
-        let p = &paper_cases(&base)[3].1;
-        let m = &run_many(std::slice::from_ref(p), 1, |_| {}).unwrap()[0];
-        assert_eq!(
-            m.mean_traction_n, r.report.mean_traction_n,
-            "same run, same numbers"
-        );
-    }
 }

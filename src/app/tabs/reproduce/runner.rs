@@ -56,7 +56,7 @@ impl StudyRunner {
         }
         Ok(Self {
             cases,
-            job: Job::start(study::paper_batch(base, 0)),
+            job: Job::start(crate::sim::batch::paper_batch(base, 0)),
             base: base.clone(),
         })
     }
