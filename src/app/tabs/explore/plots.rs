@@ -110,14 +110,26 @@ pub fn line_plots(
     let w = ui.available_width();
     let cols = if w > 900.0 { 3 } else { 1 };
     let pw = (w / cols as f32 - 10.0).max(200.0);
-    ui.horizontal_wrapped(|ui| {
+    let zoom = *zoom;
+    let one = |ui: &mut Ui, m: Metric| {
+        ui.vertical(|ui| {
+            ui.set_width(pw);
+            metric_plot(ui, spec, rows, m, best_row, (pw, zoom));
+        });
+    };
+    // One above the other on a narrow screen (a wrapped row cannot know a plot's width
+    // before drawing it, and put all three side by side, two off the screen).
+    if cols == 1 {
         for m in Metric::ALL {
-            ui.vertical(|ui| {
-                ui.set_width(pw);
-                metric_plot(ui, spec, rows, m, best_row, (pw, *zoom));
-            });
+            one(ui, m);
         }
-    });
+    } else {
+        ui.horizontal(|ui| {
+            for m in Metric::ALL {
+                one(ui, m);
+            }
+        });
+    }
 }
 
 fn metric_plot(
