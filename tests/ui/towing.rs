@@ -251,6 +251,9 @@ fn off_downwind_the_compare_verdict_is_on_the_forward_pull_and_says_so() {
         assert_eq!(verdict.contains("kN forward"), forward, "{verdict}");
         assert_eq!(shown(&h, "Compared: the forward pull"), forward, "{hash}");
         // The page's sentence is the status's (the CLI's English).
-        assert!(shown(&h, verdict), "{hash}: the page does not show «{verdict}»");
+        assert!(
+            shown(&h, verdict),
+            "{hash}: the page does not show «{verdict}»"
+        );
     }
 }

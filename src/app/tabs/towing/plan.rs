@@ -170,7 +170,7 @@ pub fn plan_view(
     // Distance rings every quarter of the line, the outer one the line's length, labelled
     // across the wind: the wind arrows and their labels stand upwind of the ship, the kite's
     // track downwind, so a label there covers neither.
-    let across = ring_label_direction(shown);
+    let across = ring_label_direction(shown, scene.out.side_n);
     for k in 1..=4 {
         let rr = g.radius * k as f32 / 4.0;
         let stroke = Stroke::new(if k == 4 { 1.2 } else { 0.8 }, pal.grid_strong);
@@ -400,23 +400,19 @@ fn paint_winds(
 }
 
 /// The screen direction across the wind at wind angle `angle_deg` in which the distance
-/// rings are labelled: of the two, the one more towards the bottom of the view (the course
-/// runs up from the ship), or, side by side, the right.
-fn ring_label_direction(angle_deg: f64) -> Vec2 {
+/// rings are labelled: of the two, the one away from the sideways pull's arrow and label
+/// (`side_n` > 0 draws it to port, on the left), and rather down than up (the course and the
+/// forward pull run up from the ship).
+fn ring_label_direction(angle_deg: f64, side_n: f64) -> Vec2 {
     let d = angle_deg.to_radians();
     // The wind's screen direction is (sin δ, cos δ) from the ship to its handle.
     let a = vec2(d.cos() as f32, -(d.sin() as f32));
-    let b = -a;
-    if (a.y - b.y).abs() > 1e-3 {
-        if a.y > b.y {
-            a
-        } else {
-            b
-        }
-    } else if a.x >= b.x {
+    let away = if side_n >= 0.0 { 1.0 } else { -1.0 };
+    let score = |v: Vec2| v.x * away + 0.5 * v.y;
+    if score(a) >= score(-a) {
         a
     } else {
-        b
+        -a
     }
 }
 
@@ -470,6 +466,27 @@ fn paint_pull(painter: &egui::Painter, g: &Geometry, o: &StepOutput, pal: &Palet
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rings_are_labelled_across_the_wind_away_from_the_sideways_pull() {
+        for angle in [0.0, 30.0, 60.0, 90.0, 135.0, -60.0] {
+            for side in [-500.0, 500.0] {
+                let u = ring_label_direction(angle, side);
+                let d = f64::to_radians(angle);
+                let upwind = vec2(d.sin() as f32, d.cos() as f32);
+                assert!(
+                    u.dot(upwind).abs() < 1e-6,
+                    "{angle}°: {u:?} not across the wind"
+                );
+                // Not on the side the sideways arrow points to (port: left), unless the
+                // wind is abeam and both choices are vertical.
+                let arrow_x = if side > 0.0 { -1.0 } else { 1.0 };
+                assert!(u.x * arrow_x <= 1e-6, "{angle}°, side {side}: {u:?}");
+            }
+        }
+        // Abeam, down rather than up the course.
+        assert!(ring_label_direction(90.0, 1.0).y > 0.99);
+    }
 
     #[test]
     fn the_handle_sits_upwind_and_the_angle_at_it_is_the_angle() {
