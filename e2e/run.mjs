@@ -1325,6 +1325,22 @@ test('accessibility snapshot: play and direction buttons, a slider with its valu
     const sized = await p.waitState((s) => /path\.width_deg=50(\.0)?(&|$)/.test(s.permalink), 'width 50 after the DOM slider', 10_000);
     assert(/path\.height_deg=/.test(sized.permalink), `the size slider kept the shape: ${sized.permalink}`);
     assert((await size.getAttribute('aria-valuetext')) === '50 deg', `aria-valuetext ${await size.getAttribute('aria-valuetext')}`);
+    // Sound: the layer's Sound button hands tones to page.js's player (pitch from the traction).
+    await page.evaluate(() => {
+      const play = window.kiteloopSound;
+      window.__tones = [];
+      window.kiteloopSound = (on, hz, tick) => { window.__tones.push([on, hz, tick]); return play(on, hz, tick); };
+    });
+    await press(page.getByRole('button', { name: 'Sound' }));
+    await page.getByRole('button', { name: 'Sound', pressed: true }).waitFor({ timeout: 5_000 });
+    await sleep(1500);
+    await press(page.getByRole('button', { name: 'Sound' }));
+    await sleep(500);
+    const tones = await page.evaluate(() => window.__tones);
+    const sounding = tones.filter((t) => t[0]);
+    assert(sounding.length > 5 && sounding.every((t) => t[1] >= 220 && t[1] <= 3520), `tones: ${JSON.stringify(tones.slice(0, 5))} (${tones.length})`);
+    assert(tones[tones.length - 1][0] === false, `the second press silences it: ${JSON.stringify(tones.slice(-2))}`);
+    console.log(`[e2e]   sound: ${sounding.length} tones in 1.5 s, ${Math.min(...sounding.map((t) => t[1])).toFixed(0)}–${Math.max(...sounding.map((t) => t[1])).toFixed(0)} Hz, then silence`);
     const changes = await page.evaluate(() => window.__live);
     const gaps = changes.slice(1).map((c, i) => c[0] - changes[i][0]);
     console.log(`[e2e]   live region over 20 s: ${changes.length} changes, gaps ${gaps.map((g) => (g / 1000).toFixed(2)).join(', ')} s: ${changes.map((c) => JSON.stringify(c[1])).join(' | ')}`);
