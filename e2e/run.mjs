@@ -1374,13 +1374,13 @@ test('accessibility snapshot: play and direction buttons, a slider with its valu
   const l = await openPage(browser, url, { hash: 'lesson=5', query: '?lang=fr', label: 'a11y-lesson' });
   try {
     await l.waitState((s) => s.lesson && s.lesson.step === 5 && s.lang === 'fr' && s.frames > 5, 'lesson 5 in French');
-    const step = l.page.getByRole('listitem').filter({ hasText: /^Leçon : Étape 5 sur 6 : / });
+    const step = l.page.getByRole('listitem').filter({ hasText: /^Leçon\s: Étape 5 sur 6\s: / });
     await step.waitFor({ state: 'attached', timeout: 10_000 });
-    const q = await l.page.getByRole('listitem').filter({ hasText: /^Question : / }).textContent();
+    const q = await l.page.getByRole('listitem').filter({ hasText: /^Question\s: / }).textContent();
     assert(q.length > 20, `question readout: ${JSON.stringify(q)}`);
     assert((await l.page.locator('#a11y-skip').textContent()) === 'Aller aux réglages', 'the skip link speaks French');
     await press(l.page.getByRole('button', { name: 'Afficher la réponse' }));
-    const answer = l.page.getByRole('listitem').filter({ hasText: /^Réponse : / });
+    const answer = l.page.getByRole('listitem').filter({ hasText: /^Réponse\s: / });
     await answer.waitFor({ state: 'attached', timeout: 10_000 });
     console.log(`[e2e]   #lesson=5 (fr): ${JSON.stringify(await step.textContent())}; ${JSON.stringify((await answer.textContent()).slice(0, 120))}…`);
     await l.finish();
