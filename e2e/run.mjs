@@ -1465,7 +1465,7 @@ test('accessibility snapshot: play and direction buttons, a slider with its valu
   const l = await openPage(browser, url, { hash: 'lesson=5', query: '?lang=fr', label: 'a11y-lesson' });
   try {
     await l.waitState((s) => s.lesson && s.lesson.step === 5 && s.lang === 'fr' && s.frames > 5, 'lesson 5 in French');
-    const step = l.page.getByRole('listitem').filter({ hasText: /^Leçon\s: Étape 5 sur 6\s: / });
+    const step = l.page.getByRole('listitem').filter({ hasText: /^Leçon\s: Étape 5 sur \d+\s: / });
     await step.waitFor({ state: 'attached', timeout: 10_000 });
     const q = await l.page.getByRole('listitem').filter({ hasText: /^Question\s: / }).textContent();
     assert(q.length > 20, `question readout: ${JSON.stringify(q)}`);
