@@ -304,7 +304,9 @@ impl KiteApp {
         let cpu = self.page.eframe_cpu_ms;
         self.page.meter.work(sim_ms, total_ms - sim_ms, cpu);
         self.publish_status(now);
-        self.a11y_frame(&ctx, now);
+        // The live region's 2 s are counted when it is written (the end of the frame), not
+        // from the frame's start: a long frame would otherwise shorten the gap the page sees.
+        self.a11y_frame(&ctx, Instant::now());
         self.request_repaint(&ctx);
     }
 
