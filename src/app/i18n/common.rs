@@ -31,3 +31,21 @@ crate::catalogue! {
             "En pause à t = {t} s ; {dir} ({model}) ; traction {traction} ; {avg}";
     }
 }
+
+impl Common {
+    /// The words of a loop direction ("down-loops", "boucles descendantes").
+    pub fn direction(d: crate::sim::Direction) -> Common {
+        match d {
+            crate::sim::Direction::Down => Common::DirDown,
+            crate::sim::Direction::Up => Common::DirUp,
+        }
+    }
+
+    /// The words of a kite model ("the paper's model", "Houska–Diehl").
+    pub fn model(m: crate::sim::Model) -> Common {
+        match m {
+            crate::sim::Model::Seed => Common::ModelSeed,
+            crate::sim::Model::HouskaDiehl => Common::ModelHd,
+        }
+    }
+}

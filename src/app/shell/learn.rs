@@ -390,10 +390,7 @@ fn value(r: &SweepRow, k: &str) -> f64 {
 }
 
 fn direction_words(d: Direction) -> &'static str {
-    match d {
-        Direction::Down => Common::DirDown.t(),
-        Direction::Up => Common::DirUp.t(),
-    }
+    Common::direction(d).t()
 }
 
 /// Step 6 answers about the map on screen (the direction it shows), says so when its best

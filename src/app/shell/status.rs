@@ -6,7 +6,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::{kn, num};
 use crate::app::KiteApp;
-use crate::sim::{Crash, Direction, Model};
+use crate::sim::Crash;
 use serde::Serialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -20,14 +20,8 @@ pub fn sentence(run: &LiveRun, running: bool) -> String {
         let reason = super::i18n::crash::reason_text(c);
         return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason)]);
     }
-    let dir = match p.path.direction {
-        Direction::Down => Common::DirDown,
-        Direction::Up => Common::DirUp,
-    };
-    let model = match p.model {
-        Model::Seed => Common::ModelSeed,
-        Model::HouskaDiehl => Common::ModelHd,
-    };
+    let dir = Common::direction(p.path.direction);
+    let model = Common::model(p.model);
     if run.len() >= 2 && run.sim_of(1).params().path.direction != p.path.direction {
         return both_sentence(run, running, model);
     }

@@ -75,11 +75,7 @@ pub fn model_colour(model: Model) -> Color32 {
 
 /// A model's display name, in the page's language ("the paper's model", "Houska–Diehl").
 pub fn model_name(m: Model) -> &'static str {
-    use crate::app::i18n::common::Common;
-    match m {
-        Model::Seed => Common::ModelSeed.t(),
-        Model::HouskaDiehl => Common::ModelHd.t(),
-    }
+    crate::app::i18n::common::Common::model(m).t()
 }
 
 /// Down-loops (when both directions are shown together).

@@ -256,14 +256,8 @@ impl KiteApp {
             label: label.t().into(),
             value,
         };
-        let dir = match p.path.direction {
-            Direction::Down => Common::DirDown,
-            Direction::Up => Common::DirUp,
-        };
-        let model = match p.model {
-            Model::Seed => Common::ModelSeed,
-            Model::HouskaDiehl => Common::ModelHd,
-        };
+        let dir = Common::direction(p.path.direction);
+        let model = Common::model(p.model);
         let stats = run.run(0).avg.stats.as_ref();
         let mean = match stats {
             Some(s) => Ax::MeanOver.fill(&[("mean", &kn(s.mean_n)), ("n", &s.cycles)]),

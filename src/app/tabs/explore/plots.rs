@@ -33,10 +33,7 @@ fn series_name(d: Direction, m: Model, models: usize) -> String {
 
 /// A direction's name ("down-loops").
 fn direction(d: Direction) -> Common {
-    match d {
-        Direction::Down => Common::DirDown,
-        Direction::Up => Common::DirUp,
-    }
+    Common::direction(d)
 }
 
 /// The direction's colour; the Houska–Diehl line dimmed and dashed when both models show.
