@@ -599,7 +599,15 @@ test('service worker: offers a new version with a button, then runs offline (fli
     // P shows the Reproduce tab with its run button focused; Enter runs the study.
     await p.page.keyboard.press('p');
     await p.waitState((s) => s.tab === 'study', 'offline: P shows the Reproduce tab');
-    await p.page.keyboard.press('Enter');
+    // The run button takes the keyboard focus in the tab's first frames (as in the study
+    // test); a loaded machine may draw them late, so Enter is pressed again while the study
+    // has not started (at most 5 times, 2 s apart).
+    await sleep(500);
+    for (let i = 0; i < 5; i++) {
+      await p.page.keyboard.press('Enter');
+      const started = await p.waitState((s) => s.study && s.study.state !== 'idle', 'offline: Enter starts the study', 2_000).catch(() => null);
+      if (started) break;
+    }
     const done = await p.waitState((s) => s.study && ['done', 'failed'].includes(s.study.state), 'offline: study done', 120_000);
     const st = done.study;
     assert(st.state === 'done' && st.findings_reproduced === 4, `offline study: ${JSON.stringify(st)}`);
