@@ -55,7 +55,8 @@ fn main() {
                 canvas,
                 options,
                 Box::new(|cc| {
-                    cc.egui_ctx.set_fonts(web_fonts());
+                    cc.egui_ctx
+                        .set_fonts(kiteloop::app::shell::fonts::web_fonts());
                     Ok(Box::new(kiteloop::app::KiteApp::new(cc)))
                 }),
             )
@@ -66,51 +67,4 @@ fn main() {
             kiteloop::app::show_fatal(&msg);
         }
     });
-}
-
-/// The web build's fonts: egui's own Ubuntu-Light and Hack, cut to the Unicode blocks the app
-/// draws, plus emoji-icon-font's symbols (⏵ ⏷ ⏸ ✔ ⚠ …), instead of eframe's `default_fonts`
-/// (the whole of Ubuntu-Light and Hack, a third of the wasm). `scripts/subset-fonts.py` writes
-/// `fonts/`; the native app keeps egui's default fonts.
-#[cfg(target_arch = "wasm32")]
-fn web_fonts() -> egui::FontDefinitions {
-    use egui::{FontData, FontFamily, FontTweak};
-    use std::sync::Arc;
-
-    let mut fonts = egui::FontDefinitions::empty();
-    let mut add = |name: &str, bytes: &'static [u8], scale: f32| {
-        let tweak = FontTweak {
-            scale,
-            ..Default::default()
-        };
-        let data = FontData::from_static(bytes).tweak(tweak);
-        fonts.font_data.insert(name.to_owned(), Arc::new(data));
-    };
-    add(
-        "Ubuntu-Light",
-        include_bytes!("../fonts/Ubuntu-Light-subset.ttf"),
-        1.0,
-    );
-    add(
-        "Hack",
-        include_bytes!("../fonts/Hack-Regular-subset.ttf"),
-        1.0,
-    );
-    // egui's default tweak for this font: its symbols are drawn large.
-    add(
-        "emoji-icon-font",
-        include_bytes!("../fonts/emoji-icon-font-subset.ttf"),
-        0.90,
-    );
-    let family = |names: &[&str]| names.iter().map(|n| (*n).to_owned()).collect::<Vec<_>>();
-    fonts.families.insert(
-        FontFamily::Proportional,
-        // Hack after Ubuntu-Light for the arrows and shapes Ubuntu lacks (→ ▲ ●).
-        family(&["Ubuntu-Light", "Hack", "emoji-icon-font"]),
-    );
-    fonts.families.insert(
-        FontFamily::Monospace,
-        family(&["Hack", "Ubuntu-Light", "emoji-icon-font"]),
-    );
-    fonts
 }

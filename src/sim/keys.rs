@@ -102,7 +102,7 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("kite.k_gla_s", "s", real(-1.0, 1.0, false, false), "glide-angle growth with yaw rate k_GLA (eq. 5)"),
             spec!("kite.k_l_s_per_rad", "s/rad", real(-5.0, 5.0, false, false), "lift change with yaw rate k_l (eq. 5)"),
             spec!("kite.c_beta", "1/rad", real(0.0, 10.0, false, false), "yaw moment slope c_β (eq. 11)"),
-            spec!("kite.c_beta_dot", "", real(0.0, 10.0, false, false), "yaw damping c_β̇ (eq. 11)"),
+            spec!("kite.c_beta_dot", "", real(0.0, 10.0, false, false), "yaw-rate damping coefficient (eq. 11)"),
             spec!("kite.coefficient_scale", "", Choice(&["literal", "dimensionless"]), "reading of s in eq. 5: sqrt(A_b/|w_a|) as printed, or sqrt(A_b)/|w_a|"),
             spec!("kite.yaw_frame", "", Choice(&["local", "inertial"]), "yaw rate of eqs. 5, 9–11 measured against the local triad (as printed) or inertially"),
             spec!("cable.length_m", "m", POS(2000.0), "line length r, the flight-sphere radius (Table 1)"),

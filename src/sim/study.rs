@@ -210,7 +210,7 @@ pub const READINGS: &[(&str, &str, &str)] = &[
     (
         "kite.yaw_frame",
         "inertial",
-        "yaw rate of eqs. 5, 9–11 taken inertially (ψ̇ = ω + Φ̇ cosΘ)",
+        "yaw rate of eqs. 5, 9–11 taken inertially (dψ/dt = ω + cosΘ dΦ/dt)",
     ),
     ("controller.error_unit", "deg", "PID input ξ in degrees"),
     (

@@ -6,6 +6,7 @@ pub mod a11y;
 pub mod actions;
 pub mod context;
 pub mod dialogs;
+pub mod fonts;
 pub mod import_export;
 pub mod layout;
 pub mod learn;

@@ -43,6 +43,15 @@ impl JobState {
     }
 }
 
+/// A job's clock, taken apart (see [`Job::timing`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct JobTiming {
+    /// Wall time from the start to the first outcome, s (None before it).
+    pub first_result_s: Option<f64>,
+    /// The finished items' own run times summed, s.
+    pub compute_s: f64,
+}
+
 /// A batch of runs in progress. Items are numbered by their place in the list given to
 /// [`Job::start`] (their `index` and `job` fields are set here).
 pub struct Job {
@@ -51,6 +60,10 @@ pub struct Job {
     arrived: Vec<usize>,
     started: Instant,
     wall_s: Option<f64>,
+    /// Wall time from the start to the first outcome, s.
+    first_s: Option<f64>,
+    /// The items' own run times summed (as each run measured itself), s.
+    compute_s: f64,
     state: JobState,
     page: PageRunner,
     #[cfg(target_arch = "wasm32")]
@@ -87,6 +100,8 @@ impl Job {
             arrived: Vec::new(),
             started: Instant::now(),
             wall_s: None,
+            first_s: None,
+            compute_s: 0.0,
             state: JobState::Running,
             page: PageRunner::new(page_items),
             #[cfg(target_arch = "wasm32")]
@@ -102,8 +117,13 @@ impl Job {
             return;
         }
         let (outcomes, arrived) = (&mut self.outcomes, &mut self.arrived);
+        let (first_s, compute_s, started) = (&mut self.first_s, &mut self.compute_s, self.started);
         let mut record = |i: usize, o: Outcome| {
             if let Some(slot) = outcomes.get_mut(i).filter(|s| s.is_none()) {
+                first_s.get_or_insert_with(|| started.elapsed().as_secs_f64());
+                if let Ok(r) = &o {
+                    *compute_s += r.report.wall_time_s;
+                }
                 *slot = Some(o);
                 arrived.push(i);
             }
@@ -238,6 +258,15 @@ impl Job {
     pub fn elapsed_s(&self) -> f64 {
         self.wall_s
             .unwrap_or_else(|| self.started.elapsed().as_secs_f64())
+    }
+
+    /// Where the wall time went: to the first outcome, and the items' own run times summed
+    /// (over the workers: their sum divided by the workers is the time spent computing).
+    pub fn timing(&self) -> JobTiming {
+        JobTiming {
+            first_result_s: self.first_s,
+            compute_s: self.compute_s,
+        }
     }
 
     /// Estimated wall time left, s (None before there is anything to go by).

@@ -323,7 +323,7 @@ pub(super) const ENTRIES: &[Entry] = &[
         [
             "amortissement du lacet",
             "La rapidité avec laquelle s'éteignent les oscillations du cerf-volant d'un côté à l'autre, comme un frein sur sa rotation.",
-            "amortissement en lacet c_β̇ (éq. 11)",
+            "coefficient d'amortissement de la vitesse de lacet (éq. 11)",
         ],
     ),
     e(

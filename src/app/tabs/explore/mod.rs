@@ -12,6 +12,7 @@ pub mod runner;
 pub use form::{axis_label, plain_name, Form, COMMON_KEYS, PRESETS};
 pub use runner::{Phase, SweepRun};
 
+use crate::app::engine::job::JobTiming;
 use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::{self, to_permalink};
 use crate::app::i18n::controls::Ctl;
@@ -188,6 +189,7 @@ impl ExploreView {
                 progress: 0.0,
                 workers: 0,
                 elapsed_s: 0.0,
+                timing: JobTiming::default(),
                 rows: Vec::new(),
             },
             Some(r) => ExploreStatus {
@@ -195,6 +197,7 @@ impl ExploreView {
                 progress: r.progress(),
                 workers: r.workers(),
                 elapsed_s: r.elapsed_s(),
+                timing: r.timing(),
                 rows: r.rows().collect(),
             },
         }
@@ -220,6 +223,8 @@ pub struct ExploreStatus<'a> {
     pub workers: usize,
     /// Wall time since the sweep started (until it ended), s.
     pub elapsed_s: f64,
+    /// Where the wall time went (`first_result_s`, `compute_s`).
+    pub timing: JobTiming,
     /// The rows known so far, in row order (as `kiteloop sweep --format json` has them).
     pub rows: Vec<&'a SweepRow>,
 }

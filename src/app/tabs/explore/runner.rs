@@ -3,7 +3,7 @@
 //! study is. Rows are kept by row index as they finish, so the view can show them while the
 //! rest still run.
 
-use crate::app::engine::job::Job;
+use crate::app::engine::job::{Job, JobTiming};
 use crate::sim::protocol::BatchItem;
 use crate::sim::sweep::{SweepError, SweepPoint, SweepReport, SweepRow, SweepSpec};
 use crate::sim::{keys, Params};
@@ -104,6 +104,11 @@ impl SweepRun {
     /// Seconds of wall time since the start (to the end once finished).
     pub fn elapsed_s(&self) -> f64 {
         self.job.elapsed_s()
+    }
+
+    /// The sweep's clock taken apart (startup, computing).
+    pub fn timing(&self) -> JobTiming {
+        self.job.timing()
     }
 
     /// Estimated wall time left, s (None before there is anything to go by).
