@@ -50,15 +50,31 @@ try {
 }
 
 async function measureExplore(page, state, t0) {
-  let s = await state();
-  while ((!s.explore || s.explore.state !== 'done') && Date.now() - t0 < 600_000) {
-    await sleep(200);
-    s = await state();
+  // The first sweep starts as the page opens (cold: the pool's workers start with it); the
+  // second from the text layer's Run button once the first is done (warm: the same workers).
+  const sweeps = [];
+  for (const which of ['cold', 'warm']) {
+    if (which === 'warm') {
+      await page.focus('#a11y-c-sweep-run');
+      await page.keyboard.press('Enter');
+      const t = Date.now();
+      let s = await state();
+      while (s.explore.state === 'done' && Date.now() - t < 10_000) {
+        await sleep(20);
+        s = await state();
+      }
+    }
+    let s = await state();
+    while ((!s.explore || s.explore.state !== 'done') && Date.now() - t0 < 600_000) {
+      await sleep(200);
+      s = await state();
+    }
+    const e = s.explore || {};
+    sweeps.push({ which, state: e.state, rows: (e.rows || []).length, sweep_wall_s: e.elapsed_s,
+      workers: e.workers, first_result_s: e.timing && e.timing.first_result_s,
+      compute_s: e.timing && e.timing.compute_s, fps: s.fps });
   }
-  const rows = s.explore ? s.explore.rows.length : 0;
-  console.log(JSON.stringify({ explore_state: s.explore && s.explore.state, rows,
-    page_wall_s_from_load: (Date.now() - t0) / 1000, sweep_wall_s: s.explore && s.explore.elapsed_s,
-    workers: s.explore && s.explore.workers, fps: s.fps }, null, 2));
+  console.log(JSON.stringify({ page_wall_s_from_load: (Date.now() - t0) / 1000, sweeps }, null, 2));
 }
 
 async function measureStudy(page, state) {

@@ -2,7 +2,10 @@
 # The figure-size grid (9 × 5 points × both directions, 30 s runs) in the CLI and in the
 # page, one after the other in one run, for BENCHMARKS.md ("Sweeps and the Explore tab"):
 # the CLI's whole process with 2 threads, then the page's own sweep clock (its default pool,
-# one worker per core) in headless Chromium.
+# one worker per core) in headless Chromium: the sweep the link starts as the page opens
+# (cold: its workers start with it), then the same sweep again on the same workers (warm),
+# each with its first result's time and its computing time (the runs' own clocks summed, per
+# worker).
 #
 #   scripts/bench-sweep.sh                    # 3 CLI runs, then 3 page runs
 #   KITELOOP_DIST=other/dist scripts/bench-sweep.sh
@@ -24,7 +27,11 @@ for _ in $(seq "$RUNS"); do
   MEASURE=explore node e2e/measure.mjs | node -e '
     let s = ""; process.stdin.on("data", (d) => (s += d)).on("end", () => {
       const r = JSON.parse(s.slice(s.indexOf("{")));
-      console.log(`page: ${r.sweep_wall_s.toFixed(2)} s (${r.rows} rows, ${r.explore_state})`);
+      for (const w of r.sweeps) {
+        const busy = w.compute_s / Math.max(1, w.workers);
+        console.log(`page ${w.which}: ${w.sweep_wall_s.toFixed(2)} s (${w.rows} rows, ${w.state}; ` +
+          `first result ${w.first_result_s.toFixed(2)} s, computing ${busy.toFixed(2)} s per worker)`);
+      }
     });'
 done
 echo "after: $(uptime | sed 's/.*load/load/')"

@@ -191,6 +191,17 @@ pub struct Reply {
     pub save: Option<(&'static str, &'static str, Vec<u8>)>,
 }
 
+/// A button of a tab's own in the page's text layer (for screen readers and keyboards): it
+/// does what the tab's drawn button does, through the same action.
+pub struct TextButton {
+    /// Unique among the layer's controls (the element's id is `a11y-c-{id}`).
+    pub id: &'static str,
+    pub label: String,
+    pub help: String,
+    pub action: Action,
+    pub enabled: bool,
+}
+
 /// One tab of the top bar (after egui_demo_lib's registry of demos): it owns its name, its
 /// shortcut, the runs it flies, its part of the link and of the status, its background job
 /// and its lesson hooks. The shell keeps the tabs in a registry and asks the showing one;
@@ -263,6 +274,15 @@ pub trait Tab: Any {
     /// what a screen reader reads on demand, e.g. the Compare verdict; `run` is the kept
     /// live run of its own runs, if it flies any.
     fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
+        Vec::new()
+    }
+    /// Its view offers the loop direction (down/up); false where both directions fly
+    /// (Compare), and the text layer then offers none either.
+    fn chooses_direction(&self) -> bool {
+        true
+    }
+    /// Buttons of its own for the text layer while it shows (Explore's Run and Cancel).
+    fn text_buttons(&self, _params: &Params) -> Vec<TextButton> {
         Vec::new()
     }
     /// What the open lesson's answer needs from this tab, while it shows.

@@ -493,10 +493,20 @@ impl KiteApp {
                 Action::ShowAnswer(!shown),
             ));
         }
-        let [down, up] = dirs;
-        vec![
+        let current = self.tabs.current();
+        let dirs = if current.chooses_direction() {
+            dirs.into()
+        } else {
+            Vec::new()
+        };
+        let own = current
+            .text_buttons(p)
+            .into_iter()
+            .map(|b| Control::button(b.id, b.label, b.help, b.action).disabled_if(!b.enabled));
+        more.splice(0..0, own);
+        let groups = vec![
             group("play", Ax::Time, play),
-            group("direction", Ax::DirectionGroup, vec![down, up]),
+            group("direction", Ax::DirectionGroup, dirs),
             group("sliders", Ax::SlidersGroup, {
                 let mut all = vec![first];
                 all.extend(sliders);
@@ -507,7 +517,11 @@ impl KiteApp {
             group("cases", Ax::CasesGroup, cases),
             group("tabs", Ax::TabsGroup, tabs),
             group("more", Ax::MoreGroup, more),
-        ]
+        ];
+        groups
+            .into_iter()
+            .filter(|g| !g.controls.is_empty())
+            .collect()
     }
 
     /// The figure-size slider (width and height together, keeping the shape).

@@ -187,3 +187,43 @@ fn a_crash_is_announced_with_its_reason_and_read_out() {
         ref k => panic!("{k:?}"),
     }
 }
+
+#[test]
+fn compare_offers_no_direction_and_explore_its_run_and_cancel() {
+    let app = KiteApp::new_with_hash("#view=compare");
+    let compare = content(&app);
+    let ids = compare.control_ids();
+    assert!(
+        !ids.iter().any(|i| i.starts_with("dir-")),
+        "Compare flies both directions: {ids:?}"
+    );
+    let flight = content(&KiteApp::default());
+    assert!(flight.control("sweep-run").is_none());
+
+    let mut app = KiteApp::new_with_hash("#view=explore");
+    let ctx = egui::Context::default();
+    let c = content(&app);
+    let run = c
+        .control("sweep-run")
+        .expect("Explore's Run in the text layer");
+    assert_eq!(run.label, "Run sweep");
+    assert_eq!(
+        c.control("sweep-cancel").unwrap().kind,
+        Kind::Button {
+            pressed: None,
+            disabled: true
+        },
+        "nothing to cancel before a sweep runs"
+    );
+    app.push_action(run.action(None, app.params()).unwrap());
+    app.apply_actions(&ctx);
+    let c = content(&app);
+    let disabled = |id| match c.control(id).unwrap().kind {
+        Kind::Button { disabled, .. } => disabled,
+        _ => panic!("{id} is a button"),
+    };
+    assert!(
+        disabled("sweep-run") && !disabled("sweep-cancel"),
+        "the sweep runs"
+    );
+}

@@ -341,6 +341,10 @@ impl Tab for CompareView {
         "compare"
     }
 
+    fn chooses_direction(&self) -> bool {
+        false
+    }
+
     fn label(&self, narrow: bool) -> &'static str {
         if narrow {
             Ctl::TabCompare.t()

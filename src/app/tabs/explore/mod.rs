@@ -17,7 +17,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::{self, to_permalink};
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::explore::Ex;
-use crate::app::tab::{Action, ExportKind, LessonSetup, Reply, Shared, Tab};
+use crate::app::tab::{Action, ExportKind, LessonSetup, Reply, Shared, Tab, TextButton};
 use crate::app::tabs::explore::plots::HeatChoice;
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -232,6 +232,26 @@ pub struct ExploreStatus<'a> {
 impl Tab for ExploreView {
     fn key(&self) -> &'static str {
         "explore"
+    }
+
+    fn text_buttons(&self, params: &Params) -> Vec<TextButton> {
+        let running = self.is_running();
+        vec![
+            TextButton {
+                id: "sweep-run",
+                label: Ex::Run.t().into(),
+                help: Ex::RunTip.t().into(),
+                action: Action::StartSweep,
+                enabled: !running && self.form.problem(params).is_none(),
+            },
+            TextButton {
+                id: "sweep-cancel",
+                label: Ex::Cancel.t().into(),
+                help: Ex::CancelTip.t().into(),
+                action: Action::CancelSweep,
+                enabled: running,
+            },
+        ]
     }
 
     fn label(&self, _narrow: bool) -> &'static str {
