@@ -41,7 +41,7 @@ try {
     await sleep(500);
   }
   await page.click('#kiteloop_canvas', { position: { x: 300, y: 200 } });
-  if (process.env.MEASURE === 'explore') await measureExplore(page, state, t0);
+  if (process.env.MEASURE === 'explore') await measureExplore(page, state, t0, browser);
   else if (process.env.MEASURE === 'study') await measureStudy(page, state);
   else await measureSpeed(page, state);
 } finally {
@@ -49,31 +49,51 @@ try {
   await server.close();
 }
 
-async function measureExplore(page, state, t0) {
-  // The first sweep starts as the page opens (cold: the pool's workers start with it); the
-  // second from the text layer's Run button once the first is done (warm: the same workers).
+async function measureExplore(page, state, t0, browser) {
+  // Three starts of the same sweep: from its link as the page opens (cold: the page is still
+  // loading and the pool's workers start with the sweep); again from the text layer's Run
+  // button once it is done (warm: the same workers); and on a second page, opened on the
+  // Explore tab without a sweep, from the text layer's "figure size" preset 3 s after its
+  // first frames (a loaded page, the way a user starts one).
   const sweeps = [];
-  for (const which of ['cold', 'warm']) {
-    if (which === 'warm') {
-      await page.focus('#a11y-c-sweep-run');
-      await page.keyboard.press('Enter');
-      const t = Date.now();
-      let s = await state();
-      while (s.explore.state === 'done' && Date.now() - t < 10_000) {
-        await sleep(20);
-        s = await state();
-      }
+  const press = async (p, id) => {
+    await p.focus(id);
+    await p.keyboard.press('Enter');
+  };
+  const until = async (get, which, t) => {
+    let s = await get();
+    while ((!s.explore || s.explore.state === 'idle') && Date.now() - t < 10_000) {
+      await sleep(20);
+      s = await get();
     }
-    let s = await state();
-    while ((!s.explore || s.explore.state !== 'done') && Date.now() - t0 < 600_000) {
+    while ((!s.explore || s.explore.state !== 'done') && Date.now() - t < 600_000) {
       await sleep(200);
-      s = await state();
+      s = await get();
     }
     const e = s.explore || {};
     sweeps.push({ which, state: e.state, rows: (e.rows || []).length, sweep_wall_s: e.elapsed_s,
-      workers: e.workers, first_result_s: e.timing && e.timing.first_result_s,
-      compute_s: e.timing && e.timing.compute_s, fps: s.fps });
-  }
+      first_result_s: e.timing && e.timing.first_result_s,
+      compute_s: e.timing && e.timing.compute_s, timing_workers: e.timing && e.timing.workers,
+      workers_ready_s: e.timing && e.timing.workers_ready_s, fps: s.fps });
+  };
+  await until(state, 'cold', t0);
+  const before = (await state()).explore.elapsed_s;
+  await press(page, '#a11y-c-sweep-run');
+  let t = Date.now();
+  while ((await state()).explore.elapsed_s === before && Date.now() - t < 10_000) await sleep(20);
+  await until(state, 'warm', Date.now());
+
+  // The first page (its workers, its live flight) closes first.
+  const url = page.url().split('#')[0];
+  const viewport = page.viewportSize();
+  await page.close();
+  const second = await browser.newPage({ viewport });
+  await second.goto(url + '#view=explore');
+  const state2 = async () => JSON.parse(await second.getAttribute('#kite-status', 'data-state'));
+  for (let i = 0; i < 120 && !((await state2()).frames > 10); i++) await sleep(500);
+  await sleep(3000);
+  await press(second, '#a11y-c-sweep-preset-0');
+  await until(state2, 'loaded', Date.now());
   console.log(JSON.stringify({ page_wall_s_from_load: (Date.now() - t0) / 1000, sweeps }, null, 2));
 }
 

@@ -2,10 +2,11 @@
 # The figure-size grid (9 × 5 points × both directions, 30 s runs) in the CLI and in the
 # page, one after the other in one run, for BENCHMARKS.md ("Sweeps and the Explore tab"):
 # the CLI's whole process with 2 threads, then the page's own sweep clock (its default pool,
-# one worker per core) in headless Chromium: the sweep the link starts as the page opens
-# (cold: its workers start with it), then the same sweep again on the same workers (warm),
-# each with its first result's time and its computing time (the runs' own clocks summed, per
-# worker).
+# one worker per core) in headless Chromium, started three ways (e2e/measure.mjs): by its link
+# as the page opens (cold: the page still loading, its workers starting with the sweep); again
+# on the same workers (warm); and on a loaded page from the Explore tab's preset (loaded).
+# Each with when a worker was ready, its first result and its computing time (the runs' own
+# clocks summed, per worker).
 #
 #   scripts/bench-sweep.sh                    # 3 CLI runs, then 3 page runs
 #   KITELOOP_DIST=other/dist scripts/bench-sweep.sh
@@ -28,9 +29,9 @@ for _ in $(seq "$RUNS"); do
     let s = ""; process.stdin.on("data", (d) => (s += d)).on("end", () => {
       const r = JSON.parse(s.slice(s.indexOf("{")));
       for (const w of r.sweeps) {
-        const busy = w.compute_s / Math.max(1, w.workers);
-        console.log(`page ${w.which}: ${w.sweep_wall_s.toFixed(2)} s (${w.rows} rows, ${w.state}; ` +
-          `first result ${w.first_result_s.toFixed(2)} s, computing ${busy.toFixed(2)} s per worker)`);
+        const busy = w.compute_s / Math.max(1, w.timing_workers);
+        console.log(`page ${w.which.padEnd(6)}: ${w.sweep_wall_s.toFixed(2)} s (${w.rows} rows, ${w.state}; ` +
+          `a worker ready ${(w.workers_ready_s ?? NaN).toFixed(2)} s, first result ${w.first_result_s.toFixed(2)} s, computing ${busy.toFixed(2)} s per worker)`);
       }
     });'
 done

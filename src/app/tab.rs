@@ -93,6 +93,8 @@ pub enum Action {
     CancelStudy,
     /// Start the Explore tab's sweep as its form describes it (and show the tab).
     StartSweep,
+    /// Load the Explore tab's preset sweep of this index into its form, and start it.
+    SweepPreset(usize),
     CancelSweep,
     /// Fly these parameters (a sweep's best point) on the first tab (Flight).
     FlyThis(Box<Params>),
@@ -195,7 +197,7 @@ pub struct Reply {
 /// does what the tab's drawn button does, through the same action.
 pub struct TextButton {
     /// Unique among the layer's controls (the element's id is `a11y-c-{id}`).
-    pub id: &'static str,
+    pub id: String,
     pub label: String,
     pub help: String,
     pub action: Action,
@@ -275,6 +277,11 @@ pub trait Tab: Any {
     /// live run of its own runs, if it flies any.
     fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
         Vec::new()
+    }
+    /// It runs batch jobs (sweeps, the study, the polar): while it shows, the pool's workers
+    /// start ahead of its first job.
+    fn runs_jobs(&self) -> bool {
+        false
     }
     /// Its view offers the loop direction (down/up); false where both directions fly
     /// (Compare), and the text layer then offers none either.

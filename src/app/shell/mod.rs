@@ -76,7 +76,8 @@ impl Default for KiteApp {
 
 impl KiteApp {
     /// The app as eframe creates it: parameters from the page's URL hash.
-    pub fn new(_cc: &eframe::CreationContext<'_>) -> Self {
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        crate::app::engine::job::set_waker(&cc.egui_ctx);
         Self::new_with_hash(&platform::read_hash())
     }
 

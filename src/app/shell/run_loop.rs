@@ -50,6 +50,10 @@ impl KiteApp {
                 );
             }
         }
+        // A tab that runs batch jobs shows: start its workers before its first job.
+        if self.tabs.current().runs_jobs() {
+            crate::app::engine::job::warm_pool();
+        }
         let progress = self.runs.live_mut().take_progress_s();
         self.page.meter.tick(now, progress);
         self.ctx.expire(now);
@@ -132,7 +136,7 @@ impl KiteApp {
             // The workers compute; the page only shows progress and the rows as they come.
             // Four frames a second leave the drawing's CPU (software WebGL: ~50 ms a frame
             // of the Explore tab) to them; input still repaints at once.
-            ctx.request_repaint_after(Duration::from_millis(250));
+            ctx.request_repaint_after(Duration::from_millis(500));
         } else if self.runs.running || self.tabs.iter().any(|t| t.progress().is_some()) || pending {
             ctx.request_repaint();
         } else {

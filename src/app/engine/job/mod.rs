@@ -50,6 +50,11 @@ pub struct JobTiming {
     pub first_result_s: Option<f64>,
     /// The finished items' own run times summed, s.
     pub compute_s: f64,
+    /// The most workers it ran on at once (0: on the page).
+    pub workers: usize,
+    /// Wall time from the start until a worker was ready to take items, s (0 when one
+    /// already was; None on the page).
+    pub workers_ready_s: Option<f64>,
 }
 
 /// A batch of runs in progress. Items are numbered by their place in the list given to
@@ -64,6 +69,10 @@ pub struct Job {
     first_s: Option<f64>,
     /// The items' own run times summed (as each run measured itself), s.
     compute_s: f64,
+    /// The most workers it ran on at once.
+    peak_workers: usize,
+    /// From the start until a worker was ready, s.
+    ready_s: Option<f64>,
     state: JobState,
     page: PageRunner,
     #[cfg(target_arch = "wasm32")]
@@ -102,6 +111,8 @@ impl Job {
             wall_s: None,
             first_s: None,
             compute_s: 0.0,
+            peak_workers: 0,
+            ready_s: None,
             state: JobState::Running,
             page: PageRunner::new(page_items),
             #[cfg(target_arch = "wasm32")]
@@ -116,33 +127,59 @@ impl Job {
         if self.state != JobState::Running {
             return;
         }
-        let (outcomes, arrived) = (&mut self.outcomes, &mut self.arrived);
-        let (first_s, compute_s, started) = (&mut self.first_s, &mut self.compute_s, self.started);
-        let mut record = |i: usize, o: Outcome| {
-            if let Some(slot) = outcomes.get_mut(i).filter(|s| s.is_none()) {
-                first_s.get_or_insert_with(|| started.elapsed().as_secs_f64());
-                if let Ok(r) = &o {
-                    *compute_s += r.report.wall_time_s;
-                }
-                *slot = Some(o);
-                arrived.push(i);
-            }
-        };
         #[cfg(target_arch = "wasm32")]
-        if let Some(p) = &self.pool {
-            p.poll(&mut record);
-            if p.alive() > 0 {
-                self.finish_if_complete();
-                return;
-            }
+        if self.pool.is_some() && self.advance_in_pool() {
+            return;
+        }
+        let mut page = std::mem::replace(&mut self.page, PageRunner::new(Vec::new()));
+        page.advance(deadline, &mut |i, o| self.record(i, o));
+        self.page = page;
+        self.finish_if_complete();
+    }
+
+    /// Collect the pool's outcomes, with the times they arrived; false once no worker is
+    /// left (the rest of the items then move to the page).
+    #[cfg(target_arch = "wasm32")]
+    fn advance_in_pool(&mut self) -> bool {
+        let Some(p) = self.pool.take() else {
+            return false;
+        };
+        p.poll(|i, o| self.record(i, o));
+        self.peak_workers = self.peak_workers.max(p.alive());
+        let (first, done) = p.arrival_times();
+        let since = |t: Instant| t.duration_since(self.started).as_secs_f64();
+        self.first_s = first.map(since).or(self.first_s);
+        if self.ready_s.is_none() {
+            self.ready_s = p.first_ready().map(|t| since(t.max(self.started)));
+        }
+        if p.alive() == 0 {
             web_sys::console::warn_1(
                 &"kiteloop: no batch worker left; running the rest of the job on the page".into(),
             );
             self.page = PageRunner::new(p.take_queued());
-            self.pool = None;
+            return false;
         }
-        self.page.advance(deadline, &mut record);
+        if self.outcomes.iter().all(Option::is_some) {
+            self.wall_s = done.map(since);
+        }
+        self.pool = Some(p);
         self.finish_if_complete();
+        true
+    }
+
+    /// Keep item `i`'s outcome (the first one that comes).
+    fn record(&mut self, i: usize, o: Outcome) {
+        let Some(slot) = self.outcomes.get_mut(i).filter(|s| s.is_none()) else {
+            return;
+        };
+        if let Ok(r) = &o {
+            self.compute_s += r.report.wall_time_s;
+        }
+        *slot = Some(o);
+        self.arrived.push(i);
+        let started = self.started;
+        self.first_s
+            .get_or_insert_with(|| started.elapsed().as_secs_f64());
     }
 
     fn finish_if_complete(&mut self) {
@@ -153,7 +190,10 @@ impl Job {
     }
 
     fn stop(&mut self) {
-        self.wall_s = Some(self.started.elapsed().as_secs_f64());
+        // The pool's job stamps its last outcome's arrival (see `advance`).
+        self.wall_s = self
+            .wall_s
+            .or_else(|| Some(self.started.elapsed().as_secs_f64()));
         self.page = PageRunner::new(Vec::new());
         #[cfg(target_arch = "wasm32")]
         {
@@ -266,6 +306,8 @@ impl Job {
         JobTiming {
             first_result_s: self.first_s,
             compute_s: self.compute_s,
+            workers: self.peak_workers,
+            workers_ready_s: self.ready_s,
         }
     }
 
@@ -293,6 +335,20 @@ pub fn workers_for(items: usize) -> usize {
     }
     let _ = items;
     0
+}
+
+/// Start the pool's workers now, once per page, so that the first job finds them loaded
+/// (no-op natively, with workers off, or once started).
+pub fn warm_pool() {
+    #[cfg(target_arch = "wasm32")]
+    pool::warm();
+}
+
+/// Wake this context when a job's last outcome arrives from the workers (no-op natively).
+pub fn set_waker(ctx: &egui::Context) {
+    #[cfg(target_arch = "wasm32")]
+    pool::set_waker(ctx);
+    let _ = ctx;
 }
 
 /// Number the items 0.. in the order given.

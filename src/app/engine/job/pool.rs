@@ -17,6 +17,7 @@ use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;
 use web_sys::Worker;
+use web_time::Instant;
 
 /// Work each worker holds queued, s (see the module's doc).
 const QUEUED_WORK_S: f64 = 0.25;
@@ -37,9 +38,31 @@ struct Queue {
     /// Mean wall time of the finished items so far, s (None before the first).
     mean_item_s: Option<f64>,
     finished: usize,
+    /// Outcomes in all (results and failures).
+    outcomes: usize,
+    /// When the first outcome and the last arrived: the job's clock reads these, not the
+    /// frame that collects them (a frame may come up to a quarter second later).
+    first_at: Option<Instant>,
+    done_at: Option<Instant>,
 }
 
 impl Queue {
+    /// Take an outcome; the page draws at once when it is the job's last.
+    fn arrive(&mut self, index: usize, o: Outcome) {
+        let now = Instant::now();
+        self.first_at.get_or_insert(now);
+        self.arrived.push((index, o));
+        self.outcomes += 1;
+        if self.outcomes == self.fractions.len() && self.id != WARM_UP {
+            self.done_at = Some(now);
+            WAKER.with(|w| {
+                if let Some(ctx) = w.borrow().as_ref() {
+                    ctx.request_repaint();
+                }
+            });
+        }
+    }
+
     /// Items a worker should hold: two until an item's time is known, then enough for
     /// [`QUEUED_WORK_S`] of work (one long study run: two; a sweep's 20 ms runs: 13).
     fn in_flight(&self) -> usize {
@@ -54,6 +77,8 @@ struct Slot {
     worker: Worker,
     /// It has loaded and takes items.
     ready: bool,
+    /// When it said so.
+    ready_at: Option<Instant>,
     /// The items it holds, oldest (the one running) first.
     holds: VecDeque<BatchItem>,
 }
@@ -68,10 +93,20 @@ struct State {
     /// The jobs with items, oldest first (it is served first).
     jobs: Vec<Queue>,
     next_id: u64,
+    /// [`warm`] ran.
+    warmed: bool,
 }
 
 thread_local! {
     static POOL: Rc<RefCell<State>> = Rc::new(RefCell::new(State::default()));
+    /// Asked for a frame when a job's last outcome arrives.
+    static WAKER: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
+}
+
+/// The context to wake when a job's last outcome arrives (the page draws a few frames a
+/// second while workers compute, see the shell's run loop).
+pub(crate) fn set_waker(ctx: &egui::Context) {
+    WAKER.with(|w| *w.borrow_mut() = Some(ctx.clone()));
 }
 
 fn pool() -> Rc<RefCell<State>> {
@@ -106,7 +141,10 @@ impl State {
             return;
         };
         match r {
-            Reply::Ready => slot.ready = true,
+            Reply::Ready => {
+                slot.ready = true;
+                slot.ready_at = Some(Instant::now());
+            }
             Reply::Progress {
                 job,
                 index,
@@ -127,19 +165,21 @@ impl State {
                     let (t, k) = (res.report.wall_time_s, q.finished as f64);
                     q.mean_item_s = Some(q.mean_item_s.map_or(t, |m| (m * k + t) / (k + 1.0)));
                     q.finished += 1;
-                    q.arrived.push((res.index, Ok(res)));
+                    q.arrive(res.index, Ok(res));
                 }
             }
             Reply::Failed { message, .. } => {
                 // The worker refused its oldest item (it runs them in order) and lives on.
                 if let Some(h) = slot.holds.pop_front() {
                     if let Some(q) = self.job(h.job) {
-                        q.arrived.push((h.index, Err(message)));
+                        q.arrive(h.index, Err(message));
                     }
                 }
             }
             Reply::Delta { .. } => return,
         }
+        self.jobs
+            .retain(|q| q.id != WARM_UP || q.outcomes < q.fractions.len());
         self.feed(i);
     }
 
@@ -152,7 +192,7 @@ impl State {
         slot.worker.terminate();
         for h in slot.holds {
             if let Some(q) = self.job(h.job) {
-                q.arrived.push((h.index, Err(why.clone())));
+                q.arrive(h.index, Err(why.clone()));
             }
         }
     }
@@ -183,6 +223,7 @@ impl State {
         self.slots[i] = Some(Slot {
             worker: w,
             ready: false,
+            ready_at: None,
             holds: VecDeque::new(),
         });
         Ok(())
@@ -190,6 +231,61 @@ impl State {
 
     fn alive(&self) -> usize {
         self.slots.iter().flatten().count()
+    }
+}
+
+/// The warm-up's job number (jobs count up from 1).
+const WARM_UP: u64 = u64::MAX;
+/// Simulated time of a warm-up run, s: V8 first compiles every function with its baseline
+/// compiler and optimises the hot ones once they have run a while; two such runs per worker
+/// (about 15 ms each here) leave the stepping code optimised for the first job.
+const WARM_UP_S: f64 = 10.0;
+
+/// The warm-up: two short runs of the default parameters per worker.
+fn warm_up(workers: usize) -> Queue {
+    let mut params = crate::sim::Params::default();
+    params.sim.duration_s = WARM_UP_S;
+    params.sim.discard_s = WARM_UP_S / 2.0;
+    let items: VecDeque<BatchItem> = (0..2 * workers)
+        .map(|index| BatchItem {
+            job: WARM_UP,
+            index,
+            ..BatchItem::fly(params.clone(), None)
+        })
+        .collect();
+    Queue {
+        id: WARM_UP,
+        fractions: vec![0.0; items.len()],
+        items,
+        arrived: Vec::new(),
+        mean_item_s: None,
+        finished: 0,
+        outcomes: 0,
+        first_at: None,
+        done_at: None,
+    }
+}
+
+/// Start the workers a job would get, once per page (a job replaces any that stopped
+/// since), and warm them up.
+pub(super) fn warm() {
+    if !worker::workers_enabled() {
+        return;
+    }
+    let this = pool();
+    let mut s = this.borrow_mut();
+    if std::mem::replace(&mut s.warmed, true) {
+        return;
+    }
+    for i in 0..worker::pool_size(usize::MAX) {
+        if s.slots.get(i).is_none_or(Option::is_none) && s.spawn(&this, i).is_err() {
+            break;
+        }
+    }
+    let n = s.alive();
+    if n > 0 {
+        // First in line: a job that comes meanwhile waits only for the runs held.
+        s.jobs.insert(0, warm_up(n));
     }
 }
 
@@ -233,6 +329,9 @@ impl PoolJob {
             arrived: Vec::new(),
             mean_item_s: None,
             finished: 0,
+            outcomes: 0,
+            first_at: None,
+            done_at: None,
         });
         for i in 0..s.slots.len() {
             s.feed(i);
@@ -250,6 +349,21 @@ impl PoolJob {
         for (i, o) in arrived {
             done(i, o);
         }
+    }
+
+    /// When the first of the pool's workers was ready (None while none is).
+    pub(super) fn first_ready(&self) -> Option<Instant> {
+        let this = pool();
+        let s = this.borrow();
+        s.slots.iter().flatten().filter_map(|w| w.ready_at).min()
+    }
+
+    /// When its first outcome and its last arrived.
+    pub(super) fn arrival_times(&self) -> (Option<Instant>, Option<Instant>) {
+        pool()
+            .borrow_mut()
+            .job(self.id)
+            .map_or((None, None), |q| (q.first_at, q.done_at))
     }
 
     /// Each item's progress in [0, 1], by index.

@@ -239,8 +239,7 @@ impl ExploreView {
             ui.label(Ex::Presets.t());
             for (i, (name, tip, _)) in PRESETS.iter().enumerate() {
                 if ui.button(name.t()).on_hover_text(tip.t()).clicked() {
-                    self.load_preset(i);
-                    actions.push(Action::StartSweep);
+                    actions.push(Action::SweepPreset(i));
                 }
             }
         });

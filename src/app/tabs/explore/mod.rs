@@ -234,24 +234,40 @@ impl Tab for ExploreView {
         "explore"
     }
 
+    fn runs_jobs(&self) -> bool {
+        true
+    }
+
     fn text_buttons(&self, params: &Params) -> Vec<TextButton> {
         let running = self.is_running();
-        vec![
+        let presets = PRESETS
+            .iter()
+            .enumerate()
+            .map(|(i, (name, tip, _))| TextButton {
+                id: format!("sweep-preset-{i}"),
+                label: name.t().into(),
+                help: tip.t().into(),
+                action: Action::SweepPreset(i),
+                enabled: !running,
+            });
+        let mut buttons: Vec<TextButton> = presets.collect();
+        buttons.extend([
             TextButton {
-                id: "sweep-run",
+                id: "sweep-run".into(),
                 label: Ex::Run.t().into(),
                 help: Ex::RunTip.t().into(),
                 action: Action::StartSweep,
                 enabled: !running && self.form.problem(params).is_none(),
             },
             TextButton {
-                id: "sweep-cancel",
+                id: "sweep-cancel".into(),
                 label: Ex::Cancel.t().into(),
                 help: Ex::CancelTip.t().into(),
                 action: Action::CancelSweep,
                 enabled: running,
             },
-        ]
+        ]);
+        buttons
     }
 
     fn label(&self, _narrow: bool) -> &'static str {
@@ -287,7 +303,10 @@ impl Tab for ExploreView {
 
     fn on_action(&mut self, action: &Action, params: &Params) -> Option<Reply> {
         match action {
-            Action::StartSweep => {
+            Action::StartSweep | Action::SweepPreset(_) => {
+                if let Action::SweepPreset(i) = action {
+                    self.load_preset(*i);
+                }
                 let started = self.start(params);
                 Some(Reply {
                     show: true,

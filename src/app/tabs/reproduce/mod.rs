@@ -218,6 +218,10 @@ impl Tab for StudyView {
         "study"
     }
 
+    fn runs_jobs(&self) -> bool {
+        true
+    }
+
     /// The top bar calls it "Reproduce"; `study` stays its key (status, older links).
     fn link_names(&self) -> &'static [&'static str] {
         &["reproduce"]

@@ -360,6 +360,10 @@ impl Tab for TowingView {
         "towing"
     }
 
+    fn runs_jobs(&self) -> bool {
+        true
+    }
+
     fn label(&self, _narrow: bool) -> &'static str {
         Tw::Tab.t()
     }
