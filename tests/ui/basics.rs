@@ -804,7 +804,8 @@ fn a_crash_is_explained_and_back_to_the_last_good_settings_flies_again() {
 }
 
 /// Projector mode draws the smallest text at least 18 px on a 1920×1080 screen, where it is
-/// on from the start (a screen 1600 px wide or more); "Large text" turns it off. On a
+/// on from the start (a screen 1600 px wide or more, which the status bar says); "Large
+/// text" turns it off. On a
 /// 1280×720 screen it starts off.
 #[test]
 fn projector_mode_makes_the_smallest_text_18_px() {
@@ -820,25 +821,33 @@ fn projector_mode_makes_the_smallest_text_18_px() {
             h.run();
         }
         let s = h.state().status_json();
+        let note = h
+            .query_by_label_contains("Large text is on for this wide screen")
+            .is_some();
         (
             s["text_px_min"].as_f64().unwrap(),
             s["projector"].as_bool().unwrap(),
+            note,
         )
     };
-    let (big, on) = text_px([1920.0, 1080.0], false);
+    let (big, on, note) = text_px([1920.0, 1080.0], false);
     assert!(
         on && big >= 18.0,
         "1920×1080 at the start: {big} px, projector {on}"
     );
-    let (normal, on) = text_px([1920.0, 1080.0], true);
+    assert!(
+        note,
+        "the status bar says why the text is large, and how to undo it"
+    );
+    let (normal, on, _) = text_px([1920.0, 1080.0], true);
     assert!(
         !on && (12.0..big).contains(&normal),
         "after the click: {normal} px, {on}"
     );
-    let (small, on) = text_px([1280.0, 720.0], false);
+    let (small, on, note) = text_px([1280.0, 720.0], false);
     assert!(
-        !on && (12.0..18.0).contains(&small),
-        "1280×720: {small} px, {on}"
+        !on && (12.0..18.0).contains(&small) && !note,
+        "1280×720: {small} px, {on}, note {note}"
     );
 }
 
@@ -857,4 +866,29 @@ fn the_shortcuts_list_fits_a_phone() {
         let r = h.get_by_label(s.what).rect();
         assert!(r.left() >= 0.0 && r.right() <= 390.0, "{} at {r:?}", s.what);
     }
+}
+
+/// On a phone the speeds are one menu, so that the time controls keep to one line of the top
+/// bar (seven buttons took a line of their own); choosing from it sets the speed.
+#[test]
+fn on_a_phone_the_speeds_are_a_menu_beside_the_other_time_controls() {
+    let mut app = KiteApp::default();
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size([390.0, 844.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    assert!(h.query_by_label("×10").is_none(), "no row of speed buttons");
+    let step = h.get_by_label("Step").rect();
+    let reset = h.get_by_label("Reset All").rect();
+    assert!(
+        reset.top() < step.bottom(),
+        "Reset All on the Step line: {step:?} {reset:?}"
+    );
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "speed")
+        .click();
+    h.run();
+    h.get_by_label("×10").click();
+    h.run();
+    assert_eq!(h.state().speed(), Speed::X10);
 }

@@ -115,6 +115,8 @@ crate::catalogue! {
         LargeText => "Large text", "Grand texte";
         LargeTextTip => "Projector mode: everything {zoom}x larger, for a class at the back of the room (remembered by this browser)",
             "Mode projecteur\u{a0}: tout est {zoom} fois plus grand, pour une classe au fond de la salle (mémorisé par ce navigateur)";
+        LargeTextAuto => "Large text is on for this wide screen: the “Large text” button at the top turns it off",
+            "Le grand texte est activé pour cet écran large\u{a0}: le bouton «\u{a0}Grand texte\u{a0}» en haut le désactive";
         KeysButton => "Keys ?", "Touches\u{a0}?";
         KeysTip => "The list of keyboard shortcuts (key ?)", "La liste des raccourcis clavier (touche\u{a0}?)";
         StatusSpeed => "speed {speed} · {rate}× real time · {fps} fps",

@@ -128,7 +128,10 @@ impl Context {
             // wide is a projector or a large monitor, where the large text still leaves the
             // desktop layout (1920 px at ×1.5 is 1280 points).
             self.projector_auto = false;
-            self.projector |= width >= PROJECTOR_AUTO_WIDTH;
+            if !self.projector && width >= PROJECTOR_AUTO_WIDTH {
+                self.projector = true;
+                self.flash(crate::app::i18n::controls::Ctl::LargeTextAuto.t().into());
+            }
         }
         if self.applied_style != Some((self.dark, self.projector)) {
             ctx.set_theme(if self.dark {

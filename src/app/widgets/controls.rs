@@ -90,8 +90,8 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     {
         actions.push(Action::Step);
     }
-    ui.label(Ctl::Speed.t());
-    for sp in Speed::ALL {
+    let speed_label_id = ui.label(Ctl::Speed.t()).id;
+    let mut speed_button = |ui: &mut Ui, sp: Speed| {
         let key = sp.digit();
         let tip = match sp.factor() {
             Some(f) if f < 1.0 => Ctl::SlowTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
@@ -104,6 +104,23 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
             .clicked()
         {
             actions.push(Action::Speed(sp));
+        }
+    };
+    if shared.narrow {
+        // Seven speeds take a line of their own on a phone: one menu instead.
+        egui::ComboBox::from_id_salt("speed")
+            .selected_text(speed_label(shared.speed))
+            .width(0.0)
+            .show_ui(ui, |ui| {
+                for sp in Speed::ALL {
+                    speed_button(ui, sp);
+                }
+            })
+            .response
+            .labelled_by(speed_label_id);
+    } else {
+        for sp in Speed::ALL {
+            speed_button(ui, sp);
         }
     }
     if ui
