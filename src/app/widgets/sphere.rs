@@ -99,7 +99,7 @@ pub fn flight_view(
         &painter,
         &pr,
         s.path,
-        (pal.path.gamma_multiply(0.7), pal.path),
+        (theme::dimmed(pal.path, 0.7), pal.path),
         s.anim_s,
         &mut m,
         true,
@@ -205,7 +205,7 @@ fn paint_trail(
         let age = mid as f32 / n as f32;
         let stroke = Stroke::new(
             1.0 + 2.0 * age,
-            colour(pts[mid].1).gamma_multiply(0.35 + 0.65 * age),
+            theme::dimmed(colour(pts[mid].1), 0.35 + 0.65 * age),
         );
         painter.add(Shape::line(
             pts[i..=j].iter().map(|p| p.0).collect(),
@@ -300,7 +300,7 @@ pub fn compare_view(
             &painter,
             &pr,
             r.path,
-            (r.colour.gamma_multiply(0.45), r.colour),
+            (theme::dimmed(r.colour, 0.45), r.colour),
             anim_s,
             &mut m,
             k == 0,
@@ -318,7 +318,7 @@ pub fn compare_view(
                 let age = (k + 1) as f32 / 4.0;
                 painter.add(Shape::line(
                     pts[chunk..end].to_vec(),
-                    Stroke::new(1.0 + 1.5 * age, r.colour.gamma_multiply(0.3 + 0.7 * age)),
+                    Stroke::new(1.0 + 1.5 * age, theme::dimmed(r.colour, 0.3 + 0.7 * age)),
                 ));
             }
         }

@@ -56,6 +56,32 @@ pub fn mark(c: Color32) -> Color32 {
     ink_on(c, DARK.with(Cell::get), 3.0)
 }
 
+/// The dark theme's page (egui's panel fill).
+const DARK_PAGE: Color32 = Color32::from_gray(27);
+
+/// `c` dimmed for a secondary line (the Houska–Diehl runs, the older part of a trail, the
+/// figure's faint outline): mixed towards the page by `1 − k` (opaque, `k` in [0, 1]), but
+/// never below the 3:1 a mark needs against the page (WCAG 1.4.11): where `k` would go
+/// lower, the least dimming that keeps 3:1.
+pub fn dimmed(c: Color32, k: f32) -> Color32 {
+    let dark = DARK.with(Cell::get);
+    let page = if dark { DARK_PAGE } else { LIGHT_PAGE };
+    let c = ink_on(c.to_opaque(), dark, 3.0);
+    let mix = |w: f32| {
+        let ch = |a: u8, p: u8| (f32::from(p) + (f32::from(a) - f32::from(p)) * w).round() as u8;
+        Color32::from_rgb(
+            ch(c.r(), page.r()),
+            ch(c.g(), page.g()),
+            ch(c.b(), page.b()),
+        )
+    };
+    let mut w = k.clamp(0.0, 1.0);
+    while w < 1.0 && contrast(mix(w), page) < 3.0 {
+        w = (w + 0.02).min(1.0);
+    }
+    mix(w)
+}
+
 const fn rgb(c: [u8; 3]) -> Color32 {
     Color32::from_rgb(c[0], c[1], c[2])
 }
@@ -97,7 +123,7 @@ pub fn run_colour(direction: Direction, model: Model) -> Color32 {
     let c = direction_colour(direction);
     match model {
         Model::Seed => c,
-        Model::HouskaDiehl => c.gamma_multiply(0.55),
+        Model::HouskaDiehl => dimmed(c, 0.55),
     }
 }
 
@@ -353,6 +379,27 @@ mod tests {
 
     /// On the light theme every named colour that carries text reaches 4.5:1 and the best
     /// point's ring 3:1 once given as ink; on the dark theme they are left as they are.
+    #[test]
+    fn dimmed_lines_keep_3_to_1_on_both_pages() {
+        for dark in [false, true] {
+            set_dark(dark);
+            let page = if dark { DARK_PAGE } else { LIGHT_PAGE };
+            for c in [DIRECTION_DOWN, DIRECTION_UP, RUNNING_MEAN, THEORY] {
+                for k in [0.0, 0.3, 0.55, 1.0] {
+                    let d = dimmed(c, k);
+                    assert!(
+                        contrast(d, page) >= 3.0,
+                        "{c:?} × {k} on dark={dark}: {d:?}"
+                    );
+                }
+                // Dimming still dims where there is room.
+                let full = contrast(dimmed(c, 1.0), page);
+                assert!(contrast(dimmed(c, 0.55), page) <= full);
+            }
+        }
+        set_dark(true);
+    }
+
     #[test]
     fn ink_reaches_wcag_aa_on_the_light_page() {
         let named = [

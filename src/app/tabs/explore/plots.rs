@@ -41,7 +41,7 @@ fn series_style(d: Direction, m: Model) -> (Color32, LineStyle) {
     let c = theme::direction_colour(d);
     match m {
         Model::Seed => (c, LineStyle::Solid),
-        Model::HouskaDiehl => (c.gamma_multiply(0.6), LineStyle::dashed_loose()),
+        Model::HouskaDiehl => (theme::dimmed(c, 0.6), LineStyle::dashed_loose()),
     }
 }
 
