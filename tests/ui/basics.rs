@@ -868,8 +868,9 @@ fn the_shortcuts_list_fits_a_phone() {
     }
 }
 
-/// On a phone the speeds are one menu, so that the time controls keep to one line of the top
-/// bar (seven buttons took a line of their own); choosing from it sets the speed.
+/// On a phone the speeds are one menu and Reset All sits in "More", so that the time controls
+/// keep to one line of the top bar (seven buttons took a line of their own, French's "Tout
+/// réinitialiser" another); choosing from the menu sets the speed.
 #[test]
 fn on_a_phone_the_speeds_are_a_menu_beside_the_other_time_controls() {
     let mut app = KiteApp::default();
@@ -880,11 +881,17 @@ fn on_a_phone_the_speeds_are_a_menu_beside_the_other_time_controls() {
     h.run();
     assert!(h.query_by_label("×10").is_none(), "no row of speed buttons");
     let step = h.get_by_label("Step").rect();
-    let reset = h.get_by_label("Reset All").rect();
+    let restart = h.get_by_label("Restart run").rect();
     assert!(
-        reset.top() < step.bottom(),
-        "Reset All on the Step line: {step:?} {reset:?}"
+        restart.top() < step.bottom(),
+        "Restart on the Step line: {step:?} {restart:?}"
     );
+    assert!(h.query_by_label("Reset All").is_none());
+    h.get_by_label("More").click();
+    h.run();
+    assert!(h.query_by_label("Reset All").is_some(), "in the More menu");
+    h.key_press(egui::Key::Escape);
+    h.run();
     h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "speed")
         .click();
     h.run();

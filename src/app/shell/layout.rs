@@ -42,6 +42,7 @@ pub fn top_bar(
         tabs.current_mut().top_bar(ui, shared, actions);
         if shared.narrow {
             ui.menu_button(Ctl::More.t(), |ui| {
+                crate::app::widgets::controls::reset_all_button(ui, actions);
                 import_export.buttons(ui, shared, actions);
                 if !embed {
                     style_buttons(ui, shared, actions);

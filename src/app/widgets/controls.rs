@@ -64,7 +64,7 @@ pub fn step_tip(dt_s: f64) -> String {
     ])
 }
 
-/// The time controls: play/pause, step, speed, restart, Reset All.
+/// The time controls: play/pause, step, speed, restart, Reset All (not on a phone).
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     let crashed = shared.run.crashed().is_some();
     let (label, tip) = if shared.running {
@@ -130,6 +130,14 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     {
         actions.push(Action::Restart);
     }
+    if !shared.narrow {
+        reset_all_button(ui, actions);
+    }
+}
+
+/// Reset All (in the top bar; on a phone in its "More" menu, so that the time controls keep
+/// to one line).
+pub fn reset_all_button(ui: &mut Ui, actions: &mut Vec<Action>) {
     if ui
         .button(Ctl::ResetAll.t())
         .on_hover_text(Ctl::ResetAllTip.t())
