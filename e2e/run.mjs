@@ -357,7 +357,7 @@ test('default load: state keys, time advances, traction plausible, canvas render
 // below guard the figures reached against regressions instead.
 const FIRST_LOAD_GOAL_GZ = 1.45e6; // bytes, everything a first visit fetches, gzipped
 const FIRST_FRAME_GOAL_MS = 2500; // at 10 Mbit/s down, 40 ms latency
-const FIRST_LOAD_BUDGET_GZ = 1.65e6; // bytes: today's ~1.57 MB (no name sections; CI skips wasm-opt) plus 5 %
+const FIRST_LOAD_BUDGET_GZ = 1.62e6; // bytes: today's ~1.55 MB (fonts cut to the characters used; CI skips wasm-opt, which gains 0.2 %) plus 5 %
 const FIRST_FRAME_BUDGET_MS = 4500; // today's ~2.1 s idle (2026-12-15), with room for a loaded CI machine
 // Chromium's network emulation (CDP Network.emulateNetworkConditions), bytes per second.
 const THROTTLE = { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 };
