@@ -210,12 +210,7 @@ fn crash_stops_the_run_and_restart_recovers() {
 
 #[test]
 fn narrow_layout_has_a_controls_toggle() {
-    let mut app = KiteApp::default();
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size([390.0, 844.0])
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
+    let mut h = crate::common::paused_at("", [390.0, 844.0]);
     assert!(
         h.query_by_label("Up-loops").is_none(),
         "controls hidden on a phone"
@@ -854,12 +849,7 @@ fn projector_mode_makes_the_smallest_text_18_px() {
 /// On a phone the shortcuts list fits the screen's width.
 #[test]
 fn the_shortcuts_list_fits_a_phone() {
-    let mut app = KiteApp::default();
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size([390.0, 844.0])
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
+    let mut h = crate::common::paused_at("", [390.0, 844.0]);
     h.key_press(egui::Key::Questionmark);
     h.run();
     for s in kiteloop::app::shell::shortcuts::SHORTCUTS {
@@ -873,12 +863,7 @@ fn the_shortcuts_list_fits_a_phone() {
 /// réinitialiser" another); choosing from the menu sets the speed.
 #[test]
 fn on_a_phone_the_speeds_are_a_menu_beside_the_other_time_controls() {
-    let mut app = KiteApp::default();
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size([390.0, 844.0])
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
+    let mut h = crate::common::paused_at("", [390.0, 844.0]);
     assert!(h.query_by_label("×10").is_none(), "no row of speed buttons");
     let step = h.get_by_label("Step").rect();
     let restart = h.get_by_label("Restart run").rect();

@@ -6,6 +6,17 @@ use egui_kittest::kittest::{by, Queryable};
 use egui_kittest::Harness;
 use kiteloop::app::KiteApp;
 
+/// The app of link `hash`, paused (so that `run()` settles), on a screen of `size` points.
+pub fn paused_at(hash: &str, size: [f32; 2]) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size(size)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    h
+}
+
 /// True when some text on screen contains `text` (labels included).
 pub fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
     h.query_all(by().include_labels().label_contains(text))

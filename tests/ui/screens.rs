@@ -8,13 +8,7 @@ use egui_kittest::Harness;
 use kiteloop::app::KiteApp;
 
 fn at(hash: &str, size: [f32; 2]) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size(size)
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
-    h
+    crate::common::paused_at(hash, size)
 }
 
 /// The rect of the first widget or label whose text starts with `text`.

@@ -47,6 +47,20 @@ struct Queue {
 }
 
 impl Queue {
+    fn new(id: u64, items: VecDeque<BatchItem>) -> Self {
+        Self {
+            id,
+            fractions: vec![0.0; items.len()],
+            items,
+            arrived: Vec::new(),
+            mean_item_s: None,
+            finished: 0,
+            outcomes: 0,
+            first_at: None,
+            done_at: None,
+        }
+    }
+
     /// Take an outcome; the page draws at once when it is the job's last.
     fn arrive(&mut self, index: usize, o: Outcome) {
         let now = Instant::now();
@@ -253,17 +267,7 @@ fn warm_up(workers: usize) -> Queue {
             ..BatchItem::fly(params.clone(), None)
         })
         .collect();
-    Queue {
-        id: WARM_UP,
-        fractions: vec![0.0; items.len()],
-        items,
-        arrived: Vec::new(),
-        mean_item_s: None,
-        finished: 0,
-        outcomes: 0,
-        first_at: None,
-        done_at: None,
-    }
+    Queue::new(WARM_UP, items)
 }
 
 /// Start the workers a job would get, once per page (a job replaces any that stopped
@@ -322,17 +326,7 @@ impl PoolJob {
         for it in &mut items {
             it.job = id;
         }
-        s.jobs.push(Queue {
-            id,
-            items: items.into(),
-            fractions: vec![0.0; len],
-            arrived: Vec::new(),
-            mean_item_s: None,
-            finished: 0,
-            outcomes: 0,
-            first_at: None,
-            done_at: None,
-        });
+        s.jobs.push(Queue::new(id, items.into()));
         for i in 0..s.slots.len() {
             s.feed(i);
         }
