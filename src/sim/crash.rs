@@ -40,7 +40,7 @@ impl CrashReason {
         match *self {
             CrashReason::NonFiniteState => "the state became non-finite (numerical blow-up)".into(),
             CrashReason::HitWater { height_m } => {
-                let h = super::compare::fixed(height_m, 2);
+                let h = super::numbers::fixed(height_m, 2);
                 format!("the kite hit the water (height {h} m)")
             }
             CrashReason::LeftHemisphere { colatitude_deg } if colatitude_deg > 180.0 => format!(

@@ -8,9 +8,10 @@
 
 use super::crash::Crash;
 use super::loop_clock::Turns;
+use super::output::{Forces, StepOutput};
 use super::params::{Model, Params};
 use super::phase::PhaseStats;
-use super::simulation::{Forces, Simulation, StepOutput};
+use super::simulation::Simulation;
 use super::towing::TowingStats;
 use super::ParamErrors;
 use glam::DVec3;

@@ -1,8 +1,9 @@
 //! Run reports (the CLI's JSON contract) and CSV writers.
 
 use super::crash::Crash;
+use super::output::StepOutput;
 use super::params::Params;
-use super::simulation::{RunSummary, StepOutput};
+use super::simulation::RunSummary;
 use serde::{Deserialize, Serialize};
 use std::io::Write;
 

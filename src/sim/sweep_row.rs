@@ -3,7 +3,7 @@
 
 use super::crash::Crash;
 use super::report::RunReport;
-use super::sweep::{Axis, SweepPoint};
+use super::sweep_axis::{Axis, SweepPoint};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 

@@ -12,10 +12,10 @@
 //! Table 4's numbers.
 
 use super::fastmath;
+use super::output::StepOutput;
 use super::params::{OffsetReference, Params};
 use super::phase::{PhaseAverager, PhaseStats};
 use super::physics::WindProfile;
-use super::simulation::StepOutput;
 use serde::{Deserialize, Serialize};
 
 /// Downwind azimuth of the apparent wind at the ship at height `h`, rad, measured from the
@@ -225,7 +225,7 @@ impl TowingReport {
     /// Plain-text lines for `kiteloop run` (after the traction's).
     pub fn to_text(&self) -> String {
         let ship_speed_m_s = self.ship_speed_m_s;
-        let kn = |x: f64| super::compare::fixed(x / 1e3, 3);
+        let kn = |x: f64| super::numbers::fixed(x / 1e3, 3);
         let mut t = format!(
             "  pull at the ship: forward {} kN (min {}, max {})  sideways to port {} kN  upward {} kN\n  heeling moment {} kN·m\n",
             kn(self.forward_mean_n),

@@ -4,7 +4,7 @@
 
 use crate::args::invalid;
 use crate::grid::{Grid, GridArgs, TableFormat};
-use kiteloop::sim::compare::fixed;
+use kiteloop::sim::numbers::fixed;
 use kiteloop::sim::polar::{
     self, forward_angles, PolarReport, PolarRow, PolarSpec, PolarStatus, ANGLE_KEY,
 };
