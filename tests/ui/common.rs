@@ -6,6 +6,19 @@ use egui_kittest::kittest::{by, Queryable};
 use egui_kittest::Harness;
 use kiteloop::app::KiteApp;
 
+/// The app on a 1280×720 screen.
+pub fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
+    Harness::builder()
+        .with_size([1280.0, 720.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app)
+}
+
+/// The app of link `hash`, paused so that `harness.run()` settles (a running app repaints
+/// continuously), on a 1280×720 screen.
+pub fn paused(hash: &str) -> Harness<'static, KiteApp> {
+    paused_at(hash, [1280.0, 720.0])
+}
+
 /// The app of link `hash`, paused (so that `run()` settles), on a screen of `size` points.
 pub fn paused_at(hash: &str, size: [f32; 2]) -> Harness<'static, KiteApp> {
     let mut app = KiteApp::new_with_hash(hash);

@@ -1,11 +1,12 @@
 //! The page at every screen size: the phone's controls inside the screen and above the
-//! status line, the question of a lesson in sight on a phone, and the Compare tab's own
-//! heading and status.
+//! status line, its speeds in a menu, the question of a lesson in sight on a phone, the
+//! shortcuts list on a phone, large text on a projector.
 
-use crate::common::shown;
 use egui_kittest::kittest::{by, Queryable};
 use egui_kittest::Harness;
+use kiteloop::app::engine::live::Speed;
 use kiteloop::app::KiteApp;
+use kiteloop::sim::Direction;
 
 fn at(hash: &str, size: [f32; 2]) -> Harness<'static, KiteApp> {
     crate::common::paused_at(hash, size)
@@ -64,18 +65,103 @@ fn a_lessons_question_stays_above_the_status_line_on_a_phone() {
     );
 }
 
-/// The Compare tab's controls have their own heading and no direction toggle; its status
-/// sentence names both runs.
 #[test]
-fn compare_has_its_own_heading_no_direction_toggle_and_a_status_naming_both_runs() {
-    let h = at("#view=compare", [1280.0, 720.0]);
-    assert!(h.query_by_label("Up-loops").is_none());
-    assert!(shown(&h, "Compare down/up"));
-    let text = h.state().status_text();
+fn narrow_layout_has_a_controls_toggle() {
+    let mut h = crate::common::paused_at("", [390.0, 844.0]);
     assert!(
-        text.starts_with("Paused at t =") && text.contains("down-loops and up-loops"),
-        "{text}"
+        h.query_by_label("Up-loops").is_none(),
+        "controls hidden on a phone"
     );
-    let flight = at("", [1280.0, 720.0]);
-    assert!(flight.query_by_label("Up-loops").is_some());
+    h.get_by_label("Controls").click();
+    h.run();
+    h.get_by_label("Up-loops").click();
+    h.run();
+    assert_eq!(h.state().params().path.direction, Direction::Up);
+}
+
+/// Projector mode draws the smallest text at least 18 px on a 1920×1080 screen, where it is
+/// on from the start (a screen 1600 px wide or more, which the status bar says); "Large
+/// text" turns it off. On a
+/// 1280×720 screen it starts off.
+#[test]
+fn projector_mode_makes_the_smallest_text_18_px() {
+    let text_px = |size: [f32; 2], click: bool| {
+        let mut app = KiteApp::default();
+        app.set_running(false);
+        let mut h = Harness::builder()
+            .with_size(size)
+            .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+        h.run();
+        if click {
+            h.get_by_label("Large text").click();
+            h.run();
+        }
+        let s = h.state().status_json();
+        let note = h
+            .query_by_label_contains("Large text is on for this wide screen")
+            .is_some();
+        (
+            s["text_px_min"].as_f64().unwrap(),
+            s["projector"].as_bool().unwrap(),
+            note,
+        )
+    };
+    let (big, on, note) = text_px([1920.0, 1080.0], false);
+    assert!(
+        on && big >= 18.0,
+        "1920×1080 at the start: {big} px, projector {on}"
+    );
+    assert!(
+        note,
+        "the status bar says why the text is large, and how to undo it"
+    );
+    let (normal, on, _) = text_px([1920.0, 1080.0], true);
+    assert!(
+        !on && (12.0..big).contains(&normal),
+        "after the click: {normal} px, {on}"
+    );
+    let (small, on, note) = text_px([1280.0, 720.0], false);
+    assert!(
+        !on && (12.0..18.0).contains(&small) && !note,
+        "1280×720: {small} px, {on}, note {note}"
+    );
+}
+
+/// On a phone the shortcuts list fits the screen's width.
+#[test]
+fn the_shortcuts_list_fits_a_phone() {
+    let mut h = crate::common::paused_at("", [390.0, 844.0]);
+    h.key_press(egui::Key::Questionmark);
+    h.run();
+    for s in kiteloop::app::shell::shortcuts::SHORTCUTS {
+        let r = h.get_by_label(s.what).rect();
+        assert!(r.left() >= 0.0 && r.right() <= 390.0, "{} at {r:?}", s.what);
+    }
+}
+
+/// On a phone the speeds are one menu and Reset All sits in "More", so that the time controls
+/// keep to one line of the top bar (seven buttons took a line of their own, French's "Tout
+/// réinitialiser" another); choosing from the menu sets the speed.
+#[test]
+fn on_a_phone_the_speeds_are_a_menu_beside_the_other_time_controls() {
+    let mut h = crate::common::paused_at("", [390.0, 844.0]);
+    assert!(h.query_by_label("×10").is_none(), "no row of speed buttons");
+    let step = h.get_by_label("Step").rect();
+    let restart = h.get_by_label("Restart run").rect();
+    assert!(
+        restart.top() < step.bottom(),
+        "Restart on the Step line: {step:?} {restart:?}"
+    );
+    assert!(h.query_by_label("Reset All").is_none());
+    h.get_by_label("More").click();
+    h.run();
+    assert!(h.query_by_label("Reset All").is_some(), "in the More menu");
+    h.key_press(egui::Key::Escape);
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "speed")
+        .click();
+    h.run();
+    h.get_by_label("×10").click();
+    h.run();
+    assert_eq!(h.state().speed(), Speed::X10);
 }

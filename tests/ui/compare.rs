@@ -1,0 +1,88 @@
+//! The Compare tab: its heading, both directions flown in lockstep, the verdict.
+
+use crate::common::paused;
+use egui_kittest::kittest::Queryable;
+use kiteloop::app::Action;
+use kiteloop::sim::{Direction, Model};
+
+#[test]
+fn compare_has_its_own_heading_no_direction_toggle_and_a_status_naming_both_runs() {
+    let mut h = paused("#view=compare");
+    h.run_steps(2);
+    assert!(h
+        .query_by_label("Compare: down-loops and up-loops")
+        .is_some());
+    assert!(
+        h.query_by_label("Up-loops").is_none(),
+        "a direction toggle on Compare"
+    );
+    let text = h.state().status_text();
+    assert!(
+        text.contains("down-loops and up-loops side by side"),
+        "{text}"
+    );
+    h.state_mut().advance_live(40_000);
+    h.run_steps(2);
+    let text = h.state().status_text();
+    assert!(
+        text.contains("(down-loops) and ") && text.contains("(up-loops) over"),
+        "{text}"
+    );
+    let mut h = paused("");
+    h.run_steps(2);
+    assert!(
+        h.query_by_label("Up-loops").is_some(),
+        "the Flight tab keeps its toggle"
+    );
+}
+
+#[test]
+fn key_c_opens_compare_which_flies_both_directions_in_lockstep() {
+    let mut h = paused("");
+    h.key_press(egui::Key::C);
+    h.step();
+    let app = h.state();
+    assert_eq!(app.tab(), "compare");
+    let run = app.live();
+    assert_eq!(run.len(), 2);
+    assert_eq!(run.sim_of(0).params().path.direction, Direction::Down);
+    assert_eq!(run.sim_of(1).params().path.direction, Direction::Up);
+    assert_eq!(app.status_json()["tab"], "compare");
+    assert_eq!(app.permalink(), "view=compare");
+    // The baselines toggle makes it four runs, the other model's.
+    h.state_mut().push_action(Action::SetCompareBaselines(true));
+    h.run();
+    let run = h.state().live();
+    assert_eq!(run.len(), 4);
+    assert_eq!(run.sim_of(3).params().model, Model::HouskaDiehl);
+    assert_eq!(run.sim_of(3).params().path.direction, Direction::Up);
+}
+
+#[test]
+fn compare_tab_shows_the_verdict_its_numbers_give() {
+    let mut h = paused("#view=compare&sim.discard_s=10");
+    assert_eq!(h.state().tab(), "compare");
+    // Before a loop: the verdict says so.
+    assert!(h.query_by_label_contains("Not a single loop").is_some());
+    h.state_mut().advance_live(45_000);
+    h.run();
+    let app = h.state();
+    let run = app.live();
+    let (d, u) = (
+        run.run(0).avg.stats.clone().expect("down-loops averaged"),
+        run.run(1).avg.stats.clone().expect("up-loops averaged"),
+    );
+    assert!(d.cycles >= 2 && u.cycles >= 2, "{} {}", d.cycles, u.cycles);
+    let v = kiteloop::sim::compare::verdict(Some(&d), Some(&u));
+    let st = app.status_json();
+    assert_eq!(st["compare"]["verdict"], v.english().as_str());
+    assert_eq!(st["compare"]["down"]["cycles"], d.cycles);
+    assert_eq!(st["compare"]["up"]["mean_traction_n"], u.mean_n);
+    let want = (d.mean_n / u.mean_n - 1.0) * 100.0;
+    assert_eq!(st["compare"]["difference_pct"].as_f64().unwrap(), want);
+    // The shown verdict is the one the numbers give.
+    let shown = v.english();
+    assert!(h.query_by_label(&shown).is_some(), "{shown}");
+    // The table lists both runs' loops.
+    assert!(h.query_by_label("loops averaged").is_some());
+}
