@@ -12,11 +12,13 @@
 //! worker is [`crate::app::engine::live`]'s).
 
 mod page;
+mod points;
 #[cfg(target_arch = "wasm32")]
 mod pool;
 
 use crate::sim::protocol::{BatchItem, BatchResult};
 use page::PageRunner;
+pub use points::PointRuns;
 use web_time::Instant;
 
 /// What became of one item: its result, or why it has none (its parameters were refused,

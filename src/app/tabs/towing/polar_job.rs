@@ -5,9 +5,8 @@
 //! polar row (angle and direction): a row appears once every placement of it has ended, and a
 //! row none of whose runs flew is marked "no flight" by [`polar_rows`], never a zero.
 
-use crate::app::engine::job::Job;
+use crate::app::engine::job::PointRuns;
 use crate::sim::polar::{polar_rows, PolarRow, PolarSpec, ANGLE_KEY};
-use crate::sim::protocol::BatchItem;
 use crate::sim::sweep::{
     Axis, SweepError, SweepPoint, SweepRow, QUICK_DISCARD_S, QUICK_DURATION_S,
 };
@@ -65,15 +64,12 @@ pub struct PolarJob {
     pub spec: PolarSpec,
     /// The parameters it was started for (the user's, before the quick run length).
     pub params: Params,
-    keys: Vec<String>,
-    points: Vec<SweepPoint>,
-    runs: Vec<Option<SweepRow>>,
+    runs: PointRuns,
+    /// Each point's row, once its run ended.
+    got: Vec<Option<SweepRow>>,
     /// Runs ended per polar row (group).
     ended: Vec<usize>,
     rows: Vec<PolarRow>,
-    /// Point index of each job item (the items are the valid points, in order).
-    item_point: Vec<usize>,
-    job: Job,
 }
 
 impl PolarJob {
@@ -87,36 +83,20 @@ impl PolarJob {
     /// at once with their reason.
     fn of_points(spec: PolarSpec, p: &Params, points: Vec<SweepPoint>) -> Self {
         let keys = spec.sweep().keys();
-        let (item_point, items): (Vec<usize>, Vec<BatchItem>) = (points.iter().enumerate())
-            .filter_map(|(i, pt)| {
-                let params = pt.params.as_ref().ok()?.clone();
-                Some((i, BatchItem::fly(params, None)))
-            })
-            .unzip();
         let mut job = Self {
             ended: vec![0; spec.groups()],
-            runs: vec![None; points.len()],
+            got: vec![None; points.len()],
             spec,
             params: p.clone(),
-            keys,
-            points,
             rows: Vec::new(),
-            item_point,
-            job: Job::start(items),
+            runs: PointRuns::start(points, keys),
         };
-        for i in 0..job.points.len() {
-            if let Err(e) = &job.points[i].params {
-                let why = format!("invalid parameters: {e}");
-                let row = SweepRow::failed(&job.points[i], &job.keys, why);
-                job.record(i, row);
-            }
-        }
         job.collect();
         job
     }
 
     pub fn phase(&self) -> Phase {
-        self.job.state()
+        self.runs.state()
     }
 
     /// The rows of the angles whose runs have all ended, in row order.
@@ -126,63 +106,54 @@ impl PolarJob {
 
     /// Runs ended / runs in all.
     pub fn counts(&self) -> (usize, usize) {
-        (self.runs.iter().flatten().count(), self.runs.len())
+        (self.got.iter().flatten().count(), self.got.len())
     }
 
     /// Share of the steps taken, in [0, 1] (ended runs count whole, runs in progress by
     /// their share).
     pub fn progress(&self) -> f64 {
-        let all = self.runs.len().max(1) as f64;
-        let invalid = (self.runs.len() - self.item_point.len()) as f64;
-        ((invalid + self.job.progress() * self.item_point.len() as f64) / all).min(1.0)
+        self.runs.progress()
     }
 
-    /// Wall time since the start (to the end once it ended), s.
+    /// Seconds of wall time since the start (to the end once finished).
     pub fn elapsed_s(&self) -> f64 {
-        self.job.elapsed_s()
+        self.runs.elapsed_s()
     }
 
-    /// Workers the polar runs on (0: on the page).
+    /// Workers it runs on (0: on the page).
     pub fn workers(&self) -> usize {
-        self.job.workers()
+        self.runs.workers()
     }
 
-    /// Stop; the rows so far stay.
+    /// Stop: the rows so far are kept.
     pub fn cancel(&mut self) {
-        self.job.cancel();
+        self.runs.cancel();
     }
 
-    /// Collect what the workers finished, or step the runs on the page until `deadline`.
+    /// Collect what the job finished, stepping it until `deadline` if it runs on the page.
     pub fn advance(&mut self, deadline: Instant) {
-        self.job.advance(deadline);
+        self.runs.advance(deadline);
         self.collect();
     }
 
     /// Turn the job's new outcomes into the runs' rows.
     fn collect(&mut self) {
-        for i in self.job.take_arrived() {
-            let (Some(&pt), Some(o)) = (self.item_point.get(i), self.job.outcome(i)) else {
-                continue;
-            };
-            let row = match o {
-                Ok(r) => SweepRow::of_report(&self.points[pt], &self.keys, &r.report),
-                Err(why) => SweepRow::failed(&self.points[pt], &self.keys, why.clone()),
-            };
-            self.record(pt, row);
+        for (i, row) in self.runs.take_rows() {
+            self.record(i, row);
         }
     }
 
     /// Keep run `i`'s row; once every run of its polar row ended, the polar's rows follow.
     fn record(&mut self, i: usize, row: SweepRow) {
-        if self.runs[i].is_some() {
+        if self.got[i].is_some() {
             return;
         }
-        self.runs[i] = Some(row);
-        let g = self.spec.group_of(self.points[i].index);
+        self.got[i] = Some(row);
+        let g = self.spec.group_of(self.runs.points()[i].index);
         self.ended[g] += 1;
         if self.ended[g] == self.spec.placements() {
             let complete: Vec<SweepRow> = self
-                .runs
+                .got
                 .iter()
                 .flatten()
                 .filter(|r| self.ended[self.spec.group_of(r.index)] == self.spec.placements())
@@ -248,8 +219,8 @@ mod tests {
         assert_eq!(job.phase(), Phase::Done);
         assert_eq!(job.counts(), (4, 4));
         assert_eq!(job.rows().len(), 4);
-        let want = run_point(&job.points[3], &job.keys);
-        assert_eq!(job.runs[3].as_ref(), Some(&want));
+        let want = run_point(&job.runs.points()[3], job.runs.keys());
+        assert_eq!(job.got[3].as_ref(), Some(&want));
         assert!(job.rows()[3].flew, "{:?}", job.rows()[3]);
         assert_eq!(job.rows()[3].forward_mean_n, Some(want.forward_mean_n));
         assert_eq!(job.progress(), 1.0);
