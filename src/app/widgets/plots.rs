@@ -485,7 +485,7 @@ fn phase_items(pu: &mut egui_plot::PlotUi, curves: &[PhaseCurve], opts: &PhaseOp
         let x = f.clamp(0.0, 1.0) * 100.0;
         pu.vline(
             egui_plot::VLine::new("", x)
-                .color(opts.here_colour.gamma_multiply(0.7))
+                .color(theme::dimmed(opts.here_colour, 0.7))
                 .width(1.2)
                 .allow_hover(false),
         );

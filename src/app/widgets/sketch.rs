@@ -81,7 +81,7 @@ pub fn row(ui: &mut egui::Ui, angles: &[(f64, f64)], flown: &[Direction]) -> egu
 
 fn panel(painter: &Painter, r: Rect, angles: &[(f64, f64)], d: Direction, on: bool, pal: &Palette) {
     let col = theme::direction_colour(d);
-    let ink = if on { col } else { col.gamma_multiply(0.4) };
+    let ink = if on { col } else { theme::dimmed(col, 0.4) };
     painter.rect_filled(r, 4.0, pal.plate);
     if on {
         painter.rect_stroke(r, 4.0, Stroke::new(2.0, col), egui::StrokeKind::Inside);

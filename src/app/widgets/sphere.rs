@@ -76,7 +76,7 @@ fn paint_figure(
 /// The kite: a dot (filled with `fill`) in a double "you are here" ring of `here`.
 fn paint_kite(painter: &Painter, at: Pos2, fill: Color32, here: Color32) {
     painter.circle(at, 7.0, fill, Stroke::new(2.0, here));
-    painter.circle_stroke(at, 11.0, Stroke::new(1.5, here.gamma_multiply(0.8)));
+    painter.circle_stroke(at, 11.0, Stroke::new(1.5, theme::dimmed(here, 0.8)));
 }
 
 /// Draw the flight sphere into `rect`, handling orbit (drag) and zoom (wheel, pinch).
