@@ -205,7 +205,7 @@ fn paint_trail(
         let age = mid as f32 / n as f32;
         let stroke = Stroke::new(
             1.0 + 2.0 * age,
-            theme::dimmed(colour(pts[mid].1), 0.35 + 0.65 * age),
+            theme::faded(colour(pts[mid].1), 0.35 + 0.65 * age),
         );
         painter.add(Shape::line(
             pts[i..=j].iter().map(|p| p.0).collect(),

@@ -64,9 +64,18 @@ const DARK_PAGE: Color32 = Color32::from_gray(27);
 /// never below the 3:1 a mark needs against the page (WCAG 1.4.11): where `k` would go
 /// lower, the least dimming that keeps 3:1.
 pub fn dimmed(c: Color32, k: f32) -> Color32 {
+    let c = ink_on(c.to_opaque(), DARK.with(Cell::get), 3.0);
+    faded(c, k)
+}
+
+/// A scale's colour (the trail's traction) faded with age like [`dimmed`], but never
+/// recoloured, so that it still matches its scale bar: it keeps 3:1 against the page where
+/// the colour itself has it (the ramp's light end on the light page, its dark end on the dark
+/// one, do not).
+pub fn faded(c: Color32, k: f32) -> Color32 {
     let dark = DARK.with(Cell::get);
     let page = if dark { DARK_PAGE } else { LIGHT_PAGE };
-    let c = ink_on(c.to_opaque(), dark, 3.0);
+    let c = c.to_opaque();
     let mix = |w: f32| {
         let ch = |a: u8, p: u8| (f32::from(p) + (f32::from(a) - f32::from(p)) * w).round() as u8;
         Color32::from_rgb(
@@ -395,6 +404,13 @@ mod tests {
                 // Dimming still dims where there is room.
                 let full = contrast(dimmed(c, 1.0), page);
                 assert!(contrast(dimmed(c, 0.55), page) <= full);
+            }
+            // A scale's colour keeps its hue: faded fully it is itself.
+            for t in [0.0, 0.5, 1.0] {
+                assert_eq!(faded(ramp(t), 1.0), ramp(t));
+                let f = faded(ramp(t), 0.35);
+                let floor = contrast(ramp(t), page).min(3.0);
+                assert!(contrast(f, page) >= floor - 0.05, "{t} on dark={dark}");
             }
         }
         set_dark(true);
