@@ -4,7 +4,7 @@
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
 use crate::app::widgets::arrows::{self, FORCE_NAMES};
-use crate::app::widgets::theme::ramp;
+use crate::app::widgets::theme::trail_ramp;
 use crate::app::widgets::theme::Palette;
 use crate::sim::StepOutput;
 use egui::{pos2, vec2, Align2, FontId, Painter, Rect, Stroke};
@@ -28,7 +28,7 @@ pub fn traction_legend(painter: &Painter, rect: Rect, hi_kn: f32, pal: &Palette)
             pos2(x0 + a * w, y0),
             pos2(x0 + (a + 1.0 / n as f32) * w + 0.5, y0 + h),
         );
-        painter.rect_filled(r, 0.0, ramp(a + 0.5 / n as f32));
+        painter.rect_filled(r, 0.0, trail_ramp(a + 0.5 / n as f32));
     }
     let font = FontId::proportional(11.0);
     painter.text(

@@ -107,7 +107,7 @@ pub fn flight_view(
 
     // Trail coloured by traction on the fixed scale.
     let (lo, hi) = s.trail_range();
-    let colour = |f: f32| ramp((f - lo) / (hi - lo));
+    let colour = |f: f32| theme::trail_ramp((f - lo) / (hi - lo));
     if s.show_trail && s.trail.len() > 1 {
         paint_trail(&painter, &pr, s.trail, colour);
         let every = (s.trail.len() / 60).max(1);

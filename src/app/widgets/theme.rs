@@ -339,10 +339,31 @@ pub fn ramp(t: f32) -> Color32 {
 /// ([`TRAIL_MAX_KN`]), the same in every run so that a colour means one pull.
 pub const TRAIL_SCALE_N: (f32, f32) = (0.0, TRAIL_MAX_KN * 1e3);
 
+/// The part of [`ramp`] a line keeps 3:1 against the page with (a mark, WCAG 1.4.11): from
+/// past its middle to its light end on the dark theme, from its dark end to its middle on the
+/// light one (the ramp's own ends are 1.1:1 on the dark page and 1.2:1 on the light one).
+const TRAIL_ON_DARK: (f32, f32) = (0.37, 1.0);
+const TRAIL_ON_LIGHT: (f32, f32) = (0.0, 0.56);
+
+/// The trail's colour for `t` in [0, 1] (its scale bar is drawn with it too).
+pub fn trail_ramp(t: f32) -> Color32 {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let (lo, hi) = if DARK.with(Cell::get) {
+        TRAIL_ON_DARK
+    } else {
+        TRAIL_ON_LIGHT
+    };
+    ramp(lo + (hi - lo) * t)
+}
+
 /// The colour of a traction (N) on the trail's fixed scale.
 pub fn trail_colour(traction_n: f32) -> Color32 {
     let (lo, hi) = TRAIL_SCALE_N;
-    ramp((traction_n - lo) / (hi - lo))
+    trail_ramp((traction_n - lo) / (hi - lo))
 }
 
 #[cfg(test)]
@@ -404,6 +425,14 @@ mod tests {
                 // Dimming still dims where there is room.
                 let full = contrast(dimmed(c, 1.0), page);
                 assert!(contrast(dimmed(c, 0.55), page) <= full);
+            }
+            // The trail's part of the ramp reaches 3:1 on this page everywhere.
+            for i in 0..=100 {
+                let c = trail_ramp(i as f32 / 100.0);
+                assert!(
+                    contrast(c, page) >= 3.0,
+                    "trail at {i} % on dark={dark}: {c:?}"
+                );
             }
             // A scale's colour keeps its hue: faded fully it is itself.
             for t in [0.0, 0.5, 1.0] {
