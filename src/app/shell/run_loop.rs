@@ -127,15 +127,17 @@ impl KiteApp {
         }
     }
 
-    /// Ask for the next frame: at once while something moves, four times a second while a
-    /// tab's job computes in workers in front, else twice a second (input repaints at once).
+    /// Ask for the next frame: at once while something moves, twice a second while a tab's
+    /// job computes in workers in front (and at once when its last result arrives), else
+    /// twice a second (input repaints at once).
     pub(crate) fn request_repaint(&self, ctx: &egui::Context) {
         let t = self.tabs.current();
         let pending = self.dialogs.screenshot_pending;
         if t.progress().is_some() && t.job_in_workers() && !pending {
             // The workers compute; the page only shows progress and the rows as they come.
-            // Four frames a second leave the drawing's CPU (software WebGL: ~50 ms a frame
-            // of the Explore tab) to them; input still repaints at once.
+            // Two frames a second leave the drawing's CPU (software WebGL: ~50 ms a frame
+            // of the Explore tab) to them; input still repaints at once, and the pool wakes
+            // the page when a job's last result arrives.
             ctx.request_repaint_after(Duration::from_millis(500));
         } else if self.runs.running || self.tabs.iter().any(|t| t.progress().is_some()) || pending {
             ctx.request_repaint();
