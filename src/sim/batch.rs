@@ -108,17 +108,11 @@ pub fn paper_batch(base: &Params, job: u64) -> Vec<BatchItem> {
 mod tests {
     use super::*;
     use crate::sim::live::LiveCore;
+    use crate::sim::params::tests::short;
     use crate::sim::protocol::Reply;
     use crate::sim::study::run_many;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    fn short() -> Params {
-        let mut p = Params::default();
-        p.sim.duration_s = 30.0;
-        p.sim.discard_s = 10.0;
-        p
-    }
 
     #[test]
     fn every_reply_round_trips_bit_exactly() {

@@ -415,3 +415,17 @@ impl Params {
         p
     }
 }
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::Params;
+
+    /// A 30 s run with its first 10 s discarded (the sweeps' quick run): a few loops, quick
+    /// to fly in a test.
+    pub(crate) fn short() -> Params {
+        let mut p = Params::default();
+        p.sim.duration_s = 30.0;
+        p.sim.discard_s = 10.0;
+        p
+    }
+}

@@ -210,15 +210,9 @@ impl Reply {
 mod tests {
     use super::*;
     use crate::sim::live::LiveCore;
+    use crate::sim::params::tests::short;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    fn short() -> Params {
-        let mut p = Params::default();
-        p.sim.duration_s = 30.0;
-        p.sim.discard_s = 10.0;
-        p
-    }
 
     #[test]
     fn every_command_round_trips() {

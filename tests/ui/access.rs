@@ -1,21 +1,12 @@
 //! The page's text layer follows the egui widgets: a click on an egui button shows in the
 //! layer's controls and readouts, and the layer's controls act like the widgets.
 
+use crate::common::paused;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::i18n::common::Common;
 use kiteloop::app::i18n::controls::capitalised;
 use kiteloop::app::KiteApp;
-
-fn paused(hash: &str) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
-    h
-}
 
 fn pressed(h: &Harness<'static, KiteApp>, id: &str) -> bool {
     let c = h.state().access().content().expect("the layer was built");

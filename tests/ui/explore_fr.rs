@@ -7,7 +7,24 @@ use crate::common::french;
 use crate::common::{shown, shown_exactly};
 
 use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
 use kiteloop::app::i18n::{self, common::Common, explore::Ex, files::Files, num_in, Lang};
+use kiteloop::app::KiteApp;
+
+/// The French page of `hash` once its sweep is done (within `steps` frames), one frame
+/// later.
+fn finished(hash: &str, steps: usize) -> Harness<'static, KiteApp> {
+    let mut h = french(hash);
+    for _ in 0..steps {
+        if h.state().status_json()["explore"]["state"] == "done" {
+            break;
+        }
+        h.step();
+    }
+    h.step();
+    assert_eq!(h.state().status_json()["explore"]["state"], "done");
+    h
+}
 
 /// The messages always drawn on the Explore tab before a sweep ran (on a wide screen).
 const ALWAYS: [Ex; 16] = [
@@ -56,16 +73,8 @@ fn the_explore_form_is_in_french() {
 fn a_french_sweep_shows_decimal_commas() {
     let hash = "#view=explore&vary=path.width_deg:30:50:2&directions=down\
                 &sim.duration_s=30&sim.discard_s=10";
-    let mut h = french(hash);
-    for _ in 0..2000 {
-        if h.state().status_json()["explore"]["state"] == "done" {
-            break;
-        }
-        h.step();
-    }
-    h.step();
+    let h = finished(hash, 2000);
     let st = h.state().status_json();
-    assert_eq!(st["explore"]["state"], "done");
     let rows = Ex::Rows.text_in(Lang::Fr);
     let rows = i18n::fill(rows, &[("known", &2), ("all", &2)]);
     h.get_by_label(&rows);
@@ -115,16 +124,8 @@ fn every_explore_and_files_character_has_a_glyph() {
 fn a_best_point_on_the_edge_says_so() {
     let hash = "#view=explore&vary=path.width_deg:30:50:3&directions=down\
                 &sim.duration_s=30&sim.discard_s=10";
-    let mut h = french(hash);
-    for _ in 0..3000 {
-        if h.state().status_json()["explore"]["state"] == "done" {
-            break;
-        }
-        h.step();
-    }
-    h.step();
+    let h = finished(hash, 3000);
     let st = h.state().status_json();
-    assert_eq!(st["explore"]["state"], "done");
     let rows = st["explore"]["rows"].as_array().unwrap();
     let best = rows
         .iter()

@@ -3,24 +3,13 @@
 //! put across runs and model switches, the traction axes start at 0 with a zoom toggle, and
 //! every character drawn by the new marks has a glyph.
 
-use crate::common;
+use crate::common::{self, paused};
 
 use egui_kittest::kittest::{NodeT, Queryable};
-use egui_kittest::Harness;
 use kiteloop::app::tabs::compare::CompareView;
 use kiteloop::app::widgets::sphere::{self, FlightScene};
 use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::{study, Direction, Model};
-
-fn paused(hash: &str) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    h.run();
-    h
-}
 
 /// +1 if the chevrons head along increasing target index, −1 if against it, for the path
 /// the app flies; panics if they disagree among themselves.

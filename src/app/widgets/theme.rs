@@ -84,11 +84,29 @@ pub fn faded(c: Color32, k: f32) -> Color32 {
             ch(c.b(), page.b()),
         )
     };
-    let mut w = k.clamp(0.0, 1.0);
-    while w < 1.0 && contrast(mix(w), page) < 3.0 {
-        w = (w + 0.02).min(1.0);
+    // The dimmings tried: k, k + 0.02, … up to 1. The contrast grows with w, so the least
+    // one that keeps 3:1 is found by bisection (a trail asks for every segment each frame).
+    let k = k.clamp(0.0, 1.0);
+    let w = |i: u32| (k + 0.02 * i as f32).min(1.0);
+    let reaches = |i: u32| contrast(mix(w(i)), page) >= 3.0;
+    let last = ((1.0 - k) / 0.02).ceil() as u32;
+    let (mut lo, mut hi) = (0, last);
+    if reaches(lo) {
+        return mix(w(lo));
     }
-    mix(w)
+    if !reaches(hi) {
+        return mix(1.0);
+    }
+    // reaches(lo) is false and reaches(hi) true.
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if reaches(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    mix(w(hi))
 }
 
 const fn rgb(c: [u8; 3]) -> Color32 {
@@ -409,6 +427,39 @@ mod tests {
 
     /// On the light theme every named colour that carries text reaches 4.5:1 and the best
     /// point's ring 3:1 once given as ink; on the dark theme they are left as they are.
+    #[test]
+    fn faded_finds_the_dimming_a_step_by_step_search_finds() {
+        for dark in [false, true] {
+            set_dark(dark);
+            let page = if dark { DARK_PAGE } else { LIGHT_PAGE };
+            let mix = |c: Color32, w: f32| {
+                let ch =
+                    |a: u8, p: u8| (f32::from(p) + (f32::from(a) - f32::from(p)) * w).round() as u8;
+                Color32::from_rgb(
+                    ch(c.r(), page.r()),
+                    ch(c.g(), page.g()),
+                    ch(c.b(), page.b()),
+                )
+            };
+            let colours = (0..=20)
+                .map(|i| ramp(i as f32 / 20.0))
+                .chain([DIRECTION_DOWN, THEORY]);
+            for c in colours {
+                for k in [0.0, 0.13, 0.35, 0.6, 0.97, 1.0] {
+                    let mut i = 0;
+                    while (k + 0.02 * i as f32) < 1.0
+                        && contrast(mix(c, k + 0.02 * i as f32), page) < 3.0
+                    {
+                        i += 1;
+                    }
+                    let want = mix(c, (k + 0.02 * i as f32).min(1.0));
+                    assert_eq!(faded(c, k), want, "{c:?} × {k} on dark={dark}");
+                }
+            }
+        }
+        set_dark(true);
+    }
+
     #[test]
     fn dimmed_lines_keep_3_to_1_on_both_pages() {
         for dark in [false, true] {
