@@ -731,7 +731,7 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
       assert(q.rows.length === 32, `rows: ${q.rows.length}, expected 16 angles × 2 directions`);
       const t0 = Date.now();
       const cli = cliJson(['polar', '--format', 'json', '--wind-angles', '0:150:16', ...best,
-        '--set', 'sim.duration_s=30', '--set', 'sim.discard_s=10']);
+        '--set', 'sim.duration_s=120', '--set', 'sim.discard_s=40']);
       const cliS = (Date.now() - t0) / 1000;
       assert(cli.rows.length === q.rows.length, `CLI ${cli.rows.length} rows, page ${q.rows.length}`);
       for (let i = 0; i < q.rows.length; i++) {

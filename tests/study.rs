@@ -189,6 +189,56 @@ fn the_quick_run_is_the_shortest_within_tolerance() {
     assert!(best.max_dev_pct.unwrap() <= DURATION_TOLERANCE_PCT);
 }
 
+/// The ship's quick run is long enough by the same measure: on a ship at 5 m/s
+/// (`kiteloop study duration-ship`) every case's mean at 120 s with 40 s discarded and
+/// later stays within 0.3 % of the 1000 s run's, and the run averages at least two loops
+/// and a spare of the slowest case, so that a polar's placement is decided by whole
+/// loops. Release mode (CI's study stage): 42 runs of 1000 s.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+#[ignore]
+fn the_ship_s_quick_run_is_within_tolerance_and_holds_whole_loops() {
+    use kiteloop::sim::studies::{
+        judge_durations, ship_cases, ship_duration_jobs, trace, DURATION_TOLERANCE_PCT,
+    };
+    use kiteloop::sim::sweep::{SLOW_LOOPS_DISCARD_S, SLOW_LOOPS_DURATION_S};
+    use kiteloop::sim::sweep_row::MIN_PLACEMENT_LOOPS;
+    use kiteloop::sim::Simulation;
+    use rayon::prelude::*;
+    let base = Params::default();
+    let jobs = ship_duration_jobs(&base);
+    let traces: Vec<_> = jobs.par_iter().map(|(c, p, d)| trace(c, p, *d)).collect();
+    let s = judge_durations(&traces, &base);
+    assert_eq!(
+        s.reference_n.len(),
+        6,
+        "every ship case flies 1000 s: {s:?}"
+    );
+    let row = s
+        .rows
+        .iter()
+        .find(|r| r.discard_s == SLOW_LOOPS_DISCARD_S)
+        .expect("the ship's discard is one the study tries");
+    let shortest = row.shortest_s.expect("settles");
+    assert!(shortest <= SLOW_LOOPS_DURATION_S, "{row:?}");
+    assert!(row.max_dev_pct.unwrap() <= DURATION_TOLERANCE_PCT);
+    let slowest = ship_cases(&base)
+        .iter()
+        .map(|(_, p)| {
+            let mut sim = Simulation::new(p.clone()).unwrap();
+            sim.run_to_end(|_| {}, |_| {})
+                .stats
+                .expect("loops")
+                .period_s
+        })
+        .fold(0.0, f64::max);
+    let window = SLOW_LOOPS_DURATION_S - SLOW_LOOPS_DISCARD_S;
+    assert!(
+        window >= (MIN_PLACEMENT_LOOPS + 1) as f64 * slowest,
+        "{window} s against loops of {slowest} s"
+    );
+}
+
 /// The figure-size grid at the quick run: the paper's own figure is a usable row equal to a
 /// plain run, the best figure beats it, and the paper's claim ("down-loops pull more but
 /// swing more") is counted, not assumed.

@@ -113,26 +113,94 @@ fn the_figure_follows_the_wind() {
     assert!(course.towing.side_mean_n.abs() < wind.towing.side_mean_n.abs());
 }
 
-/// With gravity (and with it buoyancy) off and the smallest masses at which RK4 at the
-/// paper's 1 ms stays stable (kite 0.01 kg, lines 0 kg; 0.005 kg diverges), the dynamic
-/// model meets the zero-mass law: the mean traction within 2 % of the law's.
+/// The massless limit: gravity (and with it buoyancy) off, no line mass, the kite at
+/// 0.01 kg (the smallest at which RK4 at the paper's 1 ms stays stable; 0.005 kg diverges).
+const MASSLESS: [(&str, &str); 3] = [
+    ("sim.gravity_m_s2", "0"),
+    ("kite.mass_kg", "0.01"),
+    ("cable.mass_kg", "0"),
+];
+
+/// Simulated mean tension over the quasi-steady law's, in both directions, for `kv`.
+fn law_ratios(kv: &[(&str, &str)]) -> [f64; 2] {
+    ["down", "up"].map(|dir| {
+        let mut all = vec![("path.direction", dir)];
+        all.extend_from_slice(kv);
+        let r = report(params(&all));
+        let ratio = r.mean_traction_n / r.towing.theory_mean_n;
+        assert_eq!(ratio, r.towing.traction_over_theory);
+        ratio
+    })
+}
+
+/// In the massless limit the dynamic model meets the zero-mass law within 1e-3 (observed
+/// 1.00012 in both directions), while with the paper's masses and gravity it misses it by
+/// more than 2e-3 (observed 1.0037 down, 1.0043 up): the tolerance tells the two apart.
 #[test]
 fn the_quasi_steady_law_holds_in_the_zero_mass_limit() {
-    for dir in ["down", "up"] {
-        let r = report(params(&[
-            ("path.direction", dir),
-            ("sim.gravity_m_s2", "0"),
-            ("kite.mass_kg", "0.01"),
-            ("cable.mass_kg", "0"),
-        ]));
-        let ratio = r.mean_traction_n / r.towing.theory_mean_n;
-        assert!((ratio - 1.0).abs() < 0.02, "{dir}: sim/law = {ratio}");
-        assert_eq!(ratio, r.towing.traction_over_theory);
+    for (dir, ratio) in ["down", "up"].iter().zip(law_ratios(&MASSLESS)) {
+        assert!(
+            (ratio - 1.0).abs() < 1e-3,
+            "{dir}, massless: sim/law = {ratio}"
+        );
     }
-    // With the paper's masses and gravity the law is a different number.
-    let r = report(params(&[]));
-    assert!(r.towing.theory_mean_n > 1000.0);
-    assert_ne!(r.towing.traction_over_theory, 1.0);
+    for (dir, ratio) in ["down", "up"].iter().zip(law_ratios(&[])) {
+        assert!(
+            (ratio - 1.0).abs() > 2e-3,
+            "{dir}, paper's masses: sim/law = {ratio}"
+        );
+    }
+}
+
+/// At a high apparent wind (ship at 5 m/s, δ = 120°, |w_a| up to 35 m/s) the 0.01 kg kite's
+/// relaxation is no longer resolved at 1 ms (sim/law 0.9953 down, and the up-loop crashes);
+/// at 0.5 ms it is (1.00012 both ways; docs/MODEL.md, "The quasi-steady limit").
+#[test]
+fn the_zero_mass_limit_at_high_apparent_wind_needs_half_a_millisecond() {
+    let mut kv = MASSLESS.to_vec();
+    kv.extend([
+        ("ship.speed_m_s", "5"),
+        ("wind.angle_deg", "120"),
+        ("sim.dt_s", "0.0005"),
+    ]);
+    for (dir, ratio) in ["down", "up"].iter().zip(law_ratios(&kv)) {
+        assert!((ratio - 1.0).abs() < 1e-3, "{dir}: sim/law = {ratio}");
+    }
+}
+
+/// Eq. 5's C_L and C_D fall with the yaw rate and turn negative past s|ψ̇_b| = 2.65: a run
+/// that gets there stops with that reason, not with the geometry it reaches next (this one
+/// read "left the upper hemisphere" or "hit the water" before the check).
+#[test]
+fn a_run_that_drives_the_drag_negative_stops_with_that_reason() {
+    use kiteloop::sim::CrashReason;
+    let p = params(&[
+        ("ship.speed_m_s", "5"),
+        ("wind.angle_deg", "120"),
+        ("path.direction", "up"),
+        ("path.offset_azimuth_deg", "50"),
+        ("sim.duration_s", "30"),
+        ("sim.discard_s", "10"),
+    ]);
+    let mut sim = Simulation::new(p).unwrap();
+    let mut last = None;
+    let c = sim
+        .run_for(30.0, |o| last = Some((o.cl, o.cd)))
+        .expect_err("crashes");
+    let CrashReason::CoefficientsOutOfRange {
+        cl,
+        cd,
+        yaw_rate_rad_s,
+    } = c.reason
+    else {
+        panic!("{c}");
+    };
+    assert!(cd <= 0.0 && cl <= 0.0, "C_L {cl}, C_D {cd}");
+    assert!(yaw_rate_rad_s.abs() > 1.0, "{yaw_rate_rad_s}");
+    // Every step before it flew with positive drag.
+    let (_, cd_before) = last.expect("steps before the crash");
+    assert!(cd_before > 0.0);
+    assert!(c.to_string().contains("C_D ≤ 0"), "{c}");
 }
 
 /// Thrust power is the forward pull times the ship's speed: 0 on the paper's ship at rest.

@@ -32,6 +32,19 @@ pub enum CrashReason {
     OverZenith,
     /// The line's traction became NaN or infinite.
     NonFiniteTraction,
+    /// Eq. 5 left the range where it describes a kite: C_L = C_L0 + k_l s|ψ̇_b| falls with
+    /// the yaw-rate term (k_l < 0) and C_D = C_L tan GLA with it, so both turn negative once
+    /// s|ψ̇_b| > C_L0/|k_l| (2.65 at the paper's values). A negative drag feeds energy into
+    /// the kite, and whatever check failed next would name a consequence, not the cause.
+    /// Checked on the coefficients of the step's start; the model is never clamped.
+    CoefficientsOutOfRange {
+        /// The lift coefficient C_L at that step.
+        cl: f64,
+        /// The drag coefficient C_D at that step (≤ 0).
+        cd: f64,
+        /// The kite's yaw rate ψ̇_b at that step, rad/s.
+        yaw_rate_rad_s: f64,
+    },
 }
 
 impl CrashReason {
@@ -52,6 +65,10 @@ impl CrashReason {
             ),
             CrashReason::OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)".into(),
             CrashReason::NonFiniteTraction => "the traction became non-finite".into(),
+            CrashReason::CoefficientsOutOfRange { yaw_rate_rad_s, .. } => format!(
+                "aerodynamic coefficients out of range (C_D ≤ 0): the kite yawed at {} rad/s, so fast that eq. 5 gives negative drag",
+                super::numbers::fixed(yaw_rate_rad_s.abs(), 1)
+            ),
         }
     }
 }
@@ -164,17 +181,24 @@ pub enum CrashCause {
     TooLarge,
     /// The turns are too sharp for the controller to follow.
     TooTight,
+    /// The kite spun so fast that eq. 5's lift and drag turned negative
+    /// ([`CrashReason::CoefficientsOutOfRange`]): the run left the model's range, whatever
+    /// the figure.
+    SpunTooFast,
     /// None of the above: the controller lost the figure for another reason (gains, wind).
     Other,
 }
 
-/// The likely cause of `crash` for a run of `p` (the first that applies, in the order of
-/// [`CrashCause`]). A crash at the start is [`CrashCause::Other`]: the start itself was
-/// unusable.
+/// The likely cause of `crash` for a run of `p`: [`CrashCause::SpunTooFast`] when eq. 5
+/// left its range (that is what the run did, not a guess), else the first that applies in
+/// the order of [`CrashCause`]. A crash at the start is [`CrashCause::Other`]: the start
+/// itself was unusable.
 pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
     let f = &p.path;
     if crash.at_start {
         CrashCause::Other
+    } else if matches!(crash.reason, CrashReason::CoefficientsOutOfRange { .. }) {
+        CrashCause::SpunTooFast
     } else if p.wind.speed_ref_m_s < LOW_WIND_M_S {
         CrashCause::TooLittleWind
     } else if f.centre_colatitude_deg + f.height_deg / 2.0 >= LOW_COLATITUDE_DEG {

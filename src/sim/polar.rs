@@ -14,6 +14,12 @@
 use super::keys::{self, Kind};
 use super::params::{Direction, Model, Params};
 use super::sweep::{Axis, Shard, SweepError, SweepPoint, SweepRow, SweepSpec};
+use super::sweep_row::{Standing, MIN_PLACEMENT_LOOPS};
+
+/// A run counts as a placement that flew.
+fn placed(r: &SweepRow) -> bool {
+    r.standing(MIN_PLACEMENT_LOOPS) == Standing::Flew
+}
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -167,19 +173,6 @@ impl PolarSpec {
     }
 }
 
-/// How the chosen run of a polar row ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PolarStatus {
-    /// It flew: no crash, at least one loop averaged.
-    Flew,
-    /// Every run of the row crashed or did not run (invalid parameters); the runs' rows
-    /// say why.
-    Crashed,
-    /// A run did not crash but averaged no loop after the discarded start (none flew).
-    NoLoop,
-}
-
 /// One row of a polar: an angle, a direction and a model, with the chosen run's numbers.
 /// `None` numbers mean no flight (every run of the group crashed or averaged no loop).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -194,10 +187,11 @@ pub struct PolarRow {
     pub placement: Option<f64>,
     /// The chosen run's index in the sweep's rows.
     pub run: usize,
-    /// A run of the group flew (no crash, at least one loop averaged).
+    /// A run of the group flew its figure ([`Standing::Flew`]: no crash, at least
+    /// [`MIN_PLACEMENT_LOOPS`] loops, tracking within its limit).
     pub flew: bool,
-    /// How the chosen run ended.
-    pub status: PolarStatus,
+    /// How the chosen run ended (when none flew, the first run's standing).
+    pub status: Standing,
     /// Mean forward pull on the ship T sinΘ cosΦ, N.
     pub forward_mean_n: Option<f64>,
     /// Mean sideways pull to port T sinΘ sinΦ, N.
@@ -214,6 +208,10 @@ pub struct PolarRow {
     pub theory_mean_n: Option<f64>,
     /// Loops averaged by the chosen run.
     pub loops: usize,
+    /// The chosen run's tracking RMS after the discarded start, m: how closely the
+    /// averaged loops followed the figure.
+    #[serde(default)]
+    pub tracking_rms_m: Option<f64>,
     /// Runs of the group that did not fly, of `placements` tried.
     pub failed_runs: usize,
     pub placements: usize,
@@ -221,14 +219,8 @@ pub struct PolarRow {
 
 impl PolarRow {
     fn of(index: usize, row: &SweepRow, spec: &PolarSpec, failed: usize) -> Self {
-        let flew = row.usable();
-        let status = if flew {
-            PolarStatus::Flew
-        } else if row.crashed {
-            PolarStatus::Crashed
-        } else {
-            PolarStatus::NoLoop
-        };
+        let status = row.standing(MIN_PLACEMENT_LOOPS);
+        let flew = status == Standing::Flew;
         let n = |x: f64| flew.then_some(x);
         Self {
             index,
@@ -247,6 +239,7 @@ impl PolarRow {
             del_n: n(row.del_n),
             theory_mean_n: n(row.theory_mean_n),
             loops: row.loops,
+            tracking_rms_m: row.tracking_rms_m,
             failed_runs: failed,
             placements: spec.placements(),
         }
@@ -265,10 +258,10 @@ pub fn polar_rows(spec: &PolarSpec, runs: &[SweepRow]) -> Vec<PolarRow> {
         .into_iter()
         .map(|(g, mut rs)| {
             rs.sort_by_key(|r| r.index);
-            let failed = rs.iter().filter(|r| !r.usable()).count();
+            let failed = rs.iter().filter(|r| !placed(r)).count();
             let best = rs
                 .iter()
-                .filter(|r| r.usable())
+                .filter(|r| placed(r))
                 .fold(None::<&SweepRow>, |b, r| match b {
                     Some(b) if r.forward_mean_n <= b.forward_mean_n => Some(b),
                     _ => Some(r),
@@ -277,6 +270,79 @@ pub fn polar_rows(spec: &PolarSpec, runs: &[SweepRow]) -> Vec<PolarRow> {
             PolarRow::of(g, best, spec, failed)
         })
         .collect()
+}
+
+/// Down-loops against up-loops at one angle and model, both flown at the same placement:
+/// the placement's effect taken out of the comparison. Each direction's best placement
+/// (the polar's rows) can differ, and where they do, "down − up" of the rows mixes the
+/// direction with the placement.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CommonPlacement {
+    pub wind_angle_deg: f64,
+    pub model: Model,
+    /// The placement where both directions flew with the largest mean of their forward
+    /// pulls (None without `best`: the base placement); no value when at no placement did
+    /// both fly.
+    pub placement: Option<f64>,
+    /// Both directions flew at a common placement.
+    pub flew: bool,
+    /// Mean forward pull there, down-loops and up-loops, N.
+    pub down_forward_mean_n: Option<f64>,
+    pub up_forward_mean_n: Option<f64>,
+    /// Loops averaged there, down and up.
+    pub down_loops: usize,
+    pub up_loops: usize,
+}
+
+impl CommonPlacement {
+    /// Down − up forward pull at the common placement, N.
+    pub fn down_minus_up_n(&self) -> Option<f64> {
+        Some(self.down_forward_mean_n? - self.up_forward_mean_n?)
+    }
+}
+
+/// For every angle and model of a polar flown in both directions, the two directions at
+/// their best common placement ([`CommonPlacement`]); empty unless the spec has both.
+pub fn common_placements(spec: &PolarSpec, runs: &[SweepRow]) -> Vec<CommonPlacement> {
+    let (Some(di), Some(ui)) = (
+        spec.directions.iter().position(|d| *d == Direction::Down),
+        spec.directions.iter().position(|d| *d == Direction::Up),
+    ) else {
+        return Vec::new();
+    };
+    let nd = spec.directions.len();
+    let per_grid = spec.models.len() * nd;
+    let by_index: BTreeMap<usize, &SweepRow> = runs.iter().map(|r| (r.index, r)).collect();
+    let mut out = Vec::new();
+    for (a, &angle) in spec.angles.values().iter().enumerate() {
+        for (m, &model) in spec.models.iter().enumerate() {
+            let pairs = (0..spec.placements()).filter_map(|k| {
+                let base = (a * spec.placements() + k) * per_grid + m * nd;
+                let (d, u) = (by_index.get(&(base + di))?, by_index.get(&(base + ui))?);
+                (placed(d) && placed(u)).then_some((*d, *u))
+            });
+            let best = pairs.fold(None::<(&SweepRow, &SweepRow)>, |b, (d, u)| match b {
+                Some((bd, bu))
+                    if d.forward_mean_n + u.forward_mean_n
+                        <= bd.forward_mean_n + bu.forward_mean_n =>
+                {
+                    Some((bd, bu))
+                }
+                _ => Some((d, u)),
+            });
+            out.push(CommonPlacement {
+                wind_angle_deg: angle,
+                model,
+                placement: best.and_then(|(d, _)| spec.best.as_ref().map(|b| d.values[&b.key])),
+                flew: best.is_some(),
+                down_forward_mean_n: best.map(|(d, _)| d.forward_mean_n),
+                up_forward_mean_n: best.map(|(_, u)| u.forward_mean_n),
+                down_loops: best.map_or(0, |(d, _)| d.loops),
+                up_loops: best.map_or(0, |(_, u)| u.loops),
+            });
+        }
+    }
+    out
 }
 
 /// A finished polar as `kiteloop polar --format json` prints it.
@@ -288,12 +354,15 @@ pub struct PolarReport {
     /// Parameters that differ from the defaults (dotted keys), besides the varied ones.
     pub changed: BTreeMap<String, String>,
     pub rows: Vec<PolarRow>,
+    /// Down against up at a common placement, per angle and model.
+    #[serde(default)]
+    pub common: Vec<CommonPlacement>,
     /// Every run flown, as sweep rows (with `best`: every placement).
     pub runs: Vec<SweepRow>,
 }
 
 /// The CSV header of polar rows.
-pub const CSV_HEADER: &str = "index,wind_angle_deg,direction,model,placement,flew,forward_mean_n,side_mean_n,up_mean_n,mean_traction_n,heel_moment_mean_nm,del_n,theory_mean_n,loops,failed_runs,placements,status,run";
+pub const CSV_HEADER: &str = "index,wind_angle_deg,direction,model,placement,flew,forward_mean_n,side_mean_n,up_mean_n,mean_traction_n,heel_moment_mean_nm,del_n,theory_mean_n,loops,failed_runs,placements,status,run,tracking_rms_m";
 
 /// The rows as CSV, header first; numbers in Rust's shortest round-trip form, an empty
 /// field where there is none (no flight, no placement).
@@ -301,13 +370,8 @@ pub fn rows_csv(rows: &[PolarRow]) -> String {
     let o = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
     let mut s = String::from(CSV_HEADER) + "\n";
     for r in rows {
-        let status = match r.status {
-            PolarStatus::Flew => "flew",
-            PolarStatus::Crashed => "crashed",
-            PolarStatus::NoLoop => "no_loop",
-        };
         s += &format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.index,
             r.wind_angle_deg,
             r.direction.as_str(),
@@ -324,8 +388,9 @@ pub fn rows_csv(rows: &[PolarRow]) -> String {
             r.loops,
             r.failed_runs,
             r.placements,
-            status,
-            r.run
+            r.status.as_str(),
+            r.run,
+            o(r.tracking_rms_m)
         );
     }
     s
@@ -415,6 +480,7 @@ mod tests {
             rows[i].crashed = false;
             rows[i].crash_reason = None;
             rows[i].loops = 3;
+            rows[i].tracking_rms_m = Some(1.0);
             rows[i].forward_mean_n = f;
         }
         let polar = polar_rows(&s, &rows);
@@ -423,10 +489,84 @@ mod tests {
         assert_eq!(polar[0].forward_mean_n, Some(300.0));
         assert_eq!(polar[0].failed_runs, 0);
         assert!(!polar[1].flew && polar[1].forward_mean_n.is_none());
-        assert_eq!(polar[1].status, PolarStatus::Crashed);
+        assert_eq!(polar[1].status, Standing::Crashed);
         assert_eq!(polar[1].direction, Direction::Up);
         let csv = rows_csv(&polar);
         assert!(csv.lines().nth(2).unwrap().contains(",false,,,,,,,,"));
         assert_eq!(forward_angles(&polar), vec![0.0]);
+    }
+
+    /// Rows of `s` where (run index, forward pull, loops, tracking RMS) flew; the rest
+    /// crashed.
+    fn flown(s: &PolarSpec, flew: &[(usize, f64, usize, f64)]) -> Vec<SweepRow> {
+        let keys = s.sweep().keys();
+        let pts = s.points(&Params::default(), None).unwrap();
+        let mut rows: Vec<SweepRow> = pts
+            .iter()
+            .map(|p| SweepRow::failed(p, &keys, "crashed".into()))
+            .collect();
+        for &(i, f, loops, rms) in flew {
+            rows[i].crashed = false;
+            rows[i].crash_reason = None;
+            rows[i].loops = loops;
+            rows[i].tracking_rms_m = Some(rms);
+            rows[i].forward_mean_n = f;
+        }
+        rows
+    }
+
+    #[test]
+    fn a_placement_counts_only_with_two_loops_on_its_figure() {
+        let s = spec(Some("path.offset_azimuth_deg=-30:30:3"));
+        // Group 0 (angle 0, down): runs 0, 2, 4. Run 2 pulls most but averaged one loop,
+        // run 4 more than run 0 but off its figure (8 m from the path on the 100 m line).
+        let rows = flown(
+            &s,
+            &[(0, 100.0, 3, 1.0), (2, 300.0, 1, 1.0), (4, 200.0, 3, 8.0)],
+        );
+        let polar = polar_rows(&s, &rows);
+        assert_eq!(polar[0].placement, Some(-30.0));
+        assert_eq!(polar[0].forward_mean_n, Some(100.0));
+        assert_eq!(polar[0].failed_runs, 2);
+        assert_eq!(polar[0].tracking_rms_m, Some(1.0));
+        assert_eq!(rows[2].standing(MIN_PLACEMENT_LOOPS), Standing::FewLoops);
+        assert_eq!(rows[4].standing(1), Standing::Mistracked);
+        // A sweep's row counts from one loop; the mistracked one never.
+        assert!(rows[2].usable() && !rows[4].usable());
+        let only = flown(&s, &[(2, 300.0, 1, 1.0)]);
+        assert_eq!(polar_rows(&s, &only)[0].status, Standing::FewLoops);
+    }
+
+    #[test]
+    fn down_and_up_are_also_compared_at_a_common_placement() {
+        let s = spec(Some("path.offset_azimuth_deg=-30:30:3"));
+        // Angle 0: down (runs 0, 2, 4) is best at +30, up (1, 3, 5) at −30 (its +30 never
+        // flew); both flew at −30 and 0, where 0 has the larger sum.
+        let rows = flown(
+            &s,
+            &[
+                (0, 100.0, 3, 1.0),
+                (2, 250.0, 3, 1.0),
+                (4, 400.0, 3, 1.0),
+                (1, 240.0, 3, 1.0),
+                (3, 230.0, 3, 1.0),
+            ],
+        );
+        let polar = polar_rows(&s, &rows);
+        assert_eq!(
+            (polar[0].placement, polar[1].placement),
+            (Some(30.0), Some(-30.0))
+        );
+        let c = common_placements(&s, &rows);
+        assert_eq!(c.len(), 4);
+        assert_eq!(c[0].placement, Some(0.0));
+        assert_eq!(c[0].down_minus_up_n(), Some(20.0));
+        assert_eq!((c[0].down_loops, c[0].up_loops), (3, 3));
+        assert!(!c[1].flew && c[1].placement.is_none() && c[1].down_minus_up_n().is_none());
+        let one_way = PolarSpec {
+            directions: vec![Direction::Down],
+            ..s.clone()
+        };
+        assert!(common_placements(&one_way, &[]).is_empty());
     }
 }

@@ -258,6 +258,14 @@ impl Simulation {
         if s.iter().any(|x| !x.is_finite()) {
             return Some(CrashReason::NonFiniteState);
         }
+        // Eq. 5 out of range first: the geometry checks below would name its consequence.
+        if self.consts.aerodynamics && self.last.cd <= 0.0 {
+            return Some(CrashReason::CoefficientsOutOfRange {
+                cl: self.last.cl,
+                cd: self.last.cd,
+                yaw_rate_rad_s: self.last.yaw_rate_rad_s,
+            });
+        }
         let th = s[ix::THETA];
         if th >= FRAC_PI_2 {
             // Below the horizon of A; the height (h_A ≥ 0) can only be ≤ 0 here.

@@ -9,7 +9,7 @@ use super::Simulation;
 use serde::{Deserialize, Serialize};
 
 /// Discarded starts tried by the duration study, s.
-pub const DISCARDS_S: [f64; 6] = [10.0, 20.0, 30.0, 50.0, 100.0, 200.0];
+pub const DISCARDS_S: [f64; 7] = [10.0, 20.0, 30.0, 40.0, 50.0, 100.0, 200.0];
 /// Checkpoints of the duration study are this far apart, s.
 pub const CHECKPOINT_S: f64 = 10.0;
 /// The tolerance on the mean against the 1000 s run's, %.
@@ -155,7 +155,45 @@ pub fn judge_durations(traces: &[CaseTrace], base: &Params) -> DurationStudy {
 
 /// The eight paper cases (both models) under every discard of [`DISCARDS_S`].
 pub fn duration_jobs(base: &Params) -> Vec<(String, Params, f64)> {
-    paper_cases(base)
+    jobs_of(paper_cases(base))
+}
+
+/// Ship speed of the duration study's ship cases, m/s: the 5 m/s polar's (docs/STUDIES.md).
+pub const SHIP_CASE_SPEED_M_S: f64 = 5.0;
+/// True wind angles of the ship cases, deg: where the kite helps a ship at 5 m/s.
+pub const SHIP_CASE_ANGLES_DEG: [f64; 3] = [30.0, 60.0, 90.0];
+/// The ship cases' placement from the apparent wind, deg: one that flies at every angle of
+/// [`SHIP_CASE_ANGLES_DEG`] in both directions (towards the bow, as the polar's best).
+pub const SHIP_CASE_OFFSET_DEG: f64 = -20.0;
+
+/// The duration study's cases on a moving ship: `base` at [`SHIP_CASE_SPEED_M_S`], each
+/// angle of [`SHIP_CASE_ANGLES_DEG`] with the figure at [`SHIP_CASE_OFFSET_DEG`], both
+/// directions, the seed model. The loops there take up to about three times as long as at
+/// rest, which is what the ship's quick run ([`super::sweep::SLOW_LOOPS_DURATION_S`]) is
+/// measured against.
+pub fn ship_cases(base: &Params) -> Vec<(String, Params)> {
+    let mut v = Vec::new();
+    for delta in SHIP_CASE_ANGLES_DEG {
+        for dir in [Direction::Down, Direction::Up] {
+            let mut p = base.clone();
+            p.ship.speed_m_s = SHIP_CASE_SPEED_M_S;
+            p.wind.angle_deg = delta;
+            p.path.offset_azimuth_deg = SHIP_CASE_OFFSET_DEG;
+            p.path.direction = dir;
+            v.push((format!("ship {SHIP_CASE_SPEED_M_S} m/s, δ = {delta}°"), p));
+        }
+    }
+    v
+}
+
+/// The ship cases under every discard of [`DISCARDS_S`].
+pub fn ship_duration_jobs(base: &Params) -> Vec<(String, Params, f64)> {
+    jobs_of(ship_cases(base))
+}
+
+/// Each case under every discard of [`DISCARDS_S`], named with its direction and model.
+fn jobs_of(cases: Vec<(String, Params)>) -> Vec<(String, Params, f64)> {
+    cases
         .into_iter()
         .flat_map(|(case, p)| {
             let name = format!(

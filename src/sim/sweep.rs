@@ -25,6 +25,27 @@ pub const MAX_AXES: usize = 2;
 pub const QUICK_DURATION_S: f64 = 30.0;
 /// The discarded start of that run, s.
 pub const QUICK_DISCARD_S: f64 = 10.0;
+/// The run for slow loops and for loops that must be counted whole, s: every run on a
+/// moving ship (its loops take up to about 17 s at 5 m/s, so the 30 s run averages one or
+/// none) and every run of a polar (a placement needs
+/// [`super::sweep_row::MIN_PLACEMENT_LOOPS`] whole loops, and a placement far from the
+/// wind loops slowly even on a ship at rest). 80 s averaged hold two loops of the slowest
+/// case and one spare; on a ship at 5 m/s the mean is within 0.3 % of the 1000 s run's from
+/// 70 s on with 40 s discarded (`kiteloop study duration-ship`, docs/STUDIES.md).
+pub const SLOW_LOOPS_DURATION_S: f64 = 120.0;
+/// The discarded start of that run, s.
+pub const SLOW_LOOPS_DISCARD_S: f64 = 40.0;
+
+/// The quick run (duration, discard) of a sweep of runs like `p`, s: [`QUICK_DURATION_S`] on
+/// a ship at rest, [`SLOW_LOOPS_DURATION_S`] on a moving one.
+pub fn quick_run(p: &Params) -> (f64, f64) {
+    // Any ship speed: the apparent wind weakens and the loops slow from the first m/s.
+    if p.ship.speed_m_s != 0.0 {
+        (SLOW_LOOPS_DURATION_S, SLOW_LOOPS_DISCARD_S)
+    } else {
+        (QUICK_DURATION_S, QUICK_DISCARD_S)
+    }
+}
 
 /// One shard of a sweep, `I/N`: the rows whose index is I − 1 modulo N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -306,6 +327,16 @@ mod tests {
             axes: axes.iter().map(|a| Axis::parse(a).unwrap()).collect(),
             ..SweepSpec::default()
         }
+    }
+
+    #[test]
+    fn a_moving_ship_gets_the_longer_quick_run() {
+        let mut p = Params::default();
+        assert_eq!(quick_run(&p), (QUICK_DURATION_S, QUICK_DISCARD_S));
+        p.ship.speed_m_s = 5.0;
+        assert_eq!(quick_run(&p), (SLOW_LOOPS_DURATION_S, SLOW_LOOPS_DISCARD_S));
+        // Two loops of the slowest ship case (16.7 s) and one spare.
+        assert!(SLOW_LOOPS_DURATION_S - SLOW_LOOPS_DISCARD_S >= 3.0 * 17.0);
     }
 
     #[test]

@@ -27,6 +27,14 @@ pub struct SweepRow {
     pub period_s: f64,
     /// Loops averaged.
     pub loops: usize,
+    /// RMS distance from the target path after the discarded start, m (None when the run
+    /// ended before it): how closely the averaged loops followed the figure.
+    #[serde(default)]
+    pub tracking_rms_m: Option<f64>,
+    /// The largest `tracking_rms_m` at which the run still counts as flying its figure, m
+    /// ([`MAX_TRACKING_RMS_PER_LINE_M`] × the line length).
+    #[serde(default = "paper_tracking_limit_m")]
+    pub tracking_limit_m: f64,
     /// The run crashed, or its parameters were invalid (then it did not run).
     pub crashed: bool,
     /// Why, if it crashed.
@@ -63,6 +71,11 @@ impl SweepRow {
             del_n: r.del_n,
             period_s: r.period_s,
             loops: r.cycles,
+            tracking_rms_m: r.tracking_rms_m,
+            tracking_limit_m: point
+                .params
+                .as_ref()
+                .map_or(paper_tracking_limit_m(), tracking_limit_m),
             crashed: r.crashed.is_some(),
             crash_reason: r.crashed.as_ref().map(|c| c.to_string()),
             crash: r.crashed.clone(),
@@ -94,6 +107,11 @@ impl SweepRow {
             del_n: 0.0,
             period_s: 0.0,
             loops: 0,
+            tracking_rms_m: None,
+            tracking_limit_m: point
+                .params
+                .as_ref()
+                .map_or(paper_tracking_limit_m(), tracking_limit_m),
             crashed: true,
             crash_reason: Some(reason),
             crash: None,
@@ -105,9 +123,29 @@ impl SweepRow {
         }
     }
 
-    /// Usable for plots and the best point: it flew at least one loop without crashing.
+    /// Usable for a sweep's plots and best point: it flew its figure for at least one
+    /// loop ([`Standing::Flew`] with `min_loops` 1).
     pub fn usable(&self) -> bool {
-        !self.crashed && self.loops > 0
+        self.standing(1) == Standing::Flew
+    }
+
+    /// Whether the run's numbers count when at least `min_loops` loops are asked for, and
+    /// if not why (the first that applies, in the order of [`Standing`]).
+    pub fn standing(&self, min_loops: usize) -> Standing {
+        if self.crashed {
+            Standing::Crashed
+        } else if self.loops == 0 {
+            Standing::NoLoop
+        } else if self.loops < min_loops {
+            Standing::FewLoops
+        } else if self
+            .tracking_rms_m
+            .is_none_or(|e| e.is_nan() || e > self.tracking_limit_m)
+        {
+            Standing::Mistracked
+        } else {
+            Standing::Flew
+        }
     }
 
     /// A metric's value.
@@ -116,6 +154,62 @@ impl SweepRow {
             Metric::Mean => self.mean_traction_n,
             Metric::Amplitude => self.amplitude_pct,
             Metric::Del => self.del_n,
+        }
+    }
+}
+
+/// Fewest whole loops a polar's placement must average to be chosen as the best. A sweep's
+/// row counts from one loop: at rest the kite settles onto its orbit within a loop or two
+/// and a figure sweep at the quick 30 s run averages one or two (docs/STUDIES.md, "How
+/// long must a run be?"). A placement is chosen against its neighbours, so one loop of an
+/// orbit still drifting must not decide it: at 5 m/s ship speed loops take 5–17 s, and a
+/// best placement decided by a single loop was an artefact of the run's length.
+pub const MIN_PLACEMENT_LOOPS: usize = 2;
+
+/// Largest tracking RMS for a run to count as flying its figure, per metre of line: 2 m on
+/// the paper's 100 m line. The figure's angles are fixed, so its size in metres, and with
+/// it what "close to the path" means, grows with the line. Runs that fly the figure stay
+/// near 1 m on the paper's line (0.85–1.9 m over the polars of docs/STUDIES.md), while a
+/// kite that has lost it and circles elsewhere reads 5–8 m.
+pub const MAX_TRACKING_RMS_PER_LINE_M: f64 = 0.02;
+
+/// [`MAX_TRACKING_RMS_PER_LINE_M`] for the line of `p`, m.
+pub fn tracking_limit_m(p: &super::params::Params) -> f64 {
+    MAX_TRACKING_RMS_PER_LINE_M * p.cable.length_m
+}
+
+/// The limit on the paper's 100 m line (2 m), for rows written before the limit was stored.
+fn paper_tracking_limit_m() -> f64 {
+    tracking_limit_m(&super::params::Params::default())
+}
+
+/// Whether a run's numbers count: only a run that flew its figure for enough loops (one
+/// for a sweep, [`MIN_PLACEMENT_LOOPS`] for a polar's placement), within the tracking
+/// limit, is plotted, ranked or tabled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Standing {
+    /// No crash, enough loops averaged, the tracking RMS within its limit.
+    Flew,
+    /// It crashed, or did not run (invalid parameters); the row says why.
+    Crashed,
+    /// No crash, but no loop averaged after the discarded start.
+    NoLoop,
+    /// Some loops averaged, but fewer than asked for.
+    FewLoops,
+    /// It averaged loops, but far from the figure (tracking RMS above its limit).
+    Mistracked,
+}
+
+impl Standing {
+    /// The word of the CSV files and the JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Standing::Flew => "flew",
+            Standing::Crashed => "crashed",
+            Standing::NoLoop => "no_loop",
+            Standing::FewLoops => "few_loops",
+            Standing::Mistracked => "mistracked",
         }
     }
 }
@@ -295,7 +389,9 @@ mod tests {
             amplitude_pct: 0.0,
             del_n: 0.0,
             period_s: 1.0,
-            loops: 1,
+            loops: 2,
+            tracking_rms_m: Some(0.5),
+            tracking_limit_m: 2.0,
             crashed: false,
             crash_reason: None,
             crash: None,

@@ -23,14 +23,34 @@ use serde::{Deserialize, Serialize};
 /// frame (eq. 7), so its azimuth is atan2(w(h) sinδ, w(h) cosδ − v_s). It depends on the
 /// height whenever v_s sinδ ≠ 0, because w grows with height (eq. 8) and v_s does not.
 pub fn apparent_downwind_azimuth(p: &Params, h: f64) -> f64 {
-    let w = WindProfile::new(
+    let (ax, ay) = apparent_wind_at(p, h);
+    fastmath::atan2(ay, ax)
+}
+
+/// The apparent wind at the ship at height `h` in the ship's frame, (along the course, to
+/// port), m/s: the air moves at (w(h) cosδ − v_s, w(h) sinδ) (eq. 7 with eq. 8's w).
+pub fn apparent_wind_at(p: &Params, h: f64) -> (f64, f64) {
+    let w = true_wind_m_s(p, h);
+    let (sd, cd) = fastmath::sin_cos(p.wind.angle_deg.to_radians());
+    (w * cd - p.ship.speed_m_s, w * sd)
+}
+
+/// The true wind's speed at height `h` (eq. 8), m/s.
+pub fn true_wind_m_s(p: &Params, h: f64) -> f64 {
+    WindProfile::new(
         p.wind.speed_ref_m_s,
         p.wind.ref_height_m,
         p.wind.roughness_m,
     )
-    .speed(h);
-    let (sd, cd) = fastmath::sin_cos(p.wind.angle_deg.to_radians());
-    fastmath::atan2(w * sd, w * cd - p.ship.speed_m_s)
+    .speed(h)
+}
+
+/// Height of the figure's centre above the sea, h_A + r cosΘ_c, m: where the placement's
+/// reference (and the plan view's apparent wind) takes the wind.
+pub fn figure_centre_height_m(p: &Params) -> f64 {
+    // fastmath, not std: the same bits natively and on wasm32 (docs/MODEL.md).
+    let (_, ct) = fastmath::sin_cos(p.path.centre_colatitude_deg.to_radians());
+    p.ship.attach_height_m + p.cable.length_m * ct
 }
 
 /// The azimuth from which `path.offset_azimuth_deg` is measured, deg: 0 (the course) under
@@ -41,10 +61,7 @@ pub fn reference_azimuth_deg(p: &Params) -> f64 {
     match p.path.offset_reference {
         OffsetReference::Course => 0.0,
         OffsetReference::Wind => {
-            // fastmath, not std: the same bits natively and on wasm32 (docs/MODEL.md).
-            let (_, ct) = fastmath::sin_cos(p.path.centre_colatitude_deg.to_radians());
-            let h = p.ship.attach_height_m + p.cable.length_m * ct;
-            apparent_downwind_azimuth(p, h).to_degrees()
+            apparent_downwind_azimuth(p, figure_centre_height_m(p)).to_degrees()
         }
     }
 }

@@ -51,6 +51,12 @@ crate::catalogue! {
         OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)",
             "le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)";
         NonFiniteTraction => "the traction became non-finite", "la traction n'est plus un nombre fini";
+        CoefficientsOutOfRange => "aerodynamic coefficients out of range (C_D ≤ 0): the kite yawed at {rate} rad/s, so fast that eq. 5 gives negative drag",
+            "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le cerf-volant a tourné sur lui-même à {rate}\u{a0}rad/s, si vite que l'éq. 5 donne une traînée négative";
+        WhySpunTooFast => "Likely cause: the autopilot lost the figure and the kite spun so fast that the paper's lift and drag formulas (eq. 5) gave negative drag, which no real kite has. The model is no longer valid there, so the run stops.",
+            "Cause probable\u{a0}: le pilote automatique a perdu la figure et le cerf-volant a tourné si vite sur lui-même que les formules de portance et de traînée de l'article (éq. 5) ont donné une traînée négative, ce qu'aucun vrai cerf-volant n'a. Le modèle n'est plus valable là, le vol s'arrête donc.";
+        TrySpunTooFast => "Go back to the last settings that flew, or place the figure closer to the apparent wind (a smaller offset).",
+            "Revenez aux derniers réglages qui ont volé, ou placez la figure plus près du vent apparent (un décalage plus petit).";
     }
 }
 
@@ -98,6 +104,7 @@ pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> Cra
         CrashCause::TooLow => (Cr::WhyTooLow, Cr::TryTooLow),
         CrashCause::TooLarge => (Cr::WhyTooLarge, Cr::TryTooLarge),
         CrashCause::TooTight => (Cr::WhyTooTight, Cr::TryTooTight),
+        CrashCause::SpunTooFast => (Cr::WhySpunTooFast, Cr::TrySpunTooFast),
         CrashCause::Other => (Cr::WhyOther, Cr::TryOther),
     };
     CrashText {
@@ -156,6 +163,10 @@ pub fn reason_text_in(lang: Lang, crash: &Crash) -> String {
         ),
         CrashReason::OverZenith => Cr::OverZenith.text_in(lang).to_string(),
         CrashReason::NonFiniteTraction => Cr::NonFiniteTraction.text_in(lang).to_string(),
+        CrashReason::CoefficientsOutOfRange { yaw_rate_rad_s, .. } => super::fill(
+            Cr::CoefficientsOutOfRange.text_in(lang),
+            &[("rate", &num_in(lang, yaw_rate_rad_s.abs(), 1))],
+        ),
     };
     if crash.at_start {
         super::fill(Cr::AtStart.text_in(lang), &[("reason", &what)])
@@ -169,11 +180,12 @@ mod tests {
     use super::*;
     use crate::sim::{Params, Simulation};
 
-    const CAUSES: [CrashCause; 5] = [
+    const CAUSES: [CrashCause; 6] = [
         CrashCause::TooLittleWind,
         CrashCause::TooLow,
         CrashCause::TooLarge,
         CrashCause::TooTight,
+        CrashCause::SpunTooFast,
         CrashCause::Other,
     ];
 
@@ -294,6 +306,14 @@ mod tests {
             (
                 CrashReason::NonFiniteTraction,
                 "la traction n'est plus un nombre fini",
+            ),
+            (
+                CrashReason::CoefficientsOutOfRange {
+                    cl: -0.001,
+                    cd: -0.0012,
+                    yaw_rate_rad_s: -3.14,
+                },
+                "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le cerf-volant a tourné sur lui-même à 3,1\u{a0}rad/s, si vite que l'éq. 5 donne une traînée négative",
             ),
         ];
         for (reason, fr) in cases {

@@ -75,8 +75,8 @@ crate::catalogue! {
         // The polar.
         PolarTitle => "Polar: mean forward pull at every wind angle", "Polaire\u{a0}: traction moyenne vers l'avant à chaque angle du vent";
         Compute => "Compute the polar", "Calculer la polaire";
-        ComputeTip => "Fly 16 wind angles from 0° to 150°, down-loops and up-loops, each for 30 s (the first 10 s not averaged), in the background on the worker threads, as kiteloop polar flies them.",
-            "Faire voler 16 angles du vent de 0° à 150°, en boucles descendantes et montantes, chacun pendant 30 s (les 10 premières secondes non moyennées), en arrière-plan sur les fils de calcul, comme kiteloop polar les fait voler.";
+        ComputeTip => "Fly 16 wind angles from 0° to 150°, down-loops and up-loops, each for 120 s (the first 40 s not averaged, so that every placement is judged on whole loops), in the background on the worker threads, as kiteloop polar flies them.",
+            "Faire voler 16 angles du vent de 0° à 150°, en boucles descendantes et montantes, chacun pendant 120 s (les 40 premières secondes non moyennées, pour juger chaque placement sur des boucles entières), en arrière-plan sur les fils de calcul, comme kiteloop polar les fait voler.";
         Cancel => "Cancel", "Annuler";
         Best => "best placement", "meilleur placement";
         BestTip => "At every angle, try 13 placements of the figure from 60° towards the bow to 60° towards the stern of the apparent wind (path.offset_azimuth_deg from −60° to 60°) and keep the one that pulls the ship forward most: 416 runs instead of 32.",

@@ -148,6 +148,7 @@ mod tests {
             (CrashCause::TooTight, "too tight"),
             (CrashCause::TooLarge, "too large"),
             (CrashCause::TooLow, "too low"),
+            (CrashCause::SpunTooFast, "negative drag"),
             (CrashCause::Other, "lost the figure"),
         ] {
             let why = crash_explanation_in(Lang::En, cause, &c).why;

@@ -76,10 +76,11 @@ enum Cmd {
     Study {
         /// Which study: `paper` (Table 4: 4 cases × 2 models), `readings` (the four
         /// seed-model means under each alternative reading of the paper, docs/MODEL.md),
-        /// `duration` (the shortest run whose mean is within 0.3 % of the 1000 s run's) or
+        /// `duration` (the shortest run whose mean is within 0.3 % of the 1000 s run's),
+        /// `duration-ship` (the same on a ship at 5 m/s, δ = 30°, 60°, 90°) or
         /// `figure-size` (figure width × height at the paper's conditions, both
         /// directions; docs/STUDIES.md).
-        #[arg(value_parser = ["paper", "readings", "duration", "figure-size"])]
+        #[arg(value_parser = ["paper", "readings", "duration", "duration-ship", "figure-size"])]
         name: String,
         /// Output format.
         #[arg(long, value_enum, default_value = "text")]
@@ -140,7 +141,7 @@ pub fn main() -> ExitCode {
             set,
             plot,
         } => {
-            if name == "duration" || name == "figure-size" {
+            if name.starts_with("duration") || name == "figure-size" {
                 let json = format == Format::Json;
                 return crate::studies::study(&name, json, &set, out.as_deref(), plot.as_deref());
             }

@@ -5,10 +5,9 @@
 use crate::args::invalid;
 use crate::grid::{Grid, GridArgs, TableFormat};
 use kiteloop::sim::numbers::fixed;
-use kiteloop::sim::polar::{
-    self, forward_angles, PolarReport, PolarRow, PolarSpec, PolarStatus, ANGLE_KEY,
-};
+use kiteloop::sim::polar::{self, forward_angles, PolarReport, PolarRow, PolarSpec, ANGLE_KEY};
 use kiteloop::sim::sweep;
+use kiteloop::sim::sweep_row::{Standing, MIN_PLACEMENT_LOOPS};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -75,11 +74,13 @@ pub fn polar(a: PolarArgs) -> ExitCode {
     let keys = spec.sweep().keys();
     let runs = grid.run("polar", &points, &keys);
     let rows = polar::polar_rows(&spec, &runs);
+    let common = polar::common_placements(&spec, &runs);
     let report = PolarReport {
         spec,
         shard: grid.shard,
         changed: grid.changed(&keys),
         rows,
+        common,
         runs,
     };
     if let Some(file) = &a.plot {
@@ -104,7 +105,7 @@ fn kn(x: Option<f64>) -> String {
 fn to_text(r: &PolarReport) -> String {
     let best = r.spec.best.as_ref();
     let mut t = format!(
-        "{:>8} {:<5} {:<13} {:>10} {:>10} {:>10} {:>10} {:>9} {:>6}  status\n",
+        "{:>8} {:<5} {:<13} {:>10} {:>10} {:>10} {:>10} {:>9} {:>6} {:>8}  status\n",
         "δ deg",
         "dir",
         "model",
@@ -113,26 +114,32 @@ fn to_text(r: &PolarReport) -> String {
         "side kN",
         "tension kN",
         "DEL kN",
-        "loops"
+        "loops",
+        "track m"
     );
     for row in &r.rows {
         let why = r.runs.iter().find(|x| x.index == row.run);
         let status = match (row.status, row.failed_runs) {
-            (PolarStatus::Crashed, _) => format!(
+            (Standing::Crashed, _) => format!(
                 "no flight: {}",
                 why.and_then(|x| x.crash_reason.as_deref())
                     .unwrap_or("crashed")
             ),
-            (PolarStatus::NoLoop, _) => {
-                "no flight: no loop averaged after the discarded start".into()
+            (Standing::NoLoop, _) => "no flight: no loop averaged after the discarded start".into(),
+            (Standing::FewLoops, _) => {
+                format!("no flight: fewer than {MIN_PLACEMENT_LOOPS} loops averaged (make the run longer)")
             }
-            (PolarStatus::Flew, 0) => "ok".into(),
-            (PolarStatus::Flew, n) => {
+            (Standing::Mistracked, _) => format!(
+                "no flight: the kite flew off the figure (tracking RMS above {} m)",
+                why.map_or("?".into(), |x| fixed(x.tracking_limit_m, 1))
+            ),
+            (Standing::Flew, 0) => "ok".into(),
+            (Standing::Flew, n) => {
                 format!("ok ({n} of {} placements did not fly)", row.placements)
             }
         };
         t += &format!(
-            "{:>8} {:<5} {:<13} {:>10} {:>10} {:>10} {:>10} {:>9} {:>6}  {status}\n",
+            "{:>8} {:<5} {:<13} {:>10} {:>10} {:>10} {:>10} {:>9} {:>6} {:>8}  {status}\n",
             row.wind_angle_deg,
             row.direction.as_str(),
             row.model.as_str(),
@@ -142,6 +149,7 @@ fn to_text(r: &PolarReport) -> String {
             kn(row.mean_traction_n),
             kn(row.del_n),
             row.loops,
+            row.tracking_rms_m.map_or("—".into(), |x| fixed(x, 2)),
         );
     }
     for m in &r.spec.models {
@@ -165,6 +173,33 @@ fn to_text(r: &PolarReport) -> String {
                 }
             );
         }
+    }
+    t + &common_text(r)
+}
+
+/// Down − up at each angle at a common placement (both directions flown at the same one).
+fn common_text(r: &PolarReport) -> String {
+    if r.common.is_empty() {
+        return String::new();
+    }
+    let mut t = format!(
+        "\ndown against up at a common placement:\n{:>8} {:<13} {:>10} {:>10} {:>10} {:>11}\n",
+        "δ deg", "model", "placement", "down kN", "up kN", "down−up kN"
+    );
+    for c in &r.common {
+        t += &format!(
+            "{:>8} {:<13} {:>10} {:>10} {:>10} {:>11}\n",
+            c.wind_angle_deg,
+            c.model.as_str(),
+            match (c.flew, c.placement) {
+                (false, _) => "none".into(),
+                (true, p) => p.map_or("base".into(), |x| x.to_string()),
+            },
+            kn(c.down_forward_mean_n),
+            kn(c.up_forward_mean_n),
+            c.down_minus_up_n()
+                .map_or("—".into(), |x| format!("{:+.3}", x / 1e3)),
+        );
     }
     t
 }

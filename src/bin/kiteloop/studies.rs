@@ -30,14 +30,15 @@ pub fn study(
         return invalid(e);
     }
     if name == "duration" {
-        duration(&base, json)
+        duration(&base, studies::duration_jobs(&base), "paper", json)
+    } else if name == "duration-ship" {
+        duration(&base, studies::ship_duration_jobs(&base), "ship", json)
     } else {
         figure_size(&base, json, out, plot)
     }
 }
 
-fn duration(base: &Params, json: bool) -> ExitCode {
-    let jobs = studies::duration_jobs(base);
+fn duration(base: &Params, jobs: Vec<(String, Params, f64)>, what: &str, json: bool) -> ExitCode {
     let n = jobs.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
     let traces = with_progress(&format!("duration study ({n} runs)"), |f| {
@@ -54,14 +55,14 @@ fn duration(base: &Params, json: bool) -> ExitCode {
     if json {
         println!("{}", serde_json::to_string_pretty(&s).expect("json"));
     } else {
-        print!("{}", duration_text(&s, base));
+        print!("{}", duration_text(&s, base, what));
     }
     ExitCode::SUCCESS
 }
 
-fn duration_text(s: &DurationStudy, base: &Params) -> String {
+fn duration_text(s: &DurationStudy, base: &Params, what: &str) -> String {
     let mut t = format!(
-        "Shortest run whose phase-averaged mean stays within {} % of the {} s run's (discard {} s) in all {} paper cases:\n",
+        "Shortest run whose phase-averaged mean stays within {} % of the {} s run's (discard {} s) in all {} {what} cases:\n",
         s.tolerance_pct,
         base.sim.duration_s,
         base.sim.discard_s,

@@ -4,6 +4,7 @@
 use crate::args::invalid;
 use crate::grid::{Grid, GridArgs, TableFormat};
 use crate::plot::{best_shown, Shown};
+use kiteloop::sim::numbers::fixed;
 use kiteloop::sim::sweep::{self, best, Axis, Metric, SweepReport, SweepRow, SweepSpec};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -232,14 +233,22 @@ fn forward_text(r: &SweepReport) -> String {
     })
 }
 
-/// "ok", "no loop averaged" or why it crashed.
-fn status(row: &SweepRow) -> &str {
-    match (&row.crash_reason, row.loops) {
-        (Some(r), _) => r,
-        (None, 0) => {
+/// "ok", or why the row's numbers do not count (its crash, too few loops, off the figure).
+fn status(row: &SweepRow) -> String {
+    use kiteloop::sim::sweep_row::Standing;
+    match row.standing(1) {
+        Standing::Crashed => row.crash_reason.clone().unwrap_or_else(|| "crashed".into()),
+        Standing::NoLoop => {
             "no loop averaged (the kite never passed the figure's centre after the discarded start)"
+                .into()
         }
-        (None, _) => "ok",
+        Standing::FewLoops => "too few loops averaged (make the run longer)".into(),
+        Standing::Mistracked => format!(
+            "off the figure (tracking RMS {} m, above {} m)",
+            row.tracking_rms_m.map_or("?".into(), |x| fixed(x, 2)),
+            fixed(row.tracking_limit_m, 1)
+        ),
+        Standing::Flew => "ok".into(),
     }
 }
 

@@ -107,8 +107,10 @@ pub struct Form {
 }
 
 impl Form {
-    /// The form for `params`: the run length from them if the link set it, else the quick one.
+    /// The form for `params`: the run length from them if the link set it, else the quick one
+    /// (longer on a moving ship: [`sweep::quick_run`]).
     pub fn new(params: &Params) -> Self {
+        let (duration_s, discard_s) = sweep::quick_run(params);
         let mut f = Self {
             axes: [
                 default_axis("path.width_deg"),
@@ -117,11 +119,21 @@ impl Form {
             two: false,
             directions: [true, true],
             models: [true, false],
-            duration_s: QUICK_DURATION_S,
-            discard_s: QUICK_DISCARD_S,
+            duration_s,
+            discard_s,
         };
         f.durations_from(params);
         f
+    }
+
+    /// While the form holds one of the two quick runs, the one that fits `p` (the ship may
+    /// have started or stopped since): a run length someone typed stays as typed.
+    pub fn follow_quick_run(&mut self, p: &Params) {
+        let now = (self.duration_s, self.discard_s);
+        let ship = (sweep::SLOW_LOOPS_DURATION_S, sweep::SLOW_LOOPS_DISCARD_S);
+        if now == (QUICK_DURATION_S, QUICK_DISCARD_S) || now == ship {
+            (self.duration_s, self.discard_s) = sweep::quick_run(p);
+        }
     }
 
     pub fn durations_from(&mut self, p: &Params) {
@@ -245,6 +257,7 @@ impl ExploreView {
         });
         ui.separator();
         let f = &mut self.form;
+        f.follow_quick_run(shared.params);
         ui.strong(Ex::FirstKey.t());
         axis_editor(ui, "explore_key_1", &mut f.axes[0]);
         ui.checkbox(&mut f.two, Ex::SecondKey.t())

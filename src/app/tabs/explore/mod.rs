@@ -79,6 +79,7 @@ impl ExploreView {
 
     /// Start the form's sweep on `params`; false (the error shown) if it cannot start.
     pub fn start(&mut self, params: &Params) -> bool {
+        self.form.follow_quick_run(params);
         let started = self.form.base(params).and_then(|base| {
             SweepRun::new(self.form.spec(), base).map_err(|e| e.0.replace("--", ""))
         });

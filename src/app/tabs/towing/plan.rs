@@ -13,7 +13,7 @@ use crate::app::i18n::{kn, num};
 use crate::app::tab::Action;
 use crate::app::widgets::marks::{Hit, Marks};
 use crate::app::widgets::theme::{self, Palette};
-use crate::sim::{Params, StepOutput};
+use crate::sim::{towing, Params, StepOutput};
 use egui::{pos2, vec2, Align2, Color32, FontId, Key, Pos2, Rect, Sense, Shape, Stroke, Ui, Vec2};
 use serde_json::Value;
 
@@ -358,8 +358,11 @@ fn paint_winds(
         Hit::Line(vec![tail, head]),
         crate::app::i18n::flight::Fl::HoverWind.t(),
     );
-    // The apparent wind at the ship: the true wind less the ship's own motion (eq. 7).
-    let (ax, ay) = (w * d.cos() - p.ship.speed_m_s, w * d.sin());
+    // The apparent wind at the ship: the true wind less the ship's own motion (eq. 7), both
+    // at the height of the figure's centre, where the placement's reference takes it (the
+    // wind there is not w_0 at h_0, and the apparent wind's direction depends on it).
+    let w_h = towing::true_wind_m_s(p, towing::figure_centre_height_m(p));
+    let (ax, ay) = (w_h * d.cos() - p.ship.speed_m_s, w_h * d.sin());
     let a = ax.hypot(ay);
     let colour = pal.forces[5];
     if p.ship.speed_m_s == 0.0 {
@@ -374,11 +377,11 @@ fn paint_winds(
         );
         return;
     }
-    if a < 1e-9 || w <= 0.0 {
+    if a < 1e-9 || w_h <= 0.0 {
         return;
     }
     let u = -Geometry::dir(ax / a, ay / a);
-    let len = (tail - head).length() * (a / w) as f32;
+    let len = (tail - head).length() * (a / w_h) as f32;
     let a_head = g.c + u * (head - g.c).length();
     let a_tail = a_head + u * len;
     arrow(painter, a_tail, a_head, 3.0, colour);

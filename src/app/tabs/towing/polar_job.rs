@@ -8,7 +8,7 @@
 use crate::app::engine::job::PointRuns;
 use crate::sim::polar::{polar_rows, PolarRow, PolarSpec, ANGLE_KEY};
 use crate::sim::sweep::{
-    Axis, SweepError, SweepPoint, SweepRow, QUICK_DISCARD_S, QUICK_DURATION_S,
+    Axis, SweepError, SweepPoint, SweepRow, SLOW_LOOPS_DISCARD_S, SLOW_LOOPS_DURATION_S,
 };
 use crate::sim::{Direction, Params};
 use web_time::Instant;
@@ -42,12 +42,13 @@ pub fn polar_spec(p: &Params, best: bool) -> PolarSpec {
     }
 }
 
-/// The runs' base: the user's parameters with the quick run length (30 s, the first 10 s
-/// not averaged), as `kiteloop polar --set sim.duration_s=30 --set sim.discard_s=10`.
+/// The runs' base: the user's parameters with the run that counts a placement's loops whole
+/// (120 s, the first 40 s not averaged: [`SLOW_LOOPS_DURATION_S`]), as `kiteloop polar
+/// --set sim.duration_s=120 --set sim.discard_s=40`.
 pub fn polar_base(p: &Params) -> Params {
     let mut b = p.clone();
-    b.sim.duration_s = QUICK_DURATION_S;
-    b.sim.discard_s = QUICK_DISCARD_S;
+    b.sim.duration_s = SLOW_LOOPS_DURATION_S;
+    b.sim.discard_s = SLOW_LOOPS_DISCARD_S;
     b
 }
 
@@ -249,7 +250,7 @@ mod tests {
         assert!(!rows[0].flew, "{:?}", rows[0]);
         assert_eq!(rows[0].forward_mean_n, None);
         assert_eq!(rows[0].failed_runs, 13);
-        assert_eq!(rows[0].status, crate::sim::polar::PolarStatus::Crashed);
+        assert_eq!(rows[0].status, crate::sim::sweep_row::Standing::Crashed);
     }
 
     #[test]
