@@ -233,13 +233,22 @@ fn a_kite_without_wind_crashes_with_a_reason() {
         |_| {},
     );
     let c = s.crashed.expect("falls");
-    assert!(c.time_s > 0.5 && c.time_s < 60.0, "{}", c.time_s);
+    assert!(c.time_s > 0.0 && c.time_s < 60.0, "{}", c.time_s);
+    // With almost no apparent wind eq. 5's s = sqrt(A/|w_a|) grows without bound, so the
+    // coefficients leave their range before the kite reaches the water; the page still
+    // blames the wind.
     assert!(
         matches!(
             c.reason,
-            CrashReason::LeftHemisphere { .. } | CrashReason::HitWater { .. }
+            CrashReason::LeftHemisphere { .. }
+                | CrashReason::HitWater { .. }
+                | CrashReason::CoefficientsOutOfRange { .. }
         ),
         "{c}"
+    );
+    assert_eq!(
+        kiteloop::sim::crash_cause(sim.params(), &c),
+        kiteloop::sim::CrashCause::TooLittleWind
     );
     // The run stays stopped.
     assert!(sim.step().is_err());

@@ -191,6 +191,7 @@ fn a_run_that_drives_the_drag_negative_stops_with_that_reason() {
         cl,
         cd,
         yaw_rate_rad_s,
+        ..
     } = c.reason
     else {
         panic!("{c}");

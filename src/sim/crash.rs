@@ -44,6 +44,9 @@ pub enum CrashReason {
         cd: f64,
         /// The kite's yaw rate ψ̇_b at that step, rad/s.
         yaw_rate_rad_s: f64,
+        /// The apparent wind speed |w_a| at that step, m/s (s = sqrt(A/|w_a|) grows as it
+        /// falls, so a kite in almost no wind gets there at any yaw rate).
+        apparent_wind_m_s: f64,
     },
 }
 
@@ -65,9 +68,14 @@ impl CrashReason {
             ),
             CrashReason::OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)".into(),
             CrashReason::NonFiniteTraction => "the traction became non-finite".into(),
-            CrashReason::CoefficientsOutOfRange { yaw_rate_rad_s, .. } => format!(
-                "aerodynamic coefficients out of range (C_D ≤ 0): the kite yawed at {} rad/s, so fast that eq. 5 gives negative drag",
-                super::numbers::fixed(yaw_rate_rad_s.abs(), 1)
+            CrashReason::CoefficientsOutOfRange {
+                yaw_rate_rad_s,
+                apparent_wind_m_s,
+                ..
+            } => format!(
+                "aerodynamic coefficients out of range (C_D ≤ 0): eq. 5's yaw-rate term left its range (yaw rate {} rad/s in an apparent wind of {} m/s)",
+                super::numbers::fixed(yaw_rate_rad_s.abs(), 1),
+                super::numbers::fixed(apparent_wind_m_s, 1)
             ),
         }
     }
@@ -175,32 +183,32 @@ pub const LOW_WIND_M_S: f64 = 3.0;
 pub enum CrashCause {
     /// The wind is below what the kite needs to fly fast enough across it to stay up.
     TooLittleWind,
+    /// The kite spun so fast that eq. 5's lift and drag turned negative
+    /// ([`CrashReason::CoefficientsOutOfRange`]): the run left the model's range, whatever
+    /// the figure.
+    SpunTooFast,
     /// The figure dips so low there is no room below it.
     TooLow,
     /// The lobes reach the edge of the wind window.
     TooLarge,
     /// The turns are too sharp for the controller to follow.
     TooTight,
-    /// The kite spun so fast that eq. 5's lift and drag turned negative
-    /// ([`CrashReason::CoefficientsOutOfRange`]): the run left the model's range, whatever
-    /// the figure.
-    SpunTooFast,
     /// None of the above: the controller lost the figure for another reason (gains, wind).
     Other,
 }
 
-/// The likely cause of `crash` for a run of `p`: [`CrashCause::SpunTooFast`] when eq. 5
-/// left its range (that is what the run did, not a guess), else the first that applies in
-/// the order of [`CrashCause`]. A crash at the start is [`CrashCause::Other`]: the start
-/// itself was unusable.
+/// The likely cause of `crash` for a run of `p`: too little wind first, then
+/// [`CrashCause::SpunTooFast`] when eq. 5 left its range (that is what the run did, not a
+/// guess from the figure), else the first that applies in the order of [`CrashCause`]. A
+/// crash at the start is [`CrashCause::Other`]: the start itself was unusable.
 pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
     let f = &p.path;
     if crash.at_start {
         CrashCause::Other
-    } else if matches!(crash.reason, CrashReason::CoefficientsOutOfRange { .. }) {
-        CrashCause::SpunTooFast
     } else if p.wind.speed_ref_m_s < LOW_WIND_M_S {
         CrashCause::TooLittleWind
+    } else if matches!(crash.reason, CrashReason::CoefficientsOutOfRange { .. }) {
+        CrashCause::SpunTooFast
     } else if f.centre_colatitude_deg + f.height_deg / 2.0 >= LOW_COLATITUDE_DEG {
         CrashCause::TooLow
     } else if f.offset_azimuth_deg.abs() + f.width_deg / 2.0 >= LARGE_REACH_DEG {

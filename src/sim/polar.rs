@@ -212,6 +212,9 @@ pub struct PolarRow {
     /// averaged loops followed the figure.
     #[serde(default)]
     pub tracking_rms_m: Option<f64>,
+    /// The tracking RMS above which a run does not count, m (2 % of the line's length).
+    #[serde(default = "super::sweep_row::paper_tracking_limit_m")]
+    pub tracking_limit_m: f64,
     /// Runs of the group that did not fly, of `placements` tried.
     pub failed_runs: usize,
     pub placements: usize,
@@ -240,6 +243,7 @@ impl PolarRow {
             theory_mean_n: n(row.theory_mean_n),
             loops: row.loops,
             tracking_rms_m: row.tracking_rms_m,
+            tracking_limit_m: row.tracking_limit_m,
             failed_runs: failed,
             placements: spec.placements(),
         }
@@ -248,7 +252,9 @@ impl PolarRow {
 
 /// The polar's rows from its runs' rows (any subset, e.g. one shard's, in any order): per
 /// group, the run with the largest mean forward pull among those that flew (ties: the
-/// first), or, when none flew, the first run marked as no flight. Rows in group order.
+/// first), or, when none flew, the run that averaged the most loops (ties: the first), so
+/// that the row says how close it came (too few loops, off its figure, or a crash). Rows in
+/// group order.
 pub fn polar_rows(spec: &PolarSpec, runs: &[SweepRow]) -> Vec<PolarRow> {
     let mut groups: BTreeMap<usize, Vec<&SweepRow>> = BTreeMap::new();
     for r in runs {
@@ -266,7 +272,10 @@ pub fn polar_rows(spec: &PolarSpec, runs: &[SweepRow]) -> Vec<PolarRow> {
                     Some(b) if r.forward_mean_n <= b.forward_mean_n => Some(b),
                     _ => Some(r),
                 })
-                .unwrap_or(rs[0]);
+                .unwrap_or_else(|| {
+                    rs.iter()
+                        .fold(rs[0], |b, r| if r.loops > b.loops { r } else { b })
+                });
             PolarRow::of(g, best, spec, failed)
         })
         .collect()

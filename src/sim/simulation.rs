@@ -264,6 +264,7 @@ impl Simulation {
                 cl: self.last.cl,
                 cd: self.last.cd,
                 yaw_rate_rad_s: self.last.yaw_rate_rad_s,
+                apparent_wind_m_s: self.last.apparent_wind_m_s,
             });
         }
         let th = s[ix::THETA];

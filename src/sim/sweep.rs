@@ -471,6 +471,7 @@ mod tests {
         for (i, r) in rows.iter_mut().enumerate() {
             r.crashed = false;
             r.loops = 3;
+            r.tracking_rms_m = Some(0.5);
             r.mean_traction_n = [1.0, 3.0, 2.0, 3.0][i % 4];
             r.del_n = [5.0, 4.0, 6.0, 4.0][i % 4];
         }

@@ -179,7 +179,7 @@ pub fn tracking_limit_m(p: &super::params::Params) -> f64 {
 }
 
 /// The limit on the paper's 100 m line (2 m), for rows written before the limit was stored.
-fn paper_tracking_limit_m() -> f64 {
+pub(super) fn paper_tracking_limit_m() -> f64 {
     tracking_limit_m(&super::params::Params::default())
 }
 

@@ -51,8 +51,8 @@ crate::catalogue! {
         OverZenith => "the kite passed over the zenith (colatitude ≤ 0°)",
             "le cerf-volant est passé par-dessus le zénith (colatitude ≤ 0°)";
         NonFiniteTraction => "the traction became non-finite", "la traction n'est plus un nombre fini";
-        CoefficientsOutOfRange => "aerodynamic coefficients out of range (C_D ≤ 0): the kite yawed at {rate} rad/s, so fast that eq. 5 gives negative drag",
-            "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le cerf-volant a tourné sur lui-même à {rate}\u{a0}rad/s, si vite que l'éq. 5 donne une traînée négative";
+        CoefficientsOutOfRange => "aerodynamic coefficients out of range (C_D ≤ 0): eq. 5's yaw-rate term left its range (yaw rate {rate} rad/s in an apparent wind of {wind} m/s)",
+            "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le terme de vitesse de lacet de l'éq. 5 est sorti de son domaine (vitesse de lacet {rate}\u{a0}rad/s dans un vent apparent de {wind}\u{a0}m/s)";
         WhySpunTooFast => "Likely cause: the autopilot lost the figure and the kite spun so fast that the paper's lift and drag formulas (eq. 5) gave negative drag, which no real kite has. The model is no longer valid there, so the run stops.",
             "Cause probable\u{a0}: le pilote automatique a perdu la figure et le cerf-volant a tourné si vite sur lui-même que les formules de portance et de traînée de l'article (éq. 5) ont donné une traînée négative, ce qu'aucun vrai cerf-volant n'a. Le modèle n'est plus valable là, le vol s'arrête donc.";
         TrySpunTooFast => "Go back to the last settings that flew, or place the figure closer to the apparent wind (a smaller offset).",
@@ -163,9 +163,16 @@ pub fn reason_text_in(lang: Lang, crash: &Crash) -> String {
         ),
         CrashReason::OverZenith => Cr::OverZenith.text_in(lang).to_string(),
         CrashReason::NonFiniteTraction => Cr::NonFiniteTraction.text_in(lang).to_string(),
-        CrashReason::CoefficientsOutOfRange { yaw_rate_rad_s, .. } => super::fill(
+        CrashReason::CoefficientsOutOfRange {
+            yaw_rate_rad_s,
+            apparent_wind_m_s,
+            ..
+        } => super::fill(
             Cr::CoefficientsOutOfRange.text_in(lang),
-            &[("rate", &num_in(lang, yaw_rate_rad_s.abs(), 1))],
+            &[
+                ("rate", &num_in(lang, yaw_rate_rad_s.abs(), 1)),
+                ("wind", &num_in(lang, apparent_wind_m_s, 1)),
+            ],
         ),
     };
     if crash.at_start {
@@ -312,8 +319,9 @@ mod tests {
                     cl: -0.001,
                     cd: -0.0012,
                     yaw_rate_rad_s: -3.14,
+                    apparent_wind_m_s: 21.06,
                 },
-                "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le cerf-volant a tourné sur lui-même à 3,1\u{a0}rad/s, si vite que l'éq. 5 donne une traînée négative",
+                "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le terme de vitesse de lacet de l'éq. 5 est sorti de son domaine (vitesse de lacet 3,1\u{a0}rad/s dans un vent apparent de 21,1\u{a0}m/s)",
             ),
         ];
         for (reason, fr) in cases {

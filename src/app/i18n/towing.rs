@@ -104,6 +104,10 @@ crate::catalogue! {
         ColAngle => "wind angle δ", "angle du vent δ";
         ColForward => "{dir}: forward (kN)", "{dir}\u{a0}: vers l'avant (kN)";
         ColPlace => "figure offset (°)", "décalage du huit (°)";
+        ColLoops => "loops averaged", "boucles moyennées";
+        ColTracking => "distance from the figure, RMS (m)", "écart au huit, moyenne quadratique (m)";
+        ColTrackingTip => "How far the kite flew from its figure over the loops averaged. A placement counts only with at least 2 whole loops and at most {limit} m: beyond that the kite has lost its figure.",
+            "La distance entre le cerf-volant et son huit sur les boucles moyennées. Un placement ne compte qu'avec au moins 2 boucles entières et au plus {limit}\u{a0}m\u{a0}: au-delà, le cerf-volant a perdu son huit.";
         FlyTip => "Fly this wind angle and direction (and its best placement) live", "Faire voler cet angle et ce sens (et son meilleur placement) en direct";
         WhyFly => "the polar's point at {deg}°, {dir}", "le point de la polaire à {deg}°, {dir}";
         Helps => "Forward pull with {dir} from {lo}° to {hi}°.", "Traction vers l'avant en {dir} de {lo}° à {hi}°.";

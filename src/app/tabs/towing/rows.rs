@@ -27,7 +27,7 @@ pub(super) fn table(
         .show(ui, |ui| {
             egui::Grid::new("towing_rows_grid")
                 .striped(true)
-                .num_columns(if best_key.is_some() { 4 } else { 3 })
+                .num_columns(if best_key.is_some() { 6 } else { 5 })
                 .show(ui, |ui| {
                     ui.strong(format!("{} (°)", Tw::ColAngle.t()));
                     for d in [Common::DirDown, Common::DirUp] {
@@ -36,6 +36,12 @@ pub(super) fn table(
                     if best_key.is_some() {
                         ui.strong(Tw::ColPlace.t());
                     }
+                    ui.strong(Tw::ColLoops.t());
+                    let limit = rows
+                        .first()
+                        .map_or(String::new(), |r| num(r.tracking_limit_m, 1));
+                    ui.strong(Tw::ColTracking.t())
+                        .on_hover_text(Tw::ColTrackingTip.fill(&[("limit", &limit)]));
                     ui.end_row();
                     let mut angles: Vec<f64> = rows.iter().map(|r| r.wind_angle_deg).collect();
                     angles.dedup();
@@ -68,6 +74,20 @@ pub(super) fn table(
                                     .map_or("–".into(), |x| num(x, 0))
                             };
                             ui.label(format!("{} / {}", o(Direction::Down), o(Direction::Up)));
+                        }
+                        // Of the run each number came from (a row that did not fly: "–").
+                        let flown = |d, f: &dyn Fn(&PolarRow) -> String| {
+                            of(d).filter(|r| r.flew).map_or("–".into(), f)
+                        };
+                        let loops = |r: &PolarRow| r.loops.to_string();
+                        let track =
+                            |r: &PolarRow| r.tracking_rms_m.map_or("–".into(), |x| num(x, 2));
+                        for f in [&loops as &dyn Fn(&PolarRow) -> String, &track] {
+                            ui.label(format!(
+                                "{} / {}",
+                                flown(Direction::Down, f),
+                                flown(Direction::Up, f)
+                            ));
                         }
                         ui.end_row();
                     }
