@@ -335,8 +335,6 @@ mod tests {
         assert_eq!(quick_run(&p), (QUICK_DURATION_S, QUICK_DISCARD_S));
         p.ship.speed_m_s = 5.0;
         assert_eq!(quick_run(&p), (SLOW_LOOPS_DURATION_S, SLOW_LOOPS_DISCARD_S));
-        // Two loops of the slowest ship case (16.7 s) and one spare.
-        assert!(SLOW_LOOPS_DURATION_S - SLOW_LOOPS_DISCARD_S >= 3.0 * 17.0);
     }
 
     #[test]

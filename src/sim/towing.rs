@@ -5,7 +5,9 @@
 //! ship's frame (x along the course, y to port, z up; docs/MODEL.md, "Frames"), and pulls
 //! the ship towards the kite with the tension T, so the force on the ship is T e_r:
 //! forward T sinΘ cosΦ, sideways (to port) T sinΘ sinΦ, upward T cosΘ. The sideways pull
-//! acting at A, a height h_A above the waterline, heels the ship by T sinΘ sinΦ · h_A.
+//! acting at A, a height h_A above the waterline, heels the ship by T sinΘ sinΦ · h_A about
+//! the waterline: a lower bound on the heeling couple, whose other force, the water's
+//! lateral resistance, acts below the waterline at a depth the model does not know.
 //!
 //! The same phase averaging as the traction's (Behrel et al. 2018) applies to each: the
 //! record is cut at the same period boundaries, so every mean covers the same loops as
@@ -176,7 +178,8 @@ pub struct TowingReport {
     pub up_max_n: f64,
     pub up_min_n: f64,
     /// Mean heeling moment about the waterline, side × `ship.attach_height_m`, N·m
-    /// (positive heels the ship to port).
+    /// (positive heels the ship to port): a lower bound on the heeling couple (the hull's
+    /// lateral resistance acts below the waterline).
     pub heel_moment_mean_nm: f64,
     pub heel_moment_max_nm: f64,
     pub heel_moment_min_nm: f64,

@@ -318,7 +318,7 @@ mod tests {
                 CrashReason::CoefficientsOutOfRange {
                     cl: -0.001,
                     cd: -0.0012,
-                    yaw_rate_rad_s: -3.14,
+                    yaw_rate_rad_s: -3.12,
                     apparent_wind_m_s: 21.06,
                 },
                 "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le terme de vitesse de lacet de l'éq. 5 est sorti de son domaine (vitesse de lacet 3,1\u{a0}rad/s dans un vent apparent de 21,1\u{a0}m/s)",

@@ -55,8 +55,8 @@ crate::catalogue! {
         SideMeanTip => "T sinΘ sinΦ, averaged over whole loops: it pushes the ship sideways, and its keel and rudder must hold against it.",
             "T sinΘ sinΦ, moyennée sur des boucles entières\u{a0}: elle pousse le navire sur le côté, et sa quille et son safran doivent y résister.";
         Heel => "heeling moment, mean", "moment de gîte, moyenne";
-        HeelTip => "The sideways pull times the height of the line's attachment above the waterline (h_A = {h} m): how hard the kite tilts the ship (+: to port).",
-            "La traction sur le côté multipliée par la hauteur d'attache de la ligne au-dessus de la flottaison (h_A = {h} m)\u{a0}: la force avec laquelle le cerf-volant fait gîter le navire (+\u{a0}: vers bâbord).";
+        HeelTip => "The sideways pull times the height of the line's attachment above the waterline (h_A = {h} m): how hard the kite tilts the ship (+: to port). The water pushes back on the hull below the waterline, so the real heeling couple is larger: this is its lower bound.",
+            "La traction sur le côté multipliée par la hauteur d'attache de la ligne au-dessus de la flottaison (h_A = {h} m)\u{a0}: la force avec laquelle le cerf-volant fait gîter le navire (+\u{a0}: vers bâbord). L'eau retient la coque sous la flottaison, le vrai couple de gîte est donc plus grand\u{a0}: ceci en est la borne inférieure.";
         Thrust => "thrust power, mean", "puissance propulsive, moyenne";
         ThrustTip => "Forward pull × ship speed v_s: the work the kite does on the moving ship each second.",
             "Traction vers l'avant × vitesse du navire v_s\u{a0}: le travail que le cerf-volant fournit chaque seconde au navire en marche.";
