@@ -175,5 +175,36 @@ export function registerAccessTests(deps) {
       await l.close();
       throw e;
     }
-  }, { timeout: 150_000 });
+
+    // Lessons 1 to 8 by the keyboard alone: "Previous" at the first step and "Next" at every
+    // step keep the focus on a control of the list (the tab changes rebuild the list, and the
+    // button that can no longer act stays focusable, aria-disabled), never on <body>.
+    const k = await openPage(browser, url, { hash: 'lesson=1', label: 'a11y-lessons' });
+    try {
+      await k.waitState((s) => s.lesson && s.lesson.step === 1 && s.frames > 5, 'lesson 1');
+      const focusNow = () => k.page.evaluate(() => ({ id: document.activeElement.id, tag: document.activeElement.tagName, off: document.activeElement.getAttribute('aria-disabled') }));
+      const back = k.page.getByRole('button', { name: 'Previous lesson step' });
+      await press(back);
+      await sleep(400);
+      let f = await focusNow();
+      assert(f.id === 'a11y-c-lesson-back' && f.off === 'true', `after Previous at step 1 the focus is on ${JSON.stringify(f)}`);
+      const next = k.page.getByRole('button', { name: 'Next lesson step' });
+      await next.focus();
+      const seen = [];
+      for (let want = 2; want <= 8; want++) {
+        await k.page.keyboard.press('Enter');
+        await k.waitState((s) => s.lesson && s.lesson.step === want, `lesson step ${want}`, 10_000);
+        await sleep(400);
+        f = await focusNow();
+        seen.push(`${want}:${f.id || f.tag}`);
+        assert(f.tag !== 'BODY' && f.id.startsWith('a11y-c-'), `after Next to step ${want} the focus is on ${JSON.stringify(f)}`);
+      }
+      assert(f.id === 'a11y-c-lesson-next' && f.off === 'true', `at the last step Next keeps the focus, aria-disabled: ${JSON.stringify(f)}`);
+      console.log(`[e2e]   lessons 1→8 by keyboard, focus after each Next: ${seen.join(' ')}`);
+      await k.finish();
+    } catch (e) {
+      await k.close();
+      throw e;
+    }
+  }, { timeout: 180_000 });
 }

@@ -140,7 +140,8 @@ impl SweepRow {
             Standing::FewLoops
         } else if self
             .tracking_rms_m
-            .is_none_or(|e| e.is_nan() || e > self.tracking_limit_m)
+            // None with loops averaged: a row written before the tracking was kept.
+            .is_some_and(|e| e.is_nan() || e > self.tracking_limit_m)
         {
             Standing::Mistracked
         } else {

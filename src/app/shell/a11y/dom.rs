@@ -89,7 +89,11 @@ pub fn render(ctx: &egui::Context, now: &Content, before: Option<&Content>) {
     if let Some(root) = by_id(&d, "a11y-control-list") {
         let same = before.is_some_and(|b| b.control_ids() == now.control_ids());
         if !same {
+            let focused = focused_control(&d, &root);
             build_controls(&d, &root, now);
+            if let Some((id, group)) = focused {
+                refocus(&d, &root, &id, &group);
+            }
         } else if let Some(b) = before {
             update_controls(&d, now, b);
         }
@@ -134,6 +138,28 @@ fn write_readouts(d: &Document, list: &Element, now: &[Readout], before: Option<
                 set_text(&li, &r.line());
             }
         }
+    }
+}
+
+/// The focused control of the list, if the focus is in it: (its element's id, its group's).
+fn focused_control(d: &Document, root: &Element) -> Option<(String, String)> {
+    let el = d
+        .active_element()
+        .filter(|e| root.contains(Some(e.as_ref())))?;
+    let group = el.closest("fieldset").ok().flatten().map(|f| f.id())?;
+    Some((el.id(), group))
+}
+
+/// Give the focus back after the list was rebuilt: to the same control if it is still
+/// there, else to the first control of its group, else to the list's first control, so
+/// that a keyboard user is never thrown back to the top of the page.
+fn refocus(d: &Document, root: &Element, id: &str, group: &str) {
+    let first_in = |e: &Element| e.query_selector("button, input").ok().flatten();
+    let target = by_id(d, id)
+        .or_else(|| by_id(d, group).and_then(|g| first_in(&g)))
+        .or_else(|| first_in(root));
+    if let Some(h) = target.and_then(|t| t.dyn_into::<HtmlElement>().ok()) {
+        let _ = h.focus();
     }
 }
 
@@ -197,10 +223,13 @@ fn write_control(el: &Element, c: &Control) {
                     let _ = el.remove_attribute("aria-pressed");
                 }
             }
+            // aria-disabled, not disabled: a disabled button drops the focus (to <body>),
+            // and the control just used often disables itself (Play while a run restarts,
+            // "Previous" at the first step). Its click does nothing (`Control::action`).
             if *disabled {
-                set_attr(el, "disabled", "");
+                set_attr(el, "aria-disabled", "true");
             } else {
-                let _ = el.remove_attribute("disabled");
+                let _ = el.remove_attribute("aria-disabled");
             }
         }
         Kind::Range {
@@ -266,7 +295,7 @@ fn install(ctx: &egui::Context, d: &Document) {
                 e.prevent_default();
                 let first = document().and_then(|d| {
                     d.query_selector(
-                        "#a11y-control-list button:not([disabled]), #a11y-control-list input",
+                        "#a11y-control-list button:not([aria-disabled=true]), #a11y-control-list input",
                     )
                     .ok()
                     .flatten()

@@ -373,8 +373,8 @@ mod tests {
                     "index": i, "values": {"path.width_deg": w, "path.height_deg": h},
                     "direction": d, "model": "seed", "mean_traction_n": mean,
                     "max_traction_n": mean, "min_traction_n": mean, "amplitude_pct": 50.0,
-                    "del_n": 1.0, "period_s": 8.0, "loops": 3, "crashed": false,
-                    "crash_reason": null
+                    "del_n": 1.0, "period_s": 8.0, "loops": 3, "tracking_rms_m": 0.5,
+                    "crashed": false, "crash_reason": null
                 }))
                 .expect("a row");
                 r.index = i;

@@ -208,7 +208,7 @@ mod tests {
         let mut points = points;
         for pt in &mut points {
             if let Ok(pp) = &mut pt.params {
-                pp.sim.duration_s = 20.0;
+                pp.sim.duration_s = 30.0;
                 pp.sim.discard_s = 4.0;
             }
         }
