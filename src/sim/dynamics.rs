@@ -9,6 +9,7 @@ use super::physics::{
     aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local, line_drag,
     reduced_yaw_rate, transverse_axis, true_wind_local, wrap_angle, yaw_acceleration, WindProfile,
 };
+use super::turbulence::WindNow;
 use glam::DVec3;
 
 /// Number of integrated states.
@@ -132,7 +133,13 @@ pub struct Eval {
 /// second row read as r sinΘ Φ̈), tension |F_c| = F_r + m_i r (Θ̇² + sin²Θ Φ̇²).
 #[inline]
 pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
-    eval_with(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s))
+    eval_with::<false>(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s), WindNow::STEADY)
+}
+
+/// [`eval`] in the real wind `wind` of one instant (src/sim/turbulence.rs).
+#[inline]
+pub fn eval_in(c: &Consts, s: &State, roll_rate: f64, wind: WindNow) -> Eval {
+    eval_with::<true>(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s), wind)
 }
 
 /// (sin Θ, cos Θ) and (sin Φ, cos Φ) of a state.
@@ -146,13 +153,26 @@ pub type Angles = ((f64, f64), (f64, f64));
 
 /// [`eval`] with the sines and cosines of roll, Θ and Φ supplied by the caller (RK4 derives
 /// the roll's once per step; the step start's angles are shared with the controller).
+/// `REAL` = false is the steady wind of eq. 8 (`wind` unused: the same arithmetic as before
+/// the real wind existed); true applies `wind` to the profile.
 #[inline]
-fn eval_with(c: &Consts, s: &State, roll_rate: f64, roll_sc: (f64, f64), a: Angles) -> Eval {
+fn eval_with<const REAL: bool>(
+    c: &Consts,
+    s: &State,
+    roll_rate: f64,
+    roll_sc: (f64, f64),
+    a: Angles,
+    wind: WindNow,
+) -> Eval {
     let (thd, phd) = (s[ix::THETA_DOT], s[ix::PHI_DOT]);
     let (psi, psid) = (s[ix::YAW], s[ix::YAW_RATE]);
     let ((st, ct), scp) = a;
     let h = c.h_a + c.r * ct;
-    let w = c.wind.speed(h);
+    let w = if REAL {
+        wind.apply(c.wind.speed(h))
+    } else {
+        c.wind.speed(h)
+    };
     let wr = true_wind_local(w, c.sin_delta, c.cos_delta, c.v_s, (st, ct), scp);
     let wa = wr - kite_velocity_local(c.r, st, thd, phd);
     let nwa = wa.length();
@@ -222,6 +242,32 @@ pub fn rk4_step(c: &Consts, s: &mut State, roll_rate: f64, dt: f64) -> Eval {
 /// [`rk4_step`] with the start state's [`Angles`] already computed.
 #[inline]
 pub fn rk4_step_with(c: &Consts, s: &mut State, roll_rate: f64, dt: f64, a: Angles) -> Eval {
+    rk4::<false>(c, s, roll_rate, dt, a, [WindNow::STEADY; 3])
+}
+
+/// [`rk4_step_with`] in a real wind: `wind` at the stages' times t, t + dt/2 and t + dt
+/// ([`super::turbulence::Gusts::stages`]).
+#[inline]
+pub fn rk4_step_in(
+    c: &Consts,
+    s: &mut State,
+    roll_rate: f64,
+    dt: f64,
+    a: Angles,
+    wind: [WindNow; 3],
+) -> Eval {
+    rk4::<true>(c, s, roll_rate, dt, a, wind)
+}
+
+#[inline]
+fn rk4<const REAL: bool>(
+    c: &Consts,
+    s: &mut State,
+    roll_rate: f64,
+    dt: f64,
+    a: Angles,
+    wind: [WindNow; 3],
+) -> Eval {
     // Roll has the constant derivative φ̇_b over the step, so the stages see φ0, φ0 + h
     // (twice) and φ0 + 2h with h = φ̇_b dt/2: their sines and cosines follow from two sin_cos
     // calls by the angle-addition formulas.
@@ -229,12 +275,13 @@ pub fn rk4_step_with(c: &Consts, s: &mut State, roll_rate: f64, dt: f64, a: Angl
     let (sh, ch) = sin_cos(0.5 * dt * roll_rate);
     let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
     let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
-    let e1 = eval_with(c, s, roll_rate, (s0, c0), a);
+    let e1 = eval_with::<REAL>(c, s, roll_rate, (s0, c0), a, wind[0]);
     let k1 = e1.deriv;
-    let stage = |x: State, sc| eval_with(c, &x, roll_rate, sc, angles_of(&x)).deriv;
-    let k2 = stage(axpy(s, 0.5 * dt, &k1), (s1, c1));
-    let k3 = stage(axpy(s, 0.5 * dt, &k2), (s1, c1));
-    let k4 = stage(axpy(s, dt, &k3), (s2, c2));
+    let stage =
+        |x: State, sc, w| eval_with::<REAL>(c, &x, roll_rate, sc, angles_of(&x), w).deriv;
+    let k2 = stage(axpy(s, 0.5 * dt, &k1), (s1, c1), wind[1]);
+    let k3 = stage(axpy(s, 0.5 * dt, &k2), (s1, c1), wind[1]);
+    let k4 = stage(axpy(s, dt, &k3), (s2, c2), wind[2]);
     for i in 0..N_STATE {
         s[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
     }

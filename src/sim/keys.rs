@@ -71,6 +71,14 @@ pub const MAX_DT_S: f64 = 0.01;
 /// dt, and bounds a batch run to minutes of wall time (a step costs well under a µs).
 pub const MAX_RUN_STEPS: f64 = 1e8;
 
+/// Largest accepted `wind.turbulence_intensity`, –: 0.3, above IEC 61400-1's class A
+/// reference (0.16) at low wind and the 0.14 AtmosphericModels.jl takes; at 0.3 the wind
+/// already stops for moments near the sea. The page's slider goes to
+/// [`SLIDER_TURBULENCE_INTENSITY`].
+pub const MAX_TURBULENCE_INTENSITY: f64 = 0.3;
+/// Top of the page's turbulence slider, –.
+pub const SLIDER_TURBULENCE_INTENSITY: f64 = 0.2;
+
 /// Every key, in display order.
 pub fn specs() -> &'static [ParamSpec] {
     use Kind::*;
@@ -90,6 +98,10 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("wind.roughness_m", "m", POS(10.0), "roughness length h_r (eq. 8)"),
             spec!("wind.angle_deg", "deg", real(-180.0, 180.0, false, false), "angle δ between true wind and ship course, 0 = full downwind (eq. 7)"),
             spec!("wind.air_density_kg_m3", "kg/m³", POS(2.0), "air density ρ (Table 1)"),
+            spec!("wind.turbulence_intensity", "", real(0.0, MAX_TURBULENCE_INTENSITY, false, false), "turbulence intensity I = σ/V (IEC 61400-1 Kaimal spectrum); 0 = the steady wind"),
+            spec!("wind.seed", "", Int { lo: 0, hi: u32::MAX }, "seed of the turbulence's random phases: one seed, one gusty wind"),
+            spec!("wind.gust_time_s", "s", real(-1.0, 1e6, false, false), "start t₀ of the IEC extreme operating gust (10.5 s); negative = no gust; within the run"),
+            spec!("wind.gust_speed_m_s", "m/s", real(0.0, 20.0, false, false), "gust speed V_gust of the extreme operating gust (IEC 61400-1 eq. 17)"),
             spec!("ship.speed_m_s", "m/s", real(-20.0, 20.0, false, false), "ship speed v_s (eq. 7)"),
             spec!("ship.attach_height_m", "m", real(0.0, 100.0, false, false), "height of the attachment point A above the sea; the lever arm of the heeling moment"),
             spec!("kite.mass_kg", "kg", POS(1000.0), "kite mass (Table 1)"),
@@ -240,10 +252,13 @@ impl Snapshot {
     }
 }
 
-/// The nearest valid key to an unknown one.
+/// The nearest valid key to an unknown one: among the keys it begins (`wind.speed` →
+/// `wind.speed_ref_m_s`, not the closer-spelled `wind.seed`) if there are any, else among all.
 pub fn suggest(key: &str) -> &'static str {
+    let prefixed = specs().iter().any(|s| s.key.starts_with(key));
     specs()
         .iter()
+        .filter(|s| !prefixed || s.key.starts_with(key))
         .max_by(|a, b| {
             strsim::jaro_winkler(key, a.key).total_cmp(&strsim::jaro_winkler(key, b.key))
         })
@@ -527,6 +542,21 @@ pub fn validate(p: &Params) -> Result<(), ParamErrors> {
                 "with sim.dt_s = {} the run takes {steps:.3e} steps; allowed at most {MAX_RUN_STEPS:e} steps (sim.duration_s / sim.dt_s), i.e. sim.duration_s ≤ {} s at this sim.dt_s",
                 p.sim.dt_s,
                 short(MAX_RUN_STEPS * p.sim.dt_s)
+            ),
+        ));
+    }
+    // The gust must start within the run (a negative time is no gust).
+    let gust_ok = !errs
+        .iter()
+        .any(|x| x.key == "wind.gust_time_s" || x.key == "sim.duration_s");
+    if gust_ok && p.wind.gust_time_s >= p.sim.duration_s {
+        errs.push(e(
+            "wind.gust_time_s",
+            p.wind.gust_time_s,
+            format!(
+                "the gust starts after the run; allowed [0, {}) s (before sim.duration_s = {}), or negative for no gust",
+                short(p.sim.duration_s),
+                short(p.sim.duration_s)
             ),
         ));
     }

@@ -33,6 +33,7 @@ pub mod sweep_axis;
 pub mod sweep_row;
 pub mod table4;
 pub mod towing;
+pub mod turbulence;
 pub mod validation;
 pub mod winch;
 

@@ -180,6 +180,20 @@ pub struct WindParams {
     pub angle_deg: f64,
     /// Air density ρ, kg/m³. Default 1.23.
     pub air_density_kg_m3: f64,
+    /// Turbulence intensity I = σ/V of the wind along its mean direction (IEC 61400-1,
+    /// Kaimal spectrum; src/sim/turbulence.rs), –. 0 is the steady wind of eq. 8 bit for
+    /// bit; allowed 0–0.3 (the page's slider 0–0.2). Default 0.
+    pub turbulence_intensity: f64,
+    /// Seed of the turbulence's random phases, an unsigned integer: one seed, one gusty wind,
+    /// the same on every machine. Default 0.
+    pub seed: u32,
+    /// Time t₀ at which the IEC extreme operating gust starts, s; negative: no gust. It lasts
+    /// 10.5 s and must start within the run (before `sim.duration_s`). Default −1 (none).
+    pub gust_time_s: f64,
+    /// Gust speed V_gust of the extreme operating gust, m/s: the wind drops by 0.24 V_gust,
+    /// rises to 0.74 V_gust above its mean 5.25 s after t₀, and drops again (IEC 61400-1
+    /// eq. 17, the standard's sign). Default 5.
+    pub gust_speed_m_s: f64,
 }
 
 impl Default for WindParams {
@@ -190,6 +204,10 @@ impl Default for WindParams {
             roughness_m: 0.1,
             angle_deg: 0.0,
             air_density_kg_m3: 1.23,
+            turbulence_intensity: 0.0,
+            seed: 0,
+            gust_time_s: -1.0,
+            gust_speed_m_s: 5.0,
         }
     }
 }

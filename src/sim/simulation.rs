@@ -2,7 +2,9 @@
 
 use super::controller::ControllerState;
 use super::crash::{Crash, CrashReason};
-use super::dynamics::{angles_of, ix, mechanical_energy, rk4_step_with, Consts, Eval, State};
+use super::dynamics::{
+    angles_of, eval_in, ix, mechanical_energy, rk4_step_in, rk4_step_with, Consts, Eval, State,
+};
 use super::fastmath;
 use super::fatigue::{Fatigue, Rainflow};
 use super::keys::{validate, ParamErrors};
@@ -14,6 +16,7 @@ use super::phase::{PhaseAverager, PhaseStats};
 use super::physics::{apparent_wind_heading, to_cartesian, triad_from};
 use super::quasi_steady::QuasiSteady;
 use super::towing::{reference_azimuth_deg, ship_force, TowingAverager, TowingStats};
+use super::turbulence::{Gusts, WindNow};
 use glam::DVec3;
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
@@ -43,6 +46,8 @@ pub struct RunSummary {
 pub struct Simulation {
     params: Params,
     consts: Consts,
+    /// The real wind (turbulence, gust); `None`: the steady wind of eq. 8.
+    gusts: Option<Gusts>,
     path: TargetPath,
     state: State,
     ctrl: ControllerState,
@@ -79,6 +84,13 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Self, ParamErrors> {
         validate(&params)?;
         let consts = Consts::new(&params);
+        let mut gusts = Gusts::new(&params);
+        let wind0 = gusts.as_mut().map(|g| g.at(0.0));
+        // The start sees the wind of t = 0 (the steady one without turbulence or gust).
+        let eval0 = |c: &Consts, s: &State| match wind0 {
+            None => super::dynamics::eval(c, s, 0.0),
+            Some(w) => eval_in(c, s, 0.0, w),
+        };
         // The figure's offset is measured from the course or from the apparent wind
         // (`path.offset_reference`); the reference is exactly 0 at the paper's downwind.
         let reference = reference_azimuth_deg(&params);
@@ -93,7 +105,7 @@ impl Simulation {
         let mut state: State = [theta, phi, 0.0, 0.0, 0.0, 0.0, 0.0];
         // Initial velocity: along the target path, at Loyd's crosswind speed
         // v = w_r,radial / tan(GLA_0) for the true wind's radial component at the start.
-        let wr = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
+        let wr = eval0(&consts, &state).apparent_wind;
         let v0 = wr.x.max(0.0) / fastmath::tan(params.kite.gla0_rad);
         let next = path.angles[path.next(path.phase_origin)];
         let sin_theta = fastmath::sin_cos(theta).0;
@@ -101,7 +113,7 @@ impl Simulation {
         let norm = (dth * dth + dph * dph).sqrt().max(1e-12);
         state[ix::THETA_DOT] = v0 * dth / norm / consts.r;
         state[ix::PHI_DOT] = v0 * dph / norm / (consts.r * sin_theta);
-        let wa = super::dynamics::eval(&consts, &state, 0.0).apparent_wind;
+        let wa = eval0(&consts, &state).apparent_wind;
         state[ix::YAW] = apparent_wind_heading(wa);
         let ctrl = ControllerState {
             target: path.phase_origin,
@@ -118,6 +130,7 @@ impl Simulation {
             discard_until: params.sim.discard_s,
             params,
             consts,
+            gusts,
             path,
             state,
             ctrl,
@@ -134,7 +147,7 @@ impl Simulation {
         let (th, ph) = (sim.state[ix::THETA], sim.state[ix::PHI]);
         let triad = triad_from(fastmath::sin_cos(th), fastmath::sin_cos(ph));
         let p = triad[0] * sim.consts.r + DVec3::new(0.0, 0.0, sim.consts.h_a);
-        let e = super::dynamics::eval(&sim.consts, &sim.state, 0.0);
+        let e = eval0(&sim.consts, &sim.state);
         let v = sim.velocity(&triad);
         sim.write_output(&e, &triad, p, v);
         // Parameters each in range can still give an unusable start (e.g. a start speed
@@ -190,7 +203,13 @@ impl Simulation {
         let (in_loop, nb) = (self.in_loop(), self.path.len() as i64);
         self.clock
             .step(self.time, in_loop, nb, self.nearest_distance, record);
-        let e = rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles);
+        let e = match &mut self.gusts {
+            None => rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles),
+            Some(g) => {
+                let wind = g.stages(self.time, dt);
+                rk4_step_in(&self.consts, &mut self.state, out.roll_rate, dt, angles, wind)
+            }
+        };
         self.write_output(&e, &triad, p, v);
         self.averager.push(e.tension);
         self.towing.push(&self.last);
@@ -410,6 +429,21 @@ impl Simulation {
     }
 
     /// The parameters of this run.
+    /// The wind's time-dependent part now ([`WindNow::STEADY`] in the steady wind): the true
+    /// wind speed at height h is `wind_now().apply(w(h))`.
+    pub fn wind_now(&self) -> WindNow {
+        match &self.gusts {
+            None => WindNow::STEADY,
+            Some(g) => g.peek(self.time),
+        }
+    }
+
+    /// The true wind speed at the kite's height now (eq. 8 with the real wind), m/s.
+    pub fn wind_at_kite_m_s(&self) -> f64 {
+        let h = self.consts.h_a + self.consts.r * fastmath::sin_cos(self.state[ix::THETA]).1;
+        self.wind_now().apply(self.consts.wind.speed(h))
+    }
+
     pub fn params(&self) -> &Params {
         &self.params
     }
