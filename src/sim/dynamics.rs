@@ -133,7 +133,14 @@ pub struct Eval {
 /// second row read as r sinΘ Φ̈), tension |F_c| = F_r + m_i r (Θ̇² + sin²Θ Φ̇²).
 #[inline]
 pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
-    eval_with::<false>(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s), WindNow::STEADY)
+    eval_with::<false>(
+        c,
+        s,
+        roll_rate,
+        sin_cos(s[ix::ROLL]),
+        angles_of(s),
+        WindNow::STEADY,
+    )
 }
 
 /// [`eval`] in the real wind `wind` of one instant (src/sim/turbulence.rs).
@@ -277,8 +284,7 @@ fn rk4<const REAL: bool>(
     let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
     let e1 = eval_with::<REAL>(c, s, roll_rate, (s0, c0), a, wind[0]);
     let k1 = e1.deriv;
-    let stage =
-        |x: State, sc, w| eval_with::<REAL>(c, &x, roll_rate, sc, angles_of(&x), w).deriv;
+    let stage = |x: State, sc, w| eval_with::<REAL>(c, &x, roll_rate, sc, angles_of(&x), w).deriv;
     let k2 = stage(axpy(s, 0.5 * dt, &k1), (s1, c1), wind[1]);
     let k3 = stage(axpy(s, 0.5 * dt, &k2), (s1, c1), wind[1]);
     let k4 = stage(axpy(s, dt, &k3), (s2, c2), wind[2]);

@@ -207,7 +207,14 @@ impl Simulation {
             None => rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles),
             Some(g) => {
                 let wind = g.stages(self.time, dt);
-                rk4_step_in(&self.consts, &mut self.state, out.roll_rate, dt, angles, wind)
+                rk4_step_in(
+                    &self.consts,
+                    &mut self.state,
+                    out.roll_rate,
+                    dt,
+                    angles,
+                    wind,
+                )
             }
         };
         self.write_output(&e, &triad, p, v);

@@ -364,7 +364,10 @@ mod tests {
             .speed(reference_height_m(p));
         let mut g = Gusts::new(p).expect("turbulent");
         let n = (duration / dt).round() as usize;
-        (mean, (0..n).map(|i| g.at(i as f64 * dt).apply(mean)).collect())
+        (
+            mean,
+            (0..n).map(|i| g.at(i as f64 * dt).apply(mean)).collect(),
+        )
     }
 
     fn mean_std(x: &[f64]) -> (f64, f64) {
@@ -425,9 +428,15 @@ mod tests {
             let (mean, w) = speeds(&turbulent(0.1, seed), 0.05, 1000.0);
             let (m, sd) = mean_std(&w);
             let ratio = sd / (0.1 * mean);
-            eprintln!("seed {seed}: σ/(I·w) = {ratio:.4}, mean/w = {:.4}", m / mean);
+            eprintln!(
+                "seed {seed}: σ/(I·w) = {ratio:.4}, mean/w = {:.4}",
+                m / mean
+            );
             assert!((ratio - 1.0).abs() < 0.1, "seed {seed}: σ/(I·w) = {ratio}");
-            assert!((m / mean - 1.0).abs() < 0.03, "seed {seed}: mean {m} vs {mean}");
+            assert!(
+                (m / mean - 1.0).abs() < 0.03,
+                "seed {seed}: mean {m} vs {mean}"
+            );
         }
     }
 
@@ -532,7 +541,12 @@ mod tests {
     fn the_series_is_pinned() {
         let s = Series::new(1, kaimal_length_m(35.2), 6.85);
         let g = s.at(123.456);
-        assert_eq!(g.to_bits(), PINNED_SERIES_BITS, "{g} = {:#018x}", g.to_bits());
+        assert_eq!(
+            g.to_bits(),
+            PINNED_SERIES_BITS,
+            "{g} = {:#018x}",
+            g.to_bits()
+        );
     }
     const PINNED_SERIES_BITS: u64 = 0xbfce_4166_09a6_37a0;
 

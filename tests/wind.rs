@@ -1,0 +1,157 @@
+//! Whole runs in the real wind (src/sim/turbulence.rs): the steady wind unchanged at
+//! intensity 0, seeded turbulence deterministic to the bit, the operating gust, and the keys'
+//! errors. Runs natively and compiled to wasm32 under Node.js, like tests/core.rs.
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use kiteloop::sim::keys::{self, set_text, validate};
+use kiteloop::sim::study::fingerprint;
+use kiteloop::sim::turbulence::{WindNow, GUST_DURATION_S};
+use kiteloop::sim::{Params, Simulation};
+
+fn params(kv: &[(&str, &str)]) -> Params {
+    let mut p = Params::default();
+    for (k, v) in kv {
+        set_text(&mut p, k, v).unwrap_or_else(|e| panic!("{e}"));
+    }
+    p
+}
+
+/// The traction of every step of the first `seconds`, as bits.
+fn trace(p: Params, seconds: f64) -> Vec<u64> {
+    let mut sim = Simulation::new(p).expect("valid");
+    let mut out = Vec::new();
+    sim.run_for(seconds, |o| out.push(o.traction_n.to_bits()))
+        .expect("no crash");
+    out
+}
+
+#[test]
+fn intensity_zero_is_the_steady_wind_whatever_the_seed() {
+    let steady = trace(Params::default(), 20.0);
+    let seeded = trace(
+        params(&[("wind.seed", "12345"), ("wind.turbulence_intensity", "0")]),
+        20.0,
+    );
+    assert_eq!(steady, seeded);
+    // A gust speed without a gust time is no gust.
+    assert_eq!(steady, trace(params(&[("wind.gust_speed_m_s", "9")]), 20.0));
+    let sim = Simulation::new(Params::default()).unwrap();
+    assert_eq!(sim.wind_now(), WindNow::STEADY);
+}
+
+#[test]
+fn a_seed_flies_the_same_bits_and_another_seed_another_run() {
+    let p = |seed: &str| params(&[("wind.turbulence_intensity", "0.1"), ("wind.seed", seed)]);
+    let a = trace(p("7"), 20.0);
+    assert_eq!(a, trace(p("7"), 20.0));
+    let b = trace(p("8"), 20.0);
+    assert_ne!(a, b);
+    assert_ne!(a, trace(Params::default(), 20.0));
+}
+
+/// The wind the kite meets is the turbulent one: its speed at the kite varies about the
+/// profile's with about I of it.
+#[test]
+fn the_kite_meets_the_gusts() {
+    let p = params(&[("wind.turbulence_intensity", "0.15"), ("wind.seed", "3")]);
+    let mut sim = Simulation::new(p).unwrap();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for _ in 0..200 {
+        sim.run_for(0.5, |_| {}).unwrap();
+        let w = sim.wind_at_kite_m_s();
+        lo = lo.min(w);
+        hi = hi.max(w);
+    }
+    // Heights 20–50 m (w ≈ 6–7.4 m/s) alone span about 1.4 m/s; the gusts add I·w ≈ 1 m/s.
+    assert!(hi - lo > 2.0, "{lo}–{hi} m/s");
+}
+
+/// A turbulent run's fingerprint, pinned like the steady one (tests/core.rs): the centred
+/// down-loop of Table 4 at intensity 0.1, seed 1, 1000 s. The same bits on wasm32.
+#[test]
+fn turbulent_run_fingerprint_is_pinned() {
+    let p = params(&[("wind.turbulence_intensity", "0.1"), ("wind.seed", "1")]);
+    let mut sim = Simulation::new(p).expect("valid");
+    let s = sim.run_to_end(|_| {}, |_| {});
+    assert!(s.crashed.is_none(), "{:?}", s.crashed);
+    assert_eq!(s.steps, 1_000_000);
+    let f = fingerprint(&s);
+    let mean = s.stats.as_ref().map_or(0.0, |st| st.mean_n);
+    assert_eq!(
+        (f.mean_bits, f.curve_hash),
+        (PINNED_TURBULENT_MEAN_BITS, PINNED_TURBULENT_CURVE_HASH),
+        "mean {mean} N = {:#018x}, curve hash {:#018x}",
+        f.mean_bits,
+        f.curve_hash
+    );
+}
+/// `f64::to_bits` of the turbulent centred down-loop's mean traction (≈ 1739.9 N; the steady one is ≈ 1711.0 N).
+const PINNED_TURBULENT_MEAN_BITS: u64 = 0x409b_2fb8_1dae_19f4;
+/// FNV-1a of its 100-bin phase curve.
+const PINNED_TURBULENT_CURVE_HASH: u64 = 0xcc9f_a6ab_c069_e77f;
+
+/// The operating gust pulls the line harder for a few seconds and leaves the run as it was
+/// before it started.
+#[test]
+fn the_operating_gust_jerks_the_line() {
+    let t0 = 20.0;
+    let gusty = params(&[("wind.gust_time_s", "20"), ("wind.gust_speed_m_s", "5")]);
+    let a = trace(Params::default(), 40.0);
+    let b = trace(gusty, 40.0);
+    let i0 = (t0 / 1e-3) as usize;
+    assert_eq!(a[..i0], b[..i0], "nothing changes before t0");
+    let window = i0..i0 + (GUST_DURATION_S / 1e-3) as usize;
+    let peak = |x: &[u64]| {
+        x[window.clone()]
+            .iter()
+            .map(|&v| f64::from_bits(v))
+            .fold(0.0, f64::max)
+    };
+    let (steady, gust) = (peak(&a), peak(&b));
+    assert!(gust > 1.3 * steady, "{gust} vs {steady} N");
+}
+
+#[test]
+fn bad_real_wind_is_named_with_its_range() {
+    let mut p = Params::default();
+    for bad in ["-0.01", "0.31", "1"] {
+        let e = set_text(&mut p, "wind.turbulence_intensity", bad)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("wind.turbulence_intensity") && e.contains(bad) && e.contains("[0, 0.3]"),
+            "{e}"
+        );
+    }
+    for bad in ["1.5", "-3", "seven", "4294967296"] {
+        let e = set_text(&mut p, "wind.seed", bad).unwrap_err().to_string();
+        assert!(
+            e.contains("wind.seed") && e.contains(bad) && e.contains("[0, 4294967295]"),
+            "{e}"
+        );
+    }
+    let e = keys::params_from_json_str(r#"{"wind": {"seed": 2.5}}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("wind.seed") && e.contains("2.5"), "{e}");
+    let e = set_text(&mut p, "wind.gust_time_s", "-5")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("wind.gust_time_s") && e.contains("[-1, 1000000]"),
+        "{e}"
+    );
+    assert_eq!(p, Params::default(), "nothing applied");
+    // A gust after the run's end.
+    set_text(&mut p, "wind.gust_time_s", "1500").unwrap();
+    let e = validate(&p).unwrap_err();
+    assert_eq!(e.0.len(), 1, "{e}");
+    assert_eq!(e.0[0].key, "wind.gust_time_s");
+    let e = e.to_string();
+    assert!(e.contains("1500") && e.contains("[0, 1000)"), "{e}");
+    set_text(&mut p, "sim.duration_s", "2000").unwrap();
+    validate(&p).unwrap();
+    assert!(Simulation::new(p).is_ok());
+}
