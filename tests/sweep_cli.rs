@@ -263,3 +263,73 @@ fn a_best_point_on_the_edge_of_the_range_says_so() {
         );
     }
 }
+
+/// `--seeds A:B` flies every point once per seed, the seed a column of the rows (a seeded
+/// row equals `kiteloop run` with that seed), and the text adds the mean over the seeds.
+#[test]
+fn seeds_are_a_column_and_the_text_gives_their_spread() {
+    let base = [
+        "sweep",
+        "--vary",
+        "wind.turbulence_intensity=0:0.1:2",
+        "--seeds",
+        "2:4",
+        "--directions",
+        "down",
+    ];
+    let mut args = base.to_vec();
+    args.extend_from_slice(&SHORT);
+    args.extend_from_slice(&["--format", "json"]);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2 * 3);
+    let seeds: Vec<f64> = rows
+        .iter()
+        .map(|r| r["values"]["wind.seed"].as_f64().unwrap())
+        .collect();
+    assert_eq!(seeds, [2.0, 3.0, 4.0, 2.0, 3.0, 4.0]);
+    assert_ne!(rows[3]["mean_traction_n"], rows[4]["mean_traction_n"]);
+    let mut run = vec![
+        "run",
+        "--format",
+        "json",
+        "--set",
+        "wind.turbulence_intensity=0.1",
+        "--set",
+        "wind.seed=3",
+    ];
+    run.extend_from_slice(&SHORT);
+    let (code, out, err) = kiteloop(&run);
+    assert_eq!(code, 0, "{err}");
+    let r: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(rows[4]["mean_traction_n"], r["mean_traction_n"]);
+    let mut args = base.to_vec();
+    args.extend_from_slice(&SHORT);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("over the seeds"), "{out}");
+    assert!(
+        out.contains("wind.turbulence_intensity = 0.1, down-loops, seed: mean ")
+            && out.contains("over 3 seeds"),
+        "{out}"
+    );
+    let (code, out, err) = kiteloop(
+        &args[..3]
+            .iter()
+            .chain(&["--seeds", "9:1"])
+            .copied()
+            .collect::<Vec<_>>(),
+    );
+    assert_eq!(code, 2, "{out}");
+    assert!(err.contains("--seeds 9:1"), "{err}");
+    let mut clash = base.to_vec();
+    clash.extend_from_slice(&["--set", "wind.seed=3"]);
+    let (code, _, err) = kiteloop(&clash);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("--set wind.seed") && err.contains("--seeds"),
+        "{err}"
+    );
+}

@@ -31,6 +31,7 @@ pub mod study;
 pub mod sweep;
 pub mod sweep_axis;
 pub mod sweep_row;
+pub mod sweep_seeds;
 pub mod table4;
 pub mod towing;
 pub mod turbulence;

@@ -5,6 +5,7 @@ use crate::args::invalid;
 use crate::grid::{Grid, GridArgs, TableFormat};
 use crate::plot::{best_shown, Shown};
 use kiteloop::sim::sweep::{self, best, Axis, Metric, SweepReport, SweepRow, SweepSpec};
+use kiteloop::sim::sweep_seeds::{self, Seeds, SEED_KEY};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -48,18 +49,34 @@ pub struct SweepArgs {
     /// The heat map's metric (two keys).
     #[arg(long, value_enum, default_value = "mean")]
     pub metric: MetricArg,
+    /// Fly every point once per seed of the turbulence, A:B (both included) or one seed:
+    /// the seed is a varied column (`wind.seed`) of the rows, and the text output adds each
+    /// point's mean over the seeds with its spread. Meaningful with a turbulence intensity
+    /// above 0 (`--set wind.turbulence_intensity=0.1` or `--vary` it).
+    #[arg(long, value_name = "A:B")]
+    pub seeds: Option<String>,
 }
 
 /// Parse and check everything; the error names the argument.
-fn spec_of(a: &SweepArgs) -> Result<(SweepSpec, Grid), String> {
+fn spec_of(a: &SweepArgs) -> Result<(SweepSpec, Grid, Option<Seeds>), String> {
     let axes = a
         .vary
         .iter()
         .map(|v| Axis::parse(v))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string())?;
+    let seeds = a
+        .seeds
+        .as_deref()
+        .map(Seeds::parse)
+        .transpose()
+        .map_err(|e| e.to_string())?;
     let varies = |k: &str| {
-        (axes.iter().any(|x| x.key == k)).then(|| "the sweep varies this key (--vary)".into())
+        if axes.iter().any(|x| x.key == k) {
+            Some("the sweep varies this key (--vary)".into())
+        } else {
+            (seeds.is_some() && k == SEED_KEY).then(|| "the sweep varies this key (--seeds)".into())
+        }
     };
     let grid = a.grid.parse("sweep", varies)?;
     let spec = SweepSpec {
@@ -68,11 +85,11 @@ fn spec_of(a: &SweepArgs) -> Result<(SweepSpec, Grid), String> {
         models: grid.models.clone(),
     };
     spec.check().map_err(|e| e.to_string())?;
-    Ok((spec, grid))
+    Ok((spec, grid, seeds))
 }
 
 pub fn sweep(a: SweepArgs) -> ExitCode {
-    let (spec, grid) = match spec_of(&a) {
+    let (spec, grid, seeds) = match spec_of(&a) {
         Ok(x) => x,
         Err(e) => return invalid(e),
     };
@@ -81,11 +98,18 @@ pub fn sweep(a: SweepArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return invalid(e),
     };
+    let points = match seeds {
+        Some(s) => s.expand(points),
+        None => points,
+    };
     let points: Vec<_> = points
         .into_iter()
         .filter(|p| shard.is_none_or(|s| s.holds(p.index)))
         .collect();
-    let keys = spec.keys();
+    let mut keys = spec.keys();
+    if seeds.is_some() {
+        keys.push(SEED_KEY.into());
+    }
     let rows = grid.run("sweep", &points, &keys);
     let report = SweepReport {
         spec,
@@ -110,12 +134,65 @@ pub fn sweep(a: SweepArgs) -> ExitCode {
         TableFormat::Csv => print!("{}", sweep::rows_csv(&keys, &report.rows)),
         TableFormat::Text => {
             print!("{}", to_text(&report));
+            if seeds.is_some() {
+                print!("{}", seeds_text(&report));
+            }
             if a.metric == MetricArg::Forward {
                 print!("{}", forward_text(&report));
             }
         }
     }
     ExitCode::SUCCESS
+}
+
+/// The varied keys of a report's rows: the spec's, then the seed if the rows carry it.
+fn row_keys(r: &SweepReport) -> Vec<String> {
+    let mut keys = r.spec.keys();
+    if r.rows
+        .first()
+        .is_some_and(|x| x.values.contains_key(SEED_KEY))
+    {
+        keys.push(SEED_KEY.into());
+    }
+    keys
+}
+
+/// Per grid point, direction and model: the mean over the seeds with its spread.
+pub fn seeds_text(r: &SweepReport) -> String {
+    let mut t =
+        String::from("over the seeds (mean ± s.d.; standard error of the mean = s.d./√n):\n");
+    for s in sweep_seeds::summarise(&r.rows, &r.spec.keys()) {
+        let at = s
+            .values
+            .iter()
+            .map(|(k, v)| format!("{k} = {v}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (m, a, d) = (s.mean_traction_n, s.amplitude_pct, s.del_n);
+        let flew = s.seeds - s.failed;
+        if flew == 0 {
+            t += &format!(
+                "  {at}, {}-loops, {}: no seed flew a loop ({} crashed or without a loop)\n",
+                s.direction, s.model, s.failed
+            );
+            continue;
+        }
+        t += &format!(
+            "  {at}, {}-loops, {}: mean {:.4} ± {:.4} kN (s.e. {:.4}), swing {:.2} ± {:.2} %, DEL {:.4} ± {:.4} kN over {flew} seeds; {} of {} crashed or without a loop\n",
+            s.direction,
+            s.model,
+            m.mean / 1e3,
+            m.sd / 1e3,
+            m.se / 1e3,
+            a.mean,
+            a.sd,
+            d.mean / 1e3,
+            d.sd / 1e3,
+            s.failed,
+            s.seeds
+        );
+    }
+    t
 }
 
 fn write_out(dir: &Path, r: &SweepReport) -> std::io::Result<()> {
@@ -125,7 +202,7 @@ fn write_out(dir: &Path, r: &SweepReport) -> std::io::Result<()> {
     });
     std::fs::write(
         dir.join(format!("{stem}.csv")),
-        sweep::rows_csv(&r.spec.keys(), &r.rows),
+        sweep::rows_csv(&row_keys(r), &r.rows),
     )?;
     std::fs::write(
         dir.join(format!("{stem}.json")),
@@ -135,7 +212,7 @@ fn write_out(dir: &Path, r: &SweepReport) -> std::io::Result<()> {
 
 /// The rows as an aligned table, then the best point per direction and model.
 pub fn to_text(r: &SweepReport) -> String {
-    let keys = r.spec.keys();
+    let keys = row_keys(r);
     let mut t = String::new();
     for k in &keys {
         t += &format!("{k:>28} ");
