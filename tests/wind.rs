@@ -155,3 +155,23 @@ fn bad_real_wind_is_named_with_its_range() {
     validate(&p).unwrap();
     assert!(Simulation::new(p).is_ok());
 }
+
+/// In a real wind the summary's standard error is the batch-means one (loops that meet the
+/// same slow gust are not independent); in the steady wind it stays the per-loop one.
+#[test]
+fn the_standard_error_under_gusts_is_by_batch_means() {
+    let short = [("sim.duration_s", "300"), ("sim.discard_s", "20")];
+    let mut steady = Simulation::new(params(&short)).unwrap();
+    let s = steady.run_to_end(|_| {}, |_| {}).stats.unwrap();
+    let naive = s.loop_mean_sd_n / (s.cycles as f64).sqrt();
+    assert_eq!(s.standard_error_n, naive);
+    let mut kv = short.to_vec();
+    kv.extend([("wind.turbulence_intensity", "0.1"), ("wind.seed", "2")]);
+    let mut sim = Simulation::new(params(&kv)).unwrap();
+    let s = sim.run_to_end(|_| {}, |_| {}).stats.unwrap();
+    let batch = sim.averager().batch_standard_error_n();
+    let (batches, len) = sim.averager().batch_means().batches();
+    assert!(batches >= 8 && len >= 2, "{batches} batches of {len} loops");
+    assert_eq!(s.standard_error_n, batch);
+    assert!(batch > 0.0 && batch.is_finite());
+}

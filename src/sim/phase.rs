@@ -57,6 +57,79 @@ pub struct PhaseAverager {
     /// The same over the per-loop means, for the standard error of the mean.
     loop_mean: f64,
     loop_m2: f64,
+    /// Batch means of the per-loop means, for a standard error that allows for correlated
+    /// loops ([`PhaseAverager::batch_standard_error_n`]).
+    batches: BatchMeans,
+}
+
+/// Most complete batches kept; when full, neighbours merge and the batch length doubles, so
+/// between `MAX_BATCHES / 2` and `MAX_BATCHES` batches hold all but the last few loops.
+pub const MAX_BATCHES: usize = 16;
+
+/// Batch means in constant memory: consecutive values are grouped into batches of
+/// `len` (a power of two, doubled whenever [`MAX_BATCHES`] batches are complete), and each
+/// complete batch's mean is kept. Values inside a batch may be correlated; if batches are
+/// long compared with the correlation time, their means are nearly independent, and their
+/// sample standard deviation / sqrt(batches) is the standard error of the overall mean.
+#[derive(Clone, Debug)]
+pub struct BatchMeans {
+    means: [f64; MAX_BATCHES],
+    full: usize,
+    len: usize,
+    partial_sum: f64,
+    partial_n: usize,
+}
+
+impl Default for BatchMeans {
+    fn default() -> Self {
+        Self {
+            means: [0.0; MAX_BATCHES],
+            full: 0,
+            len: 1,
+            partial_sum: 0.0,
+            partial_n: 0,
+        }
+    }
+}
+
+impl BatchMeans {
+    /// Add the next value.
+    pub fn push(&mut self, x: f64) {
+        self.partial_sum += x;
+        self.partial_n += 1;
+        if self.partial_n < self.len {
+            return;
+        }
+        self.means[self.full] = self.partial_sum / self.len as f64;
+        self.full += 1;
+        self.partial_sum = 0.0;
+        self.partial_n = 0;
+        if self.full == MAX_BATCHES {
+            for i in 0..MAX_BATCHES / 2 {
+                self.means[i] = 0.5 * (self.means[2 * i] + self.means[2 * i + 1]);
+            }
+            self.full = MAX_BATCHES / 2;
+            self.len *= 2;
+        }
+    }
+
+    /// Complete batches, and the values in each.
+    pub fn batches(&self) -> (usize, usize) {
+        (self.full, self.len)
+    }
+
+    /// The standard error of the mean from the complete batches' means: their sample
+    /// standard deviation / sqrt(batches); 0 before two batches.
+    pub fn standard_error(&self) -> f64 {
+        let b = &self.means[..self.full];
+        if b.len() < 2 {
+            return 0.0;
+        }
+        let n = b.len() as f64;
+        let m = b.iter().sum::<f64>() / n;
+        let var = b.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1.0);
+        (var / n).sqrt()
+    }
 }
 
 /// One Welford update of (`mean`, `m2`) with the `n`-th value `x` (n ≥ 1).
@@ -92,6 +165,7 @@ impl PhaseAverager {
             bin_m2: vec![0.0; bins],
             loop_mean: 0.0,
             loop_m2: 0.0,
+            batches: BatchMeans::default(),
         }
     }
 
@@ -106,6 +180,7 @@ impl PhaseAverager {
         self.bin_m2.iter_mut().for_each(|s| *s = 0.0);
         self.loop_mean = 0.0;
         self.loop_m2 = 0.0;
+        self.batches = BatchMeans::default();
     }
 
     /// A period boundary (phase 0) at time `t`. Samples pushed since the previous boundary
@@ -128,6 +203,7 @@ impl PhaseAverager {
                 }
                 let loop_mean = loop_sum / self.bins as f64;
                 welford(&mut self.loop_mean, &mut self.loop_m2, k, loop_mean);
+                self.batches.push(loop_mean);
                 self.cycles = k;
                 self.period_total += t - t0;
                 added = true;
@@ -179,6 +255,19 @@ impl PhaseAverager {
         } else {
             &self.last_curve
         }
+    }
+
+    /// The standard error of the mean by batch means of the per-loop means
+    /// ([`BatchMeans`]), N: unlike `standard_error_n` it allows for loops that are not
+    /// independent, such as loops flown through the same slow gust (docs/MODEL.md,
+    /// "Standard error under gusts"). 0 before two batches.
+    pub fn batch_standard_error_n(&self) -> f64 {
+        self.batches.standard_error()
+    }
+
+    /// The batch means behind [`Self::batch_standard_error_n`].
+    pub fn batch_means(&self) -> &BatchMeans {
+        &self.batches
     }
 
     /// Table-4 statistics, or None before the first complete period.
@@ -308,6 +397,38 @@ mod tests {
         );
         assert!((s.standard_error_n - 30.0 * c / n.sqrt()).abs() < 1e-6);
         assert!((s.mean_n - 1800.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn batch_means_allow_for_correlated_loops() {
+        // Independent values: the batch-means standard error is close to σ/√n.
+        let mut state = 12345u64;
+        let mut uniform = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let n = 4096;
+        let mut iid = BatchMeans::default();
+        let mut ar = BatchMeans::default();
+        let (rho, mut x) = (0.9, 0.0);
+        for _ in 0..n {
+            let e = uniform();
+            iid.push(e);
+            x = rho * x + e;
+            ar.push(x);
+        }
+        let (full, len) = iid.batches();
+        assert!((8..16).contains(&full) && len * full <= n, "{full} × {len}");
+        let sigma = (1.0f64 / 12.0).sqrt();
+        let ratio = iid.standard_error() / (sigma / (n as f64).sqrt());
+        assert!((0.5..1.5).contains(&ratio), "{ratio}");
+        // AR(1) with ρ = 0.9: var of the mean ≈ σ_x² (1 + ρ)/(1 − ρ)/n, σ_x² = σ²/(1 − ρ²),
+        // i.e. SE = 10 σ/√n, where the naive σ_x/√n says 2.3 σ/√n.
+        let ratio = ar.standard_error() / (10.0 * sigma / (n as f64).sqrt());
+        assert!((0.5..1.5).contains(&ratio), "{ratio}");
+        assert_eq!(BatchMeans::default().standard_error(), 0.0);
     }
 
     #[test]

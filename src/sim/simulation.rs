@@ -422,6 +422,13 @@ impl Simulation {
             stats: self.averager.stats().map(|s| PhaseStats {
                 del_n: fatigue.del_n,
                 rainflow_cycles: fatigue.cycles,
+                // In a real wind consecutive loops meet the same slow gusts: the standard
+                // error by batch means allows for that (docs/MODEL.md).
+                standard_error_n: if self.gusts.is_some() {
+                    self.averager.batch_standard_error_n()
+                } else {
+                    s.standard_error_n
+                },
                 ..s
             }),
             curve: self.averager.curve(),
