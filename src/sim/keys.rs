@@ -100,7 +100,7 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("wind.air_density_kg_m3", "kg/m³", POS(2.0), "air density ρ (Table 1)"),
             spec!("wind.turbulence_intensity", "", real(0.0, MAX_TURBULENCE_INTENSITY, false, false), "turbulence intensity I = σ/V (IEC 61400-1 Kaimal spectrum); 0 = the steady wind"),
             spec!("wind.seed", "", Int { lo: 0, hi: u32::MAX }, "seed of the turbulence's random phases: one seed, one gusty wind"),
-            spec!("wind.gust_time_s", "s", real(-1.0, 1e6, false, false), "start t₀ of the IEC extreme operating gust (10.5 s); negative = no gust; within the run"),
+            spec!("wind.gust_time_s", "s", real(-1.0, 1e6, false, false), "start t_0 of the IEC extreme operating gust (10.5 s); negative = no gust; within the run"),
             spec!("wind.gust_speed_m_s", "m/s", real(0.0, 20.0, false, false), "gust speed V_gust of the extreme operating gust (IEC 61400-1 eq. 17)"),
             spec!("ship.speed_m_s", "m/s", real(-20.0, 20.0, false, false), "ship speed v_s (eq. 7)"),
             spec!("ship.attach_height_m", "m", real(0.0, 100.0, false, false), "height of the attachment point A above the sea; the lever arm of the heeling moment"),

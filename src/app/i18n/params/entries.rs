@@ -171,6 +171,54 @@ pub(super) const ENTRIES: &[Entry] = &[
         ],
     ),
     e(
+        "wind.turbulence_intensity",
+        [
+            "gustiness",
+            "How strongly the wind gusts around its mean speed: at 0 it is perfectly steady, at 0.1 its gusts are typically a tenth of the wind speed.",
+        ],
+        [
+            "rafales",
+            "La force des rafales autour de la vitesse moyenne du vent : à 0 le vent est parfaitement constant, à 0,1 ses rafales font typiquement un dixième de sa vitesse.",
+            "intensité de turbulence I = σ/V (spectre de Kaimal de l'IEC 61400-1) ; 0 = le vent constant",
+        ],
+    ),
+    e(
+        "wind.seed",
+        [
+            "gust pattern number",
+            "Which pattern of gusts the wind follows: the same number gives everyone exactly the same gusts.",
+        ],
+        [
+            "numéro du motif de rafales",
+            "Quel motif de rafales le vent suit : le même numéro donne à tous exactement les mêmes rafales.",
+            "graine des phases aléatoires de la turbulence : une graine, un même vent en rafales",
+        ],
+    ),
+    e(
+        "wind.gust_time_s",
+        [
+            "time of the strong gust",
+            "When a single strong gust hits the kite, in seconds from the start; a negative time means no such gust.",
+        ],
+        [
+            "instant de la forte rafale",
+            "Quand une forte rafale isolée frappe le cerf-volant, en secondes depuis le départ ; un instant négatif veut dire pas de rafale.",
+            "début t_0 de la rafale extrême de fonctionnement de l'IEC (10,5 s) ; négatif = pas de rafale ; dans la durée du calcul",
+        ],
+    ),
+    e(
+        "wind.gust_speed_m_s",
+        [
+            "strength of the strong gust",
+            "How much the single strong gust adds to the wind: it first slackens a little, then blows about three quarters of this harder, then slackens again.",
+        ],
+        [
+            "force de la forte rafale",
+            "Ce que la forte rafale isolée ajoute au vent : il faiblit d'abord un peu, souffle ensuite environ trois quarts de cette valeur plus fort, puis faiblit de nouveau.",
+            "vitesse de rafale V_gust de la rafale extrême de fonctionnement (IEC 61400-1, éq. 17)",
+        ],
+    ),
+    e(
         "ship.speed_m_s",
         [
             "ship speed",
