@@ -152,20 +152,90 @@ impl Series {
     }
 }
 
+/// Samples between two exact evaluations of the sum (every 4 s): the samples between follow
+/// by rotating each cosine's phasor by 2π fₖ [`NODE_S`], one complex product per
+/// component instead of a sine and a cosine.
+pub const ANCHOR_NODES: i64 = 64;
+
+/// The phasors e^{iθₖ} of every component at sample `node`.
+#[derive(Clone, Debug)]
+struct Phasors {
+    re: Box<[f64]>,
+    im: Box<[f64]>,
+    node: i64,
+}
+
 /// [`Series`] sampled every [`NODE_S`] and interpolated by a Catmull–Rom cubic: what a step
-/// reads. Keeps the four samples around the last time asked.
+/// reads. Keeps the four samples around the last time asked. Sample n is a pure function
+/// of n: the sum evaluated exactly at the anchor n − (n mod [`ANCHOR_NODES`]), then each
+/// phasor rotated n mod [`ANCHOR_NODES`] times (however the samples were reached).
 #[derive(Clone, Debug)]
 pub struct SampledSeries {
     series: Series,
+    /// (cos, sin) of 2π fₖ NODE_S.
+    rotation: Box<[(f64, f64)]>,
+    phasors: Phasors,
     /// Samples at nodes `first`, …, `first + 3`.
     nodes: [f64; 4],
     first: i64,
 }
 
+impl Series {
+    /// The phasors at sample `n` (time n · NODE_S), exactly.
+    fn phasors_at(&self, n: i64, ph: &mut Phasors) {
+        let t = n as f64 * NODE_S;
+        for (k, (&f, &p)) in self.freq_hz.iter().zip(&*self.phase_cycles).enumerate() {
+            let x = f * t + p;
+            let (s, c) = fastmath::sin_cos(std::f64::consts::TAU * (x - x.floor()));
+            ph.re[k] = c;
+            ph.im[k] = s;
+        }
+        ph.node = n;
+    }
+}
+
+/// Sample `n` of `series`, moving `ph` there (from its anchor, or on from where it is).
+fn sample(series: &Series, rotation: &[(f64, f64)], ph: &mut Phasors, n: i64) -> f64 {
+    let anchor = n - n.rem_euclid(ANCHOR_NODES);
+    if !(anchor..=n).contains(&ph.node) {
+        series.phasors_at(anchor, ph);
+    }
+    while ph.node < n {
+        for (k, &(c, s)) in rotation.iter().enumerate() {
+            let (re, im) = (ph.re[k], ph.im[k]);
+            ph.re[k] = re * c - im * s;
+            ph.im[k] = re * s + im * c;
+        }
+        ph.node += 1;
+    }
+    series
+        .amp
+        .iter()
+        .zip(&*ph.re)
+        .map(|(a, re)| a * re)
+        .fold(0.0, |sum, x| sum + x)
+}
+
 impl SampledSeries {
     pub fn new(series: Series) -> Self {
+        let rotation = series
+            .freq_hz
+            .iter()
+            .map(|&f| {
+                let x = f * NODE_S;
+                fastmath::sin_cos(std::f64::consts::TAU * (x - x.floor()))
+            })
+            .map(|(s, c)| (c, s))
+            .collect();
+        let n = series.freq_hz.len();
         let mut s = Self {
             series,
+            rotation,
+            phasors: Phasors {
+                re: vec![0.0; n].into(),
+                im: vec![0.0; n].into(),
+                node: i64::MIN,
+            },
             nodes: [0.0; 4],
             first: i64::MIN,
         };
@@ -173,8 +243,8 @@ impl SampledSeries {
         s
     }
 
-    fn node(&self, n: i64) -> f64 {
-        self.series.at(n as f64 * NODE_S)
+    fn node(&mut self, n: i64) -> f64 {
+        sample(&self.series, &self.rotation, &mut self.phasors, n)
     }
 
     fn fill(&mut self, first: i64) {
@@ -214,7 +284,8 @@ impl SampledSeries {
         let nodes = if first == self.first {
             self.nodes
         } else {
-            std::array::from_fn(|i| self.node(first + i as i64))
+            let mut ph = self.phasors.clone();
+            std::array::from_fn(|i| sample(&self.series, &self.rotation, &mut ph, first + i as i64))
         };
         catmull_rom(nodes, s)
     }
@@ -413,7 +484,24 @@ mod tests {
         }
         // Nodes are exact; between them the cubic's error is below 1 % of σ.
         assert!(worst < 0.01, "{worst}");
-        assert_eq!(sampled.at(2.0), s.at(2.0));
+        // At an anchor the sample is the sum itself; between, the rotated phasors agree
+        // with it to rounding.
+        assert_eq!(sampled.at(4.0), s.at(4.0));
+        assert!((sampled.at(2.0) - s.at(2.0)).abs() < 1e-12);
+        assert!((sampled.at(1000.0) - s.at(1000.0)).abs() < 1e-12);
+        // The same sample however it is reached: by stepping, or by a jump.
+        let mut stepped = SampledSeries::new(s.clone());
+        let mut t = 0.0;
+        while t < 7.0 {
+            stepped.at(t);
+            t += 0.001;
+        }
+        let jumped = SampledSeries::new(s.clone());
+        assert_eq!(stepped.at(7.01).to_bits(), jumped.peek(7.01).to_bits());
+        assert_eq!(
+            stepped.peek(7.02).to_bits(),
+            stepped.clone().at(7.02).to_bits()
+        );
         // A jump back in time gives the same value as stepping there.
         let fwd = sampled.at(1.2345);
         let mut other = SampledSeries::new(s);
