@@ -268,3 +268,70 @@ fn a_time_step_or_run_length_beyond_the_step_budget_exits_2() {
         "{err}"
     );
 }
+
+/// `compare --seeds A:B`: one verdict per seed (both directions in the same gusts, each pair
+/// equal to `compare --set wind.seed=N`), then the difference's mean over the seeds with
+/// its standard error; a seed set twice or a bad range exits 2.
+#[test]
+fn compare_over_seeds_gives_each_verdict_and_their_mean() {
+    let mut args = vec![
+        "compare",
+        "--set",
+        "wind.turbulence_intensity=0.1",
+        "--seeds",
+        "4:6",
+        "--format",
+        "json",
+    ];
+    args.extend(SHORT);
+    let (code, out, err) = kiteloop(&args);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let per_seed = v["seeds"].as_array().unwrap();
+    assert_eq!(per_seed.len(), 3);
+    let diffs: Vec<f64> = per_seed
+        .iter()
+        .map(|s| s["compare"]["difference_pct"].as_f64().unwrap())
+        .collect();
+    let mean = diffs.iter().sum::<f64>() / 3.0;
+    assert!((v["difference_pct"]["mean"].as_f64().unwrap() - mean).abs() < 1e-12);
+    assert!(v["difference_pct"]["se"].as_f64().unwrap() > 0.0);
+    let mut one = vec![
+        "compare",
+        "--set",
+        "wind.turbulence_intensity=0.1",
+        "--set",
+        "wind.seed=5",
+        "--format",
+        "json",
+    ];
+    one.extend(SHORT);
+    let (code, out, err) = kiteloop(&one);
+    assert_eq!(code, 0, "{err}");
+    let r: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(per_seed[1]["seed"], 5);
+    assert_eq!(
+        per_seed[1]["compare"]["difference_pct"],
+        r["difference_pct"]
+    );
+    let mut text = args[..5].to_vec();
+    text.extend(SHORT);
+    let (code, out, _) = kiteloop(&text);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("seed 4: ") && out.contains("over 3 seeds: down-loops pull "),
+        "{out}"
+    );
+    for bad in [
+        vec!["compare", "--seeds", "1:3", "--set", "wind.seed=2"],
+        vec!["compare", "--seeds", "3:1"],
+        vec!["compare", "--seeds", "x"],
+    ] {
+        let (code, _, err) = kiteloop(&bad);
+        assert_eq!(code, 2, "{bad:?}");
+        assert!(
+            err.contains("--seeds") || err.contains("wind.seed"),
+            "{err}"
+        );
+    }
+}

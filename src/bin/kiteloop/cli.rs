@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand, ValueEnum};
 use kiteloop::sim::keys::{self, specs};
 use kiteloop::sim::report::{self, RunReport};
+use kiteloop::sim::sweep_seeds::{Seeds, Spread};
 use kiteloop::sim::{compare, study};
 use kiteloop::sim::{Params, Simulation};
 use std::io::Write;
@@ -57,6 +58,10 @@ enum Cmd {
         /// Output format.
         #[arg(long, value_enum, default_value = "text")]
         format: Format,
+        /// Compare once per seed of the turbulence, A:B (both directions in the same seeded
+        /// gusts), then the difference's mean over the seeds with its standard error.
+        #[arg(long, value_name = "A:B")]
+        seeds: Option<String>,
     },
     /// Vary one or two keys over a grid and tabulate each point's traction and fatigue.
     Sweep(crate::sweep::SweepArgs),
@@ -124,13 +129,26 @@ pub fn main() -> ExitCode {
             config,
             set,
             format,
+            seeds,
         } => {
             if let Err(e) = refuse_direction(config.as_ref(), &set) {
                 return invalid(e);
             }
-            match build_params(config.as_ref(), &set) {
-                Ok(p) => compare(&p, format),
-                Err(e) => invalid(e),
+            let seeds = match seeds.as_deref().map(Seeds::parse).transpose() {
+                Ok(s) => s,
+                Err(e) => return invalid(e),
+            };
+            if seeds.is_some()
+                && set
+                    .iter()
+                    .any(|kv| kv.trim_start().starts_with("wind.seed="))
+            {
+                return invalid("--set wind.seed: the comparison varies this key (--seeds)");
+            }
+            match (build_params(config.as_ref(), &set), seeds) {
+                (Ok(p), None) => compare(&p, format),
+                (Ok(p), Some(s)) => compare_seeds(&p, s, format),
+                (Err(e), _) => invalid(e),
             }
         }
         Cmd::Study {
@@ -296,6 +314,89 @@ fn compare(base: &Params, format: Format) -> ExitCode {
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&rep).expect("json")),
         Format::Text => print!("{}", rep.to_text()),
+    }
+    if crashed {
+        ExitCode::from(3)
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
+/// `compare` once per seed: every pair flown in its own seeded gusts, each verdict, then
+/// the difference's mean over the seeds with its standard error (the seeds are independent
+/// realisations of the wind, so s.d./√n holds) and how often its sign is the mean's.
+fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
+    let list: Vec<u32> = (seeds.lo..=seeds.hi).collect();
+    let runs: Vec<Params> = list
+        .iter()
+        .flat_map(|&seed| {
+            let mut p = base.clone();
+            p.wind.seed = seed;
+            compare::directions(&p)
+        })
+        .collect();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let label = format!("compare ({} runs)", runs.len());
+    let reports = match with_progress(&label, |f| study::run_many(&runs, threads, f)) {
+        Ok(r) => r,
+        Err(e) => return invalid(e),
+    };
+    let crashed = reports.iter().any(|r| r.crashed.is_some());
+    let mut it = reports.into_iter();
+    let pairs: Vec<(u32, compare::CompareReport)> = list
+        .iter()
+        .map(|&seed| {
+            let (down, up) = (it.next().expect("down"), it.next().expect("up"));
+            (seed, compare::CompareReport::new(down, up))
+        })
+        .collect();
+    let judged: Vec<f64> = pairs
+        .iter()
+        .filter(|(_, r)| r.loops > 0)
+        .map(|(_, r)| r.difference_pct)
+        .collect();
+    let del: Vec<f64> = pairs
+        .iter()
+        .filter_map(|(_, r)| r.del_difference_pct)
+        .collect();
+    let (d, f) = (Spread::of(&judged), Spread::of(&del));
+    let same_sign = judged
+        .iter()
+        .filter(|x| x.signum() == d.mean.signum())
+        .count();
+    match format {
+        Format::Json => {
+            let v = serde_json::json!({
+                "seeds": pairs.iter().map(|(seed, r)| serde_json::json!({"seed": seed, "compare": r})).collect::<Vec<_>>(),
+                "difference_pct": d,
+                "del_difference_pct": f,
+                "seeds_judged": judged.len(),
+                "same_sign": same_sign,
+            });
+            println!("{}", serde_json::to_string_pretty(&v).expect("json"));
+        }
+        Format::Text => {
+            for (seed, r) in &pairs {
+                println!("seed {seed}: {}", r.verdict);
+            }
+            if judged.is_empty() {
+                println!(
+                    "over {} seeds: no seed flew a loop in both directions",
+                    pairs.len()
+                );
+            } else {
+                println!(
+                    "over {} seeds: down-loops pull {:+.4} % ± {:.4} % (standard error over the seeds; s.d. {:.4} %) relative to up-loops, the same sign in {same_sign} of {}; fatigue load (DEL) {:+.2} % ± {:.2} %",
+                    judged.len(),
+                    d.mean,
+                    d.se,
+                    d.sd,
+                    judged.len(),
+                    f.mean,
+                    f.se
+                );
+            }
+        }
     }
     if crashed {
         ExitCode::from(3)
