@@ -135,6 +135,21 @@ export function registerAccessTests(deps) {
       assert(gaps.every((g) => g >= A11Y_MIN_GAP_MS - 50), `the live region changed faster than once per 2 s: gaps ${gaps}`);
       const said = changes.map((c) => c[1]).join(' ');
       assert(/Paused at/.test(said) && /Restarted/.test(said), `the live region did not say the pause and the restart: ${said}`);
+      // One adjustment of a slider by the keyboard (three arrow presses, each a restart)
+      // says one short restart sentence, once the slider is still.
+      await sleep(4500);
+      await watchLiveRegion(page);
+      await size.focus();
+      for (let i = 0; i < 3; i++) {
+        await page.keyboard.press('ArrowLeft');
+        await sleep(150);
+      }
+      await sleep(4000);
+      const spoken = (await page.evaluate(() => window.__live)).map((c) => c[1]);
+      const restartSays = spoken.filter((t) => /Restarted/.test(t));
+      console.log(`[e2e]   three arrow presses on a slider: ${JSON.stringify(spoken)}`);
+      assert(restartSays.length === 1, `restart sentences for one slider adjustment: ${JSON.stringify(spoken)}`);
+      assert(restartSays[0].length < 80 && /^Restarted: /.test(restartSays[0]), `a short restart sentence: ${JSON.stringify(restartSays[0])}`);
       await p.finish();
     } catch (e) {
       await p.close();
@@ -166,9 +181,12 @@ export function registerAccessTests(deps) {
       const q = await l.page.getByRole('listitem').filter({ hasText: /^Question\s: / }).textContent();
       assert(q.length > 20, `question readout: ${JSON.stringify(q)}`);
       assert((await l.page.locator('#a11y-skip').textContent()) === 'Aller aux réglages', 'the skip link speaks French');
+      await watchLiveRegion(l.page);
       await press(l.page.getByRole('button', { name: 'Afficher la réponse' }));
       const answer = l.page.getByRole('listitem').filter({ hasText: /^Réponse\s: / });
       await answer.waitFor({ state: 'attached', timeout: 10_000 });
+      // The answer is spoken, not only written.
+      await l.page.waitForFunction(() => window.__live.some((c) => /^Réponse\s: /.test(c[1])), null, { timeout: 10_000 });
       console.log(`[e2e]   #lesson=5 (fr): ${JSON.stringify(await step.textContent())}; ${JSON.stringify((await answer.textContent()).slice(0, 120))}…`);
       await l.finish();
     } catch (e) {

@@ -31,7 +31,15 @@ fn an_egui_click_shows_in_the_text_layer() {
     let c = h.state().access().content().unwrap();
     let dir = c.readouts.iter().find(|r| r.id == "direction").unwrap();
     assert_eq!(dir.value, "Up-loops");
-    // The egui click restarted the run, and the live region says so (once).
+    // The egui click restarted the run, and the live region says so (once), when no other
+    // restart has come for a second.
+    assert_eq!(
+        h.state().access().announcements,
+        0,
+        "a restart waits to settle"
+    );
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    h.run();
     assert_eq!(h.state().access().announcements, 1);
     assert!(
         h.state().access().live_text().starts_with("Restarted"),

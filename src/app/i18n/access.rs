@@ -68,6 +68,9 @@ crate::catalogue! {
         SayTab => "{tab} shown.", "{tab} affiché.";
         SayLesson => "Lesson step {n} of {m}: {title}.", "Leçon, étape {n} sur {m}\u{a0}: {title}.";
         SayCrashed => "Crashed at {t} s: {reason}.", "Écrasé à {t} s\u{a0}: {reason}.";
+        SayRestarted => "Restarted: {why}.", "Relancé\u{a0}: {why}.";
+        SayRestart => "Restarted.", "Relancé.";
+        SayAnswer => "Answer: {answer}", "Réponse\u{a0}: {answer}";
     }
 }
 

@@ -212,6 +212,7 @@ impl KiteApp {
         let t = i18n::num(self.runs.live().discard_s(), 0);
         self.ctx
             .notify(Ctl::Restarted.fill(&[("why", &why), ("t", &t)]), 8);
+        self.ctx.restart_why = Some(why);
     }
 
     pub(crate) fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {

@@ -22,6 +22,9 @@ pub struct Context {
     pub warnings: Vec<String>,
     /// The restart or crash notice shown over the view, until its instant.
     pub notice: Option<(String, Instant)>,
+    /// Why the run last restarted, in a few words ("size of the figure changed"), for the
+    /// live region's short sentence.
+    pub restart_why: Option<String>,
     /// The status bar's short-lived message, until its instant.
     pub message: Option<(String, Instant)>,
     /// Dark theme (else light).
@@ -51,6 +54,7 @@ impl Context {
             params,
             warnings,
             notice: None,
+            restart_why: None,
             message: None,
             dark: platform::read_query("theme")
                 .or_else(|| platform::load_pref("theme"))

@@ -47,6 +47,8 @@ struct Seen {
     /// Each tab's job: running or not.
     jobs: Vec<bool>,
     lesson: Option<usize>,
+    /// The lesson's answer is shown.
+    answer: bool,
     tab: &'static str,
     /// The status bar's message (link copied, a value not applied, …) and until when.
     message: Option<(String, Instant)>,
@@ -111,7 +113,8 @@ impl KiteApp {
     /// Queue the events of this frame, say what is due, and rebuild and write the layer when
     /// its refresh is due or something changed.
     pub(crate) fn a11y_frame(&mut self, ctx: &egui::Context, now: Instant) {
-        let changed = self.a11y_events();
+        let t = now.duration_since(self.page.access.t0).as_secs_f64();
+        let changed = self.a11y_events(t);
         let out = self.runs.live().output();
         let (traction, phase) = (out.traction_n, out.phase);
         let playing = self.runs.running && self.runs.live().crashed().is_none();
@@ -122,7 +125,6 @@ impl KiteApp {
             #[cfg(not(target_arch = "wasm32"))]
             let _ = tone;
         }
-        let t = now.duration_since(a.t0).as_secs_f64();
         if let Some(text) = a.announcer.poll(t) {
             a.announcements += 1;
             #[cfg(target_arch = "wasm32")]
@@ -148,7 +150,7 @@ impl KiteApp {
 
     /// Compare the app with last frame's and queue the announcements; true if anything
     /// changed.
-    fn a11y_events(&mut self) -> bool {
+    fn a11y_events(&mut self, now_s: f64) -> bool {
         let run = self.runs.live();
         let seen = Seen {
             running: self.runs.running,
@@ -157,6 +159,7 @@ impl KiteApp {
             averaged: run.run(0).avg.stats.is_some(),
             jobs: self.tabs.iter().map(|t| t.progress().is_some()).collect(),
             lesson: self.lesson(),
+            answer: self.lesson().is_some() && self.learn.answer_shown,
             tab: self.tabs.current_key(),
             message: self.ctx.message.clone(),
         };
@@ -168,9 +171,13 @@ impl KiteApp {
         }
         let mut says = Vec::new();
         if seen.restarts != old.restarts {
-            let why = self.ctx.notice.as_ref().map(|(m, _)| m.clone());
-            says.push((Say::Restart, why.unwrap_or_else(|| Ctl::Restart.t().into())));
-        } else if seen.running != old.running {
+            let text = match self.ctx.restart_why.as_deref() {
+                Some(why) if why != Ctl::WhyRestart.t() => Ax::SayRestarted.fill(&[("why", &why)]),
+                _ => Ax::SayRestart.t().into(),
+            };
+            says.push((Say::Restart, text));
+        } else if seen.running != old.running && !(seen.crashed && !old.crashed) {
+            // A crash stops the clock too; the crash says so itself (not "Paused at …").
             let text = if seen.running {
                 Ax::SayPlaying.t().into()
             } else {
@@ -216,8 +223,13 @@ impl KiteApp {
         if let (Some((text, _)), true) = (&seen.message, seen.message != old.message) {
             says.push((Say::Message, text.clone()));
         }
+        if seen.answer && !old.answer {
+            if let Some(answer) = self.lesson_answer() {
+                says.push((Say::Answer, Ax::SayAnswer.fill(&[("answer", &answer)])));
+            }
+        }
         for (kind, text) in says {
-            self.page.access.announcer.push(kind, text);
+            self.page.access.announcer.push(kind, text, now_s);
         }
         true
     }
