@@ -22,7 +22,15 @@ export function registerAccessTests(deps) {
     await page.evaluate(() => {
       const el = document.getElementById('a11y-live');
       window.__live = [];
-      new MutationObserver(() => window.__live.push([performance.now(), el.textContent])).observe(el, {
+      // One change of the region can reach the observer as two callbacks at the same
+      // instant (the text node replaced): those are one announcement.
+      new MutationObserver(() => {
+        const l = window.__live;
+        const t = performance.now();
+        const last = l[l.length - 1];
+        if (last && last[1] === el.textContent && t - last[0] < 50) return;
+        l.push([t, el.textContent]);
+      }).observe(el, {
         childList: true,
         characterData: true,
         subtree: true,
@@ -140,12 +148,15 @@ export function registerAccessTests(deps) {
       await sleep(4500);
       await watchLiveRegion(page);
       await size.focus();
+      const r0 = (await p.state()).restarts;
       for (let i = 0; i < 3; i++) {
         await page.keyboard.press('ArrowLeft');
         await sleep(150);
       }
       await sleep(4000);
-      const spoken = (await page.evaluate(() => window.__live)).map((c) => c[1]);
+      const heard = await page.evaluate(() => window.__live);
+      const spoken = heard.map((c) => c[1]);
+      console.log(`[e2e]   restarts ${r0} → ${(await p.state()).restarts}; live at ${heard.map((c) => (c[0] / 1000).toFixed(2)).join(', ')} s`);
       const restartSays = spoken.filter((t) => /Restarted/.test(t));
       console.log(`[e2e]   three arrow presses on a slider: ${JSON.stringify(spoken)}`);
       assert(restartSays.length === 1, `restart sentences for one slider adjustment: ${JSON.stringify(spoken)}`);

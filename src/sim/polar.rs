@@ -478,20 +478,11 @@ mod tests {
     #[test]
     fn best_keeps_the_most_forward_run_and_no_flight_is_no_number() {
         let s = spec(Some("path.offset_azimuth_deg=-30:30:3"));
-        let keys = s.sweep().keys();
-        let pts = s.points(&Params::default(), None).unwrap();
-        let mut rows: Vec<SweepRow> = pts
-            .iter()
-            .map(|p| SweepRow::failed(p, &keys, "crashed".into()))
-            .collect();
         // Group 0 (angle 0, down): runs 0, 2, 4; the middle one pulls most.
-        for (i, f) in [(0, 100.0), (2, 300.0), (4, 200.0)] {
-            rows[i].crashed = false;
-            rows[i].crash_reason = None;
-            rows[i].loops = 3;
-            rows[i].tracking_rms_m = Some(1.0);
-            rows[i].forward_mean_n = f;
-        }
+        let rows = flown(
+            &s,
+            &[(0, 100.0, 3, 1.0), (2, 300.0, 3, 1.0), (4, 200.0, 3, 1.0)],
+        );
         let polar = polar_rows(&s, &rows);
         assert_eq!(polar.len(), 8);
         assert_eq!(polar[0].placement, Some(0.0));
