@@ -166,7 +166,7 @@ pub fn seeds_text(r: &SweepReport) -> String {
         let at = s
             .values
             .iter()
-            .map(|(k, v)| format!("{k} = {v}"))
+            .map(|(k, v)| format!("{k} = {}", shown(*v)))
             .collect::<Vec<_>>()
             .join(", ");
         let (m, a, d) = (s.mean_traction_n, s.amplitude_pct, s.del_n);
@@ -224,7 +224,7 @@ pub fn to_text(r: &SweepReport) -> String {
     );
     for row in &r.rows {
         for k in &keys {
-            t += &format!("{:>28} ", row.values[k]);
+            t += &format!("{:>28} ", shown(row.values[k]));
         }
         t += &format!(
             "{:<5} {:<13} {:>9.4} {:>9.4} {:>9.4} {:>8.2} {:>8.4} {:>8.3} {:>6}  {}\n",
@@ -287,7 +287,7 @@ fn edge_text(axes: &[Axis], best: &SweepRow) -> String {
                 sweep::End::Highest => "highest",
                 sweep::End::Lowest => "lowest",
             };
-            format!("the {end} {} tried ({})", e.key, e.value)
+            format!("the {end} {} tried ({})", e.key, shown(e.value))
         })
         .collect();
     format!(
@@ -333,7 +333,37 @@ fn status(row: &SweepRow) -> String {
 pub fn values_text(row: &SweepRow) -> String {
     row.values
         .iter()
-        .map(|(k, v)| format!("{k} = {v}"))
+        .map(|(k, v)| format!("{k} = {}", shown(*v)))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// A grid value as the text output shows it: rounded to 12 significant digits, so that the
+/// evenly spaced `0.15000000000000002` of `--vary KEY=0:0.3:7` reads `0.15`. Display only:
+/// the runs, the JSON and the CSV keep the exact value. Whole numbers (a seed) show whole.
+pub fn shown(v: f64) -> String {
+    if !v.is_finite() || v.fract() == 0.0 {
+        return v.to_string();
+    }
+    format!("{v:.11e}")
+        .parse::<f64>()
+        .map_or_else(|_| v.to_string(), |r| r.to_string())
+}
+
+#[cfg(test)]
+mod shown_tests {
+    use super::shown;
+
+    #[test]
+    fn grid_values_read_as_typed() {
+        assert_eq!(shown(0.15000000000000002), "0.15");
+        assert_eq!(shown(0.049999999999999996), "0.05");
+        assert_eq!(shown(0.24999999999999997), "0.25");
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(40.0), "40");
+        assert_eq!(shown(-1.5), "-1.5");
+        assert_eq!(shown(1e-9), "0.000000001");
+        assert_eq!(shown(1.0 / 3.0), "0.333333333333");
+        assert_eq!(shown(123_456_789_012_345.0), "123456789012345");
+    }
 }
