@@ -1,5 +1,6 @@
 //! Benchmarks: one RK4 step, one full `Simulation::step` (controller + outputs + averaging),
-//! and the paper case (1000 s at dt = 1 ms = 1e6 steps). Run with `cargo bench --bench sim`.
+//! and the paper case (1000 s at dt = 1 ms = 1e6 steps), in the steady wind and at
+//! turbulence intensity 0.1. Run with `cargo bench --bench sim`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use kiteloop::sim::dynamics::{rk4_step, Consts};
@@ -30,12 +31,27 @@ fn sim_step(c: &mut Criterion) {
     });
 }
 
+/// The paper case at turbulence intensity 0.1, seed 1 (it flies the whole 1000 s).
+fn turbulent_paper_case() -> Params {
+    let mut p = Params::default();
+    p.wind.turbulence_intensity = 0.1;
+    p.wind.seed = 1;
+    p
+}
+
 fn paper_case(c: &mut Criterion) {
     let mut g = c.benchmark_group("paper_case");
     g.sample_size(10).measurement_time(Duration::from_secs(15));
     g.bench_function("centred_down_1000s_1e6_steps", |b| {
         b.iter(|| {
             let mut sim = Simulation::new(Params::default()).expect("defaults valid");
+            black_box(sim.run_to_end(|_| {}, |_| {}))
+        })
+    });
+    // The same run in seeded turbulence (issue 29): the cost of the gusts per step.
+    g.bench_function("centred_down_1000s_1e6_steps_turbulence_0.1", |b| {
+        b.iter(|| {
+            let mut sim = Simulation::new(turbulent_paper_case()).expect("valid");
             black_box(sim.run_to_end(|_| {}, |_| {}))
         })
     });

@@ -31,5 +31,18 @@ fn paper_case(c: &mut Criterion) {
             black_box(sim.run_to_end(|_| {}, |_| {}))
         })
     });
+    // The same run in seeded turbulence (issue 29): the cost of the gusts per step.
+    g.bench_function(
+        "wasm paper_case centred_down_1000s_1e6_steps_turbulence_0.1",
+        |b| {
+            b.iter(|| {
+                let mut p = Params::default();
+                p.wind.turbulence_intensity = 0.1;
+                p.wind.seed = 1;
+                let mut sim = Simulation::new(p).expect("valid");
+                black_box(sim.run_to_end(|_| {}, |_| {}))
+            })
+        },
+    );
     *c = g;
 }

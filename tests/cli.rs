@@ -269,6 +269,49 @@ fn a_time_step_or_run_length_beyond_the_step_budget_exits_2() {
     );
 }
 
+/// `compare --seeds A:B` leaves a pair with a crash out of the mean over the seeds and names
+/// it (seed 17 crashes at 233 s at intensity 0.2), and says how many seeds of this length
+/// the mean needs to exceed twice its standard error.
+#[test]
+fn compare_over_seeds_leaves_crashed_seeds_out() {
+    let args = [
+        "compare",
+        "--set",
+        "wind.turbulence_intensity=0.2",
+        "--set",
+        "sim.duration_s=300",
+        "--seeds",
+        "15:17",
+    ];
+    let mut json = args.to_vec();
+    json.extend(["--format", "json"]);
+    let (code, out, err) = kiteloop(&json);
+    assert_eq!(code, 3, "a crash exits 3: {err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["seeds_crashed"], serde_json::json!([17]));
+    assert_eq!(v["seeds_judged"], 2);
+    let diffs: Vec<f64> = v["seeds"].as_array().unwrap()[..2]
+        .iter()
+        .map(|s| s["compare"]["difference_pct"].as_f64().unwrap())
+        .collect();
+    let mean = (diffs[0] + diffs[1]) / 2.0;
+    assert!((v["difference_pct"]["mean"].as_f64().unwrap() - mean).abs() < 1e-12);
+    let k = v["seeds_for_two_se"].as_u64().unwrap();
+    let (sd, m) = (
+        v["difference_pct"]["sd"].as_f64().unwrap(),
+        v["difference_pct"]["mean"].as_f64().unwrap(),
+    );
+    assert!(k >= 2 && (k as f64) > (2.0 * sd / m).powi(2), "{k}");
+    assert!(((k - 1) as f64) <= (2.0 * sd / m).powi(2) || k == 2, "{k}");
+    let (_, out, _) = kiteloop(&args);
+    assert!(
+        out.contains("over 2 seeds: down-loops pull ")
+            && out.contains("left out: 1 of 3 seeds crashed (17)")
+            && out.contains("standard errors from "),
+        "{out}"
+    );
+}
+
 /// `compare --seeds A:B`: one verdict per seed (both directions in the same gusts, each pair
 /// equal to `compare --set wind.seed=N`), then the difference's mean over the seeds with
 /// its standard error; a seed set twice or a bad range exits 2.

@@ -59,7 +59,9 @@ enum Cmd {
         #[arg(long, value_enum, default_value = "text")]
         format: Format,
         /// Compare once per seed of the turbulence, A:B (both directions in the same seeded
-        /// gusts), then the difference's mean over the seeds with its standard error.
+        /// gusts), then the difference's mean over the seeds with its standard error (pairs
+        /// with a crash left out, and named) and how many seeds of this run length the mean
+        /// needs to exceed twice its standard error.
         #[arg(long, value_name = "A:B")]
         seeds: Option<String>,
     },
@@ -351,20 +353,27 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
             (seed, compare::CompareReport::new(down, up))
         })
         .collect();
-    let judged: Vec<f64> = pairs
+    // A crashed run's mean covers only its flight before the crash: its pair is left out of
+    // the statistics over the seeds (and named), as is a pair without a loop.
+    let crashed_seeds: Vec<u32> = pairs
         .iter()
-        .filter(|(_, r)| r.loops > 0)
-        .map(|(_, r)| r.difference_pct)
+        .filter(|(_, r)| r.down.crashed.is_some() || r.up.crashed.is_some())
+        .map(|(seed, _)| *seed)
         .collect();
-    let del: Vec<f64> = pairs
+    let flown: Vec<&compare::CompareReport> = pairs
         .iter()
-        .filter_map(|(_, r)| r.del_difference_pct)
+        .filter(|(seed, r)| r.loops > 0 && !crashed_seeds.contains(seed))
+        .map(|(_, r)| r)
         .collect();
+    let judged: Vec<f64> = flown.iter().map(|r| r.difference_pct).collect();
+    let del: Vec<f64> = flown.iter().filter_map(|r| r.del_difference_pct).collect();
     let (d, f) = (Spread::of(&judged), Spread::of(&del));
     let same_sign = judged
         .iter()
         .filter(|x| x.signum() == d.mean.signum())
         .count();
+    let loops_mean = flown.iter().map(|r| r.loops as f64).sum::<f64>() / flown.len() as f64;
+    let needed = seeds_for_significance(&d);
     match format {
         Format::Json => {
             let v = serde_json::json!({
@@ -372,17 +381,25 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
                 "difference_pct": d,
                 "del_difference_pct": f,
                 "seeds_judged": judged.len(),
+                "seeds_crashed": crashed_seeds,
                 "same_sign": same_sign,
+                "loops_mean": if flown.is_empty() { None } else { Some(loops_mean) },
+                "seeds_for_two_se": needed,
             });
             println!("{}", serde_json::to_string_pretty(&v).expect("json"));
         }
         Format::Text => {
             for (seed, r) in &pairs {
-                println!("seed {seed}: {}", r.verdict);
+                let crash = if crashed_seeds.contains(seed) {
+                    " (a run crashed: left out of the mean over the seeds)"
+                } else {
+                    ""
+                };
+                println!("seed {seed}: {}{crash}", r.verdict);
             }
             if judged.is_empty() {
                 println!(
-                    "over {} seeds: no seed flew a loop in both directions",
+                    "over {} seeds: no seed flew a loop in both directions without crashing",
                     pairs.len()
                 );
             } else {
@@ -396,6 +413,22 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
                     f.mean,
                     f.se
                 );
+                if !crashed_seeds.is_empty() {
+                    let list: Vec<String> = crashed_seeds.iter().map(u32::to_string).collect();
+                    println!(
+                        "  left out: {} of {} seeds crashed ({})",
+                        crashed_seeds.len(),
+                        pairs.len(),
+                        list.join(", ")
+                    );
+                }
+                if let Some(k) = needed {
+                    println!(
+                        "  runs of this length ({loops_mean:.0} loops per direction on average): the mean exceeds {} standard errors from {k} seeds on, the fewest k with (2 s.d. / |mean|)² < k, about {:.0} loops per direction in all",
+                        compare::SIGNIFICANCE_SE,
+                        k as f64 * loops_mean
+                    );
+                }
             }
         }
     }
@@ -404,6 +437,18 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
     } else {
         ExitCode::SUCCESS
     }
+}
+
+/// The fewest seeds k whose mean difference would exceed [`compare::SIGNIFICANCE_SE`]
+/// standard errors if the spread over the seeds stayed `d.sd`: the smallest k ≥ 2 with
+/// (SIGNIFICANCE_SE · s.d. / |mean|)² < k. `None` without a spread (the steady wind, one
+/// seed) or without a difference.
+fn seeds_for_significance(d: &Spread) -> Option<u64> {
+    if !(d.sd > 0.0 && d.mean != 0.0 && d.mean.is_finite()) {
+        return None;
+    }
+    let ratio = (compare::SIGNIFICANCE_SE * d.sd / d.mean.abs()).powi(2);
+    Some((ratio.floor() as u64 + 1).max(2))
 }
 
 /// This process's peak resident set size (VmHWM of /proc/self/status), bytes, on Linux;
