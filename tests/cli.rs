@@ -301,13 +301,17 @@ fn compare_over_seeds_leaves_crashed_seeds_out() {
         v["difference_pct"]["sd"].as_f64().unwrap(),
         v["difference_pct"]["mean"].as_f64().unwrap(),
     );
-    assert!(k >= 2 && (k as f64) > (2.0 * sd / m).powi(2), "{k}");
-    assert!(((k - 1) as f64) <= (2.0 * sd / m).powi(2) || k == 2, "{k}");
+    let ratio = (2.0 * sd / m).powi(2);
+    assert!((v["two_se_ratio"].as_f64().unwrap() - ratio).abs() < 1e-9 * ratio);
+    assert!(
+        k >= 1 && (k as f64) > ratio && ((k - 1) as f64) <= ratio,
+        "{k}"
+    );
     let (_, out, _) = kiteloop(&args);
     assert!(
         out.contains("over 2 seeds: down-loops pull ")
             && out.contains("left out: 1 of 3 seeds crashed (17)")
-            && out.contains("standard errors from "),
+            && out.contains("loops per direction on average): "),
         "{out}"
     );
 }

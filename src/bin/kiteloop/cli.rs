@@ -384,7 +384,8 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
                 "seeds_crashed": crashed_seeds,
                 "same_sign": same_sign,
                 "loops_mean": if flown.is_empty() { None } else { Some(loops_mean) },
-                "seeds_for_two_se": needed,
+                "two_se_ratio": needed.map(|(r, _)| r),
+                "seeds_for_two_se": needed.map(|(_, k)| k),
             });
             println!("{}", serde_json::to_string_pretty(&v).expect("json"));
         }
@@ -422,12 +423,16 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
                         list.join(", ")
                     );
                 }
-                if let Some(k) = needed {
-                    println!(
-                        "  runs of this length ({loops_mean:.0} loops per direction on average): the mean exceeds {} standard errors from {k} seeds on, the fewest k with (2 s.d. / |mean|)² < k, about {:.0} loops per direction in all",
-                        compare::SIGNIFICANCE_SE,
-                        k as f64 * loops_mean
-                    );
+                if let Some((ratio, k)) = needed {
+                    let line = if k == 1 {
+                        format!("one pair already shows the difference beyond twice the spread over the seeds ((2 s.d. / |mean|)² = {ratio:.2} < 1)")
+                    } else {
+                        format!(
+                            "the mean exceeds 2 standard errors from {k} seeds on (the fewest k > (2 s.d. / |mean|)² = {ratio:.2}), about {:.0} loops per direction in all",
+                            k as f64 * loops_mean
+                        )
+                    };
+                    println!("  runs of this length ({loops_mean:.0} loops per direction on average): {line}");
                 }
             }
         }
@@ -439,16 +444,19 @@ fn compare_seeds(base: &Params, seeds: Seeds, format: Format) -> ExitCode {
     }
 }
 
-/// The fewest seeds k whose mean difference would exceed [`compare::SIGNIFICANCE_SE`]
-/// standard errors if the spread over the seeds stayed `d.sd`: the smallest k ≥ 2 with
-/// (SIGNIFICANCE_SE · s.d. / |mean|)² < k. `None` without a spread (the steady wind, one
-/// seed) or without a difference.
-fn seeds_for_significance(d: &Spread) -> Option<u64> {
+/// How many seeds k of this run length the mean difference needs to exceed
+/// [`compare::SIGNIFICANCE_SE`] standard errors if the spread over the seeds stays `d.sd`:
+/// with k seeds the standard error is s.d./√k, so k must exceed
+/// r = (SIGNIFICANCE_SE · s.d. / |mean|)². Returns (r, the smallest whole k > r); k = 1
+/// means a single pair of this length already shows the difference beyond twice the
+/// seed-to-seed spread. `None` without a spread (the steady wind, one seed) or without a
+/// difference.
+fn seeds_for_significance(d: &Spread) -> Option<(f64, u64)> {
     if !(d.sd > 0.0 && d.mean != 0.0 && d.mean.is_finite()) {
         return None;
     }
     let ratio = (compare::SIGNIFICANCE_SE * d.sd / d.mean.abs()).powi(2);
-    Some((ratio.floor() as u64 + 1).max(2))
+    Some((ratio, ratio.floor() as u64 + 1))
 }
 
 /// This process's peak resident set size (VmHWM of /proc/self/status), bytes, on Linux;
