@@ -55,3 +55,72 @@ fn the_compare_tab_reads_out_its_verdict_and_presses_its_tab() {
     let c = h.state().access().content().unwrap();
     assert!(c.readouts.iter().any(|r| r.id == "verdict"));
 }
+
+/// The Towing tab's readouts reach the text layer from the rows its panel draws: the
+/// forward and sideways pull, now and averaged.
+#[test]
+fn the_towing_tab_reads_out_its_pull() {
+    let mut app = KiteApp::new_with_hash("#view=towing&wind.angle_deg=60");
+    app.set_running(false);
+    app.advance_live(20_000);
+    let mut h = egui_kittest::Harness::builder()
+        .with_size([1280.0, 720.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    let c = h.state().access().content().expect("the layer was built");
+    let value = |id: &str| {
+        c.readouts
+            .iter()
+            .find(|r| r.id == id)
+            .unwrap_or_else(|| panic!("no readout {id}: {:?}", c.readouts))
+            .line()
+    };
+    for id in [
+        "forward-now",
+        "forward-mean",
+        "side-now",
+        "side-mean",
+        "heel",
+    ] {
+        let line = value(id);
+        assert!(line.contains(':'), "{line}");
+    }
+    assert!(
+        value("forward-now").starts_with("Forward pull now: "),
+        "{}",
+        value("forward-now")
+    );
+    assert!(
+        value("forward-now").ends_with(" kN"),
+        "{}",
+        value("forward-now")
+    );
+}
+
+/// A crash in the text layer says what the crash card says, the likely cause and what to
+/// try, and offers the card's "Back to the last settings that flew".
+#[test]
+fn a_crash_reads_out_its_cause_and_offers_the_way_back() {
+    use kiteloop::app::engine::live::Speed;
+    use kiteloop::app::Action;
+    let mut app = KiteApp::new_with_hash("#controller.enabled=false");
+    app.push_action(Action::Speed(Speed::Max));
+    let mut h = crate::common::harness(app);
+    let mut frames = 0;
+    while h.state().live().crashed().is_none() && frames < 400 {
+        h.step();
+        frames += 1;
+    }
+    h.run();
+    let c = h.state().access().content().expect("the layer was built");
+    let crash = c
+        .readouts
+        .iter()
+        .find(|r| r.id == "crash")
+        .expect("a crash readout");
+    assert!(crash.value.contains("Likely cause"), "{}", crash.value);
+    assert!(
+        c.control("back-to-good").is_some(),
+        "the way back is a control"
+    );
+}

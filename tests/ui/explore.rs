@@ -90,6 +90,19 @@ fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
     assert!(h
         .query_by_label_contains("Best: figure width (side to side) = ")
         .is_some());
+    // The text layer reads the same best point and the sweep's progress.
+    let c = h.state().access().content().expect("the layer was built");
+    let line = |id: &str| c.readouts.iter().find(|r| r.id == id).map(|r| r.line());
+    let best_line = line("best").expect("a best-point readout");
+    assert!(
+        best_line.starts_with("Best point: figure width (side to side) = "),
+        "{best_line}"
+    );
+    assert!(
+        line("sweep").is_some_and(|l| l.contains("6 runs")),
+        "{:?}",
+        line("sweep")
+    );
     h.get_by_label("Fly this").click();
     h.run_steps(2);
     let app = h.state();

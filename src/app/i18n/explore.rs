@@ -73,7 +73,11 @@ crate::catalogue! {
         BestBy => "best by", "meilleur selon";
         Higher => "higher is better", "le plus élevé est le meilleur";
         Lower => "lower is better", "le plus bas est le meilleur";
-        Best => "Best: {at}, {dir}, {model}: {value} {unit}", "Meilleur : {at}, {dir}, {model} : {value} {unit}";
+        Best => "Best: {best}", "Meilleur : {best}";
+        BestAt => "{at}, {dir}, {model}: {value} {unit}", "{at}, {dir}, {model} : {value} {unit}";
+        ReadoutSweep => "Sweep", "Balayage";
+        ReadoutBest => "Best point", "Meilleur point";
+        NoBestYet => "none yet (no run has flown a loop without crashing)", "aucun pour l'instant (aucun vol n'a fait une boucle sans s'écraser)";
         OnEdge => "On the edge of the range swept ({at}): widen the range to see whether it keeps {trend}.",
             "Au bord de la plage balayée ({at}) : élargissez la plage pour voir si la valeur continue de {trend}.";
         EdgeHighest => "{key}: the highest value tried", "{key} : la plus grande valeur essayée";
@@ -85,8 +89,6 @@ crate::catalogue! {
         FlyThis => "Fly this", "Faire voler ce point";
         FlyThisTip => "Load the best point's parameters into the Flight and Compare tabs and fly it",
             "Charger les paramètres du meilleur point dans les onglets Vol et Comparer et le faire voler";
-        NoBest => "Best: none yet (no run has flown a loop without crashing).",
-            "Meilleur : aucun pour l'instant (aucun vol n'a fait une boucle sans s'écraser).";
         Rows => "Rows ({known} of {all})", "Résultats ({known} sur {all})";
         ExportCsv => "Export rows (CSV)", "Exporter les résultats (CSV)";
         ExportCsvTip => "Save the rows as CSV, as kiteloop sweep --format csv writes them",

@@ -51,6 +51,9 @@ crate::catalogue! {
         ForwardMean => "forward pull, mean", "traction vers l'avant, moyenne";
         ForwardMeanTip => "The forward pull T sinΘ cosΦ averaged over whole loops, like the traction's mean (phase average over {n} loops after the first {s} s).",
             "La traction vers l'avant T sinΘ cosΦ moyennée sur des boucles entières, comme la moyenne de la traction (moyenne de phase sur {n} boucles après les {s} premières secondes).";
+        SideNow => "sideways pull now (+: to port)", "traction sur le côté maintenant (+\u{a0}: à bâbord)";
+        SideNowTip => "How hard the line pushes the ship sideways at this instant: T sinΘ sinΦ.",
+            "La force avec laquelle la ligne pousse le navire sur le côté à cet instant\u{a0}: T sinΘ sinΦ.";
         SideMean => "sideways pull, mean (+: to port)", "traction sur le côté, moyenne (+\u{a0}: à bâbord)";
         SideMeanTip => "T sinΘ sinΦ, averaged over whole loops: it pushes the ship sideways, and its keel and rudder must hold against it.",
             "T sinΘ sinΦ, moyennée sur des boucles entières\u{a0}: elle pousse le navire sur le côté, et sa quille et son safran doivent y résister.";

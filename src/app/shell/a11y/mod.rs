@@ -298,10 +298,16 @@ impl KiteApp {
         if let Some(c) = run.crashed() {
             let reason = crate::app::i18n::crash::reason_text(c);
             let t = num(c.time_s, 1);
+            // What the crash card says: what happened, the likely cause, what to try.
+            let card = crate::app::i18n::crash::crash_explanation(
+                crate::sim::crash_cause(run.params(), c),
+                c,
+            );
+            let said = Ax::SayCrashed.fill(&[("t", &t), ("reason", &reason)]);
             out.push(r(
                 "crash",
                 Ax::Crash,
-                Ax::SayCrashed.fill(&[("t", &t), ("reason", &reason)]),
+                format!("{said} {} {}", card.why, card.try_this),
             ));
         }
         let current = self.tabs.current();
@@ -394,6 +400,15 @@ impl KiteApp {
             Ax::RestartHelp.t().into(),
             Action::Restart,
         ));
+        if crashed {
+            // The crash card's own way out, as the card offers it.
+            time.push(Control::button(
+                "back-to-good",
+                Ctl::BackToGood.t().into(),
+                Ctl::BackToGoodTip.t().into(),
+                Action::BackToLastGood,
+            ));
+        }
         time.extend(crate::app::engine::live::Speed::ALL.into_iter().map(|s| {
             Control::toggle(
                 format!("speed-{}", s.key()),

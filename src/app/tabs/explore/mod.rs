@@ -347,6 +347,10 @@ impl Tab for ExploreView {
         serde_json::to_value(ExploreView::status(self)).ok()
     }
 
+    fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
+        results::readouts(self.run.as_ref(), self.metric)
+    }
+
     fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, facts: &mut Facts<'a>) {
         facts.explore = self.rows();
         facts.explore_progress = Tab::progress(self);

@@ -112,10 +112,11 @@ fn best_ui(
 ) {
     ui.horizontal_wrapped(|ui| {
         let Some(b) = best else {
-            ui.label(Ex::NoBest.t());
+            ui.label(Ex::Best.fill(&[("best", &Ex::NoBestYet.t())]));
             return;
         };
-        ui.label(RichText::new(best_text(run, b, metric)).strong());
+        let text = Ex::Best.fill(&[("best", &best_text(run, b, metric))]);
+        ui.label(RichText::new(text).strong());
         if ui
             .button(Ex::FlyThis.t())
             .on_hover_text(Ex::FlyThisTip.t())
@@ -134,7 +135,34 @@ fn best_ui(
     }
 }
 
-/// "Best: figure width = 50 deg, down-loops, seed model: 1.234 kN".
+/// The sweep's progress and its best point (with the edge warning), as the text layer reads
+/// them: the same words as the panel's.
+pub(super) fn readouts(
+    run: Option<&SweepRun>,
+    metric: Metric,
+) -> Vec<(&'static str, String, String)> {
+    let Some(run) = run else {
+        return Vec::new();
+    };
+    let (known, all) = run.counts();
+    let mut out = vec![(
+        "sweep",
+        Ex::ReadoutSweep.t().to_string(),
+        progress_text(run, known, all),
+    )];
+    let best = sweep::best(run.rows(), metric);
+    let mut text = best.map_or_else(
+        || Ex::NoBestYet.t().to_string(),
+        |b| best_text(run, b, metric),
+    );
+    if let Some(edge) = best.and_then(|b| edge_text(run, b, metric)) {
+        text = format!("{text}. {edge}");
+    }
+    out.push(("best", Ex::ReadoutBest.t().to_string(), text));
+    out
+}
+
+/// "figure width = 50 deg, down-loops, seed model: 1.234 kN" (after "Best: ").
 fn best_text(run: &SweepRun, b: &SweepRow, metric: Metric) -> String {
     let at: Vec<String> = run
         .keys()
@@ -154,7 +182,7 @@ fn best_text(run: &SweepRun, b: &SweepRow, metric: Metric) -> String {
     } else {
         "kN"
     };
-    Ex::Best.fill(&[
+    Ex::BestAt.fill(&[
         ("at", &at.join(", ")),
         ("dir", &direction_name(&b.direction)),
         ("model", &model),

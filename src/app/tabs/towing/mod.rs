@@ -222,71 +222,103 @@ fn polar_height(w: f32, most: f32) -> f32 {
 
 /// The pull at the ship, now and phase-averaged, in plain words with the symbols in the
 /// tooltips.
-fn readouts(ui: &mut Ui, run: &LiveRun) {
+/// One readout of the pull at the ship: its text layer id, name, tooltip and value.
+struct Readout {
+    id: &'static str,
+    name: String,
+    tip: String,
+    value: String,
+}
+
+/// The pull at the ship, now and averaged: the panel draws these rows and the text layer
+/// reads the same ones ([`Tab::readouts`]), so the two never disagree.
+fn readout_rows(run: &LiveRun) -> Vec<Readout> {
     let p = run.params();
     let o = run.output();
     let avg = &run.run(0).avg;
     let tow = avg.towing.as_ref();
-    let n = avg.cycles();
-    ui.strong(Tw::Pull.t());
     let mean = |f: Option<f64>| f.map_or("–".to_string(), kn);
     let h = p.ship.attach_height_m;
+    let discard = num(run.discard_s(), 0);
+    let row = |id, name: &str, tip: String, value| Readout {
+        id,
+        name: name.into(),
+        tip,
+        value,
+    };
+    let heel = tow.map_or("–".into(), |t| {
+        format!("{} kN·m", num(t.side.mean_n * h / 1e3, 2))
+    });
+    let thrust = match tow {
+        _ if p.ship.speed_m_s == 0.0 => "0 W".to_string(),
+        Some(t) => format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2)),
+        None => "–".into(),
+    };
+    let tension = avg.stats.as_ref().map(|s| s.mean_n);
+    let theory_tip = || Tw::TheoryTip.t().to_string();
+    vec![
+        row(
+            "forward-now",
+            Tw::ForwardNow.t(),
+            Tw::ForwardNowTip.t().into(),
+            kn(o.forward_n),
+        ),
+        row(
+            "forward-mean",
+            Tw::ForwardMean.t(),
+            Tw::ForwardMeanTip.fill(&[("n", &avg.cycles()), ("s", &discard)]),
+            mean(tow.map(|t| t.forward.mean_n)),
+        ),
+        row(
+            "side-now",
+            Tw::SideNow.t(),
+            Tw::SideNowTip.t().into(),
+            kn(o.side_n),
+        ),
+        row(
+            "side-mean",
+            Tw::SideMean.t(),
+            Tw::SideMeanTip.t().into(),
+            mean(tow.map(|t| t.side.mean_n)),
+        ),
+        row(
+            "heel",
+            Tw::Heel.t(),
+            Tw::HeelTip.fill(&[("h", &num(h, 1))]),
+            heel,
+        ),
+        row("thrust", Tw::Thrust.t(), Tw::ThrustTip.t().into(), thrust),
+        row("tension-mean", Tw::Tension.t(), theory_tip(), mean(tension)),
+        row(
+            "theory-mean",
+            Tw::Theory.t(),
+            theory_tip(),
+            mean(tow.map(|t| t.theory.mean_n)),
+        ),
+        row(
+            "theory-now",
+            Tw::TheoryNow.t(),
+            theory_tip(),
+            kn(o.theory_n),
+        ),
+    ]
+}
+
+fn readouts(ui: &mut Ui, run: &LiveRun) {
+    let (p, o) = (run.params(), run.output());
+    let avg = &run.run(0).avg;
+    let (tow, n) = (avg.towing.as_ref(), avg.cycles());
+    ui.strong(Tw::Pull.t());
     egui::Grid::new("towing_readouts")
         .num_columns(2)
         .spacing([12.0, 3.0])
         .show(ui, |ui| {
-            let row = |ui: &mut Ui, name: &str, tip: &str, value: String| {
-                ui.label(name).on_hover_text(tip);
-                ui.label(RichText::new(value).strong()).on_hover_text(tip);
+            for r in readout_rows(run) {
+                ui.label(&r.name).on_hover_text(&r.tip);
+                ui.label(RichText::new(r.value).strong())
+                    .on_hover_text(&r.tip);
                 ui.end_row();
-            };
-            let discard = num(run.discard_s(), 0);
-            let mean_tip = Tw::ForwardMeanTip.fill(&[("n", &n), ("s", &discard)]);
-            row(
-                ui,
-                Tw::ForwardNow.t(),
-                Tw::ForwardNowTip.t(),
-                kn(o.forward_n),
-            );
-            row(
-                ui,
-                Tw::ForwardMean.t(),
-                &mean_tip,
-                mean(tow.map(|t| t.forward.mean_n)),
-            );
-            row(
-                ui,
-                Tw::SideMean.t(),
-                Tw::SideMeanTip.t(),
-                mean(tow.map(|t| t.side.mean_n)),
-            );
-            let heel = tow.map_or("–".into(), |t| {
-                format!("{} kN·m", num(t.side.mean_n * h / 1e3, 2))
-            });
-            row(
-                ui,
-                Tw::Heel.t(),
-                &Tw::HeelTip.fill(&[("h", &num(h, 1))]),
-                heel,
-            );
-            let thrust = tow.map_or("–".into(), |t| {
-                format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2))
-            });
-            let thrust = if p.ship.speed_m_s == 0.0 {
-                "0 W".to_string()
-            } else {
-                thrust
-            };
-            row(ui, Tw::Thrust.t(), Tw::ThrustTip.t(), thrust);
-            let tension = avg.stats.as_ref().map(|s| s.mean_n);
-            row(ui, Tw::Tension.t(), Tw::TheoryTip.t(), mean(tension));
-            row(
-                ui,
-                Tw::Theory.t(),
-                Tw::TheoryTip.t(),
-                mean(tow.map(|t| t.theory.mean_n)),
-            );
-            row(ui, Tw::TheoryNow.t(), Tw::TheoryTip.t(), kn(o.theory_n));
+            }
         });
     if p.ship.speed_m_s == 0.0 {
         ui.label(RichText::new(Tw::ThrustZero.t()).small());
@@ -405,6 +437,15 @@ impl Tab for TowingView {
             self.best = best;
             self.start_polar(params);
         }
+    }
+
+    fn readouts(&self, run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
+        run.map_or_else(Vec::new, |run| {
+            readout_rows(run)
+                .into_iter()
+                .map(|r| (r.id, capitalised(&r.name), r.value))
+                .collect()
+        })
     }
 
     fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, facts: &mut Facts<'a>) {
