@@ -176,7 +176,7 @@ impl KiteApp {
                 _ => Ax::SayRestart.t().into(),
             };
             says.push((Say::Restart, text));
-        } else if seen.running != old.running && !(seen.crashed && !old.crashed) {
+        } else if seen.running != old.running && (old.crashed || !seen.crashed) {
             // A crash stops the clock too; the crash says so itself (not "Paused at …").
             let text = if seen.running {
                 Ax::SayPlaying.t().into()
