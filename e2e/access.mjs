@@ -192,6 +192,14 @@ export function registerAccessTests(deps) {
       const q = await l.page.getByRole('listitem').filter({ hasText: /^Question\s: / }).textContent();
       assert(q.length > 20, `question readout: ${JSON.stringify(q)}`);
       assert((await l.page.locator('#a11y-skip').textContent()) === 'Aller aux réglages', 'the skip link speaks French');
+      // The page's title, degrees and the slow speed in French too.
+      const title = await l.page.title();
+      assert(title === 'kiteloop — simulateur de cerf-volant de traction en huit', `the French page's title: ${JSON.stringify(title)}`);
+      const sizeFr = l.page.getByRole('slider', { name: 'Taille de la figure (°)' });
+      assert((await sizeFr.count()) === 1, 'the French size slider is named with "°"');
+      assert(/^\d+(,\d+)?°$/.test(await sizeFr.getAttribute('aria-valuetext')), `its value: ${await sizeFr.getAttribute('aria-valuetext')}`);
+      const slow = await l.page.locator('[id="a11y-c-speed-x0.25"]').textContent();
+      assert(slow.includes('×0,25'), `the slow speed in French: ${JSON.stringify(slow)}`);
       await watchLiveRegion(l.page);
       await press(l.page.getByRole('button', { name: 'Afficher la réponse' }));
       const answer = l.page.getByRole('listitem').filter({ hasText: /^Réponse\s: / });

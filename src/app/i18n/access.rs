@@ -5,6 +5,7 @@ crate::catalogue! {
     /// Messages of the screen-reader layer.
     pub enum Ax {
         Skip => "Skip to the controls", "Aller aux réglages";
+        PageTitle => "kiteloop — traction kite figure-eight simulator", "kiteloop — simulateur de cerf-volant de traction en huit";
         CanvasLabel => "Drawing of the kite on its flight sphere and the traction plots; the text after it describes them and its controls change the flight",
             "Dessin du cerf-volant sur sa sphère de vol et des courbes de traction\u{a0}; le texte qui suit les décrit et ses réglages changent le vol";
         AgentLabel => "kiteloop drawing: keyboard shortcuts (Space plays or pauses, question mark lists them all); press Tab to reach the controls",

@@ -81,6 +81,30 @@ pub fn set_lang(lang: Lang) {
     LANG.with(|l| l.set(lang));
 }
 
+/// A core unit ([`crate::sim::keys::ParamSpec::unit`]) as the current language writes it
+/// in a label: the core's "deg" is "°" in French (units are symbols, kept otherwise).
+pub fn unit_name(unit: &str) -> &str {
+    unit_name_in(lang(), unit)
+}
+
+/// [`unit_name`] in `lang`.
+pub fn unit_name_in(lang: Lang, unit: &str) -> &str {
+    match (lang, unit) {
+        (Lang::Fr, "deg") => "°",
+        _ => unit,
+    }
+}
+
+/// What follows a number of `unit` in the current language: " deg", " m/s"; in French "°"
+/// against the number ("40°"), " m/s". Empty for a unitless value.
+pub fn unit_suffix(unit: &str) -> String {
+    match unit_name(unit) {
+        "" => String::new(),
+        "°" => "°".into(),
+        u => format!(" {u}"),
+    }
+}
+
 /// `x` with `decimals` digits after the separator of the current language.
 pub fn num(x: f64, decimals: usize) -> String {
     num_in(lang(), x, decimals)
@@ -97,6 +121,24 @@ pub fn num_in(lang: Lang, x: f64, decimals: usize) -> String {
     match lang {
         Lang::En => s,
         Lang::Fr => s.replace('.', ","),
+    }
+}
+
+#[cfg(test)]
+mod unit_tests {
+    use super::*;
+
+    #[test]
+    fn degrees_are_a_symbol_in_french_and_other_units_stay() {
+        assert_eq!(unit_name_in(Lang::En, "deg"), "deg");
+        assert_eq!(unit_name_in(Lang::Fr, "deg"), "°");
+        assert_eq!(unit_name_in(Lang::Fr, "m/s"), "m/s");
+        set_lang(Lang::Fr);
+        assert_eq!(format!("40{}", unit_suffix("deg")), "40°");
+        assert_eq!(format!("7{}", unit_suffix("m/s")), "7 m/s");
+        assert_eq!(unit_suffix(""), "");
+        set_lang(Lang::En);
+        assert_eq!(format!("40{}", unit_suffix("deg")), "40 deg");
     }
 }
 

@@ -372,7 +372,7 @@ fn advanced(ui: &mut Ui, tree: &keys::Snapshot, actions: &mut Vec<Action>) {
                 let label = if spec.unit.is_empty() {
                     spec.key.to_string()
                 } else {
-                    format!("{} ({})", spec.key, spec.unit)
+                    format!("{} ({})", spec.key, crate::app::i18n::unit_name(spec.unit))
                 };
                 key_hover(ui.label(RichText::new(label).monospace().small()), spec);
                 let new = match spec.kind {

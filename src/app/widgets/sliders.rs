@@ -113,11 +113,7 @@ pub fn main_keys() -> impl Iterator<Item = &'static str> {
 /// default.
 pub fn technical(spec: &ParamSpec) -> String {
     let d = keys::get_text(&Params::default(), spec.key).unwrap_or_default();
-    let unit = if spec.unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {}", spec.unit)
-    };
+    let unit = crate::app::i18n::unit_suffix(spec.unit);
     let doc = param_text(spec.key).map_or(spec.doc, |t| t.technical);
     Ctl::Technical.fill(&[
         ("doc", &displayable(doc)),
@@ -203,7 +199,7 @@ impl Held {
             .custom_formatter(field_text)
             .custom_parser(parse_field);
         if !unit.is_empty() {
-            slider = slider.suffix(format!(" {unit}"));
+            slider = slider.suffix(crate::app::i18n::unit_suffix(unit));
         }
         let r = hover(ui.add(slider), idea, tech);
         let changed = r.changed() && v != before;

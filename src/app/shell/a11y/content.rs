@@ -15,6 +15,8 @@ pub struct Content {
     pub lang: &'static str,
     /// The skip link's text.
     pub skip: String,
+    /// The page's title (the browser tab, the window list, a screen reader's first words).
+    pub title: String,
     /// The canvas's accessible name, and the one of egui's hidden text box.
     pub canvas_label: String,
     pub agent_label: String,

@@ -55,6 +55,9 @@ pub fn render(ctx: &egui::Context, now: &Content, before: Option<&Content>) {
     let first = before.is_none();
     let lang_changed = before.is_none_or(|b| b.skip != now.skip);
     if lang_changed {
+        if d.title() != now.title {
+            d.set_title(&now.title);
+        }
         if let Some(el) = by_id(&d, "a11y-skip") {
             set_text(&el, &now.skip);
         }

@@ -21,7 +21,8 @@ use crate::app::i18n::controls::{capitalised, Ctl};
 use crate::app::i18n::explore::field_text;
 use crate::app::i18n::files::Files;
 use crate::app::i18n::params::param_text;
-use crate::app::i18n::{kn, num};
+use crate::app::i18n::{kn, num, unit_name, unit_suffix};
+use crate::app::widgets::controls::speed_label;
 use crate::app::widgets::sliders::{
     MainSlider, POSITION_SLIDERS, SHAPE_SLIDERS, SIZE_RANGE, WIND_SLIDERS,
 };
@@ -247,6 +248,7 @@ impl KiteApp {
         Content {
             lang: self.ctx.lang.code(),
             skip: Ax::Skip.t().into(),
+            title: Ax::PageTitle.t().into(),
             canvas_label: Ax::CanvasLabel.t().into(),
             agent_label: Ax::AgentLabel.t().into(),
             summary_heading: Ax::SummaryHeading.t().into(),
@@ -412,7 +414,7 @@ impl KiteApp {
         time.extend(crate::app::engine::live::Speed::ALL.into_iter().map(|s| {
             Control::toggle(
                 format!("speed-{}", s.key()),
-                Ax::SpeedButton.fill(&[("s", &s.label())]),
+                Ax::SpeedButton.fill(&[("s", &speed_label(s))]),
                 String::new(),
                 self.runs.speed == s,
                 Action::Speed(s),
@@ -556,14 +558,14 @@ impl KiteApp {
         let w = self.ctx.params.path.width_deg;
         Control {
             id: "slider-size".into(),
-            label: format!("{} (deg)", capitalised(Ctl::SizeLabel.t())),
+            label: format!("{} ({})", capitalised(Ctl::SizeLabel.t()), unit_name("deg")),
             help: Ctl::SizeIdea.t().into(),
             kind: Kind::Range {
                 min: SIZE_RANGE.0,
                 max: SIZE_RANGE.1,
                 step: nice_step(SIZE_RANGE.0, SIZE_RANGE.1),
                 value: w,
-                text: format!("{} deg", field_text(w, 0..=3)),
+                text: format!("{}{}", field_text(w, 0..=3), unit_suffix("deg")),
             },
             does: Does::Size,
         }
@@ -580,8 +582,8 @@ fn a11y_slider(p: &crate::sim::Params, m: &MainSlider) -> Option<Control> {
         (capitalised(words.name), field_text(v, 0..=3))
     } else {
         (
-            format!("{} ({unit})", capitalised(words.name)),
-            format!("{} {unit}", field_text(v, 0..=3)),
+            format!("{} ({})", capitalised(words.name), unit_name(unit)),
+            format!("{}{}", field_text(v, 0..=3), unit_suffix(unit)),
         )
     };
     let help = words.idea.to_string();

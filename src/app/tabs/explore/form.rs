@@ -58,7 +58,7 @@ fn field(x: &mut f64) -> egui::DragValue<'_> {
 pub fn axis_label(key: &str) -> String {
     match keys::spec(key).map_or("", |s| s.unit) {
         "" => plain_name(key).to_string(),
-        u => format!("{} ({u})", plain_name(key)),
+        u => format!("{} ({})", plain_name(key), crate::app::i18n::unit_name(u)),
     }
 }
 
@@ -224,11 +224,19 @@ fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
     let speed = ((axis.hi - axis.lo).abs() / 100.0).max(1e-3);
     ui.horizontal(|ui| {
         ui.label(Ex::From.t());
-        ui.add(field(&mut axis.lo).speed(speed).suffix(format!(" {unit}")))
-            .on_hover_text(Ex::FromTip.t());
+        ui.add(
+            field(&mut axis.lo)
+                .speed(speed)
+                .suffix(crate::app::i18n::unit_suffix(unit)),
+        )
+        .on_hover_text(Ex::FromTip.t());
         ui.label(Ex::To.t());
-        ui.add(field(&mut axis.hi).speed(speed).suffix(format!(" {unit}")))
-            .on_hover_text(Ex::ToTip.t());
+        ui.add(
+            field(&mut axis.hi)
+                .speed(speed)
+                .suffix(crate::app::i18n::unit_suffix(unit)),
+        )
+        .on_hover_text(Ex::ToTip.t());
     });
     ui.horizontal(|ui| {
         ui.label(Ex::Points.t());

@@ -169,7 +169,8 @@ fn best_text(run: &SweepRun, b: &SweepRow, metric: Metric) -> String {
         .iter()
         .map(|k| {
             let u = keys::spec(k).map_or("", |s| s.unit);
-            format!("{} = {} {u}", plain_name(k), value(b.values[k]))
+            let u = crate::app::i18n::unit_suffix(u);
+            format!("{} = {}{u}", plain_name(k), value(b.values[k]))
         })
         .collect();
     let model = if b.model == Model::HouskaDiehl.as_str() {
