@@ -22,26 +22,26 @@ pub fn top_bar(
     actions: &mut Vec<Action>,
 ) {
     ui.add_space(2.0);
+    // Embedded in a small frame of a course page, every line of bar is taken from the view:
+    // the tabs and Learn share one menu there, and the host page names the app.
+    let compact = embed && shared.narrow;
     ui.horizontal_wrapped(|ui| {
-        ui.heading(RichText::new("kiteloop").strong());
-        for t in tabs.iter() {
-            let label = t.label(shared.narrow);
-            let text = match t.progress() {
-                Some(p) => Ctl::Progress.fill(&[("label", &label), ("pct", &num(p * 100.0, 0))]),
-                None => label.to_string(),
-            };
-            if ui
-                .selectable_label(shared.tab == t.key(), text)
-                .on_hover_text(t.tooltip())
-                .clicked()
-            {
-                actions.push(Action::SetTab(t.key()));
-            }
+        if compact {
+            ui.menu_button(format!("{} …", tabs.current().label(true)), |ui| {
+                tab_buttons(ui, shared, tabs, actions);
+                learn_button(ui, shared, actions);
+            });
+        } else {
+            ui.heading(RichText::new("kiteloop").strong());
+            tab_buttons(ui, shared, tabs, actions);
+            learn_button(ui, shared, actions);
         }
-        learn_button(ui, shared, actions);
         tabs.current_mut().top_bar(ui, shared, actions);
         if shared.narrow {
             ui.menu_button(Ctl::More.t(), |ui| {
+                if compact {
+                    crate::app::widgets::controls::step_restart(ui, shared, actions);
+                }
                 crate::app::widgets::controls::reset_all_button(ui, actions);
                 import_export.buttons(ui, shared, actions);
                 if !embed {
@@ -51,7 +51,7 @@ pub fn top_bar(
         } else {
             ui.separator();
         }
-        time_controls(ui, shared, actions);
+        time_controls(ui, shared, actions, compact);
         if !shared.narrow {
             ui.separator();
             import_export.buttons(ui, shared, actions);
@@ -61,6 +61,24 @@ pub fn top_bar(
         }
     });
     ui.add_space(2.0);
+}
+
+/// A button per tab (the study's with its progress).
+fn tab_buttons(ui: &mut Ui, shared: &Shared, tabs: &Registry, actions: &mut Vec<Action>) {
+    for t in tabs.iter() {
+        let label = t.label(shared.narrow);
+        let text = match t.progress() {
+            Some(p) => Ctl::Progress.fill(&[("label", &label), ("pct", &num(p * 100.0, 0))]),
+            None => label.to_string(),
+        };
+        if ui
+            .selectable_label(shared.tab == t.key(), text)
+            .on_hover_text(t.tooltip())
+            .clicked()
+        {
+            actions.push(Action::SetTab(t.key()));
+        }
+    }
 }
 
 /// Theme, text size and language (remembered by the browser).
@@ -93,27 +111,36 @@ fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     }
 }
 
-/// The status sentence, the speed and rates, and the last message.
-pub fn status_bar(ui: &mut Ui, shared: &Shared) {
-    ui.horizontal_wrapped(|ui| {
-        let col = if shared.run.crashed().is_some() {
-            theme::ink(theme::CRASH)
-        } else {
-            ui.visuals().text_color()
+/// The status sentence, the speed and rates, and the last message; embedded in a small
+/// frame, the sentence alone on one line (cut, whole on hover) and the message.
+pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool) {
+    let col = if shared.run.crashed().is_some() {
+        theme::ink(theme::CRASH)
+    } else {
+        ui.visuals().text_color()
+    };
+    let said = sentence(shared.run, shared.running);
+    let speed = Ctl::StatusSpeed.fill(&[
+        (
+            "speed",
+            &crate::app::widgets::controls::speed_label(shared.speed),
+        ),
+        ("rate", &num(shared.meter.sim_rate_x, 0)),
+        ("fps", &num(shared.meter.fps, 0)),
+    ]);
+    if embed && shared.narrow {
+        let text = match shared.message {
+            Some(m) => RichText::new(m).color(theme::ink(theme::MESSAGE)),
+            None => RichText::new(&said).color(col),
         };
-        ui.label(RichText::new(sentence(shared.run, shared.running)).color(col));
+        ui.add(egui::Label::new(text).truncate())
+            .on_hover_text(format!("{said}\n{speed}"));
+        return;
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new(said).color(col));
         ui.separator();
-        ui.label(
-            RichText::new(Ctl::StatusSpeed.fill(&[
-                (
-                    "speed",
-                    &crate::app::widgets::controls::speed_label(shared.speed),
-                ),
-                ("rate", &num(shared.meter.sim_rate_x, 0)),
-                ("fps", &num(shared.meter.fps, 0)),
-            ]))
-            .weak(),
-        );
+        ui.label(RichText::new(speed).weak());
         if let Some(m) = shared.message {
             ui.separator();
             ui.label(RichText::new(m).color(theme::ink(theme::MESSAGE)));

@@ -289,7 +289,7 @@ impl KiteApp {
         });
         egui::Panel::bottom("status_bar")
             .frame(side)
-            .show(ui, |ui| layout::status_bar(ui, &shared));
+            .show(ui, |ui| layout::status_bar(ui, &shared, embed));
         if learn.open {
             egui::Panel::bottom("learn")
                 .frame(side)

@@ -65,7 +65,10 @@ pub fn step_tip(dt_s: f64) -> String {
 }
 
 /// The time controls: play/pause, step, speed, restart, Reset All (not on a phone).
-pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+///
+/// `compact` (an app embedded in a small frame): play and the speed only, so that the bar
+/// keeps to one line; [`step_restart`] then goes in the "More" menu.
+pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, compact: bool) {
     let crashed = shared.run.crashed().is_some();
     let (label, tip) = if shared.running {
         (Ctl::Pause, Ctl::PauseTip)
@@ -80,17 +83,14 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     {
         actions.push(Action::TogglePause);
     }
-    if ui
-        .add_enabled(
-            !shared.running && !crashed,
-            egui::Button::new(Ctl::Step.t()),
-        )
-        .on_hover_text(step_tip(shared.run.params().sim.dt_s))
-        .clicked()
-    {
-        actions.push(Action::Step);
+    if !compact {
+        step_button(ui, shared, actions);
     }
-    let speed_label_id = ui.label(Ctl::Speed.t()).id;
+    let speed_label_id = if compact {
+        None
+    } else {
+        Some(ui.label(Ctl::Speed.t()).id)
+    };
     let mut speed_button = |ui: &mut Ui, sp: Speed| {
         let key = sp.digit();
         let tip = match sp.factor() {
@@ -108,7 +108,7 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     };
     if shared.narrow {
         // Seven speeds take a line of their own on a phone: one menu instead.
-        egui::ComboBox::from_id_salt("speed")
+        let r = egui::ComboBox::from_id_salt("speed")
             .selected_text(speed_label(shared.speed))
             .width(0.0)
             .show_ui(ui, |ui| {
@@ -116,22 +116,56 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
                     speed_button(ui, sp);
                 }
             })
-            .response
-            .labelled_by(speed_label_id);
+            .response;
+        match speed_label_id {
+            Some(id) => {
+                r.labelled_by(id);
+            }
+            None => {
+                r.on_hover_text(Ctl::Speed.t());
+            }
+        }
     } else {
         for sp in Speed::ALL {
             speed_button(ui, sp);
         }
     }
+    if !compact {
+        restart_button(ui, actions);
+    }
+    if !shared.narrow {
+        reset_all_button(ui, actions);
+    }
+}
+
+/// Step and Restart, for the "More" menu of a compact bar.
+pub fn step_restart(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    step_button(ui, shared, actions);
+    restart_button(ui, actions);
+}
+
+/// One step of [`STEP_S`] while paused.
+fn step_button(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    let crashed = shared.run.crashed().is_some();
+    if ui
+        .add_enabled(
+            !shared.running && !crashed,
+            egui::Button::new(Ctl::Step.t()),
+        )
+        .on_hover_text(step_tip(shared.run.params().sim.dt_s))
+        .clicked()
+    {
+        actions.push(Action::Step);
+    }
+}
+
+fn restart_button(ui: &mut Ui, actions: &mut Vec<Action>) {
     if ui
         .button(Ctl::Restart.t())
         .on_hover_text(Ctl::RestartTip.t())
         .clicked()
     {
         actions.push(Action::Restart);
-    }
-    if !shared.narrow {
-        reset_all_button(ui, actions);
     }
 }
 
