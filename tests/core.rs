@@ -4,6 +4,8 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod pinned;
+
 use kiteloop::sim::dynamics::{ix, rk4_step, Consts, State};
 use kiteloop::sim::keys::{self, set_text, validate};
 use kiteloop::sim::{CrashReason, Direction, Model, Params, Simulation};
@@ -379,25 +381,13 @@ fn json_config_accepts_nested_and_dotted_keys() {
 /// the failure message, and say why in the commit.
 #[test]
 fn centred_down_loop_fingerprint_is_pinned() {
-    use kiteloop::sim::study::{fingerprint, paper_cases};
+    use kiteloop::sim::study::paper_cases;
     let (case, p) = paper_cases(&Params::default()).swap_remove(0);
     assert_eq!(
         (case.as_str(), p.path.direction, p.model),
         ("centred", Direction::Down, Model::Seed)
     );
-    let mut sim = Simulation::new(p).expect("valid");
-    let s = sim.run_to_end(|_| {}, |_| {});
-    assert!(s.crashed.is_none(), "{:?}", s.crashed);
-    assert_eq!(s.steps, 1_000_000);
-    let f = fingerprint(&s);
-    let mean = s.stats.as_ref().map_or(0.0, |st| st.mean_n);
-    assert_eq!(
-        (f.mean_bits, f.curve_hash),
-        (PINNED_MEAN_BITS, PINNED_CURVE_HASH),
-        "mean {mean} N = {:#018x}, curve hash {:#018x}",
-        f.mean_bits,
-        f.curve_hash
-    );
+    pinned::assert_pinned(p, PINNED_MEAN_BITS, PINNED_CURVE_HASH);
 }
 
 /// `f64::to_bits` of the centred down-loop's mean traction (≈ 1711 N).

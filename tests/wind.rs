@@ -5,8 +5,9 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod pinned;
+
 use kiteloop::sim::keys::{self, set_text, validate};
-use kiteloop::sim::study::fingerprint;
 use kiteloop::sim::turbulence::{WindNow, GUST_DURATION_S};
 use kiteloop::sim::{Params, Simulation};
 
@@ -73,19 +74,7 @@ fn the_kite_meets_the_gusts() {
 #[test]
 fn turbulent_run_fingerprint_is_pinned() {
     let p = params(&[("wind.turbulence_intensity", "0.1"), ("wind.seed", "1")]);
-    let mut sim = Simulation::new(p).expect("valid");
-    let s = sim.run_to_end(|_| {}, |_| {});
-    assert!(s.crashed.is_none(), "{:?}", s.crashed);
-    assert_eq!(s.steps, 1_000_000);
-    let f = fingerprint(&s);
-    let mean = s.stats.as_ref().map_or(0.0, |st| st.mean_n);
-    assert_eq!(
-        (f.mean_bits, f.curve_hash),
-        (PINNED_TURBULENT_MEAN_BITS, PINNED_TURBULENT_CURVE_HASH),
-        "mean {mean} N = {:#018x}, curve hash {:#018x}",
-        f.mean_bits,
-        f.curve_hash
-    );
+    pinned::assert_pinned(p, PINNED_TURBULENT_MEAN_BITS, PINNED_TURBULENT_CURVE_HASH);
 }
 /// `f64::to_bits` of the turbulent centred down-loop's mean traction (≈ 1739.9 N; the steady one is ≈ 1711.0 N).
 const PINNED_TURBULENT_MEAN_BITS: u64 = 0x409b_2fb8_1dae_19f4;

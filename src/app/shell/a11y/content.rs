@@ -3,9 +3,13 @@
 //! alike (so it is tested without a browser); `dom.rs` only writes it into HTML and hands
 //! the controls' clicks and values back.
 
-use crate::app::widgets::sliders::{size_change, Shown};
+use crate::app::i18n::controls::{capitalised, Ctl};
+use crate::app::i18n::explore::field_text;
+use crate::app::i18n::params::param_text;
+use crate::app::i18n::{unit_name, unit_suffix};
+use crate::app::widgets::sliders::{size_change, MainSlider, Shown, SIZE_RANGE};
 use crate::app::Action;
-use crate::sim::Params;
+use crate::sim::{keys, Params};
 use serde_json::Value;
 
 /// The text layer at one moment.
@@ -97,6 +101,54 @@ pub enum Does {
 }
 
 impl Control {
+    /// The figure-size slider at width `width_deg` (width and height together, keeping the
+    /// shape), as the panel's "size" slider.
+    pub fn size_slider(width_deg: f64) -> Self {
+        Self {
+            id: "slider-size".into(),
+            label: format!("{} ({})", capitalised(Ctl::SizeLabel.t()), unit_name("deg")),
+            help: Ctl::SizeIdea.t().into(),
+            kind: Kind::Range {
+                min: SIZE_RANGE.0,
+                max: SIZE_RANGE.1,
+                step: nice_step(SIZE_RANGE.0, SIZE_RANGE.1),
+                value: width_deg,
+                text: format!("{}{}", field_text(width_deg, 0..=3), unit_suffix("deg")),
+            },
+            does: Does::Size,
+        }
+    }
+
+    /// A main slider of the panel's tables as a range input: its plain name with the unit,
+    /// the shown value (None for a key without words or a non-numeric value).
+    pub fn main_slider(p: &Params, m: &MainSlider) -> Option<Self> {
+        let spec = keys::spec(m.key)?;
+        let words = param_text(m.key)?;
+        let v = m.shown.from_param(keys::get(p, m.key)?.as_f64()?);
+        let unit = spec.unit;
+        let (label, text) = if unit.is_empty() {
+            (capitalised(words.name), field_text(v, 0..=3))
+        } else {
+            (
+                format!("{} ({})", capitalised(words.name), unit_name(unit)),
+                format!("{}{}", field_text(v, 0..=3), unit_suffix(unit)),
+            )
+        };
+        Some(Self {
+            id: format!("slider-{}", m.key),
+            label,
+            help: words.idea.to_string(),
+            kind: Kind::Range {
+                min: m.lo,
+                max: m.hi,
+                step: nice_step(m.lo, m.hi),
+                value: v,
+                text,
+            },
+            does: Does::Set(m.key, m.shown),
+        })
+    }
+
     /// A plain button.
     pub fn button(id: impl Into<String>, label: String, help: String, a: Action) -> Self {
         Self {

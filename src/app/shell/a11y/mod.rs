@@ -18,18 +18,15 @@ pub mod sound;
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::{capitalised, Ctl};
-use crate::app::i18n::explore::field_text;
 use crate::app::i18n::files::Files;
 use crate::app::i18n::params::param_text;
-use crate::app::i18n::{kn, num, unit_name, unit_suffix};
+use crate::app::i18n::{kn, num};
 use crate::app::widgets::controls::speed_label;
-use crate::app::widgets::sliders::{
-    MainSlider, POSITION_SLIDERS, SHAPE_SLIDERS, SIZE_RANGE, WIND_SLIDERS,
-};
+use crate::app::widgets::sliders::{POSITION_SLIDERS, SHAPE_SLIDERS, WIND_SLIDERS};
 use crate::app::{Action, KiteApp};
-use crate::sim::{keys, Direction, Model};
+use crate::sim::{Direction, Model};
 use announce::{Announcer, Kind as Say};
-use content::{nice_step, Content, Control, Does, Group, Kind, Readout};
+use content::{Content, Control, Group, Readout};
 use serde_json::Value;
 use std::time::Duration;
 use web_time::Instant;
@@ -376,13 +373,13 @@ impl KiteApp {
                 Action::Set("path.direction", Value::from(d.as_str())),
             )
         });
-        let mut sliders = vec![self.a11y_size_slider()];
+        let mut sliders = vec![Control::size_slider(p.path.width_deg)];
         sliders.extend(
             POSITION_SLIDERS
                 .iter()
                 .chain(SHAPE_SLIDERS)
                 .chain(WIND_SLIDERS)
-                .filter_map(|m| a11y_slider(p, m)),
+                .filter_map(|m| Control::main_slider(p, m)),
         );
         // The first slider right after the directions: the fifth Tab stop from the page's
         // start (skip link, play, down, up, slider).
@@ -552,54 +549,6 @@ impl KiteApp {
             .filter(|g| !g.controls.is_empty())
             .collect()
     }
-
-    /// The figure-size slider (width and height together, keeping the shape).
-    fn a11y_size_slider(&self) -> Control {
-        let w = self.ctx.params.path.width_deg;
-        Control {
-            id: "slider-size".into(),
-            label: format!("{} ({})", capitalised(Ctl::SizeLabel.t()), unit_name("deg")),
-            help: Ctl::SizeIdea.t().into(),
-            kind: Kind::Range {
-                min: SIZE_RANGE.0,
-                max: SIZE_RANGE.1,
-                step: nice_step(SIZE_RANGE.0, SIZE_RANGE.1),
-                value: w,
-                text: format!("{}{}", field_text(w, 0..=3), unit_suffix("deg")),
-            },
-            does: Does::Size,
-        }
-    }
-}
-
-/// A main slider as a range input: its plain name with the unit, the shown value.
-fn a11y_slider(p: &crate::sim::Params, m: &MainSlider) -> Option<Control> {
-    let spec = keys::spec(m.key)?;
-    let words = param_text(m.key)?;
-    let v = m.shown.from_param(keys::get(p, m.key)?.as_f64()?);
-    let unit = spec.unit;
-    let (label, text) = if unit.is_empty() {
-        (capitalised(words.name), field_text(v, 0..=3))
-    } else {
-        (
-            format!("{} ({})", capitalised(words.name), unit_name(unit)),
-            format!("{}{}", field_text(v, 0..=3), unit_suffix(unit)),
-        )
-    };
-    let help = words.idea.to_string();
-    Some(Control {
-        id: format!("slider-{}", m.key),
-        label,
-        help,
-        kind: Kind::Range {
-            min: m.lo,
-            max: m.hi,
-            step: nice_step(m.lo, m.hi),
-            value: v,
-            text,
-        },
-        does: Does::Set(m.key, m.shown),
-    })
 }
 
 #[cfg(test)]
