@@ -7,10 +7,13 @@
 //!   and its state; tabs never import each other;
 //! - `widgets/`: what two tabs share (the sphere, plots, sliders, legends, the controls panel);
 //!   widgets never import tabs;
-//! - `tab`: the vocabulary ([`Shared`], [`Action`], the tab trait);
+//! - `tab`: the vocabulary ([`Shared`], the tab trait), on `control` (a control as data,
+//!   drawn by both layers) and `action` ([`Action`]);
 //! - `engine/`: the live run and the Web Workers it and the batch jobs fly on;
 //! - `i18n/`: every word, in English and French.
 
+pub mod action;
+pub mod control;
 pub mod engine;
 pub mod formats;
 pub mod i18n;

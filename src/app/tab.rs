@@ -2,6 +2,8 @@
 //! how it changes the app ([`Action`]), and the tab trait. It imports no view, so views,
 //! widgets and the shell can all import it.
 
+pub use crate::app::action::{Action, ExportKind, Import};
+use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::engine::meter::Meter;
 use crate::app::formats::permalink;
@@ -43,92 +45,6 @@ pub const TEXT_SIZES: [(egui::TextStyle, f32); 5] = [
     (egui::TextStyle::Monospace, 13.0),
     (egui::TextStyle::Heading, 20.0),
 ];
-
-/// Files the app can export.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ExportKind {
-    ConfigJson,
-    WindowCsv,
-    PhaseCsv,
-    Png,
-    StudyCsv,
-    StudyJson,
-    SweepCsv,
-    SweepJson,
-}
-
-impl ExportKind {
-    /// A tab's file (its job's results), not the shell's.
-    pub fn is_a_tabs(self) -> bool {
-        matches!(
-            self,
-            ExportKind::StudyCsv
-                | ExportKind::StudyJson
-                | ExportKind::SweepCsv
-                | ExportKind::SweepJson
-        )
-    }
-}
-
-/// A user action, queued while drawing and applied at the end of the frame (see
-/// `actions.rs`): how a view changes what is shared, since views only read [`Shared`].
-#[derive(Clone, Debug)]
-pub enum Action {
-    /// Set one parameter (restarts the run if valid).
-    Set(&'static str, Value),
-    /// Set several parameters at once (one restart), validated together; the reason is
-    /// shown on screen.
-    SetMany(Vec<(&'static str, Value)>, String),
-    /// Replace all parameters (preset, import), with the reason shown on screen.
-    Replace(Box<Params>, String),
-    Restart,
-    ResetAll,
-    TogglePause,
-    Step,
-    Speed(Speed),
-    CopyLink,
-    Export(ExportKind),
-    /// Run the paper's study (the Reproduce tab's job; shows that tab).
-    StartStudy,
-    CancelStudy,
-    /// Start the Explore tab's sweep as its form describes it (and show the tab).
-    StartSweep,
-    /// Load the Explore tab's preset sweep of this index into its form, and start it.
-    SweepPreset(usize),
-    CancelSweep,
-    /// Fly these parameters (a sweep's best point) on the first tab (Flight).
-    FlyThis(Box<Params>),
-    DismissWarnings,
-    /// Show the tab with this key ([`Tab::key`]).
-    SetTab(&'static str),
-    /// Write the current link into the address bar (a tab's link part changed).
-    WriteUrl,
-    /// Show a short message in the status bar.
-    Flash(String),
-    /// Dark (true) or light theme; remembered by the browser.
-    SetDark(bool),
-    /// Large-text projector mode on or off; remembered by the browser.
-    SetProjector(bool),
-    /// The Compare tab flies each direction's baseline too (restarts its runs).
-    SetCompareBaselines(bool),
-    /// Open lesson step N (0-based), set up as it needs; None closes the Learn panel.
-    Lesson(Option<usize>),
-    /// Open the Learn panel at the remembered step, or close it.
-    ToggleLearn,
-    /// Go this many steps forward (or back) in the open lesson.
-    LessonStep(i8),
-    /// Show (true) or hide the open lesson's answer.
-    ShowAnswer(bool),
-    /// The traction as sound on or off.
-    ToggleSound,
-    /// Show the page in this language; remembered by the browser.
-    SetLang(i18n::Lang),
-    /// Open (true) or close the list of keyboard shortcuts.
-    ShowShortcuts(bool),
-    /// Fly the last parameters that flew at least one loop without crashing (after a
-    /// crash; see `crash_help`).
-    BackToLastGood,
-}
 
 /// What every view may read of the app, for one frame. Views change it only by pushing an
 /// [`Action`], so a view's state is its own struct and the shared state lives in one place.
@@ -191,17 +107,6 @@ pub struct Reply {
     pub flash: Option<String>,
     /// A file to save: name, MIME type, bytes.
     pub save: Option<(&'static str, &'static str, Vec<u8>)>,
-}
-
-/// A button of a tab's own in the page's text layer (for screen readers and keyboards): it
-/// does what the tab's drawn button does, through the same action.
-pub struct TextButton {
-    /// Unique among the layer's controls (the element's id is `a11y-c-{id}`).
-    pub id: String,
-    pub label: String,
-    pub help: String,
-    pub action: Action,
-    pub enabled: bool,
 }
 
 /// One tab of the top bar (after egui_demo_lib's registry of demos): it owns its name, its
@@ -288,9 +193,16 @@ pub trait Tab: Any {
     fn chooses_direction(&self) -> bool {
         true
     }
-    /// Buttons of its own for the text layer while it shows (Explore's Run and Cancel).
-    fn text_buttons(&self, _params: &Params) -> Vec<TextButton> {
+    /// Its own controls while it shows (its job's Run and Cancel, presets, files, toggles,
+    /// form fields), as both layers offer them: the text layer lists them all, and its egui
+    /// view draws them from this list where it can.
+    fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
         Vec::new()
+    }
+    /// What it has decided, if anything, to be announced once when it is (Compare: the
+    /// winning direction): a key that changes only when the decision does, and its sentence.
+    fn decided(&self, _run: Option<&LiveRun>) -> Option<(&'static str, String)> {
+        None
     }
     /// What the open lesson's answer needs from this tab, while it shows.
     fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, _facts: &mut Facts<'a>) {}

@@ -50,7 +50,11 @@ fn key_c_opens_compare_which_flies_both_directions_in_lockstep() {
     assert_eq!(app.status_json()["tab"], "compare");
     assert_eq!(app.permalink(), "view=compare");
     // The baselines toggle makes it four runs, the other model's.
-    h.state_mut().push_action(Action::SetCompareBaselines(true));
+    h.state_mut().push_action(Action::Press {
+        tab: kiteloop::app::tabs::compare::KEY,
+        id: "baselines",
+        arg: true.into(),
+    });
     h.run();
     let run = h.state().live();
     assert_eq!(run.len(), 4);

@@ -66,7 +66,7 @@ fn the_flight_controls_are_in_french() {
         );
     }
     // The model buttons.
-    h.get_by_label("le modèle de l'article (avec pénalité de lacet)");
+    h.get_by_label("Le modèle de l'article (avec pénalité de lacet)");
     h.get_by_label("Houska–Diehl (sans)");
     assert!(!shown(&h, "with yaw penalty") && !shown(&h, "(without)"));
     // The labels of the choices and the sliders are the keys' words of params.rs.

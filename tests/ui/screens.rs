@@ -30,7 +30,7 @@ fn phone_controls_fit_the_width_and_leave_the_status_line_visible() {
     for text in [
         "Down-loops",
         "Up-loops",
-        "the paper's model (with yaw penalty)",
+        "The paper's model (with yaw penalty)",
         "Houska–Diehl (without)",
         "size of the figure",
     ] {

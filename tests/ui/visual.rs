@@ -98,7 +98,11 @@ fn the_trail_scale_is_the_same_in_runs_of_different_tractions() {
 #[test]
 fn switching_the_model_does_not_swap_the_runs_colours() {
     let mut h = paused("view=compare");
-    h.state_mut().push_action(Action::SetCompareBaselines(true));
+    h.state_mut().push_action(Action::Press {
+        tab: kiteloop::app::tabs::compare::KEY,
+        id: "baselines",
+        arg: true.into(),
+    });
     h.run();
     assert_eq!(h.state().tab(), "compare");
     let before = CompareView::run_colours(h.state().live());

@@ -46,7 +46,7 @@ impl KiteApp {
                 let msg = platform::copy_text(ctx, &platform::link_for(&self.page.hash));
                 self.ctx.flash(msg);
             }
-            Action::Export(kind) if !kind.is_a_tabs() => self.export(ctx, kind),
+            Action::Export(kind) => self.export(ctx, kind),
             Action::FlyThis(p) => {
                 // Show the first tab first, so the new parameters start its run once.
                 let home = self.tabs.home();
@@ -88,6 +88,16 @@ impl KiteApp {
                 let p = self.ctx.last_good.best(&self.ctx.params).clone();
                 self.replace_params(p, Ctl::WhyBack.t().into(), true);
             }
+            Action::Import(step) => {
+                let dialog = &mut self.dialogs.import_export;
+                if let Some(p) = dialog.step(ctx, step, &self.ctx.params) {
+                    self.replace_params(
+                        p,
+                        crate::app::i18n::files::Files::Imported.t().into(),
+                        true,
+                    );
+                }
+            }
             Action::SetProjector(on) => {
                 self.ctx.projector = on;
                 platform::save_pref("projector", if on { "on" } else { "off" });
@@ -96,12 +106,18 @@ impl KiteApp {
         }
     }
 
-    /// Offer an action to the tabs, and carry out what the one that takes it replies.
+    /// Offer an action to the tabs (a press to the tab it names), and carry out what the
+    /// one that takes it replies.
     fn offer(&mut self, a: Action) {
         let params = &self.ctx.params;
+        let named = match &a {
+            Action::Press { tab, .. } => Some(*tab),
+            _ => None,
+        };
         let reply = self
             .tabs
             .iter_mut()
+            .filter(|t| named.is_none_or(|k| k == t.key()))
             .find_map(|t| t.on_action(&a, params).map(|r| (t.key(), r)));
         let Some((key, reply)) = reply else {
             return;
@@ -248,7 +264,7 @@ impl KiteApp {
                     ),
                 ),
             ),
-            _ => {
+            ExportKind::Png => {
                 let slot = self.dialogs.screenshot.clone();
                 let repaint = ctx.clone();
                 ctx.request_screenshot(move |img| {

@@ -1,11 +1,13 @@
 //! Files in and out: the copy-link, export and import buttons, and the import dialog (paste
 //! or choose a JSON config, check it, apply it).
 
+use crate::app::control::Control;
 use crate::app::engine::live::WINDOW_S;
 use crate::app::formats::export::{self, MAX_IMPORT_BYTES};
 use crate::app::i18n::{files::Files, num};
 use crate::app::widgets::theme;
-use crate::app::{platform, Action, ExportKind, Shared};
+use crate::app::{platform, Action, ExportKind, Import, Shared};
+use crate::sim::Params;
 use egui::Ui;
 
 /// The import dialog's state (the export buttons have none).
@@ -20,40 +22,113 @@ pub struct ImportExport {
 }
 
 impl ImportExport {
-    /// Copy link, the export menu and "Import...".
-    pub fn buttons(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-        if ui
-            .button(Files::CopyLink.t())
-            .on_hover_text(Files::CopyLinkTip.t())
-            .clicked()
-        {
-            actions.push(Action::CopyLink);
+    /// Copy link, the exports and "Import…" as controls (the top bar puts the exports in
+    /// a menu).
+    pub fn controls(&self) -> (Control, Vec<Control>, Control) {
+        let copy = Control::button(
+            "copy-link",
+            Files::CopyLink.t().into(),
+            Files::CopyLinkTip.t().into(),
+            Action::CopyLink,
+        );
+        let exports = [
+            (
+                "export-config",
+                ExportKind::ConfigJson,
+                Files::ExportConfig.t().to_string(),
+            ),
+            (
+                "export-window",
+                ExportKind::WindowCsv,
+                Files::ExportWindow.fill(&[("s", &num(WINDOW_S, 0))]),
+            ),
+            (
+                "export-phase",
+                ExportKind::PhaseCsv,
+                Files::ExportPhase.t().into(),
+            ),
+            ("export-png", ExportKind::Png, Files::ExportPng.t().into()),
+        ]
+        .map(|(id, k, label)| Control::button(id, label, String::new(), Action::Export(k)))
+        .into();
+        let import = Control::toggle(
+            "import",
+            Files::Import.t().into(),
+            Files::ImportTip.t().into(),
+            self.open,
+            Action::Import(Import::Open),
+        );
+        (copy, exports, import)
+    }
+
+    /// The import dialog's own buttons, while it is open: choose a file (in the page),
+    /// apply, cancel.
+    pub fn dialog_controls(&self) -> Vec<Control> {
+        if !self.open {
+            return Vec::new();
         }
+        let mut out = Vec::new();
+        if cfg!(target_arch = "wasm32") {
+            out.push(Control::button(
+                "import-choose",
+                Files::ChooseFile.t().into(),
+                Files::ChooseFileTip.fill(&[("mb", &num(MAX_IMPORT_BYTES as f64 / 1e6, 0))]),
+                Action::Import(Import::Choose),
+            ));
+        }
+        out.push(Control::button(
+            "import-apply",
+            Files::Apply.t().into(),
+            self.errors.join(" "),
+            Action::Import(Import::Apply),
+        ));
+        out.push(Control::button(
+            "import-cancel",
+            Files::Cancel.t().into(),
+            String::new(),
+            Action::Import(Import::Cancel),
+        ));
+        out
+    }
+
+    /// Copy link, the export menu and "Import…".
+    pub fn buttons(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
+        let (copy, exports, import) = self.controls();
+        copy.show(ui, actions);
         ui.menu_button(Files::Export.t(), |ui| {
-            for (k, label) in [
-                (ExportKind::ConfigJson, Files::ExportConfig.t().to_string()),
-                (
-                    ExportKind::WindowCsv,
-                    Files::ExportWindow.fill(&[("s", &num(WINDOW_S, 0))]),
-                ),
-                (ExportKind::PhaseCsv, Files::ExportPhase.t().into()),
-                (ExportKind::Png, Files::ExportPng.t().into()),
-            ] {
-                if ui.button(label).clicked() {
-                    actions.push(Action::Export(k));
+            for c in &exports {
+                if c.show(ui, actions).clicked() {
                     ui.close();
                 }
             }
         });
-        if ui
-            .button(Files::Import.t())
-            .on_hover_text(Files::ImportTip.t())
-            .clicked()
-        {
-            self.text = export::config_json(shared.params);
-            self.errors.clear();
-            self.open = true;
+        import.show(ui, actions);
+    }
+
+    /// Carry out a step of the import: open the dialog with the current parameters, choose
+    /// a file, apply the text (the parameters it gives, if valid), or cancel.
+    pub fn step(&mut self, ctx: &egui::Context, step: Import, params: &Params) -> Option<Params> {
+        match step {
+            Import::Open => {
+                self.text = export::config_json(params);
+                self.errors.clear();
+                self.open = true;
+            }
+            Import::Choose => {
+                if let Err(e) = platform::pick_text_file(ctx) {
+                    self.errors = vec![e];
+                }
+            }
+            Import::Apply => match export::import_config(&self.text) {
+                Ok(p) => {
+                    self.open = false;
+                    return Some(p);
+                }
+                Err(e) => self.errors = e,
+            },
+            Import::Cancel => self.open = false,
         }
+        None
     }
 
     /// The import dialog, if open.
@@ -80,18 +155,6 @@ impl ImportExport {
                 Err(e) => self.errors = vec![e],
             }
         }
-        if cfg!(target_arch = "wasm32")
-            && ui
-                .button(Files::ChooseFile.t())
-                .on_hover_text(
-                    Files::ChooseFileTip.fill(&[("mb", &num(MAX_IMPORT_BYTES as f64 / 1e6, 0))]),
-                )
-                .clicked()
-        {
-            if let Err(e) = platform::pick_text_file(ui.ctx()) {
-                self.errors = vec![e];
-            }
-        }
         egui::ScrollArea::vertical()
             .max_height(300.0)
             .show(ui, |ui| {
@@ -106,18 +169,8 @@ impl ImportExport {
             ui.colored_label(theme::ink(theme::CRASH), e);
         }
         ui.horizontal(|ui| {
-            if ui.button(Files::Apply.t()).clicked() {
-                match export::import_config(&self.text) {
-                    Ok(p) => {
-                        self.open = false;
-                        let why = Files::Imported.t().to_string();
-                        actions.push(Action::Replace(Box::new(p), why));
-                    }
-                    Err(e) => self.errors = e,
-                }
-            }
-            if ui.button(Files::Cancel.t()).clicked() {
-                self.open = false;
+            for c in self.dialog_controls() {
+                c.show(ui, actions);
             }
         });
     }

@@ -3,10 +3,11 @@
 //! frames every view uses.
 
 use super::registry::Registry;
+use crate::app::control::Control;
 use crate::app::i18n::{controls::Ctl, num};
 use crate::app::shell::import_export::ImportExport;
 use crate::app::shell::status::sentence;
-use crate::app::widgets::controls::time_controls;
+use crate::app::widgets::controls::{reset_all_control, time_controls};
 use crate::app::widgets::theme;
 use crate::app::{Action, Shared, PROJECTOR_ZOOM};
 use egui::{RichText, Ui};
@@ -42,8 +43,8 @@ pub fn top_bar(
                 if compact {
                     crate::app::widgets::controls::step_restart(ui, shared, actions);
                 }
-                crate::app::widgets::controls::reset_all_button(ui, actions);
-                import_export.buttons(ui, shared, actions);
+                reset_all_control().show(ui, actions);
+                import_export.buttons(ui, actions);
                 if !embed {
                     style_buttons(ui, shared, actions);
                 }
@@ -54,7 +55,7 @@ pub fn top_bar(
         time_controls(ui, shared, actions, compact);
         if !shared.narrow {
             ui.separator();
-            import_export.buttons(ui, shared, actions);
+            import_export.buttons(ui, actions);
             if !embed {
                 style_buttons(ui, shared, actions);
             }
@@ -63,51 +64,84 @@ pub fn top_bar(
     ui.add_space(2.0);
 }
 
-/// A button per tab (the study's with its progress).
+/// The tabs as controls, the showing one pressed (the top bar adds a running job's
+/// progress to its label).
+pub fn tab_controls(shared: &Shared, tabs: &Registry) -> Vec<Control> {
+    tabs.iter()
+        .map(|t| {
+            let label = t.label(shared.narrow);
+            let label = match t.progress() {
+                Some(p) => Ctl::Progress.fill(&[("label", &label), ("pct", &num(p * 100.0, 0))]),
+                None => label.to_string(),
+            };
+            Control::toggle(
+                format!("tab-{}", t.key()),
+                label,
+                t.tooltip().into(),
+                shared.tab == t.key(),
+                Action::SetTab(t.key()),
+            )
+        })
+        .collect()
+}
+
+/// A button per tab (a running job's with its progress).
 fn tab_buttons(ui: &mut Ui, shared: &Shared, tabs: &Registry, actions: &mut Vec<Action>) {
-    for t in tabs.iter() {
-        let label = t.label(shared.narrow);
-        let text = match t.progress() {
-            Some(p) => Ctl::Progress.fill(&[("label", &label), ("pct", &num(p * 100.0, 0))]),
-            None => label.to_string(),
-        };
-        if ui
-            .selectable_label(shared.tab == t.key(), text)
-            .on_hover_text(t.tooltip())
-            .clicked()
-        {
-            actions.push(Action::SetTab(t.key()));
-        }
+    for c in tab_controls(shared, tabs) {
+        c.show(ui, actions);
     }
+}
+
+/// The page's own settings, remembered by the browser: the languages, the theme, large
+/// text, and the list of shortcuts.
+pub fn style_controls(shared: &Shared) -> Vec<Control> {
+    use crate::app::i18n::{common::Common, Lang};
+    let mut out: Vec<Control> = Lang::ALL
+        .into_iter()
+        .map(|lang| {
+            Control::toggle(
+                format!("lang-{}", lang.code()),
+                lang.code().to_uppercase(),
+                format!("{} — {}", lang.name(), Common::LanguageTip.t()),
+                shared.lang == lang,
+                Action::SetLang(lang),
+            )
+        })
+        .collect();
+    let theme = if shared.dark {
+        Ctl::LightTheme
+    } else {
+        Ctl::DarkTheme
+    };
+    let zoom = num(f64::from(PROJECTOR_ZOOM), 1);
+    out.extend([
+        Control::button(
+            "theme",
+            theme.t().into(),
+            Ctl::ThemeTip.t().into(),
+            Action::SetDark(!shared.dark),
+        ),
+        Control::toggle(
+            "large-text",
+            Ctl::LargeText.t().into(),
+            Ctl::LargeTextTip.fill(&[("zoom", &zoom)]),
+            shared.projector,
+            Action::SetProjector(!shared.projector),
+        ),
+        Control::button(
+            "shortcuts",
+            Ctl::KeysButton.t().into(),
+            Ctl::KeysTip.t().into(),
+            Action::ShowShortcuts(true),
+        ),
+    ]);
+    out
 }
 
 /// Theme, text size and language (remembered by the browser).
 fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-    lang_switch(ui, shared, actions);
-    if ui
-        .button(if shared.dark {
-            Ctl::LightTheme.t()
-        } else {
-            Ctl::DarkTheme.t()
-        })
-        .on_hover_text(Ctl::ThemeTip.t())
-        .clicked()
-    {
-        actions.push(Action::SetDark(!shared.dark));
-    }
-    if ui
-        .selectable_label(shared.projector, Ctl::LargeText.t())
-        .on_hover_text(Ctl::LargeTextTip.fill(&[("zoom", &num(f64::from(PROJECTOR_ZOOM), 1))]))
-        .clicked()
-    {
-        actions.push(Action::SetProjector(!shared.projector));
-    }
-    if ui
-        .button(Ctl::KeysButton.t())
-        .on_hover_text(Ctl::KeysTip.t())
-        .clicked()
-    {
-        actions.push(Action::ShowShortcuts(true));
+    for c in style_controls(shared) {
+        c.show(ui, actions);
     }
 }
 
@@ -148,29 +182,19 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool) {
     });
 }
 
-/// The Learn button: opens the guided lessons at the remembered step (key L), or closes them.
-fn learn_button(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+/// The Learn toggle: opens the guided lessons at the remembered step (key L), or closes
+/// them.
+pub fn learn_control(shared: &Shared) -> Control {
     use crate::app::i18n::common::Common;
-    let open = shared.highlight.is_some();
-    if ui
-        .selectable_label(open, Common::Learn.t())
-        .on_hover_text(Common::LearnTip.t())
-        .clicked()
-    {
-        actions.push(Action::ToggleLearn);
-    }
+    Control::toggle(
+        "learn",
+        Common::Learn.t().into(),
+        Common::LearnTip.t().into(),
+        shared.highlight.is_some(),
+        Action::ToggleLearn,
+    )
 }
 
-/// The language switch: one button per language, the current one selected.
-fn lang_switch(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-    use crate::app::i18n::{common::Common, Lang};
-    for lang in Lang::ALL {
-        if ui
-            .selectable_label(shared.lang == lang, lang.code().to_uppercase())
-            .on_hover_text(format!("{} — {}", lang.name(), Common::LanguageTip.t()))
-            .clicked()
-        {
-            actions.push(Action::SetLang(lang));
-        }
-    }
+fn learn_button(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    learn_control(shared).show(ui, actions);
 }

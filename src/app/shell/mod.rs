@@ -251,7 +251,6 @@ impl KiteApp {
         i18n::set_lang(self.ctx.lang);
         self.ctx.apply_style(&ctx);
         self.keys(ui);
-        self.a11y_input();
 
         self.simulate(now);
         self.track_last_good();
@@ -323,8 +322,31 @@ impl KiteApp {
     }
 
     /// The parallel text layer's state (tests).
-    pub fn access(&self) -> &a11y::Access {
+    pub fn access(&self) -> &a11y::Layer {
         &self.page.access
+    }
+
+    /// The text layer's frame: it reads the app as it is at the frame's end, and the
+    /// controls used in the page since the last frame queue their actions (applied at the
+    /// next frame's end, which they ask for).
+    pub fn a11y_frame(&mut self, ctx: &egui::Context, now: Instant) {
+        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        let answer = self.lesson_answer();
+        let mut layer = std::mem::replace(&mut self.page.access, a11y::Layer::new(now));
+        let view = a11y_view(self, answer, narrow);
+        let actions = layer.frame(ctx, &view, now);
+        drop(view);
+        self.page.access = layer;
+        if !actions.is_empty() {
+            self.actions.extend(actions);
+            ctx.request_repaint();
+        }
+    }
+
+    /// The text layer's content now (tests).
+    pub fn a11y_content(&self) -> a11y::content::Content {
+        let view = a11y_view(self, self.lesson_answer(), false);
+        self.page.access.content_of(&view)
     }
 
     /// Keyboard shortcuts, from the one table [`shortcuts::SHORTCUTS`] and the tabs' own keys
@@ -362,6 +384,31 @@ impl KiteApp {
                 self.actions.push(Action::SetTab(t.key()));
             }
         }
+    }
+}
+
+/// What the text layer reads of `app` this frame.
+fn a11y_view(app: &KiteApp, answer: Option<String>, narrow: bool) -> a11y::View<'_> {
+    let shared = app.ctx.shared(
+        &app.runs,
+        &app.page.meter,
+        app.tabs.current_key(),
+        app.learn.highlight(),
+        narrow,
+    );
+    let own = app.tabs.current().live_runs(&app.ctx.params);
+    let dialog = &app.dialogs.import_export;
+    a11y::View {
+        shared,
+        tabs: &app.tabs,
+        own_run: own.and_then(|r| app.runs.find(&r)),
+        restarts: app.runs.restarts,
+        restart_why: app.ctx.restart_why.as_deref(),
+        message: app.ctx.message.as_ref(),
+        lesson: app.lesson(),
+        answer,
+        files: dialog.controls(),
+        import_dialog: dialog.dialog_controls(),
     }
 }
 

@@ -22,7 +22,7 @@ pub struct Page {
     /// eframe's CPU time of the previous frame, ms.
     pub eframe_cpu_ms: f64,
     /// The parallel text layer for screen readers and keyboards.
-    pub access: super::a11y::Access,
+    pub access: super::a11y::Layer,
 }
 
 impl Page {
@@ -36,7 +36,7 @@ impl Page {
             frames: 0,
             meter: Meter::new(now),
             eframe_cpu_ms: 0.0,
-            access: super::a11y::Access::new(now),
+            access: super::a11y::Layer::new(now),
         }
     }
 }

@@ -4,6 +4,7 @@
 //! time controls. Every change is queued as an [`Action`] and applied by the app (which
 //! restarts the run). The presets are the core's [`study::paper_case`]s.
 
+use crate::app::control::Control;
 use crate::app::engine::live::Speed;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::{capitalised, value_text, Ctl};
@@ -12,7 +13,7 @@ use crate::app::i18n::num;
 use crate::app::i18n::params::param_text;
 use crate::app::tab::{Action, Shared, MAX_BUDGET_MS, STEP_S};
 use crate::app::widgets::sliders::{
-    hover, main_keys, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
+    hover, main_keys, technical, Held, Shown, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
     WIND_SLIDERS,
 };
 use crate::sim::keys::{self, Kind, ParamSpec};
@@ -64,56 +65,156 @@ pub fn step_tip(dt_s: f64) -> String {
     ])
 }
 
-/// The time controls: play/pause, step, speed, restart, Reset All (not on a phone).
-///
-/// `compact` (an app embedded in a small frame): play and the speed only, so that the bar
-/// keeps to one line; [`step_restart`] then goes in the "More" menu.
-pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, compact: bool) {
-    let crashed = shared.run.crashed().is_some();
+/// A speed's tooltip: its factor and its key.
+fn speed_tip(sp: Speed) -> String {
+    let key = sp.digit();
+    match sp.factor() {
+        Some(f) if f < 1.0 => Ctl::SlowTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
+        Some(f) => Ctl::SpeedTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
+        None => Ctl::SpeedMaxTip.fill(&[("ms", &num(MAX_BUDGET_MS, 0)), ("n", &key)]),
+    }
+}
+
+/// Play or Pause (off after a crash, which Restart or "Back to the last settings that
+/// flew" ends).
+pub fn play_control(shared: &Shared) -> Control {
     let (label, tip) = if shared.running {
         (Ctl::Pause, Ctl::PauseTip)
     } else {
         (Ctl::Play, Ctl::PlayTip)
     };
-    if ui
-        .add_enabled(!crashed, egui::Button::new(label.t()))
-        .on_hover_text(tip.t())
-        .on_disabled_hover_text(Ctl::CrashedFirst.t())
-        .clicked()
-    {
-        actions.push(Action::TogglePause);
-    }
+    Control::button(
+        "play",
+        label.t().into(),
+        tip.t().into(),
+        Action::TogglePause,
+    )
+    .disabled_because(shared.run.crashed().is_some(), Ctl::CrashedFirst.t())
+}
+
+/// One step of [`STEP_S`] while paused.
+pub fn step_control(shared: &Shared) -> Control {
+    let off = shared.running || shared.run.crashed().is_some();
+    let tip = step_tip(shared.run.params().sim.dt_s);
+    Control::button("step", Ctl::Step.t().into(), tip, Action::Step).disabled_if(off)
+}
+
+/// Restart the flight from t = 0.
+pub fn restart_control() -> Control {
+    Control::button(
+        "restart",
+        Ctl::Restart.t().into(),
+        Ctl::RestartTip.t().into(),
+        Action::Restart,
+    )
+}
+
+/// Reset All: every parameter, the speed and the tabs back to how the page opens.
+pub fn reset_all_control() -> Control {
+    Control::button(
+        "reset-all",
+        Ctl::ResetAll.t().into(),
+        Ctl::ResetAllTip.t().into(),
+        Action::ResetAll,
+    )
+}
+
+/// The speeds, the current one pressed.
+pub fn speed_controls(shared: &Shared) -> Vec<Control> {
+    Speed::ALL
+        .into_iter()
+        .map(|sp| {
+            Control::toggle(
+                format!("speed-{}", sp.key()),
+                speed_label(sp),
+                speed_tip(sp),
+                shared.speed == sp,
+                Action::Speed(sp),
+            )
+        })
+        .collect()
+}
+
+/// The loop directions, the current one pressed.
+pub fn direction_controls(p: &Params) -> Vec<Control> {
+    let idea = param_text("path.direction").map_or("", |w| w.idea);
+    [
+        (Direction::Down, Common::DirDown),
+        (Direction::Up, Common::DirUp),
+    ]
+    .map(|(d, name)| {
+        Control::toggle(
+            format!("dir-{}", d.as_str()),
+            capitalised(name.t()),
+            idea.into(),
+            p.path.direction == d,
+            Action::Set("path.direction", Value::from(d.as_str())),
+        )
+    })
+    .into()
+}
+
+/// The kite models, the current one pressed.
+pub fn model_controls(p: &Params) -> Vec<Control> {
+    let idea = param_text("model").map_or(String::new(), |w| {
+        format!("{} {}", w.idea, Ctl::Alongside.t())
+    });
+    [
+        (
+            Model::Seed,
+            Ctl::WithPenalty.fill(&[("model", &Common::ModelSeed)]),
+        ),
+        (
+            Model::HouskaDiehl,
+            Ctl::WithoutPenalty.fill(&[("model", &Common::ModelHd)]),
+        ),
+    ]
+    .map(|(m, label)| {
+        Control::toggle(
+            format!("model-{}", m.as_str()),
+            capitalised(&label),
+            idea.clone(),
+            p.model == m,
+            Action::Set("model", Value::from(m.as_str())),
+        )
+    })
+    .into()
+}
+
+/// The paper's four cases as presets (keeping the model), in the grid's order.
+pub fn case_controls(p: &Params) -> Vec<Control> {
+    preset_choices(p)
+        .into_iter()
+        .enumerate()
+        .map(|(i, (name, a))| {
+            Control::button(format!("case-{i}"), name, Ctl::PresetTip.t().into(), a)
+        })
+        .collect()
+}
+
+/// The time controls: play/pause, step, speed, restart, Reset All (not on a phone).
+///
+/// `compact` (an app embedded in a small frame): play and the speed only, so that the bar
+/// keeps to one line; [`step_restart`] then goes in the "More" menu.
+pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, compact: bool) {
+    play_control(shared).show(ui, actions);
     if !compact {
-        step_button(ui, shared, actions);
+        step_control(shared).show(ui, actions);
     }
     let speed_label_id = if compact {
         None
     } else {
         Some(ui.label(Ctl::Speed.t()).id)
     };
-    let mut speed_button = |ui: &mut Ui, sp: Speed| {
-        let key = sp.digit();
-        let tip = match sp.factor() {
-            Some(f) if f < 1.0 => Ctl::SlowTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
-            Some(f) => Ctl::SpeedTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
-            None => Ctl::SpeedMaxTip.fill(&[("ms", &num(MAX_BUDGET_MS, 0)), ("n", &key)]),
-        };
-        if ui
-            .selectable_label(shared.speed == sp, speed_label(sp))
-            .on_hover_text(tip)
-            .clicked()
-        {
-            actions.push(Action::Speed(sp));
-        }
-    };
+    let speeds = speed_controls(shared);
     if shared.narrow {
         // Seven speeds take a line of their own on a phone: one menu instead.
         let r = egui::ComboBox::from_id_salt("speed")
             .selected_text(speed_label(shared.speed))
             .width(0.0)
             .show_ui(ui, |ui| {
-                for sp in Speed::ALL {
-                    speed_button(ui, sp);
+                for c in &speeds {
+                    c.show(ui, actions);
                 }
             })
             .response;
@@ -126,59 +227,22 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, co
             }
         }
     } else {
-        for sp in Speed::ALL {
-            speed_button(ui, sp);
+        for c in &speeds {
+            c.show(ui, actions);
         }
     }
     if !compact {
-        restart_button(ui, actions);
+        restart_control().show(ui, actions);
     }
     if !shared.narrow {
-        reset_all_button(ui, actions);
+        reset_all_control().show(ui, actions);
     }
 }
 
 /// Step and Restart, for the "More" menu of a compact bar.
 pub fn step_restart(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-    step_button(ui, shared, actions);
-    restart_button(ui, actions);
-}
-
-/// One step of [`STEP_S`] while paused.
-fn step_button(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-    let crashed = shared.run.crashed().is_some();
-    if ui
-        .add_enabled(
-            !shared.running && !crashed,
-            egui::Button::new(Ctl::Step.t()),
-        )
-        .on_hover_text(step_tip(shared.run.params().sim.dt_s))
-        .clicked()
-    {
-        actions.push(Action::Step);
-    }
-}
-
-fn restart_button(ui: &mut Ui, actions: &mut Vec<Action>) {
-    if ui
-        .button(Ctl::Restart.t())
-        .on_hover_text(Ctl::RestartTip.t())
-        .clicked()
-    {
-        actions.push(Action::Restart);
-    }
-}
-
-/// Reset All (in the top bar; on a phone in its "More" menu, so that the time controls keep
-/// to one line).
-pub fn reset_all_button(ui: &mut Ui, actions: &mut Vec<Action>) {
-    if ui
-        .button(Ctl::ResetAll.t())
-        .on_hover_text(Ctl::ResetAllTip.t())
-        .clicked()
-    {
-        actions.push(Action::ResetAll);
-    }
+    step_control(shared).show(ui, actions);
+    restart_control().show(ui, actions);
 }
 
 /// The control panel: direction, model, the paper's presets, the main sliders, the view's
@@ -296,23 +360,22 @@ impl Choices {
 }
 
 /// Loop direction and kite model, in plain words (the keys and the paper's terms in the
-/// tooltips' second line): the keys' words of [`param_text`], the names of [`Common`].
+/// tooltips' second line): the controls of [`direction_controls`] and [`model_controls`].
 fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>, choices: Choices) {
     ui.heading(choices.heading.t());
     let words = |key| param_text(key).expect("a key with words");
+    let choice = |ui: &mut Ui, c: &Control, tech: &str, actions: &mut Vec<Action>| {
+        if hover(c.widget(ui), &c.help, tech).clicked() && !c.pressed() {
+            actions.extend(c.action(None, p));
+        }
+    };
     if choices.direction {
         let dir = words("path.direction");
         let dir_tech = technical(keys::spec("path.direction").expect("key"));
         hover(ui.label(dir.name), dir.idea, &dir_tech);
         ui.horizontal(|ui| {
-            for (d, name) in [
-                (Direction::Down, Common::DirDown),
-                (Direction::Up, Common::DirUp),
-            ] {
-                let r = ui.selectable_label(p.path.direction == d, capitalised(name.t()));
-                if hover(r, dir.idea, &dir_tech).clicked() && p.path.direction != d {
-                    actions.push(Action::Set("path.direction", Value::from(d.as_str())));
-                }
+            for c in direction_controls(p) {
+                choice(ui, &c, &dir_tech, actions);
             }
         });
     } else {
@@ -323,34 +386,20 @@ fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>, choices: C
     let model_tech = technical(keys::spec("model").expect("key"));
     hover(ui.label(model.name), &model_idea, &model_tech);
     ui.horizontal_wrapped(|ui| {
-        for (m, label) in [
-            (
-                Model::Seed,
-                Ctl::WithPenalty.fill(&[("model", &Common::ModelSeed)]),
-            ),
-            (
-                Model::HouskaDiehl,
-                Ctl::WithoutPenalty.fill(&[("model", &Common::ModelHd)]),
-            ),
-        ] {
-            let r = ui.selectable_label(p.model == m, label);
-            if hover(r, &model_idea, &model_tech).clicked() && p.model != m {
-                actions.push(Action::Set("model", Value::from(m.as_str())));
-            }
+        for c in model_controls(p) {
+            choice(ui, &c, &model_tech, actions);
         }
     });
 }
 
-/// The paper's Table-4 cases as presets (keeping the model).
+/// The paper's Table-4 cases as presets (keeping the model), two per row.
 fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     ui.add_space(4.0);
     ui.label(RichText::new(Ctl::Presets.t()).strong());
     egui::Grid::new("presets").num_columns(2).show(ui, |ui| {
-        for row in preset_choices(p).chunks(2) {
-            for (name, action) in row {
-                if ui.button(name).on_hover_text(Ctl::PresetTip.t()).clicked() {
-                    actions.push(action.clone());
-                }
+        for row in case_controls(p).chunks(2) {
+            for c in row {
+                c.show(ui, actions);
             }
             ui.end_row();
         }
@@ -390,6 +439,68 @@ fn key_hover(r: egui::Response, spec: &ParamSpec) -> egui::Response {
         }),
         None => r.on_hover_text(tooltip(spec)),
     }
+}
+
+/// Every parameter outside the main controls as a control of the page's text layer, from
+/// the same [`keys::specs`] as the "every parameter" grid: a number field for a real or
+/// whole number (its bounds the key's allowed range), a toggle for a switch, one per option
+/// for a choice.
+pub fn key_controls(p: &Params) -> Vec<Control> {
+    let mut out = Vec::new();
+    for spec in keys::specs().iter().filter(|s| !is_main(s.key)) {
+        let Some(cur) = keys::get(p, spec.key) else {
+            continue;
+        };
+        let label = if spec.unit.is_empty() {
+            spec.key.to_string()
+        } else {
+            format!("{} ({})", spec.key, crate::app::i18n::unit_name(spec.unit))
+        };
+        let help = param_text(spec.key).map_or_else(|| tooltip(spec), |w| w.idea.to_string());
+        let number = |min: f64, max: f64, does| Control {
+            id: format!("key-{}", spec.key),
+            label: label.clone(),
+            help: help.clone(),
+            kind: crate::app::control::Kind::Number {
+                min,
+                max,
+                value: cur.as_f64().unwrap_or(0.0),
+            },
+            does,
+        };
+        match spec.kind {
+            Kind::Real { lo, hi, .. } => out.push(number(
+                lo,
+                hi,
+                crate::app::control::Does::Set(spec.key, Shown::Same),
+            )),
+            Kind::Int { lo, hi } => out.push(number(
+                f64::from(lo),
+                f64::from(hi),
+                crate::app::control::Does::SetInt(spec.key),
+            )),
+            Kind::Bool => {
+                let on = cur.as_bool().unwrap_or(false);
+                out.push(Control::toggle(
+                    format!("key-{}", spec.key),
+                    label,
+                    help,
+                    on,
+                    Action::Set(spec.key, Value::from(!on)),
+                ));
+            }
+            Kind::Choice(options) => out.extend(options.iter().map(|o| {
+                Control::toggle(
+                    format!("key-{}-{o}", spec.key),
+                    format!("{label}: {o}"),
+                    help.clone(),
+                    cur.as_str() == Some(o),
+                    Action::Set(spec.key, Value::from(*o)),
+                )
+            })),
+        }
+    }
+    out
 }
 
 fn advanced(ui: &mut Ui, tree: &keys::Snapshot, actions: &mut Vec<Action>) {

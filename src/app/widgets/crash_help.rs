@@ -3,6 +3,7 @@
 //! controller cannot follow ends in a crash whose core reason ("colatitude 90.0° ≥ 90°")
 //! says what the kite did, not what the student changed; this module says the latter.
 
+use crate::app::control::Control;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::crash::crash_explanation;
 use crate::app::i18n::num;
@@ -78,13 +79,17 @@ pub fn crash_box(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
             .small()
             .weak(),
     );
-    if ui
-        .button(Ctl::BackToGood.t())
-        .on_hover_text(Ctl::BackToGoodTip.t())
-        .clicked()
-    {
-        actions.push(Action::BackToLastGood);
-    }
+    back_to_good_control().show(ui, actions);
+}
+
+/// "Back to the last settings that flew": the crash card's way out.
+pub fn back_to_good_control() -> Control {
+    Control::button(
+        "back-to-good",
+        Ctl::BackToGood.t().into(),
+        Ctl::BackToGoodTip.t().into(),
+        Action::BackToLastGood,
+    )
 }
 
 /// The autopilot's tracking quality: the RMS distance of the kite from its target point

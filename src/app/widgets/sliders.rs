@@ -5,9 +5,12 @@
 //! "size" for width and height together — converted both ways here; the parameter keys
 //! never change. A drag applies once, on release (each change restarts the run).
 
-use crate::app::i18n::controls::{allowed, value_text, Ctl};
+pub use crate::app::control::Shown;
+use crate::app::control::{nice_step, Control, Does, Kind};
+use crate::app::i18n::controls::{allowed, capitalised, value_text, Ctl};
 use crate::app::i18n::params::param_text;
 use crate::app::i18n::{explore::field_text, explore::parse_field, num};
+use crate::app::i18n::{unit_name, unit_suffix};
 use crate::app::tab::{Action, Shared};
 use crate::sim::keys::{self, ParamSpec};
 use crate::sim::Params;
@@ -18,32 +21,6 @@ use serde_json::Value;
 /// derivative, as in `ψ̇`) becomes a `-dot` suffix.
 pub fn displayable(s: &str) -> String {
     s.replace('\u{307}', "-dot")
-}
-
-/// How a slider's shown value relates to its parameter.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Shown {
-    /// The parameter itself.
-    Same,
-    /// 90° − the parameter: an angle above the horizon for a colatitude.
-    AboveHorizon,
-}
-
-impl Shown {
-    /// The shown value of parameter value `v`.
-    pub fn from_param(self, v: f64) -> f64 {
-        match self {
-            Shown::Same => v,
-            Shown::AboveHorizon => 90.0 - v,
-        }
-    }
-    /// The parameter value of shown value `s`.
-    pub fn to_param(self, s: f64) -> f64 {
-        match self {
-            Shown::Same => s,
-            Shown::AboveHorizon => 90.0 - s,
-        }
-    }
 }
 
 /// A main slider: the key it sets, the slider's range (of the shown value), and how the
@@ -264,6 +241,54 @@ impl Held {
             actions.push(Action::SetMany(size_change(p, v), Ctl::SizeWhy.t().into()));
         }
     }
+}
+
+/// The figure-size slider at width `width_deg` (width and height together, keeping the
+/// shape), as the panel's "size" slider.
+pub fn size_control(width_deg: f64) -> Control {
+    Control {
+        id: "slider-size".into(),
+        label: format!("{} ({})", capitalised(Ctl::SizeLabel.t()), unit_name("deg")),
+        help: Ctl::SizeIdea.t().into(),
+        kind: Kind::Range {
+            min: SIZE_RANGE.0,
+            max: SIZE_RANGE.1,
+            step: nice_step(SIZE_RANGE.0, SIZE_RANGE.1),
+            value: width_deg,
+            text: format!("{}{}", field_text(width_deg, 0..=3), unit_suffix("deg")),
+        },
+        does: Does::SetMany(size_change, Ctl::SizeWhy.t().into()),
+    }
+}
+
+/// A main slider of the panel's tables as a range input: its plain name with the unit,
+/// the shown value (None for a key without words or a non-numeric value).
+pub fn main_control(p: &Params, m: &MainSlider) -> Option<Control> {
+    let spec = keys::spec(m.key)?;
+    let words = param_text(m.key)?;
+    let v = m.shown.from_param(keys::get(p, m.key)?.as_f64()?);
+    let unit = spec.unit;
+    let (label, text) = if unit.is_empty() {
+        (capitalised(words.name), field_text(v, 0..=3))
+    } else {
+        (
+            format!("{} ({})", capitalised(words.name), unit_name(unit)),
+            format!("{}{}", field_text(v, 0..=3), unit_suffix(unit)),
+        )
+    };
+    Some(Control {
+        id: format!("slider-{}", m.key),
+        label,
+        help: words.idea.to_string(),
+        kind: Kind::Range {
+            min: m.lo,
+            max: m.hi,
+            step: nice_step(m.lo, m.hi),
+            value: v,
+            text,
+        },
+        does: Does::Set(m.key, m.shown),
+    })
 }
 
 #[cfg(test)]

@@ -35,6 +35,8 @@ pub enum Kind {
     Answer,
     /// The status bar's message (link copied, a value not applied, a file saved).
     Message,
+    /// The showing tab decided its question (Compare: which direction pulls more).
+    Verdict,
 }
 
 /// The queue: events waiting, when the region last changed, and what it says.

@@ -38,7 +38,7 @@ fn the_first_slider_comes_after_play_and_the_two_directions() {
         assert!(ids.contains(&format!("tab-{tab}").as_str()), "{ids:?}");
     }
     assert!(
-        ids.contains(&"copy-link") && ids.contains(&"study"),
+        ids.contains(&"copy-link") && ids.contains(&"reset-all") && ids.contains(&"advanced"),
         "{ids:?}"
     );
 }

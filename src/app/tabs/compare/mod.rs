@@ -4,6 +4,7 @@
 //! a verdict with its uncertainty says which pulls more ([`crate::sim::compare`]), and a
 //! table gives each run's Table-4 numbers.
 
+use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, RunBuffers};
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
@@ -28,6 +29,9 @@ use crate::sim::{Direction, Model, Params};
 use egui::{Color32, RichText, Ui};
 use serde::Serialize;
 use serde_json::Value;
+
+/// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
+pub const KEY: &str = "compare";
 
 /// The Compare tab's own state.
 pub struct CompareView {
@@ -116,7 +120,11 @@ impl CompareView {
                 ui.label(RichText::new(Fl::BothDirections.t()).small());
             });
         if on != self.show_baselines {
-            actions.push(Action::SetCompareBaselines(on));
+            actions.push(Action::Press {
+                tab: KEY,
+                id: "baselines",
+                arg: on.into(),
+            });
         }
     }
 
@@ -243,9 +251,13 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
             );
         }
     }
-    if ui.button(Fl::RestartBoth.t()).clicked() {
-        actions.push(Action::Restart);
-    }
+    Control::button(
+        format!("{KEY}-restart-both"),
+        Fl::RestartBoth.t().into(),
+        Ctl::RestartTip.t().into(),
+        Action::Restart,
+    )
+    .show(ui, actions);
     ui.separator();
     ui.horizontal_wrapped(|ui| {
         ui.strong(Fl::CompareTitle.t());
@@ -338,7 +350,7 @@ pub struct CompareStatus {
 
 impl Tab for CompareView {
     fn key(&self) -> &'static str {
-        "compare"
+        KEY
     }
 
     fn chooses_direction(&self) -> bool {
@@ -361,11 +373,47 @@ impl Tab for CompareView {
         (egui::Key::C, Ctl::ScCompare.t())
     }
 
-    fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
-        let Action::SetCompareBaselines(on) = action else {
+    fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
+        let on = self.show_baselines;
+        vec![
+            Control::button(
+                format!("{KEY}-restart-both"),
+                Fl::RestartBoth.t().into(),
+                Ctl::RestartTip.t().into(),
+                Action::Restart,
+            ),
+            Control::toggle(
+                format!("{KEY}-baselines"),
+                Fl::Baselines.t().into(),
+                Fl::BaselinesTip.t().into(),
+                on,
+                Action::Press {
+                    tab: KEY,
+                    id: "baselines",
+                    arg: (!on).into(),
+                },
+            ),
+        ]
+    }
+
+    fn decided(&self, run: Option<&LiveRun>) -> Option<(&'static str, String)> {
+        let v = live_verdict(run?);
+        let crate::sim::compare::Outcome::Pulls { winner, .. } = v.outcome else {
             return None;
         };
-        self.show_baselines = *on;
+        Some((winner.as_str(), verdict_text(&v)))
+    }
+
+    fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
+        let Action::Press {
+            id: "baselines",
+            arg,
+            ..
+        } = action
+        else {
+            return None;
+        };
+        self.show_baselines = arg.as_bool()?;
         Some(Reply {
             restart: Some(Ctl::WhyBaselines.t().into()),
             ..Reply::default()

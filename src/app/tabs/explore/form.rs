@@ -63,7 +63,7 @@ pub fn axis_label(key: &str) -> String {
 }
 
 /// The default range of a key: the listed one, else its default value ±50 % within range.
-fn default_axis(key: &str) -> Axis {
+pub(super) fn default_axis(key: &str) -> Axis {
     if let Some(c) = COMMON_KEYS.iter().find(|c| c.0 == key) {
         return Axis {
             key: key.into(),
@@ -259,7 +259,11 @@ impl ExploreView {
             ui.label(Ex::Presets.t());
             for (i, (name, tip, _)) in PRESETS.iter().enumerate() {
                 if ui.button(name.t()).on_hover_text(tip.t()).clicked() {
-                    actions.push(Action::SweepPreset(i));
+                    actions.push(Action::Press {
+                        tab: super::KEY,
+                        id: "preset",
+                        arg: i.into(),
+                    });
                 }
             }
         });
@@ -292,14 +296,14 @@ impl ExploreView {
                 .on_disabled_hover_text(Ex::RunDisabledTip.t())
                 .clicked()
             {
-                actions.push(Action::StartSweep);
+                actions.push(Action::press(super::KEY, "run"));
             }
             if ui
                 .add_enabled(running, egui::Button::new(Ex::Cancel.t()))
                 .on_hover_text(Ex::CancelTip.t())
                 .clicked()
             {
-                actions.push(Action::CancelSweep);
+                actions.push(Action::press(super::KEY, "cancel"));
             }
         });
         if let Some(e) = &self.error {

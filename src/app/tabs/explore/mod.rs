@@ -5,6 +5,7 @@
 //! The sweep itself is a batch job, in `runner`.
 
 pub mod form;
+mod form_controls;
 pub mod plots;
 mod results;
 pub mod runner;
@@ -12,12 +13,13 @@ pub mod runner;
 pub use form::{axis_label, plain_name, Form, COMMON_KEYS, PRESETS};
 pub use runner::{Phase, SweepRun};
 
+use crate::app::control::Control;
 use crate::app::engine::job::JobTiming;
 use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::{self, to_permalink};
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::explore::Ex;
-use crate::app::tab::{Action, ExportKind, LessonSetup, Reply, Shared, Tab, TextButton};
+use crate::app::tab::{Action, LessonSetup, Reply, Shared, Tab};
 use crate::app::tabs::explore::plots::HeatChoice;
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -28,6 +30,9 @@ use egui::Ui;
 use serde::Serialize;
 use serde_json::Value;
 use web_time::Instant;
+
+/// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
+pub const KEY: &str = "explore";
 
 /// The Explore tab's own state: the form, the sweep, and what the plots show.
 pub struct ExploreView {
@@ -98,14 +103,14 @@ impl ExploreView {
     }
 
     /// The sweep's rows as a file, as `kiteloop sweep` writes them.
-    fn export(&self, kind: ExportKind) -> Reply {
+    fn export(&self, csv: bool) -> Reply {
         let Some(run) = &self.run else {
             return Reply {
                 flash: Some(Ctl::SweepFirst.t().into()),
                 ..Reply::default()
             };
         };
-        let save = if kind == ExportKind::SweepCsv {
+        let save = if csv {
             let rows: Vec<_> = run.rows().cloned().collect();
             let csv = crate::sim::sweep::rows_csv(run.keys(), &rows);
             ("kiteloop-sweep.csv", "text/csv", csv)
@@ -232,43 +237,34 @@ pub struct ExploreStatus<'a> {
 
 impl Tab for ExploreView {
     fn key(&self) -> &'static str {
-        "explore"
+        KEY
     }
 
     fn runs_jobs(&self) -> bool {
         true
     }
 
-    fn text_buttons(&self, params: &Params) -> Vec<TextButton> {
-        let running = self.is_running();
-        let presets = PRESETS
-            .iter()
-            .enumerate()
-            .map(|(i, (name, tip, _))| TextButton {
-                id: format!("sweep-preset-{i}"),
-                label: name.t().into(),
-                help: tip.t().into(),
-                action: Action::SweepPreset(i),
-                enabled: !running,
-            });
-        let mut buttons: Vec<TextButton> = presets.collect();
-        buttons.extend([
-            TextButton {
-                id: "sweep-run".into(),
-                label: Ex::Run.t().into(),
-                help: Ex::RunTip.t().into(),
-                action: Action::StartSweep,
-                enabled: !running && self.form.problem(params).is_none(),
-            },
-            TextButton {
-                id: "sweep-cancel".into(),
-                label: Ex::Cancel.t().into(),
-                help: Ex::CancelTip.t().into(),
-                action: Action::CancelSweep,
-                enabled: running,
-            },
-        ]);
-        buttons
+    fn own_controls(&self, shared: &Shared) -> Vec<Control> {
+        let mut out = self.form_controls(shared);
+        if let Some(run) = &self.run {
+            let best = crate::sim::sweep::best(run.rows(), self.metric);
+            out.extend(best.and_then(|b| results::fly_this_control(run, b, shared)));
+            out.extend([
+                Control::button(
+                    "sweep-export-csv",
+                    Ex::ExportCsv.t().into(),
+                    Ex::ExportCsvTip.t().into(),
+                    Action::press(KEY, "export-csv"),
+                ),
+                Control::button(
+                    "sweep-export-json",
+                    Ex::ExportJson.t().into(),
+                    Ex::ExportJsonTip.t().into(),
+                    Action::press(KEY, "export-json"),
+                ),
+            ]);
+        }
+        out
     }
 
     fn label(&self, _narrow: bool) -> &'static str {
@@ -303,10 +299,13 @@ impl Tab for ExploreView {
     }
 
     fn on_action(&mut self, action: &Action, params: &Params) -> Option<Reply> {
-        match action {
-            Action::StartSweep | Action::SweepPreset(_) => {
-                if let Action::SweepPreset(i) = action {
-                    self.load_preset(*i);
+        let Action::Press { id, arg, .. } = action else {
+            return None;
+        };
+        match *id {
+            "run" | "preset" => {
+                if let Some(i) = arg.as_u64().filter(|_| *id == "preset") {
+                    self.load_preset(i as usize);
                 }
                 let started = self.start(params);
                 Some(Reply {
@@ -317,17 +316,15 @@ impl Tab for ExploreView {
                     ..Reply::default()
                 })
             }
-            Action::CancelSweep => {
+            "cancel" => {
                 self.cancel();
                 Some(Reply {
                     flash: Some(Ctl::SweepCancelled.t().into()),
                     ..Reply::default()
                 })
             }
-            Action::Export(k @ (ExportKind::SweepCsv | ExportKind::SweepJson)) => {
-                Some(self.export(*k))
-            }
-            _ => None,
+            "export-csv" | "export-json" => Some(self.export(*id == "export-csv")),
+            field => self.form.set(field, arg, params).then(Reply::default),
         }
     }
 

@@ -5,10 +5,11 @@ use super::plain_name;
 use super::plots::{heat_map, line_plots, rows_table};
 use super::runner::{Phase, SweepRun};
 use super::ExploreView;
+use crate::app::control::Control;
 use crate::app::i18n::explore::{direction_name, value, Ex};
 use crate::app::i18n::files::Files;
 use crate::app::i18n::num;
-use crate::app::tab::{Action, ExportKind, Shared};
+use crate::app::tab::{Action, Shared};
 use crate::sim::keys;
 use crate::sim::sweep::{self, Metric, SweepRow};
 use crate::sim::Model;
@@ -72,7 +73,7 @@ fn progress_ui(ui: &mut Ui, run: &SweepRun, actions: &mut Vec<Action>) {
                 .on_hover_text(Ex::CancelTip.t())
                 .clicked()
         {
-            actions.push(Action::CancelSweep);
+            actions.push(Action::press(super::KEY, "cancel"));
         }
     });
 }
@@ -117,22 +118,26 @@ fn best_ui(
         };
         let text = Ex::Best.fill(&[("best", &best_text(run, b, metric))]);
         ui.label(RichText::new(text).strong());
-        if ui
-            .button(Ex::FlyThis.t())
-            .on_hover_text(Ex::FlyThisTip.t())
-            .clicked()
-        {
-            if let Some(p) = run.params_of(b.index) {
-                let mut p = p.clone();
-                p.sim.duration_s = shared.params.sim.duration_s;
-                p.sim.discard_s = shared.params.sim.discard_s;
-                actions.push(Action::FlyThis(Box::new(p)));
-            }
+        if let Some(c) = fly_this_control(run, b, shared) {
+            c.show(ui, actions);
         }
     });
     if let Some(edge) = best.and_then(|b| edge_text(run, b, metric)) {
         ui.label(edge);
     }
+}
+
+/// "Fly this": the row `b`'s parameters on the Flight tab, with the user's run length.
+pub(super) fn fly_this_control(run: &SweepRun, b: &SweepRow, shared: &Shared) -> Option<Control> {
+    let mut p = run.params_of(b.index)?.clone();
+    p.sim.duration_s = shared.params.sim.duration_s;
+    p.sim.discard_s = shared.params.sim.discard_s;
+    Some(Control::button(
+        "sweep-fly-this",
+        Ex::FlyThis.t().into(),
+        Ex::FlyThisTip.t().into(),
+        Action::FlyThis(Box::new(p)),
+    ))
 }
 
 /// The sweep's progress and its best point (with the edge warning), as the text layer reads
@@ -223,12 +228,12 @@ fn exports_ui(ui: &mut Ui, actions: &mut Vec<Action>) {
         (
             Ex::ExportCsv,
             Ex::ExportCsvTip,
-            Action::Export(ExportKind::SweepCsv),
+            Action::press(super::KEY, "export-csv"),
         ),
         (
             Ex::ExportJson,
             Ex::ExportJsonTip,
-            Action::Export(ExportKind::SweepJson),
+            Action::press(super::KEY, "export-json"),
         ),
     ];
     for (label, tip, action) in buttons {

@@ -3,6 +3,7 @@
 //! out for a phone (controls in a window, the view above the plots), a tablet (controls |
 //! view above plots) or a desktop (controls | view | plots).
 
+use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
@@ -16,10 +17,14 @@ use crate::app::widgets::sphere::{self, Camera, FlightScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{plots_and_summary, PlotChoices};
 use crate::app::widgets::theme;
+use crate::app::Reply;
 use crate::sim::Params;
 use egui::{RichText, Ui};
 use serde::Serialize;
 use serde_json::Value;
+
+/// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
+pub const KEY: &str = "flight";
 
 /// The Flight tab's own state: the camera, what the sphere shows, the second plot and the
 /// controls panel.
@@ -257,7 +262,46 @@ fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
 
 impl Tab for FlightView {
     fn key(&self) -> &'static str {
-        "flight"
+        KEY
+    }
+
+    fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
+        let toggle = |id: &'static str, label: &str, help: &str, on: bool| {
+            let a = Action::Press {
+                tab: KEY,
+                id,
+                arg: (!on).into(),
+            };
+            Control::toggle(format!("{KEY}-{id}"), label.into(), help.into(), on, a)
+        };
+        vec![
+            toggle(
+                "forces",
+                Fl::ForceArrows.t(),
+                Fl::ForcesTip.t(),
+                self.show_forces,
+            ),
+            toggle("trail", Fl::TrailOption.t(), "", self.show_trail),
+            Control::button(
+                format!("{KEY}-reset-view"),
+                Fl::ResetView.t().into(),
+                Fl::ResetViewTip.t().into(),
+                Action::press(KEY, "reset-view"),
+            ),
+        ]
+    }
+
+    fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
+        let Action::Press { id, arg, .. } = action else {
+            return None;
+        };
+        match *id {
+            "forces" => self.show_forces = arg.as_bool()?,
+            "trail" => self.show_trail = arg.as_bool()?,
+            "reset-view" => self.camera = Camera::default(),
+            _ => return None,
+        }
+        Some(Reply::default())
     }
 
     fn label(&self, _narrow: bool) -> &'static str {

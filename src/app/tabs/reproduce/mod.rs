@@ -21,11 +21,12 @@ use crate::app::i18n::num;
 use crate::app::i18n::reproduce::Rp;
 use crate::app::i18n::study::{case_row, evidence_text, finding_text, mark};
 
+use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::formats::export;
 use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
-use crate::app::tab::{Action, ExportKind, Reply, Shared, Tab};
+use crate::app::tab::{Action, Reply, Shared, Tab};
 use crate::app::widgets::panels::panel_frames;
 use crate::app::widgets::plots::{phase_plot, PhaseCurve};
 use crate::app::widgets::sphere::{
@@ -39,6 +40,9 @@ use serde::Serialize;
 use serde_json::Value;
 use summary as study_summary;
 use web_time::Instant;
+
+/// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
+pub const KEY: &str = "study";
 
 /// The study tab: the study's state and the camera of its paths view, and the Validation
 /// section.
@@ -83,14 +87,14 @@ impl StudyView {
     }
 
     /// The study's results as a file: the curves (CSV) or everything (JSON).
-    fn export(&self, kind: ExportKind) -> Reply {
+    fn export(&self, csv: bool) -> Reply {
         let Study::Done(d) = &self.state else {
             return Reply {
                 flash: Some(Ctl::StudyFirst.t().into()),
                 ..Reply::default()
             };
         };
-        let save = if kind == ExportKind::StudyCsv {
+        let save = if csv {
             let csv = export::study_csv(&d.result);
             ("kiteloop-study-curves.csv", "text/csv", csv)
         } else {
@@ -151,7 +155,7 @@ impl StudyView {
                     r.request_focus();
                 }
                 if r.clicked() {
-                    actions.push(Action::StartStudy);
+                    actions.push(Action::press(KEY, "run"));
                 }
             }
             Study::Running(r) => {
@@ -168,7 +172,7 @@ impl StudyView {
                 }
                 ui.weak(Rp::LiveWaits.t());
                 if ui.button(Rp::Cancel.t()).clicked() {
-                    actions.push(Action::CancelStudy);
+                    actions.push(Action::press(KEY, "cancel"));
                 }
             }
             Study::Done(d) => {
@@ -177,13 +181,13 @@ impl StudyView {
                 ui.horizontal_wrapped(|ui| {
                     ui.weak(Rp::DoneIn.fill(&[("s", &num(d.wall_s, 1))]));
                     if ui.button(Rp::RunAgain.t()).clicked() {
-                        actions.push(Action::StartStudy);
+                        actions.push(Action::press(KEY, "run"));
                     }
                     if ui.button(Rp::ExportCurves.t()).clicked() {
-                        actions.push(Action::Export(ExportKind::StudyCsv));
+                        actions.push(Action::press(KEY, "export-csv"));
                     }
                     if ui.button(Rp::ExportResults.t()).clicked() {
-                        actions.push(Action::Export(ExportKind::StudyJson));
+                        actions.push(Action::press(KEY, "export-json"));
                     }
                 });
             }
@@ -215,7 +219,7 @@ fn summary_ui(ui: &mut Ui, r: &StudyResult) {
 
 impl Tab for StudyView {
     fn key(&self) -> &'static str {
-        "study"
+        KEY
     }
 
     fn runs_jobs(&self) -> bool {
@@ -256,21 +260,46 @@ impl Tab for StudyView {
         self.validation.link_opened();
     }
 
+    fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
+        let n = study::paper_cases(&Params::default()).len();
+        let b = |id: &'static str, label: String, help: String| {
+            Control::button(format!("{KEY}-{id}"), label, help, Action::press(KEY, id))
+        };
+        let mut out = match &self.state {
+            Study::Idle | Study::Failed(_) => {
+                vec![b("run", Rp::RunCases.fill(&[("n", &n)]), String::new())]
+            }
+            Study::Running(_) => vec![b("cancel", Rp::Cancel.t().into(), String::new())],
+            Study::Done(_) => vec![
+                b("run", Rp::RunAgain.t().into(), String::new()),
+                b("export-csv", Rp::ExportCurves.t().into(), String::new()),
+                b("export-json", Rp::ExportResults.t().into(), String::new()),
+            ],
+        };
+        out.extend(self.validation.control());
+        out
+    }
+
     fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
-        match action {
-            Action::StartStudy => Some(Reply {
+        let Action::Press { id, .. } = action else {
+            return None;
+        };
+        match *id {
+            "run" => Some(Reply {
                 show: self.start(),
                 ..Reply::default()
             }),
-            Action::CancelStudy => {
+            "cancel" => {
                 self.state = Study::Idle;
                 Some(Reply {
                     flash: Some(Ctl::StudyCancelled.t().into()),
                     ..Reply::default()
                 })
             }
-            Action::Export(k @ (ExportKind::StudyCsv | ExportKind::StudyJson)) => {
-                Some(self.export(*k))
+            "export-csv" | "export-json" => Some(self.export(*id == "export-csv")),
+            "checks" => {
+                self.validation.start();
+                Some(Reply::default())
             }
             _ => None,
         }

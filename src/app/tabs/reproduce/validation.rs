@@ -105,6 +105,26 @@ pub struct Done {
 
 impl Validation {
     /// Start (or restart) both checks.
+    /// Its Run (or Run again) button while no check runs, as both layers offer it.
+    pub fn control(&self) -> Option<crate::app::control::Control> {
+        if matches!(self.state, Checks::Running(_)) {
+            return None;
+        }
+        let label = if matches!(self.state, Checks::Done(_)) {
+            Va::RunAgain
+        } else {
+            Va::Run
+        };
+        let tip = Va::RunTip.fill(&[("steps", &count(fingerprint_steps()))]);
+        let a = crate::app::Action::press(super::KEY, "checks");
+        Some(crate::app::control::Control::button(
+            "study-checks",
+            label.t().into(),
+            tip,
+            a,
+        ))
+    }
+
     pub fn start(&mut self) {
         let replay = BatchItem {
             task: Task::AcadoReplay,
@@ -268,13 +288,9 @@ impl Validation {
             let done = (r.fingerprint_progress() * total as f64).round() as u64;
             ui.label(Va::Fingerprinting.fill(&[("done", &count(done)), ("n", &count(total))]));
         } else {
-            let label = if matches!(self.state, Checks::Done(_)) {
-                Va::RunAgain
-            } else {
-                Va::Run
-            };
-            let tip = Va::RunTip.fill(&[("steps", &count(total))]);
-            start = ui.button(label.t()).on_hover_text(tip).clicked();
+            if let Some(c) = self.control() {
+                start = c.widget(ui).on_hover_text(&c.help).clicked();
+            }
         }
         if start {
             self.start();

@@ -13,6 +13,7 @@ pub mod polar_job;
 pub mod polar_plot;
 mod rows;
 
+use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::capitalised;
@@ -25,6 +26,7 @@ use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::sliders::{Held, Look};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::theme;
+use crate::app::Reply;
 use crate::sim::polar::{forward_angles, PolarRow};
 use crate::sim::{Direction, Params};
 use egui::{RichText, Ui};
@@ -33,6 +35,9 @@ use polar_job::{Phase, PolarJob};
 use serde::Serialize;
 use serde_json::Value;
 use web_time::Instant;
+
+/// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
+pub const KEY: &str = "towing";
 
 /// The link entry that starts the polar when the link opens: `polar=on` or `polar=best`.
 pub const POLAR_KEY: &str = "polar";
@@ -389,7 +394,7 @@ pub struct TowingStatus<'a> {
 
 impl Tab for TowingView {
     fn key(&self) -> &'static str {
-        "towing"
+        KEY
     }
 
     fn runs_jobs(&self) -> bool {
@@ -437,6 +442,59 @@ impl Tab for TowingView {
             self.best = best;
             self.start_polar(params);
         }
+    }
+
+    fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
+        let running = self.running();
+        vec![
+            Control::button(
+                format!("{KEY}-polar"),
+                Tw::Compute.t().into(),
+                Tw::ComputeTip.t().into(),
+                Action::press(KEY, "polar"),
+            )
+            .disabled_if(running),
+            Control::toggle(
+                format!("{KEY}-best"),
+                Tw::Best.t().into(),
+                Tw::BestTip.t().into(),
+                self.best,
+                Action::Press {
+                    tab: KEY,
+                    id: "best",
+                    arg: (!self.best).into(),
+                },
+            ),
+            Control::button(
+                format!("{KEY}-polar-cancel"),
+                Tw::Cancel.t().into(),
+                String::new(),
+                Action::press(KEY, "polar-cancel"),
+            )
+            .disabled_if(!running),
+        ]
+    }
+
+    fn on_action(&mut self, action: &Action, params: &Params) -> Option<Reply> {
+        let Action::Press { id, arg, .. } = action else {
+            return None;
+        };
+        match *id {
+            "polar" => self.start_polar(params),
+            "best" => {
+                self.best = arg.as_bool()?;
+                if self.polar.is_some() {
+                    self.start_polar(params);
+                }
+            }
+            "polar-cancel" => {
+                if let Some(j) = &mut self.polar {
+                    j.cancel();
+                }
+            }
+            _ => return None,
+        }
+        Some(Reply::default())
     }
 
     fn readouts(&self, run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {

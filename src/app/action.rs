@@ -1,0 +1,101 @@
+//! How the page changes the app: every control of either layer (egui's widgets, the text
+//! layer's HTML) and every shortcut queues an [`Action`], applied at the end of the frame
+//! (`shell/actions.rs`). It imports no view, so every part of the app can speak it.
+
+use crate::app::engine::live::Speed;
+use crate::app::i18n;
+use crate::sim::Params;
+use serde_json::Value;
+
+/// The shell's own files (a tab's files are its own controls: see [`Action::Press`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportKind {
+    ConfigJson,
+    WindowCsv,
+    PhaseCsv,
+    Png,
+}
+
+/// A user action, queued while drawing and applied at the end of the frame (see
+/// `actions.rs`): how a view changes what is shared, since views only read [`Shared`].
+#[derive(Clone, Debug)]
+pub enum Action {
+    /// Set one parameter (restarts the run if valid).
+    Set(&'static str, Value),
+    /// Set several parameters at once (one restart), validated together; the reason is
+    /// shown on screen.
+    SetMany(Vec<(&'static str, Value)>, String),
+    /// Replace all parameters (preset, import), with the reason shown on screen.
+    Replace(Box<Params>, String),
+    Restart,
+    ResetAll,
+    TogglePause,
+    Step,
+    Speed(Speed),
+    CopyLink,
+    Export(ExportKind),
+    /// A control of a tab's own (its job's Run and Cancel, its presets, files, toggles and
+    /// form fields), answered by the tab whose key is `tab` ([`Tab::on_action`]), which alone
+    /// knows what `id` means; `arg` is the control's value (a toggle's new state, a preset's
+    /// index, a field's number) or null.
+    Press {
+        tab: &'static str,
+        id: &'static str,
+        arg: Value,
+    },
+    /// Fly these parameters (a sweep's best point) on the first tab (Flight).
+    FlyThis(Box<Params>),
+    DismissWarnings,
+    /// Show the tab with this key ([`Tab::key`]).
+    SetTab(&'static str),
+    /// Write the current link into the address bar (a tab's link part changed).
+    WriteUrl,
+    /// Show a short message in the status bar.
+    Flash(String),
+    /// Dark (true) or light theme; remembered by the browser.
+    SetDark(bool),
+    /// Large-text projector mode on or off; remembered by the browser.
+    SetProjector(bool),
+    /// Open lesson step N (0-based), set up as it needs; None closes the Learn panel.
+    Lesson(Option<usize>),
+    /// Open the Learn panel at the remembered step, or close it.
+    ToggleLearn,
+    /// Go this many steps forward (or back) in the open lesson.
+    LessonStep(i8),
+    /// Show (true) or hide the open lesson's answer.
+    ShowAnswer(bool),
+    /// The traction as sound on or off.
+    ToggleSound,
+    /// Show the page in this language; remembered by the browser.
+    SetLang(i18n::Lang),
+    /// Open (true) or close the list of keyboard shortcuts.
+    ShowShortcuts(bool),
+    /// A step of importing a configuration (the import dialog's buttons).
+    Import(Import),
+    /// Fly the last parameters that flew at least one loop without crashing (after a
+    /// crash; see `crash_help`).
+    BackToLastGood,
+}
+
+/// The steps of importing a configuration file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Import {
+    /// Open the dialog with the current parameters as its text.
+    Open,
+    /// Choose a file (the page's file picker; its text replaces the dialog's).
+    Choose,
+    /// Check the text and fly its parameters, or say what is wrong with it.
+    Apply,
+    Cancel,
+}
+
+impl Action {
+    /// A press of the tab `tab`'s control `id`, without a value.
+    pub fn press(tab: &'static str, id: &'static str) -> Self {
+        Action::Press {
+            tab,
+            id,
+            arg: Value::Null,
+        }
+    }
+}
