@@ -16,6 +16,7 @@ mod learn;
 mod screens;
 mod tabs;
 mod towing;
+mod twins;
 mod validation;
 mod views_fr;
 mod visual;

@@ -130,7 +130,6 @@ crate::catalogue! {
             "Moyenne de «\u{a0}{main}\u{a0}»\u{a0}: {d}\u{a0}% par rapport à «\u{a0}{base}\u{a0}».";
 
         // The Flight tab's view and controls.
-        ForceArrows => "force arrows on the kite", "flèches des forces sur le cerf-volant";
         TrailOption => "trail coloured by traction", "trace colorée selon la traction";
         CameraHelp => "The camera: drag the view or use the arrow keys; \"Reset view\" is on the view.",
             "La caméra\u{a0}: faites glisser la vue ou utilisez les flèches\u{a0}; «\u{a0}Vue initiale\u{a0}» est sur la vue.";
@@ -140,7 +139,7 @@ crate::catalogue! {
         ResetAll => "Reset All", "Tout réinitialiser";
         ResetView => "Reset view", "Vue initiale";
         ResetViewTip => "Back to the default camera", "Revenir à la caméra par défaut";
-        Forces => "forces", "forces";
+        Forces => "force arrows", "flèches";
         ForcesTip => "Show the force arrows on the kite", "Afficher les flèches des forces sur le cerf-volant";
 
         // The Compare tab.

@@ -183,6 +183,10 @@ impl KiteApp {
     pub fn frames(&self) -> u64 {
         self.page.frames
     }
+    /// Every tab's key, in the registry's order (tests iterate it).
+    pub fn tab_keys(&self) -> Vec<&'static str> {
+        self.tabs.keys()
+    }
     /// The key of the tab showing.
     pub fn tab(&self) -> &'static str {
         self.tabs.current_key()

@@ -186,7 +186,8 @@ fn build_controls(d: &Document, root: &Element, c: &Content) {
     }
 }
 
-/// A control's element: a `<button>`, or a `<label>` and an `<input type=range>` in a `<div>`.
+/// A control's element: a `<button>`, or a `<label>` and an `<input type=range>` (or
+/// `type=number`) in a `<div>`.
 fn control_element(d: &Document, c: &Control) -> Option<Element> {
     let id = format!("a11y-c-{}", c.id);
     match &c.kind {
@@ -197,7 +198,7 @@ fn control_element(d: &Document, c: &Control) -> Option<Element> {
             write_control(&b, c);
             Some(b)
         }
-        Kind::Range { .. } => {
+        Kind::Range { .. } | Kind::Number { .. } => {
             let div = d.create_element("div").ok()?;
             let label = d.create_element("label").ok()?;
             label.set_id(&format!("{id}-label"));
@@ -205,7 +206,12 @@ fn control_element(d: &Document, c: &Control) -> Option<Element> {
             label.set_text_content(Some(&c.label));
             let input = d.create_element("input").ok()?;
             input.set_id(&id);
-            let _ = input.set_attribute("type", "range");
+            let kind = if matches!(c.kind, Kind::Number { .. }) {
+                "number"
+            } else {
+                "range"
+            };
+            let _ = input.set_attribute("type", kind);
             let _ = div.append_child(&label);
             let _ = div.append_child(&input);
             write_control(&input, c);
@@ -235,6 +241,7 @@ fn write_control(el: &Element, c: &Control) {
                 let _ = el.remove_attribute("aria-disabled");
             }
         }
+        Kind::Number { min, max, value } => write_number(el, c, (*min, *max, *value)),
         Kind::Range {
             min,
             max,
@@ -255,6 +262,26 @@ fn write_control(el: &Element, c: &Control) {
                     input.set_value(&v);
                 }
             }
+        }
+    }
+}
+
+/// Write a number field's bounds and value (its step is any: a field takes what is typed).
+fn write_number(el: &Element, c: &Control, (min, max, value): (f64, f64, f64)) {
+    if let Some(label) = document().and_then(|d| by_id(&d, &format!("{}-label", el.id()))) {
+        set_text(&label, &c.label);
+    }
+    set_attr(el, "min", &min.to_string());
+    set_attr(el, "max", &max.to_string());
+    set_attr(el, "step", "any");
+    if let Some(input) = el.dyn_ref::<HtmlInputElement>() {
+        let v = value.to_string();
+        // Not while it is being typed in: the user's text stays until it is sent.
+        let typing = document()
+            .and_then(|d| d.active_element())
+            .is_some_and(|a| a.id() == el.id());
+        if input.value() != v && !typing {
+            input.set_value(&v);
         }
     }
 }

@@ -101,40 +101,11 @@ fn tabs(view: &View) -> Vec<Control> {
     out
 }
 
-/// The open lesson's Previous, Next and the answer's toggle.
+/// The open lesson's buttons, as its panel draws them.
 fn lesson(view: &View) -> Vec<Control> {
-    let Some(step) = view.lesson else {
-        return Vec::new();
-    };
-    let last = learn::STEP_COUNT - 1;
-    let shown = view.answer.is_some();
-    let answer = if shown {
-        Ax::HideAnswer
-    } else {
-        Ax::ShowAnswer
-    };
-    vec![
-        Control::button(
-            "lesson-back",
-            Ax::LessonBack.t().into(),
-            String::new(),
-            Action::LessonStep(-1),
-        )
-        .disabled_if(step == 0),
-        Control::button(
-            "lesson-next",
-            Ax::LessonNext.t().into(),
-            String::new(),
-            Action::LessonStep(1),
-        )
-        .disabled_if(step == last),
-        Control::button(
-            "lesson-answer",
-            answer.t().into(),
-            String::new(),
-            Action::ShowAnswer(!shown),
-        ),
-    ]
+    view.lesson.map_or_else(Vec::new, |step| {
+        learn::controls(step, view.answer.is_some())
+    })
 }
 
 /// The top bar's files and settings, the sound, Reset All and the list of every parameter.

@@ -9,6 +9,7 @@
 //! panel's buttons go forward and back; the browser remembers the last step.
 
 use super::platform;
+use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::i18n::common::Common;
 use crate::app::i18n::learn::L;
@@ -159,36 +160,8 @@ impl LearnPanel {
             ui.strong(L::Panel.t());
             ui.label(L::StepOf.fill(&[("n", &(self.step + 1)), ("m", &STEP_COUNT)]));
             ui.heading(step.title.t());
-            let back = ui.add_enabled(self.step > 0, egui::Button::new(L::Back.t()));
-            if back.on_hover_text(L::BackTip.t()).clicked() {
-                actions.push(Action::Lesson(Some(self.step - 1)));
-            }
-            let next = ui.add_enabled(self.step + 1 < STEP_COUNT, egui::Button::new(L::Next.t()));
-            if next.on_hover_text(L::NextTip.t()).clicked() {
-                actions.push(Action::Lesson(Some(self.step + 1)));
-            }
-            // In the header, so it never scrolls out of reach.
-            let toggle = if self.answer_shown {
-                L::HideAnswer
-            } else {
-                L::ShowAnswer
-            };
-            if ui.button(toggle.t()).clicked() {
-                actions.push(Action::ShowAnswer(!self.answer_shown));
-            }
-            if ui
-                .button(L::Again.t())
-                .on_hover_text(L::AgainTip.t())
-                .clicked()
-            {
-                actions.push(Action::Lesson(Some(self.step)));
-            }
-            if ui
-                .button(L::Close.t())
-                .on_hover_text(L::CloseTip.t())
-                .clicked()
-            {
-                actions.push(Action::Lesson(None));
+            for c in controls(self.step, self.answer_shown) {
+                c.show(ui, actions);
             }
         });
         // The question stays in sight above the explanation, which scrolls: on a phone the
@@ -210,6 +183,47 @@ impl LearnPanel {
                 }
             });
     }
+}
+
+/// The lesson's buttons at step `step`: Back, Next, the answer's toggle, "Set up again" and
+/// Close (the panel's header and the text layer's lesson group).
+pub fn controls(step: usize, answer_shown: bool) -> Vec<Control> {
+    let toggle = if answer_shown {
+        L::HideAnswer
+    } else {
+        L::ShowAnswer
+    };
+    let b =
+        |id: &str, label: L, tip: L, a| Control::button(id, label.t().into(), tip.t().into(), a);
+    vec![
+        b(
+            "lesson-back",
+            L::Back,
+            L::BackTip,
+            Action::Lesson(step.checked_sub(1)),
+        )
+        .disabled_if(step == 0),
+        b(
+            "lesson-next",
+            L::Next,
+            L::NextTip,
+            Action::Lesson(Some(step + 1)),
+        )
+        .disabled_if(step + 1 >= STEP_COUNT),
+        Control::button(
+            "lesson-answer",
+            toggle.t().into(),
+            String::new(),
+            Action::ShowAnswer(!answer_shown),
+        ),
+        b(
+            "lesson-again",
+            L::Again,
+            L::AgainTip,
+            Action::Lesson(Some(step)),
+        ),
+        b("lesson-close", L::Close, L::CloseTip, Action::Lesson(None)),
+    ]
 }
 
 /// The title of step `step`.

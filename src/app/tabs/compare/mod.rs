@@ -375,7 +375,19 @@ impl Tab for CompareView {
 
     fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
         let on = self.show_baselines;
+        let zoom = Control::toggle(
+            format!("{KEY}-zoom"),
+            Fl::Zoom.t().into(),
+            Fl::ZoomTip.t().into(),
+            self.zoom,
+            Action::Press {
+                tab: KEY,
+                id: "zoom",
+                arg: (!self.zoom).into(),
+            },
+        );
         vec![
+            zoom,
             Control::button(
                 format!("{KEY}-restart-both"),
                 Fl::RestartBoth.t().into(),
@@ -405,14 +417,16 @@ impl Tab for CompareView {
     }
 
     fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
-        let Action::Press {
-            id: "baselines",
-            arg,
-            ..
-        } = action
-        else {
+        let Action::Press { id, arg, .. } = action else {
             return None;
         };
+        if *id == "zoom" {
+            self.zoom = arg.as_bool()?;
+            return Some(Reply::default());
+        }
+        if *id != "baselines" {
+            return None;
+        }
         self.show_baselines = arg.as_bool()?;
         Some(Reply {
             restart: Some(Ctl::WhyBaselines.t().into()),

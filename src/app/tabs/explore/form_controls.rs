@@ -156,7 +156,7 @@ fn axis_controls(f: &Form, i: usize) -> Vec<Control> {
     out.push(number(
         n,
         format!("{} {}", axis_label(&axis.key), Ex::Points.t()),
-        String::new(),
+        Ex::PointsTip.fill(&[("min", &MIN_AXIS_POINTS), ("max", &MAX_AXIS_POINTS)]),
         pmin,
         pmax,
         axis.n as f64,

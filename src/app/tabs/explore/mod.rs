@@ -247,6 +247,17 @@ impl Tab for ExploreView {
     fn own_controls(&self, shared: &Shared) -> Vec<Control> {
         let mut out = self.form_controls(shared);
         if let Some(run) = &self.run {
+            out.push(Control::toggle(
+                format!("{KEY}-zoom"),
+                crate::app::i18n::flight::Fl::Zoom.t().into(),
+                crate::app::i18n::flight::Fl::ZoomTip.t().into(),
+                self.zoom,
+                Action::Press {
+                    tab: KEY,
+                    id: "zoom",
+                    arg: (!self.zoom).into(),
+                },
+            ));
             let best = crate::sim::sweep::best(run.rows(), self.metric);
             out.extend(best.and_then(|b| results::fly_this_control(run, b, shared)));
             out.extend([
@@ -324,6 +335,10 @@ impl Tab for ExploreView {
                 })
             }
             "export-csv" | "export-json" => Some(self.export(*id == "export-csv")),
+            "zoom" => {
+                self.zoom = arg.as_bool()?;
+                Some(Reply::default())
+            }
             field => self.form.set(field, arg, params).then(Reply::default),
         }
     }

@@ -13,6 +13,7 @@ use crate::app::tab::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::marks;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
+use crate::app::widgets::plots::SecondPlot;
 use crate::app::widgets::sphere::{self, Camera, FlightScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::summary::{plots_and_summary, PlotChoices};
@@ -72,9 +73,9 @@ impl FlightView {
 
     /// The controls panel, with this view's options in its "View" section.
     fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-        let (forces, trail) = (&mut self.show_forces, &mut self.show_trail);
+        // The force arrows' switch sits on the view itself (its top right corner).
+        let trail = &mut self.show_trail;
         self.controls.ui(ui, shared, actions, |ui| {
-            ui.checkbox(forces, Fl::ForceArrows.t());
             ui.checkbox(trail, Fl::TrailOption.t());
             ui.label(RichText::new(Fl::CameraHelp.t()).small());
         });
@@ -172,8 +173,8 @@ impl FlightView {
     fn view_buttons(&mut self, ui: &mut Ui, rect: egui::Rect) {
         let pad = 8.0;
         let btn = egui::Rect::from_min_size(
-            rect.right_top() + egui::vec2(-104.0 - pad, pad),
-            egui::vec2(104.0, 22.0),
+            rect.right_top() + egui::vec2(-120.0 - pad, pad),
+            egui::vec2(120.0, 22.0),
         );
         if ui
             .put(btn, egui::Button::new(Fl::ResetView.t()))
@@ -274,10 +275,39 @@ impl Tab for FlightView {
             };
             Control::toggle(format!("{KEY}-{id}"), label.into(), help.into(), on, a)
         };
-        vec![
+        let c = &self.plots;
+        let second = [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll]
+            .into_iter()
+            .enumerate()
+            .map(|(i, sp)| {
+                let a = Action::Press {
+                    tab: KEY,
+                    id: "second",
+                    arg: i.into(),
+                };
+                let id = format!("{KEY}-second-{i}");
+                Control::toggle(
+                    id,
+                    sp.label().into(),
+                    Fl::SecondPlot.t().into(),
+                    c.second == sp,
+                    a,
+                )
+            });
+        let mut out = vec![
+            toggle("zoom", Fl::Zoom.t(), Fl::ZoomTip.t(), c.zoom),
+            toggle(
+                "theory",
+                Fl::TheoryToggle.t(),
+                Fl::TheoryToggleTip.t(),
+                c.theory,
+            ),
+        ];
+        out.extend(second);
+        out.extend([
             toggle(
                 "forces",
-                Fl::ForceArrows.t(),
+                Fl::Forces.t(),
                 Fl::ForcesTip.t(),
                 self.show_forces,
             ),
@@ -288,7 +318,8 @@ impl Tab for FlightView {
                 Fl::ResetViewTip.t().into(),
                 Action::press(KEY, "reset-view"),
             ),
-        ]
+        ]);
+        out
     }
 
     fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
@@ -299,6 +330,12 @@ impl Tab for FlightView {
             "forces" => self.show_forces = arg.as_bool()?,
             "trail" => self.show_trail = arg.as_bool()?,
             "reset-view" => self.camera = Camera::default(),
+            "zoom" => self.plots.zoom = arg.as_bool()?,
+            "theory" => self.plots.theory = arg.as_bool()?,
+            "second" => {
+                let all = [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll];
+                self.plots.second = *all.get(arg.as_u64()? as usize)?;
+            }
             _ => return None,
         }
         Some(Reply::default())

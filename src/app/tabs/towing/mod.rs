@@ -85,7 +85,7 @@ impl TowingView {
         ui.heading(Tw::WindShip.t());
         let angle = Look {
             id: "towing wind angle",
-            label: Tw::Angle.t(),
+            label: crate::app::i18n::params::param_name("wind.angle_deg"),
             range: (-180.0, 180.0),
             unit: "°",
             idea: Tw::AngleIdea.t(),
