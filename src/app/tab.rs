@@ -8,11 +8,8 @@ use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::engine::meter::Meter;
 use crate::app::formats::permalink;
 use crate::app::i18n;
-use crate::sim::compare::Verdict;
 use crate::sim::live::Averages;
-use crate::sim::polar::PolarRow;
-use crate::sim::sweep::{Axis, SweepRow};
-use crate::sim::{Direction, Model, Params, StepOutput};
+use crate::sim::{Params, StepOutput};
 use egui::Ui;
 use serde_json::Value;
 use std::any::Any;
@@ -78,19 +75,6 @@ pub struct Shared<'a> {
     /// The newest parameters other than `params` that flew a loop without crashing (what
     /// [`Action::BackToLastGood`] restores; the defaults if none).
     pub last_good: &'a Params,
-}
-
-/// What a lesson step asks of the tabs (see [`Tab::lesson_setup`]).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct LessonSetup {
-    /// The flight view draws the force arrows.
-    pub show_forces: bool,
-    /// The live traction plot draws the simple theory beside the simulation.
-    pub show_theory: bool,
-    /// The Towing tab computes its polar.
-    pub polar: bool,
-    /// The tab it shows runs this preset of its own.
-    pub preset: Option<usize>,
 }
 
 /// What a tab answers when the shell offers it an [`Action`] it does not handle itself
@@ -204,15 +188,23 @@ pub trait Tab: Any {
     fn decided(&self, _run: Option<&LiveRun>) -> Option<(&'static str, String)> {
         None
     }
-    /// What the open lesson's answer needs from this tab, while it shows.
+    /// What the open lesson's answer needs from this tab's live runs, while it shows.
     fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, _facts: &mut Facts<'a>) {}
-    /// A lesson step opens (`shows`: it shows this tab) with these parameters.
-    fn lesson_setup(&mut self, _setup: &LessonSetup, _shows: bool, _params: &Params) {}
+    /// The answer of a lesson step that points at its part `part` ([`Spot::Part`]), in its
+    /// words, while it shows (None: it has no such part).
+    fn answer(&self, _part: &'static str, _run: &LiveRun, _facts: &Facts) -> Option<String> {
+        None
+    }
+    /// A lesson step that points at `spot` opens (`shows`: it shows this tab) with these
+    /// parameters: the tab sets itself up for it (the force arrows, its job).
+    fn lesson_setup(&mut self, _spot: Spot, _shows: bool, _params: &Params) {}
     /// Reset All: back to its initial state.
     fn reset(&mut self) {}
 }
 
-/// What a step points at: the view that draws it outlines it (see [`outline`]).
+/// What a step points at: the view that draws it outlines it (see [`outline`]). The
+/// widgets every tab may draw have their names; a tab's own part is named by the tab's key
+/// and a word of the tab's ([`Spot::Part`]), so a lesson about a tab names no tab here.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Spot {
     /// The flight sphere with the wind arrow.
@@ -223,14 +215,10 @@ pub enum Spot {
     Forces,
     /// The phase-averaged traction plot.
     PhasePlot,
-    /// The Compare tab's verdict and table.
-    CompareResults,
-    /// The Explore tab's results.
-    ExploreResults,
     /// The live traction plot (with the simple theory beside the simulation).
     TractionPlot,
-    /// The Towing tab's polar.
-    TowingPolar,
+    /// A part of a tab's own: the tab's key and the part's name, both the tab's.
+    Part(&'static str, &'static str),
 }
 
 /// The numbers the answers quote, gathered by the app while an answer shows.
@@ -243,17 +231,4 @@ pub struct Facts<'a> {
     /// The main run's and its baseline's averages (Flight tab).
     pub main: Option<&'a Averages>,
     pub baseline: Option<&'a Averages>,
-    /// The down/up verdict (Compare tab).
-    pub compare: Option<Verdict>,
-    /// The Explore tab's rows so far and its progress in [0, 1] (None when idle).
-    pub explore: Vec<&'a SweepRow>,
-    pub explore_progress: Option<f64>,
-    /// The keys the Explore tab swept (their ranges tell a best point on the edge).
-    pub explore_axes: Vec<Axis>,
-    /// The direction and model whose runs the Explore tab's heat map shows.
-    pub explore_map: Option<(Direction, Model)>,
-    /// The Towing tab's polar rows so far and its progress while it runs (None: not
-    /// running).
-    pub polar: Vec<&'a PolarRow>,
-    pub polar_progress: Option<f64>,
 }

@@ -8,6 +8,7 @@ use egui_kittest::Harness;
 use kiteloop::app::engine::live::Speed;
 use kiteloop::app::i18n::{self, common::Common, learn::L, Lang};
 use kiteloop::app::shell::learn::{self, STEP_COUNT};
+use kiteloop::app::Spot;
 use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::Params;
 
@@ -37,7 +38,7 @@ fn a_lesson_link_opens_its_step_set_up() {
             "step {n} starts from the defaults"
         );
         assert_eq!(app.speed(), Speed::X1);
-        assert_eq!(app.show_forces(), want.tabs.show_forces, "step {n}");
+        assert_eq!(app.show_forces(), want.spot == Spot::Forces, "step {n}");
         let status = app.status_json();
         assert_eq!(status["lesson"]["step"], n);
         assert_eq!(status["lesson"]["of"], STEP_COUNT);

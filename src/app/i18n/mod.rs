@@ -324,3 +324,9 @@ mod tests {
         assert!(placeholders("no {} here {not valid!}").is_empty());
     }
 }
+
+/// The fewest decimals, from `min` up to 6, at which `a` and `b` print differently (two
+/// means 0.3 % apart must not both read "1.71 kN").
+pub fn distinct_decimals(a: f64, b: f64, min: usize) -> usize {
+    (min..=6).find(|&k| num(a, k) != num(b, k)).unwrap_or(6)
+}

@@ -321,7 +321,7 @@ impl KiteApp {
             let run = self.runs.live();
             let mut facts = learn::facts(&self.ctx.params, run);
             self.tabs.current().lesson_facts(run, &mut facts);
-            learn::answer(self.learn.step, &facts)
+            learn::answer(self.learn.step, &facts, self.tabs.current(), run)
         })
     }
 

@@ -11,16 +11,14 @@
 use super::platform;
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
-use crate::app::i18n::common::Common;
 use crate::app::i18n::learn::L;
 use crate::app::i18n::{kn, num};
+use crate::app::tabs::{compare, explore, towing};
 use crate::app::widgets::spot::{Facts, Spot};
-use crate::app::{Action, KiteApp, LessonSetup};
+use crate::app::{Action, KiteApp, Tab};
 use crate::sim::live::Averages;
-use crate::sim::polar::forward_angles;
 use crate::sim::quasi_steady::QuasiSteady;
-use crate::sim::sweep::SweepRow;
-use crate::sim::{Direction, Model, Params};
+use crate::sim::Params;
 use egui::{RichText, Ui};
 
 /// One step: its texts, what it points at and the key of the tab it opens.
@@ -65,21 +63,21 @@ const STEPS: [Step; 8] = [
         title: L::T5,
         body: L::B5,
         question: L::Q5,
-        spot: Spot::CompareResults,
+        spot: Spot::Part(compare::KEY, compare::RESULTS),
         tab: "compare",
     },
     Step {
         title: L::T6,
         body: L::B6,
         question: L::Q6,
-        spot: Spot::ExploreResults,
+        spot: Spot::Part(explore::KEY, explore::RESULTS),
         tab: "explore",
     },
     Step {
         title: L::T7,
         body: L::B7,
         question: L::Q7,
-        spot: Spot::TowingPolar,
+        spot: Spot::Part(towing::KEY, towing::POLAR),
         tab: "towing",
     },
     Step {
@@ -94,9 +92,6 @@ const STEPS: [Step; 8] = [
 /// Number of steps (`#lesson=` takes 1 to this).
 pub const STEP_COUNT: usize = STEPS.len();
 
-/// The Explore preset step 6 runs (index into the Explore tab's `PRESETS`: "Figure size").
-pub const FIGURE_SIZE_PRESET: usize = 0;
-
 /// How a step sets the app up. Every step starts from the paper's defaults, so a link to
 /// step N shows the same thing in every classroom.
 #[derive(Clone, Debug, PartialEq)]
@@ -105,8 +100,8 @@ pub struct Setup {
     pub tab: &'static str,
     pub params: Params,
     pub speed: Speed,
-    /// What it asks of the tabs (force arrows, a preset of the tab it shows).
-    pub tabs: LessonSetup,
+    /// What it points at: each tab sets itself up for it (the force arrows, a job).
+    pub spot: Spot,
 }
 
 /// The setup of step `step` (0-based; clamped to the last).
@@ -116,12 +111,7 @@ pub fn setup(step: usize) -> Setup {
         tab: s.tab,
         params: Params::default(),
         speed: Speed::X1,
-        tabs: LessonSetup {
-            show_forces: s.spot == Spot::Forces,
-            show_theory: s.spot == Spot::TractionPlot,
-            polar: s.spot == Spot::TowingPolar,
-            preset: (s.spot == Spot::ExploreResults).then_some(FIGURE_SIZE_PRESET),
-        },
+        spot: s.spot,
     }
 }
 
@@ -245,17 +235,17 @@ pub fn question_text(step: usize) -> String {
     ])
 }
 
-/// The answer of step `step` from the app's numbers now, or why there is none yet.
-pub fn answer(step: usize, f: &Facts) -> String {
-    let found = match step.min(STEP_COUNT - 1) {
-        0 => Some(answer_sphere(f)),
-        1 => answer_tracking(f),
-        2 => answer_forces(f),
-        3 => answer_phase(f),
-        4 => answer_compare(f),
-        5 => return answer_explore(f),
-        6 => return answer_sailing(f),
-        _ => answer_crosswind(f),
+/// The answer of step `step` from the app's numbers now, or why there is none yet: a step
+/// about a tab's own part is answered by that tab (`tab`, the one showing).
+pub fn answer(step: usize, f: &Facts, tab: &dyn Tab, run: &LiveRun) -> String {
+    let found = match spot(step) {
+        Spot::Sphere => Some(answer_sphere(f)),
+        Spot::Tracking => answer_tracking(f),
+        Spot::Forces => answer_forces(f),
+        Spot::PhasePlot => answer_phase(f),
+        Spot::TractionPlot => answer_crosswind(f),
+        Spot::Part(key, part) if key == tab.key() => tab.answer(part, run, f),
+        Spot::Part(..) => None,
     };
     found.unwrap_or_else(|| L::NotYet.t().to_string())
 }
@@ -272,13 +262,6 @@ pub fn facts<'a>(params: &'a Params, run: &'a LiveRun) -> Facts<'a> {
         discard_s: run.discard_s(),
         main: Some(&run.run(0).avg),
         baseline: None,
-        compare: None,
-        explore: Vec::new(),
-        explore_progress: None,
-        explore_axes: Vec::new(),
-        explore_map: None,
-        polar: Vec::new(),
-        polar_progress: None,
     }
 }
 
@@ -306,7 +289,7 @@ impl KiteApp {
         self.runs.running = true;
         let current = self.tabs.current_key();
         for t in self.tabs.iter_mut() {
-            t.lesson_setup(&s.tabs, t.key() == s.tab, &s.params);
+            t.lesson_setup(s.spot, t.key() == s.tab, &s.params);
         }
         if s.tab != current {
             self.set_tab(s.tab);
@@ -353,11 +336,11 @@ mod tests {
             let s = setup(i);
             assert_eq!(s.params, Params::default());
             assert_eq!(s.speed, Speed::X1);
-            assert_eq!(s.tabs.show_forces, i == 2, "step {}", i + 1);
+            assert_eq!(s.spot == Spot::Forces, i == 2, "step {}", i + 1);
         }
         assert_eq!(setup(4).tab, "compare");
         assert_eq!(setup(5).tab, "explore");
-        assert_eq!(setup(5).tabs.preset, Some(FIGURE_SIZE_PRESET));
+        assert_eq!(setup(5).spot, Spot::Part(explore::KEY, explore::RESULTS));
         assert_eq!(setup(99).tab, "flight", "clamped to the last step");
     }
 
@@ -365,95 +348,20 @@ mod tests {
     fn the_towing_steps_open_the_polar_and_the_simple_theory() {
         let (seven, eight) = (setup(6), setup(7));
         assert_eq!((seven.tab, eight.tab), ("towing", "flight"));
-        assert!(seven.tabs.polar && !seven.tabs.show_theory);
-        assert!(eight.tabs.show_theory && !eight.tabs.polar);
+        let polar = Spot::Part(towing::KEY, towing::POLAR);
+        assert_eq!((seven.spot, eight.spot), (polar, Spot::TractionPlot));
         for i in 0..6 {
             assert!(
-                !setup(i).tabs.polar && !setup(i).tabs.show_theory,
+                ![polar, Spot::TractionPlot].contains(&spot(i)),
                 "step {}",
                 i + 1
             );
         }
-        assert_eq!((spot(6), spot(7)), (Spot::TowingPolar, Spot::TractionPlot));
-    }
-
-    /// A made-up figure-size sweep: (width, height, direction, mean N).
-    fn rows(cells: &[(f64, f64, &str, f64)]) -> Vec<SweepRow> {
-        cells
-            .iter()
-            .enumerate()
-            .map(|(i, &(w, h, d, mean))| {
-                let mut r: SweepRow = serde_json::from_value(serde_json::json!({
-                    "index": i, "values": {"path.width_deg": w, "path.height_deg": h},
-                    "direction": d, "model": "seed", "mean_traction_n": mean,
-                    "max_traction_n": mean, "min_traction_n": mean, "amplitude_pct": 50.0,
-                    "del_n": 1.0, "period_s": 8.0, "loops": 3, "tracking_rms_m": 0.5,
-                    "crashed": false, "crash_reason": null
-                }))
-                .expect("a row");
-                r.index = i;
-                r
-            })
-            .collect()
-    }
-
-    #[test]
-    fn step_6_answers_about_the_map_shown_and_says_when_the_best_is_on_the_edge() {
-        crate::app::i18n::set_lang(crate::app::i18n::Lang::En);
-        let made = rows(&[
-            (40.0, 15.0, "down", 1700.0),
-            (60.0, 15.0, "down", 1886.0),
-            (60.0, 10.0, "down", 0.0),
-            (40.0, 15.0, "up", 1710.0),
-            (60.0, 15.0, "up", 1800.0),
-            (60.0, 10.0, "up", 1940.0),
-        ]);
-        let (params, out) = (Params::default(), crate::sim::StepOutput::default());
-        let mut f = Facts {
-            params: &params,
-            out: &out,
-            discard_s: 20.0,
-            main: None,
-            baseline: None,
-            compare: None,
-            explore: made.iter().collect(),
-            explore_progress: None,
-            polar: Vec::new(),
-            polar_progress: None,
-            explore_axes: vec![
-                crate::sim::sweep::Axis::parse("path.width_deg=20:60:9").unwrap(),
-                crate::sim::sweep::Axis::parse("path.height_deg=5:25:5").unwrap(),
-            ],
-            explore_map: Some((Direction::Down, Model::Seed)),
-        };
-        let a = answer(5, &f);
-        assert!(
-            a.starts_with(
-                "On the map shown (down-loops), the best is 60° × 15° with 1.89 kN: 10.9 % more"
-            ),
-            "{a}"
-        );
-        assert!(
-            a.contains("It is the widest figure tried: widen the range"),
-            "{a}"
-        );
-        assert!(
-            a.contains(
-                "Switch the map to up-loops: there the best is 60° × 10° with 1.94 kN, 13.5 % more"
-            ),
-            "{a}"
-        );
-        f.explore_map = Some((Direction::Up, Model::Seed));
-        let a = answer(5, &f);
-        assert!(
-            a.starts_with("On the map shown (up-loops), the best is 60° × 10°"),
-            "{a}"
-        );
-        assert!(a.contains("the widest figure tried"), "{a}");
     }
 
     #[test]
     fn two_close_numbers_print_differently() {
+        use crate::app::i18n::distinct_decimals;
         assert_eq!(distinct_decimals(1.7108, 1.7062, 3), 3);
         assert_eq!(distinct_decimals(1.71049, 1.71041, 3), 4);
         assert_eq!(distinct_decimals(1.0, 1.0, 3), 6);

@@ -32,6 +32,10 @@ use serde_json::Value;
 
 /// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
 pub const KEY: &str = "compare";
+/// Its verdict and table (what a lesson points at).
+pub const RESULTS: &str = "results";
+
+mod lesson;
 
 /// The Compare tab's own state.
 pub struct CompareView {
@@ -153,7 +157,12 @@ impl CompareView {
                 }
                 results(ui, shared, actions, &mut self.zoom)
             });
-        outline(ui, out.inner_rect, shared.highlight, Spot::CompareResults);
+        outline(
+            ui,
+            out.inner_rect,
+            shared.highlight,
+            Spot::Part(KEY, RESULTS),
+        );
     }
 
     fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun, anim_s: f64) {
@@ -459,8 +468,8 @@ impl Tab for CompareView {
         vec![("verdict", Ax::Verdict.t().into(), verdict)]
     }
 
-    fn lesson_facts<'a>(&'a self, run: &'a LiveRun, facts: &mut Facts<'a>) {
-        facts.compare = Some(live_verdict(run));
+    fn answer(&self, part: &'static str, run: &LiveRun, _facts: &Facts) -> Option<String> {
+        (part == RESULTS).then(|| lesson::answer(&live_verdict(run)))?
     }
 
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {

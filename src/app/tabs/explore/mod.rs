@@ -6,6 +6,7 @@
 
 pub mod form;
 mod form_controls;
+mod lesson;
 pub mod plots;
 mod results;
 pub mod runner;
@@ -19,7 +20,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::{self, to_permalink};
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::explore::Ex;
-use crate::app::tab::{Action, LessonSetup, Reply, Shared, Tab};
+use crate::app::tab::{Action, Reply, Shared, Tab};
 use crate::app::tabs::explore::plots::HeatChoice;
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -33,6 +34,10 @@ use web_time::Instant;
 
 /// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
 pub const KEY: &str = "explore";
+/// Its results (what a lesson points at).
+pub const RESULTS: &str = "results";
+/// The preset a lesson about its results runs (index into `PRESETS`: "Figure size").
+pub const FIGURE_SIZE_PRESET: usize = 0;
 
 /// The Explore tab's own state: the form, the sweep, and what the plots show.
 pub struct ExploreView {
@@ -363,19 +368,26 @@ impl Tab for ExploreView {
         results::readouts(self.run.as_ref(), self.metric)
     }
 
-    fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, facts: &mut Facts<'a>) {
-        facts.explore = self.rows();
-        facts.explore_progress = Tab::progress(self);
-        if let Some(r) = &self.run {
-            facts.explore_axes = r.spec.axes.clone();
-            facts.explore_map =
-                (r.spec.axes.len() > 1).then_some((self.heat.direction, self.heat.model));
+    fn answer(&self, part: &'static str, _run: &LiveRun, _facts: &Facts) -> Option<String> {
+        if part != RESULTS {
+            return None;
         }
+        let run = self.run.as_ref();
+        let sweep = lesson::Sweep {
+            rows: self.rows(),
+            progress: Tab::progress(self),
+            axes: run.map_or_else(Vec::new, |r| r.spec.axes.clone()),
+            map: run
+                .filter(|r| r.spec.axes.len() > 1)
+                .map(|_| (self.heat.direction, self.heat.model)),
+        };
+        Some(lesson::answer(&sweep))
     }
 
-    fn lesson_setup(&mut self, setup: &LessonSetup, shows: bool, params: &Params) {
-        if let (true, Some(i)) = (shows, setup.preset) {
-            self.load_preset(i);
+    /// A lesson about its results runs the figure-size preset.
+    fn lesson_setup(&mut self, spot: Spot, shows: bool, params: &Params) {
+        if shows && spot == Spot::Part(KEY, RESULTS) {
+            self.load_preset(FIGURE_SIZE_PRESET);
             self.start(params);
         }
     }
@@ -395,7 +407,12 @@ impl Tab for ExploreView {
                     ui.heading(Ex::Heading.t());
                     self.results(ui, shared, actions);
                 });
-            outline(ui, out.inner_rect, shared.highlight, Spot::ExploreResults);
+            outline(
+                ui,
+                out.inner_rect,
+                shared.highlight,
+                Spot::Part(KEY, RESULTS),
+            );
         });
     }
 

@@ -9,7 +9,7 @@ use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
-use crate::app::tab::{Action, LessonSetup, Shared, Tab, WIDE_WIDTH};
+use crate::app::tab::{Action, Shared, Tab, WIDE_WIDTH};
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::marks;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -384,9 +384,9 @@ impl Tab for FlightView {
         facts.baseline = (run.len() > 1).then(|| &run.run(1).avg);
     }
 
-    fn lesson_setup(&mut self, setup: &LessonSetup, _shows: bool, _params: &Params) {
-        self.show_forces = setup.show_forces;
-        self.plots.theory = setup.show_theory;
+    fn lesson_setup(&mut self, spot: Spot, _shows: bool, _params: &Params) {
+        self.show_forces = spot == Spot::Forces;
+        self.plots.theory = spot == Spot::TractionPlot;
     }
 
     fn reset(&mut self) {

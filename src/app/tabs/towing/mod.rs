@@ -21,7 +21,7 @@ use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
-use crate::app::tab::{Action, LessonSetup, Shared, Tab};
+use crate::app::tab::{Action, Shared, Tab};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::sliders::{Held, Look};
 use crate::app::widgets::spot::{outline, Facts, Spot};
@@ -38,6 +38,10 @@ use web_time::Instant;
 
 /// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
 pub const KEY: &str = "towing";
+/// Its polar (what a lesson points at).
+pub const POLAR: &str = "polar";
+
+mod lesson;
 
 /// The link entry that starts the polar when the link opens: `polar=on` or `polar=best`.
 pub const POLAR_KEY: &str = "polar";
@@ -140,7 +144,7 @@ impl TowingView {
         let top = ui.cursor().min;
         self.polar_parts(ui, shared, actions, h);
         let r = egui::Rect::from_min_max(top, ui.min_rect().max);
-        outline(ui, r, shared.highlight, Spot::TowingPolar);
+        outline(ui, r, shared.highlight, Spot::Part(KEY, POLAR));
     }
 
     fn polar_parts(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
@@ -506,15 +510,22 @@ impl Tab for TowingView {
         })
     }
 
-    fn lesson_facts<'a>(&'a self, _run: &'a LiveRun, facts: &mut Facts<'a>) {
-        if let Some(j) = &self.polar {
-            facts.polar = j.rows().iter().collect();
-            facts.polar_progress = (j.phase() == Phase::Running).then(|| j.progress());
+    fn answer(&self, part: &'static str, _run: &LiveRun, facts: &Facts) -> Option<String> {
+        if part != POLAR {
+            return None;
         }
+        let rows: Vec<_> = self.polar.iter().flat_map(|j| j.rows()).collect();
+        let progress = self
+            .polar
+            .as_ref()
+            .filter(|j| j.phase() == Phase::Running)
+            .map(|j| j.progress());
+        Some(lesson::answer(&rows, progress, facts))
     }
 
-    fn lesson_setup(&mut self, setup: &LessonSetup, shows: bool, params: &Params) {
-        if shows && setup.polar {
+    /// A lesson about its polar computes it (without the best placement: quick).
+    fn lesson_setup(&mut self, spot: Spot, shows: bool, params: &Params) {
+        if shows && spot == Spot::Part(KEY, POLAR) {
             self.best = false;
             self.start_polar(params);
         }
