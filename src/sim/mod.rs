@@ -25,6 +25,7 @@ pub mod protocol;
 pub mod quasi_steady;
 pub mod report;
 pub mod schedule;
+pub mod ship;
 pub mod simulation;
 pub mod studies;
 pub mod study;

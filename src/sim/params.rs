@@ -212,7 +212,9 @@ impl Default for WindParams {
     }
 }
 
-/// Ship (paper Table 1, eq. 7).
+/// Ship (paper Table 1, eq. 7), its hull's resistance and its engine (src/sim/ship/,
+/// docs/MODEL.md, "The ship at sea"). Only `speed_m_s` and `attach_height_m` enter a run;
+/// the rest is read by the fuel and speed modes and the force matrix.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ShipParams {
@@ -221,13 +223,65 @@ pub struct ShipParams {
     /// Height of the attachment point A above the sea (and the lever arm of the heeling
     /// moment of the line's sideways pull), m. Default 1.
     pub attach_height_m: f64,
+    /// How the hull's resistance R(V) is computed: `quadratic` R = R₀ (V/V₀)² through the
+    /// resistance point, or `holtrop-mennen` (1982) from `ship.hull.*`. Default `quadratic`.
+    pub resistance: ResistanceModel,
+    /// The resistance point's resistance R₀ (calm-water total resistance at V₀), N.
+    /// Default 2000 (an illustrative small boat for the paper's 5 m² kite, not from the
+    /// paper).
+    pub resistance_n: f64,
+    /// The resistance point's speed V₀, m/s. Default 5 (the towing studies' ship speed).
+    pub resistance_speed_m_s: f64,
+    /// Total propulsive efficiency η_T from engine power to towing power, P_E = η_T P_B, –.
+    /// Default 0.7 (IMO MEPC.1/Circ.815's default for f_eff·P_eff).
+    pub transmission_efficiency: f64,
+    /// The engine (brake) power P_B that speed mode holds fixed, W. Default 14 285.714…
+    /// = R₀ V₀ / η_T, the power that drives the default hull at V₀.
+    pub engine_power_w: f64,
+    /// Specific fuel oil consumption of the main engine, g/kWh. Default 190 (the value
+    /// IMO's EEDI calculation guidelines take for a main engine without test-bed data).
+    pub sfoc_g_per_kwh: f64,
+    /// The hull's form for `holtrop-mennen`.
+    pub hull: super::ship::HullForm,
 }
+
+/// The hull resistance model of [`ShipParams::resistance`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum ResistanceModel {
+    /// R = R₀ (V/V₀)², calibrated at one documented point.
+    #[default]
+    #[serde(rename = "quadratic")]
+    Quadratic,
+    /// Holtrop & Mennen (1982) from the hull's main dimensions and form coefficients.
+    #[serde(rename = "holtrop-mennen")]
+    HoltropMennen,
+}
+
+impl ResistanceModel {
+    /// The key value used in JSON, CLI and permalink.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ResistanceModel::Quadratic => "quadratic",
+            ResistanceModel::HoltropMennen => "holtrop-mennen",
+        }
+    }
+}
+
+/// The default engine power: R₀ V₀ / η_T of the default hull, W.
+pub const DEFAULT_ENGINE_POWER_W: f64 = 2000.0 * 5.0 / 0.7;
 
 impl Default for ShipParams {
     fn default() -> Self {
         Self {
             speed_m_s: 0.0,
             attach_height_m: 1.0,
+            resistance: ResistanceModel::Quadratic,
+            resistance_n: 2000.0,
+            resistance_speed_m_s: 5.0,
+            transmission_efficiency: 0.7,
+            engine_power_w: DEFAULT_ENGINE_POWER_W,
+            sfoc_g_per_kwh: 190.0,
+            hull: super::ship::HullForm::default(),
         }
     }
 }

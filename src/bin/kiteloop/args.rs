@@ -3,6 +3,7 @@
 //! progress bar of a long run.
 
 use kiteloop::sim::keys;
+use kiteloop::sim::ship::Preset;
 use kiteloop::sim::Params;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -15,15 +16,28 @@ pub(crate) fn invalid(msg: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(2)
 }
 
-pub(crate) fn build_params(config: Option<&PathBuf>, set: &[String]) -> Result<Params, String> {
-    let mut p = match config {
-        Some(f) => {
-            let text = std::fs::read_to_string(f)
-                .map_err(|e| format!("cannot read {}: {e}", f.display()))?;
-            keys::params_from_json_str(&text).map_err(|e| format!("{}: {e}", f.display()))?
-        }
+/// The parameters of `--preset`, then `--config` on top, then every `--set` on top.
+pub(crate) fn build_params(
+    preset: Option<&str>,
+    config: Option<&PathBuf>,
+    set: &[String],
+) -> Result<Params, String> {
+    let mut p = match preset {
+        Some(name) => Preset::parse(name).map_err(|e| e.to_string())?.params(),
         None => Params::default(),
     };
+    if let Some(f) = config {
+        let text =
+            std::fs::read_to_string(f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+        let file = |e: String| format!("{}: {e}", f.display());
+        if preset.is_none() {
+            p = keys::params_from_json_str(&text).map_err(|e| file(e.to_string()))?;
+        } else {
+            let v: serde_json::Value =
+                serde_json::from_str(&text).map_err(|e| file(format!("invalid JSON: {e}")))?;
+            keys::apply_json(&mut p, &v).map_err(|e| file(e.to_string()))?;
+        }
+    }
     apply_sets(&mut p, set)?;
     keys::validate(&p).map_err(|e| e.to_string())?;
     Ok(p)

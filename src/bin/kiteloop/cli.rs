@@ -30,6 +30,10 @@ enum Format {
 enum Cmd {
     /// Run one simulation and print the phase-averaged traction statistics.
     Run {
+        /// Start from a preset (paper, dadd, beluga, michael-a, skysails-320); --config and
+        /// --set apply on top.
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
         /// JSON config file (nested groups or dotted keys; see `kiteloop params`).
         #[arg(long, value_name = "FILE.json")]
         config: Option<PathBuf>,
@@ -48,6 +52,10 @@ enum Cmd {
     },
     /// Fly the same parameters as down-loops and as up-loops and say which pulls more.
     Compare {
+        /// Start from a preset (paper, dadd, beluga, michael-a, skysails-320); --config and
+        /// --set apply on top.
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
         /// JSON config file (nested groups or dotted keys; see `kiteloop params`); it
         /// must not set path.direction.
         #[arg(long, value_name = "FILE.json")]
@@ -116,19 +124,21 @@ pub fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Cmd::Run {
+            preset,
             config,
             set,
             format,
             csv,
             phase_csv,
         } => {
-            let p = match build_params(config.as_ref(), &set) {
+            let p = match build_params(preset.as_deref(), config.as_ref(), &set) {
                 Ok(p) => p,
                 Err(e) => return invalid(e),
             };
             run(p, format, csv, phase_csv)
         }
         Cmd::Compare {
+            preset,
             config,
             set,
             format,
@@ -148,7 +158,10 @@ pub fn main() -> ExitCode {
             {
                 return invalid("--set wind.seed: the comparison varies this key (--seeds)");
             }
-            match (build_params(config.as_ref(), &set), seeds) {
+            match (
+                build_params(preset.as_deref(), config.as_ref(), &set),
+                seeds,
+            ) {
                 (Ok(p), None) => compare(&p, format),
                 (Ok(p), Some(s)) => compare_seeds(&p, s, format),
                 (Err(e), _) => invalid(e),

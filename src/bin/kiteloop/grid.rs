@@ -27,6 +27,10 @@ pub struct GridArgs {
     /// Models flown at each point.
     #[arg(long, value_name = "LIST", default_value = "seed")]
     pub models: String,
+    /// Start from a preset: paper (the defaults), dadd, beluga, michael-a, skysails-320
+    /// (docs/MODEL.md, "Presets"); --config and --set apply on top.
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
     /// JSON config file for the base parameters.
     #[arg(long, value_name = "FILE.json")]
     pub config: Option<PathBuf>,
@@ -78,7 +82,7 @@ impl GridArgs {
                 ));
             }
         }
-        let base = build_params(self.config.as_ref(), &self.set)?;
+        let base = build_params(self.preset.as_deref(), self.config.as_ref(), &self.set)?;
         let shard = self
             .shard
             .as_deref()
