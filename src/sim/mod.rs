@@ -13,6 +13,7 @@ pub mod findings;
 pub mod keys;
 pub mod live;
 pub mod loop_clock;
+pub mod matrix;
 pub mod numbers;
 pub mod output;
 pub mod palette;

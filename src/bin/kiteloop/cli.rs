@@ -81,6 +81,10 @@ enum Cmd {
     Fly(crate::validate::FlyArgs),
     /// The pull at the ship at every true wind angle (a force polar), both directions.
     Polar(crate::polar::PolarArgs),
+    /// The IMO force matrix: the kite's forward pull over wind speed × angle off the bow.
+    Matrix(crate::matrix::MatrixArgs),
+    /// One wind and one ship: fuel saved at the ship's speed, or speed gained at its power.
+    Ship(crate::ship::ShipArgs),
     /// List every parameter key with its default, unit and allowed range.
     Params {
         /// Output format.
@@ -119,6 +123,8 @@ pub fn main() -> ExitCode {
         Cmd::Validate(a) => crate::validate::validate(a),
         Cmd::Fly(a) => crate::validate::fly_schedule(a),
         Cmd::Polar(a) => crate::polar::polar(a),
+        Cmd::Matrix(a) => crate::matrix::matrix(a),
+        Cmd::Ship(a) => crate::ship::ship(a),
         Cmd::Params { format } => {
             print_params(format);
             ExitCode::SUCCESS

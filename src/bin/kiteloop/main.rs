@@ -10,11 +10,15 @@ mod cli;
 #[cfg(not(target_arch = "wasm32"))]
 mod grid;
 #[cfg(not(target_arch = "wasm32"))]
+mod matrix;
+#[cfg(not(target_arch = "wasm32"))]
 mod plot;
 #[cfg(not(target_arch = "wasm32"))]
 mod polar;
 #[cfg(not(target_arch = "wasm32"))]
 mod polar_plot;
+#[cfg(not(target_arch = "wasm32"))]
+mod ship;
 #[cfg(not(target_arch = "wasm32"))]
 mod studies;
 #[cfg(not(target_arch = "wasm32"))]
