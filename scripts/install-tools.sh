@@ -140,6 +140,16 @@ else
   step_done "installed ($got)"
 fi
 
+# --- GNU parallel (Debian package): tests/matrix_cli.rs runs the matrix's shards through it,
+# as docs/SHARDS.md shows for many machines
+step "parallel"
+if command -v parallel >/dev/null 2>&1; then
+  step_done "present ($(parallel --version 2>/dev/null | head -1))"
+else
+  apt_install parallel
+  step_done "installed ($(parallel --version 2>/dev/null | head -1))"
+fi
+
 if [ "$WANT_BROWSER" -eq 1 ]; then
   # --- Chromium (Debian package; never a Playwright-downloaded browser)
   step "chromium"
