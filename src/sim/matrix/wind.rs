@@ -122,9 +122,10 @@ impl WindMatrix {
 /// IMO's effective power of the kite over a wind matrix.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EffectivePower {
-    /// Σ F_ij W_ij, kN (a cell that did not fly counts 0: the kite is not flown there).
+    /// Σ F_ij W_ij, kN. A cell that did not fly, or whose pull is not forward, counts 0:
+    /// the kite stays parked there.
     pub mean_force_kn: f64,
-    /// The probability of the cells that did not fly, –.
+    /// The probability of the cells that count 0 (no flight, or no forward pull), –.
     pub unflown_probability: f64,
     /// f_eff·P_eff = (0.5144 V_ref[kn] / η_T) Σ F_ij W_ij − Σ P_ij W_ij, kW (P_ij = 0).
     pub feff_peff_kw: f64,
@@ -146,8 +147,8 @@ pub fn effective_power(
     for c in cells {
         let w = wind.p[c.index];
         match c.force_kn {
-            Some(x) => f += x * w,
-            None => unflown += w,
+            Some(x) if x > 0.0 => f += x * w,
+            _ => unflown += w,
         }
     }
     let v_kn = v_ref_m_s / crate::sim::ship::KNOT_M_S;
