@@ -30,6 +30,10 @@ enum Format {
 enum Cmd {
     /// Run one simulation and print the phase-averaged traction statistics.
     Run {
+        /// Start from a preset (paper, dadd, beluga, michael-a, skysails-320); --config and
+        /// --set apply on top.
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
         /// JSON config file (nested groups or dotted keys; see `kiteloop params`).
         #[arg(long, value_name = "FILE.json")]
         config: Option<PathBuf>,
@@ -48,6 +52,10 @@ enum Cmd {
     },
     /// Fly the same parameters as down-loops and as up-loops and say which pulls more.
     Compare {
+        /// Start from a preset (paper, dadd, beluga, michael-a, skysails-320); --config and
+        /// --set apply on top.
+        #[arg(long, value_name = "NAME")]
+        preset: Option<String>,
         /// JSON config file (nested groups or dotted keys; see `kiteloop params`); it
         /// must not set path.direction.
         #[arg(long, value_name = "FILE.json")]
@@ -73,6 +81,10 @@ enum Cmd {
     Fly(crate::validate::FlyArgs),
     /// The pull at the ship at every true wind angle (a force polar), both directions.
     Polar(crate::polar::PolarArgs),
+    /// The IMO force matrix: the kite's forward pull over wind speed × angle off the bow.
+    Matrix(crate::matrix::MatrixArgs),
+    /// One wind and one ship: fuel saved at the ship's speed, or speed gained at its power.
+    Ship(crate::ship::ShipArgs),
     /// List every parameter key with its default, unit and allowed range.
     Params {
         /// Output format.
@@ -111,24 +123,28 @@ pub fn main() -> ExitCode {
         Cmd::Validate(a) => crate::validate::validate(a),
         Cmd::Fly(a) => crate::validate::fly_schedule(a),
         Cmd::Polar(a) => crate::polar::polar(a),
+        Cmd::Matrix(a) => crate::matrix::matrix(a),
+        Cmd::Ship(a) => crate::ship::ship(a),
         Cmd::Params { format } => {
             print_params(format);
             ExitCode::SUCCESS
         }
         Cmd::Run {
+            preset,
             config,
             set,
             format,
             csv,
             phase_csv,
         } => {
-            let p = match build_params(config.as_ref(), &set) {
+            let p = match build_params(preset.as_deref(), config.as_ref(), &set) {
                 Ok(p) => p,
                 Err(e) => return invalid(e),
             };
             run(p, format, csv, phase_csv)
         }
         Cmd::Compare {
+            preset,
             config,
             set,
             format,
@@ -148,7 +164,10 @@ pub fn main() -> ExitCode {
             {
                 return invalid("--set wind.seed: the comparison varies this key (--seeds)");
             }
-            match (build_params(config.as_ref(), &set), seeds) {
+            match (
+                build_params(preset.as_deref(), config.as_ref(), &set),
+                seeds,
+            ) {
                 (Ok(p), None) => compare(&p, format),
                 (Ok(p), Some(s)) => compare_seeds(&p, s, format),
                 (Err(e), _) => invalid(e),
