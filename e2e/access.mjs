@@ -201,7 +201,7 @@ export function registerAccessTests(deps) {
       const slow = await l.page.locator('[id="a11y-c-speed-x0.25"]').textContent();
       assert(slow.includes('×0,25'), `the slow speed in French: ${JSON.stringify(slow)}`);
       await watchLiveRegion(l.page);
-      await press(l.page.getByRole('button', { name: 'Afficher la réponse' }));
+      await press(l.page.getByRole('button', { name: 'Voir la réponse' }));
       const answer = l.page.getByRole('listitem').filter({ hasText: /^Réponse\s: / });
       await answer.waitFor({ state: 'attached', timeout: 10_000 });
       // The answer is spoken, not only written.
@@ -220,12 +220,12 @@ export function registerAccessTests(deps) {
     try {
       await k.waitState((s) => s.lesson && s.lesson.step === 1 && s.frames > 5, 'lesson 1');
       const focusNow = () => k.page.evaluate(() => ({ id: document.activeElement.id, tag: document.activeElement.tagName, off: document.activeElement.getAttribute('aria-disabled') }));
-      const back = k.page.getByRole('button', { name: 'Previous lesson step' });
+      const back = k.page.getByRole('button', { name: 'Previous step' });
       await press(back);
       await sleep(400);
       let f = await focusNow();
       assert(f.id === 'a11y-c-lesson-back' && f.off === 'true', `after Previous at step 1 the focus is on ${JSON.stringify(f)}`);
-      const next = k.page.getByRole('button', { name: 'Next lesson step' });
+      const next = k.page.getByRole('button', { name: 'Next step' });
       await next.focus();
       const seen = [];
       for (let want = 2; want <= 8; want++) {

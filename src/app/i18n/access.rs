@@ -52,15 +52,11 @@ crate::catalogue! {
         Shown => "Shown: {value}", "Affiché\u{a0}: {value}";
         MoreGroup => "Study, link and lessons", "Étude, lien et leçons";
         LearnHelp => "Open or close the guided lessons (key L)", "Ouvrir ou fermer les leçons guidées (touche L)";
-        LessonBack => "Previous lesson step", "Étape précédente";
-        LessonNext => "Next lesson step", "Étape suivante";
-        ShowAnswer => "Show the answer", "Afficher la réponse";
         Sound => "Sound", "Son";
         SoundHelp => "Hear the traction: the pitch follows the line's force (one octave per kN), a tick marks each new loop (key S)",
             "Entendre la traction\u{a0}: la hauteur du son suit la force de la ligne (une octave par kN), un clic marque chaque nouvelle boucle (touche S)";
         SoundOn => "Sound on: the pitch follows the traction, a tick marks each loop.", "Son activé\u{a0}: la hauteur suit la traction, un clic marque chaque boucle.";
         SoundOff => "Sound off.", "Son coupé.";
-        HideAnswer => "Hide the answer", "Masquer la réponse";
         // Announcements (the one polite live region).
         SayPlaying => "Playing.", "Lecture.";
         SayPaused => "Paused at {t} s.", "En pause à {t} s.";

@@ -6,9 +6,9 @@ crate::catalogue! {
     pub enum L {
         Panel => "Learn", "Apprendre";
         StepOf => "Step {n} of {m}", "Étape {n} sur {m}";
-        Back => "‹ Back", "‹ Retour";
+        Back => "‹ Previous step", "‹ Étape précédente";
         BackTip => "The previous step (Page Up)", "L'étape précédente (Page préc.)";
-        Next => "Next ›", "Suivant ›";
+        Next => "Next step ›", "Étape suivante ›";
         NextTip => "The next step (Page Down)", "L'étape suivante (Page suiv.)";
         ShowAnswer => "Show the answer", "Voir la réponse";
         HideAnswer => "Hide the answer", "Cacher la réponse";

@@ -122,7 +122,7 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("ship.hull.stern_coefficient", "", real(-25.0, 10.0, false, false), "Holtrop–Mennen: stern shape C_stern (−25 pram with gondola, −10 V, 0 normal, 10 U with Hogner stern)"),
             spec!("ship.hull.water_density_kg_m3", "kg/m³", real(990.0, 1040.0, false, false), "density of the water"),
             spec!("ship.hull.water_viscosity_m2_s", "m²/s", real(5e-7, 2e-6, false, false), "kinematic viscosity of the water (ITTC-57 friction)"),
-            spec!("kite.mass_kg", "kg", POS(1e5), "kite mass (Table 1); up to 100 t for the presets' scaled kites (docs/MODEL.md, \"Presets\")"),
+            spec!("kite.mass_kg", "kg", POS(1e5), "kite mass (Table 1)"),
             spec!("kite.yaw_inertia_kg_m2", "kg·m²", POS(1e8), "yaw inertia I_zz (eq. 9)"),
             spec!("kite.area_m2", "m²", POS(1000.0), "kite area A_b (eqs. 4, 5, 10)"),
             spec!("kite.span_m", "m", POS(100.0), "kite span b (eq. 10)"),

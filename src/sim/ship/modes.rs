@@ -109,7 +109,7 @@ fn check_point(p: &Params) -> Result<(), ShipError> {
             return Err(ParamError {
                 key: key.into(),
                 value: x.to_string(),
-                message: "the resistance point must be positive; allowed (0, ∞)".into(),
+                message: "the resistance point must be positive; allowed > 0".into(),
             });
         }
     }

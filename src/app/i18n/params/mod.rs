@@ -23,7 +23,14 @@ pub struct ParamText {
 }
 
 mod entries;
+mod ship;
 use entries::ENTRIES;
+use ship::SHIP_ENTRIES;
+
+/// Every key's words: the kite's and the ship's hull and engine's.
+fn all_entries() -> impl Iterator<Item = &'static entries::Entry> {
+    ENTRIES.iter().chain(SHIP_ENTRIES)
+}
 
 /// The words of `key` in the current language (None for a key not in `specs()`).
 pub fn param_text(key: &str) -> Option<ParamText> {
@@ -33,7 +40,7 @@ pub fn param_text(key: &str) -> Option<ParamText> {
 /// The words of `key` in `lang` (None for a key not in `specs()`).
 pub fn param_text_in(lang: Lang, key: &str) -> Option<ParamText> {
     let doc = keys::spec(key)?.doc;
-    let e = ENTRIES.iter().find(|e| e.key == key)?;
+    let e = all_entries().find(|e| e.key == key)?;
     Some(match lang {
         Lang::En => ParamText {
             name: e.en[0],
@@ -141,7 +148,7 @@ mod tests {
     #[test]
     fn every_entry_is_a_key_of_specs_once_and_in_spec_order() {
         let mut seen = BTreeSet::new();
-        for e in ENTRIES {
+        for e in all_entries() {
             assert!(
                 keys::spec(e.key).is_some(),
                 "{}: not a key of specs()",
@@ -149,9 +156,18 @@ mod tests {
             );
             assert!(seen.insert(e.key), "{}: two entries", e.key);
         }
-        let order: Vec<&str> = ENTRIES.iter().map(|e| e.key).collect();
         let specs: Vec<&str> = keys::specs().iter().map(|s| s.key).collect();
-        assert_eq!(order, specs, "entries follow specs() order");
+        assert_eq!(seen.len(), specs.len(), "every key has its words");
+        for table in [ENTRIES, SHIP_ENTRIES] {
+            let at: Vec<usize> = table
+                .iter()
+                .map(|e| specs.iter().position(|k| *k == e.key).unwrap())
+                .collect();
+            assert!(
+                at.windows(2).all(|w| w[0] < w[1]),
+                "entries follow specs() order"
+            );
+        }
     }
 
     #[test]
@@ -171,7 +187,7 @@ mod tests {
 
     /// The symbols of `s`: words with an underscore, a Greek letter or a bar (`|w_a|`).
     fn symbols(s: &str) -> BTreeSet<String> {
-        s.split(|c: char| c.is_whitespace() || "(),;".contains(c))
+        s.split(|c: char| c.is_whitespace() || "(),;:".contains(c))
             .filter(|w| {
                 w.contains('_')
                     || w.chars()
@@ -204,7 +220,7 @@ mod tests {
 
     #[test]
     fn french_typography() {
-        for e in ENTRIES {
+        for e in all_entries() {
             for text in e.fr {
                 let faults = french_typography_faults(text);
                 assert!(faults.is_empty(), "{}: {faults:?}", e.key);
