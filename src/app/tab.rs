@@ -93,25 +93,79 @@ pub struct Reply {
     pub save: Option<(&'static str, &'static str, Vec<u8>)>,
 }
 
+/// What a tab is called and what it does, in the page's language now ([`Tab::info`]).
+pub struct TabInfo {
+    /// Its name in the link (`view=`) and in the status (`tab`, and the key of its part).
+    pub key: &'static str,
+    /// Other names a link's `view=` may give it (the top bar's name of a tab whose key is
+    /// older than its label); the status and the links it writes keep `key`.
+    pub link_names: &'static [&'static str],
+    /// The top bar's label, and the shorter one of a phone.
+    pub label: &'static str,
+    pub short_label: &'static str,
+    /// The top bar's tooltip.
+    pub tooltip: &'static str,
+    /// The key that shows it, and what the shortcuts list says of it.
+    pub shortcut: (egui::Key, &'static str),
+    /// It runs batch jobs (sweeps, the study, the polar): while it shows, the pool's
+    /// workers start ahead of its first job.
+    pub runs_jobs: bool,
+    /// Its view offers the loop direction (down/up); false where both directions fly
+    /// (Compare), and the text layer then offers none either.
+    pub chooses_direction: bool,
+}
+
+/// A tab's background job as the shell sees it ([`Tab::work`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Work {
+    /// Progress in [0, 1].
+    pub progress: f64,
+    /// It runs in Web Workers (the page then only draws progress).
+    pub in_workers: bool,
+}
+
+/// The shell's way of asking a tab its [`TabInfo`] piece by piece.
+impl dyn Tab {
+    pub fn key(&self) -> &'static str {
+        self.info().key
+    }
+    pub fn link_names(&self) -> &'static [&'static str] {
+        self.info().link_names
+    }
+    /// The top bar's label (shorter on a phone).
+    pub fn label(&self, narrow: bool) -> &'static str {
+        let i = self.info();
+        if narrow {
+            i.short_label
+        } else {
+            i.label
+        }
+    }
+    pub fn tooltip(&self) -> &'static str {
+        self.info().tooltip
+    }
+    pub fn shortcut(&self) -> (egui::Key, &'static str) {
+        self.info().shortcut
+    }
+    pub fn runs_jobs(&self) -> bool {
+        self.info().runs_jobs
+    }
+    pub fn chooses_direction(&self) -> bool {
+        self.info().chooses_direction
+    }
+    /// Progress of its background job in [0, 1], None unless one runs.
+    pub fn progress(&self) -> Option<f64> {
+        self.work().map(|w| w.progress)
+    }
+}
+
 /// One tab of the top bar (after egui_demo_lib's registry of demos): it owns its name, its
 /// shortcut, the runs it flies, its part of the link and of the status, its background job
 /// and its lesson hooks. The shell keeps the tabs in a registry and asks the showing one;
 /// nothing outside the registry asks which tab is showing.
 pub trait Tab: Any {
-    /// Its name in the link (`view=`) and in the status (`tab`, and the key of its part).
-    fn key(&self) -> &'static str;
-    /// Other names a link's `view=` may give it (the top bar's name of a tab whose key is
-    /// older than its label), none by default; the status and the links it writes keep
-    /// [`Tab::key`].
-    fn link_names(&self) -> &'static [&'static str] {
-        &[]
-    }
-    /// The top bar's label (shorter on a phone).
-    fn label(&self, narrow: bool) -> &'static str;
-    /// The top bar's tooltip.
-    fn tooltip(&self) -> &'static str;
-    /// The key that shows it, and what the shortcuts list says of it.
-    fn shortcut(&self) -> (egui::Key, &'static str);
+    /// What the shell shows and asks of it by name: its key, label, shortcut, what it runs.
+    fn info(&self) -> TabInfo;
     /// Draw the tab into the window below the top bar: its panels and a central panel.
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>);
     /// Buttons the tab adds to the top bar, right after the tabs.
@@ -124,7 +178,7 @@ pub trait Tab: Any {
     /// The link of the app while this tab shows, for these parameters (without `#`): by
     /// default `view=key` and the parameters.
     fn link(&self, params: &Params) -> String {
-        permalink::with_view(&permalink::to_permalink(params), self.key())
+        permalink::with_view(&permalink::to_permalink(params), self.info().key)
     }
     /// Take its entries (e.g. `vary=`) out of a link's `rest` before the parameters are
     /// parsed from it; returns warnings, each naming the bad entry, and whether the link
@@ -138,17 +192,14 @@ pub trait Tab: Any {
     fn on_action(&mut self, _action: &Action, _params: &Params) -> Option<Reply> {
         None
     }
+    /// Its background job while one runs: how far it is and where it runs (the run loop
+    /// and the repaint policy read it; a job on workers leaves the page idle).
+    fn work(&self) -> Option<Work> {
+        None
+    }
     /// Advance its background job by about `budget_ms` of this thread's time (`front`: the
     /// tab is showing).
     fn advance(&mut self, _budget_ms: f64, _front: bool) {}
-    /// Progress of its background job in [0, 1], None unless one runs.
-    fn progress(&self) -> Option<f64> {
-        None
-    }
-    /// Its job runs in Web Workers (the page then only draws progress).
-    fn job_in_workers(&self) -> bool {
-        false
-    }
     /// Its part of the status element, under its key (None: nothing to say now); `run` is
     /// the kept live run of its own runs, if it flies any.
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {
@@ -166,16 +217,6 @@ pub trait Tab: Any {
     /// live run of its own runs, if it flies any.
     fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
         Vec::new()
-    }
-    /// It runs batch jobs (sweeps, the study, the polar): while it shows, the pool's workers
-    /// start ahead of its first job.
-    fn runs_jobs(&self) -> bool {
-        false
-    }
-    /// Its view offers the loop direction (down/up); false where both directions fly
-    /// (Compare), and the text layer then offers none either.
-    fn chooses_direction(&self) -> bool {
-        true
     }
     /// Its own controls while it shows (its job's Run and Cancel, presets, files, toggles,
     /// form fields), as both layers offer them: the text layer lists them all, and its egui

@@ -133,7 +133,7 @@ impl KiteApp {
     pub(crate) fn request_repaint(&self, ctx: &egui::Context) {
         let t = self.tabs.current();
         let pending = self.dialogs.screenshot_pending;
-        if t.progress().is_some() && t.job_in_workers() && !pending {
+        if t.work().is_some_and(|w| w.in_workers) && !pending {
             // The workers compute; the page only shows progress and the rows as they come.
             // Two frames a second leave the drawing's CPU (software WebGL: ~50 ms a frame
             // of the Explore tab) to them; input still repaints at once, and the pool wakes

@@ -13,7 +13,7 @@ use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::num;
 use crate::app::i18n::verdict::{key_message, verdict_text};
-use crate::app::tab::{Action, Reply, Shared, Tab};
+use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo};
 use crate::app::widgets::controls::{Choices, ControlsPanel};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::plots::{phase_plot_with, zoom_toggle, PhaseCurve, PhaseOpts};
@@ -358,28 +358,17 @@ pub struct CompareStatus {
 }
 
 impl Tab for CompareView {
-    fn key(&self) -> &'static str {
-        KEY
-    }
-
-    fn chooses_direction(&self) -> bool {
-        false
-    }
-
-    fn label(&self, narrow: bool) -> &'static str {
-        if narrow {
-            Ctl::TabCompare.t()
-        } else {
-            Ctl::TabCompareWide.t()
+    fn info(&self) -> TabInfo {
+        TabInfo {
+            key: KEY,
+            link_names: &[],
+            label: Ctl::TabCompareWide.t(),
+            short_label: Ctl::TabCompare.t(),
+            tooltip: Ctl::TabCompareTip.t(),
+            shortcut: (egui::Key::C, Ctl::ScCompare.t()),
+            runs_jobs: false,
+            chooses_direction: false,
         }
-    }
-
-    fn tooltip(&self) -> &'static str {
-        Ctl::TabCompareTip.t()
-    }
-
-    fn shortcut(&self) -> (egui::Key, &'static str) {
-        (egui::Key::C, Ctl::ScCompare.t())
     }
 
     fn own_controls(&self, _shared: &Shared) -> Vec<Control> {

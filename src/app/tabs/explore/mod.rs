@@ -20,7 +20,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::{self, to_permalink};
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::explore::Ex;
-use crate::app::tab::{Action, Reply, Shared, Tab};
+use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo, Work};
 use crate::app::tabs::explore::plots::HeatChoice;
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -241,12 +241,17 @@ pub struct ExploreStatus<'a> {
 }
 
 impl Tab for ExploreView {
-    fn key(&self) -> &'static str {
-        KEY
-    }
-
-    fn runs_jobs(&self) -> bool {
-        true
+    fn info(&self) -> TabInfo {
+        TabInfo {
+            key: KEY,
+            link_names: &[],
+            label: Ctl::TabExplore.t(),
+            short_label: Ctl::TabExplore.t(),
+            tooltip: Ctl::TabExploreTip.t(),
+            shortcut: (egui::Key::E, Ctl::ScExplore.t()),
+            runs_jobs: true,
+            chooses_direction: true,
+        }
     }
 
     fn own_controls(&self, shared: &Shared) -> Vec<Control> {
@@ -281,18 +286,6 @@ impl Tab for ExploreView {
             ]);
         }
         out
-    }
-
-    fn label(&self, _narrow: bool) -> &'static str {
-        Ctl::TabExplore.t()
-    }
-
-    fn tooltip(&self) -> &'static str {
-        Ctl::TabExploreTip.t()
-    }
-
-    fn shortcut(&self) -> (egui::Key, &'static str) {
-        (egui::Key::E, Ctl::ScExplore.t())
     }
 
     fn link(&self, params: &Params) -> String {
@@ -352,12 +345,11 @@ impl Tab for ExploreView {
         ExploreView::advance(self, budget_ms);
     }
 
-    fn progress(&self) -> Option<f64> {
-        self.is_running().then(|| ExploreView::progress(self))
-    }
-
-    fn job_in_workers(&self) -> bool {
-        self.in_workers()
+    fn work(&self) -> Option<Work> {
+        self.is_running().then(|| Work {
+            progress: ExploreView::progress(self),
+            in_workers: self.in_workers(),
+        })
     }
 
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {
@@ -375,7 +367,7 @@ impl Tab for ExploreView {
         let run = self.run.as_ref();
         let sweep = lesson::Sweep {
             rows: self.rows(),
-            progress: Tab::progress(self),
+            progress: self.is_running().then(|| ExploreView::progress(self)),
             axes: run.map_or_else(Vec::new, |r| r.spec.axes.clone()),
             map: run
                 .filter(|r| r.spec.axes.len() > 1)

@@ -9,7 +9,7 @@ use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
-use crate::app::tab::{Action, Shared, Tab, WIDE_WIDTH};
+use crate::app::tab::{Action, Shared, Tab, TabInfo, WIDE_WIDTH};
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::marks;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -262,8 +262,17 @@ fn notice(ui: &mut Ui, rect: egui::Rect, msg: &str) {
 }
 
 impl Tab for FlightView {
-    fn key(&self) -> &'static str {
-        KEY
+    fn info(&self) -> TabInfo {
+        TabInfo {
+            key: KEY,
+            link_names: &[],
+            label: Ctl::TabFlight.t(),
+            short_label: Ctl::TabFlight.t(),
+            tooltip: Ctl::TabFlightTip.t(),
+            shortcut: (egui::Key::F, Ctl::ScFlight.t()),
+            runs_jobs: false,
+            chooses_direction: true,
+        }
     }
 
     fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
@@ -339,18 +348,6 @@ impl Tab for FlightView {
             _ => return None,
         }
         Some(Reply::default())
-    }
-
-    fn label(&self, _narrow: bool) -> &'static str {
-        Ctl::TabFlight.t()
-    }
-
-    fn tooltip(&self) -> &'static str {
-        Ctl::TabFlightTip.t()
-    }
-
-    fn shortcut(&self) -> (egui::Key, &'static str) {
-        (egui::Key::F, Ctl::ScFlight.t())
     }
 
     fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {

@@ -26,7 +26,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::export;
 use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
-use crate::app::tab::{Action, Reply, Shared, Tab};
+use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo, Work};
 use crate::app::widgets::panels::panel_frames;
 use crate::app::widgets::plots::{phase_plot, PhaseCurve};
 use crate::app::widgets::sphere::{
@@ -218,33 +218,18 @@ fn summary_ui(ui: &mut Ui, r: &StudyResult) {
 }
 
 impl Tab for StudyView {
-    fn key(&self) -> &'static str {
-        KEY
-    }
-
-    fn runs_jobs(&self) -> bool {
-        true
-    }
-
     /// The top bar calls it "Reproduce"; `study` stays its key (status, older links).
-    fn link_names(&self) -> &'static [&'static str] {
-        &["reproduce"]
-    }
-
-    fn label(&self, narrow: bool) -> &'static str {
-        if narrow {
-            Ctl::TabStudy.t()
-        } else {
-            Ctl::TabStudyWide.t()
+    fn info(&self) -> TabInfo {
+        TabInfo {
+            key: KEY,
+            link_names: &["reproduce"],
+            label: Ctl::TabStudyWide.t(),
+            short_label: Ctl::TabStudy.t(),
+            tooltip: Ctl::TabStudyTip.t(),
+            shortcut: (egui::Key::P, Ctl::ScStudy.t()),
+            runs_jobs: true,
+            chooses_direction: true,
         }
-    }
-
-    fn tooltip(&self) -> &'static str {
-        Ctl::TabStudyTip.t()
-    }
-
-    fn shortcut(&self) -> (egui::Key, &'static str) {
-        (egui::Key::P, Ctl::ScStudy.t())
     }
 
     /// Its link holds only the parameters (the study always flies the paper's).
@@ -305,28 +290,30 @@ impl Tab for StudyView {
         }
     }
 
+    /// The study or the checks while either runs; on workers only if every job under way
+    /// is (a job stepped on this thread needs the frames).
+    fn work(&self) -> Option<Work> {
+        let progress = StudyView::progress(self).or_else(|| self.validation.progress())?;
+        let study = self.state.in_workers();
+        let checks = self.validation.in_workers();
+        let in_workers = match (self.state.is_running(), self.validation.running()) {
+            (true, true) => study && checks,
+            (true, false) => study,
+            (false, true) => checks,
+            (false, false) => false,
+        };
+        Some(Work {
+            progress,
+            in_workers,
+        })
+    }
+
     /// The checks first (a few frames), then the study with what is left of the budget.
     fn advance(&mut self, budget_ms: f64, _front: bool) {
         let t0 = Instant::now();
         self.validation.advance(budget_ms);
         let left = budget_ms - t0.elapsed().as_secs_f64() * 1e3;
         StudyView::advance(self, left.max(1.0));
-    }
-
-    fn progress(&self) -> Option<f64> {
-        StudyView::progress(self).or_else(|| self.validation.progress())
-    }
-
-    /// Every job under way runs on workers (a job stepped on this thread needs the frames).
-    fn job_in_workers(&self) -> bool {
-        let study = self.state.in_workers();
-        let checks = self.validation.in_workers();
-        match (self.state.is_running(), self.validation.running()) {
-            (true, true) => study && checks,
-            (true, false) => study,
-            (false, true) => checks,
-            (false, false) => false,
-        }
     }
 
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {

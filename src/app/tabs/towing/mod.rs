@@ -21,7 +21,7 @@ use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
-use crate::app::tab::{Action, Shared, Tab};
+use crate::app::tab::{Action, Shared, Tab, TabInfo, Work};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::sliders::{Held, Look};
 use crate::app::widgets::spot::{outline, Facts, Spot};
@@ -397,24 +397,17 @@ pub struct TowingStatus<'a> {
 }
 
 impl Tab for TowingView {
-    fn key(&self) -> &'static str {
-        KEY
-    }
-
-    fn runs_jobs(&self) -> bool {
-        true
-    }
-
-    fn label(&self, _narrow: bool) -> &'static str {
-        Tw::Tab.t()
-    }
-
-    fn tooltip(&self) -> &'static str {
-        Tw::TabTip.t()
-    }
-
-    fn shortcut(&self) -> (egui::Key, &'static str) {
-        (egui::Key::T, Tw::Shortcut.t())
+    fn info(&self) -> TabInfo {
+        TabInfo {
+            key: KEY,
+            link_names: &[],
+            label: Tw::Tab.t(),
+            short_label: Tw::Tab.t(),
+            tooltip: Tw::TabTip.t(),
+            shortcut: (egui::Key::T, Tw::Shortcut.t()),
+            runs_jobs: true,
+            chooses_direction: true,
+        }
     }
 
     fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
@@ -537,9 +530,13 @@ impl Tab for TowingView {
         }
     }
 
-    fn progress(&self) -> Option<f64> {
-        self.running()
-            .then(|| self.polar.as_ref().map_or(0.0, PolarJob::progress))
+    /// The polar while it computes, on the pool's workers where there are any.
+    fn work(&self) -> Option<Work> {
+        let job = self.polar.as_ref().filter(|_| self.running())?;
+        Some(Work {
+            progress: job.progress(),
+            in_workers: job.workers() > 0,
+        })
     }
 
     fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
