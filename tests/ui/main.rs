@@ -10,6 +10,7 @@ mod app_inputs;
 mod basics;
 mod compare;
 mod controls_fr;
+mod dummy_tab;
 mod explore;
 mod explore_fr;
 mod learn;

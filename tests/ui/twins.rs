@@ -55,11 +55,21 @@ fn is_unit(name: &str) -> bool {
 }
 
 fn check_tab(key: &str, lang: Lang, lesson: Option<usize>) -> Vec<String> {
+    check_tab_of(kiteloop::app::tabs::all, key, lang, lesson)
+}
+
+/// [`check_tab`] for an app with the tabs `tabs` gives.
+pub fn check_tab_of(
+    tabs: fn() -> Vec<Box<dyn kiteloop::app::Tab>>,
+    key: &str,
+    lang: Lang,
+    lesson: Option<usize>,
+) -> Vec<String> {
     let hash = match lesson {
         Some(n) => format!("view={key}&lesson={n}"),
         None => format!("view={key}"),
     };
-    let mut app = KiteApp::new_with_hash(&hash);
+    let mut app = KiteApp::with_tabs(tabs(), &hash);
     app.set_running(false);
     app.push_action(kiteloop::app::Action::SetLang(lang));
     // A lesson's outline pulses, so the frames are counted rather than run until still.

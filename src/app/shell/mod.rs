@@ -84,10 +84,16 @@ impl KiteApp {
     /// The app for a permalink hash (`#path.direction=up&…`, `#` optional). Bad entries keep
     /// their defaults and are listed in [`Self::warnings`].
     pub fn new_with_hash(hash: &str) -> Self {
+        Self::with_tabs(crate::app::tabs::all(), hash)
+    }
+
+    /// The app with these tabs (the first is home) for a permalink hash: what
+    /// [`Self::new_with_hash`] does with [`crate::app::tabs::all`]; a test adds a tab so.
+    pub fn with_tabs(tabs: Vec<Box<dyn Tab>>, hash: &str) -> Self {
         let lang = Self::initial_lang();
         i18n::set_lang(lang);
         platform::set_document_lang(lang.code());
-        let mut tabs = Registry::new(crate::app::tabs::all());
+        let mut tabs = Registry::new(tabs);
         let opened = link::read(&mut tabs, hash);
         let (mut params, mut warnings) = (opened.params, opened.warnings);
         tabs.show(opened.tab);
