@@ -40,7 +40,7 @@ impl Tab for DummyView {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _shared: &Shared, actions: &mut Vec<Action>) {
-        egui::CentralPanel::default().show_inside(ui, |ui| {
+        egui::CentralPanel::default().show(ui, |ui| {
             press_control().show(ui, actions);
         });
     }
