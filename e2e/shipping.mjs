@@ -20,7 +20,7 @@ export function registerShippingTests(deps) {
   // below guard the figures reached against regressions instead.
   const FIRST_LOAD_GOAL_GZ = 1.45e6; // bytes, everything a first visit fetches, gzipped
   const FIRST_FRAME_GOAL_MS = 2500; // at 10 Mbit/s down, 40 ms latency
-  const FIRST_LOAD_BUDGET_GZ = 1.62e6; // bytes: today's ~1.55 MB (fonts cut to the characters used; CI skips wasm-opt, which gains 0.2 %) plus 5 %
+  const FIRST_LOAD_BUDGET_GZ = 1.70e6; // bytes: today's ~1.66 MB (egui 0.38's text stack; CI skips wasm-opt, which gains 0.2 %) plus 2.5 % (BENCHMARKS.md, "egui 0.38")
   const FIRST_FRAME_BUDGET_MS = 4500; // today's ~2.1 s idle (2026-12-15), with room for a loaded CI machine
   // Chromium's network emulation (CDP Network.emulateNetworkConditions), bytes per second.
   const THROTTLE = { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 };
@@ -172,7 +172,7 @@ export function registerShippingTests(deps) {
       assert(firstLoad <= FIRST_LOAD_BUDGET_GZ, `first visit is ${kb(firstLoad)} gzipped, over the budget of ${kb(FIRST_LOAD_BUDGET_GZ)}`);
       assert(first && first.ms <= FIRST_FRAME_BUDGET_MS, `first frame after ${first ? first.ms.toFixed(0) : '∞'} ms, over ${FIRST_FRAME_BUDGET_MS} ms`);
       const csp = await p.page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content || '');
-      assert(/default-src 'none'/.test(csp) && !/unsafe-inline/.test(csp) && !/__INLINE_SCRIPT_HASHES__/.test(csp), `CSP not strict or not filled in: ${csp}`);
+      assert(/default-src 'none'/.test(csp) && !/unsafe-inline/.test(csp) && !/__[A-Z_]*_HASHES__/.test(csp), `CSP not strict or not filled in: ${csp}`);
       const manifest = await p.page.evaluate(() => fetch('manifest.webmanifest').then((r) => r.json()));
       assert(manifest.display === 'standalone' && manifest.start_url === './' && manifest.icons.some((i) => i.purpose === 'maskable' && i.type === 'image/png'),
         `manifest: ${JSON.stringify(manifest)}`);

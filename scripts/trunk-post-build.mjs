@@ -14,7 +14,9 @@
 //     it runs the simulation, which is measured at opt-level 3 (BENCHMARKS.md).
 //  2. Content-Security-Policy: the meta tag in index.html carries the placeholder
 //     __INLINE_SCRIPT_HASHES__; it becomes the sha256 of every inline <script> Trunk wrote
-//     (its module script that loads the wasm), so script-src needs no 'unsafe-inline'.
+//     (its module script that loads the wasm), so script-src needs no 'unsafe-inline'; and
+//     __STYLE_ATTRIBUTE_HASHES__ becomes the sha256 of each `style` attribute eframe sets
+//     (with 'unsafe-hashes'), so style-src needs none either.
 //  3. Service worker: the staged sw.js gets the list of files to precache (every file of the
 //     build but sw.js itself and the README screenshot) and a version made from all their
 //     contents. The worker's files are not file-hashed by Trunk, so a name-based version would
@@ -118,8 +120,33 @@ if (!html.includes('__INLINE_SCRIPT_HASHES__')) {
   process.exit(1);
 }
 html = html.replaceAll('__INLINE_SCRIPT_HASHES__', hashes.join(' '));
+
+// eframe (0.38's web runner) sets these `style` attributes at start-up, on the container it
+// inserts before the canvas for embedded DOM views (the app shows none) and on that
+// container's input element. An attribute style is inline, so style-src allows exactly these
+// two by their hashes ('unsafe-hashes'), not by 'unsafe-inline'. The page's wasm must hold
+// each text verbatim: a new eframe that words them differently fails the build here, not
+// the page at start-up.
+const EFRAME_STYLE_ATTRIBUTES = [
+  'position: absolute; left: 0px; top: 0px; width: 0; height: 0; z-index: 0; pointer-events: none;',
+  'display: none;',
+];
+{
+  const wasm = fs.readFileSync(path.join(STAGE, pageWasm));
+  const missing = EFRAME_STYLE_ATTRIBUTES.filter((css) => !wasm.includes(Buffer.from(css, 'utf8')));
+  if (missing.length) {
+    console.error(`trunk-post-build: the page's wasm no longer sets the style attribute(s) ${JSON.stringify(missing)}; update EFRAME_STYLE_ATTRIBUTES`);
+    process.exit(1);
+  }
+  if (!html.includes('__STYLE_ATTRIBUTE_HASHES__')) {
+    console.error('trunk-post-build: index.html has no __STYLE_ATTRIBUTE_HASHES__ placeholder in its CSP');
+    process.exit(1);
+  }
+  const styleHashes = EFRAME_STYLE_ATTRIBUTES.map((css) => `'sha256-${b64('sha256', Buffer.from(css, 'utf8'))}'`);
+  html = html.replaceAll('__STYLE_ATTRIBUTE_HASHES__', ["'unsafe-hashes'", ...styleHashes].join(' '));
+}
 fs.writeFileSync(indexFile, html);
-log(`CSP: ${hashes.length} inline script hash(es)`);
+log(`CSP: ${hashes.length} inline script hash(es), ${EFRAME_STYLE_ATTRIBUTES.length} style attribute hash(es)`);
 
 // --- 3. service worker precache list and version
 const SKIP = new Set(['sw.js', 'assets/screenshot.png']);

@@ -73,9 +73,9 @@ pub fn study_json(r: &StudyResult) -> String {
 
 /// Encode a screenshot as PNG (the error says why it could not be).
 pub fn screenshot_png(img: &egui::ColorImage) -> Result<Vec<u8>, String> {
-    let [w, h] = img.size;
+    let [w, h] = img.resolution();
     let mut rgba = Vec::with_capacity(w * h * 4);
-    for c in &img.pixels {
+    for c in img.pixels() {
         let [r, g, b, _] = c.to_srgba_unmultiplied();
         rgba.extend_from_slice(&[r, g, b, 255]);
     }
