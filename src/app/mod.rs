@@ -23,7 +23,6 @@ pub mod tabs;
 pub mod widgets;
 
 pub use formats::permalink::{parse_permalink, to_permalink};
-pub(crate) use shell::platform;
 #[cfg(target_arch = "wasm32")]
 pub use shell::show_fatal;
 pub use shell::{install_panic_hook, KiteApp};

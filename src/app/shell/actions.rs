@@ -3,11 +3,14 @@
 //! is offered to the tabs ([`crate::app::Tab::on_action`]): starting a tab's job, its own
 //! toggles and files.
 
+use super::learn::{remembered_step, setup, LearnPanel, STEP_COUNT};
 use super::platform;
+use super::KiteApp;
 use crate::app::formats::{export, permalink};
+use crate::app::i18n;
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
-use crate::app::{i18n, Action, ExportKind, KiteApp, Reply, STEP_S};
+use crate::app::tab::{Action, ExportKind, Reply, STEP_S};
 use crate::sim::{keys, Params};
 use serde_json::Value;
 
@@ -20,7 +23,7 @@ impl KiteApp {
             Action::Restart => self.restart(Ctl::WhyRestart.t().into()),
             Action::ResetAll => {
                 self.ctx.warnings.clear();
-                self.runs.set_speed(crate::app::DEFAULT_SPEED);
+                self.runs.set_speed(crate::app::tab::DEFAULT_SPEED);
                 for t in self.tabs.iter_mut() {
                     t.reset();
                 }
@@ -278,5 +281,47 @@ impl KiteApp {
             }
         };
         self.save(name, mime, s.as_bytes());
+    }
+
+    /// Apply [`Action::Lesson`]: open step `step` set up as it needs, or close the panel.
+    /// The runs restart only if the step's parameters differ from the current ones.
+    pub(crate) fn open_lesson(&mut self, step: Option<usize>) {
+        let Some(step) = step else {
+            self.learn.open = false;
+            self.write_url();
+            return;
+        };
+        let step = step.min(STEP_COUNT - 1);
+        let s = setup(step);
+        self.open_panel(step);
+        self.runs.set_speed(s.speed);
+        self.runs.running = true;
+        let current = self.tabs.current_key();
+        for t in self.tabs.iter_mut() {
+            t.lesson_setup(s.spot, t.key() == s.tab, &s.params);
+        }
+        if s.tab != current {
+            self.set_tab(s.tab);
+        }
+        let why = super::context::what_changed(&self.ctx.params, &s.params);
+        self.replace_params(s.params, why, true);
+        self.write_url();
+    }
+
+    /// Show the panel at `step` (its answer hidden) without setting anything up.
+    fn open_panel(&mut self, step: usize) {
+        self.learn = LearnPanel::open_at(step);
+        platform::save_pref("lesson", &(step + 1).to_string());
+    }
+
+    /// Apply [`Action::ToggleLearn`]: open the panel at the remembered step, or close it.
+    /// Neither touches the runs: a class keeps what it was watching.
+    pub(crate) fn toggle_learn(&mut self) {
+        if self.learn.open {
+            self.learn.open = false;
+        } else {
+            self.open_panel(remembered_step());
+        }
+        self.write_url();
     }
 }

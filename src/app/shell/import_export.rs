@@ -1,12 +1,13 @@
 //! Files in and out: the copy-link, export and import buttons, and the import dialog (paste
 //! or choose a JSON config, check it, apply it).
 
+use super::platform;
 use crate::app::control::Control;
 use crate::app::engine::live::WINDOW_S;
 use crate::app::formats::export::{self, MAX_IMPORT_BYTES};
 use crate::app::i18n::{files::Files, num};
+use crate::app::tab::{Action, ExportKind, Import, Shared};
 use crate::app::widgets::theme;
-use crate::app::{platform, Action, ExportKind, Import, Shared};
 use crate::sim::Params;
 use egui::Ui;
 

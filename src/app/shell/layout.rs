@@ -3,13 +3,13 @@
 //! frames every view uses.
 
 use super::registry::Registry;
+use super::sentence::sentence;
 use crate::app::control::Control;
 use crate::app::i18n::{controls::Ctl, num};
 use crate::app::shell::import_export::ImportExport;
-use crate::app::shell::status::sentence;
+use crate::app::tab::{Action, Shared, PROJECTOR_ZOOM};
 use crate::app::widgets::controls::{reset_all_control, time_controls};
 use crate::app::widgets::theme;
-use crate::app::{Action, Shared, PROJECTOR_ZOOM};
 use egui::{RichText, Ui};
 
 /// The top bar: the tabs (the study's with its progress), the current view's buttons, the

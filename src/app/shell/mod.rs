@@ -15,25 +15,23 @@ pub mod link;
 pub(crate) mod native;
 pub mod page;
 pub mod pipeline;
+pub(crate) mod platform;
 pub mod registry;
 pub mod run_loop;
+pub mod sentence;
 pub mod shortcuts;
 pub mod status;
-#[cfg(not(target_arch = "wasm32"))]
-pub(crate) use native as platform;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
-#[cfg(target_arch = "wasm32")]
-pub(crate) use web as platform;
 
 use crate::app::formats::permalink;
+use crate::app::i18n;
+use crate::app::tab::{Action, Tab, NARROW_WIDTH};
 use crate::app::tabs::compare::CompareView;
 use crate::app::tabs::explore::ExploreView;
 use crate::app::tabs::flight::FlightView;
 use crate::app::tabs::reproduce::{Study, StudyView};
 use crate::app::widgets::{panels, sphere::Camera};
-use crate::app::NARROW_WIDTH;
-use crate::app::{i18n, Action, Tab};
 use crate::sim::Params;
 use context::Context;
 use dialogs::Dialogs;
@@ -329,6 +327,24 @@ impl KiteApp {
             self.tabs.current().lesson_facts(run, &mut facts);
             learn::answer(self.learn.step, &facts, self.tabs.current(), run)
         })
+    }
+
+    /// The open lesson step (0-based), if the panel is open.
+    pub fn lesson(&self) -> Option<usize> {
+        self.learn.open.then_some(self.learn.step)
+    }
+
+    /// The status sentence (see [`sentence::sentence`]).
+    pub fn status_text(&self) -> String {
+        sentence::sentence(self.runs.live(), self.runs.running)
+    }
+    /// The machine-readable state (the `data-state` attribute).
+    pub fn status(&self) -> status::Status<'_> {
+        status::Status::of(self)
+    }
+    /// The status as a JSON value (tests).
+    pub fn status_json(&self) -> serde_json::Value {
+        serde_json::to_value(self.status()).expect("the status serialises")
     }
 
     /// The parallel text layer's state (tests).

@@ -10,7 +10,7 @@
 //! run gets the machine.
 
 use crate::app::engine::live::{LiveRun, Speed};
-use crate::app::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
+use crate::app::tab::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
 use crate::sim::{ParamErrors, Params};
 use std::time::Duration;
 use web_time::Instant;

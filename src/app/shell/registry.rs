@@ -2,7 +2,7 @@
 //! order and which one shows. The one place that knows which tab is showing; everything else
 //! asks it for "the showing tab" or "the tab with this key".
 
-use crate::app::Tab;
+use crate::app::tab::Tab;
 use crate::sim::Params;
 
 /// The tabs, in the top bar's order, and the index of the one showing.

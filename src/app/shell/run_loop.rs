@@ -3,10 +3,11 @@
 //! status and asking for the next frame.
 
 use super::page::StatusKey;
+use super::KiteApp;
 use super::{link, platform};
 use crate::app::formats::export;
 use crate::app::i18n::{files::Files, num};
-use crate::app::{KiteApp, MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
+use crate::app::tab::{MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
 use std::time::Duration;
 use web_time::Instant;
 

@@ -5,7 +5,7 @@
 use super::registry::Registry;
 use crate::app::engine::live::Speed;
 use crate::app::i18n::controls::Ctl;
-use crate::app::Action;
+use crate::app::tab::Action;
 use egui::{Key, RichText, Ui};
 
 /// What a shortcut does.

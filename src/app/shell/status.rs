@@ -2,73 +2,12 @@
 //! both written to the page's `#kite-status` element (see `web.rs`) about four times a
 //! second; plus the frame-rate and simulation-rate meter.
 
-use crate::app::engine::live::LiveRun;
-use crate::app::i18n::common::Common;
-use crate::app::i18n::{kn, num};
-use crate::app::KiteApp;
+pub use super::sentence::sentence;
+use super::KiteApp;
 use crate::sim::Crash;
 use serde::Serialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
-
-/// The status sentence in the page's language, e.g. "Flying down-loops (the paper's model)
-/// at t = 35.5 s; traction 1.57 kN; mean 1.71 kN over 2 loops".
-pub fn sentence(run: &LiveRun, running: bool) -> String {
-    let p = run.params();
-    let o = run.output();
-    if let Some(c) = run.crashed() {
-        let reason = super::i18n::crash::reason_text(c);
-        return Common::StatusCrashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason)]);
-    }
-    let dir = Common::direction(p.path.direction);
-    let model = Common::model(p.model);
-    if run.len() >= 2 && run.sim_of(1).params().path.direction != p.path.direction {
-        return both_sentence(run, running, model);
-    }
-    let avg = match &run.run(0).avg.stats {
-        Some(s) => Common::StatusAveraged.fill(&[("mean", &kn(s.mean_n)), ("n", &s.cycles)]),
-        None => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
-    };
-    let msg = if running {
-        Common::StatusFlying
-    } else {
-        Common::StatusPaused
-    };
-    msg.fill(&[
-        ("dir", &dir.t()),
-        ("model", &model.t()),
-        ("t", &num(o.time_s, 1)),
-        ("traction", &kn(o.traction_n)),
-        ("avg", &avg),
-    ])
-}
-
-/// The status sentence of a run set that flies both directions (the Compare tab): it names
-/// both runs and both means.
-fn both_sentence(run: &LiveRun, running: bool, model: Common) -> String {
-    let (a, b) = (&run.run(0).avg.stats, &run.run(1).avg.stats);
-    let avg = match (a, b) {
-        (Some(a), Some(b)) => {
-            let (d, u) = (a.mean_n / 1e3, b.mean_n / 1e3);
-            Common::StatusBothAveraged.fill(&[
-                ("down", &format!("{} kN", num(d, 3))),
-                ("up", &format!("{} kN", num(u, 3))),
-                ("n", &a.cycles.min(b.cycles)),
-            ])
-        }
-        _ => Common::StatusNotYet.fill(&[("t", &num(run.discard_s(), 0))]),
-    };
-    let msg = if running {
-        Common::StatusBoth
-    } else {
-        Common::StatusBothPaused
-    };
-    msg.fill(&[
-        ("model", &model.t()),
-        ("t", &num(run.output().time_s, 1)),
-        ("avg", &avg),
-    ])
-}
 
 /// The machine-readable state of the app: the `data-state` attribute of `#kite-status`,
 /// read by the end-to-end tests (e2e/run.mjs). Every key is part of that contract.
@@ -212,16 +151,11 @@ pub struct BaselineStatus<'a> {
     pub crashed: Option<CrashStatus>,
 }
 
-impl KiteApp {
-    /// The status sentence (see [`sentence`]).
-    pub fn status_text(&self) -> String {
-        sentence(self.runs.live(), self.runs.running)
-    }
-
-    /// The machine-readable state (the `data-state` attribute).
-    pub fn status(&self) -> Status<'_> {
-        let run = self.runs.live();
-        let (c, m) = (&self.ctx, &self.page.meter);
+impl<'a> Status<'a> {
+    /// The machine-readable state of `app` (the `data-state` attribute).
+    pub fn of(app: &'a KiteApp) -> Self {
+        let (runs, c, m) = (&app.runs, &app.ctx, &app.page.meter);
+        let run = runs.live();
         let o = run.output();
         let (cycles, mean) = match &run.run(0).avg.stats {
             Some(s) => (s.cycles, s.mean_n),
@@ -232,15 +166,15 @@ impl KiteApp {
             traction_n: o.traction_n,
             direction: run.params().path.direction.as_str(),
             model: run.params().model.as_str(),
-            running: self.runs.running,
+            running: runs.running,
             cycles,
             mean_traction_n: mean,
             running_mean_traction_n: run.running_mean_n(),
             crashed: run.crashed().map(|c| CrashStatus::of(run.params(), c)),
             warnings: &c.warnings,
-            frames: self.page.frames,
+            frames: app.page.frames,
             steps: run.steps(),
-            speed: self.runs.speed.key(),
+            speed: runs.speed.key(),
             sim_rate_x: m.sim_rate_x,
             fps: m.fps,
             wasm_memory_bytes: wasm_memory_bytes(),
@@ -253,59 +187,60 @@ impl KiteApp {
                 sim: m.sim_ms,
                 ui: m.ui_ms,
                 eframe: m.cpu_ms,
-                max_budget: self.runs.max_budget_ms,
+                max_budget: runs.max_budget_ms,
             },
             discard_s: run.discard_s(),
-            baseline: BaselineStatus {
-                model: run.baseline().params().model.as_str(),
-                cycles: run.run(1).avg.cycles(),
-                mean_traction_n: run.run(1).avg.stats.as_ref().map(|s| s.mean_n),
-                crashed: run
-                    .run(1)
-                    .crashed()
-                    .map(|c| CrashStatus::of(run.baseline().params(), c)),
-            },
-            restarts: self.runs.restarts,
-            permalink: &self.page.hash,
-            tab: self.tabs.current_key(),
+            baseline: BaselineStatus::of(run),
+            restarts: runs.restarts,
+            permalink: &app.page.hash,
+            tab: app.tabs.current_key(),
             theme: if c.dark { "dark" } else { "light" },
             projector: c.projector,
-            text_px_min: self.text_px_min(),
+            text_px_min: c.text_px_min,
             workers: pool_workers(),
-            worker_restarts: self.runs.worker_restarts,
-            lesson: self.lesson().map(|step| LessonStatus {
+            worker_restarts: runs.worker_restarts,
+            lesson: app.lesson().map(|step| LessonStatus {
                 step: step + 1,
                 of: crate::app::shell::learn::STEP_COUNT,
             }),
             lang: c.lang,
             phase_now: o.phase,
             tracking_rms_m: (o.time_s > run.discard_s()).then_some(o.tracking_rms_m),
-            tabs: self.tab_parts(),
+            tabs: tab_parts(app),
         }
     }
+}
 
-    /// Each tab's part under its key, and the parts tabs give under names of their own
-    /// ([`crate::app::Tab::status_parts`]), all at the status's top level.
-    fn tab_parts(&self) -> BTreeMap<&'static str, Value> {
-        let mut parts = BTreeMap::new();
-        for t in self.tabs.iter() {
-            let own = t.live_runs(&self.ctx.params);
-            let run = own.and_then(|r| self.runs.find(&r));
-            parts.extend(t.status(run).map(|v| (t.key(), v)));
+impl<'a> BaselineStatus<'a> {
+    fn of(run: &'a crate::app::engine::live::LiveRun) -> Self {
+        BaselineStatus {
+            model: run.baseline().params().model.as_str(),
+            cycles: run.run(1).avg.cycles(),
+            mean_traction_n: run.run(1).avg.stats.as_ref().map(|s| s.mean_n),
+            crashed: run
+                .run(1)
+                .crashed()
+                .map(|c| CrashStatus::of(run.baseline().params(), c)),
         }
-        for t in self.tabs.iter() {
-            for (name, v) in t.status_parts() {
-                let clash = parts.insert(name, v).is_some();
-                debug_assert!(!clash, "two status parts are named {name}");
-            }
-        }
-        parts
     }
+}
 
-    /// The status as a JSON value (tests).
-    pub fn status_json(&self) -> Value {
-        serde_json::to_value(self.status()).expect("the status serialises")
+/// Each tab's part under its key, and the parts tabs give under names of their own
+/// ([`crate::app::Tab::status_parts`]), all at the status's top level.
+fn tab_parts(app: &KiteApp) -> BTreeMap<&'static str, Value> {
+    let mut parts = BTreeMap::new();
+    for t in app.tabs.iter() {
+        let own = t.live_runs(&app.ctx.params);
+        let run = own.and_then(|r| app.runs.find(&r));
+        parts.extend(t.status(run).map(|v| (t.key(), v)));
     }
+    for t in app.tabs.iter() {
+        for (name, v) in t.status_parts() {
+            let clash = parts.insert(name, v).is_some();
+            debug_assert!(!clash, "two status parts are named {name}");
+        }
+    }
+    parts
 }
 
 /// Workers a batch job (the paper's eight runs) gets (0 natively or without workers).

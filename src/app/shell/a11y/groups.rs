@@ -9,7 +9,9 @@ use crate::app::control::Control;
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::files::Files;
-use crate::app::shell::{layout, learn};
+use crate::app::shell::layout;
+use crate::app::shell::learn;
+use crate::app::tab::Action;
 use crate::app::widgets::controls::{
     case_controls, direction_controls, key_controls, model_controls, play_control,
     reset_all_control, restart_control, speed_controls, step_control,
@@ -18,7 +20,6 @@ use crate::app::widgets::crash_help::back_to_good_control;
 use crate::app::widgets::sliders::{
     main_control, size_control, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS, WIND_SLIDERS,
 };
-use crate::app::Action;
 
 /// The layer's own part that lists every parameter.
 pub const ADVANCED: &str = "advanced";

@@ -26,7 +26,7 @@ use super::registry::Registry;
 use crate::app::control::{Control, Does};
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::access::Ax;
-use crate::app::{Action, Shared};
+use crate::app::tab::{Action, Shared};
 use announce::Announcer;
 use content::Content;
 use std::time::Duration;
@@ -189,7 +189,7 @@ impl Layer {
         let summary = vec![
             Ax::What.t().to_string(),
             Ax::Showing.fill(&[("tab", &current.label(false))]),
-            super::status::sentence(view.shared.run, view.shared.running),
+            crate::app::shell::sentence::sentence(view.shared.run, view.shared.running),
             Ax::Hint.t().to_string(),
         ];
         Content {

@@ -1,7 +1,9 @@
 //! The text layer's content and announcements, natively (the page only writes them).
 
 use super::content::Kind;
-use crate::app::{i18n, Action, KiteApp};
+use crate::app::i18n;
+use crate::app::shell::KiteApp;
+use crate::app::tab::Action;
 
 fn content(app: &KiteApp) -> super::Content {
     app.a11y_content()

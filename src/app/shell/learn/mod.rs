@@ -13,9 +13,9 @@ use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::i18n::learn::L;
 use crate::app::i18n::{kn, num};
+use crate::app::tab::{Action, Tab};
 use crate::app::tabs::{compare, explore, towing};
 use crate::app::widgets::spot::{Facts, Spot};
-use crate::app::{Action, KiteApp, Tab};
 use crate::sim::live::Averages;
 use crate::sim::quasi_steady::QuasiSteady;
 use crate::sim::Params;
@@ -135,6 +135,15 @@ impl LearnPanel {
     pub fn show_answer(&mut self, on: bool) {
         self.answer_shown = on;
         self.reveal = on;
+    }
+
+    /// The panel open at `step`, its answer hidden.
+    pub fn open_at(step: usize) -> Self {
+        Self {
+            open: true,
+            step,
+            ..Self::default()
+        }
     }
 
     /// The step the panel points at, while it is open.
@@ -271,59 +280,6 @@ pub fn remembered_step() -> usize {
         .and_then(|s| s.parse::<usize>().ok())
         .map_or(0, |n| n.saturating_sub(1))
         .min(STEP_COUNT - 1)
-}
-
-impl KiteApp {
-    /// Apply [`Action::Lesson`]: open step `step` set up as it needs, or close the panel.
-    /// The runs restart only if the step's parameters differ from the current ones.
-    pub(crate) fn open_lesson(&mut self, step: Option<usize>) {
-        let Some(step) = step else {
-            self.learn.open = false;
-            self.write_url();
-            return;
-        };
-        let step = step.min(STEP_COUNT - 1);
-        let s = setup(step);
-        self.open_panel(step);
-        self.runs.set_speed(s.speed);
-        self.runs.running = true;
-        let current = self.tabs.current_key();
-        for t in self.tabs.iter_mut() {
-            t.lesson_setup(s.spot, t.key() == s.tab, &s.params);
-        }
-        if s.tab != current {
-            self.set_tab(s.tab);
-        }
-        let why = super::context::what_changed(&self.ctx.params, &s.params);
-        self.replace_params(s.params, why, true);
-        self.write_url();
-    }
-
-    /// Show the panel at `step` (its answer hidden) without setting anything up.
-    fn open_panel(&mut self, step: usize) {
-        self.learn = LearnPanel {
-            open: true,
-            step,
-            ..LearnPanel::default()
-        };
-        platform::save_pref("lesson", &(step + 1).to_string());
-    }
-
-    /// Apply [`Action::ToggleLearn`]: open the panel at the remembered step, or close it.
-    /// Neither touches the runs: a class keeps what it was watching.
-    pub(crate) fn toggle_learn(&mut self) {
-        if self.learn.open {
-            self.learn.open = false;
-        } else {
-            self.open_panel(remembered_step());
-        }
-        self.write_url();
-    }
-
-    /// The open lesson step (0-based), if the panel is open.
-    pub fn lesson(&self) -> Option<usize> {
-        self.learn.open.then_some(self.learn.step)
-    }
 }
 
 #[cfg(test)]

@@ -116,7 +116,7 @@ impl Validation {
             Va::Run
         };
         let tip = Va::RunTip.fill(&[("steps", &count(fingerprint_steps()))]);
-        let a = crate::app::Action::press(super::KEY, "checks");
+        let a = crate::app::tab::Action::press(super::KEY, "checks");
         Some(crate::app::control::Control::button(
             "study-checks",
             label.t().into(),
