@@ -334,19 +334,6 @@ impl KiteApp {
         self.learn.open.then_some(self.learn.step)
     }
 
-    /// The status sentence (see [`sentence::sentence`]).
-    pub fn status_text(&self) -> String {
-        sentence::sentence(self.runs.live(), self.runs.running)
-    }
-    /// The machine-readable state (the `data-state` attribute).
-    pub fn status(&self) -> status::Status<'_> {
-        status::Status::of(self)
-    }
-    /// The status as a JSON value (tests).
-    pub fn status_json(&self) -> serde_json::Value {
-        serde_json::to_value(self.status()).expect("the status serialises")
-    }
-
     /// The parallel text layer's state (tests).
     pub fn access(&self) -> &a11y::Layer {
         &self.page.access

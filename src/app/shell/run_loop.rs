@@ -12,6 +12,19 @@ use std::time::Duration;
 use web_time::Instant;
 
 impl KiteApp {
+    /// The status sentence (see [`sentence::sentence`]).
+    pub fn status_text(&self) -> String {
+        super::sentence::sentence(self.runs.live(), self.runs.running)
+    }
+    /// The machine-readable state (the `data-state` attribute).
+    pub fn status(&self) -> super::status::Status<'_> {
+        super::status::Status::of(self)
+    }
+    /// The status as a JSON value (tests).
+    pub fn status_json(&self) -> serde_json::Value {
+        serde_json::to_value(self.status()).expect("the status serialises")
+    }
+
     /// Advance the live runs by the speed's share of the elapsed wall time (or for the frame
     /// budget at "max"), and the tabs' jobs.
     pub(crate) fn simulate(&mut self, now: Instant) {
