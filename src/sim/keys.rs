@@ -319,10 +319,15 @@ pub fn params_from_json_str(text: &str) -> Result<Params, ParamErrors> {
 
 /// Every key whose value differs from the default, as (key, text) pairs in spec order.
 pub fn non_default(p: &Params) -> Vec<(&'static str, String)> {
-    let d = Params::default();
+    differing(p, &Params::default())
+}
+
+/// The keys whose value in `p` differs from `base`'s, with `p`'s value as text (what a link
+/// that starts from `base` writes).
+pub fn differing(p: &Params, d: &Params) -> Vec<(&'static str, String)> {
     let (tp, td) = (
         serde_json::to_value(p).expect("serialise"),
-        serde_json::to_value(&d).expect("serialise"),
+        serde_json::to_value(d).expect("serialise"),
     );
     specs()
         .iter()

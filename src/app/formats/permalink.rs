@@ -12,6 +12,8 @@ use crate::sim::Params;
 /// Longest hash we read or write, characters. Longer input is cut at the last complete
 /// `key=value` pair within the limit (with a warning).
 pub const MAX_HASH_LEN: usize = 2000;
+/// The link's key naming a preset (`preset=beluga`): the parameters start from it.
+pub const PRESET_KEY: &str = "preset";
 
 /// The permalink key that names the tab (`#view=compare&…`); not a parameter.
 pub const VIEW_KEY: &str = "view";
@@ -195,7 +197,18 @@ fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
         }
         pairs.push((k, v));
     }
-    let mut p = Params::default();
+    // A preset (a ship's kite) is where the other keys start from.
+    let defaults = match pairs.iter().position(|(k, _)| k == PRESET_KEY) {
+        Some(i) => {
+            let (_, name) = pairs.remove(i);
+            crate::sim::ship::parse_link_preset(&name).unwrap_or_else(|e| {
+                warnings.push(format!("{e}; the paper's kite is used"));
+                Params::default()
+            })
+        }
+        None => Params::default(),
+    };
+    let mut p = defaults.clone();
     for (k, v) in &pairs {
         if let Err(e) = keys::set_text(&mut p, k, v) {
             warnings.push(format!("{e}; the default is used"));
@@ -204,7 +217,6 @@ fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
     // Cross-field rules: reset the offending key to its default, or, when it already has
     // it, a key the rule's message names (centre_colatitude_deg = 85 makes the default
     // height_deg fail), until the set is valid. Each round resets at least one key.
-    let defaults = Params::default();
     while let Err(errs) = keys::validate(&p) {
         let mut fixed_any = false;
         for e in errs.0 {
@@ -242,8 +254,20 @@ fn finish(text: &str, mut warnings: Vec<String>) -> (Params, Vec<String>) {
 
 /// The hash (without `#`) holding every non-default parameter, in spec order.
 pub fn to_permalink(p: &Params) -> String {
-    let mut s = String::new();
-    for (k, v) in keys::non_default(p) {
+    // From the preset the parameters are nearest to, when that is not the paper's kite: a
+    // ship's kite changes twenty keys, its link names it and what differs from it.
+    let nearest = crate::sim::ship::Preset::ALL
+        .into_iter()
+        .map(|pre| (pre, keys::differing(p, &pre.params())))
+        .min_by_key(|(_, d)| d.len())
+        .filter(|(pre, _)| *pre != crate::sim::ship::Preset::default());
+    let (mut s, diffs) = match nearest {
+        Some((pre, d)) if d.len() < keys::non_default(p).len() => {
+            (format!("{PRESET_KEY}={}", pre.as_str()), d)
+        }
+        _ => (String::new(), keys::non_default(p)),
+    };
+    for (k, v) in diffs {
         if !s.is_empty() {
             s.push('&');
         }
@@ -324,6 +348,25 @@ mod lesson_tests {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_preset_in_the_link_is_where_the_other_keys_start() {
+        use crate::sim::ship::Preset;
+        let beluga = Preset::Beluga.params();
+        assert_eq!(to_permalink(&beluga), "preset=beluga");
+        let (p, w) = parse_permalink("preset=beluga");
+        assert!(w.is_empty(), "{w:?}");
+        assert_eq!(p, beluga);
+        let mut windier = beluga.clone();
+        windier.wind.speed_ref_m_s = 8.0;
+        let link = to_permalink(&windier);
+        assert_eq!(link, "preset=beluga&wind.speed_ref_m_s=8.0");
+        assert_eq!(parse_permalink(&link).0, windier);
+        let (p, w) = parse_permalink("preset=titanic&path.width_deg=30");
+        assert_eq!(p.path.width_deg, 30.0, "the other keys still apply");
+        assert!(w.len() == 1 && w[0].contains("preset") && w[0].contains("titanic"), "{w:?}");
+        assert_eq!(to_permalink(&Params::default()), "", "the paper's kite names no preset");
+    }
     use crate::sim::Direction;
 
     #[test]

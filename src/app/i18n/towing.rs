@@ -13,6 +13,15 @@ crate::catalogue! {
 
         // The controls.
         WindShip => "Wind and ship", "Vent et navire";
+        Presets => "Kite and ship:", "Cerf-volant et navire\u{a0}:";
+        PresetTip => "Fly this kite and ship as published (docs/MODEL.md gives every number's source); the sliders then start from it",
+            "Faire voler ce cerf-volant et ce navire tels que publiés (docs/MODEL.md donne la source de chaque nombre)\u{a0}; les curseurs partent alors de lui";
+        PresetPaper => "the paper's kite (5 m²)", "le cerf-volant de l'article (5 m²)";
+        PresetDadd => "Dadd's kite (300 m²)", "le cerf-volant de Dadd (300 m²)";
+        PresetBeluga => "Beluga SkySails (160 m²)", "Beluga SkySails (160 m²)";
+        PresetMichaelA => "Michael A (160 m²)", "Michael A (160 m²)";
+        PresetSkySails320 => "SkySails 320 m²", "SkySails 320 m²";
+        PresetWhy => "preset {name}", "préréglage {name}";
         Angle => "wind angle to the course", "angle du vent à la route";
         AngleIdea => "Where the wind blows from, against the ship's course: 0° is from straight behind, 90° from the right-hand side (starboard), 180° from straight ahead. You can also drag the wind arrow in the view from above.",
             "D'où vient le vent par rapport à la route du navire\u{a0}: 0° droit derrière, 90° par le côté droit (tribord), 180° droit devant. Vous pouvez aussi faire glisser la flèche du vent dans la vue de dessus.";

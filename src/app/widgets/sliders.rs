@@ -73,6 +73,11 @@ pub const WIND_SLIDERS: &[MainSlider] = &[
     s("wind.speed_ref_m_s", 0.0, 25.0),
     s("wind.angle_deg", -180.0, 180.0),
     s("ship.speed_m_s", -10.0, 15.0),
+    s(
+        "wind.turbulence_intensity",
+        0.0,
+        crate::sim::keys::SLIDER_TURBULENCE_INTENSITY,
+    ),
 ];
 
 /// Every main slider's key (the "every parameter" section lists the others).

@@ -64,6 +64,36 @@ pub struct TowingView {
     linked: Option<bool>,
 }
 
+/// The kites and ships of published systems (the core's presets), the one flown pressed:
+/// each replaces every parameter with its own.
+fn preset_controls(p: &Params) -> Vec<Control> {
+    use crate::sim::ship::Preset;
+    Preset::ALL
+        .into_iter()
+        .map(|pre| {
+            let name = match pre {
+                Preset::Paper => Tw::PresetPaper,
+                Preset::Dadd => Tw::PresetDadd,
+                Preset::Beluga => Tw::PresetBeluga,
+                Preset::MichaelA => Tw::PresetMichaelA,
+                Preset::Skysails320 => Tw::PresetSkySails320,
+            }
+            .t();
+            let params = pre.params();
+            let on = *p == params;
+            let why = Tw::PresetWhy.fill(&[("name", &name)]);
+            let a = Action::Replace(Box::new(params), why);
+            Control::toggle(
+                format!("{KEY}-preset-{}", pre.as_str()),
+                name.into(),
+                Tw::PresetTip.t().into(),
+                on,
+                a,
+            )
+        })
+        .collect()
+}
+
 impl TowingView {
     /// The runs the tab flies: the Flight tab's, `p` and its other-model baseline.
     pub fn runs(p: &Params) -> Vec<Params> {
@@ -87,6 +117,12 @@ impl TowingView {
     fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let p = shared.params;
         ui.heading(Tw::WindShip.t());
+        ui.label(Tw::Presets.t());
+        ui.horizontal_wrapped(|ui| {
+            for c in preset_controls(p) {
+                c.show(ui, actions);
+            }
+        });
         let angle = Look {
             id: "towing wind angle",
             label: crate::app::i18n::params::param_name("wind.angle_deg"),
@@ -441,9 +477,10 @@ impl Tab for TowingView {
         }
     }
 
-    fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
+    fn own_controls(&self, shared: &Shared) -> Vec<Control> {
         let running = self.running();
-        vec![
+        let mut out = preset_controls(shared.params);
+        out.extend([
             Control::button(
                 format!("{KEY}-polar"),
                 Tw::Compute.t().into(),
@@ -469,7 +506,8 @@ impl Tab for TowingView {
                 Action::press(KEY, "polar-cancel"),
             )
             .disabled_if(!running),
-        ]
+        ]);
+        out
     }
 
     fn on_action(&mut self, action: &Action, params: &Params) -> Option<Reply> {
