@@ -364,8 +364,15 @@ mod tests {
         assert_eq!(parse_permalink(&link).0, windier);
         let (p, w) = parse_permalink("preset=titanic&path.width_deg=30");
         assert_eq!(p.path.width_deg, 30.0, "the other keys still apply");
-        assert!(w.len() == 1 && w[0].contains("preset") && w[0].contains("titanic"), "{w:?}");
-        assert_eq!(to_permalink(&Params::default()), "", "the paper's kite names no preset");
+        assert!(
+            w.len() == 1 && w[0].contains("preset") && w[0].contains("titanic"),
+            "{w:?}"
+        );
+        assert_eq!(
+            to_permalink(&Params::default()),
+            "",
+            "the paper's kite names no preset"
+        );
     }
     use crate::sim::Direction;
 

@@ -77,6 +77,7 @@ crate::catalogue! {
         BestAt => "{at}, {dir}, {model}: {value} {unit}", "{at}, {dir}, {model} : {value} {unit}";
         ReadoutSweep => "Sweep", "Balayage";
         ReadoutBest => "Best point", "Meilleur point";
+        ReadoutRows => "Every point", "Tous les points";
         NoBestYet => "none yet (no run has flown a loop without crashing)", "aucun pour l'instant (aucun vol n'a fait une boucle sans s'écraser)";
         OnEdge => "On the edge of the range swept ({at}): widen the range to see whether it keeps {trend}.",
             "Au bord de la plage balayée ({at}) : élargissez la plage pour voir si la valeur continue de {trend}.";

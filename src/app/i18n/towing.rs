@@ -113,6 +113,8 @@ crate::catalogue! {
         PolarName => "Polar diagram of the mean forward pull against the wind angle; the table below lists its points",
             "Diagramme polaire de la traction moyenne vers l'avant selon l'angle du vent\u{a0}; le tableau ci-dessous en donne les points";
         Rows => "The polar's points", "Les points de la polaire";
+        RowText => "{deg}°, {dir}: {pull}", "{deg}°, {dir}\u{a0}: {pull}";
+        RowForward => "{kn} forward", "{kn} vers l'avant";
         ColAngle => "wind angle δ", "angle du vent δ";
         ColForward => "{dir}: forward (kN)", "{dir}\u{a0}: vers l'avant (kN)";
         ColPlace => "figure offset (°)", "décalage du huit (°)";

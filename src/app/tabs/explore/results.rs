@@ -164,6 +164,27 @@ pub(super) fn readouts(
         text = format!("{text}. {edge}");
     }
     out.push(("best", Ex::ReadoutBest.t().to_string(), text));
+    // Every row, as the table and the map show them (a row that did not fly says why).
+    let rows: Vec<String> = run
+        .rows()
+        .map(|r| {
+            let text = best_text(run, r, metric);
+            if r.usable() {
+                return text;
+            }
+            // Not the value of a run that did not fly its figure: why instead.
+            let why = if r.crashed {
+                Ex::ColCrashed
+            } else {
+                Ex::NoWholeLoop
+            };
+            let head = text.rsplit_once(':').map_or(text.as_str(), |(h, _)| h);
+            format!("{head}: {}", why.t())
+        })
+        .collect();
+    if !rows.is_empty() {
+        out.push(("rows", Ex::ReadoutRows.t().to_string(), rows.join("; ")));
+    }
     out
 }
 

@@ -480,6 +480,10 @@ impl Tab for TowingView {
     fn own_controls(&self, shared: &Shared) -> Vec<Control> {
         let running = self.running();
         let mut out = preset_controls(shared.params);
+        if let Some(job) = &self.polar {
+            let best_key = job.spec.best.as_ref().map(|_| polar_job::BEST.0);
+            out.extend(rows::controls(job.rows(), best_key));
+        }
         out.extend([
             Control::button(
                 format!("{KEY}-polar"),
@@ -533,12 +537,15 @@ impl Tab for TowingView {
     }
 
     fn readouts(&self, run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
-        run.map_or_else(Vec::new, |run| {
+        let mut out: Vec<_> = run.map_or_else(Vec::new, |run| {
             readout_rows(run)
                 .into_iter()
                 .map(|r| (r.id, capitalised(&r.name), r.value))
                 .collect()
-        })
+        });
+        let polar = self.polar.as_ref().and_then(|j| rows::readout(j.rows()));
+        out.extend(polar.map(|text| ("polar", Tw::Rows.t().to_string(), text)));
+        out
     }
 
     fn answer(&self, part: &'static str, _run: &LiveRun, facts: &Facts) -> Option<String> {

@@ -2,7 +2,9 @@
 //! number is a button that flies it), and "no flight" in words where nothing flew.
 
 use super::polar_plot;
+use crate::app::control::Control;
 use crate::app::i18n::common::Common;
+use crate::app::i18n::kn;
 use crate::app::i18n::num;
 use crate::app::i18n::towing::Tw;
 use crate::app::tab::Action;
@@ -93,4 +95,39 @@ pub(super) fn table(
                     }
                 });
         });
+}
+
+/// One row's words: "30°, down-loops: 0.786 kN forward" (or "no flight").
+fn row_text(r: &PolarRow) -> String {
+    let dir = Common::direction(r.direction).t();
+    let pull = match (r.flew, r.forward_mean_n) {
+        (true, Some(f)) => Tw::RowForward.fill(&[("kn", &kn(f))]),
+        _ => Tw::NoFlight.t().to_string(),
+    };
+    Tw::RowText.fill(&[
+        ("deg", &num(r.wind_angle_deg, 0)),
+        ("dir", &dir),
+        ("pull", &pull),
+    ])
+}
+
+/// The polar's points as one readout of the text layer (what the table shows).
+pub(super) fn readout(rows: &[PolarRow]) -> Option<String> {
+    (!rows.is_empty()).then(|| rows.iter().map(row_text).collect::<Vec<_>>().join("; "))
+}
+
+/// A button per point that flew, flying it (the table's numbers, in the text layer).
+pub(super) fn controls(rows: &[PolarRow], best_key: Option<&'static str>) -> Vec<Control> {
+    rows.iter()
+        .filter(|r| r.flew)
+        .map(|r| {
+            let id = format!("towing-fly-{}", r.index);
+            Control::button(
+                id,
+                row_text(r),
+                Tw::FlyTip.t().into(),
+                polar_plot::fly(r, best_key),
+            )
+        })
+        .collect()
 }
