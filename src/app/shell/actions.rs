@@ -22,7 +22,7 @@ impl KiteApp {
             Action::Replace(p, why) => self.replace_params(*p, why, true),
             Action::Restart => self.restart(Ctl::WhyRestart.t().into()),
             Action::ResetAll => {
-                self.ctx.warnings.clear();
+                self.state.warnings.clear();
                 self.runs.set_speed(crate::app::tab::DEFAULT_SPEED);
                 for t in self.tabs.iter_mut() {
                     t.reset();
@@ -47,20 +47,20 @@ impl KiteApp {
                 // A tab's form may have changed since the link was last written.
                 self.page.hash = self.link_hash();
                 let msg = platform::copy_text(ctx, &platform::link_for(&self.page.hash));
-                self.ctx.flash(msg);
+                self.state.flash(msg);
             }
             Action::Export(kind) => self.export(ctx, kind),
             Action::FlyThis(p) => {
                 // Show the first tab first, so the new parameters start its run once.
                 let home = self.tabs.home();
                 self.tabs.show(home);
-                let why = super::context::what_changed(&self.ctx.params, &p);
+                let why = super::state::what_changed(&self.state.params, &p);
                 self.replace_params(*p, why, true);
             }
-            Action::DismissWarnings => self.ctx.warnings.clear(),
+            Action::DismissWarnings => self.state.warnings.clear(),
             Action::SetTab(t) => self.set_tab(t),
             Action::WriteUrl => self.write_url(),
-            Action::Flash(m) => self.ctx.flash(m),
+            Action::Flash(m) => self.state.flash(m),
             Action::Lesson(step) => self.open_lesson(step),
             Action::ToggleLearn => self.toggle_learn(),
             Action::LessonStep(d) => {
@@ -74,26 +74,26 @@ impl KiteApp {
                 let s = &mut self.page.access.sound;
                 s.on = !s.on;
                 let msg = if s.on { Ax::SoundOn } else { Ax::SoundOff };
-                self.ctx.flash(msg.t().into());
+                self.state.flash(msg.t().into());
             }
             Action::SetLang(lang) => {
-                self.ctx.lang = lang;
+                self.state.lang = lang;
                 i18n::set_lang(lang);
                 platform::set_document_lang(lang.code());
                 platform::save_pref("lang", lang.code());
             }
             Action::SetDark(dark) => {
-                self.ctx.dark = dark;
+                self.state.dark = dark;
                 platform::save_pref("theme", if dark { "dark" } else { "light" });
             }
             Action::ShowShortcuts(on) => self.dialogs.shortcuts_open = on,
             Action::BackToLastGood => {
-                let p = self.ctx.last_good.best(&self.ctx.params).clone();
+                let p = self.state.last_good.best(&self.state.params).clone();
                 self.replace_params(p, Ctl::WhyBack.t().into(), true);
             }
             Action::Import(step) => {
                 let dialog = &mut self.dialogs.import_export;
-                if let Some(p) = dialog.step(ctx, step, &self.ctx.params) {
+                if let Some(p) = dialog.step(ctx, step, &self.state.params) {
                     self.replace_params(
                         p,
                         crate::app::i18n::files::Files::Imported.t().into(),
@@ -102,7 +102,7 @@ impl KiteApp {
                 }
             }
             Action::SetProjector(on) => {
-                self.ctx.projector = on;
+                self.state.projector = on;
                 platform::save_pref("projector", if on { "on" } else { "off" });
             }
             other => self.offer(other),
@@ -112,7 +112,7 @@ impl KiteApp {
     /// Offer an action to the tabs (a press to the tab it names), and carry out what the
     /// one that takes it replies.
     fn offer(&mut self, a: Action) {
-        let params = &self.ctx.params;
+        let params = &self.state.params;
         let named = match &a {
             Action::Press { tab, .. } => Some(*tab),
             _ => None,
@@ -144,7 +144,7 @@ impl KiteApp {
             self.write_url();
         }
         if let Some(m) = flash {
-            self.ctx.flash(m);
+            self.state.flash(m);
         }
         if let Some((name, mime, bytes)) = save {
             self.save(name, mime, &bytes);
@@ -154,15 +154,15 @@ impl KiteApp {
     /// Set these parameters together (one restart), validated together; the reason shown is
     /// `why`, or the changed parameter's name in plain words.
     fn set_many(&mut self, changes: Vec<(&'static str, Value)>, why: Option<String>) {
-        let mut p = self.ctx.params.clone();
+        let mut p = self.state.params.clone();
         for (key, v) in &changes {
             if let Err(e) = keys::set(&mut p, key, v.clone()) {
-                self.ctx.flash(Ctl::NotApplied.fill(&[("error", &e)]));
+                self.state.flash(Ctl::NotApplied.fill(&[("error", &e)]));
                 return;
             }
         }
         if let Err(e) = keys::validate(&p) {
-            self.ctx.flash(Ctl::NotApplied.fill(&[("error", &e)]));
+            self.state.flash(Ctl::NotApplied.fill(&[("error", &e)]));
             return;
         }
         let why = why.unwrap_or_else(|| {
@@ -176,19 +176,19 @@ impl KiteApp {
 
     /// New parameters: the showing tab's runs restart (once) if they change, the URL follows.
     pub(crate) fn replace_params(&mut self, p: Params, why: String, write_url: bool) {
-        let changed = p != self.ctx.params;
-        self.ctx.params = p;
+        let changed = p != self.state.params;
+        self.state.params = p;
         if changed
             || self
                 .runs
-                .find(&self.tabs.live_runs(&self.ctx.params))
+                .find(&self.tabs.live_runs(&self.state.params))
                 .is_none()
         {
             self.restart(why);
         }
         self.page.hash = self.link_hash();
         if self.page.hash.len() > permalink::MAX_HASH_LEN {
-            self.ctx.flash(Ctl::LinkLong.fill(&[
+            self.state.flash(Ctl::LinkLong.fill(&[
                 ("n", &self.page.hash.len()),
                 ("max", &permalink::MAX_HASH_LEN),
             ]));
@@ -214,31 +214,34 @@ impl KiteApp {
         if !self.tabs.show(key) {
             return;
         }
-        let runs = self.tabs.live_runs(&self.ctx.params);
+        let runs = self.tabs.live_runs(&self.state.params);
         match self.runs.show(&runs) {
             Ok(_) => {}
-            Err(e) => self.ctx.flash(Ctl::CouldNotRestart.fill(&[("error", &e)])),
+            Err(e) => self
+                .state
+                .flash(Ctl::CouldNotRestart.fill(&[("error", &e)])),
         }
         self.write_url();
     }
 
     /// Fly the showing tab's runs from t = 0, saying why.
     pub(crate) fn restart(&mut self, why: String) {
-        if let Err(e) = self.runs.restart(&self.tabs.live_runs(&self.ctx.params)) {
-            self.ctx.flash(Ctl::CouldNotRestart.fill(&[("error", &e)]));
+        if let Err(e) = self.runs.restart(&self.tabs.live_runs(&self.state.params)) {
+            self.state
+                .flash(Ctl::CouldNotRestart.fill(&[("error", &e)]));
             return;
         }
         let t = i18n::num(self.runs.live().discard_s(), 0);
-        self.ctx
+        self.state
             .notify(Ctl::Restarted.fill(&[("why", &why), ("t", &t)]), 8);
-        self.ctx.restart_why = Some(why);
+        self.state.restart_why = Some(why);
     }
 
     pub(crate) fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {
         let msg = match platform::save_file(name, mime, bytes) {
             Ok(m) | Err(m) => m,
         };
-        self.ctx.flash(msg);
+        self.state.flash(msg);
     }
 
     /// Save the shell's own files: the configuration, the live run's window and phase curves,
@@ -249,7 +252,7 @@ impl KiteApp {
             ExportKind::ConfigJson => (
                 "kiteloop-config.json",
                 "application/json",
-                export::config_json(&self.ctx.params),
+                export::config_json(&self.state.params),
             ),
             ExportKind::WindowCsv => (
                 "kiteloop-window.csv",
@@ -303,7 +306,7 @@ impl KiteApp {
         if s.tab != current {
             self.set_tab(s.tab);
         }
-        let why = super::context::what_changed(&self.ctx.params, &s.params);
+        let why = super::state::what_changed(&self.state.params, &s.params);
         self.replace_params(s.params, why, true);
         self.write_url();
     }

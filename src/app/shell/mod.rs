@@ -4,7 +4,6 @@
 
 pub mod a11y;
 pub mod actions;
-pub mod context;
 pub mod dialogs;
 pub mod fonts;
 pub mod import_export;
@@ -20,6 +19,7 @@ pub mod registry;
 pub mod run_loop;
 pub mod sentence;
 pub mod shortcuts;
+pub mod state;
 pub mod status;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
@@ -33,13 +33,13 @@ use crate::app::tabs::flight::FlightView;
 use crate::app::tabs::reproduce::{Study, StudyView};
 use crate::app::widgets::{panels, sphere::Camera};
 use crate::sim::Params;
-use context::Context;
 use dialogs::Dialogs;
 use egui::{Modifiers, Ui};
 use learn::LearnPanel;
 use page::Page;
 use pipeline::Pipeline;
 use registry::Registry;
+use state::AppState;
 use web_time::Instant;
 
 /// Install the panic hook that shows panics on the page (web; a no-op natively). Call after
@@ -58,7 +58,7 @@ pub fn show_fatal(message: &str) {
 /// dialogs and the page's side (URL, status element), and the queue of actions.
 pub struct KiteApp {
     tabs: Registry,
-    ctx: Context,
+    state: AppState,
     runs: Pipeline,
     learn: LearnPanel,
     dialogs: Dialogs,
@@ -109,7 +109,7 @@ impl KiteApp {
         }
         let mut app = Self {
             tabs,
-            ctx: Context::new(params, warnings, lang),
+            state: AppState::new(params, warnings, lang),
             runs,
             learn: LearnPanel::default(),
             dialogs: Dialogs::default(),
@@ -135,7 +135,7 @@ impl KiteApp {
 
     /// The permalink of the current parameters and tab (without `#`), with the open lesson.
     pub(crate) fn link_hash(&self) -> String {
-        let hash = self.tabs.current().link(&self.ctx.params);
+        let hash = self.tabs.current().link(&self.state.params);
         match self.lesson() {
             Some(step) => {
                 let lesson = format!("{}={}", permalink::LESSON_KEY, step + 1);
@@ -149,7 +149,7 @@ impl KiteApp {
 
     /// The user's parameters (what the permalink holds).
     pub fn params(&self) -> &Params {
-        &self.ctx.params
+        &self.state.params
     }
     /// The live run of the tab showing.
     pub fn live(&self) -> &crate::app::engine::live::LiveRun {
@@ -169,7 +169,7 @@ impl KiteApp {
     }
     /// Warnings about the permalink or an import (each names the bad key).
     pub fn warnings(&self) -> &[String] {
-        &self.ctx.warnings
+        &self.state.warnings
     }
     /// The permalink hash of the current parameters (without `#`).
     pub fn permalink(&self) -> &str {
@@ -246,7 +246,7 @@ impl KiteApp {
     /// The smallest text style as drawn, px: what the status reports as `text_px_min`
     /// (projector mode promises at least 18 px).
     pub fn text_px_min(&self) -> f32 {
-        self.ctx.text_px_min
+        self.state.text_px_min
     }
 
     // --- one frame ---
@@ -256,8 +256,8 @@ impl KiteApp {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
         self.page.frames += 1;
-        i18n::set_lang(self.ctx.lang);
-        self.ctx.apply_style(&ctx);
+        i18n::set_lang(self.state.lang);
+        self.state.apply_style(&ctx);
         self.keys(ui);
 
         self.simulate(now);
@@ -270,7 +270,7 @@ impl KiteApp {
         let (side, _) = panels::panel_frames(ui);
         // The answer is worded now, before the tabs are borrowed for the frame.
         let lesson_answer = self.lesson_answer();
-        let shared = self.ctx.shared(
+        let shared = self.state.shared(
             &self.runs,
             &self.page.meter,
             self.tabs.current_key(),
@@ -283,7 +283,7 @@ impl KiteApp {
             &mut self.dialogs,
             &mut self.learn,
         );
-        let embed = self.ctx.embed;
+        let embed = self.state.embed;
         egui::Panel::top("top_bar").frame(side).show(ui, |ui| {
             layout::top_bar(
                 ui,
@@ -323,7 +323,7 @@ impl KiteApp {
     pub(crate) fn lesson_answer(&self) -> Option<String> {
         (self.learn.open && self.learn.answer_shown).then(|| {
             let run = self.runs.live();
-            let mut facts = learn::facts(&self.ctx.params, run);
+            let mut facts = learn::facts(&self.state.params, run);
             self.tabs.current().lesson_facts(run, &mut facts);
             learn::answer(self.learn.step, &facts, self.tabs.current(), run)
         })
@@ -402,22 +402,22 @@ impl KiteApp {
 
 /// What the text layer reads of `app` this frame.
 fn a11y_view(app: &KiteApp, answer: Option<String>, narrow: bool) -> a11y::View<'_> {
-    let shared = app.ctx.shared(
+    let shared = app.state.shared(
         &app.runs,
         &app.page.meter,
         app.tabs.current_key(),
         app.learn.highlight(),
         narrow,
     );
-    let own = app.tabs.current().live_runs(&app.ctx.params);
+    let own = app.tabs.current().live_runs(&app.state.params);
     let dialog = &app.dialogs.import_export;
     a11y::View {
         shared,
         tabs: &app.tabs,
         own_run: own.and_then(|r| app.runs.find(&r)),
         restarts: app.runs.restarts,
-        restart_why: app.ctx.restart_why.as_deref(),
-        message: app.ctx.message.as_ref(),
+        restart_why: app.state.restart_why.as_deref(),
+        message: app.state.message.as_ref(),
         lesson: app.lesson(),
         answer,
         files: dialog.controls(),

@@ -34,7 +34,7 @@ impl KiteApp {
         let busy = self.tabs.iter().any(|t| t.progress().is_some());
         let stepped = self.runs.simulate(now, front, busy);
         if let Some(why) = stepped.worker_lost {
-            self.ctx.flash(format!("{why}."));
+            self.state.flash(format!("{why}."));
             self.runs.worker_restarts += 1;
             self.restart(Files::WorkerStopped.t().into());
         }
@@ -42,7 +42,7 @@ impl KiteApp {
             if let Some(c) = self.runs.live().crashed() {
                 let reason = crate::app::i18n::crash::reason_text(c);
                 let msg = Files::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason)]);
-                self.ctx.notify(msg, 3600);
+                self.state.notify(msg, 3600);
             }
         }
         let background = if self.runs.running && self.runs.speed.factor().is_none() {
@@ -70,7 +70,7 @@ impl KiteApp {
         }
         let progress = self.runs.live_mut().take_progress_s();
         self.page.meter.tick(now, progress);
-        self.ctx.expire(now);
+        self.state.expire(now);
     }
 
     /// Follow edits of the address bar's hash (checked twice a second).
@@ -88,7 +88,7 @@ impl KiteApp {
                 self.open_lesson(opened.lesson);
                 return;
             }
-            self.ctx.warnings = opened.warnings;
+            self.state.warnings = opened.warnings;
             self.tabs.show(opened.tab);
             if let Some(t) = opened.named.and_then(|k| self.tabs.get_mut(k)) {
                 t.link_opened(&opened.params);
@@ -113,7 +113,7 @@ impl KiteApp {
                 Ok(png) => self.save("kiteloop-view.png", "image/png", &png),
                 Err(why) => {
                     let msg = crate::app::i18n::files::Files::PngFailed.fill(&[("why", &why)]);
-                    self.ctx.flash(msg);
+                    self.state.flash(msg);
                 }
             }
         }
@@ -125,8 +125,8 @@ impl KiteApp {
         let key: StatusKey = (
             self.runs.running,
             self.runs.live().crashed().is_some(),
-            self.ctx.params.path.direction,
-            self.ctx.warnings.len(),
+            self.state.params.path.direction,
+            self.state.warnings.len(),
             self.runs.restarts,
             self.tabs.current_key(),
         );
@@ -164,14 +164,14 @@ impl KiteApp {
     /// they crash. Other tabs fly other runs (Compare flies both directions), so only the
     /// first tab's run speaks for the user's parameters.
     pub(crate) fn track_last_good(&mut self) {
-        let home = self.tabs.home_runs(&self.ctx.params);
+        let home = self.tabs.home_runs(&self.state.params);
         let Some(run) = self.runs.find(&home) else {
             return;
         };
         if run.crashed().is_some() {
-            self.ctx.last_good.crashed(&self.ctx.params);
+            self.state.last_good.crashed(&self.state.params);
         } else if run.run(0).avg.cycles() >= 1 {
-            self.ctx.last_good.flew(&self.ctx.params);
+            self.state.last_good.flew(&self.state.params);
         }
     }
 }

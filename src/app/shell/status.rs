@@ -154,7 +154,7 @@ pub struct BaselineStatus<'a> {
 impl<'a> Status<'a> {
     /// The machine-readable state of `app` (the `data-state` attribute).
     pub fn of(app: &'a KiteApp) -> Self {
-        let (runs, c, m) = (&app.runs, &app.ctx, &app.page.meter);
+        let (runs, c, m) = (&app.runs, &app.state, &app.page.meter);
         let run = runs.live();
         let o = run.output();
         let (cycles, mean) = match &run.run(0).avg.stats {
@@ -230,7 +230,7 @@ impl<'a> BaselineStatus<'a> {
 fn tab_parts(app: &KiteApp) -> BTreeMap<&'static str, Value> {
     let mut parts = BTreeMap::new();
     for t in app.tabs.iter() {
-        let own = t.live_runs(&app.ctx.params);
+        let own = t.live_runs(&app.state.params);
         let run = own.and_then(|r| app.runs.find(&r));
         parts.extend(t.status(run).map(|v| (t.key(), v)));
     }

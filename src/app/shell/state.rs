@@ -14,8 +14,8 @@ use crate::sim::{keys, Params};
 use std::time::Duration;
 use web_time::Instant;
 
-/// The shared context of the tabs.
-pub struct Context {
+/// What the tabs share and the shell keeps (not egui's `Context`: the app's own state).
+pub struct AppState {
     /// The user's parameters (what the permalink holds).
     pub params: Params,
     /// Warnings about the permalink or an import (each names the bad key).
@@ -47,7 +47,7 @@ pub struct Context {
     pub embed: bool,
 }
 
-impl Context {
+impl AppState {
     /// The context of a new app: these parameters and warnings, the browser's theme.
     pub fn new(params: Params, warnings: Vec<String>, lang: i18n::Lang) -> Self {
         Self {
