@@ -6,6 +6,7 @@ use crate::app::i18n::explore::tick;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
 use crate::app::widgets::theme::{self, RUNNING_MEAN, SECOND_SIGNAL, THEORY};
+use crate::sim::numbers::{nice_step, Round};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotPoints};
 
@@ -133,7 +134,7 @@ fn live_plot<'a>(
 fn y_spacer() -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     egui_plot::uniform_grid_spacer(|input| {
         let span = (input.bounds.1 - input.bounds.0).abs().max(1e-9);
-        let large = nice_step(span / 4.0);
+        let large = nice_step(span / 4.0, Round::Up);
         [large / 5.0, large, 2.0 * large]
     })
 }
@@ -143,22 +144,6 @@ fn y_spacer() -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
 pub fn y_tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let d = (-mark.step_size.log10()).ceil().clamp(0.0, 6.0) as usize;
     num(mark.value, d)
-}
-
-/// The 1-2-5 step at or above `x` (> 0).
-pub fn nice_step(x: f64) -> f64 {
-    let p = 10f64.powf(x.log10().floor());
-    let m = x / p;
-    let k = if m <= 1.0 {
-        1.0
-    } else if m <= 2.0 {
-        2.0
-    } else if m <= 5.0 {
-        5.0
-    } else {
-        10.0
-    };
-    k * p
 }
 
 /// A colour key above a plot (instead of a legend that would hide the data).
@@ -516,14 +501,6 @@ mod tests {
         assert_eq!(q[0][3][1], 1.1);
         assert_eq!(q[1][2][1], 3.2);
         assert!(super::band_quads(&[1.0, 2.0], &[]).is_empty());
-    }
-
-    #[test]
-    fn nice_steps() {
-        assert_eq!(super::nice_step(0.4), 0.5);
-        assert_eq!(super::nice_step(0.15), 0.2);
-        assert_eq!(super::nice_step(3.0), 5.0);
-        assert_eq!(super::nice_step(7.0), 10.0);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! right), the mean forward pull outward, down-loops and up-loops as two curves. plotters
 //! has no polar coordinates, so the rings, spokes and their labels are drawn here.
 
+use kiteloop::sim::numbers::{nice_step, Round};
 use kiteloop::sim::palette;
 use kiteloop::sim::polar::{PolarReport, PolarRow};
 use kiteloop::sim::{Direction, Model};
@@ -21,17 +22,6 @@ fn off_bow_deg(delta: f64) -> f64 {
     }
 }
 
-/// A tick step of about a fifth of `span` (1, 2 or 5 × 10ᵏ).
-fn tick_step(span: f64) -> f64 {
-    let raw = (span / 5.0).max(1e-9);
-    let k = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * k)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * k)
-}
-
 /// Draw the polar of `r` into `file`.
 pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
     let flown: Vec<f64> = r
@@ -42,7 +32,7 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
         .collect();
     let hi = flown.iter().cloned().fold(0.0f64, f64::max);
     let lo = flown.iter().cloned().fold(0.0f64, f64::min);
-    let step = tick_step((hi - lo).max(1e-3));
+    let step = nice_step((hi - lo).max(1e-3) / 5.0, Round::Up);
     // The centre is the lowest ring (≤ 0 kN): a backward pull plots inside the 0 kN ring.
     let f0 = (lo / step).floor() * step;
     let f1 = ((hi / step).ceil() * step).max(f0 + step);

@@ -236,22 +236,8 @@ impl Content {
 /// A range input's step for a slider from `lo` to `hi`: about a hundredth of the range,
 /// rounded to 1, 2 or 5 times a power of ten, so a key press moves a readable amount.
 pub fn nice_step(lo: f64, hi: f64) -> f64 {
-    let raw = ((hi - lo) / 100.0).abs();
-    if raw <= 0.0 || !raw.is_finite() {
-        return 1.0;
-    }
-    let p = 10f64.powf(raw.log10().floor());
-    let m = raw / p;
-    let f = if m < 1.5 {
-        1.0
-    } else if m < 3.5 {
-        2.0
-    } else if m < 7.5 {
-        5.0
-    } else {
-        10.0
-    };
-    f * p
+    use crate::sim::numbers::{nice_step, Round};
+    nice_step(((hi - lo) / 100.0).abs(), Round::Nearest)
 }
 
 #[cfg(test)]

@@ -6,9 +6,10 @@ use crate::app::i18n::common::Common;
 use crate::app::i18n::explore::{value, Ex};
 use crate::app::i18n::num;
 use crate::app::tabs::explore::axis_label;
-use crate::app::widgets::plots::{nice_step, traction_axis, y_tick, zoom_toggle};
+use crate::app::widgets::plots::{traction_axis, y_tick, zoom_toggle};
 use crate::app::widgets::sphere::ramp;
 use crate::app::widgets::theme;
+use crate::sim::numbers::{nice_step, Round};
 use crate::sim::sweep::{best, Metric, SweepRow, SweepSpec};
 use crate::sim::{Direction, Model};
 use egui::{Color32, RichText, Ui};
@@ -54,7 +55,10 @@ fn spacer(
 ) -> impl Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     egui_plot::uniform_grid_spacer(move |input| {
         let span = (input.bounds.1 - input.bounds.0).abs().max(1e-9);
-        let large = nice_step((span * label_px / f64::from(length_px.max(1.0))).max(span / 6.0));
+        let large = nice_step(
+            (span * label_px / f64::from(length_px.max(1.0))).max(span / 6.0),
+            Round::Up,
+        );
         [large / 5.0, large, 2.0 * large]
     })
 }
@@ -74,7 +78,7 @@ fn y_range(zoom: bool, m: Metric, values: &[f64]) -> Option<(f64, f64)> {
         .copied()
         .filter(|v| v.is_finite())
         .fold(0.0, f64::max);
-    let step = nice_step((hi / 4.0).max(1.0));
+    let step = nice_step((hi / 4.0).max(1.0), Round::Up);
     Some((0.0, ((hi * 1.05) / step).ceil().max(1.0) * step))
 }
 

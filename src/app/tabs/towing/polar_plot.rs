@@ -11,8 +11,8 @@ use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
 use crate::app::tab::Action;
 use crate::app::widgets::marks::{Hit, Marks};
-use crate::app::widgets::plots::nice_step;
 use crate::app::widgets::theme::{self, Palette};
+use crate::sim::numbers::{nice_step, Round};
 use crate::sim::polar::PolarRow;
 use crate::sim::{Direction, Params};
 use egui::{pos2, vec2, Align2, FontId, Pos2, Rect, Sense, Shape, Stroke, Ui};
@@ -40,7 +40,7 @@ impl Rings {
         let step = if hi == 0.0 && lo == 0.0 {
             0.5
         } else {
-            nice_step(span / 5.0)
+            nice_step(span / 5.0, Round::Up)
         };
         let f0 = (lo / step).floor() * step;
         let f1 = ((hi / step).ceil() * step).max(f0 + step);
