@@ -11,6 +11,9 @@
 //! direction, that row (or with `best` the placement with the largest mean forward pull).
 //! A group in which no run flew is a row marked `flew: false` with no numbers: never a 0.
 
+mod rings;
+pub use rings::Rings;
+
 use super::keys::{self, Kind};
 use super::params::{Direction, Model, Params};
 use super::sweep::{Axis, Shard, SweepError, SweepPoint, SweepRow, SweepSpec};

@@ -3,9 +3,8 @@
 //! right), the mean forward pull outward, down-loops and up-loops as two curves. plotters
 //! has no polar coordinates, so the rings, spokes and their labels are drawn here.
 
-use kiteloop::sim::numbers::{nice_step, Round};
 use kiteloop::sim::palette;
-use kiteloop::sim::polar::{PolarReport, PolarRow};
+use kiteloop::sim::polar::{PolarReport, PolarRow, Rings};
 use kiteloop::sim::{Direction, Model};
 use plotters::prelude::*;
 use std::path::Path;
@@ -24,20 +23,16 @@ fn off_bow_deg(delta: f64) -> f64 {
 
 /// Draw the polar of `r` into `file`.
 pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
-    let flown: Vec<f64> = r
-        .rows
-        .iter()
-        .filter_map(|x| x.forward_mean_n)
-        .map(|f| f / 1e3)
-        .collect();
-    let hi = flown.iter().cloned().fold(0.0f64, f64::max);
-    let lo = flown.iter().cloned().fold(0.0f64, f64::min);
-    let step = nice_step((hi - lo).max(1e-3) / 5.0, Round::Up);
-    // The centre is the lowest ring (≤ 0 kN): a backward pull plots inside the 0 kN ring.
-    let f0 = (lo / step).floor() * step;
-    let f1 = ((hi / step).ceil() * step).max(f0 + step);
-    let rmax = f1 - f0;
-    let radius = |f_kn: f64| (f_kn - f0).max(0.0);
+    let rings = Rings::of(
+        r.rows
+            .iter()
+            .filter_map(|x| x.forward_mean_n)
+            .map(|f| f / 1e3),
+    );
+    let (step, f0) = (rings.step, rings.f0);
+    // The outer ring at radius 1: a pull plots at its share of it.
+    let rmax = 1.0;
+    let radius = |f_kn: f64| rings.share(f_kn);
     let at = |delta: f64, rad: f64| {
         let a = off_bow_deg(delta).to_radians();
         (rad * a.sin(), rad * a.cos())
@@ -65,13 +60,11 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
         .build_cartesian_2d(-m..m, -m..m)?;
     let grey = RGBColor(190, 190, 190);
     // Rings, each labelled with its force.
-    let mut f = f0 + step;
-    while f <= f1 + 1e-9 {
+    for f in rings.forces() {
         let ring: Vec<(f64, f64)> = (0..=180)
             .map(|k| at(-180.0 + 2.0 * k as f64, radius(f)))
             .collect();
-        let zero = f.abs() < step * 1e-6;
-        let style = if zero {
+        let style = if rings.is_zero(f) {
             BLACK.stroke_width(2)
         } else {
             grey.stroke_width(1)
@@ -83,7 +76,6 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
             (x, y),
             ("sans-serif", 13).into_font(),
         )))?;
-        f += step;
     }
     // Spokes every 30° off the bow, labelled outside the outer ring.
     for k in 0..12 {

@@ -12,45 +12,13 @@ use crate::app::i18n::{kn, num};
 use crate::app::tab::Action;
 use crate::app::widgets::marks::{Hit, Marks};
 use crate::app::widgets::theme::{self, Palette};
-use crate::sim::numbers::{nice_step, Round};
-use crate::sim::polar::PolarRow;
+use crate::sim::polar::{PolarRow, Rings};
 use crate::sim::{Direction, Params};
 use egui::{pos2, vec2, Align2, FontId, Pos2, Rect, Sense, Shape, Stroke, Ui};
 use serde_json::Value;
 
 /// Pointer distance within which a click picks a point, points.
 const PICK_REACH: f32 = 12.0;
-
-/// The rings' scale: the centre's force, the outer ring's and the step between rings, kN.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Rings {
-    pub f0: f64,
-    pub f1: f64,
-    pub step: f64,
-}
-
-impl Rings {
-    /// Rings for these forward pulls, kN: the centre the lowest ring at or below 0 (a
-    /// backward pull plots inside the bold 0 kN ring), as the CLI's plot.
-    pub fn of(forward_kn: impl IntoIterator<Item = f64>) -> Self {
-        let (lo, hi) = forward_kn
-            .into_iter()
-            .fold((0.0f64, 0.0f64), |(a, b), f| (a.min(f), b.max(f)));
-        let span = (hi - lo).max(1e-3);
-        let step = if hi == 0.0 && lo == 0.0 {
-            0.5
-        } else {
-            nice_step(span / 5.0, Round::Up)
-        };
-        let f0 = (lo / step).floor() * step;
-        let f1 = ((hi / step).ceil() * step).max(f0 + step);
-        Self { f0, f1, step }
-    }
-    /// The share of the outer radius at which `f_kn` plots.
-    fn share(&self, f_kn: f64) -> f32 {
-        (((f_kn - self.f0) / (self.f1 - self.f0)).clamp(0.0, 1.0)) as f32
-    }
-}
 
 /// The actions that fly a polar row live: its angle and direction, and its placement if it
 /// has one.
@@ -130,17 +98,15 @@ pub fn polar_plot(
     let radius = radius_in(rect);
     let c = pos2(rect.left() + LEFT, rect.center().y);
     // δ (0: wind from behind, at the bottom) to a screen point: from starboard on the right.
-    let at = |delta: f64, share: f32| {
+    let at = |delta: f64, share: f64| {
         let a = delta.abs().to_radians() as f32;
-        c + vec2(a.sin(), a.cos()) * radius * share
+        c + vec2(a.sin(), a.cos()) * radius * share as f32
     };
     // Rings, each labelled with its force at the top of the spine.
-    let mut f = rings.f0 + rings.step;
-    while f <= rings.f1 + 1e-9 {
+    for f in rings.forces() {
         let share = rings.share(f);
         let pts: Vec<Pos2> = (0..=60).map(|k| at(3.0 * k as f64, share)).collect();
-        let zero = f.abs() < rings.step * 1e-6;
-        let stroke = if zero {
+        let stroke = if rings.is_zero(f) {
             Stroke::new(2.0, pal.text)
         } else {
             Stroke::new(0.8, pal.grid_strong)
@@ -153,7 +119,6 @@ pub fn polar_plot(
             font.clone(),
             pal.text,
         );
-        f += rings.step;
     }
     // Spokes every 30°, labelled with the wind angle beyond the outer ring (not where the
     // angle flying now is labelled); 0° and 180° beside the spine's ring labels.
@@ -285,12 +250,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn rings_start_at_or_below_zero_and_hold_every_point() {
-        let r = Rings::of([1.57, 0.3, -0.33]);
-        assert!(r.f0 <= -0.33 && r.f1 >= 1.57, "{r:?}");
-        assert!(r.share(0.0) > 0.0 && r.share(r.f1) == 1.0);
-        let none = Rings::of([]);
-        assert_eq!((none.f0, none.f1), (0.0, 0.5));
+    fn ring_labels_have_the_decimals_of_their_step() {
         assert_eq!(decimals(0.5), 1);
         assert_eq!(decimals(0.2), 1);
         assert_eq!(decimals(1.0), 0);
