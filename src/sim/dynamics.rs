@@ -9,6 +9,7 @@ use super::physics::{
     aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local, line_drag,
     reduced_yaw_rate, transverse_axis, true_wind_local, wrap_angle, yaw_acceleration, WindProfile,
 };
+use super::rk4::{self, Stage};
 use super::turbulence::WindNow;
 use glam::DVec3;
 
@@ -249,7 +250,7 @@ pub fn rk4_step(c: &Consts, s: &mut State, roll_rate: f64, dt: f64) -> Eval {
 /// [`rk4_step`] with the start state's [`Angles`] already computed.
 #[inline]
 pub fn rk4_step_with(c: &Consts, s: &mut State, roll_rate: f64, dt: f64, a: Angles) -> Eval {
-    rk4::<false>(c, s, roll_rate, dt, a, [WindNow::STEADY; 3])
+    integrate::<false>(c, s, roll_rate, dt, a, [WindNow::STEADY; 3])
 }
 
 /// [`rk4_step_with`] in a real wind: `wind` at the stages' times t, t + dt/2 and t + dt
@@ -263,11 +264,11 @@ pub fn rk4_step_in(
     a: Angles,
     wind: [WindNow; 3],
 ) -> Eval {
-    rk4::<true>(c, s, roll_rate, dt, a, wind)
+    integrate::<true>(c, s, roll_rate, dt, a, wind)
 }
 
 #[inline]
-fn rk4<const REAL: bool>(
+fn integrate<const REAL: bool>(
     c: &Consts,
     s: &mut State,
     roll_rate: f64,
@@ -283,24 +284,14 @@ fn rk4<const REAL: bool>(
     let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
     let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
     let e1 = eval_with::<REAL>(c, s, roll_rate, (s0, c0), a, wind[0]);
-    let k1 = e1.deriv;
-    let stage = |x: State, sc, w| eval_with::<REAL>(c, &x, roll_rate, sc, angles_of(&x), w).deriv;
-    let k2 = stage(axpy(s, 0.5 * dt, &k1), (s1, c1), wind[1]);
-    let k3 = stage(axpy(s, 0.5 * dt, &k2), (s1, c1), wind[1]);
-    let k4 = stage(axpy(s, dt, &k3), (s2, c2), wind[2]);
-    for i in 0..N_STATE {
-        s[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-    }
+    rk4::step(s, dt, &e1.deriv, |stage, x| {
+        let (sc, w) = match stage {
+            Stage::Mid => ((s1, c1), wind[1]),
+            Stage::End => ((s2, c2), wind[2]),
+        };
+        eval_with::<REAL>(c, x, roll_rate, sc, angles_of(x), w).deriv
+    });
     e1
-}
-
-#[inline]
-fn axpy(s: &State, a: f64, k: &State) -> State {
-    let mut out = *s;
-    for i in 0..N_STATE {
-        out[i] += a * k[i];
-    }
-    out
 }
 
 #[cfg(test)]

@@ -24,6 +24,7 @@ pub mod polar;
 pub mod protocol;
 pub mod quasi_steady;
 pub mod report;
+pub mod rk4;
 pub mod schedule;
 pub mod simulation;
 pub mod studies;

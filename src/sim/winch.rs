@@ -27,6 +27,7 @@ use super::fastmath::sin_cos;
 use super::keys::{Kind, ParamError, ParamErrors};
 use super::physics::WindProfile;
 use super::physics::{aero_force, gravity_local, line_drag, transverse_axis, true_wind_local};
+use super::rk4;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -353,28 +354,13 @@ pub fn eval(c: &WinchConsts, s: &WinchState, u: &Controls) -> WinchEval {
     }
 }
 
-/// One classic RK4 step of length `dt` with the inputs held. Returns the evaluation at the
-/// step's start.
+/// One classic RK4 step of length `dt` ([`super::rk4`]) with the inputs held. Returns the
+/// evaluation at the step's start.
 #[inline]
 pub fn rk4_step(c: &WinchConsts, s: &mut WinchState, u: &Controls, dt: f64) -> WinchEval {
     let e1 = eval(c, s, u);
-    let k1 = e1.deriv;
-    let k2 = eval(c, &axpy(s, 0.5 * dt, &k1), u).deriv;
-    let k3 = eval(c, &axpy(s, 0.5 * dt, &k2), u).deriv;
-    let k4 = eval(c, &axpy(s, dt, &k3), u).deriv;
-    for i in 0..N_STATE {
-        s[i] += dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-    }
+    rk4::step(s, dt, &e1.deriv, |_, x| eval(c, x, u).deriv);
     e1
-}
-
-#[inline]
-fn axpy(s: &WinchState, a: f64, k: &WinchState) -> WinchState {
-    let mut out = *s;
-    for i in 0..N_STATE {
-        out[i] += a * k[i];
-    }
-    out
 }
 
 /// Mechanical energy ½ m |v|² + (m_g − Vρ) g h, J, with v = (ṙ, r sinΘ Φ̇, −r Θ̇).
