@@ -104,7 +104,20 @@ fn bad_schedules_exit_2_naming_line_and_column() {
         bad.to_str().unwrap(),
     ]);
     assert_eq!(code, 2);
-    assert!(err.contains("winch.kite_mass_kg = -1: allowed"), "{err}");
+    assert!(
+        err.contains("winch.kite_mass_kg = -1: out of range; allowed (0, 100000] kg"),
+        "{err}"
+    );
+    let set = |kv: &str| kiteloop(&["fly", "--schedule", f.to_str().unwrap(), "--set", kv]);
+    let (code, _, err) = set("winch.area_m2=-5");
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("winch.area_m2 = -5.0: out of range; allowed [0, 10000] m²"),
+        "{err}"
+    );
+    let (code, _, err) = set("kite.mass_kg=3");
+    assert_eq!(code, 2);
+    assert!(err.contains("reads only the winch.* keys"), "{err}");
     let typo = temp_file("typo.json", r#"{"kite_mas_kg": 500}"#);
     let (code, _, err) = kiteloop(&[
         "fly",

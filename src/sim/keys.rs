@@ -9,7 +9,7 @@ use std::fmt;
 mod specs;
 pub use specs::{
     spec, specs, Kind, ParamSpec, MAX_DT_S, MAX_RUN_STEPS, MAX_TURBULENCE_INTENSITY, MIN_DT_S,
-    SLIDER_TURBULENCE_INTENSITY,
+    SLIDER_TURBULENCE_INTENSITY, WINCH_PREFIX,
 };
 
 /// A rejected parameter: key, offending value, and what is allowed.
@@ -450,6 +450,21 @@ mod tests {
         }
         validate(&p).unwrap();
         assert!(non_default(&p).is_empty());
+    }
+
+    #[test]
+    fn winch_parameters_are_checked_with_key_value_and_range() {
+        let mut p = Params::default();
+        set_text(&mut p, "winch.kite_mass_kg", "500").unwrap();
+        assert_eq!(p.winch.kite_mass_kg, 500.0);
+        p.winch.kite_mass_kg = 0.0;
+        p.winch.roughness_m = f64::NAN;
+        let text = validate(&p).unwrap_err().to_string();
+        assert_eq!(
+            text,
+            "winch.kite_mass_kg = 0.0: out of range; allowed (0, 100000] kg\n\
+             winch.roughness_m = null: not a number; allowed (0, 10] m"
+        );
     }
 
     #[test]

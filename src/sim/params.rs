@@ -4,6 +4,7 @@
 //! under one namespace of dotted keys (`kite.mass_kg`, `path.direction`, …) shared by JSON
 //! files, the CLI's `--set` and the app's permalink; see [`crate::sim::keys`].
 
+use super::winch::WinchParams;
 use serde::{Deserialize, Serialize};
 
 /// Which aerodynamic model the kite uses.
@@ -405,6 +406,9 @@ pub struct Params {
     pub sim: SimParams,
     /// Line fatigue (not in the paper).
     pub fatigue: FatigueParams,
+    /// The model with a winch (Houska & Diehl, `kiteloop fly`): its own kite, line and wind,
+    /// which the main model does not read.
+    pub winch: WinchParams,
 }
 
 /// Off-centre azimuth offset used for the paper's off-centre cases, deg (R1/2; the paper

@@ -24,7 +24,6 @@
 //! integrated with the rest so RK4 gives it to the same order.
 
 use super::fastmath::sin_cos;
-use super::keys::{Kind, ParamError, ParamErrors};
 use super::physics::WindProfile;
 use super::physics::{aero_force, gravity_local, line_drag, transverse_axis, true_wind_local};
 use super::rk4;
@@ -67,7 +66,8 @@ pub struct Controls {
 }
 
 /// Physical parameters of the model with a winch. The defaults are the values of ACADO's
-/// `powerkite.cpp` (Houska 2009): a 500 m² kite of 850 kg on a 5.6 cm line.
+/// `powerkite.cpp` (Houska 2009): a 500 m² kite of 850 kg on a 5.6 cm line. They are the
+/// `winch.*` keys of [`super::keys`], which check their ranges.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct WinchParams {
@@ -122,116 +122,6 @@ impl Default for WinchParams {
             gravity_m_s2: 9.81,
             attach_height_m: 0.0,
         }
-    }
-}
-
-impl WinchParams {
-    /// Every real field with its unit and accepted range, as (dotted key, unit, kind, value).
-    pub fn fields(&self) -> [(&'static str, &'static str, Kind, f64); 14] {
-        let pos = |hi| Kind::Real {
-            lo: 0.0,
-            hi,
-            lo_open: true,
-            hi_open: false,
-        };
-        let nonneg = |hi| Kind::Real {
-            lo: 0.0,
-            hi,
-            lo_open: false,
-            hi_open: false,
-        };
-        [
-            ("winch.kite_mass_kg", "kg", pos(1e5), self.kite_mass_kg),
-            ("winch.area_m2", "m²", nonneg(1e4), self.area_m2),
-            ("winch.volume_m3", "m³", nonneg(1e5), self.volume_m3),
-            ("winch.cd0", "", nonneg(5.0), self.cd0),
-            ("winch.induced_drag_k", "", nonneg(5.0), self.induced_drag_k),
-            (
-                "winch.line_density_kg_m3",
-                "kg/m³",
-                nonneg(2e4),
-                self.line_density_kg_m3,
-            ),
-            (
-                "winch.line_diameter_m",
-                "m",
-                nonneg(1.0),
-                self.line_diameter_m,
-            ),
-            (
-                "winch.line_drag_coefficient",
-                "",
-                nonneg(5.0),
-                self.line_drag_coefficient,
-            ),
-            (
-                "winch.wind_speed_ref_m_s",
-                "m/s",
-                nonneg(100.0),
-                self.wind_speed_ref_m_s,
-            ),
-            (
-                "winch.wind_ref_height_m",
-                "m",
-                pos(1e4),
-                self.wind_ref_height_m,
-            ),
-            ("winch.roughness_m", "m", pos(10.0), self.roughness_m),
-            (
-                "winch.air_density_kg_m3",
-                "kg/m³",
-                pos(2.0),
-                self.air_density_kg_m3,
-            ),
-            (
-                "winch.gravity_m_s2",
-                "m/s²",
-                nonneg(100.0),
-                self.gravity_m_s2,
-            ),
-            (
-                "winch.attach_height_m",
-                "m",
-                nonneg(1000.0),
-                self.attach_height_m,
-            ),
-        ]
-    }
-    /// Check every field against its range; the errors name the key, the value and the range.
-    pub fn validate(&self) -> Result<(), ParamErrors> {
-        let errs: Vec<ParamError> = self
-            .fields()
-            .into_iter()
-            .filter(|(_, _, kind, v)| !accepts(kind, *v))
-            .map(|(key, unit, kind, v)| ParamError {
-                key: key.into(),
-                value: v.to_string(),
-                message: format!("allowed {} {unit}", kind.describe())
-                    .trim_end()
-                    .into(),
-            })
-            .collect();
-        if errs.is_empty() {
-            Ok(())
-        } else {
-            Err(ParamErrors(errs))
-        }
-    }
-}
-
-fn accepts(kind: &Kind, v: f64) -> bool {
-    match *kind {
-        Kind::Real {
-            lo,
-            hi,
-            lo_open,
-            hi_open,
-        } => {
-            v.is_finite()
-                && if lo_open { v > lo } else { v >= lo }
-                && if hi_open { v < hi } else { v <= hi }
-        }
-        _ => true,
     }
 }
 
@@ -427,24 +317,6 @@ mod tests {
         );
         assert!((c.inertial_mass(1000.0) - (850.0 + 3_589.241_662 / 3.0)).abs() < 1e-3);
         assert!((c.gravitational_mass(1000.0) - (850.0 + 3_589.241_662 / 2.0)).abs() < 1e-3);
-    }
-
-    #[test]
-    fn parameters_are_checked_with_key_value_and_range() {
-        assert_eq!(WinchParams::default().validate(), Ok(()));
-        let p = WinchParams {
-            kite_mass_kg: 0.0,
-            roughness_m: f64::NAN,
-            ..WinchParams::default()
-        };
-        let e = p.validate().unwrap_err();
-        assert_eq!(e.0.len(), 2);
-        let text = e.to_string();
-        assert!(
-            text.contains("winch.kite_mass_kg = 0: allowed (0, 100000] kg"),
-            "{text}"
-        );
-        assert!(text.contains("winch.roughness_m = NaN"), "{text}");
     }
 
     #[test]

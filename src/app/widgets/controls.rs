@@ -400,7 +400,10 @@ fn advanced(ui: &mut Ui, tree: &keys::Snapshot, actions: &mut Vec<Action>) {
         .num_columns(3)
         .striped(true)
         .show(ui, |ui| {
-            for spec in keys::specs().iter().filter(|s| !is_main(s.key)) {
+            for spec in keys::specs()
+                .iter()
+                .filter(|s| !is_main(s.key) && !s.key.starts_with(keys::WINCH_PREFIX))
+            {
                 let cur = tree.get(spec.key).cloned().unwrap_or(Value::Null);
                 let def = defaults.get(spec.key).cloned().unwrap_or(Value::Null);
                 let label = if spec.unit.is_empty() {

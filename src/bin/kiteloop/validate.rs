@@ -2,12 +2,13 @@
 //! and `kiteloop fly` (a schedule of controls flown open loop). The core returns numbers and
 //! enums (`sim::validation`, `sim::schedule`); the words are here.
 
-use crate::args::invalid;
+use crate::args::{apply_sets, invalid};
 use kiteloop::sim::schedule::{fly, Schedule, Stopped, TableError, WinchStep};
 use kiteloop::sim::validation::{
     acado_node_state, acado_replay_with, acado_states, AcadoReport, OrbitState, ACADO_DT_S,
 };
 use kiteloop::sim::winch::{Stop, WinchConsts, WinchParams, WinchState, MAX_LINE_M, MIN_LINE_M};
+use kiteloop::sim::{keys, Params};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -52,10 +53,14 @@ pub struct FlyArgs {
     /// Largest RK4 step, s.
     #[arg(long, value_name = "S", default_value_t = ACADO_DT_S)]
     pub dt: f64,
-    /// JSON file of the model's parameters (fields of `sim::winch::WinchParams`, e.g.
+    /// JSON file of the model's parameters, the `winch.*` keys without their prefix (e.g.
     /// {"kite_mass_kg": 500}); those left out keep ACADO's values.
     #[arg(long, value_name = "FILE.json")]
     pub params: Option<PathBuf>,
+    /// Set one of the model's parameters after `--params`, a `winch.*` key of `kiteloop
+    /// params` (e.g. winch.kite_mass_kg=500); repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: OutFormat,
@@ -234,13 +239,28 @@ fn parse_start(text: &str) -> Result<WinchState, String> {
     Ok([v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], 0.0])
 }
 
-fn read_params(f: &PathBuf) -> Result<WinchParams, String> {
-    let text =
-        std::fs::read_to_string(f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
-    let p: WinchParams =
-        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", f.display()))?;
-    p.validate().map_err(|e| format!("{}: {e}", f.display()))?;
-    Ok(p)
+/// The model's parameters: ACADO's, then the file's (the `winch` section of the keys), then
+/// `--set`; the keys check every value and name the key, the value and the range.
+fn winch_params(file: Option<&PathBuf>, set: &[String]) -> Result<WinchParams, String> {
+    let mut p = Params::default();
+    if let Some(f) = file {
+        let at = |e: &dyn std::fmt::Display| format!("{}: {e}", f.display());
+        let text =
+            std::fs::read_to_string(f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+        let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| at(&e))?;
+        keys::apply_json(&mut p, &serde_json::json!({ "winch": v })).map_err(|e| at(&e))?;
+    }
+    if let Some(kv) = set
+        .iter()
+        .find(|kv| !kv.trim().starts_with(keys::WINCH_PREFIX))
+    {
+        return Err(format!(
+            "--set {kv}: `kiteloop fly` reads only the winch.* keys"
+        ));
+    }
+    apply_sets(&mut p, set)?;
+    keys::validate(&p).map_err(|e| e.to_string())?;
+    Ok(p.winch)
 }
 
 pub fn fly_schedule(a: FlyArgs) -> ExitCode {
@@ -263,8 +283,8 @@ pub fn fly_schedule(a: FlyArgs) -> ExitCode {
         },
         None => acado_node_state(&acado_states()[0]),
     };
-    let params = match a.params.as_ref().map(read_params).transpose() {
-        Ok(p) => p.unwrap_or_default(),
+    let params = match winch_params(a.params.as_ref(), &a.set) {
+        Ok(p) => p,
         Err(e) => return invalid(e),
     };
     let mut writer = match a.csv.as_ref().map(std::fs::File::create).transpose() {

@@ -76,6 +76,10 @@ pub const MAX_TURBULENCE_INTENSITY: f64 = 0.3;
 /// Top of the page's turbulence slider, –.
 pub const SLIDER_TURBULENCE_INTENSITY: f64 = 0.2;
 
+/// The prefix of the keys of the model with a winch (`kiteloop fly`), which the page's
+/// flights do not read, so its forms leave them out.
+pub const WINCH_PREFIX: &str = "winch.";
+
 /// Every key, in display order.
 pub fn specs() -> &'static [ParamSpec] {
     use Kind::*;
@@ -134,6 +138,21 @@ pub fn specs() -> &'static [ParamSpec] {
             spec!("sim.aerodynamics", "", Bool, "aerodynamic force on the kite on (off: spherical pendulum)"),
             spec!("sim.line_drag", "", Bool, "line drag (eq. 3) on"),
             spec!("fatigue.wohler_exponent", "", real(1.0, 20.0, false, false), "Wöhler exponent m of the lines' S–N curve in the damage-equivalent load (default 4: DNV-OS-E301 steel wire rope; fibre lines have larger m)"),
+            spec!("winch.kite_mass_kg", "kg", POS(1e5), "kite mass m_k of the model with a winch; m = m_k + m_c/3 (eq. 2)"),
+            spec!("winch.area_m2", "m²", real(0.0, 1e4, false, false), "kite area A of the model with a winch (eq. 4)"),
+            spec!("winch.volume_m3", "m³", real(0.0, 1e5, false, false), "kite volume V for the buoyancy of the model with a winch (eq. 2)"),
+            spec!("winch.cd0", "", real(0.0, 5.0, false, false), "drag coefficient without lift c_D0 in C_D = c_D0 + K C_L²"),
+            spec!("winch.induced_drag_k", "", real(0.0, 5.0, false, false), "induced-drag constant K in C_D = c_D0 + K C_L²"),
+            spec!("winch.line_density_kg_m3", "kg/m³", real(0.0, 2e4, false, false), "line material density ρ_c; line mass m_c = ρ_c (π d_c²/4) r"),
+            spec!("winch.line_diameter_m", "m", real(0.0, 1.0, false, false), "line diameter d_c of the model with a winch, in the line drag (eq. 3) and the line mass"),
+            spec!("winch.line_drag_coefficient", "", real(0.0, 5.0, false, false), "line drag coefficient c_c of the model with a winch (eq. 3)"),
+            spec!("winch.line_radial_drag", "", Bool, "keep the radial part of the line drag of the model with a winch (eq. 3 as printed); ACADO drops it"),
+            spec!("winch.wind_speed_ref_m_s", "m/s", real(0.0, 100.0, false, false), "reference wind speed w_0 at h_0 of the model with a winch (eq. 8)"),
+            spec!("winch.wind_ref_height_m", "m", POS(1e4), "reference height h_0 of the model with a winch's wind (eq. 8)"),
+            spec!("winch.roughness_m", "m", POS(10.0), "roughness length h_r of the model with a winch's wind (eq. 8)"),
+            spec!("winch.air_density_kg_m3", "kg/m³", POS(2.0), "air density ρ of the model with a winch"),
+            spec!("winch.gravity_m_s2", "m/s²", real(0.0, 100.0, false, false), "gravitational acceleration g of the model with a winch"),
+            spec!("winch.attach_height_m", "m", real(0.0, 1000.0, false, false), "height h_A of the winch above the ground; h = h_A + r cosΘ"),
         ]
     })
 }

@@ -206,6 +206,7 @@ fn axis_editor(ui: &mut Ui, id: &str, axis: &mut Axis) {
             for s in keys::specs()
                 .iter()
                 .filter(|s| matches!(s.kind, Kind::Real { .. }))
+                .filter(|s| !s.key.starts_with(keys::WINCH_PREFIX))
             {
                 // The run length is the form's own.
                 let own = s.key == "sim.duration_s" || s.key == "sim.discard_s";
