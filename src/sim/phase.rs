@@ -49,7 +49,6 @@ pub struct PhaseAverager {
     current_start: Option<f64>,
     cycles: usize,
     period_total: f64,
-    last_curve: Vec<f64>,
     /// Per bin: running mean and sum of squared deviations over loops (Welford), for the
     /// ±1σ band. Kept beside `sums`, which alone gives the curve (Table 4's numbers).
     bin_mean: Vec<f64>,
@@ -160,7 +159,6 @@ impl PhaseAverager {
             current_start: None,
             cycles: 0,
             period_total: 0.0,
-            last_curve: vec![0.0; bins],
             bin_mean: vec![0.0; bins],
             bin_m2: vec![0.0; bins],
             loop_mean: 0.0,
@@ -197,7 +195,6 @@ impl PhaseAverager {
                     let (lo, hi) = (b * n / self.bins, (b + 1) * n / self.bins);
                     let m = self.current[lo..hi].iter().sum::<f64>() / (hi - lo) as f64;
                     self.sums[b] += m;
-                    self.last_curve[b] = m;
                     welford(&mut self.bin_mean[b], &mut self.bin_m2[b], k, m);
                     loop_sum += m;
                 }
@@ -246,15 +243,6 @@ impl PhaseAverager {
             .iter()
             .map(|&m2| sample_sd(m2, self.cycles))
             .collect()
-    }
-
-    /// The last complete period's binned curve (empty before the first).
-    pub fn last_period(&self) -> &[f64] {
-        if self.cycles == 0 {
-            &[]
-        } else {
-            &self.last_curve
-        }
     }
 
     /// The standard error of the mean by batch means of the per-loop means

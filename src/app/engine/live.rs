@@ -130,10 +130,6 @@ impl<T> Ring<T> {
     pub fn back(&self) -> Option<&T> {
         self.buf.back()
     }
-    /// The items oldest first as one slice (rotates the storage in place; no allocation).
-    pub fn as_slice(&mut self) -> &[T] {
-        self.buf.make_contiguous()
-    }
 }
 
 /// One point of the kite's trail: position (m) and traction (N).
@@ -317,10 +313,6 @@ impl LiveRun {
     pub fn run(&self, i: usize) -> &RunBuffers {
         &self.runs[i]
     }
-    /// Run `i`'s buffers, for views that rearrange them while drawing.
-    pub fn run_mut(&mut self, i: usize) -> &mut RunBuffers {
-        &mut self.runs[i]
-    }
     /// Run `i`'s simulation at its start (parameters and target path; in local mode also
     /// its live state).
     pub fn sim_of(&self, i: usize) -> &Simulation {
@@ -490,7 +482,7 @@ mod tests {
             r.push(i);
         }
         assert_eq!(r.len(), 3);
-        assert_eq!(r.as_slice(), &[7, 8, 9]);
+        assert_eq!(r.iter().copied().collect::<Vec<_>>(), [7, 8, 9]);
         assert_eq!(r.capacity(), 3);
     }
 

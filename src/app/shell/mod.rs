@@ -191,10 +191,6 @@ impl KiteApp {
     pub fn tab_of<T: Tab>(&self) -> &T {
         self.tabs.get::<T>().expect("the tab is registered")
     }
-    /// The tab of type `T`, to change (tests).
-    pub fn tab_of_mut<T: Tab>(&mut self) -> &mut T {
-        self.tabs.get_mut_of::<T>().expect("the tab is registered")
-    }
     /// The camera of the flight view.
     pub fn camera(&self) -> Camera {
         self.tab_of::<FlightView>().camera
@@ -206,10 +202,6 @@ impl KiteApp {
     /// The Explore view (tests).
     pub fn explore_view(&self) -> &ExploreView {
         self.tab_of::<ExploreView>()
-    }
-    /// The Explore view, to change its form (tests).
-    pub fn explore_view_mut(&mut self) -> &mut ExploreView {
-        self.tab_of_mut::<ExploreView>()
     }
     /// The Compare view (tests).
     pub fn compare_view(&self) -> &CompareView {

@@ -107,13 +107,6 @@ impl Registry {
         self.iter()
             .find_map(|t| (t as &dyn std::any::Any).downcast_ref::<T>())
     }
-
-    /// The tab of type `T`, to change (tests).
-    pub fn get_mut_of<T: Tab>(&mut self) -> Option<&mut T> {
-        self.tabs
-            .iter_mut()
-            .find_map(|t| (t.as_mut() as &mut dyn std::any::Any).downcast_mut::<T>())
-    }
 }
 
 #[cfg(test)]
