@@ -4,25 +4,17 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod fixtures;
 mod pinned;
+
+use fixtures::{flown, params};
 
 use kiteloop::sim::dynamics::{ix, rk4_step, Consts, State};
 use kiteloop::sim::keys::{self, set_text, validate};
 use kiteloop::sim::{CrashReason, Direction, Model, Params, Simulation};
 
-fn params(kv: &[(&str, &str)]) -> Params {
-    let mut p = Params::default();
-    for (k, v) in kv {
-        set_text(&mut p, k, v).unwrap_or_else(|e| panic!("{e}"));
-    }
-    p
-}
-
 fn run_stats(p: Params) -> kiteloop::sim::PhaseStats {
-    let mut sim = Simulation::new(p).expect("valid");
-    let s = sim.run_to_end(|_| {}, |_| {});
-    assert!(s.crashed.is_none(), "{:?}", s.crashed);
-    s.stats.expect("loops completed")
+    flown(p).stats.expect("loops completed")
 }
 
 #[test]

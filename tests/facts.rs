@@ -4,10 +4,12 @@
 //! `kiteloop compare`'s text (flown, with and without a crash) and the crash reasons of real
 //! runs. The texts are the ones the core wrote when its facts were sentences.
 
+mod fixtures;
+
 use kiteloop::sim::compare::{verdict, CompareReport, Verdict};
 use kiteloop::sim::report::RunReport;
 use kiteloop::sim::study::{assemble, run_many, Evidence, StudyResult};
-use kiteloop::sim::{compare, keys, Crash, CrashReason, Params, PhaseStats, Simulation};
+use kiteloop::sim::{compare, Crash, CrashReason, Params, PhaseStats, Simulation};
 
 const VERDICTS: [&str; 10] = [
     "Not a single loop averaged in both directions yet: keep flying.",
@@ -182,15 +184,9 @@ fn study(bumps: (f64, f64)) -> StudyResult {
     ])
 }
 
+/// An 80 s run, 20 s discarded, with `sets` set.
 fn short(sets: &[(&str, &str)]) -> Params {
-    let mut p = Params::default();
-    for (k, v) in [("sim.duration_s", "80"), ("sim.discard_s", "20")]
-        .iter()
-        .chain(sets)
-    {
-        keys::set_text(&mut p, k, v).unwrap();
-    }
-    p
+    fixtures::short("80", "20", sets)
 }
 
 fn compare_text(sets: &[(&str, &str)]) -> String {

@@ -6,14 +6,14 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use kiteloop::sim::keys::set_text;
+mod fixtures;
+
 use kiteloop::sim::study::{run_paper, StudyResult};
+#[cfg(not(target_arch = "wasm32"))]
 use kiteloop::sim::Params;
 
 fn study(duration: &str, discard: &str) -> StudyResult {
-    let mut base = Params::default();
-    set_text(&mut base, "sim.duration_s", duration).unwrap();
-    set_text(&mut base, "sim.discard_s", discard).unwrap();
+    let base = fixtures::short(duration, discard, &[]);
     let threads = if cfg!(target_arch = "wasm32") { 1 } else { 2 };
     run_paper(&base, threads, |_| {}).expect("valid")
 }

@@ -4,26 +4,18 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use kiteloop::sim::keys::set_text;
+mod fixtures;
+
 use kiteloop::sim::report::RunReport;
 use kiteloop::sim::{Params, Simulation};
 
+/// A 60 s run, 20 s discarded, with `kv` set.
 fn params(kv: &[(&str, &str)]) -> Params {
-    let mut p = Params::default();
-    for (k, v) in [("sim.duration_s", "60"), ("sim.discard_s", "20")]
-        .iter()
-        .chain(kv)
-    {
-        set_text(&mut p, k, v).unwrap_or_else(|e| panic!("{e}"));
-    }
-    p
+    fixtures::short("60", "20", kv)
 }
 
 fn report(p: Params) -> RunReport {
-    let mut sim = Simulation::new(p.clone()).expect("valid");
-    let s = sim.run_to_end(|_| {}, |_| {});
-    assert!(s.crashed.is_none(), "{:?}", s.crashed);
-    RunReport::new(&p, &s, 0.0)
+    RunReport::new(&p, &fixtures::flown(p.clone()), 0.0)
 }
 
 /// Forward, sideways and upward pull recombine to the tension at every step, and each is

@@ -5,19 +5,14 @@
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
+mod fixtures;
 mod pinned;
+
+use fixtures::params;
 
 use kiteloop::sim::keys::{self, set_text, validate};
 use kiteloop::sim::turbulence::{WindNow, GUST_DURATION_S};
 use kiteloop::sim::{Params, Simulation};
-
-fn params(kv: &[(&str, &str)]) -> Params {
-    let mut p = Params::default();
-    for (k, v) in kv {
-        set_text(&mut p, k, v).unwrap_or_else(|e| panic!("{e}"));
-    }
-    p
-}
 
 /// The traction of every step of the first `seconds`, as bits.
 fn trace(p: Params, seconds: f64) -> Vec<u64> {
