@@ -25,6 +25,7 @@ pub mod polar;
 pub mod protocol;
 pub mod quasi_steady;
 pub mod report;
+pub mod rk4;
 pub mod schedule;
 pub mod ship;
 pub mod simulation;

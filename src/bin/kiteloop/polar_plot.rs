@@ -4,7 +4,7 @@
 //! has no polar coordinates, so the rings, spokes and their labels are drawn here.
 
 use kiteloop::sim::palette;
-use kiteloop::sim::polar::{PolarReport, PolarRow};
+use kiteloop::sim::polar::{PolarReport, PolarRow, Rings};
 use kiteloop::sim::{Direction, Model};
 use plotters::prelude::*;
 use std::path::Path;
@@ -21,33 +21,18 @@ fn off_bow_deg(delta: f64) -> f64 {
     }
 }
 
-/// A tick step of about a fifth of `span` (1, 2 or 5 × 10ᵏ).
-fn tick_step(span: f64) -> f64 {
-    let raw = (span / 5.0).max(1e-9);
-    let k = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * k)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * k)
-}
-
 /// Draw the polar of `r` into `file`.
 pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
-    let flown: Vec<f64> = r
-        .rows
-        .iter()
-        .filter_map(|x| x.forward_mean_n)
-        .map(|f| f / 1e3)
-        .collect();
-    let hi = flown.iter().cloned().fold(0.0f64, f64::max);
-    let lo = flown.iter().cloned().fold(0.0f64, f64::min);
-    let step = tick_step((hi - lo).max(1e-3));
-    // The centre is the lowest ring (≤ 0 kN): a backward pull plots inside the 0 kN ring.
-    let f0 = (lo / step).floor() * step;
-    let f1 = ((hi / step).ceil() * step).max(f0 + step);
-    let rmax = f1 - f0;
-    let radius = |f_kn: f64| (f_kn - f0).max(0.0);
+    let rings = Rings::of(
+        r.rows
+            .iter()
+            .filter_map(|x| x.forward_mean_n)
+            .map(|f| f / 1e3),
+    );
+    let (step, f0) = (rings.step, rings.f0);
+    // The outer ring at radius 1: a pull plots at its share of it.
+    let rmax = 1.0;
+    let radius = |f_kn: f64| rings.share(f_kn);
     let at = |delta: f64, rad: f64| {
         let a = off_bow_deg(delta).to_radians();
         (rad * a.sin(), rad * a.cos())
@@ -75,13 +60,11 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
         .build_cartesian_2d(-m..m, -m..m)?;
     let grey = RGBColor(190, 190, 190);
     // Rings, each labelled with its force.
-    let mut f = f0 + step;
-    while f <= f1 + 1e-9 {
+    for f in rings.forces() {
         let ring: Vec<(f64, f64)> = (0..=180)
             .map(|k| at(-180.0 + 2.0 * k as f64, radius(f)))
             .collect();
-        let zero = f.abs() < step * 1e-6;
-        let style = if zero {
+        let style = if rings.is_zero(f) {
             BLACK.stroke_width(2)
         } else {
             grey.stroke_width(1)
@@ -93,7 +76,6 @@ pub fn polar_svg(file: &Path, r: &PolarReport) -> Res {
             (x, y),
             ("sans-serif", 13).into_font(),
         )))?;
-        f += step;
     }
     // Spokes every 30° off the bow, labelled outside the outer ring.
     for k in 0..12 {
