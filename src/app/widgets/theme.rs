@@ -22,19 +22,31 @@ pub fn set_dark(dark: bool) {
 /// the plots' white.
 const LIGHT_PAGE: Color32 = Color32::from_gray(248);
 
-/// `c` as ink reaching `min` contrast on the light page: unchanged if it already does (and on
-/// the dark theme, whose colours are chosen bright), else darkened with its hue and
-/// saturation kept (every channel scaled alike in linear light).
+/// `c` as ink reaching `min` contrast on the theme's page: unchanged if it already does,
+/// else, on the light page, darkened with its hue and saturation kept (every channel scaled
+/// alike in linear light) and, on the dark page, lightened towards white (every channel
+/// moved alike towards 1 in linear light).
 pub fn ink_on(c: Color32, dark: bool, min: f32) -> Color32 {
-    if dark || contrast(c, LIGHT_PAGE) >= min {
+    let ground = if dark { DARK_PAGE } else { LIGHT_PAGE };
+    if contrast(c, ground) >= min {
         return c;
     }
-    let page = luminance(LIGHT_PAGE);
-    // (page + 0.05) / (k·L + 0.05) = min, a little over so rounding cannot fall short.
-    let target = (page + 0.05) / (min * 1.02) - 0.05;
-    let k = (target / luminance(c).max(1e-6)).clamp(0.0, 1.0);
+    let (page, l) = (luminance(ground), luminance(c).max(1e-6));
+    // A little over the ratio asked, so rounding cannot fall short.
+    let min = min * 1.02;
+    let lin: Box<dyn Fn(f32) -> f32> = if dark {
+        // (L' + 0.05) / (page + 0.05) = min with L' = L + t (1 − L).
+        let target = (min * (page + 0.05) - 0.05).min(1.0);
+        let t = ((target - l) / (1.0 - l).max(1e-6)).clamp(0.0, 1.0);
+        Box::new(move |v| v + t * (1.0 - v))
+    } else {
+        // (page + 0.05) / (k·L + 0.05) = min.
+        let target = (page + 0.05) / min - 0.05;
+        let k = (target / l).clamp(0.0, 1.0);
+        Box::new(move |v| v * k)
+    };
     let ch = |v: u8| {
-        let lin = to_linear(v) * k;
+        let lin = lin(to_linear(v));
         let s = if lin <= 0.003_130_8 {
             12.92 * lin
         } else {
@@ -45,10 +57,15 @@ pub fn ink_on(c: Color32, dark: bool, min: f32) -> Color32 {
     Color32::from_rgba_unmultiplied(ch(c.r()), ch(c.g()), ch(c.b()), c.a())
 }
 
-/// A colour that carries text (legends, headlines, the restart notice): WCAG AA's 4.5:1 on
-/// the light theme.
+/// The contrast small text gets as ink: WCAG AA asks 4.5:1, but thin strokes at 11–12 px
+/// render lighter than their colour (measured 3.5–3.7:1 for legends tuned to 4.6:1), so the
+/// colours aim at 5.5:1 to keep AA as rendered.
+pub const SMALL_TEXT_CONTRAST: f32 = 5.5;
+
+/// A colour that carries text (legends, headlines, the restart notice): about 5.5:1 on either
+/// theme ([`SMALL_TEXT_CONTRAST`]).
 pub fn ink(c: Color32) -> Color32 {
-    ink_on(c, DARK.with(Cell::get), 4.5)
+    ink_on(c, DARK.with(Cell::get), SMALL_TEXT_CONTRAST)
 }
 
 /// A colour that carries a mark (a ring, a line): 3:1 on the light theme.
@@ -512,15 +529,26 @@ mod tests {
             SECOND_SIGNAL,
         ];
         let page = egui::Visuals::light().panel_fill;
+        let dark_page = egui::Visuals::dark().panel_fill;
         for c in named {
-            let on = ink_on(c, false, 4.5);
+            let min = SMALL_TEXT_CONTRAST;
+            let (on, on_dark) = (ink_on(c, false, min), ink_on(c, true, min));
             assert!(
-                contrast(on, page) >= 4.5,
+                contrast(on, page) >= min,
                 "{c:?} → {on:?}: {}",
                 contrast(on, page)
             );
-            assert_eq!(ink_on(c, true, 4.5), c);
+            assert!(
+                contrast(on_dark, dark_page) >= min,
+                "{c:?} → {on_dark:?} on dark: {}",
+                contrast(on_dark, dark_page)
+            );
+            if contrast(c, dark_page) >= min {
+                assert_eq!(on_dark, c, "a bright enough colour stays as it is");
+            }
         }
+        // The dark theme's running-mean legend (4.46:1 as it was) is lightened.
+        assert!(contrast(RUNNING_MEAN, dark_page) < 5.0);
         // The ones the light theme used to show too faint do change.
         assert!(contrast(DIRECTION_DOWN, page) < 3.0 && contrast(CAUTION, page) < 3.0);
         let ring = ink_on(SWEEP_BEST, false, 3.0);
