@@ -502,3 +502,42 @@ fn a_crash_is_explained_and_back_to_the_last_good_settings_flies_again() {
     assert!(app.live().crashed().is_none());
     assert!(app.running());
 }
+
+/// A teacher's link gives a whole class the same gusty wind: its gustiness and seed reach the
+/// run, the status and both layers' controls.
+#[test]
+fn a_link_with_gusts_sets_the_wind_for_everyone() {
+    let app = KiteApp::new_with_hash("wind.turbulence_intensity=0.1&wind.seed=7");
+    assert!(app.warnings().is_empty(), "{:?}", app.warnings());
+    let s = app.status_json();
+    assert_eq!(s["wind"]["turbulence_intensity"], 0.1);
+    assert_eq!(s["wind"]["seed"], 7);
+    let c = app.a11y_content();
+    let gusts = c
+        .control("slider-wind.turbulence_intensity")
+        .expect("the gusts slider");
+    let seed = c.control("field-wind.seed").expect("the seed field");
+    assert!(
+        matches!(seed.kind, kiteloop::app::control::Kind::Number { value, .. } if value == 7.0)
+    );
+    match &gusts.kind {
+        kiteloop::app::control::Kind::Range { value, max, .. } => {
+            assert_eq!(
+                (*value, *max),
+                (0.1, kiteloop::sim::keys::SLIDER_TURBULENCE_INTENSITY)
+            );
+        }
+        k => panic!("{k:?}"),
+    }
+    let bad = KiteApp::new_with_hash("wind.turbulence_intensity=0.5&wind.seed=-3");
+    let w = bad.warnings().join(" | ");
+    assert!(
+        w.contains("wind.turbulence_intensity") && w.contains("wind.seed"),
+        "{w}"
+    );
+    assert_eq!(
+        bad.params().wind.turbulence_intensity,
+        0.0,
+        "the default is kept"
+    );
+}

@@ -89,9 +89,21 @@ pub struct Status<'a> {
     /// RMS distance of the kite from the target figure since the discarded start, m (null
     /// before).
     pub tracking_rms_m: Option<f64>,
+    /// The live run's wind: its gustiness and the seed of its gusts (the same seed and
+    /// intensity give every page the same gusts).
+    pub wind: WindStatus,
     /// Each tab's own part, under its key (`study`, `explore`, `compare`, …).
     #[serde(flatten)]
     pub tabs: BTreeMap<&'static str, Value>,
+}
+
+/// The live run's wind in the status.
+#[derive(Serialize)]
+pub struct WindStatus {
+    /// `wind.turbulence_intensity` (0: steady).
+    pub turbulence_intensity: f64,
+    /// `wind.seed`.
+    pub seed: u32,
 }
 
 /// The open lesson in the status.
@@ -206,6 +218,10 @@ impl<'a> Status<'a> {
             lang: c.lang,
             phase_now: o.phase,
             tracking_rms_m: (o.time_s > run.discard_s()).then_some(o.tracking_rms_m),
+            wind: WindStatus {
+                turbulence_intensity: run.params().wind.turbulence_intensity,
+                seed: run.params().wind.seed,
+            },
             tabs: tab_parts(app),
         }
     }

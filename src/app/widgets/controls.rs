@@ -23,7 +23,7 @@ use egui::{RichText, Ui};
 use serde_json::Value;
 
 fn is_main(key: &str) -> bool {
-    key == "model" || key == "path.direction" || main_keys().any(|k| k == key)
+    key == "model" || key == "path.direction" || key == "wind.seed" || main_keys().any(|k| k == key)
 }
 
 /// The tooltip of a key (the Explore form and the "every parameter" list): the core's
@@ -323,7 +323,10 @@ impl ControlsPanel {
         egui::CollapsingHeader::new(Ctl::WindShip.t())
             .id_salt("wind")
             .default_open(true)
-            .show(ui, |ui| self.held.list(ui, tree, WIND_SLIDERS, actions));
+            .show(ui, |ui| {
+                self.held.list(ui, tree, WIND_SLIDERS, actions);
+                seed_field(ui, p, actions);
+            });
 
         ui.add_space(4.0);
         egui::CollapsingHeader::new(Ctl::View.t())
@@ -439,6 +442,40 @@ fn key_hover(r: egui::Response, spec: &ParamSpec) -> egui::Response {
         }),
         None => r.on_hover_text(tooltip(spec)),
     }
+}
+
+/// The gusts' pattern number (`wind.seed`) as a whole-number field, beside the gustiness
+/// slider: one number a teacher's link gives a whole class for the same gusty wind.
+pub fn seed_control(p: &Params) -> Control {
+    let key = "wind.seed";
+    let words = param_text(key).expect("a key with words");
+    Control {
+        id: format!("field-{key}"),
+        label: capitalised(words.name),
+        help: words.idea.into(),
+        kind: crate::app::control::Kind::Number {
+            min: 0.0,
+            max: f64::from(u32::MAX),
+            value: f64::from(p.wind.seed),
+        },
+        does: crate::app::control::Does::SetInt(key),
+    }
+}
+
+/// [`seed_control`] in egui: its name and a number field.
+fn seed_field(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
+    let c = seed_control(p);
+    let tech = technical(keys::spec("wind.seed").expect("key"));
+    ui.horizontal(|ui| {
+        let name = hover(ui.label(&c.label), &c.help, &tech);
+        let mut seed = p.wind.seed;
+        let r = ui
+            .add(egui::DragValue::new(&mut seed).speed(0.2))
+            .labelled_by(name.id);
+        if hover(r, &c.help, &tech).changed() && seed != p.wind.seed {
+            actions.push(Action::Set("wind.seed", Value::from(seed)));
+        }
+    });
 }
 
 /// Every parameter outside the main controls as a control of the page's text layer, from

@@ -14,7 +14,7 @@ use crate::app::shell::learn;
 use crate::app::tab::Action;
 use crate::app::widgets::controls::{
     case_controls, direction_controls, key_controls, model_controls, play_control,
-    reset_all_control, restart_control, speed_controls, step_control,
+    reset_all_control, restart_control, seed_control, speed_controls, step_control,
 };
 use crate::app::widgets::crash_help::back_to_good_control;
 use crate::app::widgets::sliders::{
@@ -74,6 +74,7 @@ fn sliders(view: &View) -> Vec<Control> {
     for table in [POSITION_SLIDERS, SHAPE_SLIDERS, WIND_SLIDERS] {
         out.extend(slider_table(view, table));
     }
+    out.push(seed_control(view.shared.params));
     out
 }
 
