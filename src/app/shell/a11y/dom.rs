@@ -315,76 +315,13 @@ fn install(ctx: &egui::Context, d: &Document) {
         return;
     }
     let Some(root) = by_id(d, "a11y") else { return };
-    let on_click = {
-        let ctx = ctx.clone();
-        Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
-            let Some(t) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
-                return;
-            };
-            if t.id() == "a11y-skip" {
-                e.prevent_default();
-                let first = document().and_then(|d| {
-                    d.query_selector(
-                        "#a11y-control-list button:not([aria-disabled=true]), #a11y-control-list input",
-                    )
-                    .ok()
-                    .flatten()
-                });
-                if let Some(h) = first.and_then(|f| f.dyn_into::<HtmlElement>().ok()) {
-                    let _ = h.focus();
-                }
-                return;
-            }
-            let Ok(Some(b)) = t.closest("button") else {
-                return;
-            };
-            if let Some(id) = b.id().strip_prefix("a11y-c-") {
-                EVENTS.with(|q| q.borrow_mut().push((id.to_string(), None)));
-                ctx.request_repaint();
-            }
-        })
-    };
-    let on_change = {
-        let ctx = ctx.clone();
-        Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
-            let Some(input) = e
-                .target()
-                .and_then(|t| t.dyn_into::<HtmlInputElement>().ok())
-            else {
-                return;
-            };
-            if let Some(id) = input.id().strip_prefix("a11y-c-") {
-                let v = input.value().parse::<f64>().ok();
-                EVENTS.with(|q| q.borrow_mut().push((id.to_string(), v)));
-                ctx.request_repaint();
-            }
-        })
-    };
+    let on_click = click_listener(ctx.clone());
+    let on_change = change_listener(ctx.clone());
     let _ = root.add_event_listener_with_callback("click", on_click.as_ref().unchecked_ref());
     let _ = root.add_event_listener_with_callback("change", on_change.as_ref().unchecked_ref());
     on_click.forget();
     on_change.forget();
-
-    let on_key = {
-        let ctx = ctx.clone();
-        Closure::<dyn FnMut(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
-            if e.key() != "Tab" || e.ctrl_key() || e.alt_key() || e.meta_key() {
-                return;
-            }
-            let Some(active) = document().and_then(|d| d.active_element()) else {
-                return;
-            };
-            let on_canvas = active.id() == "kiteloop_canvas"
-                || (active.tag_name() == "INPUT"
-                    && active
-                        .previous_element_sibling()
-                        .is_some_and(|p| p.id() == "kiteloop_canvas"));
-            if on_canvas && ctx.memory(|m| m.focused()).is_none() {
-                // Not egui's: the browser moves the focus (to the skip link, then the controls).
-                e.stop_propagation();
-            }
-        })
-    };
+    let on_key = tab_key_listener(ctx.clone());
     if let Some(w) = web_sys::window() {
         let _ = w.add_event_listener_with_callback_and_bool(
             "keydown",
@@ -393,6 +330,76 @@ fn install(ctx: &egui::Context, d: &Document) {
         );
     }
     on_key.forget();
+}
+
+/// A click in the layer: the skip link moves the focus to the first control (without
+/// touching the address's hash); a control's button becomes an event for the next frame.
+fn click_listener(ctx: egui::Context) -> Closure<dyn FnMut(web_sys::Event)> {
+    Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+        let Some(t) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+            return;
+        };
+        if t.id() == "a11y-skip" {
+            e.prevent_default();
+            let first = document().and_then(|d| {
+                d.query_selector(
+                    "#a11y-control-list button:not([aria-disabled=true]), #a11y-control-list input",
+                )
+                .ok()
+                .flatten()
+            });
+            if let Some(h) = first.and_then(|f| f.dyn_into::<HtmlElement>().ok()) {
+                let _ = h.focus();
+            }
+            return;
+        }
+        let Ok(Some(b)) = t.closest("button") else {
+            return;
+        };
+        if let Some(id) = b.id().strip_prefix("a11y-c-") {
+            EVENTS.with(|q| q.borrow_mut().push((id.to_string(), None)));
+            ctx.request_repaint();
+        }
+    })
+}
+
+/// A range or number field changed: its new value becomes an event for the next frame.
+fn change_listener(ctx: egui::Context) -> Closure<dyn FnMut(web_sys::Event)> {
+    Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+        let Some(input) = e
+            .target()
+            .and_then(|t| t.dyn_into::<HtmlInputElement>().ok())
+        else {
+            return;
+        };
+        if let Some(id) = input.id().strip_prefix("a11y-c-") {
+            let v = input.value().parse::<f64>().ok();
+            EVENTS.with(|q| q.borrow_mut().push((id.to_string(), v)));
+            ctx.request_repaint();
+        }
+    })
+}
+
+/// Tab on the drawing, while no egui widget has the keyboard, leaves the canvas for the
+/// page's controls (the skip link, then the list) instead of egui's widgets.
+fn tab_key_listener(ctx: egui::Context) -> Closure<dyn FnMut(web_sys::KeyboardEvent)> {
+    Closure::<dyn FnMut(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
+        if e.key() != "Tab" || e.ctrl_key() || e.alt_key() || e.meta_key() {
+            return;
+        }
+        let Some(active) = document().and_then(|d| d.active_element()) else {
+            return;
+        };
+        let on_canvas = active.id() == "kiteloop_canvas"
+            || (active.tag_name() == "INPUT"
+                && active
+                    .previous_element_sibling()
+                    .is_some_and(|p| p.id() == "kiteloop_canvas"));
+        if on_canvas && ctx.memory(|m| m.focused()).is_none() {
+            // Not egui's: the browser moves the focus (to the skip link, then the controls).
+            e.stop_propagation();
+        }
+    })
 }
 
 /// Hand this frame's tone to the page's player (`window.kiteloopSound` in `assets/page.js`,
