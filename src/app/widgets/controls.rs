@@ -462,17 +462,16 @@ pub fn seed_control(p: &Params) -> Control {
     }
 }
 
-/// [`seed_control`] in egui: its name and a number field.
+/// [`seed_control`] in egui: a number field and its name after it, as the sliders have.
 fn seed_field(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     let c = seed_control(p);
+    let name = param_text("wind.seed").map_or("wind.seed", |w| w.name);
     let tech = technical(keys::spec("wind.seed").expect("key"));
     ui.horizontal(|ui| {
-        let name = hover(ui.label(&c.label), &c.help, &tech);
         let mut seed = p.wind.seed;
-        let r = ui
-            .add(egui::DragValue::new(&mut seed).speed(0.2))
-            .labelled_by(name.id);
-        if hover(r, &c.help, &tech).changed() && seed != p.wind.seed {
+        let r = ui.add(egui::DragValue::new(&mut seed).speed(0.2));
+        let label = hover(ui.label(name), &c.help, &tech);
+        if hover(r.labelled_by(label.id), &c.help, &tech).changed() && seed != p.wind.seed {
             actions.push(Action::Set("wind.seed", Value::from(seed)));
         }
     });
