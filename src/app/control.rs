@@ -134,6 +134,23 @@ impl Control {
         c
     }
 
+    /// A toggle of a tab's own, answered by the tab ([`Action::Press`] with the new state,
+    /// `!on`); its id is `{tab}-{id}`.
+    pub fn tab_toggle(
+        tab: &'static str,
+        id: &'static str,
+        label: &str,
+        help: &str,
+        on: bool,
+    ) -> Self {
+        let a = Action::Press {
+            tab,
+            id,
+            arg: Value::from(!on),
+        };
+        Self::toggle(format!("{tab}-{id}"), label.into(), help.into(), on, a)
+    }
+
     /// A range of a tab's own (a form field), answered by the tab as [`Action::Press`].
     #[allow(clippy::too_many_arguments)]
     pub fn tab_range(

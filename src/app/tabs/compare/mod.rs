@@ -373,17 +373,7 @@ impl Tab for CompareView {
 
     fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
         let on = self.show_baselines;
-        let zoom = Control::toggle(
-            format!("{KEY}-zoom"),
-            Fl::Zoom.t().into(),
-            Fl::ZoomTip.t().into(),
-            self.zoom,
-            Action::Press {
-                tab: KEY,
-                id: "zoom",
-                arg: (!self.zoom).into(),
-            },
-        );
+        let zoom = Control::tab_toggle(KEY, "zoom", Fl::Zoom.t(), Fl::ZoomTip.t(), self.zoom);
         vec![
             zoom,
             Control::button(
@@ -392,16 +382,12 @@ impl Tab for CompareView {
                 Ctl::RestartTip.t().into(),
                 Action::Restart,
             ),
-            Control::toggle(
-                format!("{KEY}-baselines"),
-                Fl::Baselines.t().into(),
-                Fl::BaselinesTip.t().into(),
+            Control::tab_toggle(
+                KEY,
+                "baselines",
+                Fl::Baselines.t(),
+                Fl::BaselinesTip.t(),
                 on,
-                Action::Press {
-                    tab: KEY,
-                    id: "baselines",
-                    arg: (!on).into(),
-                },
             ),
         ]
     }

@@ -257,16 +257,12 @@ impl Tab for ExploreView {
     fn own_controls(&self, shared: &Shared) -> Vec<Control> {
         let mut out = self.form_controls(shared);
         if let Some(run) = &self.run {
-            out.push(Control::toggle(
-                format!("{KEY}-zoom"),
-                crate::app::i18n::flight::Fl::Zoom.t().into(),
-                crate::app::i18n::flight::Fl::ZoomTip.t().into(),
+            out.push(Control::tab_toggle(
+                KEY,
+                "zoom",
+                crate::app::i18n::flight::Fl::Zoom.t(),
+                crate::app::i18n::flight::Fl::ZoomTip.t(),
                 self.zoom,
-                Action::Press {
-                    tab: KEY,
-                    id: "zoom",
-                    arg: (!self.zoom).into(),
-                },
             ));
             let best = crate::sim::sweep::best(run.rows(), self.metric);
             out.extend(best.and_then(|b| results::fly_this_control(run, b, shared)));

@@ -276,14 +276,7 @@ impl Tab for FlightView {
     }
 
     fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
-        let toggle = |id: &'static str, label: &str, help: &str, on: bool| {
-            let a = Action::Press {
-                tab: KEY,
-                id,
-                arg: (!on).into(),
-            };
-            Control::toggle(format!("{KEY}-{id}"), label.into(), help.into(), on, a)
-        };
+        let toggle = |id, label, help, on| Control::tab_toggle(KEY, id, label, help, on);
         let c = &self.plots;
         let second = [SecondPlot::Off, SecondPlot::ApparentWind, SecondPlot::Roll]
             .into_iter()

@@ -492,17 +492,7 @@ impl Tab for TowingView {
                 Action::press(KEY, "polar"),
             )
             .disabled_if(running),
-            Control::toggle(
-                format!("{KEY}-best"),
-                Tw::Best.t().into(),
-                Tw::BestTip.t().into(),
-                self.best,
-                Action::Press {
-                    tab: KEY,
-                    id: "best",
-                    arg: (!self.best).into(),
-                },
-            ),
+            Control::tab_toggle(KEY, "best", Tw::Best.t(), Tw::BestTip.t(), self.best),
             Control::button(
                 format!("{KEY}-polar-cancel"),
                 Tw::Cancel.t().into(),
