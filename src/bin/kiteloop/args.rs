@@ -16,6 +16,30 @@ pub(crate) fn invalid(msg: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(2)
 }
 
+/// The parameters a subcommand flies from: `--preset`, `--config` on top, `--set` on top.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub(crate) struct ParamArgs {
+    /// Start from a preset: paper (the defaults), dadd, beluga, michael-a, skysails-320
+    /// (docs/MODEL.md, "Presets"); --config and --set apply on top.
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// JSON config file (nested groups or dotted keys; see `kiteloop params`), on top of
+    /// the preset.
+    #[arg(long, value_name = "FILE.json")]
+    pub config: Option<PathBuf>,
+    /// Override one parameter (repeatable); a key the command itself varies or chooses is
+    /// refused.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ParamArgs {
+    /// The parameters these arguments give ([`build_params`]).
+    pub(crate) fn params(&self) -> Result<Params, String> {
+        build_params(self.preset.as_deref(), self.config.as_ref(), &self.set)
+    }
+}
+
 /// The parameters of `--preset`, then `--config` on top, then every `--set` on top.
 pub(crate) fn build_params(
     preset: Option<&str>,

@@ -3,12 +3,11 @@
 //! parallel, optionally one shard of it. The flags for the base, the directions and models,
 //! the output, the threads and the shard, their checks, and the parallel run are here once.
 
-use crate::args::{build_params, with_progress};
+use crate::args::with_progress;
 use kiteloop::sim::keys;
 use kiteloop::sim::sweep::{self, parse_directions, parse_models, Shard, SweepPoint, SweepRow};
 use kiteloop::sim::{Direction, Model, Params};
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 /// How `sweep` and `polar` print their rows.
 #[derive(Clone, Copy, clap::ValueEnum, PartialEq)]
@@ -27,17 +26,8 @@ pub struct GridArgs {
     /// Models flown at each point.
     #[arg(long, value_name = "LIST", default_value = "seed")]
     pub models: String,
-    /// Start from a preset: paper (the defaults), dadd, beluga, michael-a, skysails-320
-    /// (docs/MODEL.md, "Presets"); --config and --set apply on top.
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
-    /// JSON config file for the base parameters.
-    #[arg(long, value_name = "FILE.json")]
-    pub config: Option<PathBuf>,
-    /// Override a base parameter (repeatable); not a key the command varies, path.direction
-    /// or model.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    #[command(flatten)]
+    pub params: crate::args::ParamArgs,
     /// Output format of the rows on stdout.
     #[arg(long, value_enum, default_value = "text")]
     pub format: TableFormat,
@@ -71,7 +61,7 @@ impl GridArgs {
         let e = |x: sweep::SweepError| x.to_string();
         let directions = parse_directions(&self.directions).map_err(e)?;
         let models = parse_models(&self.models).map_err(e)?;
-        for kv in &self.set {
+        for kv in &self.params.set {
             let k = kv.split_once('=').map_or(kv.as_str(), |(k, _)| k).trim();
             if let Some(why) = varied(k) {
                 return Err(format!("--set {k}: {why}"));
@@ -82,7 +72,7 @@ impl GridArgs {
                 ));
             }
         }
-        let base = build_params(self.preset.as_deref(), self.config.as_ref(), &self.set)?;
+        let base = self.params.params()?;
         let shard = self
             .shard
             .as_deref()

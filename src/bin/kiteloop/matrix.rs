@@ -2,7 +2,7 @@
 //! reference speed), each cell flown in both directions, optionally one shard, and the
 //! merge of shards; with `--wind-matrix`, f_eff·P_eff and the fuel saved per year.
 
-use crate::args::{build_params, invalid, with_progress};
+use crate::args::{invalid, with_progress};
 use crate::grid::TableFormat;
 use kiteloop::sim::keys;
 use kiteloop::sim::matrix::{self, effective_power, MatrixReport, MatrixSpec, WindMatrix};
@@ -35,15 +35,8 @@ pub struct MatrixArgs {
     /// Directions flown in each cell.
     #[arg(long, value_name = "LIST", default_value = "down,up")]
     pub directions: String,
-    /// Start from a preset (paper, dadd, beluga, michael-a, skysails-320).
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
-    /// JSON config file on top of the preset.
-    #[arg(long, value_name = "FILE.json")]
-    pub config: Option<PathBuf>,
-    /// Override a base parameter (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    #[command(flatten)]
+    pub params: crate::args::ParamArgs,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: TableFormat,
@@ -95,7 +88,7 @@ fn wind_of(a: &MatrixArgs, spec: &MatrixSpec) -> Result<Option<WindMatrix>, Stri
 }
 
 pub fn matrix(a: MatrixArgs) -> ExitCode {
-    let base = match build_params(a.preset.as_deref(), a.config.as_ref(), &a.set) {
+    let base = match a.params.params() {
         Ok(p) => p,
         Err(x) => return invalid(x),
     };

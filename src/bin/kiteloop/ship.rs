@@ -1,9 +1,8 @@
 //! `kiteloop ship`: one wind and one ship, in fuel mode (the ship's speed held) or speed
 //! mode (the engine's power held), as text or JSON.
 
-use crate::args::{build_params, invalid};
+use crate::args::invalid;
 use kiteloop::sim::ship::{fuel_mode, speed_mode, KNOT_M_S};
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Which mode.
@@ -22,15 +21,8 @@ pub struct ShipArgs {
     /// Speed mode's bracket LO:HI in kn (default 0.8 and 1.5 times the speed without kite).
     #[arg(long, value_name = "LO:HI")]
     pub bracket: Option<String>,
-    /// Start from a preset (paper, dadd, beluga, michael-a, skysails-320).
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
-    /// JSON config file on top of the preset.
-    #[arg(long, value_name = "FILE.json")]
-    pub config: Option<PathBuf>,
-    /// Override a parameter (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
+    #[command(flatten)]
+    pub params: crate::args::ParamArgs,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: crate::grid::TableFormat,
@@ -50,7 +42,7 @@ fn bracket(text: &str) -> Result<(f64, f64), String> {
 }
 
 pub fn ship(a: ShipArgs) -> ExitCode {
-    let p = match build_params(a.preset.as_deref(), a.config.as_ref(), &a.set) {
+    let p = match a.params.params() {
         Ok(p) => p,
         Err(x) => return invalid(x),
     };
