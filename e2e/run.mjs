@@ -27,6 +27,7 @@ import { decodePng, assertNotBlank } from './png.mjs';
 import { registerScreenTests } from './screens.mjs';
 import { registerShippingTests } from './shipping.mjs';
 import { registerAccessTests } from './access.mjs';
+import { registerLaptopTests } from './laptop.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..');
@@ -755,7 +756,9 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
   }
 }, { timeout: 700_000 });
 
-test('a terminated simulation worker is noticed within a second and the run restarts', async ({ browser, url }) => {
+// A closed worker raises no error event: the page takes it for stalled once it has not
+// advanced for its deadline (at least 2 s, src/app/engine/heartbeat.rs), never sooner.
+test('a terminated simulation worker is noticed within its deadline and the run restarts', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'worker-dies' });
   try {
     const s0 = await p.waitState((s) => s.worker === true && s.sim_time_s > 0.5, 'flying on the worker');
@@ -763,9 +766,11 @@ test('a terminated simulation worker is noticed within a second and the run rest
     assert(workers.length >= 1, 'no worker to terminate');
     await workers[0].evaluate(() => self.close()).catch(() => {});
     const t0 = Date.now();
-    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 5_000);
+    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 10_000);
     const noticed = Date.now() - t0;
-    assert(noticed <= 1000, `noticed after ${noticed} ms (at most 1000 ms)`);
+    assert(noticed <= 4000, `noticed after ${noticed} ms (at most 4000 ms)`);
+    assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
+    assert(s0.worker_replaced_reason === null, `a reason before: ${s0.worker_replaced_reason}`);
     assert(s1.restarts > s0.restarts, `the run did not restart: ${s0.restarts} -> ${s1.restarts}`);
     const t = s1.sim_time_s;
     await p.waitState((s) => s.worker === true && s.sim_time_s > t + 0.5, 'flying again on a new worker', 20_000);
@@ -1011,6 +1016,7 @@ test('?lang=fr: the status sentence and state are French, numbers with a decimal
 });
 
 registerAccessTests({ test, assert, openPage, log, OUT, DIST, ROOT, DESKTOP, PHONE, sleep, startServer, isNum, fmtMs, CHROMIUM, CHROMIUM_ARGS, chromium, decodePng, assertNotBlank, cliJson, VERBOSE, APP_START_TIMEOUT_MS, STUDY_MEANS_N });
+registerLaptopTests({ test, assert, openPage, log, OUT, DIST, ROOT, DESKTOP, PHONE, sleep, startServer, isNum, fmtMs, CHROMIUM, CHROMIUM_ARGS, chromium, decodePng, assertNotBlank, cliJson, VERBOSE, APP_START_TIMEOUT_MS, STUDY_MEANS_N });
 
 async function main() {
   const argv = process.argv.slice(2);

@@ -53,6 +53,9 @@ mod worker {
         pending: u64,
         want: bool,
         scheduled: bool,
+        /// Steps taken since the worker started, every live run together (never reset:
+        /// each delta carries it as the worker's progress).
+        stepped: u64,
     }
 
     struct Worker {
@@ -119,6 +122,7 @@ mod worker {
                                 gen,
                                 want: s.want,
                                 scheduled: s.scheduled,
+                                stepped: s.stepped,
                                 ..State::default()
                             };
                         }
@@ -178,6 +182,7 @@ mod worker {
                     let deadline = self.now() + SLICE_MS;
                     let max = if free { u64::MAX } else { pending };
                     let done = core.advance(max, || self.now() >= deadline);
+                    s.stepped += done;
                     if !free {
                         s.pending -= done.min(s.pending);
                     }
@@ -194,6 +199,7 @@ mod worker {
                             pending: s.pending,
                             paused: std::mem::take(&mut s.paused_ack),
                             memory_bytes: memory_bytes(),
+                            stepped: s.stepped,
                             delta: core.drain(),
                         })
                     }

@@ -140,6 +140,7 @@ mod tests {
                 pending: 99,
                 paused: true,
                 memory_bytes: 3.0e6,
+                stepped: 123_456_789,
                 delta,
             },
             Reply::Progress {

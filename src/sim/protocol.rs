@@ -131,6 +131,11 @@ pub enum Reply {
         paused: bool,
         /// Bytes of the worker's wasm memory.
         memory_bytes: f64,
+        /// Steps the worker has taken since it started, every live run of its life together:
+        /// how far it has got, which only grows. The page tells a slow worker from a stopped
+        /// one by it (`src/app/engine/heartbeat.rs`).
+        #[serde(default)]
+        stepped: u64,
         delta: Delta,
     },
     /// A batch run's progress in [0, 1].
@@ -254,6 +259,20 @@ mod tests {
             .contains("malformed command"));
     }
 
+    /// Every reply's round trip is in `batch.rs` (it needs a finished run); a page meeting a
+    /// worker cached from before `stepped` still reads its deltas.
+    #[test]
+    fn a_delta_without_the_workers_progress_reads_as_zero_steps() {
+        let w = Wire {
+            header: r#"{"delta":{"gen":1,"pending":0,"paused":false,"memory_bytes":0.0,"delta":{"runs":[]}}}"#.into(),
+            data: vec![],
+        };
+        assert!(matches!(
+            Reply::from_wire(&w).unwrap(),
+            Reply::Delta { stepped: 0, .. }
+        ));
+    }
+
     #[test]
     fn malformed_replies_are_refused_with_a_reason() {
         let w = Reply::Ready.to_wire();
@@ -271,6 +290,7 @@ mod tests {
             pending: 0,
             paused: false,
             memory_bytes: 0.0,
+            stepped: 100,
             delta: core.drain(),
         }
         .to_wire();

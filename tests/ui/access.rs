@@ -48,6 +48,22 @@ fn an_egui_click_shows_in_the_text_layer() {
     );
 }
 
+/// A replaced simulation worker restarts the run; the text layer says it in the status bar's
+/// one short sentence, once (not "Restarted: …" as well).
+#[test]
+fn a_replaced_worker_is_said_once_in_one_short_sentence() {
+    use kiteloop::app::engine::heartbeat::Replaced;
+    use kiteloop::app::i18n::files::Files;
+    let mut h = paused("");
+    let before = h.state().access().announcements;
+    h.state_mut().worker_replaced(Replaced::Stalled);
+    h.run();
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    h.run();
+    assert_eq!(h.state().access().announcements, before + 1);
+    assert_eq!(h.state().access().live_text(), Files::WorkerStopped.t());
+}
+
 #[test]
 fn the_compare_tab_reads_out_its_verdict_and_presses_its_tab() {
     let h = paused("#view=compare");

@@ -427,21 +427,21 @@ impl LiveRun {
         None
     }
 
-    /// Worker mode: apply the deltas that arrived and ask for the next. If the worker failed
-    /// the run falls back to stepping in-process; if it stopped answering a fresh worker
-    /// takes over. Either way the message says why, and the caller restarts the run.
-    pub fn poll(&mut self) -> Option<String> {
+    /// Worker mode: apply the deltas that arrived and ask for the next, or say why the
+    /// worker was replaced (`engine/worker.rs` says when): it crashed, and the run falls back
+    /// to stepping in-process, or it stalled, and a fresh worker takes over. Either way the
+    /// caller restarts the run.
+    pub fn poll(&mut self) -> Option<crate::app::engine::heartbeat::Replaced> {
         #[cfg(target_arch = "wasm32")]
         if let Some(r) = &mut self.remote {
             match r.poll() {
                 Ok(deltas) => deltas.into_iter().for_each(|d| self.apply(d)),
-                Err(crate::app::engine::worker::Lost::Failed(why)) => {
+                Err(lost) => {
+                    if let crate::app::engine::worker::Lost::Failed(why) = &lost {
+                        web_sys::console::warn_1(&format!("kiteloop: {why}").into());
+                    }
                     self.remote = None;
-                    return Some(crate::app::i18n::controls::Ctl::FellBack.fill(&[("why", &why)]));
-                }
-                Err(crate::app::engine::worker::Lost::Unresponsive(why)) => {
-                    self.remote = None;
-                    return Some(crate::app::i18n::controls::Ctl::NewWorker.fill(&[("why", &why)]));
+                    return Some(lost.reason());
                 }
             }
         }

@@ -9,12 +9,26 @@
 //!
 //! Batch jobs run on the warm pool of [`crate::app::engine::job`].
 //!
-//! If the live worker cannot start or fails, [`Remote::poll`] says so and the app steps the
-//! run on the page. If it stops answering (it was terminated, or hangs), the page notices
-//! within [`HEARTBEAT_MS`], starts a fresh worker and restarts the run.
+//! **When a live worker is replaced.** Only when it has stopped advancing or has crashed,
+//! never because one answer came late:
+//! - *crashed*: it raised an `error` event (it could not start, or panicked). The page
+//!   takes it for lost at once and steps the run itself from then on;
+//! - *stalled*: every delta it sends carries how far it has stepped (`stepped`, the worker's
+//!   own count); a delta that stepped further, or that had nothing to step, is progress.
+//!   The worker is stalled when no progress came for longer than a deadline that adapts to
+//!   the round trips observed: at least 2 s, and 4× the slowest recent one (a worker that
+//!   always answers in 1.5 s gets 6 s). While the page is hidden (the browser throttles
+//!   its timers and its workers), just after it shows again, or after a frame gap far
+//!   longer than usual (the machine slept), no worker is declared dead: the stall's clock
+//!   starts again. A stalled worker is terminated and the run restarts on a fresh one.
+//!
+//! The decision is [`super::heartbeat::Heartbeat`]'s, tested natively on made-up
+//! timelines; this module only feeds it the browser's clock, the page's visibility and the
+//! worker's replies.
 
+use crate::app::engine::heartbeat::{Heartbeat, Replaced};
 use crate::app::engine::wire;
-use crate::app::i18n::{files::Files, num};
+use crate::app::i18n::files::Files;
 use crate::sim::live::Delta;
 use crate::sim::protocol::{Command, Reply};
 use crate::sim::Params;
@@ -30,14 +44,78 @@ use web_sys::{ErrorEvent, MessageEvent, Worker};
 const WORKER_URL: &str = "./assets/worker-loader.js";
 /// The worker's wasm, as the page fetches it to compile it once for every worker.
 const WORKER_WASM_URL: &str = "./kiteloop-worker_bg.wasm";
-/// A live worker that has not answered a request for this long is taken for dead, ms.
-pub const HEARTBEAT_MS: f64 = 400.0;
-
 /// Milliseconds since the page loaded.
 fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())
+}
+
+/// The page's visibility over its life.
+#[derive(Default)]
+struct Visibility {
+    /// Listening to `visibilitychange`.
+    watching: bool,
+    /// Hidden since this instant, ms (None: showing).
+    hidden_since: Option<f64>,
+    /// Time spent hidden before `hidden_since`, ms.
+    hidden_total_ms: f64,
+}
+
+thread_local! {
+    static VISIBILITY: RefCell<Visibility> = RefCell::new(Visibility::default());
+}
+
+/// True while the page is hidden (`document.hidden`: a background tab, a minimised window).
+pub fn page_hidden() -> bool {
+    watch_visibility();
+    VISIBILITY.with(|v| v.borrow().hidden_since.is_some())
+}
+
+/// Seconds the page spent hidden since it loaded (counted from the first call: the status
+/// asks at the first frame).
+pub fn hidden_s() -> f64 {
+    watch_visibility();
+    let now = now_ms();
+    VISIBILITY.with(|v| {
+        let v = v.borrow();
+        (v.hidden_total_ms + v.hidden_since.map_or(0.0, |t| now - t)) / 1e3
+    })
+}
+
+fn document_hidden() -> bool {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .is_some_and(|d| d.hidden())
+}
+
+/// Follow `visibilitychange` (once).
+fn watch_visibility() {
+    if VISIBILITY.with(|v| std::mem::replace(&mut v.borrow_mut().watching, true)) {
+        return;
+    }
+    let changed = || {
+        let (hidden, now) = (document_hidden(), now_ms());
+        VISIBILITY.with(|v| {
+            let mut v = v.borrow_mut();
+            match (hidden, v.hidden_since) {
+                (true, None) => v.hidden_since = Some(now),
+                (false, Some(t)) => {
+                    v.hidden_total_ms += now - t;
+                    v.hidden_since = None;
+                }
+                _ => {}
+            }
+        });
+    };
+    changed();
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let on_change = Closure::<dyn FnMut()>::new(changed);
+    let _ = doc
+        .add_event_listener_with_callback("visibilitychange", on_change.as_ref().unchecked_ref());
+    on_change.forget();
 }
 
 /// A query parameter of the page's address (`?workers=2` → `Some("2")`).
@@ -203,6 +281,10 @@ struct Incoming {
     pending: u64,
     paused: bool,
     memory_bytes: f64,
+    /// The worker's steps since it started.
+    stepped: u64,
+    /// When it arrived, ms.
+    arrived_ms: f64,
     delta: Delta,
 }
 
@@ -214,8 +296,8 @@ struct Inbox {
     deltas: VecDeque<Incoming>,
     /// Commands waiting for `Ready`.
     outbox: Vec<Command>,
-    /// When the latest message arrived, ms.
-    last_arrival_ms: f64,
+    /// When `Ready` arrived, ms.
+    ready_ms: f64,
 }
 
 struct Link {
@@ -263,10 +345,10 @@ impl Link {
         let (ib, w2) = (inbox.clone(), worker.clone());
         on_reply(&worker, move |r| {
             let mut ib = ib.borrow_mut();
-            ib.last_arrival_ms = now_ms();
             match r {
                 Reply::Ready => {
                     ib.ready = true;
+                    ib.ready_ms = now_ms();
                     for c in std::mem::take(&mut ib.outbox) {
                         send(&w2, &c);
                     }
@@ -276,12 +358,15 @@ impl Link {
                     pending,
                     paused,
                     memory_bytes,
+                    stepped,
                     delta,
                 } => ib.deltas.push_back(Incoming {
                     gen,
                     pending,
                     paused,
                     memory_bytes,
+                    stepped,
+                    arrived_ms: now_ms(),
                     delta,
                 }),
                 Reply::Failed { message, .. } => {
@@ -313,10 +398,21 @@ impl Link {
 
 /// Why a live run lost its worker.
 pub enum Lost {
-    /// The worker failed: simulate on the page from now on.
+    /// The worker failed (an `error` event, with its message): simulate on the page from
+    /// now on.
     Failed(String),
-    /// The worker stopped answering: it was replaced by a fresh one; restart the run.
-    Unresponsive(String),
+    /// The worker stopped advancing: it was replaced by a fresh one; restart the run.
+    Stalled,
+}
+
+impl Lost {
+    /// The reason, as the status says it.
+    pub fn reason(&self) -> Replaced {
+        match self {
+            Lost::Failed(_) => Replaced::Crashed,
+            Lost::Stalled => Replaced::Stalled,
+        }
+    }
 }
 
 /// One live run's handle on the worker.
@@ -326,6 +422,10 @@ pub struct Remote {
     free: bool,
     /// When the outstanding `Want` was sent, ms (None: none outstanding).
     want_sent_ms: Option<f64>,
+    /// The worker's steps as of its latest delta, and when it last made progress, ms.
+    stepped: u64,
+    last_progress_ms: f64,
+    heartbeat: Heartbeat,
     backlog: u64,
     memory: f64,
     /// Paused and the worker confirmed it stopped (nothing sent since).
@@ -355,6 +455,9 @@ impl Remote {
             gen,
             free: false,
             want_sent_ms: Some(now_ms()),
+            stepped: 0,
+            last_progress_ms: now_ms(),
+            heartbeat: Heartbeat::default(),
             backlog: 0,
             memory: 0.0,
             settled: false,
@@ -424,50 +527,63 @@ impl Remote {
     }
 
     /// The deltas of this run that arrived since the previous call (and ask for the next),
-    /// or why the worker was lost.
+    /// or why the worker was lost (see the module doc for when).
     pub fn poll(&mut self) -> Result<Vec<Delta>, Lost> {
-        let (failed, ready, last_arrival) = {
+        let (failed, ready, ready_ms) = {
             let link = self.link.borrow();
             let ib = link.inbox.borrow();
-            (ib.failed.clone(), ib.ready, ib.last_arrival_ms)
+            (ib.failed.clone(), ib.ready, ib.ready_ms)
         };
-        if let Some(why) = failed {
-            self.drop_link(true);
-            return Err(Lost::Failed(why));
-        }
-        let mut out = Vec::new();
-        {
-            let link = self.link.borrow();
-            let mut ib = link.inbox.borrow_mut();
-            while let Some(m) = ib.deltas.pop_front() {
-                if m.gen != self.gen {
-                    continue;
-                }
-                self.want_sent_ms = None;
-                self.memory = m.memory_bytes;
-                if !self.free {
-                    self.backlog = m.pending;
-                }
-                self.settled |= m.paused;
-                out.push(m.delta);
-            }
-        }
+        let out = self.take_deltas();
         let now = now_ms();
-        match self.want_sent_ms {
-            // Silent since well after the request: the worker is gone. (Before `Ready` the
-            // worker is still loading; a failed load arrives as an error event instead.)
-            Some(sent) if ready && now - sent.max(last_arrival) > HEARTBEAT_MS => {
+        // Before `Ready` the worker is still loading; a failed load arrives as an error event.
+        let since = self.last_progress_ms.max(ready_ms);
+        let verdict = self
+            .heartbeat
+            .verdict(now, since, page_hidden(), failed.is_some());
+        match verdict {
+            Some(Replaced::Crashed) => {
+                self.drop_link(true);
+                return Err(Lost::Failed(failed.unwrap_or_default()));
+            }
+            Some(Replaced::Stalled) if ready => {
                 self.drop_link(false);
-                let ms = num(now - sent.max(last_arrival), 0);
-                return Err(Lost::Unresponsive(Files::WorkerSilent.fill(&[("ms", &ms)])));
+                return Err(Lost::Stalled);
             }
-            Some(_) => {}
-            None => {
-                self.want_sent_ms = Some(now);
-                self.send(Command::Want);
-            }
+            _ => {}
+        }
+        if self.want_sent_ms.is_none() {
+            self.want_sent_ms = Some(now);
+            self.send(Command::Want);
         }
         Ok(out)
+    }
+
+    /// This run's deltas from the inbox, noting the worker's progress and round trips.
+    fn take_deltas(&mut self) -> Vec<Delta> {
+        let mut out = Vec::new();
+        let link = self.link.borrow();
+        let mut ib = link.inbox.borrow_mut();
+        while let Some(m) = ib.deltas.pop_front() {
+            // Any delta, of this generation or not, says how far the worker got.
+            if m.stepped > self.stepped || m.pending == 0 {
+                self.last_progress_ms = m.arrived_ms;
+            }
+            self.stepped = self.stepped.max(m.stepped);
+            if m.gen != self.gen {
+                continue;
+            }
+            if let Some(sent) = self.want_sent_ms.take() {
+                self.heartbeat.observe(sent, m.arrived_ms);
+            }
+            self.memory = m.memory_bytes;
+            if !self.free {
+                self.backlog = m.pending;
+            }
+            self.settled |= m.paused;
+            out.push(m.delta);
+        }
+        out
     }
 }
 

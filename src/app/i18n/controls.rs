@@ -181,10 +181,6 @@ crate::catalogue! {
             "Relancé ({why})\u{a0}: la simulation et la moyenne recommencent\u{a0}; la moyenne commence après {t} s de vol.";
         SweepFirst => "Run a sweep first.", "Lancez d'abord un balayage.";
         StudyFirst => "Run the study first.", "Lancez d'abord l'étude.";
-        FellBack => "{why}; simulating on the page instead (slower)",
-            "{why}\u{a0}; la simulation continue sur la page (plus lentement)";
-        NewWorker => "{why}; restarted the run on a new worker",
-            "{why}\u{a0}; vol relancé sur un nouveau calcul en arrière-plan";
         Saved => "Saved {name} in the current directory.", "{name} enregistré dans le dossier courant.";
         CouldNotSave => "Could not save {name}: {error}", "Impossible d'enregistrer {name}\u{a0}: {error}";
         NoChooserNative => "choosing a file works in the browser; paste the config here instead",

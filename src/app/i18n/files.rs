@@ -44,10 +44,11 @@ crate::catalogue! {
             "kiteloop s'est arrêté à cause d'une erreur interne (un bogue) :\n\n{message}\n\nRechargez la page pour recommencer ; la console du navigateur donne les détails.";
 
         Crashed => "The kite crashed at {t} s: {reason}", "Le cerf-volant s'est écrasé à {t} s : {reason}";
-        WorkerStopped => "the simulation worker stopped", "le calcul en arrière-plan s'est arrêté";
+        WorkerStopped => "The simulation worker stopped; the run restarted on a new one.",
+            "Le calcul en arrière-plan s'est arrêté ; le vol repart sur un nouveau.";
+        WorkerCrashed => "The simulation worker failed; the run restarted on the page.",
+            "Le calcul en arrière-plan a échoué ; le vol repart sur la page.";
         WorkerFailed => "the simulation worker failed: {error}", "le calcul en arrière-plan a échoué : {error}";
-        WorkerSilent => "the simulation worker stopped answering for {ms} ms",
-            "le calcul en arrière-plan ne répond plus depuis {ms} ms";
         LinkChanged => "the link in the address bar changed", "le lien dans la barre d'adresse a changé";
     }
 }

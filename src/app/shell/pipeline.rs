@@ -9,6 +9,7 @@
 //! way it resumes exactly where it was. At "max" hidden runs pause too, so the showing
 //! run gets the machine.
 
+use crate::app::engine::heartbeat::Replaced;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::tab::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
 use crate::sim::{ParamErrors, Params};
@@ -35,12 +36,14 @@ pub struct Pipeline {
     pub restarts: u64,
     /// Times the live run lost its worker and restarted.
     pub worker_restarts: u64,
+    /// Why the live run last lost its worker (None: it never did).
+    pub worker_replaced: Option<Replaced>,
 }
 
 /// What one frame's stepping saw.
 pub struct Stepped {
-    /// The showing run's worker stopped, with this reason (it must restart).
-    pub worker_lost: Option<String>,
+    /// The showing run's worker was replaced, for this reason (the run must restart).
+    pub worker_lost: Option<Replaced>,
     /// The showing run crashed just now.
     pub crashed: bool,
 }
@@ -58,6 +61,7 @@ impl Pipeline {
             max_budget_ms: MAX_BUDGET_MS,
             restarts: 0,
             worker_restarts: 0,
+            worker_replaced: None,
         })
     }
 

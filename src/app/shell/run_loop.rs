@@ -5,6 +5,7 @@
 use super::page::StatusKey;
 use super::KiteApp;
 use super::{link, platform};
+use crate::app::engine::heartbeat::Replaced;
 use crate::app::formats::export;
 use crate::app::i18n::{files::Files, num};
 use crate::app::tab::{MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
@@ -34,9 +35,7 @@ impl KiteApp {
         let busy = self.tabs.iter().any(|t| t.progress().is_some());
         let stepped = self.runs.simulate(now, front, busy);
         if let Some(why) = stepped.worker_lost {
-            self.state.flash(format!("{why}."));
-            self.runs.worker_restarts += 1;
-            self.restart(Files::WorkerStopped.t().into());
+            self.worker_replaced(why);
         }
         if stepped.crashed {
             if let Some(c) = self.runs.live().crashed() {
@@ -71,6 +70,24 @@ impl KiteApp {
         let progress = self.runs.live_mut().take_progress_s();
         self.page.meter.tick(now, progress);
         self.state.expire(now);
+    }
+
+    /// The live run lost its worker (`engine/worker.rs` says when): restart it, on a new
+    /// worker or on the page, and say so in one short sentence, in the status bar, over the
+    /// view and in the text layer (which says the message once, not a restart as well).
+    /// Public so that the UI tests replay a replacement natively.
+    pub fn worker_replaced(&mut self, why: Replaced) {
+        self.runs.worker_restarts += 1;
+        self.runs.worker_replaced = Some(why);
+        let said = match why {
+            Replaced::Stalled => Files::WorkerStopped,
+            Replaced::Crashed => Files::WorkerCrashed,
+        }
+        .t()
+        .to_string();
+        self.restart(said.clone());
+        self.state.notify(said.clone(), 8);
+        self.state.flash(said);
     }
 
     /// Follow edits of the address bar's hash (checked twice a second).
@@ -172,6 +189,46 @@ impl KiteApp {
             self.state.last_good.crashed(&self.state.params);
         } else if run.run(0).avg.cycles() >= 1 {
             self.state.last_good.flew(&self.state.params);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::i18n::Lang;
+
+    #[test]
+    fn a_replaced_worker_restarts_the_run_and_the_status_says_why() {
+        let mut app = KiteApp::default();
+        let s = app.status_json();
+        assert!(s["worker_replaced_reason"].is_null());
+        assert_eq!(s["worker_restarts"], 0);
+        assert_eq!(s["hidden_s"], 0.0);
+        let restarts = app.runs.restarts;
+        app.worker_replaced(Replaced::Stalled);
+        let s = app.status_json();
+        assert_eq!(s["worker_replaced_reason"], "stalled");
+        assert_eq!(s["worker_restarts"], 1);
+        assert_eq!(app.runs.restarts, restarts + 1);
+        let said = Files::WorkerStopped.t();
+        assert_eq!(app.state.message.as_ref().unwrap().0, said);
+        assert_eq!(app.state.notice.as_ref().unwrap().0, said);
+        app.worker_replaced(Replaced::Crashed);
+        let s = app.status_json();
+        assert_eq!(s["worker_replaced_reason"], "crashed");
+        assert_eq!(s["worker_restarts"], 2);
+    }
+
+    #[test]
+    fn a_replaced_worker_is_said_in_one_short_sentence_in_both_languages() {
+        for lang in Lang::ALL {
+            for f in [Files::WorkerStopped, Files::WorkerCrashed] {
+                let t = f.text_in(lang);
+                assert!(t.chars().count() <= 80, "{} chars: {t}", t.chars().count());
+                assert_eq!(t.matches(['.', '!', '?']).count(), 1, "one sentence: {t}");
+                assert!(t.ends_with('.'), "{t}");
+            }
         }
     }
 }

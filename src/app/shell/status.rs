@@ -80,6 +80,11 @@ pub struct Status<'a> {
     pub workers: usize,
     /// Times the live run lost its worker and was restarted.
     pub worker_restarts: u64,
+    /// Why the live run last lost its worker: null, "stalled" (it stopped advancing) or
+    /// "crashed" (an `error` event).
+    pub worker_replaced_reason: Option<crate::app::engine::heartbeat::Replaced>,
+    /// Seconds the page spent hidden since it loaded (0 natively).
+    pub hidden_s: f64,
     /// The open lesson step (1-based) and the number of steps, or null.
     pub lesson: Option<LessonStatus>,
     /// The page's language ("en", "fr").
@@ -199,6 +204,8 @@ impl<'a> Status<'a> {
             text_px_min: c.text_px_min,
             workers: pool_workers(),
             worker_restarts: runs.worker_restarts,
+            worker_replaced_reason: runs.worker_replaced,
+            hidden_s: hidden_s(),
             lesson: app.lesson().map(|step| LessonStatus {
                 step: step + 1,
                 of: crate::app::shell::learn::STEP_COUNT,
@@ -246,6 +253,18 @@ fn tab_parts(app: &KiteApp) -> BTreeMap<&'static str, Value> {
 /// Workers a batch job (the paper's eight runs) gets (0 natively or without workers).
 fn pool_workers() -> usize {
     crate::app::engine::job::workers_for(crate::sim::study::paper_cases(&Default::default()).len())
+}
+
+/// Seconds the page spent hidden (0 natively).
+fn hidden_s() -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    {
+        crate::app::engine::worker::hidden_s()
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        0.0
+    }
 }
 
 /// Size of the wasm linear memory in bytes (None natively).

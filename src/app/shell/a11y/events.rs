@@ -84,12 +84,19 @@ pub fn says(old: &Seen, seen: &Seen, view: &View) -> Vec<(Say, String)> {
 /// whole loop.
 fn time_says(old: &Seen, seen: &Seen, view: &View, says: &mut Vec<(Say, String)>) {
     let run = view.shared.run;
+    // A restart whose reason is the status bar's message (a replaced worker's sentence) is
+    // said once, by the message.
+    let said = view
+        .message
+        .is_some_and(|(m, _)| Some(m.as_str()) == view.restart_why);
     if seen.restarts != old.restarts {
         let text = match view.restart_why {
             Some(why) if why != Ctl::WhyRestart.t() => Ax::SayRestarted.fill(&[("why", &why)]),
             _ => Ax::SayRestart.t().into(),
         };
-        says.push((Say::Restart, text));
+        if !said {
+            says.push((Say::Restart, text));
+        }
     } else if seen.running != old.running && (old.crashed || !seen.crashed) {
         // A crash stops the clock too; the crash says so itself (not "Paused at …").
         let text = if seen.running {
