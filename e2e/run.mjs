@@ -764,17 +764,22 @@ test('a terminated simulation worker is noticed within its deadline and the run 
     const s0 = await p.waitState((s) => s.worker === true && s.sim_time_s > 0.5, 'flying on the worker');
     const workers = p.page.workers();
     assert(workers.length >= 1, 'no worker to terminate');
+    // The deadline adapts to the round trips the page saw (src/app/engine/heartbeat.rs): the
+    // page must notice within it, plus the status's own 250 ms and this test's polling.
+    const deadline = (await p.state()).worker_deadline_ms;
+    assert(typeof deadline === 'number' && deadline >= 2000, `worker_deadline_ms ${deadline}`);
     await workers[0].evaluate(() => self.close()).catch(() => {});
     const t0 = Date.now();
-    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 10_000);
+    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 20_000);
     const noticed = Date.now() - t0;
-    assert(noticed <= 4000, `noticed after ${noticed} ms (at most 4000 ms)`);
+    const most = deadline + 1500;
+    assert(noticed <= most, `noticed after ${noticed} ms (its deadline was ${deadline.toFixed(0)} ms; at most ${most.toFixed(0)} ms)`);
     assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
     assert(s0.worker_replaced_reason === null, `a reason before: ${s0.worker_replaced_reason}`);
     assert(s1.restarts > s0.restarts, `the run did not restart: ${s0.restarts} -> ${s1.restarts}`);
     const t = s1.sim_time_s;
     await p.waitState((s) => s.worker === true && s.sim_time_s > t + 0.5, 'flying again on a new worker', 20_000);
-    console.log(`[e2e]   dead worker noticed after ${noticed} ms`);
+    console.log(`[e2e]   dead worker noticed after ${noticed} ms (deadline ${deadline.toFixed(0)} ms)`);
     await p.finish();
   } catch (e) {
     await p.close();

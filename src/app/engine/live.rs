@@ -408,6 +408,16 @@ impl LiveRun {
         0
     }
 
+    /// Worker mode: how long the worker may go without advancing before it is taken for dead
+    /// now, ms (None in local mode).
+    pub fn worker_deadline_ms(&self) -> Option<f64> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &self.remote {
+            return Some(r.deadline_ms());
+        }
+        None
+    }
+
     /// Worker mode: whether the worker confirmed the last pause (None in local mode, where a
     /// pause takes effect at once).
     pub fn worker_settled(&self) -> Option<bool> {

@@ -512,6 +512,11 @@ impl Remote {
         self.backlog
     }
 
+    /// How long it may go without advancing before it is taken for dead now, ms.
+    pub fn deadline_ms(&self) -> f64 {
+        self.heartbeat.deadline_ms()
+    }
+
     /// Bytes of the worker's wasm memory, as of the latest delta.
     pub fn memory_bytes(&self) -> f64 {
         self.memory

@@ -85,6 +85,9 @@ pub struct Status<'a> {
     pub worker_replaced_reason: Option<crate::app::engine::heartbeat::Replaced>,
     /// Seconds the page spent hidden since it loaded (0 natively).
     pub hidden_s: f64,
+    /// How long the live worker may go without advancing before it is replaced now, ms
+    /// (it adapts to the round trips seen; null without a worker).
+    pub worker_deadline_ms: Option<f64>,
     /// The open lesson step (1-based) and the number of steps, or null.
     pub lesson: Option<LessonStatus>,
     /// The page's language ("en", "fr").
@@ -218,6 +221,7 @@ impl<'a> Status<'a> {
             worker_restarts: runs.worker_restarts,
             worker_replaced_reason: runs.worker_replaced,
             hidden_s: hidden_s(),
+            worker_deadline_ms: run.worker_deadline_ms(),
             lesson: app.lesson().map(|step| LessonStatus {
                 step: step + 1,
                 of: crate::app::shell::learn::STEP_COUNT,
