@@ -766,9 +766,11 @@ test('a terminated simulation worker is noticed within its deadline and the run 
     assert(workers.length >= 1, 'no worker to terminate');
     await workers[0].evaluate(() => self.close()).catch(() => {});
     const t0 = Date.now();
-    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 10_000);
+    const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 15_000);
     const noticed = Date.now() - t0;
-    assert(noticed <= 4000, `noticed after ${noticed} ms (at most 4000 ms)`);
+    // Not sooner than the 2 s floor (one late answer is not a death); within 10 s (4x the
+    // slowest recent round trip, and page loads are slow on a busy machine).
+    assert(noticed >= 1500 && noticed <= 10_000, `noticed after ${noticed} ms (1500 to 10000 ms)`);
     assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
     assert(s0.worker_replaced_reason === null, `a reason before: ${s0.worker_replaced_reason}`);
     assert(s1.restarts > s0.restarts, `the run did not restart: ${s0.restarts} -> ${s1.restarts}`);

@@ -534,7 +534,7 @@ impl Remote {
             let ib = link.inbox.borrow();
             (ib.failed.clone(), ib.ready, ib.ready_ms)
         };
-        let out = self.take_deltas();
+        let out = self.take_deltas(ready_ms);
         let now = now_ms();
         // Before `Ready` the worker is still loading; a failed load arrives as an error event.
         let since = self.last_progress_ms.max(ready_ms);
@@ -559,8 +559,10 @@ impl Remote {
         Ok(out)
     }
 
-    /// This run's deltas from the inbox, noting the worker's progress and round trips.
-    fn take_deltas(&mut self) -> Vec<Delta> {
+    /// This run's deltas from the inbox, noting the worker's progress and round trips (a
+    /// request sent before `Ready`, at `ready_ms`, waited in the outbox while the worker
+    /// loaded: its round trip starts at `Ready`).
+    fn take_deltas(&mut self, ready_ms: f64) -> Vec<Delta> {
         let mut out = Vec::new();
         let link = self.link.borrow();
         let mut ib = link.inbox.borrow_mut();
@@ -574,7 +576,7 @@ impl Remote {
                 continue;
             }
             if let Some(sent) = self.want_sent_ms.take() {
-                self.heartbeat.observe(sent, m.arrived_ms);
+                self.heartbeat.observe(sent.max(ready_ms), m.arrived_ms);
             }
             self.memory = m.memory_bytes;
             if !self.free {
