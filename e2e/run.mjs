@@ -773,7 +773,8 @@ test('a terminated simulation worker is noticed within its deadline and the run 
     const s1 = await p.waitState((s) => s.worker_restarts >= 1, 'the page noticing the dead worker', 20_000);
     const noticed = Date.now() - t0;
     const most = deadline + 1500;
-    assert(noticed <= most, `noticed after ${noticed} ms (its deadline was ${deadline.toFixed(0)} ms; at most ${most.toFixed(0)} ms)`);
+    // Not sooner than the 2 s floor either (one late answer is not a death).
+    assert(noticed >= 1500 && noticed <= most, `noticed after ${noticed} ms (its deadline was ${deadline.toFixed(0)} ms; 1500 to ${most.toFixed(0)} ms)`);
     assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
     assert(s0.worker_replaced_reason === null, `a reason before: ${s0.worker_replaced_reason}`);
     assert(s1.restarts > s0.restarts, `the run did not restart: ${s0.restarts} -> ${s1.restarts}`);
