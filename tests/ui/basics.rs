@@ -299,7 +299,7 @@ fn slow_motion_buttons_sit_beside_x1_and_step_says_how_much_it_advances() {
     h.get_by_label("×0.5").click();
     h.run();
     assert_eq!(h.state().speed(), Speed::X0_5);
-    let tip = kiteloop::app::widgets::controls::step_tip(0.001);
+    let tip = kiteloop::app::widgets::control_sets::step_tip(0.001);
     assert!(
         tip.contains("0.1 s of simulated time (100 steps of 1 ms)"),
         "{tip}"

@@ -8,7 +8,8 @@ use crate::app::control::Control;
 use crate::app::i18n::{controls::Ctl, num};
 use crate::app::shell::import_export::ImportExport;
 use crate::app::tab::{Action, Shared, PROJECTOR_ZOOM};
-use crate::app::widgets::controls::{reset_all_control, time_controls};
+use crate::app::widgets::control_sets::reset_all_control;
+use crate::app::widgets::controls::time_controls;
 use crate::app::widgets::theme;
 use egui::{RichText, Ui};
 
@@ -157,7 +158,7 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool) {
     let speed = Ctl::StatusSpeed.fill(&[
         (
             "speed",
-            &crate::app::widgets::controls::speed_label(shared.speed),
+            &crate::app::widgets::control_sets::speed_label(shared.speed),
         ),
         ("rate", &num(shared.meter.sim_rate_x, 0)),
         ("fps", &num(shared.meter.fps, 0)),

@@ -5,191 +5,26 @@
 //! restarts the run). The presets are the core's [`study::paper_case`]s.
 
 use crate::app::control::Control;
-use crate::app::engine::live::Speed;
-use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::{capitalised, value_text, Ctl};
 use crate::app::i18n::explore::{field_text, parse_field};
-use crate::app::i18n::num;
 use crate::app::i18n::params::param_text;
-use crate::app::tab::{Action, Shared, MAX_BUDGET_MS, STEP_S};
+use crate::app::tab::{Action, Shared};
+use crate::app::widgets::control_sets::{
+    case_controls, direction_controls, is_main, model_controls, play_control, reset_all_control,
+    restart_control, seed_control, speed_controls, speed_label, step_control,
+};
 use crate::app::widgets::sliders::{
-    hover, main_keys, technical, Held, Shown, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS,
-    WIND_SLIDERS,
+    hover, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS, WIND_SLIDERS,
 };
 use crate::sim::keys::{self, Kind, ParamSpec};
-use crate::sim::study;
-use crate::sim::{Direction, Model, Params};
+use crate::sim::Params;
 use egui::{RichText, Ui};
 use serde_json::Value;
-
-fn is_main(key: &str) -> bool {
-    key == "model" || key == "path.direction" || key == "wind.seed" || main_keys().any(|k| k == key)
-}
 
 /// The tooltip of a key (the Explore form and the "every parameter" list): the core's
 /// description (citing the paper), then key, allowed range and default.
 pub fn tooltip(spec: &ParamSpec) -> String {
     technical(spec)
-}
-
-/// A speed's factor as the page writes it ("0.25", "0,25" in French; "10").
-fn factor_text(f: f64) -> String {
-    let decimals = if f >= 1.0 {
-        0
-    } else if f >= 0.5 {
-        1
-    } else {
-        2
-    };
-    num(f, decimals)
-}
-
-/// A speed's button label in the page's language: "×0.25" ("×0,25"), "×10", "max".
-pub fn speed_label(sp: Speed) -> String {
-    match sp.factor() {
-        Some(f) => format!("×{}", factor_text(f)),
-        None => sp.label().to_string(),
-    }
-}
-
-/// The Step button's tooltip: how much simulated time one press advances, and in how many
-/// integration steps of `dt_s`.
-pub fn step_tip(dt_s: f64) -> String {
-    Ctl::StepTip.fill(&[
-        ("s", &num(STEP_S, 1)),
-        ("n", &(STEP_S / dt_s).round()),
-        ("dt", &{
-            let ms = dt_s * 1e3;
-            num(ms, if (ms - ms.round()).abs() < 1e-9 { 0 } else { 2 })
-        }),
-    ])
-}
-
-/// A speed's tooltip: its factor and its key.
-fn speed_tip(sp: Speed) -> String {
-    let key = sp.digit();
-    match sp.factor() {
-        Some(f) if f < 1.0 => Ctl::SlowTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
-        Some(f) => Ctl::SpeedTip.fill(&[("f", &factor_text(f)), ("n", &key)]),
-        None => Ctl::SpeedMaxTip.fill(&[("ms", &num(MAX_BUDGET_MS, 0)), ("n", &key)]),
-    }
-}
-
-/// Play or Pause (off after a crash, which Restart or "Back to the last settings that
-/// flew" ends).
-pub fn play_control(shared: &Shared) -> Control {
-    let (label, tip) = if shared.running {
-        (Ctl::Pause, Ctl::PauseTip)
-    } else {
-        (Ctl::Play, Ctl::PlayTip)
-    };
-    Control::button(
-        "play",
-        label.t().into(),
-        tip.t().into(),
-        Action::TogglePause,
-    )
-    .disabled_because(shared.run.crashed().is_some(), Ctl::CrashedFirst.t())
-}
-
-/// One step of [`STEP_S`] while paused.
-pub fn step_control(shared: &Shared) -> Control {
-    let off = shared.running || shared.run.crashed().is_some();
-    let tip = step_tip(shared.run.params().sim.dt_s);
-    Control::button("step", Ctl::Step.t().into(), tip, Action::Step).disabled_if(off)
-}
-
-/// Restart the flight from t = 0.
-pub fn restart_control() -> Control {
-    Control::button(
-        "restart",
-        Ctl::Restart.t().into(),
-        Ctl::RestartTip.t().into(),
-        Action::Restart,
-    )
-}
-
-/// Reset All: every parameter, the speed and the tabs back to how the page opens.
-pub fn reset_all_control() -> Control {
-    Control::button(
-        "reset-all",
-        Ctl::ResetAll.t().into(),
-        Ctl::ResetAllTip.t().into(),
-        Action::ResetAll,
-    )
-}
-
-/// The speeds, the current one pressed.
-pub fn speed_controls(shared: &Shared) -> Vec<Control> {
-    Speed::ALL
-        .into_iter()
-        .map(|sp| {
-            Control::toggle(
-                format!("speed-{}", sp.key()),
-                speed_label(sp),
-                speed_tip(sp),
-                shared.speed == sp,
-                Action::Speed(sp),
-            )
-        })
-        .collect()
-}
-
-/// The loop directions, the current one pressed.
-pub fn direction_controls(p: &Params) -> Vec<Control> {
-    let idea = param_text("path.direction").map_or("", |w| w.idea);
-    [
-        (Direction::Down, Common::DirDown),
-        (Direction::Up, Common::DirUp),
-    ]
-    .map(|(d, name)| {
-        Control::toggle(
-            format!("dir-{}", d.as_str()),
-            capitalised(name.t()),
-            idea.into(),
-            p.path.direction == d,
-            Action::Set("path.direction", Value::from(d.as_str())),
-        )
-    })
-    .into()
-}
-
-/// The kite models, the current one pressed.
-pub fn model_controls(p: &Params) -> Vec<Control> {
-    let idea = param_text("model").map_or(String::new(), |w| {
-        format!("{} {}", w.idea, Ctl::Alongside.t())
-    });
-    [
-        (
-            Model::Seed,
-            Ctl::WithPenalty.fill(&[("model", &Common::ModelSeed)]),
-        ),
-        (
-            Model::HouskaDiehl,
-            Ctl::WithoutPenalty.fill(&[("model", &Common::ModelHd)]),
-        ),
-    ]
-    .map(|(m, label)| {
-        Control::toggle(
-            format!("model-{}", m.as_str()),
-            capitalised(&label),
-            idea.clone(),
-            p.model == m,
-            Action::Set("model", Value::from(m.as_str())),
-        )
-    })
-    .into()
-}
-
-/// The paper's four cases as presets (keeping the model), in the grid's order.
-pub fn case_controls(p: &Params) -> Vec<Control> {
-    preset_choices(p)
-        .into_iter()
-        .enumerate()
-        .map(|(i, (name, a))| {
-            Control::button(format!("case-{i}"), name, Ctl::PresetTip.t().into(), a)
-        })
-        .collect()
 }
 
 /// The time controls: play/pause, step, speed, restart, Reset All (not on a phone).
@@ -409,27 +244,6 @@ fn presets(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
     });
 }
 
-/// The presets' names and what each does, in the grid's order (two per row): the egui
-/// grid and the page's HTML controls offer the same ones.
-pub fn preset_choices(p: &Params) -> Vec<(String, Action)> {
-    let mut out = Vec::new();
-    for (_, off) in study::FIGURE_POSITIONS {
-        for d in study::DIRECTIONS {
-            let place = if off { Ctl::OffCentre } else { Ctl::Centred };
-            let way = if d == Direction::Up {
-                Ctl::Up
-            } else {
-                Ctl::Down
-            };
-            let name = format!("{place} · {way}");
-            let q = study::paper_case(&Params::default(), off, d, p.model);
-            let why = Ctl::PresetWhy.fill(&[("name", &name)]);
-            out.push((name, Action::Replace(Box::new(q), why)));
-        }
-    }
-    out
-}
-
 /// The tooltip of an "every parameter" row: the key's plain name and idea, then the
 /// technical line small and weak.
 fn key_hover(r: egui::Response, spec: &ParamSpec) -> egui::Response {
@@ -441,24 +255,6 @@ fn key_hover(r: egui::Response, spec: &ParamSpec) -> egui::Response {
             ui.label(RichText::new(tooltip(spec)).small().weak());
         }),
         None => r.on_hover_text(tooltip(spec)),
-    }
-}
-
-/// The gusts' pattern number (`wind.seed`) as a whole-number field, beside the gustiness
-/// slider: one number a teacher's link gives a whole class for the same gusty wind.
-pub fn seed_control(p: &Params) -> Control {
-    let key = "wind.seed";
-    let words = param_text(key).expect("a key with words");
-    Control {
-        id: format!("field-{key}"),
-        label: capitalised(words.name),
-        help: words.idea.into(),
-        kind: crate::app::control::Kind::Number {
-            min: 0.0,
-            max: f64::from(u32::MAX),
-            value: f64::from(p.wind.seed),
-        },
-        does: crate::app::control::Does::SetInt(key),
     }
 }
 
@@ -475,68 +271,6 @@ fn seed_field(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>) {
             actions.push(Action::Set("wind.seed", Value::from(seed)));
         }
     });
-}
-
-/// Every parameter outside the main controls as a control of the page's text layer, from
-/// the same [`keys::specs`] as the "every parameter" grid: a number field for a real or
-/// whole number (its bounds the key's allowed range), a toggle for a switch, one per option
-/// for a choice.
-pub fn key_controls(p: &Params) -> Vec<Control> {
-    let mut out = Vec::new();
-    for spec in keys::specs().iter().filter(|s| !is_main(s.key)) {
-        let Some(cur) = keys::get(p, spec.key) else {
-            continue;
-        };
-        let label = if spec.unit.is_empty() {
-            spec.key.to_string()
-        } else {
-            format!("{} ({})", spec.key, crate::app::i18n::unit_name(spec.unit))
-        };
-        let help = param_text(spec.key).map_or_else(|| tooltip(spec), |w| w.idea.to_string());
-        let number = |min: f64, max: f64, does| Control {
-            id: format!("key-{}", spec.key),
-            label: label.clone(),
-            help: help.clone(),
-            kind: crate::app::control::Kind::Number {
-                min,
-                max,
-                value: cur.as_f64().unwrap_or(0.0),
-            },
-            does,
-        };
-        match spec.kind {
-            Kind::Real { lo, hi, .. } => out.push(number(
-                lo,
-                hi,
-                crate::app::control::Does::Set(spec.key, Shown::Same),
-            )),
-            Kind::Int { lo, hi } => out.push(number(
-                f64::from(lo),
-                f64::from(hi),
-                crate::app::control::Does::SetInt(spec.key),
-            )),
-            Kind::Bool => {
-                let on = cur.as_bool().unwrap_or(false);
-                out.push(Control::toggle(
-                    format!("key-{}", spec.key),
-                    label,
-                    help,
-                    on,
-                    Action::Set(spec.key, Value::from(!on)),
-                ));
-            }
-            Kind::Choice(options) => out.extend(options.iter().map(|o| {
-                Control::toggle(
-                    format!("key-{}-{o}", spec.key),
-                    format!("{label}: {o}"),
-                    help.clone(),
-                    cur.as_str() == Some(o),
-                    Action::Set(spec.key, Value::from(*o)),
-                )
-            })),
-        }
-    }
-    out
 }
 
 fn advanced(ui: &mut Ui, tree: &keys::Snapshot, actions: &mut Vec<Action>) {

@@ -3,6 +3,7 @@
 //! Widgets never import a tab.
 
 pub mod arrows;
+pub mod control_sets;
 pub mod controls;
 pub mod crash_help;
 pub mod cvd;

@@ -24,12 +24,14 @@ pub struct ParamText {
 
 mod entries;
 mod ship;
+mod winch;
 use entries::ENTRIES;
 use ship::SHIP_ENTRIES;
+use winch::WINCH_ENTRIES;
 
-/// Every key's words: the kite's and the ship's hull and engine's.
+/// Every key's words: the kite's, the ship's hull and engine's, the winch model's.
 fn all_entries() -> impl Iterator<Item = &'static entries::Entry> {
-    ENTRIES.iter().chain(SHIP_ENTRIES)
+    ENTRIES.iter().chain(SHIP_ENTRIES).chain(WINCH_ENTRIES)
 }
 
 /// The words of `key` in the current language (None for a key not in `specs()`).
@@ -158,7 +160,7 @@ mod tests {
         }
         let specs: Vec<&str> = keys::specs().iter().map(|s| s.key).collect();
         assert_eq!(seen.len(), specs.len(), "every key has its words");
-        for table in [ENTRIES, SHIP_ENTRIES] {
+        for table in [ENTRIES, SHIP_ENTRIES, WINCH_ENTRIES] {
             let at: Vec<usize> = table
                 .iter()
                 .map(|e| specs.iter().position(|k| *k == e.key).unwrap())

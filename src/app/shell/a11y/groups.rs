@@ -12,7 +12,7 @@ use crate::app::i18n::files::Files;
 use crate::app::shell::layout;
 use crate::app::shell::learn;
 use crate::app::tab::Action;
-use crate::app::widgets::controls::{
+use crate::app::widgets::control_sets::{
     case_controls, direction_controls, key_controls, model_controls, play_control,
     reset_all_control, restart_control, seed_control, speed_controls, step_control,
 };

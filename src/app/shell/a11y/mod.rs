@@ -7,7 +7,7 @@
 //! The layer reads the app through a [`View`] the shell builds once per frame and answers
 //! with [`Action`]s, like every other control: [`Layer::frame`]. Its controls are the
 //! same [`Control`] values egui draws — the time, model and case controls
-//! (`widgets::controls`), the sliders' tables, the top bar's settings and files
+//! (`widgets::control_sets`), the sliders' tables, the top bar's settings and files
 //! (`shell::layout`, `shell::import_export`), each tab's own ([`crate::app::Tab::own_controls`]) —
 //! so a control written once appears in both layers. What the layer says is plain data
 //! ([`content`]); the announcements go through [`announce::Announcer`] ([`events`]); only

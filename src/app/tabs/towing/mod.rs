@@ -11,16 +11,16 @@
 pub mod plan;
 pub mod polar_job;
 pub mod polar_plot;
+mod readouts;
 mod rows;
 
 use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::capitalised;
-use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::explore::{direction_name, Ex};
+use crate::app::i18n::num;
 use crate::app::i18n::towing::Tw;
-use crate::app::i18n::{kn, num};
 use crate::app::tab::Reply;
 use crate::app::tab::{Action, Shared, Tab, TabInfo, Work};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -32,6 +32,7 @@ use crate::sim::{Direction, Params};
 use egui::{RichText, Ui};
 use plan::{PlanScene, WindDrag};
 use polar_job::{Phase, PolarJob};
+use readouts::{readout_rows, readouts};
 use serde::Serialize;
 use serde_json::Value;
 use web_time::Instant;
@@ -263,126 +264,6 @@ impl TowingView {
 /// its rings crowd.
 fn polar_height(w: f32, most: f32) -> f32 {
     polar_plot::height_for_width(w).min(most).max(240.0)
-}
-
-/// The pull at the ship, now and phase-averaged, in plain words with the symbols in the
-/// tooltips.
-/// One readout of the pull at the ship: its text layer id, name, tooltip and value.
-struct Readout {
-    id: &'static str,
-    name: String,
-    tip: String,
-    value: String,
-}
-
-/// The pull at the ship, now and averaged: the panel draws these rows and the text layer
-/// reads the same ones ([`Tab::readouts`]), so the two never disagree.
-fn readout_rows(run: &LiveRun) -> Vec<Readout> {
-    let p = run.params();
-    let o = run.output();
-    let avg = &run.run(0).avg;
-    let tow = avg.towing.as_ref();
-    let mean = |f: Option<f64>| f.map_or("–".to_string(), kn);
-    let h = p.ship.attach_height_m;
-    let discard = num(run.discard_s(), 0);
-    let row = |id, name: &str, tip: String, value| Readout {
-        id,
-        name: name.into(),
-        tip,
-        value,
-    };
-    let heel = tow.map_or("–".into(), |t| {
-        format!("{} kN·m", num(t.side.mean_n * h / 1e3, 2))
-    });
-    let thrust = match tow {
-        _ if p.ship.speed_m_s == 0.0 => "0 W".to_string(),
-        Some(t) => format!("{} kW", num(t.forward.mean_n * p.ship.speed_m_s / 1e3, 2)),
-        None => "–".into(),
-    };
-    let tension = avg.stats.as_ref().map(|s| s.mean_n);
-    let theory_tip = || Tw::TheoryTip.t().to_string();
-    vec![
-        row(
-            "forward-now",
-            Tw::ForwardNow.t(),
-            Tw::ForwardNowTip.t().into(),
-            kn(o.forward_n),
-        ),
-        row(
-            "forward-mean",
-            Tw::ForwardMean.t(),
-            Tw::ForwardMeanTip.fill(&[("n", &avg.cycles()), ("s", &discard)]),
-            mean(tow.map(|t| t.forward.mean_n)),
-        ),
-        row(
-            "side-now",
-            Tw::SideNow.t(),
-            Tw::SideNowTip.t().into(),
-            kn(o.side_n),
-        ),
-        row(
-            "side-mean",
-            Tw::SideMean.t(),
-            Tw::SideMeanTip.t().into(),
-            mean(tow.map(|t| t.side.mean_n)),
-        ),
-        row(
-            "heel",
-            Tw::Heel.t(),
-            Tw::HeelTip.fill(&[("h", &num(h, 1))]),
-            heel,
-        ),
-        row("thrust", Tw::Thrust.t(), Tw::ThrustTip.t().into(), thrust),
-        row("tension-mean", Tw::Tension.t(), theory_tip(), mean(tension)),
-        row(
-            "theory-mean",
-            Tw::Theory.t(),
-            theory_tip(),
-            mean(tow.map(|t| t.theory.mean_n)),
-        ),
-        row(
-            "theory-now",
-            Tw::TheoryNow.t(),
-            theory_tip(),
-            kn(o.theory_n),
-        ),
-    ]
-}
-
-fn readouts(ui: &mut Ui, run: &LiveRun) {
-    let (p, o) = (run.params(), run.output());
-    let avg = &run.run(0).avg;
-    let (tow, n) = (avg.towing.as_ref(), avg.cycles());
-    ui.strong(Tw::Pull.t());
-    egui::Grid::new("towing_readouts")
-        .num_columns(2)
-        .spacing([12.0, 3.0])
-        .show(ui, |ui| {
-            for r in readout_rows(run) {
-                ui.label(&r.name).on_hover_text(&r.tip);
-                ui.label(RichText::new(r.value).strong())
-                    .on_hover_text(&r.tip);
-                ui.end_row();
-            }
-        });
-    if p.ship.speed_m_s == 0.0 {
-        ui.label(RichText::new(Tw::ThrustZero.t()).small());
-    }
-    if let Some(c) = run.crashed() {
-        ui.colored_label(
-            theme::ink(theme::BAD),
-            Tw::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason_text(c))]),
-        );
-    } else if tow.is_none() {
-        ui.label(
-            RichText::new(
-                Tw::Waiting.fill(&[("s", &num(run.discard_s(), 0)), ("t", &num(o.time_s, 1))]),
-            )
-            .small(),
-        );
-    } else {
-        ui.label(RichText::new(Tw::Loops.fill(&[("n", &n)])).small().weak());
-    }
 }
 
 /// The polar in the status.
