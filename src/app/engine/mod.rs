@@ -6,6 +6,8 @@ pub mod job;
 pub mod live;
 pub mod meter;
 #[cfg(target_arch = "wasm32")]
+pub mod visibility;
+#[cfg(target_arch = "wasm32")]
 pub mod wire;
 #[cfg(target_arch = "wasm32")]
 pub mod worker;

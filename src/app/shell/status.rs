@@ -279,7 +279,7 @@ fn pool_workers() -> usize {
 fn hidden_s() -> f64 {
     #[cfg(target_arch = "wasm32")]
     {
-        crate::app::engine::worker::hidden_s()
+        crate::app::engine::visibility::hidden_s()
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
