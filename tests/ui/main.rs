@@ -3,7 +3,7 @@
 //! file links the whole gui crate, and seven links cost CI about a minute.
 //!
 //! Where a test goes:
-//! - a tab's own behaviour: the file named after the tab (`compare.rs`, `explore.rs`,
+//! - a tab's own behaviour: the file named after the tab (`flight.rs`, `compare.rs`, `explore.rs`,
 //!   `towing.rs`, `validation.rs` for Reproduce's checks), its French in `<tab>_fr.rs` or
 //!   `views_fr.rs`;
 //! - what holds for every tab: iterate the registry (`KiteApp::tab_keys`), as `tabs.rs` and
@@ -24,6 +24,7 @@ mod controls_fr;
 mod dummy_tab;
 mod explore;
 mod explore_fr;
+mod flight;
 mod learn;
 mod screens;
 mod tabs;
