@@ -21,9 +21,9 @@ fn frames(h: &mut Harness<'static, KiteApp>, n: usize) {
     }
 }
 
-/// The tabs' keys, in the top bar's order.
+/// The tabs' keys, in the top bar's order: the registry's, so a new tab is walked too.
 fn tab_keys() -> Vec<&'static str> {
-    vec!["flight", "compare", "explore", "towing", "study"]
+    KiteApp::default().tab_keys()
 }
 
 #[test]

@@ -36,7 +36,7 @@ fn the_first_slider_comes_after_play_and_the_two_directions() {
         }
         k => panic!("{k:?}"),
     }
-    for tab in ["flight", "compare", "explore", "towing", "study"] {
+    for tab in app.tab_keys() {
         assert!(ids.contains(&format!("tab-{tab}").as_str()), "{ids:?}");
     }
     assert!(
