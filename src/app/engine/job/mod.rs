@@ -11,13 +11,13 @@
 //! This module is the only place of the app that chooses between the two (the live run's
 //! worker is [`crate::app::engine::live`]'s).
 
-mod page;
+mod on_thread;
 mod points;
 #[cfg(target_arch = "wasm32")]
 mod pool;
 
 use crate::sim::protocol::{BatchItem, BatchResult};
-use page::PageRunner;
+use on_thread::PageRunner;
 pub use points::PointRuns;
 use web_time::Instant;
 
