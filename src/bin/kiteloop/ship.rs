@@ -51,10 +51,7 @@ pub fn ship(a: ShipArgs) -> ExitCode {
     match a.mode {
         Mode::Fuel => match fuel_mode(&p) {
             Err(x) => invalid(x),
-            Ok(r) if json => {
-                println!("{}", serde_json::to_string_pretty(&r).expect("json"));
-                ExitCode::SUCCESS
-            }
+            Ok(r) if json => print_json(&r),
             Ok(r) => {
                 println!(
                     "fuel mode at {:.2} kn: kite forward pull {} kN ({}, {} loops); hull resistance {:.1} kN\n  engine power needed {:.1} kW; saved {} kW ({} %); fuel saved {} kg/h, {} kg/day",
@@ -79,10 +76,7 @@ pub fn ship(a: ShipArgs) -> ExitCode {
             };
             match speed_mode(&p, br) {
                 Err(x) => invalid(x),
-                Ok(r) if json => {
-                    println!("{}", serde_json::to_string_pretty(&r).expect("json"));
-                    ExitCode::SUCCESS
-                }
+                Ok(r) if json => print_json(&r),
                 Ok(r) => {
                     println!(
                         "speed mode at {:.1} kW: {:.2} kn without the kite, {:.2} kn with it",
@@ -106,4 +100,10 @@ pub fn ship(a: ShipArgs) -> ExitCode {
             }
         }
     }
+}
+
+/// A report as the JSON the CLI prints.
+fn print_json(r: &impl serde::Serialize) -> ExitCode {
+    println!("{}", serde_json::to_string_pretty(r).expect("json"));
+    ExitCode::SUCCESS
 }

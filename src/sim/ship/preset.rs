@@ -78,9 +78,21 @@ impl Preset {
         }
     }
 
-    /// The preset's parameters: its file applied to the defaults.
+    /// The preset's parameters: its file applied to the defaults (read once; the page asks
+    /// every frame which preset is flown).
     pub fn params(self) -> Params {
-        keys::params_from_json_str(self.json()).expect("every preset file validates (tested)")
+        static READ: std::sync::OnceLock<Vec<Params>> = std::sync::OnceLock::new();
+        let all = READ.get_or_init(|| {
+            Preset::ALL
+                .iter()
+                .map(|p| {
+                    keys::params_from_json_str(p.json())
+                        .expect("every preset file validates (tested)")
+                })
+                .collect()
+        });
+        let i = Preset::ALL.iter().position(|p| *p == self).expect("in ALL");
+        all[i].clone()
     }
 }
 

@@ -25,13 +25,19 @@ pub struct ParamText {
 mod entries;
 mod ship;
 mod winch;
+mod wind;
 use entries::ENTRIES;
 use ship::SHIP_ENTRIES;
 use winch::WINCH_ENTRIES;
+use wind::WIND_ENTRIES;
 
-/// Every key's words: the kite's, the ship's hull and engine's, the winch model's.
+/// Every key's words: the kite's, the wind's, the ship's hull and engine's, the winch model's.
 fn all_entries() -> impl Iterator<Item = &'static entries::Entry> {
-    ENTRIES.iter().chain(SHIP_ENTRIES).chain(WINCH_ENTRIES)
+    ENTRIES
+        .iter()
+        .chain(WIND_ENTRIES)
+        .chain(SHIP_ENTRIES)
+        .chain(WINCH_ENTRIES)
 }
 
 /// The words of `key` in the current language (None for a key not in `specs()`).
@@ -160,7 +166,7 @@ mod tests {
         }
         let specs: Vec<&str> = keys::specs().iter().map(|s| s.key).collect();
         assert_eq!(seen.len(), specs.len(), "every key has its words");
-        for table in [ENTRIES, SHIP_ENTRIES, WINCH_ENTRIES] {
+        for table in [ENTRIES, WIND_ENTRIES, SHIP_ENTRIES, WINCH_ENTRIES] {
             let at: Vec<usize> = table
                 .iter()
                 .map(|e| specs.iter().position(|k| *k == e.key).unwrap())

@@ -2,11 +2,7 @@
 //! and the Holtrop–Mennen hull form), apart from the kite's: the ship's designer reads them,
 //! a class rarely does. Same columns and rules as `entries.rs`.
 
-use super::entries::Entry;
-
-const fn e(key: &'static str, en: [&'static str; 2], fr: [&'static str; 3]) -> Entry {
-    Entry { key, en, fr }
-}
+use super::entries::{e, Entry};
 
 /// The hull's and engine's words, in the order of `specs()`.
 pub(super) const SHIP_ENTRIES: &[Entry] = &[

@@ -2,11 +2,7 @@
 //! and reeled in, the Validation section's model), apart from the towing kite's: the page's
 //! flights never read them. Same columns and rules as `entries.rs`.
 
-use super::entries::Entry;
-
-const fn e(key: &'static str, en: [&'static str; 2], fr: [&'static str; 3]) -> Entry {
-    Entry { key, en, fr }
-}
+use super::entries::{e, Entry};
 
 /// The winch model's words, in the order of `specs()`.
 pub(super) const WINCH_ENTRIES: &[Entry] = &[
