@@ -14,6 +14,10 @@ pub enum Shown {
     Same,
     /// 90° − the parameter: an angle above the horizon for a colatitude.
     AboveHorizon,
+    /// The parameter (m/s) in knots: a ship's speed as its crew gives it.
+    Knots,
+    /// The parameter divided by 1000: kW of a power in W.
+    Kilo,
 }
 
 impl Shown {
@@ -22,6 +26,8 @@ impl Shown {
         match self {
             Shown::Same => v,
             Shown::AboveHorizon => 90.0 - v,
+            Shown::Knots => v / crate::sim::ship::KNOT_M_S,
+            Shown::Kilo => v / 1e3,
         }
     }
     /// The parameter value of shown value `s`.
@@ -29,6 +35,8 @@ impl Shown {
         match self {
             Shown::Same => s,
             Shown::AboveHorizon => 90.0 - s,
+            Shown::Knots => s * crate::sim::ship::KNOT_M_S,
+            Shown::Kilo => s * 1e3,
         }
     }
 }

@@ -276,6 +276,52 @@ pub struct MatrixReport {
     pub runs: Vec<SweepRow>,
 }
 
+impl MatrixReport {
+    /// The report of `runs` (every run of the cells flown, in any order) of `spec` on
+    /// `base`, as `kiteloop matrix` writes it: `changed` lists the base's keys that differ
+    /// from the defaults, besides the ones each run sets itself.
+    pub fn of_runs(
+        spec: MatrixSpec,
+        base: &Params,
+        shard: Option<Shard>,
+        mut runs: Vec<SweepRow>,
+    ) -> Self {
+        runs.sort_by_key(|r| r.index);
+        let varied = [SPEED_KEY, "wind.angle_deg", "ship.speed_m_s", "path.direction"];
+        let changed = keys::non_default(base)
+            .into_iter()
+            .filter(|(k, _)| !varied.contains(k) && spec.best.as_ref().is_none_or(|b| b.key != *k))
+            .map(|(k, v)| (k.to_string(), v))
+            .collect();
+        Self {
+            cells: cells(&spec, &runs),
+            changed,
+            spec,
+            shard,
+            effective: None,
+            runs,
+        }
+    }
+
+    /// The JSON `kiteloop matrix --format json` prints (its last line ended).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a report serialises") + "\n"
+    }
+}
+
+/// The run length of a matrix's cells when none is asked for: the sweeps' quick run at the
+/// reference speed ([`crate::sim::sweep::quick_run`]) in the kite's own time, times the
+/// similarity law's λ = √(A / 5 m²) (a kite λ times larger loops λ times slower,
+/// [`crate::sim::ship::similarity`]), so every preset averages the same loops. (duration,
+/// discard), s.
+pub fn quick_run(p: &Params, ship_speed_m_s: f64) -> (f64, f64) {
+    let mut q = p.clone();
+    q.ship.speed_m_s = ship_speed_m_s;
+    let (d, k) = crate::sim::sweep::quick_run(&q);
+    let lambda = crate::sim::ship::similarity::factor_of_area(p.kite.area_m2);
+    (d * lambda, k * lambda)
+}
+
 /// Join shards of one matrix (same spec and base) into the unsharded report (without
 /// `effective`, which needs every cell: compute it after the merge).
 pub fn merge(parts: &[MatrixReport]) -> Result<MatrixReport, ParamError> {

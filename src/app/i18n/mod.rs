@@ -23,6 +23,7 @@ pub mod flight;
 pub mod learn;
 pub mod params;
 pub mod reproduce;
+pub mod ship;
 pub mod study;
 pub mod towing;
 pub mod validation;

@@ -211,7 +211,7 @@ impl Held {
                 continue;
             };
             let tech = match m.shown {
-                Shown::Same => technical(spec),
+                Shown::Same | Shown::Knots | Shown::Kilo => technical(spec),
                 Shown::AboveHorizon => Ctl::AboveHorizon.fill(&[("tech", &technical(spec))]),
             };
             let shown = m.shown.from_param(cur);

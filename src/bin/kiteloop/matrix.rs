@@ -4,7 +4,6 @@
 
 use crate::args::{invalid, with_progress};
 use crate::grid::TableFormat;
-use kiteloop::sim::keys;
 use kiteloop::sim::matrix::{self, effective_power, MatrixReport, MatrixSpec, WindMatrix};
 use kiteloop::sim::ship::KNOT_M_S;
 use kiteloop::sim::sweep::{self, parse_directions, Shard};
@@ -118,7 +117,7 @@ pub fn matrix(a: MatrixArgs) -> ExitCode {
         Err(x) => return invalid(x),
     }
     match a.format {
-        TableFormat::Json => println!("{}", serde_json::to_string_pretty(&report).expect("json")),
+        TableFormat::Json => print!("{}", report.to_json()),
         TableFormat::Csv => print!("{}", matrix::force_csv(&report.spec, &report.cells)),
         TableFormat::Text => print!("{}", to_text(&report)),
     }
@@ -149,24 +148,7 @@ fn fly(a: &MatrixArgs, base: &kiteloop::sim::Params) -> Result<MatrixReport, Str
             |d, t| f(d as f64 / t.max(1) as f64),
         )
     });
-    let varied = [
-        "wind.speed_ref_m_s",
-        "wind.angle_deg",
-        "ship.speed_m_s",
-        "path.direction",
-    ];
-    Ok(MatrixReport {
-        cells: matrix::cells(&spec, &runs),
-        changed: keys::non_default(base)
-            .into_iter()
-            .filter(|(k, _)| !varied.contains(k) && spec.best.as_ref().is_none_or(|b| b.key != *k))
-            .map(|(k, v)| (k.to_string(), v))
-            .collect(),
-        spec,
-        shard,
-        effective: None,
-        runs,
-    })
+    Ok(MatrixReport::of_runs(spec, base, shard, runs))
 }
 
 fn merged(files: &[PathBuf]) -> Result<MatrixReport, String> {

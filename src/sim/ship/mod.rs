@@ -9,7 +9,10 @@ pub mod preset;
 pub mod similarity;
 
 pub use hull::{holtrop_mennen, resistance_n, HoltropMennen, HullForm};
-pub use modes::{fuel_mode, speed_mode, FuelReport, ShipError, SpeedIterate, SpeedReport};
+pub use modes::{
+    fuel_mode, savings, speed_mode, standing_of, FuelReport, Savings, ShipError, SpeedIterate,
+    SpeedReport, SpeedSearch,
+};
 pub use preset::{parse_link_preset, Preset};
 
 /// One knot, m/s.

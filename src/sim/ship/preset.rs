@@ -96,6 +96,17 @@ impl Preset {
     }
 }
 
+impl Preset {
+    /// The preset `p` differs from in fewest keys (the paper's on a tie): the kite and ship
+    /// a set of parameters is a variation of.
+    pub fn nearest(p: &Params) -> Preset {
+        Preset::ALL
+            .into_iter()
+            .min_by_key(|pre| keys::differing(p, &pre.params()).len())
+            .unwrap_or_default()
+    }
+}
+
 /// The parameters of a link's `preset=NAME` (the page applies the link's other keys on
 /// top, as `--set` on top of `--preset`).
 pub fn parse_link_preset(value: &str) -> Result<Params, ParamError> {

@@ -13,6 +13,8 @@ pub mod polar_job;
 pub mod polar_plot;
 mod readouts;
 mod rows;
+pub mod ship;
+pub mod speed_job;
 
 use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
@@ -63,6 +65,10 @@ pub struct TowingView {
     pub best: bool,
     /// The polar a link asked for (best placement or not), until its parameters are known.
     linked: Option<bool>,
+    /// How the ship panel uses the kite.
+    pub ship_mode: ship::ShipMode,
+    /// Speed mode's search, once asked for.
+    pub speed: Option<speed_job::SpeedJob>,
 }
 
 /// The kites and ships of published systems (the core's presets), the one flown pressed:
@@ -311,6 +317,7 @@ pub struct TowingStatus<'a> {
     pub steps: u64,
     pub discard_s: f64,
     pub polar: PolarStatus<'a>,
+    pub ship: ship::ShipStatus,
 }
 
 impl Tab for TowingView {
@@ -361,6 +368,7 @@ impl Tab for TowingView {
     fn own_controls(&self, shared: &Shared) -> Vec<Control> {
         let running = self.running();
         let mut out = preset_controls(shared.params);
+        out.extend(ship::ship_controls(self, shared.params));
         if let Some(job) = &self.polar {
             let best_key = job.spec.best.as_ref().map(|_| polar_job::BEST.0);
             out.extend(rows::controls(job.rows(), best_key));
@@ -389,6 +397,9 @@ impl Tab for TowingView {
         let Action::Press { id, arg, .. } = action else {
             return None;
         };
+        if self.ship_press(id, arg, params).is_some() {
+            return Some(Reply::default());
+        }
         match *id {
             "polar" => self.start_polar(params),
             "best" => {
@@ -414,6 +425,9 @@ impl Tab for TowingView {
                 .map(|r| (r.id, capitalised(&r.name), r.value))
                 .collect()
         });
+        if let Some(run) = run {
+            out.extend(ship::ship_readouts(self, run));
+        }
         let polar = self.polar.as_ref().and_then(|j| rows::readout(j.rows()));
         out.extend(polar.map(|text| ("polar", Tw::Rows.t().to_string(), text)));
         out
@@ -441,17 +455,25 @@ impl Tab for TowingView {
     }
 
     fn advance(&mut self, budget_ms: f64, _front: bool) {
+        let deadline = Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3);
         if let Some(j) = &mut self.polar {
-            j.advance(Instant::now() + std::time::Duration::from_secs_f64(budget_ms / 1e3));
+            j.advance(deadline);
+        }
+        if let Some(j) = &mut self.speed {
+            j.advance(deadline);
         }
     }
 
     /// The polar while it computes, on the pool's workers where there are any.
     fn work(&self) -> Option<Work> {
-        let job = self.polar.as_ref().filter(|_| self.running())?;
+        let polar = (self.polar.as_ref().filter(|_| self.running()))
+            .map(|j| (j.progress(), j.workers()));
+        let speed = (self.speed.as_ref().filter(|j| j.phase() == Phase::Running))
+            .map(|j| (j.progress(), j.workers()));
+        let (progress, workers) = polar.or(speed)?;
         Some(Work {
-            progress: job.progress(),
-            in_workers: job.workers() > 0,
+            progress,
+            in_workers: workers > 0,
         })
     }
 
@@ -500,6 +522,7 @@ impl Tab for TowingView {
             steps: run.run(0).steps(),
             discard_s: run.discard_s(),
             polar,
+            ship: self.ship_status(run),
         };
         serde_json::to_value(s).ok()
     }
@@ -528,6 +551,8 @@ impl Tab for TowingView {
                             self.plan(ui, shared, actions, plan_h);
                             ui.separator();
                             readouts(ui, shared.run);
+                            ui.separator();
+                            self.ship_ui(ui, shared.run, shared.params, actions);
                         });
                     let polar_h = polar_height(cols[1].available_width(), h * 0.7);
                     egui::ScrollArea::vertical()
@@ -544,6 +569,8 @@ impl Tab for TowingView {
                         self.plan(ui, shared, actions, plan_h);
                         ui.separator();
                         readouts(ui, shared.run);
+                        ui.separator();
+                        self.ship_ui(ui, shared.run, shared.params, actions);
                         ui.separator();
                         let polar_h = polar_height(ui.available_width(), 420.0);
                         self.polar_ui(ui, shared, actions, polar_h);
