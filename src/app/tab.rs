@@ -91,6 +91,9 @@ pub struct Reply {
     pub flash: Option<String>,
     /// A file to save: name, MIME type, bytes.
     pub save: Option<(&'static str, &'static str, Vec<u8>)>,
+    /// Choose a text file (the browser's file chooser, these file types): its name and
+    /// text come back to this tab as a press of this id with `{name, text}` as its value.
+    pub pick_file: Option<(&'static str, &'static str)>,
 }
 
 /// What a tab is called and what it does, in the page's language now ([`Tab::info`]).

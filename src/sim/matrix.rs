@@ -287,7 +287,12 @@ impl MatrixReport {
         mut runs: Vec<SweepRow>,
     ) -> Self {
         runs.sort_by_key(|r| r.index);
-        let varied = [SPEED_KEY, "wind.angle_deg", "ship.speed_m_s", "path.direction"];
+        let varied = [
+            SPEED_KEY,
+            "wind.angle_deg",
+            "ship.speed_m_s",
+            "path.direction",
+        ];
         let changed = keys::non_default(base)
             .into_iter()
             .filter(|(k, _)| !varied.contains(k) && spec.best.as_ref().is_none_or(|b| b.key != *k))

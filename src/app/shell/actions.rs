@@ -105,13 +105,13 @@ impl KiteApp {
                 self.state.projector = on;
                 platform::save_pref("projector", if on { "on" } else { "off" });
             }
-            other => self.offer(other),
+            other => self.offer(ctx, other),
         }
     }
 
     /// Offer an action to the tabs (a press to the tab it names), and carry out what the
     /// one that takes it replies.
-    fn offer(&mut self, a: Action) {
+    fn offer(&mut self, ctx: &egui::Context, a: Action) {
         let params = &self.state.params;
         let named = match &a {
             Action::Press { tab, .. } => Some(*tab),
@@ -131,7 +131,14 @@ impl KiteApp {
             write_url,
             flash,
             save,
+            pick_file,
         } = reply;
+        if let Some((id, accept)) = pick_file {
+            match platform::pick_text_file(ctx, accept) {
+                Ok(()) => self.state.picking = Some((key, id)),
+                Err(e) => self.state.flash(e),
+            }
+        }
         if show {
             self.set_tab(key);
         }
@@ -148,6 +155,25 @@ impl KiteApp {
         }
         if let Some((name, mime, bytes)) = save {
             self.save(name, mime, &bytes);
+        }
+    }
+
+    /// Hand a chosen file to the tab that asked for it, as its press with `{name, text}`.
+    pub(crate) fn poll_picked_file(&mut self, ctx: &egui::Context) {
+        let Some((tab, id)) = self.state.picking else {
+            return;
+        };
+        let Some(picked) = platform::take_picked_file() else {
+            return;
+        };
+        self.state.picking = None;
+        match picked {
+            Ok(text) => {
+                let name = platform::picked_file_name();
+                let arg = serde_json::json!({ "name": name, "text": text });
+                self.apply(ctx, Action::Press { tab, id, arg });
+            }
+            Err(e) => self.state.flash(e),
         }
     }
 

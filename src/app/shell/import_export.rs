@@ -116,7 +116,7 @@ impl ImportExport {
                 self.open = true;
             }
             Import::Choose => {
-                if let Err(e) = platform::pick_text_file(ctx) {
+                if let Err(e) = platform::pick_text_file(ctx, ".json,application/json") {
                     self.errors = vec![e];
                 }
             }

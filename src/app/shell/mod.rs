@@ -234,6 +234,7 @@ impl KiteApp {
         for a in actions {
             self.apply(ctx, a);
         }
+        self.poll_picked_file(ctx);
     }
     /// The smallest text style as drawn, px: what the status reports as `text_px_min`
     /// (projector mode promises at least 18 px).

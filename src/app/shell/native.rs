@@ -38,13 +38,18 @@ pub fn save_file(name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String
 pub fn install_panic_hook() {}
 
 /// No file chooser natively: paste the config instead.
-pub fn pick_text_file(_ctx: &egui::Context) -> Result<(), String> {
+pub fn pick_text_file(_ctx: &egui::Context, _accept: &str) -> Result<(), String> {
     Err(Ctl::NoChooserNative.t().into())
 }
 
 /// Never a file natively.
 pub fn take_picked_file() -> Option<Result<String, String>> {
     None
+}
+
+/// The last chosen file's name (none natively).
+pub fn picked_file_name() -> String {
+    String::new()
 }
 
 /// Display preferences are not stored natively.

@@ -138,6 +138,7 @@ pub fn show_panic(message: &str) {
 thread_local! {
     /// The text of the file chosen with [`pick_text_file`] (or why it could not be read).
     static PICKED: std::cell::RefCell<Option<Result<String, String>>> = const { std::cell::RefCell::new(None) };
+    static PICKED_NAME: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
 }
 
 /// Largest config file accepted by the import, bytes.
@@ -145,7 +146,7 @@ const MAX_IMPORT_BYTES: f64 = crate::app::formats::export::MAX_IMPORT_BYTES as f
 
 /// Open the browser's file chooser for a JSON config; the text arrives through
 /// [`take_picked_file`] (a repaint is requested when it does).
-pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
+pub fn pick_text_file(ctx: &egui::Context, accept: &str) -> Result<(), String> {
     let doc = document().ok_or_else(|| Files::PageNotReady.t().to_string())?;
     let input: web_sys::HtmlInputElement = doc
         .create_element("input")
@@ -153,7 +154,7 @@ pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
         .dyn_into()
         .map_err(|_| Files::NoChooser.t().to_string())?;
     input.set_type("file");
-    input.set_accept(".json,application/json");
+    input.set_accept(accept);
     let ctx = ctx.clone();
     let inp = input.clone();
     let on_change = wasm_bindgen::closure::Closure::once_into_js(move || {
@@ -161,6 +162,7 @@ pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
             return;
         };
         let name = file.name();
+        PICKED_NAME.with(|p| *p.borrow_mut() = name.clone());
         if file.size() > MAX_IMPORT_BYTES {
             PICKED.with(|p| {
                 *p.borrow_mut() = Some(Err(Files::FileTooBig.fill(&[
@@ -186,6 +188,11 @@ pub fn pick_text_file(ctx: &egui::Context) -> Result<(), String> {
     input.set_onchange(Some(on_change.unchecked_ref()));
     input.click();
     Ok(())
+}
+
+/// The last chosen file's name.
+pub fn picked_file_name() -> String {
+    PICKED_NAME.with(|p| p.borrow().clone())
 }
 
 /// The chosen file's text, once.

@@ -7,8 +7,8 @@
 
 use crate::app::engine::job::PointRuns;
 use crate::sim::matrix::{
-    self, cells, effective_power, force_csv, EffectivePower, MatrixCell, MatrixReport,
-    MatrixSpec, WindMatrix,
+    self, cells, effective_power, force_csv, EffectivePower, MatrixCell, MatrixReport, MatrixSpec,
+    WindMatrix,
 };
 use crate::sim::ship::KNOT_M_S;
 use crate::sim::sweep::{Axis, SweepRow};
@@ -236,7 +236,11 @@ mod tests {
         assert_eq!(job.csv(), force_csv(&spec, &cli.cells));
         assert_eq!(job.cells().len(), 4);
         // The wind from astern (180° off the bow) flies: a number, never a zero.
-        assert!(job.cells()[1].force_kn.is_some_and(|f| f > 0.0), "{:?}", job.cells());
+        assert!(
+            job.cells()[1].force_kn.is_some_and(|f| f > 0.0),
+            "{:?}",
+            job.cells()
+        );
     }
 
     #[test]

@@ -8,6 +8,8 @@
 //! The tab flies the Flight tab's runs (the user's parameters and the other model's
 //! baseline), so switching between the two never restarts the flight.
 
+pub mod matrix_job;
+mod matrix_ui;
 pub mod plan;
 pub mod polar_job;
 pub mod polar_plot;
@@ -22,6 +24,7 @@ use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::capitalised;
 use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::num;
+use crate::app::i18n::ship::Sh;
 use crate::app::i18n::towing::Tw;
 use crate::app::tab::Reply;
 use crate::app::tab::{Action, Shared, Tab, TabInfo, Work};
@@ -48,6 +51,8 @@ mod lesson;
 
 /// The link entry that starts the polar when the link opens: `polar=on` or `polar=best`.
 pub const POLAR_KEY: &str = "polar";
+/// The link entry that starts the force matrix when the link opens: `matrix=on`.
+pub const MATRIX_KEY: &str = "matrix";
 /// Central width from which the view and the polar stand side by side, points.
 const TWO_COLUMNS: f32 = 760.0;
 
@@ -69,6 +74,14 @@ pub struct TowingView {
     pub ship_mode: ship::ShipMode,
     /// Speed mode's search, once asked for.
     pub speed: Option<speed_job::SpeedJob>,
+    /// The force matrix, once asked for.
+    pub matrix: Option<matrix_job::MatrixJob>,
+    /// Why the last matrix asked for was refused.
+    matrix_refused: Option<String>,
+    /// The wind probability matrix of f_eff·P_eff.
+    pub wind: matrix_ui::WindChoice,
+    /// A link asked for the matrix (`matrix=on`), until its parameters are known.
+    linked_matrix: bool,
 }
 
 /// The kites and ships of published systems (the core's presets), the one flown pressed:
@@ -318,6 +331,55 @@ pub struct TowingStatus<'a> {
     pub discard_s: f64,
     pub polar: PolarStatus<'a>,
     pub ship: ship::ShipStatus,
+    pub matrix: MatrixStatus,
+}
+
+/// The force matrix in the status (`towing.matrix`).
+#[derive(Serialize)]
+pub struct MatrixStatus {
+    /// "idle", "running", "done" or "cancelled".
+    pub state: &'static str,
+    pub progress: f64,
+    /// Cells whose runs all ended, cells in all, and of those that ended, the ones that flew.
+    pub cells: usize,
+    pub cells_all: usize,
+    pub flown: usize,
+    pub runs_done: usize,
+    pub runs: usize,
+    /// Wall time since it started (to its end), s.
+    pub elapsed_s: f64,
+    /// Batch workers it runs on (0: on the page).
+    pub workers: usize,
+    /// Each run's length, s, and the ship's reference speed, kn.
+    pub duration_s: f64,
+    pub v_ref_kn: f64,
+    /// f_eff·P_eff over the wind matrix, kW (null until every cell is in).
+    pub feff_peff_kw: Option<f64>,
+    /// The wind matrix's file (null: the illustrative one) and why the last one offered
+    /// was refused.
+    pub wind_file: Option<String>,
+    pub wind_refused: Option<String>,
+}
+
+impl Default for MatrixStatus {
+    fn default() -> Self {
+        Self {
+            state: "idle",
+            progress: 0.0,
+            cells: 0,
+            cells_all: 0,
+            flown: 0,
+            runs_done: 0,
+            runs: 0,
+            elapsed_s: 0.0,
+            workers: 0,
+            duration_s: 0.0,
+            v_ref_kn: 0.0,
+            feff_peff_kw: None,
+            wind_file: None,
+            wind_refused: None,
+        }
+    }
 }
 
 impl Tab for TowingView {
@@ -351,14 +413,21 @@ impl Tab for TowingView {
                         "permalink: {POLAR_KEY}={v}: allowed on, best; no polar started"
                     )),
                 },
+                Some((MATRIX_KEY, "on")) => self.linked_matrix = true,
+                Some((MATRIX_KEY, v)) => warnings.push(format!(
+                    "permalink: {MATRIX_KEY}={v}: allowed on; no matrix started"
+                )),
                 _ => kept.push(part),
             }
         }
         *rest = kept.join("&");
-        (warnings, self.linked.is_some())
+        (warnings, self.linked.is_some() || self.linked_matrix)
     }
 
     fn link_opened(&mut self, params: &Params) {
+        if std::mem::take(&mut self.linked_matrix) {
+            self.start_matrix(params);
+        }
         if let Some(best) = self.linked.take() {
             self.best = best;
             self.start_polar(params);
@@ -369,6 +438,7 @@ impl Tab for TowingView {
         let running = self.running();
         let mut out = preset_controls(shared.params);
         out.extend(ship::ship_controls(self, shared.params));
+        out.extend(matrix_ui::matrix_controls(self, shared.params));
         if let Some(job) = &self.polar {
             let best_key = job.spec.best.as_ref().map(|_| polar_job::BEST.0);
             out.extend(rows::controls(job.rows(), best_key));
@@ -400,6 +470,9 @@ impl Tab for TowingView {
         if self.ship_press(id, arg, params).is_some() {
             return Some(Reply::default());
         }
+        if let Some(r) = self.matrix_press(id, arg, params) {
+            return Some(r);
+        }
         match *id {
             "polar" => self.start_polar(params),
             "best" => {
@@ -430,6 +503,8 @@ impl Tab for TowingView {
         }
         let polar = self.polar.as_ref().and_then(|j| rows::readout(j.rows()));
         out.extend(polar.map(|text| ("polar", Tw::Rows.t().to_string(), text)));
+        let cells = self.matrix.as_ref().and_then(matrix_ui::matrix_readout);
+        out.extend(cells.map(|text| ("matrix", Sh::Cells.t().to_string(), text)));
         out
     }
 
@@ -462,15 +537,20 @@ impl Tab for TowingView {
         if let Some(j) = &mut self.speed {
             j.advance(deadline);
         }
+        if let Some(j) = &mut self.matrix {
+            j.advance(deadline);
+        }
     }
 
     /// The polar while it computes, on the pool's workers where there are any.
     fn work(&self) -> Option<Work> {
-        let polar = (self.polar.as_ref().filter(|_| self.running()))
-            .map(|j| (j.progress(), j.workers()));
+        let polar =
+            (self.polar.as_ref().filter(|_| self.running())).map(|j| (j.progress(), j.workers()));
         let speed = (self.speed.as_ref().filter(|j| j.phase() == Phase::Running))
             .map(|j| (j.progress(), j.workers()));
-        let (progress, workers) = polar.or(speed)?;
+        let matrix = (self.matrix.as_ref().filter(|j| j.phase() == Phase::Running))
+            .map(|j| (j.progress(), j.workers()));
+        let (progress, workers) = polar.or(speed).or(matrix)?;
         Some(Work {
             progress,
             in_workers: workers > 0,
@@ -523,6 +603,25 @@ impl Tab for TowingView {
             discard_s: run.discard_s(),
             polar,
             ship: self.ship_status(run),
+            matrix: match &self.matrix {
+                None => MatrixStatus::default(),
+                Some(j) => MatrixStatus {
+                    state: j.phase().key(),
+                    progress: j.progress(),
+                    cells: j.cells().len(),
+                    cells_all: j.spec.cells(),
+                    flown: j.cells().iter().filter(|c| c.flew).count(),
+                    runs_done: j.counts().0,
+                    runs: j.counts().1,
+                    elapsed_s: j.elapsed_s(),
+                    workers: j.workers(),
+                    duration_s: j.base.sim.duration_s,
+                    v_ref_kn: j.v_ref_kn(),
+                    feff_peff_kw: j.effective(&self.wind.matrix).map(|x| x.feff_peff_kw),
+                    wind_file: self.wind.file.clone(),
+                    wind_refused: self.wind.refused.clone(),
+                },
+            },
         };
         serde_json::to_value(s).ok()
     }
@@ -558,7 +657,9 @@ impl Tab for TowingView {
                     egui::ScrollArea::vertical()
                         .id_salt("towing_right")
                         .show(&mut cols[1], |ui| {
-                            self.polar_ui(ui, shared, actions, polar_h)
+                            self.polar_ui(ui, shared, actions, polar_h);
+                            ui.separator();
+                            self.matrix_ui(ui, shared.params, actions, 260.0);
                         });
                 });
             } else {
@@ -574,6 +675,8 @@ impl Tab for TowingView {
                         ui.separator();
                         let polar_h = polar_height(ui.available_width(), 420.0);
                         self.polar_ui(ui, shared, actions, polar_h);
+                        ui.separator();
+                        self.matrix_ui(ui, shared.params, actions, 240.0);
                     });
             }
         });

@@ -110,7 +110,10 @@ pub fn ship_controls(view: &TowingView, p: &Params) -> Vec<Control> {
             ("ship.speed_m_s", Shown::Knots),
         )),
         ShipMode::Speed => {
-            let running = view.speed.as_ref().is_some_and(|j| j.phase() == JobState::Running);
+            let running = view
+                .speed
+                .as_ref()
+                .is_some_and(|j| j.phase() == JobState::Running);
             let found = found(view, p).map(|x| x.1);
             out.extend([
                 key_range(
@@ -196,13 +199,41 @@ pub(super) fn ship_rows(view: &TowingView, run: &LiveRun) -> Vec<(Readout, Strin
         let f = found(view, p);
         let kts = |v: f64| format!("{} kn", num(v / KNOT_M_S, 2));
         let gain = f.map_or_else(dash, |(a, b, _, _)| {
-            format!("+{} kn ({} %)", num((b - a) / KNOT_M_S, 2), num(100.0 * (b / a - 1.0), 1))
+            format!(
+                "+{} kn ({} %)",
+                num((b - a) / KNOT_M_S, 2),
+                num(100.0 * (b / a - 1.0), 1)
+            )
         });
         return vec![
-            row("ship-speed-alone", Sh::SpeedAlone, Sh::SpeedAloneTip.t().into(), kts(v0), String::new()),
-            row("ship-speed-kite", Sh::SpeedKite, Sh::SpeedKiteTip.t().into(), f.map_or_else(dash, |x| kts(x.1)), String::new()),
-            row("ship-gain", Sh::Gain, Sh::SpeedKiteTip.t().into(), gain, String::new()),
-            row("ship-pull", Sh::PullMean, Sh::PullTip.t().into(), f.map_or_else(dash, |x| kn(x.2)), String::new()),
+            row(
+                "ship-speed-alone",
+                Sh::SpeedAlone,
+                Sh::SpeedAloneTip.t().into(),
+                kts(v0),
+                String::new(),
+            ),
+            row(
+                "ship-speed-kite",
+                Sh::SpeedKite,
+                Sh::SpeedKiteTip.t().into(),
+                f.map_or_else(dash, |x| kts(x.1)),
+                String::new(),
+            ),
+            row(
+                "ship-gain",
+                Sh::Gain,
+                Sh::SpeedKiteTip.t().into(),
+                gain,
+                String::new(),
+            ),
+            row(
+                "ship-pull",
+                Sh::PullMean,
+                Sh::PullTip.t().into(),
+                f.map_or_else(dash, |x| kn(x.2)),
+                String::new(),
+            ),
             row(
                 "ship-resistance",
                 Sh::Resistance,
@@ -217,10 +248,17 @@ pub(super) fn ship_rows(view: &TowingView, run: &LiveRun) -> Vec<(Readout, Strin
     let mean = mean_f.map(|f| savings(s, f));
     let m = |g: &dyn Fn(&crate::sim::ship::Savings) -> String| mean.as_ref().map_or_else(dash, g);
     let eta = num(s.transmission_efficiency, 2);
-    let fuel = |x: &crate::sim::ship::Savings| format!("{} kg", num(x.fuel_saved_kg_per_h * 24.0, 0));
+    let fuel =
+        |x: &crate::sim::ship::Savings| format!("{} kg", num(x.fuel_saved_kg_per_h * 24.0, 0));
     let share = |x: &crate::sim::ship::Savings| format!("{} %", num(100.0 * x.engine_share, 1));
     vec![
-        row("ship-pull", Sh::Pull, Sh::PullTip.t().into(), kn(run.output().forward_n), mean_f.map_or_else(dash, kn)),
+        row(
+            "ship-pull",
+            Sh::Pull,
+            Sh::PullTip.t().into(),
+            kn(run.output().forward_n),
+            mean_f.map_or_else(dash, kn),
+        ),
         row(
             "ship-resistance",
             Sh::Resistance,
@@ -253,7 +291,10 @@ pub(super) fn ship_rows(view: &TowingView, run: &LiveRun) -> Vec<(Readout, Strin
 }
 
 /// The panel's readouts for the text layer: each row's name with "now · mean".
-pub(super) fn ship_readouts(view: &TowingView, run: &LiveRun) -> Vec<(&'static str, String, String)> {
+pub(super) fn ship_readouts(
+    view: &TowingView,
+    run: &LiveRun,
+) -> Vec<(&'static str, String, String)> {
     ship_rows(view, run)
         .into_iter()
         .map(|(r, mean)| {
@@ -269,8 +310,18 @@ pub(super) fn ship_readouts(view: &TowingView, run: &LiveRun) -> Vec<(&'static s
 
 /// A range control drawn as egui's slider (its drag held until let go, as the panel's
 /// sliders are), queuing the control's own action.
-fn range_ui(ui: &mut Ui, held: &mut Held, id: &'static str, c: &Control, p: &Params, actions: &mut Vec<Action>) {
-    let Kind::Range { min, max, value, .. } = c.kind else {
+fn range_ui(
+    ui: &mut Ui,
+    held: &mut Held,
+    id: &'static str,
+    c: &Control,
+    p: &Params,
+    actions: &mut Vec<Action>,
+) {
+    let Kind::Range {
+        min, max, value, ..
+    } = c.kind
+    else {
         return;
     };
     let look = Look {
@@ -289,7 +340,13 @@ fn range_ui(ui: &mut Ui, held: &mut Held, id: &'static str, c: &Control, p: &Par
 
 impl TowingView {
     /// The ship panel: the mode, the speed or power, the search and the readouts.
-    pub(super) fn ship_ui(&mut self, ui: &mut Ui, run: &LiveRun, p: &Params, actions: &mut Vec<Action>) {
+    pub(super) fn ship_ui(
+        &mut self,
+        ui: &mut Ui,
+        run: &LiveRun,
+        p: &Params,
+        actions: &mut Vec<Action>,
+    ) {
         ui.strong(Sh::Title.t());
         let controls = ship_controls(self, p);
         ui.horizontal_wrapped(|ui| {
@@ -301,7 +358,11 @@ impl TowingView {
         for c in &controls[2..] {
             match c.kind {
                 Kind::Range { .. } => {
-                    let id = if c.id.ends_with("kn") { "ship speed kn" } else { "ship power kw" };
+                    let id = if c.id.ends_with("kn") {
+                        "ship speed kn"
+                    } else {
+                        "ship power kw"
+                    };
                     range_ui(ui, &mut self.held, id, c, p, actions);
                 }
                 _ => {}
@@ -309,7 +370,11 @@ impl TowingView {
         }
         if self.ship_mode == ShipMode::Speed {
             ui.horizontal_wrapped(|ui| {
-                for c in controls.iter().filter(|c| matches!(c.kind, Kind::Button { .. })).skip(2) {
+                for c in controls
+                    .iter()
+                    .filter(|c| matches!(c.kind, Kind::Button { .. }))
+                    .skip(2)
+                {
                     if !(c.id.ends_with("cancel") && c.disabled()) {
                         c.show(ui, actions);
                     }
@@ -329,8 +394,10 @@ impl TowingView {
                 }
                 for (r, mean) in ship_rows(self, run) {
                     ui.label(&r.name).on_hover_text(&r.tip);
-                    ui.label(RichText::new(&r.value).strong()).on_hover_text(&r.tip);
-                    ui.label(RichText::new(&mean).strong()).on_hover_text(&r.tip);
+                    ui.label(RichText::new(&r.value).strong())
+                        .on_hover_text(&r.tip);
+                    ui.label(RichText::new(&mean).strong())
+                        .on_hover_text(&r.tip);
                     ui.end_row();
                 }
             });
@@ -347,12 +414,17 @@ impl TowingView {
         let s = num(job.elapsed_s(), 1);
         match (job.phase(), &job.error) {
             (JobState::Running, _) => {
-                let v = job.current_speed().map_or(String::new(), |v| num(v / KNOT_M_S, 2));
+                let v = job
+                    .current_speed()
+                    .map_or(String::new(), |v| num(v / KNOT_M_S, 2));
                 ui.add(egui::ProgressBar::new(job.progress() as f32).desired_width(200.0));
                 ui.label(Sh::Searching.fill(&[("n", &(job.runs() + 1)), ("v", &v)]));
             }
             (_, Some(why)) => {
-                ui.colored_label(theme::ink(theme::CAUTION), Sh::NotFound.fill(&[("why", why)]));
+                ui.colored_label(
+                    theme::ink(theme::CAUTION),
+                    Sh::NotFound.fill(&[("why", why)]),
+                );
             }
             (JobState::Done, None) => {
                 ui.label(RichText::new(Sh::Found.fill(&[("n", &job.runs()), ("s", &s)])).small());

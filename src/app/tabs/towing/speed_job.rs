@@ -64,7 +64,8 @@ impl SpeedJob {
     fn end(&mut self, state: JobState) {
         self.state = state;
         self.current = None;
-        self.wall_s.get_or_insert(self.started.elapsed().as_secs_f64());
+        self.wall_s
+            .get_or_insert(self.started.elapsed().as_secs_f64());
     }
 
     fn fail(&mut self, why: String) {
