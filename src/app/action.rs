@@ -72,9 +72,32 @@ pub enum Action {
     ShowShortcuts(bool),
     /// A step of importing a configuration (the import dialog's buttons).
     Import(Import),
+    /// Save this file (the browser's download; natively, into the working directory).
+    Save(File),
     /// Fly the last parameters that flew at least one loop without crashing (after a
     /// crash; see `crash_help`).
     BackToLastGood,
+}
+
+/// A file for the user to keep: what every export of every tab makes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct File {
+    /// Its name, as the browser offers it.
+    pub name: &'static str,
+    /// Its MIME type.
+    pub mime: &'static str,
+    pub bytes: Vec<u8>,
+}
+
+impl File {
+    /// The file `name` of type `mime` holding `bytes` (text or binary).
+    pub fn new(name: &'static str, mime: &'static str, bytes: impl Into<Vec<u8>>) -> Self {
+        Self {
+            name,
+            mime,
+            bytes: bytes.into(),
+        }
+    }
 }
 
 /// The steps of importing a configuration file.

@@ -2,7 +2,7 @@
 //! how it changes the app ([`Action`]), and the tab trait. It imports no view, so views,
 //! widgets and the shell can all import it.
 
-pub use crate::app::action::{Action, ExportKind, Import};
+pub use crate::app::action::{Action, ExportKind, File, Import};
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::engine::meter::Meter;
@@ -89,8 +89,8 @@ pub struct Reply {
     pub write_url: bool,
     /// A message for the status bar.
     pub flash: Option<String>,
-    /// A file to save: name, MIME type, bytes.
-    pub save: Option<(&'static str, &'static str, Vec<u8>)>,
+    /// A file to save.
+    pub save: Option<File>,
 }
 
 /// What a tab is called and what it does, in the page's language now ([`Tab::info`]).

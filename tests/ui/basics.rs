@@ -4,6 +4,7 @@
 use crate::common::{harness, paused};
 use egui_kittest::kittest::{NodeT, Queryable};
 use kiteloop::app::engine::live::Speed;
+use kiteloop::app::tabs::flight::FlightView;
 use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::{Direction, Model, Params};
 
@@ -247,7 +248,7 @@ fn every_shown_character_has_a_glyph() {
 #[test]
 fn the_view_orbits_with_the_keyboard_and_resets() {
     let mut h = paused("");
-    let cam0 = h.state().camera();
+    let cam0 = h.state().tab_of::<FlightView>().camera;
     h.get_by_label_contains("Flight sphere").click();
     h.run();
     h.key_press(egui::Key::ArrowLeft);
@@ -260,12 +261,12 @@ fn the_view_orbits_with_the_keyboard_and_resets() {
     h.run_steps(1);
     assert!(h.state().running());
     h.state_mut().set_running(false);
-    let cam = h.state().camera();
+    let cam = h.state().tab_of::<FlightView>().camera;
     assert_ne!(cam.yaw_deg, cam0.yaw_deg, "arrow orbits");
     assert!(cam.zoom > cam0.zoom, "plus zooms in");
     h.get_by_label("Reset view").click();
     h.run();
-    assert_eq!(h.state().camera(), cam0);
+    assert_eq!(h.state().tab_of::<FlightView>().camera, cam0);
 }
 
 #[test]

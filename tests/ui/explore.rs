@@ -4,6 +4,7 @@
 use crate::common::paused;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use kiteloop::app::tabs::explore::ExploreView;
 use kiteloop::app::KiteApp;
 
 /// The Explore tab from a link: the sweep starts at once (stepped on the page: no workers
@@ -68,7 +69,7 @@ fn a_sweep_link_runs_and_its_rows_appear_as_they_finish() {
     let rows: Vec<SweepRow> = serde_json::from_value(st["explore"]["rows"].clone()).unwrap();
     assert_eq!(rows.len(), 6);
     // The same rows as the core (and so `kiteloop sweep`) computes.
-    let run = app.explore_view().run.as_ref().unwrap();
+    let run = app.tab_of::<ExploreView>().run.as_ref().unwrap();
     let keys = run.spec.keys();
     let points = run.spec.points(&run.base).unwrap();
     for (row, point) in rows.iter().zip(&points) {
@@ -155,7 +156,7 @@ fn key_e_opens_explore_where_a_preset_runs_and_cancel_stops_it() {
     h.run_steps(2);
     let st = h.state().status_json();
     assert_eq!(st["explore"]["state"], "running");
-    let run = h.state().explore_view().run.as_ref().unwrap();
+    let run = h.state().tab_of::<ExploreView>().run.as_ref().unwrap();
     assert_eq!(run.counts().1, 9 * 5 * 2);
     assert_eq!(
         run.base.sim.duration_s,
@@ -168,7 +169,10 @@ fn key_e_opens_explore_where_a_preset_runs_and_cancel_stops_it() {
     );
     // The link runs the same sweep again.
     let again = KiteApp::new_with_hash(&link);
-    assert_eq!(again.explore_view().run.as_ref().unwrap().spec, run.spec);
+    assert_eq!(
+        again.tab_of::<ExploreView>().run.as_ref().unwrap().spec,
+        run.spec
+    );
     h.get_all_by_label("Cancel").next().unwrap().click();
     h.run_steps(2);
     assert_eq!(h.state().status_json()["explore"]["state"], "cancelled");
@@ -192,7 +196,7 @@ fn on_a_phone_the_explore_form_is_behind_the_controls_toggle() {
     h.run();
     h.get_by_label("Controller gains").click();
     h.run_steps(2);
-    let run = h.state().explore_view().run.as_ref().unwrap();
+    let run = h.state().tab_of::<ExploreView>().run.as_ref().unwrap();
     assert_eq!(run.counts().1, 5 * 4 * 2);
     assert_eq!(run.spec.keys(), ["controller.kp", "controller.kd"]);
     assert_eq!(h.state().status_json()["explore"]["state"], "running");

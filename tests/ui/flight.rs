@@ -23,11 +23,14 @@ fn press(app: &mut KiteApp, id: &str) {
 #[test]
 fn the_view_s_switches_and_the_plot_choices_answer_the_text_layer() {
     let mut app = KiteApp::default();
-    assert!(!app.show_forces());
+    assert!(!app.tab_of::<FlightView>().show_forces);
     press(&mut app, &format!("{KEY}-forces"));
-    assert!(app.show_forces(), "the force arrows from the text layer");
+    assert!(
+        app.tab_of::<FlightView>().show_forces,
+        "the force arrows from the text layer"
+    );
     press(&mut app, &format!("{KEY}-forces"));
-    assert!(!app.show_forces(), "and off again");
+    assert!(!app.tab_of::<FlightView>().show_forces, "and off again");
     press(&mut app, &format!("{KEY}-theory"));
     assert!(app.tab_of::<FlightView>().plots.theory);
     press(&mut app, &format!("{KEY}-second-2"));
@@ -48,7 +51,10 @@ fn the_force_arrows_switch_is_one_control_drawn_on_the_view_and_in_french() {
         assert!(shown(&h, name), "{name:?} on the view ({lang:?})");
         h.get_by_label(name).click();
         h.run();
-        assert!(h.state().show_forces(), "the view's switch ({lang:?})");
+        assert!(
+            h.state().tab_of::<FlightView>().show_forces,
+            "the view's switch ({lang:?})"
+        );
         let c = h.state().a11y_content();
         let twin = c.control(&format!("{KEY}-forces")).unwrap();
         assert_eq!(twin.label, name, "one name in both layers");

@@ -8,6 +8,8 @@ use egui_kittest::Harness;
 use kiteloop::app::engine::live::Speed;
 use kiteloop::app::i18n::{self, common::Common, learn::L, Lang};
 use kiteloop::app::shell::learn::{self, STEP_COUNT};
+use kiteloop::app::tabs::explore::ExploreView;
+use kiteloop::app::tabs::flight::FlightView;
 use kiteloop::app::Spot;
 use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::Params;
@@ -38,7 +40,11 @@ fn a_lesson_link_opens_its_step_set_up() {
             "step {n} starts from the defaults"
         );
         assert_eq!(app.speed(), Speed::X1);
-        assert_eq!(app.show_forces(), want.spot == Spot::Forces, "step {n}");
+        assert_eq!(
+            app.tab_of::<FlightView>().show_forces,
+            want.spot == Spot::Forces,
+            "step {n}"
+        );
         let status = app.status_json();
         assert_eq!(status["lesson"]["step"], n);
         assert_eq!(status["lesson"]["of"], STEP_COUNT);
@@ -49,7 +55,7 @@ fn a_lesson_link_opens_its_step_set_up() {
         );
         if n == 6 {
             assert!(
-                app.explore_view().is_running(),
+                app.tab_of::<ExploreView>().is_running(),
                 "step 6 runs the figure-size preset"
             );
         }

@@ -3,14 +3,16 @@
 //! is offered to the tabs ([`crate::app::Tab::on_action`]): starting a tab's job, its own
 //! toggles and files.
 
+use super::import_export::export_file;
 use super::learn::{remembered_step, setup, LearnPanel, STEP_COUNT};
-use super::platform;
 use super::KiteApp;
-use crate::app::formats::{export, permalink};
+use super::{link, platform};
+use crate::app::engine::heartbeat::Replaced;
+use crate::app::formats::permalink;
 use crate::app::i18n;
-use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
-use crate::app::tab::{Action, ExportKind, Reply, STEP_S};
+use crate::app::i18n::files::Files;
+use crate::app::tab::{Action, ExportKind, File, Reply, STEP_S};
 use crate::sim::{keys, Params};
 use serde_json::Value;
 
@@ -34,14 +36,7 @@ impl KiteApp {
                 let on = !self.runs.running;
                 self.runs.set_running(on);
             }
-            Action::Step => {
-                let paused = !self.runs.running;
-                let run = self.runs.live_mut();
-                if paused && run.crashed().is_none() {
-                    let n = (STEP_S / run.params().sim.dt_s).round() as u64;
-                    run.advance(n, || false);
-                }
-            }
+            Action::Step => self.runs.step_paused(STEP_S),
             Action::Speed(s) => self.runs.set_speed(s),
             Action::CopyLink => {
                 // A tab's form may have changed since the link was last written.
@@ -71,21 +66,11 @@ impl KiteApp {
             }
             Action::ShowAnswer(on) => self.learn.show_answer(on),
             Action::ToggleSound => {
-                let s = &mut self.page.access.sound;
-                s.on = !s.on;
-                let msg = if s.on { Ax::SoundOn } else { Ax::SoundOff };
-                self.state.flash(msg.t().into());
+                let said = self.page.access.sound.toggle();
+                self.state.flash(said.into());
             }
-            Action::SetLang(lang) => {
-                self.state.lang = lang;
-                i18n::set_lang(lang);
-                platform::set_document_lang(lang.code());
-                platform::save_pref("lang", lang.code());
-            }
-            Action::SetDark(dark) => {
-                self.state.dark = dark;
-                platform::save_pref("theme", if dark { "dark" } else { "light" });
-            }
+            Action::SetLang(lang) => self.state.set_lang(lang),
+            Action::SetDark(dark) => self.state.set_dark(dark),
             Action::ShowShortcuts(on) => self.dialogs.shortcuts_open = on,
             Action::BackToLastGood => {
                 let p = self.state.last_good.best(&self.state.params).clone();
@@ -94,17 +79,11 @@ impl KiteApp {
             Action::Import(step) => {
                 let dialog = &mut self.dialogs.import_export;
                 if let Some(p) = dialog.step(ctx, step, &self.state.params) {
-                    self.replace_params(
-                        p,
-                        crate::app::i18n::files::Files::Imported.t().into(),
-                        true,
-                    );
+                    self.replace_params(p, Files::Imported.t().into(), true);
                 }
             }
-            Action::SetProjector(on) => {
-                self.state.projector = on;
-                platform::save_pref("projector", if on { "on" } else { "off" });
-            }
+            Action::SetProjector(on) => self.state.set_projector(on),
+            Action::Save(file) => self.save(&file),
             other => self.offer(other),
         }
     }
@@ -146,8 +125,8 @@ impl KiteApp {
         if let Some(m) = flash {
             self.state.flash(m);
         }
-        if let Some((name, mime, bytes)) = save {
-            self.save(name, mime, &bytes);
+        if let Some(file) = save {
+            self.save(&file);
         }
     }
 
@@ -199,13 +178,7 @@ impl KiteApp {
     }
 
     pub(crate) fn write_url(&mut self) {
-        self.page.hash = self.link_hash();
-        platform::write_hash(&self.page.hash);
-        self.page.url_hash = if self.page.hash.is_empty() {
-            String::new()
-        } else {
-            format!("#{}", self.page.hash)
-        };
+        self.page.write_url(self.link_hash());
     }
 
     /// Show the tab `key`: its runs carry on where they were; only a tab whose runs never
@@ -237,53 +210,54 @@ impl KiteApp {
         self.state.restart_why = Some(why);
     }
 
-    pub(crate) fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {
-        let msg = match platform::save_file(name, mime, bytes) {
+    pub(crate) fn save(&mut self, file: &File) {
+        let msg = match platform::save_file(file.name, file.mime, &file.bytes) {
             Ok(m) | Err(m) => m,
         };
         self.state.flash(msg);
     }
 
-    /// Save the shell's own files: the configuration, the live run's window and phase curves,
-    /// the screenshot.
-    pub(crate) fn export(&mut self, ctx: &egui::Context, kind: ExportKind) {
-        let run = self.runs.live();
-        let (name, mime, s) = match kind {
-            ExportKind::ConfigJson => (
-                "kiteloop-config.json",
-                "application/json",
-                export::config_json(&self.state.params),
-            ),
-            ExportKind::WindowCsv => (
-                "kiteloop-window.csv",
-                "text/csv",
-                export::window_csv(&run.run(0).series),
-            ),
-            ExportKind::PhaseCsv => (
-                "kiteloop-phase.csv",
-                "text/csv",
-                export::live_phase_csv(
-                    (run.params().model.as_str(), &run.run(0).avg.curve),
-                    (
-                        run.baseline().params().model.as_str(),
-                        &run.run(1).avg.curve,
-                    ),
-                ),
-            ),
-            ExportKind::Png => {
-                let slot = self.dialogs.screenshot.clone();
-                let repaint = ctx.clone();
-                ctx.request_screenshot(move |img| {
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some(img);
-                    }
-                    repaint.request_repaint();
-                });
-                self.dialogs.screenshot_pending = true;
-                return;
-            }
-        };
-        self.save(name, mime, s.as_bytes());
+    /// Save one of the shell's own files (the screenshot is saved when egui has taken it).
+    fn export(&mut self, ctx: &egui::Context, kind: ExportKind) {
+        match export_file(kind, &self.state.params, self.runs.live()) {
+            Some(file) => self.save(&file),
+            None => self.dialogs.request_screenshot(ctx),
+        }
+    }
+
+    /// The address bar now holds `hash` (the user edited it): follow it, as a new page
+    /// would open it, but keep the runs whose parameters it does not change.
+    pub(crate) fn follow_link(&mut self, hash: &str) {
+        let opened = link::read(&mut self.tabs, hash);
+        if opened.lesson.is_some() {
+            // A lesson link sets the app up itself (from the defaults).
+            self.open_lesson(opened.lesson);
+            return;
+        }
+        self.state.warnings = opened.warnings;
+        self.tabs.show(opened.tab);
+        if let Some(t) = opened.named.and_then(|k| self.tabs.get_mut(k)) {
+            t.link_opened(&opened.params);
+        }
+        self.replace_params(opened.params, Files::LinkChanged.t().into(), false);
+    }
+
+    /// The live run lost its worker (`engine/heartbeat.rs` says when): restart it, on a new
+    /// worker or on the page, and say so in one short sentence, in the status bar, over the
+    /// view and in the text layer (which says the message once, not a restart as well).
+    /// Public so that the UI tests replay a replacement natively.
+    pub fn worker_replaced(&mut self, why: Replaced) {
+        self.runs.worker_restarts += 1;
+        self.runs.worker_replaced = Some(why);
+        let said = match why {
+            Replaced::Stalled => Files::WorkerStopped,
+            Replaced::Crashed => Files::WorkerCrashed,
+        }
+        .t()
+        .to_string();
+        self.restart(said.clone());
+        self.state.notify(said.clone(), 8);
+        self.state.flash(said);
     }
 
     /// Apply [`Action::Lesson`]: open step `step` set up as it needs, or close the panel.

@@ -3,13 +3,43 @@
 
 use super::platform;
 use crate::app::control::Control;
+use crate::app::engine::live::LiveRun;
 use crate::app::engine::live::WINDOW_S;
 use crate::app::formats::export::{self, MAX_IMPORT_BYTES};
 use crate::app::i18n::{files::Files, num};
-use crate::app::tab::{Action, ExportKind, Import, Shared};
+use crate::app::tab::{Action, ExportKind, File, Import, Shared};
 use crate::app::widgets::theme;
 use crate::sim::Params;
 use egui::Ui;
+
+/// The shell's own file of this kind from the parameters and the live run; None for the
+/// screenshot, which egui takes at the next frame (see `Dialogs::request_screenshot`).
+pub fn export_file(kind: ExportKind, params: &Params, run: &LiveRun) -> Option<File> {
+    Some(match kind {
+        ExportKind::ConfigJson => File::new(
+            "kiteloop-config.json",
+            "application/json",
+            export::config_json(params),
+        ),
+        ExportKind::WindowCsv => File::new(
+            "kiteloop-window.csv",
+            "text/csv",
+            export::window_csv(&run.run(0).series),
+        ),
+        ExportKind::PhaseCsv => File::new(
+            "kiteloop-phase.csv",
+            "text/csv",
+            export::live_phase_csv(
+                (run.params().model.as_str(), &run.run(0).avg.curve),
+                (
+                    run.baseline().params().model.as_str(),
+                    &run.run(1).avg.curve,
+                ),
+            ),
+        ),
+        ExportKind::Png => return None,
+    })
+}
 
 /// The import dialog's state (the export buttons have none).
 #[derive(Default)]

@@ -27,14 +27,10 @@ pub mod web;
 use crate::app::formats::permalink;
 use crate::app::i18n;
 use crate::app::tab::{Action, Tab, NARROW_WIDTH};
-use crate::app::tabs::compare::CompareView;
-use crate::app::tabs::explore::ExploreView;
-use crate::app::tabs::flight::FlightView;
-use crate::app::tabs::reproduce::{Study, StudyView};
-use crate::app::widgets::{panels, sphere::Camera};
+use crate::app::widgets::panels;
 use crate::sim::Params;
 use dialogs::Dialogs;
-use egui::{Modifiers, Ui};
+use egui::Ui;
 use learn::LearnPanel;
 use page::Page;
 use pipeline::Pipeline;
@@ -88,21 +84,14 @@ impl KiteApp {
     /// The app with these tabs (the first is home) for a permalink hash: what
     /// [`Self::new_with_hash`] does with [`crate::app::tabs::all`]; a test adds a tab so.
     pub fn with_tabs(tabs: Vec<Box<dyn Tab>>, hash: &str) -> Self {
-        let lang = Self::initial_lang();
+        let lang = state::initial_lang();
         i18n::set_lang(lang);
         platform::set_document_lang(lang.code());
         let mut tabs = Registry::new(tabs);
         let opened = link::read(&mut tabs, hash);
-        let (mut params, mut warnings) = (opened.params, opened.warnings);
+        let mut warnings = opened.warnings;
         tabs.show(opened.tab);
-        let runs = match Pipeline::new(&tabs.live_runs(&params)) {
-            Ok(r) => r,
-            Err(e) => {
-                warnings.push(i18n::controls::Ctl::UsingDefaults.fill(&[("error", &e)]));
-                params = Params::default();
-                Pipeline::new(&tabs.live_runs(&params)).expect("defaults are valid")
-            }
-        };
+        let (runs, params) = first_runs(&tabs, opened.params, &mut warnings);
         if let Some(t) = opened.named.and_then(|k| tabs.get_mut(k)) {
             // A link that names a tab's job runs it (a teacher can send one).
             t.link_opened(&params);
@@ -121,16 +110,6 @@ impl KiteApp {
             app.open_lesson(opened.lesson);
         }
         app
-    }
-
-    /// The language to start in: `?lang=` in the address, else the one this browser chose
-    /// last, else the browser's own language, else English.
-    fn initial_lang() -> i18n::Lang {
-        platform::read_query("lang")
-            .or_else(|| platform::load_pref("lang"))
-            .or_else(platform::browser_language)
-            .and_then(|c| i18n::Lang::from_code(&c))
-            .unwrap_or_default()
     }
 
     /// The permalink of the current parameters and tab (without `#`), with the open lesson.
@@ -187,6 +166,14 @@ impl KiteApp {
     pub fn frames(&self) -> u64 {
         self.page.frames
     }
+    /// The status sentence (see [`sentence::sentence`]).
+    pub fn status_text(&self) -> String {
+        sentence::sentence(self.runs.live(), self.runs.running)
+    }
+    /// The machine-readable state (the `data-state` attribute), as JSON.
+    pub fn status_json(&self) -> serde_json::Value {
+        serde_json::to_value(status::Status::of(self)).expect("the status serialises")
+    }
     /// Every tab's key, in the registry's order (tests iterate it).
     pub fn tab_keys(&self) -> Vec<&'static str> {
         self.tabs.keys()
@@ -198,26 +185,6 @@ impl KiteApp {
     /// The tab of type `T` (tests look inside tabs this way).
     pub fn tab_of<T: Tab>(&self) -> &T {
         self.tabs.get::<T>().expect("the tab is registered")
-    }
-    /// The camera of the flight view.
-    pub fn camera(&self) -> Camera {
-        self.tab_of::<FlightView>().camera
-    }
-    /// The study's state.
-    pub fn study(&self) -> &Study {
-        &self.tab_of::<StudyView>().state
-    }
-    /// The Explore view (tests).
-    pub fn explore_view(&self) -> &ExploreView {
-        self.tab_of::<ExploreView>()
-    }
-    /// The Compare view (tests).
-    pub fn compare_view(&self) -> &CompareView {
-        self.tab_of::<CompareView>()
-    }
-    /// True when the Flight tab draws the force arrows (tests).
-    pub fn show_forces(&self) -> bool {
-        self.tab_of::<FlightView>().show_forces
     }
     /// Take `steps` steps of the live run now, as the time controls would over some frames
     /// (tests; in worker mode the steps are queued).
@@ -235,11 +202,6 @@ impl KiteApp {
             self.apply(ctx, a);
         }
     }
-    /// The smallest text style as drawn, px: what the status reports as `text_px_min`
-    /// (projector mode promises at least 18 px).
-    pub fn text_px_min(&self) -> f32 {
-        self.state.text_px_min
-    }
 
     // --- one frame ---
 
@@ -250,13 +212,19 @@ impl KiteApp {
         self.page.frames += 1;
         i18n::set_lang(self.state.lang);
         self.state.apply_style(&ctx);
-        self.keys(ui);
+        let keys = shortcuts::pressed(ui, self.dialogs.shortcuts_open, &self.tabs);
+        self.actions.extend(keys);
 
-        self.simulate(now);
-        self.track_last_good();
+        let (runs, tabs, state) = (&mut self.runs, &mut self.tabs, &mut self.state);
+        if let Some(why) = run_loop::simulate(runs, tabs, state, &mut self.page.meter, now) {
+            self.worker_replaced(why);
+        }
+        run_loop::track_last_good(&mut self.state, &self.tabs, &self.runs);
         let sim_ms = now.elapsed().as_secs_f64() * 1e3;
-        self.poll_screenshot();
-        self.poll_url(now);
+        self.actions.extend(self.dialogs.take_screenshot());
+        if let Some(hash) = self.page.poll_url(now) {
+            self.follow_link(&hash);
+        }
 
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
         let (side, _) = panels::panel_frames(ui);
@@ -304,21 +272,24 @@ impl KiteApp {
         let total_ms = now.elapsed().as_secs_f64() * 1e3;
         let cpu = self.page.eframe_cpu_ms;
         self.page.meter.work(sim_ms, total_ms - sim_ms, cpu);
-        self.publish_status(now);
+        if self.page.status_due(now, status::key(self)) {
+            platform::publish_status(&self.status_text(), &self.status_json().to_string());
+        }
         // The live region's 2 s are counted when it is written (the end of the frame), not
         // from the frame's start: a long frame would otherwise shorten the gap the page sees.
         self.a11y_frame(&ctx, Instant::now());
-        self.request_repaint(&ctx);
+        let pending = self.dialogs.screenshot_pending;
+        run_loop::request_repaint(&ctx, &self.tabs, self.runs.running, pending);
     }
 
     /// The open lesson's answer from the app's numbers now, while it shows.
     pub(crate) fn lesson_answer(&self) -> Option<String> {
-        (self.learn.open && self.learn.answer_shown).then(|| {
-            let run = self.runs.live();
-            let mut facts = learn::facts(&self.state.params, run);
-            self.tabs.current().lesson_facts(run, &mut facts);
-            learn::answer(self.learn.step, &facts, self.tabs.current(), run)
-        })
+        learn::answer_now(
+            &self.learn,
+            &self.state.params,
+            self.runs.live(),
+            &self.tabs,
+        )
     }
 
     /// The open lesson step (0-based), if the panel is open.
@@ -353,41 +324,18 @@ impl KiteApp {
         let view = a11y_view(self, self.lesson_answer(), false);
         self.page.access.content_of(&view)
     }
+}
 
-    /// Keyboard shortcuts, from the one table [`shortcuts::SHORTCUTS`] and the tabs' own keys
-    /// (both shown by `?`). None while typing. Space goes to a focused button, checkbox or tab
-    /// (egui clicks it) rather than pausing: a keyboard user who tabbed to "Up-loops" expects
-    /// Space to pick it. A focused widget that drags (the flight view) leaves Space to pause.
-    /// Escape is only taken while the shortcuts list is open, so it still closes menus
-    /// elsewhere.
-    fn keys(&mut self, ui: &mut Ui) {
-        let ctx = ui.ctx().clone();
-        if ctx.text_edit_focused() {
-            return;
-        }
-        let focused_button = ctx
-            .memory(|m| m.focused())
-            .and_then(|id| ctx.read_response(id))
-            .is_some_and(|r| r.sense.senses_click() && !r.sense.senses_drag());
-        for s in shortcuts::SHORTCUTS {
-            let Some(key) = s.key else { continue };
-            let skip = match s.command {
-                shortcuts::Command::PlayPause => focused_button,
-                shortcuts::Command::CloseShortcuts => !self.dialogs.shortcuts_open,
-                _ => false,
-            };
-            if skip {
-                continue;
-            }
-            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
-                self.actions.extend(shortcuts::action(s.command));
-            }
-        }
-        for t in self.tabs.iter() {
-            let (key, _) = t.shortcut();
-            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
-                self.actions.push(Action::SetTab(t.key()));
-            }
+/// The runs of the tab showing for the link's parameters, or, if those cannot fly (a
+/// combination each key's range allows but the model rejects), for the defaults, saying so.
+fn first_runs(tabs: &Registry, params: Params, warnings: &mut Vec<String>) -> (Pipeline, Params) {
+    match Pipeline::new(&tabs.live_runs(&params)) {
+        Ok(r) => (r, params),
+        Err(e) => {
+            warnings.push(i18n::controls::Ctl::UsingDefaults.fill(&[("error", &e)]));
+            let params = Params::default();
+            let runs = Pipeline::new(&tabs.live_runs(&params)).expect("defaults are valid");
+            (runs, params)
         }
     }
 }

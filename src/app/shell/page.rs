@@ -2,6 +2,7 @@
 //! element's schedule, the frame meter and the text layer for screen readers.
 
 use crate::app::engine::meter::Meter;
+use std::time::Duration;
 use web_time::Instant;
 
 /// What changes the status at once when it changes (else it is written four times a second):
@@ -38,5 +39,44 @@ impl Page {
             eframe_cpu_ms: 0.0,
             access: super::a11y::Layer::new(now),
         }
+    }
+
+    /// The address bar's hash when the user edited it since it was last read or written
+    /// (checked twice a second; only the web page has an address bar).
+    pub fn poll_url(&mut self, now: Instant) -> Option<String> {
+        if now.duration_since(self.last_hash_poll) < Duration::from_millis(500) {
+            return None;
+        }
+        self.last_hash_poll = now;
+        let h = super::platform::read_hash();
+        if !cfg!(target_arch = "wasm32") || h == self.url_hash {
+            return None;
+        }
+        self.url_hash = h.clone();
+        Some(h)
+    }
+
+    /// True when the status element is due: a quarter of a second after it was last
+    /// written, or at once when `key` changed.
+    pub fn status_due(&mut self, now: Instant, key: StatusKey) -> bool {
+        let due = match &self.last_status {
+            None => true,
+            Some((t, k)) => now.duration_since(*t) >= Duration::from_millis(250) || *k != key,
+        };
+        if due {
+            self.last_status = Some((now, key));
+        }
+        due
+    }
+
+    /// Note `hash` as the page's permalink and write it into the address bar.
+    pub fn write_url(&mut self, hash: String) {
+        super::platform::write_hash(&hash);
+        self.url_hash = if hash.is_empty() {
+            String::new()
+        } else {
+            format!("#{hash}")
+        };
+        self.hash = hash;
     }
 }

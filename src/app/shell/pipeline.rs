@@ -127,6 +127,17 @@ impl Pipeline {
         }
     }
 
+    /// Take `dt_s` of simulated time at once while paused (the Step control); nothing while
+    /// playing or crashed.
+    pub fn step_paused(&mut self, dt_s: f64) {
+        let paused = !self.running;
+        let run = self.live_mut();
+        if paused && run.crashed().is_none() {
+            let n = (dt_s / run.params().sim.dt_s).round() as u64;
+            run.advance(n, || false);
+        }
+    }
+
     /// A new speed.
     pub fn set_speed(&mut self, s: Speed) {
         self.speed = s;

@@ -203,6 +203,42 @@ pub fn action(c: Command) -> Option<Action> {
     }
 }
 
+/// The actions of the keys pressed this frame, from the one table [`SHORTCUTS`] and the
+/// tabs' own keys (both shown by `?`). None while typing. Space goes to a focused button,
+/// checkbox or tab (egui clicks it) rather than pausing: a keyboard user who tabbed to
+/// "Up-loops" expects Space to pick it. A focused widget that drags (the flight view)
+/// leaves Space to pause. Escape is only taken while the list is open (`open`), so it
+/// still closes menus elsewhere.
+pub fn pressed(ui: &mut Ui, open: bool, tabs: &Registry) -> Vec<Action> {
+    let ctx = ui.ctx().clone();
+    let mut actions = Vec::new();
+    if ctx.text_edit_focused() {
+        return actions;
+    }
+    let focused_button = ctx
+        .memory(|m| m.focused())
+        .and_then(|id| ctx.read_response(id))
+        .is_some_and(|r| r.sense.senses_click() && !r.sense.senses_drag());
+    for s in SHORTCUTS {
+        let Some(key) = s.key else { continue };
+        let skip = match s.command {
+            Command::PlayPause => focused_button,
+            Command::CloseShortcuts => !open,
+            _ => false,
+        };
+        if !skip && ui.input_mut(|i| i.consume_key(egui::Modifiers::NONE, key)) {
+            actions.extend(action(s.command));
+        }
+    }
+    for t in tabs.iter() {
+        let (key, _) = t.shortcut();
+        if ui.input_mut(|i| i.consume_key(egui::Modifiers::NONE, key)) {
+            actions.push(Action::SetTab(t.key()));
+        }
+    }
+    actions
+}
+
 /// The list of shortcuts over the window, while `open`; its Close button and Escape queue
 /// [`Action::ShowShortcuts`]`(false)`.
 pub fn overlay(ctx: &egui::Context, open: bool, tabs: &Registry, actions: &mut Vec<Action>) {

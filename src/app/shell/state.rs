@@ -98,6 +98,26 @@ impl AppState {
         }
     }
 
+    /// Show the page in `lang` from now on, and remember it.
+    pub fn set_lang(&mut self, lang: i18n::Lang) {
+        self.lang = lang;
+        i18n::set_lang(lang);
+        platform::set_document_lang(lang.code());
+        platform::save_pref("lang", lang.code());
+    }
+
+    /// The dark (true) or light theme from now on, remembered.
+    pub fn set_dark(&mut self, dark: bool) {
+        self.dark = dark;
+        platform::save_pref("theme", if dark { "dark" } else { "light" });
+    }
+
+    /// Large-text projector mode on or off from now on, remembered.
+    pub fn set_projector(&mut self, on: bool) {
+        self.projector = on;
+        platform::save_pref("projector", if on { "on" } else { "off" });
+    }
+
     /// Show `msg` in the status bar for a few seconds.
     pub fn flash(&mut self, msg: String) {
         self.message = Some((msg, Instant::now() + Duration::from_secs(6)));
@@ -162,6 +182,16 @@ impl AppState {
             .fold(f32::MAX, f32::min)
             * ctx.pixels_per_point();
     }
+}
+
+/// The language to start in: `?lang=` in the address, else the one this browser chose
+/// last, else the browser's own language, else English.
+pub fn initial_lang() -> i18n::Lang {
+    platform::read_query("lang")
+        .or_else(|| platform::load_pref("lang"))
+        .or_else(platform::browser_language)
+        .and_then(|c| i18n::Lang::from_code(&c))
+        .unwrap_or_default()
 }
 
 /// A screen at least this wide (CSS pixels) starts in large-text mode unless the user chose.

@@ -11,6 +11,19 @@ use std::collections::BTreeMap;
 
 /// The machine-readable state of the app: the `data-state` attribute of `#kite-status`,
 /// read by the end-to-end tests (e2e/run.mjs). Every key is part of that contract.
+/// What the status depends on that writes it at once when it changes (else it is written
+/// four times a second): playing, crashed, direction, warnings, restarts, tab.
+pub(crate) fn key(app: &KiteApp) -> super::page::StatusKey {
+    (
+        app.runs.running,
+        app.runs.live().crashed().is_some(),
+        app.state.params.path.direction,
+        app.state.warnings.len(),
+        app.runs.restarts,
+        app.tabs.current_key(),
+    )
+}
+
 #[derive(Serialize)]
 pub struct Status<'a> {
     /// Simulated time of the live run, s.
@@ -320,7 +333,7 @@ mod tests {
     #[test]
     fn the_status_json_has_every_key_the_e2e_tests_read() {
         let app = KiteApp::default();
-        let json = serde_json::to_string(&app.status()).unwrap();
+        let json = serde_json::to_string(&Status::of(&app)).unwrap();
         let v: Value = serde_json::from_str(&json).unwrap();
         for k in E2E_KEYS {
             assert!(v.get(k).is_some(), "no {k} in {json}");

@@ -40,6 +40,15 @@ pub struct Sonifier {
 }
 
 impl Sonifier {
+    /// Turn the sound on or off; what to say about it.
+    pub fn toggle(&mut self) -> &'static str {
+        use crate::app::i18n::access::Ax;
+        self.on = !self.on;
+        if self.on { Ax::SoundOn } else { Ax::SoundOff }.t()
+    }
+}
+
+impl Sonifier {
     /// This frame's tone for the live run's traction and loop phase (in [0, 1), wrapping at
     /// each new loop), or None when nothing is to be sent (off, and already silent).
     pub fn frame(&mut self, traction_n: f64, phase: f64, running: bool) -> Option<Tone> {

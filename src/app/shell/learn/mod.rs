@@ -9,6 +9,7 @@
 //! panel's buttons go forward and back; the browser remembers the last step.
 
 use super::platform;
+use super::registry::Registry;
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::i18n::learn::L;
@@ -261,6 +262,20 @@ pub fn answer(step: usize, f: &Facts, tab: &dyn Tab, run: &LiveRun) -> String {
 
 mod answers;
 use answers::*;
+
+/// The open step's answer from the app's numbers now, while the panel shows it.
+pub fn answer_now(
+    panel: &LearnPanel,
+    params: &Params,
+    run: &LiveRun,
+    tabs: &Registry,
+) -> Option<String> {
+    (panel.open && panel.answer_shown).then(|| {
+        let mut facts = facts(params, run);
+        tabs.current().lesson_facts(run, &mut facts);
+        answer(panel.step, &facts, tabs.current(), run)
+    })
+}
 
 /// The facts every tab's lesson answer may quote, from the showing run; the showing tab
 /// adds its own ([`crate::app::Tab::lesson_facts`]).

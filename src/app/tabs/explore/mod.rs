@@ -20,7 +20,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::{self, to_permalink};
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::explore::Ex;
-use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo, Work};
+use crate::app::tab::{Action, File, Reply, Shared, Tab, TabInfo, Work};
 use crate::app::tabs::explore::plots::HeatChoice;
 use crate::app::widgets::controls::ControlsPanel;
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
@@ -115,16 +115,16 @@ impl ExploreView {
                 ..Reply::default()
             };
         };
-        let save = if csv {
+        let file = if csv {
             let rows: Vec<_> = run.rows().cloned().collect();
             let csv = crate::sim::sweep::rows_csv(run.keys(), &rows);
-            ("kiteloop-sweep.csv", "text/csv", csv)
+            File::new("kiteloop-sweep.csv", "text/csv", csv)
         } else {
             let json = serde_json::to_string_pretty(&run.report()).expect("serialises");
-            ("kiteloop-sweep.json", "application/json", json)
+            File::new("kiteloop-sweep.json", "application/json", json)
         };
         Reply {
-            save: Some((save.0, save.1, save.2.into_bytes())),
+            save: Some(file),
             ..Reply::default()
         }
     }

@@ -26,7 +26,7 @@ use crate::app::engine::live::LiveRun;
 use crate::app::formats::export;
 use crate::app::formats::permalink::to_permalink;
 use crate::app::i18n::controls::Ctl;
-use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo, Work};
+use crate::app::tab::{Action, File, Reply, Shared, Tab, TabInfo, Work};
 use crate::app::widgets::panels::panel_frames;
 use crate::app::widgets::plots::{phase_plot, PhaseCurve};
 use crate::app::widgets::sphere::{
@@ -94,15 +94,15 @@ impl StudyView {
                 ..Reply::default()
             };
         };
-        let save = if csv {
+        let file = if csv {
             let csv = export::study_csv(&d.result);
-            ("kiteloop-study-curves.csv", "text/csv", csv)
+            File::new("kiteloop-study-curves.csv", "text/csv", csv)
         } else {
             let json = export::study_json(&d.result);
-            ("kiteloop-study.json", "application/json", json)
+            File::new("kiteloop-study.json", "application/json", json)
         };
         Reply {
-            save: Some((save.0, save.1, save.2.into_bytes())),
+            save: Some(file),
             ..Reply::default()
         }
     }
