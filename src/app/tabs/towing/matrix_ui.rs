@@ -5,6 +5,7 @@
 
 use super::matrix_job::{cli_command, MatrixJob, Phase};
 use super::{TowingView, KEY};
+use crate::app::action::File;
 use crate::app::control::Control;
 use crate::app::i18n::explore::direction_name;
 use crate::app::i18n::num;
@@ -180,7 +181,7 @@ impl TowingView {
     /// Answer the matrix's presses (None: not the matrix's).
     pub(super) fn matrix_press(&mut self, id: &str, arg: &Value, p: &Params) -> Option<Reply> {
         let save = |name: &'static str, mime: &'static str, text: String| Reply {
-            save: Some((name, mime, text.into_bytes())),
+            save: Some(File::new(name, mime, text)),
             ..Reply::default()
         };
         match id {
