@@ -257,3 +257,170 @@ fn off_downwind_the_compare_verdict_is_on_the_forward_pull_and_says_so() {
         );
     }
 }
+
+/// Step the page until `done` says so of the status's `towing` part (at most `n` frames).
+fn until(h: &mut Harness<'static, KiteApp>, n: usize, done: impl Fn(&serde_json::Value) -> bool) {
+    for _ in 0..n {
+        h.step();
+        if done(&h.state().status_json()["towing"]) {
+            return;
+        }
+    }
+    panic!(
+        "not reached in {n} frames: {}",
+        h.state().status_json()["towing"]
+    );
+}
+
+#[test]
+fn every_glyph_of_the_ship_panel_and_the_matrix_is_drawn() {
+    use kiteloop::app::i18n::ship::Sh;
+    for lang in [Lang::En, Lang::Fr] {
+        for m in Sh::ALL {
+            let missing = crate::common::missing_glyphs(m.text_in(lang));
+            assert!(missing.is_empty(), "{lang:?} {m:?}: {missing:?}");
+        }
+    }
+}
+
+/// A page tall enough to show the ship panel and the matrix below the view from above.
+fn tall(hash: &str) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size([1280.0, 2000.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    frames(&mut h, 3);
+    h
+}
+
+#[test]
+fn the_ship_panel_saves_fuel_then_finds_the_speed_in_both_languages() {
+    use kiteloop::app::i18n::ship::Sh;
+    for lang in [Lang::En, Lang::Fr] {
+        // The paper's kite on its small boat at 3 m/s in a 14 m/s wind: it flies at every
+        // speed of speed mode's bracket (4 to 7.5 m/s).
+        let hash = "#view=towing&ship.speed_m_s=3&wind.speed_ref_m_s=14&sim.duration_s=120&sim.discard_s=40";
+        let mut h = tall(hash);
+        h.state_mut().push_action(Action::SetLang(lang));
+        h.state_mut().advance_live(80_000);
+        frames(&mut h, 3);
+        for w in [
+            Sh::Title,
+            Sh::ModeFuel,
+            Sh::PowerSaved,
+            Sh::FuelSaved,
+            Sh::Share,
+        ] {
+            assert!(
+                shown(
+                    &h,
+                    kiteloop::app::i18n::controls::capitalised(w.t()).as_str()
+                ) || shown(&h, w.t()),
+                "{lang:?}: no {w:?}"
+            );
+        }
+        let s = h.state().status_json()["towing"]["ship"].clone();
+        assert_eq!(s["mode"], "fuel", "{s}");
+        assert_eq!(s["preset"], "paper", "{s}");
+        let f = s["forward_mean_n"].as_f64().expect("a mean after 80 s");
+        // R = R₀ (V/V₀)² = 2000 (3/5)²; power saved F·V/η_T; fuel × SFOC 190 g/kWh × 24 h.
+        assert!(
+            (s["resistance_n"].as_f64().unwrap() - 720.0).abs() < 1e-9,
+            "{s}"
+        );
+        let saved = f * 3.0 / 0.7;
+        assert!(
+            (s["power_saved_w"].as_f64().unwrap() - saved).abs() < 1e-6,
+            "{s}"
+        );
+        let kg_day = saved / 1e3 * 190.0 / 1e3 * 24.0;
+        assert!(
+            (s["fuel_saved_kg_per_day"].as_f64().unwrap() - kg_day).abs() < 1e-9,
+            "{s}"
+        );
+        assert!(s["speed_with_kite_kn"].is_null(), "{s}");
+        // Go faster: the engine's power, and the search as a background job.
+        h.get_by_label(Sh::ModeSpeed.t()).click();
+        frames(&mut h, 2);
+        assert_eq!(h.state().status_json()["towing"]["ship"]["mode"], "speed");
+        assert!(shown(
+            &h,
+            &format!(
+                "{} (kW)",
+                kiteloop::app::i18n::controls::capitalised(Sh::EnginePower.t())
+            )
+        ));
+        h.get_by_label(Sh::Find.t()).click();
+        until(&mut h, 20_000, |t| t["ship"]["search"] != "running");
+        let s = h.state().status_json()["towing"]["ship"].clone();
+        assert_eq!(s["search"], "done", "{s}");
+        assert!(s["search_error"].is_null(), "{s}");
+        let (v0, v) = (
+            s["speed_kn"].as_f64().unwrap(),
+            s["speed_with_kite_kn"].as_f64().unwrap(),
+        );
+        assert!(
+            (v0 - 5.0 / 0.514_444_444).abs() < 1e-3,
+            "the engine alone drives the boat at 5 m/s: {s}"
+        );
+        assert!(v > v0 + 0.5, "{s}");
+        assert!(s["search_runs"].as_u64().unwrap() >= 3, "{s}");
+        assert!(shown(
+            &h,
+            kiteloop::app::i18n::controls::capitalised(Sh::SpeedKite.t()).as_str()
+        ));
+        // Fly the answer: the ship's speed becomes it.
+        h.get_by_label(Sh::FlyFound.t()).click();
+        frames(&mut h, 2);
+        let flown = h.state().params().ship.speed_m_s / 0.514_444_444_444_444_4;
+        assert!((flown - v).abs() < 1e-6, "{flown} kn, found {v} kn");
+    }
+}
+
+#[test]
+fn the_matrix_link_runs_the_heat_map_and_a_bad_wind_matrix_is_refused() {
+    use kiteloop::app::i18n::ship::Sh;
+    use kiteloop::app::tabs::towing::TowingView;
+    let mut h = tall("#view=towing&matrix=on");
+    let t = h.state().status_json()["towing"]["matrix"].clone();
+    assert_eq!(t["state"], "running", "{t}");
+    assert_eq!(t["runs"], 182, "7 × 13 cells × 2 directions: {t}");
+    assert_eq!(t["duration_s"], 30.0, "{t}");
+    until(&mut h, 200_000, |t| t["matrix"]["state"] != "running");
+    let t = h.state().status_json()["towing"]["matrix"].clone();
+    assert_eq!(t["state"], "done", "{t}");
+    assert_eq!(t["cells"], 91, "{t}");
+    let flown = t["flown"].as_u64().unwrap();
+    assert!(
+        flown > 20 && flown < 91,
+        "the wind from ahead does not fly: {t}"
+    );
+    // At ship speed 0, f_eff·P_eff = 0.5144 · 0 kn / η_T · Σ F W = 0.
+    assert_eq!(t["feff_peff_kw"], 0.0, "{t}");
+    let view = h.state().tab_of::<TowingView>();
+    let job = view.matrix.as_ref().unwrap();
+    let csv = job.csv();
+    assert!(csv.starts_with("wind_speed_m_s,0,15,30,"), "{csv}");
+    assert!(csv.contains("no-flight"), "{csv}");
+    // Every cell's number in words for the text layer, and the legend and axes on screen.
+    assert!(shown(&h, Sh::MatrixTitle.t()));
+    assert!(shown(&h, Sh::AxisAngle.t()));
+    // The wind from astern at 16 m/s flies (the text layer's e2e clicks its cell).
+    assert!(job.cells()[90].flew && job.cells()[90].force_kn.is_some_and(|f| f > 0.0));
+    h.state_mut().push_action(Action::Press {
+        tab: "towing",
+        id: "wind-file",
+        arg: serde_json::json!({"name": "bad.csv", "text": "wind_speed_m_s,0,90\n4,0.5,0.6\n"}),
+    });
+    frames(&mut h, 2);
+    let t = h.state().status_json()["towing"]["matrix"].clone();
+    let why = t["wind_refused"].as_str().expect("refused");
+    assert!(why.contains("wind matrix") && why.contains("1.1"), "{why}");
+    assert!(
+        t["wind_file"].is_null(),
+        "the illustrative one is kept: {t}"
+    );
+    assert_eq!(t["feff_peff_kw"], 0.0, "{t}");
+}

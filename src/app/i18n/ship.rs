@@ -77,7 +77,7 @@ crate::catalogue! {
             "Calculée pour d'autres réglages que ceux qui volent maintenant\u{a0}: recalculez-la pour les suivre.";
         MatrixName => "Force matrix: wind speed {lo} to {hi} m/s upwards, angle off the bow 0° to 180° rightwards; a click on a cell flies that wind",
             "Matrice des forces\u{a0}: vitesse du vent de {lo} à {hi} m/s vers le haut, angle depuis l'étrave de 0° à 180° vers la droite\u{a0}; un clic sur une case fait voler ce vent";
-        AxisSpeed => "true wind speed (m/s)", "vitesse du vent réel (m/s)";
+        AxisSpeedUp => "rows: true wind speed (m/s), upwards", "lignes\u{a0}: vitesse du vent réel (m/s), vers le haut";
         AxisAngle => "wind angle off the bow (°)", "angle du vent depuis l'étrave (°)";
         Legend => "forward pull (kN)", "traction vers l'avant (kN)";
         NoFlightCell => "× no flight", "× pas de vol";

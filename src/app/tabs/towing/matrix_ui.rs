@@ -287,8 +287,8 @@ impl TowingView {
         }
         ui.label(
             RichText::new(format!(
-                "↑ {} · {} · {}",
-                Sh::AxisSpeed.t(),
+                "{} · {} · {}",
+                Sh::AxisSpeedUp.t(),
                 Sh::Legend.t(),
                 Sh::NoFlightCell.t()
             ))

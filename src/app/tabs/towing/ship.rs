@@ -355,18 +355,16 @@ impl TowingView {
                 c.show(ui, actions);
             }
         });
-        for c in &controls[2..] {
-            match c.kind {
-                Kind::Range { .. } => {
-                    let id = if c.id.ends_with("kn") {
-                        "ship speed kn"
-                    } else {
-                        "ship power kw"
-                    };
-                    range_ui(ui, &mut self.held, id, c, p, actions);
-                }
-                _ => {}
-            }
+        for c in controls[2..]
+            .iter()
+            .filter(|c| matches!(c.kind, Kind::Range { .. }))
+        {
+            let id = if c.id.ends_with("kn") {
+                "ship speed kn"
+            } else {
+                "ship power kw"
+            };
+            range_ui(ui, &mut self.held, id, c, p, actions);
         }
         if self.ship_mode == ShipMode::Speed {
             ui.horizontal_wrapped(|ui| {
