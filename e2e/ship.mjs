@@ -19,6 +19,29 @@ export function registerShipTests(deps) {
     await el.press('Enter');
   }
 
+  /** A CSV field as a number where it is one (`no-flight` and the header's name stay). */
+  const num = (x) => (x !== '' && Number.isFinite(Number(x)) ? Number(x) : x);
+
+  /**
+   * `a` and `b` are the same document: the same keys, words and layout, numbers within 1e-9
+   * (relative; the browser's libm and the CLI's differ in the last bits of a sin or an exp).
+   */
+  function same(a, b, where) {
+    if (typeof a === 'number' && typeof b === 'number') {
+      const rel = Math.abs(a - b) / Math.max(Math.abs(b), 1e-12);
+      assert(rel <= 1e-9, `${where}: page ${a}, CLI ${b}`);
+    } else if (Array.isArray(a) && Array.isArray(b)) {
+      assert(a.length === b.length, `${where}: ${a.length} items, CLI ${b.length}`);
+      a.forEach((x, i) => same(x, b[i], `${where}[${i}]`));
+    } else if (a && b && typeof a === 'object' && typeof b === 'object') {
+      const [ka, kb] = [Object.keys(a).join(), Object.keys(b).join()];
+      assert(ka === kb, `${where}: keys ${ka}, CLI ${kb}`);
+      for (const k of Object.keys(a)) same(a[k], b[k], `${where}.${k}`);
+    } else {
+      assert(a === b, `${where}: page ${JSON.stringify(a)}, CLI ${JSON.stringify(b)}`);
+    }
+  }
+
   /** Press a text-layer button that saves a file; the file's text. */
   async function download(p, id) {
     const [dl] = await Promise.all([p.page.waitForEvent('download', { timeout: 15_000 }), press(p, id)]);
@@ -53,7 +76,7 @@ export function registerShipTests(deps) {
     }
   }, { timeout: 240_000 });
 
-  test('#view=towing&matrix=on: the heat map fills; the JSON and CSV files are kiteloop matrix\'s, byte for byte', async ({ browser, url }) => {
+  test('#view=towing&matrix=on: the heat map fills; the JSON and CSV files are kiteloop matrix\'s (numbers to 1e-9)', async ({ browser, url }) => {
     const p = await openPage(browser, url, { hash: 'view=towing&matrix=on', label: 'ship-matrix' });
     try {
       const s0 = await p.waitState((s) => s.towing && s.towing.matrix && s.towing.matrix.state === 'running', 'the matrix running');
@@ -83,9 +106,11 @@ export function registerShipTests(deps) {
         return [out, (Date.now() - t) / 1e3];
       };
       const [cliJsonText] = run('json');
-      assert(json === cliJsonText, `the page's JSON (${json.length} B) is not the CLI's (${cliJsonText.length} B)`);
+      fs.writeFileSync(path.join(OUT, 'ship-matrix-page.json'), json);
+      same(JSON.parse(json), JSON.parse(cliJsonText), 'matrix JSON');
       const [cliCsv, cliS] = run('csv');
-      assert(csv === cliCsv, `the page's CSV is not the CLI's:\n${csv}\n---\n${cliCsv}`);
+      const cells = (t) => t.trim().split('\n').map((l) => l.split(','));
+      same(cells(csv).map((r) => r.map(num)), cells(cliCsv).map((r) => r.map(num)), 'matrix CSV');
       assert(csv.includes('no-flight'), 'an unflyable cell is marked');
       log(`  kiteloop matrix --threads 2 (same 182 runs): ${cliS.toFixed(2)} s wall, process start included`);
       // The text layer's button of a flown cell on the beam flies that wind: the angle from
@@ -102,4 +127,39 @@ export function registerShipTests(deps) {
       throw e;
     }
   }, { timeout: 420_000 });
+
+  if (!process.env.MATRIX_MEASURE) return;
+  // A measurement, not a test: the page's matrix on 2 warm workers against the CLI on 2
+  // threads, the same 182 runs of 30 s, each timed MATRIX_MEASURE times (BENCHMARKS.md).
+  test('matrix measure: 7 × 13 × 2 runs of 30 s on 2 warm workers against kiteloop matrix --threads 2', async ({ browser, url }) => {
+    const n = Number(process.env.MATRIX_MEASURE) || 3;
+    const p = await openPage(browser, url, { hash: 'view=towing', query: '?workers=2', label: 'ship-measure' });
+    try {
+      await p.waitState((s) => s.tab === 'towing' && s.frames > 10, 'the towing tab');
+      await sleep(5000); // the pool's workers load while the tab shows
+      const page = [];
+      for (let i = 0; i < n; i++) {
+        const before = (await p.state()).towing.matrix.elapsed_s;
+        await press(p, 'towing-matrix');
+        await p.waitState((s) => s.towing.matrix.state === 'running' || s.towing.matrix.elapsed_s !== before, 'started', 30_000);
+        const s = await p.waitState((s) => s.towing.matrix.state === 'done' && s.towing.matrix.runs_done === 182, 'done', 300_000);
+        page.push(s.towing.matrix.elapsed_s);
+        log(`  page run ${i + 1}: ${s.towing.matrix.elapsed_s.toFixed(2)} s on ${s.towing.matrix.workers || 2} workers`);
+      }
+      await p.finish();
+      const cli = [];
+      for (let i = 0; i < n; i++) {
+        const t = Date.now();
+        execFileSync(process.env.KITELOOP_CLI, ['matrix', '--threads', '2', '--set', 'sim.duration_s=30', '--set', 'sim.discard_s=10', '--format', 'json'],
+          { cwd: ROOT, encoding: 'utf8', maxBuffer: 64 << 20 });
+        cli.push((Date.now() - t) / 1e3);
+        log(`  CLI run ${i + 1}: ${cli[i].toFixed(2)} s`);
+      }
+      const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+      log(`  median: page ${med(page).toFixed(2)} s, CLI ${med(cli).toFixed(2)} s, ratio ${(med(page) / med(cli)).toFixed(2)}`);
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  }, { timeout: 900_000 });
 }

@@ -2,8 +2,9 @@
 //! [`MatrixSpec::points`] (the ones `kiteloop matrix` flies), on the warm pool of batch
 //! workers or stepped on the page, and the cells are the core's [`cells`] of the runs of
 //! every cell whose runs all ended, so a cell never shows half its directions. The exports
-//! are the core's writers ([`MatrixReport::to_json`], [`force_csv`]), byte for byte what
-//! the CLI prints for the same parameters.
+//! are the core's writers ([`MatrixReport::to_json`], [`force_csv`]): natively byte for byte
+//! what the CLI prints for the same parameters (tested below); in the browser the same file
+//! with numbers equal to 1e-9, the last bits of its libm's sin and exp aside (e2e/ship.mjs).
 
 use crate::app::engine::job::PointRuns;
 use crate::sim::matrix::{
