@@ -406,9 +406,17 @@ fn the_matrix_link_runs_the_heat_map_and_a_bad_wind_matrix_is_refused() {
     assert!(csv.contains("no-flight"), "{csv}");
     // Every cell's number in words for the text layer, and the legend and axes on screen.
     assert!(shown(&h, Sh::MatrixTitle.t()));
-    assert!(shown(&h, Sh::AxisAngle.t()));
-    // The wind from astern at 16 m/s flies (the text layer's e2e clicks its cell).
-    assert!(job.cells()[90].flew && job.cells()[90].force_kn.is_some_and(|f| f > 0.0));
+    assert!(shown(&h, Sh::AxisSpeedUp.t()));
+    // At 12 m/s the wind from astern pulls the ship forward and the wind from ahead holds it
+    // back; at 4 m/s the kite loops too slowly for 30 s: no number, never a zero.
+    let (astern, ahead, calm) = (
+        &job.cells()[4 * 13 + 12],
+        &job.cells()[4 * 13],
+        &job.cells()[0],
+    );
+    assert!(astern.force_kn.is_some_and(|f| f > 0.0), "{astern:?}");
+    assert!(ahead.force_kn.is_some_and(|f| f < 0.0), "{ahead:?}");
+    assert!(!calm.flew && calm.force_kn.is_none(), "{calm:?}");
     h.state_mut().push_action(Action::Press {
         tab: "towing",
         id: "wind-file",

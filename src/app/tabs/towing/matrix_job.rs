@@ -211,16 +211,14 @@ mod tests {
     fn the_page_matrix_is_the_clis_byte_for_byte() {
         let p = Params::default();
         let mut spec = matrix_spec(&p);
-        spec.speeds.n = 2;
+        (spec.speeds.lo, spec.speeds.hi, spec.speeds.n) = (8.0, 12.0, 2);
         spec.angles = Axis {
             key: matrix::ANGLE_OFF_BOW.into(),
             lo: 150.0,
             hi: 180.0,
             n: 2,
         };
-        let mut base = matrix_base(&p);
-        base.sim.duration_s = 20.0;
-        base.sim.discard_s = 5.0;
+        let base = matrix_base(&p);
         let mut job = MatrixJob::of_spec(spec.clone(), &p, base.clone()).unwrap();
         assert_eq!(job.counts(), (0, 8));
         for _ in 0..1_000_000 {
