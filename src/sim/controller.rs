@@ -26,6 +26,14 @@ pub struct ControllerState {
     pub roll_rate: f64,
 }
 
+crate::sim::checkpoint::saved!(ControllerState {
+    target,
+    integral,
+    prev_error,
+    error,
+    roll_rate
+});
+
 /// What one controller update yields.
 #[derive(Clone, Copy, Debug)]
 pub struct ControlOutput {

@@ -69,6 +69,22 @@ pub struct Rainflow {
     scratch: VecDeque<(u64, f64)>,
 }
 
+// The exponent comes from the parameters; `scratch` is only room to work in.
+crate::sim::checkpoint::saved!(Rainflow {
+    n,
+    x,
+    d_last,
+    last,
+    points,
+    damage,
+    counted
+});
+crate::sim::checkpoint::saved!(Fatigue {
+    del_n,
+    cycles,
+    counted_s
+});
+
 impl Rainflow {
     /// A counter for Wöhler exponent `m` (`fatigue.wohler_exponent`).
     pub fn new(exponent: f64) -> Self {

@@ -18,6 +18,9 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
+mod resume;
+pub use resume::Checkpoint;
+
 /// Initial part of each live run excluded from the phase averages, s (the batch default is
 /// 200 s; the live app shows statistics sooner). Used unless `sim.discard_s` is set.
 pub const LIVE_DISCARD_S: f64 = 20.0;

@@ -65,6 +65,10 @@ pub struct LoopClock {
     err_n: u64,
 }
 
+crate::sim::checkpoint::saved!(LoopClock {
+    loop_start_s, period_s, marks_s, next_mark, mark_sums, loops, err_sq_sum, err_n,
+} check |c| c.next_mark <= MARK_EIGHTHS.len(), "loop marks");
+
 impl LoopClock {
     /// A clock that has seen nothing.
     pub fn new() -> Self {

@@ -3,6 +3,7 @@
 //! Depends on glam and serde only; no UI types.
 
 pub mod batch;
+pub mod checkpoint;
 pub mod compare;
 pub mod controller;
 pub mod crash;

@@ -61,6 +61,12 @@ pub struct PhaseAverager {
     batches: BatchMeans,
 }
 
+// The bins' count comes from the parameters; the vectors must fit it.
+crate::sim::checkpoint::saved!(PhaseAverager {
+    sums, current, current_start, cycles, period_total, bin_mean, bin_m2, loop_mean, loop_m2,
+    batches,
+} check |a| [a.sums.len(), a.bin_mean.len(), a.bin_m2.len()] == [a.bins; 3], "phase bins");
+
 /// Most complete batches kept; when full, neighbours merge and the batch length doubles, so
 /// between `MAX_BATCHES / 2` and `MAX_BATCHES` batches hold all but the last few loops.
 pub const MAX_BATCHES: usize = 16;
@@ -78,6 +84,9 @@ pub struct BatchMeans {
     partial_sum: f64,
     partial_n: usize,
 }
+
+crate::sim::checkpoint::saved!(BatchMeans { means, full, len, partial_sum, partial_n }
+    check |b| b.full < MAX_BATCHES && b.partial_n < b.len, "batch means");
 
 impl Default for BatchMeans {
     fn default() -> Self {

@@ -9,13 +9,15 @@
 //!
 //! Two kinds of work use this:
 //! - a **live run** ([`Command::Init`] and the stepping commands): a list of runs stepped
-//!   in lockstep ([`super::live::LiveCore`]) that streams [`Reply::Delta`]s;
+//!   in lockstep ([`super::live::LiveCore`]) that streams [`Reply::Delta`]s and, about once
+//!   a second, a [`Reply::Checkpoint`] the page keeps, so that a fresh worker can take the
+//!   run up where a lost one was ([`Command::Resume`]);
 //! - a **batch job**: any list of [`Params`] run to their ends on the worker pool, one
 //!   [`Command::Batch`] item at a time, each answered with [`Reply::Progress`] and then
 //!   [`Reply::Finished`]. The paper's study is one such list. An item can also ask for one
 //!   of the core's checks that is not a run of [`Params`] ([`Task::AcadoReplay`]).
 
-use super::live::Delta;
+use super::live::{Checkpoint, Delta};
 use super::params::Params;
 use super::report::RunReport;
 use super::validation::AcadoReport;
@@ -101,6 +103,9 @@ pub enum Command {
     /// Start a live run of these runs in lockstep (the first is the main run); `gen` tags
     /// its deltas, so that those of an older run can be dropped.
     Init { gen: u64, runs: Vec<Params> },
+    /// Take up the live run of a checkpoint (a lost worker's, kept by the page) as
+    /// generation `gen`; its numbers travel beside the header.
+    Resume { gen: u64, checkpoint: Checkpoint },
     /// Take this many more steps.
     Steps(u64),
     /// Step as fast as possible (true) or only the queued steps (false).
@@ -138,6 +143,9 @@ pub enum Reply {
         stepped: u64,
         delta: Delta,
     },
+    /// The live run of generation `gen` as of the delta just sent (its numbers travel
+    /// beside the header).
+    Checkpoint { gen: u64, checkpoint: Checkpoint },
     /// A batch run's progress in [0, 1].
     Progress {
         job: u64,
@@ -151,16 +159,31 @@ pub enum Reply {
 }
 
 impl Command {
-    /// The command as it crosses the boundary (commands carry no bulk numbers).
+    /// The command as it crosses the boundary (only a checkpoint carries bulk numbers).
     pub fn to_wire(&self) -> Wire {
         Wire {
             header: serde_json::to_string(self).expect("commands serialise"),
-            data: Vec::new(),
+            data: match self {
+                Command::Resume { checkpoint, .. } => checkpoint.numbers.clone(),
+                _ => Vec::new(),
+            },
         }
     }
     /// Read a command; the error says what was wrong with it.
     pub fn from_wire(w: &Wire) -> Result<Self, String> {
-        serde_json::from_str(&w.header).map_err(|e| format!("malformed command: {e}"))
+        let mut c: Command =
+            serde_json::from_str(&w.header).map_err(|e| format!("malformed command: {e}"))?;
+        match &mut c {
+            Command::Resume { checkpoint, .. } => checkpoint.numbers = w.data.clone(),
+            _ if !w.data.is_empty() => {
+                return Err(format!(
+                    "unexpected {} numbers with a command",
+                    w.data.len()
+                ));
+            }
+            _ => {}
+        }
+        Ok(c)
     }
 }
 
@@ -170,6 +193,7 @@ impl Reply {
         let data = match self {
             Reply::Delta { delta, .. } => delta.encode_numbers(),
             Reply::Finished(r) => r.path.iter().flat_map(|p| p.to_array()).collect(),
+            Reply::Checkpoint { checkpoint, .. } => checkpoint.numbers.clone(),
             _ => Vec::new(),
         };
         Wire {
@@ -202,6 +226,7 @@ impl Reply {
                     .map(|c| DVec3::new(c[0], c[1], c[2]))
                     .collect();
             }
+            Reply::Checkpoint { checkpoint, .. } => checkpoint.numbers = w.data.clone(),
             _ if !w.data.is_empty() => {
                 return Err(format!("unexpected {} numbers with a reply", w.data.len()));
             }
@@ -244,10 +269,14 @@ mod tests {
             Command::ResetAveraging,
             Command::Want,
             Command::Batch(item),
+            Command::Resume {
+                gen: 8,
+                checkpoint: stepped_checkpoint(),
+            },
         ];
         for c in all {
             let w = c.to_wire();
-            assert!(w.data.is_empty());
+            assert_eq!(w.data.is_empty(), !matches!(c, Command::Resume { .. }));
             assert_eq!(Command::from_wire(&w).unwrap(), c, "{}", w.header);
         }
         let bad = Wire {
@@ -257,6 +286,34 @@ mod tests {
         assert!(Command::from_wire(&bad)
             .unwrap_err()
             .contains("malformed command"));
+        let extra = Wire {
+            data: vec![1.0],
+            ..Command::Want.to_wire()
+        };
+        assert!(Command::from_wire(&extra)
+            .unwrap_err()
+            .contains("unexpected 1 numbers"));
+    }
+
+    /// A live run 25 s in (past the discarded start, a loop in progress).
+    fn stepped_checkpoint() -> crate::sim::live::Checkpoint {
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
+        core.advance(25_000, || false);
+        core.checkpoint()
+    }
+
+    #[test]
+    fn a_checkpoint_reply_round_trips_with_its_numbers() {
+        let r = Reply::Checkpoint {
+            gen: 2,
+            checkpoint: stepped_checkpoint(),
+        };
+        let w = r.to_wire();
+        assert!(
+            w.data.len() > 1000,
+            "the loop in progress travels as numbers"
+        );
+        assert_eq!(Reply::from_wire(&w).unwrap(), r);
     }
 
     /// Every reply's round trip is in `batch.rs` (it needs a finished run); a page meeting a

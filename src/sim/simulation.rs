@@ -515,3 +515,18 @@ impl Simulation {
         self.state = s;
     }
 }
+
+// What stepping changes; the rest is rebuilt from the parameters by `Simulation::new`, and
+// the crash travels in the checkpoint's header ([`super::live::Checkpoint`]).
+super::checkpoint::saved!(Simulation {
+    state, ctrl, time, steps, averager, towing, rainflow, fatigue_from, fatigue, discard_until,
+    nearest, nearest_distance, progress, next_boundary, clock, last,
+} check |s| s.ctrl.target < s.path.len() && s.nearest < s.path.len(), "target path index");
+
+impl Simulation {
+    /// Set the crash that stopped this run (a resumed run's, which its checkpoint keeps in
+    /// its header).
+    pub(crate) fn set_crashed(&mut self, c: Option<Crash>) {
+        self.crashed = c;
+    }
+}

@@ -78,6 +78,13 @@ pub struct TowingAverager {
     theory: PhaseAverager,
 }
 
+crate::sim::checkpoint::saved!(TowingAverager {
+    forward,
+    side,
+    up,
+    theory
+});
+
 impl TowingAverager {
     /// Averagers with `bins` phase bins each.
     pub fn new(bins: usize) -> Self {
