@@ -1,6 +1,16 @@
 // The school laptop (issue #32), registered into run.mjs's runner: a CPU six times slower
 // than this one (Chromium's CPU throttling through the DevTools protocol) must not make the
-// page take its healthy but slow live worker for dead (src/app/engine/heartbeat.rs).
+// page take its healthy but slow live worker for dead (src/app/engine/heartbeat.rs), and a
+// worker that does die loses nothing: its run goes on from the page's latest checkpoint
+// (src/sim/live/resume.rs).
+
+/** Click the canvas and give it the keyboard (the speed keys act on it). */
+async function focusCanvas(p) {
+  const box = await p.page.locator('#kiteloop_canvas').boundingBox();
+  if (!box) throw new Error('canvas has no bounding box');
+  await p.page.mouse.click(box.x + box.width * 0.6, box.y + box.height * 0.3);
+  await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+}
 
 /**
  * `deps`: the runner's helpers and settings (run.mjs passes them all).
@@ -39,4 +49,43 @@ export function registerLaptopTests(deps) {
       throw e;
     }
   }, { timeout: (FLY_S + 60) * 1000 });
+
+  test('laptop: a terminated live worker\'s run goes on from its checkpoint with its averages', async ({ browser, url }) => {
+    const p = await openPage(browser, url, { label: 'laptop-resume' });
+    try {
+      await p.waitState((s) => s.worker === true && s.frames > 3, 'flying on the worker');
+      await focusCanvas(p);
+      await p.page.keyboard.press('2'); // x10: loops averaged within seconds
+      const s0 = await p.waitState((s) => s.speed === 'x10' && s.cycles >= 2, 'two loops averaged', 60_000);
+      const workers = p.page.workers();
+      assert(workers.length >= 1, 'no worker to terminate');
+      // The live worker is the one that started first (the pool's start later, for jobs).
+      await workers[0].evaluate(() => self.close()).catch(() => {});
+      const killed = (await p.state()).sim_time_s;
+      const seen = [];
+      const s1 = await p.waitState((s) => {
+        seen.push(s.sim_time_s);
+        return s.worker_restarts >= 1;
+      }, 'the page noticing the dead worker', 20_000);
+      assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
+      assert(s1.restarts === s0.restarts, `the run restarted: ${s0.restarts} -> ${s1.restarts}`);
+      const from = s1.resumed_from_s;
+      // Checkpoints come about once a second of wall time: 10 s of flight at x10.
+      assert(typeof from === 'number' && from > 0 && from <= killed + 1e-9 && from >= killed - 15,
+        `resumed from ${from} s; the worker was closed at ${killed.toFixed(1)} s`);
+      const s2 = await p.waitState((s) => {
+        seen.push(s.sim_time_s);
+        return s.worker === true && s.sim_time_s > killed + 5;
+      }, 'flying on past the loss on a new worker', 30_000);
+      const lowest = Math.min(...seen);
+      assert(lowest >= from - 1e-9, `the time went back to ${lowest.toFixed(2)} s (resumed from ${from.toFixed(2)} s)`);
+      assert(s2.cycles >= s0.cycles, `averages lost: ${s0.cycles} loops before, ${s2.cycles} after`);
+      assert(s2.worker_restarts === 1, `${s2.worker_restarts} workers replaced`);
+      log(`  worker closed at ${killed.toFixed(1)} s, resumed from ${from.toFixed(1)} s; ${s0.cycles} -> ${s2.cycles} loops`);
+      await p.finish();
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  }, { timeout: 150_000 });
 }

@@ -758,7 +758,7 @@ test('#view=towing&polar=on computes the polar in the page; its rows equal kitel
 
 // A closed worker raises no error event: the page takes it for stalled once it has not
 // advanced for its deadline (at least 2 s, src/app/engine/heartbeat.rs), never sooner.
-test('a terminated simulation worker is noticed within its deadline and the run restarts', async ({ browser, url }) => {
+test('a terminated simulation worker is noticed within its deadline and the run goes on', async ({ browser, url }) => {
   const p = await openPage(browser, url, { label: 'worker-dies' });
   try {
     const s0 = await p.waitState((s) => s.worker === true && s.sim_time_s > 0.5, 'flying on the worker');
@@ -777,7 +777,10 @@ test('a terminated simulation worker is noticed within its deadline and the run 
     assert(noticed >= 1500 && noticed <= most, `noticed after ${noticed} ms (its deadline was ${deadline.toFixed(0)} ms; 1500 to ${most.toFixed(0)} ms)`);
     assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
     assert(s0.worker_replaced_reason === null, `a reason before: ${s0.worker_replaced_reason}`);
-    assert(s1.restarts > s0.restarts, `the run did not restart: ${s0.restarts} -> ${s1.restarts}`);
+    // It goes on from its latest checkpoint (src/sim/live/resume.rs; e2e/laptop.mjs checks
+    // the averages are kept), not from a restart.
+    assert(s1.restarts === s0.restarts, `the run restarted: ${s0.restarts} -> ${s1.restarts}`);
+    assert(typeof s1.resumed_from_s === 'number', `resumed_from_s ${s1.resumed_from_s}`);
     const t = s1.sim_time_s;
     await p.waitState((s) => s.worker === true && s.sim_time_s > t + 0.5, 'flying again on a new worker', 20_000);
     console.log(`[e2e]   dead worker noticed after ${noticed} ms (deadline ${deadline.toFixed(0)} ms)`);

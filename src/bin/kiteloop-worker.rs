@@ -42,6 +42,9 @@ mod worker {
     /// the page's thread is not flooded with them).
     const PROGRESS_EVERY: f64 = 0.02;
     const PROGRESS_MIN_MS: f64 = 100.0;
+    /// A live run sends the page a checkpoint with its first delta after this long, ms (the
+    /// page resumes a lost worker's run from the latest: `src/sim/live/resume.rs`).
+    const CHECKPOINT_MS: f64 = 1000.0;
 
     #[derive(Default)]
     struct State {
@@ -56,6 +59,8 @@ mod worker {
         /// Steps taken since the worker started, every live run together (never reset:
         /// each delta carries it as the worker's progress).
         stepped: u64,
+        /// When the live run's latest checkpoint was sent, ms (None: not yet).
+        checkpoint_ms: Option<f64>,
     }
 
     struct Worker {
@@ -114,22 +119,34 @@ mod worker {
             };
             {
                 let mut s = self.state.borrow_mut();
+                // A live run starts from t = 0 or from a checkpoint.
+                let start = match &cmd {
+                    Command::Init { gen, runs } => {
+                        Some((*gen, LiveCore::new(runs).map_err(|e| e.to_string())))
+                    }
+                    Command::Resume { gen, checkpoint } => {
+                        Some((*gen, LiveCore::resume(checkpoint)))
+                    }
+                    _ => None,
+                };
                 match cmd {
-                    Command::Init { gen, runs } => match LiveCore::new(&runs) {
-                        Ok(core) => {
+                    Command::Init { .. } | Command::Resume { .. } => match start {
+                        Some((gen, Ok(core))) => {
                             *s = State {
                                 core: Some(core),
                                 gen,
                                 want: s.want,
                                 scheduled: s.scheduled,
                                 stepped: s.stepped,
+                                checkpoint_ms: Some(self.now()),
                                 ..State::default()
                             };
                         }
-                        Err(e) => {
+                        Some((_, Err(e))) => {
                             drop(s);
-                            return self.failed(None, e.to_string());
+                            return self.failed(None, e);
                         }
+                        None => {}
                     },
                     Command::Steps(n) => {
                         s.pending = s.pending.saturating_add(n);
@@ -173,7 +190,7 @@ mod worker {
         }
 
         fn slice(&self) {
-            let reply = {
+            let (reply, checkpoint) = {
                 let mut guard = self.state.borrow_mut();
                 let s = &mut *guard;
                 s.scheduled = false;
@@ -194,20 +211,32 @@ mod worker {
                 match s.core.as_mut() {
                     Some(core) if s.want => {
                         s.want = false;
-                        Some(Reply::Delta {
+                        let now = self.now();
+                        // Taken with the delta, so that the page's buffers as of this delta
+                        // and the checkpoint are of the same moment.
+                        let due = s.checkpoint_ms.is_none_or(|t| now - t >= CHECKPOINT_MS);
+                        let checkpoint = due.then(|| {
+                            s.checkpoint_ms = Some(now);
+                            Reply::Checkpoint {
+                                gen: s.gen,
+                                checkpoint: core.checkpoint(),
+                            }
+                        });
+                        let delta = Reply::Delta {
                             gen: s.gen,
                             pending: s.pending,
                             paused: std::mem::take(&mut s.paused_ack),
                             memory_bytes: memory_bytes(),
                             stepped: s.stepped,
                             delta: core.drain(),
-                        })
+                        };
+                        (Some(delta), checkpoint)
                     }
-                    _ => None,
+                    _ => (None, None),
                 }
             };
-            if let Some(r) = reply {
-                self.reply(&r);
+            for r in reply.iter().chain(&checkpoint) {
+                self.reply(r);
             }
             self.schedule();
         }

@@ -35,7 +35,7 @@ impl<'a> Reader<'a> {
         Self { data }
     }
     /// The next number.
-    pub fn next(&mut self) -> Result<f64, Bad> {
+    pub fn number(&mut self) -> Result<f64, Bad> {
         let (&x, rest) = self
             .data
             .split_first()
@@ -45,7 +45,7 @@ impl<'a> Reader<'a> {
     }
     /// The next number as a count of at most `max`.
     pub fn count(&mut self, max: f64) -> Result<u64, Bad> {
-        let x = self.next()?;
+        let x = self.number()?;
         if (0.0..=max).contains(&x) && x.fract() == 0.0 {
             Ok(x as u64)
         } else {
@@ -73,7 +73,7 @@ impl Saved for f64 {
         out.push(*self);
     }
     fn load(&mut self, r: &mut Reader) -> Result<(), Bad> {
-        *self = r.next()?;
+        *self = r.number()?;
         Ok(())
     }
 }
@@ -103,7 +103,7 @@ impl Saved for i64 {
         out.push(*self as f64);
     }
     fn load(&mut self, r: &mut Reader) -> Result<(), Bad> {
-        let x = r.next()?;
+        let x = r.number()?;
         if x.abs() <= EXACT && x.fract() == 0.0 {
             *self = x as i64;
             Ok(())
@@ -128,7 +128,7 @@ impl Saved for DVec3 {
         out.extend_from_slice(&self.to_array());
     }
     fn load(&mut self, r: &mut Reader) -> Result<(), Bad> {
-        *self = DVec3::new(r.next()?, r.next()?, r.next()?);
+        *self = DVec3::new(r.number()?, r.number()?, r.number()?);
         Ok(())
     }
 }

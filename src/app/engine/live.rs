@@ -2,12 +2,15 @@
 //! [`Delta`]s of a [`LiveCore`] — stepped in a Web Worker on the web (see `worker.rs`), or
 //! in-process natively, in tests, and on the web if the worker cannot start.
 //!
-//! No physics here: everything comes from [`crate::sim::live`]; this module only buffers it.
+//! No physics here: everything comes from [`crate::sim::live`]; this module only buffers it,
+//! and takes the run up again from its latest checkpoint when its worker is lost
+//! ([`LiveRun::replace_worker`]).
 
 pub use crate::sim::live::{
     live_params, other_model, Averages, LIVE_DISCARD_S, SAMPLE_CAP, SAMPLE_EVERY_S, WINDOW_S,
 };
-use crate::sim::live::{Delta, LiveCore, RunDelta};
+use crate::app::engine::heartbeat::Replaced;
+use crate::sim::live::{Checkpoint, Delta, LiveCore, RunDelta};
 use crate::sim::{Crash, Params, Simulation, StepOutput};
 use egui_plot::PlotPoint;
 use std::collections::VecDeque;
@@ -130,6 +133,10 @@ impl<T> Ring<T> {
     pub fn back(&self) -> Option<&T> {
         self.buf.back()
     }
+    /// Drop the newest `n` items (all of them if there are fewer).
+    pub fn drop_newest(&mut self, n: usize) {
+        self.buf.truncate(self.buf.len().saturating_sub(n));
+    }
 }
 
 /// One point of the kite's trail: position (m) and traction (N).
@@ -239,6 +246,35 @@ impl RunBuffers {
             self.avg = a;
         }
     }
+
+    /// Forget the samples after `t_s` (a resumed run sends them again).
+    fn drop_after(&mut self, t_s: f64) {
+        let n = self
+            .series
+            .outputs
+            .iter()
+            .rev()
+            .take_while(|o| o.time_s > t_s + 1e-9)
+            .count();
+        let sr = &mut self.series;
+        for r in [
+            &mut sr.traction_kn,
+            &mut sr.mean_kn,
+            &mut sr.apparent_wind,
+            &mut sr.roll_deg,
+        ] {
+            r.drop_newest(n);
+        }
+        sr.outputs.drop_newest(n);
+        self.trail.drop_newest(n);
+    }
+}
+
+/// A live run lost its worker and went on: why, and the simulated time it went on from, s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorkerLost {
+    pub why: Replaced,
+    pub resumed_from_s: f64,
 }
 
 /// A live run (a main run and its companions in lockstep, see [`LiveCore`]) as buffers for
@@ -252,6 +288,12 @@ pub struct LiveRun {
     runs: Vec<RunBuffers>,
     /// Simulated time gained since [`LiveRun::take_progress_s`] was last called, s.
     progress_s: f64,
+}
+
+/// The run's memory to go on from when its worker is lost: the worker's latest checkpoint,
+/// else (none came yet, or the run steps here) `core` as it is (in worker mode its start).
+fn latest(core: &LiveCore, kept: Option<Checkpoint>) -> Checkpoint {
+    kept.unwrap_or_else(|| core.checkpoint())
 }
 
 impl LiveRun {
@@ -441,7 +483,7 @@ impl LiveRun {
     /// worker was replaced (`engine/worker.rs` says when): it crashed, and the run falls back
     /// to stepping in-process, or it stalled, and a fresh worker takes over. Either way the
     /// caller restarts the run.
-    pub fn poll(&mut self) -> Option<crate::app::engine::heartbeat::Replaced> {
+    pub fn poll(&mut self) -> Option<WorkerLost> {
         #[cfg(target_arch = "wasm32")]
         if let Some(r) = &mut self.remote {
             match r.poll() {
@@ -450,12 +492,52 @@ impl LiveRun {
                     if let crate::app::engine::worker::Lost::Failed(why) = &lost {
                         web_sys::console::warn_1(&format!("kiteloop: {why}").into());
                     }
-                    self.remote = None;
-                    return Some(lost.reason());
+                    return Some(self.replace_worker(lost.reason()));
                 }
             }
         }
         None
+    }
+
+    /// The worker was lost (`why`): take the run up from its latest checkpoint, on a fresh
+    /// worker if it stalled (or if none can start, or it crashed, here on the page), with
+    /// its averages; the buffers forget what came after the checkpoint (the run sends it
+    /// again, the same bits). A checkpoint that cannot be read restarts the run from t = 0.
+    /// Public so that the tests replay a loss natively (the run then goes on from now).
+    pub fn replace_worker(&mut self, why: Replaced) -> WorkerLost {
+        #[cfg(target_arch = "wasm32")]
+        let kept = self.remote.take().and_then(|mut r| r.take_checkpoint());
+        #[cfg(not(target_arch = "wasm32"))]
+        let kept = None;
+        let c = latest(&self.core, kept);
+        let resumed_from_s = match LiveCore::resume(&c) {
+            Ok(core) => {
+                self.core = core;
+                c.time_s
+            }
+            Err(e) => {
+                log_warning(&format!("kiteloop: no resuming the run ({e}); it restarts"));
+                let runs: Vec<Params> = c.runs.clone();
+                if let Ok(core) = LiveCore::new(&runs) {
+                    self.core = core;
+                }
+                0.0
+            }
+        };
+        for r in &mut self.runs {
+            r.drop_after(resumed_from_s);
+        }
+        #[cfg(target_arch = "wasm32")]
+        if why == Replaced::Stalled {
+            self.remote = crate::app::engine::worker::Remote::resume(&self.core.checkpoint());
+        }
+        let d = self.core.drain();
+        self.apply(d);
+        self.progress_s = 0.0;
+        WorkerLost {
+            why,
+            resumed_from_s,
+        }
     }
 
     fn apply(&mut self, d: Delta) {
@@ -478,6 +560,12 @@ impl LiveRun {
         let d = self.core.drain();
         self.apply(d);
     }
+}
+
+/// A warning in the browser's console (nothing natively: the tests see the outcome).
+fn log_warning(_m: &str) {
+    #[cfg(target_arch = "wasm32")]
+    web_sys::console::warn_1(&_m.into());
 }
 
 #[cfg(test)]

@@ -20,7 +20,9 @@
 //!   always answers in 1.5 s gets 6 s). While the page is hidden (the browser throttles
 //!   its timers and its workers), just after it shows again, or after a frame gap far
 //!   longer than usual (the machine slept), no worker is declared dead: the stall's clock
-//!   starts again. A stalled worker is terminated and the run restarts on a fresh one.
+//!   starts again. A stalled worker is terminated and a fresh one takes the run up from the
+//!   latest checkpoint (its worker sends one about once a second, `src/sim/live/resume.rs`):
+//!   the run goes on from there with its averages, to the same bits.
 //!
 //! The decision is [`super::heartbeat::Heartbeat`]'s, tested natively on made-up
 //! timelines; this module only feeds it the browser's clock, the page's visibility and the
@@ -29,7 +31,7 @@
 use crate::app::engine::heartbeat::{Heartbeat, Replaced};
 use crate::app::engine::wire;
 use crate::app::i18n::files::Files;
-use crate::sim::live::Delta;
+use crate::sim::live::{Checkpoint, Delta};
 use crate::sim::protocol::{Command, Reply};
 use crate::sim::Params;
 use std::cell::RefCell;
@@ -231,6 +233,8 @@ struct Inbox {
     outbox: Vec<Command>,
     /// When `Ready` arrived, ms.
     ready_ms: f64,
+    /// The latest checkpoint, with its generation.
+    checkpoint: Option<(u64, Checkpoint)>,
 }
 
 struct Link {
@@ -302,6 +306,7 @@ impl Link {
                     arrived_ms: now_ms(),
                     delta,
                 }),
+                Reply::Checkpoint { gen, checkpoint } => ib.checkpoint = Some((gen, checkpoint)),
                 Reply::Failed { message, .. } => {
                     web_sys::console::warn_1(&format!("kiteloop worker: {message}").into())
                 }
@@ -334,7 +339,7 @@ pub enum Lost {
     /// The worker failed (an `error` event, with its message): simulate on the page from
     /// now on.
     Failed(String),
-    /// The worker stopped advancing: it was replaced by a fresh one; restart the run.
+    /// The worker stopped advancing: it was replaced by a fresh one, which resumes the run.
     Stalled,
 }
 
@@ -365,21 +370,36 @@ pub struct Remote {
     settled: bool,
     /// The worker was lost (terminated): it goes to no other run.
     lost: bool,
+    /// The latest checkpoint of this run.
+    checkpoint: Option<Checkpoint>,
 }
 
 impl Remote {
     /// Hand a new live run of `runs` (the main run first; already
     /// [`crate::sim::live::live_params`]) to the worker.
     pub fn start(runs: &[Params]) -> Option<Self> {
+        Self::begin(|gen| Command::Init {
+            gen,
+            runs: runs.to_vec(),
+        })
+    }
+
+    /// Hand the live run of `checkpoint` to a worker, to go on from there.
+    pub fn resume(checkpoint: &Checkpoint) -> Option<Self> {
+        Self::begin(|gen| Command::Resume {
+            gen,
+            checkpoint: checkpoint.clone(),
+        })
+    }
+
+    /// A live run on a worker, started by `start(gen)`.
+    fn begin(start: impl FnOnce(u64) -> Command) -> Option<Self> {
         let link = link()?;
         let gen = {
             let mut l = link.borrow_mut();
             let gen = l.next_gen;
             l.next_gen += 1;
-            l.send(Command::Init {
-                gen,
-                runs: runs.to_vec(),
-            });
+            l.send(start(gen));
             l.send(Command::Want);
             gen
         };
@@ -395,7 +415,13 @@ impl Remote {
             memory: 0.0,
             settled: false,
             lost: false,
+            checkpoint: None,
         })
+    }
+
+    /// The latest checkpoint the worker sent of this run (None before its first).
+    pub fn take_checkpoint(&mut self) -> Option<Checkpoint> {
+        self.checkpoint.take()
     }
 
     fn send(&self, c: Command) {
@@ -507,6 +533,10 @@ impl Remote {
         let mut out = Vec::new();
         let link = self.link.borrow();
         let mut ib = link.inbox.borrow_mut();
+        match ib.checkpoint.take() {
+            Some((gen, c)) if gen == self.gen => self.checkpoint = Some(c),
+            _ => {}
+        }
         while let Some(m) = ib.deltas.pop_front() {
             // Any delta, of this generation or not, says how far the worker got.
             if m.stepped > self.stepped || m.pending == 0 {

@@ -44,10 +44,10 @@ crate::catalogue! {
             "kiteloop s'est arrêté à cause d'une erreur interne (un bogue) :\n\n{message}\n\nRechargez la page pour recommencer ; la console du navigateur donne les détails.";
 
         Crashed => "The kite crashed at {t} s: {reason}", "Le cerf-volant s'est écrasé à {t} s : {reason}";
-        WorkerStopped => "The simulation worker stopped; the run restarted on a new one.",
-            "Le calcul en arrière-plan s'est arrêté ; le vol repart sur un nouveau.";
-        WorkerCrashed => "The simulation worker failed; the run restarted on the page.",
-            "Le calcul en arrière-plan a échoué ; le vol repart sur la page.";
+        WorkerStopped => "The simulation worker stopped; the run went on from {t} s on a new one.",
+            "Le calcul en arrière-plan s'est arrêté ; le vol reprend à {t} s sur un nouveau.";
+        WorkerCrashed => "The simulation worker failed; the run went on from {t} s on the page.",
+            "Le calcul en arrière-plan a échoué ; le vol reprend à {t} s sur la page.";
         WorkerFailed => "the simulation worker failed: {error}", "le calcul en arrière-plan a échoué : {error}";
         LinkChanged => "the link in the address bar changed", "le lien dans la barre d'adresse a changé";
     }

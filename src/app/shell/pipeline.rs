@@ -10,7 +10,7 @@
 //! run gets the machine.
 
 use crate::app::engine::heartbeat::Replaced;
-use crate::app::engine::live::{LiveRun, Speed};
+use crate::app::engine::live::{LiveRun, Speed, WorkerLost};
 use crate::app::tab::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
 use crate::sim::{ParamErrors, Params};
 use std::time::Duration;
@@ -34,16 +34,18 @@ pub struct Pipeline {
     pub max_budget_ms: f64,
     /// Times a run was restarted (parameter changes, presets, restarts).
     pub restarts: u64,
-    /// Times the live run lost its worker and restarted.
+    /// Times the live run lost its worker (and went on from its checkpoint).
     pub worker_restarts: u64,
     /// Why the live run last lost its worker (None: it never did).
     pub worker_replaced: Option<Replaced>,
+    /// The simulated time the live run last went on from after losing its worker, s.
+    pub resumed_from_s: Option<f64>,
 }
 
 /// What one frame's stepping saw.
 pub struct Stepped {
-    /// The showing run's worker was replaced, for this reason (the run must restart).
-    pub worker_lost: Option<Replaced>,
+    /// The showing run's worker was replaced (the run went on from its checkpoint).
+    pub worker_lost: Option<WorkerLost>,
     /// The showing run crashed just now.
     pub crashed: bool,
 }
@@ -62,6 +64,7 @@ impl Pipeline {
             restarts: 0,
             worker_restarts: 0,
             worker_replaced: None,
+            resumed_from_s: None,
         })
     }
 

@@ -6,6 +6,7 @@ use super::page::StatusKey;
 use super::KiteApp;
 use super::{link, platform};
 use crate::app::engine::heartbeat::Replaced;
+use crate::app::engine::live::WorkerLost;
 use crate::app::formats::export;
 use crate::app::i18n::{files::Files, num};
 use crate::app::tab::{MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
@@ -34,8 +35,8 @@ impl KiteApp {
         let front = self.tabs.current().progress().is_some();
         let busy = self.tabs.iter().any(|t| t.progress().is_some());
         let stepped = self.runs.simulate(now, front, busy);
-        if let Some(why) = stepped.worker_lost {
-            self.worker_replaced(why);
+        if let Some(lost) = stepped.worker_lost {
+            self.worker_replaced(lost);
         }
         if stepped.crashed {
             if let Some(c) = self.runs.live().crashed() {
@@ -72,20 +73,19 @@ impl KiteApp {
         self.state.expire(now);
     }
 
-    /// The live run lost its worker (`engine/worker.rs` says when): restart it, on a new
-    /// worker or on the page, and say so in one short sentence, in the status bar, over the
-    /// view and in the text layer (which says the message once, not a restart as well).
+    /// The live run lost its worker (`engine/worker.rs` says when) and went on from its
+    /// checkpoint, on a new worker or on the page (`LiveRun::replace_worker`): say so in one
+    /// short sentence, in the status bar, over the view and in the text layer.
     /// Public so that the UI tests replay a replacement natively.
-    pub fn worker_replaced(&mut self, why: Replaced) {
+    pub fn worker_replaced(&mut self, lost: WorkerLost) {
         self.runs.worker_restarts += 1;
-        self.runs.worker_replaced = Some(why);
-        let said = match why {
+        self.runs.worker_replaced = Some(lost.why);
+        self.runs.resumed_from_s = Some(lost.resumed_from_s);
+        let said = match lost.why {
             Replaced::Stalled => Files::WorkerStopped,
             Replaced::Crashed => Files::WorkerCrashed,
         }
-        .t()
-        .to_string();
-        self.restart(said.clone());
+        .fill(&[("t", &num(lost.resumed_from_s, 0))]);
         self.state.notify(said.clone(), 8);
         self.state.flash(said);
     }
@@ -199,22 +199,31 @@ mod tests {
     use crate::app::i18n::Lang;
 
     #[test]
-    fn a_replaced_worker_restarts_the_run_and_the_status_says_why() {
+    fn a_replaced_worker_keeps_the_run_and_the_status_says_why() {
         let mut app = KiteApp::default();
         let s = app.status_json();
         assert!(s["worker_replaced_reason"].is_null());
+        assert!(s["resumed_from_s"].is_null());
         assert_eq!(s["worker_restarts"], 0);
         assert_eq!(s["hidden_s"], 0.0);
         let restarts = app.runs.restarts;
-        app.worker_replaced(Replaced::Stalled);
+        app.runs.live_mut().advance(40_000, || false);
+        let (t, loops) = (app.runs.live().output().time_s, app.runs.live().run(0).avg.cycles());
+        assert!(loops >= 1, "loops averaged before the loss");
+        let lost = app.runs.live_mut().replace_worker(Replaced::Stalled);
+        app.worker_replaced(lost);
         let s = app.status_json();
         assert_eq!(s["worker_replaced_reason"], "stalled");
         assert_eq!(s["worker_restarts"], 1);
-        assert_eq!(app.runs.restarts, restarts + 1);
-        let said = Files::WorkerStopped.t();
+        assert_eq!(s["resumed_from_s"], app.runs.live().sim().time());
+        assert_eq!(app.runs.restarts, restarts, "not restarted");
+        let live = app.runs.live();
+        assert_eq!((live.output().time_s, live.run(0).avg.cycles()), (t, loops));
+        let said = Files::WorkerStopped.fill(&[("t", &"40")]);
         assert_eq!(app.state.message.as_ref().unwrap().0, said);
         assert_eq!(app.state.notice.as_ref().unwrap().0, said);
-        app.worker_replaced(Replaced::Crashed);
+        let lost = app.runs.live_mut().replace_worker(Replaced::Crashed);
+        app.worker_replaced(lost);
         let s = app.status_json();
         assert_eq!(s["worker_replaced_reason"], "crashed");
         assert_eq!(s["worker_restarts"], 2);
@@ -224,7 +233,8 @@ mod tests {
     fn a_replaced_worker_is_said_in_one_short_sentence_in_both_languages() {
         for lang in Lang::ALL {
             for f in [Files::WorkerStopped, Files::WorkerCrashed] {
-                let t = f.text_in(lang);
+                // An hour and a half in: the longest time a class will see.
+                let t = f.text_in(lang).replace("{t}", "5400");
                 assert!(t.chars().count() <= 80, "{} chars: {t}", t.chars().count());
                 assert_eq!(t.matches(['.', '!', '?']).count(), 1, "one sentence: {t}");
                 assert!(t.ends_with('.'), "{t}");

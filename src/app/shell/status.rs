@@ -78,11 +78,14 @@ pub struct Status<'a> {
     /// Workers of the pool for batch jobs such as the paper's study (0 when the page
     /// simulates itself).
     pub workers: usize,
-    /// Times the live run lost its worker and was restarted.
+    /// Times the live run lost its worker (and went on from its latest checkpoint).
     pub worker_restarts: u64,
     /// Why the live run last lost its worker: null, "stalled" (it stopped advancing) or
     /// "crashed" (an `error` event).
     pub worker_replaced_reason: Option<crate::app::engine::heartbeat::Replaced>,
+    /// The simulated time the live run last went on from after losing its worker, s (null:
+    /// it never lost one; 0: it had to start again).
+    pub resumed_from_s: Option<f64>,
     /// Seconds the page spent hidden since it loaded (0 natively).
     pub hidden_s: f64,
     /// How long the live worker may go without advancing before it is replaced now, ms
@@ -220,6 +223,7 @@ impl<'a> Status<'a> {
             workers: pool_workers(),
             worker_restarts: runs.worker_restarts,
             worker_replaced_reason: runs.worker_replaced,
+            resumed_from_s: runs.resumed_from_s,
             hidden_s: hidden_s(),
             worker_deadline_ms: run.worker_deadline_ms(),
             lesson: app.lesson().map(|step| LessonStatus {

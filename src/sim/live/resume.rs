@@ -56,7 +56,7 @@ impl Saved for StepOutput {
     fn load(&mut self, r: &mut Reader) -> Result<(), crate::sim::checkpoint::Bad> {
         let mut x = [0.0; super::OUTPUT_LEN];
         for v in &mut x {
-            *v = r.next()?;
+            *v = r.number()?;
         }
         *self = super::decode_output(&x);
         Ok(())

@@ -190,7 +190,7 @@ impl State {
                     }
                 }
             }
-            Reply::Delta { .. } => return,
+            Reply::Delta { .. } | Reply::Checkpoint { .. } => return,
         }
         self.jobs
             .retain(|q| q.id != WARM_UP || q.outcomes < q.fractions.len());
