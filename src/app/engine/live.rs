@@ -6,10 +6,10 @@
 //! and takes the run up again from its latest checkpoint when its worker is lost
 //! ([`LiveRun::replace_worker`]).
 
+use crate::app::engine::heartbeat::Replaced;
 pub use crate::sim::live::{
     live_params, other_model, Averages, LIVE_DISCARD_S, SAMPLE_CAP, SAMPLE_EVERY_S, WINDOW_S,
 };
-use crate::app::engine::heartbeat::Replaced;
 use crate::sim::live::{Checkpoint, Delta, LiveCore, RunDelta};
 use crate::sim::{Crash, Params, Simulation, StepOutput};
 use egui_plot::PlotPoint;
@@ -247,14 +247,15 @@ impl RunBuffers {
         }
     }
 
-    /// Forget the samples after `t_s` (a resumed run sends them again).
-    fn drop_after(&mut self, t_s: f64) {
+    /// Forget the samples from `t_s` on (a run resumed at simulated time `t_s` sends them
+    /// again: its next step's outputs are those of the state at `t_s`).
+    fn drop_from(&mut self, t_s: f64) {
         let n = self
             .series
             .outputs
             .iter()
             .rev()
-            .take_while(|o| o.time_s > t_s + 1e-9)
+            .take_while(|o| o.time_s > t_s - 1e-9)
             .count();
         let sr = &mut self.series;
         for r in [
@@ -525,7 +526,7 @@ impl LiveRun {
             }
         };
         for r in &mut self.runs {
-            r.drop_after(resumed_from_s);
+            r.drop_from(resumed_from_s);
         }
         #[cfg(target_arch = "wasm32")]
         if why == Replaced::Stalled {

@@ -47,7 +47,7 @@ const WORKER_URL: &str = "./assets/worker-loader.js";
 /// The worker's wasm, as the page fetches it to compile it once for every worker.
 const WORKER_WASM_URL: &str = "./kiteloop-worker_bg.wasm";
 /// Milliseconds since the page loaded.
-fn now_ms() -> f64 {
+pub(crate) fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())

@@ -8,6 +8,18 @@
 //! page's own thread, natively and with `?worker=0`, so it costs the frame nothing); either
 //! way it resumes exactly where it was. At "max" hidden runs pause too, so the showing
 //! run gets the machine.
+//!
+//! **A hidden page pauses the clock.** While the page is hidden (a background tab, a
+//! minimised window, a closed lid) no run steps, and the first frame after it shows adds no
+//! time; any other gap between frames adds at most 100 ms (a laptop waking from sleep, a
+//! tab the browser froze). So a run never jumps ahead by the time the class was away, and
+//! never falls behind either: it is where it was left, with its averages, and nothing is
+//! said on return because nothing was lost (the status counts the time hidden,
+//! `hidden_s`). A worker is not declared dead while the page is hidden or on waking
+//! (`engine/heartbeat.rs`); if the browser did stop it meanwhile, the run goes on from its
+//! checkpoint and the status bar says so in one sentence. Batch jobs keep going in their
+//! workers while the page is hidden (their replies arrive all the same); on the page's
+//! own thread they pause with it.
 
 use crate::app::engine::heartbeat::Replaced;
 use crate::app::engine::live::{LiveRun, Speed, WorkerLost};
@@ -38,6 +50,8 @@ pub struct Pipeline {
     pub worker_restarts: u64,
     /// Why the live run last lost its worker (None: it never did).
     pub worker_replaced: Option<Replaced>,
+    /// The page was hidden at the previous frame.
+    was_hidden: bool,
     /// The simulated time the live run last went on from after losing its worker, s.
     pub resumed_from_s: Option<f64>,
 }
@@ -64,6 +78,7 @@ impl Pipeline {
             restarts: 0,
             worker_restarts: 0,
             worker_replaced: None,
+            was_hidden: false,
             resumed_from_s: None,
         })
     }
@@ -140,13 +155,20 @@ impl Pipeline {
     /// the frame's budget at "max"). `held`: a batch job has the page in front, so the runs
     /// wait; `busy`: a batch job runs behind, so the page-thread budget is small.
     pub fn simulate(&mut self, now: Instant, held: bool, busy: bool) -> Stepped {
+        self.simulate_seen(now, held, busy, page_hidden())
+    }
+
+    /// [`Pipeline::simulate`] with the page `hidden` or not (the module doc's clock rule).
+    fn simulate_seen(&mut self, now: Instant, held: bool, busy: bool, hidden: bool) -> Stepped {
         let dt_wall = self
             .last_frame
+            .filter(|_| !hidden && !self.was_hidden)
             .map_or(0.0, |t| now.duration_since(t).as_secs_f64())
             .min(0.1);
         self.last_frame = Some(now);
+        self.was_hidden = hidden;
         let dt = self.live().params().sim.dt_s;
-        let play = self.running && self.live().crashed().is_none() && !held;
+        let play = self.running && self.live().crashed().is_none() && !held && !hidden;
         let worker_lost = self.slots[0].poll();
         for hidden in self.slots.iter_mut().skip(1) {
             hidden.poll();
@@ -239,6 +261,18 @@ impl Pipeline {
     }
 }
 
+/// Whether the page is hidden (never natively).
+fn page_hidden() -> bool {
+    #[cfg(target_arch = "wasm32")]
+    {
+        crate::app::engine::visibility::page_hidden()
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        false
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -266,5 +300,38 @@ mod tests {
         assert!((one - 1.0).abs() < 0.01, "×1 flew {one} s");
         assert!((half - 0.5).abs() < 0.01, "×0.5 flew {half} s");
         assert!((quarter - 0.25).abs() < 0.01, "×0.25 flew {quarter} s");
+    }
+
+    #[test]
+    fn a_hidden_page_and_a_sleep_pause_the_clock() {
+        let mut p = Pipeline::new(&[Params::default()]).expect("defaults");
+        let t0 = Instant::now();
+        let ms = |m: u64| t0 + Duration::from_millis(m);
+        // One second shown, 50 ms frames.
+        for i in 0..=20 {
+            p.simulate_seen(ms(50 * i), false, false, false);
+        }
+        let shown = p.live().output().time_s;
+        // Ten minutes hidden, a frame a second (a background tab's timers).
+        for i in 1..=600 {
+            p.simulate_seen(ms(1000 + 1000 * i), false, false, true);
+        }
+        assert_eq!(p.live().output().time_s, shown, "no step while hidden");
+        // Shown again: the first frame adds nothing, then real time again.
+        p.simulate_seen(ms(601_500), false, false, false);
+        assert_eq!(p.live().output().time_s, shown, "the return adds no time");
+        for i in 1..=20 {
+            p.simulate_seen(ms(601_500 + 50 * i), false, false, false);
+        }
+        let back = p.live().output().time_s;
+        assert!((back - shown - 1.0).abs() < 0.01, "one more second: {back}");
+        // A laptop asleep for an hour between two frames: at most 100 ms.
+        p.simulate_seen(ms(601_500 + 1000 + 3_600_000), false, false, false);
+        let woke = p.live().output().time_s;
+        assert!(
+            woke - back <= 0.1 + 1e-9,
+            "the sleep added {} s",
+            woke - back
+        );
     }
 }

@@ -208,7 +208,10 @@ mod tests {
         assert_eq!(s["hidden_s"], 0.0);
         let restarts = app.runs.restarts;
         app.runs.live_mut().advance(40_000, || false);
-        let (t, loops) = (app.runs.live().output().time_s, app.runs.live().run(0).avg.cycles());
+        let (t, loops) = (
+            app.runs.live().output().time_s,
+            app.runs.live().run(0).avg.cycles(),
+        );
         assert!(loops >= 1, "loops averaged before the loss");
         let lost = app.runs.live_mut().replace_worker(Replaced::Stalled);
         app.worker_replaced(lost);
