@@ -43,9 +43,21 @@ pub struct Heartbeat {
     clock_from_ms: f64,
     /// The page was hidden at the previous check.
     was_hidden: bool,
+    /// The shortest deadline, ms, if not [`FLOOR_MS`].
+    floor_ms: Option<f64>,
 }
 
 impl Heartbeat {
+    /// A heartbeat whose deadline is never under `floor_ms` (a pool worker's: losing one
+    /// costs its items a second run, not a lesson's averages, but a false alarm costs a
+    /// worker).
+    pub fn with_floor(floor_ms: f64) -> Self {
+        Self {
+            floor_ms: Some(floor_ms),
+            ..Self::default()
+        }
+    }
+
     /// A request sent at `sent_ms` was answered at `answered_ms`. A round trip that spans a
     /// hidden page or a sleep measures the browser's throttling, not the worker, and is not
     /// kept.
@@ -62,7 +74,7 @@ impl Heartbeat {
     /// How long the worker may go without advancing, ms.
     pub fn deadline_ms(&self) -> f64 {
         let slowest = self.rtts.iter().copied().fold(0.0, f64::max);
-        FLOOR_MS.max(RTT_FACTOR * slowest)
+        self.floor_ms.unwrap_or(FLOOR_MS).max(RTT_FACTOR * slowest)
     }
 
     /// Why the worker is to be replaced at `now_ms`, if it is: at once if it raised an

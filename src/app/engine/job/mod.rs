@@ -15,6 +15,8 @@ mod on_thread;
 mod points;
 #[cfg(target_arch = "wasm32")]
 mod pool;
+#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+mod queue;
 
 use crate::sim::protocol::{BatchItem, BatchResult};
 use on_thread::PageRunner;

@@ -9,8 +9,15 @@
 //! number: those of a cancelled job are dropped. A worker cannot be interrupted in a run, so
 //! cancelling leaves a worker whose remaining held work is short to finish it (and stay
 //! warm) and terminates the others, which the next job replaces.
+//!
+//! A worker that crashes (an `error` event) or stalls (no reply for longer than its
+//! [`Heartbeat`] deadline while it holds items: at least [`STALL_FLOOR_MS`], and 4× the
+//! slowest gap between its replies) is terminated and replaced; the items it held run
+//! again on the pool, so the job's rows do not change ([`super::queue`]).
 
+use super::queue::Queue;
 use super::Outcome;
+use crate::app::engine::heartbeat::{Heartbeat, Replaced};
 use crate::app::engine::worker::{self, on_reply, on_worker_error, send};
 use crate::sim::protocol::{BatchItem, Command, Reply};
 use std::cell::RefCell;
@@ -19,72 +26,9 @@ use std::rc::Rc;
 use web_sys::Worker;
 use web_time::Instant;
 
-/// Work each worker holds queued, s (see the module's doc).
-const QUEUED_WORK_S: f64 = 0.25;
-/// Items a worker holds at most (the rest stay in the pool's queue for whichever worker is
-/// free: long items still balance across workers).
-const MAX_IN_FLIGHT: usize = 16;
 /// On cancel, a worker whose held work of the cancelled job is estimated longer than this
 /// is terminated rather than left to finish it, s.
 const CANCEL_WAIT_S: f64 = 0.3;
-
-/// One job's items and what came back of them.
-struct Queue {
-    id: u64,
-    items: VecDeque<BatchItem>,
-    /// Progress of the items in a worker, by index (0 before a worker reports).
-    fractions: Vec<f64>,
-    arrived: Vec<(usize, Outcome)>,
-    /// Mean wall time of the finished items so far, s (None before the first).
-    mean_item_s: Option<f64>,
-    finished: usize,
-    /// Outcomes in all (results and failures).
-    outcomes: usize,
-    /// When the first outcome and the last arrived: the job's clock reads these, not the
-    /// frame that collects them (a frame may come up to a quarter second later).
-    first_at: Option<Instant>,
-    done_at: Option<Instant>,
-}
-
-impl Queue {
-    fn new(id: u64, items: VecDeque<BatchItem>) -> Self {
-        Self {
-            id,
-            fractions: vec![0.0; items.len()],
-            items,
-            arrived: Vec::new(),
-            mean_item_s: None,
-            finished: 0,
-            outcomes: 0,
-            first_at: None,
-            done_at: None,
-        }
-    }
-
-    /// Take an outcome; the page draws at once when it is the job's last.
-    fn arrive(&mut self, index: usize, o: Outcome) {
-        let now = Instant::now();
-        self.first_at.get_or_insert(now);
-        self.arrived.push((index, o));
-        self.outcomes += 1;
-        if self.outcomes == self.fractions.len() && self.id != WARM_UP {
-            self.done_at = Some(now);
-            WAKER.with(|w| {
-                if let Some(ctx) = w.borrow().as_ref() {
-                    ctx.request_repaint();
-                }
-            });
-        }
-    }
-
-    /// Items a worker should hold: two until an item's time is known, then enough for
-    /// [`QUEUED_WORK_S`] of work (one long study run: two; a sweep's 20 ms runs: 13).
-    fn in_flight(&self) -> usize {
-        self.mean_item_s.map_or(2, |t| {
-            ((QUEUED_WORK_S / t.max(1e-3)).ceil() as usize).clamp(2, MAX_IN_FLIGHT)
-        })
-    }
-}
 
 /// One worker of the pool.
 struct Slot {
@@ -95,6 +39,29 @@ struct Slot {
     ready_at: Option<Instant>,
     /// The items it holds, oldest (the one running) first.
     holds: VecDeque<BatchItem>,
+    /// When it last replied, or was given work while it held none, ms.
+    heard_ms: f64,
+    /// Whether it has stopped answering (its replies' gaps set the deadline).
+    heartbeat: Heartbeat,
+}
+
+/// The shortest silence after which a pool worker holding items is taken for stalled, ms.
+const STALL_FLOOR_MS: f64 = 5000.0;
+
+/// Ask for a frame: a job's last outcome arrived.
+fn wake() {
+    WAKER.with(|w| {
+        if let Some(ctx) = w.borrow().as_ref() {
+            ctx.request_repaint();
+        }
+    });
+}
+
+/// `o` arrived for item `index` of `q`; the page draws at once when it is a job's last.
+fn arrive(q: &mut Queue, index: usize, o: Outcome) {
+    if q.arrive(index, o) && q.id != WARM_UP {
+        wake();
+    }
 }
 
 #[derive(Default)]
@@ -145,6 +112,10 @@ impl State {
                 return;
             }
             let item = q.items.pop_front().expect("a queued item");
+            if slot.holds.is_empty() {
+                // Its silence counts from now: it was idle.
+                slot.heard_ms = worker::now_ms();
+            }
             send(&slot.worker, &Command::Batch(item.clone()));
             slot.holds.push_back(item);
         }
@@ -154,6 +125,11 @@ impl State {
         let Some(slot) = self.slots[i].as_mut() else {
             return;
         };
+        let now = worker::now_ms();
+        if !slot.holds.is_empty() {
+            slot.heartbeat.observe(slot.heard_ms, now);
+        }
+        slot.heard_ms = now;
         match r {
             Reply::Ready => {
                 slot.ready = true;
@@ -179,14 +155,14 @@ impl State {
                     let (t, k) = (res.report.wall_time_s, q.finished as f64);
                     q.mean_item_s = Some(q.mean_item_s.map_or(t, |m| (m * k + t) / (k + 1.0)));
                     q.finished += 1;
-                    q.arrive(res.index, Ok(res));
+                    arrive(q, res.index, Ok(res));
                 }
             }
             Reply::Failed { message, .. } => {
                 // The worker refused its oldest item (it runs them in order) and lives on.
                 if let Some(h) = slot.holds.pop_front() {
                     if let Some(q) = self.job(h.job) {
-                        q.arrive(h.index, Err(message));
+                        arrive(q, h.index, Err(message));
                     }
                 }
             }
@@ -197,16 +173,51 @@ impl State {
         self.feed(i);
     }
 
-    /// Worker `i` failed: terminate it; the items it held fail with `why` (handing them to
-    /// another worker could repeat the failure there).
-    fn on_error(&mut self, i: usize, why: String) {
+    /// Worker `i` was lost (`why`): terminate it; the items it held go back to their jobs'
+    /// queues (or fail, [`super::queue`]), and a fresh worker takes its place if there is
+    /// work left.
+    fn lose(&mut self, this: &Rc<RefCell<State>>, i: usize, why: &str) {
         let Some(slot) = self.slots[i].take() else {
             return;
         };
         slot.worker.terminate();
-        for h in slot.holds {
-            if let Some(q) = self.job(h.job) {
-                q.arrive(h.index, Err(why.clone()));
+        web_sys::console::warn_1(&format!("kiteloop: {why}; its items run again").into());
+        let mut holds: Vec<BatchItem> = slot.holds.into();
+        // The oldest held item was running; the job it belongs to is the first.
+        let mut running = true;
+        while let Some(job) = holds.first().map(|h| h.job) {
+            let (mine, rest) = holds.into_iter().partition(|h| h.job == job);
+            holds = rest;
+            let blame = std::mem::replace(&mut running, false);
+            if let Some(q) = self.job(job) {
+                if q.lost(mine, blame, why) && q.id != WARM_UP {
+                    wake();
+                }
+            }
+        }
+        self.jobs
+            .retain(|q| q.id != WARM_UP || q.outcomes < q.fractions.len());
+        if self.jobs.iter().any(|q| !q.items.is_empty()) && self.spawn(this, i).is_ok() {
+            self.feed(i);
+        }
+        for k in 0..self.slots.len() {
+            self.feed(k);
+        }
+    }
+
+    /// Replace the workers that hold items and have stopped answering (see the module doc).
+    fn check_stalls(&mut self, this: &Rc<RefCell<State>>) {
+        let now = worker::now_ms();
+        let hidden = crate::app::engine::visibility::page_hidden();
+        for i in 0..self.slots.len() {
+            let stalled = self.slots[i].as_mut().is_some_and(|s| {
+                s.ready
+                    && !s.holds.is_empty()
+                    && s.heartbeat.verdict(now, s.heard_ms, hidden, false)
+                        == Some(Replaced::Stalled)
+            });
+            if stalled {
+                self.lose(this, i, "a batch worker stopped answering");
             }
         }
     }
@@ -227,11 +238,11 @@ impl State {
                 s.on_reply(i, r);
             }
         });
-        let st = this.clone();
+        let (st, this2) = (this.clone(), this.clone());
         on_worker_error(&w, move |m| {
             let mut s = st.borrow_mut();
             if s.births[i] == birth {
-                s.on_error(i, format!("a batch worker failed: {m}"));
+                s.lose(&this2, i, &format!("a batch worker failed: {m}"));
             }
         });
         self.slots[i] = Some(Slot {
@@ -239,6 +250,8 @@ impl State {
             ready: false,
             ready_at: None,
             holds: VecDeque::new(),
+            heard_ms: worker::now_ms(),
+            heartbeat: Heartbeat::with_floor(STALL_FLOOR_MS),
         });
         Ok(())
     }
@@ -333,9 +346,12 @@ impl PoolJob {
         Some(Self { id, len })
     }
 
-    /// Hand each outcome that arrived since the previous call to `done`.
+    /// Hand each outcome that arrived since the previous call to `done` (and replace the
+    /// workers that stopped answering).
     pub(super) fn poll(&self, mut done: impl FnMut(usize, Outcome)) {
-        let arrived = pool()
+        let this = pool();
+        this.borrow_mut().check_stalls(&this);
+        let arrived = this
             .borrow_mut()
             .job(self.id)
             .map(|q| std::mem::take(&mut q.arrived))
