@@ -4,6 +4,8 @@
 // worker that does die loses nothing: its run goes on from the page's latest checkpoint
 // (src/sim/live/resume.rs).
 
+import { registerBudgetTests } from './budget.mjs';
+
 /** Click the canvas and give it the keyboard (the speed keys act on it). */
 async function focusCanvas(p) {
   const box = await p.page.locator('#kiteloop_canvas').boundingBox();
@@ -16,39 +18,9 @@ async function focusCanvas(p) {
  * `deps`: the runner's helpers and settings (run.mjs passes them all).
  */
 export function registerLaptopTests(deps) {
-  const { test, assert, openPage, log, sleep } = deps;
-  // Seconds of Flight at x1 under throttling, and the throttling rate.
-  const FLY_S = 60;
-  const RATE = 6;
-
-  test(`laptop: ${FLY_S} s of Flight at x1 with the CPU throttled ${RATE}x replace no worker`, async ({ browser, url }) => {
-    const p = await openPage(browser, url, { label: 'laptop' });
-    try {
-      const s0 = await p.waitState((s) => s.worker === true && s.sim_time_s > 0.5, 'flying on the worker');
-      assert(s0.speed === 'x1', `speed ${s0.speed}, not x1`);
-      assert(s0.worker_replaced_reason === null, `a reason already: ${s0.worker_replaced_reason}`);
-      assert(typeof s0.hidden_s === 'number' && s0.hidden_s >= 0, `hidden_s ${s0.hidden_s}`);
-      const cdp = await p.page.context().newCDPSession(p.page);
-      await cdp.send('Emulation.setCPUThrottlingRate', { rate: RATE });
-      const t0 = Date.now();
-      let s = s0;
-      while (Date.now() - t0 < FLY_S * 1000) {
-        await sleep(5000);
-        s = await p.state();
-        assert(s.worker_restarts === 0,
-          `a worker was replaced (${s.worker_replaced_reason}) after ${((Date.now() - t0) / 1e3).toFixed(0)} s`);
-      }
-      await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
-      const flown = s.sim_time_s - s0.sim_time_s;
-      assert(flown > FLY_S / 4, `only ${flown.toFixed(1)} s flown in ${FLY_S} s`);
-      assert(s.worker === true, 'no longer on a worker');
-      log(`  ${RATE}x throttled: ${flown.toFixed(1)} s flown in ${FLY_S} s, 0 workers replaced`);
-      await p.finish();
-    } catch (e) {
-      await p.close();
-      throw e;
-    }
-  }, { timeout: (FLY_S + 60) * 1000 });
+  const { test, assert, openPage, log } = deps;
+  // The throttled budget (the issue's figures at 6x and 4x): e2e/budget.mjs.
+  registerBudgetTests(deps);
 
   test('laptop: a terminated live worker\'s run goes on from its checkpoint with its averages', async ({ browser, url }) => {
     const p = await openPage(browser, url, { label: 'laptop-resume' });
@@ -62,23 +34,28 @@ export function registerLaptopTests(deps) {
       // The live worker is the one that started first (the pool's start later, for jobs).
       await workers[0].evaluate(() => self.close()).catch(() => {});
       const killed = (await p.state()).sim_time_s;
-      const seen = [];
+      // The status lags the worker by a quarter second (2.5 s of flight at x10): the
+      // latest time before the loss is the last one shown before the page noticed.
+      let before = killed;
       const s1 = await p.waitState((s) => {
-        seen.push(s.sim_time_s);
-        return s.worker_restarts >= 1;
+        if (s.worker_restarts >= 1) return true;
+        before = Math.max(before, s.sim_time_s);
+        return false;
       }, 'the page noticing the dead worker', 20_000);
+      const seen = [s1.sim_time_s];
       assert(s1.worker_replaced_reason === 'stalled', `reason ${JSON.stringify(s1.worker_replaced_reason)}`);
       assert(s1.restarts === s0.restarts, `the run restarted: ${s0.restarts} -> ${s1.restarts}`);
       const from = s1.resumed_from_s;
       // Checkpoints come about once a second of wall time: 10 s of flight at x10.
-      assert(typeof from === 'number' && from > 0 && from <= killed + 1e-9 && from >= killed - 15,
-        `resumed from ${from} s; the worker was closed at ${killed.toFixed(1)} s`);
+      // (The status's time is the latest outputs', of the state one 1 ms step before.)
+      assert(typeof from === 'number' && from > 0 && from <= before + 0.0015 && from >= killed - 15,
+        `resumed from ${from} s; the worker was closed at ${killed.toFixed(1)} s, last seen at ${before.toFixed(1)} s`);
       const s2 = await p.waitState((s) => {
         seen.push(s.sim_time_s);
         return s.worker === true && s.sim_time_s > killed + 5;
       }, 'flying on past the loss on a new worker', 30_000);
       const lowest = Math.min(...seen);
-      assert(lowest >= from - 1e-9, `the time went back to ${lowest.toFixed(2)} s (resumed from ${from.toFixed(2)} s)`);
+      assert(lowest >= from - 0.0015, `the time went back to ${lowest.toFixed(2)} s (resumed from ${from.toFixed(2)} s)`);
       assert(s2.cycles >= s0.cycles, `averages lost: ${s0.cycles} loops before, ${s2.cycles} after`);
       assert(s2.worker_restarts === 1, `${s2.worker_restarts} workers replaced`);
       log(`  worker closed at ${killed.toFixed(1)} s, resumed from ${from.toFixed(1)} s; ${s0.cycles} -> ${s2.cycles} loops`);
