@@ -48,20 +48,25 @@ fn an_egui_click_shows_in_the_text_layer() {
     );
 }
 
-/// A replaced simulation worker restarts the run; the text layer says it in the status bar's
-/// one short sentence, once (not "Restarted: …" as well).
+/// A replaced simulation worker's run goes on from its checkpoint; the text layer says it
+/// in the status bar's one short sentence, once.
 #[test]
 fn a_replaced_worker_is_said_once_in_one_short_sentence() {
     use kiteloop::app::engine::heartbeat::Replaced;
+    use kiteloop::app::engine::live::WorkerLost;
     use kiteloop::app::i18n::files::Files;
     let mut h = paused("");
     let before = h.state().access().announcements;
-    h.state_mut().worker_replaced(Replaced::Stalled);
+    h.state_mut().worker_replaced(WorkerLost {
+        why: Replaced::Stalled,
+        resumed_from_s: 37.2,
+    });
     h.run();
     std::thread::sleep(std::time::Duration::from_millis(1100));
     h.run();
     assert_eq!(h.state().access().announcements, before + 1);
-    assert_eq!(h.state().access().live_text(), Files::WorkerStopped.t());
+    let said = Files::WorkerStopped.fill(&[("t", &"37")]);
+    assert_eq!(h.state().access().live_text(), said);
 }
 
 #[test]

@@ -11,8 +11,8 @@
 //!
 //! **A hidden page pauses the clock.** While the page is hidden (a background tab, a
 //! minimised window, a closed lid) no run steps, and the first frame after it shows adds no
-//! time; any other gap between frames adds at most 100 ms (a laptop waking from sleep, a
-//! tab the browser froze). So a run never jumps ahead by the time the class was away, and
+//! time; any other gap between frames adds at most a second ([`MAX_FRAME_S`]: a laptop
+//! waking from sleep, a tab the browser froze). So a run never jumps ahead by the time the class was away, and
 //! never falls behind either: it is where it was left, with its averages, and nothing is
 //! said on return because nothing was lost (the status counts the time hidden,
 //! `hidden_s`). A worker is not declared dead while the page is hidden or on waking
@@ -30,6 +30,10 @@ use web_time::Instant;
 
 /// Live run sets kept at once (the showing one and those of tabs shown before).
 const SLOTS: usize = 3;
+/// The most wall time one frame adds to the clock, s: a slow laptop drawing two frames a
+/// second (software WebGL at 4× throttling) still flies in real time, and a gap longer than
+/// this is a sleep or a frozen tab, not time to catch up on.
+const MAX_FRAME_S: f64 = 1.0;
 
 /// The live runs and their clock.
 pub struct Pipeline {
@@ -145,6 +149,17 @@ impl Pipeline {
         }
     }
 
+    /// Take `dt_s` of simulated time at once while paused (the Step control); nothing while
+    /// playing or crashed.
+    pub fn step_paused(&mut self, dt_s: f64) {
+        let paused = !self.running;
+        let run = self.live_mut();
+        if paused && run.crashed().is_none() {
+            let n = (dt_s / run.params().sim.dt_s).round() as u64;
+            run.advance(n, || false);
+        }
+    }
+
     /// A new speed.
     pub fn set_speed(&mut self, s: Speed) {
         self.speed = s;
@@ -164,7 +179,7 @@ impl Pipeline {
             .last_frame
             .filter(|_| !hidden && !self.was_hidden)
             .map_or(0.0, |t| now.duration_since(t).as_secs_f64())
-            .min(0.1);
+            .min(MAX_FRAME_S);
         self.last_frame = Some(now);
         self.was_hidden = hidden;
         let dt = self.live().params().sim.dt_s;
@@ -325,11 +340,11 @@ mod tests {
         }
         let back = p.live().output().time_s;
         assert!((back - shown - 1.0).abs() < 0.01, "one more second: {back}");
-        // A laptop asleep for an hour between two frames: at most 100 ms.
+        // A laptop asleep for an hour between two frames: at most a second.
         p.simulate_seen(ms(601_500 + 1000 + 3_600_000), false, false, false);
         let woke = p.live().output().time_s;
         assert!(
-            woke - back <= 0.1 + 1e-9,
+            woke - back <= MAX_FRAME_S + 1e-9,
             "the sleep added {} s",
             woke - back
         );
