@@ -88,9 +88,9 @@ export function registerBudgetTests(deps) {
     const rate = (s.sim_time_s - s0.sim_time_s) / wall;
     const h = await v.heaps();
     log(`  ${label}: ${rate.toFixed(3)}x real time over ${wall.toFixed(0)} s, 0 workers replaced; heaps JS ${(h.js / 1e6).toFixed(1)} MB + page wasm ${(h.page_wasm / 1e6).toFixed(1)} MB + worker wasm ${(h.worker_wasm / 1e6).toFixed(1)} MB, peak ${(peak / 1e6).toFixed(1)} MB`);
-    assert(rate >= MIN_RATE, `${label}: ${rate.toFixed(3)}x real time at x1, under ${MIN_RATE}`);
     assert(peak < HEAP_BYTES, `${label}: heaps ${(peak / 1e6).toFixed(0)} MB, over ${HEAP_BYTES / 1e6} MB`);
-    return s;
+    // The rate is held after every figure of the test is logged.
+    return () => assert(rate >= MIN_RATE, `${label}: ${rate.toFixed(3)}x real time at x1, under ${MIN_RATE}`);
   }
 
   test(`laptop budget at 6x: first frame within 6 s on 10 Mbit/s, Flight at x1 keeps real time, the lesson 5 verdict`, async ({ browser }) => {
@@ -101,7 +101,7 @@ export function registerBudgetTests(deps) {
       const first = await v.page.evaluate(() => window.__firstStatusMs);
       log(`  6x CPU, 10 Mbit/s: first frame after ${first.toFixed(0)} ms (goal ${FIRST_FRAME_GOAL_MS} ms: ${first <= FIRST_FRAME_GOAL_MS ? 'met' : 'NOT met'})`);
       assert(first <= FIRST_FRAME_GUARD_MS, `first frame after ${first.toFixed(0)} ms at 6x, over ${FIRST_FRAME_GUARD_MS} ms`);
-      await flyAtX1(v, FLY_S, '6x Flight');
+      const flightRate = await flyAtX1(v, FLY_S, '6x Flight');
       // Lesson 5 (the Compare verdict), opened from its link on the same page.
       const t0 = Date.now();
       await v.page.evaluate(() => { location.hash = 'lesson=5'; });
@@ -109,6 +109,7 @@ export function registerBudgetTests(deps) {
         Math.abs(s.compare.difference_pct) > 2 * s.compare.standard_error_pct, 'the lesson 5 verdict', 240_000);
       assert(s.worker_restarts === 0, `a worker was replaced (${s.worker_replaced_reason})`);
       log(`  6x lesson 5: verdict after ${((Date.now() - t0) / 1e3).toFixed(0)} s wall, ${s.compare.sim_time_s.toFixed(0)} s flown: ${s.compare.verdict}`);
+      flightRate();
     } finally {
       await v.close();
       await srv.close();
@@ -117,14 +118,16 @@ export function registerBudgetTests(deps) {
 
   test(`laptop budget at 4x: Compare and Towing at x1 keep real time`, async ({ browser }) => {
     const srv = await startServer({ root: DIST, port: 0, gzip: true });
+    const rates = [];
     for (const view of ['compare', 'towing']) {
       const v = await visit(browser, srv.url, 4, `view=${view}`);
       try {
-        await flyAtX1(v, FLY_S, `4x ${view}`);
+        rates.push(await flyAtX1(v, FLY_S, `4x ${view}`));
       } finally {
         await v.close();
       }
     }
     await srv.close();
+    rates.forEach((held) => held());
   }, { timeout: (2 * FLY_S + 180) * 1000 });
 }

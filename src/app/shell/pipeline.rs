@@ -225,8 +225,11 @@ impl Pipeline {
         self.step_debt -= n;
         for r in &mut self.slots {
             r.set_free(false);
-            // Could not keep up: drop the backlog instead of spiralling.
-            if r.in_worker() && r.crashed().is_none() && (r.backlog() as f64) < 0.25 * f / dt {
+            // Could not keep up: drop the steps instead of spiralling. The backlog is the
+            // latest delta's, which may predate the previous frame's steps: on a slow page
+            // (frames half a second apart) up to two frames' steps are not a spiral.
+            let room = f / dt * (0.25f64).max(2.0 * dt_wall);
+            if r.in_worker() && r.crashed().is_none() && (r.backlog() as f64) < room {
                 r.advance(n as u64, || true);
             }
         }
