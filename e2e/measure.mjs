@@ -103,11 +103,11 @@ async function measureStudy(page, state) {
   await sleep(300);
   await page.keyboard.press('Enter');
   let s = await state();
-  while (s.study.state !== 'done' && Date.now() - t < 300_000) {
+  while (s.reproduce.state !== 'done' && Date.now() - t < 300_000) {
     await sleep(500);
     s = await state();
   }
-  console.log(JSON.stringify({ study: s.study, page_wall_s: (Date.now() - t) / 1000, fps: s.fps }, null, 2));
+  console.log(JSON.stringify({ reproduce: s.reproduce, page_wall_s: (Date.now() - t) / 1000, fps: s.fps }, null, 2));
 }
 
 async function measureSpeed(page, state) {

@@ -261,18 +261,18 @@ export function registerShippingTests(deps) {
       await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
       // P shows the Reproduce tab with its run button focused; Enter runs the study.
       await p.page.keyboard.press('p');
-      await p.waitState((s) => s.tab === 'study', 'offline: P shows the Reproduce tab');
+      await p.waitState((s) => s.tab === 'reproduce', 'offline: P shows the Reproduce tab');
       // The run button takes the keyboard focus in the tab's first frames (as in the study
       // test); a loaded machine may draw them late, so Enter is pressed again while the study
       // has not started (at most 5 times, 2 s apart).
       await sleep(500);
       for (let i = 0; i < 5; i++) {
         await p.page.keyboard.press('Enter');
-        const started = await p.waitState((s) => s.study && s.study.state !== 'idle', 'offline: Enter starts the study', 2_000).catch(() => null);
+        const started = await p.waitState((s) => s.reproduce && s.reproduce.state !== 'idle', 'offline: Enter starts the study', 2_000).catch(() => null);
         if (started) break;
       }
-      const done = await p.waitState((s) => s.study && ['done', 'failed'].includes(s.study.state), 'offline: study done', 120_000);
-      const st = done.study;
+      const done = await p.waitState((s) => s.reproduce && ['done', 'failed'].includes(s.reproduce.state), 'offline: study done', 120_000);
+      const st = done.reproduce;
       assert(st.state === 'done' && st.findings_reproduced === 4, `offline study: ${JSON.stringify(st)}`);
       for (const r of st.runs) {
         const want = STUDY_MEANS_N[`${r.case} ${r.direction} ${r.model}`];

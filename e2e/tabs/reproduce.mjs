@@ -16,17 +16,17 @@ export function registerReproduceTests(deps) {
       await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
       await p.page.keyboard.press('p');
       // P only shows the tab (it used to start the runs from anywhere, stopping the flight).
-      const shown = await p.waitState((s) => s.tab === 'study', 'the Reproduce tab', 15_000);
-      assert(shown.study.state === 'idle', `P started the study: ${JSON.stringify(shown.study)}`);
+      const shown = await p.waitState((s) => s.tab === 'reproduce', 'the Reproduce tab', 15_000);
+      assert(shown.reproduce.state === 'idle', `P started the study: ${JSON.stringify(shown.reproduce)}`);
       // The tab's run button has the keyboard focus: Enter presses it.
       await sleep(300);
       await p.page.keyboard.press('Enter');
-      const running = await p.waitState((s) => s.study && s.study.state !== 'idle', 'study started', 15_000);
-      if (running.study.state === 'running') {
-        assert(running.study.in_workers === true, `study not on workers: ${JSON.stringify(running.study)}`);
+      const running = await p.waitState((s) => s.reproduce && s.reproduce.state !== 'idle', 'study started', 15_000);
+      if (running.reproduce.state === 'running') {
+        assert(running.reproduce.in_workers === true, `study not on workers: ${JSON.stringify(running.reproduce)}`);
       }
-      const done = await p.waitState((s) => s.study && ['done', 'failed'].includes(s.study.state), 'study done', 120_000);
-      const st = done.study;
+      const done = await p.waitState((s) => s.reproduce && ['done', 'failed'].includes(s.reproduce.state), 'study done', 120_000);
+      const st = done.reproduce;
       assert(st.state === 'done', `study failed: ${JSON.stringify(st)}`);
       assert(st.findings_reproduced === 4, `findings reproduced ${st.findings_reproduced}, expected 4 (as the CLI)`);
       assert(st.rows_within_3pct === 0, `rows within 3 % ${st.rows_within_3pct}, expected 0 (as the CLI)`);
@@ -59,7 +59,7 @@ export function registerReproduceTests(deps) {
 
   /** Open `hash` (and `query`), wait for the Validation section's two checks, return the status. */
   async function validated(p, what) {
-    await p.waitState((s) => s.tab === 'study' && s.validation && s.validation.state !== 'idle', `${what}: the checks started on open`, 60_000);
+    await p.waitState((s) => s.tab === 'reproduce' && s.validation && s.validation.state !== 'idle', `${what}: the checks started on open`, 60_000);
     const done = await p.waitState((s) => ['done', 'failed'].includes(s.validation.state), `${what}: both checks done`, 240_000);
     assert(done.validation.state === 'done', `${what}: the checks failed: ${done.validation.error}`);
     return done.validation;

@@ -3,8 +3,8 @@
 //!
 //! - `shell/`: [`KiteApp`], the frame, the top and status bars, the Learn panel, the dialogs,
 //!   the status element, the permalink and the platform (`web`/`native`);
-//! - `tabs/`: one folder per tab (Flight, Compare, Explore, Reproduce), each owning its view
-//!   and its state; tabs never import each other;
+//! - `tabs/`: one folder per tab (Flight, Compare, Explore, Towing, Reproduce), each owning
+//!   its view, its state and its lesson words; tabs never import each other;
 //! - `widgets/`: what two tabs share (the sphere, plots, sliders, legends, the controls panel);
 //!   widgets never import tabs;
 //! - `tab`: the vocabulary ([`Shared`], the tab trait), on `control` (a control as data,

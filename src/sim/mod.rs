@@ -1,6 +1,9 @@
 //! The simulation core: the paper's 3-DOF point-mass kite on the flight sphere, the
-//! Houska–Diehl baseline, the PID figure-eight controller and phase averaging.
-//! Depends on glam and serde only; no UI types.
+//! Houska–Diehl baseline, the PID figure-eight controller and phase averaging, and what is
+//! built on them (comparisons, fatigue, sweeps, polars, the ship, the real wind).
+//! No UI types: glam and serde for the state and its files, libm and rand_pcg for the
+//! turbulence's portable maths and seeded phases, strsim for naming the key a mistyped one
+//! meant, and rayon (natively) for sweeps.
 
 pub mod batch;
 pub mod compare;

@@ -286,8 +286,8 @@ fn number_keys_pick_the_speed_and_p_shows_the_study_tab() {
     }
     h.key_press(egui::Key::P);
     h.step();
-    assert_eq!(h.state().status_json()["study"]["state"], "idle");
-    assert_eq!(h.state().status_json()["tab"], "study");
+    assert_eq!(h.state().status_json()["reproduce"]["state"], "idle");
+    assert_eq!(h.state().status_json()["tab"], "reproduce");
 }
 
 #[test]
@@ -338,14 +338,14 @@ fn p_from_the_flight_tab_shows_the_study_without_starting_it() {
     h.step();
     h.step();
     let st = h.state().status_json();
-    assert_eq!(st["tab"], "study");
-    assert_eq!(st["study"]["state"], "idle");
+    assert_eq!(st["tab"], "reproduce");
+    assert_eq!(st["reproduce"]["state"], "idle");
     assert!(h.state().running(), "P paused the flight");
     // The tab's button starts them; it has the keyboard focus, so Enter presses it.
     assert!(h.get_by_label_contains("Run the 8 cases").is_focused());
     h.key_press(egui::Key::Enter);
     h.step();
-    assert_eq!(h.state().status_json()["study"]["state"], "running");
+    assert_eq!(h.state().status_json()["reproduce"]["state"], "running");
 }
 
 /// Space on a focused button presses the button (as in any page) and does not pause.

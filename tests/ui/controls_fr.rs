@@ -35,7 +35,7 @@ const ALWAYS: [Ctl; 22] = [
     Ctl::TabFlight,
     Ctl::TabCompareWide,
     Ctl::TabExplore,
-    Ctl::TabStudyWide,
+    Ctl::TabReproduceWide,
     Ctl::LightTheme,
     Ctl::LargeText,
     Ctl::KeysButton,

@@ -27,7 +27,7 @@ fn finished(hash: &str, steps: usize) -> Harness<'static, KiteApp> {
 }
 
 /// The messages always drawn on the Explore tab before a sweep ran (on a wide screen).
-const ALWAYS: [Ex; 16] = [
+const ALWAYS: [Ex; 15] = [
     Ex::Heading,
     Ex::Sweep,
     Ex::Presets,
@@ -38,7 +38,6 @@ const ALWAYS: [Ex; 16] = [
     Ex::SecondKey,
     Ex::Directions,
     Ex::Models,
-    Ex::Seed,
     Ex::EachRun,
     Ex::Discarding,
     Ex::Run,

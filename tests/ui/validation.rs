@@ -41,7 +41,7 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     h.step();
     assert_eq!(
         h.state().tab(),
-        "study",
+        "reproduce",
         "view=reproduce shows the Reproduce tab"
     );
     let v = validation(&h);
@@ -81,7 +81,7 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     assert_eq!(f["computed"], f["expected"]);
     assert_eq!(f["steps"], 1_000_000);
     // The study's own part is untouched.
-    assert_eq!(h.state().status_json()["study"]["state"], "idle");
+    assert_eq!(h.state().status_json()["reproduce"]["state"], "idle");
     h.step();
 
     let acado = |l| verdict(l, Va::AcadoName, Va::Passed);
@@ -114,7 +114,7 @@ fn the_button_starts_the_checks_and_the_study_tab_answers_to_both_names() {
     for hash in ["#view=reproduce", "#view=study"] {
         let mut h = harness(KiteApp::new_with_hash(hash));
         h.step();
-        assert_eq!(h.state().tab(), "study", "{hash}");
+        assert_eq!(h.state().tab(), "reproduce", "{hash}");
         assert_eq!(
             validation(&h)["state"],
             "idle",

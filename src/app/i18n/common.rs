@@ -11,6 +11,9 @@ crate::catalogue! {
         LearnTip => "Guided lessons: each step sets the app up and asks one question (key L)",
             "Leçons guidées : chaque étape prépare l'application et pose une question (touche L)";
         DirDown => "down-loops", "boucles descendantes";
+        /// Where a batch job runs (its progress line).
+        OnWorker => "on {n} worker thread", "sur {n} fil de calcul";
+        OnWorkers => "on {n} worker threads", "sur {n} fils de calcul";
         DirUp => "up-loops", "boucles montantes";
         ModelSeed => "the paper's model", "le modèle de l'article";
         ModelHd => "Houska–Diehl", "Houska–Diehl";
@@ -41,11 +44,32 @@ impl Common {
         }
     }
 
+    /// The words of a loop direction given by its key (`"down"`, `"up"`: a sweep's or a
+    /// polar's row).
+    pub fn direction_key(d: &str) -> Common {
+        let up = d == crate::sim::Direction::Up.as_str();
+        Common::direction(if up {
+            crate::sim::Direction::Up
+        } else {
+            crate::sim::Direction::Down
+        })
+    }
+
     /// The words of a kite model ("the paper's model", "Houska–Diehl").
     pub fn model(m: crate::sim::Model) -> Common {
         match m {
             crate::sim::Model::Seed => Common::ModelSeed,
             crate::sim::Model::HouskaDiehl => Common::ModelHd,
         }
+    }
+
+    /// The words of a kite model given by its key (`"seed"`, `"houska-diehl"`: a row's).
+    pub fn model_key(m: &str) -> Common {
+        let hd = m == crate::sim::Model::HouskaDiehl.as_str();
+        Common::model(if hd {
+            crate::sim::Model::HouskaDiehl
+        } else {
+            crate::sim::Model::Seed
+        })
     }
 }

@@ -97,15 +97,15 @@ crate::catalogue! {
         TabCompare => "Compare", "Comparer";
         TabCompareWide => "Compare down/up", "Comparer";
         TabExplore => "Explore", "Explorer";
-        TabStudy => "Paper study", "L'article";
-        TabStudyWide => "Reproduce the paper", "Reproduire l'article";
+        TabReproduce => "Paper study", "L'article";
+        TabReproduceWide => "Reproduce the paper", "Reproduire l'article";
         TabFlightTip => "The live flight with its plots and controls (key F)",
             "Le vol en direct avec ses courbes et ses réglages (touche F)";
         TabCompareTip => "Down-loops and up-loops side by side (key C)",
             "Boucles descendantes et boucles montantes côte à côte (touche C)";
         TabExploreTip => "Try many settings at once: vary one or two of them (key E)",
             "Essayer de nombreux réglages d'un coup\u{a0}: en faire varier un ou deux (touche E)";
-        TabStudyTip => "What the paper found and what this simulation finds (key P)",
+        TabReproduceTip => "What the paper found and what this simulation finds (key P)",
             "Ce que l'article a trouvé et ce que trouve cette simulation (touche P)";
         Progress => "{label} ({pct} %)", "{label} ({pct}\u{a0}%)";
         More => "More", "Plus";
@@ -150,7 +150,7 @@ crate::catalogue! {
             "afficher l'onglet Comparer\u{a0}: boucles descendantes et boucles montantes côte à côte";
         ScExplore => "show the Explore tab: try many settings at once",
             "afficher l'onglet Explorer\u{a0}: essayer de nombreux réglages d'un coup";
-        ScStudy => "show the Reproduce-the-paper tab (its button starts the runs)",
+        ScReproduce => "show the Reproduce-the-paper tab (its button starts the runs)",
             "afficher l'onglet Reproduire l'article (son bouton lance les vols)";
         ScLearn => "open or close the guided lessons (Learn)", "ouvrir ou fermer les leçons guidées (Apprendre)";
         ScSound => "sound on or off: the pitch follows the traction, a tick per loop", "son activé ou coupé\u{a0}: la hauteur suit la traction, un clic par boucle";

@@ -1,7 +1,5 @@
-//! Messages of the Explore tab (the sweep form, its progress, best point, plots and rows),
-//! and the number formats its plots, table and fields use in the page's language.
+//! Messages of the Explore tab (the sweep form, its progress, best point, plots and rows).
 
-use super::{lang, num, Lang};
 use crate::sim::sweep::Metric;
 use crate::sim::{Direction, Model};
 
@@ -39,10 +37,8 @@ crate::catalogue! {
         DownTip => "Fly every point as down-loops", "Voler chaque point en boucles descendantes";
         UpTip => "Fly every point as up-loops", "Voler chaque point en boucles montantes";
         Models => "models:", "modèles :";
-        Seed => "the paper's model", "modèle de l'article";
         SeedTip => "The paper's model: lift, drag and yaw depend on the yaw rate (eq. 5)",
             "Le modèle de l'article\u{a0}: portance, traînée et lacet dépendent de la vitesse de lacet (éq. 5)";
-        Hd => "Houska–Diehl", "Houska–Diehl";
         HdTip => "The Houska–Diehl baseline model", "Le modèle de référence de Houska–Diehl";
         EachRun => "each run", "chaque vol";
         Discarding => "discarding the first", "sans compter les premières";
@@ -63,8 +59,6 @@ crate::catalogue! {
         ProgressTip => "Share of the sweep's runs done", "Part des vols du balayage terminés";
         Eta => ", about {s} s left", ", encore environ {s} s";
         OnPage => "on the page", "sur la page";
-        OnWorker => "on {n} worker thread", "sur {n} fil de calcul";
-        OnWorkers => "on {n} worker threads", "sur {n} fils de calcul";
         Running => "{known} of {all} runs done {where}{eta}", "{known} vols sur {all} terminés {where}{eta}";
         Done => "{all} runs done in {s} s", "{all} vols terminés en {s} s";
         Cancelled => "cancelled after {known} of {all} runs", "annulé après {known} vols sur {all}";
@@ -85,8 +79,6 @@ crate::catalogue! {
         EdgeLowest => "{key}: the lowest value tried", "{key} : la plus petite valeur essayée";
         Growing => "growing", "croître";
         Falling => "falling", "baisser";
-        BestSeed => "the paper's model", "modèle de l'article";
-        BestHd => "Houska–Diehl model", "modèle de Houska–Diehl";
         FlyThis => "Fly this", "Faire voler ce point";
         FlyThisTip => "Load the best point's parameters into the Flight and Compare tabs and fly it",
             "Charger les paramètres du meilleur point dans les onglets Vol et Comparer et le faire voler";
@@ -154,14 +146,6 @@ impl Ex {
         }
     }
 
-    /// A model's name in the form, the legend and the heat map's choice.
-    pub fn model(m: Model) -> Ex {
-        match m {
-            Model::Seed => Ex::Seed,
-            Model::HouskaDiehl => Ex::Hd,
-        }
-    }
-
     /// A row's direction (`"down"`, `"up"`) in the table's cell.
     pub fn cell_direction(d: &str) -> Ex {
         if d == Direction::Up.as_str() {
@@ -181,86 +165,10 @@ impl Ex {
     }
 }
 
-/// A row's direction (`"down"`, `"up"`) as a whole phrase ("down-loops").
-pub fn direction_name(d: &str) -> super::common::Common {
-    use super::common::Common;
-    if d == Direction::Up.as_str() {
-        Common::DirUp
-    } else {
-        Common::DirDown
-    }
-}
-
-/// `x` written in full as Rust does (`50`, `0.5`), with the language's decimal separator:
-/// the values of a sweep's keys, which have as many digits as the user gave.
-pub fn value(x: f64) -> String {
-    value_in(lang(), x)
-}
-
-/// [`value`] in `lang`.
-pub fn value_in(lang: Lang, x: f64) -> String {
-    let s = x.to_string();
-    match lang {
-        Lang::En => s,
-        Lang::Fr => s.replace('.', ","),
-    }
-}
-
-/// A plot's tick label as egui_plot writes it (the decimals its grid step needs), with the
-/// language's decimal separator.
-pub fn tick(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
-    let decimals = (-mark.step_size.log10().round() as usize).min(16);
-    num(mark.value, decimals)
-}
-
-/// A number field's text as egui writes it, with the language's decimal separator (for
-/// `DragValue::custom_formatter`).
-pub fn field_text(x: f64, decimals: std::ops::RangeInclusive<usize>) -> String {
-    let s = egui::emath::format_with_decimals_in_range(x, decimals);
-    match lang() {
-        Lang::En => s,
-        Lang::Fr => s.replace('.', ","),
-    }
-}
-
-/// A number typed into a field, with a decimal point or comma (for
-/// `DragValue::custom_parser`); spaces are ignored and `−` is a minus, as egui's own parser does.
-pub fn parse_field(text: &str) -> Option<f64> {
-    let t: String = text
-        .chars()
-        .filter(|c| !c.is_whitespace())
-        .map(|c| match c {
-            '−' => '-',
-            ',' => '.',
-            c => c,
-        })
-        .collect();
-    t.parse().ok()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn values_and_fields_follow_the_language() {
-        assert_eq!(value_in(Lang::En, 0.5), "0.5");
-        assert_eq!(value_in(Lang::Fr, 0.5), "0,5");
-        assert_eq!(value_in(Lang::Fr, 50.0), "50");
-        assert_eq!(parse_field("1,25"), Some(1.25));
-        assert_eq!(parse_field(" −2.5 "), Some(-2.5));
-        assert_eq!(parse_field("1 000"), Some(1000.0));
-        assert_eq!(parse_field("x"), None);
-    }
-
-    #[test]
-    fn field_text_in_english_is_egui_s() {
-        super::super::set_lang(Lang::En);
-        assert_eq!(field_text(1.25, 1..=3), "1.25");
-        super::super::set_lang(Lang::Fr);
-        assert_eq!(field_text(1.25, 1..=3), "1,25");
-        super::super::set_lang(Lang::En);
-    }
+    use crate::app::i18n::Lang;
 
     #[test]
     fn the_metric_names_match_the_core_s_in_english() {

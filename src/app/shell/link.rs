@@ -56,11 +56,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn view_reproduce_opens_the_study_tab() {
+    fn view_reproduce_and_its_older_name_study_open_the_reproduce_tab() {
         let mut tabs = Registry::new(crate::app::tabs::all());
         for hash in ["#view=reproduce", "view=study"] {
             let o = read(&mut tabs, hash);
-            assert_eq!(o.tab, "study", "{hash}");
+            assert_eq!(o.tab, "reproduce", "{hash}");
             assert!(o.warnings.is_empty(), "{hash}: {:?}", o.warnings);
         }
         let o = read(&mut tabs, "#view=reproduced");

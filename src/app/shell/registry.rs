@@ -116,8 +116,8 @@ mod tests {
     #[test]
     fn a_tab_is_found_by_its_key_or_its_other_link_names() {
         let tabs = Registry::new(crate::app::tabs::all());
-        assert_eq!(tabs.find("study"), Some("study"));
-        assert_eq!(tabs.find("reproduce"), Some("study"));
+        assert_eq!(tabs.find("study"), Some("reproduce"));
+        assert_eq!(tabs.find("reproduce"), Some("reproduce"));
         assert_eq!(tabs.find("compare"), Some("compare"));
         assert_eq!(tabs.find("nope"), None);
         let names = tabs.view_names();
@@ -127,6 +127,6 @@ mod tests {
             &keys[..],
             "the keys first, in the bar's order"
         );
-        assert!(names.contains(&"reproduce"), "{names:?}");
+        assert!(names.contains(&"study"), "{names:?}");
     }
 }

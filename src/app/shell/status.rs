@@ -1,6 +1,6 @@
 //! The status line: a sentence for people and screen readers, and a JSON state for tests,
 //! both written to the page's `#kite-status` element (see `web.rs`) about four times a
-//! second; plus the frame-rate and simulation-rate meter.
+//! second (the frame-rate and simulation-rate meter it reports is `engine/meter.rs`).
 
 pub use super::sentence::sentence;
 use super::KiteApp;
@@ -341,12 +341,12 @@ mod tests {
         assert!(v["crashed"].is_null());
         assert!(v["warnings"].is_array());
         assert_eq!(v["tab"], "flight");
-        assert_eq!(v["study"]["state"], "idle");
+        assert_eq!(v["reproduce"]["state"], "idle");
         assert_eq!(v["explore"]["state"], "idle");
         // The Reproduce tab's Validation section, under its own name.
         assert_eq!(v["validation"]["state"], "idle");
         assert!(v["validation"]["acado"].is_null());
-        assert!(v["study"].get("validation").is_none());
+        assert!(v["reproduce"].get("validation").is_none());
         assert!(v["explore"]["rows"].as_array().unwrap().is_empty());
         assert_eq!(v["theme"], "dark");
         for k in ["sim", "ui", "eframe", "max_budget"] {

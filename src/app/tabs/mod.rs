@@ -19,6 +19,6 @@ pub fn all() -> Vec<Box<dyn Tab>> {
         Box::new(compare::CompareView::new(&p)),
         Box::new(explore::ExploreView::new(&p)),
         Box::new(towing::TowingView::default()),
-        Box::new(reproduce::StudyView::default()),
+        Box::new(reproduce::ReproduceView::default()),
     ]
 }

@@ -6,7 +6,7 @@
 
 use crate::app::control::Control;
 use crate::app::i18n::controls::{capitalised, value_text, Ctl};
-use crate::app::i18n::explore::{field_text, parse_field};
+use crate::app::i18n::numbers::{field_text, parse_field};
 use crate::app::i18n::params::param_text;
 use crate::app::tab::{Action, Shared};
 use crate::app::widgets::control_sets::{

@@ -2,8 +2,8 @@
 //! signal, and phase-averaged traction curves over the period.
 
 use crate::app::engine::live::{Series, WINDOW_S};
-use crate::app::i18n::explore::tick;
 use crate::app::i18n::flight::Fl;
+use crate::app::i18n::numbers::tick;
 use crate::app::i18n::{kn, num};
 use crate::app::widgets::theme::{self, RUNNING_MEAN, SECOND_SIGNAL, THEORY};
 use crate::sim::numbers::{nice_step, Round};

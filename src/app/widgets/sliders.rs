@@ -9,7 +9,7 @@ pub use crate::app::control::Shown;
 use crate::app::control::{nice_step, Control, Does, Kind};
 use crate::app::i18n::controls::{allowed, capitalised, value_text, Ctl};
 use crate::app::i18n::params::param_text;
-use crate::app::i18n::{explore::field_text, explore::parse_field, num};
+use crate::app::i18n::{num, numbers::field_text, numbers::parse_field};
 use crate::app::i18n::{unit_name, unit_suffix};
 use crate::app::tab::{Action, Shared};
 use crate::sim::keys::{self, ParamSpec};

@@ -3,8 +3,8 @@
 //! with identical settings, and their Table-4 numbers.
 
 use crate::app::engine::live::{Averages, WINDOW_S};
+use crate::app::i18n::common::Common;
 use crate::app::i18n::crash::reason_text;
-use crate::app::i18n::explore::Ex;
 use crate::app::i18n::flight::{signed, Fl};
 use crate::app::i18n::num;
 use crate::app::tab::Shared;
@@ -191,7 +191,7 @@ pub fn live_turns(avg: &Averages) -> Vec<(f64, f64)> {
 
 /// A model's name in the plots column (the Explore tab's: "the paper's model", "Houska–Diehl").
 fn model_name(m: Model) -> &'static str {
-    Ex::model(m).t()
+    Common::model(m).t()
 }
 
 /// Table 4 of the run (name, colour, averages) and of its baseline side by side.

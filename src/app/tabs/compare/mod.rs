@@ -7,9 +7,9 @@
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, RunBuffers};
 use crate::app::i18n::access::Ax;
+use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::crash::reason_text;
-use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::num;
 use crate::app::i18n::verdict::{key_message, verdict_text};
@@ -65,11 +65,11 @@ impl RunRole {
     /// "down-loops" / "up-loops, Houska–Diehl" (the main model is not named), in the
     /// current language.
     pub fn label(&self, main_model: Model) -> String {
-        let d = direction_name(self.direction.as_str()).t();
+        let d = Common::direction(self.direction).t();
         if self.model == main_model {
             d.to_string()
         } else {
-            Fl::RunWithModel.fill(&[("dir", &d), ("model", &Ex::model(self.model).t())])
+            Fl::RunWithModel.fill(&[("dir", &d), ("model", &Common::model(self.model).t())])
         }
     }
     /// The run's colour: its direction's, dimmed for the Houska–Diehl model — whichever

@@ -3,7 +3,8 @@
 //! length, and the two presets.
 
 use super::ExploreView;
-use crate::app::i18n::explore::{field_text, parse_field, Ex};
+use crate::app::i18n::explore::Ex;
+use crate::app::i18n::numbers::{field_text, parse_field};
 use crate::app::i18n::params::param_name;
 use crate::app::i18n::{common::Common, num};
 use crate::app::tab::{Action, Shared};
@@ -324,9 +325,9 @@ fn choices_ui(ui: &mut Ui, f: &mut Form) {
     });
     ui.horizontal_wrapped(|ui| {
         ui.label(Ex::Models.t());
-        ui.checkbox(&mut f.models[0], Ex::model(Model::Seed).t())
+        ui.checkbox(&mut f.models[0], Common::model(Model::Seed).t())
             .on_hover_text(Ex::SeedTip.t());
-        ui.checkbox(&mut f.models[1], Ex::model(Model::HouskaDiehl).t())
+        ui.checkbox(&mut f.models[1], Common::model(Model::HouskaDiehl).t())
             .on_hover_text(Ex::HdTip.t());
     });
 }

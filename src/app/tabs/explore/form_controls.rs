@@ -8,7 +8,8 @@ use super::form::{axis_label, Form, COMMON_KEYS, PRESETS};
 use super::{ExploreView, KEY};
 use crate::app::control::{Control, Kind};
 use crate::app::i18n::common::Common;
-use crate::app::i18n::explore::{field_text, Ex};
+use crate::app::i18n::explore::Ex;
+use crate::app::i18n::numbers::field_text;
 use crate::app::i18n::unit_suffix;
 use crate::app::tab::{Action, Shared};
 use crate::sim::sweep::{MAX_AXIS_POINTS, MIN_AXIS_POINTS};
@@ -196,7 +197,7 @@ fn choice_controls(f: &Form) -> Vec<Control> {
     }
     for (i, (id, m, tip)) in models.into_iter().enumerate() {
         let on = f.models[i];
-        let label = format!("{} {}", Ex::Models.t(), Ex::model(m).t());
+        let label = format!("{} {}", Ex::Models.t(), Common::model(m).t());
         out.push(toggle(
             if id == "seed" { "fly-seed" } else { "fly-hd" },
             label,

@@ -3,8 +3,9 @@
 //! direction and model, with its colour scale; and the rows as a table.
 
 use crate::app::i18n::common::Common;
-use crate::app::i18n::explore::{value, Ex};
+use crate::app::i18n::explore::Ex;
 use crate::app::i18n::num;
+use crate::app::i18n::numbers::value;
 use crate::app::tabs::explore::axis_label;
 use crate::app::widgets::plots::{traction_axis, y_tick, zoom_toggle};
 use crate::app::widgets::sphere::ramp;
@@ -26,7 +27,7 @@ const Y_LABEL_PX: f64 = 36.0;
 fn series_name(d: Direction, m: Model, models: usize) -> String {
     let dir = direction(d).t();
     if models > 1 {
-        Ex::Series.fill(&[("dir", &dir), ("model", &Ex::model(m))])
+        Ex::Series.fill(&[("dir", &dir), ("model", &Common::model(m))])
     } else {
         dir.to_string()
     }
@@ -256,7 +257,7 @@ pub fn heat_map(
         }
         if spec.models.len() > 1 {
             for &m in &spec.models {
-                ui.selectable_value(&mut choice.model, m, Ex::model(m).t())
+                ui.selectable_value(&mut choice.model, m, Common::model(m).t())
                     .on_hover_text(Ex::HeatModelTip.t());
             }
         }

@@ -6,13 +6,14 @@ use super::plots::{heat_map, line_plots, rows_table};
 use super::runner::{Phase, SweepRun};
 use super::ExploreView;
 use crate::app::control::Control;
-use crate::app::i18n::explore::{direction_name, value, Ex};
+use crate::app::i18n::common::Common;
+use crate::app::i18n::explore::Ex;
 use crate::app::i18n::files::Files;
 use crate::app::i18n::num;
+use crate::app::i18n::numbers::value;
 use crate::app::tab::{Action, Shared};
 use crate::sim::keys;
 use crate::sim::sweep::{self, Metric, SweepRow};
-use crate::sim::Model;
 use egui::{RichText, Ui};
 
 impl ExploreView {
@@ -87,8 +88,8 @@ fn progress_text(run: &SweepRun, known: usize, all: usize) -> String {
                 .map_or(String::new(), |s| Ex::Eta.fill(&[("s", &num(s, 0))]));
             let where_ = match run.workers() {
                 0 => Ex::OnPage.t().to_string(),
-                1 => Ex::OnWorker.fill(&[("n", &1)]),
-                n => Ex::OnWorkers.fill(&[("n", &n)]),
+                1 => Common::OnWorker.fill(&[("n", &1)]),
+                n => Common::OnWorkers.fill(&[("n", &n)]),
             };
             Ex::Running.fill(&[
                 ("known", &known),
@@ -199,11 +200,7 @@ fn best_text(run: &SweepRun, b: &SweepRow, metric: Metric) -> String {
             format!("{} = {}{u}", plain_name(k), value(b.values[k]))
         })
         .collect();
-    let model = if b.model == Model::HouskaDiehl.as_str() {
-        Ex::BestHd
-    } else {
-        Ex::BestSeed
-    };
+    let model = Common::model_key(&b.model);
     let unit = if metric == Metric::Amplitude {
         "%"
     } else {
@@ -211,7 +208,7 @@ fn best_text(run: &SweepRun, b: &SweepRow, metric: Metric) -> String {
     };
     Ex::BestAt.fill(&[
         ("at", &at.join(", ")),
-        ("dir", &direction_name(&b.direction)),
+        ("dir", &Common::direction_key(&b.direction)),
         ("model", &model),
         ("value", &num(metric.plotted(b), 3)),
         ("unit", &unit),

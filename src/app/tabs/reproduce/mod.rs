@@ -15,7 +15,6 @@ use results::*;
 
 pub use crate::app::tabs::reproduce::runner::{FlownPath, Study, StudyDone, StudyRunner};
 
-use crate::app::i18n::explore::Ex;
 use crate::app::i18n::flight::{signed, Fl};
 use crate::app::i18n::num;
 use crate::app::i18n::reproduce::Rp;
@@ -42,11 +41,11 @@ use summary as study_summary;
 use web_time::Instant;
 
 /// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
-pub const KEY: &str = "study";
+pub const KEY: &str = "reproduce";
 
 /// The study tab: the study's state and the camera of its paths view, and the Validation
 /// section.
-pub struct StudyView {
+pub struct ReproduceView {
     pub state: Study,
     pub validation: validation::Validation,
     camera: Camera,
@@ -55,7 +54,7 @@ pub struct StudyView {
     last_pass: u64,
 }
 
-impl Default for StudyView {
+impl Default for ReproduceView {
     fn default() -> Self {
         Self {
             state: Study::Idle,
@@ -70,7 +69,7 @@ impl Default for StudyView {
     }
 }
 
-impl StudyView {
+impl ReproduceView {
     /// Start the eight runs on the paper's parameters. False (and the error shown) if
     /// they cannot start.
     pub fn start(&mut self) -> bool {
@@ -148,7 +147,7 @@ impl StudyView {
                         .on_hover_text(Rp::RunCasesTip.fill(&[
                             ("n", &n),
                             ("s", &num(sim.duration_s, 0)),
-                            ("dt", &crate::app::i18n::explore::value(sim.dt_s * 1e3)),
+                            ("dt", &crate::app::i18n::numbers::value(sim.dt_s * 1e3)),
                             ("discard", &num(sim.discard_s, 0)),
                         ]));
                 if just_opened {
@@ -217,16 +216,16 @@ fn summary_ui(ui: &mut Ui, r: &StudyResult) {
     }
 }
 
-impl Tab for StudyView {
-    /// The top bar calls it "Reproduce"; `study` stays its key (status, older links).
+impl Tab for ReproduceView {
+    /// `view=study`, its older name, still opens it.
     fn info(&self) -> TabInfo {
         TabInfo {
             key: KEY,
-            link_names: &["reproduce"],
-            label: Ctl::TabStudyWide.t(),
-            short_label: Ctl::TabStudy.t(),
-            tooltip: Ctl::TabStudyTip.t(),
-            shortcut: (egui::Key::P, Ctl::ScStudy.t()),
+            link_names: &["study"],
+            label: Ctl::TabReproduceWide.t(),
+            short_label: Ctl::TabReproduce.t(),
+            tooltip: Ctl::TabReproduceTip.t(),
+            shortcut: (egui::Key::P, Ctl::ScReproduce.t()),
             runs_jobs: true,
             chooses_direction: true,
         }
@@ -293,7 +292,7 @@ impl Tab for StudyView {
     /// The study or the checks while either runs; on workers only if every job under way
     /// is (a job stepped on this thread needs the frames).
     fn work(&self) -> Option<Work> {
-        let progress = StudyView::progress(self).or_else(|| self.validation.progress())?;
+        let progress = ReproduceView::progress(self).or_else(|| self.validation.progress())?;
         let study = self.state.in_workers();
         let checks = self.validation.in_workers();
         let in_workers = match (self.state.is_running(), self.validation.running()) {
@@ -313,7 +312,7 @@ impl Tab for StudyView {
         let t0 = Instant::now();
         self.validation.advance(budget_ms);
         let left = budget_ms - t0.elapsed().as_secs_f64() * 1e3;
-        StudyView::advance(self, left.max(1.0));
+        ReproduceView::advance(self, left.max(1.0));
     }
 
     fn status(&self, _run: Option<&LiveRun>) -> Option<Value> {

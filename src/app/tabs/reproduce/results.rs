@@ -2,10 +2,11 @@
 //! and the flown paths on the sphere.
 
 use super::*;
+use crate::app::i18n::common::Common;
 
 pub(super) fn results_table(ui: &mut Ui, r: &StudyResult) {
     ui.label(Rp::TableIntro.t());
-    ui.label(Rp::TableCells.fill(&[("pct", &crate::app::i18n::explore::value(WITHIN_PCT))]));
+    ui.label(Rp::TableCells.fill(&[("pct", &crate::app::i18n::numbers::value(WITHIN_PCT))]));
     egui::ScrollArea::horizontal()
         .id_salt("table4_scroll")
         .show(ui, |ui| {
@@ -78,7 +79,7 @@ pub(super) fn results_table(ui: &mut Ui, r: &StudyResult) {
         .filter(|c| c.mean_dev_pct.abs() <= WITHIN_PCT)
         .count();
     ui.label(Rp::Within.fill(&[
-        ("pct", &crate::app::i18n::explore::value(WITHIN_PCT)),
+        ("pct", &crate::app::i18n::numbers::value(WITHIN_PCT)),
         ("within", &within),
         ("n", &r.comparison.len()),
     ]));
@@ -117,13 +118,13 @@ pub(super) fn curves_grid(ui: &mut Ui, r: &StudyResult) {
                             170.0,
                             &[
                                 PhaseCurve {
-                                    name: Ex::model(Model::Seed).t(),
+                                    name: Common::model(Model::Seed).t(),
                                     colour: theme::ink(theme::MODEL_SEED),
                                     curve: s,
                                     spread: &[],
                                 },
                                 PhaseCurve {
-                                    name: Ex::model(Model::HouskaDiehl).t(),
+                                    name: Common::model(Model::HouskaDiehl).t(),
                                     colour: theme::ink(theme::MODEL_HD),
                                     curve: h,
                                     spread: &[],

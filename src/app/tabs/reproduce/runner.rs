@@ -3,7 +3,7 @@
 //! and the finished study with each run's flown path (drawn by the study view).
 
 use crate::app::engine::job::{Job, JobState};
-use crate::app::i18n::explore::Ex;
+use crate::app::i18n::common::Common;
 use crate::app::i18n::reproduce::Rp;
 use crate::app::i18n::study::case_row;
 use crate::sim::study::{self, CaseResult, StudyResult};
@@ -145,7 +145,7 @@ impl StudyRunner {
 fn run_name(case: &str, p: &Params) -> String {
     Rp::RunName.fill(&[
         ("row", &case_row(case, p.path.direction.as_str())),
-        ("model", &Ex::model(p.model).t()),
+        ("model", &Common::model(p.model).t()),
     ])
 }
 

@@ -118,7 +118,7 @@ impl Validation {
         let tip = Va::RunTip.fill(&[("steps", &count(fingerprint_steps()))]);
         let a = crate::app::tab::Action::press(super::KEY, "checks");
         Some(crate::app::control::Control::button(
-            "study-checks",
+            "reproduce-checks",
             label.t().into(),
             tip,
             a,

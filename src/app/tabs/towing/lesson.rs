@@ -1,6 +1,7 @@
 //! The Towing tab's lesson answer (step 7): the wind angles at which its polar pulls the
 //! ship forward, its best row, and the live pull split along and across the course.
 
+use crate::app::i18n::common::Common;
 use crate::app::i18n::learn::L;
 use crate::app::i18n::{kn, num};
 use crate::app::tab::Facts;
@@ -29,7 +30,7 @@ pub fn answer(polar: &[&PolarRow], progress: Option<f64>, f: &Facts) -> String {
         return L::NotYet.t().to_string();
     };
     let range = |d: Direction| {
-        let dir = crate::app::i18n::explore::direction_name(d.as_str());
+        let dir = Common::direction(d);
         let fwd = forward_angles(polar.iter().copied().filter(|r| r.direction == d));
         match (fwd.first(), fwd.last()) {
             (Some(lo), Some(hi)) => L::HelpsRange.fill(&[
@@ -59,10 +60,7 @@ pub fn answer(polar: &[&PolarRow], progress: Option<f64>, f: &Facts) -> String {
         ("down", &range(Direction::Down)),
         ("up", &range(Direction::Up)),
         ("best", &kn(best_fwd)),
-        (
-            "best_dir",
-            &crate::app::i18n::explore::direction_name(best.direction.as_str()).t(),
-        ),
+        ("best_dir", &Common::direction(best.direction).t()),
         ("best_deg", &num(best.wind_angle_deg, 0)),
         ("most_side", &kn(most_side.abs())),
         ("most_side_dir", &side_word(most_side)),

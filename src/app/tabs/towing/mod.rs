@@ -18,7 +18,6 @@ use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::capitalised;
-use crate::app::i18n::explore::{direction_name, Ex};
 use crate::app::i18n::num;
 use crate::app::i18n::towing::Tw;
 use crate::app::tab::Reply;
@@ -222,8 +221,8 @@ impl TowingView {
                     let text = Tw::Running.fill(&[("done", &done), ("all", &all), ("s", &s)]);
                     match job.workers() {
                         0 => text,
-                        1 => format!("{text} · {}", Ex::OnWorker.fill(&[("n", &1)])),
-                        n => format!("{text} · {}", Ex::OnWorkers.fill(&[("n", &n)])),
+                        1 => format!("{text} · {}", Common::OnWorker.fill(&[("n", &1)])),
+                        n => format!("{text} · {}", Common::OnWorkers.fill(&[("n", &n)])),
                     }
                 }
                 Phase::Done => Tw::Done.fill(&[("all", &all), ("s", &s)]),
@@ -245,7 +244,7 @@ impl TowingView {
             if mine.len() < polar_job::ANGLES.2 {
                 continue;
             }
-            let dir = direction_name(d.as_str());
+            let dir = Common::direction(d);
             let fwd = forward_angles(mine.iter().copied());
             let text = match (fwd.first(), fwd.last()) {
                 (Some(lo), Some(hi)) => {

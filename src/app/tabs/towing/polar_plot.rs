@@ -6,7 +6,6 @@
 //! click on a point, or its button in the table below, flies that angle and direction.
 
 use crate::app::i18n::common::Common;
-use crate::app::i18n::explore::direction_name;
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
 use crate::app::tab::Action;
@@ -32,14 +31,14 @@ pub fn fly(row: &PolarRow, best_key: Option<&'static str>) -> Action {
     }
     let why = Tw::WhyFly.fill(&[
         ("deg", &num(row.wind_angle_deg, 0)),
-        ("dir", &direction_name(row.direction.as_str())),
+        ("dir", &Common::direction(row.direction)),
     ]);
     Action::SetMany(set, why)
 }
 
 /// A row's hover text.
 fn point_text(r: &PolarRow) -> String {
-    let dir = direction_name(r.direction.as_str());
+    let dir = Common::direction(r.direction);
     let deg = num(r.wind_angle_deg, 0);
     if !r.flew {
         return Tw::NoFlightTip.fill(&[("deg", &deg), ("dir", &dir)]);
