@@ -4,7 +4,9 @@
 
 use egui_kittest::kittest::{by, Queryable};
 use egui_kittest::Harness;
-use kiteloop::app::KiteApp;
+use kiteloop::app::i18n::flight::Fl;
+use kiteloop::app::i18n::Lang;
+use kiteloop::app::{i18n, KiteApp};
 
 /// The app on a 1280×720 screen.
 pub fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
@@ -85,4 +87,24 @@ pub fn french_after(hash: &str, live: u64) -> Harness<'static, KiteApp> {
         h.step();
     }
     h
+}
+
+/// Each message is shown in French and, where the two differ, not in English.
+pub fn french_not_english(h: &Harness<'static, KiteApp>, texts: &[(String, String)]) {
+    for (en, fr) in texts {
+        assert!(shown_exactly(h, fr), "{fr:?} not shown");
+        if en != fr {
+            assert!(!shown_exactly(h, en), "English {en:?} still shown");
+        }
+    }
+}
+
+pub fn both(m: Fl) -> (String, String) {
+    (m.text_in(Lang::En).into(), m.text_in(Lang::Fr).into())
+}
+
+/// The English and French of a message with `{s}` filled.
+pub fn both_s(m: Fl, s: &str) -> (String, String) {
+    let f = |l| i18n::fill(m.text_in(l), &[("s", &s)]);
+    (f(Lang::En), f(Lang::Fr))
 }

@@ -1,8 +1,13 @@
-//! The Compare tab: its heading, both directions flown in lockstep, the verdict.
+//! The Compare tab, in both languages: its heading, both directions flown in lockstep, the
+//! verdict its numbers give, and the French verdict.
 
-use crate::common::paused;
+use crate::common::{both, french_after, french_not_english, paused, shown_exactly};
 use egui_kittest::kittest::Queryable;
-use kiteloop::app::Action;
+use kiteloop::app::i18n::flight::Fl;
+use kiteloop::app::i18n::verdict::verdict_text_in;
+use kiteloop::app::i18n::Lang;
+use kiteloop::app::tabs::compare::live_verdict;
+use kiteloop::app::{i18n, Action};
 use kiteloop::sim::{Direction, Model};
 
 #[test]
@@ -89,4 +94,34 @@ fn compare_tab_shows_the_verdict_its_numbers_give() {
     assert!(h.query_by_label(&shown).is_some(), "{shown}");
     // The table lists both runs' loops.
     assert!(h.query_by_label("loops averaged").is_some());
+}
+
+#[test]
+fn the_compare_tab_shows_the_french_verdict() {
+    let h = french_after("#view=compare", 60_000);
+    assert_eq!(h.state().tab(), "compare");
+    let v = live_verdict(h.state().live());
+    let en = v.english();
+    assert!(v.loops > 0, "the runs flew loops: {en}");
+    let fr = verdict_text_in(Lang::Fr, &v);
+    assert_ne!(fr, en);
+    assert!(shown_exactly(&h, &fr), "{fr:?} not shown");
+    assert!(!shown_exactly(&h, &en), "the English verdict is shown");
+    let always: Vec<(String, String)> = [
+        Fl::RestartBoth,
+        Fl::CompareTitle,
+        Fl::Table4,
+        Fl::RowAmplitudeOfMean,
+        Fl::RowLoops,
+    ]
+    .into_iter()
+    .map(both)
+    .collect();
+    french_not_english(&h, &always);
+    // The runs' names are the French directions, the Table-4 numbers carry a comma.
+    assert!(shown_exactly(&h, "boucles descendantes"));
+    assert!(!shown_exactly(&h, "down-loops"));
+    let mean = h.state().live().run(0).avg.stats.as_ref().unwrap().mean_n;
+    assert!(shown_exactly(&h, &i18n::num_in(Lang::Fr, mean / 1e3, 3)));
+    i18n::set_lang(Lang::En);
 }

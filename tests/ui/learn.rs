@@ -2,16 +2,17 @@
 
 use crate::common;
 use crate::common::shown;
-
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::engine::live::Speed;
-use kiteloop::app::i18n::{self, common::Common, learn::L, Lang};
-use kiteloop::app::shell::learn::{self, STEP_COUNT};
+use kiteloop::app::i18n::common::Common;
+use kiteloop::app::i18n::learn::L;
+use kiteloop::app::i18n::Lang;
+use kiteloop::app::shell::learn;
+use kiteloop::app::shell::learn::STEP_COUNT;
 use kiteloop::app::tabs::explore::ExploreView;
 use kiteloop::app::tabs::flight::FlightView;
-use kiteloop::app::Spot;
-use kiteloop::app::{Action, KiteApp};
+use kiteloop::app::{i18n, Action, KiteApp, Spot};
 use kiteloop::sim::Params;
 
 fn harness(app: KiteApp) -> Harness<'static, KiteApp> {
@@ -263,4 +264,38 @@ fn the_sailing_step_answers_from_the_polar_and_the_crosswind_step_from_the_law()
     let want = format!("the simple theory's mean is {}", i18n::kn(law));
     assert!(shown(&h, &want), "no {want:?}");
     assert!(shown(&h, "1 + (C_L/C_D)² ="));
+}
+
+#[test]
+fn a_lesson_highlight_draws_in_both_languages() {
+    for lang in Lang::ALL {
+        let mut app = KiteApp::new_with_hash("#lesson=4");
+        app.set_running(false);
+        app.push_action(Action::SetLang(lang));
+        assert_eq!(app.status_json()["lesson"]["step"], 4);
+        let mut h = Harness::builder()
+            .with_size([1280.0, 720.0])
+            .with_max_steps(1)
+            .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+        for _ in 0..4 {
+            h.step();
+        }
+        assert_eq!(h.state().status_json()["lesson"]["step"], 4);
+        assert_eq!(h.state().tab(), "flight");
+        assert!(h.state().frames() >= 4);
+    }
+    // The other highlighted views draw too: the sphere with forces, Compare and Explore.
+    for n in [1, 3, 5, 6] {
+        let mut app = KiteApp::new_with_hash(&format!("#lesson={n}"));
+        app.set_running(false);
+        let mut h = Harness::builder()
+            .with_size([1280.0, 720.0])
+            .with_max_steps(1)
+            .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+        for _ in 0..3 {
+            h.step();
+        }
+        assert_eq!(h.state().status_json()["lesson"]["step"], n);
+    }
+    i18n::set_lang(Lang::En);
 }

@@ -3,14 +3,14 @@
 //! file links the whole gui crate, and seven links cost CI about a minute.
 //!
 //! Where a test goes:
-//! - a tab's own behaviour: the file named after the tab (`flight.rs`, `compare.rs`, `explore.rs`,
-//!   `towing.rs`, `validation.rs` for Reproduce's checks), its French in `<tab>_fr.rs` or
-//!   `views_fr.rs`;
+//! - a tab's own behaviour, in both languages: the file named after the tab (`flight.rs`,
+//!   `compare.rs`, `explore.rs`, `towing.rs`, `reproduce.rs`);
 //! - what holds for every tab: iterate the registry (`KiteApp::tab_keys`), as `tabs.rs` and
 //!   `twins.rs` (every control egui draws has its text-layer twin) do, so a new tab is
 //!   tested for free (`dummy_tab.rs` shows it);
-//! - the shell: the bar, keys and basics in `basics.rs`, the lessons in `learn.rs`, the text
-//!   layer in `access.rs`, screen sizes in `screens.rs`, pixels in `visual.rs`;
+//! - the shell, in both languages: the bar, the keys, the time controls and the shortcuts
+//!   list in `shell.rs`, the lessons in `learn.rs`, the text layer in `access.rs`, screen
+//!   sizes in `screens.rs`, pixels and glyphs in `visual.rs`;
 //! - what a link or an imported file may hold: `app_inputs.rs`.
 #![cfg(all(feature = "gui", not(target_arch = "wasm32")))]
 
@@ -18,18 +18,15 @@ mod common;
 
 mod access;
 mod app_inputs;
-mod basics;
 mod compare;
-mod controls_fr;
 mod dummy_tab;
 mod explore;
-mod explore_fr;
 mod flight;
 mod learn;
+mod reproduce;
 mod screens;
+mod shell;
 mod tabs;
 mod towing;
 mod twins;
-mod validation;
-mod views_fr;
 mod visual;

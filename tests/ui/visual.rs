@@ -1,13 +1,18 @@
 //! UI tests of what the page shows a class (egui_kittest, headless): the chevrons on the
 //! sphere point the way the kite flies, the trail's colour scale and the runs' colours stay
 //! put across runs and model switches, the traction axes start at 0 with a zoom toggle, and
-//! every character drawn by the new marks has a glyph.
+//! every character the catalogues and the marks draw has a glyph in the fonts the app ships.
 
-use crate::common::{self, paused};
-
+use crate::common;
+use crate::common::paused;
 use egui_kittest::kittest::{NodeT, Queryable};
+use kiteloop::app::i18n::controls::Ctl;
+use kiteloop::app::i18n::flight::Fl;
+use kiteloop::app::i18n::reproduce::Rp;
+use kiteloop::app::i18n::Lang;
 use kiteloop::app::tabs::compare::CompareView;
-use kiteloop::app::widgets::sphere::{self, FlightScene};
+use kiteloop::app::widgets::sphere;
+use kiteloop::app::widgets::sphere::FlightScene;
 use kiteloop::app::{Action, KiteApp};
 use kiteloop::sim::{study, Direction, Model};
 
@@ -154,6 +159,34 @@ fn every_character_the_marks_draw_has_a_glyph() {
         .map(str::trim_start)
         .filter(|l| !l.starts_with("//"))
         .collect();
+    let missing = common::missing_glyphs(&text);
+    assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
+
+/// Every character of the two catalogues, in both languages, exists in egui's fonts.
+#[test]
+fn every_character_of_the_catalogues_has_a_glyph() {
+    let mut text = String::new();
+    for l in Lang::ALL {
+        for m in Fl::ALL {
+            text.push_str(m.text_in(l));
+        }
+        for m in Rp::ALL {
+            text.push_str(m.text_in(l));
+        }
+    }
+    let missing = common::missing_glyphs(&text);
+    assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
+
+#[test]
+fn every_controls_character_has_a_glyph() {
+    let mut text = String::new();
+    for lang in Lang::ALL {
+        for m in Ctl::ALL {
+            text += m.text_in(lang);
+        }
+    }
     let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
 }

@@ -1,39 +1,22 @@
-//! A seeded fuzzer of whole configurations. Each draws values for keys of the key table
-//! (`src/sim/keys.rs`) — inside and outside their ranges, at open bounds, garbage text, NaN
-//! and infinities, wrong JSON types, unknown keys, cross-field conflicts — and sends them
-//! through the CLI's two ways in (`--set KEY=VALUE` text and a JSON config file, possibly
-//! mangled), then, if accepted, flies a short run on a step budget. What must hold:
-//!
-//! - nothing panics, nothing hangs (every run is at most [`STEP_BUDGET`] steps);
-//! - a value inside its key's range is accepted, one outside is rejected naming the key, and
-//!   a rejected `--set` leaves the parameters unchanged;
-//! - every validation error names one of the keys the configuration changed;
-//! - every accepted run gives finite outputs at every step, or stops with a crash that has a
-//!   reason.
-//!
-//! `cargo test --test fuzz` runs 5 000 configurations; `cargo test --release --test fuzz --
-//! --ignored` runs 100 000. Configuration `i` depends only on `i`: a failure prints its index
-//! and its whole input, and `FUZZ_ONLY=i` replays it alone.
-#![cfg(not(target_arch = "wasm32"))]
+//! What the fuzzer sends: configuration `i` drawn from a generator seeded by `i` alone —
+//! values inside and outside each key's range, at open bounds, garbage text, NaN and
+//! infinities, wrong JSON types, unknown keys, cross-field conflicts — as `--set` text or a
+//! JSON file, possibly mangled.
 
 use kiteloop::sim::keys::{self, specs, Kind, ParamSpec};
-use kiteloop::sim::{Params, Simulation, StepOutput};
+use kiteloop::sim::Params;
 use serde_json::{Map, Value};
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
-/// Most steps one accepted configuration is flown.
-const STEP_BUDGET: u64 = 2000;
 
 /// splitmix64 (Steele, Lea & Flood 2014): a tiny, seedable, well-mixed generator.
-struct Rng(u64);
+pub(crate) struct Rng(u64);
 
 impl Rng {
-    fn new(seed: u64) -> Self {
+    pub(crate) fn new(seed: u64) -> Self {
         let mut r = Rng(seed ^ 0x6b69_7465_6c6f_6f70); // "kiteloop"
         r.next();
         r
     }
-    fn next(&mut self) -> u64 {
+    pub(crate) fn next(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -41,17 +24,17 @@ impl Rng {
         z ^ (z >> 31)
     }
     /// Uniform in 0..n (n > 0).
-    fn below(&mut self, n: usize) -> usize {
+    pub(crate) fn below(&mut self, n: usize) -> usize {
         (self.next() % n as u64) as usize
     }
     /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
+    pub(crate) fn unit(&mut self) -> f64 {
         (self.next() >> 11) as f64 / (1u64 << 53) as f64
     }
-    fn chance(&mut self, p: f64) -> bool {
+    pub(crate) fn chance(&mut self, p: f64) -> bool {
         self.unit() < p
     }
-    fn pick<'a, T>(&mut self, xs: &'a [T]) -> &'a T {
+    pub(crate) fn pick<'a, T>(&mut self, xs: &'a [T]) -> &'a T {
         &xs[self.below(xs.len())]
     }
 }
@@ -59,16 +42,16 @@ impl Rng {
 /// One drawn entry: a key (known or not), its value as JSON and as `--set` text, and whether
 /// the key's own kind and range accept it (cross-field rules aside).
 #[derive(Clone, Debug)]
-struct Entry {
-    key: String,
-    json: Value,
-    text: String,
-    valid: bool,
+pub(crate) struct Entry {
+    pub(crate) key: String,
+    pub(crate) json: Value,
+    pub(crate) text: String,
+    pub(crate) valid: bool,
 }
 
 /// How a configuration reaches the parameters.
 #[derive(Debug)]
-enum Input {
+pub(crate) enum Input {
     /// `--set KEY=VALUE` for each entry, in order.
     Sets(Vec<Entry>),
     /// A JSON config (entries nested by group or dotted), as text.
@@ -77,7 +60,7 @@ enum Input {
     Mangled(String),
 }
 
-fn inside(kind: Kind, x: f64) -> bool {
+pub(crate) fn inside(kind: Kind, x: f64) -> bool {
     match kind {
         Kind::Real {
             lo,
@@ -94,7 +77,7 @@ fn inside(kind: Kind, x: f64) -> bool {
 }
 
 /// A real inside `kind`'s range: near the default, uniform, or at a (closed) bound.
-fn good_real(r: &mut Rng, s: &ParamSpec, default: f64) -> f64 {
+pub(crate) fn good_real(r: &mut Rng, s: &ParamSpec, default: f64) -> f64 {
     let Kind::Real {
         lo,
         hi,
@@ -135,7 +118,7 @@ fn good_real(r: &mut Rng, s: &ParamSpec, default: f64) -> f64 {
     }
 }
 
-fn next_up(x: f64) -> f64 {
+pub(crate) fn next_up(x: f64) -> f64 {
     if x == 0.0 {
         f64::from_bits(1)
     } else if x > 0.0 {
@@ -145,11 +128,11 @@ fn next_up(x: f64) -> f64 {
     }
 }
 
-fn next_down(x: f64) -> f64 {
+pub(crate) fn next_down(x: f64) -> f64 {
     -next_up(-x)
 }
 
-const GARBAGE: &[&str] = &[
+pub(crate) const GARBAGE: &[&str] = &[
     "",
     " ",
     "banana",
@@ -179,7 +162,7 @@ const GARBAGE: &[&str] = &[
 
 /// A value that `s` rejects, as JSON and as text. `None` when this kind has no such draw
 /// (then a garbage string is used).
-fn bad_entry(r: &mut Rng, s: &ParamSpec) -> (Value, String) {
+pub(crate) fn bad_entry(r: &mut Rng, s: &ParamSpec) -> (Value, String) {
     match r.below(4) {
         // Garbage text (and the same string as a JSON string: every kind rejects it, as a
         // string is never a number or a bool, and no choice is spelled like these).
@@ -252,7 +235,7 @@ fn bad_entry(r: &mut Rng, s: &ParamSpec) -> (Value, String) {
     }
 }
 
-fn good_entry(r: &mut Rng, s: &ParamSpec, defaults: &Params) -> (Value, String) {
+pub(crate) fn good_entry(r: &mut Rng, s: &ParamSpec, defaults: &Params) -> (Value, String) {
     let d = keys::get(defaults, s.key).expect("spec key");
     match s.kind {
         Kind::Real { .. } => {
@@ -294,7 +277,7 @@ fn good_entry(r: &mut Rng, s: &ParamSpec, defaults: &Params) -> (Value, String) 
 }
 
 /// An unknown key: a typo of a real one (never a group name or another key).
-fn unknown_key(r: &mut Rng) -> String {
+pub(crate) fn unknown_key(r: &mut Rng) -> String {
     let base = r.pick(specs()).key;
     let k = match r.below(4) {
         0 => format!("{base}x"),
@@ -315,7 +298,7 @@ fn unknown_key(r: &mut Rng) -> String {
 }
 
 /// A cross-field conflict that passes each key's own check.
-fn conflict(r: &mut Rng) -> Vec<(&'static str, f64)> {
+pub(crate) fn conflict(r: &mut Rng) -> Vec<(&'static str, f64)> {
     match r.below(3) {
         0 => {
             let d = 1.0 + r.unit() * 1e3;
@@ -336,7 +319,7 @@ fn conflict(r: &mut Rng) -> Vec<(&'static str, f64)> {
 }
 
 /// Draw configuration `index`.
-fn draw(index: u64) -> Input {
+pub(crate) fn draw(index: u64) -> Input {
     let mut r = Rng::new(index);
     let defaults = Params::default();
     let all = specs();
@@ -403,7 +386,7 @@ fn draw(index: u64) -> Input {
 }
 
 /// The entries as a config file: each dotted at the top or nested in its group.
-fn to_json_text(r: &mut Rng, entries: &[Entry]) -> String {
+pub(crate) fn to_json_text(r: &mut Rng, entries: &[Entry]) -> String {
     let mut root = Map::new();
     for e in entries {
         match e.key.split_once('.') {
@@ -434,7 +417,7 @@ fn to_json_text(r: &mut Rng, entries: &[Entry]) -> String {
 
 /// Mangle a JSON text: truncate it, splice in structural characters or huge numbers, wrap
 /// it in deep nesting, or replace it by another JSON type.
-fn mangle(r: &mut Rng, text: String) -> String {
+pub(crate) fn mangle(r: &mut Rng, text: String) -> String {
     let cut = |r: &mut Rng, t: &str| {
         let mut i = r.below(t.len() + 1);
         while !t.is_char_boundary(i) {
@@ -468,7 +451,7 @@ fn mangle(r: &mut Rng, text: String) -> String {
     }
 }
 
-fn describe(input: &Input) -> String {
+pub(crate) fn describe(input: &Input) -> String {
     match input {
         Input::Sets(es) => es
             .iter()
@@ -483,225 +466,4 @@ fn describe(input: &Input) -> String {
             s
         }
     }
-}
-
-/// What one configuration did.
-#[derive(Default)]
-struct Tally {
-    rejected: usize,
-    flown: usize,
-    crashed: usize,
-    steps: u64,
-}
-
-/// Check configuration `input` (see the module doc); returns whether it was accepted,
-/// flown and crashed.
-fn check(input: &Input, tally: &mut Tally) {
-    let changed: Vec<String> = match input {
-        Input::Sets(es) | Input::Json(es, _) => es.iter().map(|e| e.key.clone()).collect(),
-        Input::Mangled(_) => Vec::new(),
-    };
-    let result: Result<Params, keys::ParamErrors> = match input {
-        Input::Sets(es) => {
-            let mut p = Params::default();
-            for e in es {
-                let before = p.clone();
-                match keys::set_text(&mut p, &e.key, &e.text) {
-                    Ok(()) => assert!(e.valid, "accepted {}={:?}", e.key, e.text),
-                    Err(err) => {
-                        assert!(!e.valid, "rejected {}={:?}: {err}", e.key, e.text);
-                        assert!(err.to_string().contains(&e.key), "{err}");
-                        assert_eq!(p, before, "a rejected --set changed the parameters");
-                    }
-                }
-            }
-            if es.iter().any(|e| !e.valid) {
-                return tally.rejected += 1;
-            }
-            keys::validate(&p).map(|()| p)
-        }
-        Input::Json(es, text) => {
-            let r = keys::params_from_json_str(text);
-            let bad: Vec<&str> = es
-                .iter()
-                .filter(|e| !e.valid)
-                .map(|e| e.key.as_str())
-                .collect();
-            if !bad.is_empty() {
-                let errs = r.expect_err("a config with bad entries is rejected");
-                let mut named: Vec<&str> = errs.0.iter().map(|e| e.key.as_str()).collect();
-                named.sort();
-                let mut want = bad.clone();
-                want.sort();
-                assert_eq!(named, want, "each bad entry named once: {errs}");
-                return tally.rejected += 1;
-            }
-            r
-        }
-        Input::Mangled(text) => {
-            let r = keys::params_from_json_str(text);
-            if let Err(errs) = &r {
-                assert!(!errs.0.is_empty());
-                for e in &errs.0 {
-                    // The key's last part, as the file spells it (escaped).
-                    let last = e.key.rsplit('.').next().unwrap_or(&e.key);
-                    let spelled = serde_json::to_string(last).expect("a string serialises");
-                    let named = e.key == "(file)"
-                        || keys::spec(&e.key).is_some()
-                        || text.contains(spelled.trim_matches('"'));
-                    assert!(named, "error names no key of the file: {e}");
-                    assert!(e.to_string().contains(&e.key), "{e}");
-                }
-            }
-            r
-        }
-    };
-    let p = match result {
-        Ok(p) => p,
-        Err(errs) => {
-            assert!(!errs.0.is_empty());
-            for e in &errs.0 {
-                let text = e.to_string();
-                assert!(
-                    text.contains(&e.key) && keys::spec(&e.key).is_some()
-                        || e.key == "(file)"
-                        || matches!(input, Input::Mangled(_)),
-                    "{text}"
-                );
-                if !changed.is_empty() {
-                    assert!(
-                        changed.iter().any(|k| text.contains(k.as_str())),
-                        "a cross-field error names none of the changed keys {changed:?}: {text}"
-                    );
-                }
-            }
-            return tally.rejected += 1;
-        }
-    };
-    fly(p, tally);
-}
-
-fn finite_output(o: &StepOutput) -> bool {
-    let scalars = [
-        o.time_s,
-        o.theta_rad,
-        o.phi_rad,
-        o.height_m,
-        o.traction_n,
-        o.apparent_wind_m_s,
-        o.kite_speed_m_s,
-        o.cl,
-        o.cd,
-        o.roll_rad,
-        o.yaw_rate_rad_s,
-        o.drift_angle_rad,
-        o.tracking_error_m,
-        o.heading_error_rad,
-        o.roll_rate_rad_s,
-    ];
-    let vectors = [o.position, o.velocity, o.apparent_wind];
-    scalars.iter().all(|x| x.is_finite())
-        && vectors
-            .iter()
-            .chain(&o.forces.to_array())
-            .all(|v| v.is_finite())
-}
-
-/// Fly accepted parameters for at most [`STEP_BUDGET`] steps.
-fn fly(p: Params, tally: &mut Tally) {
-    let mut sim = Simulation::new(p.clone()).expect("validated parameters build a simulation");
-    tally.flown += 1;
-    if let Some(c) = sim.crashed() {
-        // An unusable start is reported as a crash at t = 0.
-        assert!(c.time_s == 0.0 && c.at_start, "{c:?}");
-        tally.crashed += 1;
-        return;
-    }
-    assert!(
-        finite_output(sim.output()),
-        "initial output {:?}",
-        sim.output()
-    );
-    for _ in 0..STEP_BUDGET {
-        match sim.step() {
-            Ok(o) => assert!(finite_output(o), "{o:?}"),
-            Err(c) => {
-                assert!(c.time_s.is_finite() && c.time_s > 0.0, "{c:?}");
-                assert!(!c.at_start, "{c:?}");
-                tally.crashed += 1;
-                break;
-            }
-        }
-    }
-    tally.steps += sim.steps();
-    let s = sim.summary();
-    assert!(s.curve.iter().all(|x| x.is_finite()), "{:?}", s.curve);
-    if let Some(st) = s.stats {
-        let xs = [st.mean_n, st.max_n, st.min_n, st.amplitude_n, st.period_s];
-        assert!(xs.iter().all(|x| x.is_finite()), "{st:?}");
-    }
-}
-
-fn fuzz(range: std::ops::Range<u64>) {
-    let only: Option<u64> = std::env::var("FUZZ_ONLY").ok().and_then(|s| s.parse().ok());
-    let start = std::time::Instant::now();
-    let mut tally = Tally::default();
-    let mut touched = vec![false; specs().len()];
-    for i in range.clone() {
-        if only.is_some_and(|o| o != i) {
-            continue;
-        }
-        let input = draw(i);
-        if let Input::Sets(es) | Input::Json(es, _) = &input {
-            for e in es {
-                if let Some(j) = specs().iter().position(|s| s.key == e.key) {
-                    touched[j] = true;
-                }
-            }
-        }
-        let outcome = catch_unwind(AssertUnwindSafe(|| check(&input, &mut tally)));
-        if let Err(panic) = outcome {
-            let msg = panic
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_default();
-            panic!(
-                "configuration {i} (replay: FUZZ_ONLY={i}) failed: {msg}\ninput: {}",
-                describe(&input)
-            );
-        }
-    }
-    eprintln!(
-        "fuzz {range:?}: {} rejected, {} flown ({} crashed), {} steps, {:.1} s",
-        tally.rejected,
-        tally.flown,
-        tally.crashed,
-        tally.steps,
-        start.elapsed().as_secs_f64()
-    );
-    if only.is_none() {
-        let missed: Vec<_> = specs()
-            .iter()
-            .zip(&touched)
-            .filter(|(_, t)| !**t)
-            .map(|(s, _)| s.key)
-            .collect();
-        assert!(missed.is_empty(), "keys never drawn: {missed:?}");
-        assert!(
-            tally.flown * 5 > range.count(),
-            "too few configurations flown"
-        );
-    }
-}
-
-#[test]
-fn fuzz_5000_configurations() {
-    fuzz(0..5000);
-}
-
-#[test]
-#[ignore = "100 000 configurations: run in release (cargo test --release --test fuzz -- --ignored)"]
-fn fuzz_100000_configurations() {
-    fuzz(0..100_000);
 }

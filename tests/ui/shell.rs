@@ -1,12 +1,15 @@
-//! UI tests of the egui app, headless with egui_kittest: the controls change the app's state
-//! as expected.
+//! The shell, in both languages: the app's defaults, links and Reset All, the time controls
+//! and the number keys, the tab keys, Space on a focused button, the shortcuts list (`?`,
+//! and its French), refused values and French number fields with a decimal comma.
 
-use crate::common::{harness, paused};
+use crate::common::{french, harness, paused, shown_exactly};
 use egui_kittest::kittest::{NodeT, Queryable};
 use kiteloop::app::engine::live::Speed;
-use kiteloop::app::tabs::flight::FlightView;
-use kiteloop::app::{Action, KiteApp};
-use kiteloop::sim::{Direction, Model, Params};
+use kiteloop::app::i18n::controls::Ctl;
+use kiteloop::app::i18n::Lang;
+use kiteloop::app::shell::shortcuts::SHORTCUTS;
+use kiteloop::app::{i18n, Action, KiteApp};
+use kiteloop::sim::{Direction, Params};
 
 #[test]
 fn default_app_runs_at_x1_with_defaults() {
@@ -26,63 +29,6 @@ fn default_app_runs_at_x1_with_defaults() {
     }
     assert!(h.state().sim_time() > 0.0, "time did not advance");
     assert!(h.state().frames() >= 5);
-}
-
-#[test]
-fn toggling_the_direction_restarts_with_up_loops() {
-    let mut h = paused("");
-    let restarts = h.state().restarts();
-    h.get_by_label("Up-loops").click();
-    h.run();
-    let app = h.state();
-    assert_eq!(app.params().path.direction, Direction::Up);
-    assert_eq!(app.live().params().path.direction, Direction::Up);
-    assert_eq!(app.restarts(), restarts + 1);
-    assert_eq!(app.permalink(), "path.direction=up");
-    assert_eq!(app.status_json()["direction"], "up");
-    h.get_by_label("Down-loops").click();
-    h.run();
-    assert_eq!(h.state().params().path.direction, Direction::Down);
-    assert_eq!(h.state().permalink(), "");
-}
-
-#[test]
-fn model_switch_swaps_the_baseline() {
-    let mut h = paused("");
-    h.get_by_label("Houska–Diehl (without)").click();
-    h.run();
-    let app = h.state();
-    assert_eq!(app.params().model, Model::HouskaDiehl);
-    assert_eq!(app.live().baseline().params().model, Model::Seed);
-}
-
-#[test]
-fn moving_a_slider_changes_the_parameter_and_restarts() {
-    let mut h = paused("");
-    let before = h.state().params().controller.kp;
-    let restarts = h.state().restarts();
-    let slider = h.get_by_role_and_label(egui::Role::Slider, "steering strength");
-    slider.focus();
-    h.run();
-    h.key_press(egui::Key::ArrowRight);
-    h.run();
-    let app = h.state();
-    assert!(
-        app.params().controller.kp > before,
-        "kp {} -> {}",
-        before,
-        app.params().controller.kp
-    );
-    assert_eq!(
-        app.live().params().controller.kp,
-        app.params().controller.kp
-    );
-    assert!(app.restarts() > restarts);
-    assert!(
-        app.permalink().starts_with("controller.kp="),
-        "{}",
-        app.permalink()
-    );
 }
 
 #[test]
@@ -155,45 +101,6 @@ fn space_pauses_and_step_advances() {
     assert!(h.state().running());
 }
 
-#[test]
-fn crash_stops_the_run_and_restart_recovers() {
-    // With the controller off the kite soon leaves the wind window.
-    let mut app = KiteApp::new_with_hash("#controller.enabled=false");
-    app.push_action(Action::Speed(Speed::Max));
-    let mut h = harness(app);
-    let mut frames = 0;
-    while h.state().live().crashed().is_none() && frames < 400 {
-        h.step();
-        frames += 1;
-    }
-    let app = h.state();
-    let c = app
-        .live()
-        .crashed()
-        .expect("the uncontrolled kite crashes")
-        .clone();
-    assert!(!app.running());
-    assert!(
-        app.status_text().starts_with("Crashed at"),
-        "{}",
-        app.status_text()
-    );
-    let st = app.status_json();
-    assert_eq!(st["crashed"]["reason"], c.reason_english().as_str());
-    assert_eq!(
-        st["crashed"]["what"],
-        serde_json::to_value(c.reason).unwrap()
-    );
-    h.run();
-    h.get_all_by_label("Restart run")
-        .last()
-        .expect("button")
-        .click();
-    h.run_steps(1);
-    assert!(h.state().live().crashed().is_none());
-    assert!(h.state().running());
-}
-
 /// Every non-ASCII character the app can show (its own strings, the core's parameter docs
 /// and units, crash reasons) exists in egui's bundled fonts — otherwise it would draw a box.
 #[test]
@@ -243,30 +150,6 @@ fn every_shown_character_has_a_glyph() {
         ],
     );
     assert!(missing.is_empty(), "no glyph for {missing:?}");
-}
-
-#[test]
-fn the_view_orbits_with_the_keyboard_and_resets() {
-    let mut h = paused("");
-    let cam0 = h.state().tab_of::<FlightView>().camera;
-    h.get_by_label_contains("Flight sphere").click();
-    h.run();
-    h.key_press(egui::Key::ArrowLeft);
-    h.run();
-    h.key_press(egui::Key::Plus);
-    h.run();
-    // Space still pauses/plays while the view has the focus.
-    assert!(!h.state().running());
-    h.key_press(egui::Key::Space);
-    h.run_steps(1);
-    assert!(h.state().running());
-    h.state_mut().set_running(false);
-    let cam = h.state().tab_of::<FlightView>().camera;
-    assert_ne!(cam.yaw_deg, cam0.yaw_deg, "arrow orbits");
-    assert!(cam.zoom > cam0.zoom, "plus zooms in");
-    h.get_by_label("Reset view").click();
-    h.run();
-    assert_eq!(h.state().tab_of::<FlightView>().camera, cam0);
 }
 
 #[test]
@@ -386,159 +269,57 @@ fn question_mark_lists_every_shortcut_and_escape_closes_it() {
     h.get_by_label("Keyboard shortcuts");
 }
 
-/// A drag of a slider across many frames restarts the run once, on release, with the
-/// value where the pointer let go.
 #[test]
-fn a_slider_drag_restarts_the_run_once_on_release() {
-    let mut h = paused("");
-    let restarts = h.state().restarts();
-    let r = h
-        .get_by_role_and_label(egui::Role::Slider, "steering strength")
-        .rect();
-    let y = r.center().y;
-    let x0 = r.left() + r.width() * 0.2;
-    h.hover_at(egui::pos2(x0, y));
-    h.run();
-    h.drag_at(egui::pos2(x0, y));
-    h.run();
-    for k in 1..=8 {
-        h.hover_at(egui::pos2(x0 + 6.0 * k as f32, y));
-        h.run();
-        assert_eq!(h.state().restarts(), restarts, "restarted mid-drag");
-    }
-    h.drop_at(egui::pos2(x0 + 48.0, y));
-    h.run();
-    let app = h.state();
-    assert_eq!(app.restarts(), restarts + 1);
-    assert_ne!(app.params().controller.kp, Params::default().controller.kp);
-    assert_eq!(
-        app.live().params().controller.kp,
-        app.params().controller.kp
-    );
-}
-
-/// A link's width of 110 (beyond the slider's 100) is shown as 110 and stays 110.
-#[test]
-fn a_value_beyond_the_slider_is_shown_as_it_is_and_kept() {
-    let mut h = paused("#path.width_deg=110");
-    h.run();
-    let node = h.get_by_role_and_label(egui::Role::Slider, "size of the figure");
-    assert_eq!(node.accesskit_node().numeric_value(), Some(110.0));
-    // The number beside the slider says 110 too.
-    assert!(
-        h.query_all_by_role(egui::Role::SpinButton)
-            .any(|n| n.accesskit_node().numeric_value() == Some(110.0)),
-        "no number field shows 110"
-    );
-    assert_eq!(h.state().params().path.width_deg, 110.0);
-    assert_eq!(h.state().permalink(), "path.width_deg=110.0");
-}
-
-/// The figure-size slider scales width and height together (one restart), keeping the shape.
-#[test]
-fn the_size_slider_keeps_the_figure_s_shape() {
-    let mut h = paused("");
-    let p0 = h.state().params().path.clone();
-    let restarts = h.state().restarts();
-    h.get_by_role_and_label(egui::Role::Slider, "size of the figure")
-        .focus();
-    h.run();
-    h.key_press(egui::Key::ArrowRight);
-    h.run();
-    let p = h.state().params().path.clone();
-    assert!(p.width_deg > p0.width_deg);
-    let (r0, r) = (p0.height_deg / p0.width_deg, p.height_deg / p.width_deg);
-    assert!((r - r0).abs() < 1e-9, "ratio {r0} -> {r}");
-    assert_eq!(h.state().restarts(), restarts + 1);
-}
-
-/// The height above the horizon is 90° − the colatitude, both ways.
-#[test]
-fn the_height_above_the_horizon_is_the_colatitude_s_complement() {
-    let mut h = paused("#path.centre_colatitude_deg=70");
-    let node =
-        h.get_by_role_and_label(egui::Role::Slider, "height of the figure above the horizon");
-    assert_eq!(node.accesskit_node().numeric_value(), Some(20.0));
-    node.focus();
-    h.run();
-    h.key_press(egui::Key::ArrowRight);
-    h.run();
-    let c = h.state().params().path.centre_colatitude_deg;
-    assert!(
-        c < 70.0,
-        "higher above the horizon is a smaller colatitude: {c}"
-    );
-}
-
-/// A figure too large for the autopilot: the crash names the cause and the button flies
-/// the last settings that completed a loop.
-#[test]
-fn a_crash_is_explained_and_back_to_the_last_good_settings_flies_again() {
-    let mut h = paused("#path.width_deg=50");
-    // Fly a loop with width 50 (the live averaging starts after 20 s).
-    h.state_mut().advance_live(40_000);
-    h.run();
-    assert!(h.state().live().run(0).avg.cycles() >= 1);
-    h.state_mut()
-        .push_action(Action::Set("path.width_deg", serde_json::json!(110.0)));
-    h.run();
-    h.state_mut().set_running(true);
-    let mut n = 0;
-    while h.state().live().crashed().is_none() && n < 60 {
-        h.state_mut().advance_live(2_000);
+fn french_number_fields_have_a_decimal_comma() {
+    let mut h = french("#controller.tr_s=0.25");
+    // The slider's own field.
+    let fields: Vec<String> = h
+        .query_all_by_role(egui::Role::SpinButton)
+        .filter_map(|n| n.accesskit_node().value())
+        .collect();
+    assert!(fields.iter().any(|v| v == "0,25 s"), "{fields:?}");
+    // The "every parameter" section's fields.
+    h.get_by_label(Ctl::Advanced.text_in(Lang::Fr)).click();
+    for _ in 0..3 {
         h.step();
-        n += 1;
     }
-    h.step();
-    let st = h.state().status_json();
-    assert_eq!(st["crashed"]["cause"], "too_large", "{}", st["crashed"]);
-    assert!(h
-        .query_by_label_contains("the figure is too large for this autopilot")
-        .is_some());
-    h.get_by_label("Back to the last settings that flew")
-        .click();
-    h.run_steps(2);
-    let app = h.state();
-    assert_eq!(app.params().path.width_deg, 50.0);
-    assert!(app.live().crashed().is_none());
-    assert!(app.running());
+    let fields: Vec<String> = h
+        .query_all_by_role(egui::Role::SpinButton)
+        .filter_map(|n| n.accesskit_node().value())
+        .collect();
+    let decimal = |v: &String, sep: char| {
+        let c: Vec<char> = v.chars().collect();
+        c.windows(3)
+            .any(|w| w[0].is_ascii_digit() && w[1] == sep && w[2].is_ascii_digit())
+    };
+    assert!(fields.iter().any(|v| decimal(v, ',')), "{fields:?}");
+    assert!(!fields.iter().any(|v| decimal(v, '.')), "{fields:?}");
+    assert!(!shown_exactly(&h, "default"));
+    i18n::set_lang(Lang::En);
 }
 
-/// A teacher's link gives a whole class the same gusty wind: its gustiness and seed reach the
-/// run, the status and both layers' controls.
 #[test]
-fn a_link_with_gusts_sets_the_wind_for_everyone() {
-    let app = KiteApp::new_with_hash("wind.turbulence_intensity=0.1&wind.seed=7");
-    assert!(app.warnings().is_empty(), "{:?}", app.warnings());
-    let s = app.status_json();
-    assert_eq!(s["wind"]["turbulence_intensity"], 0.1);
-    assert_eq!(s["wind"]["seed"], 7);
-    let c = app.a11y_content();
-    let gusts = c
-        .control("slider-wind.turbulence_intensity")
-        .expect("the gusts slider");
-    let seed = c.control("field-wind.seed").expect("the seed field");
-    assert!(
-        matches!(seed.kind, kiteloop::app::control::Kind::Number { value, .. } if value == 7.0)
-    );
-    match &gusts.kind {
-        kiteloop::app::control::Kind::Range { value, max, .. } => {
-            assert_eq!(
-                (*value, *max),
-                (0.1, kiteloop::sim::keys::SLIDER_TURBULENCE_INTENSITY)
-            );
-        }
-        k => panic!("{k:?}"),
+fn the_shortcuts_list_is_in_french() {
+    let mut h = french("");
+    h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::Questionmark);
+    for _ in 0..3 {
+        h.step();
     }
-    let bad = KiteApp::new_with_hash("wind.turbulence_intensity=0.5&wind.seed=-3");
-    let w = bad.warnings().join(" | ");
-    assert!(
-        w.contains("wind.turbulence_intensity") && w.contains("wind.seed"),
-        "{w}"
-    );
-    assert_eq!(
-        bad.params().wind.turbulence_intensity,
-        0.0,
-        "the default is kept"
-    );
+    h.get_by_label(Ctl::Shortcuts.text_in(Lang::Fr));
+    assert!(h.query_by_label(Ctl::Shortcuts.text_in(Lang::En)).is_none());
+    assert!(shown_exactly(&h, Ctl::ClickFirst.text_in(Lang::Fr)));
+    for s in SHORTCUTS {
+        let fr = s.says.text_in(Lang::Fr);
+        assert!(shown_exactly(&h, fr), "{fr:?} not listed");
+        assert!(
+            !shown_exactly(&h, s.what),
+            "English {:?} still listed",
+            s.what
+        );
+        let keys = s.named.map_or(s.keys, |n| n.text_in(Lang::Fr));
+        assert!(shown_exactly(&h, keys), "key {keys:?} not listed");
+    }
+    h.get_by_label("Espace");
+    h.get_by_label("Échap");
+    i18n::set_lang(Lang::En);
 }

@@ -1,13 +1,19 @@
-//! The Reproduce tab's Validation section: `#view=reproduce&validate` runs both checks on
+//! The Reproduce tab, in both languages: its labels and the summary worded from the study's
+//! numbers in French; its Validation section: `#view=reproduce&validate` runs both checks on
 //! open, a slice per frame, and they pass, in English and in French; the button starts them;
 //! the status has them at its top level (`validation`).
 
-use crate::common::{self, shown};
+use crate::common;
+use crate::common::{french_after, french_not_english, shown};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use kiteloop::app::i18n::reproduce::Rp;
 use kiteloop::app::i18n::validation::Va;
-use kiteloop::app::i18n::{self, Lang};
-use kiteloop::app::{Action, KiteApp};
+use kiteloop::app::i18n::Lang;
+use kiteloop::app::{i18n, Action, KiteApp};
+use kiteloop::sim::report::RunReport;
+use kiteloop::sim::study;
+use kiteloop::sim::study::CaseResult;
 use serde_json::Value;
 use std::time::{Duration, Instant};
 
@@ -151,4 +157,80 @@ fn every_character_of_the_validation_messages_has_a_glyph() {
     }
     let missing = common::missing_glyphs(&text);
     assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
+
+#[test]
+fn the_reproduce_tab_is_in_french() {
+    let h = french_after("#view=study", 0);
+    let n = study::paper_cases(&Default::default()).len();
+    let run = |l| i18n::fill(Rp::RunCases.text_in(l), &[("n", &n)]);
+    let texts = vec![
+        (
+            Rp::Heading.text_in(Lang::En).to_string(),
+            Rp::Heading.text_in(Lang::Fr).to_string(),
+        ),
+        (run(Lang::En), run(Lang::Fr)),
+    ];
+    french_not_english(&h, &texts);
+    assert!(shown(&h, "L'article a fait voler son cerf-volant"));
+    i18n::set_lang(Lang::En);
+}
+
+/// A study of eight made-up runs: (case, direction, model, mean N, amplitude N).
+fn made_up(runs: &[(&str, &str, &str, f64, f64)]) -> study::StudyResult {
+    let cases = runs
+        .iter()
+        .map(|&(case, direction, model, mean, amp)| {
+            let run: RunReport = serde_json::from_value(serde_json::json!({
+                "model": model, "direction": direction, "mean_traction_n": mean,
+                "max_traction_n": mean + amp / 2.0, "min_traction_n": mean - amp / 2.0,
+                "amplitude_n": amp, "amplitude_pct": amp / mean * 100.0, "period_s": 7.0,
+                "cycles": 100, "crashed": null, "phase_curve_n": [mean],
+                "steps": 1, "sim_time_s": 1000.0, "wall_time_s": 1.0, "changed": {}
+            }))
+            .expect("a run report");
+            CaseResult {
+                case: case.into(),
+                run,
+            }
+        })
+        .collect();
+    study::assemble(cases)
+}
+
+#[test]
+fn the_reproduce_summary_is_worded_in_french() {
+    let r = made_up(&[
+        ("centred", "down", "seed", 1805.0, 800.0),
+        ("centred", "up", "seed", 1800.0, 900.0),
+        ("centred", "down", "houska-diehl", 2900.0, 700.0),
+        ("centred", "up", "houska-diehl", 2950.0, 700.0),
+        ("off-centre", "down", "seed", 1650.0, 1000.0),
+        ("off-centre", "up", "seed", 1645.0, 1100.0),
+        ("off-centre", "down", "houska-diehl", 2700.0, 900.0),
+        ("off-centre", "up", "houska-diehl", 2720.0, 900.0),
+    ]);
+    i18n::set_lang(Lang::Fr);
+    let s = kiteloop::app::tabs::reproduce::summary::summary(&r).expect("every run flew loops");
+    i18n::set_lang(Lang::En);
+    let en = kiteloop::app::tabs::reproduce::summary::summary(&r).unwrap();
+    assert_eq!(s.agrees, en.agrees);
+    assert!(
+        s.verdict
+            .starts_with("La simulation est d'accord avec l'article")
+            && s.verdict
+                .contains("les boucles descendantes tirent plus fort"),
+        "{}",
+        s.verdict
+    );
+    let all = s.sentences.join(" ");
+    assert!(
+        all.contains("Avec la figure centrée, la simulation trouve un écart bien plus petit"),
+        "{all}"
+    );
+    assert!(all.contains("tirent 0,3\u{a0}% de plus"), "{all}");
+    assert!(all.contains("Pourquoi\u{a0}?"), "{all}");
+    for english in ["down-loops", "up-loops", "the paper", "centred", "pull"] {
+        assert!(!all.contains(english), "{english:?} in {all}");
+    }
 }
