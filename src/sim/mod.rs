@@ -13,6 +13,7 @@ pub mod dynamics;
 pub mod fastmath;
 pub mod fatigue;
 pub mod findings;
+pub mod hull_form;
 pub mod keys;
 pub mod live;
 pub mod loop_clock;

@@ -243,7 +243,7 @@ pub struct ShipParams {
     /// IMO's EEDI calculation guidelines take for a main engine without test-bed data).
     pub sfoc_g_per_kwh: f64,
     /// The hull's form for `holtrop-mennen`.
-    pub hull: super::ship::HullForm,
+    pub hull: super::hull_form::HullForm,
 }
 
 /// The hull resistance model of [`ShipParams::resistance`].
@@ -282,7 +282,7 @@ impl Default for ShipParams {
             transmission_efficiency: 0.7,
             engine_power_w: DEFAULT_ENGINE_POWER_W,
             sfoc_g_per_kwh: 190.0,
-            hull: super::ship::HullForm::default(),
+            hull: super::hull_form::HullForm::default(),
         }
     }
 }

@@ -282,7 +282,7 @@ fn a_lesson_highlight_draws_in_both_languages() {
         }
         assert_eq!(h.state().status_json()["lesson"]["step"], 4);
         assert_eq!(h.state().tab(), "flight");
-        assert!(h.state().frames() >= 4);
+        assert!(h.state().status_json()["frames"].as_u64().unwrap() >= 4);
     }
     // The other highlighted views draw too: the sphere with forces, Compare and Explore.
     for n in [1, 3, 5, 6] {

@@ -165,3 +165,31 @@ fn on_a_phone_the_speeds_are_a_menu_beside_the_other_time_controls() {
     h.run();
     assert_eq!(h.state().speed(), Speed::X10);
 }
+
+/// Embedded in a course page's 360×480 frame (`?embed=1`), Compare's verdict and both runs'
+/// loops are in sight without scrolling: the bars take one line each there.
+#[test]
+fn an_embedded_compare_shows_its_verdict_in_a_360_by_480_frame() {
+    let mut app = KiteApp::new_with_hash("#view=compare&sim.discard_s=10");
+    app.set_embed(true);
+    app.set_running(false);
+    app.advance_live(45_000);
+    let mut h = Harness::builder()
+        .with_size([360.0, 480.0])
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.run();
+    let run = h.state().live();
+    let (d, u) = (run.run(0).avg.stats.clone(), run.run(1).avg.stats.clone());
+    let verdict = kiteloop::sim::compare::verdict(d.as_ref(), u.as_ref()).english();
+    let r = rect_of(&h, &verdict);
+    assert!(
+        r.top() >= 0.0 && r.bottom() <= 480.0,
+        "the verdict at {r:?}, outside the 360×480 frame"
+    );
+    let play = rect_of(&h, "Play");
+    let more = rect_of(&h, "More");
+    assert!(
+        (play.top() - more.top()).abs() < 1.0 && play.bottom() < 40.0,
+        "the top bar is one row: Play at {play:?}, More at {more:?}"
+    );
+}

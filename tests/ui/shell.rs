@@ -28,7 +28,7 @@ fn default_app_runs_at_x1_with_defaults() {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
     assert!(h.state().sim_time() > 0.0, "time did not advance");
-    assert!(h.state().frames() >= 5);
+    assert!(h.state().status_json()["frames"].as_u64().unwrap() >= 5);
 }
 
 #[test]

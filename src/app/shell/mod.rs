@@ -138,6 +138,10 @@ impl KiteApp {
     pub fn running(&self) -> bool {
         self.runs.running
     }
+    /// Embedded in another page, as `?embed=1` says on the web (tests).
+    pub fn set_embed(&mut self, on: bool) {
+        self.state.embed = on;
+    }
     /// Pause or play.
     pub fn set_running(&mut self, on: bool) {
         self.runs.set_running(on);
@@ -162,17 +166,15 @@ impl KiteApp {
     pub fn restarts(&self) -> u64 {
         self.runs.restarts
     }
-    /// Frames drawn.
-    pub fn frames(&self) -> u64 {
-        self.page.frames
-    }
     /// The status sentence (see [`sentence::sentence`]).
     pub fn status_text(&self) -> String {
         sentence::sentence(self.runs.live(), self.runs.running)
     }
     /// The machine-readable state (the `data-state` attribute), as JSON.
     pub fn status_json(&self) -> serde_json::Value {
-        serde_json::to_value(status::Status::of(self)).expect("the status serialises")
+        let lesson = self.lesson();
+        let s = status::Status::of(&self.runs, &self.state, &self.page, &self.tabs, lesson);
+        serde_json::to_value(s).expect("the status serialises")
     }
     /// Every tab's key, in the registry's order (tests iterate it).
     pub fn tab_keys(&self) -> Vec<&'static str> {
@@ -272,7 +274,8 @@ impl KiteApp {
         let total_ms = now.elapsed().as_secs_f64() * 1e3;
         let cpu = self.page.eframe_cpu_ms;
         self.page.meter.work(sim_ms, total_ms - sim_ms, cpu);
-        if self.page.status_due(now, status::key(self)) {
+        let key = status::key(&self.runs, &self.state, &self.tabs);
+        if self.page.status_due(now, key) {
             platform::publish_status(&self.status_text(), &self.status_json().to_string());
         }
         // The live region's 2 s are counted when it is written (the end of the frame), not

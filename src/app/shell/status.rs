@@ -2,9 +2,12 @@
 //! both written to the page's `#kite-status` element (see `web.rs`) about four times a
 //! second (the frame-rate and simulation-rate meter it reports is `engine/meter.rs`).
 
+use super::page::{Page, StatusKey};
+use super::pipeline::Pipeline;
+use super::registry::Registry;
 pub use super::sentence::sentence;
-use super::KiteApp;
-use crate::sim::Crash;
+use super::state::AppState;
+use crate::sim::{Crash, Params};
 use serde::Serialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -13,14 +16,14 @@ use std::collections::BTreeMap;
 /// read by the end-to-end tests (e2e/run.mjs). Every key is part of that contract.
 /// What the status depends on that writes it at once when it changes (else it is written
 /// four times a second): playing, crashed, direction, warnings, restarts, tab.
-pub(crate) fn key(app: &KiteApp) -> super::page::StatusKey {
+pub(crate) fn key(runs: &Pipeline, state: &AppState, tabs: &Registry) -> StatusKey {
     (
-        app.runs.running,
-        app.runs.live().crashed().is_some(),
-        app.state.params.path.direction,
-        app.state.warnings.len(),
-        app.runs.restarts,
-        app.tabs.current_key(),
+        runs.running,
+        runs.live().crashed().is_some(),
+        state.params.path.direction,
+        state.warnings.len(),
+        runs.restarts,
+        tabs.current_key(),
     )
 }
 
@@ -185,9 +188,16 @@ pub struct BaselineStatus<'a> {
 }
 
 impl<'a> Status<'a> {
-    /// The machine-readable state of `app` (the `data-state` attribute).
-    pub fn of(app: &'a KiteApp) -> Self {
-        let (runs, c, m) = (&app.runs, &app.state, &app.page.meter);
+    /// The machine-readable state of the app (the `data-state` attribute): its runs, what
+    /// the tabs share, the page's side, the tabs and the open lesson step.
+    pub fn of(
+        runs: &'a Pipeline,
+        c: &'a AppState,
+        page: &'a Page,
+        tabs: &'a Registry,
+        lesson: Option<usize>,
+    ) -> Self {
+        let m = &page.meter;
         let run = runs.live();
         let o = run.output();
         let (cycles, mean) = match &run.run(0).avg.stats {
@@ -205,7 +215,7 @@ impl<'a> Status<'a> {
             running_mean_traction_n: run.running_mean_n(),
             crashed: run.crashed().map(|c| CrashStatus::of(run.params(), c)),
             warnings: &c.warnings,
-            frames: app.page.frames,
+            frames: page.frames,
             steps: run.steps(),
             speed: runs.speed.key(),
             sim_rate_x: m.sim_rate_x,
@@ -225,8 +235,8 @@ impl<'a> Status<'a> {
             discard_s: run.discard_s(),
             baseline: BaselineStatus::of(run),
             restarts: runs.restarts,
-            permalink: &app.page.hash,
-            tab: app.tabs.current_key(),
+            permalink: &page.hash,
+            tab: tabs.current_key(),
             theme: if c.dark { "dark" } else { "light" },
             projector: c.projector,
             text_px_min: c.text_px_min,
@@ -235,7 +245,7 @@ impl<'a> Status<'a> {
             worker_replaced_reason: runs.worker_replaced,
             hidden_s: hidden_s(),
             worker_deadline_ms: run.worker_deadline_ms(),
-            lesson: app.lesson().map(|step| LessonStatus {
+            lesson: lesson.map(|step| LessonStatus {
                 step: step + 1,
                 of: crate::app::shell::learn::STEP_COUNT,
             }),
@@ -246,7 +256,7 @@ impl<'a> Status<'a> {
                 turbulence_intensity: run.params().wind.turbulence_intensity,
                 seed: run.params().wind.seed,
             },
-            tabs: tab_parts(app),
+            tabs: tab_parts(tabs, &c.params, runs),
         }
     }
 }
@@ -267,14 +277,14 @@ impl<'a> BaselineStatus<'a> {
 
 /// Each tab's part under its key, and the parts tabs give under names of their own
 /// ([`crate::app::Tab::status_parts`]), all at the status's top level.
-fn tab_parts(app: &KiteApp) -> BTreeMap<&'static str, Value> {
+fn tab_parts(tabs: &Registry, params: &Params, runs: &Pipeline) -> BTreeMap<&'static str, Value> {
     let mut parts = BTreeMap::new();
-    for t in app.tabs.iter() {
-        let own = t.live_runs(&app.state.params);
-        let run = own.and_then(|r| app.runs.find(&r));
+    for t in tabs.iter() {
+        let own = t.live_runs(params);
+        let run = own.and_then(|r| runs.find(&r));
         parts.extend(t.status(run).map(|v| (t.key(), v)));
     }
-    for t in app.tabs.iter() {
+    for t in tabs.iter() {
         for (name, v) in t.status_parts() {
             let clash = parts.insert(name, v).is_some();
             debug_assert!(!clash, "two status parts are named {name}");
@@ -315,6 +325,7 @@ fn wasm_memory_bytes() -> Option<u64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::app::shell::KiteApp;
 
     /// The keys e2e/run.mjs requires (its REQUIRED_KEYS) and the ones it reads elsewhere.
     const E2E_KEYS: [&str; 10] = [
@@ -333,7 +344,7 @@ mod tests {
     #[test]
     fn the_status_json_has_every_key_the_e2e_tests_read() {
         let app = KiteApp::default();
-        let json = serde_json::to_string(&Status::of(&app)).unwrap();
+        let json = app.status_json().to_string();
         let v: Value = serde_json::from_str(&json).unwrap();
         for k in E2E_KEYS {
             assert!(v.get(k).is_some(), "no {k} in {json}");

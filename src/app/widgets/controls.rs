@@ -29,22 +29,19 @@ pub fn tooltip(spec: &ParamSpec) -> String {
 
 /// The time controls: play/pause, step, speed, restart, Reset All (not on a phone).
 ///
-/// `compact` (an app embedded in a small frame): play and the speed only, so that the bar
-/// keeps to one line; [`step_restart`] then goes in the "More" menu.
+/// `compact` (an app embedded in a small frame): play only, so that the bar keeps to one
+/// row; [`step_restart`] puts step, restart and the speeds in the "More" menu.
 pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, compact: bool) {
     play_control(shared).show(ui, actions);
-    if !compact {
-        step_control(shared).show(ui, actions);
+    if compact {
+        return;
     }
-    let speed_label_id = if compact {
-        None
-    } else {
-        Some(ui.label(Ctl::Speed.t()).id)
-    };
+    step_control(shared).show(ui, actions);
+    let speed_name = ui.label(Ctl::Speed.t()).id;
     let speeds = speed_controls(shared);
     if shared.narrow {
         // Seven speeds take a line of their own on a phone: one menu instead.
-        let r = egui::ComboBox::from_id_salt("speed")
+        egui::ComboBox::from_id_salt("speed")
             .selected_text(speed_label(shared.speed))
             .width(0.0)
             .show_ui(ui, |ui| {
@@ -52,32 +49,27 @@ pub fn time_controls(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, co
                     c.show(ui, actions);
                 }
             })
-            .response;
-        match speed_label_id {
-            Some(id) => {
-                r.labelled_by(id);
-            }
-            None => {
-                r.on_hover_text(Ctl::Speed.t());
-            }
-        }
+            .response
+            .labelled_by(speed_name);
     } else {
         for c in &speeds {
             c.show(ui, actions);
         }
     }
-    if !compact {
-        restart_control().show(ui, actions);
-    }
+    restart_control().show(ui, actions);
     if !shared.narrow {
         reset_all_control().show(ui, actions);
     }
 }
 
-/// Step and Restart, for the "More" menu of a compact bar.
+/// Step, Restart and the speeds, for the "More" menu of a compact bar.
 pub fn step_restart(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     step_control(shared).show(ui, actions);
     restart_control().show(ui, actions);
+    ui.label(Ctl::Speed.t());
+    for c in speed_controls(shared) {
+        c.show(ui, actions);
+    }
 }
 
 /// The control panel: direction, model, the paper's presets, the main sliders, the view's

@@ -136,26 +136,23 @@ impl CompareView {
     fn body(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, share: f32) {
         warnings_banner(ui, shared, actions);
         // Leave room below for the verdict and the phase plot down to its x axis (about 380
-        // points) where the window is low.
+        // points) where the window is low; in a short window (a course page's 360×480 frame)
+        // the sphere keeps a third of the height, so the verdict stays in sight.
         let avail = ui.available_height();
-        let h = (avail * share).min(avail - 380.0).clamp(200.0, 520.0);
+        let least = (avail * 0.35).min(200.0);
+        let h = (avail * share).min(avail - 380.0).clamp(least, 520.0);
         let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
         let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
         self.sphere(&mut child, rect, shared.run, anim_s);
         ui.advance_cursor_after_rect(rect);
         // A sphere too short for the down/up sketch in its corner (a phone, the lessons
-        // open): the sketch heads the results, since lesson 5 points at it.
+        // open): the sketch follows the verdict, since lesson 5 points at it.
         let sketch = !sphere::sketch_fits(rect);
         let out = egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
             .show(ui, |ui| {
-                if sketch {
-                    let run = shared.run;
-                    let flown = [Direction::Down, Direction::Up];
-                    sketch::row(ui, &run.sim_of(0).path().angles, &flown);
-                }
-                results(ui, shared, actions, &mut self.zoom)
+                results(ui, shared, actions, &mut self.zoom, sketch)
             });
         outline(
             ui,
@@ -219,7 +216,7 @@ fn compared(v: &Verdict, wind_angle_deg: f64) -> Option<String> {
 }
 
 /// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
-fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool) {
+fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool, sketch: bool) {
     let run = shared.run;
     let main_model = run.params().model;
     let v = live_verdict(run);
@@ -259,6 +256,10 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
                 ]),
             );
         }
+    }
+    if sketch {
+        let flown = [Direction::Down, Direction::Up];
+        sketch::row(ui, &run.sim_of(0).path().angles, &flown);
     }
     Control::button(
         format!("{KEY}-restart-both"),
