@@ -2,7 +2,8 @@
 // than this one (Chromium's CPU throttling through the DevTools protocol) must not make the
 // page take its healthy but slow live worker for dead (src/app/engine/heartbeat.rs), and a
 // worker that does die loses nothing: its run goes on from the page's latest checkpoint
-// (src/sim/live/resume.rs).
+// (src/sim/live/resume.rs), and a pool worker's items run again elsewhere
+// (src/app/engine/job/queue.rs).
 
 import { registerBudgetTests } from './budget.mjs';
 
@@ -18,7 +19,7 @@ async function focusCanvas(p) {
  * `deps`: the runner's helpers and settings (run.mjs passes them all).
  */
 export function registerLaptopTests(deps) {
-  const { test, assert, openPage, log } = deps;
+  const { test, assert, openPage, log, cliJson, relClose } = deps;
   // The throttled budget (the issue's figures at 6x and 4x): e2e/budget.mjs.
   registerBudgetTests(deps);
 
@@ -65,4 +66,33 @@ export function registerLaptopTests(deps) {
       throw e;
     }
   }, { timeout: 150_000 });
+
+  test('laptop: a pool worker closed mid-sweep loses no row: its items run again and the rows equal kiteloop sweep\'s', async ({ browser, url }) => {
+    const vary = 'path.width_deg:30:51:8';
+    const p = await openPage(browser, url, { hash: `view=explore&vary=${vary}&sim.duration_s=60&sim.discard_s=20`, label: 'laptop-pool' });
+    try {
+      const s0 = await p.waitState((s) => s.explore && s.explore.state === 'running' && s.explore.workers >= 1 && s.explore.rows.length >= 1, 'the sweep running on workers', 60_000);
+      const workers = p.page.workers();
+      assert(workers.length >= 2, `${workers.length} workers`);
+      // The pool's workers start after the live run's: close the newest.
+      await workers[workers.length - 1].evaluate(() => self.close()).catch(() => {});
+      const done = await p.waitState((s) => s.explore.state === 'done', 'the sweep done', 120_000);
+      const rows = done.explore.rows;
+      assert(rows.length === 16, `${rows.length} rows, expected 8 widths x 2 directions`);
+      const rerun = p.consoleLines.filter((l) => l.includes('its items run again'));
+      const cli = cliJson(['sweep', '--format', 'json', '--vary', 'path.width_deg=30:51:8', '--set', 'sim.duration_s=60', '--set', 'sim.discard_s=20']);
+      assert(cli.rows.length === rows.length, `CLI ${cli.rows.length} rows, page ${rows.length}`);
+      for (let i = 0; i < rows.length; i++) {
+        const [a, b] = [rows[i], cli.rows[i]];
+        assert(a.direction === b.direction && a.crashed === b.crashed && JSON.stringify(a.values) === JSON.stringify(b.values), `row ${i} differs`);
+        for (const k of ['mean_traction_n', 'amplitude_pct', 'del_n']) relClose(a[k], b[k], 1e-9, `row ${i} ${k}`);
+      }
+      log(`  closed a pool worker with ${s0.explore.rows.length} of 16 rows in; ${rerun.length ? rerun[0] : 'it held no item'}; 16 rows equal the CLI's`);
+      assert(rerun.length >= 1, 'the closed worker was not replaced (it held no item?)');
+      await p.finish();
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  }, { timeout: 240_000 });
 }
