@@ -63,7 +63,9 @@ const PHONE = { width: 390, height: 844 };
 // A passing run takes well under a minute; these only bound a broken one.
 const APP_START_TIMEOUT_MS = 60_000;
 const TEST_TIMEOUT_MS = 100_000;
-const TOTAL_BUDGET_MS = 12 * 60_000; // hard stop for the whole run
+// A hard stop for the whole run: an idle 2-core machine needs about a third of it; a
+// machine shared with other builds may need more (E2E_BUDGET_S sets it, s).
+const TOTAL_BUDGET_MS = (Number(process.env.E2E_BUDGET_S) || 20 * 60) * 1000;
 
 const REQUIRED_KEYS = [
   'sim_time_s',
@@ -213,8 +215,9 @@ function isNum(x) {
   return typeof x === 'number' && Number.isFinite(x);
 }
 
-// Defaults as seen on a plain load, reused by the bad-parameter test.
-let defaultState = null;
+// What one test saw that another reuses: the defaults as seen on a plain load (the
+// Flight tab's default-load test writes them, the bad-parameter test reads them).
+const seen = { defaultState: null };
 
 // ---------------------------------------------------------------------------------------------
 // harness self-test: server MIME types, Chromium launch, WebGL via swiftshader, PNG decoding.
@@ -342,7 +345,7 @@ function relClose(a, b, tol, what) {
 const deps = {
   test, assert, openPage, log, OUT, DIST, ROOT, HERE, DESKTOP, PHONE, sleep, startServer, isNum, fmtMs,
   CHROMIUM, CHROMIUM_ARGS, chromium, decodePng, assertNotBlank, cliJson, relClose, focusCanvas, VERBOSE,
-  APP_START_TIMEOUT_MS, STUDY_MEANS_N, REQUIRED_KEYS, TEST_TIMEOUT_MS,
+  APP_START_TIMEOUT_MS, STUDY_MEANS_N, REQUIRED_KEYS, TEST_TIMEOUT_MS, AssertionError, seen,
 };
 registerFlightTests(deps);
 registerShippingTests(deps);

@@ -6,7 +6,7 @@ import path from 'node:path';
 
 /** Register this file's tests with the runner. */
 export function registerShellTests(deps) {
-  const { test, assert, openPage, log, OUT, HERE, DESKTOP, PHONE, isNum, focusCanvas } = deps;
+  const { test, assert, openPage, log, OUT, HERE, DESKTOP, PHONE, isNum, focusCanvas, seen } = deps;
 
   test('bad URL parameters give warnings, defaults stay, no console error', async ({ browser, url }) => {
     const hash = 'bogus.key=1&path.width_deg=banana&wind.speed_ref_m_s=9999';
@@ -18,9 +18,9 @@ export function registerShellTests(deps) {
       for (const key of ['bogus.key', 'path.width_deg', 'wind.speed_ref_m_s']) {
         assert(all.includes(key), `warnings do not mention ${key}: ${all}`);
       }
-      if (defaultState) {
-        assert(s.direction === defaultState.direction, `direction ${s.direction} != default ${defaultState.direction}`);
-        assert(s.model === defaultState.model, `model ${s.model} != default ${defaultState.model}`);
+      if (seen.defaultState) {
+        assert(s.direction === seen.defaultState.direction, `direction ${s.direction} != default ${seen.defaultState.direction}`);
+        assert(s.model === seen.defaultState.model, `model ${s.model} != default ${seen.defaultState.model}`);
       } else {
         assert(typeof s.direction === 'string' && typeof s.model === 'string', 'direction/model missing');
       }

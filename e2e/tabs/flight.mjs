@@ -5,7 +5,7 @@ import path from 'node:path';
 
 /** Register this file's tests with the runner. */
 export function registerFlightTests(deps) {
-  const { test, assert, openPage, log, OUT, DESKTOP, PHONE, sleep, isNum, decodePng, assertNotBlank, focusCanvas, VERBOSE, REQUIRED_KEYS } = deps;
+  const { test, assert, openPage, log, OUT, DESKTOP, PHONE, sleep, isNum, decodePng, assertNotBlank, focusCanvas, VERBOSE, REQUIRED_KEYS, AssertionError, seen } = deps;
 
   test('default load: state keys, time advances, traction plausible, canvas rendered (desktop + phone)', async ({ browser, url }) => {
     const p = await openPage(browser, url, { viewport: DESKTOP, label: 'desktop' });
@@ -24,7 +24,7 @@ export function registerFlightTests(deps) {
       assert(typeof first.model === 'string' && first.model, `model: ${JSON.stringify(first.model)}`);
       const text = (await p.page.textContent('#kite-status')).trim();
       assert(text && text !== 'Loading…', `#kite-status text not updated: ${JSON.stringify(text)}`);
-      defaultState = first;
+      seen.defaultState = first;
 
       const t0 = first.sim_time_s;
       await sleep(2000);
