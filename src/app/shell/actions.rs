@@ -8,6 +8,7 @@ use super::learn::{remembered_step, setup, LearnPanel, STEP_COUNT};
 use super::KiteApp;
 use super::{link, platform};
 use crate::app::engine::heartbeat::Replaced;
+use crate::app::engine::live::WorkerLost;
 use crate::app::formats::permalink;
 use crate::app::i18n;
 use crate::app::i18n::controls::Ctl;
@@ -268,20 +269,19 @@ impl KiteApp {
         self.replace_params(opened.params, Files::LinkChanged.t().into(), false);
     }
 
-    /// The live run lost its worker (`engine/heartbeat.rs` says when): restart it, on a new
-    /// worker or on the page, and say so in one short sentence, in the status bar, over the
-    /// view and in the text layer (which says the message once, not a restart as well).
+    /// The live run lost its worker (`engine/heartbeat.rs` says when) and went on from its
+    /// checkpoint, on a new worker or on the page (`LiveRun::replace_worker`): say so in one
+    /// short sentence, in the status bar, over the view and in the text layer.
     /// Public so that the UI tests replay a replacement natively.
-    pub fn worker_replaced(&mut self, why: Replaced) {
+    pub fn worker_replaced(&mut self, lost: WorkerLost) {
         self.runs.worker_restarts += 1;
-        self.runs.worker_replaced = Some(why);
-        let said = match why {
+        self.runs.worker_replaced = Some(lost.why);
+        self.runs.resumed_from_s = Some(lost.resumed_from_s);
+        let said = match lost.why {
             Replaced::Stalled => Files::WorkerStopped,
             Replaced::Crashed => Files::WorkerCrashed,
         }
-        .t()
-        .to_string();
-        self.restart(said.clone());
+        .fill(&[("t", &i18n::num(lost.resumed_from_s, 0))]);
         self.state.notify(said.clone(), 8);
         self.state.flash(said);
     }

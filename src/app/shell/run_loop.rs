@@ -6,7 +6,7 @@
 use super::pipeline::Pipeline;
 use super::registry::Registry;
 use super::state::AppState;
-use crate::app::engine::heartbeat::Replaced;
+use crate::app::engine::live::WorkerLost;
 use crate::app::engine::meter::Meter;
 use crate::app::i18n::{files::Files, num};
 use crate::app::tab::{MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
@@ -22,7 +22,7 @@ pub(crate) fn simulate(
     state: &mut AppState,
     meter: &mut Meter,
     now: Instant,
-) -> Option<Replaced> {
+) -> Option<WorkerLost> {
     // A job on the showing tab gets most of the frame; the live runs wait (they stay
     // where they were and resume when it is done or another tab shows).
     let front = tabs.current().progress().is_some();
@@ -107,22 +107,34 @@ mod tests {
     use crate::app::shell::KiteApp;
 
     #[test]
-    fn a_replaced_worker_restarts_the_run_and_the_status_says_why() {
+    fn a_replaced_worker_keeps_the_run_and_the_status_says_why() {
         let mut app = KiteApp::default();
         let s = app.status_json();
         assert!(s["worker_replaced_reason"].is_null());
+        assert!(s["resumed_from_s"].is_null());
         assert_eq!(s["worker_restarts"], 0);
         assert_eq!(s["hidden_s"], 0.0);
         let restarts = app.runs.restarts;
-        app.worker_replaced(Replaced::Stalled);
+        app.runs.live_mut().advance(40_000, || false);
+        let (t, loops) = (
+            app.runs.live().output().time_s,
+            app.runs.live().run(0).avg.cycles(),
+        );
+        assert!(loops >= 1, "loops averaged before the loss");
+        let lost = app.runs.live_mut().replace_worker(Replaced::Stalled);
+        app.worker_replaced(lost);
         let s = app.status_json();
         assert_eq!(s["worker_replaced_reason"], "stalled");
         assert_eq!(s["worker_restarts"], 1);
-        assert_eq!(app.runs.restarts, restarts + 1);
-        let said = Files::WorkerStopped.t();
+        assert_eq!(s["resumed_from_s"], app.runs.live().sim().time());
+        assert_eq!(app.runs.restarts, restarts, "not restarted");
+        let live = app.runs.live();
+        assert_eq!((live.output().time_s, live.run(0).avg.cycles()), (t, loops));
+        let said = Files::WorkerStopped.fill(&[("t", &"40")]);
         assert_eq!(app.state.message.as_ref().unwrap().0, said);
         assert_eq!(app.state.notice.as_ref().unwrap().0, said);
-        app.worker_replaced(Replaced::Crashed);
+        let lost = app.runs.live_mut().replace_worker(Replaced::Crashed);
+        app.worker_replaced(lost);
         let s = app.status_json();
         assert_eq!(s["worker_replaced_reason"], "crashed");
         assert_eq!(s["worker_restarts"], 2);
@@ -132,7 +144,8 @@ mod tests {
     fn a_replaced_worker_is_said_in_one_short_sentence_in_both_languages() {
         for lang in Lang::ALL {
             for f in [Files::WorkerStopped, Files::WorkerCrashed] {
-                let t = f.text_in(lang);
+                // An hour and a half in: the longest time a class will see.
+                let t = f.text_in(lang).replace("{t}", "5400");
                 assert!(t.chars().count() <= 80, "{} chars: {t}", t.chars().count());
                 assert_eq!(t.matches(['.', '!', '?']).count(), 1, "one sentence: {t}");
                 assert!(t.ends_with('.'), "{t}");
