@@ -7,7 +7,7 @@ use super::matrix_job::{cli_command, MatrixJob, Phase};
 use super::{TowingView, KEY};
 use crate::app::action::File;
 use crate::app::control::Control;
-use crate::app::i18n::explore::direction_name;
+use crate::app::i18n::common::Common;
 use crate::app::i18n::num;
 use crate::app::i18n::ship::Sh;
 use crate::app::tab::{Action, Reply};
@@ -153,7 +153,7 @@ pub fn matrix_controls(view: &TowingView, p: &Params) -> Vec<Control> {
             Sh::CellTip.fill(&[
                 ("w", &w),
                 ("a", &a),
-                ("dir", &direction_name(c.direction.as_str())),
+                ("dir", &Common::direction(c.direction).t()),
             ]),
             fly_cell(c),
         ));
