@@ -27,7 +27,10 @@ fn default_app_runs_at_x1_with_defaults() {
         h.step();
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
-    assert!(h.state().sim_time() > 0.0, "time did not advance");
+    assert!(
+        h.state().live().output().time_s > 0.0,
+        "time did not advance"
+    );
     assert!(h.state().status_json()["frames"].as_u64().unwrap() >= 5);
 }
 
@@ -46,7 +49,11 @@ fn reset_all_restores_defaults() {
     assert_eq!(app.speed(), Speed::X1);
     assert!(app.warnings().is_empty());
     assert!(app.running(), "Reset All plays");
-    assert!(app.sim_time() < 1.0, "restarted: t = {}", app.sim_time());
+    assert!(
+        app.live().output().time_s < 1.0,
+        "restarted: t = {}",
+        app.live().output().time_s
+    );
 }
 
 #[test]
@@ -89,12 +96,12 @@ fn space_pauses_and_step_advances() {
     h.key_press(egui::Key::Space);
     h.step();
     assert!(!h.state().running());
-    let t = h.state().sim_time();
+    let t = h.state().live().output().time_s;
     h.run();
-    assert_eq!(h.state().sim_time(), t, "paused time moved");
+    assert_eq!(h.state().live().output().time_s, t, "paused time moved");
     h.get_by_label("Step").click();
     h.run();
-    let dt = h.state().sim_time() - t;
+    let dt = h.state().live().output().time_s - t;
     assert!((dt - 0.1).abs() < 1e-6, "step advanced {dt} s");
     h.key_press(egui::Key::Space);
     h.step();

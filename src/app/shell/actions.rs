@@ -114,9 +114,8 @@ impl KiteApp {
             pick_file,
         } = reply;
         if let Some((id, accept)) = pick_file {
-            match platform::pick_text_file(ctx, accept) {
-                Ok(()) => self.state.picking = Some((key, id)),
-                Err(e) => self.state.flash(e),
+            if let Err(e) = self.dialogs.pick_file(ctx, (key, id), accept) {
+                self.state.flash(e);
             }
         }
         if show {
@@ -135,25 +134,6 @@ impl KiteApp {
         }
         if let Some(file) = save {
             self.save(&file);
-        }
-    }
-
-    /// Hand a chosen file to the tab that asked for it, as its press with `{name, text}`.
-    pub(crate) fn poll_picked_file(&mut self, ctx: &egui::Context) {
-        let Some((tab, id)) = self.state.picking else {
-            return;
-        };
-        let Some(picked) = platform::take_picked_file() else {
-            return;
-        };
-        self.state.picking = None;
-        match picked {
-            Ok(text) => {
-                let name = platform::picked_file_name();
-                let arg = serde_json::json!({ "name": name, "text": text });
-                self.apply(ctx, Action::Press { tab, id, arg });
-            }
-            Err(e) => self.state.flash(e),
         }
     }
 

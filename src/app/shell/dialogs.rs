@@ -2,6 +2,7 @@
 //! its way to a file.
 
 use super::import_export::ImportExport;
+use super::platform;
 use crate::app::action::{Action, File};
 use crate::app::formats::export;
 use crate::app::i18n::files::Files;
@@ -19,6 +20,8 @@ pub struct Dialogs {
     pub screenshot: ScreenshotSlot,
     /// A screenshot was asked for and has not been saved yet.
     pub screenshot_pending: bool,
+    /// The tab and control that asked the browser for a file, until it is chosen.
+    pub picking: Option<(&'static str, &'static str)>,
 }
 
 impl Dialogs {
@@ -46,6 +49,34 @@ impl Dialogs {
         Some(match export::screenshot_png(&img) {
             Ok(png) => Action::Save(File::new("kiteloop-view.png", "image/png", png)),
             Err(why) => Action::Flash(Files::PngFailed.fill(&[("why", &why)])),
+        })
+    }
+
+    /// Ask the browser for a text file of the types `accept` for the control `(tab, id)`;
+    /// [`Self::take_picked_file`] hands it over once chosen.
+    pub fn pick_file(
+        &mut self,
+        ctx: &egui::Context,
+        control: (&'static str, &'static str),
+        accept: &str,
+    ) -> Result<(), String> {
+        platform::pick_text_file(ctx, accept)?;
+        self.picking = Some(control);
+        Ok(())
+    }
+
+    /// The chosen file as the press of the control that asked for it, with `{name, text}`
+    /// (or why it could not be read), once the browser has it.
+    pub fn take_picked_file(&mut self) -> Option<Action> {
+        let (tab, id) = self.picking?;
+        let picked = platform::take_picked_file()?;
+        self.picking = None;
+        Some(match picked {
+            Ok(text) => {
+                let arg = serde_json::json!({ "name": platform::picked_file_name(), "text": text });
+                Action::Press { tab, id, arg }
+            }
+            Err(e) => Action::Flash(e),
         })
     }
 }

@@ -158,10 +158,6 @@ impl KiteApp {
     pub fn permalink(&self) -> &str {
         &self.page.hash
     }
-    /// Simulated time of the live run, s.
-    pub fn sim_time(&self) -> f64 {
-        self.runs.live().output().time_s
-    }
     /// Times the run was restarted (parameter changes, presets, restarts).
     pub fn restarts(&self) -> u64 {
         self.runs.restarts
@@ -203,7 +199,9 @@ impl KiteApp {
         for a in actions {
             self.apply(ctx, a);
         }
-        self.poll_picked_file(ctx);
+        if let Some(a) = self.dialogs.take_picked_file() {
+            self.apply(ctx, a);
+        }
     }
 
     // --- one frame ---

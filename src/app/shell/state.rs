@@ -45,8 +45,6 @@ pub struct AppState {
     /// Embedded in another page (`?embed=1`): no language, theme or text-size switches
     /// (the address sets them: `?lang=`, `?theme=`) and no update prompt.
     pub embed: bool,
-    /// The tab and press a file being chosen goes to ([`crate::app::tab::Reply::pick_file`]).
-    pub picking: Option<(&'static str, &'static str)>,
 }
 
 impl AppState {
@@ -69,7 +67,6 @@ impl AppState {
             last_good: LastGood::default(),
             text_px_min: 0.0,
             embed: matches!(platform::read_query("embed").as_deref(), Some("1" | "true")),
-            picking: None,
         }
     }
 
