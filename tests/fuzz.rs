@@ -589,6 +589,7 @@ fn finite_output(o: &StepOutput) -> bool {
         o.height_m,
         o.traction_n,
         o.apparent_wind_m_s,
+        o.wind_at_kite_m_s,
         o.kite_speed_m_s,
         o.cl,
         o.cd,

@@ -64,6 +64,30 @@ fn the_kite_meets_the_gusts() {
     assert!(hi - lo > 2.0, "{lo}–{hi} m/s");
 }
 
+/// Each step's output carries the true wind at the kite as of its start: the profile's speed
+/// at the kite's height in the steady wind, the gusty one in a real wind.
+#[test]
+fn the_step_output_gives_the_wind_at_the_kite() {
+    for intensity in ["0", "0.15"] {
+        let p = params(&[("wind.turbulence_intensity", intensity), ("wind.seed", "3")]);
+        let mut sim = Simulation::new(p).unwrap();
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for _ in 0..2000 {
+            let before = sim.wind_at_kite_m_s();
+            let o = *sim.step().unwrap();
+            assert_eq!(
+                o.wind_at_kite_m_s.to_bits(),
+                before.to_bits(),
+                "at {} s",
+                o.time_s
+            );
+            lo = lo.min(o.wind_at_kite_m_s);
+            hi = hi.max(o.wind_at_kite_m_s);
+        }
+        assert!(lo > 4.0 && hi < 12.0, "{lo}–{hi} m/s at I = {intensity}");
+    }
+}
+
 /// A turbulent run's fingerprint, pinned like the steady one (tests/core.rs): the centred
 /// down-loop of Table 4 at intensity 0.1, seed 1, 1000 s. The same bits on wasm32.
 #[test]

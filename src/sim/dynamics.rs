@@ -120,6 +120,8 @@ pub struct Eval {
     pub deriv: State,
     pub tension: f64,
     pub apparent_wind: DVec3,
+    /// The true wind speed at the kite's height, real wind included (eq. 8), m/s.
+    pub wind_m_s: f64,
     pub cl: f64,
     pub cd: f64,
     pub drift: f64,
@@ -220,6 +222,7 @@ fn eval_with<const REAL: bool>(
         deriv: [thd, phd, thdd, phdd, yaw_kin, psidd, roll_rate],
         tension,
         apparent_wind: wa,
+        wind_m_s: w,
         cl,
         cd,
         drift,

@@ -313,7 +313,7 @@ impl LiveCore {
 }
 
 /// Numbers per encoded [`StepOutput`].
-pub const OUTPUT_LEN: usize = 18 + 8 * 3 + 4;
+pub const OUTPUT_LEN: usize = 18 + 8 * 3 + 5;
 /// Numbers per encoded [`Sample`].
 pub const SAMPLE_LEN: usize = OUTPUT_LEN + 1;
 
@@ -346,7 +346,13 @@ pub fn encode_output(o: &StepOutput, buf: &mut Vec<f64>) {
     {
         buf.extend_from_slice(&v.to_array());
     }
-    buf.extend_from_slice(&[o.forward_n, o.side_n, o.up_n, o.theory_n]);
+    buf.extend_from_slice(&[
+        o.forward_n,
+        o.side_n,
+        o.up_n,
+        o.theory_n,
+        o.wind_at_kite_m_s,
+    ]);
 }
 
 /// Read a [`StepOutput`] written by [`encode_output`] (`x` holds at least [`OUTPUT_LEN`]).
@@ -375,6 +381,7 @@ pub fn decode_output(x: &[f64]) -> StepOutput {
         side_n: x[43],
         up_n: x[44],
         theory_n: x[45],
+        wind_at_kite_m_s: x[46],
         position: v(0),
         velocity: v(1),
         forces: Forces::from_array([v(2), v(3), v(4), v(5), v(6)]),

@@ -62,6 +62,10 @@ pub struct StepOutput {
     pub traction_n: f64,
     /// Apparent wind speed |w_a|, m/s.
     pub apparent_wind_m_s: f64,
+    /// True wind speed at the kite's height, gusts included (eq. 8 times the real wind's
+    /// factor now, [`super::turbulence`]), m/s: what the gusts do, before the kite's own
+    /// motion makes it the apparent wind.
+    pub wind_at_kite_m_s: f64,
     /// Kite speed |v_k|, m/s.
     pub kite_speed_m_s: f64,
     /// Lift coefficient C_L.

@@ -141,13 +141,13 @@ impl RunReport {
 }
 
 /// Header of the per-step CSV.
-pub const STEP_CSV_HEADER: &str = "time_s,theta_deg,phi_deg,height_m,traction_n,apparent_wind_m_s,cl,cd,roll_deg,yaw_rate_rad_s,drift_angle_deg,target_index,tracking_error_m,phase,forward_n,side_n,up_n,theory_n";
+pub const STEP_CSV_HEADER: &str = "time_s,theta_deg,phi_deg,height_m,traction_n,apparent_wind_m_s,cl,cd,roll_deg,yaw_rate_rad_s,drift_angle_deg,target_index,tracking_error_m,phase,forward_n,side_n,up_n,theory_n,wind_at_kite_m_s";
 
 /// Write one step as a CSV row.
 pub fn write_step_csv(w: &mut impl Write, o: &StepOutput) -> std::io::Result<()> {
     writeln!(
         w,
-        "{:.4},{:.5},{:.5},{:.4},{:.3},{:.4},{:.5},{:.5},{:.4},{:.5},{:.4},{},{:.4},{},{},{},{},{}",
+        "{:.4},{:.5},{:.5},{:.4},{:.3},{:.4},{:.5},{:.5},{:.4},{:.5},{:.4},{},{:.4},{},{},{},{},{},{:.4}",
         o.time_s,
         o.theta_rad.to_degrees(),
         o.phi_rad.to_degrees(),
@@ -165,7 +165,8 @@ pub fn write_step_csv(w: &mut impl Write, o: &StepOutput) -> std::io::Result<()>
         o.forward_n,
         o.side_n,
         o.up_n,
-        o.theory_n
+        o.theory_n,
+        o.wind_at_kite_m_s
     )
 }
 

@@ -376,6 +376,7 @@ impl Simulation {
             height_m: p.z,
             traction_n: e.tension,
             apparent_wind_m_s: e.apparent_wind.length(),
+            wind_at_kite_m_s: e.wind_m_s,
             kite_speed_m_s: v.length(),
             cl: e.cl,
             cd: e.cd,

@@ -193,6 +193,20 @@ impl WindNow {
     }
 }
 
+/// How much the wind at the kite blows above or below eq. 8's steady profile now: the true
+/// wind at the kite (`o.wind_at_kite_m_s`) over the profile's speed at its height (1 in the
+/// steady wind, 1.1 in a 10 % gust; 1 where the profile is calm). The page scales its wind
+/// arrows by it.
+pub fn gust_ratio(p: &Params, o: &super::output::StepOutput) -> f64 {
+    let w = &p.wind;
+    let steady = WindProfile::new(w.speed_ref_m_s, w.ref_height_m, w.roughness_m).speed(o.height_m);
+    if steady > 0.0 && o.wind_at_kite_m_s.is_finite() && o.wind_at_kite_m_s > 0.0 {
+        o.wind_at_kite_m_s / steady
+    } else {
+        1.0
+    }
+}
+
 /// The height at which the spectrum's shape is taken: the figure centre's,
 /// h_A + r cos Θ_c, m.
 pub fn reference_height_m(p: &Params) -> f64 {

@@ -33,3 +33,4 @@ mod twins;
 mod validation;
 mod views_fr;
 mod visual;
+mod wind;

@@ -155,6 +155,8 @@ pub struct Series {
     pub mean_kn: Ring<PlotPoint>,
     /// Apparent wind speed, m/s.
     pub apparent_wind: Ring<PlotPoint>,
+    /// True wind speed at the kite (gusts included), m/s.
+    pub wind_at_kite: Ring<PlotPoint>,
     /// Roll angle, deg.
     pub roll_deg: Ring<PlotPoint>,
     /// Full step outputs at the same instants (for the CSV export).
@@ -167,6 +169,7 @@ impl Series {
             traction_kn: Ring::new(SAMPLE_CAP),
             mean_kn: Ring::new(SAMPLE_CAP),
             apparent_wind: Ring::new(SAMPLE_CAP),
+            wind_at_kite: Ring::new(SAMPLE_CAP),
             roll_deg: Ring::new(SAMPLE_CAP),
             outputs: Ring::new(SAMPLE_CAP),
         }
@@ -224,6 +227,7 @@ impl RunBuffers {
             sr.mean_kn.push(PlotPoint::new(t, s.mean_n.max(0.0) / 1e3));
             sr.apparent_wind
                 .push(PlotPoint::new(t, o.apparent_wind_m_s));
+            sr.wind_at_kite.push(PlotPoint::new(t, o.wind_at_kite_m_s));
             sr.roll_deg.push(PlotPoint::new(t, o.roll_rad.to_degrees()));
             sr.outputs.push(*o);
             self.trail.push(TrailPoint {

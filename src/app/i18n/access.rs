@@ -23,6 +23,8 @@ crate::catalogue! {
         SimTime => "Simulated time", "Temps simulé";
         Seconds => "{t} s", "{t} s";
         TractionNow => "Traction now", "Traction actuelle";
+        WindAtKite => "True wind at the kite now", "Vent réel au cerf-volant en ce moment";
+        MetresPerSecond => "{v} m/s", "{v} m/s";
         MeanTraction => "Mean traction over the loops", "Traction moyenne sur les boucles";
         MeanOver => "{mean} over {n} loops", "{mean} sur {n} boucles";
         NotYet => "not yet: averaging starts after {t} s of flight", "pas encore\u{a0}: la moyenne commence après {t} s de vol";

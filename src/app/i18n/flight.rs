@@ -45,8 +45,8 @@ crate::catalogue! {
             "Le cerf-volant, coloré selon sa traction (l'échelle de la trace)\u{a0}; son anneau marque aussi «\u{a0}vous êtes ici\u{a0}» sur le graphique de phase.";
         HoverShip => "The ship: the kite's line is fixed to it at the attachment height.",
             "Le navire\u{a0}: la ligne du cerf-volant y est fixée à la hauteur d'attache.";
-        HoverWind => "The true wind the ship feels at the reference height (wind and ship speed together).",
-            "Le vent que ressent le navire à la hauteur de référence (le vent et la vitesse du navire ensemble).";
+        HoverWind => "The true wind the ship feels at the reference height (wind and ship speed together); in gusts its length and speed follow the gust the kite meets now.",
+            "Le vent que ressent le navire à la hauteur de référence (le vent et la vitesse du navire ensemble)\u{a0}; par rafales, sa longueur et sa vitesse suivent la rafale que rencontre le cerf-volant.";
         HoverChevron => "Arrowheads: the way the kite flies round the figure-eight.",
             "Pointes de flèche\u{a0}: le sens dans lequel le cerf-volant parcourt le huit.";
         HoverTrail => "The kite's trail over the last seconds, coloured by traction.",
@@ -68,11 +68,13 @@ crate::catalogue! {
 
         // The plots.
         SecondNone => "none", "aucun";
-        SecondWind => "apparent wind speed", "vitesse du vent apparent";
+        SecondWind => "wind speed", "vitesse du vent";
         SecondRoll => "roll angle", "angle de roulis";
         Time => "time (s)", "temps (s)";
         TractionAxis => "traction (kN)", "traction (kN)";
-        WindAxis => "apparent wind (m/s)", "vent apparent (m/s)";
+        WindAxis => "wind (m/s)", "vent (m/s)";
+        WindAtKiteName => "true wind at the kite", "vent réel au cerf-volant";
+        ApparentWindName => "apparent wind", "vent apparent";
         RollAxis => "roll (deg)", "roulis (deg)";
         RollName => "roll φ_b", "roulis φ_b";
         Traction => "traction", "traction";
@@ -102,7 +104,7 @@ crate::catalogue! {
             "La traction de la ligne en travers de la route, T sinΘ sinΦ (positive vers bâbord)\u{a0}: elle pousse le navire sur le côté et le fait gîter.";
         CableTraction => "Cable traction, last {s} s", "Traction du câble, {s} dernières secondes";
         SecondPlot => "second plot:", "second graphique\u{a0}:";
-        WindTitle => "Apparent wind speed, last {s} s", "Vitesse du vent apparent, {s} dernières secondes";
+        WindTitle => "Wind speed at the kite, last {s} s", "Vitesse du vent au cerf-volant, {s} dernières secondes";
         RollTitle => "Roll angle, last {s} s", "Angle de roulis, {s} dernières secondes";
         PhaseTitle => "Phase-averaged traction over the period", "Traction moyenne selon la phase de la boucle";
         Averaging => "Averaging starts after {s} s of flight and is updated after every completed loop; the {base} baseline flies alongside with identical settings.",

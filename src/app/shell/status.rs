@@ -112,6 +112,8 @@ pub struct WindStatus {
     pub turbulence_intensity: f64,
     /// `wind.seed`.
     pub seed: u32,
+    /// The true wind speed at the kite now, gusts included, m/s (the wind plot's line).
+    pub speed_at_kite_m_s: f64,
 }
 
 /// The open lesson in the status.
@@ -232,6 +234,7 @@ impl<'a> Status<'a> {
             wind: WindStatus {
                 turbulence_intensity: run.params().wind.turbulence_intensity,
                 seed: run.params().wind.seed,
+                speed_at_kite_m_s: o.wind_at_kite_m_s,
             },
             tabs: tab_parts(app),
         }

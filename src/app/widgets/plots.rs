@@ -5,7 +5,7 @@ use crate::app::engine::live::{Series, WINDOW_S};
 use crate::app::i18n::explore::tick;
 use crate::app::i18n::flight::Fl;
 use crate::app::i18n::{kn, num};
-use crate::app::widgets::theme::{self, RUNNING_MEAN, SECOND_SIGNAL, THEORY};
+use crate::app::widgets::theme::{self, RUNNING_MEAN, SECOND_SIGNAL, THEORY, WIND_ARROW};
 use crate::sim::numbers::{nice_step, Round};
 use egui::{Color32, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotPoints};
@@ -248,32 +248,52 @@ pub fn traction_plot(
     law.len()
 }
 
-/// The second live signal.
+/// The second live signal: the wind (the true wind at the kite, which the gusts move, and
+/// the apparent wind the kite flies in, with their key) or the roll angle.
 pub fn second_plot(ui: &mut Ui, which: SecondPlot, series: &Series, now: f64, height: f32) {
     let lo = (now - WINDOW_S).max(0.0);
-    let (id, label, name, data, unit) = match which {
+    let n = max_points(ui);
+    let (id, label, unit, lines) = match which {
         SecondPlot::Off => return,
-        SecondPlot::ApparentWind => (
-            "wind_plot",
-            Fl::WindAxis.t(),
-            Fl::SecondWind.t(),
-            &series.apparent_wind,
-            "m/s",
-        ),
+        SecondPlot::ApparentWind => {
+            let lines = vec![
+                (
+                    Fl::WindAtKiteName.t(),
+                    theme::ink(WIND_ARROW),
+                    thin(series.wind_at_kite.iter(), n),
+                ),
+                (
+                    Fl::ApparentWindName.t(),
+                    theme::ink(SECOND_SIGNAL),
+                    thin(series.apparent_wind.iter(), n),
+                ),
+            ];
+            let keys: Vec<_> = lines.iter().map(|(name, c, _)| (*name, *c)).collect();
+            key(ui, &keys);
+            ("wind_plot", Fl::WindAxis.t(), "m/s", lines)
+        }
         SecondPlot::Roll => (
             "roll_plot",
             Fl::RollAxis.t(),
-            Fl::RollName.t(),
-            &series.roll_deg,
             "deg",
+            vec![(
+                Fl::RollName.t(),
+                theme::ink(SECOND_SIGNAL),
+                thin(series.roll_deg.iter(), n),
+            )],
         ),
     };
-    let data = thin(data.iter(), max_points(ui));
     let value = move |y: f64| format!("{} {unit}", num(y, 1));
     live_plot(id, height, label, now, value).show(ui, |pu| {
         pu.set_plot_bounds_x(lo..=lo + WINDOW_S);
         pu.set_auto_bounds([false, true]);
-        pu.line(Line::new(name, PlotPoints::Borrowed(&data)).color(theme::ink(SECOND_SIGNAL)));
+        for (name, colour, data) in &lines {
+            pu.line(
+                Line::new(*name, PlotPoints::Borrowed(data))
+                    .color(*colour)
+                    .width(1.5),
+            );
+        }
     });
 }
 

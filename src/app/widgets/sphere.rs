@@ -93,8 +93,12 @@ pub fn flight_view(
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
     let mut m = Marks::default();
-    paint_frame(&painter, &pr, geom, &pal, Some(s.params));
-    frame_marks(&mut m, &pr, geom, s.params);
+    let wind = (
+        s.params,
+        crate::sim::turbulence::gust_ratio(s.params, s.out),
+    );
+    paint_frame(&painter, &pr, geom, &pal, Some(wind));
+    frame_marks(&mut m, &pr, geom, wind);
     paint_figure(
         &painter,
         &pr,
@@ -287,8 +291,12 @@ pub fn compare_view(
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);
     let mut m = Marks::default();
-    paint_frame(&painter, &pr, geom, &pal, Some(params));
-    frame_marks(&mut m, &pr, geom, params);
+    // Both runs fly the same gusts (one seed): the first run's gust is the wind's.
+    let gust = runs
+        .first()
+        .map_or(1.0, |r| crate::sim::turbulence::gust_ratio(params, r.out));
+    paint_frame(&painter, &pr, geom, &pal, Some((params, gust)));
+    frame_marks(&mut m, &pr, geom, (params, gust));
     let attach = pr.project(DVec3::new(0.0, 0.0, geom.h_a));
     painter.line_segment(
         [pr.project(DVec3::ZERO), attach],

@@ -11,13 +11,15 @@ use crate::sim::Params;
 use egui::{vec2, Align2, FontId, Painter, Pos2, Rect, Response, Sense, Shape, Stroke, Ui};
 use glam::DVec3;
 
-/// Paint the quarter sphere: ground half-disc, grid, angle labels, ship and wind arrow.
+/// Paint the quarter sphere: ground half-disc, grid, angle labels, ship and wind arrow;
+/// `wind` gives the run's parameters and the gust now as a ratio to the steady wind
+/// ([`crate::sim::turbulence::gust_ratio`]), which the arrow's length and number follow.
 pub fn paint_frame(
     painter: &Painter,
     pr: &Projector,
     g: &SphereGeometry,
     pal: &Palette,
-    params: Option<&Params>,
+    wind: Option<(&Params, f64)>,
 ) {
     // Ground: the half disc under the wind window (convex, so one polygon).
     let horizon: Vec<DVec3> = (0..=36)
@@ -119,7 +121,7 @@ pub fn paint_frame(
         pal.text,
     );
 
-    if let Some((o, v, speed)) = params.and_then(|p| wind_arrow(pr, g, p)) {
+    if let Some((o, v, speed)) = wind.and_then(|(p, gust)| wind_arrow(pr, g, p, gust)) {
         let col = pal.wind;
         painter.arrow(o, v, Stroke::new(3.0, col));
         painter.text(
@@ -133,14 +135,26 @@ pub fn paint_frame(
 }
 
 /// The true-wind arrow on the ground (start, screen vector) and the wind speed, m/s: the
-/// wind as seen from the ship at the reference height (eq. 7 via the core's function).
+/// wind as seen from the ship at the reference height (eq. 7 via the core's function), its
+/// speed `gust` times the steady one (1: steady). The arrow's length is 0.3 r at the
+/// steady speed and grows and shrinks with the gust, so a gust is seen as well as read.
 pub fn wind_arrow(
     pr: &Projector,
     g: &SphereGeometry,
     p: &Params,
+    gust: f64,
 ) -> Option<(Pos2, egui::Vec2, f64)> {
-    let w = true_wind_local(
+    let steady = true_wind_local(
         p.wind.speed_ref_m_s,
+        p.wind.angle_deg.to_radians().sin(),
+        p.wind.angle_deg.to_radians().cos(),
+        p.ship.speed_m_s,
+        (1.0, 0.0),
+        (0.0, 1.0),
+    )
+    .length();
+    let w = true_wind_local(
+        p.wind.speed_ref_m_s * gust,
         p.wind.angle_deg.to_radians().sin(),
         p.wind.angle_deg.to_radians().cos(),
         p.ship.speed_m_s,
@@ -153,7 +167,7 @@ pub fn wind_arrow(
         let n = dir.normalize();
         (
             pr.project(n * (-0.35 * g.r)),
-            pr.project_vec(n * 0.3 * g.r),
+            pr.project_vec(n * (0.3 * g.r * (dir.length() / steady.max(1e-9)).clamp(0.2, 2.0))),
             dir.length(),
         )
     })
@@ -244,9 +258,14 @@ pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Respon
 }
 
 /// The marks every sphere shares, for the hover explanations: ship and wind arrow.
-pub(crate) fn frame_marks(m: &mut Marks, pr: &Projector, g: &SphereGeometry, params: &Params) {
+pub(crate) fn frame_marks(
+    m: &mut Marks,
+    pr: &Projector,
+    g: &SphereGeometry,
+    (params, gust): (&Params, f64),
+) {
     m.add(0, marks::point(pr, DVec3::ZERO, 6.0), Fl::HoverShip.t());
-    if let Some((o, v, _)) = wind_arrow(pr, g, params) {
+    if let Some((o, v, _)) = wind_arrow(pr, g, params, gust) {
         m.add(3, Hit::Line(vec![o, o + v]), Fl::HoverWind.t());
     }
 }

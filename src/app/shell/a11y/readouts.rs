@@ -53,6 +53,11 @@ fn run_readouts(view: &View) -> Vec<Readout> {
         r("model", Ax::Model, capitalised(model.t())),
         r("time", Ax::SimTime, time),
         r("traction", Ax::TractionNow, kn(run.output().traction_n)),
+        r(
+            "wind-at-kite",
+            Ax::WindAtKite,
+            Ax::MetresPerSecond.fill(&[("v", &num(run.output().wind_at_kite_m_s, 1))]),
+        ),
         r("mean", Ax::MeanTraction, mean),
         r("swing", Ax::Swing, swing),
         r("del", Ax::Del, stats.map_or_else(none, |s| kn(s.del_n))),

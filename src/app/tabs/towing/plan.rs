@@ -244,7 +244,8 @@ pub fn plan_view(
         crate::app::i18n::flight::Fl::HoverShip.t(),
     );
 
-    paint_winds(&painter, &g, p, shown, &pal, &mut marks);
+    let gust = crate::sim::turbulence::gust_ratio(p, scene.out);
+    paint_winds(&painter, &g, (p, gust), shown, &pal, &mut marks);
     paint_pull(&painter, &g, scene.out, &pal);
     if let Some(h) = drag.held_deg {
         label(
@@ -327,19 +328,22 @@ fn handle_input(
     None
 }
 
-/// The true wind (with its handle) and the apparent wind at the ship, both blowing over it.
+/// The true wind (with its handle) and the apparent wind at the ship, both blowing over it,
+/// their speeds `gust` times the steady ones ([`crate::sim::turbulence::gust_ratio`]): the
+/// true wind's arrow runs 0.7 of the way from its handle to the ship in the steady wind and
+/// grows and shrinks with the gust.
 fn paint_winds(
     painter: &egui::Painter,
     g: &Geometry,
-    p: &Params,
+    (p, gust): (&Params, f64),
     angle: f64,
     pal: &Palette,
     marks: &mut Marks,
 ) {
     let d = angle.to_radians();
-    let w = p.wind.speed_ref_m_s;
+    let w = p.wind.speed_ref_m_s * gust;
     let tail = g.handle(angle);
-    let head = g.c + (tail - g.c) * 0.3;
+    let head = tail + (g.c - tail) * (0.7 * gust as f32).clamp(0.15, 0.95);
     arrow(painter, tail, head, 4.0, pal.wind);
     painter.circle_filled(tail, 9.0, pal.wind);
     painter.circle_stroke(tail, 9.0, Stroke::new(1.5, pal.text));
@@ -361,7 +365,7 @@ fn paint_winds(
     // The apparent wind at the ship: the true wind less the ship's own motion (eq. 7), both
     // at the height of the figure's centre, where the placement's reference takes it (the
     // wind there is not w_0 at h_0, and the apparent wind's direction depends on it).
-    let w_h = towing::true_wind_m_s(p, towing::figure_centre_height_m(p));
+    let w_h = gust * towing::true_wind_m_s(p, towing::figure_centre_height_m(p));
     let (ax, ay) = (w_h * d.cos() - p.ship.speed_m_s, w_h * d.sin());
     let a = ax.hypot(ay);
     let colour = pal.forces[5];
