@@ -183,3 +183,35 @@ fn the_standard_error_under_gusts_is_by_batch_means() {
     assert_eq!(s.standard_error_n, batch);
     assert!(batch > 0.0 && batch.is_finite());
 }
+
+/// "Gust now": a gust fired in a live run at its time now flies, from then on, exactly as a
+/// run whose `wind.gust_time_s` was that time from the start; every run of the live run
+/// (Compare's two directions) gets it at once, and a run with no gust speed fires none.
+#[test]
+fn a_gust_fired_now_flies_as_the_gust_of_its_time_from_the_start() {
+    use kiteloop::sim::live::LiveCore;
+    let gusty = params(&[("wind.turbulence_intensity", "0.05"), ("wind.seed", "2")]);
+    let mut up = gusty.clone();
+    up.path.direction = kiteloop::sim::Direction::Up;
+    let mut live = LiveCore::new(&[gusty.clone(), up]).unwrap();
+    live.advance(12_345, || false);
+    let t0 = live.fire_gust().expect("a gust");
+    assert_eq!(t0, live.sim().time());
+    assert_eq!(live.run(1).gust_time_s(), Some(t0), "both directions");
+    let mut fired = Vec::new();
+    let mut sim = live.run(0).clone();
+    sim.run_for(20.0, |o| fired.push(o.traction_n.to_bits()))
+        .unwrap();
+    let mut from_start = kiteloop::sim::live::live_params(&gusty);
+    from_start.wind.gust_time_s = t0;
+    let mut whole = Simulation::new(from_start).unwrap();
+    let mut all = Vec::new();
+    whole
+        .run_for(t0 + 20.0, |o| all.push(o.traction_n.to_bits()))
+        .unwrap();
+    assert_eq!(fired[..], all[all.len() - fired.len()..], "the same bits");
+    let mut calm = LiveCore::new(&[params(&[("wind.gust_speed_m_s", "0")])]).unwrap();
+    calm.advance(100, || false);
+    assert_eq!(calm.fire_gust(), None);
+    assert_eq!(calm.sim().gust_time_s(), None);
+}

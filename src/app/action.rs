@@ -28,6 +28,8 @@ pub enum Action {
     /// Replace all parameters (preset, import), with the reason shown on screen.
     Replace(Box<Params>, String),
     Restart,
+    /// Fire the IEC extreme operating gust now in the live run (it goes on: no restart).
+    GustNow,
     ResetAll,
     TogglePause,
     Step,

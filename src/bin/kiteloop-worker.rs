@@ -151,6 +151,11 @@ mod worker {
                             c.reset_averaging();
                         }
                     }
+                    Command::GustNow => {
+                        if let Some(c) = s.core.as_mut() {
+                            c.fire_gust();
+                        }
+                    }
                     Command::Want => s.want = true,
                     Command::Batch(item) => {
                         drop(s);

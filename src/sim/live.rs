@@ -116,6 +116,9 @@ pub struct RunDelta {
     /// The run's averages, if a loop completed (or the averaging restarted) since the
     /// previous delta.
     pub avg: Option<Averages>,
+    /// When the run's operating gust starts (from its parameters or fired live), s.
+    #[serde(default)]
+    pub gust_time_s: Option<f64>,
 }
 
 /// What changed in a live run since the previous [`LiveCore::drain`]: one [`RunDelta`] per
@@ -208,6 +211,7 @@ impl Track {
             running_mean_n: self.running_mean_n(),
             crashed: self.sim.crashed().cloned(),
             avg: self.avg_dirty.then(|| Averages::of(&self.sim)),
+            gust_time_s: self.sim.gust_time_s(),
         };
         self.avg_dirty = false;
         d
@@ -293,6 +297,19 @@ impl LiveCore {
         }
         self.tracks.iter_mut().for_each(Track::note_cycles);
         done
+    }
+
+    /// Fire the IEC operating gust now in every run (they share one time: [`Self::advance`]
+    /// leaves them in step); returns its start time, s (None: no gust to fire).
+    pub fn fire_gust(&mut self) -> Option<f64> {
+        let mut t0 = None;
+        for (i, t) in self.tracks.iter_mut().enumerate() {
+            let fired = t.sim.fire_gust();
+            if i == 0 {
+                t0 = fired;
+            }
+        }
+        t0
     }
 
     /// Restart the phase averaging of every run now (the next delta carries empty averages).

@@ -109,6 +109,8 @@ pub enum Command {
     Pause,
     /// Restart the phase averaging of every run.
     ResetAveraging,
+    /// Fire the IEC operating gust now in every run ([`super::live::LiveCore::fire_gust`]).
+    GustNow,
     /// Send a delta when the current slice of steps ends.
     Want,
     /// Run one batch item to its end.
@@ -242,6 +244,7 @@ mod tests {
             Command::Free(false),
             Command::Pause,
             Command::ResetAveraging,
+            Command::GustNow,
             Command::Want,
             Command::Batch(item),
         ];

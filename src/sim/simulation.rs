@@ -462,6 +462,31 @@ impl Simulation {
         }
     }
 
+    /// Fire the IEC extreme operating gust now, as if `wind.gust_time_s` had been the time
+    /// now from the start: the run goes on exactly as a run of [`Self::params`] (whose
+    /// `wind.gust_time_s` it sets) flies, since the gust changes nothing before it starts.
+    /// Returns its start time, s, or None when there is no gust to fire (V_gust = 0, or the
+    /// run has crashed).
+    pub fn fire_gust(&mut self) -> Option<f64> {
+        let v = self.params.wind.gust_speed_m_s;
+        if v == 0.0 || self.crashed.is_some() {
+            return None;
+        }
+        let t0 = self.time;
+        self.params.wind.gust_time_s = t0;
+        match &mut self.gusts {
+            Some(g) => g.set_gust(t0, v),
+            None => self.gusts = Gusts::new(&self.params),
+        }
+        Some(t0)
+    }
+
+    /// When the operating gust starts (or started), s, if the run has one.
+    pub fn gust_time_s(&self) -> Option<f64> {
+        let w = &self.params.wind;
+        (w.gust_time_s >= 0.0 && w.gust_speed_m_s != 0.0).then_some(w.gust_time_s)
+    }
+
     /// The true wind speed at the kite's height now (eq. 8 with the real wind), m/s.
     pub fn wind_at_kite_m_s(&self) -> f64 {
         let h = self.consts.h_a + self.consts.r * fastmath::sin_cos(self.state[ix::THETA]).1;

@@ -265,6 +265,11 @@ impl Gusts {
         WindNow { scale, add }
     }
 
+    /// Fire the operating gust at `t0` with V_gust = `v_gust` (replacing any earlier one).
+    pub fn set_gust(&mut self, t0: f64, v_gust: f64) {
+        self.gust = (v_gust != 0.0).then_some((t0, v_gust));
+    }
+
     /// The turbulence intensity I (0 without turbulence).
     pub fn intensity(&self) -> f64 {
         self.turbulence.as_ref().map_or(0.0, |(_, i)| *i)

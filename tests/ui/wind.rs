@@ -76,3 +76,91 @@ fn the_wind_plot_and_its_readout_speak_both_languages() {
         );
     }
 }
+
+/// "Gust now" is one control in both layers, named in the page's language with the IEC
+/// gust in its help; its button, its text-layer twin and the key G each fire the gust at the
+/// live run's time now without restarting it, and the wind at the kite then rises.
+#[test]
+fn gust_now_fires_the_operating_gust_from_either_layer_and_the_key() {
+    use egui_kittest::kittest::Queryable;
+    use kiteloop::app::i18n::controls::Ctl;
+    for lang in Lang::ALL {
+        let mut h = paused_at("", [1280.0, 720.0]);
+        h.state_mut().push_action(Action::SetLang(lang));
+        h.state_mut().advance_live(4000);
+        h.run();
+        h.run();
+        let name = Ctl::GustNow.text_in(lang);
+        let c = h.state().a11y_content();
+        let twin = c.control("gust-now").expect("the text layer's twin");
+        assert_eq!(twin.label, name);
+        assert!(
+            twin.help.contains("61400-1") && twin.help.contains("10"),
+            "{}",
+            twin.help
+        );
+        assert!(h.state().status_json()["wind"]["gust_time_s"].is_null());
+        h.get_by_label(name).scroll_to_me();
+        h.run();
+        h.get_by_label(name).click();
+        h.run();
+        let s = h.state().status_json();
+        assert_eq!(
+            s["wind"]["gust_time_s"], 4.0,
+            "at the run's time now ({lang:?})"
+        );
+        assert_eq!(s["restarts"], 0, "not restarted: {s}");
+        assert!(s["sim_time_s"].as_f64().unwrap() > 3.9, "{s}");
+    }
+    // The text layer's button and the key, and the wind at the kite 5.25 s later.
+    let mut app = KiteApp::default();
+    app.set_running(false);
+    app.advance_live(10_000);
+    let before = speed_at_kite(&app);
+    let a = app
+        .a11y_content()
+        .control("gust-now")
+        .unwrap()
+        .action(None, app.params())
+        .unwrap();
+    app.push_action(a);
+    app.apply_actions(&egui::Context::default());
+    assert_eq!(app.status_json()["wind"]["gust_time_s"], 10.0);
+    app.advance_live(5250);
+    let peak = speed_at_kite(&app);
+    assert!(peak > before + 2.0, "{before} → {peak} m/s");
+    let mut h = paused_at("", [1280.0, 720.0]);
+    h.state_mut().advance_live(2000);
+    h.key_press(egui::Key::G);
+    h.run();
+    assert_eq!(h.state().status_json()["wind"]["gust_time_s"], 2.0, "key G");
+}
+
+/// Compare flies both directions in the same gusts and says so, in both languages; in the
+/// steady wind it says nothing of gusts.
+#[test]
+fn compare_says_both_directions_fly_the_same_gusts() {
+    for lang in Lang::ALL {
+        let mut h = paused_at(&format!("view=compare&{GUSTY}"), [1280.0, 720.0]);
+        h.state_mut().push_action(Action::SetLang(lang));
+        h.run();
+        h.run();
+        let run = h.state().live();
+        assert_eq!(run.len(), 2);
+        let (a, b) = (run.sim_of(0).params(), run.sim_of(1).params());
+        assert_ne!(a.path.direction, b.path.direction);
+        assert_eq!(a.wind, b.wind, "one wind for both");
+        let said = Fl::SameGusts
+            .text_in(lang)
+            .split('(')
+            .next()
+            .unwrap()
+            .trim();
+        assert!(shown(&h, said), "{said:?} ({lang:?})");
+        let c = h.state().a11y_content();
+        assert!(c.readouts.iter().any(|r| r.id == "same-gusts"));
+    }
+    let h = paused_at("view=compare", [1280.0, 720.0]);
+    let said = Fl::SameGusts.text_in(Lang::En).split('(').next().unwrap();
+    assert!(!shown(&h, said.trim()), "no gusts, no word of them");
+}

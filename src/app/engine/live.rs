@@ -187,6 +187,7 @@ pub struct RunBuffers {
     steps: u64,
     running_mean_n: f64,
     crashed: Option<Crash>,
+    gust_time_s: Option<f64>,
 }
 
 impl RunBuffers {
@@ -199,6 +200,7 @@ impl RunBuffers {
             steps: 0,
             running_mean_n: 0.0,
             crashed: None,
+            gust_time_s: None,
         }
     }
     /// Latest outputs.
@@ -216,6 +218,10 @@ impl RunBuffers {
     /// The crash that stopped the run.
     pub fn crashed(&self) -> Option<&Crash> {
         self.crashed.as_ref()
+    }
+    /// When the run's operating gust starts (from its parameters or fired live), s.
+    pub fn gust_time_s(&self) -> Option<f64> {
+        self.gust_time_s
     }
 
     fn apply(&mut self, d: RunDelta) {
@@ -239,6 +245,7 @@ impl RunBuffers {
         self.steps = d.steps;
         self.running_mean_n = d.running_mean_n;
         self.crashed = d.crashed;
+        self.gust_time_s = d.gust_time_s;
         if let Some(a) = d.avg {
             self.avg = a;
         }
@@ -469,6 +476,21 @@ impl LiveRun {
         for (buf, rd) in self.runs.iter_mut().zip(d.runs) {
             buf.apply(rd);
         }
+    }
+
+    /// Fire the IEC operating gust now in every run; returns its start time, s, when the run
+    /// is stepped here (in a worker it fires at the worker's time now, which the next delta
+    /// carries: None).
+    pub fn fire_gust(&mut self) -> Option<f64> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.fire_gust();
+            return None;
+        }
+        let t0 = self.core.fire_gust();
+        let d = self.core.drain();
+        self.apply(d);
+        t0
     }
 
     /// Restart the phase averaging of every run now.

@@ -435,6 +435,11 @@ impl Remote {
         self.send(Command::ResetAveraging);
     }
 
+    /// Fire the operating gust now in every run.
+    pub fn fire_gust(&mut self) {
+        self.send(Command::GustNow);
+    }
+
     /// True once the worker confirmed a pause and nothing was sent since.
     pub fn settled(&self) -> bool {
         self.settled

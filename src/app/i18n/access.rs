@@ -23,6 +23,7 @@ crate::catalogue! {
         SimTime => "Simulated time", "Temps simulé";
         Seconds => "{t} s", "{t} s";
         TractionNow => "Traction now", "Traction actuelle";
+        Wind => "Wind", "Vent";
         WindAtKite => "True wind at the kite now", "Vent réel au cerf-volant en ce moment";
         MetresPerSecond => "{v} m/s", "{v} m/s";
         MeanTraction => "Mean traction over the loops", "Traction moyenne sur les boucles";

@@ -31,6 +31,15 @@ crate::catalogue! {
         Restart => "Restart run", "Relancer";
         RestartTip => "Start the flight again with the same parameters",
             "Recommencer le vol avec les mêmes paramètres";
+        GustNow => "Gust now", "Rafale maintenant";
+        GustNowTip => "Fire the IEC 61400-1 extreme operating gust (EOG) now, in every run shown: over T = 10.5 s the wind first dips by 0.24 V_gust, then rises to 0.74 V_gust above its mean and falls back (V_gust = {v} m/s, wind.gust_speed_m_s). Watch the line's pull. Key G.",
+            "Déclencher maintenant la rafale extrême de fonctionnement (EOG) de la norme CEI 61400-1, dans chaque vol affiché\u{a0}: pendant T = 10,5 s le vent baisse d'abord de 0,24 V_rafale, monte ensuite à 0,74 V_rafale au-dessus de sa moyenne puis retombe (V_rafale = {v} m/s, wind.gust_speed_m_s). Regardez la traction de la ligne. Touche G.";
+        GustNowOff => "No gust to fire: the gust speed wind.gust_speed_m_s is 0, or the run has crashed.",
+            "Aucune rafale à déclencher\u{a0}: la vitesse de rafale wind.gust_speed_m_s vaut 0, ou le vol s'est écrasé.";
+        GustFired => "Gust fired at t = {t} s: for 10.5 s the wind dips, rises by {rise} m/s and falls back (IEC 61400-1 EOG).",
+            "Rafale déclenchée à t = {t} s\u{a0}: pendant 10,5 s le vent baisse, monte de {rise} m/s puis retombe (EOG, CEI 61400-1).";
+        GustFiredNow => "Gust fired: for 10.5 s the wind dips, rises by {rise} m/s and falls back (IEC 61400-1 EOG).",
+            "Rafale déclenchée\u{a0}: pendant 10,5 s le vent baisse, monte de {rise} m/s puis retombe (EOG, CEI 61400-1).";
         ResetAll => "Reset All", "Tout réinitialiser";
         ResetAllTip => "Every parameter, the view and the speed back to their defaults",
             "Tous les paramètres, la vue et la vitesse reviennent à leurs valeurs par défaut";
@@ -145,6 +154,7 @@ crate::catalogue! {
         ScHalf => "slow motion ×0.5: half of real time", "ralenti ×0,5\u{a0}: la moitié du temps réel";
         ScQuarter => "slow motion ×0.25: a quarter of real time", "ralenti ×0,25\u{a0}: le quart du temps réel";
         ScRestart => "restart the flight (also after a crash)", "relancer le vol (aussi après un écrasement)";
+        ScGust => "gust now: fire the IEC extreme operating gust (10.5 s)", "rafale maintenant\u{a0}: déclencher la rafale extrême de la CEI (10,5 s)";
         ScFlight => "show the Flight tab", "afficher l'onglet Vol";
         ScCompare => "show the Compare tab: down-loops and up-loops side by side",
             "afficher l'onglet Comparer\u{a0}: boucles descendantes et boucles montantes côte à côte";

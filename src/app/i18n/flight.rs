@@ -149,6 +149,8 @@ crate::catalogue! {
         Baselines => "each direction's Houska–Diehl baseline too", "aussi la référence Houska–Diehl de chaque sens";
         BaselinesTip => "Four runs instead of two: restarts the comparison",
             "Quatre vols au lieu de deux\u{a0}: relance la comparaison";
+        SameGusts => "Both directions fly the same gusts (gustiness {i}, gust pattern number {seed}), so the difference is the direction's, not the wind's; its ± allows for slow gusts (batch means).",
+            "Les deux sens volent dans les mêmes rafales (rafales {i}, motif de rafales n°\u{a0}{seed}), si bien que l'écart vient du sens, pas du vent\u{a0}; son ± tient compte des rafales lentes (moyennes par lots).";
         BothDirections => "Both directions fly every setting here; changing one restarts both.",
             "Les deux sens volent avec tous les réglages d'ici\u{a0}; en changer un relance les deux.";
         ComparedForward => "Compared: the forward pull on the ship, T sinΘ cosΦ (the wind is {deg}° off the stern).",

@@ -21,6 +21,7 @@ impl KiteApp {
             Action::SetMany(changes, why) => self.set_many(changes, Some(why)),
             Action::Replace(p, why) => self.replace_params(*p, why, true),
             Action::Restart => self.restart(Ctl::WhyRestart.t().into()),
+            Action::GustNow => self.gust_now(),
             Action::ResetAll => {
                 self.state.warnings.clear();
                 self.runs.set_speed(crate::app::tab::DEFAULT_SPEED);
@@ -235,6 +236,23 @@ impl KiteApp {
         self.state
             .notify(Ctl::Restarted.fill(&[("why", &why), ("t", &t)]), 8);
         self.state.restart_why = Some(why);
+    }
+
+    /// Fire the IEC operating gust in the live run now, and say what it does: it peaks
+    /// 0.74 V_gust above the mean wind halfway through its 10.5 s.
+    pub(crate) fn gust_now(&mut self) {
+        let run = self.runs.live_mut();
+        let v = run.params().wind.gust_speed_m_s;
+        if v == 0.0 || run.crashed().is_some() {
+            self.state.flash(Ctl::GustNowOff.t().into());
+            return;
+        }
+        let rise = i18n::num(0.74 * v, 1);
+        let msg = match run.fire_gust() {
+            Some(t) => Ctl::GustFired.fill(&[("t", &i18n::num(t, 1)), ("rise", &rise)]),
+            None => Ctl::GustFiredNow.fill(&[("rise", &rise)]),
+        };
+        self.state.flash(msg);
     }
 
     pub(crate) fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {

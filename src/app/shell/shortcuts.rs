@@ -15,6 +15,8 @@ pub enum Command {
     PlayPause,
     Speed(Speed),
     Restart,
+    /// Fire the operating gust now.
+    GustNow,
     /// Show a tab (never starts anything there: the tab's own buttons do).
     /// Open the lessons at the remembered step, or close them.
     Learn,
@@ -130,6 +132,13 @@ pub const SHORTCUTS: &[Shortcut] = &[
         Command::Restart,
     ),
     sc(
+        Some(Key::G),
+        "G",
+        "gust now: fire the IEC extreme operating gust (10.5 s)",
+        (None, Ctl::ScGust),
+        Command::GustNow,
+    ),
+    sc(
         Some(Key::L),
         "L",
         "open or close the guided lessons (Learn)",
@@ -194,6 +203,7 @@ pub fn action(c: Command) -> Option<Action> {
         Command::PlayPause => Some(Action::TogglePause),
         Command::Speed(s) => Some(Action::Speed(s)),
         Command::Restart => Some(Action::Restart),
+        Command::GustNow => Some(Action::GustNow),
         Command::Learn => Some(Action::ToggleLearn),
         Command::LessonStep(d) => Some(Action::LessonStep(d)),
         Command::ShowShortcuts => Some(Action::ShowShortcuts(true)),

@@ -114,6 +114,9 @@ pub struct WindStatus {
     pub seed: u32,
     /// The true wind speed at the kite now, gusts included, m/s (the wind plot's line).
     pub speed_at_kite_m_s: f64,
+    /// When the live run's IEC operating gust starts (from `wind.gust_time_s` or fired by
+    /// "Gust now"), s, or null.
+    pub gust_time_s: Option<f64>,
 }
 
 /// The open lesson in the status.
@@ -235,6 +238,7 @@ impl<'a> Status<'a> {
                 turbulence_intensity: run.params().wind.turbulence_intensity,
                 seed: run.params().wind.seed,
                 speed_at_kite_m_s: o.wind_at_kite_m_s,
+                gust_time_s: run.run(0).gust_time_s(),
             },
             tabs: tab_parts(app),
         }

@@ -98,6 +98,19 @@ pub fn restart_control() -> Control {
     )
 }
 
+/// "Gust now": the IEC extreme operating gust fired in the live run at its time now (off
+/// with no gust speed, or after a crash, its help then saying why).
+pub fn gust_now_control(p: &Params, crashed: bool) -> Control {
+    let v = crate::app::i18n::num(p.wind.gust_speed_m_s, 1);
+    Control::button(
+        "gust-now",
+        Ctl::GustNow.t().into(),
+        Ctl::GustNowTip.fill(&[("v", &v)]),
+        Action::GustNow,
+    )
+    .disabled_because(crashed || p.wind.gust_speed_m_s == 0.0, Ctl::GustNowOff.t())
+}
+
 /// Reset All: every parameter, the speed and the tabs back to how the page opens.
 pub fn reset_all_control() -> Control {
     Control::button(

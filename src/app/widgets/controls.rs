@@ -10,8 +10,8 @@ use crate::app::i18n::explore::{field_text, parse_field};
 use crate::app::i18n::params::param_text;
 use crate::app::tab::{Action, Shared};
 use crate::app::widgets::control_sets::{
-    case_controls, direction_controls, is_main, model_controls, play_control, reset_all_control,
-    restart_control, seed_control, speed_controls, speed_label, step_control,
+    case_controls, direction_controls, gust_now_control, is_main, model_controls, play_control,
+    reset_all_control, restart_control, seed_control, speed_controls, speed_label, step_control,
 };
 use crate::app::widgets::sliders::{
     hover, technical, Held, CONTROLLER_SLIDERS, POSITION_SLIDERS, SHAPE_SLIDERS, WIND_SLIDERS,
@@ -161,6 +161,7 @@ impl ControlsPanel {
             .show(ui, |ui| {
                 self.held.list(ui, tree, WIND_SLIDERS, actions);
                 seed_field(ui, p, actions);
+                gust_now_control(p, shared.run.crashed().is_some()).show(ui, actions);
             });
 
         ui.add_space(4.0);

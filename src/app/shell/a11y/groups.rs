@@ -13,8 +13,8 @@ use crate::app::shell::layout;
 use crate::app::shell::learn;
 use crate::app::tab::Action;
 use crate::app::widgets::control_sets::{
-    case_controls, direction_controls, key_controls, model_controls, play_control,
-    reset_all_control, restart_control, seed_control, speed_controls, step_control,
+    case_controls, direction_controls, gust_now_control, key_controls, model_controls,
+    play_control, reset_all_control, restart_control, seed_control, speed_controls, step_control,
 };
 use crate::app::widgets::crash_help::back_to_good_control;
 use crate::app::widgets::sliders::{
@@ -75,6 +75,8 @@ fn sliders(view: &View) -> Vec<Control> {
         out.extend(slider_table(view, table));
     }
     out.push(seed_control(view.shared.params));
+    let crashed = view.shared.run.crashed().is_some();
+    out.push(gust_now_control(view.shared.params, crashed));
     out
 }
 

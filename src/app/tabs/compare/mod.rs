@@ -218,6 +218,15 @@ fn compared(v: &Verdict, wind_angle_deg: f64) -> Option<String> {
         .then(|| Fl::ComparedForward.fill(&[("deg", &num(wind_angle_deg, 0))]))
 }
 
+/// In a gusty wind, that both directions meet the same gusts (one seed, one gustiness, one
+/// fired gust: the runs share every parameter but the direction), so the difference is the
+/// direction's; None in the steady wind.
+fn same_gusts(run: &LiveRun) -> Option<String> {
+    let w = &run.params().wind;
+    let gusty = w.turbulence_intensity > 0.0 || run.run(0).gust_time_s().is_some();
+    gusty.then(|| Fl::SameGusts.fill(&[("i", &num(w.turbulence_intensity, 2)), ("seed", &w.seed)]))
+}
+
 /// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
 fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool) {
     let run = shared.run;
@@ -228,6 +237,9 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     if let Some(what) = compared(&v, run.params().wind.angle_deg) {
         ui.label(RichText::new(what).small())
             .on_hover_text(Fl::ComparedTip.t());
+    }
+    if let Some(same) = same_gusts(run) {
+        ui.label(RichText::new(same).small());
     }
     // The key message first, in words a class reads at a glance; the precise sentence,
     // with the standard error's two significant digits, below it.
@@ -440,7 +452,11 @@ impl Tab for CompareView {
             return Vec::new();
         };
         let verdict = verdict_text(&live_verdict(run));
-        vec![("verdict", Ax::Verdict.t().into(), verdict)]
+        let mut out = vec![("verdict", Ax::Verdict.t().into(), verdict)];
+        if let Some(same) = same_gusts(run) {
+            out.push(("same-gusts", Ax::Wind.t().into(), same));
+        }
+        out
     }
 
     fn answer(&self, part: &'static str, run: &LiveRun, _facts: &Facts) -> Option<String> {
