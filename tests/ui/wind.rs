@@ -164,3 +164,58 @@ fn compare_says_both_directions_fly_the_same_gusts() {
     let said = Fl::SameGusts.text_in(Lang::En).split('(').next().unwrap();
     assert!(!shown(&h, said.trim()), "no gusts, no word of them");
 }
+
+/// Explore sweeps gustiness over gust patterns: a link with `seeds=1:3` flies every point
+/// once per seed (the seed a column of the rows, as `kiteloop sweep --seeds` writes it),
+/// keeps the seeds in its link, and the plots' key names the band, in both languages.
+#[test]
+fn explore_sweeps_gustiness_over_gust_patterns_with_a_band() {
+    use egui_kittest::Harness;
+    use kiteloop::app::i18n::explore::Ex;
+    let hash = "#view=explore&vary=wind.turbulence_intensity:0:0.1:2&seeds=1:3\
+                &directions=down&sim.duration_s=20&sim.discard_s=5";
+    for lang in Lang::ALL {
+        let mut app = KiteApp::new_with_hash(hash);
+        assert!(app.warnings().is_empty(), "{:?}", app.warnings());
+        app.push_action(Action::SetLang(lang));
+        let mut h = Harness::builder()
+            .with_size([1280.0, 720.0])
+            .with_max_steps(1)
+            .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+        for _ in 0..2000 {
+            h.step();
+            if h.state().status_json()["explore"]["state"] == "done" {
+                break;
+            }
+        }
+        h.step();
+        let st = h.state().status_json();
+        assert_eq!(st["explore"]["state"], "done");
+        let rows = st["explore"]["rows"].as_array().unwrap();
+        assert_eq!(rows.len(), 2 * 3, "2 points × 3 gust patterns");
+        let seeds: Vec<f64> = rows
+            .iter()
+            .map(|r| r["values"]["wind.seed"].as_f64().unwrap())
+            .collect();
+        assert_eq!(seeds, [1.0, 2.0, 3.0, 1.0, 2.0, 3.0]);
+        // At gustiness 0 the seed draws nothing: the three rows are one run.
+        assert_eq!(rows[0]["mean_traction_n"], rows[1]["mean_traction_n"]);
+        assert_ne!(rows[3]["mean_traction_n"], rows[4]["mean_traction_n"]);
+        assert!(h.state().permalink().contains("seeds=1:3"));
+        let band = Ex::BandKey.text_in(lang).replace("{n}", "3");
+        assert!(shown(&h, &band), "{band:?} ({lang:?})");
+        let c = h.state().a11y_content();
+        let field = c
+            .control("explore-seeds")
+            .expect("the form's gust patterns");
+        assert!(matches!(
+            field.kind,
+            kiteloop::app::control::Kind::Number { value, .. } if value == 3.0
+        ));
+    }
+    let bad =
+        KiteApp::new_with_hash("#view=explore&vary=wind.turbulence_intensity:0:0.1:2&seeds=1:99");
+    let w = bad.warnings().join(" | ");
+    assert!(w.contains("seeds=1:99") && w.contains("20"), "{w}");
+    assert_eq!(bad.status_json()["explore"]["state"], "idle");
+}

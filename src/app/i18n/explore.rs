@@ -46,6 +46,10 @@ crate::catalogue! {
         HdTip => "The Houska–Diehl baseline model", "Le modèle de référence de Houska–Diehl";
         EachRun => "each run", "chaque vol";
         Discarding => "discarding the first", "sans compter les premières";
+        GustPatterns => "gust patterns", "motifs de rafales";
+        GustPatternsTip => "Fly every point once per gust pattern (wind.seed 1 to N, at most {max}; kiteloop sweep --seeds 1:N): the plots draw the mean over the patterns with a band of ±1 standard deviation, how much one run depends on the gusts it met. 1: the Flight tab's own pattern only. Needs gusts: a gustiness above 0, or gustiness as the swept key.",
+            "Faire voler chaque point une fois par motif de rafales (wind.seed de 1 à N, au plus {max}\u{a0}; kiteloop sweep --seeds 1:N)\u{a0}: les graphiques tracent la moyenne sur les motifs avec une bande de ±1 écart type, ce qu'un vol doit aux rafales qu'il a rencontrées. 1\u{a0}: le seul motif de l'onglet Vol. Il faut des rafales\u{a0}: des rafales au-dessus de 0, ou les rafales comme paramètre balayé.";
+        BandKey => "band: ±1 s.d. over {n} gust patterns", "bande\u{a0}: ±1 écart type sur {n} motifs de rafales";
         RunsOf => "{rows} runs of {s} s of flight each (the other parameters as set on the Flight tab)",
             "{rows} vols de {s} s chacun (les autres paramètres comme réglés dans l'onglet Vol)";
         /// A problem the core names (its text stays English), as the form shows it.

@@ -16,7 +16,7 @@ use egui::{RichText, Ui};
 
 /// The keys offered first: (key, default range lo, hi, points). Their names are the
 /// sliders' ([`param_name`]): one name per parameter in each language.
-pub const COMMON_KEYS: [(&str, f64, f64, usize); 8] = [
+pub const COMMON_KEYS: [(&str, f64, f64, usize); 9] = [
     ("path.width_deg", 20.0, 60.0, 9),
     ("path.height_deg", 5.0, 25.0, 5),
     ("path.centre_colatitude_deg", 50.0, 75.0, 6),
@@ -25,6 +25,7 @@ pub const COMMON_KEYS: [(&str, f64, f64, usize); 8] = [
     ("controller.kd", 0.5, 1.7, 4),
     ("controller.tr_s", 0.2, 1.0, 5),
     ("wind.speed_ref_m_s", 5.0, 12.0, 8),
+    ("wind.turbulence_intensity", 0.0, 0.2, 5),
 ];
 
 /// The presets: name, what it does, and its axes (`KEY:LO:HI:N`); both directions, seed.
@@ -104,6 +105,8 @@ pub struct Form {
     pub models: [bool; 2],
     pub duration_s: f64,
     pub discard_s: f64,
+    /// Gust patterns to fly each point in (1: the base's own `wind.seed`; see `seeds`).
+    pub seeds: u32,
 }
 
 impl Form {
@@ -121,6 +124,7 @@ impl Form {
             models: [true, false],
             duration_s,
             discard_s,
+            seeds: 1,
         };
         f.durations_from(params);
         f
@@ -282,7 +286,9 @@ impl ExploreView {
         choices_ui(ui, f);
         run_length_ui(ui, f);
         let problem = f.problem(shared.params);
-        ui.label(Ex::RunsOf.fill(&[("rows", &f.spec().rows()), ("s", &num(f.duration_s, 0))]));
+        seeds_ui(ui, f);
+        let rows = f.spec().rows() * f.seeds.max(1) as usize;
+        ui.label(Ex::RunsOf.fill(&[("rows", &rows), ("s", &num(f.duration_s, 0))]));
         if let Some(p) = &problem {
             ui.colored_label(theme::ink(theme::BAD), p);
         }
@@ -328,6 +334,17 @@ fn choices_ui(ui: &mut Ui, f: &mut Form) {
             .on_hover_text(Ex::SeedTip.t());
         ui.checkbox(&mut f.models[1], Ex::model(Model::HouskaDiehl).t())
             .on_hover_text(Ex::HdTip.t());
+    });
+}
+
+/// How many gust patterns (seeds) to fly each point in.
+fn seeds_ui(ui: &mut Ui, f: &mut Form) {
+    use super::seeds::MAX_FORM_SEEDS;
+    ui.horizontal(|ui| {
+        let name = ui.label(Ex::GustPatterns.t());
+        ui.add(egui::DragValue::new(&mut f.seeds).range(1..=MAX_FORM_SEEDS))
+            .labelled_by(name.id)
+            .on_hover_text(Ex::GustPatternsTip.fill(&[("max", &MAX_FORM_SEEDS)]));
     });
 }
 

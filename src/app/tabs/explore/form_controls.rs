@@ -67,6 +67,15 @@ impl ExploreView {
             out.extend(axis_controls(f, 1));
         }
         out.extend(choice_controls(f));
+        let max = super::seeds::MAX_FORM_SEEDS;
+        out.push(number(
+            "seeds",
+            Ex::GustPatterns.t().into(),
+            Ex::GustPatternsTip.fill(&[("max", &max)]),
+            1.0,
+            f64::from(max),
+            f64::from(f.seeds),
+        ));
         out.push(number(
             "duration",
             Ex::EachRun.t().into(),
@@ -222,6 +231,10 @@ impl Form {
             "fly-hd" => self.models[1] = flag.unwrap_or(true),
             "duration" => self.duration_s = num.unwrap_or(self.duration_s),
             "discard" => self.discard_s = num.unwrap_or(self.discard_s),
+            "seeds" => {
+                let max = f64::from(super::seeds::MAX_FORM_SEEDS);
+                self.seeds = num.map_or(self.seeds, |v| v.round().clamp(1.0, max) as u32);
+            }
             _ => return self.set_axis(id, arg),
         }
         true

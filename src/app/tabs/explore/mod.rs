@@ -10,6 +10,7 @@ mod lesson;
 pub mod plots;
 mod results;
 pub mod runner;
+pub mod seeds;
 
 pub use form::{axis_label, plain_name, Form, COMMON_KEYS, PRESETS};
 pub use runner::{Phase, SweepRun};
@@ -51,8 +52,9 @@ pub struct ExploreView {
     /// Why the last start failed.
     error: Option<String>,
     controls: ControlsPanel,
-    /// The sweep a link named, until the link's parameters are known.
-    linked: Option<SweepSpec>,
+    /// The sweep a link named (and its gust patterns), until the link's parameters are
+    /// known.
+    linked: Option<(SweepSpec, Option<crate::sim::sweep_seeds::Seeds>)>,
 }
 
 impl ExploreView {
@@ -91,7 +93,8 @@ impl ExploreView {
     pub fn start(&mut self, params: &Params) -> bool {
         self.form.follow_quick_run(params);
         let started = self.form.base(params).and_then(|base| {
-            SweepRun::new(self.form.spec(), base).map_err(|e| e.0.replace("--", ""))
+            let seeds = seeds::seeds_of(self.form.seeds);
+            SweepRun::new(self.form.spec(), base, seeds).map_err(|e| e.0.replace("--", ""))
         });
         match started {
             Ok(r) => {
@@ -162,6 +165,9 @@ impl ExploreView {
             Some(r) => {
                 for (k, v) in r.spec.to_link_pairs() {
                     parts.push(format!("{k}={}", link_value(&v)));
+                }
+                if let Some(s) = r.seeds {
+                    parts.push(format!("{}={}:{}", seeds::LINK_KEY, s.lo, s.hi));
                 }
                 &r.base
             }
@@ -289,16 +295,20 @@ impl Tab for ExploreView {
     }
 
     fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
-        let (left, spec, warnings) = permalink::split_sweep(rest);
+        let (left, seeds, bad_seeds) = seeds::split_seeds(rest);
+        let (left, spec, mut warnings) = permalink::split_sweep(&left);
         *rest = left;
+        warnings.extend(bad_seeds.map(|w| format!("{w}; no sweep started")));
+        let spec = spec.filter(|_| warnings.is_empty());
         let named = spec.is_some();
-        self.linked = spec;
+        self.linked = spec.map(|s| (s, seeds));
         (warnings, named)
     }
 
     fn link_opened(&mut self, params: &Params) {
-        if let Some(spec) = self.linked.take() {
+        if let Some((spec, seeds)) = self.linked.take() {
             self.load_link(params, &spec);
+            self.form.seeds = seeds.map_or(1, |s| s.count() as u32);
             self.start(params);
         }
     }

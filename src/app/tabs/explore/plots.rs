@@ -6,6 +6,7 @@ use crate::app::i18n::common::Common;
 use crate::app::i18n::explore::{value, Ex};
 use crate::app::i18n::num;
 use crate::app::tabs::explore::axis_label;
+use crate::app::tabs::explore::seeds::{band_quads, over_seeds};
 use crate::app::widgets::plots::{traction_axis, y_tick, zoom_toggle};
 use crate::app::widgets::sphere::ramp;
 use crate::app::widgets::theme;
@@ -103,6 +104,11 @@ pub fn line_plots(
         }
     }
     names.push((Ex::BestRing.t().to_string(), theme::mark(theme::SWEEP_BEST)));
+    let patterns = seed_count(rows);
+    if patterns > 1 {
+        let band = Ex::BandKey.fill(&[("n", &patterns)]);
+        names.push((band, ui.visuals().text_color()));
+    }
     let items: Vec<(&str, Color32)> = names.iter().map(|(n, c)| (n.as_str(), *c)).collect();
     ui.horizontal_wrapped(|ui| {
         crate::app::widgets::plots::key(ui, &items);
@@ -131,6 +137,18 @@ pub fn line_plots(
             }
         });
     }
+}
+
+/// How many gust patterns (`wind.seed` values) the rows fly (0 without a seed sweep).
+fn seed_count(rows: &[&SweepRow]) -> usize {
+    let mut seen: Vec<u64> = rows
+        .iter()
+        .filter_map(|r| r.values.get(crate::sim::sweep_seeds::SEED_KEY))
+        .map(|s| s.to_bits())
+        .collect();
+    seen.sort_unstable();
+    seen.dedup();
+    seen.len()
 }
 
 fn metric_plot(
@@ -179,15 +197,21 @@ fn metric_plot(
             }
             for &model in &spec.models {
                 for &d in &spec.directions {
-                    let pts: Vec<[f64; 2]> = rows
-                        .iter()
-                        .filter(|r| {
-                            r.usable() && r.direction == d.as_str() && r.model == model.as_str()
-                        })
-                        .map(|r| [r.values[key], m.plotted(r)])
-                        .collect();
+                    // Over gust patterns: the mean per value and its ±1 s.d. band.
+                    let line = over_seeds(rows, key, (d, model), m);
+                    let pts: Vec<[f64; 2]> = line.iter().map(|p| [p.x, p.spread.mean]).collect();
                     let name = series_name(d, model, spec.models.len());
                     let (c, style) = series_style(d, model);
+                    if line.iter().any(|p| p.seeds > 1) {
+                        for q in band_quads(&line) {
+                            pu.polygon(
+                                Polygon::new("", PlotPoints::from(q))
+                                    .fill_color(c.gamma_multiply(0.22))
+                                    .stroke(egui::Stroke::NONE)
+                                    .allow_hover(false),
+                            );
+                        }
+                    }
                     pu.line(
                         Line::new(name.clone(), PlotPoints::from(pts.clone()))
                             .color(c)

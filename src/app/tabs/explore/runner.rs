@@ -5,6 +5,7 @@
 
 use crate::app::engine::job::{JobTiming, PointRuns};
 use crate::sim::sweep::{SweepError, SweepReport, SweepRow, SweepSpec};
+use crate::sim::sweep_seeds::{Seeds, SEED_KEY};
 use crate::sim::{keys, Params};
 use std::collections::BTreeMap;
 use web_time::Instant;
@@ -17,20 +18,29 @@ pub struct SweepRun {
     pub spec: SweepSpec,
     /// The parameters every point starts from (the run duration included).
     pub base: Params,
+    /// The gust patterns each point flies in (None: the base's own).
+    pub seeds: Option<Seeds>,
     runs: PointRuns,
     rows: Vec<Option<SweepRow>>,
 }
 
 impl SweepRun {
-    /// Expand `spec` on `base` and start it; points whose parameters do not validate get
-    /// their (failed) rows at once.
-    pub fn new(spec: SweepSpec, base: Params) -> Result<Self, SweepError> {
-        let points = spec.points(&base)?;
+    /// Expand `spec` on `base` (each point once per seed of `seeds`, the seed the last
+    /// varied key, as `kiteloop sweep --seeds` does) and start it; points whose parameters do
+    /// not validate get their (failed) rows at once.
+    pub fn new(spec: SweepSpec, base: Params, seeds: Option<Seeds>) -> Result<Self, SweepError> {
+        let mut points = spec.points(&base)?;
+        let mut keys = spec.keys();
+        if let Some(s) = seeds {
+            points = s.expand(points);
+            keys.push(SEED_KEY.into());
+        }
         let rows = vec![None; points.len()];
-        let runs = PointRuns::start(points, spec.keys());
+        let runs = PointRuns::start(points, keys);
         let mut run = Self {
             spec,
             base,
+            seeds,
             runs,
             rows,
         };
