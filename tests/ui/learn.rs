@@ -34,8 +34,8 @@ fn a_lesson_link_opens_its_step_set_up() {
         assert_eq!(app.tab(), want.tab, "step {n}");
         assert_eq!(
             app.params(),
-            &Params::default(),
-            "step {n} starts from the defaults"
+            &want.params,
+            "step {n} starts from its setup (the defaults, the gusts step's wind)"
         );
         assert_eq!(app.speed(), Speed::X1);
         assert_eq!(app.show_forces(), want.spot == Spot::Forces, "step {n}");
@@ -54,10 +54,13 @@ fn a_lesson_link_opens_its_step_set_up() {
             );
         }
     }
-    let app = KiteApp::new_with_hash("#lesson=9");
+    let past = STEP_COUNT + 1;
+    let app = KiteApp::new_with_hash(&format!("#lesson={past}"));
     assert_eq!(app.lesson(), None);
     assert!(
-        app.warnings().iter().any(|w| w.contains("lesson = 9")),
+        app.warnings()
+            .iter()
+            .any(|w| w.contains(&format!("lesson = {past}"))),
         "{:?}",
         app.warnings()
     );

@@ -219,3 +219,46 @@ fn explore_sweeps_gustiness_over_gust_patterns_with_a_band() {
     assert!(w.contains("seeds=1:99") && w.contains("20"), "{w}");
     assert_eq!(bad.status_json()["explore"]["state"], "idle");
 }
+
+/// The gusts lesson opens Compare in its seeded gusty wind, in both languages; its answer
+/// quotes the verdict exactly as the Compare tab shows it on screen.
+#[test]
+fn the_gusts_lesson_sets_up_compare_and_answers_in_the_screen_s_words() {
+    use kiteloop::app::i18n::learn::L;
+    use kiteloop::app::shell::learn::STEP_COUNT;
+    for lang in Lang::ALL {
+        let mut app = KiteApp::new_with_hash(&format!("#lesson={STEP_COUNT}"));
+        assert!(app.warnings().is_empty(), "{:?}", app.warnings());
+        assert_eq!(app.tab(), "compare");
+        assert_eq!(app.params().wind.turbulence_intensity, 0.1);
+        assert_eq!(app.params().wind.seed, 1);
+        app.set_running(false);
+        app.advance_live(120_000);
+        app.push_action(Action::SetLang(lang));
+        app.push_action(Action::ShowAnswer(true));
+        let mut h = crate::common::harness(app);
+        h.state_mut().set_running(false);
+        h.run();
+        h.run();
+        assert!(shown(&h, L::T9.text_in(lang)), "the title ({lang:?})");
+        let c = h.state().a11y_content();
+        let answer = c
+            .readouts
+            .iter()
+            .find(|r| r.id == "answer")
+            .expect("the answer shows");
+        let verdict = c.readouts.iter().find(|r| r.id == "verdict").unwrap();
+        assert!(
+            answer.value.contains(&verdict.value),
+            "{}\n{}",
+            answer.value,
+            verdict.value
+        );
+        assert!(
+            shown(&h, &verdict.value),
+            "the verdict on screen ({lang:?})"
+        );
+        let same = c.readouts.iter().find(|r| r.id == "same-gusts").unwrap();
+        assert!(shown(&h, &same.value), "the same gusts, said ({lang:?})");
+    }
+}

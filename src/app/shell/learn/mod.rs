@@ -1,4 +1,4 @@
-//! The Learn panel: eight guided steps for a class. Each step sets the app up (parameters,
+//! The Learn panel: nine guided steps for a class. Each step sets the app up (parameters,
 //! tab, view options), points at one part of the page ([`Spot`], which the views outline),
 //! explains it in a paragraph and asks one question. The answer shows on request and quotes
 //! the app's own numbers at that moment ([`Facts`]), never numbers written into the text, so
@@ -30,7 +30,7 @@ struct Step {
     tab: &'static str,
 }
 
-const STEPS: [Step; 8] = [
+const STEPS: [Step; 9] = [
     Step {
         title: L::T1,
         body: L::B1,
@@ -87,13 +87,21 @@ const STEPS: [Step; 8] = [
         spot: Spot::TractionPlot,
         tab: "flight",
     },
+    Step {
+        title: L::T9,
+        body: L::B9,
+        question: L::Q9,
+        spot: Spot::Part(compare::KEY, compare::GUSTS),
+        tab: "compare",
+    },
 ];
 
 /// Number of steps (`#lesson=` takes 1 to this).
 pub const STEP_COUNT: usize = STEPS.len();
 
-/// How a step sets the app up. Every step starts from the paper's defaults, so a link to
-/// step N shows the same thing in every classroom.
+/// How a step sets the app up. Every step starts from the paper's defaults (the gusts step
+/// from them in one seeded gusty wind), so a link to step N shows the same thing in every
+/// classroom.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Setup {
     /// The key of the tab it shows.
@@ -107,9 +115,13 @@ pub struct Setup {
 /// The setup of step `step` (0-based; clamped to the last).
 pub fn setup(step: usize) -> Setup {
     let s = &STEPS[step.min(STEP_COUNT - 1)];
+    let params = match s.spot {
+        Spot::Part(compare::KEY, compare::GUSTS) => compare::lesson::gusty_params(),
+        _ => Params::default(),
+    };
     Setup {
         tab: s.tab,
-        params: Params::default(),
+        params,
         speed: Speed::X1,
         spot: s.spot,
     }
@@ -290,14 +302,21 @@ mod tests {
     fn every_step_starts_from_the_defaults_at_x1_and_forces_only_in_step_3() {
         for i in 0..STEP_COUNT {
             let s = setup(i);
-            assert_eq!(s.params, Params::default());
+            let gusts = s.spot == Spot::Part(compare::KEY, compare::GUSTS);
+            assert_eq!(gusts, i == 8, "step {}", i + 1);
+            let mut p = s.params.clone();
+            if gusts {
+                assert!(p.wind.turbulence_intensity > 0.0);
+                p.wind = Params::default().wind;
+            }
+            assert_eq!(p, Params::default(), "step {}", i + 1);
             assert_eq!(s.speed, Speed::X1);
             assert_eq!(s.spot == Spot::Forces, i == 2, "step {}", i + 1);
         }
         assert_eq!(setup(4).tab, "compare");
         assert_eq!(setup(5).tab, "explore");
         assert_eq!(setup(5).spot, Spot::Part(explore::KEY, explore::RESULTS));
-        assert_eq!(setup(99).tab, "flight", "clamped to the last step");
+        assert_eq!(setup(99).tab, "compare", "clamped to the last step");
     }
 
     #[test]

@@ -34,8 +34,10 @@ use serde_json::Value;
 pub const KEY: &str = "compare";
 /// Its verdict and table (what a lesson points at).
 pub const RESULTS: &str = "results";
+/// The same results in a gusty wind (the gusts lesson's part).
+pub const GUSTS: &str = "gusts";
 
-mod lesson;
+pub mod lesson;
 
 /// The Compare tab's own state.
 pub struct CompareView {
@@ -157,12 +159,9 @@ impl CompareView {
                 }
                 results(ui, shared, actions, &mut self.zoom)
             });
-        outline(
-            ui,
-            out.inner_rect,
-            shared.highlight,
-            Spot::Part(KEY, RESULTS),
-        );
+        for part in [RESULTS, GUSTS] {
+            outline(ui, out.inner_rect, shared.highlight, Spot::Part(KEY, part));
+        }
     }
 
     fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun, anim_s: f64) {
@@ -460,7 +459,11 @@ impl Tab for CompareView {
     }
 
     fn answer(&self, part: &'static str, run: &LiveRun, _facts: &Facts) -> Option<String> {
-        (part == RESULTS).then(|| lesson::answer(&live_verdict(run)))?
+        match part {
+            RESULTS => lesson::answer(&live_verdict(run)),
+            GUSTS => lesson::gust_answer(&live_verdict(run), run.params()),
+            _ => None,
+        }
     }
 
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
