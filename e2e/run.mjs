@@ -28,6 +28,7 @@ import { registerScreenTests } from './screens.mjs';
 import { registerShippingTests } from './shipping.mjs';
 import { registerAccessTests } from './access.mjs';
 import { registerLaptopTests } from './laptop.mjs';
+import { registerWindTests } from './wind.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, '..');
@@ -1023,6 +1024,7 @@ test('?lang=fr: the status sentence and state are French, numbers with a decimal
 
 registerAccessTests({ test, assert, openPage, log, OUT, DIST, ROOT, DESKTOP, PHONE, sleep, startServer, isNum, fmtMs, CHROMIUM, CHROMIUM_ARGS, chromium, decodePng, assertNotBlank, cliJson, VERBOSE, APP_START_TIMEOUT_MS, STUDY_MEANS_N });
 registerLaptopTests({ test, assert, openPage, log, OUT, DIST, ROOT, DESKTOP, PHONE, sleep, startServer, isNum, fmtMs, CHROMIUM, CHROMIUM_ARGS, chromium, decodePng, assertNotBlank, cliJson, VERBOSE, APP_START_TIMEOUT_MS, STUDY_MEANS_N });
+registerWindTests({ test, assert, openPage, log, OUT, DIST, ROOT, DESKTOP, PHONE, sleep, startServer, isNum, fmtMs, CHROMIUM, CHROMIUM_ARGS, chromium, decodePng, assertNotBlank, cliJson, VERBOSE, APP_START_TIMEOUT_MS, STUDY_MEANS_N });
 
 async function main() {
   const argv = process.argv.slice(2);

@@ -382,3 +382,25 @@ fn compare_over_seeds_gives_each_verdict_and_their_mean() {
         );
     }
 }
+
+/// Bad real wind on the command line: a negative or too large gustiness, a seed that is not
+/// an unsigned integer and a gust after the run's end exit 2 with the key, the value and the
+/// allowed range named.
+#[test]
+fn bad_real_wind_exits_2_naming_key_value_and_range() {
+    for (set, says) in [
+        ("wind.turbulence_intensity=-0.1", "[0, 0.3]"),
+        ("wind.turbulence_intensity=0.5", "[0, 0.3]"),
+        ("wind.seed=2.5", "[0, 4294967295]"),
+        ("wind.seed=-1", "[0, 4294967295]"),
+        ("wind.gust_time_s=5000", "[0, 1000)"),
+    ] {
+        let (code, out, err) = kiteloop(&["run", "--set", set]);
+        assert_eq!(code, 2, "{set}: {out}");
+        let (key, value) = set.split_once('=').unwrap();
+        assert!(
+            err.contains(key) && err.contains(value) && err.contains(says),
+            "{set}: {err}"
+        );
+    }
+}

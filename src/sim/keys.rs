@@ -161,10 +161,12 @@ pub fn parse_text(key: &str, text: &str) -> Result<Value, ParamError> {
             }
             Ok(Value::from(x))
         }
-        Kind::Int { .. } => t
-            .parse::<u32>()
-            .map(Value::from)
-            .map_err(|_| bad(format!("not an integer; allowed {}", s.kind.describe()))),
+        Kind::Int { .. } => t.parse::<u32>().map(Value::from).map_err(|_| {
+            bad(format!(
+                "not an unsigned integer; allowed {}",
+                s.kind.describe()
+            ))
+        }),
         Kind::Bool => match t {
             "true" | "1" => Ok(Value::Bool(true)),
             "false" | "0" => Ok(Value::Bool(false)),
@@ -211,7 +213,7 @@ pub fn check_value(key: &str, v: &Value) -> Result<(), ParamError> {
         Kind::Int { lo, hi } => {
             let x = v
                 .as_u64()
-                .ok_or_else(|| bad(format!("not an integer; {}", range())))?;
+                .ok_or_else(|| bad(format!("not an unsigned integer; {}", range())))?;
             if x < lo as u64 || x > hi as u64 {
                 return Err(bad(format!("out of range; {}", range())));
             }

@@ -262,3 +262,38 @@ fn the_gusts_lesson_sets_up_compare_and_answers_in_the_screen_s_words() {
         assert!(shown(&h, &same.value), "the same gusts, said ({lang:?})");
     }
 }
+
+/// Bad real wind in a link: a negative gustiness, a seed that is not an unsigned integer and a
+/// gust after the run's end are each named (key, value, allowed range) in the page's
+/// warnings, and the defaults are kept.
+#[test]
+fn a_link_with_bad_real_wind_warns_and_keeps_the_defaults() {
+    for (hash, key, value, range) in [
+        (
+            "wind.turbulence_intensity=-0.1",
+            "wind.turbulence_intensity",
+            "-0.1",
+            "[0, 0.3]",
+        ),
+        ("wind.seed=2.5", "wind.seed", "2.5", "[0, 4294967295]"),
+        (
+            "wind.gust_time_s=5000",
+            "wind.gust_time_s",
+            "5000",
+            "[0, 1000)",
+        ),
+    ] {
+        let app = KiteApp::new_with_hash(hash);
+        let w = app.warnings().join(" | ");
+        assert!(
+            w.contains(key) && w.contains(value) && w.contains(range),
+            "{hash}: {w}"
+        );
+        assert_eq!(
+            app.params().wind,
+            kiteloop::sim::Params::default().wind,
+            "{hash}"
+        );
+        assert!(app.status_json()["crashed"].is_null());
+    }
+}
