@@ -11,6 +11,11 @@ import path from 'node:path';
  */
 export function registerWindTests(deps) {
   const { test, assert, openPage, log, sleep, OUT, DESKTOP, PHONE, isNum } = deps;
+  // A text-layer button as a keyboard user presses it (the canvas covers the layer).
+  async function press(locator) {
+    await locator.focus();
+    await locator.press('Enter');
+  }
 
   test('wind: a link with gustiness and a gust pattern sets the wind, and the wind at the kite moves', async ({ browser, url }) => {
     const p = await openPage(browser, url, { hash: 'wind.turbulence_intensity=0.15&wind.seed=4', label: 'wind-link' });
@@ -44,7 +49,7 @@ export function registerWindTests(deps) {
       assert(s0.wind.gust_time_s === null, `a gust before the button: ${s0.wind.gust_time_s}`);
       const button = p.page.locator('#a11y-c-gust-now');
       const before = (await p.state()).wind.speed_at_kite_m_s;
-      await button.click();
+      await press(button);
       const s1 = await p.waitState((s) => isNum(s.wind.gust_time_s), 'the gust fired');
       assert(s1.wind.gust_time_s >= s0.sim_time_s && s1.wind.gust_time_s <= s1.sim_time_s + 0.5,
         `gust at ${s1.wind.gust_time_s} s, run at ${s0.sim_time_s} → ${s1.sim_time_s} s`);
@@ -74,8 +79,18 @@ export function registerWindTests(deps) {
           assert(s.tab === 'compare', `tab ${s.tab}`);
           assert(s.wind.turbulence_intensity === 0.1 && s.wind.seed === 1, `wind ${JSON.stringify(s.wind)}`);
           await p.screenshot(path.join(OUT, `wind-lesson-${lang}-${size}.png`));
-          await p.page.locator('#a11y-c-lesson-answer').click();
-          await sleep(1000);
+          // Fly some loops faster, then ask for the answer (the layer's focus let go, so the
+          // screenshot shows the page, not the focused text layer).
+          await press(p.page.locator('[id="a11y-c-speed-x100"]'));
+          await p.waitState((s) => s.cycles >= 8, 'eight loops averaged', 60_000);
+          await press(p.page.locator('[id="a11y-c-speed-x1"]'));
+          await press(p.page.locator('#a11y-c-lesson-answer'));
+          await p.page.evaluate(() => document.activeElement && document.activeElement.blur());
+          await sleep(1500);
+          const answer = p.page.getByRole('listitem').filter({ hasText: lang === 'fr' ? /^Réponse\s: / : /^Answer: / });
+          await answer.waitFor({ state: 'attached', timeout: 10_000 });
+          const said = await answer.textContent();
+          assert(/61400|gust pattern|motif de rafales/.test(said), `the answer: ${said}`);
           await p.screenshot(path.join(OUT, `wind-lesson-${lang}-${size}-answer.png`));
           await p.finish();
         } catch (e) {
