@@ -1,6 +1,6 @@
 //! The status line: a sentence for people and screen readers, and a JSON state for tests,
 //! both written to the page's `#kite-status` element (see `web.rs`) about four times a
-//! second; plus the frame-rate and simulation-rate meter.
+//! second (the frame-rate and simulation-rate meter it reports is `engine/meter.rs`).
 
 pub use super::sentence::sentence;
 use super::KiteApp;
@@ -11,6 +11,19 @@ use std::collections::BTreeMap;
 
 /// The machine-readable state of the app: the `data-state` attribute of `#kite-status`,
 /// read by the end-to-end tests (e2e/run.mjs). Every key is part of that contract.
+/// What the status depends on that writes it at once when it changes (else it is written
+/// four times a second): playing, crashed, direction, warnings, restarts, tab.
+pub(crate) fn key(app: &KiteApp) -> super::page::StatusKey {
+    (
+        app.runs.running,
+        app.runs.live().crashed().is_some(),
+        app.state.params.path.direction,
+        app.state.warnings.len(),
+        app.runs.restarts,
+        app.tabs.current_key(),
+    )
+}
+
 #[derive(Serialize)]
 pub struct Status<'a> {
     /// Simulated time of the live run, s.
@@ -327,7 +340,7 @@ mod tests {
     #[test]
     fn the_status_json_has_every_key_the_e2e_tests_read() {
         let app = KiteApp::default();
-        let json = serde_json::to_string(&app.status()).unwrap();
+        let json = serde_json::to_string(&Status::of(&app)).unwrap();
         let v: Value = serde_json::from_str(&json).unwrap();
         for k in E2E_KEYS {
             assert!(v.get(k).is_some(), "no {k} in {json}");
@@ -335,12 +348,12 @@ mod tests {
         assert!(v["crashed"].is_null());
         assert!(v["warnings"].is_array());
         assert_eq!(v["tab"], "flight");
-        assert_eq!(v["study"]["state"], "idle");
+        assert_eq!(v["reproduce"]["state"], "idle");
         assert_eq!(v["explore"]["state"], "idle");
         // The Reproduce tab's Validation section, under its own name.
         assert_eq!(v["validation"]["state"], "idle");
         assert!(v["validation"]["acado"].is_null());
-        assert!(v["study"].get("validation").is_none());
+        assert!(v["reproduce"].get("validation").is_none());
         assert!(v["explore"]["rows"].as_array().unwrap().is_empty());
         assert_eq!(v["theme"], "dark");
         for k in ["sim", "ui", "eframe", "max_budget"] {
