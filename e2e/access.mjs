@@ -218,7 +218,8 @@ export function registerAccessTests(deps) {
     // button that can no longer act stays focusable, aria-disabled), never on <body>.
     const k = await openPage(browser, url, { hash: 'lesson=1', label: 'a11y-lessons' });
     try {
-      await k.waitState((s) => s.lesson && s.lesson.step === 1 && s.frames > 5, 'lesson 1');
+      const first = await k.waitState((s) => s.lesson && s.lesson.step === 1 && s.frames > 5, 'lesson 1');
+      const last = first.lesson.of;
       const focusNow = () => k.page.evaluate(() => ({ id: document.activeElement.id, tag: document.activeElement.tagName, off: document.activeElement.getAttribute('aria-disabled') }));
       const back = k.page.getByRole('button', { name: 'Previous step' });
       await press(back);
@@ -228,7 +229,7 @@ export function registerAccessTests(deps) {
       const next = k.page.getByRole('button', { name: 'Next step' });
       await next.focus();
       const seen = [];
-      for (let want = 2; want <= 8; want++) {
+      for (let want = 2; want <= last; want++) {
         await k.page.keyboard.press('Enter');
         await k.waitState((s) => s.lesson && s.lesson.step === want, `lesson step ${want}`, 10_000);
         await sleep(400);
@@ -237,7 +238,7 @@ export function registerAccessTests(deps) {
         assert(f.tag !== 'BODY' && f.id.startsWith('a11y-c-'), `after Next to step ${want} the focus is on ${JSON.stringify(f)}`);
       }
       assert(f.id === 'a11y-c-lesson-next' && f.off === 'true', `at the last step Next keeps the focus, aria-disabled: ${JSON.stringify(f)}`);
-      console.log(`[e2e]   lessons 1→8 by keyboard, focus after each Next: ${seen.join(' ')}`);
+      console.log(`[e2e]   lessons 1→${last} by keyboard, focus after each Next: ${seen.join(' ')}`);
       await k.finish();
     } catch (e) {
       await k.close();
