@@ -28,6 +28,7 @@ import { registerShippingTests } from './shipping.mjs';
 import { registerAccessTests } from './access.mjs';
 import { registerLaptopTests } from './laptop.mjs';
 import { registerShipTests } from './ship.mjs';
+import { registerWindTests } from './wind.mjs';
 import { registerShellTests } from './shell.mjs';
 import { registerFlightTests } from './tabs/flight.mjs';
 import { registerCompareTests } from './tabs/compare.mjs';
@@ -359,6 +360,7 @@ registerShellTests(deps);
 registerScreenTests(deps);
 registerAccessTests(deps);
 registerLaptopTests(deps);
+registerWindTests(deps);
 
 // ---------------------------------------------------------------------------------------------
 // main

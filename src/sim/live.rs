@@ -119,6 +119,9 @@ pub struct RunDelta {
     /// The run's averages, if a loop completed (or the averaging restarted) since the
     /// previous delta.
     pub avg: Option<Averages>,
+    /// When the run's operating gust starts (from its parameters or fired live), s.
+    #[serde(default)]
+    pub gust_time_s: Option<f64>,
 }
 
 /// What changed in a live run since the previous [`LiveCore::drain`]: one [`RunDelta`] per
@@ -211,6 +214,7 @@ impl Track {
             running_mean_n: self.running_mean_n(),
             crashed: self.sim.crashed().cloned(),
             avg: self.avg_dirty.then(|| Averages::of(&self.sim)),
+            gust_time_s: self.sim.gust_time_s(),
         };
         self.avg_dirty = false;
         d
@@ -298,6 +302,19 @@ impl LiveCore {
         done
     }
 
+    /// Fire the IEC operating gust now in every run (they share one time: [`Self::advance`]
+    /// leaves them in step); returns its start time, s (None: no gust to fire).
+    pub fn fire_gust(&mut self) -> Option<f64> {
+        let mut t0 = None;
+        for (i, t) in self.tracks.iter_mut().enumerate() {
+            let fired = t.sim.fire_gust();
+            if i == 0 {
+                t0 = fired;
+            }
+        }
+        t0
+    }
+
     /// Restart the phase averaging of every run now (the next delta carries empty averages).
     pub fn reset_averaging(&mut self) {
         for t in &mut self.tracks {
@@ -316,7 +333,7 @@ impl LiveCore {
 }
 
 /// Numbers per encoded [`StepOutput`].
-pub const OUTPUT_LEN: usize = 18 + 8 * 3 + 4;
+pub const OUTPUT_LEN: usize = 18 + 8 * 3 + 5;
 /// Numbers per encoded [`Sample`].
 pub const SAMPLE_LEN: usize = OUTPUT_LEN + 1;
 
@@ -349,7 +366,13 @@ pub fn encode_output(o: &StepOutput, buf: &mut Vec<f64>) {
     {
         buf.extend_from_slice(&v.to_array());
     }
-    buf.extend_from_slice(&[o.forward_n, o.side_n, o.up_n, o.theory_n]);
+    buf.extend_from_slice(&[
+        o.forward_n,
+        o.side_n,
+        o.up_n,
+        o.theory_n,
+        o.wind_at_kite_m_s,
+    ]);
 }
 
 /// Read a [`StepOutput`] written by [`encode_output`] (`x` holds at least [`OUTPUT_LEN`]).
@@ -378,6 +401,7 @@ pub fn decode_output(x: &[f64]) -> StepOutput {
         side_n: x[43],
         up_n: x[44],
         theory_n: x[45],
+        wind_at_kite_m_s: x[46],
         position: v(0),
         velocity: v(1),
         forces: Forces::from_array([v(2), v(3), v(4), v(5), v(6)]),

@@ -30,3 +30,4 @@ mod tabs;
 mod towing;
 mod twins;
 mod visual;
+mod wind;

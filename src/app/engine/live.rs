@@ -162,6 +162,8 @@ pub struct Series {
     pub mean_kn: Ring<PlotPoint>,
     /// Apparent wind speed, m/s.
     pub apparent_wind: Ring<PlotPoint>,
+    /// True wind speed at the kite (gusts included), m/s.
+    pub wind_at_kite: Ring<PlotPoint>,
     /// Roll angle, deg.
     pub roll_deg: Ring<PlotPoint>,
     /// Full step outputs at the same instants (for the CSV export).
@@ -174,6 +176,7 @@ impl Series {
             traction_kn: Ring::new(SAMPLE_CAP),
             mean_kn: Ring::new(SAMPLE_CAP),
             apparent_wind: Ring::new(SAMPLE_CAP),
+            wind_at_kite: Ring::new(SAMPLE_CAP),
             roll_deg: Ring::new(SAMPLE_CAP),
             outputs: Ring::new(SAMPLE_CAP),
         }
@@ -191,6 +194,7 @@ pub struct RunBuffers {
     steps: u64,
     running_mean_n: f64,
     crashed: Option<Crash>,
+    gust_time_s: Option<f64>,
 }
 
 impl RunBuffers {
@@ -203,6 +207,7 @@ impl RunBuffers {
             steps: 0,
             running_mean_n: 0.0,
             crashed: None,
+            gust_time_s: None,
         }
     }
     /// Latest outputs.
@@ -221,6 +226,10 @@ impl RunBuffers {
     pub fn crashed(&self) -> Option<&Crash> {
         self.crashed.as_ref()
     }
+    /// When the run's operating gust starts (from its parameters or fired live), s.
+    pub fn gust_time_s(&self) -> Option<f64> {
+        self.gust_time_s
+    }
 
     fn apply(&mut self, d: RunDelta) {
         for s in &d.samples {
@@ -231,6 +240,7 @@ impl RunBuffers {
             sr.mean_kn.push(PlotPoint::new(t, s.mean_n.max(0.0) / 1e3));
             sr.apparent_wind
                 .push(PlotPoint::new(t, o.apparent_wind_m_s));
+            sr.wind_at_kite.push(PlotPoint::new(t, o.wind_at_kite_m_s));
             sr.roll_deg.push(PlotPoint::new(t, o.roll_rad.to_degrees()));
             sr.outputs.push(*o);
             self.trail.push(TrailPoint {
@@ -242,6 +252,7 @@ impl RunBuffers {
         self.steps = d.steps;
         self.running_mean_n = d.running_mean_n;
         self.crashed = d.crashed;
+        self.gust_time_s = d.gust_time_s;
         if let Some(a) = d.avg {
             self.avg = a;
         }
@@ -548,6 +559,21 @@ impl LiveRun {
         for (buf, rd) in self.runs.iter_mut().zip(d.runs) {
             buf.apply(rd);
         }
+    }
+
+    /// Fire the IEC operating gust now in every run; returns its start time, s, when the run
+    /// is stepped here (in a worker it fires at the worker's time now, which the next delta
+    /// carries: None).
+    pub fn fire_gust(&mut self) -> Option<f64> {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.fire_gust();
+            return None;
+        }
+        let t0 = self.core.fire_gust();
+        let d = self.core.drain();
+        self.apply(d);
+        t0
     }
 
     /// Restart the phase averaging of every run now.

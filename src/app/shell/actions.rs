@@ -24,6 +24,10 @@ impl KiteApp {
             Action::SetMany(changes, why) => self.set_many(changes, Some(why)),
             Action::Replace(p, why) => self.replace_params(*p, why, true),
             Action::Restart => self.restart(Ctl::WhyRestart.t().into()),
+            Action::GustNow => {
+                let said = super::run_loop::gust_now(self.runs.live_mut());
+                self.state.flash(said);
+            }
             Action::ResetAll => {
                 self.state.warnings.clear();
                 self.runs.set_speed(crate::app::tab::DEFAULT_SPEED);
@@ -33,10 +37,7 @@ impl KiteApp {
                 self.runs.running = true;
                 self.replace_params(Params::default(), Ctl::ResetAll.t().into(), true);
             }
-            Action::TogglePause => {
-                let on = !self.runs.running;
-                self.runs.set_running(on);
-            }
+            Action::TogglePause => self.runs.set_running(!self.runs.running),
             Action::Step => self.runs.step_paused(STEP_S),
             Action::Speed(s) => self.runs.set_speed(s),
             Action::CopyLink => {
@@ -195,11 +196,9 @@ impl KiteApp {
             return;
         }
         let runs = self.tabs.live_runs(&self.state.params);
-        match self.runs.show(&runs) {
-            Ok(_) => {}
-            Err(e) => self
-                .state
-                .flash(Ctl::CouldNotRestart.fill(&[("error", &e)])),
+        if let Err(e) = self.runs.show(&runs) {
+            self.state
+                .flash(Ctl::CouldNotRestart.fill(&[("error", &e)]));
         }
         self.write_url();
     }

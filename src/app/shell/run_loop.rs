@@ -6,9 +6,10 @@
 use super::pipeline::Pipeline;
 use super::registry::Registry;
 use super::state::AppState;
+use crate::app::engine::live::LiveRun;
 use crate::app::engine::live::WorkerLost;
 use crate::app::engine::meter::Meter;
-use crate::app::i18n::{files::Files, num};
+use crate::app::i18n::{controls::Ctl, files::Files, num};
 use crate::app::tab::{MAX_BUDGET_MS, STUDY_FRONT_BUDGET_MS};
 use std::time::Duration;
 use web_time::Instant;
@@ -82,6 +83,20 @@ pub(crate) fn request_repaint(
         ctx.request_repaint();
     } else {
         ctx.request_repaint_after(Duration::from_millis(500));
+    }
+}
+
+/// Fire the IEC operating gust in the live run now; what to say about it: it peaks
+/// 0.74 V_gust above the mean wind halfway through its 10.5 s (or why it cannot fire).
+pub(crate) fn gust_now(run: &mut LiveRun) -> String {
+    let v = run.params().wind.gust_speed_m_s;
+    if v == 0.0 || run.crashed().is_some() {
+        return Ctl::GustNowOff.t().into();
+    }
+    let rise = num(0.74 * v, 1);
+    match run.fire_gust() {
+        Some(t) => Ctl::GustFired.fill(&[("t", &num(t, 1)), ("rise", &rise)]),
+        None => Ctl::GustFiredNow.fill(&[("rise", &rise)]),
     }
 }
 

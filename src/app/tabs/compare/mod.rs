@@ -34,8 +34,10 @@ use serde_json::Value;
 pub const KEY: &str = "compare";
 /// Its verdict and table (what a lesson points at).
 pub const RESULTS: &str = "results";
+/// The same results in a gusty wind (the gusts lesson's part).
+pub const GUSTS: &str = "gusts";
 
-mod lesson;
+pub mod lesson;
 
 /// The Compare tab's own state.
 pub struct CompareView {
@@ -154,12 +156,9 @@ impl CompareView {
             .show(ui, |ui| {
                 results(ui, shared, actions, &mut self.zoom, sketch)
             });
-        outline(
-            ui,
-            out.inner_rect,
-            shared.highlight,
-            Spot::Part(KEY, RESULTS),
-        );
+        for part in [RESULTS, GUSTS] {
+            outline(ui, out.inner_rect, shared.highlight, Spot::Part(KEY, part));
+        }
     }
 
     fn sphere(&mut self, ui: &mut Ui, rect: egui::Rect, run: &LiveRun, anim_s: f64) {
@@ -215,6 +214,15 @@ fn compared(v: &Verdict, wind_angle_deg: f64) -> Option<String> {
         .then(|| Fl::ComparedForward.fill(&[("deg", &num(wind_angle_deg, 0))]))
 }
 
+/// In a gusty wind, that both directions meet the same gusts (one seed, one gustiness, one
+/// fired gust: the runs share every parameter but the direction), so the difference is the
+/// direction's; None in the steady wind.
+fn same_gusts(run: &LiveRun) -> Option<String> {
+    let w = &run.params().wind;
+    let gusty = w.turbulence_intensity > 0.0 || run.run(0).gust_time_s().is_some();
+    gusty.then(|| Fl::SameGusts.fill(&[("i", &num(w.turbulence_intensity, 2)), ("seed", &w.seed)]))
+}
+
 /// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
 fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool, sketch: bool) {
     let run = shared.run;
@@ -225,6 +233,9 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     if let Some(what) = compared(&v, run.params().wind.angle_deg) {
         ui.label(RichText::new(what).small())
             .on_hover_text(Fl::ComparedTip.t());
+    }
+    if let Some(same) = same_gusts(run) {
+        ui.label(RichText::new(same).small());
     }
     // The key message first, in words a class reads at a glance; the precise sentence,
     // with the standard error's two significant digits, below it.
@@ -441,11 +452,19 @@ impl Tab for CompareView {
             return Vec::new();
         };
         let verdict = verdict_text(&live_verdict(run));
-        vec![("verdict", Ax::Verdict.t().into(), verdict)]
+        let mut out = vec![("verdict", Ax::Verdict.t().into(), verdict)];
+        if let Some(same) = same_gusts(run) {
+            out.push(("same-gusts", Ax::Wind.t().into(), same));
+        }
+        out
     }
 
     fn answer(&self, part: &'static str, run: &LiveRun, _facts: &Facts) -> Option<String> {
-        (part == RESULTS).then(|| lesson::answer(&live_verdict(run)))?
+        match part {
+            RESULTS => lesson::answer(&live_verdict(run)),
+            GUSTS => lesson::gust_answer(&live_verdict(run), run.params()),
+            _ => None,
+        }
     }
 
     fn ui(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
