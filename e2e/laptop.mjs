@@ -67,19 +67,15 @@ export function registerLaptopTests(deps) {
     }
   }, { timeout: 150_000 });
 
-  // Opt-in (KITELOOP_E2E_POOL_KILL=1), not in CI: which of the page's workers holds items is
-  // not observable from here, so on an idle machine the newest worker is often closed after
-  // its last item (2 of 3 runs failed as "it held no item"), and closing every pool worker
-  // before it is ready hangs the sweep (a worker that dies silently before its first reply
-  // is never taken for stalled: pool.rs's check needs it ready and holding items). The
-  // re-running itself is tested natively (engine/job/queue.rs).
-  if (process.env.KITELOOP_E2E_POOL_KILL) test('laptop: a pool worker closed mid-sweep loses no row: its items run again and the rows equal kiteloop sweep\'s', async ({ browser, url }) => {
-    // Enough items that both pool workers still hold some when one is closed, on an idle
-    // machine too (8 widths were all flown before the close there).
+  // Every pool worker is closed as soon as the sweep runs, so that some closed worker surely
+  // holds items (which one the pool fed is not observable here) and some may not have loaded
+  // yet (pool.rs replaces those after its start deadline, 30 s).
+  test('laptop: the pool workers closed mid-sweep lose no row: their items run again and the rows equal kiteloop sweep\'s', async ({ browser, url }) => {
+    // Enough items that the pool still holds some when its workers are closed.
     const vary = 'path.width_deg:30:60:16';
     const p = await openPage(browser, url, { hash: `view=explore&vary=${vary}&sim.duration_s=60&sim.discard_s=20`, label: 'laptop-pool' });
     try {
-      const s0 = await p.waitState((s) => s.explore && s.explore.state === 'running' && s.explore.workers >= 1 && s.explore.rows.length >= 1, 'the sweep running on workers', 60_000);
+      const s0 = await p.waitState((s) => s.explore && s.explore.state === 'running' && s.explore.workers >= 1, 'the sweep running on workers', 60_000);
       // Playwright learns of the pool's workers as they start: wait for the live run's and two.
       let workers = p.page.workers();
       for (let i = 0; i < 100 && workers.length < 3; i++) {
@@ -87,8 +83,8 @@ export function registerLaptopTests(deps) {
         workers = p.page.workers();
       }
       assert(workers.length >= 2, `${workers.length} workers`);
-      // The pool's workers start after the live run's: close the newest.
-      await workers[workers.length - 1].evaluate(() => self.close()).catch(() => {});
+      // The pool's workers start after the live run's: close all of them.
+      for (const w of workers.slice(1)) await w.evaluate(() => self.close()).catch(() => {});
       const done = await p.waitState((s) => s.explore.state === 'done', 'the sweep done', 120_000);
       const rows = done.explore.rows;
       assert(rows.length === 32, `${rows.length} rows, expected 16 widths x 2 directions`);
@@ -100,7 +96,7 @@ export function registerLaptopTests(deps) {
         assert(a.direction === b.direction && a.crashed === b.crashed && JSON.stringify(a.values) === JSON.stringify(b.values), `row ${i} differs`);
         for (const k of ['mean_traction_n', 'amplitude_pct', 'del_n']) relClose(a[k], b[k], 1e-9, `row ${i} ${k}`);
       }
-      log(`  closed a pool worker with ${s0.explore.rows.length} of 32 rows in; ${rerun.length ? rerun[0] : 'it held no item'}; 32 rows equal the CLI's`);
+      log(`  closed ${workers.length - 1} pool workers with ${s0.explore.rows.length} of 32 rows in; ${rerun.length ? rerun[0] : 'it held no item'}; 32 rows equal the CLI's`);
       assert(rerun.length >= 1, 'the closed worker was not replaced (it held no item?)');
       await p.finish();
     } catch (e) {

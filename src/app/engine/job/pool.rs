@@ -12,7 +12,8 @@
 //!
 //! A worker that crashes (an `error` event) or stalls (no reply for longer than its
 //! [`Heartbeat`] deadline while it holds items: at least [`STALL_FLOOR_MS`], and 4× the
-//! slowest gap between its replies) is terminated and replaced; the items it held run
+//! slowest gap between its replies; or not ready [`START_DEADLINE_MS`] after it started)
+//! is terminated and replaced; the items it held run
 //! again on the pool, so the job's rows do not change ([`super::queue`]).
 
 use super::queue::Queue;
@@ -47,6 +48,11 @@ struct Slot {
 
 /// The shortest silence after which a pool worker holding items is taken for stalled, ms.
 const STALL_FLOOR_MS: f64 = 5000.0;
+
+/// The longest a new pool worker may take to say it is ready, ms (a 6× slower CPU loads one
+/// in a few seconds): one that dies silently while loading raises no `error` event and holds
+/// no item, so without this a job whose every worker died so would wait for ever.
+const START_DEADLINE_MS: f64 = 30_000.0;
 
 /// Ask for a frame: a job's last outcome arrived.
 fn wake() {
@@ -211,8 +217,10 @@ impl State {
         let hidden = crate::app::engine::visibility::page_hidden();
         for i in 0..self.slots.len() {
             let stalled = self.slots[i].as_mut().is_some_and(|s| {
-                s.ready
-                    && !s.holds.is_empty()
+                if !s.ready {
+                    return !hidden && now - s.heard_ms > START_DEADLINE_MS;
+                }
+                !s.holds.is_empty()
                     && s.heartbeat.verdict(now, s.heard_ms, hidden, false)
                         == Some(Replaced::Stalled)
             });
