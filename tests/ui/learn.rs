@@ -37,9 +37,9 @@ fn a_lesson_link_opens_its_step_set_up() {
         assert_eq!(
             app.params(),
             &want.params,
-            "step {n} starts from its setup (the defaults, the gusts step's wind)"
+            "step {n} starts from its setup (the defaults, the gusts step's wind, the ship steps' ships)"
         );
-        assert_eq!(app.speed(), Speed::X1);
+        assert_eq!(app.speed(), want.speed, "step {n}");
         assert_eq!(
             app.tab_of::<FlightView>().show_forces,
             want.spot == Spot::Forces,
@@ -298,6 +298,106 @@ fn a_lesson_highlight_draws_in_both_languages() {
             h.step();
         }
         assert_eq!(h.state().status_json()["lesson"]["step"], n);
+    }
+    i18n::set_lang(Lang::En);
+}
+
+/// The page at `hash`, paused, with the lesson's answer showing in `lang`.
+fn answered(hash: &str, lang: Lang) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    app.push_action(Action::SetLang(lang));
+    app.push_action(Action::ShowAnswer(true));
+    let mut h = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    frames(&mut h, 3);
+    h
+}
+
+/// The text layer's reading of `id` (the answer, a readout).
+fn read(h: &Harness<'static, KiteApp>, id: &str) -> String {
+    let c = h.state().a11y_content();
+    let r = c.readouts.iter().find(|r| r.id == id);
+    r.unwrap_or_else(|| panic!("no readout {id}")).value.clone()
+}
+
+/// The fuel step flies the Beluga preset at ×10 on the Towing tab and waits for two whole
+/// loops; its answer then quotes the ship panel's own means (the fuel a day, the share), in
+/// both languages.
+#[test]
+fn the_fuel_lesson_answers_with_the_ship_panel_s_means() {
+    for lang in Lang::ALL {
+        let mut h = answered("#lesson=10", lang);
+        assert_eq!(h.state().tab(), "towing");
+        assert_eq!(h.state().speed(), Speed::X10);
+        assert_eq!(
+            h.state().status_json()["towing"]["ship"]["preset"],
+            "beluga"
+        );
+        assert_eq!(read(&h, "answer"), L::NotYet.text_in(lang));
+        for _ in 0..40 {
+            h.state_mut().advance_live(10_000);
+            if h.state().status_json()["towing"]["cycles"].as_u64() >= Some(2) {
+                break;
+            }
+        }
+        frames(&mut h, 3);
+        let answer = read(&h, "answer");
+        for id in ["ship-fuel-saved", "ship-share", "ship-pull"] {
+            let mean = read(&h, id);
+            let mean = mean.split(" · ").nth(1).expect("now · mean");
+            assert!(
+                answer.contains(mean),
+                "{lang:?} {id}: {mean} not in {answer}"
+            );
+        }
+        assert!(shown(&h, L::T10.text_in(lang)), "{lang:?}");
+    }
+    i18n::set_lang(Lang::En);
+}
+
+/// The fast-ship step computes the polar of the paper's kite on a ship at 5 m/s; its answer
+/// quotes the apparent wind the status gives and the polar's best row.
+#[test]
+fn the_fast_ship_lesson_answers_with_the_moving_polar() {
+    for lang in Lang::ALL {
+        let mut h = answered("#lesson=11", lang);
+        assert_eq!(h.state().tab(), "towing");
+        assert_eq!(h.state().params().ship.speed_m_s, 5.0);
+        let mut state = String::new();
+        for _ in 0..4000 {
+            h.step();
+            let s = h.state().status_json();
+            state = s["towing"]["polar"]["state"].as_str().unwrap().to_string();
+            if state != "running" {
+                break;
+            }
+        }
+        assert_eq!(state, "done");
+        frames(&mut h, 2);
+        let s = h.state().status_json();
+        let rows = s["towing"]["polar"]["rows"].as_array().unwrap().clone();
+        let best = rows
+            .iter()
+            .filter_map(|r| r["forward_mean_n"].as_f64())
+            .fold(f64::MIN, f64::max);
+        let answer = read(&h, "answer");
+        assert!(
+            answer.contains(&i18n::kn(best)),
+            "{lang:?}: {} not in {answer}",
+            i18n::kn(best)
+        );
+        let grounded = rows.iter().filter(|r| r["flew"] == false).count();
+        assert!(
+            grounded > 0,
+            "from astern the ship leaves the kite too little wind"
+        );
+        assert!(
+            answer.contains(&format!(" {grounded} ")),
+            "{lang:?}: {answer}"
+        );
     }
     i18n::set_lang(Lang::En);
 }

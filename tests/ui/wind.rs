@@ -225,9 +225,8 @@ fn explore_sweeps_gustiness_over_gust_patterns_with_a_band() {
 #[test]
 fn the_gusts_lesson_sets_up_compare_and_answers_in_the_screen_s_words() {
     use kiteloop::app::i18n::learn::L;
-    use kiteloop::app::shell::learn::STEP_COUNT;
     for lang in Lang::ALL {
-        let mut app = KiteApp::new_with_hash(&format!("#lesson={STEP_COUNT}"));
+        let mut app = KiteApp::new_with_hash("#lesson=9");
         assert!(app.warnings().is_empty(), "{:?}", app.warnings());
         assert_eq!(app.tab(), "compare");
         assert_eq!(app.params().wind.turbulence_intensity, 0.1);

@@ -1,4 +1,4 @@
-//! The Learn panel: nine guided steps for a class. Each step sets the app up (parameters,
+//! The Learn panel: eleven guided steps for a class. Each step sets the app up (parameters,
 //! tab, view options), points at one part of the page ([`Spot`], which the views outline),
 //! explains it in a paragraph and asks one question. The answer shows on request and quotes
 //! the app's own numbers at that moment ([`Facts`]), never numbers written into the text, so
@@ -31,7 +31,7 @@ struct Step {
     tab: &'static str,
 }
 
-const STEPS: [Step; 9] = [
+const STEPS: [Step; 11] = [
     Step {
         title: L::T1,
         body: L::B1,
@@ -95,14 +95,30 @@ const STEPS: [Step; 9] = [
         spot: Spot::Part(compare::KEY, compare::GUSTS),
         tab: "compare",
     },
+    Step {
+        title: L::T10,
+        body: L::B10,
+        question: L::Q10,
+        spot: Spot::Part(towing::KEY, towing::SHIP),
+        tab: "towing",
+    },
+    Step {
+        title: L::T11,
+        body: L::B11,
+        question: L::Q11,
+        spot: Spot::Part(towing::KEY, towing::FAST),
+        tab: "towing",
+    },
 ];
 
 /// Number of steps (`#lesson=` takes 1 to this).
 pub const STEP_COUNT: usize = STEPS.len();
 
-/// How a step sets the app up. Every step starts from the paper's defaults (the gusts step
-/// from them in one seeded gusty wind), so a link to step N shows the same thing in every
-/// classroom.
+/// How a step sets the app up. Every step starts from the same parameters in every
+/// classroom, so a link to step N shows the same thing everywhere: the paper's defaults at
+/// ×1, except the gusts step (them in one seeded gusty wind), the fuel step (the Beluga
+/// preset, at ×10: its loops are √32 times slower) and the fast-ship step (the paper's kite
+/// on a ship at 5 m/s).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Setup {
     /// The key of the tab it shows.
@@ -116,14 +132,18 @@ pub struct Setup {
 /// The setup of step `step` (0-based; clamped to the last).
 pub fn setup(step: usize) -> Setup {
     let s = &STEPS[step.min(STEP_COUNT - 1)];
-    let params = match s.spot {
-        Spot::Part(compare::KEY, compare::GUSTS) => compare::lesson::gusty_params(),
-        _ => Params::default(),
+    let (params, speed) = match s.spot {
+        Spot::Part(compare::KEY, compare::GUSTS) => (compare::lesson::gusty_params(), Speed::X1),
+        Spot::Part(towing::KEY, towing::SHIP) => {
+            (towing::lesson::fuel_params(), towing::lesson::FUEL_SPEED)
+        }
+        Spot::Part(towing::KEY, towing::FAST) => (towing::lesson::fast_params(), Speed::X1),
+        _ => (Params::default(), Speed::X1),
     };
     Setup {
         tab: s.tab,
         params,
-        speed: Speed::X1,
+        speed,
         spot: s.spot,
     }
 }
@@ -314,15 +334,26 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_step_starts_from_the_defaults_at_x1_and_forces_only_in_step_3() {
+    fn every_step_but_the_wind_and_ship_steps_starts_from_the_defaults_at_x1() {
         for i in 0..STEP_COUNT {
             let s = setup(i);
-            let gusts = s.spot == Spot::Part(compare::KEY, compare::GUSTS);
-            assert_eq!(gusts, i == 8, "step {}", i + 1);
             let mut p = s.params.clone();
-            if gusts {
-                assert!(p.wind.turbulence_intensity > 0.0);
-                p.wind = Params::default().wind;
+            match i {
+                8 => {
+                    assert!(p.wind.turbulence_intensity > 0.0);
+                    p.wind = Params::default().wind;
+                }
+                9 => {
+                    assert_eq!(crate::sim::ship::Preset::nearest(&p).as_str(), "beluga");
+                    assert_eq!(s.speed, Speed::X10);
+                    continue;
+                }
+                10 => {
+                    assert_eq!((p.ship.speed_m_s, p.wind.angle_deg), (5.0, 90.0));
+                    p.ship.speed_m_s = 0.0;
+                    p.wind.angle_deg = Params::default().wind.angle_deg;
+                }
+                _ => {}
             }
             assert_eq!(p, Params::default(), "step {}", i + 1);
             assert_eq!(s.speed, Speed::X1);
@@ -331,7 +362,13 @@ mod tests {
         assert_eq!(setup(4).tab, "compare");
         assert_eq!(setup(5).tab, "explore");
         assert_eq!(setup(5).spot, Spot::Part(explore::KEY, explore::RESULTS));
-        assert_eq!(setup(99).tab, "compare", "clamped to the last step");
+        assert_eq!(setup(8).spot, Spot::Part(compare::KEY, compare::GUSTS));
+        assert_eq!((setup(9).tab, setup(10).tab), ("towing", "towing"));
+        assert_eq!(
+            setup(99).spot,
+            Spot::Part(towing::KEY, towing::FAST),
+            "clamped to the last step"
+        );
     }
 
     #[test]

@@ -43,10 +43,13 @@ use web_time::Instant;
 
 /// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
 pub const KEY: &str = "towing";
-/// Its polar (what a lesson points at).
+/// Its parts a lesson points at: the polar (at rest), the ship panel, and the polar of a
+/// moving ship.
 pub const POLAR: &str = "polar";
+pub const SHIP: &str = "ship";
+pub const FAST: &str = "fast";
 
-mod lesson;
+pub mod lesson;
 
 /// The link entry that starts the polar when the link opens: `polar=on` or `polar=best`.
 pub const POLAR_KEY: &str = "polar";
@@ -200,6 +203,15 @@ impl TowingView {
         self.polar_parts(ui, shared, actions, h);
         let r = egui::Rect::from_min_max(top, ui.min_rect().max);
         outline(ui, r, shared.highlight, Spot::Part(KEY, POLAR));
+        outline(ui, r, shared.highlight, Spot::Part(KEY, FAST));
+    }
+
+    /// The ship panel, outlined when a lesson points at it.
+    fn ship_part(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+        let top = ui.cursor().min;
+        self.ship_ui(ui, shared.run, shared.params, actions);
+        let r = egui::Rect::from_min_max(top, ui.min_rect().max);
+        outline(ui, r, shared.highlight, Spot::Part(KEY, SHIP));
     }
 
     fn polar_parts(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
@@ -508,8 +520,8 @@ impl Tab for TowingView {
     }
 
     fn answer(&self, part: &'static str, _run: &LiveRun, facts: &Facts) -> Option<String> {
-        if part != POLAR {
-            return None;
+        if part == SHIP {
+            return lesson::answer_fuel(facts);
         }
         let rows: Vec<_> = self.polar.iter().flat_map(|j| j.rows()).collect();
         let progress = self
@@ -517,14 +529,25 @@ impl Tab for TowingView {
             .as_ref()
             .filter(|j| j.phase() == Phase::Running)
             .map(|j| j.progress());
-        Some(lesson::answer(&rows, progress, facts))
+        match part {
+            POLAR => Some(lesson::answer(&rows, progress, facts)),
+            FAST => Some(lesson::answer_fast(&rows, progress, facts)),
+            _ => None,
+        }
     }
 
-    /// A lesson about its polar computes it (without the best placement: quick).
+    /// A lesson about its polar computes it (without the best placement: quick); one about
+    /// the ship panel shows its fuel side.
     fn lesson_setup(&mut self, spot: Spot, shows: bool, params: &Params) {
-        if shows && spot == Spot::Part(KEY, POLAR) {
+        if !shows {
+            return;
+        }
+        if spot == Spot::Part(KEY, POLAR) || spot == Spot::Part(KEY, FAST) {
             self.best = false;
             self.start_polar(params);
+        }
+        if spot == Spot::Part(KEY, SHIP) {
+            self.ship_mode = ship::ShipMode::Fuel;
         }
     }
 
@@ -650,7 +673,7 @@ impl Tab for TowingView {
                             ui.separator();
                             readouts(ui, shared.run);
                             ui.separator();
-                            self.ship_ui(ui, shared.run, shared.params, actions);
+                            self.ship_part(ui, shared, actions);
                         });
                     let polar_h = polar_height(cols[1].available_width(), h * 0.7);
                     egui::ScrollArea::vertical()
@@ -670,7 +693,7 @@ impl Tab for TowingView {
                         ui.separator();
                         readouts(ui, shared.run);
                         ui.separator();
-                        self.ship_ui(ui, shared.run, shared.params, actions);
+                        self.ship_part(ui, shared, actions);
                         ui.separator();
                         let polar_h = polar_height(ui.available_width(), 420.0);
                         self.polar_ui(ui, shared, actions, polar_h);
