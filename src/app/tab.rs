@@ -75,6 +75,8 @@ pub struct Shared<'a> {
     /// The newest parameters other than `params` that flew a loop without crashing (what
     /// [`Action::BackToLastGood`] restores; the defaults if none).
     pub last_good: &'a Params,
+    /// The crash that paused the clock (with its likely cause), until it plays again.
+    pub stopped_by: Option<&'a (crate::sim::Crash, crate::sim::CrashCause)>,
 }
 
 /// What a tab answers when the shell offers it an [`Action`] it does not handle itself

@@ -177,12 +177,26 @@ pub const LOW_COLATITUDE_DEG: f64 = 85.0;
 /// directions fly at 3.0 m/s (`kiteloop sweep --vary wind.speed_ref_m_s=2:4:11`, 120 s).
 pub const LOW_WIND_M_S: f64 = 3.0;
 
-/// The likely cause of a crash, for the explanation shown with it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+/// The likely cause of a crash, for the explanation shown with it. In the status it is
+/// its [`CrashCause::kind`] (`"too_little_apparent_wind"`); the numbers are for the words.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum CrashCause {
     /// The wind is below what the kite needs to fly fast enough across it to stay up.
     TooLittleWind,
+    /// The true wind is enough, but the ship runs with it: the air over the moving ship at
+    /// the figure's centre (eq. 7's w_a at h_A + r cosΘ_c, [`super::towing::apparent_wind_at`])
+    /// is below what the kite needs. At 5 m/s with a 7 m/s wind from astern it is 2 m/s.
+    TooLittleApparentWind {
+        /// |w_a| at the figure's centre, m/s.
+        apparent_m_s: f64,
+        /// The true wind there (eq. 8), m/s.
+        true_m_s: f64,
+        /// The ship's speed v_s, m/s.
+        ship_m_s: f64,
+        /// The least wind that flies there: [`LOW_WIND_M_S`] at the reference height, taken
+        /// to the figure's height by eq. 8's profile, m/s.
+        least_m_s: f64,
+    },
     /// The kite spun so fast that eq. 5's lift and drag turned negative
     /// ([`CrashReason::CoefficientsOutOfRange`]): the run left the model's range, whatever
     /// the figure.
@@ -197,16 +211,57 @@ pub enum CrashCause {
     Other,
 }
 
-/// The likely cause of `crash` for a run of `p`: too little wind first, then
-/// [`CrashCause::SpunTooFast`] when eq. 5 left its range (that is what the run did, not a
-/// guess from the figure), else the first that applies in the order of [`CrashCause`]. A
-/// crash at the start is [`CrashCause::Other`]: the start itself was unusable.
+impl CrashCause {
+    /// Its name in the status (`too_tight`, `too_little_apparent_wind`, …).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            CrashCause::TooLittleWind => "too_little_wind",
+            CrashCause::TooLittleApparentWind { .. } => "too_little_apparent_wind",
+            CrashCause::SpunTooFast => "spun_too_fast",
+            CrashCause::TooLow => "too_low",
+            CrashCause::TooLarge => "too_large",
+            CrashCause::TooTight => "too_tight",
+            CrashCause::Other => "other",
+        }
+    }
+}
+
+impl Serialize for CrashCause {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.kind())
+    }
+}
+
+/// [`CrashCause::TooLittleApparentWind`] if the air over the ship at the figure's centre
+/// is below the least wind that flies there (None at rest or with the wind ahead enough).
+fn apparent_wind_cause(p: &Params) -> Option<CrashCause> {
+    let h = super::towing::figure_centre_height_m(p);
+    let true_m_s = super::towing::true_wind_m_s(p, h);
+    let (along, across) = super::towing::apparent_wind_at(p, h);
+    let apparent_m_s = along.hypot(across);
+    // Eq. 8's profile is linear in w_0: the reference threshold scales to height h.
+    let least_m_s = LOW_WIND_M_S * true_m_s / p.wind.speed_ref_m_s;
+    (apparent_m_s < least_m_s).then_some(CrashCause::TooLittleApparentWind {
+        apparent_m_s,
+        true_m_s,
+        ship_m_s: p.ship.speed_m_s,
+        least_m_s,
+    })
+}
+
+/// The likely cause of `crash` for a run of `p`: too little wind first, then too little
+/// apparent wind over a ship running with it, then [`CrashCause::SpunTooFast`] when eq. 5
+/// left its range (that is what the run did, not a guess from the figure), else the first
+/// that applies in the order of [`CrashCause`]. A crash at the start is
+/// [`CrashCause::Other`]: the start itself was unusable.
 pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
     let f = &p.path;
     if crash.at_start {
         CrashCause::Other
     } else if p.wind.speed_ref_m_s < LOW_WIND_M_S {
         CrashCause::TooLittleWind
+    } else if let Some(cause) = apparent_wind_cause(p) {
+        cause
     } else if matches!(crash.reason, CrashReason::CoefficientsOutOfRange { .. }) {
         CrashCause::SpunTooFast
     } else if f.centre_colatitude_deg + f.height_deg / 2.0 >= LOW_COLATITUDE_DEG {
@@ -264,6 +319,38 @@ mod tests {
         assert!(text.contains("86.9°") && !text.contains("13406"), "{text}");
         assert!((wrapped_colatitude_deg(-30.0) - 30.0).abs() < 1e-9);
         assert!((wrapped_colatitude_deg(95.0) - 95.0).abs() < 1e-9);
+    }
+
+    /// The ship: 5 m/s with the 7 m/s wind from astern leaves about 2 m/s over
+    /// it at the figure's height; into the wind, or at rest, the same crash is not blamed on it.
+    #[test]
+    fn a_ship_running_with_the_wind_is_blamed_on_the_apparent_wind() {
+        let c = Crash {
+            time_s: 4.0,
+            at_start: false,
+            reason: CrashReason::OverZenith,
+        };
+        let mut p = Params::default();
+        p.ship.speed_m_s = 5.0;
+        let CrashCause::TooLittleApparentWind {
+            apparent_m_s,
+            true_m_s,
+            ship_m_s,
+            least_m_s,
+        } = crash_cause(&p, &c)
+        else {
+            panic!("{:?}", crash_cause(&p, &c));
+        };
+        assert!((apparent_m_s - 2.0).abs() < 0.2, "{apparent_m_s}");
+        assert!((apparent_m_s - (true_m_s - 5.0)).abs() < 1e-9);
+        assert_eq!(ship_m_s, 5.0);
+        assert!((least_m_s - 3.0).abs() < 0.1, "{least_m_s}");
+        assert_eq!(crash_cause(&p, &c).kind(), "too_little_apparent_wind");
+        p.wind.angle_deg = 180.0;
+        assert_eq!(crash_cause(&p, &c), CrashCause::Other);
+        p.wind.angle_deg = 0.0;
+        p.ship.speed_m_s = 0.0;
+        assert_eq!(crash_cause(&p, &c), CrashCause::Other);
     }
 
     #[test]

@@ -108,3 +108,55 @@ pub fn both_s(m: Fl, s: &str) -> (String, String) {
     let f = |l| i18n::fill(m.text_in(l), &[("s", &s)]);
     (f(Lang::En), f(Lang::Fr))
 }
+
+/// `hash` opened in `lang`, flown (playing) until its run crashes, two frames later: the
+/// clock has stopped at the crash, as a class sees it.
+pub fn crashed_in(hash: &str, lang: Lang) -> Harness<'static, KiteApp> {
+    use kiteloop::app::Action;
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    app.push_action(Action::SetLang(lang));
+    let mut h = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    h.step();
+    h.state_mut().set_running(true);
+    for _ in 0..200 {
+        if h.state().live().crashed().is_some() {
+            break;
+        }
+        h.state_mut().advance_live(1_000);
+        h.step();
+    }
+    assert!(h.state().live().crashed().is_some(), "{hash}: no crash");
+    h.step();
+    h.step();
+    assert!(!h.state().running(), "the clock stops at a crash");
+    h
+}
+
+/// The last sample the run took before it crashed: outputs that flew.
+pub fn last_flown(h: &Harness<'static, KiteApp>) -> kiteloop::sim::StepOutput {
+    *h.state()
+        .live()
+        .run(0)
+        .series
+        .outputs
+        .back()
+        .expect("a sample")
+}
+
+/// Every text on screen (labels' and widgets' names and values).
+pub fn texts(h: &Harness<'static, KiteApp>) -> Vec<String> {
+    use egui_kittest::kittest::NodeT;
+    h.query_all(by().include_labels())
+        .flat_map(|n| {
+            let a = n.accesskit_node();
+            let (label, value) = (a.label(), a.value());
+            let value = value.filter(|v| Some(v) != label.as_ref());
+            [label, value]
+        })
+        .flatten()
+        .collect()
+}

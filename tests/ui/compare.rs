@@ -125,3 +125,93 @@ fn the_compare_tab_shows_the_french_verdict() {
     assert!(shown_exactly(&h, &i18n::num_in(Lang::Fr, mean / 1e3, 3)));
     i18n::set_lang(Lang::En);
 }
+
+/// A crash stops the clock; Compare shown after it starts its runs paused at t = 0 and
+/// says why: the crash, its time and its likely cause, in both languages. Play clears it.
+#[test]
+fn compare_after_a_crash_says_why_it_is_paused() {
+    use kiteloop::app::i18n::common::Common;
+    use kiteloop::app::i18n::crash::cause_words_in;
+    use kiteloop::sim::crash_cause;
+    for lang in Lang::ALL {
+        let mut h = crate::common::crashed_in("#ship.speed_m_s=5", lang);
+        let c = h.state().live().crashed().unwrap().clone();
+        let cause = crash_cause(h.state().live().params(), &c);
+        h.state_mut().push_action(Action::SetTab("compare"));
+        h.step();
+        h.step();
+        assert_eq!(h.state().tab(), "compare");
+        assert!(h.state().live().crashed().is_none(), "Compare's own runs");
+        let said = h.state().status_text();
+        let stopped = Common::StatusBothStopped.text_in(lang);
+        let head = &stopped[..stopped.find("{tc}").unwrap()];
+        let head = head.replace("{t}", &i18n::num_in(lang, 0.0, 1));
+        assert!(said.starts_with(&head), "{lang:?}: {said}");
+        assert!(said.contains(&i18n::num_in(lang, c.time_s, 1)), "{said}");
+        assert!(said.contains(&cause_words_in(lang, cause, &c)), "{said}");
+        assert!(shown_exactly(&h, &said), "{lang:?}: the status bar");
+        h.state_mut().set_running(true);
+        assert!(!h.state().status_text().contains(&head));
+    }
+    i18n::set_lang(Lang::En);
+}
+
+/// Compare off downwind compares one quantity, the forward pull, and names it the same in
+/// the headline, the plot's title and the status sentence; the plot draws it. Downwind all
+/// three are the traction's.
+#[test]
+fn off_downwind_compare_headline_plot_and_status_are_of_the_forward_pull() {
+    use kiteloop::app::i18n::common::Common;
+    use kiteloop::app::i18n::flight::Fl;
+    use kiteloop::app::i18n::verdict::key_message_in;
+    use kiteloop::app::KiteApp;
+    for lang in Lang::ALL {
+        for (hash, forward) in [
+            ("#view=compare&wind.angle_deg=60", true),
+            ("#view=compare", false),
+        ] {
+            let mut app = KiteApp::new_with_hash(hash);
+            app.advance_live(60_000);
+            app.set_running(false);
+            app.push_action(Action::SetLang(lang));
+            let mut h = egui_kittest::Harness::builder()
+                .with_size([1280.0, 720.0])
+                .with_max_steps(1)
+                .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+            for _ in 0..3 {
+                h.step();
+            }
+            let words = if lang == Lang::En {
+                "forward pull"
+            } else {
+                "traction vers l'avant"
+            };
+            let v = live_verdict(h.state().live());
+            let key = key_message_in(lang, &v).expect("a headline after 40 s of loops");
+            assert_eq!(key.contains(words), forward, "{lang:?} {hash}: {key}");
+            assert!(crate::common::shown(&h, &key), "{lang:?}: {key} not shown");
+            let title = if forward {
+                Fl::CompareTitleFwd
+            } else {
+                Fl::CompareTitle
+            };
+            assert!(
+                crate::common::shown(&h, title.text_in(lang)),
+                "{lang:?} {hash}: title"
+            );
+            let c = h.state().status_json()["compare"].clone();
+            let q = if forward { "forward" } else { "traction" };
+            assert_eq!(c["plotted"], q, "{hash}: {c}");
+            let said = h.state().status_text();
+            let mean = Common::StatusBothForward.text_in(lang);
+            let mean = &mean[..mean.find('{').unwrap()];
+            assert_eq!(said.contains(mean), forward, "{lang:?} {hash}: {said}");
+            if forward {
+                // The sentence's means are the headline's (the verdict's sides).
+                let d = kiteloop::app::i18n::num(v.down.mean_traction_n / 1e3, 3);
+                assert!(said.contains(&d), "{said} lacks {d}");
+            }
+        }
+    }
+    kiteloop::app::i18n::set_lang(Lang::En);
+}

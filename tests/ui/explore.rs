@@ -4,7 +4,7 @@
 
 use crate::common;
 use crate::common::{french, paused, shown, shown_exactly};
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use kiteloop::app::i18n::common::Common;
 use kiteloop::app::i18n::explore::Ex;
@@ -338,5 +338,54 @@ fn a_best_point_on_the_edge_says_so() {
         assert!(shown(&h, "la plus grande valeur essayée)"));
     }
     h.get_by_label(kiteloop::app::i18n::flight::Fl::Zoom.text_in(Lang::Fr));
+    i18n::set_lang(Lang::En);
+}
+
+/// Lesson 6's bold "Best:" line names the map on screen: with the heat map on either
+/// direction, the best named above it is that direction's, in both languages (a best
+/// over every row named the up-loops' map above the down-loops' shown).
+#[test]
+fn the_best_line_follows_the_heat_map_shown() {
+    use kiteloop::app::Action;
+    let hash = "#view=explore&vary=path.width_deg:40:60:2&vary=path.height_deg:10:15:2\
+                &directions=down,up&sim.duration_s=30&sim.discard_s=10";
+    for lang in Lang::ALL {
+        let mut app = KiteApp::new_with_hash(hash);
+        app.set_running(false);
+        app.push_action(Action::SetLang(lang));
+        let mut h = Harness::builder()
+            .with_size([1280.0, 720.0])
+            .with_max_steps(1)
+            .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+        for _ in 0..4000 {
+            if h.state().status_json()["explore"]["state"] == "done" {
+                break;
+            }
+            h.step();
+        }
+        h.step();
+        assert_eq!(h.state().status_json()["explore"]["state"], "done");
+        for d in [Common::DirUp, Common::DirDown] {
+            let words = d.text_in(lang);
+            // The heat map's choice: on the row of its "heat map of".
+            let row = h.get_by_label(Ex::HeatOf.text_in(lang)).rect().center().y;
+            h.get_all_by_label(words)
+                .find(|n| (n.rect().center().y - row).abs() < 4.0)
+                .unwrap_or_else(|| panic!("{lang:?}: no {words} beside the heat map"))
+                .click();
+            h.step();
+            h.step();
+            let best = Ex::Best.text_in(lang).replace("{best}", "");
+            let line = crate::common::texts(&h)
+                .into_iter()
+                .find(|l| l.starts_with(&best))
+                .unwrap_or_else(|| panic!("{lang:?}: no «{best}» line"));
+            assert!(line.contains(words), "{lang:?} map {words}: «{line}»");
+            // The text layer reads the same best point.
+            let content = h.state().a11y_content();
+            let read = content.readouts.iter().find(|r| r.id == "best").unwrap();
+            assert!(read.value.contains(words), "{lang:?}: «{}»", read.value);
+        }
+    }
     i18n::set_lang(Lang::En);
 }

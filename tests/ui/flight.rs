@@ -526,3 +526,54 @@ fn a_link_with_gusts_sets_the_wind_for_everyone() {
         "the default is kept"
     );
 }
+
+/// The ship: 5 m/s with the wind from astern leaves 2 m/s of apparent wind. The
+/// card names that cause, in both languages, and no readout shows the blown-up last step:
+/// the pull now is the last sample's that flew.
+#[test]
+fn a_ship_running_with_the_wind_crashes_for_want_of_apparent_wind() {
+    use crate::common::{crashed_in, last_flown};
+    for lang in Lang::ALL {
+        let h = crashed_in("#ship.speed_m_s=5", lang);
+        let st = h.state().status_json();
+        assert_eq!(st["crashed"]["cause"], "too_little_apparent_wind", "{st}");
+        let c = h.state().live().crashed().unwrap().clone();
+        let cause = crash_cause(h.state().live().params(), &c);
+        let text = crash_explanation_in(lang, cause, &c);
+        assert!(
+            shown_exactly(&h, &text.why),
+            "{lang:?}: {:?} not shown",
+            text.why
+        );
+        let apparent = if lang == Lang::En {
+            "too little apparent wind"
+        } else {
+            "pas assez de vent apparent"
+        };
+        assert!(text.why.contains(apparent), "{}", text.why);
+        // 7 m/s at 40 m is about 6.9 m/s at the figure's 35 m: 1.9 m/s over the ship.
+        assert!(
+            text.why.contains(&i18n::num_in(lang, 1.9, 1)),
+            "{}",
+            text.why
+        );
+        let lost = if lang == Lang::En {
+            "lost the figure"
+        } else {
+            "a perdu la figure"
+        };
+        assert!(!shown(&h, lost), "{lang:?}: still blames the autopilot");
+        let last = last_flown(&h);
+        assert!(last.traction_n.abs() < 20e3, "{}", last.traction_n);
+        let mean = Fl::NoValue.text_in(lang);
+        let pull = i18n::fill(
+            Fl::PullForward.text_in(lang),
+            &[("now", &i18n::kn(last.forward_n)), ("mean", &mean)],
+        );
+        assert!(shown_exactly(&h, &pull), "{lang:?}: {pull:?} not shown");
+        let read = h.state().a11y_content();
+        let traction = read.readouts.iter().find(|r| r.id == "traction").unwrap();
+        assert_eq!(traction.value, i18n::kn(last.traction_n));
+    }
+    i18n::set_lang(Lang::En);
+}

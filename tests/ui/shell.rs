@@ -330,3 +330,48 @@ fn the_shortcuts_list_is_in_french() {
     h.get_by_label("Échap");
     i18n::set_lang(Lang::En);
 }
+
+/// A link's warnings name each parameter as the controls panel does, in the page's
+/// language, the dotted key only in the tooltip (the banner) or after the name (the text
+/// layer); the core's value and allowed range stay.
+#[test]
+fn link_warnings_name_parameters_plainly_with_the_key_kept() {
+    use egui_kittest::kittest::by;
+    use kiteloop::app::i18n::params::param_text_in;
+    let hash = "#view=explore&vary=path.width_deg:30:150:3&wind.speed_ref_m_s=99";
+    for lang in Lang::ALL {
+        let mut app = KiteApp::new_with_hash(hash);
+        app.set_running(false);
+        app.push_action(Action::SetLang(lang));
+        let mut h = harness(app);
+        h.run();
+        assert_eq!(h.state().warnings().len(), 2, "{:?}", h.state().warnings());
+        let mut bullets: Vec<String> = crate::common::texts(&h)
+            .into_iter()
+            .filter(|l| l.starts_with("• "))
+            .collect();
+        // A label with a tooltip is named twice in the tree.
+        bullets.sort();
+        bullets.dedup();
+        assert_eq!(bullets.len(), 2, "{lang:?}: {bullets:?}");
+        for (key, value) in [("path.width_deg", "150"), ("wind.speed_ref_m_s", "99.0")] {
+            let name = param_text_in(lang, key).unwrap().name;
+            let line = bullets
+                .iter()
+                .find(|b| b.contains(name))
+                .unwrap_or_else(|| panic!("{lang:?}: {name} not in {bullets:?}"));
+            assert!(line.starts_with(&format!("• {name} = {value}")), "{line}");
+            assert!(!line.contains(key), "{lang:?}: the key shows: {line}");
+            let read = h.state().a11y_content();
+            let read = read.readouts.iter().find(|r| r.id == "warnings").unwrap();
+            assert!(
+                read.value.contains(&format!("{name} ({key}) = {value}")),
+                "{lang:?}: {}",
+                read.value
+            );
+        }
+        // The allowed range is still there.
+        assert!(bullets.iter().any(|b| b.contains("allowed (0, 120] deg")));
+    }
+    i18n::set_lang(Lang::En);
+}

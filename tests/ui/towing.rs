@@ -432,3 +432,53 @@ fn the_matrix_link_runs_the_heat_map_and_a_bad_wind_matrix_is_refused() {
     );
     assert_eq!(t["feff_peff_kw"], 0.0, "{t}");
 }
+
+/// A ship running with the wind crashes on the Towing tab too: the same card (its cause,
+/// "Back to the last settings that flew"), readouts and ship panel with the last values
+/// that flew, in both languages; the button flies the paper's settings again.
+#[test]
+fn a_crash_on_the_towing_tab_gets_the_card_and_the_last_values_that_flew() {
+    use crate::common::{crashed_in, last_flown};
+    use kiteloop::app::i18n::controls::Ctl;
+    use kiteloop::app::i18n::crash::crash_explanation_in;
+    use kiteloop::app::i18n::kn;
+    use kiteloop::sim::crash_cause;
+    for lang in Lang::ALL {
+        let mut h = crashed_in("#view=towing&ship.speed_m_s=5", lang);
+        assert_eq!(h.state().tab(), "towing");
+        let c = h.state().live().crashed().unwrap().clone();
+        let cause = crash_cause(h.state().live().params(), &c);
+        let text = crash_explanation_in(lang, cause, &c);
+        for t in [&text.what, &text.why, &text.try_this] {
+            assert!(
+                crate::common::shown_exactly(&h, t),
+                "{lang:?}: {t:?} not shown"
+            );
+        }
+        let last = last_flown(&h);
+        let read = h.state().a11y_content();
+        let value = |id: &str| {
+            read.readouts
+                .iter()
+                .find(|r| r.id == id)
+                .unwrap_or_else(|| panic!("no readout {id}"))
+                .value
+                .clone()
+        };
+        assert_eq!(value("forward-now"), kn(last.forward_n), "{lang:?}");
+        assert_eq!(value("side-now"), kn(last.side_n), "{lang:?}");
+        assert_eq!(value("theory-now"), kn(last.theory_n), "{lang:?}");
+        assert!(
+            value("ship-pull").starts_with(&kn(last.forward_n)),
+            "{lang:?}: {}",
+            value("ship-pull")
+        );
+        // The panel draws the same values.
+        assert!(shown(&h, &kn(last.forward_n)), "{lang:?}");
+        h.get_by_label(Ctl::BackToGood.text_in(lang)).click();
+        frames(&mut h, 2);
+        assert_eq!(h.state().params().ship.speed_m_s, 0.0);
+        assert!(h.state().live().crashed().is_none());
+    }
+    kiteloop::app::i18n::set_lang(Lang::En);
+}

@@ -210,9 +210,18 @@ impl RunBuffers {
             gust_time_s: None,
         }
     }
-    /// Latest outputs.
+    /// The latest outputs that flew: while the run flies, its latest; after a crash, the
+    /// last sample taken before it. The crashing step's own outputs are those of a state the
+    /// core's checks refused (with eq. 5's drag negative the traction reads −3000 kN), so
+    /// no readout, arrow or sentence shows them. A run that crashed at its start keeps the
+    /// start's outputs here; [`RunBuffers::flown`] says there are none that flew.
     pub fn output(&self) -> &StepOutput {
         &self.output
+    }
+    /// [`RunBuffers::output`], or None for a run that could not start (nothing flew).
+    pub fn flown(&self) -> Option<&StepOutput> {
+        let at_start = self.crashed.as_ref().is_some_and(|c| c.at_start);
+        (!at_start).then_some(&self.output)
     }
     /// Steps taken.
     pub fn steps(&self) -> u64 {
@@ -248,7 +257,16 @@ impl RunBuffers {
                 traction_n: o.traction_n as f32,
             });
         }
-        self.output = d.output;
+        match &d.crashed {
+            // It crashed in this delta: its last sample flew (samples are taken of steps
+            // that passed the checks), else the previous delta's outputs did.
+            Some(c) if !c.at_start => {
+                if let (None, Some(s)) = (&self.crashed, d.samples.last()) {
+                    self.output = s.out;
+                }
+            }
+            _ => self.output = d.output,
+        }
         self.steps = d.steps;
         self.running_mean_n = d.running_mean_n;
         self.crashed = d.crashed;
@@ -384,9 +402,13 @@ impl LiveRun {
     pub fn params(&self) -> &Params {
         self.core.sim().params()
     }
-    /// The main run's latest outputs.
+    /// The main run's latest outputs that flew ([`RunBuffers::output`]).
     pub fn output(&self) -> &StepOutput {
         self.runs[0].output()
+    }
+    /// The main run's latest outputs that flew, None if it could not start.
+    pub fn flown(&self) -> Option<&StepOutput> {
+        self.runs[0].flown()
     }
     /// Steps taken by the main run.
     pub fn steps(&self) -> u64 {

@@ -33,8 +33,10 @@ crate::catalogue! {
         SwingValue => "{pct} % of the mean", "{pct} % de la moyenne";
         Del => "Line fatigue load (DEL)", "Charge de fatigue de la ligne (DEL)";
         NoValue => "not yet", "pas encore";
+        NotFlown => "none (the run never flew)", "aucune (le vol n'a jamais décollé)";
         Verdict => "Verdict", "Verdict";
         Crash => "Crash", "Écrasement";
+        Warnings => "Link warnings", "Avertissements du lien";
         Lesson => "Lesson", "Leçon";
         LessonStep => "Step {n} of {m}: {title}", "Étape {n} sur {m}\u{a0}: {title}";
         LessonText => "Lesson text", "Texte de la leçon";

@@ -30,6 +30,12 @@ crate::catalogue! {
             "En pause à t = {t} s ; boucles descendantes et montantes côte à côte ({model}) ; {avg}";
         StatusBothAveraged => "mean {down} (down-loops) and {up} (up-loops) over {n} loops each",
             "moyenne {down} (descendantes) et {up} (montantes) sur {n} boucles chacune";
+        StatusBothStopped => "Paused at t = {t} s: a run crashed at {tc} s ({cause}), so the clock stopped; press Play to fly down-loops and up-loops side by side ({model})",
+            "En pause à t = {t} s\u{a0}: un vol s'est écrasé à {tc} s ({cause}), l'horloge s'est donc arrêtée\u{a0}; appuyez sur Lecture pour faire voler côte à côte boucles descendantes et montantes ({model})";
+        StatusStopped => "Paused at t = {t} s: a run crashed at {tc} s ({cause}), so the clock stopped; press Play to fly {dir} ({model})",
+            "En pause à t = {t} s\u{a0}: un vol s'est écrasé à {tc} s ({cause}), l'horloge s'est donc arrêtée\u{a0}; appuyez sur Lecture pour faire voler les {dir} ({model})";
+        StatusBothForward => "mean forward pull {down} (down-loops) and {up} (up-loops) over {n} loops each",
+            "traction vers l'avant moyenne {down} (descendantes) et {up} (montantes) sur {n} boucles chacune";
         StatusPaused => "Paused at t = {t} s; {dir} ({model}); traction {traction}; {avg}",
             "En pause à t = {t} s ; {dir} ({model}) ; traction {traction} ; {avg}";
     }

@@ -18,6 +18,20 @@ crate::catalogue! {
             "Cause probable\u{a0}: pas assez de vent. En dessous d'environ {min}\u{a0}m/s le cerf-volant ne peut pas traverser le vent assez vite pour rester en l'air\u{a0}; le pilote automatique n'y est pour rien.";
         TryTooLittleWind => "Try a stronger wind: {min} m/s or more.",
             "Essayez un vent plus fort\u{a0}: {min}\u{a0}m/s ou plus.";
+        WhyTooLittleApparentWind => "Likely cause: too little apparent wind. The ship runs with the wind at {ship} m/s, so at the figure's height the kite meets only {apparent} m/s of the {true} m/s that blows there. Below about {least} m/s the kite cannot fly fast enough across the wind to stay in the air; the autopilot is not to blame.",
+            "Cause probable\u{a0}: pas assez de vent apparent. Le navire avance dans le sens du vent à {ship}\u{a0}m/s\u{a0}: à la hauteur de la figure, le cerf-volant ne reçoit que {apparent}\u{a0}m/s des {true}\u{a0}m/s qui y soufflent. En dessous d'environ {least}\u{a0}m/s il ne peut pas traverser le vent assez vite pour rester en l'air\u{a0}; le pilote automatique n'y est pour rien.";
+        TryTooLittleApparentWind => "Try a slower ship, a stronger wind, or a wind from further ahead (a larger wind angle), so that the apparent wind reaches {least} m/s or more.",
+            "Essayez un navire plus lent, un vent plus fort, ou un vent venant davantage de l'avant (un angle de vent plus grand), pour que le vent apparent atteigne {least}\u{a0}m/s ou plus.";
+        CauseTooLittleWind => "likely cause: too little wind", "cause probable\u{a0}: pas assez de vent";
+        CauseTooLittleApparentWind => "likely cause: too little apparent wind, {apparent} m/s over a ship running with the wind",
+            "cause probable\u{a0}: pas assez de vent apparent, {apparent}\u{a0}m/s sur un navire qui avance dans le sens du vent";
+        CauseSpunTooFast => "likely cause: the kite spun so fast that its drag turned negative",
+            "cause probable\u{a0}: le cerf-volant a tourné si vite que sa traînée est devenue négative";
+        CauseTooLow => "likely cause: the figure is too low", "cause probable\u{a0}: la figure est trop basse";
+        CauseTooLarge => "likely cause: the figure is too large", "cause probable\u{a0}: la figure est trop grande";
+        CauseTooTight => "likely cause: the figure is too tight", "cause probable\u{a0}: la figure est trop serrée";
+        CauseOther => "likely cause: the autopilot lost the figure", "cause probable\u{a0}: le pilote automatique a perdu la figure";
+        CauseStart => "the run could not start", "le vol n'a pas pu partir";
         Jumped => "the integration blew up: the colatitude jumped past 180° in one step (to {theta}° once wrapped to 0°–180°)",
             "le calcul a divergé\u{a0}: la colatitude a dépassé 180° en un seul pas (soit {theta}° une fois ramenée entre 0° et 180°)";
         WhyTooLow => "Likely cause: the figure is too low for this autopilot and wind. Its lowest point is so close to the horizon that a small miss takes the kite into the water.",
@@ -98,21 +112,68 @@ pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> Cra
     let t = num_in(lang, crash.time_s, 1);
     let what = if start { Cr::WhatStart } else { Cr::What };
     let min_wind = num_in(lang, crate::sim::crash::LOW_WIND_M_S, 0);
+    let (mut apparent, mut true_wind, mut ship, mut least): (String, String, String, String) =
+        Default::default();
     let (why, try_this) = match cause {
         _ if start => (Cr::WhyStart, Cr::TryStart),
         CrashCause::TooLittleWind => (Cr::WhyTooLittleWind, Cr::TryTooLittleWind),
+        CrashCause::TooLittleApparentWind {
+            apparent_m_s,
+            true_m_s,
+            ship_m_s,
+            least_m_s,
+        } => {
+            apparent = num_in(lang, apparent_m_s, 1);
+            true_wind = num_in(lang, true_m_s, 1);
+            ship = num_in(lang, ship_m_s, 1);
+            least = num_in(lang, least_m_s, 1);
+            (Cr::WhyTooLittleApparentWind, Cr::TryTooLittleApparentWind)
+        }
         CrashCause::TooLow => (Cr::WhyTooLow, Cr::TryTooLow),
         CrashCause::TooLarge => (Cr::WhyTooLarge, Cr::TryTooLarge),
         CrashCause::TooTight => (Cr::WhyTooTight, Cr::TryTooTight),
         CrashCause::SpunTooFast => (Cr::WhySpunTooFast, Cr::TrySpunTooFast),
         CrashCause::Other => (Cr::WhyOther, Cr::TryOther),
     };
+    let words: [(&str, &dyn std::fmt::Display); 5] = [
+        ("min", &min_wind),
+        ("apparent", &apparent),
+        ("true", &true_wind),
+        ("ship", &ship),
+        ("least", &least),
+    ];
     CrashText {
         what: super::fill(what.text_in(lang), &[("t", &t)]),
-        why: super::fill(why.text_in(lang), &[("min", &min_wind)]),
-        try_this: super::fill(try_this.text_in(lang), &[("min", &min_wind)]),
+        why: super::fill(why.text_in(lang), &words),
+        try_this: super::fill(try_this.text_in(lang), &words),
         reason: reason_text_in(lang, crash),
     }
+}
+
+/// The likely cause of `crash` in a few words of the current language, for a sentence
+/// that names it beside other things (the status sentence of a run paused by it).
+pub fn cause_words(cause: CrashCause, crash: &Crash) -> String {
+    cause_words_in(lang(), cause, crash)
+}
+
+/// [`cause_words`] in `lang`.
+pub fn cause_words_in(lang: Lang, cause: CrashCause, crash: &Crash) -> String {
+    let m = match cause {
+        _ if crash.at_start && cause == CrashCause::Other => Cr::CauseStart,
+        CrashCause::TooLittleWind => Cr::CauseTooLittleWind,
+        CrashCause::TooLittleApparentWind { apparent_m_s, .. } => {
+            return super::fill(
+                Cr::CauseTooLittleApparentWind.text_in(lang),
+                &[("apparent", &num_in(lang, apparent_m_s, 1))],
+            )
+        }
+        CrashCause::SpunTooFast => Cr::CauseSpunTooFast,
+        CrashCause::TooLow => Cr::CauseTooLow,
+        CrashCause::TooLarge => Cr::CauseTooLarge,
+        CrashCause::TooTight => Cr::CauseTooTight,
+        CrashCause::Other => Cr::CauseOther,
+    };
+    m.text_in(lang).to_string()
 }
 
 /// `crash` as one line in the current language (in English the core's `Display`, as the
@@ -187,8 +248,14 @@ mod tests {
     use super::*;
     use crate::sim::{Params, Simulation};
 
-    const CAUSES: [CrashCause; 6] = [
+    const CAUSES: [CrashCause; 7] = [
         CrashCause::TooLittleWind,
+        CrashCause::TooLittleApparentWind {
+            apparent_m_s: 1.94,
+            true_m_s: 6.94,
+            ship_m_s: 5.0,
+            least_m_s: 2.97,
+        },
         CrashCause::TooLow,
         CrashCause::TooLarge,
         CrashCause::TooTight,

@@ -166,6 +166,9 @@ crate::catalogue! {
         RestartBoth => "Restart both", "Relancer les deux";
         CompareTitle => "Phase-averaged traction over the period (band: ±1σ of the loops)",
             "Traction moyenne selon la phase de la boucle (bande\u{a0}: ±1σ des boucles)";
+        CompareTitleFwd => "Phase-averaged forward pull on the ship over the period (what the verdict compares)",
+            "Traction vers l'avant sur le navire, moyenne selon la phase de la boucle (ce que compare le verdict)";
+        ForwardAxis => "forward pull (kN)", "traction vers l'avant (kN)";
         NoValue => "–", "–";
     }
 }

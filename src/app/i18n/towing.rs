@@ -82,7 +82,6 @@ crate::catalogue! {
         Waiting => "The means wait for a whole loop after the first {s} s of flight (now t = {t} s).",
             "Les moyennes attendent une boucle entière après les {s} premières secondes de vol (maintenant t = {t} s).";
         Loops => "over {n} loops", "sur {n} boucles";
-        Crashed => "The kite crashed at {t} s: {reason}", "Le cerf-volant s'est écrasé à {t} s\u{a0}: {reason}";
 
         // The polar.
         PolarTitle => "Polar: mean forward pull at every wind angle", "Polaire\u{a0}: traction moyenne vers l'avant à chaque angle du vent";

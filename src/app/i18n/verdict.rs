@@ -56,6 +56,16 @@ crate::catalogue! {
             "{after}\u{a0}: impossible pour l'instant de départager les boucles descendantes et les montantes ({down} contre {up}\u{a0}kN vers l'avant, un écart de {diff}\u{a0}% ± {se}\u{a0}%, dans la limite de deux fois son incertitude)\u{a0}; {swing}.";
         PullsFwd => "{after}: {win} push the ship forward {pct} % ± {se} % more than {lose} ({mw} vs {ml} kN forward){fatigue}; {swing}.",
             "{after}\u{a0}: les {win} tirent le navire vers l'avant {pct}\u{a0}% ± {se}\u{a0}% de plus que les {lose} ({mw} contre {ml}\u{a0}kN vers l'avant){fatigue}\u{a0}; {swing}.";
+        KeyPullsFwd => "{win} give {pct} % more forward pull than {lose}",
+            "les {win} donnent {pct}\u{a0}% de traction vers l'avant de plus que les {lose}";
+        KeyPullsLittleFwd => "{win} give only {pct} % more forward pull than {lose}",
+            "les {win} ne donnent que {pct}\u{a0}% de traction vers l'avant de plus que les {lose}";
+        KeySwingsLessFwd => "their forward pull swings less ({w} % against {l} % of the mean)",
+            "leur traction vers l'avant varie moins ({w}\u{a0}% contre {l}\u{a0}% de la moyenne)";
+        KeySwingsMoreFwd => "their forward pull swings more ({w} % against {l} % of the mean)",
+            "leur traction vers l'avant varie plus ({w}\u{a0}% contre {l}\u{a0}% de la moyenne)";
+        KeyUndecidedFwd => "the forward pull of down-loops and up-loops cannot be told apart yet: keep flying",
+            "impossible pour l'instant de départager la traction vers l'avant des boucles descendantes et celle des montantes\u{a0}: continuez à voler";
         SwingFwd => "their forward pull swings by {down} % vs {up} % of the mean",
             "la traction vers l'avant varie de {down}\u{a0}% de la moyenne pour les boucles descendantes, contre {up}\u{a0}% pour les montantes";
     }
@@ -183,9 +193,13 @@ pub fn key_message(v: &Verdict) -> Option<String> {
 /// [`key_message`] in `lang`.
 pub fn key_message_in(lang: Lang, v: &Verdict) -> Option<String> {
     let t = |m: Vd| m.text_in(lang);
+    // Off downwind the sides hold the forward pull: the headline names it, as the verdict
+    // below it and the plot's title do.
+    let forward = v.quantity == Quantity::Forward;
+    let pick = |traction: Vd, fwd: Vd| if forward { fwd } else { traction };
     let body = match v.outcome {
         Outcome::NoLoops | Outcome::TooFewLoops => return None,
-        Outcome::Undecided => t(Vd::KeyUndecided).to_string(),
+        Outcome::Undecided => t(pick(Vd::KeyUndecided, Vd::KeyUndecidedFwd)).to_string(),
         Outcome::Pulls {
             winner,
             margin_pct,
@@ -198,9 +212,9 @@ pub fn key_message_in(lang: Lang, v: &Verdict) -> Option<String> {
             };
             // Under 1 %: a gain a class should see as small beside the swing.
             let pulls = if margin_pct < 1.0 {
-                Vd::KeyPullsLittle
+                pick(Vd::KeyPullsLittle, Vd::KeyPullsLittleFwd)
             } else {
-                Vd::KeyPulls
+                pick(Vd::KeyPulls, Vd::KeyPullsFwd)
             };
             let mut parts = vec![fill(
                 t(pulls),
@@ -221,9 +235,9 @@ pub fn key_message_in(lang: Lang, v: &Verdict) -> Option<String> {
             let (wa, la) = (w.amplitude_pct.round(), l.amplitude_pct.round());
             if wa != la {
                 let m = if wa < la {
-                    Vd::KeySwingsLess
+                    pick(Vd::KeySwingsLess, Vd::KeySwingsLessFwd)
                 } else {
-                    Vd::KeySwingsMore
+                    pick(Vd::KeySwingsMore, Vd::KeySwingsMoreFwd)
                 };
                 parts.push(fill(
                     t(m),

@@ -154,7 +154,7 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool) {
     } else {
         ui.visuals().text_color()
     };
-    let said = sentence(shared.run, shared.running);
+    let said = sentence(shared.run, shared.running, shared.stopped_by);
     let speed = Ctl::StatusSpeed.fill(&[
         (
             "speed",

@@ -24,7 +24,7 @@
 use crate::app::engine::heartbeat::Replaced;
 use crate::app::engine::live::{LiveRun, Speed, WorkerLost};
 use crate::app::tab::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
-use crate::sim::{ParamErrors, Params};
+use crate::sim::{crash_cause, Crash, CrashCause, ParamErrors, Params};
 use std::time::Duration;
 use web_time::Instant;
 
@@ -58,6 +58,9 @@ pub struct Pipeline {
     was_hidden: bool,
     /// The simulated time the live run last went on from after losing its worker, s.
     pub resumed_from_s: Option<f64>,
+    /// The crash that paused the clock, and its likely cause, until it plays again: a tab
+    /// shown after it (Compare's runs at t = 0) says why it is paused.
+    pub stopped_by: Option<(Crash, CrashCause)>,
 }
 
 /// What one frame's stepping saw.
@@ -84,6 +87,7 @@ impl Pipeline {
             worker_replaced: None,
             was_hidden: false,
             resumed_from_s: None,
+            stopped_by: None,
         })
     }
 
@@ -128,6 +132,7 @@ impl Pipeline {
         let r = LiveRun::of_runs(runs)?;
         if self.slots[0].crashed().is_some() {
             self.running = true;
+            self.stopped_by = None;
         }
         self.slots = vec![r];
         self.restarts += 1;
@@ -143,6 +148,9 @@ impl Pipeline {
     /// Pause or play (never plays a crashed run).
     pub fn set_running(&mut self, on: bool) {
         self.running = on && self.live().crashed().is_none();
+        if self.running {
+            self.stopped_by = None;
+        }
         self.step_debt = 0.0;
         if !self.running {
             self.slots[0].pause();
@@ -196,6 +204,10 @@ impl Pipeline {
         let crashed = self.live().crashed().is_some() && self.running;
         if crashed {
             self.running = false;
+            let run = self.live();
+            self.stopped_by = run
+                .crashed()
+                .map(|c| (c.clone(), crash_cause(run.params(), c)));
         }
         Stepped {
             worker_lost,

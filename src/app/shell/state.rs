@@ -95,6 +95,7 @@ impl AppState {
             highlight,
             lang: self.lang,
             last_good: self.last_good.best(&self.params),
+            stopped_by: runs.stopped_by.as_ref(),
         }
     }
 

@@ -154,7 +154,9 @@ pub struct CrashStatus {
     pub reason: String,
     /// What the kite did, as data (`kind` and its number).
     pub what: crate::sim::CrashReason,
-    /// The likely cause (`too_tight`, `too_large`, `too_low`, `other`), as explained on screen.
+    /// The likely cause ([`crate::sim::CrashCause::kind`]: `too_little_wind`,
+    /// `too_little_apparent_wind`, `spun_too_fast`, `too_low`, `too_large`, `too_tight`,
+    /// `other`), as explained on screen.
     pub cause: crate::sim::CrashCause,
 }
 

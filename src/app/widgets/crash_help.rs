@@ -82,6 +82,19 @@ pub fn crash_box(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
     back_to_good_control().show(ui, actions);
 }
 
+/// The crash card where a tab has room for it in its column (the Towing tab): the
+/// [`crash_box`] in a group frame, nothing while the run flies. The Flight tab lays the
+/// same box over its sphere.
+pub fn crash_card(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
+    if shared.run.crashed().is_none() {
+        return;
+    }
+    egui::Frame::group(ui.style()).show(ui, |ui| {
+        ui.set_width(ui.available_width());
+        crash_box(ui, shared, actions);
+    });
+}
+
 /// "Back to the last settings that flew": the crash card's way out.
 pub fn back_to_good_control() -> Control {
     Control::button(
@@ -150,6 +163,15 @@ mod tests {
         };
         for (cause, word) in [
             (CrashCause::TooLittleWind, "too little wind"),
+            (
+                CrashCause::TooLittleApparentWind {
+                    apparent_m_s: 2.0,
+                    true_m_s: 7.0,
+                    ship_m_s: 5.0,
+                    least_m_s: 3.0,
+                },
+                "too little apparent wind",
+            ),
             (CrashCause::TooTight, "too tight"),
             (CrashCause::TooLarge, "too large"),
             (CrashCause::TooLow, "too low"),

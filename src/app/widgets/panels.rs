@@ -33,8 +33,11 @@ pub fn warnings_banner(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) 
                     actions.push(Action::DismissWarnings);
                 }
             });
+            // The plain names first; the warning with its dotted keys in the tooltip.
             for w in shared.warnings {
-                ui.label(RichText::new(format!("• {w}")).small());
+                let shown = crate::app::i18n::params::warning_shown(w);
+                ui.label(RichText::new(format!("• {shown}")).small())
+                    .on_hover_text(w);
             }
         });
 }

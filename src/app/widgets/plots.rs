@@ -348,6 +348,8 @@ pub struct PhaseOpts {
     pub turns: Vec<(f64, f64)>,
     /// The "you are here" marker's colour (the kite's ring on the sphere).
     pub here_colour: Color32,
+    /// The y axis's title when the curves are not the traction (None: "traction (kN)").
+    pub y_label: Option<&'static str>,
 }
 
 /// The x range(s) in % of a phase span (start, end) in fractions, split where it wraps.
@@ -429,7 +431,7 @@ pub fn phase_plot_with(
     Plot::new(id)
         .height(height)
         .x_axis_label(Fl::PhaseAxis.t())
-        .y_axis_label(Fl::TractionAxis.t())
+        .y_axis_label(opts.y_label.unwrap_or(Fl::TractionAxis.t()))
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)

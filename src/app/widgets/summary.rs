@@ -129,6 +129,7 @@ pub fn summary(ui: &mut Ui, shared: &Shared, h: f32, zoom: bool) {
         here: vec![live_phase(run.output(), &run.run(0).avg), None],
         turns: live_turns(&run.run(0).avg),
         here_colour: theme::Palette::of(ui).here,
+        y_label: None,
     };
     phase_plot_with(
         ui,

@@ -68,6 +68,48 @@ pub fn param_name(key: &str) -> &str {
     param_text(key).map_or(key, |t| t.name)
 }
 
+/// `text` (a warning, worded by the core or the link's reader with dotted keys) with each
+/// dotted key of [`keys::specs`] in it replaced by `word(key, name)`, `name` its plain name in
+/// the current language: a class reads "figure width", as the controls panel words it,
+/// where the link wrote `path.width_deg`. A key is a whole run of `a-z 0-9 _ .` (a
+/// sentence's full stop after it is not part of it), so a key inside a longer one is left.
+pub fn with_plain_names(text: &str, word: impl Fn(&str, &str) -> String) -> String {
+    let is_key_char =
+        |c: char| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_' || c == '.';
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(is_key_char) {
+        out.push_str(&rest[..start]);
+        let run = &rest[start..];
+        let end = run.find(|c| !is_key_char(c)).unwrap_or(run.len());
+        let token = &run[..end];
+        let key = token.trim_end_matches('.');
+        match param_text(key) {
+            Some(t) => {
+                out.push_str(&word(key, t.name));
+                out.push_str(&token[key.len()..]);
+            }
+            None => out.push_str(token),
+        }
+        rest = &run[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// A warning as the page shows it: each dotted key replaced by its plain name (the key
+/// stays in the tooltip, the original warning).
+pub fn warning_shown(text: &str) -> String {
+    with_plain_names(text, |_, name| name.to_string())
+}
+
+/// A warning as the text layer reads it: each dotted key after its plain name, in
+/// parentheses ("figure width (path.width_deg) = 150 …"), so nothing of the core's message
+/// is lost.
+pub fn warning_read(text: &str) -> String {
+    with_plain_names(text, |key, name| format!("{name} ({key})"))
+}
+
 /// French typography faults in `s`: an ordinary space (or none) before « : ; ? ! » or
 /// inside « », written as (fault, excerpt). For the catalogue tests of this directory.
 #[cfg(test)]

@@ -189,7 +189,11 @@ impl Layer {
         let summary = vec![
             Ax::What.t().to_string(),
             Ax::Showing.fill(&[("tab", &current.label(false))]),
-            crate::app::shell::sentence::sentence(view.shared.run, view.shared.running),
+            crate::app::shell::sentence::sentence(
+                view.shared.run,
+                view.shared.running,
+                view.shared.stopped_by,
+            ),
             Ax::Hint.t().to_string(),
         ];
         Content {

@@ -20,7 +20,8 @@ fn r(id: &'static str, label: Ax, value: String) -> Readout {
 
 /// Every readout, in the page's order.
 pub fn readouts(view: &View) -> Vec<Readout> {
-    let mut out = run_readouts(view);
+    let mut out = warnings_readout(view).into_iter().collect::<Vec<_>>();
+    out.extend(run_readouts(view));
     out.extend(crash_readout(view));
     let current = view.tabs.current();
     for (id, label, value) in current.readouts(view.own_run) {
@@ -42,6 +43,7 @@ fn run_readouts(view: &View) -> Vec<Readout> {
         None => Ax::NotYet.fill(&[("t", &num(run.discard_s(), 0))]),
     };
     let none = || Ax::NoValue.t().to_string();
+    let never = || Ax::NotFlown.t().to_string();
     let time = Ax::Seconds.fill(&[("t", &num(run.output().time_s, 1))]);
     let swing = stats.map_or_else(none, |s| {
         Ax::SwingValue.fill(&[("pct", &num(s.amplitude_pct, 0))])
@@ -52,16 +54,36 @@ fn run_readouts(view: &View) -> Vec<Readout> {
         r("direction", Ax::Direction, capitalised(dir.t())),
         r("model", Ax::Model, capitalised(model.t())),
         r("time", Ax::SimTime, time),
-        r("traction", Ax::TractionNow, kn(run.output().traction_n)),
+        r(
+            "traction",
+            Ax::TractionNow,
+            run.flown().map_or_else(never, |o| kn(o.traction_n)),
+        ),
         r(
             "wind-at-kite",
             Ax::WindAtKite,
-            Ax::MetresPerSecond.fill(&[("v", &num(run.output().wind_at_kite_m_s, 1))]),
+            run.flown().map_or_else(never, |o| {
+                Ax::MetresPerSecond.fill(&[("v", &num(o.wind_at_kite_m_s, 1))])
+            }),
         ),
         r("mean", Ax::MeanTraction, mean),
         r("swing", Ax::Swing, swing),
         r("del", Ax::Del, stats.map_or_else(none, |s| kn(s.del_n))),
     ]
+}
+
+/// The link's warnings, as the banner shows them with each dotted key after its plain
+/// name (the banner keeps the key in its tooltip).
+fn warnings_readout(view: &View) -> Option<Readout> {
+    let w = view.shared.warnings;
+    if w.is_empty() {
+        return None;
+    }
+    let read: Vec<String> = w
+        .iter()
+        .map(|w| crate::app::i18n::params::warning_read(w))
+        .collect();
+    Some(r("warnings", Ax::Warnings, read.join(" · ")))
 }
 
 /// What the crash card says: what happened, the likely cause, what to try.

@@ -48,6 +48,8 @@ pub struct CompareView {
     /// Fit the phase plot's traction axis to the curves (else it starts at 0).
     pub zoom: bool,
     controls: ControlsPanel,
+    /// What the phase plot drew in the last frame.
+    plotted: Option<Quantity>,
 }
 
 /// What a run of the compare set is, for its labels and colours.
@@ -89,6 +91,7 @@ impl CompareView {
             show_baselines: false,
             zoom: false,
             controls: ControlsPanel::default(),
+            plotted: None,
         }
     }
 
@@ -156,6 +159,7 @@ impl CompareView {
             .show(ui, |ui| {
                 results(ui, shared, actions, &mut self.zoom, sketch)
             });
+        self.plotted = Some(out.inner);
         for part in [RESULTS, GUSTS] {
             outline(ui, out.inner_rect, shared.highlight, Spot::Part(KEY, part));
         }
@@ -224,7 +228,14 @@ fn same_gusts(run: &LiveRun) -> Option<String> {
 }
 
 /// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
-fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut bool, sketch: bool) {
+/// Returns the quantity the curves are of.
+fn results(
+    ui: &mut Ui,
+    shared: &Shared,
+    actions: &mut Vec<Action>,
+    zoom: &mut bool,
+    sketch: bool,
+) -> Quantity {
     let run = shared.run;
     let main_model = run.params().model;
     let v = live_verdict(run);
@@ -280,8 +291,16 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
     )
     .show(ui, actions);
     ui.separator();
+    // The plot shows what the verdict compares: off downwind the forward pull (its loops'
+    // spread is not kept, so no band), under the verdict's own words for it.
+    let forward = v.quantity == Quantity::Forward;
+    let (title, y_label) = if forward {
+        (Fl::CompareTitleFwd, Some(Fl::ForwardAxis.t()))
+    } else {
+        (Fl::CompareTitle, None)
+    };
     ui.horizontal_wrapped(|ui| {
-        ui.strong(Fl::CompareTitle.t());
+        ui.strong(title.t());
         zoom_toggle(ui, zoom);
     });
     let labels: Vec<String> = (0..run.len())
@@ -293,8 +312,12 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
             PhaseCurve {
                 name: &labels[i],
                 colour: RunRole::of(run.sim_of(i).params()).colour(),
-                curve: &b.avg.curve,
-                spread: &b.avg.spread,
+                curve: if forward {
+                    &b.avg.forward_curve
+                } else {
+                    &b.avg.curve
+                },
+                spread: if forward { &[] } else { &b.avg.spread },
             }
         })
         .collect();
@@ -306,10 +329,16 @@ fn results(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, zoom: &mut b
         // Both directions fly the same figure; the down-loops' turns are drawn.
         turns: live_turns(&run.run(0).avg),
         here_colour: theme::Palette::of(ui).here,
+        y_label,
     };
     phase_plot_with(ui, "compare_phase", 190.0, &curves, &opts);
     ui.separator();
     table(ui, run, &labels);
+    if forward {
+        Quantity::Forward
+    } else {
+        Quantity::Traction
+    }
 }
 
 /// Each run's Table-4 numbers side by side.
@@ -355,6 +384,9 @@ fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
 pub struct CompareStatus {
     /// What the verdict compares: "traction" full downwind, else "forward".
     pub quantity: Quantity,
+    /// What the phase plot drew in the last frame (the verdict's quantity; null before
+    /// the tab was drawn).
+    pub plotted: Option<Quantity>,
     pub down: compare::Side,
     pub up: compare::Side,
     /// Down's mean over up's, minus one, %.
@@ -436,6 +468,7 @@ impl Tab for CompareView {
         let verdict = v.english();
         let s = CompareStatus {
             quantity: v.quantity,
+            plotted: self.plotted,
             down: v.down,
             up: v.up,
             difference_pct: v.difference_pct,

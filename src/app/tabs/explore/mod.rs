@@ -193,9 +193,19 @@ impl ExploreView {
         self.run.as_ref().map_or(0.0, |r| r.progress())
     }
 
-    /// The best usable row by the chosen metric.
+    /// The best usable row by the chosen metric, among the rows on screen: with two keys
+    /// the heat map shows one direction and model, and the best named above it is that
+    /// map's (a best from the map not shown would name a cell the class cannot find).
     pub fn best(&self) -> Option<SweepRow> {
-        sweep::best(self.run.as_ref()?.rows(), self.metric).cloned()
+        let run = self.run.as_ref()?;
+        sweep::best(run.rows().filter(|r| self.on_map(run, r)), self.metric).cloned()
+    }
+
+    /// `r` is on screen: every row beside one key's lines, the map's direction and model's
+    /// beside two keys' heat map.
+    fn on_map(&self, run: &SweepRun, r: &SweepRow) -> bool {
+        run.spec.axes.len() < 2
+            || (r.direction == self.heat.direction.as_str() && r.model == self.heat.model.as_str())
     }
 
     /// For the status element.
@@ -363,7 +373,7 @@ impl Tab for ExploreView {
     }
 
     fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
-        results::readouts(self.run.as_ref(), self.metric)
+        results::readouts(self.run.as_ref(), self.best().as_ref(), self.metric)
     }
 
     fn answer(&self, part: &'static str, _run: &LiveRun, _facts: &Facts) -> Option<String> {

@@ -145,6 +145,7 @@ pub(super) fn fly_this_control(run: &SweepRun, b: &SweepRow, shared: &Shared) ->
 /// them: the same words as the panel's.
 pub(super) fn readouts(
     run: Option<&SweepRun>,
+    best: Option<&SweepRow>,
     metric: Metric,
 ) -> Vec<(&'static str, String, String)> {
     let Some(run) = run else {
@@ -156,7 +157,6 @@ pub(super) fn readouts(
         Ex::ReadoutSweep.t().to_string(),
         progress_text(run, known, all),
     )];
-    let best = sweep::best(run.rows(), metric);
     let mut text = best.map_or_else(
         || Ex::NoBestYet.t().to_string(),
         |b| best_text(run, b, metric),

@@ -196,18 +196,19 @@ impl FlightView {
 /// (T sinΘ cosΦ and T sinΘ sinΦ, [`crate::sim::towing`]): full downwind nearly all of the
 /// traction pushes the ship forward, with the wind at an angle part of it pushes sideways.
 fn pull_readout(ui: &mut Ui, run: &LiveRun) {
-    let o = run.output();
     let tow = run.run(0).avg.towing.as_ref();
     let mean = |f: Option<f64>| f.map_or(Fl::NoValue.t().to_string(), kn);
+    // The latest that flew: after a crash the last sample before it, none at a failed start.
+    let now = |f: fn(&crate::sim::StepOutput) -> f64| mean(run.flown().map(f));
     ui.horizontal_wrapped(|ui| {
         ui.strong(Fl::PullAtShip.t());
         let fwd = Fl::PullForward.fill(&[
-            ("now", &kn(o.forward_n)),
+            ("now", &now(|o| o.forward_n)),
             ("mean", &mean(tow.map(|t| t.forward.mean_n))),
         ]);
         ui.label(fwd).on_hover_text(Fl::PullForwardTip.t());
         let side = Fl::PullSide.fill(&[
-            ("now", &kn(o.side_n)),
+            ("now", &now(|o| o.side_n)),
             ("mean", &mean(tow.map(|t| t.side.mean_n))),
         ]);
         ui.label(side).on_hover_text(Fl::PullSideTip.t());

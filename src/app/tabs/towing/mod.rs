@@ -638,6 +638,7 @@ impl Tab for TowingView {
         self.controls_open = open;
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             warnings_banner(ui, shared, actions);
+            crate::app::widgets::crash_help::crash_card(ui, shared, actions);
             let w = ui.available_width();
             let h = ui.available_height();
             if w >= TWO_COLUMNS && !shared.narrow {

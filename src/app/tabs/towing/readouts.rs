@@ -3,10 +3,8 @@
 //! reads.
 
 use crate::app::engine::live::LiveRun;
-use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::towing::Tw;
 use crate::app::i18n::{kn, num};
-use crate::app::widgets::theme;
 use egui::{RichText, Ui};
 
 /// One readout of the pull at the ship: its text layer id, name, tooltip and value.
@@ -21,10 +19,12 @@ pub(super) struct Readout {
 /// reads the same ones ([`Tab::readouts`]), so the two never disagree.
 pub(super) fn readout_rows(run: &LiveRun) -> Vec<Readout> {
     let p = run.params();
-    let o = run.output();
     let avg = &run.run(0).avg;
     let tow = avg.towing.as_ref();
     let mean = |f: Option<f64>| f.map_or("–".to_string(), kn);
+    // The latest that flew ([`LiveRun::flown`]): after a crash the last sample before it,
+    // none for a run that could not start.
+    let now = |f: fn(&crate::sim::StepOutput) -> f64| mean(run.flown().map(f));
     let h = p.ship.attach_height_m;
     let discard = num(run.discard_s(), 0);
     let row = |id, name: &str, tip: String, value| Readout {
@@ -48,7 +48,7 @@ pub(super) fn readout_rows(run: &LiveRun) -> Vec<Readout> {
             "forward-now",
             Tw::ForwardNow.t(),
             Tw::ForwardNowTip.t().into(),
-            kn(o.forward_n),
+            now(|o| o.forward_n),
         ),
         row(
             "forward-mean",
@@ -60,7 +60,7 @@ pub(super) fn readout_rows(run: &LiveRun) -> Vec<Readout> {
             "side-now",
             Tw::SideNow.t(),
             Tw::SideNowTip.t().into(),
-            kn(o.side_n),
+            now(|o| o.side_n),
         ),
         row(
             "side-mean",
@@ -86,7 +86,7 @@ pub(super) fn readout_rows(run: &LiveRun) -> Vec<Readout> {
             "theory-now",
             Tw::TheoryNow.t(),
             theory_tip(),
-            kn(o.theory_n),
+            now(|o| o.theory_n),
         ),
     ]
 }
@@ -110,19 +110,15 @@ pub(super) fn readouts(ui: &mut Ui, run: &LiveRun) {
     if p.ship.speed_m_s == 0.0 {
         ui.label(RichText::new(Tw::ThrustZero.t()).small());
     }
-    if let Some(c) = run.crashed() {
-        ui.colored_label(
-            theme::ink(theme::BAD),
-            Tw::Crashed.fill(&[("t", &num(c.time_s, 1)), ("reason", &reason_text(c))]),
-        );
-    } else if tow.is_none() {
+    // A crash is the card's to explain (above the view from above).
+    if run.crashed().is_none() && tow.is_none() {
         ui.label(
             RichText::new(
                 Tw::Waiting.fill(&[("s", &num(run.discard_s(), 0)), ("t", &num(o.time_s, 1))]),
             )
             .small(),
         );
-    } else {
+    } else if run.crashed().is_none() {
         ui.label(RichText::new(Tw::Loops.fill(&[("n", &n)])).small().weak());
     }
 }

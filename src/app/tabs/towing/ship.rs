@@ -243,7 +243,10 @@ pub(super) fn ship_rows(view: &TowingView, run: &LiveRun) -> Vec<(Readout, Strin
             ),
         ];
     }
-    let now = savings(s, run.output().forward_n);
+    // Nothing "now" for a run that could not start; after a crash the last that flew.
+    let now_f = run.flown().map(|o| o.forward_n);
+    let now = now_f.map(|f| savings(s, f));
+    let n = |g: &dyn Fn(&crate::sim::ship::Savings) -> String| now.as_ref().map_or_else(dash, g);
     let mean_f = run.run(0).avg.towing.as_ref().map(|t| t.forward.mean_n);
     let mean = mean_f.map(|f| savings(s, f));
     let m = |g: &dyn Fn(&crate::sim::ship::Savings) -> String| mean.as_ref().map_or_else(dash, g);
@@ -256,35 +259,35 @@ pub(super) fn ship_rows(view: &TowingView, run: &LiveRun) -> Vec<(Readout, Strin
             "ship-pull",
             Sh::Pull,
             Sh::PullTip.t().into(),
-            kn(run.output().forward_n),
+            now_f.map_or_else(dash, kn),
             mean_f.map_or_else(dash, kn),
         ),
         row(
             "ship-resistance",
             Sh::Resistance,
             Sh::ResistanceTip.fill(&[("model", &model_words(p))]),
-            kn(now.resistance_n),
-            kn(now.resistance_n),
+            n(&|x| kn(x.resistance_n)),
+            n(&|x| kn(x.resistance_n)),
         ),
         row(
             "ship-power-saved",
             Sh::PowerSaved,
             Sh::PowerSavedTip.fill(&[("eta", &eta)]),
-            kw(now.power_saved_w),
+            n(&|x| kw(x.power_saved_w)),
             m(&|x| kw(x.power_saved_w)),
         ),
         row(
             "ship-fuel-saved",
             Sh::FuelSaved,
             Sh::FuelSavedTip.fill(&[("sfoc", &num(s.sfoc_g_per_kwh, 0))]),
-            fuel(&now),
+            n(&fuel),
             m(&fuel),
         ),
         row(
             "ship-share",
             Sh::Share,
-            Sh::ShareTip.fill(&[("need", &kw(now.engine_power_needed_w))]),
-            share(&now),
+            Sh::ShareTip.fill(&[("need", &n(&|x| kw(x.engine_power_needed_w)))]),
+            n(&share),
             m(&share),
         ),
     ]
