@@ -657,4 +657,64 @@ mod tests {
         p.sim.discard_s = 50.0;
         assert_eq!(live_params(&p).sim.discard_s, 50.0);
     }
+
+    /// A delta that crashed carries the refused state's outputs (a blown-up step can read
+    /// −3000 kN): the buffers keep the last sample that flew, and nothing at a failed start.
+    #[test]
+    fn after_a_crash_the_outputs_are_the_last_that_flew() {
+        use crate::sim::live::Sample;
+        use crate::sim::CrashReason;
+        let out = |t: f64, traction_n: f64| StepOutput {
+            time_s: t,
+            traction_n,
+            forward_n: traction_n,
+            ..StepOutput::default()
+        };
+        let crash = |at_start| Crash {
+            time_s: 2.0,
+            at_start,
+            reason: CrashReason::NonFiniteTraction,
+        };
+        let mut b = RunBuffers::new(out(0.0, 1500.0));
+        b.apply(RunDelta {
+            output: out(1.0, 1600.0),
+            ..RunDelta::default()
+        });
+        assert_eq!(b.output().traction_n, 1600.0);
+        let sample = Sample {
+            out: out(1.95, 1700.0),
+            mean_n: 1600.0,
+        };
+        b.apply(RunDelta {
+            samples: vec![sample],
+            output: out(2.0, -3.0e6),
+            crashed: Some(crash(false)),
+            ..RunDelta::default()
+        });
+        assert_eq!(b.output().traction_n, 1700.0);
+        assert_eq!(b.flown().map(|o| o.forward_n), Some(1700.0));
+        // Later deltas of the stopped run change nothing.
+        b.apply(RunDelta {
+            output: out(2.0, -3.0e6),
+            crashed: Some(crash(false)),
+            ..RunDelta::default()
+        });
+        assert_eq!(b.output().traction_n, 1700.0);
+        // No sample in the crashing delta: the previous delta's outputs flew.
+        let mut b = RunBuffers::new(out(0.0, 1500.0));
+        b.apply(RunDelta {
+            output: out(2.0, -3.0e6),
+            crashed: Some(crash(false)),
+            ..RunDelta::default()
+        });
+        assert_eq!(b.output().traction_n, 1500.0);
+        // A start that could not fly has nothing that flew.
+        let mut b = RunBuffers::new(out(0.0, f64::NAN));
+        b.apply(RunDelta {
+            output: out(0.0, f64::NAN),
+            crashed: Some(crash(true)),
+            ..RunDelta::default()
+        });
+        assert!(b.flown().is_none());
+    }
 }
