@@ -4,7 +4,7 @@
 
 use crate::common;
 use crate::common::{french, paused, shown, shown_exactly};
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::i18n::common::Common;
 use kiteloop::app::i18n::explore::Ex;

@@ -336,7 +336,6 @@ fn the_shortcuts_list_is_in_french() {
 /// layer); the core's value and allowed range stay.
 #[test]
 fn link_warnings_name_parameters_plainly_with_the_key_kept() {
-    use egui_kittest::kittest::by;
     use kiteloop::app::i18n::params::param_text_in;
     let hash = "#view=explore&vary=path.width_deg:30:150:3&wind.speed_ref_m_s=99";
     for lang in Lang::ALL {
