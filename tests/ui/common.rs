@@ -112,12 +112,17 @@ pub fn both_s(m: Fl, s: &str) -> (String, String) {
 /// `hash` opened in `lang`, flown (playing) until its run crashes, two frames later: the
 /// clock has stopped at the crash, as a class sees it.
 pub fn crashed_in(hash: &str, lang: Lang) -> Harness<'static, KiteApp> {
+    crashed_at(hash, lang, [1280.0, 720.0])
+}
+
+/// [`crashed_in`] on a screen of `size` points.
+pub fn crashed_at(hash: &str, lang: Lang, size: [f32; 2]) -> Harness<'static, KiteApp> {
     use kiteloop::app::Action;
     let mut app = KiteApp::new_with_hash(hash);
     app.set_running(false);
     app.push_action(Action::SetLang(lang));
     let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
+        .with_size(size)
         .with_max_steps(1)
         .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
     h.step();

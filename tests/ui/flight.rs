@@ -571,6 +571,10 @@ fn a_ship_running_with_the_wind_crashes_for_want_of_apparent_wind() {
             &[("now", &i18n::kn(last.forward_n)), ("mean", &mean)],
         );
         assert!(shown_exactly(&h, &pull), "{lang:?}: {pull:?} not shown");
+        // The longer cause still leaves the card's way out on screen.
+        let back = h.get_by_label(Ctl::BackToGood.text_in(lang)).rect();
+        let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 720.0));
+        assert!(screen.contains_rect(back), "{lang:?}: {back:?}");
         let read = h.state().a11y_content();
         let traction = read.readouts.iter().find(|r| r.id == "traction").unwrap();
         assert_eq!(traction.value, i18n::kn(last.traction_n));

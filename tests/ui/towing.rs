@@ -438,13 +438,18 @@ fn the_matrix_link_runs_the_heat_map_and_a_bad_wind_matrix_is_refused() {
 /// that flew, in both languages; the button flies the paper's settings again.
 #[test]
 fn a_crash_on_the_towing_tab_gets_the_card_and_the_last_values_that_flew() {
-    use crate::common::{crashed_in, last_flown};
+    use crate::common::{crashed_at, last_flown};
     use kiteloop::app::i18n::controls::Ctl;
     use kiteloop::app::i18n::crash::crash_explanation_in;
     use kiteloop::app::i18n::kn;
     use kiteloop::sim::crash_cause;
-    for lang in Lang::ALL {
-        let mut h = crashed_in("#view=towing&ship.speed_m_s=5", lang);
+    for (lang, size) in [
+        (Lang::En, [1280.0, 720.0]),
+        (Lang::Fr, [1280.0, 720.0]),
+        (Lang::Fr, [390.0, 844.0]),
+        (Lang::En, [1920.0, 1080.0]),
+    ] {
+        let mut h = crashed_at("#view=towing&ship.speed_m_s=5", lang, size);
         assert_eq!(h.state().tab(), "towing");
         let c = h.state().live().crashed().unwrap().clone();
         let cause = crash_cause(h.state().live().params(), &c);
@@ -475,6 +480,10 @@ fn a_crash_on_the_towing_tab_gets_the_card_and_the_last_values_that_flew() {
         );
         // The panel draws the same values.
         assert!(shown(&h, &kn(last.forward_n)), "{lang:?}");
+        // The card is on screen, above the view from above.
+        let back = h.get_by_label(Ctl::BackToGood.text_in(lang)).rect();
+        let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(size[0], size[1]));
+        assert!(screen.contains_rect(back), "{lang:?} {size:?}: {back:?}");
         h.get_by_label(Ctl::BackToGood.text_in(lang)).click();
         frames(&mut h, 2);
         assert_eq!(h.state().params().ship.speed_m_s, 0.0);
