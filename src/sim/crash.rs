@@ -321,7 +321,7 @@ mod tests {
         assert!((wrapped_colatitude_deg(95.0) - 95.0).abs() < 1e-9);
     }
 
-    /// The ship: 5 m/s with the 7 m/s wind from astern leaves about 2 m/s over
+    /// A ship at 5 m/s with the 7 m/s wind from astern leaves about 2 m/s over
     /// it at the figure's height; into the wind, or at rest, the same crash is not blamed on it.
     #[test]
     fn a_ship_running_with_the_wind_is_blamed_on_the_apparent_wind() {

@@ -527,7 +527,7 @@ fn a_link_with_gusts_sets_the_wind_for_everyone() {
     );
 }
 
-/// The ship: 5 m/s with the wind from astern leaves 2 m/s of apparent wind. The
+/// A ship at 5 m/s with the wind from astern leaves 2 m/s of apparent wind. The
 /// card names that cause, in both languages, and no readout shows the blown-up last step:
 /// the pull now is the last sample's that flew.
 #[test]

@@ -435,7 +435,8 @@ fn the_matrix_link_runs_the_heat_map_and_a_bad_wind_matrix_is_refused() {
 
 /// A ship running with the wind crashes on the Towing tab too: the same card (its cause,
 /// "Back to the last settings that flew"), readouts and ship panel with the last values
-/// that flew, in both languages; the button flies the paper's settings again.
+/// that flew, in both languages and on three screens (the card in sight on each); the
+/// button flies the paper's settings again.
 #[test]
 fn a_crash_on_the_towing_tab_gets_the_card_and_the_last_values_that_flew() {
     use crate::common::{crashed_at, last_flown};
