@@ -1,6 +1,7 @@
 //! The page at every screen size: the phone's controls inside the screen and above the
 //! status line, its speeds in a menu, the question of a lesson in sight on a phone, the
-//! shortcuts list on a phone, large text on a projector.
+//! shortcuts list on a phone, large text on a projector, a lesson's part of the Towing tab
+//! scrolled into sight.
 
 use egui_kittest::kittest::{by, Queryable};
 use egui_kittest::Harness;
@@ -192,4 +193,38 @@ fn an_embedded_compare_shows_its_verdict_in_a_360_by_480_frame() {
         (play.top() - more.top()).abs() < 1.0 && play.bottom() < 40.0,
         "the top bar is one row: Play at {play:?}, More at {more:?}"
     );
+}
+
+/// The lessons about a part of the Towing tab scroll it into sight, on a phone (where the
+/// Learn panel takes the lower half) and on a laptop (where the ship panel lies below the
+/// view from above): its title lies between the top bar and the Learn panel.
+#[test]
+fn a_towing_lesson_scrolls_its_part_into_sight() {
+    use kiteloop::app::i18n::learn::L;
+    use kiteloop::app::i18n::ship::Sh;
+    use kiteloop::app::i18n::towing::Tw;
+    for (lesson, title) in [
+        (7, Tw::PolarTitle.t()),
+        (10, Sh::Title.t()),
+        (11, Tw::PolarTitle.t()),
+    ] {
+        for size in [[390.0, 844.0], [1280.0, 720.0]] {
+            let mut app = KiteApp::new_with_hash(&format!("#lesson={lesson}"));
+            app.set_running(false);
+            let mut h = Harness::builder()
+                .with_size(size)
+                .with_max_steps(1)
+                .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+            for _ in 0..4 {
+                h.step();
+            }
+            let part = rect_of(&h, title);
+            let step = L::StepOf.fill(&[("n", &lesson), ("m", &11)]);
+            let panel = rect_of(&h, &step);
+            assert!(
+                part.top() >= 0.0 && part.bottom() <= panel.top(),
+                "lesson {lesson} at {size:?}: {title:?} at {part:?}, the Learn panel at {panel:?}"
+            );
+        }
+    }
 }

@@ -84,6 +84,9 @@ pub struct TowingView {
     pub wind: matrix_ui::WindChoice,
     /// A link asked for the matrix (`matrix=on`), until its parameters are known.
     linked_matrix: bool,
+    /// The part a lesson just pointed at, to scroll into sight on the next frame (on a
+    /// phone, or below the view from above, it would otherwise be out of sight).
+    reveal: Option<&'static str>,
 }
 
 /// The kites and ships of published systems (the core's presets), the one flown pressed:
@@ -202,8 +205,7 @@ impl TowingView {
         let top = ui.cursor().min;
         self.polar_parts(ui, shared, actions, h);
         let r = egui::Rect::from_min_max(top, ui.min_rect().max);
-        outline(ui, r, shared.highlight, Spot::Part(KEY, POLAR));
-        outline(ui, r, shared.highlight, Spot::Part(KEY, FAST));
+        self.outline_part(ui, r, shared, &[POLAR, FAST]);
     }
 
     /// The ship panel, outlined when a lesson points at it.
@@ -211,7 +213,19 @@ impl TowingView {
         let top = ui.cursor().min;
         self.ship_ui(ui, shared.run, shared.params, actions);
         let r = egui::Rect::from_min_max(top, ui.min_rect().max);
-        outline(ui, r, shared.highlight, Spot::Part(KEY, SHIP));
+        self.outline_part(ui, r, shared, &[SHIP]);
+    }
+
+    /// Outline the part drawn in `r` when a lesson points at one of `parts`, and scroll it
+    /// into sight the first frame after the lesson set it up.
+    fn outline_part(&mut self, ui: &Ui, r: egui::Rect, shared: &Shared, parts: &[&'static str]) {
+        for &part in parts {
+            outline(ui, r, shared.highlight, Spot::Part(KEY, part));
+            if self.reveal == Some(part) && shared.highlight == Some(Spot::Part(KEY, part)) {
+                ui.scroll_to_rect(r, Some(egui::Align::TOP));
+                self.reveal = None;
+            }
+        }
     }
 
     fn polar_parts(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, h: f32) {
@@ -541,6 +555,9 @@ impl Tab for TowingView {
     fn lesson_setup(&mut self, spot: Spot, shows: bool, params: &Params) {
         if !shows {
             return;
+        }
+        if let Spot::Part(KEY, part) = spot {
+            self.reveal = Some(part);
         }
         if spot == Spot::Part(KEY, POLAR) || spot == Spot::Part(KEY, FAST) {
             self.best = false;
