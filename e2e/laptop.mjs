@@ -67,13 +67,15 @@ export function registerLaptopTests(deps) {
     }
   }, { timeout: 150_000 });
 
-  // Every pool worker is closed as soon as the sweep runs, so that some closed worker surely
+  // Every worker is closed as soon as the sweep runs, so that some closed pool worker surely
   // holds items (which one the pool fed is not observable here) and some may not have loaded
   // yet (pool.rs replaces those after its start deadline, 30 s).
   test('laptop: the pool workers closed mid-sweep lose no row: their items run again and the rows equal kiteloop sweep\'s', async ({ browser, url }) => {
-    // Enough items that the pool still holds some when its workers are closed.
+    // Enough work that the pool still holds items when its workers are closed: 32 runs of
+    // 300 s (with 60 s runs an idle machine had flown them all before the close reached a
+    // worker).
     const vary = 'path.width_deg:30:60:16';
-    const p = await openPage(browser, url, { hash: `view=explore&vary=${vary}&sim.duration_s=60&sim.discard_s=20`, label: 'laptop-pool' });
+    const p = await openPage(browser, url, { hash: `view=explore&vary=${vary}&sim.duration_s=300&sim.discard_s=20`, label: 'laptop-pool' });
     try {
       const s0 = await p.waitState((s) => s.explore && s.explore.state === 'running' && s.explore.workers >= 1, 'the sweep running on workers', 60_000);
       // Playwright learns of the pool's workers as they start: wait for the live run's and two.
@@ -83,20 +85,22 @@ export function registerLaptopTests(deps) {
         workers = p.page.workers();
       }
       assert(workers.length >= 2, `${workers.length} workers`);
-      // The pool's workers start after the live run's: close all of them.
-      for (const w of workers.slice(1)) await w.evaluate(() => self.close()).catch(() => {});
+      // Close every worker, the live run's too: which is which is not observable here (all
+      // load worker-loader.js, in no fixed order), and a pool worker left open could fly
+      // every item before a closed one's loss is noticed.
+      for (const w of workers) await w.evaluate(() => self.close()).catch(() => {});
       const done = await p.waitState((s) => s.explore.state === 'done', 'the sweep done', 120_000);
       const rows = done.explore.rows;
       assert(rows.length === 32, `${rows.length} rows, expected 16 widths x 2 directions`);
       const rerun = p.consoleLines.filter((l) => l.includes('its items run again'));
-      const cli = cliJson(['sweep', '--format', 'json', '--vary', 'path.width_deg=30:60:16', '--set', 'sim.duration_s=60', '--set', 'sim.discard_s=20']);
+      const cli = cliJson(['sweep', '--format', 'json', '--vary', 'path.width_deg=30:60:16', '--set', 'sim.duration_s=300', '--set', 'sim.discard_s=20']);
       assert(cli.rows.length === rows.length, `CLI ${cli.rows.length} rows, page ${rows.length}`);
       for (let i = 0; i < rows.length; i++) {
         const [a, b] = [rows[i], cli.rows[i]];
         assert(a.direction === b.direction && a.crashed === b.crashed && JSON.stringify(a.values) === JSON.stringify(b.values), `row ${i} differs`);
         for (const k of ['mean_traction_n', 'amplitude_pct', 'del_n']) relClose(a[k], b[k], 1e-9, `row ${i} ${k}`);
       }
-      log(`  closed ${workers.length - 1} pool workers with ${s0.explore.rows.length} of 32 rows in; ${rerun.length ? rerun[0] : 'it held no item'}; 32 rows equal the CLI's`);
+      log(`  closed ${workers.length} workers (the live run's and the pool's) with ${s0.explore.rows.length} of 32 rows in; ${rerun.length ? rerun[0] : 'it held no item'}; 32 rows equal the CLI's`);
       assert(rerun.length >= 1, 'the closed worker was not replaced (it held no item?)');
       await p.finish();
     } catch (e) {
