@@ -122,7 +122,10 @@ impl Simulation {
         let nearest = path.phase_origin;
         let mut sim = Self {
             averager: PhaseAverager::new(params.sim.phase_bins as usize),
-            towing: TowingAverager::new(params.sim.phase_bins as usize),
+            towing: TowingAverager::new(
+                params.sim.phase_bins as usize,
+                QuasiSteady::new(&params).line_cd,
+            ),
             law: QuasiSteady::new(&params),
             rainflow: Rainflow::new(params.fatigue.wohler_exponent),
             fatigue_from: None,

@@ -68,32 +68,43 @@ pub fn reference_azimuth_deg(p: &Params) -> f64 {
     }
 }
 
-/// Phase averagers of the forward, sideways and upward pull at the ship and of the
-/// quasi-steady law's tension, fed at the traction's period boundaries.
+/// Phase averagers of the forward, sideways and upward pull at the ship, of the
+/// quasi-steady law's tension and of the law's two parts (the glide ratio and the pull of
+/// a kite hanging still), fed at the traction's period boundaries.
 #[derive(Clone, Debug)]
 pub struct TowingAverager {
     forward: PhaseAverager,
     side: PhaseAverager,
     up: PhaseAverager,
     theory: PhaseAverager,
+    glide: PhaseAverager,
+    still: PhaseAverager,
+    /// The line's drag as a kite drag coefficient ([`super::quasi_steady::QuasiSteady::line_cd`]), –.
+    line_cd: f64,
 }
 
 crate::sim::checkpoint::saved!(TowingAverager {
     forward,
     side,
     up,
-    theory
+    theory,
+    glide,
+    still
 });
 
 impl TowingAverager {
-    /// Averagers with `bins` phase bins each.
-    pub fn new(bins: usize) -> Self {
+    /// Averagers with `bins` phase bins each, for a run whose line adds `line_cd` to the
+    /// kite's drag coefficient in the law ([`super::quasi_steady::QuasiSteady::line_cd`]).
+    pub fn new(bins: usize, line_cd: f64) -> Self {
         let a = PhaseAverager::new(bins);
         Self {
             forward: a.clone(),
             side: a.clone(),
             up: a.clone(),
-            theory: a,
+            theory: a.clone(),
+            glide: a.clone(),
+            still: a,
+            line_cd,
         }
     }
     /// A period boundary at `t` (see [`PhaseAverager::boundary`]).
@@ -110,6 +121,11 @@ impl TowingAverager {
         self.side.push(o.side_n);
         self.up.push(o.up_n);
         self.theory.push(o.theory_n);
+        // The law's factor 1 + (C_L/C_D)², the line's drag folded into C_D as the law does:
+        // the law's tension over it is the pull of the same kite hanging still.
+        let g = o.cl / (o.cd + self.line_cd);
+        self.glide.push(g);
+        self.still.push(o.theory_n / (1.0 + g * g));
     }
     /// Forget all periods.
     pub fn reset(&mut self) {
@@ -117,12 +133,14 @@ impl TowingAverager {
             a.reset();
         }
     }
-    fn all(&mut self) -> [&mut PhaseAverager; 4] {
+    fn all(&mut self) -> [&mut PhaseAverager; 6] {
         [
             &mut self.forward,
             &mut self.side,
             &mut self.up,
             &mut self.theory,
+            &mut self.glide,
+            &mut self.still,
         ]
     }
     /// The statistics so far (None before the first complete period).
@@ -132,6 +150,8 @@ impl TowingAverager {
             side: self.side.stats()?,
             up: self.up.stats()?,
             theory: self.theory.stats()?,
+            glide: self.glide.stats()?,
+            still: self.still.stats()?,
         })
     }
     /// The phase-averaged forward pull, N per bin (empty before a period).
@@ -155,6 +175,11 @@ pub struct TowingStats {
     pub up: PhaseStats,
     /// Tension of the quasi-steady crosswind law ([`super::quasi_steady`]), N.
     pub theory: PhaseStats,
+    /// The law's glide ratio C_L/(C_D + ΔC_D), – (its fields ending in `_n` hold the
+    /// ratio): lesson 8 quotes it over whole loops, not at an instant.
+    pub glide: PhaseStats,
+    /// The law's tension of the same kite hanging still in the same wind, T / (1 + G²), N.
+    pub still: PhaseStats,
 }
 
 /// The towing numbers of a run as `kiteloop run --format json` prints them (flattened into
@@ -196,6 +221,14 @@ pub struct TowingReport {
     pub theory_mean_n: f64,
     /// The simulated mean traction over the law's mean, – (0 without a loop).
     pub traction_over_theory: f64,
+    /// The law's glide ratio C_L/(C_D + ΔC_D) over the same loops: the mean, and the least
+    /// and greatest of its phase average round the loop, –.
+    pub glide_ratio_mean: f64,
+    pub glide_ratio_min: f64,
+    pub glide_ratio_max: f64,
+    /// The law's pull of the same kite hanging still in the same wind, T_law / (1 + G²),
+    /// mean, N: the law's mean over it is what crosswind flight multiplies.
+    pub still_mean_n: f64,
 }
 
 impl TowingReport {
@@ -229,6 +262,10 @@ impl TowingReport {
             thrust_power_mean_w: s.forward.mean_n * p.ship.speed_m_s,
             theory_mean_n: s.theory.mean_n,
             traction_over_theory: mean_traction_n / s.theory.mean_n,
+            glide_ratio_mean: s.glide.mean_n,
+            glide_ratio_min: s.glide.min_n,
+            glide_ratio_max: s.glide.max_n,
+            still_mean_n: s.still.mean_n,
             ..facts
         }
     }
@@ -275,6 +312,14 @@ impl TowingReport {
             kn(self.theory_mean_n),
             self.traction_over_theory
         );
+        t += &format!(
+            "  its glide ratio C_L/C_D {:.2} ({:.2} to {:.2} round the loop); a kite hanging still {:.1} N, {:.1} times less\n",
+            self.glide_ratio_mean,
+            self.glide_ratio_min,
+            self.glide_ratio_max,
+            self.still_mean_n,
+            self.theory_mean_n / self.still_mean_n
+        );
         t
     }
 }
@@ -314,6 +359,29 @@ mod tests {
         assert!(low > high && high > std::f64::consts::FRAC_PI_2);
         p.path.offset_reference = OffsetReference::Course;
         assert_eq!(reference_azimuth_deg(&p), 0.0);
+    }
+
+    #[test]
+    fn the_law_splits_into_the_glide_factor_and_the_pull_of_a_kite_hanging_still() {
+        // C_L/(C_D + ΔC_D) = 0.8 / (0.19 + 0.01) = 4, so 1 + G² = 17: a law's 1700 N is
+        // 100 N hanging still.
+        let mut a = TowingAverager::new(4, 0.01);
+        let o = StepOutput {
+            cl: 0.8,
+            cd: 0.19,
+            theory_n: 1700.0,
+            ..StepOutput::default()
+        };
+        for t in 0..3 {
+            a.boundary(t as f64, true);
+            for _ in 0..8 {
+                a.push(&o);
+            }
+        }
+        let s = a.stats().expect("two loops");
+        assert_eq!(s.glide.cycles, 2);
+        assert!((s.glide.mean_n - 4.0).abs() < 1e-12, "{:?}", s.glide);
+        assert!((s.still.mean_n - 100.0).abs() < 1e-9, "{:?}", s.still);
     }
 
     #[test]

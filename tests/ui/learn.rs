@@ -252,7 +252,7 @@ fn the_sailing_step_answers_from_the_polar_and_the_crosswind_step_from_the_law()
     // Step 8: the Flight tab with the simple theory drawn; the answer quotes its mean.
     let mut app = KiteApp::new_with_hash("#lesson=8");
     assert_eq!(app.tab(), "flight");
-    app.advance_live(40_000);
+    app.advance_live(60_000);
     let mut h = harness(app);
     h.state_mut().set_running(false);
     frames(&mut h, 2);
@@ -260,12 +260,43 @@ fn the_sailing_step_answers_from_the_polar_and_the_crosswind_step_from_the_law()
     assert_eq!(f["theory_shown"], true, "{f}");
     let law = f["theory_mean_n"]
         .as_f64()
-        .expect("the law's mean after 40 s");
+        .expect("the law's mean after 60 s");
     h.get_by_label(L::ShowAnswer.t()).click();
     frames(&mut h, 2);
-    let want = format!("the simple theory's mean is {}", i18n::kn(law));
+    let want = format!("the simple theory's mean of {}", i18n::kn(law));
     assert!(shown(&h, &want), "no {want:?}");
-    assert!(shown(&h, "1 + (C_L/C_D)² ="));
+    assert!(shown(&h, "multiplies that by 1 + (C_L/C_D)²"));
+}
+
+/// Lesson 8 answers from whole loops: the answer it first gives already agrees, to every
+/// digit it prints, with the one after 300 s of flight (the teacher's sheet's run), in
+/// both languages.
+#[test]
+fn the_crosswind_answer_agrees_with_the_long_run_when_it_first_shows() {
+    for lang in Lang::ALL {
+        let mut h = answered("#lesson=8", lang);
+        let mut first = String::new();
+        for _ in 0..120 {
+            h.state_mut().advance_live(1_000);
+            frames(&mut h, 1);
+            first = read(&h, "answer");
+            if first != L::NotYet.text_in(lang) {
+                break;
+            }
+        }
+        let t_first = h.state().status_json()["sim_time_s"].as_f64().unwrap();
+        while h.state().status_json()["sim_time_s"].as_f64().unwrap() < 300.0 {
+            h.state_mut().advance_live(20_000);
+        }
+        frames(&mut h, 2);
+        let last = read(&h, "answer");
+        // The same words after the loop count.
+        let after = |a: &str| a.split_once(' ').map(|x| x.1.to_string()).unwrap();
+        let tail = |a: &str| after(&after(&after(&after(a))));
+        assert_eq!(tail(&first), tail(&last), "{lang:?}: first at {t_first} s");
+        eprintln!("{lang:?}: first answer at {t_first} s: {first}");
+    }
+    i18n::set_lang(Lang::En);
 }
 
 #[test]

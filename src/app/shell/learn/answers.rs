@@ -79,22 +79,34 @@ pub(super) fn answer_phase(f: &Facts) -> Option<String> {
     ]))
 }
 
-/// Step 8: the crosswind law's factor 1 + (C_L/C_D)² at this instant (with the line's drag
-/// folded into C_D, as [`QuasiSteady`] does), and the law's mean against the simulation's.
+/// Loops step 8 averages before it answers: its figures settle to the digits it prints
+/// within the first few loops (tests/ui/learn.rs checks them against a 300 s run).
+const CROSSWIND_LOOPS: usize = 3;
+
+/// Step 8: the crosswind law's factor 1 + (C_L/C_D)² over whole loops (with the line's drag
+/// folded into C_D, as [`crate::sim::quasi_steady::QuasiSteady`] does), as the law's mean over the mean pull of the
+/// same kite hanging still, and the law's mean against the simulation's. Every number is a
+/// phase average over the same loops, so every student reads the same ones; the factor is
+/// the ratio of the two numbers as printed.
 pub(super) fn answer_crosswind(f: &Facts) -> Option<String> {
     let main = f.main?;
     let (sim, tow) = (main.stats.as_ref()?, main.towing.as_ref()?);
-    let law = QuasiSteady::new(f.params);
-    let ld = f.out.cl / (f.out.cd + law.line_cd);
-    let factor = 1.0 + ld * ld;
+    if sim.cycles < CROSSWIND_LOOPS {
+        return None;
+    }
+    let (law, still) = (
+        printed(tow.theory.mean_n / 1e3, 2),
+        printed(tow.still.mean_n, 0),
+    );
     let gap = 100.0 * (sim.mean_n / tow.theory.mean_n - 1.0);
     let template = if gap >= 0.0 { L::A8Above } else { L::A8Below };
     Some(template.fill(&[
-        ("ld", &num(ld, 1)),
-        ("still", &kn(f.out.theory_n / factor)),
-        ("factor", &num(factor, 0)),
-        ("law_now", &kn(f.out.theory_n)),
         ("n", &sim.cycles),
+        ("ld", &num(tow.glide.mean_n, 1)),
+        ("ld_min", &num(tow.glide.min_n, 1)),
+        ("ld_max", &num(tow.glide.max_n, 1)),
+        ("still", &format!("{} N", num(still, 0))),
+        ("factor", &num(1e3 * law / still.max(1e-9), 0)),
         ("law", &kn(tow.theory.mean_n)),
         ("sim", &kn(sim.mean_n)),
         ("gap", &num(gap.abs(), 1)),

@@ -18,7 +18,6 @@ use crate::app::tab::{Action, Tab};
 use crate::app::tabs::{compare, explore, towing};
 use crate::app::widgets::spot::{Facts, Spot};
 use crate::sim::live::Averages;
-use crate::sim::quasi_steady::QuasiSteady;
 use crate::sim::Params;
 use egui::{RichText, Ui};
 
