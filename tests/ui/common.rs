@@ -32,6 +32,22 @@ pub fn paused_at(hash: &str, size: [f32; 2]) -> Harness<'static, KiteApp> {
     h
 }
 
+/// Step `h` until the Towing tab's polar is no longer running (at most 4000 frames), and
+/// say how it ended ("done", "cancelled"…).
+pub fn polar_finished(h: &mut Harness<'static, KiteApp>) -> String {
+    let state = |h: &Harness<'static, KiteApp>| {
+        let s = h.state().status_json();
+        s["towing"]["polar"]["state"].as_str().unwrap().to_string()
+    };
+    for _ in 0..4000 {
+        h.step();
+        if state(h) != "running" {
+            break;
+        }
+    }
+    state(h)
+}
+
 /// True when some text on screen contains `text` (labels included).
 pub fn shown(h: &Harness<'static, KiteApp>, text: &str) -> bool {
     h.query_all(by().include_labels().label_contains(text))

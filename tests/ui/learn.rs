@@ -230,12 +230,7 @@ fn the_sailing_step_answers_from_the_polar_and_the_crosswind_step_from_the_law()
     h.get_by_label(L::ShowAnswer.t()).click();
     frames(&mut h, 2);
     assert!(shown(&h, "The polar is still running"), "the answer waits");
-    for _ in 0..4000 {
-        h.step();
-        if h.state().status_json()["towing"]["polar"]["state"] != "running" {
-            break;
-        }
-    }
+    crate::common::polar_finished(&mut h);
     frames(&mut h, 2);
     let s = h.state().status_json();
     let rows = s["towing"]["polar"]["rows"].as_array().unwrap().clone();
@@ -397,16 +392,7 @@ fn the_fast_ship_lesson_answers_with_the_moving_polar() {
         let mut h = answered("#lesson=11", lang);
         assert_eq!(h.state().tab(), "towing");
         assert_eq!(h.state().params().ship.speed_m_s, 5.0);
-        let mut state = String::new();
-        for _ in 0..4000 {
-            h.step();
-            let s = h.state().status_json();
-            state = s["towing"]["polar"]["state"].as_str().unwrap().to_string();
-            if state != "running" {
-                break;
-            }
-        }
-        assert_eq!(state, "done");
+        assert_eq!(crate::common::polar_finished(&mut h), "done");
         frames(&mut h, 2);
         let s = h.state().status_json();
         let rows = s["towing"]["polar"]["rows"].as_array().unwrap().clone();

@@ -143,16 +143,7 @@ fn dragging_the_wind_arrow_sets_the_angle_and_restarts_once_on_release() {
 #[test]
 fn the_polar_runs_to_its_end_and_no_flight_is_never_a_number() {
     let mut h = paused("#view=towing&polar=on");
-    let mut state = String::new();
-    for _ in 0..4000 {
-        h.step();
-        let s = h.state().status_json();
-        state = s["towing"]["polar"]["state"].as_str().unwrap().to_string();
-        if state != "running" {
-            break;
-        }
-    }
-    assert_eq!(state, "done");
+    assert_eq!(crate::common::polar_finished(&mut h), "done");
     let s = h.state().status_json();
     let polar = &s["towing"]["polar"];
     assert_eq!(polar["progress"], 1.0);

@@ -164,11 +164,7 @@ impl KiteApp {
     }
     /// The status sentence (see [`sentence::sentence`]).
     pub fn status_text(&self) -> String {
-        sentence::sentence(
-            self.runs.live(),
-            self.runs.running,
-            self.runs.stopped_by.as_ref(),
-        )
+        self.runs.sentence()
     }
     /// The machine-readable state (the `data-state` attribute), as JSON.
     pub fn status_json(&self) -> serde_json::Value {

@@ -91,6 +91,11 @@ impl Pipeline {
         })
     }
 
+    /// The status sentence of the showing runs ([`super::sentence::sentence`]).
+    pub fn sentence(&self) -> String {
+        super::sentence::sentence(self.live(), self.running, self.stopped_by.as_ref())
+    }
+
     /// The showing run.
     pub fn live(&self) -> &LiveRun {
         &self.slots[0]
