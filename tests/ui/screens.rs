@@ -228,3 +228,48 @@ fn a_towing_lesson_scrolls_its_part_into_sight() {
         }
     }
 }
+
+/// A shown answer scrolls to its heading, at 1280×720 and on a phone: the heading is in
+/// sight below the question, and the explanation above it is either wholly in sight or
+/// wholly scrolled away, never cut in half.
+#[test]
+fn a_shown_answer_starts_at_its_heading_and_cuts_no_line_in_half() {
+    use kiteloop::app::i18n::learn::L;
+    use kiteloop::app::Action;
+    for (lesson, body, question) in [(3, L::B3, L::Q3), (4, L::B4, L::Q4), (10, L::B10, L::Q10)] {
+        for size in [[390.0, 844.0], [1280.0, 720.0]] {
+            let mut app = KiteApp::new_with_hash(&format!("#lesson={lesson}"));
+            app.set_running(false);
+            app.advance_live(if lesson == 10 { 120_000 } else { 60_000 });
+            app.push_action(Action::ShowAnswer(true));
+            let mut h = Harness::builder()
+                .with_size(size)
+                .with_max_steps(1)
+                .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+            for _ in 0..6 {
+                h.step();
+            }
+            let at = format!("lesson {lesson} at {size:?}");
+            let q = rect_of(&h, &question.t()[..40]);
+            let heading = h
+                .query_all(by().include_labels().label(L::Answer.t()))
+                .next()
+                .unwrap_or_else(|| panic!("{at}: no answer heading"))
+                .rect();
+            let status = rect_of(&h, "Paused at t =");
+            assert!(
+                heading.top() >= q.bottom() - 1.0 && heading.bottom() <= status.top(),
+                "{at}: the heading at {heading:?}, the question ends at {}, the status at {}",
+                q.bottom(),
+                status.top()
+            );
+            // The scrolled text starts one item spacing (a few points) below the question.
+            let b = rect_of(&h, &body.t()[..40]);
+            assert!(
+                b.top() >= q.bottom() - 1.0 || b.bottom() <= q.bottom() + 6.0,
+                "{at}: the explanation at {b:?} is cut by the question's edge at {}",
+                q.bottom()
+            );
+        }
+    }
+}

@@ -201,15 +201,27 @@ impl LearnPanel {
             ui.label(RichText::new(L::Question.t()).strong());
             ui.label(question_text(self.step));
         });
+        // A finger dragging the text scrolls it (selectable labels would take the drag to
+        // select), and a shown answer scrolls to its heading at the top: aligning its end
+        // at the bottom cut the explanation's first visible line in half and, on a phone,
+        // showed only the last lines of a long answer.
         egui::ScrollArea::vertical()
             .max_height(ui.available_height())
             .show(ui, |ui| {
+                ui.style_mut().interaction.selectable_labels = false;
                 ui.label(step.body.t());
                 if let (true, Some(text)) = (self.answer_shown, answer) {
-                    ui.label(RichText::new(L::Answer.t()).strong());
-                    let shown = ui.label(text);
+                    let heading = ui.label(RichText::new(L::Answer.t()).strong());
+                    ui.label(text);
+                    // When the text overflows, room below a short answer lets its heading
+                    // reach the top (else the scroll stops short and cuts a line above it).
+                    let view = ui.clip_rect().height();
+                    if ui.min_rect().height() > view {
+                        let below = ui.min_rect().bottom() - heading.rect.top();
+                        ui.add_space((view - below).max(0.0));
+                    }
                     if std::mem::take(&mut self.reveal) {
-                        shown.scroll_to_me(Some(egui::Align::BOTTOM));
+                        heading.scroll_to_me(Some(egui::Align::TOP));
                     }
                 }
             });
