@@ -98,6 +98,10 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     assert!(shown(&h, "409abc1d002d99b4"));
     assert!(shown(&h, "1.06e-6"), "the worst |Δφ| as a number");
     assert!(shown(&h, Va::RunAgain.text_in(Lang::En)));
+    assert!(
+        shown(&h, Va::AllPassed.text_in(Lang::En)),
+        "the outcome in a plain sentence first"
+    );
 
     h.state_mut().push_action(Action::SetLang(Lang::Fr));
     for _ in 0..3 {
@@ -107,6 +111,7 @@ fn view_reproduce_validate_runs_both_checks_on_open_and_they_pass_in_both_langua
     assert!(shown(&h, &bits(Lang::Fr)), "no {:?}", bits(Lang::Fr));
     assert!(shown(&h, Va::Same.text_in(Lang::Fr)));
     assert!(shown(&h, "1,06e-6"), "French decimal comma");
+    assert!(shown(&h, Va::AllPassed.text_in(Lang::Fr)));
     assert!(
         !shown(&h, &acado(Lang::En)),
         "English left on the French page"

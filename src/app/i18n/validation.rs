@@ -11,8 +11,12 @@ crate::catalogue! {
     pub enum Va {
         Title => "Validation: the physics, checked in this browser",
             "Validation\u{a0}: la physique, vérifiée dans ce navigateur";
-        Intro => "Two checks against outside evidence, computed here by your browser with the same code as the reference build: Houska's own optimal orbit of a power kite, replayed, and the paper's centred down-loop, bit for bit.",
-            "Deux vérifications face à des références extérieures, calculées ici par votre navigateur avec le même code que la version de référence\u{a0}: l'orbite optimale d'un cerf-volant de puissance calculée par Houska lui-même, rejouée, et la boucle descendante centrée de l'article, bit pour bit.";
+        Intro => "What this checks: the simulation's physics against two outside references, here in your browser. First it replays the optimal orbit that Houska computed with his own code for a large power kite (500 m² and 850 kg, on a line of about 1.8 km that it reels out to make electricity: not the ship's kite). Then it flies the paper's centred down-loop and checks that it gives exactly the numbers of the reference build.",
+            "Ce qui est vérifié\u{a0}: la physique de la simulation face à deux références extérieures, ici dans votre navigateur. D'abord elle rejoue l'orbite optimale que Houska a calculée avec son propre code pour un grand cerf-volant de puissance (500 m² et 850 kg, sur une ligne d'environ 1,8 km qu'il déroule pour produire de l'électricité\u{a0}: ce n'est pas le cerf-volant du navire). Puis elle vole la boucle descendante centrée de l'article et vérifie qu'elle donne exactement les nombres de la version de référence.";
+        AllPassed => "Both checks passed: the replayed orbit stays within its tolerances of Houska's stored states, and the down-loop gives the reference build's numbers exactly. The details follow, for those who want them.",
+            "Les deux vérifications sont réussies\u{a0}: l'orbite rejouée reste dans ses tolérances autour des états enregistrés par Houska, et la boucle descendante donne exactement les nombres de la version de référence. Les détails suivent, pour qui les veut.";
+        SomeFailed => "A check failed: the details below say which one and by how much.",
+            "Une vérification a échoué\u{a0}: les détails ci-dessous disent laquelle et de combien.";
         Run => "Run the checks", "Lancer les vérifications";
         RunAgain => "Run the checks again", "Relancer les vérifications";
         RunTip => "ACADO's orbit (1,800 RK4 steps, a few milliseconds) and the centred down-loop ({steps} steps, some seconds), in Web Workers beside the live flight when the browser has them",

@@ -276,6 +276,15 @@ impl Validation {
                 .size(ui.text_style_height(&egui::TextStyle::Heading) * 0.85),
         );
         ui.label(Va::Intro.t());
+        if let Checks::Done(d) = &self.state {
+            // The outcome in one plain sentence before the numbers.
+            let (says, colour) = if d.replay.report.passed && d.fingerprint.passed {
+                (Va::AllPassed, theme::ink(theme::GOOD))
+            } else {
+                (Va::SomeFailed, theme::ink(theme::BAD))
+            };
+            ui.label(RichText::new(says.t()).strong().color(colour));
+        }
         ui.add_space(4.0);
         let total = fingerprint_steps();
         let mut start = false;
