@@ -145,6 +145,7 @@ crate::catalogue! {
         KeyPageUp => "Page Up", "Page précédente";
         KeyEsc => "Esc", "Échap";
         KeyArrows => "arrow keys", "flèches";
+        KeyLeftRight => "left, right", "gauche, droite";
         ScPlayPause => "pause or play the flight (a focused button takes Space instead)",
             "mettre en pause ou relancer le vol (un bouton sélectionné prend alors Espace pour lui)";
         ScX1 => "speed ×1: real time", "vitesse ×1\u{a0}: le temps réel";
@@ -173,6 +174,8 @@ crate::catalogue! {
             "faire tourner la vue autour du cerf-volant (cliquez d'abord sur la vue)";
         ScZoom => "zoom the view in or out (click the view first)",
             "agrandir ou réduire la vue (cliquez d'abord sur la vue)";
+        ScWind => "turn the wind 5° on Towing (click its view first)",
+            "tourner le vent de 5° dans Remorquage (cliquez d'abord sur sa vue)";
 
         // Notices of changes, restarts and files.
         NotApplied => "Not applied: {error}", "Non appliqué\u{a0}: {error}";

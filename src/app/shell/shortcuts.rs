@@ -194,6 +194,13 @@ pub const SHORTCUTS: &[Shortcut] = &[
         (None, Ctl::ScZoom),
         Command::InView,
     ),
+    sc(
+        None,
+        "left, right",
+        "turn the wind 5° on Towing (click its view first)",
+        (Some(Ctl::KeyLeftRight), Ctl::ScWind),
+        Command::InView,
+    ),
 ];
 
 /// The action a command queues (None for the in-view keys and the overlay's own ones,
