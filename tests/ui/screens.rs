@@ -195,6 +195,20 @@ fn an_embedded_compare_shows_its_verdict_in_a_360_by_480_frame() {
     );
 }
 
+/// `app`, paused, on a screen of `size` points after `frames` frames (a lesson's outline
+/// pulses and its jobs run, so the page never settles for `run()`).
+fn stepped(mut app: KiteApp, size: [f32; 2], frames: usize) -> Harness<'static, KiteApp> {
+    app.set_running(false);
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    for _ in 0..frames {
+        h.step();
+    }
+    h
+}
+
 /// The lessons about a part of the Towing tab scroll it into sight, on a phone (where the
 /// Learn panel takes the lower half) and on a laptop (where the ship panel lies below the
 /// view from above): its title lies between the top bar and the Learn panel.
@@ -209,15 +223,8 @@ fn a_towing_lesson_scrolls_its_part_into_sight() {
         (11, Tw::PolarTitle.t()),
     ] {
         for size in [[390.0, 844.0], [1280.0, 720.0]] {
-            let mut app = KiteApp::new_with_hash(&format!("#lesson={lesson}"));
-            app.set_running(false);
-            let mut h = Harness::builder()
-                .with_size(size)
-                .with_max_steps(1)
-                .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-            for _ in 0..4 {
-                h.step();
-            }
+            let app = KiteApp::new_with_hash(&format!("#lesson={lesson}"));
+            let h = stepped(app, size, 4);
             let part = rect_of(&h, title);
             let step = L::StepOf.fill(&[("n", &lesson), ("m", &11)]);
             let panel = rect_of(&h, &step);
@@ -239,16 +246,9 @@ fn a_shown_answer_starts_at_its_heading_and_cuts_no_line_in_half() {
     for (lesson, body, question) in [(3, L::B3, L::Q3), (4, L::B4, L::Q4), (10, L::B10, L::Q10)] {
         for size in [[390.0, 844.0], [1280.0, 720.0]] {
             let mut app = KiteApp::new_with_hash(&format!("#lesson={lesson}"));
-            app.set_running(false);
             app.advance_live(if lesson == 10 { 120_000 } else { 60_000 });
             app.push_action(Action::ShowAnswer(true));
-            let mut h = Harness::builder()
-                .with_size(size)
-                .with_max_steps(1)
-                .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-            for _ in 0..6 {
-                h.step();
-            }
+            let h = stepped(app, size, 6);
             let at = format!("lesson {lesson} at {size:?}");
             let q = rect_of(&h, &question.t()[..40]);
             let heading = h
