@@ -1,7 +1,7 @@
 //! The page at every screen size: the phone's controls inside the screen and above the
 //! status line, its speeds in a menu, the question of a lesson in sight on a phone, the
-//! shortcuts list on a phone, large text on a projector, a lesson's part of the Towing tab
-//! scrolled into sight.
+//! shortcuts list on a phone, large text on a projector, a lesson's part scrolled into
+//! sight, a shown answer from its heading.
 
 use egui_kittest::kittest::{by, Queryable};
 use egui_kittest::Harness;
@@ -209,15 +209,17 @@ fn stepped(mut app: KiteApp, size: [f32; 2], frames: usize) -> Harness<'static, 
     h
 }
 
-/// The lessons about a part of the Towing tab scroll it into sight, on a phone (where the
-/// Learn panel takes the lower half) and on a laptop (where the ship panel lies below the
-/// view from above): its title lies between the top bar and the Learn panel.
+/// A lesson about a plot or a panel scrolls it into sight, on a phone (where the Learn
+/// panel takes the lower half) and on a laptop (where the ship panel lies below the view
+/// from above): its title lies between the top bar and the Learn panel.
 #[test]
-fn a_towing_lesson_scrolls_its_part_into_sight() {
+fn a_lesson_scrolls_its_part_into_sight() {
+    use kiteloop::app::i18n::flight::Fl;
     use kiteloop::app::i18n::learn::L;
     use kiteloop::app::i18n::ship::Sh;
     use kiteloop::app::i18n::towing::Tw;
     for (lesson, title) in [
+        (4, Fl::PhaseTitle.t()),
         (7, Tw::PolarTitle.t()),
         (10, Sh::Title.t()),
         (11, Tw::PolarTitle.t()),

@@ -84,9 +84,6 @@ pub struct TowingView {
     pub wind: matrix_ui::WindChoice,
     /// A link asked for the matrix (`matrix=on`), until its parameters are known.
     linked_matrix: bool,
-    /// The part a lesson just pointed at, to scroll into sight on the next frame (on a
-    /// phone, or below the view from above, it would otherwise be out of sight).
-    reveal: Option<&'static str>,
 }
 
 /// The kites and ships of published systems (the core's presets), the one flown pressed:
@@ -216,15 +213,10 @@ impl TowingView {
         self.outline_part(ui, r, shared, &[SHIP]);
     }
 
-    /// Outline the part drawn in `r` when a lesson points at one of `parts`, and scroll it
-    /// into sight the first frame after the lesson set it up.
-    fn outline_part(&mut self, ui: &Ui, r: egui::Rect, shared: &Shared, parts: &[&'static str]) {
+    /// Outline the part drawn in `r` when a lesson points at one of `parts`.
+    fn outline_part(&self, ui: &Ui, r: egui::Rect, shared: &Shared, parts: &[&'static str]) {
         for &part in parts {
             outline(ui, r, shared.highlight, Spot::Part(KEY, part));
-            if self.reveal == Some(part) && shared.highlight == Some(Spot::Part(KEY, part)) {
-                ui.scroll_to_rect(r, Some(egui::Align::TOP));
-                self.reveal = None;
-            }
         }
     }
 
@@ -555,9 +547,6 @@ impl Tab for TowingView {
     fn lesson_setup(&mut self, spot: Spot, shows: bool, params: &Params) {
         if !shows {
             return;
-        }
-        if let Spot::Part(KEY, part) = spot {
-            self.reveal = Some(part);
         }
         if spot == Spot::Part(KEY, POLAR) || spot == Spot::Part(KEY, FAST) {
             self.best = false;
