@@ -1,6 +1,7 @@
 //! What flies the app's simulations: the live run's buffers ([`live`]), the batch jobs
 //! ([`job`]) and, on the web, the Web Workers that step them ([`worker`], [`wire`]).
 
+pub mod buffers;
 pub mod heartbeat;
 pub mod job;
 pub mod live;
