@@ -193,4 +193,37 @@ export function registerShellTests(deps) {
       throw e;
     }
   });
+
+  test('class log: key A records a run\'s loop averages, the log survives a reload, a row flies again, the CSV has the columns', async ({ browser, url }) => {
+    const p = await openPage(browser, url, { hash: 'wind.speed_ref_m_s=9', label: 'class-log' });
+    try {
+      await p.waitState((s) => s.frames > 3 && s.log && s.log.rows === 0, 'an empty log');
+      await focusCanvas(p);
+      await p.page.keyboard.press('4'); // max: loops within seconds
+      await p.waitState((s) => s.cycles >= 2, 'two loops averaged', 60_000);
+      await p.page.keyboard.press('a');
+      const s1 = await p.waitState((s) => s.log.rows === 1, 'key A adds a row');
+      const row = s1.log.last;
+      assert(row.tab === 'flight' && row.wind_m_s === 9 && row.loops >= 2, `row ${JSON.stringify(row)}`);
+      assert(row.link.includes('wind.speed_ref_m_s=9'), `the row's link ${row.link}`);
+      assert(isNum(row.traction_mean_n) && row.traction_mean_n > 0 && isNum(row.del_n), `row ${JSON.stringify(row)}`);
+      await p.page.reload({ waitUntil: 'load' });
+      await p.waitState((s) => s.frames > 3 && s.log.rows === 1, 'the row after a reload');
+      // Defaults in the address bar, then the row's Fly button (the text layer's).
+      await p.page.evaluate(() => { location.hash = ''; });
+      await p.waitState((s) => !s.permalink.includes('wind.speed_ref_m_s'), 'the defaults');
+      await p.page.click('#a11y-c-log');
+      await p.waitState((s) => s.log.window === 'open', 'the log window open');
+      await p.page.click('#a11y-c-log-fly-1');
+      await p.waitState((s) => s.permalink.includes('wind.speed_ref_m_s=9'), 'row 1 flown again');
+      const [download] = await Promise.all([p.page.waitForEvent('download'), p.page.click('#a11y-c-log-csv')]);
+      const csv = fs.readFileSync(await download.path(), 'utf8').split('\n');
+      assert(csv[0].startsWith('tab,link,direction,model,wind_m_s') && csv[0].endsWith('del_n'), `CSV header ${csv[0]}`);
+      assert(csv[1].startsWith('flight,') && csv.filter((l) => l).length === 2, `CSV ${csv.join(' / ')}`);
+      await p.finish();
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  });
 }

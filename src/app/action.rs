@@ -79,6 +79,48 @@ pub enum Action {
     /// Fly the last parameters that flew at least one loop without crashing (after a
     /// crash; see `crash_help`).
     BackToLastGood,
+    /// A step of the class log (`shell/class_log.rs`).
+    Log(LogAction),
+    /// Open this permalink (without `#`) as if it had been typed in the address bar (a
+    /// class-log row flown again).
+    OpenLink(String),
+}
+
+/// What the class log is asked to do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogAction {
+    /// Record the showing tab's runs (their loop averages) as new rows.
+    Add,
+    /// Show (true) or hide its window.
+    Show(bool),
+    /// Fly row N (0-based) again from its link.
+    Fly(usize),
+    /// Remove row N (0-based).
+    Remove(usize),
+    /// Clear every row: false asks first, true clears; [`LogAction::KeepRows`] answers no.
+    Clear(bool),
+    KeepRows,
+    /// Save the log as this file.
+    Save(LogFile),
+}
+
+/// The class log's window.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LogWindow {
+    #[default]
+    Closed,
+    Open,
+    /// Open, asking whether to clear every row.
+    AskingToClear,
+}
+
+/// The class log's files.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogFile {
+    Csv,
+    Json,
+    /// A one-page HTML sheet to print.
+    Sheet,
 }
 
 /// A file for the user to keep: what every export of every tab makes.

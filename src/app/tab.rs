@@ -2,10 +2,11 @@
 //! how it changes the app ([`Action`]), and the tab trait. It imports no view, so views,
 //! widgets and the shell can all import it.
 
-pub use crate::app::action::{Action, ExportKind, File, Import};
+pub use crate::app::action::{Action, ExportKind, File, Import, LogAction, LogFile, LogWindow};
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
 use crate::app::engine::meter::Meter;
+use crate::app::formats::class_log::LogRow;
 use crate::app::formats::permalink;
 use crate::app::i18n;
 use crate::sim::live::Averages;
@@ -77,6 +78,9 @@ pub struct Shared<'a> {
     pub last_good: &'a Params,
     /// The crash that paused the clock (with its likely cause), until it plays again.
     pub stopped_by: Option<&'a (crate::sim::Crash, crate::sim::CrashCause)>,
+    /// The class log's rows, and whether its window shows (or asks before clearing).
+    pub log: &'a [LogRow],
+    pub log_window: LogWindow,
 }
 
 /// What a tab answers when the shell offers it an [`Action`] it does not handle itself
@@ -222,6 +226,12 @@ pub trait Tab: Any {
     /// live run of its own runs, if it flies any.
     fn readouts(&self, _run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
         Vec::new()
+    }
+    /// How many of its live runs (the first ones) "Add this run" records in the class log,
+    /// 0: it records none (a tab without live runs of its own, or one whose runs are not a
+    /// class's results).
+    fn logged_runs(&self) -> usize {
+        0
     }
     /// Its own controls while it shows (its job's Run and Cancel, presets, files, toggles,
     /// form fields), as both layers offer them: the text layer lists them all, and its egui

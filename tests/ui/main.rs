@@ -23,6 +23,7 @@ mod dummy_tab;
 mod explore;
 mod flight;
 mod learn;
+mod log;
 mod reproduce;
 mod screens;
 mod shell;

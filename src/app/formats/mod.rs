@@ -1,5 +1,6 @@
 //! The app's formats: the permalink (the URL hash) and the files it writes and reads.
 
+pub mod class_log;
 pub mod export;
 pub mod permalink;
 mod png;

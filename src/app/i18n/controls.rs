@@ -165,6 +165,7 @@ crate::catalogue! {
             "afficher l'onglet Reproduire l'article (son bouton lance les vols)";
         ScLearn => "open or close the guided lessons (Learn)", "ouvrir ou fermer les leçons guidées (Apprendre)";
         ScSound => "sound on or off: the pitch follows the traction, a tick per loop", "son activé ou coupé\u{a0}: la hauteur suit la traction, un clic par boucle";
+        ScAddToLog => "add this run to the class log (Flight, Compare, Towing; after its first whole loop)", "ajouter ce vol au journal de la classe (Vol, Comparer, Remorquage\u{a0}; après sa première boucle complète)";
         ScNext => "the next lesson step (what a presenter's clicker sends)",
             "l'étape suivante de la leçon (ce qu'envoie une télécommande de présentation)";
         ScPrevious => "the previous lesson step", "l'étape précédente de la leçon";

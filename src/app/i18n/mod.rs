@@ -21,6 +21,7 @@ pub mod explore;
 pub mod files;
 pub mod flight;
 pub mod learn;
+pub mod log;
 pub mod numbers;
 pub mod params;
 pub mod reproduce;

@@ -14,7 +14,7 @@ use crate::app::i18n;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::files::Files;
 use crate::app::tab::{Action, ExportKind, File, Reply, STEP_S};
-use crate::sim::{keys, Params};
+use crate::sim::Params;
 use serde_json::Value;
 
 impl KiteApp {
@@ -86,6 +86,12 @@ impl KiteApp {
             }
             Action::SetProjector(on) => self.state.set_projector(on),
             Action::Save(file) => self.save(&file),
+            Action::Log(a) => {
+                let (with, lesson) = ((&self.tabs, &self.runs, &self.state.params), self.lesson());
+                let next = super::class_log::apply(&mut self.state.log, a, with, lesson);
+                next.into_iter().for_each(|n| self.apply(ctx, n));
+            }
+            Action::OpenLink(hash) => self.follow_link(&hash),
             other => self.offer(ctx, other),
         }
     }
@@ -141,24 +147,13 @@ impl KiteApp {
     /// Set these parameters together (one restart), validated together; the reason shown is
     /// `why`, or the changed parameter's name in plain words.
     fn set_many(&mut self, changes: Vec<(&'static str, Value)>, why: Option<String>) {
-        let mut p = self.state.params.clone();
-        for (key, v) in &changes {
-            if let Err(e) = keys::set(&mut p, key, v.clone()) {
-                self.state.flash(Ctl::NotApplied.fill(&[("error", &e)]));
-                return;
+        match super::state::with_changes(&self.state.params, &changes) {
+            Ok(p) => {
+                let why = why.unwrap_or_else(|| super::state::why_set(&changes));
+                self.replace_params(p, why, true);
             }
+            Err(e) => self.state.flash(Ctl::NotApplied.fill(&[("error", &e)])),
         }
-        if let Err(e) = keys::validate(&p) {
-            self.state.flash(Ctl::NotApplied.fill(&[("error", &e)]));
-            return;
-        }
-        let why = why.unwrap_or_else(|| {
-            let name = changes
-                .first()
-                .map_or("", |(k, _)| i18n::params::param_name(k));
-            Ctl::KeyChanged.fill(&[("key", &name)])
-        });
-        self.replace_params(p, why, true);
     }
 
     /// New parameters: the showing tab's runs restart (once) if they change, the URL follows.

@@ -54,6 +54,11 @@ pub fn top_bar(
             ui.separator();
         }
         time_controls(ui, shared, actions, compact);
+        if !compact {
+            for c in super::class_log::bar_controls(shared, tabs) {
+                c.show(ui, actions);
+            }
+        }
         if !shared.narrow {
             ui.separator();
             import_export.buttons(ui, actions);

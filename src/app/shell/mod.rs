@@ -4,6 +4,7 @@
 
 pub mod a11y;
 pub mod actions;
+pub mod class_log;
 pub mod dialogs;
 pub mod fonts;
 pub mod import_export;
@@ -193,15 +194,14 @@ impl KiteApp {
     pub fn push_action(&mut self, a: Action) {
         self.actions.push(a);
     }
-    /// Apply the queued actions now.
+    /// Apply the queued actions now, and draw what they changed in another frame.
     pub fn apply_actions(&mut self, ctx: &egui::Context) {
-        let actions = std::mem::take(&mut self.actions);
-        for a in actions {
-            self.apply(ctx, a);
+        let mut actions = std::mem::take(&mut self.actions);
+        actions.extend(self.dialogs.take_picked_file());
+        if !actions.is_empty() {
+            ctx.request_repaint();
         }
-        if let Some(a) = self.dialogs.take_picked_file() {
-            self.apply(ctx, a);
-        }
+        actions.into_iter().for_each(|a| self.apply(ctx, a));
     }
 
     // --- one frame ---
@@ -267,6 +267,7 @@ impl KiteApp {
         }
         tabs.current_mut().ui(ui, &shared, actions);
         dialogs.import_export.window(&ctx, &shared, actions);
+        class_log::window(&ctx, &shared, tabs, actions);
         shortcuts::overlay(&ctx, dialogs.shortcuts_open, tabs, actions);
 
         self.apply_actions(&ctx);

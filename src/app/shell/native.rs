@@ -52,13 +52,23 @@ pub fn picked_file_name() -> String {
     String::new()
 }
 
-/// Display preferences are not stored natively.
-pub fn load_pref(_key: &str) -> Option<String> {
-    None
+thread_local! {
+    /// What the browser's local storage keeps, natively: per thread (a UI test is one
+    /// thread, so a second app of the same test sees what the first kept, as a reloaded
+    /// page does, and other tests never do), and gone when the thread ends.
+    static STORE: std::cell::RefCell<std::collections::HashMap<String, String>> =
+        Default::default();
 }
 
-/// Display preferences are not stored natively.
-pub fn save_pref(_key: &str, _value: &str) {}
+/// A kept preference or the class log (see [`STORE`]).
+pub fn load_pref(key: &str) -> Option<String> {
+    STORE.with(|s| s.borrow().get(key).cloned())
+}
+
+/// Keep a preference or the class log for this thread's later apps (see [`STORE`]).
+pub fn save_pref(key: &str, value: &str) {
+    STORE.with(|s| s.borrow_mut().insert(key.to_string(), value.to_string()));
+}
 
 /// No page address natively: no query.
 pub fn read_query(_name: &str) -> Option<String> {

@@ -30,6 +30,8 @@ pub enum Command {
     /// the overlay names it, never dispatched by the app.
     InView,
     Sound,
+    /// Record the showing tab's runs in the class log.
+    AddToLog,
 }
 
 /// One shortcut: the key that triggers it, how the list writes the key, and what it does.
@@ -139,6 +141,13 @@ pub const SHORTCUTS: &[Shortcut] = &[
         Command::GustNow,
     ),
     sc(
+        Some(Key::A),
+        "A",
+        "add this run to the class log (Flight, Compare, Towing; after its first whole loop)",
+        (None, Ctl::ScAddToLog),
+        Command::AddToLog,
+    ),
+    sc(
         Some(Key::L),
         "L",
         "open or close the guided lessons (Learn)",
@@ -217,6 +226,7 @@ pub fn action(c: Command) -> Option<Action> {
         Command::CloseShortcuts => Some(Action::ShowShortcuts(false)),
         Command::InView => None,
         Command::Sound => Some(Action::ToggleSound),
+        Command::AddToLog => Some(Action::Log(crate::app::tab::LogAction::Add)),
     }
 }
 

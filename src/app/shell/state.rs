@@ -42,6 +42,8 @@ pub struct AppState {
     pub last_good: LastGood,
     /// Smallest text style as drawn, px (text style size × pixels per point).
     pub text_px_min: f32,
+    /// The class log (kept by the browser).
+    pub log: super::class_log::ClassLog,
     /// Embedded in another page (`?embed=1`): no language, theme or text-size switches
     /// (the address sets them: `?lang=`, `?theme=`) and no update prompt.
     pub embed: bool,
@@ -49,8 +51,11 @@ pub struct AppState {
 
 impl AppState {
     /// The context of a new app: these parameters and warnings, the browser's theme.
-    pub fn new(params: Params, warnings: Vec<String>, lang: i18n::Lang) -> Self {
+    pub fn new(params: Params, mut warnings: Vec<String>, lang: i18n::Lang) -> Self {
+        let (log, unreadable) = super::class_log::ClassLog::load();
+        warnings.extend(unreadable);
         Self {
+            log,
             params,
             warnings,
             notice: None,
@@ -96,6 +101,8 @@ impl AppState {
             lang: self.lang,
             last_good: self.last_good.best(&self.params),
             stopped_by: runs.stopped_by.as_ref(),
+            log: &self.log.rows,
+            log_window: self.log.window,
         }
     }
 
@@ -197,6 +204,27 @@ pub fn initial_lang() -> i18n::Lang {
 
 /// A screen at least this wide (CSS pixels) starts in large-text mode unless the user chose.
 pub const PROJECTOR_AUTO_WIDTH: f32 = 1600.0;
+
+/// `p` with `changes` set, validated together, or the first error (naming the key).
+pub(crate) fn with_changes(
+    p: &Params,
+    changes: &[(&'static str, serde_json::Value)],
+) -> Result<Params, String> {
+    let mut p = p.clone();
+    for (key, v) in changes {
+        keys::set(&mut p, key, v.clone()).map_err(|e| e.to_string())?;
+    }
+    keys::validate(&p).map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+/// Why setting `changes` restarts the run: the first changed parameter's plain name.
+pub(crate) fn why_set(changes: &[(&'static str, serde_json::Value)]) -> String {
+    let name = changes
+        .first()
+        .map_or("", |(k, _)| i18n::params::param_name(k));
+    Ctl::KeyChanged.fill(&[("key", &name)])
+}
 
 /// Why a change of parameters from `old` to `new` restarts the run, in plain words: the
 /// plain name of the first parameter that differs (and how many more), never a dotted key.

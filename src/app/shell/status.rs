@@ -119,9 +119,22 @@ pub struct Status<'a> {
     /// The live run's wind: its gustiness and the seed of its gusts (the same seed and
     /// intensity give every page the same gusts).
     pub wind: WindStatus,
+    /// The class log.
+    pub log: LogStatus<'a>,
     /// Each tab's own part, under its key (`study`, `explore`, `compare`, …).
     #[serde(flatten)]
     pub tabs: BTreeMap<&'static str, Value>,
+}
+
+/// The class log in the status.
+#[derive(Serialize)]
+pub struct LogStatus<'a> {
+    /// Rows recorded (kept by the browser).
+    pub rows: usize,
+    /// Its window: "closed", "open" or "asking" (whether to clear every row).
+    pub window: &'static str,
+    /// The newest row, as the JSON export writes it.
+    pub last: Option<&'a crate::app::formats::class_log::LogRow>,
 }
 
 /// The live run's wind in the status.
@@ -268,6 +281,15 @@ impl<'a> Status<'a> {
                 seed: run.params().wind.seed,
                 speed_at_kite_m_s: o.wind_at_kite_m_s,
                 gust_time_s: run.run(0).gust_time_s(),
+            },
+            log: LogStatus {
+                rows: c.log.rows.len(),
+                window: match c.log.window {
+                    crate::app::tab::LogWindow::Closed => "closed",
+                    crate::app::tab::LogWindow::Open => "open",
+                    crate::app::tab::LogWindow::AskingToClear => "asking",
+                },
+                last: c.log.rows.last(),
             },
             tabs: tab_parts(tabs, &c.params, runs),
         }

@@ -9,6 +9,8 @@ use crate::app::control::Control;
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::files::Files;
+use crate::app::i18n::log::Lg;
+use crate::app::shell::class_log;
 use crate::app::shell::layout;
 use crate::app::shell::learn;
 use crate::app::tab::Action;
@@ -57,6 +59,7 @@ pub fn groups(view: &View, expanded: &[&str], sound: bool) -> Vec<Group> {
         group("cases", Ax::CasesGroup.t(), case_controls(p)),
         group("tabs", Ax::TabsGroup.t(), tabs(view)),
         group("tab", current.label(false), current.own_controls(s)),
+        group("log", Lg::Title.t(), log(view)),
         group("lesson", Ax::Lesson.t(), lesson(view)),
         group("more", Ax::MoreGroup.t(), more(view, expanded, sound)),
         group("import", Files::ImportTitle.t(), view.import_dialog.clone()),
@@ -95,6 +98,13 @@ fn time(view: &View) -> Vec<Control> {
         out.push(back_to_good_control());
     }
     out.extend(speed_controls(s));
+    out
+}
+
+/// The class log's: "Add this run", its window's toggle and, while open, its buttons.
+fn log(view: &View) -> Vec<Control> {
+    let mut out = class_log::bar_controls(&view.shared, view.tabs);
+    out.extend(class_log::window_controls(&view.shared));
     out
 }
 

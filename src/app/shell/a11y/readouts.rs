@@ -27,6 +27,8 @@ pub fn readouts(view: &View) -> Vec<Readout> {
     for (id, label, value) in current.readouts(view.own_run) {
         out.push(Readout { id, label, value });
     }
+    let (id, label, value) = crate::app::shell::class_log::readout(&view.shared, view.tabs);
+    out.push(Readout { id, label, value });
     if let Some(step) = view.lesson {
         out.extend(lesson_readouts(step, view.answer.as_deref()));
     }

@@ -516,6 +516,11 @@ impl Tab for CompareView {
         self.controls.toggle(ui, shared);
     }
 
+    /// Both directions (not the baselines).
+    fn logged_runs(&self) -> usize {
+        2
+    }
+
     fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
         Some(self.runs(params))
     }

@@ -344,6 +344,11 @@ impl Tab for FlightView {
         Some(Reply::default())
     }
 
+    /// The main run (not its baseline, which the Compare tab can log).
+    fn logged_runs(&self) -> usize {
+        1
+    }
+
     fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
         Some(self.runs(params))
     }

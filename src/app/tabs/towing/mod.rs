@@ -316,6 +316,11 @@ impl Tab for TowingView {
         }
     }
 
+    /// The main run (not its baseline).
+    fn logged_runs(&self) -> usize {
+        1
+    }
+
     fn live_runs(&self, params: &Params) -> Option<Vec<Params>> {
         Some(Self::runs(params))
     }
