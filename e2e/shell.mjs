@@ -212,11 +212,16 @@ export function registerShellTests(deps) {
       // Defaults in the address bar, then the row's Fly button (the text layer's).
       await p.page.evaluate(() => { location.hash = ''; });
       await p.waitState((s) => !s.permalink.includes('wind.speed_ref_m_s'), 'the defaults');
-      await p.page.click('#a11y-c-log');
+      const press = async (id) => {
+        const el = p.page.locator(`[id="a11y-c-${id}"]`);
+        await el.focus();
+        await el.press('Enter');
+      };
+      await press('log');
       await p.waitState((s) => s.log.window === 'open', 'the log window open');
-      await p.page.click('#a11y-c-log-fly-1');
+      await press('log-fly-1');
       await p.waitState((s) => s.permalink.includes('wind.speed_ref_m_s=9'), 'row 1 flown again');
-      const [download] = await Promise.all([p.page.waitForEvent('download'), p.page.click('#a11y-c-log-csv')]);
+      const [download] = await Promise.all([p.page.waitForEvent('download'), press('log-csv')]);
       const csv = fs.readFileSync(await download.path(), 'utf8').split('\n');
       assert(csv[0].startsWith('tab,link,direction,model,wind_m_s') && csv[0].endsWith('del_n'), `CSV header ${csv[0]}`);
       assert(csv[1].startsWith('flight,') && csv.filter((l) => l).length === 2, `CSV ${csv.join(' / ')}`);

@@ -79,6 +79,8 @@ pub enum Action {
     /// Fly the last parameters that flew at least one loop without crashing (after a
     /// crash; see `crash_help`).
     BackToLastGood,
+    /// Show (true) or hide the answer of the link's challenge.
+    ChallengeAnswer(bool),
     /// A step of the class log (`shell/class_log.rs`).
     Log(LogAction),
     /// Open this permalink (without `#`) as if it had been typed in the address bar (a

@@ -81,6 +81,10 @@ pub struct Shared<'a> {
     /// The class log's rows, and whether its window shows (or asks before clearing).
     pub log: &'a [LogRow],
     pub log_window: LogWindow,
+    /// The teacher's settings of the link.
+    pub class: &'a crate::app::formats::classroom::Classroom,
+    /// The class's attempt at the link's challenge, and whether its answer shows.
+    pub challenge: Option<(&'a crate::sim::challenge::Attempt, bool)>,
 }
 
 /// What a tab answers when the shell offers it an [`Action`] it does not handle itself

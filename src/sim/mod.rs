@@ -6,6 +6,7 @@
 //! meant, and rayon (natively) for sweeps.
 
 pub mod batch;
+pub mod challenge;
 pub mod checkpoint;
 pub mod compare;
 pub mod controller;

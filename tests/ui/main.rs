@@ -18,6 +18,7 @@ mod common;
 
 mod access;
 mod app_inputs;
+mod classroom;
 mod compare;
 mod dummy_tab;
 mod explore;

@@ -14,6 +14,7 @@
 //! English and never calls this module.
 
 pub mod access;
+pub mod classroom;
 pub mod common;
 pub mod controls;
 pub mod crash;

@@ -11,6 +11,7 @@ use crate::app::engine::heartbeat::Replaced;
 use crate::app::engine::live::WorkerLost;
 use crate::app::formats::permalink;
 use crate::app::i18n;
+use crate::app::i18n::classroom::Cr;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::files::Files;
 use crate::app::tab::{Action, ExportKind, File, Reply, STEP_S};
@@ -67,10 +68,12 @@ impl KiteApp {
                 }
             }
             Action::ShowAnswer(on) => self.learn.show_answer(on),
+            Action::ToggleSound if self.state.class.muted => self.state.flash(Cr::Muted.t().into()),
             Action::ToggleSound => {
                 let said = self.page.access.sound.toggle();
                 self.state.flash(said.into());
             }
+            Action::ChallengeAnswer(on) => self.state.challenge_answer = on,
             Action::SetLang(lang) => self.state.set_lang(lang),
             Action::SetDark(dark) => self.state.set_dark(dark),
             Action::ShowShortcuts(on) => self.dialogs.shortcuts_open = on,
@@ -158,6 +161,7 @@ impl KiteApp {
 
     /// New parameters: the showing tab's runs restart (once) if they change, the URL follows.
     pub(crate) fn replace_params(&mut self, p: Params, why: String, write_url: bool) {
+        let p = self.state.guard(p, write_url);
         let changed = p != self.state.params;
         self.state.params = p;
         if changed
@@ -236,6 +240,9 @@ impl KiteApp {
             return;
         }
         self.state.warnings = opened.warnings;
+        if opened.class.any() {
+            self.state.set_class(opened.class, &opened.params);
+        }
         self.tabs.show(opened.tab);
         if let Some(t) = opened.named.and_then(|k| self.tabs.get_mut(k)) {
             t.link_opened(&opened.params);

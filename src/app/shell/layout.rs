@@ -73,7 +73,7 @@ pub fn top_bar(
 /// The tabs as controls, the showing one pressed (the top bar adds a running job's
 /// progress to its label).
 pub fn tab_controls(shared: &Shared, tabs: &Registry) -> Vec<Control> {
-    tabs.iter()
+    tabs.shown()
         .map(|t| {
             let label = t.label(shared.narrow);
             let label = match t.progress() {
@@ -153,7 +153,13 @@ fn style_buttons(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
 
 /// The status sentence, the speed and rates, and the last message; embedded in a small
 /// frame, the sentence alone on one line (cut, whole on hover) and the message.
-pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool) {
+pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool, actions: &mut Vec<Action>) {
+    super::challenge::card(ui, shared, actions);
+    if !shared.class.locks.is_empty() {
+        let names: Vec<String> = shared.class.locks.iter().map(|l| lock_name(l)).collect();
+        let line = crate::app::i18n::classroom::Cr::LocksLine.fill(&[("names", &names.join(", "))]);
+        ui.label(RichText::new(line).weak());
+    }
     let col = if shared.run.crashed().is_some() {
         theme::ink(theme::CRASH)
     } else {
@@ -186,6 +192,14 @@ pub fn status_bar(ui: &mut Ui, shared: &Shared, embed: bool) {
             ui.label(RichText::new(m).color(theme::ink(theme::MESSAGE)));
         }
     });
+}
+
+/// A lock's name in words: a parameter's plain name, or its group's heading.
+fn lock_name(lock: &str) -> String {
+    match crate::app::i18n::params::param_text(lock) {
+        Some(t) => t.name.to_string(),
+        None => lock.to_string(),
+    }
 }
 
 /// The Learn toggle: opens the guided lessons at the remembered step (key L), or closes

@@ -4,7 +4,9 @@
 
 use super::learn;
 use super::registry::Registry;
+use crate::app::formats::classroom::Classroom;
 use crate::app::formats::permalink::{self, parse_permalink};
+use crate::app::i18n::classroom::Cr;
 use crate::app::i18n::learn::L;
 use crate::sim::Params;
 
@@ -20,11 +22,14 @@ pub struct Opened {
     pub tab: &'static str,
     /// The tab whose entries the link holds (its job starts: [`crate::app::Tab::link_opened`]).
     pub named: Option<&'static str>,
+    /// The teacher's settings it holds (its parameters already hold their start).
+    pub class: Classroom,
 }
 
 /// Read `hash` (`#` optional); the tabs take their entries out of it.
 pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
-    let (lesson, rest, lesson_warning) = permalink::split_lesson(hash, learn::STEP_COUNT);
+    let (hash, class, bad) = Classroom::split(hash, &tabs.keys());
+    let (lesson, rest, lesson_warning) = permalink::split_lesson(&hash, learn::STEP_COUNT);
     let (view, mut rest, view_warning) = permalink::split_view(&rest, &tabs.view_names());
     let view = view.and_then(|name| tabs.find(name));
     let mut named = None;
@@ -36,7 +41,19 @@ pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
             named = Some(t.key());
         }
     }
-    let (params, mut warnings) = parse_permalink(&rest);
+    let (mut params, mut warnings) = parse_permalink(&rest);
+    for (key, v) in class.start() {
+        // The start of a challenge or a group: values the core's ranges allow.
+        let _ = crate::sim::keys::set(&mut params, key, v);
+    }
+    warnings.extend(bad.iter().map(|b| {
+        Cr::BadEntry.fill(&[
+            ("key", &b.key),
+            ("value", &b.value),
+            ("allowed", &b.allowed),
+        ])
+    }));
+    tabs.allow(class.tabs.as_deref());
     warnings.extend(view_warning);
     warnings.extend(
         lesson_warning.map(|v| L::BadLesson.fill(&[("value", &v), ("max", &learn::STEP_COUNT)])),
@@ -46,8 +63,12 @@ pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
         params,
         warnings,
         lesson,
-        tab: view.or(named).unwrap_or(tabs.home()),
+        tab: view
+            .or(named)
+            .filter(|k| tabs.allows(k))
+            .unwrap_or(tabs.home()),
         named,
+        class,
     }
 }
 

@@ -4,6 +4,7 @@
 
 pub mod a11y;
 pub mod actions;
+pub mod challenge;
 pub mod class_log;
 pub mod dialogs;
 pub mod fonts;
@@ -99,7 +100,7 @@ impl KiteApp {
         }
         let mut app = Self {
             tabs,
-            state: AppState::new(params, warnings, lang),
+            state: AppState::new(params, warnings, lang, opened.class),
             runs,
             learn: LearnPanel::default(),
             dialogs: Dialogs::default(),
@@ -113,16 +114,20 @@ impl KiteApp {
         app
     }
 
-    /// The permalink of the current parameters and tab (without `#`), with the open lesson.
+    /// The permalink of the current parameters and tab (without `#`), with the open lesson
+    /// and the teacher's settings.
     pub(crate) fn link_hash(&self) -> String {
-        let hash = self.tabs.current().link(&self.state.params);
-        match self.lesson() {
-            Some(step) => {
-                let lesson = format!("{}={}", permalink::LESSON_KEY, step + 1);
-                [lesson, hash].join("&").trim_end_matches('&').to_string()
-            }
-            None => hash,
-        }
+        let lesson = self
+            .lesson()
+            .map(|step| format!("{}={}", permalink::LESSON_KEY, step + 1));
+        let tab = self.tabs.current().link(&self.state.params);
+        let parts = [lesson.unwrap_or_default(), tab, self.state.class.link()];
+        let parts: Vec<&str> = parts.iter().map(|p| p.trim_matches('&')).collect();
+        parts
+            .into_iter()
+            .filter(|p| !p.is_empty())
+            .collect::<Vec<_>>()
+            .join("&")
     }
 
     // --- getters (tests, status) ---
@@ -257,7 +262,7 @@ impl KiteApp {
         });
         egui::Panel::bottom("status_bar")
             .frame(side)
-            .show(ui, |ui| layout::status_bar(ui, &shared, embed));
+            .show(ui, |ui| layout::status_bar(ui, &shared, embed, actions));
         if learn.open {
             egui::Panel::bottom("learn")
                 .frame(side)

@@ -9,13 +9,48 @@ use crate::sim::Params;
 pub struct Registry {
     tabs: Vec<Box<dyn Tab>>,
     current: usize,
+    /// The tabs a teacher's link lets show (`tabs=`; None: all).
+    allowed: Option<Vec<&'static str>>,
 }
 
 impl Registry {
     /// The registry of these tabs (at least one), showing the first.
     pub fn new(tabs: Vec<Box<dyn Tab>>) -> Self {
         assert!(!tabs.is_empty(), "a registry needs a tab");
-        Self { tabs, current: 0 }
+        Self {
+            tabs,
+            current: 0,
+            allowed: None,
+        }
+    }
+
+    /// Let only the tabs with these keys show (None: all); shows the first of them if the
+    /// one showing is not.
+    pub fn allow(&mut self, keys: Option<&[String]>) {
+        self.allowed = keys.map(|k| {
+            self.tabs
+                .iter()
+                .map(|t| t.key())
+                .filter(|key| k.iter().any(|n| n == key))
+                .collect()
+        });
+        if !self.allows(self.current_key()) {
+            self.current = self.position(self.home()).unwrap_or(0);
+        }
+    }
+
+    /// True if the tab with this key may show.
+    pub fn allows(&self, key: &str) -> bool {
+        self.allowed.as_ref().is_none_or(|a| a.contains(&key))
+    }
+
+    /// The tabs that may show, in the top bar's order (the top bar's buttons and keys).
+    pub fn shown(&self) -> impl Iterator<Item = &dyn Tab> {
+        self.iter().filter(|t| self.allows(t.key()))
+    }
+
+    fn position(&self, key: &str) -> Option<usize> {
+        self.tabs.iter().position(|t| t.key() == key)
     }
 
     /// Every tab, in the top bar's order.
@@ -43,9 +78,9 @@ impl Registry {
         self.current().key()
     }
 
-    /// The first tab's key: the one a link without `view=` shows.
+    /// The key of the first tab that may show: the one a link without `view=` shows.
     pub fn home(&self) -> &'static str {
-        self.tabs[0].key()
+        self.shown().next().unwrap_or(self.tabs[0].as_ref()).key()
     }
 
     /// The key of the tab named `name` by its key or one of its [`Tab::link_names`], if
@@ -76,9 +111,10 @@ impl Registry {
             .map(|t| t.as_mut())
     }
 
-    /// Show the tab with this key; false if there is none or it already shows.
+    /// Show the tab with this key; false if there is none, it may not show, or it already
+    /// shows.
     pub fn show(&mut self, key: &str) -> bool {
-        match self.tabs.iter().position(|t| t.key() == key) {
+        match self.position(key).filter(|_| self.allows(key)) {
             Some(i) if i != self.current => {
                 self.current = i;
                 true

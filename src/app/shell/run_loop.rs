@@ -100,10 +100,14 @@ pub(crate) fn gust_now(run: &mut LiveRun) -> String {
     }
 }
 
-/// Note the first tab's run: settings that completed an averaged loop are good until
+/// Check the showing run against the link's challenge (see [`crate::sim::challenge`]), and
+/// note the first tab's run: settings that completed an averaged loop are good until
 /// they crash. Other tabs fly other runs (Compare flies both directions), so only the
 /// first tab's run speaks for the user's parameters.
 pub(crate) fn track_last_good(state: &mut AppState, tabs: &Registry, runs: &Pipeline) {
+    if let Some(a) = &mut state.challenge {
+        a.track(super::challenge::facts(runs.live()));
+    }
     let home = tabs.home_runs(&state.params);
     let Some(run) = runs.find(&home) else {
         return;

@@ -257,7 +257,7 @@ pub fn pressed(ui: &mut Ui, open: bool, tabs: &Registry) -> Vec<Action> {
             actions.extend(action(s.command));
         }
     }
-    for t in tabs.iter() {
+    for t in tabs.shown() {
         let (key, _) = t.shortcut();
         if ui.input_mut(|i| i.consume_key(egui::Modifiers::NONE, key)) {
             actions.push(Action::SetTab(t.key()));
@@ -302,7 +302,7 @@ fn list(ui: &mut Ui, tabs: &Registry, actions: &mut Vec<Action>) {
         .spacing([16.0, 4.0])
         .show(ui, |ui| {
             let rows = SHORTCUTS.iter().map(|s| (s.keys_text(), s.says.t()));
-            let tab_rows = tabs.iter().map(|t| {
+            let tab_rows = tabs.shown().map(|t| {
                 let (key, says) = t.shortcut();
                 (key.name(), says)
             });

@@ -4,12 +4,15 @@
 use super::pipeline::Pipeline;
 use super::platform;
 use crate::app::engine::meter::Meter;
+use crate::app::formats::classroom::Classroom;
 use crate::app::i18n;
+use crate::app::i18n::classroom::Cr;
 use crate::app::i18n::controls::Ctl;
 use crate::app::tab::{Shared, PROJECTOR_ZOOM, TEXT_SIZES};
 use crate::app::widgets::crash_help::LastGood;
 use crate::app::widgets::spot::Spot;
 use crate::app::widgets::theme;
+use crate::sim::challenge::Attempt;
 use crate::sim::{keys, Params};
 use std::time::Duration;
 use web_time::Instant;
@@ -44,6 +47,11 @@ pub struct AppState {
     pub text_px_min: f32,
     /// The class log (kept by the browser).
     pub log: super::class_log::ClassLog,
+    /// The teacher's settings of the link (tabs, sound, locks, group, challenge).
+    pub class: Classroom,
+    /// The class's attempt at the link's challenge, and whether its answer shows.
+    pub challenge: Option<Attempt>,
+    pub challenge_answer: bool,
     /// Embedded in another page (`?embed=1`): no language, theme or text-size switches
     /// (the address sets them: `?lang=`, `?theme=`) and no update prompt.
     pub embed: bool,
@@ -51,11 +59,19 @@ pub struct AppState {
 
 impl AppState {
     /// The context of a new app: these parameters and warnings, the browser's theme.
-    pub fn new(params: Params, mut warnings: Vec<String>, lang: i18n::Lang) -> Self {
+    pub fn new(
+        params: Params,
+        mut warnings: Vec<String>,
+        lang: i18n::Lang,
+        class: Classroom,
+    ) -> Self {
         let (log, unreadable) = super::class_log::ClassLog::load();
         warnings.extend(unreadable);
         Self {
             log,
+            challenge: class.challenge.map(|c| Attempt::new(c, &params)),
+            challenge_answer: false,
+            class,
             params,
             warnings,
             notice: None,
@@ -103,6 +119,8 @@ impl AppState {
             stopped_by: runs.stopped_by.as_ref(),
             log: &self.log.rows,
             log_window: self.log.window,
+            class: &self.class,
+            challenge: self.challenge.as_ref().map(|a| (a, self.challenge_answer)),
         }
     }
 
@@ -124,6 +142,30 @@ impl AppState {
     pub fn set_projector(&mut self, on: bool) {
         self.projector = on;
         platform::save_pref("projector", if on { "on" } else { "off" });
+    }
+
+    /// A link's teacher's settings from now on (`params`: the start its challenge flies).
+    pub fn set_class(&mut self, class: Classroom, params: &Params) {
+        self.challenge = class.challenge.map(|c| Attempt::new(c, params));
+        self.challenge_answer = false;
+        self.class = class;
+    }
+
+    /// `p` as the user's change may make it: the settings the teacher's link locks keep
+    /// their values (said in the status bar) when `user` changed them, not a link.
+    pub fn guard(&mut self, p: Params, user: bool) -> Params {
+        if !user {
+            return p;
+        }
+        let (p, kept) = self.class.keep_locked(&self.params, p);
+        if let Some(first) = kept.first() {
+            let name = i18n::params::param_name(first);
+            self.flash(match kept.len() {
+                1 => Cr::Locked.fill(&[("name", &name)]),
+                n => Cr::LockedMany.fill(&[("name", &name), ("n", &(n - 1))]),
+            });
+        }
+        p
     }
 
     /// Show `msg` in the status bar for a few seconds.

@@ -121,9 +121,24 @@ pub struct Status<'a> {
     pub wind: WindStatus,
     /// The class log.
     pub log: LogStatus<'a>,
+    /// The link's challenge, or null.
+    pub challenge: Option<super::challenge::ChallengeStatus>,
+    /// The teacher's settings of the link.
+    pub class: ClassStatus<'a>,
     /// Each tab's own part, under its key (`study`, `explore`, `compare`, …).
     #[serde(flatten)]
     pub tabs: BTreeMap<&'static str, Value>,
+}
+
+/// The teacher's settings of the link in the status.
+#[derive(Serialize)]
+pub struct ClassStatus<'a> {
+    /// The tabs shown (null: all).
+    pub tabs: Option<&'a [String]>,
+    /// The sound kept off.
+    pub muted: bool,
+    pub locks: &'a [String],
+    pub group: Option<u32>,
 }
 
 /// The class log in the status.
@@ -290,6 +305,16 @@ impl<'a> Status<'a> {
                     crate::app::tab::LogWindow::AskingToClear => "asking",
                 },
                 last: c.log.rows.last(),
+            },
+            challenge: c
+                .challenge
+                .as_ref()
+                .map(|a| super::challenge::ChallengeStatus::of(a, c.challenge_answer)),
+            class: ClassStatus {
+                tabs: c.class.tabs.as_deref(),
+                muted: c.class.muted,
+                locks: &c.class.locks,
+                group: c.class.group,
             },
             tabs: tab_parts(tabs, &c.params, runs),
         }

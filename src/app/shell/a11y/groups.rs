@@ -60,6 +60,11 @@ pub fn groups(view: &View, expanded: &[&str], sound: bool) -> Vec<Group> {
         group("tabs", Ax::TabsGroup.t(), tabs(view)),
         group("tab", current.label(false), current.own_controls(s)),
         group("log", Lg::Title.t(), log(view)),
+        group(
+            "challenge",
+            crate::app::i18n::classroom::Cr::Heading.t(),
+            crate::app::shell::challenge::controls(s),
+        ),
         group("lesson", Ax::Lesson.t(), lesson(view)),
         group("more", Ax::MoreGroup.t(), more(view, expanded, sound)),
         group("import", Files::ImportTitle.t(), view.import_dialog.clone()),

@@ -29,6 +29,9 @@ pub fn readouts(view: &View) -> Vec<Readout> {
     }
     let (id, label, value) = crate::app::shell::class_log::readout(&view.shared, view.tabs);
     out.push(Readout { id, label, value });
+    if let Some((id, label, value)) = crate::app::shell::challenge::readout(&view.shared) {
+        out.push(Readout { id, label, value });
+    }
     if let Some(step) = view.lesson {
         out.extend(lesson_readouts(step, view.answer.as_deref()));
     }
