@@ -48,4 +48,35 @@ export function registerCompareTests(deps) {
       throw e;
     }
   });
+
+  test('#view=compare&a=…&b=… flies two settings in lockstep; each equals its own `kiteloop run`', async ({ browser, url }) => {
+    const hash = 'view=compare&a=model:seed&b=model:houska-diehl';
+    const p = await openPage(browser, url, { hash, label: 'compare-ab' });
+    try {
+      const s0 = await p.waitState((s) => s.tab === 'compare' && s.compare && s.frames > 3, 'the compare tab');
+      assert(s0.compare.a === 'model:seed' && s0.compare.b === 'model:houska-diehl', `a, b: ${s0.compare.a}, ${s0.compare.b}`);
+      assert(s0.compare.quantity === 'traction' && s0.warnings.length === 0, `${s0.compare.quantity} ${s0.warnings}`);
+      await focusCanvas(p);
+      await p.page.keyboard.press('4'); // max
+      await p.waitState((s) => s.compare.down.cycles >= 3 && s.compare.up.cycles >= 3, 'three loops each', 90_000);
+      await p.page.keyboard.press('Space');
+      await p.waitState((s) => s.running === false && s.worker_settled !== false, 'paused and settled', 15_000);
+      await sleep(400);
+      const c = (await p.state()).compare;
+      const s = await p.state();
+      assert(c.steps[0] === c.steps[1], `not in lockstep: ${JSON.stringify(c.steps)}`);
+      const seconds = c.steps[0] * 0.001;
+      const sets = (model) => ['run', '--format', 'json', '--set', `model=${model}`, '--set', `sim.discard_s=${s.discard_s}`, '--set', `sim.duration_s=${seconds}`];
+      const a = cliJson(sets('seed'));
+      const b = cliJson(sets('houska-diehl'));
+      relClose(c.down.mean_traction_n, a.mean_traction_n, 1e-9, 'A (the paper\'s model) mean');
+      relClose(c.up.mean_traction_n, b.mean_traction_n, 1e-9, 'B (Houska-Diehl) mean');
+      assert(/^After \d+ loops each: [AB] gives /.test(c.verdict), `verdict: ${c.verdict}`);
+      console.log(`[e2e]   A/B after ${seconds.toFixed(1)} s: ${c.verdict}`);
+      await p.finish();
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  });
 }

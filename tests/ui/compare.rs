@@ -215,3 +215,84 @@ fn off_downwind_compare_headline_plot_and_status_are_of_the_forward_pull() {
     }
     kiteloop::app::i18n::set_lang(Lang::En);
 }
+
+/// Two settings from the link (`a=`, `b=`) fly in lockstep, each exactly as a run of the
+/// core alone flies it (what `kiteloop run` does), and the verdict names what it compares.
+#[test]
+fn any_two_settings_fly_in_lockstep_and_equal_two_runs_of_the_core() {
+    use kiteloop::sim::live::live_params;
+    use kiteloop::sim::Simulation;
+    for lang in [Lang::En, Lang::Fr] {
+        let hash = "#view=compare&wind.angle_deg=60&a=ship.speed_m_s:0&b=ship.speed_m_s:3";
+        let mut h = paused(hash);
+        h.state_mut().push_action(Action::SetLang(lang));
+        h.run();
+        let app = h.state();
+        assert_eq!(app.tab(), "compare");
+        assert!(app.warnings().is_empty(), "{:?}", app.warnings());
+        assert!(
+            app.permalink()
+                .contains("a=ship.speed_m_s:0&b=ship.speed_m_s:3"),
+            "{}",
+            app.permalink()
+        );
+        h.state_mut().advance_live(40_000);
+        h.run();
+        let app = h.state();
+        let run = app.live();
+        assert_eq!(run.len(), 2, "no baselines beside A and B");
+        let c = &app.status_json()["compare"];
+        assert_eq!(c["a"], "ship.speed_m_s:0");
+        assert_eq!(c["b"], "ship.speed_m_s:3");
+        assert_eq!(c["quantity"], "forward", "off downwind: the forward pull");
+        for (i, side, speed) in [(0, "down", 0.0), (1, "up", 3.0)] {
+            let mut p = kiteloop::sim::Params::default();
+            p.wind.angle_deg = 60.0;
+            p.ship.speed_m_s = speed;
+            let mut sim = Simulation::new(live_params(&p)).unwrap();
+            for _ in 0..run.run(i).steps() {
+                sim.step().expect("it flies");
+            }
+            let s = sim.summary();
+            let tow = s.towing.as_ref().expect("loops averaged");
+            assert_eq!(
+                run.run(i).avg.stats.as_ref().unwrap().mean_n,
+                s.stats.as_ref().unwrap().mean_n
+            );
+            let shown = c[side]["mean_traction_n"].as_f64().unwrap();
+            assert!(
+                (shown - tow.forward.mean_n).abs() < 1e-9,
+                "{side}: {shown} vs {}",
+                tow.forward.mean_n
+            );
+        }
+        i18n::set_lang(lang);
+        let words = kiteloop::app::tabs::compare::pair::Ab::Forward.t();
+        let verdict = c["verdict"].as_str().unwrap();
+        assert!(
+            verdict.contains(words) || verdict.contains("A"),
+            "{verdict}"
+        );
+        // Back to the two directions.
+        // Through the accessibility tree (kittest's pointer clicks miss buttons inside a
+        // scroll area; a screen reader's press is the same action).
+        h.get_by_label(kiteloop::app::tabs::compare::pair::Ab::Back.t())
+            .click_accesskit();
+        h.run();
+        assert!(h.state().status_json()["compare"]["a"].is_null());
+        assert!(
+            !h.state().permalink().contains("a="),
+            "{}",
+            h.state().permalink()
+        );
+    }
+}
+
+#[test]
+fn a_bad_side_of_a_pair_is_named_and_the_directions_are_compared() {
+    let h = paused("#view=compare&a=wind.speed:3&b=");
+    let w = h.state().warnings().join(" ");
+    assert!(w.contains("wind.speed") || w.contains("a="), "{w}");
+    assert!(h.state().status_json()["compare"]["a"].is_null());
+    assert_eq!(h.state().tab(), "compare");
+}

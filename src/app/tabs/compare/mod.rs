@@ -5,26 +5,19 @@
 //! table gives each run's Table-4 numbers.
 
 use crate::app::control::Control;
-use crate::app::engine::live::{LiveRun, RunBuffers};
+use crate::app::engine::live::LiveRun;
 use crate::app::i18n::access::Ax;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::Ctl;
-use crate::app::i18n::crash::reason_text;
 use crate::app::i18n::flight::Fl;
-use crate::app::i18n::num;
-use crate::app::i18n::verdict::{key_message, verdict_text};
 use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo};
 use crate::app::widgets::controls::{Choices, ControlsPanel};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
-use crate::app::widgets::plots::{phase_plot_with, zoom_toggle, PhaseCurve, PhaseOpts};
-use crate::app::widgets::sketch;
 use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
-use crate::app::widgets::summary::{live_phase, live_turns};
 use crate::app::widgets::theme;
-use crate::sim::compare::{self, Quantity, Verdict};
+use crate::sim::compare::{self, Quantity};
 use crate::sim::live::other_model;
-use crate::sim::towing::TowingReport;
 use crate::sim::{Direction, Model, Params};
 use egui::{Color32, RichText, Ui};
 use serde::Serialize;
@@ -38,6 +31,13 @@ pub const RESULTS: &str = "results";
 pub const GUSTS: &str = "gusts";
 
 pub mod lesson;
+pub mod pair;
+mod results;
+
+pub use results::live_verdict;
+use results::{results, run_colour, run_labels, same_gusts, words};
+
+use pair::Pair;
 
 /// The Compare tab's own state.
 pub struct CompareView {
@@ -50,6 +50,8 @@ pub struct CompareView {
     controls: ControlsPanel,
     /// What the phase plot drew in the last frame.
     plotted: Option<Quantity>,
+    /// Two settings compared instead of the two directions (the link's `a=` and `b=`).
+    pub pair: Option<Pair>,
 }
 
 /// What a run of the compare set is, for its labels and colours.
@@ -92,6 +94,7 @@ impl CompareView {
             zoom: false,
             controls: ControlsPanel::default(),
             plotted: None,
+            pair: None,
         }
     }
 
@@ -109,6 +112,9 @@ impl CompareView {
     /// The runs this tab flies: `p` as down-loops and as up-loops, and with
     /// [`CompareView::show_baselines`] each again with the other model.
     pub fn runs(&self, p: &Params) -> Vec<Params> {
+        if let Some(pair) = &self.pair {
+            return pair.runs(p).to_vec();
+        }
         let mut runs = compare::directions(p).to_vec();
         if self.show_baselines {
             for i in 0..2 {
@@ -157,7 +163,8 @@ impl CompareView {
         let out = egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
             .show(ui, |ui| {
-                results(ui, shared, actions, &mut self.zoom, sketch)
+                let pair = self.pair.as_ref();
+                results(ui, shared, actions, (&mut self.zoom, pair), sketch)
             });
         self.plotted = Some(out.inner);
         for part in [RESULTS, GUSTS] {
@@ -171,10 +178,7 @@ impl CompareView {
         if self.geom.r != r || self.geom.h_a != h {
             self.geom = SphereGeometry::new(r, h);
         }
-        let main_model = p.model;
-        let labels: Vec<String> = (0..run.len())
-            .map(|i| RunRole::of(run.sim_of(i).params()).label(main_model))
-            .collect();
+        let labels = run_labels(run, self.pair.as_ref());
         let scenes: Vec<RunScene> = (0..run.len())
             .map(|i| {
                 let sim = run.sim_of(i);
@@ -182,7 +186,7 @@ impl CompareView {
                     path: sim.path(),
                     out: run.run(i).output(),
                     trail: &run.run(i).trail,
-                    colour: RunRole::of(sim.params()).colour(),
+                    colour: run_colour(run, i, self.pair.is_some()),
                     label: &labels[i],
                 }
             })
@@ -191,192 +195,12 @@ impl CompareView {
     }
 }
 
-/// The verdict of the live compare run (runs 0 and 1 are down and up): on the traction full
-/// downwind, else on the forward pull at the ship, each run's statistics built as
-/// `kiteloop compare` builds them from its report (so the two verdicts agree).
-pub fn live_verdict(run: &LiveRun) -> Verdict {
-    let quantity = Quantity::for_wind_angle(run.params().wind.angle_deg);
-    let stats = |i: usize| {
-        let avg = &run.run(i).avg;
-        let s = avg.stats.as_ref()?;
-        Some(match quantity {
-            Quantity::Traction => s.clone(),
-            Quantity::Forward => {
-                let p = run.sim_of(i).params();
-                TowingReport::new(p, Some(avg.towing.as_ref()?), s.mean_n).forward_stats(s)
-            }
-        })
-    };
-    compare::verdict_of(stats(0).as_ref(), stats(1).as_ref(), quantity)
-}
-
-/// What the verdict compares, in words, when it is not the paper's traction: the forward
-/// pull at the ship at the wind's angle (None full downwind, where the tab reads as it
-/// always did).
-fn compared(v: &Verdict, wind_angle_deg: f64) -> Option<String> {
-    (v.quantity == Quantity::Forward)
-        .then(|| Fl::ComparedForward.fill(&[("deg", &num(wind_angle_deg, 0))]))
-}
-
-/// In a gusty wind, that both directions meet the same gusts (one seed, one gustiness, one
-/// fired gust: the runs share every parameter but the direction), so the difference is the
-/// direction's; None in the steady wind.
-fn same_gusts(run: &LiveRun) -> Option<String> {
-    let w = &run.params().wind;
-    let gusty = w.turbulence_intensity > 0.0 || run.run(0).gust_time_s().is_some();
-    gusty.then(|| Fl::SameGusts.fill(&[("i", &num(w.turbulence_intensity, 2)), ("seed", &w.seed)]))
-}
-
-/// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
-/// Returns the quantity the curves are of.
-fn results(
-    ui: &mut Ui,
-    shared: &Shared,
-    actions: &mut Vec<Action>,
-    zoom: &mut bool,
-    sketch: bool,
-) -> Quantity {
-    let run = shared.run;
-    let main_model = run.params().model;
-    let v = live_verdict(run);
-    let big = if shared.narrow { 15.0 } else { 17.0 };
-    ui.add_space(4.0);
-    if let Some(what) = compared(&v, run.params().wind.angle_deg) {
-        ui.label(RichText::new(what).small())
-            .on_hover_text(Fl::ComparedTip.t());
-    }
-    if let Some(same) = same_gusts(run) {
-        ui.label(RichText::new(same).small());
-    }
-    // The key message first, in words a class reads at a glance; the precise sentence,
-    // with the standard error's two significant digits, below it.
-    match key_message(&v) {
-        Some(key) => {
-            ui.label(RichText::new(key).size(big).strong())
-                .on_hover_text(Fl::VerdictTip.t());
-            ui.label(verdict_text(&v)).on_hover_text(Fl::VerdictTip.t());
-        }
-        None => {
-            ui.label(RichText::new(verdict_text(&v)).size(big).strong())
-                .on_hover_text(Fl::VerdictTip.t());
-        }
-    }
-    let t = run.output().time_s;
-    let left = (run.discard_s() - t).max(0.0);
-    if v.loops == 0 && left > 0.0 {
-        ui.label(Fl::ToGo.fill(&[("s", &num(run.discard_s(), 0)), ("left", &num(left, 1))]));
-    }
-    for i in 0..run.len() {
-        if let Some(c) = run.run(i).crashed() {
-            let role = RunRole::of(run.sim_of(i).params());
-            ui.colored_label(
-                theme::ink(theme::BAD),
-                Fl::RunCrashed.fill(&[
-                    ("run", &role.label(main_model)),
-                    ("t", &num(c.time_s, 1)),
-                    ("reason", &reason_text(c)),
-                ]),
-            );
-        }
-    }
-    if sketch {
-        let flown = [Direction::Down, Direction::Up];
-        sketch::row(ui, &run.sim_of(0).path().angles, &flown);
-    }
-    Control::button(
-        format!("{KEY}-restart-both"),
-        Fl::RestartBoth.t().into(),
-        Ctl::RestartTip.t().into(),
-        Action::Restart,
-    )
-    .show(ui, actions);
-    ui.separator();
-    // The plot shows what the verdict compares: off downwind the forward pull (its loops'
-    // spread is not kept, so no band), under the verdict's own words for it.
-    let forward = v.quantity == Quantity::Forward;
-    let (title, y_label) = if forward {
-        (Fl::CompareTitleFwd, Some(Fl::ForwardAxis.t()))
-    } else {
-        (Fl::CompareTitle, None)
-    };
-    ui.horizontal_wrapped(|ui| {
-        ui.strong(title.t());
-        zoom_toggle(ui, zoom);
-    });
-    let labels: Vec<String> = (0..run.len())
-        .map(|i| RunRole::of(run.sim_of(i).params()).label(main_model))
-        .collect();
-    let curves: Vec<PhaseCurve> = (0..run.len())
-        .map(|i| {
-            let b: &RunBuffers = run.run(i);
-            PhaseCurve {
-                name: &labels[i],
-                colour: RunRole::of(run.sim_of(i).params()).colour(),
-                curve: if forward {
-                    &b.avg.forward_curve
-                } else {
-                    &b.avg.curve
-                },
-                spread: if forward { &[] } else { &b.avg.spread },
-            }
-        })
-        .collect();
-    let opts = PhaseOpts {
-        zoom: *zoom,
-        here: (0..run.len())
-            .map(|i| live_phase(run.run(i).output(), &run.run(i).avg))
-            .collect(),
-        // Both directions fly the same figure; the down-loops' turns are drawn.
-        turns: live_turns(&run.run(0).avg),
-        here_colour: theme::Palette::of(ui).here,
-        y_label,
-    };
-    phase_plot_with(ui, "compare_phase", 190.0, &curves, &opts);
-    ui.separator();
-    table(ui, run, &labels);
-    if forward {
-        Quantity::Forward
-    } else {
-        Quantity::Traction
-    }
-}
-
-/// Each run's Table-4 numbers side by side.
-fn table(ui: &mut Ui, run: &LiveRun, labels: &[String]) {
-    type Cell = fn(&crate::sim::PhaseStats) -> String;
-    let rows: [(Fl, Cell); 8] = [
-        (Fl::RowMean, |s| num(s.mean_n / 1e3, 3)),
-        (Fl::RowMax, |s| num(s.max_n / 1e3, 3)),
-        (Fl::RowMin, |s| num(s.min_n / 1e3, 3)),
-        (Fl::RowAmplitude, |s| num(s.amplitude_n / 1e3, 3)),
-        (Fl::RowAmplitudeOfMean, |s| num(s.amplitude_pct, 1)),
-        (Fl::RowPeriod, |s| num(s.period_s, 2)),
-        (Fl::RowLoops, |s| format!("{}", s.cycles)),
-        (Fl::RowDel, |s| num(s.del_n / 1e3, 3)),
-    ];
-    egui::Grid::new("compare_table")
-        .striped(true)
-        .num_columns(run.len() + 1)
-        .spacing([14.0, 3.0])
-        .show(ui, |ui| {
-            ui.strong(Fl::Table4.t());
-            for (i, l) in labels.iter().enumerate() {
-                let c = RunRole::of(run.sim_of(i).params()).colour();
-                ui.strong(RichText::new(l).color(c));
-            }
-            ui.end_row();
-            for (name, cell) in rows {
-                let r = ui.label(name.t());
-                if name == Fl::RowDel {
-                    r.on_hover_text(Fl::DelTip.t());
-                }
-                for i in 0..run.len() {
-                    let stats = run.run(i).avg.stats.as_ref();
-                    ui.label(stats.map_or(Fl::NoValue.t().into(), cell));
-                }
-                ui.end_row();
-            }
-        });
+/// A side's changes as the link writes them (`key:value,…`).
+fn side_text(c: &pair::Changes) -> String {
+    c.iter()
+        .map(|(k, v)| format!("{k}:{v}"))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// The Compare tab in the status: each direction's numbers and the verdict.
@@ -397,8 +221,12 @@ pub struct CompareStatus {
     pub verdict: String,
     /// Simulated time of the compare runs, s.
     pub sim_time_s: f64,
-    /// Steps of the down and the up run.
+    /// Steps of the down and the up run (or of A and B).
     pub steps: [u64; 2],
+    /// The two settings compared (each `key:value` pairs), null when the runs are the two
+    /// directions; `down` holds A's numbers and `up` B's then.
+    pub a: Option<String>,
+    pub b: Option<String>,
 }
 
 impl Tab for CompareView {
@@ -418,7 +246,9 @@ impl Tab for CompareView {
     fn own_controls(&self, _shared: &Shared) -> Vec<Control> {
         let on = self.show_baselines;
         let zoom = Control::tab_toggle(KEY, "zoom", Fl::Zoom.t(), Fl::ZoomTip.t(), self.zoom);
-        vec![
+        let back = self.pair.is_some().then(pair::back_control);
+        let mut out: Vec<Control> = back.into_iter().collect();
+        out.extend([
             zoom,
             Control::button(
                 format!("{KEY}-restart-both"),
@@ -432,8 +262,10 @@ impl Tab for CompareView {
                 Fl::Baselines.t(),
                 Fl::BaselinesTip.t(),
                 on,
-            ),
-        ]
+            )
+            .disabled_if(self.pair.is_some()),
+        ]);
+        out
     }
 
     fn decided(&self, run: Option<&LiveRun>) -> Option<(&'static str, String)> {
@@ -441,7 +273,7 @@ impl Tab for CompareView {
         let crate::sim::compare::Outcome::Pulls { winner, .. } = v.outcome else {
             return None;
         };
-        Some((winner.as_str(), verdict_text(&v)))
+        Some((winner.as_str(), words(&v, self.pair.is_some()).1))
     }
 
     fn on_action(&mut self, action: &Action, _params: &Params) -> Option<Reply> {
@@ -451,6 +283,14 @@ impl Tab for CompareView {
         if *id == "zoom" {
             self.zoom = arg.as_bool()?;
             return Some(Reply::default());
+        }
+        if *id == "pair-off" {
+            self.pair = None;
+            return Some(Reply {
+                restart: Some(pair::Ab::Back.t().into()),
+                write_url: true,
+                ..Reply::default()
+            });
         }
         if *id != "baselines" {
             return None;
@@ -465,7 +305,10 @@ impl Tab for CompareView {
     fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
         let run = run?;
         let v = live_verdict(run);
-        let verdict = v.english();
+        let verdict = match self.pair {
+            Some(_) => words(&v, true).1,
+            None => v.english(),
+        };
         let s = CompareStatus {
             quantity: v.quantity,
             plotted: self.plotted,
@@ -476,6 +319,8 @@ impl Tab for CompareView {
             verdict,
             sim_time_s: run.output().time_s,
             steps: [run.run(0).steps(), run.run(1).steps()],
+            a: self.pair.as_ref().map(|p| side_text(&p.a)),
+            b: self.pair.as_ref().map(|p| side_text(&p.b)),
         };
         serde_json::to_value(s).ok()
     }
@@ -484,7 +329,7 @@ impl Tab for CompareView {
         let Some(run) = run else {
             return Vec::new();
         };
-        let verdict = verdict_text(&live_verdict(run));
+        let verdict = words(&live_verdict(run), self.pair.is_some()).1;
         let mut out = vec![("verdict", Ax::Verdict.t().into(), verdict)];
         if let Some(same) = same_gusts(run) {
             out.push(("same-gusts", Ax::Wind.t().into(), same));
@@ -516,7 +361,66 @@ impl Tab for CompareView {
         self.controls.toggle(ui, shared);
     }
 
-    /// Both directions (not the baselines).
+    fn link(&self, params: &Params) -> String {
+        let link = crate::app::formats::permalink::with_view(
+            &crate::app::formats::permalink::to_permalink(params),
+            KEY,
+        );
+        match &self.pair {
+            Some(p) => format!("{link}&{}", p.link()),
+            None => link,
+        }
+    }
+
+    fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
+        let (mut a, mut b, mut named) = (String::new(), String::new(), false);
+        let kept: Vec<&str> = rest
+            .trim_start_matches('#')
+            .split('&')
+            .filter(|part| match part.trim().split_once('=') {
+                Some((pair::A_KEY, v)) => {
+                    a = crate::app::formats::permalink::percent_decode(v);
+                    named = true;
+                    false
+                }
+                Some((pair::B_KEY, v)) => {
+                    b = crate::app::formats::permalink::percent_decode(v);
+                    named = true;
+                    false
+                }
+                _ => true,
+            })
+            .collect();
+        let kept = format!("#{}", kept.join("&"));
+        *rest = kept;
+        // A link describes the whole tab: one without `a=`/`b=` compares the directions.
+        self.pair = None;
+        if !named {
+            return (Vec::new(), false);
+        }
+        match Pair::parse(&a, &b) {
+            Ok(p) => {
+                self.pair = Some(p);
+                (Vec::new(), true)
+            }
+            Err(e) => (
+                vec![format!("permalink: {e}; down against up compared instead")],
+                true,
+            ),
+        }
+    }
+
+    /// Reset All: the two directions again.
+    fn reset(&mut self) {
+        self.pair = None;
+    }
+
+    /// A lesson compares the directions.
+    fn lesson_setup(&mut self, _spot: Spot, _shows: bool, _params: &Params) {
+        self.pair = None;
+    }
+
+    /// Both directions (not the baselines), or A and B.
     fn logged_runs(&self) -> usize {
         2
     }
