@@ -97,6 +97,8 @@ pub enum LogAction {
     Show(bool),
     /// Fly row N (0-based) again from its link.
     Fly(usize),
+    /// Compare row N (0-based) with the settings now, on the Compare tab (A: the row, B: now).
+    Compare(usize),
     /// Remove row N (0-based).
     Remove(usize),
     /// Clear every row: false asks first, true clears; [`LogAction::KeepRows`] answers no.

@@ -183,3 +183,21 @@ fn the_text_layer_reads_every_row_and_offers_the_same_buttons() {
         }
     }
 }
+
+#[test]
+fn a_row_is_compared_with_the_settings_now_on_the_compare_tab() {
+    let mut h = flown("#wind.speed_ref_m_s=9", Lang::En);
+    h.state_mut().push_action(Action::Log(LogAction::Add));
+    h.state_mut()
+        .push_action(Action::Set("wind.speed_ref_m_s", serde_json::Value::from(7.0)));
+    h.state_mut().push_action(Action::Log(LogAction::Compare(0)));
+    h.run();
+    let app = h.state();
+    assert_eq!(app.tab(), "compare");
+    let c = &app.status_json()["compare"];
+    assert_eq!(c["a"], "wind.speed_ref_m_s:9.0", "A: the row");
+    assert_eq!(c["b"], "", "B: the settings now");
+    let run = app.live();
+    assert_eq!(run.sim_of(0).params().wind.speed_ref_m_s, 9.0);
+    assert_eq!(run.sim_of(1).params().wind.speed_ref_m_s, 7.0);
+}

@@ -21,6 +21,11 @@ crate::catalogue! {
         NotHere => "This tab records no runs: add runs on Flight, Compare or Towing.", "Cet onglet ne note aucun vol\u{a0}: ajoutez des vols sur Vol, Comparer ou Remorquage.";
         Fly => "Fly {n}", "Voler {n}";
         FlyTip => "Fly row {n} again from its link", "Refaire voler la ligne {n} depuis son lien";
+        Compare => "Compare {n}", "Comparer {n}";
+        CompareTip => "Compare row {n} (A) with the settings now (B) on the Compare tab, in lockstep",
+            "Comparer la ligne {n} (A) aux réglages actuels (B) dans l'onglet Comparer, en parallèle";
+        SameAsNow => "Row {n} has the settings flying now: change something to compare.",
+            "La ligne {n} a les réglages du vol actuel\u{a0}: changez quelque chose pour comparer.";
         Remove => "Remove {n}", "Retirer {n}";
         RemoveTip => "Remove row {n} from the log", "Retirer la ligne {n} du journal";
         Removed => "Row {n} removed from the class log.", "Ligne {n} retirée du journal de la classe.";

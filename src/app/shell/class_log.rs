@@ -18,6 +18,9 @@ use crate::app::i18n::num;
 use crate::app::tab::{Action, File, LogAction, LogFile, LogWindow, Shared};
 use egui::{RichText, Ui};
 
+/// Each row's buttons: Fly, Compare with now, Remove.
+const ROW_BUTTONS: usize = 3;
+
 /// Where the browser keeps the log (`kiteloop.` and this, in local storage).
 const STORE_KEY: &str = "log";
 
@@ -96,6 +99,7 @@ pub fn apply(
             }
         }
         LogAction::Fly(i) => return log.rows.get(i).map(|r| Action::OpenLink(r.link.clone())),
+        LogAction::Compare(i) => return log.rows.get(i).map(|r| compare_link(i, r, params)),
         LogAction::Remove(i) if i < log.rows.len() => {
             log.rows.remove(i);
             log.store();
@@ -113,6 +117,30 @@ pub fn apply(
         LogAction::Save(kind) => return Some(Action::Save(file(tabs, &log.rows, kind, lesson))),
     }
     None
+}
+
+/// The Compare tab's link that flies row `i` (A) against the settings `now` (B), or a
+/// message when they are the same.
+fn compare_link(i: usize, row: &LogRow, now: &crate::sim::Params) -> Action {
+    let params_only: Vec<&str> = row
+        .link
+        .split('&')
+        .filter(|e| {
+            let k = e.split('=').next().unwrap_or("");
+            k == crate::app::formats::permalink::PRESET_KEY || crate::sim::keys::spec(k).is_some()
+        })
+        .collect();
+    let (row_params, _) = crate::app::formats::permalink::parse_permalink(&params_only.join("&"));
+    let a: Vec<String> = crate::sim::keys::differing(&row_params, now)
+        .into_iter()
+        .map(|(k, v)| format!("{k}:{v}"))
+        .collect();
+    if a.is_empty() {
+        return Action::Flash(Lg::SameAsNow.fill(&[("n", &(i + 1))]));
+    }
+    let base = crate::app::formats::permalink::to_permalink(now);
+    let base = if base.is_empty() { String::new() } else { format!("{base}&") };
+    Action::OpenLink(format!("view=compare&{base}a={}&b=", a.join(",")))
 }
 
 /// The log as the file `kind`.
@@ -233,7 +261,7 @@ pub fn bar_controls(shared: &Shared, tabs: &Registry) -> Vec<Control> {
     out
 }
 
-/// The open window's buttons: per row Fly and Remove, then the files, Clear (or its
+/// The open window's buttons: per row Fly, Compare and Remove, then the files, Clear (or its
 /// question) and Close.
 pub fn window_controls(shared: &Shared) -> Vec<Control> {
     if shared.log_window == LogWindow::Closed {
@@ -247,6 +275,12 @@ pub fn window_controls(shared: &Shared) -> Vec<Control> {
             Lg::Fly.fill(&n),
             Lg::FlyTip.fill(&n),
             Action::Log(LogAction::Fly(i)),
+        ));
+        out.push(Control::button(
+            format!("log-compare-{}", i + 1),
+            Lg::Compare.fill(&n),
+            Lg::CompareTip.fill(&n),
+            Action::Log(LogAction::Compare(i)),
         ));
         out.push(Control::button(
             format!("log-remove-{}", i + 1),
@@ -358,7 +392,7 @@ pub fn window(ctx: &egui::Context, shared: &Shared, tabs: &Registry, actions: &m
         .default_width(max.x.min(900.0))
         .show(ctx, |ui| {
             let controls = window_controls(shared);
-            let (rows, rest) = controls.split_at(2 * shared.log.len());
+            let (rows, rest) = controls.split_at(ROW_BUTTONS * shared.log.len());
             if shared.log.is_empty() {
                 ui.label(Lg::Empty.t());
             } else {
@@ -375,7 +409,7 @@ pub fn window(ctx: &egui::Context, shared: &Shared, tabs: &Registry, actions: &m
     }
 }
 
-/// The rows as a striped grid, each after its Fly and Remove buttons (`buttons`, two a row).
+/// The rows as a striped grid, each after its buttons (`buttons`, [`ROW_BUTTONS`] a row).
 fn table(
     ui: &mut Ui,
     shared: &Shared,
@@ -391,14 +425,15 @@ fn table(
                 .striped(true)
                 .show(ui, |ui| {
                     // The buttons first: a wide table scrolls, and they stay in sight.
-                    ui.label("");
-                    ui.label("");
+                    for _ in 0..ROW_BUTTONS {
+                        ui.label("");
+                    }
                     for h in headings() {
                         ui.label(RichText::new(h).strong());
                     }
                     ui.end_row();
                     for (i, r) in shared.log.iter().enumerate() {
-                        for c in &buttons[2 * i..2 * i + 2] {
+                        for c in &buttons[ROW_BUTTONS * i..ROW_BUTTONS * (i + 1)] {
                             c.show(ui, actions);
                         }
                         for c in cells(tabs, i, r) {
