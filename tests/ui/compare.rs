@@ -215,3 +215,41 @@ fn off_downwind_compare_headline_plot_and_status_are_of_the_forward_pull() {
     }
     kiteloop::app::i18n::set_lang(Lang::En);
 }
+
+/// The phase plot lesson 5 is about lies wholly in sight below the sphere, its x axis (the
+/// phase ticks and title) and its y title included: on a laptop's 1280×720 (also a
+/// projector's 1920×1080 pixels with large text, the same points), on a 1920×1080-point
+/// screen (large text on from the start there), on a phone, in both languages, downwind and
+/// off it.
+#[test]
+fn the_compare_phase_plot_is_in_sight_down_to_its_x_axis_at_every_screen_size() {
+    use kiteloop::app::tabs::compare::CompareView;
+    use kiteloop::app::KiteApp;
+    for lang in Lang::ALL {
+        for hash in ["#view=compare", "#view=compare&wind.angle_deg=60"] {
+            for size in [[1280.0, 720.0], [1920.0, 1080.0], [390.0, 844.0]] {
+                let mut app = KiteApp::new_with_hash(hash);
+                app.advance_live(60_000);
+                app.set_running(false);
+                app.push_action(Action::SetLang(lang));
+                let mut h = egui_kittest::Harness::builder()
+                    .with_size(size)
+                    .with_max_steps(1)
+                    .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+                for _ in 0..4 {
+                    h.step();
+                }
+                let at = format!("{lang:?} {hash} at {size:?}");
+                let drawn = h.state().tab_of::<CompareView>().drawn;
+                let (plot, view) = (drawn.plot.unwrap(), drawn.view.unwrap());
+                let screen = h.ctx.content_rect();
+                assert!(
+                    view.contains_rect(plot.shrink(0.5)) && screen.contains_rect(plot),
+                    "{at}: the plot at {plot:?}, its view {view:?}, the screen {screen:?}"
+                );
+                assert!(plot.height() >= 150.0, "{at}: {plot:?}");
+            }
+        }
+    }
+    i18n::set_lang(Lang::En);
+}

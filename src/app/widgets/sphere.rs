@@ -173,7 +173,7 @@ pub fn flight_view(
     legends::traction_legend(&painter, rect, hi / 1e3, &pal);
     let flown = [s.params.path.direction];
     let sketch = (!s.show_forces).then_some((s.path, &flown[..]));
-    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m);
+    sketch_and_hint(ui, &painter, &pr, rect, sketch, &pal, &mut m);
     if let Some(b) = arrows_box {
         legends::force_legend(
             &painter,
@@ -220,16 +220,23 @@ fn paint_trail(
 }
 
 /// True if a sphere drawn in `rect` has room for the down-/up-loop sketch in its corner
-/// (a view that draws a shorter sphere shows [`sketch::row`] beside it instead).
+/// (a view that draws a shorter sphere shows [`sketch::row`] beside it instead): a view at
+/// least 300 points high, or one so much wider than high (a laptop's Compare) that the
+/// sphere, about 1.25 times as wide as the view is high, leaves the sketch its own room
+/// at its left.
 pub fn sketch_fits(rect: Rect) -> bool {
     let width = 2.0 * sketch::PANEL.x + sketch::GAP;
-    rect.width() >= width + 146.0 && rect.height() >= 300.0
+    let tall = rect.width() >= width + 146.0 && rect.height() >= 300.0;
+    let beside = rect.height() >= sketch::PANEL.y + 60.0
+        && rect.width() >= 1.25 * rect.height() + 2.0 * (width + 24.0);
+    tall || beside
 }
 
 /// The down-/up-loop sketch (of `sketch`: a path and the directions flown) in the top-left
 /// corner where it fits, and the hint in the bottom-right corner unless it would cover the
 /// ship or its label.
 fn sketch_and_hint(
+    ui: &Ui,
     painter: &Painter,
     pr: &Projector,
     rect: Rect,
@@ -251,6 +258,15 @@ fn sketch_and_hint(
                 pal,
             );
             m.add(0, Hit::Area(area), Fl::SketchHover.t());
+            // Named for assistive technology, as the sketch is beside a shorter sphere.
+            let named = ui.interact(
+                area,
+                ui.scope_id().with("sketch_inset"),
+                egui::Sense::hover(),
+            );
+            named.widget_info(|| {
+                egui::WidgetInfo::labeled(egui::Role::Image, true, Fl::SketchName.t())
+            });
         }
     }
     // The hint, where there is room beside the colour legend (at most 170 points wide).
@@ -343,7 +359,7 @@ pub fn compare_view(
         runs.iter().map(|r| marks::direction_of(r.path)).collect();
     flown.dedup();
     let sketch = runs.first().map(|r| (r.path, &flown[..]));
-    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m);
+    sketch_and_hint(ui, &painter, &pr, rect, sketch, &pal, &mut m);
     m.explain(&resp);
     resp
 }

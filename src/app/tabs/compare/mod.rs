@@ -50,6 +50,26 @@ pub struct CompareView {
     controls: ControlsPanel,
     /// What the phase plot drew in the last frame.
     plotted: Option<Quantity>,
+    /// Where the results were drawn in the last frame (the sphere leaves them room).
+    pub drawn: Drawn,
+}
+
+/// Where the results lay in the last frame, on screen: what the sphere above them leaves
+/// room for, so that the verdict and the phase plot down to its x axis are in sight.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Drawn {
+    /// From the top of the results to the bottom of the phase plot's x axis, points (0
+    /// before the first frame).
+    pub to_plot_end: f32,
+    /// The height of the down/up sketch's row in the results above the plot (0 where the
+    /// sketch was in the sphere's corner or below the plot).
+    pub sketch_row: f32,
+    /// The phase plot with its axes and their titles.
+    pub plot: Option<egui::Rect>,
+    /// The visible part of the results (the scroll area's viewport).
+    pub view: Option<egui::Rect>,
+    /// The sphere's view.
+    pub sphere: Option<egui::Rect>,
 }
 
 /// What a run of the compare set is, for its labels and colours.
@@ -92,6 +112,7 @@ impl CompareView {
             zoom: false,
             controls: ControlsPanel::default(),
             plotted: None,
+            drawn: Drawn::default(),
         }
     }
 
@@ -140,26 +161,64 @@ impl CompareView {
     /// The sphere on top (`share` of the height), the verdict, curves and table below.
     fn body(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, share: f32) {
         warnings_banner(ui, shared, actions);
-        // Leave room below for the verdict and the phase plot down to its x axis (about 380
-        // points) where the window is low; in a short window (a course page's 360×480 frame)
-        // the sphere keeps a third of the height, so the verdict stays in sight.
+        // Leave room below for the verdict and the phase plot down to its x axis, as high
+        // as they were drawn in the last frame (about 380 points before the first), where
+        // the window is low (a laptop, a projector's 1920×1080 with large text, which is
+        // 1280×720 points); the sphere keeps at least 30 % of the height (18 % on a phone),
+        // at most 180 points, so that in a short window (a course page's 360×480 frame) the
+        // verdict stays in sight.
         let avail = ui.available_height();
-        let least = (avail * 0.35).min(200.0);
-        let h = (avail * share).min(avail - 380.0).clamp(least, 520.0);
-        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        let least = (avail * if shared.narrow { 0.18 } else { 0.3 }).min(180.0);
+        // Without the sketch's row: whether the sketch fits in the sphere's corner depends on
+        // the sphere's height, which must not depend on where the sketch was drawn.
+        let need = match self.drawn.to_plot_end - self.drawn.sketch_row {
+            // The scroll area starts an item's spacing below the sphere and ends above the
+            // panel's margin: some 15 points besides the content.
+            x if x > 0.0 => x + 20.0,
+            _ => 380.0,
+        };
+        let width = ui.available_width();
+        let fit = |need: f32| (avail * share).min(avail - need).clamp(least, 520.0);
+        let mut h = fit(need);
+        let in_corner = sphere::sketch_fits(egui::Rect::from_min_size(
+            ui.cursor().min,
+            egui::vec2(width, h),
+        ));
+        if !in_corner && !shared.narrow {
+            h = fit(need + sketch::PANEL.y + ui.spacing().item_spacing.y);
+        }
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(width, h));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
         let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
         self.sphere(&mut child, rect, shared.run, anim_s);
         ui.advance_cursor_after_rect(rect);
         // A sphere too short for the down/up sketch in its corner (a phone, the lessons
         // open): the sketch follows the verdict, since lesson 5 points at it.
-        let sketch = !sphere::sketch_fits(rect);
+        let sketch = !in_corner;
         let out = egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
             .show(ui, |ui| {
-                results(ui, shared, actions, &mut self.zoom, sketch)
+                let top = ui.min_rect().top();
+                let plot_h = if shared.narrow {
+                    150.0
+                } else {
+                    (avail * 0.28).clamp(160.0, 190.0)
+                };
+                let (q, plot, row) = results(ui, shared, actions, (&mut self.zoom, plot_h), sketch);
+                (q, plot, plot.bottom() - top, row)
             });
-        self.plotted = Some(out.inner);
+        let (quantity, plot, to_end, sketch_row) = out.inner;
+        self.plotted = Some(quantity);
+        if (to_end - self.drawn.to_plot_end).abs() > 0.5 {
+            ui.ctx().request_repaint();
+        }
+        self.drawn = Drawn {
+            to_plot_end: to_end,
+            sketch_row,
+            plot: Some(plot),
+            view: Some(out.inner_rect),
+            sphere: Some(rect),
+        };
         for part in [RESULTS, GUSTS] {
             outline(ui, out.inner_rect, shared.highlight, Spot::Part(KEY, part));
         }
@@ -227,15 +286,17 @@ fn same_gusts(run: &LiveRun) -> Option<String> {
     gusty.then(|| Fl::SameGusts.fill(&[("i", &num(w.turbulence_intensity, 2)), ("seed", &w.seed)]))
 }
 
-/// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
-/// Returns the quantity the curves are of.
+/// Verdict, overlaid curves (the axis from 0 unless `zoom`, `plot_h` high) and the
+/// side-by-side table.
+/// Returns the quantity the curves are of, where the phase plot was drawn (its axes and
+/// their titles included) and the height of the sketch's row above it (0 if none).
 fn results(
     ui: &mut Ui,
     shared: &Shared,
     actions: &mut Vec<Action>,
-    zoom: &mut bool,
+    (zoom, plot_h): (&mut bool, f32),
     sketch: bool,
-) -> Quantity {
+) -> (Quantity, egui::Rect, f32) {
     let run = shared.run;
     let main_model = run.params().model;
     let v = live_verdict(run);
@@ -279,18 +340,30 @@ fn results(
             );
         }
     }
-    if sketch {
-        let flown = [Direction::Down, Direction::Up];
-        sketch::row(ui, &run.sim_of(0).path().angles, &flown);
-    }
-    Control::button(
-        format!("{KEY}-restart-both"),
-        Fl::RestartBoth.t().into(),
-        Ctl::RestartTip.t().into(),
-        Action::Restart,
-    )
-    .show(ui, actions);
-    ui.separator();
+    // On a phone the sketch and the restart button follow the plot, so that the plot, the
+    // lesson's, is in sight below the sphere with the verdict.
+    let sketch_and_restart = |ui: &mut Ui, actions: &mut Vec<Action>| {
+        let top = ui.cursor().top();
+        if sketch {
+            let flown = [Direction::Down, Direction::Up];
+            sketch::row(ui, &run.sim_of(0).path().angles, &flown);
+        }
+        let row = if sketch { ui.cursor().top() - top } else { 0.0 };
+        Control::button(
+            format!("{KEY}-restart-both"),
+            Fl::RestartBoth.t().into(),
+            Ctl::RestartTip.t().into(),
+            Action::Restart,
+        )
+        .show(ui, actions);
+        ui.separator();
+        row
+    };
+    let row = if shared.narrow {
+        0.0
+    } else {
+        sketch_and_restart(ui, actions)
+    };
     // The plot shows what the verdict compares: off downwind the forward pull (its loops'
     // spread is not kept, so no band), under the verdict's own words for it.
     let forward = v.quantity == Quantity::Forward;
@@ -331,14 +404,20 @@ fn results(
         here_colour: theme::Palette::of(ui).here,
         y_label,
     };
-    phase_plot_with(ui, "compare_phase", 190.0, &curves, &opts);
+    let top = ui.cursor().top();
+    phase_plot_with(ui, "compare_phase", plot_h, &curves, &opts);
+    let plot = egui::Rect::from_x_y_ranges(ui.min_rect().x_range(), top..=ui.min_rect().bottom());
     ui.separator();
+    if shared.narrow {
+        sketch_and_restart(ui, actions);
+    }
     table(ui, run, &labels);
-    if forward {
+    let quantity = if forward {
         Quantity::Forward
     } else {
         Quantity::Traction
-    }
+    };
+    (quantity, plot, row)
 }
 
 /// Each run's Table-4 numbers side by side.
