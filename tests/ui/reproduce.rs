@@ -239,3 +239,86 @@ fn the_reproduce_summary_is_worded_in_french() {
         assert!(!all.contains(english), "{english:?} in {all}");
     }
 }
+
+/// The Reproduce tab with a finished study of made-up runs, on a screen of `size` in `lang`.
+fn finished_study(lang: Lang, size: [f32; 2]) -> Harness<'static, KiteApp> {
+    use kiteloop::app::tabs::reproduce::{ReproduceView, Study, StudyDone};
+    let r = made_up(&[
+        ("centred", "down", "seed", 1805.0, 800.0),
+        ("centred", "up", "seed", 1800.0, 900.0),
+        ("centred", "down", "houska-diehl", 2900.0, 700.0),
+        ("centred", "up", "houska-diehl", 2950.0, 700.0),
+        ("off-centre", "down", "seed", 1650.0, 1000.0),
+        ("off-centre", "up", "seed", 1645.0, 1100.0),
+        ("off-centre", "down", "houska-diehl", 2700.0, 900.0),
+        ("off-centre", "up", "houska-diehl", 2720.0, 900.0),
+    ]);
+    let mut view = ReproduceView::default();
+    view.state = Study::Done(Box::new(StudyDone {
+        result: r,
+        paths: Vec::new(),
+        wall_s: 1.0,
+        base: Default::default(),
+    }));
+    let mut tabs = kiteloop::app::tabs::all();
+    let i = tabs.iter().position(|t| t.key() == "reproduce").unwrap();
+    tabs[i] = Box::new(view);
+    let mut app = KiteApp::with_tabs(tabs, "#view=reproduce");
+    app.set_running(false);
+    app.push_action(Action::SetLang(lang));
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    for _ in 0..3 {
+        h.step();
+    }
+    h
+}
+
+/// Table 4 keeps its last column, the DEL, inside the window at 1280×720 in both languages
+/// (the French headers are the longer).
+#[test]
+fn table_4_keeps_its_del_column_in_sight_at_1280_by_720() {
+    for lang in Lang::ALL {
+        let mut h = finished_study(lang, [1280.0, 720.0]);
+        h.get_by_label(Rp::NumbersSection.text_in(lang)).click();
+        for _ in 0..3 {
+            h.step();
+        }
+        let del = h.get_by_label(Rp::ColDel.text_in(lang)).rect();
+        assert!(
+            del.left() >= 0.0 && del.right() <= 1280.0 - 8.0,
+            "{lang:?}: the DEL column's header at {del:?}"
+        );
+    }
+    i18n::set_lang(Lang::En);
+}
+
+/// The flown paths' sphere frames the whole wind window, the ship with its label at the
+/// left and the zenith at the top, in its view on a laptop and on a phone.
+#[test]
+fn the_flown_paths_sphere_is_not_cut_at_its_view_s_edges() {
+    use egui::{pos2, vec2, Rect};
+    use kiteloop::app::tabs::reproduce::ReproduceView;
+    use kiteloop::app::widgets::projection::Projector;
+    use kiteloop::sim::physics::kite_position;
+    let view = ReproduceView::default();
+    let p = kiteloop::sim::Params::default();
+    let (r, h_a) = (p.cable.length_m, p.ship.attach_height_m);
+    for w in [700.0, 358.0] {
+        let rect = Rect::from_min_size(pos2(0.0, 0.0), vec2(w, w * 0.6));
+        let pr = Projector::new(view.camera(), rect, r, h_a);
+        let ship = pr.project(glam::DVec3::ZERO);
+        let zenith = pr.project(kite_position(r, h_a, 0.0, 0.0));
+        // The ship's label ("ship", "navire") ends 6 points left of it, about 40 wide.
+        assert!(
+            ship.x - 46.0 >= rect.left() && rect.contains(ship),
+            "{w}: the ship at {ship:?} in {rect:?}"
+        );
+        assert!(
+            zenith.y - 14.0 >= rect.top(),
+            "{w}: the zenith at {zenith:?} in {rect:?}"
+        );
+    }
+}

@@ -275,3 +275,85 @@ fn a_shown_answer_starts_at_its_heading_and_cuts_no_line_in_half() {
         }
     }
 }
+
+/// The shortcuts list on a screen 720 points high scrolls, and says so under its rows (the
+/// scroll bar always shown): the rows end below the window's bottom; on a screen high enough
+/// for all of them there is no such line. The Towing tab's left and right keys are listed.
+#[test]
+fn the_shortcuts_list_says_when_more_rows_are_below() {
+    use kiteloop::app::i18n::controls::Ctl;
+    use kiteloop::app::shell::shortcuts::more_below;
+    for (size, more) in [
+        ([1280.0, 720.0], true),
+        ([390.0, 844.0], true),
+        ([1280.0, 1600.0], false),
+    ] {
+        let mut h = crate::common::paused_at("", size);
+        h.key_press(egui::Key::Questionmark);
+        // The window grows to its rows over a few frames.
+        h.run_steps(30);
+        assert_eq!(more_below(&h.ctx), more, "{size:?}");
+        assert_eq!(
+            crate::common::shown(&h, Ctl::ScrollMore.t()),
+            more,
+            "{size:?}"
+        );
+        let closes: Vec<egui::Rect> = h.query_all_by_label("Close").map(|n| n.rect()).collect();
+        assert!(!closes.is_empty(), "{size:?}: no Close button");
+        for close in closes {
+            assert!(close.bottom() <= size[1], "{size:?}: Close at {close:?}");
+        }
+        assert!(h
+            .query_by_label("turn the wind 5° on Towing (click its view first)")
+            .is_some());
+    }
+}
+
+/// The README's embed example (`?embed=1`, Compare, in a frame of `EMBED_EXAMPLE` points):
+/// the sphere is at least 300 points across each way, and the verdict and the whole phase
+/// plot are in sight without scrolling.
+#[test]
+fn the_readme_s_embed_example_size_shows_a_large_sphere_and_the_whole_plot() {
+    use kiteloop::app::tabs::compare::CompareView;
+    let readme = include_str!("../../README.md");
+    let size = readme_embed_size(readme);
+    let mut app = KiteApp::new_with_hash("#view=compare&sim.discard_s=10");
+    app.set_embed(true);
+    app.set_running(false);
+    app.advance_live(45_000);
+    // The example's `lang=fr`: the longer words.
+    app.push_action(kiteloop::app::Action::SetLang(
+        kiteloop::app::i18n::Lang::Fr,
+    ));
+    let mut h = Harness::builder()
+        .with_size(size)
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    for _ in 0..4 {
+        h.step();
+    }
+    let drawn = h.state().tab_of::<CompareView>().drawn;
+    let sphere = drawn.sphere.expect("the sphere drawn");
+    assert!(
+        sphere.width().min(sphere.height()) >= 300.0,
+        "{size:?}: the sphere's view {sphere:?}"
+    );
+    let (plot, view) = (drawn.plot.unwrap(), drawn.view.unwrap());
+    assert!(
+        view.contains_rect(plot.shrink(0.5)),
+        "{size:?}: the plot {plot:?} in {view:?}"
+    );
+    kiteloop::app::i18n::set_lang(kiteloop::app::i18n::Lang::En);
+}
+
+/// The width and height of the README's `<iframe … ?embed=1…>` example.
+fn readme_embed_size(readme: &str) -> [f32; 2] {
+    let at = readme.find("?embed=1&").expect("the embed example");
+    let rest = &readme[at..];
+    let attr = |name: &str| -> f32 {
+        let k = rest.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
+        let end = rest[k..].find('"').unwrap();
+        rest[k..k + end].parse().unwrap()
+    };
+    [attr("width"), attr("height")]
+}

@@ -137,6 +137,7 @@ crate::catalogue! {
 
         // The keyboard shortcuts.
         Shortcuts => "Keyboard shortcuts", "Raccourcis clavier";
+        ScrollMore => "More below: scroll the list", "La suite plus bas\u{a0}: faites défiler la liste";
         ClickFirst => "Click the picture of the kite first, so the page gets the keys.",
             "Cliquez d'abord sur l'image du cerf-volant, pour que la page reçoive les touches.";
         Close => "Close", "Fermer";

@@ -263,9 +263,12 @@ pub fn overlay(ctx: &egui::Context, open: bool, tabs: &Registry, actions: &mut V
         return;
     }
     let mut still = true;
-    // Fits a phone: at most the screen's width less a margin, scrolling if too tall.
+    // Fits a phone: at most the screen's width less a margin; the rows scroll, with their
+    // scroll bar always shown and a line saying more follows, where the screen is too low.
     let screen = ctx.content_rect();
     let width = (screen.width() - 24.0).clamp(200.0, 560.0);
+    // Room for the title, the line above the rows, the line below them and Close.
+    let rows_height = (screen.height() - 280.0).max(120.0);
     egui::Window::new(Ctl::Shortcuts.t())
         .id(egui::Id::unique("shortcuts_window"))
         .open(&mut still)
@@ -273,38 +276,62 @@ pub fn overlay(ctx: &egui::Context, open: bool, tabs: &Registry, actions: &mut V
         .resizable(false)
         .default_width(width)
         .max_width(width)
-        .max_height(screen.height() - 80.0)
-        .vscroll(true)
+        .max_height(screen.height() - 40.0)
         .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
-        .show(ctx, |ui| list(ui, tabs, actions));
+        .show(ctx, |ui| list(ui, tabs, rows_height, actions));
     if !still {
         actions.push(Action::ShowShortcuts(false));
     }
 }
 
-fn list(ui: &mut Ui, tabs: &Registry, actions: &mut Vec<Action>) {
+/// The temporary memory that says whether the list's rows had more below them in sight.
+const MORE_ID: &str = "shortcuts_more_below";
+
+/// True when the shortcuts list drawn in the last frame had rows below the ones in sight
+/// (tests).
+pub fn more_below(ctx: &egui::Context) -> bool {
+    ctx.data(|d| d.get_temp(egui::Id::unique(MORE_ID)))
+        .unwrap_or(false)
+}
+
+fn list(ui: &mut Ui, tabs: &Registry, rows_height: f32, actions: &mut Vec<Action>) {
     ui.add(egui::Label::new(Ctl::ClickFirst.t()).wrap());
     ui.add_space(4.0);
     let what_width = (ui.available_width() - 110.0).max(120.0);
-    egui::Grid::new("shortcuts_grid")
-        .num_columns(2)
-        .striped(true)
-        .spacing([16.0, 4.0])
+    let out = egui::ScrollArea::vertical()
+        .id_salt("shortcuts_rows")
+        .max_height(rows_height)
+        .scroll_bar_visibility(egui::scroll_area::ScrollBarVisibility::AlwaysVisible)
         .show(ui, |ui| {
-            let rows = SHORTCUTS.iter().map(|s| (s.keys_text(), s.says.t()));
-            let tab_rows = tabs.iter().map(|t| {
-                let (key, says) = t.shortcut();
-                (key.name(), says)
-            });
-            for (keys, says) in rows.chain(tab_rows) {
-                ui.label(RichText::new(keys).strong().monospace());
-                ui.scope(|ui| {
-                    ui.set_max_width(what_width);
-                    ui.add(egui::Label::new(says).wrap());
+            egui::Grid::new("shortcuts_grid")
+                .num_columns(2)
+                .striped(true)
+                .spacing([16.0, 4.0])
+                .show(ui, |ui| {
+                    let rows = SHORTCUTS.iter().map(|s| (s.keys_text(), s.says.t()));
+                    let tab_rows = tabs.iter().map(|t| {
+                        let (key, says) = t.shortcut();
+                        (key.name(), says)
+                    });
+                    for (keys, says) in rows.chain(tab_rows) {
+                        ui.label(RichText::new(keys).strong().monospace());
+                        ui.scope(|ui| {
+                            ui.set_max_width(what_width);
+                            ui.add(egui::Label::new(says).wrap());
+                        });
+                        ui.end_row();
+                    }
                 });
-                ui.end_row();
-            }
         });
+    let hidden = out.content_size.y - out.state.clamped_offset().y - out.inner_rect.height();
+    // (a few points of the last row's spacing do not count)
+    let more = hidden > 10.0;
+    ui.ctx()
+        .data_mut(|d| d.insert_temp(egui::Id::unique(MORE_ID), more));
+    if more {
+        let colour = ui.visuals().hyperlink_color;
+        ui.label(RichText::new(Ctl::ScrollMore.t()).strong().color(colour));
+    }
     ui.add_space(4.0);
     if ui.button(Ctl::Close.t()).clicked() {
         actions.push(Action::ShowShortcuts(false));

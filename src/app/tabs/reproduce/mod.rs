@@ -62,7 +62,9 @@ impl Default for ReproduceView {
             camera: Camera {
                 yaw_deg: -20.0,
                 pitch_deg: 12.0,
-                zoom: 1.3,
+                // At 1 the whole wind window fits its view (Projector::new): more cut the
+                // sphere's top and left, the ship's label with them.
+                zoom: 1.0,
             },
             last_pass: 0,
         }
@@ -70,6 +72,11 @@ impl Default for ReproduceView {
 }
 
 impl ReproduceView {
+    /// The camera of the flown paths' sphere (tests: it frames the whole sphere).
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
     /// Start the eight runs on the paper's parameters. False (and the error shown) if
     /// they cannot start.
     pub fn start(&mut self) -> bool {

@@ -10,9 +10,11 @@ pub(super) fn results_table(ui: &mut Ui, r: &StudyResult) {
     egui::ScrollArea::horizontal()
         .id_salt("table4_scroll")
         .show(ui, |ui| {
+            // The headers and the cases wrap, so that the table keeps its last column, the
+            // DEL, in a laptop's width in French too (its headers are the longer).
             egui::Grid::new("table4")
                 .striped(true)
-                .spacing([14.0, 4.0])
+                .spacing([10.0, 4.0])
                 .show(ui, |ui| {
                     for h in [
                         Rp::ColCase.t(),
@@ -26,7 +28,7 @@ pub(super) fn results_table(ui: &mut Ui, r: &StudyResult) {
                         Rp::ColLoops.t(),
                         Rp::ColDel.t(),
                     ] {
-                        ui.strong(h);
+                        wrapped(ui, RichText::new(h).strong(), 96.0);
                     }
                     ui.end_row();
                     for c in &r.comparison {
@@ -35,7 +37,7 @@ pub(super) fn results_table(ui: &mut Ui, r: &StudyResult) {
                         };
                         let hd = r.run(&c.case, &c.direction, "houska-diehl");
                         let p = &c.published;
-                        ui.label(case_row(&c.case, &c.direction));
+                        wrapped(ui, RichText::new(case_row(&c.case, &c.direction)), 170.0);
                         let cell = |ui: &mut Ui, published: f64, sim: f64, dev: f64| {
                             ui.label(Rp::Cell.fill(&[
                                 ("published", &num(published, 3)),
@@ -83,6 +85,14 @@ pub(super) fn results_table(ui: &mut Ui, r: &StudyResult) {
         ("within", &within),
         ("n", &r.comparison.len()),
     ]));
+}
+
+/// A grid cell's text, wrapped at `width` points.
+fn wrapped(ui: &mut Ui, text: RichText, width: f32) {
+    ui.scope(|ui| {
+        ui.set_max_width(width);
+        ui.add(egui::Label::new(text).wrap());
+    });
 }
 
 pub(super) fn findings(ui: &mut Ui, r: &StudyResult) {
