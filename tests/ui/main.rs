@@ -4,7 +4,8 @@
 //!
 //! Where a test goes:
 //! - a tab's own behaviour, in both languages: the file named after the tab (`flight.rs`,
-//!   `compare.rs`, `explore.rs`, `towing.rs`, `reproduce.rs`);
+//!   `compare.rs`, `explore.rs`, `towing.rs` with its view from above in `towing_plan.rs`,
+//!   `reproduce.rs`);
 //! - what holds for every tab: iterate the registry (`KiteApp::tab_keys`), as `tabs.rs` and
 //!   `twins.rs` (every control egui draws has its text-layer twin) do, so a new tab is
 //!   tested for free (`dummy_tab.rs` shows it);
@@ -28,6 +29,7 @@ mod screens;
 mod shell;
 mod tabs;
 mod towing;
+mod towing_plan;
 mod twins;
 mod visual;
 mod wind;

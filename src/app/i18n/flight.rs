@@ -45,8 +45,8 @@ crate::catalogue! {
             "Le cerf-volant, coloré selon sa traction (l'échelle de la trace)\u{a0}; son anneau marque aussi «\u{a0}vous êtes ici\u{a0}» sur le graphique de phase.";
         HoverShip => "The ship: the kite's line is fixed to it at the attachment height.",
             "Le navire\u{a0}: la ligne du cerf-volant y est fixée à la hauteur d'attache.";
-        HoverWind => "The true wind the ship feels at the reference height (wind and ship speed together); in gusts its length and speed follow the gust the kite meets now.",
-            "Le vent que ressent le navire à la hauteur de référence (le vent et la vitesse du navire ensemble)\u{a0}; par rafales, sa longueur et sa vitesse suivent la rafale que rencontre le cerf-volant.";
+        HoverWind => "The apparent wind the ship feels at the reference height: the true wind and the ship's own motion together (the true wind itself when the ship is at rest); in gusts its length and speed follow the gust the kite meets now.",
+            "Le vent apparent que ressent le navire à la hauteur de référence\u{a0}: le vent réel et le mouvement du navire ensemble (le vent réel lui-même quand le navire est à l'arrêt)\u{a0}; par rafales, sa longueur et sa vitesse suivent la rafale que rencontre le cerf-volant.";
         HoverChevron => "Arrowheads: the way the kite flies round the figure-eight.",
             "Pointes de flèche\u{a0}: le sens dans lequel le cerf-volant parcourt le huit.";
         HoverTrail => "The kite's trail over the last seconds, coloured by traction.",

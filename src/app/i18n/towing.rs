@@ -41,6 +41,10 @@ crate::catalogue! {
         PlanHint => "drag the wind arrow's round handle to turn the wind · left and right arrow keys: 5° (after a click on the view)",
             "faites glisser la poignée ronde de la flèche du vent pour tourner le vent · flèches gauche et droite\u{a0}: 5° (après un clic sur la vue)";
         Course => "course", "route";
+        HoverTrueWind => "The true wind: the wind over the sea at the reference height, from where its round handle is; drag the handle to turn it.",
+            "Le vent réel\u{a0}: le vent sur la mer à la hauteur de référence, venant de sa poignée ronde\u{a0}; faites glisser la poignée pour le tourner.";
+        HoverApparent => "The apparent wind: the wind the moving ship feels, the true wind and the ship's own head wind together, at the height of the figure's centre.",
+            "Le vent apparent\u{a0}: le vent que ressent le navire en marche, le vent réel et le vent de face dû à sa vitesse ensemble, à la hauteur du centre de la figure.";
         TrueWind => "true wind {speed} m/s", "vent réel {speed} m/s";
         ApparentWind => "apparent wind {speed} m/s", "vent apparent {speed} m/s";
         ApparentSame => "apparent = true wind (the ship is at rest)", "vent apparent = vent réel (le navire est à l'arrêt)";
@@ -106,8 +110,8 @@ crate::catalogue! {
             "angle du vent {deg}°, {dir}\u{a0}: vers l'avant {fwd}, sur le côté {side}, tension {t}{place}. Cliquez pour le faire voler.";
         Placement => "; figure {off}° from the apparent wind", "\u{a0}; huit à {off}° du vent apparent";
         Now => "now {deg}°", "maintenant {deg}°";
-        Axes => "around: the wind angle δ, where the wind comes from as seen from the ship (0° from behind at the bottom, 90° from starboard on the right, 180° from ahead at the top); outward: the mean forward pull, rings in kN, the bold ring 0 kN",
-            "autour\u{a0}: l'angle du vent δ, d'où vient le vent vu du navire (0° de l'arrière en bas, 90° de tribord à droite, 180° de l'avant en haut)\u{a0}; vers l'extérieur\u{a0}: la traction moyenne vers l'avant, cercles en kN, le cercle épais à 0 kN";
+        Axes => "around: the wind angle δ, where the wind comes from as seen from the ship (0° from behind at the bottom, 90° from starboard on the right, 180° from ahead at the top; with the wind from port, the port half on the left, its angles negative, as the view from above draws it); outward: the mean forward pull, rings in kN, the bold ring 0 kN",
+            "autour\u{a0}: l'angle du vent δ, d'où vient le vent vu du navire (0° de l'arrière en bas, 90° de tribord à droite, 180° de l'avant en haut\u{a0}; avec le vent de bâbord, la moitié bâbord à gauche, ses angles négatifs, comme la vue de dessus le dessine)\u{a0}; vers l'extérieur\u{a0}: la traction moyenne vers l'avant, cercles en kN, le cercle épais à 0 kN";
         Legend => "× no flight", "× pas de vol";
         PolarName => "Polar diagram of the mean forward pull against the wind angle; the table below lists its points",
             "Diagramme polaire de la traction moyenne vers l'avant selon l'angle du vent\u{a0}; le tableau ci-dessous en donne les points";

@@ -84,6 +84,10 @@ pub struct TowingView {
     pub wind: matrix_ui::WindChoice,
     /// A link asked for the matrix (`matrix=on`), until its parameters are known.
     linked_matrix: bool,
+    /// In two columns, the height the left one drew besides the view from above down to
+    /// the end of the pull's readouts and their footnotes in the last frame, points (0
+    /// before): the view leaves them room.
+    beside_plan: f32,
 }
 
 /// The kites and ships of published systems (the core's presets), the one flown pressed:
@@ -510,13 +514,29 @@ impl Tab for TowingView {
             let h = ui.available_height();
             if w >= TWO_COLUMNS && !shared.narrow {
                 ui.columns(2, |cols| {
-                    let plan_h = (h * 0.55).min(cols[0].available_width()).max(240.0);
+                    // The view as large as the column allows, less the room of the
+                    // readouts below it, so that their last footnote is not cut.
+                    let beside = if self.beside_plan > 0.0 {
+                        self.beside_plan + 12.0
+                    } else {
+                        320.0
+                    };
+                    let plan_h = (h * 0.55)
+                        .min(cols[0].available_width())
+                        .min(h - beside)
+                        .max(240.0);
                     egui::ScrollArea::vertical()
                         .id_salt("towing_left")
                         .show(&mut cols[0], |ui| {
+                            let top = ui.min_rect().top();
                             self.plan(ui, shared, actions, plan_h);
                             ui.separator();
                             readouts(ui, shared.run);
+                            let beside = ui.min_rect().bottom() - top - plan_h;
+                            if (beside - self.beside_plan).abs() > 0.5 {
+                                self.beside_plan = beside;
+                                ui.ctx().request_repaint();
+                            }
                             ui.separator();
                             self.ship_part(ui, shared, actions);
                         });

@@ -118,25 +118,91 @@ fn arrow(painter: &egui::Painter, from: Pos2, to: Pos2, width: f32, colour: Colo
     ));
 }
 
-/// A label with a backing plate, anchored at `at`.
-fn label(
-    painter: &egui::Painter,
-    at: Pos2,
-    align: Align2,
-    text: &str,
-    colour: Color32,
-    pal: &Palette,
-) {
-    let galley = painter.layout_no_wrap(text.to_string(), FontId::proportional(13.0), colour);
-    let mut r = align.anchor_size(at, galley.size()).expand(2.0);
-    // Kept inside the view: a label near its edge slides in rather than being cut.
-    let b = painter.clip_rect().shrink(2.0);
-    r = r.translate(vec2(
-        (b.left() - r.left()).max(0.0) + (b.right() - r.right()).min(0.0),
-        (b.top() - r.top()).max(0.0) + (b.bottom() - r.bottom()).min(0.0),
-    ));
-    painter.rect_filled(r, 3.0, pal.plate);
-    painter.galley(r.min + vec2(2.0, 2.0), galley, colour);
+/// The view's labels, each on a backing plate, placed one after another so that none
+/// covers another or is cut by the view's edge: a label that would overlap one placed before
+/// it moves, a few points at a time, along its own direction away from what it names, else
+/// across it, until it is clear. The last frame's are kept for the tests
+/// ([`placed_labels`]).
+struct Labels {
+    placed: Vec<(String, Rect)>,
+    /// What no label may cover either: the wind arrow's handle, the ship.
+    keep_clear: Vec<Rect>,
+    bounds: Rect,
+    /// Where the view's labels are looked up by the tests.
+    id: egui::Id,
+}
+
+/// The temporary memory the view's labels are kept in, for [`placed_labels`].
+const LABELS_ID: &str = "towing_plan_labels";
+
+/// The text and rect of each label the view from above drew in the last frame (tests: no
+/// two overlap).
+pub fn placed_labels(ctx: &egui::Context) -> Vec<(String, Rect)> {
+    ctx.data(|d| d.get_temp(egui::Id::unique(LABELS_ID)))
+        .unwrap_or_default()
+}
+
+impl Labels {
+    fn new(painter: &egui::Painter) -> Self {
+        Self {
+            placed: Vec::new(),
+            keep_clear: Vec::new(),
+            bounds: painter.clip_rect().shrink(2.0),
+            id: egui::Id::unique(LABELS_ID),
+        }
+    }
+
+    /// `r` moved inside the view, where it would stick out.
+    fn inside(&self, r: Rect) -> Rect {
+        let b = self.bounds;
+        r.translate(vec2(
+            (b.left() - r.left()).max(0.0) + (b.right() - r.right()).min(0.0),
+            (b.top() - r.top()).max(0.0) + (b.bottom() - r.bottom()).min(0.0),
+        ))
+    }
+
+    fn clear(&self, r: Rect) -> bool {
+        let placed = self.placed.iter().map(|(_, q)| q);
+        placed.chain(&self.keep_clear).all(|q| !q.intersects(r))
+    }
+
+    /// A label anchored at `at`, moved along `away` (or across it) if it would cover one
+    /// placed before.
+    #[allow(clippy::too_many_arguments)]
+    fn add(
+        &mut self,
+        painter: &egui::Painter,
+        (at, align, away): (Pos2, Align2, Vec2),
+        text: &str,
+        size: f32,
+        colour: Color32,
+        pal: &Palette,
+    ) {
+        let galley = painter.layout_no_wrap(text.to_string(), FontId::proportional(size), colour);
+        let first = self.inside(align.anchor_size(at, galley.size()).expand(2.0));
+        let away = if away.length() > 0.0 {
+            away.normalized()
+        } else {
+            vec2(0.0, 1.0)
+        };
+        let across = vec2(-away.y, away.x);
+        let r = (0..60)
+            .flat_map(|k| {
+                let d = 3.0 * k as f32;
+                [away * d, across * d, -across * d, -away * d]
+            })
+            .map(|v| self.inside(first.translate(v)))
+            .find(|r| self.clear(*r))
+            .unwrap_or(first);
+        painter.rect_filled(r, 3.0, pal.plate);
+        painter.galley(r.min + vec2(2.0, 2.0), galley, colour);
+        self.placed.push((text.to_string(), r));
+    }
+
+    /// Keep this frame's labels for [`placed_labels`].
+    fn keep(self, ctx: &egui::Context) {
+        ctx.data_mut(|d| d.insert_temp(self.id, self.placed));
+    }
 }
 
 /// Draw the view into `rect` and take its input; a new wind angle is queued as one
@@ -175,17 +241,6 @@ pub fn plan_view(
         let rr = g.radius * k as f32 / 4.0;
         let stroke = Stroke::new(if k == 4 { 1.2 } else { 0.8 }, pal.grid_strong);
         painter.circle_stroke(g.c, rr, stroke);
-        if k % 2 == 0 {
-            let m = p.cable.length_m * k as f64 / 4.0;
-            let at = g.c + across * rr + vec2(3.0, 1.0);
-            painter.text(
-                at,
-                Align2::LEFT_TOP,
-                Tw::Ring.fill(&[("m", &num(m, 0))]),
-                FontId::proportional(11.0),
-                pal.text,
-            );
-        }
     }
     // The course, dashed ahead of the bow.
     let top = pos2(g.c.x, rect.top() + 18.0);
@@ -195,13 +250,6 @@ pub fn plan_view(
         6.0,
         4.0,
     ));
-    painter.text(
-        top + vec2(4.0, -2.0),
-        Align2::LEFT_CENTER,
-        Tw::Course.t(),
-        FontId::proportional(12.0),
-        pal.text,
-    );
     // The kite's track on the sea and the line to the kite.
     let pts: Vec<Pos2> = scene
         .trail
@@ -244,19 +292,40 @@ pub fn plan_view(
         crate::app::i18n::flight::Fl::HoverShip.t(),
     );
 
-    let gust = crate::sim::turbulence::gust_ratio(p, scene.out);
-    paint_winds(&painter, &g, (p, gust), shown, &pal, &mut marks);
-    paint_pull(&painter, &g, scene.out, &pal);
+    // The labels, the most needed first: a later one gives way to an earlier one.
+    let mut labels = Labels::new(&painter);
+    let handle = g.handle(shown);
+    labels.keep_clear = vec![
+        Rect::from_center_size(handle, Vec2::splat(22.0)),
+        Rect::from_center_size(g.c + vec2(0.0, -0.3 * s), vec2(1.4 * s, 3.8 * s)),
+    ];
     if let Some(h) = drag.held_deg {
-        label(
-            &painter,
-            rect.center_bottom() - vec2(0.0, 8.0),
-            Align2::CENTER_BOTTOM,
-            &Tw::Held.fill(&[("deg", &num(h, 0))]),
-            pal.wind,
-            &pal,
-        );
+        let at = rect.center_bottom() - vec2(0.0, 8.0);
+        let held = Tw::Held.fill(&[("deg", &num(h, 0))]);
+        let place = (at, Align2::CENTER_BOTTOM, vec2(0.0, -1.0));
+        labels.add(&painter, place, &held, 13.0, pal.wind, &pal);
     }
+    let gust = crate::sim::turbulence::gust_ratio(p, scene.out);
+    paint_winds(
+        &painter,
+        &g,
+        (p, gust),
+        shown,
+        (&pal, &mut marks),
+        &mut labels,
+    );
+    paint_pull(&painter, &g, scene.out, &pal, &mut labels);
+    let course = (top + vec2(4.0, -2.0), Align2::LEFT_CENTER, vec2(1.0, 0.0));
+    labels.add(&painter, course, Tw::Course.t(), 12.0, pal.text, &pal);
+    // The distance rings, every half line's length, across the wind from the ship.
+    for k in [2, 4] {
+        let rr = g.radius * k as f32 / 4.0;
+        let m = p.cable.length_m * k as f64 / 4.0;
+        let at = (g.c + across * rr + vec2(3.0, 1.0), Align2::LEFT_TOP, across);
+        let ring = Tw::Ring.fill(&[("m", &num(m, 0))]);
+        labels.add(&painter, at, &ring, 11.0, pal.text, &pal);
+    }
+    labels.keep(ui.ctx());
     if resp.has_focus() {
         painter.rect_stroke(
             rect.shrink(1.0),
@@ -337,8 +406,8 @@ fn paint_winds(
     g: &Geometry,
     (p, gust): (&Params, f64),
     angle: f64,
-    pal: &Palette,
-    marks: &mut Marks,
+    (pal, marks): (&Palette, &mut Marks),
+    labels: &mut Labels,
 ) {
     let d = angle.to_radians();
     let w = p.wind.speed_ref_m_s * gust;
@@ -349,19 +418,9 @@ fn paint_winds(
     painter.circle_stroke(tail, 9.0, Stroke::new(1.5, pal.text));
     let out = (tail - g.c).normalized();
     let text = Tw::TrueWind.fill(&[("speed", &num(w, 1))]);
-    label(
-        painter,
-        tail + out * 14.0,
-        anchor_for(out),
-        &text,
-        pal.wind,
-        pal,
-    );
-    marks.add(
-        1,
-        Hit::Line(vec![tail, head]),
-        crate::app::i18n::flight::Fl::HoverWind.t(),
-    );
+    let place = (tail + out * 14.0, anchor_for(out), out);
+    labels.add(painter, place, &text, 13.0, pal.wind, pal);
+    marks.add(1, Hit::Line(vec![tail, head]), Tw::HoverTrueWind.t());
     // The apparent wind at the ship: the true wind less the ship's own motion (eq. 7), both
     // at the height of the figure's centre, where the placement's reference takes it (the
     // wind there is not w_0 at h_0, and the apparent wind's direction depends on it).
@@ -371,14 +430,8 @@ fn paint_winds(
     let colour = pal.forces[5];
     if p.ship.speed_m_s == 0.0 {
         let below = tail + out * 14.0 + vec2(0.0, 18.0);
-        label(
-            painter,
-            below,
-            anchor_for(out),
-            Tw::ApparentSame.t(),
-            colour,
-            pal,
-        );
+        let place = (below, anchor_for(out), vec2(0.0, 1.0));
+        labels.add(painter, place, Tw::ApparentSame.t(), 13.0, colour, pal);
         return;
     }
     if a < 1e-9 || w_h <= 0.0 {
@@ -389,6 +442,7 @@ fn paint_winds(
     let a_head = g.c + u * (head - g.c).length();
     let a_tail = a_head + u * len;
     arrow(painter, a_tail, a_head, 3.0, colour);
+    marks.add(1, Hit::Line(vec![a_tail, a_head]), Tw::HoverApparent.t());
     let text = Tw::ApparentWind.fill(&[("speed", &num(a, 1))]);
     // Beside the middle of its arrow, on the side away from the true wind's: inside the
     // line's ring, clear of the true wind's label beyond the handle and of the rings' labels.
@@ -396,14 +450,12 @@ fn paint_winds(
     if side.dot(out) > 0.0 {
         side = -side;
     }
-    label(
-        painter,
+    let place = (
         a_head + u * (len / 2.0) + side * 10.0,
         anchor_for(side),
-        &text,
-        colour,
-        pal,
+        side,
     );
+    labels.add(painter, place, &text, 13.0, colour, pal);
 }
 
 /// The screen direction across the wind at wind angle `angle_deg` in which the distance
@@ -443,7 +495,13 @@ fn anchor_for(u: Vec2) -> Align2 {
 }
 
 /// The line's pull at the ship now: forward along the course and sideways, labelled in kN.
-fn paint_pull(painter: &egui::Painter, g: &Geometry, o: &StepOutput, pal: &Palette) {
+fn paint_pull(
+    painter: &egui::Painter,
+    g: &Geometry,
+    o: &StepOutput,
+    pal: &Palette,
+    labels: &mut Labels,
+) {
     let k = g.radius / FORCE_FULL_N as f32;
     let fwd = Geometry::dir(o.forward_n, 0.0) * k;
     let side = Geometry::dir(0.0, o.side_n) * k;
@@ -456,7 +514,9 @@ fn paint_pull(painter: &egui::Painter, g: &Geometry, o: &StepOutput, pal: &Palet
     } else {
         Align2::LEFT_TOP
     };
-    label(painter, g.c + fwd + vec2(6.0, 0.0), fa, &f, cf, pal);
+    let up = if o.forward_n >= 0.0 { -1.0 } else { 1.0 };
+    let place = (g.c + fwd + vec2(6.0, 0.0), fa, vec2(0.0, up));
+    labels.add(painter, place, &f, 13.0, cf, pal);
     let s = if o.side_n >= 0.0 {
         Tw::ToPort.fill(&[("kn", &kn(o.side_n))])
     } else {
@@ -467,7 +527,9 @@ fn paint_pull(painter: &egui::Painter, g: &Geometry, o: &StepOutput, pal: &Palet
     } else {
         Align2::LEFT_TOP
     };
-    label(painter, g.c + side + vec2(0.0, 8.0), sa, &s, cs, pal);
+    let out = if o.side_n >= 0.0 { -1.0 } else { 1.0 };
+    let place = (g.c + side + vec2(0.0, 8.0), sa, vec2(out, 0.5));
+    labels.add(painter, place, &s, 13.0, cs, pal);
 }
 
 #[cfg(test)]

@@ -2,8 +2,10 @@
 //! comes from seen from the ship (from behind at the bottom, from starboard on the right);
 //! outward, the mean forward pull, with labelled rings in kN. Down-loops and up-loops are
 //! two curves; an angle at which nothing flew is a cross on the outer ring, never a point
-//! at 0. The polar is mirror-symmetric (tests/towing.rs), so one half shows all of it. A
-//! click on a point, or its button in the table below, flies that angle and direction.
+//! at 0. The polar is mirror-symmetric (tests/towing.rs), so one half shows all of it: the
+//! starboard half, or, while the wind blows from port (δ < 0), the port half on the left,
+//! as the view from above draws that wind, its angles negative. A click on a point, or its
+//! button in the table below, flies that angle and direction.
 
 use crate::app::i18n::common::Common;
 use crate::app::i18n::towing::Tw;
@@ -36,10 +38,10 @@ pub fn fly(row: &PolarRow, best_key: Option<&'static str>) -> Action {
     Action::SetMany(set, why)
 }
 
-/// A row's hover text.
-fn point_text(r: &PolarRow) -> String {
+/// A row's hover text, its angle on the side of the wind now (`side` −1: from port).
+fn point_text(r: &PolarRow, side: f64) -> String {
     let dir = Common::direction(r.direction);
-    let deg = num(r.wind_angle_deg, 0);
+    let deg = num(side * r.wind_angle_deg, 0);
     if !r.flew {
         return Tw::NoFlightTip.fill(&[("deg", &deg), ("dir", &dir)]);
     }
@@ -74,8 +76,38 @@ pub fn height_for_width(w: f32) -> f32 {
     2.0 * ((w - LEFT - RIGHT).max(40.0) + V_MARGIN)
 }
 
+/// Which half of the polar the wind angle `now_deg` is drawn in: 1 the starboard half (on
+/// the right), −1 the port half (on the left, while the wind blows from port).
+pub fn side_of(now_deg: f64) -> f64 {
+    if now_deg < 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
+/// The polar's centre (the ship) in `rect` while the wind angle is `now_deg`: the spine at
+/// the left for the starboard half, at the right for the port half.
+fn centre_in(rect: Rect, now_deg: f64) -> Pos2 {
+    if side_of(now_deg) > 0.0 {
+        pos2(rect.left() + LEFT, rect.center().y)
+    } else {
+        pos2(rect.right() - LEFT, rect.center().y)
+    }
+}
+
+/// The screen point of wind angle `delta_deg` at `share` of the outer ring's radius, in a
+/// polar drawn in `rect` while the wind angle is `now_deg`: from behind at the bottom, from
+/// the side the wind now blows from (starboard on the right, port on the left), as the view
+/// from above draws it.
+pub fn point_at(rect: Rect, now_deg: f64, delta_deg: f64, share: f64) -> Pos2 {
+    let a = delta_deg.abs().to_radians() as f32;
+    let side = side_of(now_deg) as f32;
+    centre_in(rect, now_deg) + vec2(side * a.sin(), a.cos()) * radius_in(rect) * share as f32
+}
+
 /// Draw the polar of `rows` into `rect`, with the angle flying now marked; a click on a
-/// point queues its flight.
+/// point queues its flight (on the side the wind blows from now).
 pub fn polar_plot(
     ui: &mut Ui,
     rect: Rect,
@@ -94,12 +126,16 @@ pub fn polar_plot(
             .filter_map(|r| r.forward_mean_n)
             .map(|f| f / 1e3),
     );
-    let radius = radius_in(rect);
-    let c = pos2(rect.left() + LEFT, rect.center().y);
-    // δ (0: wind from behind, at the bottom) to a screen point: from starboard on the right.
-    let at = |delta: f64, share: f64| {
-        let a = delta.abs().to_radians() as f32;
-        c + vec2(a.sin(), a.cos()) * radius * share as f32
+    let now = p.wind.angle_deg;
+    let side = side_of(now);
+    let c = centre_in(rect, now);
+    // δ (0: wind from behind, at the bottom) to a screen point, on the wind's side.
+    let at = |delta: f64, share: f64| point_at(rect, now, delta, share);
+    // The spine's labels beyond it, away from the half disc.
+    let (spine_dx, spine_align) = if side > 0.0 {
+        (-4.0, Align2::RIGHT_CENTER)
+    } else {
+        (4.0, Align2::LEFT_CENTER)
     };
     // Rings, each labelled with its force at the top of the spine.
     for f in rings.forces() {
@@ -112,8 +148,8 @@ pub fn polar_plot(
         };
         painter.add(Shape::line(pts, stroke));
         painter.text(
-            at(180.0, share) + vec2(-4.0, 0.0),
-            Align2::RIGHT_CENTER,
+            at(180.0, share) + vec2(spine_dx, 0.0),
+            spine_align,
             format!("{} kN", num(f, decimals(rings.step))),
             font.clone(),
             pal.text,
@@ -121,7 +157,6 @@ pub fn polar_plot(
     }
     // Spokes every 30°, labelled with the wind angle beyond the outer ring (not where the
     // angle flying now is labelled); 0° and 180° beside the spine's ring labels.
-    let now = p.wind.angle_deg;
     for k in 0..=6 {
         let d = 30.0 * k as f64;
         painter.line_segment([c, at(d, 1.0)], Stroke::new(0.6, pal.grid));
@@ -130,11 +165,15 @@ pub fn polar_plot(
         }
         let u = (at(d, 1.0) - c).normalized();
         let (q, align) = if k == 0 || k == 6 {
-            (at(d, 1.0) + u * 10.0 + vec2(6.0, 0.0), Align2::LEFT_CENTER)
+            (
+                at(d, 1.0) + u * 10.0 - vec2(spine_dx * 1.5, 0.0),
+                spine_align.flipped_x(),
+            )
         } else {
             (at(d, 1.0) + u * 14.0, Align2::CENTER_CENTER)
         };
-        painter.text(q, align, format!("{}°", num(d, 0)), font.clone(), pal.text);
+        let deg = format!("{}°", num(side * d, 0));
+        painter.text(q, align, deg, font.clone(), pal.text);
     }
     // The ship at the centre, bow up.
     let s = 7.0;
@@ -178,7 +217,7 @@ pub fn polar_plot(
                     let q = at(r.wind_angle_deg, rings.share(fw / 1e3));
                     run.push(q);
                     picks.push((q, r));
-                    marks.add(0, Hit::Point(q, 4.0), point_text(r));
+                    marks.add(0, Hit::Point(q, 4.0), point_text(r, side));
                 }
                 None => {
                     if run.len() > 1 {
@@ -193,7 +232,7 @@ pub fn polar_plot(
                     let st = Stroke::new(2.0, colour);
                     painter.line_segment([q + vec2(-e, -e), q + vec2(e, e)], st);
                     painter.line_segment([q + vec2(-e, e), q + vec2(e, -e)], st);
-                    marks.add(0, Hit::Point(q, e), point_text(r));
+                    marks.add(0, Hit::Point(q, e), point_text(r, side));
                 }
             }
         }
@@ -208,7 +247,12 @@ pub fn polar_plot(
             }
         }
     }
-    // The key, top left.
+    // The key, in the top corner the half disc leaves free.
+    let (key_x, key_align) = if side > 0.0 {
+        (rect.right() - 4.0, Align2::RIGHT_TOP)
+    } else {
+        (rect.left() + 4.0, Align2::LEFT_TOP)
+    };
     let mut y = rect.top() + 4.0;
     for (name, colour) in [
         (Common::DirDown.t(), theme::ink(theme::DIRECTION_DOWN)),
@@ -216,8 +260,8 @@ pub fn polar_plot(
         (Tw::Legend.t(), pal.text),
     ] {
         painter.text(
-            pos2(rect.right() - 4.0, y),
-            Align2::RIGHT_TOP,
+            pos2(key_x, y),
+            key_align,
             name,
             FontId::proportional(12.0),
             colour,
@@ -233,7 +277,11 @@ pub fn polar_plot(
                 .min_by(|a, b| a.0.total_cmp(&b.0))
         });
         if let Some((_, r)) = hit {
-            actions.push(fly(r, best_key));
+            let mirrored = PolarRow {
+                wind_angle_deg: side * r.wind_angle_deg,
+                ..(*r).clone()
+            };
+            actions.push(fly(&mirrored, best_key));
         }
     }
     marks.explain(&resp);
