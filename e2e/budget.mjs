@@ -29,7 +29,7 @@ export function registerBudgetTests(deps) {
 
   /** A fresh visit (no cache, no service worker) at `cpu`× over the throttled network. */
   async function visit(browser, baseUrl, cpu, hash) {
-    const context = await browser.newContext({ viewport: DESKTOP, deviceScaleFactor: 1 });
+    const context = await browser.newContext({ colorScheme: 'dark', viewport: DESKTOP, deviceScaleFactor: 1 });
     const page = await context.newPage();
     const problems = [];
     page.on('pageerror', (e) => problems.push(`page error: ${e}`));

@@ -114,7 +114,7 @@ function log(...args) {
  * `await p.finish()` at the end of the test to assert that nothing went wrong.
  */
 async function openPage(browser, baseUrl, { hash = '', query = '', viewport = DESKTOP, label = 'page', status = '#kite-status' } = {}) {
-  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  const context = await browser.newContext({ colorScheme: 'dark', viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const problems = [];
   const consoleLines = [];

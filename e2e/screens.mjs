@@ -97,9 +97,9 @@ export function registerScreenTests({ test, assert, openPage, log, OUT, CHROMIUM
     const one = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
     let base, emulated;
     try {
-      const ctx = await one.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+      const ctx = await one.newContext({ colorScheme: 'dark', viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
       base = await look(await ctx.newPage(), 1, '1');
-      const ctx2 = await one.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 2 });
+      const ctx2 = await one.newContext({ colorScheme: 'dark', viewport: { width: 1280, height: 720 }, deviceScaleFactor: 2 });
       emulated = await look(await ctx2.newPage(), 2, 'emulated-2');
     } finally {
       await one.close();
@@ -112,7 +112,7 @@ export function registerScreenTests({ test, assert, openPage, log, OUT, CHROMIUM
     let forced;
     try {
       // No viewport: Playwright would emulate one at ratio 1 over the flag.
-      const ctx = await two.newContext({ viewport: null });
+      const ctx = await two.newContext({ colorScheme: 'dark', viewport: null });
       forced = await look(await ctx.newPage(), 2, 'forced-2');
     } finally {
       await two.close();

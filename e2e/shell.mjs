@@ -104,7 +104,7 @@ export function registerShellTests(deps) {
   test('a browser without WebAssembly SIMD is told why the app cannot start', async ({ browser, url }) => {
     // Such a browser (before Chrome 91, Firefox 89, Safari 16.4) fails WebAssembly.validate on
     // a SIMD module and cannot compile the app's wasm: play both parts.
-    const context = await browser.newContext({ viewport: DESKTOP, deviceScaleFactor: 1 });
+    const context = await browser.newContext({ colorScheme: 'dark', viewport: DESKTOP, deviceScaleFactor: 1 });
     try {
       const page = await context.newPage();
       await page.addInitScript(() => {

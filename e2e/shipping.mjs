@@ -36,7 +36,7 @@ export function registerShippingTests(deps) {
    * Does not navigate: `beforeGoto(p)` may set up CDP first, then `p.goto()`.
    */
   async function openShipPage(browser, baseUrl, { label = 'ship', viewport = DESKTOP } = {}) {
-    const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+    const context = await browser.newContext({ colorScheme: 'dark', viewport, deviceScaleFactor: 1 });
     const page = await context.newPage();
     const origin = new URL(baseUrl).origin;
     const problems = [];
@@ -298,7 +298,7 @@ export function registerShippingTests(deps) {
   <iframe id="sim" src="${src}" width="360" height="480" title="kiteloop" style="border:1px solid #888" allow="clipboard-write"></iframe>
   </body></html>`);
     const course = await startServer({ root: dir, port: 0 });
-    const context = await browser.newContext({ viewport: { width: 420, height: 600 }, deviceScaleFactor: 1 });
+    const context = await browser.newContext({ colorScheme: 'dark', viewport: { width: 420, height: 600 }, deviceScaleFactor: 1 });
     const page = await context.newPage();
     const problems = [];
     page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });

@@ -374,3 +374,29 @@ fn link_warnings_name_parameters_plainly_with_the_key_kept() {
     }
     i18n::set_lang(Lang::En);
 }
+
+/// With no theme chosen (no `?theme=`, none remembered) the page follows the system's light
+/// or dark setting, and keeps to it as it changes; the theme switch's choice then wins.
+#[test]
+fn the_theme_follows_the_system_until_one_is_chosen() {
+    let mut h = paused("");
+    assert_eq!(
+        h.state().status_json()["theme"],
+        "dark",
+        "no system theme: dark"
+    );
+    for (system, shown) in [(egui::Theme::Light, "light"), (egui::Theme::Dark, "dark")] {
+        h.input_mut().system_theme = Some(system);
+        h.run();
+        assert_eq!(h.state().status_json()["theme"], shown, "{system:?}");
+        assert_eq!(h.ctx.theme(), system);
+    }
+    h.state_mut().push_action(Action::SetDark(true));
+    h.input_mut().system_theme = Some(egui::Theme::Light);
+    h.run();
+    assert_eq!(
+        h.state().status_json()["theme"],
+        "dark",
+        "the switch's choice"
+    );
+}

@@ -29,6 +29,9 @@ pub struct AppState {
     pub message: Option<(String, Instant)>,
     /// Dark theme (else light).
     pub dark: bool,
+    /// The theme was chosen (by the link's `?theme=`, or remembered from the switch): else
+    /// it follows the system's light or dark setting, dark where the system says nothing.
+    theme_chosen: bool,
     /// Large-text projector mode.
     pub projector: bool,
     /// No projector-mode choice is remembered yet: the first frame turns it on for a screen
@@ -48,18 +51,18 @@ pub struct AppState {
 }
 
 impl AppState {
-    /// The context of a new app: these parameters and warnings, the browser's theme.
+    /// The context of a new app: these parameters and warnings, the theme the link or the
+    /// browser chose (else the system's, from the first frame).
     pub fn new(params: Params, warnings: Vec<String>, lang: i18n::Lang) -> Self {
+        let theme = platform::read_query("theme").or_else(|| platform::load_pref("theme"));
         Self {
             params,
             warnings,
             notice: None,
             restart_why: None,
             message: None,
-            dark: platform::read_query("theme")
-                .or_else(|| platform::load_pref("theme"))
-                .as_deref()
-                != Some("light"),
+            dark: theme.as_deref() != Some("light"),
+            theme_chosen: matches!(theme.as_deref(), Some("light" | "dark")),
             projector: platform::load_pref("projector").as_deref() == Some("on"),
             projector_auto: platform::load_pref("projector").is_none(),
             applied_style: None,
@@ -110,6 +113,7 @@ impl AppState {
     /// The dark (true) or light theme from now on, remembered.
     pub fn set_dark(&mut self, dark: bool) {
         self.dark = dark;
+        self.theme_chosen = true;
         platform::save_pref("theme", if dark { "dark" } else { "light" });
     }
 
@@ -146,6 +150,11 @@ impl AppState {
     /// Give egui the theme, projector zoom and text sizes when they changed, and note the
     /// smallest text as drawn.
     pub fn apply_style(&mut self, ctx: &egui::Context) {
+        if !self.theme_chosen {
+            if let Some(system) = ctx.system_theme() {
+                self.dark = system == egui::Theme::Dark;
+            }
+        }
         theme::set_dark(self.dark);
         let width = ctx.content_rect().width();
         if self.projector_auto && width > 0.0 {
