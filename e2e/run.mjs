@@ -113,8 +113,9 @@ function log(...args) {
  * Opens a new browser context + page with error collection. Returns helpers; call
  * `await p.finish()` at the end of the test to assert that nothing went wrong.
  */
-async function openPage(browser, baseUrl, { hash = '', query = '', viewport = DESKTOP, label = 'page', status = '#kite-status' } = {}) {
-  const context = await browser.newContext({ colorScheme: 'dark', viewport, deviceScaleFactor: 1 });
+async function openPage(browser, baseUrl, { hash = '', query = '', viewport = DESKTOP, label = 'page', status = '#kite-status', colorScheme = 'dark' } = {}) {
+  // The system's scheme: dark unless a test asks (the page follows it when no theme is chosen).
+  const context = await browser.newContext({ colorScheme, viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const problems = [];
   const consoleLines = [];

@@ -177,6 +177,14 @@ export function registerShellTests(deps) {
     }
   });
 
+  test('no theme chosen: the page follows the system light or dark setting; ?theme= wins', async ({ browser, url }) => {
+    for (const [colorScheme, query, want] of [['light', '', 'light'], ['dark', '', 'dark'], ['light', '?theme=dark', 'dark']]) {
+      const p = await openPage(browser, url, { query, colorScheme, label: `scheme ${colorScheme}${query}` });
+      await p.waitState((s) => s.frames > 10 && s.theme === want, `theme ${want} for a ${colorScheme} system${query}`);
+      await p.finish();
+    }
+  });
+
   test('?lang=fr: the status sentence and state are French, numbers with a decimal comma', async ({ browser, url }) => {
     const p = await openPage(browser, url, { query: '?lang=fr', label: 'fr' });
     try {
