@@ -2,7 +2,7 @@
 // Screenshot the built page (dist/) in headless Chromium, to look at what was built.
 //
 //   node e2e/shot.mjs [--size 1280x720] [--hash '#view=compare'] [--query '?lang=fr']
-//                     [--wait 4] [--out e2e/out/shot.png] [--keys 'Shift+Slash']
+//                     [--wait 4] [--out e2e/out/shot.png] [--keys 'Shift+Slash'] [--scheme light]
 //
 // Waits for the status element (#kite-status) and then `--wait` seconds, presses the
 // listed keys (comma-separated Playwright key names), and writes the PNG.
@@ -24,7 +24,8 @@ const browser = await chromium.launch({
   args: ['--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
 try {
-  const page = await browser.newPage({ viewport: { width, height } });
+  // The system's scheme (the page follows it when no theme is chosen): dark unless --scheme light.
+  const page = await browser.newPage({ viewport: { width, height }, colorScheme: opt('scheme', 'dark') });
   page.on('console', (m) => { if (m.type() === 'error') console.error('console:', m.text()); });
   await page.goto(`${srv.url.replace(/\/$/, "")}/${opt('query', '')}${opt('hash', '')}`);
   await page.waitForFunction(() => document.querySelector('#kite-status')?.textContent?.length > 0, null, { timeout: 60_000 });

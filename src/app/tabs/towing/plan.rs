@@ -168,7 +168,6 @@ impl Labels {
 
     /// A label anchored at `at`, moved along `away` (or across it) if it would cover one
     /// placed before.
-    #[allow(clippy::too_many_arguments)]
     fn add(
         &mut self,
         painter: &egui::Painter,
