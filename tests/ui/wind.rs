@@ -143,8 +143,8 @@ fn compare_says_both_directions_fly_the_same_gusts() {
     for lang in Lang::ALL {
         let mut h = paused_at(&format!("view=compare&{GUSTY}"), [1280.0, 720.0]);
         h.state_mut().push_action(Action::SetLang(lang));
-        h.run();
-        h.run();
+        // The language's frame, then the sphere's room for the results (it settles).
+        h.run_steps(8);
         let run = h.state().live();
         assert_eq!(run.len(), 2);
         let (a, b) = (run.sim_of(0).params(), run.sim_of(1).params());

@@ -139,7 +139,11 @@ fn compare_link(i: usize, row: &LogRow, now: &crate::sim::Params) -> Action {
         return Action::Flash(Lg::SameAsNow.fill(&[("n", &(i + 1))]));
     }
     let base = crate::app::formats::permalink::to_permalink(now);
-    let base = if base.is_empty() { String::new() } else { format!("{base}&") };
+    let base = if base.is_empty() {
+        String::new()
+    } else {
+        format!("{base}&")
+    };
     Action::OpenLink(format!("view=compare&{base}a={}&b=", a.join(",")))
 }
 

@@ -32,6 +32,9 @@ pub struct AppState {
     pub message: Option<(String, Instant)>,
     /// Dark theme (else light).
     pub dark: bool,
+    /// The theme was chosen (by the link's `?theme=`, or remembered from the switch): else
+    /// it follows the system's light or dark setting, dark where the system says nothing.
+    theme_chosen: bool,
     /// Large-text projector mode.
     pub projector: bool,
     /// No projector-mode choice is remembered yet: the first frame turns it on for a screen
@@ -58,7 +61,8 @@ pub struct AppState {
 }
 
 impl AppState {
-    /// The context of a new app: these parameters and warnings, the browser's theme.
+    /// The context of a new app: these parameters and warnings, the theme the link or the
+    /// browser chose (else the system's, from the first frame), the link's teacher's settings.
     pub fn new(
         params: Params,
         mut warnings: Vec<String>,
@@ -67,6 +71,7 @@ impl AppState {
     ) -> Self {
         let (log, unreadable) = super::class_log::ClassLog::load();
         warnings.extend(unreadable);
+        let theme = platform::read_query("theme").or_else(|| platform::load_pref("theme"));
         Self {
             log,
             challenge: class.challenge.map(|c| Attempt::new(c, &params)),
@@ -77,10 +82,8 @@ impl AppState {
             notice: None,
             restart_why: None,
             message: None,
-            dark: platform::read_query("theme")
-                .or_else(|| platform::load_pref("theme"))
-                .as_deref()
-                != Some("light"),
+            dark: theme.as_deref() != Some("light"),
+            theme_chosen: matches!(theme.as_deref(), Some("light" | "dark")),
             projector: platform::load_pref("projector").as_deref() == Some("on"),
             projector_auto: platform::load_pref("projector").is_none(),
             applied_style: None,
@@ -135,6 +138,7 @@ impl AppState {
     /// The dark (true) or light theme from now on, remembered.
     pub fn set_dark(&mut self, dark: bool) {
         self.dark = dark;
+        self.theme_chosen = true;
         platform::save_pref("theme", if dark { "dark" } else { "light" });
     }
 
@@ -195,6 +199,11 @@ impl AppState {
     /// Give egui the theme, projector zoom and text sizes when they changed, and note the
     /// smallest text as drawn.
     pub fn apply_style(&mut self, ctx: &egui::Context) {
+        if !self.theme_chosen {
+            if let Some(system) = ctx.system_theme() {
+                self.dark = system == egui::Theme::Dark;
+            }
+        }
         theme::set_dark(self.dark);
         let width = ctx.content_rect().width();
         if self.projector_auto && width > 0.0 {

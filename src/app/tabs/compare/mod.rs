@@ -13,6 +13,7 @@ use crate::app::i18n::flight::Fl;
 use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo};
 use crate::app::widgets::controls::{Choices, ControlsPanel};
 use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
+use crate::app::widgets::sketch;
 use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
 use crate::app::widgets::theme;
@@ -52,6 +53,26 @@ pub struct CompareView {
     plotted: Option<Quantity>,
     /// Two settings compared instead of the two directions (the link's `a=` and `b=`).
     pub pair: Option<Pair>,
+    /// Where the results were drawn in the last frame (the sphere leaves them room).
+    pub drawn: Drawn,
+}
+
+/// Where the results lay in the last frame, on screen: what the sphere above them leaves
+/// room for, so that the verdict and the phase plot down to its x axis are in sight.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Drawn {
+    /// From the top of the results to the bottom of the phase plot's x axis, points (0
+    /// before the first frame).
+    pub to_plot_end: f32,
+    /// The height of the down/up sketch's row in the results above the plot (0 where the
+    /// sketch was in the sphere's corner or below the plot).
+    pub sketch_row: f32,
+    /// The phase plot with its axes and their titles.
+    pub plot: Option<egui::Rect>,
+    /// The visible part of the results (the scroll area's viewport).
+    pub view: Option<egui::Rect>,
+    /// The sphere's view.
+    pub sphere: Option<egui::Rect>,
 }
 
 /// What a run of the compare set is, for its labels and colours.
@@ -95,6 +116,7 @@ impl CompareView {
             controls: ControlsPanel::default(),
             plotted: None,
             pair: None,
+            drawn: Drawn::default(),
         }
     }
 
@@ -146,27 +168,66 @@ impl CompareView {
     /// The sphere on top (`share` of the height), the verdict, curves and table below.
     fn body(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>, share: f32) {
         warnings_banner(ui, shared, actions);
-        // Leave room below for the verdict and the phase plot down to its x axis (about 380
-        // points) where the window is low; in a short window (a course page's 360×480 frame)
-        // the sphere keeps a third of the height, so the verdict stays in sight.
+        // Leave room below for the verdict and the phase plot down to its x axis, as high
+        // as they were drawn in the last frame (about 380 points before the first), where
+        // the window is low (a laptop, a projector's 1920×1080 with large text, which is
+        // 1280×720 points); the sphere keeps at least 30 % of the height (18 % on a phone),
+        // at most 180 points, so that in a short window (a course page's 360×480 frame) the
+        // verdict stays in sight.
         let avail = ui.available_height();
-        let least = (avail * 0.35).min(200.0);
-        let h = (avail * share).min(avail - 380.0).clamp(least, 520.0);
-        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), h));
+        let least = (avail * if shared.narrow { 0.18 } else { 0.3 }).min(180.0);
+        // Without the sketch's row: whether the sketch fits in the sphere's corner depends on
+        // the sphere's height, which must not depend on where the sketch was drawn.
+        let need = match self.drawn.to_plot_end - self.drawn.sketch_row {
+            // The scroll area starts an item's spacing below the sphere and ends above the
+            // panel's margin: some 15 points besides the content.
+            x if x > 0.0 => x + 20.0,
+            _ => 380.0,
+        };
+        let width = ui.available_width();
+        let fit = |need: f32| (avail * share).min(avail - need).clamp(least, 520.0);
+        let mut h = fit(need);
+        let in_corner = sphere::sketch_fits(egui::Rect::from_min_size(
+            ui.cursor().min,
+            egui::vec2(width, h),
+        ));
+        if !in_corner && !shared.narrow {
+            h = fit(need + sketch::PANEL.y + ui.spacing().item_spacing.y);
+        }
+        let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(width, h));
         let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
         let anim_s = crate::app::widgets::marks::chevron_clock(ui, shared);
         self.sphere(&mut child, rect, shared.run, anim_s);
         ui.advance_cursor_after_rect(rect);
         // A sphere too short for the down/up sketch in its corner (a phone, the lessons
         // open): the sketch follows the verdict, since lesson 5 points at it.
-        let sketch = !sphere::sketch_fits(rect);
+        let sketch = !in_corner;
         let out = egui::ScrollArea::vertical()
             .id_salt("compare_scroll")
             .show(ui, |ui| {
+                let top = ui.min_rect().top();
+                let plot_h = if shared.narrow {
+                    150.0
+                } else {
+                    (avail * 0.28).clamp(160.0, 190.0)
+                };
                 let pair = self.pair.as_ref();
-                results(ui, shared, actions, (&mut self.zoom, pair), sketch)
+                let (q, plot, row) =
+                    results(ui, shared, actions, (&mut self.zoom, pair, plot_h), sketch);
+                (q, plot, plot.bottom() - top, row)
             });
-        self.plotted = Some(out.inner);
+        let (quantity, plot, to_end, sketch_row) = out.inner;
+        self.plotted = Some(quantity);
+        if (to_end - self.drawn.to_plot_end).abs() > 0.5 {
+            ui.ctx().request_repaint();
+        }
+        self.drawn = Drawn {
+            to_plot_end: to_end,
+            sketch_row,
+            plot: Some(plot),
+            view: Some(out.inner_rect),
+            sphere: Some(rect),
+        };
         for part in [RESULTS, GUSTS] {
             outline(ui, out.inner_rect, shared.highlight, Spot::Part(KEY, part));
         }

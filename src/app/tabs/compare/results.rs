@@ -87,15 +87,17 @@ pub(super) fn same_gusts(run: &LiveRun) -> Option<String> {
     gusty.then(|| Fl::SameGusts.fill(&[("i", &num(w.turbulence_intensity, 2)), ("seed", &w.seed)]))
 }
 
-/// Verdict, overlaid curves (the axis from 0 unless `zoom`) and the side-by-side table.
-/// Returns the quantity the curves are of.
+/// Verdict, overlaid curves (the axis from 0 unless `zoom`, `plot_h` high) and the
+/// side-by-side table, of the two directions or of A and B (`pair`).
+/// Returns the quantity the curves are of, where the phase plot was drawn (its axes and
+/// their titles included) and the height of the sketch's row above it (0 if none).
 pub(super) fn results(
     ui: &mut Ui,
     shared: &Shared,
     actions: &mut Vec<Action>,
-    (zoom, pair): (&mut bool, Option<&Pair>),
+    (zoom, pair, plot_h): (&mut bool, Option<&Pair>, f32),
     sketch: bool,
-) -> Quantity {
+) -> (Quantity, egui::Rect, f32) {
     let run = shared.run;
     let v = live_verdict(run);
     let big = if shared.narrow { 15.0 } else { 17.0 };
@@ -142,21 +144,35 @@ pub(super) fn results(
             );
         }
     }
-    if sketch && pair.is_none() {
-        let flown = [Direction::Down, Direction::Up];
-        sketch::row(ui, &run.sim_of(0).path().angles, &flown);
-    }
-    Control::button(
-        format!("{KEY}-restart-both"),
-        Fl::RestartBoth.t().into(),
-        Ctl::RestartTip.t().into(),
-        Action::Restart,
-    )
-    .show(ui, actions);
-    if pair.is_some() {
-        pair::back_control().show(ui, actions);
-    }
-    ui.separator();
+    // On a phone the sketch and the restart button follow the plot, so that the plot, the
+    // lesson's, is in sight below the sphere with the verdict. A and B fly one direction:
+    // no down/up sketch.
+    let sketch = sketch && pair.is_none();
+    let sketch_and_restart = |ui: &mut Ui, actions: &mut Vec<Action>| {
+        let top = ui.cursor().top();
+        if sketch {
+            let flown = [Direction::Down, Direction::Up];
+            sketch::row(ui, &run.sim_of(0).path().angles, &flown);
+        }
+        let row = if sketch { ui.cursor().top() - top } else { 0.0 };
+        Control::button(
+            format!("{KEY}-restart-both"),
+            Fl::RestartBoth.t().into(),
+            Ctl::RestartTip.t().into(),
+            Action::Restart,
+        )
+        .show(ui, actions);
+        if pair.is_some() {
+            pair::back_control().show(ui, actions);
+        }
+        ui.separator();
+        row
+    };
+    let row = if shared.narrow {
+        0.0
+    } else {
+        sketch_and_restart(ui, actions)
+    };
     // The plot shows what the verdict compares: off downwind the forward pull (its loops'
     // spread is not kept, so no band), under the verdict's own words for it.
     let forward = v.quantity == Quantity::Forward;
@@ -194,14 +210,20 @@ pub(super) fn results(
         here_colour: theme::Palette::of(ui).here,
         y_label,
     };
-    phase_plot_with(ui, "compare_phase", 190.0, &curves, &opts);
+    let top = ui.cursor().top();
+    phase_plot_with(ui, "compare_phase", plot_h, &curves, &opts);
+    let plot = egui::Rect::from_x_y_ranges(ui.min_rect().x_range(), top..=ui.min_rect().bottom());
+    if shared.narrow {
+        sketch_and_restart(ui, actions);
+    }
     ui.separator();
     table(ui, run, &labels, pair.is_some());
-    if forward {
+    let quantity = if forward {
         Quantity::Forward
     } else {
         Quantity::Traction
-    }
+    };
+    (quantity, plot, row)
 }
 
 /// The verdict's key message (if any) and its sentence: of the two directions, or of A
