@@ -173,6 +173,11 @@ mod worker {
                             c.fire_gust();
                         }
                     }
+                    Command::Steer(steering) => {
+                        if let Some(c) = s.core.as_mut() {
+                            c.set_steering(steering);
+                        }
+                    }
                     Command::Want => s.want = true,
                     Command::Batch(item) => {
                         drop(s);

@@ -12,6 +12,7 @@ use super::output::{Forces, StepOutput};
 use super::params::{Model, Params};
 use super::phase::PhaseStats;
 use super::simulation::Simulation;
+use super::steering::Steering;
 use super::towing::TowingStats;
 use super::ParamErrors;
 use glam::DVec3;
@@ -315,6 +316,27 @@ impl LiveCore {
         t0
     }
 
+    /// Who steers the main run now.
+    pub fn steering(&self) -> Steering {
+        self.sim().steering()
+    }
+
+    /// Hand the main run's steering to `s` from the next step on, live (no restart; its
+    /// companions fly on under their autopilots: the baseline the student races). Taking the
+    /// steering or giving it back restarts the averaging of every run, so that a run's phase
+    /// averages are of one pilot's loops, never a blend; a new input of the same hand
+    /// changes only the roll rate.
+    pub fn set_steering(&mut self, s: Steering) {
+        let Some(main) = self.tracks.first_mut() else {
+            return;
+        };
+        let handed_over = main.sim.steering().is_manual() != s.is_manual();
+        main.sim.set_steering(s);
+        if handed_over {
+            self.reset_averaging();
+        }
+    }
+
     /// Restart the phase averaging of every run now (the next delta carries empty averages).
     pub fn reset_averaging(&mut self) {
         for t in &mut self.tracks {
@@ -499,6 +521,32 @@ mod tests {
         alone.run_for(3.0, |_| {}).unwrap();
         assert_eq!(core.run(1).output(), alone.output());
         assert!(LiveCore::new(&[]).is_err());
+    }
+
+    #[test]
+    fn the_hand_steers_the_main_run_only_and_a_handover_restarts_the_averages() {
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
+        core.advance(30_000, || false);
+        assert!(core.drain().runs[0].avg.is_some(), "loops averaged at 30 s");
+        core.set_steering(Steering::manual(-1.0));
+        assert_eq!(core.steering(), Steering::manual(-1.0));
+        assert_eq!(core.run(1).steering(), Steering::Autopilot, "the baseline");
+        core.advance(200, || false);
+        let d = core.drain();
+        assert_eq!(
+            d.runs[0].output.roll_rate_rad_s, -0.4,
+            "the hand, at the limit"
+        );
+        for r in &d.runs {
+            assert_eq!(
+                r.avg.as_ref().map(Averages::cycles),
+                Some(0),
+                "averages restart"
+            );
+        }
+        // A new input of the same hand is no handover.
+        core.set_steering(Steering::manual(0.0));
+        assert!(core.drain().runs[0].avg.is_none());
     }
 
     #[test]

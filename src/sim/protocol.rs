@@ -20,6 +20,7 @@
 use super::live::{Checkpoint, Delta};
 use super::params::Params;
 use super::report::RunReport;
+use super::steering::Steering;
 use super::validation::AcadoReport;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -116,6 +117,9 @@ pub enum Command {
     ResetAveraging,
     /// Fire the IEC operating gust now in every run ([`super::live::LiveCore::fire_gust`]).
     GustNow,
+    /// Who steers the main run from the next step on, live ([`super::live::LiveCore::set_steering`]):
+    /// the autopilot, or the student's hand with its input now.
+    Steer(Steering),
     /// Send a delta when the current slice of steps ends.
     Want,
     /// Run one batch item to its end.
@@ -270,6 +274,8 @@ mod tests {
             Command::Pause,
             Command::ResetAveraging,
             Command::GustNow,
+            Command::Steer(Steering::Autopilot),
+            Command::Steer(Steering::manual(-0.25)),
             Command::Want,
             Command::Batch(item),
             Command::Resume {
@@ -296,6 +302,21 @@ mod tests {
         assert!(Command::from_wire(&extra)
             .unwrap_err()
             .contains("unexpected 1 numbers"));
+    }
+
+    /// The steering command's header is the one a reader of the page's messages sees.
+    #[test]
+    fn the_steering_command_reads_as_its_words() {
+        let w = Command::Steer(Steering::manual(1.0)).to_wire();
+        assert_eq!(w.header, r#"{"steer":{"manual":{"input":1.0}}}"#);
+        assert_eq!(
+            Command::Steer(Steering::Autopilot).to_wire().header,
+            r#"{"steer":"autopilot"}"#
+        );
+        assert_eq!(
+            Command::from_wire(&w).unwrap(),
+            Command::Steer(Steering::Manual { input: 1.0 })
+        );
     }
 
     /// A live run 25 s in (past the discarded start, a loop in progress).

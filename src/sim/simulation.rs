@@ -15,6 +15,7 @@ use super::path::TargetPath;
 use super::phase::{PhaseAverager, PhaseStats};
 use super::physics::{apparent_wind_heading, to_cartesian, triad_from};
 use super::quasi_steady::QuasiSteady;
+use super::steering::Steering;
 use super::towing::{reference_azimuth_deg, ship_force, TowingAverager, TowingStats};
 use super::turbulence::{Gusts, WindNow};
 use glam::DVec3;
@@ -75,6 +76,9 @@ pub struct Simulation {
     /// Phase, turns and tracking error (see [`super::loop_clock`]).
     clock: LoopClock,
     last: StepOutput,
+    /// Who steers: the controller's command or a hand's ([`Steering`]); an input, not
+    /// memory, so the checkpoint's header carries it ([`super::live::Checkpoint`]).
+    steering: Steering,
 }
 
 impl Simulation {
@@ -146,6 +150,7 @@ impl Simulation {
             next_boundary: 0,
             clock: LoopClock::new(),
             last: StepOutput::default(),
+            steering: Steering::Autopilot,
         };
         let (th, ph) = (sim.state[ix::THETA], sim.state[ix::PHI]);
         let triad = triad_from(fastmath::sin_cos(th), fastmath::sin_cos(ph));
@@ -186,6 +191,12 @@ impl Simulation {
             triad[2],
             dt,
         );
+        // A hand takes the controller's place (the controller still validates its targets, so
+        // that the autopilot takes over aiming at the path ahead).
+        let roll_rate = self
+            .steering
+            .roll_rate(out.roll_rate, self.params.controller.roll_rate_limit_rad_s);
+        self.ctrl.roll_rate = roll_rate;
         self.follow_nearest(p);
         if self.progress >= self.next_boundary {
             // The kite passed the phase origin (its nearest path point did): a new period.
@@ -207,17 +218,10 @@ impl Simulation {
         self.clock
             .step(self.time, in_loop, nb, self.nearest_distance, record);
         let e = match &mut self.gusts {
-            None => rk4_step_with(&self.consts, &mut self.state, out.roll_rate, dt, angles),
+            None => rk4_step_with(&self.consts, &mut self.state, roll_rate, dt, angles),
             Some(g) => {
                 let wind = g.stages(self.time, dt);
-                rk4_step_in(
-                    &self.consts,
-                    &mut self.state,
-                    out.roll_rate,
-                    dt,
-                    angles,
-                    wind,
-                )
+                rk4_step_in(&self.consts, &mut self.state, roll_rate, dt, angles, wind)
             }
         };
         self.write_output(&e, &triad, p, v);
@@ -539,6 +543,25 @@ impl Simulation {
     pub fn energy(&self) -> f64 {
         mechanical_energy(&self.consts, &self.state)
     }
+    /// Who steers now.
+    pub fn steering(&self) -> Steering {
+        self.steering
+    }
+
+    /// Hand the steering to `s` from the next step on (the run goes on: no restart). Giving
+    /// it back to the autopilot starts its PID afresh, as at t = 0 (∫ξ = 0, no previous ξ
+    /// for the derivative of eq. 13), aiming at the path point ahead of the one nearest the
+    /// kite: the integral wound up while the hand steered, and the old target may lie far
+    /// behind. Under the autopilot throughout, nothing changes (the pinned runs).
+    pub fn set_steering(&mut self, s: Steering) {
+        if self.steering.is_manual() && !s.is_manual() {
+            self.ctrl.integral = 0.0;
+            self.ctrl.prev_error = None;
+            self.ctrl.target = self.path.next(self.nearest);
+        }
+        self.steering = s;
+    }
+
     /// Override the state (tests and initial conditions), keeping all else.
     pub fn set_state(&mut self, s: State) {
         self.state = s;

@@ -12,7 +12,7 @@
 use super::{LiveCore, Track};
 use crate::sim::checkpoint::{saved, Reader, Saved};
 use crate::sim::output::StepOutput;
-use crate::sim::{Crash, Params};
+use crate::sim::{Crash, Params, Steering};
 use serde::{Deserialize, Serialize};
 
 /// A live run as of one moment: its runs' parameters (as flown, [`super::live_params`]
@@ -25,6 +25,10 @@ pub struct Checkpoint {
     pub crashed: Vec<Option<Crash>>,
     /// The main run's simulated time, s.
     pub time_s: f64,
+    /// Who steered the main run (an input, not memory: a resumed run goes on steered the
+    /// same way, the hand's input as it last was).
+    #[serde(default)]
+    pub steering: Steering,
     /// Everything else, run after run ([`Saved`]).
     #[serde(skip)]
     pub numbers: Vec<f64>,
@@ -44,8 +48,15 @@ impl PartialEq for Checkpoint {
             &self.runs,
             &self.crashed,
             self.time_s.to_bits(),
+            self.steering,
             self.bits(),
-        ) == (&o.runs, &o.crashed, o.time_s.to_bits(), o.bits())
+        ) == (
+            &o.runs,
+            &o.crashed,
+            o.time_s.to_bits(),
+            o.steering,
+            o.bits(),
+        )
     }
 }
 
@@ -85,6 +96,7 @@ impl LiveCore {
                 .map(|t| t.sim.crashed().cloned())
                 .collect(),
             time_s: self.sim().time(),
+            steering: self.steering(),
             numbers,
         }
     }
@@ -108,6 +120,8 @@ impl LiveCore {
         if r.left() > 0 {
             return Err(format!("{} numbers too many in a checkpoint", r.left()));
         }
+        // Straight into the main run: handing it over again would restart its averaging.
+        tracks[0].sim.set_steering(c.steering);
         Ok(Self { tracks })
     }
 }
@@ -194,6 +208,21 @@ mod tests {
         let mut up = down.clone();
         up.path.direction = Direction::Up;
         killed_at_37_s_ends_as_if_never_stopped(&[down, up]);
+    }
+
+    #[test]
+    fn a_run_steered_by_hand_resumes_steered_by_hand_to_the_bit() {
+        let mut core = LiveCore::with_baseline(&Params::default()).unwrap();
+        core.advance(steps(25.0), || false);
+        core.set_steering(Steering::manual(0.5));
+        core.advance(steps(0.3), || false);
+        let kept = through_the_wire(core.checkpoint());
+        let mut resumed = LiveCore::resume(&kept).unwrap();
+        assert_eq!(resumed.steering(), Steering::manual(0.5));
+        assert_eq!(resumed.run(1).steering(), Steering::Autopilot);
+        core.advance(steps(1.0), || false);
+        resumed.advance(steps(1.0), || false);
+        assert_eq!(resumed.checkpoint(), core.checkpoint());
     }
 
     #[test]
