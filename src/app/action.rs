@@ -30,6 +30,9 @@ pub enum Action {
     Restart,
     /// Fire the IEC extreme operating gust now in the live run (it goes on: no restart).
     GustNow,
+    /// Who steers the showing run's main run: the autopilot or the student's hand (it goes
+    /// on: no restart; the Flight tab sends it, `tabs/flight/hand.rs`).
+    Steer(crate::sim::Steering),
     ResetAll,
     TogglePause,
     Step,

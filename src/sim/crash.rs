@@ -7,6 +7,7 @@
 //! thresholds below are read off that map; they explain a crash, they never change a run.
 
 use super::params::Params;
+use super::steering::Steering;
 use serde::{Deserialize, Serialize};
 
 /// What the kite did that stopped the run: the check of [`Simulation`](super::Simulation)
@@ -207,6 +208,10 @@ pub enum CrashCause {
     TooLarge,
     /// The turns are too sharp for the controller to follow.
     TooTight,
+    /// The student was steering (`Steering::Manual`, docs/MODEL.md "Flying by hand") and
+    /// flew the kite out of the wind window: down to the horizon, over the top, or into a
+    /// spin so fast that eq. 5 left its range. Not the figure's fault: the autopilot was off.
+    FlownByHand,
     /// None of the above: the controller lost the figure for another reason (gains, wind).
     Other,
 }
@@ -221,6 +226,7 @@ impl CrashCause {
             CrashCause::TooLow => "too_low",
             CrashCause::TooLarge => "too_large",
             CrashCause::TooTight => "too_tight",
+            CrashCause::FlownByHand => "flown_by_hand",
             CrashCause::Other => "other",
         }
     }
@@ -255,6 +261,14 @@ fn apparent_wind_cause(p: &Params) -> Option<CrashCause> {
 /// that applies in the order of [`CrashCause`]. A crash at the start is
 /// [`CrashCause::Other`]: the start itself was unusable.
 pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
+    crash_cause_steered(p, crash, Steering::Autopilot)
+}
+
+/// [`crash_cause`] of a run steered by `steering` when it crashed: a kite the student was
+/// flying is [`CrashCause::FlownByHand`] once the wind is enough (too little wind still
+/// comes first: no hand flies a kite that cannot stay up), whatever the figure, which the
+/// hand does not follow.
+pub fn crash_cause_steered(p: &Params, crash: &Crash, steering: Steering) -> CrashCause {
     let f = &p.path;
     if crash.at_start {
         CrashCause::Other
@@ -262,6 +276,8 @@ pub fn crash_cause(p: &Params, crash: &Crash) -> CrashCause {
         CrashCause::TooLittleWind
     } else if let Some(cause) = apparent_wind_cause(p) {
         cause
+    } else if steering.is_manual() {
+        CrashCause::FlownByHand
     } else if matches!(crash.reason, CrashReason::CoefficientsOutOfRange { .. }) {
         CrashCause::SpunTooFast
     } else if f.centre_colatitude_deg + f.height_deg / 2.0 >= LOW_COLATITUDE_DEG {
@@ -292,6 +308,30 @@ mod tests {
             reason: CrashReason::OverZenith,
         };
         crash_cause(&p, &c)
+    }
+
+    #[test]
+    fn a_kite_flown_by_hand_is_the_hand_s_crash_once_the_wind_is_enough() {
+        let c = Crash {
+            time_s: 6.3,
+            at_start: false,
+            reason: CrashReason::LeftHemisphere {
+                colatitude_deg: 90.01,
+            },
+        };
+        let hand = Steering::manual(0.0);
+        let p = Params::default();
+        assert_eq!(crash_cause_steered(&p, &c, hand), CrashCause::FlownByHand);
+        assert_eq!(
+            crash_cause_steered(&p, &c, Steering::Autopilot),
+            crash_cause(&p, &c)
+        );
+        let mut calm = p.clone();
+        calm.wind.speed_ref_m_s = 2.0;
+        assert_eq!(
+            crash_cause_steered(&calm, &c, hand),
+            CrashCause::TooLittleWind
+        );
     }
 
     #[test]

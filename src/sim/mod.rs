@@ -47,7 +47,7 @@ pub mod turbulence;
 pub mod validation;
 pub mod winch;
 
-pub use crash::{crash_cause, Crash, CrashCause, CrashReason};
+pub use crash::{crash_cause, crash_cause_steered, Crash, CrashCause, CrashReason};
 pub use keys::{ParamError, ParamErrors};
 pub use loop_clock::{PhaseSpan, Turns};
 pub use output::{Forces, StepOutput};

@@ -276,6 +276,7 @@ mod tests {
             Command::GustNow,
             Command::Steer(Steering::Autopilot),
             Command::Steer(Steering::manual(-0.25)),
+            Command::Steer(Steering::press(1.0, 0.001)),
             Command::Want,
             Command::Batch(item),
             Command::Resume {
@@ -315,7 +316,7 @@ mod tests {
         );
         assert_eq!(
             Command::from_wire(&w).unwrap(),
-            Command::Steer(Steering::Manual { input: 1.0 })
+            Command::Steer(Steering::manual(1.0))
         );
     }
 

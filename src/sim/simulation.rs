@@ -197,6 +197,7 @@ impl Simulation {
             .steering
             .roll_rate(out.roll_rate, self.params.controller.roll_rate_limit_rad_s);
         self.ctrl.roll_rate = roll_rate;
+        self.steering.tick();
         self.follow_nearest(p);
         if self.progress >= self.next_boundary {
             // The kite passed the phase origin (its nearest path point did): a new period.

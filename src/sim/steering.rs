@@ -19,9 +19,19 @@ pub enum Steering {
     #[default]
     Autopilot,
     /// The student steers: `input` in [−1, 1], +1 turning right (clockwise as seen from the
-    /// ship, looking downwind at the kite), −1 left, 0 holding the roll where it is.
-    Manual { input: f64 },
+    /// ship, looking downwind at the kite), −1 left, 0 holding the roll where it is. With
+    /// `steps`, the input is a press: it lasts that many more steps, then returns to 0 (the
+    /// text layer's buttons, [`Steering::press`]).
+    Manual {
+        input: f64,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        steps: Option<u64>,
+    },
 }
+
+/// How long one press of a steering button steers, s of simulated time: at the paper's
+/// 0.4 rad/s it rolls the kite by 0.1 rad, whatever the speed the run plays at.
+pub const PRESS_S: f64 = 0.25;
 
 impl Steering {
     /// A hand on the steering with `input` clamped to [−1, 1] (NaN is no input).
@@ -31,7 +41,38 @@ impl Steering {
         } else {
             input.clamp(-1.0, 1.0)
         };
-        Steering::Manual { input }
+        Steering::Manual { input, steps: None }
+    }
+
+    /// One press of a steering button: `input` (clamped as [`Steering::manual`]) for
+    /// [`PRESS_S`] at steps of `dt_s`, then no input.
+    pub fn press(input: f64, dt_s: f64) -> Self {
+        match Self::manual(input) {
+            Steering::Manual { input, .. } => Steering::Manual {
+                input,
+                steps: Some((PRESS_S / dt_s).round().max(1.0) as u64),
+            },
+            s => s,
+        }
+    }
+
+    /// The input now (0 under the autopilot).
+    pub fn input(self) -> f64 {
+        match self {
+            Steering::Autopilot => 0.0,
+            Steering::Manual { input, .. } => input,
+        }
+    }
+
+    /// One step was flown: a press counts down, and ends with no input.
+    #[inline]
+    pub fn tick(&mut self) {
+        if let Steering::Manual { steps: Some(n), .. } = self {
+            *n = n.saturating_sub(1);
+            if *n == 0 {
+                *self = Steering::manual(0.0);
+            }
+        }
     }
 
     /// Steered by hand (whatever the input now).
@@ -57,7 +98,7 @@ impl Steering {
     pub fn roll_rate(self, pid: f64, limit: f64) -> f64 {
         match self {
             Steering::Autopilot => pid,
-            Steering::Manual { input } => input * limit,
+            Steering::Manual { input, .. } => input * limit,
         }
     }
 }
@@ -104,12 +145,21 @@ mod tests {
         assert_eq!(Steering::Autopilot.roll_rate(-0.3, 0.4), -0.3);
         assert_eq!(Steering::manual(1.0).roll_rate(-0.3, 0.4), 0.4);
         assert_eq!(Steering::manual(-0.5).roll_rate(0.1, 0.4), -0.2);
-        assert_eq!(Steering::manual(7.0), Steering::Manual { input: 1.0 });
-        assert_eq!(Steering::manual(f64::NAN), Steering::Manual { input: 0.0 });
+        assert_eq!(Steering::manual(7.0), Steering::manual(1.0));
+        assert_eq!(Steering::manual(f64::NAN), Steering::manual(0.0));
         assert_eq!(
             (Steering::Autopilot.key(), Steering::manual(0.0).key()),
             ("autopilot", "manual")
         );
+    }
+
+    #[test]
+    fn a_press_steers_for_a_quarter_second_of_simulated_time() {
+        let mut s = Simulation::new(Params::default()).unwrap();
+        s.set_steering(Steering::press(-1.0, 0.001));
+        s.run_for(1.0, |_| {}).unwrap();
+        assert_eq!(s.steering(), Steering::manual(0.0));
+        assert!((s.state()[6] + 0.1).abs() < 1e-12, "{}", s.state()[6]);
     }
 
     #[test]

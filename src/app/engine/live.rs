@@ -12,7 +12,7 @@ pub use crate::sim::live::{
     live_params, other_model, Averages, LIVE_DISCARD_S, SAMPLE_CAP, SAMPLE_EVERY_S, WINDOW_S,
 };
 use crate::sim::live::{Checkpoint, Delta, LiveCore};
-use crate::sim::{Crash, Params, Simulation, StepOutput};
+use crate::sim::{Crash, CrashCause, Params, Simulation, Steering, StepOutput};
 
 /// Simulation speed (PhET conventions): multiples of real time, or as fast as fits in the
 /// frame budget.
@@ -103,6 +103,9 @@ pub struct LiveRun {
     runs: Vec<RunBuffers>,
     /// Simulated time gained since [`LiveRun::take_progress_s`] was last called, s.
     progress_s: f64,
+    /// Who steers the main run, as last set here (the worker steps it so from its next
+    /// step on; a press's count-down is the core's, [`Steering::tick`]).
+    steering: Steering,
 }
 
 /// The run's memory to go on from when its worker is lost: the worker's latest checkpoint,
@@ -131,6 +134,7 @@ impl LiveRun {
             #[cfg(target_arch = "wasm32")]
             remote: None,
             progress_s: 0.0,
+            steering: Steering::Autopilot,
         };
         #[cfg(target_arch = "wasm32")]
         {
@@ -343,6 +347,12 @@ impl LiveRun {
                 0.0
             }
         };
+        // The checkpoint's steering is of its time: the page's is the newer.
+        let same =
+            |a: Steering, b: Steering| (a.is_manual(), a.input()) == (b.is_manual(), b.input());
+        if !same(self.core.steering(), self.steering) {
+            self.core.set_steering(self.steering);
+        }
         for r in &mut self.runs {
             r.drop_from(resumed_from_s);
         }
@@ -381,6 +391,42 @@ impl LiveRun {
         let d = self.core.drain();
         self.apply(d);
         t0
+    }
+
+    /// Who steers the main run (as last set: [`LiveRun::set_steering`]).
+    pub fn steering(&self) -> Steering {
+        self.steering
+    }
+
+    /// Hand the main run's steering to `s`, live (no restart): the worker, or the core here,
+    /// steers so from its next step on. A crashed run keeps the steering it crashed with
+    /// (its crash card names the hand), so this does nothing then.
+    pub fn set_steering(&mut self, s: Steering) {
+        if self.crashed().is_some() {
+            return;
+        }
+        self.steering = s;
+        // Here the core flies it; in worker mode it is what a lost worker's run resumes
+        // with if no checkpoint came yet.
+        self.core.set_steering(s);
+        #[cfg(target_arch = "wasm32")]
+        if let Some(r) = &mut self.remote {
+            r.steer(s);
+            return;
+        }
+        let d = self.core.drain();
+        self.apply(d);
+    }
+
+    /// The likely cause of the main run's crash ([`crate::sim::crash_cause_steered`]: a
+    /// kite the student flew is the hand's crash), None while it flies.
+    pub fn crash_cause(&self) -> Option<CrashCause> {
+        let c = self.crashed()?;
+        Some(crate::sim::crash_cause_steered(
+            self.params(),
+            c,
+            self.steering,
+        ))
     }
 
     /// Restart the phase averaging of every run now.

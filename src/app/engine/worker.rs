@@ -461,6 +461,11 @@ impl Remote {
         self.send(Command::ResetAveraging);
     }
 
+    /// Who steers the main run from the worker's next step on.
+    pub fn steer(&mut self, s: crate::sim::Steering) {
+        self.send(Command::Steer(s));
+    }
+
     /// Fire the operating gust now in every run.
     pub fn fire_gust(&mut self) {
         self.send(Command::GustNow);

@@ -176,6 +176,8 @@ crate::catalogue! {
             "agrandir ou réduire la vue (cliquez d'abord sur la vue)";
         ScWind => "turn the wind 5° on Towing (click its view first)",
             "tourner le vent de 5° dans Remorquage (cliquez d'abord sur sa vue)";
+        ScSteer => "steer the kite on Flight while \"Fly it yourself\" is on (hold to keep rolling)",
+            "diriger le cerf-volant dans Vol quand «\u{a0}Pilotez-le vous-même\u{a0}» est activé (maintenez pour continuer de rouler)";
 
         // Notices of changes, restarts and files.
         NotApplied => "Not applied: {error}", "Non appliqué\u{a0}: {error}";

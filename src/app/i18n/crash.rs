@@ -69,6 +69,16 @@ crate::catalogue! {
             "coefficients aérodynamiques hors domaine (C_D ≤ 0)\u{a0}: le terme de vitesse de lacet de l'éq. 5 est sorti de son domaine (vitesse de lacet {rate}\u{a0}rad/s dans un vent apparent de {wind}\u{a0}m/s)";
         WhySpunTooFast => "Likely cause: the autopilot lost the figure and the kite spun so fast that the paper's lift and drag formulas (eq. 5) gave negative drag, which no real kite has. The model is no longer valid there, so the run stops.",
             "Cause probable\u{a0}: le pilote automatique a perdu la figure et le cerf-volant a tourné si vite sur lui-même que les formules de portance et de traînée de l'article (éq. 5) ont donné une traînée négative, ce qu'aucun vrai cerf-volant n'a. Le modèle n'est plus valable là, le vol s'arrête donc.";
+        WhyHandLow => "Likely cause: you were steering, and the kite flew down out of the wind window to the horizon, where it meets too little wind to stay up. The autopilot was off.",
+            "Cause probable\u{a0}: vous pilotiez, et le cerf-volant est sorti de la fenêtre de vent par le bas, jusqu'à l'horizon, où il n'a plus assez de vent pour tenir en l'air. Le pilote automatique était coupé.";
+        WhyHandTop => "Likely cause: you were steering, and the kite flew out of the wind window over its top (the zenith). The autopilot was off.",
+            "Cause probable\u{a0}: vous pilotiez, et le cerf-volant est sorti de la fenêtre de vent par le haut (le zénith). Le pilote automatique était coupé.";
+        WhyHandSpin => "Likely cause: you were steering, and the kite turned so hard for so long that it spun: the paper's drag formula (eq. 5) turned negative, so the run stops. The autopilot was off.",
+            "Cause probable\u{a0}: vous pilotiez, et le cerf-volant a tourné si fort et si longtemps qu'il s'est mis à tournoyer\u{a0}: la formule de traînée de l'article (éq. 5) est devenue négative, le vol s'arrête donc. Le pilote automatique était coupé.";
+        TryHand => "Steer back sooner: a short press turns the kite, a long one loops it, and it keeps turning until you steer the other way. Or switch \"Fly it yourself\" off and let the autopilot fly.",
+            "Redressez plus tôt\u{a0}: un appui bref fait tourner le cerf-volant, un appui long lui fait faire une boucle, et il continue de tourner tant que vous ne braquez pas dans l'autre sens. Ou désactivez «\u{a0}Pilotez-le vous-même\u{a0}» et laissez voler le pilote automatique.";
+        CauseFlownByHand => "likely cause: steered by hand out of the wind window",
+            "cause probable\u{a0}: piloté à la main hors de la fenêtre de vent";
         TrySpunTooFast => "Go back to the last settings that flew, or place the figure closer to the apparent wind (a smaller offset).",
             "Revenez aux derniers réglages qui ont volé, ou placez la figure plus près du vent apparent (un décalage plus petit).";
     }
@@ -133,6 +143,11 @@ pub fn crash_explanation_in(lang: Lang, cause: CrashCause, crash: &Crash) -> Cra
         CrashCause::TooLarge => (Cr::WhyTooLarge, Cr::TryTooLarge),
         CrashCause::TooTight => (Cr::WhyTooTight, Cr::TryTooTight),
         CrashCause::SpunTooFast => (Cr::WhySpunTooFast, Cr::TrySpunTooFast),
+        CrashCause::FlownByHand => match crash.reason {
+            CrashReason::OverZenith => (Cr::WhyHandTop, Cr::TryHand),
+            CrashReason::CoefficientsOutOfRange { .. } => (Cr::WhyHandSpin, Cr::TryHand),
+            _ => (Cr::WhyHandLow, Cr::TryHand),
+        },
         CrashCause::Other => (Cr::WhyOther, Cr::TryOther),
     };
     let words: [(&str, &dyn std::fmt::Display); 5] = [
@@ -171,6 +186,7 @@ pub fn cause_words_in(lang: Lang, cause: CrashCause, crash: &Crash) -> String {
         CrashCause::TooLow => Cr::CauseTooLow,
         CrashCause::TooLarge => Cr::CauseTooLarge,
         CrashCause::TooTight => Cr::CauseTooTight,
+        CrashCause::FlownByHand => Cr::CauseFlownByHand,
         CrashCause::Other => Cr::CauseOther,
     };
     m.text_in(lang).to_string()

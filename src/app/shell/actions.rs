@@ -28,6 +28,7 @@ impl KiteApp {
                 let said = super::run_loop::gust_now(self.runs.live_mut());
                 self.state.flash(said);
             }
+            Action::Steer(s) => self.runs.live_mut().set_steering(s),
             Action::ResetAll => {
                 self.state.warnings.clear();
                 self.runs.set_speed(crate::app::tab::DEFAULT_SPEED);

@@ -24,7 +24,7 @@
 use crate::app::engine::heartbeat::Replaced;
 use crate::app::engine::live::{LiveRun, Speed, WorkerLost};
 use crate::app::tab::{DEFAULT_SPEED, MAX_BUDGET_CAP_MS, MAX_BUDGET_MS};
-use crate::sim::{crash_cause, Crash, CrashCause, ParamErrors, Params};
+use crate::sim::{Crash, CrashCause, ParamErrors, Params};
 use std::time::Duration;
 use web_time::Instant;
 
@@ -210,9 +210,7 @@ impl Pipeline {
         if crashed {
             self.running = false;
             let run = self.live();
-            self.stopped_by = run
-                .crashed()
-                .map(|c| (c.clone(), crash_cause(run.params(), c)));
+            self.stopped_by = run.crashed().cloned().zip(run.crash_cause());
         }
         Stepped {
             worker_lost,

@@ -201,6 +201,13 @@ pub const SHORTCUTS: &[Shortcut] = &[
         (Some(Ctl::KeyLeftRight), Ctl::ScWind),
         Command::InView,
     ),
+    sc(
+        None,
+        "left, right",
+        "steer the kite on Flight while \"Fly it yourself\" is on (hold to keep rolling)",
+        (Some(Ctl::KeyLeftRight), Ctl::ScSteer),
+        Command::InView,
+    ),
 ];
 
 /// The action a command queues (None for the in-view keys and the overlay's own ones,

@@ -47,6 +47,9 @@ pub struct Status<'a> {
     pub running_mean_traction_n: f64,
     /// The live run's crash, or null.
     pub crashed: Option<CrashStatus>,
+    /// Who steers the live run's main run: "autopilot" or "manual" (the Flight tab's "Fly
+    /// it yourself").
+    pub steering: &'static str,
     /// Warnings about the permalink or an import (each names the bad key).
     pub warnings: &'a [String],
     /// Frames drawn since the app started.
@@ -156,17 +159,18 @@ pub struct CrashStatus {
     pub what: crate::sim::CrashReason,
     /// The likely cause ([`crate::sim::CrashCause::kind`]: `too_little_wind`,
     /// `too_little_apparent_wind`, `spun_too_fast`, `too_low`, `too_large`, `too_tight`,
-    /// `other`), as explained on screen.
+    /// `flown_by_hand`, `other`), as explained on screen.
     pub cause: crate::sim::CrashCause,
 }
 
 impl CrashStatus {
-    fn of(p: &crate::sim::Params, c: &Crash) -> Self {
+    /// The crash `c` of a run of `p` steered by `steering` when it crashed.
+    fn of(p: &crate::sim::Params, c: &Crash, steering: crate::sim::Steering) -> Self {
         Self {
             time_s: c.time_s,
             reason: c.reason_english(),
             what: c.reason,
-            cause: crate::sim::crash_cause(p, c),
+            cause: crate::sim::crash_cause_steered(p, c, steering),
         }
     }
 }
@@ -223,7 +227,10 @@ impl<'a> Status<'a> {
             cycles,
             mean_traction_n: mean,
             running_mean_traction_n: run.running_mean_n(),
-            crashed: run.crashed().map(|c| CrashStatus::of(run.params(), c)),
+            crashed: run
+                .crashed()
+                .map(|c| CrashStatus::of(run.params(), c, run.steering())),
+            steering: run.steering().key(),
             warnings: &c.warnings,
             frames: page.frames,
             steps: run.steps(),
@@ -283,7 +290,7 @@ impl<'a> BaselineStatus<'a> {
             crashed: run
                 .run(1)
                 .crashed()
-                .map(|c| CrashStatus::of(run.baseline().params(), c)),
+                .map(|c| CrashStatus::of(run.baseline().params(), c, Default::default())),
         }
     }
 }

@@ -9,7 +9,7 @@ use crate::app::i18n::crash::crash_explanation;
 use crate::app::i18n::num;
 use crate::app::tab::{Action, Shared};
 use crate::app::widgets::spot::{outline, Spot};
-use crate::sim::{crash_cause, Params};
+use crate::sim::Params;
 use egui::{RichText, Ui};
 
 /// Distinct parameters that flew at least one whole averaged loop without crashing, oldest
@@ -67,10 +67,10 @@ impl LastGood {
 /// the likely cause and what to try ([`crash_explanation`]), the core's reason, and "Back to
 /// the last settings that flew".
 pub fn crash_box(ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
-    let Some(c) = shared.run.crashed() else {
+    let (Some(c), Some(cause)) = (shared.run.crashed(), shared.run.crash_cause()) else {
         return;
     };
-    let text = crash_explanation(crash_cause(shared.run.params(), c), c);
+    let text = crash_explanation(cause, c);
     ui.label(RichText::new(&text.what).strong());
     ui.label(RichText::new(&text.why).strong());
     ui.label(&text.try_this);
@@ -176,6 +176,7 @@ mod tests {
             (CrashCause::TooLarge, "too large"),
             (CrashCause::TooLow, "too low"),
             (CrashCause::SpunTooFast, "negative drag"),
+            (CrashCause::FlownByHand, "you were steering"),
             (CrashCause::Other, "lost the figure"),
         ] {
             let why = crash_explanation_in(Lang::En, cause, &c).why;

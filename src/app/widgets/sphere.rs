@@ -23,7 +23,9 @@ pub use crate::app::widgets::projection::{Camera, Projector, SphereGeometry};
 pub use crate::app::widgets::theme::{ramp, trail_colour, TRAIL_SCALE_N};
 
 pub use crate::app::widgets::marks::chevrons;
-pub use crate::app::widgets::sphere_frame::{interact, paint_frame, paint_polyline, wind_arrow};
+pub use crate::app::widgets::sphere_frame::{
+    interact, interact_with, paint_frame, paint_polyline, wind_arrow,
+};
 pub use crate::app::widgets::theme::Palette;
 
 /// What the flight view draws.
@@ -36,6 +38,8 @@ pub struct FlightScene<'a> {
     pub show_trail: bool,
     /// Wall time, s: moves the direction chevrons.
     pub anim_s: f64,
+    /// The student steers: the pointer and ← / → are the hand's, not the camera's.
+    pub hand: bool,
 }
 
 impl FlightScene<'_> {
@@ -88,7 +92,7 @@ pub fn flight_view(
     geom: &SphereGeometry,
     s: &FlightScene<'_>,
 ) -> Response {
-    let resp = interact(ui, rect, cam, Fl::FlightSphere.t());
+    let resp = interact_with(ui, rect, cam, Fl::FlightSphere.t(), s.hand);
     let painter = ui.painter_at(rect);
     let pal = Palette::of(ui);
     let pr = Projector::new(cam, rect, geom.r, geom.h_a);

@@ -194,6 +194,19 @@ pub fn paint_polyline(
 /// +/− once the view has the keyboard focus: Tab or a click). `what` names the view for
 /// screen readers.
 pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Response {
+    interact_with(ui, rect, cam, what, false)
+}
+
+/// [`interact`], with the student's hand on the steering (`hand`): the pointer held on the
+/// view and ← / → steer the kite then (the Flight tab reads them), so they do not orbit;
+/// ↑ / ↓ and the zoom still move the camera.
+pub fn interact_with(
+    ui: &mut Ui,
+    rect: Rect,
+    cam: &mut Camera,
+    what: &str,
+    hand: bool,
+) -> Response {
     let resp = ui.allocate_rect(rect, Sense::click_and_drag());
     let label = Fl::SphereHelp.fill(&[("what", &what)]);
     resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
@@ -202,7 +215,7 @@ pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Respon
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         factor = (scroll * 0.0015).exp() * zoom;
     }
-    let mut drag = if resp.dragged() {
+    let mut drag = if resp.dragged() && !hand {
         resp.drag_delta()
     } else {
         egui::Vec2::ZERO
@@ -225,10 +238,10 @@ pub fn interact(ui: &mut Ui, rect: Rect, cam: &mut Camera, what: &str) -> Respon
         use egui::Key;
         ui.input(|i| {
             let step = 12.0;
-            if i.key_pressed(Key::ArrowLeft) {
+            if i.key_pressed(Key::ArrowLeft) && !hand {
                 drag.x += step;
             }
-            if i.key_pressed(Key::ArrowRight) {
+            if i.key_pressed(Key::ArrowRight) && !hand {
                 drag.x -= step;
             }
             if i.key_pressed(Key::ArrowUp) {

@@ -92,8 +92,7 @@ fn crash_readout(view: &View) -> Option<Readout> {
     let c = run.crashed()?;
     let reason = crate::app::i18n::crash::reason_text(c);
     let t = num(c.time_s, 1);
-    let card =
-        crate::app::i18n::crash::crash_explanation(crate::sim::crash_cause(run.params(), c), c);
+    let card = crate::app::i18n::crash::crash_explanation(run.crash_cause()?, c);
     let said = Ax::SayCrashed.fill(&[("t", &t), ("reason", &reason)]);
     Some(r(
         "crash",

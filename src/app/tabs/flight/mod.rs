@@ -3,6 +3,10 @@
 //! out for a phone (controls in a window, the view above the plots), a tablet (controls |
 //! view above plots) or a desktop (controls | view | plots).
 
+mod hand;
+
+pub use hand::Hand;
+
 use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::formats::permalink::to_permalink;
@@ -40,6 +44,8 @@ pub struct FlightView {
     /// Points of the simple theory's line the traction plot drew last frame (the status's).
     theory_points: usize,
     controls: ControlsPanel,
+    /// "Fly it yourself": the student's hand on the steering.
+    pub hand: Hand,
 }
 
 impl FlightView {
@@ -52,6 +58,7 @@ impl FlightView {
             plots: PlotChoices::default(),
             theory_points: 0,
             controls: ControlsPanel::default(),
+            hand: Hand::default(),
         }
     }
 
@@ -69,6 +76,7 @@ impl FlightView {
         self.show_forces = false;
         self.show_trail = true;
         self.plots = PlotChoices::default();
+        self.hand = Hand::default();
     }
 
     /// The controls panel, with this view's options in its "View" section.
@@ -133,14 +141,17 @@ impl FlightView {
             show_forces: self.show_forces,
             show_trail: self.show_trail,
             anim_s: marks::chevron_clock(ui, shared),
+            hand: self.hand.on,
         };
-        sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
+        let view = sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
+        self.hand.frame(ui, &view, rect, run, actions);
         outline(ui, rect, shared.highlight, Spot::Sphere);
         if self.show_forces {
             outline(ui, rect, shared.highlight, Spot::Forces);
         }
-        self.view_buttons(ui, rect);
-        if let (Some(msg), None) = (shared.notice, run.crashed()) {
+        self.view_buttons(ui, rect, actions);
+        let hint = self.hand.hint(run.output().roll_rad);
+        if let (Some(msg), None) = (shared.notice.or(hint.as_deref()), run.crashed()) {
             notice(ui, rect, msg);
         }
         if let Some(c) = run.crashed() {
@@ -169,8 +180,9 @@ impl FlightView {
         }
     }
 
-    /// "Reset view" and the forces checkbox in the view's top right corner.
-    fn view_buttons(&mut self, ui: &mut Ui, rect: egui::Rect) {
+    /// "Reset view", the forces checkbox and "Fly it yourself" in the view's top right
+    /// corner.
+    fn view_buttons(&mut self, ui: &mut Ui, rect: egui::Rect, actions: &mut Vec<Action>) {
         let pad = 8.0;
         let btn = egui::Rect::from_min_size(
             rect.right_top() + egui::vec2(-120.0 - pad, pad),
@@ -189,6 +201,10 @@ impl FlightView {
             egui::Checkbox::new(&mut self.show_forces, Fl::Forces.t()),
         )
         .on_hover_text(Fl::ForcesTip.t());
+        let hbtn = fbtn.translate(egui::vec2(0.0, 26.0));
+        ui.scope_builder(egui::UiBuilder::new().max_rect(hbtn), |ui| {
+            self.hand.switch(KEY).show(ui, actions)
+        });
     }
 }
 
@@ -315,6 +331,7 @@ impl Tab for FlightView {
                 self.show_forces,
             ),
             toggle("trail", Fl::TrailOption.t(), "", self.show_trail),
+            self.hand.switch(KEY),
             Control::button(
                 format!("{KEY}-reset-view"),
                 Fl::ResetView.t().into(),
@@ -322,6 +339,7 @@ impl Tab for FlightView {
                 Action::press(KEY, "reset-view"),
             ),
         ]);
+        out.extend(self.hand.buttons(KEY));
         out
     }
 
@@ -329,6 +347,13 @@ impl Tab for FlightView {
         let Action::Press { id, arg, .. } = action else {
             return None;
         };
+        if self.hand.on_press(id, arg).is_some() {
+            // The mode is in the link (`steering=manual`); a press is not.
+            return Some(Reply {
+                write_url: *id == "steer",
+                ..Reply::default()
+            });
+        }
         match *id {
             "forces" => self.show_forces = arg.as_bool()?,
             "trail" => self.show_trail = arg.as_bool()?,
@@ -350,7 +375,26 @@ impl Tab for FlightView {
 
     /// The first tab: a link without `view=` shows it.
     fn link(&self, params: &Params) -> String {
-        to_permalink(params)
+        let p = to_permalink(params);
+        if !self.hand.on {
+            return p;
+        }
+        let entry = format!("{}=manual", hand::LINK_KEY);
+        if p.is_empty() {
+            entry
+        } else {
+            format!("{p}&{entry}")
+        }
+    }
+
+    fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
+        let (left, on, warning) = hand::split_link(rest);
+        *rest = left;
+        if let Some(on) = on {
+            self.hand.on = on;
+        }
+        // The mode shows no tab of its own: the link's view stays the one shown.
+        (warning.into_iter().collect(), false)
     }
 
     fn status(&self, run: Option<&LiveRun>) -> Option<Value> {
