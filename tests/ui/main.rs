@@ -4,7 +4,8 @@
 //!
 //! Where a test goes:
 //! - a tab's own behaviour, in both languages: the file named after the tab (`flight.rs`,
-//!   `compare.rs`, `explore.rs`, `towing.rs`, `reproduce.rs`);
+//!   `compare.rs`, `explore.rs`, `towing.rs`, `reproduce.rs`; the Flight tab's "Fly it
+//!   yourself" in `hand.rs`);
 //! - what holds for every tab: iterate the registry (`KiteApp::tab_keys`), as `tabs.rs` and
 //!   `twins.rs` (every control egui draws has its text-layer twin) do, so a new tab is
 //!   tested for free (`dummy_tab.rs` shows it);
@@ -22,6 +23,7 @@ mod compare;
 mod dummy_tab;
 mod explore;
 mod flight;
+mod hand;
 mod learn;
 mod reproduce;
 mod screens;

@@ -67,6 +67,7 @@ fn scene_range(app: &KiteApp) -> (f32, f32) {
         show_forces: false,
         show_trail: true,
         anim_s: 0.0,
+        hand: false,
     }
     .trail_range()
 }

@@ -173,14 +173,14 @@ crate::catalogue! {
 
         // Flying by hand (`tabs/flight/hand.rs`).
         FlyYourself => "Fly it yourself", "Pilotez-le vous-même";
-        FlyYourselfTip => "Switch the autopilot off and steer the kite yourself: ← / → (or hold the left or right half of the view) roll it at up to the paper's 0.4 rad/s, as the autopilot does. Let go and the kite keeps its roll, so it keeps turning: steer the other way to straighten out. Off: the autopilot flies the figure-eight again.",
-            "Coupez le pilote automatique et dirigez vous-même le cerf-volant\u{a0}: ← / → (ou un appui sur la moitié gauche ou droite de la vue) le font rouler jusqu'à 0,4\u{a0}rad/s, la limite de l'article, comme le pilote automatique. Relâchez et le cerf-volant garde son roulis, donc continue de tourner\u{a0}: braquez dans l'autre sens pour le redresser. Désactivé\u{a0}: le pilote automatique reprend le huit.";
+        FlyYourselfTip => "Switch the autopilot off and steer the kite yourself: the left and right arrow keys (or a finger held on the left or right half of the view) roll it at up to the paper's 0.4 rad/s, as the autopilot does. Let go and the kite keeps its roll, so it keeps turning: steer the other way to straighten out. Off: the autopilot flies the figure-eight again.",
+            "Coupez le pilote automatique et dirigez vous-même le cerf-volant\u{a0}: les flèches gauche et droite (ou un doigt posé sur la moitié gauche ou droite de la vue) le font rouler jusqu'à 0,4\u{a0}rad/s, la limite de l'article, comme le pilote automatique. Relâchez et le cerf-volant garde son roulis, donc continue de tourner\u{a0}: braquez dans l'autre sens pour le redresser. Désactivé\u{a0}: le pilote automatique reprend le huit.";
         SteerLeft => "Steer left", "Braquer à gauche";
         SteerRight => "Steer right", "Braquer à droite";
         SteerTip => "Each press steers for 0.25 s of flight time (0.1 rad of roll); press again to steer more. The kite keeps turning until you steer the other way.",
             "Chaque appui braque pendant 0,25\u{a0}s de vol (0,1\u{a0}rad de roulis)\u{a0}; appuyez encore pour braquer davantage. Le cerf-volant continue de tourner jusqu'à ce que vous braquiez dans l'autre sens.";
-        HandHint => "You steer: ← / → or hold the left or right half of the view · roll {roll}°",
-            "Vous pilotez\u{a0}: ← / → ou appui sur la moitié gauche ou droite de la vue · roulis {roll}°";
+        HandHint => "You steer: left and right arrow keys, or hold the left or right half of the view · roll {roll}°",
+            "Vous pilotez\u{a0}: flèches gauche et droite, ou appui sur la moitié gauche ou droite de la vue · roulis {roll}°";
     }
 }
 

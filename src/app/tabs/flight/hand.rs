@@ -24,7 +24,9 @@ pub const LINK_KEY: &str = "steering";
 /// mode it names (None: none), and a warning naming a value it cannot read.
 pub fn split_link(rest: &str) -> (String, Option<bool>, Option<String>) {
     let (mut on, mut warning) = (None, None);
-    let left: Vec<&str> = rest
+    // The rest keeps the '#' it has (`permalink::split_view`'s does).
+    let (hash, text) = rest.strip_prefix('#').map_or(("", rest), |t| ("#", t));
+    let left: Vec<&str> = text
         .split('&')
         .filter(|pair| match pair.trim().split_once('=') {
             Some((k, v)) if k.trim() == LINK_KEY => {
@@ -42,7 +44,7 @@ pub fn split_link(rest: &str) -> (String, Option<bool>, Option<String>) {
             _ => true,
         })
         .collect();
-    (left.join("&"), on, warning)
+    (format!("{hash}{}", left.join("&")), on, warning)
 }
 
 /// The hand: whether it steers, and what it held last frame.
