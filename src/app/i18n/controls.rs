@@ -146,6 +146,7 @@ crate::catalogue! {
         KeyEsc => "Esc", "Échap";
         KeyArrows => "arrow keys", "flèches";
         KeyLeftRight => "left, right", "gauche, droite";
+        KeyHoldLeftRight => "hold left, right", "maintenir gauche, droite";
         ScPlayPause => "pause or play the flight (a focused button takes Space instead)",
             "mettre en pause ou relancer le vol (un bouton sélectionné prend alors Espace pour lui)";
         ScX1 => "speed ×1: real time", "vitesse ×1\u{a0}: le temps réel";

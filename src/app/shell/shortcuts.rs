@@ -203,9 +203,9 @@ pub const SHORTCUTS: &[Shortcut] = &[
     ),
     sc(
         None,
-        "left, right",
+        "hold left, right",
         "steer the kite on Flight while \"Fly it yourself\" is on (hold to keep rolling)",
-        (Some(Ctl::KeyLeftRight), Ctl::ScSteer),
+        (Some(Ctl::KeyHoldLeftRight), Ctl::ScSteer),
         Command::InView,
     ),
 ];
