@@ -150,6 +150,15 @@ fn each_text_layer_press_steers_for_a_quarter_second() {
     h.state_mut().advance_live(1000);
     let roll = h.state().live().output().roll_rad;
     assert!((roll - 0.1).abs() < 1e-9, "{roll}");
+    // What a screen reader hears of it (0.1 rad is 6°).
+    h.step();
+    let c = h.state().a11y_content();
+    let said = Fl::HandRollRight.text_in(Lang::Fr).replace("{roll}", "6");
+    assert!(
+        c.readouts.iter().any(|r| r.value == said),
+        "{said:?} not among {:?}",
+        c.readouts
+    );
     press(&mut h, &format!("{KEY}-steer-left"));
     h.state_mut().advance_live(300);
     press(&mut h, &format!("{KEY}-steer-left"));
@@ -227,4 +236,42 @@ fn a_kite_flown_into_the_ground_by_hand_gets_the_hand_s_crash_card_in_both_langu
         let why = Cr::WhyHandLow.text_in(lang);
         assert!(shown(&h, why), "{why:?} on the card ({lang:?})");
     }
+}
+
+#[test]
+fn a_finger_held_on_either_half_of_the_view_steers_that_way() {
+    let mut h = app("steering=manual", Lang::En);
+    let view = h
+        .get_by_label_contains(Fl::FlightSphere.text_in(Lang::En))
+        .rect();
+    for (x, want) in [(view.left() + 40.0, -1.0), (view.right() - 40.0, 1.0)] {
+        let pos = egui::pos2(x, view.center().y + 60.0);
+        let button = |pressed| egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        };
+        h.event(egui::Event::PointerMoved(pos));
+        h.event(button(true));
+        h.step();
+        assert_eq!(
+            h.state().live().steering(),
+            Steering::manual(want),
+            "at x = {x}"
+        );
+        // Held and dragged a little: the camera stays put (the pointer is the hand's).
+        h.state_mut().advance_live(100);
+        h.event(egui::Event::PointerMoved(pos + egui::vec2(30.0, 0.0)));
+        h.step();
+        h.event(button(false));
+        h.step();
+        assert_eq!(h.state().live().steering(), Steering::manual(0.0));
+    }
+    let cam = h.state().tab_of::<FlightView>().camera;
+    assert_eq!(
+        cam,
+        kiteloop::app::widgets::sphere::Camera::default(),
+        "no orbit"
+    );
 }

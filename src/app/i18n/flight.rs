@@ -179,6 +179,10 @@ crate::catalogue! {
         SteerRight => "Steer right", "Braquer à droite";
         SteerTip => "Each press steers for 0.25 s of flight time (0.1 rad of roll); press again to steer more. The kite keeps turning until you steer the other way.",
             "Chaque appui braque pendant 0,25\u{a0}s de vol (0,1\u{a0}rad de roulis)\u{a0}; appuyez encore pour braquer davantage. Le cerf-volant continue de tourner jusqu'à ce que vous braquiez dans l'autre sens.";
+        HandReadout => "Your steering", "Votre pilotage";
+        HandRollRight => "roll {roll}° to the right: the kite turns right", "roulis de {roll}° à droite\u{a0}: le cerf-volant tourne à droite";
+        HandRollLeft => "roll {roll}° to the left: the kite turns left", "roulis de {roll}° à gauche\u{a0}: le cerf-volant tourne à gauche";
+        HandRollLevel => "no roll: the kite turns only as gravity takes it", "pas de roulis\u{a0}: le cerf-volant ne tourne que sous l'effet de son poids";
         HandHint => "You steer: left and right arrow keys, or hold the left or right half of the view · roll {roll}°",
             "Vous pilotez\u{a0}: flèches gauche et droite, ou appui sur la moitié gauche ou droite de la vue · roulis {roll}°";
     }

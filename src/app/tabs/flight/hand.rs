@@ -146,6 +146,23 @@ impl Hand {
         }
     }
 
+    /// The text layer's readout while the hand steers: which way the kite is rolled, and so
+    /// turns (a positive roll turns it clockwise as seen from the ship: right), in whole
+    /// degrees; a screen reader user steering by presses hears where the bar is.
+    pub fn readout(&self, roll_rad: f64) -> Option<(&'static str, String, String)> {
+        if !self.on {
+            return None;
+        }
+        let deg = roll_rad.to_degrees();
+        let roll = crate::app::i18n::num(deg.abs(), 0);
+        let value = match deg.round() {
+            d if d > 0.0 => Fl::HandRollRight.fill(&[("roll", &roll)]),
+            d if d < 0.0 => Fl::HandRollLeft.fill(&[("roll", &roll)]),
+            _ => Fl::HandRollLevel.t().into(),
+        };
+        Some(("steering", Fl::HandReadout.t().into(), value))
+    }
+
     /// The hint over the view while the hand steers: how to steer, and the roll now, °.
     pub fn hint(&self, roll_rad: f64) -> Option<String> {
         self.on.then(|| {

@@ -415,6 +415,12 @@ impl Tab for FlightView {
         serde_json::to_value(s).ok()
     }
 
+    fn readouts(&self, run: Option<&LiveRun>) -> Vec<(&'static str, String, String)> {
+        run.and_then(|r| self.hand.readout(r.output().roll_rad))
+            .into_iter()
+            .collect()
+    }
+
     fn lesson_facts<'a>(&'a self, run: &'a LiveRun, facts: &mut Facts<'a>) {
         facts.baseline = (run.len() > 1).then(|| &run.run(1).avg);
     }
