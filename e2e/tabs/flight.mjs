@@ -1,4 +1,4 @@
-// e2e of the Flight tab (the home tab) and its live run: the default load on desktop and phone, a link's direction, a lost worker, a crash, Space.
+// e2e of the Flight tab (the home tab) and its live run: the default load on desktop and phone, a link's direction, a lost worker, a crash, flying by hand, Space.
 // Registered into run.mjs's runner, which passes its helpers and settings (`deps`).
 
 import path from 'node:path';
@@ -131,6 +131,27 @@ export function registerFlightTests(deps) {
         restarted = await p.waitState((x) => x.crashed === null && x.restarts > s.restarts, 'restarted after R', 4_000).catch(() => null);
       }
       assert(restarted, `R did not restart the crashed run: ${JSON.stringify(await p.state())}`);
+      await p.finish();
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  });
+
+  test('Fly it yourself: a link steers the worker\'s run by hand, the right arrow rolls it right', async ({ browser, url }) => {
+    const p = await openPage(browser, url, { hash: 'steering=manual', label: 'hand' });
+    try {
+      await p.waitState((s) => s.frames > 3 && s.steering === 'manual' && s.worker === true, 'steered by hand in the worker');
+      // Focus without a click: a click on the view is the hand's too (its right half steers).
+      await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+      await p.page.keyboard.down('ArrowRight');
+      await sleep(300);
+      await p.page.keyboard.up('ArrowRight');
+      // 0.3 s at up to 0.4 rad/s: a few degrees of roll, which the text layer reads out.
+      const said = async () => (await p.page.textContent('#a11y-r-steering').catch(() => '')) || '';
+      const t0 = Date.now();
+      while (!(await said()).includes('to the right') && Date.now() - t0 < 8000) await sleep(200);
+      assert((await said()).includes('to the right'), `the readout: ${JSON.stringify(await said())}`);
       await p.finish();
     } catch (e) {
       await p.close();

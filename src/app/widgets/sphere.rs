@@ -177,7 +177,8 @@ pub fn flight_view(
     legends::traction_legend(&painter, rect, hi / 1e3, &pal);
     let flown = [s.params.path.direction];
     let sketch = (!s.show_forces).then_some((s.path, &flown[..]));
-    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m);
+    // The hand's own hint replaces the orbit's (drag and ← / → steer then).
+    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m, !s.hand);
     if let Some(b) = arrows_box {
         legends::force_legend(
             &painter,
@@ -232,7 +233,7 @@ pub fn sketch_fits(rect: Rect) -> bool {
 
 /// The down-/up-loop sketch (of `sketch`: a path and the directions flown) in the top-left
 /// corner where it fits, and the hint in the bottom-right corner unless it would cover the
-/// ship or its label.
+/// ship or its label (or `orbit_hint` is false: the hand steers with the pointer and arrows).
 fn sketch_and_hint(
     painter: &Painter,
     pr: &Projector,
@@ -240,6 +241,7 @@ fn sketch_and_hint(
     sketch: Option<(&TargetPath, &[crate::sim::Direction])>,
     pal: &Palette,
     m: &mut Marks,
+    orbit_hint: bool,
 ) {
     // Top left, clear of the view's buttons on the right (about 130 points) and above the
     // figure, which sits near the middle: it shows on a desktop's narrow sphere column and
@@ -262,7 +264,7 @@ fn sketch_and_hint(
     let at = rect.right_bottom() + vec2(-8.0, -6.0) - hint.size();
     let ship = pr.project(DVec3::ZERO);
     let ship_label = Rect::from_min_max(ship + vec2(-60.0, -8.0), ship + vec2(8.0, 22.0));
-    let fits = rect.width() >= 520.0 && rect.width() >= hint.size().x + 190.0;
+    let fits = orbit_hint && rect.width() >= 520.0 && rect.width() >= hint.size().x + 190.0;
     if fits && !Rect::from_min_size(at, hint.size()).intersects(ship_label) {
         painter.galley(at, hint, pal.text);
     }
@@ -347,7 +349,7 @@ pub fn compare_view(
         runs.iter().map(|r| marks::direction_of(r.path)).collect();
     flown.dedup();
     let sketch = runs.first().map(|r| (r.path, &flown[..]));
-    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m);
+    sketch_and_hint(&painter, &pr, rect, sketch, &pal, &mut m, true);
     m.explain(&resp);
     resp
 }
