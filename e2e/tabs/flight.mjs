@@ -138,20 +138,33 @@ export function registerFlightTests(deps) {
     }
   });
 
-  test('Fly it yourself: a link steers the worker\'s run by hand, the right arrow rolls it right', async ({ browser, url }) => {
+  test('Fly it yourself: a link steers the worker\'s run by hand; a mouse held on the view rolls it, the other arrow rolls it back the other way', async ({ browser, url }) => {
     const p = await openPage(browser, url, { hash: 'steering=manual', label: 'hand' });
     try {
       await p.waitState((s) => s.frames > 3 && s.steering === 'manual' && s.worker === true, 'steered by hand in the worker');
-      // Focus without a click: a click on the view is the hand's too (its right half steers).
-      await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
-      await p.page.keyboard.down('ArrowRight');
-      await sleep(300);
-      await p.page.keyboard.up('ArrowRight');
-      // 0.3 s at up to 0.4 rad/s: a few degrees of roll, which the text layer reads out.
+      // The text layer reads the roll out (which way, in whole degrees).
       const said = async () => (await p.page.textContent('#a11y-r-steering').catch(() => '')) || '';
-      const t0 = Date.now();
-      while (!(await said()).includes('to the right') && Date.now() - t0 < 8000) await sleep(200);
-      assert((await said()).includes('to the right'), `the readout: ${JSON.stringify(await said())}`);
+      const until = async (words) => {
+        const t0 = Date.now();
+        while (!(await said()).includes(words) && Date.now() - t0 < 6000) await sleep(150);
+        assert((await said()).includes(words), `${words}? the readout: ${JSON.stringify(await said())}`);
+      };
+      // A mouse (or finger) held on the view for 0.3 s rolls the kite towards that half at up
+      // to 0.4 rad/s (the press also gives the canvas the keys); which half is the layout's.
+      const box = await p.page.locator('#kiteloop_canvas').boundingBox();
+      await p.page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.45);
+      await p.page.mouse.down();
+      await sleep(300);
+      await p.page.mouse.up();
+      await until('° to the');
+      const right = (await said()).includes('to the right');
+      // The other arrow held for 0.8 s rolls it back past level, the other way.
+      await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+      const key = right ? 'ArrowLeft' : 'ArrowRight';
+      await p.page.keyboard.down(key);
+      await sleep(800);
+      await p.page.keyboard.up(key);
+      await until(right ? 'to the left' : 'to the right');
       await p.finish();
     } catch (e) {
       await p.close();

@@ -201,8 +201,13 @@ impl FlightView {
             egui::Checkbox::new(&mut self.show_forces, Fl::Forces.t()),
         )
         .on_hover_text(Fl::ForcesTip.t());
-        let hbtn = fbtn.translate(egui::vec2(0.0, 26.0));
-        ui.scope_builder(egui::UiBuilder::new().max_rect(hbtn), |ui| {
+        // Wider than the two above, right-aligned: "Pilotez-le vous-même" fits on one line.
+        let hbtn = egui::Rect::from_min_max(
+            egui::pos2(fbtn.right() - 180.0, fbtn.bottom() + 4.0),
+            egui::pos2(fbtn.right(), fbtn.bottom() + 26.0),
+        );
+        let right = egui::Layout::right_to_left(egui::Align::Min);
+        ui.scope_builder(egui::UiBuilder::new().max_rect(hbtn).layout(right), |ui| {
             self.hand.switch(KEY).show(ui, actions)
         });
     }
