@@ -33,10 +33,12 @@ pub fn split_link(rest: &str) -> (String, Option<bool>, Option<String>) {
                 match v.trim() {
                     "manual" => on = Some(true),
                     "autopilot" => on = Some(false),
-                    other => warning = Some(format!(
+                    other => {
+                        warning = Some(format!(
                         "{} ({LINK_KEY}={other}): \"manual\" or \"autopilot\"; the autopilot flies",
                         Fl::FlyYourself.t()
-                    )),
+                    ))
+                    }
                 }
                 false
             }
