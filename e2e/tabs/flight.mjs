@@ -1,4 +1,4 @@
-// e2e of the Flight tab (the home tab) and its live run: the default load on desktop and phone, a link's direction, a lost worker, a crash, Space.
+// e2e of the Flight tab (the home tab) and its live run: the default load on desktop and phone, a link's direction, a lost worker, a crash, flying by hand, Space.
 // Registered into run.mjs's runner, which passes its helpers and settings (`deps`).
 
 import path from 'node:path';
@@ -131,6 +131,40 @@ export function registerFlightTests(deps) {
         restarted = await p.waitState((x) => x.crashed === null && x.restarts > s.restarts, 'restarted after R', 4_000).catch(() => null);
       }
       assert(restarted, `R did not restart the crashed run: ${JSON.stringify(await p.state())}`);
+      await p.finish();
+    } catch (e) {
+      await p.close();
+      throw e;
+    }
+  });
+
+  test('Fly it yourself: a link steers the worker\'s run by hand; a mouse held on the view rolls it, the other arrow rolls it back the other way', async ({ browser, url }) => {
+    const p = await openPage(browser, url, { hash: 'steering=manual', label: 'hand' });
+    try {
+      await p.waitState((s) => s.frames > 3 && s.steering === 'manual' && s.worker === true, 'steered by hand in the worker');
+      // The text layer reads the roll out (which way, in whole degrees).
+      const said = async () => (await p.page.textContent('#a11y-r-steering').catch(() => '')) || '';
+      const until = async (words) => {
+        const t0 = Date.now();
+        while (!(await said()).includes(words) && Date.now() - t0 < 6000) await sleep(150);
+        assert((await said()).includes(words), `${words}? the readout: ${JSON.stringify(await said())}`);
+      };
+      // A mouse (or finger) held on the view for 0.3 s rolls the kite towards that half at up
+      // to 0.4 rad/s (the press also gives the canvas the keys); which half is the layout's.
+      const box = await p.page.locator('#kiteloop_canvas').boundingBox();
+      await p.page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.45);
+      await p.page.mouse.down();
+      await sleep(300);
+      await p.page.mouse.up();
+      await until('° to the');
+      const right = (await said()).includes('to the right');
+      // The other arrow held for 0.8 s rolls it back past level, the other way.
+      await p.page.evaluate(() => document.getElementById('kiteloop_canvas').focus());
+      const key = right ? 'ArrowLeft' : 'ArrowRight';
+      await p.page.keyboard.down(key);
+      await sleep(800);
+      await p.page.keyboard.up(key);
+      await until(right ? 'to the left' : 'to the right');
       await p.finish();
     } catch (e) {
       await p.close();

@@ -147,6 +147,7 @@ crate::catalogue! {
         KeyEsc => "Esc", "Échap";
         KeyArrows => "arrow keys", "flèches";
         KeyLeftRight => "left, right", "gauche, droite";
+        KeyHoldLeftRight => "hold left, right", "maintenir gauche, droite";
         ScPlayPause => "pause or play the flight (a focused button takes Space instead)",
             "mettre en pause ou relancer le vol (un bouton sélectionné prend alors Espace pour lui)";
         ScX1 => "speed ×1: real time", "vitesse ×1\u{a0}: le temps réel";
@@ -178,6 +179,8 @@ crate::catalogue! {
             "agrandir ou réduire la vue (cliquez d'abord sur la vue)";
         ScWind => "turn the wind 5° on Towing (click its view first)",
             "tourner le vent de 5° dans Remorquage (cliquez d'abord sur sa vue)";
+        ScSteer => "steer the kite on Flight while \"Fly it yourself\" is on (hold to keep rolling)",
+            "diriger le cerf-volant dans Vol quand «\u{a0}Pilotez-le vous-même\u{a0}» est activé (maintenez pour continuer de rouler)";
 
         // Notices of changes, restarts and files.
         NotApplied => "Not applied: {error}", "Non appliqué\u{a0}: {error}";

@@ -72,6 +72,23 @@ pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
     }
 }
 
+/// The link's entry of an open lesson step (0-based), empty if none.
+pub fn lesson_entry(step: Option<usize>) -> String {
+    step.map_or(String::new(), |s| {
+        format!("{}={}", permalink::LESSON_KEY, s + 1)
+    })
+}
+
+/// Parts of a link (each some `key=value` entries) joined with `&`, the empty ones left out.
+pub fn join(parts: &[String]) -> String {
+    let parts: Vec<&str> = parts
+        .iter()
+        .map(|p| p.trim_matches('&'))
+        .filter(|p| !p.is_empty())
+        .collect();
+    parts.join("&")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -26,7 +26,6 @@ pub mod status;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-use crate::app::formats::permalink;
 use crate::app::i18n;
 use crate::app::tab::{Action, Tab, NARROW_WIDTH};
 use crate::app::widgets::panels;
@@ -117,17 +116,12 @@ impl KiteApp {
     /// The permalink of the current parameters and tab (without `#`), with the open lesson
     /// and the teacher's settings.
     pub(crate) fn link_hash(&self) -> String {
-        let lesson = self
-            .lesson()
-            .map(|step| format!("{}={}", permalink::LESSON_KEY, step + 1));
         let tab = self.tabs.current().link(&self.state.params);
-        let parts = [lesson.unwrap_or_default(), tab, self.state.class.link()];
-        let parts: Vec<&str> = parts.iter().map(|p| p.trim_matches('&')).collect();
-        parts
-            .into_iter()
-            .filter(|p| !p.is_empty())
-            .collect::<Vec<_>>()
-            .join("&")
+        link::join(&[
+            link::lesson_entry(self.lesson()),
+            tab,
+            self.state.class.link(),
+        ])
     }
 
     // --- getters (tests, status) ---

@@ -210,6 +210,13 @@ pub const SHORTCUTS: &[Shortcut] = &[
         (Some(Ctl::KeyLeftRight), Ctl::ScWind),
         Command::InView,
     ),
+    sc(
+        None,
+        "hold left, right",
+        "steer the kite on Flight while \"Fly it yourself\" is on (hold to keep rolling)",
+        (Some(Ctl::KeyHoldLeftRight), Ctl::ScSteer),
+        Command::InView,
+    ),
 ];
 
 /// The action a command queues (None for the in-view keys and the overlay's own ones,
