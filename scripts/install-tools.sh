@@ -140,6 +140,16 @@ else
   step_done "installed ($got)"
 fi
 
+# --- a C compiler (Debian package gcc): tests/c_reference.rs compiles benches/c/kite.c, the
+# C reference of the model, and scripts/bench-c.sh times it against `kiteloop run`
+step "gcc"
+if command -v cc >/dev/null 2>&1 && command -v gcc >/dev/null 2>&1; then
+  step_done "present ($(gcc --version 2>/dev/null | head -1))"
+else
+  apt_install gcc libc6-dev
+  step_done "installed ($(gcc --version 2>/dev/null | head -1))"
+fi
+
 # --- GNU parallel (Debian package): tests/matrix_cli.rs runs the matrix's shards through it,
 # as docs/SHARDS.md shows for many machines
 step "parallel"

@@ -126,7 +126,7 @@ stage test-core   cargo test --profile ci --no-default-features
 # second, debug build of them with the app linked in found nothing more and cost minutes.
 stage test        cargo test --lib --test ui
 stage wasm-test   wasm_tests
-stage study       cargo test --profile ci --no-default-features --test study -- --ignored
+stage study       cargo test --profile ci --no-default-features --test study --test c_reference -- --ignored
 stage trunk       trunk_build
 # The e2e tests compare the page with the CLI: the one test-core built from this same tree
 # in this same run (otherwise run.mjs builds it with cargo, never a stale binary).
