@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces the figures in BENCHMARKS.md: native criterion benches, the same benches
-# compiled to wasm32 under Node.js, and peak memory of `kiteloop run` vs duration.
+# compiled to wasm32 under Node.js, peak memory of `kiteloop run` vs duration, and the paper
+# case against the straightforward C program of the same model (scripts/bench-c.sh).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -17,5 +18,7 @@ for d in 100 1000 10000; do
   /usr/bin/time -f "duration $d s: peak RSS %M KB, %e s wall" \
     target/release/kiteloop run --set sim.duration_s=$d --set sim.discard_s=50 >/dev/null
 done
+echo "=== the paper case against the C reference (scripts/bench-c.sh)"
+bash scripts/bench-c.sh
 echo "=== paper study (8 runs × 1000 s, 2 threads)"
 /usr/bin/time -f "kiteloop study paper: %e s wall" target/release/kiteloop study paper >/dev/null
