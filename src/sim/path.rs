@@ -92,10 +92,17 @@ impl TargetPath {
         self.points.is_empty()
     }
 
-    /// The index after `i` in the flight direction.
+    /// The index after `i` in the flight direction. The controller asks it once or twice per
+    /// step (eq. 14's validation): the wrap by a comparison, not by `rem_euclid`, whose
+    /// 64-bit integer division cost more than the rest of the step's index work.
     #[inline]
     pub fn next(&self, i: usize) -> usize {
-        (i as i64 + self.step).rem_euclid(self.len() as i64) as usize
+        let (j, n) = (i as i64 + self.step, self.len() as i64);
+        if (0..n).contains(&j) {
+            j as usize
+        } else {
+            j.rem_euclid(n) as usize
+        }
     }
 
     /// Index `k` points behind `i` (against the flight direction).

@@ -350,7 +350,12 @@ impl Simulation {
     #[inline]
     fn in_loop(&self) -> i64 {
         let nb = self.path.len() as i64;
-        (self.progress - self.next_boundary + nb).rem_euclid(nb.max(1))
+        let k = self.progress - self.next_boundary + nb;
+        // In flight k is already in [0, NB): no integer division (twice per step) then.
+        if (0..nb).contains(&k) {
+            return k;
+        }
+        k.rem_euclid(nb.max(1))
     }
 
     /// Kite velocity (Cartesian) from the state and the triad at its position.
