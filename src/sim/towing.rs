@@ -96,14 +96,16 @@ impl TowingAverager {
     /// Averagers with `bins` phase bins each, for a run whose line adds `line_cd` to the
     /// kite's drag coefficient in the law ([`super::quasi_steady::QuasiSteady::line_cd`]).
     pub fn new(bins: usize, line_cd: f64) -> Self {
-        let a = PhaseAverager::new(bins);
+        // Each its own `new`, not clones of one: a clone's sample buffer has no spare
+        // capacity, so the six would each grow (reallocate) through the first loop's steps.
+        let a = || PhaseAverager::new(bins);
         Self {
-            forward: a.clone(),
-            side: a.clone(),
-            up: a.clone(),
-            theory: a.clone(),
-            glide: a.clone(),
-            still: a,
+            forward: a(),
+            side: a(),
+            up: a(),
+            theory: a(),
+            glide: a(),
+            still: a(),
             line_cd,
         }
     }
