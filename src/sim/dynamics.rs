@@ -165,7 +165,10 @@ pub type Angles = ((f64, f64), (f64, f64));
 /// the roll's once per step; the step start's angles are shared with the controller).
 /// `REAL` = false is the steady wind of eq. 8 (`wind` unused: the same arithmetic as before
 /// the real wind existed); true applies `wind` to the profile.
-#[inline]
+///
+/// Always inlined: RK4's stages 2–4 keep only the derivatives, and inlined the compiler drops
+/// the rest of [`Eval`] (forces, coefficients, the copy of the state) from those three.
+#[inline(always)]
 fn eval_with<const REAL: bool>(
     c: &Consts,
     s: &State,
