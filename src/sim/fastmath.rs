@@ -11,6 +11,9 @@
 //!   needs no reduction);
 //! - [`ln`], [`atan2`]: a call and the special-case checks per use.
 //!
+//! [`sin_cos`] and [`atan2`] are always inlined: with `#[inline]` alone LLVM kept them as
+//! calls from the step (about 15 % of its time in the profile, BENCHMARKS.md).
+//!
 //! The coefficients are msun's, written with all the digits it prints.
 #![allow(clippy::excessive_precision)]
 
@@ -95,7 +98,7 @@ fn rem_pio2(x: f64, ix: u32) -> (i32, f64, f64) {
 
 /// `(sin x, cos x)` with one argument reduction for both (≤ 1 ulp each). Arguments beyond
 /// 2²⁰ π/2 and non-finite ones go to `f64::sin_cos`.
-#[inline]
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let ix = hi(x) & 0x7fff_ffff;
     if ix <= 0x3fe9_21fb {
@@ -254,7 +257,7 @@ fn atan(x: f64) -> f64 {
 
 /// atan2(y, x) in [−π, π] (≤ 2 ulp, msun's method: atan(|y/x|) placed by quadrant) for
 /// finite non-zero `x`, `y`; `f64::atan2` for all else.
-#[inline]
+#[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     const PI: f64 = std::f64::consts::PI;
     const PI_LO: f64 = 1.224_646_799_147_353_177_2e-16;
