@@ -290,14 +290,29 @@ fn integrate<const REAL: bool>(
     let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
     let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
     let e1 = eval_with::<REAL>(c, s, roll_rate, (s0, c0), a, wind[0]);
+    let (th0, ph0) = (s[ix::THETA], s[ix::PHI]);
     rk4::step(s, dt, &e1.deriv, |stage, x| {
         let (sc, w) = match stage {
             Stage::Mid => ((s1, c1), wind[1]),
             Stage::End => ((s2, c2), wind[2]),
         };
-        eval_with::<REAL>(c, x, roll_rate, sc, angles_of(x), w).deriv
+        // Θ and Φ of a stage lie within dt·|rate| of the step start's (exact differences,
+        // by Sterbenz's lemma): their sines and cosines by angle addition from the start's,
+        // with the increment's by a short series (fastmath::sin_cos_small).
+        let at = (
+            add_angle(a.0, x[ix::THETA] - th0),
+            add_angle(a.1, x[ix::PHI] - ph0),
+        );
+        eval_with::<REAL>(c, x, roll_rate, sc, at, w).deriv
     });
     e1
+}
+
+/// (sin, cos) of θ + d from (sin θ, cos θ) and a small d.
+#[inline(always)]
+fn add_angle((s, c): (f64, f64), d: f64) -> (f64, f64) {
+    let (sd, cd) = super::fastmath::sin_cos_small(d);
+    (s * cd + c * sd, c * cd - s * sd)
 }
 
 #[cfg(test)]

@@ -118,6 +118,19 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// `(sin d, cos d)` of a small angle: for |d| ≤ 2⁻⁷ the Taylor series to d⁷ and d⁶ (the
+/// first terms left out are below 10⁻²⁰ of the result), else [`sin_cos`].
+#[inline(always)]
+pub fn sin_cos_small(d: f64) -> (f64, f64) {
+    if d.abs() > 0.0078125 {
+        return sin_cos(d);
+    }
+    let z = d * d;
+    let s = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 - z * (1.0 / 5040.0)));
+    let c = 1.0 - 0.5 * z + z * z * (1.0 / 24.0 - z * (1.0 / 720.0));
+    (s, c)
+}
+
 /// tan x (≤ 1 ulp): the msun kernel's direct branch for |x| < 0.6744 rad, `f64::tan`
 /// elsewhere.
 #[inline]
