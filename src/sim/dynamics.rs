@@ -3,11 +3,12 @@
 //! The state is integrated in radians: Θ, Φ, Θ̇, Φ̇, ψ_b, ψ̇_b, φ_b. The roll rate φ̇_b is the
 //! controller's output, held constant over a step.
 
-use super::fastmath::sin_cos;
+use super::fastmath::{ln, sin_cos};
 use super::params::{CoefficientScale, Model, Params, YawFrame};
 use super::physics::{
     aero_force, apparent_wind_heading, coefficients, gravity_local, kite_velocity_local, line_drag,
-    reduced_yaw_rate, transverse_axis, true_wind_local, wrap_angle, yaw_acceleration, WindProfile,
+    ln_near, reduced_yaw_rate, transverse_axis, true_wind_local, wrap_angle, yaw_acceleration,
+    WindProfile,
 };
 use super::rk4::{self, Stage};
 use super::turbulence::WindNow;
@@ -143,13 +144,14 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
         sin_cos(s[ix::ROLL]),
         angles_of(s),
         WindNow::STEADY,
+        None,
     )
 }
 
 /// [`eval`] in the real wind `wind` of one instant (src/sim/turbulence.rs).
 #[inline]
 pub fn eval_in(c: &Consts, s: &State, roll_rate: f64, wind: WindNow) -> Eval {
-    eval_with::<true>(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s), wind)
+    eval_with::<true>(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s), wind, None)
 }
 
 /// (sin Θ, cos Θ) and (sin Φ, cos Φ) of a state.
@@ -160,6 +162,14 @@ pub fn angles_of(s: &State) -> Angles {
 
 /// ((sin Θ, cos Θ), (sin Φ, cos Φ)).
 pub type Angles = ((f64, f64), (f64, f64));
+
+/// The step start's height h, ln h and 1/h, from which RK4's later stages take their ln h.
+#[derive(Clone, Copy, Debug)]
+struct Near {
+    h: f64,
+    ln_h: f64,
+    inv_h: f64,
+}
 
 /// [`eval`] with the sines and cosines of roll, Θ and Φ supplied by the caller (RK4 derives
 /// the roll's once per step; the step start's angles are shared with the controller).
@@ -176,15 +186,20 @@ fn eval_with<const REAL: bool>(
     roll_sc: (f64, f64),
     a: Angles,
     wind: WindNow,
+    near: Option<Near>,
 ) -> Eval {
     let (thd, phd) = (s[ix::THETA_DOT], s[ix::PHI_DOT]);
     let (psi, psid) = (s[ix::YAW], s[ix::YAW_RATE]);
     let ((st, ct), scp) = a;
     let h = c.h_a + c.r * ct;
+    let ln_h = match near {
+        None => ln(h),
+        Some(n) => ln_near(h, n.h, n.ln_h, n.inv_h),
+    };
     let w = if REAL {
-        wind.apply(c.wind.speed(h))
+        wind.apply(c.wind.speed_ln(h, ln_h))
     } else {
-        c.wind.speed(h)
+        c.wind.speed_ln(h, ln_h)
     };
     let wr = true_wind_local(w, c.sin_delta, c.cos_delta, c.v_s, (st, ct), scp);
     let wa = wr - kite_velocity_local(c.r, st, thd, phd);
@@ -289,7 +304,15 @@ fn integrate<const REAL: bool>(
     let (sh, ch) = sin_cos(0.5 * dt * roll_rate);
     let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
     let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
-    let e1 = eval_with::<REAL>(c, s, roll_rate, (s0, c0), a, wind[0]);
+    // Eq. 8's logarithm once per step: the stages' heights lie within centimetres of the
+    // start's (ln_near; at u = 0 it returns ln h0 itself, so stage 1 is unchanged).
+    let h0 = c.h_a + c.r * a.0 .1;
+    let near = Some(Near {
+        h: h0,
+        ln_h: ln(h0),
+        inv_h: 1.0 / h0,
+    });
+    let e1 = eval_with::<REAL>(c, s, roll_rate, (s0, c0), a, wind[0], near);
     let (th0, ph0) = (s[ix::THETA], s[ix::PHI]);
     rk4::step(s, dt, &e1.deriv, |stage, x| {
         let (sc, w) = match stage {
@@ -303,7 +326,7 @@ fn integrate<const REAL: bool>(
             add_angle(a.0, x[ix::THETA] - th0),
             add_angle(a.1, x[ix::PHI] - ph0),
         );
-        eval_with::<REAL>(c, x, roll_rate, sc, at, w).deriv
+        eval_with::<REAL>(c, x, roll_rate, sc, at, w, near).deriv
     });
     e1
 }

@@ -54,12 +54,33 @@ impl WindProfile {
     /// the formula would turn negative.
     #[inline]
     pub fn speed(&self, h: f64) -> f64 {
+        self.speed_ln(h, fastmath::ln(h))
+    }
+    /// [`Self::speed`] at height `h` whose logarithm `ln_h` the caller has (RK4's stages
+    /// take it from the step start's: [`ln_near`]).
+    #[inline]
+    pub fn speed_ln(&self, h: f64, ln_h: f64) -> f64 {
         if h <= self.hr {
             0.0
         } else {
-            self.w0_per_ln * (fastmath::ln(h) - self.ln_hr)
+            self.w0_per_ln * (ln_h - self.ln_hr)
         }
     }
+}
+
+/// ln h from ln h0 and 1/h0 for h near h0: ln h0 + ln(1 + u), u = (h − h0)/h0, by the
+/// series to u⁶ for |u| ≤ 2⁻⁹ (the first term left out, u⁷/7, is below 2·10⁻²⁰), by
+/// [`fastmath::ln`] beyond. Eq. 8's logarithm once per step instead of once per RK4 stage.
+#[inline(always)]
+pub fn ln_near(h: f64, h0: f64, ln_h0: f64, inv_h0: f64) -> f64 {
+    let u = (h - h0) * inv_h0;
+    if u.abs() > 0.001953125 {
+        return fastmath::ln(h);
+    }
+    let u2 = u * u;
+    let series =
+        (u - 0.5 * u2) + u * u2 * ((1.0 / 3.0 - 0.25 * u) + u2 * (0.2 - u * (1.0 / 6.0)));
+    ln_h0 + series
 }
 
 /// Logarithmic wind profile w(h) = w0 ln(h/h_r) / ln(h0/h_r) (eq. 8), m/s.
