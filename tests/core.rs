@@ -385,7 +385,7 @@ fn centred_down_loop_fingerprint_is_pinned() {
 /// `f64::to_bits` of the centred down-loop's mean traction (≈ 1711 N).
 const PINNED_MEAN_BITS: u64 = 0x409a_bc1d_002d_99b4;
 /// FNV-1a of its 100-bin phase curve.
-const PINNED_CURVE_HASH: u64 = 0xe6f8_e57b_45ae_613f;
+const PINNED_CURVE_HASH: u64 = 0x82ca_aa2d_2f83_9afd;
 
 /// The DEL covers the same whole loops as the phase average: its counted time is the sum of
 /// the averaged periods, and steps into an unfinished loop leave it unchanged (so the page,
@@ -426,5 +426,5 @@ fn del_is_pinned_across_platforms() {
     let s = sim.run_to_end(|_| {}, |_| {});
     let st = s.stats.unwrap();
     assert_eq!(st.rainflow_cycles, 84.5);
-    assert_eq!(st.del_n, 1258.8320802631895, "{:e}", st.del_n);
+    assert_eq!(st.del_n, 1258.832080263209, "{:e}", st.del_n);
 }

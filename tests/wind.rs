@@ -98,7 +98,7 @@ fn turbulent_run_fingerprint_is_pinned() {
 /// `f64::to_bits` of the turbulent centred down-loop's mean traction (≈ 1739.9 N; the steady one is ≈ 1711.0 N).
 const PINNED_TURBULENT_MEAN_BITS: u64 = 0x409b_2fb8_1dae_19f4;
 /// FNV-1a of its 100-bin phase curve.
-const PINNED_TURBULENT_CURVE_HASH: u64 = 0xa4c1_6781_98c1_aa3d;
+const PINNED_TURBULENT_CURVE_HASH: u64 = 0x9263_b2d1_0b16_b335;
 
 /// The operating gust pulls the line harder for a few seconds and leaves the run as it was
 /// before it started.

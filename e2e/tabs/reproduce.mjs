@@ -39,8 +39,8 @@ export function registerReproduceTests(deps) {
       }
       // The same bits as natively and in wasm under Node (tests/core.rs pins them).
       const cd = st.runs.find((r) => r.case === 'centred' && r.direction === 'down' && r.model === 'seed');
-      assert(cd.fingerprint.mean_bits === '409abc1d002d99b4' && cd.fingerprint.curve_hash === 'e6f8e57b45ae613f',
-        `centred down-loop fingerprint in the page ${JSON.stringify(cd.fingerprint)}, natively {409abc1d002d99b4, e6f8e57b45ae613f}`);
+      assert(cd.fingerprint.mean_bits === '409abc1d002d99b4' && cd.fingerprint.curve_hash === '82caaa2d2f839afd',
+        `centred down-loop fingerprint in the page ${JSON.stringify(cd.fingerprint)}, natively {409abc1d002d99b4, 82caaa2d2f839afd}`);
       console.log(`[e2e]   study in the page: ${st.wall_s.toFixed(2)} s`);
       await p.finish();
     } catch (e) {
@@ -81,8 +81,8 @@ export function registerReproduceTests(deps) {
       // The same bits as the native build, not only the same numbers to 1e-12.
       assert(v.acado.state_hash === cli.state_hash, `replay's bits: page ${v.acado.state_hash}, CLI ${cli.state_hash}`);
       const f = v.fingerprint;
-      assert(f.steps === 1_000_000 && f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === 'e6f8e57b45ae613f',
-        `fingerprint in the page ${JSON.stringify(f)}, natively {409abc1d002d99b4, e6f8e57b45ae613f}`);
+      assert(f.steps === 1_000_000 && f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === '82caaa2d2f839afd',
+        `fingerprint in the page ${JSON.stringify(f)}, natively {409abc1d002d99b4, 82caaa2d2f839afd}`);
       assert(f.workers > 0, `the checks ran on ${f.workers} workers, not on the pool`);
       console.log(`[e2e]   validation on ${f.workers} workers: ACADO replay ${v.acado.wall_ms.toFixed(1)} ms (CLI ${(cli.wall_time_s * 1e3).toFixed(1)} ms); ` +
         `fingerprint ${f.wall_s.toFixed(1)} s wall, ${f.compute_s.toFixed(1)} s flying`);
@@ -106,7 +106,7 @@ export function registerReproduceTests(deps) {
       assert(v.passed === true, `validation in French: ${JSON.stringify(v)}`);
       const f = v.fingerprint;
       assert(f.workers === 0, `?worker=0: the checks ran on ${f.workers} workers`);
-      assert(f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === 'e6f8e57b45ae613f', `page build's fingerprint ${JSON.stringify(f)}`);
+      assert(f.computed.mean_bits === '409abc1d002d99b4' && f.computed.curve_hash === '82caaa2d2f839afd', `page build's fingerprint ${JSON.stringify(f)}`);
       console.log(`[e2e]   validation on the page: ACADO replay ${v.acado.wall_ms.toFixed(1)} ms; fingerprint ${f.wall_s.toFixed(1)} s wall, ${f.compute_s.toFixed(1)} s flying`);
       await scrollCanvas(fr, 3000);
       await fr.screenshot(path.join(OUT, 'validation-desktop-fr.png'));

@@ -151,7 +151,15 @@ pub fn eval(c: &Consts, s: &State, roll_rate: f64) -> Eval {
 /// [`eval`] in the real wind `wind` of one instant (src/sim/turbulence.rs).
 #[inline]
 pub fn eval_in(c: &Consts, s: &State, roll_rate: f64, wind: WindNow) -> Eval {
-    eval_with::<true>(c, s, roll_rate, sin_cos(s[ix::ROLL]), angles_of(s), wind, None)
+    eval_with::<true>(
+        c,
+        s,
+        roll_rate,
+        sin_cos(s[ix::ROLL]),
+        angles_of(s),
+        wind,
+        None,
+    )
 }
 
 /// (sin Θ, cos Θ) and (sin Φ, cos Φ) of a state.

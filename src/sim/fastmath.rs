@@ -311,6 +311,24 @@ mod tests {
     }
 
     #[test]
+    fn sin_cos_small_within_one_ulp_of_std() {
+        // The RK4 stages' increments of Θ and Φ (dt·rate: below 10⁻³ rad), and the series'
+        // whole range, then the fallback beyond it.
+        for &(lo, hi) in &[(-1e-3, 1e-3), (-0.0078125, 0.0078125), (-0.5, 0.5)] {
+            let n = 200_000;
+            assert!(
+                sweep(lo, hi, n, |x| sin_cos_small(x).0, f64::sin) <= 1,
+                "sin {hi}"
+            );
+            assert!(
+                sweep(lo, hi, n, |x| sin_cos_small(x).1, f64::cos) <= 1,
+                "cos {hi}"
+            );
+        }
+        assert_eq!(sin_cos_small(0.0), (0.0, 1.0));
+    }
+
+    #[test]
     fn sin_cos_within_one_ulp_of_std() {
         // Colatitudes and azimuths (the kite's range and beyond), roll, and huge arguments.
         for &(lo, hi) in &[(-0.8, 0.8), (0.7, 1.7), (-7.0, 7.0), (-1e4, 1e4)] {

@@ -78,8 +78,7 @@ pub fn ln_near(h: f64, h0: f64, ln_h0: f64, inv_h0: f64) -> f64 {
         return fastmath::ln(h);
     }
     let u2 = u * u;
-    let series =
-        (u - 0.5 * u2) + u * u2 * ((1.0 / 3.0 - 0.25 * u) + u2 * (0.2 - u * (1.0 / 6.0)));
+    let series = (u - 0.5 * u2) + u * u2 * ((1.0 / 3.0 - 0.25 * u) + u2 * (0.2 - u * (1.0 / 6.0)));
     ln_h0 + series
 }
 
@@ -284,6 +283,23 @@ mod tests {
         let w = wind_speed(35.202_014_332_566_87, 7.0, 40.0, 0.1);
         assert!((w - 6.850_715_459).abs() < 1e-8, "{w}");
         assert_eq!(wind_speed(0.05, 7.0, 40.0, 0.1), 0.0);
+    }
+
+    #[test]
+    fn ln_near_within_two_ulp_of_ln() {
+        // Heights of the paper's figure (20–60 m) and RK4-stage steps of up to ±2⁻⁹ of them,
+        // then beyond the series' range (the fallback).
+        for i in 0..=400 {
+            let h0 = 20.0 + 0.1 * i as f64;
+            let (l0, inv) = (fastmath::ln(h0), 1.0 / h0);
+            for j in -500..=500 {
+                let h = h0 * (1.0 + 0.0039 * j as f64 / 1000.0);
+                let (a, b) = (ln_near(h, h0, l0, inv), h.ln());
+                let ulps = (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs();
+                assert!(ulps <= 2, "ln {h} from {h0}: {a} vs {b}");
+            }
+            assert_eq!(ln_near(h0, h0, l0, inv), l0);
+        }
     }
 
     #[test]

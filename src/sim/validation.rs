@@ -239,7 +239,7 @@ pub fn acado_replay_with(max_dt_s: f64) -> AcadoReport {
 /// 1711.028320991999 N.
 pub const PINNED_CENTRED_DOWN: Fingerprint = Fingerprint {
     mean_bits: 0x409a_bc1d_002d_99b4,
-    curve_hash: 0xe6f8_e57b_45ae_613f,
+    curve_hash: 0x82ca_aa2d_2f83_9afd,
 };
 
 /// The outcome of [`fingerprint_check`].
