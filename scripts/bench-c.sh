@@ -47,7 +47,7 @@ c_cpu=$(echo "${cpu[0]}" | median)
 for i in "${!cmds[@]}"; do
   mw=$(echo "${wall[$i]}" | median)
   mc=$(echo "${cpu[$i]}" | median)
-  printf '%-10s wall %6.3f s, ratio to C %.3f (%s)  cpu %6.3f s, ratio to C %.3f\n' \
+  printf '%-16s wall %6.3f s, ratio to C %.3f (%s)  cpu %6.3f s, ratio to C %.3f\n' \
     "${names[$i]}" "$mw" "$(echo "$mw / $c_wall" | bc -l)" "$(echo "${wall[$i]}" | xargs)" \
     "$mc" "$(echo "$mc / $c_cpu" | bc -l)"
 done
