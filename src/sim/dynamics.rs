@@ -327,9 +327,11 @@ fn integrate<const REAL: bool>(
             Stage::Mid => ((s1, c1), wind[1]),
             Stage::End => ((s2, c2), wind[2]),
         };
-        // Θ and Φ of a stage lie within dt·|rate| of the step start's (exact differences,
-        // by Sterbenz's lemma): their sines and cosines by angle addition from the start's,
-        // with the increment's by a short series (fastmath::sin_cos_small).
+        // Θ and Φ of a stage lie within dt·|rate| (< 10⁻³ rad) of the step start's: their
+        // sines and cosines by angle addition from the start's, the increment's by a short
+        // series (fastmath::sin_cos_small), one elementary function fewer on each stage's
+        // critical path. The increment is exact for Θ (Sterbenz's lemma); for Φ crossing 0
+        // it may round, by under 10⁻¹⁹ rad.
         let at = (
             add_angle(a.0, x[ix::THETA] - th0),
             add_angle(a.1, x[ix::PHI] - ph0),
