@@ -413,8 +413,9 @@ fn fatigue_covers_the_averaged_loops() {
     assert_ne!(sim.fatigue(), f);
 }
 
-/// The DEL is the same number natively and in wasm (its powf comes from different libms):
-/// pinned for a short run of a 30° figure, the e2e Explore test's first row.
+/// The DEL is the same number natively and in wasm (its powers are the `libm` crate's on
+/// both; with `f64::powf`, glibc's and libm's, they once came out 1 ulp apart): pinned for a
+/// short run of a 30° figure, the e2e Explore test's first row.
 #[test]
 fn del_is_pinned_across_platforms() {
     let p = params(&[
@@ -426,5 +427,5 @@ fn del_is_pinned_across_platforms() {
     let s = sim.run_to_end(|_| {}, |_| {});
     let st = s.stats.unwrap();
     assert_eq!(st.rainflow_cycles, 84.5);
-    assert_eq!(st.del_n, 1258.832080263209, "{:e}", st.del_n);
+    assert_eq!(st.del_n, 1258.8320802632088, "{:e}", st.del_n);
 }

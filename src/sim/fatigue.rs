@@ -152,7 +152,7 @@ impl Rainflow {
         let m = self.exponent;
         let (damage, counted) = (&mut self.damage, &mut self.counted);
         close_cycles(&mut self.points, p, &mut |c| {
-            *damage += c.count * c.range.powf(m);
+            *damage += c.count * libm::pow(c.range, m);
             *counted += c.count;
             sink(c);
         });
@@ -191,7 +191,7 @@ impl Rainflow {
         let (mut damage, mut counted) = (self.damage, self.counted);
         let m = self.exponent;
         let mut add = |c: Cycle| {
-            damage += c.count * c.range.powf(m);
+            damage += c.count * libm::pow(c.range, m);
             counted += c.count;
             sink(c);
         };
@@ -212,11 +212,14 @@ impl Rainflow {
 }
 
 /// DEL = (Σ nᵢ Sᵢᵐ / N_eq)^(1/m) with N_eq = [`DEL_REFERENCE_HZ`] · `counted_s`; 0 when
-/// nothing was counted.
+/// nothing was counted. The powers here and in the damage sums are the `libm` crate's, not
+/// `f64::powf` (glibc natively, `libm` on wasm32): the same bits on both platforms by
+/// construction. With `powf` they agreed by luck, until issue 31's stage sines moved the
+/// traction's last bits and the pinned DEL came out 1 ulp apart.
 pub fn del(damage: f64, counted_s: f64, exponent: f64) -> f64 {
     let n_eq = DEL_REFERENCE_HZ * counted_s;
     if damage > 0.0 && n_eq > 0.0 {
-        (damage / n_eq).powf(1.0 / exponent)
+        libm::pow(damage / n_eq, 1.0 / exponent)
     } else {
         0.0
     }
