@@ -23,6 +23,7 @@ LEVERS=(
   inline-fastmath=6d70c7f
   stage-trig=ccc9b54
   stage-ln=e4a74e5
+  libm-pow=4f3512a
 )
 args=()
 for lever in "${LEVERS[@]}"; do
