@@ -8,6 +8,8 @@ export PATH="$HOME/.cargo/bin:$PATH"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "=== native (cargo bench --bench sim)"
 cargo bench --no-default-features --bench sim 2>&1 | grep -E "^[a-z_/0-9]+|time:" | grep -v "^Benchmarking"
+echo "=== native, per call of each physics function (cargo bench --bench functions)"
+cargo bench --no-default-features --bench functions 2>&1 | grep -E "^[a-z_/0-9]+|time:" | grep -v "^Benchmarking"
 echo "=== wasm32 under Node.js $(node --version) (cargo bench --target wasm32-unknown-unknown --bench wasm)"
 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner NO_COLOR=1 \
   cargo bench --target wasm32-unknown-unknown --no-default-features --bench wasm 2>&1 |
