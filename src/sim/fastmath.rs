@@ -11,6 +11,9 @@
 //!   needs no reduction);
 //! - [`ln`], [`atan2`]: a call and the special-case checks per use.
 //!
+//! [`sin_cos`] and [`atan2`] are always inlined: with `#[inline]` alone LLVM kept them as
+//! calls from the step (about 15 % of its time in the profile, BENCHMARKS.md).
+//!
 //! The coefficients are msun's, written with all the digits it prints.
 #![allow(clippy::excessive_precision)]
 
@@ -95,7 +98,7 @@ fn rem_pio2(x: f64, ix: u32) -> (i32, f64, f64) {
 
 /// `(sin x, cos x)` with one argument reduction for both (≤ 1 ulp each). Arguments beyond
 /// 2²⁰ π/2 and non-finite ones go to `f64::sin_cos`.
-#[inline]
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let ix = hi(x) & 0x7fff_ffff;
     if ix <= 0x3fe9_21fb {
@@ -113,6 +116,19 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         2 => (-s, -c),
         _ => (-c, s),
     }
+}
+
+/// `(sin d, cos d)` of a small angle: for |d| ≤ 2⁻⁷ the Taylor series to d⁷ and d⁶ (the
+/// first terms left out are below 10⁻²⁰ of the result), else [`sin_cos`].
+#[inline(always)]
+pub fn sin_cos_small(d: f64) -> (f64, f64) {
+    if d.abs() > 0.0078125 {
+        return sin_cos(d);
+    }
+    let z = d * d;
+    let s = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 - z * (1.0 / 5040.0)));
+    let c = 1.0 - 0.5 * z + z * z * (1.0 / 24.0 - z * (1.0 / 720.0));
+    (s, c)
 }
 
 /// tan x (≤ 1 ulp): the msun kernel's direct branch for |x| < 0.6744 rad, `f64::tan`
@@ -254,7 +270,7 @@ fn atan(x: f64) -> f64 {
 
 /// atan2(y, x) in [−π, π] (≤ 2 ulp, msun's method: atan(|y/x|) placed by quadrant) for
 /// finite non-zero `x`, `y`; `f64::atan2` for all else.
-#[inline]
+#[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     const PI: f64 = std::f64::consts::PI;
     const PI_LO: f64 = 1.224_646_799_147_353_177_2e-16;
@@ -292,6 +308,24 @@ mod tests {
             .map(|x| ulps(f(x), g(x)))
             .max()
             .unwrap()
+    }
+
+    #[test]
+    fn sin_cos_small_within_one_ulp_of_std() {
+        // The RK4 stages' increments of Θ and Φ (dt·rate: below 10⁻³ rad), and the series'
+        // whole range, then the fallback beyond it.
+        for &(lo, hi) in &[(-1e-3, 1e-3), (-0.0078125, 0.0078125), (-0.5, 0.5)] {
+            let n = 200_000;
+            assert!(
+                sweep(lo, hi, n, |x| sin_cos_small(x).0, f64::sin) <= 1,
+                "sin {hi}"
+            );
+            assert!(
+                sweep(lo, hi, n, |x| sin_cos_small(x).1, f64::cos) <= 1,
+                "cos {hi}"
+            );
+        }
+        assert_eq!(sin_cos_small(0.0), (0.0, 1.0));
     }
 
     #[test]

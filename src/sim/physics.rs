@@ -54,12 +54,32 @@ impl WindProfile {
     /// the formula would turn negative.
     #[inline]
     pub fn speed(&self, h: f64) -> f64 {
+        self.speed_ln(h, fastmath::ln(h))
+    }
+    /// [`Self::speed`] at height `h` whose logarithm `ln_h` the caller has (RK4's stages
+    /// take it from the step start's: [`ln_near`]).
+    #[inline]
+    pub fn speed_ln(&self, h: f64, ln_h: f64) -> f64 {
         if h <= self.hr {
             0.0
         } else {
-            self.w0_per_ln * (fastmath::ln(h) - self.ln_hr)
+            self.w0_per_ln * (ln_h - self.ln_hr)
         }
     }
+}
+
+/// ln h from ln h0 and 1/h0 for h near h0: ln h0 + ln(1 + u), u = (h − h0)/h0, by the
+/// series to u⁶ for |u| ≤ 2⁻⁹ (the first term left out, u⁷/7, is below 2·10⁻²⁰), by
+/// [`fastmath::ln`] beyond. Eq. 8's logarithm once per step instead of once per RK4 stage.
+#[inline(always)]
+pub fn ln_near(h: f64, h0: f64, ln_h0: f64, inv_h0: f64) -> f64 {
+    let u = (h - h0) * inv_h0;
+    if u.abs() > 0.001953125 {
+        return fastmath::ln(h);
+    }
+    let u2 = u * u;
+    let series = (u - 0.5 * u2) + u * u2 * ((1.0 / 3.0 - 0.25 * u) + u2 * (0.2 - u * (1.0 / 6.0)));
+    ln_h0 + series
 }
 
 /// Logarithmic wind profile w(h) = w0 ln(h/h_r) / ln(h0/h_r) (eq. 8), m/s.
@@ -263,6 +283,23 @@ mod tests {
         let w = wind_speed(35.202_014_332_566_87, 7.0, 40.0, 0.1);
         assert!((w - 6.850_715_459).abs() < 1e-8, "{w}");
         assert_eq!(wind_speed(0.05, 7.0, 40.0, 0.1), 0.0);
+    }
+
+    #[test]
+    fn ln_near_within_two_ulp_of_ln() {
+        // Heights of the paper's figure (20–60 m) and RK4-stage steps of up to ±2⁻⁹ of them,
+        // then beyond the series' range (the fallback).
+        for i in 0..=400 {
+            let h0 = 20.0 + 0.1 * i as f64;
+            let (l0, inv) = (fastmath::ln(h0), 1.0 / h0);
+            for j in -500..=500 {
+                let h = h0 * (1.0 + 0.0039 * j as f64 / 1000.0);
+                let (a, b) = (ln_near(h, h0, l0, inv), h.ln());
+                let ulps = (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs();
+                assert!(ulps <= 2, "ln {h} from {h0}: {a} vs {b}");
+            }
+            assert_eq!(ln_near(h0, h0, l0, inv), l0);
+        }
     }
 
     #[test]
