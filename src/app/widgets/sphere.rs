@@ -178,7 +178,7 @@ pub fn flight_view(
     let flown = [s.params.path.direction];
     let sketch = (!s.show_forces).then_some((s.path, &flown[..]));
     // The hand's own hint replaces the orbit's (drag and ← / → steer then).
-    sketch_and_hint(ui, &painter, &pr, rect, sketch, &pal, &mut m, !s.hand);
+    sketch_and_hint(ui, (&painter, &pr), rect, sketch, &pal, &mut m, !s.hand);
     if let Some(b) = arrows_box {
         legends::force_legend(
             &painter,
@@ -242,8 +242,7 @@ pub fn sketch_fits(rect: Rect) -> bool {
 /// ship or its label (or `orbit_hint` is false: the hand steers with the pointer and arrows).
 fn sketch_and_hint(
     ui: &Ui,
-    painter: &Painter,
-    pr: &Projector,
+    (painter, pr): (&Painter, &Projector),
     rect: Rect,
     sketch: Option<(&TargetPath, &[crate::sim::Direction])>,
     pal: &Palette,
@@ -365,7 +364,7 @@ pub fn compare_view(
         runs.iter().map(|r| marks::direction_of(r.path)).collect();
     flown.dedup();
     let sketch = runs.first().map(|r| (r.path, &flown[..]));
-    sketch_and_hint(ui, &painter, &pr, rect, sketch, &pal, &mut m, true);
+    sketch_and_hint(ui, (&painter, &pr), rect, sketch, &pal, &mut m, true);
     m.explain(&resp);
     resp
 }
