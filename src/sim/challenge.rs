@@ -69,6 +69,12 @@ impl ChallengeId {
         out
     }
 
+    /// Flown by hand: the autopilot gives the kite to the class (the page's "Fly it
+    /// yourself").
+    pub fn by_hand(self) -> bool {
+        matches!(self, ChallengeId::ThreeLoops | ChallengeId::BeatAutopilot)
+    }
+
     /// The parameter keys the app locks while the challenge runs.
     pub fn locked(self) -> &'static [&'static str] {
         match self {

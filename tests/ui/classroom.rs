@@ -136,7 +136,15 @@ fn a_group_starts_differently_and_a_bad_entry_is_named() {
 #[test]
 fn three_loops_ticks_after_three_whole_loops_and_not_before() {
     for lang in Lang::ALL {
-        let mut h = opened("#challenge=three-loops&answer=hidden", lang);
+        // A challenge flown by hand starts with the hand on the kite…
+        let h = opened("#challenge=three-loops", lang);
+        assert_eq!(h.state().status_json()["steering"], "manual", "{lang:?}");
+        drop(h);
+        // …here the autopilot flies it, to check the tick on a run that meets the goal.
+        let mut h = opened(
+            "#challenge=three-loops&answer=hidden&steering=autopilot",
+            lang,
+        );
         let c = challenge(&h);
         assert_eq!(c["id"], "three-loops");
         assert_eq!(c["goal"]["kind"], "loops");

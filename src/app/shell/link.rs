@@ -29,7 +29,11 @@ pub struct Opened {
 /// Read `hash` (`#` optional); the tabs take their entries out of it.
 pub fn read(tabs: &mut Registry, hash: &str) -> Opened {
     let (hash, class, bad) = Classroom::split(hash, &tabs.keys());
-    let (lesson, rest, lesson_warning) = permalink::split_lesson(&hash, learn::STEP_COUNT);
+    let (lesson, mut rest, lesson_warning) = permalink::split_lesson(&hash, learn::STEP_COUNT);
+    if class.challenge.is_some_and(|c| c.by_hand()) && !rest.contains("steering=") {
+        // A challenge flown by hand starts with the hand on the kite.
+        rest.push_str("&steering=manual");
+    }
     let (view, mut rest, view_warning) = permalink::split_view(&rest, &tabs.view_names());
     let view = view.and_then(|name| tabs.find(name));
     let mut named = None;
