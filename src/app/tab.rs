@@ -291,4 +291,6 @@ pub struct Facts<'a> {
     /// The main run's and its baseline's averages (Flight tab).
     pub main: Option<&'a Averages>,
     pub baseline: Option<&'a Averages>,
+    /// The class log's rows (a lesson built on the class's runs quotes them).
+    pub log: &'a [LogRow],
 }

@@ -26,6 +26,7 @@ mod explore;
 mod flight;
 mod hand;
 mod learn;
+mod learn_class;
 mod log;
 mod reproduce;
 mod screens;

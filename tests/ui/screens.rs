@@ -223,12 +223,16 @@ fn a_lesson_scrolls_its_part_into_sight() {
         (7, Tw::PolarTitle.t()),
         (10, Sh::Title.t()),
         (11, Tw::PolarTitle.t()),
+        (13, Tw::PolarTitle.t()),
     ] {
         for size in [[390.0, 844.0], [1280.0, 720.0]] {
             let app = KiteApp::new_with_hash(&format!("#lesson={lesson}"));
             let h = stepped(app, size, 4);
             let part = rect_of(&h, title);
-            let step = L::StepOf.fill(&[("n", &lesson), ("m", &11)]);
+            let step = L::StepOf.fill(&[
+                ("n", &lesson),
+                ("m", &kiteloop::app::shell::learn::STEP_COUNT),
+            ]);
             let panel = rect_of(&h, &step);
             assert!(
                 part.top() >= 0.0 && part.bottom() <= panel.top(),

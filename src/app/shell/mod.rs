@@ -288,7 +288,7 @@ impl KiteApp {
     pub(crate) fn lesson_answer(&self) -> Option<String> {
         learn::answer_now(
             &self.learn,
-            &self.state.params,
+            (&self.state.params, &self.state.log.rows),
             self.runs.live(),
             &self.tabs,
         )

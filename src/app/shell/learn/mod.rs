@@ -1,4 +1,4 @@
-//! The Learn panel: eleven guided steps for a class. Each step sets the app up (parameters,
+//! The Learn panel: thirteen guided steps for a class. Each step sets the app up (parameters,
 //! tab, view options), points at one part of the page ([`Spot`], which the views outline),
 //! explains it in a paragraph and asks one question. The answer shows on request and quotes
 //! the app's own numbers at that moment ([`Facts`]), never numbers written into the text, so
@@ -12,10 +12,11 @@ use super::platform;
 use super::registry::Registry;
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, Speed};
+use crate::app::formats::class_log::LogRow;
 use crate::app::i18n::learn::L;
 use crate::app::i18n::{kn, num};
 use crate::app::tab::{Action, Tab};
-use crate::app::tabs::{compare, explore, towing};
+use crate::app::tabs::{compare, explore, flight, towing};
 use crate::app::widgets::spot::{Facts, Spot};
 use crate::sim::live::Averages;
 use crate::sim::Params;
@@ -30,7 +31,7 @@ struct Step {
     tab: &'static str,
 }
 
-const STEPS: [Step; 11] = [
+const STEPS: [Step; 13] = [
     Step {
         title: L::T1,
         body: L::B1,
@@ -106,6 +107,20 @@ const STEPS: [Step; 11] = [
         body: L::B11,
         question: L::Q11,
         spot: Spot::Part(towing::KEY, towing::FAST),
+        tab: "towing",
+    },
+    Step {
+        title: L::T12,
+        body: L::B12,
+        question: L::Q12,
+        spot: Spot::Part(flight::KEY, flight::HAND),
+        tab: "flight",
+    },
+    Step {
+        title: L::T13,
+        body: L::B13,
+        question: L::Q13,
+        spot: Spot::Part(towing::KEY, towing::CLASS_POLAR),
         tab: "towing",
     },
 ];
@@ -309,12 +324,13 @@ use answers::*;
 /// The open step's answer from the app's numbers now, while the panel shows it.
 pub fn answer_now(
     panel: &LearnPanel,
-    params: &Params,
+    (params, log): (&Params, &[LogRow]),
     run: &LiveRun,
     tabs: &Registry,
 ) -> Option<String> {
     (panel.open && panel.answer_shown).then(|| {
         let mut facts = facts(params, run);
+        facts.log = log;
         tabs.current().lesson_facts(run, &mut facts);
         answer(panel.step, &facts, tabs.current(), run)
     })
@@ -324,6 +340,7 @@ pub fn answer_now(
 /// adds its own ([`crate::app::Tab::lesson_facts`]).
 pub fn facts<'a>(params: &'a Params, run: &'a LiveRun) -> Facts<'a> {
     Facts {
+        log: &[],
         params,
         out: run.output(),
         discard_s: run.discard_s(),
@@ -375,9 +392,10 @@ mod tests {
         assert_eq!(setup(5).spot, Spot::Part(explore::KEY, explore::RESULTS));
         assert_eq!(setup(8).spot, Spot::Part(compare::KEY, compare::GUSTS));
         assert_eq!((setup(9).tab, setup(10).tab), ("towing", "towing"));
+        assert_eq!(setup(11).spot, Spot::Part(flight::KEY, flight::HAND));
         assert_eq!(
             setup(99).spot,
-            Spot::Part(towing::KEY, towing::FAST),
+            Spot::Part(towing::KEY, towing::CLASS_POLAR),
             "clamped to the last step"
         );
     }

@@ -6,6 +6,9 @@
 mod hand;
 
 pub use hand::Hand;
+pub use lesson::HAND;
+
+pub mod lesson;
 
 use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
@@ -46,6 +49,8 @@ pub struct FlightView {
     controls: ControlsPanel,
     /// "Fly it yourself": the student's hand on the steering.
     pub hand: Hand,
+    /// The autopilot's mean the hand lesson sets the class's against.
+    hand_reference: Option<lesson::Reference>,
 }
 
 impl FlightView {
@@ -59,6 +64,7 @@ impl FlightView {
             theory_points: 0,
             controls: ControlsPanel::default(),
             hand: Hand::default(),
+            hand_reference: None,
         }
     }
 
@@ -146,6 +152,7 @@ impl FlightView {
         let view = sphere::flight_view(ui, rect, &mut self.camera, &self.geom, &scene);
         self.hand.frame(ui, &view, rect, run, actions);
         outline(ui, rect, shared.highlight, Spot::Sphere);
+        outline(ui, rect, shared.highlight, Spot::Part(KEY, HAND));
         if self.show_forces {
             outline(ui, rect, shared.highlight, Spot::Forces);
         }
@@ -435,9 +442,20 @@ impl Tab for FlightView {
         facts.baseline = (run.len() > 1).then(|| &run.run(1).avg);
     }
 
-    fn lesson_setup(&mut self, spot: Spot, _shows: bool, _params: &Params) {
+    fn lesson_setup(&mut self, spot: Spot, _shows: bool, params: &Params) {
         self.show_forces = spot == Spot::Forces;
         self.plots.theory = spot == Spot::TractionPlot;
+        // Every other step flies with the autopilot, as the lessons start.
+        self.hand.on = spot == Spot::Part(KEY, HAND);
+        if self.hand.on {
+            self.hand_reference = Some(lesson::Reference::of(params));
+        }
+    }
+
+    fn answer(&self, part: &'static str, run: &LiveRun, _facts: &Facts) -> Option<String> {
+        (part == HAND)
+            .then(|| lesson::answer(run, self.hand.on, self.hand_reference.as_ref()))
+            .flatten()
     }
 
     fn reset(&mut self) {

@@ -3,6 +3,7 @@
 //! fast ship (step 11), each answered from the tab's own numbers.
 
 use crate::app::engine::live::Speed;
+use crate::app::formats::class_log::LogRow;
 use crate::app::i18n::common::Common;
 use crate::app::i18n::learn::L;
 use crate::app::i18n::{kn, num};
@@ -198,6 +199,41 @@ pub fn answer_fast(polar: &[&PolarRow], progress: Option<f64>, f: &Facts) -> Str
         ("grounded", &grounded),
         ("rows", &polar.len()),
     ])
+}
+
+/// The class-polar lesson's answer: each of the class's Towing rows in the log beside the
+/// polar's row at its wind angle and loop direction (the model's number from its own short
+/// runs), and how far apart they are.
+pub fn answer_class(polar: &[&PolarRow], progress: Option<f64>, log: &[LogRow]) -> String {
+    if let Some(p) = progress {
+        return L::PolarRunning.fill(&[("pct", &num(100.0 * p, 0))]);
+    }
+    let ours: Vec<&LogRow> = log.iter().filter(|r| r.tab == super::KEY).collect();
+    if ours.is_empty() {
+        return L::A13None.t().to_string();
+    }
+    let lines: Vec<String> = ours
+        .iter()
+        .map(|r| {
+            let model = polar.iter().find(|p| {
+                (p.wind_angle_deg - r.wind_angle_deg).abs() < 1e-9
+                    && p.direction.as_str() == r.direction
+            });
+            let ours = kn(r.forward_mean_n);
+            let deg = num(r.wind_angle_deg, 0);
+            match model.and_then(|p| p.forward_mean_n) {
+                Some(m) => L::A13Row.fill(&[
+                    ("deg", &deg),
+                    ("ours", &ours),
+                    ("loops", &r.loops),
+                    ("polar", &kn(m)),
+                    ("diff", &kn(r.forward_mean_n - m)),
+                ]),
+                None => L::A13NoRow.fill(&[("deg", &deg), ("ours", &ours), ("loops", &r.loops)]),
+            }
+        })
+        .collect();
+    L::A13.fill(&[("n", &ours.len()), ("rows", &lines.join(" "))])
 }
 
 #[cfg(test)]

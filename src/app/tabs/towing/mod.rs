@@ -46,6 +46,8 @@ pub const KEY: &str = "towing";
 /// Its parts a lesson points at: the polar (at rest), the ship panel, and the polar of a
 /// moving ship.
 pub const POLAR: &str = "polar";
+/// The polar again, beside the class's own points from the log (the class-polar lesson).
+pub const CLASS_POLAR: &str = "class-polar";
 pub const SHIP: &str = "ship";
 pub const FAST: &str = "fast";
 
@@ -206,7 +208,7 @@ impl TowingView {
         let top = ui.cursor().min;
         self.polar_parts(ui, shared, actions, h);
         let r = egui::Rect::from_min_max(top, ui.min_rect().max);
-        self.outline_part(ui, r, shared, &[POLAR, FAST]);
+        self.outline_part(ui, r, shared, &[POLAR, FAST, CLASS_POLAR]);
     }
 
     /// The ship panel, outlined when a lesson points at it.
@@ -449,6 +451,7 @@ impl Tab for TowingView {
             .map(|j| j.progress());
         match part {
             POLAR => Some(lesson::answer(&rows, progress, facts)),
+            CLASS_POLAR => Some(lesson::answer_class(&rows, progress, facts.log)),
             FAST => Some(lesson::answer_fast(&rows, progress, facts)),
             _ => None,
         }
@@ -460,7 +463,10 @@ impl Tab for TowingView {
         if !shows {
             return;
         }
-        if spot == Spot::Part(KEY, POLAR) || spot == Spot::Part(KEY, FAST) {
+        if [POLAR, FAST, CLASS_POLAR]
+            .map(|p| Spot::Part(KEY, p))
+            .contains(&spot)
+        {
             self.best = false;
             self.start_polar(params);
         }
