@@ -45,7 +45,7 @@ fn the_hand_lesson_sets_the_class_s_loops_against_the_autopilot_s() {
         );
         // Switched back to the autopilot, the answer asks for the hand first.
         h.get_by_label(kiteloop::app::i18n::flight::Fl::FlyYourself.text_in(lang))
-            .click();
+            .click_accesskit();
         h.step();
         h.step();
         assert_eq!(h.state().status_json()["steering"], "autopilot");

@@ -55,6 +55,9 @@ crate::catalogue! {
         Advanced => "Advanced: every parameter", "Avancé\u{a0}: tous les paramètres";
         Flight => "Flight", "Vol";
         CompareHeading => "Compare: down-loops and up-loops", "Comparer : boucles descendantes et montantes";
+        ComparePairHeading => "Compare: A against B", "Comparer\u{a0}: A contre B";
+        PairFly => "A and B fly side by side here: these settings, each with its own changes (the link's a= and b=).",
+            "A et B volent côte à côte ici\u{a0}: ces réglages, chacun avec ses propres changements (a= et b= dans le lien).";
         BothFly => "Down-loops and up-loops fly side by side here, with the same settings.",
             "Ici les boucles descendantes et montantes volent côte à côte, avec les mêmes réglages.";
         WithPenalty => "{model} (with yaw penalty)", "{model} (avec pénalité de lacet)";

@@ -50,7 +50,7 @@ crate::catalogue! {
             "Le journal de la classe gardé par ce navigateur est illisible ({why})\u{a0}; il repart vide.";
         ColRow => "Row", "Ligne";
         ColTab => "Tab", "Onglet";
-        ColDirection => "Loops", "Boucles";
+        ColDirection => "Direction", "Sens";
         ColModel => "Model", "Modèle";
         ColWind => "Wind, m/s", "Vent, m/s";
         ColAngle => "Wind angle δ, °", "Angle du vent δ, °";

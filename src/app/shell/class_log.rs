@@ -18,6 +18,9 @@ use crate::app::i18n::num;
 use crate::app::tab::{Action, File, LogAction, LogFile, LogWindow, Shared};
 use egui::{RichText, Ui};
 
+/// The widest a column's heading is drawn before it wraps, points.
+const HEADING_WIDTH: f32 = 78.0;
+
 /// Each row's buttons: Fly, Compare with now, Remove.
 const ROW_BUTTONS: usize = 3;
 
@@ -347,34 +350,34 @@ fn file_controls(shared: &Shared) -> Vec<Control> {
     out
 }
 
+/// Row `i` in one sentence (the text layer's, and a phone's log).
+fn row_sentence(tabs: &Registry, i: usize, r: &LogRow) -> String {
+    let kn = |n: f64| num(n / 1e3, 2);
+    Lg::ReadoutRow.fill(&[
+        ("n", &(i + 1)),
+        ("tab", &tab_label(tabs, &r.tab)),
+        ("direction", &Common::direction_key(&r.direction).t()),
+        ("model", &Common::model_key(&r.model).t()),
+        ("wind", &num(r.wind_m_s, 1)),
+        ("angle", &num(r.wind_angle_deg, 0)),
+        ("ship", &num(r.ship_speed_m_s, 1)),
+        ("traction", &kn(r.traction_mean_n)),
+        ("se", &kn(r.traction_standard_error_n)),
+        ("forward", &kn(r.forward_mean_n)),
+        ("side", &kn(r.side_mean_n)),
+        ("swing", &kn(r.swing_n)),
+        ("del", &kn(r.del_n)),
+        ("loops", &r.loops),
+    ])
+}
+
 /// What the text layer reads of the log: every row in a sentence.
 pub fn readout(shared: &Shared, tabs: &Registry) -> (&'static str, String, String) {
     let value = if shared.log.is_empty() {
         Lg::ReadoutNone.t().to_string()
     } else {
-        let kn = |n: f64| num(n / 1e3, 2);
-        let rows: Vec<String> = shared
-            .log
-            .iter()
-            .enumerate()
-            .map(|(i, r)| {
-                Lg::ReadoutRow.fill(&[
-                    ("n", &(i + 1)),
-                    ("tab", &tab_label(tabs, &r.tab)),
-                    ("direction", &Common::direction_key(&r.direction).t()),
-                    ("model", &Common::model_key(&r.model).t()),
-                    ("wind", &num(r.wind_m_s, 1)),
-                    ("angle", &num(r.wind_angle_deg, 0)),
-                    ("ship", &num(r.ship_speed_m_s, 1)),
-                    ("traction", &kn(r.traction_mean_n)),
-                    ("se", &kn(r.traction_standard_error_n)),
-                    ("forward", &kn(r.forward_mean_n)),
-                    ("side", &kn(r.side_mean_n)),
-                    ("swing", &kn(r.swing_n)),
-                    ("del", &kn(r.del_n)),
-                    ("loops", &r.loops),
-                ])
-            })
+        let rows: Vec<String> = (shared.log.iter().enumerate())
+            .map(|(i, r)| row_sentence(tabs, i, r))
             .collect();
         rows.join("; ")
     };
@@ -388,12 +391,16 @@ pub fn window(ctx: &egui::Context, shared: &Shared, tabs: &Registry, actions: &m
         return;
     }
     let mut open = true;
-    let max = ctx.content_rect().size() * egui::vec2(0.95, 0.8);
+    let screen = ctx.content_rect();
+    let max = screen.size() * egui::vec2(0.96, 0.7);
+    // Below the top bar (its buttons stay in sight), over the middle of the view.
     egui::Window::new(Lg::Title.t())
         .id(egui::Id::unique("class_log_window"))
         .open(&mut open)
         .max_size(max)
-        .default_width(max.x.min(900.0))
+        .default_width(max.x.min(1240.0))
+        .pivot(egui::Align2::CENTER_TOP)
+        .default_pos(screen.center_top() + egui::vec2(0.0, 0.12 * screen.height()))
         .show(ctx, |ui| {
             let controls = window_controls(shared);
             let (rows, rest) = controls.split_at(ROW_BUTTONS * shared.log.len());
@@ -421,6 +428,23 @@ fn table(
     buttons: &[Control],
     actions: &mut Vec<Action>,
 ) {
+    if shared.narrow {
+        // A phone: each row in a sentence above its buttons (a table would scroll sideways).
+        egui::ScrollArea::vertical()
+            .max_height(ui.ctx().content_rect().height() * 0.5)
+            .show(ui, |ui| {
+                for (i, r) in shared.log.iter().enumerate() {
+                    ui.label(row_sentence(tabs, i, r));
+                    ui.horizontal_wrapped(|ui| {
+                        for c in &buttons[ROW_BUTTONS * i..ROW_BUTTONS * (i + 1)] {
+                            c.show(ui, actions);
+                        }
+                    });
+                    ui.separator();
+                }
+            });
+        return;
+    }
     egui::ScrollArea::both()
         .max_height(ui.ctx().content_rect().height() * 0.55)
         .auto_shrink([false, true])
@@ -432,8 +456,12 @@ fn table(
                     for _ in 0..ROW_BUTTONS {
                         ui.label("");
                     }
+                    // Headings wrap to a few words a line, so more columns fit a laptop.
                     for h in headings() {
-                        ui.label(RichText::new(h).strong());
+                        ui.scope(|ui| {
+                            ui.set_max_width(HEADING_WIDTH);
+                            ui.add(egui::Label::new(RichText::new(h).strong()).wrap());
+                        });
                     }
                     ui.end_row();
                     for (i, r) in shared.log.iter().enumerate() {

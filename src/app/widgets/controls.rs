@@ -175,6 +175,8 @@ impl ControlsPanel {
 pub struct Choices {
     pub heading: Ctl,
     pub direction: bool,
+    /// What flies, where no direction is offered.
+    pub note: Ctl,
 }
 
 impl Choices {
@@ -182,11 +184,19 @@ impl Choices {
     pub const FLIGHT: Choices = Choices {
         heading: Ctl::Flight,
         direction: true,
+        note: Ctl::BothFly,
     };
     /// The Compare tab's: both directions fly, so there is none to choose.
     pub const COMPARE: Choices = Choices {
         heading: Ctl::CompareHeading,
         direction: false,
+        note: Ctl::BothFly,
+    };
+    /// The Compare tab's with two settings (A and B) instead of the two directions.
+    pub const PAIR: Choices = Choices {
+        heading: Ctl::ComparePairHeading,
+        direction: false,
+        note: Ctl::PairFly,
     };
 }
 
@@ -210,7 +220,7 @@ fn flight_choices(ui: &mut Ui, p: &Params, actions: &mut Vec<Action>, choices: C
             }
         });
     } else {
-        ui.label(RichText::new(Ctl::BothFly.t()).small());
+        ui.label(RichText::new(choices.note.t()).small());
     }
     let model = words("model");
     let model_idea = format!("{} {}", model.idea, Ctl::Alongside.t());

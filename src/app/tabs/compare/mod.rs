@@ -150,12 +150,16 @@ impl CompareView {
 
     fn controls(&mut self, ui: &mut Ui, shared: &Shared, actions: &mut Vec<Action>) {
         let mut on = self.show_baselines;
-        self.controls
-            .ui_for(ui, shared, actions, Choices::COMPARE, |ui| {
-                ui.checkbox(&mut on, Fl::Baselines.t())
-                    .on_hover_text(Fl::BaselinesTip.t());
-                ui.label(RichText::new(Fl::BothDirections.t()).small());
-            });
+        let choices = if self.pair.is_some() {
+            Choices::PAIR
+        } else {
+            Choices::COMPARE
+        };
+        self.controls.ui_for(ui, shared, actions, choices, |ui| {
+            ui.checkbox(&mut on, Fl::Baselines.t())
+                .on_hover_text(Fl::BaselinesTip.t());
+            ui.label(RichText::new(Fl::BothDirections.t()).small());
+        });
         if on != self.show_baselines {
             actions.push(Action::Press {
                 tab: KEY,

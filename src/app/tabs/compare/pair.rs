@@ -94,7 +94,15 @@ impl Pair {
         }
         let what: Vec<String> = changes
             .iter()
-            .map(|(k, v)| format!("{} = {v}", param_name(k)))
+            .map(|(k, v)| {
+                let unit = keys::spec(k).map_or("", |s| s.unit);
+                let unit = if unit.is_empty() || unit == "-" {
+                    String::new()
+                } else {
+                    format!(" {unit}")
+                };
+                format!("{} = {v}{unit}", param_name(k))
+            })
             .collect();
         format!("{name}: {}", what.join(", "))
     }
