@@ -112,6 +112,8 @@ crate::catalogue! {
         Now => "now {deg}°", "maintenant {deg}°";
         Axes => "around: the wind angle δ, where the wind comes from as seen from the ship (0° from behind at the bottom, 90° from starboard on the right, 180° from ahead at the top; with the wind from port, the port half on the left, its angles negative, as the view from above draws it); outward: the mean forward pull, rings in kN, the bold ring 0 kN",
             "autour\u{a0}: l'angle du vent δ, d'où vient le vent vu du navire (0° de l'arrière en bas, 90° de tribord à droite, 180° de l'avant en haut\u{a0}; avec le vent de bâbord, la moitié bâbord à gauche, ses angles négatifs, comme la vue de dessus le dessine)\u{a0}; vers l'extérieur\u{a0}: la traction moyenne vers l'avant, cercles en kN, le cercle épais à 0 kN";
+        ClassLegend => "squares: the class log", "carrés\u{a0}: le journal de la classe";
+        ClassPoint => "The class log: δ = {deg}°, {f} forward", "Le journal de la classe\u{a0}: δ = {deg}°, {f} vers l'avant";
         Legend => "× no flight", "× pas de vol";
         PolarName => "Polar diagram of the mean forward pull against the wind angle; the table below lists its points",
             "Diagramme polaire de la traction moyenne vers l'avant selon l'angle du vent\u{a0}; le tableau ci-dessous en donne les points";

@@ -280,7 +280,13 @@ impl TowingView {
         let rows = job.rows();
         let w = ui.available_width();
         let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(w, h));
-        polar_plot::polar_plot(ui, rect, rows, shared.params, best_key, actions);
+        // The class's Towing runs from the log, as points beside the model's.
+        let class: Vec<(f64, f64)> = (shared.log.iter())
+            .filter(|r| r.tab == KEY)
+            .map(|r| (r.wind_angle_deg, r.forward_mean_n))
+            .collect();
+        let extra = (best_key, &class[..]);
+        polar_plot::polar_plot(ui, rect, rows, shared.params, extra, actions);
         ui.label(RichText::new(Tw::Axes.t()).small().weak());
         for d in [Direction::Down, Direction::Up] {
             let mine: Vec<&PolarRow> = rows.iter().filter(|r| r.direction == d).collect();

@@ -106,14 +106,16 @@ pub fn point_at(rect: Rect, now_deg: f64, delta_deg: f64, share: f64) -> Pos2 {
     centre_in(rect, now_deg) + vec2(side * a.sin(), a.cos()) * radius_in(rect) * share as f32
 }
 
-/// Draw the polar of `rows` into `rect`, with the angle flying now marked; a click on a
-/// point queues its flight (on the side the wind blows from now).
+/// Draw the polar of `rows` into `rect`, with the angle flying now marked and the class's
+/// own runs (`class`: each a wind angle, deg, and a mean forward pull, N, from the class
+/// log) as squares beside the model's points; a click on a point queues its flight (on the
+/// side the wind blows from now).
 pub fn polar_plot(
     ui: &mut Ui,
     rect: Rect,
     rows: &[PolarRow],
     p: &Params,
-    best_key: Option<&'static str>,
+    (best_key, class): (Option<&'static str>, &[(f64, f64)]),
     actions: &mut Vec<Action>,
 ) {
     let resp = ui.allocate_rect(rect, Sense::click());
@@ -124,6 +126,7 @@ pub fn polar_plot(
     let rings = Rings::of(
         rows.iter()
             .filter_map(|r| r.forward_mean_n)
+            .chain(class.iter().map(|c| c.1))
             .map(|f| f / 1e3),
     );
     let now = p.wind.angle_deg;
@@ -247,6 +250,19 @@ pub fn polar_plot(
             }
         }
     }
+    // The class's runs: hollow squares in the text's colour, over the model's curves.
+    for &(delta, forward) in class {
+        let q = at(delta.abs(), rings.share(forward / 1e3));
+        let sq = Rect::from_center_size(q, vec2(9.0, 9.0));
+        painter.rect_stroke(
+            sq,
+            0.0,
+            Stroke::new(2.0, pal.text),
+            egui::StrokeKind::Middle,
+        );
+        let text = Tw::ClassPoint.fill(&[("deg", &num(delta, 0)), ("f", &kn(forward))]);
+        marks.add(0, Hit::Point(q, 5.0), text);
+    }
     // The key, in the top corner the half disc leaves free.
     let (key_x, key_align) = if side > 0.0 {
         (rect.right() - 4.0, Align2::RIGHT_TOP)
@@ -258,6 +274,14 @@ pub fn polar_plot(
         (Common::DirDown.t(), theme::ink(theme::DIRECTION_DOWN)),
         (Common::DirUp.t(), theme::ink(theme::DIRECTION_UP)),
         (Tw::Legend.t(), pal.text),
+        (
+            if class.is_empty() {
+                ""
+            } else {
+                Tw::ClassLegend.t()
+            },
+            pal.text,
+        ),
     ] {
         painter.text(
             pos2(key_x, y),
