@@ -7,7 +7,6 @@
 use crate::app::control::Control;
 use crate::app::engine::live::LiveRun;
 use crate::app::i18n::access::Ax;
-use crate::app::i18n::common::Common;
 use crate::app::i18n::controls::Ctl;
 use crate::app::i18n::flight::Fl;
 use crate::app::tab::{Action, Reply, Shared, Tab, TabInfo};
@@ -16,24 +15,19 @@ use crate::app::widgets::panels::{controls_side, panel_frames, warnings_banner};
 use crate::app::widgets::sketch;
 use crate::app::widgets::sphere::{self, Camera, RunScene, SphereGeometry};
 use crate::app::widgets::spot::{outline, Facts, Spot};
-use crate::app::widgets::theme;
 use crate::sim::compare::{self, Quantity};
 use crate::sim::live::other_model;
-use crate::sim::{Direction, Model, Params};
+use crate::sim::Params;
 use egui::{Color32, RichText, Ui};
 use serde::Serialize;
 use serde_json::Value;
 
-/// The tab's key: its name in the link (`view=`), the status and its [`Action::Press`]es.
-pub const KEY: &str = "compare";
-/// Its verdict and table (what a lesson points at).
-pub const RESULTS: &str = "results";
-/// The same results in a gusty wind (the gusts lesson's part).
-pub const GUSTS: &str = "gusts";
-
 pub mod lesson;
 pub mod pair;
 mod results;
+mod role;
+
+pub use role::{RunRole, GUSTS, KEY, RESULTS};
 
 pub use results::live_verdict;
 use results::{results, run_colour, run_labels, same_gusts, words};
@@ -73,37 +67,6 @@ pub struct Drawn {
     pub view: Option<egui::Rect>,
     /// The sphere's view.
     pub sphere: Option<egui::Rect>,
-}
-
-/// What a run of the compare set is, for its labels and colours.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct RunRole {
-    pub direction: Direction,
-    pub model: Model,
-}
-
-impl RunRole {
-    fn of(p: &Params) -> Self {
-        Self {
-            direction: p.path.direction,
-            model: p.model,
-        }
-    }
-    /// "down-loops" / "up-loops, Houska–Diehl" (the main model is not named), in the
-    /// current language.
-    pub fn label(&self, main_model: Model) -> String {
-        let d = Common::direction(self.direction).t();
-        if self.model == main_model {
-            d.to_string()
-        } else {
-            Fl::RunWithModel.fill(&[("dir", &d), ("model", &Common::model(self.model).t())])
-        }
-    }
-    /// The run's colour: its direction's, dimmed for the Houska–Diehl model — whichever
-    /// model is the main one, so switching the model does not swap the runs' colours.
-    pub fn colour(&self) -> Color32 {
-        theme::run_colour(self.direction, self.model)
-    }
 }
 
 impl CompareView {

@@ -120,10 +120,10 @@ impl Pair {
 /// "Back to down against up": the two directions compared again.
 pub fn back_control() -> crate::app::control::Control {
     crate::app::control::Control::button(
-        format!("{}-pair-off", super::KEY),
+        format!("{}-pair-off", super::role::KEY),
         Ab::Back.t().into(),
         Ab::BackTip.t().into(),
-        crate::app::tab::Action::press(super::KEY, "pair-off"),
+        crate::app::tab::Action::press(super::role::KEY, "pair-off"),
     )
 }
 

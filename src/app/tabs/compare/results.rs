@@ -3,7 +3,7 @@
 //! run's Table-4 numbers.
 
 use super::pair::{self, Pair};
-use super::{RunRole, KEY};
+use super::role::{RunRole, KEY};
 use crate::app::control::Control;
 use crate::app::engine::live::{LiveRun, RunBuffers};
 use crate::app::i18n::controls::Ctl;

@@ -201,14 +201,19 @@ pub fn answer_fast(polar: &[&PolarRow], progress: Option<f64>, f: &Facts) -> Str
     ])
 }
 
-/// The class-polar lesson's answer: each of the class's Towing rows in the log beside the
-/// polar's row at its wind angle and loop direction (the model's number from its own short
-/// runs), and how far apart they are.
-pub fn answer_class(polar: &[&PolarRow], progress: Option<f64>, log: &[LogRow]) -> String {
+/// The class-polar lesson's answer: each row of the class log recorded on tab `tab` (the
+/// Towing tab's key) beside the polar's row at its wind angle and loop direction (the
+/// model's number from its own short runs), and how far apart they are.
+pub fn answer_class(
+    polar: &[&PolarRow],
+    progress: Option<f64>,
+    log: &[LogRow],
+    tab: &str,
+) -> String {
     if let Some(p) = progress {
         return L::PolarRunning.fill(&[("pct", &num(100.0 * p, 0))]);
     }
-    let ours: Vec<&LogRow> = log.iter().filter(|r| r.tab == super::KEY).collect();
+    let ours: Vec<&LogRow> = log.iter().filter(|r| r.tab == tab).collect();
     if ours.is_empty() {
         return L::A13None.t().to_string();
     }

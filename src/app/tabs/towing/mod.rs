@@ -280,11 +280,7 @@ impl TowingView {
         let rows = job.rows();
         let w = ui.available_width();
         let rect = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(w, h));
-        // The class's Towing runs from the log, as points beside the model's.
-        let class: Vec<(f64, f64)> = (shared.log.iter())
-            .filter(|r| r.tab == KEY)
-            .map(|r| (r.wind_angle_deg, r.forward_mean_n))
-            .collect();
+        let class = polar_plot::class_points(shared.log, KEY);
         let extra = (best_key, &class[..]);
         polar_plot::polar_plot(ui, rect, rows, shared.params, extra, actions);
         ui.label(RichText::new(Tw::Axes.t()).small().weak());
@@ -457,7 +453,7 @@ impl Tab for TowingView {
             .map(|j| j.progress());
         match part {
             POLAR => Some(lesson::answer(&rows, progress, facts)),
-            CLASS_POLAR => Some(lesson::answer_class(&rows, progress, facts.log)),
+            CLASS_POLAR => Some(lesson::answer_class(&rows, progress, facts.log, KEY)),
             FAST => Some(lesson::answer_fast(&rows, progress, facts)),
             _ => None,
         }

@@ -106,6 +106,15 @@ pub fn point_at(rect: Rect, now_deg: f64, delta_deg: f64, share: f64) -> Pos2 {
     centre_in(rect, now_deg) + vec2(side * a.sin(), a.cos()) * radius_in(rect) * share as f32
 }
 
+/// The class log's runs recorded on tab `tab` (the Towing tab's key) as polar points: each
+/// its wind angle, deg, and mean forward pull, N.
+pub fn class_points(log: &[crate::app::formats::class_log::LogRow], tab: &str) -> Vec<(f64, f64)> {
+    (log.iter())
+        .filter(|r| r.tab == tab)
+        .map(|r| (r.wind_angle_deg, r.forward_mean_n))
+        .collect()
+}
+
 /// Draw the polar of `rows` into `rect`, with the angle flying now marked and the class's
 /// own runs (`class`: each a wind angle, deg, and a mean forward pull, N, from the class
 /// log) as squares beside the model's points; a click on a point queues its flight (on the
