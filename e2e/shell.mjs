@@ -163,7 +163,7 @@ export function registerShellTests(deps) {
     const p = await openPage(browser, url, { hash: 'lesson=4&path.width_deg=70', label: 'lesson' });
     try {
       const s = await p.waitState((s) => isNum(s.frames) && s.frames > 2, 'data-state.frames > 2');
-      assert(s.lesson && s.lesson.step === 4 && s.lesson.of === 11, `lesson: ${JSON.stringify(s.lesson)}`);
+      assert(s.lesson && s.lesson.step === 4 && s.lesson.of === 13, `lesson: ${JSON.stringify(s.lesson)}`);
       assert(s.tab === 'flight', `tab ${s.tab}`);
       assert(s.speed === 'x1', `speed ${s.speed}`);
       assert(s.permalink === 'lesson=4', `the step starts from the defaults: permalink ${JSON.stringify(s.permalink)}`);

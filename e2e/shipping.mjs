@@ -20,7 +20,7 @@ export function registerShippingTests(deps) {
   // below guard the figures reached against regressions instead.
   const FIRST_LOAD_GOAL_GZ = 1.45e6; // bytes, everything a first visit fetches, gzipped
   const FIRST_FRAME_GOAL_MS = 2500; // at 10 Mbit/s down, 40 ms latency
-  const FIRST_LOAD_BUDGET_GZ = 1.84e6; // bytes: today's ~1.79 MB (egui 0.38's text stack, the ship's presets, hull, panel and force matrix, the real wind, the live run's checkpoint in the worker, every control in the text layer; CI skips wasm-opt, which gains 0.2 %) plus 2.5 % (BENCHMARKS.md, "egui 0.38")
+  const FIRST_LOAD_BUDGET_GZ = 1.91e6; // bytes: today's ~1.866 MB (egui 0.38's text stack, the ship's presets, hull, panel and force matrix, the real wind, the live run's checkpoint in the worker, every control in the text layer, and the teacher's kit: the class log, the teacher's link and challenges, two settings compared, flying by hand, two more lessons in two languages, ~75 kB; CI skips wasm-opt, which gains 0.2 %) plus 2.5 % (BENCHMARKS.md, "egui 0.38")
   const FIRST_FRAME_BUDGET_MS = 4500; // today's ~2.1 s idle (2026-12-15), with room for a loaded CI machine
   // Chromium's network emulation (CDP Network.emulateNetworkConditions), bytes per second.
   const THROTTLE = { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 };

@@ -402,8 +402,8 @@ impl Tab for CompareView {
 
     fn take_link(&mut self, rest: &mut String) -> (Vec<String>, bool) {
         let (mut a, mut b, mut named) = (String::new(), String::new(), false);
-        let kept: Vec<&str> = rest
-            .trim_start_matches('#')
+        let text = rest.strip_prefix('#').unwrap_or(rest);
+        let kept: Vec<&str> = text
             .split('&')
             .filter(|part| match part.trim().split_once('=') {
                 Some((pair::A_KEY, v)) => {
@@ -420,12 +420,13 @@ impl Tab for CompareView {
             })
             .collect();
         let kept = format!("#{}", kept.join("&"));
-        *rest = kept;
-        // A link describes the whole tab: one without `a=`/`b=` compares the directions.
+        // A link describes the whole tab: one without `a=`/`b=` compares the directions
+        // (and keeps its text as written, for the parameters' warnings).
         self.pair = None;
         if !named {
             return (Vec::new(), false);
         }
+        *rest = kept;
         match Pair::parse(&a, &b) {
             Ok(p) => {
                 self.pair = Some(p);
