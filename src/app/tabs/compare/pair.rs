@@ -45,6 +45,20 @@ fn parse_side(side: &str, text: &str) -> Result<Changes, String> {
     Ok(out)
 }
 
+/// A side's value in words: the model's and the direction's names, else the value as the
+/// link writes it with the parameter's unit.
+fn value_words(key: &str, v: &str) -> String {
+    use crate::app::i18n::common::Common;
+    match key {
+        "model" => Common::model_key(v).t().to_string(),
+        "path.direction" => Common::direction_key(v).t().to_string(),
+        _ => match keys::spec(key).map_or("", |s| s.unit) {
+            "" | "-" => v.to_string(),
+            unit => format!("{v} {unit}"),
+        },
+    }
+}
+
 impl Pair {
     /// The pair of a link's `a=` and `b=` texts (either may be empty: that run flies the
     /// link's parameters as they are), or a warning naming the bad entry.
@@ -94,15 +108,7 @@ impl Pair {
         }
         let what: Vec<String> = changes
             .iter()
-            .map(|(k, v)| {
-                let unit = keys::spec(k).map_or("", |s| s.unit);
-                let unit = if unit.is_empty() || unit == "-" {
-                    String::new()
-                } else {
-                    format!(" {unit}")
-                };
-                format!("{} = {v}{unit}", param_name(k))
-            })
+            .map(|(k, v)| format!("{} = {}", param_name(k), value_words(k, v)))
             .collect();
         format!("{name}: {}", what.join(", "))
     }
@@ -263,6 +269,8 @@ mod tests {
         assert_eq!((a.ship.speed_m_s, b.ship.speed_m_s), (0.0, 3.0));
         assert_eq!(b.model.as_str(), "houska-diehl");
         assert_eq!(Pair::quantity(&[a, b]), Quantity::Traction);
+        assert!(p.label(0).ends_with(" = 0 m/s"), "{}", p.label(0));
+        assert!(p.label(1).contains("Houska"), "{}", p.label(1));
     }
 
     #[test]
