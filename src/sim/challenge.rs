@@ -58,14 +58,7 @@ impl ChallengeId {
             ChallengeId::Forward80 => vec![("wind.angle_deg", Value::from(80.0))],
             _ => Vec::new(),
         };
-        if let Some(g) = group {
-            // A group's own wind, 6.0 to 8.0 m/s in steps of 0.5, and its own gust pattern.
-            out.push(("wind.seed", Value::from(g)));
-            out.push((
-                "wind.speed_ref_m_s",
-                Value::from(6.0 + 0.5 * f64::from(g % 5)),
-            ));
-        }
+        out.extend(group_start(group));
         out
     }
 
@@ -82,6 +75,20 @@ impl ChallengeId {
             _ => &[],
         }
     }
+}
+
+/// A group's own start, with or without a challenge: its wind, 6.0 to 8.0 m/s in steps of
+/// 0.5, and its own gust pattern (none without a group).
+pub fn group_start(group: Option<u32>) -> Vec<(&'static str, Value)> {
+    group.map_or_else(Vec::new, |g| {
+        vec![
+            ("wind.seed", Value::from(g)),
+            (
+                "wind.speed_ref_m_s",
+                Value::from(6.0 + 0.5 * f64::from(g % 5)),
+            ),
+        ]
+    })
 }
 
 /// What a goal asks of the run's loop averages.

@@ -181,3 +181,27 @@ pub fn texts(h: &Harness<'static, KiteApp>) -> Vec<String> {
         .flatten()
         .collect()
 }
+
+/// The page at `hash`, paused, with the lesson's answer showing in `lang` (three frames
+/// drawn).
+pub fn answered(hash: &str, lang: Lang) -> Harness<'static, KiteApp> {
+    let mut app = KiteApp::new_with_hash(hash);
+    app.set_running(false);
+    app.push_action(kiteloop::app::Action::SetLang(lang));
+    app.push_action(kiteloop::app::Action::ShowAnswer(true));
+    let mut h = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_max_steps(1)
+        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
+    for _ in 0..3 {
+        h.step();
+    }
+    h
+}
+
+/// The text layer's reading of `id` (a lesson's answer, a readout).
+pub fn read(h: &Harness<'static, KiteApp>, id: &str) -> String {
+    let c = h.state().a11y_content();
+    let r = c.readouts.iter().find(|r| r.id == id);
+    r.unwrap_or_else(|| panic!("no readout {id}")).value.clone()
+}

@@ -2,6 +2,7 @@
 
 use crate::common;
 use crate::common::shown;
+use crate::common::{answered, read};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::engine::live::Speed;
@@ -326,27 +327,6 @@ fn a_lesson_highlight_draws_in_both_languages() {
         assert_eq!(h.state().status_json()["lesson"]["step"], n);
     }
     i18n::set_lang(Lang::En);
-}
-
-/// The page at `hash`, paused, with the lesson's answer showing in `lang`.
-fn answered(hash: &str, lang: Lang) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    app.push_action(Action::SetLang(lang));
-    app.push_action(Action::ShowAnswer(true));
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .with_max_steps(1)
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    frames(&mut h, 3);
-    h
-}
-
-/// The text layer's reading of `id` (the answer, a readout).
-fn read(h: &Harness<'static, KiteApp>, id: &str) -> String {
-    let c = h.state().a11y_content();
-    let r = c.readouts.iter().find(|r| r.id == id);
-    r.unwrap_or_else(|| panic!("no readout {id}")).value.clone()
 }
 
 /// The fuel step flies the Beluga preset at ×10 on the Towing tab and waits for two whole

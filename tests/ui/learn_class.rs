@@ -3,33 +3,22 @@
 //! same settings), and a polar point per group from the class log (step 13, each logged
 //! Towing run beside the polar's row at its angle).
 
+use crate::common::read;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use kiteloop::app::i18n::learn::L;
 use kiteloop::app::i18n::{self, kn, Lang};
 use kiteloop::app::{Action, KiteApp, LogAction};
 
+/// The page at `hash` with the answer showing in `lang` and an empty class log (this
+/// thread's storage may hold an earlier test's rows).
 fn answered(hash: &str, lang: Lang) -> Harness<'static, KiteApp> {
-    let mut app = KiteApp::new_with_hash(hash);
-    app.set_running(false);
-    app.push_action(Action::Log(LogAction::Clear(true)));
-    app.push_action(Action::SetLang(lang));
-    app.push_action(Action::ShowAnswer(true));
-    let mut h = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .with_max_steps(1)
-        .build_ui_state(|ui, app: &mut KiteApp| app.show(ui), app);
-    for _ in 0..3 {
-        h.step();
-    }
+    let mut h = crate::common::answered(hash, lang);
+    h.state_mut()
+        .push_action(Action::Log(LogAction::Clear(true)));
+    h.step();
     i18n::set_lang(lang);
     h
-}
-
-fn read(h: &Harness<'static, KiteApp>, id: &str) -> String {
-    let c = h.state().a11y_content();
-    let r = c.readouts.iter().find(|r| r.id == id);
-    r.unwrap_or_else(|| panic!("no readout {id}")).value.clone()
 }
 
 #[test]

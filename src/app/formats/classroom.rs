@@ -180,7 +180,7 @@ impl Classroom {
     pub fn start(&self) -> Vec<(&'static str, Value)> {
         match self.challenge {
             Some(c) => c.start(self.group),
-            None => ChallengeId::ThreeLoops.start(self.group),
+            None => crate::sim::challenge::group_start(self.group),
         }
     }
 }

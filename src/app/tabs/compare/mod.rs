@@ -223,14 +223,6 @@ impl CompareView {
     }
 }
 
-/// A side's changes as the link writes them (`key:value,…`).
-fn side_text(c: &pair::Changes) -> String {
-    c.iter()
-        .map(|(k, v)| format!("{k}:{v}"))
-        .collect::<Vec<_>>()
-        .join(",")
-}
-
 /// The Compare tab in the status: each direction's numbers and the verdict.
 #[derive(Serialize)]
 pub struct CompareStatus {
@@ -347,8 +339,8 @@ impl Tab for CompareView {
             verdict,
             sim_time_s: run.output().time_s,
             steps: [run.run(0).steps(), run.run(1).steps()],
-            a: self.pair.as_ref().map(|p| side_text(&p.a)),
-            b: self.pair.as_ref().map(|p| side_text(&p.b)),
+            a: self.pair.as_ref().map(|p| pair::side_text(&p.a)),
+            b: self.pair.as_ref().map(|p| pair::side_text(&p.b)),
         };
         serde_json::to_value(s).ok()
     }

@@ -59,6 +59,14 @@ fn value_words(key: &str, v: &str) -> String {
     }
 }
 
+/// A side's changes as the link writes them (`key:value,…`).
+pub fn side_text(c: &Changes) -> String {
+    c.iter()
+        .map(|(k, v)| format!("{k}:{v}"))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
 impl Pair {
     /// The pair of a link's `a=` and `b=` texts (either may be empty: that run flies the
     /// link's parameters as they are), or a warning naming the bad entry.
@@ -87,13 +95,11 @@ impl Pair {
 
     /// Its entries as a link writes them.
     pub fn link(&self) -> String {
-        let side = |c: &Changes| {
-            c.iter()
-                .map(|(k, v)| format!("{k}:{v}"))
-                .collect::<Vec<_>>()
-                .join(",")
-        };
-        format!("{A_KEY}={}&{B_KEY}={}", side(&self.a), side(&self.b))
+        format!(
+            "{A_KEY}={}&{B_KEY}={}",
+            side_text(&self.a),
+            side_text(&self.b)
+        )
     }
 
     /// A side's words: "A" and what it changes, in plain names ("A: ship speed = 3").
